@@ -1,0 +1,73 @@
+"""The `extract-chat` command line: parses arguments, wires the pieces, maps errors to exits.
+
+Each subcommand lives in `extract_chat/commands/<name>.py` with `register(subparsers)`
+(which sets `func`); those modules keep heavy imports (torch, pinocchio, textual) inside
+their run functions so `--help` and argument errors are instant.
+
+Exit codes: 0 done; 1 a check failed (e.g. `replay --rematch` found changes);
+2 bad input or usage (one line on stderr, no traceback); 3 a clarification is needed;
+4 the robot stage refused the trajectory.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import sys
+
+from extract_chat.errors import ExtractChatError
+
+COMMANDS = ["chat", "match", "correct", "replay", "curate", "dataset", "eval", "bench"]
+"""Subcommand modules under extract_chat.commands, in --help order."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports usage errors as one line and exit 2."""
+
+    def error(self, message: str):  # type: ignore[override]
+        self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="extract-chat",
+        description="Correct a robot arm's motion in plain language (ExTraCT).",
+    )
+    from extract_chat import __version__
+
+    parser.add_argument("--version", action="version", version=f"extract-chat {__version__}")
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    for name in COMMANDS:
+        try:
+            module = importlib.import_module(f"extract_chat.commands.{name}")
+        except ModuleNotFoundError as err:
+            if err.name != f"extract_chat.commands.{name}":
+                raise
+            continue  # not built yet
+        module.register(subparsers)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    os.environ.setdefault("HF_HUB_OFFLINE", "1")
+    os.environ.setdefault("TRANSFORMERS_OFFLINE", "1")
+    os.environ.setdefault("TOKENIZERS_PARALLELISM", "false")
+    argv = sys.argv[1:] if argv is None else list(argv)
+    parser = build_parser()
+    if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version")):
+        argv = ["chat", *argv]  # `extract-chat` alone opens the assistant
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except ExtractChatError as err:
+        print(f"extract-chat: error: {err}", file=sys.stderr)
+        return err.exit_code
+    except KeyboardInterrupt:
+        print("extract-chat: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0

@@ -1,0 +1,94 @@
+"""Deformation functions by name, and the request/result types they share.
+
+Why a registry: a template file says which function deforms for it, so a new task pack
+is data plus functions registered here (`@register("bite_size")`), no change elsewhere.
+Every function is pure: it reads a `DeformRequest` and returns a `DeformResult`, never
+mutating the trajectory or the state it was given.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+from extract_chat.errors import TemplateError
+from extract_chat.features.model import Feature
+from extract_chat.scene import Scene, Trajectory
+
+_EMPTY: Mapping[str, float] = MappingProxyType({})
+
+
+@dataclass(frozen=True)
+class DeformRequest:
+    """What a deformation needs.
+
+    `intensity` is the weight w (1.0 plain, 0.7 "a bit", 1.5 "a lot"); `amount` is an
+    explicit magnitude in the scene's units ("5 cm lower" -> 0.05) that overrides w when
+    given. `state` is the task's parameter state (e.g. feeding's DMP weight scale) that
+    corrections chain on.
+    """
+
+    feature: Feature
+    scene: Scene
+    trajectory: Trajectory
+    intensity: float = 1.0
+    amount: float | None = None
+    state: Mapping[str, float] = field(default_factory=lambda: _EMPTY)
+
+
+@dataclass(frozen=True)
+class DeformResult:
+    """The new trajectory and state, and what changed, in words and numbers.
+
+    `effect` is the short explanation ("up 6.8 cm", "closest approach to the cup
+    12.1 -> 18.3 cm"); `measures` are the same facts as numbers, for logs and tests;
+    `notes` are warnings worth telling the user (e.g. the radius had to grow).
+    """
+
+    trajectory: Trajectory
+    effect: str
+    state: Mapping[str, float] = field(default_factory=lambda: _EMPTY)
+    measures: Mapping[str, float] = field(default_factory=lambda: _EMPTY)
+    notes: tuple[str, ...] = ()
+
+
+DeformationFn = Callable[[DeformRequest], DeformResult]
+_REGISTRY: dict[str, DeformationFn] = {}
+
+
+def register(name: str) -> Callable[[DeformationFn], DeformationFn]:
+    """Register a deformation function under the name templates use."""
+
+    def decorate(fn: DeformationFn) -> DeformationFn:
+        if name in _REGISTRY and _REGISTRY[name] is not fn:
+            raise ValueError(f"deformation {name!r} registered twice")
+        _REGISTRY[name] = fn
+        return fn
+
+    return decorate
+
+
+def _load_builtin() -> None:
+    # Importing the modules registers their functions.
+    from extract_chat.deformation import cartesian, distance, feeding, speed  # noqa: F401
+
+
+def get(name: str) -> DeformationFn:
+    _load_builtin()
+    try:
+        return _REGISTRY[name]
+    except KeyError:
+        raise TemplateError(
+            f"unknown deformation {name!r}; known: {', '.join(sorted(_REGISTRY))}"
+        ) from None
+
+
+def names() -> list[str]:
+    _load_builtin()
+    return sorted(_REGISTRY)
+
+
+def apply(request: DeformRequest) -> DeformResult:
+    """Deform with the function the request's feature template names."""
+    return get(request.feature.template.deformation)(request)

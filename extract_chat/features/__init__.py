@@ -1,0 +1,1 @@
+"""Feature templates (data in templates/*.toml) and the features generated per scene."""
