@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -224,6 +224,10 @@ class Scene:
     units: str = "m"
     name: str = "scene"
     instruction: str | None = None
+    task: str | None = None
+    """The task pack the scene is for (e.g. "feeding"); None: the default pack."""
+    task_params: Mapping[str, object] = field(default_factory=dict)
+    """Task-specific facts (e.g. feeding: which object is the bowl, its bottom height)."""
     source_format: str = "native"
     source: dict | None = None
 
