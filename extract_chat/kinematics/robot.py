@@ -1,0 +1,390 @@
+"""A robot arm: a Pinocchio kinematic model plus the config that makes it usable here.
+
+Why it is built this way:
+- Only the kinematic tree is loaded (`buildModelFromUrdf`/`buildModelFromXML`), never
+  meshes, so example-robot-data's URDFs work without their package paths and a URDF
+  that points at missing meshes still loads.
+- Everything a URDF does not say (tool frame, home pose, acceleration/jerk limits, the
+  nominal speed, where the scene sits) lives in a small TOML beside it
+  (`robots/<name>.toml`); limits are validated against the URDF on load so a config can
+  never ask for more than the description allows.
+- Frames live in names: `*_base` is the robot base frame (Pinocchio's world),
+  `*_world` is the scene's world frame. `Placement` is the pose of the scene's world
+  frame in the base frame (`T_base_world`), so `p_base = R p_world + t`.
+- A robot file that does not parse, or a config naming a frame the robot lacks, raises
+  `RobotError` whose one line lists what is valid.
+"""
+
+from __future__ import annotations
+
+import importlib.metadata
+import math
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from extract_chat.errors import RobotError
+from extract_chat.scene import Placement, Scene
+
+ROBOTS_DIR = Path(__file__).resolve().parents[2] / "robots"
+"""Bundled robot configs (`<name>.toml`) and URDFs."""
+
+DEFAULT_ACCELERATION_RAD_S2 = 10.0
+DEFAULT_JERK_RAD_S3 = 100.0
+DEFAULT_NOMINAL_SPEED_FRACTION = 0.5
+DEFAULT_MAX_JOINT_STEP_RAD = 0.5
+DEFAULT_TABLE_MARGIN_M = 0.02
+DEFAULT_CLEARANCE_MARGIN_M = 0.05
+
+
+def example_robot_data_dir() -> Path:
+    """Folder holding example-robot-data's `*_description` directories."""
+    try:
+        dist = importlib.metadata.distribution("example-robot-data")
+    except importlib.metadata.PackageNotFoundError:
+        raise RobotError("example-robot-data is not installed; pip install example-robot-data") from None
+    return Path(dist.locate_file("cmeel.prefix/share/example-robot-data/robots"))
+
+
+def available_robots() -> list[str]:
+    """Names `load_robot` accepts without a path (the bundled `robots/*.toml`)."""
+    return sorted(p.stem for p in ROBOTS_DIR.glob("*.toml"))
+
+
+@dataclass(frozen=True)
+class RobotConfig:
+    """What the planner needs beyond the URDF. Per-joint arrays are in URDF joint order."""
+
+    name: str
+    urdf_path: Path
+    tool_frame: str
+    home_q_rad: np.ndarray
+    max_velocity_rad_s: np.ndarray
+    max_acceleration_rad_s2: np.ndarray
+    max_jerk_rad_s3: np.ndarray
+    nominal_speed_fraction: float = DEFAULT_NOMINAL_SPEED_FRACTION
+    max_joint_step_rad: float = DEFAULT_MAX_JOINT_STEP_RAD
+    tool_offset_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    locked_joints: tuple[str, ...] = ()
+    placement: Placement = Placement()
+    table_z_m: float | None = None
+    table_margin_m: float = DEFAULT_TABLE_MARGIN_M
+    clearance_margin_m: float = DEFAULT_CLEARANCE_MARGIN_M
+    source: Path | None = None
+
+
+def _se3_from_xyzquat(position, quaternion_xyzw) -> pin.SE3:
+    q = np.asarray(quaternion_xyzw, dtype=float)
+    return pin.XYZQUATToSE3(np.r_[np.asarray(position, dtype=float), q / np.linalg.norm(q)])
+
+
+def _xyzquat(m: pin.SE3) -> tuple[np.ndarray, np.ndarray]:
+    v = pin.SE3ToXYZQUAT(m)
+    return np.array(v[:3]), np.array(v[3:])
+
+
+class Robot:
+    """A loaded arm: joint names and limits, forward kinematics, frame conversions.
+
+    `model`/`data` are Pinocchio's; `data` is scratch space, so a `Robot` is not meant
+    to be shared between threads.
+    """
+
+    def __init__(self, model: pin.Model, config: RobotConfig):
+        self.model = model
+        self.data = model.createData()
+        self.config = config
+        self.tool_frame_id = model.getFrameId(config.tool_frame)
+        self.joint_names: tuple[str, ...] = tuple(model.names[1:])
+        self.lower = np.array(model.lowerPositionLimit, dtype=float)
+        self.upper = np.array(model.upperPositionLimit, dtype=float)
+        self.home_q = np.array(config.home_q_rad, dtype=float)
+        self.home_q.setflags(write=False)
+
+    @property
+    def name(self) -> str:
+        return self.config.name
+
+    @property
+    def nq(self) -> int:
+        return self.model.nq
+
+    # --- kinematics -------------------------------------------------------------------
+    def tool_pose_base(self, q: np.ndarray) -> pin.SE3:
+        """Tool frame in the base frame, as a Pinocchio SE3 (a copy)."""
+        pin.forwardKinematics(self.model, self.data, np.asarray(q, dtype=float))
+        return pin.SE3(pin.updateFramePlacement(self.model, self.data, self.tool_frame_id))
+
+    def fk(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Tool position (3,) [m] and quaternion xyzw (4,) in the robot base frame."""
+        return _xyzquat(self.tool_pose_base(q))
+
+    def tool_positions_base(self, qs: np.ndarray) -> np.ndarray:
+        """Tool positions (M, 3) [m] in the base frame for joint rows `qs` (M, nq)."""
+        out = np.empty((len(qs), 3))
+        model, data, fid = self.model, self.data, self.tool_frame_id
+        for i, q in enumerate(np.asarray(qs, dtype=float)):
+            pin.forwardKinematics(model, data, q)
+            out[i] = pin.updateFramePlacement(model, data, fid).translation
+        return out
+
+    def link_poses(self, q: np.ndarray) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """Every link (body frame) -> (position, quaternion xyzw) in the base frame."""
+        pin.forwardKinematics(self.model, self.data, np.asarray(q, dtype=float))
+        pin.updateFramePlacements(self.model, self.data)
+        return {
+            f.name: _xyzquat(self.data.oMf[i])
+            for i, f in enumerate(self.model.frames)
+            if f.type == pin.FrameType.BODY
+        }
+
+    # --- scene frames -----------------------------------------------------------------
+    def placement_for(self, scene: Scene | None = None) -> Placement:
+        """The scene's placement if it declares one, else the config's."""
+        if scene is not None and scene.placement is not None:
+            return scene.placement
+        return self.config.placement
+
+    def table_z_for(self, scene: Scene | None = None) -> float | None:
+        """Table height along the scene's *up* [m, world]; the scene's value wins."""
+        if scene is not None and scene.table_z is not None:
+            return float(scene.table_z)
+        return self.config.table_z_m
+
+    def world_in_base(self, scene: Scene | None = None) -> pin.SE3:
+        """`T_base_world`: maps world coordinates to base coordinates."""
+        p = self.placement_for(scene)
+        return _se3_from_xyzquat(p.position, p.quaternion)
+
+    def world_to_base_points(self, points_world: np.ndarray, scene: Scene | None = None) -> np.ndarray:
+        """Points (..., 3) from the scene's world frame to the base frame [m]."""
+        t = self.world_in_base(scene)
+        return np.asarray(points_world, dtype=float) @ t.rotation.T + t.translation
+
+    def base_to_world_points(self, points_base: np.ndarray, scene: Scene | None = None) -> np.ndarray:
+        """Points (..., 3) from the base frame to the scene's world frame [m]."""
+        t = self.world_in_base(scene)
+        return (np.asarray(points_base, dtype=float) - t.translation) @ t.rotation
+
+    def world_to_base_quaternions(self, quats_world: np.ndarray, scene: Scene | None = None) -> np.ndarray:
+        """Orientations (N, 4) xyzw from the world frame to the base frame."""
+        r = self.world_in_base(scene).rotation
+        out = []
+        for qw in np.atleast_2d(quats_world):
+            m = pin.SE3(r @ _se3_from_xyzquat((0, 0, 0), qw).rotation, np.zeros(3))
+            out.append(_xyzquat(m)[1])
+        return np.array(out)
+
+    def base_to_world_quaternions(self, quats_base: np.ndarray, scene: Scene | None = None) -> np.ndarray:
+        """Orientations (N, 4) xyzw from the base frame to the world frame."""
+        r = self.world_in_base(scene).rotation
+        out = []
+        for qb in np.atleast_2d(quats_base):
+            m = pin.SE3(r.T @ _se3_from_xyzquat((0, 0, 0), qb).rotation, np.zeros(3))
+            out.append(_xyzquat(m)[1])
+        return np.array(out)
+
+    def __repr__(self) -> str:
+        return f"Robot({self.name!r}, joints={list(self.joint_names)}, tool={self.config.tool_frame!r})"
+
+
+# --- loading ------------------------------------------------------------------------------
+
+
+def load_robot(spec: str | Path) -> Robot:
+    """A robot by name (`available_robots()`), or from a `.toml` config or a `.urdf` path.
+
+    A `.urdf` uses the sibling `.toml` of the same stem when there is one, else defaults
+    (tool = the last link, home = joints at 0 clipped into limits, placement identity).
+    """
+    text = str(spec)
+    path = Path(text).expanduser()
+    if path.suffix.lower() == ".toml":
+        if not path.is_file():
+            raise RobotError(f"robot config {text!r} does not exist")
+        return _load_from_toml(path)
+    if path.suffix.lower() == ".urdf":
+        if not path.is_file():
+            raise RobotError(f"robot description {text!r} does not exist")
+        sibling = path.with_suffix(".toml")
+        if sibling.is_file():
+            return _load_from_toml(sibling, urdf_override=path)
+        return _load_with_defaults(path)
+    named = ROBOTS_DIR / f"{text}.toml"
+    if named.is_file():
+        return _load_from_toml(named)
+    raise RobotError(
+        f"unknown robot {text!r}; valid robots: {', '.join(available_robots())} "
+        "(or a path to a .urdf or .toml file)"
+    )
+
+
+def _build_model(urdf_path: Path) -> pin.Model:
+    try:
+        xml = urdf_path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as err:
+        raise RobotError(f"cannot read robot description {str(urdf_path)!r}: {err}") from None
+    try:
+        model = pin.buildModelFromXML(xml)
+    except Exception as err:  # Pinocchio raises ValueError/RuntimeError with a long text
+        first = (str(err).strip().splitlines() or ["unknown error"])[0][:120]
+        raise RobotError(f"{urdf_path.name}: not a valid URDF ({first}); fix the file") from None
+    if model.nq == 0:
+        raise RobotError(f"{urdf_path.name}: the robot has no movable joints")
+    if model.nq != model.nv:
+        raise RobotError(
+            f"{urdf_path.name}: continuous joints are not supported; "
+            "give every joint position limits (type revolute)"
+        )
+    return model
+
+
+def body_frames(model: pin.Model) -> list[str]:
+    """Names of the model's links (body frames), the valid tool frames."""
+    return [f.name for f in model.frames if f.type == pin.FrameType.BODY]
+
+
+def _per_joint(value, n: int, what: str, where: str) -> np.ndarray:
+    arr = np.array(value, dtype=float) if not isinstance(value, int | float) else np.full(n, float(value))
+    if arr.shape != (n,) or not np.all(np.isfinite(arr)) or (arr <= 0).any():
+        raise RobotError(f"{where}: {what} must be a positive number or a list of {n} positive numbers")
+    return arr
+
+
+def _resolve_urdf(raw: dict, base_dir: Path, where: str) -> Path:
+    if "urdf" in raw:
+        return (base_dir / raw["urdf"]).resolve()
+    if "example_robot_data" in raw:
+        return example_robot_data_dir() / raw["example_robot_data"]
+    raise RobotError(f"{where}: [robot] needs urdf = \"file.urdf\" or example_robot_data = \"pkg/urdf/x.urdf\"")
+
+
+def _load_from_toml(toml_path: Path, *, urdf_override: Path | None = None) -> Robot:
+    where = toml_path.name
+    try:
+        raw = tomllib.loads(toml_path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as err:
+        raise RobotError(f"{where}: not a valid TOML file ({err})") from None
+    robot_t = raw.get("robot", {})
+    limits_t = raw.get("limits", {})
+    place_t = raw.get("placement", {})
+    work_t = raw.get("workspace", {})
+    urdf_path = urdf_override or _resolve_urdf(robot_t, toml_path.parent, where)
+    if not urdf_path.is_file():
+        raise RobotError(f"{where}: robot description {str(urdf_path)!r} does not exist")
+    full_model = _build_model(urdf_path)
+    try:
+        placement = Placement(
+            position=tuple(float(x) for x in place_t.get("position_m", (0.0, 0.0, 0.0))),
+            quaternion=tuple(float(x) for x in place_t.get("quaternion_xyzw", (0.0, 0.0, 0.0, 1.0))),
+        )
+        if len(placement.position) != 3 or len(placement.quaternion) != 4:
+            raise ValueError
+        if not np.isfinite(np.r_[placement.position, placement.quaternion]).all() or np.linalg.norm(placement.quaternion) < 1e-9:
+            raise ValueError
+    except (TypeError, ValueError):
+        raise RobotError(f"{where}: [placement] needs position_m = [x, y, z] and quaternion_xyzw = [x, y, z, w]") from None
+    return _assemble(
+        full_model,
+        where=where,
+        name=str(robot_t.get("name", toml_path.stem)),
+        urdf_path=urdf_path,
+        tool_frame=robot_t.get("tool_frame"),
+        home=robot_t.get("home_q_rad"),
+        locked=robot_t.get("locked_joints", []),
+        tool_offset=robot_t.get("tool_offset_m", (0.0, 0.0, 0.0)),
+        limits=limits_t,
+        placement=placement,
+        work=work_t,
+        source=toml_path,
+    )
+
+
+def _load_with_defaults(urdf_path: Path) -> Robot:
+    model = _build_model(urdf_path)
+    return _assemble(
+        model, where=urdf_path.name, name=urdf_path.stem, urdf_path=urdf_path, tool_frame=None,
+        home=None, locked=[], tool_offset=(0.0, 0.0, 0.0), limits={}, placement=Placement(),
+        work={}, source=None,
+    )
+
+
+def _assemble(
+    full_model: pin.Model, *, where: str, name: str, urdf_path: Path, tool_frame, home, locked,
+    tool_offset, limits: dict, placement: Placement, work: dict, source: Path | None,
+) -> Robot:
+    joint_names = list(full_model.names[1:])
+    locked = [str(j) for j in locked]
+    missing = [j for j in locked if j not in joint_names]
+    if missing:
+        raise RobotError(f"{where}: locked joint {missing[0]!r} is not in the robot; valid joints: {', '.join(joint_names)}")
+    if locked:
+        ids = [full_model.getJointId(j) for j in locked]
+        q_ref = np.clip(np.zeros(full_model.nq), full_model.lowerPositionLimit, full_model.upperPositionLimit)
+        model = pin.buildReducedModel(full_model, ids, q_ref)
+    else:
+        model = full_model
+    joint_names = list(model.names[1:])
+    n = model.nq
+    frames = body_frames(model)
+    if tool_frame is None:
+        tool_frame = frames[-1]
+    if not model.existFrame(str(tool_frame)):
+        raise RobotError(f"{where}: tool frame {tool_frame!r} is not in the robot; valid frames: {', '.join(frames)}")
+    tool_frame = str(tool_frame)
+    try:
+        offset = np.array(tool_offset, dtype=float).reshape(3)
+    except (TypeError, ValueError):
+        raise RobotError(f"{where}: tool_offset_m must be [x, y, z] in the tool frame [m]") from None
+    if np.linalg.norm(offset) > 0:
+        # A TCP beyond the flange (e.g. a gripper): a new frame offset along the tool frame.
+        parent = model.frames[model.getFrameId(tool_frame)]
+        tcp_name = f"{tool_frame}_tcp"
+        model.addFrame(pin.Frame(tcp_name, parent.parentJoint, model.getFrameId(tool_frame),
+                                 parent.placement * pin.SE3(np.eye(3), offset), pin.FrameType.OP_FRAME))
+        tool_frame = tcp_name
+    lower, upper = np.array(model.lowerPositionLimit), np.array(model.upperPositionLimit)
+    if home is None:
+        home_q = np.clip(np.zeros(n), lower, upper)
+    else:
+        try:
+            home_q = np.array(home, dtype=float).reshape(n)
+        except (TypeError, ValueError):
+            raise RobotError(f"{where}: home_q_rad must list {n} joint angles ({', '.join(joint_names)})") from None
+        outside = np.flatnonzero((home_q < lower - 1e-9) | (home_q > upper + 1e-9))
+        if outside.size:
+            j = int(outside[0])
+            raise RobotError(f"{where}: home_q_rad[{j}] = {home_q[j]:.3f} rad is outside {joint_names[j]}'s limits "
+                             f"[{lower[j]:.3f}, {upper[j]:.3f}]")
+    urdf_vel = np.array(model.velocityLimit, dtype=float)
+    vel = _per_joint(limits.get("max_velocity_rad_s", urdf_vel.tolist()), n, "max_velocity_rad_s", where)
+    over = np.flatnonzero((urdf_vel > 0) & (vel > urdf_vel + 1e-9))
+    if over.size:
+        j = int(over[0])
+        raise RobotError(f"{where}: max_velocity_rad_s for {joint_names[j]} is {vel[j]:g}, above the URDF limit "
+                         f"{urdf_vel[j]:g} rad/s; lower it")
+    acc = _per_joint(limits.get("max_acceleration_rad_s2", DEFAULT_ACCELERATION_RAD_S2), n, "max_acceleration_rad_s2", where)
+    jerk = _per_joint(limits.get("max_jerk_rad_s3", DEFAULT_JERK_RAD_S3), n, "max_jerk_rad_s3", where)
+    fraction = float(limits.get("nominal_speed_fraction", DEFAULT_NOMINAL_SPEED_FRACTION))
+    if not (0 < fraction <= 1):
+        raise RobotError(f"{where}: nominal_speed_fraction must be in (0, 1], got {fraction:g}")
+    step = float(limits.get("max_joint_step_rad", DEFAULT_MAX_JOINT_STEP_RAD))
+    if not (0 < step <= math.pi):
+        raise RobotError(f"{where}: max_joint_step_rad must be in (0, pi], got {step:g}")
+    table = work.get("table_z_m")
+    margins = {k: float(work.get(k, d)) for k, d in (("table_margin_m", DEFAULT_TABLE_MARGIN_M),
+                                                    ("clearance_margin_m", DEFAULT_CLEARANCE_MARGIN_M))}
+    if any(not (math.isfinite(v) and v >= 0) for v in margins.values()):
+        raise RobotError(f"{where}: table_margin_m and clearance_margin_m must be numbers >= 0")
+    config = RobotConfig(
+        name=name, urdf_path=urdf_path, tool_frame=tool_frame, home_q_rad=home_q,
+        max_velocity_rad_s=vel, max_acceleration_rad_s2=acc, max_jerk_rad_s3=jerk,
+        nominal_speed_fraction=fraction, max_joint_step_rad=step,
+        tool_offset_m=tuple(float(x) for x in offset), locked_joints=tuple(locked),
+        placement=placement, table_z_m=None if table is None else float(table),
+        source=source, **margins,
+    )
+    return Robot(model, config)
