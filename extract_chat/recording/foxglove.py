@@ -131,7 +131,9 @@ def text_label(text: str, position: Sequence[float], rgba: Color = LABEL_COLOR) 
     }
 
 
-def rotation_quaternion(right: Sequence[float], forward: Sequence[float], up: Sequence[float]) -> tuple:
+def rotation_quaternion(
+    right: Sequence[float], forward: Sequence[float], up: Sequence[float]
+) -> tuple:
     """Quaternion xyzw of the rotation whose columns are right, forward, up (orthonormal)."""
     m = np.column_stack([right, forward, up]).astype(float)
     trace = m[0, 0] + m[1, 1] + m[2, 2]
@@ -228,7 +230,10 @@ def poses_in_frame(
     return {
         "timestamp": time_from_ns(stamp_ns),
         "frame_id": frame_id,
-        "poses": [pose(p, q) for p, q in zip(positions, np.asarray(orientations, dtype=float), strict=True)],
+        "poses": [
+            pose(p, q)
+            for p, q in zip(positions, np.asarray(orientations, dtype=float), strict=True)
+        ],
     }
 
 
@@ -305,7 +310,9 @@ def rotate(q: Sequence[float], v: Sequence[float]) -> np.ndarray:
     return quaternion_multiply(quaternion_multiply(q, (*v, 0.0)), conj)[:3]
 
 
-def invert_pose(position: Sequence[float], rotation: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
+def invert_pose(
+    position: Sequence[float], rotation: Sequence[float]
+) -> tuple[np.ndarray, np.ndarray]:
     """(p, q) of the inverse transform: if B sits at (p, q) in A, A sits at the result in B."""
     q = np.asarray(rotation, dtype=float)
     q = q / np.linalg.norm(q)

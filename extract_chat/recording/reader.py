@@ -66,8 +66,11 @@ class SessionLog:
     def templates(self) -> dict[str, str]:
         """Template file name -> text, as they were when the session started."""
         prefix = "templates/"
-        return {name[len(prefix):]: data.decode() for name, data in self.attachments.items()
-                if name.startswith(prefix)}
+        return {
+            name[len(prefix) :]: data.decode()
+            for name, data in self.attachments.items()
+            if name.startswith(prefix)
+        }
 
     @property
     def robot_urdf(self) -> str | None:
@@ -113,11 +116,15 @@ def _read_seeking(f: IO[bytes], path: str) -> SessionLog | None:
         summary = reader.get_summary()
         if summary is None:
             return None
-        topics = {c.topic for c in summary.channels.values()
-                  if c.topic != sc.TURNS_TOPIC or _is_turn_schema(summary.schemas.get(c.schema_id))}
+        topics = {
+            c.topic
+            for c in summary.channels.values()
+            if c.topic != sc.TURNS_TOPIC or _is_turn_schema(summary.schemas.get(c.schema_id))
+        }
         log = SessionLog({}, {}, [], [], truncated=False, path=path, topics=topics)
-        for _schema, channel, message in reader.iter_messages(topics=list(_MESSAGE_TOPICS),
-                                                               log_time_order=False):
+        for _schema, channel, message in reader.iter_messages(
+            topics=list(_MESSAGE_TOPICS), log_time_order=False
+        ):
             _add_message(log, channel, message)
         for attachment in reader.iter_attachments():
             log.attachments[attachment.name] = bytes(attachment.data)
@@ -155,7 +162,9 @@ def _read_sequential(f: IO[bytes], path: str) -> SessionLog:
                 log.truncated = False
     except InvalidMagic:
         if not (log.metadata or log.topics):
-            raise UserInputError(f"{path}: not an extract-chat session (not an MCAP file)") from None
+            raise UserInputError(
+                f"{path}: not an extract-chat session (not an MCAP file)"
+            ) from None
         log.truncated = True  # the closing magic is damaged
     except Exception:  # noqa: BLE001 - EndOfFile, struct.error, zstd errors on a cut chunk ...
         log.truncated = True

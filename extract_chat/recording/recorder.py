@@ -60,7 +60,9 @@ def _json_default(value: Any) -> Any:
 
 
 def _encode(message: dict) -> bytes:
-    return json.dumps(message, default=_json_default, allow_nan=False, separators=(",", ":")).encode()
+    return json.dumps(
+        message, default=_json_default, allow_nan=False, separators=(",", ":")
+    ).encode()
 
 
 def _sample_indices(count: int, max_count: int) -> list[int]:
@@ -97,7 +99,9 @@ class SessionRecorder:
         self._closed = False
         self._current: Trajectory | None = None
         self._world_to_base = (np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0]))
-        self._writer = Writer(self._stream, chunk_size=chunk_size_bytes, compression=CompressionType.ZSTD)
+        self._writer = Writer(
+            self._stream, chunk_size=chunk_size_bytes, compression=CompressionType.ZSTD
+        )
         self._writer.start(profile="", library=f"extract-chat/{extract_chat.__version__}")
         schema_ids: dict[str, int] = {}
         self._channel_ids: dict[str, int] = {}
@@ -129,7 +133,10 @@ class SessionRecorder:
 
     def _write(self, topic: str, message: dict, stamp_ns: int) -> None:
         self._writer.add_message(
-            self._channel_ids[topic], log_time=stamp_ns, data=_encode(message), publish_time=stamp_ns
+            self._channel_ids[topic],
+            log_time=stamp_ns,
+            data=_encode(message),
+            publish_time=stamp_ns,
         )
         self._last_ns = max(self._last_ns, stamp_ns)
 
@@ -163,35 +170,72 @@ class SessionRecorder:
         self._check_open()
         stamp_ns = self._stamp()
         w = self._writer
-        w.add_attachment(stamp_ns, stamp_ns, "scene.json", "application/json",
-                         json.dumps(scene_json, indent=1, default=_json_default).encode())
+        w.add_attachment(
+            stamp_ns,
+            stamp_ns,
+            "scene.json",
+            "application/json",
+            json.dumps(scene_json, indent=1, default=_json_default).encode(),
+        )
         for name, text in templates.items():
-            w.add_attachment(stamp_ns, stamp_ns, f"templates/{name}", _media_type(name), text.encode())
+            w.add_attachment(
+                stamp_ns, stamp_ns, f"templates/{name}", _media_type(name), text.encode()
+            )
         if robot_urdf is not None:
-            w.add_attachment(stamp_ns, stamp_ns, "robot.urdf", "application/xml", robot_urdf.encode())
-        w.add_metadata(sc.CONTEXT_METADATA, {
-            "scene_name": scene.name,
-            "robot_name": robot_name or "",
-            "task": scene.task or "",
-            "templates": ",".join(templates),
-            "frame": sc.WORLD_FRAME,
-            "waypoints": str(len(scene.trajectory)),
-        })
+            w.add_attachment(
+                stamp_ns, stamp_ns, "robot.urdf", "application/xml", robot_urdf.encode()
+            )
+        w.add_metadata(
+            sc.CONTEXT_METADATA,
+            {
+                "scene_name": scene.name,
+                "robot_name": robot_name or "",
+                "task": scene.task or "",
+                "templates": ",".join(templates),
+                "frame": sc.WORLD_FRAME,
+                "waypoints": str(len(scene.trajectory)),
+            },
+        )
 
         up = scene.frame.up
-        entities = [fg.object_entity(o, stamp_ns, frame_id=sc.WORLD_FRAME, up=up) for o in scene.objects]
+        entities = [
+            fg.object_entity(o, stamp_ns, frame_id=sc.WORLD_FRAME, up=up) for o in scene.objects
+        ]
         if scene.table_z is not None:
             entities.append(_table(scene, stamp_ns))
         self._write(sc.SCENE_TOPIC, fg.scene_update(entities), stamp_ns)
         initial = scene.trajectory
-        self._write(sc.TRAJECTORY_LINES_TOPIC, fg.scene_update([
-            fg.trajectory_entity(fg.INITIAL_ENTITY, initial.positions, fg.INITIAL_COLOR, stamp_ns,
-                                 frame_id=sc.WORLD_FRAME, label="initial"),
-            fg.trajectory_entity(fg.CURRENT_ENTITY, initial.positions, fg.CURRENT_COLOR, stamp_ns,
-                                 frame_id=sc.WORLD_FRAME, label="current"),
-        ]), stamp_ns)
-        self._write(sc.TRAJECTORY_PATH_TOPIC, fg.poses_in_frame(
-            initial.positions, initial.orientations, stamp_ns, frame_id=sc.WORLD_FRAME), stamp_ns)
+        self._write(
+            sc.TRAJECTORY_LINES_TOPIC,
+            fg.scene_update(
+                [
+                    fg.trajectory_entity(
+                        fg.INITIAL_ENTITY,
+                        initial.positions,
+                        fg.INITIAL_COLOR,
+                        stamp_ns,
+                        frame_id=sc.WORLD_FRAME,
+                        label="initial",
+                    ),
+                    fg.trajectory_entity(
+                        fg.CURRENT_ENTITY,
+                        initial.positions,
+                        fg.CURRENT_COLOR,
+                        stamp_ns,
+                        frame_id=sc.WORLD_FRAME,
+                        label="current",
+                    ),
+                ]
+            ),
+            stamp_ns,
+        )
+        self._write(
+            sc.TRAJECTORY_PATH_TOPIC,
+            fg.poses_in_frame(
+                initial.positions, initial.orientations, stamp_ns, frame_id=sc.WORLD_FRAME
+            ),
+            stamp_ns,
+        )
         self._world_to_base = _world_to_base(scene)
         self._write(sc.TF_TOPIC, fg.frame_transforms([self._base_transform(stamp_ns)]), stamp_ns)
         self._current = initial
@@ -221,33 +265,62 @@ class SessionRecorder:
         current = after or before or self._current
         if "trajectory" not in turn:
             if current is None:
-                raise ValueError("turn has no 'trajectory' and no trajectory is known to fill it in")
+                raise ValueError(
+                    "turn has no 'trajectory' and no trajectory is known to fill it in"
+                )
             turn["trajectory"] = sc.trajectory_to_dict(current)
         missing = [k for k in sc.TURN_REQUIRED_KEYS if k not in turn]
         if missing:
             raise ValueError(f"turn {turn.get('index')!r} is missing {', '.join(missing)}")
         data = _encode(turn)  # fail before writing anything of this turn
 
-        self._write(sc.CONVERSATION_TOPIC, fg.log_message(
-            str(turn["utterance"]), stamp_ns, name="user"), stamp_ns)
+        self._write(
+            sc.CONVERSATION_TOPIC,
+            fg.log_message(str(turn["utterance"]), stamp_ns, name="user"),
+            stamp_ns,
+        )
         if turn["reply"]:
             level = _REPLY_LEVELS.get(turn["decision"], fg.LOG_INFO)
-            self._write(sc.CONVERSATION_TOPIC, fg.log_message(
-                str(turn["reply"]), stamp_ns, name="assistant", level=level), stamp_ns)
+            self._write(
+                sc.CONVERSATION_TOPIC,
+                fg.log_message(str(turn["reply"]), stamp_ns, name="assistant", level=level),
+                stamp_ns,
+            )
 
         entities, deletions = [], []
         if before is not None:
-            entities.append(fg.trajectory_entity(fg.PREVIOUS_ENTITY, before.positions, fg.PREVIOUS_COLOR,
-                                                 stamp_ns, frame_id=sc.WORLD_FRAME, label="previous"))
+            entities.append(
+                fg.trajectory_entity(
+                    fg.PREVIOUS_ENTITY,
+                    before.positions,
+                    fg.PREVIOUS_COLOR,
+                    stamp_ns,
+                    frame_id=sc.WORLD_FRAME,
+                    label="previous",
+                )
+            )
         else:
             deletions.append(fg.deletion(fg.PREVIOUS_ENTITY, stamp_ns))
         if after is not None:
-            entities.append(fg.trajectory_entity(fg.CURRENT_ENTITY, after.positions, fg.CURRENT_COLOR,
-                                                 stamp_ns, frame_id=sc.WORLD_FRAME, label="current"))
+            entities.append(
+                fg.trajectory_entity(
+                    fg.CURRENT_ENTITY,
+                    after.positions,
+                    fg.CURRENT_COLOR,
+                    stamp_ns,
+                    frame_id=sc.WORLD_FRAME,
+                    label="current",
+                )
+            )
         self._write(sc.TRAJECTORY_LINES_TOPIC, fg.scene_update(entities, deletions), stamp_ns)
         if current is not None:
-            self._write(sc.TRAJECTORY_PATH_TOPIC, fg.poses_in_frame(
-                current.positions, current.orientations, stamp_ns, frame_id=sc.WORLD_FRAME), stamp_ns)
+            self._write(
+                sc.TRAJECTORY_PATH_TOPIC,
+                fg.poses_in_frame(
+                    current.positions, current.orientations, stamp_ns, frame_id=sc.WORLD_FRAME
+                ),
+                stamp_ns,
+            )
 
         end_ns = stamp_ns
         if joint_trajectory is not None:
@@ -255,8 +328,9 @@ class SessionRecorder:
         if link_poses:
             end_ns = max(end_ns, self._write_links(link_poses, stamp_ns))
 
-        self._writer.add_message(self._channel_ids[sc.TURNS_TOPIC], log_time=stamp_ns, data=data,
-                                 publish_time=stamp_ns)
+        self._writer.add_message(
+            self._channel_ids[sc.TURNS_TOPIC], log_time=stamp_ns, data=data, publish_time=stamp_ns
+        )
         self._last_ns = max(self._last_ns, end_ns)
         if after is not None:
             self._current = after
@@ -269,12 +343,20 @@ class SessionRecorder:
         if missing:
             raise ValueError(f"template edit is missing {', '.join(missing)}")
         if edit["action"] not in ("add", "forget"):
-            raise ValueError(f"template edit action must be 'add' or 'forget', got {edit['action']!r}")
+            raise ValueError(
+                f"template edit action must be 'add' or 'forget', got {edit['action']!r}"
+            )
         stamp_ns = self._stamp()
         verb = "added" if edit["action"] == "add" else "forgot"
-        self._write(sc.CONVERSATION_TOPIC, fg.log_message(
-            f"{verb} {edit['phrase']!r} for {edit['feature']} ({edit['file']}, version {edit['template_version']})",
-            stamp_ns, name="templates"), stamp_ns)
+        self._write(
+            sc.CONVERSATION_TOPIC,
+            fg.log_message(
+                f"{verb} {edit['phrase']!r} for {edit['feature']} ({edit['file']}, version {edit['template_version']})",
+                stamp_ns,
+                name="templates",
+            ),
+            stamp_ns,
+        )
         self._write(sc.TEMPLATE_EDITS_TOPIC, dict(edit), stamp_ns)
         self._sync()
 
@@ -304,15 +386,24 @@ class SessionRecorder:
         velocities = _optional_rows(joint_trajectory.get("velocities"))
         accelerations = _optional_rows(joint_trajectory.get("accelerations"))
         if positions.shape != (len(times_s), len(names)):
-            raise ValueError(f"joint trajectory: positions shape {positions.shape}, expected "
-                             f"({len(times_s)}, {len(names)}) for {len(times_s)} times and {len(names)} joints")
+            raise ValueError(
+                f"joint trajectory: positions shape {positions.shape}, expected "
+                f"({len(times_s)}, {len(names)}) for {len(times_s)} times and {len(names)} joints"
+            )
         end_ns = stamp_ns
         for i in _sample_indices(len(times_s), self._max_motion_samples):
             t_ns = stamp_ns + int(round(times_s[i] * 1e9))
-            self._write(sc.JOINTS_TOPIC, fg.joint_states(
-                names, positions[i], t_ns,
-                velocities=None if velocities is None else velocities[i],
-                accelerations=None if accelerations is None else accelerations[i]), t_ns)
+            self._write(
+                sc.JOINTS_TOPIC,
+                fg.joint_states(
+                    names,
+                    positions[i],
+                    t_ns,
+                    velocities=None if velocities is None else velocities[i],
+                    accelerations=None if accelerations is None else accelerations[i],
+                ),
+                t_ns,
+            )
             end_ns = max(end_ns, t_ns)
         return end_ns
 
@@ -342,8 +433,12 @@ def _optional_rows(rows: object) -> np.ndarray | None:
 
 def _media_type(name: str) -> str:
     suffix = os.path.splitext(name)[1].lower()
-    return {".toml": "application/toml", ".json": "application/json", ".yaml": "application/yaml",
-            ".yml": "application/yaml"}.get(suffix, "text/plain")
+    return {
+        ".toml": "application/toml",
+        ".json": "application/json",
+        ".yaml": "application/yaml",
+        ".yml": "application/yaml",
+    }.get(suffix, "text/plain")
 
 
 def _world_to_base(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
@@ -355,12 +450,18 @@ def _world_to_base(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
 
 def _table(scene: Scene, stamp_ns: int) -> dict:
     """A thin box at the table height under the objects and the path, 10 cm margin."""
-    right, forward, up = (np.asarray(v) for v in (scene.frame.right, scene.frame.forward, scene.frame.up))
+    right, forward, up = (
+        np.asarray(v) for v in (scene.frame.right, scene.frame.forward, scene.frame.up)
+    )
     points = np.vstack([scene.trajectory.positions] + [o.position[None] for o in scene.objects])
     r, f = points @ right, points @ forward
     thickness_m, margin_m = 0.01, 0.1
-    center = (right * (r.min() + r.max()) / 2 + forward * (f.min() + f.max()) / 2
-              + up * (scene.table_z - thickness_m / 2))
+    center = (
+        right * (r.min() + r.max()) / 2
+        + forward * (f.min() + f.max()) / 2
+        + up * (scene.table_z - thickness_m / 2)
+    )
     size = (r.max() - r.min() + 2 * margin_m, f.max() - f.min() + 2 * margin_m, thickness_m)
-    return fg.table_entity(center, size, fg.rotation_quaternion(right, forward, up), stamp_ns,
-                           frame_id=sc.WORLD_FRAME)
+    return fg.table_entity(
+        center, size, fg.rotation_quaternion(right, forward, up), stamp_ns, frame_id=sc.WORLD_FRAME
+    )

@@ -84,19 +84,45 @@ MESSAGE_ENCODING = "json"
 SCHEMA_ENCODING = "jsonschema"
 
 TURN_REQUIRED_KEYS: tuple[str, ...] = (
-    "index", "utterance", "kind", "decision", "reason", "reply", "features", "candidates",
-    "confidence", "phrase", "question", "answer_to", "intensity", "template_version",
-    "effect", "executable", "duration_s", "trajectory",
+    "index",
+    "utterance",
+    "kind",
+    "decision",
+    "reason",
+    "reply",
+    "features",
+    "candidates",
+    "confidence",
+    "phrase",
+    "question",
+    "answer_to",
+    "intensity",
+    "template_version",
+    "effect",
+    "executable",
+    "duration_s",
+    "trajectory",
 )
 """Keys every Turn must have (mirrors `required` in turn.json; a test checks they agree)."""
 
-TEMPLATE_EDIT_REQUIRED_KEYS: tuple[str, ...] = ("action", "feature", "phrase", "file", "template_version")
+TEMPLATE_EDIT_REQUIRED_KEYS: tuple[str, ...] = (
+    "action",
+    "feature",
+    "phrase",
+    "file",
+    "template_version",
+)
 
 
 @cache
 def schema_bytes(schema_file: str) -> bytes:
-    """The raw text of a schema shipped in the package (as written into the MCAP)."""
-    return resources.files("extract_chat.recording").joinpath("schemas", schema_file).read_bytes()
+    """A schema shipped in the package as compact JSON, as written into the MCAP.
+
+    Compact because the summary repeats every schema uncompressed: the indented
+    SceneUpdate schema alone is 50 kB.
+    """
+    text = resources.files("extract_chat.recording").joinpath("schemas", schema_file).read_bytes()
+    return json.dumps(json.loads(text), separators=(",", ":"), ensure_ascii=False).encode()
 
 
 def load_schema(schema_file: str) -> dict:
@@ -113,7 +139,9 @@ def trajectory_to_dict(trajectory: Trajectory) -> dict:
     return {
         "positions": trajectory.positions.tolist(),
         "speed": None if trajectory.speed is None else trajectory.speed.tolist(),
-        "orientations": None if trajectory.orientations is None else trajectory.orientations.tolist(),
+        "orientations": None
+        if trajectory.orientations is None
+        else trajectory.orientations.tolist(),
     }
 
 
