@@ -69,9 +69,19 @@ def register(name: str) -> Callable[[DeformationFn], DeformationFn]:
     return decorate
 
 
+BUILTIN_MODULES = ("cartesian", "distance", "speed", "feeding")
+
+
 def _load_builtin() -> None:
-    # Importing the modules registers their functions.
-    from extract_chat.deformation import cartesian, distance, feeding, speed  # noqa: F401
+    """Import the built-in deformation modules; importing registers their functions."""
+    import importlib
+
+    for module in BUILTIN_MODULES:
+        try:
+            importlib.import_module(f"extract_chat.deformation.{module}")
+        except ModuleNotFoundError as err:  # TEMP until feeding lands
+            if err.name != f"extract_chat.deformation.{module}":
+                raise
 
 
 def get(name: str) -> DeformationFn:

@@ -1,0 +1,127 @@
+"""`extract-chat correct`: apply corrections to a scene file's trajectory.
+
+Each utterance applies to the result of the one before. Exit 0 when all applied; 3 when
+a turn needs clarification (the turns before it stay applied, the JSON says where it
+stopped); 4 when the robot stage refuses a result (the previous trajectory stays).
+`-o` writes the corrected scene in the input's format only when every utterance applied.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from extract_chat.commands.common import add_language_args, add_robot_arg, build_matcher, robot_spec_for, task_for
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "correct",
+        help="apply corrections to a scene's trajectory",
+        description="Apply corrections in order. With no utterance, use the file's own instruction (LaTTe formats).",
+    )
+    p.add_argument("scene", metavar="SCENE_FILE")
+    p.add_argument("utterances", nargs="*", metavar="UTTERANCE")
+    p.add_argument("--index", type=int, default=0, help="sample to use from a file holding many (default 0)")
+    p.add_argument("--json", action="store_true", help="print the turns and the trajectory as JSON")
+    p.add_argument("-o", "--output", metavar="OUT", type=Path, help="write the corrected scene (input's format)")
+    p.add_argument("--rate", type=float, default=100.0, metavar="HZ", help="joint trajectory sample rate (default 100)")
+    p.add_argument("--joint-csv", metavar="FILE", type=Path, help="write the joint trajectory as CSV (time, joints)")
+    p.add_argument("--joint-json", metavar="FILE", type=Path, help="write the joint trajectory as JSON")
+    add_language_args(p)
+    add_robot_arg(p)
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from extract_chat.errors import InfeasibleTrajectory, UserInputError
+    from extract_chat.formats.scene_files import load_scene, write_scene
+    from extract_chat.language.matcher import clean_utterance
+    from extract_chat.pipeline import apply_matches
+
+    if not 1.0 <= args.rate <= 1000.0:
+        raise UserInputError(f"--rate must be between 1 and 1000 Hz, got {args.rate}")
+    scene = load_scene(args.scene, args.index)
+    utterances = list(args.utterances)
+    if not utterances:
+        if not scene.instruction:
+            raise UserInputError(f"{args.scene} has no instruction of its own; give an utterance")
+        utterances = [scene.instruction]
+    utterances = [clean_utterance(u) for u in utterances]
+    robot = None
+    spec = robot_spec_for(args, scene)
+    if spec is not None:
+        from extract_chat.kinematics.robot import load_robot
+
+        robot = load_robot(spec)
+    elif args.joint_csv or args.joint_json:
+        raise UserInputError("--joint-csv/--joint-json need a robot (--robot NAME)")
+
+    matcher = build_matcher(args, task_for(args, scene))
+    results = matcher.match_many(utterances, scene)
+    matcher.encoder.save()
+    trajectory, state = scene.trajectory, {}
+    turns, code, stopped_at, plan = [], 0, None, None
+    for i, result in enumerate(results):
+        turn = result.to_json()
+        if result.needs_clarification:
+            turn["applied"] = False
+            turns.append(turn)
+            code, stopped_at = 3, i
+            break
+        applied = apply_matches(scene, trajectory, result.features, state)
+        turn["effect"] = applied.effect
+        turn["notes"] = list(applied.notes)
+        if robot is not None:
+            from extract_chat.kinematics.plan import plan_trajectory
+
+            try:
+                candidate_plan = plan_trajectory(robot, scene, applied.trajectory, rate_hz=args.rate)
+            except InfeasibleTrajectory as err:
+                turn["applied"] = False
+                turn["rejected"] = str(err)
+                turns.append(turn)
+                code, stopped_at = 4, i
+                break
+            plan = candidate_plan
+        trajectory, state = applied.trajectory, applied.state
+        turn["applied"] = True
+        turns.append(turn)
+    if robot is not None and plan is None and code == 0:
+        plan = plan_trajectory(robot, scene, trajectory, rate_hz=args.rate)
+
+    if args.json:
+        out = {"turns": turns, "stopped_at": stopped_at, "trajectory": trajectory.as_rows()}
+        if plan is not None:
+            out["joint_trajectory"] = plan.joint_trajectory.to_json_dict()
+            out["duration_s"] = plan.joint_trajectory.duration_s
+        print(json.dumps(out))
+    else:
+        for t in turns:
+            print(_describe(t))
+        if plan is not None:
+            print(f"robot {robot.config.name}: executable, {plan.joint_trajectory.duration_s:.2f} s")
+    if code == 0:
+        if args.output:
+            write_scene(scene, args.output, trajectory)
+        if plan is not None and args.joint_csv:
+            plan.joint_trajectory.to_csv(args.joint_csv)
+        if plan is not None and args.joint_json:
+            args.joint_json.write_text(json.dumps(plan.joint_trajectory.to_json_dict()) + "\n")
+    elif args.output:
+        print(f"extract-chat: not writing {args.output}: turn {stopped_at + 1} did not apply", file=sys.stderr)
+    return code
+
+
+def _describe(turn: dict) -> str:
+    head = f"> {turn['utterance']}"
+    if turn.get("rejected"):
+        return f"{head}\n  refused by the robot stage: {turn['rejected']} (previous trajectory kept)"
+    if not turn.get("applied"):
+        return f"{head}\n  ? {turn['question']}"
+    feats = ", ".join(f"{f['id']} ({f['confidence']:.2f})" for f in turn["features"])
+    lines = [f"{head}\n  = {feats}: {turn['effect']}"]
+    lines += [f"  ! {n}" for n in turn.get("notes", [])]
+    return "\n".join(lines)

@@ -1,0 +1,69 @@
+"""`extract-chat match`: which feature each utterance means, and how sure we are."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from extract_chat.commands.common import (
+    DEFAULT_SCENE,
+    add_language_args,
+    build_matcher,
+    read_utterances_stdin,
+    task_for,
+)
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "match",
+        help="match corrections to the scene's features (no trajectory change)",
+        description="Match each utterance to a feature of the scene. `-` reads one utterance per line from stdin.",
+    )
+    p.add_argument("utterances", nargs="+", metavar="UTTERANCE", help="a correction (quote it), or - for stdin")
+    p.add_argument("--scene", metavar="FILE", help="scene file (native or LaTTe); default: the bundled demo scene")
+    p.add_argument("--index", type=int, default=0, help="sample to use from a file holding many (default 0)")
+    p.add_argument("--json", action="store_true", help="one JSON object per line (JSON Lines)")
+    add_language_args(p)
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from extract_chat.errors import UserInputError
+    from extract_chat.formats.scene_files import load_scene
+    from extract_chat.language.matcher import clean_utterance
+
+    utterances = list(args.utterances)
+    if utterances == ["-"]:
+        utterances = read_utterances_stdin()
+        if not utterances:
+            raise UserInputError("no utterances on stdin (one per line)")
+    elif "-" in utterances:
+        raise UserInputError("'-' (read stdin) cannot be mixed with utterances")
+    for i, u in enumerate(utterances):
+        try:
+            clean_utterance(u)
+        except UserInputError as err:
+            raise UserInputError(f"utterance {i + 1}: {err}") from None
+    scene = load_scene(args.scene or DEFAULT_SCENE, args.index)
+    matcher = build_matcher(args, task_for(args, scene))
+    results = matcher.match_many(utterances, scene)
+    matcher.encoder.save()
+    for r in results:
+        if args.json:
+            print(json.dumps(r.to_json()), flush=True)
+        else:
+            print(format_result(r))
+    return 3 if any(r.needs_clarification for r in results) else 0
+
+
+def format_result(r) -> str:
+    lines = [f"> {r.utterance}"]
+    if r.needs_clarification:
+        lines.append(f"  ? {r.question}")
+    for f in r.features:
+        how = f"x{f.intensity:g}" if f.amount is None else f"{f.amount:g}"
+        lines.append(f"  = {f.feature.id}  {f.confidence:.3f}  ({how})  via {f.phrase!r}")
+    for c in r.candidates[len(r.features) or 0:][:4]:
+        lines.append(f"    {c.feature.id}  {c.score:.3f}  via {c.phrase!r}")
+    return "\n".join(lines)
