@@ -474,3 +474,30 @@ def test_size_per_turn_with_a_40_waypoint_trajectory_stays_small():
         sizes[turns] = len(buf.getvalue())
     per_turn_bytes = (sizes[20] - sizes[10]) / 10
     assert per_turn_bytes < 24_000, per_turn_bytes
+
+
+FIXTURE = REPO / "tests" / "data" / "session_short.mcap"
+"""Two turns and a template edit, no motion; regenerate with `PYTHONPATH=. .venv/bin/python tests/unit/test_recording.py`."""
+
+
+def write_fixture(path: Path = FIXTURE) -> None:
+    with open(path, "wb") as f:
+        record_session(f, turns=2, clock=FakeClock(start_ns=1_000_000_000), motion=False)
+
+
+def test_the_committed_short_session_still_reads():
+    """Recordings written by earlier versions of this code must stay readable."""
+    log = read_session(FIXTURE)
+    assert not log.truncated
+    assert [t["index"] for t in log.turns] == [0, 1]
+    assert log.session["format_version"] == "1"
+    for turn in log.turns:
+        jsonschema.validate(turn, sc.load_schema("turn.json"))
+    np.testing.assert_allclose(
+        log.final_trajectory().positions, make_trajectory(lift_m=0.02).positions
+    )
+
+
+if __name__ == "__main__":
+    write_fixture()
+    print(f"wrote {FIXTURE} ({FIXTURE.stat().st_size} bytes)")
