@@ -262,7 +262,7 @@ class SessionRecorder:
         self._check_open()
         stamp_ns = self._stamp()
         turn = dict(turn)
-        current = after or before or self._current
+        current = next((t for t in (after, before, self._current) if t is not None), None)
         if "trajectory" not in turn:
             if current is None:
                 raise ValueError(
