@@ -1,0 +1,86 @@
+"""`extract-chat dataset generate`: write LaTTe-style samples as JSON lines.
+
+The file is written to a temporary file beside the target and renamed at the end, so
+an interrupted run never leaves a half-written dataset under the requested name.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+from extract_chat.errors import UserInputError
+
+PROGRESS_MIN_SAMPLES = 1000
+"""Below this many samples the run is too short for a progress bar."""
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "dataset",
+        help="generate LaTTe-style benchmark samples",
+        description="Generate LaTTe-style benchmark samples with independent ground truth.",
+    )
+    actions = parser.add_subparsers(dest="dataset_command", metavar="ACTION")
+    generate = actions.add_parser(
+        "generate",
+        help="write N samples as JSON lines",
+        description="Write N LaTTe generator-format samples (one JSON object per line).",
+    )
+    generate.add_argument("--n", type=int, required=True, help="number of samples (> 0)")
+    generate.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    generate.add_argument("-o", "--output", type=Path, required=True, help="output .jsonl file")
+    generate.set_defaults(func=run_generate)
+    parser.set_defaults(func=lambda args: _missing_action(parser))
+
+
+def _missing_action(parser: argparse.ArgumentParser) -> int:
+    parser.print_help(sys.stderr)
+    return 2
+
+
+def run_generate(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from extract_chat.evaluation.generator import generate_samples, sample_to_json
+
+    if args.n <= 0:
+        raise UserInputError(f"--n must be a positive number of samples, got {args.n}")
+    output: Path = args.output
+    folder = output.parent if str(output.parent) else Path(".")
+    if not folder.is_dir():
+        raise UserInputError(f"output folder {folder} does not exist; create it or pick another -o")
+    if output.is_dir():
+        raise UserInputError(f"-o {output} is a folder; give a file name")
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{output.name}.", suffix=".tmp", dir=folder)
+    try:
+        with (
+            os.fdopen(fd, "w", encoding="utf-8") as out,
+            tqdm(
+                total=args.n,
+                unit="sample",
+                file=sys.stderr,
+                disable=True if args.n < PROGRESS_MIN_SAMPLES else None,
+            ) as bar,
+        ):
+            for sample in generate_samples(args.n, args.seed, progress=bar.update):
+                out.write(json.dumps(sample_to_json(sample)))
+                out.write("\n")
+            out.flush()
+            os.fsync(out.fileno())
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp_name, 0o666 & ~umask)  # mkstemp makes it private; give the usual mode
+        os.replace(tmp_name, output)
+    except BaseException:
+        try:
+            os.unlink(tmp_name)
+        except FileNotFoundError:
+            pass
+        raise
+    print(f"wrote {args.n} samples to {output}", file=sys.stderr)
+    return 0
