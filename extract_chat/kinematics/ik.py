@@ -23,9 +23,9 @@ import pinocchio as pin
 from extract_chat.errors import InfeasibleTrajectory
 from extract_chat.kinematics.robot import Robot
 
-POSITION_TOLERANCE_M = 1e-4
+POSITION_TOLERANCE_M = 1e-6
 """A waypoint is reached when the tool is within this distance [m] (0.1 mm)."""
-ORIENTATION_TOLERANCE_RAD = 1e-3
+ORIENTATION_TOLERANCE_RAD = 1e-5
 """... and its orientation within this angle [rad] (0.06 deg)."""
 MAX_ITERATIONS = 100
 DAMPING = 1e-4
