@@ -20,7 +20,7 @@ moves along the straight line to the object it cannot overshoot through it.
 An object farther than r from every waypoint would make the paper's fixed radius do
 nothing at all, which a user reads as "it ignored me". Then, and when the path only
 grazes the radius, the radius grows to reach the nearest part of the path
-(d_min + r / 2) and the result says so in its notes.
+(d_min + r / 3) and the result says so in its notes.
 """
 
 from __future__ import annotations
@@ -36,8 +36,8 @@ DEFAULT_CHANGE = 0.064
 """Change of the closest distance for w = 1 [scene units]."""
 CLEARANCE_MARGIN_M = 0.05
 """Margin added to an object's size: "closer" stops this far from its surface [m]."""
-MIN_BAND_FRACTION = 0.5
-"""The part of the path that moves must reach at least r / 2 beyond the closest point."""
+MIN_BAND_FRACTION = 1 / 3
+"""The part of the path that moves must reach at least r / 3 beyond the closest point."""
 
 
 def clearance(request: DeformRequest) -> float:
@@ -75,9 +75,10 @@ def object_distance(request: DeformRequest) -> DeformResult:
     outer = radius
     if d_min + MIN_BAND_FRACTION * radius > radius:
         outer = d_min + MIN_BAND_FRACTION * radius
+        where = "beyond" if d_min >= radius else "near the edge of"
         notes.append(
             f"the path passes {format_length(d_min, request.scene.units)} from the {obj.name}, "
-            f"beyond the {format_length(radius, request.scene.units)} radius; "
+            f"{where} the {format_length(radius, request.scene.units)} radius; "
             f"acted on the part nearest to it (radius grown to {format_length(outer, request.scene.units)})"
         )
     weight = falloff(d, d_min, outer) * start_ramp(len(traj))
