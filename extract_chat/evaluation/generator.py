@@ -23,6 +23,12 @@ Choices the description leaves open (documented so results can be compared):
   probability 0.6 where the grammar allows one;
 - object names are written as in `obj_names` (mixed case), the grammar's words are
   lower case.
+
+Known properties of the ground truth (measured on `--n 10000 --seed 0`, 3359 dist
+samples): 9 % leave the closest distance unchanged (object outside the locality, or
+the closest waypoint is the fixed first one); 0.3 % move the wrong way, all with the
+closest waypoint already inside the 0.05 dead zone, where it feels no force and its
+neighbours drag it. They are kept: they are what the described generator produces.
 """
 
 from __future__ import annotations

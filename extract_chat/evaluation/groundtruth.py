@@ -73,16 +73,6 @@ def _per_sample(values, n_samples: int, what: str) -> np.ndarray:
     return arr
 
 
-def smoothing_matrix(n_points: int) -> np.ndarray:
-    """The linear forces on the displacement d (N, 3) as one matrix: `M @ d` is the
-    smoothness force -k * D2^T D2 d (the gradient of k/2 * |second difference|^2)
-    plus the pull-back -0.05 d."""
-    d2 = np.zeros((n_points - 2, n_points))
-    for i in range(n_points - 2):
-        d2[i, i : i + 3] = (1.0, -2.0, 1.0)
-    return -SMOOTH_K * d2.T @ d2 + PULL_BACK_K * np.eye(n_points)
-
-
 def relax(
     input_xyz: np.ndarray,
     cartesian_force: np.ndarray,
@@ -98,10 +88,11 @@ def relax(
     obj_pos (S, 3) (0 for cartesian samples), felt inside (0.05, locality_factor) [m].
     Both kinds may share a batch; a batch with no dist force skips that work.
 
-    Speed: the loop runs in float32 on a (N, 3, S) layout, where the linear terms are
-    one (N x N) @ (N x 3S) product and the rest is elementwise on contiguous rows
-    (3x faster than float64; the result differs by < 1e-7, below the 6 decimals the
-    generator writes).
+    Speed: the loop runs in float32 on a (N, 3, S) layout, elementwise on contiguous
+    rows (3x faster than float64; the displacement differs by < 1e-7, below the 6
+    decimals the generator writes). Only elementwise operations, no BLAS product: those
+    round each sample the same whatever else shares its batch, so a dataset does not
+    depend on how it was chunked.
     """
     p0_f64 = np.asarray(input_xyz, dtype=float)
     n_samples, n_points, _ = p0_f64.shape
@@ -110,7 +101,8 @@ def relax(
     seg0 = p0[1:] - p0[:-1]
     rest_len = np.sqrt(np.einsum("nks,nks->ns", seg0, seg0))  # (N-1, S)
     spacing = rest_len.mean(axis=0)  # (S,), the step size of each sample
-    linear = smoothing_matrix(n_points).astype(dtype)
+    smooth_step = (SMOOTH_K * spacing).astype(dtype)
+    pull_back_step = (PULL_BACK_K * spacing).astype(dtype)
     cart_step = (np.asarray(cartesian_force, dtype=float).T * spacing).astype(dtype)  # (3, S)
     spring_step = (SPRING_K * spacing).astype(dtype)
     dist_f = np.asarray(dist_force, dtype=float).reshape(n_samples)
@@ -122,8 +114,14 @@ def relax(
     p = p0.copy()
     disp = np.zeros_like(p0)
     for _ in range(steps):
-        step = (linear @ disp.reshape(n_points, 3 * n_samples)).reshape(n_points, 3, n_samples)
-        step *= spacing.astype(dtype)
+        # smoothness -k D2^T D2 disp, spread from the second differences, + pull-back
+        d2 = disp[:-2] - 2.0 * disp[1:-1]
+        d2 += disp[2:]
+        d2 *= smooth_step
+        step = disp * pull_back_step
+        step[:-2] -= d2
+        step[1:-1] += 2.0 * d2
+        step[2:] -= d2
         step += cart_step
         # springs along segments, rest length = input length; force on the far end
         seg = p[1:] - p[:-1]
@@ -141,7 +139,9 @@ def relax(
         step[0] = 0.0  # the first waypoint stays where it is
         disp += step
         p += step
-    return p.transpose(2, 0, 1).astype(float)
+    # input + float32 displacement: the first waypoint (and any unforced path) comes
+    # back bit-exact, float32 rounding only touches what actually moved
+    return p0_f64 + disp.transpose(2, 0, 1).astype(float)
 
 
 def cartesian_ground_truth(input_traj: np.ndarray, direction: np.ndarray) -> np.ndarray:
