@@ -220,8 +220,10 @@ def speed_ground_truth(
     """
     traj, single = _as_batch(input_traj)
     n_samples, n_points = traj.shape[:2]
-    delta = SPEED_DELTA * _per_sample(sign, n_samples, "sign") * _per_sample(
-        intensity, n_samples, "intensity"
+    delta = (
+        SPEED_DELTA
+        * _per_sample(sign, n_samples, "sign")
+        * _per_sample(intensity, n_samples, "intensity")
     )
     weight = np.ones((n_samples, n_points))
     if obj_pos is not None:

@@ -106,7 +106,8 @@ def best_weight(costs: np.ndarray, weights: np.ndarray = SWEEP_WEIGHTS) -> float
 
 
 def cartesian_sweep_weight(
-    deform_fn: Callable[[np.ndarray, float], np.ndarray] | Callable[[np.ndarray, np.ndarray], np.ndarray],
+    deform_fn: Callable[[np.ndarray, float], np.ndarray]
+    | Callable[[np.ndarray, np.ndarray], np.ndarray],
     input_traj: np.ndarray,
     judged_traj: np.ndarray,
     weights: np.ndarray = SWEEP_WEIGHTS,
@@ -127,7 +128,9 @@ def cartesian_sweep_weight(
     else:
         candidates = np.stack([np.asarray(deform_fn(input_traj, float(w))) for w in weights])
     if candidates.shape[0] != weights.size:
-        raise ValueError(f"deform_fn gave {candidates.shape[0]} trajectories for {weights.size} weights")
+        raise ValueError(
+            f"deform_fn gave {candidates.shape[0]} trajectories for {weights.size} weights"
+        )
     return best_weight(dtw_batch(candidates, judged), weights)
 
 
@@ -167,7 +170,9 @@ def distance_correct(input_traj, output_traj, obj_pos, sign: float) -> bool:
     return bool(after > before) if sign > 0 else bool(after < before)
 
 
-def locality_mask(traj_xyz: np.ndarray, obj_pos: np.ndarray, locality_factor_m: float) -> np.ndarray:
+def locality_mask(
+    traj_xyz: np.ndarray, obj_pos: np.ndarray, locality_factor_m: float
+) -> np.ndarray:
     """Waypoints within `locality_factor_m` [m] of the waypoint closest to the object:
     where a local speed change is meant to act (bool (N,), never empty)."""
     xyz = _as_trajectory(traj_xyz, "traj_xyz")[:, :3]

@@ -75,7 +75,9 @@ def test_no_external_force_leaves_the_path_unchanged(paths):
     np.testing.assert_allclose(out, xyz, atol=1e-6)
 
 
-@pytest.mark.parametrize("w, low, high", [(0.7, 0.035, 0.055), (1.0, 0.052, 0.076), (1.5, 0.078, 0.11)])
+@pytest.mark.parametrize(
+    "w, low, high", [(0.7, 0.035, 0.055), (1.0, 0.052, 0.076), (1.5, 0.078, 0.11)]
+)
 def test_dist_changes_the_closest_distance_by_the_documented_amount(paths, w, low, high):
     rng = np.random.default_rng(3)
     n = len(paths)
@@ -131,7 +133,9 @@ def test_ground_truth_does_not_import_our_deformations():
         "import sys, extract_chat.evaluation.groundtruth, extract_chat.evaluation.generator;"
         "print([m for m in sys.modules if m.startswith('extract_chat.deformation')])"
     )
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    )
     assert result.stdout.strip() == "[]"
 
 
@@ -140,7 +144,9 @@ def test_ground_truth_does_not_import_our_deformations():
 
 def test_same_seed_same_samples_and_prefix_stable():
     first = [generator.sample_to_json(s) for s in generator.generate_samples(30, seed=5)]
-    again = [generator.sample_to_json(s) for s in generator.generate_samples(30, seed=5, chunk_size=7)]
+    again = [
+        generator.sample_to_json(s) for s in generator.generate_samples(30, seed=5, chunk_size=7)
+    ]
     prefix = [generator.sample_to_json(s) for s in generator.generate_samples(10, seed=5)]
     other = [generator.sample_to_json(s) for s in generator.generate_samples(10, seed=6)]
     assert first == again
@@ -149,8 +155,17 @@ def test_same_seed_same_samples_and_prefix_stable():
 
 
 def test_samples_have_the_generator_format(samples):
-    keys = {"input_traj", "output_traj", "text", "obj_names", "obj_poses", "change_type",
-            "locality_factor", "expected_features", "intensity"}
+    keys = {
+        "input_traj",
+        "output_traj",
+        "text",
+        "obj_names",
+        "obj_poses",
+        "change_type",
+        "locality_factor",
+        "expected_features",
+        "intensity",
+    }
     for sample in samples:
         row = json.loads(json.dumps(generator.sample_to_json(sample)))
         assert set(row) == keys
@@ -200,9 +215,14 @@ _SPEED = re.compile(
     r"|in the surrounding of|in the proximity of) the (.+))?$"
 )
 _CART = {
-    "left": "y_cart_decrease", "right": "y_cart_increase", "front": "x_cart_increase",
-    "back": "x_cart_decrease", "top": "z_cart_increase", "upper part": "z_cart_increase",
-    "bottom": "z_cart_decrease", "bottom part": "z_cart_decrease",
+    "left": "y_cart_decrease",
+    "right": "y_cart_increase",
+    "front": "x_cart_increase",
+    "back": "x_cart_decrease",
+    "top": "z_cart_increase",
+    "upper part": "z_cart_increase",
+    "bottom": "z_cart_decrease",
+    "bottom part": "z_cart_decrease",
 }
 _W = {None: 1.0, "a bit": 0.7, "a little": 0.7, "much": 1.5, "a lot": 1.5, "very": 1.5}
 
@@ -220,7 +240,10 @@ def _label_from_text(text: str) -> tuple[str, str, float]:
         return "speed", (f"obj_speed_{change}:{name}" if name else f"speed_{change}"), _W[word]
     if text in ("go down", "stay down"):
         return "cartesian", "z_cart_decrease", 1.0
-    m = re.fullmatch(r"(?:stay on the |go to the )?(left|right|front|back|top|upper part|bottom part|bottom)", text)
+    m = re.fullmatch(
+        r"(?:stay on the |go to the )?(left|right|front|back|top|upper part|bottom part|bottom)",
+        text,
+    )
     assert m, f"text outside the grammar: {text!r}"
     return "cartesian", _CART[m.group(1)], 1.0
 
@@ -239,8 +262,12 @@ def test_expected_features_and_intensity_follow_the_text(samples):
 
 
 _CART_VECTOR = {
-    "y_cart_increase": (0, 1.0), "y_cart_decrease": (0, -1.0), "x_cart_increase": (1, 1.0),
-    "x_cart_decrease": (1, -1.0), "z_cart_increase": (2, 1.0), "z_cart_decrease": (2, -1.0),
+    "y_cart_increase": (0, 1.0),
+    "y_cart_decrease": (0, -1.0),
+    "x_cart_increase": (1, 1.0),
+    "x_cart_decrease": (1, -1.0),
+    "z_cart_increase": (2, 1.0),
+    "z_cart_decrease": (2, -1.0),
 }
 
 
