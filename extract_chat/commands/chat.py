@@ -1,0 +1,99 @@
+"""`extract-chat chat` (also plain `extract-chat`): the conversation.
+
+The Textual app by default; `--headless` runs the same engine over stdin/stdout, one
+line in, one reply out (for scripts, tests and screen readers), `--json` one JSON
+object per reply. Every session is recorded to sessions/<start time>.mcap unless
+`--no-record` (or to `--session FILE`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+from extract_chat.commands.common import add_language_args, add_robot_arg
+
+SESSIONS_DIR = Path(os.environ.get("EXTRACT_CHAT_SESSIONS", Path(__file__).resolve().parents[2] / "sessions"))
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("chat", help="talk to the robot about its motion (the default command)",
+                              description="Open the assistant on a scene (default: the bundled demo scene).")
+    p.add_argument("--scene", metavar="FILE", help="scene file (native or LaTTe); default: the bundled demo")
+    p.add_argument("--headless", action="store_true", help="no UI: read lines on stdin, print replies")
+    p.add_argument("--json", action="store_true", help="with --headless: one JSON object per reply")
+    p.add_argument("--session", metavar="FILE", type=Path, help="record to this MCAP file")
+    p.add_argument("--no-record", action="store_true", help="do not record the session")
+    add_language_args(p)
+    add_robot_arg(p)
+    p.set_defaults(func=run)
+
+
+def _session_path(args) -> Path | None:
+    from extract_chat.errors import UserInputError
+    from extract_chat.recording.bridge import default_session_path
+
+    if args.no_record:
+        return None
+    if args.session is not None:
+        if args.session.is_dir():
+            raise UserInputError(f"--session {args.session} is a folder; give a file name")
+        if not args.session.parent.exists():
+            raise UserInputError(f"--session: folder {args.session.parent} does not exist")
+        return args.session
+    SESSIONS_DIR.mkdir(parents=True, exist_ok=True)
+    return default_session_path(SESSIONS_DIR)
+
+
+def run(args: argparse.Namespace) -> int:
+    from extract_chat.errors import UserInputError
+
+    if args.json and not args.headless:
+        raise UserInputError("--json needs --headless")
+    if not 0.0 <= args.threshold <= 1.0:
+        raise UserInputError(f"--threshold must be between 0 and 1, got {args.threshold}")
+    if args.headless:
+        return run_headless(args, sys.stdin, sys.stdout)
+    from extract_chat.tui.app import make_app
+
+    app = make_app(scene=args.scene, task=args.task, templates_dir=args.templates, robot=args.robot,
+                   threshold=args.threshold, session_path=_session_path(args))
+    app.run()
+    return 0
+
+
+def run_headless(args, stdin, stdout) -> int:
+    from extract_chat.dialogue.factory import build_session
+    from extract_chat.recording.bridge import attach_recorder
+
+    session = build_session(args.scene, task=args.task, templates_dir=args.templates, robot=args.robot,
+                            threshold=args.threshold)
+    path = _session_path(args)
+    recorder = attach_recorder(session, path) if path is not None else None
+    try:
+        intro = f"Ready: {session.scene_text()} Type /help for commands."
+        if session.initial.problem:
+            intro += f" Warning: the initial trajectory is not executable: {session.initial.problem}"
+        _emit(stdout, args.json, {"kind": "info", "text": intro, "session": None if path is None else str(path)})
+        for line in stdin:
+            reply = session.handle(line.rstrip("\n"))
+            _emit(stdout, args.json, reply.to_json() if args.json else {"text": reply.text, "kind": reply.kind})
+            if reply.quit:
+                break
+    finally:
+        session.matcher.encoder.save()
+        if recorder is not None:
+            recorder.close()
+    return 0
+
+
+def _emit(stdout, as_json: bool, obj: dict) -> None:
+    if as_json:
+        stdout.write(json.dumps(obj) + "\n")
+    else:
+        prefix = {"question": "? ", "error": "! ", "refused": "x "}.get(obj.get("kind", ""), "")
+        stdout.write(prefix + obj["text"] + "\n")
+    stdout.flush()

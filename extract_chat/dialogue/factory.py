@@ -1,0 +1,45 @@
+"""Build a `Session` from plain arguments: one factory for the CLI, the TUI and tests."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from extract_chat.dialogue.engine import Session
+from extract_chat.features.templates import load_pack
+from extract_chat.formats.scene_files import load_scene
+from extract_chat.language.encoder import CachedEncoder, default_encoder
+from extract_chat.language.matcher import DEFAULT_THRESHOLD, Matcher
+
+REPO = Path(__file__).resolve().parents[2]
+SCENES = {"manipulation": REPO / "scenes" / "demo.json", "feeding": REPO / "scenes" / "feeding.json"}
+
+
+def default_scene_for(task: str | None) -> Path:
+    return SCENES.get(task or "manipulation", SCENES["manipulation"])
+
+
+def build_session(
+    scene_path: str | Path | None = None,
+    *,
+    task: str | None = None,
+    templates_dir: Path | None = None,
+    robot: str | None = None,
+    threshold: float = DEFAULT_THRESHOLD,
+    encoder: CachedEncoder | None = None,
+    rate_hz: float = 100.0,
+) -> Session:
+    """`robot`: a name/path, "none", or None for the scene's default (native: its robot or
+    the xArm6; LaTTe files: none)."""
+    scene = load_scene(scene_path or default_scene_for(task))
+    task = task or scene.task or "manipulation"
+    pack = load_pack(task, templates_dir)
+    matcher = Matcher(encoder or default_encoder(), pack, threshold=threshold)
+    spec = robot
+    if spec is None:
+        spec = (scene.robot or "xarm6") if scene.source_format == "native" else "none"
+    robot_obj = None
+    if spec.lower() != "none":
+        from extract_chat.kinematics.robot import load_robot
+
+        robot_obj = load_robot(spec)
+    return Session(scene, matcher, robot=robot_obj, task=task, templates_dir=templates_dir, rate_hz=rate_hz)
