@@ -33,6 +33,9 @@ NO = {"no", "n", "nope", "none", "neither", "none of them", "no thanks", "wrong"
 CANCEL = {"cancel", "never mind", "nevermind", "forget it", "stop", "skip"}
 _ORDINALS = {"first": 1, "second": 2, "third": 3, "1st": 1, "2nd": 2, "3rd": 3, "one": 1, "two": 2, "three": 3}
 
+OPPOSITE_LEARN_MARGIN = 0.05
+"""A phrase is refused for sitting nearer its feature's opposite only by more than this."""
+
 CAPABILITIES = (
     "I can change how the arm moves: keep further from or closer to an object, go up/down, "
     "left/right, forward/back, faster/slower. Try 'stay further away from the cup' or 'go a bit lower'."
@@ -305,10 +308,10 @@ class Session:
         if name == "scene":
             return self._reply("info", self.scene_text(), decision="info", **info)
         if name == "add":
-            feature = self.find_feature(args[0])
+            feature = self.find_feature(args[0], phrase=args[1])
             return self._learn(feature, generalise(args[1], feature) or args[1], utterance=raw, explicit=True)
         if name == "forget":
-            feature = self.find_feature(args[0])
+            feature = self.find_feature(args[0], phrase=args[1])
             phrase = generalise(args[1], feature) or args[1]
             target = forget_phrase(self.matcher.pack, feature.template.id, phrase)
             self._reload_templates()
@@ -323,8 +326,14 @@ class Session:
             return self._reply("info", self.switch_robot(args[0]), decision="info", **info)
         raise UserInputError(f"unknown command /{name}; /help lists them")
 
-    def find_feature(self, ident: str) -> Feature:
+    def find_feature(self, ident: str, phrase: str | None = None) -> Feature:
+        """A feature by id (`template` or `template:object`); for a scene-specific
+        template named without its object, the object the phrase names."""
         index = self.matcher.index(self.scene)
+        if phrase is not None and ":" not in ident:
+            for f in index.features:
+                if f.template.id == ident and f.object is not None and generalise(phrase, f) not in (None, phrase):
+                    return f
         for f in index.features:
             if f.id == ident or (f.object is not None and f.template.id == ident.split(":")[0]
                                  and ":" in ident and name_key(ident.split(":", 1)[1]) == f.object.key):
@@ -432,7 +441,10 @@ class Session:
         scores = {f.id: float(best[0, j]) for j, f in enumerate(index.features)}
         own = scores.get(feature.id, 0.0)
         rival_id = max((fid for fid in scores if fid != feature.id), key=scores.get, default=None)
-        if rival_id is not None and scores[rival_id] > own:
+        # Opposites read alike to the model by nature (that is why people teach phrases),
+        # so only a clear lead of the opposite refuses; any other feature must not lead.
+        margin = OPPOSITE_LEARN_MARGIN if rival_id == feature.opposite_id else 0.0
+        if rival_id is not None and scores[rival_id] > own + margin:
             return (f"it reads more like {rival_id} ({scores[rival_id]:.2f}) than like {feature.id} "
                     f"({own:.2f}), so it would pull other corrections the wrong way")
         return None

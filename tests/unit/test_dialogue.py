@@ -1,0 +1,174 @@
+"""The dialogue engine with the real model: chains, undo, questions, learning, refusals."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from extract_chat.dialogue.factory import build_session
+from extract_chat.errors import InfeasibleTrajectory
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture
+def templates(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    shutil.copytree(ROOT / "templates", tmp_path / "templates")
+    return tmp_path / "templates"
+
+
+@pytest.fixture
+def session(templates, real_encoder):
+    return build_session(ROOT / "scenes" / "demo.json", templates_dir=templates, robot="none", encoder=real_encoder)
+
+
+def _z(s):
+    return s.current.trajectory.positions[-1, 2]
+
+
+def test_corrections_chain_on_the_current_trajectory(session):
+    z0 = _z(session)
+    assert session.handle("go lower").kind == "applied"
+    assert session.handle("go lower").kind == "applied"
+    assert _z(session) == pytest.approx(z0 - 0.14)
+    assert session.cursor == 2
+
+
+@pytest.mark.parametrize(
+    "lines, cursor, dz",
+    [
+        (["go lower", "/undo"], 0, 0.0),
+        (["go lower", "undo", "redo"], 1, -0.07),
+        (["go lower", "move up", "/reset"], 3, 0.0),
+        (["go lower", "move up", "/reset", "/undo"], 2, 0.0),
+        (["go lower", "/undo", "move up"], 1, 0.07),
+    ],
+)
+def test_undo_redo_reset_walk_the_history(session, lines, cursor, dz):
+    z0 = _z(session)
+    for line in lines:
+        session.handle(line)
+    assert session.cursor == cursor
+    assert _z(session) == pytest.approx(z0 + dz)
+
+
+def test_undo_with_nothing_to_undo_is_an_error_reply(session):
+    reply = session.handle("/undo")
+    assert reply.kind == "error" and "Nothing to undo" in reply.text
+
+
+def test_low_confidence_asks_and_applies_nothing(session):
+    before = session.current
+    reply = session.handle("hello there")
+    assert reply.kind == "question" and "Did you mean 1)" in reply.text
+    assert session.current is before
+
+
+@pytest.mark.parametrize("answer", ["1", "yes", "first"])
+def test_a_question_answered_by_number_or_yes_applies_the_first_option(session, answer):
+    session.handle("hello there")
+    option = session._pending.options[0]
+    reply = session.handle(answer)
+    assert reply.kind == "applied" and session.cursor == 1
+    assert reply.turn["features"][0]["id"] == option.id
+
+
+def test_no_then_rephrase_applies_and_offers_to_learn_the_first_words(session):
+    session.handle("hello there")
+    assert session.handle("no").kind == "question"
+    reply = session.handle("move up")
+    assert reply.kind == "applied" and "remember 'hello there'" in reply.text
+    assert reply.turn["answer_to"] == 0
+
+
+def test_cancel_leaves_the_trajectory(session):
+    session.handle("hello there")
+    assert session.handle("cancel").kind == "info"
+    assert session.cursor == 0 and not session.pending_question
+
+
+def test_a_learned_phrase_persists_and_is_used_next_turn(session, templates, real_encoder):
+    session.handle("bring the arm nearer the cup please")
+    first = session._pending
+    assert first is not None
+    # pick the feature by its words; the object is generalised to {obj}
+    session.handle("no")
+    reply = session.handle("move closer to the cup")
+    assert reply.kind == "applied"
+    learned = session.handle("yes")
+    assert learned.kind == "info" and "Learned" in learned.text, learned.text
+    assert "bring the arm nearer the {obj} please" in (templates / "manipulation.toml").read_text()
+    fresh = build_session(ROOT / "scenes" / "demo.json", templates_dir=templates, robot="none", encoder=real_encoder)
+    again = fresh.handle("bring the arm nearer the cup please")
+    assert again.kind == "applied" and again.turn["features"][0]["id"] == "obj_distance_decrease:cup"
+
+
+def test_object_names_become_placeholders_when_learning(session, templates):
+    reply = session.handle("/add obj_distance_increase give the Water Jug a wide berth")
+    assert reply.kind == "info", reply.text
+    assert "give the {obj} a wide berth" in (templates / "manipulation.toml").read_text()
+    assert session.handle("give the bowl a wide berth").turn["features"][0]["id"] == "obj_distance_increase:bowl"
+    assert session.handle("/forget obj_distance_increase give the {obj} a wide berth").kind == "info"
+    assert "wide berth" not in (templates / "manipulation.toml").read_text()
+
+
+def test_a_phrase_that_sits_closer_to_another_feature_is_refused(session, templates):
+    reply = session.handle("/add z_cart_increase move down")
+    assert reply.kind == "refused" and "z_cart_decrease" in reply.text
+    assert "learned = [" not in (templates / "manipulation.toml").read_text()
+
+
+def test_read_only_templates_are_a_clear_message_and_the_session_goes_on(session, monkeypatch):
+    from extract_chat.errors import TemplateError
+    from extract_chat.dialogue import engine
+
+    def refuse(*args, **kwargs):
+        raise TemplateError("cannot write templates/manipulation.toml (Read-only file system)")
+
+    monkeypatch.setattr(engine, "add_phrase", refuse)
+    reply = session.handle("/add z_cart_increase raise the whole thing")
+    assert reply.kind == "error" and "Read-only" in reply.text
+    assert session.handle("go lower").kind == "applied"
+
+
+def test_robot_rejection_keeps_the_previous_trajectory(templates, real_encoder):
+    calls = []
+
+    def planner(robot, scene, trajectory, rate_hz):
+        calls.append(trajectory)
+        if trajectory is not scene.trajectory:
+            raise InfeasibleTrajectory(12, "below the table (z = -0.01 m)")
+        return None
+
+    s = build_session(ROOT / "scenes" / "demo.json", templates_dir=templates, robot="none", encoder=real_encoder)
+    s.robot, s._planner = object(), planner
+    before = s.current
+    reply = s.handle("go lower")
+    assert reply.kind == "refused" and "waypoint 12" in reply.text and "kept the previous" in reply.text
+    assert s.current is before and s.cursor == 0
+
+
+def test_real_robot_refuses_a_path_driven_into_the_table(templates, real_encoder):
+    s = build_session(ROOT / "scenes" / "demo.json", templates_dir=templates, robot="xarm6", encoder=real_encoder)
+    assert s.current.plan is not None
+    for _ in range(4):
+        reply = s.handle("move 10 cm lower")
+        if reply.kind == "refused":
+            break
+    assert reply.kind == "refused" and "waypoint" in reply.text
+    assert np.all(s.current.trajectory.positions[:, 2] > 0.02)
+
+
+@pytest.mark.parametrize(
+    "line, kind",
+    [("", "error"), ("   ", "error"), ("x" * 1200, "error"), ("go\x00 lower\x1b", "applied"),
+     ("/add", "error"), ("/frobnicate", "error"), ("/export", "error")],
+)
+def test_bad_input_in_the_dialogue(session, line, kind):
+    reply = session.handle(line)
+    assert reply.kind == kind, reply.text
+    assert session.handle("go lower").kind == "applied"  # the session goes on
