@@ -1,8 +1,14 @@
 """Intensity words and explicit amounts: how much, separate from which feature.
 
 LaTTe's grammar uses w = 0.7 for "a bit"/"a little", 1.5 for "much"/"a lot"/"very" and
-1.0 otherwise; we add "slightly", "way", "far", ... An explicit amount ("5 cm lower",
-"two centimetres to the left") sets the magnitude instead, in metres.
+1.0 otherwise; we add "slightly", "way", "a tiny bit", ... An explicit amount ("5 cm
+lower", "two centimetres to the left") sets the magnitude instead, in metres.
+
+Two words need care because they also carry meaning: "far" is an intensity only before
+a comparative or a direction ("far higher", "far away"); in "too far from the cup" it is
+the correction itself and must reach the embedding. "much" after "so"/"too" is a
+complaint ("stop rising so much"), not a request for a big change. A small word wins over
+a large one that merely strengthens it ("very slightly" is small).
 
 `strip_modifiers` removes these words before the utterance is embedded: template
 phrases carry no intensities, and "drive a lot closer to X" embeds nearer "closer to X"
@@ -16,14 +22,17 @@ from dataclasses import dataclass
 
 W_SMALL, W_PLAIN, W_LARGE = 0.7, 1.0, 1.5
 
-_SMALL = r"a\s+(?:little\s+)?bit|a\s+little|slightly|a\s+tad|somewhat|a\s+touch|just\s+a\s+bit|marginally"
-_LARGE = r"a\s+lot|much|very|way|far|lots|really|significantly|a\s+great\s+deal|considerably|heaps"
+_SMALL = (r"(?:just\s+)?a\s+(?:little\s+|tiny\s+|wee\s+)?bit|a\s+little|slightly|a\s+tad|somewhat|a\s+touch|"
+          r"marginally|a\s+smidge|a\s+hair|barely")
+_LARGE = (r"a\s+lot|(?<!so\s)(?<!too\s)much|very|way|far(?=\s+(?:more|less|too|away|\w+er)\b)|lots|really|"
+          r"significantly|a\s+great\s+deal|considerably|heaps|loads|tons|hugely|substantially")
 _SMALL_RE = re.compile(rf"\b(?:{_SMALL})\b", re.IGNORECASE)
 _LARGE_RE = re.compile(rf"\b(?:{_LARGE})\b", re.IGNORECASE)
 
 _NUMBER_WORDS = {
     "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
-    "nine": 9, "ten": 10, "fifteen": 15, "twenty": 20, "thirty": 30, "half a": 0.5, "a": 1,
+    "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "fifteen": 15, "twenty": 20, "thirty": 30,
+    "forty": 40, "fifty": 50, "half a": 0.5, "a": 1, "an": 1,
 }
 _UNITS_M = {
     "mm": 0.001, "millimeter": 0.001, "millimetre": 0.001, "millimeters": 0.001, "millimetres": 0.001,
@@ -57,7 +66,7 @@ def parse_modifiers(text: str) -> Modifiers:
         words.append(m.group(0).strip())
     intensity = W_PLAIN
     small, large = _SMALL_RE.search(text), _LARGE_RE.search(text)
-    if small and not (large and large.start() < small.start()):
+    if small:
         intensity = W_SMALL
         words.append(small.group(0))
     elif large:

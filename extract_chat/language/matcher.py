@@ -3,13 +3,30 @@
 The paper's Eq. 4: the confidence of a feature is the highest cosine similarity between
 the correction and any phrase of its textual description; the chosen feature is the
 most confident. The whole decision policy lives here, so `match`, `correct`, `eval` and
-the dialogue always decide alike:
-- confidence <= threshold (0.6, the paper's): nothing is applied, a question is asked;
-- the best two are opposites (further/closer, up/down) within `opposite_margin`: ask,
-  because moving the wrong way is the worst failure.
+the dialogue always decide alike. The embedding tells *what* a correction is about (which
+axis, which object); direction words (`polarity`) tell *which way*, because the embedding
+barely sees direction (cos("Stay further away from X", "Stay closer to X") = 0.97) and
+not at all negation ("don't go any higher" scores highest on "Move higher"):
 
-Cost: phrase embeddings come from the `CachedEncoder`, so a correction costs one model
-call (the utterance); a scene's phrase matrix is built once per (pack, objects).
+- the top feature's axis has direction words: they agree -> act; they point the other
+  way -> act on the opposite feature; they disagree with each other -> ask;
+- the top feature's axis is silent but the words speak for another axis whose feature
+  is within `switch_margin` -> act on that one ("pass near the cup" is distance, not
+  speed);
+- no direction words: the paper's rule, plus the opposite-tie check: ask when the best
+  two are opposites within `opposite_margin`;
+- confidence <= threshold (0.6, the paper's): ask, unless direction words name the
+  axis and side and that feature still scores >= `rescue_floor` ("veer right" scores
+  0.55); without direction words and under the scope floor, or chit-chat, it is out of
+  scope (`scope`): nothing moves and the question says what the assistant can do;
+- compound corrections ("go up, then left"): the parts (`compound`) are decided alone
+  and kept only when every part acts, carries a direction word and they differ.
+
+Every decision taken on words says so in `MatchResult.notes`.
+
+Cost: phrase embeddings come from the `CachedEncoder`, so a batch of corrections costs
+one model call (the utterances and all their candidate parts together); a scene's phrase
+matrix is built once per (pack, objects).
 """
 
 from __future__ import annotations
@@ -26,12 +43,19 @@ from extract_chat.features.generate import generate_features
 from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
 from extract_chat.language.encoder import CachedEncoder
+from extract_chat.language.compound import split_clauses
 from extract_chat.language.intensity import parse_modifiers, strip_modifiers
+from extract_chat.language.polarity import Evidence, read_polarity, template_side
+from extract_chat.language.scope import DEFAULT_FLOOR, capabilities_question, is_out_of_scope
 from extract_chat.scene import Scene
 
 MAX_UTTERANCE_CHARS = 1000
 DEFAULT_THRESHOLD = 0.6
 DEFAULT_OPPOSITE_MARGIN = 0.02
+DEFAULT_RESCUE_FLOOR = 0.35
+"""Under the threshold, direction words may still choose a feature scoring at least this."""
+DEFAULT_SWITCH_MARGIN = 0.10
+"""How far under the top feature one named by the direction words may be and still win."""
 MIN_CANDIDATES = 5
 
 
@@ -118,6 +142,7 @@ class MatchResult:
             "question": self.question,
             "reason": self.reason,
             "out_of_scope": self.out_of_scope,
+            "notes": list(self.notes),
         }
 
     def explain(self) -> str:
@@ -128,6 +153,7 @@ class MatchResult:
         for f in self.features:
             how = f"intensity {f.intensity:g}" if f.amount is None else f"amount {f.amount:g}"
             lines.append(f"{f.feature.id}: matched {f.phrase!r} at {f.confidence:.2f} ({how})")
+        lines.extend(self.notes)
         if self.needs_clarification:
             lines.append(f"asking: {self.reason.replace('_', ' ') if self.reason else 'unsure'}")
         others = ", ".join(f"{c.feature.id} {c.score:.2f}" for c in self.candidates[len(self.features) or 1:][:4])
@@ -169,18 +195,30 @@ class Matcher:
         *,
         threshold: float = DEFAULT_THRESHOLD,
         opposite_margin: float = DEFAULT_OPPOSITE_MARGIN,
+        rescue_floor: float = DEFAULT_RESCUE_FLOOR,
+        switch_margin: float = DEFAULT_SWITCH_MARGIN,
+        scope_floor: float = DEFAULT_FLOOR,
+        use_words: bool = True,
     ):
+        """`use_words=False` is the paper's embedding-only policy (for comparisons)."""
         self.encoder = encoder
         self.pack = pack
         self.threshold = threshold
         self.opposite_margin = opposite_margin
+        self.rescue_floor = rescue_floor
+        self.switch_margin = switch_margin
+        self.scope_floor = scope_floor
+        self.use_words = use_words
         self._indexes: dict[tuple, SceneIndex] = {}
         self._lock = threading.Lock()
 
     def with_pack(self, pack: TemplatePack) -> Matcher:
         """The same policy and caches over another (e.g. freshly learned) pack."""
-        m = Matcher(self.encoder, pack, threshold=self.threshold, opposite_margin=self.opposite_margin)
-        return m
+        return Matcher(
+            self.encoder, pack, threshold=self.threshold, opposite_margin=self.opposite_margin,
+            rescue_floor=self.rescue_floor, switch_margin=self.switch_margin,
+            scope_floor=self.scope_floor, use_words=self.use_words,
+        )
 
     # --- the scene's phrase matrix ---------------------------------------------------
 
@@ -210,27 +248,120 @@ class Matcher:
         return self.match_many([utterance], [scene])[0]
 
     def match_many(self, utterances: Sequence[str], scenes: Sequence[Scene] | Scene) -> list[MatchResult]:
-        """Match many utterances with ONE model call (scenes: one per utterance, or one)."""
+        """Match many utterances with ONE model call (scenes: one per utterance, or one).
+
+        The call embeds every utterance and, for possible compounds, each of its parts."""
         if isinstance(scenes, Scene):
             scenes = [scenes] * len(utterances)
         texts = [clean_utterance(u) for u in utterances]
-        queries = self.encoder.encode_query([strip_modifiers(t) for t in texts]) if texts else []
+        plans = [split_clauses(t) if self.use_words else [t] for t in texts]
+        batch: list[str] = []
+        for text, parts in zip(texts, plans, strict=True):
+            batch.append(strip_modifiers(text))
+            if len(parts) > 1:
+                batch.extend(strip_modifiers(p) for p in parts)
+        vectors = self.encoder.encode_query(batch) if batch else []
         results = []
-        for text, query, scene in zip(texts, queries, scenes, strict=True):
-            results.append(self._decide(text, query[None, :], scene))
+        row = 0
+        for text, parts, scene in zip(texts, plans, scenes, strict=True):
+            whole = vectors[row][None, :]
+            row += 1
+            part_vectors = []
+            if len(parts) > 1:
+                part_vectors = [vectors[row + i][None, :] for i in range(len(parts))]
+                row += len(parts)
+            results.append(self._decide(text, whole, scene, parts, part_vectors))
         return results
 
-    def _decide(self, text: str, query: np.ndarray, scene: Scene) -> MatchResult:
+    def _decide(
+        self, text: str, query: np.ndarray, scene: Scene,
+        parts: Sequence[str] = (), part_queries: Sequence[np.ndarray] = (),
+    ) -> MatchResult:
         index = self.index(scene)
         if not index.features:
             return MatchResult(text, (), (), True, "This task has no features for this scene.", "no_features")
+        whole = self._decide_one(text, query, scene, index)
+        if len(parts) > 1 and not whole.out_of_scope:
+            compound = self._decide_compound(text, whole, parts, part_queries, scene, index)
+            if compound is not None:
+                return compound
+        return whole
+
+    def _decide_compound(
+        self, text: str, whole: MatchResult, parts: Sequence[str],
+        part_queries: Sequence[np.ndarray], scene: Scene, index: SceneIndex,
+    ) -> MatchResult | None:
+        """Several features in order, or None when the line is one correction."""
+        names = [o.name for o in scene.objects]
+        chosen: list[FeatureMatch] = []
+        notes: list[str] = []
+        for part, q in zip(parts, part_queries, strict=True):
+            if not any(e.sign for e in read_polarity(part, names).values()):
+                return None
+            r = self._decide_one(part, q, scene, index)
+            if r.needs_clarification or len(r.features) != 1:
+                return None
+            chosen.append(r.features[0])
+            notes.extend(f"{part!r}: {n}" for n in r.notes)
+        if len({f.feature.id for f in chosen}) != len(chosen):
+            return None
+        notes.insert(0, f"compound: {len(chosen)} corrections in order")
+        return MatchResult(text, tuple(chosen), whole.candidates, notes=tuple(notes))
+
+    def _decide_one(self, text: str, query: np.ndarray, scene: Scene, index: SceneIndex) -> MatchResult:
+        """The policy of the module docstring for one correction (no splitting)."""
         best, rows = index.scores(query)
         order = np.argsort(-best[0], kind="stable")
         candidates = tuple(
             Candidate(index.features[j], float(best[0, j]), index.phrases[rows[0, j]]) for j in order
         )
         top = candidates[0]
-        mods = parse_modifiers(text)
+        if not self.use_words:
+            return self._paper_rule(text, candidates, scene)
+        evidence = read_polarity(text, [o.name for o in scene.objects])
+        clear = {a: e for a, e in evidence.items() if e.sign != 0}
+        side = _side(top.feature)
+
+        if top.score > self.threshold:
+            if side is not None and side[0] in evidence:
+                ev = evidence[side[0]]
+                if ev.sign == 0:
+                    return self._ask(text, candidates, "opposites", scene,
+                                     notes=(f"direction words disagree: {ev.explain()}",))
+                if ev.sign == side[1]:
+                    return self._act(text, top, candidates, (f"direction words agree: {ev.explain()}",))
+                flipped = _opposite_of(top, candidates) or _best_consistent(candidates, {ev.axis: ev})
+                if flipped is None:
+                    return self._ask(text, candidates, "opposites", scene)
+                note = (f"{top.feature.id} scored highest ({top.score:.2f}) but the words point the "
+                        f"other way: {ev.explain()}; chose {flipped.feature.id} ({flipped.score:.2f})")
+                return self._act(text, flipped, candidates, (note,))
+            other = _best_consistent(candidates, clear)
+            if other is not None and other.score >= top.score - self.switch_margin:
+                ev = clear[_side(other.feature)[0]]
+                note = (f"the words name {ev.axis} ({ev.explain()}), so {other.feature.id} "
+                        f"({other.score:.2f}) over {top.feature.id} ({top.score:.2f})")
+                return self._act(text, other, candidates, (note,))
+            return self._paper_rule(text, candidates, scene)
+
+        if clear:
+            rescued = _best_consistent(candidates, clear)
+            if rescued is not None and rescued.score >= self.rescue_floor:
+                ev = clear[_side(rescued.feature)[0]]
+                note = (f"low similarity ({top.score:.2f}), but the words name {ev.axis} "
+                        f"({ev.explain()}): chose {rescued.feature.id} ({rescued.score:.2f})")
+                return self._act(text, rescued, candidates, (note,))
+        if not evidence and is_out_of_scope(text, top.score, False, self.scope_floor):
+            return MatchResult(
+                text, (), candidates, True, capabilities_question([o.name for o in scene.objects]),
+                "out_of_scope", out_of_scope=True,
+                notes=(f"no direction words and best similarity {top.score:.2f}: not a motion correction",),
+            )
+        return self._ask(text, candidates, "low_confidence", scene)
+
+    def _paper_rule(self, text: str, candidates: tuple[Candidate, ...], scene: Scene) -> MatchResult:
+        """The embedding-only policy: threshold, then the opposite-tie check."""
+        top = candidates[0]
         if top.score <= self.threshold:
             return self._ask(text, candidates, "low_confidence", scene)
         if len(candidates) > 1:
@@ -240,24 +371,49 @@ class Matcher:
                 and top.score - second.score < self.opposite_margin
             ):
                 return self._ask(text, candidates, "opposites", scene)
-        chosen = FeatureMatch(
-            feature=top.feature,
-            confidence=top.score,
-            phrase=top.phrase,
+        return self._act(text, top, candidates, ())
+
+    def _act(self, text: str, chosen: Candidate, candidates: tuple[Candidate, ...], notes: tuple[str, ...]) -> MatchResult:
+        mods = parse_modifiers(text)
+        match = FeatureMatch(
+            feature=chosen.feature,
+            confidence=chosen.score,
+            phrase=chosen.phrase,
             intensity=mods.intensity,
             amount=mods.amount_m,
             text=text,
         )
-        return MatchResult(text, (chosen,), candidates)
+        return MatchResult(text, (match,), candidates, notes=notes)
 
-    def _ask(self, text: str, candidates: tuple[Candidate, ...], reason: str, scene: Scene) -> MatchResult:
+    def _ask(
+        self, text: str, candidates: tuple[Candidate, ...], reason: str, scene: Scene,
+        notes: tuple[str, ...] = (),
+    ) -> MatchResult:
         options = clarification_options(candidates, reason)
         listed = ", ".join(f"{i}) {describe(c.feature)}" for i, c in enumerate(options, 1))
         if reason == "opposites":
             question = f"Those two read almost alike to me. Did you mean {listed}?"
         else:
             question = f"I'm not sure what you mean. Did you mean {listed}?"
-        return MatchResult(text, (), candidates, True, question, reason)
+        return MatchResult(text, (), candidates, True, question, reason, notes=notes)
+
+
+def _side(feature: Feature) -> tuple[str, int] | None:
+    return template_side(feature.template.deformation, feature.template.params)
+
+
+def _opposite_of(top: Candidate, candidates: Sequence[Candidate]) -> Candidate | None:
+    want = top.feature.opposite_id
+    return next((c for c in candidates if c.feature.id == want), None) if want else None
+
+
+def _best_consistent(candidates: Sequence[Candidate], clear: dict[str, Evidence]) -> Candidate | None:
+    """The best candidate whose axis and side the direction words name."""
+    for c in candidates:
+        side = _side(c.feature)
+        if side is not None and side[0] in clear and clear[side[0]].sign == side[1]:
+            return c
+    return None
 
 
 def clarification_options(candidates: Sequence[Candidate], reason: str, n: int = 3) -> list[Candidate]:

@@ -1,0 +1,56 @@
+"""Is this a correction at all? Chit-chat, new tasks and gibberish must never move the arm.
+
+Two signals, because each alone fails: a similarity floor misses "bring me the cup"
+(it names a scene object and scores like a correction), and a chit-chat word list misses
+gibberish ("qwerty"). So an utterance is out of scope when no direction word speaks for
+any axis (see `polarity`) and either its best similarity is under `floor` or it reads as
+chit-chat or a new task. An utterance with a direction word is never refused as out of
+scope: at worst the matcher asks which way was meant, which costs the user less than a
+refusal.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable
+
+DEFAULT_FLOOR = 0.45
+"""Best-feature similarity under which a line without direction words is out of scope.
+
+Measured on the dev set's tune half: out-of-scope lines top out at 0.43 ("wash the
+dishes"), in-scope lines without any lexicon word start at 0.46."""
+
+_CHITCHAT = re.compile(
+    r"^(?:hi|hello|hey|hiya|yo|thanks?|thank\s+you|cheers|ok(?:ay)?|cool|great|nice|bye|goodbye|"
+    r"good\s+(?:morning|afternoon|evening|night)|hmm+|yes|no|sure|lol)\b"
+    r"|\b(?:weather|joke|poem|song|music|timer|alarm|pizza|coffee|tea|flight|email|news|"
+    r"your\s+name|are\s+you|how\s+are|who\s+(?:are|made|built)|what\s+time|what\s+can\s+you)\b"
+    r"|^(?:please\s+)?(?:bring|fetch|make|cook|open|turn\s+(?:on|off)|play|call|write|order|book|sing|tell|"
+    r"wash|clean|fold|buy|send|remind|set|search|google|find|show\s+me|dance)\b",
+    re.IGNORECASE,
+)
+
+CAPABILITIES = (
+    "I can change how the arm moves: higher or lower, left or right, forward or back, "
+    "closer to or further from an object{objects}, and faster or slower. "
+    "Try 'move a bit higher' or 'stay further away from the {example}'."
+)
+
+
+def looks_like_chitchat(text: str) -> bool:
+    return bool(_CHITCHAT.search(text.strip()))
+
+
+def is_out_of_scope(text: str, top_score: float, has_direction_words: bool, floor: float = DEFAULT_FLOOR) -> bool:
+    """True when the line is not a motion correction (see the module docstring)."""
+    if has_direction_words:
+        return False
+    return top_score < floor or looks_like_chitchat(text)
+
+
+def capabilities_question(object_names: Iterable[str]) -> str:
+    """What the assistant says instead of moving: what it can do, with this scene's objects."""
+    names = [n for n in object_names]
+    listed = f" (the {', the '.join(names[:4])})" if names else ""
+    example = names[0] if names else "cup"
+    return CAPABILITIES.format(objects=listed, example=example)
