@@ -1,0 +1,19 @@
+"""The plain arguments the app is built from (the same ones `chat` parses)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+
+@dataclass(frozen=True)
+class AppConfig:
+    scene: str | Path | None = None
+    task: str | None = None
+    templates_dir: Path | None = None
+    robot: str | None = None
+    threshold: float = 0.6
+    session_path: Path | None = None
+    """Where to record the session (MCAP); None: not recorded."""
+    encoder: object | None = None
+    """A `CachedEncoder` to use instead of the real model (tests)."""

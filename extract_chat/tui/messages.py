@@ -1,0 +1,52 @@
+"""Typed messages between the workers, the widgets and the screen.
+
+Workers run the engine off the UI thread and post one of these back (posting is
+thread-safe in Textual); handlers on the screen then update the widgets. Keeping them
+small dataclasses makes tests able to say "exactly one `TurnCompleted`" instead of
+reading rendered text.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from textual.message import Message
+
+
+@dataclass
+class SessionReady(Message):
+    """The model is loaded and the session built: the prompt may be used."""
+
+    session: object
+    """The `extract_chat.dialogue.engine.Session`."""
+    recorder: object | None = None
+
+
+@dataclass
+class SessionFailed(Message):
+    """Building the session failed (missing model, bad scene...): shown, not raised."""
+
+    error: str
+
+
+@dataclass
+class TurnStarted(Message):
+    """A line was sent to the engine; the input is locked until `TurnCompleted`."""
+
+    line: str
+
+
+@dataclass
+class TurnCompleted(Message):
+    """The engine answered one line."""
+
+    line: str
+    reply: object
+    """The engine's `Reply`."""
+
+
+@dataclass
+class TranscriptSaved(Message):
+    """The conversation was written to a text file."""
+
+    path: str

@@ -1,0 +1,1 @@
+"""Screens: the main conversation and the help overlay."""

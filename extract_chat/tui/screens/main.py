@@ -1,0 +1,219 @@
+"""The main screen: conversation and prompt on the left, plots and explanation on the
+right, status line and footer below.
+
+This screen is the controller: widgets post intent (`Input.Submitted`, a binding, a
+palette pick), the screen decides. Everything slow runs in thread workers that post a
+typed message back: building the session (importing torch and loading the model take
+seconds), and every turn (`Session.handle` encodes, and with a robot runs IK and
+timing). While a turn runs the prompt is disabled and the screen carries the `busy`
+class, which shows the indicator; no engine call ever runs on the UI thread.
+"""
+
+from __future__ import annotations
+
+import shlex
+import time
+from pathlib import Path
+
+from textual import on, work
+from textual.binding import Binding
+from textual.containers import Horizontal, Vertical
+from textual.screen import Screen
+from textual.widgets import Footer, Input, LoadingIndicator, Static
+
+from extract_chat.tui.config import AppConfig
+from extract_chat.tui.messages import SessionFailed, SessionReady, TranscriptSaved, TurnCompleted, TurnStarted
+from extract_chat.tui.widgets.conversation import Conversation
+from extract_chat.tui.widgets.explanation import ExplanationPanel
+from extract_chat.tui.widgets.prompt import HistoryInput
+from extract_chat.tui.widgets.status import StatusLine
+from extract_chat.tui.widgets.trajectory import TrajectoryView
+
+READY_PROMPT = "Type a correction, e.g. 'stay further away from the cup' (F1: help, ctrl+p: commands)"
+
+
+class MainScreen(Screen):
+    AUTO_FOCUS = "#prompt"
+    BINDINGS = [
+        Binding("ctrl+z", "dialogue('/undo')", "Undo", id="chat.undo"),
+        Binding("ctrl+y", "dialogue('/redo')", "Redo", id="chat.redo"),
+        Binding("ctrl+r", "dialogue('/reset')", "Reset", id="chat.reset"),
+        Binding("ctrl+s", "save_transcript", "Save transcript", id="chat.transcript"),
+    ]
+
+    def __init__(self, config: AppConfig) -> None:
+        super().__init__()
+        self.config = config
+        self.session = None
+        self.recorder = None
+        self.busy = False
+
+    def compose(self):
+        with Horizontal(id="body"):
+            with Vertical(id="chat"):
+                yield Conversation(id="conversation")
+                with Horizontal(id="busy-row"):
+                    yield LoadingIndicator(id="busy-indicator")
+                    yield Static("", id="busy-label")
+                yield HistoryInput(placeholder="Loading the language model...", id="prompt", disabled=True)
+            with Vertical(id="side"):
+                yield TrajectoryView(id="trajectory")
+                yield ExplanationPanel(id="explanation")
+        yield StatusLine(id="status")
+        yield Footer()
+
+    # --- start-up ----------------------------------------------------------------------
+
+    def on_mount(self) -> None:
+        self._set_busy(True, "loading the language model and the scene...")
+        self.load_session()
+
+    @work(thread=True, exclusive=True, group="session")
+    def load_session(self) -> None:
+        from extract_chat.dialogue.factory import build_session
+
+        c = self.config
+        try:
+            session = build_session(c.scene, task=c.task, templates_dir=c.templates_dir, robot=c.robot,
+                                    threshold=c.threshold, encoder=c.encoder)
+            recorder = None
+            if c.session_path is not None:
+                from extract_chat.recording.bridge import attach_recorder
+
+                recorder = attach_recorder(session, c.session_path)
+        except Exception as err:  # a missing model or a bad scene is shown, not a crash
+            self.post_message(SessionFailed(f"{type(err).__name__}: {err}"))
+            return
+        self.post_message(SessionReady(session, recorder))
+
+    @on(SessionReady)
+    def _ready(self, message: SessionReady) -> None:
+        self.session, self.recorder = message.session, message.recorder
+        intro = f"Ready: {self.session.scene_text()} Type /help for commands."
+        if self.session.initial.problem:
+            intro += f" Warning: the initial trajectory is not executable: {self.session.initial.problem}"
+        self.query_one(Conversation).add("assistant", intro, "info")
+        self._refresh_views()
+        self._set_busy(False)
+
+    @on(SessionFailed)
+    def _failed(self, message: SessionFailed) -> None:
+        self.query_one(Conversation).add("system", f"Could not start: {message.error}", "error")
+        self.notify(message.error, title="Could not start", severity="error", timeout=30)
+        self._set_busy(False, locked=True)
+        self.query_one(HistoryInput).placeholder = "Not ready (see above); ctrl+q quits"
+
+    # --- turns -------------------------------------------------------------------------
+
+    @on(Input.Submitted, "#prompt")
+    def _submitted(self, event: Input.Submitted) -> None:
+        self.submit_line(event.value)
+
+    def submit_line(self, line: str) -> None:
+        """Send one line to the dialogue (or handle an app command); ignored while busy."""
+        if self.busy or self.session is None:
+            self.notify("Still working on the last turn." if self.session else "Not ready yet.",
+                        severity="warning")
+            return
+        prompt = self.query_one(HistoryInput)
+        prompt.remember(line)
+        prompt.value = ""
+        if line.strip().lower().split(" ", 1)[0] == "/transcript":
+            self._transcript_command(line)
+            return
+        self.query_one(Conversation).add("user", line)
+        self.post_message(TurnStarted(line))
+        self._set_busy(True, "thinking...")
+        self.run_turn(line)
+
+    @work(thread=True, exclusive=True, group="turn")
+    def run_turn(self, line: str) -> None:
+        try:
+            reply = self.session.handle(line)
+        except Exception as err:  # an engine bug must not end the conversation
+            from extract_chat.dialogue.engine import Reply
+
+            reply = Reply("error", f"Internal error ({type(err).__name__}: {err}); the session goes on.")
+        self.post_message(TurnCompleted(line, reply))
+
+    @on(TurnCompleted)
+    def _turn_done(self, message: TurnCompleted) -> None:
+        reply = message.reply
+        self.query_one(Conversation).add("assistant", reply.text, reply.kind)
+        self.query_one(ExplanationPanel).show_reply(reply)
+        self._refresh_views()
+        self._set_busy(False)
+        if reply.kind == "error":
+            self.notify(reply.text, severity="warning", timeout=4)
+        if reply.quit:
+            self.app.action_quit()
+
+    def action_dialogue(self, line: str) -> None:
+        self.submit_line(line)
+
+    def prefill(self, text: str) -> None:
+        """Put a command's start in the prompt for the person to finish (palette)."""
+        prompt = self.query_one(HistoryInput)
+        prompt.value = text
+        prompt.cursor_position = len(text)
+        prompt.focus()
+
+    # --- transcript --------------------------------------------------------------------
+
+    def _transcript_command(self, line: str) -> None:
+        try:
+            args = shlex.split(line)[1:]
+        except ValueError as err:
+            args, problem = [], str(err)
+        else:
+            problem = None if len(args) == 1 else "usage: /transcript FILE"
+        if problem:
+            self.query_one(Conversation).add("system", problem, "error")
+            self.notify(problem, severity="warning")
+            return
+        self.save_transcript(Path(args[0]).expanduser())
+
+    def default_transcript_path(self) -> Path:
+        if self.config.session_path is not None:
+            return Path(self.config.session_path).with_suffix(".txt")
+        return Path.cwd() / time.strftime("transcript-%Y-%m-%dT%H-%M-%S.txt")
+
+    def action_save_transcript(self) -> None:
+        self.save_transcript(self.default_transcript_path())
+
+    def save_transcript(self, path: Path) -> None:
+        text = self.query_one(Conversation).transcript()
+        try:
+            path.write_text(text, encoding="utf-8")
+        except OSError as err:
+            self.notify(f"Cannot write {path}: {err.strerror}", severity="error")
+            return
+        self.query_one(Conversation).add("system", f"Transcript saved to {path}.")
+        self.notify(f"Transcript saved to {path}")
+        self.post_message(TranscriptSaved(str(path)))
+
+    # --- views -------------------------------------------------------------------------
+
+    def _refresh_views(self) -> None:
+        if self.session is None:
+            return
+        self.query_one(TrajectoryView).update_from(self.session)
+        self.query_one(StatusLine).show(self.session, self.config.session_path)
+
+    def _set_busy(self, busy: bool, label: str = "", *, locked: bool = False) -> None:
+        self.busy = busy
+        self.set_class(busy, "busy")
+        self.query_one("#busy-label", Static).update(label)
+        prompt = self.query_one(HistoryInput)
+        prompt.disabled = busy or locked
+        if not busy and not locked:
+            prompt.placeholder = READY_PROMPT
+            prompt.focus()
+
+    def close(self) -> None:
+        """Stop recording and keep the embedding cache (idempotent)."""
+        recorder, self.recorder = self.recorder, None
+        if recorder is not None:
+            recorder.close()
+        if self.session is not None:
+            self.session.matcher.encoder.save()

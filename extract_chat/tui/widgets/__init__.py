@@ -1,0 +1,1 @@
+"""One widget per file: conversation, prompt, trajectory plots, explanation, status."""

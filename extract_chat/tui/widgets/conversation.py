@@ -1,0 +1,59 @@
+"""The conversation: one selectable `Static` per turn, and the same turns as plain text.
+
+Each turn is its own widget so styling follows the speaker and the reply kind (classes,
+not inline styles), and so the text can be selected with the mouse. The widget keeps
+the turns as data too: `transcript()` is what `/transcript FILE` writes, independent of
+how the turns happen to be rendered.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from rich.text import Text
+from textual.containers import VerticalScroll
+from textual.widgets import Static
+
+SPEAKERS = {"user": "you", "assistant": "robot", "system": "--"}
+
+
+@dataclass(frozen=True)
+class Entry:
+    speaker: str
+    """user | assistant | system"""
+    text: str
+    kind: str = ""
+    """For the assistant: the reply kind (applied, question, refused, info, error)."""
+
+
+class Conversation(VerticalScroll):
+    """The scrolling list of turns."""
+
+    DEFAULT_CSS = """
+    Conversation { height: 1fr; }
+    Conversation > .turn { width: 1fr; height: auto; }
+    """
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__(**kwargs)
+        self.entries: list[Entry] = []
+
+    def add(self, speaker: str, text: str, kind: str = "") -> None:
+        """Append a turn and scroll to it."""
+        entry = Entry(speaker, text, kind)
+        self.entries.append(entry)
+        label = Text(f"{SPEAKERS.get(speaker, speaker)}: ", style="bold")
+        label.append(text)  # appended as plain text: user input is never parsed as markup
+        classes = f"turn {speaker}" + (f" kind-{kind}" if kind else "")
+        self.mount(Static(label, classes=classes))
+        self.scroll_end(animate=False)
+
+    def transcript(self) -> str:
+        """The conversation as plain text, one turn per paragraph."""
+        out = []
+        for e in self.entries:
+            tag = SPEAKERS.get(e.speaker, e.speaker)
+            if e.kind and e.kind not in ("applied", "info"):
+                tag += f" ({e.kind})"
+            out.append(f"{tag}: {e.text}")
+        return "\n\n".join(out) + ("\n" if out else "")

@@ -1,0 +1,65 @@
+"""Why the last turn did what it did: the chosen feature(s), the phrase, the score, and
+the runners-up in a small table.
+
+Filled from the reply's `turn` record (which also covers answers to a question, where
+the engine applies a feature without a fresh match) and from `reply.match.candidates`.
+`feature_ids` and `candidate_rows` keep the shown values as data for tests.
+"""
+
+from __future__ import annotations
+
+from rich.text import Text
+from textual.containers import Vertical
+from textual.widgets import DataTable, Static
+
+TOP_CANDIDATES = 5
+
+
+class ExplanationPanel(Vertical):
+    DEFAULT_CSS = """
+    ExplanationPanel { height: auto; }
+    ExplanationPanel > DataTable { height: auto; max-height: 8; }
+    """
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__(**kwargs)
+        self.feature_ids: list[str] = []
+        self.candidate_rows: list[tuple[str, float, str]] = []
+
+    def compose(self):
+        yield Static("No turn yet.", id="explain-summary")
+        table = DataTable(id="explain-table", show_cursor=False, zebra_stripes=True)
+        table.can_focus = False  # the prompt keeps the keyboard
+        yield table
+
+    def on_mount(self) -> None:
+        self.query_one(DataTable).add_columns("feature", "score", "closest phrase")
+
+    def show_reply(self, reply) -> None:
+        turn = reply.turn or {}
+        features = turn.get("features") or []
+        self.feature_ids = [f["id"] for f in features]
+        summary = Text()
+        if features:
+            for f in features:
+                summary.append(f["id"], style="bold")
+                how = f"amount {f['amount']:g}" if f.get("amount") is not None else f"intensity {f.get('intensity', 1):g}"
+                summary.append(f"  matched {f.get('phrase')!r} at {f.get('confidence', 0):.2f} ({how})\n")
+        elif reply.match is not None:
+            best = reply.match.best
+            summary.append(f"nothing applied ({turn.get('reason') or reply.kind})")
+            if best is not None:
+                summary.append(f"; best {best.feature.id} at {best.score:.2f}")
+        else:
+            summary.append(f"{turn.get('kind', 'command')}: {turn.get('decision', reply.kind)}")
+        if turn.get("effect"):
+            summary.append(f"\neffect: {turn['effect']}")
+        self.query_one("#explain-summary", Static).update(summary)
+        table = self.query_one(DataTable)
+        table.clear()
+        rows = []
+        if reply.match is not None:
+            rows = [(c.feature.id, float(c.score), c.phrase) for c in reply.match.candidates[:TOP_CANDIDATES]]
+        self.candidate_rows = rows
+        for fid, score, phrase in rows:
+            table.add_row(fid, f"{score:.2f}", phrase)

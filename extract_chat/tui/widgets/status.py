@@ -1,0 +1,39 @@
+"""The status line: robot, scene, templates, session file, executable and duration.
+
+A pure `status_text(session, session_path)` builds the words so the CLI-free tests and
+the widget agree; the widget only displays it.
+"""
+
+from __future__ import annotations
+
+from textual.widgets import Static
+
+
+def status_text(session, session_path=None) -> str:
+    robot = session.robot.name if session.robot is not None else "none"
+    pack = session.matcher.pack
+    snap = session.current
+    if session.robot is None:
+        run = "Cartesian only (no robot)"
+    elif snap.plan is not None:
+        run = f"executable, {snap.plan.duration_s:.1f} s"
+    else:
+        run = "NOT executable" + (f": {snap.problem}" if snap.problem else "")
+    record = str(session_path) if session_path else "not recorded"
+    name = session.scene.name or "scene"
+    return (f"robot {robot} | scene {name!r} | templates {pack.name} ({pack.path}) | "
+            f"session {record} | change {session.cursor}/{len(session.history) - 1} | {run}")
+
+
+class StatusLine(Static):
+    DEFAULT_CSS = """
+    StatusLine { height: auto; }
+    """
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("Loading the language model...", markup=False, **kwargs)
+        self.text = ""
+
+    def show(self, session, session_path=None) -> None:
+        self.text = status_text(session, session_path)
+        self.update(self.text)
