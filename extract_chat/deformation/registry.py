@@ -77,11 +77,7 @@ def _load_builtin() -> None:
     import importlib
 
     for module in BUILTIN_MODULES:
-        try:
-            importlib.import_module(f"extract_chat.deformation.{module}")
-        except ModuleNotFoundError as err:  # TEMP until feeding lands
-            if err.name != f"extract_chat.deformation.{module}":
-                raise
+        importlib.import_module(f"extract_chat.deformation.{module}")
 
 
 def get(name: str) -> DeformationFn:

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from extract_chat.scene import Scene
+from extract_chat.scene import Scene, name_key
 
 
 @dataclass(frozen=True)
@@ -51,7 +51,11 @@ def first_violation(
             where = "below the table" if heights[r] < 0 else "above the table"
             bad_rows[r] = (f"too low: {abs(heights[r]):.3f} m {where}, the safety margin is "
                            f"{table_margin_m:.2f} m above it; raise the path there")
+    # Objects the task works *in* (feeding: the bowl, the mouth) are exempt by name.
+    exempt = {name_key(str(n)) for n in scene.task_params.get("clearance_exempt", ())}
     for obj in scene.objects:
+        if obj.key in exempt:
+            continue
         need_m = obj.size_radius_m + clearance_margin_m
         dist = np.linalg.norm(pts - obj.position, axis=1)
         inside = np.flatnonzero(dist < need_m - tolerance_m)

@@ -1,0 +1,76 @@
+"""The feeding task end to end: its phrases match, bites chain and undo, speed is timing."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from extract_chat.deformation.feeding import scoop_depth_m
+from extract_chat.dialogue.factory import build_session
+from extract_chat.features.generate import generate_features
+from extract_chat.features.templates import load_pack
+from extract_chat.formats.scene_files import load_scene
+from extract_chat.language.matcher import Matcher
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def feeding(real_encoder):
+    scene = load_scene(ROOT / "scenes" / "feeding.json")
+    return scene, Matcher(real_encoder, load_pack("feeding", overlay=False))
+
+
+def test_every_feeding_phrase_matches_its_feature(feeding):
+    scene, matcher = feeding
+    features = generate_features(scene, matcher.pack)
+    phrases = [(f.id, p) for f in features for p in f.phrases]
+    results = matcher.match_many([p for _, p in phrases], scene)
+    wrong = [(fid, p, r.features[0].feature.id if r.features else r.reason)
+             for (fid, p), r in zip(phrases, results, strict=True) if not r.features or r.features[0].feature.id != fid]
+    assert not wrong
+
+
+@pytest.mark.parametrize("utterance, expected", [
+    ("Feed me bigger bites", "bitesize_increase"), ("Feed faster", "speed_increase"),
+    ("smaller spoonfuls please", "bitesize_decrease"), ("slow down a bit", "speed_decrease"),
+])
+def test_the_papers_feeding_examples(feeding, utterance, expected):
+    scene, matcher = feeding
+    result = matcher.match(utterance, scene)
+    assert [f.feature.id for f in result.features] == [expected]
+
+
+@pytest.fixture
+def session(tmp_path, real_encoder, monkeypatch):
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    shutil.copytree(ROOT / "templates", tmp_path / "templates")
+    return build_session(task="feeding", templates_dir=tmp_path / "templates", encoder=real_encoder)
+
+
+def test_bites_chain_on_the_dmp_state_and_undo_restores_it(session):
+    scene = session.scene
+    depth0 = scoop_depth_m(scene, session.current.trajectory.positions)
+    session.handle("I want a bigger bite")
+    depth1 = scoop_depth_m(scene, session.current.trajectory.positions)
+    session.handle("I want a bigger bite")
+    depth2 = scoop_depth_m(scene, session.current.trajectory.positions)
+    assert depth0 < depth1 < depth2
+    assert session.current.state["bite_scale"] == pytest.approx(1.25 ** 2)
+    session.handle("/undo")
+    assert session.current.state["bite_scale"] == pytest.approx(1.25)
+    assert session.current.plan is not None  # the xArm6 can execute the scoop
+
+
+def test_feeding_speed_changes_the_duration_within_the_limits(session):
+    robot = session.robot
+    d0 = session.current.plan.duration_s
+    assert session.handle("feed faster").kind == "applied"
+    fast = session.current.plan
+    assert fast.duration_s < d0
+    jt = fast.joint_trajectory
+    assert np.all(np.abs(jt.velocities) <= robot.config.max_velocity_rad_s + 1e-6)
+    assert np.all((jt.positions >= robot.lower - 1e-9) & (jt.positions <= robot.upper + 1e-9))
