@@ -223,7 +223,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.split != "all":
         cases = [c for c in cases if c.split == args.split]
     encoder = default_encoder()
-    matcher = Matcher(encoder, load_pack("manipulation"))
+    matcher = Matcher(encoder, load_pack("manipulation", overlay=False))  # shipped phrases only: reproducible
     matcher.match_many(["warm up"], cases[0].scene)  # the first call pays for torch's warm-up
     report = evaluate_devset(matcher, cases)
     encoder.save()

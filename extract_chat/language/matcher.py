@@ -20,7 +20,9 @@ not at all negation ("don't go any higher" scores highest on "Move higher"):
   0.55); without direction words and under the scope floor, or chit-chat, it is out of
   scope (`scope`): nothing moves and the question says what the assistant can do;
 - compound corrections ("go up, then left"): the parts (`compound`) are decided alone
-  and kept only when every part acts, carries a direction word and they differ.
+  and kept only when every part acts, carries a direction word and they differ;
+- a single correction that names two scene objects ("stay between the cup and the
+  bowl") but would move relative to one of them: ask (reason "several_objects").
 
 Every decision taken on words says so in `MatchResult.notes`.
 
@@ -45,7 +47,7 @@ from extract_chat.features.templates import TemplatePack
 from extract_chat.language.encoder import CachedEncoder
 from extract_chat.language.compound import split_clauses
 from extract_chat.language.intensity import parse_modifiers, strip_modifiers
-from extract_chat.language.polarity import Evidence, read_polarity, template_side
+from extract_chat.language.polarity import Evidence, mentions_object, read_polarity, template_side
 from extract_chat.language.scope import DEFAULT_FLOOR, capabilities_question, is_out_of_scope
 from extract_chat.scene import Scene
 
@@ -374,6 +376,16 @@ class Matcher:
         return self._act(text, top, candidates, ())
 
     def _act(self, text: str, chosen: Candidate, candidates: tuple[Candidate, ...], notes: tuple[str, ...]) -> MatchResult:
+        if chosen.feature.object is not None and self.use_words:
+            named = [n for n in {c.feature.object.name for c in candidates if c.feature.object is not None}
+                     if mentions_object(text, n)]
+            if len(named) > 1:
+                return MatchResult(
+                    text, (), candidates, True,
+                    f"You named {' and '.join(sorted(named))}; I can move relative to one object at a time. "
+                    f"Which one, and closer or further?", "several_objects",
+                    notes=(*notes, f"names {len(named)} objects but {chosen.feature.id} concerns one"),
+                )
         mods = parse_modifiers(text)
         match = FeatureMatch(
             feature=chosen.feature,

@@ -117,12 +117,15 @@ def _clause_of(text: str) -> list[int]:
     return out
 
 
+def mentions_object(text: str, name: str) -> bool:
+    """Whether the text names the object (any word of its name but articles, any case)."""
+    text = _normalise(text)
+    words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
+    return bool(words) and any(re.search(rf"\b{re.escape(w)}s?\b", text) for w in words)
+
+
 def _mentions_object(clause_text: str, object_names: Iterable[str]) -> bool:
-    for name in object_names:
-        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
-        if words and any(re.search(rf"\b{re.escape(w)}s?\b", clause_text) for w in words):
-            return True
-    return False
+    return any(mentions_object(clause_text, name) for name in object_names)
 
 
 def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
