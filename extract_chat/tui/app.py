@@ -27,7 +27,7 @@ class ExtractChatApp(App[None]):
     BINDINGS = [
         Binding("ctrl+q", "quit", "Quit", priority=True, id="app.quit"),
         Binding("f1", "help", "Help", id="app.help"),
-        Binding("question_mark", "help", "Help", show=False, id="app.help_alt"),
+        Binding("question_mark", "help", "Help", show=False, key_display="?", id="app.help_alt"),
     ]
 
     def __init__(self, config: AppConfig) -> None:

@@ -3,7 +3,8 @@
 Workers run the engine off the UI thread and post one of these back (posting is
 thread-safe in Textual); handlers on the screen then update the widgets. Keeping them
 small dataclasses makes tests able to say "exactly one `TurnCompleted`" instead of
-reading rendered text.
+reading rendered text. They are posted to the main screen by its own workers and only
+it listens, so none of them bubbles.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from textual.message import Message
 
 
 @dataclass
-class SessionReady(Message):
+class SessionReady(Message, bubble=False):
     """The model is loaded and the session built: the prompt may be used."""
 
     session: object
@@ -23,21 +24,21 @@ class SessionReady(Message):
 
 
 @dataclass
-class SessionFailed(Message):
+class SessionFailed(Message, bubble=False):
     """Building the session failed (missing model, bad scene...): shown, not raised."""
 
     error: str
 
 
 @dataclass
-class TurnStarted(Message):
+class TurnStarted(Message, bubble=False):
     """A line was sent to the engine; the input is locked until `TurnCompleted`."""
 
     line: str
 
 
 @dataclass
-class TurnCompleted(Message):
+class TurnCompleted(Message, bubble=False):
     """The engine answered one line."""
 
     line: str
@@ -46,7 +47,7 @@ class TurnCompleted(Message):
 
 
 @dataclass
-class TranscriptSaved(Message):
+class TranscriptSaved(Message, bubble=False):
     """The conversation was written to a text file."""
 
     path: str

@@ -17,7 +17,7 @@ def bindings_table(bindings) -> Table:
         table.add_column(col)
     for b in bindings:
         if b.description:
-            table.add_row(b.key, b.description, b.id or "")
+            table.add_row(b.key_display or b.key, b.description, b.id or "")
     return table
 
 
@@ -35,13 +35,13 @@ class HelpScreen(ModalScreen[None]):
 
     def __init__(self, bindings) -> None:
         super().__init__()
-        self._bindings = list(bindings)
+        self._listed_bindings = list(bindings)
 
     def compose(self):
         with VerticalScroll(id="help-box"):
             yield Static("Type a correction in plain words, e.g. 'stay further away from the cup' "
                          "or 'go a bit lower'. When I'm unsure I ask; answer with a number.",
                          id="help-intro")
-            yield Static(bindings_table(self._bindings))
+            yield Static(bindings_table(self._listed_bindings))
             yield Static(commands_table())
             yield Static("escape closes this.", id="help-close")

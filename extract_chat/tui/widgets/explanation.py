@@ -41,10 +41,11 @@ class ExplanationPanel(Vertical):
         self.feature_ids = [f["id"] for f in features]
         summary = Text()
         if features:
-            for f in features:
-                summary.append(f["id"], style="bold")
+            for i, f in enumerate(features):
                 how = f"amount {f['amount']:g}" if f.get("amount") is not None else f"intensity {f.get('intensity', 1):g}"
-                summary.append(f"  matched {f.get('phrase')!r} at {f.get('confidence', 0):.2f} ({how})\n")
+                summary.append("\n" if i else "")
+                summary.append(f["id"], style="bold")
+                summary.append(f"  matched {f.get('phrase')!r} at {f.get('confidence', 0):.2f} ({how})")
         elif reply.match is not None:
             best = reply.match.best
             summary.append(f"nothing applied ({turn.get('reason') or reply.kind})")
