@@ -1,0 +1,80 @@
+"""`extract-chat replay FILE`: show a recorded session, or check it against today's templates.
+
+The TUI viewer when there is one (`extract_chat.tui.replay.make_replay_app`), else, and
+with `--headless`, the turns as text or JSON Lines. `--rematch` matches every recorded
+correction again with today's templates and model and exits 1 when any decision changed,
+so a template edit can be guarded in CI by replaying committed sessions.
+A file cut mid-session replays up to its last complete turn, with a note on stderr.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import sys
+from pathlib import Path
+
+from extract_chat.commands.common import add_language_args
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("replay", help="show a recorded session, or rematch it against today's templates",
+                              description="Replay a session recording (.mcap). Exit 1 with --rematch when "
+                                          "any recorded decision changes.")
+    p.add_argument("file", metavar="FILE", type=Path, help="a session recording (.mcap)")
+    p.add_argument("--headless", action="store_true", help="print the turns instead of opening the viewer")
+    p.add_argument("--json", action="store_true", help="one JSON object per turn (JSON Lines)")
+    p.add_argument("--rematch", action="store_true",
+                   help="match the recorded corrections again; exit 1 if any decision changes")
+    add_language_args(p)
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from extract_chat.recording.reader import read_session
+
+    log = read_session(args.file)
+    if log.truncated:
+        print(f"extract-chat: note: {args.file} was cut off (the session did not close); "
+              f"read {len(log.turns)} turns up to the last complete record", file=sys.stderr)
+    if args.rematch:
+        return _rematch(args, log, sys.stdout)
+    if not args.headless and not args.json:
+        if importlib.util.find_spec("extract_chat.tui.replay") is not None:
+            from extract_chat.tui.replay import make_replay_app
+
+            make_replay_app(args.file).run()
+            return 0
+        print("extract-chat: note: no replay viewer is installed; printing the turns", file=sys.stderr)
+    print_turns(log, sys.stdout, as_json=args.json)
+    return 0
+
+
+def print_turns(log, out, *, as_json: bool) -> None:
+    from extract_chat.recording.replay import format_turn, turn_summary
+
+    for turn in log.turns:
+        out.write((json.dumps(turn_summary(turn)) if as_json else format_turn(turn)) + "\n")
+    out.flush()
+
+
+def _rematch(args, log, out) -> int:
+    from extract_chat.commands.common import build_matcher
+    from extract_chat.recording.replay import format_rematch, rematch_log, task_of
+
+    matcher = build_matcher(args, task_of(log, args.task))
+    try:
+        report = rematch_log(log, matcher)
+    finally:
+        matcher.encoder.save()
+    if args.json:
+        for r in report.rematches:
+            out.write(json.dumps(r.to_json()) + "\n")
+        *_, summary = format_rematch(report)
+        print(summary, file=sys.stderr)
+    else:
+        for line in format_rematch(report):
+            out.write(line + "\n")
+    out.flush()
+    return 1 if report.changed else 0
