@@ -157,6 +157,7 @@ def evaluate_devset(matcher, cases: Sequence[DevCase]) -> dict:
     - ask_rate: in-scope lines where it asked instead of acting
     - out_of_scope_refusal_rate: out-of-scope lines where nothing was applied
     - false_refusal_rate: in-scope lines flagged out of scope
+    - acted_when_unclear_rate: "clarify" lines on which something was applied anyway
     """
     start = time.perf_counter()
     results = matcher.match_many([c.utterance for c in cases], [c.scene for c in cases])
@@ -167,6 +168,7 @@ def evaluate_devset(matcher, cases: Sequence[DevCase]) -> dict:
         by_group[row["group"]].append(row)
     in_scope = [r for r, c in zip(rows, cases, strict=True) if c.expect is not None]
     oos = [r for c, r in zip(cases, rows, strict=True) if c.out_of_scope]
+    unclear = [r for c, r in zip(cases, rows, strict=True) if c.expect is None]
 
     def rate(items: list[dict], key: str) -> float | None:
         return None if not items else sum(bool(r.get(key)) for r in items) / len(items)
@@ -181,6 +183,7 @@ def evaluate_devset(matcher, cases: Sequence[DevCase]) -> dict:
         "ask_rate": rate(in_scope, "asked"),
         "out_of_scope_refusal_rate": rate(oos, "refused"),
         "false_refusal_rate": rate(in_scope, "out_of_scope"),
+        "acted_when_unclear_rate": None if not unclear else sum(not r["asked"] for r in unclear) / len(unclear),
         "seconds_per_correction": elapsed / max(1, len(rows)),
         "failures": [r for r in rows if not r["correct"]],
     }
@@ -202,6 +205,7 @@ def format_report(report: dict) -> str:
         f"in-scope asked instead of acting:         {pct(report['ask_rate'])}",
         f"in-scope refused as out of scope:         {pct(report['false_refusal_rate'])}",
         f"out-of-scope refused:                     {pct(report['out_of_scope_refusal_rate'])}",
+        f"'clarify' lines acted on anyway:          {pct(report['acted_when_unclear_rate'])}",
         f"time per correction (batched):            {1000 * report['seconds_per_correction']:.2f} ms",
     ]
     return "\n".join(lines)
