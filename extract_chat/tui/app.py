@@ -55,7 +55,7 @@ class ExtractChatApp(App[None]):
         if not isinstance(self.screen, HelpScreen):
             self.push_screen(HelpScreen(self.all_bindings()))
 
-    async def action_quit(self) -> None:
+    def action_quit(self) -> None:  # type: ignore[override]  (sync: the screen calls it too)
         self.main_screen.close()
         self.exit()
 

@@ -25,6 +25,18 @@ def fake_encoder() -> CachedEncoder:
     return CachedEncoder(HashingEncoder(), persist=False)
 
 
+@pytest.fixture(autouse=True)
+def private_config(tmp_path, monkeypatch):
+    """No learned phrases from the developer's ~/.config leak in, none leak out."""
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+
+
+@pytest.fixture
+def encoder() -> CachedEncoder:
+    """The hashing stand-in for the model (tests here are about the UI, not language)."""
+    return fake_encoder()
+
+
 @dataclass
 class Harness:
     app: object

@@ -6,7 +6,18 @@ the widget agree; the widget only displays it.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from textual.widgets import Static
+
+
+def short_path(path) -> str:
+    """A path as the person would type it: relative to the working folder when inside it."""
+    p = Path(path)
+    try:
+        return str(p.resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(p)
 
 
 def status_text(session, session_path=None) -> str:
@@ -19,9 +30,9 @@ def status_text(session, session_path=None) -> str:
         run = f"executable, {snap.plan.duration_s:.1f} s"
     else:
         run = "NOT executable" + (f": {snap.problem}" if snap.problem else "")
-    record = str(session_path) if session_path else "not recorded"
+    record = short_path(session_path) if session_path else "not recorded"
     name = session.scene.name or "scene"
-    return (f"robot {robot} | scene {name!r} | templates {pack.name} ({pack.path}) | "
+    return (f"robot {robot} | scene {name!r} | templates {pack.name} ({short_path(pack.path)}) | "
             f"session {record} | change {session.cursor}/{len(session.history) - 1} | {run}")
 
 
