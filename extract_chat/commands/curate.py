@@ -21,12 +21,25 @@ from extract_chat.commands.common import add_language_args
 
 
 def register(subparsers) -> None:
-    p = subparsers.add_parser("curate", help="propose template phrases from the turns that went wrong",
-                              description="Collect clarifications, low-confidence and undone corrections from "
-                                          "session recordings and propose the person's words as phrases.")
-    p.add_argument("paths", metavar="FILE_OR_DIR", nargs="+", type=Path, help="session recordings or folders of them")
+    p = subparsers.add_parser(
+        "curate",
+        help="propose template phrases from the turns that went wrong",
+        description="Collect clarifications, low-confidence and undone corrections from "
+        "session recordings and propose the person's words as phrases.",
+    )
+    p.add_argument(
+        "paths",
+        metavar="FILE_OR_DIR",
+        nargs="+",
+        type=Path,
+        help="session recordings or folders of them",
+    )
     p.add_argument("--apply", action="store_true", help="write every proposal without asking")
-    p.add_argument("--json", action="store_true", help="print proposals and their effect as JSON; write nothing")
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help="print proposals and their effect as JSON; write nothing",
+    )
     add_language_args(p)
     p.set_defaults(func=run)
 
@@ -47,7 +60,9 @@ def collect_logs(paths, warn: Callable[[str], None]) -> list:
         else:
             logs.append(read_session(path))
     if not logs:
-        raise UserInputError("no session recordings (*.mcap) found in " + ", ".join(str(p) for p in paths))
+        raise UserInputError(
+            "no session recordings (*.mcap) found in " + ", ".join(str(p) for p in paths)
+        )
     for log in logs:
         if log.truncated:
             warn(f"{log.path} was cut off; using its {len(log.turns)} complete turns")
@@ -92,12 +107,21 @@ class Plan:
 
     def __init__(self, logs, failures, proposals, unproposed, effect):
         self.logs, self.failures, self.proposals, self.unproposed, self.effect = (
-            logs, failures, proposals, unproposed, effect)
+            logs,
+            failures,
+            proposals,
+            unproposed,
+            effect,
+        )
 
     def to_json(self) -> dict:
-        return {"sessions": [log.path for log in self.logs], "failures": [f.to_json() for f in self.failures],
-                "proposals": [p.to_json() for p in self.proposals],
-                "not_proposed": [u.to_json() for u in self.unproposed], "effect": self.effect.to_json()}
+        return {
+            "sessions": [log.path for log in self.logs],
+            "failures": [f.to_json() for f in self.failures],
+            "proposals": [p.to_json() for p in self.proposals],
+            "not_proposed": [u.to_json() for u in self.unproposed],
+            "effect": self.effect.to_json(),
+        }
 
 
 def curate(logs, args, matchers: dict, warn: Callable[[str], None]) -> Plan:
@@ -115,7 +139,11 @@ def curate(logs, args, matchers: dict, warn: Callable[[str], None]) -> Plan:
         if task not in matchers:
             matchers[task] = build_matcher(args, task)
         usable.append(log)
-    failures = [f for log in usable for f in curation.find_failures(log, threshold=args.threshold, task=args.task)]
+    failures = [
+        f
+        for log in usable
+        for f in curation.find_failures(log, threshold=args.threshold, task=args.task)
+    ]
     proposals, unproposed = curation.propose(usable, failures, matchers)
     effect = curation.evaluate(usable, failures, proposals, matchers, task_override=args.task)
     proposals, dropped = curation.prune(proposals, effect)
@@ -126,8 +154,10 @@ def curate(logs, args, matchers: dict, warn: Callable[[str], None]) -> Plan:
 
 
 def _print_plan(plan: Plan, out) -> None:
-    out.write(f"{len(plan.logs)} session(s), {len(plan.failures)} turn(s) that went wrong, "
-              f"{len(plan.proposals)} proposal(s)\n")
+    out.write(
+        f"{len(plan.logs)} session(s), {len(plan.failures)} turn(s) that went wrong, "
+        f"{len(plan.proposals)} proposal(s)\n"
+    )
     feature = None
     for i, p in enumerate(plan.proposals, 1):
         if p.feature != feature:
@@ -136,20 +166,32 @@ def _print_plan(plan: Plan, out) -> None:
         out.write(f"  {i}. {p.phrase!r}  ({p.template})\n")
         for f in p.failures:
             fixed = "fixed" if f.key in plan.effect.fixed else "NOT fixed"
-            out.write(f"       from {Path(f.session).name} #{f.index} {f.utterance!r}: {f.how} [{fixed}]\n")
+            out.write(
+                f"       from {Path(f.session).name} #{f.index} {f.utterance!r}: {f.how} [{fixed}]\n"
+            )
     for u in plan.unproposed:
-        out.write(f"  not proposed: {Path(u.failure.session).name} #{u.failure.index} "
-                  f"{u.failure.utterance!r}: {u.why}\n")
+        out.write(
+            f"  not proposed: {Path(u.failure.session).name} #{u.failure.index} "
+            f"{u.failure.utterance!r}: {u.why}\n"
+        )
     if plan.proposals:
         out.write(f"Together they would {plan.effect.summary()}.\n")
         for c in plan.effect.changed:
-            out.write(f"  would change {Path(c['session']).name} #{c['index']} {c['utterance']!r}: "
-                      f"{c['before']} -> {c['after']}\n")
+            out.write(
+                f"  would change {Path(c['session']).name} #{c['index']} {c['utterance']!r}: "
+                f"{c['before']} -> {c['after']}\n"
+            )
     out.flush()
 
 
-def review(plan: Plan, matchers: dict, *, input_fn: Callable[[str], str], out,
-           task_override: str | None = None) -> list:
+def review(
+    plan: Plan,
+    matchers: dict,
+    *,
+    input_fn: Callable[[str], str],
+    out,
+    task_override: str | None = None,
+) -> list:
     """Ask about each proposal (accept / edit / skip), then confirm; [] when cancelled.
 
     Nothing is written here: the caller writes what this returns, so Ctrl-C or the end
@@ -164,8 +206,14 @@ def review(plan: Plan, matchers: dict, *, input_fn: Callable[[str], str], out,
     try:
         for i, p in enumerate(plan.proposals, 1):
             while True:
-                answer = input_fn(f"[{i}/{len(plan.proposals)}] add {p.phrase!r} to {p.template}? "
-                                  "[a]ccept / [e]dit / [s]kip: ").strip().lower()
+                answer = (
+                    input_fn(
+                        f"[{i}/{len(plan.proposals)}] add {p.phrase!r} to {p.template}? "
+                        "[a]ccept / [e]dit / [s]kip: "
+                    )
+                    .strip()
+                    .lower()
+                )
                 if answer in ("a", "accept", "y", "yes"):
                     chosen.append(p)
                     break
@@ -181,8 +229,14 @@ def review(plan: Plan, matchers: dict, *, input_fn: Callable[[str], str], out,
         if not chosen:
             out.write("Nothing accepted; nothing written.\n")
             return []
-        effect = curation.evaluate(plan.logs, plan.failures, chosen, matchers, task_override=task_override)
-        confirm = input_fn(f"Write {len(chosen)} phrase(s)? They would {effect.summary()}. [y/N]: ").strip().lower()
+        effect = curation.evaluate(
+            plan.logs, plan.failures, chosen, matchers, task_override=task_override
+        )
+        confirm = (
+            input_fn(f"Write {len(chosen)} phrase(s)? They would {effect.summary()}. [y/N]: ")
+            .strip()
+            .lower()
+        )
     except (EOFError, KeyboardInterrupt):
         out.write("\nCancelled; nothing written.\n")
         return []

@@ -19,14 +19,22 @@ from extract_chat.commands.common import add_language_args
 
 
 def register(subparsers) -> None:
-    p = subparsers.add_parser("replay", help="show a recorded session, or rematch it against today's templates",
-                              description="Replay a session recording (.mcap). Exit 1 with --rematch when "
-                                          "any recorded decision changes.")
+    p = subparsers.add_parser(
+        "replay",
+        help="show a recorded session, or rematch it against today's templates",
+        description="Replay a session recording (.mcap). Exit 1 with --rematch when "
+        "any recorded decision changes.",
+    )
     p.add_argument("file", metavar="FILE", type=Path, help="a session recording (.mcap)")
-    p.add_argument("--headless", action="store_true", help="print the turns instead of opening the viewer")
+    p.add_argument(
+        "--headless", action="store_true", help="print the turns instead of opening the viewer"
+    )
     p.add_argument("--json", action="store_true", help="one JSON object per turn (JSON Lines)")
-    p.add_argument("--rematch", action="store_true",
-                   help="match the recorded corrections again; exit 1 if any decision changes")
+    p.add_argument(
+        "--rematch",
+        action="store_true",
+        help="match the recorded corrections again; exit 1 if any decision changes",
+    )
     add_language_args(p)
     p.set_defaults(func=run)
 
@@ -36,8 +44,11 @@ def run(args: argparse.Namespace) -> int:
 
     log = read_session(args.file)
     if log.truncated:
-        print(f"extract-chat: note: {args.file} was cut off (the session did not close); "
-              f"read {len(log.turns)} turns up to the last complete record", file=sys.stderr)
+        print(
+            f"extract-chat: note: {args.file} was cut off (the session did not close); "
+            f"read {len(log.turns)} turns up to the last complete record",
+            file=sys.stderr,
+        )
     if args.rematch:
         return _rematch(args, log, sys.stdout)
     if not args.headless and not args.json:
@@ -46,7 +57,9 @@ def run(args: argparse.Namespace) -> int:
 
             make_replay_app(args.file).run()
             return 0
-        print("extract-chat: note: no replay viewer is installed; printing the turns", file=sys.stderr)
+        print(
+            "extract-chat: note: no replay viewer is installed; printing the turns", file=sys.stderr
+        )
     print_turns(log, sys.stdout, as_json=args.json)
     return 0
 

@@ -26,7 +26,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from extract_chat.recording.reader import SessionLog
-from extract_chat.recording.replay import ACT, Decision, matched_turns, recorded_decision, scene_of, task_of
+from extract_chat.recording.replay import (
+    ACT,
+    Decision,
+    matched_turns,
+    recorded_decision,
+    scene_of,
+    task_of,
+)
 
 LOW_CONFIDENCE_MARGIN = 0.1
 """An applied correction within this much above the threshold counts as low confidence."""
@@ -55,8 +62,15 @@ class Failure:
         return (self.session, self.index)
 
     def to_json(self) -> dict:
-        return {"session": self.session, "index": self.index, "utterance": self.utterance, "kind": self.kind,
-                "how": self.how, "chosen": self.chosen, "said_no": self.said_no}
+        return {
+            "session": self.session,
+            "index": self.index,
+            "utterance": self.utterance,
+            "kind": self.kind,
+            "how": self.how,
+            "chosen": self.chosen,
+            "said_no": self.said_no,
+        }
 
 
 @dataclass
@@ -71,8 +85,13 @@ class Proposal:
     failures: list[Failure] = field(default_factory=list)
 
     def to_json(self) -> dict:
-        return {"task": self.task, "template": self.template, "feature": self.feature, "phrase": self.phrase,
-                "from": [f.to_json() for f in self.failures]}
+        return {
+            "task": self.task,
+            "template": self.template,
+            "feature": self.feature,
+            "phrase": self.phrase,
+            "from": [f.to_json() for f in self.failures],
+        }
 
 
 @dataclass(frozen=True)
@@ -86,14 +105,20 @@ class Effect:
     """Recorded successes that would decide differently: session, index, utterance, before, after."""
 
     def to_json(self) -> dict:
-        return {"failures": self.failures_total, "fixed": len(self.fixed),
-                "fixed_turns": [{"session": s, "index": i} for s, i in self.fixed],
-                "successes": self.successes_total, "successes_changed": list(self.changed)}
+        return {
+            "failures": self.failures_total,
+            "fixed": len(self.fixed),
+            "fixed_turns": [{"session": s, "index": i} for s, i in self.fixed],
+            "successes": self.successes_total,
+            "successes_changed": list(self.changed),
+        }
 
     def summary(self) -> str:
         text = f"fix {len(self.fixed)} of {self.failures_total} recorded failures"
         if self.changed:
-            text += f"; {len(self.changed)} of {self.successes_total} recorded successes would change"
+            text += (
+                f"; {len(self.changed)} of {self.successes_total} recorded successes would change"
+            )
         else:
             text += f"; none of {self.successes_total} recorded successes would change"
         return text
@@ -108,7 +133,11 @@ def _by_index(log: SessionLog) -> dict[int, dict]:
 
 def _is_learn_answer(turn: dict) -> bool:
     """A reply to "Shall I remember ...?": not a correction, not a command."""
-    return turn.get("kind") == "answer" and turn.get("answer_to") is None and not turn.get("candidates")
+    return (
+        turn.get("kind") == "answer"
+        and turn.get("answer_to") is None
+        and not turn.get("candidates")
+    )
 
 
 def _undone_right_after(turns: dict[int, dict], index: int) -> bool:
@@ -155,7 +184,9 @@ def _describe_chain(turn: dict, chain: Sequence[dict], chosen: str | None) -> st
     return "; ".join(parts)
 
 
-def find_failures(log: SessionLog, *, threshold: float = 0.6, task: str | None = None) -> list[Failure]:
+def find_failures(
+    log: SessionLog, *, threshold: float = 0.6, task: str | None = None
+) -> list[Failure]:
     """Clarifications, low-confidence acts and corrections undone right after, in file order."""
     turns = _by_index(log)
     task = task_of(log, task)
@@ -166,17 +197,41 @@ def find_failures(log: SessionLog, *, threshold: float = 0.6, task: str | None =
         if turn.get("decision") == "clarified":
             chosen, chain = _resolution(turns, index)
             said_no = any(str(t["utterance"]).lower().strip(" .!?") in NO_WORDS for t in chain)
-            out.append(Failure(log.path, index, turn["utterance"], "clarified",
-                               _describe_chain(turn, chain, chosen), chosen, task, said_no))
+            out.append(
+                Failure(
+                    log.path,
+                    index,
+                    turn["utterance"],
+                    "clarified",
+                    _describe_chain(turn, chain, chosen),
+                    chosen,
+                    task,
+                    said_no,
+                )
+            )
         elif turn.get("decision") == "applied" and _undone_right_after(turns, index):
             chosen = _next_choice(turns, index, decision)
-            how = f"applied {' + '.join(decision.features)}, undone" + (f"; then {chosen}" if chosen else "")
+            how = f"applied {' + '.join(decision.features)}, undone" + (
+                f"; then {chosen}" if chosen else ""
+            )
             out.append(Failure(log.path, index, turn["utterance"], "undone", how, chosen, task))
-        elif (turn.get("decision") == "applied" and decision.confidence is not None
-              and decision.confidence < threshold + LOW_CONFIDENCE_MARGIN and len(decision.features) == 1):
-            out.append(Failure(log.path, index, turn["utterance"], "low_confidence",
-                               f"applied {decision.features[0]} at {decision.confidence:.2f}",
-                               decision.features[0], task))
+        elif (
+            turn.get("decision") == "applied"
+            and decision.confidence is not None
+            and decision.confidence < threshold + LOW_CONFIDENCE_MARGIN
+            and len(decision.features) == 1
+        ):
+            out.append(
+                Failure(
+                    log.path,
+                    index,
+                    turn["utterance"],
+                    "low_confidence",
+                    f"applied {decision.features[0]} at {decision.confidence:.2f}",
+                    decision.features[0],
+                    task,
+                )
+            )
     return out
 
 
@@ -190,8 +245,11 @@ def _next_choice(turns: dict[int, dict], index: int, undone: Decision) -> str | 
         return None
     if nxt.get("decision") == "clarified":
         chosen, _ = _resolution(turns, int(nxt["index"]))
-    elif nxt.get("decision") == "applied" and len(_applied_ids(nxt)) == 1 \
-            and not _undone_right_after(turns, int(nxt["index"])):
+    elif (
+        nxt.get("decision") == "applied"
+        and len(_applied_ids(nxt)) == 1
+        and not _undone_right_after(turns, int(nxt["index"]))
+    ):
         chosen = _applied_ids(nxt)[0]
     else:
         chosen = None
@@ -210,7 +268,9 @@ class Unproposed:
         return dict(self.failure.to_json(), why=self.why)
 
 
-def propose(logs: Sequence[SessionLog], failures: Sequence[Failure], matchers: dict) -> tuple[list[Proposal], list[Unproposed]]:
+def propose(
+    logs: Sequence[SessionLog], failures: Sequence[Failure], matchers: dict
+) -> tuple[list[Proposal], list[Unproposed]]:
     """One proposal per (template, generalised phrase); `matchers`: task -> Matcher (today's)."""
     from extract_chat.dialogue.engine import generalise
 
@@ -225,19 +285,29 @@ def propose(logs: Sequence[SessionLog], failures: Sequence[Failure], matchers: d
         features = {f.id: f for f in matcher.index(scenes[failure.session]).features}
         feature = features.get(failure.chosen)
         if feature is None:
-            skipped.append(Unproposed(failure, f"{failure.chosen} is not a feature of today's templates"))
+            skipped.append(
+                Unproposed(failure, f"{failure.chosen} is not a feature of today's templates")
+            )
             continue
         phrase = generalise(failure.utterance, feature)
         if phrase is None:
             skipped.append(Unproposed(failure, f"the words do not name the {feature.object.name}"))
             continue
-        owner = next((t.id for t in matcher.pack.templates
-                      if phrase.casefold() in (p.casefold() for p in t.phrases)), None)
+        owner = next(
+            (
+                t.id
+                for t in matcher.pack.templates
+                if phrase.casefold() in (p.casefold() for p in t.phrases)
+            ),
+            None,
+        )
         if owner is not None:
             skipped.append(Unproposed(failure, f"{phrase!r} is already a phrase of {owner}"))
             continue
         key = (failure.task, feature.template.id, phrase.casefold())
-        proposal = proposals.setdefault(key, Proposal(failure.task, feature.template.id, feature.id, phrase))
+        proposal = proposals.setdefault(
+            key, Proposal(failure.task, feature.template.id, feature.id, phrase)
+        )
         proposal.failures.append(failure)
     # the same words chosen for two templates: the person meant different things; propose neither
     by_phrase: dict[tuple[str, str], list[tuple]] = {}
@@ -264,13 +334,22 @@ def _fixed(failure: Failure, new: Decision, threshold: float) -> bool:
     return True
 
 
-def evaluate(logs: Sequence[SessionLog], failures: Sequence[Failure], proposals: Sequence[Proposal],
-             matchers: dict, *, task_override: str | None = None) -> Effect:
+def evaluate(
+    logs: Sequence[SessionLog],
+    failures: Sequence[Failure],
+    proposals: Sequence[Proposal],
+    matchers: dict,
+    *,
+    task_override: str | None = None,
+) -> Effect:
     """Rematch every recorded matched turn with today's templates and with the proposals added."""
     from extract_chat.recording.replay import rematch_turns
 
     failed = {f.key: f for f in failures}
-    proposed = {task: _with_proposals(m, [p for p in proposals if p.task == task]) for task, m in matchers.items()}
+    proposed = {
+        task: _with_proposals(m, [p for p in proposals if p.task == task])
+        for task, m in matchers.items()
+    }
     fixed: list[tuple[str, int]] = []
     changed: list[dict] = []
     successes = 0
@@ -290,8 +369,15 @@ def evaluate(logs: Sequence[SessionLog], failures: Sequence[Failure], proposals:
             elif now.turn.get("decision") == "applied":
                 successes += 1
                 if not now.new.same_as(then.new):
-                    changed.append({"session": log.path, "index": key[1], "utterance": now.turn["utterance"],
-                                    "before": now.new.label(), "after": then.new.label()})
+                    changed.append(
+                        {
+                            "session": log.path,
+                            "index": key[1],
+                            "utterance": now.turn["utterance"],
+                            "before": now.new.label(),
+                            "after": then.new.label(),
+                        }
+                    )
     return Effect(len(failures), tuple(fixed), successes, tuple(changed))
 
 
@@ -302,8 +388,10 @@ def prune(proposals: Sequence[Proposal], effect: Effect) -> tuple[list[Proposal]
         if any(f.key in effect.fixed for f in p.failures):
             kept.append(p)
         else:
-            dropped += [Unproposed(f, f"adding {p.phrase!r} to {p.template} would not change its decision")
-                        for f in p.failures]
+            dropped += [
+                Unproposed(f, f"adding {p.phrase!r} to {p.template} would not change its decision")
+                for f in p.failures
+            ]
     return kept, dropped
 
 
@@ -337,4 +425,14 @@ def apply(proposals: Sequence[Proposal], matchers: dict) -> list[str]:
     return lines
 
 
-__all__ = ["Effect", "Failure", "Proposal", "Unproposed", "apply", "evaluate", "find_failures", "propose", "prune"]
+__all__ = [
+    "Effect",
+    "Failure",
+    "Proposal",
+    "Unproposed",
+    "apply",
+    "evaluate",
+    "find_failures",
+    "propose",
+    "prune",
+]

@@ -54,8 +54,12 @@ class Decision:
         return "out of scope"
 
     def to_json(self) -> dict:
-        return {"decision": self.kind, "features": list(self.features), "reason": self.reason,
-                "confidence": self.confidence}
+        return {
+            "decision": self.kind,
+            "features": list(self.features),
+            "reason": self.reason,
+            "confidence": self.confidence,
+        }
 
 
 @dataclass(frozen=True)
@@ -71,8 +75,13 @@ class Rematch:
         return not self.old.same_as(self.new)
 
     def to_json(self) -> dict:
-        return {"index": self.turn["index"], "utterance": self.turn["utterance"], "changed": self.changed,
-                "old": self.old.to_json(), "new": self.new.to_json()}
+        return {
+            "index": self.turn["index"],
+            "utterance": self.turn["utterance"],
+            "changed": self.changed,
+            "old": self.old.to_json(),
+            "new": self.new.to_json(),
+        }
 
 
 @dataclass(frozen=True)
@@ -95,7 +104,9 @@ def scene_of(log: SessionLog) -> Scene:
 
     doc = log.scene_json
     if doc is None:
-        raise UserInputError(f"{log.path}: the recording ends before its scene was written; nothing to rematch")
+        raise UserInputError(
+            f"{log.path}: the recording ends before its scene was written; nothing to rematch"
+        )
     return scene_from_dict(doc, name=log.session.get("scene", "recorded scene"))
 
 
@@ -118,8 +129,14 @@ def recorded_decision(turn: dict) -> Decision:
     confidence = turn.get("confidence")
     if decision in ("applied", "rejected"):
         ids = tuple(f["id"] for f in turn.get("features") or ())
-        conf = min((f["confidence"] for f in turn.get("features") or () if f.get("confidence") is not None),
-                   default=confidence)
+        conf = min(
+            (
+                f["confidence"]
+                for f in turn.get("features") or ()
+                if f.get("confidence") is not None
+            ),
+            default=confidence,
+        )
         return Decision(ACT, ids, None, conf)
     if decision == "out_of_scope":
         return Decision(OUT_OF_SCOPE, (), "out_of_scope", confidence)
@@ -142,8 +159,11 @@ def matched_turns(log: SessionLog) -> tuple[list[dict], int]:
     skipped = 0
     loaded = False
     for turn in log.turns:
-        if turn.get("kind") == "command" and str(turn.get("utterance", "")).startswith("/load") \
-                and turn.get("decision") == "info":
+        if (
+            turn.get("kind") == "command"
+            and str(turn.get("utterance", "")).startswith("/load")
+            and turn.get("decision") == "info"
+        ):
             loaded = True
         if not was_matched(turn):
             continue
@@ -159,7 +179,10 @@ def rematch_turns(turns: Sequence[dict], matcher, scene: Scene) -> list[Rematch]
     if not turns:
         return []
     results = matcher.match_many([t["utterance"] for t in turns], scene)
-    return [Rematch(t, recorded_decision(t), decision_of(r)) for t, r in zip(turns, results, strict=True)]
+    return [
+        Rematch(t, recorded_decision(t), decision_of(r))
+        for t, r in zip(turns, results, strict=True)
+    ]
 
 
 def rematch_log(log: SessionLog, matcher) -> RematchReport:
@@ -171,9 +194,25 @@ def rematch_log(log: SessionLog, matcher) -> RematchReport:
 
 # --- showing turns --------------------------------------------------------------------
 
-_SUMMARY_KEYS = ("index", "utterance", "kind", "decision", "reason", "reply", "features", "candidates",
-                 "confidence", "phrase", "question", "answer_to", "intensity", "template_version", "effect",
-                 "executable", "duration_s")
+_SUMMARY_KEYS = (
+    "index",
+    "utterance",
+    "kind",
+    "decision",
+    "reason",
+    "reply",
+    "features",
+    "candidates",
+    "confidence",
+    "phrase",
+    "question",
+    "answer_to",
+    "intensity",
+    "template_version",
+    "effect",
+    "executable",
+    "duration_s",
+)
 
 
 def turn_summary(turn: dict) -> dict:
@@ -190,7 +229,12 @@ def format_turn(turn: dict) -> str:
     if turn.get("answer_to") is not None:
         head += f"   (answer to #{turn['answer_to']})"
     parts = [str(turn.get("decision"))]
-    if turn.get("reason") and turn.get("decision") in ("clarified", "rejected", "refused", "out_of_scope"):
+    if turn.get("reason") and turn.get("decision") in (
+        "clarified",
+        "rejected",
+        "refused",
+        "out_of_scope",
+    ):
         parts.append(f"({turn['reason']})")
     ids = [f["id"] for f in turn.get("features") or ()]
     if ids:
@@ -210,15 +254,36 @@ def format_rematch(report: RematchReport) -> Iterable[str]:
     for r in report.changed:
         yield f"#{r.turn['index']} {r.turn['utterance']!r}: {r.old.label()} -> {r.new.label()}"
     n, k = len(report.rematches), len(report.changed)
-    summary = (f"{k} of {n} recorded correction{'s' if n != 1 else ''} decide differently with templates "
-               f"version {report.template_version}" if k else
-               f"all {n} recorded correction{'s' if n != 1 else ''} decide as recorded with templates "
-               f"version {report.template_version}")
+    summary = (
+        f"{k} of {n} recorded correction{'s' if n != 1 else ''} decide differently with templates "
+        f"version {report.template_version}"
+        if k
+        else f"all {n} recorded correction{'s' if n != 1 else ''} decide as recorded with templates "
+        f"version {report.template_version}"
+    )
     if report.skipped_after_load:
-        summary += f" ({report.skipped_after_load} after a /load skipped: their scene is not in the log)"
+        summary += (
+            f" ({report.skipped_after_load} after a /load skipped: their scene is not in the log)"
+        )
     yield summary
 
 
-__all__ = ["ACT", "ASK", "OUT_OF_SCOPE", "Decision", "Rematch", "RematchReport", "decision_of", "format_rematch",
-           "format_turn", "matched_turns", "recorded_decision", "rematch_log", "rematch_turns", "scene_of",
-           "task_of", "turn_summary", "was_matched"]
+__all__ = [
+    "ACT",
+    "ASK",
+    "OUT_OF_SCOPE",
+    "Decision",
+    "Rematch",
+    "RematchReport",
+    "decision_of",
+    "format_rematch",
+    "format_turn",
+    "matched_turns",
+    "recorded_decision",
+    "rematch_log",
+    "rematch_turns",
+    "scene_of",
+    "task_of",
+    "turn_summary",
+    "was_matched",
+]

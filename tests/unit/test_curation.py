@@ -16,9 +16,14 @@ from extract_chat.recording.curation import find_failures
 ROOT = Path(__file__).resolve().parents[2]
 LINES = [
     "stay further away from the cup",  # success
-    "mind the cup", "1", "no",  # opposites, answered by a number, learning declined
+    "mind the cup",
+    "1",
+    "no",  # opposites, answered by a number, learning declined
     "go lower",  # success
-    "hover above it more", "no", "move up", "no",  # low confidence, "no", rephrased
+    "hover above it more",
+    "no",
+    "move up",
+    "no",  # low confidence, "no", rephrased
 ]
 
 
@@ -32,8 +37,12 @@ def recording(tmp_path_factory, real_encoder):
         mp.setenv("XDG_CONFIG_HOME", str(tmp / "config"))
         templates = tmp / "templates"
         shutil.copytree(ROOT / "templates", templates)
-        session = build_session(ROOT / "scenes" / "demo.json", templates_dir=templates, robot="none",
-                                encoder=real_encoder)
+        session = build_session(
+            ROOT / "scenes" / "demo.json",
+            templates_dir=templates,
+            robot="none",
+            encoder=real_encoder,
+        )
         path = tmp / "sessions" / "failures.mcap"
         path.parent.mkdir()
         recorder = attach_recorder(session, path)
@@ -41,8 +50,9 @@ def recording(tmp_path_factory, real_encoder):
             session.handle(line)
         recorder.close()
     log = read_session(path)
-    assert log.turns[1]["decision"] == "clarified" and log.turns[5]["decision"] == "clarified", \
+    assert log.turns[1]["decision"] == "clarified" and log.turns[5]["decision"] == "clarified", (
         "the recorded session no longer holds the clarifications these tests are about"
+    )
     return path, templates
 
 
@@ -58,13 +68,19 @@ def templates(recording, tmp_path, monkeypatch):
 def test_failures_carry_what_the_person_finally_chose(recording):
     failures = {f.utterance: f for f in find_failures(read_session(recording[0]))}
     mind = failures["mind the cup"]
-    assert (mind.kind, mind.chosen, mind.said_no) == ("clarified", "obj_distance_increase:cup", False)
+    assert (mind.kind, mind.chosen, mind.said_no) == (
+        "clarified",
+        "obj_distance_increase:cup",
+        False,
+    )
     hover = failures["hover above it more"]
     assert (hover.chosen, hover.said_no) == ("z_cart_increase", True)
     assert "stay further away from the cup" not in failures
 
 
-def test_json_proposes_the_number_answer_generalised_to_obj_and_writes_nothing(recording, templates, capsys):
+def test_json_proposes_the_number_answer_generalised_to_obj_and_writes_nothing(
+    recording, templates, capsys
+):
     before = (templates / "manipulation.toml").read_text()
     assert cli.main(["curate", str(recording[0]), "--json", "--templates", str(templates)]) == 0
     plan = json.loads(capsys.readouterr().out)
@@ -75,12 +91,19 @@ def test_json_proposes_the_number_answer_generalised_to_obj_and_writes_nothing(r
     assert (templates / "manipulation.toml").read_text() == before
 
 
-def test_apply_writes_and_rematch_then_shows_those_turns_no_longer_asking(recording, templates, capsys):
+def test_apply_writes_and_rematch_then_shows_those_turns_no_longer_asking(
+    recording, templates, capsys
+):
     folder = str(recording[0].parent)  # a folder works like its files
     assert cli.main(["curate", folder, "--apply", "--templates", str(templates)]) == 0
     assert "added 'mind the {obj}' to obj_distance_increase" in capsys.readouterr().out
     assert "mind the {obj}" in (templates / "manipulation.toml").read_text()
-    assert cli.main(["replay", str(recording[0]), "--rematch", "--json", "--templates", str(templates)]) == 1
+    assert (
+        cli.main(
+            ["replay", str(recording[0]), "--rematch", "--json", "--templates", str(templates)]
+        )
+        == 1
+    )
     rows = {r["utterance"]: r for r in map(json.loads, capsys.readouterr().out.splitlines())}
     new = rows["mind the cup"]["new"]
     assert (new["decision"], new["features"]) == ("applied", ["obj_distance_increase:cup"])
@@ -91,7 +114,9 @@ def test_apply_writes_and_rematch_then_shows_those_turns_no_longer_asking(record
     assert json.loads(capsys.readouterr().out)["proposals"] == []
 
 
-def test_without_a_terminal_and_without_apply_nothing_is_written(recording, templates, capsys, monkeypatch):
+def test_without_a_terminal_and_without_apply_nothing_is_written(
+    recording, templates, capsys, monkeypatch
+):
     monkeypatch.setattr("sys.stdin", io.StringIO("a\na\ny\n"))
     before = (templates / "manipulation.toml").read_text()
     assert cli.main(["curate", str(recording[0]), "--templates", str(templates)]) == 0
@@ -106,7 +131,9 @@ def _plan(recording, templates):
 
     args = argparse.Namespace(task=None, templates=templates, threshold=0.6)
     matchers: dict = {}
-    return curate(collect_logs([recording[0]], lambda _: None), args, matchers, lambda _: None), matchers
+    return curate(
+        collect_logs([recording[0]], lambda _: None), args, matchers, lambda _: None
+    ), matchers
 
 
 def _answers(*lines):
@@ -128,17 +155,21 @@ def test_review_that_ends_early_accepts_nothing(recording, templates):
     assert review(plan, matchers, input_fn=_answers("a"), out=io.StringIO()) == []
 
 
-def test_review_edit_keeps_the_persons_wording_and_rejects_a_phrase_without_obj(recording, templates):
+def test_review_edit_keeps_the_persons_wording_and_rejects_a_phrase_without_obj(
+    recording, templates
+):
     from extract_chat.commands.curate import review
 
     plan, matchers = _plan(recording, templates)
     order = [p.phrase for p in plan.proposals]
     first = order.index("mind the {obj}")
     answers = ["s"] * len(order)
-    answers[first:first + 1] = ["e", "mind the cup", "e", "please mind the {obj}"]
+    answers[first : first + 1] = ["e", "mind the cup", "e", "please mind the {obj}"]
     out = io.StringIO()
     chosen = review(plan, matchers, input_fn=_answers(*answers, "y"), out=out)
-    assert [(p.template, p.phrase) for p in chosen] == [("obj_distance_increase", "please mind the {obj}")]
+    assert [(p.template, p.phrase) for p in chosen] == [
+        ("obj_distance_increase", "please mind the {obj}")
+    ]
     assert "needs {obj}" in out.getvalue()
 
 

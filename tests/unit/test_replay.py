@@ -15,7 +15,15 @@ from extract_chat.recording import read_session
 from extract_chat.recording.replay import matched_turns, rematch_log
 
 ROOT = Path(__file__).resolve().parents[2]
-LINES = ["stay further away from the cup", "mind the cup", "1", "no", "go lower", "hello there", "/undo"]
+LINES = [
+    "stay further away from the cup",
+    "mind the cup",
+    "1",
+    "no",
+    "go lower",
+    "hello there",
+    "/undo",
+]
 
 
 class FakeClock:
@@ -38,8 +46,12 @@ def recorded(tmp_path_factory, real_encoder):
         mp.setenv("XDG_CONFIG_HOME", str(tmp / "config"))
         templates = tmp / "templates"
         shutil.copytree(ROOT / "templates", templates)
-        session = build_session(ROOT / "scenes" / "demo.json", templates_dir=templates, robot="none",
-                                encoder=real_encoder)
+        session = build_session(
+            ROOT / "scenes" / "demo.json",
+            templates_dir=templates,
+            robot="none",
+            encoder=real_encoder,
+        )
         path = tmp / "session.mcap"
         recorder = attach_recorder(session, path, clock=FakeClock())
         for line in LINES:
@@ -56,9 +68,13 @@ def _no_user_templates(tmp_path, monkeypatch):
 def test_replayed_turns_and_final_trajectory_equal_the_live_session(recorded):
     session, path, _ = recorded
     log = read_session(path)
-    live = [{k: v for k, v in t.items() if k not in ("cursor", "template_edit")} for t in session.turns]
+    live = [
+        {k: v for k, v in t.items() if k not in ("cursor", "template_edit")} for t in session.turns
+    ]
     assert json.loads(json.dumps(log.turns)) == json.loads(json.dumps(live))
-    np.testing.assert_array_equal(log.final_trajectory().positions, session.current.trajectory.positions)
+    np.testing.assert_array_equal(
+        log.final_trajectory().positions, session.current.trajectory.positions
+    )
 
 
 def test_headless_json_prints_one_object_per_turn(recorded, capsys):
@@ -73,8 +89,11 @@ def test_headless_json_prints_one_object_per_turn(recorded, capsys):
 def test_without_a_viewer_replay_falls_back_to_text_with_a_note(recorded, capsys, monkeypatch):
     _, path, _ = recorded
     real = importlib.util.find_spec
-    monkeypatch.setattr(importlib.util, "find_spec",
-                        lambda name, *a: None if name == "extract_chat.tui.replay" else real(name, *a))
+    monkeypatch.setattr(
+        importlib.util,
+        "find_spec",
+        lambda name, *a: None if name == "extract_chat.tui.replay" else real(name, *a),
+    )
     assert cli.main(["replay", str(path)]) == 0
     captured = capsys.readouterr()
     assert "no replay viewer" in captured.err
@@ -105,8 +124,12 @@ def test_a_file_that_is_not_mcap_is_one_line_and_exit_2(tmp_path, capsys):
 def test_picked_numbers_are_not_rematched_but_the_words_are(recorded):
     _, path, _ = recorded
     turns, skipped = matched_turns(read_session(path))
-    assert [t["utterance"] for t in turns] == ["stay further away from the cup", "mind the cup", "go lower",
-                                               "hello there"]
+    assert [t["utterance"] for t in turns] == [
+        "stay further away from the cup",
+        "mind the cup",
+        "go lower",
+        "hello there",
+    ]
     assert skipped == 0
 
 
@@ -116,7 +139,9 @@ def test_rematch_with_the_same_templates_changes_nothing_and_exits_0(recorded, c
     assert "all 4 recorded corrections decide as recorded" in capsys.readouterr().out
 
 
-def test_rematch_after_a_template_edit_reports_the_flip_and_exits_1(recorded, tmp_path, capsys, real_encoder):
+def test_rematch_after_a_template_edit_reports_the_flip_and_exits_1(
+    recorded, tmp_path, capsys, real_encoder
+):
     from extract_chat.features.templates import add_phrase, load_pack
 
     _, path, templates = recorded
@@ -139,7 +164,11 @@ def test_rematch_json_lines_say_old_and_new(recorded, tmp_path, real_encoder):
     shutil.copytree(templates, edited)
     pack = load_pack("manipulation", edited)
     add_phrase(pack, "obj_distance_increase", "mind the {obj}")
-    report = rematch_log(read_session(path), Matcher(real_encoder, load_pack("manipulation", edited)))
+    report = rematch_log(
+        read_session(path), Matcher(real_encoder, load_pack("manipulation", edited))
+    )
     [changed] = report.changed
     row = changed.to_json()
-    assert row["old"]["decision"] == "clarified" and row["new"]["features"] == ["obj_distance_increase:cup"]
+    assert row["old"]["decision"] == "clarified" and row["new"]["features"] == [
+        "obj_distance_increase:cup"
+    ]
