@@ -63,14 +63,14 @@ def test_undo_with_nothing_to_undo_is_an_error_reply(session):
 
 def test_low_confidence_asks_and_applies_nothing(session):
     before = session.current
-    reply = session.handle("hello there")
+    reply = session.handle("shift it over a little")
     assert reply.kind == "question" and "Did you mean 1)" in reply.text
     assert session.current is before
 
 
 @pytest.mark.parametrize("answer", ["1", "yes", "first"])
 def test_a_question_answered_by_number_or_yes_applies_the_first_option(session, answer):
-    session.handle("hello there")
+    session.handle("shift it over a little")
     option = session._pending.options[0]
     reply = session.handle(answer)
     assert reply.kind == "applied" and session.cursor == 1
@@ -78,33 +78,36 @@ def test_a_question_answered_by_number_or_yes_applies_the_first_option(session, 
 
 
 def test_no_then_rephrase_applies_and_offers_to_learn_the_first_words(session):
-    session.handle("hello there")
+    session.handle("shift it over a little")
     assert session.handle("no").kind == "question"
     reply = session.handle("move up")
-    assert reply.kind == "applied" and "remember 'hello there'" in reply.text
+    assert reply.kind == "applied" and "remember 'shift it over a little'" in reply.text
     assert reply.turn["answer_to"] == 0
 
 
+def test_out_of_scope_never_moves_the_robot(session):
+    reply = session.handle("bring me a coffee")
+    assert reply.kind == "refused" and "I can change how the arm moves" in reply.text
+    assert session.cursor == 0
+
+
 def test_cancel_leaves_the_trajectory(session):
-    session.handle("hello there")
+    session.handle("shift it over a little")
     assert session.handle("cancel").kind == "info"
     assert session.cursor == 0 and not session.pending_question
 
 
 def test_a_learned_phrase_persists_and_is_used_next_turn(session, templates, real_encoder):
-    session.handle("bring the arm nearer the cup please")
-    first = session._pending
-    assert first is not None
-    # pick the feature by its words; the object is generalised to {obj}
-    session.handle("no")
-    reply = session.handle("move closer to the cup")
+    assert session.handle("mind the cup").kind == "question"
+    assert session._pending.options[0].id == "obj_distance_increase:cup"
+    reply = session.handle("1")
     assert reply.kind == "applied"
     learned = session.handle("yes")
     assert learned.kind == "info" and "Learned" in learned.text, learned.text
-    assert "bring the arm nearer the {obj} please" in (templates / "manipulation.toml").read_text()
+    assert "mind the {obj}" in (templates / "manipulation.toml").read_text()
     fresh = build_session(ROOT / "scenes" / "demo.json", templates_dir=templates, robot="none", encoder=real_encoder)
-    again = fresh.handle("bring the arm nearer the cup please")
-    assert again.kind == "applied" and again.turn["features"][0]["id"] == "obj_distance_decrease:cup"
+    again = fresh.handle("mind the bowl")
+    assert again.kind == "applied" and again.turn["features"][0]["id"] == "obj_distance_increase:bowl"
 
 
 def test_object_names_become_placeholders_when_learning(session, templates):
