@@ -53,7 +53,7 @@ class Harness:
 
     async def settle(self) -> None:
         """Let workers finish and their messages be handled."""
-        for _ in range(3):
+        for _ in range(2):
             await self.app.workers.wait_for_complete()
             await self.pilot.pause()
 

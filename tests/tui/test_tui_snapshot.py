@@ -1,0 +1,28 @@
+"""The main layout at a fixed size, after one applied correction (pytest-textual-snapshot).
+
+Run from a temp folder holding a copy of the templates, so the status line's
+templates path is the same relative path on every machine.
+"""
+
+from __future__ import annotations
+
+from extract_chat.tui.app import make_app
+
+
+def test_main_layout_after_one_correction(snap_compare, templates_copy, encoder, monkeypatch):
+    monkeypatch.chdir(templates_copy.parent)
+    app = make_app(robot="none", templates_dir=templates_copy, encoder=encoder)
+
+    async def run_before(pilot) -> None:
+        for _ in range(200):
+            await pilot.app.workers.wait_for_complete()
+            await pilot.pause()
+            if pilot.app.session is not None and not pilot.app.main_screen.busy:
+                break
+        pilot.app.query_one("#prompt").value = "stay further away from the cup"
+        await pilot.press("enter")
+        await pilot.app.workers.wait_for_complete()
+        await pilot.pause()
+        await pilot.pause()
+
+    assert snap_compare(app, terminal_size=(120, 40), run_before=run_before)
