@@ -48,6 +48,11 @@ class Conversation(VerticalScroll):
         self.mount(Static(label, classes=classes))
         self.scroll_end(animate=False)
 
+    def clear(self) -> None:
+        """Forget every turn (replay rebuilds the conversation up to a turn)."""
+        self.entries.clear()
+        self.remove_children()
+
     def transcript(self) -> str:
         """The conversation as plain text, one turn per paragraph."""
         out = []

@@ -1,8 +1,8 @@
 """Why the last turn did what it did: the chosen feature(s), the phrase, the score, and
 the runners-up in a small table.
 
-Filled from the reply's `turn` record (which also covers answers to a question, where
-the engine applies a feature without a fresh match) and from `reply.match.candidates`.
+Filled from a turn record (the engine's, or one read back from a recording): it covers
+answers to a question too, where the engine applies a feature without a fresh match.
 `feature_ids` and `candidate_rows` keep the shown values as data for tests.
 """
 
@@ -36,8 +36,13 @@ class ExplanationPanel(Vertical):
         self.query_one(DataTable).add_columns("feature", "score", "closest phrase")
 
     def show_reply(self, reply) -> None:
-        turn = reply.turn or {}
+        """The engine's reply: everything needed is in its turn record."""
+        self.show_turn(reply.turn or {}, kind=reply.kind)
+
+    def show_turn(self, turn: dict, kind: str = "") -> None:
+        """A turn record (live, or read back from a recording for replay)."""
         features = turn.get("features") or []
+        candidates = turn.get("candidates") or []
         self.feature_ids = [f["id"] for f in features]
         summary = Text()
         if features:
@@ -46,21 +51,18 @@ class ExplanationPanel(Vertical):
                 summary.append("\n" if i else "")
                 summary.append(f["id"], style="bold")
                 summary.append(f"  matched {f.get('phrase')!r} at {f.get('confidence', 0):.2f} ({how})")
-        elif reply.match is not None:
-            best = reply.match.best
-            summary.append(f"nothing applied ({turn.get('reason') or reply.kind})")
-            if best is not None:
-                summary.append(f"; best {best.feature.id} at {best.score:.2f}")
+        elif candidates:
+            best = candidates[0]
+            summary.append(f"nothing applied ({turn.get('reason') or turn.get('decision') or kind})")
+            summary.append(f"; best {best['id']} at {best['score']:.2f}")
         else:
-            summary.append(f"{turn.get('kind', 'command')}: {turn.get('decision', reply.kind)}")
+            summary.append(f"{turn.get('kind', 'command')}: {turn.get('decision', kind)}")
         if turn.get("effect"):
             summary.append(f"\neffect: {turn['effect']}")
         self.query_one("#explain-summary", Static).update(summary)
         table = self.query_one(DataTable)
         table.clear()
-        rows = []
-        if reply.match is not None:
-            rows = [(c.feature.id, float(c.score), c.phrase) for c in reply.match.candidates[:TOP_CANDIDATES]]
+        rows = [(c["id"], float(c["score"]), c.get("phrase") or "") for c in candidates[:TOP_CANDIDATES]]
         self.candidate_rows = rows
         for fid, score, phrase in rows:
             table.add_row(fid, f"{score:.2f}", phrase)
