@@ -13,7 +13,13 @@ import json
 import sys
 from pathlib import Path
 
-from extract_chat.commands.common import add_language_args, add_robot_arg, build_matcher, robot_spec_for, task_for
+from extract_chat.commands.common import (
+    add_language_args,
+    add_robot_arg,
+    build_matcher,
+    robot_spec_for,
+    task_for,
+)
 
 
 def register(subparsers) -> None:

@@ -24,7 +24,13 @@ from extract_chat.dialogue import commands
 from extract_chat.errors import ExtractChatError, InfeasibleTrajectory, UserInputError
 from extract_chat.features.model import Feature
 from extract_chat.features.templates import add_phrase, forget_phrase, load_pack
-from extract_chat.language.matcher import FeatureMatch, Matcher, MatchResult, clean_utterance, describe
+from extract_chat.language.matcher import (
+    FeatureMatch,
+    Matcher,
+    MatchResult,
+    clean_utterance,
+    describe,
+)
 from extract_chat.pipeline import apply_matches
 from extract_chat.scene import Scene, Trajectory, name_key
 

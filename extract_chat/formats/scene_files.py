@@ -69,7 +69,7 @@ def _read_json_documents(path: Path) -> list[dict]:
                     raise SceneError(f"{path}: not valid JSON (line {first.lineno}, column {first.colno}: {first.msg})") from None
                 raise SceneError(f"{path}: line {number} is not valid JSON") from None
         if not docs:
-            raise SceneError(f"{path}: not valid JSON ({first.msg})")
+            raise SceneError(f"{path}: not valid JSON ({first.msg})") from None
         return docs
     if isinstance(doc, dict) and doc and all(k.isdigit() and isinstance(v, dict) for k, v in doc.items()):
         return [doc[k] for k in sorted(doc, key=int)]

@@ -126,8 +126,8 @@ def test_a_phrase_that_sits_closer_to_another_feature_is_refused(session, templa
 
 
 def test_read_only_templates_are_a_clear_message_and_the_session_goes_on(session, monkeypatch):
-    from extract_chat.errors import TemplateError
     from extract_chat.dialogue import engine
+    from extract_chat.errors import TemplateError
 
     def refuse(*args, **kwargs):
         raise TemplateError("cannot write templates/manipulation.toml (Read-only file system)")

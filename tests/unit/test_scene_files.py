@@ -11,7 +11,13 @@ import numpy as np
 import pytest
 
 from extract_chat.errors import SceneError
-from extract_chat.formats.scene_files import load_scene, load_scenes, scene_from_dict, scene_to_dict, write_scene
+from extract_chat.formats.scene_files import (
+    load_scene,
+    load_scenes,
+    scene_from_dict,
+    scene_to_dict,
+    write_scene,
+)
 from extract_chat.scene import LATTE_FRAME, name_key
 
 ROOT = Path(__file__).resolve().parents[2]
