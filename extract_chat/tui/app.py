@@ -47,7 +47,11 @@ class ExtractChatApp(App[None]):
         """Every binding a person can use, for the help screen."""
         out = [b for b in self.BINDINGS if isinstance(b, Binding)]
         out += [b for b in MainScreen.BINDINGS if isinstance(b, Binding)]
-        out.append(Binding(self.COMMAND_PALETTE_BINDING, "command_palette", "Command palette", id="app.palette"))
+        out.append(
+            Binding(
+                self.COMMAND_PALETTE_BINDING, "command_palette", "Command palette", id="app.palette"
+            )
+        )
         out += [b for b in HistoryInput.BINDINGS if isinstance(b, Binding)]
         return out
 
@@ -73,6 +77,13 @@ def make_app(
     encoder=None,
 ) -> ExtractChatApp:
     """The app for `extract-chat chat` and for tests (`encoder=` swaps the model)."""
-    config = AppConfig(scene=scene, task=task, templates_dir=templates_dir, robot=robot,
-                       threshold=threshold, session_path=session_path, encoder=encoder)
+    config = AppConfig(
+        scene=scene,
+        task=task,
+        templates_dir=templates_dir,
+        robot=robot,
+        threshold=threshold,
+        session_path=session_path,
+        encoder=encoder,
+    )
     return ExtractChatApp(config)

@@ -44,4 +44,6 @@ class DialogueCommands(Provider):
         for name, usage, text, args in palette_entries():
             score = matcher.match(f"{usage} {text}")
             if score > 0:
-                yield Hit(score, matcher.highlight(usage), partial(self._run, name, args), help=text)
+                yield Hit(
+                    score, matcher.highlight(usage), partial(self._run, name, args), help=text
+                )

@@ -83,7 +83,11 @@ class ReplayApp(App[None]):
         if self.position >= 0:
             explanation.show_turn(self.turns[self.position])
         self._draw()
-        where = "start (initial trajectory)" if self.position < 0 else f"turn {self.position + 1}/{len(self.turns)}"
+        where = (
+            "start (initial trajectory)"
+            if self.position < 0
+            else f"turn {self.position + 1}/{len(self.turns)}"
+        )
         note = " (the recording was cut off)" if self.session_log.truncated else ""
         self.query_one("#replay-head", Static).update(f"{self.session_log.path}: {where}{note}")
 

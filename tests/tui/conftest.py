@@ -73,7 +73,9 @@ class Harness:
         await self.pilot.press("enter")
         await self.settle()
         turns = self.turns()
-        assert len(turns) == before + 1, f"expected one TurnCompleted for {line!r}, got {len(turns) - before}"
+        assert len(turns) == before + 1, (
+            f"expected one TurnCompleted for {line!r}, got {len(turns) - before}"
+        )
         return turns[-1].reply
 
     def turns(self) -> list[TurnCompleted]:

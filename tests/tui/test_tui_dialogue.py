@@ -44,10 +44,16 @@ async def test_the_plots_are_redrawn_with_current_and_previous_paths(harness):
         top = h.app.query_one("#plot-top", TrajectoryPlot)
         side = h.app.query_one("#plot-side", TrajectoryPlot)
         assert set(side.series) == {"previous", "current"}
-        np.testing.assert_allclose(side.series["current"][1],
-                                   project(h.session.current.trajectory.positions, frame, ("forward", "up"))[1])
-        np.testing.assert_allclose(side.series["previous"][1], project(initial, frame, ("forward", "up"))[1])
-        assert side.series["current"][1].mean() > side.series["previous"][1].mean()  # up is up in the side view
+        np.testing.assert_allclose(
+            side.series["current"][1],
+            project(h.session.current.trajectory.positions, frame, ("forward", "up"))[1],
+        )
+        np.testing.assert_allclose(
+            side.series["previous"][1], project(initial, frame, ("forward", "up"))[1]
+        )
+        assert (
+            side.series["current"][1].mean() > side.series["previous"][1].mean()
+        )  # up is up in the side view
         assert set(top.labels) == {o.name for o in h.session.scene.objects}
         await h.say("go up")
         assert set(side.series) == {"initial", "previous", "current"}
@@ -95,9 +101,12 @@ async def test_undo_by_key_binding_and_by_command(harness):
         await h.settle()
         assert h.session.cursor == 1
         side = h.app.query_one("#plot-side", TrajectoryPlot)
-        np.testing.assert_allclose(side.series["current"][1],
-                                   project(h.session.current.trajectory.positions, h.session.scene.frame,
-                                           ("forward", "up"))[1])
+        np.testing.assert_allclose(
+            side.series["current"][1],
+            project(
+                h.session.current.trajectory.positions, h.session.scene.frame, ("forward", "up")
+            )[1],
+        )
 
 
 async def test_up_arrow_walks_history_and_down_gives_the_draft_back(harness):
@@ -137,7 +146,14 @@ async def test_help_screen_lists_every_binding_id(harness):
         await h.pilot.pause()
         assert isinstance(h.app.screen, HelpScreen)
         ids = {b.id for b in h.app.screen._listed_bindings}
-        assert {"app.quit", "app.help", "chat.undo", "chat.redo", "chat.reset", "chat.transcript"} <= ids
+        assert {
+            "app.quit",
+            "app.help",
+            "chat.undo",
+            "chat.redo",
+            "chat.reset",
+            "chat.transcript",
+        } <= ids
         await h.pilot.press("escape")
         await h.pilot.pause()
         assert h.app.screen is h.app.main_screen

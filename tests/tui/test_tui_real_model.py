@@ -18,6 +18,9 @@ async def test_real_model_and_robot_end_to_end(harness, real_encoder):
         assert h.session.cursor == 1
         assert h.app.query_one(ExplanationPanel).feature_ids == ["obj_distance_increase:cup"]
         if h.session.current.plan is not None:
-            assert f"executable, {h.session.current.plan.duration_s:.1f} s" in h.app.query_one("#status").text
+            assert (
+                f"executable, {h.session.current.plan.duration_s:.1f} s"
+                in h.app.query_one("#status").text
+            )
         else:
             assert "NOT executable" in h.app.query_one("#status").text

@@ -40,13 +40,17 @@ async def test_stepping_shows_each_turns_trajectory_and_explanation(recorded):
         frame = app.scene.frame
         want = np.asarray(turns[0]["trajectory"]["positions"]) @ np.asarray(frame.direction("up"))
         np.testing.assert_allclose(side.series["current"][1], want)
-        assert app.query_one(ExplanationPanel).feature_ids == [f["id"] for f in turns[0]["features"]]
+        assert app.query_one(ExplanationPanel).feature_ids == [
+            f["id"] for f in turns[0]["features"]
+        ]
         await pilot.press("end")
         assert app.position == len(turns) - 1
         await pilot.press("n")
         assert app.position == len(turns) - 1  # clamped
-        np.testing.assert_allclose(side.series["initial"][1],
-                                   app.scene.trajectory.positions @ np.asarray(frame.direction("up")))
+        np.testing.assert_allclose(
+            side.series["initial"][1],
+            app.scene.trajectory.positions @ np.asarray(frame.direction("up")),
+        )
         await pilot.press("p", "p", "p", "p")
         assert app.position == -1
         assert len(app.query_one("#conversation").entries) == 0

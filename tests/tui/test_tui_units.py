@@ -49,9 +49,16 @@ def test_projection_uses_the_scene_frame_not_raw_axes():
 
 
 def test_the_dialogue_engine_imports_no_textual():
-    code = ("import sys, extract_chat.dialogue.engine, extract_chat.dialogue.factory; "
-            "bad = [m for m in sys.modules if m.startswith(('textual', 'extract_chat.tui'))]; "
-            "print(bad); sys.exit(1 if bad else 0)")
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60,
-                          cwd=Path(__file__).resolve().parents[2])
+    code = (
+        "import sys, extract_chat.dialogue.engine, extract_chat.dialogue.factory; "
+        "bad = [m for m in sys.modules if m.startswith(('textual', 'extract_chat.tui'))]; "
+        "print(bad); sys.exit(1 if bad else 0)"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        cwd=Path(__file__).resolve().parents[2],
+    )
     assert done.returncode == 0, done.stdout + done.stderr

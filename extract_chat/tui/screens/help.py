@@ -22,7 +22,9 @@ def bindings_table(bindings) -> Table:
 
 
 def commands_table() -> Table:
-    table = Table(title="Commands (type them, or pick one with ctrl+p)", expand=True, show_edge=False)
+    table = Table(
+        title="Commands (type them, or pick one with ctrl+p)", expand=True, show_edge=False
+    )
     table.add_column("command")
     table.add_column("does")
     for _, usage, text, _ in palette_entries():
@@ -39,9 +41,11 @@ class HelpScreen(ModalScreen[None]):
 
     def compose(self):
         with VerticalScroll(id="help-box"):
-            yield Static("Type a correction in plain words, e.g. 'stay further away from the cup' "
-                         "or 'go a bit lower'. When I'm unsure I ask; answer with a number.",
-                         id="help-intro")
+            yield Static(
+                "Type a correction in plain words, e.g. 'stay further away from the cup' "
+                "or 'go a bit lower'. When I'm unsure I ask; answer with a number.",
+                id="help-intro",
+            )
             yield Static(bindings_table(self._listed_bindings))
             yield Static(commands_table())
             yield Static("escape closes this.", id="help-close")

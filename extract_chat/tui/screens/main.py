@@ -22,14 +22,22 @@ from textual.screen import Screen
 from textual.widgets import Footer, Input, LoadingIndicator, Static
 
 from extract_chat.tui.config import AppConfig
-from extract_chat.tui.messages import SessionFailed, SessionReady, TranscriptSaved, TurnCompleted, TurnStarted
+from extract_chat.tui.messages import (
+    SessionFailed,
+    SessionReady,
+    TranscriptSaved,
+    TurnCompleted,
+    TurnStarted,
+)
 from extract_chat.tui.widgets.conversation import Conversation
 from extract_chat.tui.widgets.explanation import ExplanationPanel
 from extract_chat.tui.widgets.prompt import HistoryInput
 from extract_chat.tui.widgets.status import StatusLine
 from extract_chat.tui.widgets.trajectory import TrajectoryView
 
-READY_PROMPT = "Type a correction, e.g. 'stay further away from the cup' (F1: help, ctrl+p: commands)"
+READY_PROMPT = (
+    "Type a correction, e.g. 'stay further away from the cup' (F1: help, ctrl+p: commands)"
+)
 
 
 class MainScreen(Screen):
@@ -55,7 +63,9 @@ class MainScreen(Screen):
                 with Horizontal(id="busy-row"):
                     yield LoadingIndicator(id="busy-indicator")
                     yield Static("", id="busy-label")
-                yield HistoryInput(placeholder="Loading the language model...", id="prompt", disabled=True)
+                yield HistoryInput(
+                    placeholder="Loading the language model...", id="prompt", disabled=True
+                )
             with Vertical(id="side"):
                 yield TrajectoryView(id="trajectory")
                 yield ExplanationPanel(id="explanation")
@@ -74,8 +84,14 @@ class MainScreen(Screen):
 
         c = self.config
         try:
-            session = build_session(c.scene, task=c.task, templates_dir=c.templates_dir, robot=c.robot,
-                                    threshold=c.threshold, encoder=c.encoder)
+            session = build_session(
+                c.scene,
+                task=c.task,
+                templates_dir=c.templates_dir,
+                robot=c.robot,
+                threshold=c.threshold,
+                encoder=c.encoder,
+            )
             recorder = None
             if c.session_path is not None:
                 from extract_chat.recording.bridge import attach_recorder
@@ -112,8 +128,10 @@ class MainScreen(Screen):
     def submit_line(self, line: str) -> None:
         """Send one line to the dialogue (or handle an app command); ignored while busy."""
         if self.busy or self.session is None:
-            self.notify("Still working on the last turn." if self.session else "Not ready yet.",
-                        severity="warning")
+            self.notify(
+                "Still working on the last turn." if self.session else "Not ready yet.",
+                severity="warning",
+            )
             return
         prompt = self.query_one(HistoryInput)
         prompt.remember(line)
@@ -133,7 +151,9 @@ class MainScreen(Screen):
         except Exception as err:  # an engine bug must not end the conversation
             from extract_chat.dialogue.engine import Reply
 
-            reply = Reply("error", f"Internal error ({type(err).__name__}: {err}); the session goes on.")
+            reply = Reply(
+                "error", f"Internal error ({type(err).__name__}: {err}); the session goes on."
+            )
         self.post_message(TurnCompleted(line, reply))
 
     @on(TurnCompleted)

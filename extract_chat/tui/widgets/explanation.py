@@ -47,13 +47,21 @@ class ExplanationPanel(Vertical):
         summary = Text()
         if features:
             for i, f in enumerate(features):
-                how = f"amount {f['amount']:g}" if f.get("amount") is not None else f"intensity {f.get('intensity', 1):g}"
+                how = (
+                    f"amount {f['amount']:g}"
+                    if f.get("amount") is not None
+                    else f"intensity {f.get('intensity', 1):g}"
+                )
                 summary.append("\n" if i else "")
                 summary.append(f["id"], style="bold")
-                summary.append(f"  matched {f.get('phrase')!r} at {f.get('confidence', 0):.2f} ({how})")
+                summary.append(
+                    f"  matched {f.get('phrase')!r} at {f.get('confidence', 0):.2f} ({how})"
+                )
         elif candidates:
             best = candidates[0]
-            summary.append(f"nothing applied ({turn.get('reason') or turn.get('decision') or kind})")
+            summary.append(
+                f"nothing applied ({turn.get('reason') or turn.get('decision') or kind})"
+            )
             summary.append(f"; best {best['id']} at {best['score']:.2f}")
         else:
             summary.append(f"{turn.get('kind', 'command')}: {turn.get('decision', kind)}")
@@ -62,7 +70,9 @@ class ExplanationPanel(Vertical):
         self.query_one("#explain-summary", Static).update(summary)
         table = self.query_one(DataTable)
         table.clear()
-        rows = [(c["id"], float(c["score"]), c.get("phrase") or "") for c in candidates[:TOP_CANDIDATES]]
+        rows = [
+            (c["id"], float(c["score"]), c.get("phrase") or "") for c in candidates[:TOP_CANDIDATES]
+        ]
         self.candidate_rows = rows
         for fid, score, phrase in rows:
             table.add_row(fid, f"{score:.2f}", phrase)

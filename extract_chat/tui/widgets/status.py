@@ -32,8 +32,10 @@ def status_text(session, session_path=None) -> str:
         run = "NOT executable" + (f": {snap.problem}" if snap.problem else "")
     record = short_path(session_path) if session_path else "not recorded"
     name = session.scene.name or "scene"
-    return (f"robot {robot} | scene {name!r} | templates {pack.name} ({short_path(pack.path)}) | "
-            f"session {record} | change {session.cursor}/{len(session.history) - 1} | {run}")
+    return (
+        f"robot {robot} | scene {name!r} | templates {pack.name} ({short_path(pack.path)}) | "
+        f"session {record} | change {session.cursor}/{len(session.history) - 1} | {run}"
+    )
 
 
 class StatusLine(Static):

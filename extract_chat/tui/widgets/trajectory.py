@@ -80,7 +80,9 @@ class TrajectoryView(Horizontal):
         prev = session.previous
         cur, first = session.current, session.initial
         paths = {  # a snapshot is drawn once, in its most recent role
-            "initial": first.trajectory.positions if first is not cur and first is not prev else None,
+            "initial": first.trajectory.positions
+            if first is not cur and first is not prev
+            else None,
             "previous": prev.trajectory.positions if prev is not None and prev is not cur else None,
             "current": cur.trajectory.positions,
         }
