@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 from extract_chat.errors import UserInputError
 from extract_chat.recording.reader import SessionLog
+from extract_chat.recording.schemas import TURN_REQUIRED_KEYS
 from extract_chat.scene import Scene
 
 ACT, ASK, OUT_OF_SCOPE = "applied", "clarified", "out_of_scope"
@@ -194,25 +195,8 @@ def rematch_log(log: SessionLog, matcher) -> RematchReport:
 
 # --- showing turns --------------------------------------------------------------------
 
-_SUMMARY_KEYS = (
-    "index",
-    "utterance",
-    "kind",
-    "decision",
-    "reason",
-    "reply",
-    "features",
-    "candidates",
-    "confidence",
-    "phrase",
-    "question",
-    "answer_to",
-    "intensity",
-    "template_version",
-    "effect",
-    "executable",
-    "duration_s",
-)
+_SUMMARY_KEYS = tuple(k for k in TURN_REQUIRED_KEYS if k != "trajectory")
+"""Every turn field but the trajectory (replay prints a waypoint count instead)."""
 
 
 def turn_summary(turn: dict) -> dict:
