@@ -250,8 +250,10 @@ class Session:
             if phrase is not None:
                 self._pending = _LearnOffer(phrase, matches[0].feature)
                 text_out += f" Shall I remember {phrase!r} for '{describe(matches[0].feature)}'? (yes/no)"
+        measures = {k: float(v) for step in applied.steps for k, v in step.result.measures.items()}
         return self._reply("applied", text_out, match=result, utterance=text, decision="applied",
                            effect=applied.effect, answer_to=answer_to, features=[m.to_json() for m in matches],
+                           measures=measures, notes=list(applied.notes),
                            executable=None if self.robot is None else True,
                            duration_s=None if plan is None else plan.duration_s)
 
@@ -465,7 +467,8 @@ class Session:
                kind: str = "correction", decision: str = "info", reason: str | None = None,
                question: str | None = None, answer_to: int | None = None, effect: str | None = None,
                executable: bool | None = None, duration_s: float | None = None, features=None,
-               template_edit: dict | None = None, quit: bool = False) -> Reply:
+               template_edit: dict | None = None, quit: bool = False, measures: dict | None = None,
+               notes: list | None = None) -> Reply:
         if reply_kind == "question":
             question = text
         snap = self.current
@@ -491,6 +494,9 @@ class Session:
             "duration_s": duration_s if duration_s is not None else (None if plan is None else float(plan.duration_s)),
             "trajectory": _traj_dict(snap.trajectory),
             "cursor": self.cursor,
+            # what the change did, as numbers (e.g. closest_after, scoop_depth_m) and warnings
+            "measures": measures or {},
+            "notes": notes or [],
         }
         if template_edit is not None:
             turn["template_edit"] = dict(template_edit, template_version=self.matcher.pack.version)
