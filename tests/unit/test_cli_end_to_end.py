@@ -1,0 +1,127 @@
+"""The commands scripts call, run in-process with the real model (one model load)."""
+
+from __future__ import annotations
+
+import io
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from extract_chat.cli import main
+
+ROOT = Path(__file__).resolve().parents[2]
+DEMO = str(ROOT / "scenes" / "demo.json")
+
+
+def _sample(tmp_path, text="go to the left"):
+    t = np.linspace(-0.3, 0.3, 40)
+    traj = np.column_stack([t, 0.2 * np.sin(3 * t), 0.1 * t, np.full(40, 0.1)]).round(5).tolist()
+    doc = {"trajectory": traj, "objects": [{"name": "Water Jug", "x": 0.05, "y": 0.1, "z": 0.0}],
+           "instruction": text, "constraints": ""}
+    path = tmp_path / "sample.json"
+    path.write_text(json.dumps(doc))
+    return path
+
+
+def _run(capsys, *args):
+    code = main(list(args))
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_match_json_lines_have_the_documented_fields(capsys, real_encoder):
+    code, out, _ = _run(capsys, "match", "--json", "stay further away from the cup", "go a bit lower")
+    assert code == 0
+    first, second = (json.loads(line) for line in out.splitlines())
+    assert set(first) >= {"utterance", "features", "confidence", "phrase", "candidates",
+                          "needs_clarification", "question", "out_of_scope"}
+    assert first["features"][0]["id"] == "obj_distance_increase:cup"
+    assert first["features"][0]["object"] == "cup"
+    assert second["features"][0] == {**second["features"][0], "id": "z_cart_decrease", "object": None, "intensity": 0.7}
+    assert len(first["candidates"]) >= 5 and len({c["id"] for c in first["candidates"]}) == len(first["candidates"])
+
+
+def test_match_reads_stdin(capsys, monkeypatch, real_encoder):
+    monkeypatch.setattr("sys.stdin", io.StringIO("go up\n\nmove left\n"))
+    code, out, _ = _run(capsys, "match", "--json", "-")
+    assert code == 0 and [json.loads(x)["features"][0]["id"] for x in out.splitlines()] == ["z_cart_increase", "y_cart_decrease"]
+
+
+def test_correct_latte_sample_uses_its_instruction_and_writes_its_format(capsys, tmp_path, real_encoder):
+    path = _sample(tmp_path)
+    out_path = tmp_path / "out.json"
+    code, out, _ = _run(capsys, "correct", str(path), "--json", "-o", str(out_path))
+    assert code == 0
+    result = json.loads(out)
+    assert result["turns"][0]["features"][0]["id"] == "y_cart_decrease"
+    written = json.loads(out_path.read_text())
+    assert set(written) == {"trajectory", "objects", "instruction", "constraints"}
+    before = json.loads(path.read_text())["trajectory"]
+    assert written["trajectory"][-1][0] == pytest.approx(before[-1][0] - 0.07)  # left is -x in LaTTe
+    assert len(written["trajectory"][0]) == 4 and "joint_trajectory" not in result  # LaTTe: no robot
+
+
+def test_correct_chains_and_stops_at_a_question_with_exit_3(capsys, tmp_path, real_encoder):
+    out_path = tmp_path / "out.json"
+    code, out, err = _run(capsys, "correct", DEMO, "go up", "shift it over a little", "--json", "--robot", "none",
+                          "-o", str(out_path))
+    assert code == 3
+    result = json.loads(out)
+    assert result["stopped_at"] == 1 and result["turns"][0]["applied"] and not result["turns"][1]["applied"]
+    assert result["turns"][1]["question"]
+    assert not out_path.exists() and "not writing" in err
+
+
+def test_correct_with_the_xarm6_adds_the_joint_trajectory(capsys, tmp_path, real_encoder):
+    csv_path = tmp_path / "joints.csv"
+    code, out, _ = _run(capsys, "correct", DEMO, "go a bit lower", "--json", "--rate", "50", "--joint-csv", str(csv_path))
+    assert code == 0
+    result = json.loads(out)
+    jt = result["joint_trajectory"]
+    assert jt["joint_names"] == [f"joint{i}" for i in range(1, 7)]
+    assert set(jt["points"][0]) == {"positions", "velocities", "accelerations", "time_from_start"}
+    assert result["duration_s"] == pytest.approx(jt["points"][-1]["time_from_start"])
+    assert jt["points"][1]["time_from_start"] == pytest.approx(0.02)
+    assert csv_path.read_text().splitlines()[0] == "time," + ",".join(jt["joint_names"])
+
+
+def test_correct_refused_by_the_robot_is_exit_4_and_keeps_the_trajectory(capsys, tmp_path, real_encoder):
+    out_path = tmp_path / "out.json"
+    code, out, _ = _run(capsys, "correct", DEMO, "move 30 cm lower", "--json", "-o", str(out_path))
+    assert code == 4
+    result = json.loads(out)
+    assert "waypoint" in result["turns"][0]["rejected"]
+    initial = json.loads(Path(DEMO).read_text())["trajectory"]["positions"]
+    assert np.allclose(result["trajectory"], initial) and not out_path.exists()
+
+
+def test_chat_headless_json_end_to_end(capsys, monkeypatch, tmp_path, real_encoder):
+    import shutil
+
+    shutil.copytree(ROOT / "templates", tmp_path / "templates")
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    lines = "stay further away from the cup\nshift it over a little\n1\nno\n/undo\nbring me a coffee\n/quit\n"
+    monkeypatch.setattr("sys.stdin", io.StringIO(lines))
+    session = tmp_path / "s.mcap"
+    code, out, _ = _run(capsys, "chat", "--headless", "--json", "--robot", "none", "--session", str(session),
+                        "--templates", str(tmp_path / "templates"))
+    assert code == 0
+    replies = [json.loads(line) for line in out.splitlines()]
+    assert [r["kind"] for r in replies] == ["info", "applied", "question", "applied", "info", "applied", "refused", "info"]
+    assert replies[1]["features"][0]["id"] == "obj_distance_increase:cup"
+    from extract_chat.recording.reader import read_session
+
+    log = read_session(session)
+    assert not log.truncated and len(log.turns) == 7
+
+
+def test_unknown_opposite_id_in_templates_is_exit_2(capsys, tmp_path):
+    import shutil
+
+    shutil.copytree(ROOT / "templates", tmp_path / "t")
+    path = tmp_path / "t" / "manipulation.toml"
+    path.write_text(path.read_text().replace('opposite = "z_cart_increase"', 'opposite = "z_cart_up"'))
+    code, _, err = _run(capsys, "match", "--templates", str(tmp_path / "t"), "go up")
+    assert code == 2 and "z_cart_up" in err and "manipulation.toml" in err
