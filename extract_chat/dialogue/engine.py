@@ -226,14 +226,14 @@ class Session:
         return f"{head} Did you mean {listed}? (a number, 'no' to say it differently, or 'cancel')"
 
     def _apply(self, text: str, result: MatchResult | None, matches, *, learn_from: str | None = None,
-               answer_to: int | None = None) -> Reply:
+               answer_to: int | None = None, kind: str = "correction") -> Reply:
         before = self.current
         applied = apply_matches(self.scene, before.trajectory, matches, before.state)
         try:
             plan = self._plan(applied.trajectory)
         except InfeasibleTrajectory as err:
             reason = f"The robot can't do that: {err}. I kept the previous trajectory."
-            return self._reply("refused", reason, match=result, utterance=text, decision="rejected",
+            return self._reply("refused", reason, match=result, utterance=text, decision="rejected", kind=kind,
                                reason=str(err), effect=applied.effect, answer_to=answer_to, executable=False,
                                features=[m.to_json() for m in matches])
         self.history = self.history[: self.cursor + 1]
@@ -251,7 +251,7 @@ class Session:
                 self._pending = _LearnOffer(phrase, matches[0].feature)
                 text_out += f" Shall I remember {phrase!r} for '{describe(matches[0].feature)}'? (yes/no)"
         measures = {k: float(v) for step in applied.steps for k, v in step.result.measures.items()}
-        return self._reply("applied", text_out, match=result, utterance=text, decision="applied",
+        return self._reply("applied", text_out, match=result, utterance=text, decision="applied", kind=kind,
                            effect=applied.effect, answer_to=answer_to, features=[m.to_json() for m in matches],
                            measures=measures, notes=list(applied.notes),
                            executable=None if self.robot is None else True,
@@ -271,7 +271,8 @@ class Session:
             match = FeatureMatch(feature, _score(pending.result, feature), feature.phrases[0],
                                  intensity=mods.intensity if mods else m.intensity,
                                  amount=mods.amount if mods else m.amount_m, text=pending.utterance)
-            return self._apply(text, None, [match], learn_from=pending.utterance, answer_to=pending.turn_index)
+            return self._apply(text, None, [match], learn_from=pending.utterance, answer_to=pending.turn_index,
+                               kind="answer")
         if word in NO:
             self._pending = _Rephrase(pending.utterance, pending.turn_index)
             return self._reply("question", "OK. Tell me in other words what you meant.", utterance=text,
