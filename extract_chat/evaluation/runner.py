@@ -278,7 +278,18 @@ def cartesian_candidates(input_rows: np.ndarray, direction: np.ndarray) -> np.nd
     return np.concatenate([shifted, speed], axis=2)
 
 
-def _judge_non_cartesian(intent: Intent, inp: np.ndarray, out: np.ndarray) -> bool:
+def sweep_weights(inputs: np.ndarray, outputs: np.ndarray, directions: np.ndarray) -> np.ndarray:
+    """The paper's sweep for many samples at once: for each, the weight w in -2.5..2.5
+    whose cartesian deformation of the input along the intended direction best
+    reproduces the output (DTW over xyz + speed). Correct when w > 0; 0 is wrong."""
+    candidates = np.stack([cartesian_candidates(i, d) for i, d in zip(inputs, directions, strict=True)])
+    return metrics.sweep_best_weights(candidates, np.asarray(outputs, dtype=float))
+
+
+def judge_change(intent: Intent, inp: np.ndarray, out: np.ndarray) -> bool:
+    """Whether a dist or speed output moved the way the intent says (rows (N, 4)):
+    the closest distance to the object, or the mean speed (within the paper's radius of
+    the object for a local change)."""
     if intent.change_type == "dist":
         return metrics.distance_correct(inp, out, intent.obj.position, intent.sign)
     mask = None
@@ -419,7 +430,7 @@ def _evaluate_chunk(chunk: list[Scene], offset: int, matcher, robot) -> list[Sam
             if row.asked:
                 row.correct = False
             elif intent.change_type != "cartesian":
-                row.correct = _judge_non_cartesian(intent, inp, out)
+                row.correct = judge_change(intent, inp, out)
         rows.append(row)
         inputs.append(inp)
         outputs.append(out)
@@ -435,9 +446,8 @@ def _sweep_chunk(rows, inputs, outputs, intents) -> None:
             if it is not None and it.change_type == "cartesian" and not r.asked]
     if not todo:
         return
-    candidates = np.stack([cartesian_candidates(inputs[i], intents[i].direction) for i in todo])
-    judged = np.stack([outputs[i] for i in todo])
-    weights = metrics.sweep_best_weights(candidates, judged)
+    weights = sweep_weights(np.stack([inputs[i] for i in todo]), np.stack([outputs[i] for i in todo]),
+                            np.stack([intents[i].direction for i in todo]))
     for i, w in zip(todo, weights, strict=True):
         rows[i].sweep_weight = float(w)
         rows[i].correct = bool(w > 0)  # w = 0: no direction, wrong
