@@ -17,8 +17,12 @@ from collections.abc import Iterable
 DEFAULT_FLOOR = 0.45
 """Best-feature similarity under which a line without direction words is out of scope.
 
-Measured on the dev set's tune half: out-of-scope lines top out at 0.43 ("wash the
-dishes"), in-scope lines without any lexicon word start at 0.46."""
+On the dev set's tune half, 18 of 20 out-of-scope lines score under 0.45; the two above
+("goodbye" 0.51, "open the door" 0.48) are caught by the chit-chat list, which is why
+both signals exist. Every in-scope tune line carries a direction word, so the floor's
+false refusals on word-less corrections are not measured by the dev set; probes: "take
+a detour" 0.45 and "swerve" 0.38 are refused (with the capabilities text), "mind the
+cup" 0.70 asks which way."""
 
 _CHITCHAT = re.compile(
     r"^(?:hi|hello|hey|hiya|yo|thanks?|thank\s+you|cheers|ok(?:ay)?|cool|great|nice|bye|goodbye|"

@@ -7,7 +7,14 @@ import pytest
 
 from extract_chat.language.compound import split_clauses
 from extract_chat.language.intensity import parse_modifiers, strip_modifiers
-from extract_chat.language.polarity import DISTANCE, LATERAL, SPEED, VERTICAL, read_polarity, template_side
+from extract_chat.language.polarity import (
+    DISTANCE,
+    LATERAL,
+    SPEED,
+    VERTICAL,
+    read_polarity,
+    template_side,
+)
 from extract_chat.language.scope import capabilities_question, is_out_of_scope
 
 OBJECTS = ("cup", "bowl", "water jug")
