@@ -64,6 +64,8 @@ def format_result(r) -> str:
     for f in r.features:
         how = f"x{f.intensity:g}" if f.amount is None else f"{f.amount:g}"
         lines.append(f"  = {f.feature.id}  {f.confidence:.3f}  ({how})  via {f.phrase!r}")
-    for c in r.candidates[len(r.features) or 0:][:4]:
+    lines += [f"  ! {note}" for note in r.notes]
+    chosen = {f.feature.id for f in r.features}
+    for c in [c for c in r.candidates if c.feature.id not in chosen][:4]:
         lines.append(f"    {c.feature.id}  {c.score:.3f}  via {c.phrase!r}")
     return "\n".join(lines)

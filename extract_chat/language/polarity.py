@@ -39,7 +39,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"back(?:ing)?\s+(?:off|away)", DISTANCE, +1, False),
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
     (r"right\s+(?:up\s+to|next\s+to|by|now|away|there|here|above|over)|all\s+right|that's\s+right", None, 0, False),
-    (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)|steer\s+clear|give\s+\w+(?:\s+\w+)?\s+(?:more\s+)?(?:room|space|berth)", DISTANCE, +1, False),
+    (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)|steer\s+clear|give\s+\w+(?:\s+\w+)?\s+(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
     # the support surface means vertical
     (rf"(?:(?:further|farther)\s+(?:away\s+)?from|away\s+from|above|over|off)\s+{_SURFACE}", VERTICAL, +1, False),
     (rf"(?:(?:closer|close|near|nearer)(?:\s+to)?|towards?|hug(?:s|ging)?|along|onto|on|down\s+to|to)\s+{_SURFACE}", VERTICAL, -1, False),
