@@ -109,7 +109,10 @@ def format_table(summary: dict, report) -> str:
         )
     cart = summary["cartesian"]
     if cart.get("dtw_wrong_axis") is not None and cart["dtw"] is not None:
-        verdict = "ok" if cart["dtw"] < cart["dtw_wrong_axis"] else "AXIS SWAPPED?"
+        if abs(cart["dtw"] - cart["dtw_wrong_axis"]) < 1e-9:
+            verdict = "nothing to check: no cartesian change was applied"
+        else:
+            verdict = "ok" if cart["dtw"] < cart["dtw_wrong_axis"] else "AXIS SWAPPED?"
         lines.append(f"axis check: cartesian DTW {cart['dtw']:.3f} vs same shift on a wrong axis "
                      f"{cart['dtw_wrong_axis']:.3f} ({verdict})")
     overall = summary["overall"]
