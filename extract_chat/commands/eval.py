@@ -35,6 +35,8 @@ def register(subparsers) -> None:
     p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     p.add_argument("--limit", type=int, metavar="N", help="use only the first N samples")
     p.add_argument("--worst", type=int, default=10, metavar="K", help="list the K worst samples (default 10; 0: none)")
+    p.add_argument("--policy", choices=("words", "embedding"), default="words",
+                   help="words: embedding + direction words (default); embedding: the paper's embedding-only policy")
     add_language_args(p)
     add_robot_arg(p)
     p.set_defaults(func=run)
@@ -51,7 +53,8 @@ def build_eval_matcher(args: argparse.Namespace, task: str):
     if not 0.0 <= args.threshold <= 1.0:
         raise UserInputError(f"--threshold must be between 0 and 1, got {args.threshold}")
     pack = load_pack(task, args.templates)
-    return Matcher(DedupingEncoder(default_encoder()), pack, threshold=args.threshold)
+    return Matcher(DedupingEncoder(default_encoder()), pack, threshold=args.threshold,
+                   use_words=getattr(args, "policy", "words") == "words")
 
 
 def run(args: argparse.Namespace) -> int:

@@ -217,6 +217,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--split", choices=(*SPLITS, "all"), default="all")
     p.add_argument("--failures", action="store_true", help="list the lines it got wrong")
     p.add_argument("--json", action="store_true", help="print the report as JSON")
+    p.add_argument("--policy", choices=("words", "embedding"), default="words",
+                   help="embedding: the paper's embedding-only policy, for before/after comparisons")
     args = p.parse_args(argv)
 
     from extract_chat.features.templates import load_pack
@@ -227,7 +229,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.split != "all":
         cases = [c for c in cases if c.split == args.split]
     encoder = default_encoder()
-    matcher = Matcher(encoder, load_pack("manipulation", overlay=False))  # shipped phrases only: reproducible
+    matcher = Matcher(encoder, load_pack("manipulation", overlay=False),  # shipped phrases only: reproducible
+                      use_words=args.policy == "words")
     matcher.match_many(["warm up"], cases[0].scene)  # the first call pays for torch's warm-up
     report = evaluate_devset(matcher, cases)
     encoder.save()
