@@ -117,6 +117,25 @@ def bench_stages(matcher, n_waypoints: int, repeats: int) -> dict:
             "deform_ms": percentiles(deform), "end_to_end_ms": percentiles(total)}
 
 
+POLICY_UTTERANCES = ("don't go any higher", "too close to the cup", "go up, then a bit to the left")
+
+
+def bench_policy(matcher, repeats: int) -> dict:
+    """Cost of the direction-word policy (negations, compounds) beside the paper's
+    embedding-only decision: matching without the model, and whole corrections with it.
+    A compound embeds its parts too, in the same call."""
+    from extract_chat.language.matcher import Matcher
+
+    scene = bench_scene(40, objects=(SceneObject("cup", np.array([0.0, 0.1, 0.05])),))
+    out = {}
+    for use_words, key in ((False, "embedding_only"), (True, "words")):
+        m = Matcher(matcher.encoder, matcher.pack, threshold=matcher.threshold, use_words=use_words)
+        m.match(POLICY_UTTERANCES[0], scene)  # warm the scene index
+        out[f"{key}_ms"] = percentiles(_timed(lambda m=m: [m.match(u, scene) for u in POLICY_UTTERANCES], repeats))
+    out["utterances"] = len(POLICY_UTTERANCES)
+    return out
+
+
 def bench_new_scene(matcher, repeats: int, object_counts: tuple[int, ...] = OBJECT_COUNTS) -> dict:
     """Feature-index build [ms] of a new scene per object count: cold (one try: at 100
     objects it embeds ~2,000 phrases) and cached (median over `repeats`)."""
@@ -209,6 +228,7 @@ def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, r
     out["startup_s"] = bench_startup() if startup else None
     out["new_scene_ms"] = bench_new_scene(matcher, repeats, object_counts)
     out["eval_samples_per_s"] = bench_eval(matcher, eval_samples)
+    out["policy_ms"] = bench_policy(matcher, repeats)
     e2e, enc = out["end_to_end_ms"]["p50"], out["encode_ms"]["p50"]
     out["goals"] = {
         **GOALS,
@@ -240,5 +260,10 @@ def format_bench(res: dict) -> str:
     lines.append("new scene, feature index build (ms):  objects   cold   cached")
     for k, v in res["new_scene_ms"].items():
         lines.append(f"{'':38}{k:>7} {v['cold']:7.1f} {v['cached']:8.2f}")
+    pol = res.get("policy_ms")
+    if pol:
+        lines.append(f"{pol['utterances']} harder corrections (negation, complaint, compound), with the model: "
+                     f"embedding only {pol['embedding_only_ms']['p50']:.1f} ms, with direction words "
+                     f"{pol['words_ms']['p50']:.1f} ms (p50)")
     lines.append(f"({res['repeats']} repeats after warm-up, {res['cpus']} CPUs)")
     return "\n".join(lines)
