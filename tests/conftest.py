@@ -40,3 +40,29 @@ def line_scene(objects=(("cup", (0.0, 0.1, 0.05)),), n=40, units="m", source_for
         units=units,
         source_format=source_format,
     )
+
+
+def record_demo_session(tmp, encoder, lines, *, clock=None):
+    """Record `lines` as a headless session on the demo scene (no robot) into
+    `tmp/sessions/session.mcap`, with a private copy of the templates and user folder.
+
+    Returns (live session, mcap path, templates folder)."""
+    import shutil
+    from pathlib import Path
+
+    from extract_chat.dialogue.factory import build_session
+    from extract_chat.recording.bridge import attach_recorder
+
+    root = Path(__file__).resolve().parents[1]
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("XDG_CONFIG_HOME", str(tmp / "config"))
+        templates = tmp / "templates"
+        shutil.copytree(root / "templates", templates)
+        session = build_session(root / "scenes" / "demo.json", templates_dir=templates, robot="none", encoder=encoder)
+        path = tmp / "sessions" / "session.mcap"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        recorder = attach_recorder(session, path, **({"clock": clock} if clock else {}))
+        for line in lines:
+            session.handle(line)
+        recorder.close()
+    return session, path, templates

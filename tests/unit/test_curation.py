@@ -12,6 +12,7 @@ import pytest
 from extract_chat import cli
 from extract_chat.recording import read_session
 from extract_chat.recording.curation import find_failures
+from tests.conftest import record_demo_session
 
 ROOT = Path(__file__).resolve().parents[2]
 LINES = [
@@ -29,26 +30,7 @@ LINES = [
 
 @pytest.fixture(scope="module")
 def recording(tmp_path_factory, real_encoder):
-    from extract_chat.dialogue.factory import build_session
-    from extract_chat.recording.bridge import attach_recorder
-
-    tmp = tmp_path_factory.mktemp("curation")
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setenv("XDG_CONFIG_HOME", str(tmp / "config"))
-        templates = tmp / "templates"
-        shutil.copytree(ROOT / "templates", templates)
-        session = build_session(
-            ROOT / "scenes" / "demo.json",
-            templates_dir=templates,
-            robot="none",
-            encoder=real_encoder,
-        )
-        path = tmp / "sessions" / "failures.mcap"
-        path.parent.mkdir()
-        recorder = attach_recorder(session, path)
-        for line in LINES:
-            session.handle(line)
-        recorder.close()
+    _, path, templates = record_demo_session(tmp_path_factory.mktemp("curation"), real_encoder, LINES)
     log = read_session(path)
     assert log.turns[1]["decision"] == "clarified" and log.turns[5]["decision"] == "clarified", (
         "the recorded session no longer holds the clarifications these tests are about"

@@ -13,6 +13,7 @@ import pytest
 from extract_chat import cli
 from extract_chat.recording import read_session
 from extract_chat.recording.replay import matched_turns, rematch_log
+from tests.conftest import record_demo_session
 
 ROOT = Path(__file__).resolve().parents[2]
 LINES = [
@@ -38,26 +39,7 @@ class FakeClock:
 @pytest.fixture(scope="module")
 def recorded(tmp_path_factory, real_encoder):
     """A session recorded to a file, and the live session it came from."""
-    from extract_chat.dialogue.factory import build_session
-    from extract_chat.recording.bridge import attach_recorder
-
-    tmp = tmp_path_factory.mktemp("replay")
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setenv("XDG_CONFIG_HOME", str(tmp / "config"))
-        templates = tmp / "templates"
-        shutil.copytree(ROOT / "templates", templates)
-        session = build_session(
-            ROOT / "scenes" / "demo.json",
-            templates_dir=templates,
-            robot="none",
-            encoder=real_encoder,
-        )
-        path = tmp / "session.mcap"
-        recorder = attach_recorder(session, path, clock=FakeClock())
-        for line in LINES:
-            session.handle(line)
-        recorder.close()
-    return session, path, templates
+    return record_demo_session(tmp_path_factory.mktemp("replay"), real_encoder, LINES, clock=FakeClock())
 
 
 @pytest.fixture(autouse=True)
