@@ -24,6 +24,7 @@ from extract_chat.dialogue import commands
 from extract_chat.errors import ExtractChatError, InfeasibleTrajectory, UserInputError
 from extract_chat.features.model import Feature
 from extract_chat.features.templates import add_phrase, forget_phrase, load_pack
+from extract_chat.language.intensity import parse_modifiers
 from extract_chat.language.matcher import (
     FeatureMatch,
     Matcher,
@@ -264,13 +265,10 @@ class Session:
             choice = 1
         if choice is not None:
             feature = pending.options[choice - 1]
-            mods = pending.result.features[0] if pending.result.features else None
-            from extract_chat.language.intensity import parse_modifiers
-
+            # a question applies nothing, so how much comes from the words that raised it
             m = parse_modifiers(pending.utterance)
             match = FeatureMatch(feature, _score(pending.result, feature), feature.phrases[0],
-                                 intensity=mods.intensity if mods else m.intensity,
-                                 amount=mods.amount if mods else m.amount_m, text=pending.utterance)
+                                 intensity=m.intensity, amount=m.amount_m, text=pending.utterance)
             return self._apply(text, None, [match], learn_from=pending.utterance, answer_to=pending.turn_index,
                                kind="answer")
         if word in NO:
@@ -474,6 +472,7 @@ class Session:
             question = text
         snap = self.current
         mj = match.to_json() if match is not None else {}
+        feats = features if features is not None else mj.get("features", [])
         plan = snap.plan
         turn = {
             "index": len(self.turns),
@@ -482,13 +481,13 @@ class Session:
             "decision": decision,
             "reason": reason,
             "reply": text,
-            "features": features if features is not None else mj.get("features", []),
+            "features": feats,
             "candidates": mj.get("candidates", []),
             "confidence": mj.get("confidence"),
             "phrase": mj.get("phrase"),
             "question": question,
             "answer_to": answer_to,
-            "intensity": (features or mj.get("features") or [{}])[0].get("intensity") if (features or mj.get("features")) else None,
+            "intensity": feats[0].get("intensity") if feats else None,
             "template_version": self.matcher.pack.version,
             "effect": effect,
             "executable": executable if executable is not None else (None if self.robot is None else plan is not None),
