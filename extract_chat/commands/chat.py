@@ -10,13 +10,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 from pathlib import Path
 
 from extract_chat.commands.common import add_language_args, add_robot_arg
-
-SESSIONS_DIR = Path(os.environ.get("EXTRACT_CHAT_SESSIONS", Path(__file__).resolve().parents[2] / "sessions"))
 
 
 def register(subparsers) -> None:
@@ -44,8 +41,14 @@ def _session_path(args) -> Path | None:
         if not args.session.parent.exists():
             raise UserInputError(f"--session: folder {args.session.parent} does not exist")
         return args.session
-    SESSIONS_DIR.mkdir(parents=True, exist_ok=True)
-    return default_session_path(SESSIONS_DIR)
+    from extract_chat.resources import sessions_dir
+
+    folder = sessions_dir()
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise UserInputError(f"cannot create the sessions folder {folder} ({err.strerror}); use --session FILE or --no-record") from None
+    return default_session_path(folder)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -8,9 +8,6 @@ from pathlib import Path
 
 from extract_chat.errors import UserInputError
 
-DEFAULT_SCENE = Path(__file__).resolve().parents[2] / "scenes" / "demo.json"
-FEEDING_SCENE = Path(__file__).resolve().parents[2] / "scenes" / "feeding.json"
-
 
 def add_language_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--task", metavar="NAME", help="task pack in the templates folder (default: the scene's task, else manipulation)")

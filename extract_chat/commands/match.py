@@ -6,7 +6,6 @@ import argparse
 import json
 
 from extract_chat.commands.common import (
-    DEFAULT_SCENE,
     add_language_args,
     build_matcher,
     read_utterances_stdin,
@@ -45,7 +44,9 @@ def run(args: argparse.Namespace) -> int:
             clean_utterance(u)
         except UserInputError as err:
             raise UserInputError(f"utterance {i + 1}: {err}") from None
-    scene = load_scene(args.scene or DEFAULT_SCENE, args.index)
+    from extract_chat.resources import default_scene_for
+
+    scene = load_scene(args.scene or default_scene_for(args.task), args.index)
     matcher = build_matcher(args, task_for(args, scene))
     results = matcher.match_many(utterances, scene)
     matcher.encoder.save()

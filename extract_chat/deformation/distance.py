@@ -36,6 +36,9 @@ DEFAULT_CHANGE = 0.064
 """Change of the closest distance for w = 1 [scene units]."""
 CLEARANCE_MARGIN_M = 0.05
 """Margin added to an object's size: "closer" stops this far from its surface [m]."""
+CLEARANCE_SLACK_M = 0.005
+"""Extra room kept beyond that margin, so a path pulled as close as allowed still passes
+the robot stage's clearance check (same 5 cm margin) between waypoints too [m]."""
 MIN_BAND_FRACTION = 1 / 3
 """The part of the path that moves must reach at least r / 3 beyond the closest point."""
 
@@ -44,7 +47,7 @@ def clearance(request: DeformRequest) -> float:
     obj = request.feature.object
     assert obj is not None
     if request.scene.units == "m":
-        return obj.size_radius_m + CLEARANCE_MARGIN_M
+        return obj.size_radius_m + CLEARANCE_MARGIN_M + CLEARANCE_SLACK_M
     # LaTTe scenes are normalised; LaTTe's ground truth leaves points within 0.05 alone.
     return 0.05
 

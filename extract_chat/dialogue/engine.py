@@ -230,6 +230,11 @@ class Session:
                answer_to: int | None = None, kind: str = "correction") -> Reply:
         before = self.current
         applied = apply_matches(self.scene, before.trajectory, matches, before.state)
+        if not _changed(before, applied):
+            why = "; ".join(applied.notes) or "the path is already there"
+            return self._reply("refused", f"That would not change the motion ({why}), so I left it as it is.",
+                               match=result, utterance=text, decision="refused", reason="no change", kind=kind,
+                               effect=applied.effect, answer_to=answer_to, features=[m.to_json() for m in matches])
         try:
             plan = self._plan(applied.trajectory)
         except InfeasibleTrajectory as err:
@@ -502,6 +507,21 @@ class Session:
             turn["template_edit"] = dict(template_edit, template_version=self.matcher.pack.version)
         self.turns.append(turn)
         return Reply(reply_kind, text, match, turn, quit)
+
+
+NO_CHANGE_M = 5e-4
+"""A correction that moves no waypoint by more than this [m] (nor speed or state) is no change."""
+
+
+def _changed(before: Snapshot, applied) -> bool:
+    import numpy as np
+
+    a, b = before.trajectory, applied.trajectory
+    if np.max(np.abs(a.positions - b.positions)) > NO_CHANGE_M:
+        return True
+    if (a.speed is None) != (b.speed is None) or (a.speed is not None and not np.allclose(a.speed, b.speed)):
+        return True
+    return dict(before.state) != dict(applied.state)
 
 
 def _traj_dict(t: Trajectory) -> dict:

@@ -9,13 +9,7 @@ from extract_chat.features.templates import load_pack
 from extract_chat.formats.scene_files import load_scene
 from extract_chat.language.encoder import CachedEncoder, default_encoder
 from extract_chat.language.matcher import DEFAULT_THRESHOLD, Matcher
-
-REPO = Path(__file__).resolve().parents[2]
-SCENES = {"manipulation": REPO / "scenes" / "demo.json", "feeding": REPO / "scenes" / "feeding.json"}
-
-
-def default_scene_for(task: str | None) -> Path:
-    return SCENES.get(task or "manipulation", SCENES["manipulation"])
+from extract_chat.resources import default_scene_for
 
 
 def build_session(

@@ -46,7 +46,9 @@ def default_templates_dir() -> Path:
     env = os.environ.get("EXTRACT_CHAT_TEMPLATES")
     if env:
         return Path(env)
-    return Path(__file__).resolve().parents[2] / "templates"
+    from extract_chat.resources import data_dir
+
+    return data_dir("templates")
 
 
 def user_templates_dir() -> Path:

@@ -27,9 +27,10 @@ import numpy as np
 import pinocchio as pin
 
 from extract_chat.errors import RobotError
+from extract_chat.resources import data_dir
 from extract_chat.scene import Placement, Scene
 
-ROBOTS_DIR = Path(__file__).resolve().parents[2] / "robots"
+ROBOTS_DIR = data_dir("robots")
 """Bundled robot configs (`<name>.toml`) and URDFs."""
 
 DEFAULT_ACCELERATION_RAD_S2 = 10.0

@@ -91,7 +91,7 @@ def test_closer_never_enters_the_clearance(manipulation_pack):
     for _ in range(5):
         traj = _deform(manipulation_pack, scene, "obj_distance_decrease", "cup", w=1.5, trajectory=traj).trajectory
     d = np.linalg.norm(traj.positions - np.array([0.0, 0.12, 0.2]), axis=1)
-    assert d.min() >= 0.03 + 0.05 - 1e-9
+    assert d.min() >= 0.03 + 0.05 + 0.005 - 1e-9
 
 
 def test_an_object_beyond_the_radius_still_acts_and_says_so(manipulation_pack):

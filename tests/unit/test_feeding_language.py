@@ -74,3 +74,10 @@ def test_feeding_speed_changes_the_duration_within_the_limits(session):
     jt = fast.joint_trajectory
     assert np.all(np.abs(jt.velocities) <= robot.config.max_velocity_rad_s + 1e-6)
     assert np.all((jt.positions >= robot.lower - 1e-9) & (jt.positions <= robot.upper + 1e-9))
+
+
+def test_a_bite_at_its_limit_is_no_change_and_says_why(session):
+    replies = [session.handle("I want a bigger bite") for _ in range(6)]
+    assert replies[0].kind == "applied"
+    assert replies[-1].kind == "refused" and "largest" in replies[-1].text
+    assert session.cursor < 6  # the no-change turns added nothing to undo

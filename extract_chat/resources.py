@@ -1,0 +1,41 @@
+"""Where the shipped data lives: templates/, robots/, scenes/ and the sessions folder.
+
+In a checkout (and an editable install) they are the repository's top-level folders,
+which people edit by hand. A regular install copies them to
+`<prefix>/share/extract-chat/` (pyproject `data-files`), where they are read-only, so
+learned phrases go to the user's templates layer and sessions to the user's data folder.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+SHARE = Path(sys.prefix) / "share" / "extract-chat"
+SCENE_FOR_TASK = {"manipulation": "demo.json", "feeding": "feeding.json"}
+
+
+def data_dir(name: str) -> Path:
+    """The folder `name` (templates, robots, scenes): the checkout's, else the installed copy."""
+    for candidate in (REPO_ROOT / name, SHARE / name):
+        if candidate.is_dir():
+            return candidate
+    return REPO_ROOT / name  # not found: callers report the path they looked at
+
+
+def default_scene_for(task: str | None) -> Path:
+    """The bundled scene a task opens with (the demo table for manipulation)."""
+    return data_dir("scenes") / SCENE_FOR_TASK.get(task or "manipulation", "demo.json")
+
+
+def sessions_dir() -> Path:
+    """`$EXTRACT_CHAT_SESSIONS`, the checkout's sessions/, else `$XDG_DATA_HOME/extract-chat/sessions`."""
+    env = os.environ.get("EXTRACT_CHAT_SESSIONS")
+    if env:
+        return Path(env)
+    if (REPO_ROOT / "sessions").is_dir() and os.access(REPO_ROOT / "sessions", os.W_OK):
+        return REPO_ROOT / "sessions"
+    base = os.environ.get("XDG_DATA_HOME") or str(Path.home() / ".local" / "share")
+    return Path(base) / "extract-chat" / "sessions"
