@@ -5,8 +5,10 @@ went wrong and what the person finally meant, proposes their words as new phrase
 and shows what the proposals would fix and change before anything is written.
 `--json` prints it all and writes nothing; `--apply` writes every proposal; otherwise an
 interactive review on the terminal (accept / edit / skip), written only at the end, so
-Ctrl-C or end of input writes nothing. Without a terminal and without `--apply`, the
-proposals are printed and nothing is written.
+cancelling writes nothing. The review is full-screen (`extract_chat.tui.curate`) when
+stdin and stdout are terminals; `--plain`, or a piped stdout, asks line by line instead
+(for screen readers). Without a terminal and without `--apply`, the proposals are
+printed and nothing is written.
 """
 
 from __future__ import annotations
@@ -39,6 +41,11 @@ def register(subparsers) -> None:
         "--json",
         action="store_true",
         help="print proposals and their effect as JSON; write nothing",
+    )
+    p.add_argument(
+        "--plain",
+        action="store_true",
+        help="review line by line instead of full-screen (e.g. for a screen reader)",
     )
     add_language_args(p)
     p.set_defaults(func=run)
@@ -93,10 +100,12 @@ def run(args: argparse.Namespace) -> int:
             _print_plan(plan, sys.stdout)
             print("Nothing written (stdin is not a terminal; pass --apply to write these).")
             return 0
-        chosen = review(plan, matchers, input_fn=input, out=sys.stdout, task_override=args.task)
-        if chosen:
-            _write(chosen, matchers, sys.stdout)
-        return 0
+        if args.plain or not sys.stdout.isatty() or not plan.proposals:
+            chosen = review(plan, matchers, input_fn=input, out=sys.stdout, task_override=args.task)
+            if chosen:
+                _write(chosen, matchers, sys.stdout)
+            return 0
+        return _review_full_screen(plan, matchers, args.task, sys.stdout)
     finally:
         for m in matchers.values():
             m.encoder.save()
@@ -246,19 +255,32 @@ def review(
     return chosen
 
 
+def _review_full_screen(plan: Plan, matchers: dict, task_override, out) -> int:
+    """The Textual review; it writes (only after its final confirm) and says what it wrote."""
+    from extract_chat.tui.curate import make_curation_app
+
+    lines = make_curation_app(plan, matchers, task_override=task_override).run()
+    if lines is None:
+        out.write("Cancelled; nothing written.\n")
+    for line in lines or ():
+        out.write(line + "\n")
+    out.flush()
+    return 0
+
+
 def _edit(p, matchers: dict, input_fn, out):
     """The proposal with the person's wording; None (ask again) when it cannot be a phrase."""
-    from extract_chat.recording.curation import Proposal
+    from extract_chat.errors import UserInputError
+    from extract_chat.tui.curation_state import edited_proposal
 
-    text = " ".join(input_fn("  phrase ({obj} for the object): ").split())
-    template = matchers[p.task].pack.get(p.template)
-    if not text:
+    text = input_fn("  phrase ({obj} for the object): ")
+    if not text.strip():
         return None
-    if template.scene_specific != ("{obj}" in text):
-        need = "needs {obj}" if template.scene_specific else "must not contain {obj}"
-        out.write(f"  a phrase of {p.template} {need}\n")
+    try:
+        return edited_proposal(p, text, matchers[p.task].pack.get(p.template).scene_specific)
+    except UserInputError as err:
+        out.write(f"  {err}\n")
         return None
-    return Proposal(p.task, p.template, p.feature, text, list(p.failures))
 
 
 def _write(proposals, matchers: dict, out) -> None:
