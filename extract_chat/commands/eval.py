@@ -35,6 +35,9 @@ def register(subparsers) -> None:
     p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     p.add_argument("--limit", type=int, metavar="N", help="use only the first N samples")
     p.add_argument("--worst", type=int, default=10, metavar="K", help="list the K worst samples (default 10; 0: none)")
+    p.add_argument("--regressions", action="store_true",
+                   help="run both policies and list the samples the embedding-only policy got right "
+                        "and ours gets wrong; exit 1 if there are any")
     p.add_argument("--policy", choices=("words", "embedding"), default="words",
                    help="words: embedding + direction words (default); embedding: the paper's embedding-only policy")
     add_language_args(p)
@@ -65,6 +68,8 @@ def run(args: argparse.Namespace) -> int:
         raise UserInputError(f"--worst must be 0 or more, got {args.worst}")
     if args.limit is not None and args.limit <= 0:
         raise UserInputError(f"--limit must be a positive number of samples, got {args.limit}")
+    if args.regressions:
+        return _run_regressions(args)
     if runner.is_devset_file(args.dataset):
         return _run_devset(args)
     scenes = runner.load_dataset(args.dataset, args.limit)
@@ -145,6 +150,40 @@ def format_worst(rows) -> str:
         dtw = "-" if r.dtw is None else f"{r.dtw:.3f}"
         lines.append(f"  #{r.index} {r.utterance!r} | {', '.join(r.expected) or '?'} | {got} | {conf}, {dtw}")
     return "\n".join(lines)
+
+
+def _run_regressions(args: argparse.Namespace) -> int:
+    """What passed under the paper's embedding-only decision and fails under ours."""
+    from extract_chat.evaluation import runner
+
+    outcomes = {}
+    for policy in ("embedding", "words"):
+        args.policy = policy
+        matcher = build_eval_matcher(args, args.task or "manipulation")
+        if runner.is_devset_file(args.dataset):
+            from extract_chat.language.devset import evaluate_devset, load_devset
+
+            cases = load_devset(args.dataset)[: args.limit]
+            failed = {r["line"] for r in evaluate_devset(matcher, cases)["failures"]}
+            outcomes[policy] = {c.line: (c.line not in failed, c.utterance) for c in cases}
+        else:
+            scenes = runner.load_dataset(args.dataset, args.limit)
+            rows = runner.evaluate(scenes, matcher).rows
+            outcomes[policy] = {r.index: (bool(r.correct), r.utterance) for r in rows if r.correct is not None}
+        matcher.encoder.save()
+    before, after = outcomes["embedding"], outcomes["words"]
+    regressed = [k for k in before if before[k][0] and not after[k][0]]
+    fixed = sum(1 for k in before if not before[k][0] and after[k][0])
+    out = {"n": len(before), "regressed": len(regressed), "fixed": fixed,
+           "examples": [before[k][1] for k in regressed[:20]]}
+    if args.json:
+        print(json.dumps(out))
+    else:
+        print(f"{out['n']} samples: {fixed} fixed and {len(regressed)} regressed by the direction-word policy "
+              "against the embedding-only decision")
+        for text in out["examples"]:
+            print(f"  regressed: {text!r}")
+    return 1 if regressed else 0
 
 
 def _run_devset(args: argparse.Namespace) -> int:

@@ -43,10 +43,6 @@ _ORDINALS = {"first": 1, "second": 2, "third": 3, "1st": 1, "2nd": 2, "3rd": 3, 
 OPPOSITE_LEARN_MARGIN = 0.05
 """A phrase is refused for sitting nearer its feature's opposite only by more than this."""
 
-CAPABILITIES = (
-    "I can change how the arm moves: keep further from or closer to an object, go up/down, "
-    "left/right, forward/back, faster/slower. Try 'stay further away from the cup' or 'go a bit lower'."
-)
 
 
 @dataclass(frozen=True)
@@ -201,7 +197,7 @@ class Session:
     def _correction(self, text: str, *, learn_from: str | None = None, answer_to: int | None = None) -> Reply:
         result = self.matcher.match(text, self.scene)
         if result.out_of_scope:
-            return self._reply("refused", f"That's not something I can do to the motion. {CAPABILITIES}",
+            return self._reply("refused", f"That's not something I can do to the motion. {result.question}",
                                match=result, utterance=text, decision="out_of_scope", reason="out_of_scope",
                                answer_to=answer_to)
         if result.needs_clarification:

@@ -33,7 +33,7 @@ from extract_chat.errors import TemplateError
 from extract_chat.features.model import FeatureTemplate
 
 DEFAULT_TASK = "manipulation"
-_PACK_KEYS = {"name", "description", "version"}
+_PACK_KEYS = {"name", "description", "version", "examples"}
 _FEATURE_KEYS = {"id", "scene_specific", "opposite", "deformation", "params", "description", "phrases", "learned"}
 _OVERLAY_FEATURE_KEYS = {"id", "learned"}
 _PLACEHOLDER = re.compile(r"\{([^{}]*)\}")
@@ -67,6 +67,8 @@ class TemplatePack:
     overlay_path: Path | None = None
     learned: Mapping[str, tuple[str, ...]] = field(default_factory=lambda: MappingProxyType({}))
     """Learned phrases per template id (already included in the templates' phrases)."""
+    examples: tuple[str, ...] = ()
+    """Corrections to suggest to a person who is stuck (`[pack] examples`; may hold {obj})."""
 
     @property
     def version(self) -> str:
@@ -128,6 +130,7 @@ def load_pack(task: str = DEFAULT_TASK, templates_dir: Path | None = None, *, ov
         path=path,
         overlay_path=overlay_path,
         learned=MappingProxyType({k: tuple(v) for k, v in learned.items()}),
+        examples=tuple(str(e) for e in pack_table.get("examples", ())),
     )
 
 

@@ -47,7 +47,7 @@ from extract_chat.features.templates import TemplatePack
 from extract_chat.language.compound import split_clauses
 from extract_chat.language.encoder import CachedEncoder
 from extract_chat.language.intensity import parse_modifiers, strip_modifiers
-from extract_chat.language.polarity import Evidence, mentions_object, read_polarity, template_side
+from extract_chat.language.polarity import Evidence, named_objects, read_polarity, template_side
 from extract_chat.language.scope import DEFAULT_FLOOR, capabilities_question, is_out_of_scope
 from extract_chat.scene import Scene
 
@@ -362,7 +362,7 @@ class Matcher:
                 return self._act(text, rescued, candidates, (note,))
         if not evidence and is_out_of_scope(text, top.score, False, self.scope_floor):
             return MatchResult(
-                text, (), candidates, True, capabilities_question([o.name for o in scene.objects]),
+                text, (), candidates, True, capabilities_question(self.pack, [o.name for o in scene.objects]),
                 "out_of_scope", out_of_scope=True,
                 notes=(f"no direction words and best similarity {top.score:.2f}: not a motion correction",),
             )
@@ -384,8 +384,7 @@ class Matcher:
 
     def _act(self, text: str, chosen: Candidate, candidates: tuple[Candidate, ...], notes: tuple[str, ...]) -> MatchResult:
         if chosen.feature.object is not None and self.use_words:
-            named = [n for n in {c.feature.object.name for c in candidates if c.feature.object is not None}
-                     if mentions_object(text, n)]
+            named = named_objects(text, [c.feature.object.name for c in candidates if c.feature.object is not None])
             if len(named) > 1:
                 return MatchResult(
                     text, (), candidates, True,

@@ -28,6 +28,9 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 VERTICAL, LATERAL, DEPTH, DISTANCE, SPEED = "vertical", "lateral", "depth", "distance", "speed"
+BITE = "bite"
+"""Feeding's bite size: only read where the pack has bite features, so a generic "more"
+never moves a manipulation path."""
 
 _SURFACE = r"(?:the\s+)?(?:table(?:\s*top)?|surface|floor|ground)"
 
@@ -64,6 +67,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"to|at|by|past", DISTANCE, -1, True),
     (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate", SPEED, +1, False),
     (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|careful(?:ly)?|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:ing)?", SPEED, -1, False),
+    (r"bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|(?:more|much)\s+(?:food|of\s+it)", BITE, +1, False),
+    (r"smaller|shallower|fewer|lighter|tin(?:y|ier)|skimp\w*|less\s+(?:food|of\s+it)", BITE, -1, False),
 ]
 _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, weak) for p, axis, side, weak in _LEXICON]
 
@@ -122,6 +127,38 @@ def mentions_object(text: str, name: str) -> bool:
     text = _normalise(text)
     words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
     return bool(words) and any(re.search(rf"\b{re.escape(w)}s?\b", text) for w in words)
+
+
+def named_objects(text: str, names: Iterable[str]) -> list[str]:
+    """The objects a text names, strictly enough to tell "several objects" apart.
+
+    A name counts when it appears whole ("tobacco shop"), or by its last word (the head
+    noun: "the jug" for "water jug") when that word is not inside a name that appears
+    whole: "further from the tobacco shop" does not also name the "shoe shop"."""
+    text = _normalise(text)
+    names = list(dict.fromkeys(names))
+    spans: list[tuple[int, int]] = []
+    whole: list[str] = []
+    for name in names:
+        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
+        if not words:
+            continue
+        m = re.search(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b", text)
+        if m:
+            whole.append(name)
+            spans.append(m.span())
+    out = list(whole)
+    for name in names:
+        if name in whole:
+            continue
+        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
+        if not words:
+            continue
+        for m in re.finditer(rf"\b{re.escape(words[-1])}s?\b", text):
+            if not any(a <= m.start() < b for a, b in spans):
+                out.append(name)
+                break
+    return out
 
 
 def _mentions_object(clause_text: str, object_names: Iterable[str]) -> bool:
@@ -194,4 +231,6 @@ def template_side(deformation: str, params: Mapping[str, object]) -> tuple[str, 
         return (DISTANCE, side)
     if deformation == "speed":
         return (SPEED, side)
+    if deformation == "bite_size":
+        return (BITE, side)
     return None

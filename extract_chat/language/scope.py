@@ -14,6 +14,8 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable
 
+from extract_chat.features.model import fill_object
+
 DEFAULT_FLOOR = 0.45
 """Best-feature similarity under which a line without direction words is out of scope.
 
@@ -34,11 +36,6 @@ _CHITCHAT = re.compile(
     re.IGNORECASE,
 )
 
-CAPABILITIES = (
-    "I can change how the arm moves: higher or lower, left or right, forward or back, "
-    "closer to or further from an object{objects}, and faster or slower. "
-    "Try 'move a bit higher' or 'stay further away from the {example}'."
-)
 
 
 def looks_like_chitchat(text: str) -> bool:
@@ -52,9 +49,16 @@ def is_out_of_scope(text: str, top_score: float, has_direction_words: bool, floo
     return top_score < floor or looks_like_chitchat(text)
 
 
-def capabilities_question(object_names: Iterable[str]) -> str:
-    """What the assistant says instead of moving: what it can do, with this scene's objects."""
-    names = [n for n in object_names]
+def capabilities_question(pack, object_names: Iterable[str]) -> str:
+    """What the assistant says instead of moving: what this task pack can do, with this
+    scene's objects and two example phrases (so the feeding task talks about bites)."""
+    names = list(object_names)
     listed = f" (the {', the '.join(names[:4])})" if names else ""
-    example = names[0] if names else "cup"
-    return CAPABILITIES.format(objects=listed, example=example)
+    what = list(dict.fromkeys(
+        (t.description or t.id.replace("_", " ")).replace("{obj}", "an object") for t in pack.templates
+    ))
+    examples = list(pack.examples) or [t.phrases[0] for t in pack.templates[:1]]
+    if not names:
+        examples = [e for e in examples if "{obj}" not in e] or examples
+    tries = " or ".join(repr(fill_object(e, names[0]) if names else e) for e in examples[:2])
+    return f"I can change how the arm moves: {', '.join(what)}{listed if any('an object' in w for w in what) else ''}. Try {tries}."

@@ -81,3 +81,12 @@ def test_a_bite_at_its_limit_is_no_change_and_says_why(session):
     assert replies[0].kind == "applied"
     assert replies[-1].kind == "refused" and "largest" in replies[-1].text
     assert session.cursor < 6  # the no-change turns added nothing to undo
+
+
+@pytest.mark.parametrize("utterance, expected", [
+    ("take more food", "bitesize_increase"), ("not so much food", "bitesize_decrease"),
+    ("too much food on the spoon", "bitesize_decrease"), ("a deeper scoop please", "bitesize_increase"),
+])
+def test_bite_words_decide_the_side_of_the_bite_pair(feeding, utterance, expected):
+    scene, matcher = feeding
+    assert [f.feature.id for f in matcher.match(utterance, scene).features] == [expected]

@@ -75,7 +75,8 @@ def test_template_sides_come_from_deformations():
     assert template_side("cartesian", {"direction": "down"}) == (VERTICAL, -1)
     assert template_side("object_distance", {"sign": 1}) == (DISTANCE, +1)
     assert template_side("speed", {"sign": -1}) == (SPEED, -1)
-    assert template_side("bite_size", {"sign": 1}) is None
+    assert template_side("bite_size", {"sign": 1}) == ("bite", +1)
+    assert template_side("bite_size", {}) is None
 
 
 @pytest.mark.parametrize("text, parts", [
@@ -121,5 +122,18 @@ def test_out_of_scope_needs_no_direction_words_and_low_similarity_or_chit_chat()
 
 
 def test_capabilities_question_names_the_scene_objects():
-    q = capabilities_question(["cup", "bowl"])
-    assert q.startswith("I can change how the arm moves") and "the cup, the bowl" in q and "Try '" in q
+    from extract_chat.features.templates import load_pack
+
+    q = capabilities_question(load_pack("manipulation", overlay=False), ["cup", "bowl"])
+    assert q.startswith("I can change how the arm moves") and "the cup, the bowl" in q
+    assert "Try 'stay further away from the cup'" in q
+    feeding = capabilities_question(load_pack("feeding", overlay=False), ["bowl", "mouth"])
+    assert "scoop more food" in feeding and "feed me bigger bites" in feeding
+
+
+def test_a_name_inside_another_objects_name_is_not_a_second_object():
+    from extract_chat.language.polarity import named_objects
+
+    assert named_objects("stay further from the tobacco shop", ["shoe shop", "tobacco shop"]) == ["tobacco shop"]
+    assert named_objects("go faster next to the shield", ["go-kart", "shield"]) == ["shield"]
+    assert named_objects("pass between the cup and the jug", ["cup", "water jug"]) == ["cup", "water jug"]
