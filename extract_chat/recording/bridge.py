@@ -8,6 +8,7 @@ the joint trajectory and the robot's link poses over time (for Foxglove's 3D pan
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from collections.abc import Callable
 from pathlib import Path
 
@@ -73,9 +74,13 @@ def attach_recorder(session, path, *, clock: Callable[[], int] = time.time_ns) -
             urdf = Path(robot.config.urdf_path).read_text(encoding="utf-8")
         except (AttributeError, OSError):
             urdf = None
+    scene = session.scene
+    if robot is not None and scene.placement is None:
+        # the robot config places the scene; record it so the arm stands where it plans
+        scene = replace(scene, placement=robot.placement_for(scene))
     recorder.record_context(
-        scene=session.scene,
-        scene_json=native_dict(session.scene),
+        scene=scene,
+        scene_json=native_dict(scene),
         templates=session.matcher.pack.sources(),
         robot_urdf=urdf,
         robot_name=None if robot is None else robot.name,

@@ -42,3 +42,23 @@ def test_sigkill_mid_session_keeps_every_answered_turn(tmp_path, capsys):
     # and the cut file replays: exit 0, with a note that it was cut
     assert main(["replay", str(session), "--headless"]) == 0
     assert "cut" in capsys.readouterr().err
+
+
+def test_the_arm_is_placed_in_world_by_the_robot_config(tmp_path, real_encoder):
+    """The demo scene has no placement of its own: the log must use the xArm6 config's,
+    so the links drawn in Foxglove stand where the planner put them."""
+    import numpy as np
+
+    from extract_chat.dialogue.factory import build_session
+    from extract_chat.recording.bridge import attach_recorder
+
+    session = build_session(ROOT / "scenes" / "demo.json", robot="xarm6", encoder=real_encoder,
+                            templates_dir=ROOT / "templates")
+    path = tmp_path / "s.mcap"
+    recorder = attach_recorder(session, path)
+    session.handle("/scene")
+    recorder.close()
+    log = read_session(path)
+    placement = log.scene_json["placement"]
+    assert np.allclose(placement["position"], session.robot.placement_for(session.scene).position)
+    assert np.allclose(placement["position"], [0.40, 0.0, 0.0])
