@@ -8,8 +8,8 @@ the joint trajectory and the robot's link poses over time (for Foxglove's 3D pan
 from __future__ import annotations
 
 import time
-from dataclasses import replace
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
