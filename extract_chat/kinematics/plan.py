@@ -3,23 +3,26 @@
 Why it is built this way: the steps run cheapest-refusal first, and each one refuses with
 `InfeasibleTrajectory(index, reason)` so the dialogue can keep the previous trajectory
 and tell the person which waypoint to fix:
-1. workspace and clearance of the waypoints (world frame, no kinematics needed);
+1. workspace and clearance of the waypoints' tool points (world frame, no kinematics);
 2. IK of every waypoint (`ik.solve_waypoints`), the tool held at the trajectory's
-   orientations or, without them, at the home pose's (tool pointing down);
+   orientations or, without them, at the home pose's (tool pointing down); then the
+   arm's links (`checks.LinkSpheres`) at each waypoint's solution: table and clearances;
 3. Ruckig timing (`timing.time_waypoints`) at the nominal fraction of the limits times
    the speed scale, capped at the hard limits (`speed_capped` says when);
-4. the same workspace checks, plus joint limits, on the sampled timed trajectory.
+4. joint limits, then the tool point and the link spheres at every sample of the timed
+   trajectory (the earliest violation in time is reported).
 """
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
 from extract_chat.errors import InfeasibleTrajectory, UserInputError
-from extract_chat.kinematics.checks import first_violation
+from extract_chat.kinematics.checks import LinkSpheres, first_link_violation, first_violation
 from extract_chat.kinematics.ik import solve_waypoints
 from extract_chat.kinematics.robot import Robot
 from extract_chat.kinematics.timing import JointTrajectory, time_waypoints
@@ -32,6 +35,15 @@ SAMPLE_TOLERANCE_M = 1e-3
 """Samples between waypoints may eat this much [m] of the table/clearance margins: the
 joint-space motion bows slightly off the straight line between waypoints."""
 MIN_SPEED_SCALE = 0.05
+_SPHERES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def link_spheres(robot: Robot) -> LinkSpheres:
+    """The robot's link spheres, built once per loaded robot (its config is frozen)."""
+    spheres = _SPHERES.get(robot)
+    if spheres is None:
+        spheres = _SPHERES[robot] = LinkSpheres.from_robot(robot)
+    return spheres
 
 
 @dataclass(frozen=True)
@@ -110,6 +122,9 @@ def plan_trajectory(
     cfg = robot.config
     table_z = robot.table_z_for(scene)
     check = dict(table_z_m=table_z, table_margin_m=cfg.table_margin_m, clearance_margin_m=cfg.clearance_margin_m)
+    link_check = dict(table_z_m=table_z, table_margin_m=cfg.link_table_margin_m,
+                      clearance_margin_m=cfg.link_clearance_margin_m)
+    spheres = link_spheres(robot)
     points_world = np.asarray(traj.positions, dtype=float)
 
     # 1. Waypoints in the workspace.
@@ -127,6 +142,9 @@ def plan_trajectory(
         rotations = [down] * len(points_base)
     targets = [pin.SE3(r, p) for r, p in zip(rotations, points_base, strict=True)]
     ik = solve_waypoints(robot, targets)  # converged to 0.1 mm, within WAYPOINT_FK_TOLERANCE_M
+    violation = first_link_violation(robot.base_to_world_points(spheres.centres_base(ik.q), scene), spheres, scene, **link_check)
+    if violation is not None:
+        raise InfeasibleTrajectory(violation.row, f"at this waypoint {violation.reason}")
 
     # 3. Timing.
     scales = _speed_scales(scene, traj, speed_scale)
@@ -158,6 +176,11 @@ def plan_trajectory(
         raise InfeasibleTrajectory(nearest_waypoint(t), f"{robot.joint_names[j]} would pass its joint limit between waypoints", time_s=t)
     tool_world = robot.base_to_world_points(robot.tool_positions_base(jt.positions), scene)
     violation = first_violation(tool_world, scene, tolerance_m=SAMPLE_TOLERANCE_M, **check)
+    link_violation = first_link_violation(robot.base_to_world_points(spheres.centres_base(jt.positions), scene),
+                                          spheres, scene, tolerance_m=SAMPLE_TOLERANCE_M, **link_check)
+    if link_violation is not None and (violation is None or link_violation.row < violation.row):
+        t = float(jt.times_s[link_violation.row])
+        raise InfeasibleTrajectory(nearest_waypoint(t), f"between waypoints {link_violation.reason}", time_s=t)
     if violation is not None:
         t = float(jt.times_s[violation.row])
         raise InfeasibleTrajectory(nearest_waypoint(t), f"between waypoints the tool comes {violation.reason}", time_s=t)

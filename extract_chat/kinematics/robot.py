@@ -39,6 +39,10 @@ DEFAULT_NOMINAL_SPEED_FRACTION = 0.5
 DEFAULT_MAX_JOINT_STEP_RAD = 0.5
 DEFAULT_TABLE_MARGIN_M = 0.02
 DEFAULT_CLEARANCE_MARGIN_M = 0.05
+DEFAULT_LINK_RADIUS_M = 0.05
+"""Radius [m] of the spheres that stand in for the arm's links (`checks.LinkSpheres`)."""
+DEFAULT_LINK_TABLE_MARGIN_M = 0.01
+DEFAULT_LINK_CLEARANCE_MARGIN_M = 0.02
 
 
 def example_robot_data_dir() -> Path:
@@ -74,6 +78,11 @@ class RobotConfig:
     table_z_m: float | None = None
     table_margin_m: float = DEFAULT_TABLE_MARGIN_M
     clearance_margin_m: float = DEFAULT_CLEARANCE_MARGIN_M
+    link_radius_m: float = DEFAULT_LINK_RADIUS_M
+    link_table_margin_m: float = DEFAULT_LINK_TABLE_MARGIN_M
+    link_clearance_margin_m: float = DEFAULT_LINK_CLEARANCE_MARGIN_M
+    link_words: tuple[tuple[str, str], ...] = ()
+    """(link name, plain words) pairs, e.g. ("link3", "the elbow"), for refusal messages."""
     source: Path | None = None
 
 
@@ -376,16 +385,27 @@ def _assemble(
     if not (0 < step <= math.pi):
         raise RobotError(f"{where}: max_joint_step_rad must be in (0, pi], got {step:g}")
     table = work.get("table_z_m")
-    margins = {k: float(work.get(k, d)) for k, d in (("table_margin_m", DEFAULT_TABLE_MARGIN_M),
-                                                    ("clearance_margin_m", DEFAULT_CLEARANCE_MARGIN_M))}
+    defaults = (("table_margin_m", DEFAULT_TABLE_MARGIN_M), ("clearance_margin_m", DEFAULT_CLEARANCE_MARGIN_M),
+                ("link_radius_m", DEFAULT_LINK_RADIUS_M), ("link_table_margin_m", DEFAULT_LINK_TABLE_MARGIN_M),
+                ("link_clearance_margin_m", DEFAULT_LINK_CLEARANCE_MARGIN_M))
+    try:
+        margins = {k: float(work.get(k, d)) for k, d in defaults}
+    except (TypeError, ValueError):
+        margins = {"": math.nan}
     if any(not (math.isfinite(v) and v >= 0) for v in margins.values()):
-        raise RobotError(f"{where}: table_margin_m and clearance_margin_m must be numbers >= 0")
+        raise RobotError(f"{where}: {', '.join(k for k, _ in defaults)} in [workspace] must be numbers >= 0 [m]")
+    words_t = work.get("link_words", {})
+    if not isinstance(words_t, dict) or not all(isinstance(v, str) for v in words_t.values()):
+        raise RobotError(f"{where}: [workspace.link_words] maps link names to words, e.g. link3 = \"the elbow\"")
+    unknown = sorted(set(words_t) - set(frames))
+    if unknown:
+        raise RobotError(f"{where}: link_words names {unknown[0]!r}, not a link of the robot; valid links: {', '.join(frames)}")
     config = RobotConfig(
         name=name, urdf_path=urdf_path, tool_frame=tool_frame, home_q_rad=home_q,
         max_velocity_rad_s=vel, max_acceleration_rad_s2=acc, max_jerk_rad_s3=jerk,
         nominal_speed_fraction=fraction, max_joint_step_rad=step,
         tool_offset_m=tuple(float(x) for x in offset), locked_joints=tuple(locked),
         placement=placement, table_z_m=None if table is None else float(table),
-        source=source, **margins,
+        link_words=tuple((str(k), v) for k, v in words_t.items()), source=source, **margins,
     )
     return Robot(model, config)
