@@ -39,3 +39,16 @@ def sessions_dir() -> Path:
         return REPO_ROOT / "sessions"
     base = os.environ.get("XDG_DATA_HOME") or str(Path.home() / ".local" / "share")
     return Path(base) / "extract-chat" / "sessions"
+
+
+def robot_spec_for(scene, requested: str | None) -> str | None:
+    """The robot to plan with, or None for the pure Cartesian pipeline.
+
+    `requested` (from --robot) wins; otherwise the robot the scene declares, the xArm6
+    for native scenes that declare none, and none for LaTTe files (normalised units)."""
+    spec = requested
+    if spec is None:
+        if scene.source_format != "native":
+            return None
+        spec = scene.robot or "xarm6"
+    return None if spec.lower() == "none" else spec

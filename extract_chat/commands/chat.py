@@ -13,7 +13,7 @@ import json
 import sys
 from pathlib import Path
 
-from extract_chat.commands.common import add_language_args, add_robot_arg
+from extract_chat.commands.common import add_language_args, add_robot_arg, robot_spec_for
 
 
 def register(subparsers) -> None:
@@ -60,12 +60,30 @@ def run(args: argparse.Namespace) -> int:
         raise UserInputError(f"--threshold must be between 0 and 1, got {args.threshold}")
     if args.headless:
         return run_headless(args, sys.stdin, sys.stdout)
+    _check_inputs(args)
     from extract_chat.tui.app import make_app
 
     app = make_app(scene=args.scene, task=args.task, templates_dir=args.templates, robot=args.robot,
                    threshold=args.threshold, session_path=_session_path(args))
     app.run()
     return 0
+
+
+def _check_inputs(args) -> None:
+    """Fail fast, before the screen switches, on a bad scene, task, templates or robot:
+    a one-line error and exit 2 rather than an app that cannot start (all cheap; the
+    model still loads in the app's worker)."""
+    from extract_chat.features.templates import load_pack
+    from extract_chat.formats.scene_files import load_scene
+    from extract_chat.resources import default_scene_for
+
+    scene = load_scene(args.scene or default_scene_for(args.task))
+    load_pack(args.task or scene.task or "manipulation", args.templates)
+    spec = robot_spec_for(args, scene)
+    if spec is not None:
+        from extract_chat.kinematics.robot import load_robot
+
+        load_robot(spec)
 
 
 def run_headless(args, stdin, stdout) -> int:

@@ -43,12 +43,9 @@ def build_matcher(args: argparse.Namespace, task: str):
 
 def robot_spec_for(args: argparse.Namespace, scene) -> str | None:
     """The robot to use, or None for the pure Cartesian pipeline."""
-    spec = getattr(args, "robot", None)
-    if spec is None:
-        if scene.source_format != "native":
-            return None
-        spec = scene.robot or "xarm6"
-    return None if spec.lower() == "none" else spec
+    from extract_chat.resources import robot_spec_for as default_spec
+
+    return default_spec(scene, getattr(args, "robot", None))
 
 
 def read_utterances_stdin() -> list[str]:

@@ -9,7 +9,7 @@ from extract_chat.features.templates import load_pack
 from extract_chat.formats.scene_files import load_scene
 from extract_chat.language.encoder import CachedEncoder, default_encoder
 from extract_chat.language.matcher import DEFAULT_THRESHOLD, Matcher
-from extract_chat.resources import default_scene_for
+from extract_chat.resources import default_scene_for, robot_spec_for
 
 
 def build_session(
@@ -28,11 +28,9 @@ def build_session(
     task = task or scene.task or "manipulation"
     pack = load_pack(task, templates_dir)
     matcher = Matcher(encoder or default_encoder(), pack, threshold=threshold)
-    spec = robot
-    if spec is None:
-        spec = (scene.robot or "xarm6") if scene.source_format == "native" else "none"
+    spec = robot_spec_for(scene, robot)
     robot_obj = None
-    if spec.lower() != "none":
+    if spec is not None:
         from extract_chat.kinematics.robot import load_robot
 
         robot_obj = load_robot(spec)

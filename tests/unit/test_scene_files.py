@@ -114,6 +114,8 @@ def _cli(*args, stdin=None):
         (["correct", "tests/data/not_json.json", "go up"], "not valid JSON"),
         (["match", "--task", "cooking", "go up"], "unknown task 'cooking'"),
         (["frobnicate"], "invalid choice"),
+        (["--scene", "/nonexistent/scene.json"], "does not exist"),  # the TUI fails before it starts
+        (["chat", "--robot", "r2d2"], "unknown robot 'r2d2'"),
     ],
 )
 def test_cli_bad_input_is_one_line_and_exit_2(tmp_path, args, message):
