@@ -44,6 +44,7 @@ def speed(request: DeformRequest) -> DeformResult:
     sign = 1.0 if float(request.feature.template.params.get("sign", 1)) >= 0 else -1.0
     w = float(request.intensity)
     weight = local_weight(request)
+    notes: list[str] = []
     where = "" if request.feature.object is None else f" near the {request.feature.object.name}"
     if request.scene.source_format in LATTE_FORMATS:
         before = np.zeros(len(traj)) if traj.speed is None else traj.speed
@@ -54,7 +55,11 @@ def speed(request: DeformRequest) -> DeformResult:
     else:
         before = np.ones(len(traj)) if traj.speed is None else traj.speed
         factor = SCALE_BASE ** (sign * w * weight)
-        after = np.clip(before * factor, MIN_SCALE, MAX_SCALE)
+        wanted = before * factor
+        after = np.clip(wanted, MIN_SCALE, MAX_SCALE)
+        if np.any(after != wanted):
+            limit = "fastest" if sign > 0 else "slowest"
+            notes.append(f"at the {limit} speed scale allowed (x{MAX_SCALE if sign > 0 else MIN_SCALE:g})")
         mask = weight > 0.5
         ratio = float(np.mean(after[mask]) / np.mean(before[mask]))
         effect = f"{'faster' if ratio >= 1 else 'slower'} x{ratio:.2f}{where}"
@@ -64,4 +69,5 @@ def speed(request: DeformRequest) -> DeformResult:
         effect=effect,
         state=request.state,
         measures={"speed_change": change},
+        notes=tuple(notes),
     )

@@ -247,6 +247,8 @@ class Session:
             text_out += " Note: " + "; ".join(applied.notes) + "."
         if plan is not None:
             text_out += f" Executable, {plan.duration_s:.1f} s."
+            if getattr(plan, "notes", ()):
+                text_out += " (" + "; ".join(plan.notes) + ")"
         if learn_from is not None and len(matches) == 1:
             phrase = generalise(learn_from, matches[0].feature)
             if phrase is not None:
