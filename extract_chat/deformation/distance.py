@@ -96,6 +96,9 @@ def object_distance(request: DeformRequest) -> DeformResult:
         unit = np.where(d[:, None] > 1e-9, offsets / d[:, None], 0.0)
     new_positions = traj.positions + delta[:, None] * unit
     after = closest_distance(new_positions, center)
+    if sign > 0 and after < d_min + change - 1e-6 and np.argmin(np.linalg.norm(new_positions - center, axis=1)) == 0:
+        notes.append(f"the start of the path, where the robot is now, stays {format_length(after, request.scene.units)} "
+                     f"from the {obj.name}")
     units = request.scene.units
     effect = (
         f"closest approach to the {obj.name} {format_length(d_min, units)} -> {format_length(after, units)}"
