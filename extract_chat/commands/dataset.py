@@ -8,11 +8,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
-import tempfile
 from pathlib import Path
 
+from extract_chat.atomic import atomic_open
 from extract_chat.errors import UserInputError
 
 PROGRESS_MIN_SAMPLES = 1000
@@ -56,10 +55,9 @@ def run_generate(args: argparse.Namespace) -> int:
         raise UserInputError(f"output folder {folder} does not exist; create it or pick another -o")
     if output.is_dir():
         raise UserInputError(f"-o {output} is a folder; give a file name")
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{output.name}.", suffix=".tmp", dir=folder)
     try:
         with (
-            os.fdopen(fd, "w", encoding="utf-8") as out,
+            atomic_open(output) as out,
             tqdm(
                 total=args.n,
                 unit="sample",
@@ -70,17 +68,7 @@ def run_generate(args: argparse.Namespace) -> int:
             for sample in generate_samples(args.n, args.seed, progress=bar.update):
                 out.write(json.dumps(sample_to_json(sample)))
                 out.write("\n")
-            out.flush()
-            os.fsync(out.fileno())
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp_name, 0o666 & ~umask)  # mkstemp makes it private; give the usual mode
-        os.replace(tmp_name, output)
-    except BaseException:
-        try:
-            os.unlink(tmp_name)
-        except FileNotFoundError:
-            pass
-        raise
+    except OSError as err:
+        raise UserInputError(f"cannot write {output} ({err.strerror}); nothing was written") from None
     print(f"wrote {args.n} samples to {output}", file=sys.stderr)
     return 0

@@ -19,7 +19,6 @@ from __future__ import annotations
 import hashlib
 import os
 import re
-import tempfile
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -29,6 +28,7 @@ import tomlkit
 from filelock import FileLock, Timeout
 from tomlkit.exceptions import ParseError
 
+from extract_chat.atomic import atomic_open
 from extract_chat.errors import TemplateError
 from extract_chat.features.model import FeatureTemplate
 
@@ -277,19 +277,9 @@ def learned_target(pack: TemplatePack) -> Path:
 
 
 def _atomic_write(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        if path.exists():
-            os.chmod(tmp, path.stat().st_mode & 0o777)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    path.parent.mkdir(parents=True, exist_ok=True)  # the user layer may not exist yet
+    with atomic_open(path) as f:
+        f.write(text)
 
 
 def _edit_learned(pack: TemplatePack, template_id: str, phrase: str, *, add: bool) -> Path:

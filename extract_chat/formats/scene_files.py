@@ -18,10 +18,9 @@ from __future__ import annotations
 
 import copy
 import json
-import os
-import tempfile
 from pathlib import Path
 
+from extract_chat.atomic import atomic_open
 from extract_chat.errors import SceneError
 from extract_chat.scene import (
     LATTE_FRAME,
@@ -332,15 +331,7 @@ def atomic_write_text(path: Path, text: str) -> None:
     if not parent.is_dir():
         raise SceneError(f"cannot write {path}: folder {parent} does not exist")
     try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=parent)
-    except OSError as err:
-        raise SceneError(f"cannot write {path} ({err.strerror})") from None
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
+        with atomic_open(path) as f:
             f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
     except OSError as err:
-        Path(tmp).unlink(missing_ok=True)
         raise SceneError(f"cannot write {path} ({err.strerror})") from None
