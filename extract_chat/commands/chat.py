@@ -56,8 +56,6 @@ def run(args: argparse.Namespace) -> int:
 
     if args.json and not args.headless:
         raise UserInputError("--json needs --headless")
-    if not 0.0 <= args.threshold <= 1.0:
-        raise UserInputError(f"--threshold must be between 0 and 1, got {args.threshold}")
     if args.headless:
         return run_headless(args, sys.stdin, sys.stdout)
     _check_inputs(args)

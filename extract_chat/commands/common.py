@@ -6,13 +6,22 @@ import argparse
 import sys
 from pathlib import Path
 
-from extract_chat.errors import UserInputError
+
+def _threshold(text: str) -> float:
+    """--threshold: a confidence in [0, 1] (argparse turns the error into one usage line)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number between 0 and 1, got {text!r}") from None
+    if not 0.0 <= value <= 1.0:
+        raise argparse.ArgumentTypeError(f"must be between 0 and 1, got {value:g}")
+    return value
 
 
 def add_language_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--task", metavar="NAME", help="task pack in the templates folder (default: the scene's task, else manipulation)")
     p.add_argument("--templates", metavar="DIR", type=Path, help="folder of task packs (default: the shipped templates/)")
-    p.add_argument("--threshold", type=float, default=0.6, metavar="X",
+    p.add_argument("--threshold", type=_threshold, default=0.6, metavar="X",
                    help="ask instead of acting at confidence <= X (default 0.6, the paper's)")
 
 
@@ -29,16 +38,14 @@ def task_for(args: argparse.Namespace, scene=None) -> str:
     return "manipulation"
 
 
-def build_matcher(args: argparse.Namespace, task: str):
-    """The real model behind the caches, and the task pack (validated)."""
+def build_matcher(args: argparse.Namespace, task: str, *, encoder=None, use_words: bool = True):
+    """The task pack (validated) and the real model behind the caches (or `encoder`)."""
     from extract_chat.features.templates import load_pack
     from extract_chat.language.encoder import default_encoder
     from extract_chat.language.matcher import Matcher
 
-    if not 0.0 <= args.threshold <= 1.0:
-        raise UserInputError(f"--threshold must be between 0 and 1, got {args.threshold}")
     pack = load_pack(task, args.templates)
-    return Matcher(default_encoder(), pack, threshold=args.threshold)
+    return Matcher(encoder or default_encoder(), pack, threshold=args.threshold, use_words=use_words)
 
 
 def robot_spec_for(args: argparse.Namespace, scene) -> str | None:

@@ -13,7 +13,7 @@ import json
 import sys
 from pathlib import Path
 
-from extract_chat.commands.common import add_language_args, add_robot_arg
+from extract_chat.commands.common import add_language_args, add_robot_arg, build_matcher
 
 PAPER = {"overall": 0.8923, "dist": 0.8610, "cartesian": 0.9227,
          "dtw_overall": 2.639, "dtw_dist": 3.060, "dtw_cartesian": 2.210}
@@ -47,17 +47,11 @@ def register(subparsers) -> None:
 
 def build_eval_matcher(args: argparse.Namespace, task: str):
     """The app's matcher over the real model, with repeated queries encoded once."""
-    from extract_chat.errors import UserInputError
     from extract_chat.evaluation.runner import DedupingEncoder
-    from extract_chat.features.templates import load_pack
     from extract_chat.language.encoder import default_encoder
-    from extract_chat.language.matcher import Matcher
 
-    if not 0.0 <= args.threshold <= 1.0:
-        raise UserInputError(f"--threshold must be between 0 and 1, got {args.threshold}")
-    pack = load_pack(task, args.templates)
-    return Matcher(DedupingEncoder(default_encoder()), pack, threshold=args.threshold,
-                   use_words=getattr(args, "policy", "words") == "words")
+    return build_matcher(args, task, encoder=DedupingEncoder(default_encoder()),
+                         use_words=getattr(args, "policy", "words") == "words")
 
 
 def run(args: argparse.Namespace) -> int:

@@ -116,6 +116,7 @@ def _cli(*args, stdin=None):
         (["frobnicate"], "invalid choice"),
         (["--scene", "/nonexistent/scene.json"], "does not exist"),  # the TUI fails before it starts
         (["chat", "--robot", "r2d2"], "unknown robot 'r2d2'"),
+        (["replay", "sessions/examples/demo.mcap", "--rematch", "--threshold", "1.5"], "between 0 and 1"),
     ],
 )
 def test_cli_bad_input_is_one_line_and_exit_2(tmp_path, args, message):
