@@ -19,6 +19,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
 
+import numpy as np
+
 from extract_chat.deformation.profiles import format_length
 from extract_chat.dialogue import commands
 from extract_chat.errors import ExtractChatError, InfeasibleTrajectory, UserInputError
@@ -149,12 +151,15 @@ class Session:
 
         return plan_trajectory(self.robot, self.scene, trajectory, rate_hz=self.rate_hz)
 
-    def _initial_snapshot(self) -> Snapshot:
+    def _plan_or_problem(self, trajectory: Trajectory):
+        """(plan, None), or (None, why the robot cannot execute it)."""
         try:
-            plan = self._plan(self.scene.trajectory)
-            problem = None
+            return self._plan(trajectory), None
         except InfeasibleTrajectory as err:
-            plan, problem = None, str(err)
+            return None, str(err)
+
+    def _initial_snapshot(self) -> Snapshot:
+        plan, problem = self._plan_or_problem(self.scene.trajectory)
         return Snapshot(self.scene.trajectory, MappingProxyType({}), plan, "initial", problem)
 
     # --- entry point -----------------------------------------------------------------
@@ -408,11 +413,7 @@ class Session:
 
             self.robot = load_robot(spec)
         snap = self.current
-        try:
-            plan = self._plan(snap.trajectory)
-            problem = None
-        except InfeasibleTrajectory as err:
-            plan, problem = None, str(err)
+        plan, problem = self._plan_or_problem(snap.trajectory)
         self.history[self.cursor] = Snapshot(snap.trajectory, snap.state, plan, snap.label, problem)
         name = "none (Cartesian only)" if self.robot is None else self.robot.name
         return f"Robot: {name}." + (f" The current trajectory is not executable: {problem}" if problem else "")
@@ -512,8 +513,6 @@ NO_CHANGE_M = 5e-4
 
 
 def _changed(before: Snapshot, applied) -> bool:
-    import numpy as np
-
     a, b = before.trajectory, applied.trajectory
     if np.max(np.abs(a.positions - b.positions)) > NO_CHANGE_M:
         return True
