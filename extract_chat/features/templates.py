@@ -21,6 +21,7 @@ import os
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from types import MappingProxyType
 
@@ -70,7 +71,7 @@ class TemplatePack:
     examples: tuple[str, ...] = ()
     """Corrections to suggest to a person who is stuck (`[pack] examples`; may hold {obj})."""
 
-    @property
+    @cached_property
     def version(self) -> str:
         """Short hash of every effective phrase: two packs that match alike share it."""
         h = hashlib.sha256()
