@@ -1,15 +1,30 @@
-"""Slash commands beside corrections: parsing and help text (no state here).
+"""Slash commands beside corrections: parsing, help text, and running them on a session.
 
-`/undo` and plain `undo` both work; arguments are checked here so a command with wrong
-arguments gets a usage line instead of doing something half-right.
+`/undo` and plain `undo` both work; arguments are checked by `parse` so a command with
+wrong arguments gets a usage line instead of doing something half-right. `run` looks
+the command up in `HANDLERS` (name -> function of the session, the arguments and the
+reply's turn fields), so a new command is a `Spec` and a handler. The file commands
+(`/export`, `/load`, `/robot`) import the file formats and the robot model only when
+used, so the TUI's command palette can import `SPECS` cheaply.
 """
 
 from __future__ import annotations
 
 import shlex
+from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
 
+from extract_chat.dialogue import learning, planning
+from extract_chat.dialogue.history import Snapshot
+from extract_chat.dialogue.turns import Reply
 from extract_chat.errors import UserInputError
+from extract_chat.features.model import Feature
+from extract_chat.scene import name_key
+
+if TYPE_CHECKING:
+    from extract_chat.dialogue.engine import Session
 
 
 @dataclass(frozen=True)
@@ -78,3 +93,168 @@ def help_text() -> str:
     lines = ["Type a correction in plain words ('stay further away from the cup', 'go a bit lower'), or:"]
     lines += [f"  {s.usage.ljust(width)}  {s.help}" for s in SPECS.values()]
     return "\n".join(lines)
+
+
+# --- running a command on a session ----------------------------------------------------
+
+
+def run(session: Session, cmd: Command, raw: str) -> Reply:
+    """One parsed command -> its reply (UserInputError for a mistake the person can fix)."""
+    handler = HANDLERS.get(cmd.name)
+    if handler is None:
+        raise UserInputError(f"unknown command /{cmd.name}; /help lists them")
+    return handler(session, cmd.args, {"utterance": raw, "kind": "command"})
+
+
+def _help(session: Session, args, info) -> Reply:
+    return session.reply("info", help_text(), decision="info", **info)
+
+
+def _quit(session: Session, args, info) -> Reply:
+    return session.reply("info", "Bye.", decision="info", quit=True, **info)
+
+
+def _undo(session: Session, args, info) -> Reply:
+    undone = session.timeline.undo()
+    if undone is None:
+        return session.reply("error", "Nothing to undo: this is the initial trajectory.", decision="error",
+                             reason="nothing to undo", **info)
+    return session.reply("applied", f"Undone: {undone.label}.", decision="undo", **info)
+
+
+def _redo(session: Session, args, info) -> Reply:
+    redone = session.timeline.redo()
+    if redone is None:
+        return session.reply("error", "Nothing to redo.", decision="error", reason="nothing to redo", **info)
+    return session.reply("applied", f"Redone: {redone.label}.", decision="redo", **info)
+
+
+def _reset(session: Session, args, info) -> Reply:
+    if not session.timeline.reset():
+        return session.reply("info", "Already at the initial trajectory.", decision="info", **info)
+    return session.reply("applied", "Back to the initial trajectory (undo to go back).", decision="reset", **info)
+
+
+def _features(session: Session, args, info) -> Reply:
+    return session.reply("info", features_text(session, args[0] if args else None), decision="info", **info)
+
+
+def _scene(session: Session, args, info) -> Reply:
+    return session.reply("info", scene_text(session), decision="info", **info)
+
+
+def _add(session: Session, args, info) -> Reply:
+    feature = find_feature(session, args[0], phrase=args[1])
+    return learning.learn(session, feature, learning.generalise(args[1], feature) or args[1],
+                          utterance=info["utterance"], explicit=True)
+
+
+def _forget(session: Session, args, info) -> Reply:
+    feature = find_feature(session, args[0], phrase=args[1])
+    return learning.forget(session, feature, args[1], utterance=info["utterance"])
+
+
+def _export(session: Session, args, info) -> Reply:
+    return session.reply("info", export(session, Path(args[0])), decision="info", **info)
+
+
+def _load(session: Session, args, info) -> Reply:
+    return session.reply("info", load_scene(session, Path(args[0])), decision="info", **info)
+
+
+def _robot(session: Session, args, info) -> Reply:
+    return session.reply("info", switch_robot(session, args[0]), decision="info", **info)
+
+
+HANDLERS: dict[str, Callable[[Session, tuple[str, ...], dict], Reply]] = {
+    "help": _help, "quit": _quit, "undo": _undo, "redo": _redo, "reset": _reset,
+    "features": _features, "scene": _scene, "add": _add, "forget": _forget,
+    "export": _export, "load": _load, "robot": _robot,
+}
+"""Every name in `SPECS` has a handler (tests/unit/test_dialogue_parts.py checks)."""
+
+
+def find_feature(session: Session, ident: str, phrase: str | None = None) -> Feature:
+    """A feature by id (`template` or `template:object`); for a scene-specific
+    template named without its object, the object the phrase names."""
+    index = session.matcher.index(session.scene)
+    if phrase is not None and ":" not in ident:
+        for f in index.features:
+            if (f.template.id == ident and f.object is not None
+                    and learning.generalise(phrase, f) not in (None, phrase)):
+                return f
+    for f in index.features:
+        if f.id == ident or (f.object is not None and f.template.id == ident.split(":")[0]
+                             and ":" in ident and name_key(ident.split(":", 1)[1]) == f.object.key):
+            return f
+    for f in index.features:
+        if f.template.id == ident:
+            return f
+    known = sorted({f.template.id for f in index.features})
+    raise UserInputError(f"unknown feature {ident!r}; known: {', '.join(known)}")
+
+
+def features_text(session: Session, needle: str | None = None) -> str:
+    lines = []
+    pack = session.matcher.pack
+    for t in pack.templates:
+        if needle and needle.lower() not in t.id:
+            continue
+        learned = set(pack.learned.get(t.id, ()))
+        phrases = ", ".join(f"{p!r}" + (" (learned)" if p in learned else "") for p in t.phrases)
+        scope = " [per object]" if t.scene_specific else ""
+        lines.append(f"{t.id}{scope}: {phrases}")
+    return "\n".join(lines) or f"no feature matches {needle!r}"
+
+
+def scene_text(session: Session) -> str:
+    s = session.scene
+    objs = ", ".join(
+        f"{o.name} at ({', '.join(f'{v:.2f}' for v in o.position)})" for o in s.objects
+    ) or "no objects"
+    robot = session.robot.name if session.robot is not None else "none"
+    table = "unknown" if s.table_z is None else f"{s.table_z:.2f}"
+    return (f"Scene {s.name!r} ({s.source_format}, units {s.units}): {objs}. Table height {table}. "
+            f"{len(session.current.trajectory)} waypoints. Robot: {robot}. Task: {session.task}.")
+
+
+def export(session: Session, path: Path) -> str:
+    """Write the current trajectory: the scene's format, or the joint trajectory for .csv."""
+    from extract_chat.formats.scene_files import write_scene
+
+    if path.suffix == ".csv":
+        plan = session.current.plan
+        if plan is None:
+            raise UserInputError("no joint trajectory to export (no robot, or the current one is not executable)")
+        try:
+            plan.joint_trajectory.to_csv(path)
+        except OSError as err:
+            raise UserInputError(f"cannot write {path} ({err.strerror})") from None
+        return f"Wrote the joint trajectory to {path}."
+    write_scene(session.scene, path, session.current.trajectory)
+    return f"Wrote the current trajectory to {path} ({session.scene.source_format} format)."
+
+
+def load_scene(session: Session, path: Path) -> str:
+    """Open another scene: a new history starting at its trajectory (the old one is gone)."""
+    from extract_chat.formats.scene_files import load_scene as read_scene
+
+    scene = read_scene(path)
+    session.scene = scene
+    session.restart()
+    return f"Loaded {path}: {len(scene.objects)} objects, {len(scene.trajectory)} waypoints."
+
+
+def switch_robot(session: Session, spec: str) -> str:
+    """Another robot (or none): the current step is re-planned for it."""
+    if spec.lower() == "none":
+        session.robot = None
+    else:
+        from extract_chat.kinematics.robot import load_robot
+
+        session.robot = load_robot(spec)
+    snap = session.current
+    plan, problem = planning.plan_or_problem(session, snap.trajectory)
+    session.timeline.replace_current(Snapshot(snap.trajectory, snap.state, plan, snap.label, problem))
+    name = "none (Cartesian only)" if session.robot is None else session.robot.name
+    return f"Robot: {name}." + (f" The current trajectory is not executable: {problem}" if problem else "")

@@ -42,12 +42,20 @@ import numpy as np
 
 from extract_chat.errors import UserInputError
 from extract_chat.features.generate import generate_features
-from extract_chat.features.model import Feature, fill_object
+from extract_chat.features.model import Feature
 from extract_chat.features.templates import TemplatePack
 from extract_chat.language.compound import split_clauses
 from extract_chat.language.encoder import CachedEncoder
 from extract_chat.language.intensity import parse_modifiers, strip_modifiers
 from extract_chat.language.polarity import Evidence, named_objects, read_polarity, template_side
+from extract_chat.language.questions import (
+    NO_FEATURES_QUESTION,
+    clarification_options,
+    clarifying_question,
+)
+from extract_chat.language.questions import (
+    describe as describe,  # re-exported: imported from here before
+)
 from extract_chat.language.scope import DEFAULT_FLOOR, capabilities_question, is_out_of_scope
 from extract_chat.scene import Scene
 
@@ -288,7 +296,7 @@ class Matcher:
     ) -> MatchResult:
         index = self.index(scene)
         if not index.features:
-            return MatchResult(text, (), (), True, "This task has no features for this scene.", "no_features")
+            return MatchResult(text, (), (), True, NO_FEATURES_QUESTION, "no_features")
         whole = self._decide_one(text, query, scene, index)
         if len(parts) > 1 and not whole.out_of_scope:
             compound = self._decide_compound(text, whole, parts, part_queries, scene, index)
@@ -386,12 +394,8 @@ class Matcher:
         if chosen.feature.object is not None and self.use_words:
             named = named_objects(text, [c.feature.object.name for c in candidates if c.feature.object is not None])
             if len(named) > 1:
-                return MatchResult(
-                    text, (), candidates, True,
-                    f"You named {' and '.join(sorted(named))}; I can move relative to one object at a time. "
-                    f"Which one, and closer or further?", "several_objects",
-                    notes=(*notes, f"names {len(named)} objects but {chosen.feature.id} concerns one"),
-                )
+                return self._ask(text, candidates, "several_objects", named=named,
+                                 notes=(*notes, f"names {len(named)} objects but {chosen.feature.id} concerns one"))
         mods = parse_modifiers(text)
         match = FeatureMatch(
             feature=chosen.feature,
@@ -404,15 +408,12 @@ class Matcher:
         return MatchResult(text, (match,), candidates, notes=notes)
 
     def _ask(
-        self, text: str, candidates: tuple[Candidate, ...], reason: str, scene: Scene,
-        notes: tuple[str, ...] = (),
+        self, text: str, candidates: tuple[Candidate, ...], reason: str, scene: Scene | None = None,
+        notes: tuple[str, ...] = (), named=(),
     ) -> MatchResult:
-        options = clarification_options(candidates, reason)
-        listed = ", ".join(f"{i}) {describe(c.feature)}" for i, c in enumerate(options, 1))
-        if reason == "opposites":
-            question = f"Those two read almost alike to me. Did you mean {listed}?"
-        else:
-            question = f"I'm not sure what you mean. Did you mean {listed}?"
+        """Ask, with the one question builder the dialogue uses too (`language.questions`)."""
+        options = [c.feature for c in clarification_options(candidates, reason)]
+        question = clarifying_question(reason, options, named=named)
         return MatchResult(text, (), candidates, True, question, reason, notes=notes)
 
 
@@ -434,16 +435,3 @@ def _best_consistent(candidates: Sequence[Candidate], clear: dict[str, Evidence]
     return None
 
 
-def clarification_options(candidates: Sequence[Candidate], reason: str, n: int = 3) -> list[Candidate]:
-    """The options a question offers: the opposite pair, or the top n distinct features."""
-    if reason == "opposites":
-        return list(candidates[:2])
-    return list(candidates[:n])
-
-
-def describe(feature: Feature) -> str:
-    """The feature in words a person would use ("keep further away from the bowl")."""
-    text = feature.template.description or feature.template.id.replace("_", " ")
-    if feature.object is not None:
-        return fill_object(text.replace("{obj}", "the {obj}"), feature.object.name)
-    return text

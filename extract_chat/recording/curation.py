@@ -7,7 +7,7 @@ Why it is built this way:
   correction undone right away, what the next correction applied instead. Failures
   without such a choice are reported, never proposed.
 - The proposal is the person's own words with the object's name made `{obj}`
-  (`dialogue.engine.generalise`, the same rule live learning uses), so one phrase
+  (`dialogue.learning.generalise`, the same rule live learning uses), so one phrase
   covers every object alike.
 - Nothing is judged by eye: the proposals are written into a temporary copy of the
   templates folder and every recorded matched turn is rematched there and with today's
@@ -25,6 +25,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from extract_chat.language.answers import is_no
 from extract_chat.recording.reader import SessionLog
 from extract_chat.recording.replay import (
     ACT,
@@ -38,7 +39,6 @@ from extract_chat.recording.replay import (
 LOW_CONFIDENCE_MARGIN = 0.1
 """An applied correction within this much above the threshold counts as low confidence."""
 
-NO_WORDS = {"no", "n", "nope", "none", "neither", "none of them", "no thanks", "wrong", "not that"}
 
 
 @dataclass(frozen=True)
@@ -174,7 +174,7 @@ def _describe_chain(turn: dict, chain: Sequence[dict], chosen: str | None) -> st
     parts = [f"asked ({turn.get('reason') or 'unsure'})"]
     for t in chain:
         word = str(t["utterance"])
-        if word.lower().strip(" .!?") in NO_WORDS:
+        if is_no(word):
             parts.append("said no")
         elif t.get("candidates"):
             parts.append(f"rephrased {word!r}")
@@ -196,7 +196,7 @@ def find_failures(
         index, decision = int(turn["index"]), recorded_decision(turn)
         if turn.get("decision") == "clarified":
             chosen, chain = _resolution(turns, index)
-            said_no = any(str(t["utterance"]).lower().strip(" .!?") in NO_WORDS for t in chain)
+            said_no = any(is_no(t["utterance"]) for t in chain)
             out.append(
                 Failure(
                     log.path,
@@ -272,7 +272,7 @@ def propose(
     logs: Sequence[SessionLog], failures: Sequence[Failure], matchers: dict
 ) -> tuple[list[Proposal], list[Unproposed]]:
     """One proposal per (template, generalised phrase); `matchers`: task -> Matcher (today's)."""
-    from extract_chat.dialogue.engine import generalise
+    from extract_chat.dialogue.learning import generalise
 
     scenes = {log.path: scene_of(log) for log in logs if log.scene_json is not None}
     proposals: dict[tuple[str, str, str], Proposal] = {}

@@ -126,13 +126,13 @@ def test_a_phrase_that_sits_closer_to_another_feature_is_refused(session, templa
 
 
 def test_read_only_templates_are_a_clear_message_and_the_session_goes_on(session, monkeypatch):
-    from extract_chat.dialogue import engine
+    from extract_chat.dialogue import learning
     from extract_chat.errors import TemplateError
 
     def refuse(*args, **kwargs):
         raise TemplateError("cannot write templates/manipulation.toml (Read-only file system)")
 
-    monkeypatch.setattr(engine, "add_phrase", refuse)
+    monkeypatch.setattr(learning, "add_phrase", refuse)
     reply = session.handle("/add z_cart_increase raise the whole thing")
     assert reply.kind == "error" and "Read-only" in reply.text
     assert session.handle("go lower").kind == "applied"

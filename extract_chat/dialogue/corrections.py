@@ -1,0 +1,93 @@
+"""A line read as a correction: match it, ask when the matcher is unsure, or apply it.
+
+Applying runs the deformations (`pipeline.apply_matches`), refuses a change that changes
+nothing, plans it for the robot (a trajectory the robot cannot do is refused and the
+previous one kept), and only then makes it the current step.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+from extract_chat.deformation.profiles import format_length
+from extract_chat.dialogue import learning, planning, questions
+from extract_chat.dialogue.history import Snapshot, changed
+from extract_chat.dialogue.turns import Reply
+from extract_chat.errors import InfeasibleTrajectory
+from extract_chat.language.matcher import FeatureMatch, MatchResult
+from extract_chat.language.questions import describe
+from extract_chat.pipeline import apply_matches
+
+if TYPE_CHECKING:
+    from extract_chat.dialogue.engine import Session
+
+
+def correct(session: Session, text: str, *, learn_from: str | None = None, answer_to: int | None = None) -> Reply:
+    """Match the line; refuse it (out of scope), ask about it, or apply it.
+
+    `learn_from`: the words first said, when this line explains them (offered for learning);
+    `answer_to`: the turn whose question this line answers."""
+    result = session.matcher.match(text, session.scene)
+    if result.out_of_scope:
+        return session.reply("refused", f"That's not something I can do to the motion. {result.question}",
+                             match=result, utterance=text, decision="out_of_scope", reason="out_of_scope",
+                             answer_to=answer_to)
+    if result.needs_clarification:
+        return ask(session, text, result, learn_from=learn_from, answer_to=answer_to)
+    return apply(session, text, result, result.features, learn_from=learn_from, answer_to=answer_to)
+
+
+def ask(session: Session, text: str, result: MatchResult, *, learn_from: str | None = None,
+        answer_to: int | None = None) -> Reply:
+    """Put the matcher's question to the person and remember its options for the answer."""
+    session._pending = questions.Clarify(learn_from or text, result, questions.options(result), len(session.turns))
+    return session.reply("question", questions.question_text(result), match=result, utterance=text,
+                         decision="clarified", reason=result.reason, question=None, answer_to=answer_to)
+
+
+def apply(session: Session, text: str, result: MatchResult | None, matches: Sequence[FeatureMatch], *,
+          learn_from: str | None = None, answer_to: int | None = None, kind: str = "correction") -> Reply:
+    """Apply the matches to the current trajectory as one new step (or refuse, keeping it)."""
+    before = session.current
+    applied = apply_matches(session.scene, before.trajectory, matches, before.state)
+    features = [m.to_json() for m in matches]
+    if not changed(before, applied.trajectory, applied.state):
+        why = "; ".join(applied.notes) or "the path is already there"
+        return session.reply("refused", f"That would not change the motion ({why}), so I left it as it is.",
+                             match=result, utterance=text, decision="refused", reason="no change", kind=kind,
+                             effect=applied.effect, answer_to=answer_to, features=features)
+    try:
+        plan = planning.plan(session, applied.trajectory)
+    except InfeasibleTrajectory as err:
+        reason = f"The robot can't do that: {err}. I kept the previous trajectory."
+        return session.reply("refused", reason, match=result, utterance=text, decision="rejected", kind=kind,
+                             reason=str(err), effect=applied.effect, answer_to=answer_to, executable=False,
+                             features=features)
+    session.timeline.push(Snapshot(applied.trajectory, applied.state, plan, applied.effect))
+    names = " then ".join(describe(m.feature) + how_much(m) for m in matches)
+    text_out = f"OK: {names}. {applied.effect[0].upper() + applied.effect[1:]}."
+    if applied.notes:
+        text_out += " Note: " + "; ".join(applied.notes) + "."
+    if plan is not None:
+        text_out += f" Executable, {plan.duration_s:.1f} s."
+        if getattr(plan, "notes", ()):
+            text_out += " (" + "; ".join(plan.notes) + ")"
+    text_out += learning.offer(session, learn_from, matches)
+    measures = {k: float(v) for step in applied.steps for k, v in step.result.measures.items()}
+    return session.reply("applied", text_out, match=result, utterance=text, decision="applied", kind=kind,
+                         effect=applied.effect, answer_to=answer_to, features=features,
+                         measures=measures, notes=list(applied.notes),
+                         executable=None if session.robot is None else True,
+                         duration_s=None if plan is None else plan.duration_s)
+
+
+def how_much(m: FeatureMatch) -> str:
+    """How much, in words, for the reply ("by 5 cm", "(a bit)")."""
+    if m.amount is not None:
+        return f" by {format_length(m.amount, 'm')}"
+    if m.intensity < 1:
+        return " (a bit)"
+    if m.intensity > 1:
+        return " (a lot)"
+    return ""

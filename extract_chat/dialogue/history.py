@@ -1,0 +1,91 @@
+"""The session's past: a list of snapshots and a cursor, so undo/redo/reset are cursor moves.
+
+A snapshot is never changed once taken (only its robot plan is redone when the robot
+is switched), so undoing can never corrupt a trajectory, and a new change after an undo
+drops the undone ones the way an editor's redo stack does.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from extract_chat.scene import Trajectory
+
+NO_CHANGE_M = 5e-4
+"""A correction that moves no waypoint by more than this [m] (nor speed or state) is no change."""
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    trajectory: Trajectory
+    state: Mapping[str, float]
+    plan: object | None
+    """The robot stage's `RobotPlan` for this trajectory (None without a robot)."""
+    label: str
+    problem: str | None = None
+    """Why the robot cannot execute this trajectory (initial trajectories only)."""
+
+
+class Timeline:
+    """Snapshots with a cursor on the current one; index 0 is the scene's initial trajectory."""
+
+    def __init__(self, initial: Snapshot):
+        self.snapshots: list[Snapshot] = [initial]
+        self.cursor = 0
+
+    @property
+    def current(self) -> Snapshot:
+        return self.snapshots[self.cursor]
+
+    @property
+    def previous(self) -> Snapshot | None:
+        return self.snapshots[self.cursor - 1] if self.cursor > 0 else None
+
+    @property
+    def initial(self) -> Snapshot:
+        return self.snapshots[0]
+
+    def push(self, snapshot: Snapshot) -> None:
+        """A new current snapshot; anything undone before it can no longer be redone."""
+        self.snapshots = self.snapshots[: self.cursor + 1]
+        self.snapshots.append(snapshot)
+        self.cursor += 1
+
+    def undo(self) -> Snapshot | None:
+        """Step back; the snapshot undone, or None at the initial trajectory."""
+        if self.cursor == 0:
+            return None
+        self.cursor -= 1
+        return self.snapshots[self.cursor + 1]
+
+    def redo(self) -> Snapshot | None:
+        """Step forward again; the snapshot redone, or None when nothing was undone."""
+        if self.cursor == len(self.snapshots) - 1:
+            return None
+        self.cursor += 1
+        return self.current
+
+    def reset(self) -> bool:
+        """The initial trajectory as a new step (so undo goes back); False when already there."""
+        if self.cursor == 0:
+            return False
+        self.snapshots = self.snapshots[: self.cursor + 1] + [self.initial]
+        self.cursor = len(self.snapshots) - 1
+        return True
+
+    def replace_current(self, snapshot: Snapshot) -> None:
+        """The current step re-planned (e.g. for another robot); its trajectory stays."""
+        self.snapshots[self.cursor] = snapshot
+
+
+def changed(before: Snapshot, trajectory: Trajectory, state: Mapping[str, float]) -> bool:
+    """Does this trajectory and task state differ from the snapshot enough to be a step?"""
+    a, b = before.trajectory, trajectory
+    if np.max(np.abs(a.positions - b.positions)) > NO_CHANGE_M:
+        return True
+    if (a.speed is None) != (b.speed is None) or (a.speed is not None and not np.allclose(a.speed, b.speed)):
+        return True
+    return dict(before.state) != dict(state)

@@ -1,0 +1,107 @@
+"""Asking the person and reading their answer; nothing here changes the trajectory.
+
+The matcher decides *whether* to ask, and `language.questions` words the question and
+picks its options (the same for `match --json`); this module adds how to answer and
+reads the answer: a number or ordinal ("2", "the second"), yes (the first option), no
+(say it differently), cancel, or something else (the engine matches it: the option's own
+words pick it, anything else is a rephrasing).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from extract_chat.features.model import Feature
+from extract_chat.language.answers import CANCEL, NO, YES, answer_word, option_number
+from extract_chat.language.intensity import parse_modifiers
+from extract_chat.language.matcher import FeatureMatch, MatchResult
+from extract_chat.language.questions import clarification_options
+
+ANSWER_HINT = "(a number, 'no' to say it differently, or 'cancel')"
+LEARN_HINT = "(yes/no)"
+
+
+@dataclass(frozen=True)
+class Clarify:
+    """A clarifying question is open: which of these features did the person mean?"""
+
+    utterance: str
+    result: MatchResult
+    options: tuple[Feature, ...]
+    turn_index: int
+
+
+@dataclass(frozen=True)
+class Rephrase:
+    """The person said "no" to the options; the next line says it in other words."""
+
+    utterance: str
+    turn_index: int
+
+
+@dataclass(frozen=True)
+class LearnOffer:
+    """"Shall I remember this phrase for this feature?" is open."""
+
+    phrase: str
+    feature: Feature
+
+
+Pending = Clarify | Rephrase | LearnOffer
+
+
+def options(result: MatchResult) -> tuple[Feature, ...]:
+    """The features the question offers, numbered from 1 (the matcher's own options)."""
+    return tuple(c.feature for c in clarification_options(result.candidates, result.reason))
+
+
+def question_text(result: MatchResult) -> str:
+    """The matcher's question, word for word, and how to answer it."""
+    return f"{result.question} {ANSWER_HINT}"
+
+
+@dataclass(frozen=True)
+class ClarifyAnswer:
+    kind: str
+    """"choose" (`match` is the chosen option), "no", "cancel", or "other" (words to match)."""
+    match: FeatureMatch | None = None
+
+
+def read_clarify_answer(pending: Clarify, text: str) -> ClarifyAnswer:
+    """Read an answer to a clarifying question without the matcher."""
+    word = answer_word(text)
+    choice = option_number(word, len(pending.options))
+    if choice is None and word in YES:
+        choice = 1
+    if choice is not None:
+        return ClarifyAnswer("choose", chosen_match(pending, pending.options[choice - 1]))
+    if word in NO:
+        return ClarifyAnswer("no")
+    if word in CANCEL:
+        return ClarifyAnswer("cancel")
+    return ClarifyAnswer("other")
+
+
+def chosen_match(pending: Clarify, feature: Feature) -> FeatureMatch:
+    """The picked option as a match; a question applies nothing, so how much comes from the
+    words that raised it ("a bit", "5 cm")."""
+    m = parse_modifiers(pending.utterance)
+    score = next((c.score for c in pending.result.candidates if c.feature.id == feature.id), 0.0)
+    return FeatureMatch(feature, score, feature.phrases[0], intensity=m.intensity, amount=m.amount_m,
+                        text=pending.utterance)
+
+
+def names_an_option(result: MatchResult, pending: Clarify) -> bool:
+    """Did the answer, matched on its own, act on exactly one of the offered features?"""
+    return (bool(result.features) and len(result.features) == 1
+            and result.features[0].feature.id in {f.id for f in pending.options})
+
+
+def read_learn_answer(text: str) -> bool | None:
+    """True (remember it), False (don't), or None: not an answer, read it as a correction."""
+    word = answer_word(text, " .!")  # "yes?" is not a yes to saving a phrase
+    if word in YES:
+        return True
+    if word in NO or word in CANCEL:
+        return False
+    return None
