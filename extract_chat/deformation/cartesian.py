@@ -21,7 +21,7 @@ DEFAULT_SHIFT = 0.07
 
 
 def shift_vector(request: DeformRequest) -> tuple[np.ndarray, float]:
-    direction = str(request.feature.template.params.get("direction", ""))
+    direction = str(request.params.get("direction", ""))
     u = request.scene.frame.direction(direction)
     magnitude = request.amount if request.amount is not None else request.intensity * DEFAULT_SHIFT
     return u, float(magnitude)
@@ -37,7 +37,7 @@ def cartesian(request: DeformRequest) -> DeformResult:
     u, magnitude = shift_vector(request)
     offsets = magnitude * shift_profile(len(traj))[:, None] * u[None, :]
     new_positions = traj.positions + offsets
-    direction = str(request.feature.template.params["direction"])
+    direction = str(request.params["direction"])
     word = direction if magnitude >= 0 else {"up": "down", "down": "up", "left": "right", "right": "left",
                                               "forward": "back", "back": "forward"}[direction]
     effect = f"{word} {format_length(magnitude, request.scene.units)}"

@@ -44,7 +44,7 @@ MIN_BAND_FRACTION = 1 / 3
 
 
 def clearance(request: DeformRequest) -> float:
-    obj = request.feature.object
+    obj = request.obj
     assert obj is not None
     if request.scene.units == "m":
         return obj.size_radius_m + CLEARANCE_MARGIN_M + CLEARANCE_SLACK_M
@@ -58,11 +58,11 @@ def closest_distance(positions: np.ndarray, center: np.ndarray) -> float:
 
 @register("object_distance")
 def object_distance(request: DeformRequest) -> DeformResult:
-    obj = request.feature.object
+    obj = request.obj
     if obj is None:
         raise ValueError("object_distance needs a scene-specific feature")
     traj = request.trajectory
-    params = request.feature.template.params
+    params = request.params
     sign = 1.0 if float(params.get("sign", 1)) >= 0 else -1.0
     radius = float(params.get("radius", DEFAULT_RADIUS))
     change = request.amount if request.amount is not None else request.intensity * DEFAULT_CHANGE

@@ -350,12 +350,12 @@ def bite_size(request: DeformRequest) -> DeformResult:
     """Bigger (params.sign = +1) or smaller (-1) bite: rescale the scoop DMP's weights."""
     scene = request.scene
     try:
-        sign = float(request.feature.template.params.get("sign", 1))  # type: ignore[arg-type]
+        sign = float(request.params.get("sign", 1))  # type: ignore[arg-type]
     except (TypeError, ValueError):
         sign = 0.0
     if sign not in (1.0, -1.0):
         raise TemplateError(
-            f"feature {request.feature.template.id!r}: bite_size needs params.sign = 1 (bigger) or -1 (smaller)"
+            f"feature {request.source!r}: bite_size needs params.sign = 1 (bigger) or -1 (smaller)"
         )
     w = float(request.intensity)
     if not (math.isfinite(w) and w > 0):

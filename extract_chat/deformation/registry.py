@@ -11,12 +11,34 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
+from typing import Protocol
 
 from extract_chat.errors import TemplateError
-from extract_chat.features.model import Feature
-from extract_chat.scene import Scene, Trajectory
+from extract_chat.scene import Scene, SceneObject, Trajectory
 
 _EMPTY: Mapping[str, float] = MappingProxyType({})
+
+
+class TemplateFields(Protocol):
+    """What a deformation reads of a feature's template (`features.model.FeatureTemplate`)."""
+
+    @property
+    def id(self) -> str: ...
+    @property
+    def deformation(self) -> str: ...
+    @property
+    def params(self) -> Mapping[str, object]: ...
+
+
+class FeatureFields(Protocol):
+    """What a deformation reads of a feature (`features.model.Feature` has it): the template's
+    id, function name and params, and the object. Deformations know no more of features, so
+    `deformation` never imports `features` (which imports `deformation` to check names)."""
+
+    @property
+    def template(self) -> TemplateFields: ...
+    @property
+    def object(self) -> SceneObject | None: ...
 
 
 @dataclass(frozen=True)
@@ -29,12 +51,27 @@ class DeformRequest:
     corrections chain on.
     """
 
-    feature: Feature
+    feature: FeatureFields
     scene: Scene
     trajectory: Trajectory
     intensity: float = 1.0
     amount: float | None = None
     state: Mapping[str, float] = field(default_factory=lambda: _EMPTY)
+
+    @property
+    def params(self) -> Mapping[str, object]:
+        """The template's parameters (e.g. `direction`, `sign`, `radius`)."""
+        return self.feature.template.params
+
+    @property
+    def obj(self) -> SceneObject | None:
+        """The object a per-object feature concerns (None for the others)."""
+        return self.feature.object
+
+    @property
+    def source(self) -> str:
+        """The template id, for messages that say which template is wrong."""
+        return self.feature.template.id
 
 
 @dataclass(frozen=True)

@@ -29,11 +29,11 @@ LATTE_FORMATS = ("latte-generator", "latte-sample")
 def local_weight(request: DeformRequest) -> np.ndarray:
     """1 everywhere for a whole-motion feature; the bump around the object otherwise."""
     traj = request.trajectory
-    obj = request.feature.object
+    obj = request.obj
     if obj is None:
         return np.ones(len(traj))
     d = np.linalg.norm(traj.positions - obj.position[None, :], axis=1)
-    radius = float(request.feature.template.params.get("radius", LOCAL_RADIUS))
+    radius = float(request.params.get("radius", LOCAL_RADIUS))
     d_min = float(d.min())
     return falloff(d - d_min, 0.0, radius)
 
@@ -41,11 +41,11 @@ def local_weight(request: DeformRequest) -> np.ndarray:
 @register("speed")
 def speed(request: DeformRequest) -> DeformResult:
     traj = request.trajectory
-    sign = 1.0 if float(request.feature.template.params.get("sign", 1)) >= 0 else -1.0
+    sign = 1.0 if float(request.params.get("sign", 1)) >= 0 else -1.0
     w = float(request.intensity)
     weight = local_weight(request)
     notes: list[str] = []
-    where = "" if request.feature.object is None else f" near the {request.feature.object.name}"
+    where = "" if request.obj is None else f" near the {request.obj.name}"
     if request.scene.source_format in LATTE_FORMATS:
         before = np.zeros(len(traj)) if traj.speed is None else traj.speed
         after = before + sign * w * ADDITIVE_STEP * weight
