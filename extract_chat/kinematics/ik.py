@@ -21,7 +21,7 @@ import numpy as np
 import pinocchio as pin
 
 from extract_chat.errors import InfeasibleTrajectory
-from extract_chat.kinematics.robot import Robot
+from extract_chat.kinematics.arm import Robot
 
 POSITION_TOLERANCE_M = 1e-6
 """A waypoint is reached when the tool is within this distance [m] (0.1 mm)."""

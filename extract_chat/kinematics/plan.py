@@ -22,9 +22,9 @@ import numpy as np
 import pinocchio as pin
 
 from extract_chat.errors import InfeasibleTrajectory, UserInputError
+from extract_chat.kinematics.arm import Robot
 from extract_chat.kinematics.checks import LinkSpheres, first_link_violation, first_violation
 from extract_chat.kinematics.ik import solve_waypoints
-from extract_chat.kinematics.robot import Robot
 from extract_chat.kinematics.timing import JointTrajectory, time_waypoints
 from extract_chat.scene import Scene, Trajectory
 
