@@ -17,3 +17,6 @@ class AppConfig:
     """Where to record the session (MCAP); None: not recorded."""
     encoder: object | None = None
     """A `CachedEncoder` to use instead of the real model (tests)."""
+    cursor_blink: bool = True
+    """False for screenshots (snapshot tests): a blinking cursor makes the screen depend on
+    when it is taken, and on a busy machine that differs from run to run."""

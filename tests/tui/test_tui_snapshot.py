@@ -1,7 +1,8 @@
 """The main layout at a fixed size, after one applied correction (pytest-textual-snapshot).
 
 Run from a temp folder holding a copy of the templates, so the status line's
-templates path is the same relative path on every machine.
+templates path is the same relative path on every machine, and with the prompt's cursor
+not blinking, so the picture does not depend on how long the machine took to draw it.
 """
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ from extract_chat.tui.app import make_app
 
 def test_main_layout_after_one_correction(snap_compare, templates_copy, encoder, monkeypatch):
     monkeypatch.chdir(templates_copy.parent)
-    app = make_app(robot="none", templates_dir=templates_copy, encoder=encoder)
+    app = make_app(robot="none", templates_dir=templates_copy, encoder=encoder, cursor_blink=False)
 
     async def run_before(pilot) -> None:
         for _ in range(200):

@@ -63,9 +63,11 @@ class MainScreen(Screen):
                 with Horizontal(id="busy-row"):
                     yield LoadingIndicator(id="busy-indicator")
                     yield Static("", id="busy-label")
-                yield HistoryInput(
+                prompt = HistoryInput(
                     placeholder="Loading the language model...", id="prompt", disabled=True
                 )
+                prompt.cursor_blink = self.config.cursor_blink
+                yield prompt
             with Vertical(id="side"):
                 yield TrajectoryView(id="trajectory")
                 yield ExplanationPanel(id="explanation")
