@@ -1,9 +1,10 @@
-"""`extract-chat eval`: the paper's evaluation over LaTTe-style samples (or the dev set).
+"""`extract-chat eval`: score the pipeline on LaTTe-style samples (or the dev set).
 
-The work is in `extract_chat.evaluation.runner`; this module reads the arguments, shows
-a progress bar on stderr, and prints either a table or one JSON object. A language dev
-set file (JSON lines with "utterance" and "expect") is recognised and scored per group
-instead, since it holds corrections, not trajectories.
+The work is in `extract_chat.evaluation` (`runner` runs the pipeline, `judge` reads each
+sample's ground truth, `tables` prints); this module reads the arguments, shows a
+progress bar on stderr, and dispatches on the kind of file (`loading.file_kind`): each
+kind has one function that scores it and one that gives per-line outcomes for
+`--regressions`, so a new kind of file is one entry in each of the two tables below.
 """
 
 from __future__ import annotations
@@ -15,10 +16,6 @@ from pathlib import Path
 
 from extract_chat.commands.common import add_language_args, add_robot_arg, build_matcher
 
-PAPER = {"overall": 0.8923, "dist": 0.8610, "cartesian": 0.9227,
-         "dtw_overall": 2.639, "dtw_dist": 3.060, "dtw_cartesian": 2.210}
-"""ExTraCT's reported numbers (65,261 LaTTe samples, speed removed)."""
-
 
 def register(subparsers) -> None:
     p = subparsers.add_parser(
@@ -26,13 +23,17 @@ def register(subparsers) -> None:
         help="score the pipeline on LaTTe-style samples like the paper",
         description=(
             "Match and deform every sample of DATASET (a generated .jsonl file, a folder of "
-            "LaTTe sample files, or one sample) and report the paper's accuracy per change "
-            "type, the feature-matching accuracy, the clarification rate and DTW to the "
-            "ground truth. A language dev set file is scored per group instead."
+            "LaTTe sample files, or one sample) and judge each output against the sample's "
+            "ground truth: right when it changes the way the ground truth does. Also reports "
+            "the feature-matching accuracy, the clarification rate and DTW to the ground "
+            "truth. A language dev set file is scored per group instead."
         ),
     )
     p.add_argument("dataset", metavar="DATASET", type=Path)
-    p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
+    out = p.add_mutually_exclusive_group()
+    out.add_argument("--json", action="store_true", help="print the summary as one JSON object")
+    out.add_argument("--markdown", action="store_true",
+                     help="run both policies and print the README's accuracy table (samples only)")
     p.add_argument("--limit", type=int, metavar="N", help="use only the first N samples")
     p.add_argument("--worst", type=int, default=10, metavar="K", help="list the K worst samples (default 10; 0: none)")
     p.add_argument("--regressions", action="store_true",
@@ -56,128 +57,86 @@ def build_eval_matcher(args: argparse.Namespace, task: str):
 
 def run(args: argparse.Namespace) -> int:
     from extract_chat.errors import UserInputError
-    from extract_chat.evaluation import runner
+    from extract_chat.evaluation import loading
 
     if args.worst < 0:
         raise UserInputError(f"--worst must be 0 or more, got {args.worst}")
     if args.limit is not None and args.limit <= 0:
         raise UserInputError(f"--limit must be a positive number of samples, got {args.limit}")
+    kind = loading.file_kind(args.dataset)
+    if args.markdown and kind != loading.SAMPLES:
+        raise UserInputError(f"--markdown prints the LaTTe table; {args.dataset} is a {kind} file, not samples")
     if args.regressions:
-        return _run_regressions(args)
-    if runner.is_devset_file(args.dataset):
-        return _run_devset(args)
-    scenes = runner.load_dataset(args.dataset, args.limit)
+        return _run_regressions(args, kind)
+    if args.markdown:
+        return _run_markdown(args)
+    return SCORERS[kind](args)
+
+
+# --- LaTTe samples -----------------------------------------------------------------------
+
+
+def _evaluate_samples(args: argparse.Namespace, scenes, *, robot=None):
+    """One run of the runner over `scenes` with the policy in `args`, progress on stderr."""
+    from tqdm import tqdm
+
+    from extract_chat.evaluation import runner
+
+    matcher = build_eval_matcher(args, args.task or "manipulation")
+    with tqdm(total=len(scenes), unit="sample", file=sys.stderr, desc=f"eval ({args.policy})",
+              disable=None) as bar:
+        report = runner.evaluate(scenes, matcher, robot=robot, progress=bar.update)
+    matcher.encoder.save()
+    return report
+
+
+def _run_samples(args: argparse.Namespace) -> int:
+    from extract_chat.evaluation import loading, tables
+
+    scenes = loading.load_dataset(args.dataset, args.limit)
     robot = None
     spec = getattr(args, "robot", None)
     if spec is not None and spec.lower() != "none":
         from extract_chat.kinematics.robot import load_robot
 
         robot = load_robot(spec)
-    matcher = build_eval_matcher(args, args.task or "manipulation")
-    from tqdm import tqdm
-
-    with tqdm(total=len(scenes), unit="sample", file=sys.stderr, desc="eval", disable=None) as bar:
-        report = runner.evaluate(scenes, matcher, robot=robot, progress=bar.update)
-    matcher.encoder.save()
+    report = _evaluate_samples(args, scenes, robot=robot)
     summary = report.summary()
     if args.json:
         print(json.dumps(summary))
         return 0
-    print(format_table(summary, report))
+    print(tables.format_table(summary, report))
     if args.worst:
         print()
-        print(format_worst(report.worst(args.worst)))
+        print(tables.format_worst(report.worst(args.worst)))
     return 0
 
 
-def _pct(x: float | None) -> str:
-    return "    -" if x is None else f"{100 * x:5.1f}%"
+def _sample_outcomes(args: argparse.Namespace) -> dict:
+    """Per sample index: (judged right, text), for the judged samples."""
+    from extract_chat.evaluation import loading
+
+    scenes = loading.load_dataset(args.dataset, args.limit)
+    rows = _evaluate_samples(args, scenes).rows
+    return {r.index: (bool(r.correct), r.utterance) for r in rows if r.correct is not None}
 
 
-def _num(x: float | None) -> str:
-    return "    -" if x is None else f"{x:6.3f}"
+def _run_markdown(args: argparse.Namespace) -> int:
+    """The README's table: both policies over the same samples, one command."""
+    from extract_chat.evaluation import loading, tables
 
-
-def format_table(summary: dict, report) -> str:
-    head = f"{'group':<14}{'n':>7}  {'accuracy':>8}  {'match':>6}  {'asked':>6}  {'DTW':>6}  {'DTW copy':>8}"
-    lines = [head, "-" * len(head)]
-    labels = {"dist": "dist", "cartesian": "cartesian", "speed": "speed", "paper_overall": "paper (d+c)",
-              "novel": "novel text", "overall": "overall"}
-    for key in ("dist", "cartesian", "speed", "paper_overall", "novel", "overall"):
-        g = summary[key]
-        lines.append(
-            f"{labels[key]:<14}{g['n']:>7}  {_pct(g['accuracy']):>8}  {_pct(g['match_accuracy']):>6}  "
-            f"{_pct(g['clarification_rate']):>6}  {_num(g['dtw']):>6}  {_num(g['dtw_input']):>8}"
-        )
-    cart = summary["cartesian"]
-    if cart.get("dtw_wrong_axis") is not None and cart["dtw"] is not None:
-        if abs(cart["dtw"] - cart["dtw_wrong_axis"]) < 1e-9:
-            verdict = "nothing to check: no cartesian change was applied"
-        else:
-            verdict = "ok" if cart["dtw"] < cart["dtw_wrong_axis"] else "AXIS SWAPPED?"
-        lines.append(f"axis check: cartesian DTW {cart['dtw']:.3f} vs same shift on a wrong axis "
-                     f"{cart['dtw_wrong_axis']:.3f} ({verdict})")
-    overall = summary["overall"]
-    if overall["n_judged"] < overall["n"]:
-        lines.append(f"{overall['n'] - overall['n_judged']} samples have no known intent (text outside "
-                     f"the generator's grammar): counted, not judged")
-    if overall.get("robot_feasible_rate") is not None:
-        lines.append(f"robot {report.robot}: {_pct(overall['robot_feasible_rate'])} of applied results executable "
-                     f"(a refused one keeps the input)")
-    lines.append(
-        f"paper (ExTraCT, 65,261 LaTTe samples): overall {100 * PAPER['overall']:.2f}%, "
-        f"dist {100 * PAPER['dist']:.2f}%, cartesian {100 * PAPER['cartesian']:.2f}%, "
-        f"DTW {PAPER['dtw_overall']:.3f} / {PAPER['dtw_dist']:.3f} / {PAPER['dtw_cartesian']:.3f}"
-    )
-    rate = overall["n"] / report.seconds if report.seconds > 0 else float("inf")
-    lines.append(f"{overall['n']} samples in {report.seconds:.1f} s ({rate:.0f} samples/s)")
-    return "\n".join(lines)
-
-
-def format_worst(rows) -> str:
-    if not rows:
-        return "worst cases: none (every judged sample correct)"
-    lines = ["worst cases (utterance | expected | got | confidence, DTW to ground truth):"]
-    for r in rows:
-        got = ", ".join(r.got) if r.got else f"asked ({r.reason})"
-        conf = "-" if r.confidence is None else f"{r.confidence:.2f}"
-        dtw = "-" if r.dtw is None else f"{r.dtw:.3f}"
-        lines.append(f"  #{r.index} {r.utterance!r} | {', '.join(r.expected) or '?'} | {got} | {conf}, {dtw}")
-    return "\n".join(lines)
-
-
-def _run_regressions(args: argparse.Namespace) -> int:
-    """What passed under the paper's embedding-only decision and fails under ours."""
-    from extract_chat.evaluation import runner
-
-    outcomes = {}
+    scenes = loading.load_dataset(args.dataset, args.limit)
+    summaries, outcomes = {}, {}
     for policy in ("embedding", "words"):
         args.policy = policy
-        matcher = build_eval_matcher(args, args.task or "manipulation")
-        if runner.is_devset_file(args.dataset):
-            from extract_chat.language.devset import evaluate_devset, load_devset
+        report = _evaluate_samples(args, scenes)
+        summaries[policy] = report.summary()
+        outcomes[policy] = {r.index: (bool(r.correct), r.utterance) for r in report.rows if r.correct is not None}
+    print(tables.markdown_table(summaries["words"], summaries["embedding"], _compare(outcomes)))
+    return 0
 
-            cases = load_devset(args.dataset)[: args.limit]
-            failed = {r["line"] for r in evaluate_devset(matcher, cases)["failures"]}
-            outcomes[policy] = {c.line: (c.line not in failed, c.utterance) for c in cases}
-        else:
-            scenes = runner.load_dataset(args.dataset, args.limit)
-            rows = runner.evaluate(scenes, matcher).rows
-            outcomes[policy] = {r.index: (bool(r.correct), r.utterance) for r in rows if r.correct is not None}
-        matcher.encoder.save()
-    before, after = outcomes["embedding"], outcomes["words"]
-    regressed = [k for k in before if before[k][0] and not after[k][0]]
-    fixed = sum(1 for k in before if not before[k][0] and after[k][0])
-    out = {"n": len(before), "regressed": len(regressed), "fixed": fixed,
-           "examples": [before[k][1] for k in regressed[:20]]}
-    if args.json:
-        print(json.dumps(out))
-    else:
-        print(f"{out['n']} samples: {fixed} fixed and {len(regressed)} regressed by the direction-word policy "
-              "against the embedding-only decision")
-        for text in out["examples"]:
-            print(f"  regressed: {text!r}")
-    return 1 if regressed else 0
+
+# --- the language dev set ----------------------------------------------------------------
 
 
 def _run_devset(args: argparse.Namespace) -> int:
@@ -199,3 +158,48 @@ def _run_devset(args: argparse.Namespace) -> int:
         for f in report["failures"][: args.worst]:
             print(f"  line {f['line']} [{f['group']}] {f['utterance']!r}: got {f['got'] or f['reason']}")
     return 0
+
+
+def _devset_outcomes(args: argparse.Namespace) -> dict:
+    """Per dev set line: (passed, utterance)."""
+    from extract_chat.language.devset import evaluate_devset, load_devset
+
+    cases = load_devset(args.dataset)[: args.limit]
+    matcher = build_eval_matcher(args, args.task or "manipulation")
+    failed = {r["line"] for r in evaluate_devset(matcher, cases)["failures"]}
+    matcher.encoder.save()
+    return {c.line: (c.line not in failed, c.utterance) for c in cases}
+
+
+# --- dispatch ------------------------------------------------------------------------------
+
+SCORERS = {"samples": _run_samples, "devset": _run_devset}
+"""File kind (`loading.file_kind`) -> the function that scores and prints it."""
+OUTCOMES = {"samples": _sample_outcomes, "devset": _devset_outcomes}
+"""File kind -> per-item outcomes {key: (right, text)} under the policy in args."""
+
+
+def _compare(outcomes: dict) -> dict:
+    """What the direction-word policy fixed and broke against the embedding-only one."""
+    before, after = outcomes["embedding"], outcomes["words"]
+    regressed = [k for k in before if before[k][0] and k in after and not after[k][0]]
+    fixed = sum(1 for k in before if not before[k][0] and k in after and after[k][0])
+    return {"n": len(before), "regressed": len(regressed), "fixed": fixed,
+            "examples": [before[k][1] for k in regressed[:20]]}
+
+
+def _run_regressions(args: argparse.Namespace, kind: str) -> int:
+    """What passed under the paper's embedding-only decision and fails under ours."""
+    outcomes = {}
+    for policy in ("embedding", "words"):
+        args.policy = policy
+        outcomes[policy] = OUTCOMES[kind](args)
+    out = _compare(outcomes)
+    if args.json:
+        print(json.dumps(out))
+    else:
+        print(f"{out['n']} samples: {out['fixed']} fixed and {out['regressed']} regressed by the direction-word "
+              "policy against the embedding-only decision")
+        for text in out["examples"]:
+            print(f"  regressed: {text!r}")
+    return 1 if out["regressed"] else 0

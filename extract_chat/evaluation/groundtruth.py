@@ -44,6 +44,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from extract_chat.evaluation.paths import random_trajectory
+
 RELAX_STEPS = 1000
 SPRING_K = -0.1
 SMOOTH_K = 0.5
@@ -247,8 +249,6 @@ def measure(n_samples: int = 400, seed: int = 0) -> dict[str, float]:
     |change of the closest distance| per intensity, over samples whose closest
     distance lies inside (0.05, locality) ("inside") and over all samples ("all").
     """
-    from extract_chat.evaluation.generator import random_trajectory
-
     rng = np.random.default_rng(seed)
     trajs = np.stack([random_trajectory(rng) for _ in range(n_samples)])
     axes = np.eye(3)[rng.integers(0, 3, n_samples)] * rng.choice((-1.0, 1.0), (n_samples, 1))

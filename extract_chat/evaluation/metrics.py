@@ -1,4 +1,4 @@
-"""Benchmark metrics: LaTTe's DTW and ExTraCT's per-change-type accuracy.
+"""Benchmark metrics: LaTTe's DTW, the paper's weight sweep, closest approach.
 
 Why it is built this way:
 - DTW is the cost LaTTe reports: cumulative Euclidean cost over steps (1,0), (0,1),
@@ -7,10 +7,10 @@ Why it is built this way:
   many pairs at once: the dynamic programme runs over anti-diagonals (79 for 40 x 40),
   each one a few numpy operations on all pairs together. The cells of one diagonal are
   stored skewed, batch last, so every step is contiguous slicing, no fancy indexing.
-- Accuracy follows the paper's "Evaluation Metrics": cartesian by the sign of the sweep
-  weight that best reproduces the judged output (w = 0 counts as wrong downstream);
-  object distance by the distance from the object to the closest waypoint; speed (ours)
-  by the mean speed, or the mean over the object's locality for a local change.
+- Accuracy is not here: the judge (`judge.py`) reads the change off each sample's
+  ground truth. The paper judged cartesian samples by the sign of the sweep weight that
+  best reproduces our own output, which grades our deformation with itself; the sweep
+  survives only as a DTW figure (`scoring.best_w_sweep`).
 """
 
 from __future__ import annotations
@@ -160,40 +160,3 @@ def closest_distance(traj_xyz: np.ndarray, obj_pos: np.ndarray) -> float:
     """
     xyz = _as_trajectory(traj_xyz, "traj_xyz")[:, :3]
     return float(np.linalg.norm(xyz - np.asarray(obj_pos, dtype=float)[:3], axis=1).min())
-
-
-def distance_correct(input_traj, output_traj, obj_pos, sign: float) -> bool:
-    """Whether the closest waypoint moved away (sign > 0, "further") or nearer
-    (sign < 0, "closer") to the object; no change is wrong."""
-    before = closest_distance(input_traj, obj_pos)
-    after = closest_distance(output_traj, obj_pos)
-    return bool(after > before) if sign > 0 else bool(after < before)
-
-
-def locality_mask(
-    traj_xyz: np.ndarray, obj_pos: np.ndarray, locality_factor_m: float
-) -> np.ndarray:
-    """Waypoints within `locality_factor_m` [m] of the waypoint closest to the object:
-    where a local speed change is meant to act (bool (N,), never empty)."""
-    xyz = _as_trajectory(traj_xyz, "traj_xyz")[:, :3]
-    to_obj = np.linalg.norm(xyz - np.asarray(obj_pos, dtype=float)[:3], axis=1)
-    closest = xyz[np.argmin(to_obj)]
-    return np.linalg.norm(xyz - closest, axis=1) < locality_factor_m
-
-
-def speed_correct(input_speed, output_speed, sign: float, mask=None) -> bool:
-    """Whether the mean speed (over `mask` if given) rose (sign > 0) or fell (sign < 0).
-
-    input_speed, output_speed: (N,) speed columns; no change is wrong.
-    """
-    before = np.asarray(input_speed, dtype=float).reshape(-1)
-    after = np.asarray(output_speed, dtype=float).reshape(-1)
-    if before.shape != after.shape:
-        raise ValueError(f"speed columns differ in length: {before.size} vs {after.size}")
-    if mask is not None:
-        mask = np.asarray(mask, dtype=bool).reshape(-1)
-        if not mask.any():
-            raise ValueError("speed mask selects no waypoint")
-        before, after = before[mask], after[mask]
-    change = float(after.mean() - before.mean())
-    return change > 0 if sign > 0 else change < 0

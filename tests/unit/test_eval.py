@@ -1,5 +1,6 @@
-"""`extract-chat eval`: the runner's judges on constructed cases, and whole runs with the
-real model on a few dozen generated samples."""
+"""`extract-chat eval`: the sample grammar, and whole runs with the real model on a few
+dozen generated samples, including the runs that must fail: a mirrored ground truth and
+a ground truth of no change (the judge itself: tests/unit/test_judge.py)."""
 
 from __future__ import annotations
 
@@ -8,12 +9,10 @@ import json
 import numpy as np
 import pytest
 
-from extract_chat.deformation.cartesian import DEFAULT_SHIFT
-from extract_chat.deformation.profiles import start_ramp
 from extract_chat.errors import UserInputError
-from extract_chat.evaluation import generator, runner
+from extract_chat.evaluation import generator, grammar, loading, runner
+from extract_chat.evaluation.report import summarise
 from extract_chat.formats.scene_files import scene_from_dict
-from extract_chat.scene import SceneObject
 
 GROUP_KEYS = {"n", "accuracy", "match_accuracy", "clarification_rate", "dtw"}
 
@@ -44,78 +43,39 @@ def _rows(n=40, seed=0) -> np.ndarray:
     return generator.random_trajectory(np.random.default_rng(seed))
 
 
-# --- the judges on constructed cases -------------------------------------------------
-
-
-def test_shift_up_is_correct_for_up_and_wrong_for_down():
-    inp = _rows()
-    out = inp.copy()
-    out[:, 2] += DEFAULT_SHIFT * start_ramp(len(inp))
-    up, down = np.array([0.0, 0.0, 1.0]), np.array([0.0, 0.0, -1.0])
-    w = runner.sweep_weights(np.stack([inp, inp]), np.stack([out, out]), np.stack([up, down]))
-    assert w[0] == pytest.approx(1.0)  # our own deformation at w = 1 is found exactly
-    assert w[1] == pytest.approx(-1.0)  # judged along down: a negative weight, wrong
-
-
-def test_unchanged_output_gets_weight_zero_which_is_wrong():
-    inp = _rows(seed=1)
-    w = runner.sweep_weights(inp[None], inp[None], np.array([[1.0, 0.0, 0.0]]))
-    assert w[0] == 0.0
-
-
-def test_closer_and_further_by_construction():
-    inp = _rows(seed=2)
-    obj = SceneObject("cup", inp[20, :3] + np.array([0.05, 0.0, 0.0]))
-    away = inp.copy()
-    away[:, :3] += 0.05 * (inp[:, :3] - obj.position) / np.linalg.norm(inp[:, :3] - obj.position, axis=1)[:, None]
-    towards = inp.copy()
-    towards[:, :3] -= 0.02 * (inp[:, :3] - obj.position) / np.linalg.norm(inp[:, :3] - obj.position, axis=1)[:, None]
-    further = runner.Intent("dist", ("obj_distance_increase:cup",), 1.0, obj=obj)
-    closer = runner.Intent("dist", ("obj_distance_decrease:cup",), -1.0, obj=obj)
-    assert runner.judge_change(further, inp, away)
-    assert not runner.judge_change(closer, inp, away)
-    assert runner.judge_change(closer, inp, towards)
-    assert not runner.judge_change(further, inp, inp)  # no change is wrong
-
-
-def test_local_speed_change_is_judged_near_the_object():
-    inp = _rows(seed=3)
-    obj = SceneObject("cup", inp[30, :3])
-    out = inp.copy()
-    out[25:36, 3] -= 0.1  # slower near the object only
-    out[:10, 3] += 0.3  # and much faster far from it
-    slower_near = runner.Intent("speed", ("obj_speed_decrease:cup",), -1.0, obj=obj)
-    assert runner.judge_change(slower_near, inp, out)
+# --- the sample grammar (feature-matching side only) ---------------------------------
 
 
 def test_intent_from_text_follows_the_generator_grammar(scenes):
     scene = scenes[0]
     name = scene.objects[0].name
-    assert runner.intent_from_text(f"drive very further away from the {name}", scene) == (
+    assert grammar.intent_from_text(f"drive very further away from the {name}", scene) == (
         "dist", (f"obj_distance_increase:{name}",))
-    assert runner.intent_from_text(f"keep a smaller distance from the {name.upper()}", scene) == (
+    assert grammar.intent_from_text(f"keep a smaller distance from the {name.upper()}", scene) == (
         "dist", (f"obj_distance_decrease:{name}",))
-    assert runner.intent_from_text("stay on the upper part", scene) == ("cartesian", ("z_cart_increase",))
-    assert runner.intent_from_text("go down", scene) == ("cartesian", ("z_cart_decrease",))
-    assert runner.intent_from_text(f"walk a bit slower nearby the {name}", scene) == (
+    assert grammar.intent_from_text("stay on the upper part", scene) == ("cartesian", ("z_cart_increase",))
+    assert grammar.intent_from_text("go down", scene) == ("cartesian", ("z_cart_decrease",))
+    assert grammar.intent_from_text(f"walk a bit slower nearby the {name}", scene) == (
         "speed", (f"obj_speed_decrease:{name}",))
-    assert runner.intent_from_text("increase the speed", scene) == ("speed", ("speed_increase",))
-    assert runner.intent_from_text("do a little dance", scene) is None
+    assert grammar.intent_from_text("increase the speed", scene) == ("speed", ("speed_increase",))
+    assert grammar.intent_from_text("do a little dance", scene) is None
 
 
-def test_derived_sample_without_labels_gets_its_intent_from_the_text(manipulation_pack):
+def test_derived_sample_without_labels_gets_its_intent_from_the_text():
     doc = {"trajectory": _rows(seed=4).tolist(),
            "objects": [{"name": "Water Jug", "x": 0.1, "y": -0.2, "z": 0.05}],
            "instruction": "drive very further away from the water jug", "constraints": ""}
-    intent = runner.intent_of(scene_from_dict(doc), manipulation_pack)
-    assert intent.change_type == "dist" and intent.sign == 1.0 and intent.source == "grammar"
-    assert intent.obj.name == "Water Jug"
+    intent = grammar.intent_of(scene_from_dict(doc))
+    assert intent == grammar.Intent("dist", ("obj_distance_increase:Water Jug",), "grammar")
 
 
-def test_cartesian_intent_direction_is_the_frames_world_vector(samples, manipulation_pack):
-    doc = dict(samples[0], text="go to the left", change_type="cartesian", expected_features=["y_cart_decrease"])
-    intent = runner.intent_of(scene_from_dict(doc), manipulation_pack)
-    np.testing.assert_allclose(intent.direction, [-1.0, 0.0, 0.0])  # left is -x in LaTTe
+def test_a_derived_sample_has_no_ground_truth_so_it_is_counted_not_judged(matcher):
+    doc = {"trajectory": _rows(seed=4).tolist(),
+           "objects": [{"name": "cup", "x": 0.1, "y": -0.2, "z": 0.05}],
+           "instruction": "go to the left", "constraints": ""}
+    [row] = runner.evaluate([scene_from_dict(doc)], matcher).rows
+    assert row.correct is None and row.unjudged == "no ground truth (no output_traj)"
+    assert row.matched is True and row.change_type == "cartesian"
 
 
 # --- whole runs with the real model --------------------------------------------------
@@ -138,10 +98,10 @@ def test_summary_has_every_group_and_sane_numbers(report):
 
 def test_novel_excludes_texts_that_are_template_phrases(report, scenes, manipulation_pack):
     for row, scene in zip(report.rows, scenes, strict=True):
-        copy = runner.is_template_text(scene, manipulation_pack)
+        copy = grammar.is_template_text(scene, manipulation_pack)
         assert row.novel is (not copy)
     texts = {r.utterance.lower() for r in report.rows if not r.novel}
-    assert texts <= {p.lower() for s in scenes for p in runner.scene_phrases(s, manipulation_pack)}
+    assert texts <= {p.lower() for s in scenes for p in grammar.scene_phrases(s, manipulation_pack)}
 
 
 def test_our_cartesian_output_is_closer_to_the_truth_than_a_wrong_axis(report):
@@ -152,16 +112,51 @@ def test_our_cartesian_output_is_closer_to_the_truth_than_a_wrong_axis(report):
 
 
 def test_a_sample_that_needs_clarification_is_not_correct(samples, matcher):
-    doc = dict(samples[0], text="purple monkey dishwasher")
+    cartesian = next(s for s in samples if s["change_type"] == "cartesian")
+    doc = dict(cartesian, text="purple monkey dishwasher")
     [row] = runner.evaluate([scene_from_dict(doc)], matcher).rows
     assert row.asked and row.correct is False and row.matched is False
-    summary = runner.summarise([row])
+    summary = summarise([row])
     assert summary["clarification_rate"] == 1.0 and summary["accuracy"] == 0.0
 
 
 def test_worst_lists_wrong_samples_first(report):
     worst = report.worst(5)
     assert all(r.correct is not True for r in worst)
+
+
+# --- runs that must fail: the judge reads the ground truth ------------------------------
+
+
+def _with_output(sample: dict, output) -> dict:
+    return dict(sample, output_traj=np.asarray(output).tolist())
+
+
+def test_a_mirrored_ground_truth_collapses_the_accuracy(tmp_path, samples, capsys, real_encoder):
+    """out' = 2 * in - out asks for the opposite change: what was right is now wrong."""
+    from extract_chat.cli import main
+
+    mirrored = [_with_output(s, 2 * np.asarray(s["input_traj"]) - np.asarray(s["output_traj"])) for s in samples]
+    accuracy = {}
+    for name, docs in (("real", samples), ("mirrored", mirrored)):
+        path = tmp_path / f"{name}.jsonl"
+        path.write_text("".join(json.dumps(d) + "\n" for d in docs))
+        assert main(["eval", str(path), "--json"]) == 0
+        accuracy[name] = json.loads(capsys.readouterr().out)
+    real, mirror = accuracy["real"]["overall"], accuracy["mirrored"]["overall"]
+    assert real["accuracy"] >= 0.8
+    assert mirror["n_judged"] == real["n_judged"] > 0.8 * real["n"]
+    assert mirror["accuracy"] < 0.3 * real["accuracy"]
+    for change_type in ("dist", "cartesian", "speed"):
+        assert accuracy["mirrored"][change_type]["accuracy"] < 0.3 * accuracy["real"][change_type]["accuracy"]
+
+
+def test_a_ground_truth_of_no_change_counts_no_sample_as_right(samples, matcher):
+    unchanged = [scene_from_dict(_with_output(s, s["input_traj"]), name=f"u#{i}") for i, s in enumerate(samples)]
+    result = runner.evaluate(unchanged, matcher)
+    assert not any(r.correct for r in result.rows)
+    assert all(r.unjudged == "ground truth shows no change" for r in result.rows)
+    assert result.summary()["overall"]["accuracy"] is None
 
 
 # --- the command, in-process ---------------------------------------------------------
@@ -210,6 +205,6 @@ def test_eval_command_scores_a_dev_set_file_per_group(tmp_path, capsys, real_enc
 
 def test_missing_dataset_is_a_user_error(tmp_path):
     with pytest.raises(UserInputError):
-        runner.load_dataset(tmp_path / "nope.jsonl")
+        loading.load_dataset(tmp_path / "nope.jsonl")
     with pytest.raises(UserInputError):
-        runner.load_dataset(tmp_path)  # an empty folder
+        loading.load_dataset(tmp_path)  # an empty folder

@@ -1,4 +1,5 @@
-"""Benchmark metrics: DTW, the cartesian sweep, distance and speed accuracy."""
+"""Benchmark metrics: DTW, the cartesian sweep, the closest approach (accuracy is the
+judge's: tests/unit/test_judge.py)."""
 
 from __future__ import annotations
 
@@ -136,61 +137,9 @@ def test_sweep_over_many_samples_equals_one_by_one(trajs):
     np.testing.assert_array_equal(np.sign(many), signs)
 
 
-# --- distance and speed ----------------------------------------------------------------
+# --- closest approach ----------------------------------------------------------------
 
 
 def test_closest_distance_ignores_the_speed_column():
     traj = np.array([[0.0, 0.0, 0.0, 9.0], [0.3, 0.0, 0.0, -9.0]])
     assert metrics.closest_distance(traj, [0.2, 0.0, 0.1]) == pytest.approx(math.sqrt(0.02))
-
-
-def test_distance_correct_by_construction(trajs):
-    traj = trajs[0]
-    obj = traj[20, :3] + np.array([0.1, 0.0, 0.0])
-    toward = traj.copy()
-    toward[15:26, 0] += 0.05  # the middle of the path moves toward the object
-    assert metrics.distance_correct(traj, toward, obj, -1)
-    assert not metrics.distance_correct(traj, toward, obj, +1)
-    assert metrics.distance_correct(toward, traj, obj, +1)
-    assert not metrics.distance_correct(traj, traj, obj, +1)
-    assert not metrics.distance_correct(traj, traj, obj, -1)
-
-
-def test_distance_correct_on_ground_truth(trajs):
-    traj = trajs[1]
-    obj = traj[30, :3] + np.array([0.0, 0.12, 0.0])
-    further = groundtruth.distance_ground_truth(traj, obj, +1.0, 1.0, 0.6)
-    closer = groundtruth.distance_ground_truth(traj, obj, -1.0, 1.0, 0.6)
-    assert metrics.distance_correct(traj, further, obj, +1)
-    assert metrics.distance_correct(traj, closer, obj, -1)
-    assert not metrics.distance_correct(traj, closer, obj, +1)
-
-
-def test_speed_correct_globally(trajs):
-    speed = trajs[0, :, 3]
-    assert metrics.speed_correct(speed, speed + 0.1, +1)
-    assert not metrics.speed_correct(speed, speed + 0.1, -1)
-    assert metrics.speed_correct(speed, speed - 0.07, -1)
-    assert not metrics.speed_correct(speed, speed, +1)
-
-
-def test_local_speed_is_judged_within_the_locality_only(trajs):
-    traj = trajs[4]
-    obj = traj[10, :3]
-    mask = metrics.locality_mask(traj, obj, 0.3)
-    assert mask[10] and not mask.all()
-    out = traj.copy()
-    out[mask, 3] += 0.05
-    out[~mask, 3] -= 0.5  # slower elsewhere, so the whole-path mean falls
-    assert metrics.speed_correct(traj[:, 3], out[:, 3], +1, mask)
-    assert not metrics.speed_correct(traj[:, 3], out[:, 3], +1)
-
-
-def test_local_speed_ground_truth_is_judged_correct(trajs):
-    traj = trajs[5]
-    obj = traj[25, :3] + 0.02
-    out = groundtruth.speed_ground_truth(traj, -1.0, 0.7, obj, 0.4)
-    mask = metrics.locality_mask(traj, obj, 0.4)
-    assert metrics.speed_correct(traj[:, 3], out[:, 3], -1, mask)
-    assert not metrics.speed_correct(traj[:, 3], out[:, 3], +1, mask)
-    assert np.all(out[~mask, 3] == traj[~mask, 3])

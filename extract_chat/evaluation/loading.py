@@ -1,0 +1,74 @@
+"""Reading what `extract-chat eval` is given: which kind of file, and its samples.
+
+Why it is built this way:
+- `eval` scores several kinds of file (LaTTe samples, the language dev set, and more as
+  they come); `file_kind` names the kind from the file itself, so the command is a
+  small dispatch on that name and a new kind is one more branch here and there.
+- Kinds are told apart by peeking at the first non-empty JSON line: a dev set line
+  has "utterance" and "expect"; anything else is read as samples, whose loader gives
+  the one-line error when they are not LaTTe samples either.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from extract_chat.errors import UserInputError
+from extract_chat.scene import Scene
+
+SAMPLES = "samples"
+DEVSET = "devset"
+
+
+def _first_document(path: Path) -> object | None:
+    """The first non-empty line of a file as JSON, or None when it is not one."""
+    if not path.is_file():
+        return None
+    try:
+        with path.open(encoding="utf-8") as f:
+            for line in f:
+                if line.strip():
+                    return json.loads(line)
+    except (UnicodeDecodeError, ValueError, OSError):
+        return None
+    return None
+
+
+def is_devset_file(path: Path) -> bool:
+    """A language dev set file (JSON lines with "utterance" and "expect")."""
+    doc = _first_document(Path(path))
+    return isinstance(doc, dict) and "utterance" in doc and "expect" in doc
+
+
+def file_kind(path: str | Path) -> str:
+    """`DEVSET` or `SAMPLES` (a generated file, LaTTe sample files, or a folder of them)."""
+    return DEVSET if is_devset_file(Path(path)) else SAMPLES
+
+
+def load_dataset(path: str | Path, limit: int | None = None) -> list[Scene]:
+    """Samples from a generated file, a single sample file, or a folder of sample files
+    (`*.json`, `*.jsonl`, sorted by name)."""
+    from extract_chat.formats.scene_files import load_scenes
+
+    path = Path(path)
+    if limit is not None and limit <= 0:
+        raise UserInputError(f"--limit must be a positive number of samples, got {limit}")
+    if not path.exists():
+        raise UserInputError(f"dataset {path} does not exist")
+    files = sorted(p for p in path.iterdir() if p.suffix in (".json", ".jsonl")) if path.is_dir() else [path]
+    if not files:
+        raise UserInputError(f"folder {path} holds no .json or .jsonl sample files")
+    scenes: list[Scene] = []
+    for file in files:
+        scenes.extend(load_scenes(file))
+        if limit is not None and len(scenes) >= limit:
+            break
+    scenes = scenes[:limit] if limit is not None else scenes
+    unusable = [s for s in scenes if s.source_format not in ("latte-generator", "latte-sample")]
+    if unusable:
+        raise UserInputError(
+            f"{unusable[0].name}: eval needs LaTTe samples (generator or derived format), "
+            f"got a {unusable[0].source_format} scene"
+        )
+    return scenes
