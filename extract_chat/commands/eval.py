@@ -155,7 +155,7 @@ def _run_regressions(args: argparse.Namespace) -> int:
         args.policy = policy
         matcher = build_eval_matcher(args, args.task or "manipulation")
         if runner.is_devset_file(args.dataset):
-            from extract_chat.language.devset import evaluate_devset, load_devset
+            from extract_chat.evaluation.devset import evaluate_devset, load_devset
 
             cases = load_devset(args.dataset)[: args.limit]
             failed = {r["line"] for r in evaluate_devset(matcher, cases)["failures"]}
@@ -181,7 +181,7 @@ def _run_regressions(args: argparse.Namespace) -> int:
 
 
 def _run_devset(args: argparse.Namespace) -> int:
-    from extract_chat.language.devset import evaluate_devset, format_report, load_devset
+    from extract_chat.evaluation.devset import evaluate_devset, format_report, load_devset
 
     cases = load_devset(args.dataset)
     if args.limit is not None:

@@ -15,7 +15,7 @@ Format, one JSON object per line:
      "split": "tune" | "report",
      "intensity": [w, ...], "amount_m": [m, ...], "out_of_scope": true}   (optional)
 
-Run: `python -m extract_chat.language.devset [--split report] [--failures]`.
+Run: `python -m extract_chat.evaluation.devset [--split report] [--failures]`.
 """
 
 from __future__ import annotations
@@ -212,7 +212,7 @@ def format_report(report: dict) -> str:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m extract_chat.language.devset", description=__doc__.split("\n")[0])
+    p = argparse.ArgumentParser(prog="python -m extract_chat.evaluation.devset", description=__doc__.split("\n")[0])
     p.add_argument("path", nargs="?", default=str(DEFAULT_DEVSET), help="dev set file (JSON Lines)")
     p.add_argument("--split", choices=(*SPLITS, "all"), default="all")
     p.add_argument("--failures", action="store_true", help="list the lines it got wrong")
