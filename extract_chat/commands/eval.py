@@ -140,7 +140,7 @@ def _run_markdown(args: argparse.Namespace) -> int:
 
 
 def _run_devset(args: argparse.Namespace) -> int:
-    from extract_chat.language.devset import evaluate_devset, format_report, load_devset
+    from extract_chat.evaluation.devset import evaluate_devset, format_report, load_devset
 
     cases = load_devset(args.dataset)
     if args.limit is not None:
@@ -162,7 +162,7 @@ def _run_devset(args: argparse.Namespace) -> int:
 
 def _devset_outcomes(args: argparse.Namespace) -> dict:
     """Per dev set line: (passed, utterance)."""
-    from extract_chat.language.devset import evaluate_devset, load_devset
+    from extract_chat.evaluation.devset import evaluate_devset, load_devset
 
     cases = load_devset(args.dataset)[: args.limit]
     matcher = build_eval_matcher(args, args.task or "manipulation")
