@@ -8,8 +8,8 @@ import json
 import pytest
 
 from extract_chat.errors import UserInputError
-from extract_chat.features.generate import generate_features
 from extract_chat.evaluation.devset import DEFAULT_DEVSET, GROUPS, judge, load_devset
+from extract_chat.features.generate import generate_features
 
 
 @pytest.fixture(scope="module")
