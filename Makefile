@@ -22,7 +22,9 @@ chat: install          ## open the assistant on the bundled demo scene
 feeding: install       ## the assistive-feeding task
 	.venv/bin/extract-chat --task feeding
 
-test: install          ## the whole test suite (what CI runs)
+test: install          ## ruff, the import contracts, then the whole test suite (what CI runs)
+	.venv/bin/ruff check extract_chat tests
+	.venv/bin/lint-imports
 	$(PY) -m pytest -q
 
 lint: install
