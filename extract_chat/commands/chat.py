@@ -62,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
     from extract_chat.tui.app import make_app
 
     app = make_app(scene=args.scene, task=args.task, templates_dir=args.templates, robot=args.robot,
-                   threshold=args.threshold, session_path=_session_path(args))
+                   threshold=args.threshold, session_path=_session_path(args), encoder_backend=args.encoder)
     app.run()
     return 0
 
@@ -89,7 +89,7 @@ def run_headless(args, stdin, stdout) -> int:
     from extract_chat.recording.bridge import attach_recorder
 
     session = build_session(args.scene, task=args.task, templates_dir=args.templates, robot=args.robot,
-                            threshold=args.threshold)
+                            threshold=args.threshold, encoder_backend=args.encoder)
     path = _session_path(args)
     recorder = attach_recorder(session, path) if path is not None else None
     try:

@@ -6,6 +6,10 @@ import argparse
 import sys
 from pathlib import Path
 
+ENCODER_BACKENDS = ("onnx", "torch")
+"""`--encoder` choices (the same as `language.encoder.BACKENDS`, which is not imported at
+parse time; a test keeps the two equal)."""
+
 
 def _threshold(text: str) -> float:
     """--threshold: a confidence in [0, 1] (argparse turns the error into one usage line)."""
@@ -23,6 +27,9 @@ def add_language_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--templates", metavar="DIR", type=Path, help="folder of task packs (default: the shipped templates/)")
     p.add_argument("--threshold", type=_threshold, default=0.6, metavar="X",
                    help="ask instead of acting at confidence <= X (default 0.6, the paper's)")
+    p.add_argument("--encoder", choices=ENCODER_BACKENDS, default=ENCODER_BACKENDS[0],
+                   help="how to run the language model: onnx (default; starts in about a second) "
+                        "or torch (sentence-transformers; seconds of imports)")
 
 
 def add_robot_arg(p: argparse.ArgumentParser) -> None:
@@ -45,7 +52,12 @@ def build_matcher(args: argparse.Namespace, task: str, *, encoder=None, use_word
     from extract_chat.language.matcher import Matcher
 
     pack = load_pack(task, args.templates)
-    return Matcher(encoder or default_encoder(), pack, threshold=args.threshold, use_words=use_words)
+    return Matcher(encoder or default_encoder(encoder_backend(args)), pack, threshold=args.threshold, use_words=use_words)
+
+
+def encoder_backend(args: argparse.Namespace) -> str:
+    """The `--encoder` chosen (commands without the option get the default)."""
+    return getattr(args, "encoder", None) or ENCODER_BACKENDS[0]
 
 
 def robot_spec_for(args: argparse.Namespace, scene) -> str | None:

@@ -13,7 +13,12 @@ import json
 import sys
 from pathlib import Path
 
-from extract_chat.commands.common import add_language_args, add_robot_arg, build_matcher
+from extract_chat.commands.common import (
+    add_language_args,
+    add_robot_arg,
+    build_matcher,
+    encoder_backend,
+)
 
 PAPER = {"overall": 0.8923, "dist": 0.8610, "cartesian": 0.9227,
          "dtw_overall": 2.639, "dtw_dist": 3.060, "dtw_cartesian": 2.210}
@@ -50,7 +55,7 @@ def build_eval_matcher(args: argparse.Namespace, task: str):
     from extract_chat.evaluation.runner import DedupingEncoder
     from extract_chat.language.encoder import default_encoder
 
-    return build_matcher(args, task, encoder=DedupingEncoder(default_encoder()),
+    return build_matcher(args, task, encoder=DedupingEncoder(default_encoder(encoder_backend(args))),
                          use_words=getattr(args, "policy", "words") == "words")
 
 

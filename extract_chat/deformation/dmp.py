@@ -38,7 +38,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 from extract_chat.errors import UserInputError
 
@@ -101,6 +100,8 @@ class DiscreteDMP:
             raise UserInputError(f"a DMP needs at least 2 basis functions, got {n_basis}")
         n = len(demo)
         t_demo = np.linspace(0.0, 1.0, n)
+        from scipy.interpolate import CubicSpline  # here: scipy.interpolate costs ~0.3 s to import
+
         spline = CubicSpline(t_demo, demo, axis=0)
         t = _fine_times(n)
         y, dy, ddy = spline(t), spline(t, 1), spline(t, 2)

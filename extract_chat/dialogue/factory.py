@@ -20,14 +20,16 @@ def build_session(
     robot: str | None = None,
     threshold: float = DEFAULT_THRESHOLD,
     encoder: CachedEncoder | None = None,
+    encoder_backend: str | None = None,
     rate_hz: float = 100.0,
 ) -> Session:
     """`robot`: a name/path, "none", or None for the scene's default (native: its robot or
-    the xArm6; LaTTe files: none)."""
+    the xArm6; LaTTe files: none). `encoder` replaces the real model (tests); otherwise
+    `encoder_backend` picks how it runs ("onnx", the default, or "torch")."""
     scene = load_scene(scene_path or default_scene_for(task))
     task = task or scene.task or "manipulation"
     pack = load_pack(task, templates_dir)
-    matcher = Matcher(encoder or default_encoder(), pack, threshold=threshold)
+    matcher = Matcher(encoder or default_encoder(encoder_backend), pack, threshold=threshold)
     spec = robot_spec_for(scene, robot)
     robot_obj = None
     if spec is not None:

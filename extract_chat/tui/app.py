@@ -75,6 +75,7 @@ def make_app(
     threshold: float = 0.6,
     session_path: Path | None = None,
     encoder=None,
+    encoder_backend: str | None = None,
 ) -> ExtractChatApp:
     """The app for `extract-chat chat` and for tests (`encoder=` swaps the model)."""
     config = AppConfig(
@@ -85,5 +86,6 @@ def make_app(
         threshold=threshold,
         session_path=session_path,
         encoder=encoder,
+        encoder_backend=encoder_backend,
     )
     return ExtractChatApp(config)

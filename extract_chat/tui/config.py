@@ -17,3 +17,5 @@ class AppConfig:
     """Where to record the session (MCAP); None: not recorded."""
     encoder: object | None = None
     """A `CachedEncoder` to use instead of the real model (tests)."""
+    encoder_backend: str | None = None
+    """How the real model runs ("onnx", the default, or "torch"; `--encoder`)."""

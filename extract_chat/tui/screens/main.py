@@ -91,6 +91,7 @@ class MainScreen(Screen):
                 robot=c.robot,
                 threshold=c.threshold,
                 encoder=c.encoder,
+                encoder_backend=c.encoder_backend,
             )
             recorder = None
             if c.session_path is not None:
