@@ -14,7 +14,12 @@ import json
 import sys
 from pathlib import Path
 
-from extract_chat.commands.common import add_language_args, add_robot_arg, build_matcher
+from extract_chat.commands.common import (
+    add_language_args,
+    add_robot_arg,
+    build_matcher,
+    encoder_backend,
+)
 
 
 def register(subparsers) -> None:
@@ -51,7 +56,7 @@ def build_eval_matcher(args: argparse.Namespace, task: str):
     from extract_chat.evaluation.runner import DedupingEncoder
     from extract_chat.language.encoder import default_encoder
 
-    return build_matcher(args, task, encoder=DedupingEncoder(default_encoder()),
+    return build_matcher(args, task, encoder=DedupingEncoder(default_encoder(encoder_backend(args))),
                          use_words=getattr(args, "policy", "words") == "words")
 
 
