@@ -6,7 +6,8 @@ their run functions so `--help` and argument errors are instant.
 
 Exit codes: 0 done; 1 a check failed (e.g. `replay --rematch` found changes);
 2 bad input or usage (one line on stderr, no traceback); 3 a clarification is needed;
-4 the robot stage refused the trajectory.
+4 the robot stage refused the trajectory (or, for `run`, a confirmation was declined:
+nothing moved); 5 `run` stopped or touched something; 130 Ctrl+C (a motion is stopped first).
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ import sys
 
 from extract_chat.errors import ExtractChatError
 
-COMMANDS = ["chat", "match", "correct", "replay", "curate", "dataset", "eval", "bench"]
+COMMANDS = ["chat", "match", "correct", "run", "replay", "curate", "dataset", "eval", "bench"]
 """Subcommand modules under extract_chat.commands, in --help order."""
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 from extract_chat.commands.common import (
@@ -28,22 +29,50 @@ def register(subparsers) -> None:
         help="apply corrections to a scene's trajectory",
         description="Apply corrections in order. With no utterance, use the file's own instruction (LaTTe formats).",
     )
-    p.add_argument("scene", metavar="SCENE_FILE")
-    p.add_argument("utterances", nargs="*", metavar="UTTERANCE")
-    p.add_argument("--index", type=int, default=0, help="sample to use from a file holding many (default 0)")
+    add_correction_args(p)
     p.add_argument("--json", action="store_true", help="print the turns and the trajectory as JSON")
     p.add_argument("-o", "--output", metavar="OUT", type=Path, help="write the corrected scene (input's format)")
-    p.add_argument("--rate", type=float, default=100.0, metavar="HZ", help="joint trajectory sample rate (default 100)")
     p.add_argument("--joint-csv", metavar="FILE", type=Path, help="write the joint trajectory as CSV (time, joints)")
     p.add_argument("--joint-json", metavar="FILE", type=Path, help="write the joint trajectory as JSON")
-    add_language_args(p)
-    add_robot_arg(p)
     p.set_defaults(func=run)
 
 
-def run(args: argparse.Namespace) -> int:
+@dataclass
+class Corrected:
+    """The corrections applied in order: one dict per turn, the exit code so far (0, 3 or 4),
+    the turn it stopped at, the resulting trajectory and its robot plan (None without a robot)."""
+
+    scene: object
+    robot: object
+    turns: list[dict]
+    code: int
+    stopped_at: int | None
+    trajectory: object
+    plan: object
+
+
+def add_correction_args(p: argparse.ArgumentParser) -> None:
+    """The scene, the utterances and what `apply_corrections` reads (shared with `run`)."""
+    p.add_argument("scene", metavar="SCENE_FILE")
+    p.add_argument("utterances", nargs="*", metavar="UTTERANCE")
+    p.add_argument("--index", type=int, default=0, help="sample to use from a file holding many (default 0)")
+    p.add_argument("--rate", type=float, default=100.0, metavar="HZ", help="joint trajectory sample rate (default 100)")
+    add_language_args(p)
+    add_robot_arg(p)
+
+
+def apply_corrections(args: argparse.Namespace, *, require_robot: bool = False,
+                      use_instruction: bool = True) -> Corrected:
+    """Load the scene and apply each utterance to the result of the one before.
+
+    Stops at the first turn that needs a clarification (code 3) or that the robot stage
+    refuses (code 4; the previous trajectory stays). Without utterances the scene's own
+    instruction is used (`use_instruction`), else the trajectory is kept as it is (no
+    model is loaded). `require_robot` refuses a scene that has no robot (exit 2), for
+    commands that must move one.
+    """
     from extract_chat.errors import InfeasibleTrajectory, UserInputError
-    from extract_chat.formats.scene_files import load_scene, write_scene
+    from extract_chat.formats.scene_files import load_scene
     from extract_chat.language.matcher import clean_utterance
     from extract_chat.pipeline import apply_matches
 
@@ -51,7 +80,7 @@ def run(args: argparse.Namespace) -> int:
         raise UserInputError(f"--rate must be between 1 and 1000 Hz, got {args.rate}")
     scene = load_scene(args.scene, args.index)
     utterances = list(args.utterances)
-    if not utterances:
+    if not utterances and use_instruction:
         if not scene.instruction:
             raise UserInputError(f"{args.scene} has no instruction of its own; give an utterance")
         utterances = [scene.instruction]
@@ -62,12 +91,16 @@ def run(args: argparse.Namespace) -> int:
         from extract_chat.kinematics.robot import load_robot
 
         robot = load_robot(spec)
-    elif args.joint_csv or args.joint_json:
+    elif require_robot:
+        raise UserInputError(f"{args.scene}: no robot to run (a LaTTe file or --robot none); give --robot NAME")
+    elif getattr(args, "joint_csv", None) or getattr(args, "joint_json", None):
         raise UserInputError("--joint-csv/--joint-json need a robot (--robot NAME)")
 
-    matcher = build_matcher(args, task_for(args, scene))
-    results = matcher.match_many(utterances, scene)
-    matcher.encoder.save()
+    results = []
+    if utterances:
+        matcher = build_matcher(args, task_for(args, scene))
+        results = matcher.match_many(utterances, scene)
+        matcher.encoder.save()
     trajectory, state = scene.trajectory, {}
     turns, code, stopped_at, plan = [], 0, None, None
     for i, result in enumerate(results):
@@ -96,8 +129,18 @@ def run(args: argparse.Namespace) -> int:
         turn["applied"] = True
         turns.append(turn)
     if robot is not None and plan is None and code == 0:
-        plan = plan_trajectory(robot, scene, trajectory, rate_hz=args.rate)
+        from extract_chat.kinematics.plan import plan_trajectory
 
+        plan = plan_trajectory(robot, scene, trajectory, rate_hz=args.rate)
+    return Corrected(scene, robot, turns, code, stopped_at, trajectory, plan)
+
+
+def run(args: argparse.Namespace) -> int:
+    from extract_chat.formats.scene_files import write_scene
+
+    done = apply_corrections(args)
+    scene, robot, turns, code, stopped_at, trajectory, plan = (
+        done.scene, done.robot, done.turns, done.code, done.stopped_at, done.trajectory, done.plan)
     if args.json:
         out = {"turns": turns, "stopped_at": stopped_at, "trajectory": trajectory.as_rows()}
         if plan is not None:
@@ -106,7 +149,7 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(out))
     else:
         for t in turns:
-            print(_describe(t))
+            print(describe_turn(t))
         if plan is not None:
             print(f"robot {robot.config.name}: executable, {plan.joint_trajectory.duration_s:.2f} s")
     if code == 0:
@@ -121,7 +164,7 @@ def run(args: argparse.Namespace) -> int:
     return code
 
 
-def _describe(turn: dict) -> str:
+def describe_turn(turn: dict) -> str:
     head = f"> {turn['utterance']}"
     if turn.get("rejected"):
         return f"{head}\n  refused by the robot stage: {turn['rejected']} (previous trajectory kept)"

@@ -65,10 +65,20 @@ def run(args: argparse.Namespace) -> int:
 
 
 def print_turns(log, out, *, as_json: bool) -> None:
-    from extract_chat.recording.replay import format_turn, turn_summary
+    """Every turn, and every run after the turn it followed (JSON: runs have "record": "run")."""
+    from extract_chat.recording.replay import (
+        format_run,
+        format_turn,
+        interleave_runs,
+        run_summary,
+        turn_summary,
+    )
 
-    for turn in log.turns:
-        out.write((json.dumps(turn_summary(turn)) if as_json else format_turn(turn)) + "\n")
+    for kind, item in interleave_runs(log.turns, log.runs):
+        if kind == "turn":
+            out.write((json.dumps(turn_summary(item)) if as_json else format_turn(item)) + "\n")
+        else:
+            out.write((json.dumps(run_summary(item)) if as_json else format_run(item)) + "\n")
     out.flush()
 
 

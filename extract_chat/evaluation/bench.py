@@ -16,7 +16,8 @@ Why it is built this way:
   never seen (every phrase goes through the model), "cached" the same names again in a
   fresh matcher (embeddings from the phrase cache). It uses a private, in-memory phrase
   cache so made-up names never reach the user's disk cache.
-- The robot stage figures come from `kinematics.bench.bench_kinematics`.
+- The robot stage figures come from `kinematics.bench.bench_kinematics`; the
+  simulator's (`sim_rt_factor` and the demo run's figures) from `execution.bench`.
 """
 
 from __future__ import annotations
@@ -42,6 +43,7 @@ PROJECT_ROOT = Path(__file__).resolve().parents[2]
 GOALS = {
     "end_to_end_ms": "<= 1.5 x encode_ms (without the robot stage)",
     "eval_samples_per_s": ">= 83.3 (10,000 samples in under 2 minutes)",
+    "sim_rt_factor": ">= 5 (the demo in the MuJoCo simulation, motion time per wall second)",
 }
 STAGES = ("encode_ms", "match_ms", "deform_ms", "ik_ms", "timing_ms", "end_to_end_ms")
 
@@ -219,7 +221,11 @@ def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, r
         for n in WAYPOINT_COUNTS:
             scaling[str(n)]["ik_ms"] = kin["ik_ms"][str(n)]
             scaling[str(n)]["timing_ms"] = kin["timing_ms"][str(n)]
+        from extract_chat.execution.bench import bench_sim
+
+        sim = bench_sim()
     else:
+        sim = {"sim_rt_factor": None}
         for n in WAYPOINT_COUNTS:
             scaling[str(n)]["ik_ms"] = scaling[str(n)]["timing_ms"] = None
     scaling = {n: {k: figures[k] for k in STAGES} for n, figures in scaling.items()}
@@ -229,6 +235,7 @@ def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, r
     out["new_scene_ms"] = bench_new_scene(matcher, repeats, object_counts)
     out["eval_samples_per_s"] = bench_eval(matcher, eval_samples)
     out["policy_ms"] = bench_policy(matcher, repeats)
+    out.update(sim)
     e2e, enc = out["end_to_end_ms"]["p50"], out["encode_ms"]["p50"]
     out["goals"] = {
         **GOALS,
@@ -236,6 +243,7 @@ def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, r
         "end_to_end_met": bool(e2e <= 1.5 * enc),
         "eval_10000_s": 10000 / out["eval_samples_per_s"],
         "eval_met": bool(10000 / out["eval_samples_per_s"] < 120.0),
+        "sim_met": None if out["sim_rt_factor"] is None else bool(out["sim_rt_factor"] >= 5.0),
     }
     out["repeats"] = repeats
     out["cpus"] = os.cpu_count()
@@ -255,6 +263,11 @@ def format_bench(res: dict) -> str:
                  f"{'met' if g['end_to_end_met'] else 'NOT met'})")
     lines.append(f"eval: {res['eval_samples_per_s']:.0f} samples/s -> 10,000 in {g['eval_10000_s']:.0f} s "
                  f"(goal < 120 s: {'met' if g['eval_met'] else 'NOT met'})")
+    if res.get("sim_rt_factor") is not None:
+        lines.append(f"simulation of the demo: {res['sim_rt_factor']:.0f}x real time (goal >= 5x: "
+                     f"{'met' if g['sim_met'] else 'NOT met'}), {res['sim_rt_factor_with_build']:.1f}x with the "
+                     f"{res['sim_build_ms']:.0f} ms model build; {res['sim_contacts']} contacts, largest tracking "
+                     f"error {res['sim_max_tracking_mm']:.1f} mm")
     if res["startup_s"] is not None:
         lines.append(f"startup to a ready matcher (fresh process): {res['startup_s']:.2f} s")
     lines.append("new scene, feature index build (ms):  objects   cold   cached")

@@ -31,7 +31,7 @@ from extract_chat.errors import UserInputError
 from extract_chat.recording import schemas as sc
 from extract_chat.scene import Trajectory
 
-_MESSAGE_TOPICS = (sc.TURNS_TOPIC, sc.TEMPLATE_EDITS_TOPIC)
+_MESSAGE_TOPICS = (sc.TURNS_TOPIC, sc.TEMPLATE_EDITS_TOPIC, sc.RUNS_TOPIC)
 
 
 @dataclass
@@ -39,8 +39,8 @@ class SessionLog:
     """What a recording holds that replay and curation need.
 
     `metadata`: record name -> key/values. `attachments`: name -> bytes (`scene.json`,
-    `templates/<file>`, `robot.urdf`). `turns`/`template_edits`: decoded JSON in file
-    order. `truncated`: the file had no valid footer (the session did not close).
+    `templates/<file>`, `robot.urdf`). `turns`/`template_edits`/`runs`: decoded JSON in
+    file order. `truncated`: the file had no valid footer (the session did not close).
     """
 
     metadata: dict[str, dict[str, str]]
@@ -50,6 +50,7 @@ class SessionLog:
     truncated: bool
     path: str
     topics: set[str] = field(default_factory=set)
+    runs: list[dict] = field(default_factory=list)
 
     @property
     def session(self) -> dict[str, str]:
@@ -186,6 +187,8 @@ def _add_message(log: SessionLog, channel: Channel, message: Message) -> None:
         log.turns.append(data)
     elif channel.topic == sc.TEMPLATE_EDITS_TOPIC:
         log.template_edits.append(data)
+    elif channel.topic == sc.RUNS_TOPIC:
+        log.runs.append(data)
 
 
 __all__ = ["SessionLog", "read_session"]

@@ -360,6 +360,42 @@ class SessionRecorder:
         self._write(sc.TEMPLATE_EDITS_TOPIC, dict(edit), stamp_ns)
         self._sync()
 
+    def record_run(
+        self,
+        run: Mapping[str, Any],
+        *,
+        planned: Mapping[str, Any],
+        measured: Mapping[str, Any],
+    ) -> None:
+        """Record one run of a motion (simulated or on an arm), then flush and fsync.
+
+        `run`: the RunReport record (`RUN_REQUIRED_KEYS`; contacts as dicts with
+        `start_s`). `planned`/`measured`: joint trajectories shaped like `record_turn`'s
+        `joint_trajectory` (`joint_names`, `times_s`, `positions`). Both are laid out on
+        the timeline after the last message, so the run plays after the turn it followed;
+        each contact is logged when it started; the report is written last.
+        """
+        self._check_open()
+        missing = [k for k in sc.RUN_REQUIRED_KEYS if k not in run]
+        if missing:
+            raise ValueError(f"run {run.get('run')!r} is missing {', '.join(missing)}")
+        data = _encode(dict(run))
+        stamp_ns = self._stamp()
+        level = fg.LOG_ERROR if run["bug"] else fg.LOG_INFO if run["exit_code"] == 0 else fg.LOG_WARNING
+        self._write(sc.CONVERSATION_TOPIC, fg.log_message(str(run["summary"]), stamp_ns, name="run", level=level),
+                    stamp_ns)
+        end_ns = max(stamp_ns, self._write_joints(planned, stamp_ns, topic=sc.RUN_PLANNED_TOPIC))
+        end_ns = max(end_ns, self._write_joints(measured, stamp_ns, topic=sc.RUN_MEASURED_TOPIC))
+        for contact in run["contacts"]:
+            t_ns = stamp_ns + int(round(float(contact["start_s"]) * 1e9))
+            self._write(sc.RUN_CONTACTS_TOPIC, {"run": run["run"], **contact}, t_ns)
+            end_ns = max(end_ns, t_ns)
+        self._writer.add_message(
+            self._channel_ids[sc.RUNS_TOPIC], log_time=stamp_ns, data=data, publish_time=stamp_ns
+        )
+        self._last_ns = max(self._last_ns, end_ns)
+        self._sync()
+
     def close(self) -> None:
         """Write the summary and footer; close the file only if we opened it."""
         if self._closed:
@@ -379,7 +415,9 @@ class SessionRecorder:
 
     # -- motion ---------------------------------------------------------------------
 
-    def _write_joints(self, joint_trajectory: Mapping[str, Any], stamp_ns: int) -> int:
+    def _write_joints(
+        self, joint_trajectory: Mapping[str, Any], stamp_ns: int, *, topic: str = sc.JOINTS_TOPIC
+    ) -> int:
         names = list(joint_trajectory["joint_names"])
         times_s = np.asarray(joint_trajectory["times_s"], dtype=float)
         positions = np.asarray(joint_trajectory["positions"], dtype=float)
@@ -394,7 +432,7 @@ class SessionRecorder:
         for i in _sample_indices(len(times_s), self._max_motion_samples):
             t_ns = stamp_ns + int(round(times_s[i] * 1e9))
             self._write(
-                sc.JOINTS_TOPIC,
+                topic,
                 fg.joint_states(
                     names,
                     positions[i],

@@ -234,6 +234,32 @@ def format_turn(turn: dict) -> str:
     return "\n".join(lines)
 
 
+def format_run(run: dict) -> str:
+    """A recorded run: its number, backend and one- or two-line summary, contacts listed."""
+    lines = [f"run {run.get('run')} ({run.get('backend')}, {run.get('outcome')}): {run.get('summary')}"]
+    for c in run.get("contacts") or ():
+        lines.append(f"    contact: {c.get('link')} touched {c.get('other')} at t = {float(c.get('start_s', 0)):.2f} s, "
+                     f"{float(c.get('max_depth_m', 0)) * 1000:.1f} mm deep")
+    return "\n".join(lines)
+
+
+def run_summary(run: dict) -> dict:
+    """A run record without its full report lines (one JSON line stays readable)."""
+    return {"record": "run", **{k: v for k, v in run.items() if k != "lines"}}
+
+
+def interleave_runs(turns: Sequence[dict], runs: Sequence[dict]) -> list[tuple[str, dict]]:
+    """("turn", t) and ("run", r) in session order: each run after the turn it followed."""
+    out: list[tuple[str, dict]] = [("run", r) for r in runs if r.get("after_turn") is None]
+    pending = [r for r in runs if r.get("after_turn") is not None]
+    for turn in turns:
+        out.append(("turn", turn))
+        out += [("run", r) for r in pending if r["after_turn"] == turn.get("index")]
+    shown = {id(r) for kind, r in out if kind == "run"}
+    out += [("run", r) for r in runs if id(r) not in shown]  # after a turn the file lost
+    return out
+
+
 def format_rematch(report: RematchReport) -> Iterable[str]:
     for r in report.changed:
         yield f"#{r.turn['index']} {r.turn['utterance']!r}: {r.old.label()} -> {r.new.label()}"
@@ -261,11 +287,14 @@ __all__ = [
     "RematchReport",
     "decision_of",
     "format_rematch",
+    "format_run",
     "format_turn",
+    "interleave_runs",
     "matched_turns",
     "recorded_decision",
     "rematch_log",
     "rematch_turns",
+    "run_summary",
     "scene_of",
     "task_of",
     "turn_summary",

@@ -39,6 +39,8 @@ CONTEXT_METADATA = "extract_chat.context"
 
 TURN_SCHEMA = "extract_chat.Turn"
 TEMPLATE_EDIT_SCHEMA = "extract_chat.TemplateEdit"
+RUN_REPORT_SCHEMA = "extract_chat.RunReport"
+RUN_CONTACT_SCHEMA = "extract_chat.RunContact"
 
 # Topics
 SCENE_TOPIC = "/scene"
@@ -57,6 +59,14 @@ JOINTS_TOPIC = "/robot/joints"
 """JointStates: the timed joint trajectory of a turn, sampled."""
 TF_TOPIC = "/tf"
 """FrameTransforms: world -> robot base, and robot base -> each link over time."""
+RUN_PLANNED_TOPIC = "/run/joints/planned"
+"""JointStates: the joint trajectory a run was given, sampled, on the run's timeline."""
+RUN_MEASURED_TOPIC = "/run/joints/measured"
+"""JointStates: the joints measured during a run (simulated or read from the arm)."""
+RUN_CONTACTS_TOPIC = "/run/contacts"
+"""extract_chat.RunContact: a link touching the table or an object, when it started."""
+RUNS_TOPIC = "/runs"
+"""extract_chat.RunReport: one message per run, written last in the run."""
 
 
 @dataclass(frozen=True)
@@ -76,6 +86,10 @@ CHANNELS: tuple[ChannelSpec, ...] = (
     ChannelSpec(TEMPLATE_EDITS_TOPIC, TEMPLATE_EDIT_SCHEMA, "template_edit.json"),
     ChannelSpec(JOINTS_TOPIC, "foxglove.JointStates", "foxglove/JointStates.json"),
     ChannelSpec(TF_TOPIC, "foxglove.FrameTransforms", "foxglove/FrameTransforms.json"),
+    ChannelSpec(RUN_PLANNED_TOPIC, "foxglove.JointStates", "foxglove/JointStates.json"),
+    ChannelSpec(RUN_MEASURED_TOPIC, "foxglove.JointStates", "foxglove/JointStates.json"),
+    ChannelSpec(RUN_CONTACTS_TOPIC, RUN_CONTACT_SCHEMA, "run_contact.json"),
+    ChannelSpec(RUNS_TOPIC, RUN_REPORT_SCHEMA, "run_report.json"),
 )
 
 CHANNEL_BY_TOPIC: dict[str, ChannelSpec] = {c.topic: c for c in CHANNELS}
@@ -104,6 +118,12 @@ TURN_REQUIRED_KEYS: tuple[str, ...] = (
     "trajectory",
 )
 """Keys every Turn must have (mirrors `required` in turn.json; a test checks they agree)."""
+
+RUN_REQUIRED_KEYS: tuple[str, ...] = (
+    "run", "after_turn", "backend", "target", "outcome", "exit_code", "summary", "lines",
+    "stop_reason", "planned_duration_s", "ran_s", "max_tracking_error_m", "contacts", "bug",
+)
+"""Keys every RunReport must have (mirrors `required` in run_report.json)."""
 
 TEMPLATE_EDIT_REQUIRED_KEYS: tuple[str, ...] = (
     "action",

@@ -7,7 +7,7 @@ import json
 import pytest
 
 STAGES = {"encode_ms", "match_ms", "deform_ms", "ik_ms", "timing_ms", "end_to_end_ms"}
-TOP = STAGES | {"scaling", "startup_s", "new_scene_ms", "eval_samples_per_s"}
+TOP = STAGES | {"scaling", "startup_s", "new_scene_ms", "eval_samples_per_s", "sim_rt_factor"}
 
 
 def _check_figure(fig):
@@ -32,6 +32,7 @@ def test_small_bench_has_the_stage_keys(real_encoder, manipulation_pack):
         assert res[key] == res["scaling"]["40"][key]
     assert set(res["new_scene_ms"]["1"]) == {"cold", "cached"}
     assert res["eval_samples_per_s"] > 0
+    assert res["sim_rt_factor"] > 0 and res["sim_contacts"] == 0 and 0 < res["sim_max_tracking_mm"] <= 5.0
 
 
 @pytest.mark.slow

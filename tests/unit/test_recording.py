@@ -117,6 +117,18 @@ def link_poses(n: int = 10) -> list:
     ]
 
 
+def make_run() -> dict:
+    """A run report as `recording.runs.run_record` writes it, with one contact."""
+    contact = {"link": "link3", "other": "'cat'", "start_s": 0.2, "end_s": 0.3, "max_depth_m": 0.002,
+               "deepest_s": 0.25}
+    return {"run": 1, "after_turn": 0, "backend": "sim", "target": "the simulation", "outcome": "touched",
+            "exit_code": 5, "summary": "ran 1.0 s in simulation: 1 contact", "lines": ["outcome: touched"],
+            "stop_reason": None, "planned_duration_s": 1.0, "ran_s": 1.0, "wall_s": 0.01,
+            "max_tracking_error_m": 0.002, "max_orientation_error_rad": 0.001, "contacts": [contact],
+            "bug": "the robot stage called this executable", "final_q": [0.0] * 6,
+            "joint_names": [f"joint{i}" for i in range(1, 7)]}
+
+
 def record_session(target, turns: int = 3, *, clock=None, motion: bool = True) -> list[Trajectory]:
     """Record a context, `turns` applied turns and one template edit; return the trajectories."""
     scene = make_scene()
@@ -143,6 +155,8 @@ def record_session(target, turns: int = 3, *, clock=None, motion: bool = True) -
                 link_poses=link_poses() if motion else None,
             )
             trajectories.append(after)
+        if motion:
+            rec.record_run(make_run(), planned=joint_trajectory(), measured=joint_trajectory())
         rec.record_template_edit(
             {
                 "action": "add",
@@ -501,3 +515,29 @@ def test_the_committed_short_session_still_reads():
 if __name__ == "__main__":
     write_fixture()
     print(f"wrote {FIXTURE} ({FIXTURE.stat().st_size} bytes)")
+
+
+def test_a_run_is_read_back_and_replay_lists_it_after_its_turn():
+    from extract_chat.recording.replay import format_run, interleave_runs
+
+    buf = io.BytesIO()
+    record_session(buf, turns=2)
+    buf.seek(0)
+    log = read_session(buf)
+    assert log.runs == [make_run()]
+    order = [(kind, item.get("index", item.get("run"))) for kind, item in interleave_runs(log.turns, log.runs)]
+    assert order == [("turn", 0), ("run", 1), ("turn", 1)]
+    assert "link3 touched 'cat' at t = 0.20 s, 2.0 mm deep" in format_run(log.runs[0])
+    contacts = [json.loads(m.data) for _s, c, m in _all_messages(buf.getvalue()) if c.topic == sc.RUN_CONTACTS_TOPIC]
+    assert contacts == [{"run": 1, **make_run()["contacts"][0]}]
+
+
+def test_a_run_missing_a_field_is_refused_before_anything_is_written():
+    buf = io.BytesIO()
+    with SessionRecorder(buf, clock=FakeClock()) as rec:
+        before = buf.tell()
+        bad = make_run()
+        del bad["contacts"]
+        with pytest.raises(ValueError, match="contacts"):
+            rec.record_run(bad, planned=joint_trajectory(), measured=joint_trajectory())
+        assert buf.tell() == before
