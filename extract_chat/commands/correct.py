@@ -4,6 +4,10 @@ Each utterance applies to the result of the one before. Exit 0 when all applied;
 a turn needs clarification (the turns before it stay applied, the JSON says where it
 stopped); 4 when the robot stage refuses a result (the previous trajectory stays).
 `-o` writes the corrected scene in the input's format only when every utterance applied.
+
+`--each FILE...` corrects many scenes in one process (the model loads once): every file
+is a scene and every sample of a JSON Lines file its own scene, each corrected with the
+given utterances or else its own instruction (`extract_chat.commands.correct_each`).
 """
 
 from __future__ import annotations
@@ -29,7 +33,14 @@ def register(subparsers) -> None:
         description="Apply corrections in order. With no utterance, use the file's own instruction (LaTTe formats).",
     )
     p.add_argument("scene", metavar="SCENE_FILE")
-    p.add_argument("utterances", nargs="*", metavar="UTTERANCE")
+    p.add_argument("utterances", nargs="*", metavar="UTTERANCE",
+                   help="corrections in order (with --each: more scene files)")
+    p.add_argument("--each", action="store_true",
+                   help="every argument is a scene file, every sample of a file its own scene, corrected "
+                        "with its own instruction (or each --say); one JSON line per sample; exit 0 when "
+                        "every sample applied, else the highest status")
+    p.add_argument("--say", action="append", metavar="UTTERANCE", default=None,
+                   help="with --each: the correction for every sample instead of its own (repeatable, in order)")
     p.add_argument("--index", type=int, default=0, help="sample to use from a file holding many (default 0)")
     p.add_argument("--json", action="store_true", help="print the turns and the trajectory as JSON")
     p.add_argument("-o", "--output", metavar="OUT", type=Path, help="write the corrected scene (input's format)")
@@ -42,13 +53,18 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from extract_chat.errors import InfeasibleTrajectory, UserInputError
+    from extract_chat.errors import UserInputError
     from extract_chat.formats.scene_files import load_scene, write_scene
     from extract_chat.language.matcher import clean_utterance
-    from extract_chat.pipeline import apply_matches
 
     if not 1.0 <= args.rate <= 1000.0:
         raise UserInputError(f"--rate must be between 1 and 1000 Hz, got {args.rate}")
+    if args.each:
+        from extract_chat.commands.correct_each import run_each
+
+        return run_each(args, sys.stdout)
+    if args.say:
+        raise UserInputError("--say is for --each; give the utterances after the scene file")
     scene = load_scene(args.scene, args.index)
     utterances = list(args.utterances)
     if not utterances:
@@ -68,6 +84,33 @@ def run(args: argparse.Namespace) -> int:
     matcher = build_matcher(args, task_for(args, scene))
     results = matcher.match_many(utterances, scene)
     matcher.encoder.save()
+    code, turns, stopped_at, trajectory, plan = apply_results(scene, results, robot, args.rate)
+
+    if args.json:
+        print(json.dumps(result_json(turns, stopped_at, trajectory, plan)))
+    else:
+        for t in turns:
+            print(_describe(t))
+        if plan is not None:
+            print(f"robot {robot.config.name}: executable, {plan.joint_trajectory.duration_s:.2f} s")
+    if code == 0:
+        if args.output:
+            write_scene(scene, args.output, trajectory)
+        if plan is not None and args.joint_csv:
+            plan.joint_trajectory.to_csv(args.joint_csv)
+        if plan is not None and args.joint_json:
+            args.joint_json.write_text(json.dumps(plan.joint_trajectory.to_json_dict()) + "\n")
+    elif args.output:
+        print(f"extract-chat: not writing {args.output}: turn {stopped_at + 1} did not apply", file=sys.stderr)
+    return code
+
+
+def apply_results(scene, results, robot, rate_hz: float):
+    """Apply matched turns in order, stopping at the first that asks (3) or that the robot
+    stage refuses (4). Returns (status, turn dicts, stopped_at, trajectory, plan)."""
+    from extract_chat.errors import InfeasibleTrajectory
+    from extract_chat.pipeline import apply_matches
+
     trajectory, state = scene.trajectory, {}
     turns, code, stopped_at, plan = [], 0, None, None
     for i, result in enumerate(results):
@@ -84,7 +127,7 @@ def run(args: argparse.Namespace) -> int:
             from extract_chat.kinematics.plan import plan_trajectory
 
             try:
-                candidate_plan = plan_trajectory(robot, scene, applied.trajectory, rate_hz=args.rate)
+                candidate_plan = plan_trajectory(robot, scene, applied.trajectory, rate_hz=rate_hz)
             except InfeasibleTrajectory as err:
                 turn["applied"] = False
                 turn["rejected"] = str(err)
@@ -96,29 +139,19 @@ def run(args: argparse.Namespace) -> int:
         turn["applied"] = True
         turns.append(turn)
     if robot is not None and plan is None and code == 0:
-        plan = plan_trajectory(robot, scene, trajectory, rate_hz=args.rate)
+        from extract_chat.kinematics.plan import plan_trajectory
 
-    if args.json:
-        out = {"turns": turns, "stopped_at": stopped_at, "trajectory": trajectory.as_rows()}
-        if plan is not None:
-            out["joint_trajectory"] = plan.joint_trajectory.to_json_dict()
-            out["duration_s"] = plan.joint_trajectory.duration_s
-        print(json.dumps(out))
-    else:
-        for t in turns:
-            print(_describe(t))
-        if plan is not None:
-            print(f"robot {robot.config.name}: executable, {plan.joint_trajectory.duration_s:.2f} s")
-    if code == 0:
-        if args.output:
-            write_scene(scene, args.output, trajectory)
-        if plan is not None and args.joint_csv:
-            plan.joint_trajectory.to_csv(args.joint_csv)
-        if plan is not None and args.joint_json:
-            args.joint_json.write_text(json.dumps(plan.joint_trajectory.to_json_dict()) + "\n")
-    elif args.output:
-        print(f"extract-chat: not writing {args.output}: turn {stopped_at + 1} did not apply", file=sys.stderr)
-    return code
+        plan = plan_trajectory(robot, scene, trajectory, rate_hz=rate_hz)
+    return code, turns, stopped_at, trajectory, plan
+
+
+def result_json(turns, stopped_at, trajectory, plan) -> dict:
+    """What `correct --json` prints for one scene."""
+    out = {"turns": turns, "stopped_at": stopped_at, "trajectory": trajectory.as_rows()}
+    if plan is not None:
+        out["joint_trajectory"] = plan.joint_trajectory.to_json_dict()
+        out["duration_s"] = plan.joint_trajectory.duration_s
+    return out
 
 
 def _describe(turn: dict) -> str:

@@ -38,8 +38,8 @@ NATIVE_TAG = "extract-chat-scene/1"
 MAX_FILE_BYTES = 512 * 1024 * 1024
 
 
-def _read_json_documents(path: Path) -> list[dict]:
-    """One JSON document, or JSON lines; errors name the line."""
+def _read_text(path: Path) -> str:
+    """The file's text; a missing, unreadable, huge, non-UTF-8 or empty file is a SceneError."""
     if not path.exists():
         raise SceneError(f"scene file {path} does not exist")
     if path.is_dir():
@@ -54,6 +54,12 @@ def _read_json_documents(path: Path) -> list[dict]:
         raise SceneError(f"{path}: cannot read ({err.strerror})") from None
     if not text.strip():
         raise SceneError(f"{path} is empty")
+    return text
+
+
+def _read_json_documents(path: Path) -> list[dict]:
+    """One JSON document, or JSON lines; errors name the line."""
+    text = _read_text(path)
     try:
         doc = json.loads(text)
     except json.JSONDecodeError as first:
@@ -70,6 +76,11 @@ def _read_json_documents(path: Path) -> list[dict]:
         if not docs:
             raise SceneError(f"{path}: not valid JSON ({first.msg})") from None
         return docs
+    return _documents(doc)
+
+
+def _documents(doc: object) -> list:
+    """The samples one parsed JSON document holds: a `{"0": sample, ...}` dict, a list, or itself."""
     if isinstance(doc, dict) and doc and all(k.isdigit() and isinstance(v, dict) for k, v in doc.items()):
         return [doc[k] for k in sorted(doc, key=int)]
     if isinstance(doc, list):
@@ -104,6 +115,37 @@ def load_scenes(path: str | Path) -> list[Scene]:
             where = f"{path}" if len(docs) == 1 else f"{path} sample {i}"
             raise SceneError(f"{where}: {err}") from None
     return scenes
+
+
+def load_samples(path: str | Path) -> list[Scene | SceneError]:
+    """Every sample of a file, each on its own: a sample that cannot be read is its
+    `SceneError` and the others still load (a JSON Lines line that is not JSON is that
+    sample's error). A file that cannot be read at all raises."""
+    path = Path(path)
+    text = _read_text(path)
+    try:
+        docs = _documents(json.loads(text))
+    except json.JSONDecodeError:
+        docs = []
+        for number, line in enumerate(text.splitlines(), 1):
+            if line.strip():
+                try:
+                    docs.append(json.loads(line))
+                except json.JSONDecodeError as err:
+                    docs.append(SceneError(f"{path}: line {number} is not valid JSON ({err.msg})"))
+    out: list[Scene | SceneError] = []
+    for i, doc in enumerate(docs):
+        if isinstance(doc, SceneError):
+            out.append(doc)
+            continue
+        where = f"{path}" if len(docs) == 1 else f"{path} sample {i}"
+        try:
+            if not isinstance(doc, dict):
+                raise SceneError(f"expected a JSON object, got {type(doc).__name__}")
+            out.append(scene_from_dict(doc, name=path.stem if len(docs) == 1 else f"{path.stem}#{i}"))
+        except SceneError as err:
+            out.append(SceneError(f"{where}: {err}"))
+    return out
 
 
 def load_scene(path: str | Path, index: int = 0) -> Scene:
