@@ -52,3 +52,24 @@ def robot_spec_for(scene, requested: str | None) -> str | None:
             return None
         spec = scene.robot or "xarm6"
     return None if spec.lower() == "none" else spec
+
+
+def check_robot_spec(spec: str) -> None:
+    """Fail with the words `load_robot` uses when `spec` names no robot config or file:
+    a cheap check (no Pinocchio) for the chat to run before its screen opens; loading
+    the robot, which validates the URDF and limits, happens in the app's worker."""
+    from extract_chat.errors import RobotError
+
+    path = Path(spec).expanduser()
+    suffix = path.suffix.lower()
+    if suffix == ".toml" and not path.is_file():
+        raise RobotError(f"robot config {spec!r} does not exist")
+    if suffix == ".urdf" and not path.is_file():
+        raise RobotError(f"robot description {spec!r} does not exist")
+    robots = data_dir("robots")
+    if suffix not in (".toml", ".urdf") and not (robots / f"{spec}.toml").is_file():
+        names = sorted(p.stem for p in robots.glob("*.toml"))
+        raise RobotError(
+            f"unknown robot {spec!r}; valid robots: {', '.join(names)} "
+            "(or a path to a .urdf or .toml file)"
+        )

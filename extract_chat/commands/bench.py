@@ -2,7 +2,9 @@
 
 The measuring is in `extract_chat.evaluation.bench`; this prints a table, or with
 `--json` one object with stable keys (encode_ms, match_ms, deform_ms, ik_ms, timing_ms,
-end_to_end_ms, scaling, startup_s, new_scene_ms, eval_samples_per_s, goals).
+end_to_end_ms, scaling, startup_s, new_scene_ms, eval_samples_per_s, goals; and the
+start-up keys: cold_first_result_s, cold_first_result_torch_s, tui_first_frame_s,
+tui_ready_s, encode_torch_ms, outside_encode_ms, correct_each_samples_per_s).
 """
 
 from __future__ import annotations
@@ -24,6 +26,8 @@ def register(subparsers) -> None:
     p.add_argument("--repeats", type=int, default=20, metavar="N", help="timed repeats per stage (default 20)")
     p.add_argument("--eval-samples", type=int, default=500, metavar="N",
                    help="generated samples for the eval throughput (default 500)")
+    p.add_argument("--no-cold", action="store_true",
+                   help="skip the fresh-process figures (cold start, TUI, correct --each: minutes)")
     add_language_args(p)
     p.set_defaults(func=run)
 
@@ -38,7 +42,7 @@ def run(args: argparse.Namespace) -> int:
     if args.eval_samples < 1:
         raise UserInputError(f"--eval-samples must be at least 1, got {args.eval_samples}")
     matcher = build_matcher(args, args.task or "manipulation")
-    result = run_bench(matcher, args.repeats, eval_samples=args.eval_samples)
+    result = run_bench(matcher, args.repeats, eval_samples=args.eval_samples, cold=not args.no_cold)
     matcher.encoder.save()
     print(json.dumps(result) if args.json else format_bench(result))
     return 0

@@ -24,6 +24,9 @@ def register(subparsers) -> None:
     p.add_argument("--json", action="store_true", help="with --headless: one JSON object per reply")
     p.add_argument("--session", metavar="FILE", type=Path, help="record to this MCAP file")
     p.add_argument("--no-record", action="store_true", help="do not record the session")
+    p.add_argument("--exit-after", choices=("first-frame", "ready"), help=argparse.SUPPRESS)
+    # ^ for `extract-chat bench`: quit once the first frame is painted, or once the first
+    #   correction is applied (exit 1 if it is not), to time the TUI's start from outside
     add_language_args(p)
     add_robot_arg(p)
     p.set_defaults(func=run)
@@ -62,26 +65,26 @@ def run(args: argparse.Namespace) -> int:
     from extract_chat.tui.app import make_app
 
     app = make_app(scene=args.scene, task=args.task, templates_dir=args.templates, robot=args.robot,
-                   threshold=args.threshold, session_path=_session_path(args), encoder_backend=args.encoder)
+                   threshold=args.threshold, session_path=_session_path(args), encoder_backend=args.encoder,
+                   exit_after=args.exit_after)
     app.run()
-    return 0
+    return app.return_code or 0
 
 
 def _check_inputs(args) -> None:
-    """Fail fast, before the screen switches, on a bad scene, task, templates or robot:
-    a one-line error and exit 2 rather than an app that cannot start (all cheap; the
-    model still loads in the app's worker)."""
+    """Fail fast, before the screen switches, on a bad scene, task, templates or robot
+    name: a one-line error and exit 2 rather than an app that cannot start. All cheap:
+    the model and the robot (Pinocchio) load in the app's worker once the first frame
+    is on the screen; a robot file that names a robot but does not load is shown there."""
     from extract_chat.features.templates import load_pack
     from extract_chat.formats.scene_files import load_scene
-    from extract_chat.resources import default_scene_for
+    from extract_chat.resources import check_robot_spec, default_scene_for
 
     scene = load_scene(args.scene or default_scene_for(args.task))
     load_pack(args.task or scene.task or "manipulation", args.templates)
     spec = robot_spec_for(args, scene)
     if spec is not None:
-        from extract_chat.kinematics.robot import load_robot
-
-        load_robot(spec)
+        check_robot_spec(spec)
 
 
 def run_headless(args, stdin, stdout) -> int:

@@ -17,13 +17,25 @@ Why it is built this way:
   fresh matcher (embeddings from the phrase cache). It uses a private, in-memory phrase
   cache so made-up names never reach the user's disk cache.
 - The robot stage figures come from `kinematics.bench.bench_kinematics`.
+- Cold start is timed from outside, as a person waits: fresh `extract-chat` processes,
+  wall clock from spawn to exit, median of `COLD_REPEATS`, after one untimed run that
+  makes sure the ONNX export and the phrase cache exist (`cold_first_result_s`, beside
+  `cold_first_result_torch_s` for `--encoder torch`). The TUI runs in a pseudo-terminal
+  with the hidden `chat --exit-after first-frame|ready` (`tui_first_frame_s`,
+  `tui_ready_s`: to the first applied correction). `encode_torch_ms` and
+  `outside_encode_ms` put the ONNX path beside torch's in the same run.
+  `correct_each_samples_per_s` is a fresh `correct --each` process over a
+  `dataset generate --n 10000 --seed 0` file, wall clock, start-up included.
 """
 
 from __future__ import annotations
 
 import os
+import statistics
 import subprocess
 import sys
+import tempfile
+import threading
 import time
 import uuid
 from collections.abc import Callable
@@ -42,7 +54,16 @@ PROJECT_ROOT = Path(__file__).resolve().parents[2]
 GOALS = {
     "end_to_end_ms": "<= 1.5 x encode_ms (without the robot stage)",
     "eval_samples_per_s": ">= 83.3 (10,000 samples in under 2 minutes)",
+    "cold_first_result_s": "<= 1.5 s and <= 0.4 x cold_first_result_torch_s",
+    "tui_first_frame_s": "<= 0.5 s",
+    "tui_ready_s": "<= 1.5 s",
+    "encode_ms": "<= 0.5 x encode_torch_ms",
+    "correct_each_samples_per_s": ">= 300",
 }
+COLD_REPEATS = 5
+COLD_MATCH = ["match", "--scene", "scenes/demo.json", "go up"]
+"""The fresh process `cold_first_result_s` times (run from the project root)."""
+EACH_SAMPLES = 10_000
 STAGES = ("encode_ms", "match_ms", "deform_ms", "ik_ms", "timing_ms", "end_to_end_ms")
 
 
@@ -186,6 +207,113 @@ def bench_startup() -> float:
     return elapsed
 
 
+def _cli_env() -> dict:
+    env = dict(os.environ, HF_HUB_OFFLINE="1", TRANSFORMERS_OFFLINE="1", TOKENIZERS_PARALLELISM="false")
+    env["PYTHONPATH"] = os.pathsep.join(p for p in (str(PROJECT_ROOT), env.get("PYTHONPATH")) if p)
+    return env
+
+
+def fresh_process_s(args: list[str], *, terminal: bool = False, timeout_s: float = 600.0) -> float:
+    """Wall seconds of one fresh `extract-chat ARGS` process, spawn to exit, output
+    discarded; `terminal` runs it in a pseudo-terminal (for the TUI). A failing run raises."""
+    argv = [sys.executable, "-m", "extract_chat", *args]
+    if terminal:
+        code, seconds, out = run_in_terminal(argv, env=_cli_env(), timeout_s=timeout_s)
+        err = out[-500:].decode(errors="replace")
+    else:
+        t0 = time.perf_counter()
+        proc = subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                              env=_cli_env(), cwd=str(PROJECT_ROOT), timeout=timeout_s)
+        seconds, code, err = time.perf_counter() - t0, proc.returncode, proc.stderr[-500:]
+    if code != 0:
+        raise RuntimeError(f"benchmark: `extract-chat {' '.join(args)}` exited {code}: {err.strip()}")
+    return seconds
+
+
+def run_in_terminal(argv: list[str], *, env: dict | None = None, timeout_s: float = 120.0,
+                    columns: int = 120, rows: int = 40) -> tuple[int, float, bytes]:
+    """Run `argv` with a pseudo-terminal as its stdin/stdout/stderr, reading what it
+    draws so it never blocks: (exit code, wall seconds, output)."""
+    import fcntl
+    import pty
+    import struct
+    import termios
+
+    master, slave = pty.openpty()
+    fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", rows, columns, 0, 0))
+    env = dict(env or os.environ, TERM="xterm-256color")
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(argv, stdin=slave, stdout=slave, stderr=slave, env=env,
+                            cwd=str(PROJECT_ROOT), close_fds=True, start_new_session=True)
+    os.close(slave)
+    output = bytearray()
+
+    def drain() -> None:
+        while True:
+            try:
+                chunk = os.read(master, 65536)
+            except OSError:  # the child closed the terminal
+                return
+            if not chunk:
+                return
+            output.extend(chunk)
+
+    reader = threading.Thread(target=drain, daemon=True)
+    reader.start()
+    try:
+        code = proc.wait(timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+        raise
+    finally:
+        seconds = time.perf_counter() - t0
+        reader.join(timeout=5)
+        os.close(master)
+    return code, seconds, bytes(output)
+
+
+def _median_of(args: list[str], repeats: int, *, terminal: bool = False) -> dict:
+    fresh_process_s(args, terminal=terminal)  # untimed: exports / fills caches if needed
+    runs = [fresh_process_s(args, terminal=terminal) for _ in range(repeats)]
+    return {"median": statistics.median(runs), "runs": runs}
+
+
+def bench_cold(repeats: int = COLD_REPEATS) -> dict:
+    """Fresh-process start-up figures (see the module docstring)."""
+    tui = ["chat", "--no-record", "--exit-after"]
+    out = {
+        "onnx": _median_of(COLD_MATCH, repeats),
+        "torch": _median_of([*COLD_MATCH, "--encoder", "torch"], repeats),
+        "tui_first_frame": _median_of([*tui, "first-frame"], repeats, terminal=True),
+        "tui_ready": _median_of([*tui, "ready"], repeats, terminal=True),
+    }
+    return out
+
+
+def bench_correct_each(n_samples: int = EACH_SAMPLES) -> dict:
+    """Samples per second of a fresh `correct --each` process over `n_samples` generated
+    samples (seed 0), start-up included; run twice, the phrase cache is warm the second time."""
+    with tempfile.TemporaryDirectory(prefix="extract-chat-bench-") as folder:
+        data = Path(folder) / f"latte-{n_samples}.jsonl"
+        fresh_process_s(["dataset", "generate", "--n", str(n_samples), "--seed", "0", "-o", str(data)])
+        first = fresh_process_s(["correct", "--each", str(data)])
+        second = fresh_process_s(["correct", "--each", str(data)])
+    return {"samples": n_samples, "first_run_s": first, "warm_run_s": second,
+            "samples_per_s": n_samples / second, "first_run_samples_per_s": n_samples / first}
+
+
+def bench_torch_beside(matcher, repeats: int) -> dict:
+    """The torch path's encode and end-to-end figures (40 waypoints) beside the matcher's."""
+    from extract_chat.language.encoder import default_encoder
+    from extract_chat.language.matcher import Matcher
+
+    torch_matcher = Matcher(default_encoder("torch"), matcher.pack, threshold=matcher.threshold)
+    figures = bench_stages(torch_matcher, 40, repeats)
+    torch_matcher.encoder.save()
+    return figures
+
+
 def bench_eval(matcher, n_samples: int = EVAL_SAMPLES) -> float:
     """Samples per second of `evaluate` on generated samples, phrase cache warm (as it
     is with the disk cache after a first run)."""
@@ -204,11 +332,13 @@ def bench_eval(matcher, n_samples: int = EVAL_SAMPLES) -> float:
 
 
 def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, robot: bool = True,
-              startup: bool = True, object_counts: tuple[int, ...] = OBJECT_COUNTS) -> dict:
+              startup: bool = True, object_counts: tuple[int, ...] = OBJECT_COUNTS,
+              cold: bool = True, torch: bool = True, each_samples: int = EACH_SAMPLES) -> dict:
     """Every figure of `extract-chat bench` (stable keys; see the module docstring).
 
-    `robot=False` / `startup=False` leave those figures None and `object_counts` trims
-    `new_scene_ms`: for quick checks only, the command always measures everything."""
+    `robot=False` / `startup=False` / `cold=False` (fresh processes) / `torch=False` leave
+    those figures None and `object_counts` trims `new_scene_ms`: for quick checks only,
+    the command always measures everything."""
     scaling: dict[str, dict] = {}
     for n in WAYPOINT_COUNTS:
         scaling[str(n)] = bench_stages(matcher, n, repeats)
@@ -237,9 +367,47 @@ def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, r
         "eval_10000_s": 10000 / out["eval_samples_per_s"],
         "eval_met": bool(10000 / out["eval_samples_per_s"] < 120.0),
     }
+    out["encoder"] = getattr(matcher.encoder, "name", None)
+    beside = bench_torch_beside(matcher, repeats) if torch else None
+    out["encode_torch_ms"] = None if beside is None else beside["encode_ms"]
+    backend = getattr(getattr(matcher.encoder, "encoder", None), "backend", "default")
+    out["outside_encode_ms"] = {
+        backend: e2e - enc,
+        "torch": None if beside is None else beside["end_to_end_ms"]["p50"] - beside["encode_ms"]["p50"],
+    }
+    figures = bench_cold() if cold else None
+    each = bench_correct_each(each_samples) if cold else None
+    out["cold_first_result_s"] = None if figures is None else figures["onnx"]["median"]
+    out["cold_first_result_torch_s"] = None if figures is None else figures["torch"]["median"]
+    out["tui_first_frame_s"] = None if figures is None else figures["tui_first_frame"]["median"]
+    out["tui_ready_s"] = None if figures is None else figures["tui_ready"]["median"]
+    out["cold_runs_s"] = None if figures is None else {k: v["runs"] for k, v in figures.items()}
+    out["correct_each"] = each
+    out["correct_each_samples_per_s"] = None if each is None else each["samples_per_s"]
+    out["goals"].update(_cold_goals(out))
     out["repeats"] = repeats
     out["cpus"] = os.cpu_count()
+    out["load_average"] = list(os.getloadavg())
     return out
+
+
+def _cold_goals(out: dict) -> dict:
+    """Met / not met for the start-up goals (None where not measured)."""
+    def check(value, limit):
+        return None if value is None else bool(value <= limit)
+
+    cold, cold_torch = out["cold_first_result_s"], out["cold_first_result_torch_s"]
+    enc_torch = out["encode_torch_ms"]
+    each = out["correct_each_samples_per_s"]
+    return {
+        "cold_over_torch": None if cold is None or not cold_torch else cold / cold_torch,
+        "cold_met": None if cold is None else bool(cold <= 1.5 and cold <= 0.4 * cold_torch),
+        "tui_first_frame_met": check(out["tui_first_frame_s"], 0.5),
+        "tui_ready_met": check(out["tui_ready_s"], 1.5),
+        "encode_over_torch": None if enc_torch is None else out["encode_ms"]["p50"] / enc_torch["p50"],
+        "encode_met": None if enc_torch is None else bool(out["encode_ms"]["p50"] <= 0.5 * enc_torch["p50"]),
+        "correct_each_met": None if each is None else bool(each >= 300),
+    }
 
 
 def format_bench(res: dict) -> str:
@@ -265,5 +433,27 @@ def format_bench(res: dict) -> str:
         lines.append(f"{pol['utterances']} harder corrections (negation, complaint, compound), with the model: "
                      f"embedding only {pol['embedding_only_ms']['p50']:.1f} ms, with direction words "
                      f"{pol['words_ms']['p50']:.1f} ms (p50)")
-    lines.append(f"({res['repeats']} repeats after warm-up, {res['cpus']} CPUs)")
+    g = res["goals"]
+
+    def met(flag):
+        return "-" if flag is None else ("met" if flag else "NOT met")
+
+    if res.get("encode_torch_ms") is not None:
+        lines.append(f"encode (one utterance, p50): {res['encoder']} {res['encode_ms']['p50']:.2f} ms, torch "
+                     f"{res['encode_torch_ms']['p50']:.2f} ms ({g['encode_over_torch']:.2f}x; goal <= 0.5x: "
+                     f"{met(g['encode_met'])}); outside encoding (end to end - encode): "
+                     + ", ".join(f"{k} {v:.2f} ms" for k, v in res["outside_encode_ms"].items()))
+    if res.get("cold_first_result_s") is not None:
+        lines.append(f"fresh `extract-chat {' '.join(COLD_MATCH)}` (median of {COLD_REPEATS}): "
+                     f"{res['cold_first_result_s']:.2f} s; --encoder torch {res['cold_first_result_torch_s']:.2f} s "
+                     f"({g['cold_over_torch']:.2f}x; goal <= 1.5 s and <= 0.4x: {met(g['cold_met'])})")
+        lines.append(f"TUI first frame {res['tui_first_frame_s']:.2f} s (goal <= 0.5 s: {met(g['tui_first_frame_met'])}), "
+                     f"first correction applied {res['tui_ready_s']:.2f} s (goal <= 1.5 s: {met(g['tui_ready_met'])})")
+        each = res["correct_each"]
+        lines.append(f"correct --each, {each['samples']} samples in a fresh process: {each['samples_per_s']:.0f} "
+                     f"samples/s (first run, cold phrase cache: {each['first_run_samples_per_s']:.0f}; goal >= 300: "
+                     f"{met(g['correct_each_met'])})")
+    load = res.get("load_average")
+    lines.append(f"({res['repeats']} repeats after warm-up, {res['cpus']} CPUs"
+                 + (f", load average {load[0]:.1f} at the end)" if load else ")"))
     return "\n".join(lines)

@@ -76,6 +76,7 @@ def make_app(
     session_path: Path | None = None,
     encoder=None,
     encoder_backend: str | None = None,
+    exit_after: str | None = None,
 ) -> ExtractChatApp:
     """The app for `extract-chat chat` and for tests (`encoder=` swaps the model)."""
     config = AppConfig(
@@ -87,5 +88,6 @@ def make_app(
         session_path=session_path,
         encoder=encoder,
         encoder_backend=encoder_backend,
+        exit_after=exit_after,
     )
     return ExtractChatApp(config)

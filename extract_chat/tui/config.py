@@ -19,3 +19,10 @@ class AppConfig:
     """A `CachedEncoder` to use instead of the real model (tests)."""
     encoder_backend: str | None = None
     """How the real model runs ("onnx", the default, or "torch"; `--encoder`)."""
+    exit_after: str | None = None
+    """For `bench` only: "first-frame" quits once the first frame is painted, "ready"
+    once the first correction (`EXIT_AFTER_CORRECTION`) is applied (exit 1 if it is not)."""
+
+
+EXIT_AFTER_CORRECTION = "go up"
+"""The correction `exit_after="ready"` sends as soon as the prompt accepts input."""

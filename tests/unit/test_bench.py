@@ -8,6 +8,9 @@ import pytest
 
 STAGES = {"encode_ms", "match_ms", "deform_ms", "ik_ms", "timing_ms", "end_to_end_ms"}
 TOP = STAGES | {"scaling", "startup_s", "new_scene_ms", "eval_samples_per_s"}
+COLD = {"cold_first_result_s", "cold_first_result_torch_s", "tui_first_frame_s", "tui_ready_s",
+        "encode_torch_ms", "outside_encode_ms", "correct_each_samples_per_s"}
+"""Start-up keys; the fresh processes behind them take minutes, so tests only see the keys."""
 
 
 def _check_figure(fig):
@@ -21,8 +24,10 @@ def test_small_bench_has_the_stage_keys(real_encoder, manipulation_pack):
     from extract_chat.language.matcher import Matcher
 
     res = run_bench(Matcher(real_encoder, manipulation_pack), 2, eval_samples=20, startup=False,
-                    object_counts=(1,))
-    assert TOP <= set(res)
+                    object_counts=(1,), cold=False, torch=False)
+    assert TOP | COLD <= set(res)
+    assert {k for k in COLD if res[k] is not None} == {"outside_encode_ms"}
+    assert {"cold_met", "tui_first_frame_met", "encode_met", "correct_each_met"} <= set(res["goals"])
     assert set(res["scaling"]) == {"40", "200"}
     for n in ("40", "200"):
         assert set(res["scaling"][n]) == STAGES
@@ -38,7 +43,7 @@ def test_small_bench_has_the_stage_keys(real_encoder, manipulation_pack):
 def test_bench_command_json_has_every_stable_key(capsys, real_encoder):
     from extract_chat.cli import main
 
-    assert main(["bench", "--json", "--repeats", "2", "--eval-samples", "50"]) == 0
+    assert main(["bench", "--json", "--repeats", "2", "--eval-samples", "50", "--no-cold"]) == 0
     res = json.loads(capsys.readouterr().out)
     assert TOP <= set(res)
     assert set(res["new_scene_ms"]) == {"1", "10", "100"}

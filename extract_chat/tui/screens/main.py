@@ -21,7 +21,7 @@ from textual.containers import Horizontal, Vertical
 from textual.screen import Screen
 from textual.widgets import Footer, Input, LoadingIndicator, Static
 
-from extract_chat.tui.config import AppConfig
+from extract_chat.tui.config import EXIT_AFTER_CORRECTION, AppConfig
 from extract_chat.tui.messages import (
     SessionFailed,
     SessionReady,
@@ -76,6 +76,14 @@ class MainScreen(Screen):
 
     def on_mount(self) -> None:
         self._set_busy(True, "loading the language model and the scene...")
+        # the worker's imports (ONNX Runtime, Pinocchio) start only once the first frame,
+        # with its loading state, is on the screen
+        self.call_after_refresh(self._after_first_frame)
+
+    def _after_first_frame(self) -> None:
+        if self.config.exit_after == "first-frame":
+            self.app.exit()
+            return
         self.load_session()
 
     @work(thread=True, exclusive=True, group="session")
@@ -112,6 +120,8 @@ class MainScreen(Screen):
         self.query_one(Conversation).add("assistant", intro, "info")
         self._refresh_views()
         self._set_busy(False)
+        if self.config.exit_after == "ready":
+            self.submit_line(EXIT_AFTER_CORRECTION)
 
     @on(SessionFailed)
     def _failed(self, message: SessionFailed) -> None:
@@ -119,6 +129,8 @@ class MainScreen(Screen):
         self.notify(message.error, title="Could not start", severity="error", timeout=30)
         self._set_busy(False, locked=True)
         self.query_one(HistoryInput).placeholder = "Not ready (see above); ctrl+q quits"
+        if self.config.exit_after is not None:
+            self.app.exit(return_code=1, message=message.error)
 
     # --- turns -------------------------------------------------------------------------
 
@@ -168,6 +180,8 @@ class MainScreen(Screen):
             self.notify(reply.text, severity="warning", timeout=4)
         if reply.quit:
             self.app.action_quit()
+        elif self.config.exit_after == "ready":
+            self.app.exit(return_code=0 if reply.kind == "applied" else 1, message=reply.text)
 
     def action_dialogue(self, line: str) -> None:
         self.submit_line(line)
