@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from extract_chat.dialogue import learning, planning
+from extract_chat.dialogue import learning, planning, running
 from extract_chat.dialogue.history import Snapshot
 from extract_chat.dialogue.turns import Reply
 from extract_chat.errors import UserInputError
@@ -49,6 +49,7 @@ SPECS = {
         Spec("export", "/export FILE", "write the current trajectory (scene format; .csv: joint trajectory)", (1, 1)),
         Spec("load", "/load FILE", "open another scene", (1, 1)),
         Spec("robot", "/robot NAME|none", "switch robot (xarm6, ur5, panda, xarm7, a URDF, or none)", (1, 1)),
+        Spec("run", "/run [sim|xarm]", "run the current trajectory (default: in the MuJoCo simulation)", (0, 1)),
         Spec("quit", "/quit", "leave", (0, 0)),
     )
 }
@@ -166,10 +167,21 @@ def _robot(session: Session, args, info) -> Reply:
     return session.reply("info", switch_robot(session, args[0]), decision="info", **info)
 
 
+def _run(session: Session, args, info) -> Reply:
+    from extract_chat.execution import BACKENDS
+
+    backend = args[0].lower() if args else "sim"
+    if backend not in BACKENDS:
+        raise UserInputError(f"unknown backend {args[0]!r}; usage: /run [{'|'.join(BACKENDS)}]")
+    if backend == "xarm" and not session.execution.robot_ip:
+        raise UserInputError("/run xarm needs the arm's address: start the chat with --robot-ip ADDRESS")
+    return running.run_current(session, backend, info)
+
+
 HANDLERS: dict[str, Callable[[Session, tuple[str, ...], dict], Reply]] = {
     "help": _help, "quit": _quit, "undo": _undo, "redo": _redo, "reset": _reset,
     "features": _features, "scene": _scene, "add": _add, "forget": _forget,
-    "export": _export, "load": _load, "robot": _robot,
+    "export": _export, "load": _load, "robot": _robot, "run": _run,
 }
 """Every name in `SPECS` has a handler (tests/unit/test_dialogue_parts.py checks)."""
 

@@ -18,7 +18,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
-from extract_chat.dialogue import commands, corrections, learning, planning, questions
+from extract_chat.dialogue import commands, corrections, learning, planning, questions, running
 from extract_chat.dialogue.history import Snapshot, Timeline
 from extract_chat.dialogue.learning import generalise
 from extract_chat.dialogue.turns import Reply, record
@@ -54,6 +54,10 @@ class Session:
         """Stands in for `kinematics.plan.plan_trajectory` (tests, benches); None: the real one."""
         self.observers: list[Callable[[Reply], None]] = []
         self.turns: list[dict] = []
+        self.execution = running.RunSettings()
+        """How `/run` confirms, reports progress and reaches an arm (set by the CLI or the TUI)."""
+        self.runs: list = []
+        """Every `/run`'s `execution.RunReport`, in order."""
         self._pending: questions.Pending | None = None
         self.timeline = Timeline(planning.initial_snapshot(self))
 

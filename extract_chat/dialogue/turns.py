@@ -25,6 +25,8 @@ class Reply:
     match: MatchResult | None = None
     turn: dict = field(default_factory=dict)
     quit: bool = False
+    run: object | None = None
+    """`/run`'s `execution.RunReport` (the full report, for the explanation panel and the recorder)."""
 
     def to_json(self) -> dict:
         out = {"kind": self.kind, "text": self.text}
@@ -33,6 +35,8 @@ class Reply:
         for key in ("decision", "effect", "executable", "duration_s", "index"):
             if key in self.turn:
                 out[key] = self.turn[key]
+        if self.run is not None:
+            out["run"] = self.run.to_json()
         return out
 
 

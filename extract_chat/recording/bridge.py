@@ -2,7 +2,8 @@
 
 The engine knows nothing of MCAP; it tells observers about each reply. This observer
 writes the context once, then per turn the record, the trajectories before and after,
-the joint trajectory and the robot's link poses over time (for Foxglove's 3D panel).
+the joint trajectory and the robot's link poses over time (for Foxglove's 3D panel), and
+after a `/run` turn the run (planned and measured joints, contacts, report).
 """
 
 from __future__ import annotations
@@ -104,6 +105,10 @@ def attach_recorder(session, path, *, clock: Callable[[], int] = time.time_ns) -
         state["last"] = current.trajectory
         if edit is not None:
             recorder.record_template_edit(edit)
+        if getattr(reply, "run", None) is not None and current.plan is not None:
+            from extract_chat.recording.runs import record_run
+
+            record_run(recorder, reply.run, current.plan, run=len(session.runs), after_turn=turn["index"])
 
     session.observers.append(on_reply)
     return recorder

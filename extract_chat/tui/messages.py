@@ -47,6 +47,21 @@ class TurnCompleted(Message, bubble=False):
 
 
 @dataclass
+class RunProgress(Message, bubble=False):
+    """A `/run` is moving: how far along [s of motion] (posted from the turn's worker)."""
+
+    time_s: float
+    duration_s: float
+
+
+@dataclass
+class RunStopRequested(Message, bubble=False):
+    """The Stop key (Escape) was pressed while a `/run` was moving."""
+
+    reason: str
+
+
+@dataclass
 class TranscriptSaved(Message, bubble=False):
     """The conversation was written to a text file."""
 

@@ -3,7 +3,8 @@
 The replay shows what the person saw at each turn (the conversation so far, the plots,
 the explanation) from the recording alone: no model, no robot, no templates are
 loaded, so an old session replays even after the templates changed. Position -1 is
-"before the first turn" (the initial trajectory only).
+"before the first turn" (the initial trajectory only). A recorded `/run` shows after its
+turn: its summary in the conversation, its full report in the explanation panel.
 """
 
 from __future__ import annotations
@@ -43,6 +44,9 @@ class ReplayApp(App[None]):
         super().__init__()
         self.session_log = log
         self.turns = list(log.turns)
+        self.runs_after: dict[int | None, list[dict]] = {}
+        for run in getattr(log, "runs", ()):
+            self.runs_after.setdefault(run.get("after_turn"), []).append(run)
         self.position = -1
         self.scene = None
         if log.scene_json is not None:
@@ -76,11 +80,19 @@ class ReplayApp(App[None]):
         self.position = max(-1, min(position, len(self.turns) - 1))
         conversation = self.query_one(Conversation)
         conversation.clear()
+        for run in self.runs_after.get(None, ()):
+            conversation.add("system", f"run {run.get('run')}: {run.get('summary', '')}")
         for turn in self.turns[: self.position + 1]:
             conversation.add("user", turn.get("utterance", ""))
             conversation.add("assistant", turn.get("reply", ""), turn.get("decision", ""))
+            for run in self.runs_after.get(turn.get("index"), ()):
+                conversation.add("system", f"run {run.get('run')}: {run.get('summary', '')}")
         explanation = self.query_one(ExplanationPanel)
-        if self.position >= 0:
+        key = self.turns[self.position].get("index") if self.position >= 0 else None
+        runs = self.runs_after.get(key, ())
+        if runs:
+            explanation.show_run(list(runs[-1].get("lines") or ()))
+        elif self.position >= 0:
             explanation.show_turn(self.turns[self.position])
         self._draw()
         where = (

@@ -81,3 +81,25 @@ def test_a_missing_file_is_a_user_error(tmp_path):
 
     with pytest.raises(UserInputError):
         make_replay_app(tmp_path / "none.mcap")
+
+
+async def test_a_recorded_run_shows_after_its_turn_with_its_full_report(tmp_path, encoder):
+    """A real session with the xArm6: a correction, then /run in the MuJoCo simulation."""
+    from extract_chat.dialogue.factory import build_session
+    from extract_chat.recording.bridge import attach_recorder
+
+    path = tmp_path / "run.mcap"
+    session = build_session(None, robot="xarm6", encoder=encoder)
+    recorder = attach_recorder(session, path)
+    session.handle("go up")
+    ran = session.handle("/run")
+    recorder.close()
+    assert ran.run is not None
+    app = make_replay_app(path)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await pilot.press("n")
+        assert app.query_one(ExplanationPanel).report_lines == []
+        await pilot.press("n")
+        assert app.query_one(ExplanationPanel).report_lines == ran.run.lines()
+        texts = [e.text for e in app.query_one("#conversation").entries]
+        assert texts[-1] == f"run 1: {ran.run.summary()}"

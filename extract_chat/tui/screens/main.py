@@ -7,6 +7,9 @@ typed message back: building the session (importing torch and loading the model 
 seconds), and every turn (`Session.handle` encodes, and with a robot runs IK and
 timing). While a turn runs the prompt is disabled and the screen carries the `busy`
 class, which shows the indicator; no engine call ever runs on the UI thread.
+A `/run` is such a turn: its worker blocks in the backend while the session's
+`execution.on_progress` posts `RunProgress` to the progress bar, and the Stop key
+(Escape) asks the session to stop the motion from the UI thread.
 """
 
 from __future__ import annotations
@@ -19,10 +22,12 @@ from textual import on, work
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
 from textual.screen import Screen
-from textual.widgets import Footer, Input, LoadingIndicator, Static
+from textual.widgets import Footer, Input, LoadingIndicator, ProgressBar, Static
 
 from extract_chat.tui.config import AppConfig
 from extract_chat.tui.messages import (
+    RunProgress,
+    RunStopRequested,
     SessionFailed,
     SessionReady,
     TranscriptSaved,
@@ -47,7 +52,10 @@ class MainScreen(Screen):
         Binding("ctrl+y", "dialogue('/redo')", "Redo", id="chat.redo"),
         Binding("ctrl+r", "dialogue('/reset')", "Reset", id="chat.reset"),
         Binding("ctrl+s", "save_transcript", "Save transcript", id="chat.transcript"),
+        Binding("escape", "stop_run", "Stop the run", id="chat.stop"),
     ]
+    PROGRESS_STEPS = 50
+    """The progress bar moves in this many steps (fewer messages from the worker)."""
 
     def __init__(self, config: AppConfig) -> None:
         super().__init__()
@@ -62,6 +70,7 @@ class MainScreen(Screen):
                 yield Conversation(id="conversation")
                 with Horizontal(id="busy-row"):
                     yield LoadingIndicator(id="busy-indicator")
+                    yield ProgressBar(total=self.PROGRESS_STEPS, show_eta=False, id="run-progress")
                     yield Static("", id="busy-label")
                 prompt = HistoryInput(
                     placeholder="Loading the language model...", id="prompt", disabled=True
@@ -144,8 +153,51 @@ class MainScreen(Screen):
             return
         self.query_one(Conversation).add("user", line)
         self.post_message(TurnStarted(line))
-        self._set_busy(True, "thinking...")
+        if self._is_run(line):
+            self._start_run_view()
+        else:
+            self._set_busy(True, "thinking...")
         self.run_turn(line)
+
+    @staticmethod
+    def _is_run(line: str) -> bool:
+        return line.strip().lower().split(" ", 1)[0] == "/run"
+
+    def _start_run_view(self) -> None:
+        """Progress bar and Stop key for a `/run`; the worker posts `RunProgress`."""
+        bar = self.query_one("#run-progress", ProgressBar)
+        bar.update(total=self.PROGRESS_STEPS, progress=0)
+        self.set_class(True, "running")
+        self.refresh_bindings()
+        self._set_busy(True, "running... (Escape: stop)")
+        shown = {"step": -1}
+
+        def on_progress(progress) -> None:  # in the worker thread
+            step = int(progress.fraction * self.PROGRESS_STEPS)
+            if step != shown["step"]:
+                shown["step"] = step
+                self.post_message(RunProgress(progress.time_s, progress.duration_s))
+
+        self.session.execution.on_progress = on_progress
+
+    @on(RunProgress)
+    def _run_progress(self, message: RunProgress) -> None:
+        fraction = 1.0 if message.duration_s <= 0 else min(1.0, message.time_s / message.duration_s)
+        self.query_one("#run-progress", ProgressBar).update(progress=fraction * self.PROGRESS_STEPS)
+        self.query_one("#busy-label", Static).update(
+            f"running: {message.time_s:.1f} of {message.duration_s:.1f} s (Escape: stop)")
+
+    def check_action(self, action: str, parameters: tuple) -> bool | None:
+        """The Stop key exists (and shows in the footer) only while a `/run` moves."""
+        if action == "stop_run":
+            return self.has_class("running")
+        return True
+
+    def action_stop_run(self) -> None:
+        """The Stop key: stop a running motion at once (nothing else uses Escape here)."""
+        if self.session is not None and self.session.execution.stop("the Stop key"):
+            self.post_message(RunStopRequested("the Stop key"))
+            self.query_one("#busy-label", Static).update("stopping...")
 
     @work(thread=True, exclusive=True, group="turn")
     def run_turn(self, line: str) -> None:
@@ -162,6 +214,10 @@ class MainScreen(Screen):
     @on(TurnCompleted)
     def _turn_done(self, message: TurnCompleted) -> None:
         reply = message.reply
+        if self.has_class("running"):
+            self.set_class(False, "running")
+            self.refresh_bindings()
+            self.session.execution.on_progress = None
         self.query_one(Conversation).add("assistant", reply.text, reply.kind)
         self.query_one(ExplanationPanel).show_reply(reply)
         self._refresh_views()

@@ -25,6 +25,7 @@ class ExplanationPanel(Vertical):
         super().__init__(**kwargs)
         self.feature_ids: list[str] = []
         self.candidate_rows: list[tuple[str, float, str]] = []
+        self.report_lines: list[str] = []
 
     def compose(self):
         yield Static("No turn yet.", id="explain-summary")
@@ -36,14 +37,26 @@ class ExplanationPanel(Vertical):
         self.query_one(DataTable).add_columns("feature", "score", "closest phrase")
 
     def show_reply(self, reply) -> None:
-        """The engine's reply: everything needed is in its turn record."""
+        """The engine's reply: everything needed is in its turn record (a run: its report)."""
+        run = getattr(reply, "run", None)
+        if run is not None:
+            self.show_run(run.lines())
+            return
         self.show_turn(reply.turn or {}, kind=reply.kind)
+
+    def show_run(self, lines: list[str]) -> None:
+        """A run's full report, one fact per line (live, or a recorded run's `lines`)."""
+        self.feature_ids, self.candidate_rows = [], []
+        self.report_lines = list(lines)
+        self.query_one("#explain-summary", Static).update(Text("\n".join(lines)))
+        self.query_one(DataTable).clear()
 
     def show_turn(self, turn: dict, kind: str = "") -> None:
         """A turn record (live, or read back from a recording for replay)."""
         features = turn.get("features") or []
         candidates = turn.get("candidates") or []
         self.feature_ids = [f["id"] for f in features]
+        self.report_lines = []
         summary = Text()
         if features:
             for i, f in enumerate(features):

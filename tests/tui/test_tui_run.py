@@ -1,0 +1,75 @@
+"""`/run` in the app: a real MuJoCo run in the turn's worker, a progress bar, the Stop key.
+
+The xArm6 is loaded (real Pinocchio plans, real MuJoCo); the language model is the
+hashing stand-in (nothing here is about language).
+"""
+
+from __future__ import annotations
+
+import threading
+
+from extract_chat.tui.messages import RunProgress, RunStopRequested
+from extract_chat.tui.widgets.explanation import ExplanationPanel
+
+
+async def test_run_replies_in_one_line_shows_progress_and_the_full_report(harness):
+    async with harness(robot="xarm6") as h:
+        reply = await h.say("/run")
+        assert reply.kind == "info", reply.text
+        assert reply.text.startswith("ran ") and "in simulation: no contact" in reply.text
+        assert reply.run is not None and reply.run.contacts == ()
+        progress = [m for m in h.messages if isinstance(m, RunProgress)]
+        assert len(progress) >= 10
+        assert [m.time_s for m in progress] == sorted(m.time_s for m in progress)
+        assert progress[-1].time_s == progress[-1].duration_s
+        panel = h.app.query_one(ExplanationPanel)
+        assert panel.report_lines == reply.run.lines()
+        assert any(line.startswith("largest tool tracking error") for line in panel.report_lines)
+        assert not h.screen.has_class("running") and not h.screen.busy
+        assert h.session.execution.on_progress is None
+
+
+async def test_the_stop_key_stops_a_running_motion(harness):
+    async with harness(robot="xarm6") as h:
+        reached, resume = threading.Event(), threading.Event()
+        start_view = h.screen._start_run_view
+
+        def start_and_hold():
+            """The real run view, whose progress callback waits at a third of the motion
+            until the test has pressed the Stop key (the worker thread blocks there)."""
+            start_view()
+            inner = h.session.execution.on_progress
+
+            def held(progress):
+                inner(progress)
+                if progress.fraction > 0.33 and not reached.is_set():
+                    reached.set()
+                    resume.wait(30)
+
+            h.session.execution.on_progress = held
+
+        h.screen._start_run_view = start_and_hold
+        before = len(h.turns())
+        h.app.query_one("#prompt").value = "/run"
+        await h.pilot.press("enter")
+        for _ in range(600):
+            if reached.is_set():
+                break
+            await h.pilot.pause(0.01)
+        assert reached.is_set() and h.screen.has_class("running")
+        await h.pilot.press("escape")
+        assert [m.reason for m in h.messages if isinstance(m, RunStopRequested)] == ["the Stop key"]
+        resume.set()
+        await h.settle()
+        [done] = h.turns()[before:]
+        reply = done.reply
+        assert reply.kind == "error" and reply.run.outcome == "stopped"
+        assert reply.text.startswith("stopped after") and "the Stop key" in reply.text
+        assert reply.run.ran_s < reply.run.planned_duration_s / 2
+
+
+async def test_run_without_a_robot_is_refused_in_words(harness):
+    async with harness() as h:
+        reply = await h.say("/run")
+        assert reply.kind == "refused" and "no robot" in reply.text
+        assert h.app.query_one(ExplanationPanel).report_lines == []
