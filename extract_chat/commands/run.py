@@ -59,6 +59,15 @@ def run(args: argparse.Namespace) -> int:
             print("nothing ran: " + ("a clarification is needed" if done.code == 3 else "the robot stage refused"))
         return done.code
 
+    if args.backend == "xarm" and not args.yes and not _can_ask():
+        reason = (f"not moving the xArm at {args.robot_ip}: there is no terminal to confirm on "
+                  "(pass --yes to run without asking); nothing was sent")
+        if args.json:
+            print(json.dumps({**out, "run": None, "refused": reason}))
+        else:
+            print(reason)
+        return 4
+
     from extract_chat.execution.backend import open_backend
 
     backend = open_backend(args.backend, done.robot, done.scene, robot_ip=args.robot_ip)
@@ -132,7 +141,7 @@ def _confirmation(args):
 
     if args.yes:
         return lambda _request: True
-    if not (sys.stdin.isatty() and sys.stderr.isatty()):
+    if not _can_ask():
         return never_confirm
 
     def ask(request) -> bool:
@@ -144,6 +153,11 @@ def _confirmation(args):
         return answer.strip().lower() == "yes"
 
     return ask
+
+
+def _can_ask() -> bool:
+    """A person can answer: stdin and stderr are a terminal."""
+    return sys.stdin.isatty() and sys.stderr.isatty()
 
 
 def _record(path: Path, done, report) -> None:
