@@ -24,6 +24,8 @@ def register(subparsers) -> None:
     p.add_argument("--json", action="store_true", help="with --headless: one JSON object per reply")
     p.add_argument("--session", metavar="FILE", type=Path, help="record to this MCAP file")
     p.add_argument("--no-record", action="store_true", help="do not record the session")
+    p.add_argument("--robot-ip", metavar="ADDRESS",
+                   help="a real xArm's address, for /run xarm (asks before it moves: a dialog, or a typed yes)")
     add_language_args(p)
     add_robot_arg(p)
     p.set_defaults(func=run)
@@ -62,7 +64,8 @@ def run(args: argparse.Namespace) -> int:
     from extract_chat.tui.app import make_app
 
     app = make_app(scene=args.scene, task=args.task, templates_dir=args.templates, robot=args.robot,
-                   threshold=args.threshold, session_path=_session_path(args), encoder_backend=args.encoder)
+                   threshold=args.threshold, session_path=_session_path(args), encoder_backend=args.encoder,
+                   robot_ip=args.robot_ip)
     app.run()
     return 0
 
@@ -92,12 +95,17 @@ def run_headless(args, stdin, stdout) -> int:
                             threshold=args.threshold, encoder_backend=args.encoder)
     path = _session_path(args)
     recorder = attach_recorder(session, path) if path is not None else None
+    session.execution.robot_ip = args.robot_ip
+    session.execution.confirm = typed_yes(stdin, stdout, as_json=args.json)
     try:
         intro = f"Ready: {session.scene_text()} Type /help for commands."
         if session.initial.problem:
             intro += f" Warning: the initial trajectory is not executable: {session.initial.problem}"
         _emit(stdout, args.json, {"kind": "info", "text": intro, "session": None if path is None else str(path)})
-        for line in stdin:
+        while True:
+            line = stdin.readline()  # readline, not iteration: the confirmation reads the next line too
+            if not line:
+                break
             reply = session.handle(line.rstrip("\n"))
             _emit(stdout, args.json, reply.to_json() if args.json else {"text": reply.text, "kind": reply.kind})
             if reply.quit:
@@ -107,6 +115,18 @@ def run_headless(args, stdin, stdout) -> int:
         if recorder is not None:
             recorder.close()
     return 0
+
+
+def typed_yes(stdin, stdout, *, as_json: bool):
+    """Headless confirmation before a real arm moves: the question, then the next input
+    line must be exactly "yes" (anything else, or the end of input, declines)."""
+
+    def confirm(request) -> bool:
+        _emit(stdout, as_json, {"kind": "question", "text": request.text()})
+        answer = stdin.readline()
+        return answer.strip().lower() == "yes"
+
+    return confirm
 
 
 def _emit(stdout, as_json: bool, obj: dict) -> None:

@@ -77,6 +77,7 @@ def make_app(
     encoder=None,
     cursor_blink: bool = True,
     encoder_backend: str | None = None,
+    robot_ip: str | None = None,
 ) -> ExtractChatApp:
     """The app for `extract-chat chat` and for tests (`encoder=` swaps the model)."""
     config = AppConfig(
@@ -89,5 +90,6 @@ def make_app(
         encoder=encoder,
         cursor_blink=cursor_blink,
         encoder_backend=encoder_backend,
+        robot_ip=robot_ip,
     )
     return ExtractChatApp(config)

@@ -20,5 +20,7 @@ class AppConfig:
     cursor_blink: bool = True
     """False for screenshots (snapshot tests): a blinking cursor makes the screen depend on
     when it is taken, and on a busy machine that differs from run to run."""
+    robot_ip: str | None = None
+    """The real xArm's address for `/run xarm` (`--robot-ip`); None: only the simulator."""
     encoder_backend: str | None = None
     """How the real model runs ("onnx", the default, or "torch"; `--encoder`)."""

@@ -75,3 +75,38 @@ def test_a_recorded_run_follows_its_turn(session, tmp_path):
     jsonschema.validate(run, sc.load_schema("run_report.json"))
     assert run["after_turn"] == ran.turn["index"] == 1 and run["summary"] == ran.text
     assert json.loads(json.dumps(run["lines"])) == ran.run.lines()
+
+
+def test_headless_run_xarm_needs_a_typed_yes(session, monkeypatch):
+    """The SDK is the recording double (tests/xarm_double.py); no network."""
+    import io
+    import socket
+
+    import numpy as np
+    from xarm_double import MOVING, FakeClock, FakeXArmAPI
+
+    from extract_chat.commands.chat import typed_yes
+
+    def refuse(self, address, *args):
+        raise AssertionError(f"a test tried to connect to {address}")
+
+    monkeypatch.setattr(socket.socket, "connect", refuse)
+    made = []
+
+    def make_api(address):
+        start = np.degrees(session.current.plan.joint_trajectory.positions[0])
+        made.append(FakeXArmAPI(FakeClock(), start))
+        return made[-1]
+
+    monkeypatch.setattr("extract_chat.execution.xarm.make_api", make_api)
+    session.execution.robot_ip = "192.0.2.30"
+    out = io.StringIO()
+    session.execution.confirm = typed_yes(io.StringIO("sure\n"), out, as_json=False)
+    declined = session.handle("/run xarm")
+    assert declined.kind == "refused" and "declined" in declined.text
+    assert "192.0.2.30" in out.getvalue() and not MOVING & set(made[-1].names())
+    session.execution.confirm = typed_yes(io.StringIO(""), out, as_json=False)  # end of input: no
+    assert session.handle("/run xarm").kind == "refused"
+    session.execution.confirm = typed_yes(io.StringIO("yes\n"), out, as_json=False)
+    ran = session.handle("/run xarm")
+    assert ran.kind == "info" and ran.run.backend == "xarm" and "set_servo_angle_j" in made[-1].names()

@@ -117,6 +117,8 @@ class MainScreen(Screen):
     @on(SessionReady)
     def _ready(self, message: SessionReady) -> None:
         self.session, self.recorder = message.session, message.recorder
+        self.session.execution.robot_ip = self.config.robot_ip
+        self.session.execution.confirm = self.confirm_run
         intro = f"Ready: {self.session.scene_text()} Type /help for commands."
         if self.session.initial.problem:
             intro += f" Warning: the initial trajectory is not executable: {self.session.initial.problem}"
@@ -192,6 +194,25 @@ class MainScreen(Screen):
         if action == "stop_run":
             return self.has_class("running")
         return True
+
+    CONFIRM_TIMEOUT_S = 600.0
+    """An unanswered confirmation declines after this long (the worker must not hang)."""
+
+    def confirm_run(self, request) -> bool:
+        """The session's confirmation, called in the turn's worker: a dialog, yes or no."""
+        import threading
+
+        from extract_chat.tui.screens.confirm_run import ConfirmRun
+
+        answered = threading.Event()
+        answer = {"move": False}
+
+        def done(move: bool | None) -> None:
+            answer["move"] = bool(move)
+            answered.set()
+
+        self.app.call_from_thread(self.app.push_screen, ConfirmRun(request.text()), done)
+        return answered.wait(self.CONFIRM_TIMEOUT_S) and answer["move"]
 
     def action_stop_run(self) -> None:
         """The Stop key: stop a running motion at once (nothing else uses Escape here)."""
