@@ -78,6 +78,7 @@ def make_app(
     cursor_blink: bool = True,
     encoder_backend: str | None = None,
     exit_after: str | None = None,
+    robot_ip: str | None = None,
 ) -> ExtractChatApp:
     """The app for `extract-chat chat` and for tests (`encoder=` swaps the model)."""
     config = AppConfig(
@@ -91,5 +92,6 @@ def make_app(
         cursor_blink=cursor_blink,
         encoder_backend=encoder_backend,
         exit_after=exit_after,
+        robot_ip=robot_ip,
     )
     return ExtractChatApp(config)
