@@ -31,7 +31,8 @@ def register(subparsers) -> None:
             "LaTTe sample files, or one sample) and judge each output against the sample's "
             "ground truth: right when it changes the way the ground truth does. Also reports "
             "the feature-matching accuracy, the clarification rate and DTW to the ground "
-            "truth. A language dev set file is scored per group instead."
+            "truth. A language dev set file is scored per group instead, and an amounts dev set "
+            "(lines with \"amounts\") by the applied magnitudes."
         ),
     )
     p.add_argument("dataset", metavar="DATASET", type=Path)
@@ -44,6 +45,8 @@ def register(subparsers) -> None:
     p.add_argument("--regressions", action="store_true",
                    help="run both policies and list the samples the embedding-only policy got right "
                         "and ours gets wrong; exit 1 if there are any")
+    p.add_argument("--split", choices=("tune", "report", "all"), default="all",
+                   help="amounts dev set only: score this half")
     p.add_argument("--policy", choices=("words", "embedding"), default="words",
                    help="words: embedding + direction words (default); embedding: the paper's embedding-only policy")
     add_language_args(p)
@@ -68,6 +71,12 @@ def run(args: argparse.Namespace) -> int:
         raise UserInputError(f"--worst must be 0 or more, got {args.worst}")
     if args.limit is not None and args.limit <= 0:
         raise UserInputError(f"--limit must be a positive number of samples, got {args.limit}")
+    from extract_chat.evaluation.amounts import is_amounts_file
+
+    if is_amounts_file(args.dataset):
+        from extract_chat.evaluation.amounts import run as run_amounts
+
+        return run_amounts(args.dataset, split=args.split, as_json=args.json, failures=args.worst)
     kind = loading.file_kind(args.dataset)
     if args.markdown and kind != loading.SAMPLES:
         raise UserInputError(f"--markdown prints the LaTTe table; {args.dataset} is a {kind} file, not samples")
