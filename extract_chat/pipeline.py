@@ -50,7 +50,8 @@ def apply_matches(
     steps = []
     for m in matches:
         result = registry.apply(
-            DeformRequest(m.feature, scene, trajectory, intensity=m.intensity, amount=m.amount, state=state)
+            DeformRequest(m.feature, scene, trajectory, intensity=m.intensity, amount=m.amount, state=state,
+                          factor=m.factor, min_distance=m.min_distance)
         )
         trajectory, state = result.trajectory, MappingProxyType(dict(result.state))
         steps.append(Step(m, result))

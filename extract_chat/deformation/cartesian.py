@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from extract_chat.deformation.profiles import format_length, start_ramp
-from extract_chat.deformation.registry import DeformRequest, DeformResult, register
+from extract_chat.deformation.registry import AmountReport, DeformRequest, DeformResult, register
 
 DEFAULT_SHIFT = 0.07
 """Shift of a plain (w = 1) cartesian correction, in scene units."""
@@ -41,11 +41,15 @@ def cartesian(request: DeformRequest) -> DeformResult:
     word = direction if magnitude >= 0 else {"up": "down", "down": "up", "left": "right", "right": "left",
                                               "forward": "back", "back": "forward"}[direction]
     effect = f"{word} {format_length(magnitude, request.scene.units)}"
+    report = None
+    if request.amount is not None:  # the full-weight waypoints move by exactly the amount
+        report = AmountReport("shift", float(request.amount), magnitude, request.scene.units)
     return DeformResult(
         trajectory=traj.with_positions(new_positions),
         effect=effect,
         state=request.state,
         measures={"shift": magnitude},
+        amount=report,
     )
 
 

@@ -21,14 +21,26 @@ An object farther than r from every waypoint would make the paper's fixed radius
 nothing at all, which a user reads as "it ignored me". Then, and when the path only
 grazes the radius, the radius grows to reach the nearest part of the path
 (d_min + r / 3) and the result says so in its notes.
+
+A minimum distance ("at least 20 cm from the vase") is a target, not a change: the
+closest approach from the object's surface (its bounding sphere) to the path, segments
+between waypoints included, must reach it. D is found by a few corrections of the same
+push (the closest point may move along the path as it is pushed); the first waypoint
+never moves, so a start nearer than the target limits what can be reached, and the
+result says so (`AmountReport`). A path already that far is left alone.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from extract_chat.deformation.profiles import falloff, format_length, start_ramp
-from extract_chat.deformation.registry import DeformRequest, DeformResult, register
+from extract_chat.deformation.profiles import (
+    START_RAMP_WAYPOINTS,
+    falloff,
+    format_length,
+    start_ramp,
+)
+from extract_chat.deformation.registry import AmountReport, DeformRequest, DeformResult, register
 
 DEFAULT_RADIUS = 0.3
 """The paper's radius of deformation r [scene units]."""
@@ -56,12 +68,44 @@ def closest_distance(positions: np.ndarray, center: np.ndarray) -> float:
     return float(np.min(np.linalg.norm(positions - center[None, :], axis=1)))
 
 
+def path_distance(positions: np.ndarray, center: np.ndarray) -> float:
+    """Closest distance from `center` to the polyline through `positions` (segments too)."""
+    a, b = positions[:-1], positions[1:]
+    ab = b - a
+    t = np.einsum("ij,ij->i", center[None, :] - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-18)
+    foot = a + np.clip(t, 0.0, 1.0)[:, None] * ab
+    return float(np.min(np.linalg.norm(foot - center[None, :], axis=1)))
+
+
+MIN_DISTANCE_TOLERANCE = 1e-3
+"""A minimum distance counts as reached within this much [scene units]."""
+MIN_DISTANCE_ITERATIONS = 8
+
+
+def _push(positions: np.ndarray, center: np.ndarray, sign: float, change: float, outer: float,
+          limit: float) -> tuple[np.ndarray, bool]:
+    """The paper's force for a closest-distance change `change`; True when the clearance stopped it."""
+    offsets = positions - center[None, :]
+    d = np.linalg.norm(offsets, axis=1)
+    weight = falloff(d, float(d.min()), outer) * start_ramp(len(positions))
+    delta = sign * change * weight
+    stopped = False
+    if sign < 0:
+        room = np.maximum(d - limit, 0.0)
+        stopped = bool(np.any(-delta > room + 1e-12))
+        delta = -np.minimum(-delta, room)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        unit = np.where(d[:, None] > 1e-9, offsets / d[:, None], 0.0)
+    return positions + delta[:, None] * unit, stopped
+
+
 @register("object_distance")
 def object_distance(request: DeformRequest) -> DeformResult:
     obj = request.obj
     if obj is None:
         raise ValueError("object_distance needs a scene-specific feature")
     traj = request.trajectory
+    units = request.scene.units
     params = request.params
     sign = 1.0 if float(params.get("sign", 1)) >= 0 else -1.0
     radius = float(params.get("radius", DEFAULT_RADIUS))
@@ -71,35 +115,37 @@ def object_distance(request: DeformRequest) -> DeformResult:
         sign, change = -sign, -change
 
     center = obj.position
-    offsets = traj.positions - center[None, :]
-    d = np.linalg.norm(offsets, axis=1)
-    d_min = float(d.min())
+    positions = traj.positions
+    d_min = closest_distance(positions, center)
     notes: list[str] = []
     outer = radius
     if d_min + MIN_BAND_FRACTION * radius > radius:
         outer = d_min + MIN_BAND_FRACTION * radius
         where = "beyond" if d_min >= radius else "near the edge of"
         notes.append(
-            f"the path passes {format_length(d_min, request.scene.units)} from the {obj.name}, "
-            f"{where} the {format_length(radius, request.scene.units)} radius; "
-            f"acted on the part nearest to it (radius grown to {format_length(outer, request.scene.units)})"
+            f"the path passes {format_length(d_min, units)} from the {obj.name}, "
+            f"{where} the {format_length(radius, units)} radius; "
+            f"acted on the part nearest to it (radius grown to {format_length(outer, units)})"
         )
-    weight = falloff(d, d_min, outer) * start_ramp(len(traj))
-    delta = sign * change * weight
     limit = clearance(request)
-    if sign < 0:
-        room = np.maximum(d - limit, 0.0)
-        if np.any(-delta > room + 1e-12):
-            notes.append(f"stopped at the {obj.name}'s clearance ({format_length(limit, request.scene.units)})")
-        delta = -np.minimum(-delta, room)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        unit = np.where(d[:, None] > 1e-9, offsets / d[:, None], 0.0)
-    new_positions = traj.positions + delta[:, None] * unit
+    report = None
+    if request.min_distance is not None:
+        new_positions, report = _reach_minimum(request, positions, outer, notes)
+    else:
+        new_positions, stopped = _push(positions, center, sign, change, outer, limit)
+        if stopped:
+            notes.append(f"stopped at the {obj.name}'s clearance ({format_length(limit, units)})")
     after = closest_distance(new_positions, center)
-    if sign > 0 and after < d_min + change - 1e-6 and np.argmin(np.linalg.norm(new_positions - center, axis=1)) == 0:
-        notes.append(f"the start of the path, where the robot is now, stays {format_length(after, request.scene.units)} "
+    start_limits = (sign > 0 and after < d_min + change - 1e-6
+                    and np.argmin(np.linalg.norm(new_positions - center, axis=1)) == 0)
+    if request.min_distance is None and start_limits:
+        notes.append(f"the start of the path, where the robot is now, stays {format_length(after, units)} "
                      f"from the {obj.name}")
-    units = request.scene.units
+    if request.amount is not None and request.min_distance is None:
+        reached = sign * (after - d_min)
+        short = reached < change - max(MIN_DISTANCE_TOLERANCE, 0.02 * change)
+        why = notes[-1] if short and notes else ""
+        report = AmountReport("distance_change", sign * change, reached, units, capped=short and bool(why), why=why)
     effect = (
         f"closest approach to the {obj.name} {format_length(d_min, units)} -> {format_length(after, units)}"
         if units == "m"
@@ -111,4 +157,46 @@ def object_distance(request: DeformRequest) -> DeformResult:
         state=request.state,
         measures={"closest_before": d_min, "closest_after": after, "radius": outer},
         notes=tuple(notes),
+        amount=report,
     )
+
+
+def _reach_minimum(request: DeformRequest, positions: np.ndarray, outer: float,
+                   notes: list[str]) -> tuple[np.ndarray, AmountReport]:
+    """Push away until the path's closest approach to the surface is the target (or the
+    fixed start stops it); the notes say which."""
+    obj = request.obj
+    units = request.scene.units
+    center, surface = obj.position, obj.size_radius_m
+    target = float(request.min_distance)
+    current = path_distance(positions, center) - surface
+    shown = format_length(target, units)
+    if current >= target - MIN_DISTANCE_TOLERANCE:
+        notes.append(f"the path already keeps at least {shown} from the {obj.name} "
+                     f"(closest {format_length(current, units)})")
+        return positions, AmountReport("min_distance", target, current, units)
+    change = target - current
+    new = positions
+    # The start and its ramp (where the robot is now) move little or not at all, so the
+    # target is sought on the rest; what the start leaves short is reported below.
+    first = min(START_RAMP_WAYPOINTS, len(positions) - 2)
+    for _ in range(MIN_DISTANCE_ITERATIONS):
+        new, _ = _push(positions, center, 1.0, change, outer, 0.0)
+        rest = path_distance(new[first:], center) - surface
+        if rest >= target - MIN_DISTANCE_TOLERANCE / 2:
+            break
+        change += target - rest + MIN_DISTANCE_TOLERANCE / 4
+    reached = path_distance(new, center) - surface
+    rest = path_distance(new[first:], center) - surface
+    capped = reached < target - MIN_DISTANCE_TOLERANCE
+    why = ""
+    if capped:
+        start = float(np.linalg.norm(positions[0] - center)) - surface
+        rest_text = (f"the rest keeps at least {shown}" if rest >= target - MIN_DISTANCE_TOLERANCE
+                     else f"the rest reaches {format_length(rest, units)}")
+        why = (f"near the start of the path, where the robot is now ({format_length(start, units)} from the "
+               f"{obj.name}'s surface), the closest approach stays {format_length(reached, units)}; {rest_text}")
+        notes.append(why)
+    else:
+        notes.append(f"at least {shown} from the {obj.name}'s surface (was {format_length(current, units)})")
+    return new, AmountReport("min_distance", target, reached, units, capped=capped, why=why)

@@ -47,8 +47,10 @@ class DeformRequest:
 
     `intensity` is the weight w (1.0 plain, 0.7 "a bit", 1.5 "a lot"); `amount` is an
     explicit magnitude in the scene's units ("5 cm lower" -> 0.05) that overrides w when
-    given. `state` is the task's parameter state (e.g. feeding's DMP weight scale) that
-    corrections chain on.
+    given; `factor` a speed factor (new / old speed) and `min_distance` a target for the
+    closest approach to the object's surface ("at least 20 cm from"), for the
+    deformations that take them. `state` is the task's parameter state (e.g. feeding's
+    DMP weight scale) that corrections chain on.
     """
 
     feature: FeatureFields
@@ -57,6 +59,9 @@ class DeformRequest:
     intensity: float = 1.0
     amount: float | None = None
     state: Mapping[str, float] = field(default_factory=lambda: _EMPTY)
+    factor: float | None = None
+    min_distance: float | None = None
+
 
     @property
     def params(self) -> Mapping[str, object]:
@@ -75,6 +80,26 @@ class DeformRequest:
 
 
 @dataclass(frozen=True)
+class AmountReport:
+    """What became of an explicit amount: asked for, reached, and why not when short.
+
+    `kind` is shift | distance_change | min_distance | speed_factor | speed_change (the
+    quantity `asked` and `reached` are in: scene units, or new/old speed for a factor);
+    `capped` is True when `reached` falls short of `asked` and `why` says what stopped it.
+    """
+
+    kind: str
+    asked: float
+    reached: float
+    unit: str
+    capped: bool = False
+    why: str = ""
+
+    def to_json(self) -> dict:
+        return {"kind": self.kind, "asked": self.asked, "reached": self.reached, "unit": self.unit,
+                "capped": self.capped, "why": self.why}
+
+@dataclass(frozen=True)
 class DeformResult:
     """The new trajectory and state, and what changed, in words and numbers.
 
@@ -88,6 +113,8 @@ class DeformResult:
     state: Mapping[str, float] = field(default_factory=lambda: _EMPTY)
     measures: Mapping[str, float] = field(default_factory=lambda: _EMPTY)
     notes: tuple[str, ...] = ()
+    amount: AmountReport | None = None
+    """Set when the request carried an explicit amount, factor or minimum distance."""
 
 
 DeformationFn = Callable[[DeformRequest], DeformResult]

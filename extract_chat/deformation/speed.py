@@ -8,6 +8,14 @@ Two meanings of the speed column, chosen by the scene's format:
   factor: scale * 1.5 ** (s * w).
 For a feature tied to an object the change is weighted by a smooth bump that is 1 at
 the waypoint closest to the object and falls to 0 at radius r (0.3) from it.
+
+Explicit amounts: a factor f ("half the speed", "three times faster") multiplies the
+native scale (scale * f ** bump), within [MIN_SCALE, MAX_SCALE]; on LaTTe files it
+multiplies the speed value shifted to be non-negative (the generator's values lie in
+[-0.3, 0.3], the derived samples' in [0, 0.6]), so "half the speed" halves it. A bare
+number on a LaTTe file ("faster by 0.2") is the additive change itself. The robot stage
+may cap the native scale further (its hard limits); the dialogue reports the reached
+factor from the planned durations.
 """
 
 from __future__ import annotations
@@ -15,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from extract_chat.deformation.profiles import falloff
-from extract_chat.deformation.registry import DeformRequest, DeformResult, register
+from extract_chat.deformation.registry import AmountReport, DeformRequest, DeformResult, register
 
 ADDITIVE_STEP = 0.1
 """LaTTe-format change for w = 1 [normalised speed units]."""
@@ -24,6 +32,8 @@ SCALE_BASE = 1.5
 MIN_SCALE, MAX_SCALE = 0.1, 4.0
 LOCAL_RADIUS = 0.3
 LATTE_FORMATS = ("latte-generator", "latte-sample")
+LATTE_SPEED_OFFSET = {"latte-generator": 0.3, "latte-sample": 0.0}
+"""Added to a LaTTe speed value to make it non-negative (0 = standing still)."""
 
 
 def local_weight(request: DeformRequest) -> np.ndarray:
@@ -44,30 +54,52 @@ def speed(request: DeformRequest) -> DeformResult:
     sign = 1.0 if float(request.params.get("sign", 1)) >= 0 else -1.0
     w = float(request.intensity)
     weight = local_weight(request)
+    mask = weight > 0.5
     notes: list[str] = []
+    report = None
     where = "" if request.obj is None else f" near the {request.obj.name}"
+    factor = request.factor
     if request.scene.source_format in LATTE_FORMATS:
         before = np.zeros(len(traj)) if traj.speed is None else traj.speed
-        after = before + sign * w * ADDITIVE_STEP * weight
-        mask = weight > 0.5
+        if factor is not None:
+            offset = LATTE_SPEED_OFFSET.get(request.scene.source_format, 0.0)
+            after = (before + offset) * factor ** weight - offset
+            base = float(np.mean(before[mask] + offset))
+            reached = float(np.mean(after[mask] + offset)) / base if base > 1e-9 else 1.0
+            why = "" if base > 1e-9 else "the speed value is 0 here, so a factor cannot change it"
+            if why:
+                notes.append(why)
+            report = AmountReport("speed_factor", factor, reached, "x", capped=bool(why), why=why)
+        else:
+            step = request.amount if request.amount is not None else w * ADDITIVE_STEP
+            after = before + sign * float(step) * weight
+            if request.amount is not None:
+                report = AmountReport("speed_change", sign * float(step), float(np.mean(after[mask] - before[mask])),
+                                      request.scene.units)
         change = float(np.mean(after[mask] - before[mask]))
         effect = f"speed {'+' if change >= 0 else '-'}{abs(change):.2f}{where}"
     else:
         before = np.ones(len(traj)) if traj.speed is None else traj.speed
-        factor = SCALE_BASE ** (sign * w * weight)
-        wanted = before * factor
+        exponent = sign * w * weight
+        wanted = before * (factor ** weight if factor is not None else SCALE_BASE ** exponent)
         after = np.clip(wanted, MIN_SCALE, MAX_SCALE)
+        why = ""
         if np.any(after != wanted):
-            limit = "fastest" if sign > 0 else "slowest"
-            notes.append(f"at the {limit} speed scale allowed (x{MAX_SCALE if sign > 0 else MIN_SCALE:g})")
-        mask = weight > 0.5
+            fast = bool(np.any(wanted > MAX_SCALE))
+            limit = "fastest" if fast else "slowest"
+            why = f"at the {limit} speed scale allowed (x{MAX_SCALE if fast else MIN_SCALE:g})"
+            notes.append(why)
         ratio = float(np.mean(after[mask]) / np.mean(before[mask]))
         effect = f"{'faster' if ratio >= 1 else 'slower'} x{ratio:.2f}{where}"
         change = ratio
+        if factor is not None:
+            capped = abs(ratio / factor - 1) > 0.01
+            report = AmountReport("speed_factor", factor, ratio, "x", capped=capped and bool(why), why=why)
     return DeformResult(
         trajectory=traj.with_speed(after),
         effect=effect,
         state=request.state,
         measures={"speed_change": change},
         notes=tuple(notes),
+        amount=report,
     )

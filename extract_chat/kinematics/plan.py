@@ -7,8 +7,10 @@ and tell the person which waypoint to fix:
 2. IK of every waypoint (`ik.solve_waypoints`), the tool held at the trajectory's
    orientations or, without them, at the home pose's (tool pointing down); then the
    arm's links (`checks.LinkSpheres`) at each waypoint's solution: table and clearances;
-3. Ruckig timing (`timing.time_waypoints`) at the nominal fraction of the limits times
-   the speed scale, capped at the hard limits (`speed_capped` says when);
+3. Ruckig timing (`timing.time_waypoints`) at the nominal fraction of the limits, scaled
+   in time by the speed scale s (velocity x s, acceleration x s^2, jerk x s^3, so the
+   duration changes by 1 / s: "half the speed" takes twice as long), each capped at its
+   hard limit (`speed_capped` says when; then the motion is faster by less than s);
 4. joint limits, then the tool point and the link spheres at every sample of the timed
    trajectory (the earliest violation in time is reported).
 """
@@ -72,6 +74,13 @@ class RobotPlan:
     @property
     def duration_s(self) -> float:
         return self.joint_trajectory.duration_s
+
+
+def max_speed_scale(robot: Robot) -> float:
+    """The largest speed scale the hard limits allow in proportion: the scaled jerk
+    (nominal fraction x s^3) reaches its limit first. Beyond it the planner is capped
+    here, so a larger request is never slower than this one."""
+    return float((1.0 / robot.config.nominal_speed_fraction) ** (1.0 / 3.0))
 
 
 def _speed_scales(scene: Scene, trajectory: Trajectory, speed_scale) -> np.ndarray:
@@ -148,19 +157,20 @@ def plan_trajectory(
 
     # 3. Timing.
     scales = _speed_scales(scene, traj, speed_scale)
-    factor = cfg.nominal_speed_fraction * scales
-    capped = factor > 1.0 + 1e-12
+    nominal = cfg.nominal_speed_fraction
+    top = max_speed_scale(robot)
+    capped = scales > top * (1 + 1e-9)
     notes: list[str] = []
     if capped.any():
         idx = np.flatnonzero(capped)
-        top = 1.0 / cfg.nominal_speed_fraction
-        notes.append(f"speed scale capped to {top:g} (the robot's hard limits) at {idx.size} of "
-                     f"{len(factor)} waypoints (first: {int(idx[0])})")
-    factor = np.minimum(factor, 1.0)
+        notes.append(f"speed scale capped to {top:.2f} (the robot's hard limits) at {idx.size} of "
+                     f"{len(scales)} waypoints (first: {int(idx[0])})")
+    s_eff = np.minimum(scales, top)
+    factor, acc_factor, jerk_factor = (np.minimum(nominal * s_eff**p, 1.0) for p in (1, 2, 3))
     timed = time_waypoints(
         ik.q, joint_names=robot.joint_names, max_velocity_rad_s=cfg.max_velocity_rad_s,
         max_acceleration_rad_s2=cfg.max_acceleration_rad_s2, max_jerk_rad_s3=cfg.max_jerk_rad_s3,
-        speed_factor=factor, rate_hz=rate_hz,
+        speed_factor=factor, rate_hz=rate_hz, acceleration_factor=acc_factor, jerk_factor=jerk_factor,
     )
     jt = timed.trajectory
 

@@ -15,7 +15,9 @@ Why it is built this way:
   limit then caps each segment's velocity change at j T^2 / 4 and the motion crawls.
 - Speed scaling: a factor k in (0, 1] multiplies all three limits (velocity,
   acceleration, jerk), so "50% of the limits" means exactly that; k = 1 is the hard
-  limit and the caller caps k there.
+  limit and the caller caps k there. The caller may give the acceleration and jerk
+  their own factors: the robot stage scales time (v * s, a * s^2, j * s^3), so a speed
+  scale s changes the duration by exactly 1 / s while no limit is reached.
 - Every Ruckig `Result` is checked; a failure is an `InfeasibleTrajectory` naming the
   segment's end waypoint.
 """
@@ -206,27 +208,32 @@ def time_waypoints(
     max_jerk_rad_s3: np.ndarray,
     speed_factor: np.ndarray,
     rate_hz: float = 100.0,
+    acceleration_factor: np.ndarray | None = None,
+    jerk_factor: np.ndarray | None = None,
 ) -> TimedWaypoints:
     """Ruckig-timed trajectory through `waypoint_q` (N, nq), starting and ending at rest.
 
     `speed_factor` (N,) in (0, 1] is the fraction of the hard limits to use around each
-    waypoint (a segment uses the mean of its two ends). Samples every 1/`rate_hz` s and
-    at the final time.
+    waypoint (a segment uses the mean of its two ends); `acceleration_factor` and
+    `jerk_factor` (N,) in (0, 1], when given, are those limits' own fractions (default:
+    `speed_factor`). Samples every 1/`rate_hz` s and at the final time.
     """
     q = np.asarray(waypoint_q, dtype=float)
     n_wp, dofs = q.shape
     factor = np.asarray(speed_factor, dtype=float)
-    if factor.shape != (n_wp,) or not np.all((factor > 0) & (factor <= 1 + 1e-12)):
-        raise ValueError("speed_factor must be (N,) values in (0, 1]")
+    factors = [factor]
+    for extra in (acceleration_factor, jerk_factor):
+        factors.append(factor if extra is None else np.asarray(extra, dtype=float))
+    for f in factors:
+        if f.shape != (n_wp,) or not np.all((f > 0) & (f <= 1 + 1e-12)):
+            raise ValueError("speed, acceleration and jerk factors must be (N,) values in (0, 1]")
     if not rate_hz > 0:
         raise ValueError("rate_hz must be > 0")
     vmax = np.asarray(max_velocity_rad_s, dtype=float)
     amax = np.asarray(max_acceleration_rad_s2, dtype=float)
     jmax = np.asarray(max_jerk_rad_s3, dtype=float)
-    seg_factor = 0.5 * (factor[:-1] + factor[1:])
-    seg_v = vmax[None, :] * seg_factor[:, None]
-    seg_a = amax[None, :] * seg_factor[:, None]
-    seg_j = jmax[None, :] * seg_factor[:, None]
+    seg_v, seg_a, seg_j = (limit[None, :] * (0.5 * (f[:-1] + f[1:]))[:, None]
+                           for limit, f in zip((vmax, amax, jmax), factors, strict=True))
     _, wp_v, wp_a = pass_through_states(q, seg_v, seg_a, seg_j)
 
     otg = ruckig.Ruckig(dofs)

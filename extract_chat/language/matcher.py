@@ -22,7 +22,13 @@ not at all negation ("don't go any higher" scores highest on "Move higher"):
 - compound corrections ("go up, then left"): the parts (`compound`) are decided alone
   and kept only when every part acts, carries a direction word and they differ;
 - a single correction that names two scene objects ("stay between the cup and the
-  bowl") but would move relative to one of them: ask (reason "several_objects").
+  bowl") but would move relative to one of them: ask (reason "several_objects");
+- amounts (`intensity`): a length, a bare number (scene units on LaTTe files only), a
+  speed factor or a minimum distance goes with the feature that can use it; anything
+  else asks (reason "amount_unit" for a bare number on a metric scene, "amount" for an
+  amount the feature cannot use, an unknown unit, or two amounts for one change), so no
+  number is dropped. A factor or a minimum distance also says which way ("half as fast"
+  is slower), which counts as direction words.
 
 Every decision taken on words says so in `MatchResult.notes`.
 
@@ -46,8 +52,14 @@ from extract_chat.features.model import Feature
 from extract_chat.features.templates import TemplatePack
 from extract_chat.language.compound import split_clauses
 from extract_chat.language.encoder import CachedEncoder
-from extract_chat.language.intensity import parse_modifiers, strip_modifiers
-from extract_chat.language.polarity import Evidence, named_objects, read_polarity, template_side
+from extract_chat.language.intensity import Modifiers, parse_modifiers, strip_modifiers
+from extract_chat.language.polarity import (
+    Evidence,
+    Hit,
+    named_objects,
+    read_polarity,
+    template_side,
+)
 from extract_chat.language.questions import (
     NO_FEATURES_QUESTION,
     clarification_options,
@@ -114,6 +126,12 @@ class FeatureMatch:
     """Explicit magnitude in scene units ("5 cm" -> 0.05), overriding intensity."""
     text: str = ""
     """The part of the utterance this feature came from."""
+    factor: float | None = None
+    """Speed factor, new speed / old speed ("half the speed" -> 0.5), overriding intensity."""
+    min_distance: float | None = None
+    """"At least D from X": the closest approach to X's surface to reach [scene units]."""
+    amount_words: str = ""
+    """The words that gave the amount, as typed ("5 cm", "twice as fast")."""
 
     def to_json(self) -> dict:
         return {
@@ -122,6 +140,9 @@ class FeatureMatch:
             "object": None if self.feature.object is None else self.feature.object.name,
             "intensity": self.intensity,
             "amount": self.amount,
+            "factor": self.factor,
+            "min_distance": self.min_distance,
+            "amount_words": self.amount_words,
             "confidence": round(float(self.confidence), 4),
             "phrase": self.phrase,
         }
@@ -168,7 +189,9 @@ class MatchResult:
             return "no features in this scene"
         lines = []
         for f in self.features:
-            how = f"intensity {f.intensity:g}" if f.amount is None else f"amount {f.amount:g}"
+            how = (f"at least {f.min_distance:g}" if f.min_distance is not None
+                   else f"factor {f.factor:g}" if f.factor is not None
+                   else f"intensity {f.intensity:g}" if f.amount is None else f"amount {f.amount:g}")
             lines.append(f"{f.feature.id}: matched {f.phrase!r} at {f.confidence:.2f} ({how})")
         lines.extend(self.notes)
         if self.needs_clarification:
@@ -273,10 +296,11 @@ class Matcher:
         texts = [clean_utterance(u) for u in utterances]
         plans = [split_clauses(t) if self.use_words else [t] for t in texts]
         batch: list[str] = []
-        for text, parts in zip(texts, plans, strict=True):
-            batch.append(strip_modifiers(text))
+        for text, parts, scene in zip(texts, plans, scenes, strict=True):
+            names = [o.name for o in scene.objects]
+            batch.append(strip_modifiers(text, names))
             if len(parts) > 1:
-                batch.extend(strip_modifiers(p) for p in parts)
+                batch.extend(strip_modifiers(p, names) for p in parts)
         vectors = self.encoder.encode_query(batch) if batch else []
         results = []
         row = 0
@@ -313,7 +337,7 @@ class Matcher:
         chosen: list[FeatureMatch] = []
         notes: list[str] = []
         for part, q in zip(parts, part_queries, strict=True):
-            if not any(e.sign for e in read_polarity(part, names).values()):
+            if not any(e.sign for e in _evidence(part, names).values()):
                 return None
             r = self._decide_one(part, q, scene, index)
             if r.needs_clarification or len(r.features) != 1:
@@ -335,7 +359,7 @@ class Matcher:
         top = candidates[0]
         if not self.use_words:
             return self._paper_rule(text, candidates, scene)
-        evidence = read_polarity(text, [o.name for o in scene.objects])
+        evidence = _evidence(text, [o.name for o in scene.objects])
         clear = {a: e for a, e in evidence.items() if e.sign != 0}
         side = _side(top.feature)
 
@@ -346,19 +370,19 @@ class Matcher:
                     return self._ask(text, candidates, "opposites", scene,
                                      notes=(f"direction words disagree: {ev.explain()}",))
                 if ev.sign == side[1]:
-                    return self._act(text, top, candidates, (f"direction words agree: {ev.explain()}",))
+                    return self._act(text, top, candidates, (f"direction words agree: {ev.explain()}",), scene)
                 flipped = _opposite_of(top, candidates) or _best_consistent(candidates, {ev.axis: ev})
                 if flipped is None:
                     return self._ask(text, candidates, "opposites", scene)
                 note = (f"{top.feature.id} scored highest ({top.score:.2f}) but the words point the "
                         f"other way: {ev.explain()}; chose {flipped.feature.id} ({flipped.score:.2f})")
-                return self._act(text, flipped, candidates, (note,))
+                return self._act(text, flipped, candidates, (note,), scene)
             other = _best_consistent(candidates, clear)
             if other is not None and other.score >= top.score - self.switch_margin:
                 ev = clear[_side(other.feature)[0]]
                 note = (f"the words name {ev.axis} ({ev.explain()}), so {other.feature.id} "
                         f"({other.score:.2f}) over {top.feature.id} ({top.score:.2f})")
-                return self._act(text, other, candidates, (note,))
+                return self._act(text, other, candidates, (note,), scene)
             return self._paper_rule(text, candidates, scene)
 
         if clear:
@@ -367,7 +391,7 @@ class Matcher:
                 ev = clear[_side(rescued.feature)[0]]
                 note = (f"low similarity ({top.score:.2f}), but the words name {ev.axis} "
                         f"({ev.explain()}): chose {rescued.feature.id} ({rescued.score:.2f})")
-                return self._act(text, rescued, candidates, (note,))
+                return self._act(text, rescued, candidates, (note,), scene)
         if not evidence and is_out_of_scope(text, top.score, False, self.scope_floor):
             return MatchResult(
                 text, (), candidates, True, capabilities_question(self.pack, [o.name for o in scene.objects]),
@@ -388,22 +412,29 @@ class Matcher:
                 and top.score - second.score < self.opposite_margin
             ):
                 return self._ask(text, candidates, "opposites", scene)
-        return self._act(text, top, candidates, ())
+        return self._act(text, top, candidates, (), scene)
 
-    def _act(self, text: str, chosen: Candidate, candidates: tuple[Candidate, ...], notes: tuple[str, ...]) -> MatchResult:
+    def _act(self, text: str, chosen: Candidate, candidates: tuple[Candidate, ...], notes: tuple[str, ...],
+             scene: Scene) -> MatchResult:
         if chosen.feature.object is not None and self.use_words:
             named = named_objects(text, [c.feature.object.name for c in candidates if c.feature.object is not None])
             if len(named) > 1:
                 return self._ask(text, candidates, "several_objects", named=named,
                                  notes=(*notes, f"names {len(named)} objects but {chosen.feature.id} concerns one"))
-        mods = parse_modifiers(text)
+        mods = parse_modifiers(text, [c.feature.object.name for c in candidates if c.feature.object is not None])
+        how, problem = resolve_amount(mods, chosen.feature, scene)
+        if problem is not None:
+            reason, question = problem
+            return MatchResult(text, (), candidates, True, question, reason,
+                               notes=(*notes, f"amount {', '.join(mods.words[:mods.count])!r}: {reason.replace('_', ' ')}"))
         match = FeatureMatch(
             feature=chosen.feature,
             confidence=chosen.score,
             phrase=chosen.phrase,
             intensity=mods.intensity,
-            amount=mods.amount_m,
             text=text,
+            amount_words=", ".join(mods.words[: mods.count]),
+            **how,
         )
         return MatchResult(text, (match,), candidates, notes=notes)
 
@@ -415,6 +446,63 @@ class Matcher:
         options = [c.feature for c in clarification_options(candidates, reason)]
         question = clarifying_question(reason, options, named=named)
         return MatchResult(text, (), candidates, True, question, reason, notes=notes)
+
+
+def _evidence(text: str, names: Sequence[str]) -> dict[str, Evidence]:
+    """Direction words, plus the direction an amount's own words carry: a speed factor
+    ("half as fast": slower, although it says "fast") or a minimum distance ("at least
+    20 cm from": further, although "at" reads as closer) replaces the words it spans."""
+    mods = parse_modifiers(text, names)
+    if not mods.implied:
+        return read_polarity(text, names)
+    evidence = read_polarity(mods.residual, names)
+    for axis, side in mods.implied:
+        evidence[axis] = Evidence(axis, side, (Hit(axis, side, "amount", False, False, 0),))
+    return evidence
+
+
+
+def resolve_amount(mods: Modifiers, feature: Feature, scene: Scene) -> tuple[dict, tuple[str, str] | None]:
+    """What the amount in `mods` means for `feature` on `scene`: FeatureMatch fields, or
+    (reason, question) when it cannot be used as said. Metric scenes take lengths with a
+    unit; LaTTe files (normalised units) take bare numbers; speed takes factors (and
+    bare numbers on LaTTe files, as a change of the speed value)."""
+    if mods.count == 0:
+        return {}, None
+    what = describe(feature)
+    metric = scene.units == "m"
+    words = ", ".join(repr(w) for w in mods.words[: mods.count])
+    if mods.unknown is not None:
+        return {}, ("amount", f"I can't use {mods.unknown!r} for '{what}'. Say it as a distance "
+                              f"(e.g. {'5 cm' if metric else '0.1'}) or, for speed, a factor (e.g. 'twice as fast').")
+    if mods.count > 1:
+        return {}, ("amount", f"I read {mods.count} amounts ({words}) but only one change ('{what}'). "
+                              "Say one amount, or split it into one change per amount (e.g. 'go up 2 cm, then ...').")
+    deformation = feature.template.deformation
+    if deformation == "speed":
+        if mods.factor is not None:
+            return {"factor": mods.factor}, None
+        if mods.number is not None and not metric and not mods.at_least:
+            return {"amount": abs(mods.number)}, None
+        return {}, ("amount", f"{words} doesn't say how much for '{what}'. Say a factor, e.g. 'half the speed', "
+                              "'twice as fast' or '20% faster'" + ("" if metric else ", or a change such as 'faster by 0.1'")
+                              + ".")
+    if mods.factor is not None:
+        return {}, ("amount", f"{words} is a speed factor, but '{what}' is not about speed. How far, "
+                              f"e.g. {'5 cm' if metric else '0.1'}?")
+    value = mods.amount_m if mods.amount_m is not None else mods.number
+    if mods.amount_m is not None and not metric:
+        return {}, ("amount", f"This scene is in normalised units, so {words} has no meaning here; "
+                              "say a plain number (e.g. 'up 0.1').")
+    if mods.number is not None and metric:
+        return {}, ("amount_unit", f"{mods.number:g} what? Say the unit for '{what}': cm, mm, m or inches "
+                                   f"(e.g. '{mods.number:g} cm').")
+    if mods.at_least:
+        side = template_side(deformation, feature.template.params)
+        if deformation != "object_distance" or side is None or side[1] < 0:
+            return {}, ("amount", f"'At least' {words} needs an object to keep away from; '{what}' has none.")
+        return {"min_distance": abs(value)}, None
+    return {"amount": value}, None
 
 
 def _side(feature: Feature) -> tuple[str, int] | None:

@@ -67,10 +67,10 @@ def test_the_timed_motion_stays_close_to_the_straight_segments(demo_plan):
     assert demo_plan.max_path_deviation_m < 2e-3
 
 
-def test_speed_scale_two_is_shorter_and_still_within_the_hard_limits(xarm6, demo_plan):
+def test_speed_scale_two_is_shorter_capped_and_still_within_the_hard_limits(xarm6, demo_plan):
     fast = plan_trajectory(xarm6, make_scene(demo_path_world(40)), speed_scale=2.0)
     assert fast.duration_s < 0.9 * demo_plan.duration_s
-    assert not fast.speed_capped
+    assert fast.speed_capped  # nominal 0.5: the jerk limit allows x1.26 in proportion
     jt = fast.joint_trajectory
     assert np.all(np.abs(jt.velocities) <= xarm6.config.max_velocity_rad_s + 1e-9)
     assert np.all(np.abs(jt.accelerations) <= xarm6.config.max_acceleration_rad_s2 + 1e-9)
@@ -79,6 +79,25 @@ def test_speed_scale_two_is_shorter_and_still_within_the_hard_limits(xarm6, demo
 def test_speed_scale_half_is_longer(xarm6, demo_plan):
     slow = plan_trajectory(xarm6, make_scene(demo_path_world(40)), speed_scale=0.5)
     assert slow.duration_s > 1.1 * demo_plan.duration_s
+
+
+@pytest.mark.parametrize("scale", [0.25, 0.5, 0.8, 1.2])
+def test_a_speed_scale_below_the_cap_changes_the_duration_by_exactly_its_inverse(xarm6, demo_plan, scale):
+    """The scale is a time scaling (v s, a s^2, j s^3): "half the speed" takes twice as long."""
+    scaled = plan_trajectory(xarm6, make_scene(demo_path_world(40)), speed_scale=scale)
+    assert not scaled.speed_capped
+    assert demo_plan.duration_s / scaled.duration_s == pytest.approx(scale, rel=1e-3)
+
+
+def test_beyond_the_cap_the_motion_is_as_fast_as_at_the_cap_never_slower(xarm6, demo_plan):
+    from extract_chat.kinematics.plan import max_speed_scale
+
+    top = max_speed_scale(xarm6)
+    at_cap = plan_trajectory(xarm6, make_scene(demo_path_world(40)), speed_scale=top)
+    beyond = plan_trajectory(xarm6, make_scene(demo_path_world(40)), speed_scale=3.0)
+    assert demo_plan.duration_s / at_cap.duration_s == pytest.approx(top, rel=1e-3)
+    assert beyond.duration_s == pytest.approx(at_cap.duration_s)
+    assert beyond.speed_capped and f"{top:.2f}" in beyond.notes[0]
 
 
 def test_speed_beyond_the_hard_limits_is_capped_and_flagged(xarm6):
