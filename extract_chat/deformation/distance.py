@@ -136,14 +136,15 @@ def object_distance(request: DeformRequest) -> DeformResult:
         if stopped:
             notes.append(f"stopped at the {obj.name}'s clearance ({format_length(limit, units)})")
     after = closest_distance(new_positions, center)
+    # the closest point is now where the robot starts (or on the ramp away from it)
     start_limits = (sign > 0 and after < d_min + change - 1e-6
-                    and np.argmin(np.linalg.norm(new_positions - center, axis=1)) == 0)
+                    and np.argmin(np.linalg.norm(new_positions - center, axis=1)) < START_RAMP_WAYPOINTS)
     if request.min_distance is None and start_limits:
         notes.append(f"the start of the path, where the robot is now, stays {format_length(after, units)} "
                      f"from the {obj.name}")
     if request.amount is not None and request.min_distance is None:
-        reached = sign * (after - d_min)
-        short = reached < change - max(MIN_DISTANCE_TOLERANCE, 0.02 * change)
+        reached = after - d_min
+        short = sign * reached < change - max(MIN_DISTANCE_TOLERANCE, 0.02 * change)
         why = notes[-1] if short and notes else ""
         report = AmountReport("distance_change", sign * change, reached, units, capped=short and bool(why), why=why)
     effect = (

@@ -33,15 +33,31 @@ def correct(session: Session, text: str, *, learn_from: str | None = None, answe
         return session.reply("refused", f"That's not something I can do to the motion. {result.question}",
                              match=result, utterance=text, decision="out_of_scope", reason="out_of_scope",
                              answer_to=answer_to)
+    if result.needs_clarification and result.reason in AMOUNT_REASONS:
+        return ask_amount(session, text, result, answer_to=answer_to)
     if result.needs_clarification:
         return ask(session, text, result, learn_from=learn_from, answer_to=answer_to)
     return apply(session, text, result, result.features, learn_from=learn_from, answer_to=answer_to)
 
 
+AMOUNT_REASONS = ("amount", "amount_unit")
+"""The matcher's reasons for asking about an amount rather than about the feature."""
+
+
+def ask_amount(session: Session, text: str, result: MatchResult, *, answer_to: int | None = None) -> Reply:
+    """Ask about an amount the feature cannot use as said; for a bare number on a metric
+    scene the next line may be just the unit ("cm"), which completes this utterance."""
+    if result.reason == "amount_unit":
+        session._pending = questions.UnitQuestion(text, len(session.turns))
+    return session.reply("question", result.question, match=result, utterance=text, decision="clarified",
+                         reason=result.reason, answer_to=answer_to)
+
+
 def ask(session: Session, text: str, result: MatchResult, *, learn_from: str | None = None,
         answer_to: int | None = None) -> Reply:
     """Put the matcher's question to the person and remember its options for the answer."""
-    session._pending = questions.Clarify(learn_from or text, result, questions.options(result), len(session.turns))
+    session._pending = questions.Clarify(learn_from or text, result, questions.options(result), len(session.turns),
+                                         session.scene)
     return session.reply("question", questions.question_text(result), match=result, utterance=text,
                          decision="clarified", reason=result.reason, question=None, answer_to=answer_to)
 
@@ -56,19 +72,23 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
         why = "; ".join(applied.notes) or "the path is already there"
         return session.reply("refused", f"That would not change the motion ({why}), so I left it as it is.",
                              match=result, utterance=text, decision="refused", reason="no change", kind=kind,
-                             effect=applied.effect, answer_to=answer_to, features=features)
+                             effect=applied.effect, answer_to=answer_to, features=features,
+                             notes=list(applied.notes), amounts=amount_records(applied.steps, None, None))
     try:
         plan = planning.plan(session, applied.trajectory)
     except InfeasibleTrajectory as err:
         reason = f"The robot can't do that: {err}. I kept the previous trajectory."
         return session.reply("refused", reason, match=result, utterance=text, decision="rejected", kind=kind,
                              reason=str(err), effect=applied.effect, answer_to=answer_to, executable=False,
-                             features=features)
+                             features=features, amounts=amount_records(applied.steps, None, None))
     session.timeline.push(Snapshot(applied.trajectory, applied.state, plan, applied.effect))
-    names = " then ".join(describe(m.feature) + how_much(m) for m in matches)
+    units = session.scene.units
+    names = " then ".join(describe(m.feature) + how_much(m, units) for m in matches)
     text_out = f"OK: {names}. {applied.effect[0].upper() + applied.effect[1:]}."
-    if applied.notes:
-        text_out += " Note: " + "; ".join(applied.notes) + "."
+    amounts = amount_records(applied.steps, before.plan, plan)
+    notes = list(applied.notes) + [a["why"] for a in amounts if a["capped"] and a["why"] not in applied.notes]
+    if notes:
+        text_out += " Note: " + "; ".join(notes) + "."
     if plan is not None:
         text_out += f" Executable, {plan.duration_s:.1f} s."
         if getattr(plan, "notes", ()):
@@ -77,15 +97,45 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
     measures = {k: float(v) for step in applied.steps for k, v in step.result.measures.items()}
     return session.reply("applied", text_out, match=result, utterance=text, decision="applied", kind=kind,
                          effect=applied.effect, answer_to=answer_to, features=features,
-                         measures=measures, notes=list(applied.notes),
+                         measures=measures, notes=notes, amounts=amounts,
                          executable=None if session.robot is None else True,
                          duration_s=None if plan is None else plan.duration_s)
 
 
-def how_much(m: FeatureMatch) -> str:
-    """How much, in words, for the reply ("by 5 cm", "(a bit)")."""
+SPEED_CAP_TOLERANCE = 0.05
+"""A whole-motion speed factor whose planned duration ratio is off by more than this
+(relative) while the robot stage capped the scale counts as capped by the robot."""
+
+
+def amount_records(steps, plan_before, plan_after) -> list[dict]:
+    """One record per explicit amount: its words, the feature, asked and reached, and
+    whether (and why) it was capped. A whole-motion speed factor is measured where it
+    matters on a robot: the ratio of the planned durations before and after."""
+    out = []
+    for step in steps:
+        report = step.result.amount
+        if report is None:
+            continue
+        rec = {"words": step.match.amount_words, "feature": step.match.feature.id, **report.to_json()}
+        if (report.kind == "speed_factor" and step.match.feature.object is None
+                and plan_before is not None and plan_after is not None):
+            reached = plan_before.duration_s / plan_after.duration_s
+            rec["reached"] = reached
+            if plan_after.speed_capped and abs(reached / report.asked - 1) > SPEED_CAP_TOLERANCE:
+                rec["capped"] = True
+                rec["why"] = f"the robot's hard limits allow x{reached:.2f} of the asked x{report.asked:.2f}"
+        out.append(rec)
+    return out
+
+
+def how_much(m: FeatureMatch, units: str = "m") -> str:
+    """How much, in words, for the reply ("by 5 cm", "(a bit)", "(x0.5)", "(at least 20 cm)")."""
+    if m.min_distance is not None:
+        return f" (at least {format_length(m.min_distance, units)})"
+    if m.factor is not None:
+        return f" (x{m.factor:.2g})"
     if m.amount is not None:
-        return f" by {format_length(m.amount, 'm')}"
+        return f" by {format_length(m.amount, units)}"
     if m.intensity < 1:
         return " (a bit)"
     if m.intensity > 1:

@@ -121,6 +121,10 @@ class Session:
         pending, self._pending = self._pending, None
         if isinstance(pending, questions.Clarify):
             return self._answer(pending, text)
+        if isinstance(pending, questions.UnitQuestion):
+            completed = questions.complete_unit(pending, text)
+            if completed is not None:
+                return corrections.correct(self, completed, answer_to=pending.turn_index)
         if isinstance(pending, questions.Rephrase):
             return corrections.correct(self, text, learn_from=pending.utterance, answer_to=pending.turn_index)
         if isinstance(pending, questions.LearnOffer):
@@ -146,6 +150,9 @@ class Session:
     def _answer(self, pending: questions.Clarify, text: str) -> Reply:
         """The answer to a clarifying question: an option, no, cancel, or more words."""
         answer = questions.read_clarify_answer(pending, text)
+        if answer.kind == "choose" and answer.problem is not None:
+            return self.reply("question", answer.problem, utterance=text, kind="answer", decision="clarified",
+                              reason="amount", answer_to=pending.turn_index)
         if answer.kind == "choose":
             return corrections.apply(self, text, None, [answer.match], learn_from=pending.utterance,
                                      answer_to=pending.turn_index, kind="answer")

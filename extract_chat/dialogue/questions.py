@@ -13,9 +13,10 @@ from dataclasses import dataclass
 
 from extract_chat.features.model import Feature
 from extract_chat.language.answers import CANCEL, NO, YES, answer_word, option_number
-from extract_chat.language.intensity import parse_modifiers
-from extract_chat.language.matcher import FeatureMatch, MatchResult
+from extract_chat.language.intensity import parse_modifiers, with_unit
+from extract_chat.language.matcher import FeatureMatch, MatchResult, resolve_amount
 from extract_chat.language.questions import clarification_options
+from extract_chat.scene import Scene
 
 ANSWER_HINT = "(a number, 'no' to say it differently, or 'cancel')"
 LEARN_HINT = "(yes/no)"
@@ -29,6 +30,8 @@ class Clarify:
     result: MatchResult
     options: tuple[Feature, ...]
     turn_index: int
+    scene: Scene | None = None
+    """The scene asked about: how an amount in the words reads depends on its units."""
 
 
 @dataclass(frozen=True)
@@ -47,7 +50,15 @@ class LearnOffer:
     feature: Feature
 
 
-Pending = Clarify | Rephrase | LearnOffer
+@dataclass(frozen=True)
+class UnitQuestion:
+    """"2 what? cm, mm, m or inches?" is open: the answer completes the utterance."""
+
+    utterance: str
+    turn_index: int
+
+
+Pending = Clarify | Rephrase | LearnOffer | UnitQuestion
 
 
 def options(result: MatchResult) -> tuple[Feature, ...]:
@@ -65,6 +76,8 @@ class ClarifyAnswer:
     kind: str
     """"choose" (`match` is the chosen option), "no", "cancel", or "other" (words to match)."""
     match: FeatureMatch | None = None
+    problem: str | None = None
+    """For "choose": why the words' amount does not fit the chosen option (then ask)."""
 
 
 def read_clarify_answer(pending: Clarify, text: str) -> ClarifyAnswer:
@@ -74,7 +87,8 @@ def read_clarify_answer(pending: Clarify, text: str) -> ClarifyAnswer:
     if choice is None and word in YES:
         choice = 1
     if choice is not None:
-        return ClarifyAnswer("choose", chosen_match(pending, pending.options[choice - 1]))
+        match, problem = chosen_match(pending, pending.options[choice - 1])
+        return ClarifyAnswer("choose", match, problem)
     if word in NO:
         return ClarifyAnswer("no")
     if word in CANCEL:
@@ -82,13 +96,22 @@ def read_clarify_answer(pending: Clarify, text: str) -> ClarifyAnswer:
     return ClarifyAnswer("other")
 
 
-def chosen_match(pending: Clarify, feature: Feature) -> FeatureMatch:
+def chosen_match(pending: Clarify, feature: Feature) -> tuple[FeatureMatch, str | None]:
     """The picked option as a match; a question applies nothing, so how much comes from the
-    words that raised it ("a bit", "5 cm")."""
-    m = parse_modifiers(pending.utterance)
+    words that raised it ("a bit", "5 cm", "twice as fast"), read for this option
+    (`resolve_amount`); the second value says why an amount cannot be used for it."""
+    names = [] if pending.scene is None else [o.name for o in pending.scene.objects]
+    m = parse_modifiers(pending.utterance, names)
     score = next((c.score for c in pending.result.candidates if c.feature.id == feature.id), 0.0)
-    return FeatureMatch(feature, score, feature.phrases[0], intensity=m.intensity, amount=m.amount_m,
-                        text=pending.utterance)
+    how, problem = ({"amount": m.amount_m}, None) if pending.scene is None else resolve_amount(m, feature, pending.scene)
+    match = FeatureMatch(feature, score, feature.phrases[0], intensity=m.intensity, text=pending.utterance,
+                         amount_words=", ".join(m.words[: m.count]), **how)
+    return match, None if problem is None else problem[1]
+
+
+def complete_unit(pending: UnitQuestion, text: str) -> str | None:
+    """The utterance with the unit the answer names ("cm"), or None if it names none."""
+    return with_unit(pending.utterance, text)
 
 
 def names_an_option(result: MatchResult, pending: Clarify) -> bool:

@@ -45,7 +45,7 @@ def record(session: Session, reply_kind: str, text: str, *, match: MatchResult |
            question: str | None = None, answer_to: int | None = None, effect: str | None = None,
            executable: bool | None = None, duration_s: float | None = None, features=None,
            template_edit: dict | None = None, quit: bool = False, measures: dict | None = None,
-           notes: list | None = None) -> Reply:
+           notes: list | None = None, amounts: list | None = None) -> Reply:
     """The reply, with its turn record appended to `session.turns` (state read after the change)."""
     if reply_kind == "question":
         question = text
@@ -77,6 +77,8 @@ def record(session: Session, reply_kind: str, text: str, *, match: MatchResult |
         # what the change did, as numbers (e.g. closest_after, scoop_depth_m) and warnings
         "measures": measures or {},
         "notes": notes or [],
+        # each explicit amount: its words, the feature, asked / reached, capped and why
+        "amounts": amounts or [],
     }
     if template_edit is not None:
         turn["template_edit"] = dict(template_edit, template_version=version)

@@ -253,7 +253,9 @@ def _close(a: float, b: float) -> bool:
 class CaseResult:
     case: AmountCase
     outcome: str
-    """honoured | capped | refused | asked | silent | wrong_feature | acted (an ask/refuse line acted on)"""
+    """honoured | capped | refused (the robot stage, or no change, with the reason) | asked |
+    out_of_scope (the whole line refused as not a motion correction) | silent | wrong_feature |
+    acted (an ask/refuse line acted on)"""
     got: list[str] = field(default_factory=list)
     measured: list[float] = field(default_factory=list)
     reply: str = ""
@@ -299,7 +301,8 @@ def judge_case(case: AmountCase, session_for) -> CaseResult:
             return CaseResult(case, "acted", _ids(reply.turn), reply=reply.text,
                               detail="an amount it cannot honour was acted on")
         if case.answer is None:
-            return CaseResult(case, "asked" if reply.kind == "question" else "refused", reply=reply.text)
+            refused = "out_of_scope" if reply.turn.get("decision") == "out_of_scope" else "refused"
+            return CaseResult(case, "asked" if reply.kind == "question" else refused, reply=reply.text)
         if reply.kind != "question":
             return CaseResult(case, "refused", reply=reply.text, detail="refused instead of asking for the unit")
         before = session.current
@@ -313,7 +316,12 @@ def _judge_applied(case: AmountCase, session, before, reply) -> CaseResult:
     if reply.kind == "question":
         return CaseResult(case, "asked", got, reply=reply.text)
     if reply.kind in ("refused", "error"):
-        return CaseResult(case, "refused", got, reply=reply.text, detail=str(turn.get("reason")))
+        already = turn.get("reason") == "no change" and case.amounts and all(
+            within(measure(session.scene, before, before, a), a, measure(session.scene, before, before, a))
+            for a in case.amounts)
+        if not already:
+            outcome = "out_of_scope" if turn.get("decision") == "out_of_scope" else "refused"
+            return CaseResult(case, outcome, got, reply=reply.text, detail=str(turn.get("reason")))
     expect = case.expect if isinstance(case.expect, tuple) else ()
     if expect and [name_key(g) for g in got] != [name_key(e) for e in expect]:
         return CaseResult(case, "wrong_feature", got, reply=reply.text, detail=f"expected {list(expect)}")
@@ -361,7 +369,7 @@ def make_session_factory(matcher):
     return session_for
 
 
-OUTCOMES = ("honoured", "capped", "refused", "asked", "silent", "wrong_feature", "acted")
+OUTCOMES = ("honoured", "capped", "refused", "asked", "out_of_scope", "silent", "wrong_feature", "acted")
 
 
 def evaluate_amounts(matcher, cases: Sequence[AmountCase]) -> dict:
@@ -394,17 +402,19 @@ def evaluate_amounts(matcher, cases: Sequence[AmountCase]) -> dict:
         "n_acting": len(acting), "n_excused": len(excused),
         "asked_then_answered_ok": sum(r.outcome == "honoured" for r in with_answer),
         "n_answer_lines": len(with_answer),
-        "ask_or_refuse_ok": sum(r.outcome in ("asked", "refused") for r in ask_lines),
+        "ask_or_refuse_ok": sum(r.outcome in ("asked", "refused", "out_of_scope") for r in ask_lines),
         "n_ask_lines": len(ask_lines),
         "silently_dropped": len(silent),
         "failures": [r.to_json() for r in results if r.outcome not in ("honoured", "capped")
-                     and not (r.outcome in ("asked", "refused") and not isinstance(r.case.expect, tuple))],
+                     and not (r.outcome in ("asked", "refused", "out_of_scope")
+                              and not isinstance(r.case.expect, tuple))],
         "rows": [r.to_json() for r in results],
     }
 
 
 def format_amounts_report(report: dict) -> str:
     head = f"{'group':<14}{'n':>4}  " + "  ".join(f"{o:>8}" for o in OUTCOMES)
+    # columns: see CaseResult.outcome
     lines = [head, "-" * len(head)]
     for g, c in report["groups"].items():
         lines.append(f"{g:<14}{sum(c.values()):>4}  " + "  ".join(f"{c.get(o, 0):>8}" for o in OUTCOMES))
