@@ -173,6 +173,7 @@ def _reach_minimum(request: DeformRequest, positions: np.ndarray, outer: float,
     current = path_distance(positions, center) - surface
     shown = format_length(target, units)
     if current >= target - MIN_DISTANCE_TOLERANCE:
+        notes.clear()  # nothing moves, so how it would have moved is no news
         notes.append(f"the path already keeps at least {shown} from the {obj.name} "
                      f"(closest {format_length(current, units)})")
         return positions, AmountReport("min_distance", target, current, units)

@@ -11,7 +11,8 @@ one of them, so none is silently lost (`Modifiers.count`, `Modifiers.unknown`):
 - a speed factor, new speed / old speed ("half the speed" 0.5, "twice as fast" 2,
   "three times slower" 1/3, "slow down by half" 0.5, "20% faster" 1.2);
 - a minimum distance ("at least 20 cm from the vase", "keep 15 cm away from X", "never
-  closer than 10 cm to X"): a target for the closest approach, not a change;
+  closer than 10 cm to X"): a target for the closest approach, not a change ("move 4 cm
+  away from X", without keep/stay/at least, is a change);
 - a number with a unit we cannot use ("90 degrees", "2 kg", "3 seconds"): asked about.
 
 A factor and a minimum distance also say which way ("half as fast" is slower even though
@@ -95,7 +96,6 @@ _MIN_BEFORE = re.compile(
     r"(?:keep|stay|remain|be|hold|maintain)(?:\s+(?:it|the\s+(?:arm|gripper|path|robot)))?|"
     r"(?:keep|maintain|hold)\s+(?:a\s+)?(?:distance|clearance|gap)\s+of)\s*$", re.I)
 _MIN_AFTER = re.compile(r"^\s*(?:(?:away|clear)\s+)?(?:from|of|to)\b", re.I)
-_AWAY_AFTER = re.compile(r"^\s*(?:away|clear)\s+(?:from|of)\b", re.I)
 _CHANGE_WORDS = re.compile(r"\b(?:more|less|further|farther|closer|nearer|extra)\b", re.I)
 
 _REPEAT = re.compile(
@@ -238,7 +238,7 @@ def _with_role(q: Quantity, text: str) -> Quantity:
     if tail is None:
         return q
     head = _MIN_BEFORE.search(before)
-    if head is None and not _AWAY_AFTER.match(after):
+    if head is None:  # "move 4 cm away from X" is a change; "keep 4 cm away from X" a minimum
         return q
     if _CHANGE_WORDS.search(after[: tail.end()]):
         return q
