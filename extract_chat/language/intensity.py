@@ -187,9 +187,10 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
 
 
 def _mask(text: str, object_names) -> str:
-    """The text with object names blanked (same length), so "cup 2" holds no amount."""
+    """The text with object names blanked (same length), so "cup 2" or "three-toed sloth"
+    holds no amount."""
     for name in sorted(object_names, key=len, reverse=True):
-        if any(c.isdigit() for c in name):
+        if name.strip():
             text = re.sub(re.escape(name), lambda m: " " * len(m.group(0)), text, flags=re.IGNORECASE)
     return text
 

@@ -330,3 +330,7 @@ def test_min_distance_measure_uses_the_surface_and_the_segments():
     assert _segment_distance(pts, np.array([0.0, 0.3, 0.0])) == pytest.approx(0.3)  # between the waypoints
     obj = SceneObject("cup", np.array([0.0, 0.3, 0.0]), radius_m=0.05)
     assert _segment_distance(pts, obj.position) - obj.size_radius_m == pytest.approx(0.25)
+
+
+def test_number_words_inside_object_names_are_not_amounts():
+    assert parse_modifiers("walk further away from the three-toed sloth", ["three-toed sloth"]).count == 0
