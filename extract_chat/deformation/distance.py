@@ -152,6 +152,10 @@ def object_distance(request: DeformRequest) -> DeformResult:
         if units == "m"
         else f"closest approach to the {obj.name} {d_min:.3f} -> {after:.3f}"
     )
+    if report is not None and report.kind == "min_distance":  # a target from the surface: say it so
+        before_surface = path_distance(positions, center) - obj.size_radius_m
+        effect = (f"closest approach to the {obj.name}'s surface {format_length(before_surface, units)} -> "
+                  f"{format_length(report.reached, units)}")
     return DeformResult(
         trajectory=traj.with_positions(new_positions),
         effect=effect,

@@ -123,7 +123,8 @@ def amount_records(steps, plan_before, plan_after) -> list[dict]:
             rec["reached"] = reached
             if plan_after.speed_capped and abs(reached / report.asked - 1) > SPEED_CAP_TOLERANCE:
                 rec["capped"] = True
-                rec["why"] = f"the robot's hard limits allow x{reached:.2f} of the asked x{report.asked:.2f}"
+                rec["why"] = (f"the robot's hard limits allow only x{reached:.2f} of the asked x{report.asked:.2f}, "
+                              "so the motion is that much faster")
         out.append(rec)
     return out
 
