@@ -325,7 +325,9 @@ class MainScreen(Screen):
             prompt.focus()
 
     def close(self) -> None:
-        """Stop recording and keep the embedding cache (idempotent)."""
+        """Stop a running motion, stop recording, keep the embedding cache (idempotent)."""
+        if self.session is not None:
+            self.session.execution.stop("the app was closed")
         recorder, self.recorder = self.recorder, None
         if recorder is not None:
             recorder.close()
