@@ -55,6 +55,7 @@ from extract_chat.execution.backend import (
     frozen,
     never_confirm,
 )
+from extract_chat.scene import name_key
 
 MAX_TIMESTEP_S = 0.002
 """Physics step [s] at most; the plan's sample period is split into equal steps."""
@@ -249,12 +250,12 @@ class SimModel:
                 pos=rot @ centre_world + trans, quat=_quat_wxyz(rot @ axes_world),
                 contype=ENVIRONMENT_BITS, conaffinity=ROBOT_BITS, rgba=[0.6, 0.5, 0.4, 1.0])
             labels["env_table"] = "the table"
-        exempt = {str(n).strip().lower() for n in scene.task_params.get("clearance_exempt", ())}
+        exempt = {name_key(str(n)) for n in scene.task_params.get("clearance_exempt", ())}
         visual_only = []
         for i, obj in enumerate(scene.objects):
             name = f"env_object_{i}"
             bits = dict(contype=ENVIRONMENT_BITS, conaffinity=ROBOT_BITS)
-            if obj.key in exempt or obj.name.lower() in exempt:
+            if obj.key in exempt:
                 bits = dict(contype=0, conaffinity=0)
                 visual_only.append(obj.name)
             pos = rot @ obj.position + trans

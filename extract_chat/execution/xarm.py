@@ -196,9 +196,10 @@ class XArmBackend:
             self._call(api, "set_state", 0)
             if approach is not None:
                 self._approach(api, plan, approach, stop)
-            self._call(api, "set_mode", SERVO_MODE)
-            self._call(api, "set_state", 0)
-            yield from self._stream(api, plan, stop, log)
+            if not stop.is_set():  # a stop during the approach must not re-enable motion
+                self._call(api, "set_mode", SERVO_MODE)
+                self._call(api, "set_state", 0)
+                yield from self._stream(api, plan, stop, log)
             if stop.is_set():
                 reason = stop.reason
                 outcome = INTERRUPTED if reason == CTRL_C else STOPPED

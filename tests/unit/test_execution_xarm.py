@@ -269,3 +269,22 @@ def test_yes_runs_on_the_double_and_the_run_is_recorded(capsys, fake_sdk, tmp_pa
     assert out["run"]["backend"] == "xarm" and out["run"]["target"] == f"the xArm at {ADDRESS}"
     [run] = read_session(path).runs
     assert run["backend"] == "xarm" and run["outcome"] == "completed" and run["stop_reason"] is None
+
+
+def test_a_stop_during_the_approach_never_sets_up_servo_mode(demo):
+    scene, robot, plan = demo
+    backend, api, _ = backend_with(demo, offset_deg=5.0)
+    stop = StopSignal()
+    original = api.set_servo_angle
+
+    def approach_then_stop(*args, **kwargs):
+        code = original(*args, **kwargs)
+        stop.request("the Stop key")
+        return code
+
+    api.set_servo_angle = approach_then_stop
+    report = run_to_report(backend.execute(plan, stop=stop, confirm=yes))
+    assert report.outcome == STOPPED and report.stop_reason == "the Stop key"
+    names = api.names()
+    assert "set_servo_angle_j" not in names and (1,) not in [c[1] for c in api.calls if c[0] == "set_mode"]
+    assert names[-3:] == ["set_state", "get_servo_angle", "disconnect"] and api.calls[-3][1] == (4,)
