@@ -182,3 +182,26 @@ def test_a_robot_that_does_not_load_in_mujoco_is_refused_in_one_line(tmp_path):
     message = str(err.value)
     assert "\n" not in message and "does not load in the MuJoCo simulator" in message
     assert err.value.exit_code == 2
+
+
+def test_objects_are_spheres_or_boxes_of_their_size_and_the_table_a_box(demo):
+    import mujoco
+
+    from extract_chat.execution.sim import SimModel
+
+    scene, robot, _, _ = demo
+    crate = SceneObject("crate", np.array([0.3, 0.3, 0.05]), extents_m=(0.2, 0.1, 0.1))
+    sim = SimModel(robot, replace(scene, objects=(*scene.objects, crate)))
+    m = sim.model
+    by_label = {label: g for g, label in enumerate(sim.geom_label)}
+    box = by_label["'crate'"]
+    assert m.geom_type[box] == mujoco.mjtGeom.mjGEOM_BOX
+    np.testing.assert_allclose(m.geom_size[box], [0.1, 0.05, 0.05])
+    np.testing.assert_allclose(m.geom_pos[box], robot.world_to_base_points(crate.position, scene))
+    cup = by_label["'cup'"]
+    assert m.geom_type[cup] == mujoco.mjtGeom.mjGEOM_SPHERE and m.geom_size[cup][0] == pytest.approx(0.04)
+    table = by_label["the table"]
+    assert m.geom_type[table] == mujoco.mjtGeom.mjGEOM_BOX
+    top = m.geom_pos[table][2] + m.geom_size[table][2]
+    assert top == pytest.approx(robot.world_to_base_points(np.zeros(3), scene)[2])  # the table top at z = 0
+    assert not sim.is_robot[[box, cup, table]].any() and sim.is_robot.sum() == 7
