@@ -84,10 +84,15 @@ class Verdict:
         return self.ours / self.truth
 
 
-def _rows4(values) -> np.ndarray:
-    arr = np.asarray(values, dtype=float)
+def _rows4(values, what: str = "trajectory") -> np.ndarray:
+    try:
+        arr = np.asarray(values, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{what}: expected rows of numbers [x, y, z, speed]") from None
     if arr.ndim != 2 or arr.shape[1] < 3 or arr.shape[0] == 0:
-        raise ValueError(f"expected an N x 3 or N x 4 trajectory, got shape {arr.shape}")
+        raise ValueError(f"{what}: expected an N x 3 or N x 4 array, got shape {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{what}: holds a value that is not finite (NaN or inf)")
     if arr.shape[1] == 3:
         arr = np.column_stack([arr, np.zeros(len(arr))])
     return arr[:, :4]
@@ -127,8 +132,8 @@ def change_of(
 ) -> np.ndarray:
     """The change from input to output as the components of `COMPONENTS[change_type]`.
 
-    The speed change near an object is taken over the waypoints near it on the input's
-    path (a speed change leaves the path where it is).
+    The speed near an object is the mean over each path's own waypoints near it (a
+    speed change leaves the path where it is, so both are the same waypoints then).
     """
     inp, out = _rows4(input_rows), _rows4(output_rows)
     if change_type == "cartesian":
@@ -140,10 +145,9 @@ def change_of(
     if change_type == "speed":
         if obj_pos is None:
             return np.array([out[:, 3].mean() - inp[:, 3].mean()])
-        if len(inp) != len(out):
-            raise ValueError(f"a local speed change needs equal lengths, got {len(inp)} and {len(out)}")
-        near = _near_mask(inp, np.asarray(obj_pos, dtype=float)[:3], near_m)
-        return np.array([out[near, 3].mean() - inp[near, 3].mean()])
+        obj = np.asarray(obj_pos, dtype=float)[:3]
+        near_in, near_out = _near_mask(inp, obj, near_m), _near_mask(out, obj, near_m)
+        return np.array([out[near_out, 3].mean() - inp[near_in, 3].mean()])
     raise ValueError(f"unknown change type {change_type!r}; known: {', '.join(CHANGE_TYPES)}")
 
 
@@ -171,7 +175,8 @@ def judge(truth: GroundTruth, our_rows) -> Verdict:
 
 def truth_of(source: dict | None, text: str) -> GroundTruth | str:
     """The ground truth of a sample in LaTTe's generator format (its JSON `source`),
-    or the reason there is none."""
+    or the reason there is none. Raises ValueError (saying what to fix) when the
+    `output_traj` is not a trajectory like the `input_traj`."""
     source = source or {}
     output = source.get("output_traj")
     if output is None or source.get("input_traj") is None:
@@ -187,4 +192,7 @@ def truth_of(source: dict | None, text: str) -> GroundTruth | str:
         obj_pos = np.asarray(poses[index], dtype=float)[:3]
     near = source.get("locality_factor")
     near_m = float(near) if isinstance(near, int | float) and near > 0 else DEFAULT_NEAR_M
-    return GroundTruth(str(change_type), _rows4(source["input_traj"]), _rows4(output), obj_pos, near_m)
+    inp, out = _rows4(source["input_traj"], "input_traj"), _rows4(output, "output_traj")
+    if out.shape != inp.shape:
+        raise ValueError(f"output_traj has shape {out.shape}, input_traj {inp.shape}: they must match")
+    return GroundTruth(str(change_type), inp, out, obj_pos, near_m)

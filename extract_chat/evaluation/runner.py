@@ -23,7 +23,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from extract_chat.errors import InfeasibleTrajectory
+from extract_chat.errors import InfeasibleTrajectory, UserInputError
 from extract_chat.evaluation import judge, scoring
 from extract_chat.evaluation.grammar import (
     intent_of,
@@ -76,13 +76,22 @@ def evaluate(
     previous trajectory, as in the app. `progress(k)` is called after each chunk.
     """
     start = time.perf_counter()
+    truths = [_truth_of(s) for s in scenes]  # a malformed ground truth fails before any work
     rows: list[SampleResult] = []
     for lo in range(0, len(scenes), CHUNK):
         chunk = list(scenes[lo:lo + CHUNK])
-        rows.extend(_evaluate_chunk(chunk, lo, matcher, robot))
+        rows.extend(_evaluate_chunk(chunk, truths[lo:lo + CHUNK], lo, matcher, robot))
         if progress is not None:
             progress(len(chunk))
     return EvalReport(rows, time.perf_counter() - start, robot=None if robot is None else robot.name)
+
+
+def _truth_of(scene: Scene) -> judge.GroundTruth | str:
+    """The sample's ground truth (or why it has none); a malformed one is a user error."""
+    try:
+        return judge.truth_of(scene.source, scene.instruction or "")
+    except ValueError as err:
+        raise UserInputError(f"{scene.name}: {err}") from None
 
 
 def _apply(scene: Scene, result, robot):
@@ -103,7 +112,7 @@ def _apply(scene: Scene, result, robot):
     return applied, True
 
 
-def _evaluate_chunk(chunk: list[Scene], offset: int, matcher, robot) -> list[SampleResult]:
+def _evaluate_chunk(chunk: list[Scene], chunk_truths: list, offset: int, matcher, robot) -> list[SampleResult]:
     # phrases of every scene of the chunk in one model call: the matcher would otherwise
     # encode each new scene's missing phrases separately (hundreds of small calls on a
     # cold cache); afterwards they are cache hits
@@ -119,7 +128,7 @@ def _evaluate_chunk(chunk: list[Scene], offset: int, matcher, robot) -> list[Sam
         ours = scoring.as_rows4(trajectory)
         asked = bool(result.needs_clarification)
         got = () if asked else tuple(f.feature.id for f in result.features)
-        truth = judge.truth_of(scene.source, scene.instruction or "")
+        truth = chunk_truths[i]
         verdict = judge.judge(truth, ours) if isinstance(truth, judge.GroundTruth) else judge.Verdict(None, unjudged=truth)
         change_type = truth.change_type if isinstance(truth, judge.GroundTruth) else None
         if change_type is None and intent is not None:

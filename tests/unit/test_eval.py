@@ -203,6 +203,16 @@ def test_eval_command_scores_a_dev_set_file_per_group(tmp_path, capsys, real_enc
     assert set(out["groups"]) == {"paraphrase", "out_of_scope"}
 
 
+def test_a_sample_with_a_broken_ground_truth_fails_with_exit_2(tmp_path, samples, capsys, real_encoder):
+    from extract_chat.cli import main
+
+    path = tmp_path / "broken.jsonl"
+    path.write_text(json.dumps(dict(samples[0], output_traj=samples[0]["output_traj"][:5])) + "\n")
+    assert main(["eval", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "output_traj has shape" in err and "Traceback" not in err
+
+
 def test_missing_dataset_is_a_user_error(tmp_path):
     with pytest.raises(UserInputError):
         loading.load_dataset(tmp_path / "nope.jsonl")

@@ -169,3 +169,11 @@ def test_best_w_sweep_aims_at_the_ground_truth(trajs, direction, sign):
     weights, dtw_best = scoring.best_w_sweep(inputs, truths)
     assert np.all(np.sign(weights) == sign)
     assert np.all(dtw_best < metrics.dtw_pairs(inputs, truths))  # better than copying the input
+
+
+def test_a_malformed_ground_truth_says_what_to_fix(trajs):
+    source = {"input_traj": trajs[0].tolist(), "output_traj": trajs[0][:10].tolist(), "change_type": "speed"}
+    with pytest.raises(ValueError, match="output_traj has shape"):
+        judge.truth_of(source, "go faster")
+    with pytest.raises(ValueError, match="output_traj: expected rows of numbers"):
+        judge.truth_of(dict(source, output_traj=[["a", 1, 2, 3]]), "go faster")
