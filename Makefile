@@ -34,9 +34,9 @@ lint: install
 bench: install
 	.venv/bin/extract-chat bench
 
-eval: install
-	.venv/bin/extract-chat dataset generate --n 2000 --seed 0 -o .cache/latte-2000.jsonl
-	.venv/bin/extract-chat eval .cache/latte-2000.jsonl
+eval: install          ## the README's LaTTe accuracy table (10,000 samples, seed 0, both policies)
+	.venv/bin/extract-chat dataset generate --n 10000 --seed 0 -o .cache/latte-10k.jsonl
+	.venv/bin/extract-chat eval .cache/latte-10k.jsonl --markdown
 
 clean:
 	rm -rf .venv .pytest_cache
