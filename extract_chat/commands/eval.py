@@ -3,8 +3,9 @@
 The work is in `extract_chat.evaluation` (`runner` runs the pipeline, `judge` reads each
 sample's ground truth, `tables` prints); this module reads the arguments, shows a
 progress bar on stderr, and dispatches on the kind of file (`loading.file_kind`): each
-kind has one function that scores it and one that gives per-line outcomes for
-`--regressions`, so a new kind of file is one entry in each of the two tables below.
+kind has one function that scores it (`SCORERS`) and, if `--regressions` applies to it,
+one that gives per-line outcomes (`OUTCOMES`), so a new kind of file is an entry or two
+in the tables below.
 """
 
 from __future__ import annotations
@@ -71,16 +72,10 @@ def run(args: argparse.Namespace) -> int:
         raise UserInputError(f"--worst must be 0 or more, got {args.worst}")
     if args.limit is not None and args.limit <= 0:
         raise UserInputError(f"--limit must be a positive number of samples, got {args.limit}")
-    from extract_chat.evaluation.amounts import is_amounts_file
-
-    if is_amounts_file(args.dataset):
-        from extract_chat.evaluation.amounts import run as run_amounts
-
-        return run_amounts(args.dataset, split=args.split, as_json=args.json, failures=args.worst)
     kind = loading.file_kind(args.dataset)
     if args.markdown and kind != loading.SAMPLES:
-        raise UserInputError(f"--markdown prints the LaTTe table; {args.dataset} is a {kind} file, not samples")
-    if args.regressions:
+        raise UserInputError(f"--markdown prints the LaTTe table; {args.dataset} holds no LaTTe samples (it is a {kind} dev set)")
+    if args.regressions and kind in OUTCOMES:
         return _run_regressions(args, kind)
     if args.markdown:
         return _run_markdown(args)
@@ -187,7 +182,13 @@ def _devset_outcomes(args: argparse.Namespace) -> dict:
 
 # --- dispatch ------------------------------------------------------------------------------
 
-SCORERS = {"samples": _run_samples, "devset": _run_devset}
+def _run_amounts(args: argparse.Namespace) -> int:
+    from extract_chat.evaluation.amounts import run as run_amounts
+
+    return run_amounts(args.dataset, split=args.split, as_json=args.json, failures=args.worst)
+
+
+SCORERS = {"samples": _run_samples, "devset": _run_devset, "amounts": _run_amounts}
 """File kind (`loading.file_kind`) -> the function that scores and prints it."""
 OUTCOMES = {"samples": _sample_outcomes, "devset": _devset_outcomes}
 """File kind -> per-item outcomes {key: (right, text)} under the policy in args."""

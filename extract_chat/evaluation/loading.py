@@ -4,8 +4,8 @@ Why it is built this way:
 - `eval` scores several kinds of file (LaTTe samples, the language dev set, and more as
   they come); `file_kind` names the kind from the file itself, so the command is a
   small dispatch on that name and a new kind is one more branch here and there.
-- Kinds are told apart by peeking at the first non-empty JSON line: a dev set line
-  has "utterance" and "expect"; anything else is read as samples, whose loader gives
+- Kinds are told apart by peeking at the first non-empty JSON line: an amounts dev set
+  line has "utterance" and "amounts", a dev set line "utterance" and "expect"; anything else is read as samples, whose loader gives
   the one-line error when they are not LaTTe samples either.
 """
 
@@ -19,6 +19,7 @@ from extract_chat.scene import Scene
 
 SAMPLES = "samples"
 DEVSET = "devset"
+AMOUNTS = "amounts"
 
 
 def _first_document(path: Path) -> object | None:
@@ -42,8 +43,14 @@ def is_devset_file(path: Path) -> bool:
 
 
 def file_kind(path: str | Path) -> str:
-    """`DEVSET` or `SAMPLES` (a generated file, LaTTe sample files, or a folder of them)."""
-    return DEVSET if is_devset_file(Path(path)) else SAMPLES
+    """`AMOUNTS` (a dev set whose lines carry "amounts"), `DEVSET`, or `SAMPLES` (a
+    generated file, LaTTe sample files, or a folder of them)."""
+    from extract_chat.evaluation.amounts import is_amounts_file
+
+    path = Path(path)
+    if is_amounts_file(path):
+        return AMOUNTS
+    return DEVSET if is_devset_file(path) else SAMPLES
 
 
 def load_dataset(path: str | Path, limit: int | None = None) -> list[Scene]:
