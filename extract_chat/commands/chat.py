@@ -13,7 +13,13 @@ import json
 import sys
 from pathlib import Path
 
-from extract_chat.commands.common import add_language_args, add_robot_arg, robot_spec_for
+from extract_chat.commands.common import (
+    add_language_args,
+    add_live_args,
+    add_robot_arg,
+    robot_spec_for,
+    start_live,
+)
 
 
 def register(subparsers) -> None:
@@ -31,6 +37,7 @@ def register(subparsers) -> None:
                    help="a real xArm's address, for /run xarm (asks before it moves: a dialog, or a typed yes)")
     add_language_args(p)
     add_robot_arg(p)
+    add_live_args(p)
     p.set_defaults(func=run)
 
 
@@ -64,12 +71,18 @@ def run(args: argparse.Namespace) -> int:
     if args.headless:
         return run_headless(args, sys.stdin, sys.stdout)
     _check_inputs(args)
-    from extract_chat.tui.app import make_app
+    session_path = _session_path(args)
+    live = start_live(args)  # a bad address or a busy port: one line, before the screen
+    try:
+        from extract_chat.tui.app import make_app
 
-    app = make_app(scene=args.scene, task=args.task, templates_dir=args.templates, robot=args.robot,
-                   threshold=args.threshold, session_path=_session_path(args), encoder_backend=args.encoder,
-                   exit_after=args.exit_after, robot_ip=args.robot_ip)
-    app.run()
+        app = make_app(scene=args.scene, task=args.task, templates_dir=args.templates, robot=args.robot,
+                       threshold=args.threshold, session_path=session_path, encoder_backend=args.encoder,
+                       exit_after=args.exit_after, robot_ip=args.robot_ip, live=live)
+        app.run()
+    finally:
+        if live is not None:
+            live.close()
     return app.return_code or 0
 
 
@@ -91,19 +104,25 @@ def _check_inputs(args) -> None:
 
 def run_headless(args, stdin, stdout) -> int:
     from extract_chat.dialogue.factory import build_session
-    from extract_chat.recording.bridge import attach_recorder
+    from extract_chat.recording.bridge import attach_sinks, open_recorder
 
-    session = build_session(args.scene, task=args.task, templates_dir=args.templates, robot=args.robot,
-                            threshold=args.threshold, encoder_backend=args.encoder)
     path = _session_path(args)
-    recorder = attach_recorder(session, path) if path is not None else None
-    session.execution.robot_ip = args.robot_ip
-    session.execution.confirm = typed_yes(stdin, stdout, as_json=args.json)
+    live = start_live(args)
+    session = recorder = None
     try:
+        session = build_session(args.scene, task=args.task, templates_dir=args.templates, robot=args.robot,
+                                threshold=args.threshold, encoder_backend=args.encoder)
+        recorder = open_recorder(session, path) if path is not None else None
+        attach_sinks(session, [s for s in (live, recorder) if s is not None])
+        session.execution.robot_ip = args.robot_ip
+        session.execution.confirm = typed_yes(stdin, stdout, as_json=args.json)
         intro = f"Ready: {session.scene_text()} Type /help for commands."
         if session.initial.problem:
             intro += f" Warning: the initial trajectory is not executable: {session.initial.problem}"
-        _emit(stdout, args.json, {"kind": "info", "text": intro, "session": None if path is None else str(path)})
+        if live is not None:
+            intro += f" Live for Foxglove on ws://{live.address}."
+        _emit(stdout, args.json, {"kind": "info", "text": intro, "session": None if path is None else str(path),
+                                  "live": None if live is None else live.address})
         while True:
             line = stdin.readline()  # readline, not iteration: the confirmation reads the next line too
             if not line:
@@ -113,9 +132,12 @@ def run_headless(args, stdin, stdout) -> int:
             if reply.quit:
                 break
     finally:
-        session.matcher.encoder.save()
+        if session is not None:
+            session.matcher.encoder.save()
         if recorder is not None:
             recorder.close()
+        if live is not None:
+            live.close()
     return 0
 
 

@@ -37,6 +37,27 @@ def add_robot_arg(p: argparse.ArgumentParser) -> None:
                    help="robot for the feasibility stage (default: the scene's robot; xarm6 for native scenes; none for LaTTe files)")
 
 
+def add_live_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--live", action="store_true",
+                   help="serve the session live to the Foxglove app (WebSocket, foxglove.sdk.v1)")
+    p.add_argument("--live-address", metavar="HOST:PORT", default=None,
+                   help="where to serve --live (default 127.0.0.1:8765; port 0 picks a free one)")
+
+
+def start_live(args: argparse.Namespace):
+    """The live server when `--live` was given (None otherwise); a bad address or a port
+    in use is a one-line error before any screen opens."""
+    from extract_chat.errors import UserInputError
+
+    if not getattr(args, "live", False):
+        if getattr(args, "live_address", None) is not None:
+            raise UserInputError("--live-address needs --live")
+        return None
+    from extract_chat.recording.live import DEFAULT_ADDRESS, start_live_server
+
+    return start_live_server(args.live_address or DEFAULT_ADDRESS)
+
+
 def task_for(args: argparse.Namespace, scene=None) -> str:
     if getattr(args, "task", None):
         return args.task

@@ -3,7 +3,10 @@
 Each utterance applies to the result of the one before. Exit 0 when all applied; 3 when
 a turn needs clarification (the turns before it stay applied, the JSON says where it
 stopped); 4 when the robot stage refuses a result (the previous trajectory stays).
-`-o` writes the corrected scene in the input's format only when every utterance applied.
+`-o` writes the corrected scene in the input's format only when every utterance applied;
+so do `--joint-csv`, `--joint-json` and `--ros2-bag DIR` (a rosbag2 folder with MCAP
+storage holding the plan as one `trajectory_msgs/msg/JointTrajectory`; DIR must not exist,
+and is checked before any work).
 
 `--each FILE...` corrects many scenes in one process (the model loads once): every file
 is a scene and every sample of a JSON Lines file its own scene, each corrected with the
@@ -44,6 +47,7 @@ def register(subparsers) -> None:
     p.add_argument("-o", "--output", metavar="OUT", type=Path, help="write the corrected scene (input's format)")
     p.add_argument("--joint-csv", metavar="FILE", type=Path, help="write the joint trajectory as CSV (time, joints)")
     p.add_argument("--joint-json", metavar="FILE", type=Path, help="write the joint trajectory as JSON")
+    add_ros2_bag_arg(p)
     p.set_defaults(func=run)
 
 
@@ -70,6 +74,12 @@ def add_correction_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--rate", type=float, default=100.0, metavar="HZ", help="joint trajectory sample rate (default 100)")
     add_language_args(p)
     add_robot_arg(p)
+
+
+def add_ros2_bag_arg(p: argparse.ArgumentParser) -> None:
+    """`--ros2-bag DIR` (shared with `run`)."""
+    p.add_argument("--ros2-bag", metavar="DIR", type=Path,
+                   help="write the joint trajectory as a ROS 2 bag folder (rosbag2, MCAP storage); DIR must not exist")
 
 
 def apply_corrections(args: argparse.Namespace, *, require_robot: bool = False,
@@ -103,8 +113,12 @@ def apply_corrections(args: argparse.Namespace, *, require_robot: bool = False,
         robot = load_robot(spec)
     elif require_robot:
         raise UserInputError(f"{args.scene}: no robot to run (a LaTTe file or --robot none); give --robot NAME")
-    elif getattr(args, "joint_csv", None) or getattr(args, "joint_json", None):
-        raise UserInputError("--joint-csv/--joint-json need a robot (--robot NAME)")
+    elif getattr(args, "joint_csv", None) or getattr(args, "joint_json", None) or getattr(args, "ros2_bag", None):
+        raise UserInputError("--joint-csv/--joint-json/--ros2-bag need a robot (--robot NAME)")
+    if getattr(args, "ros2_bag", None) is not None:
+        from extract_chat.formats.ros2_bag import check_bag_target
+
+        check_bag_target(args.ros2_bag)  # fail before any work, not after it
 
     results = []
     if utterances:
@@ -144,8 +158,14 @@ def run(args: argparse.Namespace) -> int:
             plan.joint_trajectory.to_csv(args.joint_csv)
         if plan is not None and args.joint_json:
             args.joint_json.write_text(json.dumps(plan.joint_trajectory.to_json_dict()) + "\n")
-    elif args.output:
-        print(f"extract-chat: not writing {args.output}: turn {stopped_at + 1} did not apply", file=sys.stderr)
+        if plan is not None and args.ros2_bag is not None:
+            from extract_chat.formats.ros2_bag import write_ros2_bag
+
+            write_ros2_bag(args.ros2_bag, plan.joint_trajectory)
+    else:
+        for out in (args.output, args.ros2_bag):
+            if out is not None:
+                print(f"extract-chat: not writing {out}: turn {stopped_at + 1} did not apply", file=sys.stderr)
     return code
 
 

@@ -34,8 +34,8 @@ def run_each(args, out) -> int:
 
     if args.output:
         raise UserInputError("-o writes one scene; with --each the results are the JSON lines on stdout")
-    if args.joint_csv or args.joint_json:
-        raise UserInputError("--joint-csv/--joint-json write one trajectory; with --each the joint "
+    if args.joint_csv or args.joint_json or getattr(args, "ros2_bag", None):
+        raise UserInputError("--joint-csv/--joint-json/--ros2-bag write one trajectory; with --each the joint "
                              "trajectories are in the JSON lines")
     if args.index:
         raise UserInputError("--index picks one sample; --each corrects every sample")

@@ -5,6 +5,7 @@ with `--headless`, the turns as text or JSON Lines. `--rematch` matches every re
 correction again with today's templates and model and exits 1 when any decision changed,
 so a template edit can be guarded in CI by replaying committed sessions.
 A file cut mid-session replays up to its last complete turn, with a note on stderr.
+`--live` also shows each step of the viewer in Foxglove (see `recording.live`).
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import json
 import sys
 from pathlib import Path
 
-from extract_chat.commands.common import add_language_args
+from extract_chat.commands.common import add_language_args, add_live_args, start_live
 
 
 def register(subparsers) -> None:
@@ -36,12 +37,18 @@ def register(subparsers) -> None:
         help="match the recorded corrections again; exit 1 if any decision changes",
     )
     add_language_args(p)
+    add_live_args(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    from extract_chat.errors import UserInputError
     from extract_chat.recording.reader import read_session
 
+    if args.live and (args.headless or args.json or args.rematch):
+        raise UserInputError("--live shows the replay viewer's steps in Foxglove; drop --headless/--json/--rematch")
+    if args.live_address is not None and not args.live:
+        raise UserInputError("--live-address needs --live")
     log = read_session(args.file)
     if log.truncated:
         print(
@@ -53,9 +60,14 @@ def run(args: argparse.Namespace) -> int:
         return _rematch(args, log, sys.stdout)
     if not args.headless and not args.json:
         if importlib.util.find_spec("extract_chat.tui.replay") is not None:
-            from extract_chat.tui.replay import make_replay_app
+            from extract_chat.tui.replay import ReplayApp
 
-            make_replay_app(args.file).run()
+            live = start_live(args)
+            try:
+                ReplayApp(log, live=live).run()
+            finally:
+                if live is not None:
+                    live.close()
             return 0
         print(
             "extract-chat: note: no replay viewer is installed; printing the turns", file=sys.stderr

@@ -6,6 +6,9 @@ turns and refusals); the motion goes to a backend from `extract_chat.execution`
 3 a clarification is needed; 4 refused before moving (the robot stage refused, or the
 confirmation was declined); 5 stopped or touched something; 130 Ctrl+C, after the
 motion was stopped. Without utterances the scene's trajectory runs as it is.
+`--ros2-bag DIR` writes the plan (`trajectory_msgs/msg/JointTrajectory`) and the measured
+joints (`sensor_msgs/msg/JointState`) as a ROS 2 bag; `--live` shows the run in Foxglove
+at the plan's pace (the command waits until the motion has been shown).
 """
 
 from __future__ import annotations
@@ -15,7 +18,8 @@ import json
 import sys
 from pathlib import Path
 
-from extract_chat.commands.correct import add_correction_args
+from extract_chat.commands.common import add_live_args, start_live
+from extract_chat.commands.correct import add_correction_args, add_ros2_bag_arg
 
 
 def register(subparsers) -> None:
@@ -34,11 +38,12 @@ def register(subparsers) -> None:
     p.add_argument("--yes", action="store_true", help="do not ask before moving a real arm (for scripts)")
     p.add_argument("--json", action="store_true", help="print the turns and the run report as one JSON object")
     p.add_argument("--record", metavar="FILE", type=Path, help="record the corrections and the run to this MCAP file")
+    add_ros2_bag_arg(p)
+    add_live_args(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    from extract_chat.commands.correct import apply_corrections, describe_turn
     from extract_chat.errors import UserInputError
 
     if args.robot_ip and args.backend != "xarm":
@@ -47,6 +52,17 @@ def run(args: argparse.Namespace) -> int:
         raise UserInputError("the xarm backend needs the arm's address: --robot-ip ADDRESS")
     if args.record is not None and (args.record.is_dir() or not args.record.parent.exists()):
         raise UserInputError(f"--record {args.record}: give a file name in an existing folder")
+    live = start_live(args)  # a busy port fails before any work
+    try:
+        return _correct_and_run(args, live)
+    finally:
+        if live is not None:
+            live.close()
+
+
+def _correct_and_run(args: argparse.Namespace, live) -> int:
+    from extract_chat.commands.correct import apply_corrections, describe_turn
+
     done = apply_corrections(args, require_robot=True, use_instruction=False)
     out: dict = {"turns": done.turns, "stopped_at": done.stopped_at}
     if not args.json:
@@ -71,9 +87,16 @@ def run(args: argparse.Namespace) -> int:
     from extract_chat.execution.backend import open_backend
 
     backend = open_backend(args.backend, done.robot, done.scene, robot_ip=args.robot_ip)
-    report = execute(backend, done.plan, confirm=_confirmation(args), on_progress=_progress_line())
+    on_progress = _progress_line()
+    if live is not None:
+        on_progress = _live_progress(live, done, on_progress)
+    report = execute(backend, done.plan, confirm=_confirmation(args), on_progress=on_progress)
     if args.record is not None:
         _record(args.record, done, report)
+    if args.ros2_bag is not None:
+        _write_bag(args.ros2_bag, done, report)
+    if live is not None:
+        _finish_live(live, done, report)
     if report.bug:
         _note_bug(args, done, report)
         print(f"extract-chat: BUG: {report.bug}", file=sys.stderr)
@@ -158,6 +181,47 @@ def _confirmation(args):
 def _can_ask() -> bool:
     """A person can answer: stdin and stderr are a terminal."""
     return sys.stdin.isatty() and sys.stderr.isatty()
+
+
+def _live_progress(live, done, show):
+    """Start the live view on the run's context; each progress sample goes to Foxglove at
+    the plan's pace (`LiveServer.record_run_sample` with `time_s`), then to `show`."""
+    from extract_chat.recording.bridge import context_for, link_poses_at
+
+    live.record_context(**context_for(done.scene, done.robot))
+    print(f"extract-chat: live for Foxglove on ws://{live.address}", file=sys.stderr)
+    names = list(done.plan.joint_trajectory.joint_names)
+
+    def on_progress(progress) -> None:
+        if progress is not None:
+            q = progress.measured_q
+            live.record_run_sample(names, q, links=link_poses_at(done.robot, q), time_s=progress.time_s)
+        if show is not None:
+            show(progress)
+
+    return on_progress
+
+
+def _finish_live(live, done, report) -> None:
+    """The run's report after its motion, then wait (bounded) until Foxglove saw it all."""
+    from extract_chat.recording.runs import record_run
+
+    record_run(live, report, done.plan, run=1, after_turn=None,
+               utterances=[t["utterance"] for t in done.turns if t.get("applied")])
+    if not live.drain(done.plan.duration_s + 10.0):
+        print("extract-chat: note: the live view did not finish showing the run", file=sys.stderr)
+
+
+def _write_bag(path: Path, done, report) -> None:
+    """The plan and, when the arm moved, the measured joint states as a ROS 2 bag."""
+    from extract_chat.formats.ros2_bag import JointSamples, write_ros2_bag
+
+    if not report.moved:
+        print(f"extract-chat: not writing {path}: nothing moved", file=sys.stderr)
+        return
+    samples = JointSamples(tuple(report.joint_names), report.measured_times_s, report.measured_q)
+    write_ros2_bag(path, done.plan.joint_trajectory, samples=samples)
+    print(f"extract-chat: wrote the ROS 2 bag {path}", file=sys.stderr)
 
 
 def _record(path: Path, done, report) -> None:

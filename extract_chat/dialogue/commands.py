@@ -46,7 +46,9 @@ SPECS = {
         Spec("add", "/add FEATURE PHRASE", "teach a phrase, e.g. /add z_cart_increase lift it up", (2, 2)),
         Spec("forget", "/forget FEATURE PHRASE", "remove a learned phrase", (2, 2)),
         Spec("scene", "/scene", "show the objects, the table and the robot", (0, 0)),
-        Spec("export", "/export FILE", "write the current trajectory (scene format; .csv: joint trajectory)", (1, 1)),
+        Spec("export", "/export FILE [--ros2-bag]",
+             "write the current trajectory (scene format; .csv: joint trajectory; --ros2-bag: FILE is a new ROS 2 bag folder)",
+             (1, 2)),
         Spec("load", "/load FILE", "open another scene", (1, 1)),
         Spec("robot", "/robot NAME|none", "switch robot (xarm6, ur5, panda, xarm7, a URDF, or none)", (1, 1)),
         Spec("run", "/run [sim|xarm]", "run the current trajectory (default: in the MuJoCo simulation)", (0, 1)),
@@ -156,7 +158,13 @@ def _forget(session: Session, args, info) -> Reply:
 
 
 def _export(session: Session, args, info) -> Reply:
-    return session.reply("info", export(session, Path(args[0])), decision="info", **info)
+    flags = [a for a in args if a.startswith("--")]
+    paths = [a for a in args if not a.startswith("--")]
+    if len(paths) != 1 or any(f != "--ros2-bag" for f in flags):
+        raise UserInputError(f"usage: {SPECS['export'].usage}")
+    path = Path(paths[0]).expanduser()
+    text = export_ros2_bag(session, path) if flags else export(session, path)
+    return session.reply("info", text, decision="info", **info)
 
 
 def _load(session: Session, args, info) -> Reply:
@@ -245,6 +253,20 @@ def export(session: Session, path: Path) -> str:
         return f"Wrote the joint trajectory to {path}."
     write_scene(session.scene, path, session.current.trajectory)
     return f"Wrote the current trajectory to {path} ({session.scene.source_format} format)."
+
+
+def export_ros2_bag(session: Session, path: Path) -> str:
+    """Write the current joint trajectory as a ROS 2 bag folder (rosbag2, MCAP storage)."""
+    from extract_chat.formats.ros2_bag import check_bag_target, write_ros2_bag
+
+    flag = "/export --ros2-bag"
+    check_bag_target(path, flag=flag)
+    plan = session.current.plan
+    if plan is None:
+        raise UserInputError("no joint trajectory to export (no robot, or the current one is not executable)")
+    write_ros2_bag(path, plan.joint_trajectory, flag=flag)
+    return (f"Wrote the joint trajectory to the ROS 2 bag {path} (topic /joint_trajectory, "
+            f"{len(plan.joint_trajectory)} points; play it with `ros2 bag play {path}`).")
 
 
 def load_scene(session: Session, path: Path) -> str:

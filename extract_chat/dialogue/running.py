@@ -39,6 +39,8 @@ class RunSettings:
     confirm: Confirm = never_confirm
     on_progress: Callable[[Progress], None] | None = None
     robot_ip: str | None = None
+    progress_observers: list[Callable[[Progress], None]] = field(default_factory=list)
+    """Also told about every progress sample (the live Foxglove view, `recording.bridge`)."""
     _backends: dict = field(default_factory=dict, repr=False)
     _active: StopSignal | None = field(default=None, repr=False)
     _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
@@ -66,6 +68,18 @@ class RunSettings:
             self._backends[name] = (robot, scene, backend)
         return backend
 
+    def progress_callback(self) -> Callable[[Progress], None] | None:
+        """`on_progress` and every progress observer, as one callback (None if none)."""
+        callbacks = [c for c in (self.on_progress, *self.progress_observers) if c is not None]
+        if not callbacks:
+            return None
+
+        def tell_all(progress: Progress) -> None:
+            for callback in callbacks:
+                callback(progress)
+
+        return tell_all
+
     def start(self) -> StopSignal:
         with self._lock:
             self._active = StopSignal()
@@ -91,7 +105,7 @@ def run_current(session: Session, backend_name: str, info: dict) -> Reply:
     stop = settings.start()
     try:
         report = run_to_report(backend.execute(snap.plan, stop=stop, confirm=settings.confirm),
-                               settings.on_progress)
+                               settings.progress_callback())
     finally:
         settings.finish()
     session.runs.append(report)

@@ -27,6 +27,8 @@ Why it is built this way:
   `outside_encode_ms` put the ONNX path beside torch's in the same run.
   `correct_each_samples_per_s` is a fresh `correct --each` process over a
   `dataset generate --n 10000 --seed 0` file, wall clock, start-up included.
+- `live_latency_ms` (from a turn's reply to its first message at a connected Foxglove
+  client) comes from `evaluation.live_bench`.
 """
 
 from __future__ import annotations
@@ -61,6 +63,7 @@ GOALS = {
     "tui_ready_s": "<= 1.5 s",
     "encode_ms": "<= 0.5 x encode_torch_ms",
     "correct_each_samples_per_s": ">= 300",
+    "live_latency_ms": "p90 <= 100 ms from a turn's reply to its first message at a Foxglove client",
 }
 COLD_REPEATS = 5
 COLD_MATCH = ["match", "--scene", "scenes/demo.json", "go up"]
@@ -335,7 +338,8 @@ def bench_eval(matcher, n_samples: int = EVAL_SAMPLES) -> float:
 
 def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, robot: bool = True,
               startup: bool = True, object_counts: tuple[int, ...] = OBJECT_COUNTS,
-              cold: bool = True, torch: bool = True, each_samples: int = EACH_SAMPLES) -> dict:
+              cold: bool = True, torch: bool = True, each_samples: int = EACH_SAMPLES,
+              live: bool = True) -> dict:
     """Every figure of `extract-chat bench` (stable keys; see the module docstring).
 
     `robot=False` / `startup=False` / `cold=False` (fresh processes) / `torch=False` leave
@@ -366,6 +370,11 @@ def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, r
     out["eval_samples_per_s"] = bench_eval(matcher, eval_samples)
     out["policy_ms"] = bench_policy(matcher, repeats)
     out.update(sim)
+    out["live_latency_ms"] = None
+    if live and robot:
+        from extract_chat.evaluation.live_bench import bench_live_latency
+
+        out["live_latency_ms"] = bench_live_latency(matcher, repeats)
     e2e, enc = out["end_to_end_ms"]["p50"], out["encode_ms"]["p50"]
     out["goals"] = {
         **GOALS,
@@ -374,6 +383,7 @@ def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, r
         "eval_10000_s": 10000 / out["eval_samples_per_s"],
         "eval_met": bool(10000 / out["eval_samples_per_s"] < 120.0),
         "sim_met": None if out["sim_rt_factor"] is None else bool(out["sim_rt_factor"] >= 5.0),
+        "live_latency_met": None if out["live_latency_ms"] is None else out["live_latency_ms"]["met"],
     }
     out["encoder"] = getattr(matcher.encoder, "name", None)
     beside = bench_torch_beside(matcher, repeats) if torch else None
@@ -466,6 +476,11 @@ def format_bench(res: dict) -> str:
         lines.append(f"correct --each, {each['samples']} samples in a fresh process: {each['samples_per_s']:.0f} "
                      f"samples/s (first run, cold phrase cache: {each['first_run_samples_per_s']:.0f}; goal >= 300: "
                      f"{met(g['correct_each_met'])})")
+    lat = res.get("live_latency_ms")
+    if lat:
+        lines.append(f"live view: first message at a Foxglove client {lat['p50']:.1f} / {lat['p90']:.1f} ms "
+                     f"after the reply (p50 / p90; goal p90 <= {lat['goal_ms']:.0f} ms: "
+                     f"{'met' if lat['met'] else 'NOT met'})")
     load = res.get("load_average")
     lines.append(f"({res['repeats']} repeats after warm-up, {res['cpus']} CPUs"
                  + (f", load average {load[0]:.1f} at the end)" if load else ")"))

@@ -13,6 +13,8 @@ Why it is built this way:
   in full before the next utterance.
 - The Turn message is written last in its turn: a Turn in the file means everything
   else of that turn (log lines, lines, poses, joints, transforms) is there too.
+- What is written comes from `messages.py`, the builder the live Foxglove server
+  (`live.py`) uses too; this module decides only the log's timeline and the I/O.
 - Frames: everything scene-related is in `world`. On `/tf`, `world -> robot_base` is
   the inverse of the scene's `Placement` (where the world sits in the base frame), and
   every link is published relative to `robot_base` (not chained), which is what forward
@@ -29,47 +31,18 @@ import time
 from collections.abc import Callable, Mapping, Sequence
 from typing import IO, Any
 
-import numpy as np
 from mcap.writer import CompressionType, Writer
 
 import extract_chat
-from extract_chat.recording import foxglove as fg
+from extract_chat.recording import messages as msg
 from extract_chat.recording import schemas as sc
+from extract_chat.recording.messages import DEFAULT_MAX_MOTION_SAMPLES, LinkPoses
 from extract_chat.scene import Scene, Trajectory
 
 DEFAULT_CHUNK_SIZE_BYTES = 32 * 1024
 """Chunk size: small, so little is buffered between flushes [bytes]."""
 
-DEFAULT_MAX_MOTION_SAMPLES = 100
-"""At most this many JointStates / FrameTransforms messages per turn (evenly sampled)."""
-
-_REPLY_LEVELS = {"error": fg.LOG_ERROR, "refused": fg.LOG_WARNING, "rejected": fg.LOG_WARNING}
-
-LinkPoses = Sequence[tuple[float, Mapping[str, tuple[Sequence[float], Sequence[float]]]]]
-"""(time [s], {link name: (position xyz [m], quaternion xyzw)}) in the robot base frame."""
-
-
-def _json_default(value: Any) -> Any:
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    if isinstance(value, np.generic):
-        return value.item()
-    if isinstance(value, Trajectory):
-        return sc.trajectory_to_dict(value)
-    raise TypeError(f"cannot record a {type(value).__name__} as JSON")
-
-
-def _encode(message: dict) -> bytes:
-    return json.dumps(
-        message, default=_json_default, allow_nan=False, separators=(",", ":")
-    ).encode()
-
-
-def _sample_indices(count: int, max_count: int) -> list[int]:
-    """Up to `max_count` evenly spread indices of range(count), first and last included."""
-    if count <= max_count:
-        return list(range(count))
-    return sorted({int(round(i)) for i in np.linspace(0, count - 1, max_count)})
+__all__ = ["DEFAULT_CHUNK_SIZE_BYTES", "DEFAULT_MAX_MOTION_SAMPLES", "LinkPoses", "SessionRecorder"]
 
 
 class SessionRecorder:
@@ -98,7 +71,7 @@ class SessionRecorder:
         )
         self._closed = False
         self._current: Trajectory | None = None
-        self._world_to_base = (np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0]))
+        self._base_pose: msg.Pose = msg.world_to_base_identity()
         self._writer = Writer(
             self._stream, chunk_size=chunk_size_bytes, compression=CompressionType.ZSTD
         )
@@ -135,10 +108,16 @@ class SessionRecorder:
         self._writer.add_message(
             self._channel_ids[topic],
             log_time=stamp_ns,
-            data=_encode(message),
+            data=msg.encode(message),
             publish_time=stamp_ns,
         )
         self._last_ns = max(self._last_ns, stamp_ns)
+
+    def _write_all(self, outgoing: Sequence[msg.Outgoing]) -> None:
+        """Write in order; timed motion may be later than what follows it (log times
+        need not be written in order), and the next stamp comes after all of it."""
+        for o in outgoing:
+            self._write(o.topic, o.message, o.stamp_ns)
 
     def _sync(self) -> None:
         """Close the chunk, push it to the OS and to the disk."""
@@ -175,7 +154,7 @@ class SessionRecorder:
             stamp_ns,
             "scene.json",
             "application/json",
-            json.dumps(scene_json, indent=1, default=_json_default).encode(),
+            json.dumps(scene_json, indent=1, default=msg.json_default).encode(),
         )
         for name, text in templates.items():
             w.add_attachment(
@@ -196,49 +175,9 @@ class SessionRecorder:
                 "waypoints": str(len(scene.trajectory)),
             },
         )
-
-        up = scene.frame.up
-        entities = [
-            fg.object_entity(o, stamp_ns, frame_id=sc.WORLD_FRAME, up=up) for o in scene.objects
-        ]
-        if scene.table_z is not None:
-            entities.append(_table(scene, stamp_ns))
-        self._write(sc.SCENE_TOPIC, fg.scene_update(entities), stamp_ns)
-        initial = scene.trajectory
-        self._write(
-            sc.TRAJECTORY_LINES_TOPIC,
-            fg.scene_update(
-                [
-                    fg.trajectory_entity(
-                        fg.INITIAL_ENTITY,
-                        initial.positions,
-                        fg.INITIAL_COLOR,
-                        stamp_ns,
-                        frame_id=sc.WORLD_FRAME,
-                        label="initial",
-                    ),
-                    fg.trajectory_entity(
-                        fg.CURRENT_ENTITY,
-                        initial.positions,
-                        fg.CURRENT_COLOR,
-                        stamp_ns,
-                        frame_id=sc.WORLD_FRAME,
-                        label="current",
-                    ),
-                ]
-            ),
-            stamp_ns,
-        )
-        self._write(
-            sc.TRAJECTORY_PATH_TOPIC,
-            fg.poses_in_frame(
-                initial.positions, initial.orientations, stamp_ns, frame_id=sc.WORLD_FRAME
-            ),
-            stamp_ns,
-        )
-        self._world_to_base = _world_to_base(scene)
-        self._write(sc.TF_TOPIC, fg.frame_transforms([self._base_transform(stamp_ns)]), stamp_ns)
-        self._current = initial
+        self._write_all(msg.context_messages(scene, stamp_ns))
+        self._base_pose = msg.world_to_base(scene)
+        self._current = scene.trajectory
         self._sync()
 
     def record_turn(
@@ -255,83 +194,26 @@ class SessionRecorder:
         `before`/`after`: the trajectory before and after the turn (None when the turn
         changed nothing; `before` None also clears the orange "previous" line).
         `turn["trajectory"]` may be left out: it is filled from `after`, else `before`,
-        else the current trajectory. `joint_trajectory`: `{"joint_names": [...],
-        "times_s": [...], "positions": [[...], ...]}` with optional `"velocities"` and
-        `"accelerations"` [rad, rad/s, rad/s^2]. `link_poses`: see `LinkPoses`.
+        else the current trajectory. `joint_trajectory`, `link_poses`: the turn's timed
+        motion, see `messages.motion_messages`.
         """
         self._check_open()
-        stamp_ns = self._stamp()
-        turn = dict(turn)
         current = next((t for t in (after, before, self._current) if t is not None), None)
-        if "trajectory" not in turn:
-            if current is None:
-                raise ValueError(
-                    "turn has no 'trajectory' and no trajectory is known to fill it in"
-                )
-            turn["trajectory"] = sc.trajectory_to_dict(current)
-        missing = [k for k in sc.TURN_REQUIRED_KEYS if k not in turn]
-        if missing:
-            raise ValueError(f"turn {turn.get('index')!r} is missing {', '.join(missing)}")
-        data = _encode(turn)  # fail before writing anything of this turn
-
-        self._write(
-            sc.CONVERSATION_TOPIC,
-            fg.log_message(str(turn["utterance"]), stamp_ns, name="user"),
-            stamp_ns,
-        )
-        if turn["reply"]:
-            level = _REPLY_LEVELS.get(turn["decision"], fg.LOG_INFO)
-            self._write(
-                sc.CONVERSATION_TOPIC,
-                fg.log_message(str(turn["reply"]), stamp_ns, name="assistant", level=level),
+        turn = msg.complete_turn(turn, current)  # fail before writing anything of this turn
+        stamp_ns = self._stamp()
+        self._write_all(
+            msg.turn_messages(
+                turn,
                 stamp_ns,
+                before=before,
+                after=after,
+                current=current,
+                base_pose=self._base_pose,
+                joint_trajectory=joint_trajectory,
+                link_poses=link_poses,
+                max_motion_samples=self._max_motion_samples,
             )
-
-        entities, deletions = [], []
-        if before is not None:
-            entities.append(
-                fg.trajectory_entity(
-                    fg.PREVIOUS_ENTITY,
-                    before.positions,
-                    fg.PREVIOUS_COLOR,
-                    stamp_ns,
-                    frame_id=sc.WORLD_FRAME,
-                    label="previous",
-                )
-            )
-        else:
-            deletions.append(fg.deletion(fg.PREVIOUS_ENTITY, stamp_ns))
-        if after is not None:
-            entities.append(
-                fg.trajectory_entity(
-                    fg.CURRENT_ENTITY,
-                    after.positions,
-                    fg.CURRENT_COLOR,
-                    stamp_ns,
-                    frame_id=sc.WORLD_FRAME,
-                    label="current",
-                )
-            )
-        self._write(sc.TRAJECTORY_LINES_TOPIC, fg.scene_update(entities, deletions), stamp_ns)
-        if current is not None:
-            self._write(
-                sc.TRAJECTORY_PATH_TOPIC,
-                fg.poses_in_frame(
-                    current.positions, current.orientations, stamp_ns, frame_id=sc.WORLD_FRAME
-                ),
-                stamp_ns,
-            )
-
-        end_ns = stamp_ns
-        if joint_trajectory is not None:
-            end_ns = max(end_ns, self._write_joints(joint_trajectory, stamp_ns))
-        if link_poses:
-            end_ns = max(end_ns, self._write_links(link_poses, stamp_ns))
-
-        self._writer.add_message(
-            self._channel_ids[sc.TURNS_TOPIC], log_time=stamp_ns, data=data, publish_time=stamp_ns
         )
-        self._last_ns = max(self._last_ns, end_ns)
         if after is not None:
             self._current = after
         self._sync()
@@ -339,25 +221,8 @@ class SessionRecorder:
     def record_template_edit(self, edit: Mapping[str, Any]) -> None:
         """Record a phrase added to or forgotten from a template; flushed like a turn."""
         self._check_open()
-        missing = [k for k in sc.TEMPLATE_EDIT_REQUIRED_KEYS if k not in edit]
-        if missing:
-            raise ValueError(f"template edit is missing {', '.join(missing)}")
-        if edit["action"] not in ("add", "forget"):
-            raise ValueError(
-                f"template edit action must be 'add' or 'forget', got {edit['action']!r}"
-            )
-        stamp_ns = self._stamp()
-        verb = "added" if edit["action"] == "add" else "forgot"
-        self._write(
-            sc.CONVERSATION_TOPIC,
-            fg.log_message(
-                f"{verb} {edit['phrase']!r} for {edit['feature']} ({edit['file']}, version {edit['template_version']})",
-                stamp_ns,
-                name="templates",
-            ),
-            stamp_ns,
-        )
-        self._write(sc.TEMPLATE_EDITS_TOPIC, dict(edit), stamp_ns)
+        msg.template_edit_messages(edit, 0)  # validate before taking a stamp
+        self._write_all(msg.template_edit_messages(edit, self._stamp()))
         self._sync()
 
     def record_run(
@@ -373,27 +238,20 @@ class SessionRecorder:
         `start_s`). `planned`/`measured`: joint trajectories shaped like `record_turn`'s
         `joint_trajectory` (`joint_names`, `times_s`, `positions`). Both are laid out on
         the timeline after the last message, so the run plays after the turn it followed;
-        each contact is logged when it started; the report is written last.
+        each contact is logged when it started; the report is written last
+        (`messages.run_messages`).
         """
         self._check_open()
-        missing = [k for k in sc.RUN_REQUIRED_KEYS if k not in run]
-        if missing:
-            raise ValueError(f"run {run.get('run')!r} is missing {', '.join(missing)}")
-        data = _encode(dict(run))
-        stamp_ns = self._stamp()
-        level = fg.LOG_ERROR if run["bug"] else fg.LOG_INFO if run["exit_code"] == 0 else fg.LOG_WARNING
-        self._write(sc.CONVERSATION_TOPIC, fg.log_message(str(run["summary"]), stamp_ns, name="run", level=level),
-                    stamp_ns)
-        end_ns = max(stamp_ns, self._write_joints(planned, stamp_ns, topic=sc.RUN_PLANNED_TOPIC))
-        end_ns = max(end_ns, self._write_joints(measured, stamp_ns, topic=sc.RUN_MEASURED_TOPIC))
-        for contact in run["contacts"]:
-            t_ns = stamp_ns + int(round(float(contact["start_s"]) * 1e9))
-            self._write(sc.RUN_CONTACTS_TOPIC, {"run": run["run"], **contact}, t_ns)
-            end_ns = max(end_ns, t_ns)
-        self._writer.add_message(
-            self._channel_ids[sc.RUNS_TOPIC], log_time=stamp_ns, data=data, publish_time=stamp_ns
+        msg.check_run(run)  # fail before writing anything of this run
+        self._write_all(
+            msg.run_messages(
+                run,
+                self._stamp(),
+                planned=planned,
+                measured=measured,
+                max_motion_samples=self._max_motion_samples,
+            )
         )
-        self._last_ns = max(self._last_ns, end_ns)
         self._sync()
 
     def close(self) -> None:
@@ -413,61 +271,6 @@ class SessionRecorder:
     def __exit__(self, *exc_info: object) -> None:
         self.close()
 
-    # -- motion ---------------------------------------------------------------------
-
-    def _write_joints(
-        self, joint_trajectory: Mapping[str, Any], stamp_ns: int, *, topic: str = sc.JOINTS_TOPIC
-    ) -> int:
-        names = list(joint_trajectory["joint_names"])
-        times_s = np.asarray(joint_trajectory["times_s"], dtype=float)
-        positions = np.asarray(joint_trajectory["positions"], dtype=float)
-        velocities = _optional_rows(joint_trajectory.get("velocities"))
-        accelerations = _optional_rows(joint_trajectory.get("accelerations"))
-        if positions.shape != (len(times_s), len(names)):
-            raise ValueError(
-                f"joint trajectory: positions shape {positions.shape}, expected "
-                f"({len(times_s)}, {len(names)}) for {len(times_s)} times and {len(names)} joints"
-            )
-        end_ns = stamp_ns
-        for i in _sample_indices(len(times_s), self._max_motion_samples):
-            t_ns = stamp_ns + int(round(times_s[i] * 1e9))
-            self._write(
-                topic,
-                fg.joint_states(
-                    names,
-                    positions[i],
-                    t_ns,
-                    velocities=None if velocities is None else velocities[i],
-                    accelerations=None if accelerations is None else accelerations[i],
-                ),
-                t_ns,
-            )
-            end_ns = max(end_ns, t_ns)
-        return end_ns
-
-    def _write_links(self, link_poses: LinkPoses, stamp_ns: int) -> int:
-        end_ns = stamp_ns
-        for i in _sample_indices(len(link_poses), self._max_motion_samples):
-            time_s, links = link_poses[i]
-            t_ns = stamp_ns + int(round(float(time_s) * 1e9))
-            transforms = [self._base_transform(t_ns)]
-            transforms += [
-                fg.frame_transform(sc.ROBOT_BASE_FRAME, name, position, quat, t_ns)
-                for name, (position, quat) in links.items()
-                if name != sc.ROBOT_BASE_FRAME
-            ]
-            self._write(sc.TF_TOPIC, fg.frame_transforms(transforms), t_ns)
-            end_ns = max(end_ns, t_ns)
-        return end_ns
-
-    def _base_transform(self, stamp_ns: int) -> dict:
-        position, quat = self._world_to_base
-        return fg.frame_transform(sc.WORLD_FRAME, sc.ROBOT_BASE_FRAME, position, quat, stamp_ns)
-
-
-def _optional_rows(rows: object) -> np.ndarray | None:
-    return None if rows is None else np.asarray(rows, dtype=float)
-
 
 def _media_type(name: str) -> str:
     suffix = os.path.splitext(name)[1].lower()
@@ -477,29 +280,3 @@ def _media_type(name: str) -> str:
         ".yaml": "application/yaml",
         ".yml": "application/yaml",
     }.get(suffix, "text/plain")
-
-
-def _world_to_base(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
-    """The robot base's pose in the world: the inverse of the scene's placement."""
-    if scene.placement is None:
-        return np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0])
-    return fg.invert_pose(scene.placement.position, scene.placement.quaternion)
-
-
-def _table(scene: Scene, stamp_ns: int) -> dict:
-    """A thin box at the table height under the objects and the path, 10 cm margin."""
-    right, forward, up = (
-        np.asarray(v) for v in (scene.frame.right, scene.frame.forward, scene.frame.up)
-    )
-    points = np.vstack([scene.trajectory.positions] + [o.position[None] for o in scene.objects])
-    r, f = points @ right, points @ forward
-    thickness_m, margin_m = 0.01, 0.1
-    center = (
-        right * (r.min() + r.max()) / 2
-        + forward * (f.min() + f.max()) / 2
-        + up * (scene.table_z - thickness_m / 2)
-    )
-    size = (r.max() - r.min() + 2 * margin_m, f.max() - f.min() + 2 * margin_m, thickness_m)
-    return fg.table_entity(
-        center, size, fg.rotation_quaternion(right, forward, up), stamp_ns, frame_id=sc.WORLD_FRAME
-    )

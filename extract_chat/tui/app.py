@@ -79,6 +79,7 @@ def make_app(
     encoder_backend: str | None = None,
     exit_after: str | None = None,
     robot_ip: str | None = None,
+    live=None,
 ) -> ExtractChatApp:
     """The app for `extract-chat chat` and for tests (`encoder=` swaps the model)."""
     config = AppConfig(
@@ -93,5 +94,6 @@ def make_app(
         encoder_backend=encoder_backend,
         exit_after=exit_after,
         robot_ip=robot_ip,
+        live=live,
     )
     return ExtractChatApp(config)

@@ -27,6 +27,8 @@ class AppConfig:
     exit_after: str | None = None
     """For `bench` only: "first-frame" quits once the first frame is painted, "ready"
     once the first correction (`EXIT_AFTER_CORRECTION`) is applied (exit 1 if it is not)."""
+    live: object | None = None
+    """A running `recording.live.LiveServer` to publish the session to (`--live`)."""
 
 
 EXIT_AFTER_CORRECTION = "go up"

@@ -40,9 +40,12 @@ class ReplayApp(App[None]):
     ]
     AUTO_FOCUS = None  # keys go to the app's bindings; the jump box takes focus on g
 
-    def __init__(self, log) -> None:
+    def __init__(self, log, live=None) -> None:
         super().__init__()
         self.session_log = log
+        self.live = live
+        """A running `LiveServer` (`replay --live`): each step is shown in Foxglove too."""
+        self._publisher = None
         self.turns = list(log.turns)
         self.runs_after: dict[int | None, list[dict]] = {}
         for run in getattr(log, "runs", ()):
@@ -71,6 +74,13 @@ class ReplayApp(App[None]):
         yield Footer()
 
     def on_mount(self) -> None:
+        if self.live is not None and self.scene is not None:
+            from extract_chat.recording.live import ReplayPublisher
+
+            self._publisher = ReplayPublisher(self.live, self.scene, self.turns,
+                                              self.session_log.robot_urdf)
+        if self.live is not None:
+            self.set_interval(1.0, self._show_head)
         self.go(-1)
 
     # --- navigation --------------------------------------------------------------------
@@ -95,13 +105,19 @@ class ReplayApp(App[None]):
         elif self.position >= 0:
             explanation.show_turn(self.turns[self.position])
         self._draw()
+        if self._publisher is not None:
+            self._publisher.show(self.position)
+        self._show_head()
+
+    def _show_head(self) -> None:
         where = (
             "start (initial trajectory)"
             if self.position < 0
             else f"turn {self.position + 1}/{len(self.turns)}"
         )
         note = " (the recording was cut off)" if self.session_log.truncated else ""
-        self.query_one("#replay-head", Static).update(f"{self.session_log.path}: {where}{note}")
+        live = "" if self.live is None else f" | {self.live.status_text()}"
+        self.query_one("#replay-head", Static).update(f"{self.session_log.path}: {where}{note}{live}")
 
     def _draw(self) -> None:
         initial = self.scene.trajectory.positions if self.scene is not None else None
@@ -149,8 +165,9 @@ class ReplayApp(App[None]):
         self.set_focus(None)
 
 
-def make_replay_app(path) -> ReplayApp:
-    """The replay of one recorded session file (raises UserInputError if unreadable)."""
+def make_replay_app(path, live=None) -> ReplayApp:
+    """The replay of one recorded session file (raises UserInputError if unreadable);
+    `live`: a running `LiveServer` to show each step in Foxglove."""
     from extract_chat.recording.reader import read_session
 
-    return ReplayApp(read_session(path))
+    return ReplayApp(read_session(path), live=live)

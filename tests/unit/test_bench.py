@@ -7,7 +7,8 @@ import json
 import pytest
 
 STAGES = {"encode_ms", "match_ms", "deform_ms", "ik_ms", "timing_ms", "end_to_end_ms"}
-TOP = STAGES | {"scaling", "startup_s", "new_scene_ms", "eval_samples_per_s", "sim_rt_factor"}
+TOP = STAGES | {"scaling", "startup_s", "new_scene_ms", "eval_samples_per_s", "sim_rt_factor",
+                "live_latency_ms"}
 COLD = {"cold_first_result_s", "cold_first_result_torch_s", "tui_first_frame_s", "tui_ready_s",
         "encode_torch_ms", "outside_encode_ms", "correct_each_samples_per_s"}
 """Start-up keys; the fresh processes behind them take minutes, so tests only see the keys."""
@@ -38,6 +39,9 @@ def test_small_bench_has_the_stage_keys(real_encoder, manipulation_pack):
     assert set(res["new_scene_ms"]["1"]) == {"cold", "cached"}
     assert res["eval_samples_per_s"] > 0
     assert res["sim_rt_factor"] > 0 and res["sim_contacts"] == 0 and 0 < res["sim_max_tracking_mm"] <= 5.0
+    live = res["live_latency_ms"]
+    assert live["turns"] == 2 and 0.0 < live["p50"] <= live["p90"]
+    assert res["goals"]["live_latency_met"] == live["met"]
 
 
 @pytest.mark.slow

@@ -96,6 +96,8 @@ class MainScreen(Screen):
             self.app.exit()
             return
         self.load_session()
+        if self.config.live is not None:  # the client count changes without a turn
+            self.set_interval(1.0, self._refresh_status)
 
     @work(thread=True, exclusive=True, group="session")
     def load_session(self) -> None:
@@ -113,10 +115,12 @@ class MainScreen(Screen):
                 encoder_backend=c.encoder_backend,
             )
             recorder = None
-            if c.session_path is not None:
-                from extract_chat.recording.bridge import attach_recorder
+            if c.session_path is not None or c.live is not None:
+                from extract_chat.recording.bridge import attach_sinks, open_recorder
 
-                recorder = attach_recorder(session, c.session_path)
+                if c.session_path is not None:
+                    recorder = open_recorder(session, c.session_path)
+                attach_sinks(session, [s for s in (c.live, recorder) if s is not None])
         except Exception as err:  # a missing model or a bad scene is shown, not a crash
             self.post_message(SessionFailed(f"{type(err).__name__}: {err}"))
             return
@@ -312,7 +316,11 @@ class MainScreen(Screen):
         if self.session is None:
             return
         self.query_one(TrajectoryView).update_from(self.session)
-        self.query_one(StatusLine).show(self.session, self.config.session_path)
+        self._refresh_status()
+
+    def _refresh_status(self) -> None:
+        if self.session is not None:
+            self.query_one(StatusLine).show(self.session, self.config.session_path, self.config.live)
 
     def _set_busy(self, busy: bool, label: str = "", *, locked: bool = False) -> None:
         self.busy = busy

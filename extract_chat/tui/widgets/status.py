@@ -1,6 +1,7 @@
-"""The status line: robot, scene, templates, session file, executable and duration.
+"""The status line: robot, scene, templates, session file, live address and clients,
+executable and duration.
 
-A pure `status_text(session, session_path)` builds the words so the CLI-free tests and
+A pure `status_text(session, session_path, live)` builds the words so the CLI-free tests and
 the widget agree; the widget only displays it.
 """
 
@@ -20,7 +21,7 @@ def short_path(path) -> str:
         return str(p)
 
 
-def status_text(session, session_path=None) -> str:
+def status_text(session, session_path=None, live=None) -> str:
     robot = session.robot.name if session.robot is not None else "none"
     pack = session.matcher.pack
     snap = session.current
@@ -34,7 +35,7 @@ def status_text(session, session_path=None) -> str:
     name = session.scene.name or "scene"
     return (
         f"robot {robot} | scene {name!r} | templates {pack.name} ({short_path(pack.path)}) | "
-        f"session {record} | change {session.cursor}/{len(session.history) - 1} | {run}"
+        f"session {record} | {'' if live is None else live.status_text() + ' | '}change {session.cursor}/{len(session.history) - 1} | {run}"
     )
 
 
@@ -47,6 +48,8 @@ class StatusLine(Static):
         super().__init__("Loading the language model...", markup=False, **kwargs)
         self.text = ""
 
-    def show(self, session, session_path=None) -> None:
-        self.text = status_text(session, session_path)
-        self.update(self.text)
+    def show(self, session, session_path=None, live=None) -> None:
+        text = status_text(session, session_path, live)
+        if text != self.text:
+            self.text = text
+            self.update(text)
