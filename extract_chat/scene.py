@@ -11,6 +11,11 @@ Why it looks like this:
   decides when two names are "the same" (case-insensitive, articles ignored).
 - The table is the scene's support surface, not an object: an object named like it
   becomes the surface instead of getting distance features.
+- Names may repeat (a real table has two cups). Every object has an `id`: its name when
+  the name is unique (so feature ids, dev sets, recordings and /forget written before
+  duplicates existed keep working), else the file's own `id`, else `cup#1`, `cup#2` in
+  file order. `label` is how a person tells it apart ("the cup on the left"), computed
+  once per scene by `instances.label_instances`.
 """
 
 from __future__ import annotations
@@ -23,6 +28,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from extract_chat.errors import SceneError
+from extract_chat.instances import label_instances
 
 DEFAULT_OBJECT_RADIUS_M = 0.03
 """Size assumed for an object whose size is not given [m]."""
@@ -114,16 +120,29 @@ LATTE_FRAME = Frame()
 
 @dataclass(frozen=True)
 class SceneObject:
-    """A named object. Size is a radius [m] or box extents [m] (full lengths)."""
+    """A named object. Size is a radius [m] or box extents [m] (full lengths).
+
+    `id` is given by the file or assigned by the `Scene` (see the module docstring);
+    `color`, `size` (a word: "big", "small") and `description` are optional words a
+    person may use to tell same-named objects apart; `label` is set by the `Scene`."""
 
     name: str
     position: np.ndarray
     radius_m: float | None = None
     extents_m: tuple[float, float, float] | None = None
+    id: str | None = None
+    color: str | None = None
+    size: str | None = None
+    description: str | None = None
+    label: str | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not name_key(self.name):
             raise SceneError(f"object name must be non-empty text, got {self.name!r}")
+        for attr in ("id", "color", "size", "description", "label"):
+            value = getattr(self, attr)
+            if value is not None and (not isinstance(value, str) or not value.strip()):
+                raise SceneError(f"object {self.name!r}: {attr} must be non-empty text, got {value!r}")
         pos = _finite_array([self.position], (3,), f"object {self.name!r} position")[0]
         object.__setattr__(self, "position", pos)
         if self.radius_m is not None and not (math.isfinite(self.radius_m) and self.radius_m >= 0):
@@ -137,6 +156,16 @@ class SceneObject:
     @property
     def key(self) -> str:
         return name_key(self.name)
+
+    @property
+    def ref(self) -> str:
+        """The object's id (its name until the scene assigns one)."""
+        return self.id or self.name
+
+    @property
+    def readable(self) -> str:
+        """How replies and plots name it: "the cup on the left", or "the bowl"."""
+        return self.label or f"the {self.name}"
 
     @property
     def size_radius_m(self) -> float:
@@ -233,23 +262,51 @@ class Scene:
 
     def __post_init__(self) -> None:
         objects, table_z = split_support_surface(self.objects, self.frame, self.table_z)
-        seen: dict[str, str] = {}
-        for obj in objects:
-            if obj.key in seen:
-                raise SceneError(
-                    f"two objects are both called {obj.name!r} (and {seen[obj.key]!r}); "
-                    f"give them distinct names such as '{obj.name} 1' and '{obj.name} 2'"
-                )
-            seen[obj.key] = obj.name
+        objects = label_instances(assign_ids(objects), self.frame)
         object.__setattr__(self, "objects", tuple(objects))
         object.__setattr__(self, "table_z", table_z)
 
     def find_object(self, name: str) -> SceneObject | None:
+        """The object with this id, else the one object with this name (None when the name
+        is unknown or repeated: which cup is the resolver's decision, never the first)."""
+        exact = next((o for o in self.objects if o.ref == name), None)
+        if exact is not None:
+            return exact
         key = name_key(name)
-        return next((o for o in self.objects if o.key == key), None)
+        named = [o for o in self.objects if o.key == key]
+        return named[0] if len(named) == 1 else None
+
+    def same_named(self, obj: SceneObject) -> list[SceneObject]:
+        """The objects called like `obj` (itself included), in file order."""
+        return [o for o in self.objects if o.key == obj.key]
 
     def with_trajectory(self, trajectory: Trajectory) -> Scene:
         return replace(self, trajectory=trajectory)
+
+
+def assign_ids(objects: Sequence[SceneObject]) -> list[SceneObject]:
+    """Ids per the module docstring; a repeated or clashing id is an error naming it."""
+    counts: dict[str, int] = {}
+    for o in objects:
+        counts[o.key] = counts.get(o.key, 0) + 1
+    numbers: dict[str, int] = {}
+    out: list[SceneObject] = []
+    for o in objects:
+        if counts[o.key] == 1:
+            ident = o.name
+        else:
+            numbers[o.key] = numbers.get(o.key, 0) + 1
+            ident = o.id.strip() if o.id else f"{o.name.strip()}#{numbers[o.key]}"
+        out.append(replace(o, id=ident))
+    seen: dict[str, str] = {}
+    names = {o.key for o in objects}
+    for o in out:
+        if o.id in seen:
+            raise SceneError(f"two objects have the id {o.id!r}; give each {o.name!r} its own 'id'")
+        if counts[o.key] > 1 and name_key(o.id) in names:
+            raise SceneError(f"the id {o.id!r} of a {o.name!r} is also an object's name; pick another id")
+        seen[o.id] = o.name
+    return out
 
 
 def split_support_surface(

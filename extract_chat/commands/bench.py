@@ -2,7 +2,7 @@
 
 The measuring is in `extract_chat.evaluation.bench`; this prints a table, or with
 `--json` one object with stable keys (encode_ms, match_ms, deform_ms, ik_ms, timing_ms,
-end_to_end_ms, scaling, startup_s, new_scene_ms, eval_samples_per_s, goals; and the
+end_to_end_ms, scaling, startup_s, new_scene_ms, eval_samples_per_s, policy_ms, references_ms, goals; and the
 start-up keys: cold_first_result_s, cold_first_result_torch_s, tui_first_frame_s,
 tui_ready_s, encode_torch_ms, outside_encode_ms, correct_each_samples_per_s).
 """

@@ -109,7 +109,7 @@ def apply_corrections(args: argparse.Namespace, *, require_robot: bool = False,
     results = []
     if utterances:
         matcher = build_matcher(args, task_for(args, scene))
-        results = matcher.match_many(utterances, scene)
+        results = _with_it(matcher, utterances, scene, matcher.match_many(utterances, scene))
         matcher.encoder.save()
     code, turns, stopped_at, trajectory, plan = apply_results(scene, results, robot, args.rate)
     return Corrected(scene, robot, turns, code, stopped_at, trajectory, plan)
@@ -166,7 +166,7 @@ def apply_results(scene, results, robot, rate_hz: float):
             break
         applied = apply_matches(scene, trajectory, result.features, state)
         turn["effect"] = applied.effect
-        turn["notes"] = list(applied.notes)
+        turn["notes"] = [*result.resolution, *applied.notes]
         if robot is not None:
             from extract_chat.kinematics.plan import plan_trajectory
 
@@ -195,6 +195,22 @@ def result_json(turns, stopped_at, trajectory, plan) -> dict:
     if plan is not None:
         out["joint_trajectory"] = plan.joint_trajectory.to_json_dict()
         out["duration_s"] = plan.joint_trajectory.duration_s
+    return out
+
+
+def _with_it(matcher, utterances, scene, results):
+    """Lines that say "near it" are matched again knowing the object of the line before
+    (one batch for all lines first; only these few pay for a second call)."""
+    from extract_chat.language.references import read_pronoun
+
+    out = list(results)
+    last = None
+    for i, u in enumerate(utterances):
+        if last is not None and read_pronoun(u, scene, last) is not None:
+            out[i] = matcher.match(u, scene, last_object=last)
+        for f in out[i].features:
+            if f.feature.object is not None:
+                last = f.feature.object.ref
     return out
 
 

@@ -123,7 +123,7 @@ def object_distance(request: DeformRequest) -> DeformResult:
         outer = d_min + MIN_BAND_FRACTION * radius
         where = "beyond" if d_min >= radius else "near the edge of"
         notes.append(
-            f"the path passes {format_length(d_min, units)} from the {obj.name}, "
+            f"the path passes {format_length(d_min, units)} from {obj.readable}, "
             f"{where} the {format_length(radius, units)} radius; "
             f"acted on the part nearest to it (radius grown to {format_length(outer, units)})"
         )
@@ -134,27 +134,27 @@ def object_distance(request: DeformRequest) -> DeformResult:
     else:
         new_positions, stopped = _push(positions, center, sign, change, outer, limit)
         if stopped:
-            notes.append(f"stopped at the {obj.name}'s clearance ({format_length(limit, units)})")
+            notes.append(f"stopped at {obj.readable}'s clearance ({format_length(limit, units)})")
     after = closest_distance(new_positions, center)
     # the closest point is now where the robot starts (or on the ramp away from it)
     start_limits = (sign > 0 and after < d_min + change - 1e-6
                     and np.argmin(np.linalg.norm(new_positions - center, axis=1)) < START_RAMP_WAYPOINTS)
     if request.min_distance is None and start_limits:
         notes.append(f"the start of the path, where the robot is now, stays {format_length(after, units)} "
-                     f"from the {obj.name}")
+                     f"from {obj.readable}")
     if request.amount is not None and request.min_distance is None:
         reached = after - d_min
         short = sign * reached < change - max(MIN_DISTANCE_TOLERANCE, 0.02 * change)
         why = notes[-1] if short and notes else ""
         report = AmountReport("distance_change", sign * change, reached, units, capped=short and bool(why), why=why)
     effect = (
-        f"closest approach to the {obj.name} {format_length(d_min, units)} -> {format_length(after, units)}"
+        f"closest approach to {obj.readable} {format_length(d_min, units)} -> {format_length(after, units)}"
         if units == "m"
-        else f"closest approach to the {obj.name} {d_min:.3f} -> {after:.3f}"
+        else f"closest approach to {obj.readable} {d_min:.3f} -> {after:.3f}"
     )
     if report is not None and report.kind == "min_distance":  # a target from the surface: say it so
         before_surface = path_distance(positions, center) - obj.size_radius_m
-        effect = (f"closest approach to the {obj.name}'s surface {format_length(before_surface, units)} -> "
+        effect = (f"closest approach to {obj.readable}'s surface {format_length(before_surface, units)} -> "
                   f"{format_length(report.reached, units)}")
     return DeformResult(
         trajectory=traj.with_positions(new_positions),
@@ -178,7 +178,7 @@ def _reach_minimum(request: DeformRequest, positions: np.ndarray, outer: float,
     shown = format_length(target, units)
     if current >= target - MIN_DISTANCE_TOLERANCE:
         notes.clear()  # nothing moves, so how it would have moved is no news
-        notes.append(f"the path already keeps at least {shown} from the {obj.name} "
+        notes.append(f"the path already keeps at least {shown} from {obj.readable} "
                      f"(closest {format_length(current, units)})")
         return positions, AmountReport("min_distance", target, current, units)
     change = target - current
@@ -200,9 +200,9 @@ def _reach_minimum(request: DeformRequest, positions: np.ndarray, outer: float,
         start = float(np.linalg.norm(positions[0] - center)) - surface
         rest_text = (f"the rest keeps at least {shown}" if rest >= target - MIN_DISTANCE_TOLERANCE
                      else f"the rest reaches {format_length(rest, units)}")
-        why = (f"near the start of the path, where the robot is now ({format_length(start, units)} from the "
-               f"{obj.name}'s surface), the closest approach stays {format_length(reached, units)}; {rest_text}")
+        why = (f"near the start of the path, where the robot is now ({format_length(start, units)} from "
+               f"{obj.readable}'s surface), the closest approach stays {format_length(reached, units)}; {rest_text}")
         notes.append(why)
     else:
-        notes.append(f"at least {shown} from the {obj.name}'s surface (was {format_length(current, units)})")
+        notes.append(f"at least {shown} from {obj.readable}'s surface (was {format_length(current, units)})")
     return new, AmountReport("min_distance", target, reached, units, capped=capped, why=why)

@@ -57,7 +57,7 @@ def speed(request: DeformRequest) -> DeformResult:
     mask = weight > 0.5
     notes: list[str] = []
     report = None
-    where = "" if request.obj is None else f" near the {request.obj.name}"
+    where = "" if request.obj is None else f" near {request.obj.readable}"
     factor = request.factor
     if request.scene.source_format in LATTE_FORMATS:
         before = np.zeros(len(traj)) if traj.speed is None else traj.speed

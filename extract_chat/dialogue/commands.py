@@ -222,7 +222,8 @@ def features_text(session: Session, needle: str | None = None) -> str:
 def scene_text(session: Session) -> str:
     s = session.scene
     objs = ", ".join(
-        f"{o.name} at ({', '.join(f'{v:.2f}' for v in o.position)})" for o in s.objects
+        f"{o.name if o.ref == o.name else f'{o.ref} ({o.readable})'} at "
+        f"({', '.join(f'{v:.2f}' for v in o.position)})" for o in s.objects
     ) or "no objects"
     robot = session.robot.name if session.robot is not None else "none"
     table = "unknown" if s.table_z is None else f"{s.table_z:.2f}"

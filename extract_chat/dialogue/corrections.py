@@ -28,7 +28,7 @@ def correct(session: Session, text: str, *, learn_from: str | None = None, answe
 
     `learn_from`: the words first said, when this line explains them (offered for learning);
     `answer_to`: the turn whose question this line answers."""
-    result = session.matcher.match(text, session.scene)
+    result = session.matcher.match(text, session.scene, last_object=last_object(session))
     if result.out_of_scope:
         return session.reply("refused", f"That's not something I can do to the motion. {result.question}",
                              match=result, utterance=text, decision="out_of_scope", reason="out_of_scope",
@@ -53,6 +53,15 @@ def ask_amount(session: Session, text: str, result: MatchResult, *, answer_to: i
                          reason=result.reason, answer_to=answer_to)
 
 
+def last_object(session: Session) -> str | None:
+    """The id of the object of the last turn that had one: what "it" / "that one" means."""
+    for turn in reversed(session.turns):
+        for feature in reversed(turn.get("features") or []):
+            if feature.get("object_id") or feature.get("object"):
+                return feature.get("object_id") or feature.get("object")
+    return None
+
+
 def ask(session: Session, text: str, result: MatchResult, *, learn_from: str | None = None,
         answer_to: int | None = None) -> Reply:
     """Put the matcher's question to the person and remember its options for the answer."""
@@ -63,8 +72,11 @@ def ask(session: Session, text: str, result: MatchResult, *, learn_from: str | N
 
 
 def apply(session: Session, text: str, result: MatchResult | None, matches: Sequence[FeatureMatch], *,
-          learn_from: str | None = None, answer_to: int | None = None, kind: str = "correction") -> Reply:
-    """Apply the matches to the current trajectory as one new step (or refuse, keeping it)."""
+          learn_from: str | None = None, answer_to: int | None = None, kind: str = "correction",
+          resolution: Sequence[str] = ()) -> Reply:
+    """Apply the matches to the current trajectory as one new step (or refuse, keeping it).
+
+    `resolution`: how the object instance was read from an answer ("'2' = cup#2")."""
     before = session.current
     applied = apply_matches(session.scene, before.trajectory, matches, before.state)
     features = [m.to_json() for m in matches]
@@ -87,6 +99,9 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
     text_out = f"OK: {names}. {applied.effect[0].upper() + applied.effect[1:]}."
     amounts = amount_records(applied.steps, before.plan, plan)
     notes = list(applied.notes) + [a["why"] for a in amounts if a["capped"] and a["why"] not in applied.notes]
+    resolution = [*(result.resolution if result is not None else ()), *resolution]
+    if resolution:  # which cup, and why ("'the left cup' = cup#1, 30 cm left of cup#2")
+        text_out += " (" + "; ".join(resolution) + ".)"
     if notes:
         text_out += " Note: " + "; ".join(notes) + "."
     if plan is not None:
@@ -97,7 +112,7 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
     measures = {k: float(v) for step in applied.steps for k, v in step.result.measures.items()}
     return session.reply("applied", text_out, match=result, utterance=text, decision="applied", kind=kind,
                          effect=applied.effect, answer_to=answer_to, features=features,
-                         measures=measures, notes=notes, amounts=amounts,
+                         measures=measures, notes=[*resolution, *notes], amounts=amounts,
                          executable=None if session.robot is None else True,
                          duration_s=None if plan is None else plan.duration_s)
 

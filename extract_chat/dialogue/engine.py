@@ -149,13 +149,15 @@ class Session:
 
     def _answer(self, pending: questions.Clarify, text: str) -> Reply:
         """The answer to a clarifying question: an option, no, cancel, or more words."""
-        answer = questions.read_clarify_answer(pending, text)
+        answer = questions.read_clarify_answer(pending, text, self.scene)
         if answer.kind == "choose" and answer.problem is not None:
             return self.reply("question", answer.problem, utterance=text, kind="answer", decision="clarified",
                               reason="amount", answer_to=pending.turn_index)
         if answer.kind == "choose":
+            # "which cup?": the reply and notes say how the answer was read
             return corrections.apply(self, text, None, [answer.match], learn_from=pending.utterance,
-                                     answer_to=pending.turn_index, kind="answer")
+                                     answer_to=pending.turn_index, kind="answer",
+                                     resolution=(answer.why,) if answer.why else ())
         if answer.kind == "no":
             self._pending = questions.Rephrase(pending.utterance, pending.turn_index)
             return self.reply("question", "OK. Tell me in other words what you meant.", utterance=text,

@@ -21,6 +21,7 @@ from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import add_phrase, forget_phrase, load_pack
 from extract_chat.language.matcher import FeatureMatch, Matcher
 from extract_chat.language.questions import describe
+from extract_chat.language.references import without_instance_words
 from extract_chat.scene import Scene
 
 if TYPE_CHECKING:
@@ -106,11 +107,13 @@ def reload_templates(session: Session) -> None:
 def generalise(utterance: str, feature: Feature) -> str | None:
     """The utterance as a template phrase: the object's name becomes {obj}.
 
-    Returns None for a scene-specific feature whose object the words don't name."""
+    Returns None for a scene-specific feature whose object the words don't name. The words
+    that pick one of several cups ("the left cup") are dropped: a phrase fits every cup."""
     text = " ".join(utterance.split())
     obj = feature.object
     if obj is None:
         return text
+    text = without_instance_words(text, obj)
     pattern = re.compile(r"\b(?:the\s+|a\s+|an\s+)?" + re.escape(obj.name.strip()) + r"\b", re.IGNORECASE)
     if not pattern.search(text):
         pattern = re.compile(r"\b(?:the\s+|a\s+|an\s+)?" + re.escape(obj.key) + r"\b", re.IGNORECASE)

@@ -62,7 +62,11 @@ Pending = Clarify | Rephrase | LearnOffer | UnitQuestion
 
 
 def options(result: MatchResult) -> tuple[Feature, ...]:
-    """The features the question offers, numbered from 1 (the matcher's own options)."""
+    """The features the question offers, numbered from 1 (the matcher's own options; for
+    "which cup?", the same feature on each candidate object)."""
+    if result.options:
+        by_id = {c.feature.id: c.feature for c in result.candidates}
+        return tuple(by_id[i] for i in result.options if i in by_id)
     return tuple(c.feature for c in clarification_options(result.candidates, result.reason))
 
 
@@ -78,10 +82,24 @@ class ClarifyAnswer:
     match: FeatureMatch | None = None
     problem: str | None = None
     """For "choose": why the words' amount does not fit the chosen option (then ask)."""
+    why: str | None = None
+    """How a "which cup?" answer was read ("'the left one' = cup#1, ...")."""
 
 
-def read_clarify_answer(pending: Clarify, text: str) -> ClarifyAnswer:
-    """Read an answer to a clarifying question without the matcher."""
+def read_clarify_answer(pending: Clarify, text: str, scene=None) -> ClarifyAnswer:
+    """Read an answer to a clarifying question without the matcher.
+
+    "Which cup?" is read against the offered objects first ("the left one", "red", "2"),
+    so the options win over other readings ("right" is the cup on the right, not yes)."""
+    if pending.result.reason == "which_object" and scene is not None and pending.options:
+        from extract_chat.language.references import read_instance_answer
+
+        objects = [f.object for f in pending.options]
+        obj, _why = read_instance_answer(text, objects, scene)
+        if obj is not None:
+            feature = next(f for f in pending.options if f.object is obj)
+            match, problem = chosen_match(pending, feature)
+            return ClarifyAnswer("choose", match, problem, why=_why)
     word = answer_word(text)
     choice = option_number(word, len(pending.options))
     if choice is None and word in YES:

@@ -27,6 +27,9 @@ Why it is built this way:
   `outside_encode_ms` put the ONNX path beside torch's in the same run.
   `correct_each_samples_per_s` is a fresh `correct --each` process over a
   `dataset generate --n 10000 --seed 0` file, wall clock, start-up included.
+- `references_ms` is what picking one of several same-named objects adds to a line
+  (issue 20): reading the referring words and binding the instance, per line of the
+  referring-expression dev set, the model's result computed beforehand. Goal <= 1 ms.
 """
 
 from __future__ import annotations
@@ -61,6 +64,7 @@ GOALS = {
     "tui_ready_s": "<= 1.5 s",
     "encode_ms": "<= 0.5 x encode_torch_ms",
     "correct_each_samples_per_s": ">= 300",
+    "references_ms": "<= 1 ms per line (p90)",
 }
 COLD_REPEATS = 5
 COLD_MATCH = ["match", "--scene", "scenes/demo.json", "go up"]
@@ -157,6 +161,23 @@ def bench_policy(matcher, repeats: int) -> dict:
         out[f"{key}_ms"] = percentiles(_timed(lambda m=m: [m.match(u, scene) for u in POLICY_UTTERANCES], repeats))
     out["utterances"] = len(POLICY_UTTERANCES)
     return out
+
+
+def bench_references(matcher, repeats: int) -> dict:
+    """Per-line cost [ms] of the reference resolver (see the module docstring)."""
+    from extract_chat.evaluation.references import load_scripts
+    from extract_chat.language.matcher import Matcher
+
+    m = Matcher(matcher.encoder, matcher.pack, threshold=matcher.threshold)
+    lines = [(text, s.scene) for s in load_scripts() for text in s.lines]
+    plain = m.match_many([t for t, _ in lines], [s for _, s in lines])  # the model's part, untimed
+    per_line: list[float] = []
+    for _ in range(max(1, repeats)):
+        t0 = time.perf_counter()
+        for (text, scene), result in zip(lines, plain, strict=True):
+            m._bind_instances(result, m._reference(text, scene, None), scene, None)
+        per_line.append((time.perf_counter() - t0) * 1e3 / len(lines))
+    return {**percentiles(per_line), "lines": len(lines)}
 
 
 def bench_new_scene(matcher, repeats: int, object_counts: tuple[int, ...] = OBJECT_COUNTS) -> dict:
@@ -366,6 +387,7 @@ def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, r
     out["eval_samples_per_s"] = bench_eval(matcher, eval_samples)
     out["policy_ms"] = bench_policy(matcher, repeats)
     out.update(sim)
+    out["references_ms"] = bench_references(matcher, repeats)
     e2e, enc = out["end_to_end_ms"]["p50"], out["encode_ms"]["p50"]
     out["goals"] = {
         **GOALS,
@@ -374,6 +396,7 @@ def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, r
         "eval_10000_s": 10000 / out["eval_samples_per_s"],
         "eval_met": bool(10000 / out["eval_samples_per_s"] < 120.0),
         "sim_met": None if out["sim_rt_factor"] is None else bool(out["sim_rt_factor"] >= 5.0),
+        "references_met": bool(out["references_ms"]["p90"] <= 1.0),
     }
     out["encoder"] = getattr(matcher.encoder, "name", None)
     beside = bench_torch_beside(matcher, repeats) if torch else None
@@ -466,6 +489,11 @@ def format_bench(res: dict) -> str:
         lines.append(f"correct --each, {each['samples']} samples in a fresh process: {each['samples_per_s']:.0f} "
                      f"samples/s (first run, cold phrase cache: {each['first_run_samples_per_s']:.0f}; goal >= 300: "
                      f"{met(g['correct_each_met'])})")
+    ref = res.get("references_ms")
+    if ref:
+        lines.append(f"which-object resolution: {ref['p50']:.3f} / {ref['p90']:.3f} ms per line (p50 / p90, "
+                     f"{ref['lines']} dev set lines; goal <= 1 ms: "
+                     f"{met(g.get('references_met'))})")
     load = res.get("load_average")
     lines.append(f"({res['repeats']} repeats after warm-up, {res['cpus']} CPUs"
                  + (f", load average {load[0]:.1f} at the end)" if load else ")"))

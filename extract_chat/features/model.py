@@ -39,14 +39,16 @@ class Feature:
 
     @property
     def id(self) -> str:
-        """`template` for scene-independent, `template:object name` (as written) otherwise."""
+        """`template` for scene-independent, `template:object id` otherwise (the id is the
+        name as written unless the name repeats in the scene: `cup#1`)."""
         if self.object is None:
             return self.template.id
-        return f"{self.template.id}:{self.object.name}"
+        return f"{self.template.id}:{self.object.ref}"
 
     @property
     def phrases(self) -> tuple[str, ...]:
-        """The template's phrases with `{obj}` filled by the object's name as written."""
+        """The template's phrases with `{obj}` filled by the object's name as written (two
+        cups get the same phrases: which cup is the resolver's decision, not the embedding's)."""
         if self.object is None:
             return self.template.phrases
         return tuple(fill_object(p, self.object.name) for p in self.template.phrases)
@@ -57,7 +59,7 @@ class Feature:
             return None
         if self.object is None:
             return self.template.opposite
-        return f"{self.template.opposite}:{self.object.name}"
+        return f"{self.template.opposite}:{self.object.ref}"
 
 
 def fill_object(phrase: str, name: str) -> str:

@@ -179,14 +179,22 @@ def scene_from_dict(doc: dict, name: str = "scene") -> Scene:
 def _object(entry: object, i: int) -> SceneObject:
     if not isinstance(entry, dict):
         raise SceneError(f"objects[{i}] must be an object with 'name' and 'position'")
-    unknown = set(entry) - {"name", "position", "radius", "extents"}
+    allowed = ("name", "position", "radius", "extents", "id", "color", "size", "description")
+    unknown = set(entry) - set(allowed)
     if unknown:
-        raise SceneError(f"objects[{i}]: unknown key {sorted(unknown)[0]!r}; allowed: name, position, radius, extents")
+        raise SceneError(f"objects[{i}]: unknown key {sorted(unknown)[0]!r}; allowed: {', '.join(allowed)}")
+    for key in ("id", "color", "size", "description"):
+        if key in entry and not (isinstance(entry[key], str) and entry[key].strip()):
+            raise SceneError(f"objects[{i}].{key} must be non-empty text, got {entry[key]!r}")
     return SceneObject(
         name=_require(entry, "name", f"objects[{i}]"),
         position=_require(entry, "position", f"objects[{i}] [x, y, z] in metres"),
         radius_m=entry.get("radius"),
         extents_m=entry.get("extents"),
+        id=entry.get("id"),
+        color=entry.get("color"),
+        size=entry.get("size"),
+        description=entry.get("description"),
     )
 
 
@@ -348,6 +356,11 @@ def native_dict(scene: Scene) -> dict:
             entry["radius"] = o.radius_m
         if o.extents_m is not None:
             entry["extents"] = list(o.extents_m)
+        if o.ref != o.name:
+            entry["id"] = o.ref
+        for key in ("color", "size", "description"):
+            if getattr(o, key):
+                entry[key] = getattr(o, key)
         doc["objects"].append(entry)
     if scene.trajectory.speed is not None:
         doc["trajectory"]["speed"] = scene.trajectory.speed.tolist()

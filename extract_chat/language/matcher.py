@@ -29,6 +29,9 @@ not at all negation ("don't go any higher" scores highest on "Move higher"):
   amount the feature cannot use, an unknown unit, or two amounts for one change), so no
   number is dropped. A factor or a minimum distance also says which way ("half as fast"
   is slower), which counts as direction words.
+- several objects share a name (two cups): the embedding picks template and name, the
+  resolver (`references`) picks the instance from the words ("the left cup"), "it"
+  (`last_object`), or asks which one (reason "which_object", `options` = the ids).
 
 Every decision taken on words says so in `MatchResult.notes`.
 
@@ -42,7 +45,7 @@ from __future__ import annotations
 import threading
 import unicodedata
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -64,9 +67,16 @@ from extract_chat.language.questions import (
     NO_FEATURES_QUESTION,
     clarification_options,
     clarifying_question,
+    which_object_question,
 )
 from extract_chat.language.questions import (
     describe as describe,  # re-exported: imported from here before
+)
+from extract_chat.language.references import (
+    Reference,
+    describe_options,
+    read_pronoun,
+    read_reference,
 )
 from extract_chat.language.scope import DEFAULT_FLOOR, capabilities_question, is_out_of_scope
 from extract_chat.scene import Scene
@@ -138,6 +148,7 @@ class FeatureMatch:
             "id": self.feature.id,
             "template": self.feature.template.id,
             "object": None if self.feature.object is None else self.feature.object.name,
+            "object_id": None if self.feature.object is None else self.feature.object.ref,
             "intensity": self.intensity,
             "amount": self.amount,
             "factor": self.factor,
@@ -159,6 +170,10 @@ class MatchResult:
     """Why it asks: "low_confidence", "opposites", "out_of_scope"; None when it acts."""
     out_of_scope: bool = False
     notes: tuple[str, ...] = field(default=())
+    options: tuple[str, ...] = ()
+    """For "which_object": the feature ids offered, in the question's order."""
+    resolution: tuple[str, ...] = ()
+    """How the object instance was chosen ("'the left cup' = cup#1, 30 cm left of cup#2")."""
 
     @property
     def best(self) -> Candidate | None:
@@ -181,6 +196,7 @@ class MatchResult:
             "reason": self.reason,
             "out_of_scope": self.out_of_scope,
             "notes": list(self.notes),
+            "options": list(self.options),
         }
 
     def explain(self) -> str:
@@ -263,7 +279,7 @@ class Matcher:
     # --- the scene's phrase matrix ---------------------------------------------------
 
     def index(self, scene: Scene) -> SceneIndex:
-        key = (self.pack.version, tuple(o.name for o in scene.objects))
+        key = (self.pack.version, tuple((o.ref, o.name) for o in scene.objects))
         with self._lock:
             cached = self._indexes.get(key)
         if cached is not None:
@@ -284,16 +300,21 @@ class Matcher:
 
     # --- matching --------------------------------------------------------------------
 
-    def match(self, utterance: str, scene: Scene) -> MatchResult:
-        return self.match_many([utterance], [scene])[0]
+    def match(self, utterance: str, scene: Scene, last_object: str | None = None) -> MatchResult:
+        """`last_object`: the id of the object of the last turn that had one ("it")."""
+        return self.match_many([utterance], [scene], [last_object])[0]
 
-    def match_many(self, utterances: Sequence[str], scenes: Sequence[Scene] | Scene) -> list[MatchResult]:
+    def match_many(self, utterances: Sequence[str], scenes: Sequence[Scene] | Scene,
+                   last_objects: Sequence[str | None] | None = None) -> list[MatchResult]:
         """Match many utterances with ONE model call (scenes: one per utterance, or one).
 
         The call embeds every utterance and, for possible compounds, each of its parts."""
         if isinstance(scenes, Scene):
             scenes = [scenes] * len(utterances)
-        texts = [clean_utterance(u) for u in utterances]
+        originals = [clean_utterance(u) for u in utterances]
+        lasts = list(last_objects) if last_objects is not None else [None] * len(originals)
+        refs = [self._reference(t, s, last) for t, s, last in zip(originals, scenes, lasts, strict=True)]
+        texts = [r.text for r in refs]
         plans = [split_clauses(t) if self.use_words else [t] for t in texts]
         batch: list[str] = []
         for text, parts, scene in zip(texts, plans, scenes, strict=True):
@@ -304,15 +325,79 @@ class Matcher:
         vectors = self.encoder.encode_query(batch) if batch else []
         results = []
         row = 0
-        for text, parts, scene in zip(texts, plans, scenes, strict=True):
+        for text, parts, scene, original, ref, last in zip(texts, plans, scenes, originals, refs, lasts, strict=True):
             whole = vectors[row][None, :]
             row += 1
             part_vectors = []
             if len(parts) > 1:
                 part_vectors = [vectors[row + i][None, :] for i in range(len(parts))]
                 row += len(parts)
-            results.append(self._decide(text, whole, scene, parts, part_vectors))
+            result = self._decide(text, whole, scene, parts, part_vectors)
+            if self.use_words:
+                result = self._bind_instances(result, ref, scene, last)
+            results.append(replace(result, utterance=original) if original != text else result)
         return results
+
+    # --- which of several same-named objects -------------------------------------------
+
+    def _reference(self, text: str, scene: Scene, last: str | None) -> Reference:
+        """The line's referring words: "near it" (the last turn's object), else "the left cup"."""
+        if not self.use_words:
+            return Reference(text)
+        return read_pronoun(text, scene, last) or read_reference(text, scene)
+
+    def _bind_instances(self, result: MatchResult, ref: Reference, scene: Scene, last: str | None) -> MatchResult:
+        """Put the resolver's instance into each chosen feature, or ask which object."""
+        if result.out_of_scope or result.needs_clarification:
+            if ref.explanation:
+                return replace(result, notes=(*result.notes, ref.explanation))
+            return result
+        bound: list[FeatureMatch] = []
+        said: list[str] = []
+        names = [o.name for o in scene.objects]
+        named = set(named_objects(ref.text, names))
+        for fm in result.features:
+            obj = fm.feature.object
+            if obj is None:
+                bound.append(fm)
+                continue
+            group = scene.same_named(obj)
+            target, ask_among, why = obj, (), None
+            if ref.key == obj.key:
+                if ref.chosen is not None:
+                    target, why = scene.find_object(ref.chosen), ref.explanation
+                else:
+                    ask_among, why = ref.candidates, ref.explanation
+            elif ref.pronoun and last is not None and not named and scene.find_object(last) is not None:
+                target = scene.find_object(last)
+                why = f"'it' = {target.ref} ({target.readable}), the object of the last turn"
+            elif len(group) > 1:
+                ask_among = tuple(o.ref for o in group)
+                why = f"{len(group)} objects are called {obj.name!r}; the words do not say which"
+            if ask_among:
+                return self._ask_which(result, fm, ask_among, scene, why)
+            if target is not obj:
+                swapped = _candidate(result.candidates, f"{fm.feature.template.id}:{target.ref}")
+                if swapped is None:
+                    return self._ask_which(result, fm, tuple(o.ref for o in group), scene, why)
+                fm = replace(fm, feature=swapped.feature, confidence=swapped.score)
+            if why:
+                said.append(why)
+            bound.append(fm)
+        if not said:
+            return replace(result, features=tuple(bound))
+        return replace(result, features=tuple(bound), notes=(*result.notes, *said), resolution=tuple(said))
+
+    def _ask_which(self, result: MatchResult, fm: FeatureMatch, ids: Sequence[str], scene: Scene,
+                   why: str | None) -> MatchResult:
+        """"Which cup do you mean: 1) the cup on the left, 2) the cup on the right?" """
+        objects = [o for i in ids if (o := scene.find_object(i)) is not None]
+        options = [c for o in objects if (c := _candidate(result.candidates, f"{fm.feature.template.id}:{o.ref}"))]
+        labels = describe_options([c.feature.object for c in options], scene)
+        question = which_object_question([c.feature for c in options], labels)
+        notes = (*result.notes, *([why] if why else []))
+        return MatchResult(result.utterance, (), result.candidates, True, question, "which_object",
+                           notes=notes, options=tuple(c.feature.id for c in options))
 
     def _decide(
         self, text: str, query: np.ndarray, scene: Scene,
@@ -394,7 +479,7 @@ class Matcher:
                 return self._act(text, rescued, candidates, (note,), scene)
         if not evidence and is_out_of_scope(text, top.score, False, self.scope_floor):
             return MatchResult(
-                text, (), candidates, True, capabilities_question(self.pack, [o.name for o in scene.objects]),
+                text, (), candidates, True, capabilities_question(self.pack, list(dict.fromkeys(o.name for o in scene.objects))),
                 "out_of_scope", out_of_scope=True,
                 notes=(f"no direction words and best similarity {top.score:.2f}: not a motion correction",),
             )
@@ -503,6 +588,10 @@ def resolve_amount(mods: Modifiers, feature: Feature, scene: Scene) -> tuple[dic
             return {}, ("amount", f"'At least' {words} needs an object to keep away from; '{what}' has none.")
         return {"min_distance": abs(value)}, None
     return {"amount": value}, None
+
+
+def _candidate(candidates: Sequence[Candidate], feature_id: str) -> Candidate | None:
+    return next((c for c in candidates if c.feature.id == feature_id), None)
 
 
 def _side(feature: Feature) -> tuple[str, int] | None:

@@ -53,9 +53,18 @@ def clarifying_question(reason: str | None, options: Sequence[Feature], *, named
     return f"{head} Did you mean {listed}?"
 
 
+def which_object_question(options: Sequence[Feature], labels: Sequence[str]) -> str:
+    """Which of several same-named objects: each named by its most telling description."""
+    name = options[0].object.name if options and options[0].object is not None else "object"
+    listed = ", ".join(f"{i}) {label}" for i, label in enumerate(labels, 1))
+    return f"There is more than one {name}. Which one do you mean: {listed}?"
+
+
 def describe(feature: Feature) -> str:
     """The feature in words a person would use ("keep further away from the bowl")."""
     text = feature.template.description or feature.template.id.replace("_", " ")
     if feature.object is not None:
+        if feature.object.label and feature.object.ref != feature.object.name:  # one of several cups
+            return text.replace("the {obj}", "{obj}").replace("{obj}", feature.object.label)
         return fill_object(text.replace("{obj}", "the {obj}"), feature.object.name)
     return text

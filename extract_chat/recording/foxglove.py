@@ -167,14 +167,16 @@ def object_entity(
         diameter_m = 2.0 * obj.size_radius_m
         cubes, spheres = [], [{**shape, "size": vector3((diameter_m,) * 3)}]
     label_at = position + np.asarray(up, dtype=float) * (obj.size_radius_m + 0.03)
+    # one of several same-named objects is shown as "the cup on the left" (its id in the entity id)
+    text = obj.name if obj.ref == obj.name else obj.readable
     return entity(
-        f"object/{obj.name}",
+        f"object/{obj.ref}",
         stamp_ns,
         frame_id=frame_id,
         cubes=cubes,
         spheres=spheres,
-        texts=[text_label(obj.name, label_at)],
-        metadata={"name": obj.name, "size_radius_m": f"{obj.size_radius_m:.4f}"},
+        texts=[text_label(text, label_at)],
+        metadata={"name": obj.name, "id": obj.ref, "size_radius_m": f"{obj.size_radius_m:.4f}"},
     )
 
 

@@ -38,6 +38,8 @@ def test_small_bench_has_the_stage_keys(real_encoder, manipulation_pack):
     assert set(res["new_scene_ms"]["1"]) == {"cold", "cached"}
     assert res["eval_samples_per_s"] > 0
     assert res["sim_rt_factor"] > 0 and res["sim_contacts"] == 0 and 0 < res["sim_max_tracking_mm"] <= 5.0
+    _check_figure({k: res["references_ms"][k] for k in ("p50", "p90")})
+    assert res["references_ms"]["lines"] >= 120 and isinstance(res["goals"]["references_met"], bool)
 
 
 @pytest.mark.slow

@@ -14,6 +14,7 @@ from extract_chat.errors import SceneError
 from extract_chat.formats.scene_files import (
     load_scene,
     load_scenes,
+    native_dict,
     scene_from_dict,
     scene_to_dict,
     write_scene,
@@ -73,10 +74,33 @@ def test_names_match_case_insensitively_and_ignore_articles():
     assert name_key("a  Cup") == "cup"
 
 
-def test_duplicate_names_are_rejected_with_a_suggestion():
-    doc = dict(SAMPLE, objects=[{"name": "cup", "x": 0, "y": 0, "z": 0}, {"name": "Cup", "x": 1, "y": 0, "z": 0}])
-    with pytest.raises(SceneError, match="'cup 1' and 'cup 2'|'Cup 1' and 'Cup 2'"):
-        scene_from_dict(doc)
+def test_repeated_names_get_numbered_ids_in_file_order_and_unique_names_keep_theirs():
+    """Was: duplicate names rejected. Names may repeat now (issue 20); LaTTe files carry no
+    ids, so the two cups are cup#1, cup#2 in file order, and the jug keeps its name."""
+    doc = dict(SAMPLE, objects=[{"name": "cup", "x": 0, "y": 0, "z": 0}, {"name": "water jug", "x": 0, "y": 1, "z": 0},
+                                {"name": "Cup", "x": 1, "y": 0, "z": 0}])
+    scene = scene_from_dict(doc)
+    assert [o.ref for o in scene.objects] == ["cup#1", "water jug", "Cup#2"]
+    assert [o.label for o in scene.objects] == ["the cup on the left", "the water jug", "the Cup on the right"]
+    assert scene.find_object("cup") is None  # which cup is the resolver's decision, never the first
+    assert scene.find_object("cup#1") is scene.objects[0]
+
+
+def test_a_file_id_names_a_repeated_object_and_a_clash_is_rejected():
+    """The duplicate check's intent, kept where it still means something: two objects
+    may not share an id (their features would share an id)."""
+    cups = [{"name": "cup", "id": "red_cup", "color": "red", "position": [0, 0, 0]},
+            {"name": "cup", "id": "blue_cup", "color": "blue", "position": [1, 0, 0]}]
+    native = {"format": "extract-chat-scene/1", "trajectory": {"positions": [[0, 0, 0], [1, 0, 0]]}, "objects": cups}
+    scene = scene_from_dict(native)
+    assert [o.ref for o in scene.objects] == ["red_cup", "blue_cup"]
+    assert scene.objects[0].label == "the red cup"
+    back = scene_from_dict(native_dict(scene))
+    assert [(o.ref, o.color) for o in back.objects] == [("red_cup", "red"), ("blue_cup", "blue")]
+    with pytest.raises(SceneError, match="two objects have the id 'red_cup'"):
+        scene_from_dict({**native, "objects": [cups[0], {**cups[1], "id": "red_cup"}]})
+    with pytest.raises(SceneError, match="objects\\[0\\].color must be non-empty text"):
+        scene_from_dict({**native, "objects": [{**cups[0], "color": 3}, cups[1]]})
 
 
 def test_an_object_named_table_becomes_the_support_surface():

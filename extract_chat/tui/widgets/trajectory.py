@@ -257,7 +257,9 @@ class TrajectoryPlot(PlotextPlot):
         self.labels = {}
         for obj in objects:
             xs, ys = project(obj.position, frame, self.axes)
-            self.labels[obj.name] = (float(xs[0]), float(ys[0]))
+            # one of several cups is written "cup on the left", not a second "cup"
+            text = obj.name if obj.ref == obj.name else obj.readable.removeprefix("the ")
+            self.labels[text] = (float(xs[0]), float(ys[0]))
         side = self.view == "side"
         self.table_height = float(table_z) if side and table_z is not None else None
         self.bowl = _bowl_section(objects, frame, task_params or {}) if side else None
