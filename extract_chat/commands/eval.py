@@ -47,7 +47,7 @@ def register(subparsers) -> None:
                    help="run both policies and list the samples the embedding-only policy got right "
                         "and ours gets wrong; exit 1 if there are any")
     p.add_argument("--split", choices=("tune", "report", "all"), default="all",
-                   help="amounts dev set only: score this half")
+                   help="amounts and referring-expression dev sets only: score this half")
     p.add_argument("--policy", choices=("words", "embedding"), default="words",
                    help="words: embedding + direction words (default); embedding: the paper's embedding-only policy")
     add_language_args(p)
@@ -188,7 +188,14 @@ def _run_amounts(args: argparse.Namespace) -> int:
     return run_amounts(args.dataset, split=args.split, as_json=args.json, failures=args.worst)
 
 
-SCORERS = {"samples": _run_samples, "devset": _run_devset, "amounts": _run_amounts}
+def _run_references(args: argparse.Namespace) -> int:
+    from extract_chat.evaluation.references import main as run_references
+
+    argv = [str(args.dataset), "--split", args.split] + (["--json"] if args.json else [])
+    return run_references(argv + (["--failures"] if args.worst else []))
+
+
+SCORERS = {"samples": _run_samples, "devset": _run_devset, "amounts": _run_amounts, "references": _run_references}
 """File kind (`loading.file_kind`) -> the function that scores and prints it."""
 OUTCOMES = {"samples": _sample_outcomes, "devset": _devset_outcomes}
 """File kind -> per-item outcomes {key: (right, text)} under the policy in args."""

@@ -20,6 +20,7 @@ from extract_chat.scene import Scene
 SAMPLES = "samples"
 DEVSET = "devset"
 AMOUNTS = "amounts"
+REFERENCES = "references"
 
 
 def _first_document(path: Path) -> object | None:
@@ -42,14 +43,23 @@ def is_devset_file(path: Path) -> bool:
     return isinstance(doc, dict) and "utterance" in doc and "expect" in doc
 
 
+def is_references_file(path: Path) -> bool:
+    """A referring-expression dev set (JSON lines of scripts: "lines" and "expect")."""
+    doc = _first_document(Path(path))
+    return isinstance(doc, dict) and "lines" in doc and "expect" in doc
+
+
 def file_kind(path: str | Path) -> str:
-    """`AMOUNTS` (a dev set whose lines carry "amounts"), `DEVSET`, or `SAMPLES` (a
-    generated file, LaTTe sample files, or a folder of them)."""
+    """`AMOUNTS` (a dev set whose lines carry "amounts"), `REFERENCES` (scripts about
+    which of several objects), `DEVSET`, or `SAMPLES` (a generated file, LaTTe sample
+    files, or a folder of them)."""
     from extract_chat.evaluation.amounts import is_amounts_file
 
     path = Path(path)
     if is_amounts_file(path):
         return AMOUNTS
+    if is_references_file(path):
+        return REFERENCES
     return DEVSET if is_devset_file(path) else SAMPLES
 
 

@@ -157,3 +157,21 @@ def test_two_cups_in_one_line_or_one_of_each_are_not_resolved_silently(cups):
 def test_only_the_place_words_leave_the_line(cups):
     """"on the left" is taken out for the embedding, "a wider berth" stays (it says which way)."""
     assert read_reference("give the cup on the left a wider berth", cups).text == "give the cup a wider berth"
+
+
+def test_the_dev_set_judge_reads_the_expected_instance(tmp_path, capsys, real_encoder):
+    """`extract-chat eval` on a scripts file plays them in a session and scores each line
+    against its expectation: the same line passes with cup#1 and fails with cup#2."""
+    from extract_chat.cli import main
+
+    scene = str(TWO_CUPS)
+    rows = [{"scene": scene, "lines": ["stay away from the cup", "the left one"],
+             "expect": ["asked", "obj_distance_increase:cup#1"], "kind": "answer", "split": "tune"},
+            {"scene": scene, "lines": ["stay away from the left cup"],
+             "expect": ["obj_distance_increase:cup#2"], "kind": "spatial", "split": "tune"}]
+    path = tmp_path / "refs.jsonl"
+    path.write_text("".join(json.dumps(r) + "\n" for r in rows))
+    assert main(["eval", str(path), "--split", "tune", "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["n"] == 3 and summary["kinds"]["answer"]["accuracy"] == 1.0
+    assert summary["kinds"]["spatial"]["accuracy"] == 0.0 and summary["wrong_instance"] == 1
