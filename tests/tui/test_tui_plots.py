@@ -226,3 +226,16 @@ def test_the_title_row_keeps_the_view_name_when_it_fits_and_the_axis_title_alway
     ]
     assert len(title_line("↑ forward [m]", "from above", 32)) <= 32
     assert title_line("↑ forward [m]", "from above", 20) == "↑ forward [m]"
+
+
+def test_two_cups_are_two_labels_each_with_its_description():
+    """Same-named objects (issue 20) get one label each ("cup on the left"), not one "cup"."""
+    from pathlib import Path
+
+    from extract_chat.formats.scene_files import load_scene
+    from extract_chat.tui.widgets.trajectory import TrajectoryPlot
+
+    scene = load_scene(Path(__file__).resolve().parents[2] / "extract_chat" / "data" / "refs" / "two_cups.json")
+    plot = TrajectoryPlot(view="top")
+    plot.show(scene.frame, {"current": scene.trajectory.positions}, scene.objects, scene.table_z)
+    assert set(plot.labels) == {"cup on the left", "cup on the right", "bowl", "water jug"}

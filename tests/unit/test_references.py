@@ -175,3 +175,13 @@ def test_the_dev_set_judge_reads_the_expected_instance(tmp_path, capsys, real_en
     summary = json.loads(capsys.readouterr().out)
     assert summary["n"] == 3 and summary["kinds"]["answer"]["accuracy"] == 1.0
     assert summary["kinds"]["spatial"]["accuracy"] == 0.0 and summary["wrong_instance"] == 1
+
+
+def test_the_mcap_scene_tells_the_two_cups_apart(cups):
+    """Two cups are two scene entities, each with its description; a unique name is shown as before."""
+    from extract_chat.recording import foxglove as fg
+
+    entities = [fg.object_entity(o, 0, frame_id="world", up=(0, 0, 1)) for o in cups.objects]
+    assert [e["id"] for e in entities] == ["object/cup#1", "object/cup#2", "object/bowl", "object/water jug"]
+    assert [e["texts"][0]["text"] for e in entities] == ["the cup on the left", "the cup on the right", "bowl",
+                                                         "water jug"]
