@@ -158,6 +158,10 @@ class Session:
             return corrections.apply(self, text, None, [answer.match], learn_from=pending.utterance,
                                      answer_to=pending.turn_index, kind="answer",
                                      resolution=(answer.why,) if answer.why else ())
+        if answer.kind == "again":
+            self._pending, question = questions.ask_again(pending, answer, self.scene)
+            return self.reply("question", question, utterance=text, kind="answer", decision="clarified",
+                              reason="which_object", answer_to=pending.turn_index)
         if answer.kind == "no":
             self._pending = questions.Rephrase(pending.utterance, pending.turn_index)
             return self.reply("question", "OK. Tell me in other words what you meant.", utterance=text,

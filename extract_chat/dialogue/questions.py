@@ -84,6 +84,8 @@ class ClarifyAnswer:
     """For "choose": why the words' amount does not fit the chosen option (then ask)."""
     why: str | None = None
     """How a "which cup?" answer was read ("'the left one' = cup#1, ...")."""
+    options: tuple[Feature, ...] = ()
+    """For "again": the options the answer still fits (asked again)."""
 
 
 def read_clarify_answer(pending: Clarify, text: str, scene=None) -> ClarifyAnswer:
@@ -100,6 +102,12 @@ def read_clarify_answer(pending: Clarify, text: str, scene=None) -> ClarifyAnswe
             feature = next(f for f in pending.options if f.object is obj)
             match, problem = chosen_match(pending, feature)
             return ClarifyAnswer("choose", match, problem, why=_why)
+        from extract_chat.language.references import answer_fits
+
+        fits = answer_fits(text, objects, scene)
+        if fits is not None:  # words about which one, but not one: ask again, never guess
+            kept = tuple(f for f in pending.options if any(f.object is o for o in fits)) or pending.options
+            return ClarifyAnswer("again", why=_why if fits else f"none of them fits {text.strip()!r}", options=kept)
     word = answer_word(text)
     choice = option_number(word, len(pending.options))
     if choice is None and word in YES:
@@ -112,6 +120,21 @@ def read_clarify_answer(pending: Clarify, text: str, scene=None) -> ClarifyAnswe
     if word in CANCEL:
         return ClarifyAnswer("cancel")
     return ClarifyAnswer("other")
+
+
+def ask_again(pending: Clarify, answer: ClarifyAnswer, scene) -> tuple[Clarify, str]:
+    """"Which cup?" once more, among the options the answer still fits ("the white one"
+    with two white cups), each named by what tells these apart."""
+    from dataclasses import replace
+
+    from extract_chat.language.questions import which_object_question
+    from extract_chat.language.references import describe_options
+
+    labels = describe_options([f.object for f in answer.options], scene)
+    question = which_object_question(answer.options, labels)
+    result = replace(pending.result, question=question, options=tuple(f.id for f in answer.options))
+    text = f"I still can't tell which ({answer.why}). {question} {ANSWER_HINT}"
+    return replace(pending, result=result, options=answer.options), text
 
 
 def chosen_match(pending: Clarify, feature: Feature) -> tuple[FeatureMatch, str | None]:

@@ -281,6 +281,16 @@ def read_instance_answer(text: str, options: Sequence[SceneObject], scene: Scene
     return None, f"{text.strip()!r} fits {len(fits)} of them"
 
 
+def answer_fits(text: str, options: Sequence[SceneObject], scene: Scene) -> list[SceneObject] | None:
+    """The offered objects an answer's referring words fit (None: the answer has none,
+    so it is not about which object: a number, "no", or a new correction)."""
+    from extract_chat.language.answers import answer_word
+
+    pool = list(options)
+    cues = _cues(answer_word(text), scene, options[0].key if options else None, pool)
+    return _narrow(pool, cues, scene)[0] if cues else None
+
+
 def describe_options(objects: Sequence[SceneObject], scene: Scene) -> list[str]:
     """Each candidate by its most telling description among the candidates themselves
     ("the cup on the left" of two, even when it is "the second cup from the left" of four)."""

@@ -185,3 +185,20 @@ def test_the_mcap_scene_tells_the_two_cups_apart(cups):
     assert [e["id"] for e in entities] == ["object/cup#1", "object/cup#2", "object/bowl", "object/water jug"]
     assert [e["texts"][0]["text"] for e in entities] == ["the cup on the left", "the cup on the right", "bowl",
                                                          "water jug"]
+
+
+def test_an_answer_that_still_fits_both_asks_again_among_them(real_encoder, tmp_path, monkeypatch):
+    """"the white one" with two white cups is not a choice: it asks again; "the small one" then picks."""
+    from extract_chat.dialogue.factory import build_session
+
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    shutil.copytree(ROOT / "templates", tmp_path / "templates")
+    session = build_session(REFS / "two_white_cups.json", templates_dir=tmp_path / "templates", robot="none",
+                            encoder=real_encoder)
+    assert session.handle("stay away from the cup").kind == "question"
+    again = session.handle("the white one")
+    assert again.kind == "question" and "I still can't tell which" in again.text and session.current is session.initial
+    none = session.handle("the red one")
+    assert none.kind == "question" and "none of them fits 'the red one'" in none.text
+    picked = session.handle("the small one")
+    assert picked.kind == "applied" and picked.turn["features"][0]["id"] == "obj_distance_increase:cup#2"
