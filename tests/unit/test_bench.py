@@ -42,6 +42,8 @@ def test_small_bench_has_the_stage_keys(real_encoder, manipulation_pack):
     live = res["live_latency_ms"]
     assert live["turns"] == 2 and 0.0 < live["p50"] <= live["p90"]
     assert res["goals"]["live_latency_met"] == live["met"]
+    _check_figure({k: res["references_ms"][k] for k in ("p50", "p90")})
+    assert res["references_ms"]["lines"] >= 120 and isinstance(res["goals"]["references_met"], bool)
 
 
 @pytest.mark.slow
