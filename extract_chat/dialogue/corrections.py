@@ -84,11 +84,13 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
     session.timeline.push(Snapshot(applied.trajectory, applied.state, plan, applied.effect))
     units = session.scene.units
     names = " then ".join(describe(m.feature) + how_much(m, units) for m in matches)
-    text_out = f"OK: {names}. {applied.effect[0].upper() + applied.effect[1:]}."
     amounts = amount_records(applied.steps, before.plan, plan)
+    effect = reached_effect(applied.steps, amounts)
+    text_out = f"OK: {names}. {effect[0].upper() + effect[1:]}."
     notes = list(applied.notes) + [a["why"] for a in amounts if a["capped"] and a["why"] not in applied.notes]
-    if notes:
-        text_out += " Note: " + "; ".join(notes) + "."
+    told = [n for n in notes if n not in effect]
+    if told:
+        text_out += " Note: " + "; ".join(told) + "."
     if plan is not None:
         text_out += f" Executable, {plan.duration_s:.1f} s."
         if getattr(plan, "notes", ()):
@@ -123,10 +125,33 @@ def amount_records(steps, plan_before, plan_after) -> list[dict]:
             rec["reached"] = reached
             if plan_after.speed_capped and abs(reached / report.asked - 1) > SPEED_CAP_TOLERANCE:
                 rec["capped"] = True
-                rec["why"] = (f"the robot's hard limits allow only x{reached:.2f} of the asked x{report.asked:.2f}, "
-                              "so the motion is that much faster")
+                rec["why"] = ROBOT_CAP_WHY
         out.append(rec)
     return out
+
+
+ROBOT_CAP_WHY = "capped by the robot's limits"
+"""The reason of a whole-motion speed factor the robot stage capped (its `why`)."""
+
+
+def reached_effect(steps, amounts: list[dict]) -> str:
+    """The effect for the reply, with the value reached first: a whole-motion speed factor
+    the robot capped reads "faster x1.26 (asked x2.00: capped by the robot's limits)"
+    instead of the deformation's "faster x2.00" (the scale it asked the robot for)."""
+    records = iter(amounts)
+    parts = []
+    for step in steps:
+        effect = step.result.effect
+        if step.result.amount is not None:
+            rec = next(records)
+            if rec["capped"] and rec["why"] == ROBOT_CAP_WHY:
+                reached = rec["reached"]
+                way = f"{'faster' if reached > 1 else 'slower'} x{reached:.2f}"
+                if round(reached, 2) == 1:
+                    way = "the same speed"
+                effect = f"{way} (asked x{rec['asked']:.2f}: {ROBOT_CAP_WHY})"
+        parts.append(effect)
+    return "; ".join(parts)
 
 
 def how_much(m: FeatureMatch, units: str = "m") -> str:

@@ -284,6 +284,18 @@ def test_a_speed_factor_the_robot_caps_says_so_with_the_value_reached(templates,
     assert rec["why"] in fast.text and f"x{reached:.2f}" in fast.text
 
 
+def test_a_capped_speed_factor_says_the_value_reached_before_the_value_asked(templates, real_encoder):
+    from extract_chat.dialogue.factory import build_session
+
+    s = build_session(ROOT / "scenes" / "demo.json", templates_dir=templates, robot="xarm6", encoder=real_encoder)
+    d0 = s.current.plan.duration_s
+    fast = s.handle("twice as fast")
+    reached = d0 / s.current.plan.duration_s
+    assert fast.kind == "applied" and 1 < reached < 2
+    assert f"Faster x{reached:.2f} (asked x2.00: capped by the robot's limits)." in fast.text
+    assert "Faster x2.00" not in fast.text and fast.text.count("x2.00") == 1
+
+
 # --- the judge --------------------------------------------------------------------------
 
 def _devset(tmp_path, lines):
