@@ -39,8 +39,22 @@ COMMANDS = ["chat", "match", "correct", "run", "replay", "curate", "dataset", "e
 class _Parser(argparse.ArgumentParser):
     """argparse that reports usage errors as one line and exit 2."""
 
+    _intermixing = False
+
     def error(self, message: str):  # type: ignore[override]
         self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
+
+    def parse_known_args(self, args=None, namespace=None):  # type: ignore[override]
+        """A subcommand's options may come anywhere: `correct SCENE --robot ur5 "go up"` reads
+        "go up" as an utterance (plain argparse ends SCENE [UTTERANCE...] at the first option
+        and then calls the utterance unrecognized). Parsers with subcommands parse plainly."""
+        if self._intermixing or self._subparsers is not None:
+            return super().parse_known_args(args, namespace)
+        self._intermixing = True
+        try:
+            return super().parse_known_intermixed_args(args, namespace)
+        finally:
+            self._intermixing = False
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -125,3 +125,20 @@ def test_unknown_opposite_id_in_templates_is_exit_2(capsys, tmp_path):
     path.write_text(path.read_text().replace('opposite = "z_cart_increase"', 'opposite = "z_cart_up"'))
     code, _, err = _run(capsys, "match", "--templates", str(tmp_path / "t"), "go up")
     assert code == 2 and "z_cart_up" in err and "manipulation.toml" in err
+
+
+@pytest.mark.parametrize("command", ["correct", "run"])
+def test_utterances_may_follow_an_option(command):
+    """`correct SCENE --robot ur5 "go up"`: the utterance after an option is still an utterance."""
+    from extract_chat.cli import build_parser
+
+    args = build_parser().parse_args([command, "scenes/demo.json", "--robot", "ur5", "go up", "--json", "then left"])
+    assert args.scene == "scenes/demo.json"
+    assert args.utterances == ["go up", "then left"] and args.robot == "ur5" and args.json
+
+
+def test_an_unknown_option_is_still_a_usage_error(capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["correct", "scenes/demo.json", "--bogus", "go up"])
+    assert exit_info.value.code == 2
+    assert "unrecognized arguments: --bogus" in capsys.readouterr().err
