@@ -64,7 +64,7 @@ class Corrected:
 def add_correction_args(p: argparse.ArgumentParser) -> None:
     """The scene, the utterances and what `apply_corrections` reads (shared with `run`)."""
     p.add_argument("scene", metavar="SCENE_FILE")
-    p.add_argument("utterances", nargs="*", metavar="UTTERANCE",
+    p.add_argument("utterances", nargs="*", default=[], metavar="UTTERANCE",
                    help="corrections in order (correct --each: more scene files)")
     p.add_argument("--index", type=int, default=0, help="sample to use from a file holding many (default 0)")
     p.add_argument("--rate", type=float, default=100.0, metavar="HZ", help="joint trajectory sample rate (default 100)")

@@ -142,3 +142,12 @@ def test_an_unknown_option_is_still_a_usage_error(capsys):
         main(["correct", "scenes/demo.json", "--bogus", "go up"])
     assert exit_info.value.code == 2
     assert "unrecognized arguments: --bogus" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("command", ["correct", "run"])
+def test_a_missing_scene_names_only_the_scene_as_required(capsys, command):
+    """The utterances are optional (the scene's own instruction, or none for `run`)."""
+    with pytest.raises(SystemExit) as exit_info:
+        main([command])
+    err = capsys.readouterr().err
+    assert exit_info.value.code == 2 and "required: SCENE_FILE (see --help)" in err and "UTTERANCE" not in err
