@@ -136,7 +136,7 @@ def run(args: argparse.Namespace) -> int:
         for t in turns:
             print(describe_turn(t))
         if plan is not None:
-            print(f"robot {robot.config.name}: executable, {plan.joint_trajectory.duration_s:.2f} s")
+            print(robot_line(robot, plan))
     if code == 0:
         if args.output:
             write_scene(scene, args.output, trajectory)
@@ -147,6 +147,12 @@ def run(args: argparse.Namespace) -> int:
     elif args.output:
         print(f"extract-chat: not writing {args.output}: turn {stopped_at + 1} did not apply", file=sys.stderr)
     return code
+
+
+def robot_line(robot, plan) -> str:
+    """The robot stage's verdict, with what it changed (a speed the hard limits capped)."""
+    line = f"robot {robot.config.name}: executable, {plan.joint_trajectory.duration_s:.2f} s"
+    return line + "".join(f"\n  ! {note}" for note in plan.notes)
 
 
 def apply_results(scene, results, robot, rate_hz: float):

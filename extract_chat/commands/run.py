@@ -80,6 +80,8 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps({**out, "duration_s": done.plan.duration_s, "run": report.to_json()}))
     else:
+        for note in done.plan.notes:
+            print(f"  ! {note}")
         print(report.summary())
         for line in report.lines():
             print(f"  {line}")

@@ -151,3 +151,11 @@ def test_a_missing_scene_names_only_the_scene_as_required(capsys, command):
         main([command])
     err = capsys.readouterr().err
     assert exit_info.value.code == 2 and "required: SCENE_FILE (see --help)" in err and "UTTERANCE" not in err
+
+
+def test_correct_says_when_the_robot_capped_the_speed(capsys, real_encoder):
+    """'faster x2.00' alone would claim a speed the xArm6's limits do not reach (x1.26)."""
+    code = main(["correct", "scenes/demo.json", "twice as fast"])
+    out = capsys.readouterr().out
+    assert code == 0
+    assert "\n  ! speed scale capped to 1.26 (the robot's hard limits)" in out
