@@ -11,6 +11,7 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 from extract_chat.deformation.profiles import format_length
+from extract_chat.deformation.speed import LATTE_FORMATS
 from extract_chat.dialogue import learning, planning, questions
 from extract_chat.dialogue.history import Snapshot, changed
 from extract_chat.dialogue.turns import Reply
@@ -85,7 +86,8 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
     units = session.scene.units
     names = " then ".join(describe(m.feature) + how_much(m, units) for m in matches)
     amounts = amount_records(applied.steps, before.plan, plan)
-    effect = reached_effect(applied.steps, amounts)
+    native = session.scene.source_format not in LATTE_FORMATS
+    effect = reached_effect(applied.steps, amounts, before.plan if native else None, plan)
     text_out = f"OK: {names}. {effect[0].upper() + effect[1:]}."
     notes = list(applied.notes) + [a["why"] for a in amounts if a["capped"] and a["why"] not in applied.notes]
     told = [n for n in notes if n not in effect]
@@ -93,8 +95,10 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
         text_out += " Note: " + "; ".join(told) + "."
     if plan is not None:
         text_out += f" Executable, {plan.duration_s:.1f} s."
-        if getattr(plan, "notes", ()):
-            text_out += " (" + "; ".join(plan.notes) + ")"
+        plan_notes = [n for n in getattr(plan, "notes", ())
+                      if not (ROBOT_CAP_WHY in effect and n.startswith("speed scale capped"))]
+        if plan_notes:
+            text_out += " (" + "; ".join(plan_notes) + ")"
     text_out += learning.offer(session, learn_from, matches)
     measures = {k: float(v) for step in applied.steps for k, v in step.result.measures.items()}
     return session.reply("applied", text_out, match=result, utterance=text, decision="applied", kind=kind,
@@ -134,24 +138,34 @@ ROBOT_CAP_WHY = "capped by the robot's limits"
 """The reason of a whole-motion speed factor the robot stage capped (its `why`)."""
 
 
-def reached_effect(steps, amounts: list[dict]) -> str:
-    """The effect for the reply, with the value reached first: a whole-motion speed factor
+def reached_effect(steps, amounts: list[dict], plan_before=None, plan_after=None) -> str:
+    """The effect for the reply, with the value reached first: a whole-motion speed change
     the robot capped reads "faster x1.26 (asked x2.00: capped by the robot's limits)"
-    instead of the deformation's "faster x2.00" (the scale it asked the robot for)."""
+    instead of the deformation's "faster x2.00" (the scale it asked the robot for). With an
+    explicit factor the amount record holds both; a plain "go faster" on a native scene is
+    measured the same way, from the planned durations (`plan_before` None: not measured)."""
     records = iter(amounts)
     parts = []
     for step in steps:
         effect = step.result.effect
-        if step.result.amount is not None:
-            rec = next(records)
-            if rec["capped"] and rec["why"] == ROBOT_CAP_WHY:
-                reached = rec["reached"]
-                way = f"{'faster' if reached > 1 else 'slower'} x{reached:.2f}"
-                if round(reached, 2) == 1:
-                    way = "the same speed"
-                effect = f"{way} (asked x{rec['asked']:.2f}: {ROBOT_CAP_WHY})"
+        rec = next(records) if step.result.amount is not None else None
+        if rec is not None and rec["capped"] and rec["why"] == ROBOT_CAP_WHY:
+            effect = _capped_speed(rec["reached"], rec["asked"])
+        elif (rec is None and step.match.feature.object is None and "speed_change" in step.result.measures
+              and plan_before is not None and plan_after is not None and plan_after.speed_capped):
+            asked = float(step.result.measures["speed_change"])
+            reached = plan_before.duration_s / plan_after.duration_s
+            if asked > 0 and abs(reached / asked - 1) > SPEED_CAP_TOLERANCE:
+                effect = _capped_speed(reached, asked)
         parts.append(effect)
     return "; ".join(parts)
+
+
+def _capped_speed(reached: float, asked: float) -> str:
+    way = f"{'faster' if reached > 1 else 'slower'} x{reached:.2f}"
+    if round(reached, 2) == 1:
+        way = "the same speed"
+    return f"{way} (asked x{asked:.2f}: {ROBOT_CAP_WHY})"
 
 
 def how_much(m: FeatureMatch, units: str = "m") -> str:

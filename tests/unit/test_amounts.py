@@ -294,6 +294,20 @@ def test_a_capped_speed_factor_says_the_value_reached_before_the_value_asked(tem
     assert fast.kind == "applied" and 1 < reached < 2
     assert f"Faster x{reached:.2f} (asked x2.00: capped by the robot's limits)." in fast.text
     assert "Faster x2.00" not in fast.text and fast.text.count("x2.00") == 1
+    assert "speed scale capped" not in fast.text  # the robot stage's note would say it twice
+
+
+def test_a_plain_faster_the_robot_caps_says_the_value_reached_too(templates, real_encoder):
+    from extract_chat.dialogue.factory import build_session
+
+    s = build_session(ROOT / "scenes" / "demo.json", templates_dir=templates, robot="xarm6", encoder=real_encoder)
+    d0 = s.current.plan.duration_s
+    fast = s.handle("go faster")
+    reached = d0 / s.current.plan.duration_s
+    assert fast.kind == "applied" and 1 < reached < 1.45
+    assert f"Faster x{reached:.2f} (asked x1.50: capped by the robot's limits)." in fast.text
+    again = s.handle("go faster")
+    assert "The same speed (asked x1.50: capped by the robot's limits)." in again.text
 
 
 # --- the judge --------------------------------------------------------------------------
