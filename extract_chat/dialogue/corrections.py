@@ -82,12 +82,12 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
         return session.reply("refused", reason, match=result, utterance=text, decision="rejected", kind=kind,
                              reason=str(err), effect=applied.effect, answer_to=answer_to, executable=False,
                              features=features, amounts=amount_records(applied.steps, None, None))
-    session.timeline.push(Snapshot(applied.trajectory, applied.state, plan, applied.effect))
-    units = session.scene.units
-    names = " then ".join(describe(m.feature) + how_much(m, units) for m in matches)
     amounts = amount_records(applied.steps, before.plan, plan)
     native = session.scene.source_format not in LATTE_FORMATS
     effect = reached_effect(applied.steps, amounts, before.plan if native else None, plan)
+    session.timeline.push(Snapshot(applied.trajectory, applied.state, plan, effect))
+    units = session.scene.units
+    names = " then ".join(describe(m.feature) + how_much(m, units) for m in matches)
     text_out = f"OK: {names}. {effect[0].upper() + effect[1:]}."
     notes = list(applied.notes) + [a["why"] for a in amounts if a["capped"] and a["why"] not in applied.notes]
     told = [n for n in notes if n not in effect]

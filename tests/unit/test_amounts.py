@@ -295,6 +295,7 @@ def test_a_capped_speed_factor_says_the_value_reached_before_the_value_asked(tem
     assert f"Faster x{reached:.2f} (asked x2.00: capped by the robot's limits)." in fast.text
     assert "Faster x2.00" not in fast.text and fast.text.count("x2.00") == 1
     assert "speed scale capped" not in fast.text  # the robot stage's note would say it twice
+    assert s.handle("/undo").text == f"Undone: faster x{reached:.2f} (asked x2.00: capped by the robot's limits)."
 
 
 def test_a_plain_faster_the_robot_caps_says_the_value_reached_too(templates, real_encoder):
