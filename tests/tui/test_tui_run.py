@@ -73,3 +73,18 @@ async def test_run_without_a_robot_is_refused_in_words(harness):
         reply = await h.say("/run")
         assert reply.kind == "refused" and "no robot" in reply.text
         assert h.app.query_one(ExplanationPanel).report_lines == []
+
+
+async def test_the_run_report_scrolls_in_the_explanation_panel_instead_of_being_cut(harness):
+    """The report is longer than the panel's 14 rows: its last lines (final joints) stay reachable."""
+    async with harness(robot="xarm6") as h:
+        reply = await h.say("/run")
+        panel = h.app.query_one(ExplanationPanel)
+        assert panel.report_lines[-1].startswith("final joints")
+        await h.pilot.pause()
+        assert panel.virtual_size.height > panel.size.height  # longer than the panel
+        assert panel.allow_vertical_scroll and panel.max_scroll_y > 0, reply.text
+        panel.scroll_end(animate=False)
+        await h.pilot.pause()
+        assert panel.scroll_y == panel.max_scroll_y
+        assert h.app.focused is h.app.query_one("#prompt")  # the panel never takes the keyboard

@@ -4,18 +4,20 @@ the runners-up in a small table.
 Filled from a turn record (the engine's, or one read back from a recording): it covers
 answers to a question too, where the engine applies a feature without a fresh match.
 `feature_ids` and `candidate_rows` keep the shown values as data for tests.
+A run's report is longer than the panel's height: the panel scrolls (mouse wheel,
+scrollbar) rather than clipping the last lines, and never takes the prompt's keyboard.
 """
 
 from __future__ import annotations
 
 from rich.text import Text
-from textual.containers import Vertical
+from textual.containers import VerticalScroll
 from textual.widgets import DataTable, Static
 
 TOP_CANDIDATES = 5
 
 
-class ExplanationPanel(Vertical):
+class ExplanationPanel(VerticalScroll, can_focus=False):
     DEFAULT_CSS = """
     ExplanationPanel { height: auto; }
     ExplanationPanel > DataTable { height: auto; max-height: 8; }
