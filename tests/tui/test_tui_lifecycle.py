@@ -37,3 +37,12 @@ async def test_the_status_line_names_templates_session_and_robot(harness, tmp_pa
         assert "change 0/0" in text
         await h.say("go up")
         assert "change 1/1" in h.app.query_one("#status").text
+
+
+async def test_the_ready_prompt_says_how_to_get_help_within_the_input_width(harness):
+    """The placeholder is clipped at the input's width: what to do (and /help) comes first."""
+    async with harness() as h:
+        prompt = h.app.query_one("#prompt")
+        head = "Type a correction or /help"
+        assert prompt.placeholder.startswith(head)
+        assert len(head) <= prompt.content_region.width

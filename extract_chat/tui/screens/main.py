@@ -41,7 +41,7 @@ from extract_chat.tui.widgets.status import StatusLine
 from extract_chat.tui.widgets.trajectory import TrajectoryView
 
 READY_PROMPT = (
-    "Type a correction, e.g. 'stay further away from the cup' (F1: help, ctrl+p: commands)"
+    "Type a correction or /help (e.g. 'go a bit lower'; F1: help, ctrl+p: commands)"
 )
 
 
