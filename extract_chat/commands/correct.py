@@ -68,7 +68,7 @@ class Corrected:
 def add_correction_args(p: argparse.ArgumentParser) -> None:
     """The scene, the utterances and what `apply_corrections` reads (shared with `run`)."""
     p.add_argument("scene", metavar="SCENE_FILE")
-    p.add_argument("utterances", nargs="*", metavar="UTTERANCE",
+    p.add_argument("utterances", nargs="*", default=[], metavar="UTTERANCE",
                    help="corrections in order (correct --each: more scene files)")
     p.add_argument("--index", type=int, default=0, help="sample to use from a file holding many (default 0)")
     p.add_argument("--rate", type=float, default=100.0, metavar="HZ", help="joint trajectory sample rate (default 100)")
@@ -150,7 +150,7 @@ def run(args: argparse.Namespace) -> int:
         for t in turns:
             print(describe_turn(t))
         if plan is not None:
-            print(f"robot {robot.config.name}: executable, {plan.joint_trajectory.duration_s:.2f} s")
+            print(robot_line(robot, plan))
     if code == 0:
         if args.output:
             write_scene(scene, args.output, trajectory)
@@ -167,6 +167,12 @@ def run(args: argparse.Namespace) -> int:
             if out is not None:
                 print(f"extract-chat: not writing {out}: turn {stopped_at + 1} did not apply", file=sys.stderr)
     return code
+
+
+def robot_line(robot, plan) -> str:
+    """The robot stage's verdict, with what it changed (a speed the hard limits capped)."""
+    line = f"robot {robot.config.name}: executable, {plan.joint_trajectory.duration_s:.2f} s"
+    return line + "".join(f"\n  ! {note}" for note in plan.notes)
 
 
 def apply_results(scene, results, robot, rate_hz: float):

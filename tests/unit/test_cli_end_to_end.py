@@ -125,3 +125,37 @@ def test_unknown_opposite_id_in_templates_is_exit_2(capsys, tmp_path):
     path.write_text(path.read_text().replace('opposite = "z_cart_increase"', 'opposite = "z_cart_up"'))
     code, _, err = _run(capsys, "match", "--templates", str(tmp_path / "t"), "go up")
     assert code == 2 and "z_cart_up" in err and "manipulation.toml" in err
+
+
+@pytest.mark.parametrize("command", ["correct", "run"])
+def test_utterances_may_follow_an_option(command):
+    """`correct SCENE --robot ur5 "go up"`: the utterance after an option is still an utterance."""
+    from extract_chat.cli import build_parser
+
+    args = build_parser().parse_args([command, "scenes/demo.json", "--robot", "ur5", "go up", "--json", "then left"])
+    assert args.scene == "scenes/demo.json"
+    assert args.utterances == ["go up", "then left"] and args.robot == "ur5" and args.json
+
+
+def test_an_unknown_option_is_still_a_usage_error(capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["correct", "scenes/demo.json", "--bogus", "go up"])
+    assert exit_info.value.code == 2
+    assert "unrecognized arguments: --bogus" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("command", ["correct", "run"])
+def test_a_missing_scene_names_only_the_scene_as_required(capsys, command):
+    """The utterances are optional (the scene's own instruction, or none for `run`)."""
+    with pytest.raises(SystemExit) as exit_info:
+        main([command])
+    err = capsys.readouterr().err
+    assert exit_info.value.code == 2 and "required: SCENE_FILE (see --help)" in err and "UTTERANCE" not in err
+
+
+def test_correct_says_when_the_robot_capped_the_speed(capsys, real_encoder):
+    """'faster x2.00' alone would claim a speed the xArm6's limits do not reach (x1.26)."""
+    code = main(["correct", "scenes/demo.json", "twice as fast"])
+    out = capsys.readouterr().out
+    assert code == 0
+    assert "\n  ! speed scale capped to 1.26 (the robot's hard limits)" in out
