@@ -41,6 +41,20 @@ def sessions_dir() -> Path:
     return Path(base) / "extract-chat" / "sessions"
 
 
+def default_session_path(sessions_dir: Path) -> Path:
+    """A new recording's name in `sessions_dir`: its start time (here, not in `recording`,
+    so the chat can name it before its first frame without importing MCAP)."""
+    import time
+
+    stamp = time.strftime("%Y-%m-%dT%H-%M-%S")
+    path = sessions_dir / f"{stamp}.mcap"
+    n = 1
+    while path.exists():
+        n += 1
+        path = sessions_dir / f"{stamp}-{n}.mcap"
+    return path
+
+
 def robot_spec_for(scene, requested: str | None) -> str | None:
     """The robot to plan with, or None for the pure Cartesian pipeline.
 

@@ -43,7 +43,7 @@ def register(subparsers) -> None:
 
 def _session_path(args) -> Path | None:
     from extract_chat.errors import UserInputError
-    from extract_chat.recording.bridge import default_session_path
+    from extract_chat.resources import default_session_path
 
     if args.no_record:
         return None

@@ -26,7 +26,8 @@ Why it is built this way:
   `tui_ready_s`: to the first applied correction). `encode_torch_ms` and
   `outside_encode_ms` put the ONNX path beside torch's in the same run.
   `correct_each_samples_per_s` is a fresh `correct --each` process over a
-  `dataset generate --n 10000 --seed 0` file, wall clock, start-up included.
+  `dataset generate --n 10000 --seed 0` file, wall clock, start-up included. Each
+  figure is printed to stderr as soon as it is measured.
 - `live_latency_ms` (from a turn's reply to its first message at a connected Foxglove
   client) comes from `evaluation.live_bench`.
 - `references_ms` is what picking one of several same-named objects adds to a line
@@ -239,9 +240,11 @@ def _cli_env() -> dict:
     return env
 
 
-def fresh_process_s(args: list[str], *, terminal: bool = False, timeout_s: float = 600.0) -> float:
+def fresh_process_s(args: list[str], *, terminal: bool = False, timeout_s: float = 600.0,
+                    ok_codes: tuple[int, ...] = (0,)) -> float:
     """Wall seconds of one fresh `extract-chat ARGS` process, spawn to exit, output
-    discarded; `terminal` runs it in a pseudo-terminal (for the TUI). A failing run raises."""
+    discarded; `terminal` runs it in a pseudo-terminal (for the TUI). A run that exits
+    with a code outside `ok_codes` raises."""
     argv = [sys.executable, "-m", "extract_chat", *args]
     if terminal:
         code, seconds, out = run_in_terminal(argv, env=_cli_env(), timeout_s=timeout_s)
@@ -251,7 +254,7 @@ def fresh_process_s(args: list[str], *, terminal: bool = False, timeout_s: float
         proc = subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                               env=_cli_env(), cwd=str(PROJECT_ROOT), timeout=timeout_s)
         seconds, code, err = time.perf_counter() - t0, proc.returncode, proc.stderr[-500:]
-    if code != 0:
+    if code not in ok_codes:
         raise RuntimeError(f"benchmark: `extract-chat {' '.join(args)}` exited {code}: {err.strip()}")
     return seconds
 
@@ -302,7 +305,10 @@ def run_in_terminal(argv: list[str], *, env: dict | None = None, timeout_s: floa
 def _median_of(args: list[str], repeats: int, *, terminal: bool = False) -> dict:
     fresh_process_s(args, terminal=terminal)  # untimed: exports / fills caches if needed
     runs = [fresh_process_s(args, terminal=terminal) for _ in range(repeats)]
-    return {"median": statistics.median(runs), "runs": runs}
+    median = statistics.median(runs)
+    print(f"bench: extract-chat {' '.join(args)}: median {median:.2f} s of {[round(r, 2) for r in runs]}",
+          file=sys.stderr, flush=True)
+    return {"median": median, "runs": runs}
 
 
 def bench_cold(repeats: int = COLD_REPEATS) -> dict:
@@ -318,15 +324,14 @@ def bench_cold(repeats: int = COLD_REPEATS) -> dict:
 
 
 def bench_correct_each(n_samples: int = EACH_SAMPLES) -> dict:
-    """Samples per second of a fresh `correct --each` process over `n_samples` generated
-    samples (seed 0), start-up included; run twice, the phrase cache is warm the second time."""
+    """Samples per second of one fresh `correct --each` process over `n_samples` generated
+    samples (seed 0), start-up included. Exit 3 is fine: a few generated samples ask.
+    The phrase cache is as the earlier runs left it (warm once any run has seen the set)."""
     with tempfile.TemporaryDirectory(prefix="extract-chat-bench-") as folder:
         data = Path(folder) / f"latte-{n_samples}.jsonl"
         fresh_process_s(["dataset", "generate", "--n", str(n_samples), "--seed", "0", "-o", str(data)])
-        first = fresh_process_s(["correct", "--each", str(data)])
-        second = fresh_process_s(["correct", "--each", str(data)])
-    return {"samples": n_samples, "first_run_s": first, "warm_run_s": second,
-            "samples_per_s": n_samples / second, "first_run_samples_per_s": n_samples / first}
+        seconds = fresh_process_s(["correct", "--each", str(data)], ok_codes=(0, 3))
+    return {"samples": n_samples, "seconds": seconds, "samples_per_s": n_samples / seconds}
 
 
 def bench_torch_beside(matcher, repeats: int) -> dict:
@@ -496,9 +501,8 @@ def format_bench(res: dict) -> str:
         lines.append(f"TUI first frame {res['tui_first_frame_s']:.2f} s (goal <= 0.5 s: {met(g['tui_first_frame_met'])}), "
                      f"first correction applied {res['tui_ready_s']:.2f} s (goal <= 1.5 s: {met(g['tui_ready_met'])})")
         each = res["correct_each"]
-        lines.append(f"correct --each, {each['samples']} samples in a fresh process: {each['samples_per_s']:.0f} "
-                     f"samples/s (first run, cold phrase cache: {each['first_run_samples_per_s']:.0f}; goal >= 300: "
-                     f"{met(g['correct_each_met'])})")
+        lines.append(f"correct --each, {each['samples']} samples in a fresh process: {each['seconds']:.1f} s, "
+                     f"{each['samples_per_s']:.0f} samples/s (goal >= 300: {met(g['correct_each_met'])})")
     lat = res.get("live_latency_ms")
     if lat:
         lines.append(f"live view: first message at a Foxglove client {lat['p50']:.1f} / {lat['p90']:.1f} ms "

@@ -18,18 +18,11 @@ import numpy as np
 
 from extract_chat.formats.scene_files import native_dict
 from extract_chat.recording.recorder import SessionRecorder
+from extract_chat.resources import default_session_path
+
+__all__ = ["attach_recorder", "default_session_path"]
 
 LINK_POSE_SAMPLES = 20
-
-
-def default_session_path(sessions_dir: Path) -> Path:
-    stamp = time.strftime("%Y-%m-%dT%H-%M-%S")
-    path = sessions_dir / f"{stamp}.mcap"
-    n = 1
-    while path.exists():
-        n += 1
-        path = sessions_dir / f"{stamp}-{n}.mcap"
-    return path
 
 
 def _joint_dict(plan) -> dict | None:

@@ -11,15 +11,18 @@ from functools import partial
 
 from textual.command import DiscoveryHit, Hit, Hits, Provider
 
-from extract_chat.dialogue.commands import SPECS
-
 APP_COMMANDS = {
     "transcript": ("/transcript FILE", "save the conversation to a text file", True),
 }
 
 
 def palette_entries() -> list[tuple[str, str, str, bool]]:
-    """(name, usage, help, needs_arguments) for every command the prompt accepts."""
+    """(name, usage, help, needs_arguments) for every command the prompt accepts.
+
+    The dialogue is imported here, not at the top: the app's first frame must not wait
+    for the dialogue engine and everything it imports."""
+    from extract_chat.dialogue.commands import SPECS
+
     out = [(s.name, s.usage, s.help, s.nargs[0] > 0) for s in SPECS.values()]
     out += [(name, usage, text, args) for name, (usage, text, args) in APP_COMMANDS.items()]
     return out
