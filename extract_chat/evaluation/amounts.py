@@ -89,21 +89,6 @@ class AmountCase:
     line: int = 0
 
 
-def is_amounts_file(path: Path) -> bool:
-    """A dev set whose lines carry "amounts" (peeks at the first non-empty line)."""
-    if not path.is_file():
-        return False
-    try:
-        with path.open(encoding="utf-8") as f:
-            for line in f:
-                if line.strip():
-                    doc = json.loads(line)
-                    return isinstance(doc, dict) and "utterance" in doc and "amounts" in doc
-    except (UnicodeDecodeError, ValueError, OSError):
-        return False
-    return False
-
-
 def _scene_path(ref: str, base: Path, where: str) -> Path:
     for candidate in (Path(ref), base / ref, PROJECT_ROOT / ref):
         if candidate.is_file():

@@ -49,12 +49,16 @@ def is_references_file(path: Path) -> bool:
     return isinstance(doc, dict) and "lines" in doc and "expect" in doc
 
 
+def is_amounts_file(path: Path) -> bool:
+    """An amounts dev set (JSON lines with "utterance" and "amounts")."""
+    doc = _first_document(Path(path))
+    return isinstance(doc, dict) and "utterance" in doc and "amounts" in doc
+
+
 def file_kind(path: str | Path) -> str:
     """`AMOUNTS` (a dev set whose lines carry "amounts"), `REFERENCES` (scripts about
     which of several objects), `DEVSET`, or `SAMPLES` (a generated file, LaTTe sample
     files, or a folder of them)."""
-    from extract_chat.evaluation.amounts import is_amounts_file
-
     path = Path(path)
     if is_amounts_file(path):
         return AMOUNTS
