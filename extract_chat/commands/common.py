@@ -90,3 +90,12 @@ def robot_spec_for(args: argparse.Namespace, scene) -> str | None:
 
 def read_utterances_stdin() -> list[str]:
     return [line.rstrip("\n") for line in sys.stdin if line.strip()]
+
+
+def check_output_file(flag: str, path: Path | None) -> None:
+    """An output named on the command line is checked before any work is done (a model
+    load, a plan, a run): a file name in a folder that exists, not a folder itself."""
+    from extract_chat.errors import UserInputError
+
+    if path is not None and (path.is_dir() or not path.parent.exists()):
+        raise UserInputError(f"{flag} {path}: give a file name in an existing folder")

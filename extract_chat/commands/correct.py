@@ -25,6 +25,7 @@ from extract_chat.commands.common import (
     add_language_args,
     add_robot_arg,
     build_matcher,
+    check_output_file,
     robot_spec_for,
     task_for,
 )
@@ -141,6 +142,8 @@ def run(args: argparse.Namespace) -> int:
         return run_each(args, sys.stdout)
     if args.say:
         raise UserInputError("--say is for --each; give the utterances after the scene file")
+    for flag, path in (("-o", args.output), ("--joint-csv", args.joint_csv), ("--joint-json", args.joint_json)):
+        check_output_file(flag, path)
     done = apply_corrections(args)
     scene, robot, turns, code, stopped_at, trajectory, plan = (
         done.scene, done.robot, done.turns, done.code, done.stopped_at, done.trajectory, done.plan)
@@ -154,10 +157,13 @@ def run(args: argparse.Namespace) -> int:
     if code == 0:
         if args.output:
             write_scene(scene, args.output, trajectory)
-        if plan is not None and args.joint_csv:
-            plan.joint_trajectory.to_csv(args.joint_csv)
-        if plan is not None and args.joint_json:
-            args.joint_json.write_text(json.dumps(plan.joint_trajectory.to_json_dict()) + "\n")
+        try:
+            if plan is not None and args.joint_csv:
+                plan.joint_trajectory.to_csv(args.joint_csv)
+            if plan is not None and args.joint_json:
+                args.joint_json.write_text(json.dumps(plan.joint_trajectory.to_json_dict()) + "\n")
+        except OSError as err:
+            raise UserInputError(f"cannot write {err.filename} ({err.strerror})") from None
         if plan is not None and args.ros2_bag is not None:
             from extract_chat.formats.ros2_bag import write_ros2_bag
 

@@ -44,14 +44,14 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from extract_chat.commands.common import check_output_file
     from extract_chat.errors import UserInputError
 
     if args.robot_ip and args.backend != "xarm":
         raise UserInputError("--robot-ip is for --backend xarm")
     if args.backend == "xarm" and not args.robot_ip:
         raise UserInputError("the xarm backend needs the arm's address: --robot-ip ADDRESS")
-    if args.record is not None and (args.record.is_dir() or not args.record.parent.exists()):
-        raise UserInputError(f"--record {args.record}: give a file name in an existing folder")
+    check_output_file("--record", args.record)
     live = start_live(args)  # a busy port fails before any work
     try:
         return _correct_and_run(args, live)

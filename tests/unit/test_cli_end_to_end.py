@@ -159,3 +159,21 @@ def test_correct_says_when_the_robot_capped_the_speed(capsys, real_encoder):
     out = capsys.readouterr().out
     assert code == 0
     assert "\n  ! speed scale capped to 1.26 (the robot's hard limits)" in out
+
+
+@pytest.mark.parametrize("flag", ["-o", "--joint-csv", "--joint-json"])
+def test_an_output_in_a_missing_folder_is_refused_before_any_work(capsys, tmp_path, flag):
+    target = tmp_path / "nowhere" / "out.file"
+    assert main(["correct", "scenes/demo.json", "go up", flag, str(target)]) == 2
+    out = capsys.readouterr()
+    assert out.out == ""  # refused before matching or planning
+    assert out.err.strip() == f"extract-chat: error: {flag} {target}: give a file name in an existing folder"
+
+
+def test_a_joint_file_that_cannot_be_written_is_one_line(capsys, tmp_path, real_encoder):
+    """Its "folder" is a file: it passes the early check and fails when written."""
+    a_file = tmp_path / "plain.txt"
+    a_file.write_text("", encoding="utf-8")
+    assert main(["correct", "scenes/demo.json", "go up", "--joint-csv", str(a_file / "j.csv")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"extract-chat: error: cannot write {a_file / 'j.csv'} (") and len(err.splitlines()) == 1
