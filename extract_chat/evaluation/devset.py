@@ -1,11 +1,17 @@
-"""The language dev set: corrections people might type, with the feature(s) they mean.
+"""The language dev sets: corrections people might type, with the feature(s) they mean.
 
 Why a separate set from the templates: a template phrase matches itself at 1.0, so
 measuring on template phrases says nothing about understanding (the paper makes the
-same point about LaTTe's sentences). `extract_chat/data/devset.jsonl` holds paraphrases,
-negations, compounds, intensities, amounts and out-of-scope lines, written without
-looking at the templates, and split in two: policy choices are tuned on "tune" and the
-numbers we report come from "report" only.
+same point about LaTTe's sentences).
+
+- `extract_chat/data/devset.jsonl` (415 lines: paraphrases, negations, compounds,
+  intensities, amounts, chit-chat) was split into tune/report halves, but the direction
+  lexicon was later written with its report half in view, so the whole file is now
+  TUNING data (its `split` field is kept as history only).
+- `extract_chat/data/reportset.jsonl` (issue 14) was written before the scope, compound
+  and typo policy it measures: everyday wording, typos, near-miss real words, requests
+  the features cannot express, objects not in the scene, half-doable compounds. Policy
+  work never looks at its failures; it is reported once (`--split report` of that file).
 
 Format, one JSON object per line:
     {"scene": "scenes/demo.json" | {"objects": [{"name": ..., "position": [x, y, z]}]},
@@ -13,9 +19,14 @@ Format, one JSON object per line:
      "group": "paraphrase" | "negation" | "compound" | "intensity" | "amount"
               | "out_of_scope" | "paper",
      "split": "tune" | "report",
-     "intensity": [w, ...], "amount_m": [m, ...], "out_of_scope": true}   (optional)
+     "intensity": [w, ...], "amount_m": [m, ...], "out_of_scope": true,  (optional)
+     "also": [["feature id", ...], ...],   (other acceptable readings, optional)
+     "unsupported": ["pause", ...],         (what a refused line cannot do, optional)
+     "confusable": ["feature id", ...]}     (near misses: a real word read as a direction
+                                             word would choose one of these, optional)
 
-Run: `python -m extract_chat.evaluation.devset [--split report] [--failures]`.
+Run: `python -m extract_chat.evaluation.devset [FILE] [--split report] [--failures]`, or
+`extract-chat eval FILE`.
 """
 
 from __future__ import annotations
@@ -34,7 +45,10 @@ from extract_chat.scene import Scene, SceneObject, Trajectory
 
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_DEVSET = Path(__file__).resolve().parents[1] / "data" / "devset.jsonl"
-GROUPS = ("paraphrase", "negation", "compound", "intensity", "amount", "out_of_scope", "paper")
+REPORT_SET = Path(__file__).resolve().parents[1] / "data" / "reportset.jsonl"
+TUNING_GROUPS = ("paraphrase", "negation", "compound", "intensity", "amount", "out_of_scope", "paper")
+"""The groups of the (frozen, tuning) dev set."""
+GROUPS = (*TUNING_GROUPS, "everyday", "typo", "near_miss", "unsupported", "absent_object", "half_doable")
 SPLITS = ("tune", "report")
 
 
@@ -50,6 +64,10 @@ class DevCase:
     amount_m: tuple[float, ...] | None = None
     out_of_scope: bool = False
     line: int = 0
+    also: tuple[tuple[str, ...], ...] = ()
+    """Other acceptable feature lists ("don't race past the apple": near it, or overall)."""
+    unsupported: tuple[str, ...] = ()
+    confusable: tuple[str, ...] = ()
 
 
 def _inline_scene(doc: dict, where: str) -> Scene:
@@ -105,12 +123,23 @@ def load_devset(path: str | Path = DEFAULT_DEVSET) -> list[DevCase]:
             expect_t = tuple(expect)
         else:
             raise UserInputError(f"{where}: 'expect' must be a non-empty list of feature ids or \"clarify\"")
+        also = doc.get("also", [])
+        if not isinstance(also, list) or not all(
+            isinstance(a, list) and a and all(isinstance(e, str) for e in a) for a in also
+        ):
+            raise UserInputError(f"{where}: 'also' must be a list of lists of feature ids")
+        for field_name in ("unsupported", "confusable"):
+            values = doc.get(field_name, [])
+            if not isinstance(values, list) or not all(isinstance(e, str) for e in values):
+                raise UserInputError(f"{where}: {field_name!r} must be a list of strings")
         cases.append(DevCase(
             scene=scenes[key], utterance=doc["utterance"], expect=expect_t, group=doc["group"],
             split=doc["split"],
             intensity=tuple(doc["intensity"]) if "intensity" in doc else None,
             amount_m=tuple(doc["amount_m"]) if "amount_m" in doc else None,
             out_of_scope=bool(doc.get("out_of_scope", False)), line=n,
+            also=tuple(tuple(a) for a in also), unsupported=tuple(doc.get("unsupported", [])),
+            confusable=tuple(doc.get("confusable", [])),
         ))
     return cases
 
@@ -125,14 +154,18 @@ def judge(case: DevCase, result) -> dict:
     chosen = tuple(f.feature.id for f in result.features)
     acted = not result.needs_clarification and bool(chosen)
     out = {"line": case.line, "utterance": case.utterance, "group": case.group, "got": list(chosen),
-           "asked": not acted, "reason": result.reason, "out_of_scope": result.out_of_scope}
+           "asked": not acted, "reason": result.reason, "out_of_scope": result.out_of_scope,
+           "turned": acted and any(c in case.confusable for c in chosen)}
     if case.expect is None:
         out["correct"] = not acted and (result.out_of_scope or not case.out_of_scope)
         out["refused"] = not acted
+        out["moved"] = acted
+        out["named_unsupported"] = not acted and getattr(result, "reason", None) == "unsupported"
         return out
-    matched = acted and chosen == case.expect
+    accepted = (case.expect, *case.also)
+    matched = acted and chosen in accepted
     opp = _opposites(result)
-    wanted = set(case.expect)
+    wanted = {f for a in accepted for f in a}
     out["matched"] = matched
     out["wrong_direction"] = acted and any(opp.get(c) in wanted and c not in wanted for c in chosen)
     out["wrong"] = acted and not matched
@@ -169,6 +202,8 @@ def evaluate_devset(matcher, cases: Sequence[DevCase]) -> dict:
     in_scope = [r for r, c in zip(rows, cases, strict=True) if c.expect is not None]
     oos = [r for c, r in zip(cases, rows, strict=True) if c.out_of_scope]
     unclear = [r for c, r in zip(cases, rows, strict=True) if c.expect is None]
+    refusable = [r for c, r in zip(cases, rows, strict=True) if c.expect is None and c.unsupported]
+    near = [r for c, r in zip(cases, rows, strict=True) if c.confusable]
 
     def rate(items: list[dict], key: str) -> float | None:
         return None if not items else sum(bool(r.get(key)) for r in items) / len(items)
@@ -184,6 +219,10 @@ def evaluate_devset(matcher, cases: Sequence[DevCase]) -> dict:
         "out_of_scope_refusal_rate": rate(oos, "refused"),
         "false_refusal_rate": rate(in_scope, "out_of_scope"),
         "acted_when_unclear_rate": None if not unclear else sum(not r["asked"] for r in unclear) / len(unclear),
+        "unsupported_moved_rate": rate(refusable, "moved"),
+        "unsupported_named_rate": rate(refusable, "named_unsupported"),
+        "near_miss_turned": None if not near else sum(bool(r["turned"]) for r in near),
+        "near_miss_n": len(near),
         "seconds_per_correction": elapsed / max(1, len(rows)),
         "failures": [r for r in rows if not r["correct"]],
     }
@@ -206,6 +245,15 @@ def format_report(report: dict) -> str:
         f"in-scope refused as out of scope:         {pct(report['false_refusal_rate'])}",
         f"out-of-scope refused:                     {pct(report['out_of_scope_refusal_rate'])}",
         f"'clarify' lines acted on anyway:          {pct(report['acted_when_unclear_rate'])}",
+    ]
+    if report.get("unsupported_moved_rate") is not None:
+        lines += [
+            f"unsupported/half-doable lines moved:      {pct(report['unsupported_moved_rate'])}",
+            f"  ... refused naming what is unsupported: {pct(report['unsupported_named_rate'])}",
+        ]
+    if report.get("near_miss_n"):
+        lines.append(f"near-miss real words read as direction:   {report['near_miss_turned']} of {report['near_miss_n']}")
+    lines += [
         f"time per correction (batched):            {1000 * report['seconds_per_correction']:.2f} ms",
     ]
     return "\n".join(lines)
