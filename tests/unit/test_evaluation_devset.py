@@ -9,7 +9,13 @@ import json
 import pytest
 
 from extract_chat.errors import UserInputError
-from extract_chat.evaluation.devset import DEFAULT_DEVSET, REPORT_SET, TUNING_GROUPS, judge, load_devset
+from extract_chat.evaluation.devset import (
+    DEFAULT_DEVSET,
+    REPORT_SET,
+    TUNING_GROUPS,
+    judge,
+    load_devset,
+)
 from extract_chat.features.generate import generate_features
 
 
