@@ -30,6 +30,11 @@ def correct(session: Session, text: str, *, learn_from: str | None = None, answe
     `learn_from`: the words first said, when this line explains them (offered for learning);
     `answer_to`: the turn whose question this line answers."""
     result = session.matcher.match(text, session.scene, last_object=last_object(session))
+    if result.reason == "unsupported":
+        return refuse_unsupported(session, text, result, answer_to=answer_to)
+    if result.reason == "unclear_part":
+        return session.reply("refused", result.question, match=result, utterance=text, decision="refused",
+                             reason="unclear_part", answer_to=answer_to)
     if result.out_of_scope:
         return session.reply("refused", f"That's not something I can do to the motion. {result.question}",
                              match=result, utterance=text, decision="out_of_scope", reason="out_of_scope",
@@ -61,6 +66,18 @@ def last_object(session: Session) -> str | None:
             if feature.get("object_id") or feature.get("object"):
                 return feature.get("object_id") or feature.get("object")
     return None
+
+
+def refuse_unsupported(session: Session, text: str, result: MatchResult, *, answer_to: int | None = None) -> Reply:
+    """Nothing of the line is applied (all or nothing); when some parts could be done,
+    offer them: a yes applies exactly those (`engine`), anything else drops the offer."""
+    parts = list(result.unsupported)
+    if result.offer:
+        session._pending = questions.OfferRest(text, result, result.offer, len(session.turns))
+        return session.reply("question", f"{result.question} {questions.LEARN_HINT}", match=result, utterance=text,
+                             decision="offered", reason="unsupported", answer_to=answer_to, notes=parts)
+    return session.reply("refused", result.question, match=result, utterance=text, decision="refused",
+                         reason="unsupported", answer_to=answer_to, notes=parts)
 
 
 def ask(session: Session, text: str, result: MatchResult, *, learn_from: str | None = None,

@@ -127,6 +127,14 @@ class Session:
                 return corrections.correct(self, completed, answer_to=pending.turn_index)
         if isinstance(pending, questions.Rephrase):
             return corrections.correct(self, text, learn_from=pending.utterance, answer_to=pending.turn_index)
+        if isinstance(pending, questions.OfferRest):
+            accept = questions.read_yes_no(text)
+            if accept is True:
+                return corrections.apply(self, text, pending.result, pending.offer, answer_to=pending.turn_index,
+                                         kind="answer")
+            if accept is False:
+                return self.reply("info", "OK, I left the motion as it is.", utterance=text, kind="answer",
+                                  decision="info", answer_to=pending.turn_index)
         if isinstance(pending, questions.LearnOffer):
             remember = questions.read_learn_answer(text)
             if remember is True:

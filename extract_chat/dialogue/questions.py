@@ -58,7 +58,20 @@ class UnitQuestion:
     turn_index: int
 
 
-Pending = Clarify | Rephrase | LearnOffer | UnitQuestion
+@dataclass(frozen=True)
+class OfferRest:
+    """"I can't pause, but I can keep further from the vase: do that?" is open (issue 14).
+
+    The line was refused whole (all or nothing); a yes applies the parts it could do,
+    anything but yes or no is read as a new line."""
+
+    utterance: str
+    result: MatchResult
+    offer: tuple[FeatureMatch, ...]
+    turn_index: int
+
+
+Pending = Clarify | Rephrase | LearnOffer | UnitQuestion | OfferRest
 
 
 def options(result: MatchResult) -> tuple[Feature, ...]:
@@ -159,6 +172,11 @@ def names_an_option(result: MatchResult, pending: Clarify) -> bool:
     """Did the answer, matched on its own, act on exactly one of the offered features?"""
     return (bool(result.features) and len(result.features) == 1
             and result.features[0].feature.id in {f.id for f in pending.options})
+
+
+def read_yes_no(text: str) -> bool | None:
+    """True (yes), False (no or cancel), or None: not an answer, read it as a correction."""
+    return read_learn_answer(text)
 
 
 def read_learn_answer(text: str) -> bool | None:

@@ -148,6 +148,48 @@ def bench_stages(matcher, n_waypoints: int, repeats: int) -> dict:
 
 
 POLICY_UTTERANCES = ("don't go any higher", "too close to the cup", "go up, then a bit to the left")
+DECISION_UTTERANCES = (*POLICY_UTTERANCES, "this is painfully slow", "go hihger", "grab the cup",
+                       "go lower but pause at the cup")
+"""Lines for the decision-only timing: the harder ones plus everyday wording, a typo, an
+unsupported request and a half-doable compound (issue 14)."""
+
+
+class _MemoEncoder:
+    """Embeds each query once, so repeated matching times the decision alone."""
+
+    def __init__(self, encoder):
+        self.encoder, self.memo = encoder, {}
+
+    def encode_phrases(self, texts):
+        return self.encoder.encode_phrases(texts)
+
+    def encode_query(self, texts):
+        missing = [t for t in dict.fromkeys(texts) if t not in self.memo]
+        if missing:
+            self.memo.update(zip(missing, self.encoder.encode_query(missing), strict=True))
+        return np.stack([self.memo[t] for t in texts])
+
+
+def bench_decision(matcher, repeats: int) -> dict:
+    """Decision time per line [ms] without the model (embeddings remembered), for both
+    policies: what the words policy (scope, typos, compounds, lexicon) adds per line."""
+    from extract_chat.language.matcher import Matcher
+    from extract_chat.language.polarity import forget_readings
+
+    scene = bench_scene(40, objects=(SceneObject("cup", np.array([0.0, 0.1, 0.05])),))
+    memo = _MemoEncoder(matcher.encoder)
+    lines = list(DECISION_UTTERANCES)
+    out = {}
+    for use_words, key in ((False, "embedding_only"), (True, "words")):
+        m = Matcher(memo, matcher.pack, threshold=matcher.threshold, use_words=use_words)
+        m.match_many(lines, scene)
+        def once(m=m):
+            forget_readings()  # the direction-word memo would make repeats free: time a first reading
+            return m.match_many(lines, scene)
+
+        per_line = [t / len(lines) for t in _timed(once, max(repeats, 20))]
+        out[f"{key}_ms_per_line"] = percentiles(per_line)
+    return out
 
 
 def bench_policy(matcher, repeats: int) -> dict:
@@ -397,6 +439,7 @@ def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, r
 
         out["live_latency_ms"] = bench_live_latency(matcher, repeats)
     out["references_ms"] = bench_references(matcher, repeats)
+    out["policy_ms"]["decision"] = bench_decision(matcher, repeats)
     e2e, enc = out["end_to_end_ms"]["p50"], out["encode_ms"]["p50"]
     out["goals"] = {
         **GOALS,
@@ -479,6 +522,11 @@ def format_bench(res: dict) -> str:
         lines.append(f"{pol['utterances']} harder corrections (negation, complaint, compound), with the model: "
                      f"embedding only {pol['embedding_only_ms']['p50']:.1f} ms, with direction words "
                      f"{pol['words_ms']['p50']:.1f} ms (p50)")
+        dec = pol.get("decision")
+        if dec:
+            lines.append(f"decision per line without the model ({len(DECISION_UTTERANCES)} lines): embedding only "
+                         f"{dec['embedding_only_ms_per_line']['p50']:.2f} ms, words policy "
+                         f"{dec['words_ms_per_line']['p50']:.2f} ms (p50)")
     g = res["goals"]
 
     def met(flag):

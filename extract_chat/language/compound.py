@@ -4,11 +4,15 @@ The paper assumes one feature per correction and lists compound sentences as fut
 work; 10 of its 15 mapping failures were compounds ("Move away from bottle and then
 closer to cup"). Splitting is cheap to propose and easy to get wrong, so this module
 only proposes: it cuts at sequence words ("and then", "then", "after that", ";",
-", and", "and", ...) and returns the parts. The matcher embeds the whole line and every
-part in the same model call, and keeps the split only when each part alone matches
+", and", "and", ...), at "but", "while"/"whilst", a comma, and before a participle
+clause ("go left keeping clear of the bowl", "faster, pausing at the cup"; not after
+"keep"/"stop"/"start"/"avoid", where the participle is the verb's object: "keep going
+higher"), and returns the parts. The matcher embeds the whole line and every part in
+the same model call, and keeps the split only when each part alone matches
 confidently, carries its own direction word, and the parts mean different features;
 otherwise the whole line is one correction ("stay between the cup and the bowl",
-"nice and slow").
+"nice and slow"). Parts are also where the matcher looks for what it cannot do: a
+line is applied whole or not at all.
 """
 
 from __future__ import annotations
@@ -17,9 +21,19 @@ import re
 
 MAX_PARTS = 4
 
+PARTICIPLES = (
+    "keeping", "going", "staying", "avoiding", "pausing", "stopping", "waiting", "rotating", "spinning",
+    "turning", "tilting", "pointing", "doing", "moving", "slowing", "speeding", "opening", "closing",
+    "decelerating", "accelerating", "holding", "making", "using", "smoothing", "coming", "getting",
+    "heading", "looping", "circling", "waving", "releasing", "grabbing", "dropping",
+)
+_AFTER_VERB = "".join(rf"(?<!\b{v})" for v in ("keep", "keeps", "stop", "stops", "start", "starts", "avoid",
+                                                 "quit", "try", "trying", "begin", "avoids", "no", "not", "when",
+                                                 "as", "by", "without", "after", "before"))
 _SEQUENCE = re.compile(
     r"\s*(?:;|,?\s+and\s+then\s+|,?\s+then\s+|,?\s+after\s+that,?\s+|,?\s+afterwards,?\s+|"
-    r",?\s+and\s+also\s+|,?\s+and\s+|,?\s+also\s+|,?\s+plus\s+|,\s+)\s*",
+    r",?\s+and\s+also\s+|,?\s+and\s+|,?\s+also\s+|,?\s+plus\s+|,?\s+but\s+|,?\s+whil(?:e|st)\s+(?!(?:passing|going\s+(?:past|by)|near|close|next)\b)|"
+    r",\s+|" + _AFTER_VERB + r"\s+(?=(?:" + "|".join(PARTICIPLES) + r")\b))\s*",
     re.IGNORECASE,
 )
 _LEADING = re.compile(r"^(?:first(?:ly)?|then|and|also|please)[,\s]+", re.IGNORECASE)

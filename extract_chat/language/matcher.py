@@ -33,6 +33,19 @@ not at all negation ("don't go any higher" scores highest on "Move higher"):
   resolver (`references`) picks the instance from the words ("the left cup"), "it"
   (`last_object`), or asks which one (reason "which_object", `options` = the ids).
 
+Before any of that (words policy only, issue 14):
+- typos: misspelt direction words and object names are read as meant (`typos`, with
+  RapidFuzz; real words such as "lift" or "light" stay themselves);
+- scope: a line naming something the features cannot do (grasping, orientation, start
+  or end points, pauses, shapes, speed over time, conditions, motions after the goal:
+  `unsupported`) or an object the scene lacks is refused whole, reason "unsupported",
+  `unsupported` listing what; the parts it could do are `offer`ed, never applied (a
+  condition or "after the goal" governs the line, so then nothing is offered);
+- all or nothing: a compound with an unclear part, or a part that names an object but
+  no direction ("move up, then go the bowl"), asks (reason "unclear_part");
+- a line with no direction words whose best feature concerns an object only mentions
+  it ("the bowl"): ask, never a distance change.
+
 Every decision taken on words says so in `MatchResult.notes`.
 
 Cost: phrase embeddings come from the `CachedEncoder`, so a batch of corrections costs
@@ -42,6 +55,7 @@ matrix is built once per (pack, objects).
 
 from __future__ import annotations
 
+import re
 import threading
 import unicodedata
 from collections.abc import Sequence
@@ -51,7 +65,7 @@ import numpy as np
 
 from extract_chat.errors import UserInputError
 from extract_chat.features.generate import generate_features
-from extract_chat.features.model import Feature
+from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
 from extract_chat.language.compound import split_clauses
 from extract_chat.language.encoder import CachedEncoder
@@ -59,6 +73,7 @@ from extract_chat.language.intensity import Modifiers, parse_modifiers, strip_mo
 from extract_chat.language.polarity import (
     Evidence,
     Hit,
+    mask_objects,
     named_objects,
     read_polarity,
     template_side,
@@ -78,13 +93,24 @@ from extract_chat.language.references import (
     read_pronoun,
     read_reference,
 )
-from extract_chat.language.scope import DEFAULT_FLOOR, capabilities_question, is_out_of_scope
+from extract_chat.language.scope import (
+    DEFAULT_FLOOR,
+    capabilities_question,
+    is_out_of_scope,
+    looks_like_chitchat,
+)
+from extract_chat.language.typos import correct_typos
+from extract_chat.language.unsupported import (
+    absent_objects,
+    find_unsupported,
+    known_objects_text,
+)
 from extract_chat.scene import Scene
 
 MAX_UTTERANCE_CHARS = 1000
 DEFAULT_THRESHOLD = 0.6
 DEFAULT_OPPOSITE_MARGIN = 0.02
-DEFAULT_RESCUE_FLOOR = 0.35
+DEFAULT_RESCUE_FLOOR = 0.30
 """Under the threshold, direction words may still choose a feature scoring at least this.
 Tune half: 21 lines rescued, all right, the lowest chosen at 0.44 ("go ahead more");
 out-of-scope lines carry no direction words, so the floor never lets them act."""
@@ -96,6 +122,12 @@ The side of an opposite pair is taken from the words whatever the gap: on the tu
 back"), all right; 31 had a gap over 0.02 and 7 over 0.1, so a "wider margin" would have
 applied them the wrong way or asked."""
 MIN_CANDIDATES = 5
+_QUALIFIER = re.compile(r"(?:over|above|past|around|near|by|under|beside|along|across|through|passing|when)\b",
+                        re.IGNORECASE)
+"""A part that starts with a preposition only says where ("move up and over the apple")."""
+GOVERNING = frozenset({"conditional", "after goal"})
+"""Unsupported parts that qualify the rest of the line ("whenever it's near the cup, go
+up"): the other parts are not offered on their own."""
 
 
 def clean_utterance(text: str) -> str:
@@ -167,13 +199,18 @@ class MatchResult:
     needs_clarification: bool = False
     question: str | None = None
     reason: str | None = None
-    """Why it asks: "low_confidence", "opposites", "out_of_scope"; None when it acts."""
+    """Why it asks: "low_confidence", "opposites", "out_of_scope", "unsupported",
+    "several_objects", "unclear_part"; None when it acts."""
     out_of_scope: bool = False
     notes: tuple[str, ...] = field(default=())
     options: tuple[str, ...] = ()
     """For "which_object": the feature ids offered, in the question's order."""
     resolution: tuple[str, ...] = ()
     """How the object instance was chosen ("'the left cup' = cup#1, 30 cm left of cup#2")."""
+    unsupported: tuple[str, ...] = ()
+    """What the line asks for that the features cannot do ("pause: 'pause at the cup'")."""
+    offer: tuple[FeatureMatch, ...] = ()
+    """The parts it could do, NOT applied: applied only if the person says yes."""
 
     @property
     def best(self) -> Candidate | None:
@@ -195,6 +232,8 @@ class MatchResult:
             "question": self.question,
             "reason": self.reason,
             "out_of_scope": self.out_of_scope,
+            "unsupported": list(self.unsupported),
+            "offer": [f.to_json() for f in self.offer],
             "notes": list(self.notes),
             "options": list(self.options),
         }
@@ -210,6 +249,10 @@ class MatchResult:
                    else f"intensity {f.intensity:g}" if f.amount is None else f"amount {f.amount:g}")
             lines.append(f"{f.feature.id}: matched {f.phrase!r} at {f.confidence:.2f} ({how})")
         lines.extend(self.notes)
+        if self.unsupported:
+            lines.append(f"cannot: {', '.join(self.unsupported)}")
+        if self.offer:
+            lines.append(f"offers: {', '.join(f.feature.id for f in self.offer)}")
         if self.needs_clarification:
             lines.append(f"asking: {self.reason.replace('_', ' ') if self.reason else 'unsure'}")
         others = ", ".join(f"{c.feature.id} {c.score:.2f}" for c in self.candidates[len(self.features) or 1:][:4])
@@ -315,27 +358,38 @@ class Matcher:
         lasts = list(last_objects) if last_objects is not None else [None] * len(originals)
         refs = [self._reference(t, s, last) for t, s, last in zip(originals, scenes, lasts, strict=True)]
         texts = [r.text for r in refs]
-        plans = [split_clauses(t) if self.use_words else [t] for t in texts]
+        read: list[tuple[str, tuple[str, ...]]] = []
+        for text, scene in zip(texts, scenes, strict=True):
+            if self.use_words:
+                fixed, fixes = correct_typos(text, [o.name for o in scene.objects])
+                read.append((fixed, tuple(f"typo: {f.explain()}" for f in fixes)))
+            else:
+                read.append((text, ()))
+        plans = [split_clauses(t) if self.use_words else [t] for t, _ in read]
         batch: list[str] = []
-        for text, parts, scene in zip(texts, plans, scenes, strict=True):
+        for (fixed, _), parts, scene in zip(read, plans, scenes, strict=True):
             names = [o.name for o in scene.objects]
-            batch.append(strip_modifiers(text, names))
+            batch.append(strip_modifiers(fixed, names))
             if len(parts) > 1:
                 batch.extend(strip_modifiers(p, names) for p in parts)
         vectors = self.encoder.encode_query(batch) if batch else []
         results = []
         row = 0
-        for text, parts, scene, original, ref, last in zip(texts, plans, scenes, originals, refs, lasts, strict=True):
+        for (fixed, typo_notes), parts, scene, original, ref, last in zip(
+            read, plans, scenes, originals, refs, lasts, strict=True
+        ):
             whole = vectors[row][None, :]
             row += 1
             part_vectors = []
             if len(parts) > 1:
                 part_vectors = [vectors[row + i][None, :] for i in range(len(parts))]
                 row += len(parts)
-            result = self._decide(text, whole, scene, parts, part_vectors)
+            result = self._decide(fixed, whole, scene, parts, part_vectors)
             if self.use_words:
                 result = self._bind_instances(result, ref, scene, last)
-            results.append(replace(result, utterance=original) if original != text else result)
+            if typo_notes:
+                result = replace(result, notes=(*typo_notes, *result.notes))
+            results.append(replace(result, utterance=original) if original != result.utterance else result)
         return results
 
     # --- which of several same-named objects -------------------------------------------
@@ -406,6 +460,10 @@ class Matcher:
         index = self.index(scene)
         if not index.features:
             return MatchResult(text, (), (), True, NO_FEATURES_QUESTION, "no_features")
+        if self.use_words:
+            refusal = self._decide_scope(text, query, scene, index, parts, part_queries)
+            if refusal is not None:
+                return refusal
         whole = self._decide_one(text, query, scene, index)
         if len(parts) > 1 and not whole.out_of_scope:
             compound = self._decide_compound(text, whole, parts, part_queries, scene, index)
@@ -413,26 +471,122 @@ class Matcher:
                 return compound
         return whole
 
+    # --- scope: what the features cannot express, decided before matching -------------
+
+    def _decide_scope(
+        self, text: str, query: np.ndarray, scene: Scene, index: SceneIndex,
+        parts: Sequence[str], part_queries: Sequence[np.ndarray],
+    ) -> MatchResult | None:
+        """A refusal when any part of the line is unsupported or names an object the
+        scene does not have; None when the whole line is within scope. Nothing is
+        applied; the parts that could be done are offered (`MatchResult.offer`)."""
+        names = [o.name for o in scene.objects]
+        masked = mask_objects(text, names)  # words of a name are the name ("upright piano")
+        found = find_unsupported(masked)
+        absent = absent_objects(masked, names)
+        if not found and not absent:
+            return None
+        best, rows = index.scores(query)
+        order = np.argsort(-best[0], kind="stable")
+        candidates = tuple(
+            Candidate(index.features[j], float(best[0, j]), index.phrases[rows[0, j]]) for j in order
+        )
+        pieces = list(parts) if len(parts) > 1 else [text]
+        lowered = [mask_objects(p, names) for p in pieces]
+        blocked = [
+            any(u.words in p for u in found) or any(re.search(rf"\b{re.escape(a)}\b", p) for a in absent)
+            for p in lowered
+        ]
+        if len(pieces) > 1 and not any(blocked):
+            blocked = [True] * len(pieces)  # named across a cut: nothing in the line is safe to offer
+        unsupported = tuple(
+            [f"{u.category}: {u.words!r}" for u in found] + [f"object not in the scene: {a!r}" for a in absent]
+        )
+        notes = [f"cannot {u.says} ({u.words!r})" for u in found]
+        notes += [f"{a!r} is not an object of this scene; it is not mapped to another object" for a in absent]
+        offer: list[FeatureMatch] = []
+        unclear: list[str] = []
+        for piece, q, is_blocked in zip(pieces, part_queries if len(pieces) > 1 else [query], blocked, strict=True):
+            if is_blocked:
+                continue
+            r = self._decide_one(piece, q, scene, index)
+            if r.needs_clarification or len(r.features) != 1 or not any(
+                e.sign for e in _evidence(piece, names).values()
+            ):
+                unclear.append(piece)
+                continue
+            offer.append(r.features[0])
+            notes.append(f"could do {piece!r}: {r.features[0].feature.id} (not applied)")
+        governing = [u for u in found if u.category in GOVERNING]
+        if governing:
+            notes.append(f"{governing[0].category} governs the whole line: nothing is offered")
+        if unclear or governing or len({f.feature.id for f in offer}) != len(offer):
+            offer = []
+        cannot = "; ".join(
+            [f"I can't {u.says} ({u.words!r})" for u in found]
+            + [f"there is no {a} in this scene" for a in absent]
+        )
+        if absent:
+            cannot += f" ({known_objects_text(names)[0].lower()}{known_objects_text(names)[1:-1]})"
+        if offer:
+            doable = " and ".join(describe(f.feature) for f in offer)
+            question = f"{cannot[0].upper()}{cannot[1:]}, but I can {doable}: do that?"
+        else:
+            tail = capabilities_question(self.pack, names)
+            question = f"{cannot[0].upper()}{cannot[1:]}. {tail}"
+        notes.insert(0, "scope: decided before matching; nothing applied")
+        return MatchResult(
+            text, (), candidates, True, question, "unsupported", out_of_scope=not offer,
+            notes=tuple(notes), unsupported=unsupported, offer=tuple(offer),
+        )
+
     def _decide_compound(
         self, text: str, whole: MatchResult, parts: Sequence[str],
         part_queries: Sequence[np.ndarray], scene: Scene, index: SceneIndex,
     ) -> MatchResult | None:
-        """Several features in order, or None when the line is one correction."""
+        """Several features in order; an ask when a part is unclear (all or nothing);
+        None when the line is one correction."""
         names = [o.name for o in scene.objects]
+        directed = [p for p in parts if any(e.sign for e in _evidence(p, names).values())]
+        if directed:
+            for part in parts:
+                if part not in directed and named_objects(part, names) and not _QUALIFIER.match(part):
+                    # "move up, then go the bowl": the second part is about an object, but says nothing
+                    # of which way; doing only the first would be half the line
+                    return MatchResult(
+                        text, (), whole.candidates, True,
+                        f"I'm not sure what {part!r} should change, so I haven't changed anything (all of a "
+                        f"line or none of it): say the whole change again in other words.", "unclear_part",
+                        notes=(f"compound: {part!r} names an object but no direction; all or nothing",),
+                    )
+        if len(directed) < 2:
+            return None  # one correction, perhaps with fillers ("not sure, but maybe higher")
         chosen: list[FeatureMatch] = []
         notes: list[str] = []
         for part, q in zip(parts, part_queries, strict=True):
-            if not any(e.sign for e in _evidence(part, names).values()):
+            if part not in directed:
                 return None
             r = self._decide_one(part, q, scene, index)
             if r.needs_clarification or len(r.features) != 1:
-                return None
+                return self._unclear_part(text, whole, part, r)
             chosen.append(r.features[0])
             notes.extend(f"{part!r}: {n}" for n in r.notes)
         if len({f.feature.id for f in chosen}) != len(chosen):
             return None
         notes.insert(0, f"compound: {len(chosen)} corrections in order")
         return MatchResult(text, tuple(chosen), whole.candidates, notes=tuple(notes))
+
+    def _unclear_part(self, text: str, whole: MatchResult, part: str, r: MatchResult) -> MatchResult | None:
+        """All or nothing: one part of a compound is unclear, so nothing is applied
+        (None when the line read whole is one clear correction: the cut was wrong)."""
+        if not whole.needs_clarification and len(whole.features) == 1:
+            return None
+        return MatchResult(
+            text, (), whole.candidates, True,
+            f"I'm not sure what {part!r} should change, so I haven't changed anything (all of a line or "
+            f"none of it): say the whole change again in other words.", "unclear_part",
+            notes=(f"compound: {part!r} is unclear ({r.reason}); all or nothing, so nothing applied", *r.notes),
+        )
 
     def _decide_one(self, text: str, query: np.ndarray, scene: Scene, index: SceneIndex) -> MatchResult:
         """The policy of the module docstring for one correction (no splitting)."""
@@ -468,6 +622,13 @@ class Matcher:
                 note = (f"the words name {ev.axis} ({ev.explain()}), so {other.feature.id} "
                         f"({other.score:.2f}) over {top.feature.id} ({top.score:.2f})")
                 return self._act(text, other, candidates, (note,), scene)
+            if other is not None and other.score >= self.rescue_floor:
+                ev = clear[_side(other.feature)[0]]
+                note = (f"the words name {ev.axis} ({ev.explain()}) and nothing speaks for "
+                        f"{top.feature.id} ({top.score:.2f}), so {other.feature.id} ({other.score:.2f})")
+                return self._act(text, other, candidates, (note,), scene)
+            if not evidence and top.feature.object is not None and not self._learned(top):
+                return self._no_direction_words(text, candidates, scene)
             return self._paper_rule(text, candidates, scene)
 
         if clear:
@@ -484,6 +645,32 @@ class Matcher:
                 notes=(f"no direction words and best similarity {top.score:.2f}: not a motion correction",),
             )
         return self._ask(text, candidates, "low_confidence", scene)
+
+    def _learned(self, c: Candidate) -> bool:
+        """Whether the candidate's best phrase is one the person taught ("mind the {obj}"):
+        their own words need no direction word."""
+        name = c.feature.object.name if c.feature.object is not None else None
+        return any((fill_object(p, name) if name else p) == c.phrase
+                   for p in self.pack.learned.get(c.feature.template.id, ()))
+
+    def _no_direction_words(self, text: str, candidates: tuple[Candidate, ...], scene: Scene) -> MatchResult:
+        """Similar to an object's feature, but no word says which way: a line that only
+        mentions an object ("the bowl", "look at the cup") is not a distance correction,
+        so ask. (Features without an object keep the paper's rule: "Increase bite size".)"""
+        top = candidates[0]
+        names = [o.name for o in scene.objects]
+        if looks_like_chitchat(text):
+            return MatchResult(
+                text, (), candidates, True, capabilities_question(self.pack, names), "out_of_scope", out_of_scope=True,
+                notes=("chit-chat or a new task, not a motion correction",),
+            )
+        note = (f"no direction words: {top.feature.id} scores {top.score:.2f}, but nothing says which way "
+                f"or what to change, so it asks")
+        if top.feature.object is not None:
+            named = named_objects(text, names)
+            if len(named) > 1:
+                return self._ask(text, candidates, "several_objects", named=named, notes=(note,))
+        return self._ask(text, candidates, "low_confidence", scene, notes=(note,))
 
     def _paper_rule(self, text: str, candidates: tuple[Candidate, ...], scene: Scene) -> MatchResult:
         """The embedding-only policy: threshold, then the opposite-tie check."""

@@ -23,6 +23,7 @@ built on the same deformations (e.g. feeding's speed) gets the same reading.
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -34,6 +35,39 @@ never moves a manipulation path."""
 
 _SURFACE = r"(?:the\s+)?(?:table(?:\s*top)?|surface|floor|ground)"
 
+# Everyday wording whose meaning is settled by the phrase itself: a complaint or a
+# negation around it does not flip it ("we haven't got all day" wants faster, "don't bump
+# the cup" and "it nearly knocked the cup over" both want further). Claimed first.
+# (pattern, axis, side)
+_IDIOMS: list[tuple[str, str | None, int]] = [
+    # hedges and fillers: claimed so their "not"/"don't" negate nothing
+    (r"not\s+(?:sure|certain|positive)|(?:i\s+)?don'?t\s+know|no\s+idea|kind\s+of|sort\s+of|i\s+guess|"
+     r"i\s+suppose|i\s+think|i\s+reckon|if\s+(?:you\s+(?:can|could|don'?t\s+mind|like|want|please)|possible)|"
+     r"i\s+might\s+be\s+wrong|no\s+problem|not\s+a\s+problem|not\s+bad|careful", None, 0),
+    (r"bump\s+it\s+up|up\s+in\s+the\s+(?:clouds|air|sky)|sky\s*high", VERTICAL, +1),
+    (r"hit\s+the\s+brakes?", SPEED, -1),
+    (r"hit\s+the\s+gas|put\s+your\s+foot\s+down", SPEED, +1),
+    # speed idioms that want faster
+    (r"tak(?:e|es|ing)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day)|(?:got|have)\s+all\s+day|"
+     r"all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|snail'?s?|tortoise|turtle|molasses|"
+     r"slow\s+as\s+(?:molasses|a\s+snail|treacle|a\s+tortoise|a\s+turtle)|drag(?:s|ging)?\s+(?:on|its\s+feet)|get\s+a\s+move\s+on|get\s+going|chop\s+chop|move\s+it|"
+     r"no\s+time\s+to\s+lose|in\s+a\s+hurry|grandma|granny|"
+     r"(?:painfully|agoni[sz]ingly|unbearably|ridiculously|annoyingly|so|really|too|way\s+too|far\s+too)\s+"
+     r"(?:slow(?:ly)?|sluggish)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
+     r"zip(?:s|ping)?(?:\s+(?:through|along|past|by))?|whizz?(?:es|ing)?|put\s+some\s+(?:pep|speed|hustle)", SPEED, +1),
+    # speed idioms that want slower
+    (r"hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
+     r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+it\s+easy|relax|breakneck|"
+     r"(?:scary|dangerously|insanely|ridiculously|terrifyingly|too|way\s+too|far\s+too|so)\s+(?:fast|quick(?:ly)?)|"
+     r"late\s+for\s+a\s+train|like\s+a\s+(?:maniac|race\s*car|rocket|bullet|madman)|"
+     r"tone\s+(?:it\s+)?down(?:\s+the\s+(?:speed|pace))?|calm\s+it\s+down|steady\s+on|not\s+so\s+fast|whoa|"
+     r"easy\s+there|slow\s+and\s+steady|no\s+deadline", SPEED, -1),
+    # contact with an object is never wanted: these always mean further
+    (r"knock(?:s|ed|ing)?(?:\s+\w+){0,3}\s+over|knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|bump(?:s|ed|ing)?(?:\s+into)?|"
+     r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
+     r"hands\s+off|at\s+arm'?s\s+length|wide\s+berth|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into", DISTANCE, +1),
+]
+
 # (pattern, axis or None for "claims the words, means nothing", side, weak)
 _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # phrases that would otherwise be misread
@@ -41,8 +75,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"slow(?:s|ing)?\s+(?:it\s+)?down|calm\s+down|ease\s+off(?:\s+the\s+speed)?|take\s+(?:it\s+slow|your\s+time)", SPEED, -1, False),
     (r"back(?:ing)?\s+(?:off|away)", DISTANCE, +1, False),
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
-    (r"right\s+(?:up\s+to|next\s+to|by|now|away|there|here|above|over)|all\s+right|that's\s+right", None, 0, False),
-    (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)|steer\s+clear|give\s+\w+(?:\s+\w+)?\s+(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
+    (r"right\s+(?:up\s+to|next\s+to|by|now|away|there|here|above|over|against|into|before|after)|all\s+right|that's\s+right", None, 0, False),
+    (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)|steer\s+clear|give\s+\w+(?:\s+\w+)?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
+    (r"(?:scrap\w*|drag\w*|grind\w*|skid\w*|rub\w*)\s+(?:along\s+|on\s+|across\s+|against\s+)?" + _SURFACE, VERTICAL, -1, False),
+    (r"miles?\s+(?:away\s+)?from|a\s+mile\s+(?:away\s+)?from|miles\s+away|(?:keeps?|kept|keeping)\s+(?:its|too\s+much|so\s+much|a\s+lot\s+of|such\s+a)\s+distance", DISTANCE, +1, False),
     # the support surface means vertical
     (rf"(?:(?:further|farther)\s+(?:away\s+)?from|away\s+from|above|over|off)\s+{_SURFACE}", VERTICAL, +1, False),
     (rf"(?:(?:closer|close|near|nearer)(?:\s+to)?|towards?|hug(?:s|ging)?|along|onto|on|down\s+to|to)\s+{_SURFACE}", VERTICAL, -1, False),
@@ -57,20 +93,46 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"(?:less|reduce(?:\s+the)?|decrease(?:\s+the)?|lower\s+the)\s+(?:speed|pace|velocity)", SPEED, -1, False),
     # single words
     (r"up(?:wards?)?|higher|high|raise[sd]?|raising|rise[sn]?|rising|rose|lift(?:s|ed|ing)?|top|upper|elevate[sd]?|elevating|ascend(?:s|ing)?|taller", VERTICAL, +1, False),
-    (r"down(?:wards?)?|lower(?:s|ed|ing)?|low|bottom|descend(?:s|ing)?|drop(?:s|ped|ping)?|dip(?:s|ped|ping)?|sink(?:s|ing)?", VERTICAL, -1, False),
+    (r"down(?:wards?)?|lower(?:s|ed|ing)?|low|bottom|descend(?:s|ing)?|drop(?:s|ped|ping)?|dip(?:s|ped|ping)?|sink(?:s|ing)?|sag(?:s|ged|ging)?|duck(?:s|ing)?(?:\s+under)?", VERTICAL, -1, False),
     (r"right(?:wards?)?|starboard", LATERAL, +1, False),
     (r"left(?:wards?)?|port", LATERAL, -1, False),
     (r"forwards?|front|ahead|advance[sd]?|onwards?", DEPTH, +1, False),
     (r"back(?:wards?)?|behind|rear|retreat(?:s|ing)?", DEPTH, -1, False),
     (r"further|farther|away|avoid(?:s|ed|ing)?|clear|distant|far|apart|wide(?:r|ly)?|around", DISTANCE, +1, False),
-    (r"closer|close(?:ly)?|near(?:er|by|ly)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?", DISTANCE, -1, False),
+    (r"closer|close(?:ly)?|near(?:er|by)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?|against", DISTANCE, -1, False),
     (r"to|at|by|past", DISTANCE, -1, True),
-    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate", SPEED, +1, False),
-    (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|careful(?:ly)?|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:ing)?", SPEED, -1, False),
+    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
+    (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|carefully|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:s|ing)?|creep(?:s|ing)?", SPEED, -1, False),
     (r"bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|(?:more|much)\s+(?:food|of\s+it)", BITE, +1, False),
     (r"smaller|shallower|fewer|lighter|tin(?:y|ier)|skimp\w*|less\s+(?:food|of\s+it)", BITE, -1, False),
 ]
-_COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, weak) for p, axis, side, weak in _LEXICON]
+_COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis, side in _IDIOMS] + [
+    (re.compile(rf"\b(?:{p})\b"), axis, side, weak, False) for p, axis, side, weak in _LEXICON
+]
+"""(regex, axis, side, weak, fixed): idioms first, so they claim their words."""
+
+_COMPLAINT = re.compile(
+    r"\b(?:it|this|that|the\s+(?:arm|robot|motion|movement|path|trajectory|thing|whole\s+thing|gripper|tool))\s+"
+    r"(?:really\s+|still\s+|just\s+|practically\s+|nearly\s+|almost\s+|always\s+|kind\s+of\s+|sort\s+of\s+)?"
+    r"(?:is|was|seems|feels|looks|gets|keeps|stays|sits|goes|moves|comes|swings|drifts|hangs|"
+    r"flies|zooms|dawdles|creeps|crawls|races|rushes|drags|scrapes|hugs|sags|dips|passes|runs|heads)\b"
+    r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were|\s+keep)\b|\bbe\s+any\b"
+)
+"""A description of the motion as it is ("it's hugging the bowl", "it drifts left"): a
+direction word after it in the same clause is the problem, so it is flipped, like "too"."""
+_SARCASM = re.compile(
+    r"^(?:oh\s+)?(?:great|brilliant|fantastic|lovely|wonderful|perfect|sure|wow|terrific|superb|marvell?ous|"
+    r"splendid|awesome)\s*[,!.]"
+)
+"""A sarcastic opener: every flippable direction word after it is a complaint."""
+_ENOUGH = re.compile(r"^\s*(?:\w+\s+)?enough\b")
+""""not high enough": the negation asks for more, so it does not flip."""
+_MOTION_VERB = re.compile(
+    r"\b(?:move|moving|moves|go|going|goes|get|getting|come|coming|head|heading|pass|passing|run|drive|"
+    r"travel|steer|swing|aim|stay|keep|bring|take|path|route|swoop|carry|approach)\b"
+)
+"""Weak distance words ("to", "at", "by", "past") count only in a clause with a motion
+verb: "look at the bowl" mentions the bowl, it does not ask to approach it."""
 
 _NEGATOR = re.compile(
     r"\b(?:not|no|never|nor|without|stop(?:s|ped)?|quit|less|too|don'?t|doesn'?t|didn'?t|isn'?t|aren'?t|"
@@ -161,50 +223,111 @@ def named_objects(text: str, names: Iterable[str]) -> list[str]:
     return out
 
 
+def object_spans(text: str, names: Iterable[str]) -> list[tuple[int, int]]:
+    """Where whole object names of more than one word occur in the (normalised) text:
+    their words are the name, not direction words ("upright piano", "top hat")."""
+    out = []
+    for name in names:
+        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
+        if len(words) < 2:
+            continue
+        for m in re.finditer(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b", text):
+            out.append(m.span())
+    return out
+
+
+def mask_objects(text: str, names: Iterable[str]) -> str:
+    """The text with every scene object's name replaced by "object" (for the scope check:
+    "the upright piano" asks nothing about orientation)."""
+    text = _normalise(text)
+    for name in sorted(set(names), key=len, reverse=True):
+        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
+        if words:
+            text = re.sub(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b", "object", text)
+    return text
+
+
 def _mentions_object(clause_text: str, object_names: Iterable[str]) -> bool:
     return any(mentions_object(clause_text, name) for name in object_names)
 
 
 def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
-    """Direction words in reading order, flipped where negated, distance only near objects."""
+    """Direction words in reading order, flipped where negated or complained about,
+    distance only near objects."""
     text = _normalise(text)
     taken = [False] * len(text)
+    names = tuple(object_names)
+    for start, end in object_spans(text, names):  # "the upright piano", "the ground beetle": a name
+        for i in range(start, end):
+            taken[i] = True
     clause = _clause_of(text)
-    raw: list[tuple[int, int, str | None, int, bool]] = []
-    for pattern, axis, side, weak in _COMPILED:
+    raw: list[tuple[int, int, str | None, int, bool, bool]] = []
+    for pattern, axis, side, weak, fixed in _COMPILED:
         for m in pattern.finditer(text):
             if any(taken[m.start():m.end()]):
                 continue
             for i in range(m.start(), m.end()):
                 taken[i] = True
-            raw.append((m.start(), m.end(), axis, side, weak))
+            raw.append((m.start(), m.end(), axis, side, weak, fixed))
     raw.sort()
     negations = [(m.start(), m.end()) for m in _NEGATOR.finditer(text) if not any(taken[m.start():m.end()])]
-    names = tuple(object_names)
+    complaints = [(m.start(), m.end()) for m in _COMPLAINT.finditer(text)]
+    sarcastic = _SARCASM.search(text)
     clause_texts: dict[int, str] = {}
     for i, c in enumerate(clause[: len(text)]):
         clause_texts[c] = clause_texts.get(c, "") + text[i]
     hits: list[Hit] = []
-    for start, end, axis, side, weak in raw:
+    for start, end, axis, side, weak, fixed in raw:
         if axis is None:
             continue
         c = clause[start]
         if axis == DISTANCE and not _mentions_object(clause_texts.get(c, ""), names):
             continue
+        if weak and axis == DISTANCE and not _MOTION_VERB.search(clause_texts.get(c, "")):
+            continue
         flipped = False
-        for n_start, n_end in negations:
-            if n_end <= start and clause[n_start] == c:
-                between = len(text[n_end:start].split())
-                if between <= NEGATION_WINDOW_WORDS:
-                    flipped = True
+        if not fixed:
+            negated = any(
+                n_end <= start and clause[n_start] == c and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS
+                for n_start, n_end in negations
+            )
+            if negated and _ENOUGH.match(text[end:]):
+                hits.append(Hit(axis, side, text[start:end], False, weak, c))
+                continue
+            complained = sarcastic is not None and sarcastic.end() <= start or any(
+                c_start < start and clause[c_start] == c and len(text[c_end:start].split()) <= NEGATION_WINDOW_WORDS
+                for c_start, c_end in complaints
+            )
+            flipped = negated or complained
         hits.append(Hit(axis, -side if flipped else side, text[start:end], flipped, weak, c))
     return hits
 
 
+_LOCATIVE = frozenset({"near", "past", "by", "around", "close", "beside", "next to", "at", "to", "nearby"})
+"""Distance words that only say WHERE when a speed word is in the same clause
+("don't dawdle near the apple", "creep past the bowl"): the change is speed there."""
+
+
 def read_polarity(text: str, object_names: Iterable[str] = ()) -> dict[str, Evidence]:
-    """Per axis: which side the words point to (0: they disagree). Silent axes are absent."""
+    """Per axis: which side the words point to (0: they disagree). Silent axes are absent.
+
+    Remembered per (text, objects): the matcher reads a line and its parts several times
+    (scope, compound, decision). The dict is a copy; Evidence is frozen."""
+    return dict(_read_polarity(text, tuple(object_names)))
+
+
+def forget_readings() -> None:
+    """Empty the memo of `read_polarity` (for timing a first reading)."""
+    _read_polarity.cache_clear()
+
+
+@functools.lru_cache(maxsize=4096)
+def _read_polarity(text: str, object_names: tuple[str, ...]) -> tuple[tuple[str, Evidence], ...]:
     by_axis: dict[str, list[Hit]] = {}
-    for hit in find_hits(text, object_names):
+    hits = find_hits(text, object_names)
+    speed_clauses = {h.clause for h in hits if h.axis == SPEED}
+    hits = [h for h in hits if not (h.axis == DISTANCE and h.clause in speed_clauses and h.words in _LOCATIVE)]
+    for hit in hits:
         by_axis.setdefault(hit.axis, []).append(hit)
     out: dict[str, Evidence] = {}
     for axis, hits in by_axis.items():
@@ -212,7 +335,28 @@ def read_polarity(text: str, object_names: Iterable[str] = ()) -> dict[str, Evid
         used = strong or hits
         sides = {h.side for h in used}
         out[axis] = Evidence(axis, sides.pop() if len(sides) == 1 else 0, tuple(used))
-    return out
+    return tuple(out.items())
+
+
+SINGLE_WORDS: dict[str, tuple[str, int]] = {
+    **dict.fromkeys(("up", "upwards", "upward", "higher", "high", "raise", "lift", "elevate", "top"), (VERTICAL, +1)),
+    **dict.fromkeys(("down", "downwards", "downward", "lower", "low", "bottom", "descend", "drop"), (VERTICAL, -1)),
+    **dict.fromkeys(("right", "rightwards", "rightward"), (LATERAL, +1)),
+    **dict.fromkeys(("left", "leftwards", "leftward"), (LATERAL, -1)),
+    **dict.fromkeys(("forward", "forwards", "front", "ahead", "advance"), (DEPTH, +1)),
+    **dict.fromkeys(("back", "backwards", "backward", "behind"), (DEPTH, -1)),
+    **dict.fromkeys(("further", "farther", "away", "avoid", "clear", "distant", "apart", "around"), (DISTANCE, +1)),
+    **dict.fromkeys(("closer", "close", "near", "nearer", "towards", "toward", "approach", "beside"), (DISTANCE, -1)),
+    **dict.fromkeys(("faster", "fast", "quicker", "quick", "quickly", "hurry", "rapidly", "speed"), (SPEED, +1)),
+    **dict.fromkeys(("slower", "slow", "slowly", "gently", "carefully"), (SPEED, -1)),
+}
+"""The lexicon's single words and what they mean: the spellings `typos` corrects towards
+(a test checks each one reads as its meaning). "speed" stands for "speed up"."""
+
+
+def single_words() -> list[tuple[str, str]]:
+    """(word, meaning) pairs; words with the same meaning are interchangeable typo targets."""
+    return [(w, f"{axis}{side:+d}") for w, (axis, side) in SINGLE_WORDS.items()]
 
 
 _CARTESIAN = {"up": (VERTICAL, +1), "down": (VERTICAL, -1), "right": (LATERAL, +1),

@@ -32,7 +32,8 @@ _CHITCHAT = re.compile(
     r"|\b(?:weather|joke|poem|song|music|timer|alarm|pizza|coffee|tea|flight|email|news|"
     r"your\s+name|are\s+you|how\s+are|who\s+(?:are|made|built)|what\s+time|what\s+can\s+you)\b"
     r"|^(?:please\s+)?(?:bring|fetch|make|cook|open|turn\s+(?:on|off)|play|call|write|order|book|sing|tell|"
-    r"wash|clean|fold|buy|send|remind|set|search|google|find|show\s+me|dance)\b",
+    r"wash|clean|fold|buy|send|remind|set|search|google|find|show\s+me|dance|pour|fill|serve|hand\s+me|pass\s+me|"
+    r"give\s+me)\b",
     re.IGNORECASE,
 )
 
