@@ -112,8 +112,12 @@ DEFAULT_THRESHOLD = 0.6
 DEFAULT_OPPOSITE_MARGIN = 0.02
 DEFAULT_RESCUE_FLOOR = 0.30
 """Under the threshold, direction words may still choose a feature scoring at least this.
-Tune half: 21 lines rescued, all right, the lowest chosen at 0.44 ("go ahead more");
-out-of-scope lines carry no direction words, so the floor never lets them act."""
+Tune half: 21 lines rescued, all right, the lowest chosen at 0.44 ("go ahead more").
+Lowered from 0.35 for issue 14: idioms and complaints embed far from any phrase
+("calm it down a notch" 0.33, "you're too low" 0.35 on the side the words name); with the
+words naming axis and side, the embedding only picks among that side's features.
+Requests the features cannot express are refused before this (`unsupported`), and
+chit-chat carries no direction words, so the floor never lets them act."""
 DEFAULT_SWITCH_MARGIN = 0.10
 """How far under the top feature one named by the direction words may be and still win.
 

@@ -5,8 +5,9 @@ Two signals, because each alone fails: a similarity floor misses "bring me the c
 gibberish ("qwerty"). So an utterance is out of scope when no direction word speaks for
 any axis (see `polarity`) and either its best similarity is under `floor` or it reads as
 chit-chat or a new task. An utterance with a direction word is never refused as out of
-scope: at worst the matcher asks which way was meant, which costs the user less than a
-refusal.
+scope here: at worst the matcher asks which way was meant, which costs the user less than
+a refusal. (Requests that are motions the features cannot express, "tilt the tool to the
+left", are a different matter, refused before matching by `unsupported`.)
 """
 
 from __future__ import annotations

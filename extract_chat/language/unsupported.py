@@ -56,7 +56,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:goal|target|destination|end)|the\s+(?:target|destination)\s+(?:should|must|is)|instead\s+of\s+the\s+end|"
      r"final\s+(?:position|point|pose))\b"),
     ("pause", "pause, stop or wait along the way",
-     r"\b(?:paus\w*|wait(?:s|ing)?|hold\s+still|freez\w*|linger\w*|hover\w*|take\s+a\s+break|halt\w*|"
+     r"\b(?:paus\w*|wait(?:s|ing)?|hold\s+still|freez\w*|linger\w*|take\s+a\s+break|halt\w*|"
+     r"hover\w*(?=(?:\s+\w+){0,4}\s+(?:for|in\s+place|still|a\s+(?:moment|second|while))\b)|"
      r"stay\s+(?:there|put|still)\s+for|"
      r"stop(?:s|ped|ping)?(?=\s+(?:at|when|for|there|halfway|in\s+the\s+middle|before|right|once|near|by|"
      r"next|beside|after|as)\b|\s*[,.;!]|\s*$)|stopping)"),

@@ -132,7 +132,7 @@ def test_rematch_after_a_template_edit_reports_the_flip_and_exits_1(
     add_phrase(load_pack("manipulation", edited), "obj_distance_increase", "mind the {obj}")
     assert cli.main(["replay", str(path), "--rematch", "--templates", str(edited)]) == 1
     out = capsys.readouterr().out
-    assert "#1 'mind the cup': clarified (opposites" in out
+    assert "#1 'mind the cup': clarified (low_confidence" in out  # no direction words: asks (issue 14)
     assert "-> applied obj_distance_increase:cup" in out
     assert "1 of 4 recorded corrections decide differently" in out
 
