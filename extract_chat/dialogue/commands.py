@@ -277,7 +277,13 @@ def load_scene(session: Session, path: Path) -> str:
     scene = read_scene(path)
     session.scene = scene
     session.restart()
-    return f"Loaded {path}: {len(scene.objects)} objects, {len(scene.trajectory)} waypoints."
+    text = f"Loaded {path}: {len(scene.objects)} objects, {len(scene.trajectory)} waypoints."
+    problem = session.current.problem
+    if problem:  # the robot is kept across /load: say at once when it cannot run this scene
+        text += f" The current trajectory is not executable: {problem}"
+        if scene.units != "m":
+            text += f" (the file's units are {scene.units!r}, not metres: /robot none works on its path alone)"
+    return text
 
 
 def switch_robot(session: Session, spec: str) -> str:

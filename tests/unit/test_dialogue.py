@@ -175,3 +175,19 @@ def test_bad_input_in_the_dialogue(session, line, kind):
     reply = session.handle(line)
     assert reply.kind == kind, reply.text
     assert session.handle("go lower").kind == "applied"  # the session goes on
+
+
+def test_load_says_at_once_when_the_kept_robot_cannot_run_the_new_scene(templates, real_encoder, tmp_path):
+    """A LaTTe file (normalised units) loaded with the xArm6 kept: the reply says it is not
+    executable and how to go on, instead of 'Loaded' and a refusal only at /run."""
+    from extract_chat.cli import main
+
+    s = build_session(ROOT / "scenes" / "demo.json", templates_dir=templates, robot="xarm6", encoder=real_encoder)
+    latte = tmp_path / "latte.jsonl"
+    assert main(["dataset", "generate", "--n", "1", "--seed", "0", "-o", str(latte)]) == 0
+    reply = s.handle(f"/load {latte}")
+    assert reply.text.startswith(f"Loaded {latte}: ")
+    assert s.current.problem and f"not executable: {s.current.problem}" in reply.text
+    assert "/robot none" in reply.text
+    back = s.handle(f"/load {ROOT / 'scenes' / 'demo.json'}")
+    assert s.current.problem is None and "not executable" not in back.text
