@@ -6,6 +6,8 @@ progress bar on stderr, and dispatches on the kind of file (`loading.file_kind`)
 kind has one function that scores it (`SCORERS`) and, if `--regressions` applies to it,
 one that gives per-line outcomes (`OUTCOMES`), so a new kind of file is an entry or two
 in the tables below.
+A dialogue dev set (JSON lines with "turns") is run script by script in fresh sessions
+(`extract_chat.evaluation.dialogues`).
 """
 
 from __future__ import annotations
@@ -47,7 +49,7 @@ def register(subparsers) -> None:
                    help="run both policies and list the samples the embedding-only policy got right "
                         "and ours gets wrong; exit 1 if there are any")
     p.add_argument("--split", choices=("tune", "report", "all"), default="all",
-                   help="amounts and referring-expression dev sets only: score this half")
+                   help="amounts, referring-expression or dialogue dev sets only: score this half")
     p.add_argument("--policy", choices=("words", "embedding"), default="words",
                    help="words: embedding + direction words (default); embedding: the paper's embedding-only policy")
     add_language_args(p)
@@ -169,6 +171,47 @@ def _run_devset(args: argparse.Namespace) -> int:
     return 0
 
 
+def _half(args: argparse.Namespace) -> str | None:
+    """The dialogue dev set's split to run (None: both)."""
+    return None if args.split in (None, "all") else args.split
+
+
+def _run_dialogues(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from extract_chat.evaluation import dialogues
+
+    scripts = dialogues.load_dialogues(args.dataset, _half(args))[: args.limit]
+    matcher = build_eval_matcher(args, args.task or "manipulation")
+    with tqdm(total=len(scripts), unit="script", file=sys.stderr, desc="dialogues", disable=None) as bar:
+        summary = dialogues.evaluate_dialogues(scripts, matcher, base=args.dataset.parent,
+                                               task=args.task or "manipulation", templates_dir=args.templates,
+                                               robot=args.robot or "none", progress=bar.update)
+    matcher.encoder.save()
+    if args.json:
+        print(json.dumps(summary))
+        return 0
+    print(dialogues.format_report(summary))
+    if args.worst:
+        print()
+        print(dialogues.format_failures(summary, args.worst))
+    return 0
+
+
+def _dialogue_outcomes(args: argparse.Namespace) -> dict:
+    """Per dialogue script: (every turn right, its id)."""
+    from extract_chat.evaluation import dialogues
+
+    scripts = dialogues.load_dialogues(args.dataset, _half(args))[: args.limit]
+    matcher = build_eval_matcher(args, args.task or "manipulation")
+    summary = dialogues.evaluate_dialogues(scripts, matcher, base=args.dataset.parent,
+                                           task=args.task or "manipulation", templates_dir=args.templates,
+                                           robot=args.robot or "none")
+    matcher.encoder.save()
+    wrong = {f["id"] for f in summary["failures"]}
+    return {s.id: (s.id not in wrong, s.id) for s in scripts}
+
+
 def _devset_outcomes(args: argparse.Namespace) -> dict:
     """Per dev set line: (passed, utterance)."""
     from extract_chat.evaluation.devset import evaluate_devset, load_devset
@@ -195,9 +238,10 @@ def _run_references(args: argparse.Namespace) -> int:
     return run_references(argv + (["--failures"] if args.worst else []))
 
 
-SCORERS = {"samples": _run_samples, "devset": _run_devset, "amounts": _run_amounts, "references": _run_references}
+SCORERS = {"samples": _run_samples, "devset": _run_devset, "amounts": _run_amounts, "references": _run_references,
+           "dialogues": _run_dialogues}
 """File kind (`loading.file_kind`) -> the function that scores and prints it."""
-OUTCOMES = {"samples": _sample_outcomes, "devset": _devset_outcomes}
+OUTCOMES = {"samples": _sample_outcomes, "devset": _devset_outcomes, "dialogues": _dialogue_outcomes}
 """File kind -> per-item outcomes {key: (right, text)} under the policy in args."""
 
 

@@ -21,6 +21,7 @@ SAMPLES = "samples"
 DEVSET = "devset"
 AMOUNTS = "amounts"
 REFERENCES = "references"
+DIALOGUES = "dialogues"
 
 
 def _first_document(path: Path) -> object | None:
@@ -56,10 +57,14 @@ def is_amounts_file(path: Path) -> bool:
 
 
 def file_kind(path: str | Path) -> str:
-    """`AMOUNTS` (a dev set whose lines carry "amounts"), `REFERENCES` (scripts about
-    which of several objects), `DEVSET`, or `SAMPLES` (a generated file, LaTTe sample
-    files, or a folder of them)."""
+    """`DIALOGUES` (JSON lines with "turns"), `AMOUNTS` (a dev set whose lines carry
+    "amounts"), `REFERENCES` (scripts about which of several objects), `DEVSET`, or
+    `SAMPLES` (a generated file, LaTTe sample files, or a folder of them)."""
+    from extract_chat.evaluation.dialogues import is_dialogue_file
+
     path = Path(path)
+    if is_dialogue_file(path):
+        return DIALOGUES
     if is_amounts_file(path):
         return AMOUNTS
     if is_references_file(path):
