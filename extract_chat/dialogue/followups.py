@@ -1,0 +1,365 @@
+"""Reading a line against the conversation: follow-ups, undo in words, acknowledgements.
+
+People talk to the assistant as to a person: after "go up" they say "more", "too much",
+"the other way", "same for the bowl", "no, left", "undo that", "thanks". None of these
+means anything alone, and read as a fresh correction they are refused or, worse,
+applied as some unrelated feature ("too much" scored highest on "move slower"). So
+before a line is matched it is read here, against the change currently in effect.
+
+How: each kind of follow-up is a *cue* (a short phrase: "more", "too much", "opposite",
+"same for") and a small vocabulary of words that may stand around it ("a bit", "please",
+"no", "that"). A line is a follow-up only when a cue is present and every other word
+belongs to that vocabulary, so "more to the left" or "go further away from the bowl"
+(which carry their own meaning) fall through to the matcher untouched. Intensity and
+amounts come from `language.intensity.parse_modifiers`, never parsed here.
+
+Also here: lines that name a change but no direction ("adjust it", "change the distance
+to the bowl", "the apple") and lines that name a direction of distance but no object
+("move closer"): the session asks which way / which object instead of guessing.
+
+Everything is pure: the session owns the history and turns a `Resolution` into a move.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+from extract_chat.features.model import Feature
+from extract_chat.language.intensity import parse_modifiers
+from extract_chat.language.matcher import FeatureMatch, describe
+from extract_chat.language.polarity import DISTANCE, LATERAL, SPEED, VERTICAL, named_objects, read_polarity
+
+TAKE_BACK_FACTOR = 0.5
+"""A take-back ("too much") reapplies the last change at this fraction of its weight."""
+
+
+@dataclass(frozen=True)
+class Change:
+    """What the history entry at the cursor did, and which turn did it."""
+
+    turn_index: int
+    utterance: str
+    matches: tuple[FeatureMatch, ...]
+
+
+@dataclass(frozen=True)
+class Resolution:
+    """What a line means in context.
+
+    action: apply (on top of the current trajectory) | replace (instead of the last
+    change: one history entry) | undo | redo | reset | ack | nothing (a follow-up with
+    no change to refer to) | ask_way | ask_object."""
+
+    action: str
+    category: str
+    matches: tuple[FeatureMatch, ...] = ()
+    resolved_from: int | None = None
+    explanation: str = ""
+    options: tuple[Feature, ...] = ()
+
+
+_FILLER = {"please", "ok", "okay", "so", "um", "uh", "hmm", "well", "just", "now", "then", "oh", "ah", "yeah"}
+_INTENSITY_WORDS = {"a", "bit", "little", "tiny", "wee", "tad", "touch", "slightly", "lot", "much", "way", "lots",
+                    "very", "really", "somewhat", "some", "far", "bunch", "smidge", "notch", "hair"}
+
+
+def normalise(text: str) -> str:
+    text = text.lower().replace("\u2019", "'")
+    text = re.sub(r"[,.!?;:()\"]+", " ", text)
+    return " ".join(text.split())
+
+
+def _words(text: str) -> list[str]:
+    return text.split()
+
+
+def _only(text: str, allowed: set[str]) -> bool:
+    return all(w in allowed or w in _FILLER for w in _words(text))
+
+
+def _without_amount(text: str) -> str:
+    """The text without the amount parse_modifiers found ("5 cm more" -> "more")."""
+    for words in parse_modifiers(text).words:
+        if parse_modifiers(words).amount_m is not None:
+            text = text.replace(normalise(words), " ")
+    return " ".join(text.split())
+
+
+# --- undo, redo, reset in words ------------------------------------------------------
+
+_THAT = r"(?:\s+(?:that|it|this|the\s+last(?:\s+(?:change|one|step|move|bit))?|my\s+last(?:\s+change)?|last\s+change))?"
+_RESET = re.compile(
+    r"^(?:(?:let's|let\s+us|can\s+we|we)\s+)?(?:start|begin)(?:\s+(?:it|all))?\s+(?:over|again|afresh|from\s+scratch"
+    r"|from\s+the\s+(?:start|beginning))$"
+    r"|^(?:reset|restart)(?:\s+(?:it|that|everything|all|the\s+(?:path|motion|trajectory)))?$"
+    r"|^(?:(?:go|get|take\s+it|put\s+it|bring\s+it)\s+)?back\s+to\s+(?:the\s+)?(?:original|start|beginning|initial)"
+    r"(?:\s+(?:path|motion|trajectory|one|version))?$"
+    r"|^(?:restore|use)\s+the\s+original(?:\s+(?:path|motion|trajectory|one))?$"
+    r"|^(?:from\s+scratch|undo\s+(?:everything|all(?:\s+of\s+it|\s+changes)?)|scrap\s+(?:everything|it\s+all|all\s+of\s+it))$"
+)
+_UNDO = re.compile(
+    rf"^(?:undo|revert|scrap|remove|drop|delete|cancel){_THAT}$"
+    r"|^take\s+(?:that|it|this)(?:\s+one)?\s+back$"
+    r"|^(?:forget|ignore)\s+(?:that|the\s+last(?:\s+(?:one|change))?)$"
+)
+_REDO = re.compile(rf"^(?:redo|re-?apply|re-?do){_THAT}$|^(?:bring|put)\s+(?:that|it)\s+back\s+again$")
+
+
+def history_word(text: str) -> str | None:
+    """"undo" | "redo" | "reset" for a line that asks for one in words; None otherwise.
+
+    "go back" is not here: it is a phrase of moving back."""
+    core = " ".join(w for w in _words(normalise(text)) if w not in _FILLER)
+    if _RESET.match(core):
+        return "reset"
+    if _UNDO.match(core):
+        return "undo"
+    if _REDO.match(core):
+        return "redo"
+    return None
+
+
+# --- acknowledgements ---------------------------------------------------------------
+
+_ACK_CORE = {"thanks", "thank", "cheers", "ta", "perfect", "great", "good", "nice", "lovely", "fine", "excellent",
+             "cool", "brilliant", "awesome", "wonderful", "exactly", "enough", "better", "works", "worked", "done",
+             "ok", "okay", "alright", "yes", "yep", "spot", "super", "fantastic", "sweet", "neat", "right"}
+_ACK_WORDS = _ACK_CORE | {"that", "that's", "thats", "it", "is", "it's", "looks", "look", "you", "very", "much", "so",
+                          "all", "really", "pretty", "quite", "that'll", "do", "will", "the", "one", "on", "like",
+                          "this", "wow", "now", "job", "a", "lot", "just", "what", "i", "wanted", "want", "for",
+                          "be", "fine", "way", "seems", "seem", "well", "now", "thx", "ty"}
+_ACK_RIGHT = re.compile(r"\b(?:looks|look|that's|thats|that\s+is|all|seems|it's|just)\s+right\b")
+
+
+def is_acknowledgement(text: str) -> bool:
+    """"thanks", "perfect", "that's good", "looks right", "that's enough": nothing to do.
+
+    "right" alone is a direction (it answers "left or right?"), so it only counts after
+    "looks"/"that's"/"all"."""
+    norm = normalise(text)
+    words = _words(norm)
+    if not words or not _only(norm, _ACK_WORDS):
+        return False
+    core = [w for w in words if w in _ACK_CORE and w != "right"]
+    return bool(core) or bool(_ACK_RIGHT.search(norm))
+
+
+# --- follow-ups of the last change ------------------------------------------------------
+
+_REPEAT_CUE = re.compile(
+    r"\b(?:more|again|keep\s+going|carry\s+on|continue|further\s+still|farther\s+still|even\s+further|"
+    r"even\s+farther|once\s+more|one\s+more\s+time|another\s+(?:one|time|bit)|same\s+again|repeat)\b")
+_REPEAT_WORDS = _INTENSITY_WORDS | {"more", "again", "keep", "going", "carry", "on", "continue", "further", "farther",
+                                    "still", "even", "once", "one", "time", "another", "same", "do", "it", "that",
+                                    "the", "repeat", "and", "yet", "go", "same", "please", "this", "thing", "times"}
+
+_TAKE_BACK_CUE = re.compile(
+    r"\b(?:too\s+(?:much|far|many|big|strong|hard)|less|not\s+(?:that|so|as|this)\s+(?:much|far)|"
+    r"ease\s+(?:off|up)|tone\s+it\s+down|dial\s+it\s+back|overd(?:id|one)|overshot|overshoot|halve|"
+    r"half\s+(?:that|as\s+much|of\s+that)|take\s+(?:some|a\s+bit|a\s+little)(?:\s+of\s+it)?\s+back)\b")
+_TAKE_BACK_WORDS = _INTENSITY_WORDS | {"too", "much", "far", "many", "big", "strong", "hard", "less", "not", "that", "so",
+                                       "as", "this", "ease", "off", "up", "tone", "it", "down", "dial", "back",
+                                       "overdid", "overdone", "overshot", "overshoot", "halve", "half", "of", "take",
+                                       "that's", "thats", "was", "is", "it's", "i", "you", "went", "go", "gone",
+                                       "moved", "maybe", "make", "try", "bit", "now", "change", "step",
+                                       "no", "by", "the", "one", "need", "little"}
+
+_OPPOSITE_CUE = re.compile(
+    r"\b(?:opposite|other\s+(?:way|direction|side)|wrong\s+(?:way|direction)|reverse\s+direction|the\s+reverse)\b")
+_OPPOSITE_WORDS = {"no", "nope", "the", "please", "go", "do", "it", "that", "way", "actually", "i", "meant", "mean",
+                   "sorry", "in", "direction", "opposite", "other", "wrong", "round", "around", "reverse", "side",
+                   "you", "went", "move", "instead", "one", "try", "should", "be", "oops", "not", "it's", "its",
+                   "was", "is", "wanted", "want", "to", "of", "that's", "thats", "a", "bit", "little", "exact"}
+
+_OTHER_OBJECT_CUE = re.compile(r"\b(?:same|too|also|as\s+well|likewise|similarly|do\s+(?:that|this|it)|and)\b")
+_OTHER_OBJECT_WORDS = {"same", "for", "with", "the", "and", "too", "also", "as", "well", "likewise", "similarly",
+                       "do", "that", "this", "it", "near", "from", "around", "by", "past", "to", "of", "please",
+                       "again", "what", "about", "how", "one", "a", "an", "there", "at", "next", "thing", "go"}
+
+_REPLACE_START = re.compile(r"^\s*(?:no|nope|nah|sorry|oops|actually|wait|hmm)\s*[,.!;:\-]+\s*", re.IGNORECASE)
+_REPLACE_MEANT = re.compile(r"\b(?:i\s+meant|i\s+mean|i\s+wanted|i\s+said)\b\s*(?:to\s+)?", re.IGNORECASE)
+_REPLACE_INSTEAD = re.compile(r"\s*\b(?:instead|rather)\b\s*", re.IGNORECASE)
+_REPLACE_LEAD = re.compile(r"^(?:no|nope|sorry|actually|oops|wait)\b\s*", re.IGNORECASE)
+
+
+def replacement_text(text: str) -> str | None:
+    """The new correction in "no, left" / "I meant higher" / "go up instead"; None when
+    the line does not replace the last change."""
+    rest, hit = text, False
+    for pattern in (_REPLACE_START, _REPLACE_MEANT, _REPLACE_INSTEAD):
+        new = pattern.sub(" ", rest)
+        hit |= new != rest
+        rest = new
+    if not hit:
+        return None
+    rest = _REPLACE_LEAD.sub("", " ".join(rest.split())).strip(" ,.")
+    return rest or None
+
+
+def _scaled(m: FeatureMatch, factor: float) -> FeatureMatch:
+    if m.amount is not None:
+        return replace(m, amount=m.amount * factor)
+    return replace(m, intensity=m.intensity * factor)
+
+
+def _with_words(m: FeatureMatch, text: str, *, keep_when_plain: bool) -> FeatureMatch:
+    """The feature again, as much as the new words say ("a bit more" small, "5 cm more")."""
+    mods = parse_modifiers(text)
+    if mods.amount_m is not None:
+        return replace(m, amount=mods.amount_m, intensity=1.0, text=text)
+    if keep_when_plain and not mods.words:
+        return replace(m, text=text)
+    return replace(m, intensity=mods.intensity, amount=None, text=text)
+
+
+def _say(matches: Sequence[FeatureMatch]) -> str:
+    return " then ".join(describe(m.feature) for m in matches)
+
+
+def read_followup(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str]
+                  ) -> Resolution | None:
+    """What `text` means as a follow-up of `last` (the change in effect), or None when
+    it is not one (then it is matched as a correction of its own)."""
+    norm = normalise(text)
+    if not norm:
+        return None
+    word = history_word(text)
+    if word is not None:
+        return Resolution(word, word)
+    if is_acknowledgement(text):
+        return Resolution("ack", "ack")
+    by_id = {f.id: f for f in features}
+    quoted = repr(text)
+
+    bare = _without_amount(norm)
+    if _TAKE_BACK_CUE.search(bare) and _only(bare, _TAKE_BACK_WORDS):
+        if last is None:
+            return Resolution("nothing", "take_back", explanation="there is no change to take back yet")
+        matches = tuple(_scaled(m, TAKE_BACK_FACTOR) for m in last.matches)
+        return Resolution("replace", "take_back", matches, last.turn_index,
+                          f"{quoted} takes some back: {_say(matches)} at half the weight (turn {last.turn_index})")
+    if _OPPOSITE_CUE.search(norm) and _only(norm, _OPPOSITE_WORDS):
+        if last is None:
+            return Resolution("nothing", "opposite", explanation="there is no change to reverse yet")
+        flipped = []
+        for m in last.matches:
+            opposite = by_id.get(m.feature.opposite_id or "")
+            if opposite is None:
+                return Resolution("nothing", "opposite", resolved_from=last.turn_index,
+                                  explanation=f"{describe(m.feature)} has no opposite I know")
+            flipped.append(replace(m, feature=opposite, phrase=opposite.phrases[0], text=text))
+        matches = tuple(flipped)
+        return Resolution("replace", "opposite", matches, last.turn_index,
+                          f"{quoted} is the other way: {_say(matches)} instead of {_say(last.matches)} "
+                          f"(turn {last.turn_index})")
+    if _REPEAT_CUE.search(bare) and _only(bare, _REPEAT_WORDS):
+        if last is None:
+            return Resolution("nothing", "repeat", explanation="there is no change to repeat yet")
+        matches = tuple(_with_words(m, text, keep_when_plain=False) for m in last.matches)
+        return Resolution("apply", "repeat", matches, last.turn_index,
+                          f"{quoted} repeats: {_say(matches)} (turn {last.turn_index})")
+    named = named_objects(norm, object_names)
+    if named and _OTHER_OBJECT_CUE.search(norm):
+        rest = _without_names(norm, named)
+        if _only(rest, _OTHER_OBJECT_WORDS | _INTENSITY_WORDS) and last is not None:
+            matches = _for_objects(last.matches, named, by_id, text)
+            if matches:
+                return Resolution("apply", "other_object", matches, last.turn_index,
+                                  f"{quoted} does the same for {' and '.join('the ' + n for n in named)}: "
+                                  f"{_say(matches)} (as turn {last.turn_index})")
+    return None
+
+
+def object_swap(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str]
+                ) -> tuple[FeatureMatch, ...]:
+    """"no, I meant the bowl" after a change about the cup: the same change for the bowl."""
+    if last is None:
+        return ()
+    norm = normalise(text)
+    named = named_objects(norm, object_names)
+    if not named or _words(_without_names(norm, named)):
+        return ()
+    return _for_objects(last.matches, named, {f.id: f for f in features}, text)
+
+
+def _without_names(norm: str, names: Sequence[str]) -> str:
+    out = norm
+    for name in sorted(names, key=len, reverse=True):
+        words = [w for w in name.lower().split() if w not in ("the", "a", "an")]
+        out = re.sub(r"\b(?:the\s+|a\s+|an\s+)?(?:" + r"\s+".join(map(re.escape, words)) + r")s?\b", " ", out)
+        out = re.sub(r"\b(?:the\s+|a\s+|an\s+)?" + re.escape(words[-1]) + r"s?\b", " ", out)
+    return " ".join(w for w in out.split() if w not in ("the", "a", "an"))
+
+
+def _for_objects(matches: Sequence[FeatureMatch], names: Sequence[str], by_id: dict[str, Feature], text: str
+                 ) -> tuple[FeatureMatch, ...]:
+    out = []
+    for m in matches:
+        if m.feature.object is None:
+            continue
+        for name in names:
+            f = by_id.get(f"{m.feature.template.id}:{name}")
+            if f is not None:
+                out.append(_with_words(replace(m, feature=f, phrase=f.phrases[0]), text, keep_when_plain=True))
+    return tuple(out)
+
+
+# --- no direction, no object ----------------------------------------------------------
+
+_VAGUE_CUE = re.compile(
+    r"\b(?:chang(?:e|es|ed|ing)|adjust\w*|tweak\w*|fix(?:es|ed|ing)?|alter\w*|modif\w*|different(?:ly)?|"
+    r"shift(?:s|ed|ing)?|somewhere\s+else|elsewhere|sideways|something\s+about|wrong|not\s+right|isn't\s+right|"
+    r"move\s+it|move\s+the\s+(?:arm|path)|nudge\w*|rework|redo\s+the)\b")
+_QUANTITY = re.compile(r"\bhow\s+(?:fast|quickly|slowly|high|low|far|close|near)\b")
+_AXIS_WORDS = (
+    (VERTICAL, re.compile(r"\b(?:height|altitude|elevation|level)\b")),
+    (LATERAL, re.compile(r"\b(?:sideways|side\s+to\s+side|laterally)\b")),
+    (SPEED, re.compile(r"\b(?:speed|pace|velocity|tempo|how\s+(?:fast|quickly|slowly))\b")),
+    (DISTANCE, re.compile(r"\b(?:distance|gap|clearance|space|room)\b")),
+)
+
+
+_LOCATIVE = {"near", "around", "by", "past", "beside", "at", "close", "nearby"}
+"""Direction words that also say *where* ("change the path near the bowl")."""
+
+
+def read_strong_direction(text: str, object_names: Sequence[str], *, locative: bool = True) -> bool:
+    """Whether any direction word that is not a weak one ("to", "at") speaks;
+    `locative=False` ignores the words that may only say where."""
+    evidence = read_polarity(_QUANTITY.sub(" ", normalise(text)), object_names)
+    return any(not h.weak and (locative or h.words not in _LOCATIVE) for e in evidence.values() for h in e.hits)
+
+
+def vague_axis(text: str) -> str | None:
+    norm = normalise(text)
+    return next((axis for axis, pattern in _AXIS_WORDS if pattern.search(norm)), None)
+
+
+def names_change_without_direction(text: str, object_names: Sequence[str]) -> bool:
+    """"adjust it", "change the distance to the bowl", "the apple": a change, no way."""
+    norm = normalise(text)
+    named = named_objects(norm, object_names)
+    if named and not _words(_without_names(norm, named)):
+        return True  # only an object
+    cue = bool(_VAGUE_CUE.search(norm) or vague_axis(norm))
+    return cue and not read_strong_direction(norm, object_names, locative=False)
+
+
+def distance_without_object(text: str, object_names: Sequence[str]) -> int:
+    """+1 / -1 for a line that says further / closer but names no scene object; else 0.
+
+    Distance words only count next to an object (`polarity`), so the line is read as
+    if it ended with one."""
+    norm = normalise(text)
+    if not object_names or named_objects(norm, object_names):
+        return 0
+    probe = f"{norm} {object_names[0]}"
+    evidence = read_polarity(probe, object_names)
+    if set(evidence) != {DISTANCE}:
+        return 0
+    ev = evidence[DISTANCE]
+    if ev.sign == 0 or all(h.weak for h in ev.hits):
+        return 0
+    return ev.sign
