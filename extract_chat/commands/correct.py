@@ -1,6 +1,8 @@
 """`extract-chat correct`: apply corrections to a scene file's trajectory.
 
-Each utterance applies to the result of the one before. Exit 0 when all applied; 3 when
+Each utterance applies to the result of the one before, and is read against it as in the
+chat: "go up" "more" repeats the rise, "too much" / "the other way" / "no, left" redo the
+last change instead (`dialogue.followups`). Exit 0 when all applied; 3 when
 a turn needs clarification (the turns before it stay applied, the JSON says where it
 stopped); 4 when the robot stage refuses a result (the previous trajectory stays).
 `-o` writes the corrected scene in the input's format only when every utterance applied;
@@ -124,9 +126,13 @@ def apply_corrections(args: argparse.Namespace, *, require_robot: bool = False,
     results = []
     if utterances:
         matcher = build_matcher(args, task_for(args, scene))
-        results = _with_it(matcher, utterances, scene, matcher.match_many(utterances, scene))
+        from extract_chat.commands.match import ask_what_is_missing
+
+        results = [ask_what_is_missing(r, matcher, scene)
+                   for r in _with_it(matcher, utterances, scene, matcher.match_many(utterances, scene))]
         matcher.encoder.save()
-    code, turns, stopped_at, trajectory, plan = apply_results(scene, results, robot, args.rate)
+    code, turns, stopped_at, trajectory, plan = apply_results(scene, results, robot, args.rate,
+                                                              matcher if utterances else None)
     return Corrected(scene, robot, turns, code, stopped_at, trajectory, plan)
 
 
@@ -181,22 +187,42 @@ def robot_line(robot, plan) -> str:
     return line + "".join(f"\n  ! {note}" for note in plan.notes)
 
 
-def apply_results(scene, results, robot, rate_hz: float):
+def apply_results(scene, results, robot, rate_hz: float, matcher=None):
     """Apply matched turns in order, stopping at the first that asks (3) or that the robot
-    stage refuses (4). Returns (status, turn dicts, stopped_at, trajectory, plan)."""
+    stage refuses (4). Returns (status, turn dicts, stopped_at, trajectory, plan).
+
+    With the `matcher`, a turn after the first is read against the change before it as
+    in the chat ("more", "too much", "no, left")."""
     from extract_chat.errors import InfeasibleTrajectory
     from extract_chat.pipeline import apply_matches
 
     trajectory, state = scene.trajectory, {}
     turns, code, stopped_at, plan = [], 0, None, None
+    last, base = None, (trajectory, state)  # the change in effect, and what it was applied to
     for i, result in enumerate(results):
         turn = result.to_json()
-        if result.needs_clarification:
+        matches, replace_last = result.features, False
+        said = result.utterance
+        resolved = _followup(said, last, scene, matcher) if i and matcher is not None else None
+        if resolved is not None:
+            res, _ = resolved
+            turn.update(kind="followup", resolved_from=res.resolved_from, explanation=res.explanation,
+                        features=[m.to_json() for m in res.matches], needs_clarification=False)
+            if res.action not in ("apply", "replace"):
+                turn.update(applied=False, needs_clarification=True,
+                            question=f"{said!r} ({res.category}) is for the chat; here give a correction")
+                turns.append(turn)
+                code, stopped_at = 3, i
+                break
+            matches, replace_last = res.matches, res.action == "replace"
+        elif result.needs_clarification:
             turn["applied"] = False
             turns.append(turn)
             code, stopped_at = 3, i
             break
-        applied = apply_matches(scene, trajectory, result.features, state)
+        if replace_last:
+            trajectory, state = base
+        applied = apply_matches(scene, trajectory, matches, state)
         turn["effect"] = applied.effect
         turn["notes"] = [*result.resolution, *applied.notes]
         if robot is not None:
@@ -211,6 +237,10 @@ def apply_results(scene, results, robot, rate_hz: float):
                 code, stopped_at = 4, i
                 break
             plan = candidate_plan
+        from extract_chat.dialogue.followups import Change
+
+        base = (trajectory, state)
+        last = Change(i, said, tuple(matches))
         trajectory, state = applied.trajectory, applied.state
         turn["applied"] = True
         turns.append(turn)
@@ -246,6 +276,14 @@ def _with_it(matcher, utterances, scene, results):
     return out
 
 
+def _followup(text: str, last, scene, matcher):
+    """The chat's reading of a line against the change before it (None: a correction)."""
+    from extract_chat.dialogue.followups import resolve
+
+    return resolve(text, last, matcher.index(scene).features, [o.name for o in scene.objects],
+                   lambda t: matcher.match(t, scene))
+
+
 def describe_turn(turn: dict) -> str:
     head = f"> {turn['utterance']}"
     if turn.get("rejected"):
@@ -254,5 +292,7 @@ def describe_turn(turn: dict) -> str:
         return f"{head}\n  ? {turn['question']}"
     feats = ", ".join(f"{f['id']} ({f['confidence']:.2f})" for f in turn["features"])
     lines = [f"{head}\n  = {feats}: {turn['effect']}"]
+    if turn.get("explanation"):
+        lines.append(f"  ({turn['explanation']})")
     lines += [f"  ! {n}" for n in turn.get("notes", [])]
     return "\n".join(lines)

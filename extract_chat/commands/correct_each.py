@@ -147,7 +147,7 @@ def _run_chunk(chunk, say, context: _Context, out) -> int:
         if item.error is None:
             try:
                 code, turns, stopped_at, trajectory, plan = apply_results(
-                    item.scene, item.results, item.robot, context.args.rate)
+                    item.scene, item.results, item.robot, context.args.rate, item.matcher)
             except ExtractChatError as err:
                 item.error = err
         if item.error is not None:

@@ -48,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
 
     scene = load_scene(args.scene or default_scene_for(args.task), args.index)
     matcher = build_matcher(args, task_for(args, scene))
-    results = matcher.match_many(utterances, scene)
+    results = [ask_what_is_missing(r, matcher, scene) for r in matcher.match_many(utterances, scene)]
     matcher.encoder.save()
     for r in results:
         if args.json:
@@ -56,6 +56,19 @@ def run(args: argparse.Namespace) -> int:
         else:
             print(format_result(r))
     return 3 if any(r.needs_clarification for r in results) else 0
+
+
+def ask_what_is_missing(result, matcher, scene):
+    """As the chat: a line naming no direction ("adjust it") or no object ("move closer")
+    is a question, never a motion (`dialogue.questions.missing_part`)."""
+    from extract_chat.dialogue.followups import may_lack_direction
+    from extract_chat.dialogue.questions import missing_part
+
+    names = [o.name for o in scene.objects]
+    if result.reason == "no_features" or not may_lack_direction(result.utterance, names):
+        return result
+    missing = missing_part(result.utterance, result, matcher.index(scene).features, names)
+    return result if missing is None else missing.as_result(result)
 
 
 def format_result(r) -> str:

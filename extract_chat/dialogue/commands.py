@@ -296,6 +296,6 @@ def switch_robot(session: Session, spec: str) -> str:
         session.robot = load_robot(spec)
     snap = session.current
     plan, problem = planning.plan_or_problem(session, snap.trajectory)
-    session.timeline.replace_current(Snapshot(snap.trajectory, snap.state, plan, snap.label, problem))
+    session.timeline.replace_current(Snapshot(snap.trajectory, snap.state, plan, snap.label, problem, snap.change))
     name = "none (Cartesian only)" if session.robot is None else session.robot.name
     return f"Robot: {name}." + (f" The current trajectory is not executable: {problem}" if problem else "")

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING
 from extract_chat.deformation.profiles import format_length
 from extract_chat.deformation.speed import LATTE_FORMATS
 from extract_chat.dialogue import learning, planning, questions
+from extract_chat.dialogue.followups import Change
 from extract_chat.dialogue.history import Snapshot, changed
 from extract_chat.dialogue.turns import Reply
 from extract_chat.errors import InfeasibleTrajectory
@@ -91,33 +92,47 @@ def ask(session: Session, text: str, result: MatchResult, *, learn_from: str | N
 
 def apply(session: Session, text: str, result: MatchResult | None, matches: Sequence[FeatureMatch], *,
           learn_from: str | None = None, answer_to: int | None = None, kind: str = "correction",
-          resolution: Sequence[str] = ()) -> Reply:
+          resolution: Sequence[str] = (), replace_last: bool = False, resolved_from: int | None = None,
+          explanation: str | None = None) -> Reply:
     """Apply the matches to the current trajectory as one new step (or refuse, keeping it).
 
-    `resolution`: how the object instance was read from an answer ("'2' = cup#2")."""
-    before = session.current
+    `resolution`: how the object instance was read from an answer ("'2' = cup#2");
+    `replace_last`: apply them instead of the change in effect, to what it was applied to,
+    as one step (a take-back, the other way, "no, left"); `resolved_from` and
+    `explanation`: the turn a follow-up was read against, and how, for the reply and record."""
+    before = session.timeline.base if replace_last else session.current
+    if before is None:
+        raise ValueError("replace_last needs a change in effect")
     applied = apply_matches(session.scene, before.trajectory, matches, before.state)
+    context = {"resolved_from": resolved_from, "explanation": explanation}
     features = [m.to_json() for m in matches]
     if not changed(before, applied.trajectory, applied.state):
         why = "; ".join(applied.notes) or "the path is already there"
         return session.reply("refused", f"That would not change the motion ({why}), so I left it as it is.",
                              match=result, utterance=text, decision="refused", reason="no change", kind=kind,
                              effect=applied.effect, answer_to=answer_to, features=features,
-                             notes=list(applied.notes), amounts=amount_records(applied.steps, None, None))
+                             notes=list(applied.notes), amounts=amount_records(applied.steps, None, None),
+                             **context)
     try:
         plan = planning.plan(session, applied.trajectory)
     except InfeasibleTrajectory as err:
         reason = f"The robot can't do that: {err}. I kept the previous trajectory."
         return session.reply("refused", reason, match=result, utterance=text, decision="rejected", kind=kind,
                              reason=str(err), effect=applied.effect, answer_to=answer_to, executable=False,
-                             features=features, amounts=amount_records(applied.steps, None, None))
+                             features=features, amounts=amount_records(applied.steps, None, None), **context)
     amounts = amount_records(applied.steps, before.plan, plan)
     native = session.scene.source_format not in LATTE_FORMATS
     effect = reached_effect(applied.steps, amounts, before.plan if native else None, plan)
-    session.timeline.push(Snapshot(applied.trajectory, applied.state, plan, effect))
+    change = Change(len(session.turns), text, tuple(matches))
+    snapshot = Snapshot(applied.trajectory, applied.state, plan, effect, change=change)
+    if replace_last:
+        session.timeline.replace_last(snapshot)
+    else:
+        session.timeline.push(snapshot)
     units = session.scene.units
     names = " then ".join(describe(m.feature) + how_much(m, units) for m in matches)
-    text_out = f"OK: {names}. {effect[0].upper() + effect[1:]}."
+    head = f"{explanation[0].upper() + explanation[1:]}." if explanation else f"OK: {names}."
+    text_out = f"{head} {effect[0].upper() + effect[1:]}."
     notes = list(applied.notes) + [a["why"] for a in amounts if a["capped"] and a["why"] not in applied.notes]
     resolution = [*(result.resolution if result is not None else ()), *resolution]
     if resolution:  # which cup, and why ("'the left cup' = cup#1, 30 cm left of cup#2")
@@ -137,7 +152,7 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
                          effect=applied.effect, answer_to=answer_to, features=features,
                          measures=measures, notes=[*resolution, *notes], amounts=amounts,
                          executable=None if session.robot is None else True,
-                         duration_s=None if plan is None else plan.duration_s)
+                         duration_s=None if plan is None else plan.duration_s, **context)
 
 
 SPEED_CAP_TOLERANCE = 0.05

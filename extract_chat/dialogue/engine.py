@@ -5,9 +5,11 @@ show the `Reply` it returns. A line is, in this order:
 1. a slash command (`commands`: undo/redo/reset move the `history` cursor, file I/O);
 2. the answer to an open question (`questions` reads it: a number, yes/no/cancel, the
    option's words, or a rephrasing; an offer to learn a phrase goes to `learning`);
-3. a follow-up read against the conversation (`_followup`: the hook for
-   `dialogue/followups.py`, not written yet);
-4. a fresh correction (`corrections`: match, ask or apply).
+3. a follow-up read against the change in effect (`followups`: "more", "too much",
+   "the other way", "same for the bowl", "no, left", "undo that", "thanks");
+4. a line that names a change but no direction ("adjust it") or a distance but no
+   object ("move closer"): a question, never a motion;
+5. a fresh correction (`corrections`: match, ask or apply).
 The matcher decides *whether* to ask and words the question (`language.questions`, the
 same as `match --json`); every reply carries a turn record (`turns`) and observers are
 told about it, so recording lives outside the dialogue.
@@ -18,7 +20,15 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
-from extract_chat.dialogue import commands, corrections, learning, planning, questions, running
+from extract_chat.dialogue import (
+    commands,
+    corrections,
+    followups,
+    learning,
+    planning,
+    questions,
+    running,
+)
 from extract_chat.dialogue.history import Snapshot, Timeline
 from extract_chat.dialogue.learning import generalise
 from extract_chat.dialogue.turns import Reply, record
@@ -147,23 +157,54 @@ class Session:
         return corrections.correct(self, text)
 
     def _followup(self, text: str) -> Reply | None:
-        """The hook for follow-ups (issue 12): a line read against the conversation.
+        """A line read against the conversation (`followups`), or None: a fresh correction."""
+        features = self.matcher.index(self.scene).features
+        names = [o.name for o in self.scene.objects]
+        last = self.current.change
+        resolved = followups.resolve(text, last, features, names, lambda t: self.matcher.match(t, self.scene))
+        if resolved is not None:
+            return self._resolved(*resolved, text)
+        if not followups.may_lack_direction(text, names):
+            return None
+        result = self.matcher.match(text, self.scene)
+        missing = questions.missing_part(text, result, features, names)
+        if missing is None:
+            return None
+        question = f"{missing.question} {questions.ANSWER_HINT}"
+        return self._ask_options(text, result, missing.options, question, missing.reason)
 
-        Called for every line that is neither a command nor the answer to an open question,
-        before it is matched as a fresh correction. `dialogue/followups.py` will read it
-        against `self.turns` and `self.current` ("more", "the other way", "not that much")
-        and return its reply, or None to let the line be a fresh correction. Today: None."""
-        return None
+    def _resolved(self, res: followups.Resolution, result, text: str) -> Reply:
+        if res.action in ("undo", "redo", "reset"):
+            return commands.run(self, commands.Command(res.action, ()), text)
+        if res.action == "ack":
+            return self.reply("info", "Good. Tell me if anything else should change.", utterance=text,
+                              kind="followup", decision="info", reason="acknowledged")
+        if res.action == "nothing":
+            return self.reply("question", f"I can't tell what you mean: {res.explanation}. Say how the motion "
+                              "should change (e.g. 'go a bit lower').", utterance=text, kind="followup",
+                              decision="clarified", reason=f"{res.category}: nothing to refer to",
+                              resolved_from=res.resolved_from, explanation=res.explanation)
+        return corrections.apply(self, text, result, res.matches, kind="followup",
+                                 replace_last=res.action == "replace", resolved_from=res.resolved_from,
+                                 explanation=res.explanation)
+
+    def _ask_options(self, text: str, result, options, question: str, reason: str) -> Reply:
+        """Ask our own question (which way / which object); the answer is read as any other."""
+        self._pending = questions.Clarify(text, result, tuple(options), len(self.turns), scene=self.scene,
+                                          learnable=False)
+        return self.reply("question", question, match=result, utterance=text, decision="clarified",
+                          reason=reason, features=[])
 
     def _answer(self, pending: questions.Clarify, text: str) -> Reply:
-        """The answer to a clarifying question: an option, no, cancel, or more words."""
+        """The answer to a clarifying question: an option, no, cancel, or a new correction."""
         answer = questions.read_clarify_answer(pending, text, self.scene)
         if answer.kind == "choose" and answer.problem is not None:
             return self.reply("question", answer.problem, utterance=text, kind="answer", decision="clarified",
                               reason="amount", answer_to=pending.turn_index)
+        learn_from = pending.utterance if pending.learnable else None
         if answer.kind == "choose":
             # "which cup?": the reply and notes say how the answer was read
-            return corrections.apply(self, text, None, [answer.match], learn_from=pending.utterance,
+            return corrections.apply(self, text, None, [answer.match], learn_from=learn_from,
                                      answer_to=pending.turn_index, kind="answer",
                                      resolution=(answer.why,) if answer.why else ())
         if answer.kind == "again":
@@ -177,12 +218,16 @@ class Session:
         if answer.kind == "cancel":
             return self.reply("info", "Cancelled; the trajectory is unchanged.", utterance=text, kind="answer",
                               decision="info", answer_to=pending.turn_index)
-        # the feature's own words ("further away") pick an option; anything else is a rephrasing
+        # words that act on one of the options pick it; anything else is a new correction, and
+        # the question is dropped (its words are never learned from a guess)
         result = self.matcher.match(text, self.scene)
         if questions.names_an_option(result, pending):
-            return corrections.apply(self, text, result, result.features, learn_from=pending.utterance,
-                                     answer_to=pending.turn_index)
-        return corrections.correct(self, text, learn_from=pending.utterance, answer_to=pending.turn_index)
+            return corrections.apply(self, text, result, result.features, learn_from=learn_from,
+                                     answer_to=pending.turn_index, kind="answer")
+        followup = self._followup(text)
+        if followup is not None:
+            return followup
+        return corrections.correct(self, text)
 
     # --- the commands' helpers, kept as methods for the TUI and scripts -----------------
 

@@ -23,13 +23,21 @@ Everything is pure: the session owns the history and turns a `Resolution` into a
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 from extract_chat.features.model import Feature
 from extract_chat.language.intensity import parse_modifiers
-from extract_chat.language.matcher import FeatureMatch, describe
-from extract_chat.language.polarity import DISTANCE, LATERAL, SPEED, VERTICAL, named_objects, read_polarity
+from extract_chat.language.matcher import FeatureMatch, MatchResult
+from extract_chat.language.polarity import (
+    DISTANCE,
+    LATERAL,
+    SPEED,
+    VERTICAL,
+    named_objects,
+    read_polarity,
+)
+from extract_chat.language.questions import describe
 
 TAKE_BACK_FACTOR = 0.5
 """A take-back ("too much") reapplies the last change at this fraction of its weight."""
@@ -87,6 +95,14 @@ def _without_amount(text: str) -> str:
     return " ".join(text.split())
 
 
+def _without_modifiers(text: str) -> str:
+    """The text without any amount or intensity words ("loads more" -> "more"), for
+    checking what else a line says; the cue itself is looked for before this."""
+    for words in parse_modifiers(text).words:
+        text = text.replace(normalise(words), " ")
+    return " ".join(text.split())
+
+
 # --- undo, redo, reset in words ------------------------------------------------------
 
 _THAT = r"(?:\s+(?:that|it|this|the\s+last(?:\s+(?:change|one|step|move|bit))?|my\s+last(?:\s+change)?|last\s+change))?"
@@ -129,8 +145,9 @@ _ACK_CORE = {"thanks", "thank", "cheers", "ta", "perfect", "great", "good", "nic
 _ACK_WORDS = _ACK_CORE | {"that", "that's", "thats", "it", "is", "it's", "looks", "look", "you", "very", "much", "so",
                           "all", "really", "pretty", "quite", "that'll", "do", "will", "the", "one", "on", "like",
                           "this", "wow", "now", "job", "a", "lot", "just", "what", "i", "wanted", "want", "for",
-                          "be", "fine", "way", "seems", "seem", "well", "now", "thx", "ty"}
-_ACK_RIGHT = re.compile(r"\b(?:looks|look|that's|thats|that\s+is|all|seems|it's|just)\s+right\b")
+                          "be", "fine", "way", "seems", "seem", "well", "thx", "ty", "there", "go", "nailed"}
+_ACK_RIGHT = re.compile(r"\b(?:looks|look|that's|thats|that\s+is|all|seems|it's|just)\s+right\b"
+                        r"|^(?:that's|thats|that\s+is)\s+it$|\bspot\s+on\b|\bthere\s+you\s+go\b|\bnailed\s+it\b")
 
 
 def is_acknowledgement(text: str) -> bool:
@@ -149,11 +166,11 @@ def is_acknowledgement(text: str) -> bool:
 # --- follow-ups of the last change ------------------------------------------------------
 
 _REPEAT_CUE = re.compile(
-    r"\b(?:more|again|keep\s+going|carry\s+on|continue|further\s+still|farther\s+still|even\s+further|"
+    r"\b(?:more|again|keep\s+(?:it\s+|on\s+)?going|carry\s+on|continue|further\s+still|farther\s+still|even\s+further|"
     r"even\s+farther|once\s+more|one\s+more\s+time|another\s+(?:one|time|bit)|same\s+again|repeat)\b")
 _REPEAT_WORDS = _INTENSITY_WORDS | {"more", "again", "keep", "going", "carry", "on", "continue", "further", "farther",
                                     "still", "even", "once", "one", "time", "another", "same", "do", "it", "that",
-                                    "the", "repeat", "and", "yet", "go", "same", "please", "this", "thing", "times"}
+                                    "the", "repeat", "and", "yet", "go", "please", "this", "thing", "times"}
 
 _TAKE_BACK_CUE = re.compile(
     r"\b(?:too\s+(?:much|far|many|big|strong|hard)|less|not\s+(?:that|so|as|this)\s+(?:much|far)|"
@@ -164,7 +181,7 @@ _TAKE_BACK_WORDS = _INTENSITY_WORDS | {"too", "much", "far", "many", "big", "str
                                        "overdid", "overdone", "overshot", "overshoot", "halve", "half", "of", "take",
                                        "that's", "thats", "was", "is", "it's", "i", "you", "went", "go", "gone",
                                        "moved", "maybe", "make", "try", "bit", "now", "change", "step",
-                                       "no", "by", "the", "one", "need", "little"}
+                                       "no", "by", "the", "one", "need", "little", "than", "before"}
 
 _OPPOSITE_CUE = re.compile(
     r"\b(?:opposite|other\s+(?:way|direction|side)|wrong\s+(?:way|direction)|reverse\s+direction|the\s+reverse)\b")
@@ -173,12 +190,13 @@ _OPPOSITE_WORDS = {"no", "nope", "the", "please", "go", "do", "it", "that", "way
                    "you", "went", "move", "instead", "one", "try", "should", "be", "oops", "not", "it's", "its",
                    "was", "is", "wanted", "want", "to", "of", "that's", "thats", "a", "bit", "little", "exact"}
 
-_OTHER_OBJECT_CUE = re.compile(r"\b(?:same|too|also|as\s+well|likewise|similarly|do\s+(?:that|this|it)|and)\b")
+_OTHER_OBJECT_CUE = re.compile(
+    r"\b(?:same|too|also|as\s+well|likewise|similarly|do\s+(?:that|this|it)|and|(?:what|how)\s+about)\b")
 _OTHER_OBJECT_WORDS = {"same", "for", "with", "the", "and", "too", "also", "as", "well", "likewise", "similarly",
                        "do", "that", "this", "it", "near", "from", "around", "by", "past", "to", "of", "please",
                        "again", "what", "about", "how", "one", "a", "an", "there", "at", "next", "thing", "go"}
 
-_REPLACE_START = re.compile(r"^\s*(?:no|nope|nah|sorry|oops|actually|wait|hmm)\s*[,.!;:\-]+\s*", re.IGNORECASE)
+_REPLACE_START = re.compile(r"^\s*(?:(?:no|nope|nah|sorry|oops|actually|wait|hmm)\s*)+[,.!;:\-]+\s*", re.IGNORECASE)
 _REPLACE_MEANT = re.compile(r"\b(?:i\s+meant|i\s+mean|i\s+wanted|i\s+said)\b\s*(?:to\s+)?", re.IGNORECASE)
 _REPLACE_INSTEAD = re.compile(r"\s*\b(?:instead|rather)\b\s*", re.IGNORECASE)
 _REPLACE_LEAD = re.compile(r"^(?:no|nope|sorry|actually|oops|wait)\b\s*", re.IGNORECASE)
@@ -234,7 +252,8 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
     quoted = repr(text)
 
     bare = _without_amount(norm)
-    if _TAKE_BACK_CUE.search(bare) and _only(bare, _TAKE_BACK_WORDS):
+    core = _without_modifiers(norm)
+    if _TAKE_BACK_CUE.search(bare) and _only(core, _TAKE_BACK_WORDS):
         if last is None:
             return Resolution("nothing", "take_back", explanation="there is no change to take back yet")
         matches = tuple(_scaled(m, TAKE_BACK_FACTOR) for m in last.matches)
@@ -254,7 +273,7 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         return Resolution("replace", "opposite", matches, last.turn_index,
                           f"{quoted} is the other way: {_say(matches)} instead of {_say(last.matches)} "
                           f"(turn {last.turn_index})")
-    if _REPEAT_CUE.search(bare) and _only(bare, _REPEAT_WORDS):
+    if _REPEAT_CUE.search(bare) and _only(core, _REPEAT_WORDS):
         if last is None:
             return Resolution("nothing", "repeat", explanation="there is no change to repeat yet")
         matches = tuple(_with_words(m, text, keep_when_plain=False) for m in last.matches)
@@ -270,6 +289,31 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                                   f"{quoted} does the same for {' and '.join('the ' + n for n in named)}: "
                                   f"{_say(matches)} (as turn {last.turn_index})")
     return None
+
+
+def resolve(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str],
+            match: Callable[[str], MatchResult]) -> tuple[Resolution, MatchResult | None] | None:
+    """`read_followup`, then a replacement ("no, left", "I meant the bowl"): the new words
+    are matched with `match` and replace the change in effect only when they act.
+
+    Returns the resolution and the match of the replacing words (None otherwise), or None
+    when the line is not a follow-up. The session and `replay --rematch` both call this,
+    so a recorded follow-up is re-resolved in its context, not matched alone."""
+    res = read_followup(text, last, features, object_names)
+    if res is not None:
+        return res, None
+    rest = replacement_text(text) if last is not None else None
+    if rest is None:
+        return None
+    swap = object_swap(rest, last, features, object_names)
+    result = None
+    if not swap:
+        result = match(rest)
+        if result.needs_clarification or result.out_of_scope or not result.features:
+            return None
+    matches = tuple(swap or result.features)
+    why = f"{text!r} replaces {_say(last.matches)} (turn {last.turn_index}) with {_say(matches)}"
+    return Resolution("replace", "replace", matches, last.turn_index, why), result
 
 
 def object_swap(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str]
@@ -347,6 +391,20 @@ def names_change_without_direction(text: str, object_names: Sequence[str]) -> bo
     return cue and not read_strong_direction(norm, object_names, locative=False)
 
 
+_GENERIC = {"it", "this", "that", "the", "path", "motion", "trajectory", "arm", "movement", "move", "moves", "its",
+            "how", "goes", "robot", "somehow", "route", "whole", "thing", "something", "do", "about", "can", "you",
+            "could", "would", "i", "want", "to", "like", "need", "needs", "should", "be", "is", "go", "else",
+            "somewhere", "make", "get", "try", "bit"} | _INTENSITY_WORDS
+
+
+def is_generic_change(text: str) -> bool:
+    """"change it a little", "adjust the path": a change of *the motion* in general, so in
+    scope even though it reads like nothing in particular."""
+    norm = normalise(text)
+    rest = _VAGUE_CUE.sub(" ", norm)
+    return bool(_VAGUE_CUE.search(norm)) and _only(rest, _GENERIC)
+
+
 def distance_without_object(text: str, object_names: Sequence[str]) -> int:
     """+1 / -1 for a line that says further / closer but names no scene object; else 0.
 
@@ -363,3 +421,8 @@ def distance_without_object(text: str, object_names: Sequence[str]) -> int:
     if ev.sign == 0 or all(h.weak for h in ev.hits):
         return 0
     return ev.sign
+
+
+def may_lack_direction(text: str, object_names: Sequence[str]) -> bool:
+    """Cheap, before any matching: could the line be missing a direction or an object?"""
+    return bool(distance_without_object(text, object_names) or names_change_without_direction(text, object_names))

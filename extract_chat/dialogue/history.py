@@ -27,6 +27,9 @@ class Snapshot:
     label: str
     problem: str | None = None
     """Why the robot cannot execute this trajectory (initial trajectories only)."""
+    change: object | None = None
+    """The `followups.Change` that made this snapshot (which turn, which features), so a
+    follow-up ("more", "too much") reads the change in effect; None for the initial one."""
 
 
 class Timeline:
@@ -75,6 +78,18 @@ class Timeline:
         self.snapshots = self.snapshots[: self.cursor + 1] + [self.initial]
         self.cursor = len(self.snapshots) - 1
         return True
+
+    @property
+    def base(self) -> Snapshot | None:
+        """What the current change was applied to (None at the initial trajectory)."""
+        return self.previous
+
+    def replace_last(self, snapshot: Snapshot) -> None:
+        """The current change redone differently ("too much", "the other way", "no, left"):
+        one step, so a single undo returns to before the original change."""
+        if self.cursor == 0:
+            raise ValueError("no change to replace at the initial trajectory")
+        self.snapshots = self.snapshots[: self.cursor] + [snapshot]
 
     def replace_current(self, snapshot: Snapshot) -> None:
         """The current step re-planned (e.g. for another robot); its trajectory stays."""

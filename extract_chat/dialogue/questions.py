@@ -2,20 +2,29 @@
 
 The matcher decides *whether* to ask, and `language.questions` words the question and
 picks its options (the same for `match --json`); this module adds how to answer and
-reads the answer: a number or ordinal ("2", "the second"), yes (the first option), no
-(say it differently), cancel, or something else (the engine matches it: the option's own
-words pick it, anything else is a rephrasing).
+reads the answer: a number or ordinal ("2", "the second"), the option's own direction
+or object words ("right", "further", "closer please", "the cup"), yes (the first option),
+no (say it differently), cancel, or something else (the engine matches it: words that
+act on an option pick it, anything else is a new correction and the question is dropped).
+Direction and object words are read *before* yes/no, because "right" is both a yes-word
+and a direction: answering "left or right?" with "right" means right.
+
+It also builds the questions the matcher does not ask: which way, for a line that names
+a change but no direction ("adjust it", "change the distance to the bowl"), and which
+object, for a line that says closer/further but names none ("move closer").
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from extract_chat.features.model import Feature
 from extract_chat.language.answers import CANCEL, NO, YES, answer_word, option_number
 from extract_chat.language.intensity import parse_modifiers, with_unit
 from extract_chat.language.matcher import FeatureMatch, MatchResult, resolve_amount
-from extract_chat.language.questions import clarification_options
+from extract_chat.language.polarity import named_objects, read_polarity, template_side
+from extract_chat.language.questions import clarification_options, describe
 from extract_chat.scene import Scene
 
 ANSWER_HINT = "(a number, 'no' to say it differently, or 'cancel')"
@@ -32,6 +41,9 @@ class Clarify:
     turn_index: int
     scene: Scene | None = None
     """The scene asked about: how an amount in the words reads depends on its units."""
+    learnable: bool = True
+    """False when the words that raised it lack what the answer adds (a direction, an
+    object): remembering them for the chosen feature would teach a guess."""
 
 
 @dataclass(frozen=True)
@@ -105,7 +117,10 @@ def read_clarify_answer(pending: Clarify, text: str, scene=None) -> ClarifyAnswe
     """Read an answer to a clarifying question without the matcher.
 
     "Which cup?" is read against the offered objects first ("the left one", "red", "2"),
-    so the options win over other readings ("right" is the cup on the right, not yes)."""
+    so the options win over other readings ("right" is the cup on the right, not yes).
+    Otherwise: a number, no/cancel, the options' own words, then yes. The options' words
+    come before the yes-words because "right" is both; no- and cancel-words name no
+    direction, so they go first."""
     if pending.result.reason == "which_object" and scene is not None and pending.options:
         from extract_chat.language.references import read_instance_answer
 
@@ -123,15 +138,18 @@ def read_clarify_answer(pending: Clarify, text: str, scene=None) -> ClarifyAnswe
             return ClarifyAnswer("again", why=_why if fits else f"none of them fits {text.strip()!r}", options=kept)
     word = answer_word(text)
     choice = option_number(word, len(pending.options))
-    if choice is None and word in YES:
-        choice = 1
     if choice is not None:
-        match, problem = chosen_match(pending, pending.options[choice - 1])
-        return ClarifyAnswer("choose", match, problem)
+        # "2" is the option's number, not an amount: how much comes from the question's words
+        return ClarifyAnswer("choose", *chosen_match(pending, pending.options[choice - 1]))
     if word in NO:
         return ClarifyAnswer("no")
     if word in CANCEL:
         return ClarifyAnswer("cancel")
+    picked = option_by_words(text, pending.options, [] if scene is None else [o.name for o in scene.objects])
+    if picked is not None:
+        return ClarifyAnswer("choose", *chosen_match(pending, picked, text))
+    if word in YES:
+        return ClarifyAnswer("choose", *chosen_match(pending, pending.options[0], text))
     return ClarifyAnswer("other")
 
 
@@ -150,12 +168,40 @@ def ask_again(pending: Clarify, answer: ClarifyAnswer, scene) -> tuple[Clarify, 
     return replace(pending, result=result, options=answer.options), text
 
 
-def chosen_match(pending: Clarify, feature: Feature) -> tuple[FeatureMatch, str | None]:
-    """The picked option as a match; a question applies nothing, so how much comes from the
-    words that raised it ("a bit", "5 cm", "twice as fast"), read for this option
-    (`resolve_amount`); the second value says why an amount cannot be used for it."""
+def option_by_words(text: str, options: Sequence[Feature], object_names: Sequence[str]) -> Feature | None:
+    """The one option the answer's direction and object words fit ("right", "further",
+    "away from it", "the cup"), or None when they fit none or several."""
+    names = list(object_names) or [o.object.name for o in options if o.object is not None]
+    named = named_objects(text, names)
+    pool = [o for o in options if o.object is not None and o.object.name in named] if named else list(options)
+    if named and not pool:
+        return None
+    sided = []
+    for option in pool:
+        side = template_side(option.template.deformation, option.template.params)
+        if side is None:
+            continue
+        # distance words count next to an object: "further" answers for the option's object
+        probe = text if option.object is None or named else f"{text} {option.object.name}"
+        evidence = read_polarity(probe, names).get(side[0])
+        if evidence is not None and evidence.sign == side[1] and any(not h.weak for h in evidence.hits):
+            sided.append(option)
+    if len(sided) == 1:
+        return sided[0]
+    if not sided and named and len(pool) == 1:
+        return pool[0]
+    return None
+
+
+def chosen_match(pending: Clarify, feature: Feature, answer: str = "") -> tuple[FeatureMatch, str | None]:
+    """The picked option as a match; how much comes from the answer when it says ("up a
+    bit"), else from the words that raised the question ("a bit", "5 cm", "twice as
+    fast"), read for this option (`resolve_amount`); the second value says why an amount
+    cannot be used for it."""
     names = [] if pending.scene is None else [o.name for o in pending.scene.objects]
-    m = parse_modifiers(pending.utterance, names)
+    m = parse_modifiers(answer, names) if answer else None
+    if m is None or not m.words:
+        m = parse_modifiers(pending.utterance, names)
     score = next((c.score for c in pending.result.candidates if c.feature.id == feature.id), 0.0)
     how, problem = ({"amount": m.amount_m}, None) if pending.scene is None else resolve_amount(m, feature, pending.scene)
     match = FeatureMatch(feature, score, feature.phrases[0], intensity=m.intensity, text=pending.utterance,
@@ -186,4 +232,93 @@ def read_learn_answer(text: str) -> bool | None:
         return True
     if word in NO or word in CANCEL:
         return False
+    return None
+
+
+def which_way_options(result: MatchResult, axis: str | None, named: Sequence[str]) -> tuple[Feature, ...]:
+    """For a line with no direction: the likely feature (on the axis or object the words
+    name, else the best) and its opposite, plus the next best otherwise (3 at most)."""
+    by_id = {c.feature.id: c.feature for c in result.candidates}
+
+    def fits(f: Feature) -> bool:
+        side = template_side(f.template.deformation, f.template.params)
+        if named and (f.object is None or f.object.name not in named):
+            return False
+        return axis is None or (side is not None and side[0] == axis)
+
+    best = next((c.feature for c in result.candidates if fits(c.feature)), None)
+    if best is None:
+        best = result.candidates[0].feature if result.candidates else None
+    if best is None:
+        return ()
+    out = [best]
+    opposite = by_id.get(best.opposite_id or "")
+    if opposite is not None:
+        out.append(opposite)
+    if axis is None and not named:
+        nxt = next((c.feature for c in result.candidates if c.feature.id not in {f.id for f in out}), None)
+        if nxt is not None:
+            out.append(nxt)
+    return tuple(out)
+
+
+def which_object_options(features: Sequence[Feature], sign: int, object_names: Sequence[str]) -> tuple[Feature, ...]:
+    """For "move closer" / "stay away" without an object: that distance change, per object."""
+    out = []
+    for name in object_names:
+        for f in features:
+            side = template_side(f.template.deformation, f.template.params)
+            if (f.object is not None and f.object.name == name and f.template.deformation == "object_distance"
+                    and side is not None and side[1] == sign):
+                out.append(f)
+                break
+    return tuple(out)
+
+
+def which_way_question(options: Sequence[Feature]) -> str:
+    listed = ", ".join(f"{i}) {describe(f)}" for i, f in enumerate(options, 1))
+    return f"Which way? Did you mean {listed}?"
+
+
+def which_object_question(options: Sequence[Feature]) -> str:
+    listed = ", ".join(f"{i}) {describe(f)}" for i, f in enumerate(options, 1))
+    return f"Relative to which object? {listed}?"
+
+
+@dataclass(frozen=True)
+class MissingPart:
+    """A line that cannot be acted on as it stands: it names no direction or no object."""
+
+    reason: str
+    """"no_direction" | "which_object" """
+    options: tuple[Feature, ...]
+    question: str
+    """The question without the answering hint (as `match --json` prints it)."""
+
+    def as_result(self, result: MatchResult) -> MatchResult:
+        """The matcher's result turned into this question (for `match` and `correct`)."""
+        from dataclasses import replace
+
+        return replace(result, features=(), needs_clarification=True, question=self.question, reason=self.reason,
+                       notes=(*result.notes, f"asked: {self.reason.replace('_', ' ')}"))
+
+
+def missing_part(text: str, result: MatchResult, features: Sequence[Feature], object_names: Sequence[str]
+                 ) -> MissingPart | None:
+    """"move closer" (which object?) or "adjust it" / "the apple" (which way?): never a
+    motion. The same for the chat, `match` and `correct`."""
+    from extract_chat.dialogue import followups
+
+    sign = followups.distance_without_object(text, object_names)
+    if sign:
+        options = which_object_options(features, sign, object_names)
+        if options:
+            return MissingPart("which_object", options, which_object_question(options))
+    if followups.names_change_without_direction(text, object_names):
+        if result.out_of_scope and not followups.is_generic_change(text):
+            return None
+        named = followups.named_objects(text, object_names)
+        options = which_way_options(result, followups.vague_axis(text), named)
+        if options:
+            return MissingPart("no_direction", options, which_way_question(options))
     return None

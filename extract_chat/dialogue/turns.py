@@ -32,11 +32,14 @@ class Reply:
         out = {"kind": self.kind, "text": self.text}
         if self.match is not None:
             out.update(self.match.to_json())
-        for key in ("decision", "effect", "executable", "duration_s", "index"):
+        for key in ("decision", "effect", "executable", "duration_s", "index", "resolved_from", "explanation"):
             if key in self.turn:
                 out[key] = self.turn[key]
         if self.run is not None:
             out["run"] = self.run.to_json()
+        if self.turn:
+            out["turn_kind"] = self.turn.get("kind")
+            out["features"] = self.turn.get("features", [])
         return out
 
 
@@ -45,7 +48,8 @@ def record(session: Session, reply_kind: str, text: str, *, match: MatchResult |
            question: str | None = None, answer_to: int | None = None, effect: str | None = None,
            executable: bool | None = None, duration_s: float | None = None, features=None,
            template_edit: dict | None = None, quit: bool = False, measures: dict | None = None,
-           notes: list | None = None, amounts: list | None = None) -> Reply:
+           notes: list | None = None, amounts: list | None = None, resolved_from: int | None = None,
+           explanation: str | None = None) -> Reply:
     """The reply, with its turn record appended to `session.turns` (state read after the change)."""
     if reply_kind == "question":
         question = text
@@ -67,6 +71,9 @@ def record(session: Session, reply_kind: str, text: str, *, match: MatchResult |
         "phrase": mj.get("phrase"),
         "question": question,
         "answer_to": answer_to,
+        # a follow-up ("more", "too much"): the turn it was read against, and how
+        "resolved_from": resolved_from,
+        "explanation": explanation,
         "intensity": feats[0].get("intensity") if feats else None,
         "template_version": version,
         "effect": effect,

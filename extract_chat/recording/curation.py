@@ -3,9 +3,18 @@
 Why it is built this way:
 - A failure is only worth a phrase when the person told us what they meant. So each
   failure carries the feature they *finally chose*: the option they picked (by number,
-  "yes" or the feature's words), or what their rephrasing after "no" applied, or, for a
-  correction undone right away, what the next correction applied instead. Failures
-  without such a choice are reported, never proposed.
+  "yes" or the feature's words) in answer to a question (and maybe accepted to have
+  remembered), or what their rephrasing after "no" applied, or, for a correction undone
+  right away, what the next correction applied instead. Failures without such a choice
+  are reported, never proposed; so are the assistant's own decisions (a low-confidence
+  turn nobody objected to may well be wrong: proposing it would teach the guess), and
+  follow-ups ("more", "too much"): their words mean something only in context.
+- Words that cannot carry the meaning are never proposed: a line that names only an
+  object ("the bowl"), and a line the assistant asked about because it named no
+  direction or no object ("adjust it", "move closer"): whatever the answer, the words
+  would fit the other way just as well.
+- Every failure says in words what it rests on (`how`: "asked (opposites); answered
+  '1' -> obj_distance_increase:cup; accepted to remember it"), shown with each proposal.
 - The proposal is the person's own words with the object's name made `{obj}`
   (`dialogue.learning.generalise`, the same rule live learning uses), so one phrase
   covers every object alike.
@@ -19,13 +28,14 @@ Why it is built this way:
 
 from __future__ import annotations
 
+import re
 import shutil
 import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from extract_chat.language.answers import is_no
+from extract_chat.language.answers import is_no, is_yes
 from extract_chat.recording.reader import SessionLog
 from extract_chat.recording.replay import (
     ACT,
@@ -56,6 +66,8 @@ class Failure:
     """Feature id the person finally chose (None: they never said)."""
     task: str
     said_no: bool = False
+    never_propose: str | None = None
+    """Why these words must not become a phrase even though the person chose (None: they may)."""
 
     @property
     def key(self) -> tuple[str, int]:
@@ -70,7 +82,15 @@ class Failure:
             "how": self.how,
             "chosen": self.chosen,
             "said_no": self.said_no,
+            "never_propose": self.never_propose,
         }
+
+
+UNSURE_WORDS_REASONS = {
+    "no_direction": "the words name no direction, so they would fit either way",
+    "which_object": "the words name no object, so they would fit every object",
+}
+"""Questions the session asks because the words lack something: their words are never learned."""
 
 
 @dataclass
@@ -90,6 +110,7 @@ class Proposal:
             "template": self.template,
             "feature": self.feature,
             "phrase": self.phrase,
+            "evidence": [f"#{f.index} {f.utterance!r}: {f.how}" for f in self.failures],
             "from": [f.to_json() for f in self.failures],
         }
 
@@ -193,20 +214,26 @@ def find_failures(
     matched, _ = matched_turns(log)
     out: list[Failure] = []
     for turn in matched:
+        if turn.get("kind") == "followup":
+            continue  # "more", "too much": what they mean is the earlier turn's, not these words'
         index, decision = int(turn["index"]), recorded_decision(turn)
         if turn.get("decision") == "clarified":
             chosen, chain = _resolution(turns, index)
             said_no = any(is_no(t["utterance"]) for t in chain)
+            how = _describe_chain(turn, chain, chosen)
+            if chosen is not None and _accepted_learning(turns, chain):
+                how += "; accepted to remember it"
             out.append(
                 Failure(
                     log.path,
                     index,
                     turn["utterance"],
                     "clarified",
-                    _describe_chain(turn, chain, chosen),
+                    how,
                     chosen,
                     task,
                     said_no,
+                    UNSURE_WORDS_REASONS.get(str(turn.get("reason"))),
                 )
             )
         elif turn.get("decision") == "applied" and _undone_right_after(turns, index):
@@ -227,12 +254,24 @@ def find_failures(
                     index,
                     turn["utterance"],
                     "low_confidence",
-                    f"applied {decision.features[0]} at {decision.confidence:.2f}",
-                    decision.features[0],
+                    f"applied {decision.features[0]} at {decision.confidence:.2f}; the assistant decided "
+                    "alone and the person never confirmed it",
+                    None,
                     task,
                 )
             )
     return out
+
+
+def _accepted_learning(turns: dict[int, dict], chain: Sequence[dict]) -> bool:
+    """Did the person say yes to "Shall I remember ...?" right after the final answer?"""
+    applied = [t for t in chain if t.get("decision") == "applied"]
+    if not applied:
+        return False
+    nxt = turns.get(int(applied[-1]["index"]) + 1)
+    # the edit itself is on the template-edits topic; the turn holds the yes that made it
+    return bool(nxt and _is_learn_answer(nxt) and is_yes(str(nxt.get("utterance", "")))
+                and nxt.get("decision") == "info")
 
 
 def _next_choice(turns: dict[int, dict], index: int, undone: Decision) -> str | None:
@@ -241,7 +280,7 @@ def _next_choice(turns: dict[int, dict], index: int, undone: Decision) -> str | 
     while i in turns and _is_learn_answer(turns[i]):
         i += 1
     nxt = turns.get(i + 1)  # i is the undo
-    if nxt is None or nxt.get("kind") == "command":
+    if nxt is None or nxt.get("kind") in ("command", "followup"):
         return None
     if nxt.get("decision") == "clarified":
         chosen, _ = _resolution(turns, int(nxt["index"]))
@@ -279,7 +318,12 @@ def propose(
     skipped: list[Unproposed] = []
     for failure in failures:
         if failure.chosen is None:
-            skipped.append(Unproposed(failure, "the person never said what they meant"))
+            why = ("the assistant decided alone; nobody confirmed it" if failure.kind == "low_confidence"
+                   else "the person never said what they meant")
+            skipped.append(Unproposed(failure, why))
+            continue
+        if failure.never_propose is not None:
+            skipped.append(Unproposed(failure, failure.never_propose))
             continue
         matcher = matchers[failure.task]
         features = {f.id: f for f in matcher.index(scenes[failure.session]).features}
@@ -292,6 +336,9 @@ def propose(
         phrase = generalise(failure.utterance, feature)
         if phrase is None:
             skipped.append(Unproposed(failure, f"the words do not name the {feature.object.name}"))
+            continue
+        if not re.sub(r"\{obj\}|\b(?:the|a|an|please)\b|[^\w{}]", "", phrase.lower()).strip():
+            skipped.append(Unproposed(failure, "the words name only the object, not what to do near it"))
             continue
         owner = next(
             (
@@ -359,8 +406,8 @@ def evaluate(
             continue
         turns, _ = matched_turns(log)
         scene = scene_of(log)
-        today = rematch_turns(turns, matchers[task], scene)
-        after = rematch_turns(turns, proposed[task], scene)
+        today = rematch_turns(turns, matchers[task], scene, log.turns)
+        after = rematch_turns(turns, proposed[task], scene, log.turns)
         for now, then in zip(today, after, strict=True):
             key = (log.path, int(now.turn["index"]))
             if key in failed:

@@ -10,6 +10,9 @@ Why it is built this way:
   whose own words went through the matcher are rematched: a turn with recorded
   candidates. A number or "yes" picking an option has none and is skipped, a
   rephrasing after "no" has them and is rematched.
+- A follow-up ("more", "too much", "no, left") means nothing alone, so it is not matched
+  alone: it is re-resolved (`dialogue.followups.resolve`) against the change it was
+  read against then, rebuilt from the recorded turn it names in `resolved_from`.
 - All of a session's utterances are matched in one model call (`Matcher.match_many`)
   against the scene recovered from the log. Turns after a `/load` were about another
   scene, which the log does not hold; they are skipped and counted.
@@ -119,6 +122,12 @@ def task_of(log: SessionLog, override: str | None = None) -> str:
     return log.session.get("task") or context.get("task") or "manipulation"
 
 
+def is_applied_followup(turn: dict) -> bool:
+    """A follow-up that acted (applied, or refused by the robot stage) on a recorded change."""
+    return (turn.get("kind") == "followup" and turn.get("decision") in ("applied", "rejected")
+            and turn.get("resolved_from") is not None)
+
+
 def was_matched(turn: dict) -> bool:
     """Did the matcher score this turn's own words? (A picked number or 'yes' was not.)"""
     return turn.get("kind") in ("correction", "answer") and bool(turn.get("candidates"))
@@ -166,7 +175,7 @@ def matched_turns(log: SessionLog) -> tuple[list[dict], int]:
             and turn.get("decision") == "info"
         ):
             loaded = True
-        if not was_matched(turn):
+        if not (was_matched(turn) or is_applied_followup(turn)):
             continue
         if loaded:
             skipped += 1
@@ -175,21 +184,51 @@ def matched_turns(log: SessionLog) -> tuple[list[dict], int]:
     return out, skipped
 
 
-def rematch_turns(turns: Sequence[dict], matcher, scene: Scene) -> list[Rematch]:
-    """Match the turns' utterances again with `matcher` (one model call)."""
+def rematch_turns(turns: Sequence[dict], matcher, scene: Scene, context: Sequence[dict] = ()) -> list[Rematch]:
+    """Match the turns' utterances again with `matcher` (one model call); follow-ups are
+    re-resolved against the recorded turns in `context` (the whole session)."""
     if not turns:
         return []
-    results = matcher.match_many([t["utterance"] for t in turns], scene)
-    return [
-        Rematch(t, recorded_decision(t), decision_of(r))
-        for t, r in zip(turns, results, strict=True)
-    ]
+    plain = [t for t in turns if not is_applied_followup(t)]
+    results = matcher.match_many([t["utterance"] for t in plain], scene) if plain else []
+    new = {id(t): decision_of(r) for t, r in zip(plain, results, strict=True)}
+    by_index = {t.get("index"): t for t in (context or turns)}
+    for t in turns:
+        if is_applied_followup(t):
+            new[id(t)] = resolve_followup(t, by_index.get(t["resolved_from"]), matcher, scene)
+    return [Rematch(t, recorded_decision(t), new[id(t)]) for t in turns]
+
+
+def resolve_followup(turn: dict, source: dict | None, matcher, scene: Scene) -> Decision:
+    """A recorded follow-up read again against the change its source turn made."""
+    from extract_chat.dialogue.followups import Change, resolve
+    from extract_chat.language.matcher import FeatureMatch
+
+    features = matcher.index(scene).features
+    by_id = {f.id: f for f in features}
+    last = None
+    if source is not None:
+        recorded = source.get("features") or ()
+        if recorded and all(f.get("id") in by_id for f in recorded):
+            last = Change(int(source["index"]), str(source.get("utterance", "")), tuple(
+                FeatureMatch(by_id[f["id"]], float(f.get("confidence") or 0.0), str(f.get("phrase") or ""),
+                             intensity=float(f.get("intensity") or 1.0), amount=f.get("amount"))
+                for f in recorded))
+    names = [o.name for o in scene.objects]
+    resolved = resolve(turn["utterance"], last, features, names, lambda text: matcher.match(text, scene))
+    if resolved is None:  # no longer read as a follow-up: what the words alone decide
+        return decision_of(matcher.match(turn["utterance"], scene))
+    res, _ = resolved
+    if res.action in ("apply", "replace"):
+        return Decision(ACT, tuple(m.feature.id for m in res.matches), None,
+                        min((float(m.confidence) for m in res.matches), default=None))
+    return Decision(ASK, (), f"follow-up: {res.action}", None)
 
 
 def rematch_log(log: SessionLog, matcher) -> RematchReport:
     """Every matched turn of the session against `matcher`'s templates and model."""
     turns, skipped = matched_turns(log)
-    rematches = rematch_turns(turns, matcher, scene_of(log)) if turns else []
+    rematches = rematch_turns(turns, matcher, scene_of(log), log.turns) if turns else []
     return RematchReport(tuple(rematches), skipped, matcher.pack.version)
 
 
@@ -290,10 +329,12 @@ __all__ = [
     "format_run",
     "format_turn",
     "interleave_runs",
+    "is_applied_followup",
     "matched_turns",
     "recorded_decision",
     "rematch_log",
     "rematch_turns",
+    "resolve_followup",
     "run_summary",
     "scene_of",
     "task_of",

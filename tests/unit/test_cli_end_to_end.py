@@ -102,7 +102,8 @@ def test_chat_headless_json_end_to_end(capsys, monkeypatch, tmp_path, real_encod
 
     shutil.copytree(ROOT / "templates", tmp_path / "templates")
     monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
-    lines = "stay further away from the cup\nshift it over a little\n1\nno\n/undo\nbring me a coffee\n/quit\n"
+    # "mind the cup" asks (opposites), "1" answers and offers to learn, "no" declines
+    lines = "stay further away from the cup\nmind the cup\n1\nno\n/undo\nbring me a coffee\n/quit\n"
     monkeypatch.setattr("sys.stdin", io.StringIO(lines))
     session = tmp_path / "s.mcap"
     code, out, _ = _run(capsys, "chat", "--headless", "--json", "--robot", "none", "--session", str(session),

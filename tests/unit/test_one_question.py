@@ -17,7 +17,8 @@ ROOT = Path(__file__).resolve().parents[2]
 DEMO = ROOT / "scenes" / "demo.json"
 
 ASKING = {
-    "shift it over a little": "low_confidence",
+    "drift": "low_confidence",
+    "shift it over a little": "no_direction",  # names a change but no direction: which way?
     "move up down": "opposites",
     "stay between the cup and the bowl": "several_objects",
 }

@@ -28,6 +28,8 @@ class ExplanationPanel(VerticalScroll, can_focus=False):
         self.feature_ids: list[str] = []
         self.candidate_rows: list[tuple[str, float, str]] = []
         self.report_lines: list[str] = []
+        self.resolution: str | None = None
+        """How a follow-up was read ("'more' repeats: move up (turn 3)"), else None."""
 
     def compose(self):
         yield Static("No turn yet.", id="explain-summary")
@@ -80,6 +82,9 @@ class ExplanationPanel(VerticalScroll, can_focus=False):
             summary.append(f"; best {best['id']} at {best['score']:.2f}")
         else:
             summary.append(f"{turn.get('kind', 'command')}: {turn.get('decision', kind)}")
+        self.resolution = turn.get("explanation")
+        if self.resolution:
+            summary.append(f"\nfollow-up: {self.resolution}")
         if turn.get("effect"):
             summary.append(f"\neffect: {turn['effect']}")
         self.query_one("#explain-summary", Static).update(summary)
