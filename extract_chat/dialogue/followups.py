@@ -388,7 +388,12 @@ def names_change_without_direction(text: str, object_names: Sequence[str]) -> bo
     if named and not _words(_without_names(norm, named)):
         return True  # only an object
     cue = bool(_VAGUE_CUE.search(norm) or vague_axis(norm))
-    return cue and not read_strong_direction(norm, object_names, locative=False)
+    if not cue:
+        return False
+    mods = parse_modifiers(norm, object_names)
+    if mods.factor is not None or mods.implied:
+        return False  # "half the speed", "twice as fast": the amount's words give the way
+    return not read_strong_direction(norm, object_names, locative=False)
 
 
 _GENERIC = {"it", "this", "that", "the", "path", "motion", "trajectory", "arm", "movement", "move", "moves", "its",

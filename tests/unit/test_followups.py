@@ -267,3 +267,9 @@ def test_match_and_correct_ask_instead_of_moving_without_a_direction(line, reaso
     assert cli.main(["correct", demo, "go up", line, "--robot", "none", "--json"]) == 3
     out = json.loads(capsys.readouterr().out)
     assert out["stopped_at"] == 1 and out["turns"][1]["applied"] is False
+
+
+def test_an_amount_that_gives_the_way_is_not_a_line_without_direction():
+    assert not followups.names_change_without_direction("half the speed", NAMES)
+    assert not followups.names_change_without_direction("twice the speed", NAMES)
+    assert followups.names_change_without_direction("change the speed", NAMES)
