@@ -410,14 +410,18 @@ def is_generic_change(text: str) -> bool:
     return bool(_VAGUE_CUE.search(norm)) and _only(rest, _GENERIC)
 
 
+_REFERRING = re.compile(r"\b(?:it|its|them|that|this|those|these|one|ones|there)\b")
+"""Words that refer to an object without naming it: not a line without an object."""
+
+
 def distance_without_object(text: str, object_names: Sequence[str]) -> int:
     """+1 / -1 for a line that says further / closer but names no scene object; else 0.
 
     Distance words only count next to an object (`polarity`), so the line is read as
     if it ended with one."""
     norm = normalise(text)
-    if not object_names or named_objects(norm, object_names):
-        return 0
+    if not object_names or named_objects(norm, object_names) or _REFERRING.search(norm):
+        return 0  # "further from it", "the red one": the object is referred to (`language.references`)
     probe = f"{norm} {object_names[0]}"
     evidence = read_polarity(probe, object_names)
     if set(evidence) != {DISTANCE}:

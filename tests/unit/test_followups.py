@@ -80,6 +80,8 @@ def test_distance_without_an_object():
     assert followups.distance_without_object("keep your distance", NAMES) == 1
     assert followups.distance_without_object("get nearer to the apple", NAMES) == 0
     assert followups.distance_without_object("go down", NAMES) == 0
+    assert followups.distance_without_object("stay closer to it", NAMES) == 0  # "it": language.references
+    assert followups.distance_without_object("keep away from the red one", NAMES) == 0
 
 
 # --- in a session, on the real model -----------------------------------------------------
