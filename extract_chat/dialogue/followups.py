@@ -372,8 +372,13 @@ _LOCATIVE = {"near", "around", "by", "past", "beside", "at", "close", "nearby"}
 def read_strong_direction(text: str, object_names: Sequence[str], *, locative: bool = True) -> bool:
     """Whether any direction word that is not a weak one ("to", "at") speaks;
     `locative=False` ignores the words that may only say where."""
-    evidence = read_polarity(_QUANTITY.sub(" ", normalise(text)), object_names)
-    return any(not h.weak and (locative or h.words not in _LOCATIVE) for e in evidence.values() for h in e.hits)
+    norm = _QUANTITY.sub(" ", normalise(text))
+    evidence = read_polarity(norm, object_names)
+    # "move it!" alone is the hurry idiom (polarity reads it as faster); "move it a bit" /
+    # "move it sideways" is a move that names no way, so that reading does not count there
+    more_than_idiom = not _only(re.sub(r"\bmove it\b", " ", norm), _FILLER | {"now", "quick", "quickly"})
+    return any(not h.weak and (locative or h.words not in _LOCATIVE) and not (h.words == "move it" and more_than_idiom)
+               for e in evidence.values() for h in e.hits)
 
 
 def vague_axis(text: str) -> str | None:

@@ -165,7 +165,7 @@ def test_no_direction_asks_and_never_moves(session):
 
 
 def test_right_answers_left_or_right(session):
-    question = session.handle("move it sideways")
+    question = session.handle("shift it sideways")
     assert question.kind == "question" and "left" in question.text and "right" in question.text
     reply = session.handle("right")
     assert _ids(reply) == ["y_cart_increase"] and reply.turn["answer_to"] == 0
@@ -275,3 +275,8 @@ def test_an_amount_that_gives_the_way_is_not_a_line_without_direction():
     assert not followups.names_change_without_direction("half the speed", NAMES)
     assert not followups.names_change_without_direction("twice the speed", NAMES)
     assert followups.names_change_without_direction("change the speed", NAMES)
+
+
+def test_move_it_with_more_words_names_no_way_but_alone_is_the_hurry_idiom():
+    assert followups.names_change_without_direction("move it a bit", NAMES)
+    assert not followups.names_change_without_direction("move it", NAMES)
