@@ -309,6 +309,8 @@ def missing_part(text: str, result: MatchResult, features: Sequence[Feature], ob
     motion. The same for the chat, `match` and `correct`."""
     from extract_chat.dialogue import followups
 
+    if result.reason == "unsupported":
+        return None  # "the vase" with no vase: the scope refusal names what is there
     sign = followups.distance_without_object(text, object_names)
     if sign:
         options = which_object_options(features, sign, object_names)
