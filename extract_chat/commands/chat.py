@@ -69,6 +69,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json and not args.headless:
         raise UserInputError("--json needs --headless")
     if args.headless:
+        _check_robot_ip(args)
         return run_headless(args, sys.stdin, sys.stdout)
     _check_inputs(args)
     session_path = _session_path(args)
@@ -100,6 +101,24 @@ def _check_inputs(args) -> None:
     spec = robot_spec_for(args, scene)
     if spec is not None:
         check_robot_spec(spec)
+    _check_robot_ip(args, scene)
+
+
+def _check_robot_ip(args, scene=None) -> None:
+    """--robot-ip only serves `/run xarm`, which needs a robot: with none (--robot none,
+    or a LaTTe file) it is a one-line error rather than a /run that refuses later."""
+    from extract_chat.errors import UserInputError
+
+    if args.robot_ip is None:
+        return
+    if scene is None:
+        from extract_chat.formats.scene_files import load_scene
+        from extract_chat.resources import default_scene_for
+
+        scene = load_scene(args.scene or default_scene_for(args.task))
+    if robot_spec_for(args, scene) is None:
+        raise UserInputError("--robot-ip is for /run xarm, which needs a robot: drop --robot none "
+                             "or give --robot NAME")
 
 
 def run_headless(args, stdin, stdout) -> int:

@@ -237,11 +237,16 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
                 code, stopped_at = 4, i
                 break
             plan = candidate_plan
+            from extract_chat.kinematics.plan import speed_reached
+
+            applied_trajectory = speed_reached(robot, scene, applied.trajectory)
+        else:
+            applied_trajectory = applied.trajectory
         from extract_chat.dialogue.followups import Change
 
         base = (trajectory, state)
         last = Change(i, said, tuple(matches))
-        trajectory, state = applied.trajectory, applied.state
+        trajectory, state = applied_trajectory, applied.state
         turn["applied"] = True
         turns.append(turn)
     if robot is not None and plan is None and code == 0:

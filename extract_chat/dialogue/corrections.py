@@ -120,11 +120,18 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
         return session.reply("refused", reason, match=result, utterance=text, decision="rejected", kind=kind,
                              reason=str(err), effect=applied.effect, answer_to=answer_to, executable=False,
                              features=features, amounts=amount_records(applied.steps, None, None), **context)
+    trajectory = planning.reached(session, applied.trajectory)
+    if not changed(before, trajectory, applied.state):
+        why = "the robot already runs at its fastest speed there"
+        return session.reply("refused", f"That would not change the motion ({why}), so I left it as it is.",
+                             match=result, utterance=text, decision="refused", reason="no change", kind=kind,
+                             effect=applied.effect, answer_to=answer_to, features=features,
+                             notes=[why], amounts=amount_records(applied.steps, None, None), **context)
     amounts = amount_records(applied.steps, before.plan, plan)
     native = session.scene.source_format not in LATTE_FORMATS
     effect = reached_effect(applied.steps, amounts, before.plan if native else None, plan)
     change = Change(len(session.turns), text, tuple(matches))
-    snapshot = Snapshot(applied.trajectory, applied.state, plan, effect, change=change)
+    snapshot = Snapshot(trajectory, applied.state, plan, effect, change=change)
     if replace_last:
         session.timeline.replace_last(snapshot)
     else:

@@ -28,6 +28,16 @@ def plan(session: Session, trajectory: Trajectory):
     return plan_trajectory(session.robot, session.scene, trajectory, rate_hz=session.rate_hz)
 
 
+def reached(session: Session, trajectory: Trajectory) -> Trajectory:
+    """After a plan: the trajectory with the speed scale the robot actually runs stored
+    (`kinematics.plan.speed_reached`); unchanged without a robot."""
+    if session.robot is None:
+        return trajectory
+    from extract_chat.kinematics.plan import speed_reached
+
+    return speed_reached(session.robot, session.scene, trajectory)
+
+
 def plan_or_problem(session: Session, trajectory: Trajectory):
     """(plan, None), or (None, why the robot cannot execute it)."""
     try:

@@ -83,6 +83,20 @@ def max_speed_scale(robot: Robot) -> float:
     return float((1.0 / robot.config.nominal_speed_fraction) ** (1.0 / 3.0))
 
 
+def speed_reached(robot: Robot, scene: Scene, trajectory: Trajectory) -> Trajectory:
+    """The trajectory with its stored speed scale lowered to what the robot runs
+    (`max_speed_scale`), so the next speed change acts on the motion that ran:
+    "slower" after a capped "faster" really slows down. Used after planning by the chat
+    and by `correct`, one place for both. LaTTe files (no speed scale) are unchanged."""
+    if trajectory.speed is None or scene.source_format != "native":
+        return trajectory
+    scale = np.asarray(trajectory.speed, dtype=float)
+    top = max_speed_scale(robot)
+    if not np.any(scale > top):
+        return trajectory
+    return trajectory.with_speed(np.minimum(scale, top))
+
+
 def _speed_scales(scene: Scene, trajectory: Trajectory, speed_scale) -> np.ndarray:
     n = len(trajectory)
     scales = np.ones(n)

@@ -308,7 +308,78 @@ def test_a_plain_faster_the_robot_caps_says_the_value_reached_too(templates, rea
     assert fast.kind == "applied" and 1 < reached < 1.45
     assert f"Faster x{reached:.2f} (asked x1.50: capped by the robot's limits)." in fast.text
     again = s.handle("go faster")
-    assert "The same speed (asked x1.50: capped by the robot's limits)." in again.text
+    assert again.kind == "refused" and "fastest speed" in again.text
+    assert s.current.plan.duration_s == pytest.approx(d0 / reached)
+
+
+def _xarm_session(templates, real_encoder):
+    from extract_chat.dialogue.factory import build_session
+
+    return build_session(ROOT / "scenes" / "demo.json", templates_dir=templates, robot="xarm6", encoder=real_encoder)
+
+
+def test_the_stored_speed_scale_is_the_one_the_robot_ran(templates, real_encoder):
+    from extract_chat.kinematics.plan import max_speed_scale
+
+    s = _xarm_session(templates, real_encoder)
+    s.handle("go a lot faster")
+    assert s.current.plan.speed_capped
+    assert float(s.current.trajectory.speed.max()) == pytest.approx(max_speed_scale(s.robot))
+
+
+def test_slower_after_a_capped_faster_slows_down_what_ran(templates, real_encoder):
+    s = _xarm_session(templates, real_encoder)
+    fast = s.handle("go a lot faster")
+    assert "capped by the robot's limits" in fast.text
+    d_fast = s.current.plan.duration_s
+    slow = s.handle("go slower")
+    assert slow.kind == "applied" and "The same speed" not in slow.text
+    assert d_fast / s.current.plan.duration_s == pytest.approx(1 / 1.5, rel=0.03)
+
+
+def test_half_the_speed_after_a_capped_twice_as_fast_halves_what_ran(templates, real_encoder):
+    s = _xarm_session(templates, real_encoder)
+    s.handle("twice as fast")
+    d_fast = s.current.plan.duration_s
+    half = s.handle("half the speed")
+    rec = half.turn["amounts"][0]
+    assert s.current.plan.duration_s / d_fast == pytest.approx(2.0, rel=0.03)
+    assert not rec["capped"] and rec["reached"] == pytest.approx(0.5, rel=0.03)
+
+
+def test_correct_halves_the_speed_that_ran_after_a_capped_speed_up(capsys):
+    from extract_chat.cli import main
+
+    demo = str(ROOT / "scenes" / "demo.json")
+    durations = []
+    for lines in (["twice as fast"], ["twice as fast", "half the speed"]):
+        assert main(["correct", demo, *lines, "--json"]) == 0
+        durations.append(json.loads(capsys.readouterr().out)["duration_s"])
+    assert durations[1] / durations[0] == pytest.approx(2.0, rel=0.03)
+
+
+def test_local_faster_after_a_capped_faster_is_refused_as_no_change(templates, real_encoder):
+    s = _xarm_session(templates, real_encoder)
+    s.handle("go a lot faster")
+    d_fast = s.current.plan.duration_s
+    n = len(s.history)
+    near = s.handle("go faster near the cup")
+    assert near.kind == "refused" and "Faster x1.43" not in near.text and "fastest speed" in near.text
+    assert len(s.history) == n and s.current.plan.duration_s == d_fast
+
+
+def test_undo_after_the_clamp_restores_the_previous_scale_exactly(templates, real_encoder):
+    from extract_chat.kinematics.plan import max_speed_scale
+
+    s = _xarm_session(templates, real_encoder)
+    s.handle("go slower")
+    before = s.current
+    s.handle("ten times faster")
+    assert float(s.current.trajectory.speed.max()) == pytest.approx(max_speed_scale(s.robot))
+    s.handle("/undo")
+    assert s.current is before
+    np.testing.assert_array_equal(s.current.trajectory.speed, before.trajectory.speed)
+    assert dict(s.current.state) == dict(before.state)
 
 
 # --- the judge --------------------------------------------------------------------------

@@ -162,3 +162,10 @@ def test_run_help_imports_no_heavy_module():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True)
     assert "usage: extract-chat run" in out.stdout
     assert out.stdout.strip().splitlines()[-1] == "HEAVY:"
+
+
+@pytest.mark.parametrize("headless", [True, False])
+def test_chat_robot_ip_without_a_robot_is_one_line_and_exit_2(capsys, headless):
+    args = ["chat", "--scene", DEMO, "--no-record", "--robot", "none", "--robot-ip", "10.0.0.1"]
+    code, _, err = _run(capsys, *(args + ["--headless"] if headless else args))
+    assert code == 2 and "--robot-ip is for /run xarm" in err and len(err.strip().splitlines()) == 1
