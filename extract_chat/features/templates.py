@@ -26,7 +26,6 @@ from pathlib import Path
 from types import MappingProxyType
 
 import tomlkit
-from filelock import FileLock, Timeout
 from tomlkit.exceptions import ParseError
 
 from extract_chat.atomic import atomic_open
@@ -287,6 +286,8 @@ def _edit_learned(pack: TemplatePack, template_id: str, phrase: str, *, add: boo
     """Add or remove one learned phrase in the target file; returns the file written."""
     template = pack.get(template_id)
     phrase = _check_phrase(phrase, f"phrase for {template_id}", template.scene_specific)
+    from filelock import FileLock, Timeout  # only when writing: not on the start-up path
+
     target = learned_target(pack)
     try:
         lock = FileLock(str(target) + ".lock", timeout=10)

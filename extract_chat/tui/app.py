@@ -14,16 +14,22 @@ from textual.app import App
 from textual.binding import Binding
 
 from extract_chat.tui.config import AppConfig
-from extract_chat.tui.palette import DialogueCommands
-from extract_chat.tui.screens.help import HelpScreen
 from extract_chat.tui.screens.main import MainScreen
 from extract_chat.tui.widgets.prompt import HistoryInput
+
+
+def dialogue_commands():
+    """The palette's provider class, imported when the palette first opens: Textual
+    accepts a callable here, and `textual.command` is not needed for the first frame."""
+    from extract_chat.tui.palette import DialogueCommands
+
+    return DialogueCommands
 
 
 class ExtractChatApp(App[None]):
     TITLE = "extract-chat"
     CSS_PATH = "app.tcss"
-    COMMANDS = App.COMMANDS | {DialogueCommands}
+    COMMANDS = App.COMMANDS | {dialogue_commands}
     BINDINGS = [
         Binding("ctrl+q", "quit", "Quit", priority=True, id="app.quit"),
         Binding("f1", "help", "Help", id="app.help"),
@@ -56,6 +62,8 @@ class ExtractChatApp(App[None]):
         return out
 
     def action_help(self) -> None:
+        from extract_chat.tui.screens.help import HelpScreen  # on demand: not in the first frame
+
         if not isinstance(self.screen, HelpScreen):
             self.push_screen(HelpScreen(self.all_bindings()))
 

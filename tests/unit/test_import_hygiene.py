@@ -16,6 +16,10 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 HEAVY = ("torch", "transformers", "sentence_transformers", "onnxruntime", "tokenizers", "pinocchio",
          "textual", "mujoco", "foxglove", "rosbags", "scipy", "sklearn", "xarm")
+FIRST_FRAME_LATER = ("filelock", "extract_chat.tui.palette", "extract_chat.tui.screens.help",
+                     "extract_chat.dialogue.factory", "extract_chat.language.encoder")
+"""Lighter modules the TUI's first frame does without: the lock for learned phrases, the
+command palette's provider, the help screen, the dialogue and the encoder module."""
 RUNNER = (
     "import atexit, json, os, sys\n"
     "atexit.register(lambda: open(os.environ['HYGIENE_OUT'], 'w').write(json.dumps(sorted(sys.modules))))\n"
@@ -104,6 +108,9 @@ def test_the_tui_paints_its_first_frame_before_any_heavy_import(tmp_path):
                                        "first-frame"], env=env, timeout_s=300)
     assert code == 0, screen[-500:]
     assert b"Loading the language model" in screen  # the loading state was drawn
-    modules = {m.split(".")[0] for m in json.loads(out.read_text())}
+    loaded = set(json.loads(out.read_text()))
+    modules = {m.split(".")[0] for m in loaded}
     assert "textual" in modules
     assert sorted(modules & (set(HEAVY) - {"textual"})) == []
+    # not needed for the first frame either: imported when first used (issue 19)
+    assert sorted(loaded & set(FIRST_FRAME_LATER)) == []

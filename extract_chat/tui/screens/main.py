@@ -101,9 +101,11 @@ class MainScreen(Screen):
 
     @work(thread=True, exclusive=True, group="session")
     def load_session(self) -> None:
+        c = self.config
+        if c.encoder is None:
+            self._load_model_beside()
         from extract_chat.dialogue.factory import build_session
 
-        c = self.config
         try:
             session = build_session(
                 c.scene,
@@ -125,6 +127,27 @@ class MainScreen(Screen):
             self.post_message(SessionFailed(f"{type(err).__name__}: {err}"))
             return
         self.post_message(SessionReady(session, recorder))
+
+    def _load_model_beside(self) -> None:
+        """Start loading the model (ONNX Runtime, the tokenizer) in a second thread while
+        this worker imports the dialogue and the robot stage (SciPy, Pinocchio) and loads
+        the robot: on two cores the two overlap. `default_encoder` is process-wide and
+        locked, so `build_session` below takes the same encoder or waits for it. A failure
+        here is ignored: `build_session` loads again and reports it.
+        Our own modules are imported first, in this thread, so the second thread imports
+        only third-party packages (no import-lock cycle between the two)."""
+        import threading
+
+        from extract_chat.language import onnx_encoder  # noqa: F401  (see above)
+        from extract_chat.language.encoder import default_encoder
+
+        def load() -> None:
+            try:
+                default_encoder(self.config.encoder_backend)
+            except Exception:  # reported by build_session
+                pass
+
+        threading.Thread(target=load, name="load-model", daemon=True).start()
 
     @on(SessionReady)
     def _ready(self, message: SessionReady) -> None:
