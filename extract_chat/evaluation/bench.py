@@ -23,7 +23,9 @@ Why it is built this way:
   makes sure the ONNX export and the phrase cache exist (`cold_first_result_s`, beside
   `cold_first_result_torch_s` for `--encoder torch`). The TUI runs in a pseudo-terminal
   with the hidden `chat --exit-after first-frame|ready` (`tui_first_frame_s`,
-  `tui_ready_s`: to the first applied correction). `encode_torch_ms` and
+  `tui_ready_s`: to the first applied correction); `tui_first_frame_drawn_s` is the
+  same first frame timed to when its loading state shows in the terminal, without the
+  exit (Textual's teardown joins its input thread, ~0.2 s). `encode_torch_ms` and
   `outside_encode_ms` put the ONNX path beside torch's in the same run.
   `correct_each_samples_per_s` is a fresh `correct --each` process over a
   `dataset generate --n 10000 --seed 0` file, wall clock, start-up included. Each
@@ -305,6 +307,25 @@ def run_in_terminal(argv: list[str], *, env: dict | None = None, timeout_s: floa
                     columns: int = 120, rows: int = 40) -> tuple[int, float, bytes]:
     """Run `argv` with a pseudo-terminal as its stdin/stdout/stderr, reading what it
     draws so it never blocks: (exit code, wall seconds, output)."""
+    code, seconds, output, _ = _run_in_terminal(argv, env=env, timeout_s=timeout_s, columns=columns, rows=rows)
+    return code, seconds, output
+
+
+def drawn_in_terminal_s(argv: list[str], marker: bytes, *, timeout_s: float = 120.0) -> float:
+    """Wall seconds from spawning `argv` in a pseudo-terminal until `marker` first shows
+    in what it draws (the exit and Textual's teardown not counted); raises if the process
+    fails or never draws it."""
+    code, _, output, marker_s = _run_in_terminal(argv, env=_cli_env(), timeout_s=timeout_s, marker=marker)
+    if code != 0 or marker_s is None:
+        raise RuntimeError(f"benchmark: {' '.join(argv[2:])} exited {code} "
+                           f"{'without drawing ' + repr(marker) if marker_s is None else ''}: "
+                           f"{output[-300:].decode(errors='replace').strip()}")
+    return marker_s
+
+
+def _run_in_terminal(argv: list[str], *, env: dict | None, timeout_s: float, columns: int = 120,
+                     rows: int = 40, marker: bytes | None = None) -> tuple[int, float, bytes, float | None]:
+    """`run_in_terminal`, plus the seconds until `marker` first appeared (None: never)."""
     import fcntl
     import pty
     import struct
@@ -318,6 +339,7 @@ def run_in_terminal(argv: list[str], *, env: dict | None = None, timeout_s: floa
                             cwd=str(PROJECT_ROOT), close_fds=True, start_new_session=True)
     os.close(slave)
     output = bytearray()
+    seen: list[float] = []
 
     def drain() -> None:
         while True:
@@ -328,6 +350,8 @@ def run_in_terminal(argv: list[str], *, env: dict | None = None, timeout_s: floa
             if not chunk:
                 return
             output.extend(chunk)
+            if marker is not None and not seen and marker in output[-(len(chunk) + len(marker)):]:
+                seen.append(time.perf_counter() - t0)
 
     reader = threading.Thread(target=drain, daemon=True)
     reader.start()
@@ -341,7 +365,7 @@ def run_in_terminal(argv: list[str], *, env: dict | None = None, timeout_s: floa
         seconds = time.perf_counter() - t0
         reader.join(timeout=5)
         os.close(master)
-    return code, seconds, bytes(output)
+    return code, seconds, bytes(output), (seen[0] if seen else None)
 
 
 def _median_of(args: list[str], repeats: int, *, terminal: bool = False) -> dict:
@@ -353,6 +377,20 @@ def _median_of(args: list[str], repeats: int, *, terminal: bool = False) -> dict
     return {"median": median, "runs": runs}
 
 
+FIRST_FRAME_MARKER = b"Loading the language model"
+"""The prompt's placeholder in the TUI's first frame (its loading state)."""
+
+
+def _drawn_median_of(args: list[str], marker: bytes, repeats: int) -> dict:
+    argv = [sys.executable, "-m", "extract_chat", *args]
+    drawn_in_terminal_s(argv, marker)  # untimed, as in `_median_of`
+    runs = [drawn_in_terminal_s(argv, marker) for _ in range(repeats)]
+    median = statistics.median(runs)
+    print(f"bench: extract-chat {' '.join(args)}: {marker.decode()!r} drawn after median {median:.2f} s "
+          f"of {[round(r, 2) for r in runs]}", file=sys.stderr, flush=True)
+    return {"median": median, "runs": runs}
+
+
 def bench_cold(repeats: int = COLD_REPEATS) -> dict:
     """Fresh-process start-up figures (see the module docstring)."""
     tui = ["chat", "--no-record", "--exit-after"]
@@ -361,6 +399,7 @@ def bench_cold(repeats: int = COLD_REPEATS) -> dict:
         "torch": _median_of([*COLD_MATCH, "--encoder", "torch"], repeats),
         "tui_first_frame": _median_of([*tui, "first-frame"], repeats, terminal=True),
         "tui_ready": _median_of([*tui, "ready"], repeats, terminal=True),
+        "tui_first_frame_drawn": _drawn_median_of([*tui, "first-frame"], FIRST_FRAME_MARKER, repeats),
     }
     return out
 
@@ -470,6 +509,7 @@ def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, r
     out["cold_first_result_torch_s"] = None if figures is None else figures["torch"]["median"]
     out["tui_first_frame_s"] = None if figures is None else figures["tui_first_frame"]["median"]
     out["tui_ready_s"] = None if figures is None else figures["tui_ready"]["median"]
+    out["tui_first_frame_drawn_s"] = None if figures is None else figures["tui_first_frame_drawn"]["median"]
     out["cold_runs_s"] = None if figures is None else {k: v["runs"] for k, v in figures.items()}
     out["correct_each"] = each
     out["correct_each_samples_per_s"] = None if each is None else each["samples_per_s"]

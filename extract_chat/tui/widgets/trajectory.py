@@ -265,7 +265,11 @@ class TrajectoryPlot(PlotextPlot):
         self.bowl = _bowl_section(objects, frame, task_params or {}) if side else None
         self.refresh()
 
+    EMPTY_TEXT = "(the plots are drawn once the scene is loaded)"
+
     def render(self):
+        if not self.series:  # before the session: no plot to build (a faster first frame)
+            return Text(self.EMPTY_TEXT, style="dim")
         theme = self._get_plotext_theme_name(self.app.theme)
         return Text.from_ansi(self.build_text(self.size.width, self.size.height, theme))
 
