@@ -49,6 +49,7 @@ from pathlib import Path
 import numpy as np
 
 from extract_chat.errors import UserInputError
+from extract_chat.evaluation.loading import json_lines
 from extract_chat.scene import Scene, name_key
 
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
@@ -112,22 +113,8 @@ def _amount(doc: object, where: str) -> Amount:
 def load_amounts_devset(path: str | Path = DEFAULT_AMOUNTS_DEVSET) -> list[AmountCase]:
     """Read an amounts dev set; every line is checked, errors name the line."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as err:
-        raise UserInputError(f"cannot read {path} ({err})") from None
     cases = []
-    for n, raw in enumerate(text.splitlines(), 1):
-        if not raw.strip():
-            continue
-        where = f"{path.name}:{n}"
-        try:
-            doc = json.loads(raw)
-        except json.JSONDecodeError as err:
-            raise UserInputError(f"{where}: not JSON ({err.msg})") from None
-        for key in ("scene", "utterance", "expect", "amounts", "group", "split"):
-            if key not in doc:
-                raise UserInputError(f"{where}: missing {key!r}")
+    for n, where, doc in json_lines(path, ("scene", "utterance", "expect", "amounts", "group", "split")):
         if doc["split"] not in SPLITS:
             raise UserInputError(f"{where}: split {doc['split']!r} is not one of {', '.join(SPLITS)}")
         expect = doc["expect"]

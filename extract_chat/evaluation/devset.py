@@ -41,6 +41,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from extract_chat.errors import UserInputError
+from extract_chat.evaluation.loading import json_lines
 from extract_chat.scene import Scene, SceneObject, Trajectory
 
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
@@ -94,17 +95,7 @@ def load_devset(path: str | Path = DEFAULT_DEVSET) -> list[DevCase]:
     path = Path(path)
     scenes: dict[str, Scene] = {}
     cases: list[DevCase] = []
-    for n, raw in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-        if not raw.strip():
-            continue
-        where = f"{path.name}:{n}"
-        try:
-            doc = json.loads(raw)
-        except json.JSONDecodeError as err:
-            raise UserInputError(f"{where}: not JSON ({err.msg})") from None
-        for key in ("scene", "utterance", "expect", "group", "split"):
-            if key not in doc:
-                raise UserInputError(f"{where}: missing {key!r}")
+    for n, where, doc in json_lines(path, ("scene", "utterance", "expect", "group", "split")):
         if doc["group"] not in GROUPS:
             raise UserInputError(f"{where}: group {doc['group']!r} is not one of {', '.join(GROUPS)}")
         if doc["split"] not in SPLITS:

@@ -39,6 +39,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from extract_chat.errors import UserInputError
+from extract_chat.evaluation.loading import json_lines
 
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_DIALOGUES = PROJECT_ROOT / "extract_chat" / "data" / "dialogues.jsonl"
@@ -79,24 +80,8 @@ def is_dialogue_file(path: Path) -> bool:
 def load_dialogues(path: str | Path = DEFAULT_DIALOGUES, split: str | None = None) -> list[Script]:
     """Read and check every script; an error names the file, line and key."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise UserInputError(f"cannot read {path} ({err.strerror})") from None
     scripts, ids = [], set()
-    for n, raw in enumerate(text.splitlines(), 1):
-        if not raw.strip():
-            continue
-        where = f"{path.name}:{n}"
-        try:
-            doc = json.loads(raw)
-        except json.JSONDecodeError as err:
-            raise UserInputError(f"{where}: not JSON ({err.msg})") from None
-        if not isinstance(doc, dict):
-            raise UserInputError(f"{where}: expected a JSON object")
-        for key in ("id", "scene", "turns", "split"):
-            if key not in doc:
-                raise UserInputError(f"{where}: missing {key!r}")
+    for n, where, doc in json_lines(path, ("id", "scene", "turns", "split")):
         if doc["split"] not in SPLITS:
             raise UserInputError(f"{where}: split {doc['split']!r} is not one of {', '.join(SPLITS)}")
         if doc["id"] in ids:

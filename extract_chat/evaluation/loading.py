@@ -98,3 +98,31 @@ def load_dataset(path: str | Path, limit: int | None = None) -> list[Scene]:
             f"got a {unusable[0].source_format} scene"
         )
     return scenes
+
+
+def json_lines(path: str | Path, required: tuple[str, ...] = ()):
+    """(line number, where, document) for each non-blank line of a JSON Lines dev set file.
+
+    Shared by every dev set reader (language, amounts, dialogues, references): the file
+    must be readable text, each line a JSON object holding the `required` keys; errors are
+    one line naming the file and line (`where` = "name:line", for the caller's own checks).
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as err:
+        raise UserInputError(f"cannot read {path} ({getattr(err, 'strerror', None) or err})") from None
+    for n, raw in enumerate(text.splitlines(), 1):
+        if not raw.strip():
+            continue
+        where = f"{path.name}:{n}"
+        try:
+            doc = json.loads(raw)
+        except json.JSONDecodeError as err:
+            raise UserInputError(f"{where}: not JSON ({err.msg})") from None
+        if not isinstance(doc, dict):
+            raise UserInputError(f"{where}: expected a JSON object")
+        for key in required:
+            if key not in doc:
+                raise UserInputError(f"{where}: missing {key!r}")
+        yield n, where, doc

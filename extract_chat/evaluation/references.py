@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from extract_chat.errors import UserInputError
+from extract_chat.evaluation.loading import json_lines
 from extract_chat.scene import Scene
 
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
@@ -53,17 +54,7 @@ def load_scripts(path: str | Path = DEFAULT_REFS_DEVSET) -> list[Script]:
     path = Path(path)
     scenes: dict[str, Scene] = {}
     out: list[Script] = []
-    for n, raw in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-        if not raw.strip():
-            continue
-        where = f"{path.name}:{n}"
-        try:
-            doc = json.loads(raw)
-        except json.JSONDecodeError as err:
-            raise UserInputError(f"{where}: not JSON ({err.msg})") from None
-        for key in ("scene", "lines", "expect", "kind", "split"):
-            if key not in doc:
-                raise UserInputError(f"{where}: missing {key!r}")
+    for n, where, doc in json_lines(path, ("scene", "lines", "expect", "kind", "split")):
         if doc["kind"] not in KINDS or doc["split"] not in SPLITS:
             raise UserInputError(f"{where}: kind must be one of {', '.join(KINDS)}; split tune or report")
         if not isinstance(doc["lines"], list) or len(doc["lines"]) != len(doc["expect"]) or not doc["lines"]:
