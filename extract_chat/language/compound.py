@@ -29,7 +29,10 @@ PARTICIPLES = (
 )
 _AFTER_VERB = "".join(rf"(?<!\b{v})" for v in ("keep", "keeps", "stop", "stops", "start", "starts", "avoid",
                                                  "quit", "try", "trying", "begin", "avoids", "no", "not", "when",
-                                                 "as", "by", "without", "after", "before"))
+                                                 "as", "by", "without", "after", "before",
+                                                 # after an article the participle is an adjective of a
+                                                 # noun ("the moving van", "a rotating table"), no clause
+                                                 "the", "a", "an", "this", "that", "my", "your"))
 _SEQUENCE = re.compile(
     r"\s*(?:;|,?\s+and\s+then\s+|,?\s+then\s+|,?\s+after\s+that,?\s+|,?\s+afterwards,?\s+|"
     r",?\s+and\s+also\s+|,?\s+and\s+|,?\s+also\s+|,?\s+plus\s+|,?\s+but\s+|,?\s+whil(?:e|st)\s+(?!(?:passing|going\s+(?:past|by)|near|close|next)\b)|"

@@ -130,7 +130,8 @@ def find_unsupported(text: str) -> list[Unsupported]:
 def _object_words(names: Iterable[str]) -> set[str]:
     out: set[str] = set()
     for name in names:
-        for w in re.findall(r"[a-z0-9']+", name.lower()):
+        # the slot reads hyphenated words whole ("hen-of-the-woods"), so keep them whole too
+        for w in {*re.findall(r"[a-z0-9']+", name.lower()), *re.findall(r"[a-z0-9'][a-z0-9'-]*", name.lower())}:
             if w not in ("the", "a", "an"):
                 out.add(w)
                 out.add(w + "s")

@@ -6,7 +6,7 @@ demo and feeding scenes. Whenever the robot stage plans a chain's result, the
 simulation must show no contact and a tool tracking error of at most 5 mm. Chains the
 robot stage refuses are counted, not run (they never reach an arm). The features are
 applied directly (no language model): what is tested is planning against physics.
-The default suite runs 20 chains; `-m slow` runs the full 200.
+The 20-chain test is quick; the 200-chain one is marked slow (`make test` runs both; `-m "not slow"` skips it).
 """
 
 from __future__ import annotations

@@ -137,3 +137,17 @@ def test_a_name_inside_another_objects_name_is_not_a_second_object():
     assert named_objects("stay further from the tobacco shop", ["shoe shop", "tobacco shop"]) == ["tobacco shop"]
     assert named_objects("go faster next to the shield", ["go-kart", "shield"]) == ["shield"]
     assert named_objects("pass between the cup and the jug", ["cup", "water jug"]) == ["cup", "water jug"]
+
+
+@pytest.mark.parametrize("text", [
+    "drive slower when passing close to the moving van",
+    "stay away from the rotating table",
+    "go up near a spinning top",
+])
+def test_a_participle_after_an_article_is_part_of_a_noun_not_a_clause(text):
+    """'the moving van' names an object; splitting there made the line ask (LaTTe 10k regressions)."""
+    assert split_clauses(text) == [text]
+
+
+def test_a_participle_clause_still_splits():
+    assert split_clauses("go left keeping clear of the bowl") == ["go left", "keeping clear of the bowl"]

@@ -150,3 +150,12 @@ def test_words_inside_an_object_name_are_the_name(matcher):
     assert ids(matcher.match("drive further away from the pay-phone", scene)) == ["obj_distance_increase:pay-phone"]
     assert ids(matcher.match("walk faster while passing next to the pay-phone", scene)) == [
         "obj_speed_increase:pay-phone"]
+
+
+def test_hyphenated_scene_objects_are_not_absent():
+    """A name read whole by the object slot ("hen-of-the-woods", a LaTTe name) is the scene's own
+    object: before this, the 10k benchmark had such lines refused as 'not in this scene'."""
+    names = ["hen-of-the-woods", "mountain bike"]
+    assert absent_objects("drive further away from the hen-of-the-woods", names) == []
+    assert absent_objects("keep a smaller distance from the hen-of-the-woods", names) == []
+    assert absent_objects("stay away from the jack-in-the-box", names) == ["jack-in-the-box"]
