@@ -66,3 +66,26 @@ def record_demo_session(tmp, encoder, lines, *, clock=None):
             session.handle(line)
         recorder.close()
     return session, path, templates
+
+
+KITCHEN = (("cup", (0.0, 0.1, 0.05)), ("bowl", (0.1, -0.05, 0.04)), ("water jug", (0.2, 0.0, 0.1)), ("apple", (-0.1, 0.0, 0.04)))
+"""The kitchen table the matcher tests share (a module may define its own `kitchen`)."""
+
+
+@pytest.fixture(scope="module")
+def matcher(real_encoder, manipulation_pack):
+    """The matcher on the real model and the shipped manipulation pack, once per module."""
+    from extract_chat.language.matcher import Matcher
+
+    return Matcher(real_encoder, manipulation_pack)
+
+
+@pytest.fixture(scope="module")
+def kitchen():
+    return line_scene(KITCHEN)
+
+
+def ids(result):
+    """The ids of the features a match result acts on, in order."""
+    return [f.feature.id for f in result.features]
+

@@ -186,13 +186,6 @@ def test_a_latte_speed_factor_scales_the_non_negative_speed(manipulation_pack):
 # --- the matcher with the real model ----------------------------------------------------
 
 @pytest.fixture(scope="module")
-def matcher(real_encoder, manipulation_pack):
-    from extract_chat.language.matcher import Matcher
-
-    return Matcher(real_encoder, manipulation_pack)
-
-
-@pytest.fixture(scope="module")
 def kitchen():
     return line_scene((("cup", (0.0, 0.1, 0.05)), ("bowl", (0.1, -0.05, 0.04)), ("apple", (-0.1, 0.0, 0.04))))
 

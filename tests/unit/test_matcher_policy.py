@@ -7,24 +7,9 @@ import pytest
 
 from extract_chat.features.generate import generate_features
 from extract_chat.language.matcher import Matcher
-from tests.conftest import line_scene
+from tests.conftest import ids, line_scene
 
-KITCHEN = (("cup", (0.0, 0.1, 0.05)), ("bowl", (0.1, -0.05, 0.04)), ("water jug", (0.2, 0.0, 0.1)), ("apple", (-0.1, 0.0, 0.04)))
 PAPER = (("bowl", (0.0, 0.1, 0.05)), ("spoon", (0.1, -0.1, 0.02)), ("plate", (0.2, 0.2, 0.02)))
-
-
-@pytest.fixture(scope="module")
-def matcher(real_encoder, manipulation_pack):
-    return Matcher(real_encoder, manipulation_pack)
-
-
-@pytest.fixture(scope="module")
-def kitchen():
-    return line_scene(KITCHEN)
-
-
-def ids(result):
-    return [f.feature.id for f in result.features]
 
 
 @pytest.mark.parametrize("utterance, expected", [

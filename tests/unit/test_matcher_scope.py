@@ -7,24 +7,9 @@ import pytest
 
 from extract_chat.language.matcher import Matcher
 from extract_chat.language.unsupported import absent_objects, find_unsupported
-from tests.conftest import line_scene
+from tests.conftest import KITCHEN, ids, line_scene
 
-KITCHEN = (("cup", (0.0, 0.1, 0.05)), ("bowl", (0.1, -0.05, 0.04)), ("water jug", (0.2, 0.0, 0.1)), ("apple", (-0.1, 0.0, 0.04)))
 NAMES = [n for n, _ in KITCHEN]
-
-
-@pytest.fixture(scope="module")
-def matcher(real_encoder, manipulation_pack):
-    return Matcher(real_encoder, manipulation_pack)
-
-
-@pytest.fixture(scope="module")
-def kitchen():
-    return line_scene(KITCHEN)
-
-
-def ids(result):
-    return [f.feature.id for f in result.features]
 
 
 @pytest.mark.parametrize("line, category", [

@@ -93,13 +93,6 @@ def test_instance_words_never_reach_a_template_phrase(cups):
 # --- the real model ------------------------------------------------------------------
 
 
-@pytest.fixture(scope="module")
-def matcher(real_encoder, manipulation_pack):
-    from extract_chat.language.matcher import Matcher
-
-    return Matcher(real_encoder, manipulation_pack)
-
-
 def test_the_matcher_acts_on_the_cup_the_words_pick_and_says_why(matcher, cups):
     result = matcher.match("stay away from the left cup", cups)
     assert not result.needs_clarification
