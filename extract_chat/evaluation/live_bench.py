@@ -50,7 +50,9 @@ def bench_live_latency(matcher, repeats: int = 20) -> dict:
         reply_ns: list[int] = []
         session.observers.insert(0, lambda reply: reply_ns.append(time.perf_counter_ns()))
         client.start()
-        client.wait_ready(lambda: live.client_count >= 1)
+        # every channel, not just one: a turn published before the server has applied the
+        # /conversation subscription would never reach the client
+        client.wait_ready(lambda: live.subscription_count >= client.channel_count)
         samples_ms = []
         for i in range(2 + repeats):
             utterance = UTTERANCES[i % len(UTTERANCES)]
@@ -74,6 +76,8 @@ class _ClientThread:
         self.port = port
         self.lines: queue.Queue = queue.Queue()
         self._subscribed = threading.Event()
+        self.channel_count = 0
+        """How many channels the client asked for (set before `_subscribed`)."""
         self._error: BaseException | None = None
         self._loop = asyncio.new_event_loop()
         self._thread = threading.Thread(target=self._run, name="bench live client", daemon=True)
@@ -128,6 +132,7 @@ class _ClientThread:
             for i, ch in enumerate(advertise["channels"]):
                 topics[i + 1] = ch["topic"]
                 subs.append({"id": i + 1, "channelId": ch["id"]})
+            self.channel_count = len(subs)
             await ws.send(json.dumps({"op": "subscribe", "subscriptions": subs}))
             self._subscribed.set()
             stop = asyncio.ensure_future(self._stop.wait())

@@ -143,6 +143,13 @@ class LiveServer:
         with self._subs_lock:
             return sum(1 for subs in self._subscriptions.values() if subs)
 
+    @property
+    def subscription_count(self) -> int:
+        """Channel subscriptions over all clients (a client's subscribe request is applied
+        one channel at a time, so this tells when all of it has landed)."""
+        with self._subs_lock:
+            return sum(len(subs) for subs in self._subscriptions.values())
+
     def status_text(self) -> str:
         """For the status line: `live 127.0.0.1:8765 (1 client)`."""
         n = self.client_count
