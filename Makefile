@@ -11,6 +11,9 @@ $(STAMP):
 	$(PY) -m pip install -q torch==2.13.0
 	$(PY) -m pip install -q -c requirements/constraints.txt -r requirements/runtime.txt -r requirements/dev.txt
 	$(PY) -m pip install -q --no-deps -e .
+	# bytecode for our own modules (an editable install has none; with PYTHONDONTWRITEBYTECODE
+	# set, every start would compile them again: ~0.1 s of each start)
+	$(PY) -m compileall -q extract_chat
 	rm -f .venv/.installed-*
 	touch $(STAMP)
 

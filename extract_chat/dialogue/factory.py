@@ -29,11 +29,14 @@ def build_session(
     scene = load_scene(scene_path or default_scene_for(task))
     task = task or scene.task or "manipulation"
     pack = load_pack(task, templates_dir)
-    matcher = Matcher(encoder or default_encoder(encoder_backend), pack, threshold=threshold)
+    # the robot stage first: when the TUI loads the model in a second thread, importing
+    # SciPy and Pinocchio here overlaps with it instead of waiting for it
     spec = robot_spec_for(scene, robot)
     robot_obj = None
     if spec is not None:
+        from extract_chat.kinematics import timing  # noqa: F401  (SciPy: the Session times the path)
         from extract_chat.kinematics.robot import load_robot
 
         robot_obj = load_robot(spec)
+    matcher = Matcher(encoder or default_encoder(encoder_backend), pack, threshold=threshold)
     return Session(scene, matcher, robot=robot_obj, task=task, templates_dir=templates_dir, rate_hz=rate_hz)

@@ -31,9 +31,9 @@ from dataclasses import dataclass
 
 import numpy as np
 import ruckig
-from scipy.interpolate import CubicSpline
 
 from extract_chat.errors import InfeasibleTrajectory
+from extract_chat.kinematics.spline import ClampedCubic, clamped_cubic
 
 _OK = (ruckig.Result.Working, ruckig.Result.Finished)
 
@@ -138,13 +138,13 @@ def estimate_segment_times(
     return 2.0 * d_sigma / np.maximum(r[:-1] + r[1:], 1e-9)
 
 
-def _spline_limit_ratio(spline: CubicSpline, t_seg: np.ndarray, segment_v, segment_a, segment_j) -> float:
+def _spline_limit_ratio(spline: ClampedCubic, t_seg: np.ndarray, segment_v, segment_a, segment_j) -> float:
     """Largest max(v/v_lim, sqrt(a/a_lim), cbrt(j/j_lim)) of the spline over all segments.
 
     Stretching time by that factor brings every segment within the limits (velocity
     scales by 1/s, acceleration 1/s^2, jerk 1/s^3).
     """
-    c = spline.c  # (4, N-1, nq): c0 x^3 + c1 x^2 + c2 x + c3 on each segment
+    c = spline.coefficients  # (4, N-1, nq): c0 x^3 + c1 x^2 + c2 x + c3 on each segment
     dur = t_seg[:, None]
     jerk = 6.0 * np.abs(c[0])
     acc = np.maximum(np.abs(2.0 * c[1]), np.abs(6.0 * c[0] * dur + 2.0 * c[1]))
@@ -174,14 +174,13 @@ def pass_through_states(
     q = np.asarray(waypoint_q, dtype=float)
     delta = np.diff(q, axis=0)  # (N-1, nq)
     t_seg = estimate_segment_times(delta, segment_v, segment_a, segment_j)
-    spline = CubicSpline(np.r_[0.0, np.cumsum(t_seg)], q, bc_type="clamped")
+    spline = clamped_cubic(np.r_[0.0, np.cumsum(t_seg)], q)
     stretch = _spline_limit_ratio(spline, t_seg, segment_v, segment_a, segment_j)
     if stretch > 1.0:
         t_seg = t_seg * stretch
-        spline = CubicSpline(np.r_[0.0, np.cumsum(t_seg)], q, bc_type="clamped")
-    knots = np.r_[0.0, np.cumsum(t_seg)]
-    v = spline(knots, 1)
-    a = spline(knots, 2)
+        spline = clamped_cubic(np.r_[0.0, np.cumsum(t_seg)], q)
+    v = spline.at_knots(1)
+    a = spline.at_knots(2)
     v[0] = v[-1] = 0.0
     a[0] = a[-1] = 0.0
     if len(q) > 2:

@@ -15,8 +15,10 @@ one model call.
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import re
+import secrets
 import threading
 from collections.abc import Sequence
 from pathlib import Path
@@ -127,11 +129,20 @@ def default_cache_dir() -> Path:
 
 
 class CachedEncoder:
-    """Memoises phrase embeddings in memory and in one `.npz` file per model.
+    """Memoises phrase embeddings in memory and on disk, one cache per model and backend.
 
     `encode_phrases` is for template phrases (cached); `encode_query` is for what the
     user typed (never cached on disk: user text is not kept outside the session log).
+
+    On disk the cache is an index, `<model>.json` (the phrases, in row order, and the name
+    of the vectors file), and the vectors, `<model>-<token>.npy`, memory-mapped on load:
+    a cache grown by benchmark runs holds tens of thousands of phrases, and reading them
+    out of an `.npz` cost a third of a second of every start. Each save writes a new
+    vectors file and then replaces the index atomically, so a reader always sees an
+    index and the vectors it was written with, even with two processes saving at once.
     """
+
+    FORMAT = 2
 
     def __init__(self, encoder: Encoder, cache_dir: Path | None = None, *, persist: bool = True):
         self.encoder = encoder
@@ -140,15 +151,44 @@ class CachedEncoder:
         self._dirty = False
         self._lock = threading.Lock()
         self.model_calls = 0
-        safe = re.sub(r"[^A-Za-z0-9_.-]", "_", encoder.name)
-        self.path = (cache_dir or default_cache_dir()) / f"{safe}.npz" if persist else None
+        self._stem = re.sub(r"[^A-Za-z0-9_.-]", "_", encoder.name)
+        self.path = (cache_dir or default_cache_dir()) / f"{self._stem}.json" if persist else None
         if self.path is not None and self.path.exists():
+            self._memory.update(self._read_disk_cache())
+        elif self.path is not None and self.path.with_suffix(".npz").exists():
+            self._memory.update(self._read_npz_cache())  # once: the next save converts it
+            self._dirty = bool(self._memory)
+
+    def _read_disk_cache(self) -> dict[str, np.ndarray]:
+        """The saved phrases and their vectors, or nothing when the cache is unusable (a
+        damaged or foreign cache is rebuilt by encoding again, never fatal). A vectors
+        file removed by a save in between is a reason to read the new index once more."""
+        for _ in range(2):
             try:
-                with np.load(self.path, allow_pickle=False) as data:
-                    texts, vecs = data["texts"], data["vectors"]
-                    self._memory.update(zip(texts.tolist(), vecs, strict=True))
-            except Exception:
-                self._memory.clear()  # a corrupt cache is rebuilt, never fatal
+                index = json.loads(self.path.read_text(encoding="utf-8"))
+                texts = index["texts"]
+                name = index["vectors"]
+                if index.get("format") != self.FORMAT or index.get("model") != self.name \
+                        or Path(name).name != name or not name.startswith(self._stem + "-"):
+                    return {}
+                vectors = np.load(self.path.parent / name, mmap_mode="r", allow_pickle=False)
+            except FileNotFoundError:
+                continue
+            except (OSError, ValueError, KeyError, TypeError, AttributeError):
+                return {}
+            if vectors.ndim != 2 or vectors.shape[0] != len(texts) or vectors.dtype != np.float32 \
+                    or not all(isinstance(t, str) for t in texts):
+                return {}
+            return dict(zip(texts, vectors.view(np.ndarray), strict=True))  # rows stay on the mapped file
+        return {}
+
+    def _read_npz_cache(self) -> dict[str, np.ndarray]:
+        """The cache in its first format (one `.npz`), if it reads."""
+        try:
+            with np.load(self.path.with_suffix(".npz"), allow_pickle=False) as data:
+                return dict(zip(data["texts"].tolist(), data["vectors"].astype(np.float32), strict=True))
+        except Exception:
+            return {}
 
     def encode(self, texts: Sequence[str]) -> np.ndarray:
         return self.encode_phrases(texts)
@@ -179,19 +219,40 @@ class CachedEncoder:
         return vectors[[where[t] for t in texts]]
 
     def save(self) -> None:
-        """Write the disk cache atomically (best effort: a read-only cache dir is fine)."""
+        """Write the disk cache (best effort: a read-only cache folder is fine): a new
+        vectors file, then the index that names it, then the old vectors files go. One
+        writer at a time (a lock file beside the index), so a cleanup never removes the
+        vectors another process is about to name."""
         if self.path is None or not self._dirty:
             return
         with self._lock:
-            texts = np.array(list(self._memory), dtype=str)
-            vecs = np.stack(list(self._memory.values())) if self._memory else np.zeros((0, 1))
+            texts = list(self._memory)
+            vecs = np.stack(list(self._memory.values())).astype(np.float32) if self._memory \
+                else np.zeros((0, 1), dtype=np.float32)
             self._dirty = False
+        from filelock import FileLock, Timeout
+
+        folder = self.path.parent
+        vectors_name = f"{self._stem}-{secrets.token_hex(6)}.npy"
         try:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            with atomic_open(self.path, "wb") as f:
-                np.savez(f, texts=texts, vectors=vecs)
-        except OSError:
-            pass
+            folder.mkdir(parents=True, exist_ok=True)
+            with FileLock(str(self.path) + ".lock", timeout=60):
+                with atomic_open(folder / vectors_name, "wb") as f:
+                    np.save(f, vecs, allow_pickle=False)
+                with atomic_open(self.path, "w") as f:
+                    json.dump({"format": self.FORMAT, "model": self.name, "vectors": vectors_name,
+                               "texts": texts}, f)
+                stale = [p for p in folder.glob(f"{self._stem}-*.npy") if p.name != vectors_name]
+                stale.append(folder / f"{self._stem}.npz")  # the cache's first format
+                for old in stale:  # a reader that already mapped one keeps its pages
+                    old.unlink(missing_ok=True)
+        except (OSError, Timeout):
+            self._dirty = True  # not saved: a later save tries again
+            try:
+                if json.loads(self.path.read_text(encoding="utf-8")).get("vectors") != vectors_name:
+                    (folder / vectors_name).unlink(missing_ok=True)
+            except (OSError, ValueError, AttributeError):
+                pass
 
 
 _DEFAULT: dict[str, CachedEncoder] = {}

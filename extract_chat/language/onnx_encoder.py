@@ -133,23 +133,39 @@ class OnnxEncoder:
     def _open(self, *, check_probe: bool = False):
         """An InferenceSession on the cached file, or None when the file is unusable: it
         must have the size and CRC-32 its checksum file records (any cut, edit or bit
-        flip shows; ~0.1 s for 90 MB) and load. `check_probe` also requires the file to
-        reproduce the embedding torch gave the probe sentence (done right after export)."""
+        flip shows) and load. The check reads the 90 MB in a second thread while ONNX
+        Runtime loads the same file (both release the GIL: ~0.15 s instead of ~0.3 s);
+        the session is used only if the check passes. `check_probe` also requires the
+        file to reproduce the embedding torch gave the probe sentence (done right after
+        export)."""
         import onnxruntime as ort
 
         try:
-            data = self.path.read_bytes()
             recorded = json.loads(checksum_path(self.path).read_text(encoding="utf-8"))
         except (OSError, ValueError):
             return None
-        if not isinstance(recorded, dict) or recorded.get("size") != len(data) \
-                or recorded.get("crc32") != zlib.crc32(data):
+        if not isinstance(recorded, dict):
             return None
+        intact: list[bool] = []
+
+        def check() -> None:
+            try:
+                data = self.path.read_bytes()
+            except OSError:
+                intact.append(False)
+                return
+            intact.append(recorded.get("size") == len(data) and recorded.get("crc32") == zlib.crc32(data))
+
+        checker = threading.Thread(target=check, name="onnx-file-check", daemon=True)
+        checker.start()
         options = ort.SessionOptions()
         options.log_severity_level = 3  # warnings about unused initialisers are noise here
         try:
-            session = ort.InferenceSession(data, options, providers=["CPUExecutionProvider"])
-        except Exception:  # e.g. "protobuf parsing failed"
+            session = ort.InferenceSession(str(self.path), options, providers=["CPUExecutionProvider"])
+        except Exception:  # e.g. "protobuf parsing failed", or no file
+            session = None
+        checker.join()
+        if session is None or intact != [True]:
             return None
         if check_probe:
             try:

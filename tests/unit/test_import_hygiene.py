@@ -114,3 +114,25 @@ def test_the_tui_paints_its_first_frame_before_any_heavy_import(tmp_path):
     assert sorted(modules & (set(HEAVY) - {"textual"})) == []
     # not needed for the first frame either: imported when first used (issue 19)
     assert sorted(loaded & set(FIRST_FRAME_LATER)) == []
+
+
+def test_the_chat_reaches_its_first_correction_without_scipy_or_torch(tmp_path):
+    """The TUI's ready path (the session with the xArm6's robot stage, then one applied
+    correction) loads the ONNX model and Pinocchio but not SciPy (the robot stage's
+    spline is `kinematics.spline`), torch or transformers: each costs a large share
+    of the 1.5 s the issue allows to the first correction."""
+    out = tmp_path / "modules.json"
+    env = dict(os.environ, PYTHONPATH=str(ROOT), HYGIENE_OUT=str(out))
+    script = (
+        "import atexit, json, os, sys\n"
+        "atexit.register(lambda: open(os.environ['HYGIENE_OUT'], 'w').write(json.dumps(sorted(sys.modules))))\n"
+        "from extract_chat.dialogue.factory import build_session\n"
+        "reply = build_session(None).handle('go a bit lower')\n"
+        "assert reply.kind == 'applied', reply.text\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=ROOT, env=env,
+                          timeout=300, stdin=subprocess.DEVNULL)
+    assert proc.returncode == 0, proc.stderr[-800:]
+    modules = {m.split(".")[0] for m in json.loads(out.read_text())}
+    assert {"onnxruntime", "pinocchio"} <= modules
+    assert sorted(modules & {"scipy", "torch", "transformers", "sentence_transformers", "sklearn"}) == []
