@@ -5,7 +5,8 @@ The measuring is in `extract_chat.evaluation.bench`; this prints a table, or wit
 end_to_end_ms, scaling, startup_s, new_scene_ms, eval_samples_per_s, policy_ms, references_ms,
 live_latency_ms, goals; and the
 start-up keys: cold_first_result_s, cold_first_result_torch_s, tui_first_frame_s,
-tui_ready_s, encode_torch_ms, outside_encode_ms, correct_each_samples_per_s).
+tui_ready_s (both as drawn in the terminal), tui_first_frame_exit_s, tui_ready_exit_s,
+encode_torch_ms, outside_encode_ms, correct_each_samples_per_s).
 """
 
 from __future__ import annotations

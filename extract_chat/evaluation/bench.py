@@ -22,10 +22,14 @@ Why it is built this way:
   wall clock from spawn to exit, median of `COLD_REPEATS`, after one untimed run that
   makes sure the ONNX export and the phrase cache exist (`cold_first_result_s`, beside
   `cold_first_result_torch_s` for `--encoder torch`). The TUI runs in a pseudo-terminal
-  with the hidden `chat --exit-after first-frame|ready` (`tui_first_frame_s`,
-  `tui_ready_s`: to the first applied correction); `tui_first_frame_drawn_s` is the
-  same first frame timed to when its loading state shows in the terminal, without the
-  exit (Textual's teardown joins its input thread, ~0.2 s). `encode_torch_ms` and
+  with the hidden `chat --exit-after first-frame|ready`, and is timed by what it draws,
+  as a person watching it: `tui_first_frame_s` until the first frame's loading state
+  (`FIRST_FRAME_MARKER`) shows in the terminal, `tui_ready_s` until the reply to the
+  first correction (`READY_MARKER`, "go up" applied) shows. The process must then exit
+  0 (with `ready`, exit 1 means the correction was not applied). `tui_first_frame_exit_s`
+  and `tui_ready_exit_s` are the same runs' spawn-to-exit times: they add Textual's
+  teardown (restoring the terminal, joining its input thread: ~0.2-0.3 s), which no one
+  waits for before seeing the screen. `encode_torch_ms` and
   `outside_encode_ms` put the ONNX path beside torch's in the same run.
   `correct_each_samples_per_s` is a fresh `correct --each` process over a
   `dataset generate --n 10000 --seed 0` file, wall clock, start-up included. Each
@@ -315,12 +319,18 @@ def drawn_in_terminal_s(argv: list[str], marker: bytes, *, timeout_s: float = 12
     """Wall seconds from spawning `argv` in a pseudo-terminal until `marker` first shows
     in what it draws (the exit and Textual's teardown not counted); raises if the process
     fails or never draws it."""
-    code, _, output, marker_s = _run_in_terminal(argv, env=_cli_env(), timeout_s=timeout_s, marker=marker)
+    return drawn_and_exit_s(argv, marker, timeout_s=timeout_s)[0]
+
+
+def drawn_and_exit_s(argv: list[str], marker: bytes, *, timeout_s: float = 120.0) -> tuple[float, float]:
+    """(seconds until `marker` shows, seconds until the process exited) of one run of
+    `argv` in a pseudo-terminal; raises if it fails or never draws the marker."""
+    code, seconds, output, marker_s = _run_in_terminal(argv, env=_cli_env(), timeout_s=timeout_s, marker=marker)
     if code != 0 or marker_s is None:
         raise RuntimeError(f"benchmark: {' '.join(argv[2:])} exited {code} "
                            f"{'without drawing ' + repr(marker) if marker_s is None else ''}: "
                            f"{output[-300:].decode(errors='replace').strip()}")
-    return marker_s
+    return marker_s, seconds
 
 
 def _run_in_terminal(argv: list[str], *, env: dict | None, timeout_s: float, columns: int = 120,
@@ -379,29 +389,31 @@ def _median_of(args: list[str], repeats: int, *, terminal: bool = False) -> dict
 
 FIRST_FRAME_MARKER = b"Loading the language model"
 """The prompt's placeholder in the TUI's first frame (its loading state)."""
+READY_MARKER = b"OK: move up"
+"""The start of the reply to `tui.config.EXIT_AFTER_CORRECTION` ("go up") once applied."""
 
 
 def _drawn_median_of(args: list[str], marker: bytes, repeats: int) -> dict:
+    """Median seconds until `marker` is drawn (and the same runs' spawn-to-exit times)."""
     argv = [sys.executable, "-m", "extract_chat", *args]
     drawn_in_terminal_s(argv, marker)  # untimed, as in `_median_of`
-    runs = [drawn_in_terminal_s(argv, marker) for _ in range(repeats)]
-    median = statistics.median(runs)
+    runs = [drawn_and_exit_s(argv, marker) for _ in range(repeats)]
+    drawn, exits = [r[0] for r in runs], [r[1] for r in runs]
+    median = statistics.median(drawn)
     print(f"bench: extract-chat {' '.join(args)}: {marker.decode()!r} drawn after median {median:.2f} s "
-          f"of {[round(r, 2) for r in runs]}", file=sys.stderr, flush=True)
-    return {"median": median, "runs": runs}
+          f"of {[round(r, 2) for r in drawn]} (exit {statistics.median(exits):.2f} s)", file=sys.stderr, flush=True)
+    return {"median": median, "runs": drawn, "exit_median": statistics.median(exits), "exit_runs": exits}
 
 
 def bench_cold(repeats: int = COLD_REPEATS) -> dict:
     """Fresh-process start-up figures (see the module docstring)."""
     tui = ["chat", "--no-record", "--exit-after"]
-    out = {
+    return {
         "onnx": _median_of(COLD_MATCH, repeats),
         "torch": _median_of([*COLD_MATCH, "--encoder", "torch"], repeats),
-        "tui_first_frame": _median_of([*tui, "first-frame"], repeats, terminal=True),
-        "tui_ready": _median_of([*tui, "ready"], repeats, terminal=True),
-        "tui_first_frame_drawn": _drawn_median_of([*tui, "first-frame"], FIRST_FRAME_MARKER, repeats),
+        "tui_first_frame": _drawn_median_of([*tui, "first-frame"], FIRST_FRAME_MARKER, repeats),
+        "tui_ready": _drawn_median_of([*tui, "ready"], READY_MARKER, repeats),
     }
-    return out
 
 
 def bench_correct_each(n_samples: int = EACH_SAMPLES) -> dict:
@@ -509,8 +521,11 @@ def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, r
     out["cold_first_result_torch_s"] = None if figures is None else figures["torch"]["median"]
     out["tui_first_frame_s"] = None if figures is None else figures["tui_first_frame"]["median"]
     out["tui_ready_s"] = None if figures is None else figures["tui_ready"]["median"]
-    out["tui_first_frame_drawn_s"] = None if figures is None else figures["tui_first_frame_drawn"]["median"]
+    out["tui_first_frame_exit_s"] = None if figures is None else figures["tui_first_frame"]["exit_median"]
+    out["tui_ready_exit_s"] = None if figures is None else figures["tui_ready"]["exit_median"]
     out["cold_runs_s"] = None if figures is None else {k: v["runs"] for k, v in figures.items()}
+    if figures is not None:
+        out["cold_runs_s"].update({f"{k}_exit": v["exit_runs"] for k, v in figures.items() if "exit_runs" in v})
     out["correct_each"] = each
     out["correct_each_samples_per_s"] = None if each is None else each["samples_per_s"]
     out["goals"].update(_cold_goals(out))
@@ -586,8 +601,10 @@ def format_bench(res: dict) -> str:
         lines.append(f"fresh `extract-chat {' '.join(COLD_MATCH)}` (median of {COLD_REPEATS}): "
                      f"{res['cold_first_result_s']:.2f} s; --encoder torch {res['cold_first_result_torch_s']:.2f} s "
                      f"({g['cold_over_torch']:.2f}x; goal <= 1.5 s and <= 0.4x: {met(g['cold_met'])})")
-        lines.append(f"TUI first frame {res['tui_first_frame_s']:.2f} s (goal <= 0.5 s: {met(g['tui_first_frame_met'])}), "
-                     f"first correction applied {res['tui_ready_s']:.2f} s (goal <= 1.5 s: {met(g['tui_ready_met'])})")
+        lines.append(f"TUI, drawn in the terminal: first frame {res['tui_first_frame_s']:.2f} s (goal <= 0.5 s: "
+                     f"{met(g['tui_first_frame_met'])}), first correction applied {res['tui_ready_s']:.2f} s (goal <= "
+                     f"1.5 s: {met(g['tui_ready_met'])}); the same runs to their exit: "
+                     f"{res['tui_first_frame_exit_s']:.2f} s / {res['tui_ready_exit_s']:.2f} s")
         each = res["correct_each"]
         lines.append(f"correct --each, {each['samples']} samples in a fresh process: {each['seconds']:.1f} s, "
                      f"{each['samples_per_s']:.0f} samples/s (goal >= 300: {met(g['correct_each_met'])})")

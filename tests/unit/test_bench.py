@@ -10,7 +10,7 @@ STAGES = {"encode_ms", "match_ms", "deform_ms", "ik_ms", "timing_ms", "end_to_en
 TOP = STAGES | {"scaling", "startup_s", "new_scene_ms", "eval_samples_per_s", "sim_rt_factor",
                 "live_latency_ms"}
 COLD = {"cold_first_result_s", "cold_first_result_torch_s", "tui_first_frame_s", "tui_ready_s",
-        "encode_torch_ms", "outside_encode_ms", "correct_each_samples_per_s"}
+        "tui_first_frame_exit_s", "tui_ready_exit_s", "encode_torch_ms", "outside_encode_ms", "correct_each_samples_per_s"}
 """Start-up keys; the fresh processes behind them take minutes, so tests only see the keys."""
 
 
