@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import os
+import re
 import sys
 
 from extract_chat.errors import ExtractChatError
@@ -36,6 +37,10 @@ COMMANDS = ["chat", "match", "correct", "run", "replay", "curate", "dataset", "e
 """Subcommand modules under extract_chat.commands, in --help order."""
 
 
+_NEGATIVE_NUMBER = re.compile(r"^-(?:\d+\.?\d*|\.\d+)(?:e-?\d+)?$")
+"""A negative number is a value, not an option (`--threshold -1` is refused by its type)."""
+
+
 class _Parser(argparse.ArgumentParser):
     """argparse that reports usage errors as one line and exit 2."""
 
@@ -47,14 +52,53 @@ class _Parser(argparse.ArgumentParser):
     def parse_known_args(self, args=None, namespace=None):  # type: ignore[override]
         """A subcommand's options may come anywhere: `correct SCENE --robot ur5 "go up"` reads
         "go up" as an utterance (plain argparse ends SCENE [UTTERANCE...] at the first option
-        and then calls the utterance unrecognized). Parsers with subcommands parse plainly."""
-        if self._intermixing or self._subparsers is not None:
+        and then calls the utterance unrecognized). Parsers with subcommands parse plainly.
+
+        An unknown option is named by the parser it was given to, before anything else is
+        checked: plain argparse says "required: UTTERANCE" for `match --bogus`, and leaves
+        the rest to the top-level parser, which names no subcommand."""
+        if self._intermixing:
+            return super().parse_known_args(args, namespace)
+        args = sys.argv[1:] if args is None else list(args)
+        unknown = self._unknown_option(args)
+        if unknown is not None:
+            self.error(f"unknown option {unknown}{self._suggestion(unknown)}")
+        if self._subparsers is not None:
             return super().parse_known_args(args, namespace)
         self._intermixing = True
         try:
-            return super().parse_known_intermixed_args(args, namespace)
+            namespace, extras = super().parse_known_intermixed_args(args, namespace)
         finally:
             self._intermixing = False
+        if extras:
+            self.error(f"unexpected argument{'s' if len(extras) > 1 else ''}: {' '.join(extras)}")
+        return namespace, extras
+
+    def _unknown_option(self, args: list[str]) -> str | None:
+        """The first argument that looks like an option this parser does not have (for a
+        parser with subcommands, only those before the subcommand are its own)."""
+        for arg in args:
+            if arg == "--":
+                return None
+            if not arg.startswith("-") or arg == "-" or " " in arg or _NEGATIVE_NUMBER.match(arg):
+                if self._subparsers is not None:
+                    return None  # the subcommand: the rest is its parser's
+                continue
+            name = arg.split("=", 1)[0]
+            if name in self._option_string_actions:
+                continue
+            if name.startswith("--") and any(o.startswith(name) for o in self._option_string_actions):
+                continue  # an abbreviation (argparse says when it is ambiguous)
+            if not name.startswith("--") and name[:2] in self._option_string_actions:
+                continue  # a short option with its value attached: -oOUT
+            return name
+        return None
+
+    def _suggestion(self, unknown: str) -> str:
+        import difflib
+
+        close = difflib.get_close_matches(unknown, [o for o in self._option_string_actions if o.startswith("--")], n=1)
+        return f"; did you mean {close[0]}?" if close else ""
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -38,7 +38,8 @@ def register(subparsers) -> None:
 
 
 def _missing_action(parser: argparse.ArgumentParser) -> int:
-    parser.print_help(sys.stderr)
+    """`extract-chat dataset` alone: one usage line (exit 2) naming the actions."""
+    parser.error("give an action: generate")
     return 2
 
 

@@ -142,7 +142,7 @@ def test_an_unknown_option_is_still_a_usage_error(capsys):
     with pytest.raises(SystemExit) as exit_info:
         main(["correct", "scenes/demo.json", "--bogus", "go up"])
     assert exit_info.value.code == 2
-    assert "unrecognized arguments: --bogus" in capsys.readouterr().err
+    assert "extract-chat correct: error: unknown option --bogus" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("command", ["correct", "run"])
