@@ -554,6 +554,11 @@ def _cold_goals(out: dict) -> dict:
     }
 
 
+def met(flag: bool | None) -> str:
+    """A goal's verdict in `format_bench`: "met", "NOT met", or "-" when not measured."""
+    return "-" if flag is None else ("met" if flag else "NOT met")
+
+
 def format_bench(res: dict) -> str:
     def fig(v):
         return "      -" if v is None else f"{v['p50']:7.2f} / {v['p90']:7.2f}"
@@ -564,12 +569,12 @@ def format_bench(res: dict) -> str:
     g = res["goals"]
     lines.append("")
     lines.append(f"end to end / encode: {g['end_to_end_over_encode']:.2f}x  (goal <= 1.5x: "
-                 f"{'met' if g['end_to_end_met'] else 'NOT met'})")
+                 f"{met(g['end_to_end_met'])})")
     lines.append(f"eval: {res['eval_samples_per_s']:.0f} samples/s -> 10,000 in {g['eval_10000_s']:.0f} s "
-                 f"(goal < 120 s: {'met' if g['eval_met'] else 'NOT met'})")
+                 f"(goal < 120 s: {met(g['eval_met'])})")
     if res.get("sim_rt_factor") is not None:
         lines.append(f"simulation of the demo: {res['sim_rt_factor']:.0f}x real time (goal >= 5x: "
-                     f"{'met' if g['sim_met'] else 'NOT met'}), {res['sim_rt_factor_with_build']:.1f}x with the "
+                     f"{met(g['sim_met'])}), {res['sim_rt_factor_with_build']:.1f}x with the "
                      f"{res['sim_build_ms']:.0f} ms model build; {res['sim_contacts']} contacts, largest tracking "
                      f"error {res['sim_max_tracking_mm']:.1f} mm")
     if res["startup_s"] is not None:
@@ -587,11 +592,6 @@ def format_bench(res: dict) -> str:
             lines.append(f"decision per line without the model ({len(DECISION_UTTERANCES)} lines): embedding only "
                          f"{dec['embedding_only_ms_per_line']['p50']:.2f} ms, words policy "
                          f"{dec['words_ms_per_line']['p50']:.2f} ms (p50)")
-    g = res["goals"]
-
-    def met(flag):
-        return "-" if flag is None else ("met" if flag else "NOT met")
-
     if res.get("encode_torch_ms") is not None:
         lines.append(f"encode (one utterance, p50): {res['encoder']} {res['encode_ms']['p50']:.2f} ms, torch "
                      f"{res['encode_torch_ms']['p50']:.2f} ms ({g['encode_over_torch']:.2f}x; goal <= 0.5x: "
@@ -612,7 +612,7 @@ def format_bench(res: dict) -> str:
     if lat:
         lines.append(f"live view: first message at a Foxglove client {lat['p50']:.1f} / {lat['p90']:.1f} ms "
                      f"after the reply (p50 / p90; goal p90 <= {lat['goal_ms']:.0f} ms: "
-                     f"{'met' if lat['met'] else 'NOT met'})")
+                     f"{met(g['live_latency_met'])})")
     ref = res.get("references_ms")
     if ref:
         lines.append(f"which-object resolution: {ref['p50']:.3f} / {ref['p90']:.3f} ms per line (p50 / p90, "

@@ -58,3 +58,42 @@ def test_bench_command_json_has_every_stable_key(capsys, real_encoder):
         assert set(v) == {"cold", "cached"} and v["cold"] > 0
     assert res["startup_s"] > 0
     assert set(res["scaling"]) == {"40", "200"}
+
+
+def _canned_bench() -> dict:
+    """A `run_bench` result with every line of `format_bench` present (figures made up)."""
+    fig = {"p50": 1.0, "p90": 2.0}
+    stages = {k: fig for k in STAGES}
+    goals = {"end_to_end_over_encode": 1.2, "end_to_end_met": True, "eval_10000_s": 50.0, "eval_met": False,
+             "sim_met": True, "live_latency_met": False, "references_met": True, "encode_over_torch": 0.3,
+             "encode_met": True, "cold_over_torch": 0.2, "cold_met": False, "tui_first_frame_met": False,
+             "tui_ready_met": None, "correct_each_met": True}
+    return {**stages, "scaling": {"40": stages, "200": stages}, "goals": goals, "eval_samples_per_s": 200.0,
+            "sim_rt_factor": 100.0, "sim_rt_factor_with_build": 9.0, "sim_build_ms": 300.0, "sim_contacts": 0,
+            "sim_max_tracking_mm": 2.0, "startup_s": 1.0, "new_scene_ms": {"4": {"cold": 1.0, "cached": 0.1}},
+            "policy_ms": None, "encoder": "onnx", "encode_ms": fig, "encode_torch_ms": fig,
+            "outside_encode_ms": {"onnx": 0.5, "torch": 0.7}, "cold_first_result_s": 1.0,
+            "cold_first_result_torch_s": 5.0, "tui_first_frame_s": 1.0, "tui_ready_s": 2.0,
+            "tui_first_frame_exit_s": 1.2, "tui_ready_exit_s": 2.2,
+            "correct_each": {"samples": 10, "seconds": 1.0, "samples_per_s": 10.0},
+            "live_latency_ms": {"p50": 4.0, "p90": 5.0, "goal_ms": 100.0, "met": False},
+            "references_ms": {"p50": 0.4, "p90": 0.5, "lines": 9}, "load_average": [1.0, 1.0, 1.0],
+            "repeats": 3, "cpus": 2}
+
+
+def test_every_goal_verdict_in_the_text_comes_from_one_helper(monkeypatch):
+    """The end-to-end, eval, simulation and live lines spelled "met/NOT met" by hand."""
+    from extract_chat.evaluation import bench
+
+    monkeypatch.setattr(bench, "met", lambda flag: f"<verdict {flag}>", raising=False)
+    text = bench.format_bench(_canned_bench())
+    goal_lines = [line for line in text.splitlines() if "goal" in line]
+    assert len(goal_lines) == 9
+    assert text.count("goal") == text.count("<verdict ") == 10
+    assert "NOT met" not in text and " met)" not in text
+
+
+def test_a_goal_not_measured_reads_as_a_dash():
+    from extract_chat.evaluation.bench import met
+
+    assert (met(True), met(False), met(None)) == ("met", "NOT met", "-")
