@@ -58,11 +58,11 @@ def register(subparsers) -> None:
 
 
 def build_eval_matcher(args: argparse.Namespace, task: str):
-    """The app's matcher over the real model, with repeated queries encoded once."""
-    from extract_chat.evaluation.runner import DedupingEncoder
+    """The app's matcher over the real model (`CachedEncoder.encode_query` encodes a text
+    repeated in a chunk once; generated sets repeat their texts a lot)."""
     from extract_chat.language.encoder import default_encoder
 
-    return build_matcher(args, task, encoder=DedupingEncoder(default_encoder(encoder_backend(args))),
+    return build_matcher(args, task, encoder=default_encoder(encoder_backend(args)),
                          use_words=getattr(args, "policy", "words") == "words")
 
 

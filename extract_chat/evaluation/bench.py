@@ -448,7 +448,7 @@ def bench_eval(matcher, n_samples: int = EVAL_SAMPLES) -> float:
 
     scenes = [scene_from_dict(sample_to_json(s), name=f"bench#{i}")
               for i, s in enumerate(generate_samples(n_samples, seed=7))]
-    eval_matcher = Matcher(runner.DedupingEncoder(matcher.encoder), matcher.pack, threshold=matcher.threshold)
+    eval_matcher = Matcher(matcher.encoder, matcher.pack, threshold=matcher.threshold)
     phrases = {p for s in scenes for p in runner.scene_phrases(s, matcher.pack)}
     matcher.encoder.encode_phrases(sorted(phrases))
     report = runner.evaluate(scenes, eval_matcher)

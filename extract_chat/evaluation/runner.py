@@ -39,30 +39,6 @@ CHUNK = 512
 """Utterances per model call (and per batched DTW)."""
 
 
-class DedupingEncoder:
-    """A `CachedEncoder` that embeds each distinct query once per call.
-
-    Generated datasets repeat texts a lot (every cartesian sample is one of 26 phrases,
-    and the matcher strips intensity words before encoding), so about half of 10,000
-    utterances are duplicates; the model is the cost, so they are encoded once. Every
-    other attribute (phrase cache, `save`, `name`) is the wrapped encoder's.
-    """
-
-    def __init__(self, inner) -> None:
-        self.inner = inner
-
-    def __getattr__(self, name: str):
-        return getattr(self.inner, name)
-
-    def encode_query(self, texts: Sequence[str]) -> np.ndarray:
-        unique = list(dict.fromkeys(texts))
-        if len(unique) == len(texts):
-            return self.inner.encode_query(list(texts))
-        vectors = self.inner.encode_query(unique)
-        where = {t: i for i, t in enumerate(unique)}
-        return vectors[[where[t] for t in texts]]
-
-
 def evaluate(
     scenes: Sequence[Scene],
     matcher,

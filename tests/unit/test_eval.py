@@ -28,13 +28,6 @@ def scenes(samples):
 
 
 @pytest.fixture(scope="module")
-def matcher(real_encoder, manipulation_pack):
-    from extract_chat.language.matcher import Matcher
-
-    return Matcher(runner.DedupingEncoder(real_encoder), manipulation_pack)
-
-
-@pytest.fixture(scope="module")
 def report(scenes, matcher):
     return runner.evaluate(scenes, matcher)
 
@@ -218,3 +211,24 @@ def test_missing_dataset_is_a_user_error(tmp_path):
         loading.load_dataset(tmp_path / "nope.jsonl")
     with pytest.raises(UserInputError):
         loading.load_dataset(tmp_path)  # an empty folder
+
+
+def test_a_chunk_repeating_texts_encodes_each_once():
+    """The evaluation encodes a chunk's utterances in one `encode_query` call and relies on
+    `CachedEncoder` to encode each distinct text once (the runner's own de-duplicating
+    wrapper was redundant and is gone): the model sees the distinct texts, rows in order."""
+    from extract_chat.language.encoder import CachedEncoder, HashingEncoder
+
+    seen: list[list[str]] = []
+
+    class Counting(HashingEncoder):
+        def encode(self, texts):
+            seen.append(list(texts))
+            return super().encode(texts)
+
+    encoder = CachedEncoder(Counting(), persist=False)
+    texts = ["go up", "go left", "go up", "go up", "slower"]
+    vectors = encoder.encode_query(texts)
+    assert seen == [["go up", "go left", "slower"]]
+    expected = HashingEncoder().encode(texts)
+    assert np.allclose(vectors, expected)
