@@ -49,7 +49,8 @@ def register(subparsers) -> None:
                    help="run both policies and list the samples the embedding-only policy got right "
                         "and ours gets wrong; exit 1 if there are any")
     p.add_argument("--split", choices=("tune", "report", "all"), default="all",
-                   help="amounts, referring-expression or dialogue dev sets only: score this half")
+                   help="dev sets only (language, amounts, referring-expression, dialogue): score this half; "
+                        "LaTTe samples have no halves")
     p.add_argument("--policy", choices=("words", "embedding"), default="words",
                    help="words: embedding + direction words (default); embedding: the paper's embedding-only policy")
     add_language_args(p)
@@ -75,6 +76,9 @@ def run(args: argparse.Namespace) -> int:
     if args.limit is not None and args.limit <= 0:
         raise UserInputError(f"--limit must be a positive number of samples, got {args.limit}")
     kind = loading.file_kind(args.dataset)
+    if args.split != "all" and kind == loading.SAMPLES and args.dataset.exists():
+        raise UserInputError(f"--split picks the tune or report half of a dev set; {args.dataset} holds LaTTe "
+                             "samples, which have no halves (use --limit N for fewer)")
     if args.markdown and kind != loading.SAMPLES:
         raise UserInputError(f"--markdown prints the LaTTe table; {args.dataset} holds no LaTTe samples (it is a {kind} dev set)")
     if args.regressions and kind in OUTCOMES:
@@ -151,11 +155,9 @@ def _run_markdown(args: argparse.Namespace) -> int:
 
 
 def _run_devset(args: argparse.Namespace) -> int:
-    from extract_chat.evaluation.devset import evaluate_devset, format_report, load_devset
+    from extract_chat.evaluation.devset import evaluate_devset, format_report
 
-    cases = load_devset(args.dataset)
-    if args.limit is not None:
-        cases = cases[: args.limit]
+    cases = _devset_cases(args)
     matcher = build_eval_matcher(args, args.task or "manipulation")
     report = evaluate_devset(matcher, cases)
     matcher.encoder.save()
@@ -171,8 +173,22 @@ def _run_devset(args: argparse.Namespace) -> int:
     return 0
 
 
+def _devset_cases(args: argparse.Namespace) -> list:
+    """The language dev set's lines in `--split` (all by default), the first `--limit`."""
+    from extract_chat.errors import UserInputError
+    from extract_chat.evaluation.devset import load_devset
+
+    cases = load_devset(args.dataset)
+    half = _half(args)
+    if half is not None:
+        cases = [c for c in cases if c.split == half]
+        if not cases:
+            raise UserInputError(f"{args.dataset} has no lines in the {half} half")
+    return cases[: args.limit]
+
+
 def _half(args: argparse.Namespace) -> str | None:
-    """The dialogue dev set's split to run (None: both)."""
+    """The dev set's split to run (None: both)."""
     return None if args.split in (None, "all") else args.split
 
 
@@ -214,9 +230,9 @@ def _dialogue_outcomes(args: argparse.Namespace) -> dict:
 
 def _devset_outcomes(args: argparse.Namespace) -> dict:
     """Per dev set line: (passed, utterance)."""
-    from extract_chat.evaluation.devset import evaluate_devset, load_devset
+    from extract_chat.evaluation.devset import evaluate_devset
 
-    cases = load_devset(args.dataset)[: args.limit]
+    cases = _devset_cases(args)
     matcher = build_eval_matcher(args, args.task or "manipulation")
     failed = {r["line"] for r in evaluate_devset(matcher, cases)["failures"]}
     matcher.encoder.save()
