@@ -3,7 +3,8 @@
 In a checkout (and an editable install) they are the repository's top-level folders,
 which people edit by hand. A regular install copies them to
 `<prefix>/share/extract-chat/` (pyproject `data-files`), where they are read-only, so
-learned phrases go to the user's templates layer and sessions to the user's data folder.
+learned phrases go to the user's templates layer. Sessions are recorded relative to where
+the command runs (`sessions_dir`), never into the installed or checked-out tree from elsewhere.
 """
 
 from __future__ import annotations
@@ -31,12 +32,19 @@ def default_scene_for(task: str | None) -> Path:
 
 
 def sessions_dir() -> Path:
-    """`$EXTRACT_CHAT_SESSIONS`, the checkout's sessions/, else `$XDG_DATA_HOME/extract-chat/sessions`."""
+    """Where recordings go: `$EXTRACT_CHAT_SESSIONS`; else a writable `sessions/` folder in
+    the current folder (the checkout's, when run from it as `make chat` does, or one the
+    user keeps); else `$XDG_DATA_HOME/extract-chat/sessions` (default ~/.local/share).
+
+    Never the checkout's sessions/ when run from elsewhere: a recording belongs near where
+    the person is working (or in their data folder), not in a source tree they may not
+    know about; and a plain folder never gets a `sessions/` created in it."""
     env = os.environ.get("EXTRACT_CHAT_SESSIONS")
     if env:
         return Path(env)
-    if (REPO_ROOT / "sessions").is_dir() and os.access(REPO_ROOT / "sessions", os.W_OK):
-        return REPO_ROOT / "sessions"
+    here = Path("sessions")
+    if here.is_dir() and os.access(here, os.W_OK):
+        return here.resolve()
     base = os.environ.get("XDG_DATA_HOME") or str(Path.home() / ".local" / "share")
     return Path(base) / "extract-chat" / "sessions"
 

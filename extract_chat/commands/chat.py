@@ -2,8 +2,10 @@
 
 The Textual app by default; `--headless` runs the same engine over stdin/stdout, one
 line in, one reply out (for scripts, tests and screen readers), `--json` one JSON
-object per reply. Every session is recorded to sessions/<start time>.mcap unless
-`--no-record` (or to `--session FILE`).
+object per reply. Every session is recorded to <start time>.mcap in the sessions folder
+(`resources.sessions_dir`: ./sessions/ when the current folder has one, as the checkout
+does, else $XDG_DATA_HOME/extract-chat/sessions/) unless `--no-record` (or to
+`--session FILE`); a new name never replaces a file that is there.
 """
 
 from __future__ import annotations
@@ -28,7 +30,10 @@ def register(subparsers) -> None:
     p.add_argument("--scene", metavar="FILE", help="scene file (native or LaTTe); default: the bundled demo")
     p.add_argument("--headless", action="store_true", help="no UI: read lines on stdin, print replies")
     p.add_argument("--json", action="store_true", help="with --headless: one JSON object per reply")
-    p.add_argument("--session", metavar="FILE", type=Path, help="record to this MCAP file")
+    p.add_argument("--session", metavar="FILE", type=Path,
+                   help="record to this MCAP file (default: a new file named by the start time in ./sessions/ "
+                        "when the current folder has one, else in $XDG_DATA_HOME/extract-chat/sessions/, "
+                        "default ~/.local/share; $EXTRACT_CHAT_SESSIONS overrides both)")
     p.add_argument("--no-record", action="store_true", help="do not record the session")
     p.add_argument("--exit-after", choices=("first-frame", "ready"), help=argparse.SUPPRESS)
     # ^ for `extract-chat bench`: quit once the first frame is painted, or once the first
@@ -138,6 +143,8 @@ def run_headless(args, stdin, stdout) -> int:
         intro = f"Ready: {session.scene_text()} Type /help for commands."
         if session.initial.problem:
             intro += f" Warning: the initial trajectory is not executable: {session.initial.problem}"
+        if path is not None:
+            intro += f" Recording to {path}."
         if live is not None:
             intro += f" Live for Foxglove on ws://{live.address}."
         _emit(stdout, args.json, {"kind": "info", "text": intro, "session": None if path is None else str(path),

@@ -178,3 +178,38 @@ def test_a_joint_file_that_cannot_be_written_is_one_line(capsys, tmp_path, real_
     assert main(["correct", "scenes/demo.json", "go up", "--joint-csv", str(a_file / "j.csv")]) == 2
     err = capsys.readouterr().err
     assert err.startswith(f"extract-chat: error: cannot write {a_file / 'j.csv'} (") and len(err.splitlines()) == 1
+
+
+def _repo_sessions() -> set[str]:
+    return {str(p.relative_to(ROOT)) for p in (ROOT / "sessions").rglob("*")}
+
+
+def test_chat_headless_from_another_folder_records_there_or_in_the_data_folder(capsys, monkeypatch, tmp_path,
+                                                                               real_encoder):
+    """It recorded into the checkout's sessions/, wherever it was run from; an existing
+    recording in the folder's own sessions/ is kept as it was."""
+    monkeypatch.delenv("EXTRACT_CHAT_SESSIONS", raising=False)
+    monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path / "data"))
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    work = tmp_path / "work"
+    work.mkdir()
+    monkeypatch.chdir(work)
+    before = _repo_sessions()
+
+    monkeypatch.setattr("sys.stdin", io.StringIO("go up\n/quit\n"))
+    code, out, _ = _run(capsys, "chat", "--headless", "--json", "--robot", "none", "--scene", DEMO)
+    assert code == 0
+    [recorded] = (tmp_path / "data" / "extract-chat" / "sessions").glob("*.mcap")
+    assert json.loads(out.splitlines()[0])["session"] == str(recorded)
+    assert list(work.iterdir()) == []  # no sessions/ made in a plain folder
+
+    (work / "sessions").mkdir()
+    mine = work / "sessions" / "mine.mcap"
+    mine.write_bytes(b"the user's own file")
+    monkeypatch.setattr("sys.stdin", io.StringIO("go up\n/quit\n"))
+    code, out, _ = _run(capsys, "chat", "--headless", "--robot", "none", "--scene", DEMO)
+    assert code == 0
+    [new] = set((work / "sessions").glob("*.mcap")) - {mine}
+    assert f"Recording to {new}." in out.splitlines()[0]
+    assert mine.read_bytes() == b"the user's own file"
+    assert _repo_sessions() == before

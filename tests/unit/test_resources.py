@@ -22,6 +22,23 @@ def test_sessions_go_to_the_user_data_folder_outside_a_checkout(tmp_path, monkey
     monkeypatch.delenv("EXTRACT_CHAT_SESSIONS", raising=False)
     monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path / "data"))
     monkeypatch.setattr(resources, "REPO_ROOT", tmp_path / "site-packages")
+    monkeypatch.chdir(tmp_path)
     assert resources.sessions_dir() == tmp_path / "data" / "extract-chat" / "sessions"
     monkeypatch.setenv("EXTRACT_CHAT_SESSIONS", str(tmp_path / "mine"))
     assert resources.sessions_dir() == tmp_path / "mine"
+
+
+def test_sessions_go_to_the_current_folders_sessions_not_the_checkouts(tmp_path, monkeypatch):
+    """Run from another folder, recordings landed in the checkout's sessions/."""
+    monkeypatch.delenv("EXTRACT_CHAT_SESSIONS", raising=False)
+    monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path / "data"))
+    assert (resources.REPO_ROOT / "sessions").is_dir()  # the checkout has one
+    work = tmp_path / "work"
+    work.mkdir()
+    monkeypatch.chdir(work)
+    assert resources.sessions_dir() == tmp_path / "data" / "extract-chat" / "sessions"
+    assert not (work / "sessions").exists()  # nothing created in a plain folder
+    (work / "sessions").mkdir()
+    assert resources.sessions_dir() == work / "sessions"
+    monkeypatch.chdir(resources.REPO_ROOT)
+    assert resources.sessions_dir() == resources.REPO_ROOT / "sessions"  # `make chat`, from the checkout
