@@ -279,10 +279,12 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         matches = tuple(_with_words(m, text, keep_when_plain=False) for m in last.matches)
         return Resolution("apply", "repeat", matches, last.turn_index,
                           f"{quoted} repeats: {_say(matches)} (turn {last.turn_index})")
+    if last is None or not _OTHER_OBJECT_CUE.search(norm):
+        return None  # (checked first: finding the named objects is most of this function's time)
     named = named_objects(norm, object_names)
-    if named and _OTHER_OBJECT_CUE.search(norm):
+    if named:
         rest = _without_names(norm, named)
-        if _only(rest, _OTHER_OBJECT_WORDS | _INTENSITY_WORDS) and last is not None:
+        if _only(rest, _OTHER_OBJECT_WORDS | _INTENSITY_WORDS):
             matches = _for_objects(last.matches, named, by_id, text)
             if matches:
                 return Resolution("apply", "other_object", matches, last.turn_index,
