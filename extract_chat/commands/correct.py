@@ -2,10 +2,12 @@
 
 Each utterance applies to the result of the one before, and is read against it as in the
 chat: "go up" "more" repeats the rise, "too much" / "the other way" / "no, left" redo the
-last change instead (`dialogue.followups`). Exit 0 when all applied; 3 when
-a turn needs clarification (the turns before it stay applied, the JSON says where it
-stopped); 4 when the robot stage refuses a result (the previous trajectory stays).
-`-o` writes the corrected scene in the input's format only when every utterance applied;
+last change instead, "undo" / "redo" / "start over" move in the history and "thanks"
+changes nothing (`dialogue.followups`). Exit 0 when every line was carried out; 3 when a
+turn needs clarification or cannot be done ("undo" with nothing to undo; the turns before
+it stay applied, the JSON says where it stopped); 4 when the robot stage refuses a result
+(the previous trajectory stays).
+`-o` writes the corrected scene in the input's format only when every line was carried out;
 so do `--joint-csv`, `--joint-json` and `--ros2-bag DIR` (a rosbag2 folder with MCAP
 storage holding the plan as one `trajectory_msgs/msg/JointTrajectory`; DIR must not exist,
 and is checked before any work).
@@ -191,26 +193,40 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
     """Apply matched turns in order, stopping at the first that asks (3) or that the robot
     stage refuses (4). Returns (status, turn dicts, stopped_at, trajectory, plan).
 
-    With the `matcher`, a turn after the first is read against the change before it as
-    in the chat ("more", "too much", "no, left")."""
+    With the `matcher`, every line is read against the change in effect as in the chat
+    (`dialogue.followups`): "more", "too much", "no, left" act on it; "undo", "redo",
+    "start over" move in the history (`dialogue.history.Timeline`, the chat's own); "thanks"
+    changes nothing and is not an error. "undo" or "redo" with nothing to move to cannot
+    be done: it stops there (3), as a question would."""
+    from extract_chat.dialogue.followups import Change
+    from extract_chat.dialogue.history import Snapshot, Timeline
     from extract_chat.errors import InfeasibleTrajectory
     from extract_chat.pipeline import apply_matches
 
-    trajectory, state = scene.trajectory, {}
-    turns, code, stopped_at, plan = [], 0, None, None
-    last, base = None, (trajectory, state)  # the change in effect, and what it was applied to
+    timeline = Timeline(Snapshot(scene.trajectory, {}, None, "the initial trajectory"))
+    turns, code, stopped_at = [], 0, None
     for i, result in enumerate(results):
         turn = result.to_json()
         matches, replace_last = result.features, False
         said = result.utterance
-        resolved = _followup(said, last, scene, matcher) if i and matcher is not None else None
+        resolved = _followup(said, timeline.current.change, scene, matcher) if matcher is not None else None
         if resolved is not None:
             res, _ = resolved
-            turn.update(kind="followup", resolved_from=res.resolved_from, explanation=res.explanation,
-                        features=[m.to_json() for m in res.matches], needs_clarification=False)
+            turn.update(kind="followup", action=res.action, resolved_from=res.resolved_from,
+                        explanation=res.explanation, features=[m.to_json() for m in res.matches],
+                        needs_clarification=False, question=None, reason=None)
+            if res.action in HISTORY_ACTIONS:
+                problem = _move_in_history(timeline, res.action, turn)
+                turns.append(turn)
+                if problem is not None:
+                    turn.update(applied=False, needs_clarification=True, question=problem)
+                    code, stopped_at = 3, i
+                    break
+                continue
             if res.action not in ("apply", "replace"):
                 turn.update(applied=False, needs_clarification=True,
-                            question=f"{said!r} ({res.category}) is for the chat; here give a correction")
+                            question=f"I can't tell what you mean: {res.explanation or res.category}. "
+                                     "Say how the motion should change (e.g. 'go a bit lower').")
                 turns.append(turn)
                 code, stopped_at = 3, i
                 break
@@ -220,40 +236,63 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
             turns.append(turn)
             code, stopped_at = 3, i
             break
-        if replace_last:
-            trajectory, state = base
-        applied = apply_matches(scene, trajectory, matches, state)
+        before = timeline.previous if replace_last else timeline.current
+        applied = apply_matches(scene, before.trajectory, matches, dict(before.state))
         turn["effect"] = applied.effect
         turn["notes"] = [*result.resolution, *applied.notes]
+        plan = None
         if robot is not None:
-            from extract_chat.kinematics.plan import plan_trajectory
+            from extract_chat.kinematics.plan import plan_trajectory, speed_reached
 
             try:
-                candidate_plan = plan_trajectory(robot, scene, applied.trajectory, rate_hz=rate_hz)
+                plan = plan_trajectory(robot, scene, applied.trajectory, rate_hz=rate_hz)
             except InfeasibleTrajectory as err:
                 turn["applied"] = False
                 turn["rejected"] = str(err)
                 turns.append(turn)
                 code, stopped_at = 4, i
                 break
-            plan = candidate_plan
-            from extract_chat.kinematics.plan import speed_reached
-
             applied_trajectory = speed_reached(robot, scene, applied.trajectory)
         else:
             applied_trajectory = applied.trajectory
-        from extract_chat.dialogue.followups import Change
-
-        base = (trajectory, state)
-        last = Change(i, said, tuple(matches))
-        trajectory, state = applied_trajectory, applied.state
+        snapshot = Snapshot(applied_trajectory, applied.state, plan, applied.effect, change=Change(i, said, tuple(matches)))
+        if replace_last:
+            timeline.replace_last(snapshot)
+        else:
+            timeline.push(snapshot)
         turn["applied"] = True
         turns.append(turn)
+    current = timeline.current
+    plan = current.plan
     if robot is not None and plan is None and code == 0:
         from extract_chat.kinematics.plan import plan_trajectory
 
-        plan = plan_trajectory(robot, scene, trajectory, rate_hz=rate_hz)
-    return code, turns, stopped_at, trajectory, plan
+        plan = plan_trajectory(robot, scene, current.trajectory, rate_hz=rate_hz)
+    return code, turns, stopped_at, current.trajectory, plan
+
+
+HISTORY_ACTIONS = ("undo", "redo", "reset", "ack")
+"""Follow-ups that move in the history (or, "ack", acknowledge) instead of applying a change."""
+
+
+def _move_in_history(timeline, action: str, turn: dict) -> str | None:
+    """Do `action` on the timeline and say what it did in `turn` (`effect`, `applied`);
+    the reason it cannot be done, or None. The words are the chat's (`dialogue.commands`)."""
+    turn["notes"] = []
+    if action in ("undo", "redo"):
+        step = timeline.undo() if action == "undo" else timeline.redo()
+        if step is None:
+            return "Nothing to undo: this is the initial trajectory." if action == "undo" else "Nothing to redo."
+        what = step.label if step.change is not None else "the reset to the initial trajectory"
+        turn.update(applied=True, effect=f"{'undone' if action == 'undo' else 'redone'}: {what}",
+                    resolved_from=None if step.change is None else step.change.turn_index)
+    elif action == "reset":
+        moved = timeline.reset()
+        turn.update(applied=moved, effect="back to the initial trajectory" if moved
+                    else "already at the initial trajectory")
+    else:
+        turn.update(applied=False, effect="nothing to change")
+    return None
 
 
 def result_json(turns, stopped_at, trajectory, plan) -> dict:
@@ -293,8 +332,10 @@ def describe_turn(turn: dict) -> str:
     head = f"> {turn['utterance']}"
     if turn.get("rejected"):
         return f"{head}\n  refused by the robot stage: {turn['rejected']} (previous trajectory kept)"
-    if not turn.get("applied"):
+    if turn.get("needs_clarification") or not turn.get("effect"):
         return f"{head}\n  ? {turn['question']}"
+    if turn.get("action") in HISTORY_ACTIONS:
+        return f"{head}\n  - {turn['effect']}"
     feats = ", ".join(f"{f['id']} ({f['confidence']:.2f})" for f in turn["features"])
     lines = [f"{head}\n  = {feats}: {turn['effect']}"]
     if turn.get("explanation"):

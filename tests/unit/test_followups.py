@@ -258,6 +258,66 @@ def test_correct_chains_follow_ups_like_the_chat(session, capsys):
     np.testing.assert_allclose(np.asarray(out["trajectory"])[:, :3], _positions(session), atol=1e-9)
 
 
+UNDO_AND_ACK = ["go up", "undo", "left", "ok", "thanks", "more", "undo", "redo", "start over", "undo", "go down"]
+"""Chained lines that move in the history or acknowledge (each stopped `correct` with exit 3)."""
+
+
+def test_correct_undoes_redoes_resets_and_acknowledges_like_the_chat(session, capsys):
+    from extract_chat import cli
+
+    demo = str(ROOT / "scenes" / "demo.json")
+    assert cli.main(["correct", demo, *UNDO_AND_ACK, "--robot", "none", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["stopped_at"] is None
+    assert [t.get("action") for t in out["turns"]] == [
+        None, "undo", None, "ack", "ack", "apply", "undo", "redo", "reset", "undo", None]
+    assert [t["applied"] for t in out["turns"]] == [True, True, True, False, False, True, True, True, True, True, True]
+    assert out["turns"][1]["effect"].startswith("undone: up") and out["turns"][1]["resolved_from"] == 0
+    assert out["turns"][5]["resolved_from"] == 2  # "more" repeats "left": the rise was undone
+    assert out["turns"][9]["effect"] == "undone: the reset to the initial trajectory"
+    _say(session, *UNDO_AND_ACK)
+    np.testing.assert_allclose(np.asarray(out["trajectory"])[:, :3], _positions(session), atol=1e-9)
+
+
+def test_correct_each_chains_undo_as_correct_does(capsys, real_encoder):
+    from extract_chat import cli
+
+    demo = str(ROOT / "scenes" / "demo.json")
+    lines = ["go up", "undo", "left", "thanks"]
+    assert cli.main(["correct", demo, *lines, "--robot", "none", "--json"]) == 0
+    alone = json.loads(capsys.readouterr().out)
+    say = [arg for line in lines for arg in ("--say", line)]
+    assert cli.main(["correct", "--each", demo, *say, "--robot", "none"]) == 0
+    (line,) = [json.loads(x) for x in capsys.readouterr().out.splitlines()]
+    assert line["status"] == 0 and line["result"] == alone
+
+
+@pytest.mark.parametrize("lines, stopped_at, question", [
+    (["undo"], 0, "Nothing to undo: this is the initial trajectory."),
+    (["go up", "undo", "undo"], 2, "Nothing to undo: this is the initial trajectory."),
+    (["go up", "redo"], 1, "Nothing to redo."),
+    (["too much"], 0, "I can't tell what you mean: there is no change to take back yet."),
+    (["go up", "start over", "more"], 2, "I can't tell what you mean: there is no change to repeat yet."),
+])
+def test_correct_stops_with_exit_3_where_the_chat_cannot_do_it(capsys, real_encoder, lines, stopped_at, question):
+    """Nothing to undo or redo cannot be done; "too much" as the first line is read as the
+    chat reads it (it applied 'move slower', its best embedding match, instead)."""
+    from extract_chat import cli
+
+    assert cli.main(["correct", str(ROOT / "scenes" / "demo.json"), *lines, "--robot", "none", "--json"]) == 3
+    out = json.loads(capsys.readouterr().out)
+    assert out["stopped_at"] == stopped_at and out["turns"][-1]["applied"] is False
+    assert out["turns"][-1]["question"].startswith(question)
+
+
+def test_correct_text_output_says_what_undo_and_thanks_did(capsys, real_encoder):
+    from extract_chat import cli
+
+    assert cli.main(["correct", str(ROOT / "scenes" / "demo.json"), "go up", "undo", "thanks", "--robot", "none"]) == 0
+    text = capsys.readouterr().out
+    assert "> undo\n  - undone: up " in text and "> thanks\n  - nothing to change" in text
+
+
 @pytest.mark.parametrize("line, reason", [("nudge it a bit", "no_direction"), ("get nearer", "which_object")])
 def test_match_and_correct_ask_instead_of_moving_without_a_direction(line, reason, capsys):
     from extract_chat import cli
