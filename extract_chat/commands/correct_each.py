@@ -77,8 +77,9 @@ class _Context:
         if task not in self.matchers:
             from extract_chat.commands.common import encoder_backend
             from extract_chat.language.encoder import default_encoder
+            from extract_chat.language.query_memo import QueryMemo
 
-            encoder = _QueryMemo(default_encoder(encoder_backend(self.args)))
+            encoder = QueryMemo(default_encoder(encoder_backend(self.args)))  # datasets repeat their texts
             self.matchers[task] = build_matcher(self.args, task, encoder=encoder)
         return self.matchers[task]
 
@@ -93,27 +94,6 @@ class _Context:
     def save(self) -> None:
         for m in self.matchers.values():
             m.encoder.save()
-
-
-class _QueryMemo:
-    """The shared encoder, with the corrections' embeddings kept in memory for the run
-    (datasets repeat their texts across chunks; nothing is written to disk). Every
-    other attribute (phrase cache, `save`, `name`) is the wrapped encoder's."""
-
-    def __init__(self, inner) -> None:
-        self.inner = inner
-        self._memo: dict[str, object] = {}
-
-    def __getattr__(self, name: str):
-        return getattr(self.inner, name)
-
-    def encode_query(self, texts):
-        import numpy as np
-
-        missing = list(dict.fromkeys(t for t in texts if t not in self._memo))
-        if missing:
-            self._memo.update(zip(missing, self.inner.encode_query(missing), strict=True))
-        return np.stack([self._memo[t] for t in texts]) if texts else np.zeros((0, 384), np.float32)
 
 
 @dataclass

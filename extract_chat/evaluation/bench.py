@@ -161,30 +161,15 @@ DECISION_UTTERANCES = (*POLICY_UTTERANCES, "this is painfully slow", "go hihger"
 unsupported request and a half-doable compound (issue 14)."""
 
 
-class _MemoEncoder:
-    """Embeds each query once, so repeated matching times the decision alone."""
-
-    def __init__(self, encoder):
-        self.encoder, self.memo = encoder, {}
-
-    def encode_phrases(self, texts):
-        return self.encoder.encode_phrases(texts)
-
-    def encode_query(self, texts):
-        missing = [t for t in dict.fromkeys(texts) if t not in self.memo]
-        if missing:
-            self.memo.update(zip(missing, self.encoder.encode_query(missing), strict=True))
-        return np.stack([self.memo[t] for t in texts])
-
-
 def bench_decision(matcher, repeats: int) -> dict:
     """Decision time per line [ms] without the model (embeddings remembered), for both
     policies: what the words policy (scope, typos, compounds, lexicon) adds per line."""
     from extract_chat.language.matcher import Matcher
     from extract_chat.language.polarity import forget_readings
+    from extract_chat.language.query_memo import QueryMemo
 
     scene = bench_scene(40, objects=(SceneObject("cup", np.array([0.0, 0.1, 0.05])),))
-    memo = _MemoEncoder(matcher.encoder)
+    memo = QueryMemo(matcher.encoder)  # each query embedded once: the repeats time the decision alone
     lines = list(DECISION_UTTERANCES)
     out = {}
     for use_words, key in ((False, "embedding_only"), (True, "words")):
