@@ -87,6 +87,14 @@ def add_ros2_bag_arg(p: argparse.ArgumentParser) -> None:
                    help="write the joint trajectory as a ROS 2 bag folder (rosbag2, MCAP storage); DIR must not exist")
 
 
+def check_rate(args: argparse.Namespace) -> None:
+    """`--rate`, checked before any work (one place for `correct`, `correct --each` and `run`)."""
+    from extract_chat.errors import UserInputError
+
+    if not 1.0 <= args.rate <= 1000.0:
+        raise UserInputError(f"--rate must be between 1 and 1000 Hz, got {args.rate}")
+
+
 def apply_corrections(args: argparse.Namespace, *, require_robot: bool = False,
                       use_instruction: bool = True) -> Corrected:
     """Load the scene and apply each utterance to the result of the one before.
@@ -101,8 +109,7 @@ def apply_corrections(args: argparse.Namespace, *, require_robot: bool = False,
     from extract_chat.formats.scene_files import load_scene
     from extract_chat.language.matcher import clean_utterance
 
-    if not 1.0 <= args.rate <= 1000.0:
-        raise UserInputError(f"--rate must be between 1 and 1000 Hz, got {args.rate}")
+    check_rate(args)
     scene = load_scene(args.scene, args.index)
     utterances = list(args.utterances)
     if not utterances and use_instruction:
@@ -143,8 +150,7 @@ def run(args: argparse.Namespace) -> int:
     from extract_chat.formats.scene_files import write_scene
 
     if args.each:
-        if not 1.0 <= args.rate <= 1000.0:
-            raise UserInputError(f"--rate must be between 1 and 1000 Hz, got {args.rate}")
+        check_rate(args)
         from extract_chat.commands.correct_each import run_each
 
         return run_each(args, sys.stdout)

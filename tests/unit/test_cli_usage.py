@@ -68,3 +68,15 @@ def test_an_extra_argument_is_named_by_its_subcommand(capsys, command):
 def test_a_missing_argument_is_one_line(capsys, argv, says):
     """`dataset` alone printed its whole help."""
     assert _usage_error(capsys, argv).startswith(says)
+
+
+@pytest.mark.parametrize("argv", [
+    ["correct", "scenes/demo.json", "go up", "--rate", "0"],
+    ["correct", "--each", "scenes/demo.json", "--say", "go up", "--rate", "0"],
+    ["run", "scenes/demo.json", "--rate", "0"],
+])
+def test_a_rate_out_of_range_is_the_same_line_everywhere(capsys, argv):
+    """One check (`correct.check_rate`) for the three ways in, before any work."""
+    assert main(argv) == 2
+    out = capsys.readouterr()
+    assert out.out == "" and out.err == "extract-chat: error: --rate must be between 1 and 1000 Hz, got 0.0\n"
