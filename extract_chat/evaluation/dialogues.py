@@ -28,7 +28,6 @@ script did not expect (the number that matters most).
 
 from __future__ import annotations
 
-import json
 import os
 import shutil
 import tempfile
@@ -60,21 +59,6 @@ class Script:
     scene: str
     turns: tuple[dict, ...]
     line: int
-
-
-def is_dialogue_file(path: Path) -> bool:
-    """A JSON Lines file whose first object has a `turns` key."""
-    if not path.is_file():
-        return False
-    try:
-        with path.open(encoding="utf-8") as f:
-            for raw in f:
-                if raw.strip():
-                    doc = json.loads(raw)
-                    return isinstance(doc, dict) and "turns" in doc
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
-        return False
-    return False
 
 
 def load_dialogues(path: str | Path = DEFAULT_DIALOGUES, split: str | None = None) -> list[Script]:

@@ -38,6 +38,12 @@ def _first_document(path: Path) -> object | None:
     return None
 
 
+def is_dialogue_file(path: Path) -> bool:
+    """A dialogue dev set (JSON lines of scripts whose first object has "turns")."""
+    doc = _first_document(Path(path))
+    return isinstance(doc, dict) and "turns" in doc
+
+
 def is_devset_file(path: Path) -> bool:
     """A language dev set file (JSON lines with "utterance" and "expect")."""
     doc = _first_document(Path(path))
@@ -60,8 +66,6 @@ def file_kind(path: str | Path) -> str:
     """`DIALOGUES` (JSON lines with "turns"), `AMOUNTS` (a dev set whose lines carry
     "amounts"), `REFERENCES` (scripts about which of several objects), `DEVSET`, or
     `SAMPLES` (a generated file, LaTTe sample files, or a folder of them)."""
-    from extract_chat.evaluation.dialogues import is_dialogue_file
-
     path = Path(path)
     if is_dialogue_file(path):
         return DIALOGUES

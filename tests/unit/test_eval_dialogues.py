@@ -9,7 +9,8 @@ import pytest
 
 from extract_chat.cli import main
 from extract_chat.errors import UserInputError
-from extract_chat.evaluation.dialogues import is_dialogue_file, judge_turn, load_dialogues
+from extract_chat.evaluation.dialogues import judge_turn, load_dialogues
+from extract_chat.evaluation.loading import is_dialogue_file
 
 ROOT = Path(__file__).resolve().parents[2]
 SMALL = ROOT / "tests" / "data" / "dialogues_small.jsonl"

@@ -24,3 +24,17 @@ def test_anything_else_is_samples_for_the_loader_to_judge(tmp_path):
     latin.write_bytes(b"\xff\xfe\n")
     for path in (bad, latin, tmp_path / "missing.jsonl", tmp_path):
         assert file_kind(path) == SAMPLES
+
+
+def test_a_dialogue_file_is_read_like_the_other_kinds(tmp_path):
+    """`is_dialogue_file` had its own copy of the first-line reader; now it is the shared one."""
+    from extract_chat.evaluation.loading import DIALOGUES, is_dialogue_file
+
+    script = tmp_path / "d.jsonl"
+    script.write_text('\n{"id": "a", "turns": []}\n', encoding="utf-8")
+    assert is_dialogue_file(script) and file_kind(script) == DIALOGUES
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text("{not json\n", encoding="utf-8")
+    latin = tmp_path / "latin.jsonl"
+    latin.write_bytes(b"\xff\xfe\n")
+    assert not any(is_dialogue_file(p) for p in (bad, latin, tmp_path / "missing.jsonl", tmp_path))
