@@ -131,9 +131,12 @@ def _sample_outcomes(args: argparse.Namespace) -> dict:
     """Per sample index: (judged right, text), for the judged samples."""
     from extract_chat.evaluation import loading
 
-    scenes = loading.load_dataset(args.dataset, args.limit)
-    rows = _evaluate_samples(args, scenes).rows
-    return {r.index: (bool(r.correct), r.utterance) for r in rows if r.correct is not None}
+    return _judged(_evaluate_samples(args, loading.load_dataset(args.dataset, args.limit)))
+
+
+def _judged(report) -> dict:
+    """Per judged sample index: (right, text); samples without ground truth are left out."""
+    return {r.index: (bool(r.correct), r.utterance) for r in report.rows if r.correct is not None}
 
 
 def _run_markdown(args: argparse.Namespace) -> int:
@@ -146,7 +149,7 @@ def _run_markdown(args: argparse.Namespace) -> int:
         args.policy = policy
         report = _evaluate_samples(args, scenes)
         summaries[policy] = report.summary()
-        outcomes[policy] = {r.index: (bool(r.correct), r.utterance) for r in report.rows if r.correct is not None}
+        outcomes[policy] = _judged(report)
     print(tables.markdown_table(summaries["words"], summaries["embedding"], _compare(outcomes)))
     return 0
 
@@ -154,13 +157,21 @@ def _run_markdown(args: argparse.Namespace) -> int:
 # --- the language dev set ----------------------------------------------------------------
 
 
-def _run_devset(args: argparse.Namespace) -> int:
-    from extract_chat.evaluation.devset import evaluate_devset, format_report
+def _devset_report(args: argparse.Namespace) -> tuple[list, dict]:
+    """The language dev set's lines (`_devset_cases`) and their report under `args`' policy."""
+    from extract_chat.evaluation.devset import evaluate_devset
 
     cases = _devset_cases(args)
     matcher = build_eval_matcher(args, args.task or "manipulation")
     report = evaluate_devset(matcher, cases)
     matcher.encoder.save()
+    return cases, report
+
+
+def _run_devset(args: argparse.Namespace) -> int:
+    from extract_chat.evaluation.devset import format_report
+
+    _, report = _devset_report(args)
     if args.json:
         print(json.dumps(report))
         return 0
@@ -192,18 +203,28 @@ def _half(args: argparse.Namespace) -> str | None:
     return None if args.split in (None, "all") else args.split
 
 
-def _run_dialogues(args: argparse.Namespace) -> int:
+def _dialogue_summary(args: argparse.Namespace, *, progress: bool = False) -> tuple[list, dict]:
+    """The dialogue scripts in `--split` (the first `--limit`), each run in a fresh session
+    under `args`' policy, and their summary; `progress` shows a bar on stderr."""
     from tqdm import tqdm
 
     from extract_chat.evaluation import dialogues
 
     scripts = dialogues.load_dialogues(args.dataset, _half(args))[: args.limit]
     matcher = build_eval_matcher(args, args.task or "manipulation")
-    with tqdm(total=len(scripts), unit="script", file=sys.stderr, desc="dialogues", disable=None) as bar:
+    with tqdm(total=len(scripts), unit="script", file=sys.stderr, desc="dialogues",
+              disable=None if progress else True) as bar:
         summary = dialogues.evaluate_dialogues(scripts, matcher, base=args.dataset.parent,
                                                task=args.task or "manipulation", templates_dir=args.templates,
                                                robot=args.robot or "none", progress=bar.update)
     matcher.encoder.save()
+    return scripts, summary
+
+
+def _run_dialogues(args: argparse.Namespace) -> int:
+    from extract_chat.evaluation import dialogues
+
+    _, summary = _dialogue_summary(args, progress=True)
     if args.json:
         print(json.dumps(summary))
         return 0
@@ -216,26 +237,15 @@ def _run_dialogues(args: argparse.Namespace) -> int:
 
 def _dialogue_outcomes(args: argparse.Namespace) -> dict:
     """Per dialogue script: (every turn right, its id)."""
-    from extract_chat.evaluation import dialogues
-
-    scripts = dialogues.load_dialogues(args.dataset, _half(args))[: args.limit]
-    matcher = build_eval_matcher(args, args.task or "manipulation")
-    summary = dialogues.evaluate_dialogues(scripts, matcher, base=args.dataset.parent,
-                                           task=args.task or "manipulation", templates_dir=args.templates,
-                                           robot=args.robot or "none")
-    matcher.encoder.save()
+    scripts, summary = _dialogue_summary(args)
     wrong = {f["id"] for f in summary["failures"]}
     return {s.id: (s.id not in wrong, s.id) for s in scripts}
 
 
 def _devset_outcomes(args: argparse.Namespace) -> dict:
     """Per dev set line: (passed, utterance)."""
-    from extract_chat.evaluation.devset import evaluate_devset
-
-    cases = _devset_cases(args)
-    matcher = build_eval_matcher(args, args.task or "manipulation")
-    failed = {r["line"] for r in evaluate_devset(matcher, cases)["failures"]}
-    matcher.encoder.save()
+    cases, report = _devset_report(args)
+    failed = {r["line"] for r in report["failures"]}
     return {c.line: (c.line not in failed, c.utterance) for c in cases}
 
 

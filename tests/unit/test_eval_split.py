@@ -59,3 +59,22 @@ def test_a_half_with_no_lines_is_a_one_line_error(capsys, tmp_path):
                                 "group": "paraphrase", "split": "tune"}) + "\n", encoding="utf-8")
     assert main(["eval", str(path), "--split", "report"]) == 2
     assert capsys.readouterr().err.strip() == f"extract-chat: error: {path} has no lines in the report half"
+
+
+@pytest.mark.parametrize(("half", "n"), [("report", 1), ("all", 4)])
+def test_regressions_on_a_language_dev_set_compare_that_half(capsys, tmp_path, real_encoder, half, n):
+    """`--regressions` runs both policies over the same lines as the plain run."""
+    assert main(["eval", str(_devset_file(tmp_path)), "--split", half, "--regressions", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["n"] == n and out["regressed"] == 0
+
+
+def test_regressions_on_a_dialogue_dev_set_count_its_scripts(capsys, real_encoder):
+    from pathlib import Path
+
+    small = Path(__file__).resolve().parents[1] / "data" / "dialogues_small.jsonl"
+    assert main(["eval", str(small), "--split", "tune", "--regressions", "--json"]) == 0
+    tune = json.loads(capsys.readouterr().out)
+    assert main(["eval", str(small), "--regressions", "--json"]) == 0
+    both = json.loads(capsys.readouterr().out)
+    assert 0 < tune["n"] < both["n"] == 3
