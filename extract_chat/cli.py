@@ -129,6 +129,12 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version")):
         argv = ["chat", *argv]  # `extract-chat` alone opens the assistant
+    if argv[0] not in COMMANDS and not argv[0].startswith("-"):
+        import difflib
+
+        close = difflib.get_close_matches(argv[0], COMMANDS, n=1)
+        parser.error(f"unknown command {argv[0]!r}{f'; did you mean {close[0]}?' if close else ''} "
+                     f"(commands: {', '.join(COMMANDS)})")
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()

@@ -80,3 +80,10 @@ def test_a_rate_out_of_range_is_the_same_line_everywhere(capsys, argv):
     assert main(argv) == 2
     out = capsys.readouterr()
     assert out.out == "" and out.err == "extract-chat: error: --rate must be between 1 and 1000 Hz, got 0.0\n"
+
+
+@pytest.mark.parametrize(("word", "hint"), [("mach", "; did you mean match?"), ("bogus", "")])
+def test_an_unknown_command_is_named_with_the_commands(capsys, word, hint):
+    """It was argparse's "argument COMMAND: invalid choice: ..." with every choice quoted."""
+    assert _usage_error(capsys, [word, "go up"]) == (
+        f"extract-chat: error: unknown command {word!r}{hint} (commands: {', '.join(COMMANDS)}) (see --help)")

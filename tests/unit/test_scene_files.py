@@ -137,7 +137,7 @@ def _cli(*args, stdin=None):
         (["match", "x" * 10_000], "10000 characters"),
         (["correct", "tests/data/not_json.json", "go up"], "not valid JSON"),
         (["match", "--task", "cooking", "go up"], "unknown task 'cooking'"),
-        (["frobnicate"], "invalid choice"),
+        (["frobnicate"], "unknown command 'frobnicate'"),
         (["--scene", "/nonexistent/scene.json"], "does not exist"),  # the TUI fails before it starts
         (["chat", "--robot", "r2d2"], "unknown robot 'r2d2'"),
         (["replay", "sessions/examples/demo.mcap", "--rematch", "--threshold", "1.5"], "between 0 and 1"),
