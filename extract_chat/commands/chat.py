@@ -19,6 +19,7 @@ from extract_chat.commands.common import (
     add_language_args,
     add_live_args,
     add_robot_arg,
+    check_new_recording,
     robot_spec_for,
     start_live,
 )
@@ -31,7 +32,7 @@ def register(subparsers) -> None:
     p.add_argument("--headless", action="store_true", help="no UI: read lines on stdin, print replies")
     p.add_argument("--json", action="store_true", help="with --headless: one JSON object per reply")
     p.add_argument("--session", metavar="FILE", type=Path,
-                   help="record to this MCAP file (default: a new file named by the start time in ./sessions/ "
+                   help="record to this new MCAP file (default: a new file named by the start time in ./sessions/ "
                         "when the current folder has one, else in $XDG_DATA_HOME/extract-chat/sessions/, "
                         "default ~/.local/share; $EXTRACT_CHAT_SESSIONS overrides both)")
     p.add_argument("--no-record", action="store_true", help="do not record the session")
@@ -57,6 +58,7 @@ def _session_path(args) -> Path | None:
             raise UserInputError(f"--session {args.session} is a folder; give a file name")
         if not args.session.parent.exists():
             raise UserInputError(f"--session: folder {args.session.parent} does not exist")
+        check_new_recording("--session", args.session)
         return args.session
     from extract_chat.resources import sessions_dir
 

@@ -99,3 +99,13 @@ def check_output_file(flag: str, path: Path | None) -> None:
 
     if path is not None and (path.is_dir() or not path.parent.exists()):
         raise UserInputError(f"{flag} {path}: give a file name in an existing folder")
+
+
+def check_new_recording(flag: str, path: Path | None) -> None:
+    """A recording named on the command line (`chat --session`, `run --record`) is a new
+    file: an existing one is someone's earlier session, so it is refused, never replaced."""
+    from extract_chat.errors import UserInputError
+
+    check_output_file(flag, path)
+    if path is not None and path.exists():
+        raise UserInputError(f"{flag} {path} already exists; give a new file name (a recording is never overwritten)")

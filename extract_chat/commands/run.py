@@ -37,21 +37,21 @@ def register(subparsers) -> None:
     p.add_argument("--robot-ip", metavar="ADDRESS", help="the xArm's network address (with --backend xarm)")
     p.add_argument("--yes", action="store_true", help="do not ask before moving a real arm (for scripts)")
     p.add_argument("--json", action="store_true", help="print the turns and the run report as one JSON object")
-    p.add_argument("--record", metavar="FILE", type=Path, help="record the corrections and the run to this MCAP file")
+    p.add_argument("--record", metavar="FILE", type=Path, help="record the corrections and the run to this new MCAP file (an existing file is refused)")
     add_ros2_bag_arg(p)
     add_live_args(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    from extract_chat.commands.common import check_output_file
+    from extract_chat.commands.common import check_new_recording
     from extract_chat.errors import UserInputError
 
     if args.robot_ip and args.backend != "xarm":
         raise UserInputError("--robot-ip is for --backend xarm")
     if args.backend == "xarm" and not args.robot_ip:
         raise UserInputError("the xarm backend needs the arm's address: --robot-ip ADDRESS")
-    check_output_file("--record", args.record)
+    check_new_recording("--record", args.record)
     live = start_live(args)  # a busy port fails before any work
     try:
         return _correct_and_run(args, live)

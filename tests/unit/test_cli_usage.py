@@ -87,3 +87,19 @@ def test_an_unknown_command_is_named_with_the_commands(capsys, word, hint):
     """It was argparse's "argument COMMAND: invalid choice: ..." with every choice quoted."""
     assert _usage_error(capsys, [word, "go up"]) == (
         f"extract-chat: error: unknown command {word!r}{hint} (commands: {', '.join(COMMANDS)}) (see --help)")
+
+
+@pytest.mark.parametrize("argv", [
+    ["chat", "--headless", "--robot", "none", "--session"],
+    ["chat", "--session"],
+    ["run", "scenes/demo.json", "--record"],
+])
+def test_a_recording_is_never_written_over(capsys, tmp_path, argv):
+    """`--session F` / `--record F` truncated an earlier recording of that name."""
+    earlier = tmp_path / "earlier.mcap"
+    earlier.write_bytes(b"yesterday's session")
+    assert main([*argv, str(earlier)]) == 2
+    out = capsys.readouterr()
+    assert out.err == (f"extract-chat: error: {argv[-1]} {earlier} already exists; give a new file name "
+                       "(a recording is never overwritten)\n")
+    assert earlier.read_bytes() == b"yesterday's session"
