@@ -205,7 +205,7 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
     changes nothing and is not an error. "undo" or "redo" with nothing to move to cannot
     be done: it stops there (3), as a question would."""
     from extract_chat.dialogue.followups import Change
-    from extract_chat.dialogue.history import Snapshot, Timeline
+    from extract_chat.dialogue.history import Snapshot, Timeline, changed
     from extract_chat.errors import InfeasibleTrajectory
     from extract_chat.pipeline import apply_matches
 
@@ -262,7 +262,9 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
         else:
             applied_trajectory = applied.trajectory
         snapshot = Snapshot(applied_trajectory, applied.state, plan, applied.effect, change=Change(i, said, tuple(matches)))
-        if replace_last:
+        if not changed(before, applied_trajectory, applied.state):
+            turn["notes"].append(NO_STEP_NOTE)  # the chat refuses it: no step, so "undo" goes past it
+        elif replace_last:
             timeline.replace_last(snapshot)
         else:
             timeline.push(snapshot)
@@ -277,6 +279,8 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
     return code, turns, stopped_at, current.trajectory, plan
 
 
+NO_STEP_NOTE = "the motion did not change, so this is no step of its own (undo and 'more' go past it)"
+"""The note on a line that changed nothing (the chat refuses such a line and records no step)."""
 HISTORY_ACTIONS = ("undo", "redo", "reset", "ack")
 """Follow-ups that move in the history (or, "ack", acknowledge) instead of applying a change."""
 

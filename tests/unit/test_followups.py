@@ -279,6 +279,21 @@ def test_correct_undoes_redoes_resets_and_acknowledges_like_the_chat(session, ca
     np.testing.assert_allclose(np.asarray(out["trajectory"])[:, :3], _positions(session), atol=1e-9)
 
 
+def test_a_line_that_changes_nothing_is_no_step_to_undo_in_correct_either(session, capsys):
+    """The chat refuses such a line and records no step; `correct` kept it as one, so the
+    "undo" after it undid nothing and "go up" stayed."""
+    from extract_chat import cli
+
+    lines = ["go up", "keep at least 1 mm from the cup", "undo", "left"]
+    assert cli.main(["correct", str(ROOT / "scenes" / "demo.json"), *lines, "--robot", "none", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["turns"][1]["notes"][-1].startswith("the motion did not change")
+    assert out["turns"][2]["effect"].startswith("undone: up")
+    replies = _say(session, *lines)
+    assert replies[1].turn["decision"] == "refused"
+    np.testing.assert_allclose(np.asarray(out["trajectory"])[:, :3], _positions(session), atol=1e-9)
+
+
 def test_correct_each_chains_undo_as_correct_does(capsys, real_encoder):
     from extract_chat import cli
 
