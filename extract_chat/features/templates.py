@@ -19,14 +19,12 @@ from __future__ import annotations
 import hashlib
 import os
 import re
+import tomllib
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
 from types import MappingProxyType
-
-import tomlkit
-from tomlkit.exceptions import ParseError
 
 from extract_chat.atomic import atomic_open
 from extract_chat.errors import TemplateError
@@ -134,15 +132,32 @@ def load_pack(task: str = DEFAULT_TASK, templates_dir: Path | None = None, *, ov
     )
 
 
-def _parse(path: Path) -> tomlkit.TOMLDocument:
+def _read_text(path: Path) -> str:
     try:
-        text = path.read_text(encoding="utf-8")
+        return path.read_text(encoding="utf-8")
     except OSError as err:
         raise TemplateError(f"{path}: cannot read ({err.strerror})") from None
     except UnicodeDecodeError:
         raise TemplateError(f"{path}: not UTF-8 text") from None
+
+
+def _parse(path: Path) -> dict:
+    """The pack as plain data, read with the standard library's `tomllib` (every start
+    reads the pack; tomlkit, which keeps comments for write-back, costs ~30 ms to import
+    and is loaded only when a learned phrase is written)."""
     try:
-        return tomlkit.parse(text)
+        return tomllib.loads(_read_text(path))
+    except tomllib.TOMLDecodeError as err:
+        raise TemplateError(f"{path.name}: not valid TOML: {err}") from None
+
+
+def _parse_for_edit(path: Path):
+    """The file as a tomlkit document (comments and layout kept), to write it back."""
+    import tomlkit
+    from tomlkit.exceptions import ParseError
+
+    try:
+        return tomlkit.parse(_read_text(path))
     except ParseError as err:
         raise TemplateError(f"{path.name}: not valid TOML: {err}") from None
 
@@ -286,6 +301,7 @@ def _edit_learned(pack: TemplatePack, template_id: str, phrase: str, *, add: boo
     """Add or remove one learned phrase in the target file; returns the file written."""
     template = pack.get(template_id)
     phrase = _check_phrase(phrase, f"phrase for {template_id}", template.scene_specific)
+    import tomlkit
     from filelock import FileLock, Timeout  # only when writing: not on the start-up path
 
     target = learned_target(pack)
@@ -296,7 +312,7 @@ def _edit_learned(pack: TemplatePack, template_id: str, phrase: str, *, add: boo
         raise TemplateError(f"cannot lock {target} for writing ({err}); is it writable?") from None
     try:
         if target.exists():
-            doc = _parse(target)
+            doc = _parse_for_edit(target)
         else:
             doc = tomlkit.document()
             doc.add(tomlkit.comment(f"Phrases learned by extract-chat, layered over {pack.path.name}"))
