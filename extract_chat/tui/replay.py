@@ -18,7 +18,7 @@ from textual.widgets import Footer, Input, Static
 
 from extract_chat.tui.widgets.conversation import Conversation
 from extract_chat.tui.widgets.explanation import ExplanationPanel
-from extract_chat.tui.widgets.trajectory import TrajectoryPlot
+from extract_chat.tui.widgets.trajectory_plot import TrajectoryPlot
 
 
 def _positions(turn: dict) -> np.ndarray | None:

@@ -16,10 +16,11 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 HEAVY = ("torch", "transformers", "sentence_transformers", "onnxruntime", "tokenizers", "pinocchio",
          "textual", "mujoco", "foxglove", "rosbags", "scipy", "sklearn", "xarm")
-FIRST_FRAME_LATER = ("filelock", "tomlkit", "extract_chat.tui.palette", "extract_chat.tui.screens.help",
+FIRST_FRAME_LATER = ("filelock", "tomlkit", "plotext", "textual_plotext", "extract_chat.tui.palette", "extract_chat.tui.screens.help",
                      "extract_chat.dialogue.factory", "extract_chat.language.encoder")
 """Lighter modules the TUI's first frame does without: the lock and the comment-keeping
-TOML writer for learned phrases, the command palette's provider, the help screen, the dialogue and the encoder module."""
+TOML writer for learned phrases, the plots (placeholders until there is a path), the
+command palette's provider, the help screen, the dialogue and the encoder module."""
 RUNNER = (
     "import atexit, json, os, sys\n"
     "atexit.register(lambda: open(os.environ['HYGIENE_OUT'], 'w').write(json.dumps(sorted(sys.modules))))\n"

@@ -126,6 +126,8 @@ class MainScreen(Screen):
         except Exception as err:  # a missing model or a bad scene is shown, not a crash
             self.post_message(SessionFailed(f"{type(err).__name__}: {err}"))
             return
+        from extract_chat.tui.widgets import trajectory_plot  # noqa: F401  (here, not on the UI thread)
+
         self.post_message(SessionReady(session, recorder))
 
     def _load_model_beside(self) -> None:
