@@ -217,7 +217,7 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
         said = result.utterance
         resolved = _followup(said, timeline.current.change, scene, matcher) if matcher is not None else None
         if resolved is not None:
-            res, _ = resolved
+            res, replacing = resolved
             turn.update(kind="followup", action=res.action, resolved_from=res.resolved_from,
                         explanation=res.explanation, features=[m.to_json() for m in res.matches],
                         needs_clarification=False, question=None, reason=None)
@@ -230,9 +230,14 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
                     break
                 continue
             if res.action not in ("apply", "replace"):
-                turn.update(applied=False, needs_clarification=True,
-                            question=f"I can't tell what you mean: {res.explanation or res.category}. "
-                                     "Say how the motion should change (e.g. 'go a bit lower').")
+                if res.action == "ask" and replacing is not None:  # "no, I meant sideways": which way?
+                    asked = replacing.question
+                elif res.action == "ask_amount":  # "2 more": 2 what?
+                    asked = res.explanation
+                else:
+                    asked = (f"I can't tell what you mean: {res.explanation or res.category}. "
+                             "Say how the motion should change (e.g. 'go a bit lower').")
+                turn.update(applied=False, needs_clarification=True, question=asked)
                 turns.append(turn)
                 code, stopped_at = 3, i
                 break
@@ -335,7 +340,7 @@ def _followup(text: str, last, scene, matcher):
     from extract_chat.dialogue.followups import resolve
 
     return resolve(text, last, matcher.index(scene).features, [o.name for o in scene.objects],
-                   lambda t: matcher.match(t, scene))
+                   lambda t: matcher.match(t, scene), scene=scene)
 
 
 def describe_turn(turn: dict) -> str:

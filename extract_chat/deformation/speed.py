@@ -7,7 +7,8 @@ Two meanings of the speed column, chosen by the scene's format:
   robot stage turns it into timing, capped at the joint limits), so the change is a
   factor: scale * 1.5 ** (s * w).
 For a feature tied to an object the change is weighted by a smooth bump that is 1 at
-the waypoint closest to the object and falls to 0 at radius r (0.3) from it.
+the waypoint closest to the object and falls to 0 at radius r (0.3) from it; its factor
+is reported there, where it is whole ("twice as fast near the cup" reads x2.00).
 
 Explicit amounts: a factor f ("half the speed", "three times faster") multiplies the
 native scale (scale * f ** bump), within [MIN_SCALE, MAX_SCALE]; on LaTTe files it
@@ -55,6 +56,10 @@ def speed(request: DeformRequest) -> DeformResult:
     w = float(request.intensity)
     weight = local_weight(request)
     mask = weight > 0.5
+    # near an object, the change is said (and reported) where it is full: at the closest waypoint
+    peak = np.zeros(len(traj), dtype=bool)
+    peak[int(np.argmax(weight))] = True
+    at = mask if request.obj is None else peak
     notes: list[str] = []
     report = None
     where = "" if request.obj is None else f" near {request.obj.readable}"
@@ -64,8 +69,8 @@ def speed(request: DeformRequest) -> DeformResult:
         if factor is not None:
             offset = LATTE_SPEED_OFFSET.get(request.scene.source_format, 0.0)
             after = (before + offset) * factor ** weight - offset
-            base = float(np.mean(before[mask] + offset))
-            reached = float(np.mean(after[mask] + offset)) / base if base > 1e-9 else 1.0
+            base = float(np.mean(before[at] + offset))
+            reached = float(np.mean(after[at] + offset)) / base if base > 1e-9 else 1.0
             why = "" if base > 1e-9 else "the speed value is 0 here, so a factor cannot change it"
             if why:
                 notes.append(why)
@@ -89,7 +94,7 @@ def speed(request: DeformRequest) -> DeformResult:
             limit = "fastest" if fast else "slowest"
             why = f"at the {limit} speed scale allowed (x{MAX_SCALE if fast else MIN_SCALE:g})"
             notes.append(why)
-        ratio = float(np.mean(after[mask]) / np.mean(before[mask]))
+        ratio = float(np.mean(after[at]) / np.mean(before[at]))
         effect = f"{'faster' if ratio >= 1 else 'slower'} x{ratio:.2f}{where}"
         change = ratio
         if factor is not None:

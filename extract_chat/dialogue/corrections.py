@@ -10,6 +10,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from extract_chat.deformation.profiles import format_length
 from extract_chat.deformation.speed import LATTE_FORMATS
 from extract_chat.dialogue import learning, planning, questions
@@ -17,6 +19,7 @@ from extract_chat.dialogue.followups import Change
 from extract_chat.dialogue.history import Snapshot, changed
 from extract_chat.dialogue.turns import Reply
 from extract_chat.errors import InfeasibleTrajectory
+from extract_chat.language.intensity import parse_modifiers
 from extract_chat.language.matcher import FeatureMatch, MatchResult
 from extract_chat.language.questions import describe
 from extract_chat.pipeline import apply_matches
@@ -37,9 +40,10 @@ def correct(session: Session, text: str, *, learn_from: str | None = None, answe
         return session.reply("refused", result.question, match=result, utterance=text, decision="refused",
                              reason="unclear_part", answer_to=answer_to)
     if result.out_of_scope:
-        return session.reply("refused", f"That's not something I can do to the motion. {result.question}",
-                             match=result, utterance=text, decision="out_of_scope", reason="out_of_scope",
-                             answer_to=answer_to)
+        said = f"That's not something I can do to the motion. {result.question}"
+        return session.reply("refused", said, match=result, utterance=text, decision="out_of_scope",
+                             reason="out_of_scope", answer_to=answer_to,
+                             amounts=asked_amounts(text, "out_of_scope", said, session.scene, status="refused"))
     if result.needs_clarification and result.reason in AMOUNT_REASONS:
         return ask_amount(session, text, result, answer_to=answer_to)
     if result.needs_clarification:
@@ -57,7 +61,15 @@ def ask_amount(session: Session, text: str, result: MatchResult, *, answer_to: i
     if result.reason == "amount_unit":
         session._pending = questions.UnitQuestion(text, len(session.turns))
     return session.reply("question", result.question, match=result, utterance=text, decision="clarified",
-                         reason=result.reason, answer_to=answer_to)
+                         reason=result.reason, answer_to=answer_to,
+                         amounts=asked_amounts(text, result.reason, result.question, session.scene))
+
+
+def asked_amounts(text: str, reason: str, question: str, scene, status: str = "asked") -> list[dict]:
+    """The turn record of amounts asked about (or refused with the whole line): each
+    one's words, `status`, and the question or refusal (why it was not used as said)."""
+    mods = parse_modifiers(text, [o.name for o in scene.objects])
+    return [{"words": w, "status": status, "reason": reason, "why": question} for w in mods.words[: mods.count]]
 
 
 def last_object(session: Session) -> str | None:
@@ -78,7 +90,8 @@ def refuse_unsupported(session: Session, text: str, result: MatchResult, *, answ
         return session.reply("question", f"{result.question} {questions.LEARN_HINT}", match=result, utterance=text,
                              decision="offered", reason="unsupported", answer_to=answer_to, notes=parts)
     return session.reply("refused", result.question, match=result, utterance=text, decision="refused",
-                         reason="unsupported", answer_to=answer_to, notes=parts)
+                         reason="unsupported", answer_to=answer_to, notes=parts,
+                         amounts=asked_amounts(text, "unsupported", result.question, session.scene, status="refused"))
 
 
 def ask(session: Session, text: str, result: MatchResult, *, learn_from: str | None = None,
@@ -111,7 +124,7 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
         return session.reply("refused", f"That would not change the motion ({why}), so I left it as it is.",
                              match=result, utterance=text, decision="refused", reason="no change", kind=kind,
                              effect=applied.effect, answer_to=answer_to, features=features,
-                             notes=list(applied.notes), amounts=amount_records(applied.steps, None, None),
+                             notes=list(applied.notes), amounts=amount_records(applied.steps, None, None, status="refused"),
                              **context)
     try:
         plan = planning.plan(session, applied.trajectory)
@@ -119,17 +132,20 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
         reason = f"The robot can't do that: {err}. I kept the previous trajectory."
         return session.reply("refused", reason, match=result, utterance=text, decision="rejected", kind=kind,
                              reason=str(err), effect=applied.effect, answer_to=answer_to, executable=False,
-                             features=features, amounts=amount_records(applied.steps, None, None), **context)
+                             features=features, amounts=amount_records(applied.steps, None, None, status="refused",
+                                                                       why=str(err)), **context)
     trajectory = planning.reached(session, applied.trajectory)
     if not changed(before, trajectory, applied.state):
         why = "the robot already runs at its fastest speed there"
         return session.reply("refused", f"That would not change the motion ({why}), so I left it as it is.",
                              match=result, utterance=text, decision="refused", reason="no change", kind=kind,
                              effect=applied.effect, answer_to=answer_to, features=features,
-                             notes=[why], amounts=amount_records(applied.steps, None, None), **context)
-    amounts = amount_records(applied.steps, before.plan, plan)
+                             notes=[why], amounts=amount_records(applied.steps, None, None, status="refused", why=why),
+                             **context)
+    amounts = amount_records(applied.steps, before.plan, plan, before.trajectory.positions)
     native = session.scene.source_format not in LATTE_FORMATS
-    effect = reached_effect(applied.steps, amounts, before.plan if native else None, plan)
+    effect = reached_effect(applied.steps, amounts, before.plan if native else None, plan,
+                            before.trajectory.positions)
     change = Change(len(session.turns), text, tuple(matches))
     snapshot = Snapshot(trajectory, applied.state, plan, effect, change=change)
     if replace_last:
@@ -141,6 +157,7 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
     head = f"{explanation[0].upper() + explanation[1:]}." if explanation else f"OK: {names}."
     text_out = f"{head} {effect[0].upper() + effect[1:]}."
     notes = list(applied.notes) + [a["why"] for a in amounts if a["capped"] and a["why"] not in applied.notes]
+    notes += [m.amount_note for m in matches if m.amount_note and m.amount_note not in notes]
     resolution = [*(result.resolution if result is not None else ()), *resolution]
     if resolution:  # which cup, and why ("'the left cup' = cup#1, 30 cm left of cup#2")
         text_out += " (" + "; ".join(resolution) + ".)"
@@ -167,59 +184,84 @@ SPEED_CAP_TOLERANCE = 0.05
 (relative) while the robot stage capped the scale counts as capped by the robot."""
 
 
-def amount_records(steps, plan_before, plan_after) -> list[dict]:
-    """One record per explicit amount: its words, the feature, asked and reached, and
-    whether (and why) it was capped. A whole-motion speed factor is measured where it
-    matters on a robot: the ratio of the planned durations before and after."""
+def amount_records(steps, plan_before, plan_after, positions_before=None, *, status: str = "applied",
+                   why: str = "") -> list[dict]:
+    """One record per explicit amount: its words, the feature, asked and reached, whether
+    (and why) it was capped, `status` (applied | capped | refused) and `note` (how the
+    words were read: approximate, a range). A speed factor is measured where it matters
+    on a robot, from the plans before and after: the ratio of the durations for the whole
+    motion, of the two segment times around the waypoint closest to the object for a
+    local one (`positions_before` locates it)."""
     out = []
     for step in steps:
         report = step.result.amount
         if report is None:
             continue
         rec = {"words": step.match.amount_words, "feature": step.match.feature.id, **report.to_json()}
-        if (report.kind == "speed_factor" and step.match.feature.object is None
-                and plan_before is not None and plan_after is not None):
-            reached = plan_before.duration_s / plan_after.duration_s
-            rec["reached"] = reached
-            if plan_after.speed_capped and abs(reached / report.asked - 1) > SPEED_CAP_TOLERANCE:
-                rec["capped"] = True
-                rec["why"] = ROBOT_CAP_WHY
+        if report.kind == "speed_factor" and plan_before is not None and plan_after is not None:
+            reached = planned_speed_ratio(plan_before, plan_after, step.match.feature.object, positions_before)
+            if reached is not None:
+                rec["reached"] = reached
+                if plan_after.speed_capped and abs(reached / report.asked - 1) > SPEED_CAP_TOLERANCE:
+                    rec["capped"] = True
+                    rec["why"] = ROBOT_CAP_WHY
+        rec["status"] = status if status != "applied" else ("capped" if rec.get("capped") else "applied")
+        if why and not rec.get("why"):
+            rec["why"] = why
+        rec["note"] = step.match.amount_note
         out.append(rec)
     return out
+
+
+def planned_speed_ratio(plan_before, plan_after, obj=None, positions_before=None) -> float | None:
+    """New speed / old speed as the robot runs it: durations for the whole motion; near
+    an object, the two segments around its closest waypoint (None when unknown)."""
+    if obj is None:
+        return plan_before.duration_s / plan_after.duration_s
+    if positions_before is None:
+        return None
+    closest = int(np.argmin(np.linalg.norm(positions_before - obj.position[None, :], axis=1)))
+    t0, t1 = np.diff(plan_before.waypoint_times_s), np.diff(plan_after.waypoint_times_s)
+    segments = [i for i in (closest - 1, closest) if 0 <= i < len(t0)]
+    after = float(np.sum(t1[segments]))
+    return float(np.sum(t0[segments])) / after if segments and after > 0 else None
 
 
 ROBOT_CAP_WHY = "capped by the robot's limits"
 """The reason of a whole-motion speed factor the robot stage capped (its `why`)."""
 
 
-def reached_effect(steps, amounts: list[dict], plan_before=None, plan_after=None) -> str:
-    """The effect for the reply, with the value reached first: a whole-motion speed change
-    the robot capped reads "faster x1.26 (asked x2.00: capped by the robot's limits)"
-    instead of the deformation's "faster x2.00" (the scale it asked the robot for). With an
-    explicit factor the amount record holds both; a plain "go faster" on a native scene is
-    measured the same way, from the planned durations (`plan_before` None: not measured)."""
+def reached_effect(steps, amounts: list[dict], plan_before=None, plan_after=None, positions_before=None) -> str:
+    """The effect for the reply, with the value reached first: a speed change the robot
+    capped reads "faster x1.26 (asked x2.00: capped by the robot's limits)" instead of the
+    deformation's "faster x2.00" (the scale it asked the robot for); near an object, the
+    same with "near the cup", measured at the closest waypoint. With an explicit factor
+    the amount record holds both; a plain "go faster" on a native scene is measured the
+    same way, from the plans (`plan_before` None: not measured)."""
     records = iter(amounts)
     parts = []
     for step in steps:
         effect = step.result.effect
+        obj = step.match.feature.object
+        where = "" if obj is None else f" near {obj.readable}"
         rec = next(records) if step.result.amount is not None else None
         if rec is not None and rec["capped"] and rec["why"] == ROBOT_CAP_WHY:
-            effect = _capped_speed(rec["reached"], rec["asked"])
-        elif (rec is None and step.match.feature.object is None and "speed_change" in step.result.measures
+            effect = _capped_speed(rec["reached"], rec["asked"], where)
+        elif (rec is None and "speed_change" in step.result.measures
               and plan_before is not None and plan_after is not None and plan_after.speed_capped):
             asked = float(step.result.measures["speed_change"])
-            reached = plan_before.duration_s / plan_after.duration_s
-            if asked > 0 and abs(reached / asked - 1) > SPEED_CAP_TOLERANCE:
-                effect = _capped_speed(reached, asked)
+            reached = planned_speed_ratio(plan_before, plan_after, obj, positions_before)
+            if reached is not None and asked > 0 and abs(reached / asked - 1) > SPEED_CAP_TOLERANCE:
+                effect = _capped_speed(reached, asked, where)
         parts.append(effect)
     return "; ".join(parts)
 
 
-def _capped_speed(reached: float, asked: float) -> str:
+def _capped_speed(reached: float, asked: float, where: str = "") -> str:
     way = f"{'faster' if reached > 1 else 'slower'} x{reached:.2f}"
     if round(reached, 2) == 1:
         way = "the same speed"
-    return f"{way} (asked x{asked:.2f}: {ROBOT_CAP_WHY})"
+    return f"{way}{where} (asked x{asked:.2f}: {ROBOT_CAP_WHY})"
 
 
 def how_much(m: FeatureMatch, units: str = "m") -> str:

@@ -133,8 +133,8 @@ class Session:
             return self._answer(pending, text)
         if isinstance(pending, questions.UnitQuestion):
             completed = questions.complete_unit(pending, text)
-            if completed is not None:
-                return corrections.correct(self, completed, answer_to=pending.turn_index)
+            if completed is not None:  # "2 more" + "cm" is the follow-up "2 cm more"
+                return self._followup(completed) or corrections.correct(self, completed, answer_to=pending.turn_index)
         if isinstance(pending, questions.Rephrase):
             return corrections.correct(self, text, learn_from=pending.utterance, answer_to=pending.turn_index)
         if isinstance(pending, questions.OfferRest):
@@ -161,7 +161,8 @@ class Session:
         features = self.matcher.index(self.scene).features
         names = [o.name for o in self.scene.objects]
         last = self.current.change
-        resolved = followups.resolve(text, last, features, names, lambda t: self.matcher.match(t, self.scene))
+        resolved = followups.resolve(text, last, features, names, lambda t: self.matcher.match(t, self.scene),
+                                     scene=self.scene)
         if resolved is not None:
             return self._resolved(*resolved, text)
         if not followups.may_lack_direction(text, names):
@@ -179,6 +180,12 @@ class Session:
         if res.action == "ack":
             return self.reply("info", "Good. Tell me if anything else should change.", utterance=text,
                               kind="followup", decision="info", reason="acknowledged")
+        if res.action == "ask_amount":  # "2 more" on a metric scene: "2 what?"; the answer completes the line
+            if res.reason == "amount_unit":
+                self._pending = questions.UnitQuestion(text, len(self.turns))
+            return self.reply("question", res.explanation, utterance=text, kind="followup", decision="clarified",
+                              reason=res.reason, resolved_from=res.resolved_from, explanation=res.explanation,
+                              amounts=corrections.asked_amounts(text, res.reason, res.explanation, self.scene))
         if res.action == "nothing":
             return self.reply("question", f"I can't tell what you mean: {res.explanation}. Say how the motion "
                               "should change (e.g. 'go a bit lower').", utterance=text, kind="followup",

@@ -28,7 +28,7 @@ from dataclasses import dataclass, replace
 
 from extract_chat.features.model import Feature
 from extract_chat.language.intensity import parse_modifiers
-from extract_chat.language.matcher import FeatureMatch, MatchResult
+from extract_chat.language.matcher import FeatureMatch, MatchResult, resolve_amount
 from extract_chat.language.polarity import (
     DISTANCE,
     LATERAL,
@@ -58,7 +58,9 @@ class Resolution:
 
     action: apply (on top of the current trajectory) | replace (instead of the last
     change: one history entry) | undo | redo | reset | ack | nothing (a follow-up with
-    no change to refer to) | ask_way | ask_object."""
+    no change to refer to, or one whose amount cannot be done: `explanation` says why)
+    | ask_amount (its amount needs a unit or cannot be used as said: `explanation` is
+    the question, `reason` the matcher's "amount_unit" / "amount") | ask_way | ask_object."""
 
     action: str
     category: str
@@ -66,6 +68,7 @@ class Resolution:
     resolved_from: int | None = None
     explanation: str = ""
     options: tuple[Feature, ...] = ()
+    reason: str = ""
 
 
 _FILLER = {"please", "ok", "okay", "so", "um", "uh", "hmm", "well", "just", "now", "then", "oh", "ah", "yeah"}
@@ -74,8 +77,9 @@ _INTENSITY_WORDS = {"a", "bit", "little", "tiny", "wee", "tad", "touch", "slight
 
 
 def normalise(text: str) -> str:
+    """Lower case without punctuation; a point or comma inside a number stays ("0.05 more")."""
     text = text.lower().replace("\u2019", "'")
-    text = re.sub(r"[,.!?;:()\"]+", " ", text)
+    text = re.sub(r"(?!(?<=\d)[.,](?=\d))[,.!?;:()\"]+", " ", text)
     return " ".join(text.split())
 
 
@@ -88,9 +92,10 @@ def _only(text: str, allowed: set[str]) -> bool:
 
 
 def _without_amount(text: str) -> str:
-    """The text without the amount parse_modifiers found ("5 cm more" -> "more")."""
+    """The text without the length or number parse_modifiers found ("5 cm more" -> "more")."""
     for words in parse_modifiers(text).words:
-        if parse_modifiers(words).amount_m is not None:
+        m = parse_modifiers(words)
+        if m.amount_m is not None or m.number is not None:
             text = text.replace(normalise(words), " ")
     return " ".join(text.split())
 
@@ -222,24 +227,47 @@ def _scaled(m: FeatureMatch, factor: float) -> FeatureMatch:
     return replace(m, intensity=m.intensity * factor)
 
 
-def _with_words(m: FeatureMatch, text: str, *, keep_when_plain: bool) -> FeatureMatch:
-    """The feature again, as much as the new words say ("a bit more" small, "5 cm more")."""
-    mods = parse_modifiers(text)
-    if mods.amount_m is not None:
-        return replace(m, amount=mods.amount_m, intensity=1.0, text=text)
+class AmountProblem(Exception):
+    """A follow-up's amount that cannot be used for the change it refers to."""
+
+    def __init__(self, reason: str, question: str):
+        super().__init__(question)
+        self.reason, self.question = reason, question
+
+
+def _with_words(m: FeatureMatch, text: str, *, keep_when_plain: bool, scene=None,
+                object_names: Sequence[str] = ()) -> FeatureMatch:
+    """The feature again, as much as the new words say ("a bit more" small, "5 cm more",
+    "0.05 more" on a LaTTe file): the amount is read for this feature and scene the way
+    the matcher reads a fresh line (`resolve_amount`); raises `AmountProblem` when it
+    cannot be used as said (a bare number on a metric scene, a length for speed)."""
+    mods = parse_modifiers(text, object_names)
+    if mods.count:
+        if scene is None:  # no scene to read the units of: a length is metres
+            how, problem = ({"amount": mods.amount_m}, None) if mods.amount_m is not None else ({}, None)
+        else:
+            how, problem = resolve_amount(mods, m.feature, scene)
+        if problem is not None:
+            raise AmountProblem(*problem)
+        if how:
+            fields = {"amount": None, "factor": None, "min_distance": None, **how}
+            return replace(m, intensity=1.0, text=text, amount_words=", ".join(mods.words[: mods.count]),
+                           amount_note="; ".join(mods.notes), **fields)
     if keep_when_plain and not mods.words:
         return replace(m, text=text)
-    return replace(m, intensity=mods.intensity, amount=None, text=text)
+    return replace(m, intensity=mods.intensity, amount=None, text=text, amount_words="", amount_note="")
 
 
 def _say(matches: Sequence[FeatureMatch]) -> str:
     return " then ".join(describe(m.feature) for m in matches)
 
 
-def read_followup(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str]
-                  ) -> Resolution | None:
+def read_followup(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str],
+                  scene=None) -> Resolution | None:
     """What `text` means as a follow-up of `last` (the change in effect), or None when
-    it is not one (then it is matched as a correction of its own)."""
+    it is not one (then it is matched as a correction of its own). `scene` gives the
+    units a follow-up's amount is read in ("0.05 more" is scene units on a LaTTe file;
+    "2 more" asks for the unit on a metric scene)."""
     norm = normalise(text)
     if not norm:
         return None
@@ -253,9 +281,17 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
 
     bare = _without_amount(norm)
     core = _without_modifiers(norm)
-    if _TAKE_BACK_CUE.search(bare) and _only(core, _TAKE_BACK_WORDS):
+    mods = parse_modifiers(norm, object_names)
+    # a length or a bare number can say how much more or less; any other amount ("5 seconds
+    # less", "twice as fast again") is not something "more"/"less" of the last change can
+    # use, so the line is read as a correction of its own (which asks about it)
+    length = mods.count == 1 and (mods.amount_m is not None or mods.number is not None) and not mods.at_least
+    usable = mods.count == 0 or length
+    if usable and _TAKE_BACK_CUE.search(bare) and _only(core, _TAKE_BACK_WORDS):
         if last is None:
             return Resolution("nothing", "take_back", explanation="there is no change to take back yet")
+        if length:
+            return _take_back_by(text, last, by_id, scene, object_names)
         matches = tuple(_scaled(m, TAKE_BACK_FACTOR) for m in last.matches)
         return Resolution("replace", "take_back", matches, last.turn_index,
                           f"{quoted} takes some back: {_say(matches)} at half the weight (turn {last.turn_index})")
@@ -273,12 +309,18 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         return Resolution("replace", "opposite", matches, last.turn_index,
                           f"{quoted} is the other way: {_say(matches)} instead of {_say(last.matches)} "
                           f"(turn {last.turn_index})")
-    if _REPEAT_CUE.search(bare) and _only(core, _REPEAT_WORDS):
+    if usable and (_REPEAT_CUE.search(bare) or mods.repeat) and _only(core, _REPEAT_WORDS):
         if last is None:
             return Resolution("nothing", "repeat", explanation="there is no change to repeat yet")
-        matches = tuple(_with_words(m, text, keep_when_plain=False) for m in last.matches)
+        try:
+            matches = tuple(_with_words(m, text, keep_when_plain=False, scene=scene, object_names=object_names)
+                            for m in last.matches)
+        except AmountProblem as problem:
+            return Resolution("ask_amount", "repeat", resolved_from=last.turn_index, explanation=problem.question,
+                              reason=problem.reason)
+        how = "".join(f" by {m.amount_words}" for m in matches[:1] if m.amount_words)
         return Resolution("apply", "repeat", matches, last.turn_index,
-                          f"{quoted} repeats: {_say(matches)} (turn {last.turn_index})")
+                          f"{quoted} repeats: {_say(matches)}{how} (turn {last.turn_index})")
     if last is None or not _OTHER_OBJECT_CUE.search(norm):
         return None  # (checked first: finding the named objects is most of this function's time)
     named = named_objects(norm, object_names)
@@ -293,15 +335,60 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
     return None
 
 
+def _take_back_by(text: str, last: Change, by_id: dict[str, Feature], scene, object_names: Sequence[str]
+                  ) -> Resolution:
+    """"2 cm less" after a change: that much less of it. A change with an amount of its
+    own ("go 5 cm lower") is replaced by the difference (3 cm lower, one history entry);
+    one without ("go lower") gets the other way by the amount on top."""
+    quoted = repr(text)
+    out: list[FeatureMatch] = []
+    replaced = []
+    for m in last.matches:
+        try:
+            less = _with_words(m, text, keep_when_plain=False, scene=scene, object_names=object_names)
+        except AmountProblem as problem:
+            return Resolution("ask_amount", "take_back", resolved_from=last.turn_index, explanation=problem.question,
+                              reason=problem.reason)
+        if less.amount is None:
+            return Resolution("nothing", "take_back", resolved_from=last.turn_index,
+                              explanation=f"{text!r} is not an amount {describe(m.feature)} can take back")
+        if m.amount is not None and m.factor is None and m.min_distance is None:
+            rest = abs(m.amount) - abs(less.amount)
+            if rest <= 1e-9:
+                return Resolution("nothing", "take_back", resolved_from=last.turn_index,
+                                  explanation=f"{less.amount_words!r} is all of {describe(m.feature)} by "
+                                              f"{m.amount_words or m.amount} or more; say 'undo' to take it back")
+            out.append(replace(less, amount=rest if m.amount > 0 else -rest))
+            replaced.append(True)
+            continue
+        opposite = by_id.get(m.feature.opposite_id or "")
+        if opposite is None:
+            return Resolution("nothing", "take_back", resolved_from=last.turn_index,
+                              explanation=f"{describe(m.feature)} has no opposite to take {less.amount_words!r} back with")
+        out.append(replace(less, feature=opposite, phrase=opposite.phrases[0]))
+        replaced.append(False)
+    matches = tuple(out)
+    if all(replaced):
+        return Resolution("replace", "take_back", matches, last.turn_index,
+                          f"{quoted} takes {matches[0].amount_words} back: {_say(matches)} by the rest "
+                          f"instead (turn {last.turn_index})")
+    if any(replaced):  # a compound with and without amounts: not one history step either way
+        return Resolution("nothing", "take_back", resolved_from=last.turn_index,
+                          explanation=f"{quoted} would take back parts of turn {last.turn_index} in different ways; "
+                                      "say which change, e.g. '1 cm less up'")
+    return Resolution("apply", "take_back", matches, last.turn_index,
+                      f"{quoted} takes {matches[0].amount_words} back: {_say(matches)} by it (turn {last.turn_index})")
+
+
 def resolve(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str],
-            match: Callable[[str], MatchResult]) -> tuple[Resolution, MatchResult | None] | None:
+            match: Callable[[str], MatchResult], scene=None) -> tuple[Resolution, MatchResult | None] | None:
     """`read_followup`, then a replacement ("no, left", "I meant the bowl"): the new words
     are matched with `match` and replace the change in effect only when they act.
 
     Returns the resolution and the match of the replacing words (None otherwise), or None
     when the line is not a follow-up. The session and `replay --rematch` both call this,
     so a recorded follow-up is re-resolved in its context, not matched alone."""
-    res = read_followup(text, last, features, object_names)
+    res = read_followup(text, last, features, object_names, scene)
     if res is not None:
         return res, None
     rest = replacement_text(text) if last is not None else None
@@ -348,7 +435,8 @@ def _for_objects(matches: Sequence[FeatureMatch], names: Sequence[str], by_id: d
         for name in names:
             f = by_id.get(f"{m.feature.template.id}:{name}")
             if f is not None:
-                out.append(_with_words(replace(m, feature=f, phrase=f.phrases[0]), text, keep_when_plain=True))
+                out.append(_with_words(replace(m, feature=f, phrase=f.phrases[0]), text, keep_when_plain=True,
+                                       object_names=names))
     return tuple(out)
 
 

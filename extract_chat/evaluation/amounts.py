@@ -8,7 +8,11 @@ person's line would, and the judge compares the trajectory before and after with
 line's author wrote down (`amounts`), never with what the assistant says it did:
 
 - shift (cartesian): the median displacement along the named direction over the
-  waypoints from the fifth on (the full-weight part, after the start ramp);
+  waypoints from the fifth on (the full-weight part, after the start ramp); when the same
+  line also changes the distance to an object ("move back 2 cm and keep at least 17 cm
+  from the jug"), over those of them outside the radius that object's change acts in
+  (`OBJECT_RADIUS`, the paper's r), since pushing away from the jug moves the path near
+  it along "back" too;
 - distance_change: the change of the closest approach to the object's centre;
 - min_distance ("at least D from X"): the closest approach from X's surface (its bounding
   sphere) to the path, segments included, must be >= D (and not beyond 1.2 D unless it
@@ -64,6 +68,11 @@ REACHED_ABS_TOLERANCE = 0.003
 """A reported "value reached" may differ from the measured one by this much (absolute,
 scene units or ratio), or by `TOLERANCE` relative."""
 LATTE_SPEED_OFFSET = {"latte-generator": 0.3, "latte-sample": 0.0}
+OBJECT_RADIUS = 0.3
+"""ExTraCT's radius r [scene units]: an object-distance change acts on the waypoints
+within it (the paper's definition, which LaTTe's ground truth follows)."""
+MIN_OUTSIDE_WAYPOINTS = 3
+"""Fewer full-weight waypoints than this outside that radius: the shift is read on all."""
 KINDS = ("shift", "distance_change", "min_distance", "speed_factor", "speed_change")
 SPLITS = ("tune", "report")
 
@@ -177,12 +186,21 @@ def _speed_ratio(scene: Scene, before, after, amount: Amount) -> float:
     return float(np.mean(s1) / np.mean(s0))
 
 
-def measure(scene: Scene, before, after, amount: Amount) -> float:
-    """The applied magnitude of one stated amount, from the two snapshots."""
+def measure(scene: Scene, before, after, amount: Amount, others: Sequence[Amount] = ()) -> float:
+    """The applied magnitude of one stated amount, from the two snapshots; `others`: the
+    line's other amounts (a distance change to an object bounds where a shift is read)."""
     p0, p1 = before.trajectory.positions, after.trajectory.positions
     if amount.kind == "shift":
         u = scene.frame.direction(amount.direction)
-        return float(np.median(((p1 - p0) @ u)[FULL_WEIGHT_FROM:]))
+        shift = ((p1 - p0) @ u)[FULL_WEIGHT_FROM:]
+        outside = np.ones(len(shift), dtype=bool)
+        for other in others:
+            if other.kind in ("min_distance", "distance_change") and other.object is not None:
+                centre = _object(scene, other.object).position
+                outside &= np.linalg.norm(p0[FULL_WEIGHT_FROM:] - centre, axis=1) > OBJECT_RADIUS
+        if np.count_nonzero(outside) >= MIN_OUTSIDE_WAYPOINTS:
+            shift = shift[outside]
+        return float(np.median(shift))
     if amount.kind == "distance_change":
         centre = _object(scene, amount.object).position
         return float(np.min(np.linalg.norm(p1 - centre, axis=1)) - np.min(np.linalg.norm(p0 - centre, axis=1)))
@@ -301,7 +319,7 @@ def _judge_applied(case: AmountCase, session, before, reply) -> CaseResult:
     scene = session.scene
     measured, outcome, details = [], "honoured", []
     for amount in case.amounts:
-        value = measure(scene, before, after, amount)
+        value = measure(scene, before, after, amount, [a for a in case.amounts if a is not amount])
         prior = measure(scene, before, before, amount) if amount.kind == "min_distance" else None
         measured.append(value)
         if within(value, amount, prior):

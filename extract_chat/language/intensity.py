@@ -34,7 +34,7 @@ phrases carry no intensities or numbers, and "drive a lot closer to X" embeds ne
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from extract_chat.language.polarity import DISTANCE, SPEED
 
@@ -47,59 +47,111 @@ _LARGE = (r"a\s+lot|(?<!so\s)(?<!too\s)much|very|way|far(?=\s+(?:more|less|too|a
 _SMALL_RE = re.compile(rf"\b(?:{_SMALL})\b", re.IGNORECASE)
 _LARGE_RE = re.compile(rf"\b(?:{_LARGE})\b", re.IGNORECASE)
 
-_NUMBER_WORDS = {
-    "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
-    "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "fifteen": 15, "twenty": 20, "thirty": 30,
-    "forty": 40, "fifty": 50, "half a": 0.5, "half an": 0.5, "a": 1, "an": 1,
-}
-_BARE_WORDS = {k: v for k, v in _NUMBER_WORDS.items() if k not in ("a", "an", "one", "half a", "half an")}
-"""Number words that count as a number on their own ("go up two"); "a", "one" do not."""
+_UNITS_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven",
+                "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen")
+_TENS_WORDS = ("twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety")
+_CARDINAL = (rf"(?:{'|'.join(_TENS_WORDS)})(?:[\s-]+(?:{'|'.join(_UNITS_WORDS[1:10])}))?"
+             rf"|(?:{'|'.join(sorted(_UNITS_WORDS, key=len, reverse=True))})")
+"""A number in words, nought to ninety-nine ("five", "twenty-five", "thirty two")."""
+_DIGITS = r"\d{1,3}(?:,\d{3})+(?![\d,])|\d+,\d{1,2}(?![\d,])|\d+/\d+|\d+(?:\.\d+)?|\.\d+"
+"""Digits: "1,000" (thousands), "2,5" (a decimal comma: one or two digits after it),
+"1/2" (a fraction), "2.5", ".5"."""
+_HALF = r"(?:\s+and\s+a\s+half)"
+_NUMERAL = rf"(?:(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
+_WORDS = (rf"{_NUMERAL}|half\s+an?|(?:a\s+)?quarter\s+(?:of\s+)?an?|a\s+couple(?:\s+of)?|an?")
+"""What may stand before a unit: a number, "half a(n)", "a quarter of a(n)", "a couple
+of" (read as 2, and said so), "a"/"an" (one: "an inch")."""
+_BARE_WORDS_RE = rf"(?!one\b(?!\s+and\s+a\s+half)){_NUMERAL}"
+"""What counts as a number on its own ("go up two", "up 0.2"); "a", "one" alone do not
+("the other one", "one more time")."""
 _UNITS_M = {
-    "mm": 0.001, "millimeter": 0.001, "millimetre": 0.001, "millimeters": 0.001, "millimetres": 0.001,
-    "cm": 0.01, "centimeter": 0.01, "centimetre": 0.01, "centimeters": 0.01, "centimetres": 0.01,
+    "mm": 0.001, "mms": 0.001, "millimeter": 0.001, "millimetre": 0.001, "millimeters": 0.001, "millimetres": 0.001,
+    "cm": 0.01, "cms": 0.01, "centimeter": 0.01, "centimetre": 0.01, "centimeters": 0.01, "centimetres": 0.01,
     "m": 1.0, "meter": 1.0, "metre": 1.0, "meters": 1.0, "metres": 1.0,
     "inch": 0.0254, "inches": 0.0254, '"': 0.0254,
+    "foot": 0.3048, "feet": 0.3048, "ft": 0.3048,
 }
 _OTHER_UNITS = (r"degrees?|deg|°|radians?|rad|kg|kilos?|kilograms?|grams?|g|lbs?|pounds?|seconds?|secs?|s|"
                 r"minutes?|mins?|ms|milliseconds?|hz|newtons?|n|steps?|points?|waypoints?|units?")
-_DIGITS = r"\d+(?:\.\d+)?|\.\d+"
-_WORDS = "|".join(sorted(map(re.escape, _NUMBER_WORDS), key=len, reverse=True))
-_BARE_WORDS_RE = "|".join(sorted(map(re.escape, _BARE_WORDS), key=len, reverse=True))
 _UNIT = "|".join(sorted((re.escape(u) for u in _UNITS_M if u != '"'), key=len, reverse=True))
+_UNIT_RE = rf"(?:(?:{_UNIT})\b|\")"
 
-_LENGTH_RE = re.compile(
-    rf"(?<![\w.])(?P<num>{_DIGITS}|{_WORDS})\s*-?\s*(?P<unit>(?:{_UNIT})\b|\")", re.IGNORECASE)
-_OTHER_RE = re.compile(rf"(?<![\w.])(?P<num>{_DIGITS}|{_BARE_WORDS_RE})\s*-?\s*(?P<unit>(?:{_OTHER_UNITS})\b|°)",
+_APPROX = r"(?:about|around|roughly|approximately|approx\.?|some|circa|~|more\s+or\s+less|or\s+so)"
+_RANGE_RE = re.compile(
+    rf"(?<![\w.])(?:between\s+(?P<lo>{_NUMERAL})\s*(?:{_UNIT_RE})?\s+and\s+(?P<hi>{_NUMERAL})"
+    rf"|(?P<lo2>{_NUMERAL})\s*(?:{_UNIT_RE})?\s*(?:-|–|to|or)\s*(?P<hi2>{_NUMERAL}))\s*-?\s*(?P<unit>{_UNIT_RE})",
+    re.IGNORECASE)
+"""A range of lengths ("2-3 cm", "2 to 3 cm", "between 2 and 3 cm"): read as its middle."""
+_VAGUE_RE = re.compile(rf"(?<![\w.])(?P<num>a\s+few|several|a\s+number\s+of|some|a\s+handful\s+of)\s+(?P<unit>{_UNIT_RE})",
                        re.IGNORECASE)
-_BARE_RE = re.compile(rf"(?<![\w.])(?P<num>{_DIGITS}|{_BARE_WORDS_RE})(?![\w.]*\d)\b", re.IGNORECASE)
+_SPEED_UNIT_RE = re.compile(
+    rf"(?<![\w.])(?P<num>{_NUMERAL}|an?)\s*-?\s*(?P<unit>{_UNIT_RE})\s*(?:/\s*s(?:ec)?\b|per\s+sec(?:ond)?\b|an?\s+sec(?:ond)?\b)",
+    re.IGNORECASE)
+_LENGTH_RE = re.compile(rf"(?<![\w.])(?P<num>{_WORDS})\s*-?\s*(?:(?P<more>more|extra)\s+)?(?P<unit>{_UNIT_RE})",
+                        re.IGNORECASE)
+"""A length: "5 cm", "five centimetres", "half an inch", and in a follow-up "2 more cm"."""
+_OTHER_RE = re.compile(rf"(?<![\w.])(?P<num>{_NUMERAL})\s*-?\s*(?P<unit>(?:{_OTHER_UNITS})\b|°)", re.IGNORECASE)
+_BARE_RE = re.compile(rf"(?<![\w.])(?P<num>{_BARE_WORDS_RE})(?![\w.]*\d)\b", re.IGNORECASE)
 
 _FAST = r"fast(?:er)?|quick(?:er|ly)?|speedy|speedier|rapid(?:ly)?"
 _SLOW = r"slow(?:er|ly)?"
-_TIMES = rf"(?P<n>{_DIGITS}|{_BARE_WORDS_RE}|one\s+and\s+a\s+half)\s*(?:x|times)"
+_TIMES = rf"(?P<n>{_NUMERAL})\s*(?:x|times)"
+_SPEED_NOUN = r"(?:speed|pace|velocity|tempo)"
+_FRACTIONS = {"half": 0.5, "a half": 0.5, "one half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25,
+              "one quarter": 0.25, "quarter": 0.25, "a fifth": 0.2, "a tenth": 0.1, "two thirds": 2 / 3,
+              "three quarters": 0.75, "three-quarters": 0.75, "three quarter": 0.75, "three-quarter": 0.75}
+_FRACTION = "|".join(sorted((re.escape(k).replace(r"\ ", r"\s+") for k in _FRACTIONS), key=len, reverse=True))
+_NOT_A_CHANGE_NOUN = r"(?!\s*(?:increase|boost|gain|reduction|decrease|drop|cut|change|up|down)\b)"
 _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"\b(?:twice|double)\s+(?:as\s+)?(?:{_FAST})(?:\s+as\s+(?:now|before|that))?\b"
-                r"|\b(?:twice|double)\s+the\s+(?:speed|pace)\b", re.I), 2.0),
+                rf"|\b(?:twice|double)\s+(?:the\s+)?{_SPEED_NOUN}\b", re.I), 2.0),
+    (re.compile(rf"\b(?:triple|treble|thrice)\s+(?:the\s+)?{_SPEED_NOUN}\b|\bthrice\s+as\s+(?:{_FAST})\b", re.I), 3.0),
     (re.compile(rf"\b(?:twice|double)\s+as\s+(?:{_SLOW})\b", re.I), 0.5),
-    (re.compile(rf"\bhalf\s+(?:the\s+)?(?:speed|pace|as\s+(?:{_FAST}))\b", re.I), 0.5),
+    (re.compile(rf"\bhalve\s+(?:the\s+|its\s+|your\s+)?{_SPEED_NOUN}\b", re.I), 0.5),
+    (re.compile(rf"\bhalf\s+again\s+as\s+(?:{_FAST})\b", re.I), 1.5),
+    (re.compile(rf"\bhalf\s+(?:the\s+)?(?:{_SPEED_NOUN}|as\s+(?:{_FAST}))\b", re.I), 0.5),
+    # "at a quarter of the speed", "three-quarter speed": the new speed as a fraction of the old
+    (re.compile(rf"\b(?P<frac>{_FRACTION})\s+(?:of\s+)?(?:the\s+|its\s+)?(?:current\s+|normal\s+|original\s+)?"
+                rf"{_SPEED_NOUN}\b{_NOT_A_CHANGE_NOUN}", re.I), "fraction_of"),
+    # "a third slower", "a quarter faster": the speed changes by that fraction
+    (re.compile(rf"\b(?P<frac>{_FRACTION})\s+(?P<dir>{_FAST}|{_SLOW})\b", re.I), "fraction"),
     (re.compile(rf"(?<![\w.]){_TIMES}\s+(?:as\s+)?(?P<dir>{_FAST}|{_SLOW})\b", re.I), "times"),
+    # "three times the speed", "at 2x speed": the new speed in multiples of the old
+    (re.compile(rf"(?<![\w.]){_TIMES}\s+(?:the\s+|its\s+)?(?:current\s+|normal\s+)?{_SPEED_NOUN}\b{_NOT_A_CHANGE_NOUN}",
+                re.I), "times_of"),
+    (re.compile(rf"\bby\s+a\s+factor\s+of\s+(?P<n>{_NUMERAL}|{_FRACTION})\b", re.I), "factor_of"),
+    # "at 50% speed", "80 percent of the current speed": the new speed in per cent of the old
+    (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)\s+(?:of\s+)?"
+                rf"(?:the\s+|its\s+)?(?:current\s+|normal\s+|original\s+)?{_SPEED_NOUN}\b{_NOT_A_CHANGE_NOUN}", re.I),
+     "percent_of"),
     (re.compile(rf"(?<![\w.])(?:by\s+)?(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)"
                 rf"(?:\s+(?P<dir>{_FAST}|{_SLOW}))?", re.I), "percent"),
     (re.compile(r"\bby\s+(?:a\s+|one\s+)?half\b(?!\s+an?\b)", re.I), "half"),
 ]
+"""Speed factors, most specific first (a span taken by one is not read again)."""
 _SLOWER_WORDS = re.compile(rf"\b(?:{_SLOW}|reduce[sd]?|cut|decrease[sd]?|lower|drop|less)\b", re.I)
 _FASTER_WORDS = re.compile(rf"\b(?:{_FAST}|speed\s+up|increase[sd]?|raise|more|boost)\b", re.I)
 _SPEED_CONTEXT = re.compile(rf"\b(?:speed|pace|velocity|{_FAST}|{_SLOW}|slow\s+down|speed\s+up)\b", re.I)
 
+_STAY = r"(?:keep|stay|remain|be|hold|maintain|leave)(?:\s+(?:it|yourself|the\s+(?:arm|gripper|path|robot|hand)))?"
 _MIN_BEFORE = re.compile(
     r"(?:at\s+least|no\s+less\s+than|not\s+less\s+than|a\s+minimum\s+of|minimum(?:\s+of)?|"
-    r"(?:never|not|no)\s+(?:get\s+|come\s+|go\s+|move\s+|be\s+)?(?:any\s+)?(?:closer|nearer)\s+than|"
-    r"(?:keep|stay|remain|be|hold|maintain)(?:\s+(?:it|the\s+(?:arm|gripper|path|robot)))?|"
-    r"(?:keep|maintain|hold)\s+(?:a\s+)?(?:distance|clearance|gap)\s+of)\s*$", re.I)
-_MIN_AFTER = re.compile(r"^\s*(?:(?:away|clear)\s+)?(?:from|of|to)\b", re.I)
+    r"(?:a\s+)?min(?:imum|\.)?\s+(?:distance|clearance|gap|separation)\s+(?:of\s+)?|"
+    r"(?:never|not|no|don'?t|do\s+not)\s+(?:get\s+|come\s+|go\s+|move\s+|be\s+|pass\s+)?(?:any\s+)?(?:closer|nearer)\s+than|"
+    r"(?:never|not|don'?t|do\s+not)\s+(?:get\s+|come\s+|go\s+|move\s+|be\s+|pass\s+)?within|"
+    rf"{_STAY}\s+(?:more|further|farther)\s+than|{_STAY}\s+over|"
+    rf"{_STAY}\s+(?:an?\s+)?(?:distance|clearance|gap|separation)\s+of|{_STAY}\s+an?|{_STAY})"
+    rf"(?:\s+{_APPROX})?\s*$", re.I)
+"""The words before a minimum distance ("at least", "keep", "never closer than", "don't
+come within", "a minimum clearance of")."""
+_MIN_AFTER = re.compile(
+    r"^\s*(?:or\s+more\s+)?(?:(?:away|clear)\s+|(?:of\s+)?(?:distance|clearance|gap|space|room|separation)\s+)?"
+    r"(?:from|of|to|between|around)\b", re.I)
 _CHANGE_WORDS = re.compile(r"\b(?:more|less|further|farther|closer|nearer|extra)\b", re.I)
 
 _REPEAT = re.compile(
-    r"^(?:(?:and|please|ok|okay|so|just|now|then|go|move)\s+)*(?:by\s+)?(?:another|more|again|extra|further)?"
+    r"^(?:(?:and|please|ok|okay|so|just|now|then|go|move|yet|do\s+(?:it|that)|same)\s+)*(?:by\s+)?"
+    r"(?:another|more|again,?|extra|further|a\s+further|an\s+extra|a\s+further)?(?:\s+by)?"
     r"\s*(?:<n>)\s*(?:more|again|extra|further)?(?:\s+(?:please|again|more))*$", re.I)
 
 
@@ -108,12 +160,19 @@ class Quantity:
     """One amount found in the text: what kind, its value, and where it is."""
 
     kind: str
-    """length | number | factor | unknown"""
+    """length | number | factor | unknown (a unit no feature uses) | unclear (words that
+    give no number, or a bound we cannot keep: asked about, `note` says why)"""
     value: float
     words: str
     span: tuple[int, int]
     at_least: bool = False
     """A minimum distance ("at least 20 cm from"); the span then covers its words."""
+    note: str = ""
+    """How the words were read when that is not plain ("'about 3 cm' is approximate:
+    used 3 cm"), or, for `unclear`, the question to ask."""
+    distance_side: int = 0
+    """+1 / -1 when the words around the amount say more / less distance ("a distance of
+    0.1 more from X"); the span then covers them."""
 
 
 @dataclass(frozen=True)
@@ -138,20 +197,48 @@ class Modifiers:
     implied: tuple[tuple[str, int], ...] = ()
     """Direction evidence (axis, side) the amount's words carry ("half as fast": slower)."""
     residual: str = ""
-    """The text without the factor / minimum-distance words, for the direction lexicon."""
+    """The text without its amounts (a factor leaves "speed", a minimum distance "away
+    from"), for the direction lexicon: "right by 0.1" reads as "right", not the idiom
+    "right by (the cup)"."""
+    notes: tuple[str, ...] = ()
+    """How amounts were read when that is not plain (approximate, a range, "a couple")."""
+    unclear: str | None = None
+    """The question to ask about an amount that gives no number ("a few cm") or a bound
+    no feature keeps ("within 10 cm of the cup")."""
 
     @property
     def has_amount(self) -> bool:
         return self.count > 0
 
 
+_WORD_VALUES = {w: i for i, w in enumerate(_UNITS_WORDS)} | {w: 20 + 10 * i for i, w in enumerate(_TENS_WORDS)}
+
+
 def _number(raw: str) -> float:
-    raw = " ".join(raw.lower().split())
-    if raw == "one and a half":
-        return 1.5
-    if raw in _NUMBER_WORDS:
-        return float(_NUMBER_WORDS[raw])
-    return float(raw)
+    """The value of a number as typed: digits (with a decimal or thousands comma, or a
+    fraction), words ("twenty-five"), "... and a half", "half a", "a quarter of an",
+    "a couple of", "a"/"an"."""
+    raw = " ".join(raw.lower().replace("-", " ").split())
+    half = 0.0
+    if raw.endswith(" and a half"):
+        raw, half = raw[: -len(" and a half")], 0.5
+    if raw in ("a", "an"):
+        return 1.0
+    if raw.startswith("half "):
+        return 0.5
+    if "quarter" in raw:
+        return 0.25
+    if raw.startswith("a couple"):
+        return 2.0
+    words = raw.split()
+    if words and all(w in _WORD_VALUES for w in words):
+        return float(sum(_WORD_VALUES[w] for w in words)) + half
+    if re.fullmatch(r"\d+/\d+", raw):
+        top, bottom = raw.split("/")
+        return float(top) / float(bottom) + half if float(bottom) else float("nan")
+    if re.fullmatch(r"\d{1,3}(?:,\d{3})+", raw):
+        return float(raw.replace(",", "")) + half
+    return float(raw.replace(",", ".")) + half
 
 
 def _free(taken: list[bool], span: tuple[int, int]) -> bool:
@@ -164,13 +251,24 @@ def _take(taken: list[bool], span: tuple[int, int]) -> None:
 
 
 def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
+    """new speed / old speed for a factor pattern's match; None when the words do not
+    say which way (then the amount is asked about)."""
     if isinstance(kind, float):
         return kind
-    if kind == "times":
+    if kind in ("times", "times_of", "fraction_of", "percent_of"):
+        if kind == "fraction_of":
+            return _FRACTIONS[" ".join(m.group("frac").lower().split())]
         n = _number(m.group("n"))
+        if kind == "percent_of":
+            return n / 100.0 if n > 0 else None
         if n <= 0:
             return None
+        if kind == "times_of":
+            return n
         return n if re.match(_FAST, m.group("dir"), re.I) else 1.0 / n
+    if kind == "fraction":
+        p = _FRACTIONS[" ".join(m.group("frac").lower().split())]
+        return 1.0 + p if re.match(_FAST, m.group("dir"), re.I) else 1.0 - p
     direction = m.groupdict().get("dir")
     slower = bool(re.match(_SLOW, direction, re.I)) if direction else None
     if slower is None:
@@ -182,7 +280,16 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
         slower = down
     if kind == "half":
         return 0.5 if slower else 1.5
+    if kind == "factor_of":
+        raw = " ".join(m.group("n").lower().split())
+        n = _FRACTIONS[raw] if raw in _FRACTIONS else _number(raw)
+        if n <= 0 or n == 1:
+            return None
+        n = max(n, 1 / n)  # "slower by a factor of 2" and "of 0.5" both halve
+        return 1.0 / n if slower else n
     p = _number(m.group("n")) / 100.0
+    if slower and p >= 1:
+        return None  # "100% slower" is standing still
     return 1.0 - p if slower else 1.0 + p
 
 
@@ -195,57 +302,132 @@ def _mask(text: str, object_names) -> str:
     return text
 
 
+def _show(value: float, unit: str) -> str:
+    return f"{value:.4g} {unit}"
+
+
 def find_quantities(text: str, object_names=()) -> list[Quantity]:
     """Every amount in the text, in reading order (see the module docstring); numbers
     inside object names ("cup 2") are not amounts."""
     text = _mask(text, object_names)
     taken = [False] * len(text)
     found: list[Quantity] = []
+
+    def add(q: Quantity) -> None:
+        _take(taken, q.span)
+        found.append(q)
+
     for pattern, kind in _FACTOR_PATTERNS:
         for m in pattern.finditer(text):
             if not _free(taken, m.span()):
                 continue
             value = _factor_value(kind, m, text)
             if value is None:
-                if kind in ("percent", "half"):  # "by 20%", "by half" of something that is not speed
-                    _take(taken, m.span())
-                    found.append(Quantity("unknown", 0.5 if kind == "half" else _number(m.group("n")),
-                                          m.group(0).strip(), m.span()))
+                if kind in ("percent", "half", "factor_of", "percent_of"):  # "by 20%" of something not speed
+                    add(Quantity("unknown", 0.5 if kind == "half" else float("nan"), m.group(0).strip(), m.span()))
                 continue
-            _take(taken, m.span())
-            found.append(Quantity("factor", value, m.group(0).strip(), m.span()))
+            add(Quantity("factor", value, m.group(0).strip(), m.span()))
+    for m in _SPEED_UNIT_RE.finditer(text):  # "10 cm/s": a speed, which features only change by factors
+        if _free(taken, m.span()):
+            add(Quantity("unknown", float("nan"), m.group(0).strip(), m.span()))
+    for m in _VAGUE_RE.finditer(text):
+        if _free(taken, m.span()):
+            unit = m.group("unit")
+            add(Quantity("unclear", float("nan"), m.group(0).strip(), m.span(),
+                         note=f"'{m.group(0).strip()}' is not a number: how many {unit}, e.g. '3 {unit}'?"))
+    for m in _RANGE_RE.finditer(text):
+        if not _free(taken, m.span()):
+            continue
+        lo, hi = (m.group("lo"), m.group("hi")) if m.group("lo") else (m.group("lo2"), m.group("hi2"))
+        unit = m.group("unit").lower()
+        middle = (_number(lo) + _number(hi)) / 2
+        words = m.group(0).strip()
+        add(Quantity("length", middle * _UNITS_M[unit], words, m.span(),
+                     note=f"'{words}' is a range: used the middle, {_show(middle, unit)}"))
     for m in _LENGTH_RE.finditer(text):
         if not _free(taken, m.span()):
             continue
-        _take(taken, m.span())
         unit = m.group("unit").lower()
-        found.append(Quantity("length", _number(m.group("num")) * _UNITS_M[unit], m.group(0).strip(), m.span()))
+        value = _number(m.group("num"))
+        add(Quantity("length", value * _UNITS_M[unit], m.group(0).strip(), m.span(), note=_reading(m.group(0), value, unit)))
     for regex, kind in ((_OTHER_RE, "unknown"), (_BARE_RE, "number")):
         for m in regex.finditer(text):
             if not _free(taken, m.span()):
                 continue
-            _take(taken, m.span())
-            found.append(Quantity(kind, _number(m.group("num")), m.group(0).strip(), m.span()))
+            value = _number(m.group("num"))
+            add(Quantity(kind, value, m.group(0).strip(), m.span(),
+                         note=_reading(m.group(0), value, "") if kind == "number" else ""))
     found.sort(key=lambda q: q.span)
-    return [_with_role(q, text) for q in found]
+    return [_approximate(_with_role(q, text), text) for q in found]
+
+
+def _reading(words: str, value: float, unit: str) -> str:
+    """How a number was read when that is not plain: "a couple of cm" as 2 cm, "2,5 cm"
+    (a decimal comma) as 2.5 cm, "1,000 mm" as 1000 mm."""
+    words = words.strip()
+    if re.match(r"a\s+couple", words, re.I):
+        return f"'{words}' read as {_show(value, unit)}"
+    if "," in words:
+        return f"'{words}' read as {_show(value, unit)}" + (" (a decimal comma)" if value % 1 else "")
+    return ""
+
+
+def _approximate(q: Quantity, text: str) -> Quantity:
+    """"about 3 cm", "roughly 0.1", "3 cm or so": used as said, and the note says so."""
+    if q.kind not in ("length", "number") or q.note:
+        return q
+    before, after = text[: q.span[0]], text[q.span[1]:]
+    head = re.search(rf"(?<![\w]){_APPROX}\s*$", before, re.I)
+    tail = re.match(r"\s*or\s+so\b", after, re.I)
+    if head is None and tail is None:
+        return q
+    if q.at_least:
+        return replace(q, note=f"'{q.words}' is approximate: used it as said")
+    start = head.start() if head else q.span[0]
+    end = q.span[1] + (tail.end() if tail else 0)
+    words = text[start:end].strip()
+    return replace(q, words=words, span=(start, end), note=f"'{words}' is approximate: used it as said")
+
+
+_MAX_BEFORE = re.compile(
+    r"(?:within|inside|no\s+(?:further|farther|more)\s+than|not\s+(?:any\s+)?(?:further|farther|more)\s+than|"
+    r"at\s+most|at\s+a\s+maximum\s+of|a\s+maximum\s+of|max(?:imum)?(?:\s+of)?|less\s+than|under|(?<!no\s)(?<!not\s)"
+    r"(?<!never\s)(?:closer|nearer)\s+than)\s*$", re.I)
+"""A bound the features cannot keep: "within 10 cm of the cup" is a maximum distance."""
+_DISTANCE_NOUN = r"(?:distance|gap|clearance|space|room|margin|separation)"
+_MORE_AFTER = re.compile(rf"^\s*(?P<side>more|extra|bigger|larger|greater|less|smaller)\b(?:\s+{_DISTANCE_NOUN}\b)?", re.I)
+_NOUN_BEFORE = re.compile(rf"\b(?:an?\s+)?{_DISTANCE_NOUN}\s+(?:of\s+)?$", re.I)
 
 
 def _with_role(q: Quantity, text: str) -> Quantity:
-    """A length or number is a minimum distance when its words say so."""
+    """A length or number is a minimum distance when its words say so, a maximum (asked
+    about) when they say that, and a change of distance with its side when a distance
+    word and "more"/"less" stand around it ("a distance of 0.1 more from X")."""
     if q.kind not in ("length", "number"):
         return q
     before, after = text[: q.span[0]], text[q.span[1]:]
+    noun, more = _NOUN_BEFORE.search(before), _MORE_AFTER.match(after)
+    if noun is not None and more is not None:
+        side = -1 if more.group("side").lower() in ("less", "smaller") else 1
+        start, end = noun.start(), q.span[1] + more.end()
+        return replace(q, words=text[start:end].strip(), span=(start, end), distance_side=side)
     tail = _MIN_AFTER.match(after)
     if tail is None:
         return q
     head = _MIN_BEFORE.search(before)
     if head is None:  # "move 4 cm away from X" is a change; "keep 4 cm away from X" a minimum
+        maximum = _MAX_BEFORE.search(before)
+        if maximum is None:
+            return q
+        words = text[maximum.start(): q.span[1] + tail.end()].strip()
+        return Quantity("unclear", q.value, words, (maximum.start(), q.span[1] + tail.end()),
+                        note=f"I can keep the path at least some distance from an object, but not within a "
+                             f"distance of it ('{words}'). Say how much closer instead, e.g. 'get 5 cm closer'.")
+    if _CHANGE_WORDS.search(re.sub(r"\bor\s+more\b", " ", after[: tail.end()])):
         return q
-    if _CHANGE_WORDS.search(after[: tail.end()]):
-        return q
-    start = head.start() if head is not None else q.span[0]
+    start = head.start()
     end = q.span[1] + tail.end()
-    return Quantity(q.kind, q.value, text[start:end].strip(), (start, end), at_least=True)
+    return Quantity(q.kind, q.value, text[start:end].strip(), (start, end), at_least=True, note=q.note)
 
 
 def parse_modifiers(text: str, object_names=()) -> Modifiers:
@@ -259,21 +441,34 @@ def parse_modifiers(text: str, object_names=()) -> Modifiers:
     elif large:
         intensity = W_LARGE
         words.append(large.group(0))
-    first = {k: next((q for q in quantities if q.kind == k), None) for k in ("length", "number", "factor", "unknown")}
+    kinds = ("length", "number", "factor", "unknown", "unclear")
+    first = {k: next((q for q in quantities if q.kind == k), None) for k in kinds}
     at_least = any(q.at_least for q in quantities)
     implied: list[tuple[str, int]] = []
     residual = text
     for q in sorted(quantities, key=lambda q: q.span, reverse=True):
+        start, end = q.span
         if q.kind == "factor":
             implied.append((SPEED, 1 if q.value > 1 else -1))
-            residual = residual[: q.span[0]] + " speed " + residual[q.span[1]:]
+            keep = " speed "
         elif q.at_least:
             implied.append((DISTANCE, 1))
-            residual = residual[: q.span[0]] + " away from " + residual[q.span[1]:]
+            keep = " away from "
+        elif q.distance_side:
+            implied.append((DISTANCE, q.distance_side))
+            keep = " further " if q.distance_side > 0 else " closer "
+        elif q.kind in ("length", "number"):
+            by = re.search(r"\bby\s*$", residual[:start], re.I)  # "right by 0.1" is "right"
+            start = by.start() if by else start
+            keep = " "
+        else:
+            continue
+        residual = residual[:start] + keep + residual[end:]
     repeat = False
     if len(quantities) == 1 and quantities[0].kind in ("length", "number") and not quantities[0].at_least:
         q = quantities[0]
-        skeleton = " ".join((text[: q.span[0]] + " <n> " + text[q.span[1]:]).split()).strip(" .!")
+        more = " more " if re.search(r"\b(?:more|extra)\s+\S+$", q.words, re.I) else " "  # "2 more cm"
+        skeleton = " ".join((text[: q.span[0]] + " <n>" + more + text[q.span[1]:]).split()).strip(" .!")
         repeat = bool(_REPEAT.match(skeleton)) and bool(re.search(r"\b(?:more|another|again|extra|further)\b",
                                                                       skeleton, re.I))
     words[:0] = [q.words for q in quantities]
@@ -289,6 +484,8 @@ def parse_modifiers(text: str, object_names=()) -> Modifiers:
         repeat=repeat,
         implied=tuple(implied),
         residual=" ".join(residual.split()),
+        notes=tuple(q.note for q in quantities if q.note and q.kind != "unclear"),
+        unclear=first["unclear"].note if first["unclear"] else None,
     )
 
 

@@ -178,6 +178,9 @@ class FeatureMatch:
     """"At least D from X": the closest approach to X's surface to reach [scene units]."""
     amount_words: str = ""
     """The words that gave the amount, as typed ("5 cm", "twice as fast")."""
+    amount_note: str = ""
+    """How the amount was read when that is not plain ("'about 3 cm' is approximate: used
+    it as said", "'2-3 cm' is a range: used the middle, 2.5 cm"); in the reply and record."""
 
     def to_json(self) -> dict:
         return {
@@ -190,6 +193,7 @@ class FeatureMatch:
             "factor": self.factor,
             "min_distance": self.min_distance,
             "amount_words": self.amount_words,
+            "amount_note": self.amount_note,
             "confidence": round(float(self.confidence), 4),
             "phrase": self.phrase,
         }
@@ -710,9 +714,10 @@ class Matcher:
             intensity=mods.intensity,
             text=text,
             amount_words=", ".join(mods.words[: mods.count]),
+            amount_note="; ".join(mods.notes),
             **how,
         )
-        return MatchResult(text, (match,), candidates, notes=notes)
+        return MatchResult(text, (match,), candidates, notes=(*notes, *mods.notes))
 
     def _ask(
         self, text: str, candidates: tuple[Candidate, ...], reason: str, scene: Scene | None = None,
@@ -725,11 +730,12 @@ class Matcher:
 
 
 def _evidence(text: str, names: Sequence[str]) -> dict[str, Evidence]:
-    """Direction words, plus the direction an amount's own words carry: a speed factor
-    ("half as fast": slower, although it says "fast") or a minimum distance ("at least
-    20 cm from": further, although "at" reads as closer) replaces the words it spans."""
+    """Direction words, read without the amounts ("right by 0.1" is "right", not the idiom
+    "right by the cup"), plus the direction an amount's own words carry: a speed factor
+    ("half as fast": slower, although it says "fast"), a minimum distance ("at least 20 cm
+    from": further, although "at" reads as closer) or "a distance of 0.1 more from"."""
     mods = parse_modifiers(text, names)
-    if not mods.implied:
+    if not mods.count:
         return read_polarity(text, names)
     evidence = read_polarity(mods.residual, names)
     for axis, side in mods.implied:
@@ -748,6 +754,8 @@ def resolve_amount(mods: Modifiers, feature: Feature, scene: Scene) -> tuple[dic
     what = describe(feature)
     metric = scene.units == "m"
     words = ", ".join(repr(w) for w in mods.words[: mods.count])
+    if mods.unclear is not None:
+        return {}, ("amount", mods.unclear)
     if mods.unknown is not None:
         return {}, ("amount", f"I can't use {mods.unknown!r} for '{what}'. Say it as a distance "
                               f"(e.g. {'5 cm' if metric else '0.1'}) or, for speed, a factor (e.g. 'twice as fast').")

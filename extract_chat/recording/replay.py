@@ -215,7 +215,8 @@ def resolve_followup(turn: dict, source: dict | None, matcher, scene: Scene) -> 
                              intensity=float(f.get("intensity") or 1.0), amount=f.get("amount"))
                 for f in recorded))
     names = [o.name for o in scene.objects]
-    resolved = resolve(turn["utterance"], last, features, names, lambda text: matcher.match(text, scene))
+    resolved = resolve(turn["utterance"], last, features, names, lambda text: matcher.match(text, scene),
+                       scene=scene)
     if resolved is None:  # no longer read as a follow-up: what the words alone decide
         return decision_of(matcher.match(turn["utterance"], scene))
     res, _ = resolved
