@@ -339,6 +339,8 @@ def find_quantities(text: str, object_names=()) -> list[Quantity]:
         if not _free(taken, m.span()):
             continue
         lo, hi = (m.group("lo"), m.group("hi")) if m.group("lo") else (m.group("lo2"), m.group("hi2"))
+        if re.fullmatch(_CARDINAL, f"{lo}-{hi}", re.IGNORECASE):
+            continue  # "twenty-five mm" is one number
         unit = m.group("unit").lower()
         middle = (_number(lo) + _number(hi)) / 2
         words = m.group(0).strip()
