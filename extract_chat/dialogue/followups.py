@@ -175,7 +175,8 @@ _REPEAT_CUE = re.compile(
     r"even\s+farther|once\s+more|one\s+more\s+time|another\s+(?:one|time|bit)|same\s+again|repeat)\b")
 _REPEAT_WORDS = _INTENSITY_WORDS | {"more", "again", "keep", "going", "carry", "on", "continue", "further", "farther",
                                     "still", "even", "once", "one", "time", "another", "same", "do", "it", "that",
-                                    "the", "repeat", "and", "yet", "go", "please", "this", "thing", "times"}
+                                    "the", "repeat", "and", "yet", "go", "please", "this", "thing", "times", "extra",
+                                    "an", "additional", "by", "move", "push", "take"}
 
 _TAKE_BACK_CUE = re.compile(
     r"\b(?:too\s+(?:much|far|many|big|strong|hard)|less|not\s+(?:that|so|as|this)\s+(?:much|far)|"

@@ -58,7 +58,7 @@ _DIGITS = r"\d{1,3}(?:,\d{3})+(?![\d,])|\d+,\d{1,2}(?![\d,])|\d+/\d+|\d+(?:\.\d+
 "1/2" (a fraction), "2.5", ".5"."""
 _HALF = r"(?:\s+and\s+a\s+half)"
 _NUMERAL = rf"(?:(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
-_WORDS = (rf"{_NUMERAL}|half\s+an?|(?:a\s+)?quarter\s+(?:of\s+)?an?|a\s+couple(?:\s+of)?|an?")
+_WORDS = (rf"{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|a\s+couple(?:\s+of)?|an?")
 """What may stand before a unit: a number, "half a(n)", "a quarter of a(n)", "a couple
 of" (read as 2, and said so), "a"/"an" (one: "an inch")."""
 _BARE_WORDS_RE = rf"(?!one\b(?!\s+and\s+a\s+half)){_NUMERAL}"
@@ -150,8 +150,8 @@ _MIN_AFTER = re.compile(
 _CHANGE_WORDS = re.compile(r"\b(?:more|less|further|farther|closer|nearer|extra)\b", re.I)
 
 _REPEAT = re.compile(
-    r"^(?:(?:and|please|ok|okay|so|just|now|then|go|move|yet|do\s+(?:it|that)|same)\s+)*(?:by\s+)?"
-    r"(?:another|more|again,?|extra|further|a\s+further|an\s+extra|a\s+further)?(?:\s+by)?"
+    r"^(?:(?:and|please|ok|okay|so|just|now|then|go|move|push|take|yet|do|it|that|same|again,?|by)\s+)*"
+    r"(?:another|more|again,?|extra|further|a\s+further|an\s+extra|additional|an\s+additional)?(?:\s+by)?"
     r"\s*(?:<n>)\s*(?:more|again|extra|further)?(?:\s+(?:please|again|more))*$", re.I)
 
 
@@ -224,7 +224,7 @@ def _number(raw: str) -> float:
         raw, half = raw[: -len(" and a half")], 0.5
     if raw in ("a", "an"):
         return 1.0
-    if raw.startswith("half "):
+    if raw == "half" or raw.startswith("half "):
         return 0.5
     if "quarter" in raw:
         return 0.25
@@ -471,7 +471,7 @@ def parse_modifiers(text: str, object_names=()) -> Modifiers:
         q = quantities[0]
         more = " more " if re.search(r"\b(?:more|extra)\s+\S+$", q.words, re.I) else " "  # "2 more cm"
         skeleton = " ".join((text[: q.span[0]] + " <n>" + more + text[q.span[1]:]).split()).strip(" .!")
-        repeat = bool(_REPEAT.match(skeleton)) and bool(re.search(r"\b(?:more|another|again|extra|further)\b",
+        repeat = bool(_REPEAT.match(skeleton)) and bool(re.search(r"\b(?:more|another|again|extra|further|additional)\b",
                                                                       skeleton, re.I))
     words[:0] = [q.words for q in quantities]
     return Modifiers(

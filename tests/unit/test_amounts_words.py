@@ -121,7 +121,8 @@ def test_direction_words_are_read_without_the_amounts():
 
 
 @pytest.mark.parametrize("text", ["another 2 cm", "2 more cm", "a further 2 cm", "yet another 2 cm",
-                                  "5 mm more please", "0.05 more", "do it again by 2 cm"])
+                                  "5 mm more please", "0.05 more", "do it again by 2 cm", "an extra 2 cm",
+                                  "move it another 3 cm", "by another 2 cm", "another half inch"])
 def test_follow_up_amounts_are_repeats(text):
     assert parse_modifiers(text).repeat
 
@@ -326,3 +327,26 @@ def test_a_shift_is_read_outside_the_radius_of_an_object_the_line_pushes_from():
     wrong = SimpleNamespace(trajectory=Trajectory(p0 + np.where(near, 0.05, 0.0)[:, None] * back))
     assert measure(scene, before, wrong, shift, [push]) == pytest.approx(0.0)
 
+
+
+_VOCABULARY = ["half", "a", "an", "quarter", "of", "couple", "few", "2", "2,5", "1,000", "1/2", "0", "0/0", "twenty",
+               "five", "-", "and", "to", "or", "between", "cm", "mm", "inch", "m", "%", "percent", "times", "x",
+               "faster", "slower", "speed", "by", "factor", "at", "least", "within", "from", "the", "cup", "more",
+               "less", "about", "or so", "per", "second", "/s", "third", "again", "another", "keep", "away"]
+
+
+def test_no_line_of_amount_words_makes_the_parser_raise():
+    """Any mix of the words the amount patterns look for parses (a crash here would be a
+    traceback in the chat)."""
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    @settings(max_examples=400, deadline=None, derandomize=True)
+    @given(st.lists(st.sampled_from(_VOCABULARY), min_size=1, max_size=7))
+    def check(words):
+        text = " ".join(words)
+        m = parse_modifiers(text, ["cup"])
+        strip_modifiers(text, ["cup"])
+        assert m.count >= 0
+
+    check()
