@@ -7,7 +7,9 @@ previous one kept), and only then makes it the current step.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -126,14 +128,21 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
                              effect=applied.effect, answer_to=answer_to, features=features,
                              notes=list(applied.notes), amounts=amount_records(applied.steps, None, None, status="refused"),
                              **context)
+    cap_why, asked_by_feature, said = "", {}, tuple(matches)
     try:
         plan = planning.plan(session, applied.trajectory)
     except InfeasibleTrajectory as err:
-        reason = f"The robot can't do that: {err}. I kept the previous trajectory."
-        return session.reply("refused", reason, match=result, utterance=text, decision="rejected", kind=kind,
-                             reason=str(err), effect=applied.effect, answer_to=answer_to, executable=False,
-                             features=features, amounts=amount_records(applied.steps, None, None, status="refused",
-                                                                       why=str(err)), **context)
+        shrunk = shrink_to_feasible(session, before, matches, str(err))
+        if shrunk is None:
+            reason = f"The robot can't do that: {err}. I kept the previous trajectory."
+            return session.reply("refused", reason, match=result, utterance=text, decision="rejected", kind=kind,
+                                 reason=str(err), effect=applied.effect, answer_to=answer_to, executable=False,
+                                 features=features, amounts=amount_records(applied.steps, None, None,
+                                                                           status="refused", why=str(err)),
+                                 **context)
+        asked_by_feature = {m.feature.id: m.amount for m in matches if m.amount is not None}
+        matches, applied, plan, cap_why = shrunk
+        features = [m.to_json() for m in matches]
     trajectory = planning.reached(session, applied.trajectory)
     if not changed(before, trajectory, applied.state):
         why = "the robot already runs at its fastest speed there"
@@ -143,6 +152,11 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
                              notes=[why], amounts=amount_records(applied.steps, None, None, status="refused", why=why),
                              **context)
     amounts = amount_records(applied.steps, before.plan, plan, before.trajectory.positions)
+    for rec in amounts:  # the amounts the robot stage made smaller: asked as said, reached as done
+        if rec.get("feature") in asked_by_feature and rec["kind"] in ("shift", "distance_change"):
+            asked = asked_by_feature[rec["feature"]]
+            rec.update(asked=asked if rec["kind"] == "shift" else math.copysign(abs(asked), rec["asked"]),
+                       capped=True, why=cap_why, status="capped")
     native = session.scene.source_format not in LATTE_FORMATS
     effect = reached_effect(applied.steps, amounts, before.plan if native else None, plan,
                             before.trajectory.positions)
@@ -153,7 +167,7 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
     else:
         session.timeline.push(snapshot)
     units = session.scene.units
-    names = " then ".join(describe(m.feature) + how_much(m, units) for m in matches)
+    names = " then ".join(describe(m.feature) + how_much(m, units) for m in said)  # as asked; the effect: as done
     head = f"{explanation[0].upper() + explanation[1:]}." if explanation else f"OK: {names}."
     text_out = f"{head} {effect[0].upper() + effect[1:]}."
     notes = list(applied.notes) + [a["why"] for a in amounts if a["capped"] and a["why"] not in applied.notes]
@@ -177,6 +191,39 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
                          measures=measures, notes=[*resolution, *notes], amounts=amounts,
                          executable=None if session.robot is None else True,
                          duration_s=None if plan is None else plan.duration_s, **context)
+
+
+SHRINK_STEPS = 7
+"""Halvings when looking for the largest part of an amount the robot can do (1/128)."""
+MIN_SHRUNK_FRACTION = 0.5
+"""Less than this part of the amount doable: refused, not applied (a person asking for
+3 m who gets 40 cm did not get what they asked, even roughly)."""
+
+
+def shrink_to_feasible(session: Session, before: Snapshot, matches: Sequence[FeatureMatch], err: str):
+    """The largest part of the explicit lengths ("5 cm lower") the robot can do, found
+    by halving, when the whole is infeasible: (matches, applied, plan, why) or None
+    (no explicit length, or less than `MIN_SHRUNK_FRACTION` doable). Every candidate
+    goes through the robot stage, so what is applied never violates a limit."""
+    scalable = [m.amount is not None and m.factor is None and m.min_distance is None
+                and m.feature.template.deformation in ("cartesian", "object_distance") for m in matches]
+    if not any(scalable) or session.robot is None:
+        return None
+    lo, hi, best = 0.0, 1.0, None
+    for _ in range(SHRINK_STEPS):
+        mid = (lo + hi) / 2
+        trial = [replace(m, amount=m.amount * mid) if ok else m for m, ok in zip(matches, scalable, strict=True)]
+        applied = apply_matches(session.scene, before.trajectory, trial, before.state)
+        try:
+            plan = planning.plan(session, applied.trajectory)
+        except InfeasibleTrajectory:
+            hi = mid
+            continue
+        lo, best = mid, (tuple(trial), applied, plan)
+    if best is None or lo < MIN_SHRUNK_FRACTION:
+        return None
+    why = f"capped by the robot: all of it fails ({err}), {100 * lo:.0f}% of it is done"
+    return (*best, why)
 
 
 SPEED_CAP_TOLERANCE = 0.05

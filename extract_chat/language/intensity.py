@@ -126,7 +126,8 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
      "percent_of"),
     (re.compile(rf"(?<![\w.])(?:by\s+)?(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)"
                 rf"(?:\s+(?P<dir>{_FAST}|{_SLOW}))?", re.I), "percent"),
-    (re.compile(r"\bby\s+(?:a\s+|one\s+)?half\b(?!\s+an?\b)", re.I), "half"),
+    # "slow down by half", "speed up by a third": the speed changes by that fraction
+    (re.compile(r"\bby\s+(?:a\s+|one\s+)?(?P<part>half|third|quarter|fifth|tenth)\b(?!\s+(?:an?|of)\b)", re.I), "half"),
 ]
 """Speed factors, most specific first (a span taken by one is not read again)."""
 _SLOWER_WORDS = re.compile(rf"\b(?:{_SLOW}|reduce[sd]?|cut|decrease[sd]?|lower|drop|less)\b", re.I)
@@ -279,7 +280,8 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
             return None
         slower = down
     if kind == "half":
-        return 0.5 if slower else 1.5
+        p = {"half": 0.5, "third": 1 / 3, "quarter": 0.25, "fifth": 0.2, "tenth": 0.1}[m.group("part").lower()]
+        return 1.0 - p if slower else 1.0 + p
     if kind == "factor_of":
         raw = " ".join(m.group("n").lower().split())
         n = _FRACTIONS[raw] if raw in _FRACTIONS else _number(raw)
@@ -303,7 +305,7 @@ def _mask(text: str, object_names) -> str:
 
 
 def _show(value: float, unit: str) -> str:
-    return f"{value:.4g} {unit}"
+    return f"{value:.4g} {unit}".strip()
 
 
 def find_quantities(text: str, object_names=()) -> list[Quantity]:

@@ -581,7 +581,18 @@ class Matcher:
             notes.extend(f"{part!r}: {n}" for n in r.notes)
         if len({f.feature.id for f in chosen}) != len(chosen):
             return None
+        chosen, shared = _share_amount(parts, chosen)
+        if shared:
+            notes.append(shared)
         notes.insert(0, f"compound: {len(chosen)} corrections in order")
+        said = parse_modifiers(text, names).count
+        used = sum(f.amount is not None or f.factor is not None or f.min_distance is not None for f in chosen)
+        if used < said:  # an amount no part took: ask rather than drop it
+            return MatchResult(
+                text, (), whole.candidates, True,
+                f"I read {said} amounts in that line but could give only {used} of them to a change, so I haven't "
+                "changed anything: say it as one change per amount (e.g. 'go up 2 cm, then left 3 cm').", "amount",
+                notes=(*notes, f"amounts: {said} said, {used} used; all or nothing"))
         return MatchResult(text, tuple(chosen), whole.candidates, notes=tuple(notes))
 
     def _unclear_part(self, text: str, whole: MatchResult, part: str, r: MatchResult) -> MatchResult | None:
@@ -787,6 +798,30 @@ def resolve_amount(mods: Modifiers, feature: Feature, scene: Scene) -> tuple[dic
             return {}, ("amount", f"'At least' {words} needs an object to keep away from; '{what}' has none.")
         return {"min_distance": abs(value)}, None
     return {"amount": value}, None
+
+
+_BARE_DIRECTION = re.compile(r"^(?:(?:go|move|and|then|also|it|a\s+bit)\s+)*(?:to\s+the\s+)?\w+$", re.IGNORECASE)
+"""A part that is only a direction ("up", "go up", "to the left")."""
+
+
+def _share_amount(parts: Sequence[str], chosen: list[FeatureMatch]) -> tuple[list[FeatureMatch], str]:
+    """"up and left by 2 cm": an amount said once, after the last of several bare
+    directions of the same kind, is the amount of each (and the notes say so). Nothing
+    else is shared ("go up and 3 cm to the right" keeps a plain "up")."""
+    last = chosen[-1]
+    if len(chosen) < 2 or last.amount is None or last.min_distance is not None or last.factor is not None:
+        return chosen, ""
+    words = last.amount_words
+    if not words or last.text.lower().startswith(words.lower()):
+        return chosen, ""  # "up and 2 cm left": the amount leads its own part
+    kind = last.feature.template.deformation
+    earlier = chosen[:-1]
+    if not all(f.amount is None and f.factor is None and f.min_distance is None and f.intensity == 1.0
+               and f.feature.template.deformation == kind and _BARE_DIRECTION.match(p.strip())
+               for f, p in zip(earlier, parts, strict=False)):
+        return chosen, ""
+    note = f"{words!r} said once for {len(chosen)} directions: used it for each"
+    return [*(replace(f, amount=last.amount, amount_words=words, amount_note=note) for f in earlier), last], note
 
 
 def _candidate(candidates: Sequence[Candidate], feature_id: str) -> Candidate | None:

@@ -304,8 +304,9 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
 
 
 _LOCATIVE = frozenset({"near", "past", "by", "around", "close", "beside", "next to", "at", "to", "nearby"})
-"""Distance words that only say WHERE when a speed word is in the same clause
-("don't dawdle near the apple", "creep past the bowl"): the change is speed there."""
+"""Distance words that only say WHERE when a speed or a cartesian word is in the same
+clause ("don't dawdle near the apple", "creep past the bowl", "go higher near the cup"):
+the change is that one there."""
 
 
 def read_polarity(text: str, object_names: Iterable[str] = ()) -> dict[str, Evidence]:
@@ -325,8 +326,10 @@ def forget_readings() -> None:
 def _read_polarity(text: str, object_names: tuple[str, ...]) -> tuple[tuple[str, Evidence], ...]:
     by_axis: dict[str, list[Hit]] = {}
     hits = find_hits(text, object_names)
-    speed_clauses = {h.clause for h in hits if h.axis == SPEED}
-    hits = [h for h in hits if not (h.axis == DISTANCE and h.clause in speed_clauses and h.words in _LOCATIVE)]
+    # "slow down near the apple", "go higher near the cup": the distance word says where, the
+    # change is of speed or height there (never "get closer to the cup")
+    where_clauses = {h.clause for h in hits if h.axis not in (DISTANCE,) and not h.weak}
+    hits = [h for h in hits if not (h.axis == DISTANCE and h.clause in where_clauses and h.words in _LOCATIVE)]
     for hit in hits:
         by_axis.setdefault(hit.axis, []).append(hit)
     out: dict[str, Evidence] = {}

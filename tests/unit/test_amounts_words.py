@@ -350,3 +350,46 @@ def test_no_line_of_amount_words_makes_the_parser_raise():
         assert m.count >= 0
 
     check()
+
+
+# --- amounts the robot stage cannot do whole; shared amounts; where vs which way ----------
+
+def test_a_length_the_robot_cannot_do_whole_is_capped_at_what_it_can_and_says_why(templates, real_encoder):
+    s = _session(templates, real_encoder, robot="xarm6")
+    z = _z(s).copy()
+    r = s.handle("go 12 cm lower")
+    rec = r.turn["amounts"][0]
+    reached = float(np.median(z - _z(s)))
+    assert r.kind == "applied" and s.current.plan is not None  # planned: no limit violated
+    assert 0.06 < reached < 0.12 and rec["capped"] and rec["status"] == "capped"
+    assert rec["asked"] == pytest.approx(0.12) and rec["reached"] == pytest.approx(reached, abs=1e-3)
+    assert rec["why"] in r.text and "move down by 12.0 cm" in r.text and f"Down {100 * reached:.1f} cm" in r.text
+
+
+def test_a_length_the_robot_can_barely_start_is_still_refused(templates, real_encoder):
+    s = _session(templates, real_encoder, robot="xarm6")
+    before = s.current
+    r = s.handle("go up 3 metres")
+    assert r.kind == "refused" and s.current is before and r.turn["amounts"][0]["status"] == "refused"
+
+
+def test_an_amount_said_once_after_bare_directions_is_each_ones(matcher, kitchen):
+    r = matcher.match("up and left by 2 cm", kitchen)
+    assert _acts(r) == [("z_cart_increase", pytest.approx(0.02), None, None),
+                        ("y_cart_decrease", pytest.approx(0.02), None, None)]
+    assert any("said once" in n for n in r.notes)
+    plain = _acts(matcher.match("go up and 3 cm to the right", kitchen))  # the amount leads its own part
+    assert plain == [("z_cart_increase", None, None, None), ("y_cart_increase", pytest.approx(0.03), None, None)]
+
+
+def test_by_a_third_is_a_factor_in_a_compound_part(matcher, kitchen):
+    got = _acts(matcher.match("raise it 2 cm, move it 1 cm right, then slow down by a third", kitchen))
+    assert got[-1] == ("speed_decrease", None, pytest.approx(2 / 3), None)
+
+
+def test_higher_near_an_object_is_never_closer_to_it(matcher, kitchen):
+    """"near the cup" says where; with a direction word it is not "get closer" (which
+    would move the arm towards the cup: the wrong way)."""
+    for line in ("go 5 cm higher near the cup", "go higher near the cup", "move left near the apple"):
+        r = matcher.match(line, kitchen)
+        assert all(f.feature.template.deformation != "object_distance" for f in r.features), line
