@@ -30,11 +30,13 @@ if TYPE_CHECKING:
     from extract_chat.dialogue.engine import Session
 
 
-def correct(session: Session, text: str, *, learn_from: str | None = None, answer_to: int | None = None) -> Reply:
+def correct(session: Session, text: str, *, learn_from: str | None = None, answer_to: int | None = None,
+            **instead) -> Reply:
     """Match the line; refuse it (out of scope), ask about it, or apply it.
 
     `learn_from`: the words first said, when this line explains them (offered for learning);
-    `answer_to`: the turn whose question this line answers."""
+    `answer_to`: the turn whose question this line answers; `instead`: `apply`'s
+    replace_last / resolved_from / explanation, when it replaces the change in effect."""
     result = session.matcher.match(text, session.scene, last_object=last_object(session))
     if result.reason == "unsupported":
         return refuse_unsupported(session, text, result, answer_to=answer_to)
@@ -50,20 +52,24 @@ def correct(session: Session, text: str, *, learn_from: str | None = None, answe
         return ask_amount(session, text, result, answer_to=answer_to)
     if result.needs_clarification:
         return ask(session, text, result, learn_from=learn_from, answer_to=answer_to)
-    return apply(session, text, result, result.features, learn_from=learn_from, answer_to=answer_to)
+    return apply(session, text, result, result.features, learn_from=learn_from, answer_to=answer_to, **instead)
 
 
 AMOUNT_REASONS = ("amount", "amount_unit")
 """The matcher's reasons for asking about an amount rather than about the feature."""
 
 
-def ask_amount(session: Session, text: str, result: MatchResult, *, answer_to: int | None = None) -> Reply:
+def ask_amount(session: Session, text: str, result: MatchResult, *, answer_to: int | None = None,
+               replaces: int | None = None) -> Reply:
     """Ask about an amount the feature cannot use as said; for a bare number on a metric
-    scene the next line may be just the unit ("cm"), which completes this utterance."""
+    scene the next line may be just the unit ("cm"), which completes this utterance
+    (`replaces`: a replacement's turn, "no, 3": the completed line replaces its change)."""
     if result.reason == "amount_unit":
-        session._pending = questions.UnitQuestion(text, len(session.turns))
+        words = result.utterance if replaces is not None else text
+        session._pending = questions.UnitQuestion(words, len(session.turns), replaces=replaces)
     return session.reply("question", result.question, match=result, utterance=text, decision="clarified",
-                         reason=result.reason, answer_to=answer_to,
+                         reason=result.reason, answer_to=answer_to, kind="followup" if replaces is not None else "correction",
+                         resolved_from=replaces,
                          amounts=asked_amounts(text, result.reason, result.question, session.scene))
 
 
@@ -97,12 +103,15 @@ def refuse_unsupported(session: Session, text: str, result: MatchResult, *, answ
 
 
 def ask(session: Session, text: str, result: MatchResult, *, learn_from: str | None = None,
-        answer_to: int | None = None) -> Reply:
-    """Put the matcher's question to the person and remember its options for the answer."""
+        answer_to: int | None = None, replaces: int | None = None) -> Reply:
+    """Put the matcher's question to the person and remember its options for the answer
+    (`replaces`: the turn a replacement's answer replaces the change of; its words,
+    "no, I meant ...", are not offered for learning)."""
     session._pending = questions.Clarify(learn_from or text, result, questions.options(result), len(session.turns),
-                                         session.scene)
+                                         session.scene, learnable=replaces is None, replaces=replaces)
     return session.reply("question", questions.question_text(result), match=result, utterance=text,
-                         decision="clarified", reason=result.reason, question=None, answer_to=answer_to)
+                         decision="clarified", reason=result.reason, question=None, answer_to=answer_to,
+                         kind="followup" if replaces is not None else "correction", resolved_from=replaces)
 
 
 def apply(session: Session, text: str, result: MatchResult | None, matches: Sequence[FeatureMatch], *,

@@ -134,7 +134,8 @@ class Session:
         if isinstance(pending, questions.UnitQuestion):
             completed = questions.complete_unit(pending, text)
             if completed is not None:  # "2 more" + "cm" is the follow-up "2 cm more"
-                return self._followup(completed) or corrections.correct(self, completed, answer_to=pending.turn_index)
+                return self._followup(completed) or corrections.correct(
+                    self, completed, answer_to=pending.turn_index, **self._instead(pending.replaces))
         if isinstance(pending, questions.Rephrase):
             return corrections.correct(self, text, learn_from=pending.utterance, answer_to=pending.turn_index)
         if isinstance(pending, questions.OfferRest):
@@ -161,6 +162,17 @@ class Session:
         features = self.matcher.index(self.scene).features
         names = [o.name for o in self.scene.objects]
         last = self.current.change
+        # "no, move closer" / "no, I meant sideways": a replacement that lacks an object or a
+        # direction asks first, and the answer replaces the change in effect
+        rest = followups.replacement_text(text) if last is not None else None
+        if rest and followups.read_followup(text, last, features, names, self.scene) is None and \
+                not followups.object_swap(rest, last, features, names) and followups.may_lack_direction(rest, names):
+            result = self.matcher.match(rest, self.scene)
+            missing = questions.missing_part(rest, result, features, names)
+            if missing is not None:
+                question = f"{missing.question} {questions.ANSWER_HINT}"
+                return self._ask_options(text, result, missing.options, question, missing.reason,
+                                         replaces=last.turn_index)
         resolved = followups.resolve(text, last, features, names, lambda t: self.matcher.match(t, self.scene),
                                      scene=self.scene)
         if resolved is not None:
@@ -175,6 +187,10 @@ class Session:
         return self._ask_options(text, result, missing.options, question, missing.reason)
 
     def _resolved(self, res: followups.Resolution, result, text: str) -> Reply:
+        if res.action == "ask":  # a replacement whose new words need a question first
+            if result.reason in corrections.AMOUNT_REASONS:
+                return corrections.ask_amount(self, text, result, replaces=res.resolved_from)
+            return corrections.ask(self, text, result, replaces=res.resolved_from)
         if res.action in ("undo", "redo", "reset"):
             return commands.run(self, commands.Command(res.action, ()), text)
         if res.action == "ack":
@@ -195,10 +211,12 @@ class Session:
                                  replace_last=res.action == "replace", resolved_from=res.resolved_from,
                                  explanation=res.explanation)
 
-    def _ask_options(self, text: str, result, options, question: str, reason: str) -> Reply:
-        """Ask our own question (which way / which object); the answer is read as any other."""
+    def _ask_options(self, text: str, result, options, question: str, reason: str,
+                     replaces: int | None = None) -> Reply:
+        """Ask our own question (which way / which object); the answer is read as any other
+        (`replaces`: the turn whose change it replaces)."""
         self._pending = questions.Clarify(text, result, tuple(options), len(self.turns), scene=self.scene,
-                                          learnable=False)
+                                          learnable=False, replaces=replaces)
         return self.reply("question", question, match=result, utterance=text, decision="clarified",
                           reason=reason, features=[])
 
@@ -209,11 +227,12 @@ class Session:
             return self.reply("question", answer.problem, utterance=text, kind="answer", decision="clarified",
                               reason="amount", answer_to=pending.turn_index)
         learn_from = pending.utterance if pending.learnable else None
+        instead = self._instead(pending.replaces)
         if answer.kind == "choose":
             # "which cup?": the reply and notes say how the answer was read
             return corrections.apply(self, text, None, [answer.match], learn_from=learn_from,
                                      answer_to=pending.turn_index, kind="answer",
-                                     resolution=(answer.why,) if answer.why else ())
+                                     resolution=(answer.why,) if answer.why else (), **instead)
         if answer.kind == "again":
             self._pending, question = questions.ask_again(pending, answer, self.scene)
             return self.reply("question", question, utterance=text, kind="answer", decision="clarified",
@@ -230,11 +249,20 @@ class Session:
         result = self.matcher.match(text, self.scene)
         if questions.names_an_option(result, pending):
             return corrections.apply(self, text, result, result.features, learn_from=learn_from,
-                                     answer_to=pending.turn_index, kind="answer")
+                                     answer_to=pending.turn_index, kind="answer", **instead)
         followup = self._followup(text)
         if followup is not None:
             return followup
         return corrections.correct(self, text)
+
+    def _instead(self, replaces: int | None) -> dict:
+        """How an answer applies: instead of the change of turn `replaces` when that change
+        is still the one in effect (one history step), else on top (nothing to replace)."""
+        change = self.current.change
+        if replaces is None or change is None or change.turn_index != replaces:
+            return {}
+        return {"replace_last": True, "resolved_from": replaces,
+                "explanation": f"the answer replaces {followups.describe_change(change)} (turn {replaces})"}
 
     # --- the commands' helpers, kept as methods for the TUI and scripts -----------------
 

@@ -60,7 +60,9 @@ class Resolution:
     change: one history entry) | undo | redo | reset | ack | nothing (a follow-up with
     no change to refer to, or one whose amount cannot be done: `explanation` says why)
     | ask_amount (its amount needs a unit or cannot be used as said: `explanation` is
-    the question, `reason` the matcher's "amount_unit" / "amount") | ask_way | ask_object."""
+    the question, `reason` the matcher's "amount_unit" / "amount") | ask (a replacement
+    whose new words need a question: the match asks it, the answer replaces the change)
+    | ask_way | ask_object."""
 
     action: str
     category: str
@@ -263,6 +265,11 @@ def _say(matches: Sequence[FeatureMatch]) -> str:
     return " then ".join(describe(m.feature) for m in matches)
 
 
+def describe_change(change: Change) -> str:
+    """What a change in effect did, in words ("move up then move left")."""
+    return _say(change.matches)
+
+
 def read_followup(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str],
                   scene=None) -> Resolution | None:
     """What `text` means as a follow-up of `last` (the change in effect), or None when
@@ -399,6 +406,10 @@ def resolve(text: str, last: Change | None, features: Sequence[Feature], object_
     result = None
     if not swap:
         result = match(rest)
+        if result.needs_clarification and not result.out_of_scope and result.reason != "unsupported":
+            # "no, 3" (3 what?), "no, I meant the cup" (which way?): ask; the answer replaces
+            return Resolution("ask", "replace", resolved_from=last.turn_index,
+                              explanation=f"{text!r} replaces {_say(last.matches)} (turn {last.turn_index})"), result
         if result.needs_clarification or result.out_of_scope or not result.features:
             return None
     matches = tuple(swap or result.features)

@@ -44,6 +44,9 @@ class Clarify:
     learnable: bool = True
     """False when the words that raised it lack what the answer adds (a direction, an
     object): remembering them for the chosen feature would teach a guess."""
+    replaces: int | None = None
+    """The turn whose change the answer replaces ("no, I meant sideways" + "left" is left
+    INSTEAD of that turn's change, not on top of it); None: the answer adds a change."""
 
 
 @dataclass(frozen=True)
@@ -68,6 +71,8 @@ class UnitQuestion:
 
     utterance: str
     turn_index: int
+    replaces: int | None = None
+    """As `Clarify.replaces` ("no, 3" + "cm" replaces the change in effect)."""
 
 
 @dataclass(frozen=True)

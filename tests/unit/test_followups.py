@@ -137,6 +137,33 @@ def test_replace_and_undo_in_words(session):
     np.testing.assert_allclose(_positions(session), start)
 
 
+@pytest.mark.parametrize("replacement, answer, want", [
+    ("no, I meant sideways", "left", "y_cart_decrease"),   # which way?
+    ("no, move closer", "the cup", "obj_distance_decrease:cup"),  # which object?
+])
+def test_a_replacement_that_needs_a_question_replaces_with_the_answer(session, replacement, answer, want):
+    """The answer is the replacement: applied INSTEAD of the change in effect (one history
+    step, what that change was applied to), never on top of it."""
+    start = _positions(session)
+    _say(session, "go up")
+    question = session.handle(replacement)
+    assert question.kind == "question" and session.cursor == 1
+    reply = session.handle(answer)
+    assert _ids(reply) == [want] and session.cursor == 1 and reply.turn["resolved_from"] == 0
+    up = session.scene.frame.direction("up")
+    assert np.median(((_positions(session) - start) @ up)[5:]) == pytest.approx(0.0, abs=0.03)  # the up is gone
+
+
+def test_a_replacement_with_a_bare_number_asks_the_unit_and_replaces(session):
+    start = _positions(session)
+    _say(session, "go up 2 cm")
+    assert session.handle("no, left 3").turn["reason"] == "amount_unit"
+    reply = session.handle("cm")
+    assert _ids(reply) == ["y_cart_decrease"] and session.cursor == 1
+    moved = np.median((_positions(session) - start)[5:], axis=0)
+    np.testing.assert_allclose(moved, [0.0, 0.03, 0.0], atol=1e-4)  # left 3 cm (frame: +y left), no up
+
+
 def test_go_back_stays_a_motion(session):
     assert _ids(session.handle("go back")) == ["x_cart_decrease"]
 
