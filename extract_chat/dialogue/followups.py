@@ -11,7 +11,15 @@ How: each kind of follow-up is a *cue* (a short phrase: "more", "too much", "opp
 "no", "that"). A line is a follow-up only when a cue is present and every other word
 belongs to that vocabulary, so "more to the left" or "go further away from the bowl"
 (which carry their own meaning) fall through to the matcher untouched. Intensity and
-amounts come from `language.intensity.parse_modifiers`, never parsed here.
+amounts come from `language.intensity.parse_modifiers`, never parsed here, and an amount
+is read for the feature it goes to and the scene's units the way the matcher reads a
+fresh line (`resolve_amount`): "another 2 cm", "0.05 more" on a LaTTe file, "2 more"
+asks "2 what?" on a metric scene, "2 cm less" takes 2 cm back. A line whose amount no
+follow-up can use ("make it take 5 seconds less") is not one: it goes to the matcher,
+which asks about it, rather than being read as "less" with the amount dropped.
+
+A replacement ("no, I meant sideways") whose new words need a question asks it, and
+the answer replaces the change in effect instead of going on top (`Clarify.replaces`).
 
 Also here: lines that name a change but no direction ("adjust it", "change the distance
 to the bowl", "the apple") and lines that name a direction of distance but no object

@@ -2,23 +2,29 @@
 
 LaTTe's grammar uses w = 0.7 for "a bit"/"a little", 1.5 for "much"/"a lot"/"very" and
 1.0 otherwise; we add "slightly", "way", "a tiny bit", ... An explicit amount sets the
-magnitude instead. Amounts come in five kinds, and every number in a correction must be
+magnitude instead. Amounts come in these kinds, and every number in a correction must be
 one of them, so none is silently lost (`Modifiers.count`, `Modifiers.unknown`):
 
-- a length with a unit ("5 cm lower", "two inches back", "half an inch"), in metres;
+- a length with a unit ("5 cm lower", "two inches back", "half an inch", "twenty-five
+  millimetres", "2,5 cm": a decimal comma), in metres; "about 3 cm" is used as said and
+  "2-3 cm" as its middle, "a couple of cm" as 2 cm, each with a `note` saying so;
 - a bare number ("up 0.2"): scene units on LaTTe files, whose units are normalised; on
   metric scenes the matcher asks for the unit;
 - a speed factor, new speed / old speed ("half the speed" 0.5, "twice as fast" 2,
-  "three times slower" 1/3, "slow down by half" 0.5, "20% faster" 1.2);
+  "three times slower" 1/3, "slow down by half" 0.5, "20% faster" 1.2, "by a factor of
+  2" with a way, "a third slower" 2/3, "at 50% speed" 0.5, "three times the speed" 3);
 - a minimum distance ("at least 20 cm from the vase", "keep 15 cm away from X", "never
-  closer than 10 cm to X"): a target for the closest approach, not a change ("move 4 cm
-  away from X", without keep/stay/at least, is a change);
-- a number with a unit we cannot use ("90 degrees", "2 kg", "3 seconds"): asked about.
+  closer than 10 cm to X", "don't come within 10 cm of X"): a target for the closest
+  approach, not a change ("move 4 cm away from X", without keep/stay/at least, is a change);
+- a number with a unit we cannot use ("90 degrees", "2 kg", "3 seconds", "10 cm/s"), or
+  words that give no number ("a few cm") or a bound no feature keeps ("within 10 cm of
+  X"): asked about (`unknown`, `unclear`).
 
 A factor and a minimum distance also say which way ("half as fast" is slower even though
 it says "fast"; "at least ... from" is further even though "at" reads as closer), so they
-come with `implied` direction evidence and a `residual` text without their words, which
-is what the direction lexicon should read.
+come with `implied` direction evidence ("a distance of 0.1 more from X" too), and every
+amount is left out of the `residual` text, which is what the direction lexicon should read
+("right by 0.1" is "right", not the idiom "right by the cup").
 
 Two intensity words need care because they also carry meaning: "far" is an intensity
 only before a comparative or a direction ("far higher", "far away"); in "too far from the
