@@ -206,7 +206,8 @@ class Session:
             return self.reply("question", f"I can't tell what you mean: {res.explanation}. Say how the motion "
                               "should change (e.g. 'go a bit lower').", utterance=text, kind="followup",
                               decision="clarified", reason=f"{res.category}: nothing to refer to",
-                              resolved_from=res.resolved_from, explanation=res.explanation)
+                              resolved_from=res.resolved_from, explanation=res.explanation,
+                              amounts=corrections.asked_amounts(text, res.category, res.explanation, self.scene))
         return corrections.apply(self, text, result, res.matches, kind="followup",
                                  replace_last=res.action == "replace", resolved_from=res.resolved_from,
                                  explanation=res.explanation)

@@ -199,6 +199,13 @@ _TAKE_BACK_WORDS = _INTENSITY_WORDS | {"too", "much", "far", "many", "big", "str
                                        "moved", "maybe", "make", "try", "bit", "now", "change", "step",
                                        "no", "by", "the", "one", "need", "little", "than", "before"}
 
+_RE_AMOUNT_CUE = re.compile(r"\b(?:no|nope|actually|instead|rather|make\s+(?:it|that|this)|meant|mean|only|"
+                            r"just|sorry|oops|wait)\b")
+_RE_AMOUNT_WORDS = {"no", "nope", "actually", "instead", "rather", "make", "it", "that", "this", "i", "meant", "mean",
+                    "only", "just", "sorry", "oops", "wait", "please", "do", "try", "let's", "lets", "say", "by",
+                    "of", "the", "a", "an", "then", "one", "change", "amount", "distance", "hmm", "well"}
+"""A line that is an amount and these words only ("no, 4 cm", "make it 4 cm instead")."""
+
 _OPPOSITE_CUE = re.compile(
     r"\b(?:opposite|other\s+(?:way|direction|side)|wrong\s+(?:way|direction)|reverse\s+direction|the\s+reverse)\b")
 _OPPOSITE_WORDS = {"no", "nope", "the", "please", "go", "do", "it", "that", "way", "actually", "i", "meant", "mean",
@@ -337,6 +344,26 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         how = "".join(f" by {m.amount_words}" for m in matches[:1] if m.amount_words)
         return Resolution("apply", "repeat", matches, last.turn_index,
                           f"{quoted} repeats: {_say(matches)}{how} (turn {last.turn_index})")
+    if length and last is not None and not _words(core):
+        return Resolution("nothing", "bare_amount", resolved_from=last.turn_index,
+                          explanation=f"{mods.words[0]!r} alone could be that much more or that much instead of "
+                                      f"turn {last.turn_index}'s {_say(last.matches)}; say '{mods.words[0]} more' or "
+                                      f"'no, {mods.words[0]}'")
+    if length and last is not None and _RE_AMOUNT_CUE.search(core) and _only(core, _RE_AMOUNT_WORDS):
+        # "no, 4 cm", "make it 4 cm instead", "I meant 1 cm": the same change, by this amount
+        if len(last.matches) != 1:
+            return Resolution("nothing", "re_amount", resolved_from=last.turn_index,
+                              explanation=f"turn {last.turn_index} made {len(last.matches)} changes; say which one "
+                                          f"should be {mods.words[0]!r}, e.g. 'up {mods.words[0]}'")
+        try:
+            matches = (_with_words(last.matches[0], text, keep_when_plain=False, scene=scene,
+                                   object_names=object_names),)
+        except AmountProblem as problem:
+            return Resolution("ask_amount", "re_amount", resolved_from=last.turn_index,
+                              explanation=problem.question, reason=problem.reason)
+        return Resolution("replace", "re_amount", matches, last.turn_index,
+                          f"{quoted} sets the amount: {_say(matches)} by {matches[0].amount_words} instead "
+                          f"(turn {last.turn_index})")
     if last is None or not _OTHER_OBJECT_CUE.search(norm):
         return None  # (checked first: finding the named objects is most of this function's time)
     named = named_objects(norm, object_names)

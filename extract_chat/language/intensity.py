@@ -93,9 +93,10 @@ _VAGUE_RE = re.compile(rf"(?<![\w.])(?P<num>a\s+few|several|a\s+number\s+of|some
 _SPEED_UNIT_RE = re.compile(
     rf"(?<![\w.])(?P<num>{_NUMERAL}|an?)\s*-?\s*(?P<unit>{_UNIT_RE})\s*(?:/\s*s(?:ec)?\b|per\s+sec(?:ond)?\b|an?\s+sec(?:ond)?\b)",
     re.IGNORECASE)
-_LENGTH_RE = re.compile(rf"(?<![\w.])(?P<num>{_WORDS})\s*-?\s*(?:(?P<more>more|extra)\s+)?(?P<unit>{_UNIT_RE})",
-                        re.IGNORECASE)
-"""A length: "5 cm", "five centimetres", "half an inch", and in a follow-up "2 more cm"."""
+_LENGTH_RE = re.compile(rf"(?<![\w.])(?P<num>{_WORDS})\s*-?\s*(?:(?P<more>more|extra)\s+)?(?P<unit>{_UNIT_RE})"
+                        rf"(?P<half>{_HALF})?", re.IGNORECASE)
+"""A length: "5 cm", "five centimetres", "half an inch", "an inch and a half", and in a
+follow-up "2 more cm"."""
 _OTHER_RE = re.compile(rf"(?<![\w.])(?P<num>{_NUMERAL})\s*-?\s*(?P<unit>(?:{_OTHER_UNITS})\b|°)", re.IGNORECASE)
 _BARE_RE = re.compile(rf"(?<![\w.])(?P<num>{_BARE_WORDS_RE})(?![\w.]*\d)\b", re.IGNORECASE)
 
@@ -136,8 +137,9 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(r"\bby\s+(?:a\s+|one\s+)?(?P<part>half|third|quarter|fifth|tenth)\b(?!\s+(?:an?|of)\b)", re.I), "half"),
 ]
 """Speed factors, most specific first (a span taken by one is not read again)."""
-_SLOWER_WORDS = re.compile(rf"\b(?:{_SLOW}|reduce[sd]?|cut|decrease[sd]?|lower|drop|less)\b", re.I)
-_FASTER_WORDS = re.compile(rf"\b(?:{_FAST}|speed\s+up|increase[sd]?|raise|more|boost)\b", re.I)
+_SLOWER_WORDS = re.compile(rf"\b(?:{_SLOW}|reduce[sd]?|cut|decrease[sd]?|lower|drop|less|decelerate)\b", re.I)
+_FASTER_WORDS = re.compile(rf"\b(?:{_FAST}|speed\s+(?:it\s+|things\s+|this\s+)?up|increase[sd]?|raise|more|boost|"
+                           r"accelerate|quicken|hurry)\b", re.I)
 _SPEED_CONTEXT = re.compile(rf"\b(?:speed|pace|velocity|{_FAST}|{_SLOW}|slow\s+down|speed\s+up)\b", re.I)
 
 _STAY = r"(?:keep|stay|remain|be|hold|maintain|leave)(?:\s+(?:it|yourself|the\s+(?:arm|gripper|path|robot|hand)))?"
@@ -358,7 +360,7 @@ def find_quantities(text: str, object_names=()) -> list[Quantity]:
         if not _free(taken, m.span()):
             continue
         unit = m.group("unit").lower()
-        value = _number(m.group("num"))
+        value = _number(m.group("num")) + (0.5 if m.group("half") else 0.0)
         add(Quantity("length", value * _UNITS_M[unit], m.group(0).strip(), m.span(), note=_reading(m.group(0), value, unit)))
     for regex, kind in ((_OTHER_RE, "unknown"), (_BARE_RE, "number")):
         for m in regex.finditer(text):

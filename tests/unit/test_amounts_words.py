@@ -393,3 +393,32 @@ def test_higher_near_an_object_is_never_closer_to_it(matcher, kitchen):
     for line in ("go 5 cm higher near the cup", "go higher near the cup", "move left near the apple"):
         r = matcher.match(line, kitchen)
         assert all(f.feature.template.deformation != "object_distance" for f in r.features), line
+
+
+@pytest.mark.parametrize("line", ["no, 4 cm", "make it 4 cm instead", "I meant 4 cm", "actually, 4 cm"])
+def test_a_new_amount_for_the_change_in_effect_replaces_it(templates, real_encoder, line):
+    s = _session(templates, real_encoder)
+    z0 = _z(s).copy()
+    s.handle("go up 2 cm")
+    n = len(s.history)
+    r = s.handle(line)
+    assert r.kind == "applied" and r.turn["kind"] == "followup" and len(s.history) == n
+    assert np.median(_z(s) - z0) == pytest.approx(0.04, abs=1e-4)
+    assert r.turn["amounts"][0]["words"] == "4 cm"
+
+
+def test_an_amount_alone_after_a_change_asks_more_or_instead(templates, real_encoder):
+    s = _session(templates, real_encoder)
+    s.handle("go up 2 cm")
+    before = s.current
+    r = s.handle("4 cm")
+    assert r.kind == "question" and s.current is before and "4 cm more" in r.text and "no, 4 cm" in r.text
+    assert r.turn["amounts"][0]["status"] == "asked"
+
+
+@pytest.mark.parametrize("text, value, kind", [
+    ("raise it by an inch and a half", 0.0381, "amount_m"), ("a centimetre and a half lower", 0.015, "amount_m"),
+    ("speed it up by 10 percent", 1.1, "factor"),
+])
+def test_and_a_half_after_the_unit_and_speed_it_up(text, value, kind):
+    assert getattr(parse_modifiers(text), kind) == pytest.approx(value)
