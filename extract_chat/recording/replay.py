@@ -212,7 +212,9 @@ def resolve_followup(turn: dict, source: dict | None, matcher, scene: Scene) -> 
         if recorded and all(f.get("id") in by_id for f in recorded):
             last = Change(int(source["index"]), str(source.get("utterance", "")), tuple(
                 FeatureMatch(by_id[f["id"]], float(f.get("confidence") or 0.0), str(f.get("phrase") or ""),
-                             intensity=float(f.get("intensity") or 1.0), amount=f.get("amount"))
+                             intensity=float(f.get("intensity") or 1.0), amount=f.get("amount"),
+                             factor=f.get("factor"), min_distance=f.get("min_distance"),
+                             amount_words=str(f.get("amount_words") or ""))
                 for f in recorded))
     names = [o.name for o in scene.objects]
     resolved = resolve(turn["utterance"], last, features, names, lambda text: matcher.match(text, scene),
