@@ -422,3 +422,20 @@ def test_an_amount_alone_after_a_change_asks_more_or_instead(templates, real_enc
 ])
 def test_and_a_half_after_the_unit_and_speed_it_up(text, value, kind):
     assert getattr(parse_modifiers(text), kind) == pytest.approx(value)
+
+
+def test_recorded_amount_records_fit_the_turn_schema(tmp_path, real_encoder):
+    """Applied, approximate, asked and refused amounts, through a real MCAP recording."""
+    import jsonschema
+
+    from extract_chat.recording import schemas
+    from extract_chat.recording.reader import read_session
+    from tests.conftest import record_demo_session
+
+    _, path, _ = record_demo_session(tmp_path, real_encoder, [
+        "go about 3 cm higher", "2 more", "cm", "a few cm lower", "rotate the gripper by 90 degrees", "no, 1 cm"])
+    turns = read_session(path).turns
+    statuses = [a["status"] for t in turns for a in t["amounts"]]
+    assert {"applied", "asked", "refused"} <= set(statuses)
+    for turn in turns:
+        jsonschema.validate(turn, schemas.load_schema("turn.json"))
