@@ -79,9 +79,9 @@ def speed(request: DeformRequest) -> DeformResult:
             step = request.amount if request.amount is not None else w * ADDITIVE_STEP
             after = before + sign * float(step) * weight
             if request.amount is not None:
-                report = AmountReport("speed_change", sign * float(step), float(np.mean(after[mask] - before[mask])),
+                report = AmountReport("speed_change", sign * float(step), float(np.mean(after[at] - before[at])),
                                       request.scene.units)
-        change = float(np.mean(after[mask] - before[mask]))
+        change = float(np.mean(after[at] - before[at]))
         effect = f"speed {'+' if change >= 0 else '-'}{abs(change):.2f}{where}"
     else:
         before = np.ones(len(traj)) if traj.speed is None else traj.speed

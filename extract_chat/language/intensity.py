@@ -63,11 +63,19 @@ _DIGITS = r"\d{1,3}(?:,\d{3})+(?![\d,])|\d+,\d{1,2}(?![\d,])|\d+/\d+|\d+(?:\.\d+
 """Digits: "1,000" (thousands), "2,5" (a decimal comma: one or two digits after it),
 "1/2" (a fraction), "2.5", ".5"."""
 _HALF = r"(?:\s+and\s+a\s+half)"
-_NUMERAL = rf"(?:(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
+_DIGIT_WORD = r"(?:zero|oh|nought|one|two|three|four|five|six|seven|eight|nine)"
+_POINT = rf"(?:(?:{_CARDINAL}|nought|oh)\s+point(?:\s+{_DIGIT_WORD})+)"
+"""A decimal in words: "zero point one", "two point five"."""
+_PARTS = {"tenth": 0.1, "tenths": 0.1, "hundredth": 0.01, "hundredths": 0.01, "fifth": 0.2, "fifths": 0.2,
+          "quarter": 0.25, "quarters": 0.25, "third": 1 / 3, "thirds": 1 / 3}
+_PART = rf"(?:(?:{_CARDINAL}|an?)\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse=True))})\b)"
+"""A fraction in words: "two tenths", "a quarter" (a speed factor when it says which way
+first: "a third slower")."""
+_NUMERAL = rf"(?:{_POINT}|{_PART}|(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
 _WORDS = (rf"{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|a\s+couple(?:\s+of)?|an?")
 """What may stand before a unit: a number, "half a(n)", "a quarter of a(n)", "a couple
 of" (read as 2, and said so), "a"/"an" (one: "an inch")."""
-_BARE_WORDS_RE = rf"(?!one\b(?!\s+and\s+a\s+half)){_NUMERAL}"
+_BARE_WORDS_RE = rf"(?!one\b(?!\s+(?:and\s+a\s+half|point|tenths?|quarters?|thirds?|fifths?|hundredths?)\b)){_NUMERAL}"
 """What counts as a number on its own ("go up two", "up 0.2"); "a", "one" alone do not
 ("the other one", "one more time")."""
 _UNITS_M = {
@@ -97,7 +105,8 @@ _LENGTH_RE = re.compile(rf"(?<![\w.])(?P<num>{_WORDS})\s*-?\s*(?:(?P<more>more|e
                         rf"(?P<half>{_HALF})?", re.IGNORECASE)
 """A length: "5 cm", "five centimetres", "half an inch", "an inch and a half", and in a
 follow-up "2 more cm"."""
-_OTHER_RE = re.compile(rf"(?<![\w.])(?P<num>{_NUMERAL})\s*-?\s*(?P<unit>(?:{_OTHER_UNITS})\b|°)", re.IGNORECASE)
+_OTHER_RE = re.compile(rf"(?<![\w.])(?P<num>{_NUMERAL})\s*-?\s*(?P<unit>(?:{_OTHER_UNITS})\b|°)(?!\s+{_DIGIT_WORD}\b)",
+                       re.IGNORECASE)
 _BARE_RE = re.compile(rf"(?<![\w.])(?P<num>{_BARE_WORDS_RE})(?![\w.]*\d)\b", re.IGNORECASE)
 
 _FAST = r"fast(?:er)?|quick(?:er|ly)?|speedy|speedier|rapid(?:ly)?"
@@ -220,7 +229,8 @@ class Modifiers:
         return self.count > 0
 
 
-_WORD_VALUES = {w: i for i, w in enumerate(_UNITS_WORDS)} | {w: 20 + 10 * i for i, w in enumerate(_TENS_WORDS)}
+_WORD_VALUES = ({w: i for i, w in enumerate(_UNITS_WORDS)} | {w: 20 + 10 * i for i, w in enumerate(_TENS_WORDS)}
+                | {"oh": 0, "nought": 0})
 
 
 def _number(raw: str) -> float:
@@ -228,6 +238,15 @@ def _number(raw: str) -> float:
     fraction), words ("twenty-five"), "... and a half", "half a", "a quarter of an",
     "a couple of", "a"/"an"."""
     raw = " ".join(raw.lower().replace("-", " ").split())
+    words = raw.split()
+    if len(words) == 2 and words[1] in _PARTS:  # "two tenths", "a quarter"
+        count = 1.0 if words[0] in ("a", "an") else float(_WORD_VALUES.get(words[0], 0))
+        return count * _PARTS[words[1]]
+    if " point " in f" {raw} ":  # "zero point one"
+        whole, _, digits = raw.partition(" point ")
+        head = 0.0 if whole in ("oh", "nought") else float(sum(_WORD_VALUES[w] for w in whole.split()))
+        tail = "".join(str(_WORD_VALUES.get(w, 0)) for w in digits.split())
+        return head + float(f"0.{tail}")
     half = 0.0
     if raw.endswith(" and a half"):
         raw, half = raw[: -len(" and a half")], 0.5

@@ -63,6 +63,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from extract_chat.deformation.profiles import format_length
 from extract_chat.errors import UserInputError
 from extract_chat.features.generate import generate_features
 from extract_chat.features.model import Feature, fill_object
@@ -792,6 +793,11 @@ def resolve_amount(mods: Modifiers, feature: Feature, scene: Scene) -> tuple[dic
     if mods.number is not None and metric:
         return {}, ("amount_unit", f"{mods.number:g} what? Say the unit for '{what}': cm, mm, m or inches "
                                    f"(e.g. '{mods.number:g} cm').")
+    extent = scene_extent(scene)
+    if abs(value) > extent:  # "up 2" on a normalised LaTTe file, "3 metres" on a table: a slip, not a move
+        shown = format_length(extent, scene.units)
+        return {}, ("amount", f"{words} is more than the whole scene (about {shown} across), so I haven't "
+                              f"changed anything: say a smaller amount (e.g. {'5 cm' if metric else '0.1'}).")
     if mods.at_least:
         side = template_side(deformation, feature.template.params)
         if deformation != "object_distance" or side is None or side[1] < 0:
@@ -822,6 +828,13 @@ def _share_amount(parts: Sequence[str], chosen: list[FeatureMatch]) -> tuple[lis
         return chosen, ""
     note = f"{words!r} said once for {len(chosen)} directions: used it for each"
     return [*(replace(f, amount=last.amount, amount_words=words, amount_note=note) for f in earlier), last], note
+
+
+def scene_extent(scene: Scene) -> float:
+    """The diagonal of the box holding the path and the objects [scene units]: a length
+    beyond it is more than the scene, asked about rather than applied."""
+    points = np.vstack([scene.trajectory.positions, *(o.position[None, :] for o in scene.objects)])
+    return max(float(np.linalg.norm(np.ptp(points, axis=0))), 1e-6)
 
 
 def _candidate(candidates: Sequence[Candidate], feature_id: str) -> Candidate | None:

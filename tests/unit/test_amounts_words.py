@@ -369,8 +369,23 @@ def test_a_length_the_robot_cannot_do_whole_is_capped_at_what_it_can_and_says_wh
 def test_a_length_the_robot_can_barely_start_is_still_refused(templates, real_encoder):
     s = _session(templates, real_encoder, robot="xarm6")
     before = s.current
-    r = s.handle("go up 3 metres")
+    r = s.handle("go 30 cm lower")  # into the table: less than half of it can be done
     assert r.kind == "refused" and s.current is before and r.turn["amounts"][0]["status"] == "refused"
+
+
+@pytest.mark.parametrize("scene, line", [(ROOT / "scenes" / "demo.json", "go up 3 metres"), (LATTE_TUB, "go up two")])
+def test_a_length_beyond_the_whole_scene_is_asked_about(templates, real_encoder, scene, line):
+    s = _session(templates, real_encoder, scene)
+    before = s.current
+    r = s.handle(line)
+    assert r.kind == "question" and s.current is before and "more than the whole scene" in r.text
+
+
+@pytest.mark.parametrize("text, number", [("go up two tenths", 0.2), ("go up zero point one", 0.1),
+                                          ("move left zero point zero five", 0.05), ("up one tenth", 0.1),
+                                          ("go up a quarter", 0.25)])
+def test_decimals_and_fractions_in_words(text, number):
+    assert parse_modifiers(text).number == pytest.approx(number)
 
 
 def test_an_amount_said_once_after_bare_directions_is_each_ones(matcher, kitchen):
