@@ -425,6 +425,11 @@ _MAX_BEFORE = re.compile(
     r"at\s+most|at\s+a\s+maximum\s+of|a\s+maximum\s+of|max(?:imum)?(?:\s+of)?|less\s+than|under|(?<!no\s)(?<!not\s)"
     r"(?<!never\s)(?:closer|nearer)\s+than)\s*$", re.I)
 """A bound the features cannot keep: "within 10 cm of the cup" is a maximum distance."""
+_HEIGHT_AFTER = re.compile(r"^\s*(?:high\b|tall\b|(?:above|below|over|under|beneath|underneath|off)\s+(?:the\s+)?"
+                           r"(?:table|floor|ground|surface|tabletop|table\s+top)\b)", re.I)
+_HEIGHT_BEFORE = re.compile(r"\b(?:(?:a|the)\s+)?(?:height|altitude|elevation)\s+(?:of\s+)?$", re.I)
+"""A height, not a change ("stay at least 10 cm above the table", "at a height of 20 cm"):
+asked about, since the features move the path by an amount."""
 _DISTANCE_NOUN = r"(?:distance|gap|clearance|space|room|margin|separation)"
 _MORE_AFTER = re.compile(rf"^\s*(?P<side>more|extra|bigger|larger|greater|less|smaller)\b(?:\s+{_DISTANCE_NOUN}\b)?", re.I)
 _NOUN_BEFORE = re.compile(rf"\b(?:an?\s+)?{_DISTANCE_NOUN}\s+(?:of\s+)?$", re.I)
@@ -442,6 +447,13 @@ def _with_role(q: Quantity, text: str) -> Quantity:
         side = -1 if more.group("side").lower() in ("less", "smaller") else 1
         start, end = noun.start(), q.span[1] + more.end()
         return replace(q, words=text[start:end].strip(), span=(start, end), distance_side=side)
+    height = _HEIGHT_AFTER.match(after)
+    if height is not None or _HEIGHT_BEFORE.search(before):
+        end = q.span[1] + (height.end() if height is not None else 0)
+        words = text[q.span[0]:end].strip()
+        return Quantity("unclear", q.value, words, (q.span[0], end),
+                        note=f"I can move the path up or down by an amount, not to a height ('{words}'). "
+                             "Say how much higher or lower instead, e.g. 'go up 5 cm'.")
     tail = _MIN_AFTER.match(after)
     if tail is None:
         return q

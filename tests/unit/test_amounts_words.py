@@ -76,6 +76,14 @@ def test_vague_amounts_and_maximum_distances_are_unclear_not_numbers(text):
     assert m.unclear and m.amount_m is None and m.number is None and m.count == 1
 
 
+@pytest.mark.parametrize("text", ["stay at least 10 cm above the table", "go to 20 cm above the table",
+                                  "move at a height of 20 cm", "keep it 15 cm high"])
+def test_a_height_is_unclear_not_a_change(text):
+    m = parse_modifiers(text)
+    assert m.unclear and "not to a height" in m.unclear and m.amount_m is None
+    assert parse_modifiers("stay 2 cm higher over the apple", ["apple"]).amount_m == pytest.approx(0.02)
+
+
 @pytest.mark.parametrize("text", ["go at 10 cm per second", "go 5 cm/s slower"])
 def test_a_speed_in_cm_per_second_is_not_a_length(text):
     m = parse_modifiers(text)
