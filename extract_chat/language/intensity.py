@@ -554,19 +554,25 @@ def strip_modifiers(text: str, object_names=()) -> str:
 
 
 def with_unit(text: str, unit: str) -> str | None:
-    """The text with `unit` put after its bare number ("go up 2", "cm" -> "go up 2 cm");
-    None when the text has no bare number or `unit` is not a length unit."""
+    """The text with `unit` put after each of its bare numbers ("go up 2", "cm" -> "go up
+    2 cm"; "up 2 and left 3" -> "up 2 cm and left 3 cm": one answer for the line); None
+    when the text has no bare number or `unit` is not a length unit."""
     unit = " ".join(unit.lower().strip(" .!").split())
     unit = re.sub(r"^(?:in\s+)?(?:the\s+)?", "", unit)
     if unit not in _UNITS_M:
         return None
+    ends = []
     for q in find_quantities(text):
         if q.kind == "number":
             m = _BARE_RE.search(text, q.span[0])
             if m is None:
                 return None
-            return text[: m.end()] + f" {unit}" + text[m.end():]
-    return None
+            ends.append(m.end())
+    if not ends:
+        return None
+    for end in sorted(ends, reverse=True):
+        text = text[:end] + f" {unit}" + text[end:]
+    return text
 
 
 UNIT_WORDS = tuple(u for u in _UNITS_M if u != '"')

@@ -70,7 +70,12 @@ from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
 from extract_chat.language.compound import split_clauses
 from extract_chat.language.encoder import CachedEncoder
-from extract_chat.language.intensity import Modifiers, parse_modifiers, strip_modifiers
+from extract_chat.language.intensity import (
+    Modifiers,
+    find_quantities,
+    parse_modifiers,
+    strip_modifiers,
+)
 from extract_chat.language.polarity import (
     Evidence,
     Hit,
@@ -601,6 +606,12 @@ class Matcher:
         (None when the line read whole is one clear correction: the cut was wrong)."""
         if not whole.needs_clarification and len(whole.features) == 1:
             return None
+        if r.reason in ("amount_unit", "amount") and r.question:  # the part is clear but for its amount: say so
+            several = r.reason == "amount_unit" and sum(
+                q.kind == "number" for q in find_quantities(text, [o.name for o in whole_scene_objects(whole)])) > 1
+            question = r.question + (" (The unit goes with every number in the line.)" if several else "")
+            return MatchResult(text, (), whole.candidates, True, question, r.reason,
+                               notes=(f"compound: {part!r}: {r.reason.replace('_', ' ')}; nothing applied", *r.notes))
         return MatchResult(
             text, (), whole.candidates, True,
             f"I'm not sure what {part!r} should change, so I haven't changed anything (all of a line or "
@@ -828,6 +839,11 @@ def _share_amount(parts: Sequence[str], chosen: list[FeatureMatch]) -> tuple[lis
         return chosen, ""
     note = f"{words!r} said once for {len(chosen)} directions: used it for each"
     return [*(replace(f, amount=last.amount, amount_words=words, amount_note=note) for f in earlier), last], note
+
+
+def whole_scene_objects(result: MatchResult):
+    """The scene objects a result's candidates name (for masking their names)."""
+    return list({c.feature.object.ref: c.feature.object for c in result.candidates if c.feature.object is not None}.values())
 
 
 def scene_extent(scene: Scene) -> float:

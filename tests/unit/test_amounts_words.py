@@ -462,3 +462,14 @@ def test_recorded_amount_records_fit_the_turn_schema(tmp_path, real_encoder):
     assert {"applied", "asked", "refused"} <= set(statuses)
     for turn in turns:
         jsonschema.validate(turn, schemas.load_schema("turn.json"))
+
+
+def test_a_bare_number_in_a_compound_part_asks_the_unit_for_the_whole_line(templates, real_encoder):
+    s = _session(templates, real_encoder)
+    p0 = s.current.trajectory.positions.copy()
+    q = s.handle("go up 2 and left 3")
+    assert q.kind == "question" and q.turn["reason"] == "amount_unit" and "every number" in q.text
+    a = s.handle("cm")
+    assert [f["id"] for f in a.turn["features"]] == ["z_cart_increase", "y_cart_decrease"]
+    np.testing.assert_allclose(np.median((s.current.trajectory.positions - p0)[10:], axis=0), [0, 0.03, 0.02],
+                               atol=1e-4)
