@@ -146,10 +146,12 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(r"\bby\s+(?:a\s+|one\s+)?(?P<part>half|third|quarter|fifth|tenth)\b(?!\s+(?:an?|of)\b)", re.I), "half"),
 ]
 """Speed factors, most specific first (a span taken by one is not read again)."""
-_SLOWER_WORDS = re.compile(rf"\b(?:{_SLOW}|reduce[sd]?|cut|decrease[sd]?|lower|drop|less|decelerate)\b", re.I)
-_FASTER_WORDS = re.compile(rf"\b(?:{_FAST}|speed\s+(?:it\s+|things\s+|this\s+)?up|increase[sd]?|raise|more|boost|"
-                           r"accelerate|quicken|hurry)\b", re.I)
-_SPEED_CONTEXT = re.compile(rf"\b(?:speed|pace|velocity|{_FAST}|{_SLOW}|slow\s+down|speed\s+up)\b", re.I)
+_SLOWER_WORDS = re.compile(r"\b(?:slow(?:er|ly|ing|s|ed)?|reduc(?:e|es|ed|ing)|cut(?:ting)?|decreas(?:e|es|ed|ing)|lower|"
+                           r"drop|less|decelerat(?:e|es|ed|ing))\b", re.I)
+_FASTER_WORDS = re.compile(rf"\b(?:{_FAST}|speed(?:ing)?\s+(?:it\s+|things\s+|this\s+)?up|increas(?:e|es|ed|ing)|raise|"
+                           r"more|boost(?:ing)?|accelerat(?:e|es|ed|ing)|quicken(?:ing)?|hurry)\b", re.I)
+_SPEED_CONTEXT = re.compile(rf"\b(?:speed|pace|velocity|{_FAST}|slow(?:er|ly|ing|s|ed)?|slow\s+down|speed\s+up|"
+                            r"accelerat\w*|decelerat\w*)\b", re.I)
 
 _STAY = r"(?:keep|stay|remain|be|hold|maintain|leave)(?:\s+(?:it|yourself|the\s+(?:arm|gripper|path|robot|hand)))?"
 _MIN_BEFORE = re.compile(

@@ -96,6 +96,8 @@ def test_a_speed_in_cm_per_second_is_not_a_length(text):
     ("reduce it to 80% of the current speed", 0.8), ("three times the speed", 3.0), ("at 2x speed", 2.0),
     ("halve the speed", 0.5), ("triple the speed", 3.0), ("at double speed", 2.0), ("three quarters speed", 0.75),
     ("half again as fast", 1.5), ("go five times as fast", 5.0), ("a 20% speed increase", 1.2),
+    ("slow down by a third", 2 / 3), ("speed up by a quarter", 1.25), ("while slowing down by half", 0.5),
+    ("accelerating by 20%", 1.2),
 ])
 def test_more_speed_factors(text, factor):
     m = parse_modifiers(text)
