@@ -199,6 +199,17 @@ _TAKE_BACK_WORDS = _INTENSITY_WORDS | {"too", "much", "far", "many", "big", "str
                                        "moved", "maybe", "make", "try", "bit", "now", "change", "step",
                                        "no", "by", "the", "one", "need", "little", "than", "before"}
 
+_PERCENT_MORE = re.compile(
+    r"(?:(?:and|please|then|so|ok|okay|just|now|yet|go)\s+)*(?P<cue>another|a\s+further|an\s+extra|further|more|"
+    r"again)?\s*(?:by\s+)?(?P<p>\d+(?:[.,]\d+)?)\s*(?:%|percent|per\s+cent)(?:\s+(?P<cue2>more|again|further|extra))?"
+    r"(?:\s+please)?")
+"""A speed follow-up in per cent: "another 20%", "20% more", "a further 10 percent"."""
+
+
+def _speed_sign(m: FeatureMatch) -> int:
+    return 1 if float(m.feature.template.params.get("sign", 1)) >= 0 else -1
+
+
 _RE_AMOUNT_CUE = re.compile(r"\b(?:no|nope|actually|instead|rather|make\s+(?:it|that|this)|meant|mean|only|"
                             r"just|sorry|oops|wait)\b")
 _RE_AMOUNT_WORDS = {"no", "nope", "actually", "instead", "rather", "make", "it", "that", "this", "i", "meant", "mean",
@@ -308,6 +319,17 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
     # a length or a bare number can say how much more or less; any other amount ("5 seconds
     # less", "twice as fast again") is not something "more"/"less" of the last change can
     # use, so the line is read as a correction of its own (which asks about it)
+    percent = _PERCENT_MORE.fullmatch(norm)
+    percent = percent if percent and (percent.group("cue") or percent.group("cue2")) else None
+    if percent and last is not None and all(m.feature.template.deformation == "speed" for m in last.matches):
+        # "another 20%" after "20% slower": the speed change again, by that many per cent
+        p = float(percent.group("p").replace(",", ".")) / 100
+        matches = tuple(replace(m, factor=1 + p if _speed_sign(m) > 0 else 1 - p, amount=None, intensity=1.0,
+                                text=text, amount_words=f"{percent.group('p')}%", amount_note="")
+                        for m in last.matches)
+        if all(0 < m.factor for m in matches):
+            return Resolution("apply", "repeat", matches, last.turn_index,
+                              f"{quoted} repeats: {_say(matches)} by {percent.group('p')}% (turn {last.turn_index})")
     length = mods.count == 1 and (mods.amount_m is not None or mods.number is not None) and not mods.at_least
     usable = mods.count == 0 or length
     if usable and _TAKE_BACK_CUE.search(bare) and _only(core, _TAKE_BACK_WORDS):

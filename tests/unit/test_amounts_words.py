@@ -475,3 +475,13 @@ def test_a_bare_number_in_a_compound_part_asks_the_unit_for_the_whole_line(templ
     assert [f["id"] for f in a.turn["features"]] == ["z_cart_increase", "y_cart_decrease"]
     np.testing.assert_allclose(np.median((s.current.trajectory.positions - p0)[10:], axis=0), [0, 0.03, 0.02],
                                atol=1e-4)
+
+
+@pytest.mark.parametrize("line", ["another 20%", "20% more", "a further 20 percent"])
+def test_a_per_cent_follow_up_repeats_a_speed_change(templates, real_encoder, line):
+    s = _session(templates, real_encoder)
+    s.handle("go 20% slower")
+    scale = s.current.trajectory.speed.copy()
+    r = s.handle(line)
+    assert r.kind == "applied" and r.turn["kind"] == "followup"
+    np.testing.assert_allclose(s.current.trajectory.speed, scale * 0.8)
