@@ -117,13 +117,18 @@ def ask(session: Session, text: str, result: MatchResult, *, learn_from: str | N
 def apply(session: Session, text: str, result: MatchResult | None, matches: Sequence[FeatureMatch], *,
           learn_from: str | None = None, answer_to: int | None = None, kind: str = "correction",
           resolution: Sequence[str] = (), replace_last: bool = False, resolved_from: int | None = None,
-          explanation: str | None = None) -> Reply:
+          explanation: str | None = None, capped_from: tuple[dict, str] | None = None) -> Reply:
     """Apply the matches to the current trajectory as one new step (or refuse, keeping it).
 
     `resolution`: how the object instance was read from an answer ("'2' = cup#2");
     `replace_last`: apply them instead of the change in effect, to what it was applied to,
     as one step (a take-back, the other way, "no, left"); `resolved_from` and
-    `explanation`: the turn a follow-up was read against, and how, for the reply and record."""
+    `explanation`: the turn a follow-up was read against, and how, for the reply and record;
+    `capped_from`: an accepted offer of part of an amount ({feature id: amount asked}, why).
+
+    A length the robot stage cannot do whole is cut to the largest part it can
+    (`shrink_to_feasible`): applied, capped, from `APPLY_SHRUNK_FRACTION` of it; offered
+    as a question below that; refused below `MIN_SHRUNK_FRACTION`."""
     before = session.timeline.base if replace_last else session.current
     if before is None:
         raise ValueError("replace_last needs a change in effect")
@@ -137,7 +142,8 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
                              effect=applied.effect, answer_to=answer_to, features=features,
                              notes=list(applied.notes), amounts=amount_records(applied.steps, None, None, status="refused"),
                              **context)
-    cap_why, asked_by_feature, said = "", {}, tuple(matches)
+    asked_by_feature, cap_why = capped_from or ({}, "")  # an accepted offer of part of an amount
+    said = tuple(matches)
     try:
         plan = planning.plan(session, applied.trajectory)
     except InfeasibleTrajectory as err:
@@ -150,7 +156,11 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
                                                                            status="refused", why=str(err)),
                                  **context)
         asked_by_feature = {m.feature.id: m.amount for m in matches if m.amount is not None}
-        matches, applied, plan, cap_why = shrunk
+        *done, cap_why, fraction = shrunk
+        if fraction < APPLY_SHRUNK_FRACTION:  # much less than asked: offer it, move nothing yet
+            return offer_shrunk(session, text, result, done, str(err), fraction, asked_by_feature, kind=kind,
+                                answer_to=answer_to, replace_last=replace_last, context=context)
+        matches, applied, plan = done
         features = [m.to_json() for m in matches]
     trajectory = planning.reached(session, applied.trajectory)
     if not changed(before, trajectory, applied.state):
@@ -204,9 +214,11 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
 
 SHRINK_STEPS = 7
 """Halvings when looking for the largest part of an amount the robot can do (1/128)."""
-MIN_SHRUNK_FRACTION = 0.5
-"""Less than this part of the amount doable: refused, not applied (a person asking for
-3 m who gets 40 cm did not get what they asked, even roughly)."""
+MIN_SHRUNK_FRACTION = 0.2
+"""Less than this part of the amount doable: refused, nothing offered."""
+APPLY_SHRUNK_FRACTION = 0.8
+"""At least this part doable: applied, capped, with the reason and the value reached (it
+is within 20% of what was said); less: offered as a question, nothing moves until yes."""
 
 
 def shrink_to_feasible(session: Session, before: Snapshot, matches: Sequence[FeatureMatch], err: str):
@@ -232,7 +244,27 @@ def shrink_to_feasible(session: Session, before: Snapshot, matches: Sequence[Fea
     if best is None or lo < MIN_SHRUNK_FRACTION:
         return None
     why = f"capped by the robot: all of it fails ({err}), {100 * lo:.0f}% of it is done"
-    return (*best, why)
+    return (*best, why, lo)
+
+
+def offer_shrunk(session: Session, text: str, result, done, err: str, fraction: float, asked_by_feature: dict, *,
+                 kind: str, answer_to, replace_last: bool, context: dict) -> Reply:
+    """"The robot can't go 12 cm lower (...); it can go 6.6 cm: do that?" A yes applies
+    exactly the offered matches (`questions.OfferRest`); anything else drops it."""
+    matches, applied, plan = done
+    why = f"capped by the robot: all of it fails ({err}), {100 * fraction:.0f}% of it is done"
+    session._pending = questions.OfferRest(text, result, tuple(matches), len(session.turns),
+                                           replace_last=replace_last, resolved_from=context.get("resolved_from"),
+                                           capped_from=(asked_by_feature, why))
+    records = amount_records(applied.steps, None, None, status="asked", why=f"the robot cannot do all of it ({err})")
+    for rec in records:
+        if rec.get("feature") in asked_by_feature:
+            rec["asked"] = math.copysign(abs(asked_by_feature[rec["feature"]]), rec["asked"])
+    question = (f"The robot can't do all of that ({err}). It can do {100 * fraction:.0f}% of it "
+                f"({applied.effect}): do that? {questions.LEARN_HINT}")
+    return session.reply("question", question, match=result, utterance=text, decision="offered", reason="capped",
+                         kind=kind, effect=applied.effect, answer_to=answer_to, features=[m.to_json() for m in matches],
+                         amounts=records, **context)
 
 
 SPEED_CAP_TOLERANCE = 0.05

@@ -142,7 +142,8 @@ class Session:
             accept = questions.read_yes_no(text)
             if accept is True:
                 return corrections.apply(self, text, pending.result, pending.offer, answer_to=pending.turn_index,
-                                         kind="answer")
+                                         kind="answer", replace_last=pending.replace_last,
+                                         resolved_from=pending.resolved_from, capped_from=pending.capped_from)
             if accept is False:
                 return self.reply("info", "OK, I left the motion as it is.", utterance=text, kind="answer",
                                   decision="info", answer_to=pending.turn_index)

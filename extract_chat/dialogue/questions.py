@@ -86,6 +86,13 @@ class OfferRest:
     result: MatchResult
     offer: tuple[FeatureMatch, ...]
     turn_index: int
+    replace_last: bool = False
+    """A yes applies the offer instead of the change in effect (an offer for a follow-up
+    that replaces it: "no, 12 cm" the robot can only partly do)."""
+    resolved_from: int | None = None
+    capped_from: tuple[dict, str] | None = None
+    """For an offer of part of an amount: ({feature id: the amount asked}, why it was cut),
+    so the applied turn's record says asked, reached and why."""
 
 
 Pending = Clarify | Rephrase | LearnOffer | UnitQuestion | OfferRest

@@ -364,22 +364,44 @@ def test_no_line_of_amount_words_makes_the_parser_raise():
 
 # --- amounts the robot stage cannot do whole; shared amounts; where vs which way ----------
 
-def test_a_length_the_robot_cannot_do_whole_is_capped_at_what_it_can_and_says_why(templates, real_encoder):
+def test_a_length_the_robot_can_mostly_do_is_capped_at_what_it_can_and_says_why(templates, real_encoder):
     s = _session(templates, real_encoder, robot="xarm6")
-    z = _z(s).copy()
-    r = s.handle("go 12 cm lower")
+    x = s.current.trajectory.positions[10:, 0].copy()
+    r = s.handle("go 20 cm forward")  # the end of the path would leave the arm's reach
     rec = r.turn["amounts"][0]
-    reached = float(np.median(z - _z(s)))
+    reached = float(np.median(s.current.trajectory.positions[10:, 0] - x))
     assert r.kind == "applied" and s.current.plan is not None  # planned: no limit violated
-    assert 0.06 < reached < 0.12 and rec["capped"] and rec["status"] == "capped"
-    assert rec["asked"] == pytest.approx(0.12) and rec["reached"] == pytest.approx(reached, abs=1e-3)
-    assert rec["why"] in r.text and "move down by 12.0 cm" in r.text and f"Down {100 * reached:.1f} cm" in r.text
+    assert 0.16 < reached < 0.2 and rec["capped"] and rec["status"] == "capped"
+    assert rec["asked"] == pytest.approx(0.2) and rec["reached"] == pytest.approx(reached, abs=1e-3)
+    assert rec["why"] in r.text and "move forward by 20.0 cm" in r.text and f"Forward {100 * reached:.1f} cm" in r.text
+
+
+def test_a_length_the_robot_can_do_only_part_of_is_offered_then_applied_on_yes(templates, real_encoder):
+    s = _session(templates, real_encoder, robot="xarm6")
+    before = s.current
+    z = _z(s).copy()
+    q = s.handle("go 12 cm lower")  # into the cup's clearance: about half of it can be done
+    assert q.kind == "question" and s.current is before and "It can do" in q.text
+    assert q.turn["amounts"][0]["status"] == "asked" and q.turn["amounts"][0]["asked"] == pytest.approx(0.12)
+    a = s.handle("yes")
+    reached = float(np.median(z - _z(s)))
+    rec = a.turn["amounts"][0]
+    assert a.kind == "applied" and 0.03 < reached < 0.096 and s.current.plan is not None
+    assert rec["capped"] and rec["asked"] == pytest.approx(0.12) and rec["reached"] == pytest.approx(reached, abs=1e-3)
+    assert rec["why"] in a.text
+
+
+def test_an_offer_of_part_of_an_amount_declined_moves_nothing(templates, real_encoder):
+    s = _session(templates, real_encoder, robot="xarm6")
+    before = s.current
+    s.handle("go 12 cm lower")
+    assert s.handle("no").kind == "info" and s.current is before
 
 
 def test_a_length_the_robot_can_barely_start_is_still_refused(templates, real_encoder):
     s = _session(templates, real_encoder, robot="xarm6")
     before = s.current
-    r = s.handle("go 30 cm lower")  # into the table: less than half of it can be done
+    r = s.handle("go 50 cm lower")  # into the table: less than a fifth of it can be done
     assert r.kind == "refused" and s.current is before and r.turn["amounts"][0]["status"] == "refused"
 
 
