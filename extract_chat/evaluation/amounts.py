@@ -390,7 +390,7 @@ def evaluate_amounts(matcher, cases: Sequence[AmountCase]) -> dict:
         "groups": {g: dict(c) for g, c in sorted(groups.items())},
         "magnitude_rate": None if denominator <= 0 else len(honoured) / denominator,
         "n_acting": len(acting), "n_excused": len(excused),
-        "asked_then_answered_ok": sum(r.outcome == "honoured" for r in with_answer),
+        "asked_then_answered_ok": sum(r.outcome in ("honoured", "capped") for r in with_answer),
         "n_answer_lines": len(with_answer),
         "ask_or_refuse_ok": sum(r.outcome in ("asked", "refused", "out_of_scope") for r in ask_lines),
         "n_ask_lines": len(ask_lines),
@@ -415,7 +415,8 @@ def format_amounts_report(report: dict) -> str:
         + ("-" if rate is None else f"{100 * rate:.1f}%")
         + f" ({report['n_acting'] - report['n_excused']} lines; {report['n_excused']} capped or refused "
           "with a reason left out)",
-        f"bare numbers asked about, then applied after the answer: {report['asked_then_answered_ok']}"
+        f"asked about (a unit, an offer), then applied after the answer (honoured or capped with the reason): "
+        f"{report['asked_then_answered_ok']}"
         f" / {report['n_answer_lines']}",
         f"amounts it cannot honour asked about or refused: {report['ask_or_refuse_ok']} / {report['n_ask_lines']}",
         f"amounts silently dropped: {report['silently_dropped']}",

@@ -101,6 +101,10 @@ _VAGUE_RE = re.compile(rf"(?<![\w.])(?P<num>a\s+few|several|a\s+number\s+of|some
 _SPEED_UNIT_RE = re.compile(
     rf"(?<![\w.])(?P<num>{_NUMERAL}|an?)\s*-?\s*(?P<unit>{_UNIT_RE})\s*(?:/\s*s(?:ec)?\b|per\s+sec(?:ond)?\b|an?\s+sec(?:ond)?\b)",
     re.IGNORECASE)
+_INCH_RE = re.compile(rf"(?<![\w.])(?P<num>{_DIGITS})(?:in\b|\s*in(?=\s*(?:[.,;!?]|$)|\s+(?:and|then|higher|lower|up|"
+                      r"down|left|right|forward|back|more|further|closer|away)\b))", re.IGNORECASE)
+"""Inches as "in": only glued to the number ("2in") or where "in" cannot start a phrase
+("up 2 in", "2 in higher"; not "2 in the middle")."""
 _LENGTH_RE = re.compile(rf"(?<![\w.])(?P<num>{_WORDS})\s*-?\s*(?:(?P<more>more|extra)\s+)?(?P<unit>{_UNIT_RE})"
                         rf"(?P<half>{_HALF})?", re.IGNORECASE)
 """A length: "5 cm", "five centimetres", "half an inch", "an inch and a half", and in a
@@ -377,6 +381,11 @@ def find_quantities(text: str, object_names=()) -> list[Quantity]:
         words = m.group(0).strip()
         add(Quantity("length", middle * _UNITS_M[unit], words, m.span(),
                      note=f"'{words}' is a range: used the middle, {_show(middle, unit)}"))
+    for m in _INCH_RE.finditer(text):
+        if _free(taken, m.span()):
+            value = _number(m.group("num"))
+            add(Quantity("length", value * _UNITS_M["inch"], m.group(0).strip(), m.span(),
+                         note=_reading(m.group(0), value, "in")))
     for m in _LENGTH_RE.finditer(text):
         if not _free(taken, m.span()):
             continue
@@ -390,6 +399,14 @@ def find_quantities(text: str, object_names=()) -> list[Quantity]:
             value = _number(m.group("num"))
             add(Quantity(kind, value, m.group(0).strip(), m.span(),
                          note=_reading(m.group(0), value, "") if kind == "number" else ""))
+    for m in re.finditer(r"[\w.,/%°\"-]*\d[\w.,/%°\"-]*", text):  # any digit left over ("2in", "5ish")
+        start, end = m.span()
+        while start < end and text[start] in ".,-/":
+            start += 1
+        while end > start and text[end - 1] in ".,-/":
+            end -= 1
+        if end > start and _free(taken, (start, end)):
+            add(Quantity("unknown", float("nan"), text[start:end], (start, end)))
     found.sort(key=lambda q: q.span)
     return [_approximate(_with_role(q, text), text) for q in found]
 

@@ -42,6 +42,19 @@ def test_a_decimal_comma_and_a_couple_are_said_in_the_notes():
     assert m.amount_m == pytest.approx(0.02) and "read as 2 centimetres" in m.notes[0]
 
 
+@pytest.mark.parametrize("text, words", [("go up 5ish cm", "5ish"), ("go up 1e3 mm", "1e3"), ("move 3x2 left", "3x2")])
+def test_every_digit_is_an_amount_or_asked_about(text, words):
+    """A number in a form no pattern reads is still an amount (asked about), never dropped."""
+    m = parse_modifiers(text)
+    assert m.count == 1 and m.unknown == words
+
+
+@pytest.mark.parametrize("text, metres", [("go up 2in", 0.0508), ("go up 2 in", 0.0508), ("2 in higher", 0.0508)])
+def test_inches_as_in_where_in_cannot_start_a_phrase(text, metres):
+    assert parse_modifiers(text).amount_m == pytest.approx(metres)
+    assert parse_modifiers("go up 2 in the middle").amount_m is None
+
+
 def test_one_alone_is_no_number():
     assert parse_modifiers("go up one more time").count == 0
     assert parse_modifiers("the other one").count == 0
