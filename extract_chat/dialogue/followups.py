@@ -340,7 +340,7 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         matches = tuple(_scaled(m, TAKE_BACK_FACTOR) for m in last.matches)
         return Resolution("replace", "take_back", matches, last.turn_index,
                           f"{quoted} takes some back: {_say(matches)} at half the weight (turn {last.turn_index})")
-    if _OPPOSITE_CUE.search(norm) and _only(norm, _OPPOSITE_WORDS):
+    if usable and _OPPOSITE_CUE.search(norm) and _only(bare if length else norm, _OPPOSITE_WORDS | {"by"}):
         if last is None:
             return Resolution("nothing", "opposite", explanation="there is no change to reverse yet")
         flipped = []
@@ -349,7 +349,14 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
             if opposite is None:
                 return Resolution("nothing", "opposite", resolved_from=last.turn_index,
                                   explanation=f"{describe(m.feature)} has no opposite I know")
-            flipped.append(replace(m, feature=opposite, phrase=opposite.phrases[0], text=text))
+            other = replace(m, feature=opposite, phrase=opposite.phrases[0], text=text)
+            if length:  # "the other way, 2 cm": the opposite by this amount
+                try:
+                    other = _with_words(other, text, keep_when_plain=False, scene=scene, object_names=object_names)
+                except AmountProblem as problem:
+                    return Resolution("ask_amount", "opposite", resolved_from=last.turn_index,
+                                      explanation=problem.question, reason=problem.reason)
+            flipped.append(other)
         matches = tuple(flipped)
         return Resolution("replace", "opposite", matches, last.turn_index,
                           f"{quoted} is the other way: {_say(matches)} instead of {_say(last.matches)} "
@@ -389,10 +396,14 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
     if last is None or not _OTHER_OBJECT_CUE.search(norm):
         return None  # (checked first: finding the named objects is most of this function's time)
     named = named_objects(norm, object_names)
-    if named:
-        rest = _without_names(norm, named)
-        if _only(rest, _OTHER_OBJECT_WORDS | _INTENSITY_WORDS):
-            matches = _for_objects(last.matches, named, by_id, text)
+    if named and (usable or not mods.count):
+        rest = _without_names(bare if length else norm, named)
+        if _only(rest, _OTHER_OBJECT_WORDS | _INTENSITY_WORDS | {"but", "by", "only"}):
+            try:
+                matches = _for_objects(last.matches, named, by_id, text, scene)
+            except AmountProblem as problem:
+                return Resolution("ask_amount", "other_object", resolved_from=last.turn_index,
+                                  explanation=problem.question, reason=problem.reason)
             if matches:
                 return Resolution("apply", "other_object", matches, last.turn_index,
                                   f"{quoted} does the same for {' and '.join('the ' + n for n in named)}: "
@@ -495,8 +506,8 @@ def _without_names(norm: str, names: Sequence[str]) -> str:
     return " ".join(w for w in out.split() if w not in ("the", "a", "an"))
 
 
-def _for_objects(matches: Sequence[FeatureMatch], names: Sequence[str], by_id: dict[str, Feature], text: str
-                 ) -> tuple[FeatureMatch, ...]:
+def _for_objects(matches: Sequence[FeatureMatch], names: Sequence[str], by_id: dict[str, Feature], text: str,
+                 scene=None) -> tuple[FeatureMatch, ...]:
     out = []
     for m in matches:
         if m.feature.object is None:
@@ -505,7 +516,7 @@ def _for_objects(matches: Sequence[FeatureMatch], names: Sequence[str], by_id: d
             f = by_id.get(f"{m.feature.template.id}:{name}")
             if f is not None:
                 out.append(_with_words(replace(m, feature=f, phrase=f.phrases[0]), text, keep_when_plain=True,
-                                       object_names=names))
+                                       scene=scene, object_names=names))
     return tuple(out)
 
 

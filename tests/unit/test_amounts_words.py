@@ -520,3 +520,28 @@ def test_a_per_cent_follow_up_repeats_a_speed_change(templates, real_encoder, li
     r = s.handle(line)
     assert r.kind == "applied" and r.turn["kind"] == "followup"
     np.testing.assert_allclose(s.current.trajectory.speed, scale * 0.8)
+
+
+def _closest(s, name):
+    centre = s.scene.find_object(name).position
+    return float(np.min(np.linalg.norm(s.current.trajectory.positions - centre, axis=1)))
+
+
+@pytest.mark.parametrize("line", ["the other way, 3 cm", "opposite direction by 3 cm", "3 cm the other way"])
+def test_the_other_way_with_an_amount_replaces_by_that_amount(templates, real_encoder, line):
+    """Never read as a fresh line ('opposite direction by 1 cm' once moved the path back)."""
+    s = _session(templates, real_encoder)
+    d0 = _closest(s, "cup")
+    s.handle("stay 2 cm further from the cup")
+    r = s.handle(line)
+    assert r.kind == "applied" and [f["id"] for f in r.turn["features"]] == ["obj_distance_decrease:cup"]
+    assert _closest(s, "cup") - d0 == pytest.approx(-0.03, abs=2e-3)  # instead of the 2 cm further
+
+
+def test_the_same_for_another_object_with_an_amount_uses_it(templates, real_encoder):
+    s = _session(templates, real_encoder)
+    s.handle("stay 2 cm further from the cup")
+    d0 = _closest(s, "bowl")
+    r = s.handle("same for the bowl, 3 cm")
+    assert [f["id"] for f in r.turn["features"]] == ["obj_distance_increase:bowl"]
+    assert _closest(s, "bowl") - d0 == pytest.approx(0.03, abs=2e-3)
