@@ -116,6 +116,11 @@ _BARE_RE = re.compile(rf"(?<![\w.])(?P<num>{_BARE_WORDS_RE})(?![\w.]*\d)\b", re.
 _FAST = r"fast(?:er)?|quick(?:er|ly)?|speedy|speedier|rapid(?:ly)?"
 _SLOW = r"slow(?:er|ly)?"
 _TIMES = rf"(?P<n>{_NUMERAL})\s*(?:x|times)"
+_RELATIVE_DISTANCE_RE = re.compile(
+    r"\b(?:(?:twice|thrice|half|(?:\d+(?:\.\d+)?|two|three|four|five|ten)\s*(?:x|times))\s+as\s+(?:far|close|near|high|low)|"
+    r"(?:double|halve|triple|half)\s+(?:the\s+)?(?:distance|gap|clearance|height))\b", re.I)
+"""A factor of a distance or height ("twice as far from the cup", "halve the distance"):
+asked about, since the features change a distance by an amount."""
 _SPEED_NOUN = r"(?:speed|pace|velocity|tempo)"
 _FRACTIONS = {"half": 0.5, "a half": 0.5, "one half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25,
               "one quarter": 0.25, "quarter": 0.25, "a fifth": 0.2, "a tenth": 0.1, "two thirds": 2 / 3,
@@ -144,6 +149,12 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)\s+(?:of\s+)?"
                 rf"(?:the\s+|its\s+)?(?:current\s+|normal\s+|original\s+)?{_SPEED_NOUN}\b{_NOT_A_CHANGE_NOUN}", re.I),
      "percent_of"),
+    # "slow down to 80%", "at 150%": the new speed, when the line is about speed
+    (re.compile(rf"\b(?:to|at)\s+(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)"
+                rf"(?!\s*(?:faster|slower|quicker|more|less)\b)", re.I), "percent_to"),
+    # "x2 faster", "×3 slower"
+    (re.compile(rf"(?<![\w.])[x×]\s*(?P<n>{_DIGITS})\s+(?:as\s+)?(?P<dir>{_FAST}|{_SLOW})\b", re.I), "times"),
+    (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS})\s*×\s*(?:as\s+)?(?P<dir>{_FAST}|{_SLOW})\b", re.I), "times"),
     (re.compile(rf"(?<![\w.])(?:by\s+)?(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)"
                 rf"(?:\s+(?P<dir>{_FAST}|{_SLOW}))?", re.I), "percent"),
     # "slow down by half", "speed up by a third": the speed changes by that fraction
@@ -289,6 +300,9 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
     say which way (then the amount is asked about)."""
     if isinstance(kind, float):
         return kind
+    if kind == "percent_to":
+        n = _number(m.group("n"))
+        return n / 100.0 if n > 0 and _SPEED_CONTEXT.search(text) else None
     if kind in ("times", "times_of", "fraction_of", "percent_of"):
         if kind == "fraction_of":
             return _FRACTIONS[" ".join(m.group("frac").lower().split())]
@@ -358,10 +372,16 @@ def find_quantities(text: str, object_names=()) -> list[Quantity]:
                 continue
             value = _factor_value(kind, m, text)
             if value is None:
-                if kind in ("percent", "half", "factor_of", "percent_of"):  # "by 20%" of something not speed
+                if kind in ("percent", "half", "factor_of", "percent_of", "percent_to"):  # "by 20%" not of speed
                     add(Quantity("unknown", 0.5 if kind == "half" else float("nan"), m.group(0).strip(), m.span()))
                 continue
             add(Quantity("factor", value, m.group(0).strip(), m.span()))
+    for m in _RELATIVE_DISTANCE_RE.finditer(text):  # "twice as far from the cup": a factor of a distance
+        if _free(taken, m.span()):
+            words = m.group(0).strip()
+            add(Quantity("unclear", float("nan"), words, m.span(),
+                         note=f"I can change a distance by an amount, not by a factor ('{words}'): say how much, "
+                              "e.g. '5 cm further from the cup'."))
     for m in _SPEED_UNIT_RE.finditer(text):  # "10 cm/s": a speed, which features only change by factors
         if _free(taken, m.span()):
             add(Quantity("unknown", float("nan"), m.group(0).strip(), m.span()))

@@ -97,6 +97,13 @@ def test_a_height_is_unclear_not_a_change(text):
     assert parse_modifiers("stay 2 cm higher over the apple", ["apple"]).amount_m == pytest.approx(0.02)
 
 
+@pytest.mark.parametrize("text", ["stay twice as far from the cup", "halve the distance to the bowl",
+                                  "go half as high"])
+def test_a_factor_of_a_distance_is_unclear(text):
+    m = parse_modifiers(text, ["cup", "bowl"])
+    assert m.unclear and "not by a factor" in m.unclear and m.factor is None
+
+
 @pytest.mark.parametrize("text", ["go at 10 cm per second", "go 5 cm/s slower"])
 def test_a_speed_in_cm_per_second_is_not_a_length(text):
     m = parse_modifiers(text)
@@ -110,7 +117,8 @@ def test_a_speed_in_cm_per_second_is_not_a_length(text):
     ("halve the speed", 0.5), ("triple the speed", 3.0), ("at double speed", 2.0), ("three quarters speed", 0.75),
     ("half again as fast", 1.5), ("go five times as fast", 5.0), ("a 20% speed increase", 1.2),
     ("slow down by a third", 2 / 3), ("speed up by a quarter", 1.25), ("while slowing down by half", 0.5),
-    ("accelerating by 20%", 1.2),
+    ("accelerating by 20%", 1.2), ("slow down to 80%", 0.8), ("reduce the speed to 50 percent", 0.5),
+    ("go x2 faster", 2.0), ("go 3× slower", 1 / 3),
 ])
 def test_more_speed_factors(text, factor):
     m = parse_modifiers(text)
