@@ -21,6 +21,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from extract_chat.dialogue import (
+    amounts,
     commands,
     corrections,
     followups,
@@ -202,13 +203,13 @@ class Session:
                 self._pending = questions.UnitQuestion(text, len(self.turns))
             return self.reply("question", res.explanation, utterance=text, kind="followup", decision="clarified",
                               reason=res.reason, resolved_from=res.resolved_from, explanation=res.explanation,
-                              amounts=corrections.asked_amounts(text, res.reason, res.explanation, self.scene))
+                              amounts=amounts.asked_amounts(text, res.reason, res.explanation, self.scene))
         if res.action == "nothing":
             return self.reply("question", f"I can't tell what you mean: {res.explanation}. Say how the motion "
                               "should change (e.g. 'go a bit lower').", utterance=text, kind="followup",
                               decision="clarified", reason=f"{res.category}: nothing to refer to",
                               resolved_from=res.resolved_from, explanation=res.explanation,
-                              amounts=corrections.asked_amounts(text, res.category, res.explanation, self.scene))
+                              amounts=amounts.asked_amounts(text, res.category, res.explanation, self.scene))
         return corrections.apply(self, text, result, res.matches, kind="followup",
                                  replace_last=res.action == "replace", resolved_from=res.resolved_from,
                                  explanation=res.explanation)

@@ -160,9 +160,9 @@ def test_real_robot_refuses_a_path_driven_into_the_table(templates, real_encoder
     assert s.current.plan is not None
     for _ in range(4):
         reply = s.handle("move 10 cm lower")
-        if reply.kind == "refused":
+        if reply.kind in ("refused", "question"):  # a question: only part of it is feasible, offered (issue 15)
             break
-    assert reply.kind == "refused" and "waypoint" in reply.text
+    assert reply.kind in ("refused", "question") and "waypoint" in reply.text
     assert np.all(s.current.trajectory.positions[:, 2] > 0.02)
 
 

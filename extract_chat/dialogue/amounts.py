@@ -1,0 +1,154 @@
+"""What became of each explicit amount: its turn record, the value the robot reached, and
+the largest part of a length the robot stage can do.
+
+Why a module of its own: an amount is judged by what the robot really does, not by what
+the deformation asked for ("twice as fast" the xArm6 caps at x1.26, "go 12 cm lower" into
+the cup's clearance), so the records are read off the plans, and the capping searches
+plans; the correction flow (`corrections`) only decides what to say and whether to move.
+Every record has `status`: applied | capped | refused | asked.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import replace
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from extract_chat.dialogue import planning
+from extract_chat.errors import InfeasibleTrajectory
+from extract_chat.language.intensity import parse_modifiers
+from extract_chat.language.matcher import FeatureMatch
+from extract_chat.pipeline import apply_matches
+
+if TYPE_CHECKING:
+    from extract_chat.dialogue.engine import Session
+    from extract_chat.dialogue.history import Snapshot
+
+
+def asked_amounts(text: str, reason: str, question: str, scene, status: str = "asked") -> list[dict]:
+    """The turn record of amounts asked about (or refused with the whole line): each
+    one's words, `status`, and the question or refusal (why it was not used as said)."""
+    mods = parse_modifiers(text, [o.name for o in scene.objects])
+    return [{"words": w, "status": status, "reason": reason, "why": question} for w in mods.words[: mods.count]]
+
+
+SHRINK_STEPS = 7
+"""Halvings when looking for the largest part of an amount the robot can do (1/128)."""
+MIN_SHRUNK_FRACTION = 0.2
+"""Less than this part of the amount doable: refused, nothing offered."""
+APPLY_SHRUNK_FRACTION = 0.8
+"""At least this part doable: applied, capped, with the reason and the value reached (it
+is within 20% of what was said); less: offered as a question, nothing moves until yes."""
+
+
+def shrink_to_feasible(session: Session, before: Snapshot, matches: Sequence[FeatureMatch], err: str):
+    """The largest part of the explicit lengths ("5 cm lower") the robot can do, found
+    by halving, when the whole is infeasible: (matches, applied, plan, why) or None
+    (no explicit length, or less than `MIN_SHRUNK_FRACTION` doable). Every candidate
+    goes through the robot stage, so what is applied never violates a limit."""
+    scalable = [m.amount is not None and m.factor is None and m.min_distance is None
+                and m.feature.template.deformation in ("cartesian", "object_distance") for m in matches]
+    if not any(scalable) or session.robot is None:
+        return None
+    lo, hi, best = 0.0, 1.0, None
+    for _ in range(SHRINK_STEPS):
+        mid = (lo + hi) / 2
+        trial = [replace(m, amount=m.amount * mid) if ok else m for m, ok in zip(matches, scalable, strict=True)]
+        applied = apply_matches(session.scene, before.trajectory, trial, before.state)
+        try:
+            plan = planning.plan(session, applied.trajectory)
+        except InfeasibleTrajectory:
+            hi = mid
+            continue
+        lo, best = mid, (tuple(trial), applied, plan)
+    if best is None or lo < MIN_SHRUNK_FRACTION:
+        return None
+    why = f"capped by the robot: all of it fails ({err}), {100 * lo:.0f}% of it is done"
+    return (*best, why, lo)
+
+
+SPEED_CAP_TOLERANCE = 0.05
+"""A whole-motion speed factor whose planned duration ratio is off by more than this
+(relative) while the robot stage capped the scale counts as capped by the robot."""
+
+
+def amount_records(steps, plan_before, plan_after, positions_before=None, *, status: str = "applied",
+                   why: str = "") -> list[dict]:
+    """One record per explicit amount: its words, the feature, asked and reached, whether
+    (and why) it was capped, `status` (applied | capped | refused) and `note` (how the
+    words were read: approximate, a range). A speed factor is measured where it matters
+    on a robot, from the plans before and after: the ratio of the durations for the whole
+    motion, of the two segment times around the waypoint closest to the object for a
+    local one (`positions_before` locates it)."""
+    out = []
+    for step in steps:
+        report = step.result.amount
+        if report is None:
+            continue
+        rec = {"words": step.match.amount_words, "feature": step.match.feature.id, **report.to_json()}
+        if report.kind == "speed_factor" and plan_before is not None and plan_after is not None:
+            reached = planned_speed_ratio(plan_before, plan_after, step.match.feature.object, positions_before)
+            if reached is not None:
+                rec["reached"] = reached
+                if plan_after.speed_capped and abs(reached / report.asked - 1) > SPEED_CAP_TOLERANCE:
+                    rec["capped"] = True
+                    rec["why"] = ROBOT_CAP_WHY
+        rec["status"] = status if status != "applied" else ("capped" if rec.get("capped") else "applied")
+        if why and not rec.get("why"):
+            rec["why"] = why
+        rec["note"] = step.match.amount_note
+        out.append(rec)
+    return out
+
+
+def planned_speed_ratio(plan_before, plan_after, obj=None, positions_before=None) -> float | None:
+    """New speed / old speed as the robot runs it: durations for the whole motion; near
+    an object, the two segments around its closest waypoint (None when unknown)."""
+    if obj is None:
+        return plan_before.duration_s / plan_after.duration_s
+    if positions_before is None:
+        return None
+    closest = int(np.argmin(np.linalg.norm(positions_before - obj.position[None, :], axis=1)))
+    t0, t1 = np.diff(plan_before.waypoint_times_s), np.diff(plan_after.waypoint_times_s)
+    segments = [i for i in (closest - 1, closest) if 0 <= i < len(t0)]
+    after = float(np.sum(t1[segments]))
+    return float(np.sum(t0[segments])) / after if segments and after > 0 else None
+
+
+ROBOT_CAP_WHY = "capped by the robot's limits"
+"""The reason of a whole-motion speed factor the robot stage capped (its `why`)."""
+
+
+def reached_effect(steps, amounts: list[dict], plan_before=None, plan_after=None, positions_before=None) -> str:
+    """The effect for the reply, with the value reached first: a speed change the robot
+    capped reads "faster x1.26 (asked x2.00: capped by the robot's limits)" instead of the
+    deformation's "faster x2.00" (the scale it asked the robot for); near an object, the
+    same with "near the cup", measured at the closest waypoint. With an explicit factor
+    the amount record holds both; a plain "go faster" on a native scene is measured the
+    same way, from the plans (`plan_before` None: not measured)."""
+    records = iter(amounts)
+    parts = []
+    for step in steps:
+        effect = step.result.effect
+        obj = step.match.feature.object
+        where = "" if obj is None else f" near {obj.readable}"
+        rec = next(records) if step.result.amount is not None else None
+        if rec is not None and rec["capped"] and rec["why"] == ROBOT_CAP_WHY:
+            effect = _capped_speed(rec["reached"], rec["asked"], where)
+        elif (rec is None and "speed_change" in step.result.measures
+              and plan_before is not None and plan_after is not None and plan_after.speed_capped):
+            asked = float(step.result.measures["speed_change"])
+            reached = planned_speed_ratio(plan_before, plan_after, obj, positions_before)
+            if reached is not None and asked > 0 and abs(reached / asked - 1) > SPEED_CAP_TOLERANCE:
+                effect = _capped_speed(reached, asked, where)
+        parts.append(effect)
+    return "; ".join(parts)
+
+
+def _capped_speed(reached: float, asked: float, where: str = "") -> str:
+    way = f"{'faster' if reached > 1 else 'slower'} x{reached:.2f}"
+    if round(reached, 2) == 1:
+        way = "the same speed"
+    return f"{way}{where} (asked x{asked:.2f}: {ROBOT_CAP_WHY})"
