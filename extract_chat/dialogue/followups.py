@@ -287,6 +287,16 @@ def _with_words(m: FeatureMatch, text: str, *, keep_when_plain: bool, scene=None
     return replace(m, intensity=mods.intensity, amount=None, text=text, amount_words="", amount_note="")
 
 
+def _as_target(last: FeatureMatch, new: FeatureMatch, *, add: bool) -> FeatureMatch:
+    """After a minimum distance ("keep at least 15 cm from the bowl"), a follow-up's length
+    is about that target: "5 cm more" is at least 20 cm, "no, 18 cm" at least 18 cm (not a
+    push of 18 cm further)."""
+    if last.min_distance is None or new.amount is None or new.min_distance is not None:
+        return new
+    target = abs(new.amount) + (last.min_distance if add else 0.0)
+    return replace(new, amount=None, min_distance=target)
+
+
 def _say(matches: Sequence[FeatureMatch]) -> str:
     return " then ".join(describe(m.feature) for m in matches)
 
@@ -365,7 +375,8 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         if last is None:
             return Resolution("nothing", "repeat", explanation="there is no change to repeat yet")
         try:
-            matches = tuple(_with_words(m, text, keep_when_plain=False, scene=scene, object_names=object_names)
+            matches = tuple(_as_target(m, _with_words(m, text, keep_when_plain=False, scene=scene,
+                                                      object_names=object_names), add=True)
                             for m in last.matches)
         except AmountProblem as problem:
             return Resolution("ask_amount", "repeat", resolved_from=last.turn_index, explanation=problem.question,
@@ -385,13 +396,14 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                               explanation=f"turn {last.turn_index} made {len(last.matches)} changes; say which one "
                                           f"should be {mods.words[0]!r}, e.g. 'up {mods.words[0]}'")
         try:
-            matches = (_with_words(last.matches[0], text, keep_when_plain=False, scene=scene,
-                                   object_names=object_names),)
+            matches = (_as_target(last.matches[0], _with_words(last.matches[0], text, keep_when_plain=False,
+                                                               scene=scene, object_names=object_names), add=False),)
         except AmountProblem as problem:
             return Resolution("ask_amount", "re_amount", resolved_from=last.turn_index,
                               explanation=problem.question, reason=problem.reason)
+        how = "at least" if matches[0].min_distance is not None else "by"
         return Resolution("replace", "re_amount", matches, last.turn_index,
-                          f"{quoted} sets the amount: {_say(matches)} by {matches[0].amount_words} instead "
+                          f"{quoted} sets the amount: {_say(matches)} {how} {matches[0].amount_words} instead "
                           f"(turn {last.turn_index})")
     if last is None or not _OTHER_OBJECT_CUE.search(norm):
         return None  # (checked first: finding the named objects is most of this function's time)

@@ -553,3 +553,35 @@ def test_the_same_for_another_object_with_an_amount_uses_it(templates, real_enco
     r = s.handle("same for the bowl, 3 cm")
     assert [f["id"] for f in r.turn["features"]] == ["obj_distance_increase:bowl"]
     assert _closest(s, "bowl") - d0 == pytest.approx(0.03, abs=2e-3)
+
+
+def _surface(s, name):
+    from extract_chat.deformation.distance import path_distance
+
+    obj = s.scene.find_object(name)
+    return path_distance(s.current.trajectory.positions, obj.position) - obj.size_radius_m
+
+
+@pytest.mark.parametrize("line, target", [("no, 18 cm", 0.18), ("make it 20 cm", 0.20), ("5 cm more", 0.20)])
+def test_a_follow_up_length_after_a_minimum_distance_is_about_the_target(templates, real_encoder, line, target):
+    """'no, 18 cm' after 'at least 15 cm' is at least 18 cm, not a push of 18 cm further."""
+    s = _session(templates, real_encoder)
+    s.handle("keep at least 15 cm from the bowl")
+    r = s.handle(line)
+    assert r.kind == "applied" and r.turn["features"][0]["min_distance"] == pytest.approx(target)
+    assert _surface(s, "bowl") == pytest.approx(target, abs=3e-3)
+
+
+def test_a_distance_change_pushes_on_when_another_part_becomes_the_closest(manipulation_pack):
+    """"N cm further" changes the closest approach by N: when the push makes another part of
+    the path the closest, the push grows until the approach has grown by N."""
+    from extract_chat.deformation.registry import DeformRequest, apply
+    from extract_chat.features.generate import generate_features
+
+    scene = line_scene((("bowl", (0.0, 0.05, 0.2)),))
+    feature = next(f for f in generate_features(scene, manipulation_pack) if f.id == "obj_distance_increase:bowl")
+    centre = scene.find_object("bowl").position
+    before = float(np.min(np.linalg.norm(scene.trajectory.positions - centre, axis=1)))
+    result = apply(DeformRequest(feature, scene, scene.trajectory, amount=0.15))
+    after = float(np.min(np.linalg.norm(result.trajectory.positions - centre, axis=1)))
+    assert after - before == pytest.approx(0.15, abs=2e-3)
