@@ -133,8 +133,6 @@ def object_distance(request: DeformRequest) -> DeformResult:
         new_positions, report = _reach_minimum(request, positions, outer, notes)
     else:
         new_positions, stopped = _push(positions, center, sign, change, outer, limit)
-        if request.amount is not None and sign > 0:
-            new_positions = _reach_change(positions, new_positions, center, change, outer, limit)
         if stopped:
             notes.append(f"stopped at {obj.readable}'s clearance ({format_length(limit, units)})")
     after = closest_distance(new_positions, center)
@@ -169,26 +167,6 @@ def object_distance(request: DeformRequest) -> DeformResult:
         notes=tuple(notes),
         amount=report,
     )
-
-
-def _reach_change(positions: np.ndarray, pushed: np.ndarray, center: np.ndarray, change: float, outer: float,
-                  limit: float) -> np.ndarray:
-    """"4 cm further from X" is a change of the closest approach by 4 cm: when the push
-    moves the closest point away, another one may become the closest and the approach
-    grows by less; the push is made stronger (a few corrections, never cumulative) until
-    it grows by the amount, or stops growing (the fixed start)."""
-    d_min = closest_distance(positions, center)
-    best, strength = pushed, change
-    for _ in range(MIN_DISTANCE_ITERATIONS):
-        grown = closest_distance(best, center) - d_min
-        if grown >= change - MIN_DISTANCE_TOLERANCE / 2:
-            break
-        strength += change - grown
-        trial, _ = _push(positions, center, 1.0, strength, outer, limit)
-        if closest_distance(trial, center) - d_min <= grown + 1e-6:
-            break  # no longer growing: the start (which never moves) is the closest
-        best = trial
-    return best
 
 
 def _reach_minimum(request: DeformRequest, positions: np.ndarray, outer: float,

@@ -572,16 +572,15 @@ def test_a_follow_up_length_after_a_minimum_distance_is_about_the_target(templat
     assert _surface(s, "bowl") == pytest.approx(target, abs=3e-3)
 
 
-def test_a_distance_change_pushes_on_when_another_part_becomes_the_closest(manipulation_pack):
-    """"N cm further" changes the closest approach by N: when the push makes another part of
-    the path the closest, the push grows until the approach has grown by N."""
+def test_a_distance_change_that_falls_short_says_so(manipulation_pack):
+    """"15 cm further from the bowl" on the demo path: pushed that far, a part of the path
+    the push does not reach becomes the closest, so the approach grows by less; the
+    report says capped and why (it said applied)."""
     from extract_chat.deformation.registry import DeformRequest, apply
     from extract_chat.features.generate import generate_features
+    from extract_chat.formats.scene_files import load_scene
 
-    scene = line_scene((("bowl", (0.0, 0.05, 0.2)),))
+    scene = load_scene(ROOT / "scenes" / "demo.json")
     feature = next(f for f in generate_features(scene, manipulation_pack) if f.id == "obj_distance_increase:bowl")
-    centre = scene.find_object("bowl").position
-    before = float(np.min(np.linalg.norm(scene.trajectory.positions - centre, axis=1)))
-    result = apply(DeformRequest(feature, scene, scene.trajectory, amount=0.15))
-    after = float(np.min(np.linalg.norm(result.trajectory.positions - centre, axis=1)))
-    assert after - before == pytest.approx(0.15, abs=2e-3)
+    report = apply(DeformRequest(feature, scene, scene.trajectory, amount=0.15)).amount
+    assert report.reached < 0.14 and report.capped and "another part of the path" in report.why
