@@ -14,7 +14,9 @@ belongs to that vocabulary, so "more to the left" or "go further away from the b
 amounts come from `language.intensity.parse_modifiers`, never parsed here, and an amount
 is read for the feature it goes to and the scene's units the way the matcher reads a
 fresh line (`resolve_amount`): "another 2 cm", "0.05 more" on a LaTTe file, "2 more"
-asks "2 what?" on a metric scene, "2 cm less" takes 2 cm back. A line whose amount no
+asks "2 what?" on a metric scene, "2 cm less" takes 2 cm back, "no, 4 cm" sets the amount
+of the change in effect, "another 20%" repeats a speed change, "the other way, 3 cm"; after
+a minimum distance a length is about the target ("5 cm more": at least 5 cm more). A line whose amount no
 follow-up can use ("make it take 5 seconds less") is not one: it goes to the matcher,
 which asks about it, rather than being read as "less" with the amount dropped.
 
