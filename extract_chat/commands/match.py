@@ -60,15 +60,10 @@ def run(args: argparse.Namespace) -> int:
 
 def ask_what_is_missing(result, matcher, scene):
     """As the chat: a line naming no direction ("adjust it") or no object ("move closer")
-    is a question, never a motion (`dialogue.questions.missing_part`)."""
-    from extract_chat.dialogue.followups import may_lack_direction
-    from extract_chat.dialogue.questions import missing_part
+    is a question, never a motion (`dialogue.questions.ask_what_is_missing`)."""
+    from extract_chat.dialogue.questions import ask_what_is_missing as ask
 
-    names = [o.name for o in scene.objects]
-    if result.reason == "no_features" or not may_lack_direction(result.utterance, names):
-        return result
-    missing = missing_part(result.utterance, result, matcher.index(scene).features, names)
-    return result if missing is None else missing.as_result(result)
+    return ask(result, matcher.index(scene).features, [o.name for o in scene.objects])
 
 
 def format_result(r) -> str:

@@ -336,3 +336,15 @@ def missing_part(text: str, result: MatchResult, features: Sequence[Feature], ob
         if options:
             return MissingPart("no_direction", options, which_way_question(options))
     return None
+
+
+def ask_what_is_missing(result: MatchResult, features: Sequence[Feature], object_names: Sequence[str]) -> MatchResult:
+    """A fresh match read as the chat reads it: a line naming no direction ("adjust it")
+    or no object ("move closer") is a question, never a motion. One function for `match`,
+    `correct` and `replay --rematch`, so none of them acts where the chat asked."""
+    from extract_chat.dialogue.followups import may_lack_direction
+
+    if result.reason == "no_features" or not may_lack_direction(result.utterance, object_names):
+        return result
+    missing = missing_part(result.utterance, result, features, object_names)
+    return result if missing is None else missing.as_result(result)

@@ -10,6 +10,9 @@ Why it is built this way:
   whose own words went through the matcher are rematched: a turn with recorded
   candidates. A number or "yes" picking an option has none and is skipped, a
   rephrasing after "no" has them and is rematched.
+- A line the chat asks about because it names no direction or no object ("adjust it",
+  "move closer") is read the same way here (`dialogue.questions.ask_what_is_missing`),
+  so a rematch never reports the embedding's guess as a changed decision.
 - A follow-up ("more", "too much", "no, left") means nothing alone, so it is not matched
   alone: it is re-resolved (`dialogue.followups.resolve`) against the change it was
   read against then, rebuilt from the recorded turn it names in `resolved_from`.
@@ -189,9 +192,13 @@ def rematch_turns(turns: Sequence[dict], matcher, scene: Scene, context: Sequenc
     re-resolved against the recorded turns in `context` (the whole session)."""
     if not turns:
         return []
+    from extract_chat.dialogue.questions import ask_what_is_missing
+
+    features = matcher.index(scene).features
+    names = [o.name for o in scene.objects]
     plain = [t for t in turns if not is_applied_followup(t)]
     results = matcher.match_many([t["utterance"] for t in plain], scene) if plain else []
-    new = {id(t): decision_of(r) for t, r in zip(plain, results, strict=True)}
+    new = {id(t): decision_of(ask_what_is_missing(r, features, names)) for t, r in zip(plain, results, strict=True)}
     by_index = {t.get("index"): t for t in (context or turns)}
     for t in turns:
         if is_applied_followup(t):
@@ -219,8 +226,10 @@ def resolve_followup(turn: dict, source: dict | None, matcher, scene: Scene) -> 
     names = [o.name for o in scene.objects]
     resolved = resolve(turn["utterance"], last, features, names, lambda text: matcher.match(text, scene),
                        scene=scene)
-    if resolved is None:  # no longer read as a follow-up: what the words alone decide
-        return decision_of(matcher.match(turn["utterance"], scene))
+    if resolved is None:  # no longer read as a follow-up: what the words alone decide, as the chat reads them
+        from extract_chat.dialogue.questions import ask_what_is_missing
+
+        return decision_of(ask_what_is_missing(matcher.match(turn["utterance"], scene), features, names))
     res, _ = resolved
     if res.action in ("apply", "replace"):
         return Decision(ACT, tuple(m.feature.id for m in res.matches), None,

@@ -154,3 +154,15 @@ def test_rematch_json_lines_say_old_and_new(recorded, tmp_path, real_encoder):
     assert row["old"]["decision"] == "clarified" and row["new"]["features"] == [
         "obj_distance_increase:cup"
     ]
+
+
+def test_rematch_asks_where_the_chat_asked_which_object(tmp_path, real_encoder, capsys):
+    """'move closer' names no object: the chat asked which one, so a rematch with the same
+    templates must ask too, not act on the embedding's pick (it picked 'move down')."""
+    _, path, templates = record_demo_session(tmp_path, real_encoder, ["move closer", "1", "adjust it", "cancel"])
+    log = read_session(path)
+    assert [t["decision"] for t in log.turns if t["utterance"] in ("move closer", "adjust it")] == [
+        "clarified", "clarified"]
+    code = cli.main(["replay", str(path), "--rematch", "--templates", str(templates)])
+    out = capsys.readouterr().out
+    assert code == 0, out
