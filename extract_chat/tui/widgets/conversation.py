@@ -4,6 +4,11 @@ Each turn is its own widget so styling follows the speaker and the reply kind (c
 not inline styles), and so the text can be selected with the mouse. The widget keeps
 the turns as data too: `transcript()` is what `/transcript FILE` writes, independent of
 how the turns happen to be rendered.
+
+The scrollbar's gutter is kept even while everything fits: otherwise the turn that
+first overflows brings the scrollbar in, every turn rewraps two columns narrower and
+grows, and the scroll to the end (computed before the rewrap) leaves the newest reply's
+last lines below the fold.
 """
 
 from __future__ import annotations
@@ -30,7 +35,7 @@ class Conversation(VerticalScroll):
     """The scrolling list of turns."""
 
     DEFAULT_CSS = """
-    Conversation { height: 1fr; }
+    Conversation { height: 1fr; scrollbar-gutter: stable; }
     Conversation > .turn { width: 1fr; height: auto; }
     """
 
