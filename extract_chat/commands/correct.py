@@ -293,12 +293,14 @@ HISTORY_ACTIONS = ("undo", "redo", "reset", "ack")
 def _move_in_history(timeline, action: str, turn: dict) -> str | None:
     """Do `action` on the timeline and say what it did in `turn` (`effect`, `applied`);
     the reason it cannot be done, or None. The words are the chat's (`dialogue.commands`)."""
+    from extract_chat.dialogue.history import step_words
+
     turn["notes"] = []
     if action in ("undo", "redo"):
         step = timeline.undo() if action == "undo" else timeline.redo()
         if step is None:
             return "Nothing to undo: this is the initial trajectory." if action == "undo" else "Nothing to redo."
-        what = step.label if step.change is not None else "the reset to the initial trajectory"
+        what = step_words(step)
         turn.update(applied=True, effect=f"{'undone' if action == 'undo' else 'redone'}: {what}",
                     resolved_from=None if step.change is None else step.change.turn_index)
     elif action == "reset":

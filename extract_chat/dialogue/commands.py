@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from extract_chat.dialogue import learning, planning, running
-from extract_chat.dialogue.history import Snapshot
+from extract_chat.dialogue.history import Snapshot, step_words
 from extract_chat.dialogue.turns import Reply
 from extract_chat.errors import UserInputError
 from extract_chat.features.model import Feature
@@ -122,14 +122,14 @@ def _undo(session: Session, args, info) -> Reply:
     if undone is None:
         return session.reply("error", "Nothing to undo: this is the initial trajectory.", decision="error",
                              reason="nothing to undo", **info)
-    return session.reply("applied", f"Undone: {undone.label}.", decision="undo", **info)
+    return session.reply("applied", f"Undone: {step_words(undone)}.", decision="undo", **info)
 
 
 def _redo(session: Session, args, info) -> Reply:
     redone = session.timeline.redo()
     if redone is None:
         return session.reply("error", "Nothing to redo.", decision="error", reason="nothing to redo", **info)
-    return session.reply("applied", f"Redone: {redone.label}.", decision="redo", **info)
+    return session.reply("applied", f"Redone: {step_words(redone)}.", decision="redo", **info)
 
 
 def _reset(session: Session, args, info) -> Reply:

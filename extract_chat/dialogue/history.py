@@ -96,6 +96,13 @@ class Timeline:
         self.snapshots[self.cursor] = snapshot
 
 
+def step_words(snapshot: Snapshot) -> str:
+    """What undoing or redoing this step means to the person: its change, or for a
+    `/reset` step (the initial trajectory pushed again) "the reset to the initial
+    trajectory" (its label alone read "Undone: initial.")."""
+    return snapshot.label if snapshot.change is not None else "the reset to the initial trajectory"
+
+
 def changed(before: Snapshot, trajectory: Trajectory, state: Mapping[str, float]) -> bool:
     """Does this trajectory and task state differ from the snapshot enough to be a step?"""
     a, b = before.trajectory, trajectory

@@ -61,6 +61,18 @@ def test_undo_with_nothing_to_undo_is_an_error_reply(session):
     assert reply.kind == "error" and "Nothing to undo" in reply.text
 
 
+def test_undoing_a_reset_says_what_it_undid(session):
+    """Was 'Undone: initial.' / 'Redone: initial.' (the reset step's internal label);
+    now the words `correct` uses for the same step."""
+    for line in ("go lower", "/reset"):
+        session.handle(line)
+    undo = session.handle("/undo")
+    assert undo.text == "Undone: the reset to the initial trajectory.", undo.text
+    redo = session.handle("/redo")
+    assert redo.text == "Redone: the reset to the initial trajectory.", redo.text
+    assert session.handle("/undo").kind == "applied" and session.handle("/undo").text == "Undone: down 7.0 cm."
+
+
 def test_low_confidence_asks_and_applies_nothing(session):
     before = session.current
     reply = session.handle("shift it over a little")
