@@ -140,8 +140,10 @@ class Effect:
             text += (
                 f"; {len(self.changed)} of {self.successes_total} recorded successes would change"
             )
-        else:
+        elif self.successes_total:
             text += f"; none of {self.successes_total} recorded successes would change"
+        else:  # "none of 0 would change" reassures with nothing behind it
+            text += "; the sessions hold no recorded success to check them against"
         return text
 
 

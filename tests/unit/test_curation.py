@@ -160,3 +160,15 @@ def test_an_explicit_foreign_file_is_exit_2(tmp_path, capsys):
     bogus.write_bytes(b"\x89PNG not a recording")
     assert cli.main(["curate", str(bogus), "--json"]) == 2
     assert "not an extract-chat session" in capsys.readouterr().err
+
+
+def test_with_no_recorded_success_it_does_not_claim_none_would_change(tmp_path, real_encoder, capsys, monkeypatch):
+    """A session of failures only used to say 'none of 0 recorded successes would change',
+    a reassurance with nothing behind it; now it says nothing was there to check."""
+    _, path, templates = record_demo_session(tmp_path, real_encoder, ["mind the cup", "1", "no"])
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    assert cli.main(["curate", str(path), "--plain", "--templates", str(templates)]) == 0
+    out = capsys.readouterr().out
+    assert "1 proposal(s)" in out, out
+    assert "none of 0" not in out
+    assert "no recorded success to check them against" in out
