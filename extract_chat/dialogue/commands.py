@@ -10,6 +10,7 @@ used, so the TUI's command palette can import `SPECS` cheaply.
 
 from __future__ import annotations
 
+import re
 import shlex
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -214,17 +215,31 @@ def find_feature(session: Session, ident: str, phrase: str | None = None) -> Fea
     raise UserInputError(f"unknown feature {ident!r}; known: {', '.join(known)}")
 
 
+def _feature_fits(template, needle: str, object_names) -> bool:
+    """Does `/features NEEDLE` mean this template? NEEDLE is part of its id
+    ("cart_increase"), a word of its phrases or description ("up", "faster"), or, for a
+    per-object template, one of the scene's objects ("bowl", "'water jug'")."""
+    n = needle.lower().strip()
+    words = set(re.findall(r"[a-z]+", " ".join((template.description, *template.phrases)).lower()))
+    if n in template.id or n in words:
+        return True
+    key = name_key(needle)
+    return bool(template.scene_specific and key and any(key in name_key(o) for o in object_names))
+
+
 def features_text(session: Session, needle: str | None = None) -> str:
     lines = []
     pack = session.matcher.pack
+    names = [o.name for o in session.scene.objects]
     for t in pack.templates:
-        if needle and needle.lower() not in t.id:
+        if needle and not _feature_fits(t, needle, names):
             continue
         learned = set(pack.learned.get(t.id, ()))
         phrases = ", ".join(f"{p!r}" + (" (learned)" if p in learned else "") for p in t.phrases)
         scope = " [per object]" if t.scene_specific else ""
         lines.append(f"{t.id}{scope}: {phrases}")
-    return "\n".join(lines) or f"no feature matches {needle!r}"
+    return "\n".join(lines) or (f"no feature matches {needle!r} (give a word of a phrase such as 'up' or "
+                                 "'faster', part of an id, or an object in the scene)")
 
 
 def scene_text(session: Session) -> str:

@@ -73,6 +73,25 @@ def test_undoing_a_reset_says_what_it_undid(session):
     assert session.handle("/undo").kind == "applied" and session.handle("/undo").text == "Undone: down 7.0 cm."
 
 
+@pytest.mark.parametrize("needle, expected", [
+    ("bowl", {"obj_distance_decrease", "obj_distance_increase", "obj_speed_increase", "obj_speed_decrease"}),
+    ("'water jug'", {"obj_distance_decrease", "obj_distance_increase", "obj_speed_increase", "obj_speed_decrease"}),
+    ("higher", {"z_cart_increase"}),
+    ("faster", {"speed_increase", "obj_speed_increase"}),
+    ("z_cart", {"z_cart_increase", "z_cart_decrease"}),
+])
+def test_features_filter_finds_an_object_or_a_word_of_the_phrases(session, needle, expected):
+    """'/features bowl' answered 'no feature matches' (only ids were searched)."""
+    reply = session.handle(f"/features {needle}")
+    listed = {line.split(" ", 1)[0].rstrip(":") for line in reply.text.splitlines()}
+    assert listed == expected, reply.text
+
+
+def test_features_filter_that_fits_nothing_says_what_to_give(session):
+    reply = session.handle("/features zzz")
+    assert reply.text.startswith("no feature matches 'zzz'") and "object" in reply.text
+
+
 def test_low_confidence_asks_and_applies_nothing(session):
     before = session.current
     reply = session.handle("shift it over a little")
