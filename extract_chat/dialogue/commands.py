@@ -286,13 +286,26 @@ def export_ros2_bag(session: Session, path: Path) -> str:
 
 
 def load_scene(session: Session, path: Path) -> str:
-    """Open another scene: a new history starting at its trajectory (the old one is gone)."""
+    """Open another scene: a new history starting at its trajectory (the old one is gone),
+    and the scene's task pack when it is another (the feeding scene's words are not the
+    kitchen table's)."""
     from extract_chat.formats.scene_files import load_scene as read_scene
 
     scene = read_scene(path)
+    task = scene.task or "manipulation"  # as at start-up: the scene's task pack, else the default
+    pack = None
+    if task != session.task:  # read before anything changes: a missing pack leaves the session as it was
+        from extract_chat.features.templates import load_pack
+
+        pack = load_pack(task, session.templates_dir)
     session.scene = scene
+    if pack is not None:  # feeding words on the kitchen table (or the reverse) would match nothing useful
+        session.matcher = session.matcher.with_pack(pack)
+        session.task = task
     session.restart()
     text = f"Loaded {path}: {len(scene.objects)} objects, {len(scene.trajectory)} waypoints."
+    if pack is not None:
+        text += f" Task: {task} ({'the scene names it' if scene.task else 'the scene names none'})."
     problem = session.current.problem
     if problem:  # the robot is kept across /load: say at once when it cannot run this scene
         text += f" The current trajectory is not executable: {problem}"

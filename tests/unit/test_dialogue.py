@@ -92,6 +92,20 @@ def test_features_filter_that_fits_nothing_says_what_to_give(session):
     assert reply.text.startswith("no feature matches 'zzz'") and "object" in reply.text
 
 
+def test_load_switches_to_the_scenes_task_pack_and_back(session):
+    """/load of the feeding scene kept the manipulation pack ('smaller bites' was asked
+    about), and /load of the demo from a feeding chat kept the feeding pack."""
+    reply = session.handle(f"/load {ROOT / 'scenes' / 'feeding.json'}")
+    assert "Task: feeding" in reply.text and session.task == "feeding"
+    assert session.matcher.pack.name == "feeding"
+    bite = session.handle("smaller bites")
+    assert bite.kind == "applied", bite.text
+    reply = session.handle(f"/load {ROOT / 'scenes' / 'demo.json'}")
+    assert "Task: manipulation" in reply.text and session.matcher.pack.name == "manipulation"
+    assert session.handle("go lower").kind == "applied"
+    assert session.handle(f"/load {ROOT / 'scenes' / 'demo.json'}").text.count("Task:") == 0
+
+
 def test_low_confidence_asks_and_applies_nothing(session):
     before = session.current
     reply = session.handle("shift it over a little")
