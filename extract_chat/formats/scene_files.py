@@ -76,14 +76,18 @@ def _read_json_documents(path: Path) -> list[dict]:
         if not docs:
             raise SceneError(f"{path}: not valid JSON ({first.msg})") from None
         return docs
-    return _documents(doc)
+    return _documents(doc, path)
 
 
-def _documents(doc: object) -> list:
-    """The samples one parsed JSON document holds: a `{"0": sample, ...}` dict, a list, or itself."""
+def _documents(doc: object, path: Path) -> list:
+    """The samples one parsed JSON document holds: a `{"0": sample, ...}` dict, a list, or
+    itself. An empty list is refused: every command would otherwise do nothing and
+    succeed ("--index must be 0..-1", `eval` printing a table of zeros with exit 0)."""
     if isinstance(doc, dict) and doc and all(k.isdigit() and isinstance(v, dict) for k, v in doc.items()):
         return [doc[k] for k in sorted(doc, key=int)]
     if isinstance(doc, list):
+        if not doc:
+            raise SceneError(f"{path} holds no scene or sample (an empty JSON list)")
         return doc
     return [doc]
 
@@ -124,7 +128,7 @@ def load_samples(path: str | Path) -> list[Scene | SceneError]:
     path = Path(path)
     text = _read_text(path)
     try:
-        docs = _documents(json.loads(text))
+        docs = _documents(json.loads(text), path)
     except json.JSONDecodeError:
         docs = []
         for number, line in enumerate(text.splitlines(), 1):

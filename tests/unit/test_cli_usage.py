@@ -103,3 +103,28 @@ def test_a_recording_is_never_written_over(capsys, tmp_path, argv):
     assert out.err == (f"extract-chat: error: {argv[-1]} {earlier} already exists; give a new file name "
                        "(a recording is never overwritten)\n")
     assert earlier.read_bytes() == b"yesterday's session"
+
+
+@pytest.mark.parametrize("argv", [
+    ["correct", "{f}", "go up"],
+    ["match", "--scene", "{f}", "go up"],
+    ["eval", "{f}"],
+    ["run", "{f}"],
+])
+def test_a_file_holding_an_empty_json_list_is_one_line_and_exit_2(capsys, tmp_path, argv):
+    """'[]' was '--index must be 0..-1' for correct, and eval printed a table of zeros with exit 0."""
+    path = tmp_path / "empty_list.json"
+    path.write_text("[]\n")
+    assert main([a.replace("{f}", str(path)) for a in argv]) == 2
+    err = capsys.readouterr().err
+    assert err.strip() == f"extract-chat: error: {path} holds no scene or sample (an empty JSON list)"
+
+
+def test_correct_each_reports_an_empty_json_list_as_that_files_error(capsys, tmp_path):
+    import json
+
+    path = tmp_path / "empty_list.json"
+    path.write_text("[]\n")
+    assert main(["correct", "--each", str(path), "--say", "go up"]) == 2
+    [row] = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    assert row["status"] == 2 and row["index"] is None and "holds no scene or sample" in row["error"]
