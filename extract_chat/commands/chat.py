@@ -77,7 +77,9 @@ def run(args: argparse.Namespace) -> int:
         raise UserInputError("--json needs --headless")
     if args.headless:
         _check_robot_ip(args)
-        return run_headless(args, sys.stdin, sys.stdout)
+        from extract_chat.commands.common import tolerant_stdin
+
+        return run_headless(args, tolerant_stdin(sys.stdin), sys.stdout)
     _check_inputs(args)
     session_path = _session_path(args)
     live = start_live(args)  # a bad address or a busy port: one line, before the screen

@@ -88,8 +88,39 @@ def robot_spec_for(args: argparse.Namespace, scene) -> str | None:
     return default_spec(scene, getattr(args, "robot", None))
 
 
+def tolerant_stdin(stream=None):
+    """stdin that yields undecodable bytes as surrogate escapes instead of raising.
+
+    Under a strict UTF-8 locale (en_US.UTF-8) one stray byte in piped input raised
+    UnicodeDecodeError out of the read: a traceback, and the headless chat ended. With
+    the escapes the line arrives and is refused on its own (`not_utf8`)."""
+    stream = sys.stdin if stream is None else stream
+    reconfigure = getattr(stream, "reconfigure", None)
+    if reconfigure is not None:
+        try:
+            reconfigure(errors="surrogateescape")
+        except (ValueError, OSError):  # a closed or unusual stream: read it as it is
+            pass
+    return stream
+
+
+def not_utf8(line: str) -> bool:
+    """Does this line hold bytes that were not UTF-8 (surrogate escapes)?"""
+    return any("\udc80" <= ch <= "\udcff" for ch in line)
+
+
 def read_utterances_stdin() -> list[str]:
-    return [line.rstrip("\n") for line in sys.stdin if line.strip()]
+    """One utterance per non-blank stdin line; a line that is not UTF-8 is a user error
+    naming the line (it used to reach the matcher as an empty correction, or raise)."""
+    from extract_chat.errors import UserInputError
+
+    out = []
+    for number, line in enumerate(tolerant_stdin(), 1):
+        if not_utf8(line):
+            raise UserInputError(f"stdin line {number} is not UTF-8 text; give the utterances as UTF-8")
+        if line.strip():
+            out.append(line.rstrip("\n"))
+    return out
 
 
 def check_output_file(flag: str, path: Path | None) -> None:

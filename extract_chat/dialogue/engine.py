@@ -123,6 +123,10 @@ class Session:
         if not isinstance(line, str) or not line.strip():
             return self.reply("error", "Type a correction (e.g. 'go a bit lower') or /help.",
                               utterance="", kind="command", decision="error", reason="empty")
+        if any("\udc80" <= ch <= "\udcff" for ch in line):  # bytes that were not UTF-8 (headless stdin)
+            readable = line.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
+            return self.reply("error", "That line is not UTF-8 text, so I cannot read it; type it again.",
+                              utterance=readable, kind="command", decision="error", reason="not UTF-8")
         stripped = " ".join(line.split())
         parsed = commands.parse(stripped)
         if parsed is not None:
