@@ -182,15 +182,20 @@ class MainScreen(Screen):
 
     def submit_line(self, line: str) -> None:
         """Send one line to the dialogue (or handle an app command); ignored while busy."""
+        prompt = self.query_one(HistoryInput)
         if self.busy or self.session is None:
             self.notify(
                 "Still working on the last turn." if self.session else "Not ready yet.",
                 severity="warning",
             )
+            prompt.remember(line)  # never lost: the up arrow brings it back
+            if not prompt.value:  # the prompt gave the line up at Enter: hand it back for another Enter
+                prompt.value = line
+                prompt.cursor_position = len(line)
             return
-        prompt = self.query_one(HistoryInput)
         prompt.remember(line)
-        prompt.value = ""
+        if prompt.value == line:  # not sent by Enter (which empties the prompt itself): empty it now;
+            prompt.value = ""     # keys typed after an Enter are the next line and stay
         if line.strip().lower().split(" ", 1)[0] == "/transcript":
             self._transcript_command(line)
             return

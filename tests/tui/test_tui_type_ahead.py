@@ -1,0 +1,32 @@
+"""Keys that arrive together (type-ahead, a paste without bracketed paste, tmux send-keys).
+
+Textual runs the Input's Enter binding after the keys already queued behind it, so the
+line it submitted was the two lines glued together: "go left" Enter "go right" Enter
+became one turn "go leftgo right", which moved the arm right; nobody typed that line.
+"""
+
+from __future__ import annotations
+
+from textual import events
+
+
+def _type_at_once(app, text: str) -> None:
+    """Queue every key at once, as the terminal driver does for one read of input."""
+    for ch in text:
+        if ch == "\r":
+            app.post_message(events.Key("enter", "\r"))
+        else:
+            app.post_message(events.Key("space" if ch == " " else ch, ch))
+
+
+async def test_two_lines_typed_at_once_are_never_glued_into_one(harness):
+    async with harness() as h:
+        _type_at_once(h.app, "go left\rgo right\r")
+        await h.settle()
+        await h.settle()
+        said = [m.line for m in h.turns()]
+        assert "go leftgo right" not in said, said
+        assert said[0] == "go left", said
+        prompt = h.app.query_one("#prompt")
+        # the second line either ran as its own turn or waits in the prompt: never lost
+        assert said[1:] == ["go right"] or (said[1:] == [] and prompt.value == "go right"), (said, prompt.value)
