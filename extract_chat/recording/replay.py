@@ -288,6 +288,8 @@ def format_turn(turn: dict) -> str:
 def format_run(run: dict) -> str:
     """A recorded run: its number, backend and one- or two-line summary, contacts listed."""
     lines = [f"run {run.get('run')} ({run.get('backend')}, {run.get('outcome')}): {run.get('summary')}"]
+    if run.get("after_turn") is None and run.get("utterances"):  # `extract-chat run`: no turns of its own
+        lines.append("    after: " + ", ".join(repr(u) for u in run["utterances"]))
     for c in run.get("contacts") or ():
         lines.append(f"    contact: {c.get('link')} touched {c.get('other')} at t = {float(c.get('start_s', 0)):.2f} s, "
                      f"{float(c.get('max_depth_m', 0)) * 1000:.1f} mm deep")

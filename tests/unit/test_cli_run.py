@@ -107,6 +107,17 @@ def test_a_recorded_run_replays_and_matches_its_schemas(capsys, tmp_path):
     assert code == 0 and out.startswith("run 1 (sim, completed): ran ")
 
 
+def test_a_recorded_run_replays_with_the_corrections_it_ran(capsys, tmp_path):
+    """`run SCENE "go up" "more" --record F` keeps the corrections only in the run record;
+    replay printed the run alone, so the file did not say what had been run."""
+    path = tmp_path / "run.mcap"
+    code, _, err = _run(capsys, "run", DEMO, "go up", "more", "--record", str(path))
+    assert code == 0, err
+    code, out, _ = _run(capsys, "replay", "--headless", str(path))
+    assert code == 0
+    assert out.splitlines()[1] == "    after: 'go up', 'more'", out
+
+
 def test_a_touch_in_simulation_is_exit_5_said_loudly_and_recorded(capsys, tmp_path, monkeypatch):
     """The robot stage plans for the scene file; the simulator is given a hidden teapot on the path."""
     import extract_chat.execution.backend as backend_module
