@@ -63,10 +63,26 @@ def ask_amount(session: Session, text: str, result: MatchResult, *, answer_to: i
     if result.reason == "amount_unit":
         words = result.utterance if replaces is not None else text
         session._pending = questions.UnitQuestion(words, len(session.turns), replaces=replaces)
+    elif result.reason == "amount" and session.scene.units != "m":
+        words = result.utterance if replaces is not None else text
+        length = _the_one_length(session, words)
+        if length is not None:  # "'5 cm' has no meaning here; say a plain number": "0.1" answers it
+            session._pending = questions.UnitQuestion(words, len(session.turns), replaces=replaces,
+                                                      number_for=length)
     return session.reply("question", result.question, match=result, utterance=text, decision="clarified",
                          reason=result.reason, answer_to=answer_to, kind="followup" if replaces is not None else "correction",
                          resolved_from=replaces,
                          amounts=amounts.asked_amounts(text, result.reason, result.question, session.scene))
+
+
+def _the_one_length(session: Session, text: str) -> str | None:
+    """The words of the line's only amount when it is a length ("5 cm"), else None."""
+    from extract_chat.language.intensity import parse_modifiers
+
+    mods = parse_modifiers(text, [o.name for o in session.scene.objects])
+    if mods.count != 1 or mods.amount_m is None or not mods.words or mods.words[0] not in text:
+        return None
+    return mods.words[0]
 
 
 def last_object(session: Session) -> str | None:

@@ -16,6 +16,7 @@ object, for a line that says closer/further but names none ("move closer").
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -67,12 +68,15 @@ class LearnOffer:
 
 @dataclass(frozen=True)
 class UnitQuestion:
-    """"2 what? cm, mm, m or inches?" is open: the answer completes the utterance."""
+    """"2 what? cm, mm, m or inches?" is open: the answer completes the utterance. Or, on
+    a normalised-units scene, "'5 cm' has no meaning here; say a plain number": then
+    `number_for` holds the length words ("5 cm") a bare number answer ("0.1") replaces."""
 
     utterance: str
     turn_index: int
     replaces: int | None = None
     """As `Clarify.replaces` ("no, 3" + "cm" replaces the change in effect)."""
+    number_for: str | None = None
 
 
 @dataclass(frozen=True)
@@ -221,8 +225,18 @@ def chosen_match(pending: Clarify, feature: Feature, answer: str = "") -> tuple[
     return match, None if problem is None else problem[1]
 
 
+_BARE_NUMBER = re.compile(r"^\s*\+?(\d+(?:\.\d*)?|\.\d+)\s*(?:units?)?\s*[.!]?\s*$", re.IGNORECASE)
+
+
 def complete_unit(pending: UnitQuestion, text: str) -> str | None:
-    """The utterance with the unit the answer names ("cm"), or None if it names none."""
+    """The utterance with the unit the answer names ("cm"), or with the plain number it
+    gives in place of the length words ("go up 5 cm", "0.1" -> "go up 0.1"); None when the
+    answer is neither (it is then read as a new line)."""
+    if pending.number_for is not None:
+        number = _BARE_NUMBER.match(text)
+        if number is None or pending.number_for not in pending.utterance:
+            return None
+        return pending.utterance.replace(pending.number_for, number.group(1), 1)
     return with_unit(pending.utterance, text)
 
 

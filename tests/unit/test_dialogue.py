@@ -106,6 +106,23 @@ def test_load_switches_to_the_scenes_task_pack_and_back(session):
     assert session.handle(f"/load {ROOT / 'scenes' / 'demo.json'}").text.count("Task:") == 0
 
 
+def test_a_plain_number_answers_the_normalised_units_question(templates, real_encoder):
+    """On a LaTTe file 'go up 5 cm' asks for a plain number; the answer '0.1' was read as a
+    new line and refused ('not something I can do'). Now it completes 'go up 0.1'."""
+    s = build_session(ROOT / "extract_chat" / "data" / "refs" / "latte_two_boxes.json", templates_dir=templates,
+                      robot="none", encoder=real_encoder)
+    z0 = s.current.trajectory.positions[-1, 2]
+    q = s.handle("go up 5 cm")
+    assert q.kind == "question" and "plain number" in q.text
+    a = s.handle("0.1")
+    assert a.kind == "applied", a.text
+    assert a.turn["answer_to"] == q.turn["index"]
+    assert s.current.trajectory.positions[-1, 2] - z0 == pytest.approx(0.1)
+    s.handle("move 2 inches to the left")
+    other = s.handle("go down")  # not a number: a new line, the question is dropped
+    assert other.kind == "applied" and s.current.trajectory.positions[-1, 2] - z0 == pytest.approx(0.1 - 0.07)
+
+
 def test_low_confidence_asks_and_applies_nothing(session):
     before = session.current
     reply = session.handle("shift it over a little")
