@@ -203,7 +203,13 @@ def _describe_chain(turn: dict, chain: Sequence[dict], chosen: str | None) -> st
             parts.append(f"rephrased {word!r}")
         else:
             parts.append(f"answered {word!r}")
-    parts.append(f"-> {chosen}" if chosen else "-> never resolved")
+    applied = [t for t in chain if t.get("decision") == "applied" and len(_applied_ids(t)) == 1]
+    if chosen:
+        parts.append(f"-> {chosen}")
+    elif applied:  # `_resolution` drops an answer that was undone at once: say so, not "never resolved"
+        parts.append(f"-> {_applied_ids(applied[-1])[0]}, undone right after")
+    else:
+        parts.append("-> never resolved")
     return "; ".join(parts)
 
 

@@ -172,3 +172,13 @@ def test_with_no_recorded_success_it_does_not_claim_none_would_change(tmp_path, 
     assert "1 proposal(s)" in out, out
     assert "none of 0" not in out
     assert "no recorded success to check them against" in out
+
+
+def test_an_answer_undone_right_after_is_described_as_undone(tmp_path, real_encoder, capsys, monkeypatch):
+    """'move closer', '1' (applied), 'undo' was described 'answered '1'; -> never resolved'."""
+    _, path, templates = record_demo_session(tmp_path, real_encoder, ["move closer", "1", "undo"])
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    assert cli.main(["curate", str(path), "--json", "--templates", str(templates)]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    [failure] = [f for f in doc["failures"] if f["utterance"] == "move closer"]
+    assert failure["how"] == "asked (which_object); answered '1'; -> obj_distance_decrease:cup, undone right after"
