@@ -123,6 +123,20 @@ def test_a_plain_number_answers_the_normalised_units_question(templates, real_en
     assert other.kind == "applied" and s.current.trajectory.positions[-1, 2] - z0 == pytest.approx(0.1 - 0.07)
 
 
+def test_a_number_or_no_with_no_question_open_says_so_and_changes_nothing(session):
+    """Both used to be refused with 'That's not something I can do to the motion' and the
+    whole feature list."""
+    one = session.handle("1")
+    assert one.text.startswith("There is no open question for '1' to answer"), one.text
+    assert session.handle("no").text.startswith("There is no change to say no to")
+    session.handle("go lower")
+    before = session.current
+    no = session.handle("no")
+    assert no.kind == "question" and "'down 7.0 cm'" in no.text and "'undo'" in no.text, no.text
+    assert session.current is before and no.turn["kind"] == "followup" and not no.turn["candidates"]
+    assert session.handle("no, left").kind == "applied"  # the way it suggests still replaces
+
+
 def test_low_confidence_asks_and_applies_nothing(session):
     before = session.current
     reply = session.handle("shift it over a little")
