@@ -74,11 +74,29 @@ def sdk_mm_to_m(values_mm) -> np.ndarray:
     return np.asarray(values_mm, dtype=float) / 1000.0
 
 
+def sdk_class():
+    """The SDK's `XArmAPI`, imported so that it keeps stdout ours: on import the SDK prints
+    "SDK_VERSION: ..." to stdout, and its logger writes there too, a hundred "[SDK][ERROR]
+    xArm is not connected" lines for one unreachable address. Both broke `--json` output
+    (JSON Lines on stdout) and buried the one-line reason our report gives. The import's
+    print goes to stderr; the SDK's log goes to stderr, critical messages only."""
+    import contextlib
+    import logging
+    import sys
+
+    with contextlib.redirect_stdout(sys.stderr):
+        from xarm.core.utils.log import logger
+        from xarm.wrapper import XArmAPI
+    for handler in logger.handlers:
+        if isinstance(handler, logging.StreamHandler) and handler.stream in (sys.stdout, sys.__stdout__):
+            handler.setStream(sys.stderr)
+    logger.setLevel(logging.CRITICAL)
+    return XArmAPI
+
+
 def make_api(address: str):
     """The SDK's arm object, connected to `address` (the one place that opens a connection)."""
-    from xarm.wrapper import XArmAPI
-
-    return XArmAPI(port=address, is_radian=False, do_not_open=False)
+    return sdk_class()(port=address, is_radian=False, do_not_open=False)
 
 
 class ArmError(Exception):

@@ -288,3 +288,20 @@ def test_a_stop_during_the_approach_never_sets_up_servo_mode(demo):
     names = api.names()
     assert "set_servo_angle_j" not in names and (1,) not in [c[1] for c in api.calls if c[0] == "set_mode"]
     assert names[-3:] == ["set_state", "get_servo_angle", "disconnect"] and api.calls[-3][1] == (4,)
+
+
+def test_the_sdk_never_writes_to_our_stdout():
+    """Importing the SDK printed 'SDK_VERSION: 1.18.4' to stdout and its logger flooded
+    stdout with '[SDK][ERROR] xArm is not connected': `chat --headless --json` and
+    `run --json` carry JSON Lines there. A fresh process: the import has not happened yet."""
+    import subprocess
+    import sys
+
+    code = ("from extract_chat.execution.xarm import sdk_class\n"
+            "sdk_class()\n"
+            "from xarm.core.utils.log import logger\n"
+            "logger.error('xArm is not connected')\n")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout == "", proc.stdout
+    assert "xArm is not connected" not in proc.stderr  # quiet: our report says why, in one line
