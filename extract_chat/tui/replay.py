@@ -90,8 +90,10 @@ class ReplayApp(App[None]):
         self.position = max(-1, min(position, len(self.turns) - 1))
         conversation = self.query_one(Conversation)
         conversation.clear()
-        for run in self.runs_after.get(None, ()):
-            conversation.add("system", f"run {run.get('run')}: {run.get('summary', '')}")
+        for run in self.runs_after.get(None, ()):  # `extract-chat run --record`: no turns, say what ran
+            said = ", ".join(repr(u) for u in run.get("utterances") or ())
+            conversation.add("system", f"run {run.get('run')}: {run.get('summary', '')}"
+                             + (f" (after {said})" if said else ""))
         for turn in self.turns[: self.position + 1]:
             conversation.add("user", turn.get("utterance", ""))
             conversation.add("assistant", turn.get("reply", ""), turn.get("decision", ""))

@@ -103,3 +103,17 @@ async def test_a_recorded_run_shows_after_its_turn_with_its_full_report(tmp_path
         assert app.query_one(ExplanationPanel).report_lines == ran.run.lines()
         texts = [e.text for e in app.query_one("#conversation").entries]
         assert texts[-1] == f"run 1: {ran.run.summary()}"
+
+
+async def test_a_run_recorded_by_the_run_command_names_its_corrections(tmp_path, capsys):
+    """`run SCENE "go up" "more" --record F` has no turns; the replay showed the run alone."""
+    from extract_chat.cli import main
+
+    path = tmp_path / "run.mcap"
+    assert main(["run", str(Path(__file__).resolve().parents[2] / "scenes" / "demo.json"), "go up", "more",
+                 "--record", str(path)]) == 0
+    capsys.readouterr()
+    app = make_replay_app(path)
+    async with app.run_test(size=(120, 40)):
+        [entry] = app.query_one("#conversation").entries
+        assert entry.text.startswith("run 1: ran ") and entry.text.endswith(" (after 'go up', 'more')"), entry.text
