@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from extract_chat.dialogue import learning, planning, running
-from extract_chat.dialogue.history import Snapshot, step_words
+from extract_chat.dialogue.history import step_words
 from extract_chat.dialogue.turns import Reply
 from extract_chat.errors import UserInputError
 from extract_chat.features.model import Feature
@@ -322,8 +322,7 @@ def switch_robot(session: Session, spec: str) -> str:
         from extract_chat.kinematics.robot import load_robot
 
         session.robot = load_robot(spec)
-    snap = session.current
-    plan, problem = planning.plan_or_problem(session, snap.trajectory)
-    session.timeline.replace_current(Snapshot(snap.trajectory, snap.state, plan, snap.label, problem, snap.change))
+    session.timeline.replan(lambda trajectory: planning.plan_or_problem(session, trajectory))
+    problem = session.current.problem
     name = "none (Cartesian only)" if session.robot is None else session.robot.name
     return f"Robot: {name}." + (f" The current trajectory is not executable: {problem}" if problem else "")

@@ -95,6 +95,18 @@ class Timeline:
         """The current step re-planned (e.g. for another robot); its trajectory stays."""
         self.snapshots[self.cursor] = snapshot
 
+    def replan(self, plan_or_problem) -> None:
+        """Every step re-planned with `plan_or_problem(trajectory) -> (plan, problem)`, for
+        another robot: an undo or redo must not land on a plan made for the robot before
+        (`/run` then refused it, and `/export x.csv` wrote the old robot's joints). A step
+        the new robot cannot execute keeps its trajectory and says why (`problem`)."""
+        done: dict[int, Snapshot] = {}  # a reset step is the initial snapshot again: plan it once
+        for i, snap in enumerate(self.snapshots):
+            if id(snap) not in done:
+                plan, problem = plan_or_problem(snap.trajectory)
+                done[id(snap)] = Snapshot(snap.trajectory, snap.state, plan, snap.label, problem, snap.change)
+            self.snapshots[i] = done[id(snap)]
+
 
 def step_words(snapshot: Snapshot) -> str:
     """What undoing or redoing this step means to the person: its change, or for a

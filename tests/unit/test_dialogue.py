@@ -137,6 +137,21 @@ def test_a_number_or_no_with_no_question_open_says_so_and_changes_nothing(sessio
     assert session.handle("no, left").kind == "applied"  # the way it suggests still replaces
 
 
+def test_after_a_robot_switch_undo_and_redo_land_on_plans_for_the_new_robot(templates, real_encoder, tmp_path):
+    """/robot re-planned only the current step: 'go up', '/robot ur5', '/undo' landed on the
+    xArm6's plan, so /run refused it (joint names differ) and /export x.csv wrote xArm6 joints."""
+    s = build_session(ROOT / "scenes" / "demo.json", templates_dir=templates, robot="xarm6", encoder=real_encoder)
+    s.handle("go up")
+    s.handle("/robot ur5")
+    assert {snap.plan.robot_name for snap in s.history} == {"ur5"}
+    assert s.handle("/undo").kind == "applied" and s.current.plan.robot_name == "ur5"
+    s.handle(f"/export {tmp_path / 'joints.csv'}")
+    assert (tmp_path / "joints.csv").read_text().splitlines()[0].split(",")[1] == "shoulder_pan_joint"
+    assert s.handle("/redo").kind == "applied" and s.current.plan.robot_name == "ur5"
+    s.handle("/robot none")
+    assert all(snap.plan is None for snap in s.history)
+
+
 def test_low_confidence_asks_and_applies_nothing(session):
     before = session.current
     reply = session.handle("shift it over a little")
