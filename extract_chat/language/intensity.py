@@ -42,6 +42,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, replace
 
+from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import DISTANCE, SPEED
 
 W_SMALL, W_PLAIN, W_LARGE = 0.7, 1.0, 1.5
@@ -345,9 +346,10 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
 def _mask(text: str, object_names) -> str:
     """The text with object names blanked (same length), so "cup 2" or "three-toed sloth"
     holds no amount."""
+    folded = text.casefold()
     for name in sorted(object_names, key=len, reverse=True):
-        if name.strip():
-            text = re.sub(re.escape(name), lambda m: " " * len(m.group(0)), text, flags=re.IGNORECASE)
+        if name.strip() and name.casefold() in folded:  # most names are not in the line
+            text = compiled(re.escape(name), re.IGNORECASE).sub(lambda m: " " * len(m.group(0)), text)
     return text
 
 
