@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, replace
+from functools import lru_cache
 
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import DISTANCE, SPEED
@@ -360,6 +361,13 @@ def _show(value: float, unit: str) -> str:
 def find_quantities(text: str, object_names=()) -> list[Quantity]:
     """Every amount in the text, in reading order (see the module docstring); numbers
     inside object names ("cup 2") are not amounts."""
+    return list(_find_quantities(text, tuple(object_names)))
+
+
+@lru_cache(maxsize=4096)
+def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity, ...]:
+    """`find_quantities`, remembered (Quantity is frozen): one line is read for amounts
+    several times (the scope check, the modifiers, the compound parts)."""
     text = _mask(text, object_names)
     taken = [False] * len(text)
     found: list[Quantity] = []
@@ -430,7 +438,7 @@ def find_quantities(text: str, object_names=()) -> list[Quantity]:
         if end > start and _free(taken, (start, end)):
             add(Quantity("unknown", float("nan"), text[start:end], (start, end)))
     found.sort(key=lambda q: q.span)
-    return [_approximate(_with_role(q, text), text) for q in found]
+    return tuple(_approximate(_with_role(q, text), text) for q in found)
 
 
 def _reading(words: str, value: float, unit: str) -> str:
