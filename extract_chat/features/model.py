@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from functools import lru_cache
 from types import MappingProxyType
 
 from extract_chat.scene import SceneObject
@@ -62,6 +63,7 @@ class Feature:
         return f"{self.template.opposite}:{self.object.ref}"
 
 
+@lru_cache(maxsize=65536)
 def fill_object(phrase: str, name: str) -> str:
     """Fill `{obj}` with an object's name; "the {obj}" and "{obj}" read alike for a name
     that already starts with an article, so no "the the cup"."""
