@@ -3,7 +3,8 @@
 The measuring is in `extract_chat.evaluation.bench`; this prints a table, or with
 `--json` one object with stable keys (encode_ms, match_ms, deform_ms, ik_ms, timing_ms,
 end_to_end_ms, scaling, startup_s, new_scene_ms, eval_samples_per_s, policy_ms, references_ms,
-live_latency_ms, goals; and the
+live_latency_ms, decision_ms_per_line (issue 14's policy line: the decision per line without the
+model, words policy beside embedding only, p50/p90 ms), goals; and the
 start-up keys: cold_first_result_s, cold_first_result_torch_s, tui_first_frame_s,
 tui_ready_s (both as drawn in the terminal), tui_first_frame_exit_s, tui_ready_exit_s,
 encode_torch_ms, outside_encode_ms, correct_each_samples_per_s).

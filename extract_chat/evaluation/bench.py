@@ -39,6 +39,11 @@ Why it is built this way:
 - `references_ms` is what picking one of several same-named objects adds to a line
   (issue 20): reading the referring words and binding the instance, per line of the
   referring-expression dev set, the model's result computed beforehand. Goal <= 1 ms.
+- `decision_ms_per_line` is the policy line (issue 14): the decision per line without the
+  model (embeddings remembered, direction-word memo emptied each repeat), for the words
+  policy (typos, scope, speech acts, compounds, lexicon) beside the embedding-only one, over
+  `DECISION_UTTERANCES`. Goal: the words policy's p50 <= `DECISION_GOAL_MS` (0.19 ms, the
+  figure before issue 14's policy, + 2 ms). The same figures stay in `policy_ms.decision`.
 """
 
 from __future__ import annotations
@@ -75,7 +80,10 @@ GOALS = {
     "correct_each_samples_per_s": ">= 300",
     "live_latency_ms": "p90 <= 100 ms from a turn's reply to its first message at a Foxglove client",
     "references_ms": "<= 1 ms per line (p90)",
+    "decision_ms_per_line": "words policy p50 <= 2.19 ms (0.19 ms before issue 14, + 2 ms)",
 }
+DECISION_GOAL_MS = 0.19 + 2.0
+"""Issue 14's cost goal for the words policy's decision per line [ms, p50]."""
 COLD_REPEATS = 5
 COLD_MATCH = ["match", "--scene", "scenes/demo.json", "go up"]
 """The fresh process `cold_first_result_s` times (run from the project root)."""
@@ -481,6 +489,10 @@ def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, r
         out["live_latency_ms"] = bench_live_latency(matcher, repeats)
     out["references_ms"] = bench_references(matcher, repeats)
     out["policy_ms"]["decision"] = bench_decision(matcher, repeats)
+    decision = out["policy_ms"]["decision"]
+    out["decision_ms_per_line"] = {"words": decision["words_ms_per_line"],
+                                   "embedding_only": decision["embedding_only_ms_per_line"],
+                                   "lines": len(DECISION_UTTERANCES)}
     e2e, enc = out["end_to_end_ms"]["p50"], out["encode_ms"]["p50"]
     out["goals"] = {
         **GOALS,
@@ -491,6 +503,7 @@ def run_bench(matcher, repeats: int = 20, *, eval_samples: int = EVAL_SAMPLES, r
         "sim_met": None if out["sim_rt_factor"] is None else bool(out["sim_rt_factor"] >= 5.0),
         "live_latency_met": None if out["live_latency_ms"] is None else out["live_latency_ms"]["met"],
         "references_met": bool(out["references_ms"]["p90"] <= 1.0),
+        "decision_met": bool(out["decision_ms_per_line"]["words"]["p50"] <= DECISION_GOAL_MS),
     }
     out["encoder"] = getattr(matcher.encoder, "name", None)
     beside = bench_torch_beside(matcher, repeats) if torch else None
@@ -576,7 +589,8 @@ def format_bench(res: dict) -> str:
         if dec:
             lines.append(f"decision per line without the model ({len(DECISION_UTTERANCES)} lines): embedding only "
                          f"{dec['embedding_only_ms_per_line']['p50']:.2f} ms, words policy "
-                         f"{dec['words_ms_per_line']['p50']:.2f} ms (p50)")
+                         f"{dec['words_ms_per_line']['p50']:.2f} ms (p50; goal <= {DECISION_GOAL_MS:.2f} ms: "
+                         f"{met(res['goals'].get('decision_met'))})")
     if res.get("encode_torch_ms") is not None:
         lines.append(f"encode (one utterance, p50): {res['encoder']} {res['encode_ms']['p50']:.2f} ms, torch "
                      f"{res['encode_torch_ms']['p50']:.2f} ms ({g['encode_over_torch']:.2f}x; goal <= 0.5x: "

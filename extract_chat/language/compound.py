@@ -4,7 +4,7 @@ The paper assumes one feature per correction and lists compound sentences as fut
 work; 10 of its 15 mapping failures were compounds ("Move away from bottle and then
 closer to cup"). Splitting is cheap to propose and easy to get wrong, so this module
 only proposes: it cuts at sequence words ("and then", "then", "after that", ";",
-", and", "and", ...), at "but", "while"/"whilst", a comma, and before a participle
+", and", "and", "&", "+", ...), at "but", "while"/"whilst", a comma, and before a participle
 clause ("go left keeping clear of the bowl", "faster, pausing at the cup"; not after
 "keep"/"stop"/"start"/"avoid", where the participle is the verb's object: "keep going
 higher"), and returns the parts. The matcher embeds the whole line and every part in
@@ -34,12 +34,53 @@ _AFTER_VERB = "".join(rf"(?<!\b{v})" for v in ("keep", "keeps", "stop", "stops",
                                                  # noun ("the moving van", "a rotating table"), no clause
                                                  "the", "a", "an", "this", "that", "my", "your"))
 _SEQUENCE = re.compile(
-    r"\s*(?:;|,?\s+and\s+then\s+|,?\s+then\s+|,?\s+after\s+that,?\s+|,?\s+afterwards,?\s+|"
+    r"\s*(?:;|\s*&\s*|\s+\+\s+|,?\s+and\s+then\s+|,?\s+then\s+|,?\s+after\s+that,?\s+|,?\s+afterwards,?\s+|"
     r",?\s+and\s+also\s+|,?\s+and\s+|,?\s+also\s+|,?\s+plus\s+|,?\s+but\s+|,?\s+whil(?:e|st)\s+(?!(?:passing|going\s+(?:past|by)|near|close|next)\b)|"
     r",\s+|" + _AFTER_VERB + r"\s+(?=(?:" + "|".join(PARTICIPLES) + r")\b))\s*",
     re.IGNORECASE,
 )
 _LEADING = re.compile(r"^(?:first(?:ly)?|then|and|also|please)[,\s]+", re.IGNORECASE)
+
+
+_LEAD_IN = re.compile(
+    r"(?:\b(?:a|an|the|more|less|much|bit|little|tiny|tad|touch|smidge|slightly|way|even|very|so|too|to|go|move|get|"
+    r"and|also|then|lot|further|farther|over|towards?)\s+)+$"
+)
+"""Words that lead in to the direction word after them ("more left", "to the left")."""
+
+
+def split_between_directions(text: str, names, axes_known=None) -> list[str] | None:
+    """A compound said without a joiner ("higher left", "go up more to the right"): cut
+    just before each new axis's words (and the words that lead in to them), when each axis
+    is said in one run. None when there is no such cut (one axis, or axes interleaved).
+    `axes_known`: the axes the task's templates move along (others are not read)."""
+    from extract_chat.language.polarity import _normalise, read_polarity
+
+    norm = _normalise(text)
+    evidence = read_polarity(norm, names)
+    axes = {a for a, e in evidence.items() if e.sign and any(not h.weak for h in e.hits)}
+    if axes_known is not None:
+        axes &= set(axes_known)  # "a tiny bit" is bite size only where the task has bites
+    if len(axes) < 2:
+        return None
+    hits = sorted((h for e in evidence.values() if e.axis in axes for h in e.hits if not h.weak and h.start >= 0),
+                  key=lambda h: h.start)
+    runs: list[list] = []
+    for h in hits:
+        if runs and runs[-1][0].axis == h.axis:
+            runs[-1].append(h)
+        else:
+            runs.append([h])
+    if len(runs) != len(axes) or len(runs) > MAX_PARTS:
+        return None  # an axis said twice apart ("up, left, up"): no clean cut
+    cuts = []
+    for run in runs[1:]:
+        at = run[0].start
+        lead = _LEAD_IN.search(norm[:at])
+        cuts.append(lead.start() if lead else at)
+    bounds = [0, *cuts, len(norm)]
+    parts = [norm[a:b].strip(" ,.;") for a, b in zip(bounds, bounds[1:], strict=False)]
+    return parts if all(parts) else None
 
 
 def split_clauses(text: str) -> list[str]:

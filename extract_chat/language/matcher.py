@@ -68,7 +68,7 @@ from extract_chat.errors import UserInputError
 from extract_chat.features.generate import generate_features
 from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
-from extract_chat.language.compound import split_clauses
+from extract_chat.language.compound import MAX_PARTS, split_between_directions, split_clauses
 from extract_chat.language.encoder import CachedEncoder
 from extract_chat.language.intensity import (
     Modifiers,
@@ -77,9 +77,16 @@ from extract_chat.language.intensity import (
     strip_modifiers,
 )
 from extract_chat.language.polarity import (
+    _PRAISE,
+    DISTANCE,
+    LATERAL,
+    LOCATIVE,
+    SPEED,
     Evidence,
     Hit,
+    is_sarcastic,
     mask_objects,
+    mentions_object,
     named_objects,
     read_polarity,
     template_side,
@@ -105,6 +112,7 @@ from extract_chat.language.scope import (
     is_out_of_scope,
     looks_like_chitchat,
 )
+from extract_chat.language.speech_acts import is_description, is_question, strip_opener, strip_tag
 from extract_chat.language.typos import correct_typos
 from extract_chat.language.unsupported import (
     absent_objects,
@@ -131,6 +139,10 @@ The side of an opposite pair is taken from the words whatever the gap: on the tu
 43 decisions went against the embedding's top feature, with gaps up to 0.19 ("too far
 back"), all right; 31 had a gap over 0.02 and 7 over 0.1, so a "wider margin" would have
 applied them the wrong way or asked."""
+VERBATIM = 0.9
+"""A line this similar to a phrase of a template is that phrase said again ("Increase bite
+size" 1.0): it acts without direction words. Lines that only look like one side of a pair
+score far lower ("what a lefty" 0.63 on "Left", "I'll be right back" 0.61 on "Stay back")."""
 MIN_CANDIDATES = 5
 _QUALIFIER = re.compile(r"(?:over|above|past|around|near|by|under|beside|along|across|through|passing|when)\b",
                         re.IGNORECASE)
@@ -376,10 +388,13 @@ class Matcher:
         for text, scene in zip(texts, scenes, strict=True):
             if self.use_words:
                 fixed, fixes = correct_typos(text, [o.name for o in scene.objects])
-                read.append((fixed, tuple(f"typo: {f.explain()}" for f in fixes)))
+                fixed, opener, _ = strip_opener(fixed)
+                fixed, tag = strip_tag(fixed)
+                said = tuple(n for n in (opener, tag) if n)
+                read.append((fixed, tuple(f"typo: {f.explain()}" for f in fixes) + said))
             else:
                 read.append((text, ()))
-        plans = [split_clauses(t) if self.use_words else [t] for t, _ in read]
+        plans = [self._plan(t, scene) if self.use_words else [t] for (t, _), scene in zip(read, scenes, strict=True)]
         batch: list[str] = []
         for (fixed, _), parts, scene in zip(read, plans, scenes, strict=True):
             names = [o.name for o in scene.objects]
@@ -405,6 +420,17 @@ class Matcher:
                 result = replace(result, notes=(*typo_notes, *result.notes))
             results.append(replace(result, utterance=original) if original != result.utterance else result)
         return results
+
+    def _plan(self, text: str, scene: Scene) -> list[str]:
+        """The parts to decide: the clauses (`split_clauses`), each cut again where a new
+        axis starts without a joiner ("higher left": `split_between_directions`)."""
+        names = [o.name for o in scene.objects]
+        axes = {side[0] for t in self.pack.templates
+                if (side := template_side(t.deformation, t.params)) is not None}
+        parts: list[str] = []
+        for clause in split_clauses(text):
+            parts.extend(split_between_directions(clause, names, axes) or [clause])
+        return parts if len(parts) <= MAX_PARTS else split_clauses(text)
 
     # --- which of several same-named objects -------------------------------------------
 
@@ -476,14 +502,41 @@ class Matcher:
             return MatchResult(text, (), (), True, NO_FEATURES_QUESTION, "no_features")
         if self.use_words:
             refusal = self._decide_scope(text, query, scene, index, parts, part_queries)
+            if refusal is None:
+                refusal = self._decide_speech_act(text, query, scene, index)
             if refusal is not None:
                 return refusal
         whole = self._decide_one(text, query, scene, index)
+        result = whole
         if len(parts) > 1 and not whole.out_of_scope:
             compound = self._decide_compound(text, whole, parts, part_queries, scene, index)
             if compound is not None:
-                return compound
-        return whole
+                result = compound
+        return self._whole_or_nothing(text, result, parts, scene) if self.use_words else result
+
+    def _whole_or_nothing(self, text: str, result: MatchResult, parts: Sequence[str], scene: Scene) -> MatchResult:
+        """The last all-or-nothing check: a result that acts on fewer axes than the line's
+        direction words name would do half of it ("higher left" read as left only): ask."""
+        if result.needs_clarification or not result.features:
+            return result
+        names = [o.name for o in scene.objects]
+        pieces = list(parts) if len(parts) > 1 else [text]
+        directed = [p for p in pieces if any(e.sign for e in _evidence(p, names).values())]
+        contrast = set(_contrasts(directed, names))
+        pack_axes = {side[0] for c in result.candidates if (side := _side(c.feature)) is not None}
+        wanted = set().union(*(_strong_axes(p, names) for p in pieces if p not in contrast)) & pack_axes
+        got = {side[0] for f in result.features if (side := _side(f.feature)) is not None}
+        missing = sorted(wanted - got)
+        if not missing or not got:
+            return result
+        return MatchResult(
+            text, (), result.candidates, True,
+            f"That line also says something about {' and '.join(missing)} that I would leave out, so I haven't "
+            f"changed anything (all of a line or none of it). Say each change joined with 'and', e.g. "
+            f"'go up and to the left'.", "unclear_part",
+            notes=(*result.notes, f"would apply {', '.join(f.feature.id for f in result.features)} but the words "
+                                  f"also name {', '.join(missing)}: all or nothing, asking"),
+        )
 
     # --- scope: what the features cannot express, decided before matching -------------
 
@@ -500,6 +553,9 @@ class Matcher:
         absent = absent_objects(masked, names)
         if not found and not absent:
             return None
+        if (not absent and all(u.category == "task" for u in found) and len(parts) <= 1 and looks_like_chitchat(text)
+                and not any(e.sign for e in _evidence(text, names).values())):
+            return None  # a new task said alone ("bring me a coffee"): out of scope, with the capabilities
         best, rows = index.scores(query)
         order = np.argsort(-best[0], kind="stable")
         candidates = tuple(
@@ -554,6 +610,33 @@ class Matcher:
             notes=tuple(notes), unsupported=unsupported, offer=tuple(offer),
         )
 
+    def _decide_speech_act(self, text: str, query: np.ndarray, scene: Scene, index: SceneIndex) -> MatchResult | None:
+        """A question, a description of the scene, or an opening "right" that may be "OK"
+        (`speech_acts`): nothing moves; None for a request."""
+        names = [o.name for o in scene.objects]
+        if is_question(text):
+            note = "a question about the scene or the motion, not a request: nothing moves"
+        elif is_description(mask_objects(text, names)):
+            note = "a description of where an object is, not a request: nothing moves"
+        else:
+            note = None
+        if note is not None:
+            tail = capabilities_question(self.pack, list(dict.fromkeys(names)))
+            question = f"That sounds like a question or a remark about the scene, so I haven't moved anything. {tail}"
+            return MatchResult(text, (), _candidates(index, query), True, question, "out_of_scope",
+                               out_of_scope=True, notes=(note,))
+        if strip_opener(text)[2]:
+            rest = text.split(",", 1)[1] if "," in text else text.split(None, 1)[-1]
+            others = [a for a, e in _evidence(rest, names).items() if e.sign and a != LATERAL]
+            if others:
+                return MatchResult(
+                    text, (), _candidates(index, query), True,
+                    "Did you mean to go right as well, or was 'right' just 'OK'? I haven't changed anything: "
+                    "say it again without the 'right', or as 'go right and ...'.", "unclear_part",
+                    notes=("the opening 'right' may be a direction or 'OK': asking",),
+                )
+        return None
+
     def _decide_compound(
         self, text: str, whole: MatchResult, parts: Sequence[str],
         part_queries: Sequence[np.ndarray], scene: Scene, index: SceneIndex,
@@ -562,8 +645,22 @@ class Matcher:
         None when the line is one correction."""
         names = [o.name for o in scene.objects]
         directed = [p for p in parts if any(e.sign for e in _evidence(p, names).values())]
+        contrast = _contrasts(directed, names)
+        if contrast:
+            # "up, not left": the negated part rules a reading out; it does not ask for the opposite
+            directed = [p for p in directed if p not in contrast]
+            said = tuple(f"{p!r} only rules out a reading: not applied as its opposite" for p in contrast)
+            whole = replace(whole, notes=(*whole.notes, *said))
+            if len(directed) == 1:
+                one = self._decide_one(directed[0], part_queries[list(parts).index(directed[0])], scene, index)
+                return replace(one, utterance=text, notes=(*one.notes, *said))
+        remarks = []
+        sarcastic = is_sarcastic(text)  # "oh great, even slower": the praise is the complaint
         if directed:
             for part in parts:
+                if part not in directed and not sarcastic and _is_reason(part, names):
+                    remarks.append(part)
+                    continue  # "go higher, the cup is in the way": why, not what
                 if part not in directed and named_objects(part, names) and not _QUALIFIER.match(part):
                     # "move up, then go the bowl": the second part is about an object, but says nothing
                     # of which way; doing only the first would be half the line
@@ -573,13 +670,29 @@ class Matcher:
                         f"line or none of it): say the whole change again in other words.", "unclear_part",
                         notes=(f"compound: {part!r} names an object but no direction; all or nothing",),
                     )
+                if part not in directed and _is_next_action(text, part):
+                    # "go left, then do a little dance": a next step it cannot read is not a filler
+                    return MatchResult(
+                        text, (), whole.candidates, True,
+                        f"I can't tell what {part!r} asks for, so I haven't changed anything (all of a line or "
+                        f"none of it). {capabilities_question(self.pack, list(dict.fromkeys(names)))}", "unclear_part",
+                        notes=(f"compound: {part!r} comes after 'then' but says no change I can make; all or nothing",),
+                    )
+        if len(directed) == 1 and remarks:
+            # the request alone: "it avoids the cup nicely, but go faster" is faster, not faster near the cup
+            one = self._decide_one(directed[0], part_queries[list(parts).index(directed[0])], scene, index)
+            said = tuple(f"{p!r} is a remark beside the request: not a part of its own" for p in remarks)
+            return replace(one, utterance=text, notes=(*one.notes, *said))
         if len(directed) < 2:
             return None  # one correction, perhaps with fillers ("not sure, but maybe higher")
+        said = {frozenset((a, e.sign) for a, e in _evidence(p, names).items() if e.sign) for p in directed}
+        if len(said) == 1 and not named_objects(text, names):
+            return None  # the same change said twice ("relax, there's no deadline"): one correction
         chosen: list[FeatureMatch] = []
         notes: list[str] = []
         for part, q in zip(parts, part_queries, strict=True):
             if part not in directed:
-                return None
+                continue  # a filler ("alright", "thanks") or a remark; what it leaves out, the last check sees
             r = self._decide_one(part, q, scene, index)
             if r.needs_clarification or len(r.features) != 1:
                 return self._unclear_part(text, whole, part, r)
@@ -587,7 +700,17 @@ class Matcher:
             notes.extend(f"{part!r}: {n}" for n in r.notes)
         if len({f.feature.id for f in chosen}) != len(chosen):
             return None
-        chosen, shared = _share_amount(parts, chosen)
+        ids = {f.feature.id for f in chosen}
+        clash = next((f for f in chosen if f.feature.opposite_id in ids), None)
+        if clash is not None:
+            # "higher, then lower": the parts undo each other; applying both in order is no request
+            return MatchResult(
+                text, (), whole.candidates, True,
+                f"The parts of that line pull opposite ways ({describe(clash.feature)}, and the opposite), so I "
+                f"haven't changed anything. Which one do you want?", "opposites",
+                notes=(f"compound: {clash.feature.id} and {clash.feature.opposite_id} are opposites; asking",),
+            )
+        chosen, shared = _share_amount([p for p in parts if p in directed], chosen)  # fillers were skipped
         if shared:
             notes.append(shared)
         notes.insert(0, f"compound: {len(chosen)} corrections in order")
@@ -647,7 +770,7 @@ class Matcher:
                 note = (f"{top.feature.id} scored highest ({top.score:.2f}) but the words point the "
                         f"other way: {ev.explain()}; chose {flipped.feature.id} ({flipped.score:.2f})")
                 return self._act(text, flipped, candidates, (note,), scene)
-            other = _best_consistent(candidates, clear)
+            other = _best_consistent(candidates, clear, object_free=_about_no_object(text, scene))
             if other is not None and other.score >= top.score - self.switch_margin:
                 ev = clear[_side(other.feature)[0]]
                 note = (f"the words name {ev.axis} ({ev.explain()}), so {other.feature.id} "
@@ -658,17 +781,35 @@ class Matcher:
                 note = (f"the words name {ev.axis} ({ev.explain()}) and nothing speaks for "
                         f"{top.feature.id} ({top.score:.2f}), so {other.feature.id} ({other.score:.2f})")
                 return self._act(text, other, candidates, (note,), scene)
-            if not evidence and top.feature.object is not None and not self._learned(top):
+            if not evidence and not self._learned(top) and (
+                    top.feature.object is not None or (side is not None and top.score < VERBATIM)):
                 return self._no_direction_words(text, candidates, scene)
+            if clear and side is not None and not self._learned(top):
+                # the words name another axis than the top feature's, and nothing on theirs scores:
+                # the top would ignore the words ("the path dips too much near the apple" is not distance)
+                only = _only_choice(candidates, clear, named_objects(text, [o.name for o in scene.objects]))
+                if only is not None:
+                    ev = clear[_side(only.feature)[0]]
+                    note = (f"the words name {ev.axis} ({ev.explain()}), not {top.feature.id}'s axis, and only one "
+                            f"feature fits that side here: {only.feature.id} ({only.score:.2f})")
+                    return self._act(text, only, candidates, (note,), scene)
+                return self._ask(text, candidates, "low_confidence", scene, notes=(
+                    f"the words name {', '.join(clear)} but {top.feature.id} ({top.score:.2f}) is on another axis",))
             return self._paper_rule(text, candidates, scene)
 
         if clear:
-            rescued = _best_consistent(candidates, clear)
+            rescued = _best_consistent(candidates, clear, object_free=_about_no_object(text, scene))
             if rescued is not None and rescued.score >= self.rescue_floor:
                 ev = clear[_side(rescued.feature)[0]]
                 note = (f"low similarity ({top.score:.2f}), but the words name {ev.axis} "
                         f"({ev.explain()}): chose {rescued.feature.id} ({rescued.score:.2f})")
                 return self._act(text, rescued, candidates, (note,), scene)
+            only = _only_choice(candidates, clear, named_objects(text, [o.name for o in scene.objects]))
+            if only is not None:
+                ev = clear[_side(only.feature)[0]]
+                note = (f"low similarity ({top.score:.2f}), but the words name {ev.axis} ({ev.explain()}) and "
+                        f"only one feature fits that side here: {only.feature.id} ({only.score:.2f})")
+                return self._act(text, only, candidates, (note,), scene)
         if not evidence and is_out_of_scope(text, top.score, False, self.scope_floor):
             return MatchResult(
                 text, (), candidates, True, capabilities_question(self.pack, list(dict.fromkeys(o.name for o in scene.objects))),
@@ -685,9 +826,11 @@ class Matcher:
                    for p in self.pack.learned.get(c.feature.template.id, ()))
 
     def _no_direction_words(self, text: str, candidates: tuple[Candidate, ...], scene: Scene) -> MatchResult:
-        """Similar to an object's feature, but no word says which way: a line that only
-        mentions an object ("the bowl", "look at the cup") is not a distance correction,
-        so ask. (Features without an object keep the paper's rule: "Increase bite size".)"""
+        """Similar to an object's feature or to one side of a pair, but no word says which
+        way: a line that only mentions an object ("the bowl", "look at the cup") is not a
+        distance correction, and one that only looks like a direction word ("what a lefty"
+        0.63 on "Left", "I'll be right back" 0.61 on "Stay back") is not a move, so ask.
+        (Features the lexicon has no side for keep the paper's rule.)"""
         top = candidates[0]
         names = [o.name for o in scene.objects]
         if looks_like_chitchat(text):
@@ -719,6 +862,15 @@ class Matcher:
 
     def _act(self, text: str, chosen: Candidate, candidates: tuple[Candidate, ...], notes: tuple[str, ...],
              scene: Scene) -> MatchResult:
+        if chosen.feature.object is not None and self.use_words and not mentions_object(text, chosen.feature.object.name):
+            # the embedding maps a thing the line does not name onto a scene object ("the mug" -> cup,
+            # "it" with no object before): moving relative to an object the person did not name is a guess
+            names = list(dict.fromkeys(o.name for o in scene.objects))
+            asked = self._ask(text, candidates, "low_confidence", scene, notes=(
+                *notes, f"{chosen.feature.id} concerns the {chosen.feature.object.name}, which the line does not name: "
+                        f"asking"))
+            return replace(asked, question=f"That names no object of this scene. {known_objects_text(names)} "
+                                           f"{asked.question}")
         if chosen.feature.object is not None and self.use_words:
             named = named_objects(text, [c.feature.object.name for c in candidates if c.feature.object is not None])
             if len(named) > 1:
@@ -763,6 +915,9 @@ def _evidence(text: str, names: Sequence[str]) -> dict[str, Evidence]:
     evidence = read_polarity(mods.residual, names)
     for axis, side in mods.implied:
         evidence[axis] = Evidence(axis, side, (Hit(axis, side, "amount", False, False, 0),))
+    near = evidence.get(DISTANCE)
+    if SPEED in evidence and near is not None and all(h.words in LOCATIVE for h in near.hits):
+        del evidence[DISTANCE]  # "half as fast near the cup": where the speed changes, as with words
     return evidence
 
 
@@ -853,6 +1008,13 @@ def scene_extent(scene: Scene) -> float:
     return max(float(np.linalg.norm(np.ptp(points, axis=0))), 1e-6)
 
 
+def _candidates(index: SceneIndex, query: np.ndarray) -> tuple[Candidate, ...]:
+    """Every feature of the scene, best first, for one query."""
+    best, rows = index.scores(query)
+    order = np.argsort(-best[0], kind="stable")
+    return tuple(Candidate(index.features[j], float(best[0, j]), index.phrases[rows[0, j]]) for j in order)
+
+
 def _candidate(candidates: Sequence[Candidate], feature_id: str) -> Candidate | None:
     return next((c for c in candidates if c.feature.id == feature_id), None)
 
@@ -866,9 +1028,88 @@ def _opposite_of(top: Candidate, candidates: Sequence[Candidate]) -> Candidate |
     return next((c for c in candidates if c.feature.id == want), None) if want else None
 
 
-def _best_consistent(candidates: Sequence[Candidate], clear: dict[str, Evidence]) -> Candidate | None:
-    """The best candidate whose axis and side the direction words name."""
+_REASON = re.compile(
+    r"^(?:(?:because|since|cause|cos|as)\b|(?:the|this|that|my|your|our)\s+object\s+(?:is|'s|was|are|were|looks|seems)\b)",
+    re.IGNORECASE,
+)
+
+
+def _is_reason(part: str, names: Sequence[str]) -> bool:
+    """A part that says why, describes the scene or praises ("the cup is in the way",
+    "because the apple is there", "it avoids the cup nicely"), beside a part that asks for a
+    change: not a request of its own."""
+    return bool(_REASON.match(mask_objects(part, names))) or bool(_PRAISE.search(part.lower()))
+
+
+_NEXT = re.compile(r"\b(?:and\s+then|then|after\s+that|afterwards|next|finally|after)\s*,?\s*$", re.IGNORECASE)
+_FILLER_WORDS = frozenset("""
+please pls thanks thank you ok okay cheers maybe perhaps i think guess suppose reckon if can could would a bit little
+slightly again now too also as well that's that is all it good great nice cool fine done more much lot so just
+""".split())
+
+
+def _is_next_action(text: str, part: str) -> bool:
+    """A part said as the next step ("..., then <part>") that has words besides fillers."""
+    at = text.lower().find(part.lower())
+    if at <= 0 or not _NEXT.search(text[:at]):
+        return False
+    words = re.findall(r"[a-z']+", part.lower())
+    return any(w not in _FILLER_WORDS for w in words)
+
+
+_BARE_NEGATION = re.compile(r"^(?:but\s+)?(?:not|no|never)\b(?:\s+\S+){1,3}$", re.IGNORECASE)
+
+
+def _contrasts(directed: Sequence[str], names: Sequence[str]) -> list[str]:
+    """Parts that only negate a direction on an axis no other part names ("not left" in
+    "up, not left"): a contrast, not a request for the other side."""
+    axes = {p: {a for a, e in _evidence(p, names).items() if e.sign} for p in directed}
+    out = []
+    for p in directed:
+        if _BARE_NEGATION.match(p.strip(" .!?")) and len(axes[p]) == 1:
+            others = set().union(*(axes[q] for q in directed if q != p)) if len(directed) > 1 else set()
+            if others and not axes[p] & others:
+                out.append(p)
+    return out
+
+
+def _only_choice(candidates: Sequence[Candidate], clear: dict[str, Evidence], named: Sequence[str]) -> Candidate | None:
+    """Under the rescue floor: when the words name one axis and side, and that side has
+    one feature (up, left, ...) or one without an object and the line names none, the
+    embedding has nothing left to choose (idioms such as "hold your horses" embed near
+    nothing, 0.30 at best): that feature. None when two axes speak or it is not one."""
+    if len(clear) != 1:
+        return None
+    (axis, ev), = clear.items()
+    fits = [c for c in candidates if _side(c.feature) == (axis, ev.sign)]
+    if len(fits) != 1 and not named:
+        fits = [c for c in fits if c.feature.object is None]
+    return fits[0] if len(fits) == 1 else None
+
+
+def _strong_axes(text: str, names: Sequence[str]) -> set[str]:
+    """Axes the words point along with at least one strong (not "to"/"at") word."""
+    return {a for a, e in _evidence(text, names).items() if e.sign and any(not h.weak for h in e.hits)}
+
+
+_PLACE = re.compile(r"\b(?:past|by|near|nearer|around|beside|next\s+to|close\s+to|from|at|towards?|of|passing|round)\b",
+                    re.IGNORECASE)
+
+
+def _about_no_object(text: str, scene: Scene) -> bool:
+    """The line names no scene object and has no word that places the change at a thing
+    ("creep past mug" places it at something, so it is not about the whole path)."""
+    return not named_objects(text, [o.name for o in scene.objects]) and not _PLACE.search(text)
+
+
+def _best_consistent(candidates: Sequence[Candidate], clear: dict[str, Evidence], *,
+                     object_free: bool = False) -> Candidate | None:
+    """The best candidate whose axis and side the direction words name (`object_free`: the
+    line names no object, so only features without one: "put more pep in it" is not about
+    the cup, which scored highest among the faster features)."""
     for c in candidates:
+        if object_free and c.feature.object is not None:
+            continue
         side = _side(c.feature)
         if side is not None and side[0] in clear and clear[side[0]].sign == side[1]:
             return c

@@ -43,54 +43,100 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # hedges and fillers: claimed so their "not"/"don't" negate nothing
     (r"not\s+(?:sure|certain|positive)|(?:i\s+)?don'?t\s+know|no\s+idea|kind\s+of|sort\s+of|i\s+guess|"
      r"i\s+suppose|i\s+think|i\s+reckon|if\s+(?:you\s+(?:can|could|don'?t\s+mind|like|want|please)|possible)|"
-     r"i\s+might\s+be\s+wrong|no\s+problem|not\s+a\s+problem|not\s+bad|careful", None, 0),
-    (r"bump\s+it\s+up|up\s+in\s+the\s+(?:clouds|air|sky)|sky\s*high", VERTICAL, +1),
+     r"i\s+might\s+be\s+wrong|no\s+problem|not\s+a\s+problem|not\s+bad|careful|"
+     # "up" = awake (before "all night" is read as a speed idiom), "down" = sad (before "kind of")
+     r"(?:was|were|stayed|been|be|i'?m)\s+up\s+(?:all\s+night|late|till|until|early)|"
+     r"(?:feel|feels|feeling|felt|i'?m|i\s+am)\s+(?:a\s+bit\s+|so\s+|really\s+|kind\s+of\s+|sort\s+of\s+)?down", None, 0),
+    (r"bump\s+it\s+up", VERTICAL, +1),
     (r"hit\s+the\s+brakes?", SPEED, -1),
     (r"hit\s+the\s+gas|put\s+your\s+foot\s+down", SPEED, +1),
     # speed idioms that want faster
     (r"tak(?:e|es|ing)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day)|(?:got|have)\s+all\s+day|"
      r"all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|snail'?s?|tortoise|turtle|molasses|"
-     r"slow\s+as\s+(?:molasses|a\s+snail|treacle|a\s+tortoise|a\s+turtle)|drag(?:s|ging)?\s+(?:on|its\s+feet)|get\s+a\s+move\s+on|get\s+going|chop\s+chop|move\s+it|"
+     r"slow\s+as\s+(?:molasses|a\s+snail|treacle|a\s+tortoise|a\s+turtle)|"
+     # "drags on" is time, "drags on the table" is height (read below)
+     rf"drag(?:s|ging)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+feet)|get\s+a\s+move\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
      r"no\s+time\s+to\s+lose|in\s+a\s+hurry|grandma|granny|"
      r"(?:painfully|agoni[sz]ingly|unbearably|ridiculously|annoyingly|so|really|too|way\s+too|far\s+too)\s+"
      r"(?:slow(?:ly)?|sluggish)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
-     r"zip(?:s|ping)?(?:\s+(?:through|along|past|by))?|whizz?(?:es|ing)?|put\s+some\s+(?:pep|speed|hustle)", SPEED, +1),
+     r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
     # speed idioms that want slower
     (r"hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
      r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+it\s+easy|relax|breakneck|"
      r"(?:scary|dangerously|insanely|ridiculously|terrifyingly|too|way\s+too|far\s+too|so)\s+(?:fast|quick(?:ly)?)|"
      r"late\s+for\s+a\s+train|like\s+a\s+(?:maniac|race\s*car|rocket|bullet|madman)|"
      r"tone\s+(?:it\s+)?down(?:\s+the\s+(?:speed|pace))?|calm\s+it\s+down|steady\s+on|not\s+so\s+fast|whoa|"
-     r"easy\s+there|slow\s+and\s+steady|no\s+deadline", SPEED, -1),
+     r"easy\s+there|slow\s+and\s+steady|no\s+deadline|go\s+easy", SPEED, -1),
     # contact with an object is never wanted: these always mean further
     (r"knock(?:s|ed|ing)?(?:\s+\w+){0,3}\s+over|knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|bump(?:s|ed|ing)?(?:\s+into)?|"
      r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
-     r"hands\s+off|at\s+arm'?s\s+length|wide\s+berth|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into", DISTANCE, +1),
+     r"hands\s+off|at\s+arm'?s\s+length|wide\s+berth|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into|"
+     # a contact that happened is reported, not asked for: "it touched the cup", "brushed by the arm"
+     r"(?:brush|touch|scratch|bash)ed|tapped|nudged|(?:got|get|gets|getting|was|been)\s+(?:brush|touch|scratch)(?:ed|es)?",
+     DISTANCE, +1),
 ]
 
 # (pattern, axis or None for "claims the words, means nothing", side, weak)
 _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # phrases that would otherwise be misread
-    (r"speed(?:s|ing)?\s+(?:it\s+)?up|hurry\s+up|pick\s+up\s+the\s+pace|step\s+on\s+it", SPEED, +1, False),
-    (r"slow(?:s|ing)?\s+(?:it\s+)?down|calm\s+down|ease\s+off(?:\s+the\s+speed)?|take\s+(?:it\s+slow|your\s+time)", SPEED, -1, False),
-    (r"back(?:ing)?\s+(?:off|away)", DISTANCE, +1, False),
+    (r"speed(?:s|ing)?\s+(?:it\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
+     # the particle of a verb whose object is the speed says which way: "crank up the speed"
+     r"\w+\s+up\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+up|(?<!the\s)speed(?=\s+(?:past|by|through|along|around)\s+(?:the|a|an|that|this|it|my|your)\b)",
+     SPEED, +1, False),
+    (r"\w+\s+down\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+down", SPEED, -1, False),
+    (r"slow(?:s|ing)?\s+(?:it\s+)?down|calm\s+down|ease\s+(?:off|up)(?:\s+the\s+speed)?|take\s+(?:it\s+slow|your\s+time)|"
+     # phrasal verbs of calming whose particle is no direction
+     r"let\s+up|lighten\s+up|settle\s+down|simmer\s+down|wind\s+(?:it\s+)?down|cool\s+(?:it\s+)?down|chill\s+out", SPEED, -1, False),
+    (r"hold\s+up(?=\s*(?:[,.!;:-]|$))", None, 0, False),  # "hold up, ..." is "wait a second", no height
+    (r"back(?:ing)?\s+(?:off|away)|(?:well\s+)?back\s+from", DISTANCE, +1, False),
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
-    (r"right\s+(?:up\s+to|next\s+to|by|now|away|there|here|above|over|against|into|before|after)|all\s+right|that's\s+right", None, 0, False),
+    (r"right\s+(?:up\s+to|next\s+to|by|now|away|there|here|above|over|against|into|before|after|past|through|across|"
+     r"along|around|under|beside|alongside|in\s+front|on\s+top|onto|at)|all\s+right|that's\s+right|"
+     # fixed expressions with a direction word in them that ask for no motion
+     r"you(?:'re|\s+are)\s+right|what'?s\s+up|(?:be|'ll\s+be|'m|am)\s+(?:right\s+)?back|quick\s+(?:question|one|note|thought|check)|"
+     # a speed word as the adjective of a thing that is not the motion: "a fast reply", "what a slow day"
+     r"(?:a|an|the|this|that|such\s+a|my|your|one)\s+(?:very\s+|really\s+|pretty\s+)?(?:slow|fast|quick|rapid|speedy)\s+"
+     r"(?!(?:pace|speed|motion|movement|move|moves|rate|tempo|velocity|path|trajectory|run|pass|approach|sweep|swing|"
+     r"bit|part|section|stretch|segment|portion|leg|stage|one|way|down|up|near|past|by|around|and|but|then|please|enough|"
+     r"as|at|over|through|along|when|while|for|now|again|here|there|than)\b)[a-z]+|"
+     # or of a stretch of time: "slow day today", "a quick week"
+     r"(?:slow|fast|quick)\s+(?:day|days|week|weeks|morning|afternoon|evening|night|year|month|weekend|season)|"
+     # direction words in their other senses: "left" = remaining or gone,
+     # "back" = the body or again, the volume's "up"/"down"
+     r"(?:i|we|they|he|she|you|nothing|something|anything|everything|none|what'?s|who'?s|is\s+there\s+any(?:thing)?|"
+     r"(?:not|how)\s+much|(?:still\s+)?(?:have|has|had))\s+left|"
+     r"(?:my|his|her|our|their)\s+back|back\s+to\s+you|back\s+then|back\s+in\s+the\s+day|welcome\s+back|"
+     r"right\s+on\b(?!\s+(?:the|top|it|course))|lift\s+(?:your|my|our|his|her|their|the)\s+(?:spirits|mood)|"
+     r"cheer\s+up|fast[\s-]+forward|"
+     r"turn\s+(?:the\s+|it\s+)?(?:music|volume|sound|heat|heating|tv|radio|lights?|temperature|ac)\s+(?:up|down)",
+     None, 0, False),
     (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)|steer\s+clear|give\s+\w+(?:\s+\w+)?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
-    (r"(?:scrap\w*|drag\w*|grind\w*|skid\w*|rub\w*)\s+(?:along\s+|on\s+|across\s+|against\s+)?" + _SURFACE, VERTICAL, -1, False),
+    (r"(?:scrap\w*|drag\w*|grind\w*|skid\w*|rub\w*|skim\w*)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+)?" + _SURFACE,
+     VERTICAL, -1, False),
     (r"miles?\s+(?:away\s+)?from|a\s+mile\s+(?:away\s+)?from|miles\s+away|(?:keeps?|kept|keeping)\s+(?:its|too\s+much|so\s+much|a\s+lot\s+of|such\s+a)\s+distance", DISTANCE, +1, False),
     # the support surface means vertical
-    (rf"(?:(?:further|farther)\s+(?:away\s+)?from|away\s+from|above|over|off)\s+{_SURFACE}", VERTICAL, +1, False),
-    (rf"(?:(?:closer|close|near|nearer)(?:\s+to)?|towards?|hug(?:s|ging)?|along|onto|on|down\s+to|to)\s+{_SURFACE}", VERTICAL, -1, False),
+    (rf"(?:(?:further|farther)\s+(?:away\s+)?from|away\s+from)\s+{_SURFACE}", VERTICAL, +1, False),
+    (rf"(?:(?:closer|close|near|nearer)(?:\s+to)?|towards?|hug(?:s|ging)?|down\s+to)\s+{_SURFACE}", VERTICAL, -1, False),
+    # "over the table", "on the table" mostly say where ("skim lower over the table"): weak, so
+    # they count only when nothing stronger speaks for height
+    (rf"(?:above|over|off)\s+{_SURFACE}", VERTICAL, +1, True),
+    (rf"(?:along|onto|on|to)\s+{_SURFACE}", VERTICAL, -1, True),
     # distance, as phrases
-    (r"(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the))\s+(?:distance|room|space|gap|clearance|berth)", DISTANCE, +1, False),
+    (r"(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the))\s+(?:distance|room|space|gap|clearance|berth)|"
+     r"(?:a|some)\s+(?:good|safe|fair|decent|healthy|respectful|bigger|larger)\s+distance|"
+     r"(?:make|leave|allow|give)\s+(?:some|more|a\s+bit\s+(?:of|more)|plenty\s+of)\s+(?:room|space|distance|clearance)",
+     DISTANCE, +1, False),
     (r"(?:less|smaller|shorter|decrease(?:d)?(?:\s+the)?|reduce(?:d)?(?:\s+the)?)\s+(?:distance|room|space|gap|clearance)", DISTANCE, -1, False),
-    (r"next\s+to|up\s+to|get\s+to|come\s+to|go\s+by", DISTANCE, -1, False),
+    (r"next\s+to|up\s+to|get\s+to|come\s+to|go\s+by|on\s+top\s+of", DISTANCE, -1, False),
     # height, speed, as phrases
     (r"(?:more|increase(?:\s+the)?|greater)\s+(?:height|altitude|elevation)", VERTICAL, +1, False),
     (r"(?:less|reduce(?:\s+the)?|decrease(?:\s+the)?|lower\s+the)\s+(?:height|altitude|elevation)", VERTICAL, -1, False),
     (r"(?:more|increase(?:\s+the)?)\s+(?:speed|pace|velocity)", SPEED, +1, False),
     (r"(?:less|reduce(?:\s+the)?|decrease(?:\s+the)?|lower\s+the)\s+(?:speed|pace|velocity)", SPEED, -1, False),
+    # said of the motion ("it's up in the clouds", "it zips past the cup") these are the
+    # problem, so a description frame flips them; said as a request they are the wish
+    (r"up\s+in\s+the\s+(?:clouds|air|sky)|sky\s*high", VERTICAL, +1, False),
+    (r"zip(?:s|ped|ping)?(?:\s+(?:through|along|past|by))?|whizz?(?:es|ed|ing)?", SPEED, +1, False),
     # single words
     (r"up(?:wards?)?|higher|high|raise[sd]?|raising|rise[sn]?|rising|rose|lift(?:s|ed|ing)?|top|upper|elevate[sd]?|elevating|ascend(?:s|ing)?|taller", VERTICAL, +1, False),
     (r"down(?:wards?)?|lower(?:s|ed|ing)?|low|bottom|descend(?:s|ing)?|drop(?:s|ped|ping)?|dip(?:s|ped|ping)?|sink(?:s|ing)?|sag(?:s|ged|ging)?|duck(?:s|ing)?(?:\s+under)?", VERTICAL, -1, False),
@@ -98,10 +144,11 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"left(?:wards?)?|port", LATERAL, -1, False),
     (r"forwards?|front|ahead|advance[sd]?|onwards?", DEPTH, +1, False),
     (r"back(?:wards?)?|behind|rear|retreat(?:s|ing)?", DEPTH, -1, False),
-    (r"further|farther|away|avoid(?:s|ed|ing)?|clear|distant|far|apart|wide(?:r|ly)?|around", DISTANCE, +1, False),
-    (r"closer|close(?:ly)?|near(?:er|by)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?|against", DISTANCE, -1, False),
+    (r"further|farther|away|avoid(?:s|ed|ing)?|clear|distant|far|apart|wide(?:r|ly)?", DISTANCE, +1, False),
+    (r"closer|close(?:ly)?|near(?:er|by)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|crowd(?:s|ed|ing)?|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?|against", DISTANCE, -1, False),
     (r"to|at|by|past", DISTANCE, -1, True),
-    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
+    (r"around", DISTANCE, +1, True),  # "go around the cup"; but "tighter around the box" is closer
+    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying|zippy|snappy|brisk(?:ly)?|nippy|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
     (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|carefully|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:s|ing)?|creep(?:s|ing)?", SPEED, -1, False),
     (r"bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|(?:more|much)\s+(?:food|of\s+it)", BITE, +1, False),
     (r"smaller|shallower|fewer|lighter|tin(?:y|ier)|skimp\w*|less\s+(?:food|of\s+it)", BITE, -1, False),
@@ -113,13 +160,44 @@ _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis,
 
 _COMPLAINT = re.compile(
     r"\b(?:it|this|that|the\s+(?:arm|robot|motion|movement|path|trajectory|thing|whole\s+thing|gripper|tool))\s+"
-    r"(?:really\s+|still\s+|just\s+|practically\s+|nearly\s+|almost\s+|always\s+|kind\s+of\s+|sort\s+of\s+)?"
-    r"(?:is|was|seems|feels|looks|gets|keeps|stays|sits|goes|moves|comes|swings|drifts|hangs|"
-    r"flies|zooms|dawdles|creeps|crawls|races|rushes|drags|scrapes|hugs|sags|dips|passes|runs|heads)\b"
+    r"(?:really\s+|still\s+|just\s+|always\s+|even\s+|again\s+|kind\s+of\s+|sort\s+of\s+|\w+ly\s+)?"
+    r"(?:is|was|seems|seemed|feels|felt|looks|looked|gets|got|keeps|kept|stays|stayed|sits|sat|goes|went|moves|moved|"
+    r"comes|came|swings|swung|drifts|drifted|hangs|hung|flies|flew|zooms|zoomed|dawdles|dawdled|creeps|crept|crawls|"
+    r"crawled|races|raced|rushes|rushed|drags|dragged|scrapes|scraped|hugs|hugged|sags|sagged|dips|dipped|passes|"
+    r"passed|runs|ran|heads|headed|veers|veered|zips|zipped|whizzes|whizzed|shoots|shot|speeds|sped|hurtles|"
+    r"hurtled|darts|darted|dashes|dashed|tears|tore|barrels|charges|charged|sinks|sank|drops|dropped|falls|fell|"
+    r"rises|rose|climbs|climbed|floats|floated|soars|soared|skims|skimmed|touches|touched|brushes|brushed|"
+    r"approaches|approached|nears|neared|avoids|avoided)\b"
     r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were|\s+keep)\b|\bbe\s+any\b"
+    # a complaint asked as a question: "why is it going left?", "how come it's so far right"
+    r"|\b(?:why|how\s+come)\s+(?:is|does|did|was|are|do|has)?\s*(?:it|this|that|you|the\s+(?:arm|robot|motion|path))\b"
 )
 """A description of the motion as it is ("it's hugging the bowl", "it drifts left"): a
-direction word after it in the same clause is the problem, so it is flipped, like "too"."""
+direction word after it in the same clause is the problem, so it is flipped, like "too"
+(past tenses too: "it scraped along the table" wants higher)."""
+_EXPECTED = re.compile(
+    r"\b(?:supposed|meant|should|ought|needs?|need\s+to|has\s+to|have\s+to|had\s+to|got\s+to|gotta|going\s+to|gonna|"
+    r"wants?|wanted|wanna|would|could|must|will|better|able|allowed|expected|told|asked)\b"
+)
+"""After a description frame, what it should do, not what it does ("it's supposed to go
+left", "you're gonna have to go lower", "you were meant to stay away from the apple"):
+the direction word is the request, so the frame flips nothing."""
+_HYPOTHETICAL = re.compile(
+    r"\b(?:if|wish|rather|prefer|hope|unless|like|want|wanted|would\s+love|"
+    r"(?:better|nicer|good|fine|best|great|perfect|happier|okay|ok)\s+(?:when|if|while|as|whenever))\s+(?:that\s+)?$"
+)
+"""Just before a description frame, a wish ("I wish it moved more to the left", "would be
+great if it went higher", "it was better when it was higher"): the frame says what is
+wanted, so it flips nothing."""
+_COPULA_NOT = r"(?:\b(?:is|was|are|were|be)\s+not|\b(?:isn'?t|wasn'?t|aren'?t|weren'?t)|'s\s+not|'re\s+not)\s+"
+_DOUBLE_NEGATION = re.compile(_COPULA_NOT + r"(?:\w+\s+){0,2}?(?:too|way\s+too|far\s+too)\s+(?:\w+\s+)?$")
+"""A statement that the motion is not too much ("it isn't too slow", "it's not too high"):
+it says all is fine, not which way to go, so the axis is made contradictory and the
+matcher asks. Imperatives keep their reading: "don't get too close to the cup" and "too
+close to the cup" both want further, and "not so close" wants less close."""
+_COPULA_NOT_END = re.compile(_COPULA_NOT + r"(?:\w+\s+)?$")
+_INTENSIFIED = re.compile(r"(?:too|way\s+too|far\s+too)\s")
+"""A complaint idiom that starts with its intensifier ("too slow")."""
 _SARCASM = re.compile(
     r"^(?:oh\s+)?(?:great|brilliant|fantastic|lovely|wonderful|perfect|sure|wow|terrific|superb|marvell?ous|"
     r"splendid|awesome)\s*[,!.]"
@@ -136,8 +214,11 @@ verb: "look at the bowl" mentions the bowl, it does not ask to approach it."""
 
 _NEGATOR = re.compile(
     r"\b(?:not|no|never|nor|without|stop(?:s|ped)?|quit|less|too|don'?t|doesn'?t|didn'?t|isn'?t|aren'?t|"
-    r"wasn'?t|won'?t|shouldn'?t|mustn'?t|can'?t|cannot)\b|n't\b"
+    r"wasn'?t|won'?t|shouldn'?t|mustn'?t|can'?t|cannot|opposite\s+(?:of|to)|instead\s+of|rather\s+than)\b|n't\b"
 )
+_PRAISE = re.compile(r"\b(?:nicely|(?<!as\s)well|perfectly|fine|correctly|properly|beautifully|great|good|right\s+now\s+is\s+fine)\b")
+"""Praise in a description ("it goes up nicely", "it avoids the cup well"): what it
+describes is wanted, so its direction words ask for no change either way."""
 _CLAUSE_BREAK = re.compile(r"[,;.!?]|\b(?:but|and|then|instead|rather|also|plus)\b")
 NEGATION_WINDOW_WORDS = 6
 """A negation flips direction words up to this many words after it (same clause)."""
@@ -152,6 +233,8 @@ class Hit:
     flipped: bool
     weak: bool
     clause: int
+    start: int = -1
+    """Where the words start in the normalised text (-1: not from the text, e.g. an amount)."""
 
 
 @dataclass(frozen=True)
@@ -164,6 +247,11 @@ class Evidence:
     def explain(self) -> str:
         parts = [f"'{h.words}'" + (" (negated)" if h.flipped else "") for h in self.hits]
         return ", ".join(parts)
+
+
+def is_sarcastic(text: str) -> bool:
+    """Whether the line opens sarcastically ("oh great, even slower"): its praise is a complaint."""
+    return bool(_SARCASM.search(_normalise(text)))
 
 
 def _normalise(text: str) -> str:
@@ -273,6 +361,10 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     negations = [(m.start(), m.end()) for m in _NEGATOR.finditer(text) if not any(taken[m.start():m.end()])]
     complaints = [(m.start(), m.end()) for m in _COMPLAINT.finditer(text)]
     sarcastic = _SARCASM.search(text)
+    named = named_objects(text, names)
+    lone = named[0] if len(named) == 1 else None
+    """The one object the line names: a strong distance word in another clause is about it
+    ("mind the laptop, give it more space", "it skims the laptop, too close")."""
     clause_texts: dict[int, str] = {}
     for i, c in enumerate(clause[: len(text)]):
         clause_texts[c] = clause_texts.get(c, "") + text[i]
@@ -281,32 +373,52 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         if axis is None:
             continue
         c = clause[start]
-        if axis == DISTANCE and not _mentions_object(clause_texts.get(c, ""), names):
+        if axis == DISTANCE and not _mentions_object(clause_texts.get(c, ""), names) and (weak or lone is None):
             continue
         if weak and axis == DISTANCE and not _MOTION_VERB.search(clause_texts.get(c, "")):
             continue
         flipped = False
+        if fixed and _INTENSIFIED.match(text[start:end]) and _COPULA_NOT_END.search(text[max(0, start - 40):start]):
+            # "it isn't too slow": the negated complaint idiom says which way no more
+            hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+            hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+            continue
         if not fixed:
             negated = any(
                 n_end <= start and clause[n_start] == c and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS
                 for n_start, n_end in negations
             )
             if negated and _ENOUGH.match(text[end:]):
-                hits.append(Hit(axis, side, text[start:end], False, weak, c))
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
                 continue
-            complained = sarcastic is not None and sarcastic.end() <= start or any(
-                c_start < start and clause[c_start] == c and len(text[c_end:start].split()) <= NEGATION_WINDOW_WORDS
-                for c_start, c_end in complaints
+            # the nearest description frame before the word governs it ("it was nicer when it went
+            # slower": "it went" after a wish, so nothing flips)
+            frame = max(((c_start, c_end) for c_start, c_end in complaints
+                         if c_start < start and clause[c_start] == c
+                         and len(text[c_end:start].split()) <= NEGATION_WINDOW_WORDS), default=None)
+            complained = sarcastic is not None and sarcastic.end() <= start or (
+                frame is not None and not _EXPECTED.search(text[frame[1]:start])
+                and not _HYPOTHETICAL.search(text[:frame[0]])
             )
             flipped = negated or complained
-        hits.append(Hit(axis, -side if flipped else side, text[start:end], flipped, weak, c))
+            if complained and not negated and _PRAISE.search(clause_texts.get(c, "")):
+                continue  # "it goes up nicely": a description of what is fine
+            if weak and complained and not negated:
+                continue  # "it goes by the bowl": a place in a description, not a wish either way
+            if negated and _DOUBLE_NEGATION.search(text[max(0, start - 40):start]):
+                # "it isn't too high": it says all is fine, not which way (`_DOUBLE_NEGATION`)
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue
+        hits.append(Hit(axis, -side if flipped else side, text[start:end], flipped, weak, c, start))
     return hits
 
 
-_LOCATIVE = frozenset({"near", "past", "by", "around", "close", "beside", "next to", "at", "to", "nearby"})
-"""Distance words that only say WHERE when a speed or a cartesian word is in the same
-clause ("don't dawdle near the apple", "creep past the bowl", "go higher near the cup"):
-the change is that one there."""
+LOCATIVE = _LOCATIVE = frozenset({"near", "past", "by", "around", "close", "beside", "next to", "at", "to", "nearby",
+                                  "approaches", "approaching", "approach", "nearer"})
+"""Distance words that only say WHERE when a word of another axis is in the same clause
+("don't dawdle near the apple", "creep past the bowl", "go higher near the cup", "dips too
+much near the apple"): the change is that axis's, there."""
 
 
 def read_polarity(text: str, object_names: Iterable[str] = ()) -> dict[str, Evidence]:
@@ -326,10 +438,10 @@ def forget_readings() -> None:
 def _read_polarity(text: str, object_names: tuple[str, ...]) -> tuple[tuple[str, Evidence], ...]:
     by_axis: dict[str, list[Hit]] = {}
     hits = find_hits(text, object_names)
-    # "slow down near the apple", "go higher near the cup": the distance word says where, the
-    # change is of speed or height there (never "get closer to the cup")
-    where_clauses = {h.clause for h in hits if h.axis not in (DISTANCE,) and not h.weak}
-    hits = [h for h in hits if not (h.axis == DISTANCE and h.clause in where_clauses and h.words in _LOCATIVE)]
+    # a place word in a clause that already says what to change is where it changes ("slow down
+    # near the cup", "the path dips too much near the apple", "go higher near the bowl")
+    other_clauses = {h.clause for h in hits if h.axis not in (DISTANCE, BITE) and not h.weak}
+    hits = [h for h in hits if not (h.axis == DISTANCE and h.clause in other_clauses and h.words in _LOCATIVE)]
     for hit in hits:
         by_axis.setdefault(hit.axis, []).append(hit)
     out: dict[str, Evidence] = {}

@@ -24,65 +24,130 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 _OBJ = r"(?:the|a|an|it|that|this|them|my|your|\w+)"
+_NOT_THE_ARM = (r"(?!(?:arm|gripper|tool|hand|path|trajectory|height|speed|pace|motion|movement|whole|end|wrist|"
+                r"robot|thing|route|line|level|bar|position|course|stakes|game|temperature|"
+                r"bit|little|tad|touch|smidge|notch|lot|few|fraction|hair|couple|half|wee|small|tiny|hint|good)\b)")
+"""After "lift the" / "push the": what moves is the arm, not a thing ("lift the arm higher")."""
 
 CATEGORIES: tuple[tuple[str, str, str], ...] = (
     # (category, what the reply says it cannot do, pattern)
     ("grasp", "grasp or pick up objects",
      r"\b(?:grab|grabs|grabbing|grasp\w*|seize|clutch|take\s+hold|get\s+hold|hold\s+on\s+to|"
-     r"pick(?:s|ed|ing)?\s+up\s+(?!(?:the\s+)?(?:pace|speed|steam)\b)" + _OBJ + r"|pick(?:s|ed|ing)?\s+" + _OBJ + r"(?:\s+\w+)?\s+up|"
+     # lifting, holding or carrying a thing (not the arm): "lift the cup", "while holding the bowl"
+     r"(?:lift|rais|hoist|hold|carr(?:y|ie))(?:s|e|es|ed|ing)?\s+(?:up\s+)?(?:the|a|an|that|this|my)\s+" + _NOT_THE_ARM + r"\w+|"
+     r"hold(?:s|ing)?\s+(?:it|them)\s+(?:steady|tight(?:ly)?|firm(?:ly)?)|"
+     r"pick(?:s|ed|ing)?\s+up\s+(?!(?:the\s+)?(?:pace|speed|steam|tempo|rate)\b)" + _OBJ + r"|pick(?:s|ed|ing)?\s+" + _OBJ + r"(?:\s+\w+)?\s+up|"
      r"grip\s+(?:the|it|that|this))\b"),
     ("release", "release or put down objects",
      r"\b(?:release\w*|let\s+go|drop(?:s|ped|ping)?\s+(?:the|a|an|that|this)\s+(?!height|path|speed|arm|tool|whole)\w+|"
      r"drop(?:s|ped|ping)?\s+it\s+(?:in|into|on|onto|off)|put\s+(?:it|the\s+\w+(?:\s+\w+)?|that)\s+down|"
-     r"set\s+(?:it|the\s+\w+)\s+down|place\s+(?:it|the))\b"),
+     r"set\s+(?:it|the\s+\w+)\s+down|place\s+(?:it|the)|"
+     # putting a thing somewhere: "leave the cup on the table", "dump it in the bowl"
+     r"(?:put|set|leave|lay|rest|deposit|dump|drop)(?:s|ped|ping)?\s+(?:it|them|that|this|the\s+\w+(?:\s+\w+)?)\s+"
+     r"(?:down|on|onto|in|into|inside|there|here|next\s+to|beside)|drop\s+off)\b"),
     ("gripper", "open or close the gripper",
-     r"\b(?:(?:open|close|shut)\w*\s+(?:the\s+|your\s+)?(?:gripper|hand|claw|fingers|jaws)|"
+     r"\b(?:(?:open|close|shut)\w*\s+(?:up\s+)?(?:the\s+|your\s+)?(?:gripper|hand|claw|fingers|jaws)|clamp\w*|"
      r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|squeez\w*|pinch\w*|loosen\w*)"),
     ("orientation", "change the tool's orientation",
      r"\b(?:rotat\w*|tilt\w*|spin(?:s|ning)?|twist\w*|orient\w*|upright|"
-     r"(?:turn|roll|angle|flip)(?:s|ed|ing)?\s+(?:the\s+|your\s+)?(?:wrist|tool|gripper|hand|end\s+effector|camera|head)|"
+     r"(?:turn|roll|angle|flip|aim)(?:s|ed|ing)?\s+(?:the\s+|your\s+)?(?:wrist|tool|gripper|hand|end\s+effector|camera|head|tip)|"
+     r"upside\s+down|facing\s+(?:forward|down|up|back|away|left|right|the|towards?)|"
      r"(?:wrist|tool|gripper|hand|end\s+effector|camera)\s+(?:\w+\s+){0,2}(?:point\w*|facing|level|angled|tilted|still)|"
-     r"point(?:s|ed|ing)?\s+(?:the\s+)?(?:tool|gripper|hand|camera|wrist|end\s+effector)|"
+     r"point(?:s|ed|ing)?\s+(?:the\s+)?(?:tool|gripper|hand|camera|wrist|end\s+effector|tip|nozzle|head|nose|fingers|claw)|"
+     r"yaw\w*|pitch(?:es|ed|ing)?\s+(?:it\s+|the\s+\w+\s+)?(?:up|down|forward|back)|"
      r"angle\s+(?:the|it)|face\s+the\s+(?:camera|tool|gripper)|hold\s+it\s+level|tip(?:s|ping)?\s+it|keep\s+it\s+level|"
      r"\w+\s+the\s+wrist|wrist)\b"),
     ("start point", "move the start point",
      r"\b(?:start(?:s|ing)?\s+(?:from|at|point|position|off\s+(?:at|from))|starting\s+(?:point|position|pose)|"
+     r"start(?:s|ing)?\s+(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+)?(?:further|farther|higher|lower|closer|nearer|more|"
+     r"left|right|forward|back|over|out|behind|in\s+front|above|below|next)\b|"
      r"begin(?:s|ning)?\s+(?:from|at|the\s+motion|closer|further|higher|lower|near)|where\s+it\s+starts|"
-     r"the\s+start\s+(?:point|position)|start\s+point)\b"),
+     r"the\s+start\s+(?:point|position)|start\s+point|start(?:ing)?\s+(?:spot|place|location|pose)|"
+     r"first\s+(?:point|spot|waypoint|position))\b"),
     ("end point", "move the end point or the goal",
      r"\b(?:end(?:s|ing)?\s+(?:up|at|point|position|next|over|near|beside|by|closer|further|higher|lower)|"
-     r"endpoint|end\s+point|finish(?:es|ing)?\s+(?:at|over|near|beside|by|the\s+motion|closer|higher|lower)|"
+     r"endpoint|end\s+point|finish(?:es|ing)?\s+(?:at|over|near|beside|by|the\s+motion|closer|higher|lower|next|further|"
+     r"farther|left|right|more|in\s+front|behind|above|below)|"
+     r"end(?:s|ing)?\s+(?:a\s+)?(?:bit|little|tad|touch|lot)\s+(?:further|farther|higher|lower|closer|more|left|right|"
+     r"forward|back)|"
      r"goal\s+(?:position\s+)?(?:further|closer|higher|lower|left|right|should)|(?:move|shift|put|change)\s+the\s+"
      r"(?:goal|target|destination|end)|the\s+(?:target|destination)\s+(?:should|must|is)|instead\s+of\s+the\s+end|"
-     r"final\s+(?:position|point|pose))\b"),
+     r"final\s+(?:position|point|pose)|(?:last|final|ending|end)\s+(?:point|spot|place|location|pose|position|waypoint)|"
+     r"where\s+it\s+(?:lands|ends|stops|finishes)|land(?:s|ing)?\s+(?:a\s+bit|spot|point|further|closer|higher|lower|"
+     r"left|right|to|on|next|near|by))\b"),
     ("pause", "pause, stop or wait along the way",
-     r"\b(?:paus\w*|wait(?:s|ing)?|hold\s+still|freez\w*|linger\w*|take\s+a\s+break|halt\w*|"
+     r"\b(?:paus\w*|wait(?:s|ing)?|hold\s+still|freez\w*|linger\w*|halt\w*|"
+     r"take\s+a\s+(?:\w+\s+)?(?:break|breather|rest|pause|moment|second)|hold\s+(?:the\s+)?position|"
      r"hover\w*(?=(?:\s+\w+){0,4}\s+(?:for|in\s+place|still|a\s+(?:moment|second|while))\b)|"
      r"stay\s+(?:there|put|still)\s+for|"
      r"stop(?:s|ped|ping)?(?=\s+(?:at|when|for|there|halfway|in\s+the\s+middle|before|right|once|near|by|"
      r"next|beside|after|as)\b|\s*[,.;!]|\s*$)|stopping)"),
     ("shape", "change the path's shape (loops, circles, waves, zig-zags, smoothing, reversing, resampling)",
      r"\b(?:loop\w*|circl\w*|spiral\w*|wav(?:e|es|y|ing)|wiggl\w*|zig\s*-?\s*zag\w*|smooth(?:er|ing|en|ed)?(?!ly)\b|wobbl\w*|jerk\w*|"
-     r"revers\w*|backwards\s+along|(?:re)?sampl\w*|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
+     r"revers\w*|backwards\s+along|(?:run|play|do|go|trace|follow)\s+(?:the\s+(?:path|route|motion|trajectory|whole\s+thing)|it)\s+"
+     r"(?:backwards|the\s+other\s+way\s+round)|(?:re)?sampl\w*|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
      r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b|bounc\w*|curv\w*|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path)"),
     ("speed profile", "change the speed over time (only the whole path's speed, or the speed near an object)",
-     r"\b(?:constant\s+(?:speed|pace|velocity)|(?:speed|pace|velocity)\s+constant|same\s+(?:speed|pace)|"
+     r"\b(?:constant\s+(?:speed|pace|velocity)|(?:speed|pace|velocity)\s+(?:constant|(?:the\s+)?same|steady|even)|same\s+(?:speed|pace)|"
      r"steady\s+(?:speed|pace)|even\s+pace|accelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|"
      r"decelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|ramp\w*|gradual\w*|progressiv\w*|"
      r"little\s+by\s+little|(?:faster|slower)\s+and\s+(?:faster|slower)|as\s+you\s+go|over\s+time|"
      r"(?:towards|toward|near|at)\s+the\s+(?:end|finish)|before\s+(?:the\s+)?(?:turns|corners|curves|bends|end|finish)|"
      r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as|over|towards))"),
+    ("task", "do other tasks (pour, push, press, stir, wipe, shake, throw, fetch ...)",
+     r"\b(?:pour\w*|stir(?:s|red|ring)?|wip(?:e|es|ed|ing)|throw\w*|toss\w*|shak(?:e|es|ing)|wash\w*|"
+     r"fetch\w*|(?:push|press|poke|prod|tap|flick|kick|pull|drag|slide)(?:es|s|ed|ing)?\s+(?:on\s+)?(?:the|a|an|that|this)\s+"
+     + _NOT_THE_ARM + r"\w+|(?:bring|hand|pass)\s+(?:me|us)\b|fill\s+(?:up\s+)?(?:the|it|a)\b|empty\s+(?:the|it)\b|"
+     r"turn\s+(?:on|off)\s+the|switch\s+(?:on|off)|water(?:s|ed|ing)?\s+(?:it|them|the)\b|"
+     r"(?:take|snap)\s+(?:a\s+)?(?:picture|photo|photograph|snapshot|video|pic|selfie)|record\s+(?:a\s+)?video|scan\s+(?:the|it))"),
+    ("limit", "keep to a limit (no higher than ..., never closer than ...)",
+     r"\b(?:no|never|not\s+any|nothing)\s+(?:higher|lower|faster|slower|further|farther|closer|nearer|quicker)\s+than\b"),
     ("conditional", "follow conditions (if / whenever ...)",
      r"\b(?:whenever|(?:every|each)\s+time\s+(?=you|it|we|the|someone|somebody|anyone|there)|in\s+case|unless|as\s+soon\s+as|"
-     r"if\s+(?!you\s+(?:can|could|don'?t\s+mind|like|want|please)|possible|that'?s\s+(?:ok|okay|fine)))\b"),
+     r"only\s+(?:\w+\s+){0,4}?(?:when|if|while|once)\b|"
+     r"when\s+(?:the|a|an|someone|somebody|anyone|something|people|a\s+person)\s+(?:\w+\s+){0,2}?"
+     r"(?:is|are|moves|move|gets|get|comes|come|falls|appears|shows\s+up)\b|"
+     r"(?:faster|slower|quicker|higher|lower|further|farther|closer|more|less)\s+(?:\w+\s+)?(?:each|every)\s+"
+     r"(?:time|run|pass|round)(?=\s*(?:$|[,.;!?]))|"
+     r"if\s+(?!you\s+(?:can|could|don'?t\s+mind|like|want|please|ask\s+me)|possible|that'?s\s+(?:ok|okay|fine)|"
+     r"i\s+were\s+you|anything\b|so\b|needed|necessary|need\s+be))\b"),
     ("after goal", "add motions after the goal",
      r"\b(?:(?:after|once)\s+(?!that\b|this\b)(?:you\s+|it\s+|we\s+)?(?:reach|arriv|get|are\s+done|'re\s+done|finish|"
      r"the\s+goal|the\s+end|you'?re\s+there)\w*|at\s+the\s+(?:very\s+)?end|when\s+(?:you'?re\s+|you\s+are\s+|it'?s\s+|"
      r"it\s+is\s+)?(?:done|finished|there)|return(?:s|ing)?\s+(?:home|to\s+(?:the\s+)?start)|come\s+back\s+to|"
-     r"go\s+back\s+to\s+the\s+start|(?:go|goes|going|head)\s+home|rest\s+position|home\s+position|"
+     r"go\s+back\s+to\s+the\s+start|(?:go|goes|going|head|come|get)\s+(?:back\s+)?home|once\s+(?:done|finished|complete)|"
+     r"^\s*(?:and\s+)?(?:afterwards|after\s+that|later)\b|^\s*(?:finish|end|arrive|get\s+there)\w*\s*(?:,|and)?\s*then\b|rest\s+position|home\s+position|"
+     r"come\s+back(?=\s*(?:$|[,.;!]|\s+(?:again|home|here|afterwards|after|later)\b))|"
+     r"back\s+to\s+(?:where\s+(?:you|it|we)\s+(?:started|began|were|came\s+from)|the\s+(?:beginning|start))|"
      r"after\s+the\s+goal|at\s+the\s+finish)\b"),
 )
+_RELATION_VERBS = (
+    "avoid|avoiding|approach|approaching|pass|passing|clear|clearing|skirt|dodge|miss|mind|watch|hug|hugging|graze|"
+    "grazing|brush|touch|nudge|hit|hitting|bump|bumping|crowd|crowding|near|reach|reaching|follow|circle|round|"
+    "give|keep|leave|stay|see|spare|respect|protect|dodge|sidestep|bypass|beware|evade|circumvent|shun|hurry|rush|speed|slow|go|move|get|come|"
+    "drive|walk|run|steer|head|track|trace|skim|scrape|clip|knock|nearly|almost|just|please|and|then|but|also|"
+    "than|like|about|from|to|towards|toward|near|past|by|around|beside|behind|over|under|above|below|at|of|with|"
+    "into|onto|off|closer|further|farther|away|nearer|is|was|are|the|more|less|too|so|not|don't|never|mention|"
+    "beyond|between|along|across|through|up|down|in|on|for|what|where|which|how|why|whats|whys|hows|"
+    "that|this|these|those|my|your|our|his|her|their|a|an|it|its|i|you|we|they|he|she|there|here|yes|no|ok|okay"
+)
+_ACT_ON = re.compile(rf"(?:^|[,;.!?]\s*|\b(?:and|then|please)\s+)(?!(?:{_RELATION_VERBS})\b)([a-z]+)\s+(?:up\s+)?"
+                     r"(?:the\s+|that\s+|this\s+)?object\b")
+"""A verb whose direct object is a scene object ("pluck the apple", "fetch the jug"), with
+the name masked to "object": the arm would act on the thing, which no feature does. Verbs
+of moving relative to a thing ("avoid the cup", "pass the bowl", "mind the jug") are not."""
+
 _COMPILED = [(name, says, re.compile(p)) for name, says, p in CATEGORIES]
+
+KEYWORDS = tuple("""
+pause pausing wait waiting stop stopping halt freeze linger hover grab grabbing grasp grip release releasing
+gripper rotate rotating rotation tilt tilting spin spinning twist twisting orientation upright start starting
+finish finishing circle circles circling loop loops looping spiral wave waves wavy wiggle zigzag smooth smoother
+smoothing reverse reversing waypoints constant accelerate accelerating decelerate decelerating gradually whenever
+unless return returning pour pouring push pushing press pressing wipe wiping shake shaking holding carry carrying
+""".split())
+"""Words the categories above are named by: typo targets (`typos`), so that "pasue" is read
+as "pause" and the line is refused, not read as a filler beside the part it could do."""
 
 # Words in an object slot that are not objects: the arm, the path, the table, directions.
 NOT_OBJECTS = frozenset("""
@@ -92,11 +157,16 @@ distance height gap space room edge corner corners turns line point points thing
 whole rest area spot place line course camera finish halfway clouds sky air earth comfort liking taste train
 deadline maniac moment second seconds bit lot little time day afternoon morning evening night week
 previous current original upper lower part section half last first next new old usual other object objects obstacle obstacles things
+very least most moment minute minutes rate pace level lead way
 """.split())
 
 _OBJECT_SLOT = re.compile(
     r"\b(?:from|to|towards?|near|nearer|past|by|around|avoid(?:ing)?|of|beside|next\s+to|bump(?:ing)?(?:\s+into)?|"
-    r"hit(?:ting)?|clear\s+of|off|approach(?:ing)?|reach(?:ing)?|hug(?:ging)?|passing|give)\s+"
+    r"hit(?:ting)?|clear\s+of|off|approach(?:ing)?|reach(?:ing)?|hug(?:s|ging)?|passing|give|"
+    # verbs of contact and places around a thing: "it nearly knocked the mug", "don't touch the glass"
+    r"knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|touch(?:es|ed|ing)?|graz(?:e|es|ed|ing)|brush(?:es|ed|ing)?(?:\s+(?:past|against))?|"
+    r"scrap(?:e|es|ed|ing)|smash(?:es|ed|ing)?(?:\s+into)?|crash(?:es|ed|ing)?(?:\s+into)?|into|against|with|over|above|under|"
+    r"below|behind|beyond|toward)\s+"
     r"(?:the|that|this|my|your)\s+([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?"
 )
 
@@ -116,14 +186,33 @@ def normalise(text: str) -> str:
     return " ".join(text.lower().replace("\u2019", "'").split())
 
 
+_WISH = re.compile(
+    r"\b(?:(?:would|'d|will|'ll)\s+be\s+(?:\w+\s+)?(?:nice|great|good|better|best|lovely|ideal|cool|awesome|helpful|"
+    r"preferable|perfect|grand|fab|brilliant|amazing)|(?:i'?d|i\s+would|i\s+will|i'?ll|we'?d)\s+(?:like|prefer|love|appreciate)"
+    r"(?:\s+it)?|what|how\s+about|as|even|wonder(?:ing|ed)?|see|ask(?:ing|ed)?|know|tell\s+me)\s+(if)\b"
+)
+"""A wish said as "if" ("it would be nice if it came nearer the apple", "what if it went
+slower"): a polite request, not a condition the path should follow."""
+
+
+def _without_wishes(low: str) -> str:
+    """The text with the "if" of every wish frame blanked (same length: starts stay)."""
+    return _WISH.sub(lambda m: m.group(0)[: m.start(1) - m.start()] + "~~", low)
+
+
 def find_unsupported(text: str) -> list[Unsupported]:
     """Every unsupported category the text names, in reading order (one per category)."""
-    low = normalise(text)
+    low = _without_wishes(normalise(text))
     found = []
     for name, says, pattern in _COMPILED:
         m = pattern.search(low)
         if m:
             found.append(Unsupported(name, says, m.group(0).strip(), m.start()))
+    if not any(u.category in ("grasp", "release", "task", "gripper", "orientation") for u in found):
+        m = _ACT_ON.search(low)
+        if m:
+            found.append(Unsupported("act on objects", "do things to objects (pick, place, fetch, push ...)",
+                                     m.group(0).strip(" ,;.!?"), m.start(1)))
     return sorted(found, key=lambda u: u.start)
 
 
@@ -142,10 +231,39 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     """Nouns in an object slot that name no scene object ("the vase" in a kitchen scene)."""
     low = normalise(text).replace("'s ", " ")
     known = _object_words(names)
+    heads = _object_words(re.findall(r"[a-z0-9'-]+$", n.lower())[0] for n in names if re.search(r"[a-z0-9]", n.lower()))
     out: list[str] = []
     for m in _OBJECT_SLOT.finditer(low):
         first, second = m.group(1), m.group(2)
         words = [first] + ([second] if second else [])
+        if second in ("object", "objects"):
+            continue  # a word before a scene object's (masked) name describes it: "the red apple"
+        if (first in known and first not in heads and second and second not in known and second not in _STOP
+                and second not in NOT_OBJECTS and re.fullmatch(r"[a-z]+", second)):
+            # "the water bottle" in a scene with a water jug: a word of a name before another noun
+            noun = f"{first} {second}"
+            if noun not in out:
+                out.append(noun)
+            continue
+        if second and second in heads and _conflicting_modifier(first, second, names):
+            # "the right shoe" in a scene with a left shoe: same thing, another one
+            noun = f"{first} {second}"
+            if noun not in out:
+                out.append(noun)
+            continue
+        if (first in ("table", "desk", "floor", "ground", "surface") and second and second not in _STOP
+                and second not in NOT_OBJECTS and second not in known and re.fullmatch(r"[a-z]+", second)):
+            noun = f"{first} {second}"  # "the table lamp": a thing, not the table
+            if noun not in out:
+                out.append(noun)
+            continue
+        if (first in known and first not in heads and (second is None or second in _STOP or second in NOT_OBJECTS)
+                and first not in NOT_OBJECTS):
+            # "the glass" beside a "glass jar", "the coffee" beside a "coffee mug": a word of a
+            # name, not its head, said as the thing: another thing, or unclear which
+            if first not in out:
+                out.append(first)
+            continue
         if any(w in known for w in words):
             continue
         if first in NOT_OBJECTS or first.rstrip("s") in NOT_OBJECTS:
@@ -156,9 +274,44 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     return out
 
 
+_ATTRIBUTES = (
+    frozenset("left right front back top bottom upper lower middle rear inner outer".split()),
+    frozenset("red green blue yellow black white grey gray brown orange pink purple silver gold".split()),
+    frozenset("big small large little tiny huge tall short long wide narrow".split()),
+    frozenset("glass plastic metal wooden wood paper ceramic steel iron stone cardboard".split()),
+)
+"""Closed classes of modifiers: one value of a class names another thing than the scene's
+own value of the same class ("right shoe" is not the "left shoe", "red box" not the
+"black box", "plastic jar" not the "glass jar"); a modifier of another class ("the big mug"
+for "coffee mug") is a description."""
+_DESCRIPTIVE = frozenset("""
+old new clean dirty empty full hot cold warm shiny nice same other first second last usual
+whole entire heavy light open closed broken little wee
+""".split())
+"""Modifiers that describe a thing's state rather than name a kind of it: never a conflict."""
+
+
+def _conflicting_modifier(modifier: str, head: str, names: Sequence[str]) -> bool:
+    """Whether the modifier names another kind of the thing than every scene name with this
+    head: a value of the same class ("right shoe" / "left shoe"), or a word of no class
+    at all ("tea mug" / "coffee mug", "jam jar" / "glass jar"). Descriptions never conflict."""
+    own = [w for n in names for w in [re.findall(r"[a-z0-9'-]+", n.lower())]
+           if len(w) >= 2 and w[-1] in (head, head.rstrip("s"))]
+    if not own or any(len(w) < 2 for w in own) or modifier in _DESCRIPTIVE:
+        return False
+    if any(w[-2] == modifier for w in own):
+        return False
+    for cls in _ATTRIBUTES:
+        if modifier in cls:
+            return all(w[-2] in cls for w in own)
+    return modifier not in NOT_OBJECTS and modifier not in _STOP
+
+
 _STOP = frozenset("""
 and or but then while please a bit too so more less is was it its by to for with at in on of like as when
 if again instead now though either very again slightly little also keeping going
+over off up down out away around into onto past there here this that next time every
+some any much enough all each again
 """.split())
 
 

@@ -44,6 +44,11 @@ def test_small_bench_has_the_stage_keys(real_encoder, manipulation_pack):
     assert res["goals"]["live_latency_met"] == live["met"]
     _check_figure({k: res["references_ms"][k] for k in ("p50", "p90")})
     assert res["references_ms"]["lines"] >= 120 and isinstance(res["goals"]["references_met"], bool)
+    dec = res["decision_ms_per_line"]
+    _check_figure(dec["words"])
+    _check_figure(dec["embedding_only"])
+    assert dec["lines"] >= 7 and isinstance(res["goals"]["decision_met"], bool)
+    assert dec["words"] == res["policy_ms"]["decision"]["words_ms_per_line"]
 
 
 @pytest.mark.slow

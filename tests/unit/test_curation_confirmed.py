@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parents[2]
 LINES = [
     "drift", "2", "no",                                # 0-2 answer to a question (number), learning declined
     "hover above it more", "no", "move up", "no",      # 3-6 rephrasing after "no"
-    "skim the table", "undo", "go lower",              # 7-9 a correction that replaced an undone one
+    "gently by the bowl", "undo", "slow down",         # 7-9 a correction that replaced an undone one
     "mind the cup", "2", "yes",                        # 10-12 answered, and the learn offer accepted
     "hug the apple",                                   # 13 applied at low confidence, nobody objected
     "go up", "a bit more", "undo", "go left",          # 14-17 a follow-up, undone and replaced
@@ -34,7 +34,7 @@ def recording(tmp_path_factory, real_encoder):
     facts = {
         "drift asks": turns[0]["decision"] == "clarified",
         "hover asks": turns[3]["decision"] == "clarified",
-        "skim applies at low confidence": turns[7]["decision"] == "applied" and turns[7]["confidence"] < 0.7,
+        "gently by the bowl applies at low confidence": turns[7]["decision"] == "applied" and turns[7]["confidence"] < 0.7,
         "mind the cup asks": turns[10]["decision"] == "clarified",
         "learned": turns[12]["reply"].startswith("Learned"),
         "hug applies at low confidence": turns[13]["decision"] == "applied" and turns[13]["confidence"] < 0.7,
@@ -62,12 +62,12 @@ def test_proposes_only_what_the_person_confirmed_with_its_evidence(recording, pr
     assert set(proposals) == {
         ("x_cart_increase", "drift"),                      # answered "2"
         ("z_cart_increase", "hover above it more"),        # rephrased after "no"
-        ("z_cart_decrease", "skim the table"),             # undone, then "go lower"
+        ("speed_decrease", "gently by the bowl"),         # undone, then "slow down"
         ("obj_distance_decrease", "mind the {obj}"),       # answered, offer accepted
     }
     assert "answered '2'" in proposals[("x_cart_increase", "drift")]["evidence"][0]
     assert "said no" in proposals[("z_cart_increase", "hover above it more")]["evidence"][0]
-    assert "undone; then z_cart_decrease" in proposals[("z_cart_decrease", "skim the table")]["evidence"][0]
+    assert "undone; then speed_decrease" in proposals[("speed_decrease", "gently by the bowl")]["evidence"][0]
     assert "accepted to remember it" in proposals[("obj_distance_decrease", "mind the {obj}")]["evidence"][0]
     why = {u["utterance"]: u["why"] for u in plan["not_proposed"]}
     assert "decided alone" in why["hug the apple"]
@@ -81,5 +81,5 @@ def test_proposes_only_what_the_person_confirmed_with_its_evidence(recording, pr
 def test_a_follow_up_is_never_the_choice_for_an_undone_turn(recording):
     failures = {f.utterance: f for f in find_failures(read_session(recording))}
     assert "a bit more" not in failures
-    assert failures["skim the table"].chosen == "z_cart_decrease"
+    assert failures["gently by the bowl"].chosen == "speed_decrease"
     assert failures["hug the apple"].chosen is None

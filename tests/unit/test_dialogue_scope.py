@@ -48,3 +48,20 @@ def test_a_no_leaves_the_motion_and_another_line_is_read_fresh(session):
     session.handle("go lower but pause at the bowl")
     reply = session.handle("go higher")
     assert reply.kind == "applied" and [f["id"] for f in reply.turn["features"]] == ["z_cart_increase"]
+
+
+def test_a_question_about_the_scene_moves_nothing_in_the_chat(session):
+    """Issue 14, second round: "is it too close to the bowl?" was applied as further-from-the-bowl."""
+    before = session.current.trajectory.positions.copy()
+    reply = session.handle("is it too close to the bowl?")
+    assert reply.kind == "refused" and "question" in reply.text
+    assert (session.current.trajectory.positions == before).all() and session.cursor == 0
+
+
+def test_a_thing_the_scene_lacks_is_asked_about_and_only_a_chosen_option_applies(session):
+    """"teacup" is no scene object: the chat lists the objects and numbered options; a
+    number chooses one (consent), a no keeps the motion."""
+    reply = session.handle("hurry past teacup")
+    assert reply.kind == "question" and "names no object of this scene" in reply.text and "1)" in reply.text
+    assert session.cursor == 0
+    assert session.handle("no").kind != "applied" and session.cursor == 0

@@ -1,0 +1,98 @@
+"""What kind of line it is before what it asks: an opener, a question, a description.
+
+Why: the direction words (`polarity`) and the embedding read any sentence as a request.
+Three kinds of line are not requests, and reading them as one moves the arm unasked:
+
+- an opener: "right" at the start of a line is often "OK" ("right, now a bit lower",
+  "ok right, faster please"); read as a direction it adds a move to the right. It counts
+  as an opener when a discourse word follows it ("now", "so", "then", "next", "let's")
+  or a word of assent precedes it ("ok", "alright", "yes"). A bare "right, go higher"
+  could be either (two corrections, or "OK, go higher"): the matcher asks.
+- a closing tag question (", right?", ", ok?") asks for agreement: it is dropped.
+- a question about the scene or the motion: "is it too close to the bowl?", "how fast is
+  it going?", "did it hit the cup?" ask for an answer, not a change; they start with a
+  question word or an inverted verb and its subject, and are one clause ("are you
+  kidding me, it's way too close to the jug" is a complaint after a rhetorical question;
+  "is too much fast" has no subject: it is a statement). Questions that are requests ("can it go higher?",
+  "is it possible to go faster?", "how about further from the cup?") and complaints
+  ("how come it's so slow") are not caught: they start differently.
+- a description of a scene object: "the cup is on the right", "the bowl is to the left
+  of the cup" say where (or how) things are: the object, a copula, then a place or a
+  state ("on", "to", "near", "fine", "red"). A complaint said the same way ("the cup is too
+  close") carries "too", "so", "enough" or a negation and stays a correction.
+
+All three work on the text as the matcher reads it (lower case, scene object names
+masked to "object" for the description, so any name of the scene counts).
+"""
+
+from __future__ import annotations
+
+import re
+
+_ASSENT = r"(?:ok(?:ay)?|alright|all\s+right|yes|yeah|yep|so|well|good|great|fine)"
+_OPENER = re.compile(
+    rf"^\s*(?:(?P<assent>{_ASSENT})\s*[,.!]?\s+)?right\s*(?:[,.!;:]+\s*|\s+(?=then\b|so\b))"
+    r"(?P<next>(?:now|so|then|next|ok(?:ay)?|and\s+now|let'?s|good|great)\b)?",
+    re.IGNORECASE,
+)
+_QUESTION = re.compile(
+    r"^\s*(?:(?:so|and|but|ok(?:ay)?|hmm+|wait|um+|uh+|hey|quick\s+question)[,\s]+)?"
+    r"(?:(?:is|are|was|were|isn'?t|aren'?t|has|does|did|doesn'?t|didn'?t)\s+"
+    r"(?:it|this|that|the|there|we|you|i|my|your|our|its|he|she|they)\b|"
+    # "do it faster", "do something about the cup", "have it go lower" are requests
+    r"(?:do|don'?t)\s+(?:you|we|i|they)\b|"
+    r"(?:how|what(?!\s+an?\b)|what'?s|where|where'?s|which|who|whose)\b)(?P<rest>[^,;.!?]*)(?:[?.!\s]*)$",
+    re.IGNORECASE,
+)
+_REQUEST_QUESTION = re.compile(
+    r"^\s*(?:(?:so|and|but|ok(?:ay)?|hmm+|wait|um+|uh+|hey|quick\s+question)[,\s]+)?"
+    r"(?:(?:is|are)\s+(?:it|there)\s+(?:\w+\s+)?(?:possible|a\s+(?:way|chance)|any\s+(?:way|chance))|how\s+about|what\s+about|"
+    r"what\s+if|how\s+come|what'?s\s+(?:taking|with|the\s+(?:hold\s*up|rush|hurry))|do\s+you\s+(?:mind|think)|"
+    r"does\s+it\s+(?:have|need)\s+to|do\s+you\s+(?:have|need)\s+to|have\s+you\s+got\s+to)\b",
+    re.IGNORECASE,
+)
+_DESCRIPTION = re.compile(
+    r"^\s*(?:(?:but|and|so|ok(?:ay)?|hmm+|look|well|see)[,\s]+)?(?:the|this|that|my|your|our)\s+object\s+"
+    r"(?:is|are|was|were|sits|sit|stands|stand|looks|seems|'s|lies|rests)\s+(?:\w+ly\s+)?"
+    r"(?:on|in|at|to|near|next|beside|behind|by|under|over|above|below|left|right|here|there|fine|ok|okay|full|empty|"
+    r"where|nice|lovely|pretty|beautiful|red|green|blue|yellow|white|black|shiny|new|old|mine|yours)\b",
+    re.IGNORECASE,
+)
+_COMPLAINT_WORDS = re.compile(r"\b(?:too|so|enough|not|way|n't|never|always|still)\b|n't\b", re.IGNORECASE)
+
+
+_TAG = re.compile(r",\s*(?:right|ok(?:ay)?|yeah|yes|no|eh|huh|innit|correct)\s*\?+\s*$", re.IGNORECASE)
+
+
+def strip_tag(text: str) -> tuple[str, str | None]:
+    """(text without a closing tag question, a note): "it's too slow, right?" asks for
+    agreement; its "right" is no direction."""
+    m = _TAG.search(text)
+    if m is None or not text[:m.start()].strip():
+        return text, None
+    return text[:m.start()].rstrip(), f"read the closing {text[m.start():].strip(' ,')!r} as a tag question"
+
+
+def strip_opener(text: str) -> tuple[str, str | None, bool]:
+    """(text without an opening "right" that means "OK", a note, ambiguous).
+
+    `ambiguous`: the line starts with a bare "right," before more words, which may be
+    a direction or "OK" (the matcher asks when the rest has direction words too)."""
+    m = _OPENER.match(text)
+    if m is None or m.end() >= len(text.rstrip(" .!?")):
+        return text, None, False
+    if m.group("assent") or m.group("next"):
+        cut = m.start("next") if m.group("next") else m.end()
+        opening = text[:cut].strip(" ,.!;:")
+        return text[cut:].strip(), f"read the opening {opening!r} as 'OK', not as a direction", False
+    return text, None, True
+
+
+def is_question(text: str) -> bool:
+    """A question about the scene or the motion, not a request (see the module docstring)."""
+    return bool(_QUESTION.match(text)) and not _REQUEST_QUESTION.match(text)
+
+
+def is_description(masked: str) -> bool:
+    """A statement about where a scene object is (`masked`: names replaced by "object")."""
+    return bool(_DESCRIPTION.match(masked)) and not _COMPLAINT_WORDS.search(masked)
