@@ -580,3 +580,11 @@ def test_acting_on_objects_parts_of_the_path_and_conditions_move_nothing(matcher
 def test_moving_relative_to_an_object_is_no_acting_on_it(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == [expected], r.explain()
+
+
+def test_the_point_of_a_number_ends_no_clause():
+    """"faster by 0.1 when passing near the tub" was cut at "0." into speed and distance
+    (amounts dev set: it moved closer to the tub as well)."""
+    from extract_chat.language.compound import split_between_directions
+    assert split_between_directions("go faster by 0.1 when passing near the tub", ["tub"]) is None
+    assert set(_signs("go faster by 0.1 when passing near the tub", ["tub"])) == {"speed"}
