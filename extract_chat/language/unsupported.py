@@ -101,7 +101,10 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"turn\s+(?:on|off)\s+the|switch\s+(?:on|off)|water(?:s|ed|ing)?\s+(?:it|them|the)\b|"
      r"(?:take|snap)\s+(?:a\s+)?(?:picture|photo|photograph|snapshot|video|pic|selfie)|record\s+(?:a\s+)?video|scan\s+(?:the|it))"),
     ("limit", "keep to a limit (no higher than ..., never closer than ...)",
-     r"\b(?:no|never|not\s+any|nothing)\s+(?:higher|lower|faster|slower|further|farther|closer|nearer|quicker)\s+than\b"),
+     r"\b(?:no|never|not\s+any|nothing)\s+(?:higher|lower|faster|slower|further|farther|closer|nearer|quicker)\s+than\b"
+     # with an amount it is a maximum distance, which the amounts reading answers ("no further than 15 cm")
+     r"(?!\s+(?:\d|about|around|roughly|approximately|one|two|three|four|five|six|seven|eight|nine|ten|twenty|"
+     r"thirty|fifty|half|a\s+(?:few|couple|quarter|third|half)))"),
     ("conditional", "follow conditions (if / whenever ...)",
      r"\b(?:whenever|(?:every|each)\s+time\s+(?=you|it|we|the|someone|somebody|anyone|there)|in\s+case|unless|as\s+soon\s+as|"
      r"only\s+(?:\w+\s+){0,4}?(?:when|if|while|once)\b|"
