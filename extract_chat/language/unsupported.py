@@ -65,7 +65,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"the\s+start\s+(?:point|position)|start\s+point|start(?:ing)?\s+(?:spot|place|location|pose)|"
      r"first\s+(?:point|spot|waypoint|position))\b"),
     ("end point", "move the end point or the goal",
-     r"\b(?:end(?:s|ing)?\s+(?:up|at|point|position|next|over|near|beside|by|closer|further|higher|lower)|"
+     r"\b(?:end(?:s|ing)?\s+(?:up|at|point|position|next|over|near|beside|by|closer|further|higher|lower|on|in|under|"
+     r"inside|right|just)|"
      r"endpoint|end\s+point|finish(?:es|ing)?\s+(?:at|over|near|beside|by|the\s+motion|closer|higher|lower|next|further|"
      r"farther|left|right|more|in\s+front|behind|above|below)|"
      r"end(?:s|ing)?\s+(?:a\s+)?(?:bit|little|tad|touch|lot)\s+(?:further|farther|higher|lower|closer|more|left|right|"
@@ -105,9 +106,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # with an amount it is a maximum distance, which the amounts reading answers ("no further than 15 cm")
      r"(?!\s+(?:\d|about|around|roughly|approximately|one|two|three|four|five|six|seven|eight|nine|ten|twenty|"
      r"thirty|fifty|half|a\s+(?:few|couple|quarter|third|half)))"),
-    ("conditional", "follow conditions (if / whenever ...)",
+    ("conditional", "follow conditions (if / whenever / until ...)",
      r"\b(?:whenever|(?:every|each)\s+time\s+(?=you|it|we|the|someone|somebody|anyone|there)|in\s+case|unless|as\s+soon\s+as|"
-     r"only\s+(?:\w+\s+){0,4}?(?:when|if|while|once)\b|"
+     r"only\s+(?:\w+\s+){0,4}?(?:when|if|while|once)\b|until|till|"
      r"when\s+(?:the|a|an|someone|somebody|anyone|something|people|a\s+person)\s+(?:\w+\s+){0,2}?"
      r"(?:is|are|moves|move|gets|get|comes|come|falls|appears|shows\s+up)\b|"
      r"(?:faster|slower|quicker|higher|lower|further|farther|closer|more|less)\s+(?:\w+\s+)?(?:each|every)\s+"
@@ -118,7 +119,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"\b(?:(?:after|once)\s+(?!that\b|this\b)(?:you\s+|it\s+|we\s+)?(?:reach|arriv|get|are\s+done|'re\s+done|finish|"
      r"the\s+goal|the\s+end|you'?re\s+there)\w*|at\s+the\s+(?:very\s+)?end|when\s+(?:you'?re\s+|you\s+are\s+|it'?s\s+|"
      r"it\s+is\s+)?(?:done|finished|there)|return(?:s|ing)?\s+(?:home|to\s+(?:the\s+)?start)|come\s+back\s+to|"
-     r"go\s+back\s+to\s+the\s+start|(?:go|goes|going|head|come|get)\s+(?:back\s+)?home|once\s+(?:done|finished|complete)|"
+     r"go\s+back\s+to\s+the\s+start|(?:back\s+)?the\s+way\s+(?:you|it|we)\s+came|(?:go|goes|going|head|come|get)\s+(?:back\s+)?home|once\s+(?:done|finished|complete)|"
      r"^\s*(?:and\s+)?(?:afterwards|after\s+that|later)\b|^\s*(?:finish|end|arrive|get\s+there)\w*\s*(?:,|and)?\s*then\b|rest\s+position|home\s+position|"
      r"come\s+back(?=\s*(?:$|[,.;!]|\s+(?:again|home|here|afterwards|after|later)\b))|"
      r"back\s+to\s+(?:where\s+(?:you|it|we)\s+(?:started|began|were|came\s+from)|the\s+(?:beginning|start))|"

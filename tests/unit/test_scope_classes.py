@@ -588,3 +588,10 @@ def test_the_point_of_a_number_ends_no_clause():
     from extract_chat.language.compound import split_between_directions
     assert split_between_directions("go faster by 0.1 when passing near the tub", ["tub"]) is None
     assert set(_signs("go faster by 0.1 when passing near the tub", ["tub"])) == {"speed"}
+
+
+@pytest.mark.parametrize("line", ["slower until the cup, then faster", "go right and end in the bowl",
+                                  "lower, then back the way it came"])
+def test_half_doable_lines_with_until_an_end_place_or_a_way_back(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features and r.reason == "unsupported", r.explain()
