@@ -39,6 +39,7 @@ from dataclasses import dataclass, replace
 from extract_chat.features.model import Feature
 from extract_chat.language.intensity import parse_modifiers
 from extract_chat.language.matcher import FeatureMatch, MatchResult, resolve_amount
+from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
     DISTANCE,
     LATERAL,
@@ -515,8 +516,8 @@ def _without_names(norm: str, names: Sequence[str]) -> str:
     out = norm
     for name in sorted(names, key=len, reverse=True):
         words = [w for w in name.lower().split() if w not in ("the", "a", "an")]
-        out = re.sub(r"\b(?:the\s+|a\s+|an\s+)?(?:" + r"\s+".join(map(re.escape, words)) + r")s?\b", " ", out)
-        out = re.sub(r"\b(?:the\s+|a\s+|an\s+)?" + re.escape(words[-1]) + r"s?\b", " ", out)
+        out = compiled(r"\b(?:the\s+|a\s+|an\s+)?(?:" + r"\s+".join(map(re.escape, words)) + r")s?\b").sub(" ", out)
+        out = compiled(r"\b(?:the\s+|a\s+|an\s+)?" + re.escape(words[-1]) + r"s?\b").sub(" ", out)
     return " ".join(w for w in out.split() if w not in ("the", "a", "an"))
 
 

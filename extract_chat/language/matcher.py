@@ -76,6 +76,7 @@ from extract_chat.language.intensity import (
     parse_modifiers,
     strip_modifiers,
 )
+from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
     _PRAISE,
     DISTANCE,
@@ -564,7 +565,7 @@ class Matcher:
         pieces = list(parts) if len(parts) > 1 else [text]
         lowered = [mask_objects(p, names) for p in pieces]
         blocked = [
-            any(u.words in p for u in found) or any(re.search(rf"\b{re.escape(a)}\b", p) for a in absent)
+            any(u.words in p for u in found) or any(compiled(rf"\b{re.escape(a)}\b").search(p) for a in absent)
             for p in lowered
         ]
         if len(pieces) > 1 and not any(blocked):

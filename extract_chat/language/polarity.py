@@ -28,6 +28,8 @@ import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
+from extract_chat.language.patterns import compiled
+
 VERTICAL, LATERAL, DEPTH, DISTANCE, SPEED = "vertical", "lateral", "depth", "distance", "speed"
 BITE = "bite"
 """Feeding's bite size: only read where the pack has bite features, so a generic "more"
@@ -278,7 +280,7 @@ def mentions_object(text: str, name: str) -> bool:
     """Whether the text names the object (any word of its name but articles, any case)."""
     text = _normalise(text)
     words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
-    return bool(words) and any(re.search(rf"\b{re.escape(w)}s?\b", text) for w in words)
+    return bool(words) and any(compiled(rf"\b{re.escape(w)}s?\b").search(text) for w in words)
 
 
 def named_objects(text: str, names: Iterable[str]) -> list[str]:
@@ -295,7 +297,7 @@ def named_objects(text: str, names: Iterable[str]) -> list[str]:
         words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
         if not words:
             continue
-        m = re.search(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b", text)
+        m = compiled(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b").search(text)
         if m:
             whole.append(name)
             spans.append(m.span())
@@ -306,7 +308,7 @@ def named_objects(text: str, names: Iterable[str]) -> list[str]:
         words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
         if not words:
             continue
-        for m in re.finditer(rf"\b{re.escape(words[-1])}s?\b", text):
+        for m in compiled(rf"\b{re.escape(words[-1])}s?\b").finditer(text):
             if not any(a <= m.start() < b for a, b in spans):
                 out.append(name)
                 break
@@ -321,7 +323,7 @@ def object_spans(text: str, names: Iterable[str]) -> list[tuple[int, int]]:
         words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
         if len(words) < 2:
             continue
-        for m in re.finditer(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b", text):
+        for m in compiled(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b").finditer(text):
             out.append(m.span())
     return out
 
@@ -333,7 +335,7 @@ def mask_objects(text: str, names: Iterable[str]) -> str:
     for name in sorted(set(names), key=len, reverse=True):
         words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
         if words:
-            text = re.sub(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b", "object", text)
+            text = compiled(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b").sub("object", text)
     return text
 
 

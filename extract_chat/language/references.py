@@ -29,6 +29,7 @@ import numpy as np
 
 from extract_chat.instances import SIZE_WORDS as _SIZE_WORDS
 from extract_chat.instances import bare_name, lead, middle, most, size_class, telling_description
+from extract_chat.language.patterns import compiled
 from extract_chat.scene import Scene, SceneObject, name_key
 
 _DIRECTION_WORDS = {
@@ -134,8 +135,8 @@ def _other_object(scene: Scene, text: str, exclude_key: str | None) -> tuple[lis
         if obj.key == exclude_key:
             continue
         words = bare_name(obj.name).lower().split()
-        if re.search(r"\b" + r"[\s-]+".join(map(re.escape, words)) + r"s?\b", text) or (
-            len(words) > 1 and re.search(rf"\b{re.escape(words[-1])}\b", text)
+        if compiled(r"\b" + r"[\s-]+".join(map(re.escape, words)) + r"s?\b").search(text) or (
+            len(words) > 1 and compiled(rf"\b{re.escape(words[-1])}\b").search(text)
         ):
             return [o for o in scene.objects if o.key == obj.key], bare_name(obj.name)
     return [], None
