@@ -510,7 +510,7 @@ class Matcher:
         whole = self._decide_one(text, query, scene, index)
         result = whole
         if len(parts) > 1 and not whole.out_of_scope:
-            compound = self._decide_compound(text, whole, parts, part_queries, scene, index)
+            compound = self._decide_compound(text, whole, parts, part_queries, scene, index, query)
             if compound is not None:
                 result = compound
         return self._whole_or_nothing(text, result, parts, scene) if self.use_words else result
@@ -525,7 +525,8 @@ class Matcher:
         directed = [p for p in pieces if any(e.sign for e in _evidence(p, names).values())]
         contrast = set(_contrasts(directed, names))
         pack_axes = {side[0] for c in result.candidates if (side := _side(c.feature)) is not None}
-        wanted = set().union(*(_strong_axes(p, names) for p in pieces if p not in contrast)) & pack_axes
+        wanted = set().union(*(_strong_axes(p, names) for p in pieces
+                               if p not in contrast and not (len(pieces) > 1 and _is_place(p, names)))) & pack_axes
         got = {side[0] for f in result.features if (side := _side(f.feature)) is not None}
         missing = sorted(wanted - got)
         if not missing or not got:
@@ -640,7 +641,7 @@ class Matcher:
 
     def _decide_compound(
         self, text: str, whole: MatchResult, parts: Sequence[str],
-        part_queries: Sequence[np.ndarray], scene: Scene, index: SceneIndex,
+        part_queries: Sequence[np.ndarray], scene: Scene, index: SceneIndex, query_of_whole: np.ndarray | None = None,
     ) -> MatchResult | None:
         """Several features in order; an ask when a part is unclear (all or nothing);
         None when the line is one correction."""
@@ -662,7 +663,8 @@ class Matcher:
                 if part not in directed and not sarcastic and _is_reason(part, names):
                     remarks.append(part)
                     continue  # "go higher, the cup is in the way": why, not what
-                if part not in directed and named_objects(part, names) and not _QUALIFIER.match(part):
+                if part not in directed and named_objects(part, names) and not _QUALIFIER.match(part) \
+                        and not _is_place(part, names):
                     # "move up, then go the bowl": the second part is about an object, but says nothing
                     # of which way; doing only the first would be half the line
                     return MatchResult(
@@ -679,6 +681,15 @@ class Matcher:
                         f"none of it). {capabilities_question(self.pack, list(dict.fromkeys(names)))}", "unclear_part",
                         notes=(f"compound: {part!r} comes after 'then' but says no change I can make; all or nothing",),
                     )
+        places = [p for p in parts if _is_place(p, names)]
+        requests = [p for p in directed if p not in places]
+        if places and len(requests) == 1 and query_of_whole is not None:
+            # "careful near the vase, slower": the place part says where the other change is
+            request = requests[0]
+            merged = " ".join([request, *places])
+            one = self._decide_one(merged, query_of_whole, scene, index)
+            said = tuple(f"{p!r} says where, so it goes with {request!r}" for p in places)
+            return replace(one, utterance=text, notes=(*one.notes, *said))
         if len(directed) == 1 and remarks:
             # the request alone: "it avoids the cup nicely, but go faster" is faster, not faster near the cup
             one = self._decide_one(directed[0], part_queries[list(parts).index(directed[0])], scene, index)
@@ -1027,6 +1038,22 @@ def _side(feature: Feature) -> tuple[str, int] | None:
 def _opposite_of(top: Candidate, candidates: Sequence[Candidate]) -> Candidate | None:
     want = top.feature.opposite_id
     return next((c for c in candidates if c.feature.id == want), None) if want else None
+
+
+_PLACE_PART = re.compile(
+    r"^(?:(?:careful|carefully|especially|mainly|mostly|only|just|right|even)\s+)*"
+    r"(?:near|nearby|by|past|around|beside|next\s+to|close\s+to|at|when\s+passing|passing)\b",
+    re.IGNORECASE,
+)
+
+
+def _is_place(part: str, names: Sequence[str]) -> bool:
+    """A part that only says where ("careful near the vase", "around the bowl"): its one
+    direction word is a place word, so it is no change of its own."""
+    if not _PLACE_PART.match(part.strip()):
+        return False
+    evidence = {a: e for a, e in _evidence(part, names).items() if e.sign}
+    return set(evidence) <= {DISTANCE} and all(h.words in LOCATIVE for e in evidence.values() for h in e.hits)
 
 
 _REASON = re.compile(

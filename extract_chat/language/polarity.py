@@ -150,7 +150,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"closer|close(?:ly)?|near(?:er|by)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|crowd(?:s|ed|ing)?|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?|against", DISTANCE, -1, False),
     (r"to|at|by|past", DISTANCE, -1, True),
     (r"around", DISTANCE, +1, True),  # "go around the cup"; but "tighter around the box" is closer
-    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying|zippy|snappy|brisk(?:ly)?|nippy|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
+    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying|zipp(?:y|ier)|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
     (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|carefully|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:s|ing)?|creep(?:s|ing)?", SPEED, -1, False),
     (r"bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|(?:more|much)\s+(?:food|of\s+it)", BITE, +1, False),
     (r"smaller|shallower|fewer|lighter|tin(?:y|ier)|skimp\w*|less\s+(?:food|of\s+it)", BITE, -1, False),

@@ -595,3 +595,13 @@ def test_the_point_of_a_number_ends_no_clause():
 def test_half_doable_lines_with_until_an_end_place_or_a_way_back(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
     assert not r.features and r.reason == "unsupported", r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("careful around the jug, a bit slower", ["obj_speed_decrease:water jug"]),
+    ("near the apple, faster", ["obj_speed_increase:apple"]), ("make it zippier", ["speed_increase"]),
+])
+def test_a_part_that_only_says_where_goes_with_the_change(matcher, kitchen, line, expected):
+    """"careful near the vase, slower" was applied as closer to the vase and slower."""
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
