@@ -160,9 +160,6 @@ class OnnxEncoder:
         checker.start()
         options = ort.SessionOptions()
         options.log_severity_level = 3  # warnings about unused initialisers are noise here
-        # no busy-waiting between calls: on 2 cores a spinning pool takes the CPU the UI and
-        # the robot stage need (one utterance, under load: ~6-13 ms without, 17-26 ms with)
-        options.add_session_config_entry("session.intra_op.allow_spinning", "0")
         try:
             session = ort.InferenceSession(str(self.path), options, providers=["CPUExecutionProvider"])
         except Exception:  # e.g. "protobuf parsing failed", or no file
