@@ -8,10 +8,13 @@ same point about LaTTe's sentences).
   intensities, amounts, chit-chat) was split into tune/report halves, but the direction
   lexicon was later written with its report half in view, so the whole file is now
   TUNING data (its `split` field is kept as history only).
-- `extract_chat/data/reportset.jsonl` (issue 14) was written before the scope, compound
-  and typo policy it measures: everyday wording, typos, near-miss real words, requests
-  the features cannot express, objects not in the scene, half-doable compounds. Policy
-  work never looks at its failures; it is reported once (`--split report` of that file).
+- `extract_chat/data/reportset.jsonl` (issue 14, first round) was written before the
+  scope, compound and typo policy it measured, and reported once; the second round then
+  tuned on it, so it is TUNING data now, like `scope_tune.jsonl`.
+- `extract_chat/data/scope_report2.jsonl` (issue 14, second round: 359 lines) was written
+  blind to the policy code and frozen before that round's policy changes (sha256 in
+  notes/heldout2.md), and reported once at its end. Its failures were read after that
+  run, so the next round needs a new report set again.
 
 Format, one JSON object per line:
     {"scene": "scenes/demo.json" | {"objects": [{"name": ..., "position": [x, y, z]}]},
