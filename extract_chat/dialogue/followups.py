@@ -37,7 +37,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 from extract_chat.features.model import Feature
-from extract_chat.language.intensity import parse_modifiers
+from extract_chat.language.intensity import parse_modifiers, reword_clearance
 from extract_chat.language.matcher import FeatureMatch, MatchResult, resolve_amount
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
@@ -572,8 +572,9 @@ def vague_axis(text: str) -> str | None:
 
 
 def names_change_without_direction(text: str, object_names: Sequence[str]) -> bool:
-    """"adjust it", "change the distance to the bowl", "the apple": a change, no way."""
-    norm = normalise(text)
+    """"adjust it", "change the distance to the bowl", "the apple": a change, no way.
+    Read as the matcher reads it ("give the jug 10 cm of room" is a minimum distance)."""
+    norm = normalise(reword_clearance(text))
     named = named_objects(norm, object_names)
     if named and not _words(_without_names(norm, named)):
         return True  # only an object

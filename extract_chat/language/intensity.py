@@ -146,7 +146,7 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     # "three times the speed", "at 2x speed": the new speed in multiples of the old
     (re.compile(rf"(?<![\w.]){_TIMES}\s+(?:the\s+|its\s+)?(?:current\s+|normal\s+)?{_SPEED_NOUN}\b{_NOT_A_CHANGE_NOUN}",
                 re.I), "times_of"),
-    (re.compile(rf"\bby\s+a\s+factor\s+of\s+(?P<n>{_NUMERAL}|{_FRACTION})\b", re.I), "factor_of"),
+    (re.compile(rf"\b(?:by\s+)?a\s+factor\s+of\s+(?P<n>{_NUMERAL}|{_FRACTION})\b", re.I), "factor_of"),
     # "at 50% speed", "80 percent of the current speed": the new speed in per cent of the old
     (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)\s+(?:of\s+)?"
                 rf"(?:the\s+|its\s+)?(?:current\s+|normal\s+|original\s+)?{_SPEED_NOUN}\b{_NOT_A_CHANGE_NOUN}", re.I),
@@ -157,6 +157,11 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     # "x2 faster", "×3 slower"
     (re.compile(rf"(?<![\w.])[x×]\s*(?P<n>{_DIGITS})\s+(?:as\s+)?(?P<dir>{_FAST}|{_SLOW})\b", re.I), "times"),
     (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS})\s*×\s*(?:as\s+)?(?P<dir>{_FAST}|{_SLOW})\b", re.I), "times"),
+    # "speed it up 1.5x", "slow down x2", "2 times slower" said before: a factor on its
+    # own takes its way from the line's speed words (none or both: asked about)
+    (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS})\s*[x×](?![\w.])", re.I), "times_bare"),
+    (re.compile(rf"(?<![\w.])[x×]\s*(?P<n>{_DIGITS})(?![\w.%])", re.I), "times_bare"),
+    (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS})\s+times\b(?!\s+(?:as|the|its)\b)", re.I), "times_bare"),
     (re.compile(rf"(?<![\w.])(?:by\s+)?(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)"
                 rf"(?:\s+(?P<dir>{_FAST}|{_SLOW}))?", re.I), "percent"),
     # "slow down by half", "speed up by a third": the speed changes by that fraction
@@ -297,6 +302,18 @@ def _take(taken: list[bool], span: tuple[int, int]) -> None:
         taken[i] = True
 
 
+_CLAUSE_CUT = re.compile(r"[,;]|\b(?:and|then|but|while|plus)\b", re.I)
+
+
+def _clause(text: str, span: tuple[int, int]) -> str:
+    """The part of a compound a factor stands in: its way comes from that part's speed
+    words ("go lower and speed it up 1.5x": "lower" is the other part's)."""
+    cuts = [m for m in _CLAUSE_CUT.finditer(text)]
+    start = max((c.end() for c in cuts if c.end() <= span[0]), default=0)
+    end = min((c.start() for c in cuts if c.start() >= span[1]), default=len(text))
+    return text[start:end]
+
+
 def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
     """new speed / old speed for a factor pattern's match; None when the words do not
     say which way (then the amount is asked about)."""
@@ -322,21 +339,22 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
     direction = m.groupdict().get("dir")
     slower = bool(re.match(_SLOW, direction, re.I)) if direction else None
     if slower is None:
-        if not _SPEED_CONTEXT.search(text):
+        clause = _clause(text, m.span())
+        if not _SPEED_CONTEXT.search(clause):
             return None
-        down, up = bool(_SLOWER_WORDS.search(text)), bool(_FASTER_WORDS.search(text))
+        down, up = bool(_SLOWER_WORDS.search(clause)), bool(_FASTER_WORDS.search(clause))
         if down == up:
             return None
         slower = down
     if kind == "half":
         p = {"half": 0.5, "third": 1 / 3, "quarter": 0.25, "fifth": 0.2, "tenth": 0.1}[m.group("part").lower()]
         return 1.0 - p if slower else 1.0 + p
-    if kind == "factor_of":
+    if kind in ("factor_of", "times_bare"):
         raw = " ".join(m.group("n").lower().split())
         n = _FRACTIONS[raw] if raw in _FRACTIONS else _number(raw)
         if n <= 0 or n == 1:
             return None
-        n = max(n, 1 / n)  # "slower by a factor of 2" and "of 0.5" both halve
+        n = max(n, 1 / n)  # "slower by a factor of 2" and "of 0.5" both halve ("slow down 0.5x" too)
         return 1.0 / n if slower else n
     p = _number(m.group("n")) / 100.0
     if slower and p >= 1:
@@ -625,3 +643,27 @@ def with_unit(text: str, unit: str) -> str | None:
 
 
 UNIT_WORDS = tuple(u for u in _UNITS_M if u != '"')
+
+
+_SELF = r"(?:it|you|yourself|the\s+(?:arm|gripper|robot|hand|path|tool|end[\s-]+effector))"
+_BETWEEN_SELF_RE = re.compile(rf"\bbetween\s+{_SELF}\s+and\s+(?=\S)", re.I)
+_BETWEEN_SELF_AFTER_RE = re.compile(rf"\bbetween\s+(?P<obj>(?:(?!\band\b)[\w'-]+\s+){{1,4}}?)and\s+{_SELF}\b", re.I)
+_GIVE_ROOM_RE = re.compile(
+    rf"\bgive\s+(?P<obj>(?:(?!\b(?:{_NUMERAL})\b)[\w'-]+\s+){{1,4}}?)(?:at\s+least\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*"
+    rf"(?:{_UNIT_RE}))\s+(?:of\s+)?(?P<noun>room|space|clearance|berth|margin|distance)\b", re.I)
+_TRAILING_AT_LEAST_RE = re.compile(
+    rf"(?<![\w.])(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))(?P<rest>\s+(?:away\s+|clear\s+)?from\s+"
+    r"(?:(?!\b(?:and|then|but)\b)[^,;])*?)\s*,?\s+(?:at\s+(?:the\s+)?(?:least|minimum|very\s+least)|minimum)\b", re.I)
+
+
+def reword_clearance(text: str) -> str:
+    """A minimum distance said the other way round, in the words the amount reader and
+    the templates know: "between it and the jug" (either order) is "from the jug", "give
+    the jug 10 cm of room" is "keep at least 10 cm from the jug", "10 cm away from the jug
+    at least" is "at least 10 cm away from the jug". Why here: without it the "and" of
+    "between it and X" cuts the line in two and "the jug" alone is refused as unclear."""
+    out = _BETWEEN_SELF_RE.sub("from ", text)
+    out = _BETWEEN_SELF_AFTER_RE.sub(lambda m: f"from {m.group('obj').strip()}", out)
+    out = _GIVE_ROOM_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
+    out = _TRAILING_AT_LEAST_RE.sub(lambda m: f"at least {m.group('amount')}{m.group('rest')}", out)
+    return out

@@ -71,6 +71,7 @@ from extract_chat.features.templates import TemplatePack
 from extract_chat.language.compound import MAX_PARTS, split_between_directions, split_clauses
 from extract_chat.language.encoder import CachedEncoder
 from extract_chat.language.intensity import (
+    reword_clearance,
     Modifiers,
     find_quantities,
     parse_modifiers,
@@ -383,7 +384,8 @@ class Matcher:
             scenes = [scenes] * len(utterances)
         originals = [clean_utterance(u) for u in utterances]
         lasts = list(last_objects) if last_objects is not None else [None] * len(originals)
-        refs = [self._reference(t, s, last) for t, s, last in zip(originals, scenes, lasts, strict=True)]
+        worded = [reword_clearance(t) if self.use_words else t for t in originals]
+        refs = [self._reference(t, s, last) for t, s, last in zip(worded, scenes, lasts, strict=True)]
         texts = [r.text for r in refs]
         read: list[tuple[str, tuple[str, ...]]] = []
         for text, scene in zip(texts, scenes, strict=True):
