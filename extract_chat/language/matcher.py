@@ -71,10 +71,10 @@ from extract_chat.features.templates import TemplatePack
 from extract_chat.language.compound import MAX_PARTS, split_between_directions, split_clauses
 from extract_chat.language.encoder import CachedEncoder
 from extract_chat.language.intensity import (
-    reword_clearance,
     Modifiers,
     find_quantities,
     parse_modifiers,
+    reword_clearance,
     strip_modifiers,
 )
 from extract_chat.language.patterns import compiled
