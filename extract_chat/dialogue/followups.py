@@ -343,6 +343,14 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         if all(0 < m.factor for m in matches):
             return Resolution("apply", "repeat", matches, last.turn_index,
                               f"{quoted} repeats: {_say(matches)} by {percent.group('p')}% (turn {last.turn_index})")
+    if percent is not None or _PERCENT_MORE.fullmatch(norm):
+        # "20%" alone, or "another 20%" after a change that is not a speed: per cent of
+        # what, and which way, is not said; asked, never guessed
+        words = _PERCENT_MORE.fullmatch(norm).group("p") + "%"
+        return Resolution("ask_amount", "percent", resolved_from=last.turn_index if last is not None else None,
+                          explanation=f"'{words}' of what, and which way? Say e.g. '{words} faster' or "
+                                      f"'{words} slower' for the speed, or a distance, e.g. '5 cm lower'",
+                          reason="amount_no_direction")
     length = mods.count == 1 and (mods.amount_m is not None or mods.number is not None) and not mods.at_least
     usable = mods.count == 0 or length
     if usable and _TAKE_BACK_CUE.search(bare) and _only(core, _TAKE_BACK_WORDS):
@@ -443,6 +451,18 @@ def _take_back_by(text: str, last: Change, by_id: dict[str, Feature], scene, obj
         if less.amount is None:
             return Resolution("nothing", "take_back", resolved_from=last.turn_index,
                               explanation=f"{text!r} is not an amount {describe(m.feature)} can take back")
+        if m.min_distance is not None and m.factor is None:
+            # "5 cm less" after "keep at least 15 cm from the bowl": the target is lower (at
+            # least 10 cm), not a push of 5 cm towards the bowl on top of the 15 cm
+            target = m.min_distance - abs(less.amount)
+            if target <= 1e-9:
+                return Resolution("nothing", "take_back", resolved_from=last.turn_index,
+                                  explanation=f"{less.amount_words!r} is all of the minimum distance of "
+                                              f"{describe(m.feature)} ({m.min_distance * 100:.1f} cm) or more; "
+                                              "say 'undo' to take it back")
+            out.append(replace(less, amount=None, min_distance=target))
+            replaced.append(True)
+            continue
         if m.amount is not None and m.factor is None and m.min_distance is None:
             rest = abs(m.amount) - abs(less.amount)
             if rest <= 1e-9:
@@ -459,6 +479,11 @@ def _take_back_by(text: str, last: Change, by_id: dict[str, Feature], scene, obj
         out.append(replace(less, feature=opposite, phrase=opposite.phrases[0]))
         replaced.append(False)
     matches = tuple(out)
+    if all(replaced) and all(m.min_distance is not None for m in matches):
+        targets = ", ".join(f"{describe(m.feature)}: at least {m.min_distance * 100:.1f} cm" for m in matches)
+        return Resolution("replace", "take_back", matches, last.turn_index,
+                          f"{quoted} lowers the minimum distance by {matches[0].amount_words}: {targets} "
+                          f"instead (turn {last.turn_index})")
     if all(replaced):
         return Resolution("replace", "take_back", matches, last.turn_index,
                           f"{quoted} takes {matches[0].amount_words} back: {_say(matches)} by the rest "
