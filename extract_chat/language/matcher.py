@@ -407,8 +407,8 @@ class Matcher:
         vectors = self.encoder.encode_query(batch) if batch else []
         results = []
         row = 0
-        for (fixed, typo_notes), parts, scene, original, ref, last in zip(
-            read, plans, scenes, originals, refs, lasts, strict=True
+        for (fixed, typo_notes), parts, scene, original, reworded, ref, last in zip(
+            read, plans, scenes, originals, worded, refs, lasts, strict=True
         ):
             whole = vectors[row][None, :]
             row += 1
@@ -421,6 +421,8 @@ class Matcher:
                 result = self._bind_instances(result, ref, scene, last)
             if typo_notes:
                 result = replace(result, notes=(*typo_notes, *result.notes))
+            if reworded != original:
+                result = replace(result, notes=(f"read {original!r} as {reworded!r}", *result.notes))
             results.append(replace(result, utterance=original) if original != result.utterance else result)
         return results
 
