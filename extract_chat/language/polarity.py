@@ -49,9 +49,21 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      # "up" = awake (before "all night" is read as a speed idiom), "down" = sad (before "kind of")
      r"(?:was|were|stayed|been|be|i'?m)\s+up\s+(?:all\s+night|late|till|until|early)|"
      r"(?:feel|feels|feeling|felt|i'?m|i\s+am)\s+(?:a\s+bit\s+|so\s+|really\s+|kind\s+of\s+|sort\s+of\s+)?down", None, 0),
+    # a negative question asks for what follows ("can't it go any faster?" wants faster): its
+    # "can't" negates nothing
+    (r"^(?:can'?t|cannot|couldn'?t|won'?t|wouldn'?t)\s+(?:it|you|we|the\s+(?:arm|robot))(?=[^?]*\?+\s*$)", None, 0),
     (r"bump\s+it\s+up", VERTICAL, +1),
     (r"hit\s+the\s+brakes?", SPEED, -1),
     (r"hit\s+the\s+gas|put\s+your\s+foot\s+down", SPEED, +1),
+    # "in a hurry" said of the motion, or negated, wants slower ("it's in such a hurry", "be less
+    # in a hurry", "I'm not in a hurry"); said of the speaker it wants faster (below)
+    (r"(?:less|not|never)\s+(?:so\s+|as\s+)?in\s+(?:a|such\s+a)\s+hurry|"
+     r"(?:it'?s|it\s+is|it\s+was|you'?re|you\s+are|seems|seemed|looks|looked)\s+(?:\w+\s+)?in\s+(?:a|such\s+a)\s+hurry",
+     SPEED, -1),
+    # contact with the table is never wanted: scraping it wants higher, said or negated
+    (r"(?:scrap\w*|grind\w*|graz\w*|scratch\w*|skid\w*|rub\w*|bump\w*(?:\s+into)?|hit(?:s|ting)?|knock\w*|"
+     r"crash\w*(?:\s+into)?|smash\w*(?:\s+into)?)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+|into\s+)?" + _SURFACE,
+     VERTICAL, +1),
     # speed idioms that want faster
     (r"tak(?:e|es|ing)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day)|(?:got|have)\s+all\s+day|"
      r"all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|snail'?s?|tortoise|turtle|molasses|"
@@ -60,7 +72,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      rf"drag(?:s|ging)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+feet)|get\s+a\s+move\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
      r"no\s+time\s+to\s+lose|in\s+a\s+hurry|grandma|granny|"
      r"(?:painfully|agoni[sz]ingly|unbearably|ridiculously|annoyingly|so|really|too|way\s+too|far\s+too)\s+"
-     r"(?:slow(?:ly)?|sluggish)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
+     r"(?:slow(?:ly)?|sluggish)|sluggish(?!ly)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
      r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
     # speed idioms that want slower
     (r"hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
@@ -110,10 +122,16 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:my|his|her|our|their)\s+back|back\s+to\s+you|back\s+then|back\s+in\s+the\s+day|welcome\s+back|"
      r"right\s+on\b(?!\s+(?:the|top|it|course))|lift\s+(?:your|my|our|his|her|their|the)\s+(?:spirits|mood)|"
      r"cheer\s+up|fast[\s-]+forward|"
+     # "right" as "correct" after a verb of seeming: "that sounds right to me"
+     r"(?:sounds?|looks?|seems?|feels?)\s+(?:about\s+|just\s+|exactly\s+|all\s+)?right(?!\s+(?:next|up|by|over|above|against|beside|into|at|on|of)\b)|"
+     # a direction word hyphenated into another word: "left-overs", "back-up", "up-to-date"
+     r"(?:left|right|up|down|back|top|low|high|fast|slow|quick)-(?!(?:hand(?:ed)?|wards?|most|side)\b)[a-z]+|"
+     # a label before a colon: "quick hack: go a bit to the right"
+     r"^(?:quick|fast|slow)\s+[a-z]+(?=\s*:)|"
      r"turn\s+(?:the\s+|it\s+)?(?:music|volume|sound|heat|heating|tv|radio|lights?|temperature|ac)\s+(?:up|down)",
      None, 0, False),
     (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)|steer\s+clear|give\s+\w+(?:\s+\w+)?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
-    (r"(?:scrap\w*|drag\w*|grind\w*|skid\w*|rub\w*|skim\w*)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+)?" + _SURFACE,
+    (r"(?:drag\w*|skim\w*)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+)?" + _SURFACE,
      VERTICAL, -1, False),
     (r"miles?\s+(?:away\s+)?from|a\s+mile\s+(?:away\s+)?from|miles\s+away|(?:keeps?|kept|keeping)\s+(?:its|too\s+much|so\s+much|a\s+lot\s+of|such\s+a)\s+distance", DISTANCE, +1, False),
     # the support surface means vertical
@@ -173,6 +191,8 @@ _COMPLAINT = re.compile(
     r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were|\s+keep)\b|\bbe\s+any\b"
     # a complaint asked as a question: "why is it going left?", "how come it's so far right"
     r"|\b(?:why|how\s+come)\s+(?:is|does|did|was|are|do|has)?\s*(?:it|this|that|you|the\s+(?:arm|robot|motion|path))\b"
+    # a rhetorical question about what it does: "does it have to go so close to the jug?"
+    r"|^(?:\w+[,\s]+)?(?:does|do|did|must)\s+(?:it|you|the\s+(?:arm|robot))\s+(?:really\s+)?(?:(?:have|need)\s+to\b|(?=\w+\s+(?:so|that|this)\s))"
 )
 """A description of the motion as it is ("it's hugging the bowl", "it drifts left"): a
 direction word after it in the same clause is the problem, so it is flipped, like "too"
@@ -224,6 +244,19 @@ describes is wanted, so its direction words ask for no change either way."""
 _CLAUSE_BREAK = re.compile(r"[,;.!?](?!\d)|\b(?:but|and|then|instead|rather|also|plus)\b")
 """Where a clause ends (not at the point or comma of a number: "faster by 0.1 when passing
 near the tub" is one clause)."""
+_REJECTION = re.compile(
+    r"\b(?:no\s+need\s+(?:for\s+(?:that|it|this)|to\s+do\s+that)|(?:that'?s|it'?s|that\s+is)\s+(?:not\s+(?:needed|necessary)|"
+    r"unnecessary|overkill)|not\s+necessary|unnecessary|overkill)\b"
+)
+"""A clause that rejects what was said before it ("you're giving the cup a wide berth, no need
+for that"): a description before it is the problem, so it is read the other way; anything
+else before it is unsure, so the axis is made contradictory and the matcher asks."""
+_FINE = re.compile(
+    r"(?:^|\s)(?:the\s+\w+(?:\s+\w+)?|it|that|this|everything)\s+(?:looks?|is|seems?|'s|feels?)\s+(?:\w+\s+)?"
+    r"(?:fine|good|ok(?:ay)?|great|perfect|alright)\b(?!\s+(?:to|if|when|as|except|once|now)\b)"
+)
+"""A clause that says a part is fine ("the upper part looks fine"): its direction words name
+what is fine, so they ask for no change (unless it is negated: "the height is not fine")."""
 NEGATION_WINDOW_WORDS = 6
 """A negation flips direction words up to this many words after it (same clause)."""
 
@@ -372,11 +405,24 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     clause_texts: dict[int, str] = {}
     for i, c in enumerate(clause[: len(text)]):
         clause_texts[c] = clause_texts.get(c, "") + text[i]
+    rejected = max((clause[m.start()] for m in _REJECTION.finditer(text)), default=-1)
+    fine = {c for c, t in clause_texts.items() if _FINE.search(t) and not _NEGATOR.search(t)}
     hits: list[Hit] = []
     for start, end, axis, side, weak, fixed in raw:
         if axis is None:
             continue
         c = clause[start]
+        if c in fine:
+            continue  # "the upper part looks fine": what is fine is no change (`_FINE`)
+        if c < rejected:
+            described = any(clause[c_start] == c and c_start < start for c_start, _ in complaints)
+            if described and fixed:
+                # "you're giving the cup a wide berth, no need for that": the berth is the problem
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+            else:
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+            continue
         if axis == DISTANCE and not _mentions_object(clause_texts.get(c, ""), names) and (weak or lone is None):
             continue
         if weak and axis == DISTANCE and not _MOTION_VERB.search(clause_texts.get(c, "")):

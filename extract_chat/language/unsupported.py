@@ -61,7 +61,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"\b(?:start(?:s|ing)?\s+(?:from|at|point|position|off\s+(?:at|from))|starting\s+(?:point|position|pose)|"
      r"start(?:s|ing)?\s+(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+)?(?:further|farther|higher|lower|closer|nearer|more|"
      r"left|right|forward|back|over|out|behind|in\s+front|above|below|next)\b|"
-     r"begin(?:s|ning)?\s+(?:from|at|the\s+motion|closer|further|higher|lower|near)|where\s+it\s+starts|"
+     r"begin(?:s|ning)?\s+(?:from|at|the\s+motion|(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+)?(?:closer|further|farther|"
+     r"higher|lower|nearer|near|next|beside|by|left|right|forward|back|over|behind|in\s+front|above|below|on|close))|where\s+it\s+starts|"
      r"the\s+start\s+(?:point|position)|start\s+point|start(?:ing)?\s+(?:spot|place|location|pose)|"
      r"first\s+(?:point|spot|waypoint|position))\b"),
     ("end point", "move the end point or the goal",
@@ -164,15 +165,20 @@ previous current original upper lower part section half last first next new old 
 very least most moment minute minutes rate pace level lead way
 """.split())
 
-_OBJECT_SLOT = re.compile(
+_SLOT_WORDS = (
     r"\b(?:from|to|towards?|near|nearer|past|by|around|avoid(?:ing)?|of|beside|next\s+to|bump(?:ing)?(?:\s+into)?|"
     r"hit(?:ting)?|clear\s+of|off|approach(?:ing)?|reach(?:ing)?|hug(?:s|ging)?|passing|give|"
     # verbs of contact and places around a thing: "it nearly knocked the mug", "don't touch the glass"
     r"knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|touch(?:es|ed|ing)?|graz(?:e|es|ed|ing)|brush(?:es|ed|ing)?(?:\s+(?:past|against))?|"
     r"scrap(?:e|es|ed|ing)|smash(?:es|ed|ing)?(?:\s+into)?|crash(?:es|ed|ing)?(?:\s+into)?|into|against|with|over|above|under|"
     r"below|behind|beyond|toward)\s+"
+)
+_OBJECT_SLOT = re.compile(_SLOT_WORDS + r"(?:the|that|this|my|your)\s+([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?")
+_CONJUNCT_SLOT = re.compile(
+    _SLOT_WORDS + r"(?:the|that|this|my|your)\s+[a-z][a-z'-]*(?:\s+[a-z][a-z'-]*)?\s*,?\s+(?:and|or|nor|as\s+well\s+as)\s+"
     r"(?:the|that|this|my|your)\s+([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?"
 )
+"""The second object of a pair in the slot: "away from the cup and the mug" names the mug too."""
 
 
 @dataclass(frozen=True)
@@ -237,8 +243,9 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     known = _object_words(names)
     heads = _object_words(re.findall(r"[a-z0-9'-]+$", n.lower())[0] for n in names if re.search(r"[a-z0-9]", n.lower()))
     out: list[str] = []
-    for m in _OBJECT_SLOT.finditer(low):
-        first, second = m.group(1), m.group(2)
+    slots = [(m.start(), m.group(1), m.group(2)) for m in _OBJECT_SLOT.finditer(low)]
+    slots += [(m.start(1), m.group(1), m.group(2)) for m in _CONJUNCT_SLOT.finditer(low)]
+    for _, first, second in sorted(slots):
         words = [first] + ([second] if second else [])
         if second in ("object", "objects"):
             continue  # a word before a scene object's (masked) name describes it: "the red apple"
