@@ -414,9 +414,9 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         c = clause[start]
         if c in fine:
             continue  # "the upper part looks fine": what is fine is no change (`_FINE`)
-        if c < rejected:
+        if c < rejected and fixed:
             described = any(clause[c_start] == c and c_start < start for c_start, _ in complaints)
-            if described and fixed:
+            if described:
                 # "you're giving the cup a wide berth, no need for that": the berth is the problem
                 hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
             else:
@@ -460,6 +460,11 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
                 hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
                 continue
+        if c < rejected and not flipped:
+            # "go higher, no need for that": a request then its rejection is unsure (`_REJECTION`)
+            hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+            hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+            continue
         hits.append(Hit(axis, -side if flipped else side, text[start:end], flipped, weak, c, start))
     return hits
 
