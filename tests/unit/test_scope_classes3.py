@@ -66,3 +66,19 @@ def test_start_points_and_absent_second_objects_move_nothing(matcher, kitchen, l
     assert not r.features and r.reason == "unsupported", r.explain()
     if unknown:
         assert any(unknown in n and "not an object" in n for n in r.notes), r.notes
+
+
+@pytest.mark.parametrize("line, expected", [
+    # too much care is slowness ("no need to be so cautious" was refused)
+    ("stop being so timid", "speed_increase"),
+    # "hasty" is "fast" in a complaint ("bit too hasty for my liking" was refused)
+    ("way too hurried", "speed_decrease"),
+    # kissing a thing is touching it; fear of it is keeping too far from it
+    ("it's basically kissing the bowl", "obj_distance_increase:bowl"), ("it acts afraid of the cup", "obj_distance_decrease:cup"),
+    ("give the jug its personal space", "obj_distance_increase:water jug"),
+    # "flying" before a height word is the verb of the height ("it's flying too high" also slowed)
+    ("it's flying way too low", "z_cart_increase"),
+])
+def test_everyday_idioms_of_speed_contact_and_fear(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
