@@ -126,6 +126,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:my|his|her|our|their)\s+back|back\s+to\s+you|back\s+then|back\s+in\s+the\s+day|welcome\s+back|"
      r"right\s+on\b(?!\s+(?:the|top|it|course))|lift\s+(?:your|my|our|his|her|their|the)\s+(?:spirits|mood)|"
      r"cheer\s+up|fast[\s-]+forward|"
+     # "a touch" is an amount ("a touch further from the jug"), not a contact
+     r"a\s+(?:little\s+|tiny\s+|wee\s+)?touch(?!\s+(?:of\s+)?(?:the|a|an|that|this|it|my|your)\b)|"
      # "right" as "correct" after a verb of seeming: "that sounds right to me"
      r"(?:sounds?|looks?|seems?|feels?)\s+(?:about\s+|just\s+|exactly\s+|all\s+)?right(?!\s+(?:next|up|by|over|above|against|beside|into|at|on|of)\b)|"
      # a direction word hyphenated into another word: "left-overs", "back-up", "up-to-date"

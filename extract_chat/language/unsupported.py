@@ -85,7 +85,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"stop(?:s|ped|ping)?(?=\s+(?:at|when|for|there|halfway|in\s+the\s+middle|before|right|once|near|by|"
      r"next|beside|after|as)\b|\s*[,.;!]|\s*$)|stopping)"),
     ("shape", "change the path's shape (loops, circles, waves, zig-zags, smoothing, reversing, resampling)",
-     r"\b(?:loop\w*|circl\w*|spiral\w*|wav(?:e|es|y|ing)|wiggl\w*|zig\s*-?\s*zag\w*|smooth(?:er|ing|en|ed)?(?!ly)\b|wobbl\w*|jerk\w*|"
+     r"\b(?:loop\w*|circl\w*|spiral\w*|wav(?:e|es|y|ing)|wiggl\w*|zig\s*-?\s*zag\w*|(?<!'s\s)(?<!\bis\s)(?<!\bwas\s)(?<!\bwas\sa\s)(?<!'s\sa\s)(?<!\bis\sa\s)smooth(?:er|ing|en|ed)?(?!ly)\b|wobbl\w*|jerk\w*|"
      r"revers\w*|backwards\s+along|(?:run|play|do|go|trace|follow)\s+(?:the\s+(?:path|route|motion|trajectory|whole\s+thing)|it)\s+"
      r"(?:backwards|the\s+other\s+way\s+round)|(?:re)?sampl\w*|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
      r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b|bounc\w*|curv\w*|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path)"),
@@ -160,7 +160,7 @@ table tabletop surface floor ground arm robot gripper tool hand wrist path route
 way side left right top bottom middle center centre front back rear end start beginning goal target speed pace
 distance height gap space room edge corner corners turns line point points thing stuff it them one other same
 whole rest area spot place line course camera finish halfway clouds sky air earth comfort liking taste train
-deadline maniac moment second seconds bit lot little time day afternoon morning evening night week
+deadline maniac gas brake brakes pedal accelerator moment second seconds bit lot little time day afternoon morning evening night week
 previous current original upper lower part section half last first next new old usual other object objects obstacle obstacles things
 very least most moment minute minutes rate pace level lead way
 """.split())
@@ -323,6 +323,7 @@ and or but then while please a bit too so more less is was it its by to for with
 if again instead now though either very again slightly little also keeping going
 over off up down out away around into onto past there here this that next time every
 some any much enough all each again
+would could should will can might must near nearer
 """.split())
 
 

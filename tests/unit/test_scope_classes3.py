@@ -82,3 +82,22 @@ def test_start_points_and_absent_second_objects_move_nothing(matcher, kitchen, l
 def test_everyday_idioms_of_speed_contact_and_fear(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    # "smooth" said of the motion as it is praises it, it asks for no smoothing
+    ("the good news is it's smooth, now go higher", "z_cart_increase"), ("that was a smooth run. go lower", "z_cart_decrease"),
+    # "a touch" is an amount, not a contact ("maybe a touch further from the jug?" asked)
+    ("a touch further from the bowl", "obj_distance_increase:bowl"),
+    # a modal or place word after "the table" is no part of a thing's name; "the gas" is a pedal
+    ("a bit further off the table would be great", "z_cart_increase"), ("ease off the gas near the cup", "obj_speed_decrease:cup"),
+])
+def test_praise_amount_words_and_idiom_nouns_do_not_block_a_request(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", ["make it smooth and go higher", "smooth the path out"])
+def test_asking_for_smoothness_is_still_refused(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features and r.reason == "unsupported", r.explain()
