@@ -1061,7 +1061,11 @@ def _is_place(part: str, names: Sequence[str]) -> bool:
 
 
 _REASON = re.compile(
-    r"^(?:(?:because|since|cause|cos|as)\b|(?:the|this|that|my|your|our)\s+object\s+(?:is|'s|was|are|were|looks|seems)\b)",
+    r"^(?:(?:because|since|cause|cos|as)\b|(?:the|this|that|my|your|our)\s+object\s+(?:is|'s|was|are|were|looks|seems)\b|"
+    # a thing of the scene said to be there or to do something: "there's a cable by the bowl",
+    # "the light reflects off the bowl"
+    r"there'?s\b|there\s+(?:is|are|was|were)\b|(?:the|a|an)\s+(?!object\b)[a-z]+\s+(?:reflects|shines|glares|sits|lies|hangs|"
+    r"stands|is|are)\b)",
     re.IGNORECASE,
 )
 

@@ -101,3 +101,13 @@ def test_praise_amount_words_and_idiom_nouns_do_not_block_a_request(matcher, kit
 def test_asking_for_smoothness_is_still_refused(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
     assert not r.features and r.reason == "unsupported", r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("there's a wire near the apple, keep further from the apple", "obj_distance_increase:apple"),
+    ("the sun glares off the jug, stay away from the jug", "obj_distance_increase:water jug"),
+])
+def test_a_part_that_describes_the_scene_is_a_reason_beside_the_request(matcher, kitchen, line, expected):
+    """"there's a power cable by the bowl, stay further from the bowl" asked (an unclear part)."""
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
