@@ -104,10 +104,12 @@ def test_asking_for_smoothness_is_still_refused(matcher, kitchen, line):
 
 
 @pytest.mark.parametrize("line, expected", [
-    ("there's a wire near the apple, keep further from the apple", "obj_distance_increase:apple"),
+    ("there's a wire by the apple, keep further from the apple", "obj_distance_increase:apple"),
     ("the sun glares off the jug, stay away from the jug", "obj_distance_increase:water jug"),
 ])
 def test_a_part_that_describes_the_scene_is_a_reason_beside_the_request(matcher, kitchen, line, expected):
-    """"there's a power cable by the bowl, stay further from the bowl" asked (an unclear part)."""
+    """"there's a power cable by the bowl, stay further from the bowl" asked (an unclear part).
+    ("there's a wire NEAR the apple, ..." still asks: "near" is a direction word, so that part
+    reads as a request the other way: unsure, and safe.)"""
     r = matcher.match(line, kitchen)
     assert ids(r) == [expected], r.explain()
