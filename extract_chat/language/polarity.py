@@ -47,7 +47,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # hedges and fillers: claimed so their "not"/"don't" negate nothing
     (r"not\s+(?:sure|certain|positive)|(?:i\s+)?don'?t\s+know|no\s+idea|kind\s+of|sort\s+of|i\s+guess|"
      r"i\s+suppose|i\s+think|i\s+reckon|if\s+(?:you\s+(?:can|could|don'?t\s+mind|like|want|please)|possible)|"
-     r"i\s+might\s+be\s+wrong|no\s+problem|not\s+a\s+problem|not\s+bad|careful|"
+     r"if\s+(?:it'?s|its|it\s+is|that'?s)\s+not\s+too\s+much\s+(?:trouble|bother|hassle)|i\s+might\s+be\s+wrong|no\s+problem|not\s+a\s+problem|not\s+bad|careful|"
      # "up" = awake (before "all night" is read as a speed idiom), "down" = sad (before "kind of")
      r"(?:was|were|stayed|been|be|i'?m)\s+up\s+(?:all\s+night|late|till|until|early)|"
      r"(?:feel|feels|feeling|felt|i'?m|i\s+am)\s+(?:a\s+bit\s+|so\s+|really\s+|kind\s+of\s+|sort\s+of\s+)?down", None, 0),

@@ -205,8 +205,16 @@ _WISH = re.compile(
 slower"): a polite request, not a condition the path should follow."""
 
 
+_POLITE_IF = re.compile(
+    r"\bif\s+(?:it'?s|its|it\s+is|that'?s|that\s+is)\s+(?:not\s+too\s+much\s+(?:trouble|bother|hassle)|"
+    r"(?:ok(?:ay)?|alright|all\s+right|fine|possible)(?:\s+with\s+you)?)\b"
+)
+"""A polite "if" ("could you, if it's not too much trouble, shift it left"): no condition."""
+
+
 def _without_wishes(low: str) -> str:
     """The text with the "if" of every wish frame blanked (same length: starts stay)."""
+    low = _POLITE_IF.sub(lambda m: "~~" + m.group(0)[2:], low)
     return _WISH.sub(lambda m: m.group(0)[: m.start(1) - m.start()] + "~~", low)
 
 

@@ -113,3 +113,13 @@ def test_a_part_that_describes_the_scene_is_a_reason_beside_the_request(matcher,
     reads as a request the other way: unsure, and safe.)"""
     r = matcher.match(line, kitchen)
     assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("if it's not too much bother, go a bit higher", "z_cart_increase"),
+    ("could you, if that's ok, move a little to the right", "y_cart_increase"),
+])
+def test_a_polite_if_is_no_condition(matcher, kitchen, line, expected):
+    """"could you please, if its not too much trouble, shift it a little to the left" was refused as a condition."""
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
