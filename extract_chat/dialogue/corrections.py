@@ -211,7 +211,7 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
     text_out += learning.offer(session, learn_from, matches)
     measures = {k: float(v) for step in applied.steps for k, v in step.result.measures.items()}
     return session.reply("applied", text_out, match=result, utterance=text, decision="applied", kind=kind,
-                         effect=applied.effect, answer_to=answer_to, features=features,
+                         effect=effect, answer_to=answer_to, features=features,  # as done, like the reply
                          measures=measures, notes=[*resolution, *notes], amounts=records,
                          executable=None if session.robot is None else True,
                          duration_s=None if plan is None else plan.duration_s, **context)

@@ -150,3 +150,16 @@ def test_more_after_a_two_part_compound_applies_to_both_and_says_so(xarm):
     assert shift[2] == pytest.approx(0.04, abs=1e-3) and shift[1] == pytest.approx(first[1] * 5 / 3, abs=1e-3)
     assert [a["asked"] for a in reply.turn["amounts"]] == pytest.approx([0.02, 0.02])
     assert np.isfinite(shift).all()
+
+
+def test_the_turn_record_gives_the_effect_as_done_like_the_reply(xarm):
+    """A capped speed-up: the record's `effect` (shown in the TUI's explanation panel) is the
+    value reached, as the reply says, not the deformation's asked-for figure."""
+    d0 = xarm.current.plan.duration_s
+    reply = xarm.handle("go twice as fast")
+    assert reply.kind == "applied", reply.text
+    reached = d0 / xarm.current.plan.duration_s
+    assert reached < 1.9  # the xArm6's limits cap it (the case this test is about)
+    effect = reply.turn["effect"]
+    assert effect.lower() in reply.text.lower()
+    assert f"x{reached:.2f}" in effect and "capped" in effect, effect
