@@ -39,7 +39,7 @@ bench: install
 
 eval: install          ## the README's LaTTe accuracy table (10,000 samples, seed 0, both policies)
 	mkdir -p .cache
-	.venv/bin/extract-chat dataset generate --n 10000 --seed 0 -o .cache/latte-10k.jsonl
+	.venv/bin/extract-chat dataset generate --n 10000 --seed 0 -o .cache/latte-10k.jsonl --force
 	.venv/bin/extract-chat eval .cache/latte-10k.jsonl --markdown
 
 clean:

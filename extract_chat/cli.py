@@ -129,6 +129,10 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version")):
         argv = ["chat", *argv]  # `extract-chat` alone opens the assistant
+    for number, arg in enumerate(argv, 1):
+        if any("\udc80" <= ch <= "\udcff" for ch in arg):  # bytes that were not UTF-8 (surrogate escapes)
+            shown = arg.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
+            parser.error(f"argument {number} ({shown!r}) is not UTF-8 text; type it again as UTF-8")
     if argv[0] not in COMMANDS and not argv[0].startswith("-"):
         import difflib
 

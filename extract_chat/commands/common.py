@@ -123,13 +123,23 @@ def read_utterances_stdin() -> list[str]:
     return out
 
 
-def check_output_file(flag: str, path: Path | None) -> None:
+def check_output_file(flag: str, path: Path | None, *, force: bool | None = None) -> None:
     """An output named on the command line is checked before any work is done (a model
-    load, a plan, a run): a file name in a folder that exists, not a folder itself."""
+    load, a plan, a run): a file name in a folder that exists, not a folder itself.
+
+    `force`: False refuses a file that exists (someone's earlier result is never replaced
+    unless they say `--force`); None (callers that make their own rule) does not check."""
     from extract_chat.errors import UserInputError
 
     if path is not None and (path.is_dir() or not path.parent.exists()):
         raise UserInputError(f"{flag} {path}: give a file name in an existing folder")
+    if force is False and path is not None and path.exists():
+        raise UserInputError(f"{flag} {path} already exists; add --force to replace it, or give a new file name")
+
+
+def add_force_arg(p) -> None:
+    """`--force`: replace output files that exist (shared by the commands that write them)."""
+    p.add_argument("--force", action="store_true", help="replace output files that already exist")
 
 
 def check_new_recording(flag: str, path: Path | None) -> None:

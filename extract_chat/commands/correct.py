@@ -7,10 +7,12 @@ changes nothing (`dialogue.followups`). Exit 0 when every line was carried out; 
 turn needs clarification or cannot be done ("undo" with nothing to undo; the turns before
 it stay applied, the JSON says where it stopped); 4 when the robot stage refuses a result
 (the previous trajectory stays).
+`-` alone reads the utterances from stdin, one per line.
 `-o` writes the corrected scene in the input's format only when every line was carried out;
 so do `--joint-csv`, `--joint-json` and `--ros2-bag DIR` (a rosbag2 folder with MCAP
 storage holding the plan as one `trajectory_msgs/msg/JointTrajectory`; DIR must not exist,
-and is checked before any work).
+and is checked before any work). An output file that exists is refused (exit 2) unless
+`--force` is given.
 
 `--each FILE...` corrects many scenes in one process (the model loads once): every file
 is a scene and every sample of a JSON Lines file its own scene, each corrected with the
@@ -26,6 +28,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from extract_chat.commands.common import (
+    add_force_arg,
     add_language_args,
     add_robot_arg,
     build_matcher,
@@ -53,6 +56,7 @@ def register(subparsers) -> None:
     p.add_argument("--joint-csv", metavar="FILE", type=Path, help="write the joint trajectory as CSV (time, joints)")
     p.add_argument("--joint-json", metavar="FILE", type=Path, help="write the joint trajectory as JSON")
     add_ros2_bag_arg(p)
+    add_force_arg(p)
     p.set_defaults(func=run)
 
 
@@ -74,7 +78,7 @@ def add_correction_args(p: argparse.ArgumentParser) -> None:
     """The scene, the utterances and what `apply_corrections` reads (shared with `run`)."""
     p.add_argument("scene", metavar="SCENE_FILE")
     p.add_argument("utterances", nargs="*", default=[], metavar="UTTERANCE",
-                   help="corrections in order (correct --each: more scene files)")
+                   help="corrections in order, or - for stdin (correct --each: more scene files)")
     p.add_argument("--index", type=int, default=0, help="sample to use from a file holding many (default 0)")
     p.add_argument("--rate", type=float, default=100.0, metavar="HZ", help="joint trajectory sample rate (default 100)")
     add_language_args(p)
@@ -112,6 +116,14 @@ def apply_corrections(args: argparse.Namespace, *, require_robot: bool = False,
     check_rate(args)
     scene = load_scene(args.scene, args.index)
     utterances = list(args.utterances)
+    if utterances == ["-"]:
+        from extract_chat.commands.common import read_utterances_stdin
+
+        utterances = read_utterances_stdin()
+        if not utterances:
+            raise UserInputError("no utterances on stdin (one per line)")
+    elif "-" in utterances:
+        raise UserInputError("'-' (read stdin) cannot be mixed with utterances")
     if not utterances and use_instruction:
         if not scene.instruction:
             raise UserInputError(f"{args.scene} has no instruction of its own; give an utterance")
@@ -157,7 +169,7 @@ def run(args: argparse.Namespace) -> int:
     if args.say:
         raise UserInputError("--say is for --each; give the utterances after the scene file")
     for flag, path in (("-o", args.output), ("--joint-csv", args.joint_csv), ("--joint-json", args.joint_json)):
-        check_output_file(flag, path)
+        check_output_file(flag, path, force=args.force)
     done = apply_corrections(args)
     scene, robot, turns, code, stopped_at, trajectory, plan = (
         done.scene, done.robot, done.turns, done.code, done.stopped_at, done.trajectory, done.plan)

@@ -1,7 +1,9 @@
 """`extract-chat dataset generate`: write LaTTe-style samples as JSON lines.
 
 The file is written to a temporary file beside the target and renamed at the end, so
-an interrupted run never leaves a half-written dataset under the requested name.
+an interrupted run never leaves a half-written dataset under the requested name. A file
+that exists is refused unless `--force` is given: a dataset someone made is not replaced
+by a typo in `-o`.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ def register(subparsers) -> None:
     generate.add_argument("--n", type=int, required=True, help="number of samples (> 0)")
     generate.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     generate.add_argument("-o", "--output", type=Path, required=True, help="output .jsonl file")
+    generate.add_argument("--force", action="store_true", help="replace the output file if it exists")
     generate.set_defaults(func=run_generate)
     parser.set_defaults(func=lambda args: _missing_action(parser))
 
@@ -56,6 +59,8 @@ def run_generate(args: argparse.Namespace) -> int:
         raise UserInputError(f"output folder {folder} does not exist; create it or pick another -o")
     if output.is_dir():
         raise UserInputError(f"-o {output} is a folder; give a file name")
+    if output.exists() and not args.force:
+        raise UserInputError(f"-o {output} already exists; add --force to replace it, or give a new file name")
     try:
         with (
             atomic_open(output) as out,

@@ -47,9 +47,10 @@ SPECS = {
         Spec("add", "/add FEATURE PHRASE", "teach a phrase, e.g. /add z_cart_increase lift it up", (2, 2)),
         Spec("forget", "/forget FEATURE PHRASE", "remove a learned phrase", (2, 2)),
         Spec("scene", "/scene", "show the objects, the table and the robot", (0, 0)),
-        Spec("export", "/export FILE [--ros2-bag]",
-             "write the current trajectory (scene format; .csv: joint trajectory; --ros2-bag: FILE is a new ROS 2 bag folder)",
-             (1, 2)),
+        Spec("export", "/export FILE [--force] [--ros2-bag]",
+             "write the current trajectory (scene format; .csv: joint trajectory; --ros2-bag: FILE is a new ROS 2 bag "
+             "folder); a file that exists is kept unless --force",
+             (1, 3)),
         Spec("load", "/load FILE", "open another scene", (1, 1)),
         Spec("robot", "/robot NAME|none", "switch robot (xarm6, ur5, panda, xarm7, a URDF, or none)", (1, 1)),
         Spec("run", "/run [sim|xarm]", "run the current trajectory (default: in the MuJoCo simulation)", (0, 1)),
@@ -161,10 +162,13 @@ def _forget(session: Session, args, info) -> Reply:
 def _export(session: Session, args, info) -> Reply:
     flags = [a for a in args if a.startswith("--")]
     paths = [a for a in args if not a.startswith("--")]
-    if len(paths) != 1 or any(f != "--ros2-bag" for f in flags):
+    if len(paths) != 1 or any(f not in ("--ros2-bag", "--force") for f in flags) or len(set(flags)) != len(flags):
         raise UserInputError(f"usage: {SPECS['export'].usage}")
     path = Path(paths[0]).expanduser()
-    text = export_ros2_bag(session, path) if flags else export(session, path)
+    if "--ros2-bag" in flags:
+        text = export_ros2_bag(session, path)
+    else:
+        text = export(session, path, force="--force" in flags)
     return session.reply("info", text, decision="info", **info)
 
 
@@ -254,10 +258,17 @@ def scene_text(session: Session) -> str:
             f"{len(session.current.trajectory)} waypoints. Robot: {robot}. Task: {session.task}.")
 
 
-def export(session: Session, path: Path) -> str:
-    """Write the current trajectory: the scene's format, or the joint trajectory for .csv."""
+def export(session: Session, path: Path, *, force: bool = False) -> str:
+    """Write the current trajectory: the scene's format, or the joint trajectory for .csv.
+
+    A file that exists is refused unless `force`: an earlier export (or the scene the
+    session was opened from) is never replaced by a slip of the keyboard."""
     from extract_chat.formats.scene_files import write_scene
 
+    if path.is_dir():
+        raise UserInputError(f"{path} is a folder; give a file name")
+    if path.exists() and not force:
+        raise UserInputError(f"{path} already exists; /export {path} --force replaces it, or give a new file name")
     if path.suffix == ".csv":
         plan = session.current.plan
         if plan is None:

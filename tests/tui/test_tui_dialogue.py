@@ -171,4 +171,4 @@ async def test_palette_provider_offers_the_commands_and_runs_one(harness):
         await h.settle()
         assert h.session.cursor == 0
         found = [hit.text async for hit in provider.discover()]
-        assert "/export FILE [--ros2-bag]" in found
+        assert "/export FILE [--force] [--ros2-bag]" in found
