@@ -1,5 +1,5 @@
 """`python -m extract_chat` is the `extract-chat` command."""
 
-from extract_chat.cli import main
+from extract_chat.entry import run
 
-raise SystemExit(main())
+raise SystemExit(run())

@@ -88,3 +88,26 @@ def test_export_keeps_an_existing_file_unless_forced(tmp_path, monkeypatch, real
     assert reply.kind == "info" and "Wrote" in reply.text
     assert json.loads(target.read_text())
     assert session.handle(f"/export {target} --force --force").kind == "error"
+
+
+def test_ctrl_c_while_the_command_line_loads_is_exit_130_without_a_traceback(monkeypatch, capsys):
+    """A Ctrl+C during start-up (importing and building the parser) used to print an import
+    traceback and end the process by the signal; the entry point now maps it to 130."""
+    import extract_chat.cli as cli
+    from extract_chat.entry import run
+
+    def interrupted():
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(cli, "build_parser", interrupted)
+    monkeypatch.setattr(sys, "argv", ["extract-chat", "match", "go up"])
+    assert run() == 130
+    err = capsys.readouterr().err
+    assert err == "extract-chat: interrupted\n"
+
+
+def test_the_installed_command_is_the_guarded_entry_point():
+    import tomllib
+
+    scripts = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["scripts"]
+    assert scripts == {"extract-chat": "extract_chat.entry:run"}
