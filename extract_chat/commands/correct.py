@@ -218,6 +218,7 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
     be done: it stops there (3), as a question would."""
     from extract_chat.dialogue.followups import Change
     from extract_chat.dialogue.history import Snapshot, Timeline, changed
+    from extract_chat.dialogue.stray_answers import stray_answer
     from extract_chat.errors import InfeasibleTrajectory
     from extract_chat.pipeline import apply_matches
 
@@ -256,6 +257,9 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
             matches, replace_last = res.matches, res.action == "replace"
         elif result.needs_clarification:
             turn["applied"] = False
+            stray = stray_answer(said, timeline.current.label if timeline.current.change is not None else None)
+            if stray is not None:  # "no" or "2" alone: the chat's question, not the feature list
+                turn.update(kind="followup", question=stray.text, reason="no question open")
             turns.append(turn)
             code, stopped_at = 3, i
             break

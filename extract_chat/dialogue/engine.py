@@ -170,22 +170,13 @@ class Session:
         """A bare number or "no" with no question open is an answer to nothing: say so, not
         "That's not something I can do to the motion" with the whole feature list. Recorded
         without a match, so `replay --rematch` does not rematch it."""
-        from extract_chat.language.answers import NO, answer_word
+        from extract_chat.dialogue.stray_answers import stray_answer
 
-        word = answer_word(text)
-        if word.isdigit():
-            return self.reply("info", f"There is no open question for '{word}' to answer. Say how the motion "
-                              "should change (e.g. 'go a bit lower').", utterance=text, kind="followup",
-                              decision="info", reason="no question open")
-        if word in NO:
-            if self.current.change is None:
-                return self.reply("info", "There is no change to say no to. Say how the motion should change "
-                                  "(e.g. 'go a bit lower').", utterance=text, kind="followup", decision="info",
-                                  reason="no question open")
-            return self.reply("question", f"What should be different about '{self.current.label}'? Say it "
-                              "(e.g. 'no, lower'), or 'undo' to take it back.", utterance=text, kind="followup",
-                              decision="info", reason="no question open")
-        return None
+        stray = stray_answer(text, self.current.label if self.current.change is not None else None)
+        if stray is None:
+            return None
+        return self.reply(stray.kind, stray.text, utterance=text, kind="followup", decision="info",
+                          reason="no question open")
 
     def _followup(self, text: str) -> Reply | None:
         """A line read against the conversation (`followups`), or None: a fresh correction."""
