@@ -30,12 +30,14 @@ from extract_chat.dialogue import (
     questions,
     running,
 )
+from extract_chat.dialogue.capability_questions import asks_what_it_can_do, capability_answer
 from extract_chat.dialogue.history import Snapshot, Timeline
 from extract_chat.dialogue.learning import generalise
 from extract_chat.dialogue.turns import Reply, record
 from extract_chat.errors import ExtractChatError
 from extract_chat.features.model import Feature
 from extract_chat.language.matcher import Matcher, clean_utterance
+from extract_chat.language.scope import capabilities_question
 from extract_chat.scene import Scene
 
 __all__ = ["Reply", "Session", "Snapshot", "generalise"]
@@ -164,6 +166,10 @@ class Session:
         stray = self._stray_answer(text)
         if stray is not None:
             return stray
+        if asks_what_it_can_do(text):
+            names = [o.name for o in self.scene.objects]
+            return self.reply("info", capability_answer(capabilities_question(self.matcher.pack, names)),
+                              utterance=text, kind="command", decision="info", reason="asked what it can do")
         return corrections.correct(self, text)
 
     def _stray_answer(self, text: str) -> Reply | None:

@@ -1,0 +1,39 @@
+""""What can you do?": a person asking what the assistant understands gets the answer.
+
+The matcher reads such a line as a question about the scene and refuses it ("That's not
+something I can do to the motion"), which is the wrong first reply for a new user. Only
+whole lines that ask about the assistant itself are caught here ("help me move it left"
+is a correction and goes to the matcher)."""
+
+from __future__ import annotations
+
+import re
+
+_FILLER = r"(?:(?:so|ok|okay|um|hm+|hey|hi|hello|sorry|please)[\s,]+)*"
+_TAIL = r"(?:[\s,]+(?:here|then|again|exactly|please|for me|with (?:this|it|you|the arm|the robot)))*"
+_ASKS = re.compile(
+    rf"^{_FILLER}(?:"
+    r"what(?: else| exactly| all)? (?:can|could|do|should|may) (?:you|i|we) (?:do|say|ask|change|try|type|tell you)"
+    r"|what do you (?:do|understand|know|support|accept)"
+    r"|what are (?:my|the|your) (?:options|choices|commands)"
+    r"|what (?:commands|words|phrases|corrections|things) (?:can i (?:use|say|type)|do you (?:understand|know|accept)"
+    r"|are there|work|can you do)"
+    r"|how (?:do|does|can|should) (?:i|this|it|you|one) (?:use (?:this|it|you)|work|start|begin)"
+    r"|how do i (?:talk to|use|correct) (?:you|this|it|the arm|the robot)"
+    r"|help(?: me)?|i need help|(?:i'm|im|i am) (?:lost|confused|stuck)"
+    r"|what is this|what does this (?:do|thing do)|who are you|what are you"
+    rf"){_TAIL}[\s?!.]*$",
+    re.IGNORECASE,
+)
+
+
+def asks_what_it_can_do(text: str) -> bool:
+    """True when the whole line asks what the assistant can do or how to use it."""
+    return bool(_ASKS.match(" ".join(text.split())))
+
+
+def capability_answer(capabilities: str) -> str:
+    """The reply: the pack's own list (`language.scope.capabilities_question`), then what
+    else works in the conversation."""
+    return (f"{capabilities} Amounts work too ('5 cm lower', 'twice as fast', 'at least 20 cm from an object'), "
+            "and so do follow-ups ('more', 'the other way', 'undo'). /help lists the commands.")

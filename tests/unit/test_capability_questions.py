@@ -1,0 +1,44 @@
+"""A new user's first line is often "what can you do?": it gets the list of what the
+assistant can change (for this scene and task), not "That's not something I can do"."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from extract_chat.dialogue.capability_questions import asks_what_it_can_do
+from extract_chat.dialogue.factory import build_session
+
+ROOT = Path(__file__).resolve().parents[2]
+
+ASKS = ["what can you do?", "What can I say here?", "hey, what can I say?", "what are my options",
+        "how does this work", "how do I use this?", "help me", "I'm lost", "what do you understand?",
+        "what commands are there", "so what else can you do", "what can I tell you"]
+CORRECTIONS = ["help me move it left", "what can you do about the speed, it's too slow", "how about lower",
+               "can you go higher", "what if it went further from the cup", "do you know how to go slower?",
+               "it does not work, too close to the cup"]
+
+
+@pytest.mark.parametrize("line", ASKS)
+def test_questions_about_the_assistant_are_caught(line):
+    assert asks_what_it_can_do(line)
+
+
+@pytest.mark.parametrize("line", CORRECTIONS)
+def test_corrections_that_ask_are_left_to_the_matcher(line):
+    assert not asks_what_it_can_do(line)
+
+
+def test_the_chat_answers_with_what_this_scene_can_change(tmp_path, monkeypatch, real_encoder):
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    shutil.copytree(ROOT / "templates", tmp_path / "templates")
+    session = build_session(ROOT / "scenes" / "demo.json", templates_dir=tmp_path / "templates", robot="none",
+                            encoder=real_encoder)
+    before = session.current
+    reply = session.handle("what can you do?")
+    assert reply.kind == "info" and reply.text.startswith("I can change how the arm moves")
+    assert "the water jug" in reply.text and "/help" in reply.text and "not something" not in reply.text
+    assert session.current is before
+    assert session.handle("help me move it left").kind == "applied"
