@@ -29,6 +29,7 @@ from textual.widgets import Footer, Input, OptionList, Static
 from extract_chat.errors import ExtractChatError, UserInputError
 from extract_chat.tui.curation_state import ACCEPT, SKIP, Review
 from extract_chat.tui.screens.confirm_write import ConfirmWrite
+from extract_chat.tui.widgets.line_input import LineInput
 from extract_chat.tui.widgets.proposal_detail import ProposalDetail, effect_lines
 
 MARKS = {None: " ", ACCEPT: "+", SKIP: "-"}
@@ -95,7 +96,7 @@ class CurationApp(App[list[str] | None]):
             yield OptionList(*(self._prompt(i) for i in range(len(self.review))), id="proposals")
             with Vertical(id="curate-side"):
                 yield ProposalDetail(id="proposal-detail")
-                yield Input(placeholder="phrase ({obj} for the object)", id="phrase-edit")
+                yield LineInput(placeholder="phrase ({obj} for the object)", id="phrase-edit")
         yield Footer()
 
     def _head(self) -> Text:
@@ -203,6 +204,9 @@ class CurationApp(App[list[str] | None]):
         try:
             new = self.review.edit(index, event.value)
         except UserInputError as err:
+            if not event.input.value:  # the box emptied at Enter: give the text back to fix
+                event.input.value = event.value
+                event.input.cursor_position = len(event.value)
             self.post_message(EditRefused(index, event.value, str(err)))
             self.notify(str(err), title="Not a phrase of this feature", severity="error")
             return

@@ -18,6 +18,7 @@ from textual.widgets import Footer, Input, Static
 
 from extract_chat.tui.widgets.conversation import Conversation
 from extract_chat.tui.widgets.explanation import ExplanationPanel
+from extract_chat.tui.widgets.line_input import LineInput
 from extract_chat.tui.widgets.trajectory_plot import TrajectoryPlot
 
 
@@ -65,7 +66,7 @@ class ReplayApp(App[None]):
         with Horizontal(id="body"):
             with Vertical(id="chat"):
                 yield Conversation(id="conversation")
-                yield Input(placeholder="jump to turn number (g)", id="jump", type="integer")
+                yield LineInput(placeholder="jump to turn number (g)", id="jump", type="integer")
             with Vertical(id="side"):
                 with Horizontal(id="trajectory"):
                     yield TrajectoryPlot("top", id="plot-top")

@@ -249,3 +249,17 @@ def test_the_review_state_refuses_obj_in_a_whole_path_phrase(review_of):
     review.decide(hover, ACCEPT)
     review.edit(hover, "  hover   higher ")
     assert [p.phrase for p in review.chosen()] == ["hover higher"]
+
+
+async def test_a_refused_edit_gives_the_text_back_to_fix(review_of):
+    """The editor empties at Enter (keys typed ahead start a new line); a refused edit puts
+    the text back so it can be fixed rather than typed again."""
+    app, _ = review_of
+    async with app.run_test(size=SIZE) as pilot:
+        await go_to(app, pilot, MIND)
+        await pilot.press("e")
+        editor = app.query_one("#phrase-edit")
+        editor.value = "mind the cup"
+        await pilot.press("enter")
+        await settle(app, pilot)
+        assert editor.value == "mind the cup" and editor.has_focus

@@ -117,3 +117,19 @@ async def test_a_run_recorded_by_the_run_command_names_its_corrections(tmp_path,
     async with app.run_test(size=(120, 40)):
         [entry] = app.query_one("#conversation").entries
         assert entry.text.startswith("run 1: ran ") and entry.text.endswith(" (after 'go up', 'more')"), entry.text
+
+
+async def test_two_jumps_typed_at_once_are_two_jumps_not_one_number(recorded):
+    """'g' '1' Enter '2' Enter arriving together used to submit '12' (no such turn: the
+    replay went to the last one)."""
+    from textual import events
+
+    app = make_replay_app(recorded)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await pilot.press("g")
+        for key, ch in (("1", "1"), ("enter", "\r"), ("2", "2"), ("enter", "\r")):
+            app.post_message(events.Key(key, ch))
+        await pilot.pause()
+        await pilot.pause()
+        assert app.position == 1, app.position  # turn 1, then turn 2
+

@@ -4,18 +4,14 @@ The history is a plain object (`InputHistory`) so its rules can be read and test
 without a terminal: going up saves what you were typing (the draft), going back down
 past the newest entry gives the draft back, and a submitted line resets the walk.
 
-Enter is handled when its key is, not by the Input's binding: Textual runs that binding
-after the keys already queued behind it, so keys that arrive together ("go left" Enter
-"go right" Enter, from type-ahead or a paste without bracketed paste) were submitted as
-one line, "go leftgo right". Here the line is taken and the prompt emptied at the Enter,
-so what follows it starts the next line.
+Enter is handled when its key is (`LineInput`), so lines typed ahead stay separate lines.
 """
 
 from __future__ import annotations
 
-from textual import events
 from textual.binding import Binding
-from textual.widgets import Input
+
+from extract_chat.tui.widgets.line_input import LineInput
 
 
 class InputHistory:
@@ -60,8 +56,8 @@ class InputHistory:
         return self._draft
 
 
-class HistoryInput(Input):
-    """`Input` + `InputHistory`; the screen calls `remember` on submit."""
+class HistoryInput(LineInput):
+    """`LineInput` + `InputHistory`; the screen calls `remember` on submit."""
 
     BINDINGS = [
         Binding("up", "history_older", "Older input", show=False, id="prompt.history_older"),
@@ -74,15 +70,6 @@ class HistoryInput(Input):
 
     def remember(self, line: str) -> None:
         self.history.push(line)
-
-    async def _on_key(self, event: events.Key) -> None:
-        if event.key == "enter":
-            event.stop()
-            event.prevent_default()
-            line, self.value = self.value, ""
-            self.post_message(self.Submitted(self, line))
-            return
-        await super()._on_key(event)
 
     def _show(self, text: str | None) -> None:
         if text is not None:
