@@ -234,6 +234,10 @@ _OTHER_OBJECT_WORDS = {"same", "for", "with", "the", "and", "too", "also", "as",
                        "again", "what", "about", "how", "one", "a", "an", "there", "at", "next", "thing", "go"}
 
 _REPLACE_START = re.compile(r"^\s*(?:(?:no|nope|nah|sorry|oops|actually|wait|hmm)\s*)+[,.!;:\-]+\s*", re.IGNORECASE)
+# "hmm, ..." / "actually, ..." change the mind only about the same thing: "go left" "hmm,
+# faster" adds speed (it used to replace the move left with it); "hmm, right" is the other way
+_WEAK_START = re.compile(r"^\s*(?:sorry|oops|actually|wait|hmm)\b", re.IGNORECASE)
+_STRONG_CUE = re.compile(r"\b(?:no|nope|nah|instead|rather|i\s+meant|i\s+mean|i\s+wanted|i\s+said)\b", re.IGNORECASE)
 _REPLACE_MEANT = re.compile(r"\b(?:i\s+meant|i\s+mean|i\s+wanted|i\s+said)\b\s*(?:to\s+)?", re.IGNORECASE)
 _REPLACE_INSTEAD = re.compile(r"\s*\b(?:instead|rather)\b\s*", re.IGNORECASE)
 _REPLACE_LEAD = re.compile(r"^(?:no|nope|sorry|actually|oops|wait)\b\s*", re.IGNORECASE)
@@ -521,8 +525,23 @@ def resolve(text: str, last: Change | None, features: Sequence[Feature], object_
         if result.needs_clarification or result.out_of_scope or not result.features:
             return None
     matches = tuple(swap or result.features)
+    if not swap and _only_a_weak_cue(text) and not _same_axis(last.matches, matches):
+        return None  # "go left" "actually, faster": speed as well, a fresh correction
     why = f"{text!r} replaces {_say(last.matches)} (turn {last.turn_index}) with {_say(matches)}"
     return Resolution("replace", "replace", matches, last.turn_index, why), result
+
+
+def _only_a_weak_cue(text: str) -> bool:
+    """"actually, ..." / "wait, ..." / "sorry, ..." without "no", "instead" or "I meant":
+    a change of mind only when it is about the same thing as the change in effect."""
+    return bool(_WEAK_START.match(text)) and not _STRONG_CUE.search(text)
+
+
+def _same_axis(before: Sequence[FeatureMatch], after: Sequence[FeatureMatch]) -> bool:
+    """Do the new matches change what the old ones changed (the same feature or its
+    opposite: "go left" "actually, right" is the other way, "actually, faster" is not)?"""
+    touched = {i for m in before for i in (m.feature.id, m.feature.opposite_id) if i}
+    return any(m.feature.id in touched for m in after)
 
 
 def object_swap(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str]
