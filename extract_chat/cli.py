@@ -133,6 +133,8 @@ def main(argv: list[str] | None = None) -> int:
         if any("\udc80" <= ch <= "\udcff" for ch in arg):  # bytes that were not UTF-8 (surrogate escapes)
             shown = arg.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
             parser.error(f"argument {number} ({shown!r}) is not UTF-8 text; type it again as UTF-8")
+    if argv[0] not in COMMANDS and not argv[0].startswith("-") and _is_scene_file(argv[0]):
+        argv = ["chat", *argv]  # `extract-chat scenes/feeding.json` opens the assistant on it
     if argv[0] not in COMMANDS and not argv[0].startswith("-"):
         import difflib
 
@@ -159,6 +161,12 @@ def main(argv: list[str] | None = None) -> int:
             raise  # our own module missing is a bug, not a user's install
         print(f"extract-chat: error: {missing_package_message(top)}", file=sys.stderr)
         return 2
+
+
+def _is_scene_file(arg: str) -> bool:
+    """A first argument that names a scene file (it may not exist: then the chat says so),
+    not a misspelt command."""
+    return arg.lower().endswith((".json", ".jsonl"))
 
 
 def missing_package_message(import_name: str) -> str:

@@ -28,6 +28,8 @@ from extract_chat.commands.common import (
 def register(subparsers) -> None:
     p = subparsers.add_parser("chat", help="talk to the robot about its motion (the default command)",
                               description="Open the assistant on a scene (default: the bundled demo scene).")
+    p.add_argument("scene_file", nargs="?", metavar="SCENE_FILE",
+                   help="scene file (native or LaTTe), the same as --scene; default: the bundled demo")
     p.add_argument("--scene", metavar="FILE", help="scene file (native or LaTTe); default: the bundled demo")
     p.add_argument("--headless", action="store_true", help="no UI: read lines on stdin, print replies")
     p.add_argument("--json", action="store_true", help="with --headless: one JSON object per reply")
@@ -45,6 +47,16 @@ def register(subparsers) -> None:
     add_robot_arg(p)
     add_live_args(p)
     p.set_defaults(func=run)
+
+
+def _scene_argument(args) -> None:
+    """`chat SCENE_FILE` and `chat --scene FILE` are the same; both at once is a mistake."""
+    from extract_chat.errors import UserInputError
+
+    if args.scene_file is not None:
+        if args.scene is not None and args.scene != args.scene_file:
+            raise UserInputError(f"two scenes given ({args.scene_file} and --scene {args.scene}); give one")
+        args.scene = args.scene_file
 
 
 def _session_path(args) -> Path | None:
@@ -73,6 +85,7 @@ def _session_path(args) -> Path | None:
 def run(args: argparse.Namespace) -> int:
     from extract_chat.errors import UserInputError
 
+    _scene_argument(args)
     if args.json and not args.headless:
         raise UserInputError("--json needs --headless")
     if args.headless:

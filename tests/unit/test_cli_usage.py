@@ -50,7 +50,8 @@ def test_a_value_and_an_abbreviation_are_not_unknown_options():
 
 @pytest.mark.parametrize("command", ["chat", "bench", "replay"])
 def test_an_extra_argument_is_named_by_its_subcommand(capsys, command):
-    argv = [command, *NEEDS.get(command, []), "stray"]
+    needs = ["scenes/demo.json"] if command == "chat" else NEEDS.get(command, [])  # chat [SCENE_FILE]
+    argv = [command, *needs, "stray"]
     assert _usage_error(capsys, argv) == f"extract-chat {command}: error: unexpected argument: stray (see --help)"
 
 

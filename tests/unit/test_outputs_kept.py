@@ -111,3 +111,19 @@ def test_the_installed_command_is_the_guarded_entry_point():
 
     scripts = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["scripts"]
     assert scripts == {"extract-chat": "extract_chat.entry:run"}
+
+
+def test_chat_takes_the_scene_as_an_argument_and_a_scene_file_alone_opens_the_chat(capsys, monkeypatch):
+    """`extract-chat chat scenes/feeding.json` and `extract-chat scenes/feeding.json` are
+    what new users type; both used to be usage errors (--scene was the only way)."""
+    from extract_chat.cli import build_parser
+
+    args = build_parser().parse_args(["chat", "scenes/feeding.json", "--headless"])
+    assert args.scene_file == "scenes/feeding.json"
+    monkeypatch.setattr(sys, "stdin", io.StringIO(""))
+    assert main(["scenes/feeding.json", "--headless", "--no-record", "--robot", "none"]) == 0
+    assert "Scene 'feeding'" in capsys.readouterr().out
+    assert main(["missing.json", "--headless", "--no-record"]) == 2
+    assert capsys.readouterr().err.strip() == "extract-chat: error: scene file missing.json does not exist"
+    assert main(["chat", "scenes/feeding.json", "--scene", "scenes/demo.json", "--headless"]) == 2
+    assert "two scenes given" in capsys.readouterr().err
