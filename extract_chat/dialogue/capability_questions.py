@@ -32,8 +32,17 @@ def asks_what_it_can_do(text: str) -> bool:
     return bool(_ASKS.match(" ".join(text.split())))
 
 
-def capability_answer(capabilities: str) -> str:
-    """The reply: the pack's own list (`language.scope.capabilities_question`), then what
-    else works in the conversation."""
-    return (f"{capabilities} Amounts work too ('5 cm lower', 'twice as fast', 'at least 20 cm from an object'), "
-            "and so do follow-ups ('more', 'the other way', 'undo'). /help lists the commands.")
+AMOUNT_EXAMPLES = (("z_cart_decrease", "'5 cm lower'"), ("speed_increase", "'twice as fast'"),
+                   ("obj_distance_increase", "'at least 20 cm from the {obj}'"))
+"""An amount example per feature; each is offered only when the task pack has the feature
+(the feeding pack has no heights or distances to objects)."""
+
+
+def capability_answer(capabilities: str, template_ids, object_names=()) -> str:
+    """The reply: the pack's own list (`language.scope.capabilities_question`), then the
+    amounts this pack takes and the follow-ups."""
+    ids, names = set(template_ids), list(object_names)
+    amounts = [e.replace("{obj}", names[0]) for t, e in AMOUNT_EXAMPLES
+               if t in ids and ("{obj}" not in e or names)]
+    said = f" Amounts work too ({', '.join(amounts)})," if amounts else ""
+    return f"{capabilities}{said} and so do follow-ups ('more', 'the other way', 'undo'). /help lists the commands."

@@ -168,7 +168,9 @@ class Session:
             return stray
         if asks_what_it_can_do(text):
             names = [o.name for o in self.scene.objects]
-            return self.reply("info", capability_answer(capabilities_question(self.matcher.pack, names)),
+            pack = self.matcher.pack
+            answer = capability_answer(capabilities_question(pack, names), (t.id for t in pack.templates), names)
+            return self.reply("info", answer,
                               utterance=text, kind="command", decision="info", reason="asked what it can do")
         return corrections.correct(self, text)
 

@@ -42,3 +42,13 @@ def test_the_chat_answers_with_what_this_scene_can_change(tmp_path, monkeypatch,
     assert "the water jug" in reply.text and "/help" in reply.text and "not something" not in reply.text
     assert session.current is before
     assert session.handle("help me move it left").kind == "applied"
+
+
+def test_the_feeding_answer_offers_only_amounts_its_pack_takes(tmp_path, monkeypatch, real_encoder):
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    shutil.copytree(ROOT / "templates", tmp_path / "templates")
+    session = build_session(ROOT / "scenes" / "feeding.json", templates_dir=tmp_path / "templates", robot="none",
+                            encoder=real_encoder)
+    reply = session.handle("what can you do?")
+    assert reply.kind == "info" and "scoop less food" in reply.text and "twice as fast" in reply.text
+    assert "cm lower" not in reply.text and "at least" not in reply.text
