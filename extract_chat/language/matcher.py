@@ -77,6 +77,7 @@ from extract_chat.language.intensity import (
     reword_clearance,
     strip_modifiers,
 )
+from extract_chat.language.local_speed import speed_place
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
     _PRAISE,
@@ -517,7 +518,31 @@ class Matcher:
             compound = self._decide_compound(text, whole, parts, part_queries, scene, index, query)
             if compound is not None:
                 result = compound
-        return self._whole_or_nothing(text, result, parts, scene) if self.use_words else result
+        if not self.use_words:
+            return result
+        return self._local_speed_check(text, self._whole_or_nothing(text, result, parts, scene), scene)
+
+    def _local_speed_check(self, text: str, result: MatchResult, scene: Scene) -> MatchResult:
+        """A whole-motion speed change read from a line that ties the speed to one object,
+        in a pack with no speed near an object (feeding): refuse it, offering the
+        whole-motion change (`language.local_speed`)."""
+        if result.needs_clarification or not result.features:
+            return result
+        if any(t.scene_specific and "speed" in t.id for t in self.pack.templates):
+            return result  # the pack can change the speed near an object: the matcher chose
+        speeds = [f for f in result.features if f.feature.object is None and "speed" in f.feature.template.id]
+        place = speed_place(text, [o.name for o in scene.objects]) if speeds else None
+        if place is None:
+            return result
+        doable = " and ".join(describe(f.feature) for f in result.features)
+        return MatchResult(
+            text, (), result.candidates, True,
+            f"I can't change the speed only near the {place} (this task changes the speed of the whole motion), "
+            f"but I can {doable} all the way: do that?", "unsupported",
+            notes=(*result.notes, f"speed tied to the {place}, but the {self.pack.name} pack has no speed near an "
+                                  "object: nothing applied, the whole-motion change offered"),
+            unsupported=(f"local speed: near the {place}",), offer=result.features,
+        )
 
     def _whole_or_nothing(self, text: str, result: MatchResult, parts: Sequence[str], scene: Scene) -> MatchResult:
         """The last all-or-nothing check: a result that acts on fewer axes than the line's
