@@ -8,6 +8,9 @@ from __future__ import annotations
 
 import threading
 
+import pytest
+
+from extract_chat.dialogue.stop_words import means_stop
 from extract_chat.tui.messages import RunProgress, RunStopRequested
 from extract_chat.tui.widgets.explanation import ExplanationPanel
 
@@ -29,7 +32,10 @@ async def test_run_replies_in_one_line_shows_progress_and_the_full_report(harnes
         assert h.session.execution.on_progress is None
 
 
-async def test_the_stop_key_stops_a_running_motion(harness):
+@pytest.mark.parametrize("how", ["escape", "stop", "STOP!", "no no stop", "halt"])
+async def test_the_stop_key_or_a_typed_stop_stops_a_running_motion(harness, how):
+    """Typing "stop" during a run used to get "Still working on the last turn" while the arm
+    went on; it now stops the run like the Stop key (Escape)."""
     async with harness(robot="xarm6") as h:
         reached, resume = threading.Event(), threading.Event()
         start_view = h.screen._start_run_view
@@ -57,7 +63,11 @@ async def test_the_stop_key_stops_a_running_motion(harness):
                 break
             await h.pilot.pause(0.01)
         assert reached.is_set() and h.screen.has_class("running")
-        await h.pilot.press("escape")
+        if how == "escape":
+            await h.pilot.press("escape")
+        else:
+            h.app.query_one("#prompt").value = how
+            await h.pilot.press("enter")
         assert [m.reason for m in h.messages if isinstance(m, RunStopRequested)] == ["the Stop key"]
         resume.set()
         await h.settle()
@@ -88,3 +98,15 @@ async def test_the_run_report_scrolls_in_the_explanation_panel_instead_of_being_
         await h.pilot.pause()
         assert panel.scroll_y == panel.max_scroll_y
         assert h.app.focused is h.app.query_one("#prompt")  # the panel never takes the keyboard
+
+
+@pytest.mark.parametrize("line", ["stop", "Stop!", "stop it", "please stop", "no, stop", "halt", "abort", "wait",
+                                  "emergency stop", "stop the arm", "STOP NOW"])
+def test_lines_that_mean_stop(line):
+    assert means_stop(line)
+
+
+@pytest.mark.parametrize("line", ["stop near the cup", "go up", "don't stop so close to the bowl", "slower",
+                                  "stop being so slow"])
+def test_lines_that_do_not_mean_stop_now(line):
+    assert not means_stop(line)

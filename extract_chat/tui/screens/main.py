@@ -24,6 +24,7 @@ from textual.containers import Horizontal, Vertical
 from textual.screen import Screen
 from textual.widgets import Footer, Input, LoadingIndicator, ProgressBar, Static
 
+from extract_chat.dialogue.stop_words import means_stop
 from extract_chat.tui.config import EXIT_AFTER_CORRECTION, AppConfig
 from extract_chat.tui.messages import (
     RunProgress,
@@ -40,6 +41,7 @@ from extract_chat.tui.widgets.prompt import HistoryInput
 from extract_chat.tui.widgets.status import StatusLine
 from extract_chat.tui.widgets.trajectory import TrajectoryView
 
+RUNNING_PROMPT = "The arm is moving: type stop, or press Escape, to stop it"
 READY_PROMPT = (
     "Type a correction or /help (e.g. 'go a bit lower'; F1: help, ctrl+p: commands)"
 )
@@ -183,9 +185,16 @@ class MainScreen(Screen):
     def submit_line(self, line: str) -> None:
         """Send one line to the dialogue (or handle an app command); ignored while busy."""
         prompt = self.query_one(HistoryInput)
+        if self.has_class("running") and means_stop(line):  # "stop" typed during a run is the Stop key
+            prompt.value = ""
+            self.query_one(Conversation).add("user", line)
+            self.action_stop_run()
+            return
         if self.busy or self.session is None:
             self.notify(
-                "Still working on the last turn." if self.session else "Not ready yet.",
+                ("The arm is moving: Escape (or typing stop) stops it; your line waits in the prompt."
+                 if self.has_class("running") else "Still working on the last turn.") if self.session
+                else "Not ready yet.",
                 severity="warning",
             )
             prompt.remember(line)  # never lost: the up arrow brings it back
@@ -218,6 +227,10 @@ class MainScreen(Screen):
         self.set_class(True, "running")
         self.refresh_bindings()
         self._set_busy(True, "running... (Escape: stop)")
+        prompt = self.query_one(HistoryInput)  # open while the arm moves: "stop" typed there stops it
+        prompt.disabled = False
+        prompt.placeholder = RUNNING_PROMPT
+        prompt.focus()
         shown = {"step": -1}
 
         def on_progress(progress) -> None:  # in the worker thread
