@@ -26,6 +26,7 @@ from extract_chat.dialogue import (
     corrections,
     followups,
     learning,
+    motion_questions,
     planning,
     questions,
     running,
@@ -166,6 +167,12 @@ class Session:
         stray = self._stray_answer(text)
         if stray is not None:
             return stray
+        if motion_questions.asks_if_safe(text):
+            return self.reply("info", motion_questions.safety_answer(self), utterance=text, kind="command",
+                              decision="info", reason="asked if it is safe")
+        if motion_questions.asks_why(text):
+            return self.reply("info", motion_questions.why_answer(self), utterance=text, kind="command",
+                              decision="info", reason="asked why")
         if asks_what_it_can_do(text):
             names = [o.name for o in self.scene.objects]
             pack = self.matcher.pack

@@ -1,0 +1,92 @@
+"""Questions about the motion itself: "is it safe?", "why did you do that?".
+
+Both are among the first things a person asks before running a corrected motion on a
+real arm, and both were refused as "a question or a remark about the scene". The answers
+come from what the session already knows: the robot stage's verdict on the current
+trajectory and its closest approaches, and the last applied turn's record (feature,
+similarity, phrase, notes). Whole lines only: "why so slow, go faster" is a correction."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+
+_SAFE = re.compile(
+    r"^(?:(?:so|ok|okay|and|but|hey|um|hm+)[\s,]+)*(?:"
+    r"(?:is|does)\s+(?:it|this|that|the\s+(?:motion|path|trajectory|new\s+path))\s+"
+    r"(?:look\s+)?(?:safe|ok|okay|fine|alright|all\s+right|good|executable|feasible|ready)(?:\s+(?:to|for)\s+(?:run|go|use|the\s+robot|the\s+arm)(?:\s+it)?|\s+now)*"
+    r"|(?:will|would|could|might|does|can)\s+(?:it|the\s+(?:arm|robot))\s+"
+    r"(?:hit|touch|collide(?:\s+with)?|crash(?:\s+into)?|bump(?:\s+into)?|knock(?:\s+over)?)\s+(?:anything|something|stuff|the\s+\w+(?:\s+\w+)?)"
+    r"|any\s+(?:collisions?|problems?|issues?|risks?)|(?:can|could)\s+(?:i|we|it)\s+run\s+(?:it|this|that)(?:\s+now)?"
+    r"|safe\s+to\s+run(?:\s+(?:it|this|now))*|is\s+it\s+safe(?:\s+now)?"
+    r")[\s?!.]*$",
+    re.IGNORECASE,
+)
+_WHY = re.compile(
+    r"^(?:(?:so|ok|okay|and|but|hey|um|hm+|wait)[\s,]+)*(?:"
+    r"why(?:\s+did\s+(?:you|it)\s+(?:do|change|pick|choose)\s+(?:that|this|it)|\s+that(?:\s+one)?|\s+this)?"
+    r"|what\s+did\s+(?:you|it)\s+(?:just\s+)?(?:do|change|understand)|what\s+(?:just\s+)?(?:happened|changed)"
+    r"|explain(?:\s+(?:that|this|yourself|the\s+last\s+(?:one|change|turn)))?|how\s+did\s+you\s+(?:read|understand|get)\s+that"
+    r")[\s?!.]*$",
+    re.IGNORECASE,
+)
+
+
+def asks_if_safe(text: str) -> bool:
+    return bool(_SAFE.match(" ".join(text.split())))
+
+
+def asks_why(text: str) -> bool:
+    return bool(_WHY.match(" ".join(text.split())))
+
+
+def safety_answer(session) -> str:
+    """What the robot stage says about the current trajectory, and how close it gets."""
+    snap, scene = session.current, session.scene
+    points = snap.plan.tool_positions_world if snap.plan is not None else snap.trajectory.positions
+    approaches = _approaches(points, scene)
+    if session.robot is None:
+        verdict = ("There is no robot in this session, so nothing checks joint limits or the arm's links "
+                   "(/robot NAME loads one).")
+    elif snap.plan is None:
+        verdict = f"No: the robot cannot execute the current trajectory ({snap.problem or 'the robot stage refused it'})."
+    else:
+        capped = " (the speed was capped to the robot's limits)" if snap.plan.speed_capped else ""
+        verdict = (f"The robot stage accepts the current trajectory: every waypoint has an IK solution, joint "
+                   f"position, speed and acceleration limits hold, the tool keeps its margins to the table and the "
+                   f"objects and the arm's links clear them; it takes {snap.plan.duration_s:.1f} s{capped}.")
+    tail = (" That is a check against the scene as modelled, not the real one: run it in the simulation "
+            "first (/run).") if session.robot is not None and snap.plan is not None else ""
+    return f"{verdict} {approaches}{tail}"
+
+
+def _approaches(points: np.ndarray, scene) -> str:
+    pts = np.asarray(points, dtype=float)
+    parts = []
+    for obj in scene.objects:
+        gap_m = float(np.min(np.linalg.norm(pts - obj.position, axis=1))) - obj.size_radius_m
+        parts.append(f"the {obj.name} {gap_m * 100:.1f} cm")
+    text = f"Closest approach of the tool to each object's surface: {', '.join(parts)}." if parts else ""
+    if scene.table_z is not None:
+        low_m = float(np.min(pts @ np.asarray(scene.frame.up))) - scene.table_z
+        text += f" Lowest point {low_m * 100:.1f} cm above the table."
+    return text.strip()
+
+
+def why_answer(session) -> str:
+    """How the last applied turn was read: its words, the feature, the similarity and phrase, notes."""
+    applied = [t for t in session.turns if t.get("decision") == "applied" and t.get("features")]
+    if not applied:
+        return "Nothing has been changed yet, so there is nothing to explain. Say how the motion should change."
+    turn = applied[-1]
+    feats = ", ".join(f["id"] for f in turn["features"])
+    how = turn.get("explanation")
+    if not how:
+        score = turn.get("confidence")
+        how = (f"it matched {feats}" + (f" at similarity {score:.2f}" if score is not None else "")
+               + (f", closest to the phrase {turn['phrase']!r}" if turn.get("phrase") else ""))
+    notes = "; ".join(turn.get("notes") or [])
+    undo = "" if session.cursor == 0 else " Say 'undo' to take it back."
+    return (f"The last change, {turn['utterance']!r}: {how}. Effect: {turn.get('effect') or 'none'}."
+            + (f" Notes: {notes}." if notes else "") + undo)

@@ -1,0 +1,70 @@
+""""Is it safe?" and "why did you do that?" are answered from the session's own state
+(the robot stage's verdict, the last applied turn); both used to be refused as "a question
+or a remark about the scene"."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from extract_chat.dialogue.factory import build_session
+from extract_chat.dialogue.motion_questions import asks_if_safe, asks_why
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _session(tmp_path, monkeypatch, encoder, robot):
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    shutil.copytree(ROOT / "templates", tmp_path / "templates")
+    return build_session(ROOT / "scenes" / "demo.json", templates_dir=tmp_path / "templates", robot=robot,
+                         encoder=encoder)
+
+
+@pytest.mark.parametrize("line", ["is it safe?", "Is this OK to run?", "will it hit anything", "any collisions?",
+                                  "can I run it now?", "safe to run?", "does the path look safe",
+                                  "could the arm hit the cup?"])
+def test_safety_questions_are_caught(line):
+    assert asks_if_safe(line)
+
+
+@pytest.mark.parametrize("line", ["why did you do that?", "why?", "what did you just do", "explain",
+                                  "what changed?"])
+def test_why_questions_are_caught(line):
+    assert asks_why(line)
+
+
+@pytest.mark.parametrize("line", ["why so slow, go faster", "is it safe to go lower?", "make it safe",
+                                  "don't hit the cup", "go up", "explain why it is so close to the cup"])
+def test_corrections_are_left_to_the_matcher(line):
+    assert not asks_if_safe(line) and not asks_why(line)
+
+
+def test_the_safety_answer_gives_the_robot_verdict_and_the_closest_approaches(tmp_path, monkeypatch, real_encoder):
+    import numpy as np
+
+    s = _session(tmp_path, monkeypatch, real_encoder, "xarm6")
+    before = s.current
+    reply = s.handle("is it safe?")
+    assert reply.kind == "info" and s.current is before
+    assert reply.text.startswith("The robot stage accepts the current trajectory") and "/run" in reply.text
+    cup = s.scene.objects[0]
+    gap_cm = (np.min(np.linalg.norm(s.current.plan.tool_positions_world - cup.position, axis=1))
+              - cup.size_radius_m) * 100
+    assert f"the {cup.name} {gap_cm:.1f} cm" in reply.text
+
+
+def test_without_a_robot_it_says_nothing_checks_the_limits(tmp_path, monkeypatch, real_encoder):
+    s = _session(tmp_path, monkeypatch, real_encoder, "none")
+    assert "no robot in this session" in s.handle("is it safe?").text
+
+
+def test_why_explains_the_last_applied_change(tmp_path, monkeypatch, real_encoder):
+    s = _session(tmp_path, monkeypatch, real_encoder, "none")
+    assert "Nothing has been changed yet" in s.handle("why?").text
+    s.handle("stay further away from the cup")
+    s.handle("more")
+    reply = s.handle("why did you do that?")
+    assert reply.kind == "info" and reply.text.startswith("The last change, 'more':")
+    assert "repeats" in reply.text and "undo" in reply.text
