@@ -89,3 +89,23 @@ def ids(result):
     """The ids of the features a match result acts on, in order."""
     return [f.feature.id for f in result.features]
 
+
+
+@pytest.fixture
+def new_session(tmp_path, monkeypatch, real_encoder):
+    """`new_session(scene="demo.json", robot="none")`: a dialogue session on a bundled scene
+    with the real model, over a fresh copy of the templates (learned phrases stay in tmp)."""
+    import shutil
+    from pathlib import Path
+
+    from extract_chat.dialogue.factory import build_session
+
+    root = Path(__file__).resolve().parents[1]
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    templates = tmp_path / "templates"
+    shutil.copytree(root / "templates", templates)
+
+    def make(scene: str = "demo.json", robot: str = "none"):
+        return build_session(root / "scenes" / scene, templates_dir=templates, robot=robot, encoder=real_encoder)
+
+    return make

@@ -123,6 +123,19 @@ def read_utterances_stdin() -> list[str]:
     return out
 
 
+def utterances_or_stdin(utterances: list[str]) -> list[str]:
+    """The utterances as given, or, for a lone `-`, one per stdin line (`match`, `correct`)."""
+    from extract_chat.errors import UserInputError
+
+    if utterances == ["-"]:
+        utterances = read_utterances_stdin()
+        if not utterances:
+            raise UserInputError("no utterances on stdin (one per line)")
+    elif "-" in utterances:
+        raise UserInputError("'-' (read stdin) cannot be mixed with utterances")
+    return list(utterances)
+
+
 def check_output_file(flag: str, path: Path | None, *, force: bool | None = None) -> None:
     """An output named on the command line is checked before any work is done (a model
     load, a plan, a run): a file name in a folder that exists, not a folder itself.

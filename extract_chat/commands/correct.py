@@ -115,15 +115,9 @@ def apply_corrections(args: argparse.Namespace, *, require_robot: bool = False,
 
     check_rate(args)
     scene = load_scene(args.scene, args.index)
-    utterances = list(args.utterances)
-    if utterances == ["-"]:
-        from extract_chat.commands.common import read_utterances_stdin
+    from extract_chat.commands.common import utterances_or_stdin
 
-        utterances = read_utterances_stdin()
-        if not utterances:
-            raise UserInputError("no utterances on stdin (one per line)")
-    elif "-" in utterances:
-        raise UserInputError("'-' (read stdin) cannot be mixed with utterances")
+    utterances = utterances_or_stdin(list(args.utterances))
     if not utterances and use_instruction:
         if not scene.instruction:
             raise UserInputError(f"{args.scene} has no instruction of its own; give an utterance")

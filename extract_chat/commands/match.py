@@ -8,8 +8,8 @@ import json
 from extract_chat.commands.common import (
     add_language_args,
     build_matcher,
-    read_utterances_stdin,
     task_for,
+    utterances_or_stdin,
 )
 
 
@@ -32,13 +32,7 @@ def run(args: argparse.Namespace) -> int:
     from extract_chat.formats.scene_files import load_scene
     from extract_chat.language.matcher import clean_utterance
 
-    utterances = list(args.utterances)
-    if utterances == ["-"]:
-        utterances = read_utterances_stdin()
-        if not utterances:
-            raise UserInputError("no utterances on stdin (one per line)")
-    elif "-" in utterances:
-        raise UserInputError("'-' (read stdin) cannot be mixed with utterances")
+    utterances = utterances_or_stdin(list(args.utterances))
     for i, u in enumerate(utterances):
         try:
             clean_utterance(u)

@@ -3,15 +3,9 @@ assistant can change (for this scene and task), not "That's not something I can 
 
 from __future__ import annotations
 
-import shutil
-from pathlib import Path
-
 import pytest
 
 from extract_chat.dialogue.capability_questions import asks_what_it_can_do
-from extract_chat.dialogue.factory import build_session
-
-ROOT = Path(__file__).resolve().parents[2]
 
 ASKS = ["what can you do?", "What can I say here?", "hey, what can I say?", "what are my options",
         "how does this work", "how do I use this?", "help me", "I'm lost", "what do you understand?",
@@ -31,11 +25,8 @@ def test_corrections_that_ask_are_left_to_the_matcher(line):
     assert not asks_what_it_can_do(line)
 
 
-def test_the_chat_answers_with_what_this_scene_can_change(tmp_path, monkeypatch, real_encoder):
-    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
-    shutil.copytree(ROOT / "templates", tmp_path / "templates")
-    session = build_session(ROOT / "scenes" / "demo.json", templates_dir=tmp_path / "templates", robot="none",
-                            encoder=real_encoder)
+def test_the_chat_answers_with_what_this_scene_can_change(new_session):
+    session = new_session()
     before = session.current
     reply = session.handle("what can you do?")
     assert reply.kind == "info" and reply.text.startswith("I can change how the arm moves")
@@ -44,11 +35,8 @@ def test_the_chat_answers_with_what_this_scene_can_change(tmp_path, monkeypatch,
     assert session.handle("help me move it left").kind == "applied"
 
 
-def test_the_feeding_answer_offers_only_amounts_its_pack_takes(tmp_path, monkeypatch, real_encoder):
-    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
-    shutil.copytree(ROOT / "templates", tmp_path / "templates")
-    session = build_session(ROOT / "scenes" / "feeding.json", templates_dir=tmp_path / "templates", robot="none",
-                            encoder=real_encoder)
+def test_the_feeding_answer_offers_only_amounts_its_pack_takes(new_session):
+    session = new_session("feeding.json")
     reply = session.handle("what can you do?")
     assert reply.kind == "info" and "scoop less food" in reply.text and "twice as fast" in reply.text
     assert "cm lower" not in reply.text and "at least" not in reply.text

@@ -4,22 +4,9 @@ or a remark about the scene"."""
 
 from __future__ import annotations
 
-import shutil
-from pathlib import Path
-
 import pytest
 
-from extract_chat.dialogue.factory import build_session
 from extract_chat.dialogue.motion_questions import asks_if_safe, asks_why
-
-ROOT = Path(__file__).resolve().parents[2]
-
-
-def _session(tmp_path, monkeypatch, encoder, robot):
-    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
-    shutil.copytree(ROOT / "templates", tmp_path / "templates")
-    return build_session(ROOT / "scenes" / "demo.json", templates_dir=tmp_path / "templates", robot=robot,
-                         encoder=encoder)
 
 
 @pytest.mark.parametrize("line", ["is it safe?", "Is this OK to run?", "will it hit anything", "any collisions?",
@@ -41,10 +28,10 @@ def test_corrections_are_left_to_the_matcher(line):
     assert not asks_if_safe(line) and not asks_why(line)
 
 
-def test_the_safety_answer_gives_the_robot_verdict_and_the_closest_approaches(tmp_path, monkeypatch, real_encoder):
+def test_the_safety_answer_gives_the_robot_verdict_and_the_closest_approaches(new_session):
     import numpy as np
 
-    s = _session(tmp_path, monkeypatch, real_encoder, "xarm6")
+    s = new_session(robot="xarm6")
     before = s.current
     reply = s.handle("is it safe?")
     assert reply.kind == "info" and s.current is before
@@ -55,13 +42,13 @@ def test_the_safety_answer_gives_the_robot_verdict_and_the_closest_approaches(tm
     assert f"the {cup.name} {gap_cm:.1f} cm" in reply.text
 
 
-def test_without_a_robot_it_says_nothing_checks_the_limits(tmp_path, monkeypatch, real_encoder):
-    s = _session(tmp_path, monkeypatch, real_encoder, "none")
+def test_without_a_robot_it_says_nothing_checks_the_limits(new_session):
+    s = new_session()
     assert "no robot in this session" in s.handle("is it safe?").text
 
 
-def test_why_explains_the_last_applied_change(tmp_path, monkeypatch, real_encoder):
-    s = _session(tmp_path, monkeypatch, real_encoder, "none")
+def test_why_explains_the_last_applied_change(new_session):
+    s = new_session()
     assert "Nothing has been changed yet" in s.handle("why?").text
     s.handle("stay further away from the cup")
     s.handle("more")

@@ -14,7 +14,6 @@ from pathlib import Path
 import pytest
 
 from extract_chat.cli import main
-from extract_chat.dialogue.factory import build_session
 
 ROOT = Path(__file__).resolve().parents[2]
 DEMO = str(ROOT / "scenes" / "demo.json")
@@ -72,13 +71,8 @@ def test_an_argument_that_is_not_utf8_is_one_line_exit_2():
     assert not done.stdout
 
 
-def test_export_keeps_an_existing_file_unless_forced(tmp_path, monkeypatch, real_encoder):
-    import shutil
-
-    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
-    shutil.copytree(ROOT / "templates", tmp_path / "templates")
-    session = build_session(ROOT / "scenes" / "demo.json", templates_dir=tmp_path / "templates", robot="none",
-                            encoder=real_encoder)
+def test_export_keeps_an_existing_file_unless_forced(tmp_path, new_session):
+    session = new_session()
     target = tmp_path / "mine.json"
     target.write_text("mine\n")
     reply = session.handle(f"/export {target}")
