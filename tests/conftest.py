@@ -105,7 +105,9 @@ def new_session(tmp_path, monkeypatch, real_encoder):
     templates = tmp_path / "templates"
     shutil.copytree(root / "templates", templates)
 
-    def make(scene: str = "demo.json", robot: str = "none"):
-        return build_session(root / "scenes" / scene, templates_dir=templates, robot=robot, encoder=real_encoder)
+    def make(scene: str | Path = "demo.json", robot: str = "none"):
+        """`scene`: a bundled scene's file name, or a path."""
+        path = Path(scene) if Path(scene).is_absolute() else root / "scenes" / scene
+        return build_session(path, templates_dir=templates, robot=robot, encoder=real_encoder)
 
     return make

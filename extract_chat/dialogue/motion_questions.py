@@ -12,6 +12,8 @@ import re
 
 import numpy as np
 
+from extract_chat.deformation.profiles import format_length
+
 _SAFE = re.compile(
     r"^(?:(?:so|ok|okay|and|but|hey|um|hm+)[\s,]+)*(?:"
     r"(?:is|does)\s+(?:it|this|that|the\s+(?:motion|path|trajectory|new\s+path))\s+"
@@ -66,11 +68,11 @@ def _approaches(points: np.ndarray, scene) -> str:
     parts = []
     for obj in scene.objects:
         gap_m = float(np.min(np.linalg.norm(pts - obj.position, axis=1))) - obj.size_radius_m
-        parts.append(f"the {obj.name} {gap_m * 100:.1f} cm")
+        parts.append(f"the {obj.name} {format_length(gap_m, scene.units)}")
     text = f"Closest approach of the tool to each object's surface: {', '.join(parts)}." if parts else ""
     if scene.table_z is not None:
         low_m = float(np.min(pts @ np.asarray(scene.frame.up))) - scene.table_z
-        text += f" Lowest point {low_m * 100:.1f} cm above the table."
+        text += f" Lowest point {format_length(low_m, scene.units)} above the table."
     return text.strip()
 
 

@@ -55,3 +55,12 @@ def test_why_explains_the_last_applied_change(new_session):
     reply = s.handle("why did you do that?")
     assert reply.kind == "info" and reply.text.startswith("The last change, 'more':")
     assert "repeats" in reply.text and "undo" in reply.text
+
+
+def test_the_approaches_are_in_the_scene_units(new_session):
+    """A LaTTe file's units are normalised: its distances were said in 'cm'."""
+    from pathlib import Path
+
+    s = new_session(Path(__file__).resolve().parents[2] / "extract_chat" / "data" / "amounts" / "latte_rule.json")
+    text = s.handle("is it safe?").text
+    assert " units" in text and " cm" not in text, text
