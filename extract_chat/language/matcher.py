@@ -386,6 +386,9 @@ class Matcher:
         originals = [clean_utterance(u) for u in utterances]
         lasts = list(last_objects) if last_objects is not None else [None] * len(originals)
         worded = [reword_clearance(t) if self.use_words else t for t in originals]
+        inline = [_pronoun_in_line(t, [o.name for o in s.objects]) if self.use_words else None
+                  for t, s in zip(worded, scenes, strict=True)]
+        worded = [t if i is None else i[0] for t, i in zip(worded, inline, strict=True)]
         refs = [self._reference(t, s, last) for t, s, last in zip(worded, scenes, lasts, strict=True)]
         texts = [r.text for r in refs]
         read: list[tuple[str, tuple[str, ...]]] = []
@@ -408,8 +411,8 @@ class Matcher:
         vectors = self.encoder.encode_query(batch) if batch else []
         results = []
         row = 0
-        for (fixed, typo_notes), parts, scene, original, reworded, ref, last in zip(
-            read, plans, scenes, originals, worded, refs, lasts, strict=True
+        for (fixed, typo_notes), parts, scene, original, reworded, ref, last, said_inline in zip(
+            read, plans, scenes, originals, worded, refs, lasts, inline, strict=True
         ):
             whole = vectors[row][None, :]
             row += 1
@@ -422,6 +425,8 @@ class Matcher:
                 result = self._bind_instances(result, ref, scene, last)
             if typo_notes:
                 result = replace(result, notes=(*typo_notes, *result.notes))
+            if said_inline is not None:
+                result = replace(result, notes=(said_inline[1], *result.notes))
             if reworded != original:
                 result = replace(result, notes=(f"read {original!r} as {reworded!r}", *result.notes))
             results.append(replace(result, utterance=original) if original != result.utterance else result)
@@ -520,7 +525,8 @@ class Matcher:
                 result = compound
         if not self.use_words:
             return result
-        return self._local_speed_check(text, self._whole_or_nothing(text, result, parts, scene), scene)
+        checked = self._local_speed_check(text, self._whole_or_nothing(text, result, parts, scene), scene)
+        return self._check_acted(text, checked, scene)
 
     def _local_speed_check(self, text: str, result: MatchResult, scene: Scene) -> MatchResult:
         """A whole-motion speed change read from a line that ties the speed to one object,
@@ -542,6 +548,42 @@ class Matcher:
             notes=(*result.notes, f"speed tied to the {place}, but the {self.pack.name} pack has no speed near an "
                                   "object: nothing applied, the whole-motion change offered"),
             unsupported=(f"local speed: near the {place}",), offer=result.features,
+        )
+
+    def _check_acted(self, text: str, result: MatchResult, scene: Scene) -> MatchResult:
+        """The last safety net over every result that acts: the words must support the side
+        chosen. A wrong-way move is the worst failure, so any doubt asks:
+        - the part a feature came from has direction words on its axis pointing the other way;
+        - the line praises or thanks and asks for no change ("quick thinking, nice one",
+          "that's the right idea, thanks"): no request cue, no idiom, no negation;
+        - the side comes from the words alone at a similarity under `rescue_floor` and nothing
+          in the part asks for a change (no request cue, no idiom, no complaint or negation).
+        (`_request_cue` lists what counts as asking for a change.)"""
+        if result.needs_clarification or not result.features:
+            return result
+        names = [o.name for o in scene.objects]
+        doubt = None
+        for fm in result.features:
+            side = _side(fm.feature)
+            part = fm.text or text
+            ev = _evidence(part, names).get(side[0]) if side is not None else None
+            if ev is not None and ev.sign == -side[1]:
+                doubt = (f"{fm.feature.id} goes {side[0]} {side[1]:+d}, but the words of {part!r} point the "
+                         f"other way ({ev.explain()})")
+                break
+            if side is not None and fm.confidence < self.rescue_floor and not _asks_for_change(part, names, True):
+                doubt = (f"{fm.feature.id} comes from the words alone at similarity {fm.confidence:.2f} "
+                         f"(under {self.rescue_floor:.2f}) and nothing in {part!r} asks for a change")
+                break
+        if doubt is None and _praise_only(text, names):
+            doubt = "praise or thanks, and nothing in the line asks for a change"
+        if doubt is None:
+            return result
+        tail = capabilities_question(self.pack, list(dict.fromkeys(names)))
+        return MatchResult(
+            text, (), result.candidates, True,
+            f"That doesn't sound like a change I should make, so I haven't moved anything. {tail}",
+            "low_confidence", notes=(*result.notes, f"last check: {doubt}: asking, nothing applied"),
         )
 
     def _whole_or_nothing(self, text: str, result: MatchResult, parts: Sequence[str], scene: Scene) -> MatchResult:
@@ -685,6 +727,19 @@ class Matcher:
             if len(directed) == 1:
                 one = self._decide_one(directed[0], part_queries[list(parts).index(directed[0])], scene, index)
                 return replace(one, utterance=text, notes=(*one.notes, *said))
+        for part in parts:
+            if _ELLIPSIS.search(part.lower()) or (part not in directed and _LINE_PRONOUN.search(part.lower())):
+                # "higher, and the same near the cup", "slower near the cup and further from it" with two
+                # objects named: what the part refers to is another part's change or an object it cannot
+                # tell; doing the rest would be half the line
+                return MatchResult(
+                    text, (), whole.candidates, True,
+                    f"I'm not sure what {part!r} refers to, so I haven't changed anything (all of a line or none "
+                    f"of it): say each change in full, e.g. 'go higher near the cup and further from the bowl'.",
+                    "unclear_part",
+                    notes=(f"compound: {part!r} refers back to another part or an object it does not name; "
+                           f"all or nothing",),
+                )
         remarks = []
         sarcastic = is_sarcastic(text)  # "oh great, even slower": the praise is the complaint
         if directed:
@@ -1086,7 +1141,8 @@ def _is_place(part: str, names: Sequence[str]) -> bool:
 
 
 _REASON = re.compile(
-    r"^(?:(?:because|since|cause|cos|as)\b|(?:the|this|that|my|your|our)\s+object\s+(?:is|'s|was|are|were|looks|seems)\b|"
+    r"^(?:(?:because|since|cause|cos|as)\b|(?:the|this|that|my|your|our)\s+object\s+(?:is|'s|was|are|were|looks|seems|"
+    r"isn'?t|wasn'?t|aren'?t|won'?t)\b|"
     # a thing of the scene said to be there or to do something: "there's a cable by the bowl",
     # "the light reflects off the bowl"
     r"there'?s\b|there\s+(?:is|are|was|were)\b|(?:the|a|an)\s+(?!object\b)[a-z]+\s+(?:reflects|shines|glares|sits|lies|hangs|"
@@ -1132,6 +1188,108 @@ def _contrasts(directed: Sequence[str], names: Sequence[str]) -> list[str]:
             if others and not axes[p] & others:
                 out.append(p)
     return out
+
+
+_ACCLAIM = re.compile(
+    r"\b(?:thanks|thank\s+you|thx|cheers|nice\s+(?:one|job|work|going)|good\s+(?:job|work|robot|stuff|going)|"
+    r"great\s+(?:job|work|stuff|idea)|well\s+done|nicely\s+done|lovely|brilliant|excellent|superb|perfect|spot\s+on|"
+    r"love\s+(?:it|that|this)|bravo|impressive|smart|clever|great\s+work)\b"
+)
+"""Praise, thanks or agreement: such a line asks for a change only if other words do."""
+_REQUEST = re.compile(
+    r"(?:^|[,;.!?]\s*|\b(?:and|but|then|now|so|just|please|also)\s+)(?:go|move|make|keep|stay|get|bring|take|put|give|"
+    r"speed|slow|raise|lift|drop|lower|ease|step|hurry|back|shift|try|head|steer|pass|swing|come|hold|let|push|nudge|"
+    r"quit|avoid|mind|watch|aim|pull|turn|cut|tone|calm|pick|crank|dial|bump|knock|give|leave|clear|skip|reduce|"
+    r"increase|decrease|add|floor|hit|relax|chill|loosen|tighten|inch|creep|drift|veer|edge)\b"
+    r"|\b(?:could|can|would|will)\s+(?:you|we|it|the\s+(?:arm|robot))\b|\bplease\b|\bpls\b|\bshould\b|\bneeds?\s+to\b|"
+    r"\b(?:have|has|got)\s+to\b|\bwant\b|\bi'?d\s+(?:like|prefer|rather)\b|\blet'?s\b|\bhow\s+about\b|\bmore\b|"
+    r"\bless\b|\b(?:too|so|way|far)\s+\w+|\benough\b|\bany\s+\w+er\b|\b(?:bit|little|tad|touch|notch|smidge|slightly)\b"
+)
+"""Words that ask for a change: an imperative opening a clause ("now go faster"), a request
+frame ("could you", "please", "needs to"), a comparison or an amount ("more", "too slow",
+"a bit")."""
+
+
+def _asks_for_change(text: str, names: Sequence[str], complaint_counts: bool) -> bool:
+    """Whether the words ask for a change: a request cue (`_REQUEST`), a comparative
+    direction word ("quicker"), an idiom whose meaning is a request ("we haven't got all
+    day"), an amount, or a negation; with `complaint_counts`, also a direction word flipped by
+    a description of the motion ("the arm is way up in the clouds")."""
+    low = " ".join(text.lower().replace("\u2019", "'").split())
+    if _REQUEST.search(low) or parse_modifiers(text, names).count:
+        return True
+    hits = [h for e in _evidence(text, names).values() for h in e.hits]
+    if any(h.fixed or re.search(r"(?:er|ier)$", h.words) for h in hits):
+        return True
+    if any(h.flipped for h in hits):
+        before = [low[:h.start] for h in hits if h.flipped and h.start >= 0]
+        negated = any(re.search(r"\b(?:not|no|never|don'?t|didn'?t|doesn'?t|stop|quit|less|too)\b|n't\b", b) for b in before)
+        return complaint_counts or negated
+    return False
+
+
+_FRAME = re.compile(r"\b(?:it|this|that)(?:'s|\s+(?:is|was|seems|looks|keeps|gets|goes|went))\b|"
+                    r"\bthe\s+(?:arm|robot|motion|movement|path)\s+(?:is|was|\w+s)\b")
+
+
+def _praise_only(text: str, names: Sequence[str]) -> bool:
+    """Praise, thanks or agreement and no request (`_asks_for_change`): "quick thinking, nice
+    one". A sarcastic opener ("lovely, now it's practically touching the bowl") is praise
+    only when no description of the motion follows it: then the description is the complaint."""
+    low = " ".join(text.lower().replace("\u2019", "'").split())
+    opener = re.match(r"^(?:oh\s+)?\w+\s*[,!.]", low) if is_sarcastic(text) else None
+    rest = low[opener.end():] if opener else low
+    if _asks_for_change(text, names, False):
+        return False
+    if _ACCLAIM.search(rest):
+        return True
+    return opener is not None and not _FRAME.search(rest)
+
+
+_LINE_PRONOUN = re.compile(
+    r"\b(?:near|from|to|around|round|by|beside|past|of|towards|toward|at|close\s+to|next\s+to|off|behind|over|above)\s+"
+    r"(?P<pronoun>it|that\s+one|this\s+one)\b(?!\s+(?:way|much|bit|far|fast|close|all|up|down|over|off|again))"
+)
+_THERE = re.compile(
+    r"\b(?:slow\w*|fast\w*|quick\w*|speed\w*|hurr\w*|rush\w*|eas(?:e|y)\s+off|gentl\w*|calm\w*|brisk\w*)"
+    r"(?:\s+\w+){0,3}?\s+(?P<pronoun>(?:(?:around|near|by|over|round)\s+)?there)\b(?!'s|\s+(?:is|are|was|were)\b)"
+)
+
+
+def _pronoun_in_line(text: str, names: Sequence[str]) -> tuple[str, str] | None:
+    """"it" or "there" that points back to the one object named earlier in the same line
+    ("slower near the mouth and further from it", "stay away from the apple, and go slower
+    there"): written by name, so no part of the line loses its object and is dropped or
+    applied to the whole path. (text, note), or None when there is no such pronoun or the
+    line names no object or several (the pronoun then stays, and a part it leaves without
+    an object asks: `_decide_compound`)."""
+    low = " ".join(text.lower().replace("\u2019", "'").split())
+    named = list(dict.fromkeys(named_objects(low, names)))
+    if len(named) != 1:
+        return None
+    name = named[0]
+    first = min((m.start() for w in name.lower().split() if (m := compiled(rf"\b{re.escape(w)}s?\b").search(low))),
+                default=None)
+    if first is None:
+        return None
+    out, said = low, []
+    for pattern, words in ((_LINE_PRONOUN, f"the {name}"), (_THERE, f"near the {name}")):
+        for m in reversed(list(pattern.finditer(out))):
+            if m.start("pronoun") <= first:
+                continue
+            said.append(m.group("pronoun"))
+            out = out[:m.start("pronoun")] + words + out[m.end("pronoun"):]
+    if not said:
+        return None
+    return out, f"{', '.join(repr(w) for w in said)} = the {name}, named earlier in the line"
+
+
+_ELLIPSIS = re.compile(
+    r"\b(?:the\s+same|same\s+(?:for|with|thing|again|there|here)|likewise|ditto|do\s+(?:that|this|it|so)\b|"
+    r"(?:that|this)\s+(?:again|too|as\s+well))\b"
+)
+"""A part that repeats another part's change somewhere ("the same near the cup", "do that by
+the bowl"): its own words say where, not what."""
 
 
 def _only_choice(candidates: Sequence[Candidate], clear: dict[str, Evidence], named: Sequence[str]) -> Candidate | None:

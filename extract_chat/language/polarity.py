@@ -37,6 +37,14 @@ never moves a manipulation path."""
 
 _SURFACE = r"(?:the\s+)?(?:table(?:\s*top)?|surface|floor|ground)"
 
+_UP_WORDS = r"raise[sd]?|raising|lift(?:s|ed|ing)?|higher|increase[sd]?|boost(?:s|ed)?|bump(?:s|ed)?\s+up"
+_DOWN_WORDS = r"drop(?:s|ped|ping)?|lower(?:s|ed|ing)?|reduce[sd]?|cut(?:s|ting)?|decrease[sd]?|sink|knock(?:s|ed)?\s+down"
+_SPEED_NOUN = r"(?:the\s+|its\s+|your\s+|this\s+|that\s+|a\s+|overall\s+)*(?:speed|pace|tempo|velocity)"
+_ROOM_NOUN = r"(?:the\s+|its\s+|your\s+|a\s+)*(?:clearance|gap|margin|berth)"
+_MAY = r"(?:(?:should|could|can|must|might|needs?\s+to|has\s+to|ought\s+to|to)\s+)?(?:\w+\s+)?"
+"""A height word whose object is the speed ("drop the speed a little") or the room ("raise the
+clearance"): the words of that noun's axis, claimed before the height words."""
+
 # Everyday wording whose meaning is settled by the phrase itself: a complaint or a
 # negation around it does not flip it ("we haven't got all day" wants faster, "don't bump
 # the cup" and "it nearly knocked the cup over" both want further). Claimed first.
@@ -102,6 +110,15 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"\w+\s+up\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+up|(?<!the\s)speed(?=\s+(?:past|by|through|along|around)\s+(?:the|a|an|that|this|it|my|your)\b)",
      SPEED, +1, False),
     (r"\w+\s+down\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+down", SPEED, -1, False),
+    # the speed as the object of a height word says the speed's way, not the arm's: "raise the
+    # speed", "drop the pace", "bring the speed down", "a lower pace", "the speed should drop"
+    (rf"(?:{_UP_WORDS})\s+{_SPEED_NOUN}|\w+\s+{_SPEED_NOUN}\s+up\b|{_SPEED_NOUN}\s+{_MAY}(?:{_UP_WORDS}|go\s+up)",
+     SPEED, +1, False),
+    (rf"(?:{_DOWN_WORDS})\s+{_SPEED_NOUN}|\w+\s+{_SPEED_NOUN}\s+down\b|{_SPEED_NOUN}\s+{_MAY}(?:{_DOWN_WORDS}|go\s+down)",
+     SPEED, -1, False),
+    # and of the room kept from a thing: "raise the clearance from the cup", "drop the gap"
+    (rf"(?:{_UP_WORDS})\s+{_ROOM_NOUN}", DISTANCE, +1, False),
+    (rf"(?:{_DOWN_WORDS})\s+{_ROOM_NOUN}", DISTANCE, -1, False),
     (r"slow(?:s|ing)?\s+(?:it\s+)?down|calm\s+down|ease\s+(?:off|up)(?:\s+the\s+speed)?|take\s+(?:it\s+slow|your\s+time)|"
      # phrasal verbs of calming whose particle is no direction
      r"let\s+up|lighten\s+up|settle\s+down|simmer\s+down|wind\s+(?:it\s+)?down|cool\s+(?:it\s+)?down|chill\s+out", SPEED, -1, False),
@@ -111,7 +128,14 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"right\s+(?:up\s+to|next\s+to|by|now|away|there|here|above|over|against|into|before|after|past|through|across|"
      r"along|around|under|beside|alongside|in\s+front|on\s+top|onto|at)|all\s+right|that's\s+right|"
      # fixed expressions with a direction word in them that ask for no motion
-     r"you(?:'re|\s+are)\s+right|what'?s\s+up|(?:be|'ll\s+be|'m|am)\s+(?:right\s+)?back|quick\s+(?:question|one|note|thought|check)|"
+     r"you(?:'re|\s+are)\s+right|what'?s\s+up|"
+     # "right" = correct before a noun of judgement: "the right idea", "right call", "on the right track"
+     r"right\s+(?:idea|ideas|call|choice|decision|answer|approach|pick|track|amount|move|thing|stuff|result|spot|"
+     r"place|kind|sort|time|moment|balance|way\s+(?:to|of)|direction,)|"
+     # praise whose words are direction or speed words: "top job", "high marks", "quick thinking"
+     r"top\s+(?:job|work|stuff|marks|notch|class|effort)|high\s+(?:marks|praise|five|standard)|"
+     r"(?:quick|fast|rapid|slow)\s+(?:work|thinking|thinker|learner|learning|study|reflexes|reactions?|response|wit|"
+     r"fix|job|draw|hands|mind)|(?:be|'ll\s+be|'m|am)\s+(?:right\s+)?back|quick\s+(?:question|one|note|thought|check)|"
      # a speed word as the adjective of a thing that is not the motion: "a fast reply", "what a slow day"
      r"(?:a|an|the|this|that|such\s+a|my|your|one)\s+(?:very\s+|really\s+|pretty\s+)?(?:slow|fast|quick|rapid|speedy)\s+"
      r"(?!(?:pace|speed|motion|movement|move|moves|rate|tempo|velocity|path|trajectory|run|pass|approach|sweep|swing|"
@@ -278,6 +302,9 @@ class Hit:
     clause: int
     start: int = -1
     """Where the words start in the normalised text (-1: not from the text, e.g. an amount)."""
+    fixed: bool = False
+    """From an idiom whose meaning is settled by the phrase ("we haven't got all day"): a
+    request by its own words, whatever frames it (the matcher's last check reads this)."""
 
 
 @dataclass(frozen=True)
@@ -471,7 +498,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
             hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
             continue
-        hits.append(Hit(axis, -side if flipped else side, text[start:end], flipped, weak, c, start))
+        hits.append(Hit(axis, -side if flipped else side, text[start:end], flipped, weak, c, start, fixed))
     return hits
 
 

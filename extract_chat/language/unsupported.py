@@ -25,9 +25,25 @@ from dataclasses import dataclass
 
 _OBJ = r"(?:the|a|an|it|that|this|them|my|your|\w+)"
 _NOT_THE_ARM = (r"(?!(?:arm|gripper|tool|hand|path|trajectory|height|speed|pace|motion|movement|whole|end|wrist|"
-                r"robot|thing|route|line|level|bar|position|course|stakes|game|temperature|"
+                r"robot|thing|route|line|level|bar|position|course|stakes|game|temperature|tempo|velocity|rate|clearance|gap|"
+                r"margin|distance|room|space|berth|"
                 r"bit|little|tad|touch|smidge|notch|lot|few|fraction|hair|couple|half|wee|small|tiny|hint|good)\b)")
 """After "lift the" / "push the": what moves is the arm, not a thing ("lift the arm higher")."""
+
+_MOTION_OBJECT = (r"(?:{verb})(?:s|es|ed|ing)?\s+(?:the|its|your|this|that)\s+(?:whole\s+)?(?:motion|movement|move|path|"
+                  r"trajectory|run|route|trip|journey|sweep|pass|reach|arc|stroke)\s+(?:off\s+)?(?:(?:a\s+)?(?:bit|little|tad|"
+                  r"touch|lot)\s+)?(?:at|by|near|next|beside|over|under|closer|nearer|further|farther|higher|lower|left|right|"
+                  r"on|in|inside|above|below|behind|more|just|right|against|up|from)")
+"""An end or a start said with the motion as the verb's object: "end the motion next to the
+apple", "finish the run closer to the jug", "start the motion by the bowl"."""
+
+_SPEED_WORD = (r"(?:slow\w*|fast\w*|quick\w*|speed\w*|pace|brisk\w*|eas(?:e|y)|gentl\w*|brak\w*|hurr\w*|rush\w*|"
+               r"accelerat\w*|decelerat\w*)")
+_RUN_PART = (r"(?:(?:at|in|for|during|near|towards?|toward|by)\s+the\s+(?:start|beginning|middle|outset)|at\s+first|early\s+on|"
+             r"later\s+on|(?:in|for|during)\s+the\s+(?:first|second|last|final|early|later)\s+(?:half|part|third|stretch|bit|leg|"
+             r"section|stage)|(?:towards?|toward)\s+the\s+middle|halfway\s+(?:through|along))\b")
+"""Speed words and a part of the run in time: together, a speed profile ("ease off at the
+start"); a height word with a part of the path ("it sags in the middle") is a shift, not this."""
 
 CATEGORIES: tuple[tuple[str, str, str], ...] = (
     # (category, what the reply says it cannot do, pattern)
@@ -39,7 +55,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"pick(?:s|ed|ing)?\s+up\s+(?!(?:the\s+)?(?:pace|speed|steam|tempo|rate)\b)" + _OBJ + r"|pick(?:s|ed|ing)?\s+" + _OBJ + r"(?:\s+\w+)?\s+up|"
      r"grip\s+(?:the|it|that|this))\b"),
     ("release", "release or put down objects",
-     r"\b(?:release\w*|let\s+go|drop(?:s|ped|ping)?\s+(?:the|a|an|that|this)\s+(?!height|path|speed|arm|tool|whole)\w+|"
+     r"\b(?:release\w*|let\s+go|drop(?:s|ped|ping)?\s+(?:the|a|an|that|this)\s+" + _NOT_THE_ARM + r"\w+|"
      r"drop(?:s|ped|ping)?\s+it\s+(?:in|into|on|onto|off)|put\s+(?:it|the\s+\w+(?:\s+\w+)?|that)\s+down|"
      r"set\s+(?:it|the\s+\w+)\s+down|place\s+(?:it|the)|"
      # putting a thing somewhere: "leave the cup on the table", "dump it in the bowl"
@@ -58,7 +74,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"angle\s+(?:the|it)|face\s+the\s+(?:camera|tool|gripper)|hold\s+it\s+level|tip(?:s|ping)?\s+it|keep\s+it\s+level|"
      r"\w+\s+the\s+wrist|wrist)\b"),
     ("start point", "move the start point",
-     r"\b(?:start(?:s|ing)?\s+(?:from|at|point|position|off\s+(?:at|from))|starting\s+(?:point|position|pose)|"
+     r"\b(?:" + _MOTION_OBJECT.format(verb=r"start|begin|commence|launch") + r"|start(?:s|ing)?\s+(?:from|at|point|position|off\s+(?:at|from))|starting\s+(?:point|position|pose)|"
      r"start(?:s|ing)?\s+(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+)?(?:further|farther|higher|lower|closer|nearer|more|"
      r"left|right|forward|back|over|out|behind|in\s+front|above|below|next)\b|"
      r"begin(?:s|ning)?\s+(?:from|at|the\s+motion|(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+)?(?:closer|further|farther|"
@@ -66,7 +82,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"the\s+start\s+(?:point|position)|start\s+point|start(?:ing)?\s+(?:spot|place|location|pose)|"
      r"first\s+(?:point|spot|waypoint|position))\b"),
     ("end point", "move the end point or the goal",
-     r"\b(?:end(?:s|ing)?\s+(?:up|at|point|position|next|over|near|beside|by|closer|further|higher|lower|on|in|under|"
+     r"\b(?:" + _MOTION_OBJECT.format(verb=r"end|finish|stop|terminate|conclude|complete") + r"|end(?:s|ing)?\s+(?:up|at|point|position|next|over|near|beside|by|closer|further|higher|lower|on|in|under|"
      r"inside|right|just)|"
      r"endpoint|end\s+point|finish(?:es|ing)?\s+(?:at|over|near|beside|by|the\s+motion|closer|higher|lower|next|further|"
      r"farther|left|right|more|in\s+front|behind|above|below)|"
@@ -95,7 +111,14 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"decelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|ramp\w*|gradual\w*|progressiv\w*|"
      r"little\s+by\s+little|(?:faster|slower)\s+and\s+(?:faster|slower)|as\s+you\s+go|over\s+time|"
      r"(?:towards|toward|near|at)\s+the\s+(?:end|finish)|before\s+(?:the\s+)?(?:turns|corners|curves|bends|end|finish)|"
-     r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as|over|towards))"),
+     r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as|over|towards)|"
+     # the path's turns are no object: "ease off before each turn", "brake into every corner",
+     # "take the corners more gently", "a bit faster coming out of each bend"
+     r"(?:each|every|all\s+the|any)\s+(?:sharp\s+|tight\s+)?(?:turn|corner|curve|bend)s?|"
+     r"(?:before|after|at|in|into|on|through|around|round|out\s+of|entering|leaving|exiting|approaching|taking|take|takes)"
+     r"\s+(?:the|those|these)\s+(?:sharp\s+|tight\s+)?(?:turns?|corners?|curves?|bends?)|"
+     # a part of the run in time, said of the speed: "ease off at the start", "quicker towards the middle"
+     rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+{_RUN_PART}|{_RUN_PART}\s*,?(?:\s+\w+){{0,3}}?\s+{_SPEED_WORD})"),
     ("task", "do other tasks (pour, push, press, stir, wipe, shake, throw, fetch ...)",
      r"\b(?:pour\w*|stir(?:s|red|ring)?|wip(?:e|es|ed|ing)|throw\w*|toss\w*|shak(?:e|es|ing)|wash\w*|"
      r"fetch\w*|(?:push|press|poke|prod|tap|flick|kick|pull|drag|slide)(?:es|s|ed|ing)?\s+(?:on\s+)?(?:the|a|an|that|this)\s+"
