@@ -1193,7 +1193,9 @@ def _contrasts(directed: Sequence[str], names: Sequence[str]) -> list[str]:
 _ACCLAIM = re.compile(
     r"\b(?:thanks|thank\s+you|thx|cheers|nice\s+(?:one|job|work|going)|good\s+(?:job|work|robot|stuff|going)|"
     r"great\s+(?:job|work|stuff|idea)|well\s+done|nicely\s+done|lovely|brilliant|excellent|superb|perfect|spot\s+on|"
-    r"love\s+(?:it|that|this)|bravo|impressive|smart|clever|great\s+work)\b"
+    r"love\s+(?:it|that|this)|bravo|impressive|smart|clever|great\s+work|wonderful|fantastic|amazing|awesome|sweet|"
+    r"exactly|correct|nice(?!\s+and\b)|good(?!\s+(?:distance|bit|deal|way|amount|few|clearance|gap))|"
+    r"great(?!\s+(?:distance|deal|height|speed|gap))|cool(?!\s+(?:it|down|off)))\b"
 )
 """Praise, thanks or agreement: such a line asks for a change only if other words do."""
 _REQUEST = re.compile(
@@ -1201,7 +1203,7 @@ _REQUEST = re.compile(
     r"speed|slow|raise|lift|drop|lower|ease|step|hurry|back|shift|try|head|steer|pass|swing|come|hold|let|push|nudge|"
     r"quit|avoid|mind|watch|aim|pull|turn|cut|tone|calm|pick|crank|dial|bump|knock|give|leave|clear|skip|reduce|"
     r"increase|decrease|add|floor|hit|relax|chill|loosen|tighten|inch|creep|drift|veer|edge)\b"
-    r"|\b(?:could|can|would|will)\s+(?:you|we|it|the\s+(?:arm|robot))\b|\bplease\b|\bpls\b|\bshould\b|\bneeds?\s+to\b|"
+    r"|\b(?:could|can|would|will)\s+(?:you|we|it|the\s+(?:arm|robot))\b|\b(?:you|we|it)\s+(?:could|can|might|may)\b|\bif\s+you\b|\bplease\b|\bpls\b|\bshould\b|\bneeds?\s+to\b|"
     r"\b(?:have|has|got)\s+to\b|\bwant\b|\bi'?d\s+(?:like|prefer|rather)\b|\blet'?s\b|\bhow\s+about\b|\bmore\b|"
     r"\bless\b|\b(?:too|so|way|far)\s+\w+|\benough\b|\bany\s+\w+er\b|\b(?:bit|little|tad|touch|notch|smidge|slightly)\b"
 )

@@ -409,6 +409,35 @@ def _mentions_object(clause_text: str, object_names: Iterable[str]) -> bool:
     return any(mentions_object(clause_text, name) for name in object_names)
 
 
+_SIDE_NOUNS = frozenset("""
+side sides hand handed edge edges end ends corner corners part parts half bit bits one ones lane wing flank area
+region portion section zone direction
+""".split())
+_FUNCTION_WORDS = frozenset("""
+and or of a an the by please now more slightly then but so just some again instead too as at for to in on near past
+over under around when while if with there here little tad touch lot is was are be it i you we this that than about
+from into onto off up down away further closer still even much very really quite also again first next
+maybe perhaps possibly probably though anyway thanks thank cheers ok okay yeah yes no not pls either mate
+""".split())
+_BEFORE_ADJECTIVE = re.compile(r"\b(?:the|a|an|your|my|its|our|their|exactly\s+the|just\s+the)\s+(?:(?:very|far|same)\s+)?$")
+
+
+def _judgement_adjective(text: str, start: int, end: int, names: tuple[str, ...]) -> bool:
+    """"right" (or "left") between an article and a noun that is no side of a thing and no
+    scene object: "the right idea", "on the right lines", "the right notion" mean correct, so
+    they name no direction (and no description frame can flip them into "left")."""
+    if text[start:end] not in ("right", "left") or not _BEFORE_ADJECTIVE.search(text[:start]):
+        return False
+    m = re.match(r"\s+([a-z]+)\b", text[end:])
+    if m is None:
+        return False
+    noun = m.group(1)
+    if noun in _SIDE_NOUNS or noun in _FUNCTION_WORDS or noun.endswith("ly"):
+        return False
+    object_words = {w for n in names for w in re.findall(r"[a-z0-9']+", n.lower())}
+    return noun not in object_words and noun.rstrip("s") not in object_words
+
+
 def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     """Direction words in reading order, flipped where negated or complained about,
     distance only near objects."""
@@ -428,6 +457,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 taken[i] = True
             raw.append((m.start(), m.end(), axis, side, weak, fixed))
     raw.sort()
+    raw = [r for r in raw if not (r[2] == LATERAL and _judgement_adjective(text, r[0], r[1], names))]
     negations = [(m.start(), m.end()) for m in _NEGATOR.finditer(text) if not any(taken[m.start():m.end()])]
     complaints = [(m.start(), m.end()) for m in _COMPLAINT.finditer(text)]
     sarcastic = _SARCASM.search(text)
