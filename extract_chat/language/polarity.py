@@ -254,7 +254,17 @@ _SARCASM = re.compile(
     r"^(?:oh\s+)?(?:great|brilliant|fantastic|lovely|wonderful|perfect|sure|wow|terrific|superb|marvell?ous|"
     r"splendid|awesome)\s*[,!.]"
 )
-"""A sarcastic opener: every flippable direction word after it is a complaint."""
+"""A sarcastic opener: every flippable direction word after it is a complaint, when the rest
+of the line says so too (`_SARCASM_CUE`)."""
+_SARCASM_CUE = re.compile(
+    r"\b(?:even|again|some\s+more|any\s+\w+er|why\s+not|why\s+don'?t\s+you|another|just\s+what|exactly\s+what|"
+    r"practically|barely|hardly|love\s+(?:that|it)|thanks\s+a\s+lot|so\s+much\s+for|as\s+if|yet|ever)\b|"
+    r"\b(?:it|that|this)(?:'s|\s+is|\s+was)\b|\breal(?:ly)?\s+\w+"
+)
+"""What makes a praise opener sarcastic ("oh great, even slower", "sure, why not brush the cup",
+"lovely, now it's practically touching the bowl"). Without it the opener may be sincere."""
+_SINCERE = re.compile(r"^\s*(?:now|next|please|pls|then|so|and|just|but|could\s+you|can\s+you|let'?s)\b")
+"""A request right after a praise opener with no sarcasm cue: "great, now go higher"."""
 _ENOUGH = re.compile(r"^\s*(?:\w+\s+)?enough\b")
 """"not high enough": the negation asks for more, so it does not flip."""
 _MOTION_VERB = re.compile(
@@ -461,6 +471,11 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     negations = [(m.start(), m.end()) for m in _NEGATOR.finditer(text) if not any(taken[m.start():m.end()])]
     complaints = [(m.start(), m.end()) for m in _COMPLAINT.finditer(text)]
     sarcastic = _SARCASM.search(text)
+    unsure_opener = None
+    if sarcastic is not None and not _SARCASM_CUE.search(text[sarcastic.end():]):
+        # "great, now go higher" is praise then a request; "great, slower" may be either
+        unsure_opener = None if _SINCERE.match(text[sarcastic.end():]) else sarcastic
+        sarcastic = None
     named = named_objects(text, names)
     lone = named[0] if len(named) == 1 else None
     """The one object the line names: a strong distance word in another clause is about it
@@ -514,6 +529,12 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 and not _HYPOTHETICAL.search(text[:frame[0]])
             )
             flipped = negated or complained
+            if unsure_opener is not None and unsure_opener.end() <= start and not complained:
+                # a bare praise opener before a direction word: sincere or sarcastic, the words
+                # cannot tell, so the axis is made contradictory and the matcher asks
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue
             if complained and not negated and _PRAISE.search(clause_texts.get(c, "")):
                 continue  # "it goes up nicely": a description of what is fine
             if weak and complained and not negated:

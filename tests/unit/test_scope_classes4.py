@@ -1,0 +1,167 @@
+"""Issue 14, fourth round: the lines the assistant acted on wrongly (flips, praise that moved,
+speed said as the object of a height word, speed profiles, end points inside compounds,
+half-done compounds with "it"/"there"), and the last check over every acted result. The
+lines here are in no data file. Real model, real matcher."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+
+from extract_chat.language.matcher import _asks_for_change, _pronoun_in_line
+from extract_chat.language.polarity import read_polarity
+from extract_chat.language.unsupported import find_unsupported
+from tests.conftest import KITCHEN, ids
+
+NAMES = [n for n, _ in KITCHEN]
+
+
+@pytest.mark.parametrize("line", [
+    # "right" = correct before a noun of judgement: no direction, and no frame flips it to "left"
+    "that's the right answer, cheers", "you picked the right option", "you're on the right road now",
+])
+def test_right_as_correct_names_no_direction(line):
+    assert "lateral" not in read_polarity(line, NAMES), read_polarity(line, NAMES)
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("go to the right side", "y_cart_increase"), ("a bit to the right of the apple", "y_cart_increase"),
+    ("over to the right, maybe", "y_cart_increase"), ("stay on the left edge", "y_cart_decrease"),
+])
+def test_right_and_left_as_sides_stay_directions(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", [
+    # praise or thanks with a speed or direction word, and nothing that asks for a change
+    "quick work, thanks", "lovely job, nice and fast", "well done, that was fast", "top work, cheers",
+])
+def test_praise_moves_nothing(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert r.needs_clarification and not r.features, r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("thanks, a bit quicker now", "speed_increase"), ("great, now go higher", "z_cart_increase"),
+    ("nice, but could it be slower", "speed_decrease"),
+])
+def test_praise_beside_a_request_acts(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    # the speed (or the room kept) as the object of a height word is that axis, not height
+    ("raise the pace", "speed_increase"), ("cut the tempo a little", "speed_decrease"),
+    ("bring the pace down near the bowl", "obj_speed_decrease:bowl"), ("lower the gap to the cup", "obj_distance_decrease:cup"),
+    ("the pace could drop a touch", "speed_decrease"),
+])
+def test_speed_as_the_object_of_a_height_word(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", [
+    "slow down round every bend", "quicker in the second half", "take the bends faster", "ease up at the beginning",
+])
+def test_speed_over_the_turns_or_the_run_is_a_speed_profile(matcher, kitchen, line):
+    assert "speed profile" in [u.category for u in find_unsupported(line)]
+    r = matcher.match(line, kitchen)
+    assert r.reason == "unsupported" and not r.features, r.explain()
+
+
+def test_speed_near_an_object_is_no_profile(matcher, kitchen):
+    r = matcher.match("slow down round the bowl", kitchen)
+    assert ids(r) == ["obj_speed_decrease:bowl"], r.explain()
+
+
+@pytest.mark.parametrize("line, category", [
+    ("lower, and finish the movement over the bowl", "end point"), ("start the run beside the jug", "start point"),
+    ("faster please, but stop the path near the apple", "end point"),
+])
+def test_end_or_start_with_the_motion_as_object_is_refused_whole(matcher, kitchen, line, category):
+    r = matcher.match(line, kitchen)
+    assert r.reason == "unsupported" and not r.features, r.explain()
+    assert any(u.startswith(category) for u in r.unsupported), r.unsupported
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("keep away from the bowl and go slower past it", ["obj_distance_increase:bowl", "obj_speed_decrease:bowl"]),
+    ("stay clear of the jug and hurry up there", ["obj_distance_increase:water jug", "obj_speed_increase:water jug"]),
+])
+def test_it_and_there_point_back_to_the_object_of_the_line(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
+
+
+def test_the_lines_own_object_wins_over_the_last_turns(matcher, kitchen):
+    r = matcher.match("keep away from the bowl and go slower past it", kitchen, last_object="cup")
+    assert ids(r) == ["obj_distance_increase:bowl", "obj_speed_decrease:bowl"], r.explain()
+
+
+def test_no_pronoun_is_resolved_when_the_line_names_two_objects():
+    assert _pronoun_in_line("slower near the cup and the bowl, and further from it", NAMES) is None
+    assert _pronoun_in_line("lift it up near the cup", NAMES) is None  # "it" is the arm
+
+
+@pytest.mark.parametrize("line", [
+    "lower, and the same by the bowl", "slower near the cup and the bowl, and keep further from it",
+])
+def test_a_part_that_refers_to_what_it_cannot_tell_asks(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert r.needs_clarification and not r.features and r.reason == "unclear_part", r.explain()
+
+
+# --- the last check over every acted result --------------------------------------------------
+
+def test_the_last_check_asks_when_the_words_point_the_other_way(matcher, kitchen):
+    r = matcher.match("go higher", kitchen)
+    assert ids(r) == ["z_cart_increase"]
+    down = next(c for c in r.candidates if c.feature.id == "z_cart_decrease")
+    wrong = replace(r, features=(replace(r.features[0], feature=down.feature, confidence=down.score),))
+    checked = matcher._check_acted("go higher", wrong, kitchen)
+    assert checked.needs_clarification and not checked.features
+    assert any("point the other way" in n for n in checked.notes)
+    assert matcher._check_acted("go higher", r, kitchen) is r
+
+
+@pytest.mark.parametrize("line", ["swift result", "quick chat"])
+def test_a_side_from_words_alone_under_the_floor_needs_a_request(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert r.needs_clarification and not r.features, r.explain()
+    assert any(n.startswith("last check") for n in r.notes), r.notes
+
+
+@pytest.mark.parametrize("line, asks", [
+    ("we haven't got all day", True), ("make it snappier", True), ("it's not a race", True),
+    ("could you nudge it", True), ("quick chat", False), ("swift result", False),
+])
+def test_what_counts_as_asking_for_a_change(line, asks):
+    assert _asks_for_change(line, NAMES, True) is asks
+
+
+@pytest.mark.parametrize("line, expected", [
+    # a praise opener before a request is praise, not sarcasm ("great, now go higher" went lower)
+    ("lovely, now go a bit left", ["y_cart_decrease"]), ("superb, please slow down", ["speed_decrease"]),
+    # with a second cue it stays sarcasm: the complaint wants the other way
+    ("oh brilliant, even faster", ["speed_decrease"]), ("perfect, it's lower again", ["z_cart_increase"]),
+    # a bare opener cannot tell: ask
+    ("terrific, higher", []), ("splendid, to the left", []),
+])
+def test_a_praise_opener_flips_only_with_a_second_sarcasm_cue(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
+    if not expected:
+        assert r.needs_clarification
+
+
+@pytest.mark.parametrize("line, axis", [
+    # praise whose words are speed or height words names no axis
+    ("quick thinking there", "speed"), ("fast learner", "speed"), ("top job", "vertical"), ("high marks", "vertical"),
+    # and "right" = correct in fixed phrases without an article
+    ("right call", "lateral"), ("right choice", "lateral"),
+])
+def test_praise_idioms_claim_their_direction_words(line, axis):
+    assert axis not in read_polarity(line, NAMES), read_polarity(line, NAMES)
