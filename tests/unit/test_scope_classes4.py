@@ -107,7 +107,11 @@ def test_no_pronoun_is_resolved_when_the_line_names_two_objects():
 
 
 @pytest.mark.parametrize("line", [
-    "lower, and the same by the bowl", "slower near the cup and the bowl, and keep further from it",
+    # "the same" / "likewise" repeat another part's change somewhere: their "near" is no direction
+    "lower, and the same near the bowl", "faster, and likewise near the cup",
+    # "it" after two objects: which one is not said, and dropping the part would be half the line
+    "go higher near the cup, then left of the bowl, and further from it",
+    "slower near the cup and the bowl, and keep further from it",
 ])
 def test_a_part_that_refers_to_what_it_cannot_tell_asks(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
