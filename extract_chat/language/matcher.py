@@ -1205,7 +1205,8 @@ _REQUEST = re.compile(
     r"increase|decrease|add|floor|hit|relax|chill|loosen|tighten|inch|creep|drift|veer|edge)\b"
     r"|\b(?:could|can|would|will)\s+(?:you|we|it|the\s+(?:arm|robot))\b|\b(?:you|we|it)\s+(?:could|can|might|may)\b|\bif\s+you\b|\bplease\b|\bpls\b|\bshould\b|\bneeds?\s+to\b|"
     r"\b(?:have|has|got)\s+to\b|\bwant\b|\bi'?d\s+(?:like|prefer|rather)\b|\blet'?s\b|\bhow\s+about\b|\bmore\b|"
-    r"\bless\b|\b(?:too|so|way|far)\s+\w+|\benough\b|\bany\s+\w+er\b|\b(?:bit|little|tad|touch|notch|smidge|slightly)\b"
+    r"\bless\b|\b(?:too|so|way|far)\s+\w+|\benough\b|\bany\s+\w+er\b|"
+    r"\b(?:a\s+(?:little|bit|tad|touch|notch|smidge)|bit|tad|notch|smidge|slightly)\b"
 )
 """Words that ask for a change: an imperative opening a clause ("now go faster"), a request
 frame ("could you", "please", "needs to"), a comparison or an amount ("more", "too slow",

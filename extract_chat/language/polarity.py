@@ -109,6 +109,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # the particle of a verb whose object is the speed says which way: "crank up the speed"
      r"\w+\s+up\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+up|(?<!the\s)speed(?=\s+(?:past|by|through|along|around)\s+(?:the|a|an|that|this|it|my|your)\b)",
      SPEED, +1, False),
+    (r"(?:top|full|maximum|max)\s+speed(?:\s+ahead)?|flat\s+out", SPEED, +1, False),
     (r"\w+\s+down\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+down", SPEED, -1, False),
     # the speed as the object of a height word says the speed's way, not the arm's: "raise the
     # speed", "drop the pace", "bring the speed down", "a lower pace", "the speed should drop"
@@ -132,6 +133,21 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # "right" = correct before a noun of judgement: "the right idea", "right call", "on the right track"
      r"right\s+(?:idea|ideas|call|choice|decision|answer|approach|pick|track|amount|move|thing|stuff|result|spot|"
      r"place|kind|sort|time|moment|balance|way\s+(?:to|of)|direction,)|"
+     # idioms with a direction word that ask for no motion: "behind schedule", "sit back and watch",
+     # "keep up the good work", "things are looking up", "the bottom line", "it's high time"
+     r"(?:behind|ahead\s+of)\s+(?:schedule|time|the\s+curve|the\s+game)|sit\s+back|back\s+to\s+square\s+one|"
+     r"keep\s+up\s+the\s+(?:good\s+)?work|step\s+up\s+(?:your|my|our|the)\s+game|(?:a|one)\s+step\s+up|"
+     r"(?:looking|look|looks)\s+up(?!\s+(?:at|to|there|here|higher|more)\b)|bottom\s+line|back\s+on\s+track|"
+     r"(?:'ll\s+be|will\s+be|be|'m|am)\s+down\s+(?:in|soon|shortly|later)|high\s+time|"
+     r"up\s+to\s+(?:you|me|them|him|her|us|date|scratch|par)\b|"
+     # the particle of a phrasal verb that is no motion: "wrap up", "set up", "shut down", "write it down"
+     r"(?:wrap|wrapped|wrapping|give|gave|giving|set|setting|hang|hung|show|showed|mix|mixed|sum|summed|shut|warm|"
+     r"warmed|boot|booted|power|powered|load|loaded|clean|cleaned|tidy|tidied|catch|caught|fire|fired|break|broke|write|"
+     r"wrote|note|noted|jot|jotted|make|made|own|owned|fess|mess|messed)\s+(?:it\s+|that\s+|this\s+)?(?:up|down)"
+     r"(?!\s+(?:a\s+(?:bit|little|tad|touch|notch)|higher|lower|more|further|slightly|some)\b)|"
+     # a height word whose object is someone's thing: "lower your expectations", "raise your voice"
+     r"(?:raise|lower|lift|drop|keep)\s+(?:your|my|his|her|our|their)\s+(?!(?:arm|gripper|hand|tool|path|speed|pace|"
+     r"height|distance|clearance|motion)\b)[a-z]+|"
      # praise whose words are direction or speed words: "top job", "high marks", "quick thinking"
      r"top\s+(?:job|work|stuff|marks|notch|class|effort)|high\s+(?:marks|praise|five|standard)|"
      r"(?:quick|fast|rapid|slow)\s+(?:work|thinking|thinker|learner|learning|study|reflexes|reactions?|response|wit|"
@@ -428,21 +444,43 @@ and or of a an the by please now more slightly then but so just some again inste
 over under around when while if with there here little tad touch lot is was are be it i you we this that than about
 from into onto off up down away further closer still even much very really quite also again first next
 maybe perhaps possibly probably though anyway thanks thank cheers ok okay yeah yes no not pls either mate
+your my his her our their its me him them us they he she one can could will would should must might do does did
 """.split())
 _BEFORE_ADJECTIVE = re.compile(r"\b(?:the|a|an|your|my|its|our|their|exactly\s+the|just\s+the)\s+(?:(?:very|far|same)\s+)?$")
 
 
+_ADJECTIVES = frozenset("right left low high top bottom upper back front fast slow quick rapid speedy swift brisk snappy near "
+                        "far".split())
+_MOTION_NOUNS = frozenset("""
+path paths route trajectory motion movement move moves pass passes arc sweep swing run runs approach speed pace tempo
+velocity height level position point way line angle turn turns curve stretch leg stage altitude elevation clearance
+distance gap margin trip journey go setting enough gear swoop dive dip climb descent ascent drop rise glide flight
+flyby hover lift landing entry exit pull push sweep pass
+""".split())
+_COMPARATIVES = frozenset("""
+tighter wider snappier gentler smoother sooner later earlier more less higher lower faster slower quicker closer nearer
+further farther slightly wards
+""".split())
+_CLAUSE_START = re.compile(r"(?:^|[,;:.!?]\s*)$")
+
+
 def _judgement_adjective(text: str, start: int, end: int, names: tuple[str, ...]) -> bool:
-    """"right" (or "left") between an article and a noun that is no side of a thing and no
-    scene object: "the right idea", "on the right lines", "the right notion" mean correct, so
-    they name no direction (and no description frame can flip them into "left")."""
-    if text[start:end] not in ("right", "left") or not _BEFORE_ADJECTIVE.search(text[:start]):
+    """A direction word as the adjective of a noun that is no side of a thing, no part of
+    the motion and no scene object, after an article or opening a clause: "the right idea",
+    "on the right lines" (correct), "low battery", "back door", "slow news day". They name no
+    direction, and no description frame can flip them ("that's the right idea" is not left)."""
+    word = text[start:end]
+    if word not in _ADJECTIVES:
+        return False
+    before = text[:start]
+    if not (_BEFORE_ADJECTIVE.search(before) or _CLAUSE_START.search(before)):
         return False
     m = re.match(r"\s+([a-z]+)\b", text[end:])
     if m is None:
         return False
     noun = m.group(1)
-    if noun in _SIDE_NOUNS or noun in _FUNCTION_WORDS or noun.endswith("ly"):
+    if (noun in _SIDE_NOUNS or noun in _FUNCTION_WORDS or noun in _MOTION_NOUNS or noun in _ADJECTIVES
+            or noun.endswith("ly") or noun in SINGLE_WORDS or noun in _COMPARATIVES):
         return False
     object_words = {w for n in names for w in re.findall(r"[a-z0-9']+", n.lower())}
     return noun not in object_words and noun.rstrip("s") not in object_words
@@ -467,7 +505,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 taken[i] = True
             raw.append((m.start(), m.end(), axis, side, weak, fixed))
     raw.sort()
-    raw = [r for r in raw if not (r[2] == LATERAL and _judgement_adjective(text, r[0], r[1], names))]
+    raw = [r for r in raw if not (r[2] is not None and not r[5] and _judgement_adjective(text, r[0], r[1], names))]
     negations = [(m.start(), m.end()) for m in _NEGATOR.finditer(text) if not any(taken[m.start():m.end()])]
     complaints = [(m.start(), m.end()) for m in _COMPLAINT.finditer(text)]
     sarcastic = _SARCASM.search(text)

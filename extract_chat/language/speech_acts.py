@@ -55,7 +55,10 @@ _DESCRIPTION = re.compile(
     r"^\s*(?:(?:but|and|so|ok(?:ay)?|hmm+|look|well|see)[,\s]+)?(?:the|this|that|my|your|our)\s+object\s+"
     r"(?:is|are|was|were|sits|sit|stands|stand|looks|seems|'s|lies|rests)\s+(?:\w+ly\s+)?"
     r"(?:on|in|at|to|near|next|beside|behind|by|under|over|above|below|left|right|here|there|fine|ok|okay|full|empty|"
-    r"where|nice|lovely|pretty|beautiful|red|green|blue|yellow|white|black|shiny|new|old|mine|yours)\b",
+    r"where|nice|lovely|pretty|beautiful|red|green|blue|yellow|white|black|shiny|new|old|mine|yours|"
+    # a comparison of scene objects: "the apple is higher than the cup"
+    r"(?:a\s+bit\s+|a\s+little\s+|much\s+|slightly\s+)?(?:higher|lower|taller|shorter|closer|nearer|further|farther|bigger|"
+    r"smaller)\s+than)\b",
     re.IGNORECASE,
 )
 _COMPLAINT_WORDS = re.compile(r"\b(?:too|so|enough|not|way|n't|never|always|still)\b|n't\b", re.IGNORECASE)

@@ -152,7 +152,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
 _RELATION_VERBS = (
     "avoid|avoiding|approach|approaching|pass|passing|clear|clearing|skirt|dodge|miss|mind|watch|hug|hugging|graze|"
     "grazing|brush|touch|nudge|hit|hitting|bump|bumping|crowd|crowding|near|reach|reaching|follow|circle|round|"
-    "give|keep|leave|stay|see|spare|respect|protect|dodge|sidestep|bypass|beware|evade|circumvent|shun|hurry|rush|speed|slow|go|move|get|come|"
+    "give|keep|leave|stay|see|spare|respect|protect|dodge|sidestep|bypass|beware|evade|circumvent|shun|hurry|rush|speed|slow|go|get|come|"
     "drive|walk|run|steer|head|track|trace|skim|scrape|clip|knock|nearly|almost|just|please|and|then|but|also|"
     "than|like|about|from|to|towards|toward|near|past|by|around|beside|behind|over|under|above|below|at|of|with|"
     "into|onto|off|closer|further|farther|away|nearer|is|was|are|the|more|less|too|so|not|don't|never|mention|"
@@ -202,6 +202,16 @@ _CONJUNCT_SLOT = re.compile(
     r"(?:the|that|this|my|your)\s+([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?"
 )
 """The second object of a pair in the slot: "away from the cup and the mug" names the mug too."""
+_SUBJECT_SLOT = re.compile(
+    r"(?:^|[,;.!?]\s*|\b(?:but|and|so)\s+)(?:the|my|your|our|this|that|his|her|their)\s+([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?\s+"
+    r"(?:is|was|are|were|seems?|looks?|feels?|sits?|stands?|hangs?|(?:should|could|must|needs?\s+to|has\s+to|ought\s+to)"
+    r"(?:\s+be)?)\s+(?:(?:too|so|way|far|a\s+bit|a\s+little|a\s+tad|really|very|still|kind\s+of|much|slightly|quite|"
+    r"pretty|rather|bit|little)\s+)*(?:high|higher|low|lower|up|down|left|right|fast|faster|slow|slower|close|closer|near|"
+    r"nearer|far|further|farther|back|forward|top|bottom|quick|quicker)\b"
+)
+"""A thing said to be high, low, fast ... as the subject of the clause ("the battery is low",
+"my chair is too high", "the lamp should be higher"): when it is no scene object and no word
+for the arm or the path, the line is about something else."""
 
 
 @dataclass(frozen=True)
@@ -275,6 +285,7 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     heads = _object_words(re.findall(r"[a-z0-9'-]+$", n.lower())[0] for n in names if re.search(r"[a-z0-9]", n.lower()))
     out: list[str] = []
     slots = [(m.start(), m.group(1), m.group(2)) for m in _OBJECT_SLOT.finditer(low)]
+    slots += [(m.start(), m.group(1), m.group(2)) for m in _SUBJECT_SLOT.finditer(low)]
     slots += [(m.start(1), m.group(1), m.group(2)) for m in _CONJUNCT_SLOT.finditer(low)]
     for _, first, second in sorted(slots):
         words = [first] + ([second] if second else [])

@@ -131,7 +131,7 @@ def test_the_last_check_asks_when_the_words_point_the_other_way(matcher, kitchen
     assert matcher._check_acted("go higher", r, kitchen) is r
 
 
-@pytest.mark.parametrize("line", ["swift result", "quick chat"])
+@pytest.mark.parametrize("line", ["nippy weather", "zippy little thing"])
 def test_a_side_from_words_alone_under_the_floor_needs_a_request(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
     assert r.needs_clarification and not r.features, r.explain()
@@ -140,7 +140,7 @@ def test_a_side_from_words_alone_under_the_floor_needs_a_request(matcher, kitche
 
 @pytest.mark.parametrize("line, asks", [
     ("we haven't got all day", True), ("make it snappier", True), ("it's not a race", True),
-    ("could you nudge it", True), ("quick chat", False), ("swift result", False),
+    ("could you nudge it", True), ("a bit quicker", True), ("nippy weather", False), ("zippy little thing", False),
 ])
 def test_what_counts_as_asking_for_a_change(line, asks):
     assert _asks_for_change(line, NAMES, True) is asks
@@ -169,3 +169,49 @@ def test_a_praise_opener_flips_only_with_a_second_sarcasm_cue(matcher, kitchen, 
 ])
 def test_praise_idioms_claim_their_direction_words(line, axis):
     assert axis not in read_polarity(line, NAMES), read_polarity(line, NAMES)
+
+
+@pytest.mark.parametrize("line, axis", [
+    # a direction word as the adjective of a thing, after an article or opening a clause
+    ("low tide today", "vertical"), ("back garden is muddy", "depth"), ("the front doorbell rang", "depth"),
+    ("slow cooker recipe", "speed"), ("a left field idea", "lateral"), ("high heels hurt", "vertical"),
+    # idioms with a direction word that ask for no motion
+    ("we're ahead of the game", "depth"), ("keep up the work", "vertical"), ("it's looking up", "vertical"),
+    ("bottom line, it works", "vertical"),
+    # the particle of a phrasal verb, and a height word whose object is someone's thing
+    ("let's wrap up", "vertical"), ("write that down", "vertical"), ("lower your voice", "vertical"),
+])
+def test_direction_words_in_other_senses_name_no_axis(line, axis):
+    assert axis not in read_polarity(line, NAMES), read_polarity(line, NAMES)
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("low pass over the bowl", "z_cart_decrease"), ("high swoop near the jug", "z_cart_increase"),
+    ("go at full speed", "speed_increase"), ("back a little, please", "x_cart_decrease"),
+])
+def test_the_same_words_about_the_motion_stay_directions(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", ["move the bowl to the right", "move the apple a bit lower"])
+def test_moving_a_scene_object_is_acting_on_it(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert r.reason == "unsupported" and not r.features, r.explain()
+    assert any(u.startswith("act on objects") for u in r.unsupported), r.unsupported
+
+
+@pytest.mark.parametrize("line", ["the fridge is too low", "my desk should be higher", "the window seems a bit far left"])
+def test_a_thing_not_in_the_scene_said_to_be_high_or_low_moves_nothing(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert r.needs_clarification and not r.features, r.explain()
+    assert any("not in the scene" in u for u in r.unsupported), r.unsupported
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("the arm is too low", ["z_cart_increase"]), ("the path should be further left", ["y_cart_decrease"]),
+    ("the bowl is taller than the cup", []), ("the cup sits closer than the bowl", []),
+])
+def test_the_arm_said_to_be_low_is_a_request_and_scene_comparisons_are_not(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
