@@ -558,7 +558,7 @@ class Matcher:
           "that's the right idea, thanks"): no request cue, no idiom, no negation;
         - the side comes from the words alone at a similarity under `rescue_floor` and nothing
           in the part asks for a change (no request cue, no idiom, no complaint or negation).
-        (`_request_cue` lists what counts as asking for a change.)"""
+        (`_asks_for_change` says what counts as asking for a change.)"""
         if result.needs_clarification or not result.features:
             return result
         names = [o.name for o in scene.objects]
