@@ -150,7 +150,7 @@ MIN_CANDIDATES = 5
 _QUALIFIER = re.compile(r"(?:over|above|past|around|near|by|under|beside|along|across|through|passing|when)\b",
                         re.IGNORECASE)
 """A part that starts with a preposition only says where ("move up and over the apple")."""
-GOVERNING = frozenset({"conditional", "after goal"})
+GOVERNING = frozenset({"conditional", "after goal", "except"})
 """Unsupported parts that qualify the rest of the line ("whenever it's near the cup, go
 up"): the other parts are not offered on their own."""
 

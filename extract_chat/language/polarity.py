@@ -140,6 +140,11 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:looking|look|looks)\s+up(?!\s+(?:at|to|there|here|higher|more)\b)|bottom\s+line|back\s+on\s+track|"
      r"(?:'ll\s+be|will\s+be|be|'m|am)\s+down\s+(?:in|soon|shortly|later)|high\s+time|"
      r"up\s+to\s+(?:you|me|them|him|her|us|date|scratch|par)\b|"
+     # an equative names a target, not a way: "as high as the cup", "as slow as before" (but "as fast
+     # as you can" is the most of that way, and "twice as fast" a factor, read with the amounts)
+     r"(?<!twice\s)(?<!half\s)(?<!times\s)(?:just\s+)?as\s+(?:high|low|fast|slow|quick|close|far|near|left|right|much)\s+"
+     r"(?:\w+\s+){0,4}?as\s+(?!(?:possible|you\s+can|it\s+can|we\s+can|you\s+could|it\s+could|can\s+be|is\s+safe|"
+     r"safely|ever|humanly)\b)|"
      # the particle of a phrasal verb that is no motion: "wrap up", "set up", "shut down", "write it down"
      r"(?:wrap|wrapped|wrapping|give|gave|giving|set|setting|hang|hung|show|showed|mix|mixed|sum|summed|shut|warm|"
      r"warmed|boot|booted|power|powered|load|loaded|clean|cleaned|tidy|tidied|catch|caught|fire|fired|break|broke|write|"

@@ -104,6 +104,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"\b(?:loop\w*|circl\w*|spiral\w*|wav(?:e|es|y|ing)|wiggl\w*|zig\s*-?\s*zag\w*|(?<!'s\s)(?<!\bis\s)(?<!\bwas\s)(?<!\bwas\sa\s)(?<!'s\sa\s)(?<!\bis\sa\s)smooth(?:er|ing|en|ed)?(?!ly)\b|wobbl\w*|jerk\w*|"
      r"revers\w*|backwards\s+along|(?:run|play|do|go|trace|follow)\s+(?:the\s+(?:path|route|motion|trajectory|whole\s+thing)|it)\s+"
      r"(?:backwards|the\s+other\s+way\s+round)|(?:re)?sampl\w*|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
+     r"(?:the\s+)?other\s+side\s+of|(?:the\s+)?(?:far|opposite)\s+side\s+of\s+(?:the|it)\b(?=.*\b(?:go|pass|take|round|around)\b)|"
      r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b|bounc\w*|curv\w*|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path)"),
     ("speed profile", "change the speed over time (only the whole path's speed, or the speed near an object)",
      r"\b(?:constant\s+(?:speed|pace|velocity)|(?:speed|pace|velocity)\s+(?:constant|(?:the\s+)?same|steady|even)|same\s+(?:speed|pace)|"
@@ -125,6 +126,14 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      + _NOT_THE_ARM + r"\w+|(?:bring|hand|pass)\s+(?:me|us)\b|fill\s+(?:up\s+)?(?:the|it|a)\b|empty\s+(?:the|it)\b|"
      r"turn\s+(?:on|off)\s+the|switch\s+(?:on|off)|water(?:s|ed|ing)?\s+(?:it|them|the)\b|"
      r"(?:take|snap)\s+(?:a\s+)?(?:picture|photo|photograph|snapshot|video|pic|selfie)|record\s+(?:a\s+)?video|scan\s+(?:the|it))"),
+    ("touch", "touch, hit or knock objects on purpose (only keep nearer to or further from them)",
+     r"(?:^|[,;.!?]\s*|\b(?:and|then|please|now|just|also|go|try\s+to)\s+)(?:knock|hit|bump|touch|smack|strike|bash|clip|graze|"
+     r"brush|kiss|whack|ram|crash|smash|nudge)(?:\s+(?:into|against|over))?\s+(?:the|a|an|that|this|my|your)\s+"
+     r"(?!(?:table|surface|floor|ground|desk|path|arm|gripper|tool|speed|height)\b)[a-z]+"),
+    ("except", "change the motion everywhere except near an object (only everywhere, or near it)",
+     r"\b(?:except(?:ing)?(?:\s+for)?|apart\s+from|other\s+than|save\s+for|everywhere\s+(?:but|except|else)|"
+     r"anywhere\s+but|all\s+(?:the\s+way\s+)?but|"
+     + _SPEED_WORD + r"(?:\s+\w+){0,4}?\s*,?\s+but\s+not\s+(?:near|by|around|past|close\s+to|next\s+to|at|over|round))\b"),
     ("limit", "keep to a limit (no higher than ..., never closer than ...)",
      r"\b(?:no|never|not\s+any|nothing)\s+(?:higher|lower|faster|slower|further|farther|closer|nearer|quicker)\s+than\b"
      # with an amount it is a maximum distance, which the amounts reading answers ("no further than 15 cm")

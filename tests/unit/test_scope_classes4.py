@@ -215,3 +215,41 @@ def test_a_thing_not_in_the_scene_said_to_be_high_or_low_moves_nothing(matcher, 
 def test_the_arm_said_to_be_low_is_a_request_and_scene_comparisons_are_not(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == expected, r.explain()
+
+
+@pytest.mark.parametrize("line", ["smack the bowl", "go right, then clip the apple", "nudge the cup over"])
+def test_contact_asked_on_purpose_is_refused(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert r.reason == "unsupported" and not r.features, r.explain()
+    assert any(u.startswith("touch") for u in r.unsupported), r.unsupported
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("never hit the apple", "obj_distance_increase:apple"), ("you'll knock the bowl", "obj_distance_increase:bowl"),
+])
+def test_contact_feared_or_forbidden_stays_further(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", [
+    "quicker except around the apple", "lower everywhere but near the cup", "ease off, but not by the jug",
+])
+def test_everywhere_except_near_an_object_is_refused_whole(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert r.reason == "unsupported" and not r.features and not r.offer, r.explain()
+    assert any(u.startswith("except") for u in r.unsupported), r.unsupported
+
+
+def test_the_other_side_of_an_object_is_a_route(matcher, kitchen):
+    r = matcher.match("swing round the other side of the apple", kitchen)
+    assert r.reason == "unsupported" and not r.features, r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("as low as the apple", []), ("as quick as it was before", []),
+    ("as slow as you can", ["speed_decrease"]), ("twice as slow", ["speed_decrease"]),
+])
+def test_an_equative_names_a_target_not_a_way(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
