@@ -131,7 +131,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"brush|kiss|whack|ram|crash|smash|nudge)(?:\s+(?:into|against|over))?\s+(?:the|a|an|that|this|my|your)\s+"
      r"(?!(?:table|surface|floor|ground|desk|path|arm|gripper|tool|speed|height)\b)[a-z]+"),
     ("except", "change the motion everywhere except near an object (only everywhere, or near it)",
-     r"\b(?:except(?:ing)?(?:\s+for)?|apart\s+from|other\s+than|save\s+for|everywhere\s+(?:but|except|else)|"
+     r"\b(?:(?:except(?:ing)?(?:\s+for)?|apart\s+from|other\s+than|save\s+for)(?!\s+(?:that|this|it|those|these)\b)|everywhere\s+(?:but|except|else)|"
      r"anywhere\s+but|all\s+(?:the\s+way\s+)?but|"
      + _SPEED_WORD + r"(?:\s+\w+){0,4}?\s*,?\s+but\s+not\s+(?:near|by|around|past|close\s+to|next\s+to|at|over|round))\b"),
     ("limit", "keep to a limit (no higher than ..., never closer than ...)",

@@ -234,6 +234,7 @@ def test_contact_feared_or_forbidden_stays_further(matcher, kitchen, line, expec
 
 @pytest.mark.parametrize("line", [
     "quicker except around the apple", "lower everywhere but near the cup", "ease off, but not by the jug",
+    "faster, except near the cup",  # "faster" alone is what the line excludes near the cup: not offered
 ])
 def test_everywhere_except_near_an_object_is_refused_whole(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
@@ -253,3 +254,8 @@ def test_the_other_side_of_an_object_is_a_route(matcher, kitchen):
 def test_an_equative_names_a_target_not_a_way(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == expected, r.explain()
+
+
+def test_apart_from_that_is_no_exception(matcher, kitchen):
+    r = matcher.match("higher, and apart from that, slower near the cup", kitchen)
+    assert "except" not in " ".join(r.unsupported), r.explain()
