@@ -1180,10 +1180,12 @@ _BARE_NEGATION = re.compile(r"^(?:but\s+)?(?:not|no|never)\b(?:\s+\S+){1,3}$", r
 def _contrasts(directed: Sequence[str], names: Sequence[str]) -> list[str]:
     """Parts that only negate a direction on an axis no other part names ("not left" in
     "up, not left"): a contrast, not a request for the other side."""
-    axes = {p: {a for a, e in _evidence(p, names).items() if e.sign} for p in directed}
+    evidence = {p: {a: e for a, e in _evidence(p, names).items() if e.sign} for p in directed}
+    axes = {p: set(ev) for p, ev in evidence.items()}
     out = []
     for p in directed:
-        if _BARE_NEGATION.match(p.strip(" .!?")) and len(axes[p]) == 1:
+        negated = all(h.flipped for e in evidence[p].values() for h in e.hits)  # "not to mention slower" is no contrast
+        if _BARE_NEGATION.match(p.strip(" .!?")) and len(axes[p]) == 1 and negated:
             others = set().union(*(axes[q] for q in directed if q != p)) if len(directed) > 1 else set()
             if others and not axes[p] & others:
                 out.append(p)

@@ -199,6 +199,8 @@ very least most moment minute minutes rate pace level lead way
 
 _SLOT_WORDS = (
     r"\b(?:from|to|towards?|near|nearer|past|by|around|avoid(?:ing)?|of|beside|next\s+to|bump(?:ing)?(?:\s+into)?|"
+    # verbs of keeping clear of a thing: "mind the vase", "watch out for the lamp", "dodge the plant"
+    r"mind|watch(?:\s+out\s+for)?|look\s+out\s+for|dodg(?:e|ing)|skirt(?:ing)?|sidestep(?:ping)?|bypass(?:ing)?|spare|"
     r"hit(?:ting)?|clear\s+of|off|approach(?:ing)?|reach(?:ing)?|hug(?:s|ging)?|passing|give|"
     # verbs of contact and places around a thing: "it nearly knocked the mug", "don't touch the glass"
     r"knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|touch(?:es|ed|ing)?|graz(?:e|es|ed|ing)|brush(?:es|ed|ing)?(?:\s+(?:past|against))?|"

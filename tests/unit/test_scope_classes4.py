@@ -259,3 +259,29 @@ def test_an_equative_names_a_target_not_a_way(matcher, kitchen, line, expected):
 def test_apart_from_that_is_no_exception(matcher, kitchen):
     r = matcher.match("higher, and apart from that, slower near the cup", kitchen)
     assert "except" not in " ".join(r.unsupported), r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    # "not to mention" adds a change; it is no contrast and negates nothing
+    ("lower, not to mention quicker", ["z_cart_decrease", "speed_increase"]),
+    ("closer to the apple, not only that but slower", ["obj_distance_decrease:apple", "speed_decrease"]),
+    ("left, not higher", ["y_cart_decrease"]),  # a real contrast stays one
+])
+def test_not_to_mention_adds_a_part(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
+
+
+@pytest.mark.parametrize("line", ["watch out for the toaster, go lower", "faster, and mind the candle"])
+def test_an_absent_object_after_mind_or_watch_is_refused_whole(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert r.needs_clarification and not r.features, r.explain()
+    assert any("not in the scene" in u for u in r.unsupported), r.unsupported
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it overshot forwards", "x_cart_decrease"), ("you're overshooting to the left", "y_cart_increase"),
+])
+def test_overshooting_wants_the_other_way(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
