@@ -436,6 +436,8 @@ class Matcher:
         """The parts to decide: the clauses (`split_clauses`), each cut again where a new
         axis starts without a joiner ("higher left": `split_between_directions`)."""
         names = [o.name for o in scene.objects]
+        if _WARNING.match(text):
+            return [text]  # "any lower and it'll scrape the table": one warning, its "and" joins no second change
         axes = {side[0] for t in self.pack.templates
                 if (side := template_side(t.deformation, t.params)) is not None}
         parts: list[str] = []
@@ -1287,6 +1289,13 @@ def _pronoun_in_line(text: str, names: Sequence[str]) -> tuple[str, str] | None:
     if not said:
         return None
     return out, f"{', '.join(repr(w) for w in said)} = the {name}, named earlier in the line"
+
+
+_WARNING = re.compile(
+    r"^\s*(?:any|much|even\s+a\s+(?:bit|little|touch|tad))\s+(?:\w+\s+){0,5}?and\s+(?:it|you|we|that|this|the\s+\w+)"
+    r"(?:'ll|'d|\s+will|\s+would|\s+might|\s+could|\s+may|\s+hits|\s+is\s+going|'s\s+going)\b", re.IGNORECASE)
+"""A warning ("any lower and it'll scrape the table"): the direction before "and" is what
+to avoid (`polarity` reads it negated), and the consequence after it is no second part."""
 
 
 _ELLIPSIS = re.compile(

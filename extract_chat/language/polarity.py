@@ -53,7 +53,11 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # too much care is a complaint about slowness (before "careful" is claimed as a hedge below)
     (r"(?:so|too|overly|way\s+too|far\s+too|really)\s+(?:cautious(?:ly)?|careful(?:ly)?|timid(?:ly)?|hesitant(?:ly)?)", SPEED, +1),
     # hedges and fillers: claimed so their "not"/"don't" negate nothing
-    (r"not\s+to\s+mention|not\s+only|let\s+alone|not\s+(?:sure|certain|positive)|(?:i\s+)?don'?t\s+know|no\s+idea|kind\s+of|sort\s+of|i\s+guess|"
+    (r"not\s+to\s+mention|not\s+only|let\s+alone|not\s+(?:sure|certain|positive)|"
+     # a negated harm is a suggestion: "it wouldn't hurt to go higher", "no harm in going faster"
+     r"(?:wouldn'?t|would\s+not|won'?t|can'?t|cannot|couldn'?t|doesn'?t|does\s+not|shouldn'?t)\s+(?:\w+\s+)?hurt|"
+     r"no\s+harm\s+in|(?:not|no)\s+(?:such\s+)?a\s+bad\s+(?:idea|thing)|wouldn'?t\s+be\s+(?:a\s+)?bad|"
+     r"(?:wouldn'?t|would\s+not|don'?t|do\s+not)\s+mind|nothing\s+wrong\s+with|wouldn'?t\s+say\s+no|(?:i\s+)?don'?t\s+know|no\s+idea|kind\s+of|sort\s+of|i\s+guess|"
      r"i\s+suppose|i\s+think|i\s+reckon|if\s+(?:you\s+(?:can|could|don'?t\s+mind|like|want|please)|possible)|"
      r"if\s+(?:it'?s|its|it\s+is|that'?s)\s+not\s+too\s+much\s+(?:trouble|bother|hassle)|i\s+might\s+be\s+wrong|no\s+problem|not\s+a\s+problem|not\s+bad|careful|"
      # "up" = awake (before "all night" is read as a speed idiom), "down" = sad (before "kind of")
@@ -241,7 +245,8 @@ _COMPLAINT = re.compile(
     r"approaches|approached|nears|neared|avoids|avoided)\b"
     r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were|\s+keep)\b|\bbe\s+any\b"
     # a complaint asked as a question: "why is it going left?", "how come it's so far right"
-    r"|\b(?:why|how\s+come)\s+(?:is|does|did|was|are|do|has)?\s*(?:it|this|that|you|the\s+(?:arm|robot|motion|path))\b"
+    r"|\b(?:why|how\s+come)(?:\s+(?:on\s+earth|in\s+the\s+world|the\s+(?:hell|heck|devil)|ever))?\s+"
+    r"(?:is|does|did|was|are|do|has)?\s*(?:it|this|that|you|the\s+(?:arm|robot|motion|path))\b"
     # a rhetorical question about what it does: "does it have to go so close to the jug?"
     r"|^(?:\w+[,\s]+)?(?:does|do|did|must)\s+(?:it|you|the\s+(?:arm|robot))\s+(?:really\s+)?(?:(?:have|need)\s+to\b|(?=\w+\s+(?:so|that|this)\s))"
 )
@@ -298,6 +303,9 @@ verb: "look at the bowl" mentions the bowl, it does not ask to approach it."""
 _NEGATOR = re.compile(
     r"\b(?:not|no|never|nor|without|stop(?:s|ped)?|quit|less|too|over(?:shot|shoots?|shooting|did|does|done)|don'?t|doesn'?t|didn'?t|isn'?t|aren'?t|"
     r"wasn'?t|won'?t|shouldn'?t|mustn'?t|can'?t|cannot|opposite\s+(?:of|to)|instead\s+of|rather\s+than)\b|n't\b"
+    # a warning: "any lower and it'll scrape the table" wants the other way
+    r"|(?:^|(?<=[,;:]\s))(?:any|much|even\s+a\s+(?:bit|little|touch|tad))(?=\s+(?:\w+\s+){0,5}?and\s+(?:it|you|we|that|this|"
+    r"the\s+\w+)(?:'ll|'d|\s+will|\s+would|\s+might|\s+could|\s+may|\s+hits|\s+is\s+going|'s\s+going))"
 )
 _PRAISE = re.compile(r"\b(?:nicely|(?<!as\s)well|perfectly|fine|correctly|properly|beautifully|great|good|right\s+now\s+is\s+fine)\b")
 """Praise in a description ("it goes up nicely", "it avoids the cup well"): what it

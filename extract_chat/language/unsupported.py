@@ -243,7 +243,8 @@ def normalise(text: str) -> str:
 _WISH = re.compile(
     r"\b(?:(?:would|'d|will|'ll)\s+be\s+(?:\w+\s+)?(?:nice|great|good|better|best|lovely|ideal|cool|awesome|helpful|"
     r"preferable|perfect|grand|fab|brilliant|amazing)|(?:i'?d|i\s+would|i\s+will|i'?ll|we'?d)\s+(?:like|prefer|love|appreciate)"
-    r"(?:\s+it)?|what|how\s+about|as|even|wonder(?:ing|ed)?|see|ask(?:ing|ed)?|know|tell\s+me)\s+(if)\b"
+    r"(?:\s+it)?|(?:i\s+)?(?:wouldn'?t|would\s+not|don'?t|do\s+not)\s+mind(?:\s+it)?|what|how\s+about|as|even|"
+    r"wonder(?:ing|ed)?|see|ask(?:ing|ed)?|know|tell\s+me)\s+(if)\b"
 )
 """A wish said as "if" ("it would be nice if it came nearer the apple", "what if it went
 slower"): a polite request, not a condition the path should follow."""

@@ -285,3 +285,17 @@ def test_an_absent_object_after_mind_or_watch_is_refused_whole(matcher, kitchen,
 def test_overshooting_wants_the_other_way(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    # a negated harm is a suggestion: its "n't" negates nothing
+    ("it wouldn't hurt to move right", ["y_cart_increase"]), ("no harm in slowing it down", ["speed_decrease"]),
+    ("I don't mind if it goes higher", ["z_cart_increase"]),
+    # an emphatic why-complaint is a complaint
+    ("why in the world is it this far left", ["y_cart_increase"]),
+    # a warning wants the other way, and its consequence is no second part
+    ("any higher and it'll look silly", ["z_cart_decrease"]), ("even a bit quicker and it'd spill", ["speed_decrease"]),
+])
+def test_suggestions_complaints_and_warnings_go_the_way_they_want(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
