@@ -295,6 +295,7 @@ def test_overshooting_wants_the_other_way(matcher, kitchen, line, expected):
     ("why in the world is it this far left", ["y_cart_increase"]),
     # a warning wants the other way, and its consequence is no second part
     ("any higher and it'll look silly", ["z_cart_decrease"]), ("even a bit quicker and it'd spill", ["speed_decrease"]),
+    ("any lower and it'll graze the floor", ["z_cart_increase"]),
 ])
 def test_suggestions_complaints_and_warnings_go_the_way_they_want(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
