@@ -97,6 +97,11 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"\b(?:paus\w*|wait(?:s|ing)?|hold\s+still|freez\w*|linger\w*|halt\w*|"
      r"take\s+a\s+(?:\w+\s+)?(?:break|breather|rest|pause|moment|second)|hold\s+(?:the\s+)?position|"
      r"hover\w*(?=(?:\s+\w+){0,4}\s+(?:for|in\s+place|still|a\s+(?:moment|second|while))\b)|"
+     # holding a place: "hold it there for a second", "keep it there a bit", "hang on there", "sit still"
+     r"hold(?:s|ing)?\s+(?:it\s+|that\s+|this\s+)?(?:there|here|still|in\s+place)\b|"
+     r"keep(?:s|ing)?\s+(?:it\s+)?(?:there|here|still|in\s+place)\s+(?:for|a\s+(?:moment|second|sec|bit|while|tick))|"
+     r"hang\s+on\s+(?:there|here)|(?:sit|stay|stand|keep)\s+still|"
+     r"(?:stay|remain|rest|sit)\s+(?:there|here|put)\s+(?:for|a\s+(?:moment|second|sec|bit|while))|"
      r"stay\s+(?:there|put|still)\s+for|"
      r"stop(?:s|ped|ping)?(?=\s+(?:at|when|for|there|halfway|in\s+the\s+middle|before|right|once|near|by|"
      r"next|beside|after|as)\b|\s*[,.;!]|\s*$)|stopping)"),
@@ -113,6 +118,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"little\s+by\s+little|(?:faster|slower)\s+and\s+(?:faster|slower)|as\s+you\s+go|over\s+time|"
      r"(?:towards|toward|near|at)\s+the\s+(?:end|finish)|before\s+(?:the\s+)?(?:turns|corners|curves|bends|end|finish)|"
      r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as|over|towards)|"
+     # a slowdown undone later: "slow down, then speed back up", "get back up to speed"
+     r"(?:speed|pick|build|ramp)\w*\s+(?:it\s+|things\s+)?back\s+up|back\s+up\s+to\s+(?:full\s+)?speed|"
+     r"resum\w*\s+(?:the\s+)?(?:normal\s+|full\s+|usual\s+)?(?:speed|pace)|"
      # the path's turns are no object: "ease off before each turn", "brake into every corner",
      # "take the corners more gently", "a bit faster coming out of each bend"
      r"(?:each|every|all\s+the|any)\s+(?:sharp\s+|tight\s+)?(?:turn|corner|curve|bend)s?|"
@@ -125,7 +133,11 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"fetch\w*|(?:push|press|poke|prod|tap|flick|kick|pull|drag|slide)(?:es|s|ed|ing)?\s+(?:on\s+)?(?:the|a|an|that|this)\s+"
      + _NOT_THE_ARM + r"\w+|(?:bring|hand|pass)\s+(?:me|us)\b|fill\s+(?:up\s+)?(?:the|it|a)\b|empty\s+(?:the|it)\b|"
      r"turn\s+(?:on|off)\s+the|switch\s+(?:on|off)|water(?:s|ed|ing)?\s+(?:it|them|the)\b|"
-     r"(?:take|snap)\s+(?:a\s+)?(?:picture|photo|photograph|snapshot|video|pic|selfie)|record\s+(?:a\s+)?video|scan\s+(?:the|it))"),
+     r"(?:take|snap)\s+(?:a\s+)?(?:picture|photo|photograph|snapshot|video|pic|selfie)|record\s+(?:a\s+)?video|scan\s+(?:the|it)|"
+     # work done with the tool: "scoop some food", "sweep the crumbs", "draw a line", "stack the plates"
+     r"(?:scoop|sweep|draw|write|paint|sketch|spread|chop|slice|whisk|serve|sort|stack|unload|dust|polish|scrub|rinse|"
+     r"clean|tidy|plug|unplug|type|stamp|label|weigh|mop|vacuum|hoover|iron|knead|stamp)(?:s|es|ed|ing)?\s+"
+     r"(?:up\s+|out\s+|off\s+)?(?:some|the|a|an|that|this|it|them|my|your|all|up|out)\b)"),
     ("touch", "touch, hit or knock objects on purpose (only keep nearer to or further from them)",
      r"(?:^|[,;.!?]\s*|\b(?:and|then|please|now|just|also|go|try\s+to)\s+)(?:knock|hit|bump|touch|smack|strike|bash|clip|graze|"
      r"brush|kiss|whack|ram|crash|smash|nudge)(?:\s+(?:into|against|over))?\s+(?:the|a|an|that|this|my|your)\s+"

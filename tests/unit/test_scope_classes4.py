@@ -300,3 +300,22 @@ def test_overshooting_wants_the_other_way(matcher, kitchen, line, expected):
 def test_suggestions_complaints_and_warnings_go_the_way_they_want(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == expected, r.explain()
+
+
+@pytest.mark.parametrize("line, category", [
+    ("lower and hold it there for two seconds", "pause"), ("faster, then stay put for a moment", "pause"),
+    ("ease off near the cup, then speed back up", "speed profile"), ("slow down and resume normal speed", "speed profile"),
+    ("higher, and sweep up the crumbs", "task"), ("go right and draw a circle", "shape"), ("left, then stack the plates", "task"),
+])
+def test_the_part_it_cannot_do_is_named_and_nothing_moves(matcher, kitchen, line, category):
+    r = matcher.match(line, kitchen)
+    assert r.reason == "unsupported" and not r.features, r.explain()
+    assert any(u.startswith(category) for u in r.unsupported), r.unsupported
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("hold on, go a bit higher", ["z_cart_increase"]), ("go left, and stay there", ["y_cart_decrease"]),
+])
+def test_hold_on_and_stay_there_are_no_pauses(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
