@@ -579,6 +579,8 @@ class Matcher:
                 break
         if doubt is None and _praise_only(text, names):
             doubt = "praise or thanks, and nothing in the line asks for a change"
+        if doubt is None and _OTHER_SUBJECT.match(mask_objects(text, names)) and not _asks_for_change(text, names, False):
+            doubt = "a statement about something that is neither the motion nor a scene object, and no request"
         if doubt is None:
             return result
         tail = capabilities_question(self.pack, list(dict.fromkeys(names)))
@@ -1237,6 +1239,15 @@ def _asks_for_change(text: str, names: Sequence[str], complaint_counts: bool) ->
 
 _FRAME = re.compile(r"\b(?:it|this|that)(?:'s|\s+(?:is|was|seems|looks|keeps|gets|goes|went))\b|"
                     r"\bthe\s+(?:arm|robot|motion|movement|path)\s+(?:is|was|\w+s)\b")
+
+
+_OTHER_SUBJECT = re.compile(
+    r"^(?:a|an|the|this|that|my|your|our|their|some)\s+(?!(?:object|arm|robot|path|motion|movement|trajectory|gripper|tool|"
+    r"speed|pace|height|whole|thing|run|route|approach|pass|end|start|bit|part|section)\b)[a-z]+(?:\s+[a-z]+)?\s+"
+    r"(?:is|are|was|were|'s|seems?|looks?)\b"
+)
+"""A line that opens by saying something about a thing that is neither a scene object
+("object" once masked) nor the arm or its motion ("a drop is coming up on the left")."""
 
 
 def _praise_only(text: str, names: Sequence[str]) -> bool:

@@ -144,6 +144,14 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:looking|look|looks)\s+up(?!\s+(?:at|to|there|here|higher|more)\b)|bottom\s+line|back\s+on\s+track|"
      r"(?:'ll\s+be|will\s+be|be|'m|am)\s+down\s+(?:in|soon|shortly|later)|high\s+time|"
      r"up\s+to\s+(?:you|me|them|him|her|us|date|scratch|par)\b|"
+     # a direction verb used as a noun, said to be something: "the sink is in the way", "sinks are full"
+     r"(?:the|a|an|my|your|our|this|that|their)\s+(?:sink|drop|dip|rise|fall|climb|crash|bump|sag|descent|ascent)s?\s+"
+     r"(?=(?:is|was|are|were|looks?|seems?|has|have|gets?|keeps?|sits?|stands?|feels?)\b)|"
+     r"(?:sinks|drops|dips|rises|falls|climbs|crashes)\s+(?=(?:are|were)\b)|upper\s+hand|"
+     r"com(?:e|es|ing)\s+up\s+(?=(?:on|soon|next|in|shortly|later|ahead|now)\b)|"
+     # "forward" as sending: "forward this email", "forward the link"
+     r"forward(?:s|ed|ing)?\s+(?:this|that|the|my|your|an?|me|us|them|him|her)\s+(?!(?:arm|gripper|tool|path|motion|bit|"
+     r"little|tad|touch|lot|way)\b)[a-z]+|"
      # an equative names a target, not a way: "as high as the cup", "as slow as before" (but "as fast
      # as you can" is the most of that way, and "twice as fast" a factor, read with the amounts)
      r"(?<!twice\s)(?<!half\s)(?<!times\s)(?:just\s+)?as\s+(?:high|low|fast|slow|quick|close|far|near|left|right|much)\s+"
@@ -152,7 +160,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # the particle of a phrasal verb that is no motion: "wrap up", "set up", "shut down", "write it down"
      r"(?:wrap|wrapped|wrapping|give|gave|giving|set|setting|hang|hung|show|showed|mix|mixed|sum|summed|shut|warm|"
      r"warmed|boot|booted|power|powered|load|loaded|clean|cleaned|tidy|tidied|catch|caught|fire|fired|break|broke|write|"
-     r"wrote|note|noted|jot|jotted|make|made|own|owned|fess|mess|messed)\s+(?:it\s+|that\s+|this\s+)?(?:up|down)"
+     r"wrote|note|noted|jot|jotted|make|made|own|owned|fess|mess|messed|pack|packed|packing|tear|tore|screw|screwed)\s+(?:it\s+|that\s+|this\s+)?(?:up|down)"
      r"(?!\s+(?:a\s+(?:bit|little|tad|touch|notch)|higher|lower|more|further|slightly|some)\b)|"
      # a height word whose object is someone's thing: "lower your expectations", "raise your voice"
      r"(?:raise|lower|lift|drop|keep)\s+(?:your|my|his|her|our|their)\s+(?!(?:arm|gripper|hand|tool|path|speed|pace|"

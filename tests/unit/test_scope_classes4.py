@@ -319,3 +319,29 @@ def test_the_part_it_cannot_do_is_named_and_nothing_moves(matcher, kitchen, line
 def test_hold_on_and_stay_there_are_no_pauses(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == expected, r.explain()
+
+
+@pytest.mark.parametrize("line, axis", [
+    # a direction verb used as a noun that is said to be something
+    ("the dip is deep", "vertical"), ("a crash was heard", "distance"), ("rises are steep here", "vertical"),
+    # phrasal particles, idioms, and "forward" as sending
+    ("pack that up", "vertical"), ("they have the upper hand", "vertical"), ("forward me the report", "depth"),
+    ("a storm is coming up soon", "vertical"),
+])
+def test_more_direction_words_in_other_senses(line, axis):
+    assert axis not in read_polarity(line, NAMES), read_polarity(line, NAMES)
+
+
+@pytest.mark.parametrize("line", ["a bend is coming up on the right", "the weather is lower than forecast"])
+def test_a_statement_about_something_else_moves_nothing(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert r.needs_clarification and not r.features, r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("the path is too low, go up", ["z_cart_increase"]), ("the cup is in the way, go higher", ["z_cart_increase"]),
+    ("forward a little", ["x_cart_increase"]),
+])
+def test_statements_beside_a_request_still_act(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
