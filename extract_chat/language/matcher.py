@@ -1295,11 +1295,27 @@ def _pronoun_in_line(text: str, names: Sequence[str]) -> tuple[str, str] | None:
         for m in reversed(list(pattern.finditer(out))):
             if m.start("pronoun") <= first:
                 continue
+            new = out[:m.start("pronoun")] + words + out[m.end("pronoun"):]
+            if pattern is _LINE_PRONOUN and not _changes_in_clause(new, m.start("pronoun"), names):
+                continue  # "keep at it", "get to it", "stick to it": the "it" of an idiom, no landmark
             said.append(m.group("pronoun"))
-            out = out[:m.start("pronoun")] + words + out[m.end("pronoun"):]
+            out = new
     if not said:
         return None
     return out, f"{', '.join(repr(w) for w in said)} = the {name}, named earlier in the line"
+
+
+_PLACE_ONLY = frozenset({*LOCATIVE, "get to", "come to", "up to", "go by", "on top of", "of", "from", "off"})
+
+
+def _changes_in_clause(text: str, at: int, names: Sequence[str]) -> bool:
+    """Whether the clause around position `at` has a direction word of its own besides the
+    preposition before the pronoun ("further from it", "slower around it"; not "keep at it")."""
+    starts = [0, *(m.end() for m in re.finditer(r"[,;.!?]|\b(?:and|but|then)\b", text[:at]))]
+    ends = [m.start() for m in re.finditer(r"[,;.!?]|\b(?:and|but|then)\b", text[at:])]
+    clause = text[max(starts):at + (ends[0] if ends else len(text) - at)]
+    return any(not h.weak and h.words not in _PLACE_ONLY
+               for e in read_polarity(clause, names).values() for h in e.hits)
 
 
 _WARNING = re.compile(

@@ -345,3 +345,10 @@ def test_a_statement_about_something_else_moves_nothing(matcher, kitchen, line):
 def test_statements_beside_a_request_still_act(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == expected, r.explain()
+
+
+@pytest.mark.parametrize("line", ["lower near the jug and keep at it", "faster past the cup, then get to it"])
+def test_the_it_of_an_idiom_is_no_landmark(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not any(f.feature.id.startswith("obj_distance_decrease") for f in r.features), r.explain()
+    assert not any("named earlier in the line" in n for n in r.notes), r.notes
