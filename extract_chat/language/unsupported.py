@@ -84,6 +84,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
     ("end point", "move the end point or the goal",
      r"\b(?:" + _MOTION_OBJECT.format(verb=r"end|finish|stop|terminate|conclude|complete") + r"|end(?:s|ing)?\s+(?:up|at|point|position|next|over|near|beside|by|closer|further|higher|lower|on|in|under|"
      r"inside|right|just)|"
+     # where the motion comes to rest: "come to rest beside the bowl", "settle next to the cup", "wind up near it"
+     r"com(?:e|es|ing)\s+to\s+(?:a\s+)?rest|settl(?:e|es|ed|ing)\s+(?:down\s+)?(?:next|near|by|beside|on|in|at|over|above|"
+     r"under|close|right|just)|(?:finish(?:es|ed|ing)?|wind(?:s|ing)?|wound)\s+up\b|"
      r"endpoint|end\s+point|finish(?:es|ing)?\s+(?:at|over|near|beside|by|the\s+motion|closer|higher|lower|next|further|"
      r"farther|left|right|more|in\s+front|behind|above|below)|"
      r"end(?:s|ing)?\s+(?:a\s+)?(?:bit|little|tad|touch|lot)\s+(?:further|farther|higher|lower|closer|more|left|right|"

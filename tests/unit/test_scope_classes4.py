@@ -352,3 +352,13 @@ def test_the_it_of_an_idiom_is_no_landmark(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
     assert not any(f.feature.id.startswith("obj_distance_decrease") for f in r.features), r.explain()
     assert not any("named earlier in the line" in n for n in r.notes), r.notes
+
+
+@pytest.mark.parametrize("line", [
+    "quicker, and come to rest by the jug", "lower, then settle beside the apple", "left and finish up near the bowl",
+    "higher, and wind up over the cup",
+])
+def test_where_the_motion_comes_to_rest_is_an_end_point(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert r.reason == "unsupported" and not r.features, r.explain()
+    assert any(u.startswith("end point") for u in r.unsupported), r.unsupported
