@@ -152,6 +152,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # "forward" as sending: "forward this email", "forward the link"
      r"forward(?:s|ed|ing)?\s+(?:this|that|the|my|your|an?|me|us|them|him|her)\s+(?!(?:arm|gripper|tool|path|motion|bit|"
      r"little|tad|touch|lot|way)\b)[a-z]+|"
+     # a height word in other senses: "up for it", "drop me a line", "turn up the music"
+     r"up\s+for\s+(?:it|that|this|a|an|the|some)|drop\s+(?:me|us|him|her|them)\s+a|"
+     r"turn(?:s|ed|ing)?\s+(?:up|down)\s+(?:the\s+)?(?!(?:speed|pace|tempo|height|path|arm)\b)[a-z]+|"
      # an equative names a target, not a way: "as high as the cup", "as slow as before" (but "as fast
      # as you can" is the most of that way, and "twice as fast" a factor, read with the amounts)
      r"(?<!twice\s)(?<!half\s)(?<!times\s)(?:just\s+)?as\s+(?:high|low|fast|slow|quick|close|far|near|left|right|much)\s+"
@@ -160,7 +163,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # the particle of a phrasal verb that is no motion: "wrap up", "set up", "shut down", "write it down"
      r"(?:wrap|wrapped|wrapping|give|gave|giving|set|setting|hang|hung|show|showed|mix|mixed|sum|summed|shut|warm|"
      r"warmed|boot|booted|power|powered|load|loaded|clean|cleaned|tidy|tidied|catch|caught|fire|fired|break|broke|write|"
-     r"wrote|note|noted|jot|jotted|make|made|own|owned|fess|mess|messed|pack|packed|packing|tear|tore|screw|screwed)\s+(?:it\s+|that\s+|this\s+)?(?:up|down)"
+     r"wrote|note|noted|jot|jotted|make|made|own|owned|fess|mess|messed|pack|packed|packing|tear|tore|screw|screwed|speak|"
+     r"wake|woke|sit|stand|listen|grow|shut|calm\s+me|back\s+(?:me|us|him|her|them))\s+(?:it\s+|that\s+|this\s+)?(?:up|down)"
      r"(?!\s+(?:a\s+(?:bit|little|tad|touch|notch)|higher|lower|more|further|slightly|some)\b)|"
      # a height word whose object is someone's thing: "lower your expectations", "raise your voice"
      r"(?:raise|lower|lift|drop|keep)\s+(?:your|my|his|her|our|their)\s+(?!(?:arm|gripper|hand|tool|path|speed|pace|"
@@ -485,6 +489,32 @@ further farther slightly wards
 _CLAUSE_START = re.compile(r"(?:^|[,;:.!?]\s*)$")
 
 
+_HEIGHT_VERBS = frozenset("raise raises raised raising lower lowers lowered lowering lift lifts lifted lifting drop drops "
+                          "dropped dropping".split())
+_ARM_NOUNS = frozenset("""
+arm gripper tool hand path trajectory motion movement route height speed pace whole end tip wrist bit little tad touch
+notch lot level position point part section middle start rest thing things robot effector nozzle spoon fork camera
+clearance gap distance room margin
+""".split())
+
+
+def _height_verb_on_a_thing(text: str, start: int, end: int, names: tuple[str, ...]) -> bool:
+    """A height verb whose object is a thing that is neither the arm, its motion nor a scene
+    object ("lower the volume", "raise the temperature"): it moves no arm. (A scene object as
+    the object is acting on it, which the scope check refuses.)"""
+    if text[start:end] not in _HEIGHT_VERBS:
+        return False
+    m = re.match(r"\s+(?:the|this|that|these|those)\s+([a-z]+)\b", text[end:])
+    if m is None:
+        return False
+    noun = m.group(1)
+    if (noun in _ARM_NOUNS or noun in _MOTION_NOUNS or noun in _SIDE_NOUNS or noun in _FUNCTION_WORDS
+            or noun in _COMPARATIVES or noun in ("better", "worse", "best", "worst", "safer", "nicer")):
+        return False  # "the lower the better" compares
+    object_words = {w for n in names for w in re.findall(r"[a-z0-9']+", n.lower())}
+    return noun not in object_words and noun.rstrip("s") not in object_words
+
+
 def _judgement_adjective(text: str, start: int, end: int, names: tuple[str, ...]) -> bool:
     """A direction word as the adjective of a noun that is no side of a thing, no part of
     the motion and no scene object, after an article or opening a clause: "the right idea",
@@ -526,7 +556,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 taken[i] = True
             raw.append((m.start(), m.end(), axis, side, weak, fixed))
     raw.sort()
-    raw = [r for r in raw if not (r[2] is not None and not r[5] and _judgement_adjective(text, r[0], r[1], names))]
+    raw = [r for r in raw if not (r[2] is not None and not r[5] and (_judgement_adjective(text, r[0], r[1], names)
+                                                                  or _height_verb_on_a_thing(text, r[0], r[1], names)))]
     negations = [(m.start(), m.end()) for m in _NEGATOR.finditer(text) if not any(taken[m.start():m.end()])]
     complaints = [(m.start(), m.end()) for m in _COMPLAINT.finditer(text)]
     sarcastic = _SARCASM.search(text)

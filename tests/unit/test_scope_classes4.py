@@ -362,3 +362,22 @@ def test_where_the_motion_comes_to_rest_is_an_end_point(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
     assert r.reason == "unsupported" and not r.features, r.explain()
     assert any(u.startswith("end point") for u in r.unsupported), r.unsupported
+
+
+@pytest.mark.parametrize("line", [
+    "turn up the radio", "lower the price", "raise the bar a little", "drop her a message", "we're up for a test",
+    "listen up", "back them up",
+])
+def test_height_words_about_other_things_move_nothing(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert "vertical" not in read_polarity(line, NAMES), read_polarity(line, NAMES)
+    assert not r.features, r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("lower the path a bit", "z_cart_decrease"), ("raise the whole thing", "z_cart_increase"),
+    ("the higher the better", "z_cart_increase"),
+])
+def test_height_words_about_the_motion_stay(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
