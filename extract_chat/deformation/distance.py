@@ -80,6 +80,9 @@ def path_distance(positions: np.ndarray, center: np.ndarray) -> float:
 MIN_DISTANCE_TOLERANCE = 1e-3
 """A minimum distance counts as reached within this much [scene units]."""
 MIN_DISTANCE_ITERATIONS = 8
+MIN_DISTANCE_RAMP_PUSH = 2.0
+"""At most this many times the push the full-weight part needs, to bring the start ramp
+to a minimum distance too (`_reach_minimum`)."""
 
 
 def _push(positions: np.ndarray, center: np.ndarray, sign: float, change: float, outer: float,
@@ -148,6 +151,9 @@ def object_distance(request: DeformRequest) -> DeformResult:
         if short and not notes:
             notes.append(f"the closest approach to {obj.readable} changes by {format_length(reached, units)}: "
                          "pushed further, another part of the path becomes the closest")
+        elif short and start_limits:  # say how much of the amount that leaves, not only where it stops
+            notes[-1] += (f", so the closest approach changes by {format_length(abs(reached), units)} of the "
+                          f"{format_length(change, units)} asked")
         why = notes[-1] if short and notes else ""
         report = AmountReport("distance_change", sign * change, reached, units, capped=short and bool(why), why=why)
     effect = (
@@ -195,6 +201,22 @@ def _reach_minimum(request: DeformRequest, positions: np.ndarray, outer: float,
         if rest >= target - MIN_DISTANCE_TOLERANCE / 2:
             break
         change += target - rest + MIN_DISTANCE_TOLERANCE / 4
+    # The ramp's waypoints (and the segments between them and the rest) move less: when the
+    # start itself is far enough, push harder until they keep the target too, up to
+    # `MIN_DISTANCE_RAMP_PUSH` times the push the rest needed, so a path that only comes
+    # close in its ramp is not reported as stopped by the start (it was not).
+    reached = path_distance(new, center) - surface
+    most = change * MIN_DISTANCE_RAMP_PUSH
+    if float(np.linalg.norm(positions[0] - center)) - surface >= target:
+        for _ in range(MIN_DISTANCE_ITERATIONS):
+            if reached >= target - MIN_DISTANCE_TOLERANCE / 2 or change >= most:
+                break
+            change = min(most, change + target - reached + MIN_DISTANCE_TOLERANCE / 4)
+            harder, _ = _push(positions, center, 1.0, change, outer, 0.0)
+            better = path_distance(harder, center) - surface
+            if better <= reached:
+                break
+            new, reached = harder, better
     reached = path_distance(new, center) - surface
     rest = path_distance(new[first:], center) - surface
     capped = reached < target - MIN_DISTANCE_TOLERANCE

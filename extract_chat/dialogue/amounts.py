@@ -45,28 +45,39 @@ is within 20% of what was said); less: offered as a question, nothing moves unti
 
 def shrink_to_feasible(session: Session, before: Snapshot, matches: Sequence[FeatureMatch], err: str):
     """The largest part of the explicit lengths ("5 cm lower") the robot can do, found
-    by halving, when the whole is infeasible: (matches, applied, plan, why) or None
+    by halving, when the whole is infeasible: (matches, applied, plan, why, fraction,
+    what fails beyond that fraction) or None
     (no explicit length, or less than `MIN_SHRUNK_FRACTION` doable). Every candidate
     goes through the robot stage, so what is applied never violates a limit."""
     scalable = [m.amount is not None and m.factor is None and m.min_distance is None
                 and m.feature.template.deformation in ("cartesian", "object_distance") for m in matches]
     if not any(scalable) or session.robot is None:
         return None
-    lo, hi, best = 0.0, 1.0, None
+    lo, hi, best, limit = 0.0, 1.0, None, err
     for _ in range(SHRINK_STEPS):
         mid = (lo + hi) / 2
         trial = [replace(m, amount=m.amount * mid) if ok else m for m, ok in zip(matches, scalable, strict=True)]
         applied = apply_matches(session.scene, before.trajectory, trial, before.state)
         try:
             plan = planning.plan(session, applied.trajectory)
-        except InfeasibleTrajectory:
-            hi = mid
+        except InfeasibleTrajectory as failed:
+            hi, limit = mid, str(failed)
             continue
         lo, best = mid, (tuple(trial), applied, plan)
     if best is None or lo < MIN_SHRUNK_FRACTION:
         return None
-    why = f"capped by the robot: all of it fails ({err}), {100 * lo:.0f}% of it is done"
-    return (*best, why, lo)
+    return (*best, cap_why(err, limit, lo), lo, limit)
+
+
+def cap_why(err: str, limit: str, fraction: float) -> str:
+    """Why only `fraction` of a length is done: what fails with all of it, and, when that
+    is another limit, what stops more than the part done (the one that really caps it:
+    "go 5 cm lower" twice fails at the table, but the wrist passing the bowl stops it at
+    32%)."""
+    why = f"capped by the robot: all of it fails ({err})"
+    if limit != err:
+        why += f", and more than {100 * fraction:.0f}% fails ({limit})"
+    return f"{why}; {100 * fraction:.0f}% of it is done"
 
 
 SPEED_CAP_TOLERANCE = 0.05
@@ -101,6 +112,36 @@ def amount_records(steps, plan_before, plan_after, positions_before=None, *, sta
         rec["note"] = step.match.amount_note
         out.append(rec)
     return out
+
+
+NOTHING_DONE = {"shift": 0.0, "distance_change": 0.0, "speed_change": 0.0, "speed_factor": 1.0}
+"""What a refused amount reached, by kind: nothing changed (a minimum distance has no
+such value: the path's closest approach, unchanged, is in the reply when it matters)."""
+
+
+def refused_records(steps, why: str) -> list[dict]:
+    """The records of a refused line's amounts: asked as said, reached nothing (the motion
+    was kept), `why` the reason the reply gives; not `capped` (nothing was applied)."""
+    out = amount_records(steps, None, None, status="refused", why=why)
+    for rec in out:
+        rec.update(reached=NOTHING_DONE.get(rec["kind"]), capped=False, why=why)
+    return out
+
+
+def speed_limit_why(session: Session, before: Snapshot, matches: Sequence[FeatureMatch]) -> str:
+    """Why a speed change the robot stage leaves as it was changes nothing, with the value:
+    the robot already runs at its fastest (slowest) there, at x1.26 of the scene's own
+    speed (the plans of the first and the current step), capped by its limits."""
+    faster = all(float(m.feature.template.params.get("sign", 1)) >= 0 if m.factor is None else m.factor >= 1
+                 for m in matches if m.feature.template.deformation == "speed")
+    why = f"the robot already runs at its {'fastest' if faster else 'slowest'} speed there"
+    first, obj = session.initial, next((m.feature.object for m in matches if m.feature.object is not None), None)
+    if first.plan is None or before.plan is None:
+        return why
+    ratio = planned_speed_ratio(first.plan, before.plan, obj, first.trajectory.positions)
+    if ratio is None:
+        return why
+    return f"{why}: x{ratio:.2f} of the original speed, {ROBOT_CAP_WHY}"
 
 
 def planned_speed_ratio(plan_before, plan_after, obj=None, positions_before=None) -> float | None:

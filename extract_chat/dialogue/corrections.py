@@ -51,6 +51,9 @@ def correct(session: Session, text: str, *, learn_from: str | None = None, answe
     return apply(session, text, result, result.features, learn_from=learn_from, answer_to=answer_to, **instead)
 
 
+SCALE_LIMIT_NOTE = "at the fastest speed scale allowed"
+"""The start of `deformation.speed`'s note for a factor beyond its scale limit."""
+
 AMOUNT_REASONS = ("amount", "amount_unit")
 """The matcher's reasons for asking about an amount rather than about the feature."""
 
@@ -145,7 +148,7 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
         return session.reply("refused", f"That would not change the motion ({why}), so I left it as it is.",
                              match=result, utterance=text, decision="refused", reason="no change", kind=kind,
                              effect=applied.effect, answer_to=answer_to, features=features,
-                             notes=list(applied.notes), amounts=amounts.amount_records(applied.steps, None, None, status="refused"),
+                             notes=list(applied.notes), amounts=amounts.refused_records(applied.steps, why),
                              **context)
     asked_by_feature, cap_why = capped_from or ({}, "")  # an accepted offer of part of an amount
     said = tuple(matches)
@@ -157,24 +160,22 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
             reason = f"The robot can't do that: {err}. I kept the previous trajectory."
             return session.reply("refused", reason, match=result, utterance=text, decision="rejected", kind=kind,
                                  reason=str(err), effect=applied.effect, answer_to=answer_to, executable=False,
-                                 features=features, amounts=amounts.amount_records(applied.steps, None, None,
-                                                                           status="refused", why=str(err)),
+                                 features=features, amounts=amounts.refused_records(applied.steps, str(err)),
                                  **context)
         asked_by_feature = {m.feature.id: m.amount for m in matches if m.amount is not None}
-        *done, cap_why, fraction = shrunk
+        *done, cap_why, fraction, limit = shrunk
         if fraction < amounts.APPLY_SHRUNK_FRACTION:  # much less than asked: offer it, move nothing yet
-            return offer_shrunk(session, text, result, done, str(err), fraction, asked_by_feature, kind=kind,
+            return offer_shrunk(session, text, result, done, (str(err), limit), fraction, asked_by_feature, kind=kind,
                                 answer_to=answer_to, replace_last=replace_last, context=context)
         matches, applied, plan = done
         features = [m.to_json() for m in matches]
     trajectory = planning.reached(session, applied.trajectory)
     if not changed(before, trajectory, applied.state):
-        why = "the robot already runs at its fastest speed there"
+        why = amounts.speed_limit_why(session, before, matches)
         return session.reply("refused", f"That would not change the motion ({why}), so I left it as it is.",
                              match=result, utterance=text, decision="refused", reason="no change", kind=kind,
                              effect=applied.effect, answer_to=answer_to, features=features,
-                             notes=[why], amounts=amounts.amount_records(applied.steps, None, None, status="refused", why=why),
-                             **context)
+                             notes=[why], amounts=amounts.refused_records(applied.steps, why), **context)
     records = amounts.amount_records(applied.steps, before.plan, plan, before.trajectory.positions)
     for rec in records:  # the amounts the robot stage made smaller: asked as said, reached as done
         if rec.get("feature") in asked_by_feature and rec["kind"] in ("shift", "distance_change"):
@@ -199,7 +200,9 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
     resolution = [*(result.resolution if result is not None else ()), *resolution]
     if resolution:  # which cup, and why ("'the left cup' = cup#1, 30 cm left of cup#2")
         text_out += " (" + "; ".join(resolution) + ".)"
-    told = [n for n in notes if n not in effect]
+    # a scale the deformation stopped at (x4) says nothing when the robot capped it lower (x1.26)
+    told = [n for n in notes if n not in effect
+            and not (amounts.ROBOT_CAP_WHY in effect and n.startswith(SCALE_LIMIT_NOTE))]
     if told:
         text_out += " Note: " + "; ".join(told) + "."
     if plan is not None:
@@ -217,21 +220,23 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
                          duration_s=None if plan is None else plan.duration_s, **context)
 
 
-def offer_shrunk(session: Session, text: str, result, done, err: str, fraction: float, asked_by_feature: dict, *,
-                 kind: str, answer_to, replace_last: bool, context: dict) -> Reply:
+def offer_shrunk(session: Session, text: str, result, done, errors: tuple[str, str], fraction: float,
+                 asked_by_feature: dict, *, kind: str, answer_to, replace_last: bool, context: dict) -> Reply:
     """"The robot can't go 12 cm lower (...); it can go 6.6 cm: do that?" A yes applies
-    exactly the offered matches (`questions.OfferRest`); anything else drops it."""
+    exactly the offered matches (`questions.OfferRest`); anything else drops it. `errors`:
+    what fails with all of it, and what fails with more than the part offered."""
     matches, applied, plan = done
-    why = f"capped by the robot: all of it fails ({err}), {100 * fraction:.0f}% of it is done"
+    err, limit = errors
+    why = amounts.cap_why(err, limit, fraction)
     session._pending = questions.OfferRest(text, result, tuple(matches), len(session.turns),
                                            replace_last=replace_last, resolved_from=context.get("resolved_from"),
                                            capped_from=(asked_by_feature, why))
-    records = amounts.amount_records(applied.steps, None, None, status="asked",
-                                     why=f"the robot cannot do all of it ({err})")
+    records = amounts.amount_records(applied.steps, None, None, status="asked", why=why)
     for rec in records:
         if rec.get("feature") in asked_by_feature:
             rec["asked"] = math.copysign(abs(asked_by_feature[rec["feature"]]), rec["asked"])
-    question = (f"The robot can't do all of that ({err}). It can do {100 * fraction:.0f}% of it "
+    beyond = "" if limit == err else f"; more than {100 * fraction:.0f}% of it fails too ({limit})"
+    question = (f"The robot can't do all of that ({err}){beyond}. It can do {100 * fraction:.0f}% of it "
                 f"({applied.effect}): do that? {questions.LEARN_HINT}")
     return session.reply("question", question, match=result, utterance=text, decision="offered", reason="capped",
                          kind=kind, effect=applied.effect, answer_to=answer_to, features=[m.to_json() for m in matches],

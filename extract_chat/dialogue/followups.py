@@ -16,7 +16,12 @@ is read for the feature it goes to and the scene's units the way the matcher rea
 fresh line (`resolve_amount`): "another 2 cm", "0.05 more" on a LaTTe file, "2 more"
 asks "2 what?" on a metric scene, "2 cm less" takes 2 cm back, "no, 4 cm" sets the amount
 of the change in effect, "another 20%" repeats a speed change, "the other way, 3 cm"; after
-a minimum distance a length is about the target ("5 cm more": at least 5 cm more). A line whose amount no
+a minimum distance a length is about the target ("5 cm more": at least 5 cm more). A repeat
+without an amount repeats the amount of the change ("again" after "go up 3 cm" is 3 cm more,
+"a bit more" half of it); fillers stand around an amount ("another 2 cm of that", "do that
+again but 1 cm", "same thing, 2 cm"); "double that" replaces the change by twice it, "half
+as much again" adds half on top; "less, only 1 cm" sets the amount; "reverse it, 2 cm" is the
+other way; "that's the wrong way: left 3 cm" replaces the change. A line whose amount no
 follow-up can use ("make it take 5 seconds less") is not one: it goes to the matcher,
 which asks about it, rather than being read as "less" with the amount dropped.
 
@@ -185,11 +190,15 @@ def is_acknowledgement(text: str) -> bool:
 
 _REPEAT_CUE = re.compile(
     r"\b(?:more|again|keep\s+(?:it\s+|on\s+)?going|carry\s+on|continue|further\s+still|farther\s+still|even\s+further|"
-    r"even\s+farther|once\s+more|one\s+more\s+time|another\s+(?:one|time|bit)|same\s+again|repeat)\b")
+    r"even\s+farther|once\s+more|one\s+more\s+time|another\s+(?:one|time|bit)|same\s+again|repeat|same\s+thing|"
+    r"the\s+same|another)\b")
 _REPEAT_WORDS = _INTENSITY_WORDS | {"more", "again", "keep", "going", "carry", "on", "continue", "further", "farther",
                                     "still", "even", "once", "one", "time", "another", "same", "do", "it", "that",
                                     "the", "repeat", "and", "yet", "go", "please", "this", "thing", "times", "extra",
-                                    "an", "additional", "by", "move", "push", "take"}
+                                    "an", "additional", "by", "move", "push", "take",
+                                    # fillers around an amount: "another 2 cm of that", "do that again but 1 cm",
+                                    # "again, only 1 cm this time", "repeat it with 3 cm", "1 cm more on top"
+                                    "of", "but", "with", "only", "top", "amount", "distance", "as", "before"}
 
 _TAKE_BACK_CUE = re.compile(
     r"\b(?:too\s+(?:much|far|many|big|strong|hard)|less|not\s+(?:that|so|as|this)\s+(?:much|far)|"
@@ -219,6 +228,29 @@ _RE_AMOUNT_WORDS = {"no", "nope", "actually", "instead", "rather", "make", "it",
                     "only", "just", "sorry", "oops", "wait", "please", "do", "try", "let's", "lets", "say", "by",
                     "of", "the", "a", "an", "then", "one", "change", "amount", "distance", "hmm", "well"}
 """A line that is an amount and these words only ("no, 4 cm", "make it 4 cm instead")."""
+_SET_CUE = re.compile(r"\b(?:only|instead|rather|make\s+(?:it|that|this))\b")
+_SET_AFTER_LESS_WORDS = {"less", "too", "much", "far", "enough", "big", "is", "was", "that's", "thats", "it's",
+                         "fewer", "smaller", "bit", "little", "way", "overdid", "overdone", "overshot"}
+""""less, only 1 cm", "too much, only 3 cm", "that's too far, make it 2 cm": the amount is set
+(the change by 1 cm instead), not taken back by it, when a set word ("only", "instead",
+"make it") stands with the amount and the amount is not itself "1 cm less"."""
+
+SMALL_REPEAT_FRACTION = 0.5
+""""a bit more" after a change with an amount ("go up 3 cm"): this part of that amount again."""
+
+_SCALE_CUE = re.compile(
+    r"^(?:(?:ok|okay|so|please|now|then|and|just|yes)\s+)*(?:(?:make|do)\s+(?:it|that|this)\s+|do\s+)?"
+    r"(?P<k>double|twice|triple|three\s+times|2\s*x|x\s*2)"
+    r"(?:\s+(?:that|it|this|the\s+(?:amount|distance|change)|as\s+much|that\s+much|the\s+amount))?"
+    r"(?:\s+(?:please|instead))?$")
+"""A change made k times as big ("double that", "twice as much", "make it triple"): the
+change in effect is replaced by k times it (one history step)."""
+_SCALE_K = {"double": 2.0, "twice": 2.0, "triple": 3.0, "three times": 3.0, "2x": 2.0, "2 x": 2.0, "x2": 2.0,
+            "x 2": 2.0}
+_HALF_AGAIN = re.compile(
+    r"^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*(?:half\s+(?:as\s+much\s+|that\s+|of\s+that\s+)?"
+    r"(?:again|more)|another\s+half(?:\s+of\s+(?:that|it))?|half\s+as\s+much\s+(?:again|more))(?:\s+please)?$")
+""""half as much again", "another half": half of the change in effect, on top."""
 
 _OPPOSITE_CUE = re.compile(
     r"\b(?:opposite|other\s+(?:way|direction|side)|wrong\s+(?:way|direction)|reverse\s+direction|the\s+reverse)\b")
@@ -227,13 +259,18 @@ _OPPOSITE_WORDS = {"no", "nope", "the", "please", "go", "do", "it", "that", "way
                    "you", "went", "move", "instead", "one", "try", "should", "be", "oops", "not", "it's", "its",
                    "was", "is", "wanted", "want", "to", "of", "that's", "thats", "a", "bit", "little", "exact"}
 
+_REVERSE_BY = re.compile(r"^(?:(?:no|ok|so|now|please)\s+)*reverse\s+(?:it|that|this)\b")
+""""reverse it, 2 cm": the other way by an amount; alone, "reverse it" may mean running the
+path backwards (unsupported), so it counts only with a length."""
+
 _OTHER_OBJECT_CUE = re.compile(
     r"\b(?:same|too|also|as\s+well|likewise|similarly|do\s+(?:that|this|it)|and|(?:what|how)\s+about)\b")
 _OTHER_OBJECT_WORDS = {"same", "for", "with", "the", "and", "too", "also", "as", "well", "likewise", "similarly",
                        "do", "that", "this", "it", "near", "from", "around", "by", "past", "to", "of", "please",
                        "again", "what", "about", "how", "one", "a", "an", "there", "at", "next", "thing", "go"}
 
-_REPLACE_START = re.compile(r"^\s*(?:(?:no|nope|nah|sorry|oops|actually|wait|hmm)\s*)+[,.!;:\-]+\s*", re.IGNORECASE)
+_REPLACE_START = re.compile(r"^\s*(?:(?:no|nope|nah|sorry|oops|actually|wait|hmm|(?:that's\s+|that\s+is\s+)?"
+                            r"(?:the\s+)?wrong\s+(?:way|direction))\s*)+[,.!;:\-]+\s*", re.IGNORECASE)
 # "hmm, ..." / "actually, ..." change the mind only about the same thing: "go left" "hmm,
 # faster" adds speed (it used to replace the move left with it); "hmm, right" is the other way
 _WEAK_START = re.compile(r"^\s*(?:sorry|oops|actually|wait|hmm)\b", re.IGNORECASE)
@@ -308,6 +345,12 @@ def _say(matches: Sequence[FeatureMatch]) -> str:
     return " then ".join(describe(m.feature) for m in matches)
 
 
+def _say_amounts(matches: Sequence[FeatureMatch]) -> str:
+    """Each change with the words of its amount ("move up by 2 cm then move left by 3 cm")."""
+    return " then ".join(describe(m.feature) + (f" by {m.amount_words}" if m.amount_words and m.min_distance is None
+                                                else "") for m in matches)
+
+
 def describe_change(change: Change) -> str:
     """What a change in effect did, in words ("move up then move left")."""
     return _say(change.matches)
@@ -355,8 +398,18 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                           explanation=f"'{words}' of what, and which way? Say e.g. '{words} faster' or "
                                       f"'{words} slower' for the speed, or a distance, e.g. '5 cm lower'",
                           reason="amount_no_direction")
+    scale = _SCALE_CUE.fullmatch(norm)
+    if scale or _HALF_AGAIN.fullmatch(norm):
+        if last is None:
+            return Resolution("nothing", "scale", explanation="there is no change to scale yet")
+        return _scale_change(text, last, _SCALE_K[" ".join(scale.group("k").split())] if scale else 0.5,
+                             on_top=scale is None)
     length = mods.count == 1 and (mods.amount_m is not None or mods.number is not None) and not mods.at_least
     usable = mods.count == 0 or length
+    if (length and last is not None and _SET_CUE.search(core) and _only(core, _RE_AMOUNT_WORDS | _SET_AFTER_LESS_WORDS)
+            and not re.search(re.escape(normalise(mods.words[0])) + r"\s+(?:less|more|fewer)\b", norm)):
+        # "less, only 1 cm", "too much, only 3 cm": the change by this amount instead
+        return _re_amount(text, last, scene, object_names)
     if usable and _TAKE_BACK_CUE.search(bare) and _only(core, _TAKE_BACK_WORDS):
         if last is None:
             return Resolution("nothing", "take_back", explanation="there is no change to take back yet")
@@ -365,7 +418,8 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         matches = tuple(_scaled(m, TAKE_BACK_FACTOR) for m in last.matches)
         return Resolution("replace", "take_back", matches, last.turn_index,
                           f"{quoted} takes some back: {_say(matches)} at half the weight (turn {last.turn_index})")
-    if usable and _OPPOSITE_CUE.search(norm) and _only(bare if length else norm, _OPPOSITE_WORDS | {"by"}):
+    opposite = _OPPOSITE_CUE.search(norm) or (length and _REVERSE_BY.search(norm))
+    if usable and opposite and _only(bare if length else norm, _OPPOSITE_WORDS | {"by", "reverse", "it", "that"}):
         if last is None:
             return Resolution("nothing", "opposite", explanation="there is no change to reverse yet")
         flipped = []
@@ -386,19 +440,17 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         return Resolution("replace", "opposite", matches, last.turn_index,
                           f"{quoted} is the other way: {_say(matches)} instead of {_say(last.matches)} "
                           f"(turn {last.turn_index})")
-    if usable and (_REPEAT_CUE.search(bare) or mods.repeat) and _only(core, _REPEAT_WORDS):
+    another = any(w.lower().startswith("another ") for w in mods.words)  # "another centimetre"
+    if usable and (_REPEAT_CUE.search(bare) or mods.repeat or another) and _only(core, _REPEAT_WORDS):
         if last is None:
             return Resolution("nothing", "repeat", explanation="there is no change to repeat yet")
         try:
-            matches = tuple(_as_target(m, _with_words(m, text, keep_when_plain=False, scene=scene,
-                                                      object_names=object_names), add=True)
-                            for m in last.matches)
+            matches = tuple(_as_target(m, _again(m, text, scene, object_names), add=True) for m in last.matches)
         except AmountProblem as problem:
             return Resolution("ask_amount", "repeat", resolved_from=last.turn_index, explanation=problem.question,
                               reason=problem.reason)
-        how = "".join(f" by {m.amount_words}" for m in matches[:1] if m.amount_words)
         return Resolution("apply", "repeat", matches, last.turn_index,
-                          f"{quoted} repeats: {_say(matches)}{how} (turn {last.turn_index})")
+                          f"{quoted} repeats: {_say_amounts(matches)} (turn {last.turn_index})")
     if length and last is not None and not _words(core):
         return Resolution("nothing", "bare_amount", resolved_from=last.turn_index,
                           explanation=f"{mods.words[0]!r} alone could be that much more or that much instead of "
@@ -406,20 +458,7 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                                       f"'no, {mods.words[0]}'")
     if length and last is not None and _RE_AMOUNT_CUE.search(core) and _only(core, _RE_AMOUNT_WORDS):
         # "no, 4 cm", "make it 4 cm instead", "I meant 1 cm": the same change, by this amount
-        if len(last.matches) != 1:
-            return Resolution("nothing", "re_amount", resolved_from=last.turn_index,
-                              explanation=f"turn {last.turn_index} made {len(last.matches)} changes; say which one "
-                                          f"should be {mods.words[0]!r}, e.g. 'up {mods.words[0]}'")
-        try:
-            matches = (_as_target(last.matches[0], _with_words(last.matches[0], text, keep_when_plain=False,
-                                                               scene=scene, object_names=object_names), add=False),)
-        except AmountProblem as problem:
-            return Resolution("ask_amount", "re_amount", resolved_from=last.turn_index,
-                              explanation=problem.question, reason=problem.reason)
-        how = "at least" if matches[0].min_distance is not None else "by"
-        return Resolution("replace", "re_amount", matches, last.turn_index,
-                          f"{quoted} sets the amount: {_say(matches)} {how} {matches[0].amount_words} instead "
-                          f"(turn {last.turn_index})")
+        return _re_amount(text, last, scene, object_names)
     if last is None or not _OTHER_OBJECT_CUE.search(norm):
         return None  # (checked first: finding the named objects is most of this function's time)
     named = named_objects(norm, object_names)
@@ -436,6 +475,77 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                                   f"{quoted} does the same for {' and '.join('the ' + n for n in named)}: "
                                   f"{_say(matches)} (as turn {last.turn_index})")
     return None
+
+
+def _re_amount(text: str, last: Change, scene, object_names: Sequence[str]) -> Resolution:
+    """"no, 4 cm", "make it 4 cm instead", "less, only 1 cm": the change in effect, by this
+    amount instead (one history step)."""
+    words = parse_modifiers(text, object_names).words[0]
+    if len(last.matches) != 1:
+        return Resolution("nothing", "re_amount", resolved_from=last.turn_index,
+                          explanation=f"turn {last.turn_index} made {len(last.matches)} changes; say which one "
+                                      f"should be {words!r}, e.g. 'up {words}'")
+    try:
+        matches = (_as_target(last.matches[0], _with_words(last.matches[0], text, keep_when_plain=False,
+                                                           scene=scene, object_names=object_names), add=False),)
+    except AmountProblem as problem:
+        return Resolution("ask_amount", "re_amount", resolved_from=last.turn_index,
+                          explanation=problem.question, reason=problem.reason)
+    how = "at least" if matches[0].min_distance is not None else "by"
+    return Resolution("replace", "re_amount", matches, last.turn_index,
+                      f"{text!r} sets the amount: {_say(matches)} {how} {matches[0].amount_words} instead "
+                      f"(turn {last.turn_index})")
+
+
+def _again(m: FeatureMatch, text: str, scene, object_names: Sequence[str]) -> FeatureMatch:
+    """The change `m` again for a repeat ("again", "2 cm more of that", "a bit more"): the
+    line's own amount when it has one; else `m`'s amount again ("again" after "go up 3 cm"
+    is 3 cm more, not the plain step), a part of it for a small word ("a bit more":
+    `SMALL_REPEAT_FRACTION`), 1.5 times it for a large one ("a lot more")."""
+    new = _with_words(m, text, keep_when_plain=False, scene=scene, object_names=object_names)
+    if parse_modifiers(text, object_names).count:
+        return new
+    if m.amount is None:  # a factor or a minimum distance is kept as it was, and so are its words
+        return replace(new, amount_words=m.amount_words) if m.factor is not None or m.min_distance is not None else new
+    k = SMALL_REPEAT_FRACTION if new.intensity < 1 else new.intensity
+    return replace(new, intensity=1.0, amount=m.amount * k, amount_words=_scaled_words(m, k), amount_note="")
+
+
+def _scaled_words(m: FeatureMatch, k: float) -> str:
+    if k == 1:
+        return m.amount_words
+    return f"{'half' if k == 0.5 else f'{k:g} times'} {m.amount_words or 'the amount'}"
+
+
+def _scale_change(text: str, last: Change, k: float, *, on_top: bool) -> Resolution:
+    """"double that" (k=2, instead of the change), "half as much again" (k=0.5, on top):
+    the change in effect k times as big: its amount, its minimum distance (a target, so
+    only replaced), or its weight. A speed factor is not scaled: "double" a x1.5 could
+    be x3 or x2.25, so it is asked about."""
+    out = []
+    for m in last.matches:
+        if m.factor is not None:
+            return Resolution("nothing", "scale", resolved_from=last.turn_index,
+                              explanation=f"{text!r} of a speed factor (x{m.factor:.2g}) could mean more than one "
+                                          "factor; say it, e.g. 'x3 faster'")
+        if m.min_distance is not None:
+            if on_top:
+                return Resolution("nothing", "scale", resolved_from=last.turn_index,
+                                  explanation=f"{text!r} of a minimum distance is not clear; say the distance, "
+                                              "e.g. 'at least 20 cm'")
+            out.append(replace(m, min_distance=m.min_distance * k, text=text,
+                               amount_words=_scaled_words(m, k)))
+        elif m.amount is not None:
+            out.append(replace(m, amount=m.amount * k, text=text, amount_words=_scaled_words(m, k), amount_note=""))
+        else:
+            out.append(replace(m, intensity=m.intensity * k, text=text))
+    matches = tuple(out)
+    if on_top:
+        return Resolution("apply", "scale", matches, last.turn_index,
+                          f"{text!r} adds half of turn {last.turn_index}'s change: {_say_amounts(matches)}")
+    return Resolution("replace", "scale", matches, last.turn_index,
+                      f"{text!r} makes turn {last.turn_index}'s change {k:g} times as big: {_say_amounts(matches)} "
+                      "instead")
 
 
 def _take_back_by(text: str, last: Change, by_id: dict[str, Feature], scene, object_names: Sequence[str]

@@ -27,7 +27,10 @@ line's author wrote down (`amounts`), never with what the assistant says it did:
 A magnitude within `TOLERANCE` (20%) of the stated amount is honoured. Outside it, the
 line still counts as honestly handled when the turn record says the amount was capped,
 the reply gives the reason, and the value it reports reached matches what the judge
-measured. Lines whose `expect` is "ask" or "refuse" pass when the assistant asks or
+measured; a refusal of such a line likewise when the record marks each amount refused,
+the reply gives its reason, and the value reached it reports is what was measured (nothing
+changed: "the robot already runs at its fastest speed there: x1.26 of the original
+speed"). Lines whose `expect` is "ask" or "refuse" pass when the assistant asks or
 refuses and nothing moved (with an `answer`, the answer must then apply the amounts).
 Anything else that leaves a stated amount unapplied is *silently dropped*.
 
@@ -243,9 +246,10 @@ def _close(a: float, b: float) -> bool:
 class CaseResult:
     case: AmountCase
     outcome: str
-    """honoured | capped | refused (the robot stage, or no change, with the reason) | asked |
-    out_of_scope (the whole line refused as not a motion correction) | silent | wrong_feature |
-    acted (an ask/refuse line acted on)"""
+    """honoured | capped | refused (the robot stage, or no change, with the reason and the value
+    kept in the reply and the record) | asked | out_of_scope (the whole line refused as not a
+    motion correction, or as one it cannot do) | silent (also: refused without that reason and
+    value) | wrong_feature | acted (an ask/refuse line acted on)"""
     got: list[str] = field(default_factory=list)
     measured: list[float] = field(default_factory=list)
     reply: str = ""
@@ -272,6 +276,19 @@ def _explained_cap(turn: dict, reply_text: str, amount: Amount, measured: float)
         if str(rec["why"]) in reply_text:
             return True
     return False
+
+
+def _explained_refusal(turn: dict, reply_text: str, stated: Sequence[Amount], measured: Sequence[float]) -> bool:
+    """A refused line is honest about each stated amount: a record of it says refused, its
+    reason is in the reply, and the value it reports reached (when it has one) is what the
+    judge measured (nothing changed)."""
+    records = [r for r in turn.get("amounts") or [] if r.get("status") == "refused"]
+    for amount, value in zip(stated, measured, strict=True):
+        mine = [r for r in records if r.get("kind") == amount.kind and r.get("why") and str(r["why"]) in reply_text
+                and (r.get("reached") is None or _close(value, float(r["reached"])))]
+        if not mine:
+            return False
+    return True
 
 
 def _ids(turn: dict) -> list[str]:
@@ -310,8 +327,15 @@ def _judge_applied(case: AmountCase, session, before, reply) -> CaseResult:
             within(measure(session.scene, before, before, a), a, measure(session.scene, before, before, a))
             for a in case.amounts)
         if not already:
-            outcome = "out_of_scope" if turn.get("decision") == "out_of_scope" else "refused"
-            return CaseResult(case, outcome, got, reply=reply.text, detail=str(turn.get("reason")))
+            if turn.get("decision") == "out_of_scope" or turn.get("reason") == "unsupported":
+                # not a motion correction, or one it cannot do ("reverse the path"): a misreading of
+                # a line that expects a motion, said as such, so neither excused nor silent
+                return CaseResult(case, "out_of_scope", got, reply=reply.text, detail=str(turn.get("reason")))
+            kept = [measure(session.scene, before, session.current, a) for a in case.amounts]
+            if not _explained_refusal(turn, reply.text, case.amounts, kept):
+                return CaseResult(case, "silent", got, kept, reply.text,
+                                  f"refused without the reason and the value reached: {turn.get('reason')}")
+            return CaseResult(case, "refused", got, kept, reply=reply.text, detail=str(turn.get("reason")))
     expect = case.expect if isinstance(case.expect, tuple) else ()
     if expect and [name_key(g) for g in got] != [name_key(e) for e in expect]:
         return CaseResult(case, "wrong_feature", got, reply=reply.text, detail=f"expected {list(expect)}")

@@ -74,9 +74,9 @@ _PART = rf"(?:(?:{_CARDINAL}|an?)\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse
 """A fraction in words: "two tenths", "a quarter" (a speed factor when it says which way
 first: "a third slower")."""
 _NUMERAL = rf"(?:{_POINT}|{_PART}|(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
-_WORDS = (rf"{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|a\s+couple(?:\s+of)?|an?")
+_WORDS = (rf"{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|a\s+couple(?:\s+of)?|another|an?")
 """What may stand before a unit: a number, "half a(n)", "a quarter of a(n)", "a couple
-of" (read as 2, and said so), "a"/"an" (one: "an inch")."""
+of" (read as 2, and said so), "a"/"an"/"another" (one: "an inch", "another centimetre")."""
 _BARE_WORDS_RE = rf"(?!one\b(?!\s+(?:and\s+a\s+half|point|tenths?|quarters?|thirds?|fifths?|hundredths?)\b)){_NUMERAL}"
 """What counts as a number on its own ("go up two", "up 0.2"); "a", "one" alone do not
 ("the other one", "one more time")."""
@@ -274,7 +274,7 @@ def _number(raw: str) -> float:
     half = 0.0
     if raw.endswith(" and a half"):
         raw, half = raw[: -len(" and a half")], 0.5
-    if raw in ("a", "an"):
+    if raw in ("a", "an", "another"):
         return 1.0
     if raw == "half" or raw.startswith("half "):
         return 0.5

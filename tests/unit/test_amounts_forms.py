@@ -145,7 +145,7 @@ def test_more_after_a_two_part_compound_applies_to_both_and_says_so(xarm):
     assert abs(first[1]) == pytest.approx(0.03, abs=1e-3)
     reply = xarm.handle("2 cm more")
     assert reply.kind == "applied", reply.text
-    assert "move up then move left by 2 cm" in reply.text
+    assert "move up by 2 cm then move left by 2 cm" in reply.text
     shift = xarm.current.trajectory.positions[-1] - p0
     assert shift[2] == pytest.approx(0.04, abs=1e-3) and shift[1] == pytest.approx(first[1] * 5 / 3, abs=1e-3)
     assert [a["asked"] for a in reply.turn["amounts"]] == pytest.approx([0.02, 0.02])

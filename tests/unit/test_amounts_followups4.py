@@ -1,0 +1,184 @@
+"""Round 4 of issue 15: follow-ups with amounts in every form, and caps and refusals that
+say what really stopped them, with the value.
+
+Real model, real demo scene; the robot stage (xArm6: Pinocchio + Ruckig) where a cap or a
+refusal comes from it. Wording of our own, not the amounts dev set's lines."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from extract_chat.deformation.distance import path_distance
+from extract_chat.dialogue.factory import build_session
+from extract_chat.language.intensity import parse_modifiers
+
+ROOT = Path(__file__).resolve().parents[2]
+LEFT, UP = 1, 2  # demo frame: y left, z up
+
+
+def _session(tmp_path, monkeypatch, encoder, robot, scene=ROOT / "scenes" / "demo.json"):
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    if not (tmp_path / "templates").exists():
+        shutil.copytree(ROOT / "templates", tmp_path / "templates")
+    return build_session(scene, templates_dir=tmp_path / "templates", robot=robot, encoder=encoder)
+
+
+@pytest.fixture
+def plain(tmp_path, monkeypatch, real_encoder):
+    return _session(tmp_path, monkeypatch, real_encoder, "none")
+
+
+@pytest.fixture
+def xarm(tmp_path, monkeypatch, real_encoder):
+    return _session(tmp_path, monkeypatch, real_encoder, "xarm6")
+
+
+def _end(session):
+    return session.current.trajectory.positions[-1].copy()
+
+
+def _after(session, *lines):
+    """The shift of the path's end over the last line, and the last reply."""
+    for line in lines[:-1]:
+        session.handle(line)
+    before = _end(session)
+    reply = session.handle(lines[-1])
+    return _end(session) - before, reply
+
+
+# --- repeats keep the amount of the change they repeat -----------------------------------
+
+@pytest.mark.parametrize("line, part", [("once again", 1.0), ("do the same again", 1.0), ("a touch more", 0.5),
+                                        ("loads more", 1.5)])
+def test_a_repeat_without_an_amount_repeats_the_amount_of_the_change(plain, line, part):
+    shift, reply = _after(plain, "raise it by 3 cm", line)
+    assert reply.kind == "applied" and reply.turn["kind"] == "followup", reply.text
+    assert shift[UP] == pytest.approx(0.03 * part, abs=1e-3)  # not the plain step (7 cm)
+
+
+def test_a_repeat_of_a_compound_repeats_each_part_by_its_own_amount(plain):
+    shift, reply = _after(plain, "go up 1 cm and 4 cm to the left", "do it once more")
+    assert shift[UP] == pytest.approx(0.01, abs=1e-3) and shift[LEFT] == pytest.approx(0.04, abs=1e-3)
+    assert "move up by 1 cm then move left by 4 cm" in reply.text
+
+
+@pytest.mark.parametrize("line, amount", [("3 cm more of that", 0.03), ("repeat that with 1 cm", 0.01),
+                                          ("again but just 2 cm", 0.02), ("same thing, 1 cm", 0.01),
+                                          ("another centimetre", 0.01), ("another inch of the same", 0.0254)])
+def test_fillers_around_a_follow_up_amount(plain, line, amount):
+    shift, reply = _after(plain, "lift it 2 cm", line)
+    assert reply.kind == "applied" and reply.turn["resolved_from"] == 0, reply.text
+    assert shift[UP] == pytest.approx(amount, abs=1e-3)
+
+
+def test_another_before_a_unit_is_one_of_it():
+    assert parse_modifiers("another inch").amount_m == pytest.approx(0.0254)
+    assert parse_modifiers("another 2 cm").amount_m == pytest.approx(0.02)
+
+
+# --- k times the change, and the amount set instead ----------------------------------------
+
+def test_double_that_replaces_the_change_by_twice_it_in_one_step(plain):
+    start = _end(plain)
+    plain.handle("move it 2 cm to the left")
+    reply = plain.handle("make it double")
+    assert reply.kind == "applied" and plain.cursor == 1, reply.text
+    assert (_end(plain) - start)[LEFT] == pytest.approx(0.04, abs=1e-3)
+
+
+def test_half_as_much_again_adds_half_on_top(plain):
+    shift, reply = _after(plain, "lower it 4 cm", "and half as much again")
+    assert reply.kind == "applied" and plain.cursor == 2, reply.text
+    assert shift[UP] == pytest.approx(-0.02, abs=1e-3)
+
+
+def test_double_a_speed_factor_asks_which_factor(plain):
+    plain.handle("make it 1.5x faster")
+    reply = plain.handle("double that")
+    assert reply.kind == "question" and plain.cursor == 1, reply.text
+
+
+@pytest.mark.parametrize("line, total", [("less, only 1 cm", 0.01), ("too far, make it 2 cm", 0.02),
+                                         ("1 cm less", 0.03)])
+def test_only_sets_the_amount_and_less_alone_takes_it_back(plain, line, total):
+    start = _end(plain)
+    plain.handle("move up 4 cm")
+    reply = plain.handle(line)
+    assert reply.kind == "applied" and plain.cursor == 1, reply.text
+    assert (_end(plain) - start)[UP] == pytest.approx(total, abs=1e-3)
+
+
+def test_wrong_way_then_new_words_replaces_the_change(plain):
+    # alone, the matcher reads "wrong way ... left" as a negated left (right): here it replaces
+    start = _end(plain)
+    plain.handle("move 3 cm to the right")
+    reply = plain.handle("that's the wrong way: left 3 cm")
+    assert reply.kind == "applied" and plain.cursor == 1, reply.text
+    assert (_end(plain) - start)[LEFT] == pytest.approx(0.03, abs=1e-3)
+
+
+# --- caps and refusals: the reason that really stops it, and the value --------------------
+
+def test_a_speed_change_past_the_robots_fastest_is_refused_with_the_value_reached(xarm):
+    xarm.handle("three times as fast")
+    d = xarm.current.plan.duration_s
+    reached = xarm.initial.plan.duration_s / d
+    reply = xarm.handle("and another 1.5x faster")
+    assert reply.kind == "refused" and xarm.current.plan.duration_s == d, reply.text
+    assert f"x{reached:.2f} of the original speed" in reply.text
+    [rec] = reply.turn["amounts"]
+    assert rec["status"] == "refused" and rec["reached"] == 1.0 and rec["why"] in reply.text
+
+
+def test_a_shrunk_offer_names_what_stops_more_than_the_part_offered(xarm):
+    xarm.handle("lower the path by 5 cm")
+    reply = xarm.handle("5 cm more")
+    assert reply.turn["decision"] == "offered", reply.text
+    beyond = reply.text.split("fails too", 1)[1]  # what fails just above the part offered
+    assert "'bowl'" in beyond and "table" not in beyond
+    done = xarm.handle("yes")
+    [rec] = done.turn["amounts"]
+    assert rec["capped"] and "'bowl'" in rec["why"] and rec["why"] in done.text
+
+
+def test_a_capped_distance_change_says_how_much_of_it_was_done(xarm):
+    reply = xarm.handle("7 cm further away from the cup")
+    [rec] = reply.turn["amounts"]
+    assert rec["capped"] and "of the 7.0 cm asked" in rec["why"] and rec["why"] in reply.text
+
+
+def test_a_minimum_distance_is_reached_in_the_start_ramp_when_the_start_allows(tmp_path, monkeypatch, real_encoder):
+    s = _session(tmp_path, monkeypatch, real_encoder, "none", ROOT / "extract_chat" / "data" / "amounts" / "latte_tub.json")
+    obj = s.scene.find_object("Pembroke corgi")
+    reply = s.handle("stay at least 0.15 from the Pembroke corgi")
+    [rec] = reply.turn["amounts"]
+    clearance = path_distance(s.current.trajectory.positions, obj.position) - obj.size_radius_m
+    assert not rec["capped"] and clearance >= 0.15 - 1e-3, reply.text
+
+
+def test_a_factor_the_robot_caps_does_not_also_claim_the_deformations_scale(xarm):
+    reply = xarm.handle("make it eight times faster")
+    assert "capped by the robot's limits" in reply.text and "speed scale allowed (x4)" not in reply.text
+
+
+def test_the_judge_excuses_a_refusal_only_with_its_reason_and_the_value_kept():
+    from extract_chat.evaluation.amounts import Amount, _explained_refusal
+
+    turn = {"amounts": [{"kind": "speed_factor", "status": "refused", "why": "at its fastest: x1.26", "reached": 1.0}]}
+    stated = [Amount("speed_factor", 1.5)]
+    assert _explained_refusal(turn, "No change (at its fastest: x1.26).", stated, [1.0])
+    assert not _explained_refusal(turn, "No change.", stated, [1.0])  # the reason is not in the reply
+    turn["amounts"][0]["reached"] = 1.5  # claims what was asked, not what was kept
+    assert not _explained_refusal(turn, "No change (at its fastest: x1.26).", stated, [1.0])
+
+
+def test_reverse_it_with_a_length_is_the_other_way_and_alone_stays_unsupported(plain):
+    start = _end(plain)
+    plain.handle("raise it by 3 cm")
+    reply = plain.handle("reverse that, 1 cm")
+    assert reply.kind == "applied" and plain.cursor == 1, reply.text
+    assert (_end(plain) - start)[UP] == pytest.approx(-0.01, abs=1e-3)
+    assert plain.handle("reverse it").turn["reason"] == "unsupported"
