@@ -218,6 +218,49 @@ _PERCENT_MORE = re.compile(
 """A speed follow-up in per cent: "another 20%", "20% more", "a further 10 percent"."""
 
 
+_SET_LEAD = r"(?:no|nope|actually|make\s+(?:it|that|this)|rather|instead|just|only|sorry|i\s+meant|wait|oops|ok|so)"
+_FACTOR_NUMBER = r"\d+(?:[.,]\d+)?|two|three|four|five|ten"
+_SPEED_FOLLOW = re.compile(
+    rf"^(?:(?P<set>(?:{_SET_LEAD}\s+)+)|(?P<more>(?:and\s+)?(?:another|a\s+further|again|then)\s+))?(?:by\s+)?"
+    rf"(?:(?P<p>\d+(?:[.,]\d+)?)\s*(?:%|percent|per\s+cent)|x\s*(?P<a>{_FACTOR_NUMBER})|(?P<b>{_FACTOR_NUMBER})\s*(?:x|times))"
+    r"(?P<tail>(?:\s+(?:instead|rather|then|please|again|more|over|as\s+much))*)$")
+"""A speed follow-up that sets or repeats a factor: "no, 10%", "make it 40% instead", "no,
+three times", "another 1.5x", "x2 again". Per cent on its own and "another 20%" are
+`_PERCENT_MORE`'s."""
+_FACTOR_WORDS = {"two": 2.0, "three": 3.0, "four": 4.0, "five": 5.0, "ten": 10.0}
+
+
+def _speed_follow(norm: str, text: str, last: Change) -> Resolution | None:
+    """`_SPEED_FOLLOW` after a change of speed only: the factor instead of the change (a set
+    word: one history step) or on top ("another", "again"), the way the change went."""
+    hit = _SPEED_FOLLOW.fullmatch(norm)
+    if hit is None or not last.matches or any(m.feature.template.deformation != "speed" for m in last.matches):
+        return None
+    again = bool(hit.group("more")) or bool(re.search(r"\b(?:again|more|over)\b", hit.group("tail")))
+    if not hit.group("set") and not again:
+        return None
+    if hit.group("p") is not None:
+        if hit.group("set") is None:
+            return None  # "another 20%": `_PERCENT_MORE`
+        p = float(hit.group("p").replace(",", ".")) / 100
+        factors = [1 + p if _speed_sign(m) > 0 else 1 - p for m in last.matches]
+        words = f"{hit.group('p')}%"
+    else:
+        raw = (hit.group("a") or hit.group("b")).replace(",", ".")
+        n = _FACTOR_WORDS.get(raw) or float(raw)
+        factors = [n if _speed_sign(m) > 0 else 1 / n for m in last.matches]
+        words = f"x{n:g}"
+    if any(f <= 0 for f in factors):
+        return None
+    matches = tuple(replace(m, factor=f, amount=None, min_distance=None, intensity=1.0, text=text, amount_words=words,
+                            amount_note="") for m, f in zip(last.matches, factors, strict=True))
+    if hit.group("set") and not hit.group("more"):
+        return Resolution("replace", "re_amount", matches, last.turn_index,
+                          f"{text!r} sets the amount: {_say(matches)} by {words} instead (turn {last.turn_index})")
+    return Resolution("apply", "repeat", matches, last.turn_index,
+                      f"{text!r} repeats: {_say(matches)} by {words} (turn {last.turn_index})")
+
+
 def _speed_sign(m: FeatureMatch) -> int:
     return 1 if float(m.feature.template.params.get("sign", 1)) >= 0 else -1
 
@@ -295,9 +338,24 @@ def replacement_text(text: str) -> str | None:
 
 
 def _scaled(m: FeatureMatch, factor: float) -> FeatureMatch:
+    """`m` `factor` times as big: its amount, its weight, or for a speed factor the factor
+    to that power ("too much" after x0.7 is x0.84: half the change, on a log scale, since a
+    factor's weight does nothing)."""
+    if m.factor is not None:
+        return replace(m, factor=m.factor ** factor, amount_words=_scaled_words(m, factor))
     if m.amount is not None:
         return replace(m, amount=m.amount * factor)
     return replace(m, intensity=m.intensity * factor)
+
+
+def _target_problem(text: str, last: Change, what: str) -> Resolution | None:
+    """A take-back or "the other way" of a minimum distance without a length: what target
+    it means is not said (a weight does not change a target), so it is asked about."""
+    if not any(m.min_distance is not None for m in last.matches):
+        return None
+    return Resolution("nothing", what, resolved_from=last.turn_index,
+                      explanation=f"{text!r} of a minimum distance does not say the new distance; say it, e.g. "
+                                  "'at least 10 cm' or '3 cm less'")
 
 
 class AmountProblem(Exception):
@@ -347,8 +405,12 @@ def _say(matches: Sequence[FeatureMatch]) -> str:
 
 def _say_amounts(matches: Sequence[FeatureMatch]) -> str:
     """Each change with the words of its amount ("move up by 2 cm then move left by 3 cm")."""
-    return " then ".join(describe(m.feature) + (f" by {m.amount_words}" if m.amount_words and m.min_distance is None
-                                                else "") for m in matches)
+    def how(m: FeatureMatch) -> str:
+        if not m.amount_words or m.min_distance is not None:
+            return ""
+        return f" {m.amount_words}" if m.amount_words.startswith("by ") else f" by {m.amount_words}"
+
+    return " then ".join(describe(m.feature) + how(m) for m in matches)
 
 
 def describe_change(change: Change) -> str:
@@ -379,6 +441,9 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
     # a length or a bare number can say how much more or less; any other amount ("5 seconds
     # less", "twice as fast again") is not something "more"/"less" of the last change can
     # use, so the line is read as a correction of its own (which asks about it)
+    speed = _speed_follow(norm, text, last) if last is not None else None
+    if speed is not None:
+        return speed
     percent = _PERCENT_MORE.fullmatch(norm)
     percent = percent if percent and (percent.group("cue") or percent.group("cue2")) else None
     if percent and last is not None and all(m.feature.template.deformation == "speed" for m in last.matches):
@@ -415,15 +480,24 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
             return Resolution("nothing", "take_back", explanation="there is no change to take back yet")
         if length:
             return _take_back_by(text, last, by_id, scene, object_names)
+        problem = _target_problem(text, last, "take_back")
+        if problem is not None:
+            return problem
         matches = tuple(_scaled(m, TAKE_BACK_FACTOR) for m in last.matches)
+        how = "".join(f" (x{m.factor:.2f})" for m in matches[:1] if m.factor is not None) or " at half the weight"
         return Resolution("replace", "take_back", matches, last.turn_index,
-                          f"{quoted} takes some back: {_say(matches)} at half the weight (turn {last.turn_index})")
+                          f"{quoted} takes some back: {_say(matches)}{how} (turn {last.turn_index})")
     opposite = _OPPOSITE_CUE.search(norm) or (length and _REVERSE_BY.search(norm))
     if usable and opposite and _only(bare if length else norm, _OPPOSITE_WORDS | {"by", "reverse", "it", "that"}):
         if last is None:
             return Resolution("nothing", "opposite", explanation="there is no change to reverse yet")
+        problem = None if length else _target_problem(text, last, "opposite")
+        if problem is not None:
+            return problem
         flipped = []
         for m in last.matches:
+            if m.factor is not None and not length:  # the other way of x0.5 is x2, not "faster x0.5"
+                m = replace(m, factor=1 / m.factor)
             opposite = by_id.get(m.feature.opposite_id or "")
             if opposite is None:
                 return Resolution("nothing", "opposite", resolved_from=last.turn_index,
@@ -505,16 +579,19 @@ def _again(m: FeatureMatch, text: str, scene, object_names: Sequence[str]) -> Fe
     new = _with_words(m, text, keep_when_plain=False, scene=scene, object_names=object_names)
     if parse_modifiers(text, object_names).count:
         return new
-    if m.amount is None:  # a factor or a minimum distance is kept as it was, and so are its words
-        return replace(new, amount_words=m.amount_words) if m.factor is not None or m.min_distance is not None else new
     k = SMALL_REPEAT_FRACTION if new.intensity < 1 else new.intensity
+    if m.factor is not None:  # "again" after x0.75 is x0.75 again; "a bit more" x0.87
+        return replace(new, intensity=1.0, factor=m.factor ** k, amount_words=_scaled_words(m, k))
+    if m.amount is None:  # a minimum distance is kept as it was, and so are its words
+        return replace(new, amount_words=m.amount_words) if m.min_distance is not None else new
     return replace(new, intensity=1.0, amount=m.amount * k, amount_words=_scaled_words(m, k), amount_note="")
 
 
 def _scaled_words(m: FeatureMatch, k: float) -> str:
     if k == 1:
         return m.amount_words
-    return f"{'half' if k == 0.5 else f'{k:g} times'} {m.amount_words or 'the amount'}"
+    words = m.amount_words.removeprefix("by ") or "the amount"
+    return f"half of {words}" if k == 0.5 else f"{k:g} times {words}"
 
 
 def _scale_change(text: str, last: Change, k: float, *, on_top: bool) -> Resolution:

@@ -262,16 +262,20 @@ class CaseResult:
                 "stated": [a.value for a in self.case.amounts], "reply": self.reply, "detail": self.detail}
 
 
-def _explained_cap(turn: dict, reply_text: str, amount: Amount, measured: float) -> bool:
+def _explained_cap(turn: dict, reply_text: str, amount: Amount, measured: float,
+                   from_base: float | None = None) -> bool:
     """The turn record says this amount was capped, gives why (also in the reply), and
-    the value it reports reached is the one measured."""
+    the value it reports reached is the one measured; for a line that replaced the change
+    in effect ("the other way"), the record's frame is the step before that change, so
+    `from_base` (measured from there) may match instead."""
     for rec in turn.get("amounts") or []:
         if not rec.get("capped") or not rec.get("why"):
             continue
         if rec.get("kind") != amount.kind:
             continue
         reached = rec.get("reached")
-        if reached is None or not _close(measured, float(reached)):
+        if reached is None or not (_close(measured, float(reached))
+                                   or (from_base is not None and _close(from_base, float(reached)))):
             continue
         if str(rec["why"]) in reply_text:
             return True
@@ -341,20 +345,29 @@ def _judge_applied(case: AmountCase, session, before, reply) -> CaseResult:
         return CaseResult(case, "wrong_feature", got, reply=reply.text, detail=f"expected {list(expect)}")
     after = session.current
     scene = session.scene
+    # a replacement ("no, 4 cm", "the other way") keeps the step count: its base is the step before
+    base = session.previous if _replaced(session, before) else None
     measured, outcome, details = [], "honoured", []
     for amount in case.amounts:
-        value = measure(scene, before, after, amount, [a for a in case.amounts if a is not amount])
+        others = [a for a in case.amounts if a is not amount]
+        value = measure(scene, before, after, amount, others)
         prior = measure(scene, before, before, amount) if amount.kind == "min_distance" else None
         measured.append(value)
         if within(value, amount, prior):
             continue
-        if _explained_cap(turn, reply.text, amount, value):
+        from_base = None if base is None else measure(scene, base, after, amount, others)
+        if _explained_cap(turn, reply.text, amount, value, from_base):
             outcome = "capped" if outcome == "honoured" else outcome
             details.append(f"{amount.kind} capped at {value:.4g} (asked {amount.value:g})")
         else:
             outcome = "silent"
             details.append(f"{amount.kind} {value:.4g} for {amount.value:g}")
     return CaseResult(case, outcome, got, measured, reply.text, "; ".join(details))
+
+
+def _replaced(session, before) -> bool:
+    """Whether the last line replaced the change in effect (one step) rather than adding one."""
+    return session.previous is not None and not any(s is before for s in session.history[: session.cursor + 1])
 
 
 def make_session_factory(matcher):
