@@ -9,6 +9,7 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from extract_chat.deformation.distance import path_distance
@@ -182,3 +183,51 @@ def test_reverse_it_with_a_length_is_the_other_way_and_alone_stays_unsupported(p
     assert reply.kind == "applied" and plain.cursor == 1, reply.text
     assert (_end(plain) - start)[UP] == pytest.approx(-0.01, abs=1e-3)
     assert plain.handle("reverse it").turn["reason"] == "unsupported"
+
+
+# --- follow-ups of a speed factor ---------------------------------------------------------
+
+def _speed(session):
+    speed = session.current.trajectory.speed
+    return 1.0 if speed is None else float(np.mean(speed))
+
+
+@pytest.mark.parametrize("first, line, total", [
+    ("make it half as fast", "the other way", 2.0),  # was "move faster" at x0.5: slower, the wrong way
+    ("go 40% slower", "too much", 0.6 ** 0.5),
+    ("go 30% faster", "no, 15%", 1.15),
+    ("make it 4 times slower", "no, two times", 0.5),
+])
+def test_a_follow_up_of_a_speed_factor_replaces_it_by_the_factor_it_means(plain, first, line, total):
+    plain.handle(first)
+    reply = plain.handle(line)
+    assert reply.kind == "applied" and plain.cursor == 1, reply.text
+    assert _speed(plain) == pytest.approx(total, rel=0.02)
+
+
+@pytest.mark.parametrize("line, total", [("another 1.5x", 1 / 1.5 ** 2), ("a touch more", 1 / 1.5 ** 1.5)])
+def test_more_of_a_speed_factor_goes_on_top_the_same_way(plain, line, total):
+    plain.handle("1.5 times slower")
+    reply = plain.handle(line)
+    assert reply.kind == "applied" and plain.cursor == 2, reply.text
+    assert _speed(plain) == pytest.approx(total, rel=0.02)
+
+
+def test_a_take_back_of_a_minimum_distance_asks_for_the_distance(plain):
+    plain.handle("keep at least 12 cm from the bowl")
+    reply = plain.handle("that's too much")
+    assert reply.kind == "question" and plain.cursor == 1 and "at least" in reply.text
+
+
+def test_the_judge_reads_a_capped_replacement_in_the_frame_of_its_record(real_encoder):
+    """"the other way" after "half as fast" replaces it by x2 from the step before it: the
+    robot caps that at x1.26 and the record says so in that frame; measured from the line
+    before (x0.5), it is x2.52 of the x4 asked, so the judge also reads the replaced frame."""
+    from extract_chat.evaluation.amounts import Amount, AmountCase, judge_case, make_session_factory
+    from extract_chat.features.templates import load_pack
+    from extract_chat.language.matcher import Matcher
+
+    case = AmountCase(ROOT / "scenes" / "demo.json", "the other way", ("speed_increase",),
+                      (Amount("speed_factor", 4.0),), "followup", "tune", context=("make it half as fast",))
+    result = judge_case(case, make_session_factory(Matcher(real_encoder, load_pack("manipulation", overlay=False))))
+    assert result.outcome == "capped", (result.detail, result.reply)
