@@ -257,6 +257,13 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
             turns.append(turn)
             code, stopped_at = 3, i
             break
+        elif matcher is not None:  # "higher still" after "go up 2 cm": the chat's scale (`followups.like_last`)
+            from extract_chat.dialogue.followups import like_last
+
+            matches, how = like_last(matches, timeline.current.change)
+            if how:
+                turn.update(features=[m.to_json() for m in matches], explanation=f"{said!r}: {how}",
+                            resolved_from=timeline.current.change.turn_index)
         before = timeline.previous if replace_last else timeline.current
         applied = apply_matches(scene, before.trajectory, matches, dict(before.state))
         turn["effect"] = applied.effect

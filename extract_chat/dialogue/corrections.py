@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 
 from extract_chat.deformation.profiles import format_length
 from extract_chat.deformation.speed import LATTE_FORMATS
-from extract_chat.dialogue import amounts, learning, planning, questions
+from extract_chat.dialogue import amounts, followups, learning, planning, questions
 from extract_chat.dialogue.followups import Change
 from extract_chat.dialogue.history import Snapshot, changed
 from extract_chat.dialogue.turns import Reply
@@ -48,7 +48,11 @@ def correct(session: Session, text: str, *, learn_from: str | None = None, answe
         return ask_amount(session, text, result, answer_to=answer_to)
     if result.needs_clarification:
         return ask(session, text, result, learn_from=learn_from, answer_to=answer_to)
-    return apply(session, text, result, result.features, learn_from=learn_from, answer_to=answer_to, **instead)
+    last = session.current.change
+    matches, how = followups.like_last(result.features, last)
+    if how and not instead:  # "higher still" after "go up 2 cm": 2 cm more, not the plain 7 cm step
+        instead = {"resolved_from": last.turn_index, "explanation": f"{text!r}: {how}"}
+    return apply(session, text, result, matches, learn_from=learn_from, answer_to=answer_to, **instead)
 
 
 SCALE_LIMIT_NOTE = "at the fastest speed scale allowed"

@@ -294,6 +294,11 @@ _HALF_AGAIN = re.compile(
     r"^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*(?:half\s+(?:as\s+much\s+|that\s+|of\s+that\s+)?"
     r"(?:again|more)|another\s+half(?:\s+of\s+(?:that|it))?|half\s+as\s+much\s+(?:again|more))(?:\s+please)?$")
 """"half as much again", "another half": half of the change in effect, on top."""
+_SCALED_AGAIN = re.compile(
+    r"^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*(?:(?:the\s+)?same\s+(?:again|thing)|again|do\s+(?:it|that|this)"
+    r"\s+again|once\s+more|repeat\s+(?:it|that|this))\s+(?:but\s+)?(?P<k>twice|double|three\s+times|triple|half)"
+    r"\s+(?:as\s+(?:much|far)|that|the\s+amount)(?:\s+please)?$")
+""""same again but twice as much", "do it again, half as far": the change k times, on top."""
 
 _OPPOSITE_CUE = re.compile(
     r"\b(?:opposite|other\s+(?:way|direction|side)|wrong\s+(?:way|direction)|reverse\s+direction|the\s+reverse)\b")
@@ -463,6 +468,12 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                           explanation=f"'{words}' of what, and which way? Say e.g. '{words} faster' or "
                                       f"'{words} slower' for the speed, or a distance, e.g. '5 cm lower'",
                           reason="amount_no_direction")
+    again = _SCALED_AGAIN.fullmatch(norm)
+    if again:
+        if last is None:
+            return Resolution("nothing", "scale", explanation="there is no change to repeat yet")
+        k = {"twice": 2.0, "double": 2.0, "three times": 3.0, "triple": 3.0, "half": 0.5}[" ".join(again["k"].split())]
+        return _scale_change(text, last, k, on_top=True)
     scale = _SCALE_CUE.fullmatch(norm)
     if scale or _HALF_AGAIN.fullmatch(norm):
         if last is None:
@@ -515,7 +526,8 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                           f"{quoted} is the other way: {_say(matches)} instead of {_say(last.matches)} "
                           f"(turn {last.turn_index})")
     another = any(w.lower().startswith("another ") for w in mods.words)  # "another centimetre"
-    if usable and (_REPEAT_CUE.search(bare) or mods.repeat or another) and _only(core, _REPEAT_WORDS):
+    further = last is not None and _FURTHER.search(bare) is not None and all(_goes_on(m) for m in last.matches)
+    if usable and (_REPEAT_CUE.search(bare) or mods.repeat or another or further) and _only(core, _REPEAT_WORDS):
         if last is None:
             return Resolution("nothing", "repeat", explanation="there is no change to repeat yet")
         try:
@@ -549,6 +561,43 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                                   f"{quoted} does the same for {' and '.join('the ' + n for n in named)}: "
                                   f"{_say(matches)} (as turn {last.turn_index})")
     return None
+
+
+_FURTHER = re.compile(r"\b(?:further|farther)\b")
+
+
+def _goes_on(m: FeatureMatch) -> bool:
+    """Whether "a little further" after `m` can only mean more of it: a move along an axis
+    or away from an object (after "closer to the bowl" it could mean further from it)."""
+    kind = m.feature.template.deformation
+    return kind == "cartesian" or (kind == "object_distance" and float(m.feature.template.params.get("sign", 1)) > 0)
+
+
+def like_last(matches: Sequence[FeatureMatch], last: Change | None) -> tuple[tuple[FeatureMatch, ...], str]:
+    """A fresh line without an amount that names the change in effect again ("higher
+    still", "a bit lower", "even faster" after "go up 2 cm", "20% faster"): as much as
+    that change, `SMALL_REPEAT_FRACTION` of it for a small word, 1.5 times for a large
+    one, so the person's own scale is kept (the plain step, 7 cm, is more than the 2 cm
+    they chose). Returns the matches and how they were read ("" when unchanged)."""
+    if last is None:
+        return tuple(matches), ""
+    before = {m.feature.id: m for m in last.matches}
+    out, said = [], []
+    for m in matches:
+        prev = before.get(m.feature.id)
+        plain = m.amount is None and m.factor is None and m.min_distance is None and not m.amount_words
+        if prev is None or not plain or prev.min_distance is not None or (prev.amount is None and prev.factor is None):
+            out.append(m)
+            continue
+        k = SMALL_REPEAT_FRACTION if m.intensity < 1 else m.intensity
+        if prev.factor is not None:
+            out.append(replace(m, factor=prev.factor ** k, intensity=1.0, amount_words=_scaled_words(prev, k)))
+        else:
+            out.append(replace(m, amount=prev.amount * k, intensity=1.0, amount_words=_scaled_words(prev, k)))
+        said.append(out[-1])
+    if not said:
+        return tuple(matches), ""
+    return tuple(out), f"keeps the scale of turn {last.turn_index}'s change: {_say_amounts(said)}"
 
 
 def _re_amount(text: str, last: Change, scene, object_names: Sequence[str]) -> Resolution:
@@ -597,10 +646,14 @@ def _scaled_words(m: FeatureMatch, k: float) -> str:
 def _scale_change(text: str, last: Change, k: float, *, on_top: bool) -> Resolution:
     """"double that" (k=2, instead of the change), "half as much again" (k=0.5, on top):
     the change in effect k times as big: its amount, its minimum distance (a target, so
-    only replaced), or its weight. A speed factor is not scaled: "double" a x1.5 could
-    be x3 or x2.25, so it is asked about."""
+    only replaced), or its weight. On top, a speed factor goes to that power, as "a bit
+    more" does ("again but half as much" after x1.2 is x1.1 more); instead of it, "double"
+    a x1.5 could be x3 or x2.25, so that is asked about."""
     out = []
     for m in last.matches:
+        if m.factor is not None and on_top:
+            out.append(replace(m, factor=m.factor ** k, text=text, amount_words=_scaled_words(m, k)))
+            continue
         if m.factor is not None:
             return Resolution("nothing", "scale", resolved_from=last.turn_index,
                               explanation=f"{text!r} of a speed factor (x{m.factor:.2g}) could mean more than one "
@@ -618,8 +671,9 @@ def _scale_change(text: str, last: Change, k: float, *, on_top: bool) -> Resolut
             out.append(replace(m, intensity=m.intensity * k, text=text))
     matches = tuple(out)
     if on_top:
+        part = "half of" if k == 0.5 else f"{k:g} times"
         return Resolution("apply", "scale", matches, last.turn_index,
-                          f"{text!r} adds half of turn {last.turn_index}'s change: {_say_amounts(matches)}")
+                          f"{text!r} adds {part} turn {last.turn_index}'s change: {_say_amounts(matches)}")
     return Resolution("replace", "scale", matches, last.turn_index,
                       f"{text!r} makes turn {last.turn_index}'s change {k:g} times as big: {_say_amounts(matches)} "
                       "instead")

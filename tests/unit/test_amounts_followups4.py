@@ -231,3 +231,46 @@ def test_the_judge_reads_a_capped_replacement_in_the_frame_of_its_record(real_en
                       (Amount("speed_factor", 4.0),), "followup", "tune", context=("make it half as fast",))
     result = judge_case(case, make_session_factory(Matcher(real_encoder, load_pack("manipulation", overlay=False))))
     assert result.outcome == "capped", (result.detail, result.reply)
+
+
+# --- a plain comparative after an amount keeps the person's scale ---------------------------
+
+@pytest.mark.parametrize("line, part", [("higher still", 1.0), ("a little higher", 0.5), ("go up loads more", 1.5)])
+def test_a_plain_line_naming_the_change_again_keeps_its_amount(plain, line, part):
+    shift, reply = _after(plain, "lift it by 4 cm", line)
+    assert reply.kind == "applied", reply.text
+    assert shift[UP] == pytest.approx(0.04 * part, abs=1e-3)  # not the plain step (7 cm)
+    assert "keeps the scale of turn 0" in reply.text or "repeats" in reply.text
+
+
+def test_a_plain_line_naming_another_change_takes_the_plain_step(plain):
+    shift, reply = _after(plain, "lift it by 4 cm", "go left")
+    assert shift[LEFT] > 0.05 and "scale" not in reply.text
+
+
+def test_correct_keeps_the_scale_like_the_chat(plain, capsys):
+    import json
+
+    from extract_chat import cli
+
+    lines = ["lift it by 4 cm", "a little higher"]
+    assert cli.main(["correct", str(ROOT / "scenes" / "demo.json"), *lines, "--robot", "none", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    for line in lines:
+        plain.handle(line)
+    np.testing.assert_allclose(np.asarray(out["trajectory"])[:, :3], plain.current.trajectory.positions, atol=1e-9)
+    assert "keeps the scale" in out["turns"][1]["explanation"]
+
+
+@pytest.mark.parametrize("first, further", [("move 4 cm back", True), ("stay 3 cm further from the bowl", True),
+                                            ("come 3 cm closer to the bowl", False)])
+def test_a_little_further_goes_on_only_where_it_cannot_mean_away_from_an_object(plain, first, further):
+    plain.handle(first)
+    reply = plain.handle("a little further")
+    assert (reply.kind == "applied" and plain.cursor == 2) == further, reply.text
+
+
+def test_the_same_again_but_twice_as_much_goes_on_top(plain):
+    shift, reply = _after(plain, "shift it 1 cm to the left", "the same again but twice as much")
+    assert reply.kind == "applied" and plain.cursor == 2, reply.text
+    assert shift[LEFT] == pytest.approx(0.02, abs=1e-3)
