@@ -147,7 +147,10 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
     applied = apply_matches(session.scene, before.trajectory, matches, before.state)
     context = {"resolved_from": resolved_from, "explanation": explanation}
     features = [m.to_json() for m in matches]
-    if not changed(before, applied.trajectory, applied.state):
+    # a replacement that lands on the step before the change it replaces ("no, only 10 cm"
+    # after "at least 12 cm", where the path was already 10.1 cm away) does change the motion
+    back_to_base = replace_last and changed(session.current, applied.trajectory, applied.state)
+    if not changed(before, applied.trajectory, applied.state) and not back_to_base:
         why = "; ".join(applied.notes) or "the path is already there"
         return session.reply("refused", f"That would not change the motion ({why}), so I left it as it is.",
                              match=result, utterance=text, decision="refused", reason="no change", kind=kind,
@@ -174,7 +177,7 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
         matches, applied, plan = done
         features = [m.to_json() for m in matches]
     trajectory = planning.reached(session, applied.trajectory)
-    if not changed(before, trajectory, applied.state):
+    if not changed(before, trajectory, applied.state) and not back_to_base:
         why = amounts.speed_limit_why(session, before, matches)
         return session.reply("refused", f"That would not change the motion ({why}), so I left it as it is.",
                              match=result, utterance=text, decision="refused", reason="no change", kind=kind,

@@ -482,6 +482,10 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                              on_top=scale is None)
     length = mods.count == 1 and (mods.amount_m is not None or mods.number is not None) and not mods.at_least
     usable = mods.count == 0 or length
+    if (length and last is not None and len(last.matches) == 1 and _goes_on(last.matches[0])
+            and last.matches[0].feature.template.deformation == "object_distance" and _AT_LEAST.search(core)
+            and _only(core, _RE_AMOUNT_WORDS | _AT_LEAST_WORDS)):
+        return _at_least(text, last, scene, object_names)
     if (length and last is not None and _SET_CUE.search(core) and _only(core, _RE_AMOUNT_WORDS | _SET_AFTER_LESS_WORDS)
             and not re.search(re.escape(normalise(mods.words[0])) + r"\s+(?:less|more|fewer)\b", norm)):
         # "less, only 1 cm", "too much, only 3 cm": the change by this amount instead
@@ -527,9 +531,15 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                           f"(turn {last.turn_index})")
     another = any(w.lower().startswith("another ") for w in mods.words)  # "another centimetre"
     further = last is not None and _FURTHER.search(bare) is not None and all(_goes_on(m) for m in last.matches)
-    if usable and (_REPEAT_CUE.search(bare) or mods.repeat or another or further) and _only(core, _REPEAT_WORDS):
+    closer = last is not None and _CLOSER.search(bare) is not None and all(_comes_closer(m) for m in last.matches)
+    if usable and (_REPEAT_CUE.search(bare) or mods.repeat or another or further or closer) \
+            and _only(core, _REPEAT_WORDS | ({"closer", "nearer"} if closer else set())):
         if last is None:
             return Resolution("nothing", "repeat", explanation="there is no change to repeat yet")
+        if not mods.count and any(m.min_distance is not None for m in last.matches):
+            return Resolution("nothing", "repeat", resolved_from=last.turn_index,
+                              explanation=f"{quoted} after a minimum distance does not say how far; say e.g. "
+                                          "'2 cm more' or 'at least 15 cm'")
         try:
             matches = tuple(_as_target(m, _again(m, text, scene, object_names), add=True) for m in last.matches)
         except AmountProblem as problem:
@@ -564,6 +574,29 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
 
 
 _FURTHER = re.compile(r"\b(?:further|farther)\b")
+_CLOSER = re.compile(r"\b(?:closer|nearer)\b")
+_AT_LEAST = re.compile(r"\b(?:at\s+least|a\s+minimum\s+of|minimum|min)\b")
+_AT_LEAST_WORDS = {"at", "least", "minimum", "min", "then", "of", "okay", "ok", "so"}
+
+
+def _comes_closer(m: FeatureMatch) -> bool:
+    """Whether "1 cm closer" / "closer still" after `m` is more of it: `m` comes closer to an object."""
+    return m.feature.template.deformation == "object_distance" and float(m.feature.template.params.get("sign", 1)) < 0
+
+
+def _at_least(text: str, last: Change, scene, object_names: Sequence[str]) -> Resolution:
+    """"at least 14 cm then" after a change away from one object: that change as a
+    minimum distance instead (one history step)."""
+    m = last.matches[0]
+    try:
+        new = _with_words(m, text, keep_when_plain=False, scene=scene, object_names=object_names)
+    except AmountProblem as problem:
+        return Resolution("ask_amount", "re_amount", resolved_from=last.turn_index, explanation=problem.question,
+                          reason=problem.reason)
+    target = replace(new, amount=None, factor=None, min_distance=abs(new.amount))
+    return Resolution("replace", "re_amount", (target,), last.turn_index,
+                      f"{text!r} sets the minimum distance: {_say(last.matches)} at least {new.amount_words} "
+                      f"instead (turn {last.turn_index})")
 
 
 def _goes_on(m: FeatureMatch) -> bool:
@@ -814,9 +847,9 @@ def _for_objects(matches: Sequence[FeatureMatch], names: Sequence[str], by_id: d
             continue
         for name in names:
             f = by_id.get(f"{m.feature.template.id}:{name}")
-            if f is not None:
-                out.append(_with_words(replace(m, feature=f, phrase=f.phrases[0]), text, keep_when_plain=True,
-                                       scene=scene, object_names=names))
+            if f is not None:  # after a minimum distance, a length is the other object's target too
+                out.append(_as_target(m, _with_words(replace(m, feature=f, phrase=f.phrases[0]), text,
+                                                     keep_when_plain=True, scene=scene, object_names=names), add=False))
     return tuple(out)
 
 

@@ -274,3 +274,51 @@ def test_the_same_again_but_twice_as_much_goes_on_top(plain):
     shift, reply = _after(plain, "shift it 1 cm to the left", "the same again but twice as much")
     assert reply.kind == "applied" and plain.cursor == 2, reply.text
     assert shift[LEFT] == pytest.approx(0.02, abs=1e-3)
+
+
+# --- follow-ups of a minimum distance and of a distance change ----------------------------
+
+def _clearance(session, name):
+    obj = session.scene.find_object(name)
+    return path_distance(session.current.trajectory.positions, obj.position) - obj.size_radius_m
+
+
+@pytest.mark.parametrize("first", ["keep at least 11 cm from the bowl", "stay 2 cm further from the bowl"])
+def test_at_least_then_sets_a_minimum_distance_instead(plain, first):
+    plain.handle(first)
+    reply = plain.handle("ok, a minimum of 13 cm then")
+    assert reply.kind == "applied" and plain.cursor == 1, reply.text
+    assert _clearance(plain, "bowl") == pytest.approx(0.13, abs=2e-3)
+
+
+def test_same_for_another_object_with_a_length_after_a_minimum_is_its_target(plain):
+    plain.handle("keep at least 11 cm from the bowl")
+    reply = plain.handle("the same for the water jug, 15 cm")
+    assert reply.kind == "applied", reply.text
+    [rec] = reply.turn["amounts"]
+    assert rec["kind"] == "min_distance" and _clearance(plain, "water jug") == pytest.approx(0.15, abs=2e-3)
+
+
+def test_a_lower_target_the_path_already_keeps_goes_back_to_it(plain):
+    start = plain.current.trajectory.positions.copy()
+    plain.handle("keep at least 12 cm from the bowl")
+    reply = plain.handle("no, just 9 cm")  # the path was 10.1 cm away: the change is not needed
+    assert reply.kind == "applied" and plain.cursor == 1, reply.text
+    np.testing.assert_allclose(plain.current.trajectory.positions, start, atol=1e-9)
+
+
+def test_further_still_after_a_minimum_asks_how_far(plain):
+    plain.handle("keep at least 12 cm from the bowl")
+    reply = plain.handle("a bit further still")
+    assert reply.kind == "question" and plain.cursor == 1 and "how far" in reply.text
+
+
+@pytest.mark.parametrize("line, change", [("nearer still", -0.03), ("2 cm closer", -0.02)])
+def test_closer_after_closer_to_an_object_is_more_of_it(plain, line, change):
+    plain.handle("come 3 cm closer to the jug")
+    jug = plain.scene.find_object("water jug")
+    d0 = float(np.min(np.linalg.norm(plain.current.trajectory.positions - jug.position, axis=1)))
+    reply = plain.handle(line)
+    assert reply.kind == "applied" and plain.cursor == 2, reply.text
+    d1 = float(np.min(np.linalg.norm(plain.current.trajectory.positions - jug.position, axis=1)))
+    assert d1 - d0 == pytest.approx(change, abs=2e-3)
