@@ -219,9 +219,16 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
     timeline = Timeline(Snapshot(scene.trajectory, {}, None, "the initial trajectory"))
     turns, code, stopped_at = [], 0, None
     for i, result in enumerate(results):
-        turn = result.to_json()
-        matches, replace_last = result.features, False
         said = result.utterance
+        if matcher is not None and (result.out_of_scope or result.needs_clarification):
+            from extract_chat.dialogue.followups import without_same_amount
+
+            alone = without_same_amount(said, timeline.current.change)  # "now right by the same amount"
+            retry = None if alone is None else matcher.match(alone, scene)
+            if retry is not None and not retry.out_of_scope and not retry.needs_clarification:
+                result = retry
+        turn = {**result.to_json(), "utterance": said}
+        matches, replace_last = result.features, False
         resolved = _followup(said, timeline.current.change, scene, matcher) if matcher is not None else None
         if resolved is not None:
             res, replacing = resolved
@@ -258,9 +265,16 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
             code, stopped_at = 3, i
             break
         elif matcher is not None:  # "higher still" after "go up 2 cm": the chat's scale (`followups.like_last`)
-            from extract_chat.dialogue.followups import like_last
+            from extract_chat.dialogue.followups import like_last, same_amount
 
             matches, how = like_last(matches, timeline.current.change)
+            if not how:
+                matches, how, question = same_amount(said, matches, timeline.current.change)
+                if question:
+                    turn.update(applied=False, needs_clarification=True, question=f"I can't tell how much: {question}.")
+                    turns.append(turn)
+                    code, stopped_at = 3, i
+                    break
             if how:
                 turn.update(features=[m.to_json() for m in matches], explanation=f"{said!r}: {how}",
                             resolved_from=timeline.current.change.turn_index)

@@ -34,6 +34,12 @@ def correct(session: Session, text: str, *, learn_from: str | None = None, answe
     `answer_to`: the turn whose question this line answers; `instead`: `apply`'s
     replace_last / resolved_from / explanation, when it replaces the change in effect."""
     result = session.matcher.match(text, session.scene, last_object=last_object(session))
+    alone = followups.without_same_amount(text, session.current.change)
+    if alone is not None and (result.out_of_scope or result.needs_clarification):
+        # "now right by the same amount": the direction alone is matched; `same_amount` gives the amount
+        retry = session.matcher.match(alone, session.scene, last_object=last_object(session))
+        if not retry.out_of_scope and not retry.needs_clarification:
+            result = retry
     if result.reason == "unsupported":
         return refuse_unsupported(session, text, result, answer_to=answer_to)
     if result.reason == "unclear_part":
@@ -50,6 +56,12 @@ def correct(session: Session, text: str, *, learn_from: str | None = None, answe
         return ask(session, text, result, learn_from=learn_from, answer_to=answer_to)
     last = session.current.change
     matches, how = followups.like_last(result.features, last)
+    if not how:  # "the same but to the left" after "go up 3 cm": 3 cm to the left
+        matches, how, question = followups.same_amount(text, matches, last)
+        if question:
+            return session.reply("question", f"I can't tell how much: {question}.", match=result, utterance=text,
+                                 decision="clarified", reason="amount", answer_to=answer_to,
+                                 amounts=amounts.asked_amounts(text, "amount", question, session.scene))
     if how and not instead:  # "higher still" after "go up 2 cm": 2 cm more, not the plain 7 cm step
         instead = {"resolved_from": last.turn_index, "explanation": f"{text!r}: {how}"}
     return apply(session, text, result, matches, learn_from=learn_from, answer_to=answer_to, **instead)

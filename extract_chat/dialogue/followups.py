@@ -633,6 +633,60 @@ def like_last(matches: Sequence[FeatureMatch], last: Change | None) -> tuple[tup
     return tuple(out), f"keeps the scale of turn {last.turn_index}'s change: {_say_amounts(said)}"
 
 
+_SAME_AMOUNT = re.compile(
+    r"\b(?:(?:the\s+)?same(?:\s+(?:amount|distance|again))?(?!\s+(?:way|direction|side|place|path|speed|for))|"
+    r"as\s+much|just\s+as\s+far|as\s+far\s+again)\b")
+_LENGTH_KINDS = ("cartesian", "object_distance")
+
+
+def without_same_amount(text: str, last: Change | None) -> str | None:
+    """The line without its "by the same amount" (for matching the direction alone: "now
+    right by the same amount" reads as no motion to the matcher), when the change in effect
+    has an amount to carry over; None otherwise."""
+    if last is None or not any(m.amount is not None or m.factor is not None for m in last.matches):
+        return None
+    norm = normalise(text)
+    rest = re.sub(r"\b(?:by\s+)?" + _SAME_AMOUNT.pattern.removeprefix(r"\b"), " ", norm)
+    rest = " ".join(rest.split())
+    return rest if rest and rest != norm else None
+
+
+def same_amount(text: str, matches: Sequence[FeatureMatch], last: Change | None
+                ) -> tuple[tuple[FeatureMatch, ...], str, str]:
+    """"the same but to the left", "now right by the same amount", "and as much up" after
+    "go up 3 cm": the new change by the change in effect's amount. Returns the matches,
+    how they were read ("" when unchanged), and a question when the amount cannot carry
+    over (a length to a speed: "the same but faster" after "go up 3 cm")."""
+    if last is None or len(last.matches) != 1 or not _SAME_AMOUNT.search(normalise(text)):
+        return tuple(matches), "", ""
+    prev = last.matches[0]
+    if prev.min_distance is not None or (prev.amount is None and prev.factor is None):
+        return tuple(matches), "", ""
+    out, said = [], []
+    for m in matches:
+        plain = m.amount is None and m.factor is None and m.min_distance is None and not m.amount_words
+        if not plain or m.feature.id == prev.feature.id:
+            out.append(m)
+            continue
+        kinds = (prev.feature.template.deformation, m.feature.template.deformation)
+        if prev.amount is not None and prev.factor is None and all(k in _LENGTH_KINDS for k in kinds):
+            out.append(replace(m, amount=abs(prev.amount), intensity=1.0, amount_words=prev.amount_words))
+        elif prev.factor is not None and kinds == ("speed", "speed"):
+            # the same change of speed the other way: the reciprocal factor ("20% faster", "the same but slower")
+            same_way = _speed_sign(prev) == _speed_sign(m)
+            factor = prev.factor if same_way else 1 / prev.factor
+            out.append(replace(m, factor=factor, intensity=1.0,
+                               amount_words=prev.amount_words if same_way else f"x{factor:.2f}"))
+        else:
+            return tuple(matches), "", (f"{text!r} asks for turn {last.turn_index}'s amount "
+                                        f"({prev.amount_words or _say(last.matches)}), which {describe(m.feature)} "
+                                        "cannot take; say how much, e.g. 'twice as fast' or '3 cm to the left'")
+        said.append(out[-1])
+    if not said:
+        return tuple(matches), "", ""
+    return tuple(out), f"by the amount of turn {last.turn_index}'s change: {_say_amounts(said)}", ""
+
+
 def _re_amount(text: str, last: Change, scene, object_names: Sequence[str]) -> Resolution:
     """"no, 4 cm", "make it 4 cm instead", "less, only 1 cm": the change in effect, by this
     amount instead (one history step)."""

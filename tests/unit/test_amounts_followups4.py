@@ -322,3 +322,32 @@ def test_closer_after_closer_to_an_object_is_more_of_it(plain, line, change):
     assert reply.kind == "applied" and plain.cursor == 2, reply.text
     d1 = float(np.min(np.linalg.norm(plain.current.trajectory.positions - jug.position, axis=1)))
     assert d1 - d0 == pytest.approx(change, abs=2e-3)
+
+
+# --- the same amount in another direction ---------------------------------------------------
+
+@pytest.mark.parametrize("line", ["the same but to the left", "now left by the same amount", "and as much to the left"])
+def test_the_same_amount_in_another_direction(plain, line):
+    shift, reply = _after(plain, "raise it by 3 cm", line)
+    assert reply.kind == "applied", reply.text
+    assert shift[LEFT] == pytest.approx(0.03, abs=1e-3) and abs(shift[UP]) < 1e-6
+
+
+def test_the_same_amount_of_a_length_for_a_speed_asks(plain):
+    plain.handle("raise it by 3 cm")
+    reply = plain.handle("the same but faster")
+    assert reply.kind == "question" and plain.cursor == 1, reply.text
+
+
+def test_correct_carries_the_same_amount_like_the_chat(plain, capsys):
+    import json
+
+    from extract_chat import cli
+
+    lines = ["raise it by 3 cm", "now left by the same amount"]
+    assert cli.main(["correct", str(ROOT / "scenes" / "demo.json"), *lines, "--robot", "none", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    for line in lines:
+        plain.handle(line)
+    np.testing.assert_allclose(np.asarray(out["trajectory"])[:, :3], plain.current.trajectory.positions, atol=1e-9)
+    assert out["turns"][1]["utterance"] == lines[1]
