@@ -349,5 +349,7 @@ def test_correct_carries_the_same_amount_like_the_chat(plain, capsys):
     out = json.loads(capsys.readouterr().out)
     for line in lines:
         plain.handle(line)
-    np.testing.assert_allclose(np.asarray(out["trajectory"])[:, :3], plain.current.trajectory.positions, atol=1e-9)
+    final = np.asarray(out["trajectory"])[:, :3]
+    np.testing.assert_allclose(final, plain.current.trajectory.positions, atol=1e-9)
+    assert (final[-1] - plain.initial.trajectory.positions[-1])[LEFT] == pytest.approx(0.03, abs=1e-3)
     assert out["turns"][1]["utterance"] == lines[1]
