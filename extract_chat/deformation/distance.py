@@ -132,6 +132,7 @@ def object_distance(request: DeformRequest) -> DeformResult:
         )
     limit = clearance(request)
     report = None
+    stopped = False
     if request.min_distance is not None:
         new_positions, report = _reach_minimum(request, positions, outer, notes)
     else:
@@ -151,7 +152,7 @@ def object_distance(request: DeformRequest) -> DeformResult:
         if short and not notes:
             notes.append(f"the closest approach to {obj.readable} changes by {format_length(reached, units)}: "
                          "pushed further, another part of the path becomes the closest")
-        elif short and start_limits:  # say how much of the amount that leaves, not only where it stops
+        elif short and (start_limits or stopped):  # how much of the amount that leaves, not only where it stops
             notes[-1] += (f", so the closest approach changes by {format_length(abs(reached), units)} of the "
                           f"{format_length(change, units)} asked")
         why = notes[-1] if short and notes else ""

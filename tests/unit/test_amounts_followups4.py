@@ -353,3 +353,10 @@ def test_correct_carries_the_same_amount_like_the_chat(plain, capsys):
     np.testing.assert_allclose(final, plain.current.trajectory.positions, atol=1e-9)
     assert (final[-1] - plain.initial.trajectory.positions[-1])[LEFT] == pytest.approx(0.03, abs=1e-3)
     assert out["turns"][1]["utterance"] == lines[1]
+
+
+def test_a_distance_change_stopped_at_the_clearance_says_how_much_was_done(plain):
+    reply = plain.handle("get 18 cm closer to the cup")
+    [rec] = reply.turn["amounts"]
+    assert rec["capped"] and "clearance" in rec["why"] and "of the 18.0 cm asked" in rec["why"]
+    assert rec["why"] in reply.text
