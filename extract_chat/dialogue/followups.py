@@ -201,7 +201,7 @@ _REPEAT_WORDS = _INTENSITY_WORDS | {"more", "again", "keep", "going", "carry", "
                                     "of", "but", "with", "only", "top", "amount", "distance", "as", "before"}
 
 _TAKE_BACK_CUE = re.compile(
-    r"\b(?:too\s+(?:much|far|many|big|strong|hard)|less|not\s+(?:that|so|as|this)\s+(?:much|far)|"
+    r"\b(?:too\s+(?:much|far|many|big|strong|hard)|less|not\s+(?:quite\s+)?(?:that|so|as|this)\s+(?:much|far)|"
     r"ease\s+(?:off|up)|tone\s+it\s+down|dial\s+it\s+back|overd(?:id|one)|overshot|overshoot|halve|"
     r"half\s+(?:that|as\s+much|of\s+that)|take\s+(?:some|a\s+bit|a\s+little)(?:\s+of\s+it)?\s+back)\b")
 _TAKE_BACK_WORDS = _INTENSITY_WORDS | {"too", "much", "far", "many", "big", "strong", "hard", "less", "not", "that", "so",
@@ -209,7 +209,7 @@ _TAKE_BACK_WORDS = _INTENSITY_WORDS | {"too", "much", "far", "many", "big", "str
                                        "overdid", "overdone", "overshot", "overshoot", "halve", "half", "of", "take",
                                        "that's", "thats", "was", "is", "it's", "i", "you", "went", "go", "gone",
                                        "moved", "maybe", "make", "try", "bit", "now", "change", "step",
-                                       "no", "by", "the", "one", "need", "little", "than", "before"}
+                                       "no", "by", "the", "one", "need", "little", "than", "before", "quite"}
 
 _PERCENT_MORE = re.compile(
     r"(?:(?:and|please|then|so|ok|okay|just|now|yet|go)\s+)*(?P<cue>another|a\s+further|an\s+extra|further|more|"

@@ -360,3 +360,11 @@ def test_a_distance_change_stopped_at_the_clearance_says_how_much_was_done(plain
     [rec] = reply.turn["amounts"]
     assert rec["capped"] and "clearance" in rec["why"] and "of the 18.0 cm asked" in rec["why"]
     assert rec["why"] in reply.text
+
+
+def test_not_quite_so_much_takes_half_back(plain):
+    start = _end(plain)
+    plain.handle("lift it by 6 cm")
+    reply = plain.handle("not quite so much")
+    assert reply.kind == "applied" and plain.cursor == 1, reply.text
+    assert (_end(plain) - start)[UP] == pytest.approx(0.03, abs=1e-3)
