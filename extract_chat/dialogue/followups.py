@@ -282,14 +282,33 @@ SMALL_REPEAT_FRACTION = 0.5
 """"a bit more" after a change with an amount ("go up 3 cm"): this part of that amount again."""
 
 _SCALE_CUE = re.compile(
-    r"^(?:(?:ok|okay|so|please|now|then|and|just|yes)\s+)*(?:(?:make|do)\s+(?:it|that|this)\s+|do\s+)?"
-    r"(?P<k>double|twice|triple|three\s+times|2\s*x|x\s*2)"
-    r"(?:\s+(?:that|it|this|the\s+(?:amount|distance|change)|as\s+much|that\s+much|the\s+amount))?"
-    r"(?:\s+(?:please|instead))?$")
-"""A change made k times as big ("double that", "twice as much", "make it triple"): the
-change in effect is replaced by k times it (one history step)."""
-_SCALE_K = {"double": 2.0, "twice": 2.0, "triple": 3.0, "three times": 3.0, "2x": 2.0, "2 x": 2.0, "x2": 2.0,
-            "x 2": 2.0}
+    r"^(?:(?:ok|okay|so|please|now|then|and|just|yes|only)\s+)*(?P<make>(?:make|do)\s+(?:it|that|this)\s+|do\s+|go\s+)?"
+    r"(?P<k>double|twice|triple|three\s+times|half|(?P<n>\d+(?:[.,]\d+)?)\s*(?:x|times)|x\s*(?P<n2>\d+(?:[.,]\d+)?))"
+    r"(?P<what>\s+(?:that|it|this|the\s+(?:amount|distance|change)|as\s+much|that\s+much|as\s+far))?"
+    r"(?:\s+(?:please|instead))?$"
+    r"|^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*cut\s+(?:it|that|this)\s+in\s+(?P<cut>half)$")
+"""A change made k times as big ("double that", "twice as much", "make it half", "1.5 times
+that", "cut it in half", "go twice as far"): the change in effect is replaced by k times it
+(one history step)."""
+_SCALE_K = {"double": 2.0, "twice": 2.0, "triple": 3.0, "three times": 3.0, "half": 0.5}
+
+
+def _scale_k(hit: re.Match, last: Change) -> float | None:
+    """The k of a `_SCALE_CUE` line, or None when it is not one here: a number or "half"
+    needs a "that" / "as much" or "make it" ("half" alone, "3 times" alone say too little),
+    and "as far" only goes on a move or a step away ("twice as far" after "closer to the
+    bowl" could mean further from it)."""
+    if hit.group("cut"):
+        return 0.5
+    word = " ".join(hit.group("k").split())
+    what = (hit.group("what") or "").strip()
+    number = hit.group("n") or hit.group("n2")
+    if (number or word == "half") and not (what or hit.group("make")):
+        return None
+    if what == "as far" and not all(_goes_on(m) for m in last.matches):
+        return None
+    k = float(number.replace(",", ".")) if number else _SCALE_K[word]
+    return k if k > 0 else None
 _HALF_AGAIN = re.compile(
     r"^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*(?:half\s+(?:as\s+much\s+|that\s+|of\s+that\s+)?"
     r"(?:again|more)|another\s+half(?:\s+of\s+(?:that|it))?|half\s+as\s+much\s+(?:again|more))(?:\s+please)?$")
@@ -475,11 +494,15 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         k = {"twice": 2.0, "double": 2.0, "three times": 3.0, "triple": 3.0, "half": 0.5}[" ".join(again["k"].split())]
         return _scale_change(text, last, k, on_top=True)
     scale = _SCALE_CUE.fullmatch(norm)
-    if scale or _HALF_AGAIN.fullmatch(norm):
+    if _HALF_AGAIN.fullmatch(norm):
         if last is None:
             return Resolution("nothing", "scale", explanation="there is no change to scale yet")
-        return _scale_change(text, last, _SCALE_K[" ".join(scale.group("k").split())] if scale else 0.5,
-                             on_top=scale is None)
+        return _scale_change(text, last, 0.5, on_top=True)
+    k = None if scale is None or last is None else _scale_k(scale, last)
+    if k is not None:
+        return _scale_change(text, last, k, on_top=False)
+    if scale is not None and last is None:
+        return Resolution("nothing", "scale", explanation="there is no change to scale yet")
     length = mods.count == 1 and (mods.amount_m is not None or mods.number is not None) and not mods.at_least
     usable = mods.count == 0 or length
     if (length and last is not None and len(last.matches) == 1 and _goes_on(last.matches[0])
@@ -762,7 +785,8 @@ def _scale_change(text: str, last: Change, k: float, *, on_top: bool) -> Resolut
         return Resolution("apply", "scale", matches, last.turn_index,
                           f"{text!r} adds {part} turn {last.turn_index}'s change: {_say_amounts(matches)}")
     return Resolution("replace", "scale", matches, last.turn_index,
-                      f"{text!r} makes turn {last.turn_index}'s change {k:g} times as big: {_say_amounts(matches)} "
+                      f"{text!r} makes turn {last.turn_index}'s change {'half' if k == 0.5 else f'{k:g} times'} as big: "
+                      f"{_say_amounts(matches)} "
                       "instead")
 
 

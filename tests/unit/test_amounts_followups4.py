@@ -368,3 +368,18 @@ def test_not_quite_so_much_takes_half_back(plain):
     reply = plain.handle("not quite so much")
     assert reply.kind == "applied" and plain.cursor == 1, reply.text
     assert (_end(plain) - start)[UP] == pytest.approx(0.03, abs=1e-3)
+
+
+@pytest.mark.parametrize("line, k", [("cut it in half", 0.5), ("only half as much", 0.5), ("go twice as far", 2.0),
+                                     ("2.5 times that", 2.5)])
+def test_k_times_the_change_replaces_it(plain, line, k):
+    start = _end(plain)
+    plain.handle("shift it 2 cm to the left")
+    reply = plain.handle(line)
+    assert reply.kind == "applied" and plain.cursor == 1, reply.text
+    assert (_end(plain) - start)[LEFT] == pytest.approx(0.02 * k, abs=1e-3)
+
+
+def test_twice_as_far_after_closer_to_an_object_asks(plain):
+    plain.handle("come 2 cm closer to the bowl")
+    assert plain.handle("twice as far").kind == "question" and plain.cursor == 1
