@@ -757,11 +757,12 @@ def _scale_change(text: str, last: Change, k: float, *, on_top: bool) -> Resolut
     """"double that" (k=2, instead of the change), "half as much again" (k=0.5, on top):
     the change in effect k times as big: its amount, its minimum distance (a target, so
     only replaced), or its weight. On top, a speed factor goes to that power, as "a bit
-    more" does ("again but half as much" after x1.2 is x1.1 more); instead of it, "double"
-    a x1.5 could be x3 or x2.25, so that is asked about."""
+    more" does ("again but half as much" after x1.2 is x1.1 more), and so does a smaller
+    one instead of it ("half that"); "double" a x1.5 could be x3 or x2.25, so that is asked
+    about."""
     out = []
     for m in last.matches:
-        if m.factor is not None and on_top:
+        if m.factor is not None and (on_top or k < 1):  # "half that" of x0.8 is x0.89, as "too much" is
             out.append(replace(m, factor=m.factor ** k, text=text, amount_words=_scaled_words(m, k)))
             continue
         if m.factor is not None:

@@ -195,6 +195,7 @@ def _speed(session):
 @pytest.mark.parametrize("first, line, total", [
     ("make it half as fast", "the other way", 2.0),  # was "move faster" at x0.5: slower, the wrong way
     ("go 40% slower", "too much", 0.6 ** 0.5),
+    ("go 40% slower", "half that", 0.6 ** 0.5),
     ("go 30% faster", "no, 15%", 1.15),
     ("make it 4 times slower", "no, two times", 0.5),
 ])
