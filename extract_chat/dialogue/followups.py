@@ -430,6 +430,8 @@ def _say(matches: Sequence[FeatureMatch]) -> str:
 def _say_amounts(matches: Sequence[FeatureMatch]) -> str:
     """Each change with the words of its amount ("move up by 2 cm then move left by 3 cm")."""
     def how(m: FeatureMatch) -> str:
+        if m.factor is not None:
+            return f" (x{m.factor:.2f})"
         if not m.amount_words or m.min_distance is not None:
             return ""
         return f" {m.amount_words}" if m.amount_words.startswith("by ") else f" by {m.amount_words}"
@@ -864,6 +866,9 @@ def resolve(text: str, last: Change | None, features: Sequence[Feature], object_
     res = read_followup(text, last, features, object_names, scene)
     if res is not None:
         return res, None
+    joined = _followup_and_more(text, last, features, object_names, match, scene)
+    if joined is not None:
+        return joined, None
     rest = replacement_text(text) if last is not None else None
     if rest is None:
         return None
@@ -895,6 +900,39 @@ def _same_axis(before: Sequence[FeatureMatch], after: Sequence[FeatureMatch]) ->
     opposite: "go left" "actually, right" is the other way, "actually, faster" is not)?"""
     touched = {i for m in before for i in (m.feature.id, m.feature.opposite_id) if i}
     return any(m.feature.id in touched for m in after)
+
+
+def _followup_and_more(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str],
+                       match: Callable[[str], MatchResult], scene=None) -> Resolution | None:
+    """"again, and 20% slower", "the other way and twice as slow", "1 cm more, then 2 cm to
+    the right": a follow-up of the change in effect, then fresh changes, all in one step
+    (the follow-up's: on top, or instead of the change in effect). Read whole, the matcher
+    kept only the fresh part and dropped the follow-up: half the request. A fresh part that
+    does not act makes the whole line a question, never half of it."""
+    if last is None or re.search(r"\bbut\b", text, re.IGNORECASE):
+        return None  # "the same but to the left": one change said differently, not a sequence (`same_amount`)
+    from extract_chat.language.compound import split_clauses
+
+    parts = split_clauses(text)
+    for cut in range(1, len(parts)):
+        head = ", ".join(parts[:cut])
+        first = read_followup(head, last, features, object_names, scene)
+        if first is None or first.action not in ("apply", "replace"):
+            continue
+        results = [match(p) for p in parts[cut:]]
+        if any(read_followup(p, last, features, object_names, scene) is not None for p in parts[cut:]):
+            return None  # "again and again": not a fresh change after the follow-up
+        unclear = next((p for p, r in zip(parts[cut:], results, strict=True)
+                        if r.needs_clarification or r.out_of_scope or not r.features), None)
+        if unclear is not None:
+            return Resolution("nothing", "followup_and_more", resolved_from=last.turn_index,
+                              explanation=f"{head!r} is a follow-up of turn {last.turn_index}, but {unclear!r} is not "
+                                          "clear on its own; say the two in separate lines")
+        fresh = tuple(m for r in results for m in r.features)
+        matches = first.matches + fresh
+        return Resolution(first.action, "followup_and_more", matches, last.turn_index,
+                          f"{first.explanation}, then {_say_amounts(fresh)}")
+    return None
 
 
 def object_swap(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str]

@@ -384,3 +384,25 @@ def test_k_times_the_change_replaces_it(plain, line, k):
 def test_twice_as_far_after_closer_to_an_object_asks(plain):
     plain.handle("come 2 cm closer to the bowl")
     assert plain.handle("twice as far").kind == "question" and plain.cursor == 1
+
+
+# --- a follow-up compounded with a fresh change -----------------------------------------------
+
+def test_a_follow_up_then_a_fresh_change_does_both_in_one_step(plain):
+    shift, reply = _after(plain, "raise it by 3 cm", "once more, and 2 cm to the left")
+    assert reply.kind == "applied" and plain.cursor == 2, reply.text
+    assert shift[UP] == pytest.approx(0.03, abs=1e-3) and shift[LEFT] == pytest.approx(0.02, abs=1e-3)
+
+
+def test_the_other_way_and_a_speed_change_replaces_the_change_with_both(plain):
+    start = _end(plain)
+    plain.handle("shift it 2 cm to the left")
+    reply = plain.handle("the opposite direction and half the speed")
+    assert reply.kind == "applied" and plain.cursor == 1, reply.text
+    assert (_end(plain) - start)[LEFT] == pytest.approx(-0.02, abs=1e-3) and _speed(plain) == pytest.approx(0.5)
+
+
+def test_a_follow_up_then_an_unclear_part_asks_and_moves_nothing(plain):
+    plain.handle("raise it by 3 cm")
+    reply = plain.handle("again and make it wobble")
+    assert reply.kind == "question" and plain.cursor == 1, reply.text
