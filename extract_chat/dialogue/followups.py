@@ -929,6 +929,9 @@ def _followup_and_more(text: str, last: Change | None, features: Sequence[Featur
                               explanation=f"{head!r} is a follow-up of turn {last.turn_index}, but {unclear!r} is not "
                                           "clear on its own; say the two in separate lines")
         fresh = tuple(m for r in results for m in r.features)
+        said = {m.feature.id for m in first.matches} | {m.feature.opposite_id for m in first.matches}
+        if any(m.feature.id in said for m in fresh):
+            return None  # "wrong way, make it 2 cm left": the rest says the follow-up again, in words
         matches = first.matches + fresh
         return Resolution(first.action, "followup_and_more", matches, last.turn_index,
                           f"{first.explanation}, then {_say_amounts(fresh)}")
