@@ -410,7 +410,7 @@ def test_a_follow_up_then_an_unclear_part_asks_and_moves_nothing(plain):
 
 def test_a_follow_up_then_the_same_change_in_words_is_one_change(plain):
     start = _end(plain)
-    plain.handle("shift it right by 2 cm")
+    plain.handle("move 2 cm to the right")
     reply = plain.handle("wrong way, make it 3 cm left")
     assert reply.kind == "applied" and plain.cursor == 1, reply.text
     assert (_end(plain) - start)[LEFT] == pytest.approx(0.03, abs=1e-3)  # not 3 cm on top of 2 cm
