@@ -266,12 +266,16 @@ def _speed_sign(m: FeatureMatch) -> int:
 
 
 _RE_AMOUNT_CUE = re.compile(r"\b(?:no|nope|actually|instead|rather|make\s+(?:it|that|this)|meant|mean|only|"
-                            r"just|sorry|oops|wait)\b")
+                            r"just|sorry|oops|wait|i\s+said|should\s+be|(?:would|will)\s+do|is\s+enough|"
+                            r"is\s+plenty|suffices?)\b")
 _RE_AMOUNT_WORDS = {"no", "nope", "actually", "instead", "rather", "make", "it", "that", "this", "i", "meant", "mean",
                     "only", "just", "sorry", "oops", "wait", "please", "do", "try", "let's", "lets", "say", "by",
-                    "of", "the", "a", "an", "then", "one", "change", "amount", "distance", "hmm", "well"}
+                    "of", "the", "a", "an", "then", "one", "change", "amount", "distance", "hmm", "well",
+                    "said", "should", "be", "would", "will", "is", "enough", "plenty", "suffice", "suffices",
+                    "have", "been", "it's", "its", "was"}
 """A line that is an amount and these words only ("no, 4 cm", "make it 4 cm instead")."""
-_SET_CUE = re.compile(r"\b(?:only|instead|rather|make\s+(?:it|that|this))\b")
+_SET_CUE = re.compile(r"\b(?:only|instead|rather|make\s+(?:it|that|this)|should\s+be|(?:would|will)\s+do|"
+                     r"is\s+enough|is\s+plenty|suffices?)\b")
 _SET_AFTER_LESS_WORDS = {"less", "too", "much", "far", "enough", "big", "is", "was", "that's", "thats", "it's",
                          "fewer", "smaller", "bit", "little", "way", "overdid", "overdone", "overshot"}
 """"less, only 1 cm", "too much, only 3 cm", "that's too far, make it 2 cm": the amount is set

@@ -414,3 +414,13 @@ def test_a_follow_up_then_the_same_change_in_words_is_one_change(plain):
     reply = plain.handle("wrong way, make it 3 cm left")
     assert reply.kind == "applied" and plain.cursor == 1, reply.text
     assert (_end(plain) - start)[LEFT] == pytest.approx(0.03, abs=1e-3)  # not 3 cm on top of 2 cm
+
+
+@pytest.mark.parametrize("line, total", [("I said 1 cm", 0.01), ("3 cm would do", 0.03), ("it should be 2 cm", 0.02),
+                                         ("way too much, 1 cm is enough", 0.01)])
+def test_the_amount_set_in_other_words(plain, line, total):
+    start = _end(plain)
+    plain.handle("lift it by 5 cm")
+    reply = plain.handle(line)
+    assert reply.kind == "applied" and plain.cursor == 1, reply.text
+    assert (_end(plain) - start)[UP] == pytest.approx(total, abs=1e-3)
