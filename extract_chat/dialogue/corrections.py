@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 
 from extract_chat.deformation.profiles import format_length
 from extract_chat.deformation.speed import LATTE_FORMATS
-from extract_chat.dialogue import amounts, learning, planning, questions
+from extract_chat.dialogue import amounts, followups, learning, planning, questions
 from extract_chat.dialogue.followups import Change
 from extract_chat.dialogue.history import Snapshot, changed
 from extract_chat.dialogue.turns import Reply
@@ -34,6 +34,12 @@ def correct(session: Session, text: str, *, learn_from: str | None = None, answe
     `answer_to`: the turn whose question this line answers; `instead`: `apply`'s
     replace_last / resolved_from / explanation, when it replaces the change in effect."""
     result = session.matcher.match(text, session.scene, last_object=last_object(session))
+    alone = followups.without_same_amount(text, session.current.change)
+    if alone is not None and (result.out_of_scope or result.needs_clarification):
+        # "now right by the same amount": the direction alone is matched; `same_amount` gives the amount
+        retry = session.matcher.match(alone, session.scene, last_object=last_object(session))
+        if not retry.out_of_scope and not retry.needs_clarification:
+            result = retry
     if result.reason == "unsupported":
         return refuse_unsupported(session, text, result, answer_to=answer_to)
     if result.reason == "unclear_part":
@@ -48,8 +54,21 @@ def correct(session: Session, text: str, *, learn_from: str | None = None, answe
         return ask_amount(session, text, result, answer_to=answer_to)
     if result.needs_clarification:
         return ask(session, text, result, learn_from=learn_from, answer_to=answer_to)
-    return apply(session, text, result, result.features, learn_from=learn_from, answer_to=answer_to, **instead)
+    last = session.current.change
+    matches, how = followups.like_last(result.features, last)
+    if not how:  # "the same but to the left" after "go up 3 cm": 3 cm to the left
+        matches, how, question = followups.same_amount(text, matches, last)
+        if question:
+            return session.reply("question", f"I can't tell how much: {question}.", match=result, utterance=text,
+                                 decision="clarified", reason="amount", answer_to=answer_to,
+                                 amounts=amounts.asked_amounts(text, "amount", question, session.scene))
+    if how and not instead:  # "higher still" after "go up 2 cm": 2 cm more, not the plain 7 cm step
+        instead = {"resolved_from": last.turn_index, "explanation": f"{text!r}: {how}"}
+    return apply(session, text, result, matches, learn_from=learn_from, answer_to=answer_to, **instead)
 
+
+SCALE_LIMIT_NOTE = "at the fastest speed scale allowed"
+"""The start of `deformation.speed`'s note for a factor beyond its scale limit."""
 
 AMOUNT_REASONS = ("amount", "amount_unit")
 """The matcher's reasons for asking about an amount rather than about the feature."""
@@ -140,12 +159,15 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
     applied = apply_matches(session.scene, before.trajectory, matches, before.state)
     context = {"resolved_from": resolved_from, "explanation": explanation}
     features = [m.to_json() for m in matches]
-    if not changed(before, applied.trajectory, applied.state):
+    # a replacement that lands on the step before the change it replaces ("no, only 10 cm"
+    # after "at least 12 cm", where the path was already 10.1 cm away) does change the motion
+    back_to_base = replace_last and changed(session.current, applied.trajectory, applied.state)
+    if not changed(before, applied.trajectory, applied.state) and not back_to_base:
         why = "; ".join(applied.notes) or "the path is already there"
         return session.reply("refused", f"That would not change the motion ({why}), so I left it as it is.",
                              match=result, utterance=text, decision="refused", reason="no change", kind=kind,
                              effect=applied.effect, answer_to=answer_to, features=features,
-                             notes=list(applied.notes), amounts=amounts.amount_records(applied.steps, None, None, status="refused"),
+                             notes=list(applied.notes), amounts=amounts.refused_records(applied.steps, why),
                              **context)
     asked_by_feature, cap_why = capped_from or ({}, "")  # an accepted offer of part of an amount
     said = tuple(matches)
@@ -157,24 +179,22 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
             reason = f"The robot can't do that: {err}. I kept the previous trajectory."
             return session.reply("refused", reason, match=result, utterance=text, decision="rejected", kind=kind,
                                  reason=str(err), effect=applied.effect, answer_to=answer_to, executable=False,
-                                 features=features, amounts=amounts.amount_records(applied.steps, None, None,
-                                                                           status="refused", why=str(err)),
+                                 features=features, amounts=amounts.refused_records(applied.steps, str(err)),
                                  **context)
         asked_by_feature = {m.feature.id: m.amount for m in matches if m.amount is not None}
-        *done, cap_why, fraction = shrunk
+        *done, cap_why, fraction, limit = shrunk
         if fraction < amounts.APPLY_SHRUNK_FRACTION:  # much less than asked: offer it, move nothing yet
-            return offer_shrunk(session, text, result, done, str(err), fraction, asked_by_feature, kind=kind,
+            return offer_shrunk(session, text, result, done, (str(err), limit), fraction, asked_by_feature, kind=kind,
                                 answer_to=answer_to, replace_last=replace_last, context=context)
         matches, applied, plan = done
         features = [m.to_json() for m in matches]
     trajectory = planning.reached(session, applied.trajectory)
-    if not changed(before, trajectory, applied.state):
-        why = "the robot already runs at its fastest speed there"
+    if not changed(before, trajectory, applied.state) and not back_to_base:
+        why = amounts.speed_limit_why(session, before, matches)
         return session.reply("refused", f"That would not change the motion ({why}), so I left it as it is.",
                              match=result, utterance=text, decision="refused", reason="no change", kind=kind,
                              effect=applied.effect, answer_to=answer_to, features=features,
-                             notes=[why], amounts=amounts.amount_records(applied.steps, None, None, status="refused", why=why),
-                             **context)
+                             notes=[why], amounts=amounts.refused_records(applied.steps, why), **context)
     records = amounts.amount_records(applied.steps, before.plan, plan, before.trajectory.positions)
     for rec in records:  # the amounts the robot stage made smaller: asked as said, reached as done
         if rec.get("feature") in asked_by_feature and rec["kind"] in ("shift", "distance_change"):
@@ -199,7 +219,9 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
     resolution = [*(result.resolution if result is not None else ()), *resolution]
     if resolution:  # which cup, and why ("'the left cup' = cup#1, 30 cm left of cup#2")
         text_out += " (" + "; ".join(resolution) + ".)"
-    told = [n for n in notes if n not in effect]
+    # a scale the deformation stopped at (x4) says nothing when the robot capped it lower (x1.26)
+    told = [n for n in notes if n not in effect
+            and not (amounts.ROBOT_CAP_WHY in effect and n.startswith(SCALE_LIMIT_NOTE))]
     if told:
         text_out += " Note: " + "; ".join(told) + "."
     if plan is not None:
@@ -217,21 +239,23 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
                          duration_s=None if plan is None else plan.duration_s, **context)
 
 
-def offer_shrunk(session: Session, text: str, result, done, err: str, fraction: float, asked_by_feature: dict, *,
-                 kind: str, answer_to, replace_last: bool, context: dict) -> Reply:
+def offer_shrunk(session: Session, text: str, result, done, errors: tuple[str, str], fraction: float,
+                 asked_by_feature: dict, *, kind: str, answer_to, replace_last: bool, context: dict) -> Reply:
     """"The robot can't go 12 cm lower (...); it can go 6.6 cm: do that?" A yes applies
-    exactly the offered matches (`questions.OfferRest`); anything else drops it."""
+    exactly the offered matches (`questions.OfferRest`); anything else drops it. `errors`:
+    what fails with all of it, and what fails with more than the part offered."""
     matches, applied, plan = done
-    why = f"capped by the robot: all of it fails ({err}), {100 * fraction:.0f}% of it is done"
+    err, limit = errors
+    why = amounts.cap_why(err, limit, fraction)
     session._pending = questions.OfferRest(text, result, tuple(matches), len(session.turns),
                                            replace_last=replace_last, resolved_from=context.get("resolved_from"),
                                            capped_from=(asked_by_feature, why))
-    records = amounts.amount_records(applied.steps, None, None, status="asked",
-                                     why=f"the robot cannot do all of it ({err})")
+    records = amounts.amount_records(applied.steps, None, None, status="asked", why=why)
     for rec in records:
         if rec.get("feature") in asked_by_feature:
             rec["asked"] = math.copysign(abs(asked_by_feature[rec["feature"]]), rec["asked"])
-    question = (f"The robot can't do all of that ({err}). It can do {100 * fraction:.0f}% of it "
+    beyond = "" if limit == err else f"; more than {100 * fraction:.0f}% of it fails too ({limit})"
+    question = (f"The robot can't do all of that ({err}){beyond}. It can do {100 * fraction:.0f}% of it "
                 f"({applied.effect}): do that? {questions.LEARN_HINT}")
     return session.reply("question", question, match=result, utterance=text, decision="offered", reason="capped",
                          kind=kind, effect=applied.effect, answer_to=answer_to, features=[m.to_json() for m in matches],

@@ -16,7 +16,12 @@ is read for the feature it goes to and the scene's units the way the matcher rea
 fresh line (`resolve_amount`): "another 2 cm", "0.05 more" on a LaTTe file, "2 more"
 asks "2 what?" on a metric scene, "2 cm less" takes 2 cm back, "no, 4 cm" sets the amount
 of the change in effect, "another 20%" repeats a speed change, "the other way, 3 cm"; after
-a minimum distance a length is about the target ("5 cm more": at least 5 cm more). A line whose amount no
+a minimum distance a length is about the target ("5 cm more": at least 5 cm more). A repeat
+without an amount repeats the amount of the change ("again" after "go up 3 cm" is 3 cm more,
+"a bit more" half of it); fillers stand around an amount ("another 2 cm of that", "do that
+again but 1 cm", "same thing, 2 cm"); "double that" replaces the change by twice it, "half
+as much again" adds half on top; "less, only 1 cm" sets the amount; "reverse it, 2 cm" is the
+other way; "that's the wrong way: left 3 cm" replaces the change. A line whose amount no
 follow-up can use ("make it take 5 seconds less") is not one: it goes to the matcher,
 which asks about it, rather than being read as "less" with the amount dropped.
 
@@ -185,14 +190,18 @@ def is_acknowledgement(text: str) -> bool:
 
 _REPEAT_CUE = re.compile(
     r"\b(?:more|again|keep\s+(?:it\s+|on\s+)?going|carry\s+on|continue|further\s+still|farther\s+still|even\s+further|"
-    r"even\s+farther|once\s+more|one\s+more\s+time|another\s+(?:one|time|bit)|same\s+again|repeat)\b")
+    r"even\s+farther|once\s+more|one\s+more\s+time|another\s+(?:one|time|bit)|same\s+again|repeat|same\s+thing|"
+    r"the\s+same|another)\b")
 _REPEAT_WORDS = _INTENSITY_WORDS | {"more", "again", "keep", "going", "carry", "on", "continue", "further", "farther",
                                     "still", "even", "once", "one", "time", "another", "same", "do", "it", "that",
                                     "the", "repeat", "and", "yet", "go", "please", "this", "thing", "times", "extra",
-                                    "an", "additional", "by", "move", "push", "take"}
+                                    "an", "additional", "by", "move", "push", "take",
+                                    # fillers around an amount: "another 2 cm of that", "do that again but 1 cm",
+                                    # "again, only 1 cm this time", "repeat it with 3 cm", "1 cm more on top"
+                                    "of", "but", "with", "only", "top", "amount", "distance", "as", "before"}
 
 _TAKE_BACK_CUE = re.compile(
-    r"\b(?:too\s+(?:much|far|many|big|strong|hard)|less|not\s+(?:that|so|as|this)\s+(?:much|far)|"
+    r"\b(?:too\s+(?:much|far|many|big|strong|hard)|less|not\s+(?:quite\s+)?(?:that|so|as|this)\s+(?:much|far)|"
     r"ease\s+(?:off|up)|tone\s+it\s+down|dial\s+it\s+back|overd(?:id|one)|overshot|overshoot|halve|"
     r"half\s+(?:that|as\s+much|of\s+that)|take\s+(?:some|a\s+bit|a\s+little)(?:\s+of\s+it)?\s+back)\b")
 _TAKE_BACK_WORDS = _INTENSITY_WORDS | {"too", "much", "far", "many", "big", "strong", "hard", "less", "not", "that", "so",
@@ -200,7 +209,7 @@ _TAKE_BACK_WORDS = _INTENSITY_WORDS | {"too", "much", "far", "many", "big", "str
                                        "overdid", "overdone", "overshot", "overshoot", "halve", "half", "of", "take",
                                        "that's", "thats", "was", "is", "it's", "i", "you", "went", "go", "gone",
                                        "moved", "maybe", "make", "try", "bit", "now", "change", "step",
-                                       "no", "by", "the", "one", "need", "little", "than", "before"}
+                                       "no", "by", "the", "one", "need", "little", "than", "before", "quite"}
 
 _PERCENT_MORE = re.compile(
     r"(?:(?:and|please|then|so|ok|okay|just|now|yet|go)\s+)*(?P<cue>another|a\s+further|an\s+extra|further|more|"
@@ -209,16 +218,110 @@ _PERCENT_MORE = re.compile(
 """A speed follow-up in per cent: "another 20%", "20% more", "a further 10 percent"."""
 
 
+_SET_LEAD = r"(?:no|nope|actually|make\s+(?:it|that|this)|rather|instead|just|only|sorry|i\s+meant|wait|oops|ok|so)"
+_FACTOR_NUMBER = r"\d+(?:[.,]\d+)?|two|three|four|five|ten"
+_SPEED_FOLLOW = re.compile(
+    rf"^(?:(?P<set>(?:{_SET_LEAD}\s+)+)|(?P<more>(?:and\s+)?(?:another|a\s+further|again|then)\s+))?(?:by\s+)?"
+    rf"(?:(?P<p>\d+(?:[.,]\d+)?)\s*(?:%|percent|per\s+cent)|x\s*(?P<a>{_FACTOR_NUMBER})|(?P<b>{_FACTOR_NUMBER})\s*(?:x|times))"
+    r"(?P<tail>(?:\s+(?:instead|rather|then|please|again|more|over|as\s+much))*)$")
+"""A speed follow-up that sets or repeats a factor: "no, 10%", "make it 40% instead", "no,
+three times", "another 1.5x", "x2 again". Per cent on its own and "another 20%" are
+`_PERCENT_MORE`'s."""
+_FACTOR_WORDS = {"two": 2.0, "three": 3.0, "four": 4.0, "five": 5.0, "ten": 10.0}
+
+
+def _speed_follow(norm: str, text: str, last: Change) -> Resolution | None:
+    """`_SPEED_FOLLOW` after a change of speed only: the factor instead of the change (a set
+    word: one history step) or on top ("another", "again"), the way the change went."""
+    hit = _SPEED_FOLLOW.fullmatch(norm)
+    if hit is None or not last.matches or any(m.feature.template.deformation != "speed" for m in last.matches):
+        return None
+    again = bool(hit.group("more")) or bool(re.search(r"\b(?:again|more|over)\b", hit.group("tail")))
+    if not hit.group("set") and not again:
+        return None
+    if hit.group("p") is not None:
+        if hit.group("set") is None:
+            return None  # "another 20%": `_PERCENT_MORE`
+        p = float(hit.group("p").replace(",", ".")) / 100
+        factors = [1 + p if _speed_sign(m) > 0 else 1 - p for m in last.matches]
+        words = f"{hit.group('p')}%"
+    else:
+        raw = (hit.group("a") or hit.group("b")).replace(",", ".")
+        n = _FACTOR_WORDS.get(raw) or float(raw)
+        factors = [n if _speed_sign(m) > 0 else 1 / n for m in last.matches]
+        words = f"x{n:g}"
+    if any(f <= 0 for f in factors):
+        return None
+    matches = tuple(replace(m, factor=f, amount=None, min_distance=None, intensity=1.0, text=text, amount_words=words,
+                            amount_note="") for m, f in zip(last.matches, factors, strict=True))
+    if hit.group("set") and not hit.group("more"):
+        return Resolution("replace", "re_amount", matches, last.turn_index,
+                          f"{text!r} sets the amount: {_say(matches)} by {words} instead (turn {last.turn_index})")
+    return Resolution("apply", "repeat", matches, last.turn_index,
+                      f"{text!r} repeats: {_say(matches)} by {words} (turn {last.turn_index})")
+
+
 def _speed_sign(m: FeatureMatch) -> int:
     return 1 if float(m.feature.template.params.get("sign", 1)) >= 0 else -1
 
 
 _RE_AMOUNT_CUE = re.compile(r"\b(?:no|nope|actually|instead|rather|make\s+(?:it|that|this)|meant|mean|only|"
-                            r"just|sorry|oops|wait)\b")
+                            r"just|sorry|oops|wait|i\s+said|should\s+be|(?:would|will)\s+do|is\s+enough|"
+                            r"is\s+plenty|suffices?)\b")
 _RE_AMOUNT_WORDS = {"no", "nope", "actually", "instead", "rather", "make", "it", "that", "this", "i", "meant", "mean",
                     "only", "just", "sorry", "oops", "wait", "please", "do", "try", "let's", "lets", "say", "by",
-                    "of", "the", "a", "an", "then", "one", "change", "amount", "distance", "hmm", "well"}
+                    "of", "the", "a", "an", "then", "one", "change", "amount", "distance", "hmm", "well",
+                    "said", "should", "be", "would", "will", "is", "enough", "plenty", "suffice", "suffices",
+                    "have", "been", "it's", "its", "was"}
 """A line that is an amount and these words only ("no, 4 cm", "make it 4 cm instead")."""
+_SET_CUE = re.compile(r"\b(?:only|instead|rather|make\s+(?:it|that|this)|should\s+be|(?:would|will)\s+do|"
+                     r"is\s+enough|is\s+plenty|suffices?)\b")
+_SET_AFTER_LESS_WORDS = {"less", "too", "much", "far", "enough", "big", "is", "was", "that's", "thats", "it's",
+                         "fewer", "smaller", "bit", "little", "way", "overdid", "overdone", "overshot"}
+""""less, only 1 cm", "too much, only 3 cm", "that's too far, make it 2 cm": the amount is set
+(the change by 1 cm instead), not taken back by it, when a set word ("only", "instead",
+"make it") stands with the amount and the amount is not itself "1 cm less"."""
+
+SMALL_REPEAT_FRACTION = 0.5
+""""a bit more" after a change with an amount ("go up 3 cm"): this part of that amount again."""
+
+_SCALE_CUE = re.compile(
+    r"^(?:(?:ok|okay|so|please|now|then|and|just|yes|only)\s+)*(?P<make>(?:make|do)\s+(?:it|that|this)\s+|do\s+|go\s+)?"
+    r"(?P<k>double|twice|triple|three\s+times|half|(?P<n>\d+(?:[.,]\d+)?)\s*(?:x|times)|x\s*(?P<n2>\d+(?:[.,]\d+)?))"
+    r"(?P<what>\s+(?:that|it|this|the\s+(?:amount|distance|change)|as\s+much|that\s+much|as\s+far))?"
+    r"(?:\s+(?:please|instead))?$"
+    r"|^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*cut\s+(?:it|that|this)\s+in\s+(?P<cut>half)$")
+"""A change made k times as big ("double that", "twice as much", "make it half", "1.5 times
+that", "cut it in half", "go twice as far"): the change in effect is replaced by k times it
+(one history step)."""
+_SCALE_K = {"double": 2.0, "twice": 2.0, "triple": 3.0, "three times": 3.0, "half": 0.5}
+
+
+def _scale_k(hit: re.Match, last: Change) -> float | None:
+    """The k of a `_SCALE_CUE` line, or None when it is not one here: a number or "half"
+    needs a "that" / "as much" or "make it" ("half" alone, "3 times" alone say too little),
+    and "as far" only goes on a move or a step away ("twice as far" after "closer to the
+    bowl" could mean further from it)."""
+    if hit.group("cut"):
+        return 0.5
+    word = " ".join(hit.group("k").split())
+    what = (hit.group("what") or "").strip()
+    number = hit.group("n") or hit.group("n2")
+    if (number or word == "half") and not (what or hit.group("make")):
+        return None
+    if what == "as far" and not all(_goes_on(m) for m in last.matches):
+        return None
+    k = float(number.replace(",", ".")) if number else _SCALE_K[word]
+    return k if k > 0 else None
+_HALF_AGAIN = re.compile(
+    r"^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*(?:half\s+(?:as\s+much\s+|that\s+|of\s+that\s+)?"
+    r"(?:again|more)|another\s+half(?:\s+of\s+(?:that|it))?|half\s+as\s+much\s+(?:again|more))(?:\s+please)?$")
+""""half as much again", "another half": half of the change in effect, on top."""
+_SCALED_AGAIN = re.compile(
+    r"^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*(?:(?:the\s+)?same\s+(?:again|thing)|again|do\s+(?:it|that|this)"
+    r"\s+again|once\s+more|repeat\s+(?:it|that|this))\s+(?:but\s+)?(?P<k>twice|double|three\s+times|triple|half)"
+    r"\s+(?:as\s+(?:much|far)|that|the\s+amount)(?:\s+please)?$")
+""""same again but twice as much", "do it again, half as far": the change k times, on top."""
 
 _OPPOSITE_CUE = re.compile(
     r"\b(?:opposite|other\s+(?:way|direction|side)|wrong\s+(?:way|direction)|reverse\s+direction|the\s+reverse)\b")
@@ -227,13 +330,18 @@ _OPPOSITE_WORDS = {"no", "nope", "the", "please", "go", "do", "it", "that", "way
                    "you", "went", "move", "instead", "one", "try", "should", "be", "oops", "not", "it's", "its",
                    "was", "is", "wanted", "want", "to", "of", "that's", "thats", "a", "bit", "little", "exact"}
 
+_REVERSE_BY = re.compile(r"^(?:(?:no|ok|so|now|please)\s+)*reverse\s+(?:it|that|this)\b")
+""""reverse it, 2 cm": the other way by an amount; alone, "reverse it" may mean running the
+path backwards (unsupported), so it counts only with a length."""
+
 _OTHER_OBJECT_CUE = re.compile(
     r"\b(?:same|too|also|as\s+well|likewise|similarly|do\s+(?:that|this|it)|and|(?:what|how)\s+about)\b")
 _OTHER_OBJECT_WORDS = {"same", "for", "with", "the", "and", "too", "also", "as", "well", "likewise", "similarly",
                        "do", "that", "this", "it", "near", "from", "around", "by", "past", "to", "of", "please",
                        "again", "what", "about", "how", "one", "a", "an", "there", "at", "next", "thing", "go"}
 
-_REPLACE_START = re.compile(r"^\s*(?:(?:no|nope|nah|sorry|oops|actually|wait|hmm)\s*)+[,.!;:\-]+\s*", re.IGNORECASE)
+_REPLACE_START = re.compile(r"^\s*(?:(?:no|nope|nah|sorry|oops|actually|wait|hmm|(?:that's\s+|that\s+is\s+)?"
+                            r"(?:the\s+)?wrong\s+(?:way|direction))\s*)+[,.!;:\-]+\s*", re.IGNORECASE)
 # "hmm, ..." / "actually, ..." change the mind only about the same thing: "go left" "hmm,
 # faster" adds speed (it used to replace the move left with it); "hmm, right" is the other way
 _WEAK_START = re.compile(r"^\s*(?:sorry|oops|actually|wait|hmm)\b", re.IGNORECASE)
@@ -258,9 +366,24 @@ def replacement_text(text: str) -> str | None:
 
 
 def _scaled(m: FeatureMatch, factor: float) -> FeatureMatch:
+    """`m` `factor` times as big: its amount, its weight, or for a speed factor the factor
+    to that power ("too much" after x0.7 is x0.84: half the change, on a log scale, since a
+    factor's weight does nothing)."""
+    if m.factor is not None:
+        return replace(m, factor=m.factor ** factor, amount_words=_scaled_words(m, factor))
     if m.amount is not None:
         return replace(m, amount=m.amount * factor)
     return replace(m, intensity=m.intensity * factor)
+
+
+def _target_problem(text: str, last: Change, what: str) -> Resolution | None:
+    """A take-back or "the other way" of a minimum distance without a length: what target
+    it means is not said (a weight does not change a target), so it is asked about."""
+    if not any(m.min_distance is not None for m in last.matches):
+        return None
+    return Resolution("nothing", what, resolved_from=last.turn_index,
+                      explanation=f"{text!r} of a minimum distance does not say the new distance; say it, e.g. "
+                                  "'at least 10 cm' or '3 cm less'")
 
 
 class AmountProblem(Exception):
@@ -308,6 +431,18 @@ def _say(matches: Sequence[FeatureMatch]) -> str:
     return " then ".join(describe(m.feature) for m in matches)
 
 
+def _say_amounts(matches: Sequence[FeatureMatch]) -> str:
+    """Each change with the words of its amount ("move up by 2 cm then move left by 3 cm")."""
+    def how(m: FeatureMatch) -> str:
+        if m.factor is not None:
+            return f" (x{m.factor:.2f})"
+        if not m.amount_words or m.min_distance is not None:
+            return ""
+        return f" {m.amount_words}" if m.amount_words.startswith("by ") else f" by {m.amount_words}"
+
+    return " then ".join(describe(m.feature) + how(m) for m in matches)
+
+
 def describe_change(change: Change) -> str:
     """What a change in effect did, in words ("move up then move left")."""
     return _say(change.matches)
@@ -336,6 +471,9 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
     # a length or a bare number can say how much more or less; any other amount ("5 seconds
     # less", "twice as fast again") is not something "more"/"less" of the last change can
     # use, so the line is read as a correction of its own (which asks about it)
+    speed = _speed_follow(norm, text, last) if last is not None else None
+    if speed is not None:
+        return speed
     percent = _PERCENT_MORE.fullmatch(norm)
     percent = percent if percent and (percent.group("cue") or percent.group("cue2")) else None
     if percent and last is not None and all(m.feature.template.deformation == "speed" for m in last.matches):
@@ -355,21 +493,55 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                           explanation=f"'{words}' of what, and which way? Say e.g. '{words} faster' or "
                                       f"'{words} slower' for the speed, or a distance, e.g. '5 cm lower'",
                           reason="amount_no_direction")
+    again = _SCALED_AGAIN.fullmatch(norm)
+    if again:
+        if last is None:
+            return Resolution("nothing", "scale", explanation="there is no change to repeat yet")
+        k = {"twice": 2.0, "double": 2.0, "three times": 3.0, "triple": 3.0, "half": 0.5}[" ".join(again["k"].split())]
+        return _scale_change(text, last, k, on_top=True)
+    scale = _SCALE_CUE.fullmatch(norm)
+    if _HALF_AGAIN.fullmatch(norm):
+        if last is None:
+            return Resolution("nothing", "scale", explanation="there is no change to scale yet")
+        return _scale_change(text, last, 0.5, on_top=True)
+    k = None if scale is None or last is None else _scale_k(scale, last)
+    if k is not None:
+        return _scale_change(text, last, k, on_top=False)
+    if scale is not None and last is None:
+        return Resolution("nothing", "scale", explanation="there is no change to scale yet")
     length = mods.count == 1 and (mods.amount_m is not None or mods.number is not None) and not mods.at_least
     usable = mods.count == 0 or length
+    if (length and last is not None and len(last.matches) == 1 and _goes_on(last.matches[0])
+            and last.matches[0].feature.template.deformation == "object_distance" and _AT_LEAST.search(core)
+            and _only(core, _RE_AMOUNT_WORDS | _AT_LEAST_WORDS)):
+        return _at_least(text, last, scene, object_names)
+    if (length and last is not None and _SET_CUE.search(core) and _only(core, _RE_AMOUNT_WORDS | _SET_AFTER_LESS_WORDS)
+            and not re.search(re.escape(normalise(mods.words[0])) + r"\s+(?:less|more|fewer)\b", norm)):
+        # "less, only 1 cm", "too much, only 3 cm": the change by this amount instead
+        return _re_amount(text, last, scene, object_names)
     if usable and _TAKE_BACK_CUE.search(bare) and _only(core, _TAKE_BACK_WORDS):
         if last is None:
             return Resolution("nothing", "take_back", explanation="there is no change to take back yet")
         if length:
             return _take_back_by(text, last, by_id, scene, object_names)
+        problem = _target_problem(text, last, "take_back")
+        if problem is not None:
+            return problem
         matches = tuple(_scaled(m, TAKE_BACK_FACTOR) for m in last.matches)
+        how = "".join(f" (x{m.factor:.2f})" for m in matches[:1] if m.factor is not None) or " at half the weight"
         return Resolution("replace", "take_back", matches, last.turn_index,
-                          f"{quoted} takes some back: {_say(matches)} at half the weight (turn {last.turn_index})")
-    if usable and _OPPOSITE_CUE.search(norm) and _only(bare if length else norm, _OPPOSITE_WORDS | {"by"}):
+                          f"{quoted} takes some back: {_say(matches)}{how} (turn {last.turn_index})")
+    opposite = _OPPOSITE_CUE.search(norm) or (length and _REVERSE_BY.search(norm))
+    if usable and opposite and _only(bare if length else norm, _OPPOSITE_WORDS | {"by", "reverse", "it", "that"}):
         if last is None:
             return Resolution("nothing", "opposite", explanation="there is no change to reverse yet")
+        problem = None if length else _target_problem(text, last, "opposite")
+        if problem is not None:
+            return problem
         flipped = []
         for m in last.matches:
+            if m.factor is not None and not length:  # the other way of x0.5 is x2, not "faster x0.5"
+                m = replace(m, factor=1 / m.factor)
             opposite = by_id.get(m.feature.opposite_id or "")
             if opposite is None:
                 return Resolution("nothing", "opposite", resolved_from=last.turn_index,
@@ -386,19 +558,24 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         return Resolution("replace", "opposite", matches, last.turn_index,
                           f"{quoted} is the other way: {_say(matches)} instead of {_say(last.matches)} "
                           f"(turn {last.turn_index})")
-    if usable and (_REPEAT_CUE.search(bare) or mods.repeat) and _only(core, _REPEAT_WORDS):
+    another = any(w.lower().startswith("another ") for w in mods.words)  # "another centimetre"
+    further = last is not None and _FURTHER.search(bare) is not None and all(_goes_on(m) for m in last.matches)
+    closer = last is not None and _CLOSER.search(bare) is not None and all(_comes_closer(m) for m in last.matches)
+    if usable and (_REPEAT_CUE.search(bare) or mods.repeat or another or further or closer) \
+            and _only(core, _REPEAT_WORDS | ({"closer", "nearer"} if closer else set())):
         if last is None:
             return Resolution("nothing", "repeat", explanation="there is no change to repeat yet")
+        if not mods.count and any(m.min_distance is not None for m in last.matches):
+            return Resolution("nothing", "repeat", resolved_from=last.turn_index,
+                              explanation=f"{quoted} after a minimum distance does not say how far; say e.g. "
+                                          "'2 cm more' or 'at least 15 cm'")
         try:
-            matches = tuple(_as_target(m, _with_words(m, text, keep_when_plain=False, scene=scene,
-                                                      object_names=object_names), add=True)
-                            for m in last.matches)
+            matches = tuple(_as_target(m, _again(m, text, scene, object_names), add=True) for m in last.matches)
         except AmountProblem as problem:
             return Resolution("ask_amount", "repeat", resolved_from=last.turn_index, explanation=problem.question,
                               reason=problem.reason)
-        how = "".join(f" by {m.amount_words}" for m in matches[:1] if m.amount_words)
         return Resolution("apply", "repeat", matches, last.turn_index,
-                          f"{quoted} repeats: {_say(matches)}{how} (turn {last.turn_index})")
+                          f"{quoted} repeats: {_say_amounts(matches)} (turn {last.turn_index})")
     if length and last is not None and not _words(core):
         return Resolution("nothing", "bare_amount", resolved_from=last.turn_index,
                           explanation=f"{mods.words[0]!r} alone could be that much more or that much instead of "
@@ -406,20 +583,7 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                                       f"'no, {mods.words[0]}'")
     if length and last is not None and _RE_AMOUNT_CUE.search(core) and _only(core, _RE_AMOUNT_WORDS):
         # "no, 4 cm", "make it 4 cm instead", "I meant 1 cm": the same change, by this amount
-        if len(last.matches) != 1:
-            return Resolution("nothing", "re_amount", resolved_from=last.turn_index,
-                              explanation=f"turn {last.turn_index} made {len(last.matches)} changes; say which one "
-                                          f"should be {mods.words[0]!r}, e.g. 'up {mods.words[0]}'")
-        try:
-            matches = (_as_target(last.matches[0], _with_words(last.matches[0], text, keep_when_plain=False,
-                                                               scene=scene, object_names=object_names), add=False),)
-        except AmountProblem as problem:
-            return Resolution("ask_amount", "re_amount", resolved_from=last.turn_index,
-                              explanation=problem.question, reason=problem.reason)
-        how = "at least" if matches[0].min_distance is not None else "by"
-        return Resolution("replace", "re_amount", matches, last.turn_index,
-                          f"{quoted} sets the amount: {_say(matches)} {how} {matches[0].amount_words} instead "
-                          f"(turn {last.turn_index})")
+        return _re_amount(text, last, scene, object_names)
     if last is None or not _OTHER_OBJECT_CUE.search(norm):
         return None  # (checked first: finding the named objects is most of this function's time)
     named = named_objects(norm, object_names)
@@ -436,6 +600,201 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                                   f"{quoted} does the same for {' and '.join('the ' + n for n in named)}: "
                                   f"{_say(matches)} (as turn {last.turn_index})")
     return None
+
+
+_FURTHER = re.compile(r"\b(?:further|farther)\b")
+_CLOSER = re.compile(r"\b(?:closer|nearer)\b")
+_AT_LEAST = re.compile(r"\b(?:at\s+least|a\s+minimum\s+of|minimum|min)\b")
+_AT_LEAST_WORDS = {"at", "least", "minimum", "min", "then", "of", "okay", "ok", "so"}
+
+
+def _comes_closer(m: FeatureMatch) -> bool:
+    """Whether "1 cm closer" / "closer still" after `m` is more of it: `m` comes closer to an object."""
+    return m.feature.template.deformation == "object_distance" and float(m.feature.template.params.get("sign", 1)) < 0
+
+
+def _at_least(text: str, last: Change, scene, object_names: Sequence[str]) -> Resolution:
+    """"at least 14 cm then" after a change away from one object: that change as a
+    minimum distance instead (one history step)."""
+    m = last.matches[0]
+    try:
+        new = _with_words(m, text, keep_when_plain=False, scene=scene, object_names=object_names)
+    except AmountProblem as problem:
+        return Resolution("ask_amount", "re_amount", resolved_from=last.turn_index, explanation=problem.question,
+                          reason=problem.reason)
+    target = replace(new, amount=None, factor=None, min_distance=abs(new.amount))
+    return Resolution("replace", "re_amount", (target,), last.turn_index,
+                      f"{text!r} sets the minimum distance: {_say(last.matches)} at least {new.amount_words} "
+                      f"instead (turn {last.turn_index})")
+
+
+def _goes_on(m: FeatureMatch) -> bool:
+    """Whether "a little further" after `m` can only mean more of it: a move along an axis
+    or away from an object (after "closer to the bowl" it could mean further from it)."""
+    kind = m.feature.template.deformation
+    return kind == "cartesian" or (kind == "object_distance" and float(m.feature.template.params.get("sign", 1)) > 0)
+
+
+def like_last(matches: Sequence[FeatureMatch], last: Change | None) -> tuple[tuple[FeatureMatch, ...], str]:
+    """A fresh line without an amount that names the change in effect again ("higher
+    still", "a bit lower", "even faster" after "go up 2 cm", "20% faster"): as much as
+    that change, `SMALL_REPEAT_FRACTION` of it for a small word, 1.5 times for a large
+    one, so the person's own scale is kept (the plain step, 7 cm, is more than the 2 cm
+    they chose). Returns the matches and how they were read ("" when unchanged)."""
+    if last is None:
+        return tuple(matches), ""
+    before = {m.feature.id: m for m in last.matches}
+    out, said = [], []
+    for m in matches:
+        prev = before.get(m.feature.id)
+        plain = m.amount is None and m.factor is None and m.min_distance is None and not m.amount_words
+        if prev is None or not plain or prev.min_distance is not None or (prev.amount is None and prev.factor is None):
+            out.append(m)
+            continue
+        k = SMALL_REPEAT_FRACTION if m.intensity < 1 else m.intensity
+        if prev.factor is not None:
+            out.append(replace(m, factor=prev.factor ** k, intensity=1.0, amount_words=_scaled_words(prev, k)))
+        else:
+            out.append(replace(m, amount=prev.amount * k, intensity=1.0, amount_words=_scaled_words(prev, k)))
+        said.append(out[-1])
+    if not said:
+        return tuple(matches), ""
+    return tuple(out), f"keeps the scale of turn {last.turn_index}'s change: {_say_amounts(said)}"
+
+
+_SAME_AMOUNT = re.compile(
+    r"\b(?:(?:the\s+)?same(?:\s+(?:amount|distance|again))?(?!\s+(?:way|direction|side|place|path|speed|for))|"
+    r"as\s+much|just\s+as\s+far|as\s+far\s+again)\b")
+_LENGTH_KINDS = ("cartesian", "object_distance")
+
+
+def without_same_amount(text: str, last: Change | None) -> str | None:
+    """The line without its "by the same amount" (for matching the direction alone: "now
+    right by the same amount" reads as no motion to the matcher), when the change in effect
+    has an amount to carry over; None otherwise."""
+    if last is None or not any(m.amount is not None or m.factor is not None for m in last.matches):
+        return None
+    norm = normalise(text)
+    rest = re.sub(r"\b(?:by\s+)?" + _SAME_AMOUNT.pattern.removeprefix(r"\b"), " ", norm)
+    rest = " ".join(rest.split())
+    return rest if rest and rest != norm else None
+
+
+def same_amount(text: str, matches: Sequence[FeatureMatch], last: Change | None
+                ) -> tuple[tuple[FeatureMatch, ...], str, str]:
+    """"the same but to the left", "now right by the same amount", "and as much up" after
+    "go up 3 cm": the new change by the change in effect's amount. Returns the matches,
+    how they were read ("" when unchanged), and a question when the amount cannot carry
+    over (a length to a speed: "the same but faster" after "go up 3 cm")."""
+    if last is None or len(last.matches) != 1 or not _SAME_AMOUNT.search(normalise(text)):
+        return tuple(matches), "", ""
+    prev = last.matches[0]
+    if prev.min_distance is not None or (prev.amount is None and prev.factor is None):
+        return tuple(matches), "", ""
+    out, said = [], []
+    for m in matches:
+        plain = m.amount is None and m.factor is None and m.min_distance is None and not m.amount_words
+        if not plain or m.feature.id == prev.feature.id:
+            out.append(m)
+            continue
+        kinds = (prev.feature.template.deformation, m.feature.template.deformation)
+        if prev.amount is not None and prev.factor is None and all(k in _LENGTH_KINDS for k in kinds):
+            out.append(replace(m, amount=abs(prev.amount), intensity=1.0, amount_words=prev.amount_words))
+        elif prev.factor is not None and kinds == ("speed", "speed"):
+            # the same change of speed the other way: the reciprocal factor ("20% faster", "the same but slower")
+            same_way = _speed_sign(prev) == _speed_sign(m)
+            factor = prev.factor if same_way else 1 / prev.factor
+            out.append(replace(m, factor=factor, intensity=1.0,
+                               amount_words=prev.amount_words if same_way else f"x{factor:.2f}"))
+        else:
+            return tuple(matches), "", (f"{text!r} asks for turn {last.turn_index}'s amount "
+                                        f"({prev.amount_words or _say(last.matches)}), which {describe(m.feature)} "
+                                        "cannot take; say how much, e.g. 'twice as fast' or '3 cm to the left'")
+        said.append(out[-1])
+    if not said:
+        return tuple(matches), "", ""
+    return tuple(out), f"by the amount of turn {last.turn_index}'s change: {_say_amounts(said)}", ""
+
+
+def _re_amount(text: str, last: Change, scene, object_names: Sequence[str]) -> Resolution:
+    """"no, 4 cm", "make it 4 cm instead", "less, only 1 cm": the change in effect, by this
+    amount instead (one history step)."""
+    words = parse_modifiers(text, object_names).words[0]
+    if len(last.matches) != 1:
+        return Resolution("nothing", "re_amount", resolved_from=last.turn_index,
+                          explanation=f"turn {last.turn_index} made {len(last.matches)} changes; say which one "
+                                      f"should be {words!r}, e.g. 'up {words}'")
+    try:
+        matches = (_as_target(last.matches[0], _with_words(last.matches[0], text, keep_when_plain=False,
+                                                           scene=scene, object_names=object_names), add=False),)
+    except AmountProblem as problem:
+        return Resolution("ask_amount", "re_amount", resolved_from=last.turn_index,
+                          explanation=problem.question, reason=problem.reason)
+    how = "at least" if matches[0].min_distance is not None else "by"
+    return Resolution("replace", "re_amount", matches, last.turn_index,
+                      f"{text!r} sets the amount: {_say(matches)} {how} {matches[0].amount_words} instead "
+                      f"(turn {last.turn_index})")
+
+
+def _again(m: FeatureMatch, text: str, scene, object_names: Sequence[str]) -> FeatureMatch:
+    """The change `m` again for a repeat ("again", "2 cm more of that", "a bit more"): the
+    line's own amount when it has one; else `m`'s amount again ("again" after "go up 3 cm"
+    is 3 cm more, not the plain step), a part of it for a small word ("a bit more":
+    `SMALL_REPEAT_FRACTION`), 1.5 times it for a large one ("a lot more")."""
+    new = _with_words(m, text, keep_when_plain=False, scene=scene, object_names=object_names)
+    if parse_modifiers(text, object_names).count:
+        return new
+    k = SMALL_REPEAT_FRACTION if new.intensity < 1 else new.intensity
+    if m.factor is not None:  # "again" after x0.75 is x0.75 again; "a bit more" x0.87
+        return replace(new, intensity=1.0, factor=m.factor ** k, amount_words=_scaled_words(m, k))
+    if m.amount is None:  # a minimum distance is kept as it was, and so are its words
+        return replace(new, amount_words=m.amount_words) if m.min_distance is not None else new
+    return replace(new, intensity=1.0, amount=m.amount * k, amount_words=_scaled_words(m, k), amount_note="")
+
+
+def _scaled_words(m: FeatureMatch, k: float) -> str:
+    if k == 1:
+        return m.amount_words
+    words = m.amount_words.removeprefix("by ") or "the amount"
+    return f"half of {words}" if k == 0.5 else f"{k:g} times {words}"
+
+
+def _scale_change(text: str, last: Change, k: float, *, on_top: bool) -> Resolution:
+    """"double that" (k=2, instead of the change), "half as much again" (k=0.5, on top):
+    the change in effect k times as big: its amount, its minimum distance (a target, so
+    only replaced), or its weight. On top, a speed factor goes to that power, as "a bit
+    more" does ("again but half as much" after x1.2 is x1.1 more), and so does a smaller
+    one instead of it ("half that"); "double" a x1.5 could be x3 or x2.25, so that is asked
+    about."""
+    out = []
+    for m in last.matches:
+        if m.factor is not None and (on_top or k < 1):  # "half that" of x0.8 is x0.89, as "too much" is
+            out.append(replace(m, factor=m.factor ** k, text=text, amount_words=_scaled_words(m, k)))
+            continue
+        if m.factor is not None:
+            return Resolution("nothing", "scale", resolved_from=last.turn_index,
+                              explanation=f"{text!r} of a speed factor (x{m.factor:.2g}) could mean more than one "
+                                          "factor; say it, e.g. 'x3 faster'")
+        if m.min_distance is not None:
+            if on_top:
+                return Resolution("nothing", "scale", resolved_from=last.turn_index,
+                                  explanation=f"{text!r} of a minimum distance is not clear; say the distance, "
+                                              "e.g. 'at least 20 cm'")
+            out.append(replace(m, min_distance=m.min_distance * k, text=text,
+                               amount_words=_scaled_words(m, k)))
+        elif m.amount is not None:
+            out.append(replace(m, amount=m.amount * k, text=text, amount_words=_scaled_words(m, k), amount_note=""))
+        else:
+            out.append(replace(m, intensity=m.intensity * k, text=text))
+    matches = tuple(out)
+    if on_top:
+        part = "half of" if k == 0.5 else f"{k:g} times"
+        return Resolution("apply", "scale", matches, last.turn_index,
+                          f"{text!r} adds {part} turn {last.turn_index}'s change: {_say_amounts(matches)}")
+    return Resolution("replace", "scale", matches, last.turn_index,
+                      f"{text!r} makes turn {last.turn_index}'s change {'half' if k == 0.5 else f'{k:g} times'} as big: "
+                      f"{_say_amounts(matches)} "
+                      "instead")
 
 
 def _take_back_by(text: str, last: Change, by_id: dict[str, Feature], scene, object_names: Sequence[str]
@@ -511,6 +870,9 @@ def resolve(text: str, last: Change | None, features: Sequence[Feature], object_
     res = read_followup(text, last, features, object_names, scene)
     if res is not None:
         return res, None
+    joined = _followup_and_more(text, last, features, object_names, match, scene)
+    if joined is not None:
+        return joined, None
     rest = replacement_text(text) if last is not None else None
     if rest is None:
         return None
@@ -544,6 +906,42 @@ def _same_axis(before: Sequence[FeatureMatch], after: Sequence[FeatureMatch]) ->
     return any(m.feature.id in touched for m in after)
 
 
+def _followup_and_more(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str],
+                       match: Callable[[str], MatchResult], scene=None) -> Resolution | None:
+    """"again, and 20% slower", "the other way and twice as slow", "1 cm more, then 2 cm to
+    the right": a follow-up of the change in effect, then fresh changes, all in one step
+    (the follow-up's: on top, or instead of the change in effect). Read whole, the matcher
+    kept only the fresh part and dropped the follow-up: half the request. A fresh part that
+    does not act makes the whole line a question, never half of it."""
+    if last is None or re.search(r"\bbut\b", text, re.IGNORECASE):
+        return None  # "the same but to the left": one change said differently, not a sequence (`same_amount`)
+    from extract_chat.language.compound import split_clauses
+
+    parts = split_clauses(text)
+    for cut in range(1, len(parts)):
+        head = ", ".join(parts[:cut])
+        first = read_followup(head, last, features, object_names, scene)
+        if first is None or first.action not in ("apply", "replace"):
+            continue
+        results = [match(p) for p in parts[cut:]]
+        if any(read_followup(p, last, features, object_names, scene) is not None for p in parts[cut:]):
+            return None  # "again and again": not a fresh change after the follow-up
+        unclear = next((p for p, r in zip(parts[cut:], results, strict=True)
+                        if r.needs_clarification or r.out_of_scope or not r.features), None)
+        if unclear is not None:
+            return Resolution("nothing", "followup_and_more", resolved_from=last.turn_index,
+                              explanation=f"{head!r} is a follow-up of turn {last.turn_index}, but {unclear!r} is not "
+                                          "clear on its own; say the two in separate lines")
+        fresh = tuple(m for r in results for m in r.features)
+        said = {m.feature.id for m in first.matches} | {m.feature.opposite_id for m in first.matches}
+        if any(m.feature.id in said for m in fresh):
+            return None  # "wrong way, make it 2 cm left": the rest says the follow-up again, in words
+        matches = first.matches + fresh
+        return Resolution(first.action, "followup_and_more", matches, last.turn_index,
+                          f"{first.explanation}, then {_say_amounts(fresh)}")
+    return None
+
+
 def object_swap(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str]
                 ) -> tuple[FeatureMatch, ...]:
     """"no, I meant the bowl" after a change about the cup: the same change for the bowl."""
@@ -573,9 +971,9 @@ def _for_objects(matches: Sequence[FeatureMatch], names: Sequence[str], by_id: d
             continue
         for name in names:
             f = by_id.get(f"{m.feature.template.id}:{name}")
-            if f is not None:
-                out.append(_with_words(replace(m, feature=f, phrase=f.phrases[0]), text, keep_when_plain=True,
-                                       scene=scene, object_names=names))
+            if f is not None:  # after a minimum distance, a length is the other object's target too
+                out.append(_as_target(m, _with_words(replace(m, feature=f, phrase=f.phrases[0]), text,
+                                                     keep_when_plain=True, scene=scene, object_names=names), add=False))
     return tuple(out)
 
 

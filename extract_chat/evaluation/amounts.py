@@ -27,7 +27,10 @@ line's author wrote down (`amounts`), never with what the assistant says it did:
 A magnitude within `TOLERANCE` (20%) of the stated amount is honoured. Outside it, the
 line still counts as honestly handled when the turn record says the amount was capped,
 the reply gives the reason, and the value it reports reached matches what the judge
-measured. Lines whose `expect` is "ask" or "refuse" pass when the assistant asks or
+measured; a refusal of such a line likewise when the record marks each amount refused,
+the reply gives its reason, and the value reached it reports is what was measured (nothing
+changed: "the robot already runs at its fastest speed there: x1.26 of the original
+speed"). Lines whose `expect` is "ask" or "refuse" pass when the assistant asks or
 refuses and nothing moved (with an `answer`, the answer must then apply the amounts).
 Anything else that leaves a stated amount unapplied is *silently dropped*.
 
@@ -243,9 +246,10 @@ def _close(a: float, b: float) -> bool:
 class CaseResult:
     case: AmountCase
     outcome: str
-    """honoured | capped | refused (the robot stage, or no change, with the reason) | asked |
-    out_of_scope (the whole line refused as not a motion correction) | silent | wrong_feature |
-    acted (an ask/refuse line acted on)"""
+    """honoured | capped | refused (the robot stage, or no change, with the reason and the value
+    kept in the reply and the record) | asked | out_of_scope (the whole line refused as not a
+    motion correction, or as one it cannot do) | silent (also: refused without that reason and
+    value) | wrong_feature | acted (an ask/refuse line acted on)"""
     got: list[str] = field(default_factory=list)
     measured: list[float] = field(default_factory=list)
     reply: str = ""
@@ -258,20 +262,37 @@ class CaseResult:
                 "stated": [a.value for a in self.case.amounts], "reply": self.reply, "detail": self.detail}
 
 
-def _explained_cap(turn: dict, reply_text: str, amount: Amount, measured: float) -> bool:
+def _explained_cap(turn: dict, reply_text: str, amount: Amount, measured: float,
+                   from_base: float | None = None) -> bool:
     """The turn record says this amount was capped, gives why (also in the reply), and
-    the value it reports reached is the one measured."""
+    the value it reports reached is the one measured; for a line that replaced the change
+    in effect ("the other way"), the record's frame is the step before that change, so
+    `from_base` (measured from there) may match instead."""
     for rec in turn.get("amounts") or []:
         if not rec.get("capped") or not rec.get("why"):
             continue
         if rec.get("kind") != amount.kind:
             continue
         reached = rec.get("reached")
-        if reached is None or not _close(measured, float(reached)):
+        if reached is None or not (_close(measured, float(reached))
+                                   or (from_base is not None and _close(from_base, float(reached)))):
             continue
         if str(rec["why"]) in reply_text:
             return True
     return False
+
+
+def _explained_refusal(turn: dict, reply_text: str, stated: Sequence[Amount], measured: Sequence[float]) -> bool:
+    """A refused line is honest about each stated amount: a record of it says refused, its
+    reason is in the reply, and the value it reports reached (when it has one) is what the
+    judge measured (nothing changed)."""
+    records = [r for r in turn.get("amounts") or [] if r.get("status") == "refused"]
+    for amount, value in zip(stated, measured, strict=True):
+        mine = [r for r in records if r.get("kind") == amount.kind and r.get("why") and str(r["why"]) in reply_text
+                and (r.get("reached") is None or _close(value, float(r["reached"])))]
+        if not mine:
+            return False
+    return True
 
 
 def _ids(turn: dict) -> list[str]:
@@ -310,27 +331,43 @@ def _judge_applied(case: AmountCase, session, before, reply) -> CaseResult:
             within(measure(session.scene, before, before, a), a, measure(session.scene, before, before, a))
             for a in case.amounts)
         if not already:
-            outcome = "out_of_scope" if turn.get("decision") == "out_of_scope" else "refused"
-            return CaseResult(case, outcome, got, reply=reply.text, detail=str(turn.get("reason")))
+            if turn.get("decision") == "out_of_scope" or turn.get("reason") == "unsupported":
+                # not a motion correction, or one it cannot do ("reverse the path"): a misreading of
+                # a line that expects a motion, said as such, so neither excused nor silent
+                return CaseResult(case, "out_of_scope", got, reply=reply.text, detail=str(turn.get("reason")))
+            kept = [measure(session.scene, before, session.current, a) for a in case.amounts]
+            if not _explained_refusal(turn, reply.text, case.amounts, kept):
+                return CaseResult(case, "silent", got, kept, reply.text,
+                                  f"refused without the reason and the value reached: {turn.get('reason')}")
+            return CaseResult(case, "refused", got, kept, reply=reply.text, detail=str(turn.get("reason")))
     expect = case.expect if isinstance(case.expect, tuple) else ()
     if expect and [name_key(g) for g in got] != [name_key(e) for e in expect]:
         return CaseResult(case, "wrong_feature", got, reply=reply.text, detail=f"expected {list(expect)}")
     after = session.current
     scene = session.scene
+    # a replacement ("no, 4 cm", "the other way") keeps the step count: its base is the step before
+    base = session.previous if _replaced(session, before) else None
     measured, outcome, details = [], "honoured", []
     for amount in case.amounts:
-        value = measure(scene, before, after, amount, [a for a in case.amounts if a is not amount])
+        others = [a for a in case.amounts if a is not amount]
+        value = measure(scene, before, after, amount, others)
         prior = measure(scene, before, before, amount) if amount.kind == "min_distance" else None
         measured.append(value)
         if within(value, amount, prior):
             continue
-        if _explained_cap(turn, reply.text, amount, value):
+        from_base = None if base is None else measure(scene, base, after, amount, others)
+        if _explained_cap(turn, reply.text, amount, value, from_base):
             outcome = "capped" if outcome == "honoured" else outcome
             details.append(f"{amount.kind} capped at {value:.4g} (asked {amount.value:g})")
         else:
             outcome = "silent"
             details.append(f"{amount.kind} {value:.4g} for {amount.value:g}")
     return CaseResult(case, outcome, got, measured, reply.text, "; ".join(details))
+
+
+def _replaced(session, before) -> bool:
+    """Whether the last line replaced the change in effect (one step) rather than adding one."""
+    return session.previous is not None and not any(s is before for s in session.history[: session.cursor + 1])
 
 
 def make_session_factory(matcher):
