@@ -253,7 +253,8 @@ class Session:
         """Ask our own question (which way / which object); the answer is read as any other
         (`replaces`: the turn whose change it replaces)."""
         self._pending = questions.Clarify(text, result, tuple(options), len(self.turns), scene=self.scene,
-                                          learnable=False, replaces=replaces)
+                                          learnable=False, replaces=replaces, question=question,
+                                          yes_picks_first=False)
         return self.reply("question", question, match=result, utterance=text, decision="clarified",
                           reason=reason, features=[])
 
@@ -274,6 +275,11 @@ class Session:
             self._pending, question = questions.ask_again(pending, answer, self.scene)
             return self.reply("question", question, utterance=text, kind="answer", decision="clarified",
                               reason="which_object", answer_to=pending.turn_index)
+        if answer.kind == "which":  # "yes" to "which way? 1) down, 2) up": still open, nothing moves
+            self._pending = pending
+            return self.reply("question", f"Yes to which one? {pending.question}", utterance=text, kind="answer",
+                              decision="clarified", reason="yes names no option",
+                              answer_to=pending.turn_index)
         if answer.kind == "no":
             self._pending = questions.Rephrase(pending.utterance, pending.turn_index)
             return self.reply("question", "OK. Tell me in other words what you meant.", utterance=text,

@@ -48,6 +48,12 @@ class Clarify:
     replaces: int | None = None
     """The turn whose change the answer replaces ("no, I meant sideways" + "left" is left
     INSTEAD of that turn's change, not on top of it); None: the answer adds a change."""
+    question: str = ""
+    """Our own question's words (which way / which object), asked again after a bare yes."""
+    yes_picks_first: bool = True
+    """The matcher's "did you mean 1) ..." lists its best guess first, so yes takes it.
+    Our own "Which way? 1) down, 2) up" and "which object?" list no guess: a yes says
+    nothing about the way or the object, and taking option 1 would move on a coin toss."""
 
 
 @dataclass(frozen=True)
@@ -119,7 +125,8 @@ def question_text(result: MatchResult) -> str:
 @dataclass(frozen=True)
 class ClarifyAnswer:
     kind: str
-    """"choose" (`match` is the chosen option), "no", "cancel", or "other" (words to match)."""
+    """"choose" (`match` is the chosen option), "no", "cancel", "again" (which cup, asked
+    again), "which" (a bare yes to a question with no best guess), or "other" (words to match)."""
     match: FeatureMatch | None = None
     problem: str | None = None
     """For "choose": why the words' amount does not fit the chosen option (then ask)."""
@@ -136,7 +143,8 @@ def read_clarify_answer(pending: Clarify, text: str, scene=None) -> ClarifyAnswe
     so the options win over other readings ("right" is the cup on the right, not yes).
     Otherwise: a number, no/cancel, the options' own words, then yes. The options' words
     come before the yes-words because "right" is both; no- and cancel-words name no
-    direction, so they go first."""
+    direction, so they go first. A yes takes the first option only where the question
+    put a best guess first (`Clarify.yes_picks_first`)."""
     if pending.result.reason == "which_object" and scene is not None and pending.options:
         from extract_chat.language.references import read_instance_answer
 
@@ -165,6 +173,8 @@ def read_clarify_answer(pending: Clarify, text: str, scene=None) -> ClarifyAnswe
     if picked is not None:
         return ClarifyAnswer("choose", *chosen_match(pending, picked, text))
     if word in YES:
+        if not pending.yes_picks_first and len(pending.options) > 1:
+            return ClarifyAnswer("which")
         return ClarifyAnswer("choose", *chosen_match(pending, pending.options[0], text))
     return ClarifyAnswer("other")
 

@@ -159,13 +159,22 @@ def test_low_confidence_asks_and_applies_nothing(session):
     assert session.current is before
 
 
-@pytest.mark.parametrize("answer", ["1", "yes", "first"])
-def test_a_question_answered_by_number_or_yes_applies_the_first_option(session, answer):
+@pytest.mark.parametrize("answer", ["1", "first"])
+def test_a_question_answered_by_number_applies_the_first_option(session, answer):
     session.handle("shift it over a little")
     option = session._pending.options[0]
     reply = session.handle(answer)
     assert reply.kind == "applied" and session.cursor == 1
     assert reply.turn["features"][0]["id"] == option.id
+
+
+def test_yes_to_the_matchers_own_question_takes_its_best_guess(session):
+    """The matcher's "did you mean 1) ..." lists its best guess first; yes takes it. (Our
+    own "which way?", asked for "shift it over a little", has none: test_yes_to_which_way.)"""
+    assert session.handle("mind the cup").kind == "question"
+    option = session._pending.options[0]
+    reply = session.handle("yes")
+    assert reply.kind == "applied" and reply.turn["features"][0]["id"] == option.id
 
 
 def test_no_then_rephrase_applies_and_offers_to_learn_the_first_words(session):
