@@ -30,3 +30,18 @@ async def test_two_lines_typed_at_once_are_never_glued_into_one(harness):
         prompt = h.app.query_one("#prompt")
         # the second line either ran as its own turn or waits in the prompt: never lost
         assert said[1:] == ["go right"] or (said[1:] == [] and prompt.value == "go right"), (said, prompt.value)
+
+
+async def test_every_line_of_a_paste_runs_in_order(harness):
+    """Seen in tmux: a paste of "go left", "slower", "thanks" ran "go left"; "slower" came
+    back in the prompt and "thanks" was only in the history: lines typed while a turn
+    runs now wait in order and run one by one, as they would in `chat --headless`."""
+    async with harness() as h:
+        _type_at_once(h.app, "go left\rslower\rthanks\rgo up\r")
+        for _ in range(100):
+            await h.settle()
+            if len(h.turns()) >= 4:
+                break
+        assert [m.line for m in h.turns()] == ["go left", "slower", "thanks", "go up"]
+        assert h.app.query_one("#prompt").value == ""
+        assert not h.screen.busy

@@ -6,7 +6,10 @@ palette pick), the screen decides. Everything slow runs in thread workers that p
 typed message back: building the session (importing torch and loading the model take
 seconds), and every turn (`Session.handle` encodes, and with a robot runs IK and
 timing). While a turn runs the prompt is disabled and the screen carries the `busy`
-class, which shows the indicator; no engine call ever runs on the UI thread.
+class, which shows the indicator; no engine call ever runs on the UI thread. Lines that
+arrive meanwhile (type-ahead, a paste of several lines) wait in `typed_ahead` and run one
+by one, in order, as `chat --headless` reads them; lines typed while the arm moves do not
+(they wait in the prompt: the person decides once the run is over).
 A `/run` is such a turn: its worker blocks in the backend while the session's
 `execution.on_progress` posts `RunProgress` to the progress bar, and the Stop key
 (Escape) asks the session to stop the motion from the UI thread.
@@ -65,6 +68,8 @@ class MainScreen(Screen):
         self.session = None
         self.recorder = None
         self.busy = False
+        self.typed_ahead: list[str] = []
+        """Lines submitted while a turn (not a run) was busy: the next turns, in order."""
 
     def compose(self):
         with Horizontal(id="body"):
@@ -190,6 +195,13 @@ class MainScreen(Screen):
             self.query_one(Conversation).add("user", line)
             self.action_stop_run()
             return
+        if self.busy and self.session is not None and not self.has_class("running"):
+            prompt.remember(line)
+            self.typed_ahead.append(line)  # the turn after the one in progress (and so on)
+            waiting = len(self.typed_ahead)
+            self.query_one("#busy-label", Static).update(
+                f"thinking... ({waiting} line{'s' if waiting > 1 else ''} waiting)")
+            return
         if self.busy or self.session is None:
             self.notify(
                 ("The arm is moving: Escape (or typing stop) stops it; your line waits in the prompt."
@@ -305,9 +317,12 @@ class MainScreen(Screen):
         if reply.kind == "error":
             self.notify(reply.text, severity="warning", timeout=4)
         if reply.quit:
+            self.typed_ahead.clear()
             self.app.action_quit()
         elif self.config.exit_after == "ready":
             self.app.exit(return_code=0 if reply.kind == "applied" else 1, message=reply.text)
+        elif self.typed_ahead:
+            self.submit_line(self.typed_ahead.pop(0))
 
     def action_dialogue(self, line: str) -> None:
         self.submit_line(line)
