@@ -9,6 +9,10 @@ The scrollbar's gutter is kept even while everything fits: otherwise the turn th
 first overflows brings the scrollbar in, every turn rewraps two columns narrower and
 grows, and the scroll to the end (computed before the rewrap) leaves the newest reply's
 last lines below the fold.
+
+A log showing its end keeps showing it when the terminal is resized: every turn rewraps,
+the log grows or shrinks, and without `on_resize` the view stayed at its old offset, the
+newest reply below the fold. A log the person scrolled back stays where they left it.
 """
 
 from __future__ import annotations
@@ -42,6 +46,18 @@ class Conversation(VerticalScroll):
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
         self.entries: list[Entry] = []
+        self._following = True
+        """The view is at the end (where the newest reply is) and should stay there."""
+
+    def watch_scroll_y(self, old_value: float, new_value: float) -> None:
+        super().watch_scroll_y(old_value, new_value)
+        # a rewrap changes max_scroll_y, not scroll_y: only the person's scrolling (or
+        # ours, to the end) comes here
+        self._following = new_value >= self.max_scroll_y
+
+    def on_resize(self, _event) -> None:
+        if self._following:  # after the turns have rewrapped to the new width
+            self.call_after_refresh(self.scroll_end, animate=False)
 
     def add(self, speaker: str, text: str, kind: str = "") -> None:
         """Append a turn and scroll to it."""
@@ -51,6 +67,7 @@ class Conversation(VerticalScroll):
         label.append(text)  # appended as plain text: user input is never parsed as markup
         classes = f"turn {speaker}" + (f" kind-{kind}" if kind else "")
         self.mount(Static(label, classes=classes))
+        self._following = True
         self.scroll_end(animate=False)
 
     def clear(self) -> None:
