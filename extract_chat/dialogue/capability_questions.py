@@ -37,12 +37,18 @@ AMOUNT_EXAMPLES = (("z_cart_decrease", "'5 cm lower'"), ("speed_increase", "'twi
 """An amount example per feature; each is offered only when the task pack has the feature
 (the feeding pack has no heights or distances to objects)."""
 
+UNITLESS_EXAMPLES = {"z_cart_decrease": "'0.1 lower'", "obj_distance_increase": "'at least 0.2 from the {obj}'"}
+"""The same on a scene in normalised units (LaTTe files), where '5 cm' is refused: there
+lengths are plain numbers. Speed factors read the same in any units."""
 
-def capability_answer(capabilities: str, template_ids, object_names=()) -> str:
+
+def capability_answer(capabilities: str, template_ids, object_names=(), units: str = "m") -> str:
     """The reply: the pack's own list (`language.scope.capabilities_question`), then the
-    amounts this pack takes and the follow-ups."""
+    amounts this pack takes (in the scene's `units`: never an example the scene refuses)
+    and the follow-ups."""
     ids, names = set(template_ids), list(object_names)
-    amounts = [e.replace("{obj}", names[0]) for t, e in AMOUNT_EXAMPLES
+    examples = [(t, e if units == "m" else UNITLESS_EXAMPLES.get(t, e)) for t, e in AMOUNT_EXAMPLES]
+    amounts = [e.replace("{obj}", names[0]) for t, e in examples
                if t in ids and ("{obj}" not in e or names)]
     said = f" Amounts work too ({', '.join(amounts)})," if amounts else ""
     return f"{capabilities}{said} and so do follow-ups ('more', 'the other way', 'undo'). /help lists the commands."

@@ -176,7 +176,8 @@ class Session:
         if asks_what_it_can_do(text):
             names = [o.name for o in self.scene.objects]
             pack = self.matcher.pack
-            answer = capability_answer(capabilities_question(pack, names), (t.id for t in pack.templates), names)
+            answer = capability_answer(capabilities_question(pack, names), (t.id for t in pack.templates), names,
+                                       self.scene.units)
             return self.reply("info", answer,
                               utterance=text, kind="command", decision="info", reason="asked what it can do")
         return corrections.correct(self, text)

@@ -3,9 +3,13 @@ assistant can change (for this scene and task), not "That's not something I can 
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from extract_chat.dialogue.capability_questions import asks_what_it_can_do
+
+ROOT = Path(__file__).resolve().parents[2]
 
 ASKS = ["what can you do?", "What can I say here?", "hey, what can I say?", "what are my options",
         "how does this work", "how do I use this?", "help me", "I'm lost", "what do you understand?",
@@ -40,3 +44,15 @@ def test_the_feeding_answer_offers_only_amounts_its_pack_takes(new_session):
     reply = session.handle("what can you do?")
     assert reply.kind == "info" and "scoop less food" in reply.text and "twice as fast" in reply.text
     assert "cm lower" not in reply.text and "at least" not in reply.text
+
+
+def test_on_a_latte_file_every_amount_it_offers_is_one_the_scene_takes(new_session):
+    """Seen in the QA pass on latte_rule.json (normalised units): the answer offered '5 cm
+    lower' and 'at least 20 cm from the rule', and '5 cm' is then refused there."""
+    latte = ROOT / "extract_chat" / "data" / "amounts" / "latte_rule.json"
+    reply = new_session(latte).handle("what can you do?")
+    assert reply.kind == "info" and " cm" not in reply.text, reply.text
+    for example in ("0.1 lower", "at least 0.2 from the rule", "twice as fast"):
+        assert f"'{example}'" in reply.text, reply.text
+        done = new_session(latte).handle(example)  # each on the scene as it was offered
+        assert done.kind == "applied", (example, done.text)
