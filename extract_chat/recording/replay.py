@@ -151,7 +151,9 @@ def recorded_decision(turn: dict) -> Decision:
             default=confidence,
         )
         return Decision(ACT, ids, None, conf)
-    if decision == "out_of_scope":
+    if decision == "out_of_scope" or (decision == "refused" and turn.get("reason") == "unsupported"):
+        # a line refused whole as unsupported ("pick up the apple", "the cpu") with nothing
+        # to offer is the matcher's out_of_scope (`decision_of`), not a question
         return Decision(OUT_OF_SCOPE, (), "out_of_scope", confidence)
     return Decision(ASK, (), turn.get("reason"), confidence)
 

@@ -166,3 +166,17 @@ def test_rematch_asks_where_the_chat_asked_which_object(tmp_path, real_encoder, 
     code = cli.main(["replay", str(path), "--rematch", "--templates", str(templates)])
     out = capsys.readouterr().out
     assert code == 0, out
+
+
+def test_rematch_with_the_same_templates_keeps_the_refusals_it_made(tmp_path, real_encoder, capsys):
+    """Seen in the QA pass: a session with 'stay closer to the cpu' (no cpu here: refused)
+    rematched with unchanged templates reported it as changed, 'clarified (unsupported) ->
+    out of scope', and exited 1: a refusal of an unsupported line was read back as a question."""
+    lines = ["stay closer to the cpu", "pick up the apple", "go up"]
+    _, path, templates = record_demo_session(tmp_path, real_encoder, lines)
+    log = read_session(path)
+    assert [t["decision"] for t in log.turns] == ["refused", "refused", "applied"]
+    code = cli.main(["replay", str(path), "--rematch", "--templates", str(templates)])
+    out = capsys.readouterr().out
+    assert code == 0, out
+    assert "all 3 recorded corrections decide as recorded" in out, out
