@@ -51,7 +51,8 @@ SPECS = {
              "write the current trajectory (scene format; .csv: joint trajectory; --ros2-bag: FILE is a new ROS 2 bag "
              "folder); a file that exists is kept unless --force",
              (1, 3)),
-        Spec("load", "/load FILE", "open another scene", (1, 1)),
+        Spec("load", "/load FILE [--force]",
+             "open another scene (changes not written with /export are kept unless --force)", (1, 2)),
         Spec("robot", "/robot NAME|none", "switch robot (xarm6, ur5, panda, xarm7, a URDF, or none)", (1, 1)),
         Spec("run", "/run [sim|xarm]", "run the current trajectory (default: in the MuJoCo simulation)", (0, 1)),
         Spec("quit", "/quit", "leave", (0, 0)),
@@ -173,7 +174,11 @@ def _export(session: Session, args, info) -> Reply:
 
 
 def _load(session: Session, args, info) -> Reply:
-    return session.reply("info", load_scene(session, Path(args[0])), decision="info", **info)
+    paths = [a for a in args if a != "--force"]
+    if len(paths) != 1:
+        raise UserInputError(f"usage: {SPECS['load'].usage}")
+    path = Path(paths[0]).expanduser()
+    return session.reply("info", load_scene(session, path, force="--force" in args), decision="info", **info)
 
 
 def _robot(session: Session, args, info) -> Reply:
@@ -277,8 +282,10 @@ def export(session: Session, path: Path, *, force: bool = False) -> str:
             plan.joint_trajectory.to_csv(path)
         except OSError as err:
             raise UserInputError(f"cannot write {path} ({err.strerror})") from None
+        session.exported = session.current
         return f"Wrote the joint trajectory to {path}."
     write_scene(session.scene, path, session.current.trajectory)
+    session.exported = session.current
     return f"Wrote the current trajectory to {path} ({session.scene.source_format} format)."
 
 
@@ -292,17 +299,28 @@ def export_ros2_bag(session: Session, path: Path) -> str:
     if plan is None:
         raise UserInputError("no joint trajectory to export (no robot, or the current one is not executable)")
     write_ros2_bag(path, plan.joint_trajectory, flag=flag)
+    session.exported = session.current
     return (f"Wrote the joint trajectory to the ROS 2 bag {path} (topic /joint_trajectory, "
             f"{len(plan.joint_trajectory)} points; play it with `ros2 bag play {path}`).")
 
 
-def load_scene(session: Session, path: Path) -> str:
+def unsaved_changes(session: Session) -> bool:
+    """Does the current trajectory carry changes that no /export has written?"""
+    return session.current.change is not None and session.current is not session.exported
+
+
+def load_scene(session: Session, path: Path, *, force: bool = False) -> str:
     """Open another scene: a new history starting at its trajectory (the old one is gone),
     and the scene's task pack when it is another (the feeding scene's words are not the
-    kitchen table's)."""
+    kitchen table's). A current trajectory with changes no /export wrote is kept unless
+    `force`: /undo cannot bring it back after a /load (nothing the person had is lost)."""
     from extract_chat.formats.scene_files import load_scene as read_scene
 
-    scene = read_scene(path)
+    scene = read_scene(path)  # first: a file that cannot be read says so, whatever else
+    if not force and unsaved_changes(session):
+        raise UserInputError(
+            f"/load would drop the changes made to {session.scene.name!r} (/undo cannot bring them back): "
+            f"/export FILE writes them first, or /load {path} --force opens {path} anyway")
     task = scene.task or "manipulation"  # as at start-up: the scene's task pack, else the default
     pack = None
     if task != session.task:  # read before anything changes: a missing pack leaves the session as it was

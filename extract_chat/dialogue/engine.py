@@ -74,6 +74,8 @@ class Session:
         """Every `/run`'s `execution.RunReport`, in order."""
         self._pending: questions.Pending | None = None
         self.timeline = Timeline(planning.initial_snapshot(self))
+        self.exported: Snapshot | None = None
+        """The step the last /export wrote (`/load` keeps changes not written)."""
 
     # --- state -------------------------------------------------------------------------
 
@@ -105,6 +107,7 @@ class Session:
         """A fresh history for the current scene (after `/load`); open questions are dropped."""
         self._pending = None
         self.timeline = Timeline(planning.initial_snapshot(self))
+        self.exported = None
 
     # --- entry point -----------------------------------------------------------------
 
@@ -322,8 +325,8 @@ class Session:
     def export(self, path: Path) -> str:
         return commands.export(self, path)
 
-    def load_scene(self, path: Path) -> str:
-        return commands.load_scene(self, path)
+    def load_scene(self, path: Path, *, force: bool = False) -> str:
+        return commands.load_scene(self, path, force=force)
 
     def switch_robot(self, spec: str) -> str:
         return commands.switch_robot(self, spec)

@@ -100,10 +100,10 @@ def test_load_switches_to_the_scenes_task_pack_and_back(session):
     assert session.matcher.pack.name == "feeding"
     bite = session.handle("smaller bites")
     assert bite.kind == "applied", bite.text
-    reply = session.handle(f"/load {ROOT / 'scenes' / 'demo.json'}")
+    reply = session.handle(f"/load {ROOT / 'scenes' / 'demo.json'} --force")
     assert "Task: manipulation" in reply.text and session.matcher.pack.name == "manipulation"
     assert session.handle("go lower").kind == "applied"
-    assert session.handle(f"/load {ROOT / 'scenes' / 'demo.json'}").text.count("Task:") == 0
+    assert session.handle(f"/load {ROOT / 'scenes' / 'demo.json'} --force").text.count("Task:") == 0
 
 
 def test_a_plain_number_answers_the_normalised_units_question(templates, real_encoder):
@@ -291,3 +291,24 @@ def test_load_says_at_once_when_the_kept_robot_cannot_run_the_new_scene(template
     assert "/robot none" in reply.text
     back = s.handle(f"/load {ROOT / 'scenes' / 'demo.json'}")
     assert s.current.problem is None and "not executable" not in back.text
+
+
+def test_load_keeps_changes_no_export_wrote(session, tmp_path):
+    """Seen in the QA pass: 'go up', '/load scenes/feeding.json', 'undo' said "Nothing to
+    undo": the corrected trajectory was dropped without a word. /load now keeps it and says
+    how to write it (or --force); after an /export, or with nothing changed, it just loads."""
+    feeding = ROOT / "scenes" / "feeding.json"
+    assert session.handle(f"/load {feeding}").kind == "info"  # nothing changed yet: loads
+    assert session.handle(f"/load {ROOT / 'scenes' / 'demo.json'}").kind == "info"
+    session.handle("go up")
+    kept = session.current
+    refused = session.handle(f"/load {feeding}")
+    assert refused.kind == "error" and "/export FILE" in refused.text and "--force" in refused.text, refused.text
+    assert session.current is kept and session.scene.name == "kitchen table"
+    missing = session.handle(f"/load {tmp_path / 'nope.json'}")  # a bad file says what is wrong first
+    assert missing.kind == "error" and "does not exist" in missing.text
+    assert session.handle(f"/export {tmp_path / 'mine.json'}").kind == "info"
+    assert session.handle(f"/load {feeding}").kind == "info" and session.task == "feeding"
+    session.handle("smaller bites")
+    assert session.handle(f"/load {ROOT / 'scenes' / 'demo.json'} --force").kind == "info"
+    assert session.task == "manipulation" and session.cursor == 0
