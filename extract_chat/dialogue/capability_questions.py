@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import re
 
+from extract_chat.features.model import fill_object
+
 _FILLER = r"(?:(?:so|ok|okay|um|hm+|hey|hi|hello|sorry|please)[\s,]+)*"
 _TAIL = r"(?:[\s,]+(?:here|then|again|exactly|please|for me|with (?:this|it|you|the arm|the robot)))*"
 _ASKS = re.compile(
@@ -52,3 +54,17 @@ def capability_answer(capabilities: str, template_ids, object_names=(), units: s
                if t in ids and ("{obj}" not in e or names)]
     said = f" Amounts work too ({', '.join(amounts)})," if amounts else ""
     return f"{capabilities}{said} and so do follow-ups ('more', 'the other way', 'undo'). /help lists the commands."
+
+
+DEFAULT_EXAMPLES = ("stay further away from the cup", "go a bit lower")
+"""The manipulation pack's, for the demo scene: what is said before any session exists."""
+
+
+def example_lines(pack, object_names=()) -> tuple[str, ...]:
+    """Two lines this task pack and scene take (the pack's `examples`, with the scene's
+    first object): the feeding chat was told to try 'go a bit lower' and 'stay further away
+    from the cup' in /help, the help screen and the prompt, and there is no cup and no
+    height to change there. A pack without examples gets the demo's."""
+    names = list(object_names)
+    examples = [e for e in pack.examples if names or "{obj}" not in e]
+    return tuple(fill_object(e, names[0]) if names else e for e in examples[:2]) or DEFAULT_EXAMPLES

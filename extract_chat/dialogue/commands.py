@@ -94,9 +94,10 @@ def parse(line: str) -> Command | None:
     return Command(name, args)
 
 
-def help_text() -> str:
+def help_text(examples: tuple[str, ...] = ("stay further away from the cup", "go a bit lower")) -> str:
+    """/help: how to talk to it (with `examples` this task and scene take), and the commands."""
     width = max(len(s.usage) for s in SPECS.values())
-    lines = ["Type a correction in plain words ('stay further away from the cup', 'go a bit lower'), or:"]
+    lines = [f"Type a correction in plain words ({', '.join(repr(e) for e in examples)}), or:"]
     lines += [f"  {s.usage.ljust(width)}  {s.help}" for s in SPECS.values()]
     return "\n".join(lines)
 
@@ -113,7 +114,7 @@ def run(session: Session, cmd: Command, raw: str) -> Reply:
 
 
 def _help(session: Session, args, info) -> Reply:
-    return session.reply("info", help_text(), decision="info", **info)
+    return session.reply("info", help_text(session.examples()), decision="info", **info)
 
 
 def _quit(session: Session, args, info) -> Reply:

@@ -31,7 +31,11 @@ from extract_chat.dialogue import (
     questions,
     running,
 )
-from extract_chat.dialogue.capability_questions import asks_what_it_can_do, capability_answer
+from extract_chat.dialogue.capability_questions import (
+    asks_what_it_can_do,
+    capability_answer,
+    example_lines,
+)
 from extract_chat.dialogue.history import Snapshot, Timeline
 from extract_chat.dialogue.learning import generalise
 from extract_chat.dialogue.turns import Reply, record
@@ -103,6 +107,10 @@ class Session:
     def pending_question(self) -> bool:
         return self._pending is not None
 
+    def examples(self) -> tuple[str, ...]:
+        """Two lines this task pack and scene take, for "(e.g. ...)" hints and /help."""
+        return example_lines(self.matcher.pack, [o.name for o in self.scene.objects])
+
     def restart(self) -> None:
         """A fresh history for the current scene (after `/load`); open questions are dropped."""
         self._pending = None
@@ -127,7 +135,7 @@ class Session:
 
     def _dispatch(self, line: str) -> Reply:
         if not isinstance(line, str) or not line.strip():
-            return self.reply("error", "Type a correction (e.g. 'go a bit lower') or /help.",
+            return self.reply("error", f"Type a correction (e.g. '{self.examples()[-1]}') or /help.",
                               utterance="", kind="command", decision="error", reason="empty")
         if any("\udc80" <= ch <= "\udcff" for ch in line):  # bytes that were not UTF-8 (headless stdin)
             readable = line.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
@@ -191,7 +199,8 @@ class Session:
         without a match, so `replay --rematch` does not rematch it."""
         from extract_chat.dialogue.stray_answers import stray_answer
 
-        stray = stray_answer(text, self.current.label if self.current.change is not None else None)
+        stray = stray_answer(text, self.current.label if self.current.change is not None else None,
+                             self.examples()[-1])
         if stray is None:
             return None
         return self.reply(stray.kind, stray.text, utterance=text, kind="followup", decision="info",
@@ -244,7 +253,7 @@ class Session:
                               amounts=amounts.asked_amounts(text, res.reason, res.explanation, self.scene))
         if res.action == "nothing":
             return self.reply("question", f"I can't tell what you mean: {res.explanation}. Say how the motion "
-                              "should change (e.g. 'go a bit lower').", utterance=text, kind="followup",
+                              f"should change (e.g. '{self.examples()[-1]}').", utterance=text, kind="followup",
                               decision="clarified", reason=f"{res.category}: nothing to refer to",
                               resolved_from=res.resolved_from, explanation=res.explanation,
                               amounts=amounts.asked_amounts(text, res.category, res.explanation, self.scene))

@@ -16,19 +16,20 @@ class StrayAnswer:
     text: str
 
 
-def stray_answer(text: str, current_label: str | None) -> StrayAnswer | None:
+def stray_answer(text: str, current_label: str | None, example: str = "go a bit lower") -> StrayAnswer | None:
     """The reply to `text` when it is a bare option number or a bare "no" (None otherwise).
-    `current_label`: the change in effect ("up 7.0 cm"), None when nothing was changed."""
+    `current_label`: the change in effect ("up 7.0 cm"), None when nothing was changed;
+    `example`: a line this task takes, for the hint."""
     from extract_chat.language.answers import NO, answer_word
 
     word = answer_word(text)
     if word.isdigit():
         return StrayAnswer("info", f"There is no open question for '{word}' to answer. Say how the motion "
-                                   "should change (e.g. 'go a bit lower').")
+                                   f"should change (e.g. '{example}').")
     if word in NO:
         if current_label is None:
             return StrayAnswer("info", "There is no change to say no to. Say how the motion should change "
-                                       "(e.g. 'go a bit lower').")
+                                       f"(e.g. '{example}').")
         return StrayAnswer("question", f"What should be different about '{current_label}'? Say it "
                                        "(e.g. 'no, lower'), or 'undo' to take it back.")
     return None

@@ -65,7 +65,9 @@ class ExtractChatApp(App[None]):
         from extract_chat.tui.screens.help import HelpScreen  # on demand: not in the first frame
 
         if not isinstance(self.screen, HelpScreen):
-            self.push_screen(HelpScreen(self.all_bindings()))
+            session = self.session
+            examples = session.examples() if session is not None else None
+            self.push_screen(HelpScreen(self.all_bindings(), examples))
 
     def action_quit(self) -> None:  # type: ignore[override]  (sync: the screen calls it too)
         self.main_screen.close()

@@ -56,3 +56,18 @@ def test_on_a_latte_file_every_amount_it_offers_is_one_the_scene_takes(new_sessi
         assert f"'{example}'" in reply.text, reply.text
         done = new_session(latte).handle(example)  # each on the scene as it was offered
         assert done.kind == "applied", (example, done.text)
+
+
+@pytest.mark.parametrize("line", ["/help", "", "1", "no"])
+def test_the_feeding_chat_suggests_lines_the_feeding_task_takes(new_session, line):
+    """Seen in the QA pass: on the feeding scene /help, an empty line, a stray '1' or 'no'
+    said "e.g. 'go a bit lower'" / "'stay further away from the cup'": no cup there, and
+    'go a bit lower' was asked about (feed slower? faster?)."""
+    reply = new_session("feeding.json").handle(line)
+    assert "a bit lower" not in reply.text and "cup" not in reply.text, reply.text
+    assert "'a bit slower please'" in reply.text, reply.text
+
+
+def test_the_demo_chat_keeps_its_examples(new_session):
+    reply = new_session().handle("/help")
+    assert reply.text.startswith("Type a correction in plain words ('stay further away from the cup', 'go a bit lower')")

@@ -35,15 +35,17 @@ def commands_table() -> Table:
 class HelpScreen(ModalScreen[None]):
     BINDINGS = [Binding("escape,f1,q", "dismiss", "Close help", id="help.close")]
 
-    def __init__(self, bindings) -> None:
+    def __init__(self, bindings, examples=None) -> None:
+        """`examples`: lines this session's task and scene take (`Session.examples`)."""
         super().__init__()
         self._listed_bindings = list(bindings)
+        self._examples = tuple(examples or ("stay further away from the cup", "go a bit lower"))
 
     def compose(self):
         with VerticalScroll(id="help-box"):
             yield Static(
-                "Type a correction in plain words, e.g. 'stay further away from the cup' "
-                "or 'go a bit lower'. When I'm unsure I ask; answer with a number.",
+                f"Type a correction in plain words, e.g. {' or '.join(repr(e) for e in self._examples)}. "
+                "When I'm unsure I ask; answer with a number.",
                 id="help-intro",
             )
             yield Static(bindings_table(self._listed_bindings))

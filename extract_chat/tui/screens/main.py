@@ -45,9 +45,8 @@ from extract_chat.tui.widgets.status import StatusLine
 from extract_chat.tui.widgets.trajectory import TrajectoryView
 
 RUNNING_PROMPT = "The arm is moving: type stop, or press Escape, to stop it"
-READY_PROMPT = (
-    "Type a correction or /help (e.g. 'go a bit lower'; F1: help, ctrl+p: commands)"
-)
+READY_PROMPT = "Type a correction or /help (e.g. '{example}'; F1: help, ctrl+p: commands)"
+"""`{example}`: a line this session's task and scene take (`Session.examples`)."""
 
 
 class MainScreen(Screen):
@@ -387,7 +386,8 @@ class MainScreen(Screen):
         prompt = self.query_one(HistoryInput)
         prompt.disabled = busy or locked
         if not busy and not locked:
-            prompt.placeholder = READY_PROMPT
+            example = self.session.examples()[-1] if self.session is not None else "go a bit lower"
+            prompt.placeholder = READY_PROMPT.format(example=example)
             prompt.focus()
 
     def close(self) -> None:
