@@ -181,6 +181,9 @@ class Session:
         if motion_questions.asks_if_safe(text):
             return self.reply("info", motion_questions.safety_answer(self), utterance=text, kind="command",
                               decision="info", reason="asked if it is safe")
+        if motion_questions.asks_to_run(text):
+            return self.reply("info", motion_questions.RUN_HINT, utterance=text, kind="command",
+                              decision="info", reason="asked to run")
         if motion_questions.asks_why(text):
             return self.reply("info", motion_questions.why_answer(self), utterance=text, kind="command",
                               decision="info", reason="asked why")

@@ -35,6 +35,27 @@ _WHY = re.compile(
 )
 
 
+_RUN = re.compile(
+    r"^(?:(?:so|ok|okay|now|alright|then|great|good)[\s,]+)*(?:please\s+)?(?:can\s+you\s+|could\s+you\s+)?"
+    r"(?:run|execute|simulate|play|try|test)(?:\s+(?:it|this|that|the\s+(?:motion|path|trajectory|movement)))?"
+    r"(?:\s+(?:in|on)\s+(?:the\s+)?(?:sim|simulation|simulator|mujoco))?(?:\s+(?:now|please|for\s+me))*"
+    r"[\s?!.]*$",
+    re.IGNORECASE,
+)
+
+
+def asks_to_run(text: str) -> bool:
+    """"run it", "execute", "simulate it", "try it in the simulation": a request to run the
+    motion, which the words of a correction cannot be ("run it" was asked about as a speed,
+    "simulate it" refused with the feature list). Whole lines only; answered with how to
+    run it (`RUN_HINT`): /run is what runs, with its progress bar and Stop key."""
+    return bool(_RUN.match(" ".join(text.split())))
+
+
+RUN_HINT = ("I don't run the motion from words: type /run to run the current trajectory in the MuJoCo "
+            "simulation (Escape or 'stop' stops it). 'is it safe?' checks it first.")
+
+
 def asks_if_safe(text: str) -> bool:
     return bool(_SAFE.match(" ".join(text.split())))
 

@@ -64,3 +64,29 @@ def test_the_approaches_are_in_the_scene_units(new_session):
     s = new_session(Path(__file__).resolve().parents[2] / "extract_chat" / "data" / "amounts" / "latte_rule.json")
     text = s.handle("is it safe?").text
     assert " units" in text and " cm" not in text, text
+
+
+RUN_ASKS = ["run it", "Run it!", "ok, run it in the simulation", "execute", "simulate it", "can you run it now?",
+            "try it in mujoco", "run the trajectory please", "please run it"]
+NOT_RUN = ["run it faster", "run slower near the cup", "try it lower", "try again", "go", "execute it more slowly"]
+
+
+@pytest.mark.parametrize("line", RUN_ASKS)
+def test_asking_to_run_it_says_how_and_moves_nothing(new_session, line):
+    """Seen in the QA pass: 'run it' asked "Did you mean 1) move slower, 2) move faster,
+    3) move back?", 'simulate it' was refused with the feature list."""
+    from extract_chat.dialogue.motion_questions import asks_to_run
+
+    assert asks_to_run(line)
+    s = new_session()
+    before = s.current
+    reply = s.handle(line)
+    assert reply.kind == "info" and "/run" in reply.text and s.current is before, reply.text
+    assert not s.runs
+
+
+@pytest.mark.parametrize("line", NOT_RUN)
+def test_corrections_that_say_run_or_try_are_not_run_requests(line):
+    from extract_chat.dialogue.motion_questions import asks_to_run
+
+    assert not asks_to_run(line)
