@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import re
 
+from extract_chat.features.model import fill_object
+
 _FILLER = r"(?:(?:so|ok|okay|um|hm+|hey|hi|hello|sorry|please)[\s,]+)*"
 _TAIL = r"(?:[\s,]+(?:here|then|again|exactly|please|for me|with (?:this|it|you|the arm|the robot)))*"
 _ASKS = re.compile(
@@ -37,12 +39,32 @@ AMOUNT_EXAMPLES = (("z_cart_decrease", "'5 cm lower'"), ("speed_increase", "'twi
 """An amount example per feature; each is offered only when the task pack has the feature
 (the feeding pack has no heights or distances to objects)."""
 
+UNITLESS_EXAMPLES = {"z_cart_decrease": "'0.1 lower'", "obj_distance_increase": "'at least 0.2 from the {obj}'"}
+"""The same on a scene in normalised units (LaTTe files), where '5 cm' is refused: there
+lengths are plain numbers. Speed factors read the same in any units."""
 
-def capability_answer(capabilities: str, template_ids, object_names=()) -> str:
+
+def capability_answer(capabilities: str, template_ids, object_names=(), units: str = "m") -> str:
     """The reply: the pack's own list (`language.scope.capabilities_question`), then the
-    amounts this pack takes and the follow-ups."""
+    amounts this pack takes (in the scene's `units`: never an example the scene refuses)
+    and the follow-ups."""
     ids, names = set(template_ids), list(object_names)
-    amounts = [e.replace("{obj}", names[0]) for t, e in AMOUNT_EXAMPLES
+    examples = [(t, e if units == "m" else UNITLESS_EXAMPLES.get(t, e)) for t, e in AMOUNT_EXAMPLES]
+    amounts = [e.replace("{obj}", names[0]) for t, e in examples
                if t in ids and ("{obj}" not in e or names)]
     said = f" Amounts work too ({', '.join(amounts)})," if amounts else ""
     return f"{capabilities}{said} and so do follow-ups ('more', 'the other way', 'undo'). /help lists the commands."
+
+
+DEFAULT_EXAMPLES = ("stay further away from the cup", "go a bit lower")
+"""The manipulation pack's, for the demo scene: what is said before any session exists."""
+
+
+def example_lines(pack, object_names=()) -> tuple[str, ...]:
+    """Two lines this task pack and scene take (the pack's `examples`, with the scene's
+    first object): the feeding chat was told to try 'go a bit lower' and 'stay further away
+    from the cup' in /help, the help screen and the prompt, and there is no cup and no
+    height to change there. A pack without examples gets the demo's."""
+    names = list(object_names)
+    examples = [e for e in pack.examples if names or "{obj}" not in e]
+    return tuple(fill_object(e, names[0]) if names else e for e in examples[:2]) or DEFAULT_EXAMPLES

@@ -31,7 +31,11 @@ from extract_chat.dialogue import (
     questions,
     running,
 )
-from extract_chat.dialogue.capability_questions import asks_what_it_can_do, capability_answer
+from extract_chat.dialogue.capability_questions import (
+    asks_what_it_can_do,
+    capability_answer,
+    example_lines,
+)
 from extract_chat.dialogue.history import Snapshot, Timeline
 from extract_chat.dialogue.learning import generalise
 from extract_chat.dialogue.turns import Reply, record
@@ -74,6 +78,8 @@ class Session:
         """Every `/run`'s `execution.RunReport`, in order."""
         self._pending: questions.Pending | None = None
         self.timeline = Timeline(planning.initial_snapshot(self))
+        self.exported: Snapshot | None = None
+        """The step the last /export wrote (`/load` keeps changes not written)."""
 
     # --- state -------------------------------------------------------------------------
 
@@ -101,10 +107,15 @@ class Session:
     def pending_question(self) -> bool:
         return self._pending is not None
 
+    def examples(self) -> tuple[str, ...]:
+        """Two lines this task pack and scene take, for "(e.g. ...)" hints and /help."""
+        return example_lines(self.matcher.pack, [o.name for o in self.scene.objects])
+
     def restart(self) -> None:
         """A fresh history for the current scene (after `/load`); open questions are dropped."""
         self._pending = None
         self.timeline = Timeline(planning.initial_snapshot(self))
+        self.exported = None
 
     # --- entry point -----------------------------------------------------------------
 
@@ -124,7 +135,7 @@ class Session:
 
     def _dispatch(self, line: str) -> Reply:
         if not isinstance(line, str) or not line.strip():
-            return self.reply("error", "Type a correction (e.g. 'go a bit lower') or /help.",
+            return self.reply("error", f"Type a correction (e.g. '{self.examples()[-1]}') or /help.",
                               utterance="", kind="command", decision="error", reason="empty")
         if any("\udc80" <= ch <= "\udcff" for ch in line):  # bytes that were not UTF-8 (headless stdin)
             readable = line.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
@@ -170,13 +181,17 @@ class Session:
         if motion_questions.asks_if_safe(text):
             return self.reply("info", motion_questions.safety_answer(self), utterance=text, kind="command",
                               decision="info", reason="asked if it is safe")
+        if motion_questions.asks_to_run(text):
+            return self.reply("info", motion_questions.RUN_HINT, utterance=text, kind="command",
+                              decision="info", reason="asked to run")
         if motion_questions.asks_why(text):
             return self.reply("info", motion_questions.why_answer(self), utterance=text, kind="command",
                               decision="info", reason="asked why")
         if asks_what_it_can_do(text):
             names = [o.name for o in self.scene.objects]
             pack = self.matcher.pack
-            answer = capability_answer(capabilities_question(pack, names), (t.id for t in pack.templates), names)
+            answer = capability_answer(capabilities_question(pack, names), (t.id for t in pack.templates), names,
+                                       self.scene.units)
             return self.reply("info", answer,
                               utterance=text, kind="command", decision="info", reason="asked what it can do")
         return corrections.correct(self, text)
@@ -187,7 +202,8 @@ class Session:
         without a match, so `replay --rematch` does not rematch it."""
         from extract_chat.dialogue.stray_answers import stray_answer
 
-        stray = stray_answer(text, self.current.label if self.current.change is not None else None)
+        stray = stray_answer(text, self.current.label if self.current.change is not None else None,
+                             self.examples()[-1])
         if stray is None:
             return None
         return self.reply(stray.kind, stray.text, utterance=text, kind="followup", decision="info",
@@ -240,7 +256,7 @@ class Session:
                               amounts=amounts.asked_amounts(text, res.reason, res.explanation, self.scene))
         if res.action == "nothing":
             return self.reply("question", f"I can't tell what you mean: {res.explanation}. Say how the motion "
-                              "should change (e.g. 'go a bit lower').", utterance=text, kind="followup",
+                              f"should change (e.g. '{self.examples()[-1]}').", utterance=text, kind="followup",
                               decision="clarified", reason=f"{res.category}: nothing to refer to",
                               resolved_from=res.resolved_from, explanation=res.explanation,
                               amounts=amounts.asked_amounts(text, res.category, res.explanation, self.scene))
@@ -253,7 +269,8 @@ class Session:
         """Ask our own question (which way / which object); the answer is read as any other
         (`replaces`: the turn whose change it replaces)."""
         self._pending = questions.Clarify(text, result, tuple(options), len(self.turns), scene=self.scene,
-                                          learnable=False, replaces=replaces)
+                                          learnable=False, replaces=replaces, question=question,
+                                          yes_picks_first=False)
         return self.reply("question", question, match=result, utterance=text, decision="clarified",
                           reason=reason, features=[])
 
@@ -274,6 +291,11 @@ class Session:
             self._pending, question = questions.ask_again(pending, answer, self.scene)
             return self.reply("question", question, utterance=text, kind="answer", decision="clarified",
                               reason="which_object", answer_to=pending.turn_index)
+        if answer.kind == "which":  # "yes" to "which way? 1) down, 2) up": still open, nothing moves
+            self._pending = pending
+            return self.reply("question", f"Yes to which one? {pending.question}", utterance=text, kind="answer",
+                              decision="clarified", reason="yes names no option",
+                              answer_to=pending.turn_index)
         if answer.kind == "no":
             self._pending = questions.Rephrase(pending.utterance, pending.turn_index)
             return self.reply("question", "OK. Tell me in other words what you meant.", utterance=text,
@@ -315,8 +337,8 @@ class Session:
     def export(self, path: Path) -> str:
         return commands.export(self, path)
 
-    def load_scene(self, path: Path) -> str:
-        return commands.load_scene(self, path)
+    def load_scene(self, path: Path, *, force: bool = False) -> str:
+        return commands.load_scene(self, path, force=force)
 
     def switch_robot(self, spec: str) -> str:
         return commands.switch_robot(self, spec)
