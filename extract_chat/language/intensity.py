@@ -655,15 +655,27 @@ _TRAILING_AT_LEAST_RE = re.compile(
     rf"(?<![\w.])(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))(?P<rest>\s+(?:away\s+|clear\s+)?from\s+"
     r"(?:(?!\b(?:and|then|but)\b)[^,;])*?)\s*,?\s+(?:at\s+(?:the\s+)?(?:least|minimum|very\s+least)|minimum)\b", re.I)
 
+_KEEP_OBJECT_AWAY_RE = re.compile(
+    rf"\b(?P<verb>keep|hold)\s+(?!{_SELF}\b)(?P<obj>(?:(?!\b(?:at|{_NUMERAL})\b)[\w'-]+\s+){{1,4}}?)(?:at\s+least\s+)?"
+    rf"(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))\s+(?:away|clear|off)\b(?!\s+from\b)", re.I)
+""""keep the bowl (at least) 15 cm away": the object first, as "keep 15 cm away from the bowl"."""
+_CLEARANCE_AROUND_RE = re.compile(
+    rf"(?<![\w.])(?:an?\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))\s+(?:of\s+)?"
+    r"(?P<noun>clearance|room|space|margin|gap|berth)\s+(?:around|from|to|near|by|round)\s+", re.I)
+""""15 cm clearance around the bowl", "a 14 cm margin from the jug": a minimum distance."""
+
 
 def reword_clearance(text: str) -> str:
     """A minimum distance said the other way round, in the words the amount reader and
     the templates know: "between it and the jug" (either order) is "from the jug", "give
     the jug 10 cm of room" is "keep at least 10 cm from the jug", "10 cm away from the jug
     at least" is "at least 10 cm away from the jug". Why here: without it the "and" of
-    "between it and X" cuts the line in two and "the jug" alone is refused as unclear."""
+    "between it and X" cuts the line in two and "the jug" alone is refused as unclear.
+    Also "keep the bowl 15 cm away" and "15 cm clearance around the bowl"."""
     out = _BETWEEN_SELF_RE.sub("from ", text)
     out = _BETWEEN_SELF_AFTER_RE.sub(lambda m: f"from {m.group('obj').strip()}", out)
     out = _GIVE_ROOM_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
     out = _TRAILING_AT_LEAST_RE.sub(lambda m: f"at least {m.group('amount')}{m.group('rest')}", out)
-    return out
+    out = _KEEP_OBJECT_AWAY_RE.sub(lambda m: f"{m.group('verb')} at least {m.group('amount')} from {m.group('obj').strip()}",
+                                   out)
+    return _CLEARANCE_AROUND_RE.sub(lambda m: f"keep at least {m.group('amount')} from ", out)

@@ -163,3 +163,14 @@ def test_the_turn_record_gives_the_effect_as_done_like_the_reply(xarm):
     effect = reply.turn["effect"]
     assert effect.lower() in reply.text.lower()
     assert f"x{reached:.2f}" in effect and "capped" in effect, effect
+
+
+@pytest.mark.parametrize("text, said", [
+    ("keep the bowl at least 15 cm away", "keep at least 15 cm from the bowl"),
+    ("hold the water jug 12 cm clear", "hold at least 12 cm from the water jug"),
+    ("15 cm clearance around the bowl", "keep at least 15 cm from the bowl"),
+    ("a 14 cm margin from the jug please", "keep at least 14 cm from the jug please"),
+    ("keep it 15 cm away from the bowl", "keep it 15 cm away from the bowl"),  # the arm, then the object: as it was
+])
+def test_minimum_distances_said_object_first_or_as_a_clearance(text, said):
+    assert reword_clearance(text) == said
