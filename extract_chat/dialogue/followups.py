@@ -683,33 +683,41 @@ def without_same_amount(text: str, last: Change | None) -> str | None:
 def same_amount(text: str, matches: Sequence[FeatureMatch], last: Change | None
                 ) -> tuple[tuple[FeatureMatch, ...], str, str]:
     """"the same but to the left", "now right by the same amount", "and as much up" after
-    "go up 3 cm": the new change by the change in effect's amount. Returns the matches,
-    how they were read ("" when unchanged), and a question when the amount cannot carry
-    over (a length to a speed: "the same but faster" after "go up 3 cm")."""
-    if last is None or len(last.matches) != 1 or not _SAME_AMOUNT.search(normalise(text)):
+    "go up 3 cm": the new change by the change in effect's amount (of a compound, its one
+    part that can carry it: a length to a length, a factor to a speed). Returns the
+    matches, how they were read ("" when unchanged), and a question when the amount cannot
+    carry over or which one is meant is not clear ("the same but faster" after "go up 3 cm")."""
+    if last is None or not _SAME_AMOUNT.search(normalise(text)):
         return tuple(matches), "", ""
-    prev = last.matches[0]
-    if prev.min_distance is not None or (prev.amount is None and prev.factor is None):
-        return tuple(matches), "", ""
+    if not any(p.amount is not None or p.factor is not None for p in last.matches):
+        return tuple(matches), "", ""  # after a plain change "the same" is the plain step
+    ids = {p.feature.id for p in last.matches}
     out, said = [], []
     for m in matches:
         plain = m.amount is None and m.factor is None and m.min_distance is None and not m.amount_words
-        if not plain or m.feature.id == prev.feature.id:
+        if not plain or m.feature.id in ids:
             out.append(m)
             continue
-        kinds = (prev.feature.template.deformation, m.feature.template.deformation)
-        if prev.amount is not None and prev.factor is None and all(k in _LENGTH_KINDS for k in kinds):
+        kind = m.feature.template.deformation
+        fits = [p for p in last.matches if p.min_distance is None and (
+            (p.factor is None and p.amount is not None and kind in _LENGTH_KINDS
+             and p.feature.template.deformation in _LENGTH_KINDS)
+            or (p.factor is not None and kind == "speed" and p.feature.template.deformation == "speed"))]
+        if len({(None if p.amount is None else round(abs(p.amount), 9), p.factor) for p in fits}) != 1:
+            one = len(last.matches) == 1
+            which = ("cannot take it" if one else "cannot take any of them") if not fits \
+                else "could take more than one of them"
+            return tuple(matches), "", (f"{text!r} asks for the amount of turn {last.turn_index} "
+                                        f"({_say_amounts(last.matches)}), and {describe(m.feature)} {which}; "
+                                        "say how much, e.g. 'twice as fast' or '3 cm to the left'")
+        prev = fits[0]
+        if prev.factor is None:
             out.append(replace(m, amount=abs(prev.amount), intensity=1.0, amount_words=prev.amount_words))
-        elif prev.factor is not None and kinds == ("speed", "speed"):
-            # the same change of speed the other way: the reciprocal factor ("20% faster", "the same but slower")
+        else:  # the same change of speed the other way: the reciprocal factor ("20% faster", "the same but slower")
             same_way = _speed_sign(prev) == _speed_sign(m)
             factor = prev.factor if same_way else 1 / prev.factor
             out.append(replace(m, factor=factor, intensity=1.0,
                                amount_words=prev.amount_words if same_way else f"x{factor:.2f}"))
-        else:
-            return tuple(matches), "", (f"{text!r} asks for turn {last.turn_index}'s amount "
-                                        f"({prev.amount_words or _say(last.matches)}), which {describe(m.feature)} "
-                                        "cannot take; say how much, e.g. 'twice as fast' or '3 cm to the left'")
         said.append(out[-1])
     if not said:
         return tuple(matches), "", ""

@@ -205,26 +205,39 @@ def rematch_turns(turns: Sequence[dict], matcher, scene: Scene, context: Sequenc
     for t in turns:
         if is_applied_followup(t):
             new[id(t)] = resolve_followup(t, by_index.get(t["resolved_from"]), matcher, scene)
+        elif t.get("resolved_from") is not None and new[id(t)].kind != ACT:
+            # "now right by the same amount": the chat matched the direction alone (`corrections.correct`)
+            from extract_chat.dialogue.followups import without_same_amount
+
+            alone = without_same_amount(t["utterance"], _change_of(by_index.get(t["resolved_from"]), features))
+            if alone is not None:
+                retry = decision_of(ask_what_is_missing(matcher.match(alone, scene), features, names))
+                new[id(t)] = retry if retry.kind == ACT else new[id(t)]
     return [Rematch(t, recorded_decision(t), new[id(t)]) for t in turns]
+
+
+def _change_of(source: dict | None, features):
+    """The change a recorded turn made, as the follow-up reader takes it (None: unknown)."""
+    from extract_chat.dialogue.followups import Change
+    from extract_chat.language.matcher import FeatureMatch
+
+    by_id = {f.id: f for f in features}
+    recorded = (source or {}).get("features") or ()
+    if not recorded or not all(f.get("id") in by_id for f in recorded):
+        return None
+    return Change(int(source["index"]), str(source.get("utterance", "")), tuple(
+        FeatureMatch(by_id[f["id"]], float(f.get("confidence") or 0.0), str(f.get("phrase") or ""),
+                     intensity=float(f.get("intensity") or 1.0), amount=f.get("amount"), factor=f.get("factor"),
+                     min_distance=f.get("min_distance"), amount_words=str(f.get("amount_words") or ""))
+        for f in recorded))
 
 
 def resolve_followup(turn: dict, source: dict | None, matcher, scene: Scene) -> Decision:
     """A recorded follow-up read again against the change its source turn made."""
-    from extract_chat.dialogue.followups import Change, resolve
-    from extract_chat.language.matcher import FeatureMatch
+    from extract_chat.dialogue.followups import resolve
 
     features = matcher.index(scene).features
-    by_id = {f.id: f for f in features}
-    last = None
-    if source is not None:
-        recorded = source.get("features") or ()
-        if recorded and all(f.get("id") in by_id for f in recorded):
-            last = Change(int(source["index"]), str(source.get("utterance", "")), tuple(
-                FeatureMatch(by_id[f["id"]], float(f.get("confidence") or 0.0), str(f.get("phrase") or ""),
-                             intensity=float(f.get("intensity") or 1.0), amount=f.get("amount"),
-                             factor=f.get("factor"), min_distance=f.get("min_distance"),
-                             amount_words=str(f.get("amount_words") or ""))
-                for f in recorded))
+    last = _change_of(source, features)
     names = [o.name for o in scene.objects]
     resolved = resolve(turn["utterance"], last, features, names, lambda text: matcher.match(text, scene),
                        scene=scene)

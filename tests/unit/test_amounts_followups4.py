@@ -424,3 +424,26 @@ def test_the_amount_set_in_other_words(plain, line, total):
     reply = plain.handle(line)
     assert reply.kind == "applied" and plain.cursor == 1, reply.text
     assert (_end(plain) - start)[UP] == pytest.approx(total, abs=1e-3)
+
+
+def test_the_same_amount_after_a_compound_takes_its_one_part_that_fits_or_asks(plain):
+    shift, reply = _after(plain, "raise it by 3 cm and 20% slower", "now left by the same amount")
+    assert reply.kind == "applied" and shift[LEFT] == pytest.approx(0.03, abs=1e-3), reply.text
+    plain.handle("/reset")
+    plain.handle("raise it by 3 cm and 2 cm to the left")
+    cursor = plain.cursor
+    asked = plain.handle("the same but back")  # 3 cm or 2 cm?
+    assert asked.kind == "question" and plain.cursor == cursor, asked.text
+
+
+def test_replay_rematch_reads_the_same_amount_as_the_chat(tmp_path, real_encoder):
+    from extract_chat.features.templates import load_pack
+    from extract_chat.language.matcher import Matcher
+    from extract_chat.recording import read_session
+    from extract_chat.recording.replay import rematch_log
+    from tests.conftest import record_demo_session
+
+    lines = ["raise it by 4 cm", "now right by the same amount", "higher still"]
+    _, path, templates = record_demo_session(tmp_path, real_encoder, lines)
+    report = rematch_log(read_session(path), Matcher(real_encoder, load_pack("manipulation", templates)))
+    assert not report.changed, [(r.turn["utterance"], r.old, r.new) for r in report.changed]
