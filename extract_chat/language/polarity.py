@@ -322,7 +322,7 @@ _NEGATOR = re.compile(
 _PRAISE = re.compile(r"\b(?:nicely|(?<!as\s)well|perfectly|fine|correctly|properly|beautifully|great|good|right\s+now\s+is\s+fine)\b")
 """Praise in a description ("it goes up nicely", "it avoids the cup well"): what it
 describes is wanted, so its direction words ask for no change either way."""
-_CLAUSE_BREAK = re.compile(r"[,;.!?](?!\d)|\b(?:but|and|then|instead|rather|also|plus)\b")
+_CLAUSE_BREAK = re.compile(r"[,;:.!?](?!\d)|\b(?:but|and|then|instead|rather|also|plus)\b")
 """Where a clause ends (not at the point or comma of a number: "faster by 0.1 when passing
 near the tub" is one clause)."""
 _REJECTION = re.compile(
