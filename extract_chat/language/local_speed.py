@@ -14,6 +14,9 @@ from collections.abc import Sequence
 
 from extract_chat.language.patterns import compiled
 
+SUPPORT_WORDS = ("table", "tabletop", "table top", "floor", "ground", "surface", "counter", "worktop")
+"""What the arm works over: no scene object, so no speed near it can be set."""
+
 _PLACE = (r"(?:near|nearer\s+to|close\s+to|closer\s+to|by|around|at|past|next\s+to|beside|over|above|"
           r"(?:when|as|once|while)\s+(?:you(?:'re|\s+are)?\s+|it(?:'s|\s+is)?\s+)?(?:get(?:s|ting)?\s+|come(?:s)?\s+|"
           r"(?:is|are)\s+)?(?:close|closer|near|nearer)(?:\s+to)?|"
@@ -21,11 +24,22 @@ _PLACE = (r"(?:near|nearer\s+to|close\s+to|closer\s+to|by|around|at|past|next\s+
           r"approaching|passing|reaching)")
 
 
+_JOINER = re.compile(r"[,;:]|\b(?:and|then|but|also|plus)\b")
+_SPEED_WORD = re.compile(r"\b(?:slow\w*|fast\w*|quick\w*|speed\w*|pace|rush\w*|hurr\w*|brake\w*|tempo|gentl\w*|"
+                         r"eas(?:e|y|ier)|faster|slower|zoom\w*|crawl\w*|race\w*|racing)\b")
+
+
 def speed_place(text: str, object_names: Sequence[str]) -> str | None:
-    """The scene object a speed request is tied to ("slower near the mouth": "mouth"), or None."""
+    """The object (or support word) a speed request is tied to ("slower near the mouth":
+    "mouth"), or None. Only within the clause that says the speed: in "slower, and closer to
+    the table" the table belongs to a change of its own."""
     low = " ".join(text.lower().split())
-    for name in object_names:
-        pattern = compiled(rf"\b{_PLACE}\s+(?:the\s+|my\s+|your\s+|his\s+|her\s+|their\s+)?{re.escape(name.lower())}\b")
-        if pattern.search(low):
-            return name
+    for clause in _JOINER.split(low):
+        if not _SPEED_WORD.search(clause):
+            continue
+        for name in object_names:
+            pattern = compiled(rf"\b{_PLACE}\s+(?:the\s+|my\s+|your\s+|his\s+|her\s+|their\s+)?"
+                               rf"{re.escape(name.lower())}\b")
+            if pattern.search(clause):
+                return name
     return None

@@ -77,14 +77,16 @@ from extract_chat.language.intensity import (
     reword_clearance,
     strip_modifiers,
 )
-from extract_chat.language.local_speed import speed_place
+from extract_chat.language.local_speed import SUPPORT_WORDS, speed_place
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
     _PRAISE,
+    DEPTH,
     DISTANCE,
     LATERAL,
     LOCATIVE,
     SPEED,
+    VERTICAL,
     Evidence,
     Hit,
     is_sarcastic,
@@ -531,25 +533,34 @@ class Matcher:
         return self._check_acted(text, checked, scene)
 
     def _local_speed_check(self, text: str, result: MatchResult, scene: Scene) -> MatchResult:
-        """A whole-motion speed change read from a line that ties the speed to one object,
-        in a pack with no speed near an object (feeding): refuse it, offering the
-        whole-motion change (`language.local_speed`)."""
+        """A whole-motion speed change read from a line that ties the speed to one place the
+        features cannot single out: refuse it, offering the whole-motion speed change
+        (`language.local_speed`). Two cases:
+        - a scene object, in a pack with no speed near an object (feeding: "slower near the
+          mouth" slowed the whole feeding motion);
+        - the table or the floor, which is no object ("slower near the table" was cut into
+          "slower" and "near the table", and moved the path DOWN)."""
         if result.needs_clarification or not result.features:
             return result
-        if any(t.scene_specific and "speed" in t.id for t in self.pack.templates):
-            return result  # the pack can change the speed near an object: the matcher chose
         speeds = [f for f in result.features if f.feature.object is None and "speed" in f.feature.template.id]
-        place = speed_place(text, [o.name for o in scene.objects]) if speeds else None
-        if place is None:
+        if not speeds:
             return result
-        doable = " and ".join(describe(f.feature) for f in result.features)
+        local_speed = any(t.scene_specific and "speed" in t.id for t in self.pack.templates)
+        place = None if local_speed else speed_place(text, [o.name for o in scene.objects])
+        support = speed_place(text, SUPPORT_WORDS)
+        if place is None and support is None:
+            return result
+        where = place or support
+        why = ("it is not an object I can keep a speed near" if place is None
+               else "this task changes the speed of the whole motion")
+        doable = " and ".join(describe(f.feature) for f in speeds)
         return MatchResult(
             text, (), result.candidates, True,
-            f"I can't change the speed only near the {place} (this task changes the speed of the whole motion), "
-            f"but I can {doable} all the way: do that?", "unsupported",
-            notes=(*result.notes, f"speed tied to the {place}, but the {self.pack.name} pack has no speed near an "
-                                  "object: nothing applied, the whole-motion change offered"),
-            unsupported=(f"local speed: near the {place}",), offer=result.features,
+            f"I can't change the speed only near the {where} ({why}), but I can {doable} all the way: do that?",
+            "unsupported",
+            notes=(*result.notes, f"speed tied to the {where} ({why}): nothing applied, the whole-motion speed "
+                                  "change offered"),
+            unsupported=(f"local speed: near the {where}",), offer=tuple(speeds),
         )
 
     def _check_acted(self, text: str, result: MatchResult, scene: Scene) -> MatchResult:
@@ -600,9 +611,24 @@ class Matcher:
         directed = [p for p in pieces if any(e.sign for e in _evidence(p, names).values())]
         contrast = set(_contrasts(directed, names))
         pack_axes = {side[0] for c in result.candidates if (side := _side(c.feature)) is not None}
-        wanted = set().union(*(_strong_axes(p, names) for p in pieces
-                               if p not in contrast and not (len(pieces) > 1 and _is_place(p, names)))) & pack_axes
+        said = set().union(*(_strong_axes(p, names) for p in pieces
+                             if p not in contrast and not (len(pieces) > 1 and _is_place(p, names))))
+        wanted = said & pack_axes
         got = {side[0] for f in result.features if (side := _side(f.feature)) is not None}
+        beyond = sorted((said - pack_axes) & set(MOTION_AXIS_WORDS))
+        if got and beyond:
+            # the feeding pack has no heights or distances: "bigger bites and higher" applied the
+            # bigger bites and dropped "higher" without a word
+            doable = " and ".join(describe(f.feature) for f in result.features)
+            cannot = " or ".join(MOTION_AXIS_WORDS[a] for a in beyond)
+            return MatchResult(
+                text, (), result.candidates, True,
+                f"This task can't change {cannot}, so I haven't changed anything (all of a line or none of it); "
+                f"I can {doable}: do that?", "unsupported",
+                notes=(*result.notes, f"the words also name {', '.join(beyond)}, which the {self.pack.name} pack "
+                                      "cannot change: nothing applied, the rest offered"),
+                unsupported=tuple(f"{a}: not in the {self.pack.name} task" for a in beyond), offer=result.features,
+            )
         missing = sorted(wanted - got)
         if not missing or not got:
             return result
@@ -1117,6 +1143,11 @@ def _candidates(index: SceneIndex, query: np.ndarray) -> tuple[Candidate, ...]:
 
 def _candidate(candidates: Sequence[Candidate], feature_id: str) -> Candidate | None:
     return next((c for c in candidates if c.feature.id == feature_id), None)
+
+
+MOTION_AXIS_WORDS = {VERTICAL: "the height", LATERAL: "left and right", DEPTH: "forward and back",
+                     DISTANCE: "the distance to an object", SPEED: "the speed"}
+"""Axes a task pack may lack, as a reply names them (bite size is named only where a task has bites)."""
 
 
 def _side(feature: Feature) -> tuple[str, int] | None:

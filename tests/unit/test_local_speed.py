@@ -47,3 +47,34 @@ def test_the_kitchen_pack_keeps_its_speed_near_an_object(matcher, kitchen):
                                              ("slower", None), ("slow down, the mouth is fine", None)])
 def test_the_place_is_found_only_after_a_place_word(line, place):
     assert speed_place(line, ["bowl", "mouth"]) == place
+
+
+@pytest.mark.parametrize("line", ["slower near the table", "go slower close to the floor"])
+def test_a_speed_near_the_table_is_refused_not_cut_into_a_move_down(matcher, kitchen, line):
+    """"slower near the table" was cut into "slower" and "near the table" and moved DOWN."""
+    r = matcher.match(line, kitchen)
+    assert r.needs_clarification and not r.features and r.reason == "unsupported"
+    assert [f.feature.id for f in r.offer] == ["speed_decrease"]
+
+
+def test_a_table_in_a_clause_of_its_own_is_a_change_of_its_own(matcher, kitchen):
+    r = matcher.match("slower, and closer to the table", kitchen)
+    assert [f.feature.id for f in r.features] == ["speed_decrease", "z_cart_decrease"]
+
+
+@pytest.mark.parametrize(("line", "offer"), [("bigger bites and higher", "bitesize_increase"),
+                                             ("faster and closer to the mouth", "speed_increase"),
+                                             ("bring it closer to my mouth and slower", "speed_decrease")])
+def test_a_part_the_task_cannot_change_is_never_dropped(feeding, line, offer):
+    """The feeding pack has no heights or distances: these applied their first half and
+    dropped the rest without a word."""
+    matcher, scene = feeding
+    r = matcher.match(line, scene)
+    assert r.needs_clarification and not r.features and r.reason == "unsupported", r
+    assert [f.feature.id for f in r.offer] == [offer] and "can't change" in r.question
+
+
+def test_a_tiny_bit_is_an_amount_not_a_bite(feeding):
+    matcher, scene = feeding
+    assert [f.feature.id for f in matcher.match("a tiny bit slower", scene).features] == ["speed_decrease"]
+    assert [f.feature.id for f in matcher.match("tiny bites please", scene).features] == ["bitesize_decrease"]
