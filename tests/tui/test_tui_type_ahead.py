@@ -45,3 +45,39 @@ async def test_every_line_of_a_paste_runs_in_order(harness):
         assert [m.line for m in h.turns()] == ["go left", "slower", "thanks", "go up"]
         assert h.app.query_one("#prompt").value == ""
         assert not h.screen.busy
+
+
+async def test_keys_typed_while_a_turn_is_thinking_are_kept_and_run_next(harness):
+    """Seen in tmux: 'go right' typed while 'go up' was being worked on vanished (the
+    prompt was disabled, its keys dropped) and its Enter sent an empty line. The prompt now
+    stays open during a turn; the line runs when that turn is done."""
+    import threading
+
+    async with harness() as h:
+        held, release = threading.Event(), threading.Event()
+        handle = h.session.handle
+
+        def slow_first(line):
+            if not held.is_set():
+                held.set()
+                release.wait(30)
+            return handle(line)
+
+        h.session.handle = slow_first
+        h.app.query_one("#prompt").value = "go up"
+        await h.pilot.press("enter")
+        for _ in range(500):
+            if held.is_set():
+                break
+            await h.pilot.pause(0.01)
+        assert held.is_set() and h.screen.busy
+        await h.pilot.press(*("space" if c == " " else c for c in "go right"), "enter")
+        await h.pilot.press("enter")  # an Enter on the empty prompt is not a line
+        release.set()
+        for _ in range(100):
+            await h.settle()
+            if len(h.turns()) >= 2 and not h.screen.busy:
+                break
+        from extract_chat.tui.messages import TurnStarted
+        assert [m.line for m in h.messages if isinstance(m, TurnStarted)] == ["go up", "go right"]
+        assert [m.line for m in h.turns()] == ["go up", "go right"]

@@ -5,11 +5,13 @@ This screen is the controller: widgets post intent (`Input.Submitted`, a binding
 palette pick), the screen decides. Everything slow runs in thread workers that post a
 typed message back: building the session (importing torch and loading the model take
 seconds), and every turn (`Session.handle` encodes, and with a robot runs IK and
-timing). While a turn runs the prompt is disabled and the screen carries the `busy`
-class, which shows the indicator; no engine call ever runs on the UI thread. Lines that
-arrive meanwhile (type-ahead, a paste of several lines) wait in `typed_ahead` and run one
-by one, in order, as `chat --headless` reads them; lines typed while the arm moves do not
-(they wait in the prompt: the person decides once the run is over).
+timing). While a turn runs the screen carries the `busy` class, which shows the
+indicator; no engine call ever runs on the UI thread. The prompt stays open (it is
+disabled only until the session is ready): keys typed meanwhile were dropped by a disabled
+prompt, and a line entered then (type-ahead, a paste of several lines) waits in
+`typed_ahead` and runs when its turn comes, in order, as `chat --headless` reads them;
+lines typed while the arm moves do not (they wait in the prompt: the person decides once
+the run is over).
 A `/run` is such a turn: its worker blocks in the backend while the session's
 `execution.on_progress` posts `RunProgress` to the progress bar, and the Stop key
 (Escape) asks the session to stop the motion from the UI thread.
@@ -195,6 +197,8 @@ class MainScreen(Screen):
             self.action_stop_run()
             return
         if self.busy and self.session is not None and not self.has_class("running"):
+            if not line.strip():
+                return  # an Enter on an empty prompt while busy is not a line
             prompt.remember(line)
             self.typed_ahead.append(line)  # the turn after the one in progress (and so on)
             waiting = len(self.typed_ahead)
@@ -320,7 +324,15 @@ class MainScreen(Screen):
             self.app.action_quit()
         elif self.config.exit_after == "ready":
             self.app.exit(return_code=0 if reply.kind == "applied" else 1, message=reply.text)
-        elif self.typed_ahead:
+
+    def on_worker_state_changed(self, event) -> None:
+        """The next typed-ahead line starts once the last turn's worker has ended (starting
+        it from `TurnCompleted`, which the worker posts before it returns, cancelled that
+        exclusive worker in its last instant)."""
+        from textual.worker import WorkerState
+
+        if (event.worker.name == "run_turn" and event.state in (WorkerState.SUCCESS, WorkerState.ERROR)
+                and self.typed_ahead and not self.busy and self.config.exit_after is None):
             self.submit_line(self.typed_ahead.pop(0))
 
     def action_dialogue(self, line: str) -> None:
@@ -384,7 +396,7 @@ class MainScreen(Screen):
         self.set_class(busy, "busy")
         self.query_one("#busy-label", Static).update(label)
         prompt = self.query_one(HistoryInput)
-        prompt.disabled = busy or locked
+        prompt.disabled = locked or (busy and self.session is None)  # open during turns: see the docstring
         if not busy and not locked:
             example = self.session.examples()[-1] if self.session is not None else "go a bit lower"
             prompt.placeholder = READY_PROMPT.format(example=example)
