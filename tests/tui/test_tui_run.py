@@ -32,7 +32,7 @@ async def test_run_replies_in_one_line_shows_progress_and_the_full_report(harnes
         assert h.session.execution.on_progress is None
 
 
-@pytest.mark.parametrize("how", ["escape", "stop", "STOP!", "no no stop", "halt"])
+@pytest.mark.parametrize("how", ["escape", "ctrl+c", "stop", "STOP!", "no no stop", "halt"])
 async def test_the_stop_key_or_a_typed_stop_stops_a_running_motion(harness, how):
     """Typing "stop" during a run used to get "Still working on the last turn" while the arm
     went on; it now stops the run like the Stop key (Escape)."""
@@ -63,8 +63,8 @@ async def test_the_stop_key_or_a_typed_stop_stops_a_running_motion(harness, how)
                 break
             await h.pilot.pause(0.01)
         assert reached.is_set() and h.screen.has_class("running")
-        if how == "escape":
-            await h.pilot.press("escape")
+        if how in ("escape", "ctrl+c"):  # ctrl+c: what a person presses first (it offered to quit)
+            await h.pilot.press(how)
         else:
             h.app.query_one("#prompt").value = how
             await h.pilot.press("enter")
@@ -110,3 +110,11 @@ def test_lines_that_mean_stop(line):
                                   "stop being so slow"])
 def test_lines_that_do_not_mean_stop_now(line):
     assert not means_stop(line)
+
+
+async def test_ctrl_c_outside_a_run_still_offers_to_quit(harness):
+    async with harness() as h:
+        await h.pilot.press("ctrl+c")
+        await h.pilot.pause()
+        assert h.app.is_running and not [m for m in h.messages if isinstance(m, RunStopRequested)]
+        assert any("ctrl+q" in str(n.message) for n in h.app._notifications), list(h.app._notifications)

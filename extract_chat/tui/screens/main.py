@@ -59,6 +59,9 @@ class MainScreen(Screen):
         Binding("ctrl+r", "dialogue('/reset')", "Reset", id="chat.reset"),
         Binding("ctrl+s", "save_transcript", "Save transcript", id="chat.transcript"),
         Binding("escape", "stop_run", "Stop the run", id="chat.stop"),
+        # while the arm moves, Ctrl+C (what a person presses to stop anything in a terminal)
+        # stops it too: it showed "Do you want to quit? Press ctrl+q" and the arm went on
+        Binding("ctrl+c", "stop_run", "Stop the run", show=False, priority=True, id="chat.stop_ctrl_c"),
     ]
     PROGRESS_STEPS = 50
     """The progress bar moves in this many steps (fewer messages from the worker)."""
