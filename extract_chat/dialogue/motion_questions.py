@@ -56,8 +56,25 @@ RUN_HINT = ("I don't run the motion from words: type /run to run the current tra
             "simulation (Escape or 'stop' stops it). 'is it safe?' checks it first.")
 
 
+_HOW = re.compile(
+    r"^(?:(?:so|ok|okay|and|but|hey|um|hm+)[\s,]+)*(?:"
+    r"how\s+(?:long|fast|quick(?:ly)?|slow(?:ly)?)\s+(?:does\s+it\s+take|is\s+it(?:\s+now)?|does\s+it\s+(?:go|move|run)"
+    r"|will\s+it\s+take|is\s+the\s+(?:motion|path|trajectory|run))"
+    r"|how\s+(?:far|close|near)\s+(?:is\s+(?:it|the\s+(?:arm|robot|path|tool))\s+(?:from|to)|does\s+it\s+(?:get|come|pass)\s+"
+    r"(?:to|near|by)?|(?:is|are)\s+(?:the\s+)?)\s*(?:the\s+)?\w+(?:\s+\w+)?"
+    r"|how\s+(?:low|high)\s+does\s+it\s+(?:go|get)|what(?:'s|\s+is)\s+the\s+(?:closest|nearest)\s+(?:object|thing|point)"
+    r")[\s?!.]*$",
+    re.IGNORECASE,
+)
+
+
 def asks_if_safe(text: str) -> bool:
-    return bool(_SAFE.match(" ".join(text.split())))
+    """"is it safe?", and the questions its answer answers ("how long does it take?", "how
+    far is it from the cup?", "how low does it go?"), which were refused as "a question or
+    a remark about the scene": the answer gives the duration, the closest approach to each
+    object and the lowest point. Whole lines only."""
+    line = " ".join(text.split())
+    return bool(_SAFE.match(line) or _HOW.match(line))
 
 
 def asks_why(text: str) -> bool:

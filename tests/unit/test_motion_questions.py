@@ -90,3 +90,25 @@ def test_corrections_that_say_run_or_try_are_not_run_requests(line):
     from extract_chat.dialogue.motion_questions import asks_to_run
 
     assert not asks_to_run(line)
+
+
+HOW_ASKS = ["how long does it take?", "how fast is it now?", "how far is the cup?", "how close does it get to the bowl",
+            "how far is it from the water jug?", "how low does it go?", "what's the closest object?"]
+NOT_HOW = ["how about lower", "how far can you go left", "how fast can it go, faster please", "make it go as far as the cup"]
+
+
+@pytest.mark.parametrize("line", HOW_ASKS)
+def test_how_long_far_low_questions_get_the_safety_answer(new_session, line):
+    """Seen in the QA pass: all of these were refused ("That sounds like a question or a
+    remark about the scene"), though the 'is it safe?' answer holds the duration, the
+    closest approaches and the lowest point."""
+    s = new_session(robot="xarm6")
+    before = s.current
+    reply = s.handle(line)
+    assert reply.kind == "info" and "Closest approach" in reply.text and "takes" in reply.text, reply.text
+    assert s.current is before
+
+
+@pytest.mark.parametrize("line", NOT_HOW)
+def test_how_lines_that_are_corrections_are_left_alone(line):
+    assert not asks_if_safe(line)
