@@ -173,6 +173,11 @@ _ACK_RIGHT = re.compile(r"\b(?:looks|look|that's|thats|that\s+is|all|seems|it's|
                         r"|^(?:that's|thats|that\s+is)\s+it$|\bspot\s+on\b|\bthere\s+you\s+go\b|\bnailed\s+it\b")
 
 
+_KEEP_IT_UP = re.compile(r"^(?:(?:great|good|nice|ok|okay)\W+)*keep\s+(?:it|that)\s+up(?:\W+(?:the\s+good\s+work|great|good|"
+                         r"nice|thanks))*\W*$|^keep\s+up\s+the\s+good\s+work\W*$")
+"""Praise, not a height: "keep it up" after "go up" moved the arm up again."""
+
+
 def is_acknowledgement(text: str) -> bool:
     """"thanks", "perfect", "that's good", "looks right", "that's enough": nothing to do.
 
@@ -180,6 +185,8 @@ def is_acknowledgement(text: str) -> bool:
     "looks"/"that's"/"all"."""
     norm = normalise(text)
     words = _words(norm)
+    if _KEEP_IT_UP.match(norm):
+        return True
     if not words or not _only(norm, _ACK_WORDS):
         return False
     core = [w for w in words if w in _ACK_CORE and w != "right"]

@@ -197,7 +197,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"^(?:quick|fast|slow)\s+[a-z]+(?=\s*:)|"
      r"turn\s+(?:the\s+|it\s+)?(?:music|volume|sound|heat|heating|tv|radio|lights?|temperature|ac)\s+(?:up|down)",
      None, 0, False),
-    (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)|steer\s+clear|give\s+\w+(?:\s+\w+)?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
+    (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)(?!\s+of\s+\w+ing\b)|steer\s+clear(?!\s+of\s+\w+ing\b)|give\s+\w+(?:\s+\w+)?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
     (r"(?:drag\w*|skim\w*)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+)?" + _SURFACE,
      VERTICAL, -1, False),
     (r"miles?\s+(?:away\s+)?from|a\s+mile\s+(?:away\s+)?from|miles\s+away|(?:keeps?|kept|keeping)\s+(?:its|too\s+much|so\s+much|a\s+lot\s+of|such\s+a)\s+distance", DISTANCE, +1, False),
@@ -231,7 +231,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"left(?:wards?)?|port", LATERAL, -1, False),
     (r"forwards?|front|ahead|advance[sd]?|onwards?", DEPTH, +1, False),
     (r"back(?:wards?)?|behind|rear|retreat(?:s|ing)?", DEPTH, -1, False),
-    (r"further|farther|away|avoid(?:s|ed|ing)?|clear|distant|far|apart|wide(?:r|ly)?", DISTANCE, +1, False),
+    (r"further|farther|away|avoid(?:s|ed|ing)?(?!\s+(?:\w+ing|the\s+(?:left|right|top|bottom|front|back))\b)|clear(?!\s+of\s+\w+ing\b)|distant|far|apart|wide(?:r|ly)?", DISTANCE, +1, False),
     (r"closer|close(?:ly)?|near(?:er|by)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|crowd(?:s|ed|ing)?|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?|against", DISTANCE, -1, False),
     (r"to|at|by|past", DISTANCE, -1, True),
     (r"around", DISTANCE, +1, True),  # "go around the cup"; but "tighter around the box" is closer
@@ -315,10 +315,19 @@ verb: "look at the bowl" mentions the bowl, it does not ask to approach it."""
 _NEGATOR = re.compile(
     r"\b(?:not|no|never|nor|without|stop(?:s|ped)?|quit|less|too|over(?:shot|shoots?|shooting|did|does|done)|don'?t|doesn'?t|didn'?t|isn'?t|aren'?t|"
     r"wasn'?t|won'?t|shouldn'?t|mustn'?t|can'?t|cannot|opposite\s+(?:of|to)|instead\s+of|rather\s+than)\b|n't\b"
+    # avoiding a motion: "avoid going down", "refrain from speeding up", "prevent it from going
+    # lower" (each was applied as the motion it avoids)
+    r"|\b(?:avoid(?:s|ed|ing)?(?=\s+(?:\w+ing|the\s+(?:left|right|top|bottom|front|back))\b)|refrain(?:s|ed|ing)?\s+from|"
+    r"prevent(?:s|ed|ing)?\s+(?:it\s+|the\s+\w+\s+)?from|keep(?:s|ing)?\s+(?:it\s+)?from(?=\s+\w+ing\b)|"
+    r"(?:steer|stay|keep)(?:s|ed|ing)?\s+clear\s+of(?=\s+\w+ing\b))"
     # a warning: "any lower and it'll scrape the table" wants the other way
     r"|(?:^|(?<=[,;:]\s))(?:any|much|even\s+a\s+(?:bit|little|touch|tad))(?=\s+(?:\w+\s+){0,5}?and\s+(?:it|you|we|that|this|"
     r"the\s+\w+)(?:'ll|'d|\s+will|\s+would|\s+might|\s+could|\s+may|\s+hits|\s+is\s+going|'s\s+going))"
 )
+_SIDE_REFERENCE = re.compile(r"\b(?:the|that|this)\s+(?:one|thing|object)\s+(?:on|to|at)\s+(?:the|your|my)\s+"
+                             r"(?:left|right|far\s+left|far\s+right)\b|\b(?:the|that)\s+(?:left|right)(?:-hand)?\s+one\b")
+"""A thing picked out by its side ("the one on the left is too close"): the side names which
+thing, not a way to move (it moved the arm left)."""
 _PRAISE = re.compile(r"\b(?:nicely|(?<!as\s)well|perfectly|fine|correctly|properly|beautifully|great|good|right\s+now\s+is\s+fine)\b")
 """Praise in a description ("it goes up nicely", "it avoids the cup well"): what it
 describes is wanted, so its direction words ask for no change either way."""
@@ -556,6 +565,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 taken[i] = True
             raw.append((m.start(), m.end(), axis, side, weak, fixed))
     raw.sort()
+    sides_named = [m.span() for m in _SIDE_REFERENCE.finditer(text)]
+    raw = [r for r in raw if not any(a <= r[0] and r[1] <= b for a, b in sides_named)]  # "the one on the left"
     raw = [r for r in raw if not (r[2] is not None and not r[5] and (_judgement_adjective(text, r[0], r[1], names)
                                                                   or _height_verb_on_a_thing(text, r[0], r[1], names)))]
     negations = [(m.start(), m.end()) for m in _NEGATOR.finditer(text) if not any(taken[m.start():m.end()])]
