@@ -141,14 +141,17 @@ def ask(session: Session, text: str, result: MatchResult, *, learn_from: str | N
 def apply(session: Session, text: str, result: MatchResult | None, matches: Sequence[FeatureMatch], *,
           learn_from: str | None = None, answer_to: int | None = None, kind: str = "correction",
           resolution: Sequence[str] = (), replace_last: bool = False, resolved_from: int | None = None,
-          explanation: str | None = None, capped_from: tuple[dict, str] | None = None) -> Reply:
+          explanation: str | None = None, capped_from: tuple[dict, str] | None = None,
+          take_back: bool = False) -> Reply:
     """Apply the matches to the current trajectory as one new step (or refuse, keeping it).
 
     `resolution`: how the object instance was read from an answer ("'2' = cup#2");
     `replace_last`: apply them instead of the change in effect, to what it was applied to,
     as one step (a take-back, the other way, "no, left"); `resolved_from` and
     `explanation`: the turn a follow-up was read against, and how, for the reply and record;
-    `capped_from`: an accepted offer of part of an amount ({feature id: amount asked}, why).
+    `capped_from`: an accepted offer of part of an amount ({feature id: amount asked}, why);
+    `take_back`: "less" / "too much": the result must not go further than the change it
+    takes back (`_take_back_overshoot`).
 
     A length the robot stage cannot do whole is cut to the largest part it can
     (`amounts.shrink_to_feasible`): applied, capped, from `amounts.APPLY_SHRUNK_FRACTION` of it; offered
@@ -195,6 +198,12 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
                              match=result, utterance=text, decision="refused", reason="no change", kind=kind,
                              effect=applied.effect, answer_to=answer_to, features=features,
                              notes=[why], amounts=amounts.refused_records(applied.steps, why), **context)
+    overshoot = _take_back_overshoot(session, matches, plan) if take_back else None
+    if overshoot is not None:
+        return session.reply("refused", overshoot, match=result, utterance=text, decision="refused",
+                             reason="take-back would go further", kind=kind, effect=applied.effect,
+                             answer_to=answer_to, features=features, notes=[overshoot],
+                             amounts=amounts.refused_records(applied.steps, overshoot), **context)
     records = amounts.amount_records(applied.steps, before.plan, plan, before.trajectory.positions)
     for rec in records:  # the amounts the robot stage made smaller: asked as said, reached as done
         if rec.get("feature") in asked_by_feature and rec["kind"] in ("shift", "distance_change"):
@@ -237,6 +246,34 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
                          measures=measures, notes=[*resolution, *notes], amounts=records,
                          executable=None if session.robot is None else True,
                          duration_s=None if plan is None else plan.duration_s, **context)
+
+
+def _take_back_overshoot(session: Session, matches: Sequence[FeatureMatch], plan) -> str | None:
+    """Why a take-back of a speed change would not take anything back, or None.
+
+    The robot stage caps a speed-up at what the limits allow: "much faster" reached x1.26 of
+    the x1.84 asked, and "less" (x1.36 asked) was capped at x1.26 again, so nothing changed
+    while the reply said it took some back. A take-back whose motion is not slower than the
+    speed-up it takes back (or not faster than the slow-down), by the plan's duration, is
+    refused, with what to say instead."""
+    current = session.current.plan
+    if plan is None or current is None:
+        return None
+    sides = {m.feature.template.id for m in matches}
+    faster = any("speed_increase" in t for t in sides)
+    slower = any("speed_decrease" in t for t in sides)
+    if faster == slower:
+        return None
+    took_back = (plan.duration_s > current.duration_s + 1e-3) if faster else (plan.duration_s < current.duration_s - 1e-3)
+    if took_back:
+        return None
+    way = "faster" if faster else "slower"
+    result = "leave it as fast as now" if faster else "leave it as slow as now"
+    if abs(plan.duration_s - current.duration_s) > 1e-3:
+        result = f"make it {way} than now"
+    return (f"Taking some back would {result} ({current.duration_s:.2f} s -> {plan.duration_s:.2f} s): the robot's "
+            f"limits had already capped the change ({session.current.label}). I left it as it is; say 'undo' to take "
+            f"the change back whole, or give the speed you want (e.g. '10% {way}').")
 
 
 def offer_shrunk(session: Session, text: str, result, done, errors: tuple[str, str], fraction: float,

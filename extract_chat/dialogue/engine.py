@@ -262,6 +262,7 @@ class Session:
                               amounts=amounts.asked_amounts(text, res.category, res.explanation, self.scene))
         return corrections.apply(self, text, result, res.matches, kind="followup",
                                  replace_last=res.action == "replace", resolved_from=res.resolved_from,
+                                 take_back=res.category == "take_back",
                                  explanation=res.explanation)
 
     def _ask_options(self, text: str, result, options, question: str, reason: str,
