@@ -246,7 +246,9 @@ class Session:
         if res.action in ("undo", "redo", "reset"):
             return commands.run(self, commands.Command(res.action, ()), text)
         if res.action == "ack":
-            return self.reply("info", "Good. Tell me if anything else should change.", utterance=text,
+            said = ("OK, I left the motion as it is ('undo' takes back the last change)."
+                    if res.category == "never_mind" else "Good. Tell me if anything else should change.")
+            return self.reply("info", said, utterance=text,
                               kind="followup", decision="info", reason="acknowledged")
         if res.action == "ask_amount":  # "2 more" on a metric scene: "2 what?"; the answer completes the line
             if res.reason == "amount_unit":

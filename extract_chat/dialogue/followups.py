@@ -142,7 +142,12 @@ _UNDO = re.compile(
     rf"^(?:undo|revert|scrap|remove|drop|delete|cancel){_THAT}$"
     r"|^take\s+(?:that|it|this)(?:\s+one)?\s+back$"
     r"|^(?:forget|ignore)\s+(?:that|the\s+last(?:\s+(?:one|change))?)$"
+    r"|^(?:scratch|strike)\s+that(?:\s+(?:one|last\s+one))?$"
 )
+_NEVER_MIND = re.compile(r"^(?:never\s*mind|forget\s+it|no\s+worries|don'?t\s+worry(?:\s+about\s+it)?|"
+                         r"leave\s+it(?:\s+(?:like\s+that|as\s+it\s+is))?|it'?s\s+fine\s+as\s+it\s+is)(?:\s+then)?$")
+"""Nothing to do, said as dropping a thought: no move (they were refused as "not something I
+can do"); `undo` is the way to take a change back."""
 _REDO = re.compile(rf"^(?:redo|re-?apply|re-?do){_THAT}$|^(?:bring|put)\s+(?:that|it)\s+back\s+again$")
 
 
@@ -469,6 +474,8 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         return Resolution(word, word)
     if is_acknowledgement(text):
         return Resolution("ack", "ack")
+    if _NEVER_MIND.match(" ".join(w for w in _words(norm) if w not in _FILLER)):
+        return Resolution("ack", "never_mind")
     by_id = {f.id: f for f in features}
     quoted = repr(text)
 

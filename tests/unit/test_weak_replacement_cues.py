@@ -35,3 +35,13 @@ def test_the_same_thing_or_a_strong_cue_replaces(session, line):
     reply = session.handle(line)
     assert reply.kind == "applied" and "replaces move left" in reply.text, reply.text
     assert len(session.history) == 2  # initial, the replacement
+
+
+def test_scratch_that_undoes_and_never_mind_changes_nothing(session):
+    """Both were refused as "That's not something I can do to the motion" (QA pass)."""
+    session.handle("go up")
+    up = session.current
+    reply = session.handle("never mind")
+    assert reply.kind == "info" and "left the motion as it is" in reply.text and session.current is up
+    assert session.handle("forget it").kind == "info" and session.current is up
+    assert session.handle("scratch that").text.startswith("Undone") and session.cursor == 0
