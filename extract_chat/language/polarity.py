@@ -237,8 +237,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"around", DISTANCE, +1, True),  # "go around the cup"; but "tighter around the box" is closer
     (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
     (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|carefully|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:s|ing)?|creep(?:s|ing)?", SPEED, -1, False),
-    (r"bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|(?:more|much)\s+(?:food|of\s+it)", BITE, +1, False),
-    (r"smaller|shallower|fewer|lighter|tin(?:y|ier)(?!\s+(?:bit|little|touch|amount|notch|tad|fraction|smidge|hair|step)\b)|skimp\w*|less\s+(?:food|of\s+it)", BITE, -1, False),
+    (r"big(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|(?<=too\s)(?:big|large)\b|bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|(?:more|much)\s+(?:food|of\s+it)", BITE, +1, False),
+    (r"(?<=too\s)small\b|small(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|smaller|shallower|fewer|lighter|tin(?:y|ier)(?!\s+(?:bit|little|touch|amount|notch|tad|fraction|smidge|hair|step)\b)|skimp\w*|less\s+(?:food|of\s+it)", BITE, -1, False),
 ]
 _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis, side in _IDIOMS] + [
     (re.compile(rf"\b(?:{p})\b"), axis, side, weak, False) for p, axis, side, weak in _LEXICON

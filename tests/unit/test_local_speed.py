@@ -78,3 +78,14 @@ def test_a_tiny_bit_is_an_amount_not_a_bite(feeding):
     matcher, scene = feeding
     assert [f.feature.id for f in matcher.match("a tiny bit slower", scene).features] == ["speed_decrease"]
     assert [f.feature.id for f in matcher.match("tiny bites please", scene).features] == ["bitesize_decrease"]
+
+
+@pytest.mark.parametrize(("line", "want"), [("too big", "bitesize_decrease"), ("that's too big", "bitesize_decrease"),
+                                            ("the bites are too big", "bitesize_decrease"),
+                                            ("too small", "bitesize_increase"),
+                                            ("big bites please", "bitesize_increase"),
+                                            ("small bites please", "bitesize_decrease")])
+def test_a_carer_saying_too_big_means_a_smaller_bite(feeding, line, want):
+    """"too big" was asked about with speed options (QA pass): it is the bite."""
+    matcher, scene = feeding
+    assert [f.feature.id for f in matcher.match(line, scene).features] == [want]
