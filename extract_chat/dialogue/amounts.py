@@ -69,6 +69,39 @@ def shrink_to_feasible(session: Session, before: Snapshot, matches: Sequence[Fea
     return (*best, cap_why(err, limit, lo), lo, limit)
 
 
+VAGUE_MIN_FRACTION = 0.3
+"""A step said without an amount ("go lower") is done smaller when the whole step fails,
+down to this fraction of it: "lower" holds for any length, so a smaller step still does
+what was said; below it the reply refuses (the robot can barely move that way)."""
+
+
+def shrink_vague(session: Session, before: Snapshot, matches: Sequence[FeatureMatch]):
+    """The largest part of a step said without any amount ("go lower", "a bit left") the
+    robot can do, by halving its weight: (matches, applied, plan, fraction, what fails
+    beyond it) or None. Only when no part of the line gave an amount, factor or minimum
+    (those are the person's numbers: `shrink_to_feasible` offers them instead)."""
+    if session.robot is None or any(m.amount is not None or m.factor is not None or m.min_distance is not None
+                                    for m in matches):
+        return None
+    scalable = [m.feature.template.deformation in ("cartesian", "object_distance") for m in matches]
+    if not any(scalable):
+        return None
+    lo, hi, best, limit = 0.0, 1.0, None, ""
+    for _ in range(SHRINK_STEPS):
+        mid = (lo + hi) / 2
+        trial = [replace(m, intensity=m.intensity * mid) if ok else m for m, ok in zip(matches, scalable, strict=True)]
+        applied = apply_matches(session.scene, before.trajectory, trial, before.state)
+        try:
+            plan = planning.plan(session, applied.trajectory)
+        except InfeasibleTrajectory as failed:
+            hi, limit = mid, str(failed)
+            continue
+        lo, best = mid, (tuple(trial), applied, plan)
+    if best is None or lo < VAGUE_MIN_FRACTION:
+        return None
+    return (*best, lo, limit)
+
+
 def cap_why(err: str, limit: str, fraction: float) -> str:
     """Why only `fraction` of a length is done: what fails with all of it, and, when that
     is another limit, what stops more than the part done (the one that really caps it:

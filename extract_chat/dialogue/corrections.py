@@ -174,22 +174,29 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
                              **context)
     asked_by_feature, cap_why = capped_from or ({}, "")  # an accepted offer of part of an amount
     said = tuple(matches)
+    smaller_note = None
     try:
         plan = planning.plan(session, applied.trajectory)
     except InfeasibleTrajectory as err:
         shrunk = amounts.shrink_to_feasible(session, before, matches, str(err))
-        if shrunk is None:
+        vague = amounts.shrink_vague(session, before, matches) if shrunk is None else None
+        if shrunk is not None:
+            asked_by_feature = {m.feature.id: m.amount for m in matches if m.amount is not None}
+            *done, cap_why, fraction, limit = shrunk
+            if fraction < amounts.APPLY_SHRUNK_FRACTION:  # much less than asked: offer it, move nothing yet
+                return offer_shrunk(session, text, result, done, (str(err), limit), fraction, asked_by_feature,
+                                    kind=kind, answer_to=answer_to, replace_last=replace_last, context=context)
+            matches, applied, plan = done
+        elif vague is not None:  # "go lower" said no amount: a smaller step is still what was said
+            matches, applied, plan, fraction, _ = vague
+            smaller_note = (f"the usual step fails ({err}), so this is a smaller one ({100 * fraction:.0f}% of it), "
+                            "the most the robot can do there")
+        else:
             reason = f"The robot can't do that: {err}. I kept the previous trajectory."
             return session.reply("refused", reason, match=result, utterance=text, decision="rejected", kind=kind,
                                  reason=str(err), effect=applied.effect, answer_to=answer_to, executable=False,
                                  features=features, amounts=amounts.refused_records(applied.steps, str(err)),
                                  **context)
-        asked_by_feature = {m.feature.id: m.amount for m in matches if m.amount is not None}
-        *done, cap_why, fraction, limit = shrunk
-        if fraction < amounts.APPLY_SHRUNK_FRACTION:  # much less than asked: offer it, move nothing yet
-            return offer_shrunk(session, text, result, done, (str(err), limit), fraction, asked_by_feature, kind=kind,
-                                answer_to=answer_to, replace_last=replace_last, context=context)
-        matches, applied, plan = done
         features = [m.to_json() for m in matches]
     trajectory = planning.reached(session, applied.trajectory)
     if not changed(before, trajectory, applied.state) and not back_to_base:
@@ -224,6 +231,8 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
     head = f"{explanation[0].upper() + explanation[1:]}." if explanation else f"OK: {names}."
     text_out = f"{head} {effect[0].upper() + effect[1:]}."
     notes = list(applied.notes) + [a["why"] for a in records if a["capped"] and a["why"] not in applied.notes]
+    if smaller_note is not None:
+        notes.insert(0, smaller_note)
     notes += [m.amount_note for m in matches if m.amount_note and m.amount_note not in notes]
     resolution = [*(result.resolution if result is not None else ()), *resolution]
     if resolution:  # which cup, and why ("'the left cup' = cup#1, 30 cm left of cup#2")
