@@ -135,6 +135,11 @@ def main(argv: list[str] | None = None) -> int:
             parser.error(f"argument {number} ({shown!r}) is not UTF-8 text; type it again as UTF-8")
     if argv[0] not in COMMANDS and not argv[0].startswith("-") and _is_scene_file(argv[0]):
         argv = ["chat", *argv]  # `extract-chat scenes/feeding.json` opens the assistant on it
+    if argv[0] not in COMMANDS and not argv[0].startswith("-") and os.path.isdir(argv[0]):
+        parser.error(f"{argv[0]} is a folder; give a scene file in it (e.g. scenes/demo.json) to open the chat on it")
+    if argv[0] not in COMMANDS and not argv[0].startswith("-") and len(argv[0].split()) > 1:
+        parser.error(f"{argv[0]!r} is not a command; to try it as a correction: extract-chat match {argv[0]!r} "
+                     f"(or extract-chat correct SCENE_FILE {argv[0]!r}); 'extract-chat' alone opens the chat")
     if argv[0] not in COMMANDS and not argv[0].startswith("-"):
         import difflib
 

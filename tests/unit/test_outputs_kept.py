@@ -121,3 +121,15 @@ def test_chat_takes_the_scene_as_an_argument_and_a_scene_file_alone_opens_the_ch
     assert capsys.readouterr().err.strip() == "extract-chat: error: scene file missing.json does not exist"
     assert main(["chat", "scenes/feeding.json", "--scene", "scenes/demo.json", "--headless"]) == 2
     assert "two scenes given" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(("argv", "says"), [
+    (["go up"], "'go up' is not a command; to try it as a correction: extract-chat match 'go up'"),
+    (["scenes"], "scenes is a folder; give a scene file in it"),
+])
+def test_a_first_argument_that_is_a_sentence_or_a_folder_says_what_to_type(capsys, argv, says):
+    with pytest.raises(SystemExit) as done:
+        main(argv)
+    assert done.value.code == 2
+    err = capsys.readouterr().err
+    assert says in err and len(err.strip().splitlines()) == 1
