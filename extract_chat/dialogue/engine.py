@@ -324,7 +324,7 @@ class Session:
         if replaces is None or change is None or change.turn_index != replaces:
             return {}
         return {"replace_last": True, "resolved_from": replaces,
-                "explanation": f"the answer replaces {followups.describe_change(change)} (turn {replaces})"}
+                "explanation": f"the answer replaces {followups.describe_change(change)} (turn {replaces + 1})"}
 
     # --- the commands' helpers, kept as methods for the TUI and scripts -----------------
 

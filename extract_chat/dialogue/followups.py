@@ -268,9 +268,9 @@ def _speed_follow(norm: str, text: str, last: Change) -> Resolution | None:
                             amount_note="") for m, f in zip(last.matches, factors, strict=True))
     if hit.group("set") and not hit.group("more"):
         return Resolution("replace", "re_amount", matches, last.turn_index,
-                          f"{text!r} sets the amount: {_say(matches)} by {words} instead (turn {last.turn_index})")
+                          f"{text!r} sets the amount: {_say(matches)} by {words} instead (turn {last.turn_index + 1})")
     return Resolution("apply", "repeat", matches, last.turn_index,
-                      f"{text!r} repeats: {_say(matches)} by {words} (turn {last.turn_index})")
+                      f"{text!r} repeats: {_say(matches)} by {words} (turn {last.turn_index + 1})")
 
 
 def _speed_sign(m: FeatureMatch) -> int:
@@ -498,7 +498,7 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                         for m in last.matches)
         if all(0 < m.factor for m in matches):
             return Resolution("apply", "repeat", matches, last.turn_index,
-                              f"{quoted} repeats: {_say(matches)} by {percent.group('p')}% (turn {last.turn_index})")
+                              f"{quoted} repeats: {_say(matches)} by {percent.group('p')}% (turn {last.turn_index + 1})")
     if percent is not None or _PERCENT_MORE.fullmatch(norm):
         # "20%" alone, or "another 20%" after a change that is not a speed: per cent of
         # what, and which way, is not said; asked, never guessed
@@ -544,7 +544,7 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         matches = tuple(_scaled(m, TAKE_BACK_FACTOR) for m in last.matches)
         how = "".join(f" (x{m.factor:.2f})" for m in matches[:1] if m.factor is not None) or " at half the weight"
         return Resolution("replace", "take_back", matches, last.turn_index,
-                          f"{quoted} takes some back: {_say(matches)}{how} (turn {last.turn_index})")
+                          f"{quoted} takes some back: {_say(matches)}{how} (turn {last.turn_index + 1})")
     opposite = _OPPOSITE_CUE.search(norm) or (length and _REVERSE_BY.search(norm))
     if usable and opposite and _only(bare if length else norm, _OPPOSITE_WORDS | {"by", "reverse", "it", "that"}):
         if last is None:
@@ -571,7 +571,7 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         matches = tuple(flipped)
         return Resolution("replace", "opposite", matches, last.turn_index,
                           f"{quoted} is the other way: {_say(matches)} instead of {_say(last.matches)} "
-                          f"(turn {last.turn_index})")
+                          f"(turn {last.turn_index + 1})")
     another = any(w.lower().startswith("another ") for w in mods.words)  # "another centimetre"
     further = last is not None and _FURTHER.search(bare) is not None and all(_goes_on(m) for m in last.matches)
     closer = last is not None and _CLOSER.search(bare) is not None and all(_comes_closer(m) for m in last.matches)
@@ -589,11 +589,11 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
             return Resolution("ask_amount", "repeat", resolved_from=last.turn_index, explanation=problem.question,
                               reason=problem.reason)
         return Resolution("apply", "repeat", matches, last.turn_index,
-                          f"{quoted} repeats: {_say_amounts(matches)} (turn {last.turn_index})")
+                          f"{quoted} repeats: {_say_amounts(matches)} (turn {last.turn_index + 1})")
     if length and last is not None and not _words(core):
         return Resolution("nothing", "bare_amount", resolved_from=last.turn_index,
                           explanation=f"{mods.words[0]!r} alone could be that much more or that much instead of "
-                                      f"turn {last.turn_index}'s {_say(last.matches)}; say '{mods.words[0]} more' or "
+                                      f"turn {last.turn_index + 1}'s {_say(last.matches)}; say '{mods.words[0]} more' or "
                                       f"'no, {mods.words[0]}'")
     if length and last is not None and _RE_AMOUNT_CUE.search(core) and _only(core, _RE_AMOUNT_WORDS):
         # "no, 4 cm", "make it 4 cm instead", "I meant 1 cm": the same change, by this amount
@@ -612,7 +612,7 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
             if matches:
                 return Resolution("apply", "other_object", matches, last.turn_index,
                                   f"{quoted} does the same for {' and '.join('the ' + n for n in named)}: "
-                                  f"{_say(matches)} (as turn {last.turn_index})")
+                                  f"{_say(matches)} (as turn {last.turn_index + 1})")
     return None
 
 
@@ -639,7 +639,7 @@ def _at_least(text: str, last: Change, scene, object_names: Sequence[str]) -> Re
     target = replace(new, amount=None, factor=None, min_distance=abs(new.amount))
     return Resolution("replace", "re_amount", (target,), last.turn_index,
                       f"{text!r} sets the minimum distance: {_say(last.matches)} at least {new.amount_words} "
-                      f"instead (turn {last.turn_index})")
+                      f"instead (turn {last.turn_index + 1})")
 
 
 def _goes_on(m: FeatureMatch) -> bool:
@@ -673,7 +673,7 @@ def like_last(matches: Sequence[FeatureMatch], last: Change | None) -> tuple[tup
         said.append(out[-1])
     if not said:
         return tuple(matches), ""
-    return tuple(out), f"keeps the scale of turn {last.turn_index}'s change: {_say_amounts(said)}"
+    return tuple(out), f"keeps the scale of turn {last.turn_index + 1}'s change: {_say_amounts(said)}"
 
 
 _SAME_AMOUNT = re.compile(
@@ -721,7 +721,7 @@ def same_amount(text: str, matches: Sequence[FeatureMatch], last: Change | None
             one = len(last.matches) == 1
             which = ("cannot take it" if one else "cannot take any of them") if not fits \
                 else "could take more than one of them"
-            return tuple(matches), "", (f"{text!r} asks for the amount of turn {last.turn_index} "
+            return tuple(matches), "", (f"{text!r} asks for the amount of turn {last.turn_index + 1} "
                                         f"({_say_amounts(last.matches)}), and {describe(m.feature)} {which}; "
                                         "say how much, e.g. 'twice as fast' or '3 cm to the left'")
         prev = fits[0]
@@ -735,7 +735,7 @@ def same_amount(text: str, matches: Sequence[FeatureMatch], last: Change | None
         said.append(out[-1])
     if not said:
         return tuple(matches), "", ""
-    return tuple(out), f"by the amount of turn {last.turn_index}'s change: {_say_amounts(said)}", ""
+    return tuple(out), f"by the amount of turn {last.turn_index + 1}'s change: {_say_amounts(said)}", ""
 
 
 def _re_amount(text: str, last: Change, scene, object_names: Sequence[str]) -> Resolution:
@@ -744,7 +744,7 @@ def _re_amount(text: str, last: Change, scene, object_names: Sequence[str]) -> R
     words = parse_modifiers(text, object_names).words[0]
     if len(last.matches) != 1:
         return Resolution("nothing", "re_amount", resolved_from=last.turn_index,
-                          explanation=f"turn {last.turn_index} made {len(last.matches)} changes; say which one "
+                          explanation=f"turn {last.turn_index + 1} made {len(last.matches)} changes; say which one "
                                       f"should be {words!r}, e.g. 'up {words}'")
     try:
         matches = (_as_target(last.matches[0], _with_words(last.matches[0], text, keep_when_plain=False,
@@ -755,7 +755,7 @@ def _re_amount(text: str, last: Change, scene, object_names: Sequence[str]) -> R
     how = "at least" if matches[0].min_distance is not None else "by"
     return Resolution("replace", "re_amount", matches, last.turn_index,
                       f"{text!r} sets the amount: {_say(matches)} {how} {matches[0].amount_words} instead "
-                      f"(turn {last.turn_index})")
+                      f"(turn {last.turn_index + 1})")
 
 
 def _again(m: FeatureMatch, text: str, scene, object_names: Sequence[str]) -> FeatureMatch:
@@ -812,9 +812,9 @@ def _scale_change(text: str, last: Change, k: float, *, on_top: bool) -> Resolut
     if on_top:
         part = "half of" if k == 0.5 else f"{k:g} times"
         return Resolution("apply", "scale", matches, last.turn_index,
-                          f"{text!r} adds {part} turn {last.turn_index}'s change: {_say_amounts(matches)}")
+                          f"{text!r} adds {part} turn {last.turn_index + 1}'s change: {_say_amounts(matches)}")
     return Resolution("replace", "scale", matches, last.turn_index,
-                      f"{text!r} makes turn {last.turn_index}'s change {'half' if k == 0.5 else f'{k:g} times'} as big: "
+                      f"{text!r} makes turn {last.turn_index + 1}'s change {'half' if k == 0.5 else f'{k:g} times'} as big: "
                       f"{_say_amounts(matches)} "
                       "instead")
 
@@ -868,17 +868,17 @@ def _take_back_by(text: str, last: Change, by_id: dict[str, Feature], scene, obj
         targets = ", ".join(f"{describe(m.feature)}: at least {m.min_distance * 100:.1f} cm" for m in matches)
         return Resolution("replace", "take_back", matches, last.turn_index,
                           f"{quoted} lowers the minimum distance by {matches[0].amount_words}: {targets} "
-                          f"instead (turn {last.turn_index})")
+                          f"instead (turn {last.turn_index + 1})")
     if all(replaced):
         return Resolution("replace", "take_back", matches, last.turn_index,
                           f"{quoted} takes {matches[0].amount_words} back: {_say(matches)} by the rest "
-                          f"instead (turn {last.turn_index})")
+                          f"instead (turn {last.turn_index + 1})")
     if any(replaced):  # a compound with and without amounts: not one history step either way
         return Resolution("nothing", "take_back", resolved_from=last.turn_index,
-                          explanation=f"{quoted} would take back parts of turn {last.turn_index} in different ways; "
+                          explanation=f"{quoted} would take back parts of turn {last.turn_index + 1} in different ways; "
                                       "say which change, e.g. '1 cm less up'")
     return Resolution("apply", "take_back", matches, last.turn_index,
-                      f"{quoted} takes {matches[0].amount_words} back: {_say(matches)} by it (turn {last.turn_index})")
+                      f"{quoted} takes {matches[0].amount_words} back: {_say(matches)} by it (turn {last.turn_index + 1})")
 
 
 def resolve(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str],
@@ -905,13 +905,13 @@ def resolve(text: str, last: Change | None, features: Sequence[Feature], object_
         if result.needs_clarification and not result.out_of_scope and result.reason != "unsupported":
             # "no, 3" (3 what?), "no, I meant the cup" (which way?): ask; the answer replaces
             return Resolution("ask", "replace", resolved_from=last.turn_index,
-                              explanation=f"{text!r} replaces {_say(last.matches)} (turn {last.turn_index})"), result
+                              explanation=f"{text!r} replaces {_say(last.matches)} (turn {last.turn_index + 1})"), result
         if result.needs_clarification or result.out_of_scope or not result.features:
             return None
     matches = tuple(swap or result.features)
     if not swap and _only_a_weak_cue(text) and not _same_axis(last.matches, matches):
         return None  # "go left" "actually, faster": speed as well, a fresh correction
-    why = f"{text!r} replaces {_say(last.matches)} (turn {last.turn_index}) with {_say(matches)}"
+    why = f"{text!r} replaces {_say(last.matches)} (turn {last.turn_index + 1}) with {_say(matches)}"
     return Resolution("replace", "replace", matches, last.turn_index, why), result
 
 
@@ -952,7 +952,7 @@ def _followup_and_more(text: str, last: Change | None, features: Sequence[Featur
                         if r.needs_clarification or r.out_of_scope or not r.features), None)
         if unclear is not None:
             return Resolution("nothing", "followup_and_more", resolved_from=last.turn_index,
-                              explanation=f"{head!r} is a follow-up of turn {last.turn_index}, but {unclear!r} is not "
+                              explanation=f"{head!r} is a follow-up of turn {last.turn_index + 1}, but {unclear!r} is not "
                                           "clear on its own; say the two in separate lines")
         fresh = tuple(m for r in results for m in r.features)
         said = {m.feature.id for m in first.matches} | {m.feature.opposite_id for m in first.matches}

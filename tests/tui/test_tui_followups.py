@@ -17,7 +17,7 @@ async def test_follow_ups_answers_and_undo_in_words_through_the_app(harness, rea
         assert more.turn["kind"] == "followup" and more.turn["resolved_from"] == 0
         panel = h.app.query_one(ExplanationPanel)
         assert panel.feature_ids == ["z_cart_increase"]
-        assert panel.resolution == "'a bit more' repeats: move up (turn 0)"
+        assert panel.resolution == "'a bit more' repeats: move up (turn 1)"
         back = await h.say("too much")
         assert abs(back.turn["features"][0]["intensity"] - 0.35) < 1e-9 and h.session.cursor == 2
         assert (await h.say("undo that")).turn["decision"] == "undo"

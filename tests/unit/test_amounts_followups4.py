@@ -241,7 +241,7 @@ def test_a_plain_line_naming_the_change_again_keeps_its_amount(plain, line, part
     shift, reply = _after(plain, "lift it by 4 cm", line)
     assert reply.kind == "applied", reply.text
     assert shift[UP] == pytest.approx(0.04 * part, abs=1e-3)  # not the plain step (7 cm)
-    assert "keeps the scale of turn 0" in reply.text or "repeats" in reply.text
+    assert "keeps the scale of turn 1" in reply.text or "repeats" in reply.text
 
 
 def test_a_plain_line_naming_another_change_takes_the_plain_step(plain):

@@ -93,7 +93,7 @@ def test_repeat_uses_the_new_words_intensity_and_says_what_it_repeats(session):
     assert small.turn["features"][0]["intensity"] == pytest.approx(0.7)
     assert large.turn["features"][0]["intensity"] == pytest.approx(1.5)
     assert large.turn["resolved_from"] == 1
-    assert "repeats: move up (turn 1)" in large.text and large.turn["explanation"] in large.text
+    assert "repeats: move up (turn 2)" in large.text and large.turn["explanation"] in large.text
     assert session.cursor == 3
 
 
