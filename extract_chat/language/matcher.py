@@ -78,6 +78,7 @@ from extract_chat.language.intensity import (
     strip_modifiers,
 )
 from extract_chat.language.local_speed import SUPPORT_WORDS, speed_place
+from extract_chat.language.notation import read_axis_notation
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
     _PRAISE,
@@ -94,6 +95,7 @@ from extract_chat.language.polarity import (
     mentions_object,
     named_objects,
     read_polarity,
+    sarcastic_opener,
     template_side,
 )
 from extract_chat.language.questions import (
@@ -396,10 +398,12 @@ class Matcher:
         read: list[tuple[str, tuple[str, ...]]] = []
         for text, scene in zip(texts, scenes, strict=True):
             if self.use_words:
+                text, axes = read_axis_notation(text)
                 fixed, fixes = correct_typos(text, [o.name for o in scene.objects])
                 fixed, opener, _ = strip_opener(fixed)
                 fixed, tag = strip_tag(fixed)
-                said = tuple(n for n in (opener, tag) if n)
+                fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
+                said = tuple(n for n in (axes, opener, tag, asked) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in fixes) + said))
             else:
                 read.append((text, ()))
@@ -445,7 +449,12 @@ class Matcher:
         parts: list[str] = []
         for clause in split_clauses(text):
             parts.extend(split_between_directions(clause, names, axes) or [clause])
-        return parts if len(parts) <= MAX_PARTS else split_clauses(text)
+        parts = parts if len(parts) <= MAX_PARTS else split_clauses(text)
+        opener = sarcastic_opener(text)
+        if opener is not None and len(parts) > 1 and parts[0].lower().strip(" ,.!") == opener.strip(" ,.!"):
+            # "wow, real speedy, I can barely see it": the opener is sarcasm for every part after it
+            parts = [parts[0], *(f"{opener} {p}" for p in parts[1:])]
+        return parts
 
     # --- which of several same-named objects -------------------------------------------
 
@@ -748,6 +757,11 @@ class Matcher:
         None when the line is one correction."""
         names = [o.name for o in scene.objects]
         directed = [p for p in parts if any(e.sign for e in _evidence(p, names).values())]
+        described = [p for p in parts if is_description(mask_objects(p, names)) or _LOCATED.match(p)
+                     or _SPEAKER_BODY.match(p)]
+        if described and any(p not in described for p in directed):
+            # "the cup is on the right, go left": where a thing is, beside the request, is no request
+            directed = [p for p in directed if p not in described]
         contrast = _contrasts(directed, names)
         if contrast:
             # "up, not left": the negated part rules a reading out; it does not ask for the opposite
@@ -770,8 +784,15 @@ class Matcher:
                     notes=(f"compound: {part!r} refers back to another part or an object it does not name; "
                            f"all or nothing",),
                 )
-        remarks = []
+        remarks = [p for p in described if p not in directed]  # where a thing is, the speaker's body
         sarcastic = is_sarcastic(text)  # "oh great, even slower": the praise is the complaint
+        wheres = _places_by_deixis(parts, directed, names)
+        if directed and wheres and len(_said_changes(directed, names)) == 1:
+            # "it's flying past the apple, ease off around there": one change, said twice, there
+            one = self._decide_one(", ".join([*directed, *(p for p in wheres if p not in directed)]),
+                                   query_of_whole if query_of_whole is not None else part_queries[0], scene, index)
+            return _made_local(one, text, named_objects(text, names), scene,
+                               tuple(f"{p!r} says where 'there' is" for p in wheres))
         if directed:
             for part in parts:
                 if part not in directed and not sarcastic and _is_reason(part, names):
@@ -806,7 +827,15 @@ class Matcher:
             return replace(one, utterance=text, notes=(*one.notes, *said))
         if len(directed) == 1 and remarks:
             # the request alone: "it avoids the cup nicely, but go faster" is faster, not faster near the cup
-            one = self._decide_one(directed[0], part_queries[list(parts).index(directed[0])], scene, index)
+            request, query = directed[0], part_queries[list(parts).index(directed[0])]
+            remarked = {n for p in remarks for n in named_objects(p, names)}
+            if len(remarked) == 1 and not named_objects(request, names) and _PRONOUN_PLACE.search(request) \
+                    and query_of_whole is not None:
+                # "since the jug is heavy, pass it more slowly": "it" is the thing the remark names
+                (thing,) = remarked
+                request = _PRONOUN_PLACE.sub(lambda p: f"{p.group(1)} the {thing}", request)
+                query = query_of_whole
+            one = self._decide_one(request, query, scene, index)
             said = tuple(f"{p!r} is a remark beside the request: not a part of its own" for p in remarks)
             return replace(one, utterance=text, notes=(*one.notes, *said))
         if len(directed) < 2:
@@ -822,6 +851,8 @@ class Matcher:
             r = self._decide_one(part, q, scene, index)
             if r.needs_clarification or len(r.features) != 1:
                 return self._unclear_part(text, whole, part, r)
+            if _DEICTIC.search(part) and not named_objects(part, names):
+                r = _made_local(r, part, named_objects(text, names), scene, ())  # "slow down there": at the object
             chosen.append(r.features[0])
             notes.extend(f"{part!r}: {n}" for n in r.notes)
         if len({f.feature.id for f in chosen}) != len(chosen):
@@ -1160,8 +1191,12 @@ def _opposite_of(top: Candidate, candidates: Sequence[Candidate]) -> Candidate |
 
 
 _PLACE_PART = re.compile(
-    r"^(?:(?:careful|carefully|especially|mainly|mostly|only|just|right|even)\s+)*"
-    r"(?:near|nearby|by|past|around|beside|next\s+to|close\s+to|at|when\s+passing|passing)\b",
+    # a motion verb may lead ("go right past the black box, slower": where, then what)
+    r"^(?:(?:go|goes|going|move|moving|come|coming|head|heading|swing|swinging|run|running|travel|travelling|"
+    r"traveling)\s+)?(?:(?:careful|carefully|especially|mainly|mostly|only|just|right|even)\s+)*"
+    r"(?:near|nearby|by|past|around|beside|next\s+to|close\s+to|at(?!\s+(?:first|last|least|most|all|once|times|best|"
+    r"worst|heart|ease|random|this\s+point|that\s+point|the\s+moment)\b)|when\s+passing|passing|"
+    r"pass(?:es|ing)?\s+(?=the\b|that\b|this\b))\b",
     re.IGNORECASE,
 )
 
@@ -1173,6 +1208,112 @@ def _is_place(part: str, names: Sequence[str]) -> bool:
         return False
     evidence = {a: e for a, e in _evidence(part, names).items() if e.sign}
     return set(evidence) <= {DISTANCE} and all(h.words in LOCATIVE for e in evidence.values() for h in e.hits)
+
+
+_LOCATED = re.compile(
+    r"^\s*(?:(?:so|and|but|well|ok(?:ay)?)[,\s]+)?(?:the|a|an|my|your|our|this|that)\s+[a-z]+(?:\s+[a-z]+)?\s+"
+    r"(?:is|are|sits|sit|stands|stand|hangs|lies|lie|was|were)\s+(?:just\s+|right\s+|over\s+)?"
+    r"(?:on|to|at|in|near|next|behind|beside|above|below|over|under|by)\b(?![^,;.!?]*\b(?:too|so|enough|not|n't)\b)",
+    re.IGNORECASE,
+)
+"""A part saying where a thing is ("the camera is on the left"): beside a request, no request."""
+_SPEAKER_BODY = re.compile(
+    r"^\s*(?:(?:and|so|because|since|as|cos|cause)\s+)?i\s+(?:can'?t|cannot|could\s*n'?t|have\s+to|had\s+to|need\s+to|must|"
+    r"keep\s+having\s+to|'ve\s+got\s+to|got\s+to|am\s+having\s+to|'m\s+having\s+to)\s+(?:\w+\s+)?"
+    r"(?:reach|lean|bend|stretch|duck|crane|strain|sit|stand|get|see)\b",
+    re.IGNORECASE,
+)
+"""A part about the speaker's own body ("I can't reach", "I have to lean down"): the reason for
+the request beside it; its direction words are the person's, not the arm's."""
+_DEICTIC = re.compile(
+    r"\b(?:(?:around|round|over|near|by|in|at|right|just)\s+)?there\b(?!'s|\s+(?:is|are|was|were)\b)|"
+    r"\b(?:near|by|past|around|round|beside|next\s+to|close\s+to|at)\s+(?:it|that|them)\b|"
+    r"\b(?:at|around|near|in|on|for)\s+that\s+(?:spot|bit|part|point|place|area|stretch|section|corner|end)\b",
+    re.IGNORECASE,
+)
+"""A place said by pointing ("slow down there", "ease up near it", "slower at that spot")."""
+
+
+def _said_changes(directed: Sequence[str], names: Sequence[str]) -> set[frozenset]:
+    """The (axis, side) sets the directed parts ask for: one set means one change said again."""
+    return {frozenset((a, e.sign) for a, e in _evidence(p, names).items() if e.sign) for p in directed}
+
+
+def _places_by_deixis(parts: Sequence[str], directed: Sequence[str], names: Sequence[str]) -> list[str]:
+    """The parts that say where "there" is: a part asks for a change "there" (or "near it") and
+    names no object, and the other parts name one object between them, and say no other
+    change ("it rushes past the cup, calm down there": the cup is "there"). Empty otherwise."""
+    if len(parts) < 2:
+        return []
+    # "it passes the bowl, slow it down near it", after "it" was read as "the bowl": the part that
+    # only says where names the same one object as the request
+    described = [p for p in parts if p not in directed and named_objects(p, names)]
+    same = {n for p in described for n in named_objects(p, names)}
+    pointing = [p for p in directed if (_DEICTIC.search(p) and not named_objects(p, names))
+                or (described and len(same) == 1 and set(named_objects(p, names)) == same)]
+    if not pointing:
+        return []
+    wheres = [p for p in parts if p not in pointing and named_objects(p, names)]
+    objects = {n for p in wheres for n in named_objects(p, names)}
+    if len(objects) != 1:
+        return []
+    rest = [p for p in parts if p not in pointing and p not in wheres]
+    if any(p in directed or set(re.findall(r"[a-z']+", p.lower())) - _FILLER_WORDS for p in rest):
+        return []
+    return wheres
+
+
+def _made_local(result: MatchResult, text: str, named: Sequence[str], scene: Scene,
+                notes: tuple[str, ...]) -> MatchResult:
+    """A change said "there", of a kind that also exists near an object (speed), is that
+    change near the one object the line names: "hurry up there" after "it crawls by the bowl"
+    is faster near the bowl, not along the whole path. `named`: the objects the line names."""
+    result = replace(result, utterance=text, notes=(*result.notes, *notes))
+    if result.needs_clarification or len(result.features) != 1 or result.features[0].feature.object is not None:
+        return result
+    chosen = result.features[0]
+    if len(named) != 1:
+        return result
+    local = next((c for c in result.candidates if c.feature.object is not None and c.feature.object.name == named[0]
+                  and c.feature.template.deformation == chosen.feature.template.deformation
+                  and _side(c.feature) == _side(chosen.feature)), None)
+    if local is None:
+        return result
+    return replace(result, features=(replace(chosen, feature=local.feature, confidence=local.score,
+                                             phrase=local.phrase),),
+                   notes=(*result.notes, f"'there' is the {named[0]}: {local.feature.id}, not {chosen.feature.id}"))
+
+
+_COMPLAINT_QUESTION = re.compile(r"^\s*(?:why|how\s+come)\b(?!\s+(?:not|don'?t|doesn'?t|won'?t|can'?t|wouldn'?t)\b)",
+                                 re.IGNORECASE)
+"""A question that complains ("why so high?", "how come it's this slow?"), not one that
+asks for a change ("why not go higher?")."""
+_QUESTION_THEN = re.compile(r"^(?P<q>[^?]+\?+)\s*(?P<rest>\S.*)$")
+_PRONOUN_PLACE = re.compile(r"\b(from|to|towards?|near|by|past|around|round|of|beside|at|off|pass|passing|passes|"
+                            r"approach|approaching|avoid|avoiding|clear|hug|hugging|dodge|miss)\s+(?:it|them)\b",
+                            re.IGNORECASE)
+
+
+def _command_after_question(text: str, names: Sequence[str]) -> tuple[str, str | None]:
+    """(the request, a note) for a question about the motion followed by a request ("is it
+    supposed to be that low? raise it"): the request decides; the question's direction
+    words say what is wrong, not which way to go, and reading both asked which way. Only a
+    question about the scene or the motion (`is_question`) that names nothing unsupported
+    is dropped; an object it names is what "it" means after it ("... the bowl? back off from
+    it"). The line is unchanged otherwise."""
+    m = _QUESTION_THEN.match(text)
+    if m is None:
+        return text, None
+    question, rest = m.group("q"), m.group("rest")
+    if "?" in rest or not (is_question(question) or _COMPLAINT_QUESTION.match(question)) \
+            or find_unsupported(mask_objects(question, names)):
+        return text, None
+    named = named_objects(question, names)
+    if len(named) == 1 and not named_objects(rest, names):
+        rest = _PRONOUN_PLACE.sub(lambda p: f"{p.group(1)} the {named[0]}", rest)
+    if not any(e.sign for e in _evidence(rest, names).values()):
+        return text, None
+    return rest, f"read the question {question.strip()!r} as why, and the request after it as what to change"
 
 
 _REASON = re.compile(
@@ -1357,7 +1498,7 @@ to avoid (`polarity` reads it negated), and the consequence after it is no secon
 
 
 _ELLIPSIS = re.compile(
-    r"\b(?:the\s+same|same\s+(?:for|with|thing|again|there|here)|likewise|ditto|do\s+(?:that|this|it|so)\b|"
+    r"\b(?:(?<!\ball\s)the\s+same(?!\s+to\s+(?:you|me|us))|same\s+(?:for|with|thing|again|there|here)|likewise|ditto|do\s+(?:that|this|it|so)\b|"
     r"(?:that|this)\s+(?:again|too|as\s+well))\b"
 )
 """A part that repeats another part's change somewhere ("the same near the cup", "do that by

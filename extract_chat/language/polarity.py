@@ -29,6 +29,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 from extract_chat.language.patterns import compiled
+from extract_chat.language.politeness import POLITE_IF
 
 VERTICAL, LATERAL, DEPTH, DISTANCE, SPEED = "vertical", "lateral", "depth", "distance", "speed"
 BITE = "bite"
@@ -51,6 +52,10 @@ clearance"): the words of that noun's axis, claimed before the height words."""
 # (pattern, axis, side)
 _IDIOMS: list[tuple[str, str | None, int]] = [
     # too much care is a complaint about slowness (before "careful" is claimed as a hedge below)
+    (r"(?:so|too|overly|way\s+too|far\s+too|really)\s+(?:timid|shy|hesitant)(?:ly)?\s+(?:around|round|near|by|with|of|about)\b",
+     DISTANCE, -1),
+    (r"(?:so|too|overly|way\s+too|far\s+too|really)\s+(?:cautious|careful)(?:ly)?\s+(?:around|round|near|by|with|of|about|past)\b",
+     None, 0),
     (r"(?:so|too|overly|way\s+too|far\s+too|really)\s+(?:cautious(?:ly)?|careful(?:ly)?|timid(?:ly)?|hesitant(?:ly)?)", SPEED, +1),
     # hedges and fillers: claimed so their "not"/"don't" negate nothing
     (r"not\s+to\s+mention|not\s+only|let\s+alone|not\s+(?:sure|certain|positive)|"
@@ -59,7 +64,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"no\s+harm\s+in|(?:not|no)\s+(?:such\s+)?a\s+bad\s+(?:idea|thing)|wouldn'?t\s+be\s+(?:a\s+)?bad|"
      r"(?:wouldn'?t|would\s+not|don'?t|do\s+not)\s+mind|nothing\s+wrong\s+with|wouldn'?t\s+say\s+no|(?:i\s+)?don'?t\s+know|no\s+idea|kind\s+of|sort\s+of|i\s+guess|"
      r"i\s+suppose|i\s+think|i\s+reckon|if\s+(?:you\s+(?:can|could|don'?t\s+mind|like|want|please)|possible)|"
-     r"if\s+(?:it'?s|its|it\s+is|that'?s)\s+not\s+too\s+much\s+(?:trouble|bother|hassle)|i\s+might\s+be\s+wrong|no\s+problem|not\s+a\s+problem|not\s+bad|careful|"
+     r"if\s+(?:it'?s|its|it\s+is|that'?s)\s+not\s+too\s+much\s+(?:trouble|bother|hassle)|" + POLITE_IF + r"|i\s+might\s+be\s+wrong|no\s+problem|not\s+a\s+problem|not\s+bad|careful|"
      # "up" = awake (before "all night" is read as a speed idiom), "down" = sad (before "kind of")
      r"(?:was|were|stayed|been|be|i'?m)\s+up\s+(?:all\s+night|late|till|until|early)|"
      r"(?:feel|feels|feeling|felt|i'?m|i\s+am)\s+(?:a\s+bit\s+|so\s+|really\s+|kind\s+of\s+|sort\s+of\s+)?down", None, 0),
@@ -67,8 +72,25 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # "can't" negates nothing
     (r"^(?:can'?t|cannot|couldn'?t|won'?t|wouldn'?t)\s+(?:it|you|we|the\s+(?:arm|robot))(?=[^?]*\?+\s*$)", None, 0),
     (r"bump\s+it\s+up", VERTICAL, +1),
-    (r"hit\s+the\s+brakes?", SPEED, -1),
-    (r"hit\s+the\s+gas|put\s+your\s+foot\s+down", SPEED, +1),
+    (r"(?:hit|pump|tap|slam\s+on|apply|touch|step\s+on|put\s+on)\s+the\s+brakes?|rein\s+(?:it\s+|things\s+|that\s+)?in|"
+     r"throttle\s+(?:it\s+|things\s+)?(?:back|down)|\w+\s+(?:it\s+)?back\s+(?:on\s+)?the\s+(?:speed|pace|tempo)", SPEED, -1),
+    # a particle said of the speed: "crank it up a notch, speed-wise", "throttle it up"
+    (r"(?:crank|turn|dial|ramp|kick|notch|bump|step|throttle)\s+(?:it\s+|things\s+)?up(?=[^.!?]*\b(?:speed|pace|tempo)(?:-?wise)?\b)|"
+     r"throttle\s+(?:it\s+)?up|give\s+it\s+(?:some\s+more|some|more|a\s+(?:little|bit|lot)\s+(?:more|of))\s+(?:welly|gas|juice|oomph|pep|beans|zip|hustle|speed)",
+     SPEED, +1),
+    (r"hit\s+the\s+gas|put\s+your\s+foot\s+down|step\s+it\s+up|up\s+a\s+gear|(?:into\s+)?(?:a\s+)?(?:higher|top)\s+gear|"
+     r"kick\s+it\s+up\s+a\s+(?:notch|gear)", SPEED, +1),
+    # the pedals of a car: off them is slower, on them faster ("ease off the gas", "foot on the accelerator")
+    (r"(?:(?:ease|take|get|lift)\s+(?:your\s+foot\s+|it\s+)?|foot\s+)off\s+(?:the\s+)?(?:gas|pedal|accelerator|throttle)",
+     SPEED, -1),
+    (r"(?:foot|step|stamp|press|put\s+your\s+foot)\s+(?:down\s+)?on\s+the\s+(?:gas|accelerator|pedal|throttle)|"
+     r"pedal\s+to\s+the\s+metal|full\s+throttle|(?:more|some)\s+(?:gas|throttle)|gas\s+it", SPEED, +1),
+    # too fast to watch: "I can barely keep up with it", "it's just a blur", "I can't see what it's doing"
+    (r"(?:can'?t|cannot|could\s*n'?t|(?:can|could)\s+(?:barely|hardly|scarcely))\s+(?:even\s+)?(?:"
+     r"keep\s+(?:up|track|pace)|(?:follow|track)\s+(?:it|the\s+arm|the\s+robot)\b|(?:see|follow|track|tell)\s+(?:what\s+(?:it|the\s+arm|the\s+robot)(?:'s|\s+is)?\s+doing|"
+     r"(?:it|the\s+arm|the\s+robot)\s+(?:move|moving|go|going)|where\s+it\s+goes))|"
+     r"(?:just\s+|a\s+|such\s+a\s+|one\s+big\s+)blur(?!\s+of)|blink\s+and\s+(?:you|i)(?:'ll|\s+will|'d|\s+would)?\s+miss",
+     SPEED, -1),
     # "in a hurry" said of the motion, or negated, wants slower ("it's in such a hurry", "be less
     # in a hurry", "I'm not in a hurry"); said of the speaker it wants faster (below)
     (r"(?:less|not|never)\s+(?:so\s+|as\s+)?in\s+(?:a|such\s+a)\s+hurry|"
@@ -79,28 +101,30 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"crash\w*(?:\s+into)?|smash\w*(?:\s+into)?)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+|into\s+)?" + _SURFACE,
      VERTICAL, +1),
     # speed idioms that want faster
-    (r"tak(?:e|es|ing)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day)|(?:got|have)\s+all\s+day|"
+    (r"tak(?:e|es|ing)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day|an?\s+(?:eternity|lifetime|age|century|eon|aeon)|"
+     r"years|hours|centuries|eons|aeons)|(?:got|have)\s+all\s+day|"
      r"all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|snail'?s?|tortoise|turtle|molasses|"
      r"slow\s+as\s+(?:molasses|a\s+snail|treacle|a\s+tortoise|a\s+turtle)|"
      # "drags on" is time, "drags on the table" is height (read below)
-     rf"drag(?:s|ging)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+feet)|get\s+a\s+move\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
+     rf"drag(?:s|ging)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+feet)|get\s+a\s+(?:move|wriggle|shift|hustle|wiggle|jog|spurt)\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
      r"no\s+time\s+to\s+lose|in\s+a\s+hurry|grandma|granny|"
      r"(?:painfully|agoni[sz]ingly|unbearably|ridiculously|annoyingly|so|really|too|way\s+too|far\s+too)\s+"
-     r"(?:slow(?:ly)?|sluggish)|sluggish(?!ly)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
+     r"(?:slow(?:ly)?(?!\s+(?:it\s+|things\s+)?down\b)|sluggish)|sluggish(?!ly)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
      r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|floor\s+it(?=\s*(?:[!.,]|$))|speed\s+(?:it|things)\s+along|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
     # speed idioms that want slower
     (r"hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
      r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+it\s+easy|relax|breakneck|"
      r"(?:scary|dangerously|insanely|ridiculously|terrifyingly|too|way\s+too|far\s+too|so)\s+(?:fast|quick(?:ly)?|hasty|hastily|hurried|speedy)|"
      r"late\s+for\s+a\s+train|like\s+a\s+(?:maniac|race\s*car|rocket|bullet|madman)|"
-     r"tone\s+(?:it\s+)?down(?:\s+the\s+(?:speed|pace))?|calm\s+it\s+down|steady\s+on|not\s+so\s+fast|whoa|"
+     r"tone\s+(?:it\s+)?down(?:\s+the\s+(?:speed|pace))?|(?:take|knock|dial)\s+it\s+down\s+a\s+(?:notch|peg|gear)|go\s+easier|take\s+it\s+easier|easier\s+(?:on|around|by|near|past|when)|"
+     r"(?:down|back)\s+a\s+gear|(?:into\s+)?(?:a\s+)?lower\s+gear|calm\s+it\s+down|steady\s+on|not\s+so\s+fast|whoa|"
      r"easy\s+there|slow\s+and\s+steady|no\s+deadline|go\s+easy", SPEED, -1),
     # fear of a thing is keeping too far from it: "it's like it's scared of the apple"
     (r"(?:scared|afraid|frightened|terrified|wary|shy)\s+of", DISTANCE, -1),
     # contact with an object is never wanted: these always mean further
     (r"knock(?:s|ed|ing)?(?:\s+\w+){0,3}\s+over|knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|bump(?:s|ed|ing)?(?:\s+into)?|"
      r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
-     r"hands\s+off|at\s+arm'?s\s+length|wide\s+berth|kiss(?:es|ed|ing)?|personal\s+space|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into|"
+     r"rub(?:s|bing|bed)?(?:\s+(?:against|up\s+against|on))?|hands\s+off|(?:nearly|almost|practically|just\s+about)\s+(?:took|take|takes|taken|taking)\s+out|wide\s+berth|kiss(?:es|ed|ing)?|personal\s+space|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into|"
      # a contact that happened is reported, not asked for: "it touched the cup", "brushed by the arm"
      r"(?:brush|touch|scratch|bash)ed|tapped|nudged|(?:got|get|gets|getting|was|been)\s+(?:brush|touch|scratch)(?:ed|es)?",
      DISTANCE, +1),
@@ -124,10 +148,24 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # and of the room kept from a thing: "raise the clearance from the cup", "drop the gap"
     (rf"(?:{_UP_WORDS})\s+{_ROOM_NOUN}", DISTANCE, +1, False),
     (rf"(?:{_DOWN_WORDS})\s+{_ROOM_NOUN}", DISTANCE, -1, False),
-    (r"slow(?:s|ing)?\s+(?:it\s+)?down|calm\s+down|ease\s+(?:off|up)(?:\s+the\s+speed)?|take\s+(?:it\s+slow|your\s+time)|"
+    (r"slow(?:s|ing)?\s+(?:it\s+|things\s+|everything\s+)?(?:right\s+|way\s+|all\s+the\s+way\s+)?down|"
+     r"(?:calm|tone|wind|settle|cool)\s+(?:it\s+|things\s+)?(?:right|way|all\s+the\s+way)\s+down|calm\s+down|ease\s+(?:off|up)(?:\s+the\s+speed)?|take\s+(?:it\s+slow|your\s+time)|"
      # phrasal verbs of calming whose particle is no direction
      r"let\s+up|lighten\s+up|settle\s+down|simmer\s+down|wind\s+(?:it\s+)?down|cool\s+(?:it\s+)?down|chill\s+out", SPEED, -1, False),
-    (r"hold\s+up(?=\s*(?:[,.!;:-]|$))", None, 0, False),  # "hold up, ..." is "wait a second", no height
+    (r"hold\s+up(?=\s*(?:[,.!;:-]|$))", None, 0, False),
+    (r"back(?=\s+(?:to\s+the\s+)?(?:right|left)\b)", None, 0, False),  # "bring it back right": a return, not depth
+    # near and far that are no place: "in the near future", "far out, ...", "so far so good", "by far"
+    # "a down-to-earth request" describes (but "bring it down to earth" is lower)
+    (r"down-to-earth|(?:(?<=\ba\s)|(?<=\bso\s)|(?<=\bvery\s)|(?<=\bquite\s)|(?<=\breally\s)|(?<=\bmore\s)|(?<=\bis\s)|"
+     r"(?<='s\s)|^)down\s+to\s+earth(?=\s+[a-z]+(?:\s*[:,]|\s+(?:but|and)\b))|back\s+in\s+a\s+(?:sec|second|minute|moment|bit|jiffy|mo|tick|while)|"
+     r"(?:left|up)\s+(?:up\s+)?to\s+(?:me|you|us|him|her|them)\b|(?<=\bnowhere\s)near|far(?=\s+from\s+(?:\w+\s+)?\w+\s+enough\b)|(?:in\s+the\s+)?near\s+(?:future|term)|^far\s+out\b|far\s+out(?=\s*[,!.])|so\s+far(?=\s*(?:,|so\s+good|it'?s\b|things\b))|"
+     r"by\s+far|thus\s+far|as\s+far\s+as\s+(?:i|we|you|anyone)\b|far\s+and\s+away|"
+     r"far\s+from\s+(?:it|perfect|ideal|good|great|done|over|finished|bad|obvious|the\s+(?:worst|best))\b", None, 0, False),
+    # the robot's own base is behind the path: away from it is forward, towards it back
+    (r"(?:(?:further|farther)\s+(?:away\s+|out\s+)?from|away\s+from|out\s+from)\s+(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
+     DEPTH, +1, False),
+    (r"(?:towards?|(?:closer|nearer)(?:\s+to)?|in\s+towards?|back\s+towards?)\s+(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
+     DEPTH, -1, False),  # "hold up, ..." is "wait a second", no height
     (r"back(?:ing)?\s+(?:off|away)|(?:well\s+)?back\s+from", DISTANCE, +1, False),
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
     (r"right\s+(?:up\s+to|next\s+to|by|now|away|there|here|above|over|against|into|before|after|past|through|across|"
@@ -200,9 +238,11 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)(?!\s+of\s+\w+ing\b)|steer\s+clear(?!\s+of\s+\w+ing\b)|give\s+\w+(?:\s+\w+)?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
     (r"(?:drag\w*|skim\w*)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+)?" + _SURFACE,
      VERTICAL, -1, False),
-    (r"miles?\s+(?:away\s+)?from|a\s+mile\s+(?:away\s+)?from|miles\s+away|(?:keeps?|kept|keeping)\s+(?:its|too\s+much|so\s+much|a\s+lot\s+of|such\s+a)\s+distance", DISTANCE, +1, False),
+    (r"at\s+arm'?s\s+length|(?:the\s+)?(?:other|opposite)\s+way\s+from|miles?\s+(?:away\s+)?from|a\s+mile\s+(?:away\s+)?from|miles\s+away|(?:keeps?|kept|keeping)\s+(?:its|(?:way\s+|far\s+)?too\s+much|so\s+much|a\s+lot\s+of|such\s+a)\s+distance", DISTANCE, +1, False),
     # the support surface means vertical
-    (rf"(?:(?:further|farther)\s+(?:away\s+)?from|away\s+from)\s+{_SURFACE}", VERTICAL, +1, False),
+    (rf"(?:(?:further|farther)\s+(?:away\s+)?from|away\s+from)\s+{_SURFACE}|"
+     rf"clear(?:s|ing)?\s+(?:of\s+)?{_SURFACE}\s+(?:by\s+(?:more|a\s+(?:bigger|wider|larger)|extra)|better|more|higher|with\s+more)",
+     VERTICAL, +1, False),
     (rf"(?:(?:closer|close|near|nearer)(?:\s+to)?|towards?|hug(?:s|ging)?|down\s+to)\s+{_SURFACE}", VERTICAL, -1, False),
     # "over the table", "on the table" mostly say where ("skim lower over the table"): weak, so
     # they count only when nothing stronger speaks for height
@@ -215,6 +255,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      DISTANCE, +1, False),
     (r"(?:less|smaller|shorter|decrease(?:d)?(?:\s+the)?|reduce(?:d)?(?:\s+the)?)\s+(?:distance|room|space|gap|clearance)", DISTANCE, -1, False),
     (r"next\s+to|up\s+to|get\s+to|come\s+to|go\s+by|on\s+top\s+of", DISTANCE, -1, False),
+    # closeness as friendship: "get cozier with the board", "cosy up to the apple", "snug with the bowl"
+    (r"(?:cos|coz)(?:y|ier|ied|ies|ying)(?:\s+up)?(?:\s+(?:to|with))?|snug(?:gle|gles|gled|gling|ger|gly)?(?:\s+up)?(?:\s+(?:to|with))?|"
+     r"cuddl(?:e|es|ed|ing)(?:\s+up)?(?:\s+to)?|(?:friendl(?:y|ier)|chumm(?:y|ier)|intimate|cosier)\s+with|"
+     r"tighten\s+(?:it|that|this|things|the\s+(?:path|turn|curve|gap))?\s*up|tuck\s+(?:it\s+|that\s+)?in", DISTANCE, -1, False),
     # height, speed, as phrases
     (r"(?:more|increase(?:\s+the)?|greater)\s+(?:height|altitude|elevation)", VERTICAL, +1, False),
     (r"(?:less|reduce(?:\s+the)?|decrease(?:\s+the)?|lower\s+the)\s+(?:height|altitude|elevation)", VERTICAL, -1, False),
@@ -224,18 +268,26 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # problem, so a description frame flips them; said as a request they are the wish
     (r"up\s+in\s+the\s+(?:clouds|air|sky)|sky\s*high", VERTICAL, +1, False),
     (r"zip(?:s|ped|ping)?(?:\s+(?:through|along|past|by))?|whizz?(?:es|ed|ing)?", SPEED, +1, False),
+    (r"(?:at\s+)?warp\s+speed|like\s+the\s+clappers|(?:at\s+)?full\s+(?:tilt|pelt)|hell\s+for\s+leather|like\s+greased\s+lightning|"
+     r"lightning[\s-]+(?:fast|quick|speed)|rocket(?:s|ed|ing)?(?:\s+(?:past|by|through|along))?", SPEED, +1, False),
+    (r"glacial(?:ly)?(?:\s+pace)?|at\s+a\s+crawl|like\s+a\s+sloth", SPEED, -1, False),
+    # verbs of fast motion along a path: "it tears past the bowl", "it barrels by the cup" (before
+    # "past" and "by" are claimed as places)
+    (r"(?:tear(?:s|ing)?|tore|barrel(?:s|ed|led|ing|ling)?|hurtl(?:e|es|ed|ing)|shoot(?:s|ing)?|shot|dash(?:es|ed|ing)?|"
+     r"dart(?:s|ed|ing)?|charg(?:e|es|ed|ing)|blast(?:s|ed|ing)?|whip(?:s|ped|ping)?|bolt(?:s|ed|ing)?|career(?:s|ed|ing)|"
+     r"rush(?:es)?)\s+(?:right\s+)?(?:past|by|through|around|along|over|near)", SPEED, +1, False),
     # single words
     (r"up(?:wards?)?|higher|high|raise[sd]?|raising|rise[sn]?|rising|rose|lift(?:s|ed|ing)?|top|upper|elevate[sd]?|elevating|ascend(?:s|ing)?|taller", VERTICAL, +1, False),
     (r"down(?:wards?)?|lower(?:s|ed|ing)?|low|bottom|descend(?:s|ing)?|drop(?:s|ped|ping)?|dip(?:s|ped|ping)?|sink(?:s|ing)?|sag(?:s|ged|ging)?|duck(?:s|ing)?(?:\s+under)?", VERTICAL, -1, False),
-    (r"right(?:wards?)?|starboard", LATERAL, +1, False),
-    (r"left(?:wards?)?|port", LATERAL, -1, False),
+    (r"right(?:wards?)?|righter|starboard", LATERAL, +1, False),
+    (r"left(?:wards?)?|lefter|port", LATERAL, -1, False),
     (r"forwards?|front|ahead|advance[sd]?|onwards?", DEPTH, +1, False),
     (r"back(?:wards?)?|behind|rear|retreat(?:s|ing)?", DEPTH, -1, False),
     (r"further|farther|away|avoid(?:s|ed|ing)?(?!\s+(?:\w+ing|the\s+(?:left|right|top|bottom|front|back))\b)|clear(?!\s+of\s+\w+ing\b)|distant|far|apart|wide(?:r|ly)?", DISTANCE, +1, False),
     (r"closer|close(?:ly)?|near(?:er|by)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|crowd(?:s|ed|ing)?|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?|against", DISTANCE, -1, False),
     (r"to|at|by|past", DISTANCE, -1, True),
     (r"around", DISTANCE, +1, True),  # "go around the cup"; but "tighter around the box" is closer
-    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
+    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:es|ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|speedy|urgen(?:cy|t|tly)|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
     (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|carefully|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:s|ing)?|creep(?:s|ing)?", SPEED, -1, False),
     (r"big(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|(?<=too\s)(?:big|large)\b|bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|(?:more|much)\s+(?:food|of\s+it)", BITE, +1, False),
     (r"(?<=too\s)small\b|small(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|smaller|shallower|fewer|lighter|tin(?:y|ier)(?!\s+(?:bit|little|touch|amount|notch|tad|fraction|smidge|hair|step)\b)|skimp\w*|less\s+(?:food|of\s+it)", BITE, -1, False),
@@ -252,7 +304,8 @@ _COMPLAINT = re.compile(
     r"comes|came|swings|swung|drifts|drifted|hangs|hung|flies|flew|zooms|zoomed|dawdles|dawdled|creeps|crept|crawls|"
     r"crawled|races|raced|rushes|rushed|drags|dragged|scrapes|scraped|hugs|hugged|sags|sagged|dips|dipped|passes|"
     r"passed|runs|ran|heads|headed|veers|veered|zips|zipped|whizzes|whizzed|shoots|shot|speeds|sped|hurtles|"
-    r"hurtled|darts|darted|dashes|dashed|tears|tore|barrels|charges|charged|sinks|sank|drops|dropped|falls|fell|"
+    r"hurtled|darts|darted|dashes|dashed|tears|tore|barrels|barrelled|barreled|rockets|rocketed|blasts|blasted|bolts|bolted|"
+    r"whips|whipped|careers|careered|overshoots|overshot|strays|strayed|wanders|wandered|leans|leaned|charges|charged|sinks|sank|drops|dropped|falls|fell|"
     r"rises|rose|climbs|climbed|floats|floated|soars|soared|skims|skimmed|touches|touched|brushes|brushed|"
     r"approaches|approached|nears|neared|avoids|avoided)\b"
     r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were|\s+keep)\b|\bbe\s+any\b"
@@ -265,6 +318,12 @@ _COMPLAINT = re.compile(
 """A description of the motion as it is ("it's hugging the bowl", "it drifts left"): a
 direction word after it in the same clause is the problem, so it is flipped, like "too"
 (past tenses too: "it scraped along the table" wants higher)."""
+_DEGREE_JUDGEMENT = re.compile(
+    r"\b(?:kinda|kind\s+of|sorta|sort\s+of|rather|quite|pretty|fairly|somewhat)(?=\s+(?:slow|fast|quick|high|low|close|near|far)\b)"
+)
+"""A plain adjective after a degree word and no motion verb judges the motion ("sorta slow if
+you ask me", "pretty low", "rather fast, no?"): a complaint, so the word is flipped like
+"too" ("go pretty slow" and "keep it fairly low" are requests: their verb comes first)."""
 _EXPECTED = re.compile(
     r"\b(?:supposed|meant|should|ought|needs?|need\s+to|has\s+to|have\s+to|had\s+to|got\s+to|gotta|going\s+to|gonna|"
     r"wants?|wanted|wanna|would|could|must|will|better|able|allowed|expected|told|asked)\b"
@@ -279,6 +338,13 @@ _HYPOTHETICAL = re.compile(
 """Just before a description frame, a wish ("I wish it moved more to the left", "would be
 great if it went higher", "it was better when it was higher"): the frame says what is
 wanted, so it flips nothing."""
+_BEFORE = re.compile(r"\b(?:in\s+the\s+past|before|earlier|last\s+time|previously|originally|at\s+first|the\s+first\s+time)\b")
+_REDO = re.compile(
+    r"\b(?:do\s+(?:that|it|the\s+same)(?:\s+again)?|like\s+(?:that|before|it\s+was)|as\s+(?:before|it\s+was)|"
+    r"same\s+as\s+(?:before|that|then)|(?:go|get)\s+back\s+to\s+(?:that|how\s+it\s+was)|(?:i\s+)?(?:preferred|liked|loved)\s+(?:that|it))\b"
+)
+"""What the motion did before, said beside "do that again" ("in the past it went higher, do
+that"): the description is what is wanted, so its frame flips nothing."""
 _COPULA_NOT = r"(?:\b(?:is|was|are|were|be)\s+not|\b(?:isn'?t|wasn'?t|aren'?t|weren'?t)|'s\s+not|'re\s+not)\s+"
 _DOUBLE_NEGATION = re.compile(_COPULA_NOT + r"(?:\w+\s+){0,2}?(?:too|way\s+too|far\s+too)\s+(?:\w+\s+)?$")
 """A statement that the motion is not too much ("it isn't too slow", "it's not too high"):
@@ -314,7 +380,12 @@ verb: "look at the bowl" mentions the bowl, it does not ask to approach it."""
 
 _NEGATOR = re.compile(
     r"\b(?:not|no|never|nor|without|stop(?:s|ped)?|quit|less|too|over(?:shot|shoots?|shooting|did|does|done)|don'?t|doesn'?t|didn'?t|isn'?t|aren'?t|"
-    r"wasn'?t|won'?t|shouldn'?t|mustn'?t|can'?t|cannot|opposite\s+(?:of|to)|instead\s+of|rather\s+than)\b|n't\b"
+    r"wasn'?t|won'?t|shouldn'?t|mustn'?t|can'?t|cannot|opposite\s+(?:of|to)|instead\s+of|rather\s+than|"
+    # "enough dawdling": "enough" before a gerund negates it
+    r"enough(?=\s+(?:of\s+(?:the|this|that|all\s+the)\s+)?[a-z]+ing\b)|"
+    # "nowhere near fast enough", "hardly high enough", "far from close enough" negate like "not" (with
+    # "enough", so the word is not flipped: it wants more); their "near" and "far" are no place (claimed)
+    r"nowhere(?=\s+near\b)|(?:hardly|barely|scarcely|(?<=\bfar\s)from)(?=\s+(?:\w+\s+)?\w+\s+enough\b))\b|n't\b"
     # avoiding a motion: "avoid going down", "refrain from speeding up", "prevent it from going
     # lower" (each was applied as the motion it avoids)
     r"|\b(?:avoid(?:s|ed|ing)?(?=\s+(?:\w+ing|the\s+(?:left|right|top|bottom|front|back))\b)|refrain(?:s|ed|ing)?\s+from|"
@@ -384,6 +455,13 @@ def is_sarcastic(text: str) -> bool:
     return bool(_SARCASM.search(_normalise(text)))
 
 
+def sarcastic_opener(text: str) -> str | None:
+    """The sarcastic opener of a line ("wow,", "oh great,"), or None: it governs every part
+    of the line after it, so a compound's parts are read with it."""
+    m = _SARCASM.search(_normalise(text))
+    return m.group(0) if m else None
+
+
 def _normalise(text: str) -> str:
     return " ".join(text.lower().replace("\u2019", "'").split())
 
@@ -451,6 +529,17 @@ def object_spans(text: str, names: Iterable[str]) -> list[tuple[int, int]]:
             continue
         for m in compiled(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b").finditer(text):
             out.append(m.span())
+    return out
+
+
+def _one_word_name_spans(text: str, names: Iterable[str]) -> list[tuple[int, int]]:
+    """Where a one-word object name follows a determiner ("the sink", "that top"): the name,
+    so a direction word it is elsewhere ("sink", "top", "drop") is no direction here."""
+    out = []
+    for name in names:
+        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
+        if len(words) == 1:
+            out.extend(m.span(1) for m in compiled(rf"\b(?:the|that|this|my|your)\s+({re.escape(words[0])}s?)\b").finditer(text))
     return out
 
 
@@ -564,6 +653,9 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             for i in range(m.start(), m.end()):
                 taken[i] = True
             raw.append((m.start(), m.end(), axis, side, weak, fixed))
+    singles = _one_word_name_spans(text, names)
+    if singles:  # "keep clear of the sink": the sink, not "sink" (down); patterns over the name still count
+        raw = [r for r in raw if not any(a <= r[0] and r[1] <= b for a, b in singles)]
     raw.sort()
     sides_named = [m.span() for m in _SIDE_REFERENCE.finditer(text)]
     raw = [r for r in raw if not any(a <= r[0] and r[1] <= b for a, b in sides_named)]  # "the one on the left"
@@ -571,6 +663,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                                                                   or _height_verb_on_a_thing(text, r[0], r[1], names)))]
     negations = [(m.start(), m.end()) for m in _NEGATOR.finditer(text) if not any(taken[m.start():m.end()])]
     complaints = [(m.start(), m.end()) for m in _COMPLAINT.finditer(text)]
+    complaints += [(m.start(), m.end()) for m in _DEGREE_JUDGEMENT.finditer(text)
+                   if not _MOTION_VERB.search(text[max(0, m.start() - 30):m.start()].split(",")[-1])]
     sarcastic = _SARCASM.search(text)
     unsure_opener = None
     if sarcastic is not None and not _SARCASM_CUE.search(text[sarcastic.end():]):
@@ -617,8 +711,17 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 n_end <= start and clause[n_start] == c and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS
                 for n_start, n_end in negations
             )
-            if negated and _ENOUGH.match(text[end:]):
+            enough_before = any(  # "not nearly far enough left": the "enough" may come before the word
+                n_end <= start and clause[n_start] == c and re.search(r"\benough\b", text[n_end:start])
+                and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS for n_start, n_end in negations
+            )
+            if negated and (_ENOUGH.match(text[end:]) or enough_before):
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                continue
+            if not negated and (_ENOUGH.match(text[end:]) or re.search(r"\benough\s+(?:to\s+the\s+)?$", text[:start])):
+                # "that's high enough", "close enough to the cup": satisfied, which says no way to go
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
                 continue
             # the nearest description frame before the word governs it ("it was nicer when it went
             # slower": "it went" after a wish, so nothing flips)
@@ -628,6 +731,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             complained = sarcastic is not None and sarcastic.end() <= start or (
                 frame is not None and not _EXPECTED.search(text[frame[1]:start])
                 and not _HYPOTHETICAL.search(text[:frame[0]])
+                and not (_BEFORE.search(text) and _REDO.search(text))
             )
             flipped = negated or complained
             if unsure_opener is not None and unsure_opener.end() <= start and not complained:

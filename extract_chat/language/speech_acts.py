@@ -96,6 +96,21 @@ def is_question(text: str) -> bool:
     return bool(_QUESTION.match(text)) and not _REQUEST_QUESTION.match(text)
 
 
+_STATEMENT = re.compile(
+    r"^\s*(?:(?:but|and|so|ok(?:ay)?|hmm+|look|well|see)[,\s]+)?(?:(?:the|this|that|my|your|our)\s+)?(?:object|it|they)\s+"
+    r"(?:is|are|was|were|sits|sit|stands|stand|looks|seems|'s|lies|rests)\b",
+    re.IGNORECASE,
+)
+"""A clause that says what a thing is like (a description, or a complaint said the same way)."""
+_CLAUSE = re.compile(r"\s*(?:[,;.!?]+|\b(?:so|and|but|then)\b)\s*", re.IGNORECASE)
+
+
 def is_description(masked: str) -> bool:
-    """A statement about where a scene object is (`masked`: names replaced by "object")."""
+    """A statement about where a scene object is (`masked`: names replaced by "object").
+    Several descriptions are one ("the bowl is fine, the cup is closer"); a description
+    followed by a clause that is none ("the bowl is empty now, you can get closer to it")
+    gives the reason for a request, which the matcher reads."""
+    clauses = [c for c in _CLAUSE.split(masked) if c and c.strip()]
+    if len(clauses) > 1 and not all(_STATEMENT.match(c) for c in clauses):
+        return False
     return bool(_DESCRIPTION.match(masked)) and not _COMPLAINT_WORDS.search(masked)

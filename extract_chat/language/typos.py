@@ -21,6 +21,29 @@ only when every target at that distance means the same thing. Words under 4 lett
 are left alone ("uo"); three-letter ones only lose a letter ("uup" -> "up", never
 "mow" -> "low"). Each correction is reported for the result's notes.
 
+Object names get three more allowances, because a slip in a name is read as an ABSENT
+object and refused ("further from the appel" said "there is no appel here"):
+- a name written joined, split or hyphenated ("flowerpot", "flower-pot" for "flower pot",
+  "tea pot" for "teapot") is the name (`_rejoin_names`);
+- a word of the dictionary that is not in the model's vocabulary (so a rare word) is read
+  as a scene object's word when it is that word with two neighbouring letters swapped
+  (the commonest slip) and the object's word is at least `OBJECT_RATIO` times as
+  frequent in pyspellchecker's list ("appel" 50 -> "apple" 24,670). Any other real word
+  stays itself and is refused as an absent object: "bowel" (3,754, beside "bowl" 21,756),
+  "skink" and "applet" (rare, but a letter more, not a swap); "cap", "mug" and "cpu" are in
+  the vocabulary, so they are never bent into "cup";
+- three-letter non-words may swap two letters or miss one ("jgu" -> "jug", "vse" ->
+  "vase", "cra" -> "car"; "lft" -> "left"), never change one ("mow" is no "low").
+Two-letter non-words become "up" only by a swap ("pu" is a word, so it stays) or by a
+neighbouring key on a QWERTY keyboard ("uo", "yp"): no other direction word has two letters.
+
+Two words typed as one ("moveleft", "goup") are split where exactly one cut gives a
+direction or motion word and another such word or a short verb ("go", "get", ...); a real word ("leftover", "teacup", "downright",
+"fasten") or a word with a fuzzy match is never split. When
+the closest targets mean different things, the one sharing the typed first letter wins
+("foward" is "forward", not "toward": first letters are seldom mistyped); otherwise the
+word is left alone.
+
 Stretched words ("sooo slow", "higherrr", "waaay too fast"): a letter typed three or more
 times in a row is no spelling any English word has, so the run is shortened to two
 letters ("tooo" -> "too", "fasterrr" -> "faster") or, when that is no word or a rare one
@@ -76,6 +99,82 @@ class Correction:
 
     def explain(self) -> str:
         return f"read {self.typed!r} as {self.meant!r}"
+
+
+OBJECT_RATIO = 100
+"""How much more frequent (pyspellchecker counts) a scene object's word must be than a
+rare dictionary word one edit from it for the word to be read as the object's: "appel"
+(50) -> "apple" (24,670) is 493 times; "bowel" (3,754) beside "bowl" (21,756) is 5.8
+times, so "the bowel" stays a thing of its own."""
+
+_KEYBOARD = ("qwertyuiop", "asdfghjkl", "zxcvbnm")
+_KEY_AT = {ch: (r, c) for r, row in enumerate(_KEYBOARD) for c, ch in enumerate(row)}
+
+
+def _neighbour_keys(a: str, b: str) -> bool:
+    """Whether two letters sit side by side (or diagonally) on a QWERTY keyboard."""
+    if a not in _KEY_AT or b not in _KEY_AT:
+        return False
+    (ra, ca), (rb, cb) = _KEY_AT[a], _KEY_AT[b]
+    return abs(ra - rb) <= 1 and abs(ca - cb) <= 1 and a != b
+
+
+def _two_letter_up(low: str) -> bool:
+    """A two-letter non-word typed for "up": swapped, or one key beside ("uo", "yp")."""
+    if len(low) != 2 or low == "up":
+        return False
+    if low == "pu":
+        return True
+    return (low[0] == "u" and _neighbour_keys(low[1], "p")) or (low[1] == "p" and _neighbour_keys(low[0], "u"))
+
+
+def _small_slip(typed: str, target: str) -> bool:
+    """For a three-letter word: the target has the same letters swapped, or one more."""
+    if len(target) == len(typed):
+        return sorted(target) == sorted(typed)
+    return len(target) == len(typed) + 1
+
+
+def _frequency(word: str) -> int:
+    return int(_english().word_frequency[word])
+
+
+def _rejoin_names(text: str, object_names: Iterable[str]) -> tuple[str, list[Correction]]:
+    """Object names written joined, split or hyphenated, replaced by the scene's spelling."""
+    fixes: list[Correction] = []
+    for name in sorted({n.lower() for n in object_names}, key=len, reverse=True):
+        letters = re.sub(r"[\s-]+", "", name)
+        if len(letters) < 5 or not letters.isalpha():
+            continue
+        # every way of cutting the letters at the name's word breaks or anywhere between two words
+        pattern = r"[\s-]?".join(re.escape(ch) for ch in letters)
+        for m in reversed(list(re.finditer(rf"\b{pattern}\b", text, flags=re.IGNORECASE))):
+            typed = m.group(0)
+            if typed.lower() == name or (" " not in typed and "-" not in typed and " " not in name and "-" not in name):
+                continue
+            if typed.count(" ") + typed.count("-") > 1:
+                continue
+            text = text[:m.start()] + name + text[m.end():]
+            fixes.append(Correction(typed, name))
+    return text, fixes[::-1]
+
+
+_JOINABLE = frozenset({"go", "get", "come", "bring", "keep", "stay", "it", "bit", "lot"})
+"""Short words a direction word is often typed onto ("goup", "itleft")."""
+
+
+def _split_joined(low: str, targets: dict[str, str]) -> str | None:
+    """Two words typed without the space between them ("moveleft" -> "move left"), when one
+    is a direction or motion word and the other one too or a word of `_JOINABLE` ("lowkey"
+    stays: "key" is neither); None unless exactly one cut does it."""
+    if len(low) < 4:
+        return None
+    cuts = []
+    for i in range(2, len(low) - 1):
+        a, b = low[:i], low[i:]
+        if (a in targets or b in targets) and all(w in targets or w in _JOINABLE for w in (a, b)):
+            cuts.append(f"{a} {b}")
+    return cuts[0] if len(cuts) == 1 else None
 
 
 RARE_RANK = 10_000
@@ -163,18 +262,26 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
     from rapidfuzz import process
     from rapidfuzz.distance import OSA
 
+    object_names = list(object_names)
+    text, joined = _rejoin_names(text, object_names)
     targets = dict(_direction_targets())
     for name in object_names:
         for w in _WORD.findall(name.lower()):
             if len(w) >= 3:
                 targets[w] = f"object:{w}"
     choices = list(targets)
-    fixes: list[Correction] = []
+    fixes: list[Correction] = list(joined)
     out: list[str] = []
     last = 0
     for m in _WORD.finditer(text):
         word = m.group(0)
         low = word.lower()
+        if len(low) == 2 and _two_letter_up(low) and not is_real_word(low):
+            out.append(text[last:m.start()])
+            out.append("up")
+            last = m.end()
+            fixes.append(Correction(word, "up"))
+            continue
         if len(low) < MIN_LETTERS or low in targets or _cheaply_real(low):
             continue
         short = _unstretched(low, targets)
@@ -188,16 +295,29 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             low = short  # then corrected like any other slip ("slooower" -> "sloower" -> "slower")
         limit = 1 if len(low) <= 6 else 2
         found = process.extract(low, choices, scorer=OSA.distance, score_cutoff=limit, limit=None)
-        if not found or _in_dictionary(low):
-            continue
-        if len(low) == 3:  # only a doubled or stray letter ("uup"), never "lol" -> "low"
-            found = [f for f in found if len(f[0]) < len(low)]
-        if not found or _in_dictionary(low):
+        if found and _in_dictionary(low):
+            # a rare real word: only a scene object's far more frequent word, two letters swapped ("appel")
+            found = [f for f in found if f[1] <= 1 and targets[f[0]].startswith("object:")
+                     and len(f[0]) == len(low) and sorted(f[0]) == sorted(low)
+                     and _frequency(f[0]) >= OBJECT_RATIO * max(_frequency(low), 1)]
+        if len(low) == 3:  # a doubled or stray letter ("uup"), a swap or a missed one; never "lol" -> "low"
+            found = [f for f in found if len(f[0]) < len(low) or _small_slip(low, f[0])]
+        if not found:
+            joined = None if _in_dictionary(low) else _split_joined(low, targets)
+            if joined is not None:  # "moveleft", "goup": two words typed without the space
+                out.append(text[last:m.start()])
+                out.append(joined)
+                last = m.end()
+                fixes.append(Correction(word, joined))
             continue
         best = min(d for _, d, _ in found)
         closest = [c for c, d, _ in found if d == best]
         if len({targets[c] for c in closest}) != 1:
-            continue
+            # first letters are seldom mistyped: "foward" is "forward", not "toward"
+            same_start = [c for c in closest if c[0] == low[0]]
+            if not same_start or len({targets[c] for c in same_start}) != 1:
+                continue
+            closest = same_start
         meant = min(closest, key=lambda c: (abs(len(c) - len(low)), -len(c), c))
         out.append(text[last:m.start()])
         out.append(meant)

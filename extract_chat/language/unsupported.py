@@ -23,11 +23,14 @@ import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
+from extract_chat.language.politeness import POLITE_IF
+
 _OBJ = r"(?:the|a|an|it|that|this|them|my|your|\w+)"
 _NOT_THE_ARM = (r"(?!(?:arm|gripper|tool|hand|path|trajectory|height|speed|pace|motion|movement|whole|end|wrist|"
                 r"robot|thing|route|line|level|bar|position|course|stakes|game|temperature|tempo|velocity|rate|clearance|gap|"
                 r"margin|distance|room|space|berth|"
-                r"bit|little|tad|touch|smidge|notch|lot|few|fraction|hair|couple|half|wee|small|tiny|hint|good)\b)")
+                r"bit|little|tad|touch|smidge|notch|lot|few|fraction|hair|couple|half|wee|small|tiny|hint|good|"
+                r"brakes?|gas|pedal|accelerator|throttle)\b)")
 """After "lift the" / "push the": what moves is the arm, not a thing ("lift the arm higher")."""
 
 _MOTION_OBJECT = (r"(?:{verb})(?:s|es|ed|ing)?\s+(?:the|its|your|this|that)\s+(?:whole\s+)?(?:motion|movement|move|path|"
@@ -63,9 +66,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:down|on|onto|in|into|inside|there|here|next\s+to|beside)|drop\s+off)\b"),
     ("gripper", "open or close the gripper",
      r"\b(?:(?:open|close|shut)\w*\s+(?:up\s+)?(?:the\s+|your\s+)?(?:gripper|hand|claw|fingers|jaws)|clamp\w*|"
-     r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|squeez\w*|pinch\w*|loosen\w*)"),
+     r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|(?<!\ba\s)(?<!\btight\s)squeez\w*|pinch\w*|loosen\w*)"),
     ("orientation", "change the tool's orientation",
-     r"\b(?:rotat\w*|tilt\w*|spin(?:s|ning)?|twist\w*|orient\w*|upright|"
+     r"\b(?:rotat\w*|(?<!full\s)tilt\w*|spin(?:s|ning)?|twist\w*|orient\w*|upright|"
      r"(?:turn|roll|angle|flip|aim)(?:s|ed|ing)?\s+(?:the\s+|your\s+)?(?:wrist|tool|gripper|hand|end\s+effector|camera|head|tip)|"
      r"upside\s+down|facing\s+(?:forward|down|up|back|away|left|right|the|towards?)|"
      r"(?:wrist|tool|gripper|hand|end\s+effector|camera)\s+(?:\w+\s+){0,2}(?:point\w*|facing|level|angled|tilted|still)|"
@@ -119,7 +122,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"steady\s+(?:speed|pace)|even\s+pace|accelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|"
      r"decelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|ramp\w*|gradual\w*|progressiv\w*|"
      r"little\s+by\s+little|(?:faster|slower)\s+and\s+(?:faster|slower)|as\s+you\s+go|over\s+time|"
-     r"(?:towards|toward|near|at)\s+the\s+(?:end|finish)|before\s+(?:the\s+)?(?:turns|corners|curves|bends|end|finish)|"
+     r"(?:towards|toward|near|at)\s+the\s+(?:end|finish)(?!\s+of\s+(?:the\s+|this\s+|my\s+)?(?:day|week|month|year|shift|session|meeting))|before\s+(?:the\s+)?(?:turns|corners|curves|bends|end|finish)|"
      r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as|over|towards)|"
      # a slowdown undone later: "slow down, then speed back up", "get back up to speed"
      r"(?:speed|pick|build|ramp)\w*\s+(?:it\s+|things\s+)?back\s+up|back\s+up\s+to\s+(?:full\s+)?speed|"
@@ -132,7 +135,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # a part of the run in time, said of the speed: "ease off at the start", "quicker towards the middle"
      rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+{_RUN_PART}|{_RUN_PART}\s*,?(?:\s+\w+){{0,3}}?\s+{_SPEED_WORD})"),
     ("task", "do other tasks (pour, push, press, stir, wipe, shake, throw, fetch ...)",
-     r"\b(?:pour\w*|stir(?:s|red|ring)?|wip(?:e|es|ed|ing)|throw\w*|toss\w*|shak(?:e|es|ing)|wash\w*|"
+     r"\b(?:pour\w*|stir(?:s|red|ring)?|wip(?:e|es|ed|ing)|throw\w*|toss\w*|shak(?:e|es|ing)\b|wash\w*|"
      r"fetch\w*|(?:push|press|poke|prod|tap|flick|kick|pull|drag|slide)(?:es|s|ed|ing)?\s+(?:on\s+)?(?:the|a|an|that|this)\s+"
      + _NOT_THE_ARM + r"\w+|(?:bring|hand|pass)\s+(?:me|us)\b|fill\s+(?:up\s+)?(?:the|it|a)\b|empty\s+(?:the|it)\b|"
      r"turn\s+(?:on|off)\s+the|switch\s+(?:on|off)|water(?:s|ed|ing)?\s+(?:it|them|the)\b|"
@@ -155,7 +158,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?!\s+(?:\d|about|around|roughly|approximately|one|two|three|four|five|six|seven|eight|nine|ten|twenty|"
      r"thirty|fifty|half|a\s+(?:few|couple|quarter|third|half)))"),
     ("conditional", "follow conditions (if / whenever / until ...)",
-     r"\b(?:whenever|(?:every|each)\s+time\s+(?=you|it|we|the|someone|somebody|anyone|there)|in\s+case|unless|as\s+soon\s+as|"
+     r"\b(?:whenever(?!\s+you(?:'re|\s+are)\s+ready|\s+you\s+(?:can|like|want|get\s+a\s+(?:chance|moment|sec|minute)))|(?:every|each)\s+time\s+(?=you|it|we|the|someone|somebody|anyone|there)|in\s+case|unless|as\s+soon\s+as|"
      r"only\s+(?:\w+\s+){0,4}?(?:when|if|while|once)\b|until|till|"
      r"when\s+(?:the|a|an|someone|somebody|anyone|something|people|a\s+person)\s+(?:\w+\s+){0,2}?"
      r"(?:is|are|moves|move|gets|get|comes|come|falls|appears|shows\s+up)\b|"
@@ -174,6 +177,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"after\s+the\s+goal|at\s+the\s+finish)\b"),
 )
 _RELATION_VERBS = (
+    "because|since|cause|cos|while|whilst|although|though|if|unless|until|once|whether|without|as|so|"
     "avoid|avoiding|approach|approaching|pass|passing|clear|clearing|skirt|dodge|miss|mind|watch|hug|hugging|graze|"
     "grazing|brush|touch|nudge|hit|hitting|bump|bumping|crowd|crowding|near|reach|reaching|follow|circle|round|"
     "give|keep|leave|stay|see|spare|respect|protect|dodge|sidestep|bypass|beware|evade|circumvent|shun|hurry|rush|speed|slow|go|get|come|"
@@ -209,7 +213,7 @@ distance height gap space room edge corner corners turns line point points thing
 whole rest area spot place line course camera finish halfway clouds sky air earth comfort liking taste train
 deadline maniac gas brake brakes pedal accelerator moment second seconds bit lot little time day afternoon morning evening night week
 previous current original upper lower part section half last first next new old usual other object objects obstacle obstacles things
-very least most moment minute minutes rate pace level lead way
+very least most moment minute minutes rate pace level lead way base metal
 """.split())
 
 _SLOT_WORDS = (
@@ -256,8 +260,9 @@ def normalise(text: str) -> str:
 
 
 _WISH = re.compile(
-    r"\b(?:(?:would|'d|will|'ll)\s+be\s+(?:\w+\s+)?(?:nice|great|good|better|best|lovely|ideal|cool|awesome|helpful|"
-    r"preferable|perfect|grand|fab|brilliant|amazing)|(?:i'?d|i\s+would|i\s+will|i'?ll|we'?d)\s+(?:like|prefer|love|appreciate)"
+    r"\b(?:(?:would|'d|will|'ll|might|could|may)\s+(?:be|look|seem|feel|work|go)\s+(?:\w+\s+)?(?:nice|nicer|neater|cleaner|safer|"
+    r"easier|great|good|better|best|lovely|ideal|cool|awesome|helpful|"
+    r"preferable|perfect|grand|fab|brilliant|amazing)|(?:would|'d|will|'ll|might|could)\s+(?:really\s+|also\s+)?help|(?:i'?d|i\s+would|i\s+will|i'?ll|we'?d)\s+(?:like|prefer|love|appreciate)"
     r"(?:\s+it)?|(?:i\s+)?(?:wouldn'?t|would\s+not|don'?t|do\s+not)\s+mind(?:\s+it)?|what|how\s+about|as|even|"
     r"wonder(?:ing|ed)?|see|ask(?:ing|ed)?|know|tell\s+me)\s+(if)\b"
 )
@@ -267,9 +272,10 @@ slower"): a polite request, not a condition the path should follow."""
 
 _POLITE_IF = re.compile(
     r"\bif\s+(?:it'?s|its|it\s+is|that'?s|that\s+is)\s+(?:not\s+too\s+much\s+(?:trouble|bother|hassle)|"
-    r"(?:ok(?:ay)?|alright|all\s+right|fine|possible)(?:\s+with\s+you)?)\b"
+    r"(?:ok(?:ay)?|alright|all\s+right|fine|possible)(?:\s+with\s+you)?)\b|\b" + POLITE_IF
 )
-"""A polite "if" ("could you, if it's not too much trouble, shift it left"): no condition."""
+"""A polite "if" ("could you, if it's not too much trouble, shift it left", "if it's no
+trouble", "if you have a moment": `politeness`): no condition."""
 
 
 def _without_wishes(low: str) -> str:
@@ -346,7 +352,7 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
             continue
         if any(w in known for w in words):
             continue
-        if first in NOT_OBJECTS or first.rstrip("s") in NOT_OBJECTS:
+        if first in NOT_OBJECTS or first.rstrip("s") in NOT_OBJECTS or _MOTION_GERUND.fullmatch(first):
             continue
         noun = first if second is None or second in _STOP else f"{first} {second}"
         if noun not in out:
@@ -387,6 +393,12 @@ def _conflicting_modifier(modifier: str, head: str, names: Sequence[str]) -> boo
     return modifier not in NOT_OBJECTS and modifier not in _STOP
 
 
+_MOTION_GERUND = re.compile(
+    r"(?:rush|dawdl|crawl|creep|speed|rac|zoom|hurry|hurry|swing|dipp|sagg|drift|veer|flail|lurch|dash|dart|"
+    r"tear|bolt|wander|hover|climb|sink|drop|rise|dragg|scrap|grind|graz|bump|clipp|knock)ing"
+)
+"""What the motion does, said as a noun ("less of the rushing", "the dipping near the cup"):
+no thing of the scene."""
 _STOP = frozenset("""
 and or but then while please a bit too so more less is was it its by to for with at in on of like as when
 if again instead now though either very again slightly little also keeping going

@@ -1,0 +1,46 @@
+"""Axis notation ("+z a bit", "go -x", "positive y"), read as the direction word it names.
+
+Why: people who work with robots say which way as a signed axis. The direction lexicon
+(`polarity`) reads words, and a sign before a letter is no word (its word boundaries do
+not even see "+z"), so "+z a bit" was refused as out of scope. The letters map onto the
+features' own axes, by their ids: z_cart_increase is up, x_cart_increase forward,
+y_cart_increase right (the manipulation pack's convention), so "+y" is "right".
+
+Only a sign glued to a lone letter x, y or z, or "positive"/"negative" before one, counts:
+"x-ray" and "a z-score" have a letter followed by a hyphen and a word, not a sign, and
+"the x- and y-axes" names axes.
+"""
+
+from __future__ import annotations
+
+import re
+
+WORDS = {("z", "+"): "up", ("z", "-"): "down", ("x", "+"): "forward", ("x", "-"): "back",
+         ("y", "+"): "right", ("y", "-"): "left"}
+"""(axis letter, sign) -> the direction word the features use for it."""
+
+_SIGNED = re.compile(
+    r"(?<![\w+-])(?:(?P<sign>[+-])\s?(?P<axis>[xyz])|(?P<axis2>[xyz])\s?(?P<sign2>[+-])|"
+    r"(?P<word>positive|negative)\s+(?P<axis3>[xyz]))(?![\w+-]|-\w|\s*(?:and|or|,|/)\s*[xyz]\b|\s*ax[ie]s\b)",
+    re.IGNORECASE,
+)
+
+
+def read_axis_notation(text: str) -> tuple[str, str | None]:
+    """(text with each signed axis replaced by its direction word, a note or None)."""
+    said: list[str] = []
+
+    def word(m: re.Match) -> str:
+        if m.group("word"):
+            axis, sign = m.group("axis3").lower(), "+" if m.group("word").lower() == "positive" else "-"
+        else:
+            axis = (m.group("axis") or m.group("axis2")).lower()
+            sign = m.group("sign") or m.group("sign2")
+        meant = WORDS[(axis, sign)]
+        said.append(f"{m.group(0)!r} as {meant!r}")
+        return meant
+
+    out = _SIGNED.sub(word, text)
+    if not said:
+        return text, None
+    return out, "read axis notation " + ", ".join(said)
