@@ -786,6 +786,13 @@ def _read_polarity(text: str, object_names: tuple[str, ...]) -> tuple[tuple[str,
     # near the cup", "the path dips too much near the apple", "go higher near the bowl")
     other_clauses = {h.clause for h in hits if h.axis not in (DISTANCE, BITE) and not h.weak}
     hits = [h for h in hits if not (h.axis == DISTANCE and h.clause in other_clauses and h.words in _LOCATIVE)]
+    # a clause that only places ("near the apple, it's too close"): its place word is where, when another
+    # clause says which way with a word that is no place word
+    said_way = {h.clause for h in hits if h.axis == DISTANCE and (h.words not in _LOCATIVE or h.flipped) and not h.weak}
+    lone_place = {c for c in {h.clause for h in hits} if all(h.axis == DISTANCE and h.words in _LOCATIVE and not h.flipped
+                                                               for h in hits if h.clause == c)}
+    if said_way:
+        hits = [h for h in hits if not (h.clause in lone_place and h.clause not in said_way)]
     for hit in hits:
         by_axis.setdefault(hit.axis, []).append(hit)
     out: dict[str, Evidence] = {}

@@ -178,6 +178,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
 )
 _RELATION_VERBS = (
     "because|since|cause|cos|while|whilst|although|though|if|unless|until|once|whether|without|as|so|"
+    "regarding|concerning|re|for|on|wrt|with|like|unlike|versus|vs|"
     "avoid|avoiding|approach|approaching|pass|passing|clear|clearing|skirt|dodge|miss|mind|watch|hug|hugging|graze|"
     "grazing|brush|touch|nudge|hit|hitting|bump|bumping|crowd|crowding|near|reach|reaching|follow|circle|round|"
     "give|keep|leave|stay|see|spare|respect|protect|dodge|sidestep|bypass|beware|evade|circumvent|shun|hurry|rush|speed|slow|go|get|come|"

@@ -374,3 +374,13 @@ def test_enough_said_as_satisfied_moves_nothing(matcher, kitchen, line):
     """Each moved before (lower, faster, closer, right): satisfied is no direction."""
     r = matcher.match(line, kitchen)
     assert not r.features, r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("by the bowl, it gets too close", "obj_distance_increase:bowl"),  # a clause that only places
+    ("near the jug, you're too close", "obj_distance_increase:water jug"),
+    ("concerning the apple, it's much too close", "obj_distance_increase:apple"),  # a topic is no act on it
+])
+def test_a_placing_clause_and_a_topic_are_no_change_of_their_own(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
