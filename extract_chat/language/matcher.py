@@ -856,7 +856,13 @@ class Matcher:
             chosen.append(r.features[0])
             notes.extend(f"{part!r}: {n}" for n in r.notes)
         if len({f.feature.id for f in chosen}) != len(chosen):
-            return None
+            if any(f.amount is not None or f.factor is not None or f.min_distance is not None for f in chosen) \
+                    or len({f.feature.id for f in chosen}) < 2:
+                return None
+            # "it crawls near the apple; speed up there and go a bit higher": one change said twice, and another
+            kept = [f for i, f in enumerate(chosen) if f.feature.id not in {g.feature.id for g in chosen[:i]}]
+            notes.append(f"compound: {len(chosen) - len(kept)} part(s) said a change again: done once")
+            chosen = kept
         ids = {f.feature.id for f in chosen}
         clash = next((f for f in chosen if f.feature.opposite_id in ids), None)
         if clash is not None:

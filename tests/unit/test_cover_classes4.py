@@ -384,3 +384,10 @@ def test_enough_said_as_satisfied_moves_nothing(matcher, kitchen, line):
 def test_a_placing_clause_and_a_topic_are_no_change_of_their_own(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == [expected], r.explain()
+
+
+def test_a_change_said_twice_in_a_compound_is_done_once(matcher, kitchen):
+    r = matcher.match("it dawdles by the bowl; speed up there, and go a bit left", kitchen)
+    assert ids(r) == ["obj_speed_increase:bowl", "y_cart_decrease"], r.explain()
+    r = matcher.match("left, then higher, then left again", kitchen)
+    assert ids(r) == ["y_cart_decrease", "z_cart_increase"], r.explain()
