@@ -251,10 +251,16 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # distance, as phrases
     (r"(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the))\s+(?:distance|room|space|gap|clearance|berth)|"
      r"(?:a|some)\s+(?:good|safe|fair|decent|healthy|respectful|bigger|larger)\s+distance|"
-     r"(?:make|leave|allow|give)\s+(?:some|more|a\s+bit\s+(?:of|more)|plenty\s+of)\s+(?:room|space|distance|clearance)",
+     r"(?:make|leave|allow|give)\s+(?:some|more|a\s+bit\s+(?:of|more)|plenty\s+of)\s+(?:room|space|distance|clearance)|"
+     # "make room for the cup", "the long way round the apple", "out of the bowl's way",
+     # "put some distance between it and the cup"
+     r"(?:make|leave)\s+(?:room|space)\s+for|(?:the\s+)?long\s+way\s+(?:round|around)|"
+     r"out\s+of\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?'s\s+way|out\s+of\s+(?:its|their|his|her)\s+way|"
+     r"(?:put|get|keep|leave)\s+(?:some\s+|more\s+|a\s+bit\s+of\s+|a\s+little\s+|a\s+lot\s+of\s+)?(?:distance|space|room)\s+(?:between|from)",
      DISTANCE, +1, False),
     (r"(?:less|smaller|shorter|decrease(?:d)?(?:\s+the)?|reduce(?:d)?(?:\s+the)?)\s+(?:distance|room|space|gap|clearance)", DISTANCE, -1, False),
-    (r"next\s+to|up\s+to|get\s+to|come\s+to|go\s+by|on\s+top\s+of", DISTANCE, -1, False),
+    (r"next\s+to|up\s+to|get\s+to|come\s+to|go\s+by|on\s+top\s+of|cut(?:s|ting)?\s+(?:the\s+)?corners?\s+(?:at|by|near|round|around)",
+     DISTANCE, -1, False),
     # closeness as friendship: "get cozier with the board", "cosy up to the apple", "snug with the bowl"
     (r"(?:cos|coz)(?:y|ier|ied|ies|ying)(?:\s+up)?(?:\s+(?:to|with))?|snug(?:gle|gles|gled|gling|ger|gly)?(?:\s+up)?(?:\s+(?:to|with))?|"
      r"cuddl(?:e|es|ed|ing)(?:\s+up)?(?:\s+to)?|(?:friendl(?:y|ier)|chumm(?:y|ier)|intimate|cosier)\s+with|"
@@ -287,7 +293,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"closer|close(?:ly)?|near(?:er|by)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|crowd(?:s|ed|ing)?|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?|against", DISTANCE, -1, False),
     (r"to|at|by|past", DISTANCE, -1, True),
     (r"around", DISTANCE, +1, True),  # "go around the cup"; but "tighter around the box" is closer
-    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:es|ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|speedy|urgen(?:cy|t|tly)|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
+    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:es|ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|speedy|urgen(?:cy|t|tly)|haste|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
     (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|carefully|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:s|ing)?|creep(?:s|ing)?", SPEED, -1, False),
     (r"big(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|(?<=too\s)(?:big|large)\b|bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|(?:more|much)\s+(?:food|of\s+it)", BITE, +1, False),
     (r"(?<=too\s)small\b|small(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|smaller|shallower|fewer|lighter|tin(?:y|ier)(?!\s+(?:bit|little|touch|amount|notch|tad|fraction|smidge|hair|step)\b)|skimp\w*|less\s+(?:food|of\s+it)", BITE, -1, False),

@@ -391,3 +391,14 @@ def test_a_change_said_twice_in_a_compound_is_done_once(matcher, kitchen):
     assert ids(r) == ["obj_speed_increase:bowl", "y_cart_decrease"], r.explain()
     r = matcher.match("left, then higher, then left again", kitchen)
     assert ids(r) == ["y_cart_decrease", "z_cart_increase"], r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("make some room for the jug", "obj_distance_increase:water jug"), ("make room for the bowl", "obj_distance_increase:bowl"),
+    ("go the long way around the cup", "obj_distance_increase:cup"), ("cut the corner by the apple", "obj_distance_decrease:apple"),
+    ("keep out of the jug's way", "obj_distance_increase:water jug"), ("with less haste", "speed_decrease"),
+    ("put a bit more space between it and the bowl", "obj_distance_increase:bowl"),
+])
+def test_room_and_haste_idioms(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
