@@ -73,7 +73,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"^(?:can'?t|cannot|couldn'?t|won'?t|wouldn'?t)\s+(?:it|you|we|the\s+(?:arm|robot))(?=[^?]*\?+\s*$)", None, 0),
     (r"bump\s+it\s+up", VERTICAL, +1),
     (r"(?:hit|pump|tap|slam\s+on|apply|touch|step\s+on|put\s+on)\s+the\s+brakes?|rein\s+(?:it\s+|things\s+|that\s+)?in|"
-     r"throttle\s+(?:it\s+|things\s+)?(?:back|down)|\w+\s+(?:it\s+)?back\s+(?:on\s+)?the\s+(?:speed|pace|tempo)", SPEED, -1),
+     r"throttle\s+(?:it\s+|things\s+)?(?:back|down)|dial\s+(?:it|things|that)\s+back|\w+\s+(?:it\s+)?back\s+(?:on\s+)?the\s+(?:speed|pace|tempo)", SPEED, -1),
     # a particle said of the speed: "crank it up a notch, speed-wise", "throttle it up"
     (r"(?:crank|turn|dial|ramp|kick|notch|bump|step|throttle)\s+(?:it\s+|things\s+)?up(?=[^.!?]*\b(?:speed|pace|tempo)(?:-?wise)?\b)|"
      r"throttle\s+(?:it\s+)?up|give\s+it\s+(?:some\s+more|some|more|a\s+(?:little|bit|lot)\s+(?:more|of))\s+(?:welly|gas|juice|oomph|pep|beans|zip|hustle|speed)",
@@ -153,6 +153,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # phrasal verbs of calming whose particle is no direction
      r"let\s+up|lighten\s+up|settle\s+down|simmer\s+down|wind\s+(?:it\s+)?down|cool\s+(?:it\s+)?down|chill\s+out", SPEED, -1, False),
     (r"hold\s+up(?=\s*(?:[,.!;:-]|$))", None, 0, False),
+    # "creep it back", "creep it closer": a verb of moving a little, not of speed
+    (r"creep(?=\s+(?:it|them|the\s+\w+)\s+(?:back|forward|up|down|left|right|over|in|out|along|closer|nearer|further|"
+     r"farther|away|towards?|a\s+(?:bit|little|touch|tad))\b)", None, 0, False),
     (r"back(?=\s+(?:to\s+the\s+)?(?:right|left)\b)", None, 0, False),  # "bring it back right": a return, not depth
     # near and far that are no place: "in the near future", "far out, ...", "so far so good", "by far"
     # "a down-to-earth request" describes (but "bring it down to earth" is lower)

@@ -402,3 +402,13 @@ def test_a_change_said_twice_in_a_compound_is_done_once(matcher, kitchen):
 def test_room_and_haste_idioms(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("creep it forward a touch", "x_cart_increase"),  # was slower and forward: "creep it" is moving a little
+    ("dial it back by the jug", "obj_speed_decrease:water jug"),  # was back (depth)
+    ("creep past the apple", "obj_speed_decrease:apple"),  # "creep" alone is still slow
+])
+def test_creep_it_and_dial_it_back(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
