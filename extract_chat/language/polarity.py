@@ -172,7 +172,11 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"back(?:ing)?\s+(?:off|away)|(?:well\s+)?back\s+from", DISTANCE, +1, False),
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
     (r"right\s+(?:up\s+to|next\s+to|by|now|away|there|here|above|over|against|into|before|after|past|through|across|"
-     r"along|around|under|beside|alongside|in\s+front|on\s+top|onto|at)|all\s+right|that's\s+right|"
+     r"along|around|under|beside|alongside|in\s+front|on\s+top|onto|at|"
+     # "right" = directly, before a place word: "right in my face", "right behind the cup", "right out over"
+     r"in(?=\s+(?:the|my|your|his|her|our|their|its|front|between|there|here)\b)|inside|behind|below|beneath|underneath|"
+     r"out(?=\s+(?:over|of|past|by|near|in|on|at|to|into|onto|beyond)\b)|off\s+(?:the|my|its)|close\s+to|near\s+(?:the|my|it)|"
+     r"between|within)|all\s+right|that's\s+right|"
      # fixed expressions with a direction word in them that ask for no motion
      r"you(?:'re|\s+are)\s+right|what'?s\s+up|"
      # "right" = correct before a noun of judgement: "the right idea", "right call", "on the right track"

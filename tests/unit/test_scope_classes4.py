@@ -381,3 +381,14 @@ def test_height_words_about_other_things_move_nothing(matcher, kitchen, line):
 def test_height_words_about_the_motion_stay(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", ["it's right in the way", "it passes right behind the apple", "it hangs right out over the bowl"])
+def test_right_as_directly_before_a_place_is_no_direction(line):
+    assert "lateral" not in read_polarity(line, NAMES), read_polarity(line, NAMES)
+
+
+@pytest.mark.parametrize("line, expected", [("go right in a moment", "y_cart_increase"), ("right, a bit", "y_cart_increase")])
+def test_right_before_other_words_stays_a_direction(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
