@@ -200,6 +200,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # a height word in other senses: "up for it", "drop me a line", "turn up the music"
      r"up\s+for\s+(?:it|that|this|a|an|the|some)|drop\s+(?:me|us|him|her|them)\s+a|"
      r"turn(?:s|ed|ing)?\s+(?:up|down)\s+(?:the\s+)?(?!(?:speed|pace|tempo|height|path|arm)\b)[a-z]+|"
+     # the amount it has now, kept: "keep it this close to the cup", "stay that high"
+     r"(?:keep|stay|leave|hold|remain)(?:s|ing)?\s+(?:it\s+)?(?:at\s+)?(?:this|that|the\s+same)\s+(?:close|far|high|low|fast|"
+     r"slow|near|quick|distance|height|speed|level|pace|way)(?:\s+(?:to|from|of|away\s+from))?|"
      # an equative names a target, not a way: "as high as the cup", "as slow as before" (but "as fast
      # as you can" is the most of that way, and "twice as fast" a factor, read with the amounts)
      r"(?<!twice\s)(?<!half\s)(?<!times\s)(?:just\s+)?as\s+(?:high|low|fast|slow|quick|close|far|near|left|right|much)\s+"
@@ -392,7 +395,7 @@ _MOTION_VERB = re.compile(
 verb: "look at the bowl" mentions the bowl, it does not ask to approach it."""
 
 _NEGATOR = re.compile(
-    r"\b(?:not|no|never|nor|without|stop(?:s|ped)?|quit|less|too|over(?:shot|shoots?|shooting|did|does|done)|don'?t|doesn'?t|didn'?t|isn'?t|aren'?t|"
+    r"\b(?:not|no|never|neither|nor|without|stop(?:s|ped)?|quit|less|too|over(?:shot|shoots?|shooting|did|does|done)|don'?t|doesn'?t|didn'?t|isn'?t|aren'?t|"
     r"wasn'?t|won'?t|shouldn'?t|mustn'?t|can'?t|cannot|opposite\s+(?:of|to)|instead\s+of|rather\s+than|"
     # "enough dawdling": "enough" before a gerund negates it
     r"enough(?=\s+(?:of\s+(?:the|this|that|all\s+the)\s+)?[a-z]+ing\b)|"

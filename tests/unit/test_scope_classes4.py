@@ -392,3 +392,14 @@ def test_right_as_directly_before_a_place_is_no_direction(line):
 def test_right_before_other_words_stays_a_direction(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", ["keep it that close to the bowl", "stay this low", "neither quicker nor slower"])
+def test_keeping_the_amount_or_neither_way_moves_nothing(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert r.needs_clarification and not r.features, r.explain()
+
+
+def test_not_this_close_stays_a_complaint(matcher, kitchen):
+    r = matcher.match("not this close to the apple", kitchen)
+    assert ids(r) == ["obj_distance_increase:apple"], r.explain()
