@@ -132,6 +132,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:each|every|all\s+the|any)\s+(?:sharp\s+|tight\s+)?(?:turn|corner|curve|bend)s?|"
      r"(?:before|after|at|in|into|on|through|around|round|out\s+of|entering|leaving|exiting|approaching|taking|take|takes)"
      r"\s+(?:the|those|these)\s+(?:sharp\s+|tight\s+)?(?:turns?|corners?|curves?|bends?)|"
+     # the speed after a thing, not near it: "speed up after the bowl", "quicker once past the jug", "from the cup onwards"
+     rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+(?:after|once\s+(?:past|you\s+pass|it\s+passes|you'?ve\s+passed|it'?s\s+passed)|"
+     r"from\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?\s+on(?:wards?)?\b)|"
      # a part of the run in time, said of the speed: "ease off at the start", "quicker towards the middle"
      rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+{_RUN_PART}|{_RUN_PART}\s*,?(?:\s+\w+){{0,3}}?\s+{_SPEED_WORD})"),
     ("task", "do other tasks (pour, push, press, stir, wipe, shake, throw, fetch ...)",
@@ -174,7 +177,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"^\s*(?:and\s+)?(?:afterwards|after\s+that|later)\b|^\s*(?:finish|end|arrive|get\s+there)\w*\s*(?:,|and)?\s*then\b|rest\s+position|home\s+position|"
      r"come\s+back(?=\s*(?:$|[,.;!]|\s+(?:again|home|here|afterwards|after|later)\b))|"
      r"back\s+to\s+(?:where\s+(?:you|it|we)\s+(?:started|began|were|came\s+from)|the\s+(?:beginning|start))|"
-     r"after\s+the\s+goal|at\s+the\s+finish)\b"),
+     r"after\s+the\s+goal|at\s+the\s+finish|on\s+the\s+(?:way|trip|journey)\s+back|on\s+the\s+return)\b"),
 )
 _RELATION_VERBS = (
     "because|since|cause|cos|while|whilst|although|though|if|unless|until|once|whether|without|as|so|"

@@ -403,3 +403,21 @@ def test_keeping_the_amount_or_neither_way_moves_nothing(matcher, kitchen, line)
 def test_not_this_close_stays_a_complaint(matcher, kitchen):
     r = matcher.match("not this close to the apple", kitchen)
     assert ids(r) == ["obj_distance_increase:apple"], r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("ease off before you get to the bowl", ["obj_speed_decrease:bowl"]), ("move onwards a bit", ["x_cart_increase"]),
+])
+def test_reaching_a_thing_says_where(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
+
+
+@pytest.mark.parametrize("line, category", [
+    ("go faster after the apple", "speed profile"), ("slower once you pass the cup", "speed profile"),
+    ("quicker from the jug onwards", "speed profile"), ("slower on the way back", "after goal"),
+])
+def test_the_speed_after_a_thing_is_a_profile(matcher, kitchen, line, category):
+    r = matcher.match(line, kitchen)
+    assert r.reason == "unsupported" and not r.features, r.explain()
+    assert any(u.startswith(category) for u in r.unsupported), r.unsupported
