@@ -386,7 +386,8 @@ _SARCASM_CUE = re.compile(
 )
 """What makes a praise opener sarcastic ("oh great, even slower", "sure, why not brush the cup",
 "lovely, now it's practically touching the bowl"). Without it the opener may be sincere."""
-_SINCERE = re.compile(r"^\s*(?:now|next|please|pls|then|so|and|just|but|could\s+you|can\s+you|let'?s)\b")
+_SINCERE = re.compile(r"^\s*(?:now|next|please|pls|then|so|and|just|but|let'?s|(?:could|can|would|will)\s+(?:you|it|we)|"
+                      r"maybe|perhaps|if\s+you|try)\b")
 """A request right after a praise opener with no sarcasm cue: "great, now go higher"."""
 _ENOUGH = re.compile(r"^\s*(?:\w+\s+)?enough\b")
 """"not high enough": the negation asks for more, so it does not flip."""

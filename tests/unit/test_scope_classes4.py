@@ -149,6 +149,7 @@ def test_what_counts_as_asking_for_a_change(line, asks):
 @pytest.mark.parametrize("line, expected", [
     # a praise opener before a request is praise, not sarcasm ("great, now go higher" went lower)
     ("lovely, now go a bit left", ["y_cart_decrease"]), ("superb, please slow down", ["speed_decrease"]),
+    ("lovely, could it go right a bit", ["y_cart_increase"]), ("great, maybe a touch lower", ["z_cart_decrease"]),
     # with a second cue it stays sarcasm: the complaint wants the other way
     ("oh brilliant, even faster", ["speed_decrease"]), ("perfect, it's lower again", ["z_cart_increase"]),
     # a bare opener cannot tell: ask
