@@ -58,7 +58,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"pick(?:s|ed|ing)?\s+up\s+(?!(?:the\s+)?(?:pace|speed|steam|tempo|rate)\b)" + _OBJ + r"|pick(?:s|ed|ing)?\s+" + _OBJ + r"(?:\s+\w+)?\s+up|"
      r"grip\s+(?:the|it|that|this))\b"),
     ("release", "release or put down objects",
-     r"\b(?:release\w*|let\s+go|drop(?:s|ped|ping)?\s+(?:the|a|an|that|this)\s+" + _NOT_THE_ARM + r"\w+|"
+     r"\b(?:release\w*|let\s+go|let\s+(?:it|them|that|this)\s+(?:drop|fall)|drop(?:s|ped|ping)?\s+(?:the|a|an|that|this)\s+" + _NOT_THE_ARM + r"\w+|"
      r"drop(?:s|ped|ping)?\s+it\s+(?:in|into|on|onto|off)|put\s+(?:it|the\s+\w+(?:\s+\w+)?|that)\s+down|"
      r"set\s+(?:it|the\s+\w+)\s+down|place\s+(?:it|the)|"
      # putting a thing somewhere: "leave the cup on the table", "dump it in the bowl"
@@ -77,7 +77,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"angle\s+(?:the|it)|face\s+the\s+(?:camera|tool|gripper)|hold\s+it\s+level|tip(?:s|ping)?\s+it|keep\s+it\s+level|"
      r"\w+\s+the\s+wrist|wrist)\b"),
     ("start point", "move the start point",
-     r"\b(?:" + _MOTION_OBJECT.format(verb=r"start|begin|commence|launch") + r"|start(?:s|ing)?\s+(?:from|at|point|position|off\s+(?:at|from))|starting\s+(?:point|position|pose)|"
+     r"\b(?:" + _MOTION_OBJECT.format(verb=r"start|begin|commence|launch") + r"|(?:keep|leave|hold)(?:s|ing)?\s+the\s+(?:start|beginning|start\s+point|first\s+point)\s+(?:where|in\s+place|"
+     r"fixed|the\s+same|put|as\s+it\s+is|unchanged|alone)|start(?:s|ing)?\s+(?:from|at|point|position|off\s+(?:at|from))|starting\s+(?:point|position|pose)|"
      r"start(?:s|ing)?\s+(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+)?(?:further|farther|higher|lower|closer|nearer|more|"
      r"left|right|forward|back|over|out|behind|in\s+front|above|below|next)\b|"
      r"begin(?:s|ning)?\s+(?:from|at|the\s+motion|(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+)?(?:closer|further|farther|"
@@ -90,6 +91,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # where the motion comes to rest: "come to rest beside the bowl", "settle next to the cup", "wind up near it"
      r"com(?:e|es|ing)\s+to\s+(?:a\s+)?rest|settl(?:e|es|ed|ing)\s+(?:down\s+)?(?:next|near|by|beside|on|in|at|over|above|"
      r"under|close|right|just)|(?:finish(?:es|ed|ing)?|wind(?:s|ing)?|wound)\s+up\b|"
+     # the end kept where it is while the rest moves: "shift it up but keep the end where it is"
+     r"(?:keep|leave|hold)(?:s|ing)?\s+the\s+(?:end|goal|target|finish|end\s+point|destination|last\s+point)\s+(?:where|in\s+place|"
+     r"fixed|the\s+same|put|as\s+it\s+is|unchanged|alone)|"
      r"endpoint|end\s+point|finish(?:es|ing)?\s+(?:at|over|near|beside|by|the\s+motion|closer|higher|lower|next|further|"
      r"farther|left|right|more|in\s+front|behind|above|below)|"
      r"end(?:s|ing)?\s+(?:a\s+)?(?:bit|little|tad|touch|lot)\s+(?:further|farther|higher|lower|closer|more|left|right|"
@@ -103,6 +107,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"\b(?:paus\w*|wait(?:s|ing)?|hold\s+still|freez\w*|linger\w*|halt\w*|"
      r"take\s+a\s+(?:\w+\s+)?(?:break|breather|rest|pause|moment|second)|hold\s+(?:the\s+)?position|"
      r"hover\w*(?=(?:\s+\w+){0,4}\s+(?:for|in\s+place|still|a\s+(?:moment|second|while))\b)|"
+     # a break: "a short break near the jug", "have a quick rest by the cup"
+     r"(?:a|an)\s+(?:short|quick|little|brief|tiny|small|wee)\s+(?:break|breather|rest|pause|stop|halt)|"
      # holding a place: "hold it there for a second", "keep it there a bit", "hang on there", "sit still"
      r"hold(?:s|ing)?\s+(?:it\s+|that\s+|this\s+)?(?:there|here|still|in\s+place)\b|"
      r"keep(?:s|ing)?\s+(?:it\s+)?(?:there|here|still|in\s+place)\s+(?:for|a\s+(?:moment|second|sec|bit|while|tick))|"
@@ -162,6 +168,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"thirty|fifty|half|a\s+(?:few|couple|quarter|third|half)))"),
     ("conditional", "follow conditions (if / whenever / until ...)",
      r"\b(?:whenever(?!\s+you(?:'re|\s+are)\s+ready|\s+you\s+(?:can|like|want|get\s+a\s+(?:chance|moment|sec|minute)))|(?:every|each)\s+time\s+(?=you|it|we|the|someone|somebody|anyone|there)|in\s+case|unless|as\s+soon\s+as|"
+     r"(?:^|(?<=[,;]\s))should\s+(?:a|an|the|someone|somebody|anyone|anything|something|there)\b|provid(?:ed|ing)(?:\s+that)?|"
+     r"as\s+long\s+as|so\s+long\s+as|in\s+the\s+event|"
      r"only\s+(?:\w+\s+){0,4}?(?:when|if|while|once)\b|until|till|"
      r"when\s+(?:the|a|an|someone|somebody|anyone|something|people|a\s+person)\s+(?:\w+\s+){0,2}?"
      r"(?:is|are|moves|move|gets|get|comes|come|falls|appears|shows\s+up)\b|"
@@ -174,7 +182,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"the\s+goal|the\s+end|you'?re\s+there)\w*|at\s+the\s+(?:very\s+)?end|when\s+(?:you'?re\s+|you\s+are\s+|it'?s\s+|"
      r"it\s+is\s+)?(?:done|finished|there)|return(?:s|ing)?\s+(?:home|to\s+(?:the\s+)?start)|come\s+back\s+to|"
      r"go\s+back\s+to\s+the\s+start|(?:back\s+)?the\s+way\s+(?:you|it|we)\s+came|(?:go|goes|going|head|come|get)\s+(?:back\s+)?home|once\s+(?:done|finished|complete)|"
-     r"^\s*(?:and\s+)?(?:afterwards|after\s+that|later)\b|^\s*(?:finish|end|arrive|get\s+there)\w*\s*(?:,|and)?\s*then\b|rest\s+position|home\s+position|"
+     r"^\s*(?:and\s+)?(?:afterwards|after\s+that|later)\b|afterwards|head(?:s|ing)?\s+back\b|"
+     r"back\s+(?:to\s+)?where\s+(?:you|it|we)\s+(?:started|began|were|came\s+from)|^\s*(?:finish|end|arrive|get\s+there)\w*\s*(?:,|and)?\s*then\b|rest\s+position|home\s+position|"
      r"come\s+back(?=\s*(?:$|[,.;!]|\s+(?:again|home|here|afterwards|after|later)\b))|"
      r"back\s+to\s+(?:where\s+(?:you|it|we)\s+(?:started|began|were|came\s+from)|the\s+(?:beginning|start))|"
      r"after\s+the\s+goal|at\s+the\s+finish|on\s+the\s+(?:way|trip|journey)\s+back|on\s+the\s+return)\b"),

@@ -422,3 +422,16 @@ def test_the_speed_after_a_thing_is_a_profile(matcher, kitchen, line, category):
     r = matcher.match(line, kitchen)
     assert r.reason == "unsupported" and not r.features, r.explain()
     assert any(u.startswith(category) for u in r.unsupported), r.unsupported
+
+
+@pytest.mark.parametrize("line, category", [
+    ("let them drop in the bowl", "release"), ("a quick pause by the apple", "pause"),
+    ("should someone walk in, slow down", "conditional"), ("faster, as long as the cup is clear", "conditional"),
+    ("head back once done", "after goal"), ("go higher and afterwards left", "after goal"),
+    ("go back to where it started", "after goal"), ("lower the whole path but keep the goal fixed", "end point"),
+    ("go left, but leave the start where it is", "start point"),
+])
+def test_more_wordings_of_what_it_cannot_do(matcher, kitchen, line, category):
+    r = matcher.match(line, kitchen)
+    assert r.reason == "unsupported" and not r.features, r.explain()
+    assert any(u.startswith(category) for u in r.unsupported), r.unsupported
