@@ -425,7 +425,7 @@ def test_the_speed_after_a_thing_is_a_profile(matcher, kitchen, line, category):
 
 
 @pytest.mark.parametrize("line, category", [
-    ("let them drop in the bowl", "release"), ("a quick pause by the apple", "pause"),
+    ("let them drop in the bowl", "release"), ("a brief rest by the apple", "pause"),
     ("should someone walk in, slow down", "conditional"), ("faster, as long as the cup is clear", "conditional"),
     ("head back once done", "after goal"), ("go higher and afterwards left", "after goal"),
     ("go back to where it started", "after goal"), ("lower the whole path but keep the goal fixed", "end point"),
