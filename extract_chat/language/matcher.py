@@ -81,6 +81,7 @@ from extract_chat.language.local_speed import SUPPORT_WORDS, speed_place
 from extract_chat.language.notation import read_axis_notation
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
+    _NO_NEED,
     _PRAISE,
     DEPTH,
     DISTANCE,
@@ -784,6 +785,13 @@ class Matcher:
                     notes=(f"compound: {part!r} refers back to another part or an object it does not name; "
                            f"all or nothing",),
                 )
+        ruled_out = [p for p in parts if p not in directed and _NO_NEED.search(p.lower())
+                     and any(e.sign == 0 for e in _evidence(p, names).values())]
+        if ruled_out and len(directed) == 1:
+            # "no need to go higher, just slower": the first part rules the height out, the second asks
+            one = self._decide_one(directed[0], part_queries[list(parts).index(directed[0])], scene, index)
+            said = tuple(f"{p!r} rules a change out: nothing done on it" for p in ruled_out)
+            return replace(one, utterance=text, notes=(*one.notes, *said))
         remarks = [p for p in described if p not in directed]  # where a thing is, the speaker's body
         sarcastic = is_sarcastic(text)  # "oh great, even slower": the praise is the complaint
         wheres = _places_by_deixis(parts, directed, names)

@@ -59,6 +59,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?:so|too|overly|way\s+too|far\s+too|really)\s+(?:cautious(?:ly)?|careful(?:ly)?|timid(?:ly)?|hesitant(?:ly)?)", SPEED, +1),
     # hedges and fillers: claimed so their "not"/"don't" negate nothing
     (r"not\s+to\s+mention|not\s+only|let\s+alone|not\s+(?:sure|certain|positive)|"
+     # a limit on the amount keeps the way: "not too much higher", "no more than a bit higher"; a negated stop
+     # keeps going: "don't stop going up"
+     r"not\s+(?:too|that|so)\s+much(?=\s+\w+er\b)|not\s+much(?=\s+\w+er\b)|no\s+more\s+than(?=\s+(?:a\s+(?:bit|little|touch|tad)|"
+     r"slightly))|(?:don'?t|do\s+not|never)\s+stop(?=\s+\w+ing\b)|"
      # a negated harm is a suggestion: "it wouldn't hurt to go higher", "no harm in going faster"
      r"(?:wouldn'?t|would\s+not|won'?t|can'?t|cannot|couldn'?t|doesn'?t|does\s+not|shouldn'?t)\s+(?:\w+\s+)?hurt|"
      r"no\s+harm\s+in|(?:not|no)\s+(?:such\s+)?a\s+bad\s+(?:idea|thing)|wouldn'?t\s+be\s+(?:a\s+)?bad|"
@@ -438,6 +442,15 @@ _FINE = re.compile(
 )
 """A clause that says a part is fine ("the upper part looks fine"): its direction words name
 what is fine, so they ask for no change (unless it is negated: "the height is not fine")."""
+_NO_NEED = re.compile(
+    r"\b(?:(?:there'?s\s+|there\s+is\s+)?no\s+(?:need|point|reason)\s+(?:to|for|in)|(?:doesn'?t|does\s+not|don'?t|do\s+not|won'?t)\s+need\s+to|"
+    r"needn'?t|need\s+not|without|(?:don'?t|do\s+not)\s+bother)\b"
+)
+"""A negation that rules a change out without asking for the opposite: "no need to go higher,
+just slower" is slower (the height stays), "it needn't go faster" changes nothing. Said of a
+way word only ("higher", "left"); "no need to be so close" keeps its complaint."""
+_WAY_WORD = re.compile(r"\w+er|up(?:wards?)?|down(?:wards?)?|left(?:wards?)?|right(?:wards?)?|forwards?|backwards?|back|away|ahead")
+_INTENSIFIER_BETWEEN = re.compile(r"\b(?:so|that|this|such|too)\b")
 NEGATION_WINDOW_WORDS = 6
 """A negation flips direction words up to this many words after it (same clause)."""
 
@@ -682,6 +695,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     raw = [r for r in raw if not (r[2] is not None and not r[5] and (_judgement_adjective(text, r[0], r[1], names)
                                                                   or _height_verb_on_a_thing(text, r[0], r[1], names)))]
     negations = [(m.start(), m.end()) for m in _NEGATOR.finditer(text) if not any(taken[m.start():m.end()])]
+    soft = [(m.start(), m.end()) for m in _NO_NEED.finditer(text)]
     complaints = [(m.start(), m.end()) for m in _COMPLAINT.finditer(text)]
     complaints += [(m.start(), m.end()) for m in _DEGREE_JUDGEMENT.finditer(text)
                    if not _MOTION_VERB.search(text[max(0, m.start() - 30):m.start()].split(",")[-1])]
@@ -735,6 +749,14 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 n_end <= start and clause[n_start] == c and re.search(r"\benough\b", text[n_end:start])
                 and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS for n_start, n_end in negations
             )
+            if negated and _WAY_WORD.fullmatch(text[start:end]) and any(
+                n_end <= start and clause[n_start] == c and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS
+                and not _INTENSIFIER_BETWEEN.search(text[n_end:start]) for n_start, n_end in soft
+            ):
+                # "no need to go higher": the change is ruled out, no opposite asked for (`_NO_NEED`)
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue
             if negated and (_ENOUGH.match(text[end:]) or enough_before):
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
                 continue

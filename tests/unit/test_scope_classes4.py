@@ -435,3 +435,16 @@ def test_more_wordings_of_what_it_cannot_do(matcher, kitchen, line, category):
     r = matcher.match(line, kitchen)
     assert r.reason == "unsupported" and not r.features, r.explain()
     assert any(u.startswith(category) for u in r.unsupported), r.unsupported
+
+
+@pytest.mark.parametrize("line, expected", [
+    # "no need to go X" rules X out; it asks for no opposite
+    ("no need to go lower, just faster", ["speed_increase"]), ("it needn't be higher", []),
+    ("there's no need to be so far from the apple", ["obj_distance_decrease:apple"]),  # a complaint stays one
+    # a limit on the amount keeps the way; a negated stop keeps going
+    ("not too much lower", ["z_cart_decrease"]), ("no more than a little faster", ["speed_increase"]),
+    ("don't stop moving left", ["y_cart_decrease"]),
+])
+def test_ruling_out_limiting_and_not_stopping_keep_their_way(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
