@@ -38,6 +38,9 @@ never moves a manipulation path."""
 
 _SURFACE = r"(?:the\s+)?(?:table(?:\s*top)?|surface|floor|ground)"
 
+_WHY_NOT = (r"why\s+(?:not|don'?t|doesn'?t|isn'?t|aren'?t|won'?t|wouldn'?t|can'?t|couldn'?t|didn'?t|"
+            r"(?:is|are|does|do|did|will|would|can|could)\s+(?:it|this|that|you|we|the\s+\w+)\s+not)")
+"""A why-question with a negation suggests what follows ("why not go higher?")."""
 _UP_WORDS = r"raise[sd]?|raising|lift(?:s|ed|ing)?|higher|increase[sd]?|boost(?:s|ed)?|bump(?:s|ed)?\s+up"
 _DOWN_WORDS = r"drop(?:s|ped|ping)?|lower(?:s|ed|ing)?|reduce[sd]?|cut(?:s|ting)?|decrease[sd]?|sink|knock(?:s|ed)?\s+down"
 _SPEED_NOUN = r"(?:the\s+|its\s+|your\s+|this\s+|that\s+|a\s+|overall\s+)*(?:speed|pace|tempo|velocity)"
@@ -74,7 +77,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:feel|feels|feeling|felt|i'?m|i\s+am)\s+(?:a\s+bit\s+|so\s+|really\s+|kind\s+of\s+|sort\s+of\s+)?down", None, 0),
     # a negative question asks for what follows ("can't it go any faster?" wants faster): its
     # "can't" negates nothing
-    (r"^(?:can'?t|cannot|couldn'?t|won'?t|wouldn'?t)\s+(?:it|you|we|the\s+(?:arm|robot))(?=[^?]*\?+\s*$)", None, 0),
+    (r"^(?:can'?t|cannot|couldn'?t|won'?t|wouldn'?t|shouldn'?t|oughtn'?t)\s+(?:it|you|we|the\s+(?:arm|robot))(?=[^?]*\?+\s*$)",
+     None, 0),
+    # "why not go higher?", "why don't you go left", "why is it not higher?": a suggestion, its "not" negates nothing
+    (_WHY_NOT, None, 0),
     (r"bump\s+it\s+up", VERTICAL, +1),
     (r"(?:hit|pump|tap|slam\s+on|apply|touch|step\s+on|put\s+on)\s+the\s+brakes?|rein\s+(?:it\s+|things\s+|that\s+)?in|"
      r"throttle\s+(?:it\s+|things\s+)?(?:back|down)|dial\s+(?:it|things|that)\s+back|\w+\s+(?:it\s+)?back\s+(?:on\s+)?the\s+(?:speed|pace|tempo)", SPEED, -1),
@@ -696,7 +702,9 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                                                                   or _height_verb_on_a_thing(text, r[0], r[1], names)))]
     negations = [(m.start(), m.end()) for m in _NEGATOR.finditer(text) if not any(taken[m.start():m.end()])]
     soft = [(m.start(), m.end()) for m in _NO_NEED.finditer(text)]
-    complaints = [(m.start(), m.end()) for m in _COMPLAINT.finditer(text)]
+    why_not = [m.span() for m in re.finditer(rf"\b{_WHY_NOT}\b", text)]
+    complaints = [(m.start(), m.end()) for m in _COMPLAINT.finditer(text)
+                  if not any(a <= m.start() < b for a, b in why_not)]  # "why isn't it higher?" suggests, no complaint
     complaints += [(m.start(), m.end()) for m in _DEGREE_JUDGEMENT.finditer(text)
                    if not _MOTION_VERB.search(text[max(0, m.start() - 30):m.start()].split(",")[-1])]
     sarcastic = _SARCASM.search(text)

@@ -448,3 +448,14 @@ def test_more_wordings_of_what_it_cannot_do(matcher, kitchen, line, category):
 def test_ruling_out_limiting_and_not_stopping_keep_their_way(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == expected, r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("why not go a little lower?", ["z_cart_decrease"]), ("why don't we go faster", ["speed_increase"]),
+    ("why isn't it further from the bowl?", ["obj_distance_increase:bowl"]),
+    ("shouldn't it be higher?", ["z_cart_increase"]),
+    ("why is it so far left?", ["y_cart_increase"]),  # a why-complaint stays one
+])
+def test_suggestions_asked_as_questions(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
