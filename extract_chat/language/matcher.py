@@ -81,6 +81,7 @@ from extract_chat.language.local_speed import SUPPORT_WORDS, speed_place
 from extract_chat.language.notation import read_axis_notation
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
+    _CAUTION,
     _NO_NEED,
     _PRAISE,
     DEPTH,
@@ -829,6 +830,17 @@ class Matcher:
         if places and len(requests) == 1 and query_of_whole is not None:
             # "careful near the vase, slower": the place part says where the other change is
             request = requests[0]
+            cautious = [p for p in places if _CAUTION.search(p.lower())]
+            speed = _evidence(request, names).get(SPEED)
+            if cautious and (speed is None or speed.sign != -1 or len(_strong_axes(request, names)) > 1):
+                # "faster but careful near the cup": care near the cup is no place for the speed-up
+                return MatchResult(
+                    text, (), whole.candidates, True,
+                    f"I'm not sure what {cautious[0]!r} should change beside {request!r}, so I haven't changed "
+                    f"anything (all of a line or none of it): say it as e.g. 'faster, but slower near the cup'.",
+                    "unclear_part",
+                    notes=(f"compound: {cautious[0]!r} asks for care, which is no place for {request!r}; all or nothing",),
+                )
             merged = " ".join([request, *places])
             one = self._decide_one(merged, query_of_whole, scene, index)
             said = tuple(f"{p!r} says where, so it goes with {request!r}" for p in places)

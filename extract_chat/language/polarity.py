@@ -457,6 +457,8 @@ just slower" is slower (the height stays), "it needn't go faster" changes nothin
 way word only ("higher", "left"); "no need to be so close" keeps its complaint."""
 _WAY_WORD = re.compile(r"\w+er|up(?:wards?)?|down(?:wards?)?|left(?:wards?)?|right(?:wards?)?|forwards?|backwards?|back|away|ahead")
 _INTENSIFIER_BETWEEN = re.compile(r"\b(?:so|that|this|such|too)\b")
+_CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently)\b")
+"""Words of caution: a place word after them says where to take care ("careful near the cup")."""
 NEGATION_WINDOW_WORDS = 6
 """A negation flips direction words up to this many words after it (same clause)."""
 
@@ -740,6 +742,9 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             continue
         if axis == DISTANCE and not _mentions_object(clause_texts.get(c, ""), names) and (weak or lone is None):
             continue
+        if axis == DISTANCE and text[start:end] in LOCATIVE and _CAUTION.search(text[:start]) and \
+                clause[_CAUTION.search(text[:start]).start()] == c:
+            continue  # "watch out near the bowl": where to take care, not "closer"
         if weak and axis == DISTANCE and not _MOTION_VERB.search(clause_texts.get(c, "")):
             continue
         flipped = False

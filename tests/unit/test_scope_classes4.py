@@ -459,3 +459,14 @@ def test_ruling_out_limiting_and_not_stopping_keep_their_way(matcher, kitchen, l
 def test_suggestions_asked_as_questions(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == expected, r.explain()
+
+
+@pytest.mark.parametrize("line", ["quicker, but careful by the jug", "go right, but watch out near the cup"])
+def test_care_near_an_object_beside_another_change_asks(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert r.needs_clarification and not r.features, r.explain()
+
+
+def test_care_near_an_object_beside_a_slowdown_is_its_place(matcher, kitchen):
+    r = matcher.match("careful near the jug, slower", kitchen)
+    assert ids(r) == ["obj_speed_decrease:water jug"], r.explain()
