@@ -191,7 +191,11 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"you(?:'re|\s+are)\s+right|what'?s\s+up|"
      # "right" = correct before a noun of judgement: "the right idea", "right call", "on the right track"
      r"right\s+(?:idea|ideas|call|choice|decision|answer|approach|pick|track|amount|move|thing|stuff|result|spot|"
-     r"place|kind|sort|time|moment|balance|way\s+(?:to|of)|direction,)|"
+     r"place|kind|sort|time|moment|balance|way\s+(?:to|of)|direction,|height|speed|pace|distance|level|position|tempo|"
+     r"gap|clearance|angle|amount)|"
+     # "right" = correct after a degree word: "not quite right", "exactly right", "just right, thanks"
+     r"(?:quite|exactly|just|dead|about|spot\s+on|all)\s+right(?!\s+(?:of|side|hand|a\s+(?:bit|little|tad|touch)|more|slightly|now|"
+     r"up|next|by|over|past|around|there|here|please|away|back|so|then|and|this|that)\b)|"
      # idioms with a direction word that ask for no motion: "behind schedule", "sit back and watch",
      # "keep up the good work", "things are looking up", "the bottom line", "it's high time"
      r"(?:behind|ahead\s+of)\s+(?:schedule|time|the\s+curve|the\s+game)|sit\s+back|back\s+to\s+square\s+one|"
@@ -457,6 +461,9 @@ just slower" is slower (the height stays), "it needn't go faster" changes nothin
 way word only ("higher", "left"); "no need to be so close" keeps its complaint."""
 _WAY_WORD = re.compile(r"\w+er|up(?:wards?)?|down(?:wards?)?|left(?:wards?)?|right(?:wards?)?|forwards?|backwards?|back|away|ahead")
 _INTENSIFIER_BETWEEN = re.compile(r"\b(?:so|that|this|such|too)\b")
+_ADJUST = re.compile(r"\b(?:adjust|chang|fix|tweak|modif|alter|correct|sort\s+(?:it|that|this)?\s*out|redo|improv|tun(?:e|ing)|"
+                     r"do\s+something|refin)\w*")
+"""Verbs that ask for some change but say no way: a place word after them is no "closer"."""
 _CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently)\b")
 """Words of caution: a place word after them says where to take care ("careful near the cup")."""
 NEGATION_WINDOW_WORDS = 6
@@ -742,6 +749,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             continue
         if axis == DISTANCE and not _mentions_object(clause_texts.get(c, ""), names) and (weak or lone is None):
             continue
+        if axis == DISTANCE and text[start:end] in LOCATIVE and _ADJUST.search(clause_texts.get(c, "")):
+            continue  # "adjust it near the bowl": where to change, not "closer"
         if axis == DISTANCE and text[start:end] in LOCATIVE and _CAUTION.search(text[:start]) and \
                 clause[_CAUTION.search(text[:start]).start()] == c:
             continue  # "watch out near the bowl": where to take care, not "closer"

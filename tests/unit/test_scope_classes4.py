@@ -470,3 +470,19 @@ def test_care_near_an_object_beside_another_change_asks(matcher, kitchen, line):
 def test_care_near_an_object_beside_a_slowdown_is_its_place(matcher, kitchen):
     r = matcher.match("careful near the jug, slower", kitchen)
     assert ids(r) == ["obj_speed_decrease:water jug"], r.explain()
+
+
+@pytest.mark.parametrize("line, axis", [
+    ("modify it around the apple", "distance"), ("change the path near the cup", "distance"),
+    ("that isn't the right speed", "lateral"), ("not quite right yet", "lateral"), ("spot on, exactly right", "lateral"),
+])
+def test_no_way_said_and_right_as_correct(line, axis):
+    assert axis not in read_polarity(line, NAMES), read_polarity(line, NAMES)
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("go near the apple", ["obj_distance_decrease:apple"]), ("just right of the bowl", ["y_cart_increase"]),
+])
+def test_near_and_right_of_stay_directions(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
