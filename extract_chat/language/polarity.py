@@ -136,7 +136,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
      r"rub(?:s|bing|bed)?(?:\s+(?:against|up\s+against|on))?|hands\s+off|(?:nearly|almost|practically|just\s+about)\s+(?:took|take|takes|taken|taking)\s+out|wide\s+berth|kiss(?:es|ed|ing)?|personal\s+space|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into|"
      # a contact that happened is reported, not asked for: "it touched the cup", "brushed by the arm"
-     r"(?:brush|touch|scratch|bash)ed|tapped|nudged|(?:got|get|gets|getting|was|been)\s+(?:brush|touch|scratch)(?:ed|es)?",
+     r"(?:brush|touch|scratch|bash)ed|tapped|nudged|(?:got|get|gets|getting|was|been)\s+(?:brush|touch|scratch)(?:ed|es)?|"
+     # a thing said to be crowded: "the cup gets crowded", "the bowl feels cramped"
+     r"(?:got|get|gets|getting|is|was|been|feels?|looks?|seems?)\s+(?:a\s+bit\s+|so\s+|too\s+|really\s+|kind\s+of\s+)?"
+     r"(?:crowded|cramped|squeezed|hemmed\s+in|boxed\s+in|smothered|squashed)",
      DISTANCE, +1),
 ]
 
@@ -464,6 +467,8 @@ _INTENSIFIER_BETWEEN = re.compile(r"\b(?:so|that|this|such|too)\b")
 _ADJUST = re.compile(r"\b(?:adjust|chang|fix|tweak|modif|alter|correct|sort\s+(?:it|that|this)?\s*out|redo|improv|tun(?:e|ing)|"
                      r"do\s+something|refin)\w*")
 """Verbs that ask for some change but say no way: a place word after them is no "closer"."""
+_PLACE_WORDS = frozenset({"near", "past", "by", "around", "beside", "next to", "at", "to", "nearby"})
+"""Distance words that only say where: in a description ("it's near the apple now") no wish."""
 _CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently)\b")
 """Words of caution: a place word after them says where to take care ("careful near the cup")."""
 NEGATION_WINDOW_WORDS = 6
@@ -806,8 +811,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 continue
             if complained and not negated and _PRAISE.search(clause_texts.get(c, "")):
                 continue  # "it goes up nicely": a description of what is fine
-            if weak and complained and not negated:
-                continue  # "it goes by the bowl": a place in a description, not a wish either way
+            if (weak or (axis == DISTANCE and text[start:end] in _PLACE_WORDS)) and complained and not negated:
+                continue  # "it goes by the bowl", "it's near the apple now": a place in a description, no wish
             if negated and _DOUBLE_NEGATION.search(text[max(0, start - 40):start]):
                 # "it isn't too high": it says all is fine, not which way (`_DOUBLE_NEGATION`)
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))

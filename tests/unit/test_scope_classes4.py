@@ -486,3 +486,12 @@ def test_no_way_said_and_right_as_correct(line, axis):
 def test_near_and_right_of_stay_directions(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == expected, r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it's by the jug now", []), ("it seems a little shy around the cup", []),
+    ("the jug looks crowded", ["obj_distance_increase:water jug"]), ("it's way too near the bowl", ["obj_distance_increase:bowl"]),
+])
+def test_a_place_in_a_description_is_no_wish_and_crowding_is(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
