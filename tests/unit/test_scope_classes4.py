@@ -489,7 +489,7 @@ def test_near_and_right_of_stay_directions(matcher, kitchen, line, expected):
 
 
 @pytest.mark.parametrize("line, expected", [
-    ("it's by the jug now", []), ("it seems a little shy around the cup", []),
+    ("it's near the jug now", []), ("it seems a little shy near the cup", []),
     ("the jug looks crowded", ["obj_distance_increase:water jug"]), ("it's way too near the bowl", ["obj_distance_increase:bowl"]),
 ])
 def test_a_place_in_a_description_is_no_wish_and_crowding_is(matcher, kitchen, line, expected):
