@@ -368,7 +368,7 @@ _EXPECTED = re.compile(
 left", "you're gonna have to go lower", "you were meant to stay away from the apple"):
 the direction word is the request, so the frame flips nothing."""
 _HYPOTHETICAL = re.compile(
-    r"\b(?:if|wish|rather|prefer|hope|unless|like|want|wanted|would\s+love|"
+    r"\b(?:if|wish|rather|prefer|hope|unless|like|want|wanted|would\s+love|(?:wish|hope|idea|plan|goal|aim)\s+is|"
     r"(?:better|nicer|good|fine|best|great|perfect|happier|okay|ok)\s+(?:when|if|while|as|whenever))\s+(?:that\s+)?$"
 )
 """Just before a description frame, a wish ("I wish it moved more to the left", "would be

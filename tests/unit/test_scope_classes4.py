@@ -495,3 +495,12 @@ def test_near_and_right_of_stay_directions(matcher, kitchen, line, expected):
 def test_a_place_in_a_description_is_no_wish_and_crowding_is(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == expected, r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("the aim is to go lower", ["z_cart_decrease"]), ("the hope is that it goes right", ["y_cart_increase"]),
+    ("the weather is lower than forecast", []),  # a statement about something else still moves nothing
+])
+def test_the_x_is_to_do_is_a_request(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
