@@ -541,6 +541,14 @@ def _with_role(q: Quantity, text: str) -> Quantity:
 
 
 def parse_modifiers(text: str, object_names=()) -> Modifiers:
+    """The intensity and the amount a line says (`Modifiers`), remembered per line and
+    names: one line is read ten times over (the scope check, each compound part, the
+    follow-ups), and `Modifiers` is frozen."""
+    return _parse_modifiers(text, tuple(object_names))
+
+
+@lru_cache(maxsize=4096)
+def _parse_modifiers(text: str, object_names: tuple[str, ...]) -> Modifiers:
     words: list[str] = []
     quantities = find_quantities(text, object_names)
     intensity = W_PLAIN

@@ -60,6 +60,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
+from extract_chat.language.patterns import compiled
+
 MIN_LETTERS = 3
 """Shorter words are never corrected ("uo"): too many are one edit from each other."""
 
@@ -148,7 +150,7 @@ def _rejoin_names(text: str, object_names: Iterable[str]) -> tuple[str, list[Cor
             continue
         # every way of cutting the letters at the name's word breaks or anywhere between two words
         pattern = r"[\s-]?".join(re.escape(ch) for ch in letters)
-        for m in reversed(list(re.finditer(rf"\b{pattern}\b", text, flags=re.IGNORECASE))):
+        for m in reversed(list(compiled(rf"\b{pattern}\b", re.IGNORECASE).finditer(text))):
             typed = m.group(0)
             if typed.lower() == name or (" " not in typed and "-" not in typed and " " not in name and "-" not in name):
                 continue
