@@ -405,7 +405,8 @@ class Matcher:
                 fixed, opener, _ = strip_opener(fixed)
                 fixed, tag = strip_tag(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (axes, opener, tag, asked) if n)
+                fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
+                said = tuple(n for n in (axes, opener, tag, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in fixes) + said))
             else:
                 read.append((text, ()))
@@ -599,6 +600,9 @@ class Matcher:
                 doubt = (f"{fm.feature.id} comes from the words alone at similarity {fm.confidence:.2f} "
                          f"(under {self.rescue_floor:.2f}) and nothing in {part!r} asks for a change")
                 break
+        if doubt is None and _ASIDE.search(text) and not _REQUEST.search(" ".join(text.lower().split())) \
+                and min(fm.confidence for fm in result.features) < ASIDE_FLOOR:
+            doubt = "a joke or an aside ('lol', 'ignore me') with no request, at a low similarity"
         if doubt is None and _praise_only(text, names):
             doubt = "praise or thanks, and nothing in the line asks for a change"
         if doubt is None and _OTHER_SUBJECT.match(mask_objects(text, names)) and not _asks_for_change(text, names, False):
@@ -1340,6 +1344,33 @@ def _command_after_question(text: str, names: Sequence[str]) -> tuple[str, str |
     if not any(e.sign for e in _evidence(rest, names).values()):
         return text, None
     return rest, f"read the question {question.strip()!r} as why, and the request after it as what to change"
+
+
+_ASIDE = re.compile(r"\b(?:lol|lmao|rofl|haha+|hehe+|jk|just\s+kidding|ignore\s+me|never\s+mind\s+me|"
+                    r"talking\s+to\s+myself|just\s+thinking\s+(?:aloud|out\s+loud))\b|:\)|:d\b|;\)", re.IGNORECASE)
+ASIDE_FLOOR = 0.45
+"""A line marked as a joke or an aside that the embedding puts near no feature (under this
+similarity) and has no request cue ("please", "go", "make it", `_REQUEST`) is chit-chat: "you have the right to remain silent lol"
+moved right at 0.33, "the lower drawer is stuck again, ignore me" down at 0.35."""
+
+_PREFACE = re.compile(r"^(?P<pre>[^:]{1,60}?):\s+(?P<rest>\S.*)$")
+
+
+def _after_colon(text: str, names: Sequence[str]) -> tuple[str, str | None]:
+    """(the request, a note) for a preface then a colon ("back to business: closer to the
+    cup", "quickly: go lower", "get it right this time: closer to the apple"): the words after
+    the colon say what to change; the preface's idioms were read as directions ("back",
+    "right") or as a speed. Only when the rest says a direction of its own, the preface names
+    no scene object and nothing unsupported, and is not a list ("two things: ...")."""
+    m = _PREFACE.match(text)
+    if m is None:
+        return text, None
+    pre, rest = m.group("pre"), m.group("rest")
+    if named_objects(pre, names) or find_unsupported(mask_objects(pre, names)) or re.search(r"\d", pre):
+        return text, None
+    if not any(e.sign for e in _evidence(rest, names).values()):
+        return text, None
+    return rest, f"read {rest!r} after the colon as what to change ({pre.strip()!r} is a preface)"
 
 
 _REASON = re.compile(

@@ -54,6 +54,12 @@ clearance"): the words of that noun's axis, claimed before the height words."""
 # the cup" and "it nearly knocked the cup over" both want further). Claimed first.
 # (pattern, axis, side)
 _IDIOMS: list[tuple[str, str | None, int]] = [
+    # the speed said to be too high or too low: speed, not height ("the speed is way too high"
+    # moved the path lower)
+    (r"(?:speed|pace|velocity|tempo)\s+(?:is|'s|feels|seems|looks|was)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|"
+     r"really|just|still)\s+)?too\s+high", SPEED, -1),
+    (r"(?:speed|pace|velocity|tempo)\s+(?:is|'s|feels|seems|looks|was)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|"
+     r"really|just|still)\s+)?too\s+low", SPEED, +1),
     # too much care is a complaint about slowness (before "careful" is claimed as a hedge below)
     (r"(?:so|too|overly|way\s+too|far\s+too|really)\s+(?:timid|shy|hesitant)(?:ly)?\s+(?:around|round|near|by|with|of|about)\b",
      DISTANCE, -1),
@@ -201,7 +207,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"up|next|by|over|past|around|there|here|please|away|back|so|then|and|this|that)\b)|"
      # idioms with a direction word that ask for no motion: "behind schedule", "sit back and watch",
      # "keep up the good work", "things are looking up", "the bottom line", "it's high time"
-     r"(?:behind|ahead\s+of)\s+(?:schedule|time|the\s+curve|the\s+game)|sit\s+back|back\s+to\s+square\s+one|"
+     r"(?:behind|ahead\s+of)\s+(?:schedule|time|the\s+curve|the\s+game)|sit\s+back|back\s+to\s+(?:square\s+one|it|work|business|the\s+(?:task|job|plan|point)|normal)\b(?!\s+(?:the|a|an|my|your)\s)|"
      r"keep\s+up\s+the\s+(?:good\s+)?work|step\s+up\s+(?:your|my|our|the)\s+game|(?:a|one)\s+step\s+up|"
      r"(?:looking|look|looks)\s+up(?!\s+(?:at|to|there|here|higher|more)\b)|bottom\s+line|back\s+on\s+track|"
      r"(?:'ll\s+be|will\s+be|be|'m|am)\s+down\s+(?:in|soon|shortly|later)|high\s+time|"
@@ -334,7 +340,8 @@ _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis,
 """(regex, axis, side, weak, fixed): idioms first, so they claim their words."""
 
 _COMPLAINT = re.compile(
-    r"\b(?:it|this|that|the\s+(?:arm|robot|motion|movement|path|trajectory|thing|whole\s+thing|gripper|tool))\s+"
+    r"\b(?:it|this|that|the\s+(?:(?:whole|entire|new|current)\s+)?(?:arm|robot|motion|movement|path|trajectory|thing|"
+    r"gripper|tool|run|route|pass|approach|move))\s+"
     r"(?:really\s+|still\s+|just\s+|always\s+|even\s+|again\s+|kind\s+of\s+|sort\s+of\s+|\w+ly\s+)?"
     r"(?:is|was|seems|seemed|feels|felt|looks|looked|gets|got|keeps|kept|stays|stayed|sits|sat|goes|went|moves|moved|"
     r"comes|came|swings|swung|drifts|drifted|hangs|hung|flies|flew|zooms|zoomed|dawdles|dawdled|creeps|crept|crawls|"

@@ -260,6 +260,33 @@ def _unstretched(low: str, targets: dict[str, str]) -> str | None:
     return one if known_one else two
 
 
+_TO_FOR_TOO = re.compile(
+    r"\b(?P<lead>is|its|it's|it\s+is|was|way|much|far|bit|little|so|getting|got|goes|moves|still|just|"
+    r"really|feels|seems|looks)\s+(?P<to>to)\s+(?=(?:close|near|far|fast|quick|slow|high|low|much|tight)\b)",
+    re.IGNORECASE)
+""""its to close", "way to fast": "to" typed for "too" before a degree word (read as "to close",
+the complaint was lost and "its to close to the jug" moved CLOSER). Only after a word that
+cannot take "to" + an adjective ("go to close range", "it's going to close in on the cup"
+are left alone)."""
+
+
+_A_WAY = re.compile(r"\b(?:any|a|the|no|one|some|best|only|this|that|another|easy|simple|quick|good|other)\s+$",
+                    re.IGNORECASE)
+"""Before "way": "is there any way to slow it down" is a way to do it, not "way too slow"."""
+
+
+def _to_for_too(text: str) -> tuple[str, list[Correction]]:
+    fixes: list[Correction] = []
+
+    def fix(m: re.Match) -> str:
+        if m.group("lead").lower() == "way" and _A_WAY.search(text[:m.start()]):
+            return m.group(0)
+        fixes.append(Correction(m.group("to"), "too"))
+        return f"{m.group('lead')} too "
+
+    return _TO_FOR_TOO.sub(fix, text), fixes
+
+
 def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tuple[Correction, ...]]:
     """The text with misspelt direction words and object-name words replaced."""
     from rapidfuzz import process
@@ -267,6 +294,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
 
     object_names = list(object_names)
     text, joined = _rejoin_names(text, object_names)
+    text, too = _to_for_too(text)
+    joined = [*too, *joined]
     targets = dict(_direction_targets())
     for name in object_names:
         for w in _WORD.findall(name.lower()):
@@ -329,4 +358,5 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
     if not fixes:
         return text, ()
     out.append(text[last:])
-    return "".join(out), tuple(fixes)
+    fixed, late = _to_for_too("".join(out))  # "way to fsat": the degree word is known once corrected
+    return fixed, tuple(fixes + late)

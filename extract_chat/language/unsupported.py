@@ -226,7 +226,7 @@ distance height gap space room edge corner corners turns line point points thing
 whole rest area spot place line course camera finish halfway clouds sky air earth comfort liking taste train
 deadline maniac gas brake brakes pedal accelerator moment second seconds bit lot little time day afternoon morning evening night week
 previous current original upper lower part section half last first next new old usual other object objects obstacle obstacles things
-very least most moment minute minutes rate pace level lead way base metal
+very least most moment minute minutes rate pace level lead way base metal run pass approach journey trip
 """.split())
 
 _SLOT_WORDS = (
@@ -324,9 +324,13 @@ def _object_words(names: Iterable[str]) -> set[str]:
     return out
 
 
+_WHOLE_MOTION = re.compile(r"\b(?:entire|full|overall|complete|whole)\s+(?=(?:motion|movement|path|trajectory|run|route|"
+                           r"move|pass|approach|journey|trip|thing)\b)")
+
+
 def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     """Nouns in an object slot that name no scene object ("the vase" in a kitchen scene)."""
-    low = normalise(text).replace("'s ", " ")
+    low = _WHOLE_MOTION.sub("", normalise(text).replace("'s ", " "))  # "the entire movement" is the motion
     known = _object_words(names)
     heads = _object_words(re.findall(r"[a-z0-9'-]+$", n.lower())[0] for n in names if re.search(r"[a-z0-9]", n.lower()))
     out: list[str] = []
