@@ -881,6 +881,17 @@ def _take_back_by(text: str, last: Change, by_id: dict[str, Feature], scene, obj
                       f"{quoted} takes {matches[0].amount_words} back: {_say(matches)} by it (turn {last.turn_index + 1})")
 
 
+_WRAP_HEAD = re.compile(r"^\s*(?:(?:ok|okay|now|and|so)[\s,]+)*(?:make\s+(?:it|that)|let'?s\s+(?:do|say|go)|do|go)\s+(?=\S)",
+                        re.IGNORECASE)
+_WRAP_TAIL = re.compile(r"\s+than\s+(?:that|this|before|last\s+time|now|the\s+last\s+one)\s*[.!]*\s*$", re.IGNORECASE)
+
+
+def _unwrapped(text: str) -> str:
+    """"make it 5 cm more" -> "5 cm more", "1 cm more than that" -> "1 cm more": a follow-up
+    said inside a frame (both were refused as not something it can do)."""
+    return _WRAP_TAIL.sub("", _WRAP_HEAD.sub("", text)).strip()
+
+
 def resolve(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str],
             match: Callable[[str], MatchResult], scene=None) -> tuple[Resolution, MatchResult | None] | None:
     """`read_followup`, then a replacement ("no, left", "I meant the bowl"): the new words
@@ -890,6 +901,8 @@ def resolve(text: str, last: Change | None, features: Sequence[Feature], object_
     when the line is not a follow-up. The session and `replay --rematch` both call this,
     so a recorded follow-up is re-resolved in its context, not matched alone."""
     res = read_followup(text, last, features, object_names, scene)
+    if res is None and last is not None and _unwrapped(text) != text:
+        res = read_followup(_unwrapped(text), last, features, object_names, scene)
     if res is not None:
         return res, None
     joined = _followup_and_more(text, last, features, object_names, match, scene)

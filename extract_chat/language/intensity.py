@@ -135,6 +135,9 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"\b(?:triple|treble|thrice)\s+(?:the\s+)?{_SPEED_NOUN}\b|\bthrice\s+as\s+(?:{_FAST})\b", re.I), 3.0),
     (re.compile(rf"\b(?:twice|double)\s+as\s+(?:{_SLOW})\b", re.I), 0.5),
     (re.compile(rf"\bhalve\s+(?:the\s+|its\s+|your\s+)?{_SPEED_NOUN}\b", re.I), 0.5),
+    # "cut the speed in half" (the factor was dropped: a plain slower x0.67 was applied)
+    (re.compile(rf"\b(?:cut|drop|reduce|bring|take|knock|slash)\s+(?:the\s+|its\s+|your\s+)?{_SPEED_NOUN}\s+"
+                rf"(?:down\s+)?(?:in|by)\s+(?:a\s+)?half\b", re.I), 0.5),
     (re.compile(rf"\bhalf\s+again\s+as\s+(?:{_FAST})\b", re.I), 1.5),
     (re.compile(rf"\bhalf\s+(?:the\s+)?(?:{_SPEED_NOUN}|as\s+(?:{_FAST}))\b", re.I), 0.5),
     # "at a quarter of the speed", "three-quarter speed": the new speed as a fraction of the old

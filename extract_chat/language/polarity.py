@@ -125,7 +125,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      rf"drag(?:s|ging)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+feet)|get\s+a\s+(?:move|wriggle|shift|hustle|wiggle|jog|spurt)\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
      r"no\s+time\s+to\s+lose|in\s+a\s+hurry|grandma|granny|"
      r"(?:painfully|agoni[sz]ingly|unbearably|ridiculously|annoyingly|so|really|too|way\s+too|far\s+too)\s+"
-     r"(?:slow(?:ly)?(?!\s+(?:it\s+|things\s+)?down\b)|sluggish)|sluggish(?!ly)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
+     r"(?:slow(?:ly)?(?!\s+(?:it\s+|things\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|run|path|thing)\s+)?down\b)|sluggish)|sluggish(?!ly)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
      r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|floor\s+it(?=\s*(?:[!.,]|$))|speed\s+(?:it|things)\s+along|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
     # speed idioms that want slower
     (r"hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
@@ -167,7 +167,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # and of the room kept from a thing: "raise the clearance from the cup", "drop the gap"
     (rf"(?:{_UP_WORDS})\s+{_ROOM_NOUN}", DISTANCE, +1, False),
     (rf"(?:{_DOWN_WORDS})\s+{_ROOM_NOUN}", DISTANCE, -1, False),
-    (r"slow(?:s|ing)?\s+(?:it\s+|things\s+|everything\s+)?(?:right\s+|way\s+|all\s+the\s+way\s+)?down|"
+    (r"slow(?:s|ing)?\s+(?:it\s+|things\s+|everything\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|"
+     r"run|path|thing|pace|speed|approach)\s+|(?:the\s+)?(?:whole|entire)\s+(?:thing|motion|movement|run)\s+)?"
+     r"(?:right\s+|way\s+|all\s+the\s+way\s+)?down|"
      r"(?:calm|tone|wind|settle|cool)\s+(?:it\s+|things\s+)?(?:right|way|all\s+the\s+way)\s+down|calm\s+down|ease\s+(?:off|up)(?:\s+the\s+speed)?|take\s+(?:it\s+slow|your\s+time)|"
      # phrasal verbs of calming whose particle is no direction
      r"let\s+up|lighten\s+up|settle\s+down|simmer\s+down|wind\s+(?:it\s+)?down|cool\s+(?:it\s+)?down|chill\s+out", SPEED, -1, False),

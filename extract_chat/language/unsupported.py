@@ -79,7 +79,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
     ("start point", "move the start point",
      r"\b(?:" + _MOTION_OBJECT.format(verb=r"start|begin|commence|launch") + r"|(?:keep|leave|hold)(?:s|ing)?\s+the\s+(?:start|beginning|start\s+point|first\s+point)\s+(?:where|in\s+place|"
      r"fixed|the\s+same|put|as\s+it\s+is|unchanged|alone)|start(?:s|ing)?\s+(?:from|at|point|position|off\s+(?:at|from))|starting\s+(?:point|position|pose)|"
-     r"start(?:s|ing)?\s+(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+)?(?:further|farther|higher|lower|closer|nearer|more|"
+     r"start(?:s|ing)?\s+(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+|(?:\d+(?:[.,]\d+)?|one|two|three|four|five|ten)\s*"
+     r"(?:cm|mm|m|in|inch(?:es)?|centimet(?:re|er)s?|millimet(?:re|er)s?)\s+)?(?:further|farther|higher|lower|closer|nearer|more|"
      r"left|right|forward|back|over|out|behind|in\s+front|above|below|next)\b|"
      r"begin(?:s|ning)?\s+(?:from|at|the\s+motion|(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+)?(?:closer|further|farther|"
      r"higher|lower|nearer|near|next|beside|by|left|right|forward|back|over|behind|in\s+front|above|below|on|close))|where\s+it\s+starts|"

@@ -41,3 +41,30 @@ def test_asides_and_idioms_move_nothing(matcher, kitchen, line):
                                             ("move back", ["x_cart_decrease"])])
 def test_what_must_stay(matcher, kitchen, line, want):
     assert ids(matcher.match(line, kitchen)) == want
+
+
+@pytest.mark.parametrize(("line", "factor"), [("cut the speed in half", 0.5), ("reduce the pace by half", 0.5),
+                                              ("slow the whole thing down by half", 0.5)])
+def test_halving_the_speed_keeps_its_factor(matcher, kitchen, line, factor):
+    r = matcher.match(line, kitchen)
+    assert [(f.feature.id, f.factor) for f in r.features] == [("speed_decrease", factor)]
+
+
+@pytest.mark.parametrize("line", ["slow the arm down a bit", "slow the robot down"])
+def test_slowing_a_thing_down_is_no_move_down(matcher, kitchen, line):
+    assert ids(matcher.match(line, kitchen)) == ["speed_decrease"]
+
+
+def test_starting_higher_by_an_amount_moves_the_start_point(matcher, kitchen):
+    r = matcher.match("start 3 cm lower", kitchen)
+    assert r.needs_clarification and r.reason == "unsupported" and not r.features
+
+
+@pytest.mark.parametrize(("line", "cm"), [("make it 3 cm more", 3.0), ("2 cm more than that", 2.0)])
+def test_a_follow_up_in_a_frame(new_session, line, cm):
+    s = new_session()
+    s.handle("go 4 cm higher")
+    z = s.current.trajectory.positions[-2, 2]
+    reply = s.handle(line)
+    assert reply.kind == "applied", reply.text
+    assert (s.current.trajectory.positions[-2, 2] - z) * 100 == pytest.approx(cm, abs=0.05)
