@@ -147,8 +147,8 @@ def _rejoin_names(text: str, object_names: Iterable[str]) -> tuple[str, list[Cor
     squeezed = re.sub(r"[\s-]+", "", text.lower())
     for name in sorted({n.lower() for n in object_names}, key=len, reverse=True):
         letters = re.sub(r"[\s-]+", "", name)
-        if len(letters) < 5 or not letters.isalpha() or letters not in squeezed:
-            continue  # (a match needs the letters in a row once spaces and hyphens are gone)
+        if len(letters) < 5 or not letters.isalpha() or squeezed.count(letters) <= text.lower().count(name):
+            continue  # a match needs the letters in a row once spaces and hyphens are gone, beyond the exact name
         # every way of cutting the letters at the name's word breaks or anywhere between two words
         pattern = r"[\s-]?".join(re.escape(ch) for ch in letters)
         for m in reversed(list(compiled(rf"\b{pattern}\b", re.IGNORECASE).finditer(text))):
