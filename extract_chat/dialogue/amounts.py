@@ -43,20 +43,16 @@ APPLY_SHRUNK_FRACTION = 0.8
 is within 20% of what was said); less: offered as a question, nothing moves until yes."""
 
 
-def shrink_to_feasible(session: Session, before: Snapshot, matches: Sequence[FeatureMatch], err: str):
-    """The largest part of the explicit lengths ("5 cm lower") the robot can do, found
-    by halving, when the whole is infeasible: (matches, applied, plan, why, fraction,
-    what fails beyond that fraction) or None
-    (no explicit length, or less than `MIN_SHRUNK_FRACTION` doable). Every candidate
-    goes through the robot stage, so what is applied never violates a limit."""
-    scalable = [m.amount is not None and m.factor is None and m.min_distance is None
-                and m.feature.template.deformation in ("cartesian", "object_distance") for m in matches]
-    if not any(scalable) or session.robot is None:
-        return None
+def _largest_feasible(session: Session, before: Snapshot, matches: Sequence[FeatureMatch], scalable: Sequence[bool],
+                      scaled, err: str):
+    """Halving search for the largest fraction of the scalable matches the robot stage
+    accepts: (lo, best, limit), best = (matches, applied, plan) or None. `scaled(m, k)` is
+    `m` at fraction k. Every candidate goes through the robot stage, so what is applied
+    never violates a limit."""
     lo, hi, best, limit = 0.0, 1.0, None, err
     for _ in range(SHRINK_STEPS):
         mid = (lo + hi) / 2
-        trial = [replace(m, amount=m.amount * mid) if ok else m for m, ok in zip(matches, scalable, strict=True)]
+        trial = [scaled(m, mid) if ok else m for m, ok in zip(matches, scalable, strict=True)]
         applied = apply_matches(session.scene, before.trajectory, trial, before.state)
         try:
             plan = planning.plan(session, applied.trajectory)
@@ -64,6 +60,20 @@ def shrink_to_feasible(session: Session, before: Snapshot, matches: Sequence[Fea
             hi, limit = mid, str(failed)
             continue
         lo, best = mid, (tuple(trial), applied, plan)
+    return lo, best, limit
+
+
+def shrink_to_feasible(session: Session, before: Snapshot, matches: Sequence[FeatureMatch], err: str):
+    """The largest part of the explicit lengths ("5 cm lower") the robot can do, found
+    by halving, when the whole is infeasible: (matches, applied, plan, why, fraction,
+    what fails beyond that fraction) or None
+    (no explicit length, or less than `MIN_SHRUNK_FRACTION` doable)."""
+    scalable = [m.amount is not None and m.factor is None and m.min_distance is None
+                and m.feature.template.deformation in ("cartesian", "object_distance") for m in matches]
+    if not any(scalable) or session.robot is None:
+        return None
+    lo, best, limit = _largest_feasible(session, before, matches, scalable,
+                                        lambda m, k: replace(m, amount=m.amount * k), err)
     if best is None or lo < MIN_SHRUNK_FRACTION:
         return None
     return (*best, cap_why(err, limit, lo), lo, limit)
@@ -86,17 +96,8 @@ def shrink_vague(session: Session, before: Snapshot, matches: Sequence[FeatureMa
     scalable = [m.feature.template.deformation in ("cartesian", "object_distance") for m in matches]
     if not any(scalable):
         return None
-    lo, hi, best, limit = 0.0, 1.0, None, ""
-    for _ in range(SHRINK_STEPS):
-        mid = (lo + hi) / 2
-        trial = [replace(m, intensity=m.intensity * mid) if ok else m for m, ok in zip(matches, scalable, strict=True)]
-        applied = apply_matches(session.scene, before.trajectory, trial, before.state)
-        try:
-            plan = planning.plan(session, applied.trajectory)
-        except InfeasibleTrajectory as failed:
-            hi, limit = mid, str(failed)
-            continue
-        lo, best = mid, (tuple(trial), applied, plan)
+    lo, best, limit = _largest_feasible(session, before, matches, scalable,
+                                        lambda m, k: replace(m, intensity=m.intensity * k), "")
     if best is None or lo < VAGUE_MIN_FRACTION:
         return None
     return (*best, lo, limit)
