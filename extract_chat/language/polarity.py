@@ -445,6 +445,12 @@ _SIDE_REFERENCE = re.compile(r"\b(?:the|that|this)\s+(?:one|thing|object)\s+(?:o
                              r"(?:left|right|far\s+left|far\s+right)\b|\b(?:the|that)\s+(?:left|right)(?:-hand)?\s+one\b")
 """A thing picked out by its side ("the one on the left is too close"): the side names which
 thing, not a way to move (it moved the arm left)."""
+_PEDAL_IDIOM = re.compile(r"throttle|floor\s+it|foot\s+down|step\s+on\s+it|\bgas\b|pedal|full\s+(?:speed|tilt|pelt|blast)|"
+                          r"flat\s+out|top\s+speed|like\s+the\s+(?:wind|clappers)|hell\s+for\s+leather")
+"""Speed idioms that say "as fast as it goes" and carry no negation of their own (unlike
+"we haven't got all day"): said after a negation, the line is unsure."""
+_NEGATED_IDIOM_CUE = re.compile(r"(?:not|no|never|don'?t|doesn'?t|didn'?t|won'?t|shouldn'?t|mustn'?t|n't)\b", re.IGNORECASE)
+"""The negations that make a speed idiom after them unsure (not "too", "less", "stop")."""
 _PRAISE = re.compile(r"\b(?:nicely|(?<!as\s)well|perfectly|fine|correctly|properly|beautifully|great|good|right\s+now\s+is\s+fine)\b")
 """Praise in a description ("it goes up nicely", "it avoids the cup well"): what it
 describes is wanted, so its direction words ask for no change either way."""
@@ -773,6 +779,14 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         flipped = False
         if fixed and _INTENSIFIED.match(text[start:end]) and _COPULA_NOT_END.search(text[max(0, start - 40):start]):
             # "it isn't too slow": the negated complaint idiom says which way no more
+            hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+            hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+            continue
+        if fixed and axis == SPEED and _PEDAL_IDIOM.search(text[start:end]) and any(
+                n_end <= start and clause[n_start] == c and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS
+                and _NEGATED_IDIOM_CUE.match(text[n_start:n_end]) for n_start, n_end in negations):
+            # a speed idiom said negated ("don't go full throttle", "no need to floor it"): its
+            # meaning holds inside the idiom, so the line is unsure, not faster (both went faster)
             hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
             hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
             continue

@@ -68,3 +68,17 @@ def test_a_follow_up_in_a_frame(new_session, line, cm):
     reply = s.handle(line)
     assert reply.kind == "applied", reply.text
     assert (s.current.trajectory.positions[-2, 2] - z) * 100 == pytest.approx(cm, abs=0.05)
+
+
+@pytest.mark.parametrize("line", ["don't go full throttle", "no need to floor it", "never put your foot down"])
+def test_a_negated_flat_out_idiom_asks_instead_of_speeding_up(matcher, kitchen, line):
+    """"no need to go full throttle" went faster (the idiom's meaning is not flipped by a
+    negation before it): the worst kind of failure, so it asks."""
+    r = matcher.match(line, kitchen)
+    assert "speed_increase" not in ids(r), ids(r)
+
+
+@pytest.mark.parametrize(("line", "want"), [("go full throttle", ["speed_increase"]),
+                                            ("we haven't got all day", ["speed_increase"])])
+def test_idioms_that_must_stay(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
