@@ -575,6 +575,18 @@ class Matcher:
             unsupported=(f"local speed: near the {where}",), offer=tuple(speeds),
         )
 
+    def _act_on_only_choice(self, text: str, candidates, clear, scene: Scene, before: str,
+                            between: str) -> MatchResult | None:
+        """Act on the one feature on the side the words name (`_only_choice`), or None when
+        there is not exactly one; the note says why (`before` and `between` frame it)."""
+        only = _only_choice(candidates, clear, named_objects(text, [o.name for o in scene.objects]))
+        if only is None:
+            return None
+        ev = clear[_side(only.feature)[0]]
+        note = (f"{before}the words name {ev.axis} ({ev.explain()}){between} only one feature fits that side "
+                f"here: {only.feature.id} ({only.score:.2f})")
+        return self._act(text, only, candidates, (note,), scene)
+
     def _check_acted(self, text: str, result: MatchResult, scene: Scene) -> MatchResult:
         """The last safety net over every result that acts: the words must support the side
         chosen. A wrong-way move is the worst failure, so any doubt asks:
@@ -974,12 +986,10 @@ class Matcher:
             if clear and side is not None and not self._learned(top):
                 # the words name another axis than the top feature's, and nothing on theirs scores:
                 # the top would ignore the words ("the path dips too much near the apple" is not distance)
-                only = _only_choice(candidates, clear, named_objects(text, [o.name for o in scene.objects]))
-                if only is not None:
-                    ev = clear[_side(only.feature)[0]]
-                    note = (f"the words name {ev.axis} ({ev.explain()}), not {top.feature.id}'s axis, and only one "
-                            f"feature fits that side here: {only.feature.id} ({only.score:.2f})")
-                    return self._act(text, only, candidates, (note,), scene)
+                acted = self._act_on_only_choice(text, candidates, clear, scene, "",
+                                                 f", not {top.feature.id}'s axis, and")
+                if acted is not None:
+                    return acted
                 return self._ask(text, candidates, "low_confidence", scene, notes=(
                     f"the words name {', '.join(clear)} but {top.feature.id} ({top.score:.2f}) is on another axis",))
             return self._paper_rule(text, candidates, scene)
@@ -991,12 +1001,10 @@ class Matcher:
                 note = (f"low similarity ({top.score:.2f}), but the words name {ev.axis} "
                         f"({ev.explain()}): chose {rescued.feature.id} ({rescued.score:.2f})")
                 return self._act(text, rescued, candidates, (note,), scene)
-            only = _only_choice(candidates, clear, named_objects(text, [o.name for o in scene.objects]))
-            if only is not None:
-                ev = clear[_side(only.feature)[0]]
-                note = (f"low similarity ({top.score:.2f}), but the words name {ev.axis} ({ev.explain()}) and "
-                        f"only one feature fits that side here: {only.feature.id} ({only.score:.2f})")
-                return self._act(text, only, candidates, (note,), scene)
+            acted = self._act_on_only_choice(text, candidates, clear, scene,
+                                             f"low similarity ({top.score:.2f}), but ", " and")
+            if acted is not None:
+                return acted
         if not evidence and is_out_of_scope(text, top.score, False, self.scope_floor):
             return MatchResult(
                 text, (), candidates, True, capabilities_question(self.pack, list(dict.fromkeys(o.name for o in scene.objects))),
