@@ -148,6 +148,15 @@ The side of an opposite pair is taken from the words whatever the gap: on the tu
 43 decisions went against the embedding's top feature, with gaps up to 0.19 ("too far
 back"), all right; 31 had a gap over 0.02 and 7 over 0.1, so a "wider margin" would have
 applied them the wrong way or asked."""
+PART_RESCUE_FLOOR = 0.45
+"""In a line of several parts, a part whose best similarity is under this is not acted on
+by its direction words alone: the whole line asks (all or nothing). A short part that embeds
+this far from every phrase is more often a phrasal verb or an aside around a direction word
+("tone that down", "liven it up there", "it hangs back", "back to it then", "quickly:") than a
+request. Measured before it was written, on set 4 as the policy first met it (010a56f):
+9 compounds acted on through such a rescue, 7 of them wrong, every wrong one under 0.49;
+on all tuning files at d697573, the right ones rescued this way scored 0.49-0.58
+("raise the arm and slow down" 0.49). A whole line keeps the lower `DEFAULT_RESCUE_FLOOR`."""
 VERBATIM = 0.9
 """A line this similar to a phrase of a template is that phrase said again ("Increase bite
 size" 1.0): it acts without direction words. Lines that only look like one side of a pair
@@ -887,6 +896,11 @@ class Matcher:
             r = self._decide_one(part, q, scene, index)
             if r.needs_clarification or len(r.features) != 1:
                 return self._unclear_part(text, whole, part, r)
+            if r.candidates and r.candidates[0].score < PART_RESCUE_FLOOR:
+                # "it swings out to the left, tone that down": a direction word is all that reads the part
+                weak = replace(r, reason=f"best similarity {r.candidates[0].score:.2f}, under {PART_RESCUE_FLOOR:.2f} "
+                                         "for a part of a line")
+                return self._unclear_part(text, whole, part, weak)
             if _DEICTIC.search(part) and not named_objects(part, names):
                 r = _made_local(r, part, named_objects(text, names), scene, ())  # "slow down there": at the object
             chosen.append(r.features[0])

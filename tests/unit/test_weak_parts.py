@@ -1,0 +1,37 @@
+"""A part of a compound that only a direction word reads, at a very low similarity, makes the
+whole line ask (`PART_RESCUE_FLOOR`). Wordings of my own, in no data file: phrasal verbs and
+asides whose particle is a direction word."""
+
+from __future__ import annotations
+
+import pytest
+
+from extract_chat.language.matcher import PART_RESCUE_FLOOR
+from tests.conftest import ids
+
+
+@pytest.mark.parametrize("line", [
+    "it drifts way over to the right, dial that down",
+    "it crawls past the bowl, perk it up a bit there",
+    "it swerves out to the left side, cool it down",
+])
+def test_a_phrasal_verb_part_is_not_a_direction(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not any(f.startswith("z_cart") for f in ids(r)), (line, ids(r), r.notes)
+
+
+def test_the_line_asks_and_nothing_is_applied(matcher, kitchen):
+    # the weak part sends the line back to its whole reading, which the last check then refuses
+    # to half-do ("also says something about vertical that I would leave out")
+    r = matcher.match("it drifts way over to the right, dial that down", kitchen)
+    assert r.needs_clarification and not r.features, (ids(r), r.notes)
+    assert PART_RESCUE_FLOOR > 0.3
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    ("raise the arm and slow down", ["z_cart_increase", "speed_decrease"]),
+    ("lift it and speed it up", ["z_cart_increase", "speed_increase"]),
+    ("quicker overall and further right", ["speed_increase", "y_cart_increase"]),
+])
+def test_plain_parts_still_act(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
