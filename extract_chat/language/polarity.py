@@ -353,6 +353,12 @@ _COMPLAINT = re.compile(
     r"whips|whipped|careers|careered|overshoots|overshot|strays|strayed|wanders|wandered|leans|leaned|charges|charged|sinks|sank|drops|dropped|falls|fell|"
     r"rises|rose|climbs|climbed|floats|floated|soars|soared|skims|skimmed|touches|touched|brushes|brushed|"
     r"approaches|approached|nears|neared|avoids|avoided)\b"
+    # any other regular verb, third person or past, right after the subject at a clause's start:
+    # the list above cannot hold every way to say what it does ("it swerves out to the left")
+    r"|(?:^|[,;:.!?]\s*|\b(?:and|but|so)\s+)(?:it|the\s+(?:arm|robot|motion|movement|path|trajectory|gripper|tool))\s+"
+    r"(?:really\s+|still\s+|just\s+|always\s+|kind\s+of\s+|sort\s+of\s+|\w+ly\s+)?"
+    r"(?!(?:needs|wants|has|does|towards|across|always|afterwards|sideways|backwards|forwards|upwards|downwards|"
+    r"perhaps|needed|wanted|used|is|was|as|thus|plus|less|this|yes)\b)[a-z]{2,}(?:s|ed)\b"
     r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were|\s+keep)\b|\bbe\s+any\b"
     # a complaint asked as a question: "why is it going left?", "how come it's so far right"
     r"|\b(?:why|how\s+come)(?:\s+(?:on\s+earth|in\s+the\s+world|the\s+(?:hell|heck|devil)|ever))?\s+"

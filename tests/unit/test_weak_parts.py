@@ -35,3 +35,19 @@ def test_the_line_asks_and_nothing_is_applied(matcher, kitchen):
 ])
 def test_plain_parts_still_act(matcher, kitchen, line, want):
     assert ids(matcher.match(line, kitchen)) == want
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    # a description of what it does, with a verb no list holds: the direction is the problem
+    ("it swerves out to the left side", ["y_cart_increase"]),
+    ("it bulges out to the right", ["y_cart_decrease"]),
+    ("it plunges down near the bowl", ["z_cart_increase"]),
+    ("it lurches forward, then go left", ["x_cart_decrease", "y_cart_decrease"]),
+    # requests keep their words
+    ("move it towards the left", ["y_cart_decrease"]),
+    ("keep it raised higher", ["z_cart_increase"]),
+    ("it needs to go left", ["y_cart_decrease"]),
+])
+def test_a_description_with_any_verb_is_a_complaint(matcher, kitchen, line, want):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == want, (line, ids(r), r.notes)
