@@ -1625,5 +1625,3 @@ def _best_consistent(candidates: Sequence[Candidate], clear: dict[str, Evidence]
         if side is not None and side[0] in clear and clear[side[0]].sign == side[1]:
             return c
     return None
-
-

@@ -433,7 +433,7 @@ def test_a_place_in_a_description_is_no_wish_either_way(matcher, kitchen, line):
 # --- tenth round: compounds said without a joiner ---------------------------------------------
 
 @pytest.mark.parametrize("line, expected", [
-    ("lower left", ["z_cart_decrease", "y_cart_decrease"]), ("slower higher pls", ["speed_decrease", "z_cart_increase"]),
+    ("lower left", ["z_cart_decrease", "y_cart_decrease"]), ("slower higher please", ["speed_decrease", "z_cart_increase"]),
     ("further from the bowl lower", ["obj_distance_increase:bowl", "z_cart_decrease"]),
     ("go right a bit more forward", ["y_cart_increase", "x_cart_increase"]),
 ])
@@ -441,6 +441,14 @@ def test_a_compound_without_a_joiner_is_cut_where_a_new_axis_starts(matcher, kit
     """Read whole, "higher left" applied only left: half of the line, reported as done."""
     r = matcher.match(line, kitchen)
     assert ids(r) == expected, r.explain()
+
+
+def test_a_weak_part_without_a_joiner_asks(matcher, kitchen):
+    """"higher pls" scores under `PART_RESCUE_FLOOR`: the line asks rather than acting on a part
+    only its direction word reads (an exemption for lone direction words added wrong moves on
+    the session-5 validation set), and nothing is half done."""
+    r = matcher.match("slower higher pls", kitchen)
+    assert not r.features and r.needs_clarification, r.explain()
 
 
 def test_a_line_that_would_be_half_done_asks(matcher, kitchen):

@@ -51,3 +51,19 @@ def test_plain_parts_still_act(matcher, kitchen, line, want):
 def test_a_description_with_any_verb_is_a_complaint(matcher, kitchen, line, want):
     r = matcher.match(line, kitchen)
     assert ids(r) == want, (line, ids(r), r.notes)
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    # "forward" + "a <word>" was read as sending ("forward a hair" like "forward an email")
+    ("nudge it forwards a hair", ["x_cart_increase"]),
+    ("forward a notch", ["x_cart_increase"]),
+    ("shift it forward a wee bit", ["x_cart_increase"]),
+    ("move forward a step", ["x_cart_increase"]),
+])
+def test_forward_with_a_small_amount_is_a_direction(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
+
+
+@pytest.mark.parametrize("line", ["forward the email to me", "can you forward me the link", "forward it to her"])
+def test_forward_as_sending_moves_nothing(matcher, kitchen, line):
+    assert not matcher.match(line, kitchen).features
