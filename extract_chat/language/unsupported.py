@@ -342,7 +342,7 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
         words = [first] + ([second] if second else [])
         if second in ("object", "objects"):
             continue  # a word before a scene object's (masked) name describes it: "the red apple"
-        if (first in known and first not in heads and second and second not in known and second not in _STOP
+        if (first in known and first not in heads and second and second not in known and not _stop(second)
                 and second not in NOT_OBJECTS and re.fullmatch(r"[a-z]+", second)):
             # "the water bottle" in a scene with a water jug: a word of a name before another noun
             noun = f"{first} {second}"
@@ -355,13 +355,13 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
             if noun not in out:
                 out.append(noun)
             continue
-        if (first in ("table", "desk", "floor", "ground", "surface") and second and second not in _STOP
+        if (first in ("table", "desk", "floor", "ground", "surface") and second and not _stop(second)
                 and second not in NOT_OBJECTS and second not in known and re.fullmatch(r"[a-z]+", second)):
             noun = f"{first} {second}"  # "the table lamp": a thing, not the table
             if noun not in out:
                 out.append(noun)
             continue
-        if (first in known and first not in heads and (second is None or second in _STOP or second in NOT_OBJECTS)
+        if (first in known and first not in heads and (second is None or _stop(second) or second in NOT_OBJECTS)
                 and first not in NOT_OBJECTS):
             # "the glass" beside a "glass jar", "the coffee" beside a "coffee mug": a word of a
             # name, not its head, said as the thing: another thing, or unclear which
@@ -372,7 +372,7 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
             continue
         if first in NOT_OBJECTS or first.rstrip("s") in NOT_OBJECTS or _MOTION_GERUND.fullmatch(first):
             continue
-        noun = first if second is None or second in _STOP else f"{first} {second}"
+        noun = first if second is None or _stop(second) else f"{first} {second}"
         if noun not in out:
             out.append(noun)
     return out
@@ -424,6 +424,18 @@ over off up down out away around into onto past there here this that next time e
 some any much enough all each again
 would could should will can might must near nearer
 """.split())
+
+
+_ADVERBS = frozenset("""
+almost already yet anyway anyhow today tonight maybe perhaps lol haha pls plz please thanks thx cheers ok okay
+though altogether either neither as well too instead otherwise sometimes always never ever
+""".split())
+
+
+def _stop(word: str) -> bool:
+    """A word that ends a noun phrase: a function word, or an adverb ("scraping the table
+    almost" is the table, not a "table almost"; "-ly" words: "the cup really")."""
+    return word in _STOP or word in _ADVERBS or (word.endswith("ly") and len(word) > 4)
 
 
 def known_objects_text(names: Sequence[str]) -> str:

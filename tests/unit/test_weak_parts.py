@@ -67,3 +67,12 @@ def test_forward_with_a_small_amount_is_a_direction(matcher, kitchen, line, want
 @pytest.mark.parametrize("line", ["forward the email to me", "can you forward me the link", "forward it to her"])
 def test_forward_as_sending_moves_nothing(matcher, kitchen, line):
     assert not matcher.match(line, kitchen).features
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    # an adverb after a surface word is no "table almost" object
+    ("it's scraping the table almost", ["z_cart_increase"]),
+    ("it nearly scrapes the floor, honestly", ["z_cart_increase"]),
+])
+def test_an_adverb_ends_the_noun(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
