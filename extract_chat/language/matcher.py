@@ -1452,7 +1452,10 @@ _ACCLAIM = re.compile(
     r"great\s+(?:job|work|stuff|idea)|well\s+done|nicely\s+done|lovely|brilliant|excellent|superb|perfect|spot\s+on|"
     r"love\s+(?:it|that|this)|bravo|impressive|smart|clever|great\s+work|wonderful|fantastic|amazing|awesome|sweet|"
     r"exactly|correct|nice(?!\s+and\b)|good(?!\s+(?:distance|bit|deal|way|amount|few|clearance|gap))|"
-    r"great(?!\s+(?:distance|deal|height|speed|gap))|cool(?!\s+(?:it|down|off)))\b"
+    r"great(?!\s+(?:distance|deal|height|speed|gap))|cool(?!\s+(?:it|down|off))|"
+    # the last change is judged an improvement: "right, that's better", "much better now"
+    r"(?:that'?s|that\s+is|it'?s|much|way|loads|lots|a\s+lot|far|so\s+much|heaps|miles)\s+better(?!\s+(?:if|when|to)\b)|"
+    r"better\s+now|more\s+like\s+it|that'?ll\s+do|that\s+works|works\s+for\s+me|much\s+improved)\b"
 )
 """Praise, thanks or agreement: such a line asks for a change only if other words do."""
 _REQUEST = re.compile(

@@ -76,3 +76,8 @@ def test_forward_as_sending_moves_nothing(matcher, kitchen, line):
 ])
 def test_an_adverb_ends_the_noun(matcher, kitchen, line, want):
     assert ids(matcher.match(line, kitchen)) == want
+
+
+@pytest.mark.parametrize("line", ["right, that's better", "right. much better", "ok left was a lot better"])
+def test_judging_the_last_change_better_moves_nothing(matcher, kitchen, line):
+    assert not matcher.match(line, kitchen).features
