@@ -81,3 +81,20 @@ def test_an_adverb_ends_the_noun(matcher, kitchen, line, want):
 @pytest.mark.parametrize("line", ["right, that's better", "right. much better", "ok left was a lot better"])
 def test_judging_the_last_change_better_moves_nothing(matcher, kitchen, line):
     assert not matcher.match(line, kitchen).features
+
+
+def test_not_so_much_is_a_request_not_a_contrast(real_encoder):
+    # "not so much food" was taken for a ruled-out reading ("up, not left"): only the speed was done
+    from extract_chat.features.templates import load_pack
+    from extract_chat.formats.scene_files import load_scene
+    from extract_chat.language.matcher import Matcher
+
+    m = Matcher(real_encoder, load_pack("feeding", overlay=False))
+    r = m.match("not so much food, and go slower", load_scene("scenes/feeding.json"))
+    assert ids(r) == ["bitesize_decrease", "speed_decrease"], r.notes
+
+
+@pytest.mark.parametrize(("line", "want"), [("go up, not as fast", ["z_cart_increase", "speed_decrease"]),
+                                            ("up, not left", ["z_cart_increase"])])
+def test_degree_negations_in_a_compound(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
