@@ -6,7 +6,9 @@ last change instead, "undo" / "redo" / "start over" move in the history and "tha
 changes nothing (`dialogue.followups`). Exit 0 when every line was carried out; 3 when a
 turn needs clarification or cannot be done ("undo" with nothing to undo; the turns before
 it stay applied, the JSON says where it stopped); 4 when the robot stage refuses a result
-(the previous trajectory stays).
+(the previous trajectory stays). A step said without an amount ("go lower") that fails
+whole is first done smaller, as far as the robot can, with the chat's note
+(`dialogue.amounts.shrink_vague_planned`); a length the person said is never shrunk.
 `-` alone reads the utterances from stdin, one per line.
 `-o` writes the corrected scene in the input's format only when every line was carried out;
 so do `--joint-csv`, `--joint-json` and `--ros2-bag DIR` (a rosbag2 folder with MCAP
@@ -289,11 +291,16 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
             try:
                 plan = plan_trajectory(robot, scene, applied.trajectory, rate_hz=rate_hz)
             except InfeasibleTrajectory as err:
-                turn["applied"] = False
-                turn["rejected"] = str(err)
-                turns.append(turn)
-                code, stopped_at = 4, i
-                break
+                smaller = _smaller_step(scene, robot, rate_hz, before, matches, str(err))
+                if smaller is None:
+                    turn["applied"] = False
+                    turn["rejected"] = str(err)
+                    turns.append(turn)
+                    code, stopped_at = 4, i
+                    break
+                matches, applied, plan, note = smaller  # "go lower" said no amount: a smaller step, said so
+                turn.update(effect=applied.effect, features=[m.to_json() for m in matches],
+                            notes=[*result.resolution, note, *applied.notes])
             applied_trajectory = speed_reached(robot, scene, applied.trajectory)
         else:
             applied_trajectory = applied.trajectory
@@ -313,6 +320,21 @@ def apply_results(scene, results, robot, rate_hz: float, matcher=None):
 
         plan = plan_trajectory(robot, scene, current.trajectory, rate_hz=rate_hz)
     return code, turns, stopped_at, current.trajectory, plan
+
+
+def _smaller_step(scene, robot, rate_hz: float, before, matches, err: str):
+    """A step said without an amount ("go lower") that the robot cannot do whole, done as
+    far as it can, as in the chat (`dialogue.amounts.shrink_vague_planned`, the same
+    search and words): (matches, applied, plan, note), or None (an amount the person
+    said, or too little of the step doable: the line is refused)."""
+    from extract_chat.dialogue.amounts import shrink_vague_planned, smaller_step_note
+    from extract_chat.kinematics.plan import plan_trajectory
+
+    found = shrink_vague_planned(scene, lambda t: plan_trajectory(robot, scene, t, rate_hz=rate_hz), before, matches)
+    if found is None:
+        return None
+    done, applied, plan, fraction, _ = found
+    return list(done), applied, plan, smaller_step_note(err, fraction)
 
 
 NO_STEP_NOTE = "the motion did not change, so this is no step of its own (undo and 'more' go past it)"

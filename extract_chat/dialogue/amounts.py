@@ -43,19 +43,20 @@ APPLY_SHRUNK_FRACTION = 0.8
 is within 20% of what was said); less: offered as a question, nothing moves until yes."""
 
 
-def _largest_feasible(session: Session, before: Snapshot, matches: Sequence[FeatureMatch], scalable: Sequence[bool],
+def _largest_feasible(scene, plan_of, before: Snapshot, matches: Sequence[FeatureMatch], scalable: Sequence[bool],
                       scaled, err: str):
     """Halving search for the largest fraction of the scalable matches the robot stage
     accepts: (lo, best, limit), best = (matches, applied, plan) or None. `scaled(m, k)` is
-    `m` at fraction k. Every candidate goes through the robot stage, so what is applied
-    never violates a limit."""
+    `m` at fraction k; `plan_of(trajectory)` is the robot stage (raises
+    InfeasibleTrajectory). Every candidate goes through it, so what is applied never
+    violates a limit."""
     lo, hi, best, limit = 0.0, 1.0, None, err
     for _ in range(SHRINK_STEPS):
         mid = (lo + hi) / 2
         trial = [scaled(m, mid) if ok else m for m, ok in zip(matches, scalable, strict=True)]
-        applied = apply_matches(session.scene, before.trajectory, trial, before.state)
+        applied = apply_matches(scene, before.trajectory, trial, before.state)
         try:
-            plan = planning.plan(session, applied.trajectory)
+            plan = plan_of(applied.trajectory)
         except InfeasibleTrajectory as failed:
             hi, limit = mid, str(failed)
             continue
@@ -72,8 +73,8 @@ def shrink_to_feasible(session: Session, before: Snapshot, matches: Sequence[Fea
                 and m.feature.template.deformation in ("cartesian", "object_distance") for m in matches]
     if not any(scalable) or session.robot is None:
         return None
-    lo, best, limit = _largest_feasible(session, before, matches, scalable,
-                                        lambda m, k: replace(m, amount=m.amount * k), err)
+    lo, best, limit = _largest_feasible(session.scene, lambda t: planning.plan(session, t), before, matches,
+                                        scalable, lambda m, k: replace(m, amount=m.amount * k), err)
     if best is None or lo < MIN_SHRUNK_FRACTION:
         return None
     return (*best, cap_why(err, limit, lo), lo, limit)
@@ -90,17 +91,31 @@ def shrink_vague(session: Session, before: Snapshot, matches: Sequence[FeatureMa
     robot can do, by halving its weight: (matches, applied, plan, fraction, what fails
     beyond it) or None. Only when no part of the line gave an amount, factor or minimum
     (those are the person's numbers: `shrink_to_feasible` offers them instead)."""
-    if session.robot is None or any(m.amount is not None or m.factor is not None or m.min_distance is not None
-                                    for m in matches):
+    if session.robot is None:
+        return None
+    return shrink_vague_planned(session.scene, lambda t: planning.plan(session, t), before, matches)
+
+
+def shrink_vague_planned(scene, plan_of, before: Snapshot, matches: Sequence[FeatureMatch]):
+    """`shrink_vague` for any robot stage `plan_of(trajectory)` (raises
+    InfeasibleTrajectory): the chat's session and `correct`'s planner share it, so the
+    two shrink the same steps to the same part."""
+    if any(m.amount is not None or m.factor is not None or m.min_distance is not None for m in matches):
         return None
     scalable = [m.feature.template.deformation in ("cartesian", "object_distance") for m in matches]
     if not any(scalable):
         return None
-    lo, best, limit = _largest_feasible(session, before, matches, scalable,
+    lo, best, limit = _largest_feasible(scene, plan_of, before, matches, scalable,
                                         lambda m, k: replace(m, intensity=m.intensity * k), "")
     if best is None or lo < VAGUE_MIN_FRACTION:
         return None
     return (*best, lo, limit)
+
+
+def smaller_step_note(err: str, fraction: float) -> str:
+    """What a reply says of a step done smaller (`shrink_vague`): the chat's and `correct`'s words."""
+    return (f"the usual step fails ({err}), so this is a smaller one ({100 * fraction:.0f}% of it), "
+            "the most the robot can do there")
 
 
 def cap_why(err: str, limit: str, fraction: float) -> str:

@@ -189,8 +189,7 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
             matches, applied, plan = done
         elif vague is not None:  # "go lower" said no amount: a smaller step is still what was said
             matches, applied, plan, fraction, _ = vague
-            smaller_note = (f"the usual step fails ({err}), so this is a smaller one ({100 * fraction:.0f}% of it), "
-                            "the most the robot can do there")
+            smaller_note = amounts.smaller_step_note(str(err), fraction)
         else:
             reason = f"The robot can't do that: {err}. I kept the previous trajectory."
             return session.reply("refused", reason, match=result, utterance=text, decision="rejected", kind=kind,
