@@ -77,6 +77,20 @@ def path_distance(positions: np.ndarray, center: np.ndarray) -> float:
     return float(np.min(np.linalg.norm(foot - center[None, :], axis=1)))
 
 
+def surface_gap(positions: np.ndarray, obj) -> float:
+    """The path's closest approach to `obj`'s surface (its bounding sphere), segments
+    between waypoints included; negative inside it [scene units]. Every closest-approach
+    figure a person reads is this one (effects, notes, "is it safe?"), the quantity "at
+    least 20 cm from the vase" is stated in, so the same thing never shows two numbers."""
+    return path_distance(positions, obj.position) - obj.size_radius_m
+
+
+def format_gap(gap: float, units: str) -> str:
+    """A `surface_gap` for people: "4.0 cm", or "2.5 cm inside it" when the path enters the
+    object's bounding sphere (the feeding spoon in the bowl)."""
+    return format_length(gap, units) + (" inside it" if gap < 0 else "")
+
+
 MIN_DISTANCE_TOLERANCE = 1e-3
 """A minimum distance counts as reached within this much [scene units]."""
 MIN_DISTANCE_ITERATIONS = 8
@@ -126,8 +140,8 @@ def object_distance(request: DeformRequest) -> DeformResult:
         outer = d_min + MIN_BAND_FRACTION * radius
         where = "beyond" if d_min >= radius else "near the edge of"
         notes.append(
-            f"the path passes {format_length(d_min, units)} from {obj.readable}, "
-            f"{where} the {format_length(radius, units)} radius; "
+            f"the path passes {format_gap(surface_gap(positions, obj), units)} from {obj.readable}'s surface, "
+            f"{where} the {format_length(radius, units)} radius around its centre; "
             f"acted on the part nearest to it (radius grown to {format_length(outer, units)})"
         )
     limit = clearance(request)
@@ -138,14 +152,15 @@ def object_distance(request: DeformRequest) -> DeformResult:
     else:
         new_positions, stopped = _push(positions, center, sign, change, outer, limit)
         if stopped:
-            notes.append(f"stopped at {obj.readable}'s clearance ({format_length(limit, units)})")
+            notes.append(f"stopped at {obj.readable}'s clearance "
+                         f"({format_gap(limit - obj.size_radius_m, units)} from its surface)")
     after = closest_distance(new_positions, center)
     # the closest point is now where the robot starts (or on the ramp away from it)
     start_limits = (sign > 0 and after < d_min + change - 1e-6
                     and np.argmin(np.linalg.norm(new_positions - center, axis=1)) < START_RAMP_WAYPOINTS)
     if request.min_distance is None and start_limits:
-        notes.append(f"the start of the path, where the robot is now, stays {format_length(after, units)} "
-                     f"from {obj.readable}")
+        notes.append(f"the start of the path, where the robot is now, stays "
+                     f"{format_gap(surface_gap(new_positions, obj), units)} from {obj.readable}'s surface")
     if request.amount is not None and request.min_distance is None:
         reached = after - d_min
         short = sign * reached < change - max(MIN_DISTANCE_TOLERANCE, 0.02 * change)
@@ -157,15 +172,10 @@ def object_distance(request: DeformRequest) -> DeformResult:
                           f"{format_length(change, units)} asked")
         why = notes[-1] if short and notes else ""
         report = AmountReport("distance_change", sign * change, reached, units, capped=short and bool(why), why=why)
-    effect = (
-        f"closest approach to {obj.readable} {format_length(d_min, units)} -> {format_length(after, units)}"
-        if units == "m"
-        else f"closest approach to {obj.readable} {d_min:.3f} -> {after:.3f}"
-    )
-    if report is not None and report.kind == "min_distance":  # a target from the surface: say it so
-        before_surface = path_distance(positions, center) - obj.size_radius_m
-        effect = (f"closest approach to {obj.readable}'s surface {format_length(before_surface, units)} -> "
-                  f"{format_length(report.reached, units)}")
+    # from the surface, as "is it safe?" and "at least 20 cm from" say it (`surface_gap`); the
+    # amount record's change is the same from the centre or the surface
+    effect = (f"closest approach to {obj.readable}'s surface {format_gap(surface_gap(positions, obj), units)} -> "
+              f"{format_gap(surface_gap(new_positions, obj), units)}")
     return DeformResult(
         trajectory=traj.with_positions(new_positions),
         effect=effect,
@@ -188,8 +198,8 @@ def _reach_minimum(request: DeformRequest, positions: np.ndarray, outer: float,
     shown = format_length(target, units)
     if current >= target - MIN_DISTANCE_TOLERANCE:
         notes.clear()  # nothing moves, so how it would have moved is no news
-        notes.append(f"the path already keeps at least {shown} from {obj.readable} "
-                     f"(closest {format_length(current, units)})")
+        notes.append(f"the path already keeps at least {shown} from {obj.readable}'s surface "
+                     f"(closest approach {format_gap(current, units)})")
         return positions, AmountReport("min_distance", target, current, units)
     change = target - current
     new = positions
@@ -226,9 +236,9 @@ def _reach_minimum(request: DeformRequest, positions: np.ndarray, outer: float,
         start = float(np.linalg.norm(positions[0] - center)) - surface
         rest_text = (f"the rest keeps at least {shown}" if rest >= target - MIN_DISTANCE_TOLERANCE
                      else f"the rest reaches {format_length(rest, units)}")
-        why = (f"near the start of the path, where the robot is now ({format_length(start, units)} from "
-               f"{obj.readable}'s surface), the closest approach stays {format_length(reached, units)}; {rest_text}")
+        why = (f"near the start of the path, where the robot is now ({format_gap(start, units)} from "
+               f"{obj.readable}'s surface), the closest approach stays {format_gap(reached, units)}; {rest_text}")
         notes.append(why)
     else:
-        notes.append(f"at least {shown} from {obj.readable}'s surface (was {format_length(current, units)})")
+        notes.append(f"at least {shown} from {obj.readable}'s surface (was {format_gap(current, units)})")
     return new, AmountReport("min_distance", target, reached, units, capped=capped, why=why)

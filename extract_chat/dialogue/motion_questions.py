@@ -12,6 +12,7 @@ import re
 
 import numpy as np
 
+from extract_chat.deformation.distance import format_gap, surface_gap
 from extract_chat.deformation.profiles import format_length
 
 _SAFE = re.compile(
@@ -85,7 +86,7 @@ def safety_answer(session) -> str:
     """What the robot stage says about the current trajectory, and how close it gets."""
     snap, scene = session.current, session.scene
     points = snap.plan.tool_positions_world if snap.plan is not None else snap.trajectory.positions
-    approaches = _approaches(points, scene)
+    approaches = _approaches(snap.trajectory.positions, points, scene)
     if session.robot is None:
         verdict = ("There is no robot in this session, so nothing checks joint limits or the arm's links "
                    "(/robot NAME loads one).")
@@ -101,14 +102,15 @@ def safety_answer(session) -> str:
     return f"{verdict} {approaches}{tail}"
 
 
-def _approaches(points: np.ndarray, scene) -> str:
-    pts = np.asarray(points, dtype=float)
-    parts = []
-    for obj in scene.objects:
-        gap_m = float(np.min(np.linalg.norm(pts - obj.position, axis=1))) - obj.size_radius_m
-        parts.append(f"the {obj.name} {format_length(gap_m, scene.units)}")
+def _approaches(path: np.ndarray, points: np.ndarray, scene) -> str:
+    """The closest approach to each object's surface, measured on the trajectory `path` as
+    every reply's effect measures it (`surface_gap`: "closest approach to the cup's surface
+    9.6 cm -> 12.8 cm" and then "is it safe?" give the same 12.8 cm; measured on the plan's
+    samples it read 0.1 cm less), and the lowest of the tool's `points` above the table."""
+    parts = [f"the {obj.name} {format_gap(surface_gap(path, obj), scene.units)}" for obj in scene.objects]
     text = f"Closest approach of the tool to each object's surface: {', '.join(parts)}." if parts else ""
     if scene.table_z is not None:
+        pts = np.asarray(points, dtype=float)
         low_m = float(np.min(pts @ np.asarray(scene.frame.up))) - scene.table_z
         text += f" Lowest point {format_length(low_m, scene.units)} above the table."
     return text.strip()

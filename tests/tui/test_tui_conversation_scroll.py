@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from extract_chat.tui.widgets.conversation import Conversation
 
-REPLY = ("OK: keep further away from the cup. Closest approach to the cup 18.7 cm -> 22.0 cm. Note: the "
-         "start of the path, where the robot is now, stays 22.0 cm from the cup. Executable, 2.7 s.")
+REPLY = ("OK: keep further away from the cup. Closest approach to the cup's surface 14.7 cm -> 18.0 cm. Note: the "
+         "start of the path, where the robot is now, stays 18.0 cm from the cup's surface. Executable, 2.7 s.")
 
 
 async def test_the_reply_that_first_overflows_is_shown_to_its_last_line(harness):

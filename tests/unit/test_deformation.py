@@ -66,7 +66,7 @@ def test_distance_changes_closest_approach_by_the_plain_amount(manipulation_pack
     result = _deform(manipulation_pack, scene, template_id, "cup")
     before, after = result.measures["closest_before"], result.measures["closest_after"]
     assert sign * (after - before) == pytest.approx(0.064, abs=1e-3)
-    assert "closest approach to the cup 15.0 cm" in result.effect
+    assert "closest approach to the cup's surface 12.0 cm" in result.effect  # 15 cm from its centre, 3 cm radius
 
 
 def test_distance_does_not_move_waypoints_outside_the_radius(manipulation_pack):

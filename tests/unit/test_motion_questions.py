@@ -29,7 +29,6 @@ def test_corrections_are_left_to_the_matcher(line):
 
 
 def test_the_safety_answer_gives_the_robot_verdict_and_the_closest_approaches(new_session):
-    import numpy as np
 
     s = new_session(robot="xarm6")
     before = s.current
@@ -37,9 +36,65 @@ def test_the_safety_answer_gives_the_robot_verdict_and_the_closest_approaches(ne
     assert reply.kind == "info" and s.current is before
     assert reply.text.startswith("The robot stage accepts the current trajectory") and "/run" in reply.text
     cup = s.scene.objects[0]
-    gap_cm = (np.min(np.linalg.norm(s.current.plan.tool_positions_world - cup.position, axis=1))
-              - cup.size_radius_m) * 100
+    gap_cm = (_polyline_distance(s.current.trajectory.positions, cup.position) - cup.size_radius_m) * 100
     assert f"the {cup.name} {gap_cm:.1f} cm" in reply.text
+
+
+def _polyline_distance(points, centre):
+    """Closest distance from `centre` to the path through `points`, segments included (our own, not the code's)."""
+    import numpy as np
+
+    best = np.inf
+    for a, b in zip(points[:-1], points[1:], strict=True):
+        t = np.clip(np.dot(centre - a, b - a) / max(np.dot(b - a, b - a), 1e-18), 0.0, 1.0)
+        best = min(best, float(np.linalg.norm(a + t * (b - a) - centre)))
+    return best
+
+
+def _cm(pattern, text):
+    import re
+
+    found = re.search(pattern, text, re.IGNORECASE)
+    assert found, (pattern, text)
+    return [float(g) for g in found.groups()]
+
+
+def test_a_reply_and_is_it_safe_give_the_same_closest_approach_from_the_surface(new_session):
+    """The reply measured the closest approach to the bowl's centre (17.2 -> 23.6 cm) and
+    "is it safe?" to its surface (16.5 cm): two numbers for one thing. Both are from the
+    surface now, the quantity "at least 20 cm from" is stated in, and say so."""
+    s = new_session(robot="xarm6")
+    bowl = s.scene.objects[1]
+    assert bowl.name == "bowl"
+    first = s.handle("stay further away from the bowl")
+    before, after = _cm(r"closest approach to the bowl's surface (\d+\.\d) cm -> (\d+\.\d) cm", first.text)
+    surface_cm = (_polyline_distance(s.current.trajectory.positions, bowl.position) - bowl.size_radius_m) * 100
+    assert after == round(surface_cm, 1) and after > before
+    [safe] = _cm(r"each object's surface:.*?the bowl (\d+\.\d) cm", s.handle("is it safe?").text)
+    assert safe == after
+    more = s.handle("more")
+    [again, further] = _cm(r"closest approach to the bowl's surface (\d+\.\d) cm -> (\d+\.\d) cm", more.text)
+    assert again == after < further
+    assert f"passes {after:.1f} cm from the bowl's surface" in more.text  # the note gives the same figure
+    [asked] = _cm(r"each object's surface:.*?the bowl (\d+\.\d) cm", s.handle("how far is it from the bowl?").text)
+    assert asked == further
+
+
+def test_a_stop_at_the_clearance_gives_the_figure_the_reply_and_the_safety_answer_give(new_session):
+    s = new_session(robot="xarm6")
+    s.handle("come closer to the cup")
+    reply = s.handle("come closer to the cup")
+    [_, after] = _cm(r"closest approach to the cup's surface (\d+\.\d) cm -> (\d+\.\d) cm", reply.text)
+    [stop] = _cm(r"stopped at the cup's clearance \((\d+\.\d) cm from its surface\)", reply.text)
+    [safe] = _cm(r"each object's surface: the cup (\d+\.\d) cm", s.handle("is it safe?").text)
+    assert after == stop == safe
+
+
+def test_a_path_inside_an_objects_bounding_sphere_is_said_to_be_inside_it(new_session):
+    """The feeding spoon goes into the bowl: its gap is negative, and it read "the bowl 6.5 cm"."""
+    s = new_session("feeding.json")
+    text = s.handle("is it safe?").text
+    assert "the bowl " in text and " cm inside it" in text.split("the bowl ", 1)[1].split(",", 1)[0], text
 
 
 def test_without_a_robot_it_says_nothing_checks_the_limits(new_session):
