@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from contextlib import contextmanager, nullcontext
 from pathlib import Path
 
 from extract_chat.commands.common import (
@@ -155,8 +156,9 @@ def run_headless(args, stdin, stdout) -> int:
                                 threshold=args.threshold, encoder_backend=args.encoder)
         recorder = open_recorder(session, path) if path is not None else None
         attach_sinks(session, [s for s in (live, recorder) if s is not None])
+        lines = TypedLines(stdin, session.execution)
         session.execution.robot_ip = args.robot_ip
-        session.execution.confirm = typed_yes(stdin, stdout, as_json=args.json)
+        session.execution.confirm = typed_yes(lines, stdout, as_json=args.json)
         intro = f"Ready: {session.scene_text()} Type /help for commands."
         if session.initial.problem:
             intro += f" Warning: the initial trajectory is not executable: {session.initial.problem}"
@@ -166,14 +168,7 @@ def run_headless(args, stdin, stdout) -> int:
             intro += f" Live for Foxglove on ws://{live.address}."
         _emit(stdout, args.json, {"kind": "info", "text": intro, "session": None if path is None else str(path),
                                   "live": None if live is None else live.address})
-        while True:
-            line = stdin.readline()  # readline, not iteration: the confirmation reads the next line too
-            if not line:
-                break
-            reply = session.handle(line.rstrip("\n"))
-            _emit(stdout, args.json, reply.to_json() if args.json else {"text": reply.text, "kind": reply.kind})
-            if reply.quit:
-                break
+        converse(session, lines, stdout, as_json=args.json)
     finally:
         if session is not None:
             session.matcher.encoder.save()
@@ -184,13 +179,85 @@ def run_headless(args, stdin, stdout) -> int:
     return 0
 
 
+def converse(session, lines, stdout, *, as_json: bool) -> None:
+    """One reply per line until the end of input or /quit (`lines`: a `TypedLines`)."""
+    while True:
+        line = lines.readline()
+        if not line:
+            break
+        reply = session.handle(line.rstrip("\n"))
+        _emit(stdout, as_json, reply.to_json() if as_json else {"text": reply.text, "kind": reply.kind})
+        if reply.quit:
+            break
+
+
+TYPED_STOP = "a typed stop"
+"""The stop reason a run's report gives for "stop" typed in the headless chat."""
+
+
+class TypedLines:
+    """The headless chat's input, read on a thread of its own.
+
+    Why: a `/run` blocks `Session.handle`, and the loop read the next line only after it,
+    so "stop" typed while the arm moved waited until the motion was over (Ctrl+C, a
+    signal, did stop it). Here every line is read as it arrives: one that means stop
+    (`means_stop`), while a motion runs, stops it at once, as the app's prompt does; every
+    other line waits for its turn, in order (nothing typed is lost). The confirmation
+    before a real arm moves takes the next line from here (`asking`): a "stop" typed
+    then is its answer, a no."""
+
+    def __init__(self, stream, execution) -> None:
+        import queue
+        import threading
+
+        self._lines: queue.Queue[str] = queue.Queue()
+        self._execution = execution
+        self._answering = threading.Event()
+        self._ended = False
+        threading.Thread(target=self._read, args=(stream,), name="headless-input", daemon=True).start()
+
+    def _read(self, stream) -> None:
+        from extract_chat.dialogue.stop_words import means_stop
+
+        try:
+            while True:
+                line = stream.readline()
+                if not line:
+                    break
+                if (self._execution.running and not self._answering.is_set() and means_stop(line)
+                        and self._execution.stop(TYPED_STOP)):
+                    continue  # done: the run's reply says it stopped, and why
+                self._lines.put(line)
+        finally:
+            self._lines.put("")  # the end of input (also when reading failed)
+
+    def readline(self) -> str:
+        """The next line typed, "" at the end of input (then always "")."""
+        if self._ended:
+            return ""
+        line = self._lines.get()
+        self._ended = not line
+        return line
+
+    @contextmanager
+    def asking(self):
+        """While a question is open (from before it is shown), lines are its answers, not stops."""
+        self._answering.set()
+        try:
+            yield
+        finally:
+            self._answering.clear()
+
+
 def typed_yes(stdin, stdout, *, as_json: bool):
     """Headless confirmation before a real arm moves: the question, then the next input
     line must be exactly "yes" (anything else, or the end of input, declines)."""
+    asking = getattr(stdin, "asking", nullcontext)
 
     def confirm(request) -> bool:
-        _emit(stdout, as_json, {"kind": "question", "text": request.text()})
-        answer = stdin.readline()
+        with asking():
+            _emit(stdout, as_json, {"kind": "question", "text": request.text()})
+            answer = stdin.readline()
         return answer.strip().lower() == "yes"
 
     return confirm

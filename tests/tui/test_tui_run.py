@@ -118,3 +118,54 @@ async def test_ctrl_c_outside_a_run_still_offers_to_quit(harness):
         await h.pilot.pause()
         assert h.app.is_running and not [m for m in h.messages if isinstance(m, RunStopRequested)]
         assert any("ctrl+q" in str(n.message) for n in h.app._notifications), list(h.app._notifications)
+
+
+def hold_runs_at_a_third(h):
+    """Every run's progress callback waits at a third of the motion until the run is asked
+    to stop (at most 30 s): the worker thread blocks there, so the test's keys arrive
+    while the arm moves, however loaded the machine. Returns the event set on arrival."""
+    reached = threading.Event()
+    start_view = h.screen._start_run_view
+
+    def start_and_hold():
+        start_view()
+        inner = h.session.execution.on_progress
+
+        def held(progress):
+            inner(progress)
+            if progress.fraction > 0.33 and not reached.is_set():
+                reached.set()
+                signal = h.session.execution._active
+                for _ in range(3000):
+                    if signal is None or signal.is_set():
+                        break
+                    threading.Event().wait(0.01)
+
+        h.session.execution.on_progress = held
+
+    h.screen._start_run_view = start_and_hold
+    return reached
+
+
+async def wait_for(h, event):
+    for _ in range(3000):
+        if event.is_set():
+            return
+        await h.pilot.pause(0.01)
+    raise AssertionError("the run never reached a third of the motion")
+
+
+async def test_stop_typed_key_by_key_stops_the_run(harness):
+    """As a person types it: keys into whatever has the focus, then Enter (the tests above
+    set the prompt's value directly, which works even when the prompt has no focus)."""
+    async with harness(robot="xarm6") as h:
+        reached = hold_runs_at_a_third(h)
+        before = len(h.turns())
+        h.app.query_one("#prompt").value = "/run"
+        await h.pilot.press("enter")
+        await wait_for(h, reached)
+        await h.pilot.press(*"stop", "enter")
+        await h.settle()
+        [done] = h.turns()[before:]
+        assert done.reply.run.outcome == "stopped", done.reply.text
+        assert done.reply.run.ran_s < done.reply.run.planned_duration_s / 2

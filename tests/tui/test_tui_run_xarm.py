@@ -72,3 +72,28 @@ async def test_yes_in_the_dialog_streams_to_the_arm(harness, arms):
         assert reply.kind == "info" and reply.run.backend == "xarm" and reply.run.outcome == "completed"
         [api] = arms
         assert api.names().count("set_servo_angle_j") == len(h.session.current.plan.joint_trajectory)
+
+
+async def test_stop_typed_after_the_dialog_stops_the_arm(harness, arms):
+    """After the confirmation dialog the arm streams; "stop" typed key by key (the focus
+    is wherever the dialog left it) must stop it as Escape does."""
+    from test_tui_run import hold_runs_at_a_third, wait_for
+
+    async with harness(robot="xarm6", robot_ip=ADDRESS) as h:
+        reached = hold_runs_at_a_third(h)
+        before = len(h.turns())
+        h.app.query_one("#prompt").value = "/run xarm"
+        await h.pilot.press("enter")
+        for _ in range(1000):
+            if isinstance(h.app.screen, ConfirmRun):
+                break
+            await h.pilot.pause(0.01)
+        await h.pilot.press("y")
+        await wait_for(h, reached)
+        await h.pilot.press(*"stop", "enter")
+        await h.settle()
+        [done] = h.turns()[before:]
+        reply = done.reply
+        assert reply.run.backend == "xarm" and reply.run.outcome == "stopped", reply.text
+        [api] = arms
+        assert api.names().count("set_servo_angle_j") < len(h.session.current.plan.joint_trajectory)
