@@ -93,13 +93,22 @@ def first_violation(
         inside = np.flatnonzero(dist < need_m - tolerance_m)
         if inside.size:
             r = int(inside[0])
-            bad_rows.setdefault(r, (f"inside the clearance of {obj.name!r}: {dist[r]:.3f} m from its "
-                                    f"centre, needs {need_m:.3f} m (size {obj.size_radius_m:.3f} m + "
-                                    f"margin {clearance_margin_m:.2f} m)"))
+            bad_rows.setdefault(r, (f"inside the clearance of {obj.name!r}: "
+                                    f"{surface_words(dist[r] - obj.size_radius_m, obj.name)}, "
+                                    f"needs {clearance_margin_m:.3f} m"))
     if not bad_rows:
         return None
     row = min(bad_rows)
     return Violation(row, bad_rows[row])
+
+
+def surface_words(gap_m: float, name: str) -> str:
+    """How near a point (or a link sphere's surface) comes to an object's surface: from the
+    surface, as every closest approach a reply gives ("is it safe?", the effects), so the
+    refusal and the answer beside it never show two numbers for one thing."""
+    if gap_m < 0:
+        return f"{-gap_m:.3f} m inside the {name}'s bounding sphere"
+    return f"{gap_m:.3f} m from the {name}'s surface"
 
 
 def _checked_objects(scene: Scene) -> list:
@@ -272,9 +281,9 @@ def first_link_violation(
             s = int(np.argmin(dist[k]))
             who = spheres.link_labels[spheres.link[s]]
             if k not in bad_rows:
-                bad_rows[k] = (f"{who} would pass through the clearance of {obj.name!r}: {dist[k, s]:.3f} m "
-                               f"from its centre, needs {need_m:.3f} m (size {obj.size_radius_m:.3f} m + margin "
-                               f"{clearance_margin_m:.2f} m + link sphere {r:.2f} m); keep the path further from it")
+                bad_rows[k] = (f"{who} would pass through the clearance of {obj.name!r}: "
+                               f"{surface_words(dist[k, s] - obj.size_radius_m - r, obj.name)} (its {r:.2f} m "
+                               f"link sphere), needs {clearance_margin_m:.3f} m; keep the path further from it")
     if not bad_rows:
         return None
     row = min(bad_rows)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -115,6 +117,9 @@ def test_a_link_sphere_inside_an_object_clearance_is_refused_at_the_waypoint(xar
     with pytest.raises(InfeasibleTrajectory, match=r"at this waypoint the (elbow \(link3\)|wrist \(link4\)) would pass through the clearance of 'lamp'") as info:
         plan_trajectory(xarm6, make_scene(points, [lamp]))
     assert info.value.index <= 5 and info.value.time_s is None
+    # from the lamp's surface, as every closest approach a reply gives (it said "from its centre")
+    assert re.search(r": \d\.\d{3} m (from the lamp's surface|inside the lamp's bounding sphere) "
+                     r"\(its 0\.\d\d m link sphere\), needs 0\.\d{3} m", str(info.value)), str(info.value)
 
 
 def test_a_link_passing_through_an_object_between_waypoints_is_refused_with_its_time(xarm6):

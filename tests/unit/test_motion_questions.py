@@ -167,3 +167,27 @@ def test_how_long_far_low_questions_get_the_safety_answer(new_session, line):
 @pytest.mark.parametrize("line", NOT_HOW)
 def test_how_lines_that_are_corrections_are_left_alone(line):
     assert not asks_if_safe(line)
+
+
+def test_a_refusal_and_the_approaches_beside_it_give_one_figure(new_session):
+    """"Is it safe?" on a path the robot refuses: the refusal said "0.070 m from its centre"
+    and the list beside it "the cup 3.0 cm" for the same point."""
+    from dataclasses import replace
+
+    import numpy as np
+
+    from extract_chat.dialogue import planning
+
+    s = new_session(robot="xarm6")
+    cup = s.scene.objects[0]
+    positions = s.current.trajectory.positions.copy()
+    k = 20
+    away = (positions[k] - cup.position) / np.linalg.norm(positions[k] - cup.position)
+    positions[k] = cup.position + away * (cup.size_radius_m + 0.030)  # a spike 3 cm from its surface
+    trajectory = s.current.trajectory.with_positions(positions)
+    plan, problem = planning.plan_or_problem(s, trajectory)
+    assert plan is None and "clearance of 'cup'" in problem
+    s.timeline.replace_current(replace(s.current, trajectory=trajectory, plan=None, problem=problem))
+    text = s.handle("is it safe?").text
+    assert text.startswith("No: the robot cannot execute") and "0.030 m from the cup's surface" in text, text
+    assert "each object's surface: the cup 3.0 cm" in text
