@@ -275,8 +275,22 @@ _A_WAY = re.compile(r"\b(?:any|a|the|no|one|some|best|only|this|that|another|eas
 """Before "way": "is there any way to slow it down" is a way to do it, not "way too slow"."""
 
 
+_TEXTING = (
+    # "2" for "too" before a degree word, "2" for "to" before an article: no amount has either
+    (re.compile(r"(?<=[a-z] )2(?= (?:close|near|far|fast|quick|slow|high|low|much|tight)\b)", re.IGNORECASE), "too"),
+    (re.compile(r"(?<=[a-z] )2(?= (?:the|it|her|his|my|your|that|this)\b)", re.IGNORECASE), "to"),
+    # "ur" before what one keeps: "keep ur distance" (elsewhere "ur too close" reads as it is)
+    (re.compile(r"\bur(?= (?:distance|space|speed|pace|arm|hand|own)\b)", re.IGNORECASE), "your"),
+)
+"""Texting shorthand that hides a direction frame: "closer 2 the bowl" asked "2 what?"."""
+
+
 def _to_for_too(text: str) -> tuple[str, list[Correction]]:
     fixes: list[Correction] = []
+    for pattern, meant in _TEXTING:
+        for m in pattern.finditer(text):
+            fixes.append(Correction(m.group(0), meant))
+        text = pattern.sub(meant, text)
 
     def fix(m: re.Match) -> str:
         if m.group("lead").lower() == "way" and _A_WAY.search(text[:m.start()]):
@@ -334,6 +348,11 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
                      and _frequency(f[0]) >= OBJECT_RATIO * max(_frequency(low), 1)]
         if len(low) == 3:  # a doubled or stray letter ("uup"), a swap or a missed one; never "lol" -> "low"
             found = [f for f in found if len(f[0]) < len(low) or _small_slip(low, f[0])]
+        if not found and len(low) == 6 and not _in_dictionary(low):
+            # a swap and a missed letter in a 6-letter non-word ("fowrad" for "forward"): two edits,
+            # taken only from a longer target with the same first and last letters
+            found = [f for f in process.extract(low, choices, scorer=OSA.distance, score_cutoff=2, limit=None)
+                     if len(f[0]) > len(low) and f[0][0] == low[0] and f[0][-1] == low[-1]]
         if not found:
             joined = None if _in_dictionary(low) else _split_joined(low, targets)
             if joined is not None:  # "moveleft", "goup": two words typed without the space

@@ -98,3 +98,14 @@ def test_not_so_much_is_a_request_not_a_contrast(real_encoder):
                                             ("up, not left", ["z_cart_increase"])])
 def test_degree_negations_in_a_compound(matcher, kitchen, line, want):
     assert ids(matcher.match(line, kitchen)) == want
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    ("go fowrad a little", ["x_cart_increase"]),  # a swap and a missed letter in six letters
+    ("closer 2 the bowl", ["obj_distance_decrease:bowl"]),  # texting: "2" for "to"
+    ("its way 2 fast", ["speed_decrease"]),  # "2" for "too"
+    ("keep ur distance from the cup", ["obj_distance_increase:cup"]),
+    ("move up 2 cm", ["z_cart_increase"]),  # a real amount stays one
+])
+def test_texting_and_two_slips(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
