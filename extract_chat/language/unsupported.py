@@ -242,10 +242,20 @@ _SLOT_WORDS = (
 )
 _OBJECT_SLOT = re.compile(_SLOT_WORDS + r"(?:the|that|this|my|your)\s+([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?")
 _CONJUNCT_SLOT = re.compile(
-    _SLOT_WORDS + r"(?:the|that|this|my|your)\s+[a-z][a-z'-]*(?:\s+[a-z][a-z'-]*)?\s*,?\s+(?:and|or|nor|as\s+well\s+as)\s+"
+    _SLOT_WORDS + r"(?:the|that|this|my|your)\s+[a-z][a-z'-]*(?:\s+[a-z][a-z'-]*)?\s*,?\s+"
+    r"(?:and|or|nor|as\s+well\s+as|plus)(?:\s+(?:also|too|then))?\s+"
     r"(?:the|that|this|my|your)\s+([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?"
 )
-"""The second object of a pair in the slot: "away from the cup and the mug" names the mug too."""
+"""The second object of a pair in the slot: "away from the cup and the mug" names the mug too
+(", and also the mug" as well)."""
+_DISTANCE_SLOT = re.compile(
+    r"(?:^|[,;.!?]\s*|\b(?:and|also|plus|but|then|with|keep|keeping|stay|staying|get|getting|move|moving)\s+)"
+    r"(?:the|that|this|my|your)\s+([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?\s+"
+    r"(?:(?:a\s+)?(?:bit|little|tad|touch|lot|much|way|more|even|slightly)\s+)*"
+    r"(?:further|farther|closer|nearer|away|clear|wider|tighter)\b"
+)
+"""A thing said with a distance word after it and no preposition: "and also the vase further"
+names the vase as much as "further from the vase" does (the part was dropped unread)."""
 _SUBJECT_SLOT = re.compile(
     r"(?:^|[,;.!?]\s*|\b(?:but|and|so)\s+)(?:the|my|your|our|this|that|his|her|their)\s+([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?\s+"
     r"(?:is|was|are|were|seems?|looks?|feels?|sits?|stands?|hangs?|(?:should|could|must|needs?\s+to|has\s+to|ought\s+to)"
@@ -338,6 +348,7 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     slots = [(m.start(), m.group(1), m.group(2)) for m in _OBJECT_SLOT.finditer(low)]
     slots += [(m.start(), m.group(1), m.group(2)) for m in _SUBJECT_SLOT.finditer(low)]
     slots += [(m.start(1), m.group(1), m.group(2)) for m in _CONJUNCT_SLOT.finditer(low)]
+    slots += [(m.start(1), m.group(1), _second_of_name(m.group(2))) for m in _DISTANCE_SLOT.finditer(low)]
     for _, first, second in sorted(slots):
         words = [first] + ([second] if second else [])
         if second in ("object", "objects"):
@@ -436,6 +447,13 @@ def _stop(word: str) -> bool:
     """A word that ends a noun phrase: a function word, or an adverb ("scraping the table
     almost" is the table, not a "table almost"; "-ly" words: "the cup really")."""
     return word in _STOP or word in _ADVERBS or (word.endswith("ly") and len(word) > 4)
+
+
+def _second_of_name(word: str | None) -> str | None:
+    """The second word of a two-word thing before a distance word ("the water jug further"),
+    not a degree word ("the vase a bit further" is the vase)."""
+    return None if word in (None, "a", "bit", "little", "tad", "touch", "lot", "much", "way", "more", "even",
+                            "slightly", "further", "farther", "closer", "nearer", "away", "clear") else word
 
 
 def known_objects_text(names: Sequence[str]) -> str:

@@ -109,3 +109,15 @@ def test_degree_negations_in_a_compound(matcher, kitchen, line, want):
 ])
 def test_texting_and_two_slips(matcher, kitchen, line, want):
     assert ids(matcher.match(line, kitchen)) == want
+
+
+@pytest.mark.parametrize(("line", "absent"), [
+    ("up a touch and also the vase further", "vase"),  # a distance word after the thing, no preposition
+    ("higher, and the plate further away", "plate"),
+    ("stay clear of the bowl plus the vase", "vase"),  # a pair joined with "plus"
+    ("further from the cup, and also the laptop", "laptop"),
+])
+def test_an_absent_thing_without_a_preposition_is_named(matcher, kitchen, line, absent):
+    r = matcher.match(line, kitchen)
+    assert not r.features and r.reason == "unsupported", (line, ids(r), r.notes)
+    assert f"There is no {absent} in this scene" in r.question
