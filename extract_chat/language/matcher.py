@@ -1006,6 +1006,14 @@ class Matcher:
                     return acted
                 return self._ask(text, candidates, "low_confidence", scene, notes=(
                     f"the words name {', '.join(clear)} but {top.feature.id} ({top.score:.2f}) is on another axis",))
+            unsure = [a for a, e in evidence.items() if e.sign == 0]
+            if unsure and not clear and (side is None or side[0] not in evidence) and not self._learned(top):
+                # "great, keep it up near the cup": the words name a height but not which way (praise or
+                # sarcasm), and the top feature would ignore them (it moved closer to the cup, unexplained)
+                named_axis = tuple(c for c in candidates if (s := _side(c.feature)) is not None and s[0] in unsure)
+                return self._ask(text, (*named_axis, *(c for c in candidates if c not in named_axis)), "opposites",
+                                 scene, notes=(f"the words name {', '.join(unsure)} but not which way, and "
+                                               f"{top.feature.id} ({top.score:.2f}) is on another axis",))
             return self._paper_rule(text, candidates, scene)
 
         if clear:

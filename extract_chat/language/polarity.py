@@ -213,6 +213,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"keep\s+up\s+the\s+(?:good\s+)?work|step\s+up\s+(?:your|my|our|the)\s+game|(?:a|one)\s+step\s+up|"
      r"(?:looking|look|looks)\s+up(?!\s+(?:at|to|there|here|higher|more)\b)|bottom\s+line|back\s+on\s+track|"
      r"(?:'ll\s+be|will\s+be|be|'m|am)\s+down\s+(?:in|soon|shortly|later)|high\s+time|"
+     # "I'll be right with you": soon, not a side; "great work, keep it up": go on as you are
+     r"(?:'ll\s+be|will\s+be|be|'m|am)\s+right\s+(?:with|back|there|over|out|along|behind)\b|"
+     r"(?:great|good|nice|well\s+done|brilliant|awesome|perfect|lovely|excellent)\b[^.?]*?\bkeep\s+(?:it|that|this)\s+up"
+     r"(?=\s*(?:[!.,]|$|(?:thanks|cheers|mate)\b))|"
      r"up\s+to\s+(?:you|me|them|him|her|us|date|scratch|par)\b|"
      # a direction verb used as a noun, said to be something: "the sink is in the way", "sinks are full"
      r"(?:the|a|an|my|your|our|this|that|their)\s+(?:sink|drop|dip|rise|fall|climb|crash|bump|sag|descent|ascent)s?\s+"
@@ -451,10 +455,15 @@ _NEGATOR = re.compile(
     r"|(?:^|(?<=[,;:]\s))(?:any|much|even\s+a\s+(?:bit|little|touch|tad))(?=\s+(?:\w+\s+){0,5}?and\s+(?:it|you|we|that|this|"
     r"the\s+\w+)(?:'ll|'d|\s+will|\s+would|\s+might|\s+could|\s+may|\s+hits|\s+is\s+going|'s\s+going))"
 )
-_SIDE_REFERENCE = re.compile(r"\b(?:the|that|this)\s+(?:one|thing|object)\s+(?:on|to|at)\s+(?:the|your|my)\s+"
+_SIDE_REFERENCE = re.compile(r"\b(?:the|that|this|those|these)\s+"
+                             r"(?!(?:arm|path|trajectory|motion|movement|route|gripper|tool|hand|robot|whole|end|start|line|"
+                             r"spoon|speed|pace|height|way|move|run|pass|rest|middle|bit|little|tad)\b)[a-z]+s?\s+"
+                             r"(?:on|to|at)\s+(?:the|your|my)\s+"
+                             r"(?:left|right|far\s+left|far\s+right)\b(?=\s+(?:is|are|was|were|looks?|seems?|has|have|gets?)\b)"
+                             r"|\b(?:the|that|this)\s+(?:one|thing|object)\s+(?:on|to|at)\s+(?:the|your|my)\s+"
                              r"(?:left|right|far\s+left|far\s+right)\b|\b(?:the|that)\s+(?:left|right)(?:-hand)?\s+one\b")
-"""A thing picked out by its side ("the one on the left is too close"): the side names which
-thing, not a way to move (it moved the arm left)."""
+"""A thing picked out by its side ("the one on the left is too close", "the slots on the left are
+full" as the subject of a clause): the side names which thing, not a way to move (it moved the arm left)."""
 _PEDAL_IDIOM = re.compile(r"throttle|floor\s+it|foot\s+down|step\s+on\s+it|\bgas\b|pedal|full\s+(?:speed|tilt|pelt|blast)|"
                           r"flat\s+out|top\s+speed|like\s+the\s+(?:wind|clappers)|hell\s+for\s+leather")
 """Speed idioms that say "as fast as it goes" and carry no negation of their own (unlike

@@ -121,3 +121,31 @@ def test_an_absent_thing_without_a_preposition_is_named(matcher, kitchen, line, 
     r = matcher.match(line, kitchen)
     assert not r.features and r.reason == "unsupported", (line, ids(r), r.notes)
     assert f"There is no {absent} in this scene" in r.question
+
+
+@pytest.mark.parametrize("line", [
+    "I'll be right with you",  # soon, not a side
+    "you're doing great, keep it up",  # go on as you are
+    "the slots on the left are full",  # a side that picks a thing, as the subject of a clause
+    "the mugs on the right are dirty",
+])
+def test_near_miss_idioms_move_nothing(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features, (line, ids(r), r.notes)
+
+
+def test_an_unsure_axis_is_asked_about_not_ignored(matcher, kitchen):
+    # "great," may be praise or sarcasm, so "up" may be either way; the top feature (closer to the
+    # cup) said nothing of height and was applied, with no note
+    r = matcher.match("great, keep it up near the cup", kitchen)
+    assert not r.features and r.reason == "opposites", (ids(r), r.notes)
+    assert "1) move up, 2) move down" in r.question
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    ("the cup on the left is too close", ["obj_distance_increase:cup"]),
+    ("move the path to the left", ["y_cart_decrease"]),
+    ("keep it up near the cup", ["z_cart_increase"]),
+])
+def test_sides_and_heights_that_are_requests(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
