@@ -368,6 +368,11 @@ _COMPLAINT = re.compile(
     r"(?!(?:needs|wants|has|does|towards|across|always|afterwards|sideways|backwards|forwards|upwards|downwards|"
     r"perhaps|needed|wanted|used|is|was|as|thus|plus|less|this|yes)\b)[a-z]{2,}(?:s|ed)\b"
     r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were|\s+keep)\b|\bbe\s+any\b"
+    # "its" typed for "it's" ("its riding really low"), not the possessive ("its path")
+    r"|\bits\s+(?=(?:too|so|way|really|very|quite|pretty|kinda|rather|still|just|always|far|much|a\s+bit|a\s+little|"
+    r"[a-z]+ing)\b)"
+    # "why so close to the jug?": a complaint asked without a subject
+    r"|\b(?:why|how\s+come)\s+(?:so|that|this|such\s+a)\b"
     # a complaint asked as a question: "why is it going left?", "how come it's so far right"
     r"|\b(?:why|how\s+come)(?:\s+(?:on\s+earth|in\s+the\s+world|the\s+(?:hell|heck|devil)|ever))?\s+"
     r"(?:is|does|did|was|are|do|has)?\s*(?:it|this|that|you|the\s+(?:arm|robot|motion|path))\b"

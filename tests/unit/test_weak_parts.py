@@ -149,3 +149,14 @@ def test_an_unsure_axis_is_asked_about_not_ignored(matcher, kitchen):
 ])
 def test_sides_and_heights_that_are_requests(matcher, kitchen, line, want):
     assert ids(matcher.match(line, kitchen)) == want
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    ("why so close to the cup?", ["obj_distance_increase:cup"]),  # a complaint asked without a subject
+    ("how come so high?", ["z_cart_decrease"]),
+    ("its riding really low", ["z_cart_increase"]),  # "its" for "it's"
+    ("its going too fast", ["speed_decrease"]),
+    ("its path is too low", ["z_cart_increase"]),
+])
+def test_complaints_without_a_subject_or_apostrophe(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
