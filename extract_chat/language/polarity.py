@@ -403,6 +403,11 @@ _HYPOTHETICAL = re.compile(
 great if it went higher", "it was better when it was higher"): the frame says what is
 wanted, so it flips nothing."""
 _BEFORE = re.compile(r"\b(?:in\s+the\s+past|before|earlier|last\s+time|previously|originally|at\s+first|the\s+first\s+time)\b")
+_NO_MORE = re.compile(r"\b(?:no|not\s+any)\s+(?:more|further|farther)\s+(?:(?:to|towards)\s+the\s+)?$")
+"""Just before a side word: "no more to the left" stops a change, it asks for no opposite (a way of
+moving after it is different: "no more crawling" wants faster)."""
+_PAST_FRAME = re.compile(r"\b(?:was|were|went|came|did|had|stayed|sat|moved|ran|passed|used\s+to)\b|ed\b")
+"""A description frame in the past ("it was", "it went", "it passed")."""
 _REDO = re.compile(
     r"\b(?:do\s+(?:that|it|the\s+same)(?:\s+again)?|like\s+(?:that|before|it\s+was)|as\s+(?:before|it\s+was)|"
     r"same\s+as\s+(?:before|that|then)|(?:go|get)\s+back\s+to\s+(?:that|how\s+it\s+was)|(?:i\s+)?(?:preferred|liked|loved)\s+(?:that|it))\b"
@@ -831,6 +836,11 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
                 hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
                 continue
+            if negated and axis in (LATERAL, VERTICAL, DEPTH) and _NO_MORE.search(text[:start]):
+                # "no more to the left": stop adding that way, which says no way to go (it moved right)
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue
             if negated and (_ENOUGH.match(text[end:]) or enough_before):
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
                 continue
@@ -850,6 +860,12 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 and not (_BEFORE.search(text) and _REDO.search(text))
             )
             flipped = negated or complained
+            if complained and not negated and frame is not None and _BEFORE.search(text) and not _REDO.search(text) \
+                    and _PAST_FRAME.search(text[frame[0]:frame[1]]):
+                # "last time it was further from the jug": the past may be the wish or the problem
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue
             if unsure_opener is not None and unsure_opener.end() <= start and not complained:
                 # a bare praise opener before a direction word: sincere or sarcastic, the words
                 # cannot tell, so the axis is made contradictory and the matcher asks

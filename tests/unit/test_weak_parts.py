@@ -160,3 +160,17 @@ def test_sides_and_heights_that_are_requests(matcher, kitchen, line, want):
 ])
 def test_complaints_without_a_subject_or_apostrophe(matcher, kitchen, line, want):
     assert ids(matcher.match(line, kitchen)) == want
+
+
+@pytest.mark.parametrize("line", ["no more to the left", "no further up", "last time it was further from the cup",
+                                  "earlier it went lower"])
+def test_stopping_a_change_or_a_past_state_asks(matcher, kitchen, line):
+    # they moved the other way ("no more to the left" went right); which way is wanted is not said
+    r = matcher.match(line, kitchen)
+    assert not r.features and r.needs_clarification, (line, ids(r), r.notes)
+
+
+@pytest.mark.parametrize(("line", "want"), [("no more crawling, speed up", ["speed_increase"]),
+                                            ("earlier it was too close to the cup", ["obj_distance_increase:cup"])])
+def test_a_stopped_manner_or_a_past_problem_still_reads(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
