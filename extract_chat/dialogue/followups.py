@@ -336,11 +336,14 @@ _SCALED_AGAIN = re.compile(
 """"same again but twice as much", "do it again, half as far": the change k times, on top."""
 
 _OPPOSITE_CUE = re.compile(
-    r"\b(?:opposite|other\s+(?:way|direction|side)|wrong\s+(?:way|direction)|reverse\s+direction|the\s+reverse)\b")
+    r"\b(?:opposite|other\s+(?:way|direction|side)|wrong\s+(?:way|direction)|reverse\s+direction|the\s+reverse|"
+    r"(?:that'?s|thats|it'?s|its|that\s+is|you\s+went|you\s+did\s+it)\s+(?:all\s+|completely\s+|totally\s+)?"
+    r"(?:backwards?|back\s+to\s+front))\b")
 _OPPOSITE_WORDS = {"no", "nope", "the", "please", "go", "do", "it", "that", "way", "actually", "i", "meant", "mean",
                    "sorry", "in", "direction", "opposite", "other", "wrong", "round", "around", "reverse", "side",
                    "you", "went", "move", "instead", "one", "try", "should", "be", "oops", "not", "it's", "its",
-                   "was", "is", "wanted", "want", "to", "of", "that's", "thats", "a", "bit", "little", "exact"}
+                   "was", "is", "wanted", "want", "to", "of", "that's", "thats", "a", "bit", "little", "exact",
+                   "backwards", "backward", "back", "front", "all", "completely", "totally", "did"}
 
 _REVERSE_BY = re.compile(r"^(?:(?:no|ok|so|now|please)\s+)*reverse\s+(?:it|that|this)\b")
 """"reverse it, 2 cm": the other way by an amount; alone, "reverse it" may mean running the
@@ -353,9 +356,13 @@ _OTHER_OBJECT_WORDS = {"same", "for", "with", "the", "and", "too", "also", "as",
                        "again", "what", "about", "how", "one", "a", "an", "there", "at", "next", "thing", "go"}
 
 _REPLACE_START = re.compile(r"^\s*(?:(?:no|nope|nah|sorry|oops|actually|wait|hmm|(?:that's\s+|that\s+is\s+)?"
-                            r"(?:the\s+)?wrong\s+(?:way|direction))\s*)+[,.!;:\-]+\s*", re.IGNORECASE)
+                            r"(?:the\s+)?wrong\s+(?:way|direction)|(?:that'?s|thats|it'?s|that\s+is)\s+(?:all\s+)?"
+                            r"(?:backwards?|back\s+to\s+front))\s*)+[,.!;:\-]+\s*", re.IGNORECASE)
 # "hmm, ..." / "actually, ..." change the mind only about the same thing: "go left" "hmm,
 # faster" adds speed (it used to replace the move left with it); "hmm, right" is the other way
+_WANTED_INSTEAD = re.compile(r"^\s*(?:i\s+(?:wanted|meant|said|asked\s+for|want)|what\s+i\s+(?:wanted|meant)\s+(?:was|is))\b",
+                             re.IGNORECASE)
+"""After "that's the wrong way": what was wanted instead of the change, not something to add to its opposite."""
 _WEAK_START = re.compile(r"^\s*(?:sorry|oops|actually|wait|hmm)\b", re.IGNORECASE)
 _STRONG_CUE = re.compile(r"\b(?:no|nope|nah|instead|rather|i\s+meant|i\s+mean|i\s+wanted|i\s+said)\b", re.IGNORECASE)
 _REPLACE_MEANT = re.compile(r"\b(?:i\s+meant|i\s+mean|i\s+wanted|i\s+said)\b\s*(?:to\s+)?", re.IGNORECASE)
@@ -958,6 +965,8 @@ def _followup_and_more(text: str, last: Change | None, features: Sequence[Featur
         first = read_followup(head, last, features, object_names, scene)
         if first is None or first.action not in ("apply", "replace"):
             continue
+        if _WANTED_INSTEAD.match(parts[cut]):
+            return None  # "that's the wrong way, I wanted closer to the cup": the rest replaces the change
         results = [match(p) for p in parts[cut:]]
         if any(read_followup(p, last, features, object_names, scene) is not None for p in parts[cut:]):
             return None  # "again and again": not a fresh change after the follow-up

@@ -213,6 +213,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"keep\s+up\s+the\s+(?:good\s+)?work|step\s+up\s+(?:your|my|our|the)\s+game|(?:a|one)\s+step\s+up|"
      r"(?:looking|look|looks)\s+up(?!\s+(?:at|to|there|here|higher|more)\b)|bottom\s+line|back\s+on\s+track|"
      r"(?:'ll\s+be|will\s+be|be|'m|am)\s+down\s+(?:in|soon|shortly|later)|high\s+time|"
+     # "that's backwards, I wanted closer": the last change was the wrong way, not a way to go
+     r"(?:that'?s|that\s+is|this\s+is|it'?s|you'?ve\s+got\s+it|you\s+got\s+it|you\s+did\s+it|you\s+went)\s+"
+     r"(?:all\s+|completely\s+|totally\s+|just\s+)?(?:backwards?|back\s+to\s+front)(?=\s*(?:[,.;:!?]|$))|"
      # "I'll be right with you": soon, not a side; "great work, keep it up": go on as you are
      r"(?:'ll\s+be|will\s+be|be|'m|am)\s+right\s+(?:with|back|there|over|out|along|behind)\b|"
      r"(?:great|good|nice|well\s+done|brilliant|awesome|perfect|lovely|excellent)\b[^.?]*?\bkeep\s+(?:it|that|this)\s+up"
