@@ -77,6 +77,7 @@ from extract_chat.language.intensity import (
     reword_clearance,
     strip_modifiers,
 )
+from extract_chat.language.labels import read_axis_label
 from extract_chat.language.local_speed import SUPPORT_WORDS, speed_place
 from extract_chat.language.notation import read_axis_notation
 from extract_chat.language.patterns import compiled
@@ -411,11 +412,12 @@ class Matcher:
             if self.use_words:
                 text, axes = read_axis_notation(text)
                 fixed, fixes = correct_typos(text, [o.name for o in scene.objects])
+                fixed, labelled = read_axis_label(fixed)
                 fixed, opener, _ = strip_opener(fixed)
                 fixed, tag = strip_tag(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (axes, opener, tag, asked, prefaced) if n)
+                said = tuple(n for n in (axes, labelled, opener, tag, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in fixes) + said))
             else:
                 read.append((text, ()))

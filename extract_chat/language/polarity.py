@@ -127,6 +127,13 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:painfully|agoni[sz]ingly|unbearably|ridiculously|annoyingly|so|really|too|way\s+too|far\s+too)\s+"
      r"(?:slow(?:ly)?(?!\s+(?:it\s+|things\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|run|path|thing)\s+)?down\b)|sluggish)|sluggish(?!ly)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
      r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|floor\s+it(?=\s*(?:[!.,]|$))|speed\s+(?:it|things)\s+along|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
+    # the watcher bored, sleepy or impatient, or the motion said to be boring, wants faster ("I'm
+    # nodding off here", "this is boring to watch", "I'm getting impatient"); not when the line asks
+    # for something else to pass the time ("I'm bored, tell me a joke"), nor negated ("it's not boring")
+    (r"(?:(?:i'?m|i\s+am|we'?re|getting|got|get|grow(?:ing)?)\s+(?:so\s+|really\s+|a\s+bit\s+|kind\s+of\s+|very\s+|quite\s+)?"
+     r"(?:bored|impatient)|(?:it'?s|this\s+is|that'?s|it\s+is|so|how)\s+(?:so\s+|really\s+|pretty\s+|kind\s+of\s+)?(?:boring|tedious)|"
+     r"boring\s+to\s+watch|(?:falling|fall|fell|nearly|half|almost)\s+asleep|(?:nodding|nod|nodded|dozing|doze|dozed)\s+off|"
+     r"yawn(?:s|ing|ed)?|zzz+)(?![^.!?]*\b(?:joke|story|song|poem|weather|music|game|chat|talk|something\s+else)\b)", SPEED, +1),
     # speed idioms that want slower
     (r"hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
      r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+it\s+easy|relax|breakneck|"
@@ -483,6 +490,25 @@ _NEGATED_IDIOM_CUE = re.compile(r"(?:not|no|never|don'?t|doesn'?t|didn'?t|won'?t
 _PRAISE = re.compile(r"\b(?:nicely|(?<!as\s)well|perfectly|fine|correctly|properly|beautifully|great|good|right\s+now\s+is\s+fine)\b")
 """Praise in a description ("it goes up nicely", "it avoids the cup well"): what it
 describes is wanted, so its direction words ask for no change either way."""
+_EXCLAMATIVE = re.compile(
+    r"\bhow\s+(?:(?:very|so|damn|darn|bloody|freaking|incredibly|really|ridiculously|awfully|terribly)\s+)?"
+    r"(?P<word>[a-z]+)\s+(?:[a-z]+\s+){0,4}?(?:it|the\s+(?:arm|robot|motion|movement|path|thing)|things|this|that|everything)"
+    r"(?:'s|\s+(?:is|was|gets|got|goes|went|moves|moved|comes|came|passes|passed|seems|looks|feels|runs|ran|swings|"
+    r"swung|sits|sat|stays|keeps|kept|flies|flew|crawls|creeps|rushes|races|drops|dips|sags|hangs|travels|heads|"
+    r"brushes|skims|zooms|whizzes|charges|approaches|does|did))\b"
+)
+"""An exclamative ("how fast it goes", "how close it gets to the apple", "how slowly the arm
+moves"): the word after "how" says how the motion IS, so, like a complaint frame, it is
+flipped ("I hate how close it gets to the apple" wants further; it moved closer). When the
+line likes it instead ("I love how fast it goes", `_LIKED`) it asks for no change, so the
+axis is made contradictory and the matcher asks."""
+_LIKED = re.compile(
+    r"\b(?<!not\s)(?<!n't\s)(?:love|loving|like|liking|enjoy|enjoying|adore|admire|impressed|impressive|amazing|amazed|"
+    r"great|cool|brilliant|wonderful|lovely|fantastic|awesome|perfect|neat|beautiful|glad|happy|pleased|nice|incredible|"
+    r"wow)\b"
+)
+"""Liking said of an exclamative ("I love how fast it goes", "amazing how close it gets"):
+what it describes is wanted (a negated liking, "I don't like how low it goes", is a complaint)."""
 _CLAUSE_BREAK = re.compile(r"[,;:.!?](?!\d)|\b(?:but|and|then|instead|rather|also|plus)\b")
 """Where a clause ends (not at the point or comma of a number: "faster by 0.1 when passing
 near the tub" is one clause)."""
@@ -765,6 +791,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                   if not any(a <= m.start() < b for a, b in why_not)]  # "why isn't it higher?" suggests, no complaint
     complaints += [(m.start(), m.end()) for m in _DEGREE_JUDGEMENT.finditer(text)
                    if not _MOTION_VERB.search(text[max(0, m.start() - 30):m.start()].split(",")[-1])]
+    exclaimed = [m.span("word") for m in _EXCLAMATIVE.finditer(text)]
+    liked = bool(exclaimed) and _LIKED.search(text) is not None
     sarcastic = _SARCASM.search(text)
     unsure_opener = None
     if sarcastic is not None and not _SARCASM_CUE.search(text[sarcastic.end():]):
@@ -859,6 +887,13 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 and not _HYPOTHETICAL.search(text[:frame[0]])
                 and not (_BEFORE.search(text) and _REDO.search(text))
             )
+            in_exclamative = any(a <= start < b for a, b in exclaimed)
+            if in_exclamative and liked:
+                # "I love how fast it goes": a description of what is liked, no way to go (`_EXCLAMATIVE`)
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue
+            complained = complained or in_exclamative
             flipped = negated or complained
             if complained and not negated and frame is not None and _BEFORE.search(text) and not _REDO.search(text) \
                     and _PAST_FRAME.search(text[frame[0]:frame[1]]):
@@ -874,7 +909,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 continue
             if complained and not negated and _PRAISE.search(clause_texts.get(c, "")):
                 continue  # "it goes up nicely": a description of what is fine
-            if (weak or (axis == DISTANCE and text[start:end] in _PLACE_WORDS)) and complained and not negated:
+            if (weak or (axis == DISTANCE and text[start:end] in _PLACE_WORDS)) and complained and not negated \
+                    and not in_exclamative:
                 continue  # "it goes by the bowl", "it's near the apple now": a place in a description, no wish
             if negated and _DOUBLE_NEGATION.search(text[max(0, start - 40):start]):
                 # "it isn't too high": it says all is fine, not which way (`_DOUBLE_NEGATION`)
