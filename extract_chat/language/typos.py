@@ -33,7 +33,8 @@ object and refused ("further from the appel" said "there is no appel here"):
   "skink" and "applet" (rare, but a letter more, not a swap); "cap", "mug" and "cpu" are in
   the vocabulary, so they are never bent into "cup";
 - three-letter non-words may swap two letters or miss one ("jgu" -> "jug", "vse" ->
-  "vase", "cra" -> "car"; "lft" -> "left"), never change one ("mow" is no "low").
+  "vase", "cra" -> "car"; "lft" -> "left"), never change one ("mow" is no "low"), except
+  a letter typed with the key beside it in an object's word ("cyp" -> "cup", "jhg" -> "jug").
 Two-letter non-words become "up" only by a swap ("pu" is a word, so it stays) or by a
 neighbouring key on a QWERTY keyboard ("uo", "yp"): no other direction word has two letters.
 
@@ -135,6 +136,17 @@ def _small_slip(typed: str, target: str) -> bool:
     if len(target) == len(typed):
         return sorted(target) == sorted(typed)
     return len(target) == len(typed) + 1
+
+
+def _neighbour_key_slip(typed: str, target: str) -> bool:
+    """One letter typed with the key beside it ("cyp", "xup" for "cup", "jhg" for "jug"): for a
+    three-letter non-word and an object's word only. A slip in a short name otherwise read
+    as an absent object and refused; direction words keep the stricter rule ("mow" is no
+    "low"), and real words ("cap", "cop", "jig") never get here."""
+    if len(typed) != len(target):
+        return False
+    diff = [(a, b) for a, b in zip(typed, target, strict=True) if a != b]
+    return len(diff) == 1 and _neighbour_keys(*diff[0])
 
 
 def _frequency(word: str) -> int:
@@ -347,7 +359,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
                      and len(f[0]) == len(low) and sorted(f[0]) == sorted(low)
                      and _frequency(f[0]) >= OBJECT_RATIO * max(_frequency(low), 1)]
         if len(low) == 3:  # a doubled or stray letter ("uup"), a swap or a missed one; never "lol" -> "low"
-            found = [f for f in found if len(f[0]) < len(low) or _small_slip(low, f[0])]
+            found = [f for f in found if len(f[0]) < len(low) or _small_slip(low, f[0])
+                     or (targets[f[0]].startswith("object:") and _neighbour_key_slip(low, f[0]))]
         if not found and len(low) == 6 and not _in_dictionary(low):
             # a swap and a missed letter in a 6-letter non-word ("fowrad" for "forward"): two edits,
             # taken only from a longer target with the same first and last letters

@@ -154,10 +154,12 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:scoop|sweep|draw|write|paint|sketch|spread|chop|slice|whisk|serve|sort|stack|unload|dust|polish|scrub|rinse|"
      r"clean|tidy|plug|unplug|type|stamp|label|weigh|mop|vacuum|hoover|iron|knead|stamp)(?:s|es|ed|ing)?\s+"
      r"(?:up\s+|out\s+|off\s+)?(?:some|the|a|an|that|this|it|them|my|your|all|up|out)\b)"),
+    # (the pedals are no object: "hit the gas", "touch the brakes" are speed idioms, `polarity`)
     ("touch", "touch, hit or knock objects on purpose (only keep nearer to or further from them)",
      r"(?:^|[,;.!?]\s*|\b(?:and|then|please|now|just|also|go|try\s+to)\s+)(?:knock|hit|bump|touch|smack|strike|bash|clip|graze|"
      r"brush|kiss|whack|ram|crash|smash|nudge)(?:\s+(?:into|against|over))?\s+(?:the|a|an|that|this|my|your)\s+"
-     r"(?!(?:table|surface|floor|ground|desk|path|arm|gripper|tool|speed|height)\b)[a-z]+"),
+     r"(?!(?:table|surface|floor|ground|desk|path|arm|gripper|tool|speed|height|pace|brakes?|gas|pedal|accelerator|throttle|"
+     r"clutch)\b)[a-z]+"),
     ("except", "change the motion everywhere except near an object (only everywhere, or near it)",
      r"\b(?:(?:except(?:ing)?(?:\s+for)?|apart\s+from|other\s+than|save\s+for)(?!\s+(?:that|this|it|those|these)\b)|everywhere\s+(?:but|except|else)|"
      r"anywhere\s+but|all\s+(?:the\s+way\s+)?but|"
@@ -283,11 +285,17 @@ def normalise(text: str) -> str:
     return " ".join(text.lower().replace("\u2019", "'").split())
 
 
+_WISH_ADVERBS = (r"(?:(?:really|much|so|honestly|just|truly|actually|very|very\s+much|definitely|rather|far|certainly|"
+                 r"personally|still|quite|a\s+lot|greatly|all|even|also|sure)\s+){0,3}")
+"""Adverbs inside a wish frame ("I'd really like it if", "we would very much appreciate it if",
+"I would much prefer it if"): they soften or stress the wish, they make it no condition."""
 _WISH = re.compile(
-    r"\b(?:(?:would|'d|will|'ll|might|could|may)\s+(?:be|look|seem|feel|work|go)\s+(?:\w+\s+)?(?:nice|nicer|neater|cleaner|safer|"
-    r"easier|great|good|better|best|lovely|ideal|cool|awesome|helpful|"
-    r"preferable|perfect|grand|fab|brilliant|amazing)|(?:would|'d|will|'ll|might|could)\s+(?:really\s+|also\s+)?help|(?:i'?d|i\s+would|i\s+will|i'?ll|we'?d)\s+(?:like|prefer|love|appreciate)"
-    r"(?:\s+it)?|(?:i\s+)?(?:wouldn'?t|would\s+not|don'?t|do\s+not)\s+mind(?:\s+it)?|what|how\s+about|as|even|"
+    r"\b(?:(?:would|'d|will|'ll|might|could|may)\s+(?:be|look|seem|feel|work|go)\s+" + _WISH_ADVERBS + r"(?:\w+\s+)?(?:nice|nicer|neater|cleaner|safer|"
+    r"easier|great|good|better|best|lovely|ideal|cool|awesome|helpful|happy|happier|glad|grateful|thankful|thrilled|"
+    r"delighted|pleased|chuffed|relieved|"
+    r"preferable|perfect|grand|fab|brilliant|amazing)|(?:would|'d|will|'ll|might|could)\s+(?:really\s+|also\s+)?help|"
+    r"(?:i'?d|i\s+would|i\s+will|i'?ll|we'?d|we\s+would)\s+" + _WISH_ADVERBS + r"(?:like|prefer|love|appreciate)"
+    r"(?:\s+it)?(?:\s+" + _WISH_ADVERBS.replace("{0,3}", "{1,3}") + r")?|(?:i\s+)?(?:wouldn'?t|would\s+not|don'?t|do\s+not)\s+mind(?:\s+it)?|what|how\s+about|as|even|"
     r"wonder(?:ing|ed)?|see|ask(?:ing|ed)?|know|tell\s+me)\s+(if)\b"
 )
 """A wish said as "if" ("it would be nice if it came nearer the apple", "what if it went
@@ -342,6 +350,7 @@ _WHOLE_MOTION = re.compile(r"\b(?:entire|full|overall|complete|whole)\s+(?=(?:mo
 def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     """Nouns in an object slot that name no scene object ("the vase" in a kitchen scene)."""
     low = _WHOLE_MOTION.sub("", normalise(text).replace("'s ", " "))  # "the entire movement" is the motion
+    low = _without_parts(low, names)
     known = _object_words(names)
     heads = _object_words(re.findall(r"[a-z0-9'-]+$", n.lower())[0] for n in names if re.search(r"[a-z0-9]", n.lower()))
     out: list[str] = []
@@ -387,6 +396,24 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
         if noun not in out:
             out.append(noun)
     return out
+
+
+_DETERMINER = r"(?:the|that|this|my|your|its|our|her|his|their)"
+
+
+def _without_parts(low: str, names: Sequence[str]) -> str:
+    """The text with "the <part> of" dropped before a scene object's name ("clips the rim of
+    the bowl", "grazes the handle of the cup", "the lid of the water jug" are the bowl, the
+    cup, the jug): a part of a thing of the scene is that thing, not another object (the rim
+    was refused as an object not in the scene). Said possessively ("the cup's rim") the
+    name already comes first. (The matcher passes the text with names masked as "object".)"""
+    spelled = sorted({"object", *(n.lower() for n in names if re.search(r"[a-z]", n.lower())),
+                      *(w for n in names for w in re.findall(r"[a-z0-9'-]+$", n.lower()))}, key=len, reverse=True)
+    if not spelled or " of " not in low:
+        return low
+    known = "|".join(re.escape(n) for n in spelled)
+    part = re.compile(rf"\b{_DETERMINER}\s+(?:[a-z][a-z'-]*\s+)?[a-z][a-z'-]*\s+of\s+(?={_DETERMINER}\s+(?:{known})s?\b)")
+    return part.sub("", low)
 
 
 _ATTRIBUTES = (

@@ -75,3 +75,99 @@ def test_a_bored_watcher_wants_it_faster(matcher, kitchen, line):
 def test_boredom_about_something_else_moves_nothing(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
     assert not r.features, r.explain()
+
+
+# --- a wish frame with adverbs or a feeling is no condition ------------------------------------
+# "I'd really like it if it went higher" was refused as a condition ("if"): the frame only
+# knew "I'd like it if" with nothing inside it.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("I'd really like it if it went higher", "z_cart_increase"),
+    ("I would much prefer it if you stayed further from the bowl", "obj_distance_increase:bowl"),
+    ("I'd honestly love it if it kept away from the apple", "obj_distance_increase:apple"),
+    ("we would very much appreciate it if it went left", "y_cart_decrease"),
+    ("I'd be happy if it stayed a bit further from the jug", "obj_distance_increase:water jug"),
+])
+def test_a_wish_with_adverbs_is_a_request(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", ["go higher if the cup is close", "I'd like it higher if it passes the bowl",
+                                  "I'd really like it slower whenever it nears the cup"])
+def test_a_real_condition_is_still_refused(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features and r.reason == "unsupported", r.explain()
+
+
+# --- a part of a scene object is that object ----------------------------------------------------
+# "it nearly clips the handle of the cup" was refused: "handle" is no object of the scene.
+# "too close to the left edge of the bowl" moved RIGHT: the side named the part, not a way.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it nearly clips the handle of the cup", "obj_distance_increase:cup"),
+    ("it scrapes past the lid of the water jug, give it room", "obj_distance_increase:water jug"),
+    ("stay off the stem of the apple", "obj_distance_increase:apple"),
+    ("too close to the left edge of the bowl", "obj_distance_increase:bowl"),
+    ("it brushes the top rim of the cup", "obj_distance_increase:cup"),
+])
+def test_a_part_of_a_scene_object_is_the_object(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", ["further from the handle of the mug", "keep away from the rim of the vase",
+                                  "grab the handle of the cup"])
+def test_a_part_of_an_absent_object_or_a_grasp_is_refused(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features and r.reason == "unsupported", r.explain()
+
+
+# --- car pedals are no objects to hit -----------------------------------------------------------
+# "hit the gas past the apple" was refused as hitting a thing on purpose.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("hit the gas past the apple", "obj_speed_increase:apple"),
+    ("hit the brakes near the cup", "obj_speed_decrease:cup"),
+    ("ok now hit the gas", "speed_increase"),
+])
+def test_a_pedal_idiom_with_a_contact_verb_is_speed(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", ["hit the cup", "just brush the bowl"])
+def test_hitting_a_scene_object_is_still_refused(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features and r.reason == "unsupported", r.explain()
+
+
+# --- a neighbouring key in a short object name ---------------------------------------------------
+# "closer to the cyp" was refused ("cyp" is no object of this scene).
+
+
+@pytest.mark.parametrize("typed, meant", [
+    ("closer to the cyp", "closer to the cup"),
+    ("away from the jhg", "away from the jug"),
+    ("keep clear of the cuo", "keep clear of the cup"),
+])
+def test_a_neighbouring_key_in_a_short_name_is_the_name(typed, meant):
+    from extract_chat.language.typos import correct_typos
+
+    assert correct_typos(typed, ["cup", "bowl", "water jug", "apple"])[0] == meant
+
+
+@pytest.mark.parametrize("typed", ["further from the cop", "slower near the jig", "stay away from the cpu",
+                                   "near the cap", "go mow"])
+def test_real_short_words_stay_themselves(typed):
+    from extract_chat.language.typos import correct_typos
+
+    assert correct_typos(typed, ["cup", "bowl", "water jug", "apple"]) == (typed, ())
+
+
+def test_a_neighbouring_key_slip_in_a_name_is_acted_on(matcher, kitchen):
+    r = matcher.match("closer to the cyp", kitchen)
+    assert ids(r) == ["obj_distance_decrease:cup"], r.explain()
