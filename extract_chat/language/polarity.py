@@ -117,7 +117,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"crash\w*(?:\s+into)?|smash\w*(?:\s+into)?)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+|into\s+)?" + _SURFACE,
      VERTICAL, +1),
     # speed idioms that want faster
-    (r"tak(?:e|es|ing)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day|an?\s+(?:eternity|lifetime|age|century|eon|aeon)|"
+    (r"(?:tak(?:e|es|ing)|took|taken)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day|an?\s+(?:eternity|lifetime|age|century|eon|aeon)|"
      r"years|hours|centuries|eons|aeons)|(?:got|have)\s+all\s+day|"
      r"all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|snail'?s?|tortoise|turtle|molasses|"
      r"slow\s+as\s+(?:molasses|a\s+snail|treacle|a\s+tortoise|a\s+turtle)|"
@@ -144,6 +144,14 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"easy\s+there|slow\s+and\s+steady|no\s+deadline|go\s+easy", SPEED, -1),
     # fear of a thing is keeping too far from it: "it's like it's scared of the apple"
     (r"(?:scared|afraid|frightened|terrified|wary|shy)\s+of", DISTANCE, -1),
+    # crowding a thing as a person crowds a person: "breathing down the cup's neck", "all up in the
+    # apple's business", "in the bowl's face", "hogging the space near the bowl" (their "down" and
+    # "up" moved the path up and down); the name itself is never claimed, so the tail is a lookahead
+    (r"breath(?:e|es|ed|ing)\s+down(?=\s+(?:[\w']+\s+){0,3}?(?:neck|back)\b)|"
+     r"(?:all\s+)?up\s+in(?=\s+(?:[\w']+\s+){0,3}?(?:face|business|grill|space|bubble)\b)|"
+     r"in(?=\s+(?:the|its|your|my)\s+\w+(?:\s+\w+)?'s\s+face\b)|(?:right\s+)?in\s+(?:its|their)\s+face|"
+     r"hog(?:s|ging|ged)?\s+(?:all\s+)?(?:the\s+)?(?:space|room)|invad(?:e|es|ed|ing)(?=\s+(?:\w+\s+){0,3}?(?:space|bubble)\b)|"
+     r"(?:personal|own)\s+(?:space|bubble)", DISTANCE, +1),
     # contact with an object is never wanted: these always mean further
     (r"knock(?:s|ed|ing)?(?:\s+\w+){0,3}\s+over|knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|bump(?:s|ed|ing)?(?:\s+into)?|"
      r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
@@ -335,6 +343,14 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"(?:tear(?:s|ing)?|tore|barrel(?:s|ed|led|ing|ling)?|hurtl(?:e|es|ed|ing)|shoot(?:s|ing)?|shot|dash(?:es|ed|ing)?|"
      r"dart(?:s|ed|ing)?|charg(?:e|es|ed|ing)|blast(?:s|ed|ing)?|whip(?:s|ped|ping)?|bolt(?:s|ed|ing)?|career(?:s|ed|ing)|"
      r"rush(?:es)?)\s+(?:right\s+)?(?:past|by|through|around|along|over|near)", SPEED, +1, False),
+    # separable phrasal verbs: the object between verb and particle ("back it off from the cup" went
+    # back, "pep things up" and "rev it up" went up, "ease it off near the bowl" went closer)
+    (r"back(?:s|ed|ing)?\s+(?:it|things|that|this|the\s+arm)\s+(?:off|away)", DISTANCE, +1, False),
+    (r"(?:liven|pep|rev|perk|jazz|buck|juice)(?:s|ed|ped|ving|ving|ing)?\s+(?:it|things|that|this|the\s+\w+)?\s*up", SPEED, +1, False),
+    (r"eas(?:e|es|ed|ing)\s+(?:it|things|that|this|the\s+arm)\s+off", SPEED, -1, False),
+    # speed adjectives the single words lack: "less hasty", "it's so frantic", "a bit poky", "too lethargic"
+    (r"hast(?:y|ily|ier)|frantic(?:ally)?|hectic|frenzied|manic", SPEED, +1, False),
+    (r"pok(?:e)?y|pokier|plod(?:s|ding|ded)?|lethargic(?:ally)?|lazy|lazily|unhurried|ponderous(?:ly)?", SPEED, -1, False),
     # single words
     (r"up(?:wards?)?|higher|high|raise[sd]?|raising|rise[sn]?|rising|rose|lift(?:s|ed|ing)?|top|upper|elevate[sd]?|elevating|ascend(?:s|ing)?|taller", VERTICAL, +1, False),
     (r"down(?:wards?)?|lower(?:s|ed|ing)?|low|bottom|descend(?:s|ing)?|drop(?:s|ped|ping)?|dip(?:s|ped|ping)?|sink(?:s|ing)?|sag(?:s|ged|ging)?|duck(?:s|ing)?(?:\s+under)?", VERTICAL, -1, False),
@@ -362,7 +378,7 @@ _COMPLAINT = re.compile(
     r"(?:really\s+|still\s+|just\s+|always\s+|even\s+|again\s+|kind\s+of\s+|sort\s+of\s+|\w+ly\s+)?"
     r"(?:is|was|seems|seemed|feels|felt|looks|looked|gets|got|keeps|kept|stays|stayed|sits|sat|goes|went|moves|moved|"
     r"comes|came|swings|swung|drifts|drifted|hangs|hung|flies|flew|zooms|zoomed|dawdles|dawdled|creeps|crept|crawls|"
-    r"crawled|races|raced|rushes|rushed|drags|dragged|scrapes|scraped|hugs|hugged|sags|sagged|dips|dipped|passes|"
+    r"crawled|plods|plodded|races|raced|rushes|rushed|drags|dragged|scrapes|scraped|hugs|hugged|sags|sagged|dips|dipped|passes|"
     r"passed|runs|ran|heads|headed|veers|veered|zips|zipped|whizzes|whizzed|shoots|shot|speeds|sped|hurtles|"
     r"hurtled|darts|darted|dashes|dashed|tears|tore|barrels|barrelled|barreled|rockets|rocketed|blasts|blasted|bolts|bolted|"
     r"whips|whipped|careers|careered|overshoots|overshot|strays|strayed|wanders|wandered|leans|leaned|charges|charged|sinks|sank|drops|dropped|falls|fell|"
@@ -415,6 +431,14 @@ _NO_MORE = re.compile(r"\b(?:no|not\s+any)\s+(?:more|further|farther)\s+(?:(?:to
 moving after it is different: "no more crawling" wants faster)."""
 _PAST_FRAME = re.compile(r"\b(?:was|were|went|came|did|had|stayed|sat|moved|ran|passed|used\s+to)\b|ed\b")
 """A description frame in the past ("it was", "it went", "it passed")."""
+_THEN = re.compile(
+    r"(?<!than\s)(?<!as\s)\b(?:yesterday|earlier(?:\s+(?:on|today))?|last\s+(?:week|night|run|go|try|attempt|session)|"
+    r"this\s+morning|the\s+other\s+day|(?:a|an|one)\s+(?:minute|moment|second|hour|while|run)\s+ago|"
+    r"(?:two|a\s+few|few|some)\s+(?:minutes|runs|tries|hours)\s+ago)\b"
+)
+"""More times before now than `_BEFORE` knows, never after "than" ("it was quicker yesterday"
+went SLOWER; "lower than yesterday" is a comparison, a complaint as ever): with a past frame
+the line asks, as with `_BEFORE`."""
 _REDO = re.compile(
     r"\b(?:do\s+(?:that|it|the\s+same)(?:\s+again)?|like\s+(?:that|before|it\s+was)|as\s+(?:before|it\s+was)|"
     r"same\s+as\s+(?:before|that|then)|(?:go|get)\s+back\s+to\s+(?:that|how\s+it\s+was)|(?:i\s+)?(?:preferred|liked|loved)\s+(?:that|it))\b"
@@ -899,8 +923,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 continue
             complained = complained or in_exclamative
             flipped = negated or complained
-            if complained and not negated and frame is not None and _BEFORE.search(text) and not _REDO.search(text) \
-                    and _PAST_FRAME.search(text[frame[0]:frame[1]]):
+            if complained and not negated and frame is not None and (_BEFORE.search(text) or _THEN.search(text)) \
+                    and not _REDO.search(text) and _PAST_FRAME.search(text[frame[0]:frame[1]]):
                 # "last time it was further from the jug": the past may be the wish or the problem
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
                 hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))

@@ -171,3 +171,90 @@ def test_real_short_words_stay_themselves(typed):
 def test_a_neighbouring_key_slip_in_a_name_is_acted_on(matcher, kitchen):
     r = matcher.match("closer to the cyp", kitchen)
     assert ids(r) == ["obj_distance_decrease:cup"], r.explain()
+
+
+# --- how it was before: a past state asks, a comparison with before complains ------------------------
+# "it was quicker yesterday" went SLOWER (the past frame read as a complaint). main (safety5) decided
+# that a past state with "last time" may be the wish or the problem, so it asks; the same now holds
+# for "yesterday", "this morning", "a minute ago". A comparison ("lower than before") or "too" still
+# complains.
+
+
+@pytest.mark.parametrize("line", ["it was quicker yesterday", "it stayed further from the bowl this morning",
+                                  "a minute ago it was nearer the apple"])
+def test_a_past_state_with_a_time_asks(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features and r.needs_clarification, r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it dipped lower than before", "z_cart_increase"),
+    ("it went higher than last time", "z_cart_decrease"),
+    ("it was too fast yesterday", "speed_decrease"),
+])
+def test_a_comparison_with_before_complains(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+# --- separable phrasal verbs: the object between verb and particle --------------------------------
+# "back it off from the cup" moved back, "pep things up near the jug" up, "ease it off near the
+# bowl" closer.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("back it off from the cup", "obj_distance_increase:cup"),
+    ("liven it up", "speed_increase"),
+    ("pep things up near the jug", "obj_speed_increase:water jug"),
+    ("rev it up a bit", "speed_increase"),
+    ("ease it off near the bowl", "obj_speed_decrease:bowl"),
+])
+def test_a_separated_phrasal_verb_keeps_its_meaning(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+# --- speed adjectives the lexicon lacked ---------------------------------------------------------
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("less hasty", "speed_decrease"),
+    ("it's so frantic", "speed_decrease"),
+    ("it's a bit poky", "speed_increase"),
+    ("way too lethargic", "speed_increase"),
+    ("it plods along", "speed_increase"),
+])
+def test_speed_adjectives_are_speed(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+# --- crowding a thing as one crowds a person ------------------------------------------------------
+# "it's breathing down the cup's neck" moved UP, "all up in the apple's business" DOWN.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it's breathing down the cup's neck", "obj_distance_increase:cup"),
+    ("it's all up in the apple's business", "obj_distance_increase:apple"),
+    ("it's in the bowl's face", "obj_distance_increase:bowl"),
+    ("it's hogging the space near the bowl", "obj_distance_increase:bowl"),
+    ("it invades the jug's personal bubble", "obj_distance_increase:water jug"),
+    # the height idioms stay height
+    ("up in the air near the cup", "z_cart_increase"),
+    ("it's up in the clouds", "z_cart_decrease"),
+])
+def test_crowding_idioms_are_distance(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+# --- idioms of time in the past tense --------------------------------------------------------------
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("that took ages", "speed_increase"),
+    ("it took forever past the apple", "obj_speed_increase:apple"),
+])
+def test_a_slowness_idiom_in_the_past_tense_is_faster(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
