@@ -286,6 +286,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:my|his|her|our|their)\s+back|back\s+to\s+you|back\s+then|back\s+in\s+the\s+day|welcome\s+back|"
      r"right\s+on\b(?!\s+(?:the|top|it|course))|lift\s+(?:your|my|our|his|her|their|the)\s+(?:spirits|mood)|"
      r"cheer\s+up|fast[\s-]+forward|"
+     # feelings with a motion word in them: "it gives me the creeps", "on edge", "the jitters"
+     r"(?:give|gives|gave|giving|get|gets|got)\s+(?:me|us|her|him|them)\s+the\s+(?:creeps|willies|jitters|shivers)|"
+     r"on\s+edge|"
      # "a touch" is an amount ("a touch further from the jug"), not a contact
      r"a\s+(?:little\s+|tiny\s+|wee\s+)?touch(?!\s+(?:of\s+)?(?:the|a|an|that|this|it|my|your)\b)|"
      # "right" as "correct" after a verb of seeming: "that sounds right to me"
@@ -343,6 +346,23 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"(?:tear(?:s|ing)?|tore|barrel(?:s|ed|led|ing|ling)?|hurtl(?:e|es|ed|ing)|shoot(?:s|ing)?|shot|dash(?:es|ed|ing)?|"
      r"dart(?:s|ed|ing)?|charg(?:e|es|ed|ing)|blast(?:s|ed|ing)?|whip(?:s|ped|ping)?|bolt(?:s|ed|ing)?|career(?:s|ed|ing)|"
      r"rush(?:es)?)\s+(?:right\s+)?(?:past|by|through|around|along|over|near)", SPEED, +1, False),
+    # a thing said to need room: "the bowl could use some breathing room", "the apple wants its space"
+    (r"(?:needs?|wants?|could\s+(?:use|do\s+with)|deserves?|would\s+like|likes?|craves?)\s+(?:its|their|some|more|a\s+bit\s+(?:of|more)|"
+     r"a\s+little\s+(?:more)?|a\s+lot\s+more|much\s+more|extra|plenty\s+of)?\s*(?:own\s+)?(?:breathing\s+)?(?:room|space|clearance|berth)",
+     DISTANCE, +1, False),
+    # losing or gaining height or speed: "it could stand to lose some height", "gain some speed"
+    (r"(?:los(?:e|es|ing)|lost|shed(?:s|ding)?)\s+(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|a\s+lot\s+of|more)?\s*"
+     r"(?:height|altitude|elevation)", VERTICAL, -1, False),
+    (r"(?:gain(?:s|ed|ing)?|add(?:s|ing)?|put\s+on)\s+(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|a\s+lot\s+of|more)?\s*"
+     r"(?:height|altitude|elevation)", VERTICAL, +1, False),
+    (r"(?:los(?:e|es|ing)|lost|shed(?:s|ding)?)\s+(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|a\s+lot\s+of|more)?\s*"
+     r"(?:speed|pace|tempo|momentum)", SPEED, -1, False),
+    (r"(?:gain(?:s|ed|ing)?|build(?:s|ing)?|gather(?:s|ing)?|pick(?:s|ing)?\s+up)\s+(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|more)?\s*"
+     r"(?:speed|pace|tempo|momentum|steam)", SPEED, +1, False),
+    (r"lesser\s+(?:speed|pace|tempo)", SPEED, -1, False),
+    # learners' forms of the speed words: "not so fastly", "more slowlier"
+    (r"fastly|fastlier|quicklier", SPEED, +1, False),
+    (r"slowlier|slowlily", SPEED, -1, False),
     # separable phrasal verbs: the object between verb and particle ("back it off from the cup" went
     # back, "pep things up" and "rev it up" went up, "ease it off near the bowl" went closer)
     (r"back(?:s|ed|ing)?\s+(?:it|things|that|this|the\s+arm)\s+(?:off|away)", DISTANCE, +1, False),
@@ -396,6 +416,8 @@ _COMPLAINT = re.compile(
     r"[a-z]+ing)\b)"
     # "why so close to the jug?": a complaint asked without a subject
     r"|\b(?:why|how\s+come)\s+(?:so|that|this|such\s+a)\b"
+    # the motion as someone sees it: "watching it whip past the bowl", "I saw it drop so low"
+    r"|\b(?:watching|seeing|saw|watched|see\s+how|watch\s+how)\s+(?:it|the\s+(?:arm|robot|motion|path))\b"
     # a complaint asked as a question: "why is it going left?", "how come it's so far right"
     r"|\b(?:why|how\s+come)(?:\s+(?:on\s+earth|in\s+the\s+world|the\s+(?:hell|heck|devil)|ever))?\s+"
     r"(?:is|does|did|was|are|do|has)?\s*(?:it|this|that|you|the\s+(?:arm|robot|motion|path))\b"
@@ -480,7 +502,7 @@ _MOTION_VERB = re.compile(
 verb: "look at the bowl" mentions the bowl, it does not ask to approach it."""
 
 _NEGATOR = re.compile(
-    r"\b(?:not|no|never|neither|nor|without|stop(?:s|ped)?|quit|less|too|over(?:shot|shoots?|shooting|did|does|done)|don'?t|doesn'?t|didn'?t|isn'?t|aren'?t|"
+    r"\b(?:not|no|never|neither|nor|without|nobody|no\s+one|stop(?:s|ped)?|quit|less|too|over(?:shot|shoots?|shooting|did|does|done)|don'?t|doesn'?t|didn'?t|isn'?t|aren'?t|"
     r"wasn'?t|won'?t|shouldn'?t|mustn'?t|can'?t|cannot|opposite\s+(?:of|to)|instead\s+of|rather\s+than|"
     # "enough dawdling": "enough" before a gerund negates it
     r"enough(?=\s+(?:of\s+(?:the|this|that|all\s+the)\s+)?[a-z]+ing\b)|"

@@ -258,3 +258,52 @@ def test_crowding_idioms_are_distance(matcher, kitchen, line, expected):
 def test_a_slowness_idiom_in_the_past_tense_is_faster(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == [expected], r.explain()
+
+
+# --- "nobody" and "no one" negate like "not" ------------------------------------------------------
+# "nobody said it had to be this slow" went SLOWER.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("nobody said it had to be this slow", "speed_increase"),
+    ("no one wants it that close to the cup", "obj_distance_increase:cup"),
+    ("nobody asked it to go this fast", "speed_decrease"),
+])
+def test_nobody_negates(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+# --- the motion as someone watches it is described, and feelings are no motion words ----------------
+# "I'm on edge watching it whip past the bowl" went FASTER there; "it gives me the creeps how near
+# it goes to the apple" slowed down near it ("creeps").
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("I'm on edge watching it whip past the bowl", "obj_speed_decrease:bowl"),
+    ("it gives me the creeps how near it goes to the apple", "obj_distance_increase:apple"),
+    ("I saw it drop so low near the cup", "z_cart_increase"),
+    ("watching it is like watching paint dry", "speed_increase"),
+])
+def test_a_watched_motion_is_a_description(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+# --- a thing said to need room; height or speed lost or gained; learners' forms -------------------
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("the bowl could use some breathing room", "obj_distance_increase:bowl"),
+    ("the apple wants its space", "obj_distance_increase:apple"),
+    ("the jug needs more room", "obj_distance_increase:water jug"),
+    ("it could stand to lose some height", "z_cart_decrease"),
+    ("it should gain a little height", "z_cart_increase"),
+    ("it can lose some speed near the cup", "obj_speed_decrease:cup"),
+    ("gain some speed", "speed_increase"),
+    ("please not so fastly", "speed_decrease"),
+    ("lesser speed", "speed_decrease"),
+])
+def test_room_height_and_speed_said_as_nouns(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
