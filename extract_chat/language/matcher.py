@@ -800,6 +800,9 @@ class Matcher:
             if len(directed) == 1:
                 one = self._decide_one(directed[0], part_queries[list(parts).index(directed[0])], scene, index)
                 return replace(one, utterance=text, notes=(*one.notes, *said))
+        repeated = self._repeated_for_objects(text, parts, part_queries, scene, index)
+        if repeated is not None:
+            return repeated
         for part in parts:
             if _ELLIPSIS.search(part.lower()) or (part not in directed and _LINE_PRONOUN.search(part.lower())):
                 # "higher, and the same near the cup", "slower near the cup and further from it" with two
@@ -938,6 +941,36 @@ class Matcher:
                 "changed anything: say it as one change per amount (e.g. 'go up 2 cm, then left 3 cm').", "amount",
                 notes=(*notes, f"amounts: {said} said, {used} used; all or nothing"))
         return MatchResult(text, tuple(chosen), whole.candidates, notes=tuple(notes))
+
+    def _repeated_for_objects(self, text: str, parts: Sequence[str], part_queries: Sequence[np.ndarray],
+                              scene: Scene, index: SceneIndex) -> MatchResult | None:
+        """The first part's change about one object, then parts that only name another object
+        ("slower near the cup, the bowl too", "closer to the bowl, same for the apple", "further
+        from the cup, and more from the jug too"): the same change for each of them, in order
+        (they asked, "unclear_part"). None unless every later part is such a repeat
+        (`_repeat_target`) and the first acts on one object's feature."""
+        if len(parts) < 2 or not _REPEAT_CUE.search(text.lower()) or re.search(r"\bboth\b", text.lower()):
+            return None  # "stay away from both the cup and the bowl" is one line about two objects: it asks
+        names = [o.name for o in scene.objects]
+        first = self._decide_one(parts[0], part_queries[0], scene, index)
+        if first.needs_clarification or len(first.features) != 1 or first.features[0].feature.object is None:
+            return None
+        done = first.features[0]
+        chosen, said = [done], []
+        for part in parts[1:]:
+            target = _repeat_target(part, done.feature, names)
+            if target is None or len(scene.same_named(target_obj := next(
+                    (o for o in scene.objects if o.name == target), None) or done.feature.object)) != 1:
+                return None
+            feature_id = f"{done.feature.template.id}:{target_obj.ref}"
+            candidate = _candidate(first.candidates, feature_id)
+            if candidate is None or feature_id in {f.feature.id for f in chosen}:
+                return None
+            # the change is the first part's, said again for another object: its words and similarity
+            chosen.append(replace(done, feature=candidate.feature, phrase=candidate.phrase))
+            said.append(f"{part!r} names only the {target}: the same change there ({feature_id})")
+        notes = (f"compound: {len(chosen)} corrections in order", *first.notes, *said)
+        return MatchResult(text, tuple(chosen), first.candidates, notes=notes)
 
     def _unclear_part(self, text: str, whole: MatchResult, part: str, r: MatchResult) -> MatchResult | None:
         """All or nothing: one part of a compound is unclear, so nothing is applied
@@ -1597,6 +1630,43 @@ _ELLIPSIS = re.compile(
 )
 """A part that repeats another part's change somewhere ("the same near the cup", "do that by
 the bowl"): its own words say where, not what."""
+
+
+_REPEAT_CUE = re.compile(r"\b(?:too|also|as\s+well|likewise|same|ditto|do\s+(?:that|this|it)|again|plus)\b")
+"""A word that says a change is said again for another thing: without one ("further from the
+cup and the bowl"), a second object is not read as a repeat."""
+_REPEAT_WORDS = frozenset("""
+and also too as well likewise same for with the do that this then please again plus ditto both here there thing
+goes go applies apply way
+""".split())
+_REPEAT_PLACES = {"speed": frozenset("near by past around round beside next to at close when passing".split()),
+                  "object_distance+": frozenset("from of away more".split()),
+                  "object_distance-": frozenset("to towards toward more".split())}
+"""Words a repeat of a change for another object may have beside the object's name and
+`_REPEAT_WORDS`: where a speed change is ("and also near the bowl"), the preposition of a
+distance ("more from the jug too"). Any other word is something of its own: no repeat."""
+
+
+def _repeat_target(part: str, done: Feature, names: Sequence[str]) -> str | None:
+    """The one scene object a part names when it says nothing but that the change before it
+    goes there too ("the bowl too", "same for the apple", "and from the cup too"), else None.
+    Its direction words, if any, must be the change's own side on its own axis."""
+    named = named_objects(part, names)
+    if len(named) != 1 or named[0] == done.object.name:
+        return None
+    side = _side(done)
+    deformation = done.template.deformation
+    evidence = {a: e for a, e in _evidence(part, names).items() if e.sign
+                and not (deformation == "speed" and a == DISTANCE and all(h.words in LOCATIVE for h in e.hits))}
+    if any(a != side[0] or e.sign != side[1] for a, e in evidence.items()):
+        return None  # "near the bowl" beside a speed change says where, not closer
+    key = "speed" if deformation == "speed" else f"{deformation}{'+' if side[1] > 0 else '-'}"
+    allowed = _REPEAT_WORDS | _REPEAT_PLACES.get(key, frozenset())
+    own = set(re.findall(r"[a-z0-9']+", named[0].lower()))
+    words = [w for w in re.findall(r"[a-z']+", part.lower()) if w not in own and w.rstrip("s") not in own]
+    if not words or not all(w in allowed for w in words):
+        return None
+    return named[0]
 
 
 def _only_choice(candidates: Sequence[Candidate], clear: dict[str, Evidence], named: Sequence[str]) -> Candidate | None:

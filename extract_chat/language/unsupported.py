@@ -201,7 +201,9 @@ _RELATION_VERBS = (
     "than|like|about|from|to|towards|toward|near|past|by|around|beside|behind|over|under|above|below|at|of|with|"
     "into|onto|off|closer|further|farther|away|nearer|is|was|are|the|more|less|too|so|not|don't|never|mention|"
     "beyond|between|along|across|through|up|down|in|on|for|what|where|which|how|why|whats|whys|hows|"
-    "that|this|these|those|my|your|our|his|her|their|a|an|it|its|i|you|we|they|he|she|there|here|yes|no|ok|okay"
+    "that|this|these|those|my|your|our|his|her|their|a|an|it|its|i|you|we|they|he|she|there|here|yes|no|ok|okay|"
+    # words that repeat a change for another thing: "slower past the bowl, likewise the cup"
+    "likewise|ditto|same|plus|both|even|especially|particularly|also|too|again"
 )
 _ACT_ON = re.compile(rf"(?:^|[,;.!?]\s*|\b(?:and|then|please)\s+)(?!(?:{_RELATION_VERBS})\b)([a-z]+)\s+(?:up\s+)?"
                      r"(?:the\s+|that\s+|this\s+)?object\b")

@@ -307,3 +307,38 @@ def test_a_watched_motion_is_a_description(matcher, kitchen, line, expected):
 def test_room_height_and_speed_said_as_nouns(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == [expected], r.explain()
+
+
+# --- the same change for another object ---------------------------------------------------------------
+# "slower near the cup, the bowl too" and "closer to the bowl, same for the apple" asked (a part
+# that names an object and no direction); now the first part's change is made there too.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("keep away from the apple, the jug as well", ["obj_distance_increase:apple", "obj_distance_increase:water jug"]),
+    ("slower past the bowl, likewise the cup", ["obj_speed_decrease:bowl", "obj_speed_decrease:cup"]),
+    ("closer to the cup, then the same with the apple", ["obj_distance_decrease:cup", "obj_distance_decrease:apple"]),
+    ("faster near the jug, and the apple also", ["obj_speed_increase:water jug", "obj_speed_increase:apple"]),
+    ("further from the bowl and from the cup too", ["obj_distance_increase:bowl", "obj_distance_increase:cup"]),
+])
+def test_a_change_said_again_for_another_object_is_made_there_too(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
+    assert any("the same change there" in n for n in r.notes)
+
+
+def test_the_amount_goes_with_the_repeat(matcher, kitchen):
+    r = matcher.match("2 cm further from the cup, the bowl too", kitchen)
+    assert ids(r) == ["obj_distance_increase:cup", "obj_distance_increase:bowl"], r.explain()
+    assert [f.amount for f in r.features] == [pytest.approx(0.02)] * 2
+
+
+@pytest.mark.parametrize("line", [
+    "further from the cup, and to the jug",  # "to" is not the way of "further from"
+    "higher, the bowl too",  # the first change is about no object
+    "stay away from both the cup and the bowl",  # one line about two objects, no repeat word
+    "further from the cup, and also the mug",  # the mug is no object of this scene
+])
+def test_no_repeat_is_read_where_the_words_do_not_say_one(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert len(r.features) != 2, r.explain()
