@@ -153,7 +153,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"hog(?:s|ging|ged)?\s+(?:all\s+)?(?:the\s+)?(?:space|room)|invad(?:e|es|ed|ing)(?=\s+(?:\w+\s+){0,3}?(?:space|bubble)\b)|"
      r"(?:personal|own)\s+(?:space|bubble)", DISTANCE, +1),
     # contact with an object is never wanted: these always mean further
-    (r"knock(?:s|ed|ing)?(?:\s+\w+){0,3}\s+over|knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|bump(?:s|ed|ing)?(?:\s+into)?|"
+    (r"cut(?:s|ting)?\s+it\s+(?:fine|close|tight|thin)|toppl(?:e|es|ed|ing)|tip(?:s|ped|ping)?\s+(?:it\s+|the\s+\w+\s+)?over|"
+     r"jostl(?:e|es|ed|ing)|bang(?:s|ed|ing)?(?!\s+on\b)(?:\s+into)?|bonk(?:s|ed|ing)?|scuff(?:s|ed|ing)?|nick(?:s|ed|ing)|"
+     r"ding(?:s|ed|ing)|sideswip(?:e|es|ed|ing)|bash(?:es|ing)?(?:\s+into)?|"
+     r"knock(?:s|ed|ing)?(?:\s+\w+){0,3}\s+over|knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|bump(?:s|ed|ing)?(?:\s+into)?|"
      r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
      r"rub(?:s|bing|bed)?(?:\s+(?:against|up\s+against|on))?|hands\s+off|(?:nearly|almost|practically|just\s+about)\s+(?:took|take|takes|taken|taking)\s+out|wide\s+berth|kiss(?:es|ed|ing)?|personal\s+space|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into|"
      # a contact that happened is reported, not asked for: "it touched the cup", "brushed by the arm"
@@ -345,7 +348,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # "past" and "by" are claimed as places)
     (r"(?:tear(?:s|ing)?|tore|barrel(?:s|ed|led|ing|ling)?|hurtl(?:e|es|ed|ing)|shoot(?:s|ing)?|shot|dash(?:es|ed|ing)?|"
      r"dart(?:s|ed|ing)?|charg(?:e|es|ed|ing)|blast(?:s|ed|ing)?|whip(?:s|ped|ping)?|bolt(?:s|ed|ing)?|career(?:s|ed|ing)|"
-     r"rush(?:es)?)\s+(?:right\s+)?(?:past|by|through|around|along|over|near)", SPEED, +1, False),
+     r"rush(?:es)?|buzz(?:es|ed|ing)?|whoosh(?:es|ed|ing)?|streak(?:s|ed|ing)?|careen(?:s|ed|ing)?|zoom(?:s|ed|ing)?|"
+     r"fl(?:y|ies|ew|ying)|speed(?:s|ing)?|sped|bomb(?:s|ed|ing)?)\s+(?:right\s+)?(?:past|by|through|around|along|over|near)", SPEED, +1, False),
     # a thing said to need room: "the bowl could use some breathing room", "the apple wants its space"
     (r"(?:needs?|wants?|could\s+(?:use|do\s+with)|deserves?|would\s+like|likes?|craves?)\s+(?:its|their|some|more|a\s+bit\s+(?:of|more)|"
      r"a\s+little\s+(?:more)?|a\s+lot\s+more|much\s+more|extra|plenty\s+of)?\s*(?:own\s+)?(?:breathing\s+)?(?:room|space|clearance|berth)",
@@ -540,6 +544,19 @@ _NEGATED_IDIOM_CUE = re.compile(r"(?:not|no|never|don'?t|doesn'?t|didn'?t|won'?t
 _PRAISE = re.compile(r"\b(?:nicely|(?<!as\s)well|perfectly|fine|correctly|properly|beautifully|great|good|right\s+now\s+is\s+fine)\b")
 """Praise in a description ("it goes up nicely", "it avoids the cup well"): what it
 describes is wanted, so its direction words ask for no change either way."""
+_GERUND_DESCRIPTION = re.compile(
+    r"(?:^|(?<=[,;:.!?]\s))(?:(?:just|always|still|constantly|literally|basically)\s+)?"
+    r"(?:rushing|racing|flying|speeding|zooming|zipping|whizzing|tearing|hurtling|dashing|darting|charging|barrel+ing|"
+    r"shooting|bolting|rocketing|buzzing|whooshing|streaking|careening|bombing|crawling|creeping|dawdling|inching|"
+    r"plodding|hugging|crowding|scraping|grazing|brushing|skimming|clipping|bumping|hovering|dipping|sagging|drooping|"
+    r"swinging|veering|drifting|lurching|sinking|dropping|climbing|soaring|floating|hanging)\b"
+)
+"""A clause that opens with a verb of how the arm moves, with no subject ("rushing past the
+vase, ease off", "crawling by the cup again"): what it does now, like "it's rushing past the
+vase", so a description frame. Without it the gerund was read as the wish: "flying past the
+mug, slow down" sped up near the mug and slowed down everywhere. The frame starts where the
+word does (`find_hits` lets such a frame govern its own word). Verbs of a wish ("going",
+"moving", "staying", "keeping") are not in the list: "please going more higher" is a request."""
 _EXCLAMATIVE = re.compile(
     r"\bhow\s+(?:(?:very|so|damn|darn|bloody|freaking|incredibly|really|ridiculously|awfully|terribly)\s+)?"
     r"(?P<word>[a-z]+)\s+(?:[a-z]+\s+){0,4}?(?:it|the\s+(?:arm|robot|motion|movement|path|thing)|things|this|that|everything)"
@@ -841,6 +858,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                   if not any(a <= m.start() < b for a, b in why_not)]  # "why isn't it higher?" suggests, no complaint
     complaints += [(m.start(), m.end()) for m in _DEGREE_JUDGEMENT.finditer(text)
                    if not _MOTION_VERB.search(text[max(0, m.start() - 30):m.start()].split(",")[-1])]
+    gerunds = {m.span() for m in _GERUND_DESCRIPTION.finditer(text)}
+    complaints += sorted(gerunds)
     exclaimed = [m.span("word") for m in _EXCLAMATIVE.finditer(text)]
     liked = bool(exclaimed) and _LIKED.search(text) is not None
     sarcastic = _SARCASM.search(text)
@@ -930,7 +949,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             # the nearest description frame before the word governs it ("it was nicer when it went
             # slower": "it went" after a wish, so nothing flips)
             frame = max(((c_start, c_end) for c_start, c_end in complaints
-                         if c_start < start and clause[c_start] == c
+                         if (c_start < start or (c_start, c_end) in gerunds) and clause[c_start] == c
                          and len(text[c_end:start].split()) <= NEGATION_WINDOW_WORDS), default=None)
             complained = sarcastic is not None and sarcastic.end() <= start or (
                 frame is not None and not _EXPECTED.search(text[frame[1]:start])

@@ -342,3 +342,57 @@ def test_the_amount_goes_with_the_repeat(matcher, kitchen):
 def test_no_repeat_is_read_where_the_words_do_not_say_one(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
     assert len(r.features) != 2, r.explain()
+
+
+# --- verbs of contact and of fast motion the lexicon lacked; a gerund that opens a clause describes ----
+# (a desk scene: names of two words, and no cup)
+
+DESK = (("coffee mug", (0.35, 0.05, 0.05)), ("laptop", (0.5, -0.15, 0.02)), ("vase", (0.45, 0.1, 0.12)),
+        ("potted plant", (0.4, -0.1, 0.1)))
+
+
+@pytest.fixture(scope="module")
+def desk():
+    from tests.conftest import line_scene
+
+    return line_scene(DESK)
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it almost toppled the vase", "obj_distance_increase:vase"),
+    ("it nearly tipped the vase over", "obj_distance_increase:vase"),
+    ("it jostles the plant", "obj_distance_increase:potted plant"),
+    ("it dinged the laptop", "obj_distance_increase:laptop"),
+    ("it's cutting it fine with the vase", "obj_distance_increase:vase"),
+    ("it whooshes by the mug", "obj_speed_decrease:coffee mug"),
+    ("it careens around the vase", "obj_speed_decrease:vase"),
+    ("it buzzes past the laptop", "obj_speed_decrease:laptop"),
+])
+def test_contact_and_fast_motion_verbs(matcher, desk, line, expected):
+    r = matcher.match(line, desk)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", ["bang on, that's perfect"])
+def test_bang_on_is_praise(matcher, desk, line):
+    assert not matcher.match(line, desk).features
+
+
+@pytest.mark.parametrize("line, wrong", [
+    # each sped up near the object before: the gerund was read as the wish
+    ("speeding past the laptop, slow down", "obj_speed_increase:laptop"),
+    ("crawling by the vase again", "obj_speed_decrease:vase"),
+    ("whooshing past the plant, ease off", "obj_speed_increase:potted plant"),
+])
+def test_a_gerund_opening_a_clause_describes_the_motion(matcher, desk, line, wrong):
+    r = matcher.match(line, desk)
+    assert r.features and wrong not in ids(r), r.explain()
+    assert all(f.feature.id.split(":")[0] in ("speed_decrease", "obj_speed_decrease", "speed_increase",
+                                               "obj_speed_increase") for f in r.features)
+    side = {"obj_speed_increase": +1, "speed_increase": +1, "obj_speed_decrease": -1, "speed_decrease": -1}
+    assert len({side[i.split(":")[0]] for i in ids(r)}) == 1, r.explain()  # one way, never both
+
+
+def test_a_gerund_of_a_wish_stays_a_request(matcher, kitchen):
+    r = matcher.match("please going more higher", kitchen)
+    assert ids(r) == ["z_cart_increase"], r.explain()
