@@ -786,6 +786,13 @@ class Matcher:
         None when the line is one correction."""
         names = [o.name for o in scene.objects]
         directed = [p for p in parts if any(e.sign for e in _evidence(p, names).values())]
+        limits = _limit_parts(text, parts, directed, names)
+        if limits and len(directed) - len(limits) == 1:
+            # "slower, but not too slow": the second part only limits how much of the first
+            request = next(p for p in directed if p not in limits)
+            one = self._decide_one(request, part_queries[list(parts).index(request)], scene, index)
+            said = tuple(f"{p!r} only limits how much of {request!r}: no change of its own" for p in limits)
+            return replace(one, utterance=text, notes=(*one.notes, *said))
         described = [p for p in parts if is_description(mask_objects(p, names)) or _LOCATED.match(p)
                      or _SPEAKER_BODY.match(p)]
         if described and any(p not in described for p in directed):
@@ -1667,6 +1674,21 @@ def _repeat_target(part: str, done: Feature, names: Sequence[str]) -> str | None
     if not words or not all(w in allowed for w in words):
         return None
     return named[0]
+
+
+def _limit_parts(text: str, parts: Sequence[str], directed: Sequence[str], names: Sequence[str]) -> list[str]:
+    """Directed parts that only limit another part's change ("but not too slow" after
+    "slower"): the whole line read once (`polarity.limits_removed`) keeps one side on the
+    part's axis, the other part's."""
+    whole = _evidence(text, names)
+    out = []
+    for p in directed[1:]:
+        if not re.match(r"^(?:but|though|although|yet|just|only|mind\s+you)?\s*,?\s*(?:not|don'?t)\b", p.strip().lower()):
+            continue
+        own = {a: e for a, e in _evidence(p, names).items() if e.sign}
+        if len(own) == 1 and (axis := next(iter(own))) in whole and whole[axis].sign == -own[axis].sign:
+            out.append(p)
+    return out
 
 
 def _only_choice(candidates: Sequence[Candidate], clear: dict[str, Evidence], named: Sequence[str]) -> Candidate | None:

@@ -152,6 +152,12 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"in(?=\s+(?:the|its|your|my)\s+\w+(?:\s+\w+)?'s\s+face\b)|(?:right\s+)?in\s+(?:its|their)\s+face|"
      r"hog(?:s|ging|ged)?\s+(?:all\s+)?(?:the\s+)?(?:space|room)|invad(?:e|es|ed|ing)(?=\s+(?:\w+\s+){0,3}?(?:space|bubble)\b)|"
      r"(?:personal|own)\s+(?:space|bubble)", DISTANCE, +1),
+    # a thing sat on: "it's practically sitting on the bowl", "it sits right on top of the apple",
+    # "perched on the cup" (not the table: the path runs above it)
+    (r"(?:sit(?:s|ting)?|sat|perch(?:es|ed|ing)?|rest(?:s|ed|ing)?|park(?:s|ed|ing)?|camp(?:s|ed|ing)?|squat(?:s|ted|ting)?|"
+     r"sprawl(?:s|ed|ing)?|lounge[sd]?|lounging)\s+(?:(?:right|practically|almost|nearly|basically|just|pretty\s+much)\s+)*"
+     r"(?:on\s+top\s+of|on|onto|atop|in)(?!\s+(?:the\s+)?(?:table|surface|floor|ground|desk|top|it|there|here|place)\b)",
+     DISTANCE, +1),
     # contact with an object is never wanted: these always mean further
     (r"cut(?:s|ting)?\s+it\s+(?:fine|close|tight|thin)|toppl(?:e|es|ed|ing)|tip(?:s|ped|ping)?\s+(?:it\s+|the\s+\w+\s+)?over|"
      r"jostl(?:e|es|ed|ing)|bang(?:s|ed|ing)?(?!\s+on\b)(?:\s+into)?|bonk(?:s|ed|ing)?|scuff(?:s|ed|ing)?|nick(?:s|ed|ing)|"
@@ -316,7 +322,13 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (rf"(?:above|over|off)\s+{_SURFACE}", VERTICAL, +1, True),
     (rf"(?:along|onto|on|to)\s+{_SURFACE}", VERTICAL, -1, True),
     # distance, as phrases
-    (r"(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the))\s+(?:distance|room|space|gap|clearance|berth)|"
+    (r"(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the))\s+(?:extra\s+)?"
+     r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+|personal\s+)?(?:distance|room|space|gap|clearance|berth)|"
+     # room with its modifiers, given to a thing: "some more breathing room", "a little extra elbow room"
+     r"(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|plenty\s+of|lots\s+of|a\s+lot\s+of)\s+(?:more\s+|extra\s+)?"
+     r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+)?(?:room|space|clearance|berth)|"
+     r"(?:extra|added|additional)\s+(?:breathing\s+|elbow\s+|wiggle\s+)?(?:room|space|clearance|distance)|"
+     r"(?:breathing|elbow|wiggle)\s+room|"
      r"(?:a|some)\s+(?:good|safe|fair|decent|healthy|respectful|bigger|larger)\s+distance|"
      r"(?:make|leave|allow|give)\s+(?:some|more|a\s+bit\s+(?:of|more)|plenty\s+of)\s+(?:room|space|distance|clearance)|"
      # "make room for the cup", "the long way round the apple", "out of the bowl's way",
@@ -349,7 +361,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"(?:tear(?:s|ing)?|tore|barrel(?:s|ed|led|ing|ling)?|hurtl(?:e|es|ed|ing)|shoot(?:s|ing)?|shot|dash(?:es|ed|ing)?|"
      r"dart(?:s|ed|ing)?|charg(?:e|es|ed|ing)|blast(?:s|ed|ing)?|whip(?:s|ped|ping)?|bolt(?:s|ed|ing)?|career(?:s|ed|ing)|"
      r"rush(?:es)?|buzz(?:es|ed|ing)?|whoosh(?:es|ed|ing)?|streak(?:s|ed|ing)?|careen(?:s|ed|ing)?|zoom(?:s|ed|ing)?|"
-     r"fl(?:y|ies|ew|ying)|speed(?:s|ing)?|sped|bomb(?:s|ed|ing)?)\s+(?:right\s+)?(?:past|by|through|around|along|over|near)", SPEED, +1, False),
+     r"fl(?:y|ies|ew|ying)|speeding|sped|bomb(?:s|ed|ing)?)\s+(?:right\s+)?(?:past|by|through|around|along|over|near)", SPEED, +1, False),
     # a thing said to need room: "the bowl could use some breathing room", "the apple wants its space"
     (r"(?:needs?|wants?|could\s+(?:use|do\s+with)|deserves?|would\s+like|likes?|craves?)\s+(?:its|their|some|more|a\s+bit\s+(?:of|more)|"
      r"a\s+little\s+(?:more)?|a\s+lot\s+more|much\s+more|extra|plenty\s+of)?\s*(?:own\s+)?(?:breathing\s+)?(?:room|space|clearance|berth)",
@@ -995,6 +1007,32 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     return hits
 
 
+LIMIT = re.compile(r"(?:^|[,;]\s*|\b)(?:but|though|although|yet|just|only|mind\s+you|and)?\s*,?\s*"
+                   r"(?:not|don'?t\s+(?:go|get|make\s+it|be))\s+(?:too|so|overly|that|crazy|super)\s+(?:far\s+|much\s+)?$")
+"""What comes just before a word that limits the change said before it: "slower, but not too
+slow", "closer to the bowl but not too close", "a bit higher, just not too high"."""
+
+
+def limits_removed(text: str, hits: list[Hit]) -> list[Hit]:
+    """The hits without those that only limit an earlier change on the same axis: "slower,
+    but not too slow" asks for slower, within reason, not for faster too (it asked, "opposites").
+    A limit is a flipped hit after `LIMIT` in a later clause than an unflipped hit of the
+    axis whose side it undoes; the earlier hit keeps the request."""
+    out = []
+    for h in hits:
+        before = text[max(0, h.start - 40):h.start]
+        lead = h.words.split()[0] if h.fixed and h.words.split()[0] in ("too", "so") else ""
+        if lead:  # an idiom that starts with its degree word: "not too slow" is "not" + the idiom "too slow"
+            before, limited = before + lead + " ", True
+        else:
+            limited = h.flipped
+        if limited and h.start > 0 and LIMIT.search(before) and any(
+                g.axis == h.axis and not g.flipped and g.side == -h.side and g.clause < h.clause for g in hits):
+            continue
+        out.append(h)
+    return out
+
+
 LOCATIVE = _LOCATIVE = frozenset({"near", "past", "by", "around", "close", "beside", "next to", "at", "to", "nearby",
                                   "approaches", "approaching", "approach", "nearer"})
 """Distance words that only say WHERE when a word of another axis is in the same clause
@@ -1018,7 +1056,7 @@ def forget_readings() -> None:
 @functools.lru_cache(maxsize=4096)
 def _read_polarity(text: str, object_names: tuple[str, ...]) -> tuple[tuple[str, Evidence], ...]:
     by_axis: dict[str, list[Hit]] = {}
-    hits = find_hits(text, object_names)
+    hits = limits_removed(_normalise(text), find_hits(text, object_names))
     # a place word in a clause that already says what to change is where it changes ("slow down
     # near the cup", "the path dips too much near the apple", "go higher near the bowl")
     other_clauses = {h.clause for h in hits if h.axis not in (DISTANCE, BITE) and not h.weak}

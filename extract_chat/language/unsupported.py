@@ -119,7 +119,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"stop(?:s|ped|ping)?(?=\s+(?:at|when|for|there|halfway|in\s+the\s+middle|before|right|once|near|by|"
      r"next|beside|after|as)\b|\s*[,.;!]|\s*$)|stopping)"),
     ("shape", "change the path's shape (loops, circles, waves, zig-zags, smoothing, reversing, resampling)",
-     r"\b(?:loop\w*|circl\w*|spiral\w*|wav(?:e|es|y|ing)|wiggl\w*|zig\s*-?\s*zag\w*|(?<!'s\s)(?<!\bis\s)(?<!\bwas\s)(?<!\bwas\sa\s)(?<!'s\sa\s)(?<!\bis\sa\s)smooth(?:er|ing|en|ed)?(?!ly)\b|wobbl\w*|jerk\w*|"
+     r"\b(?:loop\w*|circl\w*|spiral\w*|wav(?:e|es|y|ing)|wiggl(?!e\s+room)\w*|zig\s*-?\s*zag\w*|(?<!'s\s)(?<!\bis\s)(?<!\bwas\s)(?<!\bwas\sa\s)(?<!'s\sa\s)(?<!\bis\sa\s)smooth(?:er|ing|en|ed)?(?!ly)\b|wobbl\w*|jerk\w*|"
      r"revers\w*|backwards\s+along|(?:run|play|do|go|trace|follow)\s+(?:the\s+(?:path|route|motion|trajectory|whole\s+thing)|it)\s+"
      r"(?:backwards|the\s+other\s+way\s+round)|(?:re)?sampl\w*|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
      r"(?:the\s+)?other\s+side\s+of|(?:the\s+)?(?:far|opposite)\s+side\s+of\s+(?:the|it)\b(?=.*\b(?:go|pass|take|round|around)\b)|"

@@ -396,3 +396,80 @@ def test_a_gerund_opening_a_clause_describes_the_motion(matcher, desk, line, wro
 def test_a_gerund_of_a_wish_stays_a_request(matcher, kitchen):
     r = matcher.match("please going more higher", kitchen)
     assert ids(r) == ["z_cart_increase"], r.explain()
+
+
+# --- "but not too ..." limits the change before it -------------------------------------------------
+# "a bit higher, but not too high" asked ("opposites"): the limit was read as a second request.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("a bit higher, but not too high", "z_cart_increase"),
+    ("closer to the bowl but not too close", "obj_distance_decrease:bowl"),
+    ("faster, though not too fast", "speed_increase"),
+    ("higher, not too high though", "z_cart_increase"),
+    ("go left, but not too far left", "y_cart_decrease"),
+])
+def test_a_limit_after_a_change_keeps_the_change(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", ["it's not too slow, go faster", "faster, it is not too fast"])
+def test_a_statement_that_it_is_not_too_much_is_no_limit(matcher, kitchen, line):
+    assert not matcher.match(line, kitchen).features
+
+
+# --- room with its modifiers ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("give the jug a touch more elbow room", "obj_distance_increase:water jug"),
+    ("leave the bowl some extra wiggle room", "obj_distance_increase:bowl"),
+    ("the apple could use a bit of space", "obj_distance_increase:apple"),
+    ("some extra clearance around the bowl please", "obj_distance_increase:bowl"),
+])
+def test_room_with_modifiers_is_distance(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+def test_a_wiggle_is_still_a_shape(matcher, kitchen):
+    r = matcher.match("add a wiggle near the cup", kitchen)
+    assert not r.features and r.reason == "unsupported", r.explain()
+
+
+# --- text speak: "2" for "to" ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("move 2 the left", "y_cart_decrease"),
+    ("closer 2 the cup", "obj_distance_decrease:cup"),
+    ("go 2 the right a bit", "y_cart_increase"),
+])
+def test_a_2_before_the_is_to(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+    assert any("read '2' as 'to'" in n for n in r.notes)
+
+
+@pytest.mark.parametrize("line, amount", [("up 2 cm", 0.02)])
+def test_a_2_with_a_unit_stays_an_amount(matcher, kitchen, line, amount):
+    r = matcher.match(line, kitchen)
+    assert r.features and r.features[0].amount == pytest.approx(amount), r.explain()
+
+
+# --- a thing sat on is a thing crowded ------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it sits right on top of the apple", "obj_distance_increase:apple"),
+    ("it's perched on the cup", "obj_distance_increase:cup"),
+    ("it's parked on the jug", "obj_distance_increase:water jug"),
+])
+def test_sitting_on_a_thing_is_too_close(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+def test_sitting_on_the_table_is_no_object(matcher, kitchen):
+    assert not any(i.startswith("obj_") for i in ids(matcher.match("it sits on the table", kitchen)))
