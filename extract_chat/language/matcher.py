@@ -93,6 +93,7 @@ from extract_chat.language.polarity import (
     VERTICAL,
     Evidence,
     Hit,
+    find_hits,
     is_sarcastic,
     mask_objects,
     mentions_object,
@@ -690,7 +691,7 @@ class Matcher:
         applied; the parts that could be done are offered (`MatchResult.offer`)."""
         names = [o.name for o in scene.objects]
         masked = mask_objects(text, names)  # words of a name are the name ("upright piano")
-        found = find_unsupported(masked)
+        found = _outside_idioms(find_unsupported(masked), masked)
         absent = absent_objects(masked, names)
         if not found and not absent:
             return None
@@ -1674,6 +1675,25 @@ def _repeat_target(part: str, done: Feature, names: Sequence[str]) -> str | None
     if not words or not all(w in allowed for w in words):
         return None
     return named[0]
+
+
+_IDIOM_CAN_HOLD = frozenset({"shape", "task", "release"})
+"""Categories whose keywords a speed or height idiom may hold ("wiggle", "shake", "drop"):
+contact ("knock the bowl over") and speed profiles ("ramp up the speed bit by bit") are
+refused whatever idiom their words are in."""
+
+
+def _outside_idioms(found: list, masked: str) -> list:
+    """The unsupported parts that are not words of a speed or height idiom the lexicon reads
+    whole ("get a wiggle on" is no wiggle of the path, "shake a leg" no shaking): the idiom
+    (`polarity`, fixed hits) claims its words first, so a keyword of `_IDIOM_CAN_HOLD` inside
+    it names nothing unsupported."""
+    if not found:
+        return found
+    spans = [(h.start, h.start + len(h.words)) for h in find_hits(masked, ["object"])
+             if h.fixed and h.start >= 0 and h.axis in (SPEED, VERTICAL)]
+    return [u for u in found if u.category not in _IDIOM_CAN_HOLD
+            or not any(a <= u.start < b for a, b in spans)]
 
 
 def _limit_parts(text: str, parts: Sequence[str], directed: Sequence[str], names: Sequence[str]) -> list[str]:

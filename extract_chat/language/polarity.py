@@ -134,6 +134,13 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:bored|impatient)|(?:it'?s|this\s+is|that'?s|it\s+is|so|how)\s+(?:so\s+|really\s+|pretty\s+|kind\s+of\s+)?(?:boring|tedious)|"
      r"boring\s+to\s+watch|(?:falling|fall|fell|nearly|half|almost)\s+asleep|(?:nodding|nod|nodded|dozing|doze|dozed)\s+off|"
      r"yawn(?:s|ing|ed)?|zzz+)(?![^.!?]*\b(?:joke|story|song|poem|weather|music|game|chat|talk|something\s+else)\b)", SPEED, +1),
+    # more speed idioms: "shake a leg", "look lively", "chop-chop"; and slower: "cool your jets",
+    # "slow your roll", "easy, tiger", "a million miles an hour", "this pace is insane"
+    (r"shake\s+a\s+leg|look\s+lively|chop-chop|step\s+lively|get\s+cracking|pick\s+up\s+the\s+slack|"
+     r"(?:put|get)\s+a\s+spring\s+in\s+(?:its|your)\s+step", SPEED, +1),
+    (r"cool\s+your\s+jets|slow\s+your\s+roll|easy,?\s+tiger|(?:a\s+|one\s+)?(?:million|hundred|thousand)\s+miles\s+an\s+hour|"
+     r"(?:pace|speed|tempo)\s+(?:is|'s|seems|feels)\s+(?:\w+\s+)?(?:insane|crazy|mad|nuts|bonkers|ridiculous|frightening|scary|manic|wild)",
+     SPEED, -1),
     # speed idioms that want slower
     (r"hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
      r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+it\s+easy|relax|breakneck|"
@@ -379,6 +386,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # learners' forms of the speed words: "not so fastly", "more slowlier"
     (r"fastly|fastlier|quicklier", SPEED, +1, False),
     (r"slowlier|slowlily", SPEED, -1, False),
+    # climbing and height said as a thing to get: "climb a bit", "get some altitude"
+    (r"climb(?:s|ed|ing)?|(?:get|gain|grab|find|take\s+on)\s+(?:some|a\s+bit\s+of|a\s+little|more|a\s+touch\s+of)\s+(?:altitude|height|elevation)",
+     VERTICAL, +1, False),
     # separable phrasal verbs: the object between verb and particle ("back it off from the cup" went
     # back, "pep things up" and "rev it up" went up, "ease it off near the bowl" went closer)
     (r"back(?:s|ed|ing)?\s+(?:it|things|that|this|the\s+arm)\s+(?:off|away)", DISTANCE, +1, False),
@@ -432,6 +442,11 @@ _COMPLAINT = re.compile(
     r"[a-z]+ing)\b)"
     # "why so close to the jug?": a complaint asked without a subject
     r"|\b(?:why|how\s+come)\s+(?:so|that|this|such\s+a)\b"
+    # a question of need complains: "is it really necessary to go this fast?" (only with a degree word
+    # after it: "do we need to go higher?" may be a real question, so it asks)
+    r"|\b(?:is|was)\s+(?:it|this|that)\s+(?:really\s+|absolutely\s+|strictly\s+)?(?:necessary|needed|essential|required)\s+(?:to|for\s+it\s+to)\b"
+    r"(?=[^?]*\b(?:so|this|that|such|too)\s+\w+)"
+    r"|\b(?:do|does|did)\s+(?:we|you|it|the\s+(?:arm|robot))\s+(?:really\s+)?need\s+to\b(?=[^?]*\b(?:so|this|that|such|too)\s+\w+)"
     # the motion as someone sees it: "watching it whip past the bowl", "I saw it drop so low"
     r"|\b(?:watching|seeing|saw|watched|see\s+how|watch\s+how)\s+(?:it|the\s+(?:arm|robot|motion|path))\b"
     # a complaint asked as a question: "why is it going left?", "how come it's so far right"

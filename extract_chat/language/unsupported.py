@@ -63,7 +63,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"set\s+(?:it|the\s+\w+)\s+down|place\s+(?:it|the)|"
      # putting a thing somewhere: "leave the cup on the table", "dump it in the bowl"
      r"(?:put|set|leave|lay|rest|deposit|dump|drop)(?:s|ped|ping)?\s+(?:it|them|that|this|the\s+\w+(?:\s+\w+)?)\s+"
-     r"(?:down|on|onto|in|into|inside|there|here|next\s+to|beside)|drop\s+off)\b"),
+     # "drop it down a tad" is a height change: "down" with an amount after it is the arm's way
+     r"(?:down(?!\s+(?:a\s+)?(?:bit|little|tad|touch|notch|smidge|hair|fraction|few|lot|some|lower|more|further|slightly|\d))|"
+     r"on|onto|in|into|inside|there|here|next\s+to|beside)|drop\s+off)\b"),
     ("gripper", "open or close the gripper",
      r"\b(?:(?:open|close|shut)\w*\s+(?:up\s+)?(?:the\s+|your\s+)?(?:gripper|hand|claw|fingers|jaws)|clamp\w*|"
      r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|(?<!\ba\s)(?<!\btight\s)squeez\w*|pinch\w*|loosen\w*)"),

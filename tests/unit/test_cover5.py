@@ -473,3 +473,58 @@ def test_sitting_on_a_thing_is_too_close(matcher, kitchen, line, expected):
 
 def test_sitting_on_the_table_is_no_object(matcher, kitchen):
     assert not any(i.startswith("obj_") for i in ids(matcher.match("it sits on the table", kitchen)))
+
+
+# --- an elliptic why-question, or a question of need, complains -------------------------------------
+# "why so close to the cup?" moved CLOSER; "is it really necessary to go this fast?" was refused as
+# a question about the motion.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("why so close to the cup?", "obj_distance_increase:cup"),
+    ("why so low over the bowl?", "z_cart_increase"),
+    ("how come this slow?", "speed_increase"),
+    ("is it really necessary to go this fast?", "speed_decrease"),
+    ("do we really need to be so close to the bowl?", "obj_distance_increase:bowl"),
+])
+def test_a_why_so_or_need_question_complains(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+def test_a_plain_question_of_need_asks(matcher, kitchen):
+    assert not matcher.match("do we need to go higher?", kitchen).features
+
+
+# --- a speed or height idiom holds a keyword of something unsupported -----------------------------
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("get a wiggle on", "speed_increase"),  # "wiggle" was a shape
+    ("shake a leg", "speed_increase"),  # "shake" was a task
+    ("drop it down a tad", "z_cart_decrease"),  # "drop it down" was releasing a thing
+])
+def test_an_idiom_holding_an_unsupported_keyword_is_the_idiom(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", ["shake the cup", "wiggle near the cup", "drop it down", "smack the apple",
+                                  "crank up the speed little by little"])
+def test_the_unsupported_request_itself_is_still_refused(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features and r.reason == "unsupported", r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("look lively", "speed_increase"),
+    ("chop-chop", "speed_increase"),
+    ("cool your jets", "speed_decrease"),
+    ("it's going at a million miles an hour", "speed_decrease"),
+    ("this pace is insane", "speed_decrease"),
+    ("climb a bit", "z_cart_increase"),
+    ("get some altitude", "z_cart_increase"),
+])
+def test_more_speed_and_height_idioms(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
