@@ -290,7 +290,8 @@ _A_WAY = re.compile(r"\b(?:any|a|the|no|one|some|best|only|this|that|another|eas
 _TEXTING = (
     # "2" for "too" before a degree word, "2" for "to" before an article: no amount has either
     (re.compile(r"(?<=[a-z] )2(?= (?:close|near|far|fast|quick|slow|high|low|much|tight)\b)", re.IGNORECASE), "too"),
-    (re.compile(r"(?<=[a-z] )2(?= (?:the|it|her|his|my|your|that|this)\b)", re.IGNORECASE), "to"),
+    # (at the start of a line too: "2 the right a bit")
+    (re.compile(r"(?:(?<=[a-z] )|^)2(?= (?:the|it|her|his|my|your|that|this)\b)", re.IGNORECASE), "to"),
     # "ur" before what one keeps: "keep ur distance" (elsewhere "ur too close" reads as it is)
     (re.compile(r"\bur(?= (?:distance|space|speed|pace|arm|hand|own)\b)", re.IGNORECASE), "your"),
 )
@@ -313,23 +314,6 @@ def _to_for_too(text: str) -> tuple[str, list[Correction]]:
     return _TO_FOR_TOO.sub(fix, text), fixes
 
 
-_TEXT_SPEAK_TO = re.compile(r"(?<![\d.,/-])(?<![\d.,]\s)\b2\b(?!\s*(?:cm|mm|m|in|inch|inches|x|times|%))"
-                            r"(?=\s+(?:the|my|your|its|his|her|their|where|there|here|it|that|this)\b)", re.IGNORECASE)
-"""Text speak "2" for "to" ("2 the right a bit", "closer 2 the cup"): a 2 before a determiner
-with no unit is no amount (it asked "2 what?"). "up 2 cm", "2 times faster", "1 2 the left"
-keep their numbers."""
-
-
-def _text_speak(text: str) -> tuple[str, list[Correction]]:
-    fixes: list[Correction] = []
-
-    def fix(m: re.Match) -> str:
-        fixes.append(Correction(m.group(0), "to"))
-        return "to"
-
-    return _TEXT_SPEAK_TO.sub(fix, text), fixes
-
-
 def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tuple[Correction, ...]]:
     """The text with misspelt direction words and object-name words replaced."""
     from rapidfuzz import process
@@ -338,8 +322,7 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
     object_names = list(object_names)
     text, joined = _rejoin_names(text, object_names)
     text, too = _to_for_too(text)
-    text, speak = _text_speak(text)
-    joined = [*too, *speak, *joined]
+    joined = [*too, *joined]
     targets = dict(_direction_targets())
     for name in object_names:
         for w in _WORD.findall(name.lower()):
