@@ -1688,8 +1688,8 @@ def _outside_idioms(found: list, masked: str) -> list:
     whole ("get a wiggle on" is no wiggle of the path, "shake a leg" no shaking): the idiom
     (`polarity`, fixed hits) claims its words first, so a keyword of `_IDIOM_CAN_HOLD` inside
     it names nothing unsupported."""
-    if not found:
-        return found
+    if not any(u.category in _IDIOM_CAN_HOLD for u in found):
+        return found  # (the lexicon is read only for lines that name one of those categories)
     spans = [(h.start, h.start + len(h.words)) for h in find_hits(masked, ["object"])
              if h.fixed and h.start >= 0 and h.axis in (SPEED, VERTICAL)]
     return [u for u in found if u.category not in _IDIOM_CAN_HOLD
