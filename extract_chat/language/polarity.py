@@ -73,7 +73,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"not\s+(?:too|that|so)\s+much(?=\s+\w+er\b)|not\s+much(?=\s+\w+er\b)|no\s+more\s+than(?=\s+(?:a\s+(?:bit|little|touch|tad)|"
      r"slightly))|(?:don'?t|do\s+not|never)\s+stop(?=\s+\w+ing\b)|"
      # a negated harm is a suggestion: "it wouldn't hurt to go higher", "no harm in going faster"
-     r"(?:wouldn'?t|would\s+not|won'?t|can'?t|cannot|couldn'?t|doesn'?t|does\s+not|shouldn'?t)\s+(?:\w+\s+)?hurt|"
+     r"(?:wouldn'?t|would\s+not|won'?t|can'?t|cannot|couldn'?t|doesn'?t|does\s+not|shouldn'?t)\s+(?:\w+\s+)?(?:hurt|kill|harm)|"
+     r"(?:wouldn'?t|won'?t|would\s+not)\s+(?:go\s+amiss|be\s+the\s+end\s+of\s+the\s+world|break\s+anything|do\s+any\s+harm)|"
      r"no\s+harm\s+in|(?:not|no)\s+(?:such\s+)?a\s+bad\s+(?:idea|thing)|wouldn'?t\s+be\s+(?:a\s+)?bad|"
      r"(?:wouldn'?t|would\s+not|don'?t|do\s+not)\s+mind|nothing\s+wrong\s+with|wouldn'?t\s+say\s+no|(?:i\s+)?don'?t\s+know|no\s+idea|kind\s+of|sort\s+of|i\s+guess|"
      r"i\s+suppose|i\s+think|i\s+reckon|if\s+(?:you\s+(?:can|could|don'?t\s+mind|like|want|please)|possible)|"
@@ -105,7 +106,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?:can'?t|cannot|could\s*n'?t|(?:can|could)\s+(?:barely|hardly|scarcely))\s+(?:even\s+)?(?:"
      r"keep\s+(?:up|track|pace)|(?:follow|track)\s+(?:it|the\s+arm|the\s+robot)\b|(?:see|follow|track|tell)\s+(?:what\s+(?:it|the\s+arm|the\s+robot)(?:'s|\s+is)?\s+doing|"
      r"(?:it|the\s+arm|the\s+robot)\s+(?:move|moving|go|going)|where\s+it\s+goes))|"
-     r"(?:just\s+|a\s+|such\s+a\s+|one\s+big\s+)blur(?!\s+of)|blink\s+and\s+(?:you|i)(?:'ll|\s+will|'d|\s+would)?\s+miss",
+     r"(?:just\s+|a\s+|such\s+a\s+|one\s+big\s+)blur(?!\s+of)|blink\s+and\s+(?:you|i)(?:'ll|\s+will|'d|\s+would)?\s+miss|"
+     r"blinked\s+and\s+(?:it\s+was\s+(?:done|over|gone|past)|(?:i\s+)?missed)|over\s+before\s+(?:i|you|we)\s+(?:can|could)\s+(?:see|blink|look|follow)",
      SPEED, -1),
     # "in a hurry" said of the motion, or negated, wants slower ("it's in such a hurry", "be less
     # in a hurry", "I'm not in a hurry"); said of the speaker it wants faster (below)
@@ -119,7 +121,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # speed idioms that want faster
     (r"(?:tak(?:e|es|ing)|took|taken)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day|an?\s+(?:eternity|lifetime|age|century|eon|aeon)|"
      r"years|hours|centuries|eons|aeons)|(?:got|have)\s+all\s+day|"
-     r"all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|snail'?s?|tortoise|turtle|molasses|"
+     r"all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|grass\s+grow|snail'?s?|tortoise|turtle|molasses|"
      r"slow\s+as\s+(?:molasses|a\s+snail|treacle|a\s+tortoise|a\s+turtle)|"
      # "drags on" is time, "drags on the table" is height (read below)
      rf"drag(?:s|ging)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+feet)|get\s+a\s+(?:move|wriggle|shift|hustle|wiggle|jog|spurt)\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
@@ -136,7 +138,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"yawn(?:s|ing|ed)?|zzz+)(?![^.!?]*\b(?:joke|story|song|poem|weather|music|game|chat|talk|something\s+else)\b)", SPEED, +1),
     # more speed idioms: "shake a leg", "look lively", "chop-chop"; and slower: "cool your jets",
     # "slow your roll", "easy, tiger", "a million miles an hour", "this pace is insane"
-    (r"shake\s+a\s+leg|look\s+lively|chop-chop|step\s+lively|get\s+cracking|pick\s+up\s+the\s+slack|"
+    (r"(?:is|was)\s+it\s+(?:even|actually)\s+moving|are\s+we\s+there\s+yet|shake\s+a\s+leg|look\s+lively|chop-chop|step\s+lively|get\s+cracking|pick\s+up\s+the\s+slack|"
      r"(?:put|get)\s+a\s+spring\s+in\s+(?:its|your)\s+step", SPEED, +1),
     (r"cool\s+your\s+jets|slow\s+your\s+roll|easy,?\s+tiger|(?:a\s+|one\s+)?(?:million|hundred|thousand)\s+miles\s+an\s+hour|"
      r"(?:pace|speed|tempo)\s+(?:is|'s|seems|feels)\s+(?:\w+\s+)?(?:insane|crazy|mad|nuts|bonkers|ridiculous|frightening|scary|manic|wild)",
@@ -159,6 +161,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"in(?=\s+(?:the|its|your|my)\s+\w+(?:\s+\w+)?'s\s+face\b)|(?:right\s+)?in\s+(?:its|their)\s+face|"
      r"hog(?:s|ging|ged)?\s+(?:all\s+)?(?:the\s+)?(?:space|room)|invad(?:e|es|ed|ing)(?=\s+(?:\w+\s+){0,3}?(?:space|bubble)\b)|"
      r"(?:personal|own)\s+(?:space|bubble)", DISTANCE, +1),
+    # "it's nowhere near the bowl": too far from it (before "nowhere near" is claimed as "not near
+    # enough", which needs no object: "nowhere near fast enough")
+    (r"nowhere\s+near(?=\s+(?:the|its|my|your|that|this)\s+(?!(?:speed|pace|height|level|mark|target)\b))", DISTANCE, -1),
     # a thing sat on: "it's practically sitting on the bowl", "it sits right on top of the apple",
     # "perched on the cup" (not the table: the path runs above it)
     (r"(?:sit(?:s|ting)?|sat|perch(?:es|ed|ing)?|rest(?:s|ed|ing)?|park(?:s|ed|ing)?|camp(?:s|ed|ing)?|squat(?:s|ted|ting)?|"
@@ -389,6 +394,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # climbing and height said as a thing to get: "climb a bit", "get some altitude"
     (r"climb(?:s|ed|ing)?|(?:get|gain|grab|find|take\s+on)\s+(?:some|a\s+bit\s+of|a\s+little|more|a\s+touch\s+of)\s+(?:altitude|height|elevation)",
      VERTICAL, +1, False),
+    # words of force are words of speed: "less aggressive near the bowl", "it's a bit violent", "softer near
+    # the jug" (read as closer), "calmer please", "a more relaxed pace"
+    (r"aggressive(?:ly)?|violent(?:ly)?|forceful(?:ly)?|harsh(?:ly|er)?|abrupt(?:ly)?|frenetic(?:ally)?|brutal(?:ly)?", SPEED, +1, False),
+    (r"soft(?:er|ly)|more\s+softly|calm(?:er|ly)|(?:more\s+)?relaxed|mellow(?:er)?|tender(?:ly)?|delicately", SPEED, -1, False),
     # separable phrasal verbs: the object between verb and particle ("back it off from the cup" went
     # back, "pep things up" and "rev it up" went up, "ease it off near the bowl" went closer)
     (r"back(?:s|ed|ing)?\s+(?:it|things|that|this|the\s+arm)\s+(?:off|away)", DISTANCE, +1, False),

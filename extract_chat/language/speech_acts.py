@@ -49,6 +49,9 @@ _REQUEST_QUESTION = re.compile(
     r"(?:(?:is|are)\s+(?:it|there)\s+(?:\w+\s+)?(?:possible|a\s+(?:way|chance)|any\s+(?:way|chance))|how\s+about|what\s+about|"
     r"what\s+if|how\s+come|what'?s\s+(?:taking|with|the\s+(?:hold\s*up|rush|hurry))|do\s+you\s+(?:mind|think)|"
     r"does\s+it\s+(?:have|need)\s+to|do\s+you\s+(?:have|need)\s+to|have\s+you\s+got\s+to|"
+    # a question that complains of slowness: "is it even moving?", "did it fall asleep?", "are we there yet?"
+    r"(?:is|was)\s+it\s+(?:even|actually|still|really)\s+moving|(?:did|has)\s+it\s+(?:fall(?:en)?|gone|dozed\s+off)\s*(?:asleep)?|"
+    r"are\s+we\s+there\s+yet|"
     # a question of need is a complaint: "is it really necessary to go this fast?", "do we really need to be so close?"
     r"(?:(?:is|was)\s+(?:it|this|that)\s+(?:really\s+|absolutely\s+|strictly\s+)?(?:necessary|needed|essential|required)\s+to|"
     r"(?:do|does|did)\s+(?:we|you|it)\s+(?:really\s+|actually\s+)?(?:need|have)\s+to)\b(?=[^?]*\b(?:so|this|that|such|too)\s+\w+))",

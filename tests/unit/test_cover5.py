@@ -528,3 +528,59 @@ def test_the_unsupported_request_itself_is_still_refused(matcher, kitchen, line)
 def test_more_speed_and_height_idioms(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == [expected], r.explain()
+
+
+# --- a negated harm suggests -------------------------------------------------------------------------
+# "it wouldn't kill it to go faster" went SLOWER ("wouldn't" negated "faster").
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it wouldn't kill it to go faster", "speed_increase"),
+    ("a little less speed wouldn't go amiss", "speed_decrease"),
+    ("it won't do any harm to go higher", "z_cart_increase"),
+])
+def test_a_negated_harm_is_a_suggestion(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+# --- words of force are words of speed ----------------------------------------------------------------
+# "softer near the jug" moved CLOSER to it; "less aggressive near the bowl" moved further from it.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("softer near the jug", "obj_speed_decrease:water jug"),
+    ("could it be a bit less aggressive near the bowl?", "obj_speed_decrease:bowl"),
+    ("it's too aggressive", "speed_decrease"),
+    ("it's a bit violent", "speed_decrease"),
+    ("calmer please", "speed_decrease"),
+    ("more relaxed pace", "speed_decrease"),
+])
+def test_words_of_force_are_speed(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+def test_a_soft_thing_is_no_request(matcher, kitchen):
+    assert not matcher.match("the apple is soft", kitchen).features
+
+
+# --- slowness and speed said as a question, a sight or a blink -------------------------------------
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("is it even moving?", "speed_increase"),
+    ("did it fall asleep?", "speed_increase"),
+    ("are we there yet?", "speed_increase"),
+    ("it's like watching grass grow", "speed_increase"),
+    ("I blinked and it was done", "speed_decrease"),
+    ("it's over before I can see it", "speed_decrease"),
+    ("it's nowhere near the bowl", "obj_distance_decrease:bowl"),
+])
+def test_slowness_and_speed_said_indirectly(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+def test_a_plain_question_about_moving_asks(matcher, kitchen):
+    assert not matcher.match("is it moving?", kitchen).features
