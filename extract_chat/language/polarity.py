@@ -501,6 +501,13 @@ _THEN = re.compile(
 """More times before now than `_BEFORE` knows, never after "than" ("it was quicker yesterday"
 went SLOWER; "lower than yesterday" is a comparison, a complaint as ever): with a past frame
 the line asks, as with `_BEFORE`."""
+def _past_time(text: str) -> bool:
+    """A time before now said as when (`_BEFORE`, `_THEN`), not as what is compared with ("it dipped
+    lower than before", "higher than last time" complain about now: they asked)."""
+    return any(not re.search(r"\b(?:than|as)\s+$", text[:m.start()])
+               for pattern in (_BEFORE, _THEN) for m in pattern.finditer(text))
+
+
 _REDO = re.compile(
     r"\b(?:do\s+(?:that|it|the\s+same)(?:\s+again)?|like\s+(?:that|before|it\s+was)|as\s+(?:before|it\s+was)|"
     r"same\s+as\s+(?:before|that|then)|(?:go|get)\s+back\s+to\s+(?:that|how\s+it\s+was)|(?:i\s+)?(?:preferred|liked|loved)\s+(?:that|it))\b"
@@ -1000,7 +1007,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 continue
             complained = complained or in_exclamative
             flipped = negated or complained
-            if complained and not negated and frame is not None and (_BEFORE.search(text) or _THEN.search(text)) \
+            if complained and not negated and frame is not None and _past_time(text) \
                     and not _REDO.search(text) and _PAST_FRAME.search(text[frame[0]:frame[1]]):
                 # "last time it was further from the jug": the past may be the wish or the problem
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
