@@ -77,6 +77,7 @@ from extract_chat.language.intensity import (
     reword_clearance,
     strip_modifiers,
 )
+from extract_chat.language.labels import read_axis_label
 from extract_chat.language.local_speed import SUPPORT_WORDS, speed_place
 from extract_chat.language.notation import read_axis_notation
 from extract_chat.language.patterns import compiled
@@ -92,6 +93,7 @@ from extract_chat.language.polarity import (
     VERTICAL,
     Evidence,
     Hit,
+    find_hits,
     is_sarcastic,
     mask_objects,
     mentions_object,
@@ -411,11 +413,12 @@ class Matcher:
             if self.use_words:
                 text, axes = read_axis_notation(text)
                 fixed, fixes = correct_typos(text, [o.name for o in scene.objects])
+                fixed, labelled = read_axis_label(fixed)
                 fixed, opener, _ = strip_opener(fixed)
                 fixed, tag = strip_tag(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (axes, opener, tag, asked, prefaced) if n)
+                said = tuple(n for n in (axes, labelled, opener, tag, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in fixes) + said))
             else:
                 read.append((text, ()))
@@ -688,7 +691,7 @@ class Matcher:
         applied; the parts that could be done are offered (`MatchResult.offer`)."""
         names = [o.name for o in scene.objects]
         masked = mask_objects(text, names)  # words of a name are the name ("upright piano")
-        found = find_unsupported(masked)
+        found = _outside_idioms(find_unsupported(masked), masked)
         absent = absent_objects(masked, names)
         if not found and not absent:
             return None
@@ -784,6 +787,13 @@ class Matcher:
         None when the line is one correction."""
         names = [o.name for o in scene.objects]
         directed = [p for p in parts if any(e.sign for e in _evidence(p, names).values())]
+        limits = _limit_parts(text, parts, directed, names)
+        if limits and len(directed) - len(limits) == 1:
+            # "slower, but not too slow": the second part only limits how much of the first
+            request = next(p for p in directed if p not in limits)
+            one = self._decide_one(request, part_queries[list(parts).index(request)], scene, index)
+            said = tuple(f"{p!r} only limits how much of {request!r}: no change of its own" for p in limits)
+            return replace(one, utterance=text, notes=(*one.notes, *said))
         described = [p for p in parts if is_description(mask_objects(p, names)) or _LOCATED.match(p)
                      or _SPEAKER_BODY.match(p)]
         if described and any(p not in described for p in directed):
@@ -798,6 +808,9 @@ class Matcher:
             if len(directed) == 1:
                 one = self._decide_one(directed[0], part_queries[list(parts).index(directed[0])], scene, index)
                 return replace(one, utterance=text, notes=(*one.notes, *said))
+        repeated = self._repeated_for_objects(text, parts, part_queries, scene, index)
+        if repeated is not None:
+            return repeated
         for part in parts:
             if _ELLIPSIS.search(part.lower()) or (part not in directed and _LINE_PRONOUN.search(part.lower())):
                 # "higher, and the same near the cup", "slower near the cup and further from it" with two
@@ -936,6 +949,36 @@ class Matcher:
                 "changed anything: say it as one change per amount (e.g. 'go up 2 cm, then left 3 cm').", "amount",
                 notes=(*notes, f"amounts: {said} said, {used} used; all or nothing"))
         return MatchResult(text, tuple(chosen), whole.candidates, notes=tuple(notes))
+
+    def _repeated_for_objects(self, text: str, parts: Sequence[str], part_queries: Sequence[np.ndarray],
+                              scene: Scene, index: SceneIndex) -> MatchResult | None:
+        """The first part's change about one object, then parts that only name another object
+        ("slower near the cup, the bowl too", "closer to the bowl, same for the apple", "further
+        from the cup, and more from the jug too"): the same change for each of them, in order
+        (they asked, "unclear_part"). None unless every later part is such a repeat
+        (`_repeat_target`) and the first acts on one object's feature."""
+        if len(parts) < 2 or not _REPEAT_CUE.search(text.lower()) or re.search(r"\bboth\b", text.lower()):
+            return None  # "stay away from both the cup and the bowl" is one line about two objects: it asks
+        names = [o.name for o in scene.objects]
+        first = self._decide_one(parts[0], part_queries[0], scene, index)
+        if first.needs_clarification or len(first.features) != 1 or first.features[0].feature.object is None:
+            return None
+        done = first.features[0]
+        chosen, said = [done], []
+        for part in parts[1:]:
+            target = _repeat_target(part, done.feature, names)
+            if target is None or len(scene.same_named(target_obj := next(
+                    (o for o in scene.objects if o.name == target), None) or done.feature.object)) != 1:
+                return None
+            feature_id = f"{done.feature.template.id}:{target_obj.ref}"
+            candidate = _candidate(first.candidates, feature_id)
+            if candidate is None or feature_id in {f.feature.id for f in chosen}:
+                return None
+            # the change is the first part's, said again for another object: its words and similarity
+            chosen.append(replace(done, feature=candidate.feature, phrase=candidate.phrase))
+            said.append(f"{part!r} names only the {target}: the same change there ({feature_id})")
+        notes = (f"compound: {len(chosen)} corrections in order", *first.notes, *said)
+        return MatchResult(text, tuple(chosen), first.candidates, notes=notes)
 
     def _unclear_part(self, text: str, whole: MatchResult, part: str, r: MatchResult) -> MatchResult | None:
         """All or nothing: one part of a compound is unclear, so nothing is applied
@@ -1474,7 +1517,7 @@ _REQUEST = re.compile(
     r"quit|avoid|mind|watch|aim|pull|turn|cut|tone|calm|pick|crank|dial|bump|knock|give|leave|clear|skip|reduce|"
     r"increase|decrease|add|floor|hit|relax|chill|loosen|tighten|inch|creep|drift|veer|edge)\b"
     r"|\b(?:could|can|would|will)\s+(?:you|we|it|the\s+(?:arm|robot))\b|\b(?:you|we|it)\s+(?:could|can|might|may)\b|\bif\s+you\b|\bplease\b|\bpls\b|\bshould\b|\bneeds?\s+to\b|"
-    r"\b(?:have|has|got)\s+to\b|\bwant\b|\bi'?d\s+(?:like|prefer|rather)\b|\blet'?s\b|\bhow\s+about\b|\bmore\b|"
+    r"\b(?:have|has|got)\s+to\b|\bwant\b|\b(?:i'?d|i\s+would|we'?d|we\s+would)\s+(?:\w+\s+){0,2}?(?:like|prefer|rather|love|appreciate)\b|\blet'?s\b|\bhow\s+about\b|\bmore\b|"
     r"\bless\b|\b(?:too|so|way|far)\s+\w+|\benough\b|\bany\s+\w+er\b|"
     r"\b(?:a\s+(?:little|bit|tad|touch|notch|smidge)|bit|tad|notch|smidge|slightly)\b"
 )
@@ -1595,6 +1638,77 @@ _ELLIPSIS = re.compile(
 )
 """A part that repeats another part's change somewhere ("the same near the cup", "do that by
 the bowl"): its own words say where, not what."""
+
+
+_REPEAT_CUE = re.compile(r"\b(?:too|also|as\s+well|likewise|same|ditto|do\s+(?:that|this|it)|again|plus)\b")
+"""A word that says a change is said again for another thing: without one ("further from the
+cup and the bowl"), a second object is not read as a repeat."""
+_REPEAT_WORDS = frozenset("""
+and also too as well likewise same for with the do that this then please again plus ditto both here there thing
+goes go applies apply way
+""".split())
+_REPEAT_PLACES = {"speed": frozenset("near by past around round beside next to at close when passing".split()),
+                  "object_distance+": frozenset("from of away more".split()),
+                  "object_distance-": frozenset("to towards toward more".split())}
+"""Words a repeat of a change for another object may have beside the object's name and
+`_REPEAT_WORDS`: where a speed change is ("and also near the bowl"), the preposition of a
+distance ("more from the jug too"). Any other word is something of its own: no repeat."""
+
+
+def _repeat_target(part: str, done: Feature, names: Sequence[str]) -> str | None:
+    """The one scene object a part names when it says nothing but that the change before it
+    goes there too ("the bowl too", "same for the apple", "and from the cup too"), else None.
+    Its direction words, if any, must be the change's own side on its own axis."""
+    named = named_objects(part, names)
+    if len(named) != 1 or named[0] == done.object.name:
+        return None
+    side = _side(done)
+    deformation = done.template.deformation
+    evidence = {a: e for a, e in _evidence(part, names).items() if e.sign
+                and not (deformation == "speed" and a == DISTANCE and all(h.words in LOCATIVE for h in e.hits))}
+    if any(a != side[0] or e.sign != side[1] for a, e in evidence.items()):
+        return None  # "near the bowl" beside a speed change says where, not closer
+    key = "speed" if deformation == "speed" else f"{deformation}{'+' if side[1] > 0 else '-'}"
+    allowed = _REPEAT_WORDS | _REPEAT_PLACES.get(key, frozenset())
+    own = set(re.findall(r"[a-z0-9']+", named[0].lower()))
+    words = [w for w in re.findall(r"[a-z']+", part.lower()) if w not in own and w.rstrip("s") not in own]
+    if not words or not all(w in allowed for w in words):
+        return None
+    return named[0]
+
+
+_IDIOM_CAN_HOLD = frozenset({"shape", "task", "release"})
+"""Categories whose keywords a speed or height idiom may hold ("wiggle", "shake", "drop"):
+contact ("knock the bowl over") and speed profiles ("ramp up the speed bit by bit") are
+refused whatever idiom their words are in."""
+
+
+def _outside_idioms(found: list, masked: str) -> list:
+    """The unsupported parts that are not words of a speed or height idiom the lexicon reads
+    whole ("get a wiggle on" is no wiggle of the path, "shake a leg" no shaking): the idiom
+    (`polarity`, fixed hits) claims its words first, so a keyword of `_IDIOM_CAN_HOLD` inside
+    it names nothing unsupported."""
+    if not any(u.category in _IDIOM_CAN_HOLD for u in found):
+        return found  # (the lexicon is read only for lines that name one of those categories)
+    spans = [(h.start, h.start + len(h.words)) for h in find_hits(masked, ["object"])
+             if h.fixed and h.start >= 0 and h.axis in (SPEED, VERTICAL)]
+    return [u for u in found if u.category not in _IDIOM_CAN_HOLD
+            or not any(a <= u.start < b for a, b in spans)]
+
+
+def _limit_parts(text: str, parts: Sequence[str], directed: Sequence[str], names: Sequence[str]) -> list[str]:
+    """Directed parts that only limit another part's change ("but not too slow" after
+    "slower"): the whole line read once (`polarity.limits_removed`) keeps one side on the
+    part's axis, the other part's."""
+    whole = _evidence(text, names)
+    out = []
+    for p in directed[1:]:
+        if not re.match(r"^(?:but|though|although|yet|just|only|mind\s+you)?\s*,?\s*(?:not|don'?t)\b", p.strip().lower()):
+            continue
+        own = {a: e for a, e in _evidence(p, names).items() if e.sign}
+        if len(own) == 1 and (axis := next(iter(own))) in whole and whole[axis].sign == -own[axis].sign:
+            out.append(p)
+    return out
 
 
 def _only_choice(candidates: Sequence[Candidate], clear: dict[str, Evidence], named: Sequence[str]) -> Candidate | None:

@@ -73,7 +73,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"not\s+(?:too|that|so)\s+much(?=\s+\w+er\b)|not\s+much(?=\s+\w+er\b)|no\s+more\s+than(?=\s+(?:a\s+(?:bit|little|touch|tad)|"
      r"slightly))|(?:don'?t|do\s+not|never)\s+stop(?=\s+\w+ing\b)|"
      # a negated harm is a suggestion: "it wouldn't hurt to go higher", "no harm in going faster"
-     r"(?:wouldn'?t|would\s+not|won'?t|can'?t|cannot|couldn'?t|doesn'?t|does\s+not|shouldn'?t)\s+(?:\w+\s+)?hurt|"
+     r"(?:wouldn'?t|would\s+not|won'?t|can'?t|cannot|couldn'?t|doesn'?t|does\s+not|shouldn'?t)\s+(?:\w+\s+)?(?:hurt|kill|harm)|"
+     r"(?:wouldn'?t|won'?t|would\s+not)\s+(?:go\s+amiss|be\s+the\s+end\s+of\s+the\s+world|break\s+anything|do\s+any\s+harm)|"
      r"no\s+harm\s+in|(?:not|no)\s+(?:such\s+)?a\s+bad\s+(?:idea|thing)|wouldn'?t\s+be\s+(?:a\s+)?bad|"
      r"(?:wouldn'?t|would\s+not|don'?t|do\s+not)\s+mind|nothing\s+wrong\s+with|wouldn'?t\s+say\s+no|(?:i\s+)?don'?t\s+know|no\s+idea|kind\s+of|sort\s+of|i\s+guess|"
      r"i\s+suppose|i\s+think|i\s+reckon|if\s+(?:you\s+(?:can|could|don'?t\s+mind|like|want|please)|possible)|"
@@ -105,7 +106,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?:can'?t|cannot|could\s*n'?t|(?:can|could)\s+(?:barely|hardly|scarcely))\s+(?:even\s+)?(?:"
      r"keep\s+(?:up|track|pace)|(?:follow|track)\s+(?:it|the\s+arm|the\s+robot)\b|(?:see|follow|track|tell)\s+(?:what\s+(?:it|the\s+arm|the\s+robot)(?:'s|\s+is)?\s+doing|"
      r"(?:it|the\s+arm|the\s+robot)\s+(?:move|moving|go|going)|where\s+it\s+goes))|"
-     r"(?:just\s+|a\s+|such\s+a\s+|one\s+big\s+)blur(?!\s+of)|blink\s+and\s+(?:you|i)(?:'ll|\s+will|'d|\s+would)?\s+miss",
+     r"(?:just\s+|a\s+|such\s+a\s+|one\s+big\s+)blur(?!\s+of)|blink\s+and\s+(?:you|i)(?:'ll|\s+will|'d|\s+would)?\s+miss|"
+     r"blinked\s+and\s+(?:it\s+was\s+(?:done|over|gone|past)|(?:i\s+)?missed)|over\s+before\s+(?:i|you|we)\s+(?:can|could)\s+(?:see|blink|look|follow)",
      SPEED, -1),
     # "in a hurry" said of the motion, or negated, wants slower ("it's in such a hurry", "be less
     # in a hurry", "I'm not in a hurry"); said of the speaker it wants faster (below)
@@ -117,9 +119,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"crash\w*(?:\s+into)?|smash\w*(?:\s+into)?)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+|into\s+)?" + _SURFACE,
      VERTICAL, +1),
     # speed idioms that want faster
-    (r"tak(?:e|es|ing)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day|an?\s+(?:eternity|lifetime|age|century|eon|aeon)|"
+    (r"(?:tak(?:e|es|ing)|took|taken)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day|an?\s+(?:eternity|lifetime|age|century|eon|aeon)|"
      r"years|hours|centuries|eons|aeons)|(?:got|have)\s+all\s+day|"
-     r"all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|snail'?s?|tortoise|turtle|molasses|"
+     r"all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|grass\s+grow|snail'?s?|tortoise|turtle|molasses|"
      r"slow\s+as\s+(?:molasses|a\s+snail|treacle|a\s+tortoise|a\s+turtle)|"
      # "drags on" is time, "drags on the table" is height (read below)
      rf"drag(?:s|ging)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+feet)|get\s+a\s+(?:move|wriggle|shift|hustle|wiggle|jog|spurt)\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
@@ -127,6 +129,20 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:painfully|agoni[sz]ingly|unbearably|ridiculously|annoyingly|so|really|too|way\s+too|far\s+too)\s+"
      r"(?:slow(?:ly)?(?!\s+(?:it\s+|things\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|run|path|thing)\s+)?down\b)|sluggish)|sluggish(?!ly)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
      r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|floor\s+it(?=\s*(?:[!.,]|$))|speed\s+(?:it|things)\s+along|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
+    # the watcher bored, sleepy or impatient, or the motion said to be boring, wants faster ("I'm
+    # nodding off here", "this is boring to watch", "I'm getting impatient"); not when the line asks
+    # for something else to pass the time ("I'm bored, tell me a joke"), nor negated ("it's not boring")
+    (r"(?:(?:i'?m|i\s+am|we'?re|getting|got|get|grow(?:ing)?)\s+(?:so\s+|really\s+|a\s+bit\s+|kind\s+of\s+|very\s+|quite\s+)?"
+     r"(?:bored|impatient)|(?:it'?s|this\s+is|that'?s|it\s+is|so|how)\s+(?:so\s+|really\s+|pretty\s+|kind\s+of\s+)?(?:boring|tedious)|"
+     r"boring\s+to\s+watch|(?:falling|fall|fell|nearly|half|almost)\s+asleep|(?:nodding|nod|nodded|dozing|doze|dozed)\s+off|"
+     r"yawn(?:s|ing|ed)?|zzz+)(?![^.!?]*\b(?:joke|story|song|poem|weather|music|game|chat|talk|something\s+else)\b)", SPEED, +1),
+    # more speed idioms: "shake a leg", "look lively", "chop-chop"; and slower: "cool your jets",
+    # "slow your roll", "easy, tiger", "a million miles an hour", "this pace is insane"
+    (r"(?:is|was)\s+it\s+(?:even|actually)\s+moving|are\s+we\s+there\s+yet|shake\s+a\s+leg|look\s+lively|chop-chop|step\s+lively|get\s+cracking|pick\s+up\s+the\s+slack|"
+     r"(?:put|get)\s+a\s+spring\s+in\s+(?:its|your)\s+step", SPEED, +1),
+    (r"cool\s+your\s+jets|slow\s+your\s+roll|easy,?\s+tiger|(?:a\s+|one\s+)?(?:million|hundred|thousand)\s+miles\s+an\s+hour|"
+     r"(?:pace|speed|tempo)\s+(?:is|'s|seems|feels)\s+(?:\w+\s+)?(?:insane|crazy|mad|nuts|bonkers|ridiculous|frightening|scary|manic|wild)",
+     SPEED, -1),
     # speed idioms that want slower
     (r"hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
      r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+it\s+easy|relax|breakneck|"
@@ -137,8 +153,28 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"easy\s+there|slow\s+and\s+steady|no\s+deadline|go\s+easy", SPEED, -1),
     # fear of a thing is keeping too far from it: "it's like it's scared of the apple"
     (r"(?:scared|afraid|frightened|terrified|wary|shy)\s+of", DISTANCE, -1),
+    # crowding a thing as a person crowds a person: "breathing down the cup's neck", "all up in the
+    # apple's business", "in the bowl's face", "hogging the space near the bowl" (their "down" and
+    # "up" moved the path up and down); the name itself is never claimed, so the tail is a lookahead
+    (r"breath(?:e|es|ed|ing)\s+down(?=\s+(?:[\w']+\s+){0,3}?(?:neck|back)\b)|"
+     r"(?:all\s+)?up\s+in(?=\s+(?:[\w']+\s+){0,3}?(?:face|business|grill|space|bubble)\b)|"
+     r"in(?=\s+(?:the|its|your|my)\s+\w+(?:\s+\w+)?'s\s+face\b)|(?:right\s+)?in\s+(?:its|their)\s+face|"
+     r"hog(?:s|ging|ged)?\s+(?:all\s+)?(?:the\s+)?(?:space|room)|invad(?:e|es|ed|ing)(?=\s+(?:\w+\s+){0,3}?(?:space|bubble)\b)|"
+     r"(?:personal|own)\s+(?:space|bubble)", DISTANCE, +1),
+    # "it's nowhere near the bowl": too far from it (before "nowhere near" is claimed as "not near
+    # enough", which needs no object: "nowhere near fast enough")
+    (r"nowhere\s+near(?=\s+(?:the|its|my|your|that|this)\s+(?!(?:speed|pace|height|level|mark|target)\b))", DISTANCE, -1),
+    # a thing sat on: "it's practically sitting on the bowl", "it sits right on top of the apple",
+    # "perched on the cup" (not the table: the path runs above it)
+    (r"(?:sit(?:s|ting)?|sat|perch(?:es|ed|ing)?|rest(?:s|ed|ing)?|park(?:s|ed|ing)?|camp(?:s|ed|ing)?|squat(?:s|ted|ting)?|"
+     r"sprawl(?:s|ed|ing)?|lounge[sd]?|lounging)\s+(?:(?:right|practically|almost|nearly|basically|just|pretty\s+much)\s+)*"
+     r"(?:on\s+top\s+of|on|onto|atop|in)(?!\s+(?:the\s+)?(?:table|surface|floor|ground|desk|top|it|there|here|place)\b)",
+     DISTANCE, +1),
     # contact with an object is never wanted: these always mean further
-    (r"knock(?:s|ed|ing)?(?:\s+\w+){0,3}\s+over|knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|bump(?:s|ed|ing)?(?:\s+into)?|"
+    (r"cut(?:s|ting)?\s+it\s+(?:fine|close|tight|thin)|toppl(?:e|es|ed|ing)|tip(?:s|ped|ping)?\s+(?:it\s+|the\s+\w+\s+)?over|"
+     r"jostl(?:e|es|ed|ing)|bang(?:s|ed|ing)?(?!\s+on\b)(?:\s+into)?|bonk(?:s|ed|ing)?|scuff(?:s|ed|ing)?|nick(?:s|ed|ing)|"
+     r"ding(?:s|ed|ing)|sideswip(?:e|es|ed|ing)|bash(?:es|ing)?(?:\s+into)?|"
+     r"knock(?:s|ed|ing)?(?:\s+\w+){0,3}\s+over|knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|bump(?:s|ed|ing)?(?:\s+into)?|"
      r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
      r"rub(?:s|bing|bed)?(?:\s+(?:against|up\s+against|on))?|hands\s+off|(?:nearly|almost|practically|just\s+about)\s+(?:took|take|takes|taken|taking)\s+out|wide\s+berth|kiss(?:es|ed|ing)?|personal\s+space|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into|"
      # a contact that happened is reported, not asked for: "it touched the cup", "brushed by the arm"
@@ -274,6 +310,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:my|his|her|our|their)\s+back|back\s+to\s+you|back\s+then|back\s+in\s+the\s+day|welcome\s+back|"
      r"right\s+on\b(?!\s+(?:the|top|it|course))|lift\s+(?:your|my|our|his|her|their|the)\s+(?:spirits|mood)|"
      r"cheer\s+up|fast[\s-]+forward|"
+     # feelings with a motion word in them: "it gives me the creeps", "on edge", "the jitters"
+     r"(?:give|gives|gave|giving|get|gets|got)\s+(?:me|us|her|him|them)\s+the\s+(?:creeps|willies|jitters|shivers)|"
+     r"on\s+edge|"
      # "a touch" is an amount ("a touch further from the jug"), not a contact
      r"a\s+(?:little\s+|tiny\s+|wee\s+)?touch(?!\s+(?:of\s+)?(?:the|a|an|that|this|it|my|your)\b)|"
      # "right" as "correct" after a verb of seeming: "that sounds right to me"
@@ -298,7 +337,13 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (rf"(?:above|over|off)\s+{_SURFACE}", VERTICAL, +1, True),
     (rf"(?:along|onto|on|to)\s+{_SURFACE}", VERTICAL, -1, True),
     # distance, as phrases
-    (r"(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the))\s+(?:distance|room|space|gap|clearance|berth)|"
+    (r"(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the))\s+(?:extra\s+)?"
+     r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+|personal\s+)?(?:distance|room|space|gap|clearance|berth)|"
+     # room with its modifiers, given to a thing: "some more breathing room", "a little extra elbow room"
+     r"(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|plenty\s+of|lots\s+of|a\s+lot\s+of)\s+(?:more\s+|extra\s+)?"
+     r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+)?(?:room|space|clearance|berth)|"
+     r"(?:extra|added|additional)\s+(?:breathing\s+|elbow\s+|wiggle\s+)?(?:room|space|clearance|distance)|"
+     r"(?:breathing|elbow|wiggle)\s+room|"
      r"(?:a|some)\s+(?:good|safe|fair|decent|healthy|respectful|bigger|larger)\s+distance|"
      r"(?:make|leave|allow|give)\s+(?:some|more|a\s+bit\s+(?:of|more)|plenty\s+of)\s+(?:room|space|distance|clearance)|"
      # "make room for the cup", "the long way round the apple", "out of the bowl's way",
@@ -330,7 +375,40 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # "past" and "by" are claimed as places)
     (r"(?:tear(?:s|ing)?|tore|barrel(?:s|ed|led|ing|ling)?|hurtl(?:e|es|ed|ing)|shoot(?:s|ing)?|shot|dash(?:es|ed|ing)?|"
      r"dart(?:s|ed|ing)?|charg(?:e|es|ed|ing)|blast(?:s|ed|ing)?|whip(?:s|ped|ping)?|bolt(?:s|ed|ing)?|career(?:s|ed|ing)|"
-     r"rush(?:es)?)\s+(?:right\s+)?(?:past|by|through|around|along|over|near)", SPEED, +1, False),
+     r"rush(?:es)?|buzz(?:es|ed|ing)?|whoosh(?:es|ed|ing)?|streak(?:s|ed|ing)?|careen(?:s|ed|ing)?|zoom(?:s|ed|ing)?|"
+     r"fl(?:y|ies|ew|ying)|speeding|sped|bomb(?:s|ed|ing)?)\s+(?:right\s+)?(?:past|by|through|around|along|over|near)", SPEED, +1, False),
+    # a thing said to need room: "the bowl could use some breathing room", "the apple wants its space"
+    (r"(?:needs?|wants?|could\s+(?:use|do\s+with)|deserves?|would\s+like|likes?|craves?)\s+(?:its|their|some|more|a\s+bit\s+(?:of|more)|"
+     r"a\s+little\s+(?:more)?|a\s+lot\s+more|much\s+more|extra|plenty\s+of)?\s*(?:own\s+)?(?:breathing\s+)?(?:room|space|clearance|berth)",
+     DISTANCE, +1, False),
+    # losing or gaining height or speed: "it could stand to lose some height", "gain some speed"
+    (r"(?:los(?:e|es|ing)|lost|shed(?:s|ding)?)\s+(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|a\s+lot\s+of|more)?\s*"
+     r"(?:height|altitude|elevation)", VERTICAL, -1, False),
+    (r"(?:gain(?:s|ed|ing)?|add(?:s|ing)?|put\s+on)\s+(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|a\s+lot\s+of|more)?\s*"
+     r"(?:height|altitude|elevation)", VERTICAL, +1, False),
+    (r"(?:los(?:e|es|ing)|lost|shed(?:s|ding)?)\s+(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|a\s+lot\s+of|more)?\s*"
+     r"(?:speed|pace|tempo|momentum)", SPEED, -1, False),
+    (r"(?:gain(?:s|ed|ing)?|build(?:s|ing)?|gather(?:s|ing)?|pick(?:s|ing)?\s+up)\s+(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|more)?\s*"
+     r"(?:speed|pace|tempo|momentum|steam)", SPEED, +1, False),
+    (r"lesser\s+(?:speed|pace|tempo)", SPEED, -1, False),
+    # learners' forms of the speed words: "not so fastly", "more slowlier"
+    (r"fastly|fastlier|quicklier", SPEED, +1, False),
+    (r"slowlier|slowlily", SPEED, -1, False),
+    # climbing and height said as a thing to get: "climb a bit", "get some altitude"
+    (r"climb(?:s|ed|ing)?|(?:get|gain|grab|find|take\s+on)\s+(?:some|a\s+bit\s+of|a\s+little|more|a\s+touch\s+of)\s+(?:altitude|height|elevation)",
+     VERTICAL, +1, False),
+    # words of force are words of speed: "less aggressive near the bowl", "it's a bit violent", "softer near
+    # the jug" (read as closer), "calmer please", "a more relaxed pace"
+    (r"aggressive(?:ly)?|violent(?:ly)?|forceful(?:ly)?|harsh(?:ly|er)?|abrupt(?:ly)?|frenetic(?:ally)?|brutal(?:ly)?", SPEED, +1, False),
+    (r"soft(?:er|ly)|more\s+softly|calm(?:er|ly)|(?:more\s+)?relaxed|mellow(?:er)?|tender(?:ly)?|delicately", SPEED, -1, False),
+    # separable phrasal verbs: the object between verb and particle ("back it off from the cup" went
+    # back, "pep things up" and "rev it up" went up, "ease it off near the bowl" went closer)
+    (r"back(?:s|ed|ing)?\s+(?:it|things|that|this|the\s+arm)\s+(?:off|away)", DISTANCE, +1, False),
+    (r"(?:liven|pep|rev|perk|jazz|buck|juice)(?:s|ed|ped|ving|ving|ing)?\s+(?:it|things|that|this|the\s+\w+)?\s*up", SPEED, +1, False),
+    (r"eas(?:e|es|ed|ing)\s+(?:it|things|that|this|the\s+arm)\s+off", SPEED, -1, False),
+    # speed adjectives the single words lack: "less hasty", "it's so frantic", "a bit poky", "too lethargic"
+    (r"hast(?:y|ily|ier)|frantic(?:ally)?|hectic|frenzied|manic", SPEED, +1, False),
+    (r"pok(?:e)?y|pokier|plod(?:s|ding|ded)?|lethargic(?:ally)?|lazy|lazily|unhurried|ponderous(?:ly)?", SPEED, -1, False),
     # single words
     (r"up(?:wards?)?|higher|high|raise[sd]?|raising|rise[sn]?|rising|rose|lift(?:s|ed|ing)?|top|upper|elevate[sd]?|elevating|ascend(?:s|ing)?|taller", VERTICAL, +1, False),
     (r"down(?:wards?)?|lower(?:s|ed|ing)?|low|bottom|descend(?:s|ing)?|drop(?:s|ped|ping)?|dip(?:s|ped|ping)?|sink(?:s|ing)?|sag(?:s|ged|ging)?|duck(?:s|ing)?(?:\s+under)?", VERTICAL, -1, False),
@@ -358,7 +436,7 @@ _COMPLAINT = re.compile(
     r"(?:really\s+|still\s+|just\s+|always\s+|even\s+|again\s+|kind\s+of\s+|sort\s+of\s+|\w+ly\s+)?"
     r"(?:is|was|seems|seemed|feels|felt|looks|looked|gets|got|keeps|kept|stays|stayed|sits|sat|goes|went|moves|moved|"
     r"comes|came|swings|swung|drifts|drifted|hangs|hung|flies|flew|zooms|zoomed|dawdles|dawdled|creeps|crept|crawls|"
-    r"crawled|races|raced|rushes|rushed|drags|dragged|scrapes|scraped|hugs|hugged|sags|sagged|dips|dipped|passes|"
+    r"crawled|plods|plodded|races|raced|rushes|rushed|drags|dragged|scrapes|scraped|hugs|hugged|sags|sagged|dips|dipped|passes|"
     r"passed|runs|ran|heads|headed|veers|veered|zips|zipped|whizzes|whizzed|shoots|shot|speeds|sped|hurtles|"
     r"hurtled|darts|darted|dashes|dashed|tears|tore|barrels|barrelled|barreled|rockets|rocketed|blasts|blasted|bolts|bolted|"
     r"whips|whipped|careers|careered|overshoots|overshot|strays|strayed|wanders|wandered|leans|leaned|charges|charged|sinks|sank|drops|dropped|falls|fell|"
@@ -376,6 +454,13 @@ _COMPLAINT = re.compile(
     r"[a-z]+ing)\b)"
     # "why so close to the jug?": a complaint asked without a subject
     r"|\b(?:why|how\s+come)\s+(?:so|that|this|such\s+a)\b"
+    # a question of need complains: "is it really necessary to go this fast?" (only with a degree word
+    # after it: "do we need to go higher?" may be a real question, so it asks)
+    r"|\b(?:is|was)\s+(?:it|this|that)\s+(?:really\s+|absolutely\s+|strictly\s+)?(?:necessary|needed|essential|required)\s+(?:to|for\s+it\s+to)\b"
+    r"(?=[^?]*\b(?:so|this|that|such|too)\s+\w+)"
+    r"|\b(?:do|does|did)\s+(?:we|you|it|the\s+(?:arm|robot))\s+(?:really\s+)?need\s+to\b(?=[^?]*\b(?:so|this|that|such|too)\s+\w+)"
+    # the motion as someone sees it: "watching it whip past the bowl", "I saw it drop so low"
+    r"|\b(?:watching|seeing|saw|watched|see\s+how|watch\s+how)\s+(?:it|the\s+(?:arm|robot|motion|path))\b"
     # a complaint asked as a question: "why is it going left?", "how come it's so far right"
     r"|\b(?:why|how\s+come)(?:\s+(?:on\s+earth|in\s+the\s+world|the\s+(?:hell|heck|devil)|ever))?\s+"
     r"(?:is|does|did|was|are|do|has)?\s*(?:it|this|that|you|the\s+(?:arm|robot|motion|path))\b"
@@ -411,6 +496,21 @@ _NO_MORE = re.compile(r"\b(?:no|not\s+any)\s+(?:more|further|farther)\s+(?:(?:to
 moving after it is different: "no more crawling" wants faster)."""
 _PAST_FRAME = re.compile(r"\b(?:was|were|went|came|did|had|stayed|sat|moved|ran|passed|used\s+to)\b|ed\b")
 """A description frame in the past ("it was", "it went", "it passed")."""
+_THEN = re.compile(
+    r"(?<!than\s)(?<!as\s)\b(?:yesterday|earlier(?:\s+(?:on|today))?|last\s+(?:week|night|run|go|try|attempt|session)|"
+    r"this\s+morning|the\s+other\s+day|(?:a|an|one)\s+(?:minute|moment|second|hour|while|run)\s+ago|"
+    r"(?:two|a\s+few|few|some)\s+(?:minutes|runs|tries|hours)\s+ago)\b"
+)
+"""More times before now than `_BEFORE` knows, never after "than" ("it was quicker yesterday"
+went SLOWER; "lower than yesterday" is a comparison, a complaint as ever): with a past frame
+the line asks, as with `_BEFORE`."""
+def _past_time(text: str) -> bool:
+    """A time before now said as when (`_BEFORE`, `_THEN`), not as what is compared with ("it dipped
+    lower than before", "higher than last time" complain about now: they asked)."""
+    return any(not re.search(r"\b(?:than|as)\s+$", text[:m.start()])
+               for pattern in (_BEFORE, _THEN) for m in pattern.finditer(text))
+
+
 _REDO = re.compile(
     r"\b(?:do\s+(?:that|it|the\s+same)(?:\s+again)?|like\s+(?:that|before|it\s+was)|as\s+(?:before|it\s+was)|"
     r"same\s+as\s+(?:before|that|then)|(?:go|get)\s+back\s+to\s+(?:that|how\s+it\s+was)|(?:i\s+)?(?:preferred|liked|loved)\s+(?:that|it))\b"
@@ -452,7 +552,7 @@ _MOTION_VERB = re.compile(
 verb: "look at the bowl" mentions the bowl, it does not ask to approach it."""
 
 _NEGATOR = re.compile(
-    r"\b(?:not|no|never|neither|nor|without|stop(?:s|ped)?|quit|less|too|over(?:shot|shoots?|shooting|did|does|done)|don'?t|doesn'?t|didn'?t|isn'?t|aren'?t|"
+    r"\b(?:not|no|never|neither|nor|without|nobody|no\s+one|stop(?:s|ped)?|quit|less|too|over(?:shot|shoots?|shooting|did|does|done)|don'?t|doesn'?t|didn'?t|isn'?t|aren'?t|"
     r"wasn'?t|won'?t|shouldn'?t|mustn'?t|can'?t|cannot|opposite\s+(?:of|to)|instead\s+of|rather\s+than|"
     # "enough dawdling": "enough" before a gerund negates it
     r"enough(?=\s+(?:of\s+(?:the|this|that|all\s+the)\s+)?[a-z]+ing\b)|"
@@ -474,9 +574,13 @@ _SIDE_REFERENCE = re.compile(r"\b(?:the|that|this|those|these)\s+"
                              r"(?:on|to|at)\s+(?:the|your|my)\s+"
                              r"(?:left|right|far\s+left|far\s+right)\b(?=\s+(?:is|are|was|were|looks?|seems?|has|have|gets?)\b)"
                              r"|\b(?:the|that|this)\s+(?:one|thing|object)\s+(?:on|to|at)\s+(?:the|your|my)\s+"
-                             r"(?:left|right|far\s+left|far\s+right)\b|\b(?:the|that)\s+(?:left|right)(?:-hand)?\s+one\b")
+                             r"(?:left|right|far\s+left|far\s+right)\b|\b(?:the|that)\s+(?:left|right)(?:-hand)?\s+one\b|"
+                             r"\b(?:the|its|that|this)\s+(?:(?:far|near|very)\s+)?(?:left|right|top|bottom|front|back|upper|lower|"
+                             r"rear|inner|outer)(?:-hand)?\s+(?:edge|side|rim|lip|end|corner|part|half|handle|face|wall)s?\s+of\b")
 """A thing picked out by its side ("the one on the left is too close", "the slots on the left are
-full" as the subject of a clause): the side names which thing, not a way to move (it moved the arm left)."""
+full" as the subject of a clause), or a part of a thing by its side ("too close to the left edge
+of the bowl", "the top rim of the cup"): the side names which thing or which part, not a way to
+move (it moved the arm left, and right)."""
 _PEDAL_IDIOM = re.compile(r"throttle|floor\s+it|foot\s+down|step\s+on\s+it|\bgas\b|pedal|full\s+(?:speed|tilt|pelt|blast)|"
                           r"flat\s+out|top\s+speed|like\s+the\s+(?:wind|clappers)|hell\s+for\s+leather")
 """Speed idioms that say "as fast as it goes" and carry no negation of their own (unlike
@@ -486,6 +590,38 @@ _NEGATED_IDIOM_CUE = re.compile(r"(?:not|no|never|don'?t|doesn'?t|didn'?t|won'?t
 _PRAISE = re.compile(r"\b(?:nicely|(?<!as\s)well|perfectly|fine|correctly|properly|beautifully|great|good|right\s+now\s+is\s+fine)\b")
 """Praise in a description ("it goes up nicely", "it avoids the cup well"): what it
 describes is wanted, so its direction words ask for no change either way."""
+_GERUND_DESCRIPTION = re.compile(
+    r"(?:^|(?<=[,;:.!?]\s))(?:(?:just|always|still|constantly|literally|basically)\s+)?"
+    r"(?:rushing|racing|flying|speeding|zooming|zipping|whizzing|tearing|hurtling|dashing|darting|charging|barrel+ing|"
+    r"shooting|bolting|rocketing|buzzing|whooshing|streaking|careening|bombing|crawling|creeping|dawdling|inching|"
+    r"plodding|hugging|crowding|scraping|grazing|brushing|skimming|clipping|bumping|hovering|dipping|sagging|drooping|"
+    r"swinging|veering|drifting|lurching|sinking|dropping|climbing|soaring|floating|hanging)\b"
+)
+"""A clause that opens with a verb of how the arm moves, with no subject ("rushing past the
+vase, ease off", "crawling by the cup again"): what it does now, like "it's rushing past the
+vase", so a description frame. Without it the gerund was read as the wish: "flying past the
+mug, slow down" sped up near the mug and slowed down everywhere. The frame starts where the
+word does (`find_hits` lets such a frame govern its own word). Verbs of a wish ("going",
+"moving", "staying", "keeping") are not in the list: "please going more higher" is a request."""
+_EXCLAMATIVE = re.compile(
+    r"\bhow\s+(?:(?:very|so|damn|darn|bloody|freaking|incredibly|really|ridiculously|awfully|terribly)\s+)?"
+    r"(?P<word>[a-z]+)\s+(?:[a-z]+\s+){0,4}?(?:it|the\s+(?:arm|robot|motion|movement|path|thing)|things|this|that|everything)"
+    r"(?:'s|\s+(?:is|was|gets|got|goes|went|moves|moved|comes|came|passes|passed|seems|looks|feels|runs|ran|swings|"
+    r"swung|sits|sat|stays|keeps|kept|flies|flew|crawls|creeps|rushes|races|drops|dips|sags|hangs|travels|heads|"
+    r"brushes|skims|zooms|whizzes|charges|approaches|does|did))\b"
+)
+"""An exclamative ("how fast it goes", "how close it gets to the apple", "how slowly the arm
+moves"): the word after "how" says how the motion IS, so, like a complaint frame, it is
+flipped ("I hate how close it gets to the apple" wants further; it moved closer). When the
+line likes it instead ("I love how fast it goes", `_LIKED`) it asks for no change, so the
+axis is made contradictory and the matcher asks."""
+_LIKED = re.compile(
+    r"\b(?<!not\s)(?<!n't\s)(?:love|loving|like|liking|enjoy|enjoying|adore|admire|impressed|impressive|amazing|amazed|"
+    r"great|cool|brilliant|wonderful|lovely|fantastic|awesome|perfect|neat|beautiful|glad|happy|pleased|nice|incredible|"
+    r"wow)\b"
+)
+"""Liking said of an exclamative ("I love how fast it goes", "amazing how close it gets"):
+what it describes is wanted (a negated liking, "I don't like how low it goes", is a complaint)."""
 _CLAUSE_BREAK = re.compile(r"[,;:.!?](?!\d)|\b(?:but|and|then|instead|rather|also|plus)\b")
 """Where a clause ends (not at the point or comma of a number: "faster by 0.1 when passing
 near the tub" is one clause)."""
@@ -768,6 +904,10 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                   if not any(a <= m.start() < b for a, b in why_not)]  # "why isn't it higher?" suggests, no complaint
     complaints += [(m.start(), m.end()) for m in _DEGREE_JUDGEMENT.finditer(text)
                    if not _MOTION_VERB.search(text[max(0, m.start() - 30):m.start()].split(",")[-1])]
+    gerunds = {m.span() for m in _GERUND_DESCRIPTION.finditer(text)}
+    complaints += sorted(gerunds)
+    exclaimed = [m.span("word") for m in _EXCLAMATIVE.finditer(text)]
+    liked = bool(exclaimed) and _LIKED.search(text) is not None
     sarcastic = _SARCASM.search(text)
     unsure_opener = None
     if sarcastic is not None and not _SARCASM_CUE.search(text[sarcastic.end():]):
@@ -855,16 +995,23 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             # the nearest description frame before the word governs it ("it was nicer when it went
             # slower": "it went" after a wish, so nothing flips)
             frame = max(((c_start, c_end) for c_start, c_end in complaints
-                         if c_start < start and clause[c_start] == c
+                         if (c_start < start or (c_start, c_end) in gerunds) and clause[c_start] == c
                          and len(text[c_end:start].split()) <= NEGATION_WINDOW_WORDS), default=None)
             complained = sarcastic is not None and sarcastic.end() <= start or (
                 frame is not None and not _EXPECTED.search(text[frame[1]:start])
                 and not _HYPOTHETICAL.search(text[:frame[0]])
                 and not (_BEFORE.search(text) and _REDO.search(text))
             )
+            in_exclamative = any(a <= start < b for a, b in exclaimed)
+            if in_exclamative and liked:
+                # "I love how fast it goes": a description of what is liked, no way to go (`_EXCLAMATIVE`)
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue
+            complained = complained or in_exclamative
             flipped = negated or complained
-            if complained and not negated and frame is not None and _BEFORE.search(text) and not _REDO.search(text) \
-                    and _PAST_FRAME.search(text[frame[0]:frame[1]]):
+            if complained and not negated and frame is not None and _past_time(text) \
+                    and not _REDO.search(text) and _PAST_FRAME.search(text[frame[0]:frame[1]]):
                 # "last time it was further from the jug": the past may be the wish or the problem
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
                 hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
@@ -877,7 +1024,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 continue
             if complained and not negated and _PRAISE.search(clause_texts.get(c, "")):
                 continue  # "it goes up nicely": a description of what is fine
-            if (weak or (axis == DISTANCE and text[start:end] in _PLACE_WORDS)) and complained and not negated:
+            if (weak or (axis == DISTANCE and text[start:end] in _PLACE_WORDS)) and complained and not negated \
+                    and not in_exclamative:
                 continue  # "it goes by the bowl", "it's near the apple now": a place in a description, no wish
             if negated and _DOUBLE_NEGATION.search(text[max(0, start - 40):start]):
                 # "it isn't too high": it says all is fine, not which way (`_DOUBLE_NEGATION`)
@@ -891,6 +1039,32 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             continue
         hits.append(Hit(axis, -side if flipped else side, text[start:end], flipped, weak, c, start, fixed))
     return hits
+
+
+LIMIT = re.compile(r"(?:^|[,;]\s*|\b)(?:but|though|although|yet|just|only|mind\s+you|and)?\s*,?\s*"
+                   r"(?:not|don'?t\s+(?:go|get|make\s+it|be))\s+(?:too|so|overly|that|crazy|super)\s+(?:far\s+|much\s+)?$")
+"""What comes just before a word that limits the change said before it: "slower, but not too
+slow", "closer to the bowl but not too close", "a bit higher, just not too high"."""
+
+
+def limits_removed(text: str, hits: list[Hit]) -> list[Hit]:
+    """The hits without those that only limit an earlier change on the same axis: "slower,
+    but not too slow" asks for slower, within reason, not for faster too (it asked, "opposites").
+    A limit is a flipped hit after `LIMIT` in a later clause than an unflipped hit of the
+    axis whose side it undoes; the earlier hit keeps the request."""
+    out = []
+    for h in hits:
+        before = text[max(0, h.start - 40):h.start]
+        lead = h.words.split()[0] if h.fixed and h.words.split()[0] in ("too", "so") else ""
+        if lead:  # an idiom that starts with its degree word: "not too slow" is "not" + the idiom "too slow"
+            before, limited = before + lead + " ", True
+        else:
+            limited = h.flipped
+        if limited and h.start > 0 and LIMIT.search(before) and any(
+                g.axis == h.axis and not g.flipped and g.side == -h.side and g.clause < h.clause for g in hits):
+            continue
+        out.append(h)
+    return out
 
 
 LOCATIVE = _LOCATIVE = frozenset({"near", "past", "by", "around", "close", "beside", "next to", "at", "to", "nearby",
@@ -916,7 +1090,7 @@ def forget_readings() -> None:
 @functools.lru_cache(maxsize=4096)
 def _read_polarity(text: str, object_names: tuple[str, ...]) -> tuple[tuple[str, Evidence], ...]:
     by_axis: dict[str, list[Hit]] = {}
-    hits = find_hits(text, object_names)
+    hits = limits_removed(_normalise(text), find_hits(text, object_names))
     # a place word in a clause that already says what to change is where it changes ("slow down
     # near the cup", "the path dips too much near the apple", "go higher near the bowl")
     other_clauses = {h.clause for h in hits if h.axis not in (DISTANCE, BITE) and not h.weak}
