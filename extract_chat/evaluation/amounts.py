@@ -18,7 +18,10 @@ line's author wrote down (`amounts`), never with what the assistant says it did:
   sphere) to the path, segments included, must be >= D (and not beyond 1.2 D unless it
   was already there);
 - speed_factor: native scenes with a robot, the ratio of the robot stage's durations
-  (whole motion) or of the segment times around the object (local); LaTTe scenes, the
+  (whole motion) or of the segment times around the object (local: the amount's
+  `object`, or, when it names none, the object of the line's expected local speed
+  feature, "obj_speed_decrease:mouth"; later sets write the place only there, and a
+  local change read as a whole-motion ratio was judged on the wrong window); LaTTe scenes, the
   ratio of the speed column shifted to be non-negative (+0.3 in the generator format,
   whose speed lies in [-0.3, 0.3]); native without a robot, the timing scale;
 - speed_change (LaTTe): the mean change of the speed column (at the closest waypoint for
@@ -122,6 +125,26 @@ def _amount(doc: object, where: str) -> Amount:
     return Amount(doc["kind"], float(value), doc.get("direction"), doc.get("object"))
 
 
+SPEED_KINDS = ("speed_factor", "speed_change")
+
+
+def _bind_speed_objects(expect: tuple[str, ...] | str, amounts: list[Amount]) -> tuple[Amount, ...]:
+    """The line's speed amounts with the object they act near: the i-th speed amount
+    belongs to the i-th expected speed feature, and one tied to an object
+    ("obj_speed_decrease:mouth") is measured there when the amount names no object."""
+    if not isinstance(expect, tuple):
+        return tuple(amounts)
+    places = iter([e.split(":", 1)[1] if ":" in e else None for e in expect if "speed" in e.split(":", 1)[0]])
+    out = []
+    for a in amounts:
+        if a.kind in SPEED_KINDS:
+            place = next(places, None)
+            if a.object is None and place is not None:
+                a = Amount(a.kind, a.value, a.direction, place)
+        out.append(a)
+    return tuple(out)
+
+
 def load_amounts_devset(path: str | Path = DEFAULT_AMOUNTS_DEVSET) -> list[AmountCase]:
     """Read an amounts dev set; every line is checked, errors name the line."""
     path = Path(path)
@@ -138,7 +161,8 @@ def load_amounts_devset(path: str | Path = DEFAULT_AMOUNTS_DEVSET) -> list[Amoun
             raise UserInputError(f"{where}: 'amounts' must be a list")
         cases.append(AmountCase(
             scene_path=_scene_path(doc["scene"], path.parent, where), utterance=str(doc["utterance"]),
-            expect=expect, amounts=tuple(_amount(a, where) for a in doc["amounts"]), group=str(doc["group"]),
+            expect=expect, amounts=_bind_speed_objects(expect, [_amount(a, where) for a in doc["amounts"]]),
+            group=str(doc["group"]),
             split=doc["split"], context=tuple(doc.get("context", ())), answer=doc.get("answer"), line=n,
         ))
     return cases
