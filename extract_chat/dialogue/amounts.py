@@ -135,26 +135,30 @@ SPEED_CAP_TOLERANCE = 0.05
 
 
 def amount_records(steps, plan_before, plan_after, positions_before=None, *, status: str = "applied",
-                   why: str = "") -> list[dict]:
+                   why: str = "", asked_factors: dict | None = None) -> list[dict]:
     """One record per explicit amount: its words, the feature, asked and reached, whether
     (and why) it was capped, `status` (applied | capped | refused) and `note` (how the
     words were read: approximate, a range). A speed factor is measured where it matters
     on a robot, from the plans before and after: the ratio of the durations for the whole
     motion, of the two segment times around the waypoint closest to the object for a
-    local one (`positions_before` locates it)."""
+    local one (`positions_before` locates it). `asked_factors` ({feature id: factor}): the
+    factors said, where `reach_speed_factors` gave the deformation another scale."""
     out = []
     for step in steps:
         report = step.result.amount
         if report is None:
             continue
         rec = {"words": step.match.amount_words, "feature": step.match.feature.id, **report.to_json()}
+        if report.kind == "speed_factor" and asked_factors and step.match.feature.id in asked_factors:
+            rec["asked"] = asked_factors[step.match.feature.id]
         if report.kind == "speed_factor" and plan_before is not None and plan_after is not None:
             reached = planned_speed_ratio(plan_before, plan_after, step.match.feature.object, positions_before)
             if reached is not None:
                 rec["reached"] = reached
-                if plan_after.speed_capped and abs(reached / report.asked - 1) > SPEED_CAP_TOLERANCE:
+                if abs(reached / rec["asked"] - 1) > SPEED_CAP_TOLERANCE and (plan_after.speed_capped
+                                                                              or not rec.get("capped")):
                     rec["capped"] = True
-                    rec["why"] = ROBOT_CAP_WHY
+                    rec["why"] = ROBOT_CAP_WHY if plan_after.speed_capped else TIMING_WHY
         rec["status"] = status if status != "applied" else ("capped" if rec.get("capped") else "applied")
         if why and not rec.get("why"):
             rec["why"] = why
@@ -209,6 +213,64 @@ def planned_speed_ratio(plan_before, plan_after, obj=None, positions_before=None
 
 ROBOT_CAP_WHY = "capped by the robot's limits"
 """The reason of a whole-motion speed factor the robot stage capped (its `why`)."""
+TIMING_WHY = "the closest the robot's timing comes to it on this path"
+"""The reason of a speed factor the robot stage did not cap but whose planned ratio stays
+off after `reach_speed_factors` (the plan's timing is coupled along the path)."""
+SPEED_REACH_TOLERANCE = 0.02
+"""A planned speed ratio within this (relative) of the factor asked is left as it is."""
+SPEED_REACH_TRIES = 3
+"""Re-plans at most to bring a speed factor's planned ratio to the factor asked."""
+
+
+def _speed_factor_steps(matches: Sequence[FeatureMatch]) -> list[int]:
+    return [i for i, m in enumerate(matches) if m.factor is not None and m.feature.template.deformation == "speed"]
+
+
+def reach_speed_factors(session: Session, before: Snapshot, matches: Sequence[FeatureMatch], applied, plan):
+    """The matches, applied and plan with each explicit speed factor's scale adjusted until
+    the robot runs the factor asked (within `SPEED_REACH_TOLERANCE`), as the judge and the
+    record measure it: durations for the whole motion, the segments around the closest
+    waypoint near an object. Why: the planner's timing is coupled along the path, so a
+    scale of x0.5 near the bowl in a line that also bends the path near the apple ran at
+    x0.61 there while the reply said x0.50. Each try goes through the robot stage; the best
+    feasible one is kept. Returns (matches, applied, plan, {feature id: factor asked})."""
+    steps = _speed_factor_steps(matches)
+    asked = {matches[i].feature.id: float(matches[i].factor) for i in steps}
+    if (not steps or plan is None or before.plan is None or session.scene.source_format != "native"
+            or plan.speed_capped):
+        return matches, applied, plan, asked
+    positions = before.trajectory.positions
+
+    def ratios(p) -> list[float] | None:
+        out = [planned_speed_ratio(before.plan, p, matches[i].feature.object, positions) for i in steps]
+        return None if any(r is None or r <= 0 for r in out) else out
+
+    def miss(rs: list[float]) -> float:
+        return max(abs(np.log(r / matches[i].factor)) for r, i in zip(rs, steps, strict=True))
+
+    current = ratios(plan)
+    if current is None:
+        return matches, applied, plan, asked
+    best = (miss(current), list(matches), applied, plan)
+    trial = list(matches)
+    for _ in range(SPEED_REACH_TRIES):
+        if best[0] <= np.log1p(SPEED_REACH_TOLERANCE):
+            break
+        for r, i in zip(current, steps, strict=True):
+            trial[i] = replace(trial[i], factor=float(trial[i].factor) * matches[i].factor / r)
+        candidate = apply_matches(session.scene, before.trajectory, trial, before.state)
+        try:
+            planned = planning.plan(session, candidate.trajectory)
+        except InfeasibleTrajectory:
+            break
+        current = ratios(planned)
+        if current is None or planned.speed_capped:
+            break
+        if miss(current) < best[0]:
+            best = (miss(current), list(trial), candidate, planned)
+    _, done, applied, plan = best
+    # what the line asked stays in the matches (a follow-up repeats the person's factor)
+    return [replace(m, factor=matches[i].factor) if i in steps else m for i, m in enumerate(done)], applied, plan, asked
 
 
 def reached_effect(steps, amounts: list[dict], plan_before=None, plan_after=None, positions_before=None) -> str:
@@ -225,8 +287,10 @@ def reached_effect(steps, amounts: list[dict], plan_before=None, plan_after=None
         obj = step.match.feature.object
         where = "" if obj is None else f" near {obj.readable}"
         rec = next(records) if step.result.amount is not None else None
-        if rec is not None and rec["capped"] and rec["why"] == ROBOT_CAP_WHY:
-            effect = _capped_speed(rec["reached"], rec["asked"], where)
+        if rec is not None and rec["capped"] and rec["why"] in (ROBOT_CAP_WHY, TIMING_WHY):
+            effect = _capped_speed(rec["reached"], rec["asked"], where, rec["why"])
+        elif rec is not None and rec["kind"] == "speed_factor" and plan_before is not None and "reached" in rec:
+            effect = f"{'faster' if rec['reached'] >= 1 else 'slower'} x{rec['reached']:.2f}{where}"  # as it runs
         elif (rec is None and "speed_change" in step.result.measures
               and plan_before is not None and plan_after is not None and plan_after.speed_capped):
             asked = float(step.result.measures["speed_change"])
@@ -237,8 +301,8 @@ def reached_effect(steps, amounts: list[dict], plan_before=None, plan_after=None
     return "; ".join(parts)
 
 
-def _capped_speed(reached: float, asked: float, where: str = "") -> str:
+def _capped_speed(reached: float, asked: float, where: str = "", why: str = ROBOT_CAP_WHY) -> str:
     way = f"{'faster' if reached > 1 else 'slower'} x{reached:.2f}"
     if round(reached, 2) == 1:
         way = "the same speed"
-    return f"{way}{where} (asked x{asked:.2f}: {ROBOT_CAP_WHY})"
+    return f"{way}{where} (asked x{asked:.2f}: {why})"

@@ -197,6 +197,8 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
                                  features=features, amounts=amounts.refused_records(applied.steps, str(err)),
                                  **context)
         features = [m.to_json() for m in matches]
+    # an explicit speed factor runs as said where it is measured (the timing is coupled along the path)
+    matches, applied, plan, asked_factors = amounts.reach_speed_factors(session, before, matches, applied, plan)
     trajectory = planning.reached(session, applied.trajectory)
     if not changed(before, trajectory, applied.state) and not back_to_base:
         why = amounts.speed_limit_why(session, before, matches)
@@ -210,7 +212,8 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
                              reason="take-back would go further", kind=kind, effect=applied.effect,
                              answer_to=answer_to, features=features, notes=[overshoot],
                              amounts=amounts.refused_records(applied.steps, overshoot), **context)
-    records = amounts.amount_records(applied.steps, before.plan, plan, before.trajectory.positions)
+    records = amounts.amount_records(applied.steps, before.plan, plan, before.trajectory.positions,
+                                     asked_factors=asked_factors)
     for rec in records:  # the amounts the robot stage made smaller: asked as said, reached as done
         if rec.get("feature") in asked_by_feature and rec["kind"] in ("shift", "distance_change"):
             asked = asked_by_feature[rec["feature"]]

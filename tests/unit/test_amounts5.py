@@ -62,3 +62,50 @@ def test_a_local_half_speed_is_judged_on_the_segments_near_the_object(tmp_path, 
     result = judge.judge_case(judge.load_amounts_devset(path)[0], session_for)
     assert result.outcome == "honoured", (result.detail, result.reply)
     assert result.measured[0] == pytest.approx(0.5, rel=0.05)
+
+
+# --- a speed factor runs as said where it is measured, also next to a path change ---------
+
+@pytest.fixture
+def xarm(new_session):
+    return new_session("demo.json", robot="xarm6")
+
+
+def _local_ratio(session, before, obj_name):
+    obj = session.scene.find_object(obj_name)
+    return judge.measure(session.scene, before, session.current, judge.Amount("speed_factor", 1.0, object=obj.name))
+
+
+@pytest.mark.parametrize("line, place, factor", [
+    ("5 cm further from the apple and half speed near the bowl", "bowl", 0.5),
+    ("keep 3 cm more away from the apple, and go half as fast by the bowl", "bowl", 0.5),
+    ("move 4 cm back, then a third slower near the cup", "cup", 2 / 3),
+    ("2 cm lower and half the pace when passing the water jug", "water jug", 0.5),
+])
+def test_a_local_factor_next_to_a_path_change_runs_as_said_and_the_reply_says_so(xarm, line, place, factor):
+    """The timing is coupled along the path: a path change in the same line retimed the
+    segments near the object (x0.61 for x0.50 asked) while the reply said x0.50."""
+    before = xarm.current
+    reply = xarm.handle(line)
+    assert reply.kind == "applied", reply.text
+    ratio = _local_ratio(xarm, before, place)
+    assert ratio == pytest.approx(factor, rel=0.03), reply.text
+    rec = next(r for r in reply.turn["amounts"] if r["kind"] == "speed_factor")
+    assert rec["asked"] == pytest.approx(factor) and rec["reached"] == pytest.approx(ratio, rel=1e-6)
+    assert f"slower x{ratio:.2f}" in reply.text
+
+
+def test_a_follow_up_repeats_the_factor_said_not_the_scale_that_reached_it(xarm):
+    xarm.handle("4 cm further from the apple and half speed near the bowl")
+    change = xarm.timeline.current.change
+    speed = next(m for m in change.matches if m.feature.template.deformation == "speed")
+    assert speed.factor == pytest.approx(0.5)
+
+
+def test_a_whole_motion_factor_next_to_a_path_change_runs_as_said(xarm):
+    before = xarm.current
+    reply = xarm.handle("raise it 5 cm and make the whole thing half as fast")
+    assert reply.kind == "applied", reply.text
+    ratio = before.plan.duration_s / xarm.current.plan.duration_s
+    assert ratio == pytest.approx(0.5, rel=0.03), reply.text
+    assert f"slower x{ratio:.2f}" in reply.text
