@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from extract_chat.deformation.speed import SCALE_BASE
 from extract_chat.dialogue import planning
 from extract_chat.errors import InfeasibleTrajectory
 from extract_chat.language.intensity import parse_modifiers
@@ -222,31 +223,53 @@ SPEED_REACH_TRIES = 3
 """Re-plans at most to bring a speed factor's planned ratio to the factor asked."""
 
 
-def _speed_factor_steps(matches: Sequence[FeatureMatch]) -> list[int]:
-    return [i for i, m in enumerate(matches) if m.factor is not None and m.feature.template.deformation == "speed"]
+def _speed_steps(matches: Sequence[FeatureMatch]) -> list[int]:
+    return [i for i, m in enumerate(matches) if m.feature.template.deformation == "speed"]
+
+
+def _retuned(m: FeatureMatch, correction: float) -> FeatureMatch:
+    """`m` asking the robot for `correction` times the ratio it asked for: a factor
+    scales; a step said without one ("slower") moves its weight on the scale's exponent
+    (the deformation's ratio is SCALE_BASE ** (sign * w)), kept positive."""
+    if m.factor is not None:
+        return replace(m, factor=float(m.factor) * correction)
+    sign = 1.0 if float(m.feature.template.params.get("sign", 1)) >= 0 else -1.0
+    weight = float(m.intensity) + sign * float(np.log(correction) / np.log(SCALE_BASE))
+    return replace(m, intensity=max(weight, MIN_RETUNED_WEIGHT))
+
+
+MIN_RETUNED_WEIGHT = 0.05
+"""A step said without a factor is never retuned to no change (or the other way)."""
 
 
 def reach_speed_factors(session: Session, before: Snapshot, matches: Sequence[FeatureMatch], applied, plan):
-    """The matches, applied and plan with each explicit speed factor's scale adjusted until
-    the robot runs the factor asked (within `SPEED_REACH_TOLERANCE`), as the judge and the
-    record measure it: durations for the whole motion, the segments around the closest
-    waypoint near an object. Why: the planner's timing is coupled along the path, so a
-    scale of x0.5 near the bowl in a line that also bends the path near the apple ran at
-    x0.61 there while the reply said x0.50. Each try goes through the robot stage; the best
-    feasible one is kept. Returns (matches, applied, plan, {feature id: factor asked})."""
-    steps = _speed_factor_steps(matches)
-    asked = {matches[i].feature.id: float(matches[i].factor) for i in steps}
+    """The matches, applied and plan with each speed step's scale adjusted until the
+    robot runs the ratio the step asked for (within `SPEED_REACH_TOLERANCE`): the factor
+    said ("half the speed"), or the deformation's own ratio for a step said without one
+    ("slower": x0.67), as the judge and the record measure it: durations for the whole
+    motion, the segments around the closest waypoint near an object. Why: the planner's
+    timing is coupled along the path, so a scale of x0.5 near the bowl in a line that also
+    bends the path near the apple ran at x0.61 there while the reply said x0.50. Each try
+    goes through the robot stage; the best feasible one is kept, and the matches keep what
+    was said (a follow-up repeats the person's factor, not the scale that reached it).
+    Returns (matches, applied, plan, {feature id: factor asked})."""
+    steps = _speed_steps(matches)
+    asked = {matches[i].feature.id: float(matches[i].factor) for i in steps if matches[i].factor is not None}
     if (not steps or plan is None or before.plan is None or session.scene.source_format != "native"
             or plan.speed_capped):
         return matches, applied, plan, asked
     positions = before.trajectory.positions
+    targets = [float(matches[i].factor) if matches[i].factor is not None
+               else float(applied.steps[i].result.measures.get("speed_change", 0.0)) for i in steps]
+    if any(t <= 0 for t in targets):
+        return matches, applied, plan, asked
 
     def ratios(p) -> list[float] | None:
         out = [planned_speed_ratio(before.plan, p, matches[i].feature.object, positions) for i in steps]
         return None if any(r is None or r <= 0 for r in out) else out
 
     def miss(rs: list[float]) -> float:
-        return max(abs(np.log(r / matches[i].factor)) for r, i in zip(rs, steps, strict=True))
+        return max(abs(np.log(r / t)) for r, t in zip(rs, targets, strict=True))
 
     current = ratios(plan)
     if current is None:
@@ -256,8 +279,8 @@ def reach_speed_factors(session: Session, before: Snapshot, matches: Sequence[Fe
     for _ in range(SPEED_REACH_TRIES):
         if best[0] <= np.log1p(SPEED_REACH_TOLERANCE):
             break
-        for r, i in zip(current, steps, strict=True):
-            trial[i] = replace(trial[i], factor=float(trial[i].factor) * matches[i].factor / r)
+        for r, t, i in zip(current, targets, steps, strict=True):
+            trial[i] = _retuned(trial[i], t / r)
         candidate = apply_matches(session.scene, before.trajectory, trial, before.state)
         try:
             planned = planning.plan(session, candidate.trajectory)
@@ -269,8 +292,9 @@ def reach_speed_factors(session: Session, before: Snapshot, matches: Sequence[Fe
         if miss(current) < best[0]:
             best = (miss(current), list(trial), candidate, planned)
     _, done, applied, plan = best
-    # what the line asked stays in the matches (a follow-up repeats the person's factor)
-    return [replace(m, factor=matches[i].factor) if i in steps else m for i, m in enumerate(done)], applied, plan, asked
+    said = [replace(m, factor=matches[i].factor, intensity=matches[i].intensity) if i in steps else m
+            for i, m in enumerate(done)]
+    return said, applied, plan, asked
 
 
 def reached_effect(steps, amounts: list[dict], plan_before=None, plan_after=None, positions_before=None) -> str:
@@ -297,6 +321,11 @@ def reached_effect(steps, amounts: list[dict], plan_before=None, plan_after=None
             reached = planned_speed_ratio(plan_before, plan_after, obj, positions_before)
             if reached is not None and asked > 0 and abs(reached / asked - 1) > SPEED_CAP_TOLERANCE:
                 effect = _capped_speed(reached, asked, where)
+        elif rec is None and "speed_change" in step.result.measures and plan_before is not None \
+                and plan_after is not None:  # "slower" on a robot: the ratio as it runs
+            reached = planned_speed_ratio(plan_before, plan_after, obj, positions_before)
+            if reached is not None:
+                effect = f"{'faster' if reached >= 1 else 'slower'} x{reached:.2f}{where}"
         parts.append(effect)
     return "; ".join(parts)
 

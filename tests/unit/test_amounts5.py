@@ -109,3 +109,20 @@ def test_a_whole_motion_factor_next_to_a_path_change_runs_as_said(xarm):
     ratio = before.plan.duration_s / xarm.current.plan.duration_s
     assert ratio == pytest.approx(0.5, rel=0.03), reply.text
     assert f"slower x{ratio:.2f}" in reply.text
+
+
+@pytest.mark.parametrize("line, place", [
+    ("keep 3 cm further from the apple and go slower near the bowl", "bowl"),
+    ("drop 2 cm and slow down by the water jug", "water jug"),
+    ("shift back 4 cm, and slower close to the cup", "cup"),
+])
+def test_a_plain_local_slow_down_next_to_a_path_change_runs_the_ratio_the_reply_gives(xarm, line, place):
+    """"slower" without a factor is the deformation's x0.67; next to a path change it ran
+    x0.79 while the reply said x0.67."""
+    before = xarm.current
+    reply = xarm.handle(line)
+    assert reply.kind == "applied", reply.text
+    ratio = _local_ratio(xarm, before, place)
+    assert ratio == pytest.approx(1 / 1.5, rel=0.03), reply.text
+    assert f"slower x{ratio:.2f}" in reply.text
+    assert not [r for r in reply.turn["amounts"] if r["kind"].startswith("speed")]
