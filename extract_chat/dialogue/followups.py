@@ -1061,7 +1061,9 @@ def names_change_without_direction(text: str, object_names: Sequence[str]) -> bo
     mods = parse_modifiers(norm, object_names)
     if mods.factor is not None or mods.implied:
         return False  # "half the speed", "twice as fast": the amount's words give the way
-    return not read_strong_direction(norm, object_names, locative=False)
+    # read without the amounts, as the matcher does: "shift it right by 2 cm" is "right",
+    # not the idiom "right by (the cup)", which names no way
+    return not read_strong_direction(mods.residual if mods.count else norm, object_names, locative=False)
 
 
 _GENERIC = {"it", "this", "that", "the", "path", "motion", "trajectory", "arm", "movement", "move", "moves", "its",

@@ -126,3 +126,31 @@ def test_a_plain_local_slow_down_next_to_a_path_change_runs_the_ratio_the_reply_
     assert ratio == pytest.approx(1 / 1.5, rel=0.03), reply.text
     assert f"slower x{ratio:.2f}" in reply.text
     assert not [r for r in reply.turn["amounts"] if r["kind"].startswith("speed")]
+
+
+# --- "right by 0.1": a direction word before "by <amount>" is the direction ---------------
+
+LATTE_RULE = "extract_chat/data/amounts/latte_rule.json"
+
+
+@pytest.mark.parametrize("scene, line, value", [
+    (LATTE_RULE, "move it right by 0.1", 0.1),
+    (LATTE_RULE, "shift the path right by 0.2", 0.2),
+    ("scenes/demo.json", "shift it right by 2 cm", 0.02),
+    ("scenes/demo.json", "nudge it right by 3 cm", 0.03),
+    ("scenes/demo.json", "shift everything right by 1 inch", 0.0254),
+])
+def test_a_direction_before_by_an_amount_is_read_as_the_direction(new_session, scene, line, value):
+    """"right by" is also the idiom "right by the cup" (no way said); with an amount after
+    "by" it is the direction, as the matcher reads it (these asked "Which way?")."""
+    session = new_session(str(ROOT / scene))
+    start = session.current.trajectory.positions.copy()
+    reply = session.handle(line)
+    assert reply.kind == "applied", reply.text
+    shift = (session.current.trajectory.positions - start) @ session.scene.frame.direction("right")
+    assert float(shift[-1]) == pytest.approx(value, rel=0.05)
+
+
+def test_right_by_an_object_still_names_no_way(new_session):
+    reply = new_session("demo.json").handle("nudge it right by the cup")
+    assert reply.kind == "question", reply.text
