@@ -28,11 +28,15 @@ if TYPE_CHECKING:
     from extract_chat.dialogue.history import Snapshot
 
 
-def asked_amounts(text: str, reason: str, question: str, scene, status: str = "asked") -> list[dict]:
+def asked_amounts(text: str, reason: str, question: str, scene, status: str = "asked", *,
+                  whole_line: bool = False) -> list[dict]:
     """The turn record of amounts asked about (or refused with the whole line): each
-    one's words, `status`, and the question or refusal (why it was not used as said)."""
+    one's words, `status`, and the question or refusal (why it was not used as said).
+    `whole_line`: the line is itself the amount ("half that" of the change in effect),
+    recorded as such when it holds no amount words of its own."""
     mods = parse_modifiers(text, [o.name for o in scene.objects])
-    return [{"words": w, "status": status, "reason": reason, "why": question} for w in mods.words[: mods.count]]
+    words = list(mods.words[: mods.count]) or ([text] if whole_line else [])
+    return [{"words": w, "status": status, "reason": reason, "why": question} for w in words]
 
 
 SHRINK_STEPS = 7

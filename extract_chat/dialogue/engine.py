@@ -255,7 +255,8 @@ class Session:
                 self._pending = questions.UnitQuestion(text, len(self.turns))
             return self.reply("question", res.explanation, utterance=text, kind="followup", decision="clarified",
                               reason=res.reason, resolved_from=res.resolved_from, explanation=res.explanation,
-                              amounts=amounts.asked_amounts(text, res.reason, res.explanation, self.scene))
+                              amounts=amounts.asked_amounts(text, res.reason, res.explanation, self.scene,
+                                                            whole_line=res.reason == followups.AMBIGUOUS_FOLLOWUP))
         if res.action == "nothing":
             return self.reply("question", f"I can't tell what you mean: {res.explanation}. Say how the motion "
                               f"should change (e.g. '{self.examples()[-1]}').", utterance=text, kind="followup",

@@ -299,14 +299,17 @@ SMALL_REPEAT_FRACTION = 0.5
 
 _SCALE_CUE = re.compile(
     r"^(?:(?:ok|okay|so|please|now|then|and|just|yes|only)\s+)*(?P<make>(?:make|do)\s+(?:it|that|this)\s+|do\s+|go\s+)?"
-    r"(?P<k>double|twice|triple|three\s+times|half|(?P<n>\d+(?:[.,]\d+)?)\s*(?:x|times)|x\s*(?P<n2>\d+(?:[.,]\d+)?))"
-    r"(?P<what>\s+(?:that|it|this|the\s+(?:amount|distance|change)|as\s+much|that\s+much|as\s+far))?"
+    r"(?P<k>double|twice|triple|three\s+times|half|(?P<frac>(?:a|one)\s+(?:third|quarter)|two\s+thirds)"
+    r"|(?P<n>\d+(?:[.,]\d+)?)\s*(?:x|times)|x\s*(?P<n2>\d+(?:[.,]\d+)?))"
+    r"(?P<what>\s+(?:of\s+)?(?:that|it|this|the\s+(?:amount|distance|change))|\s+as\s+much|\s+that\s+much|\s+as\s+far)?"
     r"(?:\s+(?:please|instead))?$"
     r"|^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*cut\s+(?:it|that|this)\s+in\s+(?P<cut>half)$")
 """A change made k times as big ("double that", "twice as much", "make it half", "1.5 times
 that", "cut it in half", "go twice as far"): the change in effect is replaced by k times it
 (one history step)."""
 _SCALE_K = {"double": 2.0, "twice": 2.0, "triple": 3.0, "three times": 3.0, "half": 0.5}
+_FRACTION_K = {"a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25, "one quarter": 0.25, "two thirds": 2 / 3}
+"""Fractions a change can be scaled by ("make it a third", "only a quarter of that")."""
 
 
 def _scale_k(hit: re.Match, last: Change) -> float | None:
@@ -319,16 +322,65 @@ def _scale_k(hit: re.Match, last: Change) -> float | None:
     word = " ".join(hit.group("k").split())
     what = (hit.group("what") or "").strip()
     number = hit.group("n") or hit.group("n2")
-    if (number or word == "half") and not (what or hit.group("make")):
+    if (number or word == "half" or word in _FRACTION_K) and not (what or hit.group("make")):
         return None
     if what == "as far" and not all(_goes_on(m) for m in last.matches):
         return None
-    k = float(number.replace(",", ".")) if number else _SCALE_K[word]
+    k = float(number.replace(",", ".")) if number else _FRACTION_K.get(word) or _SCALE_K[word]
     return k if k > 0 else None
+_BARE_PART = re.compile(
+    r"^(?:(?:ok|okay|so|please|now|then|and|well|hmm)\s+)*(?P<k>half|(?:a|one)\s+(?:third|quarter)|two\s+thirds"
+    r"|(?P<n>0?[.,]\d+)\s*(?:x|times))(?:\s+of)?\s+(?:that|this)(?:\s+much)?(?:\s+please)?$")
+""""half that", "a third of that": a part of the change in effect, said without whether it
+is on top ("half that again": 6 cm down after 4 cm) or instead of it ("make it half": 2 cm
+down in all, so 2 cm back up). Our data authors read it both ways (set 4: on top; the
+first dev set: instead), and the two readings move opposite ways, so it is asked about
+(`_ask_part`); "make it half", "only half that", "half that again" say which."""
+AMBIGUOUS_FOLLOWUP = "followup_amount_ambiguous"
+"""The reason of a follow-up whose amount reads two ways (on top of the change in effect
+or instead of it); the question says both and what to say for each."""
+
+
+def _part_k(hit: re.Match) -> float | None:
+    if hit.group("n"):
+        k = float(hit.group("n").replace(",", "."))
+        return k if 0 < k < 1 else None
+    word = " ".join(hit.group("k").split())
+    return 0.5 if word == "half" else _FRACTION_K[word]
+
+
+def _part_words(k: float) -> str:
+    return {0.5: "half", 0.25: "a quarter"}.get(k) or ("a third" if abs(k - 1 / 3) < 1e-9 else
+                                                        "two thirds" if abs(k - 2 / 3) < 1e-9 else f"{k:g} times")
+
+
+def _ask_part(text: str, last: Change, k: float) -> Resolution:
+    """"half that": both readings, with what to say for each (see `_BARE_PART`). A
+    minimum distance is a target, so only "instead" reads: that one is applied."""
+    on_top = _scale_change(text, last, k, on_top=True)
+    instead = _scale_change(text, last, k, on_top=False)
+    if on_top.action != "apply":
+        return instead
+    n, part = last.turn_index + 1, _part_words(k)
+    cue = "half that again" if k == 0.5 else f"{part} of that again"
+    return Resolution("ask_amount", "scale", resolved_from=last.turn_index, reason=AMBIGUOUS_FOLLOWUP,
+                      explanation=f"{text!r} could mean {part} of turn {n}'s change again, on top of it "
+                                  f"({_say_amounts(on_top.matches)} more), or turn {n}'s change made {part} as big "
+                                  f"({_say_amounts(instead.matches)} instead of {_say_amounts(last.matches)}, which "
+                                  f"takes part of it back). Say '{cue}' or 'make it {part}'")
+
+
 _HALF_AGAIN = re.compile(
-    r"^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*(?:half\s+(?:as\s+much\s+|that\s+|of\s+that\s+)?"
-    r"(?:again|more)|another\s+half(?:\s+of\s+(?:that|it))?|half\s+as\s+much\s+(?:again|more))(?:\s+please)?$")
-""""half as much again", "another half": half of the change in effect, on top."""
+    r"^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*(?:(?P<k>half|(?:a|one)\s+(?:third|quarter)|two\s+thirds)\s+"
+    r"(?:as\s+much\s+|that\s+|of\s+that\s+)?(?:again|more)|another\s+(?P<k2>half|third|quarter)(?:\s+of\s+(?:that|it))?"
+    r"|half\s+as\s+much\s+(?:again|more))(?:\s+please)?$")
+""""half as much again", "another half", "a third of that again": that part of the change
+in effect, on top."""
+
+
+def _again_k(hit: re.Match) -> float:
+    word = " ".join((hit.group("k") or hit.group("k2") or "half").split())
+    return 0.5 if word == "half" else _FRACTION_K.get(word) or _FRACTION_K["a " + word]
 _SCALED_AGAIN = re.compile(
     r"^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*(?:(?:the\s+)?same\s+(?:again|thing)|again|do\s+(?:it|that|this)"
     r"\s+again|once\s+more|repeat\s+(?:it|that|this))\s+(?:but\s+)?(?P<k>twice|double|three\s+times|triple|half)"
@@ -341,6 +393,25 @@ _OPPOSITE_WORDS = {"no", "nope", "the", "please", "go", "do", "it", "that", "way
                    "sorry", "in", "direction", "opposite", "other", "wrong", "round", "around", "reverse", "side",
                    "you", "went", "move", "instead", "one", "try", "should", "be", "oops", "not", "it's", "its",
                    "was", "is", "wanted", "want", "to", "of", "that's", "thats", "a", "bit", "little", "exact"}
+
+_MISTAKE_CUE = re.compile(r"\b(?:no|nope|nah|wrong|oops|sorry|meant|mean|instead|rather|should|wanted|actually|"
+                         r"make\s+it|not\s+that)\b")
+"""Words that make "the other way, 3 cm" a correction of a mistake: instead of the change
+in effect ("no, the other way, 3 cm", "wrong way, 3 cm")."""
+
+
+def _ask_other_way(text: str, last: Change, matches: tuple[FeatureMatch, ...], words: str) -> Resolution:
+    """"the other way, 3 cm" after "move right 2 cm", with no word of a mistake: 3 cm left
+    from where the path is now (set 4's reading: 1 cm left of the start) or 3 cm left
+    instead of the 2 cm right (the first dev set's: 5 cm from now). Both go the same way
+    but by different amounts, and our data authors read it both ways, so it is asked."""
+    n, said = last.turn_index + 1, _say(matches)
+    return Resolution("ask_amount", "opposite", resolved_from=last.turn_index, reason=AMBIGUOUS_FOLLOWUP,
+                      explanation=f"{text!r} could mean {said} by {words} from where the path is now (on top of "
+                                  f"turn {n}'s {_say_amounts(last.matches)}) or {said} by {words} instead of turn "
+                                  f"{n}'s change. Say '{said} {words}' for the first or 'no, the other way, {words}' "
+                                  "for the second")
+
 
 _REVERSE_BY = re.compile(r"^(?:(?:no|ok|so|now|please)\s+)*reverse\s+(?:it|that|this)\b")
 """"reverse it, 2 cm": the other way by an amount; alone, "reverse it" may mean running the
@@ -513,11 +584,18 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
             return Resolution("nothing", "scale", explanation="there is no change to repeat yet")
         k = {"twice": 2.0, "double": 2.0, "three times": 3.0, "triple": 3.0, "half": 0.5}[" ".join(again["k"].split())]
         return _scale_change(text, last, k, on_top=True)
-    scale = _SCALE_CUE.fullmatch(norm)
-    if _HALF_AGAIN.fullmatch(norm):
+    part = _BARE_PART.fullmatch(norm)
+    k = None if part is None else _part_k(part)
+    if k is not None:
         if last is None:
             return Resolution("nothing", "scale", explanation="there is no change to scale yet")
-        return _scale_change(text, last, 0.5, on_top=True)
+        return _ask_part(text, last, k)
+    scale = _SCALE_CUE.fullmatch(norm)
+    half_again = _HALF_AGAIN.fullmatch(norm)
+    if half_again:
+        if last is None:
+            return Resolution("nothing", "scale", explanation="there is no change to scale yet")
+        return _scale_change(text, last, _again_k(half_again), on_top=True)
     k = None if scale is None or last is None else _scale_k(scale, last)
     if k is not None:
         return _scale_change(text, last, k, on_top=False)
@@ -569,6 +647,8 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                                       explanation=problem.question, reason=problem.reason)
             flipped.append(other)
         matches = tuple(flipped)
+        if length and not _MISTAKE_CUE.search(norm) and any(m.amount is not None for m in last.matches):
+            return _ask_other_way(text, last, matches, mods.words[0])
         return Resolution("replace", "opposite", matches, last.turn_index,
                           f"{quoted} is the other way: {_say(matches)} instead of {_say(last.matches)} "
                           f"(turn {last.turn_index + 1})")
@@ -778,7 +858,11 @@ def _scaled_words(m: FeatureMatch, k: float) -> str:
     if k == 1:
         return m.amount_words
     words = m.amount_words.removeprefix("by ") or "the amount"
-    return f"half of {words}" if k == 0.5 else f"{k:g} times {words}"
+    return f"{_part_words(k)} of {words}" if _is_fraction(k) else f"{k:g} times {words}"
+
+
+def _is_fraction(k: float) -> bool:
+    return any(abs(k - f) < 1e-9 for f in (0.5, *_FRACTION_K.values()))
 
 
 def _scale_change(text: str, last: Change, k: float, *, on_top: bool) -> Resolution:
@@ -810,11 +894,11 @@ def _scale_change(text: str, last: Change, k: float, *, on_top: bool) -> Resolut
             out.append(replace(m, intensity=m.intensity * k, text=text))
     matches = tuple(out)
     if on_top:
-        part = "half of" if k == 0.5 else f"{k:g} times"
+        part = f"{_part_words(k)} of" if _is_fraction(k) else f"{k:g} times"
         return Resolution("apply", "scale", matches, last.turn_index,
                           f"{text!r} adds {part} turn {last.turn_index + 1}'s change: {_say_amounts(matches)}")
     return Resolution("replace", "scale", matches, last.turn_index,
-                      f"{text!r} makes turn {last.turn_index + 1}'s change {'half' if k == 0.5 else f'{k:g} times'} as big: "
+                      f"{text!r} makes turn {last.turn_index + 1}'s change {_part_words(k) if _is_fraction(k) else f'{k:g} times'} as big: "
                       f"{_say_amounts(matches)} "
                       "instead")
 
@@ -956,6 +1040,8 @@ def _followup_and_more(text: str, last: Change | None, features: Sequence[Featur
     for cut in range(1, len(parts)):
         head = ", ".join(parts[:cut])
         first = read_followup(head, last, features, object_names, scene)
+        if first is not None and first.reason == AMBIGUOUS_FOLLOWUP:
+            return first  # "half that and 3 cm forward": asked whole, never the fresh part alone
         if first is None or first.action not in ("apply", "replace"):
             continue
         results = [match(p) for p in parts[cut:]]

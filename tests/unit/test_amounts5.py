@@ -154,3 +154,82 @@ def test_a_direction_before_by_an_amount_is_read_as_the_direction(new_session, s
 def test_right_by_an_object_still_names_no_way(new_session):
     reply = new_session("demo.json").handle("nudge it right by the cup")
     assert reply.kind == "question", reply.text
+
+
+# --- follow-ups our data authors read two ways: asked, never guessed -------------------------
+# "half that" after "go down 4 cm": set 4 labels 2 cm more down, the first dev set (after "go up
+# 4 cm") 2 cm up in all, i.e. 2 cm back; the two move opposite ways. "the other way, 3 cm":
+# set 4 labels 3 cm from where the path is, the first dev set 3 cm instead of the change.
+
+def _end(session):
+    return session.current.trajectory.positions[-1].copy()
+
+
+@pytest.mark.parametrize("first, line", [
+    ("lower it 6 cm", "half that"),
+    ("raise it by 2 cm", "ok, half of that"),
+    ("move 3 cm to the left", "a third of that"),
+    ("go 30% slower", "half that much"),
+    ("stay 4 cm further from the bowl", "0.5 times that"),
+])
+def test_a_bare_part_of_the_change_asks_on_top_or_instead(new_session, first, line):
+    session = new_session("demo.json")
+    session.handle(first)
+    before = session.current
+    reply = session.handle(line)
+    assert reply.kind == "question" and session.current is before, reply.text
+    assert "again, on top of it" in reply.text and "as big" in reply.text and "takes part of it back" in reply.text
+    assert reply.turn["amounts"] and all(r["status"] == "asked" for r in reply.turn["amounts"])
+
+
+@pytest.mark.parametrize("first, line, k, on_top", [
+    ("lower it 6 cm", "make it half", 0.5, False),
+    ("lower it 6 cm", "half that again", 0.5, True),
+    ("lower it 6 cm", "only a third of that", 1 / 3, False),
+    ("lower it 6 cm", "a third of that again", 1 / 3, True),
+    ("lower it 6 cm", "another quarter", 0.25, True),
+])
+def test_a_part_said_with_which_reading_is_applied_that_way(new_session, first, line, k, on_top):
+    session = new_session("demo.json")
+    start = _end(session)
+    session.handle(first)
+    reply = session.handle(line)
+    assert reply.kind == "applied", reply.text
+    down = float((start - _end(session))[2])
+    assert down == pytest.approx(0.06 * (1 + k) if on_top else 0.06 * k, abs=1e-3)
+    assert session.cursor == (2 if on_top else 1)
+
+
+def test_a_bare_part_in_a_compound_asks_for_the_whole_line(new_session):
+    session = new_session("demo.json")
+    session.handle("go up 4 cm")
+    before = session.current
+    reply = session.handle("half of that and 2 cm to the left")
+    assert reply.kind == "question" and session.current is before, reply.text
+
+
+@pytest.mark.parametrize("first, line", [
+    ("shift it 2 cm to the right", "the other way, 4 cm"),
+    ("raise it 3 cm", "reverse it, 1 cm"),
+    ("lift it 0.1", "the opposite, 0.03"),
+    ("come 2 cm closer to the bowl", "opposite direction by 1 cm"),
+    ("move back 2 cm", "other direction by 1 inch"),
+])
+def test_the_other_way_by_an_amount_without_a_mistake_word_asks(new_session, first, line):
+    session = new_session(str(ROOT / LATTE_RULE) if "0." in line else "demo.json")
+    session.handle(first)
+    before = session.current
+    reply = session.handle(line)
+    assert reply.kind == "question" and session.current is before, reply.text
+    assert "from where the path is now" in reply.text and "instead of turn 1's change" in reply.text
+
+
+@pytest.mark.parametrize("line", ["no, the other way, 3 cm", "wrong way, 3 cm", "sorry, I meant the other way, 3 cm",
+                                  "the other way instead, 3 cm"])
+def test_the_other_way_by_an_amount_as_a_mistake_replaces_the_change(new_session, line):
+    session = new_session("demo.json")
+    start = _end(session)
+    session.handle("move right 2 cm")
+    reply = session.handle(line)
+    assert reply.kind == "applied" and session.cursor == 1, reply.text
+    assert float((_end(session) - start) @ session.scene.frame.direction("left")) == pytest.approx(0.03, abs=1e-3)

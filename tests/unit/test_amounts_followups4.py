@@ -179,7 +179,7 @@ def test_the_judge_excuses_a_refusal_only_with_its_reason_and_the_value_kept():
 def test_reverse_it_with_a_length_is_the_other_way_and_alone_stays_unsupported(plain):
     start = _end(plain)
     plain.handle("raise it by 3 cm")
-    reply = plain.handle("reverse that, 1 cm")
+    reply = plain.handle("no, reverse that, 1 cm")  # without the "no": on top or instead? asked (test_amounts5)
     assert reply.kind == "applied" and plain.cursor == 1, reply.text
     assert (_end(plain) - start)[UP] == pytest.approx(-0.01, abs=1e-3)
     assert plain.handle("reverse it").turn["reason"] == "unsupported"
@@ -195,7 +195,7 @@ def _speed(session):
 @pytest.mark.parametrize("first, line, total", [
     ("make it half as fast", "the other way", 2.0),  # was "move faster" at x0.5: slower, the wrong way
     ("go 40% slower", "too much", 0.6 ** 0.5),
-    ("go 40% slower", "half that", 0.6 ** 0.5),
+    ("go 40% slower", "only half that", 0.6 ** 0.5),  # bare "half that" is asked (test_amounts5)
     ("go 30% faster", "no, 15%", 1.15),
     ("make it 4 times slower", "no, two times", 0.5),
 ])

@@ -535,9 +535,10 @@ def _closest(s, name):
     return float(np.min(np.linalg.norm(s.current.trajectory.positions - centre, axis=1)))
 
 
-@pytest.mark.parametrize("line", ["the other way, 3 cm", "opposite direction by 3 cm", "3 cm the other way"])
+@pytest.mark.parametrize("line", ["no, the other way, 3 cm", "wrong direction, by 3 cm", "oops, 3 cm the other way"])
 def test_the_other_way_with_an_amount_replaces_by_that_amount(templates, real_encoder, line):
-    """Never read as a fresh line ('opposite direction by 1 cm' once moved the path back)."""
+    """Never read as a fresh line ('opposite direction by 1 cm' once moved the path back).
+    Said as a mistake; without one ("the other way, 3 cm") it is asked (test_amounts5)."""
     s = _session(templates, real_encoder)
     d0 = _closest(s, "cup")
     s.handle("stay 2 cm further from the cup")
