@@ -140,6 +140,14 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
                 rf"(?:down\s+)?(?:in|by)\s+(?:a\s+)?half\b", re.I), 0.5),
     (re.compile(rf"\bhalf\s+again\s+as\s+(?:{_FAST})\b", re.I), 1.5),
     (re.compile(rf"\bhalf\s+(?:the\s+)?(?:{_SPEED_NOUN}|as\s+(?:{_FAST}))\b", re.I), 0.5),
+    # "a third as fast", "two thirds as quick": the new speed as a fraction of the old
+    (re.compile(rf"\b(?P<frac>{_FRACTION})\s+as\s+(?:{_FAST})\b", re.I), "fraction_of"),
+    # "take twice as long", "in half the time", "three times the time": a factor of the
+    # duration, so the speed changes by its inverse
+    # (after a word of taking time: "half the time it hits the cup" is how often)
+    (re.compile(rf"\b(?:take[sn]?|taking|took|last(?:s|ing)?|in|within)\s+(?:(?:about|roughly|only|just)\s+)?"
+                rf"(?P<n>twice|double|triple|thrice|half|{_FRACTION}|{_NUMERAL}\s*(?:x|times))\s+"
+                r"(?:as\s+long|(?:of\s+)?the\s+(?:time|duration))\b", re.I), "duration"),
     # "at a quarter of the speed", "three-quarter speed": the new speed as a fraction of the old
     (re.compile(rf"\b(?P<frac>{_FRACTION})\s+(?:of\s+)?(?:the\s+|its\s+)?(?:current\s+|normal\s+|original\s+)?"
                 rf"{_SPEED_NOUN}\b{_NOT_A_CHANGE_NOUN}", re.I), "fraction_of"),
@@ -322,6 +330,12 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
     say which way (then the amount is asked about)."""
     if isinstance(kind, float):
         return kind
+    if kind == "duration":
+        raw = " ".join(m.group("n").lower().split())
+        n = {"twice": 2.0, "double": 2.0, "triple": 3.0, "thrice": 3.0}.get(raw) or _FRACTIONS.get(raw)
+        if n is None:
+            n = _number(re.sub(r"\s*(?:x|times)$", "", raw))
+        return 1.0 / n if n > 0 and n != 1 else None
     if kind == "percent_to":
         n = _number(m.group("n"))
         return n / 100.0 if n > 0 and _SPEED_CONTEXT.search(text) else None
@@ -389,7 +403,7 @@ def find_quantities(text: str, object_names=()) -> list[Quantity]:
 def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity, ...]:
     """`find_quantities`, remembered (Quantity is frozen): one line is read for amounts
     several times (the scope check, the modifiers, the compound parts)."""
-    text = _mask(text, object_names)
+    text = _HYPHENATED_FACTOR.sub(lambda m: m.group(1) + " ", _mask(text, object_names))  # same length
     taken = [False] * len(text)
     found: list[Quantity] = []
 
@@ -460,6 +474,10 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
             add(Quantity("unknown", float("nan"), text[start:end], (start, end)))
     found.sort(key=lambda q: q.span)
     return tuple(_approximate(_with_role(q, text), text) for q in found)
+
+
+_HYPHENATED_FACTOR = re.compile(r"\b(half|and|a|one|two|three|quarter)-(?=(?:and|a|half|speed|pace|times?)\b)", re.I)
+"""Hyphens inside factor words ("half-speed", "one-and-a-half times"): read as spaces."""
 
 
 def _reading(words: str, value: float, unit: str) -> str:

@@ -233,3 +233,38 @@ def test_the_other_way_by_an_amount_as_a_mistake_replaces_the_change(new_session
     reply = session.handle(line)
     assert reply.kind == "applied" and session.cursor == 1, reply.text
     assert float((_end(session) - start) @ session.scene.frame.direction("left")) == pytest.approx(0.03, abs=1e-3)
+
+
+# --- factors in words: a fraction "as fast", hyphens, and a factor of the duration -----------
+
+from extract_chat.language.intensity import parse_modifiers  # noqa: E402
+
+
+@pytest.mark.parametrize("line, factor", [
+    ("a third as fast", 1 / 3), ("go two thirds as quick", 2 / 3), ("a quarter as fast near the cup", 0.25),
+    ("half-speed please", 0.5), ("quarter-speed from here", 0.25), ("one-and-a-half times as quick", 1.5),
+    ("two-and-a-half times slower", 0.4),
+    ("take twice as long", 0.5), ("let it take three times as long", 1 / 3), ("finish in half the time", 2.0),
+    ("do it in a third of the time", 3.0), ("it should take 1.5 times as long", 1 / 1.5),
+])
+def test_factor_words_are_read_as_the_new_speed_over_the_old(line, factor):
+    mods = parse_modifiers(line)
+    assert mods.factor == pytest.approx(factor) and mods.count == 1, mods
+
+
+@pytest.mark.parametrize("line", ["half the time it goes too close to the cup", "make the path twice as long",
+                                  "twenty-five mm lower"])
+def test_words_like_a_factor_of_time_that_are_not_one_stay_as_they_were(line):
+    assert parse_modifiers(line).factor is None
+
+
+@pytest.mark.parametrize("line, factor", [
+    ("go a third as fast", 1 / 3), ("take twice as long, please", 0.5), ("half-speed for the whole thing", 0.5),
+    ("let the whole motion take three times as long", 1 / 3),
+])
+def test_a_factor_in_words_sets_the_duration_ratio(new_session, line, factor):
+    session = new_session("demo.json", robot="xarm6")
+    before = session.current
+    reply = session.handle(line)
+    assert reply.kind == "applied", reply.text
+    assert before.plan.duration_s / session.current.plan.duration_s == pytest.approx(factor, rel=0.03)
