@@ -210,7 +210,7 @@ _REPEAT_WORDS = _INTENSITY_WORDS | {"more", "again", "keep", "going", "carry", "
                                     "an", "additional", "by", "move", "push", "take",
                                     # fillers around an amount: "another 2 cm of that", "do that again but 1 cm",
                                     # "again, only 1 cm this time", "repeat it with 3 cm", "1 cm more on top"
-                                    "of", "but", "with", "only", "top", "amount", "distance", "as", "before"}
+                                    "of", "but", "with", "only", "top", "amount", "distance", "as", "before", "plus"}
 
 _TAKE_BACK_CUE = re.compile(
     r"\b(?:too\s+(?:much|far|many|big|strong|hard)|less|not\s+(?:quite\s+)?(?:that|so|as|this)\s+(?:much|far)|"
@@ -279,13 +279,14 @@ def _speed_sign(m: FeatureMatch) -> int:
 
 _RE_AMOUNT_CUE = re.compile(r"\b(?:no|nope|actually|instead|rather|make\s+(?:it|that|this)|meant|mean|only|"
                             r"just|sorry|oops|wait|i\s+said|should\s+be|(?:would|will)\s+do|is\s+enough|"
-                            r"is\s+plenty|suffices?)\b")
+                            r"is\s+plenty|suffices?|in\s+(?:total|all)|altogether|all\s+together|overall|a\s+total\s+of)\b")
 _RE_AMOUNT_WORDS = {"no", "nope", "actually", "instead", "rather", "make", "it", "that", "this", "i", "meant", "mean",
                     "only", "just", "sorry", "oops", "wait", "please", "do", "try", "let's", "lets", "say", "by",
                     "of", "the", "a", "an", "then", "one", "change", "amount", "distance", "hmm", "well",
                     "said", "should", "be", "would", "will", "is", "enough", "plenty", "suffice", "suffices",
-                    "have", "been", "it's", "its", "was"}
-"""A line that is an amount and these words only ("no, 4 cm", "make it 4 cm instead")."""
+                    "have", "been", "it's", "its", "was", "in", "total", "all", "altogether", "together", "overall"}
+"""A line that is an amount and these words only ("no, 4 cm", "make it 4 cm instead", "6 cm
+in total": the change in effect by this amount, from where it started)."""
 _SET_CUE = re.compile(r"\b(?:only|instead|rather|make\s+(?:it|that|this)|should\s+be|(?:would|will)\s+do|"
                      r"is\s+enough|is\s+plenty|suffices?)\b")
 _SET_AFTER_LESS_WORDS = {"less", "too", "much", "far", "enough", "big", "is", "was", "that's", "thats", "it's",

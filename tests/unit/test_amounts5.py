@@ -268,3 +268,31 @@ def test_a_factor_in_words_sets_the_duration_ratio(new_session, line, factor):
     reply = session.handle(line)
     assert reply.kind == "applied", reply.text
     assert before.plan.duration_s / session.current.plan.duration_s == pytest.approx(factor, rel=0.03)
+
+
+# --- follow-ups: "plus another 5 mm" repeats, "6 cm in total" sets the amount -------------
+
+def _left(session, start):
+    return float((_end(session) - start) @ session.scene.frame.direction("left"))
+
+
+@pytest.mark.parametrize("line, on_top", [("plus another 5 mm", 0.005), ("plus 1 cm more", 0.01),
+                                          ("and plus another centimetre", 0.01)])
+def test_plus_before_a_repeat_amount_is_that_much_more(new_session, line, on_top):
+    session = new_session("demo.json")
+    session.handle("shift it 4 cm to the left")
+    start = _end(session)
+    reply = session.handle(line)
+    assert reply.kind == "applied" and reply.turn["resolved_from"] == 0, reply.text
+    assert _left(session, start) == pytest.approx(on_top, abs=1e-3)
+
+
+@pytest.mark.parametrize("line, total", [("6 cm in total", 0.06), ("make it 3 cm altogether", 0.03),
+                                         ("a total of 5 cm", 0.05), ("2 cm overall", 0.02), ("in all, 7 cm", 0.07)])
+def test_an_amount_in_total_sets_the_change_from_where_it_started(new_session, line, total):
+    session = new_session("demo.json")
+    start = _end(session)
+    session.handle("shift it 4 cm to the left")
+    reply = session.handle(line)
+    assert reply.kind == "applied" and session.cursor == 1, reply.text
+    assert _left(session, start) == pytest.approx(total, abs=1e-3)
