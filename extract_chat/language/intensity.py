@@ -74,7 +74,8 @@ _PART = rf"(?:(?:{_CARDINAL}|an?)\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse
 """A fraction in words: "two tenths", "a quarter" (a speed factor when it says which way
 first: "a third slower")."""
 _NUMERAL = rf"(?:{_POINT}|{_PART}|(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
-_WORDS = (rf"{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|a\s+couple(?:\s+of)?|another|an?")
+_WORDS = (rf"{_PART}\s+of\s+(?:an?\s+)?|{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|"
+          r"a\s+couple(?:\s+of)?|another|an?")
 """What may stand before a unit: a number, "half a(n)", "a quarter of a(n)", "a couple
 of" (read as 2, and said so), "a"/"an"/"another" (one: "an inch", "another centimetre")."""
 _BARE_WORDS_RE = rf"(?!one\b(?!\s+(?:and\s+a\s+half|point|tenths?|quarters?|thirds?|fifths?|hundredths?)\b)){_NUMERAL}"
@@ -186,6 +187,9 @@ _FASTER_WORDS = re.compile(rf"\b(?:{_FAST}|speed(?:ing)?\s+(?:it\s+|things\s+|th
 _SPEED_CONTEXT = re.compile(rf"\b(?:speed|pace|velocity|{_FAST}|slow(?:er|ly|ing|s|ed)?|slow\s+down|speed\s+up|"
                             r"accelerat\w*|decelerat\w*)\b", re.I)
 
+_GOOD = r"(?:\s+(?:a\s+)?(?:good|full|solid|safe|clear|generous))"
+"""Words that stress a minimum without changing it ("stay a good 20 cm away", "give the
+bowl a full 10 cm")."""
 _STAY = r"(?:keep|stay|remain|be|hold|maintain|leave)(?:\s+(?:it|yourself|the\s+(?:arm|gripper|path|robot|hand)))?"
 _MIN_BEFORE = re.compile(
     r"(?:at\s+least|no\s+less\s+than|not\s+less\s+than|a\s+minimum\s+of|minimum(?:\s+of)?|"
@@ -194,9 +198,9 @@ _MIN_BEFORE = re.compile(
     r"(?:never|not|don'?t|do\s+not)\s+(?:get\s+|come\s+|go\s+|move\s+|be\s+|pass\s+)?within|"
     rf"{_STAY}\s+(?:more|further|farther)\s+than|{_STAY}\s+over|"
     rf"{_STAY}\s+(?:an?\s+)?(?:distance|clearance|gap|separation)\s+of|{_STAY}\s+an?|{_STAY})"
-    rf"(?:\s+{_APPROX})?\s*$", re.I)
+    rf"(?:\s+{_APPROX})?{_GOOD}?\s*$", re.I)
 """The words before a minimum distance ("at least", "keep", "never closer than", "don't
-come within", "a minimum clearance of")."""
+come within", "a minimum clearance of", "stay a good")."""
 _MIN_AFTER = re.compile(
     r"^\s*(?:or\s+more\s+)?(?:(?:away|clear)\s+|(?:of\s+)?(?:distance|clearance|gap|space|room|separation)\s+)?"
     r"(?:from|of|to|between|around)\b", re.I)
@@ -273,6 +277,8 @@ def _number(raw: str) -> float:
     fraction), words ("twenty-five"), "... and a half", "half a", "a quarter of an",
     "a couple of", "a"/"an"."""
     raw = " ".join(raw.lower().replace("-", " ").split())
+    if any(w in _PARTS for w in raw.split()):  # "three quarters of an" (inch) is three quarters
+        raw = re.sub(r"\s+of(?:\s+an?)?$", "", raw)
     words = raw.split()
     if len(words) == 2 and words[1] in _PARTS:  # "two tenths", "a quarter"
         count = 1.0 if words[0] in ("a", "an") else float(_WORD_VALUES.get(words[0], 0))
@@ -678,8 +684,13 @@ _SELF = r"(?:it|you|yourself|the\s+(?:arm|gripper|robot|hand|path|tool|end[\s-]+
 _BETWEEN_SELF_RE = re.compile(rf"\bbetween\s+{_SELF}\s+and\s+(?=\S)", re.I)
 _BETWEEN_SELF_AFTER_RE = re.compile(rf"\bbetween\s+(?P<obj>(?:(?!\band\b)[\w'-]+\s+){{1,4}}?)and\s+{_SELF}\b", re.I)
 _GIVE_ROOM_RE = re.compile(
-    rf"\bgive\s+(?P<obj>(?:(?!\b(?:{_NUMERAL})\b)[\w'-]+\s+){{1,4}}?)(?:at\s+least\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*"
-    rf"(?:{_UNIT_RE}))\s+(?:of\s+)?(?P<noun>room|space|clearance|berth|margin|distance)\b", re.I)
+    rf"\bgive\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|at|a)\b)[\w'-]+\s+){{1,4}}?)(?P<least>at\s+least\s+)?"
+    rf"(?P<good>(?:a\s+)?(?:good|full|solid|safe|clear|generous)\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*"
+    rf"(?:{_UNIT_RE}))(?:\s+(?:of\s+)?(?P<noun>room|space|clearance|berth|margin|distance)\b"
+    # no noun: only after "at least" or "a good" (the conditionals), and at the end of a clause
+    r"|(?(least)|(?(good)|(?!)))(?=\s*(?:[,.;!?]|$|\s+(?:and|then|but|please|too)\b)))", re.I)
+""""give the jug 10 cm of room"; without the noun only with "at least" or "a good" ("give the
+bowl at least 15 cm", "give the cup a good 10 cm"), where nothing else can be meant."""
 _TRAILING_AT_LEAST_RE = re.compile(
     rf"(?<![\w.])(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))(?P<rest>\s+(?:away\s+|clear\s+)?from\s+"
     r"(?:(?!\b(?:and|then|but)\b)[^,;])*?)\s*,?\s+(?:at\s+(?:the\s+)?(?:least|minimum|very\s+least)|minimum)\b", re.I)

@@ -296,3 +296,37 @@ def test_an_amount_in_total_sets_the_change_from_where_it_started(new_session, l
     reply = session.handle(line)
     assert reply.kind == "applied" and session.cursor == 1, reply.text
     assert _left(session, start) == pytest.approx(total, abs=1e-3)
+
+
+# --- lengths and minimum distances in more words -----------------------------------------
+
+@pytest.mark.parametrize("line, metres", [
+    ("raise it by three quarters of an inch", 0.75 * 0.0254), ("lower it two thirds of a centimetre", 0.02 / 3),
+    ("go left a quarter of an inch", 0.25 * 0.0254), ("a third of a centimetre forward", 0.01 / 3),
+])
+def test_a_fraction_of_a_unit_is_one_length(line, metres):
+    mods = parse_modifiers(line)
+    assert mods.count == 1 and mods.amount_m == pytest.approx(metres), mods
+
+
+@pytest.mark.parametrize("line, obj, metres", [
+    ("stay a good 20 cm away from the apple", "apple", 0.2), ("keep a full 15 cm from the bowl", "bowl", 0.15),
+    ("give the bowl at least 15 cm", "bowl", 0.15), ("give the cup a good 16 cm", "cup", 0.16),
+    ("stay at least a solid 16 cm from the bowl", "bowl", 0.16),
+])
+def test_stressed_and_given_minimum_distances_are_minimums(new_session, line, obj, metres):
+    """"a good 20 cm away" was a change of 20 cm (of which the path did 3.5 cm); "give the
+    bowl at least 15 cm" asked what was meant."""
+    session = new_session("demo.json")
+    reply = session.handle(line)
+    assert reply.kind == "applied", reply.text
+    rec = reply.turn["features"][0]
+    assert rec["min_distance"] == pytest.approx(metres) and rec["amount"] is None, rec
+    thing = session.scene.find_object(obj)
+    got = judge._segment_distance(session.current.trajectory.positions, thing.position) - thing.size_radius_m
+    assert got >= metres * (1 - judge.MIN_DISTANCE_SLACK)
+
+
+def test_give_an_object_a_length_with_no_word_of_room_is_left_as_it_was():
+    from extract_chat.language.intensity import reword_clearance
+    assert reword_clearance("give the bowl 15 cm") == "give the bowl 15 cm"
