@@ -66,8 +66,12 @@ _DIGITS = r"\d{1,3}(?:,\d{3})+(?![\d,])|\d+,\d{1,2}(?![\d,])|\d+/\d+|\d+(?:\.\d+
 "1/2" (a fraction), "2.5", ".5"."""
 _HALF = r"(?:\s+and\s+a\s+half)"
 _DIGIT_WORD = r"(?:zero|oh|nought|one|two|three|four|five|six|seven|eight|nine)"
-_POINT = rf"(?:(?:{_CARDINAL}|nought|oh)\s+point(?:\s+{_DIGIT_WORD})+)"
-"""A decimal in words: "zero point one", "two point five"."""
+_NOT_AFTER_POINT = "".join(rf"(?<!\b{w}\s)" for w in ("the", "that", "this", "a", "one", "some", "any", "each", "what",
+                                                           "no", "which", "every", "my", "your", "its", "to", "at"))
+_POINT = (rf"(?:(?:{_CARDINAL}|nought|oh)\s+point(?:\s+{_DIGIT_WORD})+"
+          rf"|{_NOT_AFTER_POINT}\bpoint(?:\s+{_DIGIT_WORD})+)")
+"""A decimal in words: "zero point one", "two point five", "point one" (not "at that
+point one more")."""
 _PARTS = {"tenth": 0.1, "tenths": 0.1, "hundredth": 0.01, "hundredths": 0.01, "fifth": 0.2, "fifths": 0.2,
           "quarter": 0.25, "quarters": 0.25, "third": 1 / 3, "thirds": 1 / 3}
 _PART = rf"(?:(?:{_CARDINAL}|an?)\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse=True))})\b)"
@@ -283,8 +287,9 @@ def _number(raw: str) -> float:
     if len(words) == 2 and words[1] in _PARTS:  # "two tenths", "a quarter"
         count = 1.0 if words[0] in ("a", "an") else float(_WORD_VALUES.get(words[0], 0))
         return count * _PARTS[words[1]]
-    if " point " in f" {raw} ":  # "zero point one"
-        whole, _, digits = raw.partition(" point ")
+    if " point " in f" {raw} ":  # "zero point one", "point one"
+        whole, _, digits = f" {raw}".partition(" point ")
+        whole = whole.strip() or "nought"
         head = 0.0 if whole in ("oh", "nought") else float(sum(_WORD_VALUES[w] for w in whole.split()))
         tail = "".join(str(_WORD_VALUES.get(w, 0)) for w in digits.split())
         return head + float(f"0.{tail}")

@@ -330,3 +330,26 @@ def test_stressed_and_given_minimum_distances_are_minimums(new_session, line, ob
 def test_give_an_object_a_length_with_no_word_of_room_is_left_as_it_was():
     from extract_chat.language.intensity import reword_clearance
     assert reword_clearance("give the bowl 15 cm") == "give the bowl 15 cm"
+
+
+# --- "point one": a decimal in words without its leading zero ----------------------------
+
+@pytest.mark.parametrize("line, value", [("go up point one", 0.1), ("shift it point two to the left", 0.2),
+                                         ("lower it by point zero five", 0.05), ("point two five higher", 0.25)])
+def test_a_decimal_in_words_without_its_zero_is_a_number(line, value):
+    """It was no amount at all: "go up point one" moved the plain step (0.07 units)."""
+    mods = parse_modifiers(line)
+    assert mods.count == 1 and mods.number == pytest.approx(value), mods
+
+
+@pytest.mark.parametrize("line", ["at that point one more time", "the point one", "go to the point one cm away"])
+def test_point_as_a_noun_is_no_decimal(line):
+    assert parse_modifiers(line).number is None
+
+
+def test_point_one_on_a_latte_file_moves_by_it(new_session):
+    session = new_session(str(ROOT / LATTE_RULE))
+    start = _end(session)
+    reply = session.handle("go up point one")
+    assert reply.kind == "applied", reply.text
+    assert float((_end(session) - start) @ session.scene.frame.direction("up")) == pytest.approx(0.1, abs=1e-3)
