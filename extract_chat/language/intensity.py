@@ -61,9 +61,11 @@ _TENS_WORDS = ("twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty
 _CARDINAL = (rf"(?:{'|'.join(_TENS_WORDS)})(?:[\s-]+(?:{'|'.join(_UNITS_WORDS[1:10])}))?"
              rf"|(?:{'|'.join(sorted(_UNITS_WORDS, key=len, reverse=True))})")
 """A number in words, nought to ninety-nine ("five", "twenty-five", "thirty two")."""
-_DIGITS = r"\d{1,3}(?:,\d{3})+(?![\d,])|\d+,\d{1,2}(?![\d,])|\d+/\d+|\d+(?:\.\d+)?|\.\d+"
-"""Digits: "1,000" (thousands), "2,5" (a decimal comma: one or two digits after it),
-"1/2" (a fraction), "2.5", ".5"."""
+_VULGAR = {"½": 0.5, "¼": 0.25, "¾": 0.75, "⅓": 1 / 3, "⅔": 2 / 3, "⅛": 0.125}
+_DIGITS = (r"\d+\s+\d+/\d+(?![\d/])|\d*[½¼¾⅓⅔⅛]|"
+           r"\d{1,3}(?:,\d{3})+(?![\d,])|\d+,\d{1,2}(?![\d,])|\d+/\d+|\d+(?:\.\d+)?|\.\d+")
+"""Digits: "1 1/2" and "1½" (a whole and a fraction), "1,000" (thousands), "2,5" (a
+decimal comma: one or two digits after it), "1/2" (a fraction), "2.5", ".5"."""
 _HALF = r"(?:\s+and\s+a\s+half)"
 _DIGIT_WORD = r"(?:zero|oh|nought|one|two|three|four|five|six|seven|eight|nine)"
 _NOT_AFTER_POINT = "".join(rf"(?<!\b{w}\s)" for w in ("the", "that", "this", "a", "one", "some", "any", "each", "what",
@@ -79,7 +81,7 @@ _PART = rf"(?:(?:{_CARDINAL}|an?)\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse
 first: "a third slower")."""
 _NUMERAL = rf"(?:{_POINT}|{_PART}|(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
 _WORDS = (rf"{_PART}\s+of\s+(?:an?\s+)?|{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|"
-          r"a\s+couple(?:\s+of)?|another|an?")
+          r"a\s+couple(?:\s+of)?|(?:(?:just\s+)?(?:a|an|one))\s+(?:single|whole|full)\s+|another|an?")
 """What may stand before a unit: a number, "half a(n)", "a quarter of a(n)", "a couple
 of" (read as 2, and said so), "a"/"an"/"another" (one: "an inch", "another centimetre")."""
 _BARE_WORDS_RE = rf"(?!one\b(?!\s+(?:and\s+a\s+half|point|tenths?|quarters?|thirds?|fifths?|hundredths?)\b)){_NUMERAL}"
@@ -296,8 +298,14 @@ def _number(raw: str) -> float:
     half = 0.0
     if raw.endswith(" and a half"):
         raw, half = raw[: -len(" and a half")], 0.5
-    if raw in ("a", "an", "another"):
-        return 1.0
+    if raw in ("a", "an", "another") or re.fullmatch(r"(?:a|an|one|just\s+one|just\s+a)\s+(?:single|whole|full)", raw):
+        return 1.0  # "an inch", "a single centimetre", "one whole inch"
+    if raw[-1:] in _VULGAR:  # "1½"
+        return float(raw[:-1] or 0) + _VULGAR[raw[-1]]
+    if re.fullmatch(r"\d+ \d+/\d+", raw):  # "1 1/2"
+        whole, frac = raw.split(" ")
+        top, bottom = frac.split("/")
+        return float(whole) + float(top) / float(bottom) if float(bottom) else float("nan")
     if raw == "half" or raw.startswith("half "):
         return 0.5
     if "quarter" in raw:

@@ -353,3 +353,16 @@ def test_point_one_on_a_latte_file_moves_by_it(new_session):
     reply = session.handle("go up point one")
     assert reply.kind == "applied", reply.text
     assert float((_end(session) - start) @ session.scene.frame.direction("up")) == pytest.approx(0.1, abs=1e-3)
+
+
+# --- one unit said as "a single / a whole centimetre", and mixed fractions ---------------
+
+@pytest.mark.parametrize("line, metres", [
+    ("up a single centimetre", 0.01), ("raise it a whole centimetre", 0.01), ("just one single millimetre lower", 0.001),
+    ("a full inch to the left", 0.0254), ("up 1 1/2 inches", 0.0381), ("up 1½ cm", 0.015), ("½ inch lower", 0.0127),
+    ("move 2 1/4 cm back", 0.0225),
+])
+def test_one_unit_in_words_and_mixed_fractions_are_one_length(line, metres):
+    """"a single centimetre" was no amount (the plain step moved); "1 1/2 inches" two."""
+    mods = parse_modifiers(line)
+    assert mods.count == 1 and mods.amount_m == pytest.approx(metres, rel=1e-3), mods
