@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from extract_chat.deformation.speed import SCALE_BASE
 from extract_chat.dialogue import planning
 from extract_chat.errors import InfeasibleTrajectory
 from extract_chat.language.intensity import parse_modifiers
@@ -27,11 +28,15 @@ if TYPE_CHECKING:
     from extract_chat.dialogue.history import Snapshot
 
 
-def asked_amounts(text: str, reason: str, question: str, scene, status: str = "asked") -> list[dict]:
+def asked_amounts(text: str, reason: str, question: str, scene, status: str = "asked", *,
+                  whole_line: bool = False) -> list[dict]:
     """The turn record of amounts asked about (or refused with the whole line): each
-    one's words, `status`, and the question or refusal (why it was not used as said)."""
+    one's words, `status`, and the question or refusal (why it was not used as said).
+    `whole_line`: the line is itself the amount ("half that" of the change in effect),
+    recorded as such when it holds no amount words of its own."""
     mods = parse_modifiers(text, [o.name for o in scene.objects])
-    return [{"words": w, "status": status, "reason": reason, "why": question} for w in mods.words[: mods.count]]
+    words = list(mods.words[: mods.count]) or ([text] if whole_line else [])
+    return [{"words": w, "status": status, "reason": reason, "why": question} for w in words]
 
 
 SHRINK_STEPS = 7
@@ -135,26 +140,30 @@ SPEED_CAP_TOLERANCE = 0.05
 
 
 def amount_records(steps, plan_before, plan_after, positions_before=None, *, status: str = "applied",
-                   why: str = "") -> list[dict]:
+                   why: str = "", asked_factors: dict | None = None) -> list[dict]:
     """One record per explicit amount: its words, the feature, asked and reached, whether
     (and why) it was capped, `status` (applied | capped | refused) and `note` (how the
     words were read: approximate, a range). A speed factor is measured where it matters
     on a robot, from the plans before and after: the ratio of the durations for the whole
     motion, of the two segment times around the waypoint closest to the object for a
-    local one (`positions_before` locates it)."""
+    local one (`positions_before` locates it). `asked_factors` ({feature id: factor}): the
+    factors said, where `reach_speed_factors` gave the deformation another scale."""
     out = []
     for step in steps:
         report = step.result.amount
         if report is None:
             continue
         rec = {"words": step.match.amount_words, "feature": step.match.feature.id, **report.to_json()}
+        if report.kind == "speed_factor" and asked_factors and step.match.feature.id in asked_factors:
+            rec["asked"] = asked_factors[step.match.feature.id]
         if report.kind == "speed_factor" and plan_before is not None and plan_after is not None:
             reached = planned_speed_ratio(plan_before, plan_after, step.match.feature.object, positions_before)
             if reached is not None:
                 rec["reached"] = reached
-                if plan_after.speed_capped and abs(reached / report.asked - 1) > SPEED_CAP_TOLERANCE:
+                if abs(reached / rec["asked"] - 1) > SPEED_CAP_TOLERANCE and (plan_after.speed_capped
+                                                                              or not rec.get("capped")):
                     rec["capped"] = True
-                    rec["why"] = ROBOT_CAP_WHY
+                    rec["why"] = ROBOT_CAP_WHY if plan_after.speed_capped else TIMING_WHY
         rec["status"] = status if status != "applied" else ("capped" if rec.get("capped") else "applied")
         if why and not rec.get("why"):
             rec["why"] = why
@@ -209,6 +218,87 @@ def planned_speed_ratio(plan_before, plan_after, obj=None, positions_before=None
 
 ROBOT_CAP_WHY = "capped by the robot's limits"
 """The reason of a whole-motion speed factor the robot stage capped (its `why`)."""
+TIMING_WHY = "the closest the robot's timing comes to it on this path"
+"""The reason of a speed factor the robot stage did not cap but whose planned ratio stays
+off after `reach_speed_factors` (the plan's timing is coupled along the path)."""
+SPEED_REACH_TOLERANCE = 0.02
+"""A planned speed ratio within this (relative) of the factor asked is left as it is."""
+SPEED_REACH_TRIES = 3
+"""Re-plans at most to bring a speed factor's planned ratio to the factor asked."""
+
+
+def _speed_steps(matches: Sequence[FeatureMatch]) -> list[int]:
+    return [i for i, m in enumerate(matches) if m.feature.template.deformation == "speed"]
+
+
+def _retuned(m: FeatureMatch, correction: float) -> FeatureMatch:
+    """`m` asking the robot for `correction` times the ratio it asked for: a factor
+    scales; a step said without one ("slower") moves its weight on the scale's exponent
+    (the deformation's ratio is SCALE_BASE ** (sign * w)), kept positive."""
+    if m.factor is not None:
+        return replace(m, factor=float(m.factor) * correction)
+    sign = 1.0 if float(m.feature.template.params.get("sign", 1)) >= 0 else -1.0
+    weight = float(m.intensity) + sign * float(np.log(correction) / np.log(SCALE_BASE))
+    return replace(m, intensity=max(weight, MIN_RETUNED_WEIGHT))
+
+
+MIN_RETUNED_WEIGHT = 0.05
+"""A step said without a factor is never retuned to no change (or the other way)."""
+
+
+def reach_speed_factors(session: Session, before: Snapshot, matches: Sequence[FeatureMatch], applied, plan):
+    """The matches, applied and plan with each speed step's scale adjusted until the
+    robot runs the ratio the step asked for (within `SPEED_REACH_TOLERANCE`): the factor
+    said ("half the speed"), or the deformation's own ratio for a step said without one
+    ("slower": x0.67), as the judge and the record measure it: durations for the whole
+    motion, the segments around the closest waypoint near an object. Why: the planner's
+    timing is coupled along the path, so a scale of x0.5 near the bowl in a line that also
+    bends the path near the apple ran at x0.61 there while the reply said x0.50. Each try
+    goes through the robot stage; the best feasible one is kept, and the matches keep what
+    was said (a follow-up repeats the person's factor, not the scale that reached it).
+    Returns (matches, applied, plan, {feature id: factor asked})."""
+    steps = _speed_steps(matches)
+    asked = {matches[i].feature.id: float(matches[i].factor) for i in steps if matches[i].factor is not None}
+    if (not steps or plan is None or before.plan is None or session.scene.source_format != "native"
+            or plan.speed_capped):
+        return matches, applied, plan, asked
+    positions = before.trajectory.positions
+    targets = [float(matches[i].factor) if matches[i].factor is not None
+               else float(applied.steps[i].result.measures.get("speed_change", 0.0)) for i in steps]
+    if any(t <= 0 for t in targets):
+        return matches, applied, plan, asked
+
+    def ratios(p) -> list[float] | None:
+        out = [planned_speed_ratio(before.plan, p, matches[i].feature.object, positions) for i in steps]
+        return None if any(r is None or r <= 0 for r in out) else out
+
+    def miss(rs: list[float]) -> float:
+        return max(abs(np.log(r / t)) for r, t in zip(rs, targets, strict=True))
+
+    current = ratios(plan)
+    if current is None:
+        return matches, applied, plan, asked
+    best = (miss(current), list(matches), applied, plan)
+    trial = list(matches)
+    for _ in range(SPEED_REACH_TRIES):
+        if best[0] <= np.log1p(SPEED_REACH_TOLERANCE):
+            break
+        for r, t, i in zip(current, targets, steps, strict=True):
+            trial[i] = _retuned(trial[i], t / r)
+        candidate = apply_matches(session.scene, before.trajectory, trial, before.state)
+        try:
+            planned = planning.plan(session, candidate.trajectory)
+        except InfeasibleTrajectory:
+            break
+        current = ratios(planned)
+        if current is None or planned.speed_capped:
+            break
+        if miss(current) < best[0]:
+            best = (miss(current), list(trial), candidate, planned)
+    _, done, applied, plan = best
+    said = [replace(m, factor=matches[i].factor, intensity=matches[i].intensity) if i in steps else m
+            for i, m in enumerate(done)]
+    return said, applied, plan, asked
 
 
 def reached_effect(steps, amounts: list[dict], plan_before=None, plan_after=None, positions_before=None) -> str:
@@ -225,20 +315,27 @@ def reached_effect(steps, amounts: list[dict], plan_before=None, plan_after=None
         obj = step.match.feature.object
         where = "" if obj is None else f" near {obj.readable}"
         rec = next(records) if step.result.amount is not None else None
-        if rec is not None and rec["capped"] and rec["why"] == ROBOT_CAP_WHY:
-            effect = _capped_speed(rec["reached"], rec["asked"], where)
+        if rec is not None and rec["capped"] and rec["why"] in (ROBOT_CAP_WHY, TIMING_WHY):
+            effect = _capped_speed(rec["reached"], rec["asked"], where, rec["why"])
+        elif rec is not None and rec["kind"] == "speed_factor" and plan_before is not None and "reached" in rec:
+            effect = f"{'faster' if rec['reached'] >= 1 else 'slower'} x{rec['reached']:.2f}{where}"  # as it runs
         elif (rec is None and "speed_change" in step.result.measures
               and plan_before is not None and plan_after is not None and plan_after.speed_capped):
             asked = float(step.result.measures["speed_change"])
             reached = planned_speed_ratio(plan_before, plan_after, obj, positions_before)
             if reached is not None and asked > 0 and abs(reached / asked - 1) > SPEED_CAP_TOLERANCE:
                 effect = _capped_speed(reached, asked, where)
+        elif rec is None and "speed_change" in step.result.measures and plan_before is not None \
+                and plan_after is not None:  # "slower" on a robot: the ratio as it runs
+            reached = planned_speed_ratio(plan_before, plan_after, obj, positions_before)
+            if reached is not None:
+                effect = f"{'faster' if reached >= 1 else 'slower'} x{reached:.2f}{where}"
         parts.append(effect)
     return "; ".join(parts)
 
 
-def _capped_speed(reached: float, asked: float, where: str = "") -> str:
+def _capped_speed(reached: float, asked: float, where: str = "", why: str = ROBOT_CAP_WHY) -> str:
     way = f"{'faster' if reached > 1 else 'slower'} x{reached:.2f}"
     if round(reached, 2) == 1:
         way = "the same speed"
-    return f"{way}{where} (asked x{asked:.2f}: {ROBOT_CAP_WHY})"
+    return f"{way}{where} (asked x{asked:.2f}: {why})"

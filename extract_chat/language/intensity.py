@@ -61,20 +61,27 @@ _TENS_WORDS = ("twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty
 _CARDINAL = (rf"(?:{'|'.join(_TENS_WORDS)})(?:[\s-]+(?:{'|'.join(_UNITS_WORDS[1:10])}))?"
              rf"|(?:{'|'.join(sorted(_UNITS_WORDS, key=len, reverse=True))})")
 """A number in words, nought to ninety-nine ("five", "twenty-five", "thirty two")."""
-_DIGITS = r"\d{1,3}(?:,\d{3})+(?![\d,])|\d+,\d{1,2}(?![\d,])|\d+/\d+|\d+(?:\.\d+)?|\.\d+"
-"""Digits: "1,000" (thousands), "2,5" (a decimal comma: one or two digits after it),
-"1/2" (a fraction), "2.5", ".5"."""
+_VULGAR = {"½": 0.5, "¼": 0.25, "¾": 0.75, "⅓": 1 / 3, "⅔": 2 / 3, "⅛": 0.125}
+_DIGITS = (r"\d+\s+\d+/\d+(?![\d/])|\d*[½¼¾⅓⅔⅛]|"
+           r"\d{1,3}(?:,\d{3})+(?![\d,])|\d+,\d{1,2}(?![\d,])|\d+/\d+|\d+(?:\.\d+)?|\.\d+")
+"""Digits: "1 1/2" and "1½" (a whole and a fraction), "1,000" (thousands), "2,5" (a
+decimal comma: one or two digits after it), "1/2" (a fraction), "2.5", ".5"."""
 _HALF = r"(?:\s+and\s+a\s+half)"
 _DIGIT_WORD = r"(?:zero|oh|nought|one|two|three|four|five|six|seven|eight|nine)"
-_POINT = rf"(?:(?:{_CARDINAL}|nought|oh)\s+point(?:\s+{_DIGIT_WORD})+)"
-"""A decimal in words: "zero point one", "two point five"."""
+_NOT_AFTER_POINT = "".join(rf"(?<!\b{w}\s)" for w in ("the", "that", "this", "a", "one", "some", "any", "each", "what",
+                                                           "no", "which", "every", "my", "your", "its", "to", "at"))
+_POINT = (rf"(?:(?:{_CARDINAL}|nought|oh)\s+point(?:\s+{_DIGIT_WORD})+"
+          rf"|{_NOT_AFTER_POINT}\bpoint(?:\s+{_DIGIT_WORD})+)")
+"""A decimal in words: "zero point one", "two point five", "point one" (not "at that
+point one more")."""
 _PARTS = {"tenth": 0.1, "tenths": 0.1, "hundredth": 0.01, "hundredths": 0.01, "fifth": 0.2, "fifths": 0.2,
           "quarter": 0.25, "quarters": 0.25, "third": 1 / 3, "thirds": 1 / 3}
 _PART = rf"(?:(?:{_CARDINAL}|an?)\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse=True))})\b)"
 """A fraction in words: "two tenths", "a quarter" (a speed factor when it says which way
 first: "a third slower")."""
 _NUMERAL = rf"(?:{_POINT}|{_PART}|(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
-_WORDS = (rf"{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|a\s+couple(?:\s+of)?|another|an?")
+_WORDS = (rf"{_PART}\s+of\s+(?:an?\s+)?|{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|"
+          r"a\s+couple(?:\s+of)?|(?:(?:just\s+)?(?:a|an|one))\s+(?:single|whole|full)\s+|another|an?")
 """What may stand before a unit: a number, "half a(n)", "a quarter of a(n)", "a couple
 of" (read as 2, and said so), "a"/"an"/"another" (one: "an inch", "another centimetre")."""
 _BARE_WORDS_RE = rf"(?!one\b(?!\s+(?:and\s+a\s+half|point|tenths?|quarters?|thirds?|fifths?|hundredths?)\b)){_NUMERAL}"
@@ -140,6 +147,14 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
                 rf"(?:down\s+)?(?:in|by)\s+(?:a\s+)?half\b", re.I), 0.5),
     (re.compile(rf"\bhalf\s+again\s+as\s+(?:{_FAST})\b", re.I), 1.5),
     (re.compile(rf"\bhalf\s+(?:the\s+)?(?:{_SPEED_NOUN}|as\s+(?:{_FAST}))\b", re.I), 0.5),
+    # "a third as fast", "two thirds as quick": the new speed as a fraction of the old
+    (re.compile(rf"\b(?P<frac>{_FRACTION})\s+as\s+(?:{_FAST})\b", re.I), "fraction_of"),
+    # "take twice as long", "in half the time", "three times the time": a factor of the
+    # duration, so the speed changes by its inverse
+    # (after a word of taking time: "half the time it hits the cup" is how often)
+    (re.compile(rf"\b(?:take[sn]?|taking|took|last(?:s|ing)?|in|within)\s+(?:(?:about|roughly|only|just)\s+)?"
+                rf"(?P<n>twice|double|triple|thrice|half|{_FRACTION}|{_NUMERAL}\s*(?:x|times))\s+"
+                r"(?:as\s+long|(?:of\s+)?the\s+(?:time|duration))\b", re.I), "duration"),
     # "at a quarter of the speed", "three-quarter speed": the new speed as a fraction of the old
     (re.compile(rf"\b(?P<frac>{_FRACTION})\s+(?:of\s+)?(?:the\s+|its\s+)?(?:current\s+|normal\s+|original\s+)?"
                 rf"{_SPEED_NOUN}\b{_NOT_A_CHANGE_NOUN}", re.I), "fraction_of"),
@@ -178,6 +193,9 @@ _FASTER_WORDS = re.compile(rf"\b(?:{_FAST}|speed(?:ing)?\s+(?:it\s+|things\s+|th
 _SPEED_CONTEXT = re.compile(rf"\b(?:speed|pace|velocity|{_FAST}|slow(?:er|ly|ing|s|ed)?|slow\s+down|speed\s+up|"
                             r"accelerat\w*|decelerat\w*)\b", re.I)
 
+_GOOD = r"(?:\s+(?:a\s+)?(?:good|full|solid|safe|clear|generous))"
+"""Words that stress a minimum without changing it ("stay a good 20 cm away", "give the
+bowl a full 10 cm")."""
 _STAY = r"(?:keep|stay|remain|be|hold|maintain|leave)(?:\s+(?:it|yourself|the\s+(?:arm|gripper|path|robot|hand)))?"
 _MIN_BEFORE = re.compile(
     r"(?:at\s+least|no\s+less\s+than|not\s+less\s+than|a\s+minimum\s+of|minimum(?:\s+of)?|"
@@ -186,9 +204,9 @@ _MIN_BEFORE = re.compile(
     r"(?:never|not|don'?t|do\s+not)\s+(?:get\s+|come\s+|go\s+|move\s+|be\s+|pass\s+)?within|"
     rf"{_STAY}\s+(?:more|further|farther)\s+than|{_STAY}\s+over|"
     rf"{_STAY}\s+(?:an?\s+)?(?:distance|clearance|gap|separation)\s+of|{_STAY}\s+an?|{_STAY})"
-    rf"(?:\s+{_APPROX})?\s*$", re.I)
+    rf"(?:\s+{_APPROX})?{_GOOD}?\s*$", re.I)
 """The words before a minimum distance ("at least", "keep", "never closer than", "don't
-come within", "a minimum clearance of")."""
+come within", "a minimum clearance of", "stay a good")."""
 _MIN_AFTER = re.compile(
     r"^\s*(?:or\s+more\s+)?(?:(?:away|clear)\s+|(?:of\s+)?(?:distance|clearance|gap|space|room|separation)\s+)?"
     r"(?:from|of|to|between|around)\b", re.I)
@@ -265,20 +283,29 @@ def _number(raw: str) -> float:
     fraction), words ("twenty-five"), "... and a half", "half a", "a quarter of an",
     "a couple of", "a"/"an"."""
     raw = " ".join(raw.lower().replace("-", " ").split())
+    if any(w in _PARTS for w in raw.split()):  # "three quarters of an" (inch) is three quarters
+        raw = re.sub(r"\s+of(?:\s+an?)?$", "", raw)
     words = raw.split()
     if len(words) == 2 and words[1] in _PARTS:  # "two tenths", "a quarter"
         count = 1.0 if words[0] in ("a", "an") else float(_WORD_VALUES.get(words[0], 0))
         return count * _PARTS[words[1]]
-    if " point " in f" {raw} ":  # "zero point one"
-        whole, _, digits = raw.partition(" point ")
+    if " point " in f" {raw} ":  # "zero point one", "point one"
+        whole, _, digits = f" {raw}".partition(" point ")
+        whole = whole.strip() or "nought"
         head = 0.0 if whole in ("oh", "nought") else float(sum(_WORD_VALUES[w] for w in whole.split()))
         tail = "".join(str(_WORD_VALUES.get(w, 0)) for w in digits.split())
         return head + float(f"0.{tail}")
     half = 0.0
     if raw.endswith(" and a half"):
         raw, half = raw[: -len(" and a half")], 0.5
-    if raw in ("a", "an", "another"):
-        return 1.0
+    if raw in ("a", "an", "another") or re.fullmatch(r"(?:a|an|one|just\s+one|just\s+a)\s+(?:single|whole|full)", raw):
+        return 1.0  # "an inch", "a single centimetre", "one whole inch"
+    if raw[-1:] in _VULGAR:  # "1½"
+        return float(raw[:-1] or 0) + _VULGAR[raw[-1]]
+    if re.fullmatch(r"\d+ \d+/\d+", raw):  # "1 1/2"
+        whole, frac = raw.split(" ")
+        top, bottom = frac.split("/")
+        return float(whole) + float(top) / float(bottom) if float(bottom) else float("nan")
     if raw == "half" or raw.startswith("half "):
         return 0.5
     if "quarter" in raw:
@@ -322,6 +349,12 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
     say which way (then the amount is asked about)."""
     if isinstance(kind, float):
         return kind
+    if kind == "duration":
+        raw = " ".join(m.group("n").lower().split())
+        n = {"twice": 2.0, "double": 2.0, "triple": 3.0, "thrice": 3.0}.get(raw) or _FRACTIONS.get(raw)
+        if n is None:
+            n = _number(re.sub(r"\s*(?:x|times)$", "", raw))
+        return 1.0 / n if n > 0 and n != 1 else None
     if kind == "percent_to":
         n = _number(m.group("n"))
         return n / 100.0 if n > 0 and _SPEED_CONTEXT.search(text) else None
@@ -389,7 +422,7 @@ def find_quantities(text: str, object_names=()) -> list[Quantity]:
 def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity, ...]:
     """`find_quantities`, remembered (Quantity is frozen): one line is read for amounts
     several times (the scope check, the modifiers, the compound parts)."""
-    text = _mask(text, object_names)
+    text = _HYPHENATED_FACTOR.sub(lambda m: m.group(1) + " ", _mask(text, object_names))  # same length
     taken = [False] * len(text)
     found: list[Quantity] = []
 
@@ -460,6 +493,10 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
             add(Quantity("unknown", float("nan"), text[start:end], (start, end)))
     found.sort(key=lambda q: q.span)
     return tuple(_approximate(_with_role(q, text), text) for q in found)
+
+
+_HYPHENATED_FACTOR = re.compile(r"\b(half|and|a|one|two|three|quarter)-(?=(?:and|a|half|speed|pace|times?)\b)", re.I)
+"""Hyphens inside factor words ("half-speed", "one-and-a-half times"): read as spaces."""
 
 
 def _reading(words: str, value: float, unit: str) -> str:
@@ -660,8 +697,13 @@ _SELF = r"(?:it|you|yourself|the\s+(?:arm|gripper|robot|hand|path|tool|end[\s-]+
 _BETWEEN_SELF_RE = re.compile(rf"\bbetween\s+{_SELF}\s+and\s+(?=\S)", re.I)
 _BETWEEN_SELF_AFTER_RE = re.compile(rf"\bbetween\s+(?P<obj>(?:(?!\band\b)[\w'-]+\s+){{1,4}}?)and\s+{_SELF}\b", re.I)
 _GIVE_ROOM_RE = re.compile(
-    rf"\bgive\s+(?P<obj>(?:(?!\b(?:{_NUMERAL})\b)[\w'-]+\s+){{1,4}}?)(?:at\s+least\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*"
-    rf"(?:{_UNIT_RE}))\s+(?:of\s+)?(?P<noun>room|space|clearance|berth|margin|distance)\b", re.I)
+    rf"\bgive\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|at|a)\b)[\w'-]+\s+){{1,4}}?)(?P<least>at\s+least\s+)?"
+    rf"(?P<good>(?:a\s+)?(?:good|full|solid|safe|clear|generous)\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*"
+    rf"(?:{_UNIT_RE}))(?:\s+(?:of\s+)?(?P<noun>room|space|clearance|berth|margin|distance)\b"
+    # no noun: only after "at least" or "a good" (the conditionals), and at the end of a clause
+    r"|(?(least)|(?(good)|(?!)))(?=\s*(?:[,.;!?]|$|\s+(?:and|then|but|please|too)\b)))", re.I)
+""""give the jug 10 cm of room"; without the noun only with "at least" or "a good" ("give the
+bowl at least 15 cm", "give the cup a good 10 cm"), where nothing else can be meant."""
 _TRAILING_AT_LEAST_RE = re.compile(
     rf"(?<![\w.])(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))(?P<rest>\s+(?:away\s+|clear\s+)?from\s+"
     r"(?:(?!\b(?:and|then|but)\b)[^,;])*?)\s*,?\s+(?:at\s+(?:the\s+)?(?:least|minimum|very\s+least)|minimum)\b", re.I)
