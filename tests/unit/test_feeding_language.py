@@ -90,3 +90,91 @@ def test_a_bite_at_its_limit_is_no_change_and_says_why(session):
 def test_bite_words_decide_the_side_of_the_bite_pair(feeding, utterance, expected):
     scene, matcher = feeding
     assert [f.feature.id for f in matcher.match(utterance, scene).features] == [expected]
+
+
+# --- a carer's own words (feed5, written before the code it measures; in no data file) ---
+#
+# What each line should do: "bigger" / "smaller" (bite size), "faster" / "slower" (the whole
+# motion), "a+b" (both, a compound), "refuse_place" (a place or distance change the feeding
+# task cannot make: refused with the reason, naming what it can change and `--task
+# manipulation`, never a bite or speed), "refuse" (another change it cannot make, reason
+# "unsupported"), "ask" (nothing applied, nothing refused as unsupported), "no_move".
+# Score: PYTHONPATH=$PWD .venv/bin/python -m pytest -q tests/unit/test_feeding_language.py -k carer
+
+_FEATURE = {"bigger": "bitesize_increase", "smaller": "bitesize_decrease",
+            "faster": "speed_increase", "slower": "speed_decrease"}
+
+CARER_LINES = [
+    ('give her a bit more on the spoon', 'bigger'),
+    ("he's still hungry, load the spoon up more", 'bigger'),
+    ('that was barely anything, more food please', 'bigger'),
+    ('fuller spoonfuls', 'bigger'),
+    ('scoop deeper into the bowl', 'bigger'),
+    ('the bites are too small', 'bigger'),
+    ('she can manage a bigger mouthful', 'bigger'),
+    ('heap it a bit more', 'bigger'),
+    ('not enough food on the spoon', 'bigger'),
+    ('more per spoonful please', 'bigger'),
+    ("he's choking on these, smaller bites", 'smaller'),
+    ('the spoon is overloaded', 'smaller'),
+    ('less on the spoon', 'smaller'),
+    ('just a tiny bit each time', 'smaller'),
+    ('those mouthfuls are huge', 'smaller'),
+    ("don't fill the spoon so much", 'smaller'),
+    ('scoop shallower', 'smaller'),
+    ('too big a bite for her', 'smaller'),
+    ('take less from the bowl', 'smaller'),
+    ('half as much food please', 'smaller'),
+    ("she's waiting ages between bites, hurry up", 'faster'),
+    ('you can go a bit quicker', 'faster'),
+    ("she'll be here all day at this rate", 'faster'),
+    ('could you speed things along', 'faster'),
+    ('a little faster please', 'faster'),
+    ("he's fine, you don't need to be so slow", 'faster'),
+    ('whoa, too quick', 'slower'),
+    ('ease up on the speed a touch', 'slower'),
+    ('take your time with her', 'slower'),
+    ("steady on, that's too speedy", 'slower'),
+    ('bring the speed right down', 'slower'),
+    ('she gets startled when it rushes at her', 'slower'),
+    ('stop further from his mouth', 'refuse_place'),
+    ('come closer to her lips', 'refuse_place'),
+    ('bring the spoon nearer to her mouth', 'refuse_place'),
+    ("stay away from the bowl's rim", 'refuse_place'),
+    ('raise the spoon higher', 'refuse_place'),
+    ('drop it a little lower', 'refuse_place'),
+    ('move more to the left', 'refuse_place'),
+    ('shift it over to her right', 'refuse_place'),
+    ('come forward a bit more', 'refuse_place'),
+    ('pull back a little', 'refuse_place'),
+    ('higher up so it reaches her mouth', 'refuse_place'),
+    ('angle the spoon flatter', 'refuse'),
+    ('wait until she opens her mouth', 'refuse'),
+    ('pause before it goes in', 'refuse'),
+    ('wipe her chin afterwards', 'no_move'),
+    ('hmm, not like that', 'ask'),
+    ('can you change that', 'ask'),
+    ("that's wrong", 'ask'),
+    ('smaller bites and slower', 'smaller+slower'),
+    ('bigger bites but go slower', 'bigger+slower'),
+    ('slower and further from her face', 'refuse_place'),
+    ('less food, and hold it there for a second', 'refuse'),
+]
+
+
+@pytest.mark.parametrize("utterance, expected", CARER_LINES)
+def test_carer_lines(feeding, utterance, expected):
+    scene, matcher = feeding
+    r = matcher.match(utterance, scene)
+    got = sorted(f.feature.id for f in r.features)
+    if expected in ("refuse_place", "refuse"):
+        assert not got and r.reason == "unsupported", (got, r.reason, r.question)
+        if expected == "refuse_place":
+            assert "--task manipulation" in r.question, r.question
+            assert not any(f.feature.template.id.startswith("bitesize") for f in r.offer), r.offer
+    elif expected == "ask":
+        assert not got and r.needs_clarification and r.reason != "unsupported", (got, r.reason)
+    elif expected == "no_move":
+        assert not got and r.needs_clarification, (got, r.reason)
+    else:
+        assert got == sorted(_FEATURE[e] for e in expected.split("+")), (got, r.reason, r.question)
