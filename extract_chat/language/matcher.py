@@ -84,6 +84,7 @@ from extract_chat.language.polarity import (
     _CAUTION,
     _NO_NEED,
     _PRAISE,
+    BITE,
     DEPTH,
     DISTANCE,
     LATERAL,
@@ -95,6 +96,7 @@ from extract_chat.language.polarity import (
     is_sarcastic,
     mask_objects,
     mentions_object,
+    find_hits,
     named_objects,
     read_polarity,
     sarcastic_opener,
@@ -125,6 +127,7 @@ from extract_chat.language.speech_acts import is_description, is_question, strip
 from extract_chat.language.typos import correct_typos
 from extract_chat.language.unsupported import (
     absent_objects,
+    Unsupported,
     find_unsupported,
     known_objects_text,
 )
@@ -166,6 +169,13 @@ _QUALIFIER = re.compile(r"(?:over|above|past|around|near|by|under|beside|along|a
                         re.IGNORECASE)
 """A part that starts with a preposition only says where ("move up and over the apple")."""
 GOVERNING = frozenset({"conditional", "after goal", "except"})
+_PERSON_WORDS = ("face", "lips", "lip", "chin", "mouth", "head", "nose", "cheek", "cheeks", "teeth", "her", "him",
+                 "them", "me", "person", "patient")
+"""The person fed, as the thing a distance word is about ("closer to her lips"): for refusing a
+distance change in a pack that has none (`Matcher._absent_axis_parts`)."""
+_FEEDING_TOOL = re.compile(r"\b(?:spoon|fork)\b")
+_PER_BITE = re.compile(r"(?:\w+er|more|less)\s+(?:\w+\s+)?(?:each|every)\s+time")
+"""In a pack with bites, "less food each time" is each bite: the whole feeding, no condition."""
 """Unsupported parts that qualify the rest of the line ("whenever it's near the cup, go
 up"): the other parts are not offered on their own."""
 
@@ -679,6 +689,44 @@ class Matcher:
 
     # --- scope: what the features cannot express, decided before matching -------------
 
+    @property
+    def pack_axes(self) -> set[str]:
+        """The axes this pack's templates move along (feeding: bite and speed)."""
+        return {side[0] for t in self.pack.templates if (side := template_side(t.deformation, t.params)) is not None}
+
+    def _absent_axis_parts(self, text: str, names: Sequence[str]) -> list[Unsupported]:
+        """Direction words on an axis the pack has no feature for ("further from her mouth",
+        "raise the spoon higher", "a bit to the left" in the feeding task): a change it cannot
+        make, refused with the reason like any other, never read as the nearest feature it has
+        (the embedding offered a bigger bite for "keep further from her mouth"). The person fed
+        counts as a thing to keep a distance from ("closer to her lips"), though no scene object."""
+        missing = [a for a in (VERTICAL, LATERAL, DEPTH, DISTANCE) if a not in self.pack_axes]
+        if not missing or self.pack_axes & {VERTICAL, LATERAL, DEPTH, DISTANCE}:
+            return []  # only a pack with none of them (a pack with some keeps `_whole_or_nothing`'s reading)
+        evidence = _evidence(text, [*names, *_PERSON_WORDS])
+        out = []
+        for axis in missing:
+            ev = evidence.get(axis)
+            strong = [h for h in ev.hits if not h.weak] if ev is not None else []
+            if strong:
+                out.append(Unsupported(axis, f"change {MOTION_AXIS_WORDS[axis]} in the {self.pack.name} task",
+                                       strong[0].words, max(strong[0].start, 0)))
+        return out
+
+    def _own_words_blanked(self, text: str, names: Sequence[str]) -> str:
+        """For the scope check in a pack with bites: the text without the words its own features
+        read (a bite: "fill the spoon", "load it up"; a speed idiom: "she's waiting ages"), which
+        are no other task or pause, and with the spoon called the tool it is ("raise the spoon"
+        lifts the arm, grasps nothing); object names masked as usual."""
+        low = " ".join(text.lower().replace("\u2019", "'").split())
+        chars = list(low)
+        for h in find_hits(low, names):
+            if h.start >= 0 and (h.axis == BITE or (h.axis == SPEED and h.fixed)):
+                chars[h.start:h.start + len(h.words)] = " " * len(h.words)
+        blanked = _FEEDING_TOOL.sub("tool", "".join(chars))
+        return mask_objects(blanked, names)
+
+
     def _decide_scope(
         self, text: str, query: np.ndarray, scene: Scene, index: SceneIndex,
         parts: Sequence[str], part_queries: Sequence[np.ndarray],
@@ -688,7 +736,11 @@ class Matcher:
         applied; the parts that could be done are offered (`MatchResult.offer`)."""
         names = [o.name for o in scene.objects]
         masked = mask_objects(text, names)  # words of a name are the name ("upright piano")
-        found = find_unsupported(masked)
+        found = find_unsupported(self._own_words_blanked(text, names) if BITE in self.pack_axes else masked)
+        if BITE in self.pack_axes:
+            found = [u for u in found if not (u.category == "conditional" and _PER_BITE.fullmatch(u.words))]
+        places = self._absent_axis_parts(text, names)
+        found = sorted([*found, *places], key=lambda u: u.start)
         absent = absent_objects(masked, names)
         if not found and not absent:
             return None
@@ -743,6 +795,9 @@ class Matcher:
         else:
             tail = capabilities_question(self.pack, names)
             question = f"{cannot[0].upper()}{cannot[1:]}. {tail}"
+        if places:
+            question += (f" The {self.pack.name} task changes no heights, sides or distances; the manipulation task "
+                         "does (start with `--task manipulation`).")
         notes.insert(0, "scope: decided before matching; nothing applied")
         return MatchResult(
             text, (), candidates, True, question, "unsupported", out_of_scope=not offer,

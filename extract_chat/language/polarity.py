@@ -49,6 +49,19 @@ _MAY = r"(?:(?:should|could|can|must|might|needs?\s+to|has\s+to|ought\s+to|to)\s
 """A height word whose object is the speed ("drop the speed a little") or the room ("raise the
 clearance"): the words of that noun's axis, claimed before the height words."""
 
+_BITE_NOUN = (r"(?:bites?|spoon(?:ful)?s?|mouthfuls?|portions?|scoops?|helpings?|servings?|forkfuls?|"
+              r"(?:the\s+)?(?:amount|quantity)\s+of\s+food|food)")
+"""What a feeding bite is called (the spoon itself too: "the spoon is overloaded")."""
+_PORTION = (r"(?:bites?|spoonfuls?|mouthfuls?|portions?|scoops?|helpings?|servings?|forkfuls?|"
+            r"(?:the\s+)?(?:amount|quantity)\s+of\s+food|food)")
+"""The bite without the spoon: a height verb on it is its size ("cut the portions"), while
+"raise the spoon" is a height."""
+_BITE_DEGREE = r"so|really|way|a\s+bit|a\s+little|rather|quite|pretty|very|far|too|still|just|kind\s+of|sort\s+of|always"
+_ON_THE_SPOON = (r"(?:on|in|onto|into|per|from|off|of)\s+(?:(?:the|each|every|a|her|his|their|your|that|this)\s+)?"
+                 r"(?:spoon|spoonful|bite|mouthful|scoop|forkful|fork|bowl|go|helping|serving)s?\b|(?:each|every|a|per)\s+"
+                 r"(?:bite|spoonful|mouthful|scoop|forkful)\b")
+"""Where a quantity of food goes: "more on the spoon", "less from the bowl", "more per spoonful"."""
+
 # Everyday wording whose meaning is settled by the phrase itself: a complaint or a
 # negation around it does not flip it ("we haven't got all day" wants faster, "don't bump
 # the cup" and "it nearly knocked the cup over" both want further). Claimed first.
@@ -124,6 +137,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      # "drags on" is time, "drags on the table" is height (read below)
      rf"drag(?:s|ging)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+feet)|get\s+a\s+(?:move|wriggle|shift|hustle|wiggle|jog|spurt)\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
      r"no\s+time\s+to\s+lose|in\s+a\s+hurry|grandma|granny|"
+     # a person kept waiting by the motion wants it faster ("she's waiting ages between bites")
+     r"(?:she|he|they|i|we|you)(?:'s|'re|'m|\s+is|\s+are|\s+am|\s+was|\s+were|\s+keeps?|\s+kept|'s\s+been|'ve\s+been|"
+     r"\s+has\s+been|\s+have\s+been)\s+(?:left\s+|still\s+|always\s+|just\s+)?waiting(?=\s+(?:ages|forever|so\s+long|too\s+long|"
+     r"a\s+long\s+time|for\s+(?:ages|ever|each|every|the\s+next)|between|around)\b)|"
      r"(?:painfully|agoni[sz]ingly|unbearably|ridiculously|annoyingly|so|really|too|way\s+too|far\s+too)\s+"
      r"(?:slow(?:ly)?(?!\s+(?:it\s+|things\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|run|path|thing)\s+)?down\b)|sluggish)|sluggish(?!ly)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
      r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|floor\s+it(?=\s*(?:[!.,]|$))|speed\s+(?:it|things)\s+along|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
@@ -135,6 +152,22 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"tone\s+(?:it\s+)?down(?:\s+the\s+(?:speed|pace))?|(?:take|knock|dial)\s+it\s+down\s+a\s+(?:notch|peg|gear)|go\s+easier|take\s+it\s+easier|easier\s+(?:on|around|by|near|past|when)|"
      r"(?:down|back)\s+a\s+gear|(?:into\s+)?(?:a\s+)?lower\s+gear|calm\s+it\s+down|steady\s+on|not\s+so\s+fast|whoa|"
      r"easy\s+there|slow\s+and\s+steady|no\s+deadline|go\s+easy", SPEED, -1),
+    # feeding (BITE is read only where the pack has bites): the bites described as they are want the
+    # other size ("those mouthfuls are huge", "the spoon is overloaded", "the bites are tiny"); a
+    # ratio of food says its way ("half as much food", "twice as much"); "not enough food" wants more
+    (rf"{_BITE_NOUN}\s+(?:are|is|were|was|looks?|seems?|feels?|'s|'re|gets?|keeps?\s+being)\s+"
+     rf"(?:(?:{_BITE_DEGREE})\s+)*(?:huge|massive|enormous|giant|gigantic|big|large|heaped|overloaded|overfilled|"
+     r"overflowing|full|much|a\s+lot|too\s+much|loaded)\b|over(?:load|fill|flow|stuff|pack|heap)(?:s|ed|ing)?|"
+     rf"(?:so|that|this)\s+much(?=\s+(?:food|on|in|of|per|from)\b)|half\s+as\s+much|half\s+(?:the|a)\s+(?:{_BITE_NOUN})|"
+     r"(?:a\s+)?(?:tiny|little|small|wee)\s+(?:bit|amount|taste|dab)(?=\s+(?:each|every|per|at\s+a)\s+(?:time|go|bite|spoon\w*|mouthful))",
+     BITE, -1),
+    (rf"{_BITE_NOUN}\s+(?:are|is|were|was|looks?|seems?|feels?|'s|'re|gets?|keeps?\s+being)\s+"
+     rf"(?:(?:{_BITE_DEGREE})\s+)*(?:tiny|small|little|minuscule|measly|stingy|meagre|meager|skimpy|puny|paltry|"
+     r"not\s+enough|barely\s+anything|nothing)\b|(?:twice|double|two\s+times|three\s+times|triple)\s+as\s+much|"
+     rf"(?:double|triple)\s+(?:the\s+)?(?:{_BITE_NOUN})|"
+     r"(?:not|n't|hardly|barely|scarcely)\s+(?:\w+\s+)?enough\s+(?:food|to\s+eat|on\s+(?:the|her|his|their|that|each|a)\s+"
+     r"(?:spoon|fork)|in\s+(?:each|a|the|every)\s+(?:bite|spoonful|mouthful))|(?:too|so|very)\s+little\s+(?:food|on|in)\b",
+     BITE, +1),
     # fear of a thing is keeping too far from it: "it's like it's scared of the apple"
     (r"(?:scared|afraid|frightened|terrified|wary|shy)\s+of", DISTANCE, -1),
     # contact with an object is never wanted: these always mean further
@@ -151,6 +184,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
 
 # (pattern, axis or None for "claims the words, means nothing", side, weak)
 _LEXICON: list[tuple[str, str | None, int, bool]] = [
+    # feeding: the verbs of loading the spoon, before "up" is claimed as a height ("load the spoon up
+    # more"); not fixed, so "don't fill the spoon so much" is negated
+    (r"(?:fill|load|pile|heap|pack)(?:s|ed|ing)?\s+(?:up\s+)?(?:(?:the|her|his|their|your|that|each|every|a)\s+)?"
+     r"(?:spoon\w*|fork\w*|bites?)(?:\s+up)?|(?:pile|heap|load)(?:s|ed|ing)?\s+(?:it|them)\s+(?:up|high|higher)", BITE, +1, False),
     # phrases that would otherwise be misread
     (r"speed(?:s|ing)?\s+(?:it\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
      # the particle of a verb whose object is the speed says which way: "crank up the speed"
@@ -160,9 +197,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"\w+\s+down\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+down", SPEED, -1, False),
     # the speed as the object of a height word says the speed's way, not the arm's: "raise the
     # speed", "drop the pace", "bring the speed down", "a lower pace", "the speed should drop"
-    (rf"(?:{_UP_WORDS})\s+{_SPEED_NOUN}|\w+\s+{_SPEED_NOUN}\s+up\b|{_SPEED_NOUN}\s+{_MAY}(?:{_UP_WORDS}|go\s+up)",
+    (rf"(?:{_UP_WORDS})\s+{_SPEED_NOUN}|\w+\s+{_SPEED_NOUN}\s+(?:(?:right|way|all\s+the\s+way)\s+)?up\b|{_SPEED_NOUN}\s+{_MAY}(?:{_UP_WORDS}|go\s+up)",
      SPEED, +1, False),
-    (rf"(?:{_DOWN_WORDS})\s+{_SPEED_NOUN}|\w+\s+{_SPEED_NOUN}\s+down\b|{_SPEED_NOUN}\s+{_MAY}(?:{_DOWN_WORDS}|go\s+down)",
+    (rf"(?:{_DOWN_WORDS})\s+{_SPEED_NOUN}|\w+\s+{_SPEED_NOUN}\s+(?:(?:right|way|all\s+the\s+way)\s+)?down\b|{_SPEED_NOUN}\s+{_MAY}(?:{_DOWN_WORDS}|go\s+down)",
      SPEED, -1, False),
     # and of the room kept from a thing: "raise the clearance from the cup", "drop the gap"
     (rf"(?:{_UP_WORDS})\s+{_ROOM_NOUN}", DISTANCE, +1, False),
@@ -344,8 +381,15 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"around", DISTANCE, +1, True),  # "go around the cup"; but "tighter around the box" is closer
     (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:es|ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|speedy|urgen(?:cy|t|tly)|haste|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
     (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|carefully|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:s|ing)?|creep(?:s|ing)?", SPEED, -1, False),
-    (r"big(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|(?<=too\s)(?:big|large)\b|bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|(?:more|much)\s+(?:food|of\s+it)", BITE, +1, False),
-    (r"(?<=too\s)small\b|small(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|smaller|shallower|fewer|lighter|tin(?:y|ier)(?!\s+(?:bit|little|touch|amount|notch|tad|fraction|smidge|hair|step)\b)|skimp\w*|less\s+(?:food|of\s+it)", BITE, -1, False),
+    (r"big(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|(?<=too\s)(?:big|large)\b|bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|more\s+(?:food|of\s+it)|(?<=too\s)much\s+(?:food|of\s+it)|"
+     # a quantity of food where it goes ("a bit more on the spoon", "more per spoonful"); the verbs of
+     # loading the spoon ("load the spoon up", "don't fill the spoon so much" is negated); a height
+     # word whose object is the bite ("increase the portion size", "cut the portions")
+     rf"(?:more|(?<=too\s)much)\s+(?:(?:food|of\s+it|please)\s+)?(?:{_ON_THE_SPOON})|"
+     rf"(?:{_UP_WORDS})\s+(?:the\s+|her\s+|his\s+)?(?:{_PORTION})(?:\s+size)?", BITE, +1, False),
+    (r"(?<=too\s)small\b|small(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|smaller|shallower|fewer|lighter|tin(?:y|ier)(?!\s+(?:bit|little|touch|amount|notch|tad|fraction|smidge|hair|step)\b)|skimp\w*|less\s+(?:food|of\s+it)|"
+     rf"less\s+(?:(?:food|of\s+it|please)\s+)?(?:{_ON_THE_SPOON})|(?:{_DOWN_WORDS})\s+(?:the\s+|her\s+|his\s+)?(?:{_PORTION})(?:\s+size)?",
+     BITE, -1, False),
 ]
 _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis, side in _IDIOMS] + [
     (re.compile(rf"\b(?:{p})\b"), axis, side, weak, False) for p, axis, side, weak in _LEXICON
