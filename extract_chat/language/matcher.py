@@ -93,10 +93,10 @@ from extract_chat.language.polarity import (
     VERTICAL,
     Evidence,
     Hit,
+    find_hits,
     is_sarcastic,
     mask_objects,
     mentions_object,
-    find_hits,
     named_objects,
     read_polarity,
     sarcastic_opener,
@@ -126,8 +126,8 @@ from extract_chat.language.scope import (
 from extract_chat.language.speech_acts import is_description, is_question, strip_opener, strip_tag
 from extract_chat.language.typos import correct_typos
 from extract_chat.language.unsupported import (
-    absent_objects,
     Unsupported,
+    absent_objects,
     find_unsupported,
     known_objects_text,
 )
