@@ -469,7 +469,7 @@ class Matcher:
         axes = {side[0] for t in self.pack.templates
                 if (side := template_side(t.deformation, t.params)) is not None}
         parts: list[str] = []
-        for clause in split_clauses(text):
+        for clause in _split_outside_idioms(text, names):
             parts.extend(split_between_directions(clause, names, axes) or [clause])
         parts = parts if len(parts) <= MAX_PARTS else split_clauses(text)
         opener = sarcastic_opener(text)
@@ -741,7 +741,7 @@ class Matcher:
             found = [u for u in found if not (u.category == "conditional" and _PER_BITE.fullmatch(u.words))]
         places = self._absent_axis_parts(text, names)
         found = sorted([*found, *places], key=lambda u: u.start)
-        absent = absent_objects(masked, names)
+        absent = absent_objects(_FEEDING_TOOL.sub("tool", masked) if BITE in self.pack_axes else masked, names)
         if not found and not absent:
             return None
         if (not absent and all(u.category == "task" for u in found) and len(parts) <= 1 and looks_like_chitchat(text)
@@ -1174,6 +1174,24 @@ class Matcher:
         options = [c.feature for c in clarification_options(candidates, reason)]
         question = clarifying_question(reason, options, named=named)
         return MatchResult(text, (), candidates, True, question, reason, notes=notes)
+
+
+_JOIN = "\u2060"  # a word joiner: not a space to `\s`, so no cut there
+
+
+def _split_outside_idioms(text: str, names: Sequence[str]) -> list[str]:
+    """`split_clauses`, never cutting inside an idiom the lexicon reads whole: "I'm left waiting
+    too long" was cut before its participle into "I'm left" (a side) and "waiting too long"."""
+    low = " ".join(text.lower().replace("\u2019", "'").split())
+    if len(low) != len(text):
+        return split_clauses(text)
+    chars = list(text)
+    for h in find_hits(low, names):
+        if h.fixed and h.start >= 0:
+            for i in range(h.start, h.start + len(h.words)):
+                if chars[i] == " ":
+                    chars[i] = _JOIN
+    return [p.replace(_JOIN, " ") for p in split_clauses("".join(chars))]
 
 
 def _evidence(text: str, names: Sequence[str]) -> dict[str, Evidence]:

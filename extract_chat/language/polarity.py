@@ -57,7 +57,7 @@ _PORTION = (r"(?:bites?|spoonfuls?|mouthfuls?|portions?|scoops?|helpings?|servin
 """The bite without the spoon: a height verb on it is its size ("cut the portions"), while
 "raise the spoon" is a height."""
 _BITE_DEGREE = r"so|really|way|a\s+bit|a\s+little|rather|quite|pretty|very|far|too|still|just|kind\s+of|sort\s+of|always"
-_ON_THE_SPOON = (r"(?:on|in|onto|into|per|from|off|of)\s+(?:(?:the|each|every|a|her|his|their|your|that|this)\s+)?"
+_ON_THE_SPOON = (r"(?:on|in|onto|into|per|from|off|of|out\s+of)\s+(?:(?:the|each|every|a|her|his|their|your|that|this)\s+)?"
                  r"(?:spoon|spoonful|bite|mouthful|scoop|forkful|fork|bowl|go|helping|serving)s?\b|(?:each|every|a|per)\s+"
                  r"(?:bite|spoonful|mouthful|scoop|forkful)\b")
 """Where a quantity of food goes: "more on the spoon", "less from the bowl", "more per spoonful"."""
@@ -187,7 +187,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # feeding: the verbs of loading the spoon, before "up" is claimed as a height ("load the spoon up
     # more"); not fixed, so "don't fill the spoon so much" is negated
     (r"(?:fill|load|pile|heap|pack)(?:s|ed|ing)?\s+(?:up\s+)?(?:(?:the|her|his|their|your|that|each|every|a)\s+)?"
-     r"(?:spoon\w*|fork\w*|bites?)(?:\s+up)?|(?:pile|heap|load)(?:s|ed|ing)?\s+(?:it|them)\s+(?:up|high|higher)", BITE, +1, False),
+     r"(?:spoon\w*|fork\w*|bites?)(?:\s+(?:up|high|higher|fuller))?|(?:pile|heap|load)(?:s|ed|ing)?\s+(?:it|them)\s+(?:up|high|higher)", BITE, +1, False),
     # phrases that would otherwise be misread
     (r"speed(?:s|ing)?\s+(?:it\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
      # the particle of a verb whose object is the speed says which way: "crank up the speed"

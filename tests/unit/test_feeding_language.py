@@ -178,3 +178,44 @@ def test_carer_lines(feeding, utterance, expected):
         assert not got and r.needs_clarification, (got, r.reason)
     else:
         assert got == sorted(_FEATURE[e] for e in expected.split("+")), (got, r.reason, r.question)
+
+
+CARER_LINES_NEW = [
+    ('hold the spoon a little nearer to his chin', 'refuse_place'),
+    ('too close to her nose', 'refuse_place'),
+    ('the spoon comes in too high', 'refuse_place'),
+    ('shift it towards the left side', 'refuse_place'),
+    ('go a bit lower before the mouth', 'refuse_place'),
+    ('keep it away from me', 'refuse_place'),
+    ('put a bit less on each spoonful', 'smaller'),
+    ('more food per bite please', 'bigger'),
+    ('slightly more in each mouthful', 'bigger'),
+    ('scoop less out of the bowl', 'smaller'),
+    ('these spoonfuls look massive', 'smaller'),
+    ('the portions are a bit stingy', 'bigger'),
+    ('the scoops seem really small', 'bigger'),
+    ('her spoon is way too full', 'smaller'),
+    ('double the portion', 'bigger'),
+    ('half a spoonful is plenty', 'smaller'),
+    ("that's hardly enough food", 'bigger'),
+    ('twice as much on the spoon', 'bigger'),
+    ('pile the spoon higher', 'bigger'),
+    ("don't load the spoon so much", 'smaller'),
+    ('fill her spoon up a bit more', 'bigger'),
+    ('slightly smaller bites every time', 'smaller'),
+    ('a bit more food each time', 'bigger'),
+    ("he's been waiting forever for each bite", 'faster'),
+    ("I'm left waiting too long between spoonfuls", 'faster'),
+    ("the bites aren't too big", 'ask'),
+    ('not so much on the spoon', 'smaller'),
+    ("it's far too slow for her", 'faster'),
+    ('too quick with the spoon', 'slower'),
+]
+"""New wordings of the same classes, written after the first fixes and not tuned on (each
+class's first run is in the commit message): they show a fix holds beyond the lines it was
+written for."""
+
+
+@pytest.mark.parametrize("utterance, expected", CARER_LINES_NEW)
+def test_carer_lines_new_wordings(feeding, utterance, expected):
+    test_carer_lines(feeding, utterance, expected)
