@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import shutil
 from pathlib import Path
 
@@ -219,3 +220,27 @@ written for."""
 @pytest.mark.parametrize("utterance, expected", CARER_LINES_NEW)
 def test_carer_lines_new_wordings(feeding, utterance, expected):
     test_carer_lines(feeding, utterance, expected)
+
+
+def test_match_refuses_a_distance_in_the_feeding_task_with_exit_3(capsys, real_encoder):
+    from extract_chat.cli import main
+
+    code = main(["match", "--json", "--scene", str(ROOT / "scenes" / "feeding.json"), "keep further from her mouth"])
+    r = json.loads(capsys.readouterr().out)
+    assert code == 3
+    assert r["reason"] == "unsupported" and r["features"] == [] and r["offer"] == []
+    assert r["unsupported"] == ["distance: 'further'"]
+    assert "--task manipulation" in r["question"] and "scoop less food" in r["question"]
+
+
+def test_correct_applies_nothing_of_a_speed_with_a_distance_in_the_feeding_task(capsys, tmp_path, real_encoder):
+    from extract_chat.cli import main
+
+    out_path = tmp_path / "out.json"
+    code = main(["correct", str(ROOT / "scenes" / "feeding.json"), "slower and further from her face", "--json",
+                 "--robot", "none", "-o", str(out_path)])
+    result = json.loads(capsys.readouterr().out)
+    assert code == 3
+    assert result["stopped_at"] == 0 and not result["turns"][0]["applied"]
+    assert result["turns"][0]["reason"] == "unsupported"
+    assert not out_path.exists()
