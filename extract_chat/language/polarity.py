@@ -58,8 +58,8 @@ _PORTION = (r"(?:bites?|spoonfuls?|mouthfuls?|portions?|scoops?|helpings?|servin
 "raise the spoon" is a height."""
 _BITE_DEGREE = r"so|really|way|a\s+bit|a\s+little|rather|quite|pretty|very|far|too|still|just|kind\s+of|sort\s+of|always"
 _ON_THE_SPOON = (r"(?:on|in|onto|into|per|from|off|of|out\s+of)\s+(?:(?:the|each|every|a|her|his|their|your|that|this)\s+)?"
-                 r"(?:spoon|spoonful|bite|mouthful|scoop|forkful|fork|bowl|go|helping|serving)s?\b|(?:each|every|a|per)\s+"
-                 r"(?:bite|spoonful|mouthful|scoop|forkful)\b")
+                 r"(?:spoon|spoonful|bite|mouthful|scoop|forkful|fork|bowl|go|helping|serving|mouth)s?\b|(?:each|every|a|per)\s+"
+                 r"(?:bite|spoonful|mouthful|scoop|forkful)\b|at\s+(?:once|a\s+time)")
 """Where a quantity of food goes: "more on the spoon", "less from the bowl", "more per spoonful"."""
 
 # Everyday wording whose meaning is settled by the phrase itself: a complaint or a
@@ -136,7 +136,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"slow\s+as\s+(?:molasses|a\s+snail|treacle|a\s+tortoise|a\s+turtle)|"
      # "drags on" is time, "drags on the table" is height (read below)
      rf"drag(?:s|ging)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+feet)|get\s+a\s+(?:move|wriggle|shift|hustle|wiggle|jog|spurt)\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
-     r"no\s+time\s+to\s+lose|in\s+a\s+hurry|grandma|granny|"
+     # grandma as the measure of slowness ("like my granny"), not the person fed ("feed grandma slower")
+     r"no\s+time\s+to\s+lose|in\s+a\s+hurry|(?:like|than)\s+(?:a\s+|my\s+|your\s+|an?\s+old\s+)?(?:grandma|granny)|"
      # a person kept waiting by the motion wants it faster ("she's waiting ages between bites")
      r"(?:she|he|they|i|we|you)(?:'s|'re|'m|\s+is|\s+are|\s+am|\s+was|\s+were|\s+keeps?|\s+kept|'s\s+been|'ve\s+been|"
      r"\s+has\s+been|\s+have\s+been)\s+(?:left\s+|still\s+|always\s+|just\s+)?waiting(?=\s+(?:ages|forever|so\s+long|too\s+long|"
@@ -145,6 +146,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:slow(?:ly)?(?!\s+(?:it\s+|things\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|run|path|thing)\s+)?down\b)|sluggish)|sluggish(?!ly)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
      r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|floor\s+it(?=\s*(?:[!.,]|$))|speed\s+(?:it|things)\s+along|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
     # speed idioms that want slower
+    # time for the person to chew or swallow: slower ("she needs more time to chew", "give him time to swallow")
+    (r"(?:(?:more|enough|some|extra|plenty\s+of|a\s+(?:bit|little)\s+(?:more|of))\s+)?time\s+to\s+(?:chew|swallow|finish|"
+     r"breathe|eat|open\s+(?:up|her\s+mouth|his\s+mouth|their\s+mouth)|get\s+ready)|(?:give|let|allow)\s+(?:her|him|them|me)\s+"
+     r"(?:(?:more|some|a\s+bit\s+more|a\s+little\s+more|enough|extra)\s+)?time\b", SPEED, -1),
     (r"hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
      r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+it\s+easy|relax|breakneck|"
      r"(?:scary|dangerously|insanely|ridiculously|terrifyingly|too|way\s+too|far\s+too|so)\s+(?:fast|quick(?:ly)?|hasty|hastily|hurried|speedy)|"
@@ -159,7 +164,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      rf"(?:(?:{_BITE_DEGREE})\s+)*(?:huge|massive|enormous|giant|gigantic|big|large|heaped|overloaded|overfilled|"
      r"overflowing|full|much|a\s+lot|too\s+much|loaded)\b|over(?:load|fill|flow|stuff|pack|heap)(?:s|ed|ing)?|"
      rf"(?:so|that|this)\s+much(?=\s+(?:food|on|in|of|per|from)\b)|half\s+as\s+much|half\s+(?:the|a)\s+(?:{_BITE_NOUN})|"
-     r"(?:a\s+)?(?:tiny|little|small|wee)\s+(?:bit|amount|taste|dab)(?=\s+(?:each|every|per|at\s+a)\s+(?:time|go|bite|spoon\w*|mouthful))",
+     # a small quantity where it goes or for each bite: "just a tiny bit each time", "only a little on the spoon"
+     r"(?:(?:only|just)\s+(?:a\s+)?(?:(?:tiny|little|small|wee)\s+)?|(?:a\s+)?(?:tiny|little|small|wee)\s+)(?:bit|amount|taste|dab|little)"
+     rf"(?=\s+(?:of\s+(?:food|it)\s+)?(?:(?:each|every|per|at\s+a)\s+(?:time|go|bite|spoon\w*|mouthful)|{_ON_THE_SPOON}))",
      BITE, -1),
     (rf"{_BITE_NOUN}\s+(?:are|is|were|was|looks?|seems?|feels?|'s|'re|gets?|keeps?\s+being)\s+"
      rf"(?:(?:{_BITE_DEGREE})\s+)*(?:tiny|small|little|minuscule|measly|stingy|meagre|meager|skimpy|puny|paltry|"
@@ -188,6 +195,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # more"); not fixed, so "don't fill the spoon so much" is negated
     (r"(?:fill|load|pile|heap|pack)(?:s|ed|ing)?\s+(?:up\s+)?(?:(?:the|her|his|their|your|that|each|every|a)\s+)?"
      r"(?:spoon\w*|fork\w*|bites?)(?:\s+(?:up|high|higher|fuller))?|(?:pile|heap|load)(?:s|ed|ing)?\s+(?:it|them)\s+(?:up|high|higher)", BITE, +1, False),
+    # a height word whose object is the bite is its size: "increase the portion size", "raise the bite size",
+    # "cut the portions" (before "raise" and "cut" are heights)
+    (rf"(?:{_UP_WORDS})\s+(?:the\s+|her\s+|his\s+)?(?:{_PORTION})(?:\s+sizes?)?(?:\s+up)?", BITE, +1, False),
+    (rf"(?:{_DOWN_WORDS})\s+(?:the\s+|her\s+|his\s+)?(?:{_PORTION})(?:\s+sizes?)?(?:\s+down)?", BITE, -1, False),
     # phrases that would otherwise be misread
     (r"speed(?:s|ing)?\s+(?:it\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
      # the particle of a verb whose object is the speed says which way: "crank up the speed"
@@ -382,13 +393,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:es|ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|speedy|urgen(?:cy|t|tly)|haste|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
     (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|carefully|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:s|ing)?|creep(?:s|ing)?", SPEED, -1, False),
     (r"big(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|(?<=too\s)(?:big|large)\b|bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|more\s+(?:food|of\s+it)|(?<=too\s)much\s+(?:food|of\s+it)|"
-     # a quantity of food where it goes ("a bit more on the spoon", "more per spoonful"); the verbs of
-     # loading the spoon ("load the spoon up", "don't fill the spoon so much" is negated); a height
-     # word whose object is the bite ("increase the portion size", "cut the portions")
-     rf"(?:more|(?<=too\s)much)\s+(?:(?:food|of\s+it|please)\s+)?(?:{_ON_THE_SPOON})|"
-     rf"(?:{_UP_WORDS})\s+(?:the\s+|her\s+|his\s+)?(?:{_PORTION})(?:\s+size)?", BITE, +1, False),
+     # a quantity of food where it goes ("a bit more on the spoon", "more per spoonful")
+     rf"(?:more|(?<=too\s)much)\s+(?:(?:food|of\s+it|please)\s+)?(?:{_ON_THE_SPOON})", BITE, +1, False),
     (r"(?<=too\s)small\b|small(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|smaller|shallower|fewer|lighter|tin(?:y|ier)(?!\s+(?:bit|little|touch|amount|notch|tad|fraction|smidge|hair|step)\b)|skimp\w*|less\s+(?:food|of\s+it)|"
-     rf"less\s+(?:(?:food|of\s+it|please)\s+)?(?:{_ON_THE_SPOON})|(?:{_DOWN_WORDS})\s+(?:the\s+|her\s+|his\s+)?(?:{_PORTION})(?:\s+size)?",
+     rf"less\s+(?:(?:food|of\s+it|please)\s+)?(?:{_ON_THE_SPOON})",
      BITE, -1, False),
 ]
 _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis, side in _IDIOMS] + [

@@ -244,3 +244,35 @@ def test_correct_applies_nothing_of_a_speed_with_a_distance_in_the_feeding_task(
     assert result["stopped_at"] == 0 and not result["turns"][0]["applied"]
     assert result["turns"][0]["reason"] == "unsupported"
     assert not out_path.exists()
+
+
+CARER_LINES_ROUND2 = [
+    ('only a little on the spoon', 'smaller'),
+    ('put less in her mouth at once', 'smaller'),
+    ('she needs more time to chew', 'slower'),
+    ('give her time to swallow', 'slower'),
+    ('it is going way too fast for grandma', 'slower'),
+    ('grandma wants bigger bites', 'bigger'),
+    ('raise the bite size', 'bigger'),
+    ('cut the portions down', 'smaller'),
+    # written after the fixes for the lines above, not tuned on: 10/10 on their first run
+    ('reduce the portions a little', 'smaller'),
+    ('boost the portion size', 'bigger'),
+    ('lower the amount of food', 'smaller'),
+    ('just a bit on the spoon', 'smaller'),
+    ('only a tiny amount per bite', 'smaller'),
+    ('let him have more time to swallow', 'slower'),
+    ('she needs a bit more time to finish', 'slower'),
+    ('grandma likes smaller bites', 'smaller'),
+    ('feed grandma a little quicker', 'faster'),
+    ("he's been left waiting too long, go faster", 'faster'),
+]
+"""A second round of a carer's lines: the first eight asked, were refused as a grasp ("raise the
+bite size") or went unsure ("grandma" read as a speed idiom) before the commit that added them;
+the rest are new wordings of their classes (a height verb on the portion, a small quantity, time
+to chew, the person fed called grandma)."""
+
+
+@pytest.mark.parametrize("utterance, expected", CARER_LINES_ROUND2)
+def test_carer_lines_round2(feeding, utterance, expected):
+    test_carer_lines(feeding, utterance, expected)
