@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import shutil
 from pathlib import Path
 
@@ -90,3 +91,188 @@ def test_a_bite_at_its_limit_is_no_change_and_says_why(session):
 def test_bite_words_decide_the_side_of_the_bite_pair(feeding, utterance, expected):
     scene, matcher = feeding
     assert [f.feature.id for f in matcher.match(utterance, scene).features] == [expected]
+
+
+# --- a carer's own words (feed5, written before the code it measures; in no data file) ---
+#
+# What each line should do: "bigger" / "smaller" (bite size), "faster" / "slower" (the whole
+# motion), "a+b" (both, a compound), "refuse_place" (a place or distance change the feeding
+# task cannot make: refused with the reason, naming what it can change and `--task
+# manipulation`, never a bite or speed), "refuse" (another change it cannot make, reason
+# "unsupported"), "ask" (nothing applied, nothing refused as unsupported), "no_move".
+# Score: PYTHONPATH=$PWD .venv/bin/python -m pytest -q tests/unit/test_feeding_language.py -k carer
+
+_FEATURE = {"bigger": "bitesize_increase", "smaller": "bitesize_decrease",
+            "faster": "speed_increase", "slower": "speed_decrease"}
+
+CARER_LINES = [
+    ('give her a bit more on the spoon', 'bigger'),
+    ("he's still hungry, load the spoon up more", 'bigger'),
+    ('that was barely anything, more food please', 'bigger'),
+    ('fuller spoonfuls', 'bigger'),
+    ('scoop deeper into the bowl', 'bigger'),
+    ('the bites are too small', 'bigger'),
+    ('she can manage a bigger mouthful', 'bigger'),
+    ('heap it a bit more', 'bigger'),
+    ('not enough food on the spoon', 'bigger'),
+    ('more per spoonful please', 'bigger'),
+    ("he's choking on these, smaller bites", 'smaller'),
+    ('the spoon is overloaded', 'smaller'),
+    ('less on the spoon', 'smaller'),
+    ('just a tiny bit each time', 'smaller'),
+    ('those mouthfuls are huge', 'smaller'),
+    ("don't fill the spoon so much", 'smaller'),
+    ('scoop shallower', 'smaller'),
+    ('too big a bite for her', 'smaller'),
+    ('take less from the bowl', 'smaller'),
+    ('half as much food please', 'smaller'),
+    ("she's waiting ages between bites, hurry up", 'faster'),
+    ('you can go a bit quicker', 'faster'),
+    ("she'll be here all day at this rate", 'faster'),
+    ('could you speed things along', 'faster'),
+    ('a little faster please', 'faster'),
+    ("he's fine, you don't need to be so slow", 'faster'),
+    ('whoa, too quick', 'slower'),
+    ('ease up on the speed a touch', 'slower'),
+    ('take your time with her', 'slower'),
+    ("steady on, that's too speedy", 'slower'),
+    ('bring the speed right down', 'slower'),
+    ('she gets startled when it rushes at her', 'slower'),
+    ('stop further from his mouth', 'refuse_place'),
+    ('come closer to her lips', 'refuse_place'),
+    ('bring the spoon nearer to her mouth', 'refuse_place'),
+    ("stay away from the bowl's rim", 'refuse_place'),
+    ('raise the spoon higher', 'refuse_place'),
+    ('drop it a little lower', 'refuse_place'),
+    ('move more to the left', 'refuse_place'),
+    ('shift it over to her right', 'refuse_place'),
+    ('come forward a bit more', 'refuse_place'),
+    ('pull back a little', 'refuse_place'),
+    ('higher up so it reaches her mouth', 'refuse_place'),
+    ('angle the spoon flatter', 'refuse'),
+    ('wait until she opens her mouth', 'refuse'),
+    ('pause before it goes in', 'refuse'),
+    ('wipe her chin afterwards', 'no_move'),
+    ('hmm, not like that', 'ask'),
+    ('can you change that', 'ask'),
+    ("that's wrong", 'ask'),
+    ('smaller bites and slower', 'smaller+slower'),
+    ('bigger bites but go slower', 'bigger+slower'),
+    ('slower and further from her face', 'refuse_place'),
+    ('less food, and hold it there for a second', 'refuse'),
+]
+
+
+@pytest.mark.parametrize("utterance, expected", CARER_LINES)
+def test_carer_lines(feeding, utterance, expected):
+    scene, matcher = feeding
+    r = matcher.match(utterance, scene)
+    got = sorted(f.feature.id for f in r.features)
+    if expected in ("refuse_place", "refuse"):
+        assert not got and r.reason == "unsupported", (got, r.reason, r.question)
+        if expected == "refuse_place":
+            assert "--task manipulation" in r.question, r.question
+            assert not any(f.feature.template.id.startswith("bitesize") for f in r.offer), r.offer
+    elif expected == "ask":
+        assert not got and r.needs_clarification and r.reason != "unsupported", (got, r.reason)
+    elif expected == "no_move":
+        assert not got and r.needs_clarification, (got, r.reason)
+    else:
+        assert got == sorted(_FEATURE[e] for e in expected.split("+")), (got, r.reason, r.question)
+
+
+CARER_LINES_NEW = [
+    ('hold the spoon a little nearer to his chin', 'refuse_place'),
+    ('too close to her nose', 'refuse_place'),
+    ('the spoon comes in too high', 'refuse_place'),
+    ('shift it towards the left side', 'refuse_place'),
+    ('go a bit lower before the mouth', 'refuse_place'),
+    ('keep it away from me', 'refuse_place'),
+    ('put a bit less on each spoonful', 'smaller'),
+    ('more food per bite please', 'bigger'),
+    ('slightly more in each mouthful', 'bigger'),
+    ('scoop less out of the bowl', 'smaller'),
+    ('these spoonfuls look massive', 'smaller'),
+    ('the portions are a bit stingy', 'bigger'),
+    ('the scoops seem really small', 'bigger'),
+    ('her spoon is way too full', 'smaller'),
+    ('double the portion', 'bigger'),
+    ('half a spoonful is plenty', 'smaller'),
+    ("that's hardly enough food", 'bigger'),
+    ('twice as much on the spoon', 'bigger'),
+    ('pile the spoon higher', 'bigger'),
+    ("don't load the spoon so much", 'smaller'),
+    ('fill her spoon up a bit more', 'bigger'),
+    ('slightly smaller bites every time', 'smaller'),
+    ('a bit more food each time', 'bigger'),
+    ("he's been waiting forever for each bite", 'faster'),
+    ("I'm left waiting too long between spoonfuls", 'faster'),
+    ("the bites aren't too big", 'ask'),
+    ('not so much on the spoon', 'smaller'),
+    ("it's far too slow for her", 'faster'),
+    ('too quick with the spoon', 'slower'),
+]
+"""New wordings of the same classes, written after the first fixes and not tuned on (each
+class's first run is in the commit message): they show a fix holds beyond the lines it was
+written for."""
+
+
+@pytest.mark.parametrize("utterance, expected", CARER_LINES_NEW)
+def test_carer_lines_new_wordings(feeding, utterance, expected):
+    test_carer_lines(feeding, utterance, expected)
+
+
+def test_match_refuses_a_distance_in_the_feeding_task_with_exit_3(capsys, real_encoder):
+    from extract_chat.cli import main
+
+    code = main(["match", "--json", "--scene", str(ROOT / "scenes" / "feeding.json"), "keep further from her mouth"])
+    r = json.loads(capsys.readouterr().out)
+    assert code == 3
+    assert r["reason"] == "unsupported" and r["features"] == [] and r["offer"] == []
+    assert r["unsupported"] == ["distance: 'further'"]
+    assert "--task manipulation" in r["question"] and "scoop less food" in r["question"]
+
+
+def test_correct_applies_nothing_of_a_speed_with_a_distance_in_the_feeding_task(capsys, tmp_path, real_encoder):
+    from extract_chat.cli import main
+
+    out_path = tmp_path / "out.json"
+    code = main(["correct", str(ROOT / "scenes" / "feeding.json"), "slower and further from her face", "--json",
+                 "--robot", "none", "-o", str(out_path)])
+    result = json.loads(capsys.readouterr().out)
+    assert code == 3
+    assert result["stopped_at"] == 0 and not result["turns"][0]["applied"]
+    assert result["turns"][0]["reason"] == "unsupported"
+    assert not out_path.exists()
+
+
+CARER_LINES_ROUND2 = [
+    ('only a little on the spoon', 'smaller'),
+    ('put less in her mouth at once', 'smaller'),
+    ('she needs more time to chew', 'slower'),
+    ('give her time to swallow', 'slower'),
+    ('it is going way too fast for grandma', 'slower'),
+    ('grandma wants bigger bites', 'bigger'),
+    ('raise the bite size', 'bigger'),
+    ('cut the portions down', 'smaller'),
+    # written after the fixes for the lines above, not tuned on: 10/10 on their first run
+    ('reduce the portions a little', 'smaller'),
+    ('boost the portion size', 'bigger'),
+    ('lower the amount of food', 'smaller'),
+    ('just a bit on the spoon', 'smaller'),
+    ('only a tiny amount per bite', 'smaller'),
+    ('let him have more time to swallow', 'slower'),
+    ('she needs a bit more time to finish', 'slower'),
+    ('grandma likes smaller bites', 'smaller'),
+    ('feed grandma a little quicker', 'faster'),
+    ("he's been left waiting too long, go faster", 'faster'),
+]
+"""A second round of a carer's lines: the first eight asked, were refused as a grasp ("raise the
+bite size") or went unsure ("grandma" read as a speed idiom) before the commit that added them;
+the rest are new wordings of their classes (a height verb on the portion, a small quantity, time
+to chew, the person fed called grandma)."""
+
+
+@pytest.mark.parametrize("utterance, expected", CARER_LINES_ROUND2)
+def test_carer_lines_round2(feeding, utterance, expected):
+    test_carer_lines(feeding, utterance, expected)
