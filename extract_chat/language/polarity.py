@@ -96,9 +96,13 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:was|were|stayed|been|be|i'?m)\s+up\s+(?:all\s+night|late|till|until|early)|"
      r"(?:feel|feels|feeling|felt|i'?m|i\s+am)\s+(?:a\s+bit\s+|so\s+|really\s+|kind\s+of\s+|sort\s+of\s+)?down", None, 0),
     # a negative question asks for what follows ("can't it go any faster?" wants faster): its
-    # "can't" negates nothing
-    (r"^(?:can'?t|cannot|couldn'?t|won'?t|wouldn'?t|shouldn'?t|oughtn'?t)\s+(?:it|you|we|the\s+(?:arm|robot))(?=[^?]*\?+\s*$)",
-     None, 0),
+    # "can't" negates nothing; the subject after the modal makes it a question even unmarked
+    # ("can't you go any faster", "couldn't it be a bit higher" went the other way)
+    (r"^(?:(?:so|but|well|come\s+on|honestly|seriously)[,\s]+)?(?:can'?t|cannot|couldn'?t|won'?t|wouldn'?t|shouldn'?t|oughtn'?t)"
+     r"\s+(?:it|you|we|the\s+(?:arm|robot))\b", None, 0),
+    # what it cannot do, said of it: a remark, no way to go ("it can't go any higher" moved lower)
+    (r"\b(?:it|the\s+(?:arm|robot|path))\s+(?:can'?t|cannot|couldn'?t|won'?t|wouldn'?t)\s+(?:go|get|move|be)\s+"
+     r"(?:any\s+)?(?:higher|lower|further|farther|closer|faster|slower|quicker|more\s+to\s+the\s+(?:left|right))\b", None, 0),
     # "why not go higher?", "why don't you go left", "why is it not higher?": a suggestion, its "not" negates nothing
     (_WHY_NOT, None, 0),
     (r"bump\s+it\s+up", VERTICAL, +1),
@@ -536,7 +540,8 @@ _EXPECTED = re.compile(
 left", "you're gonna have to go lower", "you were meant to stay away from the apple"):
 the direction word is the request, so the frame flips nothing."""
 _HYPOTHETICAL = re.compile(
-    r"\b(?:if|wish|rather|prefer|hope|unless|like|want|wanted|would\s+love|(?:wish|hope|idea|plan|goal|aim)\s+is|"
+    r"\b(?:if|wish|rather|prefer|hope|unless|like|want|wanted|would\s+love|make\s+sure|ensure|be\s+sure|see\s+to\s+it|"
+    r"so\s+that|check|(?:wish|hope|idea|plan|goal|aim)\s+is|"
     r"(?:better|nicer|good|fine|best|great|perfect|happier|okay|ok)\s+(?:when|if|while|as|whenever))\s+(?:that\s+)?$"
 )
 """Just before a description frame, a wish ("I wish it moved more to the left", "would be

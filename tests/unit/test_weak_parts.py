@@ -174,3 +174,18 @@ def test_stopping_a_change_or_a_past_state_asks(matcher, kitchen, line):
                                             ("earlier it was too close to the cup", ["obj_distance_increase:cup"])])
 def test_a_stopped_manner_or_a_past_problem_still_reads(matcher, kitchen, line, want):
     assert ids(matcher.match(line, kitchen)) == want
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    ("can't you go any faster", ["speed_increase"]),  # a negative question, unmarked: a suggestion
+    ("couldn't it be a bit higher", ["z_cart_increase"]),
+    ("won't you move left a little", ["y_cart_decrease"]),
+    ("make sure it stays away from the bowl", ["obj_distance_increase:bowl"]),  # what is wanted, not a complaint
+    ("ensure it goes higher over the cup", ["z_cart_increase"]),
+])
+def test_suggestions_and_requirements_keep_their_way(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
+
+
+def test_what_it_cannot_do_is_a_remark(matcher, kitchen):
+    assert not matcher.match("it can't go any higher", kitchen).features
