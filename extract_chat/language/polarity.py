@@ -487,8 +487,8 @@ _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis,
 """(regex, axis, side, weak, fixed): idioms first, so they claim their words."""
 
 _COMPLAINT = re.compile(
-    r"\b(?:it|this|that|the\s+(?:(?:whole|entire|new|current)\s+)?(?:arm|robot|motion|movement|path|trajectory|thing|"
-    r"gripper|tool|run|route|pass|approach|move))\s+"
+    r"\b(?:it|this|that|(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?(?:arm|robot|motion|movement|"
+    r"path|trajectory|thing|gripper|tool|run|route|pass|approach|move|hand|spoon|end\s+effector))\s+"
     r"(?:really\s+|still\s+|just\s+|always\s+|even\s+|again\s+|kind\s+of\s+|sort\s+of\s+|\w+ly\s+)?"
     r"(?:is|was|seems|seemed|feels|felt|looks|looked|gets|got|keeps|kept|stays|stayed|sits|sat|goes|went|moves|moved|"
     r"comes|came|swings|swung|drifts|drifted|hangs|hung|flies|flew|zooms|zoomed|dawdles|dawdled|creeps|crept|crawls|"
@@ -505,6 +505,11 @@ _COMPLAINT = re.compile(
     r"(?!(?:needs|wants|has|does|towards|across|always|afterwards|sideways|backwards|forwards|upwards|downwards|"
     r"perhaps|needed|wanted|used|is|was|as|thus|plus|less|this|yes)\b)[a-z]{2,}(?:s|ed)\b"
     r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were|\s+keep)\b|\bbe\s+any\b"
+    # "you" with a verb of straying or of seeming: what it does ("you drift right every time" went right)
+    r"|(?:^|[,;:.!?]\s*|\b(?:and|but|so)\s+)you\s+(?:always\s+|still\s+|just\s+|really\s+|kind\s+of\s+|sort\s+of\s+)?"
+    r"(?:seem(?:ed)?\s+to|tend\s+to|drift(?:ed)?|veer(?:ed)?|wander(?:ed)?|stray(?:ed)?|swerve[d]?|swung|hug(?:ged)?|"
+    r"scrape[d]?|graze[d]?|clip(?:ped)?|overshoot|overshot|undershoot|undershot|sag(?:ged)?|dip(?:ped)?|lean(?:ed)?|"
+    r"hover(?:ed)?|lag(?:ged)?|went|came|passed|ran|flew|zoomed|raced|rushed|crawled|crept|dragged|hung)\b"
     # "its" typed for "it's" ("its riding really low"), not the possessive ("its path")
     r"|\bits\s+(?=(?:too|so|way|really|very|quite|pretty|kinda|rather|still|just|always|far|much|a\s+bit|a\s+little|"
     r"[a-z]+ing)\b)"

@@ -189,3 +189,15 @@ def test_suggestions_and_requirements_keep_their_way(matcher, kitchen, line, wan
 
 def test_what_it_cannot_do_is_a_remark(matcher, kitchen):
     assert not matcher.match("it can't go any higher", kitchen).features
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    ("you drift right every time", ["y_cart_decrease"]),  # "you" + a verb of straying: what it does
+    ("you seem to hug the cup", ["obj_distance_increase:cup"]),
+    ("its path hugs the bowl", ["obj_distance_increase:bowl"]),  # the motion as "its path"
+    ("your path dips near the cup", ["z_cart_increase"]),
+    ("that move was too quick", ["speed_decrease"]),  # a move is no absent object
+    ("you move up a bit", ["z_cart_increase"]),  # an instruction keeps its way
+])
+def test_descriptions_with_you_and_its_path(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
