@@ -48,6 +48,9 @@ _RUN_PART = (r"(?:(?:at|in|for|during|near|towards?|toward|by)\s+the\s+(?:start|
 """Speed words and a part of the run in time: together, a speed profile ("ease off at the
 start"); a height word with a part of the path ("it sags in the middle") is a shift, not this."""
 
+_WAY_LEG = r"(?:on|for)\s+the\s+way\s+(?:down|up|back|in|out|over|there|across|home)\b"
+"""One leg of the run ("on the way down"): a speed said for it is a speed over time."""
+
 CATEGORIES: tuple[tuple[str, str, str], ...] = (
     # (category, what the reply says it cannot do, pattern)
     ("grasp", "grasp or pick up objects",
@@ -82,9 +85,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"\b(?:" + _MOTION_OBJECT.format(verb=r"start|begin|commence|launch") + r"|(?:keep|leave|hold)(?:s|ing)?\s+the\s+(?:start|beginning|start\s+point|first\s+point)\s+(?:where|in\s+place|"
      r"fixed|the\s+same|put|as\s+it\s+is|unchanged|alone)|start(?:s|ing)?\s+(?:from|at|point|position|off\s+(?:at|from))|starting\s+(?:point|position|pose)|"
      r"start(?:s|ing)?\s+(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+|(?:\d+(?:[.,]\d+)?|one|two|three|four|five|ten)\s*"
-     r"(?:cm|mm|m|in|inch(?:es)?|centimet(?:re|er)s?|millimet(?:re|er)s?)\s+)?(?:further|farther|higher|lower|closer|nearer|more|"
+     r"(?:cm|mm|m|in|inch(?:es)?|centimet(?:re|er)s?|millimet(?:re|er)s?)\s+)?(?:(?:more\s+)?to\s+the\s+)?(?:further|farther|higher|lower|closer|nearer|more|"
      r"left|right|forward|back|over|out|behind|in\s+front|above|below|next)\b|"
-     r"begin(?:s|ning)?\s+(?:from|at|the\s+motion|(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+)?(?:closer|further|farther|"
+     r"begin(?:s|ning)?\s+(?:from|at|the\s+motion|(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+)?(?:(?:more\s+)?to\s+the\s+)?(?:closer|further|farther|"
      r"higher|lower|nearer|near|next|beside|by|left|right|forward|back|over|behind|in\s+front|above|below|on|close))|where\s+it\s+starts|"
      r"the\s+start\s+(?:point|position)|start\s+point|start(?:ing)?\s+(?:spot|place|location|pose)|"
      r"first\s+(?:point|spot|waypoint|position))\b"),
@@ -118,8 +121,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"hang\s+on\s+(?:there|here)|(?:sit|stay|stand|keep)\s+still|"
      r"(?:stay|remain|rest|sit)\s+(?:there|here|put)\s+(?:for|a\s+(?:moment|second|sec|bit|while))|"
      r"stay\s+(?:there|put|still)\s+for|"
-     r"stop(?:s|ped|ping)?(?=\s+(?:at|when|for|there|halfway|in\s+the\s+middle|before|right|once|near|by|"
-     r"next|beside|after|as)\b|\s*[,.;!]|\s*$)|stopping)"),
+     r"stop(?:s|ped|ping)?(?=\s+(?:(?:just|right|slightly|exactly|directly|a\s+bit|a\s+little)\s+)?(?:at|when|for|there|halfway|"
+     r"in\s+the\s+middle|before|right|once|near|by|next|beside|after|as|left|above|below|over|under|level|"
+     r"(?:to\s+the\s+)?(?:left|right)\s+of|in\s+front\s+of|behind)\b|\s*[,.;!]|\s*$)|stopping)"),
     ("shape", "change the path's shape (loops, circles, waves, zig-zags, smoothing, reversing, resampling)",
      r"\b(?:loop\w*|circl\w*|spiral\w*|wav(?:e|es|y|ing)|wiggl(?!e\s+room)\w*|zig\s*-?\s*zag\w*|(?<!'s\s)(?<!\bis\s)(?<!\bwas\s)(?<!\bwas\sa\s)(?<!'s\sa\s)(?<!\bis\sa\s)smooth(?:er|ing|en|ed)?(?!ly)\b|wobbl\w*|jerk\w*|"
      r"revers\w*|backwards\s+along|(?:run|play|do|go|trace|follow)\s+(?:the\s+(?:path|route|motion|trajectory|whole\s+thing)|it)\s+"
@@ -145,7 +149,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+(?:after|once\s+(?:past|you\s+pass|it\s+passes|you'?ve\s+passed|it'?s\s+passed)|"
      r"from\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?\s+on(?:wards?)?\b)|"
      # a part of the run in time, said of the speed: "ease off at the start", "quicker towards the middle"
-     rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+{_RUN_PART}|{_RUN_PART}\s*,?(?:\s+\w+){{0,3}}?\s+{_SPEED_WORD})"),
+     rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+{_RUN_PART}|{_RUN_PART}\s*,?(?:\s+\w+){{0,3}}?\s+{_SPEED_WORD}|"
+     # a leg of the run: "go faster on the way down", "on the way back, slow down" (it moved down too)
+     rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+{_WAY_LEG}|{_WAY_LEG}\s*,?(?:\s+\w+){{0,3}}?\s+{_SPEED_WORD})"),
     ("task", "do other tasks (pour, push, press, stir, wipe, shake, throw, fetch ...)",
      r"\b(?:pour\w*|stir(?:s|red|ring)?|wip(?:e|es|ed|ing)|throw\w*|toss\w*|shak(?:e|es|ing)\b|wash\w*|"
      r"fetch\w*|(?:push|press|poke|prod|tap|flick|kick|pull|drag|slide)(?:es|s|ed|ing)?\s+(?:on\s+)?(?:the|a|an|that|this)\s+"

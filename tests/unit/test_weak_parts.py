@@ -201,3 +201,16 @@ def test_what_it_cannot_do_is_a_remark(matcher, kitchen):
 ])
 def test_descriptions_with_you_and_its_path(matcher, kitchen, line, want):
     assert ids(matcher.match(line, kitchen)) == want
+
+
+@pytest.mark.parametrize("line", [
+    "begin a bit to the left",  # the start point
+    "start a touch more to the right",
+    "stop just left of the apple",  # a stop ('stop' as a negator moved it RIGHT)
+    "stop exactly above the bowl",
+    "go faster on the way down",  # one leg of the run: a speed over time (it also moved down)
+    "on the way back, slow down",
+])
+def test_start_stop_and_legs_of_the_run_are_refused(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features and r.reason == "unsupported", (line, ids(r), r.notes)
