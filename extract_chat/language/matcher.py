@@ -744,7 +744,9 @@ class Matcher:
             found = [u for u in found if not (u.category == "conditional" and _PER_BITE.fullmatch(u.words))]
         places = self._absent_axis_parts(text, names)
         found = sorted([*found, *places], key=lambda u: u.start)
-        absent = absent_objects(_FEEDING_TOOL.sub("tool", masked) if BITE in self.pack_axes else masked, names)
+        # the spoon is the feeding tool in any pack on a feeding scene ("move the spoon closer to her mouth")
+        tool_is_spoon = BITE in self.pack_axes or getattr(scene, "task", None) == "feeding"
+        absent = absent_objects(_FEEDING_TOOL.sub("tool", masked) if tool_is_spoon else masked, names)
         if not found and not absent:
             return None
         if (not absent and all(u.category == "task" for u in found) and len(parts) <= 1 and looks_like_chitchat(text)

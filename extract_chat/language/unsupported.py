@@ -327,9 +327,18 @@ def _without_wishes(low: str) -> str:
     return _WISH.sub(lambda m: m.group(0)[: m.start(1) - m.start()] + "~~", low)
 
 
+_PERSON_WAITING = re.compile(
+    r"\b(?:(?:he|she|they|i|we|you|someone|somebody|everyone|everybody|people|mum|mom|dad|grandma|grandpa|"
+    r"the\s+(?:patient|user|customer|kid|child|baby|guest|client))(?:'s|'re|'m|\s+is|\s+are|\s+am|\s+was|\s+were|"
+    r"\s+keeps|\s+kept|\s+gets|\s+got|(?:'s|\s+has|'ve|\s+have)\s+been)?\s+(?:still\s+|just\s+|all\s+|left\s+)?waiting|"
+    r"(?:keeps?|kept|keeping|leaves?|left|leaving)\s+(?:me|him|her|them|us|people|everyone)\s+waiting)\b")
+"""A person kept waiting is a reason to be quicker ("go faster, he's waiting"), not a pause."""
+
+
 def find_unsupported(text: str) -> list[Unsupported]:
     """Every unsupported category the text names, in reading order (one per category)."""
     low = _without_wishes(normalise(text))
+    low = _PERSON_WAITING.sub(lambda m: "~" * len(m.group(0)), low)
     found = []
     for name, says, pattern in _COMPILED:
         m = pattern.search(low)

@@ -214,3 +214,19 @@ def test_descriptions_with_you_and_its_path(matcher, kitchen, line, want):
 def test_start_stop_and_legs_of_the_run_are_refused(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
     assert not r.features and r.reason == "unsupported", (line, ids(r), r.notes)
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    ("go faster, he's waiting", ["speed_increase"]),  # a person kept waiting is no pause
+    ("hurry, people are waiting", ["speed_increase"]),
+    ("it keeps me waiting, speed up", ["speed_increase"]),
+])
+def test_a_person_waiting_is_a_reason(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
+
+
+def test_the_spoon_is_the_tool_on_a_feeding_scene(matcher):
+    from extract_chat.formats.scene_files import load_scene
+
+    r = matcher.match("move the spoon closer to her mouth", load_scene("scenes/feeding.json"))
+    assert ids(r) == ["obj_distance_decrease:mouth"], r.notes
