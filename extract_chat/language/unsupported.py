@@ -335,10 +335,15 @@ _PERSON_WAITING = re.compile(
 """A person kept waiting is a reason to be quicker ("go faster, he's waiting"), not a pause."""
 
 
+_WAIT_OPENER = re.compile(r"^(?:(?:oh|no|hang\s+on|hold\s+on)[,\s]+)?wait\s*(?:[,!.;:\u2014-]+|\.\.\.)\s*(?=\w)(?!(?:then|and|there|here|for|until|till|a\s+(?:bit|moment|second|sec))\b)")
+""""wait, actually slower": an opening "wait" before more words holds the speaker's thought, not the arm."""
+
+
 def find_unsupported(text: str) -> list[Unsupported]:
     """Every unsupported category the text names, in reading order (one per category)."""
     low = _without_wishes(normalise(text))
     low = _PERSON_WAITING.sub(lambda m: "~" * len(m.group(0)), low)
+    low = _WAIT_OPENER.sub(lambda m: "~" * len(m.group(0)), low)
     found = []
     for name, says, pattern in _COMPILED:
         m = pattern.search(low)

@@ -230,3 +230,17 @@ def test_the_spoon_is_the_tool_on_a_feeding_scene(matcher):
 
     r = matcher.match("move the spoon closer to her mouth", load_scene("scenes/feeding.json"))
     assert ids(r) == ["obj_distance_decrease:mouth"], r.notes
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    ("wait, actually slower", ["speed_decrease"]),  # an opening "wait" holds a thought, not the arm
+    ("wait! too close to the cup", ["obj_distance_increase:cup"]),
+    ("right right, forward a bit", ["x_cart_increase"]),  # "right right," is "OK OK"
+])
+def test_openers_that_hold_a_thought(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
+
+
+@pytest.mark.parametrize("line", ["wait, then go up", "wait near the cup"])
+def test_a_wait_that_is_a_pause_is_refused(matcher, kitchen, line):
+    assert matcher.match(line, kitchen).reason == "unsupported"
