@@ -210,7 +210,8 @@ _REPEAT_WORDS = _INTENSITY_WORDS | {"more", "again", "keep", "going", "carry", "
                                     "an", "additional", "by", "move", "push", "take",
                                     # fillers around an amount: "another 2 cm of that", "do that again but 1 cm",
                                     # "again, only 1 cm this time", "repeat it with 3 cm", "1 cm more on top"
-                                    "of", "but", "with", "only", "top", "amount", "distance", "as", "before", "plus"}
+                                    "of", "but", "with", "only", "top", "amount", "distance", "as", "before", "plus",
+                                    "give", "now"}
 
 _TAKE_BACK_CUE = re.compile(
     r"\b(?:too\s+(?:much|far|many|big|strong|hard)|less|not\s+(?:quite\s+)?(?:that|so|as|this)\s+(?:much|far)|"

@@ -81,7 +81,8 @@ _PART = rf"(?:(?:{_CARDINAL}|an?)\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse
 first: "a third slower")."""
 _NUMERAL = rf"(?:{_POINT}|{_PART}|(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
 _WORDS = (rf"{_PART}\s+of\s+(?:an?\s+)?|{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|"
-          r"a\s+couple(?:\s+of)?|(?:(?:just\s+)?(?:a|an|one))\s+(?:single|whole|full)\s+|another|an?")
+          r"a\s+couple(?:\s+of)?|(?:(?:just\s+)?(?:a|an|one))\s+(?:single|whole|full)\s+|"
+          r"an?\s+(?:additional|extra|further)\s+|another|an?")
 """What may stand before a unit: a number, "half a(n)", "a quarter of a(n)", "a couple
 of" (read as 2, and said so), "a"/"an"/"another" (one: "an inch", "another centimetre")."""
 _BARE_WORDS_RE = rf"(?!one\b(?!\s+(?:and\s+a\s+half|point|tenths?|quarters?|thirds?|fifths?|hundredths?)\b)){_NUMERAL}"
@@ -190,6 +191,8 @@ _SLOWER_WORDS = re.compile(r"\b(?:slow(?:er|ly|ing|s|ed)?|reduc(?:e|es|ed|ing)|c
                            r"drop|less|decelerat(?:e|es|ed|ing))\b", re.I)
 _FASTER_WORDS = re.compile(rf"\b(?:{_FAST}|speed(?:ing)?\s+(?:it\s+|things\s+|this\s+)?up|increas(?:e|es|ed|ing)|raise|"
                            r"more|boost(?:ing)?|accelerat(?:e|es|ed|ing)|quicken(?:ing)?|hurry)\b", re.I)
+_LESS_SLOW = re.compile(r"\b(?:less|not\s+(?:as|so)|no\s+longer\s+(?:as|so)?)\s+slow(?:ly)?\b", re.I)
+_LESS_FAST = re.compile(rf"\b(?:less|not\s+(?:as|so)|no\s+longer\s+(?:as|so)?)\s+(?:{_FAST})\b", re.I)
 _SPEED_CONTEXT = re.compile(rf"\b(?:speed|pace|velocity|{_FAST}|slow(?:er|ly|ing|s|ed)?|slow\s+down|speed\s+up|"
                             r"accelerat\w*|decelerat\w*)\b", re.I)
 
@@ -298,7 +301,8 @@ def _number(raw: str) -> float:
     half = 0.0
     if raw.endswith(" and a half"):
         raw, half = raw[: -len(" and a half")], 0.5
-    if raw in ("a", "an", "another") or re.fullmatch(r"(?:a|an|one|just\s+one|just\s+a)\s+(?:single|whole|full)", raw):
+    if raw in ("a", "an", "another") or re.fullmatch(r"(?:a|an|one|just\s+one|just\s+a)\s+(?:single|whole|full)", raw) \
+            or re.fullmatch(r"an?\s+(?:additional|extra|further)", raw):
         return 1.0  # "an inch", "a single centimetre", "one whole inch"
     if raw[-1:] in _VULGAR:  # "1½"
         return float(raw[:-1] or 0) + _VULGAR[raw[-1]]
@@ -378,7 +382,13 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
         clause = _clause(text, m.span())
         if not _SPEED_CONTEXT.search(clause):
             return None
-        down, up = bool(_SLOWER_WORDS.search(clause)), bool(_FASTER_WORDS.search(clause))
+        # "10% less slow" is faster, "20% less fast" slower (the "less" and the speed word
+        # read apart said slower, and both ways: the wrong way, or a question)
+        less_slow = bool(_LESS_SLOW.search(clause))
+        less_fast = bool(_LESS_FAST.search(clause))
+        rest = _LESS_FAST.sub(" ", _LESS_SLOW.sub(" ", clause))
+        down = less_fast or bool(_SLOWER_WORDS.search(rest))
+        up = less_slow or bool(_FASTER_WORDS.search(rest))
         if down == up:
             return None
         slower = down
@@ -625,7 +635,8 @@ def _parse_modifiers(text: str, object_names: tuple[str, ...]) -> Modifiers:
     repeat = False
     if len(quantities) == 1 and quantities[0].kind in ("length", "number") and not quantities[0].at_least:
         q = quantities[0]
-        more = " more " if re.search(r"\b(?:more|extra)\s+\S+$", q.words, re.I) else " "  # "2 more cm"
+        more = " more " if (re.search(r"\b(?:more|extra)\s+\S+$", q.words, re.I)  # "2 more cm"
+                            or re.match(r"an?\s+(?:additional|extra|further)\s", q.words, re.I)) else " "
         skeleton = " ".join((text[: q.span[0]] + " <n>" + more + text[q.span[1]:]).split()).strip(" .!")
         repeat = bool(_REPEAT.match(skeleton)) and bool(re.search(r"\b(?:more|another|again|extra|further|additional)\b",
                                                                       skeleton, re.I))

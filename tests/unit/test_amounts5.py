@@ -366,3 +366,32 @@ def test_one_unit_in_words_and_mixed_fractions_are_one_length(line, metres):
     """"a single centimetre" was no amount (the plain step moved); "1 1/2 inches" two."""
     mods = parse_modifiers(line)
     assert mods.count == 1 and mods.amount_m == pytest.approx(metres, rel=1e-3), mods
+
+
+# --- a per cent with "less slow" / "less fast": the way is the comparative's -------------
+
+@pytest.mark.parametrize("line, factor", [("10% less slow", 1.1), ("make it 10 percent less slow", 1.1),
+                                          ("20% less fast", 0.8), ("15 per cent less quick", 0.85),
+                                          ("25% not as slow", 1.25)])
+def test_a_per_cent_less_slow_is_faster_and_less_fast_slower(line, factor):
+    """"10% less slow" read "less" and "slow" apart: x0.9, the wrong way."""
+    assert parse_modifiers(line).factor == pytest.approx(factor)
+
+
+def test_a_per_cent_less_slow_moves_faster_in_the_chat(new_session):
+    session = new_session("demo.json")
+    reply = session.handle("20% less slow")
+    assert reply.kind == "applied" and [f["id"] for f in reply.turn["features"]] == ["speed_increase"], reply.text
+
+
+# --- one more unit in other words, as a follow-up -----------------------------------------
+
+@pytest.mark.parametrize("line, metres", [("an additional centimetre", 0.01), ("an extra inch please", 0.0254),
+                                          ("a further centimetre", 0.01), ("give it another inch", 0.0254)])
+def test_one_more_unit_in_other_words_repeats_by_it(new_session, line, metres):
+    session = new_session("demo.json")
+    session.handle("move up 3 cm")
+    start = _end(session)
+    reply = session.handle(line)
+    assert reply.kind == "applied" and reply.turn["resolved_from"] == 0, reply.text
+    assert float((_end(session) - start)[2]) == pytest.approx(metres, abs=1e-3)
