@@ -485,6 +485,14 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
             continue
         unit = m.group("unit").lower()
         value = _number(m.group("num")) + (0.5 if m.group("half") else 0.0)
+        times = _TIMES_AFTER.match(text, m.end())
+        if times is not None and _free(taken, times.span()):  # "2 cm twice" is 4 cm, said so
+            said = " ".join(times.group("k").lower().split())
+            k = _REPEAT_COUNT.get(said) or float(said.split()[0])
+            words = text[m.start():times.end()].strip()
+            add(Quantity("length", k * value * _UNITS_M[unit], words, (m.start(), times.end()),
+                         note=f"'{words}' read as {_show(k * value, unit)}"))
+            continue
         add(Quantity("length", value * _UNITS_M[unit], m.group(0).strip(), m.span(), note=_reading(m.group(0), value, unit)))
     for regex, kind in ((_OTHER_RE, "unknown"), (_BARE_RE, "number")):
         for m in regex.finditer(text):
@@ -505,6 +513,10 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
     return tuple(_approximate(_with_role(q, text), text) for q in found)
 
 
+_REPEAT_COUNT = {"twice": 2.0, "thrice": 3.0, "two times": 2.0, "three times": 3.0, "four times": 4.0}
+_TIMES_AFTER = re.compile(r"\s+(?:over\s+)?(?P<k>twice|thrice|(?:two|three|four|[2-9])\s+times)\b"
+                          r"(?!\s+(?:as|faster|slower|quicker|the|more|less|that|further|higher|lower)\b)", re.I)
+"""A count after a length ("2 cm twice", "1 cm three times"): the length that many times."""
 _HYPHENATED_FACTOR = re.compile(r"\b(half|and|a|one|two|three|quarter)-(?=(?:and|a|half|speed|pace|times?)\b)", re.I)
 """Hyphens inside factor words ("half-speed", "one-and-a-half times"): read as spaces."""
 

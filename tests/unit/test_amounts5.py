@@ -395,3 +395,19 @@ def test_one_more_unit_in_other_words_repeats_by_it(new_session, line, metres):
     reply = session.handle(line)
     assert reply.kind == "applied" and reply.turn["resolved_from"] == 0, reply.text
     assert float((_end(session) - start)[2]) == pytest.approx(metres, abs=1e-3)
+
+
+# --- a count after a length: "2 cm twice" -------------------------------------------------
+
+@pytest.mark.parametrize("line, metres", [("go up 2 cm twice", 0.04), ("move left 1 cm three times", 0.03),
+                                          ("lower it 1 inch twice please", 0.0508), ("back 5 mm 4 times", 0.02)])
+def test_a_count_after_a_length_multiplies_it_and_says_so(line, metres):
+    """"go up 2 cm twice" moved 2 cm: the count was dropped without a word."""
+    mods = parse_modifiers(line)
+    assert mods.count == 1 and mods.amount_m == pytest.approx(metres), mods
+    assert any("read as" in n for n in mods.notes)
+
+
+@pytest.mark.parametrize("line", ["up 2 cm twice as fast", "2 cm three times higher"])
+def test_a_count_that_starts_a_factor_or_comparative_is_not_a_count(line):
+    assert parse_modifiers(line).amount_m == pytest.approx(0.02)
