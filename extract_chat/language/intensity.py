@@ -739,6 +739,21 @@ _CLEARANCE_AROUND_RE = re.compile(
     rf"(?<![\w.])(?:an?\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))\s+(?:of\s+)?"
     r"(?P<noun>clearance|room|space|margin|gap|berth)\s+(?:around|from|to|near|by|round)\s+", re.I)
 """"15 cm clearance around the bowl", "a 14 cm margin from the jug": a minimum distance."""
+_TO_SPARE_RE = re.compile(
+    rf"\b(?P<verb>pass(?:es|ing)?|go(?:es|ing)?\s+(?:past|by|around|round)|get\s+past|clear(?:s|ing)?|skirt(?:s|ing)?)\s+"
+    rf"(?P<obj>(?:(?!\bwith\b)[\w'-]+\s+){{1,4}}?)with\s+(?:at\s+least\s+)?(?:(?:a\s+)?(?:good|full|solid)\s+)?"
+    rf"(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))\s+(?:to\s+spare|of\s+(?:room|space|clearance|margin|distance))\b",
+    re.I)
+""""pass the bowl with 15 cm to spare": a minimum distance (it moved 15 cm closer: "pass ...
+bowl" reads as closer, and the amount went with it)."""
+_FROM_THEN_AT_LEAST_RE = re.compile(
+    rf"\bfrom\s+(?P<obj>(?:(?!\b(?:and|then|but)\b)[\w'-]+\s*){{1,4}}?)\s*,?\s+(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))"
+    r"\s+(?:at\s+(?:the\s+)?(?:least|minimum|very\s+least)|minimum)\b", re.I)
+""""keep your distance from the bowl, 15 cm at least": the amount after the object."""
+_AMOUNT_MINIMUM_FROM_RE = re.compile(
+    rf"(?<![\w.])(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))\s+(?:at\s+(?:the\s+)?)?minimum\s+(?=(?:away\s+)?from\b)",
+    re.I)
+""""15 cm minimum from the bowl": at least 15 cm from the bowl."""
 
 
 def reword_clearance(text: str) -> str:
@@ -751,6 +766,9 @@ def reword_clearance(text: str) -> str:
     out = _BETWEEN_SELF_RE.sub("from ", text)
     out = _BETWEEN_SELF_AFTER_RE.sub(lambda m: f"from {m.group('obj').strip()}", out)
     out = _GIVE_ROOM_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
+    out = _TO_SPARE_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
+    out = _FROM_THEN_AT_LEAST_RE.sub(lambda m: f"at least {m.group('amount')} from {m.group('obj').strip()}", out)
+    out = _AMOUNT_MINIMUM_FROM_RE.sub(lambda m: f"at least {m.group('amount')} ", out)
     out = _TRAILING_AT_LEAST_RE.sub(lambda m: f"at least {m.group('amount')}{m.group('rest')}", out)
     out = _KEEP_OBJECT_AWAY_RE.sub(lambda m: f"{m.group('verb')} at least {m.group('amount')} from {m.group('obj').strip()}",
                                    out)

@@ -411,3 +411,19 @@ def test_a_count_after_a_length_multiplies_it_and_says_so(line, metres):
 @pytest.mark.parametrize("line", ["up 2 cm twice as fast", "2 cm three times higher"])
 def test_a_count_that_starts_a_factor_or_comparative_is_not_a_count(line):
     assert parse_modifiers(line).amount_m == pytest.approx(0.02)
+
+
+# --- minimum distances said with "to spare", or with the amount after the object --------
+
+@pytest.mark.parametrize("line, obj, metres", [
+    ("pass the bowl with 15 cm to spare", "bowl", 0.15), ("go past the cup with 16 cm of room", "cup", 0.16),
+    ("keep your distance from the bowl, 15 cm at least", "bowl", 0.15), ("15 cm minimum from the bowl", "bowl", 0.15),
+])
+def test_a_minimum_said_with_to_spare_or_after_the_object_is_a_minimum(new_session, line, obj, metres):
+    """"pass the bowl with 15 cm to spare" moved 15 cm CLOSER to the bowl (the wrong way); the
+    amount after the object was a 15 cm change; "15 cm minimum from" asked."""
+    session = new_session("demo.json")
+    reply = session.handle(line)
+    assert reply.kind == "applied", reply.text
+    assert [f["id"] for f in reply.turn["features"]] == [f"obj_distance_increase:{obj}"]
+    assert reply.turn["features"][0]["min_distance"] == pytest.approx(metres)
