@@ -81,7 +81,8 @@ _PART = rf"(?:(?:{_CARDINAL}|an?)\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse
 first: "a third slower")."""
 _NUMERAL = rf"(?:{_POINT}|{_PART}|(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
 _WORDS = (rf"{_PART}\s+of\s+(?:an?\s+)?|{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|"
-          r"a\s+couple(?:\s+of)?|(?:(?:just\s+)?(?:a|an|one))\s+(?:single|whole|full)\s+|another|an?")
+          r"a\s+couple(?:\s+of)?|(?:(?:just\s+)?(?:a|an|one))\s+(?:single|whole|full)\s+|"
+          r"an?\s+(?:additional|extra|further)\s+|another|an?")
 """What may stand before a unit: a number, "half a(n)", "a quarter of a(n)", "a couple
 of" (read as 2, and said so), "a"/"an"/"another" (one: "an inch", "another centimetre")."""
 _BARE_WORDS_RE = rf"(?!one\b(?!\s+(?:and\s+a\s+half|point|tenths?|quarters?|thirds?|fifths?|hundredths?)\b)){_NUMERAL}"
@@ -190,6 +191,8 @@ _SLOWER_WORDS = re.compile(r"\b(?:slow(?:er|ly|ing|s|ed)?|reduc(?:e|es|ed|ing)|c
                            r"drop|less|decelerat(?:e|es|ed|ing))\b", re.I)
 _FASTER_WORDS = re.compile(rf"\b(?:{_FAST}|speed(?:ing)?\s+(?:it\s+|things\s+|this\s+)?up|increas(?:e|es|ed|ing)|raise|"
                            r"more|boost(?:ing)?|accelerat(?:e|es|ed|ing)|quicken(?:ing)?|hurry)\b", re.I)
+_LESS_SLOW = re.compile(r"\b(?:less|not\s+(?:as|so)|no\s+longer\s+(?:as|so)?)\s+slow(?:ly)?\b", re.I)
+_LESS_FAST = re.compile(rf"\b(?:less|not\s+(?:as|so)|no\s+longer\s+(?:as|so)?)\s+(?:{_FAST})\b", re.I)
 _SPEED_CONTEXT = re.compile(rf"\b(?:speed|pace|velocity|{_FAST}|slow(?:er|ly|ing|s|ed)?|slow\s+down|speed\s+up|"
                             r"accelerat\w*|decelerat\w*)\b", re.I)
 
@@ -298,7 +301,8 @@ def _number(raw: str) -> float:
     half = 0.0
     if raw.endswith(" and a half"):
         raw, half = raw[: -len(" and a half")], 0.5
-    if raw in ("a", "an", "another") or re.fullmatch(r"(?:a|an|one|just\s+one|just\s+a)\s+(?:single|whole|full)", raw):
+    if raw in ("a", "an", "another") or re.fullmatch(r"(?:a|an|one|just\s+one|just\s+a)\s+(?:single|whole|full)", raw) \
+            or re.fullmatch(r"an?\s+(?:additional|extra|further)", raw):
         return 1.0  # "an inch", "a single centimetre", "one whole inch"
     if raw[-1:] in _VULGAR:  # "1½"
         return float(raw[:-1] or 0) + _VULGAR[raw[-1]]
@@ -378,7 +382,13 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
         clause = _clause(text, m.span())
         if not _SPEED_CONTEXT.search(clause):
             return None
-        down, up = bool(_SLOWER_WORDS.search(clause)), bool(_FASTER_WORDS.search(clause))
+        # "10% less slow" is faster, "20% less fast" slower (the "less" and the speed word
+        # read apart said slower, and both ways: the wrong way, or a question)
+        less_slow = bool(_LESS_SLOW.search(clause))
+        less_fast = bool(_LESS_FAST.search(clause))
+        rest = _LESS_FAST.sub(" ", _LESS_SLOW.sub(" ", clause))
+        down = less_fast or bool(_SLOWER_WORDS.search(rest))
+        up = less_slow or bool(_FASTER_WORDS.search(rest))
         if down == up:
             return None
         slower = down
@@ -475,6 +485,14 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
             continue
         unit = m.group("unit").lower()
         value = _number(m.group("num")) + (0.5 if m.group("half") else 0.0)
+        times = _TIMES_AFTER.match(text, m.end())
+        if times is not None and _free(taken, times.span()):  # "2 cm twice" is 4 cm, said so
+            said = " ".join(times.group("k").lower().split())
+            k = _REPEAT_COUNT.get(said) or float(said.split()[0])
+            words = text[m.start():times.end()].strip()
+            add(Quantity("length", k * value * _UNITS_M[unit], words, (m.start(), times.end()),
+                         note=f"'{words}' read as {_show(k * value, unit)}"))
+            continue
         add(Quantity("length", value * _UNITS_M[unit], m.group(0).strip(), m.span(), note=_reading(m.group(0), value, unit)))
     for regex, kind in ((_OTHER_RE, "unknown"), (_BARE_RE, "number")):
         for m in regex.finditer(text):
@@ -495,6 +513,10 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
     return tuple(_approximate(_with_role(q, text), text) for q in found)
 
 
+_REPEAT_COUNT = {"twice": 2.0, "thrice": 3.0, "two times": 2.0, "three times": 3.0, "four times": 4.0}
+_TIMES_AFTER = re.compile(r"\s+(?:over\s+)?(?P<k>twice|thrice|(?:two|three|four|[2-9])\s+times)\b"
+                          r"(?!\s+(?:as|faster|slower|quicker|the|more|less|that|further|higher|lower)\b)", re.I)
+"""A count after a length ("2 cm twice", "1 cm three times"): the length that many times."""
 _HYPHENATED_FACTOR = re.compile(r"\b(half|and|a|one|two|three|quarter)-(?=(?:and|a|half|speed|pace|times?)\b)", re.I)
 """Hyphens inside factor words ("half-speed", "one-and-a-half times"): read as spaces."""
 
@@ -625,7 +647,8 @@ def _parse_modifiers(text: str, object_names: tuple[str, ...]) -> Modifiers:
     repeat = False
     if len(quantities) == 1 and quantities[0].kind in ("length", "number") and not quantities[0].at_least:
         q = quantities[0]
-        more = " more " if re.search(r"\b(?:more|extra)\s+\S+$", q.words, re.I) else " "  # "2 more cm"
+        more = " more " if (re.search(r"\b(?:more|extra)\s+\S+$", q.words, re.I)  # "2 more cm"
+                            or re.match(r"an?\s+(?:additional|extra|further)\s", q.words, re.I)) else " "
         skeleton = " ".join((text[: q.span[0]] + " <n>" + more + text[q.span[1]:]).split()).strip(" .!")
         repeat = bool(_REPEAT.match(skeleton)) and bool(re.search(r"\b(?:more|another|again|extra|further|additional)\b",
                                                                       skeleton, re.I))
@@ -716,6 +739,21 @@ _CLEARANCE_AROUND_RE = re.compile(
     rf"(?<![\w.])(?:an?\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))\s+(?:of\s+)?"
     r"(?P<noun>clearance|room|space|margin|gap|berth)\s+(?:around|from|to|near|by|round)\s+", re.I)
 """"15 cm clearance around the bowl", "a 14 cm margin from the jug": a minimum distance."""
+_TO_SPARE_RE = re.compile(
+    rf"\b(?P<verb>pass(?:es|ing)?|go(?:es|ing)?\s+(?:past|by|around|round)|get\s+past|clear(?:s|ing)?|skirt(?:s|ing)?)\s+"
+    rf"(?P<obj>(?:(?!\bwith\b)[\w'-]+\s+){{1,4}}?)with\s+(?:at\s+least\s+)?(?:(?:a\s+)?(?:good|full|solid)\s+)?"
+    rf"(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))\s+(?:to\s+spare|of\s+(?:room|space|clearance|margin|distance))\b",
+    re.I)
+""""pass the bowl with 15 cm to spare": a minimum distance (it moved 15 cm closer: "pass ...
+bowl" reads as closer, and the amount went with it)."""
+_FROM_THEN_AT_LEAST_RE = re.compile(
+    rf"\bfrom\s+(?P<obj>(?:(?!\b(?:and|then|but)\b)[\w'-]+\s*){{1,4}}?)\s*,?\s+(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))"
+    r"\s+(?:at\s+(?:the\s+)?(?:least|minimum|very\s+least)|minimum)\b", re.I)
+""""keep your distance from the bowl, 15 cm at least": the amount after the object."""
+_AMOUNT_MINIMUM_FROM_RE = re.compile(
+    rf"(?<![\w.])(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))\s+(?:at\s+(?:the\s+)?)?minimum\s+(?=(?:away\s+)?from\b)",
+    re.I)
+""""15 cm minimum from the bowl": at least 15 cm from the bowl."""
 
 
 def reword_clearance(text: str) -> str:
@@ -728,6 +766,9 @@ def reword_clearance(text: str) -> str:
     out = _BETWEEN_SELF_RE.sub("from ", text)
     out = _BETWEEN_SELF_AFTER_RE.sub(lambda m: f"from {m.group('obj').strip()}", out)
     out = _GIVE_ROOM_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
+    out = _TO_SPARE_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
+    out = _FROM_THEN_AT_LEAST_RE.sub(lambda m: f"at least {m.group('amount')} from {m.group('obj').strip()}", out)
+    out = _AMOUNT_MINIMUM_FROM_RE.sub(lambda m: f"at least {m.group('amount')} ", out)
     out = _TRAILING_AT_LEAST_RE.sub(lambda m: f"at least {m.group('amount')}{m.group('rest')}", out)
     out = _KEEP_OBJECT_AWAY_RE.sub(lambda m: f"{m.group('verb')} at least {m.group('amount')} from {m.group('obj').strip()}",
                                    out)
