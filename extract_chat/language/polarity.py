@@ -100,6 +100,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # ("can't you go any faster", "couldn't it be a bit higher" went the other way)
     (r"^(?:(?:so|but|well|come\s+on|honestly|seriously)[,\s]+)?(?:can'?t|cannot|couldn'?t|won'?t|wouldn'?t|shouldn'?t|oughtn'?t)"
      r"\s+(?:it|you|we|the\s+(?:arm|robot))\b", None, 0),
+    # more of it said to be bad: no way to go ("faster than that would be scary" went faster)
+    (r"(?:(?:any|much|even)\s+)?(?:\w+er|more\s+\w+|less\s+\w+)(?:\s+than\s+(?:that|this|now|it\s+is))?\s+"
+     r"(?:would|'d|might|could|will|is|'s)\s+be\s+(?:a\s+bit\s+|way\s+|really\s+|too\s+)?(?:scary|dangerous|risky|unsafe|bad|"
+     r"too\s+much|a\s+problem|terrifying|frightening|worse|awful|nuts|crazy|insane|overkill)\b", None, 0),
     # what it cannot do, said of it: a remark, no way to go ("it can't go any higher" moved lower)
     (r"\b(?:it|the\s+(?:arm|robot|path))\s+(?:can'?t|cannot|couldn'?t|won'?t|wouldn'?t)\s+(?:go|get|move|be)\s+"
      r"(?:any\s+)?(?:higher|lower|further|farther|closer|faster|slower|quicker|more\s+to\s+the\s+(?:left|right))\b", None, 0),
@@ -224,8 +228,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      # a contact that happened is reported, not asked for: "it touched the cup", "brushed by the arm"
      r"(?:brush|touch|scratch|bash)ed|tapped|nudged|(?:got|get|gets|getting|was|been)\s+(?:brush|touch|scratch)(?:ed|es)?|"
      # a thing said to be crowded: "the cup gets crowded", "the bowl feels cramped"
-     r"(?:got|get|gets|getting|is|was|been|feels?|looks?|seems?)\s+(?:a\s+bit\s+|so\s+|too\s+|really\s+|kind\s+of\s+)?"
-     r"(?:crowded|cramped|squeezed|hemmed\s+in|boxed\s+in|smothered|squashed)",
+     r"(?:got|get|gets|getting|is|was|been|feels?|looks?|seems?)\s+(?:(?:feeling|looking|getting|being)\s+)?"
+     r"(?:a\s+bit\s+|so\s+|too\s+|really\s+|kind\s+of\s+)?"
+     r"(?:crowded|cramped|squeezed|hemmed\s+in|boxed\s+in|smothered|squashed|squished|crushed|pinched)",
      DISTANCE, +1),
 ]
 

@@ -244,3 +244,16 @@ def test_openers_that_hold_a_thought(matcher, kitchen, line, want):
 @pytest.mark.parametrize("line", ["wait, then go up", "wait near the cup"])
 def test_a_wait_that_is_a_pause_is_refused(matcher, kitchen, line):
     assert matcher.match(line, kitchen).reason == "unsupported"
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    ("faster than that would be scary", []),  # more of it said to be bad: no way to go
+    ("any higher would be dangerous", []),
+    ("faster would be nice", ["speed_increase"]),
+    ("the jug is feeling crowded", ["obj_distance_increase:water jug"]),
+    ("the apple's getting squished", ["obj_distance_increase:apple"]),
+])
+def test_more_said_bad_and_things_said_crowded(matcher, line, want):
+    from extract_chat.formats.scene_files import load_scene
+
+    assert ids(matcher.match(line, load_scene("scenes/demo.json"))) == want
