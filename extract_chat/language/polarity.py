@@ -621,6 +621,8 @@ verb: "look at the bowl" mentions the bowl, it does not ask to approach it."""
 _NEGATOR = re.compile(
     r"\b(?:not|no|never|neither|nor|without|nobody|no\s+one|stop(?:s|ped)?|quit|less|too|over(?:shot|shoots?|shooting|did|does|done)|don'?t|doesn'?t|didn'?t|isn'?t|aren'?t|"
     r"wasn'?t|won'?t|shouldn'?t|mustn'?t|can'?t|cannot|opposite\s+(?:of|to)|instead\s+of|rather\s+than|"
+    # negations as typed in a hurry: "dosnt need to be this fast" went FASTER
+    r"dos(?:e)?n'?t|doesen'?t|dident|"
     # "enough dawdling": "enough" before a gerund negates it
     r"enough(?=\s+(?:of\s+(?:the|this|that|all\s+the)\s+)?[a-z]+ing\b)|"
     # "nowhere near fast enough", "hardly high enough", "far from close enough" negate like "not" (with

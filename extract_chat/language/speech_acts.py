@@ -52,6 +52,10 @@ _REQUEST_QUESTION = re.compile(
     # a question that complains of slowness: "is it even moving?", "did it fall asleep?", "are we there yet?"
     r"(?:is|was)\s+it\s+(?:even|actually|still|really)\s+moving|(?:did|has)\s+it\s+(?:fall(?:en)?|gone|dozed\s+off)\s*(?:asleep)?|"
     r"are\s+we\s+there\s+yet|"
+    # a negative question that judges the motion: "isn't it a bit too low?", "isn't that a bit close to the cup"
+    r"(?:isn'?t|aren'?t|wasn'?t|ain'?t)\s+(?:it|that|this|the\s+(?:arm|path|motion|robot))\s+(?:(?:a\s+)?(?:bit|little|tad|touch)\s+|"
+    r"(?:way|far|rather|quite|kind\s+of|sort\s+of|kinda|pretty|just|even)\s+)*(?:(?:too|so|a\s+bit|a\s+little|rather|quite|"
+    r"bit|little|tad)\s+)?(?:close|near|far|high|low|fast|slow|quick|left|right|forward|back|tight)\w*\b|"
     # a question of need is a complaint: "is it really necessary to go this fast?", "do we really need to be so close?"
     r"(?:(?:is|was)\s+(?:it|this|that)\s+(?:really\s+|absolutely\s+|strictly\s+)?(?:necessary|needed|essential|required)\s+to|"
     r"(?:do|does|did)\s+(?:we|you|it)\s+(?:really\s+|actually\s+)?(?:need|have)\s+to)\b(?=[^?]*\b(?:so|this|that|such|too)\s+\w+))",

@@ -257,3 +257,13 @@ def test_more_said_bad_and_things_said_crowded(matcher, line, want):
     from extract_chat.formats.scene_files import load_scene
 
     assert ids(matcher.match(line, load_scene("scenes/demo.json"))) == want
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    ("dosnt need to be this fast", ["speed_decrease"]),  # a negation typed in a hurry (it went FASTER)
+    ("isnt it a bit to low", ["z_cart_increase"]),  # a negative question that judges the motion
+    ("isn't that a bit close to the cup", ["obj_distance_increase:cup"]),
+    ("isn't the cup on the left?", []),  # a question about the scene moves nothing
+])
+def test_hurried_negations_and_judging_questions(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
