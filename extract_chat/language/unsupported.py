@@ -50,6 +50,15 @@ start"); a height word with a part of the path ("it sags in the middle") is a sh
 
 _WAY_LEG = r"(?:on|for)\s+the\s+way\s+(?:down|up|back|in|out|over|there|across|home)\b"
 """One leg of the run ("on the way down"): a speed said for it is a speed over time."""
+_DONE = (r"(?:once|after|when|as\s+soon\s+as|the\s+moment|by\s+the\s+time)\s+(?:you|it|we|the\s+(?:arm|robot|motion|"
+         r"movement|run|path|move|trip))(?:'ve|'re|'s|\s+have|\s+has|\s+are|\s+is|\s+get|\s+gets|\s+got|\s+were|\s+was)?\s+"
+         r"(?:all\s+|completely\s+|fully\s+|finally\s+)?(?:done|finished|complete[ds]?|arrived|there|(?:over|through)"
+         r"(?!\s+(?:the|a|an|it|that|this|my|your|with)\b))\b|"
+         r"(?:once|after|when|as\s+soon\s+as)\s+(?:you|it|we)\s+(?:finish|complete|arrive|wrap\s+up)(?:es|s|d|ed)?\b|"
+         r"^\s*(?:once|after|when)\s+(?:that|this)(?:'s|\s+is|\s+has\s+been|\s+was)\s+(?:all\s+)?(?:done|finished|over|complete)")
+"""A clause of completion, with any subject: the motion is over ("once you're done", "after
+you've finished", "when the run is complete", "once that's done" opening the line): what
+follows is a motion after the goal. ("After that" alone, between two changes, is "then".)"""
 
 CATEGORIES: tuple[tuple[str, str, str], ...] = (
     # (category, what the reply says it cannot do, pattern)
@@ -189,7 +198,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"if\s+(?!you\s+(?:can|could|don'?t\s+mind|like|want|please|ask\s+me)|possible|that'?s\s+(?:ok|okay|fine)|"
      r"i\s+were\s+you|anything\b|so\b|needed|necessary|need\s+be))\b"),
     ("after goal", "add motions after the goal",
-     r"\b(?:(?:after|once)\s+(?!that\b|this\b)(?:you\s+|it\s+|we\s+)?(?:reach|arriv|get|are\s+done|'re\s+done|finish|"
+     r"\b(?:" + _DONE + r"|(?:after|once)\s+(?!that\b|this\b)(?:you\s+|it\s+|we\s+)?(?:reach|arriv|get|are\s+done|'re\s+done|finish|"
      r"the\s+goal|the\s+end|you'?re\s+there)\w*|at\s+the\s+(?:very\s+)?end|when\s+(?:you'?re\s+|you\s+are\s+|it'?s\s+|"
      r"it\s+is\s+)?(?:done|finished|there)|return(?:s|ing)?\s+(?:home|to\s+(?:the\s+)?start)|come\s+back\s+to|"
      r"go\s+back\s+to\s+the\s+start|(?:back\s+)?the\s+way\s+(?:you|it|we)\s+came|(?:go|goes|going|head|come|get)\s+(?:back\s+)?home|once\s+(?:done|finished|complete)|"
@@ -269,6 +278,19 @@ _DISTANCE_SLOT = re.compile(
 )
 """A thing said with a distance word after it and no preposition: "and also the vase further"
 names the vase as much as "further from the vase" does (the part was dropped unread)."""
+_NP = r"(?:the|that|this|my|your)\s+(?!(?:the|a|an|that|this)\b)([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?"
+_ELLIPTIC_SLOT = re.compile(
+    # after a joiner that adds a thing: "..., and also the mug", "..., plus the kettle"
+    r"(?:(?:^|[,;]\s*|\b)(?:and\s+also|and\s+then\s+also|and\s+(?:the\s+)?same\s+(?:for|with)|as\s+well\s+as|not\s+to\s+mention|"
+    r"along\s+with|plus|also|likewise(?:\s+(?:for|with))?|same\s+(?:for|with|goes\s+for)|ditto(?:\s+(?:for|with))?|and|or|nor)\s+)"
+    + _NP + r"(?=\s*(?:,?\s*(?:too|as\s+well|also|again)\s*)?(?:[,;.!?]|$))"
+    # or alone with "too": "..., the vase too"
+    r"|(?:^|[,;]\s*)" + _NP + r"(?=\s*,?\s*(?:too|as\s+well)\s*(?:[,;.!?]|$))"
+)
+"""A thing said on its own as a part of the line, its relation left out because it is the
+one before ("further from the cup, and also the mug", "slower near the bowl, plus the
+kettle", "the vase too"): it is in the object slot of that relation. Only a noun phrase
+that ends its part counts ("and the path is fine" says something of its own)."""
 _SUBJECT_SLOT = re.compile(
     r"(?:^|[,;.!?]\s*|\b(?:but|and|so)\s+)(?:the|my|your|our|this|that|his|her|their)\s+([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?\s+"
     r"(?:is|was|are|were|seems?|looks?|feels?|sits?|stands?|hangs?|(?:should|could|must|needs?\s+to|has\s+to|ought\s+to)"
@@ -383,7 +405,8 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     slots += [(m.start(), m.group(1), m.group(2)) for m in _SUBJECT_SLOT.finditer(low)]
     slots += [(m.start(1), m.group(1), m.group(2)) for m in _CONJUNCT_SLOT.finditer(low)]
     slots += [(m.start(1), m.group(1), _second_of_name(m.group(2))) for m in _DISTANCE_SLOT.finditer(low)]
-    for _, first, second in sorted(slots):
+    slots += [(m.start(), m.group(1) or m.group(3), m.group(2) or m.group(4)) for m in _ELLIPTIC_SLOT.finditer(low)]
+    for _, first, second in sorted(slots, key=lambda s: s[0]):
         words = [first] + ([second] if second else [])
         if second in ("object", "objects"):
             continue  # a word before a scene object's (masked) name describes it: "the red apple"
