@@ -234,6 +234,25 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      DISTANCE, +1),
 ]
 
+_MOVING_VERBS = "|".join(rf"{v}(?:s|es|ed|d|ing)?" for v in """
+move mov bring lift rais raise lower push pull shift nudg nudge bump put get set inch eas ease edge drop dropp drag dragg
+hike hik hoist jack prop propp send pop popp knock hitch carry carri keep hold have hav tak take scoot slid slide swing float
+steer guide sweep angle tilt pitch point bob bobb kick nose jog jogg budg budge boost tweak adjust scooch shove shov heave
+heav haul yank wheel roll fly sail tuck tuckk slip slipp let leav leave start end finish step stepp lead pick pack
+give wrap hang show mix sum shut warm boot power load clean tidy catch fire break write note jot make own fess mess tear
+screw speak wake sit stand listen grow calm slow speed hurry creep
+""".split()) + "|brought|took|taken|got|gotten|kept|held|sent|swung|led|slid|flew|flown|made|left|came|went|gone|threw|ran|hung"
+"""Verbs whose particle ("up", "down", "back") may be a direction, or is read by another entry
+(the phrasal verbs that are no motion, the calming and speed verbs, the idioms)."""
+_PRONOUN_OBJECT = r"(?:it|that|this|things|everything|them|those|these|stuff|the\s+whole\s+thing)"
+_INTENSITY_VERBS = (r"(?:tone|liven|pep|perk|jazz|spice|amp|rev|juice|beef|soup|quiet(?:en)?|pipe|tune|hype|gee|buck|zhuzh|"
+                    r"scale|water|dumb|play|talk|sex|glam|ratchet|dial)(?:s|es|ed|d|ing|ped|ping|ved|ving)?")
+"""Verbs of more or less of something ("tone down", "liven up", "pep up", "scale back"): said
+without an object, what they turn up or down is not said either."""
+_UNSAID_CHANGE = (rf"(?=[a-z]+\s+{_PRONOUN_OBJECT}\s+(?:up|down|back)\b)(?!(?:{_MOVING_VERBS})\b)[a-z]+\s+{_PRONOUN_OBJECT}\s+(?:up|down|back)|"
+                  rf"(?:{_INTENSITY_VERBS})\s+(?:up|down|back)")
+"""A change asked for whose particle names no way of the motion (see `_LEXICON`)."""
+
 # (pattern, axis or None for "claims the words, means nothing", side, weak)
 _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # feeding: the verbs of loading the spoon, before "up" is claimed as a height ("load the spoon up
@@ -466,6 +485,12 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # speed adjectives the single words lack: "less hasty", "it's so frantic", "a bit poky", "too lethargic"
     (r"hast(?:y|ily|ier)|frantic(?:ally)?|hectic|frenzied|manic", SPEED, +1, False),
     (r"pok(?:e)?y|pokier|plod(?:s|ding|ded)?|lethargic(?:ally)?|lazy|lazily|unhurried|ponderous(?:ly)?", SPEED, -1, False),
+    # the particle of a verb of intensity, not of motion: "tone that down", "liven it up", "pep things
+    # up", "dial this back". What it turns up or down is not said (the swing? the speed?), so the
+    # particle names no axis and the matcher asks. Only verbs of moving a thing keep the particle
+    # as a direction ("move it up", "bring that down", "push it back"); calming and speed verbs
+    # ("slow it down", "calm down") and phrases ("tighten it up") are read before this.
+    (_UNSAID_CHANGE, None, 0, False),
     # single words
     (r"up(?:wards?)?|higher|high|raise[sd]?|raising|rise[sn]?|rising|rose|lift(?:s|ed|ing)?|top|upper|elevate[sd]?|elevating|ascend(?:s|ing)?|taller", VERTICAL, +1, False),
     (r"down(?:wards?)?|lower(?:s|ed|ing)?|low|bottom|descend(?:s|ing)?|drop(?:s|ped|ping)?|dip(?:s|ped|ping)?|sink(?:s|ing)?|sag(?:s|ged|ging)?|duck(?:s|ing)?(?:\s+under)?", VERTICAL, -1, False),
@@ -715,8 +740,9 @@ way word only ("higher", "left"); "no need to be so close" keeps its complaint."
 _WAY_WORD = re.compile(r"\w+er|up(?:wards?)?|down(?:wards?)?|left(?:wards?)?|right(?:wards?)?|forwards?|backwards?|back|away|ahead")
 _INTENSIFIER_BETWEEN = re.compile(r"\b(?:so|that|this|such|too)\b")
 _ADJUST = re.compile(r"\b(?:adjust|chang|fix|tweak|modif|alter|correct|sort\s+(?:it|that|this)?\s*out|redo|improv|tun(?:e|ing)|"
-                     r"do\s+something|refin)\w*")
-"""Verbs that ask for some change but say no way: a place word after them is no "closer"."""
+                     r"do\s+something|refin)\w*|\b(?:" + _UNSAID_CHANGE + r")\b")
+"""Verbs that ask for some change but say no way: a place word after them is no "closer"
+("adjust it near the bowl", "liven it up near the cup")."""
 _PLACE_WORDS = frozenset({"near", "past", "by", "around", "beside", "next to", "at", "to", "nearby"})
 """Distance words that only say where: in a description ("it's near the apple now") no wish."""
 _CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently)\b")

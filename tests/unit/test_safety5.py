@@ -7,8 +7,9 @@ from __future__ import annotations
 
 import pytest
 
+from extract_chat.language.polarity import read_polarity
 from extract_chat.language.unsupported import absent_objects, find_unsupported
-from tests.conftest import KITCHEN
+from tests.conftest import KITCHEN, ids
 
 NAMES = [n for n, _ in KITCHEN]
 
@@ -54,3 +55,33 @@ def test_an_absent_thing_added_to_a_relation_is_refused(matcher, kitchen, line, 
 ])
 def test_a_clause_or_a_judgement_adds_no_thing(line):
     assert absent_objects(line, NAMES) == []
+
+
+# --- the particle of a verb of intensity names no way of the motion -------------------------
+
+INTENSITY_LINES = [
+    "pep it up a little", "dial that down, it's a bit much", "quieten it down", "amp it up",
+    "liven things up around the cup", "scale it back a bit", "jazz it up near the bowl", "perk up a little, would you",
+]
+
+
+@pytest.mark.parametrize("line", INTENSITY_LINES)
+def test_a_verb_of_intensity_names_no_height_or_depth(line):
+    axes = read_polarity(line, NAMES)
+    assert not {"vertical", "depth", "distance"} & set(axes), axes
+
+
+@pytest.mark.parametrize("line", INTENSITY_LINES)
+def test_a_verb_of_intensity_alone_moves_nothing(matcher, kitchen, line):
+    _moves_nothing(matcher.match(line, kitchen))
+
+
+@pytest.mark.parametrize("line, expected", [
+    # verbs of moving a thing keep their particle as the way
+    ("move it up a bit", ["z_cart_increase"]), ("bring that down a touch", ["z_cart_decrease"]),
+    ("push it back", ["x_cart_decrease"]),
+    # beside a part that says what to change, the intensity part adds no change of its own
+    ("it zooms past the bowl, dial that down", ["obj_speed_decrease:bowl"]),
+])
+def test_verbs_of_moving_keep_their_particle(matcher, kitchen, line, expected):
+    assert ids(matcher.match(line, kitchen)) == expected
