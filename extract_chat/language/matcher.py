@@ -749,6 +749,11 @@ class Matcher:
         absent = absent_objects(_FEEDING_TOOL.sub("tool", masked) if tool_is_spoon else masked, names)
         if not found and not absent:
             return None
+        named = named_objects(text, names)
+
+        def quoted(u) -> str:
+            """The words as the reply quotes them: with the object's name, not the mask."""
+            return repr(re.sub(r"\bobject\b", named[0], u.words) if len(named) == 1 else u.words)
         if (not absent and all(u.category == "task" for u in found) and len(parts) <= 1 and looks_like_chitchat(text)
                 and not any(e.sign for e in _evidence(text, names).values())):
             return None  # a new task said alone ("bring me a coffee"): out of scope, with the capabilities
@@ -766,9 +771,9 @@ class Matcher:
         if len(pieces) > 1 and not any(blocked):
             blocked = [True] * len(pieces)  # named across a cut: nothing in the line is safe to offer
         unsupported = tuple(
-            [f"{u.category}: {u.words!r}" for u in found] + [f"object not in the scene: {a!r}" for a in absent]
+            [f"{u.category}: {quoted(u)}" for u in found] + [f"object not in the scene: {a!r}" for a in absent]
         )
-        notes = [f"cannot {u.says} ({u.words!r})" for u in found]
+        notes = [f"cannot {u.says} ({quoted(u)})" for u in found]
         notes += [f"{a!r} is not an object of this scene; it is not mapped to another object" for a in absent]
         offer: list[FeatureMatch] = []
         unclear: list[str] = []
@@ -789,7 +794,7 @@ class Matcher:
         if unclear or governing or len({f.feature.id for f in offer}) != len(offer):
             offer = []
         cannot = "; ".join(
-            [f"I can't {u.says} ({u.words!r})" for u in found]
+            [f"I can't {u.says} ({quoted(u)})" for u in found]
             + [f"there is no {a} in this scene" for a in absent]
         )
         if absent:

@@ -60,6 +60,40 @@ _DONE = (r"(?:once|after|when|as\s+soon\s+as|the\s+moment|by\s+the\s+time)\s+(?:
 you've finished", "when the run is complete", "once that's done" opening the line): what
 follows is a motion after the goal. ("After that" alone, between two changes, is "then".)"""
 
+_RUN_VERB = (r"(?:run|ran|play|do|did|done|go|went|trace|follow|take|took|drive|perform|execute|travel|ride|rode|walk|repeat|"
+             r"replay|redo|make)(?:s|es|ed|ing)?")
+_PATH_NOUN = (r"(?:the|this|that|your|its|my)\s+(?:(?:whole|entire|full|same|complete|usual|current|last)\s+)*(?:path|route|motion|"
+              r"movement|trajectory|thing|run|move|trip|journey|sequence|sweep|pass|approach|course)")
+_OTHER_WAY = (r"(?:backwards?|in\s+reverse|the\s+other\s+way(?:\s+(?:round|around))?|the\s+wrong\s+way\s+(?:round|around)|"
+              r"in\s+the\s+(?:opposite|other|reverse)\s+direction|from\s+(?:the\s+)?end\s+to\s+(?:the\s+)?(?:start|beginning)|"
+              r"(?:starting\s+)?from\s+the\s+(?:end|goal|finish))")
+_BACKWARDS_RUN = (rf"{_RUN_VERB}\s+{_PATH_NOUN}\s+(?:\w+\s+)?{_OTHER_WAY}|"
+                  # with "it" only verbs of performing: "take it backward" shifts it
+                  rf"(?:run|ran|play|do|did|replay|redo|repeat|perform|execute|trace)(?:s|es|ed|ing)?\s+(?:it|that|this)\s+"
+                  rf"(?:\w+\s+)?{_OTHER_WAY}|"
+                  rf"{_PATH_NOUN}\s+(?:but\s+|only\s+|just\s+)?{_OTHER_WAY}|"
+                  r"(?:same|that|this)\s+(?:path|route|motion|movement|trajectory)\s+(?:but\s+)?(?:going\s+)?(?:the\s+other\s+way|"
+                  r"in\s+the\s+(?:opposite|other|reverse)\s+direction|backwards?)")
+"""The motion run the other way: the verb's object is the motion, so "backwards" is the order of
+its points, not a way to shift it ("run the whole path backwards", "play it in the opposite
+direction", "the route backwards from the goal"). "Move it backwards" shifts it (no run verb)."""
+
+_TIP = (r"(?<!\bthe\s)(?<!\ba\s)(?<!\btop\s)(?<!\bhot\s)(?<!\bquick\s)tip(?:ping)?\s+(?:it|them|that|this|the|your|my|her|his|some|"
+        r"everything|over|out|in|forward|back|up|down|sideways)\b")
+"""Tipping the tool or what it holds, asked ("tip the spoon in", "tip it over"): an orientation.
+"The tip of the spoon", "a quick tip:" are nouns, "it tips over easily" says what a thing does."""
+_TOOL_WORK = (r"(?:dip|dunk|ladle|spear|stab|skewer|mash|dollop|smear|sprinkle|swirl|dab|spoon)(?:s|ped|ping|ed|ing)?\s+"
+              r"(?:(?:the|a|an|some|your|my|her|his)\s+" + _NOT_THE_ARM + r"[a-z]+|(?:it|them|some)\s+(?:in|into|inside)\b)")
+"""Work done with the tool on a thing: "dip the spoon into the bowl", "dunk it in", "spear a
+piece". "Dip lower", "dip down a bit", "dip the arm lower" are heights."""
+_INTO_OBJECT = (r"(?:^|[,;.!?]\s*|\b(?:and|then|please|now|just|also|so)\s+)(?:go|move|lower|bring|put|come|get|push|sink|descend|"
+                r"head|slide|plunge|drive|steer|guide|ease|take|set|press|dip|dunk|tip|lean|reach|drop)(?:s|es|ed|ing)?\s+"
+                r"(?:(?:it|the\s+\w+|down|right|all\s+the\s+way|straight|further|deeper|a\s+bit|a\s+little)\s+)*"
+                r"(?:into|onto|inside(?:\s+of)?|in\s+to|on\s+to)\s+(?:the\s+|that\s+|this\s+|my\s+|your\s+|her\s+|his\s+)?object\b")
+"""A move asked to end in or on a scene object (its name masked to "object"): "lower it into the
+cup", "move down onto the apple", "go inside the bowl" is contact, not a distance. Only as a
+request opening its clause: "it nearly went into the bowl" and "don't go into the jug" are not."""
+
 CATEGORIES: tuple[tuple[str, str, str], ...] = (
     # (category, what the reply says it cannot do, pattern)
     ("grasp", "grasp or pick up objects",
@@ -88,7 +122,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:wrist|tool|gripper|hand|end\s+effector|camera)\s+(?:\w+\s+){0,2}(?:point\w*|facing|level|angled|tilted|still)|"
      r"point(?:s|ed|ing)?\s+(?:the\s+)?(?:tool|gripper|hand|camera|wrist|end\s+effector|tip|nozzle|head|nose|fingers|claw)|"
      r"yaw\w*|pitch(?:es|ed|ing)?\s+(?:it\s+|the\s+\w+\s+)?(?:up|down|forward|back)|"
-     r"angle\s+(?:the|it)|face\s+the\s+(?:camera|tool|gripper)|hold\s+it\s+level|tip(?:s|ping)?\s+it|keep\s+it\s+level|"
+     r"angle\s+(?:the|it)|face\s+the\s+(?:camera|tool|gripper)|hold\s+it\s+level|" + _TIP + r"|keep\s+it\s+level|"
      r"\w+\s+the\s+wrist|wrist)\b"),
     ("start point", "move the start point",
      r"\b(?:" + _MOTION_OBJECT.format(verb=r"start|begin|commence|launch") + r"|(?:keep|leave|hold)(?:s|ing)?\s+the\s+(?:start|beginning|start\s+point|first\s+point)\s+(?:where|in\s+place|"
@@ -135,8 +169,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:to\s+the\s+)?(?:left|right)\s+of|in\s+front\s+of|behind)\b|\s*[,.;!]|\s*$)|stopping)"),
     ("shape", "change the path's shape (loops, circles, waves, zig-zags, smoothing, reversing, resampling)",
      r"\b(?:loop\w*|circl\w*|spiral\w*|wav(?:e|es|y|ing)|wiggl(?!e\s+room)\w*|zig\s*-?\s*zag\w*|(?<!'s\s)(?<!\bis\s)(?<!\bwas\s)(?<!\bwas\sa\s)(?<!'s\sa\s)(?<!\bis\sa\s)smooth(?:er|ing|en|ed)?(?!ly)\b|wobbl\w*|jerk\w*|"
-     r"revers\w*|backwards\s+along|(?:run|play|do|go|trace|follow)\s+(?:the\s+(?:path|route|motion|trajectory|whole\s+thing)|it)\s+"
-     r"(?:backwards|the\s+other\s+way\s+round)|(?:re)?sampl\w*|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
+     r"revers\w*|backwards\s+along|" + _BACKWARDS_RUN + r"|rewind\w*|retrac(?:e|es|ed|ing)|(?:re)?sampl\w*|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
      r"(?:the\s+)?other\s+side\s+of|(?:the\s+)?(?:far|opposite)\s+side\s+of\s+(?:the|it)\b(?=.*\b(?:go|pass|take|round|around)\b)|"
      r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b|bounc\w*|curv\w*|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path)"),
     ("speed profile", "change the speed over time (only the whole path's speed, or the speed near an object)",
@@ -170,13 +203,13 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # work done with the tool: "scoop some food", "sweep the crumbs", "draw a line", "stack the plates"
      r"(?:scoop|sweep|draw|write|paint|sketch|spread|chop|slice|whisk|serve|sort|stack|unload|dust|polish|scrub|rinse|"
      r"clean|tidy|plug|unplug|type|stamp|label|weigh|mop|vacuum|hoover|iron|knead|stamp)(?:s|es|ed|ing)?\s+"
-     r"(?:up\s+|out\s+|off\s+)?(?:some|the|a|an|that|this|it|them|my|your|all|up|out)\b)"),
+     r"(?:up\s+|out\s+|off\s+)?(?:some|the|a|an|that|this|it|them|my|your|all|up|out)\b|" + _TOOL_WORK + r")"),
     # (the pedals are no object: "hit the gas", "touch the brakes" are speed idioms, `polarity`)
     ("touch", "touch, hit or knock objects on purpose (only keep nearer to or further from them)",
      r"(?:^|[,;.!?]\s*|\b(?:and|then|please|now|just|also|go|try\s+to)\s+)(?:knock|hit|bump|touch|smack|strike|bash|clip|graze|"
      r"brush|kiss|whack|ram|crash|smash|nudge)(?:\s+(?:into|against|over))?\s+(?:the|a|an|that|this|my|your)\s+"
      r"(?!(?:table|surface|floor|ground|desk|path|arm|gripper|tool|speed|height|pace|brakes?|gas|pedal|accelerator|throttle|"
-     r"clutch)\b)[a-z]+"),
+     r"clutch)\b)[a-z]+|" + _INTO_OBJECT),
     ("except", "change the motion everywhere except near an object (only everywhere, or near it)",
      r"\b(?:(?:except(?:ing)?(?:\s+for)?|apart\s+from|other\s+than|save\s+for)(?!\s+(?:that|this|it|those|these)\b)|everywhere\s+(?:but|except|else)|"
      r"anywhere\s+but|all\s+(?:the\s+way\s+)?but|"

@@ -85,3 +85,52 @@ def test_a_verb_of_intensity_alone_moves_nothing(matcher, kitchen, line):
 ])
 def test_verbs_of_moving_keep_their_particle(matcher, kitchen, line, expected):
     assert ids(matcher.match(line, kitchen)) == expected
+
+
+# --- the motion run the other way is a shape change, not a shift back -----------------------
+
+@pytest.mark.parametrize("line", [
+    "run the motion backward", "take the entire route the other way round", "do the trip from the end to the start",
+    "same path but in the opposite direction", "could you rewind the movement", "play it backwards near the cup",
+])
+def test_the_motion_run_the_other_way_is_refused(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    _moves_nothing(r)
+    assert r.reason == "unsupported" and any(u.startswith("shape") for u in r.unsupported), r.explain()
+
+
+@pytest.mark.parametrize("line", ["move it backwards", "go backwards a bit", "take it backward a bit"])
+def test_a_shift_backwards_stays_a_shift(matcher, kitchen, line):
+    assert ids(matcher.match(line, kitchen)) == ["x_cart_decrease"]
+
+
+# --- work with the tool, and a move that ends in or on an object, are refused ---------------
+
+@pytest.mark.parametrize("line, category", [
+    ("dip the spoon into the bowl", "task"), ("slower past the cup and tip the spoon over", "orientation"),
+    ("dunk it in the cup", "task"), ("spear a piece from the bowl", "task"),
+    ("higher, then tip it out over the bowl", "orientation"),
+    ("lower it into the cup", "touch"), ("move down onto the apple", "touch"), ("go into the bowl", "touch"),
+    ("slide it inside the water jug", "touch"),
+])
+def test_tool_work_and_ending_inside_an_object_are_refused(matcher, kitchen, line, category):
+    r = matcher.match(line, kitchen)
+    _moves_nothing(r)
+    assert r.reason == "unsupported" and any(u.startswith(category) for u in r.unsupported), r.explain()
+
+
+def test_the_refusal_quotes_the_objects_name_not_its_mask(matcher, kitchen):
+    r = matcher.match("lower it into the cup", kitchen)
+    assert "('lower it into the cup')" in r.question, r.question
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("dip lower near the bowl", ["z_cart_decrease"]), ("dip down a bit", ["z_cart_decrease"]),
+])
+def test_dip_as_a_height_stays_a_height(matcher, kitchen, line, expected):
+    assert ids(matcher.match(line, kitchen)) == expected
+
+
+@pytest.mark.parametrize("line", ["the tip of the spoon is low", "quick tip: go higher", "that lamp tips over at a touch"])
+def test_tip_as_a_noun_or_a_description_is_no_orientation(line):
+    assert not [u for u in find_unsupported(line) if u.category == "orientation"]
