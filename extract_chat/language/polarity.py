@@ -286,6 +286,13 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # phrasal verbs of calming whose particle is no direction
      r"let\s+up|lighten\s+up|settle\s+down|simmer\s+down|wind\s+(?:it\s+)?down|cool\s+(?:it\s+)?down|chill\s+out", SPEED, -1, False),
     (r"hold\s+up(?=\s*(?:[,.!;:-]|$))", None, 0, False),
+    # "at" after a verb of looking is where the eyes go, not a distance: "take a look at the bowl"
+    (r"(?:look|stare|glance|peek|peep|gaze|glare|squint)(?:s|ed|ing)?\s+(?:\w+ly\s+)?at", None, 0, False),
+    # fixed pairs whose direction words name no way: "slowly but surely" (steadily), "high and low"
+    # (everywhere), "up and running", "sooner or later", "far and wide", "by and large"
+    (r"slow(?:ly)?\s+but\s+sure(?:ly)?|high\s+and\s+(?:low|dry|mighty)|far\s+and\s+(?:wide|near)|near\s+and\s+far|"
+     r"up\s+and\s+(?:running|about|coming|at\s+(?:it|them|'em))|ups\s+and\s+downs|fast\s+(?:asleep|and\s+loose)|"
+     r"down\s+and\s+out|by\s+and\s+large|sooner\s+or\s+later|back\s+to\s+front|inside\s+out", None, 0, False),
     # "creep it back", "creep it closer": a verb of moving a little, not of speed
     (r"creep(?=\s+(?:it|them|the\s+\w+)\s+(?:back|forward|up|down|left|right|over|in|out|along|closer|nearer|further|"
      r"farther|away|towards?|a\s+(?:bit|little|touch|tad))\b)", None, 0, False),
@@ -902,10 +909,13 @@ _BEFORE_ADJECTIVE = re.compile(r"\b(?:the|a|an|your|my|its|our|their|exactly\s+t
 
 
 _ADJECTIVES = frozenset("right left low high top bottom upper back front fast slow quick rapid speedy swift brisk snappy near "
-                        "far".split())
+                        "far closer nearer higher lower faster slower quicker further farther".split())
+"""Direction words that may be the adjective of a noun; comparatives too: "a closer look", "a
+higher score", "a quicker answer" name no way ("a closer pass", "a slower rate" do: motion nouns)."""
 _MOTION_NOUNS = frozenset("""
 path paths route trajectory motion movement move moves pass passes arc sweep swing run runs approach speed pace tempo
-velocity height level position point way line angle turn turns curve stretch leg stage altitude elevation clearance
+velocity rate clip lick speeds setting spot place distance course orbit loop lap
+height level position point way line angle turn turns curve stretch leg stage altitude elevation clearance
 distance gap margin trip journey go setting enough gear swoop dive dip climb descent ascent drop rise glide flight
 flyby hover lift landing entry exit pull push sweep pass
 """.split())
@@ -951,8 +961,8 @@ def _judgement_adjective(text: str, start: int, end: int, names: tuple[str, ...]
     if word not in _ADJECTIVES:
         return False
     before = text[:start]
-    if not (_BEFORE_ADJECTIVE.search(before) or _CLAUSE_START.search(before)):
-        return False
+    if not (_BEFORE_ADJECTIVE.search(before) or (_CLAUSE_START.search(before) and word not in _COMPARATIVES)):
+        return False  # a comparative opening a clause is a request: "slower thx", "faster overall"
     m = re.match(r"\s+([a-z]+)\b", text[end:])
     if m is None:
         return False

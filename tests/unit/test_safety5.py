@@ -134,3 +134,27 @@ def test_dip_as_a_height_stays_a_height(matcher, kitchen, line, expected):
 @pytest.mark.parametrize("line", ["the tip of the spoon is low", "quick tip: go higher", "that lamp tips over at a touch"])
 def test_tip_as_a_noun_or_a_description_is_no_orientation(line):
     assert not [u for u in find_unsupported(line) if u.category == "orientation"]
+
+
+# --- near misses: a comparative before a noun that is no part of the motion, looking "at",
+# --- and fixed pairs ("slowly but surely", "high and low") name no way ------------------
+
+@pytest.mark.parametrize("line", [
+    "I'd like a closer view of the jug", "that deserves a higher score", "give me a quicker answer next time",
+    "take a closer look at the bowl", "I searched high and low for the apple",
+])
+def test_comparatives_of_other_things_and_fixed_pairs_move_nothing(matcher, kitchen, line):
+    _moves_nothing(matcher.match(line, kitchen))
+
+
+@pytest.mark.parametrize("line, expected", [
+    # before a noun of the motion the comparative is the way
+    ("let's take a slower approach near the cup", ["obj_speed_decrease:cup"]),
+    ("a closer pass by the apple please", ["obj_distance_decrease:apple"]),
+    ("at a slower rate near the bowl", ["obj_speed_decrease:bowl"]),
+    # the pair is no change; the request beside it is
+    ("slowly but surely, move left", ["y_cart_decrease"]), ("slow but sure, nudge it right", ["y_cart_increase"]),
+    ("we're up and running, go left", ["y_cart_decrease"]),
+])
+def test_the_way_beside_a_near_miss_is_read(matcher, kitchen, line, expected):
+    assert ids(matcher.match(line, kitchen)) == expected
