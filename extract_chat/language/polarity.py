@@ -309,7 +309,13 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      DEPTH, +1, False),
     (r"(?:towards?|(?:closer|nearer)(?:\s+to)?|in\s+towards?|back\s+towards?)\s+(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
      DEPTH, -1, False),  # "hold up, ..." is "wait a second", no height
-    (r"back(?:ing)?\s+(?:off|away)|(?:well\s+)?back\s+from", DISTANCE, +1, False),
+    # "back" with the thing it is back from is a distance, not a shift towards the base: "stay back
+    # a little from the jug"; before "far" or "away" it only leads in to them ("hangs back too far
+    # from her mouth": "too far" is the way, and "too" still flips it)
+    (r"back(?:ing)?\s+(?:off|away)|(?:well\s+)?back\s+from|back(?=\s+(?:(?:a\s+(?:bit|little|tad|touch|lot)|slightly|further|"
+     r"farther|well)\s+){1,2}from\b)", DISTANCE, +1, False),
+    (r"back(?=\s+(?:(?:too|so|way|far|much|that|this|very|quite|rather|a\s+(?:bit|little|tad|touch|lot))\s+){0,3}(?:far|away)\b)",
+     None, 0, False),
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
     (r"right\s+(?:up\s+to|next\s+to|by|now|away|there|here|above|over|against|into|before|after|past|through|across|"
      r"along|around|under|beside|alongside|in\s+front|on\s+top|onto|at|"

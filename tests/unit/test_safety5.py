@@ -158,3 +158,17 @@ def test_comparatives_of_other_things_and_fixed_pairs_move_nothing(matcher, kitc
 ])
 def test_the_way_beside_a_near_miss_is_read(matcher, kitchen, line, expected):
     assert ids(matcher.match(line, kitchen)) == expected
+
+
+# --- "back" with the thing it is back from is a distance, never a shift towards the base ----
+
+@pytest.mark.parametrize("line, expected", [
+    # a complaint: "too far" is the way, flipped ("it sits back so far away from the bowl" moved further)
+    ("it keeps back way too far from the jug", ["obj_distance_decrease:water jug"]),
+    ("it sits back so far away from the bowl", ["obj_distance_decrease:bowl"]),
+    # a request: back from it is further from it
+    ("stay back a little from the apple", ["obj_distance_increase:apple"]),
+    ("hold back slightly from the cup", ["obj_distance_increase:cup"]),
+])
+def test_back_from_a_thing_is_a_distance(matcher, kitchen, line, expected):
+    assert ids(matcher.match(line, kitchen)) == expected
