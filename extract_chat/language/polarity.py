@@ -236,7 +236,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
 
 _MOVING_VERBS = "|".join(rf"{v}(?:s|es|ed|d|ing)?" for v in """
 move mov bring lift rais raise lower push pull shift nudg nudge bump put get set inch eas ease edge drop dropp drag dragg
-hike hik hoist jack prop propp send pop popp knock hitch carry carri keep hold have hav tak take scoot slid slide swing float
+hike hik hoist jack prop propp send pop popp hitch carry carri keep hold have hav tak take scoot slid slide swing float
 steer guide sweep angle tilt pitch point bob bobb kick nose jog jogg budg budge boost tweak adjust scooch shove shov heave
 heav haul yank wheel roll fly sail tuck tuckk slip slipp let leav leave start end finish step stepp lead pick pack
 give wrap hang show mix sum shut warm boot power load clean tidy catch fire break write note jot make own fess mess tear
@@ -314,8 +314,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # from her mouth": "too far" is the way, and "too" still flips it)
     (r"back(?:ing)?\s+(?:off|away)|(?:well\s+)?back\s+from|back(?=\s+(?:(?:a\s+(?:bit|little|tad|touch|lot)|slightly|further|"
      r"farther|well)\s+){1,2}from\b)", DISTANCE, +1, False),
-    (r"back(?=\s+(?:(?:too|so|way|far|much|that|this|very|quite|rather|a\s+(?:bit|little|tad|touch|lot))\s+){0,3}(?:far|away)\b)",
-     None, 0, False),
+    (r"back(?=\s+(?:(?:too|so|way|far|much|that|this|very|quite|rather|a\s+(?:bit|little|tad|touch|lot))\s+){0,3}(?:far|away)\b)|"
+     # holding back is restraint, not a way ("don't hold back, go faster" shifted forward)
+     r"(?:hold|holds|holding|held)\s+back", None, 0, False),
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
     (r"right\s+(?:up\s+to|next\s+to|by|now|away|there|here|above|over|against|into|before|after|past|through|across|"
      r"along|around|under|beside|alongside|in\s+front|on\s+top|onto|at|"
@@ -761,6 +762,25 @@ _PLACE_WORDS = frozenset({"near", "past", "by", "around", "beside", "next to", "
 _CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently)\b")
 """Words of caution: a place word after them says where to take care ("careful near the cup")."""
 NEGATION_WINDOW_WORDS = 6
+_SCANT = re.compile(r"\b(?:hardly|barely|scarcely|only\s+just|not\s+nearly|nowhere\s+near)\b")
+"""Too little of what follows: "it barely clears the cup" wants more room, "it's hardly close to
+the apple" wants closer, "it hardly goes up at all" higher. The word keeps its side; a
+description frame before it does not flip it (speed idioms such as "barely moving" are read
+first)."""
+_CONTACT_WORD = re.compile(r"(?:touch|brush)")
+"""Contact said scant is still contact: "it barely touches the apple" wants further (the frame flips it)."""
+_NEGATED_DESCRIPTION = re.compile(
+    r"\b(?:it|this|that|you|the\s+(?:arm|robot|motion|movement|path|gripper|tool|spoon))(?:"
+    r"(?:'s|'re|\s+is|\s+are|\s+was|\s+were)\s+(?:(?:really|still|just|even|actually)\s+)?not|"
+    r"\s+(?:(?:really|still|just|even|always|actually)\s+)?never|"
+    r"\s+(?:(?:really|still|just|even|actually)\s+)?(?:is|was|are|were|does|do|did|will|has|had)(?:n'?t|\s+not))\b"
+    r"(?!\s+(?:a|an|the)\b)")
+"""The motion said not to be or do something ("it isn't close to the apple", "it's not high",
+"it never goes left", "it doesn't go near the cup"): a complaint that it is not so, or a remark
+that all is well; the words cannot tell, so the axis is made contradictory and it asks."""
+_SUPERLATIVE_BY_NEGATION = re.compile(
+    r"\b(?:could|can)(?:n'?t|not|\s+not|\s+hardly|\s+barely|\s+scarcely|\s+never)\s+(?:\w+\s+)?be\s+(?:any\s+|much\s+|a\s+lot\s+)?$")
+"""As far as can be: "it could hardly be further from the cup", "couldn't be any closer"."""
 """A negation flips direction words up to this many words after it (same clause)."""
 
 
@@ -1138,6 +1158,30 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 continue  # "it goes by the bowl", "it's near the apple now": a place in a description, no wish
             if negated and _DOUBLE_NEGATION.search(text[max(0, start - 40):start]):
                 # "it isn't too high": it says all is fine, not which way (`_DOUBLE_NEGATION`)
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue
+            superlative = _SUPERLATIVE_BY_NEGATION.search(text[max(0, start - 40):start])
+            if superlative and clause[max(0, start - 40) + superlative.start()] == c:
+                # "it could hardly be further from the cup", "couldn't be closer to the bowl": as far, as
+                # close as can be, so too far, too close: the way is the other one
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue
+            scant = [m for m in _SCANT.finditer(text, 0, start) if clause[m.start()] == c
+                     and len(text[m.end():start].split()) <= NEGATION_WINDOW_WORDS and not any(taken[m.start():m.end()])]
+            if scant and not _CONTACT_WORD.match(text[start:end]) and not any(
+                    n_start > scant[-1].end() and n_end <= start and clause[n_start] == c for n_start, n_end in negations):
+                # "it's hardly close to the apple", "it barely clears the cup", "barely any higher": too
+                # little of the word, so more of it, said in a description or not (`_SCANT`)
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                continue
+            said_not = [m for m in _NEGATED_DESCRIPTION.finditer(text, 0, start) if clause[m.start()] == c
+                        and len(text[m.end():start].split()) <= NEGATION_WINDOW_WORDS
+                        and not _EXPECTED.search(text[m.end():start]) and not any(taken[m.start():m.end()])]
+            if said_not and not _HYPOTHETICAL.search(text[:said_not[-1].start()]):
+                # "it isn't close to the apple", "it's not high", "it never goes left": a description said
+                # negated is a complaint that it is not so, or a remark that all is well; the two flips
+                # cancel or not, the words cannot tell, so the axis is made contradictory and it asks
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
                 hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
                 continue

@@ -172,3 +172,28 @@ def test_the_way_beside_a_near_miss_is_read(matcher, kitchen, line, expected):
 ])
 def test_back_from_a_thing_is_a_distance(matcher, kitchen, line, expected):
     assert ids(matcher.match(line, kitchen)) == expected
+
+
+# --- too little, as much as can be, and descriptions said negated --------------------------
+
+@pytest.mark.parametrize("line, expected", [
+    # "hardly", "barely": too little of the word, so more of it (all four went the WRONG way)
+    ("it's hardly close to the apple at all", ["obj_distance_decrease:apple"]),
+    ("it hardly goes up at all", ["z_cart_increase"]), ("it's barely any higher than before", ["z_cart_increase"]),
+    # "could hardly be further": as far as can be, so too far
+    ("it could hardly be further from the cup", ["obj_distance_decrease:cup"]),
+    ("couldn't be closer to the bowl", ["obj_distance_increase:bowl"]),
+    # a negated noun, and restraint, keep their readings
+    ("this isn't a race, slow down", ["speed_decrease"]), ("don't hold back, go faster", ["speed_increase"]),
+])
+def test_too_little_and_as_much_as_can_be(matcher, kitchen, line, expected):
+    assert ids(matcher.match(line, kitchen)) == expected
+
+
+@pytest.mark.parametrize("line", [
+    # a complaint that it is not so, or a remark that all is well: ask (all went further or lower)
+    "it isn't close to the apple at all", "it's not close to the apple", "it doesn't go near the cup",
+    "the arm is not high",
+])
+def test_a_description_said_negated_asks(matcher, kitchen, line):
+    _moves_nothing(matcher.match(line, kitchen))
