@@ -162,6 +162,10 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"hold(?:s|ing)?\s+(?:it\s+|that\s+|this\s+)?(?:there|here|still|in\s+place)\b|"
      r"keep(?:s|ing)?\s+(?:it\s+)?(?:there|here|still|in\s+place)\s+(?:for|a\s+(?:moment|second|sec|bit|while|tick))|"
      r"hang\s+on\s+(?:there|here)|(?:sit|stay|stand|keep)\s+still|"
+     # held for a time: "hold it for a sec", "stay there for a moment", "keep it for a second"
+     r"(?:hold|keep|stay|remain|sit|rest|hang)(?:s|ing)?\s+(?:it\s+|that\s+|this\s+|there\s+|here\s+|still\s+)*for\s+"
+     r"(?:a\s+|one\s+|two\s+|a\s+few\s+|a\s+couple\s+(?:of\s+)?|\d+\s*)?(?:sec|secs|second|seconds|moment|moments|bit|while|"
+     r"minute|minutes|tick|beat|mo|jiffy|s)\b|"
      r"(?:stay|remain|rest|sit)\s+(?:there|here|put)\s+(?:for|a\s+(?:moment|second|sec|bit|while))|"
      r"stay\s+(?:there|put|still)\s+for|"
      r"stop(?:s|ped|ping)?(?=\s+(?:(?:just|right|slightly|exactly|directly|a\s+bit|a\s+little)\s+)?(?:at|when|for|there|halfway|"
@@ -239,7 +243,10 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"back\s+(?:to\s+)?where\s+(?:you|it|we)\s+(?:started|began|were|came\s+from)|^\s*(?:finish|end|arrive|get\s+there)\w*\s*(?:,|and)?\s*then\b|rest\s+position|home\s+position|"
      r"come\s+back(?=\s*(?:$|[,.;!]|\s+(?:again|home|here|afterwards|after|later)\b))|"
      r"back\s+to\s+(?:where\s+(?:you|it|we)\s+(?:started|began|were|came\s+from)|the\s+(?:beginning|start))|"
-     r"after\s+the\s+goal|at\s+the\s+finish|on\s+the\s+(?:way|trip|journey)\s+back|on\s+the\s+return)\b"),
+     r"after\s+the\s+goal|at\s+the\s+finish|on\s+the\s+(?:way|trip|journey)\s+back|on\s+the\s+return|"
+     # a return trip: "go right and then back again", "there and back" (a return or a shift back once
+     # more: either way not a shift to make without asking)
+     r"back\s+again|there\s+and\s+back)\b"),
 )
 _RELATION_VERBS = (
     "because|since|cause|cos|while|whilst|although|though|if|unless|until|once|whether|without|as|so|"
@@ -289,7 +296,7 @@ _SLOT_WORDS = (
     r"\b(?:from|to|towards?|near|nearer|past|by|around|avoid(?:ing)?|of|beside|next\s+to|bump(?:ing)?(?:\s+into)?|"
     # verbs of keeping clear of a thing: "mind the vase", "watch out for the lamp", "dodge the plant"
     r"mind|watch(?:\s+out\s+for)?|look\s+out\s+for|dodg(?:e|ing)|skirt(?:ing)?|sidestep(?:ping)?|bypass(?:ing)?|spare|"
-    r"hit(?:ting)?|clear\s+of|off|approach(?:ing)?|reach(?:ing)?|hug(?:s|ging)?|passing|give|"
+    r"hit(?:ting)?|clear\s+of|off|approach(?:ing)?|reach(?:ing)?|hug(?:s|ging)?|passing|give|gives|giving|gave|"
     # verbs of contact and places around a thing: "it nearly knocked the mug", "don't touch the glass"
     r"knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|touch(?:es|ed|ing)?|graz(?:e|es|ed|ing)|brush(?:es|ed|ing)?(?:\s+(?:past|against))?|"
     r"scrap(?:e|es|ed|ing)|smash(?:es|ed|ing)?(?:\s+into)?|crash(?:es|ed|ing)?(?:\s+into)?|into|against|with|over|above|under|"

@@ -197,3 +197,17 @@ def test_too_little_and_as_much_as_can_be(matcher, kitchen, line, expected):
 ])
 def test_a_description_said_negated_asks(matcher, kitchen, line):
     _moves_nothing(matcher.match(line, kitchen))
+
+
+# --- parts that hide a pause, a return trip or an absent thing ------------------------------
+
+@pytest.mark.parametrize("line, category", [
+    ("go left, giving the toaster a wide berth", "object not in the scene"),
+    ("a bit lower and hold it for a sec", "pause"), ("stay there for a moment, then go up", "pause"),
+    ("higher, keeping it for two seconds over the bowl", "pause"),
+    ("go right and then back again", "after goal"), ("go up there and back", "after goal"),
+])
+def test_a_hidden_unsupported_part_refuses_the_line(matcher, kitchen, line, category):
+    r = matcher.match(line, kitchen)
+    _moves_nothing(r)
+    assert r.reason == "unsupported" and any(u.startswith(category) for u in r.unsupported), r.explain()
