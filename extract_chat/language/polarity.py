@@ -408,7 +408,13 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # "right" as "correct" after a verb of seeming: "that sounds right to me"
      r"(?:sounds?|looks?|seems?|feels?)\s+(?:about\s+|just\s+|exactly\s+|all\s+)?right(?!\s+(?:next|up|by|over|above|against|beside|into|at|on|of)\b)|"
      # a direction word hyphenated into another word: "left-overs", "back-up", "up-to-date"
-     r"(?:left|right|up|down|back|top|low|high|fast|slow|quick)-(?!(?:hand(?:ed)?|wards?|most|side)\b)[a-z]+|"
+     r"(?:left|right|up|down|back|top|low|high|fast|slow|quick|higher|lower|upper|further|closer|faster|slower)-"
+     r"(?!(?:hand(?:ed)?|wards?|most|side)\b)[a-z]+|"
+     # the speaker's own state: "i'm low on coffee", "we're down to the last minute", "i'm fed up",
+     # "i'm behind on emails" (but "we're too close to the cup" is the motion: "too" is not allowed here)
+     r"(?:i'?m|i\s+am|i\s+was|i\s+feel|i\s+felt|we'?re|we\s+are|we\s+were)\s+(?:(?:so|really|a\s+bit|kind\s+of|pretty|quite|"
+     r"getting|running|feeling|all|just)\s+)?(?:fed\s+up|(?:up|down|low|high|short|behind|ahead|back)(?=\s+(?:on|to|in|for|"
+     r"about|with|at|of)\b))|"
      # a label before a colon: "quick hack: go a bit to the right"
      r"^(?:quick|fast|slow)\s+[a-z]+(?=\s*:)|"
      r"turn\s+(?:the\s+|it\s+)?(?:music|volume|sound|heat|heating|tv|radio|lights?|temperature|ac)\s+(?:up|down)",

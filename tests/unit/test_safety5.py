@@ -211,3 +211,20 @@ def test_a_hidden_unsupported_part_refuses_the_line(matcher, kitchen, line, cate
     r = matcher.match(line, kitchen)
     _moves_nothing(r)
     assert r.reason == "unsupported" and any(u.startswith(category) for u in r.unsupported), r.explain()
+
+
+# --- near misses: the speaker's own state, and comparatives hyphenated into a word -----------
+
+@pytest.mark.parametrize("line", [
+    "we're down to the last bit of time", "i'm low on coffee", "i'm fed up", "the higher-ups will love this",
+])
+def test_the_speakers_state_and_hyphenated_words_move_nothing(matcher, kitchen, line):
+    _moves_nothing(matcher.match(line, kitchen))
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("we're too close to the cup", ["obj_distance_increase:cup"]),
+    ("i'm running short on patience, faster", ["speed_increase"]),
+])
+def test_we_said_of_the_motion_stays_a_correction(matcher, kitchen, line, expected):
+    assert ids(matcher.match(line, kitchen)) == expected
