@@ -130,6 +130,13 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:just\s+|a\s+|such\s+a\s+|one\s+big\s+)blur(?!\s+of)|blink\s+and\s+(?:you|i)(?:'ll|\s+will|'d|\s+would)?\s+miss|"
      r"blinked\s+and\s+(?:it\s+was\s+(?:done|over|gone|past)|(?:i\s+)?missed)|over\s+before\s+(?:i|you|we)\s+(?:can|could)\s+(?:see|blink|look|follow)",
      SPEED, -1),
+    # the motion said to be in no hurry is too slow: "it's in no hurry at all", "it's not in a rush", "it
+    # never seems in a hurry" want faster (the speaker in no hurry, "i'm in no rush", wants slower: below)
+    (r"(?:it'?s|it\s+is|it\s+was|you'?re|you\s+are|it\s+seems|it\s+looks|(?:the\s+)?(?:arm|robot)(?:'s|\s+is))\s+(?:(?:really|clearly|"
+     r"obviously|certainly|just|still)\s+)?(?:in\s+no|not\s+in\s+(?:a|any)|never\s+in\s+a)\s+(?:hurry|rush)",
+     SPEED, +1),
+    (r"(?:i'?m|i\s+am|we'?re|we\s+are)\s+(?:(?:really|just|honestly|certainly)\s+)?(?:in\s+no|not\s+in\s+(?:a|any))\s+(?:hurry|rush)",
+     SPEED, -1),
     # "in a hurry" said of the motion, or negated, wants slower ("it's in such a hurry", "be less
     # in a hurry", "I'm not in a hurry"); said of the speaker it wants faster (below)
     (r"(?:less|not|never)\s+(?:so\s+|as\s+)?in\s+(?:a|such\s+a)\s+hurry|"
@@ -765,7 +772,7 @@ _ADJUST = re.compile(r"\b(?:adjust|chang|fix|tweak|modif|alter|correct|sort\s+(?
 ("adjust it near the bowl", "liven it up near the cup")."""
 _PLACE_WORDS = frozenset({"near", "past", "by", "around", "beside", "next to", "at", "to", "nearby"})
 """Distance words that only say where: in a description ("it's near the apple now") no wish."""
-_CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently)\b")
+_CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|caution|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently)\b")
 """Words of caution: a place word after them says where to take care ("careful near the cup")."""
 NEGATION_WINDOW_WORDS = 6
 _SCANT = re.compile(r"\b(?:hardly|barely|scarcely|only\s+just|not\s+nearly|nowhere\s+near)\b")

@@ -228,3 +228,18 @@ def test_the_speakers_state_and_hyphenated_words_move_nothing(matcher, kitchen, 
 ])
 def test_we_said_of_the_motion_stays_a_correction(matcher, kitchen, line, expected):
     assert ids(matcher.match(line, kitchen)) == expected
+
+
+# --- "in no hurry": of the motion it is too slow, of the speaker take your time --------------
+
+@pytest.mark.parametrize("line, expected", [
+    ("it's in no hurry at all, is it", ["speed_increase"]), ("it's in no rush", ["speed_increase"]),
+    ("it's not in a hurry", ["speed_increase"]),  # these three went SLOWER
+    ("i'm in no rush, slower", ["speed_decrease"]), ("we're not in any hurry", ["speed_decrease"]),
+])
+def test_in_no_hurry_goes_by_whose_hurry(matcher, kitchen, line, expected):
+    assert ids(matcher.match(line, kitchen)) == expected
+
+
+def test_caution_near_an_object_is_no_closer(matcher, kitchen):
+    _moves_nothing(matcher.match("err on the side of caution near the jug", kitchen))
