@@ -695,11 +695,15 @@ _SIDE_REFERENCE = re.compile(r"\b(?:the|that|this|those|these)\s+"
                              r"|\b(?:the|that|this)\s+(?:one|thing|object)\s+(?:on|to|at)\s+(?:the|your|my)\s+"
                              r"(?:left|right|far\s+left|far\s+right)\b|\b(?:the|that)\s+(?:left|right)(?:-hand)?\s+one\b|"
                              r"\b(?:the|its|that|this)\s+(?:(?:far|near|very)\s+)?(?:left|right|top|bottom|front|back|upper|lower|"
-                             r"rear|inner|outer)(?:-hand)?\s+(?:edge|side|rim|lip|end|corner|part|half|handle|face|wall)s?\s+of\b")
+                             r"rear|inner|outer)(?:-hand)?\s+(?:edge|side|rim|lip|end|corner|part|half|handle|face|wall)s?\s+of\b|"
+                             r"(?<!\bto\s)\b(?:the|its|their)\s+(?:very\s+)?(?:top|bottom|front|back|rear|underside)\s+of\s+"
+                             r"(?:the|a|an|that|this|my|your|her|his)\b")
 """A thing picked out by its side ("the one on the left is too close", "the slots on the left are
 full" as the subject of a clause), or a part of a thing by its side ("too close to the left edge
-of the bowl", "the top rim of the cup"): the side names which thing or which part, not a way to
-move (it moved the arm left, and right)."""
+of the bowl", "the top rim of the cup", "it's skimming the top of the jug"): the side names which
+thing or which part, not a way to move (it moved the arm left, and right; the path lower). "To the
+left of the cup" is a way."""
+
 _PEDAL_IDIOM = re.compile(r"throttle|floor\s+it|foot\s+down|step\s+on\s+it|\bgas\b|pedal|full\s+(?:speed|tilt|pelt|blast)|"
                           r"flat\s+out|top\s+speed|like\s+the\s+(?:wind|clappers)|hell\s+for\s+leather")
 """Speed idioms that say "as fast as it goes" and carry no negation of their own (unlike

@@ -243,3 +243,21 @@ def test_in_no_hurry_goes_by_whose_hurry(matcher, kitchen, line, expected):
 
 def test_caution_near_an_object_is_no_closer(matcher, kitchen):
     _moves_nothing(matcher.match("err on the side of caution near the jug", kitchen))
+
+
+# --- a part of a thing named by its side is no direction -------------------------------------
+
+@pytest.mark.parametrize("line", ["it's skimming the top of the jug", "it scrapes the left side of the cup"])
+def test_a_part_of_a_thing_by_its_side_moves_no_way(matcher, kitchen, line):
+    # both moved the way of the part's name, flipped (lower; right)
+    r = matcher.match(line, kitchen)
+    assert not [f for f in r.features if f.feature.object is None], r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it grazes the bottom of the bowl", ["obj_distance_increase:bowl"]),
+    ("it's rubbing the front of the apple", ["obj_distance_increase:apple"]),
+    ("move to the left of the cup", ["y_cart_decrease"]),
+])
+def test_contact_with_a_part_is_contact_and_to_its_side_a_way(matcher, kitchen, line, expected):
+    assert ids(matcher.match(line, kitchen)) == expected
