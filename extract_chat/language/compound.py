@@ -47,9 +47,12 @@ _LEADING = re.compile(r"^(?:first(?:ly)?|then|and|also|please)[,\s]+", re.IGNORE
 
 _LEAD_IN = re.compile(
     r"(?:\b(?:a|an|the|more|less|much|bit|little|tiny|tad|touch|smidge|slightly|way|even|very|so|too|to|go|move|get|"
-    r"and|also|then|lot|further|farther|over|towards?)\s+)+$"
+    r"and|also|then|lot|further|farther|over|towards?|"
+    # a negation goes with the words it negates: "go left without speeding up" was cut after "without"
+    # and sped up
+    r"without|not|no|never|nor|don'?t|do\s+not|avoid|avoiding|stop|quit)\s+)+$"
 )
-"""Words that lead in to the direction word after them ("more left", "to the left")."""
+"""Words that lead in to the direction word after them ("more left", "to the left", "without")."""
 
 
 def split_between_directions(text: str, names, axes_known=None) -> list[str] | None:

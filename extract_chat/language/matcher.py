@@ -1560,8 +1560,8 @@ def _is_next_action(text: str, part: str) -> bool:
     return any(w not in _FILLER_WORDS for w in words)
 
 
-_BARE_NEGATION = re.compile(r"^(?:but\s+)?(?:not|no|never)\b(?!\s+(?:so|as|that|too)\b)(?:\s+\S+){1,3}$", re.IGNORECASE)
-"""A negation with nothing else: "up, not left". "not so much food", "not as fast", "not too
+_BARE_NEGATION = re.compile(r"^(?:but\s+)?(?:not|no|never|without)\b(?!\s+(?:so|as|that|too)\b)(?:\s+\S+){1,3}$", re.IGNORECASE)
+"""A negation with nothing else: "up, not left", "left without speeding up". "not so much food", "not as fast", "not too
 close" are degree requests (less food, slower, further), not a reading ruled out."""
 
 

@@ -123,7 +123,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"point(?:s|ed|ing)?\s+(?:the\s+)?(?:tool|gripper|hand|camera|wrist|end\s+effector|tip|nozzle|head|nose|fingers|claw)|"
      r"yaw\w*|pitch(?:es|ed|ing)?\s+(?:it\s+|the\s+\w+\s+)?(?:up|down|forward|back)|"
      r"angle\s+(?:the|it)|face\s+the\s+(?:camera|tool|gripper)|hold\s+it\s+level|" + _TIP + r"|keep\s+it\s+level|"
-     r"\w+\s+the\s+wrist|wrist)\b"),
+     r"\w+\s+the\s+wrist|wrist|flip(?:s|ped|ping)?\s+(?:it\s+|that\s+|this\s+|them\s+|the\s+\w+\s+)?over|twirl\w*|pirouett\w*|"
+     r"aim(?:s|ed|ing)?\s+(?:it\s+)?(?:at|towards?)\s+(?:the|it|that|this|my|your|her|his)\b)\b"),
     ("start point", "move the start point",
      r"\b(?:" + _MOTION_OBJECT.format(verb=r"start|begin|commence|launch") + r"|(?:keep|leave|hold)(?:s|ing)?\s+the\s+(?:start|beginning|start\s+point|first\s+point)\s+(?:where|in\s+place|"
      r"fixed|the\s+same|put|as\s+it\s+is|unchanged|alone)|start(?:s|ing)?\s+(?:from|at|point|position|off\s+(?:at|from))|starting\s+(?:point|position|pose)|"
@@ -199,7 +200,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # a leg of the run: "go faster on the way down", "on the way back, slow down" (it moved down too)
      rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+{_WAY_LEG}|{_WAY_LEG}\s*,?(?:\s+\w+){{0,3}}?\s+{_SPEED_WORD})"),
     ("task", "do other tasks (pour, push, press, stir, wipe, shake, throw, fetch ...)",
-     r"\b(?:pour\w*|stir(?:s|red|ring)?|wip(?:e|es|ed|ing)|throw\w*|toss\w*|shak(?:e|es|ing)\b|wash\w*|"
+     r"\b(?:pour\w*|nod(?:s|ded|ding)?|stir(?:s|red|ring)?|wip(?:e|es|ed|ing)|throw\w*|toss\w*|shak(?:e|es|ing)\b|wash\w*|"
      r"fetch\w*|(?:push|press|poke|prod|tap|flick|kick|pull|drag|slide)(?:es|s|ed|ing)?\s+(?:on\s+)?(?:the|a|an|that|this)\s+"
      + _NOT_THE_ARM + r"\w+|(?:bring|hand|pass)\s+(?:me|us)\b|fill\s+(?:up\s+)?(?:the|it|a)\b|empty\s+(?:the|it)\b|"
      r"turn\s+(?:on|off)\s+the|switch\s+(?:on|off)|water(?:s|ed|ing)?\s+(?:it|them|the)\b|"
@@ -213,7 +214,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:^|[,;.!?]\s*|\b(?:and|then|please|now|just|also|go|try\s+to)\s+)(?:knock|hit|bump|touch|smack|strike|bash|clip|graze|"
      r"brush|kiss|whack|ram|crash|smash|nudge)(?:\s+(?:into|against|over))?\s+(?:the|a|an|that|this|my|your)\s+"
      r"(?!(?:table|surface|floor|ground|desk|path|arm|gripper|tool|speed|height|pace|brakes?|gas|pedal|accelerator|throttle|"
-     r"clutch)\b)[a-z]+|" + _INTO_OBJECT),
+     r"clutch)\b)[a-z]+|" + _INTO_OBJECT
+     + r"|\bgiv(?:e|es|ing)\s+(?:it|that|this|them|the\s+\w+)\s+a\s+(?:\w+\s+)?(?:tap|nudge|poke|push|knock|bump|kiss|prod|whack|"
+       r"shove|smack|pat|flick)\b"),
     ("except", "change the motion everywhere except near an object (only everywhere, or near it)",
      r"\b(?:(?:except(?:ing)?(?:\s+for)?|apart\s+from|other\s+than|save\s+for)(?!\s+(?:that|this|it|those|these)\b)|everywhere\s+(?:but|except|else)|"
      r"anywhere\s+but|all\s+(?:the\s+way\s+)?but|"

@@ -261,3 +261,27 @@ def test_a_part_of_a_thing_by_its_side_moves_no_way(matcher, kitchen, line):
 ])
 def test_contact_with_a_part_is_contact_and_to_its_side_a_way(matcher, kitchen, line, expected):
     assert ids(matcher.match(line, kitchen)) == expected
+
+
+# --- a part that does something else: a tap, a flip, a twirl, a nod, aiming ------------------
+
+@pytest.mark.parametrize("line, category", [
+    ("closer to the jug and give it a tap", "touch"), ("left a bit and flip it over", "orientation"),
+    ("faster and do a little twirl", "orientation"), ("slower near the bowl and nod", "task"),
+    ("higher and aim at the cup", "orientation"),
+])
+def test_a_part_that_does_something_else_refuses_the_line(matcher, kitchen, line, category):
+    r = matcher.match(line, kitchen)
+    _moves_nothing(r)
+    assert r.reason == "unsupported" and any(u.startswith(category) for u in r.unsupported), r.explain()
+
+
+# --- a negation stays with the words it negates when a line is cut between directions -------
+
+@pytest.mark.parametrize("line, expected", [
+    ("go left without speeding up", ["y_cart_decrease"]),  # was cut after "without" and sped up
+    ("higher without slowing down", ["z_cart_increase"]),
+    ("closer to the cup without going lower", ["obj_distance_decrease:cup"]),
+])
+def test_without_rules_a_change_out(matcher, kitchen, line, expected):
+    assert ids(matcher.match(line, kitchen)) == expected
