@@ -1376,7 +1376,11 @@ def _opposite_of(top: Candidate, candidates: Sequence[Candidate]) -> Candidate |
 _PLACE_PART = re.compile(
     # a motion verb may lead ("go right past the black box, slower": where, then what)
     r"^(?:(?:go|goes|going|move|moving|come|coming|head|heading|swing|swinging|run|running|travel|travelling|"
-    r"traveling)\s+)?(?:(?:careful|carefully|especially|mainly|mostly|only|just|right|even)\s+)*"
+    r"traveling)\s+)?"
+    # or a stretch of the motion or its speed or height there: "the bit near the jug, lower", "the speed
+    # near the apple, slower" (read as closer to the apple AND slower)
+    r"(?:(?:the|that|this)\s+(?:bit|part|stretch|section|segment|portion|leg|speed|pace|height|path|route|motion|"
+    r"movement|pass|way)\s+)?(?:(?:careful|carefully|especially|mainly|mostly|only|just|right|even)\s+)*"
     r"(?:near|nearby|by|past|around|beside|next\s+to|close\s+to|at(?!\s+(?:first|last|least|most|all|once|times|best|"
     r"worst|heart|ease|random|this\s+point|that\s+point|the\s+moment)\b)|when\s+passing|passing|"
     r"pass(?:es|ing)?\s+(?=the\b|that\b|this\b))\b",

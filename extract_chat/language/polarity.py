@@ -231,6 +231,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"ding(?:s|ed|ing)|sideswip(?:e|es|ed|ing)|bash(?:es|ing)?(?:\s+into)?|"
      r"knock(?:s|ed|ing)?(?:\s+\w+){0,3}\s+over|knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|bump(?:s|ed|ing)?(?:\s+into)?|"
      r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
+     # a narrow escape: "tight squeeze near the cup", "a close shave by the bowl", "missed it by a whisker"
+     r"close\s+shave|(?:tight|narrow)\s+(?:squeeze|fit|escape|spot|gap|margin)|by\s+a\s+(?:whisker|hair|hair'?s\s+breadth)|hair'?s\s+breadth|"
      r"rub(?:s|bing|bed)?(?:\s+(?:against|up\s+against|on))?|hands\s+off|(?:nearly|almost|practically|just\s+about)\s+(?:took|take|takes|taken|taking)\s+out|wide\s+berth|kiss(?:es|ed|ing)?|personal\s+space|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into|"
      # a contact that happened is reported, not asked for: "it touched the cup", "brushed by the arm"
      r"(?:brush|touch|scratch|bash)ed|tapped|nudged|(?:got|get|gets|getting|was|been)\s+(?:brush|touch|scratch)(?:ed|es)?|"

@@ -321,6 +321,15 @@ _DISTANCE_SLOT = re.compile(
 )
 """A thing said with a distance word after it and no preposition: "and also the vase further"
 names the vase as much as "further from the vase" does (the part was dropped unread)."""
+_LOCATED_THING = re.compile(
+    r"^(?:the|a|an|that|this|my|your|some)\s+(?!(?:close|closer|tight|narrow|near|nearer|quick|slow|fast|high|low|good|nice|bad|"
+    r"real|bit|little|lot|tiny|wee|big|small|long|short|slight|touch|tad)\b)([a-z][a-z'-]*)"
+    r"(?:\s+(?!(?:is|are|was|were|sits?|stands?|hangs?|lies|lie|looks?|seems?|feels?|has|have|goes|went)\b)([a-z][a-z'-]*))?\s+"
+    r"(?:right\s+)?(?:near|by|next\s+to|beside|behind|in\s+front\s+of|under|underneath|on|on\s+top\s+of|in|inside)\s+"
+    r"(?:the|a|an|that|this|my|your)\s+(?!(?:left|right|top|bottom|front|back|side|middle|end|edge|way)\b)[a-z]+"
+)
+"""A thing placed by a scene object, opening the line ("a flower near the cup", "the rack by the
+jug"): the thing is named as much as in a slot (when it is the arm or the path, it is no thing)."""
 _NP = r"(?:the|that|this|my|your)\s+(?!(?:the|a|an|that|this)\b)([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?"
 _ELLIPTIC_SLOT = re.compile(
     # after a joiner that adds a thing: "..., and also the mug", "..., plus the kettle"
@@ -449,6 +458,7 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     slots += [(m.start(1), m.group(1), m.group(2)) for m in _CONJUNCT_SLOT.finditer(low)]
     slots += [(m.start(1), m.group(1), _second_of_name(m.group(2))) for m in _DISTANCE_SLOT.finditer(low)]
     slots += [(m.start(), m.group(1) or m.group(3), m.group(2) or m.group(4)) for m in _ELLIPTIC_SLOT.finditer(low)]
+    slots += [(m.start(1), m.group(1), m.group(2)) for m in _LOCATED_THING.finditer(low)]
     for _, first, second in sorted(slots, key=lambda s: s[0]):
         words = [first] + ([second] if second else [])
         if second in ("object", "objects"):

@@ -285,3 +285,27 @@ def test_a_part_that_does_something_else_refuses_the_line(matcher, kitchen, line
 ])
 def test_without_rules_a_change_out(matcher, kitchen, line, expected):
     assert ids(matcher.match(line, kitchen)) == expected
+
+
+# --- a thing placed by an object, a narrow escape, and a stretch named by its place ----------
+
+@pytest.mark.parametrize("line, absent", [("a flower near the cup", "flower"), ("the rack near the jug", "rack")])
+def test_a_thing_placed_by_an_object_is_named(matcher, kitchen, line, absent):
+    r = matcher.match(line, kitchen)  # both moved closer to the object
+    _moves_nothing(r)
+    assert any(absent in u for u in r.unsupported), r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("a close shave by the bowl", ["obj_distance_increase:bowl"]),
+    # a stretch of the motion named by its place says where the other part changes
+    ("the speed near the apple, slower", ["obj_speed_decrease:apple"]),
+    ("the bit near the jug, lower", ["z_cart_decrease"]),
+])
+def test_narrow_escapes_and_stretches_named_by_a_place(matcher, kitchen, line, expected):
+    assert ids(matcher.match(line, kitchen)) == expected
+
+
+def test_a_tight_squeeze_never_goes_closer(matcher, kitchen):
+    r = matcher.match("tight squeeze near the cup", kitchen)  # went closer to the cup
+    assert "obj_distance_decrease:cup" not in ids(r), r.explain()
