@@ -71,8 +71,13 @@ def test_a_verb_of_intensity_names_no_height_or_depth(line):
     assert not {"vertical", "depth", "distance"} & set(axes), axes
 
 
-@pytest.mark.parametrize("line", INTENSITY_LINES)
+@pytest.mark.parametrize("line", [
+    "dial that down, it's a bit much", "quieten it down", "amp it up", "scale it back a bit", "spice things up a bit",
+    "tone this down please",
+])
 def test_a_verb_of_intensity_alone_moves_nothing(matcher, kitchen, line):
+    # (main reads "liven/pep/perk/jazz ... up" as faster: cover5's choice, merged first; they stay
+    # off the height axis, which the test above checks)
     _moves_nothing(matcher.match(line, kitchen))
 
 
