@@ -786,6 +786,8 @@ _SCANT = re.compile(r"\b(?:hardly|barely|scarcely|only\s+just|not\s+nearly|nowhe
 the apple" wants closer, "it hardly goes up at all" higher. The word keeps its side; a
 description frame before it does not flip it (speed idioms such as "barely moving" are read
 first)."""
+_LESS_AFTER = re.compile(r"\s+(?:(?:it|that|this|them)\s+)?(?:(?:a\s+(?:bit|little|lot)|much|way|far)\s+)?less\b(?!\s+(?:than|of)\b)")
+""""Less" after a way word: less of that change ("lower it less", "go up a bit less")."""
 _CONTACT_WORD = re.compile(r"(?:touch|brush)")
 """Contact said scant is still contact: "it barely touches the apple" wants further (the frame flips it)."""
 _NEGATED_DESCRIPTION = re.compile(
@@ -1177,6 +1179,12 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 continue  # "it goes by the bowl", "it's near the apple now": a place in a description, no wish
             if negated and _DOUBLE_NEGATION.search(text[max(0, start - 40):start]):
                 # "it isn't too high": it says all is fine, not which way (`_DOUBLE_NEGATION`)
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue
+            if _LESS_AFTER.match(text[end:]):
+                # "lower it less", "go up less": less of that change than before, which may mean
+                # undoing some of it or a smaller step; the words cannot tell, so it asks
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
                 hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
                 continue

@@ -314,3 +314,17 @@ def test_narrow_escapes_and_stretches_named_by_a_place(matcher, kitchen, line, e
 def test_a_tight_squeeze_never_goes_closer(matcher, kitchen):
     r = matcher.match("tight squeeze near the cup", kitchen)  # went closer to the cup
     assert "obj_distance_decrease:cup" not in ids(r), r.explain()
+
+
+# --- "less" after a way word: less of that change, undo some or a smaller step: ask ---------
+
+@pytest.mark.parametrize("line", ["lower it less", "go up a bit less", "move left less", "slow down less near the cup"])
+def test_less_after_a_way_word_asks(matcher, kitchen, line):
+    _moves_nothing(matcher.match(line, kitchen))  # all four went the way of the word
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("less to the left", ["y_cart_increase"]), ("lower, less than before", ["z_cart_decrease"]),
+])
+def test_less_before_a_way_or_in_a_comparison_keeps_its_reading(matcher, kitchen, line, expected):
+    assert ids(matcher.match(line, kitchen)) == expected
