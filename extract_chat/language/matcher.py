@@ -661,6 +661,12 @@ class Matcher:
         pack_axes = {side[0] for c in result.candidates if (side := _side(c.feature)) is not None}
         said = set().union(*(_strong_axes(p, names) for p in pieces
                              if p not in contrast and not (len(pieces) > 1 and _is_place(p, names))))
+        far = _evidence(text, names).get(DISTANCE)
+        if len(pieces) > 1 and far is not None and far.sign and any(not h.weak and h.words not in LOCATIVE for h in far.hits) and not any(
+                DISTANCE in _strong_axes(p, names) for p in contrast):
+            # a distance word counts only beside its object, and a cut can part them: "back away |
+            # slowly from the cup" slowed near the cup and dropped the "back away"
+            said.add(DISTANCE)
         wanted = said & pack_axes
         got = {side[0] for f in result.features if (side := _side(f.feature)) is not None}
         beyond = sorted((said - pack_axes) & set(MOTION_AXIS_WORDS))

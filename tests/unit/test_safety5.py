@@ -328,3 +328,15 @@ def test_less_after_a_way_word_asks(matcher, kitchen, line):
 ])
 def test_less_before_a_way_or_in_a_comparison_keeps_its_reading(matcher, kitchen, line, expected):
     assert ids(matcher.match(line, kitchen)) == expected
+
+
+# --- a distance word cut off from its object still counts for all or nothing ---------------
+
+@pytest.mark.parametrize("line", [
+    "back away slowly from the cup", "move away slowly from the bowl", "edge away gently from the jug",
+    "pull away quickly from the apple",
+])
+def test_a_distance_cut_from_its_object_is_not_dropped(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)  # all four changed only the speed near the object
+    _moves_nothing(r)
+    assert r.reason == "unclear_part", r.explain()
