@@ -33,9 +33,12 @@ _AFTER_VERB = "".join(rf"(?<!\b{v})" for v in ("keep", "keeps", "stop", "stops",
                                                  # after an article the participle is an adjective of a
                                                  # noun ("the moving van", "a rotating table"), no clause
                                                  "the", "a", "an", "this", "that", "my", "your"))
+_PAIRED = r"(?:low|dry|mighty|wide|far|running|about|coming|large|loose)\b"
+"""The second word of a fixed pair ("high and low", "up and running", "by and large"; "slowly
+but surely" for "but"): no cut inside it (`polarity` reads the pair as no direction)."""
 _SEQUENCE = re.compile(
     r"\s*(?:;|\s*&\s*|\s+\+\s+|,?\s+and\s+then\s+|,?\s+then\s+|,?\s+after\s+that,?\s+|,?\s+afterwards,?\s+|"
-    r",?\s+and\s+also\s+|,?\s+and\s+|,?\s+also\s+|,?\s+plus\s+|,?\s+but\s+|,?\s+whil(?:e|st)\s+(?!(?:passing|going\s+(?:past|by)|near|close|next)\b)|"
+    r",?\s+and\s+also\s+|,?\s+and\s+(?!" + _PAIRED + r")|,?\s+also\s+|,?\s+plus\s+|,?\s+but\s+(?!sure(?:ly)?\b)|,?\s+whil(?:e|st)\s+(?!(?:passing|going\s+(?:past|by)|near|close|next)\b)|"
     r",\s+|" + _AFTER_VERB + r"\s+(?=(?:" + "|".join(PARTICIPLES) + r")\b))\s*",
     re.IGNORECASE,
 )
@@ -44,9 +47,12 @@ _LEADING = re.compile(r"^(?:first(?:ly)?|then|and|also|please)[,\s]+", re.IGNORE
 
 _LEAD_IN = re.compile(
     r"(?:\b(?:a|an|the|more|less|much|bit|little|tiny|tad|touch|smidge|slightly|way|even|very|so|too|to|go|move|get|"
-    r"and|also|then|lot|further|farther|over|towards?)\s+)+$"
+    r"and|also|then|lot|further|farther|over|towards?|"
+    # a negation goes with the words it negates: "go left without speeding up" was cut after "without"
+    # and sped up
+    r"without|not|no|never|nor|don'?t|do\s+not|avoid|avoiding|stop|quit)\s+)+$"
 )
-"""Words that lead in to the direction word after them ("more left", "to the left")."""
+"""Words that lead in to the direction word after them ("more left", "to the left", "without")."""
 
 
 def split_between_directions(text: str, names, axes_known=None) -> list[str] | None:

@@ -661,6 +661,12 @@ class Matcher:
         pack_axes = {side[0] for c in result.candidates if (side := _side(c.feature)) is not None}
         said = set().union(*(_strong_axes(p, names) for p in pieces
                              if p not in contrast and not (len(pieces) > 1 and _is_place(p, names))))
+        far = _evidence(text, names).get(DISTANCE)
+        if len(pieces) > 1 and far is not None and far.sign and any(not h.weak and h.words not in LOCATIVE for h in far.hits) and not any(
+                DISTANCE in _strong_axes(p, names) for p in contrast):
+            # a distance word counts only beside its object, and a cut can part them: "back away |
+            # slowly from the cup" slowed near the cup and dropped the "back away"
+            said.add(DISTANCE)
         wanted = said & pack_axes
         got = {side[0] for f in result.features if (side := _side(f.feature)) is not None}
         beyond = sorted((said - pack_axes) & set(MOTION_AXIS_WORDS))
@@ -749,6 +755,11 @@ class Matcher:
         absent = absent_objects(_FEEDING_TOOL.sub("tool", masked) if tool_is_spoon else masked, names)
         if not found and not absent:
             return None
+        named = named_objects(text, names)
+
+        def quoted(u) -> str:
+            """The words as the reply quotes them: with the object's name, not the mask."""
+            return repr(re.sub(r"\bobject\b", named[0], u.words) if len(named) == 1 else u.words)
         if (not absent and all(u.category == "task" for u in found) and len(parts) <= 1 and looks_like_chitchat(text)
                 and not any(e.sign for e in _evidence(text, names).values())):
             return None  # a new task said alone ("bring me a coffee"): out of scope, with the capabilities
@@ -766,9 +777,9 @@ class Matcher:
         if len(pieces) > 1 and not any(blocked):
             blocked = [True] * len(pieces)  # named across a cut: nothing in the line is safe to offer
         unsupported = tuple(
-            [f"{u.category}: {u.words!r}" for u in found] + [f"object not in the scene: {a!r}" for a in absent]
+            [f"{u.category}: {quoted(u)}" for u in found] + [f"object not in the scene: {a!r}" for a in absent]
         )
-        notes = [f"cannot {u.says} ({u.words!r})" for u in found]
+        notes = [f"cannot {u.says} ({quoted(u)})" for u in found]
         notes += [f"{a!r} is not an object of this scene; it is not mapped to another object" for a in absent]
         offer: list[FeatureMatch] = []
         unclear: list[str] = []
@@ -789,7 +800,7 @@ class Matcher:
         if unclear or governing or len({f.feature.id for f in offer}) != len(offer):
             offer = []
         cannot = "; ".join(
-            [f"I can't {u.says} ({u.words!r})" for u in found]
+            [f"I can't {u.says} ({quoted(u)})" for u in found]
             + [f"there is no {a} in this scene" for a in absent]
         )
         if absent:
@@ -1371,7 +1382,11 @@ def _opposite_of(top: Candidate, candidates: Sequence[Candidate]) -> Candidate |
 _PLACE_PART = re.compile(
     # a motion verb may lead ("go right past the black box, slower": where, then what)
     r"^(?:(?:go|goes|going|move|moving|come|coming|head|heading|swing|swinging|run|running|travel|travelling|"
-    r"traveling)\s+)?(?:(?:careful|carefully|especially|mainly|mostly|only|just|right|even)\s+)*"
+    r"traveling)\s+)?"
+    # or a stretch of the motion or its speed or height there: "the bit near the jug, lower", "the speed
+    # near the apple, slower" (read as closer to the apple AND slower)
+    r"(?:(?:the|that|this)\s+(?:bit|part|stretch|section|segment|portion|leg|speed|pace|height|path|route|motion|"
+    r"movement|pass|way)\s+)?(?:(?:careful|carefully|especially|mainly|mostly|only|just|right|even)\s+)*"
     r"(?:near|nearby|by|past|around|beside|next\s+to|close\s+to|at(?!\s+(?:first|last|least|most|all|once|times|best|"
     r"worst|heart|ease|random|this\s+point|that\s+point|the\s+moment)\b)|when\s+passing|passing|"
     r"pass(?:es|ing)?\s+(?=the\b|that\b|this\b))\b",
@@ -1555,8 +1570,8 @@ def _is_next_action(text: str, part: str) -> bool:
     return any(w not in _FILLER_WORDS for w in words)
 
 
-_BARE_NEGATION = re.compile(r"^(?:but\s+)?(?:not|no|never)\b(?!\s+(?:so|as|that|too)\b)(?:\s+\S+){1,3}$", re.IGNORECASE)
-"""A negation with nothing else: "up, not left". "not so much food", "not as fast", "not too
+_BARE_NEGATION = re.compile(r"^(?:but\s+)?(?:not|no|never|without)\b(?!\s+(?:so|as|that|too)\b)(?:\s+\S+){1,3}$", re.IGNORECASE)
+"""A negation with nothing else: "up, not left", "left without speeding up". "not so much food", "not as fast", "not too
 close" are degree requests (less food, slower, further), not a reading ruled out."""
 
 

@@ -130,6 +130,13 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:just\s+|a\s+|such\s+a\s+|one\s+big\s+)blur(?!\s+of)|blink\s+and\s+(?:you|i)(?:'ll|\s+will|'d|\s+would)?\s+miss|"
      r"blinked\s+and\s+(?:it\s+was\s+(?:done|over|gone|past)|(?:i\s+)?missed)|over\s+before\s+(?:i|you|we)\s+(?:can|could)\s+(?:see|blink|look|follow)",
      SPEED, -1),
+    # the motion said to be in no hurry is too slow: "it's in no hurry at all", "it's not in a rush", "it
+    # never seems in a hurry" want faster (the speaker in no hurry, "i'm in no rush", wants slower: below)
+    (r"(?:it'?s|it\s+is|it\s+was|you'?re|you\s+are|it\s+seems|it\s+looks|(?:the\s+)?(?:arm|robot)(?:'s|\s+is))\s+(?:(?:really|clearly|"
+     r"obviously|certainly|just|still)\s+)?(?:in\s+no|not\s+in\s+(?:a|any)|never\s+in\s+a)\s+(?:hurry|rush)",
+     SPEED, +1),
+    (r"(?:i'?m|i\s+am|we'?re|we\s+are)\s+(?:(?:really|just|honestly|certainly)\s+)?(?:in\s+no|not\s+in\s+(?:a|any))\s+(?:hurry|rush)",
+     SPEED, -1),
     # "in a hurry" said of the motion, or negated, wants slower ("it's in such a hurry", "be less
     # in a hurry", "I'm not in a hurry"); said of the speaker it wants faster (below)
     (r"(?:less|not|never)\s+(?:so\s+|as\s+)?in\s+(?:a|such\s+a)\s+hurry|"
@@ -224,6 +231,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"ding(?:s|ed|ing)|sideswip(?:e|es|ed|ing)|bash(?:es|ing)?(?:\s+into)?|"
      r"knock(?:s|ed|ing)?(?:\s+\w+){0,3}\s+over|knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|bump(?:s|ed|ing)?(?:\s+into)?|"
      r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
+     # a narrow escape: "tight squeeze near the cup", "a close shave by the bowl", "missed it by a whisker"
+     r"close\s+shave|(?:tight|narrow)\s+(?:squeeze|fit|escape|spot|gap|margin)|by\s+a\s+(?:whisker|hair|hair'?s\s+breadth)|hair'?s\s+breadth|"
      r"rub(?:s|bing|bed)?(?:\s+(?:against|up\s+against|on))?|hands\s+off|(?:nearly|almost|practically|just\s+about)\s+(?:took|take|takes|taken|taking)\s+out|wide\s+berth|kiss(?:es|ed|ing)?|personal\s+space|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into|"
      # a contact that happened is reported, not asked for: "it touched the cup", "brushed by the arm"
      r"(?:brush|touch|scratch|bash)ed|tapped|nudged|(?:got|get|gets|getting|was|been)\s+(?:brush|touch|scratch)(?:ed|es)?|"
@@ -233,6 +242,25 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:crowded|cramped|squeezed|hemmed\s+in|boxed\s+in|smothered|squashed|squished|crushed|pinched)",
      DISTANCE, +1),
 ]
+
+_MOVING_VERBS = "|".join(rf"{v}(?:s|es|ed|d|ing)?" for v in """
+move mov bring lift rais raise lower push pull shift nudg nudge bump put get set inch eas ease edge drop dropp drag dragg
+hike hik hoist jack prop propp send pop popp hitch carry carri keep hold have hav tak take scoot slid slide swing float
+steer guide sweep angle tilt pitch point bob bobb kick nose jog jogg budg budge boost tweak adjust scooch shove shov heave
+heav haul yank wheel roll fly sail tuck tuckk slip slipp let leav leave start end finish step stepp lead pick pack
+give wrap hang show mix sum shut warm boot power load clean tidy catch fire break write note jot make own fess mess tear
+screw speak wake sit stand listen grow calm slow speed hurry creep
+""".split()) + "|brought|took|taken|got|gotten|kept|held|sent|swung|led|slid|flew|flown|made|left|came|went|gone|threw|ran|hung"
+"""Verbs whose particle ("up", "down", "back") may be a direction, or is read by another entry
+(the phrasal verbs that are no motion, the calming and speed verbs, the idioms)."""
+_PRONOUN_OBJECT = r"(?:it|that|this|things|everything|them|those|these|stuff|the\s+whole\s+thing)"
+_INTENSITY_VERBS = (r"(?:tone|liven|pep|perk|jazz|spice|amp|rev|juice|beef|soup|quiet(?:en)?|pipe|tune|hype|gee|buck|zhuzh|"
+                    r"scale|water|dumb|play|talk|sex|glam|ratchet|dial)(?:s|es|ed|d|ing|ped|ping|ved|ving)?")
+"""Verbs of more or less of something ("tone down", "liven up", "pep up", "scale back"): said
+without an object, what they turn up or down is not said either."""
+_UNSAID_CHANGE = (rf"(?=[a-z]+\s+{_PRONOUN_OBJECT}\s+(?:up|down|back)\b)(?!(?:{_MOVING_VERBS})\b)[a-z]+\s+{_PRONOUN_OBJECT}\s+(?:up|down|back)|"
+                  rf"(?:{_INTENSITY_VERBS})\s+(?:up|down|back)")
+"""A change asked for whose particle names no way of the motion (see `_LEXICON`)."""
 
 # (pattern, axis or None for "claims the words, means nothing", side, weak)
 _LEXICON: list[tuple[str, str | None, int, bool]] = [
@@ -267,6 +295,13 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # phrasal verbs of calming whose particle is no direction
      r"let\s+up|lighten\s+up|settle\s+down|simmer\s+down|wind\s+(?:it\s+)?down|cool\s+(?:it\s+)?down|chill\s+out", SPEED, -1, False),
     (r"hold\s+up(?=\s*(?:[,.!;:-]|$))", None, 0, False),
+    # "at" after a verb of looking is where the eyes go, not a distance: "take a look at the bowl"
+    (r"(?:look|stare|glance|peek|peep|gaze|glare|squint)(?:s|ed|ing)?\s+(?:\w+ly\s+)?at", None, 0, False),
+    # fixed pairs whose direction words name no way: "slowly but surely" (steadily), "high and low"
+    # (everywhere), "up and running", "sooner or later", "far and wide", "by and large"
+    (r"slow(?:ly)?\s+but\s+sure(?:ly)?|high\s+and\s+(?:low|dry|mighty)|far\s+and\s+(?:wide|near)|near\s+and\s+far|"
+     r"up\s+and\s+(?:running|about|coming|at\s+(?:it|them|'em))|ups\s+and\s+downs|fast\s+(?:asleep|and\s+loose)|"
+     r"down\s+and\s+out|by\s+and\s+large|sooner\s+or\s+later|back\s+to\s+front|inside\s+out", None, 0, False),
     # "creep it back", "creep it closer": a verb of moving a little, not of speed
     (r"creep(?=\s+(?:it|them|the\s+\w+)\s+(?:back|forward|up|down|left|right|over|in|out|along|closer|nearer|further|"
      r"farther|away|towards?|a\s+(?:bit|little|touch|tad))\b)", None, 0, False),
@@ -283,7 +318,14 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      DEPTH, +1, False),
     (r"(?:towards?|(?:closer|nearer)(?:\s+to)?|in\s+towards?|back\s+towards?)\s+(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
      DEPTH, -1, False),  # "hold up, ..." is "wait a second", no height
-    (r"back(?:ing)?\s+(?:off|away)|(?:well\s+)?back\s+from", DISTANCE, +1, False),
+    # "back" with the thing it is back from is a distance, not a shift towards the base: "stay back
+    # a little from the jug"; before "far" or "away" it only leads in to them ("hangs back too far
+    # from her mouth": "too far" is the way, and "too" still flips it)
+    (r"back(?:ing)?\s+(?:off|away)|(?:well\s+)?back\s+from|back(?=\s+(?:(?:a\s+(?:bit|little|tad|touch|lot)|slightly|further|"
+     r"farther|well)\s+){1,2}from\b)", DISTANCE, +1, False),
+    (r"back(?=\s+(?:(?:too|so|way|far|much|that|this|very|quite|rather|a\s+(?:bit|little|tad|touch|lot))\s+){0,3}(?:far|away)\b)|"
+     # holding back is restraint, not a way ("don't hold back, go faster" shifted forward)
+     r"(?:hold|holds|holding|held)\s+back", None, 0, False),
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
     (r"right\s+(?:up\s+to|next\s+to|by|now|away|there|here|above|over|against|into|before|after|past|through|across|"
      r"along|around|under|beside|alongside|in\s+front|on\s+top|onto|at|"
@@ -375,7 +417,13 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # "right" as "correct" after a verb of seeming: "that sounds right to me"
      r"(?:sounds?|looks?|seems?|feels?)\s+(?:about\s+|just\s+|exactly\s+|all\s+)?right(?!\s+(?:next|up|by|over|above|against|beside|into|at|on|of)\b)|"
      # a direction word hyphenated into another word: "left-overs", "back-up", "up-to-date"
-     r"(?:left|right|up|down|back|top|low|high|fast|slow|quick)-(?!(?:hand(?:ed)?|wards?|most|side)\b)[a-z]+|"
+     r"(?:left|right|up|down|back|top|low|high|fast|slow|quick|higher|lower|upper|further|closer|faster|slower)-"
+     r"(?!(?:hand(?:ed)?|wards?|most|side)\b)[a-z]+|"
+     # the speaker's own state: "i'm low on coffee", "we're down to the last minute", "i'm fed up",
+     # "i'm behind on emails" (but "we're too close to the cup" is the motion: "too" is not allowed here)
+     r"(?:i'?m|i\s+am|i\s+was|i\s+feel|i\s+felt|we'?re|we\s+are|we\s+were)\s+(?:(?:so|really|a\s+bit|kind\s+of|pretty|quite|"
+     r"getting|running|feeling|all|just)\s+)?(?:fed\s+up|(?:up|down|low|high|short|behind|ahead|back)(?=\s+(?:on|to|in|for|"
+     r"about|with|at|of)\b))|"
      # a label before a colon: "quick hack: go a bit to the right"
      r"^(?:quick|fast|slow)\s+[a-z]+(?=\s*:)|"
      r"turn\s+(?:the\s+|it\s+)?(?:music|volume|sound|heat|heating|tv|radio|lights?|temperature|ac)\s+(?:up|down)",
@@ -466,6 +514,12 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # speed adjectives the single words lack: "less hasty", "it's so frantic", "a bit poky", "too lethargic"
     (r"hast(?:y|ily|ier)|frantic(?:ally)?|hectic|frenzied|manic", SPEED, +1, False),
     (r"pok(?:e)?y|pokier|plod(?:s|ding|ded)?|lethargic(?:ally)?|lazy|lazily|unhurried|ponderous(?:ly)?", SPEED, -1, False),
+    # the particle of a verb of intensity, not of motion: "tone that down", "liven it up", "pep things
+    # up", "dial this back". What it turns up or down is not said (the swing? the speed?), so the
+    # particle names no axis and the matcher asks. Only verbs of moving a thing keep the particle
+    # as a direction ("move it up", "bring that down", "push it back"); calming and speed verbs
+    # ("slow it down", "calm down") and phrases ("tighten it up") are read before this.
+    (_UNSAID_CHANGE, None, 0, False),
     # single words
     (r"up(?:wards?)?|higher|high|raise[sd]?|raising|rise[sn]?|rising|rose|lift(?:s|ed|ing)?|top|upper|elevate[sd]?|elevating|ascend(?:s|ing)?|taller", VERTICAL, +1, False),
     (r"down(?:wards?)?|lower(?:s|ed|ing)?|low|bottom|descend(?:s|ing)?|drop(?:s|ped|ping)?|dip(?:s|ped|ping)?|sink(?:s|ing)?|sag(?:s|ged|ging)?|duck(?:s|ing)?(?:\s+under)?", VERTICAL, -1, False),
@@ -645,11 +699,15 @@ _SIDE_REFERENCE = re.compile(r"\b(?:the|that|this|those|these)\s+"
                              r"|\b(?:the|that|this)\s+(?:one|thing|object)\s+(?:on|to|at)\s+(?:the|your|my)\s+"
                              r"(?:left|right|far\s+left|far\s+right)\b|\b(?:the|that)\s+(?:left|right)(?:-hand)?\s+one\b|"
                              r"\b(?:the|its|that|this)\s+(?:(?:far|near|very)\s+)?(?:left|right|top|bottom|front|back|upper|lower|"
-                             r"rear|inner|outer)(?:-hand)?\s+(?:edge|side|rim|lip|end|corner|part|half|handle|face|wall)s?\s+of\b")
+                             r"rear|inner|outer)(?:-hand)?\s+(?:edge|side|rim|lip|end|corner|part|half|handle|face|wall)s?\s+of\b|"
+                             r"(?<!\bto\s)\b(?:the|its|their)\s+(?:very\s+)?(?:top|bottom|front|back|rear|underside)\s+of\s+"
+                             r"(?:the|a|an|that|this|my|your|her|his)\b")
 """A thing picked out by its side ("the one on the left is too close", "the slots on the left are
 full" as the subject of a clause), or a part of a thing by its side ("too close to the left edge
-of the bowl", "the top rim of the cup"): the side names which thing or which part, not a way to
-move (it moved the arm left, and right)."""
+of the bowl", "the top rim of the cup", "it's skimming the top of the jug"): the side names which
+thing or which part, not a way to move (it moved the arm left, and right; the path lower). "To the
+left of the cup" is a way."""
+
 _PEDAL_IDIOM = re.compile(r"throttle|floor\s+it|foot\s+down|step\s+on\s+it|\bgas\b|pedal|full\s+(?:speed|tilt|pelt|blast)|"
                           r"flat\s+out|top\s+speed|like\s+the\s+(?:wind|clappers)|hell\s+for\s+leather")
 """Speed idioms that say "as fast as it goes" and carry no negation of their own (unlike
@@ -717,13 +775,35 @@ way word only ("higher", "left"); "no need to be so close" keeps its complaint."
 _WAY_WORD = re.compile(r"\w+er|up(?:wards?)?|down(?:wards?)?|left(?:wards?)?|right(?:wards?)?|forwards?|backwards?|back|away|ahead")
 _INTENSIFIER_BETWEEN = re.compile(r"\b(?:so|that|this|such|too)\b")
 _ADJUST = re.compile(r"\b(?:adjust|chang|fix|tweak|modif|alter|correct|sort\s+(?:it|that|this)?\s*out|redo|improv|tun(?:e|ing)|"
-                     r"do\s+something|refin)\w*")
-"""Verbs that ask for some change but say no way: a place word after them is no "closer"."""
+                     r"do\s+something|refin)\w*|\b(?:" + _UNSAID_CHANGE + r")\b")
+"""Verbs that ask for some change but say no way: a place word after them is no "closer"
+("adjust it near the bowl", "liven it up near the cup")."""
 _PLACE_WORDS = frozenset({"near", "past", "by", "around", "beside", "next to", "at", "to", "nearby"})
 """Distance words that only say where: in a description ("it's near the apple now") no wish."""
-_CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently)\b")
+_CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|caution|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently)\b")
 """Words of caution: a place word after them says where to take care ("careful near the cup")."""
 NEGATION_WINDOW_WORDS = 6
+_SCANT = re.compile(r"\b(?:hardly|barely|scarcely|only\s+just|not\s+nearly|nowhere\s+near)\b")
+"""Too little of what follows: "it barely clears the cup" wants more room, "it's hardly close to
+the apple" wants closer, "it hardly goes up at all" higher. The word keeps its side; a
+description frame before it does not flip it (speed idioms such as "barely moving" are read
+first)."""
+_LESS_AFTER = re.compile(r"\s+(?:(?:it|that|this|them)\s+)?(?:(?:a\s+(?:bit|little|lot)|much|way|far)\s+)?less\b(?!\s+(?:than|of)\b)")
+""""Less" after a way word: less of that change ("lower it less", "go up a bit less")."""
+_CONTACT_WORD = re.compile(r"(?:touch|brush)")
+"""Contact said scant is still contact: "it barely touches the apple" wants further (the frame flips it)."""
+_NEGATED_DESCRIPTION = re.compile(
+    r"\b(?:it|this|that|you|the\s+(?:arm|robot|motion|movement|path|gripper|tool|spoon))(?:"
+    r"(?:'s|'re|\s+is|\s+are|\s+was|\s+were)\s+(?:(?:really|still|just|even|actually)\s+)?not|"
+    r"\s+(?:(?:really|still|just|even|always|actually)\s+)?never|"
+    r"\s+(?:(?:really|still|just|even|actually)\s+)?(?:is|was|are|were|does|do|did|will|has|had)(?:n'?t|\s+not))\b"
+    r"(?!\s+(?:a|an|the)\b)")
+"""The motion said not to be or do something ("it isn't close to the apple", "it's not high",
+"it never goes left", "it doesn't go near the cup"): a complaint that it is not so, or a remark
+that all is well; the words cannot tell, so the axis is made contradictory and it asks."""
+_SUPERLATIVE_BY_NEGATION = re.compile(
+    r"\b(?:could|can)(?:n'?t|not|\s+not|\s+hardly|\s+barely|\s+scarcely|\s+never)\s+(?:\w+\s+)?be\s+(?:any\s+|much\s+|a\s+lot\s+)?$")
+"""As far as can be: "it could hardly be further from the cup", "couldn't be any closer"."""
 """A negation flips direction words up to this many words after it (same clause)."""
 
 
@@ -878,10 +958,13 @@ _BEFORE_ADJECTIVE = re.compile(r"\b(?:the|a|an|your|my|its|our|their|exactly\s+t
 
 
 _ADJECTIVES = frozenset("right left low high top bottom upper back front fast slow quick rapid speedy swift brisk snappy near "
-                        "far".split())
+                        "far closer nearer higher lower faster slower quicker further farther".split())
+"""Direction words that may be the adjective of a noun; comparatives too: "a closer look", "a
+higher score", "a quicker answer" name no way ("a closer pass", "a slower rate" do: motion nouns)."""
 _MOTION_NOUNS = frozenset("""
 path paths route trajectory motion movement move moves pass passes arc sweep swing run runs approach speed pace tempo
-velocity height level position point way line angle turn turns curve stretch leg stage altitude elevation clearance
+velocity rate clip lick speeds setting spot place distance course orbit loop lap
+height level position point way line angle turn turns curve stretch leg stage altitude elevation clearance
 distance gap margin trip journey go setting enough gear swoop dive dip climb descent ascent drop rise glide flight
 flyby hover lift landing entry exit pull push sweep pass
 """.split())
@@ -927,8 +1010,8 @@ def _judgement_adjective(text: str, start: int, end: int, names: tuple[str, ...]
     if word not in _ADJECTIVES:
         return False
     before = text[:start]
-    if not (_BEFORE_ADJECTIVE.search(before) or _CLAUSE_START.search(before)):
-        return False
+    if not (_BEFORE_ADJECTIVE.search(before) or (_CLAUSE_START.search(before) and word not in _COMPARATIVES)):
+        return False  # a comparative opening a clause is a request: "slower thx", "faster overall"
     m = re.match(r"\s+([a-z]+)\b", text[end:])
     if m is None:
         return False
@@ -1098,6 +1181,36 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 continue  # "it goes by the bowl", "it's near the apple now": a place in a description, no wish
             if negated and _DOUBLE_NEGATION.search(text[max(0, start - 40):start]):
                 # "it isn't too high": it says all is fine, not which way (`_DOUBLE_NEGATION`)
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue
+            if _LESS_AFTER.match(text[end:]):
+                # "lower it less", "go up less": less of that change than before, which may mean
+                # undoing some of it or a smaller step; the words cannot tell, so it asks
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue
+            superlative = _SUPERLATIVE_BY_NEGATION.search(text[max(0, start - 40):start])
+            if superlative and clause[max(0, start - 40) + superlative.start()] == c:
+                # "it could hardly be further from the cup", "couldn't be closer to the bowl": as far, as
+                # close as can be, so too far, too close: the way is the other one
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue
+            scant = [m for m in _SCANT.finditer(text, 0, start) if clause[m.start()] == c
+                     and len(text[m.end():start].split()) <= NEGATION_WINDOW_WORDS and not any(taken[m.start():m.end()])]
+            if scant and not _CONTACT_WORD.match(text[start:end]) and not any(
+                    n_start > scant[-1].end() and n_end <= start and clause[n_start] == c for n_start, n_end in negations):
+                # "it's hardly close to the apple", "it barely clears the cup", "barely any higher": too
+                # little of the word, so more of it, said in a description or not (`_SCANT`)
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                continue
+            said_not = [m for m in _NEGATED_DESCRIPTION.finditer(text, 0, start) if clause[m.start()] == c
+                        and len(text[m.end():start].split()) <= NEGATION_WINDOW_WORDS
+                        and not _EXPECTED.search(text[m.end():start]) and not any(taken[m.start():m.end()])]
+            if said_not and not _HYPOTHETICAL.search(text[:said_not[-1].start()]):
+                # "it isn't close to the apple", "it's not high", "it never goes left": a description said
+                # negated is a complaint that it is not so, or a remark that all is well; the two flips
+                # cancel or not, the words cannot tell, so the axis is made contradictory and it asks
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
                 hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
                 continue

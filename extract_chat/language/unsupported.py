@@ -50,6 +50,49 @@ start"); a height word with a part of the path ("it sags in the middle") is a sh
 
 _WAY_LEG = r"(?:on|for)\s+the\s+way\s+(?:down|up|back|in|out|over|there|across|home)\b"
 """One leg of the run ("on the way down"): a speed said for it is a speed over time."""
+_DONE = (r"(?:once|after|when|as\s+soon\s+as|the\s+moment|by\s+the\s+time)\s+(?:you|it|we|the\s+(?:arm|robot|motion|"
+         r"movement|run|path|move|trip))(?:'ve|'re|'s|\s+have|\s+has|\s+are|\s+is|\s+get|\s+gets|\s+got|\s+were|\s+was)?\s+"
+         r"(?:all\s+|completely\s+|fully\s+|finally\s+)?(?:done|finished|complete[ds]?|arrived|there|(?:over|through)"
+         r"(?!\s+(?:the|a|an|it|that|this|my|your|with)\b))\b|"
+         r"(?:once|after|when|as\s+soon\s+as)\s+(?:you|it|we)\s+(?:finish|complete|arrive|wrap\s+up)(?:es|s|d|ed)?\b|"
+         r"^\s*(?:once|after|when)\s+(?:that|this)(?:'s|\s+is|\s+has\s+been|\s+was)\s+(?:all\s+)?(?:done|finished|over|complete)")
+"""A clause of completion, with any subject: the motion is over ("once you're done", "after
+you've finished", "when the run is complete", "once that's done" opening the line): what
+follows is a motion after the goal. ("After that" alone, between two changes, is "then".)"""
+
+_RUN_VERB = (r"(?:run|ran|play|do|did|done|go|went|trace|follow|take|took|drive|perform|execute|travel|ride|rode|walk|repeat|"
+             r"replay|redo|make)(?:s|es|ed|ing)?")
+_PATH_NOUN = (r"(?:the|this|that|your|its|my)\s+(?:(?:whole|entire|full|same|complete|usual|current|last)\s+)*(?:path|route|motion|"
+              r"movement|trajectory|thing|run|move|trip|journey|sequence|sweep|pass|approach|course)")
+_OTHER_WAY = (r"(?:backwards?|in\s+reverse|the\s+other\s+way(?:\s+(?:round|around))?|the\s+wrong\s+way\s+(?:round|around)|"
+              r"in\s+the\s+(?:opposite|other|reverse)\s+direction|from\s+(?:the\s+)?end\s+to\s+(?:the\s+)?(?:start|beginning)|"
+              r"(?:starting\s+)?from\s+the\s+(?:end|goal|finish))")
+_BACKWARDS_RUN = (rf"{_RUN_VERB}\s+{_PATH_NOUN}\s+(?:\w+\s+)?{_OTHER_WAY}|"
+                  # with "it" only verbs of performing: "take it backward" shifts it
+                  rf"(?:run|ran|play|do|did|replay|redo|repeat|perform|execute|trace)(?:s|es|ed|ing)?\s+(?:it|that|this)\s+"
+                  rf"(?:\w+\s+)?{_OTHER_WAY}|"
+                  rf"{_PATH_NOUN}\s+(?:but\s+|only\s+|just\s+)?{_OTHER_WAY}|"
+                  r"(?:same|that|this)\s+(?:path|route|motion|movement|trajectory)\s+(?:but\s+)?(?:going\s+)?(?:the\s+other\s+way|"
+                  r"in\s+the\s+(?:opposite|other|reverse)\s+direction|backwards?)")
+"""The motion run the other way: the verb's object is the motion, so "backwards" is the order of
+its points, not a way to shift it ("run the whole path backwards", "play it in the opposite
+direction", "the route backwards from the goal"). "Move it backwards" shifts it (no run verb)."""
+
+_TIP = (r"(?<!\bthe\s)(?<!\ba\s)(?<!\btop\s)(?<!\bhot\s)(?<!\bquick\s)tip(?:ping)?\s+(?:it|them|that|this|the|your|my|her|his|some|"
+        r"everything|over|out|in|forward|back|up|down|sideways)\b")
+"""Tipping the tool or what it holds, asked ("tip the spoon in", "tip it over"): an orientation.
+"The tip of the spoon", "a quick tip:" are nouns, "it tips over easily" says what a thing does."""
+_TOOL_WORK = (r"(?:dip|dunk|ladle|spear|stab|skewer|mash|dollop|smear|sprinkle|swirl|dab|spoon)(?:s|ped|ping|ed|ing)?\s+"
+              r"(?:(?:the|a|an|some|your|my|her|his)\s+" + _NOT_THE_ARM + r"[a-z]+|(?:it|them|some)\s+(?:in|into|inside)\b)")
+"""Work done with the tool on a thing: "dip the spoon into the bowl", "dunk it in", "spear a
+piece". "Dip lower", "dip down a bit", "dip the arm lower" are heights."""
+_INTO_OBJECT = (r"(?:^|[,;.!?]\s*|\b(?:and|then|please|now|just|also|so)\s+)(?:go|move|lower|bring|put|come|get|push|sink|descend|"
+                r"head|slide|plunge|drive|steer|guide|ease|take|set|press|dip|dunk|tip|lean|reach|drop)(?:s|es|ed|ing)?\s+"
+                r"(?:(?:it|the\s+\w+|down|right|all\s+the\s+way|straight|further|deeper|a\s+bit|a\s+little)\s+)*"
+                r"(?:into|onto|inside(?:\s+of)?|in\s+to|on\s+to)\s+(?:the\s+|that\s+|this\s+|my\s+|your\s+|her\s+|his\s+)?object\b")
+"""A move asked to end in or on a scene object (its name masked to "object"): "lower it into the
+cup", "move down onto the apple", "go inside the bowl" is contact, not a distance. Only as a
+request opening its clause: "it nearly went into the bowl" and "don't go into the jug" are not."""
 
 CATEGORIES: tuple[tuple[str, str, str], ...] = (
     # (category, what the reply says it cannot do, pattern)
@@ -79,8 +122,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:wrist|tool|gripper|hand|end\s+effector|camera)\s+(?:\w+\s+){0,2}(?:point\w*|facing|level|angled|tilted|still)|"
      r"point(?:s|ed|ing)?\s+(?:the\s+)?(?:tool|gripper|hand|camera|wrist|end\s+effector|tip|nozzle|head|nose|fingers|claw)|"
      r"yaw\w*|pitch(?:es|ed|ing)?\s+(?:it\s+|the\s+\w+\s+)?(?:up|down|forward|back)|"
-     r"angle\s+(?:the|it)|face\s+the\s+(?:camera|tool|gripper)|hold\s+it\s+level|tip(?:s|ping)?\s+it|keep\s+it\s+level|"
-     r"\w+\s+the\s+wrist|wrist)\b"),
+     r"angle\s+(?:the|it)|face\s+the\s+(?:camera|tool|gripper)|hold\s+it\s+level|" + _TIP + r"|keep\s+it\s+level|"
+     r"\w+\s+the\s+wrist|wrist|flip(?:s|ped|ping)?\s+(?:it\s+|that\s+|this\s+|them\s+|the\s+\w+\s+)?over|twirl\w*|pirouett\w*|"
+     r"aim(?:s|ed|ing)?\s+(?:it\s+)?(?:at|towards?)\s+(?:the|it|that|this|my|your|her|his)\b)\b"),
     ("start point", "move the start point",
      r"\b(?:" + _MOTION_OBJECT.format(verb=r"start|begin|commence|launch") + r"|(?:keep|leave|hold)(?:s|ing)?\s+the\s+(?:start|beginning|start\s+point|first\s+point)\s+(?:where|in\s+place|"
      r"fixed|the\s+same|put|as\s+it\s+is|unchanged|alone)|start(?:s|ing)?\s+(?:from|at|point|position|off\s+(?:at|from))|starting\s+(?:point|position|pose)|"
@@ -119,6 +163,10 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"hold(?:s|ing)?\s+(?:it\s+|that\s+|this\s+)?(?:there|here|still|in\s+place)\b|"
      r"keep(?:s|ing)?\s+(?:it\s+)?(?:there|here|still|in\s+place)\s+(?:for|a\s+(?:moment|second|sec|bit|while|tick))|"
      r"hang\s+on\s+(?:there|here)|(?:sit|stay|stand|keep)\s+still|"
+     # held for a time: "hold it for a sec", "stay there for a moment", "keep it for a second"
+     r"(?:hold|keep|stay|remain|sit|rest|hang)(?:s|ing)?\s+(?:it\s+|that\s+|this\s+|there\s+|here\s+|still\s+)*for\s+"
+     r"(?:a\s+|one\s+|two\s+|a\s+few\s+|a\s+couple\s+(?:of\s+)?|\d+\s*)?(?:sec|secs|second|seconds|moment|moments|bit|while|"
+     r"minute|minutes|tick|beat|mo|jiffy|s)\b|"
      r"(?:stay|remain|rest|sit)\s+(?:there|here|put)\s+(?:for|a\s+(?:moment|second|sec|bit|while))|"
      r"stay\s+(?:there|put|still)\s+for|"
      r"stop(?:s|ped|ping)?(?=\s+(?:(?:just|right|slightly|exactly|directly|a\s+bit|a\s+little)\s+)?(?:at|when|for|there|halfway|"
@@ -126,8 +174,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:to\s+the\s+)?(?:left|right)\s+of|in\s+front\s+of|behind)\b|\s*[,.;!]|\s*$)|stopping)"),
     ("shape", "change the path's shape (loops, circles, waves, zig-zags, smoothing, reversing, resampling)",
      r"\b(?:loop\w*|circl\w*|spiral\w*|wav(?:e|es|y|ing)|wiggl(?!e\s+room)\w*|zig\s*-?\s*zag\w*|(?<!'s\s)(?<!\bis\s)(?<!\bwas\s)(?<!\bwas\sa\s)(?<!'s\sa\s)(?<!\bis\sa\s)smooth(?:er|ing|en|ed)?(?!ly)\b|wobbl\w*|jerk\w*|"
-     r"revers\w*|backwards\s+along|(?:run|play|do|go|trace|follow)\s+(?:the\s+(?:path|route|motion|trajectory|whole\s+thing)|it)\s+"
-     r"(?:backwards|the\s+other\s+way\s+round)|(?:re)?sampl\w*|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
+     r"revers\w*|backwards\s+along|" + _BACKWARDS_RUN + r"|rewind\w*|retrac(?:e|es|ed|ing)|(?:re)?sampl\w*|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
      r"(?:the\s+)?other\s+side\s+of|(?:the\s+)?(?:far|opposite)\s+side\s+of\s+(?:the|it)\b(?=.*\b(?:go|pass|take|round|around)\b)|"
      r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b|bounc\w*|curv\w*|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path)"),
     ("speed profile", "change the speed over time (only the whole path's speed, or the speed near an object)",
@@ -153,7 +200,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # a leg of the run: "go faster on the way down", "on the way back, slow down" (it moved down too)
      rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+{_WAY_LEG}|{_WAY_LEG}\s*,?(?:\s+\w+){{0,3}}?\s+{_SPEED_WORD})"),
     ("task", "do other tasks (pour, push, press, stir, wipe, shake, throw, fetch ...)",
-     r"\b(?:pour\w*|stir(?:s|red|ring)?|wip(?:e|es|ed|ing)|throw\w*|toss\w*|shak(?:e|es|ing)\b|wash\w*|"
+     r"\b(?:pour\w*|nod(?:s|ded|ding)?|stir(?:s|red|ring)?|wip(?:e|es|ed|ing)|throw\w*|toss\w*|shak(?:e|es|ing)\b|wash\w*|"
      r"fetch\w*|(?:push|press|poke|prod|tap|flick|kick|pull|drag|slide)(?:es|s|ed|ing)?\s+(?:on\s+)?(?:the|a|an|that|this)\s+"
      + _NOT_THE_ARM + r"\w+|(?:bring|hand|pass)\s+(?:me|us)\b|fill\s+(?:up\s+)?(?:the|it|a)\b|empty\s+(?:the|it)\b|"
      r"turn\s+(?:on|off)\s+the|switch\s+(?:on|off)|water(?:s|ed|ing)?\s+(?:it|them|the)\b|"
@@ -161,13 +208,15 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # work done with the tool: "scoop some food", "sweep the crumbs", "draw a line", "stack the plates"
      r"(?:scoop|sweep|draw|write|paint|sketch|spread|chop|slice|whisk|serve|sort|stack|unload|dust|polish|scrub|rinse|"
      r"clean|tidy|plug|unplug|type|stamp|label|weigh|mop|vacuum|hoover|iron|knead|stamp)(?:s|es|ed|ing)?\s+"
-     r"(?:up\s+|out\s+|off\s+)?(?:some|the|a|an|that|this|it|them|my|your|all|up|out)\b)"),
+     r"(?:up\s+|out\s+|off\s+)?(?:some|the|a|an|that|this|it|them|my|your|all|up|out)\b|" + _TOOL_WORK + r")"),
     # (the pedals are no object: "hit the gas", "touch the brakes" are speed idioms, `polarity`)
     ("touch", "touch, hit or knock objects on purpose (only keep nearer to or further from them)",
      r"(?:^|[,;.!?]\s*|\b(?:and|then|please|now|just|also|go|try\s+to)\s+)(?:knock|hit|bump|touch|smack|strike|bash|clip|graze|"
      r"brush|kiss|whack|ram|crash|smash|nudge)(?:\s+(?:into|against|over))?\s+(?:the|a|an|that|this|my|your)\s+"
      r"(?!(?:table|surface|floor|ground|desk|path|arm|gripper|tool|speed|height|pace|brakes?|gas|pedal|accelerator|throttle|"
-     r"clutch)\b)[a-z]+"),
+     r"clutch)\b)[a-z]+|" + _INTO_OBJECT
+     + r"|\bgiv(?:e|es|ing)\s+(?:it|that|this|them|the\s+\w+)\s+a\s+(?:\w+\s+)?(?:tap|nudge|poke|push|knock|bump|kiss|prod|whack|"
+       r"shove|smack|pat|flick)\b"),
     ("except", "change the motion everywhere except near an object (only everywhere, or near it)",
      r"\b(?:(?:except(?:ing)?(?:\s+for)?|apart\s+from|other\s+than|save\s+for)(?!\s+(?:that|this|it|those|these)\b)|everywhere\s+(?:but|except|else)|"
      r"anywhere\s+but|all\s+(?:the\s+way\s+)?but|"
@@ -189,7 +238,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"if\s+(?!you\s+(?:can|could|don'?t\s+mind|like|want|please|ask\s+me)|possible|that'?s\s+(?:ok|okay|fine)|"
      r"i\s+were\s+you|anything\b|so\b|needed|necessary|need\s+be))\b"),
     ("after goal", "add motions after the goal",
-     r"\b(?:(?:after|once)\s+(?!that\b|this\b)(?:you\s+|it\s+|we\s+)?(?:reach|arriv|get|are\s+done|'re\s+done|finish|"
+     r"\b(?:" + _DONE + r"|(?:after|once)\s+(?!that\b|this\b)(?:you\s+|it\s+|we\s+)?(?:reach|arriv|get|are\s+done|'re\s+done|finish|"
      r"the\s+goal|the\s+end|you'?re\s+there)\w*|at\s+the\s+(?:very\s+)?end|when\s+(?:you'?re\s+|you\s+are\s+|it'?s\s+|"
      r"it\s+is\s+)?(?:done|finished|there)|return(?:s|ing)?\s+(?:home|to\s+(?:the\s+)?start)|come\s+back\s+to|"
      r"go\s+back\s+to\s+the\s+start|(?:back\s+)?the\s+way\s+(?:you|it|we)\s+came|(?:go|goes|going|head|come|get)\s+(?:back\s+)?home|once\s+(?:done|finished|complete)|"
@@ -197,7 +246,10 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"back\s+(?:to\s+)?where\s+(?:you|it|we)\s+(?:started|began|were|came\s+from)|^\s*(?:finish|end|arrive|get\s+there)\w*\s*(?:,|and)?\s*then\b|rest\s+position|home\s+position|"
      r"come\s+back(?=\s*(?:$|[,.;!]|\s+(?:again|home|here|afterwards|after|later)\b))|"
      r"back\s+to\s+(?:where\s+(?:you|it|we)\s+(?:started|began|were|came\s+from)|the\s+(?:beginning|start))|"
-     r"after\s+the\s+goal|at\s+the\s+finish|on\s+the\s+(?:way|trip|journey)\s+back|on\s+the\s+return)\b"),
+     r"after\s+the\s+goal|at\s+the\s+finish|on\s+the\s+(?:way|trip|journey)\s+back|on\s+the\s+return|"
+     # a return trip: "go right and then back again", "there and back" (a return or a shift back once
+     # more: either way not a shift to make without asking)
+     r"back\s+again|there\s+and\s+back)\b"),
 )
 _RELATION_VERBS = (
     "because|since|cause|cos|while|whilst|although|though|if|unless|until|once|whether|without|as|so|"
@@ -247,7 +299,7 @@ _SLOT_WORDS = (
     r"\b(?:from|to|towards?|near|nearer|past|by|around|avoid(?:ing)?|of|beside|next\s+to|bump(?:ing)?(?:\s+into)?|"
     # verbs of keeping clear of a thing: "mind the vase", "watch out for the lamp", "dodge the plant"
     r"mind|watch(?:\s+out\s+for)?|look\s+out\s+for|dodg(?:e|ing)|skirt(?:ing)?|sidestep(?:ping)?|bypass(?:ing)?|spare|"
-    r"hit(?:ting)?|clear\s+of|off|approach(?:ing)?|reach(?:ing)?|hug(?:s|ging)?|passing|give|"
+    r"hit(?:ting)?|clear\s+of|off|approach(?:ing)?|reach(?:ing)?|hug(?:s|ging)?|passing|give|gives|giving|gave|"
     # verbs of contact and places around a thing: "it nearly knocked the mug", "don't touch the glass"
     r"knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|touch(?:es|ed|ing)?|graz(?:e|es|ed|ing)|brush(?:es|ed|ing)?(?:\s+(?:past|against))?|"
     r"scrap(?:e|es|ed|ing)|smash(?:es|ed|ing)?(?:\s+into)?|crash(?:es|ed|ing)?(?:\s+into)?|into|against|with|over|above|under|"
@@ -269,6 +321,28 @@ _DISTANCE_SLOT = re.compile(
 )
 """A thing said with a distance word after it and no preposition: "and also the vase further"
 names the vase as much as "further from the vase" does (the part was dropped unread)."""
+_LOCATED_THING = re.compile(
+    r"^(?:the|a|an|that|this|my|your|some)\s+(?!(?:close|closer|tight|narrow|near|nearer|quick|slow|fast|high|low|good|nice|bad|"
+    r"real|bit|little|lot|tiny|wee|big|small|long|short|slight|touch|tad)\b)([a-z][a-z'-]*)"
+    r"(?:\s+(?!(?:is|are|was|were|sits?|stands?|hangs?|lies|lie|looks?|seems?|feels?|has|have|goes|went)\b)([a-z][a-z'-]*))?\s+"
+    r"(?:right\s+)?(?:near|by|next\s+to|beside|behind|in\s+front\s+of|under|underneath|on|on\s+top\s+of|in|inside)\s+"
+    r"(?:the|a|an|that|this|my|your)\s+(?!(?:left|right|top|bottom|front|back|side|middle|end|edge|way)\b)[a-z]+"
+)
+"""A thing placed by a scene object, opening the line ("a flower near the cup", "the rack by the
+jug"): the thing is named as much as in a slot (when it is the arm or the path, it is no thing)."""
+_NP = r"(?:the|that|this|my|your)\s+(?!(?:the|a|an|that|this)\b)([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?"
+_ELLIPTIC_SLOT = re.compile(
+    # after a joiner that adds a thing: "..., and also the mug", "..., plus the kettle"
+    r"(?:(?:^|[,;]\s*|\b)(?:and\s+also|and\s+then\s+also|and\s+(?:the\s+)?same\s+(?:for|with)|as\s+well\s+as|not\s+to\s+mention|"
+    r"along\s+with|plus|also|likewise(?:\s+(?:for|with))?|same\s+(?:for|with|goes\s+for)|ditto(?:\s+(?:for|with))?|and|or|nor)\s+)"
+    + _NP + r"(?=\s*(?:,?\s*(?:too|as\s+well|also|again)\s*)?(?:[,;.!?]|$))"
+    # or alone with "too": "..., the vase too"
+    r"|(?:^|[,;]\s*)" + _NP + r"(?=\s*,?\s*(?:too|as\s+well)\s*(?:[,;.!?]|$))"
+)
+"""A thing said on its own as a part of the line, its relation left out because it is the
+one before ("further from the cup, and also the mug", "slower near the bowl, plus the
+kettle", "the vase too"): it is in the object slot of that relation. Only a noun phrase
+that ends its part counts ("and the path is fine" says something of its own)."""
 _SUBJECT_SLOT = re.compile(
     r"(?:^|[,;.!?]\s*|\b(?:but|and|so)\s+)(?:the|my|your|our|this|that|his|her|their)\s+([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?\s+"
     r"(?:is|was|are|were|seems?|looks?|feels?|sits?|stands?|hangs?|(?:should|could|must|needs?\s+to|has\s+to|ought\s+to)"
@@ -383,7 +457,9 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     slots += [(m.start(), m.group(1), m.group(2)) for m in _SUBJECT_SLOT.finditer(low)]
     slots += [(m.start(1), m.group(1), m.group(2)) for m in _CONJUNCT_SLOT.finditer(low)]
     slots += [(m.start(1), m.group(1), _second_of_name(m.group(2))) for m in _DISTANCE_SLOT.finditer(low)]
-    for _, first, second in sorted(slots):
+    slots += [(m.start(), m.group(1) or m.group(3), m.group(2) or m.group(4)) for m in _ELLIPTIC_SLOT.finditer(low)]
+    slots += [(m.start(1), m.group(1), m.group(2)) for m in _LOCATED_THING.finditer(low)]
+    for _, first, second in sorted(slots, key=lambda s: s[0]):
         words = [first] + ([second] if second else [])
         if second in ("object", "objects"):
             continue  # a word before a scene object's (masked) name describes it: "the red apple"
