@@ -171,9 +171,10 @@ _QUALIFIER = re.compile(r"(?:over|above|past|around|near|by|under|beside|along|a
 """A part that starts with a preposition only says where ("move up and over the apple")."""
 GOVERNING = frozenset({"conditional", "after goal", "except"})
 _PERSON_WORDS = ("face", "lips", "lip", "chin", "mouth", "head", "nose", "cheek", "cheeks", "teeth", "her", "him",
-                 "them", "me", "person", "patient")
-"""The person fed, as the thing a distance word is about ("closer to her lips"): for refusing a
-distance change in a pack that has none (`Matcher._absent_axis_parts`)."""
+                 "them", "me", "person", "patient", "it", "spoon", "fork")
+"""The person fed and the spoon, as the things a distance word is about ("closer to her lips",
+"the spoon is too far away", "he can't reach it"): for refusing a distance change in a pack that
+has none (`Matcher._absent_axis_parts`)."""
 _FEEDING_TOOL = re.compile(r"\b(?:spoon|fork)\b")
 _PER_BITE = re.compile(r"(?:\w+er|more|less)\s+(?:\w+\s+)?(?:each|every)\s+time")
 """In a pack with bites, "less food each time" is each bite: the whole feeding, no condition."""

@@ -272,7 +272,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?<='s\s)|^)down\s+to\s+earth(?=\s+[a-z]+(?:\s*[:,]|\s+(?:but|and)\b))|back\s+in\s+a\s+(?:sec|second|minute|moment|bit|jiffy|mo|tick|while)|"
      r"(?:left|up)\s+(?:up\s+)?to\s+(?:me|you|us|him|her|them)\b|(?<=\bnowhere\s)near|far(?=\s+from\s+(?:\w+\s+)?\w+\s+enough\b)|(?:in\s+the\s+)?near\s+(?:future|term)|^far\s+out\b|far\s+out(?=\s*[,!.])|so\s+far(?=\s*(?:,|so\s+good|it'?s\b|things\b))|"
      r"by\s+far|thus\s+far|as\s+far\s+as\s+(?:i|we|you|anyone)\b|far\s+and\s+away|"
-     r"far\s+from\s+(?:it|perfect|ideal|good|great|done|over|finished|bad|obvious|the\s+(?:worst|best))\b", None, 0, False),
+     r"far\s+from\s+(?:it|perfect|ideal|good|great|done|over|finished|bad|obvious|the\s+(?:worst|best))\b|"
+     # "far" as a degree: "far too much food", "far more", "far bigger" (the word after it says which way)
+     r"far(?=\s+(?:too|more|less|fewer|better|worse|bigger|smaller|larger|quicker|faster|slower|higher|lower|closer|nearer)\b)",
+     None, 0, False),
     # the robot's own base is behind the path: away from it is forward, towards it back
     (r"(?:(?:further|farther)\s+(?:away\s+|out\s+)?from|away\s+from|out\s+from)\s+(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
      DEPTH, +1, False),

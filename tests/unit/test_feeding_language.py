@@ -276,3 +276,27 @@ to chew, the person fed called grandma)."""
 @pytest.mark.parametrize("utterance, expected", CARER_LINES_ROUND2)
 def test_carer_lines_round2(feeding, utterance, expected):
     test_carer_lines(feeding, utterance, expected)
+
+
+@pytest.mark.parametrize("utterance", [
+    "the spoon is too far away", "he can't reach it", "it's too close", "bring it nearer",
+])
+def test_a_distance_said_of_the_spoon_or_it_is_refused_in_the_feeding_task(feeding, utterance):
+    test_carer_lines(feeding, utterance, "refuse_place")
+
+
+@pytest.mark.parametrize("utterance, expected", [
+    ("it's far too much food", "smaller"), ("far smaller bites please", "smaller"), ("far too slow", "faster"),
+])
+def test_far_as_a_degree_is_no_distance(feeding, utterance, expected):
+    test_carer_lines(feeding, utterance, expected)
+
+
+def test_a_yes_to_the_offer_applies_only_the_speed(session):
+    first = session.handle("slower and further from her face")
+    assert first.kind != "applied" and session.cursor == 0
+    assert "--task manipulation" in first.text
+    second = session.handle("yes")
+    assert second.kind == "applied"
+    assert [f.feature.id for f in session.current.change.matches] == ["speed_decrease"]
+    assert session.current.state.get("bite_scale", 1.0) == pytest.approx(1.0)  # no bite for the distance
