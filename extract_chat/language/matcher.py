@@ -741,6 +741,9 @@ class Matcher:
         masked = mask_objects(text, names)  # words of a name are the name ("upright piano")
         searched = self._own_words_blanked(text, names) if BITE in self.pack_axes else masked
         found = _outside_idioms(find_unsupported(searched), searched)
+        if searched is not masked:  # a limit or a profile is made of the comparatives a bite reads ("no bigger than that")
+            found += [u for u in find_unsupported(masked) if u.category in ("limit", "speed profile")
+                      and all(f.category != u.category for f in found)]
         if BITE in self.pack_axes:
             found = [u for u in found if not (u.category == "conditional" and _PER_BITE.fullmatch(u.words))]
         places = self._absent_axis_parts(text, names)

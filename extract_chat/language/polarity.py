@@ -57,6 +57,14 @@ _PORTION = (r"(?:bites?|spoonfuls?|mouthfuls?|portions?|scoops?|helpings?|servin
 """The bite without the spoon: a height verb on it is its size ("cut the portions"), while
 "raise the spoon" is a height."""
 _BITE_DEGREE = r"so|really|way|a\s+bit|a\s+little|rather|quite|pretty|very|far|too|still|just|kind\s+of|sort\s+of|always"
+_BITE_DESCRIBED = (rf"(?:(?:the|these|those|that|this|her|his|their|your|my|each|every|all\s+the|its)\s+)?"
+                   rf"(?:{_BITE_NOUN}|(?:(?<=the\s)|(?<=that\s)|(?<=this\s))(?:last|first|next|previous)?\s*one)\s+"
+                   r"(?:are|is|were|was|looks?|seems?|feels?|'s|'re|gets?|keeps?\s+being|looked|seemed|felt|got)\s+"
+                   rf"(?:(?:{_BITE_DEGREE}|a\s+bit\s+on\s+the)\s+)*")
+"""The bites said to be as they are ("those mouthfuls are huge", "that spoonful was way bigger than
+she can manage"): the other size is wanted, unless it is a wish ("I wish the bites were bigger":
+`_HYPOTHETICAL`, read in `find_hits`)."""
+_BITE_DESCRIBED_RE = re.compile(_BITE_DESCRIBED)
 _ON_THE_SPOON = (r"(?:on|in|onto|into|per|from|off|of|out\s+of)\s+(?:(?:the|each|every|a|her|his|their|your|that|this)\s+)?"
                  r"(?:spoon|spoonful|bite|mouthful|scoop|forkful|fork|bowl|go|helping|serving|mouth)s?\b|(?:each|every|a|per)\s+"
                  r"(?:bite|spoonful|mouthful|scoop|forkful)\b|at\s+(?:once|a\s+time)")
@@ -144,7 +152,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      rf"drag(?:s|ging)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+feet)|get\s+a\s+(?:move|wriggle|shift|hustle|wiggle|jog|spurt)\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
      # grandma as the measure of slowness ("like my granny"), not the person fed ("feed grandma slower")
      r"no\s+time\s+to\s+lose|in\s+a\s+hurry|(?:like|than)\s+(?:a\s+|my\s+|your\s+|an?\s+old\s+)?(?:grandma|granny)|"
-     # a person kept waiting by the motion wants it faster ("she's waiting ages between bites")
+      r"on\s+the\s+slow\s+side|"
+    # a person kept waiting by the motion wants it faster ("she's waiting ages between bites")
      r"(?:she|he|they|i|we|you)(?:'s|'re|'m|\s+is|\s+are|\s+am|\s+was|\s+were|\s+keeps?|\s+kept|'s\s+been|'ve\s+been|"
      r"\s+has\s+been|\s+have\s+been)\s+(?:left\s+|still\s+|always\s+|just\s+)?waiting(?=\s+(?:ages|forever|so\s+long|too\s+long|"
      r"a\s+long\s+time|for\s+(?:ages|ever|each|every|the\s+next)|between|around)\b)|"
@@ -170,7 +179,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?:(?:more|enough|some|extra|plenty\s+of|a\s+(?:bit|little)\s+(?:more|of))\s+)?time\s+to\s+(?:chew|swallow|finish|"
      r"breathe|eat|open\s+(?:up|her\s+mouth|his\s+mouth|their\s+mouth)|get\s+ready)|(?:give|let|allow)\s+(?:her|him|them|me)\s+"
      r"(?:(?:more|some|a\s+bit\s+more|a\s+little\s+more|enough|extra)\s+)?time\b", SPEED, -1),
-    (r"hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
+    (r"on\s+the\s+(?:fast|quick)\s+side|hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
      r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+it\s+easy|relax|breakneck|"
      r"(?:scary|dangerously|insanely|ridiculously|terrifyingly|too|way\s+too|far\s+too|so)\s+(?:fast|quick(?:ly)?|hasty|hastily|hurried|speedy)|"
      r"late\s+for\s+a\s+train|like\s+a\s+(?:maniac|race\s*car|rocket|bullet|madman)|"
@@ -180,17 +189,19 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # feeding (BITE is read only where the pack has bites): the bites described as they are want the
     # other size ("those mouthfuls are huge", "the spoon is overloaded", "the bites are tiny"); a
     # ratio of food says its way ("half as much food", "twice as much"); "not enough food" wants more
-    (rf"{_BITE_NOUN}\s+(?:are|is|were|was|looks?|seems?|feels?|'s|'re|gets?|keeps?\s+being)\s+"
-     rf"(?:(?:{_BITE_DEGREE})\s+)*(?:huge|massive|enormous|giant|gigantic|big|large|heaped|overloaded|overfilled|"
-     r"overflowing|full|much|a\s+lot|too\s+much|loaded)\b|over(?:load|fill|flow|stuff|pack|heap)(?:s|ed|ing)?|"
+    (rf"{_BITE_DESCRIBED}(?:huge|massive|enormous|giant|gigantic|big|large|heaped|overloaded|overfilled|"
+     r"overflowing|full|much|a\s+lot|too\s+much|loaded|bigger|larger|fuller|heavier|more)\b|"
+     r"on\s+the\s+(?:big|large|generous|heavy|full|hefty)\s+side|over(?:load|fill|flow|stuff|pack|heap)(?:s|ed|ing)?|"
+     r"(?:can'?t|cannot|unable\s+to|struggl\w*\s+to)\s+(?:chew|swallow|manage|handle|eat|take|fit)\s+(?:that|so|this)\s+much|"
+     r"(?:not|\w+n't)\s+(?:\w+\s+)?(?:small|little|tiny)\s+enough|"
      rf"(?:so|that|this)\s+much(?=\s+(?:food|on|in|of|per|from)\b)|half\s+as\s+much|half\s+(?:the|a)\s+(?:{_BITE_NOUN})|"
      # a small quantity where it goes or for each bite: "just a tiny bit each time", "only a little on the spoon"
      r"(?:(?:only|just)\s+(?:a\s+)?(?:(?:tiny|little|small|wee)\s+)?|(?:a\s+)?(?:tiny|little|small|wee)\s+)(?:bit|amount|taste|dab|little)"
      rf"(?=\s+(?:of\s+(?:food|it)\s+)?(?:(?:each|every|per|at\s+a)\s+(?:time|go|bite|spoon\w*|mouthful)|{_ON_THE_SPOON}))",
      BITE, -1),
-    (rf"{_BITE_NOUN}\s+(?:are|is|were|was|looks?|seems?|feels?|'s|'re|gets?|keeps?\s+being)\s+"
-     rf"(?:(?:{_BITE_DEGREE})\s+)*(?:tiny|small|little|minuscule|measly|stingy|meagre|meager|skimpy|puny|paltry|"
-     r"not\s+enough|barely\s+anything|nothing)\b|(?:twice|double|two\s+times|three\s+times|triple)\s+as\s+much|"
+    (rf"{_BITE_DESCRIBED}(?:tiny|small|little|minuscule|measly|stingy|meagre|meager|skimpy|puny|paltry|"
+     r"not\s+enough|barely\s+anything|nothing|smaller|tinier|less)\b|on\s+the\s+(?:small|little|tiny|skimpy|light|mean)\s+side|"
+     r"(?:not|\w+n't)\s+(?:\w+\s+)?(?:big|large|full|generous)\s+enough|(?:twice|double|two\s+times|three\s+times|triple)\s+as\s+much|"
      rf"(?:double|triple)\s+(?:the\s+)?(?:{_BITE_NOUN})|"
      r"(?:not|n't|hardly|barely|scarcely)\s+(?:\w+\s+)?enough\s+(?:food|to\s+eat|on\s+(?:the|her|his|their|that|each|a)\s+"
      r"(?:spoon|fork)|in\s+(?:each|a|the|every)\s+(?:bite|spoonful|mouthful))|(?:too|so|very)\s+little\s+(?:food|on|in)\b",
@@ -480,7 +491,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"big(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|(?<=too\s)(?:big|large)\b|bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|more\s+(?:food|of\s+it)|(?<=too\s)much\s+(?:food|of\s+it)|"
      # a quantity of food where it goes ("a bit more on the spoon", "more per spoonful")
      rf"(?:more|(?<=too\s)much)\s+(?:(?:food|of\s+it|please)\s+)?(?:{_ON_THE_SPOON})", BITE, +1, False),
-    (r"(?<=too\s)small\b|small(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|smaller|shallower|fewer|lighter|tin(?:y|ier)(?!\s+(?:bit|little|touch|amount|notch|tad|fraction|smidge|hair|step)\b)|skimp\w*|less\s+(?:food|of\s+it)|"
+    (r"(?<=too\s)small\b|small(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|smaller|shallower|fewer|lighter|tin(?:y|ier)(?!\s+(?:bit|little|touch|amount|notch|tad|fraction|smidge|hair|step)\b)|skimp\w*|less\s+(?:food|of\s+it|full)|"
      rf"less\s+(?:(?:food|of\s+it|please)\s+)?(?:{_ON_THE_SPOON})",
      BITE, -1, False),
 ]
@@ -1098,7 +1109,11 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
             continue
         hits.append(Hit(axis, -side if flipped else side, text[start:end], flipped, weak, c, start, fixed))
-    return hits
+    # the bites described are the problem, but a wish says what is wanted ("i wish the bites were bigger",
+    # "it would be better if the spoonfuls were fuller"): its size word is the request
+    return [Hit(h.axis, -h.side, h.words, True, h.weak, h.clause, h.start, h.fixed)
+            if h.axis == BITE and h.fixed and _BITE_DESCRIBED_RE.match(h.words) and _HYPOTHETICAL.search(text[:h.start])
+            else h for h in hits]
 
 
 LIMIT = re.compile(r"(?:^|[,;]\s*|\b)(?:but|though|although|yet|just|only|mind\s+you|and)?\s*,?\s*"

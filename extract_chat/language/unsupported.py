@@ -167,7 +167,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"anywhere\s+but|all\s+(?:the\s+way\s+)?but|"
      + _SPEED_WORD + r"(?:\s+\w+){0,4}?\s*,?\s+but\s+not\s+(?:near|by|around|past|close\s+to|next\s+to|at|over|round))\b"),
     ("limit", "keep to a limit (no higher than ..., never closer than ...)",
-     r"\b(?:no|never|not\s+any|nothing)\s+(?:higher|lower|faster|slower|further|farther|closer|nearer|quicker)\s+than\b"
+     r"\b(?:no|never|not\s+any|nothing)\s+(?:higher|lower|faster|slower|further|farther|closer|nearer|quicker|bigger|"
+     r"smaller|larger|fuller)\s+than\b"
      # with an amount it is a maximum distance, which the amounts reading answers ("no further than 15 cm")
      r"(?!\s+(?:\d|about|around|roughly|approximately|one|two|three|four|five|six|seven|eight|nine|ten|twenty|"
      r"thirty|fifty|half|a\s+(?:few|couple|quarter|third|half)))"),

@@ -300,3 +300,23 @@ def test_a_yes_to_the_offer_applies_only_the_speed(session):
     assert second.kind == "applied"
     assert [f.feature.id for f in session.current.change.matches] == ["speed_decrease"]
     assert session.current.state.get("bite_scale", 1.0) == pytest.approx(1.0)  # no bite for the distance
+
+
+CARER_LINES_ROUND3 = [
+    # seen wrong before the commit that added them: the first went the WRONG way (a bigger bite)
+    ("that spoonful was way bigger than she can manage", "smaller"),
+    ("the last one was smaller than she likes", "bigger"),
+    ("the bites aren't big enough", "bigger"), ("the bites are not small enough", "smaller"),
+    ("he can't chew that much", "smaller"), ("could the spoonfuls be less full", "smaller"),
+    ("bites are a bit on the small side", "bigger"), ("it's a bit on the slow side", "faster"),
+    ("no bigger than that", "refuse"),
+    # a wish says what is wanted: the described bites are not flipped
+    ("i wish the bites were bigger", "bigger"), ("it would be better if the spoonfuls were fuller", "bigger"),
+    ("the bites should be bigger", "bigger"),
+]
+"""A third round: the bites described as they were, comparatives included, and wishes."""
+
+
+@pytest.mark.parametrize("utterance, expected", CARER_LINES_ROUND3)
+def test_carer_lines_round3(feeding, utterance, expected):
+    test_carer_lines(feeding, utterance, expected)
