@@ -56,7 +56,8 @@ _PORTION = (r"(?:bites?|spoonfuls?|mouthfuls?|portions?|scoops?|helpings?|servin
             r"(?:the\s+)?(?:amount|quantity)\s+of\s+food|food)")
 """The bite without the spoon: a height verb on it is its size ("cut the portions"), while
 "raise the spoon" is a height."""
-_BITE_DEGREE = r"so|really|way|a\s+bit|a\s+little|rather|quite|pretty|very|far|too|still|just|kind\s+of|sort\s+of|always"
+_BITE_DEGREE = (r"so|really|way|a\s+bit|a\s+little|rather|quite|pretty|very|far|too|still|just|kind\s+of|sort\s+of|always|"
+                r"much|even|a\s+lot|slightly|somewhat|noticeably|getting|bit")
 _BITE_DESCRIBED = (rf"(?:(?:the|these|those|that|this|her|his|their|your|my|each|every|all\s+the|its)\s+)?"
                    rf"(?:{_BITE_NOUN}|(?:(?<=the\s)|(?<=that\s)|(?<=this\s))(?:last|first|next|previous)?\s*one)\s+"
                    r"(?:are|is|were|was|looks?|seems?|feels?|'s|'re|gets?|keeps?\s+being|looked|seemed|felt|got)\s+"
@@ -65,6 +66,7 @@ _BITE_DESCRIBED = (rf"(?:(?:the|these|those|that|this|her|his|their|your|my|each
 she can manage"): the other size is wanted, unless it is a wish ("I wish the bites were bigger":
 `_HYPOTHETICAL`, read in `find_hits`)."""
 _BITE_DESCRIBED_RE = re.compile(_BITE_DESCRIBED)
+_IF_ONLY = re.compile(r"\bif\s+only\s+$")
 _ON_THE_SPOON = (r"(?:on|in|onto|into|per|from|off|of|out\s+of)\s+(?:(?:the|each|every|a|her|his|their|your|that|this)\s+)?"
                  r"(?:spoon|spoonful|bite|mouthful|scoop|forkful|fork|bowl|go|helping|serving|mouth)s?\b|(?:each|every|a|per)\s+"
                  r"(?:bite|spoonful|mouthful|scoop|forkful)\b|at\s+(?:once|a\s+time)")
@@ -285,7 +287,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"by\s+far|thus\s+far|as\s+far\s+as\s+(?:i|we|you|anyone)\b|far\s+and\s+away|"
      r"far\s+from\s+(?:it|perfect|ideal|good|great|done|over|finished|bad|obvious|the\s+(?:worst|best))\b|"
      # "far" as a degree: "far too much food", "far more", "far bigger" (the word after it says which way)
-     r"far(?=\s+(?:too|more|less|fewer|better|worse|bigger|smaller|larger|quicker|faster|slower|higher|lower|closer|nearer)\b)",
+     r"far(?=\s+(?:too|more|less|fewer|better|worse|bigger|smaller|larger|quicker|faster|slower|higher|lower|closer|nearer)\b)"
+     r"(?!\s+(?:too\s+)?(?:much|more|less)\s+(?:distance|room|space|clearance|gap|berth)\b)",
      None, 0, False),
     # the robot's own base is behind the path: away from it is forward, towards it back
     (r"(?:(?:further|farther)\s+(?:away\s+|out\s+)?from|away\s+from|out\s+from)\s+(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
@@ -1112,7 +1115,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     # the bites described are the problem, but a wish says what is wanted ("i wish the bites were bigger",
     # "it would be better if the spoonfuls were fuller"): its size word is the request
     return [Hit(h.axis, -h.side, h.words, True, h.weak, h.clause, h.start, h.fixed)
-            if h.axis == BITE and h.fixed and _BITE_DESCRIBED_RE.match(h.words) and _HYPOTHETICAL.search(text[:h.start])
+            if h.axis == BITE and h.fixed and _BITE_DESCRIBED_RE.match(h.words)
+            and (_HYPOTHETICAL.search(text[:h.start]) or _IF_ONLY.search(text[:h.start]))
             else h for h in hits]
 
 

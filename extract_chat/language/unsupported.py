@@ -181,7 +181,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:is|are|moves|move|gets|get|comes|come|falls|appears|shows\s+up)\b|"
      r"(?:faster|slower|quicker|higher|lower|further|farther|closer|more|less)\s+(?:\w+\s+)?(?:each|every)\s+"
      r"(?:time|run|pass|round)(?=\s*(?:$|[,.;!?]))|"
-     r"if\s+(?!you\s+(?:can|could|don'?t\s+mind|like|want|please|ask\s+me)|possible|that'?s\s+(?:ok|okay|fine)|"
+     r"if\s+(?!only\b|you\s+(?:can|could|don'?t\s+mind|like|want|please|ask\s+me)|possible|that'?s\s+(?:ok|okay|fine)|"
      r"i\s+were\s+you|anything\b|so\b|needed|necessary|need\s+be))\b"),
     ("after goal", "add motions after the goal",
      r"\b(?:(?:after|once)\s+(?!that\b|this\b)(?:you\s+|it\s+|we\s+)?(?:reach|arriv|get|are\s+done|'re\s+done|finish|"

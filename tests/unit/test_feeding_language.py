@@ -320,3 +320,24 @@ CARER_LINES_ROUND3 = [
 @pytest.mark.parametrize("utterance, expected", CARER_LINES_ROUND3)
 def test_carer_lines_round3(feeding, utterance, expected):
     test_carer_lines(feeding, utterance, expected)
+
+
+CARER_LINES_ROUND4 = [
+    ("those spoonfuls were much larger than he's used to", 'smaller'),
+    ('the previous one looked a bit small', 'bigger'),
+    ('her bites are not nearly big enough', 'bigger'),
+    ('the portions are rather on the large side', 'smaller'),
+    ('if only the bites were bigger', 'bigger'),
+    ("she can't handle so much", 'smaller'),
+    ("it's on the quick side for her", 'slower'),
+    ("I'd prefer it if the mouthfuls were smaller", 'smaller'),
+    ('this spoonful is heavier than she likes', 'smaller'),
+    ('the bites felt a little tiny today', 'bigger'),
+]
+"""New wordings of round 3's classes, written after its fix: 8/10 on their first run ("much
+larger" was no degree word, "if only" a condition); 10/10 after the commit that added them."""
+
+
+@pytest.mark.parametrize("utterance, expected", CARER_LINES_ROUND4)
+def test_carer_lines_round4(feeding, utterance, expected):
+    test_carer_lines(feeding, utterance, expected)
