@@ -222,7 +222,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"anywhere\s+but|all\s+(?:the\s+way\s+)?but|"
      + _SPEED_WORD + r"(?:\s+\w+){0,4}?\s*,?\s+but\s+not\s+(?:near|by|around|past|close\s+to|next\s+to|at|over|round))\b"),
     ("limit", "keep to a limit (no higher than ..., never closer than ...)",
-     r"\b(?:no|never|not\s+any|nothing)\s+(?:higher|lower|faster|slower|further|farther|closer|nearer|quicker)\s+than\b"
+     r"\b(?:no|never|not\s+any|nothing)\s+(?:higher|lower|faster|slower|further|farther|closer|nearer|quicker|bigger|"
+     r"smaller|larger|fuller)\s+than\b"
      # with an amount it is a maximum distance, which the amounts reading answers ("no further than 15 cm")
      r"(?!\s+(?:\d|about|around|roughly|approximately|one|two|three|four|five|six|seven|eight|nine|ten|twenty|"
      r"thirty|fifty|half|a\s+(?:few|couple|quarter|third|half)))"),
@@ -235,7 +236,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:is|are|moves|move|gets|get|comes|come|falls|appears|shows\s+up)\b|"
      r"(?:faster|slower|quicker|higher|lower|further|farther|closer|more|less)\s+(?:\w+\s+)?(?:each|every)\s+"
      r"(?:time|run|pass|round)(?=\s*(?:$|[,.;!?]))|"
-     r"if\s+(?!you\s+(?:can|could|don'?t\s+mind|like|want|please|ask\s+me)|possible|that'?s\s+(?:ok|okay|fine)|"
+     r"if\s+(?!only\b|you\s+(?:can|could|don'?t\s+mind|like|want|please|ask\s+me)|possible|that'?s\s+(?:ok|okay|fine)|"
      r"i\s+were\s+you|anything\b|so\b|needed|necessary|need\s+be))\b"),
     ("after goal", "add motions after the goal",
      r"\b(?:" + _DONE + r"|(?:after|once)\s+(?!that\b|this\b)(?:you\s+|it\s+|we\s+)?(?:reach|arriv|get|are\s+done|'re\s+done|finish|"

@@ -276,3 +276,68 @@ to chew, the person fed called grandma)."""
 @pytest.mark.parametrize("utterance, expected", CARER_LINES_ROUND2)
 def test_carer_lines_round2(feeding, utterance, expected):
     test_carer_lines(feeding, utterance, expected)
+
+
+@pytest.mark.parametrize("utterance", [
+    "the spoon is too far away", "he can't reach it", "it's too close", "bring it nearer",
+])
+def test_a_distance_said_of_the_spoon_or_it_is_refused_in_the_feeding_task(feeding, utterance):
+    test_carer_lines(feeding, utterance, "refuse_place")
+
+
+@pytest.mark.parametrize("utterance, expected", [
+    ("it's far too much food", "smaller"), ("far smaller bites please", "smaller"), ("far too slow", "faster"),
+])
+def test_far_as_a_degree_is_no_distance(feeding, utterance, expected):
+    test_carer_lines(feeding, utterance, expected)
+
+
+def test_a_yes_to_the_offer_applies_only_the_speed(session):
+    first = session.handle("slower and further from her face")
+    assert first.kind != "applied" and session.cursor == 0
+    assert "--task manipulation" in first.text
+    second = session.handle("yes")
+    assert second.kind == "applied"
+    assert [f.feature.id for f in session.current.change.matches] == ["speed_decrease"]
+    assert session.current.state.get("bite_scale", 1.0) == pytest.approx(1.0)  # no bite for the distance
+
+
+CARER_LINES_ROUND3 = [
+    # seen wrong before the commit that added them: the first went the WRONG way (a bigger bite)
+    ("that spoonful was way bigger than she can manage", "smaller"),
+    ("the last one was smaller than she likes", "bigger"),
+    ("the bites aren't big enough", "bigger"), ("the bites are not small enough", "smaller"),
+    ("he can't chew that much", "smaller"), ("could the spoonfuls be less full", "smaller"),
+    ("bites are a bit on the small side", "bigger"), ("it's a bit on the slow side", "faster"),
+    ("no bigger than that", "refuse"),
+    # a wish says what is wanted: the described bites are not flipped
+    ("i wish the bites were bigger", "bigger"), ("it would be better if the spoonfuls were fuller", "bigger"),
+    ("the bites should be bigger", "bigger"),
+]
+"""A third round: the bites described as they were, comparatives included, and wishes."""
+
+
+@pytest.mark.parametrize("utterance, expected", CARER_LINES_ROUND3)
+def test_carer_lines_round3(feeding, utterance, expected):
+    test_carer_lines(feeding, utterance, expected)
+
+
+CARER_LINES_ROUND4 = [
+    ("those spoonfuls were much larger than he's used to", 'smaller'),
+    ('the previous one looked a bit small', 'bigger'),
+    ('her bites are not nearly big enough', 'bigger'),
+    ('the portions are rather on the large side', 'smaller'),
+    ('if only the bites were bigger', 'bigger'),
+    ("she can't handle so much", 'smaller'),
+    ("it's on the quick side for her", 'slower'),
+    ("I'd prefer it if the mouthfuls were smaller", 'smaller'),
+    ('this spoonful is heavier than she likes', 'smaller'),
+    ('the bites felt a little tiny today', 'bigger'),
+]
+"""New wordings of round 3's classes, written after its fix: 8/10 on their first run ("much
+larger" was no degree word, "if only" a condition); 10/10 after the commit that added them."""
+
+
+@pytest.mark.parametrize("utterance, expected", CARER_LINES_ROUND4)
+def test_carer_lines_round4(feeding, utterance, expected):
+    test_carer_lines(feeding, utterance, expected)
