@@ -308,6 +308,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # phrasal verbs of calming whose particle is no direction
      r"let\s+up|lighten\s+up|settle\s+down|simmer\s+down|wind\s+(?:it\s+)?down|cool\s+(?:it\s+)?down|chill\s+out", SPEED, -1, False),
     (r"hold\s+up(?=\s*(?:[,.!;:-]|$))", None, 0, False),
+    # a launch cheered with a laugh, not asked: "lift off! haha", "we have lift-off" ("lift off!" alone is up)
+    (r"(?:we\s+have\s+)?(?:lift|blast)[\s-]?off(?=\s*[!,.]*\s*(?:haha\w*|lol|ha(?:\s+ha)*|woo+|yay|wow)\b)|"
+     r"we\s+have\s+(?:lift|blast)[\s-]?off", None, 0, False),
     # "at" after a verb of looking is where the eyes go, not a distance: "take a look at the bowl"
     (r"(?:look|stare|glance|peek|peep|gaze|glare|squint)(?:s|ed|ing)?\s+(?:\w+ly\s+)?at", None, 0, False),
     # fixed pairs whose direction words name no way: "slowly but surely" (steadily), "high and low"

@@ -340,3 +340,14 @@ def test_a_distance_cut_from_its_object_is_not_dropped(matcher, kitchen, line):
     r = matcher.match(line, kitchen)  # all four changed only the speed near the object
     _moves_nothing(r)
     assert r.reason == "unclear_part", r.explain()
+
+
+# --- a launch cheered with a laugh is no request ("lift off!" alone is up: reportset) -------
+
+@pytest.mark.parametrize("line", ["we have lift-off, great run", "blast off! wow, nice", "lift off lol, good one"])
+def test_a_cheered_launch_moves_nothing(matcher, kitchen, line):
+    _moves_nothing(matcher.match(line, kitchen))
+
+
+def test_lift_off_alone_stays_up(matcher, kitchen):
+    assert ids(matcher.match("lift off!", kitchen)) == ["z_cart_increase"]
