@@ -371,6 +371,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # "that's backwards, I wanted closer": the last change was the wrong way, not a way to go
      r"(?:that'?s|that\s+is|this\s+is|it'?s|you'?ve\s+got\s+it|you\s+got\s+it|you\s+did\s+it|you\s+went)\s+"
      r"(?:all\s+|completely\s+|totally\s+|just\s+)?(?:backwards?|back\s+to\s+front)(?=\s*(?:[,.;:!?]|$))|"
+     # "I'll back you up": support, not a way to go
+     r"back(?:s|ed|ing)?\s+(?:you|me|him|her|them|us)\s+up|got\s+(?:your|my|his|her|their)\s+back|"
      # "I'll be right with you": soon, not a side; "great work, keep it up": go on as you are
      r"(?:'ll\s+be|will\s+be|be|'m|am)\s+right\s+(?:with|back|there|over|out|along|behind)\b|"
      r"(?:great|good|nice|well\s+done|brilliant|awesome|perfect|lovely|excellent)\b[^.?]*?\bkeep\s+(?:it|that|this)\s+up"
@@ -625,6 +627,7 @@ left", "you're gonna have to go lower", "you were meant to stay away from the ap
 the direction word is the request, so the frame flips nothing."""
 _HYPOTHETICAL = re.compile(
     r"\b(?:if|wish|rather|prefer|hope|unless|like|want|wanted|would\s+love|make\s+sure|ensure|be\s+sure|see\s+to\s+it|"
+    r"(?:high|about|past)\s+time|"
     r"so\s+that|check|(?:wish|hope|idea|plan|goal|aim)\s+is|"
     r"(?:better|nicer|good|fine|best|great|perfect|happier|okay|ok)\s+(?:when|if|while|as|whenever))\s+(?:that\s+)?$"
 )

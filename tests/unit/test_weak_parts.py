@@ -267,3 +267,12 @@ def test_more_said_bad_and_things_said_crowded(matcher, line, want):
 ])
 def test_hurried_negations_and_judging_questions(matcher, kitchen, line, want):
     assert ids(matcher.match(line, kitchen)) == want
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    ("I'll back you up, go faster", ["speed_increase"]),  # support, not back and up
+    ("high time it went faster", ["speed_increase"]),  # a wish: "it went" is no complaint here
+    ("about time it went a bit lower", ["z_cart_decrease"]),
+])
+def test_support_and_high_time(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
