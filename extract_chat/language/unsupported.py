@@ -447,6 +447,9 @@ _WHOLE_MOTION = re.compile(r"\b(?:entire|full|overall|complete|whole)\s+(?=(?:mo
                            r"move|pass|approach|journey|trip|thing)\b)")
 
 
+_DISTANCE_TAIL = frozenset("further farther closer nearer away clear wider tighter more less too".split())
+
+
 def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     """Nouns in an object slot that name no scene object ("the vase" in a kitchen scene)."""
     low = _WHOLE_MOTION.sub("", normalise(text).replace("'s ", " "))  # "the entire movement" is the motion
@@ -497,6 +500,9 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
         noun = first if second is None or _stop(second) else f"{first} {second}"
         if noun not in out:
             out.append(noun)
+    # "the vase further": the distance word is no part of the name ("vase further" beside "vase")
+    out = [n for n in out if n.split()[-1] not in _DISTANCE_TAIL or len(n.split()) == 1]
+    out = [n for i, n in enumerate(out) if n not in out[:i]]
     return out
 
 
