@@ -21,7 +21,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from extract_chat.features.model import Feature
-from extract_chat.language.answers import CANCEL, NO, YES, answer_word, option_number
+from extract_chat.language.answers import CANCEL, NO, answer_word, means_yes, option_number
 from extract_chat.language.intensity import parse_modifiers, with_unit
 from extract_chat.language.matcher import FeatureMatch, MatchResult, resolve_amount
 from extract_chat.language.polarity import named_objects, read_polarity, template_side
@@ -172,7 +172,7 @@ def read_clarify_answer(pending: Clarify, text: str, scene=None) -> ClarifyAnswe
     picked = option_by_words(text, pending.options, [] if scene is None else [o.name for o in scene.objects])
     if picked is not None:
         return ClarifyAnswer("choose", *chosen_match(pending, picked, text))
-    if word in YES:
+    if means_yes(word):
         if not pending.yes_picks_first and len(pending.options) > 1:
             return ClarifyAnswer("which")
         return ClarifyAnswer("choose", *chosen_match(pending, pending.options[0], text))
@@ -264,7 +264,7 @@ def read_yes_no(text: str) -> bool | None:
 def read_learn_answer(text: str) -> bool | None:
     """True (remember it), False (don't), or None: not an answer, read it as a correction."""
     word = answer_word(text, " .!")  # "yes?" is not a yes to saving a phrase
-    if word in YES:
+    if means_yes(word):
         return True
     if word in NO or word in CANCEL:
         return False

@@ -24,8 +24,22 @@ def answer_word(text: str, strip: str = ANSWER_PUNCTUATION) -> str:
     return str(text).lower().strip(strip)
 
 
+_YES_PHRASE = re.compile(
+    r"(?:(?:ok(?:ay)?|yes|yeah|yep|yup|yea|sure|alright|all\s+right|fine|great|perfect|good|cool|right|please)[,!.\s]+)*"
+    r"(?:ok(?:ay)?|yes|yeah|yep|yup|yea|sure|alright|all\s+right|"
+    r"(?:please\s+)?(?:do\s+(?:that|it|so|this)|go\s+(?:ahead|for\s+it|on)|sounds\s+good|that'?s\s+fine|that\s+works|"
+    r"please\s+do|why\s+not|absolutely|definitely|of\s+course|sure\s+thing|proceed|let'?s\s+do\s+(?:that|it)))"
+    r"(?:[,!.\s]+(?:please|thanks|thank\s+you|then|now|mate))*")
+"""A yes said in more words: "ok do that", "yes please, go ahead", "sure thing" (the bare words are `YES`)."""
+
+
+def means_yes(word: str) -> bool:
+    """`word` is an `answer_word`: one of `YES`, or a yes said in more words (`_YES_PHRASE`)."""
+    return word in YES or bool(_YES_PHRASE.fullmatch(word))
+
+
 def is_yes(text: str) -> bool:
-    return answer_word(text) in YES
+    return means_yes(answer_word(text))
 
 
 def is_no(text: str) -> bool:
