@@ -182,7 +182,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"yawn(?:s|ing|ed)?|zzz+)(?![^.!?]*\b(?:joke|story|song|poem|weather|music|game|chat|talk|something\s+else)\b)", SPEED, +1),
     # more speed idioms: "shake a leg", "look lively", "chop-chop"; and slower: "cool your jets",
     # "slow your roll", "easy, tiger", "a million miles an hour", "this pace is insane"
-    (r"(?:is|was)\s+it\s+(?:even|actually)\s+moving|are\s+we\s+there\s+yet|shake\s+a\s+leg|look\s+lively|chop-chop|step\s+lively|get\s+cracking|pick\s+up\s+the\s+slack|"
+    (r"(?:is|was)\s+it\s+(?:even|actually)\s+moving|are\s+we\s+there\s+yet|pick(?:s|ing)?\\s+it\\s+up(?=\\s+(?:a\\s+(?:notch|bit|little|tad|touch|gear|smidge)|[^.!?]*\\b(?:pace|speed|tempo)))|pick(?:s|ing)?\s+it\s+up(?=\s+(?:a\s+(?:notch|gear)|[^.!?]*\b(?:pace|speed|tempo)))|shake\s+a\s+leg|look\s+lively|chop-chop|step\s+lively|get\s+cracking|pick\s+up\s+the\s+slack|"
      r"(?:put|get)\s+a\s+spring\s+in\s+(?:its|your)\s+step", SPEED, +1),
     (r"cool\s+your\s+jets|slow\s+your\s+roll|easy,?\s+tiger|(?:a\s+|one\s+)?(?:million|hundred|thousand)\s+miles\s+an\s+hour|"
      r"(?:pace|speed|tempo)\s+(?:is|'s|seems|feels)\s+(?:\w+\s+)?(?:insane|crazy|mad|nuts|bonkers|ridiculous|frightening|scary|manic|wild)",
@@ -195,7 +195,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"on\s+the\s+(?:fast|quick)\s+side|hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
      r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+it\s+easy|relax|breakneck|"
      r"(?:scary|dangerously|insanely|ridiculously|terrifyingly|too|way\s+too|far\s+too|so)\s+(?:fast|quick(?:ly)?|hasty|hastily|hurried|speedy)|"
-     r"late\s+for\s+a\s+train|like\s+a\s+(?:maniac|race\s*car|rocket|bullet|madman)|"
+     r"late\s+for\s+a\s+train|like\s+a\s+(?:maniac|race\s*car|rocket|bullet|madman|bat\s+out\s+of\s+hell)|"
      r"tone\s+(?:it\s+)?down(?:\s+the\s+(?:speed|pace))?|(?:take|knock|dial)\s+it\s+down\s+a\s+(?:notch|peg|gear)|go\s+easier|take\s+it\s+easier|easier\s+(?:on|around|by|near|past|when)|"
      r"(?:down|back)\s+a\s+gear|(?:into\s+)?(?:a\s+)?lower\s+gear|calm\s+it\s+down|steady\s+on|not\s+so\s+fast|whoa|"
      r"easy\s+there|slow\s+and\s+steady|no\s+deadline|go\s+easy", SPEED, -1),
@@ -232,6 +232,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # "it's nowhere near the bowl": too far from it (before "nowhere near" is claimed as "not near
     # enough", which needs no object: "nowhere near fast enough")
     (r"nowhere\s+near(?=\s+(?:the|its|my|your|that|this)\s+(?!(?:speed|pace|height|level|mark|target)\b))", DISTANCE, -1),
+    # "right up against the jug": touching it (its "right" and "up" moved the path right and up)
+    (r"(?:right\s+|practically\s+|almost\s+|nearly\s+)?up\s+against", DISTANCE, +1),
     # a thing sat on: "it's practically sitting on the bowl", "it sits right on top of the apple",
     # "perched on the cup" (not the table: the path runs above it)
     (r"(?:sit(?:s|ting)?|sat|perch(?:es|ed|ing)?|rest(?:s|ed|ing)?|park(?:s|ed|ing)?|camp(?:s|ed|ing)?|squat(?:s|ted|ting)?|"
@@ -570,7 +572,8 @@ _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis,
 _COMPLAINT = re.compile(
     r"\b(?:it|this|that|(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?(?:arm|robot|motion|movement|"
     r"path|trajectory|thing|gripper|tool|run|route|pass|approach|move|hand|spoon|end\s+effector))\s+"
-    r"(?:really\s+|still\s+|just\s+|always\s+|even\s+|again\s+|kind\s+of\s+|sort\s+of\s+|\w+ly\s+)?"
+    r"(?:really\s+|still\s+|just\s+|always\s+|even\s+|again\s+|kind\s+of\s+|sort\s+of\s+|almost\s+|nearly\s+|"
+    r"practically\s+|virtually\s+|basically\s+|\w+ly\s+)?"
     r"(?:is|was|seems|seemed|feels|felt|looks|looked|gets|got|keeps|kept|stays|stayed|sits|sat|goes|went|moves|moved|"
     r"comes|came|swings|swung|drifts|drifted|hangs|hung|flies|flew|zooms|zoomed|dawdles|dawdled|creeps|crept|crawls|"
     r"crawled|plods|plodded|races|raced|rushes|rushed|drags|dragged|scrapes|scraped|hugs|hugged|sags|sagged|dips|dipped|passes|"
@@ -596,6 +599,10 @@ _COMPLAINT = re.compile(
     r"[a-z]+ing)\b)"
     # "why so close to the jug?": a complaint asked without a subject
     r"|\b(?:why|how\s+come)\s+(?:so|that|this|such\s+a)\b"
+    # the speed or the height as the subject described ("honestly the speed is glacial" went slower),
+    # and a copula with no subject in learners' English ("is very fast, please less" went faster)
+    r"|\b(?:the|its|this|that)\s+(?:speed|pace|tempo|velocity|height|altitude)\s+(?:is|was|seems|feels|looks|'s)\b"
+    r"|(?:^|(?<=[,;.!?]\s))(?:is|was)\s+(?=(?:very|so|really|quite|much|too|way|kinda|pretty|a\s+bit|extremely)\b)"
     # a question of need complains: "is it really necessary to go this fast?" (only with a degree word
     # after it: "do we need to go higher?" may be a real question, so it asks)
     r"|\b(?:is|was)\s+(?:it|this|that)\s+(?:really\s+|absolutely\s+|strictly\s+)?(?:necessary|needed|essential|required)\s+(?:to|for\s+it\s+to)\b"
@@ -604,7 +611,7 @@ _COMPLAINT = re.compile(
     # the motion as someone sees it: "watching it whip past the bowl", "I saw it drop so low"
     r"|\b(?:watching|seeing|saw|watched|see\s+how|watch\s+how)\s+(?:it|the\s+(?:arm|robot|motion|path))\b"
     # a complaint asked as a question: "why is it going left?", "how come it's so far right"
-    r"|\b(?:why|how\s+come)(?:\s+(?:on\s+earth|in\s+the\s+world|the\s+(?:hell|heck|devil)|ever))?\s+"
+    r"|\b(?:why|how\s+come)(?:'s(?=\s))?(?:\s+(?:on\s+earth|in\s+the\s+world|the\s+(?:hell|heck|devil)|ever))?\s+"
     r"(?:is|does|did|was|are|do|has)?\s*(?:it|this|that|you|the\s+(?:arm|robot|motion|path))\b"
     # a rhetorical question about what it does: "does it have to go so close to the jug?"
     r"|^(?:\w+[,\s]+)?(?:does|do|did|must)\s+(?:it|you|the\s+(?:arm|robot))\s+(?:really\s+)?(?:(?:have|need)\s+to\b|(?=\w+\s+(?:so|that|this)\s))"

@@ -101,7 +101,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # lifting, holding or carrying a thing (not the arm): "lift the cup", "while holding the bowl"
      r"(?:lift|rais|hoist|hold|carr(?:y|ie))(?:s|e|es|ed|ing)?\s+(?:up\s+)?(?:the|a|an|that|this|my)\s+" + _NOT_THE_ARM + r"\w+|"
      r"hold(?:s|ing)?\s+(?:it|them)\s+(?:steady|tight(?:ly)?|firm(?:ly)?)|"
-     r"pick(?:s|ed|ing)?\s+up\s+(?!(?:the\s+)?(?:pace|speed|steam|tempo|rate)\b)" + _OBJ + r"|pick(?:s|ed|ing)?\s+" + _OBJ + r"(?:\s+\w+)?\s+up|"
+     r"pick(?:s|ed|ing)?\s+up\s+(?!(?:the\s+)?(?:pace|speed|steam|tempo|rate)\b)" + _OBJ + r"|pick(?:s|ed|ing)?\s+" + _OBJ + r"(?:\s+\w+)?\s+up(?!\s+(?:a\s+(?:notch|gear)|[^.!?]*\b(?:pace|speed|tempo)))|"
      r"grip\s+(?:the|it|that|this))\b"),
     ("release", "release or put down objects",
      r"\b(?:release\w*|let\s+go|let\s+(?:it|them|that|this)\s+(?:drop|fall)|drop(?:s|ped|ping)?\s+(?:the|a|an|that|this)\s+" + _NOT_THE_ARM + r"\w+|"
@@ -201,7 +201,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+{_WAY_LEG}|{_WAY_LEG}\s*,?(?:\s+\w+){{0,3}}?\s+{_SPEED_WORD})"),
     ("task", "do other tasks (pour, push, press, stir, wipe, shake, throw, fetch ...)",
      r"\b(?:pour\w*|nod(?:s|ded|ding)?|stir(?:s|red|ring)?|wip(?:e|es|ed|ing)|throw\w*|toss\w*|shak(?:e|es|ing)\b|wash\w*|"
-     r"fetch\w*|(?:push|press|poke|prod|tap|flick|kick|pull|drag|slide)(?:es|s|ed|ing)?\s+(?:on\s+)?(?:the|a|an|that|this)\s+"
+     r"fetch\w*|(?:push|press|poke|prod|tap|flick|kick|pull|drag|slide)(?:es|s|ed|ing)?\s+(?!on\s+the\s+(?:table|surface|floor|ground|desk)\b)(?:on\s+)?(?:the|a|an|that|this)\s+"
      + _NOT_THE_ARM + r"\w+|(?:bring|hand|pass)\s+(?:me|us)\b|fill\s+(?:up\s+)?(?:the|it|a)\b|empty\s+(?:the|it)\b|"
      r"turn\s+(?:on|off)\s+the|switch\s+(?:on|off)|water(?:s|ed|ing)?\s+(?:it|them|the)\b|"
      r"(?:take|snap)\s+(?:a\s+)?(?:picture|photo|photograph|snapshot|video|pic|selfie)|record\s+(?:a\s+)?video|scan\s+(?:the|it)|"

@@ -584,3 +584,28 @@ def test_slowness_and_speed_said_indirectly(matcher, kitchen, line, expected):
 
 def test_a_plain_question_about_moving_asks(matcher, kitchen):
     assert not matcher.match("is it moving?", kitchen).features
+
+
+# --- found on a fresh probe written after the fixes above (run once, then fixed) ---------------------
+# each went the wrong way or was refused on that first run
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("honestly the speed is glacial", "speed_increase"),  # went slower: the speed as a described subject
+    ("the pace feels sluggish today", "speed_increase"),
+    ("the cup is feeling crowded", "obj_distance_increase:cup"),  # went closer
+    ("it's right up against the jug", "obj_distance_increase:water jug"),  # went right, up and closer
+    ("why's it so close to the apple", "obj_distance_increase:apple"),  # went closer: "why's"
+    ("is very fast, please less", "speed_decrease"),  # went faster: a copula with no subject
+    ("it almost drags on the table", "z_cart_increase"),  # was refused as dragging a thing, then went lower
+    ("pick it up a notch, pace-wise", "speed_increase"),  # refused as picking a thing up
+    ("it's going like a bat out of hell", "speed_decrease"),
+])
+def test_fresh_probe_lines(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", ["pick it up", "pick it up a bit", "the speed is fine", "drag the cup along the table"])
+def test_fresh_probe_neighbours_move_nothing(matcher, kitchen, line):
+    assert not matcher.match(line, kitchen).features
