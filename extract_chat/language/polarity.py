@@ -180,6 +180,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:bored|impatient)|(?:it'?s|this\s+is|that'?s|it\s+is|so|how)\s+(?:so\s+|really\s+|pretty\s+|kind\s+of\s+)?(?:boring|tedious)|"
      r"boring\s+to\s+watch|(?:falling|fall|fell|nearly|half|almost)\s+asleep|(?:nodding|nod|nodded|dozing|doze|dozed)\s+off|"
      r"yawn(?:s|ing|ed)?|zzz+)(?![^.!?]*\b(?:joke|story|song|poem|weather|music|game|chat|talk|something\s+else)\b)", SPEED, +1),
+    # over-eagerness is too much speed, said or not with a frame ("a tad overeager", "overzealous near the cup")
+    (r"over-?(?:eager|zealous|keen|enthusiastic)(?:ly)?", SPEED, -1),
     # more speed idioms: "shake a leg", "look lively", "chop-chop"; and slower: "cool your jets",
     # "slow your roll", "easy, tiger", "a million miles an hour", "this pace is insane"
     (r"(?:is|was)\s+it\s+(?:even|actually)\s+moving|are\s+we\s+there\s+yet|pick(?:s|ing)?\\s+it\\s+up(?=\\s+(?:a\\s+(?:notch|bit|little|tad|touch|gear|smidge)|[^.!?]*\\b(?:pace|speed|tempo)))|pick(?:s|ing)?\s+it\s+up(?=\s+(?:a\s+(?:notch|gear)|[^.!?]*\b(?:pace|speed|tempo)))|shake\s+a\s+leg|look\s+lively|chop-chop|step\s+lively|get\s+cracking|pick\s+up\s+the\s+slack|"
@@ -530,6 +532,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # the jug" (read as closer), "calmer please", "a more relaxed pace"
     (r"aggressive(?:ly)?|violent(?:ly)?|forceful(?:ly)?|harsh(?:ly|er)?|abrupt(?:ly)?|frenetic(?:ally)?|brutal(?:ly)?", SPEED, +1, False),
     (r"soft(?:er|ly)|more\s+softly|calm(?:er|ly)|(?:more\s+)?relaxed|mellow(?:er)?|tender(?:ly)?|delicately", SPEED, -1, False),
+    # loftiness is height, and room given without naming the thing ("bowl -- give space")
+    (r"loft(?:y|ier|ily)", VERTICAL, +1, False),
+    (r"give\s+(?:it\s+)?(?:more|some|extra|plenty\s+of|a\s+bit\s+(?:of|more))?\s*(?:space|room|clearance)", DISTANCE, +1, False),
     # separable phrasal verbs: the object between verb and particle ("back it off from the cup" went
     # back, "pep things up" and "rev it up" went up, "ease it off near the bowl" went closer)
     (r"back(?:s|ed|ing)?\s+(?:it|things|that|this|the\s+arm)\s+(?:off|away)", DISTANCE, +1, False),
@@ -587,7 +592,9 @@ _COMPLAINT = re.compile(
     r"|(?:^|[,;:.!?]\s*|\b(?:and|but|so)\s+)(?:it|the\s+(?:arm|robot|motion|movement|path|trajectory|gripper|tool))\s+"
     r"(?:really\s+|still\s+|just\s+|always\s+|kind\s+of\s+|sort\s+of\s+|\w+ly\s+)?"
     r"(?!(?:needs|wants|has|does|towards|across|always|afterwards|sideways|backwards|forwards|upwards|downwards|"
-    r"perhaps|needed|wanted|used|is|was|as|thus|plus|less|this|yes)\b)[a-z]{2,}(?:s|ed)\b"
+    r"perhaps|needed|wanted|used|is|was|as|thus|plus|less|this|yes)\b)"
+    # ("need" is no past tense: "it need go more up" in learners' English went DOWN)
+    r"(?!need\b)[a-z]{2,}(?:s|ed)\b"
     r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were|\s+keep)\b|\bbe\s+any\b"
     # "you" with a verb of straying or of seeming: what it does ("you drift right every time" went right)
     r"|(?:^|[,;:.!?]\s*|\b(?:and|but|so)\s+)you\s+(?:always\s+|still\s+|just\s+|really\s+|kind\s+of\s+|sort\s+of\s+)?"

@@ -609,3 +609,24 @@ def test_fresh_probe_lines(matcher, kitchen, line, expected):
 @pytest.mark.parametrize("line", ["pick it up", "pick it up a bit", "the speed is fine", "drag the cup along the table"])
 def test_fresh_probe_neighbours_move_nothing(matcher, kitchen, line):
     assert not matcher.match(line, kitchen).features
+
+
+# --- a second fresh probe (40 lines, run once: 80.0% in scope right, one wrong way), then fixed ----------
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it need go more up", "z_cart_increase"),  # went DOWN: "need" was read as a past tense ("-ed")
+    ("it need to be lower", "z_cart_decrease"),
+    ("it's a tad overeager", "speed_decrease"),
+    ("overeager near the cup", "obj_speed_decrease:cup"),
+    ("a little loftier please", "z_cart_increase"),
+    ("bowl -- give space", "obj_distance_increase:bowl"),
+])
+def test_second_probe_lines(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+def test_a_learner_speed_up_complaint_keeps_its_frame(matcher, kitchen):
+    # "speed" ends in "ed": the frame must still read it ("it speed up too much" wants slower)
+    assert ids(matcher.match("it speed up too much", kitchen)) == ["speed_decrease"]
