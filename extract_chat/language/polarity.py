@@ -86,6 +86,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # too much care is a complaint about slowness (before "careful" is claimed as a hedge below)
     (r"(?:so|too|overly|way\s+too|far\s+too|really)\s+(?:timid|shy|hesitant)(?:ly)?\s+(?:around|round|near|by|with|of|about)\b",
      DISTANCE, -1),
+    # shyness alone is keeping away ("it's shy around the bowl"); timid or hesitant alone may be slow
+    # or far, so those keep asking ("it seems kind of timid near the bowl")
+    (r"(?:shy|bashful|coy)(?:ly)?\s+(?:around|round|near|by|with|of|about)\b", DISTANCE, -1),
     (r"(?:so|too|overly|way\s+too|far\s+too|really)\s+(?:cautious|careful)(?:ly)?\s+(?:around|round|near|by|with|of|about|past)\b",
      None, 0),
     (r"(?:so|too|overly|way\s+too|far\s+too|really)\s+(?:cautious(?:ly)?|careful(?:ly)?|timid(?:ly)?|hesitant(?:ly)?)", SPEED, +1),
@@ -702,6 +705,12 @@ _SINCERE = re.compile(r"^\s*(?:now|next|please|pls|then|so|and|just|but|let'?s|(
 """A request right after a praise opener with no sarcasm cue: "great, now go higher"."""
 _ENOUGH = re.compile(r"^\s*(?:\w+\s+)?enough\b")
 """"not high enough": the negation asks for more, so it does not flip."""
+_ENOUGH_TO_HARM = re.compile(
+    r"^\s+enough\s+(?:to\s+the\s+\w+\s+)?to\s+(?:nearly\s+|almost\s+|practically\s+)?(?:scrape|scratch|brush|touch|hit|knock|"
+    r"clip|graze|bump|nick|ding|scare|frighten|spook|startle|worry|tip|topple|spill|crash|smash|rub|skim|drag)\b"
+)
+"""A degree that is enough for harm ("low enough to scrape the table", "fast enough to scare me"):
+too much of it, so the word is flipped like "too"."""
 _MOTION_VERB = re.compile(
     r"\b(?:move|moving|moves|go|going|goes|get|getting|come|coming|head|heading|pass|passing|run|drive|"
     r"travel|steer|swing|aim|stay|keep|bring|take|path|route|swoop|carry|approach)\b"
@@ -1175,6 +1184,11 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 continue
             if negated and (_ENOUGH.match(text[end:]) or enough_before):
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                continue
+            if not negated and _ENOUGH_TO_HARM.match(text[end:]):
+                # "it dips low enough to brush the table", "near enough to clip the bowl": enough for harm
+                # is too much, a complaint (it read as satisfied, and asked)
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
                 continue
             if not negated and (_ENOUGH.match(text[end:]) or re.search(r"\benough\s+(?:to\s+the\s+)?$", text[:start])):
                 # "that's high enough", "close enough to the cup": satisfied, which says no way to go
