@@ -86,9 +86,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # too much care is a complaint about slowness (before "careful" is claimed as a hedge below)
     (r"(?:so|too|overly|way\s+too|far\s+too|really)\s+(?:timid|shy|hesitant)(?:ly)?\s+(?:around|round|near|by|with|of|about)\b",
      DISTANCE, -1),
-    # shyness alone is keeping away ("it's shy around the bowl"); timid or hesitant alone may be slow
-    # or far, so those keep asking ("it seems kind of timid near the bowl")
-    (r"(?:shy|bashful|coy)(?:ly)?\s+(?:around|round|near|by|with|of|about)\b", DISTANCE, -1),
+
     (r"(?:so|too|overly|way\s+too|far\s+too|really)\s+(?:cautious|careful)(?:ly)?\s+(?:around|round|near|by|with|of|about|past)\b",
      None, 0),
     (r"(?:so|too|overly|way\s+too|far\s+too|really)\s+(?:cautious(?:ly)?|careful(?:ly)?|timid(?:ly)?|hesitant(?:ly)?)", SPEED, +1),

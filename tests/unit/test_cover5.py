@@ -632,22 +632,22 @@ def test_a_learner_speed_up_complaint_keeps_its_frame(matcher, kitchen):
     assert ids(matcher.match("it speed up too much", kitchen)) == ["speed_decrease"]
 
 
-# --- shyness is keeping away; enough for harm is too much -----------------------------------------------
-# "it acts shy around the jug" asked; "it gets near enough to clip the bowl" asked (read as satisfied).
+# --- enough for harm is too much ----------------------------------------------------------------------
+# "it gets near enough to clip the bowl" asked (read as satisfied). (Shyness alone, "it seems a
+# little shy near the cup", stays a question: test_scope_classes4 decides so.)
 
 
 @pytest.mark.parametrize("line, expected", [
-    ("it acts shy around the jug", "obj_distance_decrease:water jug"),
-    ("it's coy near the cup", "obj_distance_decrease:cup"),
     ("it gets near enough to clip the bowl", "obj_distance_increase:bowl"),
     ("it's fast enough to scare me", "speed_decrease"),
 ])
-def test_shyness_and_enough_for_harm(matcher, kitchen, line, expected):
+def test_enough_for_harm(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == [expected], r.explain()
 
 
 @pytest.mark.parametrize("line", ["a bit hesitant by the apple",  # slow or far: it asks
+                                  "it acts shy around the jug",
                                   "that's close enough to the cup, thanks"])  # satisfied
 def test_hesitance_and_satisfaction_ask(matcher, kitchen, line):
     assert not matcher.match(line, kitchen).features
