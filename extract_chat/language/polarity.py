@@ -195,6 +195,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?:(?:more|enough|some|extra|plenty\s+of|a\s+(?:bit|little)\s+(?:more|of))\s+)?time\s+to\s+(?:chew|swallow|finish|"
      r"breathe|eat|open\s+(?:up|her\s+mouth|his\s+mouth|their\s+mouth)|get\s+ready)|(?:give|let|allow)\s+(?:her|him|them|me)\s+"
      r"(?:(?:more|some|a\s+bit\s+more|a\s+little\s+more|enough|extra)\s+)?time\b", SPEED, -1),
+    (r"on\s+the\s+(?:high|tall|lofty)\s+side", VERTICAL, -1),
+    (r"on\s+the\s+low\s+side", VERTICAL, +1),
+    (r"on\s+the\s+(?:close|near|tight|cosy|cozy)\s+side", DISTANCE, +1),
     (r"on\s+the\s+(?:fast|quick)\s+side|hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
      r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+it\s+easy|relax|breakneck|"
      r"(?:scary|dangerously|insanely|ridiculously|terrifyingly|too|way\s+too|far\s+too|so)\s+(?:fast|quick(?:ly)?|hasty|hastily|hurried|speedy)|"
@@ -766,7 +769,10 @@ _GERUND_DESCRIPTION = re.compile(
     r"(?:rushing|racing|flying|speeding|zooming|zipping|whizzing|tearing|hurtling|dashing|darting|charging|barrel+ing|"
     r"shooting|bolting|rocketing|buzzing|whooshing|streaking|careening|bombing|crawling|creeping|dawdling|inching|"
     r"plodding|hugging|crowding|scraping|grazing|brushing|skimming|clipping|bumping|hovering|dipping|sagging|drooping|"
-    r"swinging|veering|drifting|lurching|sinking|dropping|climbing|soaring|floating|hanging)\b"
+    r"swinging|veering|drifting|lurching|sinking|dropping|climbing|soaring|floating|hanging|"
+    # verbs of going astray only: a neutral one ("sitting", "riding", "leaning") may open a wish
+    # ("sitting a bit lower would help")
+    r"erring|errs|wandering|straying|swerving|bulging|overshooting|hogging)\b"
 )
 """A clause that opens with a verb of how the arm moves, with no subject ("rushing past the
 vase, ease off", "crawling by the cup again"): what it does now, like "it's rushing past the

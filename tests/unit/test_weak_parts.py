@@ -276,3 +276,14 @@ def test_hurried_negations_and_judging_questions(matcher, kitchen, line, want):
 ])
 def test_support_and_high_time(matcher, kitchen, line, want):
     assert ids(matcher.match(line, kitchen)) == want
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    ("on the high side if anything", ["z_cart_decrease"]),  # "on the X side": a little too X (it went UP)
+    ("a touch on the low side", ["z_cart_increase"]),
+    ("errs towards the left", ["y_cart_increase"]),  # a verb of going astray opening the line (it went LEFT)
+    ("sitting a bit lower would help", ["z_cart_decrease"]),  # a neutral gerund may open a wish
+    ("leaning left is better", ["y_cart_decrease"]),
+])
+def test_on_the_side_and_going_astray(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
