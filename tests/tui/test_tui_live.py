@@ -78,7 +78,13 @@ async def test_replay_live_shows_each_step(tmp_path, encoder, live):
                 sc.TRAJECTORY_LINES_TOPIC, lambda m: [d["type"] for d in m["deletions"]] == [1]
             )
             assert cleared["entities"] == []
-            initial = await client.next_message(sc.TRAJECTORY_LINES_TOPIC)
+            # the server sends each topic in order, but not one topic after another: a line of
+            # step 1 may still arrive after its /turns (it did on a loaded machine), so wait for
+            # the first picture that is not step 1's
+            initial = await client.next_message(
+                sc.TRAJECTORY_LINES_TOPIC,
+                lambda m: "trajectory/previous" not in {e["id"] for e in m["entities"]} and m["entities"],
+            )
             assert {e["id"] for e in initial["entities"]} == {"trajectory/initial", "trajectory/current"}
         finally:
             await client.close()
