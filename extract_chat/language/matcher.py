@@ -1242,9 +1242,12 @@ _JOIN = "\u2060"  # a word joiner: not a space to `\s`, so no cut there
 def _split_outside_idioms(text: str, names: Sequence[str]) -> list[str]:
     """`split_clauses`, never cutting inside an idiom the lexicon reads whole: "I'm left waiting
     too long" was cut before its participle into "I'm left" (a side) and "waiting too long"."""
+    parts = split_clauses(text)
+    if len(parts) <= 1:
+        return parts  # no cut at all: no idiom to keep whole (the lexicon is not read: cost)
     low = " ".join(text.lower().replace("\u2019", "'").split())
     if len(low) != len(text):
-        return split_clauses(text)
+        return parts
     chars = list(text)
     for h in find_hits(low, names):
         if h.fixed and h.start >= 0:

@@ -23,6 +23,7 @@ import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
+from extract_chat.language.patterns import compiled
 from extract_chat.language.politeness import POLITE_IF
 
 _OBJ = r"(?:the|a|an|it|that|this|them|my|your|\w+)"
@@ -520,7 +521,7 @@ def _without_parts(low: str, names: Sequence[str]) -> str:
     if not spelled or " of " not in low:
         return low
     known = "|".join(re.escape(n) for n in spelled)
-    part = re.compile(rf"\b{_DETERMINER}\s+(?:[a-z][a-z'-]*\s+)?[a-z][a-z'-]*\s+of\s+(?={_DETERMINER}\s+(?:{known})s?\b)")
+    part = compiled(rf"\b{_DETERMINER}\s+(?:[a-z][a-z'-]*\s+)?[a-z][a-z'-]*\s+of\s+(?={_DETERMINER}\s+(?:{known})s?\b)")
     return part.sub("", low)
 
 
