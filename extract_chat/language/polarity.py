@@ -105,7 +105,11 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"if\s+(?:it'?s|its|it\s+is|that'?s)\s+not\s+too\s+much\s+(?:trouble|bother|hassle)|" + POLITE_IF + r"|i\s+might\s+be\s+wrong|no\s+problem|not\s+a\s+problem|not\s+bad|careful|"
      # "up" = awake (before "all night" is read as a speed idiom), "down" = sad (before "kind of")
      r"(?:was|were|stayed|been|be|i'?m)\s+up\s+(?:all\s+night|late|till|until|early)|"
-     r"(?:feel|feels|feeling|felt|i'?m|i\s+am)\s+(?:a\s+bit\s+|so\s+|really\s+|kind\s+of\s+|sort\s+of\s+)?down", None, 0),
+     r"(?:feel|feels|feeling|felt|i'?m|i\s+am)\s+(?:a\s+bit\s+|so\s+|really\s+|kind\s+of\s+|sort\s+of\s+)?(?:down|low)|"
+     # "straight-up too slow": frankly, not a height
+     r"straight-up|^straight\s+up(?=[,\s]+(?:too|so|the|it|this|that|way)\b)|"
+     # a person who cannot reach is too far from it: "he can't reach the spoon" (the negation made it further)
+     r"(?:he|she|they|i|we|you)\s+(?:can'?t|cannot|couldn'?t|won'?t)\s+(?:quite\s+|really\s+)?reach", None, 0),
     # a negative question asks for what follows ("can't it go any faster?" wants faster): its
     # "can't" negates nothing; the subject after the modal makes it a question even unmarked
     # ("can't you go any faster", "couldn't it be a bit higher" went the other way)
@@ -810,8 +814,8 @@ _REJECTION = re.compile(
 for that"): a description before it is the problem, so it is read the other way; anything
 else before it is unsure, so the axis is made contradictory and the matcher asks."""
 _FINE = re.compile(
-    r"(?:^|\s)(?:the\s+\w+(?:\s+\w+)?|it|that|this|everything)\s+(?:looks?|is|seems?|'s|feels?)\s+(?:\w+\s+)?"
-    r"(?:fine|good|ok(?:ay)?|great|perfect|alright)\b(?!\s+(?:to|if|when|as|except|once|now)\b)"
+    r"(?:^|\s)(?:the\s+\w+(?:\s+\w+)?|it|that|this|everything|^\w+)\s+(?:looks?|is|seems?|'s|feels?)\s+(?:\w+\s+)?"
+    r"(?:fine|good|ok(?:ay)?|great|perfect|alright)\b(?!\s+(?:to(?!\s+(?:me|us)\b)|if|when|as|except|once|now)\b)"
 )
 """A clause that says a part is fine ("the upper part looks fine"): its direction words name
 what is fine, so they ask for no change (unless it is negated: "the height is not fine")."""

@@ -392,4 +392,5 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
         return text, ()
     out.append(text[last:])
     fixed, late = _to_for_too("".join(out))  # "way to fsat": the degree word is known once corrected
+    fixed = re.sub(r"\bslower(?= down\b)", "slow", fixed) if any(f.meant == "slower" for f in fixes) else fixed  # "slowr down"
     return fixed, tuple(fixes + late)
