@@ -212,7 +212,9 @@ _MIN_BEFORE = re.compile(
 come within", "a minimum clearance of", "stay a good")."""
 _MIN_AFTER = re.compile(
     r"^\s*(?:or\s+more\s+)?(?:(?:away|clear)\s+|(?:of\s+)?(?:distance|clearance|gap|space|room|separation)\s+)?"
-    r"(?:from|of|to|between|around)\b", re.I)
+    r"(?:from|of|to|between|around|off(?:\s+of)?)\b", re.I)
+"""After a minimum's amount: what it is kept from ("from", "off": "keep at least 6 inches off the
+jug" was read as a change 15 cm CLOSER)."""
 _CHANGE_WORDS = re.compile(r"\b(?:more|less|further|farther|closer|nearer|extra)\b", re.I)
 
 _REPEAT = re.compile(

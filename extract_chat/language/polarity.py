@@ -383,6 +383,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # "that's backwards, I wanted closer": the last change was the wrong way, not a way to go
      r"(?:that'?s|that\s+is|this\s+is|it'?s|you'?ve\s+got\s+it|you\s+got\s+it|you\s+did\s+it|you\s+went)\s+"
      r"(?:all\s+|completely\s+|totally\s+|just\s+)?(?:backwards?|back\s+to\s+front)(?=\s*(?:[,.;:!?]|$))|"
+     # "at least", "at most", "at once": no place ("keep at least 6 inches off the jug" read "at" as closer)
+     r"at\s+(?:least|most|once|first|last|all|times)\b|"
      # "I'll back you up": support, not a way to go
      r"back(?:s|ed|ing)?\s+(?:you|me|him|her|them|us)\s+up|got\s+(?:your|my|his|her|their)\s+back|"
      # "I'll be right with you": soon, not a side; "great work, keep it up": go on as you are

@@ -325,8 +325,10 @@ _DISTANCE_SLOT = re.compile(
 names the vase as much as "further from the vase" does (the part was dropped unread)."""
 _LOCATED_THING = re.compile(
     r"^(?:the|a|an|that|this|my|your|some)\s+(?!(?:close|closer|tight|narrow|near|nearer|quick|slow|fast|high|low|good|nice|bad|"
-    r"real|bit|little|lot|tiny|wee|big|small|long|short|slight|touch|tad)\b)([a-z][a-z'-]*)"
-    r"(?:\s+(?!(?:is|are|was|were|sits?|stands?|hangs?|lies|lie|looks?|seems?|feels?|has|have|goes|went)\b)([a-z][a-z'-]*))?\s+"
+    r"real|bit|little|lot|tiny|wee|big|small|long|short|slight|touch|tad|half|third|quarter|fifth|tenth|fraction|"
+    r"couple|few)\b)([a-z][a-z'-]*)"
+    r"(?:\s+(?!(?:is|are|was|were|sits?|stands?|hangs?|lies|lie|looks?|seems?|feels?|has|have|goes|went|"
+    r"\w+er|more|less)\b)([a-z][a-z'-]*))?\s+"
     r"(?:right\s+)?(?:near|by|next\s+to|beside|behind|in\s+front\s+of|under|underneath|on|on\s+top\s+of|in|inside)\s+"
     r"(?:the|a|an|that|this|my|your)\s+(?!(?:left|right|top|bottom|front|back|side|middle|end|edge|way)\b)[a-z]+"
 )
