@@ -107,9 +107,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:was|were|stayed|been|be|i'?m)\s+up\s+(?:all\s+night|late|till|until|early)|"
      r"(?:feel|feels|feeling|felt|i'?m|i\s+am)\s+(?:a\s+bit\s+|so\s+|really\s+|kind\s+of\s+|sort\s+of\s+)?(?:down|low)|"
      # "straight-up too slow": frankly, not a height
-     r"straight-up|^straight\s+up(?=[,\s]+(?:too|so|the|it|this|that|way)\b)|"
-     # a person who cannot reach is too far from it: "he can't reach the spoon" (the negation made it further)
-     r"(?:he|she|they|i|we|you)\s+(?:can'?t|cannot|couldn'?t|won'?t)\s+(?:quite\s+|really\s+)?reach", None, 0),
+     r"straight-up|^straight\s+up(?=[,\s]+(?:too|so|the|it|this|that|way)\b)", None, 0),
+    # a person who cannot reach is too far from it: "he can't reach the spoon" (the negation made it further)
+    (r"(?:he|she|they|i|we|you)\s+(?:can'?t|cannot|couldn'?t|won'?t)\s+(?:quite\s+|really\s+)?reach", DISTANCE, -1),
     # a negative question asks for what follows ("can't it go any faster?" wants faster): its
     # "can't" negates nothing; the subject after the modal makes it a question even unmarked
     # ("can't you go any faster", "couldn't it be a bit higher" went the other way)
