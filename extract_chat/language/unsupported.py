@@ -505,7 +505,6 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
             out.append(noun)
     # "the vase further": the distance word is no part of the name ("vase further" beside "vase")
     out = [n for n in out if n.split()[-1] not in _DISTANCE_TAIL or len(n.split()) == 1]
-    out = [n for i, n in enumerate(out) if n not in out[:i]]
     return out
 
 
