@@ -69,6 +69,13 @@ from extract_chat.features.generate import generate_features
 from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
 from extract_chat.language.compound import MAX_PARTS, split_between_directions, split_clauses
+from extract_chat.language.discourse import (
+    join_word_compounds,
+    read_subject,
+    restore_clause_breaks,
+    strip_discourse,
+    unshout,
+)
 from extract_chat.language.encoder import CachedEncoder
 from extract_chat.language.intensity import (
     Modifiers,
@@ -421,14 +428,19 @@ class Matcher:
         read: list[tuple[str, tuple[str, ...]]] = []
         for text, scene in zip(texts, scenes, strict=True):
             if self.use_words:
+                text, shouted = unshout(text)
                 text, axes = read_axis_notation(text)
                 fixed, fixes = correct_typos(text, [o.name for o in scene.objects])
+                fixed, wrapped = strip_discourse(fixed)
+                fixed, subject = read_subject(fixed)
+                fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
                 fixed, labelled = read_axis_label(fixed)
                 fixed, opener, _ = strip_opener(fixed)
                 fixed, tag = strip_tag(fixed)
+                fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (axes, labelled, opener, tag, asked, prefaced) if n)
+                said = tuple(n for n in (shouted, axes, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in fixes) + said))
             else:
                 read.append((text, ()))

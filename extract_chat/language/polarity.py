@@ -105,7 +105,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"if\s+(?:it'?s|its|it\s+is|that'?s)\s+not\s+too\s+much\s+(?:trouble|bother|hassle)|" + POLITE_IF + r"|i\s+might\s+be\s+wrong|no\s+problem|not\s+a\s+problem|not\s+bad|careful|"
      # "up" = awake (before "all night" is read as a speed idiom), "down" = sad (before "kind of")
      r"(?:was|were|stayed|been|be|i'?m)\s+up\s+(?:all\s+night|late|till|until|early)|"
-     r"(?:feel|feels|feeling|felt|i'?m|i\s+am)\s+(?:a\s+bit\s+|so\s+|really\s+|kind\s+of\s+|sort\s+of\s+)?(?:down|low)|"
+     r"(?:feel|feels|feeling|felt|i'?m|i\s+am)\s+(?:(?:a\s+(?:bit|little|tad|touch)|so|really|kind\s+of|sort\s+of|kinda|slightly|rather|"
+     r"quite|pretty|very|a\s+wee\s+bit|somewhat|totally|well|bit)\s+)*(?:down|low)|"
      # "straight-up too slow": frankly, not a height
      r"straight-up|^straight\s+up(?=[,\s]+(?:too|so|the|it|this|that|way)\b)", None, 0),
     # a person who cannot reach is too far from it: "he can't reach the spoon" (the negation made it further)
@@ -605,7 +606,11 @@ _COMPLAINT = re.compile(
     r"perhaps|needed|wanted|used|is|was|as|thus|plus|less|this|yes)\b)"
     # ("need" is no past tense: "it need go more up" in learners' English went DOWN)
     r"(?!need\b)[a-z]{2,}(?:s|ed)\b"
-    r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were|\s+keep)\b|\bbe\s+any\b"
+    r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were)\b|\bbe\s+any\b"
+    # "you keep drifting left" says what it does; "could you keep away from the cup" asks
+    # (after a modal, "why don't", "please" or "if", "you keep" is a request or a condition)
+    r"|(?<!could\s)(?<!can\s)(?<!would\s)(?<!will\s)(?<!won't\s)(?<!can't\s)(?<!couldn't\s)(?<!wouldn't\s)"
+    r"(?<!don't\s)(?<!please\s)(?<!if\s)(?<!shall\s)(?<!should\s)(?<!might\s)\byou\s+keep\b"
     # "you" with a verb of straying or of seeming: what it does ("you drift right every time" went right)
     r"|(?:^|[,;:.!?]\s*|\b(?:and|but|so)\s+)you\s+(?:always\s+|still\s+|just\s+|really\s+|kind\s+of\s+|sort\s+of\s+)?"
     r"(?:seem(?:ed)?\s+to|tend\s+to|drift(?:ed)?|veer(?:ed)?|wander(?:ed)?|stray(?:ed)?|swerve[d]?|swung|hug(?:ged)?|"

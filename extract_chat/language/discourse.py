@@ -1,0 +1,189 @@
+"""Words around a request that change nothing: openers, thanks, run-on clauses, "the arm's".
+
+Why a module of its own: people wrap the same request in talk ("hey, ...", "ok so ...",
+"..., thanks") and text without punctuation ("it seems slow go quicker"). Each guard of the
+policy was written for the plain line, so each wrapping broke a different one: an opener hid
+a chit-chat line from its guard ("um lift looks fine to me" moved up), a missing comma made
+a complaint and its request one clause ("it stops short of his mouth come in closer" went
+further away), "the arm's" was not read like "it's" ("the arm's going at a glacial pace" went
+slower). The invariance check (`extract_chat.evaluation.invariance`) found these by
+rewording lines the policy gets right; this module undoes the rewording before any guard
+reads the line, so one fix serves every guard.
+
+Each function returns the text and a note for the result's `notes` (None when unchanged).
+"""
+
+from __future__ import annotations
+
+import re
+
+_OPENER_WORD = (
+    r"hey|hi|hello|oi|um+|uh+|uhm+|erm*|hmm+|mm+|oh|ah|look|listen|so|well|alright|all\s+right|"
+    r"ok(?:ay)?|k|yeah|honestly|seriously|basically|anyway|anyways|"
+    r"ok(?:ay)?\s+so|alright\s+so|so\s+yeah|right\s+so"
+)
+_OPENER = re.compile(
+    # a discourse word before a comma (or a dash, colon, ellipsis): "hey, ...", "ok so, ..."
+    rf"^\s*(?:(?:{_OPENER_WORD})\s*(?:,|\.\.\.|…|:|-|—|!)\s*)+"
+    # fillers that need no comma: "um go up", "ok so go up", "hey go up"
+    r"|^\s*(?:(?:hey|hi|oi|um+|uh+|uhm+|erm+|hmm+|ok(?:ay)?\s+so|alright\s+so|so\s+yeah)\s+)+",
+    re.IGNORECASE,
+)
+_TAIL = re.compile(
+    r"(?:[\s,.!]+(?:thanks(?:\s+a\s+lot|\s+so\s+much)?|thank\s+you(?:\s+so\s+much)?|thx|ty|cheers|ta|"
+    r"much\s+appreciated|appreciated|mate|buddy|pal))+\s*[.!]*\s*$",
+    re.IGNORECASE,
+)
+
+
+def strip_discourse(text: str) -> tuple[str, str | None]:
+    """(text without its opening discourse words and closing thanks, a note).
+
+    "hey, go up", "um go up", "ok so go up" and "go up, thanks" are "go up". Only what
+    carries no request is cut; the opening "right" (a direction or "OK": `speech_acts`),
+    "no" ("no, the other way" rejects the last change), "now", an opening "thanks" ("thanks,
+    back to it" is no order to go back) and "please" (a cue that a request follows) stay. Nothing is cut
+    when nothing would be left."""
+    out = text
+    m = _OPENER.match(out)
+    if m and out[m.end():].strip(" .!?,"):
+        out = out[m.end():]
+    m = _TAIL.search(out)
+    if m and out[:m.start()].strip(" .!?,"):
+        out = out[:m.start()].rstrip(" ,")
+    out = out.strip()
+    if out == text.strip():
+        return text, None
+    return out, f"read {text.strip()!r} as {out!r} (the words around the request change nothing)"
+
+
+# "the arm's going ..." is "it's going ...", "the arm's path" is a possessive
+_SUBJECT_IS = re.compile(
+    r"\b(?:the|this|that|your|our|my)\s+(?:robot\s+arm|robot|arm|machine|thing|bot)(?:'s|\s+is)\s+"
+    r"(?!(?:path|route|motion|movement|trajectory|speed|pace|arm|hand|gripper|tool|tip|end|elbow|wrist|base|"
+    r"spoon|way|line|course|position|height|own)\b)",
+    re.IGNORECASE,
+)
+
+
+def read_subject(text: str) -> tuple[str, str | None]:
+    """(text with "the arm's" / "the robot is" read as "it's", a note).
+
+    Every complaint frame of the policy starts with "it" ("it's too low", "it's going at a
+    glacial pace"); users name the arm instead. A possessive ("the arm's path") stays."""
+    out = _SUBJECT_IS.sub("it's ", text)
+    if out == text:
+        return text, None
+    return out, f"read {text!r} as {out!r}"
+
+
+# a new clause that gives an order: the verbs that start a correction
+_ORDER_VERB = (
+    r"go|come|get|keep|stay|give|pull|push|bring|raise|hurry|ease|tighten|liven|quicken|steer|nudge|shift|move|"
+    r"make|take|put|try|aim|"
+    # words that also describe ("it is slow", "it goes lower") start an order only with their particle
+    r"slow\s+(?:down|it|up)|speed\s+(?:up|it)|back\s+(?:off|away|it)|step\s+(?:on|it\s+up)|"
+    r"(?:lift|drop|lower)\s+(?:it|the|that|this)"
+)
+_CLAUSE_START = re.compile(rf"\s(?=(?:{_ORDER_VERB})\b)", re.IGNORECASE)
+# words after which an order verb continues the clause instead of starting one
+_GOVERNS = re.compile(
+    r"(?:\b(?:to|can|could|will|would|should|shall|must|may|might|do|does|did|don'?t|doesn'?t|didn'?t|won'?t|"
+    r"wouldn'?t|can'?t|couldn'?t|shouldn'?t|not|never|always|and|or|but|then|i|you|we|they|he|she|it|let|let'?s|"
+    r"'ll|'d|wanna|gonna|gotta|need|needs|want|wants|to|please|just|maybe|perhaps|make|makes|made|help|helps|"
+    r"the|a|an|some|any|no|much|way|bit|little|lot|tad|touch|slightly|even|still|too|so|than|of|and|or|"
+    r"very|really|rather|quite|pretty|kinda|kind|sort|sorta|more|less|go|come|get|keep|stay|move|"
+    r"i'?m|you'?re|we'?re|they'?re|i'?ll|you'?ll|it'?ll|there|here|let|lets|should've|would've)|\w+ly)\s*$",
+    re.IGNORECASE,
+)
+# a finite clause before the order: a subject and something said of it
+_SUBJECT = re.compile(
+    r"^\s*(?:(?:the|this|that|my|his|her|your|our)\s+\w+(?:\s+\w+)?|it|it'?s|its|he|she|they|you|you'?re|"
+    r"he'?s|she'?s|they'?re|there'?s|i'?m|i|we|we'?re|that'?s|this)\s+\w+",
+    re.IGNORECASE,
+)
+_PUNCTUATED = re.compile(r"[,;:.!?()\u2014\u2013]|\s-\s")
+
+
+def restore_clause_breaks(text: str) -> tuple[str, str | None]:
+    """(a run-on line with a comma where its order starts, a note).
+
+    "it stops short of his mouth come in closer" is "it stops short of his mouth, come in
+    closer": a statement, then an order. Read as one clause, the complaint frame claims the
+    order's direction word and flips it. Only a line without any punctuation is cut, only
+    before a verb that starts a correction, only when a subject and a verb come before it,
+    and never after a word that governs the verb ("you can get closer", "make it go")."""
+    if _PUNCTUATED.search(text.strip().rstrip(".!?")):
+        return text, None
+    cuts = []
+    for m in _CLAUSE_START.finditer(text):
+        left = text[:m.start()]
+        if len(left.split()) < 3 or _GOVERNS.search(left) or not _SUBJECT.match(left):
+            continue
+        if cuts and len(text[cuts[-1]:m.start()].split()) < 2:
+            continue
+        cuts.append(m.start())
+    if not cuts:
+        return text, None
+    out = text
+    for at in reversed(cuts):
+        out = out[:at].rstrip() + "," + out[at:]
+    return out, f"read the run-on line as {out!r}"
+
+
+_DIRECTION_PART = (
+    r"up|down|left|right|forward|forwards|back|backward|backwards|high|higher|low|lower|top|bottom|front|"
+    r"fast|faster|slow|slower|quick|quicker|near|far|close|closer|away|over|under|above|below|side"
+)
+# the other half of a compound that keeps it a direction or a speed ("left-hand side", "slow-moving")
+_KEEPS_DIRECTION = (
+    r"hand|side|sided|most|ward|wards|up|down|left|right|front|back|top|bottom|axis|direction|moving|going|paced|"
+    r"motion|mo|forward|forwards|backward|backwards|over|under|high|low|fast|slow|near|far|close|away|ish"
+)
+_COMPOUND = re.compile(r"\b([a-z]+)-([a-z]+)\b", re.IGNORECASE)
+_DIR = re.compile(rf"(?:{_DIRECTION_PART})", re.IGNORECASE)
+_KEEP = re.compile(rf"(?:{_KEEPS_DIRECTION})", re.IGNORECASE)
+
+
+def join_word_compounds(text: str, names: tuple[str, ...] | list[str] = ()) -> tuple[str, str | None]:
+    """(text with compounds like "forward-thinking" written as one word, a note).
+
+    "forward-thinking", "left-handed", "back-up", "high-speed", "up-to-date" hold a
+    direction word but name no direction; read word by word they moved the arm ("she is
+    left-handed" went left). A compound stays as it is when both halves are direction or
+    motion words, or one half makes it a direction ("left-hand side", "top-left",
+    "slow-moving", "far-away"), and inside a scene object's name ("the quick-ship crate")."""
+    joined = []
+    named = " ".join(n.lower() for n in names)
+
+    def one(m: re.Match) -> str:
+        a, b = m.group(1), m.group(2)
+        if m.group(0).lower() in named:
+            return m.group(0)
+        a_dir, b_dir = _DIR.fullmatch(a) is not None, _DIR.fullmatch(b) is not None
+        if not (a_dir or b_dir):
+            return m.group(0)
+        if (a_dir and _KEEP.fullmatch(b)) or (b_dir and _KEEP.fullmatch(a)):
+            return m.group(0)
+        joined.append(m.group(0))
+        return a + b
+
+    out = _COMPOUND.sub(one, text)
+    # "up-to-date", "down-to-earth": three parts, the first a direction word
+    out2 = re.sub(r"\b(up|down|back|over|high|low|left|right)-(to|and|of|in|on|the)-([a-z]+)\b",
+                  lambda m: (joined.append(m.group(0)), "".join(m.groups()))[1], out, flags=re.IGNORECASE)
+    if not joined:
+        return text, None
+    return out2, "read " + ", ".join(repr(j) for j in joined) + " as one word, not a direction"
+
+
+def unshout(text: str) -> tuple[str, str | None]:
+    """(a line typed in capitals, in lower case; a note).
+
+    "SLOWR DOWN" is "slowr down": shouting adds urgency, not meaning, but some phrase
+    readers are written for lower case ("SLOWR DOWN" also went down). Only a line that is
+    nearly all capitals is lowered; "go 5 cm towards the TV" keeps its name."""
+    letters = [c for c in text if c.isalpha()]
+    if len(letters) < 3 or sum(c.isupper() for c in letters) < 0.8 * len(letters):
+        return text, None
+    return text.lower(), "read the line in capitals as lower case"
