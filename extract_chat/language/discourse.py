@@ -102,6 +102,7 @@ _SUBJECT = re.compile(
     r"he'?s|she'?s|they'?re|there'?s|i'?m|i|we|we'?re|that'?s|this)\s+\w+",
     re.IGNORECASE,
 )
+_ASIDE_END = re.compile(r"\b(?:lol|lmao|haha+|hehe|btw|anyway|anyways|jk|tbh|imo|ngl)\b(?=\s)", re.IGNORECASE)
 _PUNCTUATED = re.compile(r"[,;:.!?()\u2014\u2013]|\s-\s")
 
 
@@ -123,6 +124,11 @@ def restore_clause_breaks(text: str) -> tuple[str, str | None]:
         if cuts and len(text[cuts[-1]:m.start()].split()) < 2:
             continue
         cuts.append(m.start())
+    # a texting aside ends its clause: "it's snowing outside lol anyway closer to the apple"
+    for m in _ASIDE_END.finditer(text):
+        if text[m.end():].strip() and len(text[:m.start()].split()) >= 2 and m.end() not in cuts:
+            cuts.append(m.end())
+    cuts.sort()
     if not cuts:
         return text, None
     out = text

@@ -1,0 +1,159 @@
+"""Invariance check: harmless rewordings of lines the policy gets right must keep the decision.
+
+Why: every blind set so far was read right on its template-like lines and wrong on the same
+request wrapped in talk ("hey, ...", "..., thanks"), typed without punctuation, in capitals,
+or with "the arm" for "it". A blind set samples such wrappings thinly; this check applies each
+one to every dev set line the policy already gets right and judges the reworded line against
+the SAME ground truth (`devset.judge`), so a rewording that changes the answer is counted,
+whichever way it goes. It measures robustness, not understanding: a policy that asks on
+everything passes it, which is why it is reported beside the dev set figures, never alone.
+
+Each rewording is applied only where it keeps the sentence natural and the meaning unchanged
+(a polite frame only on requests, "the arm" only for a leading "it").
+
+    python -m extract_chat.evaluation.invariance extract_chat/data/scope_report5.jsonl [--failures]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import sys
+from collections import Counter
+from collections.abc import Callable, Sequence
+from dataclasses import replace
+
+from extract_chat.evaluation.devset import DevCase, judge, load_devset
+
+_IMPERATIVE = re.compile(r"(?i)(?:go|move|keep|stay|get|make|slow|speed|bring|take|give|pull|push|raise|lower|lift|"
+                         r"drop|steer|swing|hurry|ease|back|shift|nudge)\b")
+
+
+def _lower_first(t: str) -> str:
+    return t[:1].lower() + t[1:]
+
+
+def _end(t: str) -> str:
+    return t.rstrip(" .!?")
+
+
+def _sub(pattern: str, repl: str) -> Callable[[DevCase], str | None]:
+    rx = re.compile(pattern, re.IGNORECASE)
+    return lambda c: rx.sub(repl, c.utterance) if rx.search(c.utterance) else None
+
+
+def _request(f: Callable[[str], str]) -> Callable[[DevCase], str | None]:
+    """Only on a line that is a request that starts with its verb ("go up" -> "could you go up")."""
+    return lambda c: f(c.utterance) if c.expect is not None and _IMPERATIVE.match(c.utterance) else None
+
+
+REWORDINGS: dict[str, Callable[[DevCase], str | None]] = {
+    "hey": lambda c: "hey, " + _lower_first(c.utterance),
+    "um": lambda c: "um " + _lower_first(c.utterance),
+    "ok so": lambda c: "ok so " + _lower_first(c.utterance),
+    "thanks": lambda c: _end(c.utterance) + ", thanks",
+    "!": lambda c: _end(c.utterance) + "!",
+    "capitals": lambda c: c.utterance.upper(),
+    "no punctuation": lambda c: (lambda t: t if t != c.utterance else None)(re.sub(r"[^\w\s'-]", "", c.utterance)),
+    "the arm": lambda c: re.sub(r"^(?i:it)\b", "the arm", c.utterance) if re.match(r"(?i)it\b", c.utterance) else None,
+    "slightly": _sub(r"\ba (?:bit|little)\b", "slightly"),
+    "a tad": _sub(r"\ba (?:bit|little)\b", "a tad"),
+    "do not": _sub(r"\bdon't\b", "do not"),
+    "it is": _sub(r"\bit's\b", "it is"),
+    "could you": _request(lambda t: "could you " + _lower_first(t)),
+    "please": _request(lambda t: _end(t) + " please"),
+    "just": _request(lambda t: "just " + _lower_first(t)),
+}
+"""Name -> rewording of a case (None where it does not apply)."""
+
+
+def reworded_cases(cases: Sequence[DevCase]) -> list[tuple[str, DevCase, DevCase]]:
+    """(rewording, original, reworded) for every rewording that applies to each case."""
+    out = []
+    for case in cases:
+        for name, reword in REWORDINGS.items():
+            text = reword(case)
+            if text and text != case.utterance:
+                out.append((name, case, replace(case, utterance=text)))
+    return out
+
+
+def check_invariance(matcher, cases: Sequence[DevCase]) -> dict:
+    """Per rewording: how many reworded right lines stay right, ask, or act otherwise.
+
+    Two model calls: the originals, then every rewording of the ones judged right."""
+    results = matcher.match_many([c.utterance for c in cases], [c.scene for c in cases])
+    right = [c for c, r in zip(cases, results, strict=True) if judge(c, r)["correct"]]
+    jobs = reworded_cases(right)
+    reworded = matcher.match_many([j[2].utterance for j in jobs], [j[2].scene for j in jobs])
+    n: Counter = Counter()
+    asked: Counter = Counter()
+    acted: Counter = Counter()
+    failures = []
+    for (name, case, new), result in zip(jobs, reworded, strict=True):
+        n[name] += 1
+        row = judge(new, result)
+        if row["correct"]:
+            continue
+        if row["asked"]:
+            asked[name] += 1
+        else:
+            acted[name] += 1
+        failures.append({"rewording": name, "original": case.utterance, "utterance": new.utterance,
+                         "acted": not row["asked"], "got": row["got"] or row["reason"]})
+    return {
+        "lines": len(cases), "right": len(right), "reworded": len(jobs),
+        "kept": len(jobs) - len(failures), "asked": sum(asked.values()), "acted_otherwise": sum(acted.values()),
+        "by_rewording": {k: {"n": n[k], "asked": asked[k], "acted_otherwise": acted[k]} for k in REWORDINGS if n[k]},
+        "failures": failures,
+    }
+
+
+def format_report(report: dict) -> str:
+    lines = [f"{'rewording':16} {'n':>6} {'asked':>6} {'acted otherwise':>16}"]
+    for name, row in report["by_rewording"].items():
+        lines.append(f"{name:16} {row['n']:>6} {row['asked']:>6} {row['acted_otherwise']:>16}")
+    total = report["reworded"]
+    lines.append("")
+    lines.append(f"{report['right']} of {report['lines']} lines right; {total} rewordings of them")
+    lines.append(f"decision kept: {report['kept'] / max(1, total):.1%}   asked instead: {report['asked']}   "
+                 f"acted otherwise (moved, or moved another way): {report['acted_otherwise']}")
+    return "\n".join(lines)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m extract_chat.evaluation.invariance",
+                                description=__doc__.split("\n")[0])
+    p.add_argument("paths", nargs="+", help="dev set files (JSON Lines)")
+    p.add_argument("--failures", action="store_true", help="list the rewordings that changed the decision")
+    p.add_argument("--json", action="store_true", help="print the report as JSON")
+    args = p.parse_args(argv)
+
+    from extract_chat.errors import UserInputError
+    from extract_chat.features.templates import load_pack
+    from extract_chat.language.encoder import default_encoder
+    from extract_chat.language.matcher import Matcher
+
+    try:
+        cases = [c for path in args.paths for c in load_devset(path)]
+    except UserInputError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    encoder = default_encoder()
+    matcher = Matcher(encoder, load_pack("manipulation", overlay=False))
+    report = check_invariance(matcher, cases)
+    encoder.save()
+    if args.json:
+        print(json.dumps(report, indent=1))
+        return 0
+    print(format_report(report))
+    if args.failures:
+        for f in report["failures"]:
+            mark = "MOVED" if f["acted"] else "asked"
+            print(f"  {mark} [{f['rewording']}] {f['utterance']!r}: got {f['got']}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
