@@ -43,6 +43,20 @@ def _sub(pattern: str, repl: str) -> Callable[[DevCase], str | None]:
     return lambda c: rx.sub(repl, c.utterance) if rx.search(c.utterance) else None
 
 
+_DIRECTION_WORD = re.compile(r"(?i)\b(?:higher|lower|left|right|forward|further|farther|closer|faster|slower|quicker|"
+                             r"away|nearer|backwards|upwards|downwards)\b")
+
+
+def _double_a_letter(t: str) -> str | None:
+    """A typing slip in the first direction word: its third letter doubled ("hiigher", "leftt")."""
+    m = _DIRECTION_WORD.search(t)
+    if m is None:
+        return None
+    w = m.group(0)
+    i = min(2, len(w) - 1)
+    return t[:m.start()] + w[:i + 1] + w[i] + w[i + 1:] + t[m.end():]
+
+
 def _request(f: Callable[[str], str]) -> Callable[[DevCase], str | None]:
     """Only on a line that is a request that starts with its verb ("go up" -> "could you go up")."""
     return lambda c: f(c.utterance) if c.expect is not None and _IMPERATIVE.match(c.utterance) else None
@@ -61,7 +75,12 @@ REWORDINGS: dict[str, Callable[[DevCase], str | None]] = {
     "a tad": _sub(r"\ba (?:bit|little)\b", "a tad"),
     "do not": _sub(r"\bdon't\b", "do not"),
     "it is": _sub(r"\bit's\b", "it is"),
+    "it's": _sub(r"\bit is\b", "it's"),
+    "doubled letter": lambda c: _double_a_letter(c.utterance),
     "could you": _request(lambda t: "could you " + _lower_first(t)),
+    "please first": _request(lambda t: "please " + _lower_first(t)),
+    "now": _request(lambda t: _end(t) + " now"),
+    ", ok?": _request(lambda t: _end(t) + ", ok?"),
     "please": _request(lambda t: _end(t) + " please"),
     "just": _request(lambda t: "just " + _lower_first(t)),
 }
