@@ -37,10 +37,15 @@ _SIDE = re.compile(r"^(?P<pre>(?:(?:a|just\s+a)\s+)?(?:bit|little|tad|touch|lot|
                    r"thanks|than\s+now|than\s+that|than\s+before))*)$", re.IGNORECASE)
 
 
+# a request wrapped around the note: "please speed: lower", "speed: lower now", "speed: lower, ok?"
+_POLITE_WRAP = re.compile(r"^\s*(?:(?:please|pls|just|could\s+you|can\s+you|would\s+you)\s+)+|"
+                          r"(?:\s+(?:now|please|pls)|\s*,\s*(?:ok(?:ay)?|right|yeah)\s*\?)+\s*[.!?]*\s*$", re.IGNORECASE)
+
+
 def read_axis_label(text: str) -> tuple[str, str | None]:
     """(the line as a request on the label's axis, a note) or (text, None) when it is no
     terse label note."""
-    m = _LABEL.match(text)
+    m = _LABEL.match(_POLITE_WRAP.sub("", text))
     if m is None:
         return text, None
     side = _SIDE.match(m.group("side").strip())

@@ -420,13 +420,18 @@ class Matcher:
         originals = [clean_utterance(u) for u in utterances]
         lasts = list(last_objects) if last_objects is not None else [None] * len(originals)
         worded = [reword_clearance(t) if self.use_words else t for t in originals]
+        # typos first: the pronoun and reference readers look for direction and object words too
+        # ("the lamp is too bright, keep awaay from it" did not bind "it" to the lamp)
+        early = [correct_typos(unshout(t)[0], [o.name for o in s.objects]) if self.use_words else (t, ())
+                 for t, s in zip(worded, scenes, strict=True)]
+        worded = [t if not fixes else fixed for t, (fixed, fixes) in zip(worded, early, strict=True)]
         inline = [_pronoun_in_line(t, [o.name for o in s.objects]) if self.use_words else None
                   for t, s in zip(worded, scenes, strict=True)]
         worded = [t if i is None else i[0] for t, i in zip(worded, inline, strict=True)]
         refs = [self._reference(t, s, last) for t, s, last in zip(worded, scenes, lasts, strict=True)]
         texts = [r.text for r in refs]
         read: list[tuple[str, tuple[str, ...]]] = []
-        for text, scene in zip(texts, scenes, strict=True):
+        for text, scene, (_, early_fixes) in zip(texts, scenes, early, strict=True):
             if self.use_words:
                 text, shouted = unshout(text)
                 text, axes = read_axis_notation(text)
@@ -441,7 +446,7 @@ class Matcher:
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
                 said = tuple(n for n in (shouted, axes, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
-                read.append((fixed, tuple(f"typo: {f.explain()}" for f in fixes) + said))
+                read.append((fixed, tuple(f"typo: {f.explain()}" for f in (*early_fixes, *fixes)) + said))
             else:
                 read.append((text, ()))
         plans = [self._plan(t, scene) if self.use_words else [t] for (t, _), scene in zip(read, scenes, strict=True)]
@@ -454,8 +459,8 @@ class Matcher:
         vectors = self.encoder.encode_query(batch) if batch else []
         results = []
         row = 0
-        for (fixed, typo_notes), parts, scene, original, reworded, ref, last, said_inline in zip(
-            read, plans, scenes, originals, worded, refs, lasts, inline, strict=True
+        for (fixed, typo_notes), parts, scene, original, reworded, ref, last, said_inline, (typed, _) in zip(
+            read, plans, scenes, originals, worded, refs, lasts, inline, early, strict=True
         ):
             whole = vectors[row][None, :]
             row += 1
@@ -470,7 +475,7 @@ class Matcher:
                 result = replace(result, notes=(*typo_notes, *result.notes))
             if said_inline is not None:
                 result = replace(result, notes=(said_inline[1], *result.notes))
-            if reworded != original:
+            if reworded not in (original, typed):  # typos alone are said by their own notes
                 result = replace(result, notes=(f"read {original!r} as {reworded!r}", *result.notes))
             results.append(replace(result, utterance=original) if original != result.utterance else result)
         return results
