@@ -8,6 +8,9 @@ the SAME ground truth (`devset.judge`), so a rewording that changes the answer i
 whichever way it goes. It measures robustness, not understanding: a policy that asks on
 everything passes it, which is why it is reported beside the dev set figures, never alone.
 
+Beside the rewordings that must keep the decision, negations that must change it: "don't" put
+before a right one-feature request must not be done as said (asking or the opposite both pass).
+
 Each rewording is applied only where it keeps the sentence natural and the meaning unchanged
 (a polite frame only on requests, "the arm" only for a leading "it").
 
@@ -87,6 +90,23 @@ REWORDINGS: dict[str, Callable[[DevCase], str | None]] = {
 """Name -> rewording of a case (None where it does not apply)."""
 
 
+NEGATIONS: dict[str, Callable[[str], str]] = {
+    "don't": lambda t: "don't " + _lower_first(t),
+    "please don't": lambda t: "please don't " + _lower_first(t),
+    "never": lambda t: "never " + _lower_first(t),
+    "do not": lambda t: "do not " + _lower_first(t),
+}
+"""Name -> a negated order made of a right one-feature request: it must NOT do what the
+request did (asking, or the opposite way, both pass; doing it as said fails)."""
+
+
+def negated_cases(cases: Sequence[DevCase]) -> list[tuple[str, DevCase, DevCase]]:
+    """(negation, original, negated) for the one-feature requests that start with their verb."""
+    return [(name, c, replace(c, utterance=negate(c.utterance)))
+            for c in cases if c.expect is not None and len(c.expect) == 1 and _IMPERATIVE.match(c.utterance)
+            for name, negate in NEGATIONS.items()]
+
+
 def reworded_cases(cases: Sequence[DevCase]) -> list[tuple[str, DevCase, DevCase]]:
     """(rewording, original, reworded) for every rewording that applies to each case."""
     out = []
@@ -101,11 +121,20 @@ def reworded_cases(cases: Sequence[DevCase]) -> list[tuple[str, DevCase, DevCase
 def check_invariance(matcher, cases: Sequence[DevCase]) -> dict:
     """Per rewording: how many reworded right lines stay right, ask, or act otherwise.
 
-    Two model calls: the originals, then every rewording of the ones judged right."""
+    Three model calls: the originals, every rewording of the ones judged right, and every
+    negated order made of them (`NEGATIONS`)."""
     results = matcher.match_many([c.utterance for c in cases], [c.scene for c in cases])
     right = [c for c, r in zip(cases, results, strict=True) if judge(c, r)["correct"]]
     jobs = reworded_cases(right)
     reworded = matcher.match_many([j[2].utterance for j in jobs], [j[2].scene for j in jobs])
+    negated = negated_cases(right)
+    negated_results = matcher.match_many([j[2].utterance for j in negated], [j[2].scene for j in negated])
+    done_as_said = [
+        {"negation": name, "original": case.utterance, "utterance": new.utterance,
+         "got": [f.feature.id for f in result.features]}
+        for (name, case, new), result in zip(negated, negated_results, strict=True)
+        if not result.needs_clarification and case.expect[0] in [f.feature.id for f in result.features]
+    ]
     n: Counter = Counter()
     asked: Counter = Counter()
     acted: Counter = Counter()
@@ -126,6 +155,7 @@ def check_invariance(matcher, cases: Sequence[DevCase]) -> dict:
         "kept": len(jobs) - len(failures), "asked": sum(asked.values()), "acted_otherwise": sum(acted.values()),
         "by_rewording": {k: {"n": n[k], "asked": asked[k], "acted_otherwise": acted[k]} for k in REWORDINGS if n[k]},
         "failures": failures,
+        "negated": len(negated), "negated_done_as_said": done_as_said,
     }
 
 
@@ -138,6 +168,8 @@ def format_report(report: dict) -> str:
     lines.append(f"{report['right']} of {report['lines']} lines right; {total} rewordings of them")
     lines.append(f"decision kept: {report['kept'] / max(1, total):.1%}   asked instead: {report['asked']}   "
                  f"acted otherwise (moved, or moved another way): {report['acted_otherwise']}")
+    lines.append(f"negated orders ('don't' + a right request), {report['negated']}: done as said anyway: "
+                 f"{len(report['negated_done_as_said'])}")
     return "\n".join(lines)
 
 
@@ -171,6 +203,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         for f in report["failures"]:
             mark = "MOVED" if f["acted"] else "asked"
             print(f"  {mark} [{f['rewording']}] {f['utterance']!r}: got {f['got']}")
+        for f in report["negated_done_as_said"]:
+            print(f"  DONE AS SAID [{f['negation']}] {f['utterance']!r}: got {f['got']}")
     return 0
 
 

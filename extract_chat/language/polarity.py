@@ -772,6 +772,15 @@ _PEDAL_IDIOM = re.compile(r"throttle|floor\s+it|foot\s+down|step\s+on\s+it|\bgas
 "we haven't got all day"): said after a negation, the line is unsure."""
 _NEGATED_IDIOM_CUE = re.compile(r"(?:not|no|never|don'?t|doesn'?t|didn'?t|won'?t|shouldn'?t|mustn'?t|n't)\b", re.IGNORECASE)
 """The negations that make a speed idiom after them unsure (not "too", "less", "stop")."""
+_NEGATED_ORDER = re.compile(
+    r"(?:^|[,;:.!?]\s*|\b(?:and|but|so|then|ok(?:ay)?|now)\s+)(?:(?:please|just|and|but|so|now)\s+)*"
+    r"(?:don'?t|do\s+not|never|dont|(?:there'?s\s+)?no\s+(?:need|point|reason)\s+(?:to|for|in)|needn'?t|(?:don'?t|do\s+not)\s+bother)",
+    re.IGNORECASE,
+)
+"""A negation that opens an order ("please don't ...", "never ...", "no need to ...")."""
+_CONTACT = re.compile(r"\b(?:hit|hits|graz|knock|bump|scrap|touch|clip|brush|smash|crash|ram|whack|bash|collid|spill|"
+                      r"tip|topple|nick|scratch|ding)\w*", re.IGNORECASE)
+"""Contact or harm in an idiom: unwanted whether said or negated ("don't hit the bowl" is further)."""
 _PRAISE = re.compile(r"\b(?:nicely|(?<!as\s)well|perfectly|fine|correctly|properly|beautifully|great|good|right\s+now\s+is\s+fine)\b")
 """Praise in a description ("it goes up nicely", "it avoids the cup well"): what it
 describes is wanted, so its direction words ask for no change either way."""
@@ -1172,6 +1181,16 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 and _NEGATED_IDIOM_CUE.match(text[n_start:n_end]) for n_start, n_end in negations):
             # a speed idiom said negated ("don't go full throttle", "no need to floor it"): its
             # meaning holds inside the idiom, so the line is unsure, not faster (both went faster)
+            hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+            hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+            continue
+        if fixed and any(
+                n_end <= start and clause[n_start] == c and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS
+                and _NEGATED_ORDER.search(text[:n_end]) and _NEGATED_ORDER.search(text[:n_end]).end() == n_end
+                and not re.match(r"\s*be\b", text[n_end:start]) for n_start, n_end in (*negations, *soft)) \
+                and not re.match(r"(?:too|way\s+too|far\s+too|so|that)\s", text[start:end]) and not _CONTACT.search(text[start:end]):
+            # a negated order holding an idiom ("don't hurry it along", "never give the bowl a wide
+            # berth"): the idiom keeps its way inside, so the line asks (both were done as said)
             hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
             hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
             continue
