@@ -172,6 +172,28 @@ def amount_records(steps, plan_before, plan_after, positions_before=None, *, sta
     return out
 
 
+def factor_out_of_reach(records: Sequence[dict]) -> str | None:
+    """Why a speed factor the robot can do almost none of is refused, or None: the part of it
+    reached, on the factor's own (log) scale, is below `MIN_SHRUNK_FRACTION`, as for a length.
+    "go 50 times faster" ran x1.26 and said "capped": 6% of the change asked is not that
+    change capped, it is another request. Factors up to about x3 the demo's xArm6 reaches
+    at x1.26 (21% of the way) stay applied and capped, with the reason."""
+    for rec in records:
+        asked, reached = rec.get("asked"), rec.get("reached")
+        if rec.get("kind") != "speed_factor" or not rec.get("capped") or not asked or not reached:
+            continue
+        if asked <= 0 or reached <= 0 or abs(np.log(asked)) < 1e-9:
+            continue
+        part = np.log(reached) / np.log(asked)
+        if part < MIN_SHRUNK_FRACTION:
+            way = "faster" if asked > 1 else "slower"
+            most = f"x{reached:.2f}" if abs(reached - 1) > 5e-3 else "no change at all"
+            return (f"x{asked:.3g} {way} is far beyond what the robot can do here: the most it reaches is {most} "
+                    f"({rec.get('why') or ROBOT_CAP_WHY}), {100 * max(part, 0):.0f}% of that change; say a factor it "
+                    f"can do, e.g. 'x{max(reached, 1.05) if asked > 1 else min(reached, 0.95):.2f} {way}'")
+    return None
+
+
 NOTHING_DONE = {"shift": 0.0, "distance_change": 0.0, "speed_change": 0.0, "speed_factor": 1.0}
 """What a refused amount reached, by kind: nothing changed (a minimum distance has no
 such value: the path's closest approach, unchanged, is in the reply when it matters)."""

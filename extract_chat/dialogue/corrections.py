@@ -214,6 +214,12 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
                              amounts=amounts.refused_records(applied.steps, overshoot), **context)
     records = amounts.amount_records(applied.steps, before.plan, plan, before.trajectory.positions,
                                      asked_factors=asked_factors)
+    beyond = amounts.factor_out_of_reach(records)
+    if beyond is not None:  # "go 50 times faster": not that change capped, nothing like it
+        return session.reply("refused", f"I can't do that: {beyond}. I kept the previous trajectory.",
+                             match=result, utterance=text, decision="refused", reason="factor out of reach", kind=kind,
+                             effect=applied.effect, answer_to=answer_to, features=features, notes=[beyond],
+                             amounts=amounts.refused_records(applied.steps, beyond), **context)
     for rec in records:  # the amounts the robot stage made smaller: asked as said, reached as done
         if rec.get("feature") in asked_by_feature and rec["kind"] in ("shift", "distance_change"):
             asked = asked_by_feature[rec["feature"]]

@@ -227,7 +227,7 @@ _TAKE_BACK_WORDS = _INTENSITY_WORDS | {"too", "much", "far", "many", "big", "str
 _PERCENT_MORE = re.compile(
     r"(?:(?:and|please|then|so|ok|okay|just|now|yet|go)\s+)*(?P<cue>another|a\s+further|an\s+extra|further|more|"
     r"again)?\s*(?:by\s+)?(?P<p>\d+(?:[.,]\d+)?)\s*(?:%|percent|per\s+cent)(?:\s+(?P<cue2>more|again|further|extra))?"
-    r"(?:\s+please)?")
+    r"(?:\s+(?:on\s+top(?:\s+of\s+(?:that|it))?|please))*")
 """A speed follow-up in per cent: "another 20%", "20% more", "a further 10 percent"."""
 
 
@@ -383,6 +383,65 @@ in effect, on top."""
 def _again_k(hit: re.Match) -> float:
     word = " ".join((hit.group("k") or hit.group("k2") or "half").split())
     return 0.5 if word == "half" else _FRACTION_K.get(word) or _FRACTION_K["a " + word]
+_PART_WORD = (r"(?:half|(?:a|one)\s+(?:third|quarter|fifth|tenth)|two\s+thirds|three\s+quarters"
+              r"|\d{1,2}\s*(?:%|percent|per\s+cent))")
+_PART_WORD_RE = re.compile(r"\b(?P<part>half|(?:a|one)\s+(?:third|quarter|fifth|tenth)|two\s+thirds|three\s+quarters"
+                           r"|(?P<pc>\d{1,2})\s*(?:%|percent|per\s+cent))")
+_PART_OF = r"(?:\s+of)?(?:\s+(?:that|it|this|the\s+(?:last\s+)?(?:change|step|move|one)|my\s+last\s+(?:change|one)))?"
+_UNDO_PART = re.compile(
+    r"^(?:(?:ok|okay|so|please|now|then|and|just|hmm|actually|no|maybe|can\s+you|could\s+you)\s+)*"
+    rf"(?:(?:undo|revert|reverse|cancel|remove|drop|take\s+back|back\s+out|roll\s+back|give\s+back)\s+{_PART_WORD}{_PART_OF}"
+    rf"|take\s+{_PART_WORD}{_PART_OF}\s+back|(?:undo|take\s+back|revert)\s+(?:that|it|this)\s+by\s+{_PART_WORD})"
+    r"(?:\s+(?:please|again))*$")
+"""A part of the change in effect taken back: "undo half of that", "take back a third of it",
+"take half of it back", "roll back 50% of that". "take back half of it" moved the arm BACK
+("back" read as a direction): the words name a part of the last change, never a way. The
+change is made (1 - part) as big, one history entry instead of it."""
+_PARTS_K = {"half": 0.5, "third": 1 / 3, "quarter": 0.25, "fifth": 0.2, "tenth": 0.1, "two thirds": 2 / 3,
+            "three quarters": 0.75}
+
+
+def _undo_part_k(line: re.Match) -> float | None:
+    """The part of the change a `_UNDO_PART` line takes back (0 < part < 1), or None."""
+    hit = _PART_WORD_RE.search(line.group(0))
+    if hit is None:
+        return None
+    if hit.group("pc"):
+        part = float(hit.group("pc")) / 100
+    else:
+        word = " ".join(hit.group("part").split())
+        part = _PARTS_K.get(word) or _PARTS_K.get(word.split()[-1])
+    return part if part is not None and 0 < part < 1 else None
+
+
+_SPEED_SCALE_AGAIN = re.compile(
+    r"^(?:(?:ok|okay|so|please|now|then|and|just|yes|now)\s+)*(?:(?:let's|lets)\s+)?"
+    r"(?P<k>halve|double|triple|quarter)\s+(?:it|that|this|(?:the|its|your)\s+(?:speed|pace|velocity|tempo))"
+    r"(?:\s+(?:again|once\s+more|one\s+more\s+time|a\s+second\s+time))+(?:\s+please)?$")
+"""A speed scaled again: "halve it again" after "slow down to half speed" is x0.5 more (it was
+refused as out of scope), "double it again" after "twice as fast" x2 more. "Again" says the last
+change was such a scaling, so the way must agree with the change in effect, else it is asked."""
+_SPEED_SCALE_K = {"halve": 0.5, "double": 2.0, "triple": 3.0, "quarter": 0.25}
+
+
+def _speed_scale_again(text: str, hit: re.Match, last: Change | None) -> Resolution:
+    """`_SPEED_SCALE_AGAIN`: the factor on top of a change of speed whose way it agrees with."""
+    k = _SPEED_SCALE_K[hit.group("k")]
+    if last is None:
+        return Resolution("nothing", "scale", explanation="there is no change to repeat yet")
+    speeds = [m for m in last.matches if m.feature.template.deformation == "speed"]
+    if not speeds or len(speeds) != len(last.matches) or any((_speed_sign(m) > 0) != (k > 1) for m in speeds):
+        return Resolution("ask_amount", "scale", resolved_from=last.turn_index, reason="amount",
+                          explanation=f"{text!r} after {_say(last.matches)} (turn {last.turn_index + 1}) is not clear: "
+                                      f"say the speed, e.g. '{'twice as fast' if k > 1 else 'half the speed'}', "
+                                      "or a distance, e.g. '2 cm more'")
+    words = f"x{k:g}"
+    matches = tuple(replace(m, factor=k, amount=None, min_distance=None, intensity=1.0, text=text, amount_words=words,
+                            amount_note="") for m in speeds)
+    return Resolution("apply", "repeat", matches, last.turn_index,
+                      f"{text!r} repeats: {_say(matches)} by {words} (turn {last.turn_index + 1})")
+
+
 _SCALED_AGAIN = re.compile(
     r"^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*(?:(?:the\s+)?same\s+(?:again|thing)|again|do\s+(?:it|that|this)"
     r"\s+again|once\s+more|repeat\s+(?:it|that|this))\s+(?:but\s+)?(?P<k>twice|double|three\s+times|triple|half)"
@@ -569,7 +628,8 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
     if speed is not None:
         return speed
     percent = _PERCENT_MORE.fullmatch(norm)
-    percent = percent if percent and (percent.group("cue") or percent.group("cue2")) else None
+    percent = percent if percent and (percent.group("cue") or percent.group("cue2")
+                                      or re.search(r"\bon\s+top\b", norm)) else None
     if percent and last is not None and all(m.feature.template.deformation == "speed" for m in last.matches):
         # "another 20%" after "20% slower": the speed change again, by that many per cent
         p = float(percent.group("p").replace(",", ".")) / 100
@@ -587,6 +647,19 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                           explanation=f"'{words}' of what, and which way? Say e.g. '{words} faster' or "
                                       f"'{words} slower' for the speed, or a distance, e.g. '5 cm lower'",
                           reason="amount_no_direction")
+    undo_part = _UNDO_PART.fullmatch(norm)
+    k = None if undo_part is None else _undo_part_k(undo_part)
+    if k is not None:  # "undo half of that": the change made (1 - part) as big, instead of it
+        if last is None:
+            return Resolution("nothing", "take_back", explanation="there is no change to take back yet")
+        if any(m.min_distance is not None for m in last.matches):
+            return Resolution("nothing", "take_back", resolved_from=last.turn_index,
+                              explanation=f"{quoted} of a minimum distance is not clear; say the distance, "
+                                          "e.g. 'at least 10 cm'")
+        return _scale_change(text, last, 1 - k, on_top=False)
+    speed_again = _SPEED_SCALE_AGAIN.fullmatch(norm)
+    if speed_again:
+        return _speed_scale_again(text, speed_again, last)
     again = _SCALED_AGAIN.fullmatch(norm)
     if again:
         if last is None:

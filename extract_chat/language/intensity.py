@@ -58,9 +58,10 @@ _LARGE_RE = re.compile(rf"\b(?:{_LARGE})\b", re.IGNORECASE)
 _UNITS_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven",
                 "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen")
 _TENS_WORDS = ("twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety")
-_CARDINAL = (rf"(?:{'|'.join(_TENS_WORDS)})(?:[\s-]+(?:{'|'.join(_UNITS_WORDS[1:10])}))?"
+_CARDINAL = (r"(?:a|one)\s+hundred|"
+             rf"(?:{'|'.join(_TENS_WORDS)})(?:[\s-]+(?:{'|'.join(_UNITS_WORDS[1:10])}))?"
              rf"|(?:{'|'.join(sorted(_UNITS_WORDS, key=len, reverse=True))})")
-"""A number in words, nought to ninety-nine ("five", "twenty-five", "thirty two")."""
+"""A number in words, nought to ninety-nine ("five", "twenty-five", "thirty two"), and "a hundred"."""
 _VULGAR = {"½": 0.5, "¼": 0.25, "¾": 0.75, "⅓": 1 / 3, "⅔": 2 / 3, "⅛": 0.125}
 _DIGITS = (r"\d+\s+\d+/\d+(?![\d/])|\d*[½¼¾⅓⅔⅛]|"
            r"\d{1,3}(?:,\d{3})+(?![\d,])|\d+,\d{1,2}(?![\d,])|\d+/\d+|\d+(?:\.\d+)?|\.\d+")
@@ -76,7 +77,7 @@ _POINT = (rf"(?:(?:{_CARDINAL}|nought|oh)\s+point(?:\s+{_DIGIT_WORD})+"
 point one more")."""
 _PARTS = {"tenth": 0.1, "tenths": 0.1, "hundredth": 0.01, "hundredths": 0.01, "fifth": 0.2, "fifths": 0.2,
           "quarter": 0.25, "quarters": 0.25, "third": 1 / 3, "thirds": 1 / 3}
-_PART = rf"(?:(?:{_CARDINAL}|an?)\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse=True))})\b)"
+_PART = rf"(?:(?:{_CARDINAL}|an?|a\s+couple\s+of)\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse=True))})\b)"
 """A fraction in words: "two tenths", "a quarter" (a speed factor when it says which way
 first: "a third slower")."""
 _NUMERAL = rf"(?:{_POINT}|{_PART}|(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
@@ -111,10 +112,15 @@ _VAGUE_RE = re.compile(rf"(?<![\w.])(?P<num>a\s+few|several|a\s+number\s+of|some
 _SPEED_UNIT_RE = re.compile(
     rf"(?<![\w.])(?P<num>{_NUMERAL}|an?)\s*-?\s*(?P<unit>{_UNIT_RE})\s*(?:/\s*s(?:ec)?\b|per\s+sec(?:ond)?\b|an?\s+sec(?:ond)?\b)",
     re.IGNORECASE)
-_INCH_RE = re.compile(rf"(?<![\w.])(?P<num>{_DIGITS})(?:in\b|\s*in(?=\s*(?:[.,;!?]|$)|\s+(?:and|then|higher|lower|up|"
-                      r"down|left|right|forward|back|more|further|closer|away)\b))", re.IGNORECASE)
-"""Inches as "in": only glued to the number ("2in") or where "in" cannot start a phrase
-("up 2 in", "2 in higher"; not "2 in the middle")."""
+_IN_PHRASE = (r"(?:the|a|an|this|that|these|those|my|your|his|her|its|our|their|front|between|each|every|all|"
+              r"one|two|three|four|five|order|case|total|line|place|half|fact|general|particular|which|what|some|any|"
+              r"it|there|here|steps?|stages?|parts?|goes|go|turn|turns|time|seconds?|secs?|a\s+row|mind|\d)")
+"""Words "in" takes as a preposition ("2 in the middle", "3 in total", "2 in steps")."""
+_INCH_RE = re.compile(rf"(?<![\w.])(?P<num>{_DIGITS})(?:in\b|\s*in(?=\s*(?:[.,;!?]|$)|\s+(?!{_IN_PHRASE}\b)[a-z]))",
+                      re.IGNORECASE)
+"""Inches as "in": glued to the number ("2in"), or where "in" does not start a phrase: at the end,
+before punctuation or any word a preposition "in" does not take ("up 2 in", "2 in higher", "back
+2.5 in please": it asked "2.5 what?"; not "2 in the middle", "3 in total")."""
 _LENGTH_RE = re.compile(rf"(?<![\w.])(?P<num>{_WORDS})\s*-?\s*(?:(?P<more>more|extra)\s+)?(?P<unit>{_UNIT_RE})"
                         rf"(?P<half>{_HALF})?", re.IGNORECASE)
 """A length: "5 cm", "five centimetres", "half an inch", "an inch and a half", and in a
@@ -132,6 +138,12 @@ _RELATIVE_DISTANCE_RE = re.compile(
 """A factor of a distance or height ("twice as far from the cup", "halve the distance"):
 asked about, since the features change a distance by an amount."""
 _SPEED_NOUN = r"(?:speed|pace|velocity|tempo)"
+_OWNER = (r"(?:(?:the|its|it'?s|your|his|her|their|our|my|this|that|overall|current|normal|original|usual|present|"
+          r"(?:the\s+)?(?:robot|arm|gripper|motion|movement)s?|(?:the\s+)?[a-z]+'s)\s+)*")
+"""Whose speed, said before the noun ("double its speed", "halve the robot's pace", "triple your
+current speed"): one group for every speed-noun pattern ("double its speed" was asked "which
+way?" and "double its pace" refused, since only "the" was allowed there)."""
+_SPEED_NP = rf"{_OWNER}{_SPEED_NOUN}"
 _FRACTIONS = {"half": 0.5, "a half": 0.5, "one half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25,
               "one quarter": 0.25, "quarter": 0.25, "a fifth": 0.2, "a tenth": 0.1, "two thirds": 2 / 3,
               "three quarters": 0.75, "three-quarters": 0.75, "three quarter": 0.75, "three-quarter": 0.75}
@@ -139,15 +151,15 @@ _FRACTION = "|".join(sorted((re.escape(k).replace(r"\ ", r"\s+") for k in _FRACT
 _NOT_A_CHANGE_NOUN = r"(?!\s*(?:increase|boost|gain|reduction|decrease|drop|cut|change|up|down)\b)"
 _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"\b(?:twice|double)\s+(?:as\s+)?(?:{_FAST})(?:\s+as\s+(?:now|before|that))?\b"
-                rf"|\b(?:twice|double)\s+(?:the\s+)?{_SPEED_NOUN}\b", re.I), 2.0),
-    (re.compile(rf"\b(?:triple|treble|thrice)\s+(?:the\s+)?{_SPEED_NOUN}\b|\bthrice\s+as\s+(?:{_FAST})\b", re.I), 3.0),
+                rf"|\b(?:twice|double)\s+{_SPEED_NP}\b", re.I), 2.0),
+    (re.compile(rf"\b(?:triple|treble|thrice)\s+{_SPEED_NP}\b|\bthrice\s+as\s+(?:{_FAST})\b", re.I), 3.0),
     (re.compile(rf"\b(?:twice|double)\s+as\s+(?:{_SLOW})\b", re.I), 0.5),
-    (re.compile(rf"\bhalve\s+(?:the\s+|its\s+|your\s+)?{_SPEED_NOUN}\b", re.I), 0.5),
+    (re.compile(rf"\bhalve\s+{_SPEED_NP}\b", re.I), 0.5),
     # "cut the speed in half" (the factor was dropped: a plain slower x0.67 was applied)
-    (re.compile(rf"\b(?:cut|drop|reduce|bring|take|knock|slash)\s+(?:the\s+|its\s+|your\s+)?{_SPEED_NOUN}\s+"
+    (re.compile(rf"\b(?:cut|drop|reduce|bring|take|knock|slash)\s+{_SPEED_NP}\s+"
                 rf"(?:down\s+)?(?:in|by)\s+(?:a\s+)?half\b", re.I), 0.5),
     (re.compile(rf"\bhalf\s+again\s+as\s+(?:{_FAST})\b", re.I), 1.5),
-    (re.compile(rf"\bhalf\s+(?:the\s+)?(?:{_SPEED_NOUN}|as\s+(?:{_FAST}))\b", re.I), 0.5),
+    (re.compile(rf"\bhalf\s+(?:{_SPEED_NP}|as\s+(?:{_FAST}))\b", re.I), 0.5),
     # "a third as fast", "two thirds as quick": the new speed as a fraction of the old
     (re.compile(rf"\b(?P<frac>{_FRACTION})\s+as\s+(?:{_FAST})\b", re.I), "fraction_of"),
     # "take twice as long", "in half the time", "three times the time": a factor of the
@@ -157,18 +169,18 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
                 rf"(?P<n>twice|double|triple|thrice|half|{_FRACTION}|{_NUMERAL}\s*(?:x|times))\s+"
                 r"(?:as\s+long|(?:of\s+)?the\s+(?:time|duration))\b", re.I), "duration"),
     # "at a quarter of the speed", "three-quarter speed": the new speed as a fraction of the old
-    (re.compile(rf"\b(?P<frac>{_FRACTION})\s+(?:of\s+)?(?:the\s+|its\s+)?(?:current\s+|normal\s+|original\s+)?"
-                rf"{_SPEED_NOUN}\b{_NOT_A_CHANGE_NOUN}", re.I), "fraction_of"),
+    (re.compile(rf"\b(?P<frac>{_FRACTION})\s+(?:of\s+)?"
+                rf"{_SPEED_NP}\b{_NOT_A_CHANGE_NOUN}", re.I), "fraction_of"),
     # "a third slower", "a quarter faster": the speed changes by that fraction
     (re.compile(rf"\b(?P<frac>{_FRACTION})\s+(?P<dir>{_FAST}|{_SLOW})\b", re.I), "fraction"),
     (re.compile(rf"(?<![\w.]){_TIMES}\s+(?:as\s+)?(?P<dir>{_FAST}|{_SLOW})\b", re.I), "times"),
     # "three times the speed", "at 2x speed": the new speed in multiples of the old
-    (re.compile(rf"(?<![\w.]){_TIMES}\s+(?:the\s+|its\s+)?(?:current\s+|normal\s+)?{_SPEED_NOUN}\b{_NOT_A_CHANGE_NOUN}",
+    (re.compile(rf"(?<![\w.]){_TIMES}\s+{_SPEED_NP}\b{_NOT_A_CHANGE_NOUN}",
                 re.I), "times_of"),
     (re.compile(rf"\b(?:by\s+)?a\s+factor\s+of\s+(?P<n>{_NUMERAL}|{_FRACTION})\b", re.I), "factor_of"),
     # "at 50% speed", "80 percent of the current speed": the new speed in per cent of the old
     (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)\s+(?:of\s+)?"
-                rf"(?:the\s+|its\s+)?(?:current\s+|normal\s+|original\s+)?{_SPEED_NOUN}\b{_NOT_A_CHANGE_NOUN}", re.I),
+                rf"{_SPEED_NP}\b{_NOT_A_CHANGE_NOUN}", re.I),
      "percent_of"),
     # "slow down to 80%", "at 150%": the new speed, when the line is about speed
     (re.compile(rf"\b(?:to|at)\s+(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)"
@@ -191,6 +203,11 @@ _SLOWER_WORDS = re.compile(r"\b(?:slow(?:er|ly|ing|s|ed)?|reduc(?:e|es|ed|ing)|c
                            r"drop|less|decelerat(?:e|es|ed|ing))\b", re.I)
 _FASTER_WORDS = re.compile(rf"\b(?:{_FAST}|speed(?:ing)?\s+(?:it\s+|things\s+|this\s+)?up|increas(?:e|es|ed|ing)|raise|"
                            r"more|boost(?:ing)?|accelerat(?:e|es|ed|ing)|quicken(?:ing)?|hurry)\b", re.I)
+_SLOW_WAY = re.compile(r"\b(?:slow(?:er|ly|ing|s|ed)?|decelerat(?:e|es|ed|ing))\b", re.I)
+_FAST_WAY = re.compile(rf"\b(?:{_FAST}|speed(?:ing)?\s+(?:it\s+|things\s+|this\s+)?up|accelerat(?:e|es|ed|ing)|"
+                       r"quicken(?:ing)?|hurry)\b", re.I)
+"""The speed words that say a way by themselves; "more", "less", "cut", "raise" only when
+these are silent or say both."""
 _LESS_SLOW = re.compile(r"\b(?:less|not\s+(?:as|so)|no\s+longer\s+(?:as|so)?)\s+slow(?:ly)?\b", re.I)
 _LESS_FAST = re.compile(rf"\b(?:less|not\s+(?:as|so)|no\s+longer\s+(?:as|so)?)\s+(?:{_FAST})\b", re.I)
 _SPEED_CONTEXT = re.compile(rf"\b(?:speed|pace|velocity|{_FAST}|slow(?:er|ly|ing|s|ed)?|slow\s+down|speed\s+up|"
@@ -199,7 +216,8 @@ _SPEED_CONTEXT = re.compile(rf"\b(?:speed|pace|velocity|{_FAST}|slow(?:er|ly|ing
 _GOOD = r"(?:\s+(?:a\s+)?(?:good|full|solid|safe|clear|generous))"
 """Words that stress a minimum without changing it ("stay a good 20 cm away", "give the
 bowl a full 10 cm")."""
-_STAY = r"(?:keep|stay|remain|be|hold|maintain|leave)(?:\s+(?:it|yourself|the\s+(?:arm|gripper|path|robot|hand)))?"
+_STAY = (r"(?:keep(?:s|ing)?|stay(?:s|ing)?|remain(?:s|ing)?|be(?:ing)?|hold(?:s|ing)?|maintain(?:s|ing)?|"
+         r"leav(?:e|es|ing))(?:\s+(?:it|yourself|the\s+(?:arm|gripper|path|robot|hand)))?")
 _MIN_BEFORE = re.compile(
     r"(?:at\s+least|no\s+less\s+than|not\s+less\s+than|a\s+minimum\s+of|minimum(?:\s+of)?|"
     r"(?:a\s+)?min(?:imum|\.)?\s+(?:distance|clearance|gap|separation)\s+(?:of\s+)?|"
@@ -290,7 +308,11 @@ def _number(raw: str) -> float:
     raw = " ".join(raw.lower().replace("-", " ").split())
     if any(w in _PARTS for w in raw.split()):  # "three quarters of an" (inch) is three quarters
         raw = re.sub(r"\s+of(?:\s+an?)?$", "", raw)
+    if re.fullmatch(r"(?:a|one) hundred", raw):
+        return 100.0
     words = raw.split()
+    if len(words) == 4 and words[:3] == ["a", "couple", "of"] and words[3] in _PARTS:  # "a couple of tenths"
+        return 2 * _PARTS[words[3]]
     if len(words) == 2 and words[1] in _PARTS:  # "two tenths", "a quarter"
         count = 1.0 if words[0] in ("a", "an") else float(_WORD_VALUES.get(words[0], 0))
         return count * _PARTS[words[1]]
@@ -350,6 +372,24 @@ def _clause(text: str, span: tuple[int, int]) -> str:
     return text[start:end]
 
 
+_AMOUNT_ONLY_WORDS = re.compile(r"^(?:\s|\b(?:more|less|extra|still|again|even|please|on|top|of|that|this|it|a|bit|"
+                                r"little|and|another|further|by|than|now|then|yet|or|so)\b)*$", re.I)
+
+
+def _speed_line_for(text: str, clause: str, m: re.Match) -> str | None:
+    """The whole line, as the clause of an amount that stands alone in its part ("a bit
+    faster still, 20% more": it was asked about, since "20% more" names no speed), when every
+    other part of the line is about speed and its own part says nothing but the amount and
+    "more"/"less"/"still"; else None (then it is asked about: "go left, 20% more")."""
+    own = clause.replace(m.group(0), " ")
+    if not _AMOUNT_ONLY_WORDS.match(own):
+        return None
+    others = [c for c in _CLAUSE_CUT.split(text.replace(clause, " ", 1)) if c.strip(" .!?")]
+    if not others or not all(_SPEED_CONTEXT.search(c) for c in others):
+        return None
+    return text
+
+
 def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
     """new speed / old speed for a factor pattern's match; None when the words do not
     say which way (then the amount is asked about)."""
@@ -383,14 +423,21 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
     if slower is None:
         clause = _clause(text, m.span())
         if not _SPEED_CONTEXT.search(clause):
-            return None
+            clause = _speed_line_for(text, clause, m)
+            if clause is None:
+                return None
         # "10% less slow" is faster, "20% less fast" slower (the "less" and the speed word
         # read apart said slower, and both ways: the wrong way, or a question)
         less_slow = bool(_LESS_SLOW.search(clause))
         less_fast = bool(_LESS_FAST.search(clause))
         rest = _LESS_FAST.sub(" ", _LESS_SLOW.sub(" ", clause))
-        down = less_fast or bool(_SLOWER_WORDS.search(rest))
-        up = less_slow or bool(_FASTER_WORDS.search(rest))
+        # a word of speed itself says the way over "more"/"less"/"cut" ("slow it by half once
+        # more" was asked about: "more" read as faster)
+        down = less_fast or bool(_SLOW_WAY.search(rest))
+        up = less_slow or bool(_FAST_WAY.search(rest))
+        if down == up:
+            down = less_fast or bool(_SLOWER_WORDS.search(rest))
+            up = less_slow or bool(_FASTER_WORDS.search(rest))
         if down == up:
             return None
         slower = down
@@ -430,15 +477,31 @@ def find_quantities(text: str, object_names=()) -> list[Quantity]:
     return list(_find_quantities(text, tuple(object_names)))
 
 
+_ISH_RE = re.compile(rf"(?:\d|\b(?:{_UNIT}))(?P<ish>\s*-?\s*ish)\b", re.IGNORECASE)
+"""An approximate amount said with "-ish" ("10-ish cm", "4ish cm", "5 cm-ish"): it asked "10
+what?" or "can't use '4ish'". The suffix is blanked (same length) so the number reads as
+itself, and the amount's note says it was approximate, as "about 10 cm" does."""
+_OR_MORE_RE = re.compile(rf"(?<![\w.])(?P<lo>{_WORDS})\s*-?\s*(?P<unit>{_UNIT_RE})\s+or\s+(?P<hi>{_NUMERAL})\b"
+                         rf"(?!\s*(?:{_UNIT_RE}|[.,]\d|more|less|so)\b)", re.IGNORECASE)
+"""A range with its unit after the first number ("an inch or two", "a centimetre or two", "5 cm
+or 6"): it asked "I read 2 amounts". Read as its middle, as "2-3 cm" is, and said so."""
+
+
 @lru_cache(maxsize=4096)
 def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity, ...]:
     """`find_quantities`, remembered (Quantity is frozen): one line is read for amounts
     several times (the scope check, the modifiers, the compound parts)."""
+    said = text
     text = _HYPHENATED_FACTOR.sub(lambda m: m.group(1) + " ", _mask(text, object_names))  # same length
+    ish = [m.span("ish") for m in _ISH_RE.finditer(text)]
+    for start, end in ish:
+        text = text[:start] + " " * (end - start) + text[end:]
     taken = [False] * len(text)
     found: list[Quantity] = []
 
     def add(q: Quantity) -> None:
+        if ish:
+            q = _ish(q, ish, said)
         _take(taken, q.span)
         found.append(q)
 
@@ -477,6 +540,17 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
         words = m.group(0).strip()
         add(Quantity("length", middle * _UNITS_M[unit], words, m.span(),
                      note=f"'{words}' is a range: used the middle, {_show(middle, unit)}"))
+    for m in _OR_MORE_RE.finditer(text):
+        if not _free(taken, m.span()):
+            continue
+        lo, hi = _number(m.group("lo")), _number(m.group("hi"))
+        if not 0 < lo < hi:
+            continue
+        unit = m.group("unit").lower()
+        words = " ".join(m.group(0).split())
+        middle = (lo + hi) / 2
+        add(Quantity("length", middle * _UNITS_M[unit], words, m.span(),
+                     note=f"'{words}' is a range: used the middle, {_show(middle, unit)}"))
     for m in _INCH_RE.finditer(text):
         if _free(taken, m.span()):
             value = _number(m.group("num"))
@@ -513,6 +587,16 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
             add(Quantity("unknown", float("nan"), text[start:end], (start, end)))
     found.sort(key=lambda q: q.span)
     return tuple(_approximate(_with_role(q, text), text) for q in found)
+
+
+def _ish(q: Quantity, ish: list[tuple[int, int]], said: str) -> Quantity:
+    """`q` with an "-ish" suffix inside or right after it: approximate, said so (`_ISH_RE`)."""
+    for start, end in ish:
+        if q.span[0] <= start <= q.span[1] and q.kind in ("length", "number"):
+            span = (q.span[0], max(q.span[1], end))
+            words = " ".join(said[span[0]:span[1]].split())
+            return replace(q, words=words, span=span, note=q.note or f"'{words}' is approximate: used it as said")
+    return q
 
 
 _REPEAT_COUNT = {"twice": 2.0, "thrice": 3.0, "two times": 2.0, "three times": 3.0, "four times": 4.0}
@@ -722,13 +806,19 @@ _SELF = r"(?:it|you|yourself|the\s+(?:arm|gripper|robot|hand|path|tool|end[\s-]+
 _BETWEEN_SELF_RE = re.compile(rf"\bbetween\s+{_SELF}\s+and\s+(?=\S)", re.I)
 _BETWEEN_SELF_AFTER_RE = re.compile(rf"\bbetween\s+(?P<obj>(?:(?!\band\b)[\w'-]+\s+){{1,4}}?)and\s+{_SELF}\b", re.I)
 _GIVE_ROOM_RE = re.compile(
-    rf"\bgive\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|at|a)\b)[\w'-]+\s+){{1,4}}?)(?P<least>at\s+least\s+)?"
+    rf"\bgive\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|at|a)\b)[\w'-]+\s+){{1,4}}?)(?P<least>at\s+least\s+)?(?:an?\s+(?=\d))?"
     rf"(?P<good>(?:a\s+)?(?:good|full|solid|safe|clear|generous)\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*"
-    rf"(?:{_UNIT_RE}))(?:\s+(?:of\s+)?(?P<noun>room|space|clearance|berth|margin|distance)\b"
+    rf"(?:{_UNIT_RE}))(?:\s+(?:of\s+)?(?P<noun>room|space|clearance|berth|margin|distance|buffer)\b"
     # no noun: only after "at least" or "a good" (the conditionals), and at the end of a clause
     r"|(?(least)|(?(good)|(?!)))(?=\s*(?:[,.;!?]|$|\s+(?:and|then|but|please|too)\b)))", re.I)
 """"give the jug 10 cm of room"; without the noun only with "at least" or "a good" ("give the
 bowl at least 15 cm", "give the cup a good 10 cm"), where nothing else can be meant."""
+_GIVE_NOUN_OF_RE = re.compile(
+    rf"\bgive\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|at|a|an)\b)[\w'-]+\s+){{1,4}}?)an?\s+(?:(?:wide|good|safe|clear|"
+    rf"generous|full)\s+)?(?:berth|margin|clearance|gap|buffer)\s+of\s+(?:at\s+least\s+)?"
+    rf"(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))", re.I)
+""""give the jug a berth of 10 cm", "give the bowl a margin of at least 12 cm": a minimum distance
+(as "give the jug a 10 cm berth", which `_GIVE_ROOM_RE` reads)."""
 _TRAILING_AT_LEAST_RE = re.compile(
     rf"(?<![\w.])(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))(?P<rest>\s+(?:away\s+|clear\s+)?from\s+"
     r"(?:(?!\b(?:and|then|but)\b)[^,;])*?)\s*,?\s+(?:at\s+(?:the\s+)?(?:least|minimum|very\s+least)|minimum)\b", re.I)
@@ -767,6 +857,7 @@ def reword_clearance(text: str) -> str:
     Also "keep the bowl 15 cm away" and "15 cm clearance around the bowl"."""
     out = _BETWEEN_SELF_RE.sub("from ", text)
     out = _BETWEEN_SELF_AFTER_RE.sub(lambda m: f"from {m.group('obj').strip()}", out)
+    out = _GIVE_NOUN_OF_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
     out = _GIVE_ROOM_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
     out = _TO_SPARE_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
     out = _FROM_THEN_AT_LEAST_RE.sub(lambda m: f"at least {m.group('amount')} from {m.group('obj').strip()}", out)

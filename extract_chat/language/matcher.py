@@ -880,6 +880,13 @@ class Matcher:
         if limits and len(directed) - len(limits) == 1:
             # "slower, but not too slow": the second part only limits how much of the first
             request = next(p for p in directed if p not in limits)
+            if _NEGATED_START.match(request.strip().lower()) or _NOT_TOO.search(request):
+                # "not too quick and not too slow": two bounds and no change; it went slower x0.67
+                return MatchResult(
+                    text, (), whole.candidates, True,
+                    f"'{request}' and '{limits[0]}' only set bounds, not a change, so I haven't changed anything. "
+                    "Which way should it change (e.g. 'a bit slower' or 'a bit faster')?", "opposites",
+                    notes=(f"compound: {request!r} and {limits[0]!r} are both limits, no request; asking",))
             one = self._decide_one(request, part_queries[list(parts).index(request)], scene, index)
             said = tuple(f"{p!r} only limits how much of {request!r}: no change of its own" for p in limits)
             return replace(one, utterance=text, notes=(*one.notes, *said))
@@ -1808,6 +1815,12 @@ def _outside_idioms(found: list, masked: str) -> list:
              if h.fixed and h.start >= 0 and h.axis in (SPEED, VERTICAL)]
     return [u for u in found if u.category not in _IDIOM_CAN_HOLD
             or not any(a <= u.start < b for a, b in spans)]
+
+
+_NEGATED_START = re.compile(r"^(?:but|though|although|yet|just|only|mind\s+you|and|so)?\s*,?\s*(?:not|don'?t|never|neither)\b")
+"""A part that only says what not to do ("not too slow", "but don't go too fast")."""
+_NOT_TOO = re.compile(r"\b(?:not|don'?t|never)\s+(?:\w+\s+){0,2}?too\b", re.I)
+"""A bound inside a part ("keep it not too quick")."""
 
 
 def _limit_parts(text: str, parts: Sequence[str], directed: Sequence[str], names: Sequence[str]) -> list[str]:

@@ -42,7 +42,8 @@ def test_a_decimal_comma_and_a_couple_are_said_in_the_notes():
     assert m.amount_m == pytest.approx(0.02) and "read as 2 centimetres" in m.notes[0]
 
 
-@pytest.mark.parametrize("text, words", [("go up 5ish cm", "5ish"), ("go up 1e3 mm", "1e3"), ("move 3x2 left", "3x2")])
+# ("go up 5ish cm" is read as approximate since round 6: test_amounts6)
+@pytest.mark.parametrize("text, words", [("go up 5b cm", "5b"), ("go up 1e3 mm", "1e3"), ("move 3x2 left", "3x2")])
 def test_every_digit_is_an_amount_or_asked_about(text, words):
     """A number in a form no pattern reads is still an amount (asked about), never dropped."""
     m = parse_modifiers(text)
