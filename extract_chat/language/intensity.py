@@ -48,8 +48,11 @@ from extract_chat.language.polarity import DISTANCE, SPEED
 
 W_SMALL, W_PLAIN, W_LARGE = 0.7, 1.0, 1.5
 
-_SMALL = (r"(?:just\s+)?a\s+(?:little\s+|tiny\s+|wee\s+)?bit|a\s+little|slightly|a\s+tad|somewhat|a\s+touch|"
-          r"marginally|a\s+smidge|a\s+hair|barely")
+_SMALL = (r"(?:just\s+)?a\s+(?:(?:little|tiny|teeny|teensy|wee|weeny|itsy|very)[\s-]+)*bit|"
+          r"(?:just\s+)?the\s+(?:very\s+)?(?:tiniest|littlest|smallest|slightest)[\s-]+(?:little\s+)?bit|a\s+little|slightly|a\s+tad|somewhat|a\s+touch|"
+          r"marginally|a\s+(?:smidge(?:n|on)?|hair|whisker|skosh|titch|fraction(?!\s+of))|barely")
+"""Small amounts, said loosely: "a bit", "the tiniest bit", "a teeny bit", "a smidgen", "a
+whisker", "a fraction" (not "a fraction of the speed")."""
 _LARGE = (r"a\s+lot|(?<!so\s)(?<!too\s)much|very|way|far(?=\s+(?:more|less|too|away|\w+er)\b)|lots|really|"
           r"significantly|a\s+great\s+deal|considerably|heaps|loads|tons|hugely|substantially")
 _SMALL_RE = re.compile(rf"\b(?:{_SMALL})\b", re.IGNORECASE)
@@ -76,7 +79,8 @@ _POINT = (rf"(?:(?:{_CARDINAL}|nought|oh)\s+point(?:\s+{_DIGIT_WORD})+"
 """A decimal in words: "zero point one", "two point five", "point one" (not "at that
 point one more")."""
 _PARTS = {"tenth": 0.1, "tenths": 0.1, "hundredth": 0.01, "hundredths": 0.01, "fifth": 0.2, "fifths": 0.2,
-          "quarter": 0.25, "quarters": 0.25, "third": 1 / 3, "thirds": 1 / 3}
+          "quarter": 0.25, "quarters": 0.25, "third": 1 / 3, "thirds": 1 / 3, "eighth": 0.125, "eighths": 0.125,
+          "sixteenth": 0.0625, "sixteenths": 0.0625}
 _PART = rf"(?:(?:{_CARDINAL}|an?|a\s+couple\s+of)\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse=True))})\b)"
 """A fraction in words: "two tenths", "a quarter" (a speed factor when it says which way
 first: "a third slower")."""
@@ -97,7 +101,7 @@ _UNITS_M = {
     "foot": 0.3048, "feet": 0.3048, "ft": 0.3048,
 }
 _OTHER_UNITS = (r"degrees?|deg|°|radians?|rad|kg|kilos?|kilograms?|grams?|g|lbs?|pounds?|seconds?|secs?|s|"
-                r"minutes?|mins?|ms|milliseconds?|hz|newtons?|n|steps?|points?|waypoints?|units?")
+                r"minutes?|mins?|ms|milliseconds?|hz|newtons?|n|steps?|points?|waypoints?")
 _UNIT = "|".join(sorted((re.escape(u) for u in _UNITS_M if u != '"'), key=len, reverse=True))
 _UNIT_RE = rf"(?:(?:{_UNIT})\b|\")"
 
@@ -127,6 +131,9 @@ _LENGTH_RE = re.compile(rf"(?<![\w.])(?P<num>{_WORDS})\s*-?\s*(?:(?P<more>more|e
 follow-up "2 more cm"."""
 _OTHER_RE = re.compile(rf"(?<![\w.])(?P<num>{_NUMERAL})\s*-?\s*(?P<unit>(?:{_OTHER_UNITS})\b|°)(?!\s+{_DIGIT_WORD}\b)",
                        re.IGNORECASE)
+_SCENE_UNITS_RE = re.compile(rf"(?<![\w.])(?P<num>{_NUMERAL})\s*(?:scene\s+|normali[sz]ed\s+)?units?\b", re.IGNORECASE)
+"""A number in "units" ("raise the path 0.15 units"): the scene's own units, a bare number
+(it was asked about as a unit no feature uses; on a metric scene a bare number asks which unit)."""
 _BARE_RE = re.compile(rf"(?<![\w.])(?P<num>{_BARE_WORDS_RE})(?![\w.]*\d)\b", re.IGNORECASE)
 
 _FAST = r"fast(?:er)?|quick(?:er|ly)?|speedy|speedier|rapid(?:ly)?"
@@ -148,6 +155,14 @@ _FRACTIONS = {"half": 0.5, "a half": 0.5, "one half": 0.5, "a third": 1 / 3, "on
               "one quarter": 0.25, "quarter": 0.25, "a fifth": 0.2, "a tenth": 0.1, "two thirds": 2 / 3,
               "three quarters": 0.75, "three-quarters": 0.75, "three quarter": 0.75, "three-quarter": 0.75}
 _FRACTION = "|".join(sorted((re.escape(k).replace(r"\ ", r"\s+") for k in _FRACTIONS), key=len, reverse=True))
+_FRACTION = rf"{_FRACTION}|(?:{_CARDINAL})\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse=True))})\b"
+"""A fraction: the named ones, and any count of parts ("four fifths", "three tenths"), whose
+value `_fraction` reads (they were asked about: "'four fifths' doesn't say how much")."""
+
+
+def _fraction(raw: str) -> float:
+    said = " ".join(raw.lower().split())
+    return _FRACTIONS[said] if said in _FRACTIONS else _number(said)
 _NOT_A_CHANGE_NOUN = r"(?!\s*(?:increase|boost|gain|reduction|decrease|drop|cut|change|up|down)\b)"
 _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"\b(?:twice|double)\s+(?:as\s+)?(?:{_FAST})(?:\s+as\s+(?:now|before|that))?\b"
@@ -168,6 +183,13 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"\b(?:take[sn]?|taking|took|last(?:s|ing)?|in|within)\s+(?:(?:about|roughly|only|just)\s+)?"
                 rf"(?P<n>twice|double|triple|thrice|half|{_FRACTION}|{_NUMERAL}\s*(?:x|times))\s+"
                 r"(?:as\s+long|(?:of\s+)?the\s+(?:time|duration))\b", re.I), "duration"),
+    # "take 50% longer", "30% less time", "finish 20% sooner": the duration changes by that many per
+    # cent, so the speed by its inverse (it asked which way)
+    (re.compile(rf"\b(?:take[sn]?|taking|took|last(?:s|ing)?)\s+(?:(?:about|roughly|only|just)\s+)?"
+                rf"(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)\s+(?P<way>longer)\b", re.I),
+     "duration_percent"),
+    (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)\s+"
+                r"(?P<way>more\s+time|less\s+time|sooner|earlier)\b", re.I), "duration_percent"),
     # "at a quarter of the speed", "three-quarter speed": the new speed as a fraction of the old
     (re.compile(rf"\b(?P<frac>{_FRACTION})\s+(?:of\s+)?"
                 rf"{_SPEED_NP}\b{_NOT_A_CHANGE_NOUN}", re.I), "fraction_of"),
@@ -401,12 +423,18 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
         if n is None:
             n = _number(re.sub(r"\s*(?:x|times)$", "", raw))
         return 1.0 / n if n > 0 and n != 1 else None
+    if kind == "duration_percent":
+        p = _number(m.group("n")) / 100.0
+        longer = m.group("way").lower().split()[0] in ("longer", "more")
+        if p <= 0 or (not longer and p >= 1):
+            return None
+        return 1.0 / (1.0 + p) if longer else 1.0 / (1.0 - p)
     if kind == "percent_to":
         n = _number(m.group("n"))
         return n / 100.0 if n > 0 and _SPEED_CONTEXT.search(text) else None
     if kind in ("times", "times_of", "fraction_of", "percent_of"):
         if kind == "fraction_of":
-            return _FRACTIONS[" ".join(m.group("frac").lower().split())]
+            return _fraction(m.group("frac"))
         n = _number(m.group("n"))
         if kind == "percent_of":
             return n / 100.0 if n > 0 else None
@@ -416,7 +444,7 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
             return n
         return n if re.match(_FAST, m.group("dir"), re.I) else 1.0 / n
     if kind == "fraction":
-        p = _FRACTIONS[" ".join(m.group("frac").lower().split())]
+        p = _fraction(m.group("frac"))
         return 1.0 + p if re.match(_FAST, m.group("dir"), re.I) else 1.0 - p
     direction = m.groupdict().get("dir")
     slower = bool(re.match(_SLOW, direction, re.I)) if direction else None
@@ -446,7 +474,7 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
         return 1.0 - p if slower else 1.0 + p
     if kind in ("factor_of", "times_bare"):
         raw = " ".join(m.group("n").lower().split())
-        n = _FRACTIONS[raw] if raw in _FRACTIONS else _number(raw)
+        n = _fraction(raw)
         if n <= 0 or n == 1:
             return None
         n = max(n, 1 / n)  # "slower by a factor of 2" and "of 0.5" both halve ("slow down 0.5x" too)
@@ -514,7 +542,18 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
                 if kind in ("percent", "half", "factor_of", "percent_of", "percent_to"):  # "by 20%" not of speed
                     add(Quantity("unknown", 0.5 if kind == "half" else float("nan"), m.group(0).strip(), m.span()))
                 continue
-            add(Quantity("factor", value, m.group(0).strip(), m.span()))
+            span, note = m.span(), ""
+            complaint = _COMPLAINT_AFTER.match(text, m.end())
+            if complaint is not None and _free(taken, complaint.span()):
+                # "50% too slow", "twice as fast as it should": how far the motion is off, so the
+                # change is the other way (it went slower x0.5 and faster x2)
+                value = 2.0 - value if kind in _BY_PARTS else 1.0 / value
+                span = (m.start(), complaint.end())
+                said = " ".join(text[span[0]:span[1]].split())
+                note = f"'{said}' says how far off it is: read as x{value:.2f}"
+                if value <= 0:
+                    continue
+            add(Quantity("factor", value, text[span[0]:span[1]].strip(), span, note=note))
     for m in _RELATIVE_DISTANCE_RE.finditer(text):  # "twice as far from the cup": a factor of a distance
         if _free(taken, m.span()):
             words = m.group(0).strip()
@@ -570,7 +609,7 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
                          note=f"'{words}' read as {_show(k * value, unit)}"))
             continue
         add(Quantity("length", value * _UNITS_M[unit], m.group(0).strip(), m.span(), note=_reading(m.group(0), value, unit)))
-    for regex, kind in ((_OTHER_RE, "unknown"), (_BARE_RE, "number")):
+    for regex, kind in ((_SCENE_UNITS_RE, "number"), (_OTHER_RE, "unknown"), (_BARE_RE, "number")):
         for m in regex.finditer(text):
             if not _free(taken, m.span()):
                 continue
@@ -586,6 +625,7 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
         if end > start and _free(taken, (start, end)):
             add(Quantity("unknown", float("nan"), text[start:end], (start, end)))
     found.sort(key=lambda q: q.span)
+    found = _carry_unit(found, text)
     return tuple(_approximate(_with_role(q, text), text) for q in found)
 
 
@@ -597,6 +637,48 @@ def _ish(q: Quantity, ish: list[tuple[int, int]], said: str) -> Quantity:
             words = " ".join(said[span[0]:span[1]].split())
             return replace(q, words=words, span=span, note=q.note or f"'{words}' is approximate: used it as said")
     return q
+
+
+_UNIT_IN_RE = re.compile(rf"(?<![a-z])(?P<unit>{_UNIT_RE})\s*$", re.IGNORECASE)
+_NOT_A_LENGTH_AFTER = re.compile(r"\s*(?:x\b|times\b|%|percent\b|per\s+cent\b|of\b|in\s+(?:the|a)\b)", re.I)
+
+
+def _carry_unit(found: list[Quantity], text: str) -> list[Quantity]:
+    """Bare numbers in a line whose lengths all share one unit take that unit ("3 cm up and 3
+    more to the right": it asked "3 what?"), each with a note; with no unit, or two ("2 cm
+    and 3 inches"), they stay bare (asked on a metric scene, scene units on LaTTe)."""
+    numbers = [i for i, q in enumerate(found) if q.kind == "number" and not re.search(r"units?$", q.words, re.I)
+               and not _NOT_A_LENGTH_AFTER.match(text, q.span[1])]
+    if not numbers:
+        return found
+    units = set()
+    for q in found:
+        if q.kind == "length":
+            hit = _UNIT_IN_RE.search(q.words.replace(" more ", " ").replace(" extra ", " "))
+            units.add(None if hit is None else hit.group("unit").lower())
+    scales = {None if u is None else _UNITS_M.get(u, 0.0254 if u == '"' else None) for u in units}
+    if len(units) == 0 or len(scales) != 1 or None in scales:
+        return found
+    unit, scale = sorted(u for u in units if u)[0], scales.pop()
+    out = list(found)
+    for i in numbers:
+        q = out[i]
+        out[i] = replace(q, kind="length", value=q.value * scale,
+                         note=f"'{q.words}' read as {_show(q.value, unit)}, {_CARRIED}")
+    return out
+
+
+_COMPLAINT_AFTER = re.compile(
+    rf"\s*(?:too\s+(?:{_FAST}|{_SLOW})\b"
+    r"|(?:as|than)\s+(?:it\s+|you\s+|the\s+(?:arm|robot)\s+)?(?:should(?:\s+be)?|needs?\s+to(?:\s+be)?|"
+    r"ought\s+to(?:\s+be)?|has\s+to(?:\s+be)?|must(?:\s+be)?)\b"
+    r"|than\s+(?:is\s+)?(?:needed|necessary|wanted|required|i\s+(?:want|wanted|like|need|asked\s+for))\b"
+    r"|as\s+i\s+(?:want|wanted|like|need|asked\s+for)\b)", re.I)
+"""After a factor, words that make it how far the motion is off, not the change wanted: "50%
+too slow" (faster x1.5), "twice as fast as it should" (slower x0.5)."""
+_BY_PARTS = ("percent", "half", "fraction")
+"""Factor patterns that change the speed by a part of it (1 + p or 1 - p): "the other way" is
+2 - value for them, 1 / value for the multiples."""
 
 
 _REPEAT_COUNT = {"twice": 2.0, "thrice": 3.0, "two times": 2.0, "three times": 3.0, "four times": 4.0}
@@ -866,3 +948,42 @@ def reword_clearance(text: str) -> str:
     out = _KEEP_OBJECT_AWAY_RE.sub(lambda m: f"{m.group('verb')} at least {m.group('amount')} from {m.group('obj').strip()}",
                                    out)
     return _CLEARANCE_AROUND_RE.sub(lambda m: f"keep at least {m.group('amount')} from ", out)
+
+
+_SAME_AGAIN_RE = re.compile(
+    r"(?P<cut>,|;|\band\b|\bthen\b|\bplus\b)\s+(?:then\s+)?(?:by\s+)?(?P<same>the\s+same(?:\s+(?:amount|distance|again))?"
+    r"|as\s+much(?:\s+again)?|that\s+much(?:\s+again)?)(?=\s+(?:to\s+the\s+|towards?\s+|further\s+|closer\s+)?[a-z])",
+    re.IGNORECASE)
+
+
+def reword_same_amount(text: str) -> str:
+    """"up 2 cm and the same to the left" as "up 2 cm and 2 cm to the left": a later part
+    that says "the same" / "as much" takes the one length said before it in the line (it was
+    refused as unclear: "the same to the left" refers to nothing alone). With no length
+    before, or more than one, the line is left as it is (and asked about)."""
+    hit = _SAME_AGAIN_RE.search(text)
+    if hit is None:
+        return text
+    before = [q for q in find_quantities(text[: hit.start()]) if q.kind in ("length", "number")]
+    if len(before) != 1 or before[0].at_least:
+        return text
+    amount = before[0].words
+    return text[: hit.start("same")] + amount + text[hit.end("same"):]
+
+
+_CARRIED = "the unit said in the same line"
+
+
+def reword_carried_units(text: str) -> str:
+    """The line with the unit written after each bare number that takes the line's one unit
+    (`_carry_unit`): "3 cm up and 3 more to the right" as "... 3 cm more to the right", so
+    each part of a compound reads its amount whole (the part alone asked "3 what?")."""
+    carried = [q for q in find_quantities(text) if q.kind == "length" and q.note.endswith(_CARRIED)]
+    for q in sorted(carried, key=lambda q: q.span, reverse=True):
+        unit = re.search(rf"read as \S+ (?P<unit>\S+), {_CARRIED}$", q.note)
+        number = _BARE_RE.match(text, q.span[0])
+        if unit is None or number is None:
+            return text
+        text = text[:number.end()] + f" {unit.group('unit')}" + text[number.end():]
+    return text
+

@@ -81,7 +81,9 @@ from extract_chat.language.intensity import (
     Modifiers,
     find_quantities,
     parse_modifiers,
+    reword_carried_units,
     reword_clearance,
+    reword_same_amount,
     strip_modifiers,
 )
 from extract_chat.language.labels import read_axis_label
@@ -419,7 +421,8 @@ class Matcher:
             scenes = [scenes] * len(utterances)
         originals = [clean_utterance(u) for u in utterances]
         lasts = list(last_objects) if last_objects is not None else [None] * len(originals)
-        worded = [reword_clearance(t) if self.use_words else t for t in originals]
+        worded = [reword_carried_units(reword_same_amount(reword_clearance(t))) if self.use_words else t
+                  for t in originals]
         # typos first: the pronoun and reference readers look for direction and object words too
         # ("the lamp is too bright, keep awaay from it" did not bind "it" to the lamp)
         early = [correct_typos(unshout(t)[0], [o.name for o in s.objects]) if self.use_words else (t, ())

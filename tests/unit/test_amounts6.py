@@ -25,7 +25,15 @@ Classes (first wordings seen failing, then the mechanism, then fresh wordings of
 - a way word of speed beats "more": "slow it by half once more" (asked);
 - factors the robot can barely start: "go 40 times faster" ran x1.26 "capped": refused with
   the most it reaches (below a fifth of the change, on its log scale, as for lengths);
-- two bounds and no request: "not too quick and not too slow" went slower: asked.
+- two bounds and no request: "not too quick and not too slow" went slower: asked;
+- second round (new wordings, after the first round's mechanisms): how far off, not the
+  change: "that's about 50% too slow" went SLOWER x0.5, "it's running twice as fast as it
+  should" FASTER x2 (the factor is read the other way, with a note); durations in per cent
+  ("take 50% longer", "30% less time": asked which way); any count of parts ("four fifths as
+  fast", "an eighth of an inch": read as an inch); "0.15 units" (scene units, a bare number);
+  one unit for the line ("3 cm up and 3 more to the right" asked "3 what?"); "the same" for
+  the amount said before ("up 2 cm and the same to the left", refused as unclear); small
+  words ("a smidgen", "the tiniest bit", "a whisker").
 """
 
 from __future__ import annotations
@@ -36,11 +44,17 @@ from typing import NamedTuple
 import pytest
 
 from extract_chat.evaluation.amounts import Amount, AmountCase, judge_case, make_session_factory
-from extract_chat.language.intensity import find_quantities
+from extract_chat.language.intensity import (
+    find_quantities,
+    parse_modifiers,
+    reword_carried_units,
+    reword_same_amount,
+)
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENES = {"demo.json": ROOT / "scenes" / "demo.json", "feeding.json": ROOT / "scenes" / "feeding.json",
-          "latte_rule.json": ROOT / "extract_chat" / "data" / "amounts" / "latte_rule.json"}
+          "latte_rule.json": ROOT / "extract_chat" / "data" / "amounts" / "latte_rule.json",
+          "latte_tub.json": ROOT / "extract_chat" / "data" / "amounts" / "latte_tub.json"}
 
 
 class Case(NamedTuple):
@@ -49,6 +63,7 @@ class Case(NamedTuple):
     expect: tuple[str, ...] | str
     amounts: tuple[tuple[str, float, str | None], ...]
     context: tuple[str, ...] = ()
+    answer: str | None = None
 
 
 CASES = [
@@ -72,14 +87,14 @@ CASES = [
     Case('demo.json', 'half an inch to the left, then 3 cm higher', ('y_cart_decrease', 'z_cart_increase'), (('shift', 0.0127, 'left'), ('shift', 0.03, 'up'))),
     Case('demo.json', 'lower by 2 cm while keeping 16 cm from the cup', ('z_cart_decrease', 'obj_distance_increase:cup'), (('shift', 0.02, 'down'), ('min_distance', 0.16, 'cup'))),
     Case('demo.json', 'go back a couple of cm and slow down by half', ('x_cart_decrease', 'speed_decrease'), (('shift', 0.02, 'back'), ('speed_factor', 0.5, None))),
-    Case('demo.json', 'another 2 cm', ('z_cart_increase',), (('shift', 0.02, 'up'),), ('go up 3 cm',)),
-    Case('demo.json', 'same again but 3 cm', ('y_cart_decrease',), (('shift', 0.03, 'left'),), ('move left 2 cm',)),
-    Case('demo.json', 'do that again, 1 cm this time', ('x_cart_increase',), (('shift', 0.01, 'forward'),), ('forward 4 cm',)),
-    Case('demo.json', 'undo half of that', ('z_cart_increase',), (('shift', -0.02, 'up'),), ('go up 4 cm',)),
-    Case('demo.json', 'take back half of it', ('y_cart_decrease',), (('shift', -0.03, 'left'),), ('go left 6 cm',)),
-    Case('demo.json', 'halve it again', ('speed_decrease',), (('speed_factor', 0.5, None),), ('run at half speed',)),
-    Case('demo.json', 'slow it by half once more', ('speed_decrease',), (('speed_factor', 0.5, None),), ('slow down by half',)),
-    Case('demo.json', 'and another 20% on top', ('speed_decrease',), (('speed_factor', 0.8, None),), ('make it half as fast',)),
+    Case('demo.json', 'another 2 cm', ('z_cart_increase',), (('shift', 0.02, 'up'),), context=('go up 3 cm',)),
+    Case('demo.json', 'same again but 3 cm', ('y_cart_decrease',), (('shift', 0.03, 'left'),), context=('move left 2 cm',)),
+    Case('demo.json', 'do that again, 1 cm this time', ('x_cart_increase',), (('shift', 0.01, 'forward'),), context=('forward 4 cm',)),
+    Case('demo.json', 'undo half of that', ('z_cart_increase',), (('shift', -0.02, 'up'),), context=('go up 4 cm',)),
+    Case('demo.json', 'take back half of it', ('y_cart_decrease',), (('shift', -0.03, 'left'),), context=('go left 6 cm',)),
+    Case('demo.json', 'halve it again', ('speed_decrease',), (('speed_factor', 0.5, None),), context=('run at half speed',)),
+    Case('demo.json', 'slow it by half once more', ('speed_decrease',), (('speed_factor', 0.5, None),), context=('slow down by half',)),
+    Case('demo.json', 'and another 20% on top', ('speed_decrease',), (('speed_factor', 0.8, None),), context=('make it half as fast',)),
     Case('demo.json', 'double its pace', ('speed_increase',), (('speed_factor', 2.0, None),)),
     Case('demo.json', "double the robot's speed", ('speed_increase',), (('speed_factor', 2.0, None),)),
     Case('demo.json', 'halve its speed', ('speed_decrease',), (('speed_factor', 0.5, None),)),
@@ -116,13 +131,13 @@ CASES = [
     Case('demo.json', 'shift right 2 cm whilst keeping 13 cm from the bowl', ('y_cart_increase', 'obj_distance_increase:bowl'), (('shift', 0.02, 'right'), ('min_distance', 0.13, 'bowl'))),
     Case('demo.json', 'give the cup a berth of 17 cm', ('obj_distance_increase:cup',), (('min_distance', 0.17, 'cup'),)),
     Case('demo.json', 'give the bowl a 13 cm buffer', ('obj_distance_increase:bowl',), (('min_distance', 0.13, 'bowl'),)),
-    Case('demo.json', 'undo a third of that', ('z_cart_decrease',), (('shift', -0.01, 'down'),), ('go down 3 cm',)),
-    Case('demo.json', 'take a quarter of it back', ('y_cart_decrease',), (('shift', -0.01, 'left'),), ('left 4 cm',)),
-    Case('demo.json', 'roll back half of that', ('x_cart_increase',), (('shift', -0.02, 'forward'),), ('forward 4 cm',)),
-    Case('demo.json', 'halve the speed again', ('speed_decrease',), (('speed_factor', 0.5, None),), ('go at half speed',)),
-    Case('demo.json', 'ok halve that again', ('speed_decrease',), (('speed_factor', 0.5, None),), ('slow down by half',)),
-    Case('demo.json', 'another 10% on top of that', ('speed_decrease',), (('speed_factor', 0.9, None),), ('20% slower',)),
-    Case('demo.json', 'slower still, 10% more', ('speed_decrease',), (('speed_factor', 0.9, None),), ('half speed',)),
+    Case('demo.json', 'undo a third of that', ('z_cart_decrease',), (('shift', -0.01, 'down'),), context=('go down 3 cm',)),
+    Case('demo.json', 'take a quarter of it back', ('y_cart_decrease',), (('shift', -0.01, 'left'),), context=('left 4 cm',)),
+    Case('demo.json', 'roll back half of that', ('x_cart_increase',), (('shift', -0.02, 'forward'),), context=('forward 4 cm',)),
+    Case('demo.json', 'halve the speed again', ('speed_decrease',), (('speed_factor', 0.5, None),), context=('go at half speed',)),
+    Case('demo.json', 'ok halve that again', ('speed_decrease',), (('speed_factor', 0.5, None),), context=('slow down by half',)),
+    Case('demo.json', 'another 10% on top of that', ('speed_decrease',), (('speed_factor', 0.9, None),), context=('20% slower',)),
+    Case('demo.json', 'slower still, 10% more', ('speed_decrease',), (('speed_factor', 0.9, None),), context=('half speed',)),
     Case('demo.json', 'slow down by half once more', ('speed_decrease',), (('speed_factor', 0.5, None),)),
     Case('demo.json', 'make it 20 times faster', 'refuse', ()),
     Case('demo.json', 'run 8x faster', 'refuse', ()),
@@ -131,6 +146,92 @@ CASES = [
     Case('feeding.json', "double the spoon's speed", ('speed_increase',), (('speed_factor', 2.0, None),)),
     Case('latte_rule.json', 'halve its speed', ('speed_decrease',), (('speed_factor', 0.5, None),)),
     Case('latte_rule.json', 'up 0.1-ish', ('z_cart_increase',), (('shift', 0.1, 'up'),)),
+    Case('demo.json', 'same again, 2 cm', ('y_cart_increase',), (('shift', 0.02, 'right'),), context=('right 3 cm',)),
+    Case('demo.json', 'repeat that with 1 cm', ('z_cart_decrease',), (('shift', 0.01, 'down'),), context=('down 2 cm',)),
+    Case('demo.json', '2 cm more of the same', ('y_cart_decrease',), (('shift', 0.02, 'left'),), context=('left 1 cm',)),
+    Case('demo.json', 'now half a centimetre more', ('z_cart_increase',), (('shift', 0.005, 'up'),), context=('up 1 cm',)),
+    Case('demo.json', 'another inch', ('x_cart_increase',), (('shift', 0.0254, 'forward'),), context=('forward 2 cm',)),
+    Case('demo.json', 'one more centimetre please', ('obj_distance_decrease:apple',), (('distance_change', -0.01, 'apple'),), context=('closer to the apple by 2 cm',)),
+    Case('demo.json', 'twice that', ('z_cart_increase',), (('shift', 0.02, 'up'),), context=('up 2 cm',)),
+    Case('demo.json', 'a quarter more', ('y_cart_decrease',), (('shift', 0.01, 'left'),), context=('left 4 cm',)),
+    Case('demo.json', 'make that 5 mm', ('z_cart_increase',), (('shift', -0.015, 'up'),), context=('up 2 cm',)),
+    Case('demo.json', 'a bit less than that', ('z_cart_increase',), (('shift', -0.02, 'up'),), context=('go up 4 cm',)),
+    Case('demo.json', '1 cm less', ('x_cart_decrease',), (('shift', -0.01, 'back'),), context=('back 3 cm',)),
+    Case('demo.json', 'just 1 cm then', ('y_cart_increase',), (('shift', -0.02, 'right'),), context=('right 3 cm',)),
+    Case('demo.json', 'up 1 cm, left 2 cm and forward 3 cm', ('z_cart_increase', 'y_cart_decrease', 'x_cart_increase'), (('shift', 0.01, 'up'), ('shift', 0.02, 'left'), ('shift', 0.03, 'forward'))),
+    Case('demo.json', 'drop 2 cm then go 20% faster', ('z_cart_decrease', 'speed_increase'), (('shift', 0.02, 'down'), ('speed_factor', 1.2, None))),
+    Case('demo.json', 'half an inch right and two centimetres up', ('y_cart_increase', 'z_cart_increase'), (('shift', 0.0127, 'right'), ('shift', 0.02, 'up'))),
+    Case('demo.json', '3 cm further from the cup and half speed', ('obj_distance_increase:cup', 'speed_decrease'), (('distance_change', 0.03, 'cup'), ('speed_factor', 0.5, None))),
+    Case('demo.json', 'slow down by a third near the bowl and move up 2 cm', ('obj_speed_decrease:bowl', 'z_cart_increase'), (('speed_factor', 0.6667, None), ('shift', 0.02, 'up'))),
+    Case('latte_rule.json', 'move left 0.1 and forward 0.05', ('y_cart_decrease', 'x_cart_increase'), (('shift', 0.1, 'left'), ('shift', 0.05, 'forward'))),
+    Case('demo.json', 'lower 1 cm plus keep 16 cm away from the cup', ('z_cart_decrease', 'obj_distance_increase:cup'), (('shift', 0.01, 'down'), ('min_distance', 0.16, 'cup'))),
+    Case('demo.json', 'no closer than 17 cm to the cup', ('obj_distance_increase:cup',), (('min_distance', 0.17, 'cup'),)),
+    Case('demo.json', 'stay at least 18 cm off the cup', ('obj_distance_increase:cup',), (('min_distance', 0.18, 'cup'),)),
+    Case('demo.json', 'never within 14 cm of the jug', ('obj_distance_increase:water jug',), (('min_distance', 0.14, 'water jug'),)),
+    Case('demo.json', 'maintain a 16 cm distance from the cup', ('obj_distance_increase:cup',), (('min_distance', 0.16, 'cup'),)),
+    Case('demo.json', 'stay a safe 15 cm from the jug', ('obj_distance_increase:water jug',), (('min_distance', 0.15, 'water jug'),)),
+    Case('demo.json', "don't come closer than 15 centimetres to the water jug", ('obj_distance_increase:water jug',), (('min_distance', 0.15, 'water jug'),)),
+    Case('demo.json', "keep a hand's width from the bowl", 'ask', ()),
+    Case('demo.json', 'keep a few centimetres from the bowl', 'ask', ()),
+    Case('feeding.json', 'slow down by 40% near her mouth', ('obj_speed_decrease:mouth',), (('speed_factor', 0.6, 'mouth'),)),
+    Case('latte_rule.json', 'go at 70% speed', ('speed_decrease',), (('speed_factor', 0.7, None),)),
+    Case('demo.json', 'quarter speed please', ('speed_decrease',), (('speed_factor', 0.25, None),)),
+    Case('demo.json', 'three quarters of the speed', ('speed_decrease',), (('speed_factor', 0.75, None),)),
+    Case('demo.json', '1 and a half times as fast', ('speed_increase',), (('speed_factor', 1.5, None),)),
+    Case('demo.json', 'run it 25 percent quicker', ('speed_increase',), (('speed_factor', 1.25, None),)),
+    Case('demo.json', 'take 50% longer', ('speed_decrease',), (('speed_factor', 0.6667, None),)),
+    Case('demo.json', 'make it take half as long', ('speed_increase',), (('speed_factor', 2.0, None),)),
+    Case('demo.json', 'finish in half the time', ('speed_increase',), (('speed_factor', 2.0, None),)),
+    Case('demo.json', 'make the motion last twice as long', ('speed_decrease',), (('speed_factor', 0.5, None),)),
+    Case('demo.json', 'take 30% less time', ('speed_increase',), (('speed_factor', 1.4286, None),)),
+    Case('demo.json', 'up three and a half cm', ('z_cart_increase',), (('shift', 0.035, 'up'),)),
+    Case('demo.json', 'down 1 1/2 inches', ('z_cart_decrease',), (('shift', 0.0381, 'down'),)),
+    Case('demo.json', 'forward one point five centimetres', ('x_cart_increase',), (('shift', 0.015, 'forward'),)),
+    Case('demo.json', 'two and a half inches back', ('x_cart_decrease',), (('shift', 0.0635, 'back'),)),
+    Case('demo.json', 'a quarter inch up', ('z_cart_increase',), (('shift', 0.0063, 'up'),)),
+    Case('demo.json', 'an eighth of an inch lower', ('z_cart_decrease',), (('shift', 0.0032, 'down'),)),
+    Case('demo.json', 'move left a millimetre or two', ('y_cart_decrease',), (('shift', 0.0015, 'left'),)),
+    Case('demo.json', 'up by 2 to 3 centimetres', ('z_cart_increase',), (('shift', 0.025, 'up'),)),
+    Case('demo.json', 'a few millimetres lower', 'ask', ()),
+    Case('latte_rule.json', 'raise it by point one', ('z_cart_increase',), (('shift', 0.1, 'up'),)),
+    Case('latte_rule.json', 'down a tenth', ('z_cart_decrease',), (('shift', 0.1, 'down'),)),
+    Case('latte_rule.json', 'back by 0.1 and twice as fast', ('x_cart_decrease', 'speed_increase'), (('shift', 0.1, 'back'), ('speed_factor', 2.0, None))),
+    Case('latte_rule.json', 'shift it right by two tenths', ('y_cart_increase',), (('shift', 0.2, 'right'),)),
+    Case('latte_rule.json', 'raise the path 0.15 units', ('z_cart_increase',), (('shift', 0.15, 'up'),)),
+    Case('latte_rule.json', 'lower by .05', ('z_cart_decrease',), (('shift', 0.05, 'down'),)),
+    Case('latte_rule.json', 'up 0.1 then left 0.2', ('z_cart_increase', 'y_cart_decrease'), (('shift', 0.1, 'up'), ('shift', 0.2, 'left'))),
+    Case('latte_rule.json', 'go 0.1 further from the rule', ('obj_distance_increase:rule',), (('distance_change', 0.1, 'rule'),)),
+    Case('latte_rule.json', 'get 0.05 closer to the butternut squash', ('obj_distance_decrease:butternut squash',), (('distance_change', -0.05, 'butternut squash'),)),
+    Case('latte_rule.json', 'keep at least 0.2 from the rule', ('obj_distance_increase:rule',), (('min_distance', 0.2, 'rule'),)),
+    Case('latte_rule.json', 'speed up by 0.1', ('speed_increase',), (('speed_change', 0.1, None),)),
+    Case('latte_tub.json', 'a bit faster, by 0.05', ('speed_increase',), (('speed_change', 0.05, None),)),
+    Case('latte_tub.json', 'go down 0.05 near the tub', ('z_cart_decrease',), (('shift', 0.05, 'down'),)),
+    Case('demo.json', 'up 3', 'ask', (('shift', 0.03, 'up'),), answer='cm'),
+    Case('demo.json', 'lower it 15', 'ask', (('shift', 0.015, 'down'),), answer='mm'),
+    Case('demo.json', 'move left 2 cm and twice as slow near the cup', ('y_cart_decrease', 'obj_speed_decrease:cup'), (('shift', 0.02, 'left'), ('speed_factor', 0.5, None))),
+    Case('demo.json', 'go higher, by 3 cm', ('z_cart_increase',), (('shift', 0.03, 'up'),)),
+    Case('demo.json', 'left please, about 2 cm', ('y_cart_decrease',), (('shift', 0.02, 'left'),)),
+    Case('demo.json', 'closer to the apple: 3 cm', ('obj_distance_decrease:apple',), (('distance_change', -0.03, 'apple'),)),
+    Case('demo.json', 'move right - 4 cm', ('y_cart_increase',), (('shift', 0.04, 'right'),)),
+    Case('demo.json', 'up 2 cm and the same to the left', ('z_cart_increase', 'y_cart_decrease'), (('shift', 0.02, 'up'), ('shift', 0.02, 'left'))),
+    Case('demo.json', '3 cm up and 3 more to the right', ('z_cart_increase', 'y_cart_increase'), (('shift', 0.03, 'up'), ('shift', 0.03, 'right'))),
+    Case('demo.json', 'it needs to be 2 cm higher', ('z_cart_increase',), (('shift', 0.02, 'up'),)),
+    Case('demo.json', 'could you bring it down by about an inch', ('z_cart_decrease',), (('shift', 0.0254, 'down'),)),
+    Case('demo.json', "I'd like it 4 cm further from the bowl", ('obj_distance_increase:bowl',), (('distance_change', 0.04, 'bowl'),)),
+    Case('demo.json', 'the path should be 3 cm more to the right', ('y_cart_increase',), (('shift', 0.03, 'right'),)),
+    Case('demo.json', "it's 2 cm too low", ('z_cart_increase',), (('shift', 0.02, 'up'),)),
+    Case('demo.json', "you're about 3 cm too close to the cup", ('obj_distance_increase:cup',), (('distance_change', 0.03, 'cup'),)),
+    Case('demo.json', "it's running twice as fast as it should", ('speed_decrease',), (('speed_factor', 0.5, None),)),
+    Case('demo.json', "that's about 50% too slow", ('speed_increase',), (('speed_factor', 1.5, None),)),
+    Case('demo.json', '4 cm too far left', ('y_cart_increase',), (('shift', 0.04, 'right'),)),
+    Case('feeding.json', 'the spoon comes in 2 cm too high', ('z_cart_decrease',), (('shift', 0.02, 'down'),)),
+    Case('feeding.json', 'bring it an inch lower near his mouth', ('z_cart_decrease',), (('shift', 0.0254, 'down'),)),
+    Case('demo.json', 'slow to 60%', ('speed_decrease',), (('speed_factor', 0.6, None),)),
+    Case('demo.json', 'speed it up to 120%', ('speed_increase',), (('speed_factor', 1.2, None),)),
+    Case('demo.json', 'cut speed by a fifth', ('speed_decrease',), (('speed_factor', 0.8, None),)),
+    Case('demo.json', 'go four fifths as fast', ('speed_decrease',), (('speed_factor', 0.8, None),)),
+    Case('demo.json', 'run at two thirds speed', ('speed_decrease',), (('speed_factor', 0.6667, None),)),
+    Case('demo.json', 'make it 1.5 times as slow', ('speed_decrease',), (('speed_factor', 0.6667, None),)),
 ]
 
 
@@ -142,7 +243,8 @@ def _amount_case(c: Case) -> AmountCase:
         places = iter([e.split(":", 1)[1] for e in c.expect if "speed" in e and ":" in e])
         amounts = tuple(Amount(a.kind, a.value, a.direction, next(places, None)) if a.kind == "speed_factor" else a
                         for a in amounts)
-    return AmountCase(SCENES[c.scene], c.utterance, c.expect, amounts, "amounts6", "tune", context=c.context)
+    return AmountCase(SCENES[c.scene], c.utterance, c.expect, amounts, "amounts6", "tune", context=c.context,
+                      answer=c.answer)
 
 
 @pytest.fixture(scope="module")
@@ -154,6 +256,8 @@ def session_for(matcher):
 def test_an_everyday_amount_is_honoured_capped_or_asked(case, session_for):
     result = judge_case(_amount_case(case), session_for)
     fine = ("honoured", "capped", "refused") if isinstance(case.expect, tuple) else ("asked", "refused", "out_of_scope")
+    if case.answer is not None:  # asked first (a unit), then applied after the answer
+        fine = ("honoured", "capped")
     assert result.outcome in fine, (result.outcome, result.detail, result.got, result.measured, result.reply)
 
 
@@ -178,3 +282,55 @@ def test_loose_numbers_read_as_said(text, kind, value, note):
 def test_in_and_or_that_are_not_inches_or_ranges(text, kind, value):
     q, = find_quantities(text)
     assert q.kind == kind and q.value == pytest.approx(value) and "range" not in q.note
+
+
+@pytest.mark.parametrize("text, factor", [
+    ("that's about 50% too slow", 1.5), ("20% too fast", 0.8), ("it's running twice as fast as it should", 0.5),
+    ("it goes 30% faster than it should be", 0.7), ("half as fast as I wanted", 2.0),
+    ("make it twice as fast", 2.0), ("twice as fast as before", 2.0),  # requests, not how far off
+])
+def test_how_far_off_is_the_other_way(text, factor):
+    m = parse_modifiers(text)
+    assert m.factor == pytest.approx(factor) and m.implied == (("speed", 1 if factor > 1 else -1),)
+
+
+@pytest.mark.parametrize("text, factor", [
+    ("take 50% longer", 1 / 1.5), ("take 30% less time", 1 / 0.7), ("finish 20% sooner", 1.25),
+    ("make it last 25% longer", 0.8), ("go four fifths as fast", 0.8), ("three tenths slower", 0.7),
+])
+def test_durations_in_per_cent_and_counted_parts(text, factor):
+    assert parse_modifiers(text).factor == pytest.approx(factor)
+
+
+def test_a_longer_move_is_not_a_duration():
+    assert parse_modifiers("go 20% longer to the left").factor is None
+
+
+@pytest.mark.parametrize("text, said", [
+    ("3 cm up and 3 more to the right", "3 cm up and 3 cm more to the right"),
+    ("keep 15 cm from the cup and go up 2", "keep 15 cm from the cup and go up 2 cm"),  # "from" holds no "m"
+    ("up 2", "up 2"), ("up 2 cm and 3 inches left", "up 2 cm and 3 inches left"),  # no unit, two units: as said
+])
+def test_one_unit_for_the_line(text, said):
+    assert reword_carried_units(text) == said
+
+
+@pytest.mark.parametrize("text, said", [
+    ("up 2 cm and the same to the left", "up 2 cm and 2 cm to the left"),
+    ("move left 3 cm, then as much forward", "move left 3 cm, then 3 cm forward"),
+    ("go up and the same to the left", "go up and the same to the left"),  # nothing said to repeat
+    ("up 2 cm, 1 cm left and the same forward", "up 2 cm, 1 cm left and the same forward"),  # which one?
+])
+def test_the_same_takes_the_one_amount_said_before(text, said):
+    assert reword_same_amount(text) == said
+
+
+@pytest.mark.parametrize("text", ["a smidgen lower", "the tiniest bit up", "a teeny bit forward", "a whisker closer",
+                                  "a fraction lower"])
+def test_small_words(text):
+    assert parse_modifiers(text).intensity < 1
+
+
+def test_the_bit_is_not_a_small_word():
+    assert parse_modifiers("the bit near the cup is too low").intensity == 1
+
