@@ -729,6 +729,8 @@ _HEIGHT_BEFORE = re.compile(r"\b(?:(?:a|the)\s+)?(?:height|altitude|elevation)\s
 asked about, since the features move the path by an amount."""
 _DISTANCE_NOUN = r"(?:distance|gap|clearance|space|room|margin|separation)"
 _MORE_AFTER = re.compile(rf"^\s*(?P<side>more|extra|bigger|larger|greater|less|smaller)\b(?:\s+{_DISTANCE_NOUN}\b)?", re.I)
+_MORE_FROM_AFTER = re.compile(r"^\s*(?P<more>more|extra)\s+(?:away\s+)?(?P<way>from|towards?)\b", re.I)
+"""A length then "more from" / "more towards" an object: a change of distance with its side."""
 _NOUN_BEFORE = re.compile(rf"\b(?:an?\s+)?{_DISTANCE_NOUN}\s+(?:of\s+)?$", re.I)
 
 
@@ -744,6 +746,11 @@ def _with_role(q: Quantity, text: str) -> Quantity:
         side = -1 if more.group("side").lower() in ("less", "smaller") else 1
         start, end = noun.start(), q.span[1] + more.end()
         return replace(q, words=text[start:end].strip(), span=(start, end), distance_side=side)
+    more_from = _MORE_FROM_AFTER.match(after)
+    if more_from is not None:  # "2 cm more from it": further from it (it asked which way)
+        side = 1 if more_from.group("way").lower() == "from" else -1
+        end = q.span[1] + more_from.end("more")
+        return replace(q, words=text[q.span[0]:end].strip(), span=(q.span[0], end), distance_side=side)
     height = _HEIGHT_AFTER.match(after)
     if height is not None or _HEIGHT_BEFORE.search(before):
         end = q.span[1] + (height.end() if height is not None else 0)

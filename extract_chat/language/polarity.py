@@ -1023,7 +1023,10 @@ over under around when while if with there here little tad touch lot is was are 
 from into onto off up down away further closer still even much very really quite also again first next
 maybe perhaps possibly probably though anyway thanks thank cheers ok okay yeah yes no not pls either mate
 your my his her our their its me him them us they he she one can could will would should must might do does did
+another extra additional half
 """.split())
+"""Words after a direction word that make it no adjective ("left another 2 cm" read "left" as
+the adjective of "another" and asked which way; "right half an inch")."""
 _BEFORE_ADJECTIVE = re.compile(r"\b(?:the|a|an|your|my|its|our|their|exactly\s+the|just\s+the)\s+(?:(?:very|far|same)\s+)?$")
 
 

@@ -33,7 +33,9 @@ Classes (first wordings seen failing, then the mechanism, then fresh wordings of
   fast", "an eighth of an inch": read as an inch); "0.15 units" (scene units, a bare number);
   one unit for the line ("3 cm up and 3 more to the right" asked "3 what?"); "the same" for
   the amount said before ("up 2 cm and the same to the left", refused as unclear); small
-  words ("a smidgen", "the tiniest bit", "a whisker").
+  words ("a smidgen", "the tiniest bit", "a whisker");
+- set 5's two leftovers as classes: "left another 2 cm" ("left" read as the adjective of
+  "another": asked which way) and "2 cm more from it" (asked which way).
 """
 
 from __future__ import annotations
@@ -232,6 +234,44 @@ CASES = [
     Case('demo.json', 'go four fifths as fast', ('speed_decrease',), (('speed_factor', 0.8, None),)),
     Case('demo.json', 'run at two thirds speed', ('speed_decrease',), (('speed_factor', 0.6667, None),)),
     Case('demo.json', 'make it 1.5 times as slow', ('speed_decrease',), (('speed_factor', 0.6667, None),)),
+    # third wordings: written after both rounds, all right on their first run (none was tuned on)
+    Case('demo.json', "it's moving about 30% too quickly", ('speed_decrease',), (('speed_factor', 0.7, None),)),
+    Case('demo.json', 'this is twice as slow as it needs to be', ('speed_increase',), (('speed_factor', 2.0, None),)),
+    Case('feeding.json', 'the spoon is 40% too slow near her mouth', ('obj_speed_increase:mouth',), (('speed_factor', 1.4, 'mouth'),)),
+    Case('demo.json', 'it takes 20% longer than it should', ('speed_increase',), (('speed_factor', 1.25, None),)),
+    Case('demo.json', 'make it take 25 percent less time', ('speed_increase',), (('speed_factor', 1.333, None),)),
+    Case('demo.json', 'run at seven tenths of the speed', ('speed_decrease',), (('speed_factor', 0.7, None),)),
+    Case('demo.json', 'three fifths as quick', ('speed_decrease',), (('speed_factor', 0.6, None),)),
+    Case('demo.json', 'raise it three sixteenths of an inch', ('z_cart_increase',), (('shift', 0.0048, 'up'),)),
+    Case('latte_tub.json', 'move it 0.05 units to the left', ('y_cart_decrease',), (('shift', 0.05, 'left'),)),
+    Case('demo.json', '2 cm right and then 1 more up', ('y_cart_increase', 'z_cart_increase'), (('shift', 0.02, 'right'), ('shift', 0.01, 'up'))),
+    Case('demo.json', 'go left 5 mm and forward 3', ('y_cart_decrease', 'x_cart_increase'), (('shift', 0.005, 'left'), ('shift', 0.003, 'forward'))),
+    Case('demo.json', 'back 3 cm and as much to the right', ('x_cart_decrease', 'y_cart_increase'), (('shift', 0.03, 'back'), ('shift', 0.03, 'right'))),
+    Case('demo.json', 'forward an inch, then the same amount down', ('x_cart_increase', 'z_cart_decrease'), (('shift', 0.0254, 'forward'), ('shift', 0.0254, 'down'))),
+    Case('demo.json', 'nudge it a smidgen to the right', ('y_cart_increase',), ()),
+    Case('demo.json', 'halve the speed once more', ('speed_decrease',), (('speed_factor', 0.5, None),), context=('half speed please',)),
+    Case('demo.json', 'undo a quarter of it', ('x_cart_increase',), (('shift', -0.01, 'forward'),), context=('forward 4 cm',)),
+    Case('demo.json', 'take back 50% of that', ('z_cart_decrease',), (('shift', -0.02, 'down'),), context=('down 4 cm',)),
+    Case('demo.json', 'ok now another 15% on top', ('speed_increase',), (('speed_factor', 1.15, None),), context=('10% faster',)),
+    Case('demo.json', 'a bit quicker again, 10% more', ('speed_increase',), (('speed_factor', 1.1, None),), context=('go 10% faster',)),
+    Case('demo.json', 'make it thirty times quicker', 'refuse', ()),
+    Case('demo.json', 'give the cup a clearance of 17 cm', ('obj_distance_increase:cup',), (('min_distance', 0.17, 'cup'),)),
+    Case('demo.json', 'move left 2 cm but stay 13 cm away from the bowl', ('y_cart_decrease', 'obj_distance_increase:bowl'), (('shift', 0.02, 'left'), ('min_distance', 0.13, 'bowl'))),
+    Case('demo.json', 'lower it 1 cm, keeping at least 17 cm from the cup', ('z_cart_decrease', 'obj_distance_increase:cup'), (('shift', 0.01, 'down'), ('min_distance', 0.17, 'cup'))),
+    Case('demo.json', 'go up 15-ish mm', ('z_cart_increase',), (('shift', 0.015, 'up'),)),
+    Case('demo.json', 'left by a couple of inches or so', ('y_cart_decrease',), (('shift', 0.0508, 'left'),)),
+    Case('demo.json', 'a millimetre or three lower', ('z_cart_decrease',), (('shift', 0.002, 'down'),)),
+    Case('demo.json', 'up 2.5 in', ('z_cart_increase',), (('shift', 0.0635, 'up'),)),
+    Case('demo.json', 'not too fast but not too slow', 'ask', ()),
+    # set 5's two leftovers as classes, in words of our own: a direction word before "another" / "half"
+    # (read as an adjective: asked which way), a length then "more from" / "more towards" (asked)
+    Case('demo.json', 'right another inch', ('y_cart_increase',), (('shift', 0.0254, 'right'),), context=('right 2 cm',)),
+    Case('demo.json', 'back another 3 cm', ('x_cart_decrease',), (('shift', 0.03, 'back'),), context=('up 2 cm', 'back 1 cm')),
+    Case('demo.json', 'right half a centimetre', ('y_cart_increase',), (('shift', 0.005, 'right'),)),
+    Case('demo.json', '1 cm more towards it', ('obj_distance_decrease:bowl',), (('distance_change', -0.01, 'bowl'),), context=('closer to the bowl by 2 cm',)),
+    Case('demo.json', 'keep 3 cm more from the jug', ('obj_distance_increase:water jug',), (('distance_change', 0.03, 'water jug'),)),
+    Case('demo.json', '2 cm more from the apple', ('obj_distance_increase:apple',), (('distance_change', 0.02, 'apple'),)),
+    Case('demo.json', '1 cm more away from it', ('obj_distance_increase:water jug',), (('distance_change', 0.01, 'water jug'),), context=('2 cm further from the jug',)),
 ]
 
 
