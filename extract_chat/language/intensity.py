@@ -85,8 +85,8 @@ _PART = rf"(?:(?:{_CARDINAL}|an?|a\s+couple\s+of)\s+(?:{'|'.join(sorted(_PARTS, 
 """A fraction in words: "two tenths", "a quarter" (a speed factor when it says which way
 first: "a third slower")."""
 _NUMERAL = rf"(?:{_POINT}|{_PART}|(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
-_WORDS = (rf"{_PART}\s+of\s+(?:an?\s+)?|{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|"
-          r"a\s+couple(?:\s+of)?|(?:(?:just\s+)?(?:a|an|one))\s+(?:single|whole|full)\s+|"
+_WORDS = (rf"{_PART}\s+of\s+(?:an?\s+)?|\d+/\d+\s+(?:of\s+)?an?\s+|{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|"
+          r"(?:a|another)\s+couple(?:\s+(?:more|extra))?(?:\s+of)?|(?:(?:just\s+)?(?:a|an|one))\s+(?:single|whole|full)\s+|"
           r"an?\s+(?:additional|extra|further)\s+|another|an?")
 """What may stand before a unit: a number, "half a(n)", "a quarter of a(n)", "a couple
 of" (read as 2, and said so), "a"/"an"/"another" (one: "an inch", "another centimetre")."""
@@ -328,6 +328,8 @@ def _number(raw: str) -> float:
     fraction), words ("twenty-five"), "... and a half", "half a", "a quarter of an",
     "a couple of", "a"/"an"."""
     raw = " ".join(raw.lower().replace("-", " ").split())
+    if re.match(r"\d+/\d+ ", raw):  # "3/4 of an" (inch), "1/2 a" (cm): the fraction
+        raw = re.sub(r"\s+(?:of\s+)?an?$", "", raw)
     if any(w in _PARTS for w in raw.split()):  # "three quarters of an" (inch) is three quarters
         raw = re.sub(r"\s+of(?:\s+an?)?$", "", raw)
     if re.fullmatch(r"(?:a|one) hundred", raw):
@@ -360,7 +362,7 @@ def _number(raw: str) -> float:
         return 0.5
     if "quarter" in raw:
         return 0.25
-    if raw.startswith("a couple"):
+    if raw.startswith(("a couple", "another couple")):
         return 2.0
     words = raw.split()
     if words and all(w in _WORD_VALUES for w in words):

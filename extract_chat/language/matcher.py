@@ -191,10 +191,21 @@ _PER_BITE = re.compile(r"(?:\w+er|more|less)\s+(?:\w+\s+)?(?:each|every)\s+time"
 up"): the other parts are not offered on their own."""
 
 
+_VULGAR_FRACTION = re.compile(r"(\d?)\s*([\u00bc-\u00be\u2150-\u215e])")
+
+
+def _spelt_fraction(m: re.Match) -> str:
+    """"1½" as "1 1/2" and "½" as "1/2" before NFKC, which makes "½" "1⁄2" (a fraction slash no
+    amount pattern reads: "forward ½ inch" read two amounts) and "1½" "11⁄2" (eleven halves)."""
+    frac = unicodedata.normalize("NFKC", m.group(2)).replace("\u2044", "/")
+    return f"{m.group(1)} {frac}" if m.group(1) else f" {frac}"
+
+
 def clean_utterance(text: str) -> str:
     """Normalise what was typed; empty, over-long or non-text input is a user error."""
     if not isinstance(text, str):
         raise UserInputError("a correction must be text")
+    text = _VULGAR_FRACTION.sub(_spelt_fraction, text)
     text = unicodedata.normalize("NFKC", text)
     text = "".join(" " if unicodedata.category(c).startswith("C") else c for c in text)
     text = " ".join(text.split())

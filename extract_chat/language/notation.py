@@ -26,6 +26,15 @@ _SIGNED = re.compile(
 )
 
 
+_AXIS_THEN_SIGNED_AMOUNT = re.compile(r"(?<![\w+-])(?P<axis>[xyz])\s*[:=]?\s*(?P<sign>[+-])\s*(?=\.?\d)", re.IGNORECASE)
+""""z +2 cm", "y: -3cm", "x=+0.1": an axis letter, then a signed amount (the sign is the number's,
+so `_SIGNED` did not see it and the line was out of scope)."""
+_SIGNED_AMOUNT_ON_AXIS = re.compile(
+    r"(?<![\w+-])(?P<sign>[+-])\s*(?P<amount>\.?\d[\d.,]*\s*[a-z\"]*)\s+(?:in|along|on)\s+(?:the\s+)?(?P<axis>[xyz])"
+    r"(?:[\s-]*ax[ie]s)?\b", re.IGNORECASE)
+""""+2 cm in z", "-3 cm along the y axis": a signed amount on a named axis."""
+
+
 def read_axis_notation(text: str) -> tuple[str, str | None]:
     """(text with each signed axis replaced by its direction word, a note or None)."""
     said: list[str] = []
@@ -40,7 +49,19 @@ def read_axis_notation(text: str) -> tuple[str, str | None]:
         said.append(f"{m.group(0)!r} as {meant!r}")
         return meant
 
-    out = _SIGNED.sub(word, text)
+    def amount_first(m: re.Match) -> str:
+        meant = WORDS[(m.group("axis").lower(), m.group("sign"))]
+        said.append(f"{m.group(0)!r} as {meant!r}")
+        return f"{m.group('amount').strip()} {meant}"
+
+    def axis_first(m: re.Match) -> str:
+        meant = WORDS[(m.group("axis").lower(), m.group("sign"))]
+        said.append(f"{m.group(0).strip()!r} as {meant!r}")
+        return f"{meant} "
+
+    out = _SIGNED_AMOUNT_ON_AXIS.sub(amount_first, text)
+    out = _AXIS_THEN_SIGNED_AMOUNT.sub(axis_first, out)
+    out = _SIGNED.sub(word, out)
     if not said:
         return text, None
     return out, "read axis notation " + ", ".join(said)

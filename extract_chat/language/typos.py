@@ -240,6 +240,13 @@ def _cheaply_real(word: str) -> bool:
     return word in NEAR_MISS_WORDS or word in _vocabulary()
 
 
+UNIT_LENGTHS = {"millimeter": 0.001, "millimetre": 0.001, "millimeters": 0.001, "millimetres": 0.001,
+                "centimeter": 0.01, "centimetre": 0.01, "centimeters": 0.01, "centimetres": 0.01,
+                "meter": 1.0, "metre": 1.0, "meters": 1.0, "metres": 1.0, "inch": 0.0254, "inches": 0.0254}
+"""Length units spelt out, for slips in them ("centimters"); those that mean the same length
+are one target ("inchs" is "inch" or "inches": either)."""
+
+
 @functools.cache
 def _direction_targets() -> dict[str, str]:
     """Every single-word direction word of the lexicon -> its meaning ("vertical+1")."""
@@ -251,6 +258,9 @@ def _direction_targets() -> dict[str, str]:
         out.setdefault(w, w)
     for w in KEYWORDS:  # what cannot be done must be read too: "pasue" is "pause", not a filler
         out.setdefault(w, f"unsupported:{w}")
+    for w, metres in UNIT_LENGTHS.items():  # "centimters", "milimeters", "inchs": it asked "5 what?"
+        if len(w) >= 4:
+            out.setdefault(w, f"unit:{metres:g}")
     return out
 
 

@@ -34,6 +34,11 @@ Classes (first wordings seen failing, then the mechanism, then fresh wordings of
   one unit for the line ("3 cm up and 3 more to the right" asked "3 what?"); "the same" for
   the amount said before ("up 2 cm and the same to the left", refused as unclear); small
   words ("a smidgen", "the tiniest bit", "a whisker");
+- fourth wordings: units misspelt ("up 5 centimters", "3 milimeters", "2 inchs": asked "5
+  what?"; the typo corrector knows the unit words now), "forward ½ inch" and "back 1 ½ cm"
+  (NFKC turned "½" into "1⁄2", read as two amounts; "1½" would have been eleven halves),
+  "z +2 cm", "y -3cm" (out of scope: the sign is the number's), "another couple of
+  centimetres" (out of scope), "3/4 of an inch" (two amounts);
 - set 5's two leftovers as classes: "left another 2 cm" ("left" read as the adjective of
   "another": asked which way) and "2 cm more from it" (asked which way).
 """
@@ -45,7 +50,13 @@ from typing import NamedTuple
 
 import pytest
 
-from extract_chat.evaluation.amounts import Amount, AmountCase, judge_case, make_session_factory
+from extract_chat.evaluation.amounts import (
+    Amount,
+    AmountCase,
+    _bind_speed_objects,
+    judge_case,
+    make_session_factory,
+)
 from extract_chat.language.intensity import (
     find_quantities,
     parse_modifiers,
@@ -272,19 +283,45 @@ CASES = [
     Case('demo.json', 'keep 3 cm more from the jug', ('obj_distance_increase:water jug',), (('distance_change', 0.03, 'water jug'),)),
     Case('demo.json', '2 cm more from the apple', ('obj_distance_increase:apple',), (('distance_change', 0.02, 'apple'),)),
     Case('demo.json', '1 cm more away from it', ('obj_distance_increase:water jug',), (('distance_change', 0.01, 'water jug'),), context=('2 cm further from the jug',)),
+    # fourth wordings: units misspelt ("centimters"), "½" (NFKC made it "1⁄2"), "z +2 cm", "another couple of"
+    Case('demo.json', 'do the same for the bowl, 3 cm', ('obj_distance_increase:bowl',), (('distance_change', 0.03, 'bowl'),), context=('2 cm further from the cup',)),
+    Case('demo.json', 'again but 1 cm', ('z_cart_increase',), (('shift', 0.01, 'up'),), context=('up 3 cm',)),
+    Case('demo.json', 'another couple of centimetres', ('y_cart_increase',), (('shift', 0.02, 'right'),), context=('right 1 cm',)),
+    Case('demo.json', 'a further 5 mm', ('x_cart_decrease',), (('shift', 0.005, 'back'),), context=('back 2 cm',)),
+    Case('demo.json', '2 more cm please', ('z_cart_decrease',), (('shift', 0.02, 'down'),), context=('down 1 cm',)),
+    Case('demo.json', 'even slower, by half', ('speed_decrease',), (('speed_factor', 0.5, None),), context=('slow down by 20%',)),
+    Case('latte_tub.json', 'speed up 0.05 near the tub', ('obj_speed_increase:tub',), (('speed_change', 0.05, 'tub'),)),
+    Case('demo.json', 'by 3 cm, go lower', ('z_cart_decrease',), (('shift', 0.03, 'down'),)),
+    Case('demo.json', 'higher (3 cm)', ('z_cart_increase',), (('shift', 0.03, 'up'),)),
+    Case('demo.json', 'lower [2cm]', ('z_cart_decrease',), (('shift', 0.02, 'down'),)),
+    Case('demo.json', '3 cm: left', ('y_cart_decrease',), (('shift', 0.03, 'left'),)),
+    Case('demo.json', 'up 5 centimters', ('z_cart_increase',), (('shift', 0.05, 'up'),)),
+    Case('demo.json', 'down 3 milimeters', ('z_cart_decrease',), (('shift', 0.003, 'down'),)),
+    Case('demo.json', 'left 2 inchs', ('y_cart_decrease',), (('shift', 0.0508, 'left'),)),
+    Case('demo.json', 'right 4 centimetres', ('y_cart_increase',), (('shift', 0.04, 'right'),)),
+    Case('demo.json', 'up 0.5cm', ('z_cart_increase',), (('shift', 0.005, 'up'),)),
+    Case('demo.json', 'forward ½ inch', ('x_cart_increase',), (('shift', 0.0127, 'forward'),)),
+    Case('demo.json', 'down 1/2 inch', ('z_cart_decrease',), (('shift', 0.0127, 'down'),)),
+    Case('demo.json', 'back 1 ½ cm', ('x_cart_decrease',), (('shift', 0.015, 'back'),)),
+    Case('demo.json', 'left 5,0 cm', ('y_cart_decrease',), (('shift', 0.05, 'left'),)),
+    Case('feeding.json', 'bring the spoon 3 cm closer to her mouth', ('obj_distance_decrease:mouth',), (('distance_change', -0.03, 'mouth'),)),
+    Case('feeding.json', 'keep the spoon at least 10 cm from the bowl', ('obj_distance_increase:bowl',), (('min_distance', 0.1, 'bowl'),)),
+    Case('demo.json', '+2 cm up', ('z_cart_increase',), (('shift', 0.02, 'up'),)),
+    Case('demo.json', 'z +2 cm', ('z_cart_increase',), (('shift', 0.02, 'up'),)),
+    Case('demo.json', 'y -3cm', ('y_cart_decrease',), (('shift', 0.03, 'left'),)),
+    Case('demo.json', 'up by a centimetre and a half', ('z_cart_increase',), (('shift', 0.015, 'up'),)),
+    Case('demo.json', 'one centimetre and a half lower', ('z_cart_decrease',), (('shift', 0.015, 'down'),)),
+    Case('demo.json', 'up ten mil', 'ask', ()),
+    Case('demo.json', 'down 2 mils', 'ask', ()),
 ]
 
 
 def _amount_case(c: Case) -> AmountCase:
-    amounts = tuple(Amount(kind, value, direction=who if kind == "shift" else None,
-                           object=who if kind in ("distance_change", "min_distance") else None)
-                    for kind, value, who in c.amounts)
-    if isinstance(c.expect, tuple):  # a local speed amount is measured near its feature's object
-        places = iter([e.split(":", 1)[1] for e in c.expect if "speed" in e and ":" in e])
-        amounts = tuple(Amount(a.kind, a.value, a.direction, next(places, None)) if a.kind == "speed_factor" else a
-                        for a in amounts)
-    return AmountCase(SCENES[c.scene], c.utterance, c.expect, amounts, "amounts6", "tune", context=c.context,
-                      answer=c.answer)
+    amounts = [Amount(kind, value, direction=who if kind == "shift" else None,
+                      object=None if kind == "shift" else who) for kind, value, who in c.amounts]
+    # a local speed amount is measured near its feature's object, as the dev sets' loader does
+    return AmountCase(SCENES[c.scene], c.utterance, c.expect, _bind_speed_objects(c.expect, amounts), "amounts6",
+                      "tune", context=c.context, answer=c.answer)
 
 
 @pytest.fixture(scope="module")
@@ -373,4 +410,31 @@ def test_small_words(text):
 
 def test_the_bit_is_not_a_small_word():
     assert parse_modifiers("the bit near the cup is too low").intensity == 1
+
+
+@pytest.mark.parametrize("text, said", [
+    ("z +2 cm", "up 2 cm"), ("y -3cm", "left 3cm"), ("+2 cm in z", "2 cm up"), ("-3 cm along the y axis", "3 cm left"),
+    ("the x- and y-axes", "the x- and y-axes"), ("size -2", "size -2"), ("z-score of 3", "z-score of 3"),
+])
+def test_signed_amounts_on_an_axis(text, said):
+    from extract_chat.language.notation import read_axis_notation
+
+    assert read_axis_notation(text)[0] == said
+
+
+@pytest.mark.parametrize("text, metres", [("forward ½ inch", 0.0127), ("back 1 ½ cm", 0.015), ("1½ cm up", 0.015),
+                                          ("up ¾ of an inch", 0.01905)])
+def test_vulgar_fractions_survive_cleaning(text, metres):
+    from extract_chat.language.matcher import clean_utterance
+
+    q, = find_quantities(clean_utterance(text))
+    assert q.kind == "length" and q.value == pytest.approx(metres, rel=1e-3)
+
+
+@pytest.mark.parametrize("typed, meant", [("up 5 centimters", "up 5 centimeters"), ("down 3 milimeters", "down 3 millimeters"),
+                                          ("left 2 inchs", "left 2 inches")])
+def test_misspelt_units(typed, meant):
+    from extract_chat.language.typos import correct_typos
+
+    assert correct_typos(typed)[0] == meant
 
