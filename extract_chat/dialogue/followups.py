@@ -414,6 +414,44 @@ def _undo_part_k(line: re.Match) -> float | None:
     return part if part is not None and 0 < part < 1 else None
 
 
+_THE_CHANGE = r"(?:that|it|this|the\s+(?:last\s+)?(?:change|amount|distance|move|step|one|shift))"
+_ARITHMETIC = re.compile(
+    r"^(?:(?:ok|okay|so|please|now|then|and|just|hmm|actually|maybe|can\s+you|could\s+you|let's|lets)\s+)*"
+    r"(?P<verb>reduce|decrease|cut|shorten|trim|take\s+off|knock\s+off|shave\s+off|subtract|take\s+away|remove|"
+    r"add|increase|extend|lengthen|tack\s+on|put\s+on)"
+    rf"(?:\s+{_THE_CHANGE})?(?:\s+by)?\s+(?P<amount>.+?)"
+    rf"(?:\s+(?:to|from|off|onto|on|of)\s+{_THE_CHANGE})?(?:\s+(?:more|please))*$")
+"""Arithmetic on the change in effect: "reduce that by 1 cm", "take 1 cm off it", "add 1 cm to
+that", "increase it by 5 mm" (they were out of scope): read as "1 cm less" / "1 cm more"."""
+_TAKE_AMOUNT_OFF = re.compile(
+    r"^(?:(?:ok|okay|so|please|now|then|and|just|hmm|actually|maybe|can\s+you|could\s+you|let's|lets)\s+)*"
+    rf"(?:take|knock|shave|trim)\s+(?P<amount>.+?)\s+off(?:\s+(?:of\s+)?{_THE_CHANGE})?(?:\s+please)?$")
+""""take 1 cm off it", "knock a centimetre off that": that much less."""
+_REDUCE_PART = re.compile(
+    r"^(?:(?:ok|okay|so|please|now|then|and|just|hmm|actually|maybe|can\s+you|could\s+you)\s+)*"
+    rf"(?:reduce|cut|decrease|shrink|shorten|trim)\s+{_THE_CHANGE}\s+by\s+{_PART_WORD}(?:\s+please)?$")
+""""reduce it by half", "cut that by a third" after a move: the change made (1 - part) as big.
+After a speed change it is left to the matcher (halving the speed and halving the change
+differ), which asks."""
+_LESS_VERBS = ("reduce", "decrease", "cut", "shorten", "trim", "take off", "knock off", "shave off", "subtract",
+               "take away", "remove")
+
+
+def _arithmetic(norm: str, mods) -> str | None:
+    """The follow-up an `_ARITHMETIC` line means ("1 cm less"), or None: its one amount is a
+    length or a bare number, and nothing else stands in the line."""
+    hit = _ARITHMETIC.fullmatch(norm)
+    off = _TAKE_AMOUNT_OFF.fullmatch(norm) if hit is None else None
+    if (hit is None and off is None) or mods.count != 1 or (mods.amount_m is None and mods.number is None) \
+            or mods.at_least:
+        return None
+    amount = (hit or off).group("amount").strip()
+    if normalise(mods.words[0]) != amount:
+        return None
+    less = off is not None or " ".join(hit.group("verb").split()) in _LESS_VERBS
+    return f"{amount} {'less' if less else 'more'}"
+
+
 _SPEED_SCALE_AGAIN = re.compile(
     r"^(?:(?:ok|okay|so|please|now|then|and|just|yes|now)\s+)*(?:(?:let's|lets)\s+)?"
     r"(?P<k>halve|double|triple|quarter)\s+(?:it|that|this|(?:the|its|your)\s+(?:speed|pace|velocity|tempo))"
@@ -647,7 +685,15 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                           explanation=f"'{words}' of what, and which way? Say e.g. '{words} faster' or "
                                       f"'{words} slower' for the speed, or a distance, e.g. '5 cm lower'",
                           reason="amount_no_direction")
+    said_as = _arithmetic(norm, mods) if last is not None else None
+    if said_as is not None:  # "reduce that by 1 cm" is "1 cm less"
+        res = read_followup(said_as, last, features, object_names, scene)
+        if res is not None:
+            return replace(res, explanation=f"{quoted} read as {said_as!r}: {res.explanation}")
     undo_part = _UNDO_PART.fullmatch(norm)
+    if undo_part is None and last is not None and not all(m.feature.template.deformation == "speed"
+                                                           for m in last.matches):
+        undo_part = _REDUCE_PART.fullmatch(norm)
     k = None if undo_part is None else _undo_part_k(undo_part)
     if k is not None:  # "undo half of that": the change made (1 - part) as big, instead of it
         if last is None:

@@ -39,6 +39,9 @@ Classes (first wordings seen failing, then the mechanism, then fresh wordings of
   (NFKC turned "½" into "1⁄2", read as two amounts; "1½" would have been eleven halves),
   "z +2 cm", "y -3cm" (out of scope: the sign is the number's), "another couple of
   centimetres" (out of scope), "3/4 of an inch" (two amounts);
+- arithmetic on the change in effect: "reduce that by 1 cm", "add 1 cm to that", "take 1 cm off
+  it" (out of scope) read as "1 cm less" / "1 cm more"; "reduce it by half" after a move as
+  "make it half" (after a speed change it still asks);
 - set 5's two leftovers as classes: "left another 2 cm" ("left" read as the adjective of
   "another": asked which way) and "2 cm more from it" (asked which way).
 """
@@ -313,6 +316,48 @@ CASES = [
     Case('demo.json', 'one centimetre and a half lower', ('z_cart_decrease',), (('shift', 0.015, 'down'),)),
     Case('demo.json', 'up ten mil', 'ask', ()),
     Case('demo.json', 'down 2 mils', 'ask', ()),
+    # fifth wordings: amounts it cannot honour (all asked or refused on their first run), and arithmetic on
+    # the change in effect ("reduce that by 1 cm", "add 1 cm to that": out of scope; the last six of the
+    # arithmetic lines were written after the mechanism and right on their first run)
+    Case('demo.json', 'go 10 cm/s', 'refuse', ()),
+    Case('demo.json', 'move at 5 cm per second', 'refuse', ()),
+    Case('demo.json', 'take 3 seconds less', 'refuse', ()),
+    Case('demo.json', 'tilt the gripper 30 degrees', 'refuse', ()),
+    Case('demo.json', 'lower it by 2 kg', 'refuse', ()),
+    Case('demo.json', 'stay within 5 cm of the cup', 'refuse', ()),
+    Case('demo.json', 'exactly 10 cm above the table', 'refuse', ()),
+    Case('demo.json', 'go to a height of 20 cm', 'refuse', ()),
+    Case('demo.json', 'move 3 cm closer to the wall', 'refuse', ()),
+    Case('demo.json', '1000 mm up', 'refuse', ()),
+    Case('demo.json', 'speed up to 0.5 m/s', 'refuse', ()),
+    Case('demo.json', 'make the whole thing take 10 seconds', 'refuse', ()),
+    Case('demo.json', 'move 2 feet to the left', 'refuse', ()),
+    Case('demo.json', 'go up 3 cm in 2 seconds', 'refuse', ()),
+    Case('demo.json', 'wait 2 s then go up 2 cm', 'refuse', ()),
+    Case('demo.json', 'rotate 90° and up 1 cm', 'refuse', ()),
+    Case('demo.json', 'up 2 cm and then pause for a second', 'refuse', ()),
+    Case('demo.json', "keep about a hand's breadth from the jug", 'refuse', ()),
+    Case('demo.json', 'move it a few inches right', 'refuse', ()),
+    Case('demo.json', 'squeeze 5 N harder', 'refuse', ()),
+    Case('demo.json', 'double it', ('z_cart_increase',), (('shift', 0.02, 'up'),), context=('go up 2 cm',)),
+    Case('demo.json', 'and again', ('y_cart_decrease',), (('shift', 0.02, 'left'),), context=('left 2 cm',)),
+    Case('demo.json', 'same again', ('obj_distance_increase:cup',), (('distance_change', 0.02, 'cup'),), context=('2 cm further from the cup',)),
+    Case('demo.json', 'once more but half as much', ('z_cart_decrease',), (('shift', 0.02, 'down'),), context=('down 4 cm',)),
+    Case('demo.json', 'that was too much, take off 1 cm', ('x_cart_increase',), (('shift', -0.01, 'forward'),), context=('forward 3 cm',)),
+    Case('demo.json', 'reduce that by 1 cm', ('z_cart_increase',), (('shift', -0.01, 'up'),), context=('up 3 cm',)),
+    Case('demo.json', 'add 1 cm to that', ('z_cart_increase',), (('shift', 0.01, 'up'),), context=('up 3 cm',)),
+    Case('demo.json', 'make it 5 cm in total', ('y_cart_increase',), (('shift', 0.02, 'right'),), context=('right 3 cm',)),
+    Case('demo.json', 'now make it a total of 4 cm', ('z_cart_decrease',), (('shift', 0.02, 'down'),), context=('down 2 cm',)),
+    Case('demo.json', 'slow it down another 10 percent', ('speed_decrease',), (('speed_factor', 0.9, None),), context=('20% slower',)),
+    Case('demo.json', 'even faster, another 10%', ('speed_increase',), (('speed_factor', 1.1, None),), context=('10% faster',)),
+    Case('demo.json', 'shave 5 mm off that', ('x_cart_increase',), (('shift', -0.005, 'forward'),), context=('forward 2 cm',)),
+    Case('demo.json', 'subtract 1 cm', ('z_cart_decrease',), (('shift', -0.01, 'down'),), context=('down 3 cm',)),
+    Case('demo.json', 'extend it by 1 cm', ('y_cart_increase',), (('shift', 0.01, 'right'),), context=('right 2 cm',)),
+    Case('demo.json', 'tack on another centimetre', ('z_cart_increase',), (('shift', 0.01, 'up'),), context=('up 1 cm',)),
+    Case('demo.json', 'shrink that by a third', ('y_cart_decrease',), (('shift', -0.01, 'left'),), context=('left 3 cm',)),
+    Case('demo.json', 'lengthen the move by 2 cm', ('x_cart_decrease',), (('shift', 0.02, 'back'),), context=('back 1 cm',)),
+    Case('demo.json', 'take 1 cm off it', ('z_cart_increase',), (('shift', -0.01, 'up'),), context=('up 3 cm',)),
+    Case('demo.json', 'reduce it by half', ('z_cart_increase',), (('shift', -0.02, 'up'),), context=('up 4 cm',)),
 ]
 
 
