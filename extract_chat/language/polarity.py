@@ -935,11 +935,25 @@ def _clause_of(text: str) -> list[int]:
     return out
 
 
+_MODAL_CAN = re.compile(r"(?:\b(?:i|you|we|they|he|she|it|who|that|which|u)\s+(?:\w+ly\s+)?can$)|"
+                        r"(?:^\s*can$)", re.IGNORECASE)
+_CAN_QUESTION = re.compile(r"\s+(?:you|i|we|it|they|he|she|u|the\s+arm|the\s+robot)\b", re.IGNORECASE)
+
+
+def _modal(text: str, m: re.Match) -> bool:
+    """Whether a match of the name word "can" (a watering can) is the verb: "if you can",
+    "can you go higher" (a line with a spray can named every can it said)."""
+    if m.group(0).lower() != "can":
+        return False
+    return bool(_MODAL_CAN.search(text[:m.end()]) or _CAN_QUESTION.match(text, m.end()))
+
+
 def mentions_object(text: str, name: str) -> bool:
     """Whether the text names the object (any word of its name but articles, any case)."""
     text = _normalise(text)
     words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
-    return bool(words) and any(compiled(rf"\b{re.escape(w)}s?\b").search(text) for w in words)
+    return bool(words) and any(not _modal(text, m) for w in words
+                               for m in compiled(rf"\b{re.escape(w)}s?\b").finditer(text))
 
 
 def named_objects(text: str, names: Iterable[str]) -> list[str]:
@@ -968,7 +982,7 @@ def named_objects(text: str, names: Iterable[str]) -> list[str]:
         if not words:
             continue
         for m in compiled(rf"\b{re.escape(words[-1])}s?\b").finditer(text):
-            if not any(a <= m.start() < b for a, b in spans):
+            if not any(a <= m.start() < b for a, b in spans) and not _modal(text, m):
                 out.append(name)
                 break
     return out

@@ -114,3 +114,18 @@ def test_invariance_bad_file_is_one_line(tmp_path, capsys):
     assert invariance_main([str(tmp_path / "missing.jsonl")]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("error:") and "\n" not in err
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    # "can" the verb named the watering can: "... if you can" asked which object
+    ("get further from the low stool if you can", ["obj_distance_increase:low stool"]),
+    ("can you keep away from the low stool", ["obj_distance_increase:low stool"]),
+    ("further from the spray can, if you can", ["obj_distance_increase:spray can"]),
+    ("closer to the watering can", ["obj_distance_decrease:watering can"]),
+])
+def test_the_verb_can_is_no_can(matcher, line, want):
+    from tests.conftest import line_scene
+
+    scene = line_scene((("watering can", (0.4, 0.1, 0.1)), ("low stool", (0.3, -0.1, 0.1)),
+                        ("spray can", (0.5, 0.0, 0.1))))
+    assert ids(matcher.match(line, scene)) == want
