@@ -1071,6 +1071,11 @@ clearance gap distance room margin
 """.split())
 
 
+_TIME_NOUNS = {"time", "times", "go", "round", "run", "pass", "attempt", "try", "once", "way", "trip", "cycle", "lap",
+               "morning", "afternoon", "evening", "week", "minute", "second", "bit"}
+"""Nouns of a time or an attempt: "lower this time", "higher that go" say when, not what is lowered."""
+
+
 def _height_verb_on_a_thing(text: str, start: int, end: int, names: tuple[str, ...]) -> bool:
     """A height verb whose object is a thing that is neither the arm, its motion nor a scene
     object ("lower the volume", "raise the temperature"): it moves no arm. (A scene object as
@@ -1082,8 +1087,9 @@ def _height_verb_on_a_thing(text: str, start: int, end: int, names: tuple[str, .
         return False
     noun = m.group(1)
     if (noun in _ARM_NOUNS or noun in _MOTION_NOUNS or noun in _SIDE_NOUNS or noun in _FUNCTION_WORDS
-            or noun in _COMPARATIVES or noun in ("better", "worse", "best", "worst", "safer", "nicer")):
-        return False  # "the lower the better" compares
+            or noun in _COMPARATIVES or noun in ("better", "worse", "best", "worst", "safer", "nicer")
+            or noun in _TIME_NOUNS):
+        return False  # "the lower the better" compares; "lower this time" says when
     object_words = {w for n in names for w in re.findall(r"[a-z0-9']+", n.lower())}
     return noun not in object_words and noun.rstrip("s") not in object_words
 

@@ -31,7 +31,9 @@ _NOT_THE_ARM = (r"(?!(?:arm|gripper|tool|hand|path|trajectory|height|speed|pace|
                 r"robot|thing|route|line|level|bar|position|course|stakes|game|temperature|tempo|velocity|rate|clearance|gap|"
                 r"margin|distance|room|space|berth|"
                 r"bit|little|tad|touch|smidge|notch|lot|few|fraction|hair|couple|half|wee|small|tiny|hint|good|"
-                r"brakes?|gas|pedal|accelerator|throttle)\b)")
+                r"brakes?|gas|pedal|accelerator|throttle|"
+                # a time or an attempt: "raise this round a bit", "drop this run lower"
+                r"time|times|round|run|pass|attempt|try|go|trip|cycle|lap)\b)")
 """After "lift the" / "push the": what moves is the arm, not a thing ("lift the arm higher")."""
 
 _MOTION_OBJECT = (r"(?:{verb})(?:s|es|ed|ing)?\s+(?:the|its|your|this|that)\s+(?:whole\s+)?(?:motion|movement|move|path|"

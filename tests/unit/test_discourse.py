@@ -129,3 +129,19 @@ def test_the_verb_can_is_no_can(matcher, line, want):
     scene = line_scene((("watering can", (0.4, 0.1, 0.1)), ("low stool", (0.3, -0.1, 0.1)),
                         ("spray can", (0.5, 0.0, 0.1))))
     assert ids(matcher.match(line, scene)) == want
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    # "this time" is when, not what is lowered ("go a bit lower this time" asked; "... and lower this
+    # time" did only the other part)
+    ("go a bit lower this time", ["z_cart_decrease"]),
+    ("back toward the robot and lower this time", ["x_cart_decrease", "z_cart_decrease"]),
+    ("raise this round a bit", ["z_cart_increase"]),  # refused as a grasp
+    ("drop this run lower", ["z_cart_decrease"]),  # refused as a release
+])
+def test_a_time_is_no_thing_lifted(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
+
+
+def test_lifting_a_thing_is_still_refused(matcher, kitchen):
+    assert matcher.match("lift the cup", kitchen).reason == "unsupported"
