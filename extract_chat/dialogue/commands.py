@@ -22,6 +22,7 @@ from extract_chat.dialogue.history import step_words
 from extract_chat.dialogue.turns import Reply
 from extract_chat.errors import UserInputError
 from extract_chat.features.model import Feature
+from extract_chat.language.discourse import strip_discourse
 from extract_chat.scene import name_key
 
 if TYPE_CHECKING:
@@ -71,8 +72,12 @@ class Command:
 def parse(line: str) -> Command | None:
     """A command, or None when the line is a correction."""
     text = line.strip()
-    if text.lower() in BARE_WORDS:
-        text = "/" + text.lower()
+    bare = strip_discourse(text)[0].strip(" .!").lower()  # "undo, thanks", "hey, undo that"
+    bare = re.sub(r"^actually,?\s+", "", bare)  # "hmm, actually undo"
+    if re.fullmatch(r"(?:undo|redo)\s+(?:that|it|this|the\s+last\s+one|please)", bare):
+        bare = bare.split()[0]  # not "quit that", which is no wish to leave
+    if text.lower() in BARE_WORDS or bare in BARE_WORDS:
+        text = "/" + (text.lower() if text.lower() in BARE_WORDS else bare)
     if not text.startswith("/"):
         return None
     head, _, rest = text[1:].partition(" ")

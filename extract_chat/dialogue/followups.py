@@ -42,6 +42,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 from extract_chat.features.model import Feature
+from extract_chat.language.discourse import strip_discourse
 from extract_chat.language.intensity import parse_modifiers, reword_clearance
 from extract_chat.language.matcher import FeatureMatch, MatchResult, resolve_amount
 from extract_chat.language.patterns import compiled
@@ -95,8 +96,11 @@ _INTENSITY_WORDS = {"a", "bit", "little", "tiny", "wee", "tad", "touch", "slight
 
 
 def normalise(text: str) -> str:
-    """Lower case without punctuation; a point or comma inside a number stays ("0.05 more")."""
-    text = text.lower().replace("\u2019", "'")
+    """Lower case without punctuation; a point or comma inside a number stays ("0.05 more").
+    The words around the line go first ("hey, more", "the other way, thanks": `strip_discourse`),
+    and "nah" / "nope" are "no"."""
+    text = strip_discourse(text)[0].lower().replace("\u2019", "'")
+    text = re.sub(r"^\s*(?:nah|nope|naw|nay)\b", "no", text)
     text = re.sub(r"(?!(?<=\d)[.,](?=\d))[,.!?;:()\"]+", " ", text)
     return " ".join(text.split())
 
@@ -1136,8 +1140,17 @@ def resolve(text: str, last: Change | None, features: Sequence[Feature], object_
     matches = tuple(swap or result.features)
     if not swap and _only_a_weak_cue(text) and not _same_axis(last.matches, matches):
         return None  # "go left" "actually, faster": speed as well, a fresh correction
+    if not swap and [m.feature.id for m in matches] == [m.feature.id for m in last.matches] and _MORE_OF_IT.search(rest):
+        # "go left" "no, further left": not enough of the same change, so more of it (a
+        # replacement by the same change would leave the motion as it was)
+        why = f"{text!r} asks for more of {_say(last.matches)} (turn {last.turn_index + 1}): {_say(matches)} again"
+        return Resolution("apply", "repeat", matches, last.turn_index, why), result
     why = f"{text!r} replaces {_say(last.matches)} (turn {last.turn_index + 1}) with {_say(matches)}"
     return Resolution("replace", "replace", matches, last.turn_index, why), result
+
+
+_MORE_OF_IT = re.compile(r"\b(?:more|further|farther|even|still|extra|another)\b", re.IGNORECASE)
+"""A replacement that says "more" of the change it replaces ("no, further left")."""
 
 
 def _only_a_weak_cue(text: str) -> bool:

@@ -20,8 +20,11 @@ ANSWER_PUNCTUATION = " .!?"
 
 
 def answer_word(text: str, strip: str = ANSWER_PUNCTUATION) -> str:
-    """The answer as a bare lower-case phrase, for looking up in the word lists."""
-    return str(text).lower().strip(strip)
+    """The answer as a bare lower-case phrase, for looking up in the word lists ("hey, yes
+    thanks" is "yes": `discourse.strip_discourse`)."""
+    from extract_chat.language.discourse import strip_discourse
+
+    return strip_discourse(str(text))[0].lower().strip(strip)
 
 
 _YES_PHRASE = re.compile(
