@@ -240,11 +240,17 @@ _GOOD = r"(?:\s+(?:a\s+)?(?:good|full|solid|safe|clear|generous))"
 bowl a full 10 cm")."""
 _STAY = (r"(?:keep(?:s|ing)?|stay(?:s|ing)?|remain(?:s|ing)?|be(?:ing)?|hold(?:s|ing)?|maintain(?:s|ing)?|"
          r"leav(?:e|es|ing))(?:\s+(?:it|yourself|the\s+(?:arm|gripper|path|robot|hand)))?")
+_NEVER = (r"(?:never|not|no|don'?t|doesn'?t|do\s+not|does\s+not|shouldn'?t|should\s+not|mustn'?t|must\s+not|"
+          r"won'?t|will\s+not|can'?t|cannot|can\s+not|mayn'?t|isn'?t|aren'?t|mustnt|shouldnt|dont|doesnt|wont|cant)")
+_APPROACH_VERB = (r"(?:(?:ever\s+)?(?:get(?:s|ting)?|got|come(?:s)?|coming|came|go(?:es)?|going|went|move(?:s|d)?|moving|"
+                  r"be|being|is|are|pass(?:es|ed)?|passing|stray(?:s|ed)?|drift(?:s|ed)?|wander(?:s|ed)?)\s+)")
+"""A negation and a verb of approach before "closer than" / "within" ("never gets closer than",
+"shouldn't come within": they were read as a maximum, or not at all, and asked)."""
 _MIN_BEFORE = re.compile(
     r"(?:at\s+least|no\s+less\s+than|not\s+less\s+than|a\s+minimum\s+of|minimum(?:\s+of)?|"
     r"(?:a\s+)?min(?:imum|\.)?\s+(?:distance|clearance|gap|separation)\s+(?:of\s+)?|"
-    r"(?:never|not|no|don'?t|do\s+not)\s+(?:get\s+|come\s+|go\s+|move\s+|be\s+|pass\s+)?(?:any\s+)?(?:closer|nearer)\s+than|"
-    r"(?:never|not|don'?t|do\s+not)\s+(?:get\s+|come\s+|go\s+|move\s+|be\s+|pass\s+)?within|"
+    rf"{_NEVER}\s+(?:ever\s+)?{_APPROACH_VERB}?(?:any\s+)?(?:closer|nearer)\s+than|"
+    rf"{_NEVER}\s+(?:ever\s+)?{_APPROACH_VERB}?within|"
     rf"{_STAY}\s+(?:more|further|farther)\s+than|{_STAY}\s+over|"
     rf"{_STAY}\s+(?:an?\s+)?(?:distance|clearance|gap|separation)\s+of|{_STAY}\s+an?|{_STAY})"
     rf"(?:\s+{_APPROX})?{_GOOD}?\s*$", re.I)

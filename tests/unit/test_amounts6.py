@@ -42,6 +42,8 @@ Classes (first wordings seen failing, then the mechanism, then fresh wordings of
 - arithmetic on the change in effect: "reduce that by 1 cm", "add 1 cm to that", "take 1 cm off
   it" (out of scope) read as "1 cm less" / "1 cm more"; "reduce it by half" after a move as
   "make it half" (after a speed change it still asks);
+- negations and verbs of approach before a minimum: "never gets closer than 14 cm" (read as a
+  maximum, asked), "the gripper shouldn't come within 15 cm of the jug" (asked which way);
 - set 5's two leftovers as classes: "left another 2 cm" ("left" read as the adjective of
   "another": asked which way) and "2 cm more from it" (asked which way).
 """
@@ -358,6 +360,35 @@ CASES = [
     Case('demo.json', 'lengthen the move by 2 cm', ('x_cart_decrease',), (('shift', 0.02, 'back'),), context=('back 1 cm',)),
     Case('demo.json', 'take 1 cm off it', ('z_cart_increase',), (('shift', -0.01, 'up'),), context=('up 3 cm',)),
     Case('demo.json', 'reduce it by half', ('z_cart_increase',), (('shift', -0.02, 'up'),), context=('up 4 cm',)),
+    # sixth wordings (written last; 25 of 28 right on their first run, as on main; the two minimums then fixed:
+    # "never gets closer than", "shouldn't come within")
+    Case('demo.json', 'can you lower the whole path by roughly 2 centimetres', ('z_cart_decrease',), (('shift', 0.02, 'down'),)),
+    Case('demo.json', 'shift everything 15 millimetres towards the right', ('y_cart_increase',), (('shift', 0.015, 'right'),)),
+    Case('demo.json', 'please take it up one inch', ('z_cart_increase',), (('shift', 0.0254, 'up'),)),
+    Case('demo.json', 'bring it back toward me 3 cm', ('x_cart_decrease',), (('shift', 0.03, 'back'),)),
+    Case('demo.json', 'move away from the apple by 4 cm', ('obj_distance_increase:apple',), (('distance_change', 0.04, 'apple'),)),
+    Case('demo.json', 'get 2 centimetres nearer the bowl', ('obj_distance_decrease:bowl',), (('distance_change', -0.02, 'bowl'),)),
+    Case('demo.json', 'at least 17 cm clearance from the cup please', ('obj_distance_increase:cup',), (('min_distance', 0.17, 'cup'),)),
+    Case('demo.json', 'make sure it never gets closer than 14 cm to the jug', ('obj_distance_increase:water jug',), (('min_distance', 0.14, 'water jug'),)),
+    Case('demo.json', 'always stay 16 cm or more from the cup', ('obj_distance_increase:cup',), (('min_distance', 0.16, 'cup'),)),
+    Case('demo.json', 'minimum 13 cm from the bowl', ('obj_distance_increase:bowl',), (('min_distance', 0.13, 'bowl'),)),
+    Case('demo.json', "the gripper shouldn't come within 15 cm of the jug", ('obj_distance_increase:water jug',), (('min_distance', 0.15, 'water jug'),)),
+    Case('demo.json', 'go 3 times slower near the apple', ('obj_speed_decrease:apple',), (('speed_factor', 0.3333, None),)),
+    Case('demo.json', 'slow it to a crawl, say a quarter of the speed', ('speed_decrease',), (('speed_factor', 0.25, None),)),
+    Case('demo.json', 'speed up by 25%', ('speed_increase',), (('speed_factor', 1.25, None),)),
+    Case('demo.json', 'reduce speed 40 percent', ('speed_decrease',), (('speed_factor', 0.6, None),)),
+    Case('demo.json', 'go at 80 per cent of the speed', ('speed_decrease',), (('speed_factor', 0.8, None),)),
+    Case('feeding.json', "half speed when it's near his mouth", ('obj_speed_decrease:mouth',), (('speed_factor', 0.5, None),)),
+    Case('feeding.json', 'approach the mouth 30% slower', ('obj_speed_decrease:mouth',), (('speed_factor', 0.7, None),)),
+    Case('latte_rule.json', 'increase speed by 0.1', ('speed_increase',), (('speed_change', 0.1, None),)),
+    Case('latte_rule.json', 'reduce the speed by 0.05', ('speed_decrease',), (('speed_change', -0.05, None),)),
+    Case('latte_rule.json', 'up by 0.1 and 0.05 to the right', ('z_cart_increase', 'y_cart_increase'), (('shift', 0.1, 'up'), ('shift', 0.05, 'right'))),
+    Case('latte_rule.json', 'move 0.1 further away from the squash', ('obj_distance_increase:butternut squash',), (('distance_change', 0.1, 'butternut squash'),)),
+    Case('demo.json', 'left 2 cm, up 1 cm, then 20% slower', ('y_cart_decrease', 'z_cart_increase', 'speed_decrease'), (('shift', 0.02, 'left'), ('shift', 0.01, 'up'), ('speed_factor', 0.8, None))),
+    Case('demo.json', 'go 2 cm lower but 1.2 times faster', ('z_cart_decrease', 'speed_increase'), (('shift', 0.02, 'down'), ('speed_factor', 1.2, None))),
+    Case('demo.json', 'forward 2 cm and keep at least 16 cm away from the cup', ('x_cart_increase', 'obj_distance_increase:cup'), (('shift', 0.02, 'forward'), ('min_distance', 0.16, 'cup'))),
+    Case('demo.json', 'raise by 4', 'ask', (('shift', 0.04, 'up'),), answer='centimetres'),
+    Case('demo.json', 'go left 10', 'ask', (('shift', 0.01, 'left'),), answer='millimetres'),
 ]
 
 
