@@ -8,7 +8,8 @@ y_cart_increase right (the manipulation pack's convention), so "+y" is "right".
 
 Only a sign glued to a lone letter x, y or z, or "positive"/"negative" before one, counts:
 "x-ray" and "a z-score" have a letter followed by a hyphen and a word, not a sign, and
-"the x- and y-axes" names axes.
+"the x- and y-axes" names axes. A signed amount counts on a named axis too ("z +2 cm",
+"-0.05 in z", "-3 cm along the y axis"): the sign is then the number's.
 """
 
 from __future__ import annotations

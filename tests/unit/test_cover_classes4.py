@@ -271,8 +271,9 @@ def test_axis_notation_reads_signed_letters_only():
 
     assert read_axis_notation("-z by 2 cm")[0] == "down by 2 cm"
     assert read_axis_notation("positive y")[0] == "right"
-    for same in ("x-ray the cup", "a z-score", "the x- and y-axes", "-0.05 in z"):
+    for same in ("x-ray the cup", "a z-score", "the x- and y-axes"):
         assert read_axis_notation(same) == (same, None)
+    assert read_axis_notation("-0.05 in z")[0] == "0.05 down"  # a signed amount on a named axis (round 6)
 
 
 # --- two words typed as one; ties broken by the first letter ------------------------------
