@@ -91,6 +91,7 @@ from extract_chat.language.local_speed import SUPPORT_WORDS, speed_place
 from extract_chat.language.notation import read_axis_notation
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
+    _ALARM,
     _CAUTION,
     _NO_NEED,
     _PRAISE,
@@ -199,6 +200,16 @@ def _spelt_fraction(m: re.Match) -> str:
     amount pattern reads: "forward ½ inch" read two amounts) and "1½" "11⁄2" (eleven halves)."""
     frac = unicodedata.normalize("NFKC", m.group(2)).replace("\u2044", "/")
     return f"{m.group(1)} {frac}" if m.group(1) else f" {frac}"
+
+
+_SHAKING = re.compile(r"(?:jerk|wobbl|shak|judder|shudder|jitter|vibrat|twitch|stutter)\w*")
+"""Words of an unsteady motion, which the scope check reads as a shape change (smoothing)."""
+_DESCRIBED_AS = re.compile(
+    r"\b(?:it|it's|its|it\s+is|this|that|the\s+(?:arm|robot|motion|movement|path|thing|trajectory|whole\s+thing|spoon))"
+    r"(?:'s|\s+is|\s+was|\s+gets|\s+looks|\s+seems|\s+feels)?\s+(?:(?:so|too|way\s+too|really|very|a\s+bit|a\s+little|"
+    r"kind\s+of|kinda|sort\s+of|quite|pretty|rather|still|always|just|all|bit)\s+)*$"
+)
+"""Just before such a word: the motion as it is ("it jerks", "the motion is jerky", "it's so wobbly")."""
 
 
 def clean_utterance(text: str) -> str:
@@ -506,6 +517,11 @@ class Matcher:
         for clause in _split_outside_idioms(text, names):
             parts.extend(split_between_directions(clause, names, axes) or [clause])
         parts = parts if len(parts) <= MAX_PARTS else split_clauses(text)
+        if len(parts) > 1 and any(_ALARM.fullmatch(p.lower().strip(" ,.!?")) for p in parts):
+            # "whoa, it nearly clipped the cup": the cry is no part of its own (`polarity._ALARM`)
+            kept = [p for p in parts if not _ALARM.fullmatch(p.lower().strip(" ,.!?"))]
+            if kept and any(a != SPEED and e.sign for p in kept for a, e in _evidence(p, names).items()):
+                parts = kept if len(kept) > 1 else [text]
         opener = sarcastic_opener(text)
         if opener is not None and len(parts) > 1 and parts[0].lower().strip(" ,.!") == opener.strip(" ,.!"):
             # "wow, real speedy, I can barely see it": the opener is sarcasm for every part after it
@@ -783,6 +799,11 @@ class Matcher:
                       and all(f.category != u.category for f in found)]
         if BITE in self.pack_axes:
             found = [u for u in found if not (u.category == "conditional" and _PER_BITE.fullmatch(u.words))]
+        if found and any(e.sign for e in _evidence(text, names).values()):
+            # "it jerks, take it slower", "it wobbles about too quickly near the apple": a shaking said of
+            # the motion is the reason for the change the line asks for, not a shape asked for (alone,
+            # "it's way too jerky" is still refused: smoothing is no feature)
+            found = [u for u in found if not (_SHAKING.fullmatch(u.words) and _DESCRIBED_AS.search(searched[:u.start]))]
         places = self._absent_axis_parts(text, names)
         found = sorted([*found, *places], key=lambda u: u.start)
         # the spoon is the feeding tool in any pack on a feeding scene ("move the spoon closer to her mouth")

@@ -72,6 +72,18 @@ _ON_THE_SPOON = (r"(?:on|in|onto|into|per|from|off|of|out\s+of)\s+(?:(?:the|each
                  r"(?:bite|spoonful|mouthful|scoop|forkful)\b|at\s+(?:once|a\s+time)")
 """Where a quantity of food goes: "more on the spoon", "less from the bowl", "more per spoonful"."""
 
+_RACE = (r"(?:race|racetrack|race\s*track|grand\s+prix|formula\s+(?:one|1)|f1|rally|derby|sprint|speedway|drag\s+race|"
+         r"time\s+trial|competition|contest|olympics|marathon\s+sprint)")
+"""Contests of speed: said to be denied ("not a race"), the motion should go slower."""
+_ENERGY = (r"(?:pep|oomph|hustle|vim|vigou?r|gusto|zing|zest|verve|get-?up-?and-?go|welly|giddy-?up|"
+           r"spring\s+in\s+(?:its|your|the|his|her)\s+step)")
+"""Words of liveliness that, said of the motion, mean its speed ("more pep"; "energy" only when given or
+put in: "I'm low on energy" is the speaker)."""
+
+_DEGREE_PAIR = (r"(?:too|so|way\s+too|far\s+too|overly|much\s+too)\s+(?!(?:fast|quick\w*|slow\w*|high\w*|low\w*|close\w*|near\w*|"
+                r"far|tight|speedy|hasty|tall|much|many|long|little|bit)\b)[a-z]+\s+(?:and|&|but\s+also)\s+(?:too\s+)?")
+"""A degree word, another adjective and "and": the degree is also the next adjective's."""
+
 # Everyday wording whose meaning is settled by the phrase itself: a complaint or a
 # negation around it does not flip it ("we haven't got all day" wants faster, "don't bump
 # the cup" and "it nearly knocked the cup over" both want further). Claimed first.
@@ -162,6 +174,19 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?:scrap\w*|grind\w*|graz\w*|scratch\w*|skid\w*|rub\w*|bump\w*(?:\s+into)?|hit(?:s|ting)?|knock\w*|"
      r"crash\w*(?:\s+into)?|smash\w*(?:\s+into)?)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+|into\s+)?" + _SURFACE,
      VERTICAL, +1),
+    # a degree word before two adjectives governs both: "it's too jerky and quick around the centrifuge" (its
+    # "and" cut the clause, so "quick" was read alone, in the description frame: FASTER)
+    *[(rf"{_DEGREE_PAIR}(?:{words})", axis, side) for words, axis, side in (
+        (r"fast|quick(?:ly)?|speedy|hasty|rushed|hurried|zippy|rapid", SPEED, -1),
+        (r"slow(?:ly)?|sluggish|sleepy|lazy|poky", SPEED, +1),
+        (r"high|tall", VERTICAL, -1),
+        (r"low", VERTICAL, +1),
+        (r"close|near", DISTANCE, +1),
+    )],
+    # reaching out too far is too far forward, said or not: "it reaches out too far, keep it closer in to the
+    # robot", "it stretches too far out"
+    (r"(?:(?:reach|stretch|stick|extend|lean)(?:es|s|ed|ing)?\s+out\s+(?:(?:way|much|a\s+bit|a\s+little)\s+)?too\s+far|"
+     r"(?:way\s+|much\s+|a\s+bit\s+)?too\s+far\s+out\b(?!\s+(?:of|from)\b)|over-?reach(?:es|ed|ing)?)", DEPTH, -1),
     # speed idioms that want faster
     (r"(?:tak(?:e|es|ing)|took|taken)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day|an?\s+(?:eternity|lifetime|age|century|eon|aeon)|"
      r"years|hours|centuries|eons|aeons)|(?:got|have)\s+all\s+day|"
@@ -195,6 +220,22 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"cool\s+your\s+jets|slow\s+your\s+roll|easy,?\s+tiger|(?:a\s+|one\s+)?(?:million|hundred|thousand)\s+miles\s+an\s+hour|"
      r"(?:pace|speed|tempo)\s+(?:is|'s|seems|feels)\s+(?:\w+\s+)?(?:insane|crazy|mad|nuts|bonkers|ridiculous|frightening|scary|manic|wild)",
      SPEED, -1),
+    # a race or a chase denied: the motion is told it is not competing ("you're not in a race", "this
+    # isn't the grand prix", "nobody's chasing you"): slower in any frame (the negated description of
+    # "you're not in a race" made it unsure, and it asked)
+    (r"(?:not|\w+n't|no|never)\s+(?:(?:in|on|at|running|doing|having|entering|winning)\s+)?(?:(?:a|an|the|some|any)\s+)?"
+     rf"{_RACE}|(?:nobody|no\s*one|no-one|nothing)(?:'s|\s+is)\s+(?:chasing|after|timing)\s+(?:you|it|us|the\s+arm)|"
+     r"not\s+being\s+(?:chased|timed)|no\s+(?:prizes?|medals?|trophy|trophies|points)\s+for\s+(?:speed|finishing|coming|being\s+first)",
+     SPEED, -1),
+    # energy said lacking or wanted is speed: "it needs more pep", "more hustle please", "a bit more oomph",
+    # "there's no zing to it", "put a bit more pep in its step" (no speed word: it was out of scope)
+    (rf"(?:no|zero|without|lacks?|lacking|lacked|short\s+on|needs?|needed|could\s+(?:use|do\s+with)|wants?)\s+"
+     rf"(?:any\s+|some\s+|real\s+|a\s+bit\s+of\s+|(?:a\s+)?(?:bit|little|lot|touch|tad)\s+more\s+|more\s+|much\s+more\s+)?{_ENERGY}|"
+     rf"(?:more|some|extra|(?:a\s+)?(?:bit|little|lot|touch|tad)\s+(?:more|of)|much\s+more|plenty\s+of|added)\s+{_ENERGY}"
+     r"|(?:it|the\s+(?:arm|robot|motion|movement))\s+(?:needs|could\s+use|could\s+do\s+with|lacks)\s+(?:\w+\s+){0,3}?energy"
+     rf"|(?:give|put|add|inject|bring)\s+(?:it\s+)?(?:some|more|a\s+bit\s+(?:more\s+)?of|a\s+little|extra)?\s*(?:energy|{_ENERGY})",
+     SPEED, +1),
+    (rf"(?:less|(?:too|way\s+too|far\s+too|so)\s+much)\s+{_ENERGY}", SPEED, -1),
     # speed idioms that want slower
     # time for the person to chew or swallow: slower ("she needs more time to chew", "give him time to swallow")
     (r"(?:(?:more|enough|some|extra|plenty\s+of|a\s+(?:bit|little)\s+(?:more|of))\s+)?time\s+to\s+(?:chew|swallow|finish|"
@@ -252,21 +293,32 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:on\s+top\s+of|on|onto|atop|in)(?!\s+(?:the\s+)?(?:table|surface|floor|ground|desk|top|it|there|here|place)\b)",
      DISTANCE, +1),
     # contact with an object is never wanted: these always mean further
-    (r"cut(?:s|ting)?\s+it\s+(?:fine|close|tight|thin)|toppl(?:e|es|ed|ing)|tip(?:s|ped|ping)?\s+(?:it\s+|the\s+\w+\s+)?over|"
+    (r"(?:cut(?:s|ting)?\s+it\s+(?:fine|close|tight|thin)|toppl(?:e|es|ed|ing)|tip(?:s|ped|ping)?\s+(?:it\s+|the\s+\w+\s+)?over|"
      r"jostl(?:e|es|ed|ing)|bang(?:s|ed|ing)?(?!\s+on\b)(?:\s+into)?|bonk(?:s|ed|ing)?|scuff(?:s|ed|ing)?|nick(?:s|ed|ing)|"
      r"ding(?:s|ed|ing)|sideswip(?:e|es|ed|ing)|bash(?:es|ing)?(?:\s+into)?|"
      r"knock(?:s|ed|ing)?(?:\s+\w+){0,3}\s+over|knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|bump(?:s|ed|ing)?(?:\s+into)?|"
      r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
      # a narrow escape: "tight squeeze near the cup", "a close shave by the bowl", "missed it by a whisker"
      r"close\s+shave|(?:tight|narrow)\s+(?:squeeze|fit|escape|spot|gap|margin)|by\s+a\s+(?:whisker|hair|hair'?s\s+breadth)|hair'?s\s+breadth|"
+     # squeezed past a thing, come within a hair of it: "it's squeezing past the bowl", "within a whisker of the cup"
+     r"squeez(?:e|es|ed|ing)\s+(?:right\s+)?(?:past|by|through|between|around|round|beside)|within\s+(?:a|an)\s+(?:hair|whisker|hair'?s\s+breadth)\s+of|"
      r"rub(?:s|bing|bed)?(?:\s+(?:against|up\s+against|on))?|hands\s+off|(?:nearly|almost|practically|just\s+about)\s+(?:took|take|takes|taken|taking)\s+out|wide\s+berth|kiss(?:es|ed|ing)?|personal\s+space|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into|"
      # a contact that happened is reported, not asked for: "it touched the cup", "brushed by the arm"
      r"(?:brush|touch|scratch|bash)ed|tapped|nudged|(?:got|get|gets|getting|was|been)\s+(?:brush|touch|scratch)(?:ed|es)?|"
      # a thing said to be crowded: "the cup gets crowded", "the bowl feels cramped"
      r"(?:got|get|gets|getting|is|was|been|feels?|looks?|seems?)\s+(?:(?:feeling|looking|getting|being)\s+)?"
      r"(?:a\s+bit\s+|so\s+|too\s+|really\s+|kind\s+of\s+)?"
-     r"(?:crowded|cramped|squeezed|hemmed\s+in|boxed\s+in|smothered|squashed|squished|crushed|pinched)",
+     r"(?:crowded|cramped|squeezed|hemmed\s+in|boxed\s+in|smothered|squashed|squished|crushed|pinched)|"
+     # said without a verb too: "a bit cramped against the apple, no?" moved CLOSER (its "against")
+     r"cramped|crowded|hemmed\s+in|boxed\s+in)"
+     # the relation after the complaint is the complaint's ("cramped against the cup", "a tight fit near the
+     # cup": their "against" and "near" made the line unsure, and it asked)
+     r"(?:\s+(?:right\s+|up\s+)?(?:against|near|by|around|round|next\s+to|beside|with|at)(?=\s+(?:the|that|this|its|my|your|his|her)\b))?",
      DISTANCE, +1),
+    # a time said too long before a place: its "too" is the time's ("it's lingering too long near the tray"
+    # went FURTHER from the tray too); the place is where, and the time a speed word elsewhere
+    (r"(?:too|so|way\s+too|far\s+too)\s+long(?=\s+(?:near|by|around|round|over|at|past|in|on|beside|next\s+to|close\s+to)\b)",
+     None, 0),
 ]
 
 _MOVING_VERBS = "|".join(rf"{v}(?:s|es|ed|d|ing)?" for v in """
@@ -299,7 +351,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (rf"(?:{_UP_WORDS})\s+(?:the\s+|her\s+|his\s+)?(?:{_PORTION})(?:\s+sizes?)?(?:\s+up)?", BITE, +1, False),
     (rf"(?:{_DOWN_WORDS})\s+(?:the\s+|her\s+|his\s+)?(?:{_PORTION})(?:\s+sizes?)?(?:\s+down)?", BITE, -1, False),
     # phrases that would otherwise be misread
-    (r"speed(?:s|ing)?\s+(?:it\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
+    (r"(?<!\bthe\s)(?<!\bits\s)(?<!\byour\s)(?<!\bthis\s)(?<!\bthat\s)(?<!\bmy\s)(?<!\ba\s)(?<!\bthe\sbit\s)"
+     r"speed(?:s|ing)?\s+(?:through|past|along|on\s+by)(?=\s+(?:there|here|it|them|the|that|this|near|by|past|around)\b)|"
+     r"speed(?:s|ing)?\s+(?:it\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
      # the particle of a verb whose object is the speed says which way: "crank up the speed"
      r"\w+\s+up\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+up|(?<!the\s)speed(?=\s+(?:past|by|through|along|around)\s+(?:the|a|an|that|this|it|my|your)\b)",
      SPEED, +1, False),
@@ -346,10 +400,14 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"far(?=\s+(?:too|more|less|fewer|better|worse|bigger|smaller|larger|quicker|faster|slower|higher|lower|closer|nearer)\b)"
      r"(?!\s+(?:too\s+)?(?:much|more|less)\s+(?:distance|room|space|clearance|gap|berth)\b)",
      None, 0, False),
+    # "far" before a side word is how far that way, no distance to a thing: "it goes too far left for my desk,
+    # shift it over" asked (a distance to the desk lamp, the only object, was read too)
+    (r"far(?=\s+(?:to\s+the\s+)?(?:left|right|forwards?|backwards?|back|up|down|ahead)\b)", None, 0, False),
     # the robot's own base is behind the path: away from it is forward, towards it back
     (r"(?:(?:further|farther)\s+(?:away\s+|out\s+)?from|away\s+from|out\s+from)\s+(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
      DEPTH, +1, False),
-    (r"(?:towards?|(?:closer|nearer)(?:\s+to)?|in\s+towards?|back\s+towards?)\s+(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
+    (r"(?:towards?|(?:closer|nearer)(?:\s+in)?(?:\s+(?:to|towards?))?|in\s+(?:closer\s+|nearer\s+)?(?:to|towards?)|back\s+towards?)\s+"
+     r"(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
      DEPTH, -1, False),  # "hold up, ..." is "wait a second", no height
     # "back" with the thing it is back from is a distance, not a shift towards the base: "stay back
     # a little from the jug"; before "far" or "away" it only leads in to them ("hangs back too far
@@ -545,6 +603,11 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"soft(?:er|ly)|more\s+softly|calm(?:er|ly)|(?:more\s+)?relaxed|mellow(?:er)?|tender(?:ly)?|delicately", SPEED, -1, False),
     # loftiness is height, and room given without naming the thing ("bowl -- give space")
     (r"loft(?:y|ier|ily)", VERTICAL, +1, False),
+    # a distance called safer or kinder is a larger one: "keep a safer distance from the downspout", "a more
+    # comfortable distance from the apple", "a healthier gap" (negated or "too much" it is closer)
+    (r"(?:safer|safe|comfortable|comfier|healthier|healthy|respectful|sensible|decent|proper|generous|roomier|"
+     r"(?:more|extra)\s+(?:comfortable|respectful|sensible|generous|cautious|careful))\s+(?:distance|gap|margin|buffer|berth|cushion|clearance)",
+     DISTANCE, +1, False),
     (r"give\s+(?:it\s+)?(?:more|some|extra|plenty\s+of|a\s+bit\s+(?:of|more))?\s*(?:space|room|clearance)", DISTANCE, +1, False),
     # separable phrasal verbs: the object between verb and particle ("back it off from the cup" went
     # back, "pep things up" and "rev it up" went up, "ease it off near the bowl" went closer)
@@ -560,6 +623,12 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # as a direction ("move it up", "bring that down", "push it back"); calming and speed verbs
     # ("slow it down", "calm down") and phrases ("tighten it up") are read before this.
     (_UNSAID_CHANGE, None, 0, False),
+    # verbs of moving slowly, like "dawdle": said of the motion they are the problem ("it loiters near the
+    # jug", "it tiptoes around the cup"), negated the wish ("no need to tiptoe", "quit dithering")
+    (r"linger(?:s|ed|ing)?|loiter(?:s|ed|ing)?|tiptoe(?:s|d|ing)?|dill?y-?dall(?:y|ies|ied|ying)|dither(?:s|ed|ing)?|"
+     r"ambl(?:e|es|ed|ing)|mosey(?:s|ed|ing)?|saunter(?:s|ed|ing)?|stroll(?:s|ed|ing)?|tarr(?:ies|ied|ying)|lollygag\w*|"
+     r"hang(?:s|ing)?\s+(?:around|about)|hung\s+(?:around|about)|tak(?:e|es|ing)\s+its\s+(?:sweet\s+)?time|took\s+its\s+(?:sweet\s+)?time",
+     SPEED, -1, False),
     # single words
     (r"up(?:wards?)?|higher|high|raise[sd]?|raising|rise[sn]?|rising|rose|lift(?:s|ed|ing)?|top|upper|elevate[sd]?|elevating|ascend(?:s|ing)?|taller", VERTICAL, +1, False),
     (r"down(?:wards?)?|lower(?:s|ed|ing)?|low|bottom|descend(?:s|ing)?|drop(?:s|ped|ping)?|dip(?:s|ped|ping)?|sink(?:s|ing)?|sag(?:s|ged|ging)?|duck(?:s|ing)?(?:\s+under)?", VERTICAL, -1, False),
@@ -568,10 +637,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"forwards?|front|ahead|advance[sd]?|onwards?", DEPTH, +1, False),
     (r"back(?:wards?)?|behind|rear|retreat(?:s|ing)?", DEPTH, -1, False),
     (r"further|farther|away|avoid(?:s|ed|ing)?(?!\s+(?:\w+ing|the\s+(?:left|right|top|bottom|front|back))\b)|clear(?!\s+of\s+\w+ing\b)|distant|far|apart|wide(?:r|ly)?", DISTANCE, +1, False),
-    (r"closer|close(?:ly)?|near(?:er|by)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|crowd(?:s|ed|ing)?|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?|against", DISTANCE, -1, False),
+    (r"closer|close(?:ly)?|near(?:er|by)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|crowded|crowd(?:s|ing)?(?=\s+(?:the|it|that|this|them|its|my|your|his|her|in|around|round|up|out)\b)|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?|against", DISTANCE, -1, False),
     (r"to|at|by|past", DISTANCE, -1, True),
     (r"around", DISTANCE, +1, True),  # "go around the cup"; but "tighter around the box" is closer
-    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:es|ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|speedy|urgen(?:cy|t|tly)|haste|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
+    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:es|ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|speedy|urgen(?:cy|t|tly)|haste|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|sprint(?:s|ed|ing)?|scurr(?:y|ies|ied|ying)|scamper(?:s|ed|ing)?|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
     (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|carefully|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:s|ing)?|creep(?:s|ing)?", SPEED, -1, False),
     (r"big(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|(?<=too\s)(?:big|large)\b|bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|more\s+(?:food|of\s+it)|(?<=too\s)much\s+(?:food|of\s+it)|"
      # a quantity of food where it goes ("a bit more on the spoon", "more per spoonful")
@@ -744,7 +813,12 @@ _NEGATOR = re.compile(
     # lower" (each was applied as the motion it avoids)
     r"|\b(?:avoid(?:s|ed|ing)?(?=\s+(?:\w+ing|the\s+(?:left|right|top|bottom|front|back))\b)|refrain(?:s|ed|ing)?\s+from|"
     r"prevent(?:s|ed|ing)?\s+(?:it\s+|the\s+\w+\s+)?from|keep(?:s|ing)?\s+(?:it\s+)?from(?=\s+\w+ing\b)|"
-    r"(?:steer|stay|keep)(?:s|ed|ing)?\s+clear\s+of(?=\s+\w+ing\b))"
+    r"(?:steer|stay|keep)(?:s|ed|ing)?\s+clear\s+of(?=\s+\w+ing\b)|"
+    # an urge or a habit fought: "fight the urge to hug the bowl", "resist the temptation to cuddle up to
+    # the jug", "kick the habit of crowding the cup" (the hug moved CLOSER)
+    r"(?:resist|fight|curb|suppress|overcome|check|control|tame)(?:s|es|ed|ing)?\s+(?:the|that|this|its|your|any)\s+"
+    r"(?:urge|temptation|impulse|instinct|desire|itch|tendency)(?=\s+(?:to|of)\b)|"
+    r"(?:break|drop|lose|ditch)(?:s|ed|ing)?\s+(?:the|that|this|its|your)\s+habit(?=\s+of\b))"
     # a warning: "any lower and it'll scrape the table" wants the other way
     r"|(?:^|(?<=[,;:]\s))(?:any|much|even\s+a\s+(?:bit|little|touch|tad))(?=\s+(?:\w+\s+){0,5}?and\s+(?:it|you|we|that|this|"
     r"the\s+\w+)(?:'ll|'d|\s+will|\s+would|\s+might|\s+could|\s+may|\s+hits|\s+is\s+going|'s\s+going))"
@@ -1116,20 +1190,33 @@ def _judgement_adjective(text: str, start: int, end: int, names: tuple[str, ...]
     return noun not in object_words and noun.rstrip("s") not in object_words
 
 
+_ALARM = re.compile(r"whoa|woah|whoah")
+"""Cries of alarm the lexicon reads as "slower" when alone ("whoa")."""
+
+
+def _spans_whole_names(m: re.Match, taken: list[bool], name_spans: list[tuple[int, int]]) -> bool:
+    """Whether every taken character of the match is a scene object's name lying wholly inside it, with
+    words of the pattern on both sides: the name is the idiom's object ("it nearly knocks the desk lamp
+    over" lost its "knocks", since "knocks ... over" spanned the name), not a word of it."""
+    inside = [(a, b) for a, b in name_spans if m.start() < a and b < m.end()]
+    return all(any(a <= i < b for a, b in inside) for i in range(m.start(), m.end()) if taken[i])
+
+
 def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     """Direction words in reading order, flipped where negated or complained about,
     distance only near objects."""
     text = _normalise(text)
     taken = [False] * len(text)
     names = tuple(object_names)
-    for start, end in object_spans(text, names):  # "the upright piano", "the ground beetle": a name
+    name_spans = list(object_spans(text, names))
+    for start, end in name_spans:  # "the upright piano", "the ground beetle": a name
         for i in range(start, end):
             taken[i] = True
     clause = _clause_of(text)
     raw: list[tuple[int, int, str | None, int, bool, bool]] = []
     for pattern, axis, side, weak, fixed in _COMPILED:
         for m in pattern.finditer(text):
-            if any(taken[m.start():m.end()]):
+            if any(taken[m.start():m.end()]) and not _spans_whole_names(m, taken, name_spans):
                 continue
             for i in range(m.start(), m.end()):
                 taken[i] = True
@@ -1328,6 +1415,12 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
             continue
         hits.append(Hit(axis, -side if flipped else side, text[start:end], flipped, weak, c, start, fixed))
+    if any(_ALARM.fullmatch(h.words) for h in hits):
+        # "whoa, it nearly clipped the cup": a cry of alarm is about what the line names; it asks for slower
+        # only when the line names nothing else ("whoa, too close to the jug" was also read as slower)
+        others = {h.axis for h in hits if not h.weak and not _ALARM.fullmatch(h.words)}
+        if others - {SPEED}:
+            hits = [h for h in hits if not _ALARM.fullmatch(h.words)]
     # the bites described are the problem, but a wish says what is wanted ("i wish the bites were bigger",
     # "it would be better if the spoonfuls were fuller"): its size word is the request
     return [Hit(h.axis, -h.side, h.words, True, h.weak, h.clause, h.start, h.fixed)

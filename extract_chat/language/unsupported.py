@@ -33,7 +33,10 @@ _NOT_THE_ARM = (r"(?!(?:arm|gripper|tool|hand|path|trajectory|height|speed|pace|
                 r"bit|little|tad|touch|smidge|notch|lot|few|fraction|hair|couple|half|wee|small|tiny|hint|good|"
                 r"brakes?|gas|pedal|accelerator|throttle|"
                 # a time or an attempt: "raise this round a bit", "drop this run lower"
-                r"time|times|round|run|pass|attempt|try|go|trip|cycle|lap)\b)")
+                r"time|times|round|run|pass|attempt|try|go|trip|cycle|lap|"
+                # figurative things lifted or dropped: "lift the mood", "raise the spirits", "drop the subject"
+                r"mood|moods|spirits|morale|atmosphere|vibe|vibes|ban|curse|veil|fog|subject|topic|act|attitude|ante|"
+                r"volume|voice|tone|hopes|expectations|standard|standards)\b)")
 """After "lift the" / "push the": what moves is the arm, not a thing ("lift the arm higher")."""
 
 _MOTION_OBJECT = (r"(?:{verb})(?:s|es|ed|ing)?\s+(?:the|its|your|this|that)\s+(?:whole\s+)?(?:motion|movement|move|path|"
@@ -117,7 +120,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"on|onto|in|into|inside|there|here|next\s+to|beside)|drop\s+off)\b"),
     ("gripper", "open or close the gripper",
      r"\b(?:(?:open|close|shut)\w*\s+(?:up\s+)?(?:the\s+|your\s+)?(?:gripper|hand|claw|fingers|jaws)|clamp\w*|"
-     r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|(?<!\ba\s)(?<!\btight\s)squeez\w*|pinch\w*|loosen\w*)"),
+     r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|(?<!\ba\s)(?<!\btight\s)squeez\w*\b(?!\s+(?:past|by|through|between|around|round|in\s+between|beside|under|over)\b)|pinch\w*|loosen\w*)"),
     ("orientation", "change the tool's orientation",
      r"\b(?:rotat\w*|(?<!full\s)tilt\w*|spin(?:s|ning)?|twist\w*|orient\w*|upright|"
      r"(?:turn|roll|angle|flip|aim)(?:s|ed|ing)?\s+(?:the\s+|your\s+)?(?:wrist|tool|gripper|hand|end\s+effector|camera|head|tip)|"
@@ -157,7 +160,11 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"where\s+it\s+(?:lands|ends|stops|finishes)|land(?:s|ing)?\s+(?:a\s+bit|spot|point|further|closer|higher|lower|"
      r"left|right|to|on|next|near|by))\b"),
     ("pause", "pause, stop or wait along the way",
-     r"\b(?:paus\w*|wait(?:s|ing)?|hold\s+still|freez\w*|linger\w*|halt\w*|"
+     r"\b(?:paus\w*|wait(?:s|ing)?|hold\s+still|freez\w*|halt\w*|"
+     # lingering said of the motion, or for too long, is slowness, no pause asked for ("it lingers over the
+     # bowl forever", "it's lingering too long near the tray": `polarity` reads it as a speed word)
+     r"(?<!\bit\s)(?<!\bit's\s)(?<!\bit\sis\s)(?<!\byou\s)(?<!\byou're\s)(?<!\balways\s)(?<!\bkeeps\s)"
+     r"linger\w*(?!(?:\s+[a-z]+){0,5}?\s+(?:too\s+long|forever|for\s+ages|ages|so\s+long|an\s+eternity)\b)|"
      r"take\s+a\s+(?:\w+\s+)?(?:break|breather|rest|pause|moment|second)|hold\s+(?:the\s+)?position|"
      r"hover\w*(?=(?:\s+\w+){0,4}\s+(?:for|in\s+place|still|a\s+(?:moment|second|while))\b)|"
      # a break: "a short break near the jug", "have a quick rest by the cup"
@@ -332,7 +339,10 @@ _LOCATED_THING = re.compile(
     r"(?:\s+(?!(?:is|are|was|were|sits?|stands?|hangs?|lies|lie|looks?|seems?|feels?|has|have|goes|went|"
     r"\w+er|more|less)\b)([a-z][a-z'-]*))?\s+"
     r"(?:right\s+)?(?:near|by|next\s+to|beside|behind|in\s+front\s+of|under|underneath|on|on\s+top\s+of|in|inside)\s+"
-    r"(?:the|a|an|that|this|my|your)\s+(?!(?:left|right|top|bottom|front|back|side|middle|end|edge|way)\b)[a-z]+"
+    r"(?:the|a|an|that|this|my|your)\s+(?!(?:left|right|top|bottom|front|back|side|middle|end|edge|way)\b)"
+    # a thing at the speaker's own body is no thing of the scene placed: "the light's in my eyes, move it to
+    # the left", "the sun's in my face" (refused as an absent light)
+    r"(?<!\bmy\s)(?<!\bour\s)(?!(?:eyes?|face|ears?|head|nose|hair|neck|view|sight|eyeline)\b)[a-z]+"
 )
 """A thing placed by a scene object, opening the line ("a flower near the cup", "the rack by the
 jug"): the thing is named as much as in a slot (when it is the arm or the path, it is no thing)."""

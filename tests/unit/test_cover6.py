@@ -1,0 +1,170 @@
+"""Issue 14, sixth round (cover): classes of clear everyday wording the policy asked about or
+refused. Each class is tested with wordings written for this round that are in no data file
+(every one was seen failing before its fix), plus lines of the same shape that must keep
+asking or stay refused. Real model, real matcher."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.conftest import ids, line_scene
+
+# --- speed said without a speed word ------------------------------------------------------------
+# A verb of moving slowly said of the motion is the problem ("it loiters near the jug"), negated
+# the wish ("quit tiptoeing"); energy wanted is speed ("more hustle please"); a race denied is
+# slower ("this isn't the grand prix"). All were out of scope or asked.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("quit tiptoeing past the cup", "obj_speed_increase:cup"),
+    ("it tiptoes around the cup", "obj_speed_increase:cup"),
+    ("it loiters near the jug, move along there", "obj_speed_increase:water jug"),
+    ("it dillydallies by the apple", "obj_speed_increase:apple"),
+    ("it hangs around the bowl for ages", "obj_speed_increase:bowl"),
+    ("it lingers by the bowl too long", "obj_speed_increase:bowl"),
+    ("more hustle please", "speed_increase"),
+    ("a bit more oomph would be nice", "speed_increase"),
+    ("it could use some more get-up-and-go", "speed_increase"),
+    ("it needs a bit more energy", "speed_increase"),
+    ("this isn't the grand prix", "speed_decrease"),
+    ("no need to sprint past the bowl", "obj_speed_decrease:bowl"),
+])
+def test_speed_said_without_a_speed_word(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", [
+    "linger near the bowl for a second",   # a pause asked for, not slowness described
+    "I'm low on energy today",             # the speaker's energy
+    "the arm should linger at the cup",
+])
+def test_a_pause_or_the_speakers_energy_is_no_speed_change(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features, r.explain()
+
+
+# --- a near collision, and room asked for ------------------------------------------------------
+# "resist the urge to cuddle up to the bowl" moved CLOSER: an urge fought is a negation. A contact
+# verb spanning a name ("knocks the desk lamp over") lost its verb; "within a hair of", "squeezing
+# past" and "a more comfortable distance" asked or were refused as a gripper action.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("resist the urge to cuddle up to the bowl", "obj_distance_increase:bowl"),
+    ("break the habit of crowding the cup", "obj_distance_increase:cup"),
+    ("it came within a hair of the apple", "obj_distance_increase:apple"),
+    ("it's squeezing past the bowl", "obj_distance_increase:bowl"),
+    ("a more comfortable distance from the apple please", "obj_distance_increase:apple"),
+    ("keep a sensible gap from the jug", "obj_distance_increase:water jug"),
+    ("a bit cramped against the apple, no?", "obj_distance_increase:apple"),
+    ("whoa, it almost clipped the bowl", "obj_distance_increase:bowl"),
+])
+def test_a_near_collision_or_room_asked_for_is_further(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+def test_a_contact_idiom_spanning_a_name_keeps_its_verb(matcher):
+    desk = line_scene((("stapler", (0.0, 0.1, 0.03)), ("desk lamp", (0.2, -0.1, 0.14))))
+    r = matcher.match("it almost knocks the desk lamp over", desk)
+    assert ids(r) == ["obj_distance_increase:desk lamp"], r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("whoa", "speed_decrease"),                         # alone, the cry still asks for slower
+    ("whoa, slow down near the cup", "obj_speed_decrease:cup"),
+])
+def test_a_cry_of_alarm_alone_is_still_slower(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+# --- a shaking said of the motion is the reason, not a shape asked for ----------------------------
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it jerks around near the cup, go slower there", "obj_speed_decrease:cup"),
+    ("it shakes a lot, slow down", "speed_decrease"),
+    ("it's so wobbly near the bowl, keep further from it", "obj_distance_increase:bowl"),
+    ("the motion is jerky, go a bit higher", "z_cart_increase"),
+    ("it wobbles too fast past the jug", "obj_speed_decrease:water jug"),
+])
+def test_a_shaking_described_is_the_reason_for_the_change_asked(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", ["it's way too jerky", "it wobbles", "make it less jerky", "smooth out the wobble"])
+def test_a_shaking_alone_is_still_refused(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features and r.needs_clarification, r.explain()
+
+
+# --- a degree word before two adjectives governs both -------------------------------------------
+# "too jerky and quick" was cut at "and", so "quick" was read in the description frame: FASTER.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it's so shaky and fast near the bowl", "obj_speed_decrease:bowl"),
+    ("it's too bumpy and slow near the cup", "obj_speed_increase:cup"),
+    ("it's way too clumsy and quick", "speed_decrease"),
+])
+def test_a_degree_word_governs_both_adjectives(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+# --- an aside before the request -----------------------------------------------------------------
+# A thing at the speaker's own body ("the sun's in my face") was refused as an absent object, a
+# figurative thing lifted ("cheer up"... "lift the mood") as a grasp, a crowd of people as crowding.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("the sun's in my face, go higher", "z_cart_increase"),
+    ("the glare is in my eyes, move it to the right", "y_cart_increase"),
+    ("raise the spirits a bit, then go faster", "speed_increase"),
+    ("what a lively crowd tonight, anyway keep further from the apple", "obj_distance_increase:apple"),
+])
+def test_an_aside_before_the_request_is_no_absent_thing_or_grasp(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", [
+    "lift the box, then go faster",         # a grasp of a thing, and an absent thing
+    "the lamp near the cup is too bright, move it to the left",  # a thing placed by a scene object
+])
+def test_a_real_thing_lifted_or_placed_is_still_refused(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features, r.explain()
+
+
+# --- "too far left": how far that way, no distance to a thing --------------------------------------
+# With one object in the scene, "too far left for my desk, shift it over" also read a distance
+# ("far") and asked.
+
+
+def test_far_before_a_side_word_is_no_distance(matcher):
+    desk = line_scene((("stapler", (0.0, 0.1, 0.03)), ("desk lamp", (0.2, -0.1, 0.14))))
+    for line, expected in [("it drifts too far right for my taste, move it over", "y_cart_decrease"),
+                           ("it's way too far up by the stapler, fix that", "z_cart_decrease"),
+                           ("too far forward for the desk lamp, adjust it", "x_cart_decrease")]:
+        r = matcher.match(line, desk)
+        assert ids(r) == [expected], (line, r.explain())
+    r = matcher.match("stay far away from the desk lamp", desk)
+    assert ids(r) == ["obj_distance_increase:desk lamp"], r.explain()
+
+
+# --- the robot as the landmark of depth ----------------------------------------------------------
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it stretches too far out, keep it in closer", "x_cart_decrease"),
+    ("it reaches out way too far", "x_cart_decrease"),
+    ("bring it nearer in towards the robot", "x_cart_decrease"),
+    ("keep it in closer to the base", "x_cart_decrease"),
+])
+def test_reaching_out_too_far_and_closer_in_to_the_robot_are_back(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
