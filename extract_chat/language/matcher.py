@@ -202,6 +202,14 @@ def _spelt_fraction(m: re.Match) -> str:
     return f"{m.group(1)} {frac}" if m.group(1) else f" {frac}"
 
 
+_MOTION_AT = re.compile(
+    r"^\s*(?:(?:and|but|so|well|ugh|hmm|look)[,\s]+)?(?:it|the\s+(?:arm|robot|motion|path|spoon|gripper))\s+"
+    r"(?:(?:\w+ly|really|kind\s+of|kinda|sort\s+of|just|always|still|sometimes|often)\s+)?"
+    r"(?!(?:is|was|has|does|needs|wants|goes|gets)\b)[a-z]{3,}(?:s|ed)\b(?:\s+(?:about|around|a\s+bit|a\s+lot|badly|like\s+crazy))?\s+"
+    r"(?:near|by|around|round|past|over|at|beside|next\s+to|close\s+to|when\s+(?:it\s+)?(?:passes|passing|near))\s+"
+    r"(?:the\s+)?object\s*[,.!]?\s*$"
+)
+"""A part saying only what the motion does at a thing ("it judders near the bowl", "it shakes by the cup")."""
 _SHAKING = re.compile(r"(?:jerk|wobbl|shak|judder|shudder|jitter|vibrat|twitch|stutter)\w*")
 """Words of an unsteady motion, which the scope check reads as a shape change (smoothing)."""
 _DESCRIBED_AS = re.compile(
@@ -855,6 +863,16 @@ class Matcher:
             notes.append(f"{governing[0].category} governs the whole line: nothing is offered")
         if unclear or governing or len({f.feature.id for f in offer}) != len(offer):
             offer = []
+        meant = None if found or len(absent) != 1 else self._meant_object(text, absent[0], query, scene, index)
+        if meant is not None:
+            # "further from the cpu" with a cup here: a real word one slip from one object's name may be a
+            # slip or another thing; asked, with the change it would be offered (a yes applies it)
+            name, fm = meant
+            notes.append(f"{absent[0]!r} is one letter from the {name}: offered as {fm.feature.id} (not applied)")
+            question = (f"There is no {absent[0]} in this scene. Did you mean the {name}? "
+                        f"I can {describe(fm.feature)}: do that?")
+            return MatchResult(text, (), candidates, True, question, "unsupported", notes=tuple(
+                ["scope: decided before matching; nothing applied", *notes]), unsupported=unsupported, offer=(fm,))
         cannot = "; ".join(
             [f"I can't {u.says} ({quoted(u)})" for u in found]
             + [f"there is no {a} in this scene" for a in absent]
@@ -875,6 +893,48 @@ class Matcher:
             text, (), candidates, True, question, "unsupported", out_of_scope=not offer,
             notes=tuple(notes), unsupported=unsupported, offer=tuple(offer),
         )
+
+    def _meant_object(self, text: str, word: str, query: np.ndarray, scene: Scene,
+                      index: SceneIndex) -> tuple[str, FeatureMatch] | None:
+        """(the object, the change) when an absent thing is one slip (RapidFuzz OSA distance 1) from a word
+        of exactly one scene object's name ("cpu" / "cup", "moth" / "mouth", "bowel" / "bowl", "vice" /
+        "vise") and the line read with that name makes one change about it; else None. Only for the
+        question: such real words are never read as the object unasked (the tuning data has "closer to the
+        moth" and "stay away from the cap" to refuse), and the offer uses the line's own embedding."""
+        from rapidfuzz.distance import OSA
+
+        if " " in word or len(word) < 3:
+            return None
+        def slip(w: str) -> bool:
+            # a three-letter word only by two letters swapped ("cpu"): one changed letter makes too many
+            # other things ("cap", "mug" beside a cup and a jug)
+            if len(w) < 3 or OSA.distance(word, w) != 1:
+                return False
+            return len(word) > 3 or (sorted(word) == sorted(w) and word != w)
+
+        near = {o.name for o in scene.objects for w in re.findall(r"[a-z]+", o.name.lower()) if slip(w)}
+        if len(near) != 1:
+            return None
+        (name,) = near
+        target = next(w for w in re.findall(r"[a-z]+", name.lower()) if slip(w))
+        fixed = re.sub(rf"\b{re.escape(word)}\b", target, text, flags=re.IGNORECASE)
+        if fixed == text or absent_objects(mask_objects(fixed, [o.name for o in scene.objects]),
+                                           [o.name for o in scene.objects]):
+            return None
+        names = [o.name for o in scene.objects]
+        clear = {a: e for a, e in _evidence(fixed, names).items() if e.sign}
+        if len(clear) != 1 or self._split_in_parts(fixed, scene):
+            return None  # one change, said of the thing: anything more is not offered on a guess
+        own = [c for c in _candidates(index, query) if c.feature.object is not None and c.feature.object.name == name]
+        chosen = _best_consistent(own, clear)
+        if chosen is None:
+            return None
+        r = self._act(fixed, chosen, _candidates(index, query), (), scene)
+        return (name, r.features[0]) if len(r.features) == 1 else None
+
+    def _split_in_parts(self, text: str, scene: Scene) -> bool:
+        """Whether the line has more than one part (`_plan`)."""
+        return len(self._plan(text, scene)) > 1
 
     def _decide_speech_act(self, text: str, query: np.ndarray, scene: Scene, index: SceneIndex) -> MatchResult | None:
         """A question, a description of the scene, or an opening "right" that may be "OK"
@@ -976,6 +1036,14 @@ class Matcher:
                 if part not in directed and not sarcastic and _is_reason(part, names):
                     remarks.append(part)
                     continue  # "go higher, the cup is in the way": why, not what
+                if (part not in directed and len(directed) == 1 and len(named_objects(text, names)) == 1
+                        and not named_objects(directed[0], names) and _MOTION_AT.match(mask_objects(part, names))):
+                    # "it judders near the bowl, go slower": what the motion does at a thing, with no way
+                    # of its own, says where the one change asked for is (it asked, "names an object")
+                    request = directed[0]
+                    one = self._decide_one(request, part_queries[list(parts).index(request)], scene, index)
+                    return _made_local(one, text, named_objects(text, names), scene,
+                                       (f"{part!r} says what the motion does where: the place of {request!r}",))
                 if part not in directed and named_objects(part, names) and not _QUALIFIER.match(part) \
                         and not _is_place(part, names):
                     # "move up, then go the bowl": the second part is about an object, but says nothing
@@ -1899,7 +1967,20 @@ _PLACE = re.compile(r"\b(?:past|by|near|nearer|around|beside|next\s+to|close\s+t
 def _about_no_object(text: str, scene: Scene) -> bool:
     """The line names no scene object and has no word that places the change at a thing
     ("creep past mug" places it at something, so it is not about the whole path)."""
-    return not named_objects(text, [o.name for o in scene.objects]) and not _PLACE.search(text)
+    names = [o.name for o in scene.objects]
+    if named_objects(text, names):
+        return False
+    if not _PLACE.search(text):
+        return True
+    # a place inside an idiom is none ("we're not at a racetrack" went to the cup's speed, and asked)
+    low = " ".join(text.lower().replace("\u2019", "'").split())
+    if len(low) != len(text):
+        return False
+    chars = list(low)
+    for h in find_hits(low, names):
+        if h.fixed and h.start >= 0:
+            chars[h.start:h.start + len(h.words)] = " " * len(h.words)
+    return not _PLACE.search("".join(chars))
 
 
 def _best_consistent(candidates: Sequence[Candidate], clear: dict[str, Evidence], *,

@@ -187,6 +187,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # robot", "it stretches too far out"
     (r"(?:(?:reach|stretch|stick|extend|lean)(?:es|s|ed|ing)?\s+out\s+(?:(?:way|much|a\s+bit|a\s+little)\s+)?too\s+far|"
      r"(?:way\s+|much\s+|a\s+bit\s+)?too\s+far\s+out\b(?!\s+(?:of|from)\b)|over-?reach(?:es|ed|ing)?)", DEPTH, -1),
+    # the motion as if it had all the time in the world is too slow ("we have all the time in the world" is
+    # the speaker's, and stays unread)
+    (r"(?:like|as\s+if|as\s+though)\s+(?:it|you)(?:'s|'ve|\s+has|\s+have|\s+had)?\s+(?:got\s+)?all\s+the\s+time\s+in\s+the\s+world",
+     SPEED, +1),
     # speed idioms that want faster
     (r"(?:tak(?:e|es|ing)|took|taken)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day|an?\s+(?:eternity|lifetime|age|century|eon|aeon)|"
      r"years|hours|centuries|eons|aeons)|(?:got|have)\s+all\s+day|"
@@ -301,7 +305,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      # a narrow escape: "tight squeeze near the cup", "a close shave by the bowl", "missed it by a whisker"
      r"close\s+shave|(?:tight|narrow)\s+(?:squeeze|fit|escape|spot|gap|margin)|by\s+a\s+(?:whisker|hair|hair'?s\s+breadth)|hair'?s\s+breadth|"
      # squeezed past a thing, come within a hair of it: "it's squeezing past the bowl", "within a whisker of the cup"
-     r"squeez(?:e|es|ed|ing)\s+(?:right\s+)?(?:past|by|through|between|around|round|beside)|within\s+(?:a|an)\s+(?:hair|whisker|hair'?s\s+breadth)\s+of|"
+     r"squeez(?:e|es|ed|ing)\s+(?:right\s+)?(?:past|by|through|between|around|round|beside)|(?:smack|whack|thump|slam|plough|plow|clobber|wallop|thwack)(?:s|ed|ing|med|ming)?\s+(?:right\s+)?into|smacked|whacked|thumped|clobbered|walloped|within\s+(?:a|an)\s+(?:hair|whisker|hair'?s\s+breadth)\s+of|"
      r"rub(?:s|bing|bed)?(?:\s+(?:against|up\s+against|on))?|hands\s+off|(?:nearly|almost|practically|just\s+about)\s+(?:took|take|takes|taken|taking)\s+out|wide\s+berth|kiss(?:es|ed|ing)?|personal\s+space|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into|"
      # a contact that happened is reported, not asked for: "it touched the cup", "brushed by the arm"
      r"(?:brush|touch|scratch|bash)ed|tapped|nudged|(?:got|get|gets|getting|was|been)\s+(?:brush|touch|scratch)(?:ed|es)?|"
@@ -627,6 +631,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # jug", "it tiptoes around the cup"), negated the wish ("no need to tiptoe", "quit dithering")
     (r"linger(?:s|ed|ing)?|loiter(?:s|ed|ing)?|tiptoe(?:s|d|ing)?|dill?y-?dall(?:y|ies|ied|ying)|dither(?:s|ed|ing)?|"
      r"ambl(?:e|es|ed|ing)|mosey(?:s|ed|ing)?|saunter(?:s|ed|ing)?|stroll(?:s|ed|ing)?|tarr(?:ies|ied|ying)|lollygag\w*|"
+     r"pok(?:e|es|ing)\s+along|(?:potter|putter)(?:s|ed|ing)?\s+(?:along|about|around)|"
      r"hang(?:s|ing)?\s+(?:around|about)|hung\s+(?:around|about)|tak(?:e|es|ing)\s+its\s+(?:sweet\s+)?time|took\s+its\s+(?:sweet\s+)?time",
      SPEED, -1, False),
     # single words
@@ -671,7 +676,7 @@ _COMPLAINT = re.compile(
     # the list above cannot hold every way to say what it does ("it swerves out to the left")
     r"|(?:^|[,;:.!?]\s*|\b(?:and|but|so)\s+)(?:it|the\s+(?:arm|robot|motion|movement|path|trajectory|gripper|tool))\s+"
     r"(?:really\s+|still\s+|just\s+|always\s+|kind\s+of\s+|sort\s+of\s+|\w+ly\s+)?"
-    r"(?!(?:needs|wants|has|does|towards|across|always|afterwards|sideways|backwards|forwards|upwards|downwards|"
+    r"(?!(?:needs|wants|lacks|lacked|craves|requires|deserves|misses|has|does|towards|across|always|afterwards|sideways|backwards|forwards|upwards|downwards|"
     r"perhaps|needed|wanted|used|is|was|as|thus|plus|less|this|yes)\b)"
     # ("need" is no past tense: "it need go more up" in learners' English went DOWN)
     r"(?!need\b)[a-z]{2,}(?:s|ed)\b"

@@ -168,3 +168,75 @@ def test_far_before_a_side_word_is_no_distance(matcher):
 def test_reaching_out_too_far_and_closer_in_to_the_robot_are_back(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     assert ids(r) == [expected], r.explain()
+
+
+# --- what the motion does at a thing says where the change asked for is ----------------------------
+# "it judders near the bowl, go slower" asked: its first part names the bowl but no way.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it judders near the bowl, go slower", "obj_speed_decrease:bowl"),
+    ("it shakes by the apple, slow down", "obj_speed_decrease:apple"),
+    ("it stutters around the cup, please slow it down", "obj_speed_decrease:cup"),
+    ("it shakes near the apple, go higher", "z_cart_increase"),   # no height near a thing: the whole path
+])
+def test_what_the_motion_does_at_a_thing_is_the_place_of_the_change(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+# --- more fresh wordings, written after the first fixes (a second probe) -------------------------
+# "it lacks urgency" went SLOWER: a verb of lacking in the description frame flipped what is wanted.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it lacks urgency", "speed_increase"),
+    ("it lacks any oomph", "speed_increase"),
+    ("we're not at a racetrack", "speed_decrease"),
+    ("no one's timing you, slow it down", "speed_decrease"),
+    ("it almost smacked into the apple", "obj_distance_increase:apple"),
+    ("it's poking along like it has all the time in the world", "speed_increase"),
+    ("can it stop moseying around near the bowl", "obj_speed_increase:bowl"),
+])
+def test_second_probe_wordings(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+# --- a real word one slip from an object's name: asked, with the change offered -----------------------
+# "further from the cpu" (a cup here) said only that there is no cpu; "cap" and "moth" are tuning
+# lines to refuse, so such a word is never read as the object unasked: the question names the
+# object and the change, and a yes applies it.
+
+
+@pytest.mark.parametrize("line, meant, offered", [
+    ("further from the cpu", "cup", "obj_distance_increase:cup"),
+    ("slower near the cpu please", "cup", "obj_speed_decrease:cup"),
+    ("keep clear of the bowel", "bowl", "obj_distance_increase:bowl"),
+    ("get closer to the appel", None, None),   # not a real word: read as the apple, no question
+])
+def test_a_real_word_one_slip_from_a_name_asks_did_you_mean(matcher, kitchen, line, meant, offered):
+    r = matcher.match(line, kitchen)
+    if meant is None:
+        assert ids(r) == ["obj_distance_decrease:apple"], r.explain()
+        return
+    assert not r.features and r.reason == "unsupported", r.explain()
+    assert f"Did you mean the {meant}?" in r.question
+    assert [f.feature.id for f in r.offer] == [offered]
+
+
+@pytest.mark.parametrize("line", ["go higher near the cpu", "further from the mug", "stay away from the cap",
+                                  "further from the cpu and go left"])
+def test_no_did_you_mean_without_one_change_about_the_one_near_name(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features and "Did you mean" not in (r.question or ""), r.explain()
+
+
+def test_a_yes_to_did_you_mean_applies_the_offer(new_session):
+    session = new_session("demo.json")
+    before = session.current.trajectory.positions.copy()
+    reply = session.handle("stay away from the cpu")
+    assert reply.kind == "question" and "Did you mean the cup?" in reply.text
+    assert (session.current.trajectory.positions == before).all()
+    done = session.handle("yes")
+    assert done.kind == "applied" and [f["id"] for f in done.turn["features"]] == ["obj_distance_increase:cup"]
