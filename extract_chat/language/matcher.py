@@ -206,7 +206,8 @@ _MOTION_AT = re.compile(
     r"^\s*(?:(?:and|but|so|well|ugh|hmm|look)[,\s]+)?(?:it|the\s+(?:arm|robot|motion|path|spoon|gripper))\s+"
     r"(?:(?:\w+ly|really|kind\s+of|kinda|sort\s+of|just|always|still|sometimes|often)\s+)?"
     r"(?!(?:is|was|has|does|needs|wants|goes|gets)\b)[a-z]{3,}(?:s|ed)\b(?:\s+(?:about|around|a\s+bit|a\s+lot|badly|like\s+crazy))?\s+"
-    r"(?:near|by|around|round|past|over|at|beside|next\s+to|close\s+to|when\s+(?:it\s+)?(?:passes|passing|near))\s+"
+    r"(?:near|by|around|round|past|over|at|beside|next\s+to|close\s+to|when\s+(?:it\s+)?(?:passes|passing|near)|passing|"
+    r"going\s+(?:past|by|around|round)|on\s+the\s+way\s+past)\s+"
     r"(?:the\s+)?object\s*[,.!]?\s*$"
 )
 """A part saying only what the motion does at a thing ("it judders near the bowl", "it shakes by the cup")."""

@@ -197,7 +197,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|grass\s+grow|snail'?s?|tortoise|turtle|molasses|"
      r"slow\s+as\s+(?:molasses|a\s+snail|treacle|a\s+tortoise|a\s+turtle)|"
      # "drags on" is time, "drags on the table" is height (read below)
-     rf"drag(?:s|ging)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+feet)|get\s+a\s+(?:move|wriggle|shift|hustle|wiggle|jog|spurt)\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
+     rf"drag(?:s|ging|ged)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+(?:feet|heels))|get\s+a\s+(?:move|wriggle|shift|hustle|wiggle|jog|spurt)\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
      # grandma as the measure of slowness ("like my granny"), not the person fed ("feed grandma slower")
      r"no\s+time\s+to\s+lose|in\s+a\s+hurry|(?:like|than)\s+(?:a\s+|my\s+|your\s+|an?\s+old\s+)?(?:grandma|granny)|"
       r"on\s+the\s+slow\s+side|"
@@ -305,7 +305,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      # a narrow escape: "tight squeeze near the cup", "a close shave by the bowl", "missed it by a whisker"
      r"close\s+shave|(?:tight|narrow)\s+(?:squeeze|fit|escape|spot|gap|margin)|by\s+a\s+(?:whisker|hair|hair'?s\s+breadth)|hair'?s\s+breadth|"
      # squeezed past a thing, come within a hair of it: "it's squeezing past the bowl", "within a whisker of the cup"
-     r"squeez(?:e|es|ed|ing)\s+(?:right\s+)?(?:past|by|through|between|around|round|beside)|(?:smack|whack|thump|slam|plough|plow|clobber|wallop|thwack)(?:s|ed|ing|med|ming)?\s+(?:right\s+)?into|smacked|whacked|thumped|clobbered|walloped|within\s+(?:a|an)\s+(?:hair|whisker|hair'?s\s+breadth)\s+of|"
+     r"swip(?:e|es|ed|ing)(?=\s+(?:the|that|this|its|my|your)\b)|flirt(?:s|ed|ing)?\s+with|squeez(?:e|es|ed|ing)\s+(?:right\s+)?(?:past|by|through|between|around|round|beside)|(?:smack|whack|thump|slam|plough|plow|clobber|wallop|thwack)(?:s|ed|ing|med|ming)?\s+(?:right\s+)?into|smacked|whacked|thumped|clobbered|walloped|within\s+(?:a|an)\s+(?:hair|whisker|hair'?s\s+breadth)\s+of|"
      r"rub(?:s|bing|bed)?(?:\s+(?:against|up\s+against|on))?|hands\s+off|(?:nearly|almost|practically|just\s+about)\s+(?:took|take|takes|taken|taking)\s+out|wide\s+berth|kiss(?:es|ed|ing)?|personal\s+space|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into|"
      # a contact that happened is reported, not asked for: "it touched the cup", "brushed by the arm"
      r"(?:brush|touch|scratch|bash)ed|tapped|nudged|(?:got|get|gets|getting|was|been)\s+(?:brush|touch|scratch)(?:ed|es)?|"
@@ -319,6 +319,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      # cup": their "against" and "near" made the line unsure, and it asked)
      r"(?:\s+(?:right\s+|up\s+)?(?:against|near|by|around|round|next\s+to|beside|with|at)(?=\s+(?:the|that|this|its|my|your|his|her)\b))?",
      DISTANCE, +1),
+    # the busy time of day is no speed: "it's crawling like traffic at rush hour"
+    (r"rush[\s-]+hours?", None, 0),
     # a time said too long before a place: its "too" is the time's ("it's lingering too long near the tray"
     # went FURTHER from the tray too); the place is where, and the time a speed word elsewhere
     (r"(?:too|so|way\s+too|far\s+too)\s+long(?=\s+(?:near|by|around|round|over|at|past|in|on|beside|next\s+to|close\s+to)\b)",
@@ -542,19 +544,19 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (rf"(?:along|onto|on|to)\s+{_SURFACE}", VERTICAL, -1, True),
     # distance, as phrases
     (r"(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the))\s+(?:extra\s+)?"
-     r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+|personal\s+)?(?:distance|room|space|gap|clearance|berth)|"
+     r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+|personal\s+)?(?:distance|room|space|gap|clearance|berth|daylight|leeway|buffer)|"
      # room with its modifiers, given to a thing: "some more breathing room", "a little extra elbow room"
      r"(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|plenty\s+of|lots\s+of|a\s+lot\s+of)\s+(?:more\s+|extra\s+)?"
-     r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+)?(?:room|space|clearance|berth)|"
-     r"(?:extra|added|additional)\s+(?:breathing\s+|elbow\s+|wiggle\s+)?(?:room|space|clearance|distance)|"
+     r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+)?(?:room|space|clearance|berth|daylight|leeway|buffer)|"
+     r"(?:extra|added|additional)\s+(?:breathing\s+|elbow\s+|wiggle\s+)?(?:room|space|clearance|distance|daylight|leeway|buffer)|"
      r"(?:breathing|elbow|wiggle)\s+room|"
      r"(?:a|some)\s+(?:good|safe|fair|decent|healthy|respectful|bigger|larger)\s+distance|"
-     r"(?:make|leave|allow|give)\s+(?:some|more|a\s+bit\s+(?:of|more)|plenty\s+of)\s+(?:room|space|distance|clearance)|"
+     r"(?:make|leave|allow|give)\s+(?:some|more|a\s+bit\s+(?:of|more)|plenty\s+of)\s+(?:room|space|distance|clearance|daylight|leeway|buffer)|"
      # "make room for the cup", "the long way round the apple", "out of the bowl's way",
      # "put some distance between it and the cup"
      r"(?:make|leave)\s+(?:room|space)\s+for|(?:the\s+)?long\s+way\s+(?:round|around)|"
      r"out\s+of\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?'s\s+way|out\s+of\s+(?:its|their|his|her)\s+way|"
-     r"(?:put|get|keep|leave)\s+(?:some\s+|more\s+|a\s+bit\s+of\s+|a\s+little\s+|a\s+lot\s+of\s+)?(?:distance|space|room)\s+(?:between|from)",
+     r"(?:put|get|keep|leave)\s+(?:some\s+|more\s+|a\s+bit\s+of\s+|a\s+little\s+|a\s+lot\s+of\s+)?(?:distance|space|room|daylight)\s+(?:between|from)",
      DISTANCE, +1, False),
     (r"(?:less|smaller|shorter|decrease(?:d)?(?:\s+the)?|reduce(?:d)?(?:\s+the)?)\s+(?:distance|room|space|gap|clearance)", DISTANCE, -1, False),
     (r"next\s+to|up\s+to|get\s+to|come\s+to|go\s+by|on\s+top\s+of|cut(?:s|ting)?\s+(?:the\s+)?corners?\s+(?:at|by|near|round|around)",
@@ -631,7 +633,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # jug", "it tiptoes around the cup"), negated the wish ("no need to tiptoe", "quit dithering")
     (r"linger(?:s|ed|ing)?|loiter(?:s|ed|ing)?|tiptoe(?:s|d|ing)?|dill?y-?dall(?:y|ies|ied|ying)|dither(?:s|ed|ing)?|"
      r"ambl(?:e|es|ed|ing)|mosey(?:s|ed|ing)?|saunter(?:s|ed|ing)?|stroll(?:s|ed|ing)?|tarr(?:ies|ied|ying)|lollygag\w*|"
-     r"pok(?:e|es|ing)\s+along|(?:potter|putter)(?:s|ed|ing)?\s+(?:along|about|around)|"
+     r"pok(?:e|es|ing)\s+along|(?:potter|putter)(?:s|ed|ing)?\s+(?:along|about|around)|sleepwalk(?:s|ed|ing)?|slow-?pokes?|slow-?coach(?:es)?|"
      r"hang(?:s|ing)?\s+(?:around|about)|hung\s+(?:around|about)|tak(?:e|es|ing)\s+its\s+(?:sweet\s+)?time|took\s+its\s+(?:sweet\s+)?time",
      SPEED, -1, False),
     # single words

@@ -240,3 +240,30 @@ def test_a_yes_to_did_you_mean_applies_the_offer(new_session):
     assert (session.current.trajectory.positions == before).all()
     done = session.handle("yes")
     assert done.kind == "applied" and [f["id"] for f in done.turn["features"]] == ["obj_distance_increase:cup"]
+
+
+# --- a third fresh probe (40 lines; first run 27/40, one wrong move on a remark) ---------------------
+# "rush hour traffic is terrible" moved FASTER ("rush"); "less dilly-dallying near the apple" went
+# further from the apple on main.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("less dilly-dallying near the apple", "obj_speed_increase:apple"),
+    ("it drags its heels around the bowl", "obj_speed_increase:bowl"),
+    ("ok it's basically sleepwalking, wake it up", "speed_increase"),
+    ("can it be a bit less of a slowpoke", "speed_increase"),
+    ("it nearly swiped the cup off the table", "obj_distance_increase:cup"),
+    ("leave a little more daylight between it and the cup", "obj_distance_increase:cup"),
+    ("it flirts with the edge of the bowl", "obj_distance_increase:bowl"),
+    ("it's crawling like traffic at rush hour", "speed_increase"),
+    ("it shudders passing the cup, slower there", "obj_speed_decrease:cup"),
+])
+def test_third_probe_wordings(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", ["rush hour traffic is terrible", "the bowl looks nice today", "pause at the cup"])
+def test_third_probe_remarks_move_nothing(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features, r.explain()
