@@ -186,7 +186,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # reaching out too far is too far forward, said or not: "it reaches out too far, keep it closer in to the
     # robot", "it stretches too far out"
     (r"(?:(?:reach|stretch|stick|extend|lean)(?:es|s|ed|ing)?\s+out\s+(?:(?:way|much|a\s+bit|a\s+little)\s+)?too\s+far|"
-     r"(?:way\s+|much\s+|a\s+bit\s+)?too\s+far\s+out\b(?!\s+(?:of|from)\b)|over-?reach(?:es|ed|ing)?)", DEPTH, -1),
+     r"(?:way\s+|much\s+|a\s+bit\s+)?too\s+far\s+out\b(?!\s+(?:of|from|to|towards?|on|left|right|up|down|in\s+front)\b)|over-?reach(?:es|ed|ing)?)", DEPTH, -1),
     # the motion as if it had all the time in the world is too slow ("we have all the time in the world" is
     # the speaker's, and stays unread)
     (r"(?:like|as\s+if|as\s+though)\s+(?:it|you)(?:'s|'ve|\s+has|\s+have|\s+had)?\s+(?:got\s+)?all\s+the\s+time\s+in\s+the\s+world",
@@ -215,8 +215,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:bored|impatient)|(?:it'?s|this\s+is|that'?s|it\s+is|so|how)\s+(?:so\s+|really\s+|pretty\s+|kind\s+of\s+)?(?:boring|tedious)|"
      r"boring\s+to\s+watch|(?:falling|fall|fell|nearly|half|almost)\s+asleep|(?:nodding|nod|nodded|dozing|doze|dozed)\s+off|"
      r"yawn(?:s|ing|ed)?|zzz+)(?![^.!?]*\b(?:joke|story|song|poem|weather|music|game|chat|talk|something\s+else)\b)", SPEED, +1),
-    # over-eagerness is too much speed, said or not with a frame ("a tad overeager", "overzealous near the cup")
-    (r"over-?(?:eager|zealous|keen|enthusiastic)(?:ly)?", SPEED, -1),
+    # over-eagerness is too much speed, said or not with a frame ("a tad overeager", "overzealous near the cup",
+    # "a bit too eager near the bowl" went further from the bowl)
+    (r"over-?(?:eager|zealous|keen|enthusiastic)(?:ly)?|(?:too|so|way\s+too|far\s+too)\s+(?:eager|keen|zealous|enthusiastic|impatient)(?:ly)?",
+     SPEED, -1),
     # more speed idioms: "shake a leg", "look lively", "chop-chop"; and slower: "cool your jets",
     # "slow your roll", "easy, tiger", "a million miles an hour", "this pace is insane"
     (r"(?:is|was)\s+it\s+(?:even|actually)\s+moving|are\s+we\s+there\s+yet|pick(?:s|ing)?\\s+it\\s+up(?=\\s+(?:a\\s+(?:notch|bit|little|tad|touch|gear|smidge)|[^.!?]*\\b(?:pace|speed|tempo)))|pick(?:s|ing)?\s+it\s+up(?=\s+(?:a\s+(?:notch|gear)|[^.!?]*\b(?:pace|speed|tempo)))|shake\s+a\s+leg|look\s+lively|chop-chop|step\s+lively|get\s+cracking|pick\s+up\s+the\s+slack|"
@@ -321,6 +323,13 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      DISTANCE, +1),
     # the busy time of day is no speed: "it's crawling like traffic at rush hour"
     (r"rush[\s-]+hours?", None, 0),
+    # scant room said of a thing: "there's barely any room between it and the apple", "with no margin"
+    (r"(?:barely|hardly|scarcely|no|little|zero|not\s+(?:much|enough))\s+(?:any\s+)?(?:room|space|clearance|gap|margin|"
+     r"daylight|leeway|buffer)(?=\s+(?:between|around|near|by|from|with|to\s+spare|at\s+all|left)\b|\s*(?:[,.!?]|$))",
+     DISTANCE, +1),
+    # cutting a thing fine: "it cuts the bowl too fine"
+    (r"cut(?:s|ting)?\s+(?:it|things|that|the\s+[a-z]+(?:\s+[a-z]+)?)\s+(?:(?:a\s+bit|way|much|really|so|too|pretty)\s+)*"
+     r"(?:fine|close|tight|thin)", DISTANCE, +1),
     # a time said too long before a place: its "too" is the time's ("it's lingering too long near the tray"
     # went FURTHER from the tray too); the place is where, and the time a speed word elsewhere
     (r"(?:too|so|way\s+too|far\s+too)\s+long(?=\s+(?:near|by|around|round|over|at|past|in|on|beside|next\s+to|close\s+to)\b)",
@@ -607,6 +616,12 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # the jug" (read as closer), "calmer please", "a more relaxed pace"
     (r"aggressive(?:ly)?|violent(?:ly)?|forceful(?:ly)?|harsh(?:ly|er)?|abrupt(?:ly)?|frenetic(?:ally)?|brutal(?:ly)?", SPEED, +1, False),
     (r"soft(?:er|ly)|more\s+softly|calm(?:er|ly)|(?:more\s+)?relaxed|mellow(?:er)?|tender(?:ly)?|delicately", SPEED, -1, False),
+    # closeness as a phrase: "don't get so up close and personal with the cup" (its "up" was a height)
+    (r"up\s+close(?:\s+and\s+personal)?|close\s+and\s+personal", DISTANCE, -1, False),
+    # slowness and speed as likenesses: "moving like it's underwater", "go like the wind" (a description
+    # frame flips them, as for the single words)
+    (r"underwater|under\s+water|(?:through|in)\s+(?:treacle|mud|honey|glue|syrup|tar)", SPEED, -1, False),
+    (r"like\s+the\s+wind|like\s+lightning", SPEED, +1, False),
     # loftiness is height, and room given without naming the thing ("bowl -- give space")
     (r"loft(?:y|ier|ily)", VERTICAL, +1, False),
     # a distance called safer or kinder is a larger one: "keep a safer distance from the downspout", "a more
@@ -634,7 +649,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"linger(?:s|ed|ing)?|loiter(?:s|ed|ing)?|tiptoe(?:s|d|ing)?|dill?y-?dall(?:y|ies|ied|ying)|dither(?:s|ed|ing)?|"
      r"ambl(?:e|es|ed|ing)|mosey(?:s|ed|ing)?|saunter(?:s|ed|ing)?|stroll(?:s|ed|ing)?|tarr(?:ies|ied|ying)|lollygag\w*|"
      r"pok(?:e|es|ing)\s+along|(?:potter|putter)(?:s|ed|ing)?\s+(?:along|about|around)|sleepwalk(?:s|ed|ing)?|slow-?pokes?|slow-?coach(?:es)?|"
-     r"hang(?:s|ing)?\s+(?:around|about)|hung\s+(?:around|about)|tak(?:e|es|ing)\s+its\s+(?:sweet\s+)?time|took\s+its\s+(?:sweet\s+)?time",
+     # (hanging around for a moment is a pause asked for: no speed)
+     r"(?:hang(?:s|ing)?|hung)\s+(?:around|about)(?![^,.;!?]*\bfor\s+(?:a|one|two|a\s+few|\d+)\s+(?:bit|moment|second|sec|secs|"
+     r"seconds|while|minute|minutes|tick|beat|mo)\b)|tak(?:e|es|ing)\s+its\s+(?:sweet\s+)?time|took\s+its\s+(?:sweet\s+)?time",
      SPEED, -1, False),
     # single words
     (r"up(?:wards?)?|higher|high|raise[sd]?|raising|rise[sn]?|rising|rose|lift(?:s|ed|ing)?|top|upper|elevate[sd]?|elevating|ascend(?:s|ing)?|taller", VERTICAL, +1, False),
@@ -731,7 +748,9 @@ _EXPECTED = re.compile(
 left", "you're gonna have to go lower", "you were meant to stay away from the apple"):
 the direction word is the request, so the frame flips nothing."""
 _HYPOTHETICAL = re.compile(
-    r"\b(?:if|wish|rather|prefer|hope|unless|like|want|wanted|would\s+love|make\s+sure|ensure|be\s+sure|see\s+to\s+it|"
+    # ("like" as a wish, not a likeness: "it's moving like it's underwater" went SLOWER)
+    r"\b(?:if|wish|rather|prefer|hope|unless|(?<!moving\s)(?<!moves\s)(?<!going\s)(?<!goes\s)(?<!looks\s)(?<!acts\s)"
+    r"(?<!it's\s)(?<!just\s)(?<!more\s)(?<!almost\s)like|want|wanted|would\s+love|make\s+sure|ensure|be\s+sure|see\s+to\s+it|"
     r"(?:high|about|past)\s+time|"
     r"so\s+that|check|(?:wish|hope|idea|plan|goal|aim)\s+is|"
     r"(?:better|nicer|good|fine|best|great|perfect|happier|okay|ok)\s+(?:when|if|while|as|whenever))\s+(?:that\s+)?$"
@@ -1197,8 +1216,9 @@ def _judgement_adjective(text: str, start: int, end: int, names: tuple[str, ...]
     return noun not in object_words and noun.rstrip("s") not in object_words
 
 
-_ALARM = re.compile(r"whoa|woah|whoah")
-"""Cries of alarm the lexicon reads as "slower" when alone ("whoa")."""
+_ALARM = re.compile(r"whoa|woah|whoah|move\s+it")
+"""Cries the lexicon reads as speed when alone ("whoa" slower, "move it!" faster): beside words of another
+axis they are about that ("it's too far to the left, move it" also went FASTER)."""
 
 
 def _spans_whole_names(m: re.Match, taken: list[bool], name_spans: list[tuple[int, int]]) -> bool:

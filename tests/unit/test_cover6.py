@@ -267,3 +267,55 @@ def test_third_probe_wordings(matcher, kitchen, line, expected):
 def test_third_probe_remarks_move_nothing(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
     assert not r.features, r.explain()
+
+
+# --- a fifth fresh probe (35 lines; first run 24/35, main 20/35) -------------------------------------
+# "it's too far to the left, move it" went right AND FASTER ("move it!" is a hurry only alone); "a bit
+# too eager near the bowl" went further from the bowl; "it's moving like it's underwater" went SLOWER
+# once "underwater" was a speed word ("like" was read as a wish, "I'd like it if").
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it's too far to the left, move it", ["y_cart_increase"]),
+    ("move it!", ["speed_increase"]),
+    ("it's a bit too eager near the bowl", ["obj_speed_decrease:bowl"]),
+    ("it's moving like it's underwater", ["speed_increase"]),
+    ("go like the wind", ["speed_increase"]),
+    ("it cuts the bowl too fine", ["obj_distance_increase:bowl"]),
+    ("there's barely any room between it and the apple", ["obj_distance_increase:apple"]),
+    ("don't get so up close and personal with the cup", ["obj_distance_increase:cup"]),
+    ("it scrapes by the bowl with no margin", ["obj_distance_increase:bowl"]),
+    ("it goes too high, sort that out", ["z_cart_decrease"]),
+    ("I'd like it if it went higher", ["z_cart_increase"]),
+])
+def test_fifth_probe_wordings(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it's too far out to the left", ["y_cart_increase"]),   # "out" there is no depth
+    ("it sticks out too far", ["x_cart_decrease"]),
+])
+def test_too_far_out_is_forward_only_without_a_side(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
+
+
+def test_hanging_around_for_a_moment_is_no_speed(matcher, kitchen):
+    r = matcher.match("hang around the cup for a bit", kitchen)
+    assert not r.features, r.explain()
+
+
+def test_a_did_you_mean_offer_rematches_as_recorded(tmp_path, real_encoder, capsys):
+    """The offer is a decision of its own ('offered'): a rematch with the same templates keeps it."""
+    from extract_chat import cli
+    from extract_chat.recording.reader import read_session
+    from tests.conftest import record_demo_session
+
+    _, path, templates = record_demo_session(tmp_path, real_encoder, ["stay closer to the cpu", "go up"])
+    log = read_session(path)
+    assert [t["decision"] for t in log.turns] == ["offered", "applied"]
+    code = cli.main(["replay", str(path), "--rematch", "--templates", str(templates)])
+    out = capsys.readouterr().out
+    assert code == 0, out

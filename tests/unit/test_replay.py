@@ -172,7 +172,9 @@ def test_rematch_with_the_same_templates_keeps_the_refusals_it_made(tmp_path, re
     """Seen in the QA pass: a session with 'stay closer to the cpu' (no cpu here: refused)
     rematched with unchanged templates reported it as changed, 'clarified (unsupported) ->
     out of scope', and exited 1: a refusal of an unsupported line was read back as a question."""
-    lines = ["stay closer to the cpu", "pick up the apple", "go up"]
+    # (the cpu became the teapot: "cpu" is one slip from the cup, which is now offered with "did you mean";
+    # test_cover6 rematches that offer)
+    lines = ["stay closer to the teapot", "pick up the apple", "go up"]
     _, path, templates = record_demo_session(tmp_path, real_encoder, lines)
     log = read_session(path)
     assert [t["decision"] for t in log.turns] == ["refused", "refused", "applied"]
