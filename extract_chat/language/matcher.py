@@ -1556,7 +1556,9 @@ the request beside it; its direction words are the person's, not the arm's."""
 _DEICTIC = re.compile(
     r"\b(?:(?:around|round|over|near|by|in|at|right|just)\s+)?there\b(?!'s|\s+(?:is|are|was|were)\b)|"
     r"\b(?:near|by|past|around|round|beside|next\s+to|close\s+to|at)\s+(?:it|that|them)\b|"
-    r"\b(?:at|around|near|in|on|for)\s+that\s+(?:spot|bit|part|point|place|area|stretch|section|corner|end)\b",
+    r"\b(?:at|around|near|in|on|for)\s+that\s+(?:spot|bit|part|point|place|area|stretch|section|corner|end)\b|"
+    # the place as the verb's object: "speed that bit up", "slow this part down"
+    r"\b(?:that|this)\s+(?:spot|bit|part|stretch|section|corner)(?=\s+(?:up|down)\b)",
     re.IGNORECASE,
 )
 """A place said by pointing ("slow down there", "ease up near it", "slower at that spot")."""

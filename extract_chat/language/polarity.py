@@ -207,7 +207,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"a\s+long\s+time|for\s+(?:ages|ever|each|every|the\s+next)|between|around)\b)|"
      r"(?:painfully|agoni[sz]ingly|unbearably|ridiculously|annoyingly|so|really|too|way\s+too|far\s+too)\s+"
      r"(?:slow(?:ly)?(?!\s+(?:it\s+|things\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|run|path|thing)\s+)?down\b)|sluggish)|sluggish(?!ly)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
-     r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|floor\s+it(?=\s*(?:[!.,]|$))|speed\s+(?:it|things)\s+along|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
+     r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|floor\s+it(?=\s*(?:[!.,]|$|(?:already|now|please|then|mate|buddy|pal|man|will\s+you|would\s+you)\b))|speed\s+(?:it|things)\s+along|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
     # the watcher bored, sleepy or impatient, or the motion said to be boring, wants faster ("I'm
     # nodding off here", "this is boring to watch", "I'm getting impatient"); not when the line asks
     # for something else to pass the time ("I'm bored, tell me a joke"), nor negated ("it's not boring")
@@ -321,6 +321,13 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      # cup": their "against" and "near" made the line unsure, and it asked)
      r"(?:\s+(?:right\s+|up\s+)?(?:against|near|by|around|round|next\s+to|beside|with|at)(?=\s+(?:the|that|this|its|my|your|his|her)\b))?",
      DISTANCE, +1),
+    # words made with a direction word that name no way: "left to itself it rushes", "left-handed me wants
+    # it to go right", "backwards compatible or not, go faster", "a high-level view", "keep it low-key" ("bring it
+    # down to earth" is lower, in the tuning data)
+    (r"left\s+to\s+(?:itself|its\s+own\s+devices|(?:him|her|them|my|your|our)sel(?:f|ves))|(?:left|right)[\s-]+hand(?:ed|er)|"
+     r"(?:left|right)[\s-]+wing(?:er)?|backwards?[\s-]+compatib\w*|(?:high|low)[\s-]+(?:level|key|end|tech)|up[\s-]+to[\s-]+date|"
+     r"far[\s-]+(?:fetched|reaching)|forward[\s-]+thinking|back[\s-]+to[\s-]+back|close[\s-]+knit|"
+     r"quick[\s-]+witted|fast[\s-]+food|slow[\s-]+cook(?:ed|er)", None, 0),
     # the busy time of day is no speed: "it's crawling like traffic at rush hour"
     (r"rush[\s-]+hours?", None, 0),
     # scant room said of a thing: "there's barely any room between it and the apple", "with no margin"
@@ -368,7 +375,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # phrases that would otherwise be misread
     (r"(?<!\bthe\s)(?<!\bits\s)(?<!\byour\s)(?<!\bthis\s)(?<!\bthat\s)(?<!\bmy\s)(?<!\ba\s)(?<!\bthe\sbit\s)"
      r"speed(?:s|ing)?\s+(?:through|past|along|on\s+by)(?=\s+(?:there|here|it|them|the|that|this|near|by|past|around)\b)|"
-     r"speed(?:s|ing)?\s+(?:it\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
+     r"speed(?:s|ing)?\s+(?:it\s+|things\s+|that\s+|this\s+|(?:that|this|the)\s+(?:bit|part|section|stretch|bit\s+there)\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
      # the particle of a verb whose object is the speed says which way: "crank up the speed"
      r"\w+\s+up\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+up|(?<!the\s)speed(?=\s+(?:past|by|through|along|around)\s+(?:the|a|an|that|this|it|my|your)\b)",
      SPEED, +1, False),
@@ -384,7 +391,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (rf"(?:{_UP_WORDS})\s+{_ROOM_NOUN}", DISTANCE, +1, False),
     (rf"(?:{_DOWN_WORDS})\s+{_ROOM_NOUN}", DISTANCE, -1, False),
     (r"slow(?:s|ing)?\s+(?:it\s+|things\s+|everything\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|"
-     r"run|path|thing|pace|speed|approach)\s+|(?:the\s+)?(?:whole|entire)\s+(?:thing|motion|movement|run)\s+)?"
+     r"run|path|thing|pace|speed|approach)\s+|(?:the\s+)?(?:whole|entire)\s+(?:thing|motion|movement|run)\s+|"
+     # a place as the object: "slow this part down" (its "down" moved the path down too)
+     r"(?:that|this|the)\s+(?:bit|part|section|stretch|corner)(?:\s+there)?\s+)?"
      r"(?:right\s+|way\s+|all\s+the\s+way\s+)?down|"
      r"(?:calm|tone|wind|settle|cool)\s+(?:it\s+|things\s+)?(?:right|way|all\s+the\s+way)\s+down|calm\s+down|ease\s+(?:off|up)(?:\s+the\s+speed)?|take\s+(?:it\s+slow|your\s+time)|"
      # phrasal verbs of calming whose particle is no direction
@@ -681,7 +690,7 @@ _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis,
 _COMPLAINT = re.compile(
     r"\b(?:it|this|that|(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?(?:arm|robot|motion|movement|"
     r"path|trajectory|thing|gripper|tool|run|route|pass|approach|move|hand|spoon|end\s+effector))\s+"
-    r"(?:really\s+|still\s+|just\s+|always\s+|even\s+|again\s+|kind\s+of\s+|sort\s+of\s+|almost\s+|nearly\s+|"
+    r"(?:really\s+|still\s+|just\s+|always\s+|even\s+|again\s+|kind\s+of\s+|sort\s+of\s+|kinda\s+|sorta\s+|almost\s+|nearly\s+|"
     r"practically\s+|virtually\s+|basically\s+|\w+ly\s+)?"
     r"(?:is|was|seems|seemed|feels|felt|looks|looked|gets|got|keeps|kept|stays|stayed|sits|sat|goes|went|moves|moved|"
     r"comes|came|swings|swung|drifts|drifted|hangs|hung|flies|flew|zooms|zoomed|dawdles|dawdled|creeps|crept|crawls|"
@@ -694,7 +703,7 @@ _COMPLAINT = re.compile(
     # any other regular verb, third person or past, right after the subject at a clause's start:
     # the list above cannot hold every way to say what it does ("it swerves out to the left")
     r"|(?:^|[,;:.!?]\s*|\b(?:and|but|so)\s+)(?:it|the\s+(?:arm|robot|motion|movement|path|trajectory|gripper|tool))\s+"
-    r"(?:really\s+|still\s+|just\s+|always\s+|kind\s+of\s+|sort\s+of\s+|\w+ly\s+)?"
+    r"(?:really\s+|still\s+|just\s+|always\s+|kind\s+of\s+|sort\s+of\s+|kinda\s+|sorta\s+|\w+ly\s+)?"
     r"(?!(?:needs|wants|lacks|lacked|craves|requires|deserves|misses|has|does|towards|across|always|afterwards|sideways|backwards|forwards|upwards|downwards|"
     r"perhaps|needed|wanted|used|is|was|as|thus|plus|less|this|yes)\b)"
     # ("need" is no past tense: "it need go more up" in learners' English went DOWN)

@@ -105,7 +105,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
     ("grasp", "grasp or pick up objects",
      r"\b(?:grab|grabs|grabbing|grasp\w*|seize|clutch|take\s+hold|get\s+hold|hold\s+on\s+to|"
      # lifting, holding or carrying a thing (not the arm): "lift the cup", "while holding the bowl"
-     r"(?:lift|rais|hoist|hold|carr(?:y|ie))(?:s|e|es|ed|ing)?\s+(?:up\s+)?(?:the|a|an|that|this|my)\s+" + _NOT_THE_ARM + r"\w+|"
+     # (the spoon or fork lifted is the feeding tool's height: "lift the spoon a bit higher" was a grasp)
+     r"(?:lift|rais|hoist)(?:s|e|es|ed|ing)?\s+(?:up\s+)?(?:the|a|an|that|this|my)\s+(?!(?:spoon|fork)\b)" + _NOT_THE_ARM + r"\w+|"
+     r"(?:hold|carr(?:y|ie))(?:s|e|es|ed|ing)?\s+(?:up\s+)?(?:the|a|an|that|this|my)\s+" + _NOT_THE_ARM + r"\w+|"
      r"hold(?:s|ing)?\s+(?:it|them)\s+(?:steady|tight(?:ly)?|firm(?:ly)?)|"
      r"pick(?:s|ed|ing)?\s+up\s+(?!(?:the\s+)?(?:pace|speed|steam|tempo|rate)\b)" + _OBJ + r"|pick(?:s|ed|ing)?\s+" + _OBJ + r"(?:\s+\w+)?\s+up(?!\s+(?:a\s+(?:notch|gear)|[^.!?]*\b(?:pace|speed|tempo)))|"
      r"grip\s+(?:the|it|that|this))\b"),
@@ -227,7 +229,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?!(?:table|surface|floor|ground|desk|path|arm|gripper|tool|speed|height|pace|brakes?|gas|pedal|accelerator|throttle|"
      r"clutch)\b)[a-z]+|" + _INTO_OBJECT
      + r"|\bgiv(?:e|es|ing)\s+(?:it|that|this|them|the\s+\w+)\s+a\s+(?:\w+\s+)?(?:tap|nudge|poke|push|knock|bump|kiss|prod|whack|"
-       r"shove|smack|pat|flick)\b"),
+       # a nudge with a way is a small move: "give it a light nudge up", "a little push to the left"
+       r"shove|smack|pat|flick)\b(?!\s+(?:up|down|upwards?|downwards?|left|right|higher|lower|forwards?|back|backwards?|to\s+the|"
+       r"closer|nearer|further|farther|away|over|sideways|towards?)\b)"),
     ("except", "change the motion everywhere except near an object (only everywhere, or near it)",
      r"\b(?:(?:except(?:ing)?(?:\s+for)?|apart\s+from|other\s+than|save\s+for)(?!\s+(?:that|this|it|those|these)\b)|everywhere\s+(?:but|except|else)|"
      r"anywhere\s+but|all\s+(?:the\s+way\s+)?but|"

@@ -319,3 +319,31 @@ def test_a_did_you_mean_offer_rematches_as_recorded(tmp_path, real_encoder, caps
     code = cli.main(["replay", str(path), "--rematch", "--templates", str(templates)])
     out = capsys.readouterr().out
     assert code == 0, out
+
+
+# --- set 5's and its validation set's leftovers, as classes (new wordings; those lines are tuning data) --
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("just floor it now", ["speed_increase"]),                          # an idiom's trailing filler
+    ("it crawls by the jug, speed that part up", ["obj_speed_increase:water jug"]),   # the place as the object
+    ("it rushes past the cup, slow this part down", ["obj_speed_decrease:cup"]),     # ... its "down" went DOWN
+    ("left to its own devices it races, slower please", ["speed_decrease"]),
+    ("right-handed me wants it more to the left", ["y_cart_decrease"]),
+    ("give it a little nudge to the right", ["y_cart_increase"]),
+    ("it sorta creeps around the bowl, hurry past it", ["obj_speed_increase:bowl"]),  # "sorta" opens the frame
+])
+def test_leftover_classes(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
+
+
+def test_a_nudge_without_a_way_is_still_a_touch(matcher, kitchen):
+    r = matcher.match("give the cup a nudge", kitchen)
+    assert not r.features and r.reason == "unsupported", r.explain()
+
+
+def test_the_spoon_lifted_is_the_tool_on_a_feeding_scene(matcher):
+    feeding = line_scene((("bowl", (0.0, 0.1, 0.03)), ("mouth", (0.2, -0.1, 0.3))))
+    r = matcher.match("raise the spoon a touch higher", feeding)
+    assert ids(r) == ["z_cart_increase"], r.explain()
