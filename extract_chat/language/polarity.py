@@ -327,7 +327,11 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"left\s+to\s+(?:itself|its\s+own\s+devices|(?:him|her|them|my|your|our)sel(?:f|ves))|(?:left|right)[\s-]+hand(?:ed|er)|"
      r"(?:left|right)[\s-]+wing(?:er)?|backwards?[\s-]+compatib\w*|(?:high|low)[\s-]+(?:level|key|end|tech)|up[\s-]+to[\s-]+date|"
      r"far[\s-]+(?:fetched|reaching)|forward[\s-]+thinking|back[\s-]+to[\s-]+back|close[\s-]+knit|"
-     r"quick[\s-]+witted|fast[\s-]+food|slow[\s-]+cook(?:ed|er)", None, 0),
+     r"quick[\s-]+witted|fast[\s-]+food|slow[\s-]+cook(?:ed|er)|"
+     # a concession closed by "or not" negates nothing after it: "backwards compatible or not go faster" (typed
+     # without its comma) went SLOWER
+     r"(?<=\w\s)or\s+not(?=\s+(?:just\s+|please\s+|now\s+)?(?:go|move|get|be|keep|stay|make|bring|speed|slow|come|head|take)\b)",
+     None, 0),
     # the busy time of day is no speed: "it's crawling like traffic at rush hour"
     (r"rush[\s-]+hours?", None, 0),
     # scant room said of a thing: "there's barely any room between it and the apple", "with no margin"

@@ -347,3 +347,12 @@ def test_the_spoon_lifted_is_the_tool_on_a_feeding_scene(matcher):
     feeding = line_scene((("bowl", (0.0, 0.1, 0.03)), ("mouth", (0.2, -0.1, 0.3))))
     r = matcher.match("raise the spoon a touch higher", feeding)
     assert ids(r) == ["z_cart_increase"], r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("backwards compatible or not go faster", ["speed_increase"]),   # no comma: "not" went with "go faster"
+    ("ready or not go left", ["y_cart_decrease"]),
+])
+def test_a_concession_closed_by_or_not_negates_nothing_after_it(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == expected, r.explain()
