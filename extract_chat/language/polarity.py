@@ -72,6 +72,18 @@ _ON_THE_SPOON = (r"(?:on|in|onto|into|per|from|off|of|out\s+of)\s+(?:(?:the|each
                  r"(?:bite|spoonful|mouthful|scoop|forkful)\b|at\s+(?:once|a\s+time)")
 """Where a quantity of food goes: "more on the spoon", "less from the bowl", "more per spoonful"."""
 
+_RACE = (r"(?:race|racetrack|race\s*track|grand\s+prix|formula\s+(?:one|1)|f1|rally|derby|sprint|speedway|drag\s+race|"
+         r"time\s+trial|competition|contest|olympics|marathon\s+sprint)")
+"""Contests of speed: said to be denied ("not a race"), the motion should go slower."""
+_ENERGY = (r"(?:pep|oomph|hustle|vim|vigou?r|gusto|zing|zest|verve|get-?up-?and-?go|welly|giddy-?up|"
+           r"spring\s+in\s+(?:its|your|the|his|her)\s+step)")
+"""Words of liveliness that, said of the motion, mean its speed ("more pep"; "energy" only when given or
+put in: "I'm low on energy" is the speaker)."""
+
+_DEGREE_PAIR = (r"(?:too|so|way\s+too|far\s+too|overly|much\s+too)\s+(?!(?:fast|quick\w*|slow\w*|high\w*|low\w*|close\w*|near\w*|"
+                r"far|tight|speedy|hasty|tall|much|many|long|little|bit)\b)[a-z]+\s+(?:and|&|but\s+also)\s+(?:too\s+)?")
+"""A degree word, another adjective and "and": the degree is also the next adjective's."""
+
 # Everyday wording whose meaning is settled by the phrase itself: a complaint or a
 # negation around it does not flip it ("we haven't got all day" wants faster, "don't bump
 # the cup" and "it nearly knocked the cup over" both want further). Claimed first.
@@ -162,13 +174,30 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?:scrap\w*|grind\w*|graz\w*|scratch\w*|skid\w*|rub\w*|bump\w*(?:\s+into)?|hit(?:s|ting)?|knock\w*|"
      r"crash\w*(?:\s+into)?|smash\w*(?:\s+into)?)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+|into\s+)?" + _SURFACE,
      VERTICAL, +1),
+    # a degree word before two adjectives governs both: "it's too jerky and quick around the centrifuge" (its
+    # "and" cut the clause, so "quick" was read alone, in the description frame: FASTER)
+    *[(rf"{_DEGREE_PAIR}(?:{words})", axis, side) for words, axis, side in (
+        (r"fast|quick(?:ly)?|speedy|hasty|rushed|hurried|zippy|rapid", SPEED, -1),
+        (r"slow(?:ly)?|sluggish|sleepy|lazy|poky", SPEED, +1),
+        (r"high|tall", VERTICAL, -1),
+        (r"low", VERTICAL, +1),
+        (r"close|near", DISTANCE, +1),
+    )],
+    # reaching out too far is too far forward, said or not: "it reaches out too far, keep it closer in to the
+    # robot", "it stretches too far out"
+    (r"(?:(?:reach|stretch|stick|extend|lean)(?:es|s|ed|ing)?\s+out\s+(?:(?:way|much|a\s+bit|a\s+little)\s+)?too\s+far|"
+     r"(?:way\s+|much\s+|a\s+bit\s+)?too\s+far\s+out\b(?!\s+(?:of|from|to|towards?|on|left|right|up|down|in\s+front)\b)|over-?reach(?:es|ed|ing)?)", DEPTH, -1),
+    # the motion as if it had all the time in the world is too slow ("we have all the time in the world" is
+    # the speaker's, and stays unread)
+    (r"(?:like|as\s+if|as\s+though)\s+(?:it|you)(?:'s|'ve|\s+has|\s+have|\s+had)?\s+(?:got\s+)?all\s+the\s+time\s+in\s+the\s+world",
+     SPEED, +1),
     # speed idioms that want faster
     (r"(?:tak(?:e|es|ing)|took|taken)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day|an?\s+(?:eternity|lifetime|age|century|eon|aeon)|"
      r"years|hours|centuries|eons|aeons)|(?:got|have)\s+all\s+day|"
      r"all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|grass\s+grow|snail'?s?|tortoise|turtle|molasses|"
      r"slow\s+as\s+(?:molasses|a\s+snail|treacle|a\s+tortoise|a\s+turtle)|"
      # "drags on" is time, "drags on the table" is height (read below)
-     rf"drag(?:s|ging)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+feet)|get\s+a\s+(?:move|wriggle|shift|hustle|wiggle|jog|spurt)\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
+     rf"drag(?:s|ging|ged)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+(?:feet|heels))|get\s+a\s+(?:move|wriggle|shift|hustle|wiggle|jog|spurt)\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
      # grandma as the measure of slowness ("like my granny"), not the person fed ("feed grandma slower")
      r"no\s+time\s+to\s+lose|in\s+a\s+hurry|(?:like|than)\s+(?:a\s+|my\s+|your\s+|an?\s+old\s+)?(?:grandma|granny)|"
       r"on\s+the\s+slow\s+side|"
@@ -178,7 +207,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"a\s+long\s+time|for\s+(?:ages|ever|each|every|the\s+next)|between|around)\b)|"
      r"(?:painfully|agoni[sz]ingly|unbearably|ridiculously|annoyingly|so|really|too|way\s+too|far\s+too)\s+"
      r"(?:slow(?:ly)?(?!\s+(?:it\s+|things\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|run|path|thing)\s+)?down\b)|sluggish)|sluggish(?!ly)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
-     r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|floor\s+it(?=\s*(?:[!.,]|$))|speed\s+(?:it|things)\s+along|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
+     r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|floor\s+it(?=\s*(?:[!.,]|$|(?:already|now|please|then|mate|buddy|pal|man|will\s+you|would\s+you)\b))|speed\s+(?:it|things)\s+along|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
     # the watcher bored, sleepy or impatient, or the motion said to be boring, wants faster ("I'm
     # nodding off here", "this is boring to watch", "I'm getting impatient"); not when the line asks
     # for something else to pass the time ("I'm bored, tell me a joke"), nor negated ("it's not boring")
@@ -186,8 +215,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:bored|impatient)|(?:it'?s|this\s+is|that'?s|it\s+is|so|how)\s+(?:so\s+|really\s+|pretty\s+|kind\s+of\s+)?(?:boring|tedious)|"
      r"boring\s+to\s+watch|(?:falling|fall|fell|nearly|half|almost)\s+asleep|(?:nodding|nod|nodded|dozing|doze|dozed)\s+off|"
      r"yawn(?:s|ing|ed)?|zzz+)(?![^.!?]*\b(?:joke|story|song|poem|weather|music|game|chat|talk|something\s+else)\b)", SPEED, +1),
-    # over-eagerness is too much speed, said or not with a frame ("a tad overeager", "overzealous near the cup")
-    (r"over-?(?:eager|zealous|keen|enthusiastic)(?:ly)?", SPEED, -1),
+    # over-eagerness is too much speed, said or not with a frame ("a tad overeager", "overzealous near the cup",
+    # "a bit too eager near the bowl" went further from the bowl)
+    (r"over-?(?:eager|zealous|keen|enthusiastic)(?:ly)?|(?:too|so|way\s+too|far\s+too)\s+(?:eager|keen|zealous|enthusiastic|impatient)(?:ly)?",
+     SPEED, -1),
     # more speed idioms: "shake a leg", "look lively", "chop-chop"; and slower: "cool your jets",
     # "slow your roll", "easy, tiger", "a million miles an hour", "this pace is insane"
     (r"(?:is|was)\s+it\s+(?:even|actually)\s+moving|are\s+we\s+there\s+yet|pick(?:s|ing)?\\s+it\\s+up(?=\\s+(?:a\\s+(?:notch|bit|little|tad|touch|gear|smidge)|[^.!?]*\\b(?:pace|speed|tempo)))|pick(?:s|ing)?\s+it\s+up(?=\s+(?:a\s+(?:notch|gear)|[^.!?]*\b(?:pace|speed|tempo)))|shake\s+a\s+leg|look\s+lively|chop-chop|step\s+lively|get\s+cracking|pick\s+up\s+the\s+slack|"
@@ -195,6 +226,22 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"cool\s+your\s+jets|slow\s+your\s+roll|easy,?\s+tiger|(?:a\s+|one\s+)?(?:million|hundred|thousand)\s+miles\s+an\s+hour|"
      r"(?:pace|speed|tempo)\s+(?:is|'s|seems|feels)\s+(?:\w+\s+)?(?:insane|crazy|mad|nuts|bonkers|ridiculous|frightening|scary|manic|wild)",
      SPEED, -1),
+    # a race or a chase denied: the motion is told it is not competing ("you're not in a race", "this
+    # isn't the grand prix", "nobody's chasing you"): slower in any frame (the negated description of
+    # "you're not in a race" made it unsure, and it asked)
+    (r"(?:not|\w+n't|no|never)\s+(?:(?:in|on|at|running|doing|having|entering|winning)\s+)?(?:(?:a|an|the|some|any)\s+)?"
+     rf"{_RACE}|(?:nobody|no\s*one|no-one|nothing)(?:'s|\s+is)\s+(?:chasing|after|timing)\s+(?:you|it|us|the\s+arm)|"
+     r"not\s+being\s+(?:chased|timed)|no\s+(?:prizes?|medals?|trophy|trophies|points)\s+for\s+(?:speed|finishing|coming|being\s+first)",
+     SPEED, -1),
+    # energy said lacking or wanted is speed: "it needs more pep", "more hustle please", "a bit more oomph",
+    # "there's no zing to it", "put a bit more pep in its step" (no speed word: it was out of scope)
+    (rf"(?:no|zero|without|lacks?|lacking|lacked|short\s+on|needs?|needed|could\s+(?:use|do\s+with)|wants?)\s+"
+     rf"(?:any\s+|some\s+|real\s+|a\s+bit\s+of\s+|(?:a\s+)?(?:bit|little|lot|touch|tad)\s+more\s+|more\s+|much\s+more\s+)?{_ENERGY}|"
+     rf"(?:more|some|extra|(?:a\s+)?(?:bit|little|lot|touch|tad)\s+(?:more|of)|much\s+more|plenty\s+of|added)\s+{_ENERGY}"
+     r"|(?:it|the\s+(?:arm|robot|motion|movement))\s+(?:needs|could\s+use|could\s+do\s+with|lacks)\s+(?:\w+\s+){0,3}?energy"
+     rf"|(?:give|put|add|inject|bring)\s+(?:it\s+)?(?:some|more|a\s+bit\s+(?:more\s+)?of|a\s+little|extra)?\s*(?:energy|{_ENERGY})",
+     SPEED, +1),
+    (rf"(?:less|(?:too|way\s+too|far\s+too|so)\s+much)\s+{_ENERGY}", SPEED, -1),
     # speed idioms that want slower
     # time for the person to chew or swallow: slower ("she needs more time to chew", "give him time to swallow")
     (r"(?:(?:more|enough|some|extra|plenty\s+of|a\s+(?:bit|little)\s+(?:more|of))\s+)?time\s+to\s+(?:chew|swallow|finish|"
@@ -252,21 +299,52 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:on\s+top\s+of|on|onto|atop|in)(?!\s+(?:the\s+)?(?:table|surface|floor|ground|desk|top|it|there|here|place)\b)",
      DISTANCE, +1),
     # contact with an object is never wanted: these always mean further
-    (r"cut(?:s|ting)?\s+it\s+(?:fine|close|tight|thin)|toppl(?:e|es|ed|ing)|tip(?:s|ped|ping)?\s+(?:it\s+|the\s+\w+\s+)?over|"
+    (r"(?:cut(?:s|ting)?\s+it\s+(?:fine|close|tight|thin)|toppl(?:e|es|ed|ing)|tip(?:s|ped|ping)?\s+(?:it\s+|the\s+\w+\s+)?over|"
      r"jostl(?:e|es|ed|ing)|bang(?:s|ed|ing)?(?!\s+on\b)(?:\s+into)?|bonk(?:s|ed|ing)?|scuff(?:s|ed|ing)?|nick(?:s|ed|ing)|"
      r"ding(?:s|ed|ing)|sideswip(?:e|es|ed|ing)|bash(?:es|ing)?(?:\s+into)?|"
      r"knock(?:s|ed|ing)?(?:\s+\w+){0,3}\s+over|knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|bump(?:s|ed|ing)?(?:\s+into)?|"
      r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
      # a narrow escape: "tight squeeze near the cup", "a close shave by the bowl", "missed it by a whisker"
      r"close\s+shave|(?:tight|narrow)\s+(?:squeeze|fit|escape|spot|gap|margin)|by\s+a\s+(?:whisker|hair|hair'?s\s+breadth)|hair'?s\s+breadth|"
+     # squeezed past a thing, come within a hair of it: "it's squeezing past the bowl", "within a whisker of the cup"
+     r"swip(?:e|es|ed|ing)(?=\s+(?:the|that|this|its|my|your)\b)|flirt(?:s|ed|ing)?\s+with|squeez(?:e|es|ed|ing)\s+(?:right\s+)?(?:past|by|through|between|around|round|beside)|(?:smack|whack|thump|slam|plough|plow|clobber|wallop|thwack)(?:s|ed|ing|med|ming)?\s+(?:right\s+)?into|smacked|whacked|thumped|clobbered|walloped|within\s+(?:a|an)\s+(?:hair|whisker|hair'?s\s+breadth)\s+of|"
      r"rub(?:s|bing|bed)?(?:\s+(?:against|up\s+against|on))?|hands\s+off|(?:nearly|almost|practically|just\s+about)\s+(?:took|take|takes|taken|taking)\s+out|wide\s+berth|kiss(?:es|ed|ing)?|personal\s+space|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into|"
      # a contact that happened is reported, not asked for: "it touched the cup", "brushed by the arm"
      r"(?:brush|touch|scratch|bash)ed|tapped|nudged|(?:got|get|gets|getting|was|been)\s+(?:brush|touch|scratch)(?:ed|es)?|"
      # a thing said to be crowded: "the cup gets crowded", "the bowl feels cramped"
      r"(?:got|get|gets|getting|is|was|been|feels?|looks?|seems?)\s+(?:(?:feeling|looking|getting|being)\s+)?"
      r"(?:a\s+bit\s+|so\s+|too\s+|really\s+|kind\s+of\s+)?"
-     r"(?:crowded|cramped|squeezed|hemmed\s+in|boxed\s+in|smothered|squashed|squished|crushed|pinched)",
+     r"(?:crowded|cramped|squeezed|hemmed\s+in|boxed\s+in|smothered|squashed|squished|crushed|pinched)|"
+     # said without a verb too: "a bit cramped against the apple, no?" moved CLOSER (its "against")
+     r"cramped|crowded|hemmed\s+in|boxed\s+in)"
+     # the relation after the complaint is the complaint's ("cramped against the cup", "a tight fit near the
+     # cup": their "against" and "near" made the line unsure, and it asked)
+     r"(?:\s+(?:right\s+|up\s+)?(?:against|near|by|around|round|next\s+to|beside|with|at)(?=\s+(?:the|that|this|its|my|your|his|her)\b))?",
      DISTANCE, +1),
+    # words made with a direction word that name no way: "left to itself it rushes", "left-handed me wants
+    # it to go right", "backwards compatible or not, go faster", "a high-level view", "keep it low-key" ("bring it
+    # down to earth" is lower, in the tuning data)
+    (r"left\s+to\s+(?:itself|its\s+own\s+devices|(?:him|her|them|my|your|our)sel(?:f|ves))|(?:left|right)[\s-]+hand(?:ed|er)|"
+     r"(?:left|right)[\s-]+wing(?:er)?|backwards?[\s-]+compatib\w*|(?:high|low)[\s-]+(?:level|key|end|tech)|up[\s-]+to[\s-]+date|"
+     r"far[\s-]+(?:fetched|reaching)|forward[\s-]+thinking|back[\s-]+to[\s-]+back|close[\s-]+knit|"
+     r"quick[\s-]+witted|fast[\s-]+food|slow[\s-]+cook(?:ed|er)|"
+     # a concession closed by "or not" negates nothing after it: "backwards compatible or not go faster" (typed
+     # without its comma) went SLOWER
+     r"(?<=\w\s)or\s+not(?=\s+(?:just\s+|please\s+|now\s+)?(?:go|move|get|be|keep|stay|make|bring|speed|slow|come|head|take)\b)",
+     None, 0),
+    # the busy time of day is no speed: "it's crawling like traffic at rush hour"
+    (r"rush[\s-]+hours?", None, 0),
+    # scant room said of a thing: "there's barely any room between it and the apple", "with no margin"
+    (r"(?:barely|hardly|scarcely|no|little|zero|not\s+(?:much|enough))\s+(?:any\s+)?(?:room|space|clearance|gap|margin|"
+     r"daylight|leeway|buffer)(?=\s+(?:between|around|near|by|from|with|to\s+spare|at\s+all|left)\b|\s*(?:[,.!?]|$))",
+     DISTANCE, +1),
+    # cutting a thing fine: "it cuts the bowl too fine"
+    (r"cut(?:s|ting)?\s+(?:it|things|that|the\s+[a-z]+(?:\s+[a-z]+)?)\s+(?:(?:a\s+bit|way|much|really|so|too|pretty)\s+)*"
+     r"(?:fine|close|tight|thin)", DISTANCE, +1),
+    # a time said too long before a place: its "too" is the time's ("it's lingering too long near the tray"
+    # went FURTHER from the tray too); the place is where, and the time a speed word elsewhere
+    (r"(?:too|so|way\s+too|far\s+too)\s+long(?=\s+(?:near|by|around|round|over|at|past|in|on|beside|next\s+to|close\s+to)\b)",
+     None, 0),
 ]
 
 _MOVING_VERBS = "|".join(rf"{v}(?:s|es|ed|d|ing)?" for v in """
@@ -299,7 +377,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (rf"(?:{_UP_WORDS})\s+(?:the\s+|her\s+|his\s+)?(?:{_PORTION})(?:\s+sizes?)?(?:\s+up)?", BITE, +1, False),
     (rf"(?:{_DOWN_WORDS})\s+(?:the\s+|her\s+|his\s+)?(?:{_PORTION})(?:\s+sizes?)?(?:\s+down)?", BITE, -1, False),
     # phrases that would otherwise be misread
-    (r"speed(?:s|ing)?\s+(?:it\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
+    (r"(?<!\bthe\s)(?<!\bits\s)(?<!\byour\s)(?<!\bthis\s)(?<!\bthat\s)(?<!\bmy\s)(?<!\ba\s)(?<!\bthe\sbit\s)"
+     r"speed(?:s|ing)?\s+(?:through|past|along|on\s+by)(?=\s+(?:there|here|it|them|the|that|this|near|by|past|around)\b)|"
+     r"speed(?:s|ing)?\s+(?:it\s+|things\s+|that\s+|this\s+|(?:that|this|the)\s+(?:bit|part|section|stretch|bit\s+there)\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
      # the particle of a verb whose object is the speed says which way: "crank up the speed"
      r"\w+\s+up\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+up|(?<!the\s)speed(?=\s+(?:past|by|through|along|around)\s+(?:the|a|an|that|this|it|my|your)\b)",
      SPEED, +1, False),
@@ -315,7 +395,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (rf"(?:{_UP_WORDS})\s+{_ROOM_NOUN}", DISTANCE, +1, False),
     (rf"(?:{_DOWN_WORDS})\s+{_ROOM_NOUN}", DISTANCE, -1, False),
     (r"slow(?:s|ing)?\s+(?:it\s+|things\s+|everything\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|"
-     r"run|path|thing|pace|speed|approach)\s+|(?:the\s+)?(?:whole|entire)\s+(?:thing|motion|movement|run)\s+)?"
+     r"run|path|thing|pace|speed|approach)\s+|(?:the\s+)?(?:whole|entire)\s+(?:thing|motion|movement|run)\s+|"
+     # a place as the object: "slow this part down" (its "down" moved the path down too)
+     r"(?:that|this|the)\s+(?:bit|part|section|stretch|corner)(?:\s+there)?\s+)?"
      r"(?:right\s+|way\s+|all\s+the\s+way\s+)?down|"
      r"(?:calm|tone|wind|settle|cool)\s+(?:it\s+|things\s+)?(?:right|way|all\s+the\s+way)\s+down|calm\s+down|ease\s+(?:off|up)(?:\s+the\s+speed)?|take\s+(?:it\s+slow|your\s+time)|"
      # phrasal verbs of calming whose particle is no direction
@@ -346,10 +428,14 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"far(?=\s+(?:too|more|less|fewer|better|worse|bigger|smaller|larger|quicker|faster|slower|higher|lower|closer|nearer)\b)"
      r"(?!\s+(?:too\s+)?(?:much|more|less)\s+(?:distance|room|space|clearance|gap|berth)\b)",
      None, 0, False),
+    # "far" before a side word is how far that way, no distance to a thing: "it goes too far left for my desk,
+    # shift it over" asked (a distance to the desk lamp, the only object, was read too)
+    (r"far(?=\s+(?:to\s+the\s+)?(?:left|right|forwards?|backwards?|back|up|down|ahead)\b)", None, 0, False),
     # the robot's own base is behind the path: away from it is forward, towards it back
     (r"(?:(?:further|farther)\s+(?:away\s+|out\s+)?from|away\s+from|out\s+from)\s+(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
      DEPTH, +1, False),
-    (r"(?:towards?|(?:closer|nearer)(?:\s+to)?|in\s+towards?|back\s+towards?)\s+(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
+    (r"(?:towards?|(?:closer|nearer)(?:\s+in)?(?:\s+(?:to|towards?))?|in\s+(?:closer\s+|nearer\s+)?(?:to|towards?)|back\s+towards?)\s+"
+     r"(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
      DEPTH, -1, False),  # "hold up, ..." is "wait a second", no height
     # "back" with the thing it is back from is a distance, not a shift towards the base: "stay back
     # a little from the jug"; before "far" or "away" it only leads in to them ("hangs back too far
@@ -480,19 +566,19 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (rf"(?:along|onto|on|to)\s+{_SURFACE}", VERTICAL, -1, True),
     # distance, as phrases
     (r"(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the))\s+(?:extra\s+)?"
-     r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+|personal\s+)?(?:distance|room|space|gap|clearance|berth)|"
+     r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+|personal\s+)?(?:distance|room|space|gap|clearance|berth|daylight|leeway|buffer)|"
      # room with its modifiers, given to a thing: "some more breathing room", "a little extra elbow room"
      r"(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|plenty\s+of|lots\s+of|a\s+lot\s+of)\s+(?:more\s+|extra\s+)?"
-     r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+)?(?:room|space|clearance|berth)|"
-     r"(?:extra|added|additional)\s+(?:breathing\s+|elbow\s+|wiggle\s+)?(?:room|space|clearance|distance)|"
+     r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+)?(?:room|space|clearance|berth|daylight|leeway|buffer)|"
+     r"(?:extra|added|additional)\s+(?:breathing\s+|elbow\s+|wiggle\s+)?(?:room|space|clearance|distance|daylight|leeway|buffer)|"
      r"(?:breathing|elbow|wiggle)\s+room|"
      r"(?:a|some)\s+(?:good|safe|fair|decent|healthy|respectful|bigger|larger)\s+distance|"
-     r"(?:make|leave|allow|give)\s+(?:some|more|a\s+bit\s+(?:of|more)|plenty\s+of)\s+(?:room|space|distance|clearance)|"
+     r"(?:make|leave|allow|give)\s+(?:some|more|a\s+bit\s+(?:of|more)|plenty\s+of)\s+(?:room|space|distance|clearance|daylight|leeway|buffer)|"
      # "make room for the cup", "the long way round the apple", "out of the bowl's way",
      # "put some distance between it and the cup"
      r"(?:make|leave)\s+(?:room|space)\s+for|(?:the\s+)?long\s+way\s+(?:round|around)|"
      r"out\s+of\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?'s\s+way|out\s+of\s+(?:its|their|his|her)\s+way|"
-     r"(?:put|get|keep|leave)\s+(?:some\s+|more\s+|a\s+bit\s+of\s+|a\s+little\s+|a\s+lot\s+of\s+)?(?:distance|space|room)\s+(?:between|from)",
+     r"(?:put|get|keep|leave)\s+(?:some\s+|more\s+|a\s+bit\s+of\s+|a\s+little\s+|a\s+lot\s+of\s+)?(?:distance|space|room|daylight)\s+(?:between|from)",
      DISTANCE, +1, False),
     (r"(?:less|smaller|shorter|decrease(?:d)?(?:\s+the)?|reduce(?:d)?(?:\s+the)?)\s+(?:distance|room|space|gap|clearance)", DISTANCE, -1, False),
     (r"next\s+to|up\s+to|get\s+to|come\s+to|go\s+by|on\s+top\s+of|cut(?:s|ting)?\s+(?:the\s+)?corners?\s+(?:at|by|near|round|around)",
@@ -543,8 +629,19 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # the jug" (read as closer), "calmer please", "a more relaxed pace"
     (r"aggressive(?:ly)?|violent(?:ly)?|forceful(?:ly)?|harsh(?:ly|er)?|abrupt(?:ly)?|frenetic(?:ally)?|brutal(?:ly)?", SPEED, +1, False),
     (r"soft(?:er|ly)|more\s+softly|calm(?:er|ly)|(?:more\s+)?relaxed|mellow(?:er)?|tender(?:ly)?|delicately", SPEED, -1, False),
+    # closeness as a phrase: "don't get so up close and personal with the cup" (its "up" was a height)
+    (r"up\s+close(?:\s+and\s+personal)?|close\s+and\s+personal", DISTANCE, -1, False),
+    # slowness and speed as likenesses: "moving like it's underwater", "go like the wind" (a description
+    # frame flips them, as for the single words)
+    (r"underwater|under\s+water|(?:through|in)\s+(?:treacle|mud|honey|glue|syrup|tar)", SPEED, -1, False),
+    (r"like\s+the\s+wind|like\s+lightning", SPEED, +1, False),
     # loftiness is height, and room given without naming the thing ("bowl -- give space")
     (r"loft(?:y|ier|ily)", VERTICAL, +1, False),
+    # a distance called safer or kinder is a larger one: "keep a safer distance from the downspout", "a more
+    # comfortable distance from the apple", "a healthier gap" (negated or "too much" it is closer)
+    (r"(?:safer|safe|comfortable|comfier|healthier|healthy|respectful|sensible|decent|proper|generous|roomier|"
+     r"(?:more|extra)\s+(?:comfortable|respectful|sensible|generous|cautious|careful))\s+(?:distance|gap|margin|buffer|berth|cushion|clearance)",
+     DISTANCE, +1, False),
     (r"give\s+(?:it\s+)?(?:more|some|extra|plenty\s+of|a\s+bit\s+(?:of|more))?\s*(?:space|room|clearance)", DISTANCE, +1, False),
     # separable phrasal verbs: the object between verb and particle ("back it off from the cup" went
     # back, "pep things up" and "rev it up" went up, "ease it off near the bowl" went closer)
@@ -560,6 +657,15 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # as a direction ("move it up", "bring that down", "push it back"); calming and speed verbs
     # ("slow it down", "calm down") and phrases ("tighten it up") are read before this.
     (_UNSAID_CHANGE, None, 0, False),
+    # verbs of moving slowly, like "dawdle": said of the motion they are the problem ("it loiters near the
+    # jug", "it tiptoes around the cup"), negated the wish ("no need to tiptoe", "quit dithering")
+    (r"linger(?:s|ed|ing)?|loiter(?:s|ed|ing)?|tiptoe(?:s|d|ing)?|dill?y-?dall(?:y|ies|ied|ying)|dither(?:s|ed|ing)?|"
+     r"ambl(?:e|es|ed|ing)|mosey(?:s|ed|ing)?|saunter(?:s|ed|ing)?|stroll(?:s|ed|ing)?|tarr(?:ies|ied|ying)|lollygag\w*|"
+     r"pok(?:e|es|ing)\s+along|(?:potter|putter)(?:s|ed|ing)?\s+(?:along|about|around)|sleepwalk(?:s|ed|ing)?|slow-?pokes?|slow-?coach(?:es)?|"
+     # (hanging around for a moment is a pause asked for: no speed)
+     r"(?:hang(?:s|ing)?|hung)\s+(?:around|about)(?![^,.;!?]*\bfor\s+(?:a|one|two|a\s+few|\d+)\s+(?:bit|moment|second|sec|secs|"
+     r"seconds|while|minute|minutes|tick|beat|mo)\b)|tak(?:e|es|ing)\s+its\s+(?:sweet\s+)?time|took\s+its\s+(?:sweet\s+)?time",
+     SPEED, -1, False),
     # single words
     (r"up(?:wards?)?|higher|high|raise[sd]?|raising|rise[sn]?|rising|rose|lift(?:s|ed|ing)?|top|upper|elevate[sd]?|elevating|ascend(?:s|ing)?|taller", VERTICAL, +1, False),
     (r"down(?:wards?)?|lower(?:s|ed|ing)?|low|bottom|descend(?:s|ing)?|drop(?:s|ped|ping)?|dip(?:s|ped|ping)?|sink(?:s|ing)?|sag(?:s|ged|ging)?|duck(?:s|ing)?(?:\s+under)?", VERTICAL, -1, False),
@@ -568,10 +674,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"forwards?|front|ahead|advance[sd]?|onwards?", DEPTH, +1, False),
     (r"back(?:wards?)?|behind|rear|retreat(?:s|ing)?", DEPTH, -1, False),
     (r"further|farther|away|avoid(?:s|ed|ing)?(?!\s+(?:\w+ing|the\s+(?:left|right|top|bottom|front|back))\b)|clear(?!\s+of\s+\w+ing\b)|distant|far|apart|wide(?:r|ly)?", DISTANCE, +1, False),
-    (r"closer|close(?:ly)?|near(?:er|by)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|crowd(?:s|ed|ing)?|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?|against", DISTANCE, -1, False),
+    (r"closer|close(?:ly)?|near(?:er|by)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|crowded|crowd(?:s|ing)?(?=\s+(?:the|it|that|this|them|its|my|your|his|her|in|around|round|up|out)\b)|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?|against", DISTANCE, -1, False),
     (r"to|at|by|past", DISTANCE, -1, True),
     (r"around", DISTANCE, +1, True),  # "go around the cup"; but "tighter around the box" is closer
-    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:es|ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|speedy|urgen(?:cy|t|tly)|haste|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
+    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:es|ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|speedy|urgen(?:cy|t|tly)|haste|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|sprint(?:s|ed|ing)?|scurr(?:y|ies|ied|ying)|scamper(?:s|ed|ing)?|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
     (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|carefully|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:s|ing)?|creep(?:s|ing)?", SPEED, -1, False),
     (r"big(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|(?<=too\s)(?:big|large)\b|bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|more\s+(?:food|of\s+it)|(?<=too\s)much\s+(?:food|of\s+it)|"
      # a quantity of food where it goes ("a bit more on the spoon", "more per spoonful")
@@ -588,7 +694,7 @@ _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis,
 _COMPLAINT = re.compile(
     r"\b(?:it|this|that|(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?(?:arm|robot|motion|movement|"
     r"path|trajectory|thing|gripper|tool|run|route|pass|approach|move|hand|spoon|end\s+effector))\s+"
-    r"(?:really\s+|still\s+|just\s+|always\s+|even\s+|again\s+|kind\s+of\s+|sort\s+of\s+|almost\s+|nearly\s+|"
+    r"(?:really\s+|still\s+|just\s+|always\s+|even\s+|again\s+|kind\s+of\s+|sort\s+of\s+|kinda\s+|sorta\s+|almost\s+|nearly\s+|"
     r"practically\s+|virtually\s+|basically\s+|\w+ly\s+)?"
     r"(?:is|was|seems|seemed|feels|felt|looks|looked|gets|got|keeps|kept|stays|stayed|sits|sat|goes|went|moves|moved|"
     r"comes|came|swings|swung|drifts|drifted|hangs|hung|flies|flew|zooms|zoomed|dawdles|dawdled|creeps|crept|crawls|"
@@ -601,8 +707,8 @@ _COMPLAINT = re.compile(
     # any other regular verb, third person or past, right after the subject at a clause's start:
     # the list above cannot hold every way to say what it does ("it swerves out to the left")
     r"|(?:^|[,;:.!?]\s*|\b(?:and|but|so)\s+)(?:it|the\s+(?:arm|robot|motion|movement|path|trajectory|gripper|tool))\s+"
-    r"(?:really\s+|still\s+|just\s+|always\s+|kind\s+of\s+|sort\s+of\s+|\w+ly\s+)?"
-    r"(?!(?:needs|wants|has|does|towards|across|always|afterwards|sideways|backwards|forwards|upwards|downwards|"
+    r"(?:really\s+|still\s+|just\s+|always\s+|kind\s+of\s+|sort\s+of\s+|kinda\s+|sorta\s+|\w+ly\s+)?"
+    r"(?!(?:needs|wants|lacks|lacked|craves|requires|deserves|misses|has|does|towards|across|always|afterwards|sideways|backwards|forwards|upwards|downwards|"
     r"perhaps|needed|wanted|used|is|was|as|thus|plus|less|this|yes)\b)"
     # ("need" is no past tense: "it need go more up" in learners' English went DOWN)
     r"(?!need\b)[a-z]{2,}(?:s|ed)\b"
@@ -655,7 +761,9 @@ _EXPECTED = re.compile(
 left", "you're gonna have to go lower", "you were meant to stay away from the apple"):
 the direction word is the request, so the frame flips nothing."""
 _HYPOTHETICAL = re.compile(
-    r"\b(?:if|wish|rather|prefer|hope|unless|like|want|wanted|would\s+love|make\s+sure|ensure|be\s+sure|see\s+to\s+it|"
+    # ("like" as a wish, not a likeness: "it's moving like it's underwater" went SLOWER)
+    r"\b(?:if|wish|rather|prefer|hope|unless|(?<!moving\s)(?<!moves\s)(?<!going\s)(?<!goes\s)(?<!looks\s)(?<!acts\s)"
+    r"(?<!it's\s)(?<!just\s)(?<!more\s)(?<!almost\s)like|want|wanted|would\s+love|make\s+sure|ensure|be\s+sure|see\s+to\s+it|"
     r"(?:high|about|past)\s+time|"
     r"so\s+that|check|(?:wish|hope|idea|plan|goal|aim)\s+is|"
     r"(?:better|nicer|good|fine|best|great|perfect|happier|okay|ok)\s+(?:when|if|while|as|whenever))\s+(?:that\s+)?$"
@@ -744,7 +852,12 @@ _NEGATOR = re.compile(
     # lower" (each was applied as the motion it avoids)
     r"|\b(?:avoid(?:s|ed|ing)?(?=\s+(?:\w+ing|the\s+(?:left|right|top|bottom|front|back))\b)|refrain(?:s|ed|ing)?\s+from|"
     r"prevent(?:s|ed|ing)?\s+(?:it\s+|the\s+\w+\s+)?from|keep(?:s|ing)?\s+(?:it\s+)?from(?=\s+\w+ing\b)|"
-    r"(?:steer|stay|keep)(?:s|ed|ing)?\s+clear\s+of(?=\s+\w+ing\b))"
+    r"(?:steer|stay|keep)(?:s|ed|ing)?\s+clear\s+of(?=\s+\w+ing\b)|"
+    # an urge or a habit fought: "fight the urge to hug the bowl", "resist the temptation to cuddle up to
+    # the jug", "kick the habit of crowding the cup" (the hug moved CLOSER)
+    r"(?:resist|fight|curb|suppress|overcome|check|control|tame)(?:s|es|ed|ing)?\s+(?:the|that|this|its|your|any)\s+"
+    r"(?:urge|temptation|impulse|instinct|desire|itch|tendency)(?=\s+(?:to|of)\b)|"
+    r"(?:break|drop|lose|ditch)(?:s|ed|ing)?\s+(?:the|that|this|its|your)\s+habit(?=\s+of\b))"
     # a warning: "any lower and it'll scrape the table" wants the other way
     r"|(?:^|(?<=[,;:]\s))(?:any|much|even\s+a\s+(?:bit|little|touch|tad))(?=\s+(?:\w+\s+){0,5}?and\s+(?:it|you|we|that|this|"
     r"the\s+\w+)(?:'ll|'d|\s+will|\s+would|\s+might|\s+could|\s+may|\s+hits|\s+is\s+going|'s\s+going))"
@@ -1116,20 +1229,34 @@ def _judgement_adjective(text: str, start: int, end: int, names: tuple[str, ...]
     return noun not in object_words and noun.rstrip("s") not in object_words
 
 
+_ALARM = re.compile(r"whoa|woah|whoah|move\s+it")
+"""Cries the lexicon reads as speed when alone ("whoa" slower, "move it!" faster): beside words of another
+axis they are about that ("it's too far to the left, move it" also went FASTER)."""
+
+
+def _spans_whole_names(m: re.Match, taken: list[bool], name_spans: list[tuple[int, int]]) -> bool:
+    """Whether every taken character of the match is a scene object's name lying wholly inside it, with
+    words of the pattern on both sides: the name is the idiom's object ("it nearly knocks the desk lamp
+    over" lost its "knocks", since "knocks ... over" spanned the name), not a word of it."""
+    inside = [(a, b) for a, b in name_spans if m.start() < a and b < m.end()]
+    return all(any(a <= i < b for a, b in inside) for i in range(m.start(), m.end()) if taken[i])
+
+
 def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     """Direction words in reading order, flipped where negated or complained about,
     distance only near objects."""
     text = _normalise(text)
     taken = [False] * len(text)
     names = tuple(object_names)
-    for start, end in object_spans(text, names):  # "the upright piano", "the ground beetle": a name
+    name_spans = list(object_spans(text, names))
+    for start, end in name_spans:  # "the upright piano", "the ground beetle": a name
         for i in range(start, end):
             taken[i] = True
     clause = _clause_of(text)
     raw: list[tuple[int, int, str | None, int, bool, bool]] = []
     for pattern, axis, side, weak, fixed in _COMPILED:
         for m in pattern.finditer(text):
-            if any(taken[m.start():m.end()]):
+            if any(taken[m.start():m.end()]) and not _spans_whole_names(m, taken, name_spans):
                 continue
             for i in range(m.start(), m.end()):
                 taken[i] = True
@@ -1328,6 +1455,12 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
             continue
         hits.append(Hit(axis, -side if flipped else side, text[start:end], flipped, weak, c, start, fixed))
+    if any(_ALARM.fullmatch(h.words) for h in hits):
+        # "whoa, it nearly clipped the cup": a cry of alarm is about what the line names; it asks for slower
+        # only when the line names nothing else ("whoa, too close to the jug" was also read as slower)
+        others = {h.axis for h in hits if not h.weak and not _ALARM.fullmatch(h.words)}
+        if others - {SPEED}:
+            hits = [h for h in hits if not _ALARM.fullmatch(h.words)]
     # the bites described are the problem, but a wish says what is wanted ("i wish the bites were bigger",
     # "it would be better if the spoonfuls were fuller"): its size word is the request
     return [Hit(h.axis, -h.side, h.words, True, h.weak, h.clause, h.start, h.fixed)

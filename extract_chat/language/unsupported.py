@@ -33,7 +33,10 @@ _NOT_THE_ARM = (r"(?!(?:arm|gripper|tool|hand|path|trajectory|height|speed|pace|
                 r"bit|little|tad|touch|smidge|notch|lot|few|fraction|hair|couple|half|wee|small|tiny|hint|good|"
                 r"brakes?|gas|pedal|accelerator|throttle|"
                 # a time or an attempt: "raise this round a bit", "drop this run lower"
-                r"time|times|round|run|pass|attempt|try|go|trip|cycle|lap)\b)")
+                r"time|times|round|run|pass|attempt|try|go|trip|cycle|lap|"
+                # figurative things lifted or dropped: "lift the mood", "raise the spirits", "drop the subject"
+                r"mood|moods|spirits|morale|atmosphere|vibe|vibes|ban|curse|veil|fog|subject|topic|act|attitude|ante|"
+                r"volume|voice|tone|hopes|expectations|standard|standards)\b)")
 """After "lift the" / "push the": what moves is the arm, not a thing ("lift the arm higher")."""
 
 _MOTION_OBJECT = (r"(?:{verb})(?:s|es|ed|ing)?\s+(?:the|its|your|this|that)\s+(?:whole\s+)?(?:motion|movement|move|path|"
@@ -102,7 +105,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
     ("grasp", "grasp or pick up objects",
      r"\b(?:grab|grabs|grabbing|grasp\w*|seize|clutch|take\s+hold|get\s+hold|hold\s+on\s+to|"
      # lifting, holding or carrying a thing (not the arm): "lift the cup", "while holding the bowl"
-     r"(?:lift|rais|hoist|hold|carr(?:y|ie))(?:s|e|es|ed|ing)?\s+(?:up\s+)?(?:the|a|an|that|this|my)\s+" + _NOT_THE_ARM + r"\w+|"
+     # (the spoon or fork lifted is the feeding tool's height: "lift the spoon a bit higher" was a grasp)
+     r"(?:lift|rais|hoist)(?:s|e|es|ed|ing)?\s+(?:up\s+)?(?:the|a|an|that|this|my)\s+(?!(?:spoon|fork)\b)" + _NOT_THE_ARM + r"\w+|"
+     r"(?:hold|carr(?:y|ie))(?:s|e|es|ed|ing)?\s+(?:up\s+)?(?:the|a|an|that|this|my)\s+" + _NOT_THE_ARM + r"\w+|"
      r"hold(?:s|ing)?\s+(?:it|them)\s+(?:steady|tight(?:ly)?|firm(?:ly)?)|"
      r"pick(?:s|ed|ing)?\s+up\s+(?!(?:the\s+)?(?:pace|speed|steam|tempo|rate)\b)" + _OBJ + r"|pick(?:s|ed|ing)?\s+" + _OBJ + r"(?:\s+\w+)?\s+up(?!\s+(?:a\s+(?:notch|gear)|[^.!?]*\b(?:pace|speed|tempo)))|"
      r"grip\s+(?:the|it|that|this))\b"),
@@ -117,7 +122,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"on|onto|in|into|inside|there|here|next\s+to|beside)|drop\s+off)\b"),
     ("gripper", "open or close the gripper",
      r"\b(?:(?:open|close|shut)\w*\s+(?:up\s+)?(?:the\s+|your\s+)?(?:gripper|hand|claw|fingers|jaws)|clamp\w*|"
-     r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|(?<!\ba\s)(?<!\btight\s)squeez\w*|pinch\w*|loosen\w*)"),
+     r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|(?<!\ba\s)(?<!\btight\s)squeez\w*\b(?!\s+(?:past|by|through|between|around|round|in\s+between|beside|under|over)\b)|pinch\w*|loosen\w*)"),
     ("orientation", "change the tool's orientation",
      r"\b(?:rotat\w*|(?<!full\s)tilt\w*|spin(?:s|ning)?|twist\w*|orient\w*|upright|"
      r"(?:turn|roll|angle|flip|aim)(?:s|ed|ing)?\s+(?:the\s+|your\s+)?(?:wrist|tool|gripper|hand|end\s+effector|camera|head|tip)|"
@@ -157,7 +162,11 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"where\s+it\s+(?:lands|ends|stops|finishes)|land(?:s|ing)?\s+(?:a\s+bit|spot|point|further|closer|higher|lower|"
      r"left|right|to|on|next|near|by))\b"),
     ("pause", "pause, stop or wait along the way",
-     r"\b(?:paus\w*|wait(?:s|ing)?|hold\s+still|freez\w*|linger\w*|halt\w*|"
+     r"\b(?:paus\w*|wait(?:s|ing)?|hold\s+still|freez\w*|halt\w*|"
+     # lingering said of the motion, or for too long, is slowness, no pause asked for ("it lingers over the
+     # bowl forever", "it's lingering too long near the tray": `polarity` reads it as a speed word)
+     r"(?<!\bit\s)(?<!\bit's\s)(?<!\bit\sis\s)(?<!\byou\s)(?<!\byou're\s)(?<!\balways\s)(?<!\bkeeps\s)"
+     r"linger\w*(?!(?:\s+[a-z]+){0,5}?\s+(?:too\s+long|forever|for\s+ages|ages|so\s+long|an\s+eternity)\b)|"
      r"take\s+a\s+(?:\w+\s+)?(?:break|breather|rest|pause|moment|second)|hold\s+(?:the\s+)?position|"
      r"hover\w*(?=(?:\s+\w+){0,4}\s+(?:for|in\s+place|still|a\s+(?:moment|second|while))\b)|"
      # a break: "a short break near the jug", "have a quick rest by the cup"
@@ -209,6 +218,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"turn\s+(?:on|off)\s+the|switch\s+(?:on|off)|water(?:s|ed|ing)?\s+(?:it|them|the)\b|"
      r"(?:take|snap)\s+(?:a\s+)?(?:picture|photo|photograph|snapshot|video|pic|selfie)|record\s+(?:a\s+)?video|scan\s+(?:the|it)|"
      # work done with the tool: "scoop some food", "sweep the crumbs", "draw a line", "stack the plates"
+     r"(?!sort(?:s|ed|ing)?\s+(?:it|that|this|things|them)\s+out\b)"  # "sort that out": fix it
      r"(?:scoop|sweep|draw|write|paint|sketch|spread|chop|slice|whisk|serve|sort|stack|unload|dust|polish|scrub|rinse|"
      r"clean|tidy|plug|unplug|type|stamp|label|weigh|mop|vacuum|hoover|iron|knead|stamp)(?:s|es|ed|ing)?\s+"
      r"(?:up\s+|out\s+|off\s+)?(?:some|the|a|an|that|this|it|them|my|your|all|up|out)\b|" + _TOOL_WORK + r")"),
@@ -219,7 +229,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?!(?:table|surface|floor|ground|desk|path|arm|gripper|tool|speed|height|pace|brakes?|gas|pedal|accelerator|throttle|"
      r"clutch)\b)[a-z]+|" + _INTO_OBJECT
      + r"|\bgiv(?:e|es|ing)\s+(?:it|that|this|them|the\s+\w+)\s+a\s+(?:\w+\s+)?(?:tap|nudge|poke|push|knock|bump|kiss|prod|whack|"
-       r"shove|smack|pat|flick)\b"),
+       # a nudge with a way is a small move: "give it a light nudge up", "a little push to the left"
+       r"shove|smack|pat|flick)\b(?!\s+(?:up|down|upwards?|downwards?|left|right|higher|lower|forwards?|back|backwards?|to\s+the|"
+       r"closer|nearer|further|farther|away|over|sideways|towards?)\b)"),
     ("except", "change the motion everywhere except near an object (only everywhere, or near it)",
      r"\b(?:(?:except(?:ing)?(?:\s+for)?|apart\s+from|other\s+than|save\s+for)(?!\s+(?:that|this|it|those|these)\b)|everywhere\s+(?:but|except|else)|"
      r"anywhere\s+but|all\s+(?:the\s+way\s+)?but|"
@@ -332,7 +344,10 @@ _LOCATED_THING = re.compile(
     r"(?:\s+(?!(?:is|are|was|were|sits?|stands?|hangs?|lies|lie|looks?|seems?|feels?|has|have|goes|went|"
     r"\w+er|more|less)\b)([a-z][a-z'-]*))?\s+"
     r"(?:right\s+)?(?:near|by|next\s+to|beside|behind|in\s+front\s+of|under|underneath|on|on\s+top\s+of|in|inside)\s+"
-    r"(?:the|a|an|that|this|my|your)\s+(?!(?:left|right|top|bottom|front|back|side|middle|end|edge|way)\b)[a-z]+"
+    r"(?:the|a|an|that|this|my|your)\s+(?!(?:left|right|top|bottom|front|back|side|middle|end|edge|way)\b)"
+    # a thing at the speaker's own body is no thing of the scene placed: "the light's in my eyes, move it to
+    # the left", "the sun's in my face" (refused as an absent light)
+    r"(?<!\bmy\s)(?<!\bour\s)(?!(?:eyes?|face|ears?|head|nose|hair|neck|view|sight|eyeline)\b)[a-z]+"
 )
 """A thing placed by a scene object, opening the line ("a flower near the cup", "the rack by the
 jug"): the thing is named as much as in a slot (when it is the arm or the path, it is no thing)."""
