@@ -61,8 +61,9 @@ def _double_a_letter(t: str) -> str | None:
 
 
 def _request(f: Callable[[str], str]) -> Callable[[DevCase], str | None]:
-    """Only on a line that is a request that starts with its verb ("go up" -> "could you go up")."""
-    return lambda c: f(c.utterance) if c.expect is not None and _IMPERATIVE.match(c.utterance) else None
+    """Only on a request that starts with its verb ("go up" -> "could you go up")."""
+    return lambda c: (f(c.utterance) if c.expect is not None and _IMPERATIVE.match(c.utterance)
+                      and ":" not in c.utterance else None)  # not a label note ("speed: lower")
 
 
 REWORDINGS: dict[str, Callable[[DevCase], str | None]] = {
@@ -89,6 +90,11 @@ REWORDINGS: dict[str, Callable[[DevCase], str | None]] = {
     "on the next run": _request(lambda t: _end(t) + " on the next run"),
     "for me": _request(lambda t: _end(t) + " for me"),
     "I'd like it to": _request(lambda t: "I'd like it to " + _lower_first(t)),
+    "let's": _request(lambda t: "let's " + _lower_first(t)),
+    "can we": _request(lambda t: "can we " + _lower_first(_end(t)) + "?"),
+    "you should": _request(lambda t: "you should " + _lower_first(t)),
+    "try to": _request(lambda t: "try to " + _lower_first(t)),
+    "I need it to": _request(lambda t: "I need it to " + _lower_first(t)),
     "please first": _request(lambda t: "please " + _lower_first(t)),
     "now": _request(lambda t: _end(t) + " now"),
     ", ok?": _request(lambda t: _end(t) + ", ok?"),
