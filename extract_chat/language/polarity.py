@@ -208,6 +208,17 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:painfully|agoni[sz]ingly|unbearably|ridiculously|annoyingly|so|really|too|way\s+too|far\s+too)\s+"
      r"(?:slow(?:ly)?(?!\s+(?:it\s+|things\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|run|path|thing)\s+)?down\b)|sluggish)|sluggish(?!ly)|(?:it'?s|is)\s+crawling|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
      r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|floor\s+it(?=\s*(?:[!.,]|$|(?:already|now|please|then|mate|buddy|pal|man|will\s+you|would\s+you)\b))|speed\s+(?:it|things)\s+along|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
+    # the speed turned like a dial, time cut off the run, a bull in a china shop, held back
+    # ("could you dial the speed back a notch" moved BACK; "hold back a bit near the apple" closer)
+    (r"(?:dial|turn|wind|bring|knock|take|ease|tone|notch|crank|ramp|pull|roll)\s+(?:the\s+|its\s+|that\s+|your\s+)?"
+     r"(?:speed|pace|tempo|velocity)\s+(?:right\s+)?(?:back|down)|hold(?:ing)?\s+(?:it\s+|yourself\s+|things\s+)?back"
+     r"(?!\s+(?:to|towards|toward|from|of|at)\b)|(?:like\s+)?a\s+bull\s+in\s+a\s+china\s+shop", SPEED, -1),
+    (r"(?:dial|turn|wind|crank|ramp|kick|bump|step|notch)\s+(?:the\s+|its\s+|that\s+|your\s+)?(?:speed|pace|tempo|velocity)"
+     r"\s+(?:right\s+)?up|let\s+(?:it|her|him|them)\s+rip|(?:shave|knock|cut|take|trim|chop)\s+(?:a\s+(?:few|couple\s+of)\s+|"
+     r"some\s+|a\s+bit\s+of\s+|a\s+little\s+)?(?:seconds?|time|minutes?)\s+off", SPEED, +1),
+    (r"(?:put|leave|get|keep)\s+(?:some|more|a\s+bit\s+of|a\s+little|a\s+lot\s+more|plenty\s+of)\s+(?:air|daylight|clearance|"
+     r"breathing\s+room)\s+(?:between|from)", DISTANCE, +1),
+    (r"(?:back|down)\s+(?:down\s+)?to\s+earth|(?:up\s+)?in\s+the\s+clouds", VERTICAL, -1),
     # the watcher bored, sleepy or impatient, or the motion said to be boring, wants faster ("I'm
     # nodding off here", "this is boring to watch", "I'm getting impatient"); not when the line asks
     # for something else to pass the time ("I'm bored, tell me a joke"), nor negated ("it's not boring")
