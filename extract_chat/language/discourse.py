@@ -19,7 +19,8 @@ import re
 
 _OPENER_WORD = (
     r"hey|hi|hello|oi|um+|uh+|uhm+|erm*|hmm+|mm+|oh|ah|look|listen|so|well|alright|all\s+right|"
-    r"ok(?:ay)?|k|yeah|honestly|seriously|basically|anyway|anyways|"
+    r"ok(?:ay)?|k|yeah|honestly|seriously|basically|anyway|anyways|good\s+grief|jeez|geez|gosh|man|dude|yikes|oof|"
+    r"ugh+|meh|blimey|crikey|ooh|eh|sheesh|phew|"
     r"ok(?:ay)?\s+so|alright\s+so|so\s+yeah|right\s+so"
 )
 _OPENER = re.compile(

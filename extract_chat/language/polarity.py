@@ -91,9 +91,9 @@ _DEGREE_PAIR = (r"(?:too|so|way\s+too|far\s+too|overly|much\s+too)\s+(?!(?:fast|
 _IDIOMS: list[tuple[str, str | None, int]] = [
     # the speed said to be too high or too low: speed, not height ("the speed is way too high"
     # moved the path lower)
-    (r"(?:speed|pace|velocity|tempo)\s+(?:is|'s|feels|seems|looks|was)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|"
+    (r"(?:speed|pace|velocity|tempo|feed\s*rate|rate|rpm|throughput)\s*(?:is|'s|feels|seems|looks|was)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|"
      r"really|just|still)\s+)?too\s+high", SPEED, -1),
-    (r"(?:speed|pace|velocity|tempo)\s+(?:is|'s|feels|seems|looks|was)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|"
+    (r"(?:speed|pace|velocity|tempo|feed\s*rate|rate|rpm|throughput)\s*(?:is|'s|feels|seems|looks|was)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|"
      r"really|just|still)\s+)?too\s+low", SPEED, +1),
     # too much care is a complaint about slowness (before "careful" is claimed as a hedge below)
     (r"(?:so|too|overly|way\s+too|far\s+too|really)\s+(?:timid|shy|hesitant)(?:ly)?\s+(?:around|round|near|by|with|of|about)\b",
@@ -195,6 +195,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?:tak(?:e|es|ing)|took|taken)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day|an?\s+(?:eternity|lifetime|age|century|eon|aeon)|"
      r"years|hours|centuries|eons|aeons)|(?:got|have)\s+all\s+day|"
      r"all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|grass\s+grow|snail'?s?|tortoise|turtle|molasses|"
+     r"glacier|glacial|sloth|get\s+the\s+lead\s+out|"
      r"slow\s+as\s+(?:molasses|a\s+snail|treacle|a\s+tortoise|a\s+turtle)|"
      # "drags on" is time, "drags on the table" is height (read below)
      rf"drag(?:s|ging|ged)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+(?:feet|heels))|get\s+a\s+(?:move|wriggle|shift|hustle|wiggle|jog|spurt)\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*(?:[!.,]|$))|"
@@ -974,7 +975,8 @@ _ADJUST = re.compile(r"\b(?:adjust|chang|fix|tweak|modif|alter|correct|sort\s+(?
 ("adjust it near the bowl", "liven it up near the cup")."""
 _PLACE_WORDS = frozenset({"near", "past", "by", "around", "beside", "next to", "at", "to", "nearby"})
 """Distance words that only say where: in a description ("it's near the apple now") no wish."""
-_CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|caution|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently)\b")
+_CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|caution|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently|"
+                      r"(?:more|extra|some|a\s+bit\s+more|greater)\s+care)\b")
 """Words of caution: a place word after them says where to take care ("careful near the cup")."""
 NEGATION_WINDOW_WORDS = 6
 _SCANT = re.compile(r"\b(?:hardly|barely|scarcely|only\s+just|not\s+nearly|nowhere\s+near)\b")

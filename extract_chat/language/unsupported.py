@@ -308,7 +308,7 @@ whole rest area spot place line course camera finish halfway clouds sky air eart
 deadline maniac gas brake brakes pedal accelerator moment second seconds bit lot little time day afternoon morning evening night week
 previous current original upper lower part section half last first next new old usual other object objects obstacle obstacles things
 very least most moment minute minutes rate pace level lead way base metal run pass approach journey trip
-move moves swing sweep arc attempt try go runs passes
+move moves swing sweep arc attempt try go runs passes feed feedrate rpm throughput tempo velocity
 """.split())
 
 _SLOT_WORDS = (

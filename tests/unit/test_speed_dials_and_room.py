@@ -31,3 +31,22 @@ def test_idioms_read_by_what_they_want(matcher, kitchen, line, want):
 
 def test_holding_back_from_a_thing_is_distance(matcher, kitchen):
     assert ids(matcher.match("hold back from the cup", kitchen)) == ["obj_distance_increase:cup"]
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    # a second fresh probe of ours (26/40 at first run): "feed rate's too high, back it off" moved DOWN
+    ("the feed rate is way too high", ["speed_decrease"]),
+    ("the rate's too low, speed up", ["speed_increase"]),
+    ("jeez, it's slow", ["speed_increase"]),
+    ("ugh, too close to the apple", ["obj_distance_increase:apple"]),
+    ("gosh, a bit higher", ["z_cart_increase"]),
+    ("it's got the pace of a glacier", ["speed_increase"]),
+])
+def test_speed_nouns_and_exclamations(matcher, kitchen, line, want):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == want, r.notes
+
+
+@pytest.mark.parametrize("line", ["more care near the cup", "less speed, extra care around the bowl"])
+def test_care_near_a_thing_is_no_closer(matcher, kitchen, line):
+    assert not any(i.startswith("obj_distance_decrease") for i in ids(matcher.match(line, kitchen)))
