@@ -551,6 +551,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"a\s+(?:little\s+|tiny\s+|wee\s+)?touch(?!\s+(?:of\s+)?(?:the|a|an|that|this|it|my|your)\b)|"
      # "right" as "correct" after a verb of seeming: "that sounds right to me"
      r"(?:sounds?|looks?|seems?|feels?)\s+(?:about\s+|just\s+|exactly\s+|all\s+)?right(?!\s+(?:next|up|by|over|above|against|beside|into|at|on|of)\b)|"
+     # a place along a way: "down the hall there's coffee", "up the road", "round the back of the lab"
+     r"(?:up|down)\s+the\s+(?:hall|hallway|corridor|street|road|stairs|staircase|lane|block|aisle|river|coast)\b|"
      # a direction word hyphenated into another word: "left-overs", "back-up", "up-to-date"
      r"(?:left|right|up|down|back|top|low|high|fast|slow|quick|higher|lower|upper|further|closer|faster|slower)-"
      r"(?!(?:hand(?:ed)?|wards?|most|side)\b)[a-z]+|"

@@ -145,3 +145,8 @@ def test_a_time_is_no_thing_lifted(matcher, kitchen, line, want):
 
 def test_lifting_a_thing_is_still_refused(matcher, kitchen):
     assert matcher.match("lift the cup", kitchen).reason == "unsupported"
+
+
+@pytest.mark.parametrize("line", ["down the hall there's coffee", "the lab is up the stairs", "he lives down the road"])
+def test_a_place_along_a_way_is_no_direction(matcher, kitchen, line):
+    assert not matcher.match(line, kitchen).features
