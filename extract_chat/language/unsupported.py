@@ -426,8 +426,12 @@ _PERSON_WAITING = re.compile(
     r"\b(?:(?:he|she|they|i|we|you|someone|somebody|everyone|everybody|people|mum|mom|dad|grandma|grandpa|"
     r"the\s+(?:patient|user|customer|kid|child|baby|guest|client))(?:'s|'re|'m|\s+is|\s+are|\s+am|\s+was|\s+were|"
     r"\s+keeps|\s+kept|\s+gets|\s+got|(?:'s|\s+has|'ve|\s+have)\s+been)?\s+(?:still\s+|just\s+|all\s+|left\s+)?waiting|"
-    r"(?:keeps?|kept|keeping|leaves?|left|leaving)\s+(?:me|him|her|them|us|people|everyone)\s+waiting)\b")
-"""A person kept waiting is a reason to be quicker ("go faster, he's waiting"), not a pause."""
+    r"(?:keeps?|kept|keeping|leaves?|left|leaving)\s+(?:me|him|her|them|us|people|everyone)\s+waiting|"
+    # a thing that can wait is put off, not a pause of the arm: "the leftovers can wait, go higher"
+    r"(?:can|could|will\s+have\s+to|'ll\s+have\s+to|has\s+to|have\s+to|must|should)\s+wait(?!\s+(?:there|here|at|by|near|"
+    r"over|above|for\s+(?:a|\d)|until|till|a\s+(?:bit|moment|second|sec))\b))\b")
+"""A person kept waiting is a reason to be quicker ("go faster, he's waiting"), not a pause; a
+thing that "can wait" is put off ("that can wait, go higher")."""
 
 
 _WAIT_OPENER = re.compile(r"^(?:(?:oh|no|hang\s+on|hold\s+on)[,\s]+)?wait\s*(?:[,!.;:\u2014-]+|\.\.\.)\s*(?=\w)(?!(?:then|and|there|here|for|until|till|a\s+(?:bit|moment|second|sec))\b)")

@@ -150,3 +150,18 @@ def test_lifting_a_thing_is_still_refused(matcher, kitchen):
 @pytest.mark.parametrize("line", ["down the hall there's coffee", "the lab is up the stairs", "he lives down the road"])
 def test_a_place_along_a_way_is_no_direction(matcher, kitchen, line):
     assert not matcher.match(line, kitchen).features
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    # a thing that can wait is put off, not a pause ("the leftovers can wait, go higher" was refused)
+    ("emails can wait, faster please", ["speed_increase"]),
+    ("that can wait, keep away from the cup", ["obj_distance_increase:cup"]),
+    ("lunch will have to wait, go a bit lower", ["z_cart_decrease"]),
+])
+def test_a_thing_that_can_wait_is_no_pause(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
+
+
+@pytest.mark.parametrize("line", ["go higher and wait there", "it should wait at the jug", "can you wait above the bowl"])
+def test_a_wait_of_the_arm_is_still_refused(matcher, kitchen, line):
+    assert not matcher.match(line, kitchen).features
