@@ -977,6 +977,15 @@ _ADJUST = re.compile(r"\b(?:adjust|chang|fix|tweak|modif|alter|correct|sort\s+(?
 ("adjust it near the bowl", "liven it up near the cup")."""
 _PLACE_WORDS = frozenset({"near", "past", "by", "around", "beside", "next to", "at", "to", "nearby"})
 """Distance words that only say where: in a description ("it's near the apple now") no wish."""
+_PLACE_PREPOSITIONS = frozenset({"near", "by", "around", "past", "beside", "nearby"})
+_MANNER_BEFORE = re.compile(
+    r"\b(?!(?:closer|nearer|further|farther|rather|never|ever|either|other|over|under|later|after|sooner|nearly|"
+    r"only|clearly|really|early|lower|higher|upper|inner|outer|neither|whether|together|hover|linger|wander|corner|"
+    r"water|rubber|paper|power|tower|border|matter|order|answer|silver|counter|center|centre|anywhere|everywhere|"
+    r"somewhere|there|here|where|more|less|steer|veer|peer|enter|gather|scatter|deliver|wonder)\b)"
+    r"(?:[a-z]+(?:ier|er|ly)|hasten|hurry|rush|dawdle|dilly-?dally|amble|saunter|stroll|dash|race|zip|zoom|crawl|creep|plod)"
+    r"\s+(?:a\s+(?:bit|little|touch|tad)\s+)?$")
+"""A manner word right before a place preposition: the preposition says where, not "closer"."""
 _CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|caution|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently|"
                       r"(?:more|extra|some|a\s+bit\s+more|greater)\s+care)\b")
 """Words of caution: a place word after them says where to take care ("careful near the cup")."""
@@ -1333,6 +1342,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         if axis == DISTANCE and text[start:end] in LOCATIVE and _CAUTION.search(text[:start]) and \
                 clause[_CAUTION.search(text[:start]).start()] == c:
             continue  # "watch out near the bowl": where to take care, not "closer"
+        if axis == DISTANCE and text[start:end] in _PLACE_PREPOSITIONS and _MANNER_BEFORE.search(text[:start]):
+            continue  # "lazier near the cup", "hasten near the apple": a manner at a place, not "closer"
         if weak and axis == DISTANCE and not _MOTION_VERB.search(clause_texts.get(c, "")):
             continue
         flipped = False

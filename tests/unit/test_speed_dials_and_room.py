@@ -50,3 +50,18 @@ def test_speed_nouns_and_exclamations(matcher, kitchen, line, want):
 @pytest.mark.parametrize("line", ["more care near the cup", "less speed, extra care around the bowl"])
 def test_care_near_a_thing_is_no_closer(matcher, kitchen, line):
     assert not any(i.startswith("obj_distance_decrease") for i in ids(matcher.match(line, kitchen)))
+
+
+@pytest.mark.parametrize("line", ["lazier near the cup", "hasten near the apple", "calmer around the bowl",
+                                  "smoother past the jug", "rougher by the apple"])
+def test_a_manner_at_a_place_is_no_closer(matcher, kitchen, line):
+    # "lazier near the cup" moved CLOSER to the cup: the manner word was unknown, so "near" was read as the way
+    assert not any(i.startswith("obj_distance_decrease") for i in ids(matcher.match(line, kitchen)))
+
+
+@pytest.mark.parametrize(("line", "want"), [
+    ("get near the cup", ["obj_distance_decrease:cup"]),
+    ("slower near the bowl", ["obj_speed_decrease:bowl"]),
+])
+def test_a_way_to_a_place_still_moves(matcher, kitchen, line, want):
+    assert ids(matcher.match(line, kitchen)) == want
