@@ -211,9 +211,12 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|floor\s+it(?=\s*(?:[!.,]|$|(?:already|now|please|then|mate|buddy|pal|man|will\s+you|would\s+you)\b))|speed\s+(?:it|things)\s+along|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
     # the speed turned like a dial, time cut off the run, a bull in a china shop, held back
     # ("could you dial the speed back a notch" moved BACK; "hold back a bit near the apple" closer)
+    # "don't hold back, go faster": holding nothing back is all out
+    (r"(?:don'?t|do\s+not|never|no\s+need\s+to|stop)\s+hold(?:ing)?\s+(?:it\s+|yourself\s+|things\s+)?back\b", SPEED, +1),
     (r"(?:dial|turn|wind|bring|knock|take|ease|tone|notch|crank|ramp|pull|roll)\s+(?:the\s+|its\s+|that\s+|your\s+)?"
      r"(?:speed|pace|tempo|velocity)\s+(?:right\s+)?(?:back|down)|hold(?:ing)?\s+(?:it\s+|yourself\s+|things\s+)?back"
-     r"(?!\s+(?:to|towards|toward|from|of|at)\b)|(?:like\s+)?a\s+bull\s+in\s+a\s+china\s+shop", SPEED, -1),
+     r"(?!(?:\s+(?:a|bit|little|touch|tad|slightly|way|lot|more|further|much|well|some))*\s+(?:to|towards|toward|from|of|at|off)\b)"
+     r"|(?:like\s+)?a\s+bull\s+in\s+a\s+china\s+shop", SPEED, -1),
     (r"(?:dial|turn|wind|crank|ramp|kick|bump|step|notch)\s+(?:the\s+|its\s+|that\s+|your\s+)?(?:speed|pace|tempo|velocity)"
      r"\s+(?:right\s+)?up|let\s+(?:it|her|him|them)\s+rip|(?:shave|knock|cut|take|trim|chop)\s+(?:a\s+(?:few|couple\s+of)\s+|"
      r"some\s+|a\s+bit\s+of\s+|a\s+little\s+)?(?:seconds?|time|minutes?)\s+off", SPEED, +1),
