@@ -34,12 +34,15 @@ def speed_place(text: str, object_names: Sequence[str]) -> str | None:
     "mouth"), or None. Only within the clause that says the speed: in "slower, and closer to
     the table" the table belongs to a change of its own."""
     low = " ".join(text.lower().split())
-    for clause in _JOINER.split(low):
+    clauses = _JOINER.split(low)
+    for i, clause in enumerate(clauses):
         if not _SPEED_WORD.search(clause):
             continue
+        # a clause that only says where, just before or after it, is its place too: "by her mouth, go slower"
+        beside = [c for c in (clauses[i - 1] if i else "", clauses[i + 1] if i + 1 < len(clauses) else "")
+                  if c.strip() and not _SPEED_WORD.search(c)]
         for name in object_names:
-            pattern = compiled(rf"\b{_PLACE}\s+(?:the\s+|my\s+|your\s+|his\s+|her\s+|their\s+)?"
-                               rf"{re.escape(name.lower())}\b")
-            if pattern.search(clause):
+            where = rf"{_PLACE}\s+(?:the\s+|my\s+|your\s+|his\s+|her\s+|their\s+)?{re.escape(name.lower())}\b"
+            if compiled(rf"\b{where}").search(clause) or any(compiled(rf"^\s*{where}\s*$").match(c) for c in beside):
                 return name
     return None

@@ -104,8 +104,11 @@ from extract_chat.language.polarity import (
     VERTICAL,
     Evidence,
     Hit,
+    approves_state,
+    contrasts,
     find_hits,
     is_sarcastic,
+    locative_particles,
     mask_objects,
     mentions_object,
     named_objects,
@@ -462,6 +465,11 @@ class Matcher:
         inline = [_pronoun_in_line(t, [o.name for o in s.objects]) if self.use_words else None
                   for t, s in zip(worded, scenes, strict=True)]
         worded = [t if i is None else i[0] for t, i in zip(worded, inline, strict=True)]
+        if self.use_words:
+            placed = [_without_asides_of_place(t, [o.name for o in s.objects]) for t, s in zip(worded, scenes, strict=True)]
+            inline = [i if p is None else (p[0], p[1] if i is None else f"{i[1]}; {p[1]}")
+                      for i, p in zip(inline, placed, strict=True)]
+            worded = [t if p is None else p[0] for t, p in zip(worded, placed, strict=True)]
         refs = [self._reference(t, s, last) for t, s, last in zip(worded, scenes, lasts, strict=True)]
         texts = [r.text for r in refs]
         read: list[tuple[str, tuple[str, ...]]] = []
@@ -503,6 +511,16 @@ class Matcher:
                 part_vectors = [vectors[row + i][None, :] for i in range(len(parts))]
                 row += len(parts)
             result = self._decide(fixed, whole, scene, parts, part_vectors)
+            if self.use_words and result.features and not result.needs_clarification and fixed != ref.text \
+                    and approves_state(ref.text, [o.name for o in scene.objects]):
+                # the approval may be a closing word the discourse reader took off ("..., cheers")
+                names = list(dict.fromkeys(o.name for o in scene.objects))
+                result = MatchResult(
+                    fixed, (), result.candidates, True,
+                    "That sounds like you're happy with it as it is, so I haven't changed anything. "
+                    f"{capabilities_question(self.pack, names)}", "low_confidence",
+                    notes=(*result.notes, "last check: the line approves the motion as it is now ('it's further from "
+                                          "the bowl now, cheers') and asks for no change: asking, nothing applied"))
             if self.use_words:
                 result = self._bind_instances(result, ref, scene, last)
             if typo_notes:
@@ -693,6 +711,21 @@ class Matcher:
         if doubt is None and _ASIDE.search(text) and not _REQUEST.search(" ".join(text.lower().split())) \
                 and min(fm.confidence for fm in result.features) < ASIDE_FLOOR:
             doubt = "a joke or an aside ('lol', 'ignore me') with no request, at a low similarity"
+        lead = "That doesn't sound like a change I should make, so I haven't moved anything."
+        taken_back = _retraction(text, names)
+        if doubt is None and taken_back is not None:
+            doubt = f"{taken_back!r} takes back what was said before it"
+            lead = ("You took that back, so I haven't moved anything." if not _directed_after(text, taken_back, names)
+                    else "You took part of that back, so I haven't moved anything: say the one change you want.")
+        if doubt is None and not _evidence(text, names) and any(
+                fm.text and fm.text != text and _side(fm.feature) is not None and not self._learned(
+                    Candidate(fm.feature, fm.confidence, fm.phrase)) for fm in result.features):
+            # "keep it up, it's going great": read whole, the line has no direction word ("keep it up"
+            # with the praise after it is "go on as you are"); cut into parts, "keep it up" moved UP
+            doubt = "the line read whole has no direction word: its parts' words are read out of context"
+        if doubt is None and approves_state(text, names):
+            doubt = "the line approves the motion as it is now ('now it's lower, perfect') and asks for no change"
+            lead = "That sounds like you're happy with it as it is, so I haven't changed anything."
         if doubt is None and _praise_only(text, names):
             doubt = "praise or thanks, and nothing in the line asks for a change"
         if doubt is None and _OTHER_SUBJECT.match(mask_objects(text, names)) and not _asks_for_change(text, names, False):
@@ -701,8 +734,7 @@ class Matcher:
             return result
         tail = capabilities_question(self.pack, list(dict.fromkeys(names)))
         return MatchResult(
-            text, (), result.candidates, True,
-            f"That doesn't sound like a change I should make, so I haven't moved anything. {tail}",
+            text, (), result.candidates, True, f"{lead} {tail}",
             "low_confidence", notes=(*result.notes, f"last check: {doubt}: asking, nothing applied"),
         )
 
@@ -1136,6 +1168,15 @@ class Matcher:
                 f"haven't changed anything. Which one do you want?", "opposites",
                 notes=(f"compound: {clash.feature.id} and {clash.feature.opposite_id} are opposites; asking",),
             )
+        for local in [f for f in chosen if f.feature.object is not None and _side(f.feature) is not None]:
+            everywhere = [g for g in chosen if g.feature.object is None and _side(g.feature) == _side(local.feature)
+                          and g.feature.template.deformation == local.feature.template.deformation]
+            if everywhere and not any(f.amount is not None or f.factor is not None for f in (local, *everywhere)):
+                # "slower, carefully around the apple", "up by the jug it crawls, speed up": one change said
+                # twice, once with the place, which narrows it (doing both sped up twice near the jug)
+                chosen = [f for f in chosen if f not in everywhere]
+                notes.append(f"compound: {', '.join(g.feature.id for g in everywhere)} said again near the "
+                             f"{local.feature.object.name}: one change, there ({local.feature.id})")
         chosen, shared = _share_amount([p for p in parts if p in directed], chosen)  # fillers were skipped
         if shared:
             notes.append(shared)
@@ -1556,12 +1597,12 @@ the request beside it; its direction words are the person's, not the arm's."""
 _DEICTIC = re.compile(
     r"\b(?:(?:around|round|over|near|by|in|at|right|just)\s+)?there\b(?!'s|\s+(?:is|are|was|were)\b)|"
     r"\b(?:near|by|past|around|round|beside|next\s+to|close\s+to|at)\s+(?:it|that|them)\b|"
-    r"\b(?:at|around|near|in|on|for)\s+that\s+(?:spot|bit|part|point|place|area|stretch|section|corner|end)\b|"
-    # the place as the verb's object: "speed that bit up", "slow this part down"
-    r"\b(?:that|this)\s+(?:spot|bit|part|stretch|section|corner)(?=\s+(?:up|down)\b)",
+    r"\b(?:(?:at|around|near|in|on|for)\s+)?(?:that|this)\s+(?:spot|bit|part|point|place|area|stretch|section|corner|end|"
+    r"segment|portion|leg)\b",
     re.IGNORECASE,
 )
-"""A place said by pointing ("slow down there", "ease up near it", "slower at that spot")."""
+"""A place said by pointing ("slow down there", "ease up near it", "slower at that spot"), or a
+stretch pointed at as the verb's object ("it crawls by the cup, speed that bit up")."""
 
 
 def _said_changes(directed: Sequence[str], names: Sequence[str]) -> set[frozenset]:
@@ -1646,6 +1687,53 @@ def _command_after_question(text: str, names: Sequence[str]) -> tuple[str, str |
     return rest, f"read the question {question.strip()!r} as why, and the request after it as what to change"
 
 
+_RETRACTION = re.compile(
+    r"(?:^|[,;.!?]\s*|\s-+\s*|\b(?:or|and|but|no|nah|oh|well)\s+)(?P<words>(?:(?:actually|wait|hmm+|um+|oh|no|nah|sorry|"
+    r"on\s+second\s+thoughts?)[,\s]+)*(?:(?:i\s+was|i'?m|only|just)\s+(?:joking|kidding)|jk|j/k|kidding|joking|"
+    r"never\s*mind|nvm|forget\s+(?:it|that|(?:what\s+)?i\s+(?:just\s+)?said(?:\s+that)?)|scratch\s+that|"
+    r"ignore\s+(?:that|me|what\s+i\s+(?:just\s+)?said)|disregard\s+(?:that|it)|cancel\s+that|don'?t\s+bother|"
+    r"(?:actually\s+)?(?:just\s+)?leave\s+it(?:\s+(?:as\s+it\s+is|alone|be|like\s+that))?(?=\s*(?:[,.!;]|$))|"
+    r"(?:actually|wait)[,\s]+(?:no|don'?t)(?=\s*(?:[,.!;]|$))|"
+    # the request doubted at once: "lower maybe, or maybe not", "possibly higher, possibly not"
+    r"(?:(?:or|and)\s+)?(?:maybe|possibly|perhaps|probably)\s+not(?=\s*(?:[,.!?;]|$))|"
+    # the motion said to be fine after all: "faster would be nice but it's fine as is", "nah it's ok"
+    # (after a word of contrast, or "as it is": a bare "go higher, it's fine" reassures)
+    r"(?:(?:but|nah|no|actually|honestly|though|then\s+again|on\s+second\s+thoughts?)[,\s]+(?:(?:honestly|actually|really|tbh|"
+    r"i\s+think|i\s+guess)[,\s]+)?(?:it'?s|it\s+is|that'?s|everything'?s)\s+(?:(?:all|really|actually|probably|honestly|totally|"
+    r"perfectly|just)\s+)?(?:fine|ok(?:ay)?|alright|all\s+right|good)(?:\s+(?:as\s+(?:it\s+)?is|honestly|really|though|anyway|"
+    r"actually|tbh|the\s+way\s+it\s+is|after\s+all))?|(?:it'?s|it\s+is|that'?s|everything'?s)\s+(?:(?:all|really|actually|"
+    r"probably|honestly|totally|perfectly|just)\s+)?(?:fine|ok(?:ay)?|alright|all\s+right|good)\s+(?:as\s+(?:it\s+)?is|"
+    r"the\s+way\s+it\s+is|after\s+all))(?=\s*(?:[,.!?]|$))))\b"
+)
+"""A clause that takes back what came before it ("go faster, just kidding", "lower it, or actually
+leave it", "closer to the cup... never mind", "it could go left, but honestly it's fine"):
+nothing before it is asked for. "No kidding" and
+"not joking" insist instead (`_retraction` leaves them)."""
+
+
+def _retraction(text: str, names: Sequence[str]) -> str | None:
+    """The words of a retraction (`_RETRACTION`) that come after a direction word of the line, or
+    None: a retraction that opens the line ("never mind that, go left") takes nothing back."""
+    low = " ".join(text.lower().replace("\u2019", "'").split())
+    hits = [h for e in _evidence(text, names).values() for h in e.hits if h.start >= 0]
+    if not hits:
+        return None
+    first = min(h.start for h in hits)
+    for m in _RETRACTION.finditer(low):
+        if m.start("words") > first and not re.search(r"\b(?:no|not|n't|never)\s*$", low[:m.start("words")]) \
+                and not re.match(r"(?:no|nah)[,\s]+(?:kidding|joking)", m.group("words")):
+            return m.group("words")
+    return None
+
+
+def _directed_after(text: str, words: str, names: Sequence[str]) -> bool:
+    """Whether direction words follow the retraction: the line then says a new change after
+    taking one back ("faster, no scratch that, slower"), which it should say alone."""
+    low = " ".join(text.lower().replace("\u2019", "'").split())
+    at = low.rfind(words) + len(words)
+    return any(h.start >= at for e in _evidence(text, names).values() for h in e.hits)
+
+
 _ASIDE = re.compile(r"\b(?:lol|lmao|rofl|haha+|hehe+|jk|just\s+kidding|ignore\s+me|never\s+mind\s+me|"
                     r"talking\s+to\s+myself|just\s+thinking\s+(?:aloud|out\s+loud))\b|:\)|:d\b|;\)", re.IGNORECASE)
 ASIDE_FLOOR = 0.45
@@ -1707,9 +1795,11 @@ def _is_next_action(text: str, part: str) -> bool:
     return any(w not in _FILLER_WORDS for w in words)
 
 
-_BARE_NEGATION = re.compile(r"^(?:but\s+)?(?:not|no|never|without)\b(?!\s+(?:so|as|that|too)\b)(?:\s+\S+){1,3}$", re.IGNORECASE)
-"""A negation with nothing else: "up, not left", "left without speeding up". "not so much food", "not as fast", "not too
-close" are degree requests (less food, slower, further), not a reading ruled out."""
+_BARE_NEGATION = re.compile(r"^(?:but\s+|and\s+|just\s+)?(?:not|no|never|without|(?:don'?t|do\s+not|never)\s+(?:go|get|move|be|make\s+it|slow|speed|drop|lower|raise|lift)"
+                            r"(?:\s+any)?)\b(?!\s+(?:so|as|that|too)\b)(?:\s+\S+){1,3}$", re.IGNORECASE)
+"""A negation with nothing else: "up, not left", "left without speeding up", "go up, but don't go faster" (it
+slowed down too). "not so much food", "not as fast", "not too close" are degree requests (less food, slower,
+further), not a reading ruled out."""
 
 
 def _contrasts(directed: Sequence[str], names: Sequence[str]) -> list[str]:
@@ -1808,6 +1898,32 @@ _THERE = re.compile(
 )
 
 
+def _without_asides_of_place(text: str, names: Sequence[str]) -> tuple[str, str] | None:
+    """The line without the bare particles that only say where ("up near the cup, go faster",
+    "slow down up there": `polarity.locative_particles`) and without what a contrast sets against
+    a request on another axis ("go faster instead of further from the cup": `polarity.contrasts`),
+    and a note; None when it has neither. Read whole, the speed word frees the particle; cut
+    into parts, "up near the cup" alone moved the path UP as well; and the contrasted cup made
+    the speed-up a speed-up near the cup."""
+    said = []
+    low = " ".join(text.lower().replace("\u2019", "'").split())
+    spans = locative_particles(low, names)
+    if spans:
+        words = [low[a:b] for a, b in spans]
+        for a, b in reversed(spans):
+            low = (low[:a].rstrip() + " " + low[b:].lstrip()).strip()
+        said.append(f"{', '.join(repr(w) for w in words)} before a place only says where: no height or depth")
+    spans = contrasts(low, names)
+    if spans:
+        words = [low[a:b].strip() for a, b in spans]
+        for a, b in reversed(spans):
+            low = (low[:a].rstrip(" ,") + " " + low[b:].lstrip(" ,")).strip(" ,")
+        said.append(f"{', '.join(repr(w) for w in words)} only sets a reading against the request: left out")
+    if not said:
+        return None
+    return low, "; ".join(said)
+
+
 def _pronoun_in_line(text: str, names: Sequence[str]) -> tuple[str, str] | None:
     """"it" or "there" that points back to the one object named earlier in the same line
     ("slower near the mouth and further from it", "stay away from the apple, and go slower
@@ -1861,10 +1977,14 @@ to avoid (`polarity` reads it negated), and the consequence after it is no secon
 
 _ELLIPSIS = re.compile(
     r"\b(?:(?<!\ball\s)the\s+same(?!\s+to\s+(?:you|me|us))|same\s+(?:for|with|thing|again|there|here)|likewise|ditto|do\s+(?:that|this|it|so)\b|"
-    r"(?:that|this)\s+(?:again|too|as\s+well))\b"
+    r"(?:that|this)\s+(?:again|too|as\s+well)|"
+    # or its opposite: "faster, but the opposite near the jug", "left, and the other way by the bowl"
+    r"the\s+(?:opposite|reverse|other\s+way(?:\s+(?:round|around))?)(?=\s+(?:near|by|at|around|round|past|beside|for|with|"
+    r"when|over|next\s+to|close\s+to)\b)|vice\s+versa)\b"
 )
 """A part that repeats another part's change somewhere ("the same near the cup", "do that by
-the bowl"): its own words say where, not what."""
+the bowl"), or its opposite ("the other way near the jug"): its own words say where, not what
+(the opposite moved CLOSER to the jug: "other way" and "near" were read alone)."""
 
 
 _REPEAT_CUE = re.compile(r"\b(?:too|also|as\s+well|likewise|same|ditto|do\s+(?:that|this|it)|again|plus)\b")

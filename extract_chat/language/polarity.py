@@ -26,7 +26,7 @@ from __future__ import annotations
 import functools
 import re
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from extract_chat.language.patterns import compiled
 from extract_chat.language.politeness import POLITE_IF
@@ -126,6 +126,12 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # a negative question asks for what follows ("can't it go any faster?" wants faster): its
     # "can't" negates nothing; the subject after the modal makes it a question even unmarked
     # ("can't you go any faster", "couldn't it be a bit higher" went the other way)
+    # a negative question whose subject is the change asks for it: "wouldn't slower be safer?", "isn't lower
+    # better?" (its "n't" flipped the change)
+    (r"^(?:(?:so|but|well|hmm+|honestly)[,\s]+)?(?:wouldn'?t|won'?t|isn'?t|shouldn'?t|couldn'?t|wasn'?t|doesn'?t)"
+     r"(?=\s+(?:(?:a\s+(?:bit|little|touch|tad)|much|even|slightly|way)\s+)?(?:\w+er|more\s+\w+)\b"
+     r"(?:(?:\s+[\w']+){0,5}?\s+(?:be|make|seem|feel|look|sound|work|help)|(?:\s+[\w']+){0,4}?\s+(?:better|safer|nicer|wiser|"
+     r"smarter|easier|best|good|fine|ok(?:ay)?))\b)", None, 0),
     (r"^(?:(?:so|but|well|come\s+on|honestly|seriously)[,\s]+)?(?:can'?t|cannot|couldn'?t|won'?t|wouldn'?t|shouldn'?t|oughtn'?t)"
      r"\s+(?:it|you|we|the\s+(?:arm|robot))\b", None, 0),
     # more of it said to be bad: no way to go ("faster than that would be scary" went faster)
@@ -366,6 +372,15 @@ _UNSAID_CHANGE = (rf"(?=[a-z]+\s+{_PRONOUN_OBJECT}\s+(?:up|down|back)\b)(?!(?:{_
                   rf"(?:{_INTENSITY_VERBS})\s+(?:up|down|back)")
 """A change asked for whose particle names no way of the motion (see `_LEXICON`)."""
 
+_NOT_IN_OBJECT = r"(?!(?:and|but|then|or|so|up|down|to|too|please|now|again)\b)"
+_PARTICLE_OBJECT = (
+    rf"(?:it|that|this|things|everything|(?:the|that|this|those|these|its|your|each|every)\s+(?:{_NOT_IN_OBJECT}[a-z']+\s+){{0,2}}"
+    rf"{_NOT_IN_OBJECT}[a-z']+)"
+    r"(?:\s+(?:near|by|past|around|round|beside|at|over|through|next\s+to|close\s+to)\s+(?:the\s+|that\s+|this\s+)?[a-z']+"
+    r"(?:\s+[a-z']+)?)?")
+"""The object of a separable phrasal verb, said between the verb and its particle: a pronoun or a
+short noun phrase ("that bit", "the last part", "the stretch near the cup"), never a clause."""
+
 # (pattern, axis or None for "claims the words, means nothing", side, weak)
 _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # feeding: the verbs of loading the spoon, before "up" is claimed as a height ("load the spoon up
@@ -376,6 +391,11 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # "cut the portions" (before "raise" and "cut" are heights)
     (rf"(?:{_UP_WORDS})\s+(?:the\s+|her\s+|his\s+)?(?:{_PORTION})(?:\s+sizes?)?(?:\s+up)?", BITE, +1, False),
     (rf"(?:{_DOWN_WORDS})\s+(?:the\s+|her\s+|his\s+)?(?:{_PORTION})(?:\s+sizes?)?(?:\s+down)?", BITE, -1, False),
+    # the particle of a speed verb with its object between: "speed that bit up", "slow the last part
+    # down", "speed the stretch near the cup up" (its "up" moved the path UP as well); "slow up" is slower
+    (rf"(?:speed|hurry|quicken|liven|pep|rev|perk)(?:s|ed|ing|ped|ping|ved|ving)?\s+{_PARTICLE_OBJECT}\s+up",
+     SPEED, +1, False),
+    (rf"(?:slow|calm)(?:s|ed|ing)?\s+{_PARTICLE_OBJECT}\s+down|slow(?:s|ed|ing)?\s+(?:{_PARTICLE_OBJECT}\s+)?up", SPEED, -1, False),
     # phrases that would otherwise be misread
     (r"(?<!\bthe\s)(?<!\bits\s)(?<!\byour\s)(?<!\bthis\s)(?<!\bthat\s)(?<!\bmy\s)(?<!\ba\s)(?<!\bthe\sbit\s)"
      r"speed(?:s|ing)?\s+(?:through|past|along|on\s+by)(?=\s+(?:there|here|it|them|the|that|this|near|by|past|around)\b)|"
@@ -417,6 +437,17 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"creep(?=\s+(?:it|them|the\s+\w+)\s+(?:back|forward|up|down|left|right|over|in|out|along|closer|nearer|further|"
      r"farther|away|towards?|a\s+(?:bit|little|touch|tad))\b)", None, 0, False),
     (r"back(?=\s+(?:to\s+the\s+)?(?:right|left)\b)", None, 0, False),  # "bring it back right": a return, not depth
+    # a return to an earlier state, not a way: "then back to where it was", "put it back how it was"
+    (r"back\s+(?:to\s+)?(?:where|how)\s+(?:it|you|we|things|they)\s+(?:was|were|started|began|used\s+to\s+be)|"
+     r"back\s+(?:to\s+)?the\s+way\s+(?:it|things)\s+(?:was|were)|back\s+as\s+(?:it\s+was|before)|"
+     r"back\s+to\s+(?:the\s+|its\s+)?(?:start|beginning|original|previous|old|initial|first|earlier)\b"
+     r"(?:\s+(?:one|path|version|position|spot|place|setting|route|state|way))?", None, 0, False),
+    # "right," opening a line as a word of discourse: "right, I'm off for lunch", "alright then, let's see"
+    # (before a request with direction words of its own the matcher asks: `speech_acts.strip_opener`)
+    (r"^(?:right|alright|all\s+right)(?:\s+then)?(?=\s*[,.!]+\s*(?:i|i'?m|i'?ll|i'?ve|i'?d|we|we'?re|we'?ll|let'?s|so|now|"
+     r"that'?s|ok|okay|well|what|where|how|who|when|why|you|it'?s|this|there|thanks|cheers|good|great|next|he|he'?s|she|she'?s|"
+     r"they|they'?re|my|our|his|her|their)\b)",
+     None, 0, False),
     # near and far that are no place: "in the near future", "far out, ...", "so far so good", "by far"
     # "a down-to-earth request" describes (but "bring it down to earth" is lower)
     (r"down-to-earth|(?:(?<=\ba\s)|(?<=\bso\s)|(?<=\bvery\s)|(?<=\bquite\s)|(?<=\breally\s)|(?<=\bmore\s)|(?<=\bis\s)|"
@@ -478,11 +509,21 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:'ll\s+be|will\s+be|be|'m|am)\s+right\s+(?:with|back|there|over|out|along|behind)\b|"
      r"(?:great|good|nice|well\s+done|brilliant|awesome|perfect|lovely|excellent)\b[^.?]*?\bkeep\s+(?:it|that|this)\s+up"
      r"(?=\s*(?:[!.,]|$|(?:thanks|cheers|mate)\b))|"
+     # or with the praise after it: "keep it up, it's going great", "keep that up, nice work"
+     r"keep\s+(?:it|that|this)\s+up(?=\s*[,.!]+\s*(?:it'?s\s+(?:going|looking)\s+(?:great|good|well|nicely)|you'?re\s+doing\s+(?:great|well|"
+     r"fine)|(?:great|good|nice)\s+(?:work|job|going|stuff)|well\s+done|looking\s+(?:good|great)|brilliant|perfect|lovely|awesome)\b)|"
      r"up\s+to\s+(?:you|me|them|him|her|us|date|scratch|par)\b|"
      # a direction verb used as a noun, said to be something: "the sink is in the way", "sinks are full"
      r"(?:the|a|an|my|your|our|this|that|their)\s+(?:sink|drop|dip|rise|fall|climb|crash|bump|sag|descent|ascent)s?\s+"
      r"(?=(?:is|was|are|were|looks?|seems?|has|have|gets?|keeps?|sits?|stands?|feels?)\b)|"
      r"(?:sinks|drops|dips|rises|falls|climbs|crashes)\s+(?=(?:are|were)\b)|upper\s+hand|"
+     # or opening a clause with no article: "lift is broken in our building", "drop was fine"
+     r"(?:^|(?<=[,;.!?]\s))(?:lift|sink|drop|dip|rise|fall|climb)\s+(?=(?:is|was|has|had|looks|seems)\s+(?!(?:too|so|way|a\s+bit|"
+     r"not|much|far|still|really|quite|pretty)\b))|"
+     # "left" as the past of "leave": "left it running overnight", "I left them on"
+     r"left(?=\s+(?:it|them|him|her|me|us)(?!')\b)|look(?:s|ed|ing)?\s+forward\s+to|"
+     # running slow or late with no subject: the speaker's day or the arm's state, never a request for slower
+     r"(?:^|(?<=[,;.!?]\s))(?:just\s+|still\s+)?running\s+(?:(?:a\s+)?(?:bit|little|tad)\s+|really\s+|so\s+)?(?:slow|late|behind)|"
      r"com(?:e|es|ing)\s+up\s+(?=(?:on|soon|next|in|shortly|later|ahead|now)\b)|"
      # "forward" as sending: "forward this email", "forward the link"
      # (a thing one sends, named: an open "forward a <word>" also ate "forward a hair", "forward a notch")
@@ -545,7 +586,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # the speaker's own state: "i'm low on coffee", "we're down to the last minute", "i'm fed up",
      # "i'm behind on emails" (but "we're too close to the cup" is the motion: "too" is not allowed here)
      r"(?:i'?m|i\s+am|i\s+was|i\s+feel|i\s+felt|we'?re|we\s+are|we\s+were)\s+(?:(?:so|really|a\s+bit|kind\s+of|pretty|quite|"
-     r"getting|running|feeling|all|just)\s+)?(?:fed\s+up|(?:up|down|low|high|short|behind|ahead|back)(?=\s+(?:on|to|in|for|"
+     r"getting|running|feeling|all|just|way|far|that)\s+)*(?:fed\s+up|(?:up|down|low|high|short|behind|ahead|back)(?=\s+(?:on|to|in|for|"
      r"about|with|at|of)\b))|"
      # a label before a colon: "quick hack: go a bit to the right"
      r"^(?:quick|fast|slow)\s+[a-z]+(?=\s*:)|"
@@ -691,9 +732,12 @@ _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis,
 ]
 """(regex, axis, side, weak, fixed): idioms first, so they claim their words."""
 
+_MOTION_SUBJECT = (r"(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?(?:arm|robot|motion|movement|"
+                   r"path|trajectory|thing|gripper|tool|run|route|pass|approach|move|hand|spoon|end\s+effector)")
+"""The arm or its motion as the subject of a description ("the whole path", "its approach",
+"the end effector"): one list for both kinds of description frame in `_COMPLAINT`."""
 _COMPLAINT = re.compile(
-    r"\b(?:it|this|that|(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?(?:arm|robot|motion|movement|"
-    r"path|trajectory|thing|gripper|tool|run|route|pass|approach|move|hand|spoon|end\s+effector))\s+"
+    rf"\b(?:it|this|that|{_MOTION_SUBJECT})\s+"
     r"(?:really\s+|still\s+|just\s+|always\s+|even\s+|again\s+|kind\s+of\s+|sort\s+of\s+|kinda\s+|sorta\s+|almost\s+|nearly\s+|"
     r"practically\s+|virtually\s+|basically\s+|\w+ly\s+)?"
     r"(?:is|was|seems|seemed|feels|felt|looks|looked|gets|got|keeps|kept|stays|stayed|sits|sat|goes|went|moves|moved|"
@@ -706,7 +750,7 @@ _COMPLAINT = re.compile(
     r"approaches|approached|nears|neared|avoids|avoided)\b"
     # any other regular verb, third person or past, right after the subject at a clause's start:
     # the list above cannot hold every way to say what it does ("it swerves out to the left")
-    r"|(?:^|[,;:.!?]\s*|\b(?:and|but|so)\s+)(?:it|the\s+(?:arm|robot|motion|movement|path|trajectory|gripper|tool))\s+"
+    rf"|(?:^|[,;:.!?]\s*|\b(?:and|but|so)\s+)(?:it|{_MOTION_SUBJECT})\s+"
     r"(?:really\s+|still\s+|just\s+|always\s+|kind\s+of\s+|sort\s+of\s+|kinda\s+|sorta\s+|\w+ly\s+)?"
     r"(?!(?:needs|wants|lacks|lacked|craves|requires|deserves|misses|has|does|towards|across|always|afterwards|sideways|backwards|forwards|upwards|downwards|"
     r"perhaps|needed|wanted|used|is|was|as|thus|plus|less|this|yes)\b)"
@@ -731,6 +775,8 @@ _COMPLAINT = re.compile(
     # and a copula with no subject in learners' English ("is very fast, please less" went faster)
     r"|\b(?:the|its|this|that)\s+(?:speed|pace|tempo|velocity|height|altitude)\s+(?:is|was|seems|feels|looks|'s)\b"
     r"|(?:^|(?<=[,;.!?]\s))(?:is|was)\s+(?=(?:very|so|really|quite|much|too|way|kinda|pretty|a\s+bit|extremely)\b)"
+    # "(it) sure is speedy today": the subject left out before "sure"
+    r"|(?:^|(?<=[,;.!?]\s))(?:(?:it|this|that|the\s+(?:arm|robot))\s+)?sure\s+(?:is|was|looks|seems|goes|gets|moves|likes)\b"
     # a question of need complains: "is it really necessary to go this fast?" (only with a degree word
     # after it: "do we need to go higher?" may be a real question, so it asks)
     r"|\b(?:is|was)\s+(?:it|this|that)\s+(?:really\s+|absolutely\s+|strictly\s+)?(?:necessary|needed|essential|required)\s+(?:to|for\s+it\s+to)\b"
@@ -739,8 +785,8 @@ _COMPLAINT = re.compile(
     # the motion as someone sees it: "watching it whip past the bowl", "I saw it drop so low"
     r"|\b(?:watching|seeing|saw|watched|see\s+how|watch\s+how)\s+(?:it|the\s+(?:arm|robot|motion|path))\b"
     # a complaint asked as a question: "why is it going left?", "how come it's so far right"
-    r"|\b(?:why|how\s+come)(?:'s(?=\s))?(?:\s+(?:on\s+earth|in\s+the\s+world|the\s+(?:hell|heck|devil)|ever))?\s+"
-    r"(?:is|does|did|was|are|do|has)?\s*(?:it|this|that|you|the\s+(?:arm|robot|motion|path))\b"
+    r"|\b(?:why|how\s+come)(?:'[sd](?=\s))?(?:\s+(?:on\s+earth|in\s+the\s+world|the\s+(?:hell|heck|devil)|ever))?\s+"
+    r"(?:is|does|did|was|are|do|has|would|'d)?\s*(?:it|this|that|you|the\s+(?:arm|robot|motion|path))\b"
     # a rhetorical question about what it does: "does it have to go so close to the jug?"
     r"|^(?:\w+[,\s]+)?(?:does|do|did|must)\s+(?:it|you|the\s+(?:arm|robot))\s+(?:really\s+)?(?:(?:have|need)\s+to\b|(?=\w+\s+(?:so|that|this)\s))"
 )
@@ -775,6 +821,15 @@ _BEFORE = re.compile(r"\b(?:in\s+the\s+past|before|earlier|last\s+time|previousl
 _NO_MORE = re.compile(r"\b(?:no|not\s+any)\s+(?:more|further|farther)\s+(?:(?:to|towards)\s+the\s+)?$")
 """Just before a side word: "no more to the left" stops a change, it asks for no opposite (a way of
 moving after it is different: "no more crawling" wants faster)."""
+_TOO_SOMETHING_ELSE = re.compile(r"\btoo\s+(?!(?:much|far|close|closely|near|many|often|way|a)\b)[a-z]+(?:ly)?\s+(?:[a-z]+\s+)?$")
+""""Too" and the word it is about, just before a place word: "too jumpy near the jug" is about the
+jumps there, so the place word is where, not a distance that "too" flips into "further"."""
+_NO_COMPARATIVE = re.compile(r"\b(?:no|not\s+any|never\s+any|none)\s+$")
+_THAN_AFTER = re.compile(r"(?:\s+[\w']+){0,5}?\s+than\b(?!\s+(?:\d|about|around|roughly|approximately|one|two|three|four|five|six|"
+                         r"seven|eight|nine|ten|twenty|thirty|fifty|half|a\s+(?:few|couple|quarter|third|half)))")
+"""A comparative between "no" and "than" ("no closer to the cup than now", "no higher than the
+bowl"): a limit on how far to go, which says no way to go. With an amount after "than" it is a
+maximum distance, which the amounts reading asks about ("no further than 15 cm")."""
 _PAST_FRAME = re.compile(r"\b(?:was|were|went|came|did|had|stayed|sat|moved|ran|passed|used\s+to)\b|ed\b")
 """A description frame in the past ("it was", "it went", "it passed")."""
 _THEN = re.compile(
@@ -872,7 +927,11 @@ _SIDE_REFERENCE = re.compile(r"\b(?:the|that|this|those|these)\s+"
                              r"\b(?:the|its|that|this)\s+(?:(?:far|near|very)\s+)?(?:left|right|top|bottom|front|back|upper|lower|"
                              r"rear|inner|outer)(?:-hand)?\s+(?:edge|side|rim|lip|end|corner|part|half|handle|face|wall)s?\s+of\b|"
                              r"(?<!\bto\s)\b(?:the|its|their)\s+(?:very\s+)?(?:top|bottom|front|back|rear|underside)\s+of\s+"
-                             r"(?:the|a|an|that|this|my|your|her|his)\b")
+                             r"(?:the|a|an|that|this|my|your|her|his)\b|"
+                             # a side as the subject described: "left side looks tidy", "the right bit is fine"
+                             r"(?:^|(?<=[,;.!?]\s))(?:the\s+|that\s+|this\s+)?(?:left|right|top|bottom|front|back|upper|lower)"
+                             r"(?:-hand)?\s+(?:side|part|half|end|edge|bit|corner|section|area)s?\s+"
+                             r"(?:of\s+(?:the|her|his|my|your|their|its)\s+[a-z]+\s+)?(?=(?:is|are|was|were|looks?|seems?|feels?|'s)\b)")
 """A thing picked out by its side ("the one on the left is too close", "the slots on the left are
 full" as the subject of a clause), or a part of a thing by its side ("too close to the left edge
 of the bowl", "the top rim of the cup", "it's skimming the top of the jug"): the side names which
@@ -955,6 +1014,16 @@ _NO_NEED = re.compile(
 """A negation that rules a change out without asking for the opposite: "no need to go higher,
 just slower" is slower (the height stays), "it needn't go faster" changes nothing. Said of a
 way word only ("higher", "left"); "no need to be so close" keeps its complaint."""
+_SPEAKER_ACTION = re.compile(
+    r"^\W*(?:(?:and|but|so|oh|well|sorry|oops)[,\s]+)?(?:i|we)\s+(?:just\s+|already\s+|accidentally\s+|probably\s+)?"
+    r"(?:left|put|set|placed|dropped|spilled|moved|pushed|knocked|forgot|bumped|parked|stacked|shifted)\b"
+    r"(?!\s+(?:it|that|this)\s+(?:go|move|come|get)\b)")
+"""A clause that says what the speaker did ("i left it on the table", "we moved the cup left"):
+its direction words are the speaker's, not a way for the arm."""
+_DOUBTED_NEED = re.compile(
+    r"\b(?:not\s+(?:sure|convinced|certain)|doubt|(?:don'?t|do\s+not|didn'?t)\s+think|not\s+so\s+sure)\s+(?:that\s+|if\s+|whether\s+)?"
+    r"(?:it|we|you|the\s+\w+)\s+(?:really\s+|actually\s+)?(?:needs?\s+to|has\s+to|have\s+to|should|must|ought\s+to|would\s+need\s+to)\b")
+"""A doubt that a change is needed: no way to go ("not sure it needs to be any lower")."""
 _WAY_WORD = re.compile(r"\w+er|up(?:wards?)?|down(?:wards?)?|left(?:wards?)?|right(?:wards?)?|forwards?|backwards?|back|away|ahead")
 _INTENSIFIER_BETWEEN = re.compile(r"\b(?:so|that|this|such|too)\b")
 _ADJUST = re.compile(r"\b(?:adjust|chang|fix|tweak|modif|alter|correct|sort\s+(?:it|that|this)?\s*out|redo|improv|tun(?:e|ing)|"
@@ -963,8 +1032,10 @@ _ADJUST = re.compile(r"\b(?:adjust|chang|fix|tweak|modif|alter|correct|sort\s+(?
 ("adjust it near the bowl", "liven it up near the cup")."""
 _PLACE_WORDS = frozenset({"near", "past", "by", "around", "beside", "next to", "at", "to", "nearby"})
 """Distance words that only say where: in a description ("it's near the apple now") no wish."""
-_CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|caution|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently)\b")
-"""Words of caution: a place word after them says where to take care ("careful near the cup")."""
+_CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|caution|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently|"
+                      r"easy|steady|(?:hold|holds|holding|held)\s+(?:it\s+)?(?:back|off))\b")
+"""Words of caution or restraint: a place word after them says where to take care ("careful near
+the cup", "easy near the bowl", "hold back a bit near the apple"), not "closer"."""
 NEGATION_WINDOW_WORDS = 6
 _SCANT = re.compile(r"\b(?:hardly|barely|scarcely|only\s+just|not\s+nearly|nowhere\s+near)\b")
 """Too little of what follows: "it barely clears the cup" wants more room, "it's hardly close to
@@ -1207,6 +1278,15 @@ def _height_verb_on_a_thing(text: str, start: int, end: int, names: tuple[str, .
     return noun not in object_words and noun.rstrip("s") not in object_words
 
 
+_TOWARDS_THE = re.compile(r"\b(?:to|towards?|onto|into)\s+(?:the|your|my)\s+(?:very\s+|far\s+)?$")
+"""Before a side word, a way: "to the right" is a way to go, whatever word follows it."""
+_NOT_A_NOUN = frozenset("""
+rather instead than without because cause cos though although unless until till since whilst while whereas yet nor
+either neither anyway anyhow actually otherwise sorry also too not never always again afterwards whenever wherever
+""".split())
+"""Words after a direction word that are no noun it could describe ("the right rather than up")."""
+
+
 def _judgement_adjective(text: str, start: int, end: int, names: tuple[str, ...]) -> bool:
     """A direction word as the adjective of a noun that is no side of a thing, no part of
     the motion and no scene object, after an article or opening a clause: "the right idea",
@@ -1218,10 +1298,14 @@ def _judgement_adjective(text: str, start: int, end: int, names: tuple[str, ...]
     before = text[:start]
     if not (_BEFORE_ADJECTIVE.search(before) or (_CLAUSE_START.search(before) and word not in _COMPARATIVES)):
         return False  # a comparative opening a clause is a request: "slower thx", "faster overall"
+    if word in ("left", "right", "front", "back") and _TOWARDS_THE.search(before):
+        return False  # "more to the right rather than up", "shift to the right because ...": a side, the way to go
     m = re.match(r"\s+([a-z]+)\b", text[end:])
     if m is None:
         return False
     noun = m.group(1)
+    if noun in _NOT_A_NOUN:
+        return False
     if (noun in _SIDE_NOUNS or noun in _FUNCTION_WORDS or noun in _MOTION_NOUNS or noun in _ADJECTIVES
             or noun.endswith("ly") or noun in SINGLE_WORDS or noun in _COMPARATIVES):
         return False
@@ -1318,6 +1402,11 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         if axis == DISTANCE and text[start:end] in LOCATIVE and _CAUTION.search(text[:start]) and \
                 clause[_CAUTION.search(text[:start]).start()] == c:
             continue  # "watch out near the bowl": where to take care, not "closer"
+        if axis == DISTANCE and text[start:end] in LOCATIVE and (too := _TOO_SOMETHING_ELSE.search(text[:start])) \
+                and clause[too.start()] == c:
+            continue  # "too jumpy near the jug": where it is too jumpy, not "too near"
+        if _SPEAKER_ACTION.match(clause_texts.get(c, "")):
+            continue  # "i left it on the table", "we moved the cup left": what the speaker did, no request
         if weak and axis == DISTANCE and not _MOTION_VERB.search(clause_texts.get(c, "")):
             continue
         flipped = False
@@ -1344,6 +1433,13 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
             hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
             continue
+        if not fixed and any(clause[m.start()] == c and m.end() <= start and len(text[m.end():start].split()) <= NEGATION_WINDOW_WORDS
+                             for m in _DOUBTED_NEED.finditer(text)):
+            # "not sure it needs to be any lower", "I doubt it has to go faster": the need is doubted, which
+            # says no way to go (its "be any" read as a complaint moved it HIGHER)
+            hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+            hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+            continue
         if not fixed:
             negated = any(
                 n_end <= start and clause[n_start] == c and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS
@@ -1363,6 +1459,12 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 continue
             if negated and axis in (LATERAL, VERTICAL, DEPTH) and _NO_MORE.search(text[:start]):
                 # "no more to the left": stop adding that way, which says no way to go (it moved right)
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue
+            if negated and _NO_COMPARATIVE.search(text[:start]) and text[start:end].endswith("er") \
+                    and _THAN_AFTER.match(text[end:]):
+                # "no closer to the cup than now", "no faster than this": a bound on the change, no way to go
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
                 hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
                 continue
@@ -1511,18 +1613,168 @@ def read_polarity(text: str, object_names: Iterable[str] = ()) -> dict[str, Evid
 
 
 def forget_readings() -> None:
-    """Empty the memo of `read_polarity` (for timing a first reading)."""
+    """Empty the memos of `read_polarity` and of the line's hits (for timing a first reading)."""
     _read_polarity.cache_clear()
+    _line_hits.cache_clear()
+
+
+@functools.lru_cache(maxsize=4096)
+def _line_hits(text: str, object_names: tuple[str, ...]) -> tuple[Hit, ...]:
+    """`find_hits` of a normalised line, remembered: the reading, the particles of place, the
+    contrasts and the approval check all start from the same hits."""
+    return tuple(find_hits(text, object_names))
+
+
+_PLACE_AFTER_PARTICLE = re.compile(r"\s+(?:there|here|(?:near|by|past|around|round|beside|next\s+to|close\s+to|at|over|in|on)\s+"
+                                   r"(?:the|that|this|her|his|my|your|its|their)\b)")
+_PARTICLE_VERB = re.compile(rf"(?:{_MOVING_VERBS}|go|goes|going|come|comes|coming|head\w*|stay\w*|keep\w*|it|them|that|this|"
+                            r"everything|things)")
+
+
+def _locative_particle(text: str, hit: Hit) -> bool:
+    """A bare "up", "down" or "back" before a place ("up there", "down by the bowl", "back near the
+    jug") that no verb of moving governs (the word before it is none, nor its object: "go up near
+    the cup", "move it down there" keep it): it says where, like "over there"."""
+    if hit.axis not in (VERTICAL, DEPTH) or hit.words not in ("up", "down", "back") or hit.start < 0:
+        return False
+    if not _PLACE_AFTER_PARTICLE.match(text, hit.start + len(hit.words)):
+        return False
+    before = re.search(r"([a-z']+)\s*$", text[:hit.start])
+    return before is None or not _PARTICLE_VERB.fullmatch(before.group(1))
+
+
+_STATE_APPROVAL = re.compile(
+    r"\b(?:i\s+(?:really\s+)?(?:like|love|dig)\s+(?:it|that|this)|(?:love|loving)\s+(?:it|that|this)|"
+    r"(?:just|exactly|precisely)\s+(?:how|what|the\s+way)\s+(?:i|we)\s+(?:like|liked|want|wanted|asked\s+for|meant|hoped|needed)|"
+    r"(?:that'?s|this\s+is|it'?s)\s+(?:more\s+like\s+it|much\s+better|way\s+better|better|perfect|spot\s+on|"
+    r"just\s+right|ideal|great|lovely|brilliant)|perfect(?:ly)?|spot\s+on|ideal|nailed\s+it|"
+    r"(?:great|good|nice|top|brilliant)\s+(?:job|work|stuff|going)|well\s+done|nicely\s+done|"
+    r"(?:much|way|so\s+much|a\s+lot|far|loads)\s+better|better\s+now|more\s+like\s+it|"
+    r"there\s+(?:we|you)\s+go|(?:yes|yep|yeah)\s*!|(?<=yes\s)like\s+that|(?:just\s+)?like\s+that(?=\s*(?:[!.]|$))|"
+    r"(?:looks?|looking|feels?)\s+(?:so\s+|really\s+)?(?:good|great|right|perfect|lovely|spot\s+on))\b"
+)
+"""Approval of the motion as it is now ("now it's lower, perfect", "ooh that's fast, I like it",
+"nice and slow, just how I like it"): the direction words say what is liked, no way to go."""
+_FRAME_CUES = frozenset({"it's", "it is", "it was", "that's", "that is", "that was", "this's", "this is", "this was"})
+"""Sarcasm cues that are only a description frame: after a praise opener they say how the motion
+is, which with plain way words ("great, it's lower now") is as likely praise as sarcasm."""
+_WEAK_APPROVAL = re.compile(r"\b(?:thanks|thank\s+you|thx|cheers|ta|nice|great|good|lovely|excellent|brilliant|awesome|cool|"
+                            r"sweet|fantastic|wonderful|superb|marvell?ous|splendid|better|yay|woo+|hooray)\b")
+_APPROVAL_NEGATED = re.compile(r"\b(?:not|n't|never|far\s+from|hardly|less\s+than)\s+(?:\w+\s+){0,2}$")
+_STATE_REQUEST = re.compile(
+    r"\b(?:please|pls|plz|could|can|would|will|should|shall|must|need|needs|want|wanted|wish|let'?s|try|more|less|even|still|"
+    r"again|too|enough|bit|tad|touch|notch|little|slightly|smidge|next|not|no|never|don'?t|stop|keep|stay|go|move|make|"
+    r"bring|get|take|put|give|push|pull|shift|nudge|raise|lift|if|but|though|although|only|just\s+a|any|same)\b|n't\b|\?|"
+    r"(?:^|[,;.!?]\s*|\b(?:now|then|and|so)\s+)(?:drop|slow|speed|hurry|ease|lower)\s+(?:it|down|up|off|things|the)\b"
+)
+"""What makes a line with approval a request after all: a request frame, an amount, a degree, a
+negation, a verb of moving, a contrast ("great job, but slightly faster", "perfect, now go
+higher", "looks great, only it's a touch too low")."""
+_PLAIN_WAY_WORDS = frozenset({*("up down left right high low higher lower fast slow faster slower quick quicker quickly slowly "
+                                "close closer near nearer far further farther away forward forwards back backwards").split()})
+
+
+def _approves_state(text: str, hits: list[Hit]) -> bool:
+    """Whether the line approves the motion as it is now and asks nothing (`_STATE_APPROVAL`,
+    not negated, no `_STATE_REQUEST`, not sarcastic), and its direction words are plain way
+    words (no idiom, no word of harm: "it crawls past the cup, great job" is sarcasm)."""
+    if not hits or any(h.fixed or h.words not in _PLAIN_WAY_WORDS for h in hits):
+        return False
+    approvals = [m for m in _STATE_APPROVAL.finditer(text) if not _APPROVAL_NEGATED.search(text[:m.start()])]
+    strong = bool(approvals)
+    if not strong:
+        approvals = [m for m in _WEAK_APPROVAL.finditer(text) if not _APPROVAL_NEGATED.search(text[:m.start()])]
+    if not approvals:
+        return False
+    # what is approved is said in a description of the motion ("it's quicker now, thanks"), or, for
+    # a strong approval, before it ("closer to the apple, like that"); a bare way word after praise
+    # is the next request ("great, now go higher", "ok cool, further from the apple now")
+    if not all(h.flipped or (strong and h.start < approvals[-1].start()) for h in hits):
+        return False
+    sarcastic = _SARCASM.search(text)
+    if sarcastic is not None and any(m.group(0) not in _FRAME_CUES for m in _SARCASM_CUE.finditer(text[sarcastic.end():])):
+        return False  # "oh great, higher again", "lovely, now it's practically touching the bowl": sarcasm
+    rest = text
+    for m in reversed(approvals):
+        rest = rest[:m.start()] + " " + rest[m.end():]
+    return not _STATE_REQUEST.search(rest)
+
+
+_CONTRAST_MARKER = re.compile(r"\b(?:rather\s+than|instead\s+of|as\s+opposed\s+to)\b|\bnot\b(?=\s+(?:(?:to|towards)\s+the\s+)?\w+\s*(?:[,;.!?]|$))")
+_CONTRAST_END = re.compile(r"[,;.!?]|\b(?:and|but|then|so|please|pls)\b")
+
+
+def _contrast_spans(text: str, hits: list[Hit]) -> list[tuple[int, int, list[Hit]]]:
+    """What a contrast sets against a request on another axis ("more to the right rather than up",
+    "go faster instead of further from the cup", "move right not down"): (start, end, hits) of the
+    contrasted words, from the marker to the end of its phrase. On the same axis the contrast is
+    the request itself ("rather than left, go right": the flip says right), so it is not listed."""
+    out = []
+    for m in _CONTRAST_MARKER.finditer(text):
+        end = _CONTRAST_END.search(text, m.end())
+        stop = end.start() if end is not None else len(text)
+        inside = [h for h in hits if m.start() <= h.start < stop]
+        if not inside:
+            continue
+        requested = {h.axis for h in hits if not (m.start() <= h.start < stop) and not h.weak
+                     and not any(a <= h.start < b for a, b, _ in out)}
+        if requested and not {h.axis for h in inside} & requested:
+            out.append((m.start(), stop, inside))
+    return out
+
+
+def _contrasts_dropped(text: str, hits: list[Hit]) -> list[Hit]:
+    """The hits without those a contrast sets against a request on another axis (`_contrast_spans`):
+    "more to the right rather than up" asks for right, not for down (it moved DOWN and dropped
+    the right)."""
+    dropped = [h for _, _, inside in _contrast_spans(text, hits) for h in inside]
+    return [h for h in hits if h not in dropped]
+
+
+def contrasts(text: str, object_names: Iterable[str] = ()) -> list[tuple[int, int]]:
+    """Where the (normalised) line sets words against a request on another axis (`_contrast_spans`),
+    so the matcher can read it without them: the object of "instead of further from the cup" is no
+    place for "go faster"."""
+    low = _normalise(text)
+    return [(a, b) for a, b, _ in _contrast_spans(low, list(_line_hits(low, tuple(object_names))))]
+
+
+def approves_state(text: str, object_names: Iterable[str] = ()) -> bool:
+    """Whether the whole line approves the motion as it is and asks for nothing (`_approves_state`):
+    the matcher's last check reads it on the line, since a part cut from it ("that's way faster" from
+    "that's way faster, great job") loses the approval."""
+    low = _normalise(text)
+    return _approves_state(low, limits_removed(low, list(_line_hits(low, tuple(object_names)))))
+
+
+def locative_particles(text: str, object_names: Iterable[str] = ()) -> list[tuple[int, int]]:
+    """Where the (normalised) line has a bare particle that only says where (`_locative_particle`),
+    in a line whose words say the speed's way: "up near the cup, go faster", so the matcher can
+    read the line without it (a part cut from the line would lose the speed word that frees it)."""
+    low = _normalise(text)
+    hits = _line_hits(low, tuple(object_names))
+    if not any(h.axis == SPEED and not h.weak for h in hits):
+        return []
+    return [(h.start, h.start + len(h.words)) for h in hits if _locative_particle(low, h)]
 
 
 @functools.lru_cache(maxsize=4096)
 def _read_polarity(text: str, object_names: tuple[str, ...]) -> tuple[tuple[str, Evidence], ...]:
     by_axis: dict[str, list[Hit]] = {}
-    hits = limits_removed(_normalise(text), find_hits(text, object_names))
+    hits = limits_removed(_normalise(text), list(_line_hits(_normalise(text), object_names)))
+    hits = _contrasts_dropped(_normalise(text), hits)
+    if _approves_state(_normalise(text), hits):
+        # "now it's lower, perfect": what is liked is no way to go; the axis is made contradictory, so it asks
+        hits = [g for h in hits for g in (replace(h, side=h.side, flipped=False), replace(h, side=-h.side, flipped=True))]
     # a place word in a clause that already says what to change is where it changes ("slow down
     # near the cup", "the path dips too much near the apple", "go higher near the bowl")
     other_clauses = {h.clause for h in hits if h.axis not in (DISTANCE, BITE) and not h.weak}
     hits = [h for h in hits if not (h.axis == DISTANCE and h.clause in other_clauses and h.words in _LOCATIVE)]
+    if any(h.axis == SPEED and not h.weak for h in hits):
+        # "slow down up there", "down by the bowl it's too fast": a bare particle before a place is
+        # where (after the place word it frees is dropped above), in a line that says the speed's way
+        low = _normalise(text)
+        hits = [h for h in hits if not _locative_particle(low, h)]
     # a clause that only places ("near the apple, it's too close"): its place word is where, when another
     # clause says which way with a word that is no place word
     said_way = {h.clause for h in hits if h.axis == DISTANCE and (h.words not in _LOCATIVE or h.flipped) and not h.weak}

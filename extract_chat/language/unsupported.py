@@ -50,9 +50,13 @@ _SPEED_WORD = (r"(?:slow\w*|fast\w*|quick\w*|speed\w*|pace|brisk\w*|eas(?:e|y)|g
                r"accelerat\w*|decelerat\w*)")
 _RUN_PART = (r"(?:(?:at|in|for|during|near|towards?|toward|by)\s+the\s+(?:start|beginning|middle|outset)|at\s+first|early\s+on|"
              r"later\s+on|(?:in|for|during)\s+the\s+(?:first|second|last|final|early|later)\s+(?:half|part|third|stretch|bit|leg|"
-             r"section|stage)|(?:towards?|toward)\s+the\s+middle|halfway\s+(?:through|along))\b")
+             r"section|stage)|(?:towards?|toward)\s+the\s+middle|halfway\s+(?:through|along)|"
+             # the part as the verb's object: "speed the middle bit up", "slow the last part down"
+             r"(?:the|that|this)\s+(?:first|second|last|final|early|later|middle|opening|closing|starting|end|tail)\s+"
+             r"(?:half|part|third|stretch|bit|leg|section|stage|portion|segment|quarter))\b")
 """Speed words and a part of the run in time: together, a speed profile ("ease off at the
-start"); a height word with a part of the path ("it sags in the middle") is a shift, not this."""
+start", "slow the last part down"); a height word with a part of the path ("it sags in the
+middle") is a shift, not this."""
 
 _WAY_LEG = r"(?:on|for)\s+the\s+way\s+(?:down|up|back|in|out|over|there|across|home)\b"
 """One leg of the run ("on the way down"): a speed said for it is a speed over time."""
@@ -195,7 +199,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"decelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|ramp\w*|gradual\w*|progressiv\w*|"
      r"little\s+by\s+little|(?:faster|slower)\s+and\s+(?:faster|slower)|as\s+you\s+go|over\s+time|"
      r"(?:towards|toward|near|at)\s+the\s+(?:end|finish)(?!\s+of\s+(?:the\s+|this\s+|my\s+)?(?:day|week|month|year|shift|session|meeting))|before\s+(?:the\s+)?(?:turns|corners|curves|bends|end|finish)|"
-     r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as|over|towards)|"
+     r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as|over(?!\s+(?:there|here)\b)|towards)|"
      # a slowdown undone later: "slow down, then speed back up", "get back up to speed"
      r"(?:speed|pick|build|ramp)\w*\s+(?:it\s+|things\s+)?back\s+up|back\s+up\s+to\s+(?:full\s+)?speed|"
      r"resum\w*\s+(?:the\s+)?(?:normal\s+|full\s+|usual\s+)?(?:speed|pace)|"
@@ -234,11 +238,12 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
        r"closer|nearer|further|farther|away|over|sideways|towards?)\b)"),
     ("except", "change the motion everywhere except near an object (only everywhere, or near it)",
      r"\b(?:(?:except(?:ing)?(?:\s+for)?|apart\s+from|other\s+than|save\s+for)(?!\s+(?:that|this|it|those|these)\b)|everywhere\s+(?:but|except|else)|"
-     r"anywhere\s+but|all\s+(?:the\s+way\s+)?but|"
-     + _SPEED_WORD + r"(?:\s+\w+){0,4}?\s*,?\s+but\s+not\s+(?:near|by|around|past|close\s+to|next\s+to|at|over|round))\b"),
+     r"anywhere\s+but|all\s+(?:the\s+way\s+)?but|elsewhere|(?:for\s+|on\s+)?the\s+rest\s+of\s+(?:the\s+)?(?:way|path|run|route|motion|time)|"
+     + _SPEED_WORD + r"(?:\s+\w+){0,4}?\s*,?\s+(?:but|though|although|yet|just|only)\s+not\s+(?:near|by|around|past|close\s+to|"
+       r"next\s+to|at|over|round))\b"),
     ("limit", "keep to a limit (no higher than ..., never closer than ...)",
      r"\b(?:no|never|not\s+any|nothing)\s+(?:higher|lower|faster|slower|further|farther|closer|nearer|quicker|bigger|"
-     r"smaller|larger|fuller)\s+than\b"
+     r"smaller|larger|fuller)(?:\s+(?:to|from|of|away\s+from|near)\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?)?\s+than\b"
      # with an amount it is a maximum distance, which the amounts reading answers ("no further than 15 cm")
      r"(?!\s+(?:\d|about|around|roughly|approximately|one|two|three|four|five|six|seven|eight|nine|ten|twenty|"
      r"thirty|fifty|half|a\s+(?:few|couple|quarter|third|half)))"),
