@@ -220,7 +220,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # "don't hold back, go faster": holding nothing back is all out
     (r"(?:don'?t|do\s+not|never|no\s+need\s+to|stop)\s+hold(?:ing)?\s+(?:it\s+|yourself\s+|things\s+)?back\b", SPEED, +1),
     (r"(?:dial|turn|wind|bring|knock|take|ease|tone|notch|crank|ramp|pull|roll)\s+(?:the\s+|its\s+|that\s+|your\s+)?"
-     r"(?:speed|pace|tempo|velocity)\s+(?:right\s+)?(?:back|down)|hold(?:ing)?\s+(?:it\s+|yourself\s+|things\s+)?back"
+     r"(?:speed|pace|tempo|velocity|feed\s*rate|rate)\s+(?:right\s+)?(?:back|down)|"
+     # "back the feed rate off a touch" moved BACK
+     r"back\s+(?:the\s+|its\s+|that\s+)?(?:speed|pace|tempo|velocity|feed\s*rate|rate|throttle|gas)\s+off|"
+     r"back\s+off\s+(?:on\s+)?(?:the\s+)?(?:speed|pace|throttle|gas|feed\s*rate)|hold(?:ing)?\s+(?:it\s+|yourself\s+|things\s+)?back"
      r"(?!(?:\s+(?:a|bit|little|touch|tad|slightly|way|lot|more|further|much|well|some))*\s+(?:to|towards|toward|from|of|at|off)\b)"
      r"|(?:like\s+)?a\s+bull\s+in\s+a\s+china\s+shop", SPEED, -1),
     (r"(?:dial|turn|wind|crank|ramp|kick|bump|step|notch)\s+(?:the\s+|its\s+|that\s+|your\s+)?(?:speed|pace|tempo|velocity)"
@@ -1008,7 +1011,9 @@ _LIKED = re.compile(
 )
 """Liking said of an exclamative ("I love how fast it goes", "amazing how close it gets"):
 what it describes is wanted (a negated liking, "I don't like how low it goes", is a complaint)."""
-_CLAUSE_BREAK = re.compile(r"[,;:.!?](?!\d)|\b(?:but|and|then|instead|rather|also|plus)\b")
+_CLAUSE_BREAK = re.compile(r"[,;:.!?](?!\d)|\b(?:but|and|then|instead|rather(?=\s+than\b)|(?<=or\s)rather|also|plus)\b")
+"""Where a clause ends: "rather" only in "rather than" / "or rather", not the degree word ("it's
+going rather fast" read "fast" in a clause of its own, without the complaint's "it's": faster)."""
 """Where a clause ends (not at the point or comma of a number: "faster by 0.1 when passing
 near the tub" is one clause)."""
 _REJECTION = re.compile(

@@ -167,6 +167,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"left|right|to|on|next|near|by))\b"),
     ("pause", "pause, stop or wait along the way",
      r"\b(?:paus\w*|wait(?:s|ing)?|hold\s+still|freez\w*|halt\w*|"
+     # a stop said as an idiom: "stop dead when you reach it", "hit the brakes for good at the bowl"
+     r"stop(?:s|ped|ping)?\s+dead|(?:come|comes|coming|bring\s+it)\s+to\s+a\s+(?:dead\s+|full\s+|complete\s+)?(?:stop|halt|standstill)|"
+     r"(?:hit|slam|jam)s?\s+(?:on\s+)?the\s+brakes?\s+(?:for\s+good|completely|fully|and\s+stop)|"
      # lingering said of the motion, or for too long, is slowness, no pause asked for ("it lingers over the
      # bowl forever", "it's lingering too long near the tray": `polarity` reads it as a speed word)
      r"(?<!\bit\s)(?<!\bit's\s)(?<!\bit\sis\s)(?<!\byou\s)(?<!\byou're\s)(?<!\balways\s)(?<!\bkeeps\s)"
