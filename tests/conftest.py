@@ -111,3 +111,19 @@ def new_session(tmp_path, monkeypatch, real_encoder):
         return build_session(path, templates_dir=templates, robot=robot, encoder=real_encoder)
 
     return make
+
+
+@pytest.fixture
+def demo_session(tmp_path, monkeypatch, real_encoder):
+    """A chat session on the demo scene with a private copy of the shipped templates
+    (learned phrases go to the copy, never to the repository)."""
+    import shutil
+    from pathlib import Path
+
+    from extract_chat.dialogue.factory import build_session
+
+    root = Path(__file__).resolve().parents[1]
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    shutil.copytree(root / "templates", tmp_path / "templates")
+    return build_session(root / "scenes" / "demo.json", templates_dir=tmp_path / "templates", robot="none",
+                         encoder=real_encoder)

@@ -253,6 +253,17 @@ def format_report(report: dict) -> str:
     return "\n".join(lines)
 
 
+def shipped_matcher(*, use_words: bool = True):
+    """(encoder, matcher) on the shipped manipulation phrases only, so a figure does not
+    depend on phrases someone learned on this machine (the evaluation commands share it)."""
+    from extract_chat.features.templates import load_pack
+    from extract_chat.language.encoder import default_encoder
+    from extract_chat.language.matcher import Matcher
+
+    encoder = default_encoder()
+    return encoder, Matcher(encoder, load_pack("manipulation", overlay=False), use_words=use_words)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m extract_chat.evaluation.devset", description=__doc__.split("\n")[0])
     p.add_argument("path", nargs="?", default=str(DEFAULT_DEVSET), help="dev set file (JSON Lines)")
@@ -263,16 +274,10 @@ def main(argv: Sequence[str] | None = None) -> int:
                    help="embedding: the paper's embedding-only policy, for before/after comparisons")
     args = p.parse_args(argv)
 
-    from extract_chat.features.templates import load_pack
-    from extract_chat.language.encoder import default_encoder
-    from extract_chat.language.matcher import Matcher
-
     cases = load_devset(args.path)
     if args.split != "all":
         cases = [c for c in cases if c.split == args.split]
-    encoder = default_encoder()
-    matcher = Matcher(encoder, load_pack("manipulation", overlay=False),  # shipped phrases only: reproducible
-                      use_words=args.policy == "words")
+    encoder, matcher = shipped_matcher(use_words=args.policy == "words")
     matcher.match_many(["warm up"], cases[0].scene)  # the first call pays for torch's warm-up
     report = evaluate_devset(matcher, cases)
     encoder.save()

@@ -27,7 +27,7 @@ from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import replace
 
-from extract_chat.evaluation.devset import DevCase, judge, load_devset
+from extract_chat.evaluation.devset import DevCase, judge, load_devset, shipped_matcher
 
 _IMPERATIVE = re.compile(r"(?i)(?:go|move|keep|stay|get|make|slow|speed|bring|take|give|pull|push|raise|lower|lift|"
                          r"drop|steer|swing|hurry|ease|back|shift|nudge)\b")
@@ -196,17 +196,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = p.parse_args(argv)
 
     from extract_chat.errors import UserInputError
-    from extract_chat.features.templates import load_pack
-    from extract_chat.language.encoder import default_encoder
-    from extract_chat.language.matcher import Matcher
 
     try:
         cases = [c for path in args.paths for c in load_devset(path)]
     except UserInputError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    encoder = default_encoder()
-    matcher = Matcher(encoder, load_pack("manipulation", overlay=False))
+    encoder, matcher = shipped_matcher()
     report = check_invariance(matcher, cases)
     encoder.save()
     if args.json:

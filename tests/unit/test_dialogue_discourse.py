@@ -7,22 +7,12 @@ something I can do to the motion"), and "no, further left" replaced the change b
 
 from __future__ import annotations
 
-import shutil
-from pathlib import Path
-
 import pytest
-
-from extract_chat.dialogue.factory import build_session
-
-ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture
-def session(tmp_path, monkeypatch, real_encoder):
-    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
-    shutil.copytree(ROOT / "templates", tmp_path / "templates")
-    return build_session(ROOT / "scenes" / "demo.json", templates_dir=tmp_path / "templates", robot="none",
-                         encoder=real_encoder)
+def session(demo_session):
+    return demo_session
 
 
 def _end(s):

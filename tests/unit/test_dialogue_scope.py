@@ -3,22 +3,12 @@ a half-doable one offers the rest, and only a yes applies it."""
 
 from __future__ import annotations
 
-import shutil
-from pathlib import Path
-
 import pytest
-
-from extract_chat.dialogue.factory import build_session
-
-ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture
-def session(tmp_path, monkeypatch, real_encoder):
-    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
-    shutil.copytree(ROOT / "templates", tmp_path / "templates")
-    return build_session(ROOT / "scenes" / "demo.json", templates_dir=tmp_path / "templates", robot="none",
-                         encoder=real_encoder)
+def session(demo_session):
+    return demo_session
 
 
 def test_an_unsupported_line_is_refused_and_nothing_is_pending(session):
