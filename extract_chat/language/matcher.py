@@ -476,8 +476,7 @@ class Matcher:
         for text, scene, (_, early_fixes) in zip(texts, scenes, early, strict=True):
             if self.use_words:
                 text, shouted = unshout(text)
-                text, axes = read_axis_notation(text)
-                fixed, fixes = correct_typos(text, [o.name for o in scene.objects])
+                fixed, axes = read_axis_notation(text)  # typos were read before the pronoun reader (`early`)
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
                 fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
@@ -488,7 +487,7 @@ class Matcher:
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
                 said = tuple(n for n in (shouted, axes, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
-                read.append((fixed, tuple(f"typo: {f.explain()}" for f in (*early_fixes, *fixes)) + said))
+                read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:
                 read.append((text, ()))
         plans = [self._plan(t, scene) if self.use_words else [t] for (t, _), scene in zip(read, scenes, strict=True)]

@@ -1054,7 +1054,7 @@ _ADJUST = re.compile(r"\b(?:adjust|chang|fix|tweak|modif|alter|correct|sort\s+(?
 ("adjust it near the bowl", "liven it up near the cup")."""
 _PLACE_WORDS = frozenset({"near", "past", "by", "around", "beside", "next to", "at", "to", "nearby"})
 """Distance words that only say where: in a description ("it's near the apple now") no wish."""
-_PLACE_PREPOSITIONS = frozenset({"near", "by", "around", "past", "beside", "nearby"})
+_PLACE_PREPOSITIONS = _PLACE_WORDS - {"to", "at", "next to"}  # near, past, by, around, beside, nearby
 _MANNER_BEFORE = re.compile(
     r"\b(?!(?:closer|nearer|further|farther|rather|never|ever|either|other|over|under|later|after|sooner|nearly|"
     r"only|clearly|really|early|lower|higher|upper|inner|outer|neither|whether|together|hover|linger|wander|corner|"
