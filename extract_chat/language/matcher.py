@@ -1413,16 +1413,24 @@ def _split_outside_idioms(text: str, names: Sequence[str]) -> list[str]:
     parts = split_clauses(text)
     if len(parts) <= 1:
         return parts  # no cut at all: no idiom to keep whole (the lexicon is not read: cost)
-    low = " ".join(text.lower().replace("\u2019", "'").split())
-    if len(low) != len(text):
+    spans = _idiom_spans(text, names)
+    if spans is None:
         return parts
     chars = list(text)
-    for h in find_hits(low, names):
-        if h.fixed and h.start >= 0:
-            for i in range(h.start, h.start + len(h.words)):
-                if chars[i] == " ":
-                    chars[i] = _JOIN
+    for start, end in spans:
+        for i in range(start, end):
+            if chars[i] == " ":
+                chars[i] = _JOIN
     return [p.replace(_JOIN, " ") for p in split_clauses("".join(chars))]
+
+
+def _idiom_spans(text: str, names: Sequence[str]) -> list[tuple[int, int]] | None:
+    """Where the idioms the lexicon reads whole (`Hit.fixed`) stand in `text`, or None when
+    the lexicon's lower-cased, space-normalised reading would not line up with `text`."""
+    low = " ".join(text.lower().replace("\u2019", "'").split())
+    if len(low) != len(text):
+        return None
+    return [(h.start, h.start + len(h.words)) for h in find_hits(low, names) if h.fixed and h.start >= 0]
 
 
 def _evidence(text: str, names: Sequence[str]) -> dict[str, Evidence]:
@@ -2095,13 +2103,12 @@ def _about_no_object(text: str, scene: Scene) -> bool:
     if not _PLACE.search(text):
         return True
     # a place inside an idiom is none ("we're not at a racetrack" went to the cup's speed, and asked)
-    low = " ".join(text.lower().replace("\u2019", "'").split())
-    if len(low) != len(text):
+    spans = _idiom_spans(text, names)
+    if spans is None:
         return False
-    chars = list(low)
-    for h in find_hits(low, names):
-        if h.fixed and h.start >= 0:
-            chars[h.start:h.start + len(h.words)] = " " * len(h.words)
+    chars = list(text)  # the spans line up with it; `_PLACE` ignores case
+    for start, end in spans:
+        chars[start:end] = " " * (end - start)
     return not _PLACE.search("".join(chars))
 
 
