@@ -19,6 +19,7 @@ from extract_chat.dialogue.history import Snapshot, changed
 from extract_chat.dialogue.turns import Reply
 from extract_chat.errors import InfeasibleTrajectory
 from extract_chat.language.matcher import FeatureMatch, MatchResult
+from extract_chat.language.polarity import named_objects
 from extract_chat.language.questions import describe
 from extract_chat.pipeline import apply_matches
 
@@ -105,11 +106,18 @@ def _the_one_length(session: Session, text: str) -> str | None:
 
 
 def last_object(session: Session) -> str | None:
-    """The id of the object of the last turn that had one: what "it" / "that one" means."""
+    """The id of the object of the last turn that had one: what "it" / "that one" means.
+
+    A turn that changed nothing counts by the one object its words name: after "grab the
+    cup" (refused), "ok then move closer to it" is about the cup, as a person means it."""
+    names = [o.name for o in session.scene.objects]
     for turn in reversed(session.turns):
         for feature in reversed(turn.get("features") or []):
             if feature.get("object_id") or feature.get("object"):
                 return feature.get("object_id") or feature.get("object")
+        named = named_objects(turn.get("utterance") or "", names) if turn.get("kind") != "command" else []
+        if len(named) == 1 and session.scene.find_object(named[0]) is not None:
+            return session.scene.find_object(named[0]).ref
     return None
 
 

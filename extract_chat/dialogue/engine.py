@@ -251,11 +251,15 @@ class Session:
             return self.reply("info", said, utterance=text,
                               kind="followup", decision="info", reason="acknowledged")
         if res.action == "ask_amount":  # "2 more" on a metric scene: "2 what?"; the answer completes the line
+            question = res.explanation
             if res.reason == "amount_unit":
-                self._pending = questions.UnitQuestion(text, len(self.turns))
-            return self.reply("question", res.explanation, utterance=text, kind="followup", decision="clarified",
+                unit = followups.unit_of_change(self.current.change)
+                self._pending = questions.UnitQuestion(text, len(self.turns), suggested_unit=unit)
+                if unit is not None:
+                    question = f"{question.rstrip()} ('yes' means {unit}, as in the last change.)"
+            return self.reply("question", question, utterance=text, kind="followup", decision="clarified",
                               reason=res.reason, resolved_from=res.resolved_from, explanation=res.explanation,
-                              amounts=amounts.asked_amounts(text, res.reason, res.explanation, self.scene,
+                              amounts=amounts.asked_amounts(text, res.reason, question, self.scene,
                                                             whole_line=res.reason == followups.AMBIGUOUS_FOLLOWUP))
         if res.action == "nothing":
             return self.reply("question", f"I can't tell what you mean: {res.explanation}. Say how the motion "

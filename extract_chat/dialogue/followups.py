@@ -90,7 +90,8 @@ class Resolution:
     reason: str = ""
 
 
-_FILLER = {"please", "ok", "okay", "so", "um", "uh", "hmm", "well", "just", "now", "then", "oh", "ah", "yeah"}
+_FILLER = {"please", "pls", "plz", "ok", "okay", "so", "um", "uh", "hmm", "well", "just", "now", "then", "oh", "ah",
+           "yeah"}
 _INTENSITY_WORDS = {"a", "bit", "little", "tiny", "wee", "tad", "touch", "slightly", "lot", "much", "way", "lots",
                     "very", "really", "somewhat", "some", "far", "bunch", "smidge", "notch", "hair"}
 
@@ -101,6 +102,8 @@ def normalise(text: str) -> str:
     and "nah" / "nope" are "no"."""
     text = strip_discourse(text)[0].lower().replace("\u2019", "'")
     text = re.sub(r"^\s*(?:nah|nope|naw|nay)\b", "no", text)
+    # "can you do it again?", "could you undo that please": the request inside the question
+    text = re.sub(r"^\s*(?:(?:can|could|would|will)\s+(?:you|u)|(?:can|could)\s+we)\s+(?:please\s+|pls\s+)?", "", text)
     text = re.sub(r"(?!(?<=\d)[.,](?=\d))[,.!?;:()\"]+", " ", text)
     return " ".join(text.split())
 
@@ -147,6 +150,12 @@ _UNDO = re.compile(
     r"|^take\s+(?:that|it|this)(?:\s+one)?\s+back$"
     r"|^(?:forget|ignore)\s+(?:that|the\s+last(?:\s+(?:one|change))?)$"
     r"|^(?:scratch|strike)\s+that(?:\s+(?:one|last\s+one))?$"
+    # "put it back how it was", "back to the way it was before", "make it like it was": the change in effect
+    # undone (with several changes, the last one: the reply says which, and undo again goes further)
+    r"|^(?:(?:go|put\s+it|set\s+it|change\s+it|take\s+it|bring\s+it|make\s+it|turn\s+it)\s+)?back\s+(?:to\s+)?"
+    r"(?:how|the\s+way|like|as|what)\s+(?:it|that)\s+was(?:\s+before)?$"
+    r"|^(?:(?:make|put|set|leave)\s+(?:it|that)\s+)?(?:like|as|the\s+way|how)\s+(?:it|that)\s+was(?:\s+before)?$"
+    r"|^(?:(?:go|put\s+it|set\s+it)\s+)?back\s+to\s+(?:before|the\s+(?:last|previous)\s+(?:one|version|path))$"
 )
 _NEVER_MIND = re.compile(r"^(?:never\s*mind|forget\s+it|no\s+worries|don'?t\s+worry(?:\s+about\s+it)?|"
                          r"leave\s+it(?:\s+(?:like\s+that|as\s+it\s+is))?|it'?s\s+fine\s+as\s+it\s+is)(?:\s+then)?$")
@@ -212,6 +221,8 @@ _REPEAT_WORDS = _INTENSITY_WORDS | {"more", "again", "keep", "going", "carry", "
                                     "still", "even", "once", "one", "time", "another", "same", "do", "it", "that",
                                     "the", "repeat", "and", "yet", "go", "please", "this", "thing", "times", "extra",
                                     "an", "additional", "by", "move", "push", "take",
+                                    # "more from it" after "keep away from the bowl" (a named object is a swap)
+                                    "from",
                                     # fillers around an amount: "another 2 cm of that", "do that again but 1 cm",
                                     # "again, only 1 cm this time", "repeat it with 3 cm", "1 cm more on top"
                                     "of", "but", "with", "only", "top", "amount", "distance", "as", "before", "plus",
@@ -608,6 +619,20 @@ def _with_words(m: FeatureMatch, text: str, *, keep_when_plain: bool, scene=None
     if keep_when_plain and not mods.words:
         return replace(m, text=text)
     return replace(m, intensity=mods.intensity, amount=None, text=text, amount_words="", amount_note="")
+
+
+_LENGTH_UNIT = re.compile(r"\d(?:[.,]\d+)?\s*(?P<unit>mm|cm|m|in|inch(?:es)?|millimet(?:re|er)s?|"
+                          r"centimet(?:re|er)s?|met(?:re|er)s?)\b", re.IGNORECASE)
+
+
+def unit_of_change(change: Change | None) -> str | None:
+    """The unit of length the change in effect was said in ("go up 5 cm": "cm"), or None:
+    what "2 more" most likely means, offered as the answer to "2 what?" (never assumed:
+    on a metric scene a bare number is asked about, issue 15)."""
+    if change is None:
+        return None
+    units = {u.group("unit").lower() for m in change.matches if (u := _LENGTH_UNIT.search(m.amount_words or ""))}
+    return units.pop() if len(units) == 1 else None
 
 
 def _as_target(last: FeatureMatch, new: FeatureMatch, *, add: bool) -> FeatureMatch:

@@ -83,6 +83,8 @@ class UnitQuestion:
     replaces: int | None = None
     """As `Clarify.replaces` ("no, 3" + "cm" replaces the change in effect)."""
     number_for: str | None = None
+    suggested_unit: str | None = None
+    """The unit the change in effect was said in ("go up 5 cm", "2 more"): a yes means it."""
 
 
 @dataclass(frozen=True)
@@ -247,6 +249,8 @@ def complete_unit(pending: UnitQuestion, text: str) -> str | None:
         if number is None or pending.number_for not in pending.utterance:
             return None
         return pending.utterance.replace(pending.number_for, number.group(1), 1)
+    if pending.suggested_unit is not None and read_yes_no(text) is True:  # "2 what? ... 'yes' = cm"
+        return with_unit(pending.utterance, pending.suggested_unit)
     return with_unit(pending.utterance, text)
 
 
