@@ -379,6 +379,10 @@ def test_an_amount_that_gives_the_way_is_not_a_line_without_direction():
     assert followups.names_change_without_direction("change the speed", NAMES)
 
 
-def test_move_it_with_more_words_names_no_way_but_alone_is_the_hurry_idiom():
+def test_move_it_names_no_way_unless_it_is_the_hurry_idiom():
+    """"move it" alone used to be the idiom "move it!" (faster); a new user who types it next
+    says which way ("move it" / "up" went faster AND up), so it asks unless the words are a
+    hurry ("come on, move it")."""
     assert followups.names_change_without_direction("move it a bit", NAMES)
-    assert not followups.names_change_without_direction("move it", NAMES)
+    assert followups.names_change_without_direction("move it", NAMES)
+    assert not followups.names_change_without_direction("come on, move it", NAMES)
