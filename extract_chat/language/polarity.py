@@ -540,6 +540,17 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"not|much|far|still|really|quite|pretty)\b))|"
      # "left" as the past of "leave": "left it running overnight", "I left them on"
      r"left(?=\s+(?:it|them|him|her|me|us)(?!')\b)|look(?:s|ed|ing)?\s+forward\s+to|"
+     # ... with a subject or a thing left ("I left the room for a sec", "someone left the door open", "we left
+     # early", "any food left?"): a side never has a subject, and "left the room" is no way to say "go left"
+     # ("left the tiniest bit", "left the same again", "left the width of a finger" stay a side)
+     r"(?:i|we|they|he|she|someone|somebody|everyone|everybody|nobody|who|had|has)\s+left\b|"
+     r"left(?=\s+(?:the|my|your|his|her|our|their|this|that)\s+(?!(?:side|edge|hand|corner|end|half|part|way|bit|"
+     r"one|lane|wall|rim|same|whole|full|width|length|distance|amount|size|[a-z]+est)s?\b)[a-z]+)|left(?=\s+(?:over|behind|alone|early|home|work|school|town|for\s+(?:work|home|"
+     r"lunch|a\s+(?:sec|second|minute|moment|bit|while)))\b)|(?:what's|whats|nothing|anything|something|none|"
+     r"any\s+(?:food|time|water|coffee|tea|milk|soup|room\s+on\s+the\s+plate))\s+left(?=\s*(?:$|[?.!,]|\s+(?:to|in|on|of|over)\b))|"
+     # speed as the software's, not the arm's: "that was slow to load", "quick to respond"
+     r"(?:slow|quick|fast|rapid|speedy|sluggish)\s+to\s+(?:load|start\s+up|boot|respond|react|reply|answer|open|launch|"
+     r"update|connect|install|refresh|render|appear|show\s+up|come\s+up|download|upload|sync|print|save|type)\b|"
      # running slow or late with no subject: the speaker's day or the arm's state, never a request for slower
      r"(?:^|(?<=[,;.!?]\s))(?:just\s+|still\s+)?running\s+(?:(?:a\s+)?(?:bit|little|tad)\s+|really\s+|so\s+)?(?:slow|late|behind)|"
      r"com(?:e|es|ing)\s+up\s+(?=(?:on|soon|next|in|shortly|later|ahead|now)\b)|"
@@ -791,6 +802,10 @@ _COMPLAINT = re.compile(
     r"[a-z]+ing)\b)"
     # "why so close to the jug?": a complaint asked without a subject
     r"|\b(?:why|how\s+come)\s+(?:so|that|this|such\s+a)\b"
+    # "so close to the jug it makes me nervous": a line that opens on "so" + a degree word complains
+    # (read the other way it would be "go closer": no request opens on "so close")
+    # (only where the line opens: after a comma "so" is "therefore": "the jug is full, so slow down near it")
+    r"|^\s*so\b(?=\s+(?:close|near|fast|quick|slow|high|low|far)\b(?!\s+(?:down|up|it|things|off)\b))"
     # the speed or the height as the subject described ("honestly the speed is glacial" went slower),
     # and a copula with no subject in learners' English ("is very fast, please less" went faster)
     r"|\b(?:the|its|this|that)\s+(?:speed|pace|tempo|velocity|height|altitude)\s+(?:is|was|seems|feels|looks|'s)\b"

@@ -1,0 +1,74 @@
+"""Wrong acts found by the lead's own fresh probes (written before any fix, run once on
+main `da814f2`: 35 of 40 everyday lines right with one wrong act, 27 of 30 must-not lines
+left alone). Each class is tested on wordings that are in no data file.
+
+- "left" as the past of "leave" with a subject or a thing left ("I left the room for a
+  sec") moved LEFT;
+- a speed word about the software ("that was slow to load") went faster;
+- a line opening on "so close to ..." (a complaint without "too") went CLOSER;
+- a rule for every object ("slow down when near anything") went slower everywhere.
+
+Real model, the shipped manipulation pack, the demo scene."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from extract_chat.formats.scene_files import load_scene
+from tests.conftest import ids
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def demo():
+    return load_scene(ROOT / "scenes" / "demo.json")
+
+
+@pytest.mark.parametrize("line", [
+    "left the room for a sec, what happened", "someone left the door open", "i left for a minute and it moved",
+    "we left early yesterday", "she left the lights on", "nothing left to do here", "left the kitchen to get tea"])
+def test_left_as_the_past_of_leave_is_no_side(matcher, demo, line):
+    assert ids(matcher.match(line, demo)) == []
+
+
+@pytest.mark.parametrize("line, want", [
+    ("go left", ["y_cart_decrease"]), ("left a bit", ["y_cart_decrease"]), ("just left a tad", ["y_cart_decrease"]),
+    ("move it left the tiniest bit", ["y_cart_decrease"]), ("left the same again", ["y_cart_decrease"]),
+    ("a little left please", ["y_cart_decrease"])])
+def test_left_as_a_side_stays_a_side(matcher, demo, line, want):
+    assert ids(matcher.match(line, demo)) == want
+
+
+@pytest.mark.parametrize("line", ["that was slow to load", "the app was slow to start up", "it was quick to respond",
+                                  "the page was slow to refresh"])
+def test_speed_of_the_software_is_not_the_arms(matcher, demo, line):
+    assert ids(matcher.match(line, demo)) == []
+
+
+@pytest.mark.parametrize("line", ["slow to a crawl near the cup", "it's slow, speed it up"])
+def test_speed_words_about_the_arm_still_count(matcher, demo, line):
+    assert ids(matcher.match(line, demo))
+
+
+@pytest.mark.parametrize("line, want", [
+    ("so close to the jug it makes me nervous", ["obj_distance_increase:water jug"]),
+    ("so close to the apple, yikes", ["obj_distance_increase:apple"]),
+    ("so fast it scares me", ["speed_decrease"])])
+def test_a_line_opening_on_so_and_a_degree_word_complains(matcher, demo, line, want):
+    got = matcher.match(line, demo)
+    assert ids(got) == want or (got.needs_clarification and not got.features), ids(got)
+    assert not any(i.startswith("obj_distance_decrease") or i == "speed_increase" for i in ids(got))
+
+
+def test_so_as_therefore_after_a_comma_is_no_complaint(matcher, demo):
+    assert ids(matcher.match("the jug is full, so slow down near it", demo)) == ["obj_speed_decrease:water jug"]
+
+
+@pytest.mark.parametrize("line", ["always slow down when near anything", "go slower around everything",
+                                  "keep away from any objects", "be gentle next to every object"])
+def test_a_rule_for_every_object_is_refused(matcher, demo, line):
+    got = matcher.match(line, demo)
+    assert got.features == () and got.reason == "unsupported", (ids(got), got.reason)
