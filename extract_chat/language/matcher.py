@@ -143,6 +143,7 @@ from extract_chat.language.unsupported import (
     Unsupported,
     absent_objects,
     find_unsupported,
+    kind_modified_names,
     known_objects_text,
 )
 from extract_chat.scene import Scene
@@ -849,6 +850,8 @@ class Matcher:
         # the spoon is the feeding tool in any pack on a feeding scene ("move the spoon closer to her mouth")
         tool_is_spoon = BITE in self.pack_axes or getattr(scene, "task", None) == "feeding"
         absent = absent_objects(_FEEDING_TOOL.sub("tool", masked) if tool_is_spoon else masked, names)
+        kinds = [(p, n) for p, n in kind_modified_names(text, names) if p not in absent]
+        absent += [p for p, _ in kinds]
         if not found and not absent:
             return None
         named = named_objects(text, names)
@@ -867,7 +870,8 @@ class Matcher:
         pieces = list(parts) if len(parts) > 1 else [text]
         lowered = [mask_objects(p, names) for p in pieces]
         blocked = [
-            any(u.words in p for u in found) or any(compiled(rf"\b{re.escape(a)}\b").search(p) for a in absent)
+            any(u.words in p for u in found)
+            or any(compiled(rf"\b{re.escape(a)}\b").search(p) for a in [*absent, *(mask_objects(k, names) for k, _ in kinds)])
             for p in lowered
         ]
         if len(pieces) > 1 and not any(blocked):
@@ -895,12 +899,16 @@ class Matcher:
             notes.append(f"{governing[0].category} governs the whole line: nothing is offered")
         if unclear or governing or len({f.feature.id for f in offer}) != len(offer):
             offer = []
-        meant = None if found or len(absent) != 1 else self._meant_object(text, absent[0], query, scene, index)
+        meant = None if found or len(absent) != 1 else (
+            self._meant_kind(text, kinds[0], query, scene, index) if kinds
+            else self._meant_object(text, absent[0], query, scene, index))
         if meant is not None:
             # "further from the cpu" with a cup here: a real word one slip from one object's name may be a
-            # slip or another thing; asked, with the change it would be offered (a yes applies it)
+            # slip or another thing; "the sugar bowl" with a bowl here may be that bowl or another one:
+            # asked, with the change it would be offered (a yes applies it)
             name, fm = meant
-            notes.append(f"{absent[0]!r} is one letter from the {name}: offered as {fm.feature.id} (not applied)")
+            how = "names another kind than" if kinds else "is one letter from"
+            notes.append(f"{absent[0]!r} {how} the {name}: offered as {fm.feature.id} (not applied)")
             question = (f"There is no {absent[0]} in this scene. Did you mean the {name}? "
                         f"I can {describe(fm.feature)}: do that?")
             return MatchResult(text, (), candidates, True, question, "unsupported", notes=tuple(
@@ -950,8 +958,28 @@ class Matcher:
         (name,) = near
         target = next(w for w in re.findall(r"[a-z]+", name.lower()) if slip(w))
         fixed = re.sub(rf"\b{re.escape(word)}\b", target, text, flags=re.IGNORECASE)
-        if fixed == text or absent_objects(mask_objects(fixed, [o.name for o in scene.objects]),
-                                           [o.name for o in scene.objects]):
+        if fixed == text:
+            return None
+        return self._offer_for(fixed, name, query, scene, index)
+
+    def _meant_kind(self, text: str, kind: tuple[str, str], query: np.ndarray, scene: Scene,
+                    index: SceneIndex) -> tuple[str, FeatureMatch] | None:
+        """(the object, the change) for a scene object's name said with a kind word before it ("slow
+        down by the sugar bowl" in a scene with a bowl: `kind_modified_names`), read as that object
+        for the question only; None when the line read so makes no single change."""
+        phrase, name = kind
+        fixed = compiled(rf"\b{re.escape(phrase.split()[0])}\s+(?={re.escape(phrase.split()[1])})",
+                         re.IGNORECASE).sub("", text, count=1)
+        if fixed == text:
+            return None
+        return self._offer_for(fixed, name, query, scene, index)
+
+    def _offer_for(self, fixed: str, name: str, query: np.ndarray, scene: Scene,
+                   index: SceneIndex) -> tuple[str, FeatureMatch] | None:
+        """(the object, the change) the line makes about `name` once its words are read as that object
+        (`fixed`); None when it names another absent thing or makes more or less than one change."""
+        if absent_objects(mask_objects(fixed, [o.name for o in scene.objects]), [o.name for o in scene.objects]) \
+                or kind_modified_names(fixed, [o.name for o in scene.objects]):
             return None
         names = [o.name for o in scene.objects]
         clear = {a: e for a, e in _evidence(fixed, names).items() if e.sign}

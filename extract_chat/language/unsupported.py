@@ -628,3 +628,79 @@ def known_objects_text(names: Sequence[str]) -> str:
     listed = ", ".join(f"the {n}" for n in names[:-1])
     listed = f"{listed} and the {names[-1]}" if listed else f"the {names[-1]}"
     return f"The objects I know here are {listed}."
+
+
+_DESCRIPTION_WORDS = frozenset("""
+other same first second third fourth last next previous final only one very actual real main usual whole entire
+near far nearest closest farthest furthest nearby middle centre center lone single remaining
+nearer closer further farther bigger smaller larger taller shorter higher lower
+big small large little tiny huge tall short long wide narrow round square flat deep shallow
+shiny dusty dirty empty heavy pretty ugly silly messy wobbly sticky tippy fancy plain cheap
+good nice lovely bad poor dumb stupid damn darn bloody blasted freaking flipping ruddy wretched
+precious beloved favourite favorite special important fragile delicate expensive valuable
+half new old clean full hot cold warm cool wet dry open closed broken cracked chipped bent
+glass plastic metal wooden wood paper ceramic steel iron stone cardboard tin china porcelain clay
+left right front back top bottom upper lower rear inner outer
+red green blue yellow black white grey gray brown orange pink purple silver gold golden dark light pale bright
+poor ol' ole wee teeny tiny pot potted house indoor fine
+""".split())
+"""Words before a scene object's name that describe THAT thing (which one, its look, its state,
+the speaker's feeling about it, where a plant is kept: "the pot plant"): "the big bowl", "that darn
+cup", "the red apple". Any other word there is read as naming a kind (`kind_modified_names`)."""
+_ADJECTIVE_ENDINGS = ("ed", "ful", "less", "ous", "ish", "ive", "est", "able", "ible", "ical")
+_DETERMINERS_BEFORE = r"(?:the|that|this|my|your|its|our|his|her|their|a|an|some)"
+_DETERMINER_WORDS = frozenset("the that this these those my your its our his her their a an some any each every no".split())
+
+
+def kind_modified_names(text: str, names: Sequence[str]) -> list[tuple[str, str]]:
+    """(the phrase, the scene name) for each scene object's name said with a noun before it that
+    names another kind of thing ("the sugar bowl", "the coffee cup", "a crab apple" in a scene with
+    a bowl, a cup, an apple): that is another object, or the words cannot tell, so it is never read
+    as the scene's object unasked. A describing word is no kind ("the big bowl", "that darn cup":
+    `_DESCRIPTION_WORDS` and adjective endings); nor is a possessive ("the baby's cup") or a word of
+    the scene's own names ("the water jug"). Objects not named this way come from `absent_objects`."""
+    low = normalise(text)
+    known = _object_words(names)
+    out: list[tuple[str, str]] = []
+    for name in dict.fromkeys(names):
+        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
+        if not words:
+            continue
+        said = compiled(rf"\b{_DETERMINERS_BEFORE}\s+(?:[a-z][a-z'-]*\s+)?([a-z][a-z'-]*)\s+"
+                        + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b")
+        for m in said.finditer(low):
+            word = m.group(1)
+            if (word in known or word in _DESCRIPTION_WORDS or word in _STOP or word in _ADVERBS or word in _DETERMINER_WORDS
+                    or word in NOT_OBJECTS or not re.search(r"[aeiouy]", word) or word.endswith(("'s", "s'")) or word.endswith(_ADJECTIVE_ENDINGS)
+                    or len(word) < 3 or word.endswith("er") and word[:-2] + "est" in _DESCRIPTION_WORDS):
+                continue
+            phrase = f"{word} {' '.join(words)}"
+            if all(p != phrase for p, _ in out):
+                out.append((phrase, name))
+        after = compiled(_SLOT_WORDS + rf"{_DETERMINERS_BEFORE}\s+(?:[a-z][a-z'-]*\s+)?"
+                         + r"[\s-]+".join(re.escape(w) for w in words)
+                         + r"\s+([a-z][a-z-]*)(?=\s*(?:[,;.!?]|$|\b(?:and|but|please|pls|then|too|again|now)\b))")
+        for m in after.finditer(low):
+            word = m.group(1)
+            if (word in known or word in _DESCRIPTION_WORDS or word in _STOP or word in _ADVERBS or word in _PARTS
+                    or word.rstrip("s") in _PARTS or word in _DISTANCE_TAIL or not re.search(r"[aeiouy]", word) or word in _TRAILING or word in NOT_OBJECTS
+                    or len(word) < 3 or word.endswith("ly")):
+                continue
+            phrase = f"{' '.join(words)} {word}"
+            if all(p != phrase for p, _ in out):
+                out.append((phrase, name))
+    return out
+
+
+_PARTS = frozenset("""
+rim edge handle lid side top bottom base lip spout stem neck mouth spout cap brim middle centre center
+area region end ends corner part half surface outside inside front back rear skin core tip
+""".split())
+"""Parts of a thing said after its name ("the bowl rim", "the cup handle"): that thing, no other."""
+_TRAILING = frozenset("""
+quicker faster slower higher lower sooner later better worse gentler softer harder tho though thx ty mate pal buddy
+dude man guys folks everyone sir maam ma'am boss chief yet still instead either anymore altogether overall entirely
+fine forever today tonight already anyway okay alright
+""".split())
+"""Words that may close a line after an object's name and are no noun of a kind ("past the cup quicker",
+"further from the bowl, mate")."""

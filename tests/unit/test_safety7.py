@@ -1,0 +1,111 @@
+"""Issue 14, seventh round (safety): classes of wording the assistant ACTED on wrongly, found
+by probing with wordings of our own. Each class was first seen failing on 3-5 new wordings;
+the mechanism that fixes it is then shown on further new wordings written before it ran on
+them ("written after the mechanism"). No line here is in any data file
+(`test_no_line_is_tuning_data` checks it). Real model, real matcher."""
+
+from __future__ import annotations
+
+import ast
+import json
+from pathlib import Path
+
+import pytest
+
+from extract_chat.language.unsupported import kind_modified_names
+from tests.conftest import KITCHEN, ids
+
+NAMES = [n for n, _ in KITCHEN]
+
+
+def _moves_nothing(result):
+    assert result.needs_clarification and not result.features, result.explain()
+
+
+def _acts(result, expected):
+    assert not result.needs_clarification and ids(result) == expected, result.explain()
+
+
+# --- a noun before or after a scene object's name names another kind of thing -----------------
+# "slow down by the sugar bowl" slowed down near the scene's bowl: a modifier noun was read like
+# an adjective, so an object not in the scene was mapped to another. Now the line asks, offering
+# the change for the scene's object ("Did you mean the bowl?"); a describing word stays a
+# description ("the big bowl", "that darn cup", "the red apple").
+
+KIND_LINES = [
+    "slow down near the salad bowl",
+    "keep away from the coffee cup",
+    "go faster past the fruit bowl",
+    "stay clear of the crab apple",
+    "closer to the soup bowl",
+    "slower around the tea cup please",
+    "slower by the sugar bowl and go up",
+    # written after the mechanism, run once on it
+    "closer to the cup holder",
+    "keep clear of the apple tree",
+    "the coffee cup is too close, back off",
+    "further from the juice jug",
+    "get nearer the cereal bowl",
+    "ease off past the toffee apple",
+]
+
+
+@pytest.mark.parametrize("line", KIND_LINES)
+def test_an_object_of_another_kind_is_never_the_scene_object(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    _moves_nothing(r)
+    assert r.reason == "unsupported" and "object not in the scene" in " ".join(r.unsupported), r.explain()
+
+
+def test_the_kind_question_offers_the_change_for_the_scene_object(matcher, kitchen):
+    r = matcher.match("slow down near the salad bowl", kitchen)
+    assert "Did you mean the bowl?" in r.question, r.question
+    assert [f.feature.id for f in r.offer] == ["obj_speed_decrease:bowl"]
+
+
+DESCRIBED_LINES = [
+    ("further from the big bowl", ["obj_distance_increase:bowl"]),
+    ("closer to the red apple", ["obj_distance_decrease:apple"]),
+    ("closer to the little cup", ["obj_distance_decrease:cup"]),
+    ("faster past the shiny apple", ["obj_speed_increase:apple"]),
+    ("further from the empty bowl", ["obj_distance_increase:bowl"]),
+    ("further from the paper cup", ["obj_distance_increase:cup"]),
+    # written after the mechanism, run once on it
+    ("keep further from that stupid bowl", ["obj_distance_increase:bowl"]),
+    ("get closer to the chipped cup", ["obj_distance_decrease:cup"]),
+    ("slower near the bowl rim", ["obj_speed_decrease:bowl"]),
+    ("move closer to the apple please", ["obj_distance_decrease:apple"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", DESCRIBED_LINES)
+def test_a_describing_word_keeps_the_scene_object(matcher, kitchen, line, expected):
+    _acts(matcher.match(line, kitchen), expected)
+
+
+@pytest.mark.parametrize("line, kind", [
+    ("away from the sugar bowl", "sugar bowl"), ("near a mixing bowl", "mixing bowl"),
+    ("closer to the big cup holder", "cup holder"), ("from the milk jug", None),  # "milk jug": absent_objects
+    ("from the baby's cup", None), ("past the cup quicker", None), ("by the water jug", None),
+    ("from the apple, mate", None), ("not that near the bowl", None),
+])
+def test_kind_modified_names(line, kind):
+    found = [p for p, _ in kind_modified_names(line, NAMES)]
+    assert found == ([kind] if kind else []), found
+
+
+def test_no_line_is_tuning_data():
+    """Every wording this module runs (its string constants) is in no data file."""
+    data = Path(__file__).resolve().parents[2] / "extract_chat" / "data"
+    said = set()
+    for path in data.glob("*.jsonl"):
+        for row in path.read_text(encoding="utf-8").splitlines():
+            if row.strip():
+                record = json.loads(row)
+                said.update(t["say"].lower() for t in record.get("turns", ()))
+                if "utterance" in record:
+                    said.add(record["utterance"].lower())
+    tree = ast.parse(Path(__file__).read_text(encoding="utf-8"))
+    ours = {n.value.lower() for n in ast.walk(tree) if isinstance(n, ast.Constant) and isinstance(n.value, str)}
+    assert len(ours) > 30 and len(said) > 1000
+    assert not sorted(ours & said)
