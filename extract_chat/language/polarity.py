@@ -88,6 +88,9 @@ _DEGREE_PAIR = (r"(?:too|so|way\s+too|far\s+too|overly|much\s+too)\s+(?!(?:fast|
 # negation around it does not flip it ("we haven't got all day" wants faster, "don't bump
 # the cup" and "it nearly knocked the cup over" both want further). Claimed first.
 # (pattern, axis, side)
+_OWNED = (r"(?:mouth|lips|face|chin|nose|cheek|plate|bowl|spoon|fork|cup|glass|hand|own)\b")
+"""What "her" / "him" own after "up to": "right up to her mouth" is a place, "it's up to her" a choice."""
+
 _IDIOMS: list[tuple[str, str | None, int]] = [
     # the speed said to be too high or too low: speed, not height ("the speed is way too high"
     # moved the path lower)
@@ -470,7 +473,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # "a down-to-earth request" describes (but "bring it down to earth" is lower)
     (r"down-to-earth|(?:(?<=\ba\s)|(?<=\bso\s)|(?<=\bvery\s)|(?<=\bquite\s)|(?<=\breally\s)|(?<=\bmore\s)|(?<=\bis\s)|"
      r"(?<='s\s)|^)down\s+to\s+earth(?=\s+[a-z]+(?:\s*[:,]|\s+(?:but|and)\b))|back\s+in\s+a\s+(?:sec|second|minute|moment|bit|jiffy|mo|tick|while)|"
-     r"(?:left|up)\s+(?:up\s+)?to\s+(?:me|you|us|him|her|them)\b|(?<=\bnowhere\s)near|far(?=\s+from\s+(?:\w+\s+)?\w+\s+enough\b)|(?:in\s+the\s+)?near\s+(?:future|term)|^far\s+out\b|far\s+out(?=\s*[,!.])|so\s+far(?=\s*(?:,|so\s+good|it'?s\b|things\b))|"
+     rf"(?:left|up)\s+(?:up\s+)?to\s+(?:me|you|us|him|her|them)\b(?!\s+{_OWNED})|"
+     r"(?<=\bnowhere\s)near|far(?=\s+from\s+(?:\w+\s+)?\w+\s+enough\b)|(?:in\s+the\s+)?near\s+(?:future|term)|^far\s+out\b|far\s+out(?=\s*[,!.])|so\s+far(?=\s*(?:,|so\s+good|it'?s\b|things\b))|"
      r"by\s+far|thus\s+far|as\s+far\s+as\s+(?:i|we|you|anyone)\b|far\s+and\s+away|"
      r"far\s+from\s+(?:it|perfect|ideal|good|great|done|over|finished|bad|obvious|the\s+(?:worst|best))\b|"
      # "far" as a degree: "far too much food", "far more", "far bigger" (the word after it says which way)
@@ -495,8 +499,11 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # holding back is restraint, not a way ("don't hold back, go faster" shifted forward)
      r"(?:hold|holds|holding|held)\s+back", None, 0, False),
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
-    (r"right\s+(?:up\s+to|next\s+to|by|now|away|there|here|above|over|against|into|before|after|past|through|across|"
-     r"along|around|under|beside|alongside|in\s+front|on\s+top|onto|at|"
+    # ("right" = all the way before a word of nearness, which is left to be read: "bring it right up to her
+    # mouth" is closer to the mouth; the place words below it swallows whole)
+    (r"right(?=\s+(?:up\s+to|up\s+close|up\s+against|into|onto)\b)|"
+     r"right\s+(?:next\s+to|against|beside|alongside|by|now|away|there|here|above|over|before|after|past|through|across|"
+     r"along|around|under|in\s+front|on\s+top|at|"
      # "right" = directly, before a place word: "right in my face", "right behind the cup", "right out over"
      r"in(?=\s+(?:the|my|your|his|her|our|their|its|front|between|there|here)\b)|inside|behind|below|beneath|underneath|"
      r"out(?=\s+(?:over|of|past|by|near|in|on|at|to|into|onto|beyond)\b)|off\s+(?:the|my|its)|close\s+to|near\s+(?:the|my|it)|"
@@ -530,7 +537,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # or with the praise after it: "keep it up, it's going great", "keep that up, nice work"
      r"keep\s+(?:it|that|this)\s+up(?=\s*[,.!]+\s*(?:it'?s\s+(?:going|looking)\s+(?:great|good|well|nicely)|you'?re\s+doing\s+(?:great|well|"
      r"fine)|(?:great|good|nice)\s+(?:work|job|going|stuff)|well\s+done|looking\s+(?:good|great)|brilliant|perfect|lovely|awesome)\b)|"
-     r"up\s+to\s+(?:you|me|them|him|her|us|date|scratch|par)\b|"
+     # ("right up to her mouth" is a place: "her" owns what follows)
+     rf"up\s+to\s+(?:you|me|them|him|her|us|date|scratch|par)\b(?!\s+{_OWNED})|"
      # a direction verb used as a noun, said to be something: "the sink is in the way", "sinks are full"
      r"(?:the|a|an|my|your|our|this|that|their)\s+(?:sink|drop|dip|rise|fall|climb|crash|bump|sag|descent|ascent)s?\s+"
      r"(?=(?:is|was|are|were|looks?|seems?|has|have|gets?|keeps?|sits?|stands?|feels?)\b)|"

@@ -166,7 +166,11 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"where\s+it\s+(?:lands|ends|stops|finishes)|land(?:s|ing)?\s+(?:a\s+bit|spot|point|further|closer|higher|lower|"
      r"left|right|to|on|next|near|by))\b"),
     ("pause", "pause, stop or wait along the way",
-     r"\b(?:paus\w*|wait(?:s|ing)?|hold\s+still|freez\w*|halt\w*|"
+     # (a person kept waiting is a complaint about slowness, no wait asked for: "he's been sat waiting, could it
+     # hurry", "keeps her waiting ages", "tired of waiting for each bite")
+     r"\b(?:paus\w*|(?<!\bbeen\s)(?<!\bsat\s)(?<!\bkept\s)(?<!\bleft\s)(?<!\bof\s)(?<!\bsitting\s)(?<!\bme\s)"
+     r"(?<!\bhim\s)(?<!\bher\s)(?<!\bus\s)(?<!\bthem\s)wait(?:s|ing)?(?!\s+(?:ages|forever|so\s+long|too\s+long|for\s+ages)\b)|"
+     r"hold\s+still|freez\w*|halt\w*|"
      # a stop said as an idiom: "stop dead when you reach it", "hit the brakes for good at the bowl"
      r"stop(?:s|ped|ping)?\s+dead|(?:come|comes|coming|bring\s+it)\s+to\s+a\s+(?:dead\s+|full\s+|complete\s+)?(?:stop|halt|standstill)|"
      r"(?:hit|slam|jam)s?\s+(?:on\s+)?the\s+brakes?\s+(?:for\s+good|completely|fully|and\s+stop)|"

@@ -72,3 +72,35 @@ def test_so_as_therefore_after_a_comma_is_no_complaint(matcher, demo):
 def test_a_rule_for_every_object_is_refused(matcher, demo, line):
     got = matcher.match(line, demo)
     assert got.features == () and got.reason == "unsupported", (ids(got), got.reason)
+
+
+@pytest.fixture(scope="module")
+def feeding():
+    return load_scene(ROOT / "scenes" / "feeding.json")
+
+
+@pytest.mark.parametrize("line", ["bring it right up to her mouth", "take the spoon right up to his mouth",
+                                  "come right up close to his mouth"])
+def test_right_as_all_the_way_before_a_word_of_nearness_is_no_side(matcher, feeding, line):
+    """"right up to her mouth" moved RIGHT: "up to her" was claimed as "it's up to her" (a
+    choice), which left "right" alone as a side."""
+    assert ids(matcher.match(line, feeding)) == ["obj_distance_decrease:mouth"]
+
+
+@pytest.mark.parametrize("line", ["it's up to her", "leave it up to him, he knows best"])
+def test_up_to_her_as_a_choice_stays_no_direction(matcher, feeding, line):
+    assert ids(matcher.match(line, feeding)) == []
+
+
+@pytest.mark.parametrize("line", ["he's been sat waiting, could it hurry a little",
+                                  "she's been waiting forever for each bite, faster please"])
+def test_a_person_kept_waiting_is_no_wait_asked_for(matcher, feeding, line):
+    got = matcher.match(line, feeding)
+    assert got.reason != "unsupported", got.unsupported
+    assert ids(got) == ["speed_increase"]
+
+
+@pytest.mark.parametrize("line", ["wait a bit above his mouth", "go up and wait there", "keep waiting near the bowl"])
+def test_a_wait_asked_for_is_still_refused(matcher, feeding, line):
+    got = matcher.match(line, feeding)
+    assert got.features == () and got.reason == "unsupported"
