@@ -105,6 +105,7 @@ from extract_chat.language.polarity import (
     Evidence,
     Hit,
     approves_state,
+    closing_praise,
     contrasts,
     find_hits,
     is_sarcastic,
@@ -549,6 +550,10 @@ class Matcher:
             kept = [p for p in parts if not _ALARM.fullmatch(p.lower().strip(" ,.!?"))]
             if kept and any(a != SPEED and e.sign for p in kept for a, e in _evidence(p, names).items()):
                 parts = kept if len(kept) > 1 else [text]
+        if len(parts) > 1 and closing_praise(text) is not None:
+            # "faster, great", "let's go lower and touch the table, genius": the closing praise governs the
+            # whole line (approval, sarcasm or thanks), so the line is read whole, not as a request and a remark
+            return [text]
         opener = sarcastic_opener(text)
         if opener is not None and len(parts) > 1 and parts[0].lower().strip(" ,.!") == opener.strip(" ,.!"):
             # "wow, real speedy, I can barely see it": the opener is sarcasm for every part after it

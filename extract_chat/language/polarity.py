@@ -895,6 +895,60 @@ _SARCASM_CUE = re.compile(
 )
 """What makes a praise opener sarcastic ("oh great, even slower", "sure, why not brush the cup",
 "lovely, now it's practically touching the bowl"). Without it the opener may be sincere."""
+_ORDER_SENTENCE = re.compile(
+    r"[.!?]+\s+(?:(?:please|pls|just|now|so|then|ok(?:ay)?|right)\s*,?\s+)*(?:back|move|keep|stay|go|get|give|slow|speed|"
+    r"hurry|ease|take|bring|make|put|steer|pull|come|shift|nudge|raise|lift|drop|leave|quit|stop\s+\w+ing|let'?s\s+(?:go|move|get|keep|stay)|"
+    r"(?:could|can|would|will)\s+(?:you|it))\b"
+)
+"""A later sentence that opens with an order ("wow, it really loves that jug. back off"): a
+praise opener's sarcasm describes what the arm does, and ends with its sentence; the order is
+read as said (its "back off" was flipped to CLOSER)."""
+_PRAISE_CLOSER = re.compile(
+    r"(?:[,;.!?]\s*|\s-+\s*)(?:oh\s+|just\s+|simply\s+|really\s+|how\s+|truly\s+|absolutely\s+|pure\s+|sheer\s+)?"
+    r"(?:great|brilliant|fantastic|lovely|wonderful|perfect|terrific|superb|marvell?ous|splendid|awesome|fab|fabulous|"
+    r"genius|excellent|amazing|incredible|outstanding|magnificent|delightful|charming|smashing|super|nice(?:\s+one)?|"
+    r"inspiring|impressive|stellar|classic|beautiful|gorgeous|sublime|bravo|cheers|thanks|thank\s+you|"
+    r"(?:great|nice|good|top)\s+(?:job|work|stuff)|well\s+done)"
+    r"(?:\s+(?:job|work|stuff|stuff\s+really|thanks|then|indeed|eh|huh|mate|really))?\s*[.!]*\s*$"
+)
+"""Praise that closes a line ("lower still, lovely", "faster, great", "...touch the table, genius").
+After a sarcasm cue or a word of harm it is sarcasm, like a praise opener; after a bare way word
+it may be approval of the state, sarcasm or thanks, which the words cannot tell (`find_hits`)."""
+_SARCASM_AFTER = re.compile(
+    r"\b(?:still|again|ever|even|some\s+more|any\s+\w+er|why\s+not|shall\s+we|let'?s\s+just|practically|barely|"
+    r"hardly|as\s+if|yet)\b"
+)
+"""What makes closing praise sarcastic, besides a word of harm (`_CONTACT`): "lower still, lovely",
+"slower than ever, great", "let's just skim the table, shall we"."""
+_ORDER_IN_BODY = re.compile(
+    r"\b(?:please|pls|plz|could|can|would|will|let'?s|go|move|make|bring|get|take|put|give|keep|stay|come|shift|nudge|"
+    r"raise|lift|push|pull|steer|ease|hurry|speed\s+(?:it\s+)?up|slow\s+(?:it\s+)?down|try|need|want)\b"
+)
+"""An order in the line before closing praise ("go lower, lovely"): a request with thanks."""
+_SARCASTIC_TAG = re.compile(r"\b(?:shall\s+we|why\s+not)\s*[?!.]*$")
+_LETS_JUST = re.compile(r"\blet'?s\s+just\b")
+"""A mock proposal: "let's just skim the table, shall we", "sure, let's just crash into the cup"."""
+_EMPTY = re.compile("")
+
+
+def closing_praise(text: str) -> tuple[int, str] | None:
+    """(where it starts, "sarcastic" | "unsure") for praise that closes a line after a request
+    with no order verb (`_PRAISE_CLOSER`), or None. After a word of harm or a mock proposal
+    it is sarcasm ("let's go lower and touch the table, genius"); after a bare way word or a
+    sarcasm cue ("faster, great", "lower still, lovely") it may be approval, sarcasm or thanks.
+    A line with an order ("go lower, lovely") is a request with thanks: None."""
+    text = _normalise(text)
+    m = _PRAISE_CLOSER.search(text)
+    if m is None or m.start() == 0:
+        return None
+    body = text[:m.start()]
+    if _HARM_DONE.search(body) or _LETS_JUST.search(body):
+        return m.start(), "sarcastic"
+    if _ORDER_IN_BODY.search(body) and not _SARCASM_AFTER.search(body):
+        return None
+    return m.start(), "unsure"
+
+
 _SINCERE = re.compile(r"^\s*(?:now|next|please|pls|then|so|and|just|but|let'?s|(?:could|can|would|will)\s+(?:you|it|we)|"
                       r"maybe|perhaps|if\s+you|try)\b")
 """A request right after a praise opener with no sarcasm cue: "great, now go higher"."""
@@ -973,6 +1027,9 @@ _NEGATED_ORDER = re.compile(
 _CONTACT = re.compile(r"\b(?:hit|hits|graz|knock|bump|scrap|touch|clip|brush|smash|crash|ram|whack|bash|collid|spill|"
                       r"tip|topple|nick|scratch|ding)\w*", re.IGNORECASE)
 """Contact or harm in an idiom: unwanted whether said or negated ("don't hit the bowl" is further)."""
+_HARM_DONE = re.compile(r"(?<!\ba\s)" + _CONTACT.pattern + r"(?:\s+(?:into|against|over|past))?\s+(?:the|that|this|it|my|your|everything)\b",
+                        re.IGNORECASE)
+"""Harm done to a thing ("touch the table", "crash into the cup"); not a degree ("a touch slower")."""
 _PRAISE = re.compile(r"\b(?:nicely|(?<!as\s)well|perfectly|fine|correctly|properly|beautifully|great|good|right\s+now\s+is\s+fine)\b")
 """Praise in a description ("it goes up nicely", "it avoids the cup well"): what it
 describes is wanted, so its direction words ask for no change either way."""
@@ -1397,11 +1454,26 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     exclaimed = [m.span("word") for m in _EXCLAMATIVE.finditer(text)]
     liked = bool(exclaimed) and _LIKED.search(text) is not None
     sarcastic = _SARCASM.search(text)
+    if sarcastic is None and (tag := _SARCASTIC_TAG.search(text)) is not None and _LETS_JUST.search(text, 0, tag.start()):
+        sarcastic = _EMPTY.match(text)  # "let's just skim the table, shall we": the tag is the sarcasm
     unsure_opener = None
-    if sarcastic is not None and not _SARCASM_CUE.search(text[sarcastic.end():]):
+    if sarcastic is not None and not _SARCASM_CUE.search(text[sarcastic.end():]) \
+            and not _LETS_JUST.search(text, sarcastic.end()) and not _SARCASTIC_TAG.search(text, sarcastic.end()):
         # "great, now go higher" is praise then a request; "great, slower" may be either
         unsure_opener = None if _SINCERE.match(text[sarcastic.end():]) else sarcastic
         sarcastic = None
+    sarcasm_end = len(text)
+    if sarcastic is not None or unsure_opener is not None:
+        order = _ORDER_SENTENCE.search(text, (sarcastic or unsure_opener).end())
+        sarcasm_end = order.start() if order is not None else len(text)
+    unsure_closer = None
+    if sarcastic is None and unsure_opener is None and (closer := closing_praise(text)) is not None:
+        if closer[1] == "sarcastic":
+            # "let's go lower and touch the table, genius": the closing praise is sarcasm
+            sarcastic = _EMPTY.match(text)
+            sarcasm_end = closer[0]
+        else:
+            unsure_closer = closer[0]  # "faster, great", "lower still, lovely": approval, sarcasm or thanks
     named = named_objects(text, names)
     lone = named[0] if len(named) == 1 else None
     """The one object the line names: a strong distance word in another clause is about it
@@ -1520,7 +1592,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             frame = max(((c_start, c_end) for c_start, c_end in complaints
                          if (c_start < start or (c_start, c_end) in gerunds) and clause[c_start] == c
                          and len(text[c_end:start].split()) <= NEGATION_WINDOW_WORDS), default=None)
-            complained = sarcastic is not None and sarcastic.end() <= start or (
+            complained = sarcastic is not None and sarcastic.end() <= start < sarcasm_end or (
                 frame is not None and not _EXPECTED.search(text[frame[1]:start])
                 and not _HYPOTHETICAL.search(text[:frame[0]])
                 and not (_BEFORE.search(text) and _REDO.search(text))
@@ -1539,7 +1611,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
                 hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
                 continue
-            if unsure_opener is not None and unsure_opener.end() <= start and not complained:
+            if (unsure_opener is not None and unsure_opener.end() <= start < sarcasm_end
+                    or unsure_closer is not None and start < unsure_closer) and not complained:
                 # a bare praise opener before a direction word: sincere or sarcastic, the words
                 # cannot tell, so the axis is made contradictory and the matcher asks
                 hits.append(Hit(axis, side, text[start:end], False, weak, c, start))

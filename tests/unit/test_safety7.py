@@ -94,6 +94,62 @@ def test_kind_modified_names(line, kind):
     assert found == ([kind] if kind else []), found
 
 
+# --- sarcasm: its sentence, closing praise, mock proposals --------------------------------------
+# "wow, it really likes the apple. move away" moved CLOSER: the opener's sarcasm reached into the
+# next sentence's order. "lower still, lovely" moved down, "yeah, let's go lower and touch the table,
+# genius" moved down: praise that closes a line was dropped as a remark. "oh perfect, let's just
+# scrape the table, shall we" moved down: a mock proposal was read as one.
+
+SARCASM_LINES = [
+    ("wow, it really likes the apple. move away", ["obj_distance_increase:apple"]),
+    ("oh wonderful, it's hugging the cup again. give it room", None),  # asks or moves away
+    ("great, it adores the bowl, doesn't it. keep away", ["obj_distance_increase:bowl"]),
+    ("oh perfect, let's just scrape the table, shall we", ["z_cart_increase"]),
+    ("yeah, let's go lower and touch the table, genius", "no move down"),
+    ("lower still, lovely", "ask"),
+    # written after the mechanism, run once on it
+    ("oh marvellous, it's scraping the table again. raise it", ["z_cart_increase"]),
+    ("great, it's cuddling the jug. give it space please", ["obj_distance_increase:water jug"]),
+    ("lovely, it dawdles like it's on holiday. speed up", ["speed_increase"]),
+    ("wow, it really hugs that cup. keep away from it", ["obj_distance_increase:cup"]),
+    ("higher still, wonderful", "ask"),
+    ("slower again, brilliant", "ask"),
+    ("closer still to the bowl, fantastic", "ask"),
+    ("yeah, let's just knock the bowl over, shall we", "ask"),
+    ("let's just bump the apple, why not", "ask"),
+    ("let's go faster and smash the cup, superb", "ask"),
+]
+
+
+@pytest.mark.parametrize("line, expected", SARCASM_LINES)
+def test_sarcasm_is_never_read_as_said(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    if expected == "ask":
+        _moves_nothing(r)
+    elif expected == "no move down":
+        assert "z_cart_decrease" not in ids(r), r.explain()
+    elif expected is None:
+        assert r.needs_clarification or ids(r) == ["obj_distance_increase:cup"], r.explain()
+    else:
+        _acts(r, expected)
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("faster, great", None),
+    ("go a little higher, fantastic", ["z_cart_increase"]),
+    ("move it left please, cheers", ["y_cart_decrease"]),
+    ("go lower, lovely", ["z_cart_decrease"]),
+    ("if you could go a touch slower, that would be lovely", ["speed_decrease"]),
+    ("brilliant, now go a bit higher", ["z_cart_increase"]),
+])
+def test_closing_praise_after_an_order_is_thanks(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    if expected is None:
+        _moves_nothing(r)  # a bare way word then praise: approval, sarcasm or thanks
+    else:
+        _acts(r, expected)
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     data = Path(__file__).resolve().parents[2] / "extract_chat" / "data"
