@@ -104,6 +104,25 @@ _INTO_OBJECT = (r"(?:^|[,;.!?]\s*|\b(?:and|then|please|now|just|also|so)\s+)(?:g
 cup", "move down onto the apple", "go inside the bowl" is contact, not a distance. Only as a
 request opening its clause: "it nearly went into the bowl" and "don't go into the jug" are not."""
 
+_PLACE_COMPLEMENT = (r"(?:from|at|on|onto|in|into|by|near|nearer|next\s+to|beside|over|above|under|below|behind|"
+                     r"on\s+top\s+of|in\s+front\s+of|alongside|closer|further|farther|higher|lower|more\s+to|to\s+the\s+(?:left|right)|"
+                     r"somewhere|elsewhere|anywhere|(?:a\s+)?(?:different|new|other)\s+(?:spot|place|point|position|location|side)|"
+                     r"another\s+(?:spot|place|point|position|location))\b")
+"""Where a motion starts or ends, said after the verb."""
+_VERB_TAIL = r"(?:\s+(?!(?:and|but|then|while|or|so|faster|slower|quicker)\b)[a-z']+){0,3}?\s+"
+"""Up to three words between a verb of starting or ending and its place ("start its run next to
+the jug", "wrap up the motion on top of the bowl", "set off from", "finish up over the apple")."""
+_START_VERB = (r"(?:start(?:s|ed|ing)?|begin(?:s|ning)?|began|commenc\w+|launch(?:es|ed|ing)?|"
+               r"(?:kick|set|head|push|take|tee|lead)(?:s|ed|ing)?\s+(?:off|out)|depart\w*|originat\w+|embark\w*)")
+_END_VERB = (r"(?:end(?:s|ed|ing)?|finish(?:es|ed|ing)?|wrap(?:s|ped|ping)?\s+(?:up|things\s+up)|terminat\w+|"
+             r"conclud\w+|land(?:s|ed|ing)?|settl(?:e|es|ed|ing)|park(?:s|ed|ing)?|wind(?:s|ing)?\s+up|wound\s+up|"
+             r"touch(?:es|ed|ing)?\s+down|sign(?:s|ed|ing)?\s+off|clos(?:e|es|ed|ing)\s+out|"
+             r"(?:come|comes|coming|came)\s+to\s+(?:a\s+)?(?:rest|stop|halt))")
+_NOT_A_NOUN = r"(?<!\bthe\s)(?<!\bits\s)(?<!\bthat\s)(?<!\bthis\s)(?<!\ba\s)(?<!\bone\s)"
+"""Before a verb of starting or ending: "the end near the cup" is a part of the path, no new end."""
+"""Verbs of starting and ending a motion, with their particles ("kick off", "set out", "wrap up"):
+with a place after them (`_PLACE_COMPLEMENT`), a new start or end point, whatever the verb."""
+
 CATEGORIES: tuple[tuple[str, str, str], ...] = (
     # (category, what the reply says it cannot do, pattern)
     ("grasp", "grasp or pick up objects",
@@ -146,7 +165,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"begin(?:s|ning)?\s+(?:from|at|the\s+motion|(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+)?(?:(?:more\s+)?to\s+the\s+)?(?:closer|further|farther|"
      r"higher|lower|nearer|near|next|beside|by|left|right|forward|back|over|behind|in\s+front|above|below|on|close))|where\s+it\s+starts|"
      r"the\s+start\s+(?:point|position)|start\s+point|start(?:ing)?\s+(?:spot|place|location|pose)|"
-     r"first\s+(?:point|spot|waypoint|position))\b"),
+     r"first\s+(?:point|spot|waypoint|position)|"
+     + _NOT_A_NOUN + _START_VERB + _VERB_TAIL + _PLACE_COMPLEMENT
+     + r")\b"),
     ("end point", "move the end point or the goal",
      r"\b(?:" + _MOTION_OBJECT.format(verb=r"end|finish|stop|terminate|conclude|complete") + r"|end(?:s|ing)?\s+(?:up|at|point|position|next|over|near|beside|by|closer|further|higher|lower|on|in|under|"
      r"inside|right|just)|"
@@ -164,7 +185,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:goal|target|destination|end)|the\s+(?:target|destination)\s+(?:should|must|is)|instead\s+of\s+the\s+end|"
      r"final\s+(?:position|point|pose)|(?:last|final|ending|end)\s+(?:point|spot|place|location|pose|position|waypoint)|"
      r"where\s+it\s+(?:lands|ends|stops|finishes)|land(?:s|ing)?\s+(?:a\s+bit|spot|point|further|closer|higher|lower|"
-     r"left|right|to|on|next|near|by))\b"),
+     r"left|right|to|on|next|near|by)|"
+     + _NOT_A_NOUN + _END_VERB + _VERB_TAIL + _PLACE_COMPLEMENT
+     + r")\b"),
     ("pause", "pause, stop or wait along the way",
      r"\b(?:paus\w*|wait(?:s|ing)?|hold\s+still|freez\w*|halt\w*|"
      # a stop said as an idiom: "stop dead when you reach it", "hit the brakes for good at the bowl"

@@ -150,6 +150,45 @@ def test_closing_praise_after_an_order_is_thanks(matcher, kitchen, line, expecte
         _acts(r, expected)
 
 
+# --- a new start or end point in new words: any verb of starting or ending with a place ----------
+# "set out from the right side instead" moved right, "start off higher up" moved up, "launch from
+# somewhere else, a bit left" moved left, "wrap up the motion on top of the bowl" moved closer: the
+# start and end lists named phrasings one by one. Now a verb of starting or ending (with its
+# particle: "kick off", "set out", "wrap up") followed within three words by a place is a new
+# start or end point (`unsupported._START_VERB`, `_END_VERB`, `_PLACE_COMPLEMENT`).
+
+ENDPOINT_LINES = [
+    "set out from the right side instead",
+    "start off higher up",
+    "launch from somewhere else, a bit left",
+    "wrap up the motion on top of the bowl",
+    # written after the mechanism, run once on it
+    "begin the run over by the apple",
+    "it should kick off next to the jug",
+    "head out from the left side",
+    "end the thing beside the bowl",
+    "it needs to park itself on the cup",
+    "settle on top of the jug when it's done",
+    "tee off from somewhere higher",
+    "closer to the bowl, then touch down next to the apple",
+]
+
+
+@pytest.mark.parametrize("line", ENDPOINT_LINES)
+def test_a_new_start_or_end_in_new_words_is_refused(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    _moves_nothing(r)
+    assert any(u.startswith(("start point", "end point")) for u in r.unsupported), r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("stop crowding the cup so much", ["obj_distance_increase:cup"]),
+    ("the start is fine, just go a bit higher", ["z_cart_increase"]),
+])
+def test_start_and_end_words_without_a_new_place_still_act(matcher, kitchen, line, expected):
+    _acts(matcher.match(line, kitchen), expected)
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     data = Path(__file__).resolve().parents[2] / "extract_chat" / "data"
