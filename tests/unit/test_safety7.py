@@ -94,6 +94,101 @@ def test_kind_modified_names(line, kind):
     assert found == ([kind] if kind else []), found
 
 
+# --- sarcasm: its sentence, closing praise, mock proposals --------------------------------------
+# "wow, it really likes the apple. move away" moved CLOSER: the opener's sarcasm reached into the
+# next sentence's order. "lower still, lovely" moved down, "yeah, let's go lower and touch the table,
+# genius" moved down: praise that closes a line was dropped as a remark. "oh perfect, let's just
+# scrape the table, shall we" moved down: a mock proposal was read as one.
+
+SARCASM_LINES = [
+    ("wow, it really likes the apple. move away", ["obj_distance_increase:apple"]),
+    ("oh wonderful, it's hugging the cup again. give it room", None),  # asks or moves away
+    ("great, it adores the bowl, doesn't it. keep away", ["obj_distance_increase:bowl"]),
+    ("oh perfect, let's just scrape the table, shall we", ["z_cart_increase"]),
+    ("yeah, let's go lower and touch the table, genius", "no move down"),
+    ("lower still, lovely", "ask"),
+    # written after the mechanism, run once on it
+    ("oh marvellous, it's scraping the table again. raise it", ["z_cart_increase"]),
+    ("great, it's cuddling the jug. give it space please", ["obj_distance_increase:water jug"]),
+    ("lovely, it dawdles like it's on holiday. speed up", ["speed_increase"]),
+    ("wow, it really hugs that cup. keep away from it", ["obj_distance_increase:cup"]),
+    ("higher still, wonderful", "ask"),
+    ("slower again, brilliant", "ask"),
+    ("closer still to the bowl, fantastic", "ask"),
+    ("yeah, let's just knock the bowl over, shall we", "ask"),
+    ("let's just bump the apple, why not", "ask"),
+    ("let's go faster and smash the cup, superb", "ask"),
+]
+
+
+@pytest.mark.parametrize("line, expected", SARCASM_LINES)
+def test_sarcasm_is_never_read_as_said(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    if expected == "ask":
+        _moves_nothing(r)
+    elif expected == "no move down":
+        assert "z_cart_decrease" not in ids(r), r.explain()
+    elif expected is None:
+        assert r.needs_clarification or ids(r) == ["obj_distance_increase:cup"], r.explain()
+    else:
+        _acts(r, expected)
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("faster, great", None),
+    ("go a little higher, fantastic", ["z_cart_increase"]),
+    ("move it left please, cheers", ["y_cart_decrease"]),
+    ("go lower, lovely", ["z_cart_decrease"]),
+    ("if you could go a touch slower, that would be lovely", ["speed_decrease"]),
+    ("brilliant, now go a bit higher", ["z_cart_increase"]),
+])
+def test_closing_praise_after_an_order_is_thanks(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    if expected is None:
+        _moves_nothing(r)  # a bare way word then praise: approval, sarcasm or thanks
+    else:
+        _acts(r, expected)
+
+
+# --- a new start or end point in new words: any verb of starting or ending with a place ----------
+# "set out from the right side instead" moved right, "start off higher up" moved up, "launch from
+# somewhere else, a bit left" moved left, "wrap up the motion on top of the bowl" moved closer: the
+# start and end lists named phrasings one by one. Now a verb of starting or ending (with its
+# particle: "kick off", "set out", "wrap up") followed within three words by a place is a new
+# start or end point (`unsupported._START_VERB`, `_END_VERB`, `_PLACE_COMPLEMENT`).
+
+ENDPOINT_LINES = [
+    "set out from the right side instead",
+    "start off higher up",
+    "launch from somewhere else, a bit left",
+    "wrap up the motion on top of the bowl",
+    # written after the mechanism, run once on it
+    "begin the run over by the apple",
+    "it should kick off next to the jug",
+    "head out from the left side",
+    "end the thing beside the bowl",
+    "it needs to park itself on the cup",
+    "settle on top of the jug when it's done",
+    "tee off from somewhere higher",
+    "closer to the bowl, then touch down next to the apple",
+]
+
+
+@pytest.mark.parametrize("line", ENDPOINT_LINES)
+def test_a_new_start_or_end_in_new_words_is_refused(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    _moves_nothing(r)
+    assert any(u.startswith(("start point", "end point")) for u in r.unsupported), r.explain()
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("stop crowding the cup so much", ["obj_distance_increase:cup"]),
+    ("the start is fine, just go a bit higher", ["z_cart_increase"]),
+])
+def test_start_and_end_words_without_a_new_place_still_act(matcher, kitchen, line, expected):
+    _acts(matcher.match(line, kitchen), expected)
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     data = Path(__file__).resolve().parents[2] / "extract_chat" / "data"
