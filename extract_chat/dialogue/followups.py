@@ -102,6 +102,9 @@ def normalise(text: str) -> str:
     and "nah" / "nope" are "no"."""
     text = strip_discourse(text)[0].lower().replace("\u2019", "'")
     text = re.sub(r"^\s*(?:nah|nope|naw|nay)\b", "no", text)
+    # praise before a follow-up: "good, a bit more", "perfect, now the other way" (praise alone is an ack)
+    text = re.sub(r"^\s*(?:(?:good|great|perfect|nice|lovely|cool|brilliant|excellent|awesome|better|sweet)\s*[,.!]+\s*)+"
+                  r"(?=[a-z])", "", text)
     # "can you do it again?", "could you undo that please": the request inside the question
     text = re.sub(r"^\s*(?:(?:can|could|would|will)\s+(?:you|u)|(?:can|could)\s+we)\s+(?:please\s+|pls\s+)?", "", text)
     text = re.sub(r"(?!(?<=\d)[.,](?=\d))[,.!?;:()\"]+", " ", text)
@@ -180,7 +183,7 @@ def history_word(text: str) -> str | None:
 
 # --- acknowledgements ---------------------------------------------------------------
 
-_ACK_CORE = {"thanks", "thank", "cheers", "ta", "perfect", "great", "good", "nice", "lovely", "fine", "excellent",
+_ACK_CORE = {"thanks", "thank", "thx", "thnx", "thanx", "ty", "tysm", "cheers", "ta", "perfect", "great", "good", "nice", "lovely", "fine", "excellent",
              "cool", "brilliant", "awesome", "wonderful", "exactly", "enough", "better", "works", "worked", "done",
              "ok", "okay", "alright", "yes", "yep", "spot", "super", "fantastic", "sweet", "neat", "right"}
 _ACK_WORDS = _ACK_CORE | {"that", "that's", "thats", "it", "is", "it's", "looks", "look", "you", "very", "much", "so",

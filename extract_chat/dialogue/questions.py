@@ -196,11 +196,21 @@ def ask_again(pending: Clarify, answer: ClarifyAnswer, scene) -> tuple[Clarify, 
     return replace(pending, result=result, options=answer.options), text
 
 
+def _named_by_modifier(text: str, names: Sequence[str]) -> list[str]:
+    """"the water one" for the water jug: a word of one name (not its head noun) before "one"
+    names that object when it is in no other name; [] otherwise."""
+    m = re.search(r"\b([a-z]+)\s+one\b", text.lower())
+    if m is None or m.group(1) in ("the", "a", "that", "this", "which", "other", "first", "last", "same", "no", "any"):
+        return []
+    fits = [n for n in names if m.group(1) in n.lower().split()[:-1]]
+    return fits if len(fits) == 1 else []
+
+
 def option_by_words(text: str, options: Sequence[Feature], object_names: Sequence[str]) -> Feature | None:
     """The one option the answer's direction and object words fit ("right", "further",
     "away from it", "the cup"), or None when they fit none or several."""
     names = list(object_names) or [o.object.name for o in options if o.object is not None]
-    named = named_objects(text, names)
+    named = named_objects(text, names) or _named_by_modifier(text, names)
     pool = [o for o in options if o.object is not None and o.object.name in named] if named else list(options)
     if named and not pool:
         return None

@@ -9,9 +9,11 @@ from __future__ import annotations
 
 import re
 
-YES = frozenset({"yes", "y", "yeah", "yep", "sure", "ok", "okay", "correct", "right", "please", "yes please",
-                 "do it"})
-NO = frozenset({"no", "n", "nope", "none", "neither", "none of them", "no thanks", "wrong", "not that"})
+YES = frozenset({"yes", "y", "yeah", "yep", "yup", "ya", "yea", "yh", "sure", "ok", "okay", "k", "kk", "correct",
+                 "right", "please", "pls", "yes please", "yes pls", "do it"})
+NO = frozenset({"no", "n", "nope", "nah", "naw", "nay", "no way", "nope nope", "none", "neither", "none of them",
+                "none of those", "none of these", "neither of them", "neither of those", "no thanks", "no thank you",
+                "wrong", "not that", "not those", "not that one", "no no"})
 CANCEL = frozenset({"cancel", "never mind", "nevermind", "forget it", "stop", "skip"})
 ORDINALS = {"first": 1, "second": 2, "third": 3, "1st": 1, "2nd": 2, "3rd": 3, "one": 1, "two": 2, "three": 3}
 

@@ -154,3 +154,55 @@ def test_come_on_move_it_is_still_faster(new_session):
     s = new_session()
     r = s.handle("come on, move it")
     assert r.kind == "applied" and "faster" in r.text, r.text
+
+
+# --- answers to its own questions (the lead's second probe, 25 conversations: 7 failed) -------------
+
+@pytest.mark.parametrize("no", ["nah", "naw", "no thank you"])
+def test_no_in_other_words_declines_an_offer(new_session, no):
+    s = new_session()
+    assert s.handle("go up and pause there").kind == "question"
+    r = s.handle(no)
+    assert r.kind == "info" and "left the motion as it is" in r.text, r.text
+    assert s.current is s.initial
+
+
+@pytest.mark.parametrize("none", ["none of those", "neither of them"])
+def test_none_of_those_asks_for_other_words(new_session, none):
+    s = new_session()
+    assert s.handle("shift it").kind == "question"
+    r = s.handle(none)
+    assert r.kind == "question" and "other words" in r.text, r.text
+
+
+@pytest.mark.parametrize("thanks", ["thx", "ty", "thnx"])
+def test_thanks_in_texting_is_an_acknowledgement(new_session, thanks):
+    s = new_session()
+    s.handle("go up")
+    r = s.handle(thanks)
+    assert r.kind == "info" and r.text.startswith("Good"), r.text
+
+
+def test_praise_before_a_follow_up_is_read_past(new_session):
+    s = new_session()
+    start = _end(s)
+    s.handle("go up")
+    once = _end(s)[2] - start[2]
+    r = s.handle("good, a bit more")
+    assert r.kind == "applied", r.text
+    assert _end(s)[2] - start[2] > 1.4 * once
+
+
+@pytest.mark.parametrize("line", ["perfect, now left", "great, then down a touch"])
+def test_praise_then_a_bare_way_word_is_a_request(new_session, line):
+    s = new_session()
+    s.handle("go up")
+    r = s.handle(line)
+    assert r.kind == "applied", r.text
+
+
+def test_the_modifier_one_names_the_object_asked_about(new_session):
+    s = new_session()
+    assert s.handle("move closer to the thing").kind == "question"
+    r = s.handle("the water one")
+    assert r.kind == "applied" and "water jug" in r.text, r.text
