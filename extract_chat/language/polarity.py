@@ -89,6 +89,31 @@ _DEGREE_PAIR = (r"(?:too|so|way\s+too|far\s+too|overly|much\s+too)\s+(?!(?:fast|
 # the cup" and "it nearly knocked the cup over" both want further). Claimed first.
 # (pattern, axis, side)
 _IDIOMS: list[tuple[str, str | None, int]] = [
+    # near misses by part of speech, claimed first so no direction reads their words:
+    # - a side word between a possessive and a noun is an adjective of the speaker's world: "my upper back
+    #   aches", "her right knee is bad", "my left hand is full" (they moved the path up, down, left); "to my
+    #   left", "on her right" stay ways (a preposition before the possessive)
+    (r"(?<!\bto\s)(?<!\bon\s)(?<!\bat\s)(?<!\btowards\s)(?<!\bfrom\s)(?<!\bby\s)(?<!\boff\s)(?<!\bof\s)"
+     r"(?:my|your|his|her|our|their)\s+(?:upper|lower|left|right|top|bottom|front|back|rear|high|low)(?:-hand(?:ed)?)?\s+"
+     r"(?!(?:side|bit|a|and|or|but|then|more|less|please|now|too|again|of|so|enough|instead|than|hand\s+side)\b)[a-z]{3,}"
+     r"|(?:^|(?<=[,;:.!?]\s))(?:my|our)\s+(?:upper\s+|lower\s+)?back(?=\s+(?:is|was|hurts?|aches?|ache[sd]|'s|has|have|feels?|kills?|"
+     r"pain|problem|issue|trouble|went|gave|won'?t|can'?t|isn'?t|doesn'?t)\b)", None, 0),
+    # - "left" as the past of "leave" after a person at the start of a clause ("my flatmate left for the
+    #   airport", "the guests left early"), or opening a line before a possessive ("left my keys somewhere")
+    (r"(?:^|(?<=[,;:.!?]\s))(?:(?:i|he|she|they|we|everyone|everybody|someone|somebody|nobody)|(?:my|our|his|her|their|the)\s+"
+     r"(?!(?:arm|robot|path|motion|movement|gripper|tool|hand|spoon|thing|trajectory|route)\b)[a-z]+)\s+(?:just\s+|already\s+|finally\s+)?"
+     r"left(?=\s+(?:for|early|late|home|work|school|already|yesterday|today|earlier|ages|without|with|us|me|him|her|them|town|"
+     r"the\s+(?:room|house|building|office|party|kitchen|lab)|$)|\s*[,.;!?])"
+     r"|(?:^|(?<=[,;:.!?]\s))left\s+(?=(?:my|his|her|our|their|your)\s)", None, 0),
+    # - "a lift" as a ride ("I need a lift home later", "can I get a lift to the station"), "the lift" as the elevator
+    (r"(?:a|the)\s+lift(?=\s+(?:home|into\s+town|to\s+(?:the\s+)?(?:station|airport|shop|shops|office|work|school|party|"
+     r"hospital|town|city|pub|gym|house|doctor'?s|dentist)|back\s+home|later|tonight|tomorrow)\b)|"
+     r"(?:give|gave|giving|gives|get|got|getting|need|needs|want|wants|offer\w*|catch|cadge|bum)\s+(?:me|us|him|her|them|you)\s+a\s+lift|"
+     r"the\s+lift(?=\s+(?:is|was|isn'?t|wasn'?t|broke|came|went|doors?|button)\b)", None, 0),
+    # - "pull up" as stopping, short of a thing ("it pulls up just short of the jug" moved DOWN): no height,
+    #   and no distance the words can tell (it asks)
+    (r"pull(?:s|ed|ing)?\s+up\s+(?:(?:a\s+(?:bit|little|tad|touch|fair\s+bit)|just|well|way|rather|slightly|too)\s+)?"
+     r"(?:short|shy|early|before|ahead)\b", None, 0),
     # the speed said to be too high or too low: speed, not height ("the speed is way too high"
     # moved the path lower)
     (r"(?:speed|pace|velocity|tempo|feed\s*rate|rate|rpm|throughput)\s*(?:is|'s|feels|seems|looks|was)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|"
@@ -222,7 +247,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?:dial|turn|wind|bring|knock|take|ease|tone|notch|crank|ramp|pull|roll)\s+(?:the\s+|its\s+|that\s+|your\s+)?"
      r"(?:speed|pace|tempo|velocity|feed\s*rate|rate)\s+(?:right\s+)?(?:back|down)|"
      # "back the feed rate off a touch" moved BACK
-     r"back\s+(?:the\s+|its\s+|that\s+)?(?:speed|pace|tempo|velocity|feed\s*rate|rate|throttle|gas)\s+off|"
+     r"back\s+(?:the\s+|its\s+|that\s+)?(?:speed|pace|tempo|velocity|feed(?:\s*rate)?|rate|throttle|gas|revs|rpms?|power|motor)"
+     r"\s+(?:(?:right|a\s+(?:bit|little|touch|tad|notch))\s+)?off|"
      r"back\s+off\s+(?:on\s+)?(?:the\s+)?(?:speed|pace|throttle|gas|feed\s*rate)|hold(?:ing)?\s+(?:it\s+|yourself\s+|things\s+)?back"
      r"(?!(?:\s+(?:a|bit|little|touch|tad|slightly|way|lot|more|further|much|well|some))*\s+(?:to|towards|toward|from|of|at|off)\b)"
      r"|(?:like\s+)?a\s+bull\s+in\s+a\s+china\s+shop", SPEED, -1),

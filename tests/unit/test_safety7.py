@@ -189,6 +189,59 @@ def test_start_and_end_words_without_a_new_place_still_act(matcher, kitchen, lin
     _acts(matcher.match(line, kitchen), expected)
 
 
+# --- near misses by part of speech: a side word as an adjective, "left" as a verb, "a lift" as a ride --
+# "my lower back is killing me, go slower" also moved down and back, "left my phone in the car" moved
+# left, "he needs a lift home" moved up, "it pulls up just short of the jug" moved down, "back the revs
+# off a bit" moved back. The words are claimed before any direction reads them (`polarity._IDIOMS`).
+
+NEAR_MISS_LINES = [
+    ("my lower back is killing me, go slower", ["speed_decrease"]),
+    ("her right knee is bad, so slower please", ["speed_decrease"]),
+    ("my lower back hurts, just keep away from the cup", ["obj_distance_increase:cup"]),
+    ("his upper arm is in the way, anyway go faster", ["speed_increase"]),
+    ("the guests left early, now go higher", ["z_cart_increase"]),
+    ("my sister left for work, anyway slower", ["speed_decrease"]),
+    ("left my phone in the car", None),
+    ("can I get a lift to the station", None),
+    ("he needs a lift home", None),
+    ("it pulls up just short of the jug", None),
+    ("back the revs off a bit", ["speed_decrease"]),
+    ("back the feed rate right off", ["speed_decrease"]),
+    ("my back is sore", None),
+    # written after the mechanism, run once on it
+    ("their front door is open, anyway higher please", ["z_cart_increase"]),
+    ("my left ear is ringing, slow it down", ["speed_decrease"]),
+    ("our back garden needs work", None),
+    ("your right sleeve is caught, go further from the bowl", ["obj_distance_increase:bowl"]),
+    ("everyone left already", None),
+    ("the cleaner left early today, so go faster", ["speed_increase"]),
+    ("left your charger on the desk", None),
+    ("could you give me a lift tomorrow", None),
+    ("the lift is broken again", None),
+    ("it pulls up way short of the apple", None),
+    ("back the motor off a notch", ["speed_decrease"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", NEAR_MISS_LINES)
+def test_a_real_word_near_a_direction_stays_itself(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    if expected is None:
+        _moves_nothing(r)
+    else:
+        _acts(r, expected)
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("move it to my left", ["y_cart_decrease"]),
+    ("a bit more to her right", ["y_cart_increase"]),
+    ("go over to my right", ["y_cart_increase"]),
+    ("on your left a bit more", ["y_cart_decrease"]),
+])
+def test_a_side_after_a_preposition_and_a_possessive_is_a_way(matcher, kitchen, line, expected):
+    _acts(matcher.match(line, kitchen), expected)
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     data = Path(__file__).resolve().parents[2] / "extract_chat" / "data"
