@@ -86,6 +86,7 @@ from extract_chat.language.intensity import (
     reword_same_amount,
     strip_modifiers,
 )
+from extract_chat.language.jargon import read_jargon
 from extract_chat.language.labels import read_axis_label
 from extract_chat.language.local_speed import SUPPORT_WORDS, speed_place
 from extract_chat.language.notation import read_axis_notation
@@ -474,10 +475,12 @@ class Matcher:
         refs = [self._reference(t, s, last) for t, s, last in zip(worded, scenes, lasts, strict=True)]
         texts = [r.text for r in refs]
         read: list[tuple[str, tuple[str, ...]]] = []
+        bites = self.use_words and BITE in self.pack_axes
         for text, scene, (_, early_fixes) in zip(texts, scenes, early, strict=True):
             if self.use_words:
                 text, shouted = unshout(text)
                 fixed, axes = read_axis_notation(text)  # typos were read before the pronoun reader (`early`)
+                fixed, trade = read_jargon(fixed, bites=bites)
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
                 fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
@@ -487,7 +490,7 @@ class Matcher:
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, axes, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
+                said = tuple(n for n in (shouted, axes, trade, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:
                 read.append((text, ()))

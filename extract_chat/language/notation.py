@@ -22,7 +22,7 @@ WORDS = {("z", "+"): "up", ("z", "-"): "down", ("x", "+"): "forward", ("x", "-")
 
 _SIGNED = re.compile(
     r"(?<![\w+-])(?:(?P<sign>[+-])\s?(?P<axis>[xyz])|(?P<axis2>[xyz])\s?(?P<sign2>[+-])|"
-    r"(?P<word>positive|negative)\s+(?P<axis3>[xyz]))(?![\w+-]|-\w|\s*(?:and|or|,|/)\s*[xyz]\b|\s*ax[ie]s\b)",
+    r"(?:(?:in|along|on|towards?|toward)\s+(?:the\s+)?)?(?P<word>positive|negative|plus|minus)\s+(?P<axis3>[xyz]))(?![\w+-]|-\w|\s*(?:and|or|,|/)\s*[xyz]\b|\s*ax[ie]s\b)",
     re.IGNORECASE,
 )
 
@@ -42,7 +42,7 @@ def read_axis_notation(text: str) -> tuple[str, str | None]:
 
     def word(m: re.Match) -> str:
         if m.group("word"):
-            axis, sign = m.group("axis3").lower(), "+" if m.group("word").lower() == "positive" else "-"
+            axis, sign = m.group("axis3").lower(), "+" if m.group("word").lower() in ("positive", "plus") else "-"
         else:
             axis = (m.group("axis") or m.group("axis2")).lower()
             sign = m.group("sign") or m.group("sign2")

@@ -1,0 +1,74 @@
+"""A technician's words for what the features change, read as the plain words ("reduce feed",
+"more standoff at the jug", "run the traverse hotter").
+
+Why: people who set up machines name the speed and the room around a thing by the nouns of
+their trade: the feed or feed rate, the traverse, the standoff. The direction lexicon
+(`polarity`) and the template phrases know "speed" and "clearance", so such lines were asked
+about or refused ("bump the feed rate" read as bumping a thing), and a height word with one of
+them as its object was read as a height ("up the feed rate a bit" moved the path UP, "feed rate
+down please" DOWN). A noun is renamed here, once, before anything reads the line, so every
+reader that already knows "the speed" or "the clearance" (a height verb whose object is the
+speed, a label note, "too high" said of the speed, the embedding) reads the trade word too.
+
+Only nouns are renamed, never verbs: "feed" is the speed after a determiner or a verb of
+amount ("the feed", "reduce feed", "bump the feed rate"), never before a person or a thing
+("feed her slower", "feed the cat later" stay as typed). In a pack with bites (feeding) a bare
+"feed" stays the feeding: only "feed rate" is renamed there. "Hotter" and "cooler" are the speed
+only as how something is run ("run it hotter", "run the traverse cooler").
+"""
+
+from __future__ import annotations
+
+import re
+
+_SPEED_COMPOUND = re.compile(
+    r"\b(?:feed|traverse|travel|cutting|cycle)[\s-]*(?:rate|speed)s?\b|\bfeedrates?\b", re.IGNORECASE)
+"""A rate of feed or travel: always the speed ("the feed rate", "feedrate", "traverse speed")."""
+_BARE_FEED = re.compile(
+    r"\b(?P<pre>(?:the|its|your|that|this|our|whole|entire|overall|reduce|increase|bump|raise|boost|up|drop|lower|cut|slash|"
+    r"halve|double|more|less|back|ease|trim|lift|dial|crank|turn)\s+)(?:feed|traverse)\b"
+    r"(?!\s+(?:her|him|them|me|it|us|you|the|an|his|their|my|your|this|that|these|those|to|with|into|in)\b|-|"
+    r"\s+a\s+(?!(?:bit|touch|tad|little|lot|notch|smidge|fraction|hair)\b))",
+    re.IGNORECASE)
+""""feed" or "traverse" as a noun: after a determiner or a verb of amount ("reduce feed", "back the
+feed off"); not a verb with its object ("feed her", "feed the cat")."""
+_STANDOFF = re.compile(r"\bstand[\s-]?offs?\b(?:\s+distance)?|\boffset\s+distance\b", re.IGNORECASE)
+"""The standoff: the room kept from a thing, the clearance."""
+_RUN_HOT = re.compile(
+    r"\b(?P<verb>run|running|runs|drive|driving|push|pushing)\s+(?P<what>it|things|that|this|everything|(?:the|that|this)\s+[a-z]+)"
+    r"\s+(?P<heat>hotter|hot|cooler|colder|cool)\b", re.IGNORECASE)
+"""Run hotter: faster; run cooler: slower (a machine's load said as its heat)."""
+
+
+_CUES = ("feed", "travers", "travel", "cutting", "cycle", "stand", "offset", " hot", " cool", " cold")
+
+
+def read_jargon(text: str, *, bites: bool = False) -> tuple[str, str | None]:
+    """(the line with trade nouns renamed to the plain ones, a note) or (text, None)."""
+    low = text.lower()
+    if not any(w in low for w in _CUES):
+        return text, None  # the cheap test first: most lines have none of these
+    said: list[str] = []
+
+    def renamed(plain: str):
+        def sub(m: re.Match) -> str:
+            pre = m.groupdict().get("pre") or ""
+            word = m.group(0)[len(pre):]
+            said.append(f"{word.strip()!r} as {plain!r}")
+            return f"{pre}{plain}"
+        return sub
+
+    out = _SPEED_COMPOUND.sub(renamed("speed"), text)
+    if not bites:
+        out = _BARE_FEED.sub(renamed("speed"), out)
+    out = _STANDOFF.sub(renamed("clearance"), out)
+
+    def run_hot(m: re.Match) -> str:
+        plain = "faster" if m.group("heat").lower().startswith("hot") else "slower"
+        said.append(f"{m.group('heat')!r} as {plain!r}")
+        return f"{m.group('verb')} {m.group('what')} {plain}"
+
+    out = _RUN_HOT.sub(run_hot, out)
+    if not said:
+        return text, None
+    return out, "read the trade words " + ", ".join(said)

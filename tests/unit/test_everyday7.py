@@ -1,0 +1,55 @@
+"""Issue 14, seventh round (everyday): classes of clear in-scope everyday wording that the policy
+asked about or refused. Each class is tested with wordings written for this round that are in no
+data file (each was seen failing before its fix), plus lines of the same shape that must keep
+asking or stay refused. Real model, real matcher."""
+
+from __future__ import annotations
+
+import pytest
+
+from extract_chat.language.jargon import read_jargon
+from tests.conftest import ids, line_scene
+
+# --- a technician's nouns: the feed, the traverse, the standoff; "plus z" -----------------------
+# "bump the feed rate" was refused as bumping a thing, "more standoff at the jug" asked, "up the feed
+# rate a bit" moved the path UP and "feed rate down please" DOWN (a wrong feature: the height word's
+# object was a speed the lexicon did not know). The trade nouns are renamed to the plain ones once
+# (`language.jargon`), so every reader of "the speed" and "the clearance" reads them.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("increase the standoff from the cup", "obj_distance_increase:cup"),
+    ("less standoff to the bowl", "obj_distance_decrease:bowl"),
+    ("bigger standoff around the water jug please", "obj_distance_increase:water jug"),
+    ("cut the standoff at the apple", "obj_distance_decrease:apple"),
+    ("up the feed rate a bit", "speed_increase"),
+    ("drop the feed a touch", "speed_decrease"),
+    ("raise the feed", "speed_increase"),
+    ("feed rate down please", "speed_decrease"),
+    ("ease the feed rate", "speed_decrease"),
+    ("run it hotter", "speed_increase"),
+    ("offset the path in minus z", "z_cart_decrease"),
+    ("shift everything plus y a bit", "y_cart_increase"),
+    ("up the speed a bit", "speed_increase"),   # plain English with the same shape had moved UP
+])
+def test_trade_nouns_are_read_as_the_plain_ones(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", [
+    "feed the cat later",        # a verb with its object
+    "the standoff is fine",      # a part said fine
+    "what is the feed rate",     # a question
+])
+def test_trade_nouns_ask_for_nothing_by_themselves(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features, r.explain()
+
+
+def test_feed_is_the_feeding_in_a_pack_with_bites():
+    """"reduce the feed" in the feeding task may be less food: only "feed rate" is renamed there."""
+    assert read_jargon("reduce the feed", bites=True) == ("reduce the feed", None)
+    assert read_jargon("reduce the feed rate", bites=True)[0] == "reduce the speed"
+    assert read_jargon("feed her slower")[1] is None
+    assert read_jargon("back the feed off")[0] == "back the speed off"
