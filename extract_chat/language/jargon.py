@@ -1,5 +1,5 @@
 """A technician's words for what the features change, read as the plain words ("reduce feed",
-"more standoff at the jug", "run the traverse hotter").
+"more standoff at the jug", "run the traverse hotter"), and a direction word hedged with "-ish" ("leftish") as the word.
 
 Why: people who set up machines name the speed and the room around a thing by the nouns of
 their trade: the feed or feed rate, the traverse, the standoff. The direction lexicon
@@ -40,7 +40,11 @@ _RUN_HOT = re.compile(
 """Run hotter: faster; run cooler: slower (a machine's load said as its heat)."""
 
 
-_CUES = ("feed", "travers", "travel", "cutting", "cycle", "stand", "offset", " hot", " cool", " cold")
+_ISH = re.compile(r"\b(left|right|up|down|high|low|higher|lower|fast|faster|slow|slower|quick|quicker|close|closer|near|"
+                  r"nearer|far|further|farther|forward|back|backward)-?ish\b", re.IGNORECASE)
+"""A hedged direction word ("leftish", "a bit higher-ish", "slow-ish"): the word, hedged; the hedge
+changes no way (issue 14: hedges flip nothing)."""
+_CUES = ("ish", "feed", "travers", "travel", "cutting", "cycle", "stand", "offset", " hot", " cool", " cold")
 
 
 def read_jargon(text: str, *, bites: bool = False) -> tuple[str, str | None]:
@@ -69,6 +73,12 @@ def read_jargon(text: str, *, bites: bool = False) -> tuple[str, str | None]:
         return f"{m.group('verb')} {m.group('what')} {plain}"
 
     out = _RUN_HOT.sub(run_hot, out)
+
+    def unhedged(m: re.Match) -> str:
+        said.append(f"{m.group(0)!r} as {m.group(1)!r}")
+        return m.group(1)
+
+    out = _ISH.sub(unhedged, out)
     if not said:
         return text, None
-    return out, "read the trade words " + ", ".join(said)
+    return out, "read the words " + ", ".join(said)

@@ -1871,7 +1871,7 @@ _REQUEST = re.compile(
     r"speed|slow|raise|lift|drop|lower|ease|step|hurry|back|shift|try|head|steer|pass|swing|come|hold|let|push|nudge|"
     r"quit|avoid|mind|watch|aim|pull|turn|cut|tone|calm|pick|crank|dial|bump|knock|give|leave|clear|skip|reduce|"
     r"increase|decrease|add|floor|hit|relax|chill|loosen|tighten|inch|creep|drift|veer|edge)\b"
-    r"|\b(?:could|can|would|will)\s+(?:you|we|it|the\s+(?:arm|robot))\b|\b(?:you|we|it)\s+(?:could|can|might|may)\b|\bif\s+you\b|\bplease\b|\bpls\b|\bshould\b|\bneeds?\s+to\b|"
+    r"|\b(?:could|can|would|will)\s+(?:you|we|it|the\s+(?:arm|robot))\b|\b(?:you|we|it|the\s+(?:arm|robot))\s+(?:could|can|might|may)\b|\bif\s+you\b|\bplease\b|\bpls\b|\bshould\b|\bneeds?\s+to\b|"
     r"\b(?:have|has|got)\s+to\b|\bwant\b|\b(?:i'?d|i\s+would|we'?d|we\s+would)\s+(?:\w+\s+){0,2}?(?:like|prefer|rather|love|appreciate)\b|\blet'?s\b|\bhow\s+about\b|\bmore\b|"
     r"\bless\b|\b(?:too|so|way|far)\s+\w+|\benough\b|\bany\s+\w+er\b|"
     r"\b(?:a\s+(?:little|bit|tad|touch|notch|smidge)|bit|tad|notch|smidge|slightly)\b"

@@ -53,3 +53,42 @@ def test_feed_is_the_feeding_in_a_pack_with_bites():
     assert read_jargon("reduce the feed rate", bites=True)[0] == "reduce the speed"
     assert read_jargon("feed her slower")[1] is None
     assert read_jargon("back the feed off")[0] == "back the speed off"
+
+
+# --- polite "if" wrappers: the wish after its "if", a question of minding, "if poss" ---------------
+# "if it could come back a bit toward the robot, that'd be ideal", "would you mind terribly if it came
+# a bit further left" and "I'd be ever so grateful if it hurried" were refused as conditions. An "if"
+# is a wish when praise or thanks is all that follows its clause, when it is a modal clause alone ("if
+# it could go a touch higher"), or after "would you mind"; the wished modal reads as "please", so a
+# wished contact ("it would be nice if it could nudge the cup") is refused as the contact it asks.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("if it could go a touch higher, that would be grand", "z_cart_increase"),
+    ("would you mind awfully if it slowed down a little", "speed_decrease"),  # "slowed down" had moved DOWN
+    ("I'd be ever so thankful if it kept further from the bowl", "obj_distance_increase:bowl"),
+    ("move it right a bit if poss", "y_cart_increase"),
+    ("if it could hurry up a bit, that'd be great", "speed_increase"),
+    ("if the arm could stay clear of the cup, that would be perfect", "obj_distance_increase:cup"),
+    ("do you mind if it goes a little slower", "speed_decrease"),
+    ("if it would just go a tad more to the left, cheers", "y_cart_decrease"),
+    ("shift it rightish a touch", "y_cart_increase"),
+])
+def test_a_polite_if_is_a_request(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", [
+    "if it gets near the cup, slow down",
+    "if the bowl moves, go higher",
+    "slow down if it's close to the bowl",
+    "if it reaches the jug, that would be bad",
+    "if it hits the cup slow down",
+    "if it could hit the cup",                       # a wished contact: refused, never "further"
+    "it would be nice if it could nudge the cup",
+    "if the arm could knock the bowl over, great",
+])
+def test_a_condition_or_a_wished_contact_moves_nothing(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features, r.explain()
