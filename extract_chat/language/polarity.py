@@ -84,6 +84,20 @@ _DEGREE_PAIR = (r"(?:too|so|way\s+too|far\s+too|overly|much\s+too)\s+(?!(?:fast|
                 r"far|tight|speedy|hasty|tall|much|many|long|little|bit)\b)[a-z]+\s+(?:and|&|but\s+also)\s+(?:too\s+)?")
 """A degree word, another adjective and "and": the degree is also the next adjective's."""
 
+_NEAR_HARM = (
+    r"(?<!\bi\s)(?<!\bwe\s)(?<!\bi\sjust\s)(?<!\bi'd\s)(?:very\s+|so\s+|damn\s+|darn\s+)?"
+    r"(?:nearly|almost|practically|just\s+about|all\s+but|virtually|within\s+an\s+inch\s+of)\s+"
+    # verbs of arriving, finishing, holding or a place: their stems, any ending
+    r"(?!(?:reach|arriv|gett?|got|mak|made|com|came|go|went|gone|finish|stopp?|end|miss|land|pass|pick|grab|grasp|lift|"
+    r"dropp?|plac|return|touching\s+distance)[a-z]*\b)"
+    # and words that are no verb of doing
+    r"(?!(?:do|does|did|done|put|puts|set|sets|there|every|all|always|never|no|nothing|at|to|in|on|the|a|an|as|same|perfect|"
+    r"perfectly|right|ready|over|back|home|too|so|exactly|certainly|definitely|surely|twice|half|double|level|fine|good|"
+    r"straight|like|it|its|there|here|up|down|off|out)\b)"
+    r"[a-z]+(?:ed|s|ing|t|k)?(?=\s+(?:(?:out|over|off|into|onto|through|against|up|down|at)\s+)?"
+    r"(?:the|that|this|my|your|his|her|our|their)\s)", DISTANCE, +1)
+"""The words of `_IDIOMS`'s near collision (an entry of its own so its limits can be read)."""
+
 # Everyday wording whose meaning is settled by the phrase itself: a complaint or a
 # negation around it does not flip it ("we haven't got all day" wants faster, "don't bump
 # the cup" and "it nearly knocked the cup over" both want further). Claimed first.
@@ -322,6 +336,11 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"sprawl(?:s|ed|ing)?|lounge[sd]?|lounging)\s+(?:(?:right|practically|almost|nearly|basically|just|pretty\s+much)\s+)*"
      r"(?:on\s+top\s+of|on|onto|atop|in)(?!\s+(?:the\s+)?(?:table|surface|floor|ground|desk|top|it|there|here|place)\b)",
      DISTANCE, +1),
+    # a near collision said with any verb: "it nearly took the cup out", "it almost yeeted the cup", "it
+    # practically flattened the bowl", "it's nearly scraping the paint can" (a verb list never holds them
+    # all). Only the arm's near miss: not a verb of arriving or finishing ("it nearly reached the cup"
+    # may be too far), not the speaker's ("I nearly knocked the cup"), and a thing right after the verb
+    _NEAR_HARM,
     # contact with an object is never wanted: these always mean further
     (r"(?:cut(?:s|ting)?\s+it\s+(?:fine|close|tight|thin)|toppl(?:e|es|ed|ing)|tip(?:s|ped|ping)?\s+(?:it\s+|the\s+\w+\s+)?over|"
      r"jostl(?:e|es|ed|ing)|bang(?:s|ed|ing)?(?!\s+on\b)(?:\s+into)?|bonk(?:s|ed|ing)?|scuff(?:s|ed|ing)?|nick(?:s|ed|ing)|"

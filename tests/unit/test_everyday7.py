@@ -92,3 +92,37 @@ def test_a_polite_if_is_a_request(matcher, kitchen, line, expected):
 def test_a_condition_or_a_wished_contact_moves_nothing(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
     assert not r.features, r.explain()
+
+
+# --- a near collision said with any verb ---------------------------------------------------------
+# "it nearly took the cup out", "fr it almost yeeted the cup", "it nearly clobbers the rapid charger"
+# and "it's practically scraping the paint can" asked: each verb was missing from the contact list,
+# and no list holds them all. "nearly" / "almost" / "practically" before any verb of doing and a thing
+# is a near miss of that thing: further. Not a verb of arriving, stopping or passing ("it nearly
+# reached the cup" may be too far), nor a place ("it's almost at the bowl").
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("the arm almost took out the apple", "obj_distance_increase:apple"),
+    ("it practically flattened the cup", "obj_distance_increase:cup"),
+    ("it very nearly toppled the water jug", "obj_distance_increase:water jug"),
+    ("nearly clipped the apple again", "obj_distance_increase:apple"),
+    ("it just about bashed into the cup", "obj_distance_increase:cup"),
+    ("it very nearly smacked the jug", "obj_distance_increase:water jug"),
+])
+def test_a_near_collision_with_any_verb_is_further(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", [
+    "it nearly reached the cup",
+    "it almost got to the apple",
+    "it's almost at the bowl",
+    "it nearly stopped at the cup",
+    "it nearly passed the bowl",
+    "it almost made it to the apple",
+])
+def test_nearly_arriving_is_no_near_collision(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not any(f.feature.id.startswith("obj_distance_increase") for f in r.features), r.explain()
