@@ -84,6 +84,7 @@ _DEGREE_PAIR = (r"(?:too|so|way\s+too|far\s+too|overly|much\s+too)\s+(?!(?:fast|
                 r"far|tight|speedy|hasty|tall|much|many|long|little|bit)\b)[a-z]+\s+(?:and|&|but\s+also)\s+(?:too\s+)?")
 """A degree word, another adjective and "and": the degree is also the next adjective's."""
 
+_ROOM_WORDS = r"(?:room|space|distance|clearance|gap|margin|berth|buffer|leeway|detour|daylight)"
 _NEAR_HARM = (
     r"(?<!\bi\s)(?<!\bwe\s)(?<!\bi\sjust\s)(?<!\bi'd\s)(?:very\s+|so\s+|damn\s+|darn\s+)?"
     r"(?:nearly|almost|practically|just\s+about|all\s+but|virtually|within\s+an\s+inch\s+of)\s+"
@@ -341,6 +342,28 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # all). Only the arm's near miss: not a verb of arriving or finishing ("it nearly reached the cup"
     # may be too far), not the speaker's ("I nearly knocked the cup"), and a thing right after the verb
     _NEAR_HARM,
+    # too much room is a complaint whatever frames it: closer ("it gives the water jug way too much room",
+    # "a ridiculously wide berth", "wasted space"); a size alone ("give it a huge berth") is the wish,
+    # so only words of excess count; the room said too big or too small for a thing, and the motion
+    # short of a thing ("it stops a bit short of his mouth") or a person stretching for it
+    (r"(?:(?:way\s+|far\s+|much\s+|a\s+bit\s+|a\s+little\s+)?too\s+much|excessive|needless|unnecessary|pointless|wasted|"
+     r"(?:ridiculously|absurdly|silly|stupidly|needlessly|excessively|unnecessarily|insanely|crazy|overly|(?:way\s+|far\s+)?too)\s+"
+     r"(?:wide|big|large|huge|generous|roomy|broad|long)(?:\s+an?)?)\s+"
+     rf"(?:(?:amount|bit)\s+of\s+)?{_ROOM_WORDS}", DISTANCE, -1),
+    (rf"{_ROOM_WORDS}(?:\s+(?:to|from|around|round|between|near|by|with|for)\s+(?:the\s+|that\s+|this\s+)?[a-z]+(?:\s+[a-z]+)?)?"
+     r"\s+(?:is|'s|seems|looks|feels|was|gets)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|just|still|really|kind\s+of)\s+)?"
+     r"(?:too\s+(?:big|wide|large|much|generous|long|great)|(?:excessive|overkill|huge|massive|enormous|ridiculous))\b", DISTANCE, -1),
+    (rf"{_ROOM_WORDS}(?:\s+(?:to|from|around|round|between|near|by|with|for)\s+(?:the\s+|that\s+|this\s+)?[a-z]+(?:\s+[a-z]+)?)?"
+     r"\s+(?:is|'s|seems|looks|feels|was|gets)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|just|still|really|kind\s+of)\s+)?"
+     r"(?:too\s+(?:small|tight|narrow|little|short|thin)|(?:tiny|minimal|nonexistent|non-existent))\b", DISTANCE, +1),
+    # (what it does, never the order: "stop short of the mouth" is a stop, refused)
+    (r"(?:stops|stopped|stopping|pulls\s+up|pulled\s+up|pulling\s+up|falls|fell|falling|comes\s+up|came\s+up|coming\s+up|"
+     r"lands|landed|finish(?:es|ed)|hovers|hovered|hovering|stays|stayed|staying|is|'s|was|ends|ended|halts|halted)\s+"
+     r"(?:(?:a\s+(?:bit|little|touch|tad|fair\s+bit|good\s+bit|few\s+\w+)|just|way|well|slightly|quite\s+a\s+bit|a\s+long\s+way|"
+     r"miles|still|always)\s+)?short\s+of|(?:doesn'?t|does\s+not|didn'?t|never)\s+quite\s+(?:reach|get\s+to|make\s+it\s+to)|"
+     r"(?:he|she|they|i|we|you)\s+(?:has|have|had|keeps?|kept)\s+(?:got\s+)?(?:to\s+)?(?:stretch|lean(?:ing)?\s+(?:in|forward|over|out)|"
+     r"crane|reach(?:ing)?\s+(?:out|forward|for\s+it))|(?:he|she|they|i|we|you)(?:'s|'re|\s+is|\s+are)\s+(?:always\s+|still\s+)?"
+     r"(?:stretching|craning|leaning\s+(?:in|forward|over|out))", DISTANCE, -1),
     # contact with an object is never wanted: these always mean further
     (r"(?:cut(?:s|ting)?\s+it\s+(?:fine|close|tight|thin)|toppl(?:e|es|ed|ing)|tip(?:s|ped|ping)?\s+(?:it\s+|the\s+\w+\s+)?over|"
      r"jostl(?:e|es|ed|ing)|bang(?:s|ed|ing)?(?!\s+on\b)(?:\s+into)?|bonk(?:s|ed|ing)?|scuff(?:s|ed|ing)?|nick(?:s|ed|ing)|"

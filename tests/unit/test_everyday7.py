@@ -126,3 +126,52 @@ def test_a_near_collision_with_any_verb_is_further(matcher, kitchen, line, expec
 def test_nearly_arriving_is_no_near_collision(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
     assert not any(f.feature.id.startswith("obj_distance_increase") for f in r.features), r.explain()
+
+
+# --- too much room, room said too big or too small, and the motion short of a thing ----------------
+# "it gives the water jug a ridiculously wide berth, it can go nearer" went FURTHER (the berth is the
+# wish's word), "it gives the water jug way too much room" asked, and "it pulls up a bit short of her
+# mouth, she has to lean in" moved DOWN. Words of excess before a room word are a complaint: closer;
+# a size alone is the wish ("plenty of room around the bowl"); the motion described short of a thing
+# is too far from it (the order "stop short of the cup" is a stop, and asks).
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it leaves far too much space around the cup", "obj_distance_decrease:cup"),
+    ("it keeps way too much distance from the bowl", "obj_distance_decrease:bowl"),
+    ("too much room around the apple", "obj_distance_decrease:apple"),
+    ("it swings a silly wide berth round the water jug", "obj_distance_decrease:water jug"),
+    ("the gap to the cup is way too big", "obj_distance_decrease:cup"),
+    ("the gap to the apple is too small", "obj_distance_increase:apple"),
+    ("it stops short of the apple", "obj_distance_decrease:apple"),
+    ("it falls a bit short of the bowl", "obj_distance_decrease:bowl"),
+    ("don't give the apple too much room", "obj_distance_decrease:apple"),
+    ("plenty of room around the bowl please", "obj_distance_increase:bowl"),
+    ("not enough room around the bowl", "obj_distance_increase:bowl"),
+])
+def test_room_said_too_much_or_too_little(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", [
+    "is there too much room around the apple?",
+    "stop short of the cup",
+    "stop just short of the bowl",
+])
+def test_a_question_of_room_or_a_stop_moves_nothing(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features, r.explain()
+
+
+FEEDING = (("bowl", (0.0, 0.1, 0.03)), ("mouth", (0.2, -0.1, 0.3)))
+
+
+@pytest.mark.parametrize("line", [
+    "he keeps leaning forward to get the food, bring it nearer his mouth",
+    "it doesn't quite reach her mouth",
+    "there's way too much space between the spoon and her mouth",
+])
+def test_the_person_fed_stretching_for_the_spoon_is_closer(matcher, line):
+    r = matcher.match(line, line_scene(FEEDING))
+    assert ids(r) == ["obj_distance_decrease:mouth"], r.explain()
