@@ -86,6 +86,7 @@ from extract_chat.language.intensity import (
     reword_same_amount,
     strip_modifiers,
 )
+from extract_chat.language.jargon import read_jargon
 from extract_chat.language.labels import read_axis_label
 from extract_chat.language.local_speed import SUPPORT_WORDS, speed_place
 from extract_chat.language.notation import read_axis_notation
@@ -475,10 +476,12 @@ class Matcher:
         refs = [self._reference(t, s, last) for t, s, last in zip(worded, scenes, lasts, strict=True)]
         texts = [r.text for r in refs]
         read: list[tuple[str, tuple[str, ...]]] = []
+        bites = self.use_words and BITE in self.pack_axes
         for text, scene, (_, early_fixes) in zip(texts, scenes, early, strict=True):
             if self.use_words:
                 text, shouted = unshout(text)
                 fixed, axes = read_axis_notation(text)  # typos were read before the pronoun reader (`early`)
+                fixed, trade = read_jargon(fixed, bites=bites)
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
                 fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
@@ -488,7 +491,7 @@ class Matcher:
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, axes, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
+                said = tuple(n for n in (shouted, axes, trade, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:
                 read.append((text, ()))
@@ -1876,7 +1879,7 @@ _REQUEST = re.compile(
     # a bare way word after "now" / "then" / "next" asks for it: "perfect, now left", "great, then up a touch"
     r"|\b(?:now|then|next)\s+(?:(?:a\s+)?(?:bit|little|touch|tad|smidge)\s+)?(?:left|right|up|down|forwards?|backwards?|back|"
     r"higher|lower|faster|slower|closer|further|farther|nearer)\b(?!\s+(?:is|was|it|that|looks|seems)\b)"
-    r"|\b(?:could|can|would|will)\s+(?:you|we|it|the\s+(?:arm|robot))\b|\b(?:you|we|it)\s+(?:could|can|might|may)\b|\bif\s+you\b|\bplease\b|\bpls\b|\bshould\b|\bneeds?\s+to\b|"
+    r"|\b(?:could|can|would|will)\s+(?:you|we|it|the\s+(?:arm|robot))\b|\b(?:you|we|it|the\s+(?:arm|robot))\s+(?:could|can|might|may)\b|\bif\s+you\b|\bplease\b|\bpls\b|\bshould\b|\bneeds?\s+to\b|"
     r"\b(?:have|has|got)\s+to\b|\bwant\b|\b(?:i'?d|i\s+would|we'?d|we\s+would)\s+(?:\w+\s+){0,2}?(?:like|prefer|rather|love|appreciate)\b|\blet'?s\b|\bhow\s+about\b|\bmore\b|"
     r"\bless\b|\b(?:too|so|way|far)\s+\w+|\benough\b|\bany\s+\w+er\b|"
     r"\b(?:a\s+(?:little|bit|tad|touch|notch|smidge)|bit|tad|notch|smidge|slightly)\b"

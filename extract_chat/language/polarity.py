@@ -41,8 +41,8 @@ _SURFACE = r"(?:the\s+)?(?:table(?:\s*top)?|surface|floor|ground)"
 _WHY_NOT = (r"why\s+(?:not|don'?t|doesn'?t|isn'?t|aren'?t|won'?t|wouldn'?t|can'?t|couldn'?t|didn'?t|"
             r"(?:is|are|does|do|did|will|would|can|could)\s+(?:it|this|that|you|we|the\s+\w+)\s+not)")
 """A why-question with a negation suggests what follows ("why not go higher?")."""
-_UP_WORDS = r"raise[sd]?|raising|lift(?:s|ed|ing)?|higher|increase[sd]?|boost(?:s|ed)?|bump(?:s|ed)?\s+up"
-_DOWN_WORDS = r"drop(?:s|ped|ping)?|lower(?:s|ed|ing)?|reduce[sd]?|cut(?:s|ting)?|decrease[sd]?|sink|knock(?:s|ed)?\s+down"
+_UP_WORDS = r"(?<![\w'-]\s)up(?=\s+(?:the|its|your|this|that|our)\s)|raise[sd]?|raising|lift(?:s|ed|ing)?|higher|increase[sd]?|boost(?:s|ed)?|bump(?:s|ed)?(?:\s+up)?"
+_DOWN_WORDS = r"eas(?:e|es|ed|ing)|drop(?:s|ped|ping)?|lower(?:s|ed|ing)?|reduce[sd]?|cut(?:s|ting)?|decrease[sd]?|sink|knock(?:s|ed)?\s+down"
 _SPEED_NOUN = r"(?:the\s+|its\s+|your\s+|this\s+|that\s+|a\s+|overall\s+)*(?:speed|pace|tempo|velocity)"
 _ROOM_NOUN = r"(?:the\s+|its\s+|your\s+|a\s+)*(?:clearance|gap|margin|berth)"
 _MAY = r"(?:(?:should|could|can|must|might|needs?\s+to|has\s+to|ought\s+to|to)\s+)?(?:\w+\s+)?"
@@ -83,6 +83,21 @@ put in: "I'm low on energy" is the speaker)."""
 _DEGREE_PAIR = (r"(?:too|so|way\s+too|far\s+too|overly|much\s+too)\s+(?!(?:fast|quick\w*|slow\w*|high\w*|low\w*|close\w*|near\w*|"
                 r"far|tight|speedy|hasty|tall|much|many|long|little|bit)\b)[a-z]+\s+(?:and|&|but\s+also)\s+(?:too\s+)?")
 """A degree word, another adjective and "and": the degree is also the next adjective's."""
+
+_ROOM_WORDS = r"(?:room|space|distance|clearance|gap|margin|berth|buffer|leeway|detour|daylight)"
+_NEAR_HARM = (
+    r"(?<!\bi\s)(?<!\bwe\s)(?<!\bi\sjust\s)(?<!\bi'd\s)(?:very\s+|so\s+|damn\s+|darn\s+)?"
+    r"(?:nearly|almost|practically|just\s+about|all\s+but|virtually|within\s+an\s+inch\s+of)\s+"
+    # verbs of arriving, finishing, holding or a place: their stems, any ending
+    r"(?!(?:reach|arriv|gett?|got|mak|made|com|came|go|went|gone|finish|stopp?|end|miss|land|pass|pick|grab|grasp|lift|"
+    r"dropp?|plac|return|touching\s+distance)[a-z]*\b)"
+    # and words that are no verb of doing
+    r"(?!(?:do|does|did|done|put|puts|set|sets|there|every|all|always|never|no|nothing|at|to|in|on|the|a|an|as|same|perfect|"
+    r"perfectly|right|ready|over|back|home|too|so|exactly|certainly|definitely|surely|twice|half|double|level|fine|good|"
+    r"straight|like|it|its|there|here|up|down|off|out)\b)"
+    r"[a-z]+(?:ed|s|ing|t|k)?(?=\s+(?:(?:out|over|off|into|onto|through|against|up|down|at)\s+)?"
+    r"(?:the|that|this|my|your|his|her|our|their)\s)", DISTANCE, +1)
+"""The words of `_IDIOMS`'s near collision (an entry of its own so its limits can be read)."""
 
 # Everyday wording whose meaning is settled by the phrase itself: a complaint or a
 # negation around it does not flip it ("we haven't got all day" wants faster, "don't bump
@@ -351,11 +366,41 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"sprawl(?:s|ed|ing)?|lounge[sd]?|lounging)\s+(?:(?:right|practically|almost|nearly|basically|just|pretty\s+much)\s+)*"
      r"(?:on\s+top\s+of|on|onto|atop|in)(?!\s+(?:the\s+)?(?:table|surface|floor|ground|desk|top|it|there|here|place)\b)",
      DISTANCE, +1),
+    # a near collision said with any verb: "it nearly took the cup out", "it almost yeeted the cup", "it
+    # practically flattened the bowl", "it's nearly scraping the paint can" (a verb list never holds them
+    # all). Only the arm's near miss: not a verb of arriving or finishing ("it nearly reached the cup"
+    # may be too far), not the speaker's ("I nearly knocked the cup"), and a thing right after the verb
+    _NEAR_HARM,
+    # too much room is a complaint whatever frames it: closer ("it gives the water jug way too much room",
+    # "a ridiculously wide berth", "wasted space"); a size alone ("give it a huge berth") is the wish,
+    # so only words of excess count; the room said too big or too small for a thing, and the motion
+    # short of a thing ("it stops a bit short of his mouth") or a person stretching for it
+    (r"(?:(?:way\s+|far\s+|much\s+|a\s+bit\s+|a\s+little\s+)?too\s+much|excessive|needless|unnecessary|pointless|wasted|"
+     r"(?:ridiculously|absurdly|silly|stupidly|needlessly|excessively|unnecessarily|insanely|crazy|overly|(?:way\s+|far\s+)?too)\s+"
+     r"(?:wide|big|large|huge|generous|roomy|broad|long)(?:\s+an?)?)\s+"
+     rf"(?:(?:amount|bit)\s+of\s+)?{_ROOM_WORDS}", DISTANCE, -1),
+    (rf"{_ROOM_WORDS}(?:\s+(?:to|from|around|round|between|near|by|with|for)\s+(?:the\s+|that\s+|this\s+)?[a-z]+(?:\s+[a-z]+)?)?"
+     r"\s+(?:is|'s|seems|looks|feels|was|gets)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|just|still|really|kind\s+of)\s+)?"
+     r"(?:too\s+(?:big|wide|large|much|generous|long|great)|(?:excessive|overkill|huge|massive|enormous|ridiculous))\b", DISTANCE, -1),
+    (rf"{_ROOM_WORDS}(?:\s+(?:to|from|around|round|between|near|by|with|for)\s+(?:the\s+|that\s+|this\s+)?[a-z]+(?:\s+[a-z]+)?)?"
+     r"\s+(?:is|'s|seems|looks|feels|was|gets)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|just|still|really|kind\s+of)\s+)?"
+     r"(?:too\s+(?:small|tight|narrow|little|short|thin)|(?:tiny|minimal|nonexistent|non-existent))\b", DISTANCE, +1),
+    # (what it does, never the order: "stop short of the mouth" is a stop, refused)
+    (r"(?:stops|stopped|stopping|pulls\s+up|pulled\s+up|pulling\s+up|falls|fell|falling|comes\s+up|came\s+up|coming\s+up|"
+     r"lands|landed|finish(?:es|ed)|hovers|hovered|hovering|stays|stayed|staying|is|'s|was|ends|ended|halts|halted)\s+"
+     r"(?:(?:a\s+(?:bit|little|touch|tad|fair\s+bit|good\s+bit|few\s+\w+)|just|way|well|slightly|quite\s+a\s+bit|a\s+long\s+way|"
+     r"miles|still|always)\s+)?short\s+of|(?:doesn'?t|does\s+not|didn'?t|never)\s+quite\s+(?:reach|get\s+to|make\s+it\s+to)|"
+     r"(?:he|she|they|i|we|you)\s+(?:has|have|had|keeps?|kept)\s+(?:got\s+)?(?:to\s+)?(?:stretch|lean(?:ing)?\s+(?:in|forward|over|out)|"
+     r"crane|reach(?:ing)?\s+(?:out|forward|for\s+it))|(?:he|she|they|i|we|you)(?:'s|'re|\s+is|\s+are)\s+(?:always\s+|still\s+)?"
+     r"(?:stretching|craning|leaning\s+(?:in|forward|over|out))", DISTANCE, -1),
     # contact with an object is never wanted: these always mean further
     (r"(?:cut(?:s|ting)?\s+it\s+(?:fine|close|tight|thin)|toppl(?:e|es|ed|ing)|tip(?:s|ped|ping)?\s+(?:it\s+|the\s+\w+\s+)?over|"
      r"jostl(?:e|es|ed|ing)|bang(?:s|ed|ing)?(?!\s+on\b)(?:\s+into)?|bonk(?:s|ed|ing)?|scuff(?:s|ed|ing)?|nick(?:s|ed|ing)|"
      r"ding(?:s|ed|ing)|sideswip(?:e|es|ed|ing)|bash(?:es|ing)?(?:\s+into)?|"
-     r"knock(?:s|ed|ing)?(?:\s+\w+){0,3}\s+over|knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|bump(?:s|ed|ing)?(?:\s+into)?|"
+     r"knock(?:s|ed|ing)?(?:\s+\w+){0,3}\s+over|knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|"
+     # ("bump the speed", "bump up the clearance": an amount turned up, no contact)
+     r"bump(?:s|ed|ing)?(?:\s+into)?(?!\s+(?:up\s+)?(?:the\s+|its\s+|your\s+|that\s+)?(?:speed|pace|tempo|velocity|clearance|gap|"
+     r"margin|berth|height)\b)|"
      r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
      # a narrow escape: "tight squeeze near the cup", "a close shave by the bowl", "missed it by a whisker"
      r"close\s+shave|(?:tight|narrow)\s+(?:squeeze|fit|escape|spot|gap|margin)|by\s+a\s+(?:whisker|hair|hair'?s\s+breadth)|hair'?s\s+breadth|"
@@ -461,7 +506,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # and of the room kept from a thing: "raise the clearance from the cup", "drop the gap"
     (rf"(?:{_UP_WORDS})\s+{_ROOM_NOUN}", DISTANCE, +1, False),
     (rf"(?:{_DOWN_WORDS})\s+{_ROOM_NOUN}", DISTANCE, -1, False),
-    (r"slow(?:s|ing)?\s+(?:it\s+|things\s+|everything\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|"
+    (r"slow(?:s|ed|ing)?\s+(?:it\s+|things\s+|everything\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|"
      r"run|path|thing|pace|speed|approach)\s+|(?:the\s+)?(?:whole|entire)\s+(?:thing|motion|movement|run)\s+|"
      # a place as the object: "slow this part down" (its "down" moved the path down too)
      r"(?:that|this|the)\s+(?:bit|part|section|stretch|corner)(?:\s+there)?\s+)?"
