@@ -44,7 +44,7 @@ from dataclasses import dataclass, replace
 from functools import lru_cache
 
 from extract_chat.language.patterns import compiled
-from extract_chat.language.polarity import DISTANCE, SPEED
+from extract_chat.language.polarity import DISTANCE, SPEED, read_polarity
 
 W_SMALL, W_PLAIN, W_LARGE = 0.7, 1.0, 1.5
 
@@ -247,7 +247,11 @@ _APPROACH_VERB = (r"(?:(?:ever\s+)?(?:get(?:s|ting)?|got|come(?:s)?|coming|came|
 """A negation and a verb of approach before "closer than" / "within" ("never gets closer than",
 "shouldn't come within": they were read as a maximum, or not at all, and asked)."""
 _MIN_BEFORE = re.compile(
-    r"(?:at\s+least|no\s+less\s+than|not\s+less\s+than|a\s+minimum\s+of|minimum(?:\s+of)?|"
+    r"(?:at\s+(?:the\s+)?(?:very\s+)?least|at\s+(?:a\s+)?minimum|no\s+less\s+than|not\s+less\s+than|a\s+minimum\s+of|"
+    r"minimum(?:\s+of)?|>=|≥|"
+    # a negated "less than" / "under" ("never less than 165 mm from the cup", "not under 15 cm"):
+    # a minimum, where "less than 10 cm from" alone is a maximum
+    rf"{_NEVER}\s+(?:ever\s+)?{_APPROACH_VERB}?(?:any\s+)?(?:less\s+than|under|below|fewer\s+than)|"
     r"(?:a\s+)?min(?:imum|\.)?\s+(?:distance|clearance|gap|separation)\s+(?:of\s+)?|"
     rf"{_NEVER}\s+(?:ever\s+)?{_APPROACH_VERB}?(?:any\s+)?(?:closer|nearer)\s+than|"
     rf"{_NEVER}\s+(?:ever\s+)?{_APPROACH_VERB}?within|"
@@ -257,10 +261,15 @@ _MIN_BEFORE = re.compile(
 """The words before a minimum distance ("at least", "keep", "never closer than", "don't
 come within", "a minimum clearance of", "stay a good")."""
 _MIN_AFTER = re.compile(
-    r"^\s*(?:or\s+more\s+)?(?:(?:away|clear)\s+|(?:of\s+)?(?:distance|clearance|gap|space|room|separation)\s+)?"
+    r"^\s*(?P<bound>(?:or\s+(?:more|further|farther|greater|over)|at\s+(?:the\s+)?(?:very\s+)?least|"
+    r"at\s+(?:a\s+|the\s+)?minimum|minimum|min\.?)\s*,?\s+)?"
+    r"(?:(?:away|clear)\s+|(?:of\s+)?(?:distance|clearance|gap|space|room|separation|margin|buffer)\s+)?"
     r"(?:from|of|to|between|around|off(?:\s+of)?)\b", re.I)
 """After a minimum's amount: what it is kept from ("from", "off": "keep at least 6 inches off the
-jug" was read as a change 15 cm CLOSER)."""
+jug" was read as a change 15 cm CLOSER), with the bound itself when it is said after the amount
+("five inches or more from the jug", "16 cm minimum distance to the bowl", "15 cm min from the
+cup", "a good 16 cm at least from the cup": asked which way, or moved 15 cm further as a change):
+that bound alone makes the amount a minimum."""
 _CHANGE_WORDS = re.compile(r"\b(?:more|less|further|farther|closer|nearer|extra)\b", re.I)
 
 _REPEAT = re.compile(
@@ -403,21 +412,80 @@ def _clause(text: str, span: tuple[int, int]) -> str:
 
 
 _AMOUNT_ONLY_WORDS = re.compile(r"^(?:\s|\b(?:more|less|extra|still|again|even|please|on|top|of|that|this|it|a|bit|"
-                                r"little|and|another|further|by|than|now|then|yet|or|so)\b)*$", re.I)
+                                r"little|and|another|further|by|than|now|then|yet|or|so|"
+                                # hedges before an amount added to a speed change ("a hair slower, like 10%",
+                                # "quicker, something like 20 percent": asked "can't use '10%'")
+                                r"maybe|perhaps|say|let'?s|like|something|about|around|roughly|approximately|"
+                                r"probably|i'?d|i|guess|think|reckon|call|ish|thanks|mate)\b|[-:]|\.\.\.)*$", re.I)
 
 
 def _speed_line_for(text: str, clause: str, m: re.Match) -> str | None:
     """The whole line, as the clause of an amount that stands alone in its part ("a bit
     faster still, 20% more": it was asked about, since "20% more" names no speed), when every
-    other part of the line is about speed and its own part says nothing but the amount and
-    "more"/"less"/"still"; else None (then it is asked about: "go left, 20% more")."""
+    other part of the line is about speed (by the amount reader's speed words or the direction
+    lexicon: "a touch snappier, maybe 15%") and its own part says nothing but the amount,
+    "more"/"less"/"still" and hedges; else None (then it is asked about: "go left, 20% more")."""
     own = clause.replace(m.group(0), " ")
     if not _AMOUNT_ONLY_WORDS.match(own):
         return None
     others = [c for c in _CLAUSE_CUT.split(text.replace(clause, " ", 1)) if c.strip(" .!?")]
-    if not others or not all(_SPEED_CONTEXT.search(c) for c in others):
+    if not others or not all(_SPEED_CONTEXT.search(c) or SPEED in read_polarity(c) for c in others):
         return None
     return text
+
+
+def _speed_words_way(clause: str) -> bool | None:
+    """Slower (True) or faster (False) by the amount reader's own speed words, None when
+    they are silent or say both."""
+    # "10% less slow" is faster, "20% less fast" slower (the "less" and the speed word
+    # read apart said slower, and both ways: the wrong way, or a question)
+    less_slow = bool(_LESS_SLOW.search(clause))
+    less_fast = bool(_LESS_FAST.search(clause))
+    rest = _LESS_FAST.sub(" ", _LESS_SLOW.sub(" ", clause))
+    # a word of speed itself says the way over "more"/"less"/"cut" ("slow it by half once
+    # more" was asked about: "more" read as faster)
+    down = less_fast or bool(_SLOW_WAY.search(rest))
+    up = less_slow or bool(_FAST_WAY.search(rest))
+    if down == up:
+        down = less_fast or bool(_SLOWER_WORDS.search(rest))
+        up = less_slow or bool(_FASTER_WORDS.search(rest))
+    return None if down == up else down
+
+
+def _lexicon_way(clause: str) -> bool | None:
+    """Slower / faster by the direction lexicon's reading of the speed axis, for the speed
+    words the amount reader does not list ("25% snappier", "pick up the pace by 30%", "ease
+    off the speed, say 20 percent": asked "can't use '25%'"). Only plain hits count, all one
+    way: an idiom read whole (`fixed`: "sluggish" is read as a complaint, so "10% more
+    sluggish" would go faster) or a weak word leaves it None, and the amount is asked about."""
+    evidence = read_polarity(clause).get(SPEED)
+    if evidence is None or evidence.sign == 0 or not evidence.hits:
+        return None
+    if any(h.fixed or h.weak or h.side != evidence.sign for h in evidence.hits):
+        return None
+    return evidence.sign < 0
+
+
+def _way_of_clause(text: str, m: re.Match) -> bool | None:
+    """Which way a factor without its own way word goes (slower: True): the speed words of
+    its own part of a compound ("go lower and speed it up 1.5x"), else, when its part is
+    only the amount and hedges ("a hair slower, like 10%"), those of the whole line when
+    every other part is about speed; the amount reader's own speed words first, then the
+    direction lexicon's (`_lexicon_way`). None: asked about."""
+    clause = _clause(text, m.span())
+    blanked = text[:m.start()] + " " * (m.end() - m.start()) + text[m.end():]
+    own = _clause(blanked, m.span())
+    for where in (clause, _speed_line_for(text, clause, m)):
+        if where is None:
+            continue
+        if _SPEED_CONTEXT.search(where):
+            way = _speed_words_way(where)
+            if way is not None:
+                return way
+        way = _lexicon_way(own if where is clause else blanked)
+        if way is not None:
+            return way
+    return None
 
 
 def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
@@ -457,26 +525,9 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
     direction = m.groupdict().get("dir")
     slower = bool(re.match(_SLOW, direction, re.I)) if direction else None
     if slower is None:
-        clause = _clause(text, m.span())
-        if not _SPEED_CONTEXT.search(clause):
-            clause = _speed_line_for(text, clause, m)
-            if clause is None:
-                return None
-        # "10% less slow" is faster, "20% less fast" slower (the "less" and the speed word
-        # read apart said slower, and both ways: the wrong way, or a question)
-        less_slow = bool(_LESS_SLOW.search(clause))
-        less_fast = bool(_LESS_FAST.search(clause))
-        rest = _LESS_FAST.sub(" ", _LESS_SLOW.sub(" ", clause))
-        # a word of speed itself says the way over "more"/"less"/"cut" ("slow it by half once
-        # more" was asked about: "more" read as faster)
-        down = less_fast or bool(_SLOW_WAY.search(rest))
-        up = less_slow or bool(_FAST_WAY.search(rest))
-        if down == up:
-            down = less_fast or bool(_SLOWER_WORDS.search(rest))
-            up = less_slow or bool(_FASTER_WORDS.search(rest))
-        if down == up:
+        slower = _way_of_clause(text, m)
+        if slower is None:
             return None
-        slower = down
     if kind == "half":
         p = {"half": 0.5, "third": 1 / 3, "quarter": 0.25, "fifth": 0.2, "tenth": 0.1}[m.group("part").lower()]
         return 1.0 - p if slower else 1.0 + p
@@ -770,6 +821,8 @@ def _with_role(q: Quantity, text: str) -> Quantity:
     if tail is None:
         return q
     head = _MIN_BEFORE.search(before)
+    if head is None and tail.group("bound"):  # "15 cm or more from X", "16 cm minimum distance to X"
+        head = re.search(r"$", before)
     if head is None:  # "move 4 cm away from X" is a change; "keep 4 cm away from X" a minimum
         maximum = _MAX_BEFORE.search(before)
         if maximum is None:
@@ -778,7 +831,7 @@ def _with_role(q: Quantity, text: str) -> Quantity:
         return Quantity("unclear", q.value, words, (maximum.start(), q.span[1] + tail.end()),
                         note=f"I can keep the path at least some distance from an object, but not within a "
                              f"distance of it ('{words}'). Say how much closer instead, e.g. 'get 5 cm closer'.")
-    if _CHANGE_WORDS.search(re.sub(r"\bor\s+more\b", " ", after[: tail.end()])):
+    if _CHANGE_WORDS.search(re.sub(r"\bor\s+(?:more|further|farther)\b", " ", after[: tail.end()])):
         return q
     start = head.start()
     end = q.span[1] + tail.end()
@@ -903,7 +956,8 @@ _SELF = r"(?:it|you|yourself|the\s+(?:arm|gripper|robot|hand|path|tool|end[\s-]+
 _BETWEEN_SELF_RE = re.compile(rf"\bbetween\s+{_SELF}\s+and\s+(?=\S)", re.I)
 _BETWEEN_SELF_AFTER_RE = re.compile(rf"\bbetween\s+(?P<obj>(?:(?!\band\b)[\w'-]+\s+){{1,4}}?)and\s+{_SELF}\b", re.I)
 _GIVE_ROOM_RE = re.compile(
-    rf"\bgive\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|at|a)\b)[\w'-]+\s+){{1,4}}?)(?P<least>at\s+least\s+)?(?:an?\s+(?=\d))?"
+    rf"\bgive\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|at|a)\b)[\w'-]+\s+){{1,4}}?)(?P<least>(?:at\s+least|no\s+less\s+than|not\s+less\s+than|never\s+less\s+than|a\s+minimum\s+of|"
+    r"at\s+(?:a\s+)?minimum|minimum(?:\s+of)?)\s+)?(?:an?\s+(?=\d))?"
     rf"(?P<good>(?:a\s+)?(?:good|full|solid|safe|clear|generous)\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*"
     rf"(?:{_UNIT_RE}))(?:\s+(?:of\s+)?(?P<noun>room|space|clearance|berth|margin|distance|buffer)\b"
     # no noun: only after "at least" or "a good" (the conditionals), and at the end of a clause
