@@ -43,7 +43,7 @@ from dataclasses import dataclass, replace
 
 from extract_chat.features.model import Feature
 from extract_chat.language.discourse import strip_discourse
-from extract_chat.language.intensity import parse_modifiers, reword_clearance
+from extract_chat.language.intensity import parse_modifiers, reword_amount_on_a_quantity, reword_clearance
 from extract_chat.language.matcher import FeatureMatch, MatchResult, resolve_amount
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
@@ -229,7 +229,7 @@ _REPEAT_WORDS = _INTENSITY_WORDS | {"more", "again", "keep", "going", "carry", "
                                     # fillers around an amount: "another 2 cm of that", "do that again but 1 cm",
                                     # "again, only 1 cm this time", "repeat it with 3 cm", "1 cm more on top"
                                     "of", "but", "with", "only", "top", "amount", "distance", "as", "before", "plus",
-                                    "give", "now"}
+                                    "give", "now", "last", "final", "too"}
 
 _TAKE_BACK_CUE = re.compile(
     r"\b(?:too\s+(?:much|far|many|big|strong|hard)|less|not\s+(?:quite\s+)?(?:that|so|as|this)\s+(?:much|far)|"
@@ -1307,8 +1307,9 @@ def vague_axis(text: str) -> str | None:
 
 def names_change_without_direction(text: str, object_names: Sequence[str]) -> bool:
     """"adjust it", "change the distance to the bowl", "the apple": a change, no way.
-    Read as the matcher reads it ("give the jug 10 cm of room" is a minimum distance)."""
-    norm = normalise(reword_clearance(text))
+    Read as the matcher reads it ("give the jug 10 cm of room" is a minimum distance, "take an
+    inch off the height" a move down)."""
+    norm = normalise(reword_clearance(reword_amount_on_a_quantity(text)))
     named = named_objects(norm, object_names)
     if named and not _words(_without_names(norm, named)):
         return True  # only an object

@@ -87,7 +87,7 @@ first: "a third slower")."""
 _NUMERAL = rf"(?:{_POINT}|{_PART}|(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
 _WORDS = (rf"{_PART}\s+of\s+(?:an?\s+)?|\d+/\d+\s+(?:of\s+)?an?\s+|{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|"
           r"(?:a|another)\s+couple(?:\s+(?:more|extra))?(?:\s+of)?|(?:(?:just\s+)?(?:a|an|one))\s+(?:single|whole|full)\s+|"
-          r"an?\s+(?:additional|extra|further)\s+|another|an?")
+          r"(?:an?|one)\s+(?:additional|extra|further|last|final)\s+|another|an?")
 """What may stand before a unit: a number, "half a(n)", "a quarter of a(n)", "a couple
 of" (read as 2, and said so), "a"/"an"/"another" (one: "an inch", "another centimetre")."""
 _BARE_WORDS_RE = rf"(?!one\b(?!\s+(?:and\s+a\s+half|point|tenths?|quarters?|thirds?|fifths?|hundredths?)\b)){_NUMERAL}"
@@ -218,7 +218,8 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"(?<![\w.])(?:by\s+)?(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)"
                 rf"(?:\s+(?P<dir>{_FAST}|{_SLOW}))?", re.I), "percent"),
     # "slow down by half", "speed up by a third": the speed changes by that fraction
-    (re.compile(r"\bby\s+(?:a\s+|one\s+)?(?P<part>half|third|quarter|fifth|tenth)\b(?!\s+(?:an?|of)\b)", re.I), "half"),
+    (re.compile(rf"\bby\s+(?:a\s+|one\s+)?(?P<part>half|third|quarter|fifth|tenth)\b(?!\s+(?:an?|of)\b|\s*-?\s*{_UNIT_RE})",
+                re.I), "half"),  # not "by a quarter inch" (a length)
 ]
 """Speed factors, most specific first (a span taken by one is not read again)."""
 _SLOWER_WORDS = re.compile(r"\b(?:slow(?:er|ly|ing|s|ed)?|reduc(?:e|es|ed|ing)|cut(?:ting)?|decreas(?:e|es|ed|ing)|lower|"
@@ -274,8 +275,12 @@ _CHANGE_WORDS = re.compile(r"\b(?:more|less|further|farther|closer|nearer|extra)
 
 _REPEAT = re.compile(
     r"^(?:(?:and|please|ok|okay|so|just|now|then|go|move|push|take|yet|do|it|that|same|again,?|by)\s+)*"
-    r"(?:another|more|again,?|extra|further|a\s+further|an\s+extra|additional|an\s+additional)?(?:\s+by)?"
-    r"\s*(?:<n>)\s*(?:more|again|extra|further)?(?:\s+(?:please|again|more))*$", re.I)
+    r"(?:another|more|again,?|extra|further|a\s+further|an\s+extra|additional|an\s+additional|"
+    r"(?:(?:a|one|the)\s+)?(?:last|final))?(?:\s+by)?"
+    r"\s*(?:<n>)\s*(?:more|again|extra|further)?"
+    r"(?:\s+(?:please|again|more|too|then|of\s+(?:that|it|this)|on\s+top(?:\s+of\s+(?:that|it|this))?|this\s+time))*$", re.I)
+"""A line that is an amount and words of repeating only ("another 2 cm", "and one final centimetre",
+"just one more cm of that": it set the amount to 1 cm, less than before)."""
 
 
 @dataclass(frozen=True)
@@ -365,7 +370,7 @@ def _number(raw: str) -> float:
     if raw.endswith(" and a half"):
         raw, half = raw[: -len(" and a half")], 0.5
     if raw in ("a", "an", "another") or re.fullmatch(r"(?:a|an|one|just\s+one|just\s+a)\s+(?:single|whole|full)", raw) \
-            or re.fullmatch(r"an?\s+(?:additional|extra|further)", raw):
+            or re.fullmatch(r"(?:an?|one)\s+(?:additional|extra|further|last|final)", raw):
         return 1.0  # "an inch", "a single centimetre", "one whole inch"
     if raw[-1:] in _VULGAR:  # "1½"
         return float(raw[:-1] or 0) + _VULGAR[raw[-1]]
@@ -790,6 +795,9 @@ _DISTANCE_NOUN = r"(?:distance|gap|clearance|space|room|margin|separation)"
 _MORE_AFTER = re.compile(rf"^\s*(?P<side>more|extra|bigger|larger|greater|less|smaller)\b(?:\s+{_DISTANCE_NOUN}\b)?", re.I)
 _MORE_FROM_AFTER = re.compile(r"^\s*(?P<more>more|extra)\s+(?:away\s+)?(?P<way>from|towards?)\b", re.I)
 """A length then "more from" / "more towards" an object: a change of distance with its side."""
+_AWAY_AFTER = re.compile(r"^\s*(?:away\s+)?(?P<way>from|towards?)\b", re.I)
+_MORE_INSIDE = re.compile(r"^(?:\S+\s+)+(?:more|extra)\s+\S+$|^(?:an?|one)\s+(?:additional|extra|further)\s", re.I)
+"""The same with "more" inside the length ("2 more cm from it", "an extra inch from the jug")."""
 _NOUN_BEFORE = re.compile(rf"\b(?:an?\s+)?{_DISTANCE_NOUN}\s+(?:of\s+)?$", re.I)
 
 
@@ -810,6 +818,9 @@ def _with_role(q: Quantity, text: str) -> Quantity:
         side = 1 if more_from.group("way").lower() == "from" else -1
         end = q.span[1] + more_from.end("more")
         return replace(q, words=text[q.span[0]:end].strip(), span=(q.span[0], end), distance_side=side)
+    away = _AWAY_AFTER.match(after)
+    if away is not None and _MORE_INSIDE.search(q.words):  # "2 more centimetres from it", "one more cm from it"
+        return replace(q, distance_side=1 if away.group("way").lower() == "from" else -1)
     height = _HEIGHT_AFTER.match(after)
     if height is not None or _HEIGHT_BEFORE.search(before):
         end = q.span[1] + (height.end() if height is not None else 0)
@@ -884,9 +895,9 @@ def _parse_modifiers(text: str, object_names: tuple[str, ...]) -> Modifiers:
     if len(quantities) == 1 and quantities[0].kind in ("length", "number") and not quantities[0].at_least:
         q = quantities[0]
         more = " more " if (re.search(r"\b(?:more|extra)\s+\S+$", q.words, re.I)  # "2 more cm"
-                            or re.match(r"an?\s+(?:additional|extra|further)\s", q.words, re.I)) else " "
+                            or re.match(r"(?:an?|one)\s+(?:additional|extra|further|last|final)\s", q.words, re.I)) else " "
         skeleton = " ".join((text[: q.span[0]] + " <n>" + more + text[q.span[1]:]).split()).strip(" .!")
-        repeat = bool(_REPEAT.match(skeleton)) and bool(re.search(r"\b(?:more|another|again|extra|further|additional)\b",
+        repeat = bool(_REPEAT.match(skeleton)) and bool(re.search(r"\b(?:more|another|again|extra|further|additional|last|final)\b",
                                                                       skeleton, re.I))
     words[:0] = [q.words for q in quantities]
     return Modifiers(
@@ -1017,6 +1028,52 @@ def reword_clearance(text: str) -> str:
     out = _KEEP_OBJECT_AWAY_RE.sub(lambda m: f"{m.group('verb')} at least {m.group('amount')} from {m.group('obj').strip()}",
                                    out)
     return _CLEARANCE_AROUND_RE.sub(lambda m: f"keep at least {m.group('amount')} from ", out)
+
+
+_TAKE_OFF_VERB = (r"(?:take[sn]?|taking|took|knock(?:s|ed|ing)?|shave[sd]?|shaving|trim(?:s|med|ming)?|cut(?:s|ting)?|"
+                  r"chop(?:s|ped|ping)?|lop(?:s|ped)?|shed|remove[sd]?|removing|subtract(?:s|ed|ing)?|lose|losing)")
+_ADD_VERB = r"(?:add(?:s|ed|ing)?|put(?:s|ting)?|stick|tack|throw)"
+_STRESS = r"(?:(?:a\s+)?(?:good|full|solid|whole|decent)\s+)"
+_LENGTH_AMOUNT = rf"(?:{_STRESS}?(?:(?:{_WORDS})\s*-?\s*)?(?:{_UNIT_RE}))"
+_PART_AMOUNT = rf"(?:(?:{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)|{_FRACTION}|half)"
+_NOUN_OWNER = r"(?:(?:the|its|it'?s|your|this|that|our|my|overall|current|whole)\s+)*"
+_ON_A_QUANTITY_RE = re.compile(
+    rf"\b(?:(?P<off>{_TAKE_OFF_VERB})|(?P<on>{_ADD_VERB}))\s+(?:(?:another|an\s+extra|a\s+further)\s+(?=\d))?"
+    rf"(?P<amount>{_LENGTH_AMOUNT}|{_PART_AMOUNT})\s+(?(off)(?:off(?:\s+of)?|from)|(?:onto|to|on))\s+{_NOUN_OWNER}"
+    r"(?P<noun>height|elevation|altitude|(?:speed|pace|velocity|tempo)|(?:time|duration|run\s*time|cycle\s+time)|"
+    r"(?:distance|gap|clearance|space|room|margin|separation))\b(?:\s+(?:to|from|between|with|around|of)\b)?", re.I)
+"""An amount taken off or added to a quantity of the motion: "take a good inch off the height"
+(asked which way), "knock 20% off the speed", "take a third off the speed" (read as "a third
+cm": the unit of the line's other length), "add 2 cm to the gap to the cup", "shave 10% off
+the time"."""
+
+
+def reword_amount_on_a_quantity(text: str) -> str:
+    """`_ON_A_QUANTITY_RE` said as a change the readers know: "take a good inch off the height"
+    as "lower by an inch", "add 20% to the speed" as "20% faster", "take 2 cm off the gap to the
+    cup" as "2 cm closer to the cup", "shave 10% off the time" as "10% less time". A length
+    said of the speed or a per cent of the height keeps its words and is asked about (the
+    reword stays out of it)."""
+    def said(m: re.Match) -> str:
+        off = m.group("off") is not None
+        noun = m.group("noun").lower()
+        amount = re.sub(rf"^{_STRESS}", lambda g: "a " if g.group(0).lower().startswith("a") else "", m.group("amount"),
+                        flags=re.I)
+        amount = re.sub(r"^a(?=\s+[aeiou])", "an", amount, flags=re.I)
+        length = re.search(rf"(?:{_UNIT_RE})$", amount, re.I) is not None
+        if noun in ("height", "elevation", "altitude"):
+            return m.group(0) if not length else f"{'lower' if off else 'raise it'} by {amount}"
+        if length == (noun.split()[0] in ("speed", "pace", "velocity", "tempo", "time", "duration", "run", "runtime",
+                                          "cycle")):
+            return m.group(0)  # "take 2 cm off the speed", "add 20% to the gap": asked about as said
+        if noun.split()[0] in ("speed", "pace", "velocity", "tempo"):
+            return f"{amount} {'slower' if off else 'faster'}"
+        if not length:
+            return f"{amount} {'less' if off else 'more'} time"
+        rel = m.group(0).rstrip().rsplit(None, 1)[-1].lower()
+        prep = rel in ("to", "from", "between", "with", "around", "of")
+        return f"{amount} {'closer' if off else 'further'}" + ((" to" if off else " from") if prep else "")
+    return _ON_A_QUANTITY_RE.sub(said, text)
 
 
 _SAME_AGAIN_RE = re.compile(

@@ -81,6 +81,7 @@ from extract_chat.language.intensity import (
     Modifiers,
     find_quantities,
     parse_modifiers,
+    reword_amount_on_a_quantity,
     reword_carried_units,
     reword_clearance,
     reword_same_amount,
@@ -457,7 +458,8 @@ class Matcher:
             scenes = [scenes] * len(utterances)
         originals = [clean_utterance(u) for u in utterances]
         lasts = list(last_objects) if last_objects is not None else [None] * len(originals)
-        worded = [reword_carried_units(reword_same_amount(reword_clearance(t))) if self.use_words else t
+        worded = [reword_carried_units(reword_same_amount(reword_clearance(reword_amount_on_a_quantity(t))))
+                  if self.use_words else t
                   for t in originals]
         # typos first: the pronoun and reference readers look for direction and object words too
         # ("the lamp is too bright, keep awaay from it" did not bind "it" to the lamp)
