@@ -1309,7 +1309,7 @@ def names_change_without_direction(text: str, object_names: Sequence[str]) -> bo
     """"adjust it", "change the distance to the bowl", "the apple": a change, no way.
     Read as the matcher reads it ("give the jug 10 cm of room" is a minimum distance, "take an
     inch off the height" a move down)."""
-    norm = normalise(reword_clearance(reword_amount_on_a_quantity(text)))
+    norm = normalise(reword_amount_on_a_quantity(reword_clearance(text)))
     named = named_objects(norm, object_names)
     if named and not _words(_without_names(norm, named)):
         return True  # only an object
@@ -1346,8 +1346,9 @@ def distance_without_object(text: str, object_names: Sequence[str]) -> int:
     """+1 / -1 for a line that says further / closer but names no scene object; else 0.
 
     Distance words only count next to an object (`polarity`), so the line is read as
-    if it ended with one."""
-    norm = normalise(text)
+    if it ended with one, after the amount readers' rewording ("knock a centimetre off the
+    height" is a move down, not a knock)."""
+    norm = normalise(reword_amount_on_a_quantity(text))
     if not object_names or named_objects(norm, object_names) or _REFERRING.search(norm):
         return 0  # "further from it", "the red one": the object is referred to (`language.references`)
     probe = f"{norm} {object_names[0]}"

@@ -457,18 +457,22 @@ def _speed_words_way(clause: str) -> bool | None:
     return None if down == up else down
 
 
-def _lexicon_way(clause: str) -> bool | None:
+def _lexicon_way(clause: str, comparative: bool) -> bool | None:
     """Slower / faster by the direction lexicon's reading of the speed axis, for the speed
     words the amount reader does not list ("25% snappier", "pick up the pace by 30%", "ease
-    off the speed, say 20 percent": asked "can't use '25%'"). Only plain hits count, all one
-    way: an idiom read whole (`fixed`: "sluggish" is read as a complaint, so "10% more
-    sluggish" would go faster) or a weak word leaves it None, and the amount is asked about."""
+    off the speed, say 20 percent", "dial the speed back by 25%": asked "can't use '25%'").
+    Strong hits only, all one way. An idiom read whole (`fixed`) after "N% more / less"
+    (`comparative`) leaves it None, and the amount is asked about: the lexicon reads
+    "sluggish" as a complaint (faster), so "10% more sluggish" would go the wrong way."""
     evidence = read_polarity(clause).get(SPEED)
     if evidence is None or evidence.sign == 0 or not evidence.hits:
         return None
-    if any(h.fixed or h.weak or h.side != evidence.sign for h in evidence.hits):
+    if any(h.weak or h.side != evidence.sign or (h.fixed and comparative) for h in evidence.hits):
         return None
     return evidence.sign < 0
+
+
+_COMPARATIVE_AFTER = re.compile(r"\s*(?:more|less)\b", re.I)
 
 
 def _way_of_clause(text: str, m: re.Match) -> bool | None:
@@ -487,7 +491,7 @@ def _way_of_clause(text: str, m: re.Match) -> bool | None:
             way = _speed_words_way(where)
             if way is not None:
                 return way
-        way = _lexicon_way(own if where is clause else blanked)
+        way = _lexicon_way(own if where is clause else blanked, bool(_COMPARATIVE_AFTER.match(text, m.end())))
         if way is not None:
             return way
     return None
@@ -799,6 +803,13 @@ _AWAY_AFTER = re.compile(r"^\s*(?:away\s+)?(?P<way>from|towards?)\b", re.I)
 _MORE_INSIDE = re.compile(r"^(?:\S+\s+)+(?:more|extra)\s+\S+$|^(?:an?|one)\s+(?:additional|extra|further)\s", re.I)
 """The same with "more" inside the length ("2 more cm from it", "an extra inch from the jug")."""
 _NOUN_BEFORE = re.compile(rf"\b(?:an?\s+)?{_DISTANCE_NOUN}\s+(?:of\s+)?$", re.I)
+_EXACT_DISTANCE_BEFORE = re.compile(
+    rf"\b(?:the\s+|a\s+|your\s+|its\s+)?{_DISTANCE_NOUN}\s+(?:to|from|with|around|of|off)\s+(?:(?!\b(?:by|and|then|but)\b)"
+    r"[\w'-]+\s+){1,4}?(?:at|to|is|'s|be|equal\s+to|(?:should|must|shall|has\s+to|needs?\s+to|ought\s+to)\s+"
+    r"(?:be|stay|remain)(?:\s+at)?|stays?(?:\s+at)?|remains?(?:\s+at)?)\s+(?:(?:exactly|precisely|just)\s+)?$", re.I)
+"""An exact distance from an object ("keep the distance to the apple at 15 cm", "set the gap from the
+bowl to 14 cm"): no feature sets a distance to a value (it moved 15 cm further, as a change), so it is
+asked about; with a bound it is a minimum (`_NOUN_FIRST_RE`)."""
 
 
 def _with_role(q: Quantity, text: str) -> Quantity:
@@ -828,6 +839,12 @@ def _with_role(q: Quantity, text: str) -> Quantity:
         return Quantity("unclear", q.value, words, (q.span[0], end),
                         note=f"I can move the path up or down by an amount, not to a height ('{words}'). "
                              "Say how much higher or lower instead, e.g. 'go up 5 cm'.")
+    exact = _EXACT_DISTANCE_BEFORE.search(before)
+    if exact is not None and not _MIN_BEFORE.search(before):  # (the span stays the amount's: the object is in it)
+        return Quantity("unclear", q.value, q.words, q.span,
+                        note=f"I can't set a distance to exactly {q.words}, but I can keep the path at least "
+                             f"{q.words} from the object, or move it closer or further by an amount: say e.g. "
+                             f"'at least {q.words} from the cup' or '2 cm closer to the cup'.")
     tail = _MIN_AFTER.match(after)
     if tail is None:
         return q
@@ -1010,6 +1027,28 @@ _AMOUNT_MINIMUM_FROM_RE = re.compile(
 """"15 cm minimum from the bowl": at least 15 cm from the bowl."""
 
 
+_TARGET_LINK = (r"(?:,|:|-|at|to|of|is|'s|be|equal\s+to|(?:should|must|shall|has\s+to|needs?\s+to|ought\s+to)\s+"
+                r"(?:be|stay|remain)(?:\s+at)?|stays?(?:\s+at)?|remains?(?:\s+at)?)")
+_MIN_WORDS = (r"at\s+(?:the\s+)?(?:very\s+)?least|no\s+less\s+than|not\s+less\s+than|never\s+(?:less\s+than|under|below)|"
+              r"a\s+minimum\s+of|at\s+(?:a\s+)?minimum|minimum(?:\s+of)?")
+_NOUN_FIRST_RE = re.compile(
+    rf"\b(?:(?:the|a|your|its|my)\s+)?(?P<min>min(?:imum|\.)?\s+)?(?:distance|clearance|gap|separation|margin|space|room)\s+"
+    rf"(?:to|from|with|around|of|off)\s+(?P<obj>(?:(?!\b(?:at|to|of|is|be|should|must|shall|has|needs?|ought|stays?|"
+    rf"remains?|equal|and|then|but)\b)[\w'-]+\s*){{1,4}}?)\s*{_TARGET_LINK}\s+(?P<before>(?:{_MIN_WORDS})\s+)?"
+    rf"(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))(?P<after>\s+(?:minimum|min\b\.?|or\s+(?:more|greater|further)|"
+    r"at\s+(?:the\s+)?(?:very\s+)?least))?", re.I)
+""""keep the clearance to the apple at 15 cm minimum", "the distance to the cup should be at least 15
+cm", "the min gap from the bowl is 14 cm": the distance named first, then its object and a bound:
+a minimum (the first moved 15 cm further, as a change; the second asked which way). Without a bound
+("keep the distance to the apple at 15 cm") it is an exact distance, which `_with_role` asks about."""
+
+
+def _noun_first_minimum(m: re.Match) -> str:
+    if not (m.group("min") or m.group("before") or m.group("after")):
+        return m.group(0)
+    return f"at least {m.group('amount')} from {m.group('obj').strip()}"
+
+
 def reword_clearance(text: str) -> str:
     """A minimum distance said the other way round, in the words the amount reader and
     the templates know: "between it and the jug" (either order) is "from the jug", "give
@@ -1027,6 +1066,7 @@ def reword_clearance(text: str) -> str:
     out = _TRAILING_AT_LEAST_RE.sub(lambda m: f"at least {m.group('amount')}{m.group('rest')}", out)
     out = _KEEP_OBJECT_AWAY_RE.sub(lambda m: f"{m.group('verb')} at least {m.group('amount')} from {m.group('obj').strip()}",
                                    out)
+    out = _NOUN_FIRST_RE.sub(_noun_first_minimum, out)
     return _CLEARANCE_AROUND_RE.sub(lambda m: f"keep at least {m.group('amount')} from ", out)
 
 

@@ -458,7 +458,7 @@ class Matcher:
             scenes = [scenes] * len(utterances)
         originals = [clean_utterance(u) for u in utterances]
         lasts = list(last_objects) if last_objects is not None else [None] * len(originals)
-        worded = [reword_carried_units(reword_same_amount(reword_clearance(reword_amount_on_a_quantity(t))))
+        worded = [reword_carried_units(reword_same_amount(reword_amount_on_a_quantity(reword_clearance(t))))
                   if self.use_words else t
                   for t in originals]
         # typos first: the pronoun and reference readers look for direction and object words too
