@@ -56,7 +56,11 @@ def correct(session: Session, text: str, *, learn_from: str | None = None, answe
     if result.needs_clarification:
         return ask(session, text, result, learn_from=learn_from, answer_to=answer_to)
     last = session.current.change
-    matches, how = followups.like_last(result.features, last)
+    features = session.matcher.index(session.scene).features
+    matches, there = followups.speed_there(text, result.features, last, features,
+                                           [o.name for o in session.scene.objects])
+    matches, how = followups.like_last(matches, last)
+    how = "; ".join(h for h in (there, how) if h)
     if not how:  # "the same but to the left" after "go up 3 cm": 3 cm to the left
         matches, how, question = followups.same_amount(text, matches, last)
         if question:

@@ -243,10 +243,15 @@ _TAKE_BACK_WORDS = _INTENSITY_WORDS | {"too", "much", "far", "many", "big", "str
                                        "no", "by", "the", "one", "need", "little", "than", "before", "quite"}
 
 _PERCENT_MORE = re.compile(
-    r"(?:(?:and|please|then|so|ok|okay|just|now|yet|go)\s+)*(?P<cue>another|a\s+further|an\s+extra|further|more|"
+    r"(?:(?:and|please|then|so|ok|okay|just|now|yet|go)\s+)*"
+    r"(?P<lead>(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+|even\s+|much\s+|way\s+|some\s+)?"
+    r"(?P<way>more|faster|quicker|slower)(?:\s+(?:still|please|again|yet))*\s+)?"
+    r"(?P<cue>another|a\s+further|an\s+extra|further|more|"
     r"again)?\s*(?:by\s+)?(?P<p>\d+(?:[.,]\d+)?)\s*(?:%|percent|per\s+cent)(?:\s+(?P<cue2>more|again|further|extra))?"
     r"(?:\s+(?:on\s+top(?:\s+of\s+(?:that|it))?|please))*")
-"""A speed follow-up in per cent: "another 20%", "20% more", "a further 10 percent"."""
+"""A speed follow-up in per cent: "another 20%", "20% more", "a further 10 percent", and after words
+of more of it ("bit more, another 25%", "slower still, another 10%": out of scope); a way word
+there must agree with the change in effect ("faster, another 10%" after a slowdown is a fresh line)."""
 
 
 _SET_LEAD = r"(?:no|nope|actually|make\s+(?:it|that|this)|rather|instead|just|only|sorry|i\s+meant|wait|oops|ok|so)"
@@ -698,7 +703,11 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
     if speed is not None:
         return speed
     percent = _PERCENT_MORE.fullmatch(norm)
-    percent = percent if percent and (percent.group("cue") or percent.group("cue2")
+    if percent and percent.group("way") in ("faster", "quicker", "slower") and (
+            last is None or any(m.feature.template.deformation != "speed"
+                                or (_speed_sign(m) > 0) != (percent.group("way") != "slower") for m in last.matches)):
+        percent = None  # "faster, another 10%" after a slowdown: the line says its own way (the matcher's)
+    percent = percent if percent and (percent.group("cue") or percent.group("cue2") or percent.group("lead")
                                       or re.search(r"\bon\s+top\b", norm)) else None
     if percent and last is not None and all(m.feature.template.deformation == "speed" for m in last.matches):
         # "another 20%" after "20% slower": the speed change again, by that many per cent
@@ -914,6 +923,36 @@ def like_last(matches: Sequence[FeatureMatch], last: Change | None) -> tuple[tup
     if not said:
         return tuple(matches), ""
     return tuple(out), f"keeps the scale of turn {last.turn_index + 1}'s change: {_say_amounts(said)}"
+
+
+_THERE = re.compile(r"\b(?:(?:over|around|round|right)\s+)?there\b(?!\s*(?:is|are|was|were|'s|'re|isn'?t|aren'?t|"
+                    r"wasn'?t|weren'?t|will|would|should|must|might|may|can|could|has|have|had)\b)"
+                    r"|\b(?:in|at|around|on)\s+that\s+(?:spot|part|bit|area|stretch|section|point|place)\b")
+"""A place said as "there" ("slower still there", "20% slower there too"), not "there is"."""
+
+
+def speed_there(text: str, matches: Sequence[FeatureMatch], last: Change | None, features: Sequence[Feature],
+                object_names: Sequence[str]) -> tuple[tuple[FeatureMatch, ...], str]:
+    """A change of the whole motion's speed said "there" ("and a bit slower still there, 20% less"
+    after "half speed near the apple"), in a line that names no object: the speed near the one
+    object of the change in effect (it slowed the whole motion down). With no such object, or
+    several, the matches stay as they are. Returns the matches and how they were read."""
+    if last is None or not _THERE.search(normalise(text)) or named_objects(normalise(text), object_names):
+        return tuple(matches), ""
+    speeds = [m for m in matches if m.feature.template.deformation == "speed" and m.feature.object is None]
+    places = {m.feature.object.ref: m.feature.object for m in last.matches if m.feature.object is not None}
+    if not speeds or len(places) != 1:
+        return tuple(matches), ""
+    place = next(iter(places.values()))
+    local = {1 if float(f.template.params.get("sign", 1)) >= 0 else -1: f for f in features
+             if f.template.deformation == "speed" and f.object is not None and f.object.ref == place.ref}
+    out = []
+    for m in matches:
+        f = local.get(_speed_sign(m)) if m in speeds else None
+        out.append(m if f is None else replace(m, feature=f, phrase=f.phrases[0]))
+    if out == list(matches):
+        return tuple(matches), ""
+    return tuple(out), f"'there' is near the {place.name}, as in turn {last.turn_index + 1}"
 
 
 _SAME_AMOUNT = re.compile(

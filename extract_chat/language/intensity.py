@@ -601,6 +601,11 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
         _take(taken, q.span)
         found.append(q)
 
+    for m in _PART_OF_THAT_RE.finditer(text):  # "even slower, half of that": a part of what?
+        words = " ".join(m.group(0).split())
+        add(Quantity("unclear", float("nan"), words, m.span(),
+                     note=f"'{words}' could mean that part of the last change, on top of it or instead of it, or of "
+                          "the motion itself: say how much, e.g. '2 cm lower', 'half the speed' or '10% slower'."))
     for pattern, kind in _FACTOR_PATTERNS:
         for m in pattern.finditer(text):
             if not _free(taken, m.span()):
@@ -753,6 +758,12 @@ _REPEAT_COUNT = {"twice": 2.0, "thrice": 3.0, "two times": 2.0, "three times": 3
 _TIMES_AFTER = re.compile(r"\s+(?:over\s+)?(?P<k>twice|thrice|(?:two|three|four|[2-9])\s+times)\b"
                           r"(?!\s+(?:as|faster|slower|quicker|the|more|less|that|further|higher|lower)\b)", re.I)
 """A count after a length ("2 cm twice", "1 cm three times"): the length that many times."""
+_PART_OF_THAT_RE = re.compile(
+    rf"(?<![\w.])(?:by\s+)?(?:half|{_FRACTION}|(?:{_DIGITS})\s*(?:%|percent\b|per\s+cent\b))\s+(?:of\s+)?"
+    r"(?:that|it|this|the\s+last(?:\s+(?:one|change|step|move))?)\b(?!\s*(?:much|far|long|fast|slow|quick)\b)", re.I)
+"""A part of a referent ("half of that", "a third of it", "20% of that") in a line the follow-up reader
+does not take whole: it has no value alone ("even slower, half of that" kept turn 1's x0.8 and dropped
+the half; "slower by half of that" too), so it is asked about."""
 _HYPHENATED_FACTOR = re.compile(r"\b(half|and|a|one|two|three|quarter)-(?=(?:and|a|half|speed|pace|times?)\b)", re.I)
 """Hyphens inside factor words ("half-speed", "one-and-a-half times"): read as spaces."""
 
