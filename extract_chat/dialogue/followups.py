@@ -43,7 +43,11 @@ from dataclasses import dataclass, replace
 
 from extract_chat.features.model import Feature
 from extract_chat.language.discourse import strip_discourse
-from extract_chat.language.intensity import parse_modifiers, reword_amount_on_a_quantity, reword_clearance
+from extract_chat.language.intensity import (
+    parse_modifiers,
+    reword_amount_on_a_quantity,
+    reword_clearance,
+)
 from extract_chat.language.matcher import FeatureMatch, MatchResult, resolve_amount
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
