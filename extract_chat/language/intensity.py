@@ -44,7 +44,7 @@ from dataclasses import dataclass, replace
 from functools import lru_cache
 
 from extract_chat.language.patterns import compiled
-from extract_chat.language.polarity import DISTANCE, SPEED
+from extract_chat.language.polarity import DISTANCE, SPEED, read_polarity
 
 W_SMALL, W_PLAIN, W_LARGE = 0.7, 1.0, 1.5
 
@@ -87,7 +87,7 @@ first: "a third slower")."""
 _NUMERAL = rf"(?:{_POINT}|{_PART}|(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
 _WORDS = (rf"{_PART}\s+of\s+(?:an?\s+)?|\d+/\d+\s+(?:of\s+)?an?\s+|{_NUMERAL}|half\s+(?:an?\s+)?|(?:a\s+)?quarter\s+(?:of\s+)?(?:an?\s+)?|"
           r"(?:a|another)\s+couple(?:\s+(?:more|extra))?(?:\s+of)?|(?:(?:just\s+)?(?:a|an|one))\s+(?:single|whole|full)\s+|"
-          r"an?\s+(?:additional|extra|further)\s+|another|an?")
+          r"(?:an?|one)\s+(?:additional|extra|further|last|final)\s+|another|an?")
 """What may stand before a unit: a number, "half a(n)", "a quarter of a(n)", "a couple
 of" (read as 2, and said so), "a"/"an"/"another" (one: "an inch", "another centimetre")."""
 _BARE_WORDS_RE = rf"(?!one\b(?!\s+(?:and\s+a\s+half|point|tenths?|quarters?|thirds?|fifths?|hundredths?)\b)){_NUMERAL}"
@@ -218,7 +218,8 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"(?<![\w.])(?:by\s+)?(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)"
                 rf"(?:\s+(?P<dir>{_FAST}|{_SLOW}))?", re.I), "percent"),
     # "slow down by half", "speed up by a third": the speed changes by that fraction
-    (re.compile(r"\bby\s+(?:a\s+|one\s+)?(?P<part>half|third|quarter|fifth|tenth)\b(?!\s+(?:an?|of)\b)", re.I), "half"),
+    (re.compile(rf"\bby\s+(?:a\s+|one\s+)?(?P<part>half|third|quarter|fifth|tenth)\b(?!\s+(?:an?|of)\b|\s*-?\s*{_UNIT_RE})",
+                re.I), "half"),  # not "by a quarter inch" (a length)
 ]
 """Speed factors, most specific first (a span taken by one is not read again)."""
 _SLOWER_WORDS = re.compile(r"\b(?:slow(?:er|ly|ing|s|ed)?|reduc(?:e|es|ed|ing)|cut(?:ting)?|decreas(?:e|es|ed|ing)|lower|"
@@ -247,7 +248,11 @@ _APPROACH_VERB = (r"(?:(?:ever\s+)?(?:get(?:s|ting)?|got|come(?:s)?|coming|came|
 """A negation and a verb of approach before "closer than" / "within" ("never gets closer than",
 "shouldn't come within": they were read as a maximum, or not at all, and asked)."""
 _MIN_BEFORE = re.compile(
-    r"(?:at\s+least|no\s+less\s+than|not\s+less\s+than|a\s+minimum\s+of|minimum(?:\s+of)?|"
+    r"(?:at\s+(?:the\s+)?(?:very\s+)?least|at\s+(?:a\s+)?minimum|no\s+less\s+than|not\s+less\s+than|a\s+minimum\s+of|"
+    r"minimum(?:\s+of)?|>=|≥|"
+    # a negated "less than" / "under" ("never less than 165 mm from the cup", "not under 15 cm"):
+    # a minimum, where "less than 10 cm from" alone is a maximum
+    rf"{_NEVER}\s+(?:ever\s+)?{_APPROACH_VERB}?(?:any\s+)?(?:less\s+than|under|below|fewer\s+than)|"
     r"(?:a\s+)?min(?:imum|\.)?\s+(?:distance|clearance|gap|separation)\s+(?:of\s+)?|"
     rf"{_NEVER}\s+(?:ever\s+)?{_APPROACH_VERB}?(?:any\s+)?(?:closer|nearer)\s+than|"
     rf"{_NEVER}\s+(?:ever\s+)?{_APPROACH_VERB}?within|"
@@ -257,16 +262,25 @@ _MIN_BEFORE = re.compile(
 """The words before a minimum distance ("at least", "keep", "never closer than", "don't
 come within", "a minimum clearance of", "stay a good")."""
 _MIN_AFTER = re.compile(
-    r"^\s*(?:or\s+more\s+)?(?:(?:away|clear)\s+|(?:of\s+)?(?:distance|clearance|gap|space|room|separation)\s+)?"
+    r"^\s*(?P<bound>(?:or\s+(?:more|further|farther|greater|over)|at\s+(?:the\s+)?(?:very\s+)?least|"
+    r"at\s+(?:a\s+|the\s+)?minimum|minimum|min\.?)\s*,?\s+)?"
+    r"(?:(?:away|clear)\s+|(?:of\s+)?(?:distance|clearance|gap|space|room|separation|margin|buffer)\s+)?"
     r"(?:from|of|to|between|around|off(?:\s+of)?)\b", re.I)
 """After a minimum's amount: what it is kept from ("from", "off": "keep at least 6 inches off the
-jug" was read as a change 15 cm CLOSER)."""
+jug" was read as a change 15 cm CLOSER), with the bound itself when it is said after the amount
+("five inches or more from the jug", "16 cm minimum distance to the bowl", "15 cm min from the
+cup", "a good 16 cm at least from the cup": asked which way, or moved 15 cm further as a change):
+that bound alone makes the amount a minimum."""
 _CHANGE_WORDS = re.compile(r"\b(?:more|less|further|farther|closer|nearer|extra)\b", re.I)
 
 _REPEAT = re.compile(
     r"^(?:(?:and|please|ok|okay|so|just|now|then|go|move|push|take|yet|do|it|that|same|again,?|by)\s+)*"
-    r"(?:another|more|again,?|extra|further|a\s+further|an\s+extra|additional|an\s+additional)?(?:\s+by)?"
-    r"\s*(?:<n>)\s*(?:more|again|extra|further)?(?:\s+(?:please|again|more))*$", re.I)
+    r"(?:another|more|again,?|extra|further|a\s+further|an\s+extra|additional|an\s+additional|"
+    r"(?:(?:a|one|the)\s+)?(?:last|final))?(?:\s+by)?"
+    r"\s*(?:<n>)\s*(?:more|again|extra|further)?"
+    r"(?:\s+(?:please|again|more|too|then|of\s+(?:that|it|this)|on\s+top(?:\s+of\s+(?:that|it|this))?|this\s+time))*$", re.I)
+"""A line that is an amount and words of repeating only ("another 2 cm", "and one final centimetre",
+"just one more cm of that": it set the amount to 1 cm, less than before)."""
 
 
 @dataclass(frozen=True)
@@ -356,7 +370,7 @@ def _number(raw: str) -> float:
     if raw.endswith(" and a half"):
         raw, half = raw[: -len(" and a half")], 0.5
     if raw in ("a", "an", "another") or re.fullmatch(r"(?:a|an|one|just\s+one|just\s+a)\s+(?:single|whole|full)", raw) \
-            or re.fullmatch(r"an?\s+(?:additional|extra|further)", raw):
+            or re.fullmatch(r"(?:an?|one)\s+(?:additional|extra|further|last|final)", raw):
         return 1.0  # "an inch", "a single centimetre", "one whole inch"
     if raw[-1:] in _VULGAR:  # "1½"
         return float(raw[:-1] or 0) + _VULGAR[raw[-1]]
@@ -403,21 +417,84 @@ def _clause(text: str, span: tuple[int, int]) -> str:
 
 
 _AMOUNT_ONLY_WORDS = re.compile(r"^(?:\s|\b(?:more|less|extra|still|again|even|please|on|top|of|that|this|it|a|bit|"
-                                r"little|and|another|further|by|than|now|then|yet|or|so)\b)*$", re.I)
+                                r"little|and|another|further|by|than|now|then|yet|or|so|"
+                                # hedges before an amount added to a speed change ("a hair slower, like 10%",
+                                # "quicker, something like 20 percent": asked "can't use '10%'")
+                                r"maybe|perhaps|say|let'?s|like|something|about|around|roughly|approximately|"
+                                r"probably|i'?d|i|guess|think|reckon|call|ish|thanks|mate)\b|[-:]|\.\.\.)*$", re.I)
 
 
 def _speed_line_for(text: str, clause: str, m: re.Match) -> str | None:
     """The whole line, as the clause of an amount that stands alone in its part ("a bit
     faster still, 20% more": it was asked about, since "20% more" names no speed), when every
-    other part of the line is about speed and its own part says nothing but the amount and
-    "more"/"less"/"still"; else None (then it is asked about: "go left, 20% more")."""
+    other part of the line is about speed (by the amount reader's speed words or the direction
+    lexicon: "a touch snappier, maybe 15%") and its own part says nothing but the amount,
+    "more"/"less"/"still" and hedges; else None (then it is asked about: "go left, 20% more")."""
     own = clause.replace(m.group(0), " ")
     if not _AMOUNT_ONLY_WORDS.match(own):
         return None
     others = [c for c in _CLAUSE_CUT.split(text.replace(clause, " ", 1)) if c.strip(" .!?")]
-    if not others or not all(_SPEED_CONTEXT.search(c) for c in others):
+    if not others or not all(_SPEED_CONTEXT.search(c) or SPEED in read_polarity(c) for c in others):
         return None
     return text
+
+
+def _speed_words_way(clause: str) -> bool | None:
+    """Slower (True) or faster (False) by the amount reader's own speed words, None when
+    they are silent or say both."""
+    # "10% less slow" is faster, "20% less fast" slower (the "less" and the speed word
+    # read apart said slower, and both ways: the wrong way, or a question)
+    less_slow = bool(_LESS_SLOW.search(clause))
+    less_fast = bool(_LESS_FAST.search(clause))
+    rest = _LESS_FAST.sub(" ", _LESS_SLOW.sub(" ", clause))
+    # a word of speed itself says the way over "more"/"less"/"cut" ("slow it by half once
+    # more" was asked about: "more" read as faster)
+    down = less_fast or bool(_SLOW_WAY.search(rest))
+    up = less_slow or bool(_FAST_WAY.search(rest))
+    if down == up:
+        down = less_fast or bool(_SLOWER_WORDS.search(rest))
+        up = less_slow or bool(_FASTER_WORDS.search(rest))
+    return None if down == up else down
+
+
+def _lexicon_way(clause: str, comparative: bool) -> bool | None:
+    """Slower / faster by the direction lexicon's reading of the speed axis, for the speed
+    words the amount reader does not list ("25% snappier", "pick up the pace by 30%", "ease
+    off the speed, say 20 percent", "dial the speed back by 25%": asked "can't use '25%'").
+    Strong hits only, all one way. An idiom read whole (`fixed`) after "N% more / less"
+    (`comparative`) leaves it None, and the amount is asked about: the lexicon reads
+    "sluggish" as a complaint (faster), so "10% more sluggish" would go the wrong way."""
+    evidence = read_polarity(clause).get(SPEED)
+    if evidence is None or evidence.sign == 0 or not evidence.hits:
+        return None
+    if any(h.weak or h.side != evidence.sign or (h.fixed and comparative) for h in evidence.hits):
+        return None
+    return evidence.sign < 0
+
+
+_COMPARATIVE_AFTER = re.compile(r"\s*(?:more|less)\b", re.I)
+
+
+def _way_of_clause(text: str, m: re.Match) -> bool | None:
+    """Which way a factor without its own way word goes (slower: True): the speed words of
+    its own part of a compound ("go lower and speed it up 1.5x"), else, when its part is
+    only the amount and hedges ("a hair slower, like 10%"), those of the whole line when
+    every other part is about speed; the amount reader's own speed words first, then the
+    direction lexicon's (`_lexicon_way`). None: asked about."""
+    clause = _clause(text, m.span())
+    blanked = text[:m.start()] + " " * (m.end() - m.start()) + text[m.end():]
+    own = _clause(blanked, m.span())
+    for where in (clause, _speed_line_for(text, clause, m)):
+        if where is None:
+            continue
+        if _SPEED_CONTEXT.search(where):
+            way = _speed_words_way(where)
+            if way is not None:
+                return way
+        way = _lexicon_way(own if where is clause else blanked, bool(_COMPARATIVE_AFTER.match(text, m.end())))
+        if way is not None:
+            return way
+    return None
 
 
 def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
@@ -457,26 +534,9 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
     direction = m.groupdict().get("dir")
     slower = bool(re.match(_SLOW, direction, re.I)) if direction else None
     if slower is None:
-        clause = _clause(text, m.span())
-        if not _SPEED_CONTEXT.search(clause):
-            clause = _speed_line_for(text, clause, m)
-            if clause is None:
-                return None
-        # "10% less slow" is faster, "20% less fast" slower (the "less" and the speed word
-        # read apart said slower, and both ways: the wrong way, or a question)
-        less_slow = bool(_LESS_SLOW.search(clause))
-        less_fast = bool(_LESS_FAST.search(clause))
-        rest = _LESS_FAST.sub(" ", _LESS_SLOW.sub(" ", clause))
-        # a word of speed itself says the way over "more"/"less"/"cut" ("slow it by half once
-        # more" was asked about: "more" read as faster)
-        down = less_fast or bool(_SLOW_WAY.search(rest))
-        up = less_slow or bool(_FAST_WAY.search(rest))
-        if down == up:
-            down = less_fast or bool(_SLOWER_WORDS.search(rest))
-            up = less_slow or bool(_FASTER_WORDS.search(rest))
-        if down == up:
+        slower = _way_of_clause(text, m)
+        if slower is None:
             return None
-        slower = down
     if kind == "half":
         p = {"half": 0.5, "third": 1 / 3, "quarter": 0.25, "fifth": 0.2, "tenth": 0.1}[m.group("part").lower()]
         return 1.0 - p if slower else 1.0 + p
@@ -541,6 +601,11 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
         _take(taken, q.span)
         found.append(q)
 
+    for m in _PART_OF_THAT_RE.finditer(text):  # "even slower, half of that": a part of what?
+        words = " ".join(m.group(0).split())
+        add(Quantity("unclear", float("nan"), words, m.span(),
+                     note=f"'{words}' could mean that part of the last change, on top of it or instead of it, or of "
+                          "the motion itself: say how much, e.g. '2 cm lower', 'half the speed' or '10% slower'."))
     for pattern, kind in _FACTOR_PATTERNS:
         for m in pattern.finditer(text):
             if not _free(taken, m.span()):
@@ -693,6 +758,12 @@ _REPEAT_COUNT = {"twice": 2.0, "thrice": 3.0, "two times": 2.0, "three times": 3
 _TIMES_AFTER = re.compile(r"\s+(?:over\s+)?(?P<k>twice|thrice|(?:two|three|four|[2-9])\s+times)\b"
                           r"(?!\s+(?:as|faster|slower|quicker|the|more|less|that|further|higher|lower)\b)", re.I)
 """A count after a length ("2 cm twice", "1 cm three times"): the length that many times."""
+_PART_OF_THAT_RE = re.compile(
+    rf"(?<![\w.])(?:by\s+)?(?:half|{_FRACTION}|(?:{_DIGITS})\s*(?:%|percent\b|per\s+cent\b))\s+(?:of\s+)?"
+    r"(?:that|it|this|the\s+last(?:\s+(?:one|change|step|move))?)\b(?!\s*(?:much|far|long|fast|slow|quick)\b)", re.I)
+"""A part of a referent ("half of that", "a third of it", "20% of that") in a line the follow-up reader
+does not take whole: it has no value alone ("even slower, half of that" kept turn 1's x0.8 and dropped
+the half; "slower by half of that" too), so it is asked about."""
 _HYPHENATED_FACTOR = re.compile(r"\b(half|and|a|one|two|three|quarter)-(?=(?:and|a|half|speed|pace|times?)\b)", re.I)
 """Hyphens inside factor words ("half-speed", "one-and-a-half times"): read as spaces."""
 
@@ -739,7 +810,17 @@ _DISTANCE_NOUN = r"(?:distance|gap|clearance|space|room|margin|separation)"
 _MORE_AFTER = re.compile(rf"^\s*(?P<side>more|extra|bigger|larger|greater|less|smaller)\b(?:\s+{_DISTANCE_NOUN}\b)?", re.I)
 _MORE_FROM_AFTER = re.compile(r"^\s*(?P<more>more|extra)\s+(?:away\s+)?(?P<way>from|towards?)\b", re.I)
 """A length then "more from" / "more towards" an object: a change of distance with its side."""
+_AWAY_AFTER = re.compile(r"^\s*(?:away\s+)?(?P<way>from|towards?)\b", re.I)
+_MORE_INSIDE = re.compile(r"^(?:\S+\s+)+(?:more|extra)\s+\S+$|^(?:an?|one)\s+(?:additional|extra|further)\s", re.I)
+"""The same with "more" inside the length ("2 more cm from it", "an extra inch from the jug")."""
 _NOUN_BEFORE = re.compile(rf"\b(?:an?\s+)?{_DISTANCE_NOUN}\s+(?:of\s+)?$", re.I)
+_EXACT_DISTANCE_BEFORE = re.compile(
+    rf"\b(?:the\s+|a\s+|your\s+|its\s+)?{_DISTANCE_NOUN}\s+(?:to|from|with|around|of|off)\s+(?:(?!\b(?:by|and|then|but)\b)"
+    r"[\w'-]+\s+){1,4}?(?:at|to|is|'s|be|equal\s+to|(?:should|must|shall|has\s+to|needs?\s+to|ought\s+to)\s+"
+    r"(?:be|stay|remain)(?:\s+at)?|stays?(?:\s+at)?|remains?(?:\s+at)?)\s+(?:(?:exactly|precisely|just)\s+)?$", re.I)
+"""An exact distance from an object ("keep the distance to the apple at 15 cm", "set the gap from the
+bowl to 14 cm"): no feature sets a distance to a value (it moved 15 cm further, as a change), so it is
+asked about; with a bound it is a minimum (`_NOUN_FIRST_RE`)."""
 
 
 def _with_role(q: Quantity, text: str) -> Quantity:
@@ -759,6 +840,9 @@ def _with_role(q: Quantity, text: str) -> Quantity:
         side = 1 if more_from.group("way").lower() == "from" else -1
         end = q.span[1] + more_from.end("more")
         return replace(q, words=text[q.span[0]:end].strip(), span=(q.span[0], end), distance_side=side)
+    away = _AWAY_AFTER.match(after)
+    if away is not None and _MORE_INSIDE.search(q.words):  # "2 more centimetres from it", "one more cm from it"
+        return replace(q, distance_side=1 if away.group("way").lower() == "from" else -1)
     height = _HEIGHT_AFTER.match(after)
     if height is not None or _HEIGHT_BEFORE.search(before):
         end = q.span[1] + (height.end() if height is not None else 0)
@@ -766,10 +850,18 @@ def _with_role(q: Quantity, text: str) -> Quantity:
         return Quantity("unclear", q.value, words, (q.span[0], end),
                         note=f"I can move the path up or down by an amount, not to a height ('{words}'). "
                              "Say how much higher or lower instead, e.g. 'go up 5 cm'.")
+    exact = _EXACT_DISTANCE_BEFORE.search(before)
+    if exact is not None and not _MIN_BEFORE.search(before):  # (the span stays the amount's: the object is in it)
+        return Quantity("unclear", q.value, q.words, q.span,
+                        note=f"I can't set a distance to exactly {q.words}, but I can keep the path at least "
+                             f"{q.words} from the object, or move it closer or further by an amount: say e.g. "
+                             f"'at least {q.words} from the cup' or '2 cm closer to the cup'.")
     tail = _MIN_AFTER.match(after)
     if tail is None:
         return q
     head = _MIN_BEFORE.search(before)
+    if head is None and tail.group("bound"):  # "15 cm or more from X", "16 cm minimum distance to X"
+        head = re.search(r"$", before)
     if head is None:  # "move 4 cm away from X" is a change; "keep 4 cm away from X" a minimum
         maximum = _MAX_BEFORE.search(before)
         if maximum is None:
@@ -778,7 +870,7 @@ def _with_role(q: Quantity, text: str) -> Quantity:
         return Quantity("unclear", q.value, words, (maximum.start(), q.span[1] + tail.end()),
                         note=f"I can keep the path at least some distance from an object, but not within a "
                              f"distance of it ('{words}'). Say how much closer instead, e.g. 'get 5 cm closer'.")
-    if _CHANGE_WORDS.search(re.sub(r"\bor\s+more\b", " ", after[: tail.end()])):
+    if _CHANGE_WORDS.search(re.sub(r"\bor\s+(?:more|further|farther)\b", " ", after[: tail.end()])):
         return q
     start = head.start()
     end = q.span[1] + tail.end()
@@ -831,9 +923,9 @@ def _parse_modifiers(text: str, object_names: tuple[str, ...]) -> Modifiers:
     if len(quantities) == 1 and quantities[0].kind in ("length", "number") and not quantities[0].at_least:
         q = quantities[0]
         more = " more " if (re.search(r"\b(?:more|extra)\s+\S+$", q.words, re.I)  # "2 more cm"
-                            or re.match(r"an?\s+(?:additional|extra|further)\s", q.words, re.I)) else " "
+                            or re.match(r"(?:an?|one)\s+(?:additional|extra|further|last|final)\s", q.words, re.I)) else " "
         skeleton = " ".join((text[: q.span[0]] + " <n>" + more + text[q.span[1]:]).split()).strip(" .!")
-        repeat = bool(_REPEAT.match(skeleton)) and bool(re.search(r"\b(?:more|another|again|extra|further|additional)\b",
+        repeat = bool(_REPEAT.match(skeleton)) and bool(re.search(r"\b(?:more|another|again|extra|further|additional|last|final)\b",
                                                                       skeleton, re.I))
     words[:0] = [q.words for q in quantities]
     return Modifiers(
@@ -903,7 +995,8 @@ _SELF = r"(?:it|you|yourself|the\s+(?:arm|gripper|robot|hand|path|tool|end[\s-]+
 _BETWEEN_SELF_RE = re.compile(rf"\bbetween\s+{_SELF}\s+and\s+(?=\S)", re.I)
 _BETWEEN_SELF_AFTER_RE = re.compile(rf"\bbetween\s+(?P<obj>(?:(?!\band\b)[\w'-]+\s+){{1,4}}?)and\s+{_SELF}\b", re.I)
 _GIVE_ROOM_RE = re.compile(
-    rf"\bgive\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|at|a)\b)[\w'-]+\s+){{1,4}}?)(?P<least>at\s+least\s+)?(?:an?\s+(?=\d))?"
+    rf"\bgive\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|at|a)\b)[\w'-]+\s+){{1,4}}?)(?P<least>(?:at\s+least|no\s+less\s+than|not\s+less\s+than|never\s+less\s+than|a\s+minimum\s+of|"
+    r"at\s+(?:a\s+)?minimum|minimum(?:\s+of)?)\s+)?(?:an?\s+(?=\d))?"
     rf"(?P<good>(?:a\s+)?(?:good|full|solid|safe|clear|generous)\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*"
     rf"(?:{_UNIT_RE}))(?:\s+(?:of\s+)?(?P<noun>room|space|clearance|berth|margin|distance|buffer)\b"
     # no noun: only after "at least" or "a good" (the conditionals), and at the end of a clause
@@ -945,6 +1038,28 @@ _AMOUNT_MINIMUM_FROM_RE = re.compile(
 """"15 cm minimum from the bowl": at least 15 cm from the bowl."""
 
 
+_TARGET_LINK = (r"(?:,|:|-|at|to|of|is|'s|be|equal\s+to|(?:should|must|shall|has\s+to|needs?\s+to|ought\s+to)\s+"
+                r"(?:be|stay|remain)(?:\s+at)?|stays?(?:\s+at)?|remains?(?:\s+at)?)")
+_MIN_WORDS = (r"at\s+(?:the\s+)?(?:very\s+)?least|no\s+less\s+than|not\s+less\s+than|never\s+(?:less\s+than|under|below)|"
+              r"a\s+minimum\s+of|at\s+(?:a\s+)?minimum|minimum(?:\s+of)?")
+_NOUN_FIRST_RE = re.compile(
+    rf"\b(?:(?:the|a|your|its|my)\s+)?(?P<min>min(?:imum|\.)?\s+)?(?:distance|clearance|gap|separation|margin|space|room)\s+"
+    rf"(?:to|from|with|around|of|off)\s+(?P<obj>(?:(?!\b(?:at|to|of|is|be|should|must|shall|has|needs?|ought|stays?|"
+    rf"remains?|equal|and|then|but)\b)[\w'-]+\s*){{1,4}}?)\s*{_TARGET_LINK}\s+(?P<before>(?:{_MIN_WORDS})\s+)?"
+    rf"(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))(?P<after>\s+(?:minimum|min\b\.?|or\s+(?:more|greater|further)|"
+    r"at\s+(?:the\s+)?(?:very\s+)?least))?", re.I)
+""""keep the clearance to the apple at 15 cm minimum", "the distance to the cup should be at least 15
+cm", "the min gap from the bowl is 14 cm": the distance named first, then its object and a bound:
+a minimum (the first moved 15 cm further, as a change; the second asked which way). Without a bound
+("keep the distance to the apple at 15 cm") it is an exact distance, which `_with_role` asks about."""
+
+
+def _noun_first_minimum(m: re.Match) -> str:
+    if not (m.group("min") or m.group("before") or m.group("after")):
+        return m.group(0)
+    return f"at least {m.group('amount')} from {m.group('obj').strip()}"
+
+
 def reword_clearance(text: str) -> str:
     """A minimum distance said the other way round, in the words the amount reader and
     the templates know: "between it and the jug" (either order) is "from the jug", "give
@@ -962,7 +1077,54 @@ def reword_clearance(text: str) -> str:
     out = _TRAILING_AT_LEAST_RE.sub(lambda m: f"at least {m.group('amount')}{m.group('rest')}", out)
     out = _KEEP_OBJECT_AWAY_RE.sub(lambda m: f"{m.group('verb')} at least {m.group('amount')} from {m.group('obj').strip()}",
                                    out)
+    out = _NOUN_FIRST_RE.sub(_noun_first_minimum, out)
     return _CLEARANCE_AROUND_RE.sub(lambda m: f"keep at least {m.group('amount')} from ", out)
+
+
+_TAKE_OFF_VERB = (r"(?:take[sn]?|taking|took|knock(?:s|ed|ing)?|shave[sd]?|shaving|trim(?:s|med|ming)?|cut(?:s|ting)?|"
+                  r"chop(?:s|ped|ping)?|lop(?:s|ped)?|shed|remove[sd]?|removing|subtract(?:s|ed|ing)?|lose|losing)")
+_ADD_VERB = r"(?:add(?:s|ed|ing)?|put(?:s|ting)?|stick|tack|throw)"
+_STRESS = r"(?:(?:a\s+)?(?:good|full|solid|whole|decent)\s+)"
+_LENGTH_AMOUNT = rf"(?:{_STRESS}?(?:(?:{_WORDS})\s*-?\s*)?(?:{_UNIT_RE}))"
+_PART_AMOUNT = rf"(?:(?:{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)|{_FRACTION}|half)"
+_NOUN_OWNER = r"(?:(?:the|its|it'?s|your|this|that|our|my|overall|current|whole)\s+)*"
+_ON_A_QUANTITY_RE = re.compile(
+    rf"\b(?:(?P<off>{_TAKE_OFF_VERB})|(?P<on>{_ADD_VERB}))\s+(?:(?:another|an\s+extra|a\s+further)\s+(?=\d))?"
+    rf"(?P<amount>{_LENGTH_AMOUNT}|{_PART_AMOUNT})\s+(?(off)(?:off(?:\s+of)?|from)|(?:onto|to|on))\s+{_NOUN_OWNER}"
+    r"(?P<noun>height|elevation|altitude|(?:speed|pace|velocity|tempo)|(?:time|duration|run\s*time|cycle\s+time)|"
+    r"(?:distance|gap|clearance|space|room|margin|separation))\b(?:\s+(?:to|from|between|with|around|of)\b)?", re.I)
+"""An amount taken off or added to a quantity of the motion: "take a good inch off the height"
+(asked which way), "knock 20% off the speed", "take a third off the speed" (read as "a third
+cm": the unit of the line's other length), "add 2 cm to the gap to the cup", "shave 10% off
+the time"."""
+
+
+def reword_amount_on_a_quantity(text: str) -> str:
+    """`_ON_A_QUANTITY_RE` said as a change the readers know: "take a good inch off the height"
+    as "lower by an inch", "add 20% to the speed" as "20% faster", "take 2 cm off the gap to the
+    cup" as "2 cm closer to the cup", "shave 10% off the time" as "10% less time". A length
+    said of the speed or a per cent of the height keeps its words and is asked about (the
+    reword stays out of it)."""
+    def said(m: re.Match) -> str:
+        off = m.group("off") is not None
+        noun = m.group("noun").lower()
+        amount = re.sub(rf"^{_STRESS}", lambda g: "a " if g.group(0).lower().startswith("a") else "", m.group("amount"),
+                        flags=re.I)
+        amount = re.sub(r"^a(?=\s+[aeiou])", "an", amount, flags=re.I)
+        length = re.search(rf"(?:{_UNIT_RE})$", amount, re.I) is not None
+        if noun in ("height", "elevation", "altitude"):
+            return m.group(0) if not length else f"{'lower' if off else 'raise it'} by {amount}"
+        if length == (noun.split()[0] in ("speed", "pace", "velocity", "tempo", "time", "duration", "run", "runtime",
+                                          "cycle")):
+            return m.group(0)  # "take 2 cm off the speed", "add 20% to the gap": asked about as said
+        if noun.split()[0] in ("speed", "pace", "velocity", "tempo"):
+            return f"{amount} {'slower' if off else 'faster'}"
+        if not length:
+            return f"{amount} {'less' if off else 'more'} time"
+        rel = m.group(0).rstrip().rsplit(None, 1)[-1].lower()
+        prep = rel in ("to", "from", "between", "with", "around", "of")
+        return f"{amount} {'closer' if off else 'further'}" + ((" to" if off else " from") if prep else "")
+    return _ON_A_QUANTITY_RE.sub(said, text)
 
 
 _SAME_AGAIN_RE = re.compile(
