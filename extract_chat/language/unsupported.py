@@ -109,6 +109,10 @@ _PLACE_COMPLEMENT = (r"(?:from|at|on|onto|in|into|by|near|nearer|next\s+to|besid
                      r"somewhere|elsewhere|anywhere|(?:a\s+)?(?:different|new|other)\s+(?:spot|place|point|position|location|side)|"
                      r"another\s+(?:spot|place|point|position|location))\b")
 """Where a motion starts or ends, said after the verb."""
+_NOT_A_TIME = (r"(?!\s+(?:half|less|more|no\s+time|a\s+(?:third|quarter|fraction|bit|while|moment|sec|second|minute|jiffy|"
+               r"hurry|rush|flash|few)|\d|one|two|three|four|five|six|ten|twenty|thirty|(?:the\s+)?(?:same|usual|normal|"
+               r"record|good|half\s+the)\s+time|time|seconds?|secs?|minutes?|[a-z]+\s+(?:seconds?|secs?|minutes?))\b)")
+"""A place, not a time: "finish in half the time", "end in under 3 seconds" say how fast (issue 15)."""
 _VERB_TAIL = r"(?:\s+(?!(?:and|but|then|while|or|so|faster|slower|quicker)\b)[a-z']+){0,3}?\s+"
 """Up to three words between a verb of starting or ending and its place ("start its run next to
 the jug", "wrap up the motion on top of the bowl", "set off from", "finish up over the apple")."""
@@ -166,7 +170,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"higher|lower|nearer|near|next|beside|by|left|right|forward|back|over|behind|in\s+front|above|below|on|close))|where\s+it\s+starts|"
      r"the\s+start\s+(?:point|position)|start\s+point|start(?:ing)?\s+(?:spot|place|location|pose)|"
      r"first\s+(?:point|spot|waypoint|position)|"
-     + _NOT_A_NOUN + _START_VERB + _VERB_TAIL + _PLACE_COMPLEMENT
+     + _NOT_A_NOUN + _START_VERB + _VERB_TAIL + _PLACE_COMPLEMENT + _NOT_A_TIME
      + r")\b"),
     ("end point", "move the end point or the goal",
      r"\b(?:" + _MOTION_OBJECT.format(verb=r"end|finish|stop|terminate|conclude|complete") + r"|end(?:s|ing)?\s+(?:up|at|point|position|next|over|near|beside|by|closer|further|higher|lower|on|in|under|"
@@ -186,7 +190,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"final\s+(?:position|point|pose)|(?:last|final|ending|end)\s+(?:point|spot|place|location|pose|position|waypoint)|"
      r"where\s+it\s+(?:lands|ends|stops|finishes)|land(?:s|ing)?\s+(?:a\s+bit|spot|point|further|closer|higher|lower|"
      r"left|right|to|on|next|near|by)|"
-     + _NOT_A_NOUN + _END_VERB + _VERB_TAIL + _PLACE_COMPLEMENT
+     + _NOT_A_NOUN + _END_VERB + _VERB_TAIL + _PLACE_COMPLEMENT + _NOT_A_TIME
      + r")\b"),
     ("pause", "pause, stop or wait along the way",
      # (a person kept waiting is a complaint about slowness, no wait asked for: "he's been sat waiting, could it
