@@ -975,6 +975,14 @@ def closing_praise(text: str) -> tuple[int, str] | None:
     return m.start(), "unsure"
 
 
+_GIVEN_STATE = re.compile(
+    rf"\b(?:it|{_MOTION_SUBJECT})\s+(?:(?:always|still|really|just|even|usually|often|\w+ly)\s+)?"
+    r"(?:gives|gave|(?:'s|is|was|keeps)\s+giving|leaves|left|(?:'s|is|was)\s+leaving|allows|allowed|(?:'s|is|was)\s+allowing)\b(?!\s+(?:me|us|him|her|them|you|everyone)\b)"
+)
+"""The arm as the subject of a verb of giving or leaving room, in the present or the past ("it gives the
+jug a wide berth", "the arm left loads of room"): what it does, not what is asked."""
+_GIVEN_DEGREE = re.compile(r"(?:too|so|way|far|much|not|hardly|barely|nowhere|less|more)\b")
+"""A degree that says the room given is wrong ("it gives the cup too much room"): the idiom's own way."""
 _SINCERE = re.compile(r"^\s*(?:now|next|please|pls|then|so|and|just|but|let'?s|(?:could|can|would|will)\s+(?:you|it|we)|"
                       r"maybe|perhaps|if\s+you|try)\b")
 """A request right after a praise opener with no sarcasm cue: "great, now go higher"."""
@@ -1477,6 +1485,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                    if not _MOTION_VERB.search(text[max(0, m.start() - 30):m.start()].split(",")[-1])]
     gerunds = {m.span() for m in _GERUND_DESCRIPTION.finditer(text)}
     complaints += sorted(gerunds)
+    given_state = list(_GIVEN_STATE.finditer(text))
     exclaimed = [m.span("word") for m in _EXCLAMATIVE.finditer(text)]
     liked = bool(exclaimed) and _LIKED.search(text) is not None
     sarcastic = _SARCASM.search(text)
@@ -1542,6 +1551,14 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         if weak and axis == DISTANCE and not _MOTION_VERB.search(clause_texts.get(c, "")):
             continue
         flipped = False
+        if not _GIVEN_DEGREE.match(text[start:end]) and any(
+                m.end() <= start and clause[m.start()] == c and len(text[m.end():start].split()) <= NEGATION_WINDOW_WORDS
+                for m in given_state):
+            # "it gives the cup a wide berth", "the arm leaves loads of room by the bowl": the idiom of a request said
+            # of what the arm does now is the state, wanted or not; the words cannot tell, so it asks (it moved FURTHER)
+            hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+            hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+            continue
         if fixed and _INTENSIFIED.match(text[start:end]) and _COPULA_NOT_END.search(text[max(0, start - 40):start]):
             # "it isn't too slow": the negated complaint idiom says which way no more
             hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
@@ -1730,6 +1747,9 @@ def limits_removed(text: str, hits: list[Hit]) -> list[Hit]:
     return out
 
 
+_ENDS_CLAUSE = re.compile(r"\s*(?:(?:please|pls|now|still|again|a\s+bit|a\s+little|a\s+tad|then|too|though|instead)\s*)*"
+                          r"(?:[,;.!?]|$)")
+"""Nothing after a word but degree or politeness words, up to the end of its clause."""
 LOCATIVE = _LOCATIVE = frozenset({"near", "past", "by", "around", "close", "beside", "next to", "at", "to", "nearby",
                                   "approaches", "approaching", "approach", "nearer"})
 """Distance words that only say WHERE when a word of another axis is in the same clause
@@ -1911,8 +1931,12 @@ def _read_polarity(text: str, object_names: tuple[str, ...]) -> tuple[tuple[str,
     # a clause that only places ("near the apple, it's too close"): its place word is where, when another
     # clause says which way with a word that is no place word
     said_way = {h.clause for h in hits if h.axis == DISTANCE and (h.words not in _LOCATIVE or h.flipped) and not h.weak}
-    lone_place = {c for c in {h.clause for h in hits} if all(h.axis == DISTANCE and h.words in _LOCATIVE and not h.flipped
-                                                               for h in hits if h.clause == c)}
+    low_text = _normalise(text)
+    lone_place = {c for c in {h.clause for h in hits} if all(
+        h.axis == DISTANCE and h.words in _LOCATIVE and not h.flipped
+        # "it can go nearer": a comparative that ends its clause is a way, not a place ("nearer the cup")
+        and not (h.words.endswith("er") and _ENDS_CLAUSE.match(low_text, h.start + len(h.words)))
+        for h in hits if h.clause == c)}
     if said_way:
         hits = [h for h in hits if not (h.clause in lone_place and h.clause not in said_way)]
     for hit in hits:

@@ -118,8 +118,10 @@ _END_VERB = (r"(?:end(?:s|ed|ing)?|finish(?:es|ed|ing)?|wrap(?:s|ped|ping)?\s+(?
              r"conclud\w+|land(?:s|ed|ing)?|settl(?:e|es|ed|ing)|park(?:s|ed|ing)?|wind(?:s|ing)?\s+up|wound\s+up|"
              r"touch(?:es|ed|ing)?\s+down|sign(?:s|ed|ing)?\s+off|clos(?:e|es|ed|ing)\s+out|"
              r"(?:come|comes|coming|came)\s+to\s+(?:a\s+)?(?:rest|stop|halt))")
-_NOT_A_NOUN = r"(?<!\bthe\s)(?<!\bits\s)(?<!\bthat\s)(?<!\bthis\s)(?<!\ba\s)(?<!\bone\s)"
-"""Before a verb of starting or ending: "the end near the cup" is a part of the path, no new end."""
+_NOT_A_NOUN = (r"(?<!\bthe\s)(?<!\bits\s)(?<!\bthat\s)(?<!\bthis\s)(?<!\ba\s)(?<!\bone\s)"
+               r"(?<!'s\s)(?<!\bis\s)(?<!\bwas\s)(?<!\bare\s)(?<!\bbeen\s)(?<!\bsits\s)(?<!\bstays\s)")
+"""Before a verb of starting or ending: "the end near the cup" is a part of the path, and "it's parked
+on the jug" the state it is in now (too close), no new end."""
 """Verbs of starting and ending a motion, with their particles ("kick off", "set out", "wrap up"):
 with a place after them (`_PLACE_COMPLEMENT`), a new start or end point, whatever the verb."""
 

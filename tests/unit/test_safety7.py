@@ -242,6 +242,37 @@ def test_a_side_after_a_preposition_and_a_possessive_is_a_way(matcher, kitchen, 
     _acts(matcher.match(line, kitchen), expected)
 
 
+# --- room the arm gives now is a state, and "it can go nearer" is a way -----------------------------
+# "it gives the cup a wide berth" moved FURTHER: the idiom of a request ("give the cup a wide berth"),
+# said of what the arm does, was read as the request. "it can go nearer" after it was dropped as a
+# place ("nearer the cup" says where), so the line went the wrong way. Now the room given is the
+# state (it asks) and a comparative that ends its clause is a way.
+
+GIVEN_LINES = [
+    ("it gives the cup a wide berth", None),
+    ("it keeps well clear of the bowl", None),
+    ("it steers well clear of the jug every time", None),
+    # written after the mechanism, run once on it
+    ("it leaves the bowl a huge margin", None),
+    ("the arm gave the apple plenty of space last run", None),
+    ("it always gives the jug a wide berth, it could get nearer", None),
+    ("it's giving the cup tons of room, it may come nearer", ["obj_distance_decrease:cup"]),
+    ("give the cup a wide berth", ["obj_distance_increase:cup"]),
+    ("please give the bowl more room", ["obj_distance_increase:bowl"]),
+    ("it's way too far from the apple, it should go nearer", ["obj_distance_decrease:apple"]),
+    ("slower nearer the jug", ["obj_speed_decrease:water jug"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", GIVEN_LINES)
+def test_room_the_arm_gives_is_the_state_not_the_request(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    if expected is None:
+        _moves_nothing(r)
+    else:
+        _acts(r, expected)
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     data = Path(__file__).resolve().parents[2] / "extract_chat" / "data"
