@@ -67,12 +67,23 @@ _SUBJECT_IS = re.compile(
 )
 
 
+_MOTION_IS = re.compile(
+    r"\b(?:the|this|that|your|our|my)\s+(?:(?:whole|entire|new|current)\s+)?(?:path|route|motion|movement|trajectory|run)'s\s+"
+    r"(?=(?:off|over|out|up|down|too|way|far|much|a\s+(?:bit|little|tad|touch|lot)|still|really|slightly|not|just|all|pretty|"
+    r"quite|rather|kind\s+of|sort\s+of|kinda|sorta|miles|leaning|drifting|sitting|going|running|heading|veering|hugging|"
+    r"skewed|shifted|biased|crooked|lopsided|wonky|[a-z]+ing)\b)",
+    re.IGNORECASE,
+)
+"""The motion's 's as "is" before a place, a degree or a gerund ("the whole path's off to the right",
+"the route's way too low"); before a noun it is a possessive ("the path's end") and stays."""
+
+
 def read_subject(text: str) -> tuple[str, str | None]:
     """(text with "the arm's" / "the robot is" read as "it's", a note).
 
     Every complaint frame of the policy starts with "it" ("it's too low", "it's going at a
     glacial pace"); users name the arm instead. A possessive ("the arm's path") stays."""
-    out = _SUBJECT_IS.sub("it's ", text)
+    out = _MOTION_IS.sub("it's ", _SUBJECT_IS.sub("it's ", text))
     if out == text:
         return text, None
     return out, f"read {text!r} as {out!r}"

@@ -104,11 +104,13 @@ _INTO_OBJECT = (r"(?:^|[,;.!?]\s*|\b(?:and|then|please|now|just|also|so)\s+)(?:g
 cup", "move down onto the apple", "go inside the bowl" is contact, not a distance. Only as a
 request opening its clause: "it nearly went into the bowl" and "don't go into the jug" are not."""
 
-_PLACE_COMPLEMENT = (r"(?:from|at|on|onto|in|into|by|near|nearer|next\s+to|beside|over|above|under|below|behind|"
+_PLACE_COMPLEMENT = (r"(?:from|at(?!\s+(?:once|last|least|most|first|all|(?:a|the\s+same)\s+(?:time|rate|pace|speed)))|"
+                     r"on(?!\s+(?:time|schedule|cue|its\s+own))|onto|into\s+(?:the|that|this)|by(?!\s+(?:\d|half|a\s+|then|now))|near|nearer|next\s+to|beside|over|above|under|below|behind|"
                      r"on\s+top\s+of|in\s+front\s+of|alongside|closer|further|farther|higher|lower|more\s+to|to\s+the\s+(?:left|right)|"
                      r"somewhere|elsewhere|anywhere|(?:a\s+)?(?:different|new|other)\s+(?:spot|place|point|position|location|side)|"
                      r"another\s+(?:spot|place|point|position|location))\b")
-"""Where a motion starts or ends, said after the verb."""
+"""Where a motion starts or ends, said after the verb (not a time: "finish in half the time", "end at
+once", "start on cue", "finish by then")."""
 _VERB_TAIL = r"(?:\s+(?!(?:and|but|then|while|or|so|faster|slower|quicker)\b)[a-z']+){0,3}?\s+"
 """Up to three words between a verb of starting or ending and its place ("start its run next to
 the jug", "wrap up the motion on top of the bowl", "set off from", "finish up over the apple")."""

@@ -273,6 +273,27 @@ def test_room_the_arm_gives_is_the_state_not_the_request(matcher, kitchen, line,
         _acts(r, expected)
 
 
+# --- the motion's 's is "is" before a place or a degree -------------------------------------------
+# "the whole path's off to the right, I want it on the other side" style lines went RIGHT: "path's"
+# was read as a possessive, so no description frame flipped the side it is on now.
+
+@pytest.mark.parametrize("line, expected", [
+    ("the route's drifting left, fix it", ["y_cart_increase"]),
+    ("the whole motion's off to the left, other side please", ["y_cart_increase"]),
+    ("the movement's really sluggish", ["speed_increase"]),
+    ("the path's end is fine, just higher", ["z_cart_increase"]),  # a possessive stays one
+])
+def test_the_motions_s_is_is_before_a_place(matcher, kitchen, line, expected):
+    _acts(matcher.match(line, kitchen), expected)
+
+
+@pytest.mark.parametrize("line", ["finish in half the time", "start on cue and go higher"])
+def test_a_time_after_a_verb_of_ending_is_no_place(line):
+    from extract_chat.language.unsupported import find_unsupported
+
+    assert not [u for u in find_unsupported(line) if u.category in ("start point", "end point")]
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     data = Path(__file__).resolve().parents[2] / "extract_chat" / "data"
