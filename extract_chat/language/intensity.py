@@ -606,6 +606,11 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
         add(Quantity("unclear", float("nan"), words, m.span(),
                      note=f"'{words}' could mean that part of the last change, on top of it or instead of it, or of "
                           "the motion itself: say how much, e.g. '2 cm lower', 'half the speed' or '10% slower'."))
+    for m in _THING_MEASURE_RE.finditer(text):  # "a finger's width": how many cm is that?
+        if _free(taken, m.span()):
+            words = " ".join(m.group(0).split())
+            add(Quantity("unclear", float("nan"), words, m.span(),
+                         note=f"How much is '{words}'? Say it in cm, mm or inches, e.g. '2 cm'."))
     for pattern, kind in _FACTOR_PATTERNS:
         for m in pattern.finditer(text):
             if not _free(taken, m.span()):
@@ -764,6 +769,14 @@ _PART_OF_THAT_RE = re.compile(
 """A part of a referent ("half of that", "a third of it", "20% of that") in a line the follow-up reader
 does not take whole: it has no value alone ("even slower, half of that" kept turn 1's x0.8 and dropped
 the half; "slower by half of that" too), so it is asked about."""
+_THING_MEASURE_RE = re.compile(
+    r"(?<![\w.])(?:(?:an?|one|two|three|four|half\s+an?|a\s+couple\s+of|a\s+few|(?:about|around|roughly)\s+an?)\s+"
+    r"(?!(?:hair|whisker|gnat|smidge)\b)[a-z]+(?:'s|s'|\u2019s)\s+(?:width|breadth|length|thickness|depth|height)s?"
+    r"|the\s+(?:width|breadth|length|thickness|size)\s+of\s+(?:an?|one|two|my|your|his|her|a\s+couple\s+of)\s+"
+    r"(?!(?:hair|whisker)\b)[a-z]+)\b", re.I)
+"""A length said by a thing's size ("a finger's width lower", "left a thumb's width", "a pencil's
+width closer to the cup", "the width of a finger"): the plain step was applied and the amount
+dropped; no unit is said, so it is asked about ("a hair's breadth" is a small word)."""
 _HYPHENATED_FACTOR = re.compile(r"\b(half|and|a|one|two|three|quarter)-(?=(?:and|a|half|speed|pace|times?)\b)", re.I)
 """Hyphens inside factor words ("half-speed", "one-and-a-half times"): read as spaces."""
 

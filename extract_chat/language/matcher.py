@@ -1170,6 +1170,7 @@ class Matcher:
         said = {frozenset((a, e.sign) for a, e in _evidence(p, names).items() if e.sign) for p in directed}
         if len(said) == 1 and not named_objects(text, names):
             return None  # the same change said twice ("relax, there's no deadline"): one correction
+        parts, part_queries, directed = _amounts_to_their_part(parts, part_queries, directed, names)
         chosen: list[FeatureMatch] = []
         notes: list[str] = []
         for part, q in zip(parts, part_queries, strict=True):
@@ -1214,13 +1215,13 @@ class Matcher:
                 chosen = [f for f in chosen if f not in everywhere]
                 notes.append(f"compound: {', '.join(g.feature.id for g in everywhere)} said again near the "
                              f"{local.feature.object.name}: one change, there ({local.feature.id})")
+        used = sum(f.amount is not None or f.factor is not None or f.min_distance is not None for f in chosen)
         chosen, shared = _share_amount([p for p in parts if p in directed], chosen)  # fillers were skipped
         if shared:
             notes.append(shared)
         notes.insert(0, f"compound: {len(chosen)} corrections in order")
         said = parse_modifiers(text, names).count
-        used = sum(f.amount is not None or f.factor is not None or f.min_distance is not None for f in chosen)
-        if used < said:  # an amount no part took: ask rather than drop it
+        if used < said:  # an amount no part took (counted before one is shared): ask rather than drop it
             return MatchResult(
                 text, (), whole.candidates, True,
                 f"I read {said} amounts in that line but could give only {used} of them to a change, so I haven't "
@@ -1561,6 +1562,34 @@ def _share_amount(parts: Sequence[str], chosen: list[FeatureMatch]) -> tuple[lis
         return chosen, ""
     note = f"{words!r} said once for {len(chosen)} directions: used it for each"
     return [*(replace(f, amount=last.amount, amount_words=words, amount_note=note) for f in earlier), last], note
+
+
+_HEDGE_WORDS = frozenset({"about", "around", "roughly", "say", "maybe", "perhaps", "like", "approximately", "some",
+                          "or", "so", "ish", "please", "just", "only", "by", "something", "call", "it", "let's", "lets"})
+
+
+def _amounts_to_their_part(parts: Sequence[str], queries: Sequence[np.ndarray], directed: Sequence[str],
+                           names: Sequence[str]) -> tuple[list[str], list[np.ndarray], list[str]]:
+    """A part that is only an amount and hedges ("move forward, about 2 cm, and slow down by a quarter")
+    is the amount of the directed part before it, when that part has none: the two are one part (it
+    asked "I read 2 amounts but could give only 1"). The earlier part's embedding stays (amounts are
+    stripped before embedding)."""
+    out_parts, out_queries, out_directed = [], [], list(directed)
+    for part, query in zip(parts, queries, strict=True):
+        found = find_quantities(part, names) if part not in directed else ()
+        rest = part
+        for q in found:
+            rest = rest[:q.span[0]] + " " * (q.span[1] - q.span[0]) + rest[q.span[1]:]
+        if (len(found) == 1 and found[0].kind != "unclear" and out_parts and out_parts[-1] in out_directed
+                and all(w.strip(".,!?-").lower() in _HEDGE_WORDS for w in rest.split())
+                and parse_modifiers(out_parts[-1], names).count == 0):
+            joined = f"{out_parts[-1].rstrip(' ,')} {part.strip(' ,')}"
+            out_directed[out_directed.index(out_parts[-1])] = joined
+            out_parts[-1] = joined
+            continue
+        out_parts.append(part)
+        out_queries.append(query)
+    return out_parts, out_queries, out_directed
 
 
 def whole_scene_objects(result: MatchResult):

@@ -24,7 +24,13 @@ Classes (the first wordings seen failing, then the mechanism, then fresh wording
   slowed the whole motion): the speed near that object;
 - an amount taken off or added to a quantity ("take a good inch off the height" asked which
   way, "go 2 cm left, then take a third off the speed" read "a third cm", "add 3 cm to the gap
-  between it and the apple"), "drop by a quarter inch" (read as "by a quarter", a factor).
+  between it and the apple"), "drop by a quarter inch" (read as "by a quarter", a factor);
+- a part of a compound that is only an amount ("move forward, about 2 cm, and slow down by a
+  quarter": asked "2 amounts, 1 used") is the amount of the part before it; an amount no part takes
+  is counted before one is shared ("up, 5 seconds, and left 2 cm" moved up 2 cm and left 2 cm,
+  dropping the 5 seconds: now asked);
+- a length said by a thing's size ("a finger's width lower", "left a thumb's width": the plain
+  7 cm step, the amount dropped): asked how much.
 """
 
 from __future__ import annotations
@@ -138,6 +144,21 @@ left about an inch and a half | y_cart_decrease | shift:0.0381:left
 forward a smidge, 5mm | x_cart_increase | shift:0.005:forward
 down 1.5cms | z_cart_decrease | shift:0.015:down
 a good 2 cm higher | z_cart_increase | shift:0.02:up
+move forward, about 2 cm, and slow down by a quarter | x_cart_increase,speed_decrease | shift:0.02:forward,speed_factor:0.75
+go left, 3 cm, then up, 2 cm | y_cart_decrease,z_cart_increase | shift:0.03:left,shift:0.02:up
+faster, 20%, and lower it, 2 cm | speed_increase,z_cart_decrease | speed_factor:1.2,shift:0.02:down
+up, 5 seconds, and left 2 cm | ask
+about a finger's width lower | ask
+left a thumb's width | ask
+a pencil's width closer to the cup | ask
+up the width of a finger | ask
+go up and then left by three centimetres | z_cart_increase,y_cart_decrease | shift:0.03:left
+3 cm lower, but give the bowl at least 14 cm | z_cart_decrease,obj_distance_increase:bowl | shift:0.03:down,min_distance:0.14:bowl
+come down a third of an inch | z_cart_decrease | shift:0.00847:down
+a notch slower, 10 percent or so | speed_decrease | speed_factor:0.9
+cut speed by a fifth | speed_decrease | speed_factor:0.8
+one more time but only 1 cm | z_cart_decrease | shift:0.01:down | down 2 cm
+another 10 percent slower | speed_decrease | speed_factor:0.9 | 20% slower
 """
 
 
