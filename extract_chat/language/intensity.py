@@ -81,7 +81,7 @@ point one more")."""
 _PARTS = {"tenth": 0.1, "tenths": 0.1, "hundredth": 0.01, "hundredths": 0.01, "fifth": 0.2, "fifths": 0.2,
           "quarter": 0.25, "quarters": 0.25, "third": 1 / 3, "thirds": 1 / 3, "eighth": 0.125, "eighths": 0.125,
           "sixteenth": 0.0625, "sixteenths": 0.0625}
-_PART = rf"(?:(?:{_CARDINAL}|an?|a\s+couple\s+of)\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse=True))})\b)"
+_PART = rf"(?:(?:{_CARDINAL}|an?|a\s+couple\s+of)[\s-]+(?:{'|'.join(sorted(_PARTS, key=len, reverse=True))})\b)"
 """A fraction in words: "two tenths", "a quarter" (a speed factor when it says which way
 first: "a third slower")."""
 _NUMERAL = rf"(?:{_POINT}|{_PART}|(?:{_DIGITS}|{_CARDINAL}){_HALF}?)"
@@ -773,7 +773,9 @@ _THING_MEASURE_RE = re.compile(
     r"(?<![\w.])(?:(?:an?|one|two|three|four|half\s+an?|a\s+couple\s+of|a\s+few|(?:about|around|roughly)\s+an?)\s+"
     r"(?!(?:hair|whisker|gnat|smidge)\b)[a-z]+(?:'s|s'|\u2019s)\s+(?:width|breadth|length|thickness|depth|height)s?"
     r"|the\s+(?:width|breadth|length|thickness|size)\s+of\s+(?:an?|one|two|my|your|his|her|a\s+couple\s+of)\s+"
-    r"(?!(?:hair|whisker)\b)[a-z]+)\b", re.I)
+    r"(?!(?:hair|whisker)\b)[a-z]+"
+    r"|(?:an?|one|two|three|four|half\s+an?|a\s+couple\s+of|a\s+few|(?:about|around|roughly)\s+an?)\s+"
+    r"(?:hand|finger|thumb|palm|fist|pinky|knuckle)s?[\s-]*(?:spans?|widths?|breadths?|lengths?))\b", re.I)
 """A length said by a thing's size ("a finger's width lower", "left a thumb's width", "a pencil's
 width closer to the cup", "the width of a finger"): the plain step was applied and the amount
 dropped; no unit is said, so it is asked about ("a hair's breadth" is a small word)."""

@@ -159,6 +159,13 @@ a notch slower, 10 percent or so | speed_decrease | speed_factor:0.9
 cut speed by a fifth | speed_decrease | speed_factor:0.8
 one more time but only 1 cm | z_cart_decrease | shift:0.01:down | down 2 cm
 another 10 percent slower | speed_decrease | speed_factor:0.9 | 20% slower
+raise it three-quarters of an inch | z_cart_increase | shift:0.01905:up
+a hand span lower | ask
+two finger widths to the left | ask
+could it be maybe 20% nippier | speed_increase | speed_factor:1.2
+14cm or further from the jug please | obj_distance_increase:water jug | min_distance:0.14:water jug
+the gap to the apple must be 16 cm or more | obj_distance_increase:apple | min_distance:0.16:apple
+slower still near there, 10% | obj_speed_decrease:cup | speed_factor:0.9:cup | 20% slower near the cup
 """
 
 
