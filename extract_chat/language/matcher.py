@@ -95,6 +95,7 @@ from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
     _ALARM,
     _CAUTION,
+    _GERUND_DESCRIPTION,
     _NO_NEED,
     _PRAISE,
     BITE,
@@ -1124,6 +1125,17 @@ class Matcher:
                         f"line or none of it): say the whole change again in other words.", "unclear_part",
                         notes=(f"compound: {part!r} names an object but no direction; all or nothing",),
                     )
+                if part not in directed and _accompanying_action(part, names) \
+                        and list(parts).index(part) > list(parts).index(directed[0]):
+                    # "further right, keeping the spoon level", "slower at the bowl, scooping deeper": an action
+                    # said alongside the change, which no feature can do; doing the change alone is half the line
+                    return MatchResult(
+                        text, (), whole.candidates, True,
+                        f"I can't do {part.strip(' ,.')!r} as well, so I haven't changed anything (all of a line or "
+                        f"none of it): say the change on its own if that is all you want.", "unclear_part",
+                        notes=(f"compound: {part!r} is an action alongside the change that no feature can do; "
+                               "all or nothing",),
+                    )
                 if part not in directed and _is_next_action(text, part):
                     # "go left, then do a little dance": a next step it cannot read is not a filler
                     return MatchResult(
@@ -1858,6 +1870,26 @@ _FILLER_WORDS = frozenset("""
 please pls thanks thank you ok okay cheers maybe perhaps i think guess suppose reckon if can could would a bit little
 slightly again now too also as well that's that is all it good great nice cool fine done more much lot so just
 """.split())
+
+
+_ACCOMPANYING = re.compile(r"^\s*(?:(?:and|while|whilst|but|all|by|just)\s+)*(?P<verb>[a-z]{3,}ing)\s+[a-z]")
+_NOT_A_PARTICIPLE = frozenset("""
+thing nothing something anything everything morning evening during king ring spring string wing ceiling pudding
+building according including considering assuming seeing being bring sing sting swing
+""".split())
+
+
+def _accompanying_action(part: str, names: Sequence[str]) -> bool:
+    """Whether a part of a line is a participle clause of an action done alongside the change ("keeping
+    the spoon level", "scooping deeper", "holding the cup steady": a verb in -ing with words after it, after
+    the request), not a place ("going past the cup"), a
+    description of the motion ("rushing past the vase": `polarity._GERUND_DESCRIPTION`) or a reason."""
+    low = " ".join(part.lower().split())
+    m = _ACCOMPANYING.match(low)
+    if m is None or m.group("verb") in _NOT_A_PARTICIPLE:
+        return False
+    return not (_is_place(part, names) or _is_reason(part, names) or is_description(mask_objects(part, names))
+                or _GERUND_DESCRIPTION.match(low))
 
 
 def _is_next_action(text: str, part: str) -> bool:

@@ -294,6 +294,40 @@ def test_a_time_after_a_verb_of_ending_is_no_place(line):
     assert not [u for u in find_unsupported(line) if u.category in ("start point", "end point")]
 
 
+# --- an action said alongside the change, as a participle clause: all or nothing ---------------------
+# "further right, keeping the tool level" style lines did the change and dropped the clause without a
+# word ("higher, holding the cup steady" moved up): the clause has no direction word, so it was read as
+# a filler. A verb in -ing with words after it, after the request, is a part of the line; when no
+# feature can do it, nothing is applied and the reply says so.
+
+ALONGSIDE_LINES = [
+    "higher, holding the cup steady",
+    "faster, keeping the gripper open",
+    "a bit left, staying level",
+    # written after the mechanism, run once on it
+    "move it left, keeping the tool pointed straight down",
+    "slower near the jug, tipping it gently",
+    "go higher, carrying the cup level",
+    "further from the bowl, rotating the wrist slowly",
+    "a bit lower, gripping tighter",
+    "higher near the cup, remaining upright the whole time",
+]
+
+
+@pytest.mark.parametrize("line", ALONGSIDE_LINES)
+def test_an_action_alongside_the_change_is_not_dropped(matcher, kitchen, line):
+    _moves_nothing(matcher.match(line, kitchen))
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("slow down, passing the jug", ["obj_speed_decrease:water jug"]),
+    ("closer to the apple, avoiding the cup", ["obj_distance_decrease:apple", "obj_distance_increase:cup"]),
+    ("higher please, cheers mate", ["z_cart_increase"]),
+])
+def test_a_place_or_a_way_in_ing_still_acts(matcher, kitchen, line, expected):
+    _acts(matcher.match(line, kitchen), expected)
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     data = Path(__file__).resolve().parents[2] / "extract_chat" / "data"
