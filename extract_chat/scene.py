@@ -24,6 +24,7 @@ import math
 import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 
 import numpy as np
 
@@ -40,8 +41,10 @@ _ARTICLES = re.compile(r"^(?:the|a|an|this|that|my)\s+", re.IGNORECASE)
 _SPACES = re.compile(r"\s+")
 
 
+@lru_cache(maxsize=16384)
 def name_key(name: str) -> str:
     """The comparison key of an object name: lower case, no leading article, one space.
+    Remembered: the matcher compares every object's key several times a line.
 
     >>> name_key("  The  Water Jug ")
     'water jug'

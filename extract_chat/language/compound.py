@@ -19,6 +19,8 @@ from __future__ import annotations
 
 import re
 
+from extract_chat.language.patterns import guarded
+
 MAX_PARTS = 4
 
 PARTICIPLES = (
@@ -42,6 +44,7 @@ _SEQUENCE = re.compile(
     r",\s+|" + _AFTER_VERB + r"\s+(?=(?:" + "|".join(PARTICIPLES) + r")\b))\s*",
     re.IGNORECASE,
 )
+_SEQUENCE = guarded(_SEQUENCE)  # most lines hold none of its joiners (`patterns.guarded`)
 _LEADING = re.compile(r"^(?:first(?:ly)?|then|and|also|please)[,\s]+", re.IGNORECASE)
 
 

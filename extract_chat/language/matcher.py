@@ -380,7 +380,14 @@ class SceneIndex:
         sims = queries @ self.vectors.T
         best = np.maximum.reduceat(sims, self.starts, axis=1)
         counts = np.diff(np.append(self.starts, len(self.phrases)))
-        # the row of each feature's best phrase
+        # the row of each feature's best phrase: the first row that equals its feature's best
+        # (argmax's choice), for all features at once
+        width = sims.shape[1]
+        if counts.size and counts.min() > 0:
+            at_best = sims == np.repeat(best, counts, axis=1)
+            rows = np.minimum.reduceat(np.where(at_best, np.arange(width), width), self.starts, axis=1)
+            if not (rows >= width).any():  # (a NaN equals nothing: the loop below decides)
+                return best, rows
         rows = np.empty_like(best, dtype=int)
         for j, (s, c) in enumerate(zip(self.starts, counts, strict=True)):
             rows[:, j] = s + np.argmax(sims[:, s:s + c], axis=1)
@@ -413,6 +420,7 @@ class Matcher:
         self.use_words = use_words
         self._indexes: dict[tuple, SceneIndex] = {}
         self._lock = threading.Lock()
+        self._pack_axes: tuple[TemplatePack, frozenset[str]] | None = None
 
     def with_pack(self, pack: TemplatePack) -> Matcher:
         """The same policy and caches over another (e.g. freshly learned) pack."""
@@ -544,8 +552,7 @@ class Matcher:
         names = [o.name for o in scene.objects]
         if _WARNING.match(text):
             return [text]  # "any lower and it'll scrape the table": one warning, its "and" joins no second change
-        axes = {side[0] for t in self.pack.templates
-                if (side := template_side(t.deformation, t.params)) is not None}
+        axes = self.pack_axes
         parts: list[str] = []
         for clause in _split_outside_idioms(text, names):
             parts.extend(split_between_directions(clause, names, axes) or [clause])
@@ -798,8 +805,14 @@ class Matcher:
 
     @property
     def pack_axes(self) -> set[str]:
-        """The axes this pack's templates move along (feeding: bite and speed)."""
-        return {side[0] for t in self.pack.templates if (side := template_side(t.deformation, t.params)) is not None}
+        """The axes this pack's templates move along (feeding: bite and speed); worked out
+        once per pack (it was read about seven times a line)."""
+        cached = self._pack_axes
+        if cached is None or cached[0] is not self.pack:
+            axes = frozenset(side[0] for t in self.pack.templates
+                             if (side := template_side(t.deformation, t.params)) is not None)
+            cached = self._pack_axes = (self.pack, axes)
+        return set(cached[1])
 
     def _absent_axis_parts(self, text: str, names: Sequence[str]) -> list[Unsupported]:
         """Direction words on an axis the pack has no feature for ("further from her mouth",
@@ -1621,7 +1634,18 @@ MOTION_AXIS_WORDS = {VERTICAL: "the height", LATERAL: "left and right", DEPTH: "
 
 
 def _side(feature: Feature) -> tuple[str, int] | None:
-    return template_side(feature.template.deformation, feature.template.params)
+    """`template_side` of the feature's template, worked out once per template (read for
+    every candidate of every line): kept with the template itself, so an id is never reused."""
+    template = feature.template
+    kept = _SIDES.get(id(template))
+    if kept is None or kept[0] is not template:
+        if len(_SIDES) > 4096:
+            _SIDES.clear()
+        kept = _SIDES[id(template)] = (template, template_side(template.deformation, template.params))
+    return kept[1]
+
+
+_SIDES: dict[int, tuple[object, tuple[str, int] | None]] = {}
 
 
 def _opposite_of(top: Candidate, candidates: Sequence[Candidate]) -> Candidate | None:

@@ -1,17 +1,196 @@
-"""Compiled regular expressions built from scene words (object names), kept in one cache.
+"""Compiled regular expressions built from scene words (object names), kept in one cache,
+and `guarded`: a pattern that skips texts it cannot match.
 
-Why: the policy builds a pattern per object name ("\\bwater[\\s-]+jugs?\\b") on every line.
-`re` keeps only its last 512 patterns, so a run over thousands of LaTTe samples, each
-with its own names, compiled them again and again: a fifth of `correct --each`'s time.
+Why the cache: the policy builds a pattern per object name ("\\bwater[\\s-]+jugs?\\b") on
+every line. `re` keeps only its last 512 patterns, so a run over thousands of LaTTe
+samples, each with its own names, compiled them again and again: a fifth of `correct
+--each`'s time.
+
+Why `guarded`: most of a line's reading time is spent scanning it with patterns that do
+not match it (a category of refusal, a rewording, an idiom). Nearly every such pattern
+needs some literal word in any match ("between", "minimum", "give"), and `str.__contains__`
+finds out far faster than the regex engine scanning every position. The words are worked
+out from the pattern itself (`required_words`), so a pattern edited later stays right; a
+pattern with no such word (one that starts with a character class and needs no fixed word)
+is always scanned. With `EXTRACT_CHAT_CHECK_GUARDS=1` every call also runs the plain
+pattern and raises if the answers differ (the tests and the before/after probes use it).
 """
 
 from __future__ import annotations
 
+import os
 import re
 from functools import lru_cache
+
+_CHECK = os.environ.get("EXTRACT_CHAT_CHECK_GUARDS") == "1"
+_ANALYSE_AFTER = 2
+"""Calls before a pattern's words are worked out (a one-line run never pays for it)."""
+_MAX_WORDS = 48
+"""More alternatives than this and the check costs about what the scan does."""
 
 
 @lru_cache(maxsize=16384)
 def compiled(pattern: str, flags: int = 0) -> re.Pattern:
     """`re.compile(pattern, flags)`, remembered (16,384 patterns: a few MB at most)."""
     return re.compile(pattern, flags)
+
+
+def required_words(pattern: re.Pattern) -> tuple[str, ...] | None:
+    """Lower-case strings one of which every match of `pattern` contains (in an ASCII
+    text, compared in lower case), or None when no such set is known."""
+    try:  # the parser of `re` itself (Python 3.11's module names), so the words are what it reads
+        from re import _constants as c
+        from re import _parser
+
+        tree = _parser.parse(pattern.pattern, pattern.flags)
+        ignore_case = bool(tree.state.flags & re.IGNORECASE)
+        words = _sequence(list(tree), ignore_case, c)
+    except Exception:  # an unknown parser: no check, the pattern is always scanned
+        return None
+    if not words or "" in words:
+        return None
+    # a word holding a shorter one adds nothing ("grabs" beside "grab")
+    kept = [w for w in sorted(words, key=lambda w: (len(w), w)) if not any(v != w and v in w for v in words)]
+    return tuple(kept) if len(kept) <= _MAX_WORDS else None
+
+
+def _sequence(items, ignore_case: bool, c) -> frozenset[str] | None:
+    """The best known required set of a sequence of parsed items (any one item's set is
+    required, since every item must match): the one whose shortest word is longest."""
+    options: list[frozenset[str]] = []
+    run: list[str] = []
+
+    def close_run() -> None:
+        if run:
+            options.append(frozenset({"".join(run).lower()}))
+            run.clear()
+
+    for op, av in items:
+        if op is c.LITERAL:
+            ch = chr(av)
+            if ignore_case and not ch.isascii():
+                close_run()  # under IGNORECASE a non-ASCII letter may match an ASCII one
+                continue
+            run.append(ch)
+            continue
+        close_run()
+        found = _item(op, av, ignore_case, c)
+        if found:
+            options.append(found)
+    close_run()
+    if not options:
+        return None
+    return max(options, key=lambda s: (min(len(w) for w in s), -len(s)))
+
+
+def _item(op, av, ignore_case: bool, c) -> frozenset[str] | None:
+    if op is c.SUBPATTERN:
+        _, add_flags, _, sub = av
+        return _sequence(list(sub), ignore_case or bool(add_flags & re.IGNORECASE), c)
+    if op is c.ATOMIC_GROUP:
+        return _sequence(list(av), ignore_case, c)
+    if op is c.BRANCH:
+        alternatives = [_sequence(list(alt), ignore_case, c) for alt in av[1]]
+        if any(not a for a in alternatives):
+            return None
+        return frozenset().union(*alternatives)
+    if op in (c.MAX_REPEAT, c.MIN_REPEAT, c.POSSESSIVE_REPEAT):
+        low, _, sub = av
+        return _sequence(list(sub), ignore_case, c) if low >= 1 else None
+    if op is c.ASSERT:  # a lookahead or lookbehind that must match: its words are in the text
+        return _sequence(list(av[1]), ignore_case, c)
+    return None  # a class, a negative assertion, a back reference: no fixed word
+
+
+class Guarded:
+    """A compiled pattern with the same methods, which answers "no match" at once for a
+    text holding none of `required_words` (see the module docstring)."""
+
+    __slots__ = ("raw", "pattern", "flags", "groups", "groupindex", "_words", "_calls")
+
+    def __init__(self, raw: re.Pattern) -> None:
+        self.raw = raw
+        self.pattern = raw.pattern
+        self.flags = raw.flags
+        self.groups = raw.groups
+        self.groupindex = raw.groupindex
+        self._words: tuple[str, ...] | None = None
+        self._calls = 0
+
+    def __repr__(self) -> str:
+        return f"guarded({self.raw!r})"
+
+    def _may_match(self, string) -> bool:
+        if self._calls < _ANALYSE_AFTER:
+            self._calls += 1
+            if self._calls == _ANALYSE_AFTER:
+                self._words = required_words(self.raw) if isinstance(self.raw.pattern, str) else None
+            return True
+        words = self._words
+        if words is None or not isinstance(string, str) or not string.isascii():
+            return True
+        low = string.lower()
+        return any(w in low for w in words)
+
+    def _checked(self, name: str, skipped, args, kwargs):
+        plain = getattr(self.raw, name)(*args, **kwargs)
+        if name in ("finditer", "scanner"):
+            plain = list(plain)
+            if plain:
+                raise AssertionError(f"guarded {self.raw.pattern!r} skipped a text it matches: {args!r}")
+            return iter(())
+        if _same(plain, skipped):
+            return skipped
+        raise AssertionError(f"guarded {self.raw.pattern!r} skipped a text it matches: {args!r}")
+
+    def search(self, string, *args, **kwargs):
+        if self._may_match(string):
+            return self.raw.search(string, *args, **kwargs)
+        return self._checked("search", None, (string, *args), kwargs) if _CHECK else None
+
+    def match(self, string, *args, **kwargs):
+        if self._may_match(string):
+            return self.raw.match(string, *args, **kwargs)
+        return self._checked("match", None, (string, *args), kwargs) if _CHECK else None
+
+    def fullmatch(self, string, *args, **kwargs):
+        if self._may_match(string):
+            return self.raw.fullmatch(string, *args, **kwargs)
+        return self._checked("fullmatch", None, (string, *args), kwargs) if _CHECK else None
+
+    def finditer(self, string, *args, **kwargs):
+        if self._may_match(string):
+            return self.raw.finditer(string, *args, **kwargs)
+        return self._checked("finditer", None, (string, *args), kwargs) if _CHECK else iter(())
+
+    def findall(self, string, *args, **kwargs):
+        if self._may_match(string):
+            return self.raw.findall(string, *args, **kwargs)
+        return self._checked("findall", [], (string, *args), kwargs) if _CHECK else []
+
+    def split(self, string, maxsplit=0):
+        if self._may_match(string):
+            return self.raw.split(string, maxsplit)
+        return self._checked("split", [string], (string, maxsplit), {}) if _CHECK else [string]
+
+    def sub(self, repl, string, count=0):
+        if self._may_match(string):
+            return self.raw.sub(repl, string, count)
+        return self._checked("sub", string, (repl, string, count), {}) if _CHECK else string
+
+    def subn(self, repl, string, count=0):
+        if self._may_match(string):
+            return self.raw.subn(repl, string, count)
+        return self._checked("subn", (string, 0), (repl, string, count), {}) if _CHECK else (string, 0)
+
+
+def _same(plain, skipped) -> bool:
+    if plain is None or skipped is None:
+        return plain is skipped
+    return plain == skipped
+
+
+def guarded(pattern: re.Pattern) -> Guarded:
+    """`pattern` behind its word check (see the module docstring)."""
+    return Guarded(pattern)
+

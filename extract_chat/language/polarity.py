@@ -28,7 +28,7 @@ import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, replace
 
-from extract_chat.language.patterns import compiled
+from extract_chat.language.patterns import compiled, guarded
 from extract_chat.language.politeness import POLITE_IF
 
 VERTICAL, LATERAL, DEPTH, DISTANCE, SPEED = "vertical", "lateral", "depth", "distance", "speed"
@@ -841,6 +841,7 @@ _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis,
     (re.compile(rf"\b(?:{p})\b"), axis, side, weak, False) for p, axis, side, weak in _LEXICON
 ]
 """(regex, axis, side, weak, fixed): idioms first, so they claim their words."""
+_COMPILED = [(guarded(pattern), *rest) for pattern, *rest in _COMPILED]  # each checks its words first (`patterns.guarded`)
 
 _MOTION_SUBJECT = (r"(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?(?:arm|robot|motion|movement|"
                    r"path|trajectory|thing|gripper|tool|run|route|pass|approach|move|hand|spoon|end\s+effector)")
@@ -1323,12 +1324,38 @@ def _modal(text: str, m: re.Match) -> bool:
     return bool(_MODAL_CAN.search(text[:m.end()]) or _CAN_QUESTION.match(text, m.end()))
 
 
+@functools.lru_cache(maxsize=16384)
+def name_words(name: str) -> tuple[str, ...]:
+    """The words of an object name but articles, lower case. Remembered, as are the patterns
+    below: every line reads each of its scene's names several times, and a run of LaTTe samples
+    (each with its own names) rebuilt them per line."""
+    return tuple(w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an"))
+
+
+@functools.lru_cache(maxsize=16384)
+def _whole_name_pattern(name: str) -> re.Pattern | None:
+    """The whole name, its words joined by spaces or hyphens, maybe plural; None: no words."""
+    words = name_words(name)
+    return compiled(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b") if words else None
+
+
+@functools.lru_cache(maxsize=16384)
+def _word_pattern(word: str) -> re.Pattern:
+    """One word of a name, maybe plural."""
+    return compiled(rf"\b{re.escape(word)}s?\b")
+
+
+@functools.lru_cache(maxsize=16384)
+def _determined_word_pattern(word: str) -> re.Pattern:
+    """A one-word name after a determiner ("the sink"); group 1 is the name."""
+    return compiled(rf"\b(?:the|that|this|my|your)\s+({re.escape(word)}s?)\b")
+
+
 def mentions_object(text: str, name: str) -> bool:
     """Whether the text names the object (any word of its name but articles, any case)."""
     text = _normalise(text)
-    words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
-    return bool(words) and any(not _modal(text, m) for w in words
-                               for m in compiled(rf"\b{re.escape(w)}s?\b").finditer(text))
+    words = name_words(name)
+    return bool(words) and any(not _modal(text, m) for w in words for m in _word_pattern(w).finditer(text))
 
 
 def named_objects(text: str, names: Iterable[str]) -> list[str]:
@@ -1342,10 +1369,10 @@ def named_objects(text: str, names: Iterable[str]) -> list[str]:
     spans: list[tuple[int, int]] = []
     whole: list[str] = []
     for name in names:
-        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
-        if not words:
+        whole_name = _whole_name_pattern(name)
+        if whole_name is None:
             continue
-        m = compiled(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b").search(text)
+        m = whole_name.search(text)
         if m:
             whole.append(name)
             spans.append(m.span())
@@ -1353,10 +1380,10 @@ def named_objects(text: str, names: Iterable[str]) -> list[str]:
     for name in names:
         if name in whole:
             continue
-        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
+        words = name_words(name)
         if not words:
             continue
-        for m in compiled(rf"\b{re.escape(words[-1])}s?\b").finditer(text):
+        for m in _word_pattern(words[-1]).finditer(text):
             if not any(a <= m.start() < b for a, b in spans) and not _modal(text, m):
                 out.append(name)
                 break
@@ -1368,10 +1395,9 @@ def object_spans(text: str, names: Iterable[str]) -> list[tuple[int, int]]:
     their words are the name, not direction words ("upright piano", "top hat")."""
     out = []
     for name in names:
-        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
-        if len(words) < 2:
+        if len(name_words(name)) < 2:
             continue
-        for m in compiled(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b").finditer(text):
+        for m in _whole_name_pattern(name).finditer(text):
             out.append(m.span())
     return out
 
@@ -1381,9 +1407,9 @@ def _one_word_name_spans(text: str, names: Iterable[str]) -> list[tuple[int, int
     so a direction word it is elsewhere ("sink", "top", "drop") is no direction here."""
     out = []
     for name in names:
-        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
+        words = name_words(name)
         if len(words) == 1:
-            out.extend(m.span(1) for m in compiled(rf"\b(?:the|that|this|my|your)\s+({re.escape(words[0])}s?)\b").finditer(text))
+            out.extend(m.span(1) for m in _determined_word_pattern(words[0]).finditer(text))
     return out
 
 
@@ -1392,9 +1418,9 @@ def mask_objects(text: str, names: Iterable[str]) -> str:
     "the upright piano" asks nothing about orientation)."""
     text = _normalise(text)
     for name in sorted(set(names), key=len, reverse=True):
-        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
-        if words:
-            text = compiled(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b").sub("object", text)
+        whole_name = _whole_name_pattern(name)
+        if whole_name is not None:
+            text = whole_name.sub("object", text)
     return text
 
 

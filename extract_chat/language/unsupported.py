@@ -22,8 +22,9 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
-from extract_chat.language.patterns import compiled
+from extract_chat.language.patterns import compiled, guarded
 from extract_chat.language.politeness import POLITE_IF
 
 _OBJ = r"(?:the|a|an|it|that|this|them|my|your|\w+)"
@@ -322,7 +323,7 @@ _ACT_ON = re.compile(rf"(?:^|[,;.!?]\s*|\b(?:and|then|please)\s+)(?!(?:{_RELATIO
 the name masked to "object": the arm would act on the thing, which no feature does. Verbs
 of moving relative to a thing ("avoid the cup", "pass the bowl", "mind the jug") are not."""
 
-_COMPILED = [(name, says, re.compile(p)) for name, says, p in CATEGORIES]
+_COMPILED = [(name, says, guarded(re.compile(p))) for name, says, p in CATEGORIES]
 
 KEYWORDS = tuple("""
 pause pausing wait waiting stop stopping halt freeze linger hover grab grabbing grasp grip release releasing
@@ -494,12 +495,20 @@ def find_unsupported(text: str) -> list[Unsupported]:
 def _object_words(names: Iterable[str]) -> set[str]:
     out: set[str] = set()
     for name in names:
-        # the slot reads hyphenated words whole ("hen-of-the-woods"), so keep them whole too
-        for w in {*re.findall(r"[a-z0-9']+", name.lower()), *re.findall(r"[a-z0-9'][a-z0-9'-]*", name.lower())}:
-            if w not in ("the", "a", "an"):
-                out.add(w)
-                out.add(w + "s")
+        out.update(_name_object_words(name))
     return out
+
+
+@lru_cache(maxsize=16384)
+def _name_object_words(name: str) -> frozenset[str]:
+    """`_object_words` of one name, remembered (every line reads its scene's names)."""
+    out: set[str] = set()
+    # the slot reads hyphenated words whole ("hen-of-the-woods"), so keep them whole too
+    for w in {*re.findall(r"[a-z0-9']+", name.lower()), *re.findall(r"[a-z0-9'][a-z0-9'-]*", name.lower())}:
+        if w not in ("the", "a", "an"):
+            out.add(w)
+            out.add(w + "s")
+    return frozenset(out)
 
 
 _WHOLE_MOTION = re.compile(r"\b(?:entire|full|overall|complete|whole)\s+(?=(?:motion|movement|path|trajectory|run|route|"
@@ -573,9 +582,11 @@ def _without_parts(low: str, names: Sequence[str]) -> str:
     cup, the jug): a part of a thing of the scene is that thing, not another object (the rim
     was refused as an object not in the scene). Said possessively ("the cup's rim") the
     name already comes first. (The matcher passes the text with names masked as "object".)"""
+    if " of " not in low:  # (before spelling the names: most lines have no "of")
+        return low
     spelled = sorted({"object", *(n.lower() for n in names if re.search(r"[a-z]", n.lower())),
                       *(w for n in names for w in re.findall(r"[a-z0-9'-]+$", n.lower()))}, key=len, reverse=True)
-    if not spelled or " of " not in low:
+    if not spelled:
         return low
     known = "|".join(re.escape(n) for n in spelled)
     part = compiled(rf"\b{_DETERMINER}\s+(?:[a-z][a-z'-]*\s+)?[a-z][a-z'-]*\s+of\s+(?={_DETERMINER}\s+(?:{known})s?\b)")
