@@ -570,7 +570,21 @@ def _show(value: float, unit: str) -> str:
 def find_quantities(text: str, object_names=()) -> list[Quantity]:
     """Every amount in the text, in reading order (see the module docstring); numbers
     inside object names ("cup 2") are not amounts."""
+    if not _AMOUNT_CUE.search(text):
+        return []  # no digit, number word, factor word or unit: no amount (most lines)
     return list(_find_quantities(text, tuple(object_names)))
+
+
+_AMOUNT_CUE = re.compile(
+    rf"\d|[{''.join(_VULGAR)}]|\b(?:{'|'.join((*_UNITS_WORDS, *_TENS_WORDS, *_PARTS))}|hundred|point|"
+    r"half|halve|twice|double|triple|treble|thrice|factor)"
+    rf"|(?:an?|another|couple|of|more|extra|single|whole|full|additional|further|few|several|some)\s*-?\s*{_UNIT_RE}",
+    re.IGNORECASE)
+"""What every amount holds somewhere (a cheap check before the ~35 amount patterns): a digit
+or a fraction sign, a number word ("five", "point", "a quarter"), a word of a factor ("half",
+"twice", "triple", "a factor of"), or a unit after a word that stands for a number ("an inch",
+"a few mm", "a couple of cm", "another cm"). Same flags as the patterns, so a letter matches
+here whenever it matches there. tests/unit/test_speed7.py holds every tuning line to it."""
 
 
 _ISH_RE = re.compile(rf"(?:\d|\b(?:{_UNIT}))(?P<ish>\s*-?\s*ish)\b", re.IGNORECASE)
