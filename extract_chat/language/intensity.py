@@ -1066,12 +1066,10 @@ _AMOUNT_MINIMUM_FROM_RE = re.compile(
     re.I)
 """"15 cm minimum from the bowl": at least 15 cm from the bowl."""
 
-(_BETWEEN_SELF_RE, _BETWEEN_SELF_AFTER_RE, _GIVE_NOUN_OF_RE, _GIVE_ROOM_RE, _TO_SPARE_RE, _FROM_THEN_AT_LEAST_RE,
- _AMOUNT_MINIMUM_FROM_RE, _TRAILING_AT_LEAST_RE, _KEEP_OBJECT_AWAY_RE, _CLEARANCE_AROUND_RE) = map(guarded, (
-    _BETWEEN_SELF_RE, _BETWEEN_SELF_AFTER_RE, _GIVE_NOUN_OF_RE, _GIVE_ROOM_RE, _TO_SPARE_RE, _FROM_THEN_AT_LEAST_RE,
-    _AMOUNT_MINIMUM_FROM_RE, _TRAILING_AT_LEAST_RE, _KEEP_OBJECT_AWAY_RE, _CLEARANCE_AROUND_RE))
-"""Every line is reworded, and few hold a clearance said this way: each pattern first checks
-for the words it needs ("between", "give", "minimum": `patterns.guarded`)."""
+_FROM_THEN_AT_LEAST_RE, _AMOUNT_MINIMUM_FROM_RE, _TRAILING_AT_LEAST_RE, _CLEARANCE_AROUND_RE = map(guarded, (
+    _FROM_THEN_AT_LEAST_RE, _AMOUNT_MINIMUM_FROM_RE, _TRAILING_AT_LEAST_RE, _CLEARANCE_AROUND_RE))
+"""Every line is reworded, and few hold a clearance said this way: the patterns that cost most
+to scan first check for the words they need ("least", "minimum", "room": `patterns.guarded`)."""
 
 
 _TARGET_LINK = (r"(?:,|:|-|at|to|of|is|'s|be|equal\s+to|(?:should|must|shall|has\s+to|needs?\s+to|ought\s+to)\s+"

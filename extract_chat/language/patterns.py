@@ -6,14 +6,14 @@ every line. `re` keeps only its last 512 patterns, so a run over thousands of La
 samples, each with its own names, compiled them again and again: a fifth of `correct
 --each`'s time.
 
-Why `guarded`: most of a line's reading time is spent scanning it with patterns that do
-not match it (a category of refusal, a rewording, an idiom). Nearly every such pattern
-needs some literal word in any match ("between", "minimum", "give"), and `str.__contains__`
-finds out far faster than the regex engine scanning every position. The words are worked
-out from the pattern itself (`required_words`), so a pattern edited later stays right; a
-pattern with no such word (one that starts with a character class and needs no fixed word)
-is always scanned. With `EXTRACT_CHAT_CHECK_GUARDS=1` every call also runs the plain
-pattern and raises if the answers differ (the tests and the before/after probes use it).
+Why `guarded`: a few patterns are slow to scan a line with (the clause joiners of
+`compound._SEQUENCE`, ~20 us a line; the clearance rewordings, ~5 us each), and nearly every
+line holds none of the literal words any of their matches needs ("least", "minimum", ";",
+"then"). The words are worked out from the pattern itself (`required_words`, with the parser
+of `re`), so a pattern edited later stays right; a pattern with no such word is always
+scanned. Only for slow patterns: on a cheap one (most of the lexicon's, 1-3 us) the check
+costs what the scan does (measured). With `EXTRACT_CHAT_CHECK_GUARDS=1` every skipped call
+also runs the plain pattern and raises if it would have matched (the before/after probes).
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ import re
 from functools import lru_cache
 
 _CHECK = os.environ.get("EXTRACT_CHAT_CHECK_GUARDS") == "1"
-_ANALYSE_AFTER = 2
+_ANALYSE_AFTER = 16
 """Calls before a pattern's words are worked out (a one-line run never pays for it)."""
 _MAX_WORDS = 48
 """More alternatives than this and the check costs about what the scan does."""
@@ -106,7 +106,7 @@ class Guarded:
     """A compiled pattern with the same methods, which answers "no match" at once for a
     text holding none of `required_words` (see the module docstring)."""
 
-    __slots__ = ("raw", "pattern", "flags", "groups", "groupindex", "_words", "_calls")
+    __slots__ = ("raw", "pattern", "flags", "groups", "groupindex", "_words", "_keys", "_calls")
 
     def __init__(self, raw: re.Pattern) -> None:
         self.raw = raw
@@ -114,23 +114,32 @@ class Guarded:
         self.flags = raw.flags
         self.groups = raw.groups
         self.groupindex = raw.groupindex
-        self._words: tuple[str, ...] | None = None
+        self._words: tuple[str, ...] = ()
+        self._keys: frozenset[str] | None = None
+        """The first two letters of each required word (the word itself when shorter)."""
         self._calls = 0
 
     def __repr__(self) -> str:
         return f"guarded({self.raw!r})"
 
     def _may_match(self, string) -> bool:
+        """False only when the text holds no required word: first (cheaply) none of their
+        first two letters is among the text's letter pairs, then none is in the text."""
         if self._calls < _ANALYSE_AFTER:
             self._calls += 1
-            if self._calls == _ANALYSE_AFTER:
-                self._words = required_words(self.raw) if isinstance(self.raw.pattern, str) else None
+            if self._calls == _ANALYSE_AFTER and isinstance(self.raw.pattern, str):
+                words = required_words(self.raw)
+                if words is not None:
+                    self._words, self._keys = words, frozenset(w[:2] for w in words)
             return True
-        words = self._words
-        if words is None or not isinstance(string, str) or not string.isascii():
+        keys = self._keys
+        if keys is None or not isinstance(string, str):
             return True
-        low = string.lower()
-        return any(w in low for w in words)
+        read = _read(string)
+        if read is None:
+            return True
+        low, pairs = read
+        return not keys.isdisjoint(pairs) and any(w in low for w in self._words)
 
     def _checked(self, name: str, skipped, args, kwargs):
         plain = getattr(self.raw, name)(*args, **kwargs)
@@ -182,6 +191,27 @@ class Guarded:
         if self._may_match(string):
             return self.raw.subn(repl, string, count)
         return self._checked("subn", (string, 0), (repl, string, count), {}) if _CHECK else (string, 0)
+
+
+_READ: dict[str, tuple[str, frozenset[str]] | None] = {}
+
+
+def _read(text: str) -> tuple[str, frozenset[str]] | None:
+    """The lower-cased text and every character and pair of characters in it; None for a
+    text that is not ASCII (compared lower-cased, a non-ASCII letter could stand for an ASCII
+    one). Remembered for the last texts: a line is checked against many patterns in a row."""
+    found = _READ.get(text, False)
+    if found is not False:
+        return found
+    if not text.isascii():
+        found = None
+    else:
+        low = text.lower()
+        found = (low, frozenset({*low, *(low[i:i + 2] for i in range(len(low) - 1))}))
+    if len(_READ) > 256:
+        _READ.clear()
+    _READ[text] = found
+    return found
 
 
 def _same(plain, skipped) -> bool:

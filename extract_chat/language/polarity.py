@@ -28,7 +28,7 @@ import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, replace
 
-from extract_chat.language.patterns import compiled, guarded
+from extract_chat.language.patterns import compiled
 from extract_chat.language.politeness import POLITE_IF
 
 VERTICAL, LATERAL, DEPTH, DISTANCE, SPEED = "vertical", "lateral", "depth", "distance", "speed"
@@ -841,7 +841,6 @@ _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis,
     (re.compile(rf"\b(?:{p})\b"), axis, side, weak, False) for p, axis, side, weak in _LEXICON
 ]
 """(regex, axis, side, weak, fixed): idioms first, so they claim their words."""
-_COMPILED = [(guarded(pattern), *rest) for pattern, *rest in _COMPILED]  # each checks its words first (`patterns.guarded`)
 
 _MOTION_SUBJECT = (r"(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?(?:arm|robot|motion|movement|"
                    r"path|trajectory|thing|gripper|tool|run|route|pass|approach|move|hand|spoon|end\s+effector)")

@@ -24,7 +24,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 
-from extract_chat.language.patterns import compiled, guarded
+from extract_chat.language.patterns import compiled
 from extract_chat.language.politeness import POLITE_IF
 
 _OBJ = r"(?:the|a|an|it|that|this|them|my|your|\w+)"
@@ -323,7 +323,7 @@ _ACT_ON = re.compile(rf"(?:^|[,;.!?]\s*|\b(?:and|then|please)\s+)(?!(?:{_RELATIO
 the name masked to "object": the arm would act on the thing, which no feature does. Verbs
 of moving relative to a thing ("avoid the cup", "pass the bowl", "mind the jug") are not."""
 
-_COMPILED = [(name, says, guarded(re.compile(p))) for name, says, p in CATEGORIES]
+_COMPILED = [(name, says, re.compile(p)) for name, says, p in CATEGORIES]
 
 KEYWORDS = tuple("""
 pause pausing wait waiting stop stopping halt freeze linger hover grab grabbing grasp grip release releasing

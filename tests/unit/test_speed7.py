@@ -2,7 +2,8 @@
 
 - `patterns.guarded` answers "no match" only for texts holding none of the words every
   match of its pattern needs (`required_words`): held against the plain pattern on every
-  tuning line, random texts made of the patterns' own words, and hand-made patterns.
+  tuning line and random texts made of the patterns' own words (the guarded ones, and 160
+  more of the policy's patterns guarded here), and on hand-made patterns.
 - `intensity.find_quantities` skips the amount patterns when `_AMOUNT_CUE` finds nothing:
   held against the unchecked reader on every tuning line, and on wordings of each kind of
   amount written for this test (in no data file).
@@ -19,7 +20,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from extract_chat.language import compound, intensity, polarity, unsupported
-from extract_chat.language.patterns import Guarded, guarded, required_words
+from extract_chat.language.patterns import _ANALYSE_AFTER, Guarded, guarded, required_words
 
 DATA = Path(__file__).resolve().parents[2] / "extract_chat" / "data"
 
@@ -55,11 +56,14 @@ TEXTS = list(dict.fromkeys([*LINES, *(polarity._normalise(t) for t in LINES),
 
 
 def _guarded_patterns() -> list[Guarded]:
-    found = [p for p, *_ in polarity._COMPILED] + [p for _, _, p in unsupported._COMPILED]
-    found.append(compound._SEQUENCE)
-    found += [v for v in vars(intensity).values() if isinstance(v, Guarded)]
-    assert all(isinstance(p, Guarded) for p in found)
-    return found
+    """The shipped guarded patterns, and the lexicon's and the refusal categories' patterns
+    behind guards made here (many and varied: more of `required_words` is exercised)."""
+    found = [compound._SEQUENCE, *(v for v in vars(intensity).values() if isinstance(v, Guarded))]
+    assert len(found) >= 5 and all(isinstance(p, Guarded) for p in found)
+    return found + _EXTRA
+
+
+_EXTRA = [guarded(p) for p, *_ in polarity._COMPILED] + [guarded(p) for _, _, p in unsupported._COMPILED]
 
 
 def _same_search(g: Guarded, text: str) -> None:
@@ -77,9 +81,9 @@ def test_the_tuning_data_is_read():
 def test_guarded_patterns_answer_as_the_plain_ones_on_every_tuning_line():
     patterns = _guarded_patterns()
     for g in patterns:  # past the first calls, after which the words are worked out
-        g.search("")
-        g.search("")
-    assert sum(g._words is not None for g in patterns) > 0.9 * len(patterns)
+        for _ in range(_ANALYSE_AFTER):
+            g.search("")
+    assert sum(g._keys is not None for g in patterns) > 0.9 * len(patterns)
     for g in patterns:
         for text in TEXTS:
             _same_search(g, text)
@@ -95,8 +99,8 @@ _WORDS = sorted({w for g in _guarded_patterns()[:60] for w in (required_words(g.
 def test_guarded_patterns_answer_as_the_plain_ones_on_random_texts(words, glue):
     text = (glue or " ").join(words) if glue != "-" else " ".join(words).replace(" the ", "-the-")
     for g in _guarded_patterns():
-        g.search("")
-        g.search("")
+        for _ in range(_ANALYSE_AFTER):
+            g.search("")
         _same_search(g, text)
         _same_search(g, text.upper())
 
@@ -118,7 +122,7 @@ def test_required_words(pattern, flags, words):
 
 def test_a_guard_never_skips_a_text_whose_case_or_letters_it_cannot_judge():
     g = guarded(re.compile(r"\bseven\s+cm\b", re.I))
-    for _ in range(3):
+    for _ in range(_ANALYSE_AFTER + 1):
         assert g.search("go up SEVEN cm") is not None  # upper case: compared lower-cased
         assert g.search("go up \u017feven cm") is not None  # non-ASCII text: always scanned
         assert g.search("go up") is None
