@@ -1362,7 +1362,13 @@ def named_objects(text: str, names: Iterable[str]) -> list[str]:
 
     A name counts when it appears whole ("tobacco shop"), or by its last word (the head
     noun: "the jug" for "water jug") when that word is not inside a name that appears
-    whole: "further from the tobacco shop" does not also name the "shoe shop"."""
+    whole: "further from the tobacco shop" does not also name the "shoe shop".
+    Remembered per (text, names): the matcher asks it about one line three times."""
+    return list(_named_objects(text, tuple(names)))
+
+
+@functools.lru_cache(maxsize=4096)
+def _named_objects(text: str, names: tuple[str, ...]) -> tuple[str, ...]:
     text = _normalise(text)
     names = list(dict.fromkeys(names))
     spans: list[tuple[int, int]] = []
@@ -1386,7 +1392,7 @@ def named_objects(text: str, names: Iterable[str]) -> list[str]:
             if not any(a <= m.start() < b for a, b in spans) and not _modal(text, m):
                 out.append(name)
                 break
-    return out
+    return tuple(out)
 
 
 def object_spans(text: str, names: Iterable[str]) -> list[tuple[int, int]]:
@@ -1859,9 +1865,11 @@ def read_polarity(text: str, object_names: Iterable[str] = ()) -> dict[str, Evid
 
 
 def forget_readings() -> None:
-    """Empty the memos of `read_polarity` and of the line's hits (for timing a first reading)."""
+    """Empty the memos of `read_polarity`, of the line's hits and of the objects it names (for
+    timing a first reading)."""
     _read_polarity.cache_clear()
     _line_hits.cache_clear()
+    _named_objects.cache_clear()
 
 
 @functools.lru_cache(maxsize=4096)

@@ -247,6 +247,18 @@ UNIT_LENGTHS = {"millimeter": 0.001, "millimetre": 0.001, "millimeters": 0.001, 
 are one target ("inchs" is "inch" or "inches": either)."""
 
 
+@functools.lru_cache(maxsize=1024)
+def _targets(object_names: tuple[str, ...]) -> tuple[dict[str, str], list[str]]:
+    """The words a slip may be corrected to (`_direction_targets` and the scene's object-name
+    words) and their list, made once per scene's names (read only)."""
+    targets = dict(_direction_targets())
+    for name in object_names:
+        for w in _WORD.findall(name.lower()):
+            if len(w) >= 3:
+                targets[w] = f"object:{w}"
+    return targets, list(targets)
+
+
 @functools.cache
 def _direction_targets() -> dict[str, str]:
     """Every single-word direction word of the lexicon -> its meaning ("vertical+1")."""
@@ -333,12 +345,7 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
     text, joined = _rejoin_names(text, object_names)
     text, too = _to_for_too(text)
     joined = [*too, *joined]
-    targets = dict(_direction_targets())
-    for name in object_names:
-        for w in _WORD.findall(name.lower()):
-            if len(w) >= 3:
-                targets[w] = f"object:{w}"
-    choices = list(targets)
+    targets, choices = _targets(tuple(object_names))
     fixes: list[Correction] = list(joined)
     out: list[str] = []
     last = 0
