@@ -1420,7 +1420,13 @@ def _one_word_name_spans(text: str, names: Iterable[str]) -> list[tuple[int, int
 
 def mask_objects(text: str, names: Iterable[str]) -> str:
     """The text with every scene object's name replaced by "object" (for the scope check:
-    "the upright piano" asks nothing about orientation)."""
+    "the upright piano" asks nothing about orientation). Remembered per (text, names): the
+    scope, speech-act and last checks each mask the same line."""
+    return _mask_objects(text, tuple(names))
+
+
+@functools.lru_cache(maxsize=4096)
+def _mask_objects(text: str, names: tuple[str, ...]) -> str:
     text = _normalise(text)
     for name in sorted(set(names), key=len, reverse=True):
         whole_name = _whole_name_pattern(name)
@@ -1865,11 +1871,12 @@ def read_polarity(text: str, object_names: Iterable[str] = ()) -> dict[str, Evid
 
 
 def forget_readings() -> None:
-    """Empty the memos of `read_polarity`, of the line's hits and of the objects it names (for
-    timing a first reading)."""
+    """Empty the memos of `read_polarity`, of the line's hits, of the objects it names and of
+    its masked text (for timing a first reading)."""
     _read_polarity.cache_clear()
     _line_hits.cache_clear()
     _named_objects.cache_clear()
+    _mask_objects.cache_clear()
 
 
 @functools.lru_cache(maxsize=4096)
