@@ -570,8 +570,8 @@ def _show(value: float, unit: str) -> str:
 def find_quantities(text: str, object_names=()) -> list[Quantity]:
     """Every amount in the text, in reading order (see the module docstring); numbers
     inside object names ("cup 2") are not amounts."""
-    if not _AMOUNT_CUE.search(text):
-        return []  # no digit, number word, factor word or unit: no amount (most lines)
+    if not _AMOUNT_CUE.search(text) and not _THING_MEASURE_RE.search(text):
+        return []  # no digit, number word, factor word, unit or thing's size: no amount (most lines)
     return list(_find_quantities(text, tuple(object_names)))
 
 
@@ -584,7 +584,8 @@ _AMOUNT_CUE = re.compile(
 or a fraction sign, a number word ("five", "point", "a quarter"), a word of a factor ("half",
 "twice", "triple", "a factor of"), or a unit after a word that stands for a number ("an inch",
 "a few mm", "a couple of cm", "another cm"). Same flags as the patterns, so a letter matches
-here whenever it matches there. tests/unit/test_speed7.py holds every tuning line to it."""
+here whenever it matches there. tests/unit/test_speed7.py holds every tuning line to it. A new
+amount pattern that needs none of these must be added here (as `_THING_MEASURE_RE` is beside it)."""
 
 
 _ISH_RE = re.compile(rf"(?:\d|\b(?:{_UNIT}))(?P<ish>\s*-?\s*ish)\b", re.IGNORECASE)

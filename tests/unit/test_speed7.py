@@ -138,13 +138,14 @@ FRESH_AMOUNTS = [
     "half as quick please", "twice the pace", "a third slower", "slow it by a factor of three",
     "three-quarter speed", "take twice as long", "triple the tempo", "halve the velocity",
     "several mm closer to the mug", "at 80 percent speed", "by a fifth faster", "drop it a metre",
+    "shift it a thumb's width right",
 ]
 """Written for this test: one or more of each kind of amount the cue must let through."""
 
 
 @pytest.mark.parametrize("text", FRESH_AMOUNTS)
 def test_every_kind_of_amount_passes_the_cue(text):
-    assert intensity._AMOUNT_CUE.search(text)
+    assert intensity._AMOUNT_CUE.search(text) or intensity._THING_MEASURE_RE.search(text)
     assert intensity.find_quantities(text), text
 
 
@@ -152,7 +153,7 @@ def test_the_cue_changes_no_reading_of_any_tuning_line():
     names = ("cup", "bowl", "water jug", "apple", "cup 2")
     skipped = 0
     for text in TEXTS:
-        if not intensity._AMOUNT_CUE.search(text):
+        if not intensity._AMOUNT_CUE.search(text) and not intensity._THING_MEASURE_RE.search(text):
             skipped += 1
             assert intensity._find_quantities(text, names) == (), text
             assert intensity._find_quantities(text, ()) == (), text
