@@ -43,7 +43,7 @@ import re
 from dataclasses import dataclass, replace
 from functools import lru_cache
 
-from extract_chat.language.patterns import compiled
+from extract_chat.language.patterns import compiled, guarded
 from extract_chat.language.polarity import DISTANCE, SPEED, read_polarity
 
 W_SMALL, W_PLAIN, W_LARGE = 0.7, 1.0, 1.5
@@ -570,7 +570,22 @@ def _show(value: float, unit: str) -> str:
 def find_quantities(text: str, object_names=()) -> list[Quantity]:
     """Every amount in the text, in reading order (see the module docstring); numbers
     inside object names ("cup 2") are not amounts."""
+    if not _AMOUNT_CUE.search(text) and not _THING_MEASURE_RE.search(text):
+        return []  # no digit, number word, factor word, unit or thing's size: no amount (most lines)
     return list(_find_quantities(text, tuple(object_names)))
+
+
+_AMOUNT_CUE = re.compile(
+    rf"\d|[{''.join(_VULGAR)}]|\b(?:{'|'.join((*_UNITS_WORDS, *_TENS_WORDS, *_PARTS))}|hundred|point|"
+    r"half|halve|twice|double|triple|treble|thrice|factor)"
+    rf"|(?:an?|another|couple|of|more|extra|single|whole|full|additional|further|few|several|some)\s*-?\s*{_UNIT_RE}",
+    re.IGNORECASE)
+"""What every amount holds somewhere (a cheap check before the ~35 amount patterns): a digit
+or a fraction sign, a number word ("five", "point", "a quarter"), a word of a factor ("half",
+"twice", "triple", "a factor of"), or a unit after a word that stands for a number ("an inch",
+"a few mm", "a couple of cm", "another cm"). Same flags as the patterns, so a letter matches
+here whenever it matches there. tests/unit/test_speed7.py holds every tuning line to it. A new
+amount pattern that needs none of these must be added here (as `_THING_MEASURE_RE` is beside it)."""
 
 
 _ISH_RE = re.compile(rf"(?:\d|\b(?:{_UNIT}))(?P<ish>\s*-?\s*ish)\b", re.IGNORECASE)
@@ -1051,6 +1066,11 @@ _AMOUNT_MINIMUM_FROM_RE = re.compile(
     rf"(?<![\w.])(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))\s+(?:at\s+(?:the\s+)?)?minimum\s+(?=(?:away\s+)?from\b)",
     re.I)
 """"15 cm minimum from the bowl": at least 15 cm from the bowl."""
+
+_FROM_THEN_AT_LEAST_RE, _AMOUNT_MINIMUM_FROM_RE, _TRAILING_AT_LEAST_RE, _CLEARANCE_AROUND_RE = map(guarded, (
+    _FROM_THEN_AT_LEAST_RE, _AMOUNT_MINIMUM_FROM_RE, _TRAILING_AT_LEAST_RE, _CLEARANCE_AROUND_RE))
+"""Every line is reworded, and few hold a clearance said this way: the patterns that cost most
+to scan first check for the words they need ("least", "minimum", "room": `patterns.guarded`)."""
 
 
 _TARGET_LINK = (r"(?:,|:|-|at|to|of|is|'s|be|equal\s+to|(?:should|must|shall|has\s+to|needs?\s+to|ought\s+to)\s+"

@@ -1323,12 +1323,38 @@ def _modal(text: str, m: re.Match) -> bool:
     return bool(_MODAL_CAN.search(text[:m.end()]) or _CAN_QUESTION.match(text, m.end()))
 
 
+@functools.lru_cache(maxsize=16384)
+def name_words(name: str) -> tuple[str, ...]:
+    """The words of an object name but articles, lower case. Remembered, as are the patterns
+    below: every line reads each of its scene's names several times, and a run of LaTTe samples
+    (each with its own names) rebuilt them per line."""
+    return tuple(w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an"))
+
+
+@functools.lru_cache(maxsize=16384)
+def _whole_name_pattern(name: str) -> re.Pattern | None:
+    """The whole name, its words joined by spaces or hyphens, maybe plural; None: no words."""
+    words = name_words(name)
+    return compiled(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b") if words else None
+
+
+@functools.lru_cache(maxsize=16384)
+def _word_pattern(word: str) -> re.Pattern:
+    """One word of a name, maybe plural."""
+    return compiled(rf"\b{re.escape(word)}s?\b")
+
+
+@functools.lru_cache(maxsize=16384)
+def _determined_word_pattern(word: str) -> re.Pattern:
+    """A one-word name after a determiner ("the sink"); group 1 is the name."""
+    return compiled(rf"\b(?:the|that|this|my|your)\s+({re.escape(word)}s?)\b")
+
+
 def mentions_object(text: str, name: str) -> bool:
     """Whether the text names the object (any word of its name but articles, any case)."""
     text = _normalise(text)
-    words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
-    return bool(words) and any(not _modal(text, m) for w in words
-                               for m in compiled(rf"\b{re.escape(w)}s?\b").finditer(text))
+    words = name_words(name)
+    return bool(words) and any(not _modal(text, m) for w in words for m in _word_pattern(w).finditer(text))
 
 
 def named_objects(text: str, names: Iterable[str]) -> list[str]:
@@ -1336,16 +1362,22 @@ def named_objects(text: str, names: Iterable[str]) -> list[str]:
 
     A name counts when it appears whole ("tobacco shop"), or by its last word (the head
     noun: "the jug" for "water jug") when that word is not inside a name that appears
-    whole: "further from the tobacco shop" does not also name the "shoe shop"."""
+    whole: "further from the tobacco shop" does not also name the "shoe shop".
+    Remembered per (text, names): the matcher asks it about one line three times."""
+    return list(_named_objects(text, tuple(names)))
+
+
+@functools.lru_cache(maxsize=4096)
+def _named_objects(text: str, names: tuple[str, ...]) -> tuple[str, ...]:
     text = _normalise(text)
     names = list(dict.fromkeys(names))
     spans: list[tuple[int, int]] = []
     whole: list[str] = []
     for name in names:
-        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
-        if not words:
+        whole_name = _whole_name_pattern(name)
+        if whole_name is None:
             continue
-        m = compiled(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b").search(text)
+        m = whole_name.search(text)
         if m:
             whole.append(name)
             spans.append(m.span())
@@ -1353,14 +1385,14 @@ def named_objects(text: str, names: Iterable[str]) -> list[str]:
     for name in names:
         if name in whole:
             continue
-        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
+        words = name_words(name)
         if not words:
             continue
-        for m in compiled(rf"\b{re.escape(words[-1])}s?\b").finditer(text):
+        for m in _word_pattern(words[-1]).finditer(text):
             if not any(a <= m.start() < b for a, b in spans) and not _modal(text, m):
                 out.append(name)
                 break
-    return out
+    return tuple(out)
 
 
 def object_spans(text: str, names: Iterable[str]) -> list[tuple[int, int]]:
@@ -1368,10 +1400,9 @@ def object_spans(text: str, names: Iterable[str]) -> list[tuple[int, int]]:
     their words are the name, not direction words ("upright piano", "top hat")."""
     out = []
     for name in names:
-        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
-        if len(words) < 2:
+        if len(name_words(name)) < 2:
             continue
-        for m in compiled(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b").finditer(text):
+        for m in _whole_name_pattern(name).finditer(text):
             out.append(m.span())
     return out
 
@@ -1381,20 +1412,26 @@ def _one_word_name_spans(text: str, names: Iterable[str]) -> list[tuple[int, int
     so a direction word it is elsewhere ("sink", "top", "drop") is no direction here."""
     out = []
     for name in names:
-        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
+        words = name_words(name)
         if len(words) == 1:
-            out.extend(m.span(1) for m in compiled(rf"\b(?:the|that|this|my|your)\s+({re.escape(words[0])}s?)\b").finditer(text))
+            out.extend(m.span(1) for m in _determined_word_pattern(words[0]).finditer(text))
     return out
 
 
 def mask_objects(text: str, names: Iterable[str]) -> str:
     """The text with every scene object's name replaced by "object" (for the scope check:
-    "the upright piano" asks nothing about orientation)."""
+    "the upright piano" asks nothing about orientation). Remembered per (text, names): the
+    scope, speech-act and last checks each mask the same line."""
+    return _mask_objects(text, tuple(names))
+
+
+@functools.lru_cache(maxsize=4096)
+def _mask_objects(text: str, names: tuple[str, ...]) -> str:
     text = _normalise(text)
     for name in sorted(set(names), key=len, reverse=True):
-        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
-        if words:
-            text = compiled(r"\b" + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b").sub("object", text)
+        whole_name = _whole_name_pattern(name)
+        if whole_name is not None:
+            text = whole_name.sub("object", text)
     return text
 
 
@@ -1834,9 +1871,12 @@ def read_polarity(text: str, object_names: Iterable[str] = ()) -> dict[str, Evid
 
 
 def forget_readings() -> None:
-    """Empty the memos of `read_polarity` and of the line's hits (for timing a first reading)."""
+    """Empty the memos of `read_polarity`, of the line's hits, of the objects it names and of
+    its masked text (for timing a first reading)."""
     _read_polarity.cache_clear()
     _line_hits.cache_clear()
+    _named_objects.cache_clear()
+    _mask_objects.cache_clear()
 
 
 @functools.lru_cache(maxsize=4096)
