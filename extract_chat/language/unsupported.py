@@ -194,7 +194,11 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      + _NOT_A_NOUN + _END_VERB + _VERB_TAIL + _PLACE_COMPLEMENT
      + r")\b"),
     ("pause", "pause, stop or wait along the way",
-     r"\b(?:paus\w*|wait(?:s|ing)?|hold\s+still|freez\w*|halt\w*|"
+     # (a person kept waiting is a complaint about slowness, no wait asked for: "he's been sat waiting, could it
+     # hurry", "keeps her waiting ages", "tired of waiting for each bite")
+     r"\b(?:paus\w*|(?<!\bbeen\s)(?<!\bsat\s)(?<!\bkept\s)(?<!\bleft\s)(?<!\bof\s)(?<!\bsitting\s)(?<!\bme\s)"
+     r"(?<!\bhim\s)(?<!\bher\s)(?<!\bus\s)(?<!\bthem\s)wait(?:s|ing)?(?!\s+(?:ages|forever|so\s+long|too\s+long|for\s+ages)\b)|"
+     r"hold\s+still|freez\w*|halt\w*|"
      # a stop said as an idiom: "stop dead when you reach it", "hit the brakes for good at the bowl"
      r"stop(?:s|ped|ping)?\s+dead|(?:come|comes|coming|bring\s+it)\s+to\s+a\s+(?:dead\s+|full\s+|complete\s+)?(?:stop|halt|standstill)|"
      r"(?:hit|slam|jam)s?\s+(?:on\s+)?the\s+brakes?\s+(?:for\s+good|completely|fully|and\s+stop)|"
@@ -262,7 +266,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:^|[,;.!?]\s*|\b(?:and|then|please|now|just|also|go|try\s+to)\s+)(?:knock|hit|bump|touch|smack|strike|bash|clip|graze|"
      r"brush|kiss|whack|ram|crash|smash|nudge)(?:\s+(?:into|against|over))?\s+(?:the|a|an|that|this|my|your)\s+"
      r"(?!(?:table|surface|floor|ground|desk|path|arm|gripper|tool|speed|height|pace|brakes?|gas|pedal|accelerator|throttle|"
-     r"clutch)\b)[a-z]+|" + _INTO_OBJECT
+     r"clutch|clearance|gap|margin|berth|tempo|velocity)\b)[a-z]+|" + _INTO_OBJECT
      + r"|\bgiv(?:e|es|ing)\s+(?:it|that|this|them|the\s+\w+)\s+a\s+(?:\w+\s+)?(?:tap|nudge|poke|push|knock|bump|kiss|prod|whack|"
        # a nudge with a way is a small move: "give it a light nudge up", "a little push to the left"
        r"shove|smack|pat|flick)\b(?!\s+(?:up|down|upwards?|downwards?|left|right|higher|lower|forwards?|back|backwards?|to\s+the|"
@@ -282,12 +286,15 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"\b(?:whenever(?!\s+you(?:'re|\s+are)\s+ready|\s+you\s+(?:can|like|want|get\s+a\s+(?:chance|moment|sec|minute)))|(?:every|each)\s+time\s+(?=you|it|we|the|someone|somebody|anyone|there)|in\s+case|unless|as\s+soon\s+as|"
      r"(?:^|(?<=[,;]\s))should\s+(?:a|an|the|someone|somebody|anyone|anything|something|there)\b|provid(?:ed|ing)(?:\s+that)?|"
      r"as\s+long\s+as|so\s+long\s+as|in\s+the\s+event|"
+     # a rule for every object, not a change near one: "slow down when near anything"
+     r"(?:near|close\s+to|by|around|next\s+to|past|from)\s+(?:anything|everything|any\s+(?:object|thing)s?|objects|things|"
+     r"stuff|something|(?:each|every)\s+(?:object|thing))\b|"
      r"only\s+(?:\w+\s+){0,4}?(?:when|if|while|once)\b|until|till|"
      r"when\s+(?:the|a|an|someone|somebody|anyone|something|people|a\s+person)\s+(?:\w+\s+){0,2}?"
      r"(?:is|are|moves|move|gets|get|comes|come|falls|appears|shows\s+up)\b|"
      r"(?:faster|slower|quicker|higher|lower|further|farther|closer|more|less)\s+(?:\w+\s+)?(?:each|every)\s+"
      r"(?:time|run|pass|round)(?=\s*(?:$|[,.;!?]))|"
-     r"if\s+(?!only\b|you\s+(?:can|could|don'?t\s+mind|like|want|please|ask\s+me)|possible|that'?s\s+(?:ok|okay|fine)|"
+     r"if\s+(?!only\b|you\s+(?:can|could|don'?t\s+mind|like|want|please|ask\s+me)|poss(?:ible)?\b|feasible|doable|that'?s\s+(?:ok|okay|fine)|"
      r"i\s+were\s+you|anything\b|so\b|needed|necessary|need\s+be))\b"),
     ("after goal", "add motions after the goal",
      r"\b(?:" + _DONE + r"|(?:after|once)\s+(?!that\b|this\b)(?:you\s+|it\s+|we\s+)?(?:reach|arriv|get|are\s+done|'re\s+done|finish|"
@@ -428,7 +435,8 @@ def normalise(text: str) -> str:
 
 
 _WISH_ADVERBS = (r"(?:(?:really|much|so|honestly|just|truly|actually|very|very\s+much|definitely|rather|far|certainly|"
-                 r"personally|still|quite|a\s+lot|greatly|all|even|also|sure)\s+){0,3}")
+                 r"personally|still|quite|a\s+lot|greatly|all|even|also|sure|ever|awfully|terribly|most|eternally|forever|"
+                 r"super|hugely|immensely|extremely|incredibly)\s+){0,3}")
 """Adverbs inside a wish frame ("I'd really like it if", "we would very much appreciate it if",
 "I would much prefer it if"): they soften or stress the wish, they make it no condition."""
 _WISH = re.compile(
@@ -437,11 +445,33 @@ _WISH = re.compile(
     r"delighted|pleased|chuffed|relieved|"
     r"preferable|perfect|grand|fab|brilliant|amazing)|(?:would|'d|will|'ll|might|could)\s+(?:really\s+|also\s+)?help|"
     r"(?:i'?d|i\s+would|i\s+will|i'?ll|we'?d|we\s+would)\s+" + _WISH_ADVERBS + r"(?:like|prefer|love|appreciate)"
-    r"(?:\s+it)?(?:\s+" + _WISH_ADVERBS.replace("{0,3}", "{1,3}") + r")?|(?:i\s+)?(?:wouldn'?t|would\s+not|don'?t|do\s+not)\s+mind(?:\s+it)?|what|how\s+about|as|even|"
+    r"(?:\s+it)?(?:\s+" + _WISH_ADVERBS.replace("{0,3}", "{1,3}") + r")?|(?:i\s+)?(?:wouldn'?t|would\s+not|don'?t|do\s+not)\s+mind(?:\s+it)?|"
+    # asked: "would you mind terribly if it came further left", "do you mind if it goes slower"
+    r"(?:would|will|do|does|did)\s+(?:you|u|ya|anyone|anybody|everyone)\s+mind(?:\s+(?:terribly|awfully|much|at\s+all|very\s+much|"
+    r"too\s+much|so\s+much))?(?:\s+it)?|what|how\s+about|as|even|"
     r"wonder(?:ing|ed)?|see|ask(?:ing|ed)?|know|tell\s+me)\s+(if)\b"
 )
 """A wish said as "if" ("it would be nice if it came nearer the apple", "what if it went
 slower"): a polite request, not a condition the path should follow."""
+_WISH_AFTER = re.compile(
+    r"\b(if)\s+(?=[^,;.!?]+?[,;]?\s*(?:(?:then|well)\s+)?(?:(?:that|it|this|which|i|we)\s*(?:'d|would|will|'ll|might|could)\s+"
+    r"(?:(?:really|also|just)\s+)?(?:be\s+)?" + _WISH_ADVERBS + r"(?:\w+\s+)?(?:nice|nicer|great|good|better|best|lovely|ideal|cool|"
+    r"awesome|helpful|grateful|thankful|perfect|grand|fab|brilliant|amazing|wonderful|fantastic|super|magic|help|appreciate\w*|"
+    r"preferable|dandy|sweet|spot\s+on)|great|perfect|ideal|lovely|brilliant|grand|cheers|thanks|thank\s+you|ta|please|pls|"
+    r"much\s+appreciated|appreciated)\s*[.!]*\s*$)")
+"""A wish said after its "if": "if it could come back a bit toward the robot, that'd be ideal", "if it
+could hurry a bit, great". The "if" clause is then the whole request (a tail of praise or thanks is
+all that follows it, so no other change hangs on it); "if it gets near the cup, slow down, that
+would be great" keeps its condition, and "if it reaches the jug, that would be bad" is no wish."""
+_WISH_ALONE = re.compile(
+    r"^(?:(?:so|well|and|but|hmm+|um+|erm?|ideally|honestly|maybe|perhaps)[,\s]+)?(if)\s+(?:only\s+)?(?:it|the\s+(?:arm|robot)|you|we)\s+"
+    r"(?:could|would|might)\s+[^,;:.!?]+[.!]*\s*$")
+""""if it could go a touch higher", "if the arm would just keep left": an "if" with a modal and no
+main clause after it asks for what it says (a condition needs something to do when it holds)."""
+_WISHED_MODAL = re.compile(r"~~\s+(?:only\s+)?(?:it|the\s+(?:arm|robot)|you|we)\s+(?:could|would|might|can|will)\s+"
+                           r"(?:just\s+|maybe\s+|perhaps\s+)?")
+"""The subject and modal of a wished "if" ("if it could"): read as "please", so what follows is an
+order to every category ("it would be nice if it could nudge the cup" asks to touch it)."""
 
 
 _POLITE_IF = re.compile(
@@ -455,7 +485,10 @@ trouble", "if you have a moment": `politeness`): no condition."""
 def _without_wishes(low: str) -> str:
     """The text with the "if" of every wish frame blanked (same length: starts stay)."""
     low = _POLITE_IF.sub(lambda m: "~~" + m.group(0)[2:], low)
-    return _WISH.sub(lambda m: m.group(0)[: m.start(1) - m.start()] + "~~", low)
+    low = _WISH_AFTER.sub(lambda m: "~~" + m.group(0)[2:], low)
+    low = _WISH_ALONE.sub(lambda m: m.group(0)[: m.start(1) - m.start()] + "~~" + m.group(0)[m.end(1) - m.start():], low)
+    low = _WISH.sub(lambda m: m.group(0)[: m.start(1) - m.start()] + "~~", low)
+    return _WISHED_MODAL.sub(lambda m: "~" * (len(m.group(0)) - 8) + " please ", low)
 
 
 _PERSON_WAITING = re.compile(
