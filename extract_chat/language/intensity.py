@@ -125,10 +125,11 @@ _INCH_RE = re.compile(rf"(?<![\w.])(?P<num>{_DIGITS})(?:in\b|\s*in(?=\s*(?:[.,;!
 """Inches as "in": glued to the number ("2in"), or where "in" does not start a phrase: at the end,
 before punctuation or any word a preposition "in" does not take ("up 2 in", "2 in higher", "back
 2.5 in please": it asked "2.5 what?"; not "2 in the middle", "3 in total")."""
-_LENGTH_RE = re.compile(rf"(?<![\w.])(?P<num>{_WORDS})\s*-?\s*(?:(?P<more>more|extra)\s+)?(?P<unit>{_UNIT_RE})"
+_LENGTH_RE = re.compile(rf"(?<![\w.])(?P<num>{_WORDS})(?:(?<=[^a-z])\s*-?\s*|\s+-?\s*|\s*-\s*)(?:(?P<more>more|extra)\s+)?"
+                        rf"(?P<unit>{_UNIT_RE})"
                         rf"(?P<half>{_HALF})?", re.IGNORECASE)
 """A length: "5 cm", "five centimetres", "half an inch", "an inch and a half", and in a
-follow-up "2 more cm"."""
+follow-up "2 more cm". A number in words is apart from its unit: "I am too low" is no metre."""
 _OTHER_RE = re.compile(rf"(?<![\w.])(?P<num>{_NUMERAL})\s*-?\s*(?P<unit>(?:{_OTHER_UNITS})\b|°)(?!\s+{_DIGIT_WORD}\b)",
                        re.IGNORECASE)
 _SCENE_UNITS_RE = re.compile(rf"(?<![\w.])(?P<num>{_NUMERAL})\s*(?:scene\s+|normali[sz]ed\s+)?units?\b", re.IGNORECASE)

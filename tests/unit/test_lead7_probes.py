@@ -104,3 +104,20 @@ def test_a_person_kept_waiting_is_no_wait_asked_for(matcher, feeding, line):
 def test_a_wait_asked_for_is_still_refused(matcher, feeding, line):
     got = matcher.match(line, feeding)
     assert got.features == () and got.reason == "unsupported"
+
+
+@pytest.mark.parametrize("line", ["I am too low", "am I too close to the cup?", "i am not sure, go up"])
+def test_am_is_no_metre(line):
+    """"I am too low" was read as an amount of 1 m ("a" + "m") and refused as bigger than
+    the scene (found by speed7)."""
+    from extract_chat.language.intensity import parse_modifiers
+
+    assert parse_modifiers(line).amount_m is None
+
+
+@pytest.mark.parametrize("said, metres", [("5cm", 0.05), ("2-cm", 0.02), ("an inch", 0.0254), ("a metre", 1.0),
+                                          ("two and a half cm", 0.025)])
+def test_lengths_still_read(said, metres):
+    from extract_chat.language.intensity import parse_modifiers
+
+    assert parse_modifiers(f"go up {said}").amount_m == pytest.approx(metres)
