@@ -97,7 +97,21 @@ _ORDER_VERB = (
     r"slow\s+(?:down|it|up)|speed\s+(?:up|it)|back\s+(?:off|away|it)|step\s+(?:on|it\s+up)|"
     r"(?:lift|drop|lower)\s+(?:it|the|that|this)"
 )
-_CLAUSE_START = re.compile(rf"\s(?=(?:{_ORDER_VERB})\b)", re.IGNORECASE)
+_CLAUSE_START = re.compile(
+    rf"\s(?=(?:{_ORDER_VERB})\b)"
+    # a request that starts with its own frame: "please ...", "just go ...", "can you ...", "never mind ...",
+    # "i want ...": "it's kinda slow can you speed it up", "the robot goes very fast i want slow"
+    rf"|\s(?=(?:please|just\s+(?:{_ORDER_VERB})|(?:can|could|would|will)\s+(?:you|it|we)|never\s+mind|"
+    r"i\s+(?:want|need|wish|would\s+like|'d\s+like|'d\s+prefer|prefer)|let'?s)\b)",
+    re.IGNORECASE)
+# an elliptic order after a noun phrase: "it's a slog quicker please", "it clips the bowl edge more room"
+_ELLIPTIC_START = re.compile(
+    r"\s(?=(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+|slightly\s+|much\s+)?"
+    r"(?:more|less|higher|lower|closer|nearer|further|farther|quicker|faster|slower)\b(?!\s+than\b))",
+    re.IGNORECASE)
+_NOUN_PHRASE_END = re.compile(
+    r"\b(?:the|a|an|his|her|my|your|its|their|this|that|each|every)\s+(?!(?:way|bit|little|lot|tad|touch)\s*$)"
+    r"[a-z]+(?:\s+[a-z]+)?\s*$", re.IGNORECASE)
 # words after which an order verb continues the clause instead of starting one
 _GOVERNS = re.compile(
     r"(?:\b(?:to|can|could|will|would|should|shall|must|may|might|do|does|did|don'?t|doesn'?t|didn'?t|won'?t|"
@@ -114,6 +128,11 @@ _SUBJECT = re.compile(
     r"he'?s|she'?s|they'?re|there'?s|i'?m|i|we|we'?re|that'?s|this)\s+\w+",
     re.IGNORECASE,
 )
+# or an order, or a complaint without its subject: "don't upset the cup give it room", "way too low raise it"
+_CLAUSE_OPENING = re.compile(
+    rf"^\s*(?:(?:don'?t|do\s+not|never|please|just)\s+\w+|(?:{_ORDER_VERB})\b|"
+    r"(?:way\s+|far\s+|a\s+bit\s+|bit\s+|kinda\s+|much\s+)?(?:too|so|very|super)\s+\w+|"
+    r"there'?s|here'?s|(?:more|less|higher|lower|closer|nearer|further|farther|quicker|faster|slower)\b)", re.IGNORECASE)
 _ASIDE_END = re.compile(r"\b(?:lol|lmao|haha+|hehe|btw|anyway|anyways|jk|tbh|imo|ngl)\b(?=\s)", re.IGNORECASE)
 _PUNCTUATED = re.compile(r"[,;:.!?()\u2014\u2013]|\s-\s")
 
@@ -129,13 +148,18 @@ def restore_clause_breaks(text: str) -> tuple[str, str | None]:
     if _PUNCTUATED.search(text.strip().rstrip(".!?")):
         return text, None
     cuts = []
-    for m in _CLAUSE_START.finditer(text):
-        left = text[:m.start()]
-        if len(left.split()) < 3 or _GOVERNS.search(left) or not _SUBJECT.match(left):
+    starts = sorted([(m.start(), False) for m in _CLAUSE_START.finditer(text)]
+                    + [(m.start(), True) for m in _ELLIPTIC_START.finditer(text)])
+    for at, elliptic in starts:
+        left, right = text[:at], text[at:]
+        since = text[cuts[-1]:at].lstrip(" ,") if cuts else left  # the clause this cut would end
+        if len(since.split()) < 2 or len(right.split()) < 2 or _GOVERNS.search(left):
             continue
-        if cuts and len(text[cuts[-1]:m.start()].split()) < 2:
+        if not (_SUBJECT.match(since) or _CLAUSE_OPENING.match(since) or cuts):
             continue
-        cuts.append(m.start())
+        if elliptic and not _NOUN_PHRASE_END.search(left):
+            continue  # "it goes much faster": a comparative after a verb says what it does
+        cuts.append(at)
     # a texting aside ends its clause: "it's snowing outside lol anyway closer to the apple"
     for m in _ASIDE_END.finditer(text):
         if text[m.end():].strip() and len(text[:m.start()].split()) >= 2 and m.end() not in cuts:

@@ -142,6 +142,7 @@ from extract_chat.language.scope import (
     looks_like_chitchat,
 )
 from extract_chat.language.speech_acts import is_description, is_question, strip_opener, strip_tag
+from extract_chat.language.texting import read_texting
 from extract_chat.language.typos import correct_typos
 from extract_chat.language.unsupported import (
     Unsupported,
@@ -468,9 +469,11 @@ class Matcher:
             scenes = [scenes] * len(utterances)
         originals = [clean_utterance(u) for u in utterances]
         lasts = list(last_objects) if last_objects is not None else [None] * len(originals)
-        worded = [reword_carried_units(reword_same_amount(reword_amount_on_a_quantity(reword_clearance(t))))
-                  if self.use_words else t
-                  for t in originals]
+        # a line typed as in a chat ("dont", "its", "pls", "ur", "more slow") first: every reader below knows the
+        # punctuated words only (`texting`)
+        worded = [reword_carried_units(reword_same_amount(reword_amount_on_a_quantity(reword_clearance(
+                      read_texting(t, [o.name for o in s.objects])[0])))) if self.use_words else t
+                  for t, s in zip(originals, scenes, strict=True)]
         # typos first: the pronoun and reference readers look for direction and object words too
         # ("the lamp is too bright, keep awaay from it" did not bind "it" to the lamp)
         early = [correct_typos(unshout(t)[0], [o.name for o in s.objects]) if self.use_words else (t, ())

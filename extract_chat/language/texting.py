@@ -1,0 +1,206 @@
+"""A line typed the way people type in a chat, read as the line they meant (issue 14).
+
+Why: every reader of the policy (the complaint frames, negation, the approvals, the scope
+guards) is written for the punctuated line: "don't", "it's", "you're", "please", "a bit". In a
+chat people type "dont", "its", "youre", "pls", "abit", "u", "ur", "n", "rn", "2 close",
+"more slow", "too much near". Each form broke a different reader, some of them the worst way:
+"bro its basically touching the apple" moved CLOSER ("its" is no "it's" for the complaint
+frame), "youre right about that" moved right, "put ur foot down a bit" moved down, "slow down
+near the cup n the teapot" dropped the absent teapot and slowed near the cup. The invariance
+check (`evaluation/invariance.py`, its typing rewordings) found them; this reader writes the
+line back in the words the other readers know, before any of them runs, so one fix serves
+every reader.
+
+What it does, in one pass of one compiled pattern (no per-line compile):
+- apostrophes left out: "dont" -> "don't", "im" -> "i'm", "youre" -> "you're", "thats" ->
+  "that's". Words that are also words are read by their neighbours: "its" is "it's" unless a
+  thing it owns follows ("its path", "its slow pace") or a word that takes an owner comes
+  before it ("on its way", "change its speed"); "cant", "wont" unless an article comes before
+  ("the cant"); "lets" only where a request starts; "id" only before a verb of wanting;
+  "ill", "well", "were", "hell", "shed" never (they are words more often than not);
+- texting forms: "pls"/"plz" -> "please", "abit" -> "a bit", "alot", "lil", "u" -> "you" (not
+  "u turn"), "ur" -> "you're" before what one is ("ur too close") else "your" ("ur foot"), "r"
+  -> "are" beside a pronoun, "n" -> "and" between two words, "v" -> "very" before a word,
+  "tho", "cuz", "rn"/"atm" -> "now", "w/" -> "with", "af" after a word -> dropped (an
+  intensifier: "slow af" is "really slow");
+- grammar of a learner: "more slow" -> "slower" (the comparatives of the direction and speed
+  words only), "more slower" -> "slower", "too much near" -> "too near", "too much down" ->
+  "too low", "go to more up" -> "go more up", "please to come back" -> "please come back".
+
+A word inside a scene object's name is never rewritten. The reader returns the text and a
+note for the result's `notes` (None when nothing changed).
+"""
+
+from __future__ import annotations
+
+import re
+
+_CONTRACTIONS = {
+    "dont": "don't", "doesnt": "doesn't", "didnt": "didn't", "isnt": "isn't", "arent": "aren't",
+    "wasnt": "wasn't", "werent": "weren't", "hasnt": "hasn't", "havent": "haven't", "hadnt": "hadn't",
+    "couldnt": "couldn't", "shouldnt": "shouldn't", "wouldnt": "wouldn't", "mustnt": "mustn't",
+    "neednt": "needn't", "aint": "ain't", "im": "i'm", "ive": "i've", "youre": "you're", "youve": "you've",
+    "youll": "you'll", "youd": "you'd", "theyre": "they're", "theyve": "they've", "theyll": "they'll",
+    "weve": "we've", "thats": "that's", "whats": "what's", "theres": "there's", "heres": "here's",
+    "wheres": "where's", "hows": "how's", "whos": "who's", "itll": "it'll", "thatll": "that'll",
+    "itd": "it'd", "thatd": "that'd", "hes": "he's", "shes": "she's", "shouldve": "should've",
+    "wouldve": "would've", "couldve": "could've", "cmon": "c'mon", "yall": "y'all",
+}
+"""Contractions typed without the apostrophe that are no English word without it."""
+
+_TEXTING = {
+    "pls": "please", "plz": "please", "plss": "please", "plez": "please", "pleez": "please", "pleeze": "please",
+    "plse": "please", "abit": "a bit", "alil": "a little", "lil": "little", "alot": "a lot", "abt": "about",
+    "bout": "about", "tho": "though", "altho": "although", "cuz": "because", "coz": "because", "bcuz": "because",
+    "becuz": "because", "bc": "because", "rn": "now", "atm": "now", "thru": "through", "b4": "before",
+    "rly": "really", "rlly": "really", "smth": "something", "sth": "something", "prolly": "probably",
+    "nd": "and", "wat": "what", "wut": "what", "da": "the",
+}
+"""Texting forms that stand for one reading wherever they are typed."""
+
+_MORE = {"slow": "slower", "fast": "faster", "quick": "quicker", "high": "higher", "low": "lower",
+         "close": "closer", "near": "nearer", "far": "further", "rapid": "faster", "speedy": "faster"}
+_COMPARATIVES = ("slower", "faster", "quicker", "higher", "lower", "closer", "nearer", "further", "farther")
+_TOO_MUCH_WAY = {"up": "too high", "down": "too low", "forward": "too far forward", "forwards": "too far forward",
+                 "back": "too far back", "backward": "too far back", "backwards": "too far back",
+                 "left": "too far left", "right": "too far right"}
+
+_OWNED = frozenset((
+    "path paths speed speeds pace route routes motion motions movement movements moves move trajectory arm hand "
+    "hands gripper tool tip end elbow wrist base spoon position height heights course line approach distance own "
+    "current usual normal new old last first next final whole top bottom side front grip joint joints start goal "
+    "target turn turns place spot journey trip run runs swing arc descent climb shadow job best momentum direction "
+    "clearance reach load cargo angle lane timing rhythm tempo stroke pass passes sweep loop lap middle finish "
+    "ending beginning edge corner rim handle lid contents passage entry exit landing altitude elevation level "
+    "velocity acceleration legs leg fingers claw head body parts part owner maker battery power cable motor "
+    "motors settings setting limit limits range work task cycle").split())
+"""Nouns a thing owns ("its path"): after them "its" stays the possessive."""
+
+_TAKES_OWNER = frozenset((
+    "on in of from to at with by for about into onto over under through along past near around across towards "
+    "toward off than change changed slow slowed speed keep kept make made lower raise move moved shift adjust "
+    "reduce increase lift drop watch check let give take lose lost find found do doing did done finish finished "
+    "start started know get got set follow follows followed halve double cut ease boost up down is like "
+    "hate love dislike").split())
+"""Words after which "its" owns what follows ("on its way", "change its speed", "halve its pace")."""
+
+_OWNED_SIDE = frozenset("side sides hand arm edge corner half part end wing wrist elbow joint leg flank".split())
+_DIRECTION_AFTER_ITS = frozenset("left right up down back high low forward".split())
+
+_YOU_ARE_NEXT = frozenset((
+    "too so way very really going getting moving coming not still almost nearly a an kinda kind sort being fine ok "
+    "okay good close near far fast slow quick high low doing right wrong basically literally about gonna always "
+    "never just like super quite pretty all totally definitely clearly way better worse slower faster closer "
+    "higher lower further done over under off on in at headed heading").split())
+
+_PRONOUN = frozenset("u you we they these those ur".split())
+_U_KEEPS = frozenset("turn turns shape shaped bend bends bolt joint".split())
+_REQUEST_START = frozenset("ok okay so now and then please pls plz hey um well alright".split())
+_WANTING = frozenset("like love prefer rather want say feel be think appreciate go need".split())
+
+_WORD = re.compile(r"[A-Za-z][A-Za-z0-9/]*")
+_CANDIDATES = frozenset({*_CONTRACTIONS, *_TEXTING, "its", "cant", "wont", "lets", "id", "u", "ur", "r", "n",
+                         "v", "w/", "w/o", "af", "more", "much", "to", "go", "please"})
+# a cheap gate: does the line hold any word the reader may rewrite?
+_GATE = re.compile(r"(?i)(?<![\w'])(?:" + "|".join(sorted((re.escape(w) for w in _CANDIDATES), key=len, reverse=True))
+                   + r")(?![\w'])")
+
+
+def _case_like(typed: str, meant: str) -> str:
+    return meant[:1].upper() + meant[1:] if typed[:1].isupper() else meant
+
+
+def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> tuple[str, str | None]:
+    """(the line in the words the policy reads, a note); see the module docstring."""
+    if _GATE.search(text) is None:
+        return text, None
+    named = {w for n in object_names for w in n.lower().split()}
+    words = list(_WORD.finditer(text))
+    low = [m.group(0).lower() for m in words]
+    out: list[str] = []
+    last = 0
+    said: list[tuple[str, str]] = []
+    skip_to = -1
+    for i, m in enumerate(words):
+        if i <= skip_to:
+            continue
+        w = low[i]
+        prev = low[i - 1] if i > 0 and text[words[i - 1].end():m.start()].strip() == "" else None
+        nxt = low[i + 1] if i + 1 < len(low) and text[m.end():words[i + 1].start()].strip() == "" else None
+        nxt2 = low[i + 2] if nxt is not None and i + 2 < len(low) else None
+        start, end, meant = m.start(), m.end(), None
+        if w in named or (w != "u" and "'" in text[m.end():m.end() + 1]) or "'" in text[max(0, m.start() - 1):m.start()]:
+            continue  # part of a name, or of a word with its apostrophe ("im'", "'n'")
+        if w in _CONTRACTIONS and _CONTRACTIONS[w] != w:
+            meant = _CONTRACTIONS[w]
+        elif w in _TEXTING:
+            meant = _TEXTING[w]
+        elif w == "its":
+            owned = nxt in _OWNED or (nxt2 in _OWNED and nxt not in ("too", "so", "very", "way", "a", "not"))
+            if nxt in _DIRECTION_AFTER_ITS:
+                owned = nxt2 in _OWNED_SIDE
+            elif nxt == "way":
+                owned = nxt2 not in ("too", "more", "less", "to", "so", "over", "under", "off", "out", "faster",
+                                     "slower", "higher", "lower", "closer", "further", "quicker", "better", "worse")
+            if not owned and prev not in _TAKES_OWNER and nxt is not None:
+                meant = "it's"
+        elif w in ("cant", "wont"):
+            if prev not in ("the", "a", "an", "his", "her", "its", "their", "of"):
+                meant = {"cant": "can't", "wont": "won't"}[w]
+        elif w == "lets":
+            if prev is None or prev in _REQUEST_START:
+                meant = "let's"
+        elif w == "id":
+            if (prev is None or prev in _REQUEST_START or prev in ("but", "so", "and")) and nxt in _WANTING:
+                meant = "I'd"
+        elif w == "u":
+            if nxt not in _U_KEEPS and prev not in ("a", "the"):
+                meant = "you"
+        elif w == "ur":
+            if nxt in _YOU_ARE_NEXT or (nxt or "").endswith(("ing", "ly")):
+                meant = "you're"
+            elif nxt is not None:
+                meant = "your"
+        elif w == "r":
+            if prev in _PRONOUN or nxt in _PRONOUN:
+                meant = "are"
+        elif w == "n":
+            if prev is not None and nxt is not None and not prev.isdigit():
+                meant = "and"
+        elif w == "v":
+            if nxt is not None and nxt.isalpha() and nxt not in ("shape", "shaped", "neck"):
+                meant = "very"
+        elif w in ("w/", "w/o"):
+            meant = "with" if w == "w/" else "without"
+        elif w == "af":
+            if prev is not None and prev.isalpha():
+                start = words[i - 1].end()
+                meant = ""
+        elif w == "more" and nxt is not None:
+            if nxt in _MORE and prev not in ("no", "any", "the"):
+                end, meant, skip_to = words[i + 1].end(), _MORE[nxt], i + 1
+            elif nxt in _COMPARATIVES and prev not in ("no", "any", "the"):
+                end, meant, skip_to = words[i + 1].end(), nxt, i + 1
+        elif w == "much" and prev == "too" and nxt is not None:
+            if nxt in _MORE or nxt in ("quickly", "slowly", "rapid", "speedy"):
+                start, end, meant, skip_to = words[i - 1].start(), words[i + 1].end(), "too " + nxt, i + 1
+            elif nxt in _TOO_MUCH_WAY and nxt2 not in ("and", "or"):
+                start, end, meant, skip_to = words[i - 1].start(), words[i + 1].end(), _TOO_MUCH_WAY[nxt], i + 1
+        elif w == "to" and prev in ("go", "move", "come", "get") and nxt == "more":
+            end, meant = words[i + 1].start(), ""
+        elif w == "please" and nxt == "to" and nxt2 is not None and nxt2.isalpha():
+            end, meant = words[i + 1].end(), "please"
+        if meant is None or text[start:end].lower() == meant.lower():
+            continue
+        if start < last:
+            continue
+        out.append(text[last:start])
+        out.append(_case_like(text[start:end], meant) if meant else "")
+        said.append((text[start:end].strip(), meant))
+        last = end
+    if not said:
+        return text, None
+    out.append(text[last:])
+    fixed = " ".join("".join(out).split())
+    return fixed, "read the line as typed in a chat: " + ", ".join(
+        f"{a!r} as {b!r}" if b else f"{a!r} left out" for a, b in said)
