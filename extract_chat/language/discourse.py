@@ -101,17 +101,26 @@ _CLAUSE_START = re.compile(
     rf"\s(?=(?:{_ORDER_VERB})\b)"
     # a request that starts with its own frame: "please ...", "just go ...", "can you ...", "never mind ...",
     # "i want ...": "it's kinda slow can you speed it up", "the robot goes very fast i want slow"
-    rf"|\s(?=(?:please|just\s+(?:{_ORDER_VERB})|(?:can|could|would|will)\s+(?:you|it|we)|never\s+mind|"
+    rf"|\s(?=(?:please|just\s+(?:{_ORDER_VERB})|(?:can|could|would|will)\s+(?:you|it|we)|never\s+mind|no\s+need|"
+    r"(?:you|we)\s+(?:can|could|may|might)|it'?s\s+(?!been\b)|"
     r"i\s+(?:want|need|wish|would\s+like|'d\s+like|'d\s+prefer|prefer)|let'?s)\b)",
     re.IGNORECASE)
 # an elliptic order after a noun phrase: "it's a slog quicker please", "it clips the bowl edge more room"
 _ELLIPTIC_START = re.compile(
-    r"\s(?=(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+|slightly\s+|much\s+)?"
-    r"(?:more|less|higher|lower|closer|nearer|further|farther|quicker|faster|slower)\b(?!\s+than\b))",
+    r"\s(?=(?:just\s+)?(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+|slightly\s+|much\s+)?"
+    # not "more gently" (it says how the verb before it is done) nor "more than"
+    r"(?:more|less|higher|lower|closer|nearer|further|farther|quicker|faster|slower)\b(?!\s+(?:than\b|\w+ly\b)))",
     re.IGNORECASE)
+# a verb with two objects: "give the apple more room" is one order, not "give the apple" and "more room"
+_TWO_OBJECTS = re.compile(
+    r"\b(?:give|gives|giving|gave|leave|leaves|leaving|allow|allowing|afford|grant|offer|make|makes|making|keep|"
+    r"keeps|keeping|get|gets|getting|take|takes|taking|want|need|needs)\s+(?:the|a|an|his|her|my|your|its|their|this|that)"
+    r"\s+[a-z]+(?:\s+[a-z]+)?\s*$", re.IGNORECASE)
 _NOUN_PHRASE_END = re.compile(
     r"\b(?:the|a|an|his|her|my|your|its|their|this|that|each|every)\s+(?!(?:way|bit|little|lot|tad|touch)\s*$)"
-    r"[a-z]+(?:\s+[a-z]+)?\s*$", re.IGNORECASE)
+    r"[a-z]+(?:\s+[a-z]+)?\s*$"
+    # or a clause that ends in a place or a time: "don't jab at his mouth like that slower there"
+    r"|\b(?:like\s+that|like\s+this|there|again|every\s+time|each\s+time|all\s+the\s+time)\s*$", re.IGNORECASE)
 # words after which an order verb continues the clause instead of starting one
 _GOVERNS = re.compile(
     r"(?:\b(?:to|can|could|will|would|should|shall|must|may|might|do|does|did|don'?t|doesn'?t|didn'?t|won'?t|"
@@ -119,7 +128,9 @@ _GOVERNS = re.compile(
     r"'ll|'d|wanna|gonna|gotta|need|needs|want|wants|to|please|just|maybe|perhaps|make|makes|made|help|helps|"
     r"the|a|an|some|any|no|much|way|bit|little|lot|tad|touch|slightly|even|still|too|so|than|of|and|or|"
     r"very|really|rather|quite|pretty|kinda|kind|sort|sorta|more|less|go|come|get|keep|stay|move|"
-    r"i'?m|you'?re|we'?re|they'?re|i'?ll|you'?ll|it'?ll|there|here|let|lets|should've|would've)|\w+ly)\s*$",
+    r"when|whenever|if|because|cause|cuz|since|while|until|unless|though|although|as|where|how|what|sure|"
+    r"think|thought|guess|know|knew|say|said|feel|felt|mean|hope|bet|see|saw|notice|noticed|tell|told|"
+    r"i'?m|you'?re|we'?re|they'?re|i'?ll|you'?ll|it'?ll|there|here|let|lets|should've|would've)|\w+ly|\w+n'?t)\s*$",
     re.IGNORECASE,
 )
 # a finite clause before the order: a subject and something said of it
@@ -132,7 +143,7 @@ _SUBJECT = re.compile(
 _CLAUSE_OPENING = re.compile(
     rf"^\s*(?:(?:don'?t|do\s+not|never|please|just)\s+\w+|(?:{_ORDER_VERB})\b|"
     r"(?:way\s+|far\s+|a\s+bit\s+|bit\s+|kinda\s+|much\s+)?(?:too|so|very|super)\s+\w+|"
-    r"there'?s|here'?s|(?:more|less|higher|lower|closer|nearer|further|farther|quicker|faster|slower)\b)", re.IGNORECASE)
+    r"there'?s|here'?s|what\s+an?\s+\w+|what'?s\s+\w+|what\s+is\s+\w+|how'?s\s+\w+|(?:more|less|higher|lower|closer|nearer|further|farther|quicker|faster|slower)\b)", re.IGNORECASE)
 _ASIDE_END = re.compile(r"\b(?:lol|lmao|haha+|hehe|btw|anyway|anyways|jk|tbh|imo|ngl)\b(?=\s)", re.IGNORECASE)
 _PUNCTUATED = re.compile(r"[,;:.!?()\u2014\u2013]|\s-\s")
 
@@ -157,7 +168,7 @@ def restore_clause_breaks(text: str) -> tuple[str, str | None]:
             continue
         if not (_SUBJECT.match(since) or _CLAUSE_OPENING.match(since) or cuts):
             continue
-        if elliptic and not _NOUN_PHRASE_END.search(left):
+        if elliptic and (not _NOUN_PHRASE_END.search(left) or _TWO_OBJECTS.search(left)):
             continue  # "it goes much faster": a comparative after a verb says what it does
         cuts.append(at)
     # a texting aside ends its clause: "it's snowing outside lol anyway closer to the apple"

@@ -31,7 +31,7 @@ import re
 
 _ASSENT = r"(?:ok(?:ay)?|alright|all\s+right|yes|yeah|yep|so|well|good|great|fine)"
 _OPENER = re.compile(
-    rf"^\s*(?:(?P<assent>{_ASSENT}|right)\s*[,.!]?\s+)?right\s*(?:[,.!;:]+\s*|\s+(?=then\b|so\b))"
+    rf"^\s*(?:(?P<assent>{_ASSENT}|right)\s*[,.!]?\s+)?right\s*(?:[,.!;:]+\s*|\s+(?=then\b|so\b|ok(?:ay)?\b|let'?s\b|let\s+me\b|got\s+it\b|i\s+see\b))"
     r"(?P<next>(?:now|so|then|next|ok(?:ay)?|and\s+now|let'?s|good|great)\b)?",
     re.IGNORECASE,
 )

@@ -23,7 +23,8 @@ What it does, in one pass of one compiled pattern (no per-line compile):
   -> "are" beside a pronoun, "n" -> "and" between two words, "v" -> "very" before a word,
   "tho", "cuz", "rn"/"atm" -> "now", "w/" -> "with", "af" after a word -> dropped (an
   intensifier: "slow af" is "really slow");
-- grammar of a learner: "more slow" -> "slower" (the comparatives of the direction and speed
+- grammar of a learner: "the robot go" -> "the robot goes" (not after "make it", "can it", ...),
+  "more slow" -> "slower" (the comparatives of the direction and speed
   words only), "more slower" -> "slower", "too much near" -> "too near", "too much down" ->
   "too low", "go to more up" -> "go more up", "please to come back" -> "please come back".
 
@@ -43,7 +44,7 @@ _CONTRACTIONS = {
     "youll": "you'll", "youd": "you'd", "theyre": "they're", "theyve": "they've", "theyll": "they'll",
     "weve": "we've", "thats": "that's", "whats": "what's", "theres": "there's", "heres": "here's",
     "wheres": "where's", "hows": "how's", "whos": "who's", "itll": "it'll", "thatll": "that'll",
-    "itd": "it'd", "thatd": "that'd", "hes": "he's", "shes": "she's", "shouldve": "should've",
+    "u're": "you're", "u'll": "you'll", "u've": "you've", "u'd": "you'd", "itd": "it'd", "thatd": "that'd", "hes": "he's", "shes": "she's", "shouldve": "should've",
     "wouldve": "would've", "couldve": "could've", "cmon": "c'mon", "yall": "y'all",
 }
 """Contractions typed without the apostrophe that are no English word without it."""
@@ -73,7 +74,7 @@ _OWNED = frozenset((
     "clearance reach load cargo angle lane timing rhythm tempo stroke pass passes sweep loop lap middle finish "
     "ending beginning edge corner rim handle lid contents passage entry exit landing altitude elevation level "
     "velocity acceleration legs leg fingers claw head body parts part owner maker battery power cable motor "
-    "motors settings setting limit limits range work task cycle").split())
+    "motors settings setting limit limits range work task cycle feet toes time thing course sweet").split())
 """Nouns a thing owns ("its path"): after them "its" stays the possessive."""
 
 _TAKES_OWNER = frozenset((
@@ -84,6 +85,21 @@ _TAKES_OWNER = frozenset((
     "hate love dislike").split())
 """Words after which "its" owns what follows ("on its way", "change its speed", "halve its pace")."""
 
+_VERBS_BEFORE_ITS = frozenset((
+    "drags takes makes keeps loses finds gets has does knows shows hits bumps clips follows changes "
+    "slows speeds lifts lowers raises moves shifts halves doubles").split())
+_BARE_VERBS = {"go": "goes", "move": "moves", "come": "comes", "get": "gets", "stay": "stays", "keep": "keeps",
+               "pass": "passes", "swing": "swings", "hit": "hits", "touch": "touches", "run": "runs"}
+_THIRD_PERSON = frozenset("it arm robot machine bot".split())
+_TAKES_BARE_VERB = frozenset((
+    "make makes made let lets let's have has had see sees saw watch want wants need needs help helps can could will "
+    "would should must may might did does do don't doesn't didn't to and or please just i you we they never not "
+    "won't can't couldn't shouldn't wouldn't").split())
+_NEVER_OWNED = frozenset((
+    "too so very really not a an the kinda getting going moving coming being still just almost nearly quite pretty "
+    "super fine ok okay all also always never been gone basically practically literally totally definitely "
+    "actually clearly barely hardly").split())
+"""Words that never follow the possessive: "on its so slow" is "on, it's so slow"."""
 _OWNED_SIDE = frozenset("side sides hand arm edge corner half part end wing wrist elbow joint leg flank".split())
 _DIRECTION_AFTER_ITS = frozenset("left right up down back high low forward".split())
 
@@ -98,8 +114,8 @@ _U_KEEPS = frozenset("turn turns shape shaped bend bends bolt joint".split())
 _REQUEST_START = frozenset("ok okay so now and then please pls plz hey um well alright".split())
 _WANTING = frozenset("like love prefer rather want say feel be think appreciate go need".split())
 
-_WORD = re.compile(r"[A-Za-z][A-Za-z0-9/]*")
-_CANDIDATES = frozenset({*_CONTRACTIONS, *_TEXTING, "its", "cant", "wont", "lets", "id", "u", "ur", "r", "n",
+_WORD = re.compile(r"[A-Za-z][A-Za-z0-9/]*(?:['\u2019][A-Za-z]+)*")  # "can't" is one word
+_CANDIDATES = frozenset({*_CONTRACTIONS, *_TEXTING, *_BARE_VERBS, "its", "cant", "wont", "lets", "id", "u", "ur", "r", "n",
                          "v", "w/", "w/o", "af", "more", "much", "to", "go", "please"})
 # a cheap gate: does the line hold any word the reader may rewrite?
 _GATE = re.compile(r"(?i)(?<![\w'])(?:" + "|".join(sorted((re.escape(w) for w in _CANDIDATES), key=len, reverse=True))
@@ -129,12 +145,14 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
         nxt = low[i + 1] if i + 1 < len(low) and text[m.end():words[i + 1].start()].strip() == "" else None
         nxt2 = low[i + 2] if nxt is not None and i + 2 < len(low) else None
         start, end, meant = m.start(), m.end(), None
-        if w in named or (w != "u" and "'" in text[m.end():m.end() + 1]) or "'" in text[max(0, m.start() - 1):m.start()]:
-            continue  # part of a name, or of a word with its apostrophe ("im'", "'n'")
+        if w in named or "'" in text[max(0, m.start() - 1):m.start()]:
+            continue  # part of a name, or after an apostrophe ("'n'")
         if w in _CONTRACTIONS and _CONTRACTIONS[w] != w:
             meant = _CONTRACTIONS[w]
         elif w in _TEXTING:
             meant = _TEXTING[w]
+            if w in ("rn", "atm") and prev == "right":
+                start, meant = words[i - 1].end(), ""  # "go right rn" is no "go right now" (at once)
         elif w == "its":
             owned = nxt in _OWNED or (nxt2 in _OWNED and nxt not in ("too", "so", "very", "way", "a", "not"))
             if nxt in _DIRECTION_AFTER_ITS:
@@ -142,7 +160,9 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
             elif nxt == "way":
                 owned = nxt2 not in ("too", "more", "less", "to", "so", "over", "under", "off", "out", "faster",
                                      "slower", "higher", "lower", "closer", "further", "quicker", "better", "worse")
-            if not owned and prev not in _TAKES_OWNER and nxt is not None:
+            # after a verb "its" owns: "dragging its", "drags its", "lost its"
+            verb_before = prev is not None and (prev.endswith(("ing", "ed")) or prev in _VERBS_BEFORE_ITS)
+            if nxt in _NEVER_OWNED or (not owned and prev not in _TAKES_OWNER and not verb_before and nxt is not None):
                 meant = "it's"
         elif w in ("cant", "wont"):
             if prev not in ("the", "a", "an", "his", "her", "its", "their", "of"):
@@ -176,6 +196,9 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
             if prev is not None and prev.isalpha():
                 start = words[i - 1].end()
                 meant = ""
+        elif w in _BARE_VERBS and prev in _THIRD_PERSON and (
+                i < 2 or (low[i - 2] not in _TAKES_BARE_VERB and not low[i - 2].endswith(("n't", "n\u2019t")))):
+            meant = _BARE_VERBS[w]  # "the robot go very fast" is "the robot goes" ("make it go" stays)
         elif w == "more" and nxt is not None:
             if nxt in _MORE and prev not in ("no", "any", "the"):
                 end, meant, skip_to = words[i + 1].end(), _MORE[nxt], i + 1

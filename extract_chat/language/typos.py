@@ -289,6 +289,8 @@ def _unstretched(low: str, targets: dict[str, str]) -> str | None:
     one = _STRETCH.sub(lambda m: m.group(1), low)
     known_two = two in targets or is_real_word(two)
     known_one = one in targets or is_real_word(one)
+    if one in targets and two not in targets:
+        return one  # a word of a correction beats a name: "moooore" is "more", not "moore"
     if known_two and not (known_one and _ranks().get(two, 0) > RARE_RANK):
         return two
     return one if known_one else two
@@ -400,6 +402,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             if not same_start or len({targets[c] for c in same_start}) != 1:
                 continue
             closest = same_start
+        if low.endswith("r") and not low.endswith("er") and any(c.endswith("er") for c in closest):
+            closest = [c for c in closest if c.endswith("er")]  # "closr": the "e" of "-er" left out, not "close"
         meant = min(closest, key=lambda c: (abs(len(c) - len(low)), -len(c), c))
         out.append(text[last:m.start()])
         out.append(meant)
