@@ -102,7 +102,7 @@ _CLAUSE_START = re.compile(
     # a request that starts with its own frame: "please ...", "just go ...", "can you ...", "never mind ...",
     # "i want ...": "it's kinda slow can you speed it up", "the robot goes very fast i want slow"
     rf"|\s(?=(?:please|just\s+(?:{_ORDER_VERB})|(?:can|could|would|will)\s+(?:you|it|we)|never\s+mind|no\s+need|"
-    r"(?:you|we)\s+(?:can|could|may|might)|it'?s\s+(?!been\b)|"
+    r"(?:you|we)\s+(?:can|could|may|might)|it's\s+(?!been\b)|it\s+is\s+|"
     r"i\s+(?:want|need|wish|would\s+like|'d\s+like|'d\s+prefer|prefer)|let'?s)\b)",
     re.IGNORECASE)
 # an elliptic order after a noun phrase: "it's a slog quicker please", "it clips the bowl edge more room"

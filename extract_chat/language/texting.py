@@ -94,7 +94,7 @@ _THIRD_PERSON = frozenset("it arm robot machine bot".split())
 _TAKES_BARE_VERB = frozenset((
     "make makes made let lets let's have has had see sees saw watch want wants need needs help helps can could will "
     "would should must may might did does do don't doesn't didn't to and or please just i you we they never not "
-    "won't can't couldn't shouldn't wouldn't").split())
+    "won't can't couldn't shouldn't wouldn't cant wont dont doesnt didnt couldnt shouldnt wouldnt").split())
 _NEVER_OWNED = frozenset((
     "too so very really not a an the kinda getting going moving coming being still just almost nearly quite pretty "
     "super fine ok okay all also always never been gone basically practically literally totally definitely "
