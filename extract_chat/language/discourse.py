@@ -27,7 +27,10 @@ _OPENER = re.compile(
     # a discourse word before a comma (or a dash, colon, ellipsis): "hey, ...", "ok so, ..."
     rf"^\s*(?:(?:{_OPENER_WORD})\s*(?:,|\.\.\.|…|:|-|—|!)\s*)+"
     # fillers that need no comma: "um go up", "ok so go up", "hey go up"
-    r"|^\s*(?:(?:hey|hi|oi|um+|uh+|uhm+|erm+|hmm+|ok(?:ay)?\s+so|alright\s+so|so\s+yeah)\s+)+",
+    r"|^\s*(?:(?:hey|hi|oi|um+|uh+|uhm+|erm+|hmm+|ok(?:ay)?\s+so|alright\s+so|so\s+yeah)\s+)+"
+    # an exclamation typed without its comma before a statement: "far out it's nearly there" (not "far out to the left")
+    r"|^\s*(?:far\s+out|good\s+grief|jeez|geez|gosh|yikes|oof|ugh+|sheesh|blimey|crikey)\s+"
+    r"(?=(?:it|it's|its|that|that's|thats|this|the|i|i'm|im|you|you're|youre)\b)",
     re.IGNORECASE,
 )
 _TAIL = re.compile(
@@ -116,6 +119,9 @@ _TWO_OBJECTS = re.compile(
     r"\b(?:give|gives|giving|gave|leave|leaves|leaving|allow|allowing|afford|grant|offer|make|makes|making|keep|"
     r"keeps|keeping|get|gets|getting|take|takes|taking|want|need|needs)\s+(?:the|a|an|his|her|my|your|its|their|this|that)"
     r"\s+[a-z]+(?:\s+[a-z]+)?\s*$", re.IGNORECASE)
+_JUST = re.compile(r"\s*just\s", re.IGNORECASE)
+_AUXILIARY_END = re.compile(r"\b(?:to|can|could|will|would|should|must|may|might|do|does|did|\w+n'?t|not|never|is|are|"
+                            r"was|were|be|i|you|we|they|it)\s*$", re.IGNORECASE)
 _NOUN_PHRASE_END = re.compile(
     r"\b(?:the|a|an|his|her|my|your|its|their|this|that|each|every)\s+(?!(?:way|bit|little|lot|tad|touch)\s*$)"
     r"[a-z]+(?:\s+[a-z]+)?\s*$"
@@ -164,8 +170,10 @@ def restore_clause_breaks(text: str) -> tuple[str, str | None]:
     for at, elliptic in starts:
         left, right = text[:at], text[at:]
         since = text[cuts[-1]:at].lstrip(" ,") if cuts else left  # the clause this cut would end
-        if len(since.split()) < 2 or len(right.split()) < 2 or _GOVERNS.search(left):
+        if len(since.split()) < 2 or len(right.split()) < 2:
             continue
+        if _GOVERNS.search(left) and not (_JUST.match(right) and not _AUXILIARY_END.search(left)):
+            continue  # "just" starts a clause of its own: "it's nearly there just a tad closer"
         if not (_SUBJECT.match(since) or _CLAUSE_OPENING.match(since) or cuts):
             continue
         if elliptic and (not _NOUN_PHRASE_END.search(left) or _TWO_OBJECTS.search(left)):

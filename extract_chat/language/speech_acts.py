@@ -31,8 +31,11 @@ import re
 
 _ASSENT = r"(?:ok(?:ay)?|alright|all\s+right|yes|yeah|yep|so|well|good|great|fine)"
 _OPENER = re.compile(
-    rf"^\s*(?:(?P<assent>{_ASSENT}|right)\s*[,.!]?\s+)?right\s*(?:[,.!;:]+\s*|\s+(?=then\b|so\b|ok(?:ay)?\b|let'?s\b|let\s+me\b|got\s+it\b|i\s+see\b))"
-    r"(?P<next>(?:now|so|then|next|ok(?:ay)?|and\s+now|let'?s|good|great)\b)?",
+    rf"^\s*(?:(?P<assent>{_ASSENT}|right)\s*[,.!]?\s+)?right\s*(?:[,.!;:]+\s*|\s+(?=then\b|so\b|ok(?:ay)?\b|let'?s\b|lets\b|let\s+me\b|got\s+it\b|i\s+see\b|"
+    r"fair\s+enough\b|i\s+guess\b|cool\b|sure\b|yeah\b|yep\b))"
+    # typed without its comma, "right" is "OK" only before one of these ("right ok let me think", "right i see")
+    r"(?P<next>(?:now|so|then|next|ok(?:ay)?|and\s+now|let'?s|lets|let\s+me|good|great|got\s+it|i\s+see|"
+    r"fair\s+enough|i\s+guess|cool|sure|yeah|yep)\b)?",
     re.IGNORECASE,
 )
 _QUESTION = re.compile(
@@ -92,6 +95,9 @@ def strip_opener(text: str) -> tuple[str, str | None, bool]:
     `ambiguous`: the line starts with a bare "right," before more words, which may be
     a direction or "OK" (the matcher asks when the rest has direction words too)."""
     m = _OPENER.match(text)
+    if m is not None and m.group("next") and m.end() >= len(text.rstrip(" .!?")):
+        # the whole line is an assent typed without its comma: "right ok", "right i see"
+        return text[m.start("next"):].strip(), f"read the opening {text[:m.start('next')].strip()!r} as 'OK'", False
     if m is None or m.end() >= len(text.rstrip(" .!?")):
         return text, None, False
     if m.group("assent") or m.group("next"):

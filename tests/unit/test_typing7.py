@@ -144,6 +144,21 @@ def test_slips_in_correction_words(typed, meant):
     ("a bit lowr", ["z_cart_decrease"]),
     ("nearr the cup", ["obj_distance_decrease:cup"]),
     ("slow dowwwn", ["speed_decrease"]),
+    # a second list of our own, run once after the mechanisms above (33 of 40 at first run)
+    ("dont rush past the bowl slow it down there", ["obj_speed_decrease:bowl"]),
+    ("thats too far left bring it right a bit", ["y_cart_increase"]),
+    ("its barely moving can we speed up", ["speed_increase"]),
+    ("the cup is fine u can get closer", ["obj_distance_decrease:cup"]),
+    ("it bumps the apple each time more distance pls", ["obj_distance_increase:apple"]),
+    ("way too close to the bowl back away from it", ["obj_distance_increase:bowl"]),
+    ("im bored it takes forever go faster", ["speed_increase"]),
+    ("it crawls past the bowl quicker there", ["obj_speed_increase:bowl"]),
+    ("the arm come too much close to the cup", ["obj_distance_increase:cup"]),
+    ("i want that it go more far from the bowl", ["obj_distance_increase:bowl"]),
+    ("too much up", ["z_cart_decrease"]),
+    # an exclamation without its comma: "far out" read as further, the request moved AWAY
+    ("far out its nearly there just a tad closer to the apple", ["obj_distance_decrease:apple"]),
+    ("ugh its so slow", ["speed_increase"]),
 ])
 def test_typed_as_in_a_chat(matcher, kitchen, line, want):
     r = matcher.match(line, kitchen)
@@ -157,6 +172,13 @@ def test_typed_as_in_a_chat(matcher, kitchen, line, want):
     "shes right its totally fine as is",
     "right ok lets see",
     "right so lets try it",
+    "right i see",  # moved right: "right" is "OK" before these only when typed without its comma
+    "right got it",
+    "its ok no need to change it",
+    "thats perfect leave it",
+    "ur doing great",
+    "its not too fast",
+    "cant tell if its too high",
     "the jug n the teapot are in the way",
     "after u get to the end go over to the bowl",
 ])
