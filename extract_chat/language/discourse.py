@@ -29,6 +29,7 @@ _OPENER = re.compile(
     # fillers that need no comma: "um go up", "ok so go up", "hey go up"
     r"|^\s*(?:(?:hey|hi|oi|um+|uh+|uhm+|erm+|hmm+|ok(?:ay)?\s+so|alright\s+so|so\s+yeah)\s+)+"
     # an exclamation typed without its comma before a statement: "far out it's nearly there" (not "far out to the left")
+    r"|^\s*(?:(?:let'?s\s+)?(?:get\s+)?(?:down|back)\s+to\s+business)\s+"
     r"|^\s*(?:far\s+out|good\s+grief|jeez|geez|gosh|yikes|oof|ugh+|sheesh|blimey|crikey)\s+"
     r"(?=(?:it|it's|its|that|that's|thats|this|the|i|i'm|im|you|you're|youre)\b)",
     re.IGNORECASE,
@@ -121,7 +122,7 @@ _TWO_OBJECTS = re.compile(
     r"\s+[a-z]+(?:\s+[a-z]+)?\s*$", re.IGNORECASE)
 _JUST = re.compile(r"\s*just\s", re.IGNORECASE)
 _AUXILIARY_END = re.compile(r"\b(?:to|can|could|will|would|should|must|may|might|do|does|did|\w+n'?t|not|never|is|are|"
-                            r"was|were|be|i|you|we|they|it)\s*$", re.IGNORECASE)
+                            r"was|were|be|i|you|we|they)\s*$", re.IGNORECASE)
 _NOUN_PHRASE_END = re.compile(
     r"\b(?:the|a|an|his|her|my|your|its|their|this|that|each|every)\s+(?!(?:way|bit|little|lot|tad|touch)\s*$)"
     r"[a-z]+(?:\s+[a-z]+)?\s*$"
@@ -135,7 +136,7 @@ _GOVERNS = re.compile(
     r"the|a|an|some|any|no|much|way|bit|little|lot|tad|touch|slightly|even|still|too|so|than|of|and|or|"
     r"very|really|rather|quite|pretty|kinda|kind|sort|sorta|more|less|go|come|get|keep|stay|move|"
     r"when|whenever|if|because|cause|cuz|since|while|until|unless|though|although|as|where|how|what|sure|"
-    r"think|thought|guess|know|knew|say|said|feel|felt|mean|hope|bet|see|saw|notice|noticed|tell|told|"
+    r"think|thought|guess|know|knew|say|said|feel|felt|mean|hope|bet|see|saw|notice|noticed|tell|told|like|"
     r"i'?m|you'?re|we'?re|they'?re|i'?ll|you'?ll|it'?ll|there|here|let|lets|should've|would've)|\w+ly|\w+n'?t)\s*$",
     re.IGNORECASE,
 )
@@ -150,6 +151,7 @@ _CLAUSE_OPENING = re.compile(
     rf"^\s*(?:(?:don'?t|do\s+not|never|please|just)\s+\w+|(?:{_ORDER_VERB})\b|"
     r"(?:way\s+|far\s+|a\s+bit\s+|bit\s+|kinda\s+|much\s+)?(?:too|so|very|super)\s+\w+|"
     r"there'?s|here'?s|what\s+an?\s+\w+|what'?s\s+\w+|what\s+is\s+\w+|how'?s\s+\w+|(?:more|less|higher|lower|closer|nearer|further|farther|quicker|faster|slower)\b)", re.IGNORECASE)
+_NEVER_MIND = re.compile(r"\bnever\s+mind(?:\s+(?:it|that|this|them|about\s+(?:it|that)))?\b", re.IGNORECASE)
 _ASIDE_END = re.compile(r"\b(?:lol|lmao|haha+|hehe|btw|anyway|anyways|jk|tbh|imo|ngl)\b(?=\s)", re.IGNORECASE)
 _PUNCTUATED = re.compile(r"[,;:.!?()\u2014\u2013]|\s-\s")
 
@@ -179,6 +181,12 @@ def restore_clause_breaks(text: str) -> tuple[str, str | None]:
         if elliptic and (not _NOUN_PHRASE_END.search(left) or _TWO_OBJECTS.search(left)):
             continue  # "it goes much faster": a comparative after a verb says what it does
         cuts.append(at)
+    # "never mind (it)" is a clause of its own, and no negation of the order after it:
+    # "ignore that scratch never mind it just go lower" went HIGHER
+    for m in _NEVER_MIND.finditer(text):
+        for at in (m.start() - 1, m.end()):  # the cuts sit on the space before a clause
+            if at > 0 and text[:at].strip() and text[at:].strip() and at not in cuts:
+                cuts.append(at)
     # a texting aside ends its clause: "it's snowing outside lol anyway closer to the apple"
     for m in _ASIDE_END.finditer(text):
         if text[m.end():].strip() and len(text[:m.start()].split()) >= 2 and m.end() not in cuts:

@@ -471,9 +471,11 @@ class Matcher:
         lasts = list(last_objects) if last_objects is not None else [None] * len(originals)
         # a line typed as in a chat ("dont", "its", "pls", "ur", "more slow") first: every reader below knows the
         # punctuated words only (`texting`)
-        worded = [reword_carried_units(reword_same_amount(reword_amount_on_a_quantity(reword_clearance(
-                      read_texting(t, [o.name for o in s.objects])[0])))) if self.use_words else t
+        texted = [read_texting(t, [o.name for o in s.objects]) if self.use_words else (t, None)
                   for t, s in zip(originals, scenes, strict=True)]
+        worded = [reword_carried_units(reword_same_amount(reword_amount_on_a_quantity(reword_clearance(t))))
+                  if self.use_words else t
+                  for t, _ in texted]
         # typos first: the pronoun and reference readers look for direction and object words too
         # ("the lamp is too bright, keep awaay from it" did not bind "it" to the lamp)
         early = [correct_typos(unshout(t)[0], [o.name for o in s.objects]) if self.use_words else (t, ())
@@ -519,8 +521,8 @@ class Matcher:
         vectors = self.encoder.encode_query(batch) if batch else []
         results = []
         row = 0
-        for (fixed, typo_notes), parts, scene, original, reworded, ref, last, said_inline, (typed, _) in zip(
-            read, plans, scenes, originals, worded, refs, lasts, inline, early, strict=True
+        for (fixed, typo_notes), parts, scene, original, reworded, ref, last, said_inline, (typed, _), (_, chat_note) in zip(
+            read, plans, scenes, originals, worded, refs, lasts, inline, early, texted, strict=True
         ):
             whole = vectors[row][None, :]
             row += 1
@@ -547,6 +549,8 @@ class Matcher:
                 result = replace(result, notes=(said_inline[1], *result.notes))
             if reworded not in (original, typed):  # typos alone are said by their own notes
                 result = replace(result, notes=(f"read {original!r} as {reworded!r}", *result.notes))
+            if chat_note is not None:
+                result = replace(result, notes=(chat_note, *result.notes))
             results.append(replace(result, utterance=original) if original != result.utterance else result)
         return results
 

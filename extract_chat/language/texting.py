@@ -122,6 +122,11 @@ _GATE = re.compile(r"(?i)(?<![\w'])(?:" + "|".join(sorted((re.escape(w) for w in
                    + r")(?![\w'])")
 
 
+def _meaning(word: str) -> str:
+    """A typed word as the word it stands for ("pls" -> "please"), to read its neighbour by."""
+    return _TEXTING.get(word) or _CONTRACTIONS.get(word) or word
+
+
 def _case_like(typed: str, meant: str) -> str:
     return meant[:1].upper() + meant[1:] if typed[:1].isupper() else meant
 
@@ -197,7 +202,7 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
                 start = words[i - 1].end()
                 meant = ""
         elif w in _BARE_VERBS and prev in _THIRD_PERSON and (
-                i < 2 or (low[i - 2] not in _TAKES_BARE_VERB and not low[i - 2].endswith(("n't", "n\u2019t")))):
+                i < 2 or (_meaning(low[i - 2]) not in _TAKES_BARE_VERB and not low[i - 2].endswith(("n't", "n\u2019t")))):
             meant = _BARE_VERBS[w]  # "the robot go very fast" is "the robot goes" ("make it go" stays)
         elif w == "more" and nxt is not None:
             if nxt in _MORE and prev not in ("no", "any", "the"):

@@ -60,6 +60,7 @@ from tests.conftest import ids
     ("please to come back", "please come back"),
     ("the robot go very fast", "the robot goes very fast"),
     ("make it go faster", "make it go faster"),
+    ("pls it go up", "please it go up"),  # "please it go" is no "it goes" (that moved the wrong way)
     ("can't it go faster", "can't it go faster"),
     ("no more slow moves", "no more slow moves"),
 ])
@@ -83,6 +84,7 @@ def test_a_word_of_an_object_name_is_never_rewritten():
     # an elliptic order after a noun phrase, or a clause that ends in a place or a time
     ("it scrapes the lid every time more room", "it scrapes the lid every time, more room"),
     ("faster over the bowl slower near the cup", "faster over the bowl, slower near the cup"),
+    ("ignore that scratch never mind it just go lower", "ignore that scratch, never mind it, just go lower"),
 ])
 def test_a_run_on_line_is_cut_where_its_next_clause_starts(line, cut):
     assert restore_clause_breaks(line)[0] == cut
@@ -93,6 +95,7 @@ def test_a_run_on_line_is_cut_where_its_next_clause_starts(line, cut):
     "it went past the jug more gently",  # the comparative says how the verb is done
     "it needn't go faster", "make it go faster", "you can go faster", "i think it goes faster",
     "it passes the cup lower than the bowl",
+    "it darts about like it's in a hurry",  # "like it's" is "as if", no new clause
 ])
 def test_no_cut_inside_one_clause(line):
     assert restore_clause_breaks(line) == (line, None)
@@ -159,6 +162,8 @@ def test_slips_in_correction_words(typed, meant):
     # an exclamation without its comma: "far out" read as further, the request moved AWAY
     ("far out its nearly there just a tad closer to the apple", ["obj_distance_decrease:apple"]),
     ("ugh its so slow", ["speed_increase"]),
+    ("back to business slower please", ["speed_decrease"]),
+    ("ignore that scratch never mind it just go lower", ["z_cart_decrease"]),
 ])
 def test_typed_as_in_a_chat(matcher, kitchen, line, want):
     r = matcher.match(line, kitchen)
@@ -194,7 +199,7 @@ def test_invariance_has_typing_rewordings_and_run_ons(tmp_path, capsys):
 
     scene = {"objects": [{"name": "cup", "position": [0.4, 0.1, 0.1]}]}
     rows = [
-        {"scene": scene, "utterance": "Please go up.", "expect": ["z_cart_increase"], "group": "everyday", "split": "tune"},
+        {"scene": scene, "utterance": "Go up a bit.", "expect": ["z_cart_increase"], "group": "everyday", "split": "tune"},
         {"scene": scene, "utterance": "Slow down, please.", "expect": ["speed_decrease"], "group": "everyday",
          "split": "tune"},
         {"scene": scene, "utterance": "It's too slow.", "expect": ["speed_increase"], "group": "everyday", "split": "tune"},
