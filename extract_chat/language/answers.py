@@ -21,12 +21,36 @@ ANSWER_PUNCTUATION = " .!?"
 """Stripped from both ends of an answer before it is read ("no." and "yes!" count)."""
 
 
+_CHAT_FORMS = {"ya": "yes", "yah": "yes", "ye": "yes", "yas": "yes", "yh": "yes", "yse": "yes", "yess": "yes",
+               "k": "ok", "kk": "ok", "okk": "ok", "okey": "okay", "oki": "ok", "okie": "ok", "pls": "please",
+               "plz": "please", "nah": "no", "naw": "no", "nop": "nope", "nvm": "never mind", "thx": "thanks",
+               "ty": "thanks"}
+"""Answers typed as in a chat (issue 14): "ya", "k", "nah", "yes pls" were read as no answer."""
+_STRETCHED = re.compile(r"([a-z])\1+$")
+_WORDS = re.compile(r"[a-z']+|[^a-z']+")
+
+
+def _chat_word(word: str) -> str:
+    """A chat form as its word: "yesss" -> "yes", "nooo" -> "no", "okk" -> "ok", "nah" -> "no"."""
+    if word in _CHAT_FORMS:
+        return _CHAT_FORMS[word]
+    short = _STRETCHED.sub(r"\1", word)  # a last letter typed again and again
+    if short != word and (short in YES or short in NO or short in _CHAT_FORMS or short in ("yup", "yeah", "nope")):
+        return _CHAT_FORMS.get(short, short)
+    return word
+
+
 def answer_word(text: str, strip: str = ANSWER_PUNCTUATION) -> str:
     """The answer as a bare lower-case phrase, for looking up in the word lists ("hey, yes
-    thanks" is "yes": `discourse.strip_discourse`)."""
+    thanks" is "yes": `discourse.strip_discourse`; "ya", "k", "nah", "yesss" are "yes",
+    "ok", "no", "yes")."""
     from extract_chat.language.discourse import strip_discourse
 
-    return strip_discourse(str(text))[0].lower().strip(strip)
+    word = strip_discourse(str(text))[0].lower().strip(strip)
+    chat = "".join(_chat_word(w) for w in _WORDS.findall(word))
+    if chat != word:
+        chat = strip_discourse(chat)[0].strip(strip)  # "yes pls thx" -> "yes please thanks" -> "yes please"
+    return chat
 
 
 _YES_PHRASE = re.compile(

@@ -212,3 +212,25 @@ def test_invariance_has_typing_rewordings_and_run_ons(tmp_path, capsys):
     for name in ("typed", "no apostrophes", "pls", "run-on requests", "run-on complaint", "stretched vowel"):
         assert typing["by_rewording"][name]["n"] >= 1, name
     assert typing["kept"] == typing["reworded"], typing["failures"]
+
+
+@pytest.mark.parametrize(("typed", "yes", "no"), [
+    ("ya", True, False), ("k", True, False), ("yesss", True, False), ("ya pls", True, False),
+    ("ok thx", True, False), ("yupp", True, False),
+    ("nah", False, True), ("nooo", False, True), ("naw thx", False, True),
+    ("2", False, False), ("the other one", False, False),
+])
+def test_answers_typed_as_in_a_chat(typed, yes, no):
+    from extract_chat.language.answers import is_cancel, is_no, is_yes
+
+    assert (is_yes(typed), is_no(typed)) == (yes, no)
+    assert is_cancel("nvm")
+
+
+@pytest.mark.parametrize("answer", ["ya", "yesss", "k pls"])
+def test_a_chat_yes_to_did_you_mean_applies_the_offer(new_session, answer):
+    session = new_session("demo.json")
+    reply = session.handle("stay away from the cpu")
+    assert reply.kind == "question" and "Did you mean the cup?" in reply.text
+    done = session.handle(answer)
+    assert done.kind == "applied" and [f["id"] for f in done.turn["features"]] == ["obj_distance_increase:cup"]
