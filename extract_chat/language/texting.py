@@ -55,7 +55,8 @@ _TEXTING = {
     "bout": "about", "tho": "though", "altho": "although", "cuz": "because", "coz": "because", "bcuz": "because",
     "becuz": "because", "bc": "because", "rn": "now", "atm": "now", "thru": "through", "b4": "before",
     "rly": "really", "rlly": "really", "smth": "something", "sth": "something", "prolly": "probably",
-    "nd": "and", "wat": "what", "wut": "what", "da": "the",
+    "nd": "and", "wat": "what", "wut": "what", "da": "the", "4ever": "forever", "in2": "into", "on2": "onto",
+    "2day": "today", "2nite": "tonight",
 }
 """Texting forms that stand for one reading wherever they are typed."""
 
@@ -114,7 +115,7 @@ _U_KEEPS = frozenset("turn turns shape shaped bend bends bolt joint".split())
 _REQUEST_START = frozenset("ok okay so now and then please pls plz hey um well alright".split())
 _WANTING = frozenset("like love prefer rather want say feel be think appreciate go need".split())
 
-_WORD = re.compile(r"[A-Za-z][A-Za-z0-9/]*(?:['\u2019][A-Za-z]+)*")  # "can't" is one word
+_WORD = re.compile(r"(?:[A-Za-z]|\d(?=[A-Za-z]))[A-Za-z0-9/]*(?:['\u2019][A-Za-z]+)*")  # "can't", "4ever": one word
 _CANDIDATES = frozenset({*_CONTRACTIONS, *_TEXTING, *_BARE_VERBS, "its", "cant", "wont", "lets", "id", "u", "ur", "r", "n",
                          "v", "w/", "w/o", "af", "more", "much", "to", "go", "please"})
 # a cheap gate: does the line hold any word the reader may rewrite?

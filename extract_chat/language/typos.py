@@ -313,7 +313,9 @@ _A_WAY = re.compile(r"\b(?:any|a|the|no|one|some|best|only|this|that|another|eas
 
 _TEXTING = (
     # "2" for "too" before a degree word, "2" for "to" before an article: no amount has either
-    (re.compile(r"(?<=[a-z] )2(?= (?:close|near|far|fast|quick|slow|high|low|much|tight)\b)", re.IGNORECASE), "too"),
+    # (at the start of a line or a clause too: "2 slow", "ok, 2 close": a number needs a unit or "more")
+    (re.compile(r"(?:(?<=[a-z] )|(?<=[,;:.!?] )|^)2(?= (?:close|near|far|fast|quick|slow|high|low|much|tight)\b)",
+                re.IGNORECASE), "too"),
     # (at the start of a line too: "2 the right a bit")
     (re.compile(r"(?:(?<=[a-z] )|^)2(?= (?:the|it|her|his|my|your|that|this)\b)", re.IGNORECASE), "to"),
     # "ur" before what one keeps: "keep ur distance" (elsewhere "ur too close" reads as it is)

@@ -164,6 +164,15 @@ def test_slips_in_correction_words(typed, meant):
     ("ugh its so slow", ["speed_increase"]),
     ("back to business slower please", ["speed_decrease"]),
     ("ignore that scratch never mind it just go lower", ["z_cart_decrease"]),
+    # a third list of our own (34 of 40 at first run): "2" for "too" opening a line, digits in a word
+    ("2 slow", ["speed_increase"]),
+    ("2 high", ["z_cart_decrease"]),
+    ("ok 2 close to the jug", ["obj_distance_increase:water jug"]),
+    ("faster plz its taking 4ever", ["speed_increase"]),
+    ("dont crash in2 the bowl", ["obj_distance_increase:bowl"]),
+    ("u r going way 2 fast", ["speed_decrease"]),
+    ("go up n slow down", ["z_cart_increase", "speed_decrease"]),
+    ("yeah its good but can u go higher", ["z_cart_increase"]),
 ])
 def test_typed_as_in_a_chat(matcher, kitchen, line, want):
     r = matcher.match(line, kitchen)
