@@ -106,7 +106,8 @@ _CLAUSE_START = re.compile(
     # a request that starts with its own frame: "please ...", "just go ...", "can you ...", "never mind ...",
     # "i want ...": "it's kinda slow can you speed it up", "the robot goes very fast i want slow"
     rf"|\s(?=(?:please|just\s+(?:{_ORDER_VERB})|(?:can|could|would|will)\s+(?:you|it|we)|never\s+mind|no\s+need|"
-    r"(?:you|we)\s+(?:can|could|may|might)|it's\s+(?!been\b)|it\s+is\s+|"
+    # "it's ..." starts a clause, but not "how slow it is make it quicker" (an order follows, no predicate)
+    rf"(?:you|we)\s+(?:can|could|may|might)|it(?:'s|\s+is)\s+(?!been\b|(?:{_ORDER_VERB})\b)(?=\w)|"
     r"i\s+(?:want|need|wish|would\s+like|'d\s+like|'d\s+prefer|prefer)|let'?s)\b)",
     re.IGNORECASE)
 # an elliptic order after a noun phrase: "it's a slog quicker please", "it clips the bowl edge more room"
@@ -122,7 +123,8 @@ _TWO_OBJECTS = re.compile(
     r"\s+[a-z]+(?:\s+[a-z]+)?\s*$", re.IGNORECASE)
 _JUST = re.compile(r"\s*just\s", re.IGNORECASE)
 _AUXILIARY_END = re.compile(r"\b(?:to|can|could|will|would|should|must|may|might|do|does|did|\w+n'?t|not|never|is|are|"
-                            r"was|were|be|i|you|we|they)\s*$", re.IGNORECASE)
+                            r"was|were|be|i|you|we|they|it|it's|goes|go|moves|move|runs|seems|looks|feels|gets|got|"
+                            r"went|moved|ran)\s*$", re.IGNORECASE)
 _NOUN_PHRASE_END = re.compile(
     r"\b(?:the|a|an|his|her|my|your|its|their|this|that|each|every)\s+(?!(?:way|bit|little|lot|tad|touch)\s*$)"
     r"[a-z]+(?:\s+[a-z]+)?\s*$"
@@ -178,7 +180,10 @@ def restore_clause_breaks(text: str) -> tuple[str, str | None]:
             continue  # "just" starts a clause of its own: "it's nearly there just a tad closer"
         if not (_SUBJECT.match(since) or _CLAUSE_OPENING.match(since) or cuts):
             continue
-        if elliptic and (not _NOUN_PHRASE_END.search(left) or _TWO_OBJECTS.search(left)):
+        if elliptic and _JUST.match(right):
+            if _AUXILIARY_END.search(left):
+                continue  # "it goes just a bit faster" says how it goes
+        elif elliptic and (not _NOUN_PHRASE_END.search(left) or _TWO_OBJECTS.search(left)):
             continue  # "it goes much faster": a comparative after a verb says what it does
         cuts.append(at)
     # "never mind (it)" is a clause of its own, and no negation of the order after it:

@@ -96,6 +96,8 @@ def test_a_run_on_line_is_cut_where_its_next_clause_starts(line, cut):
     "it needn't go faster", "make it go faster", "you can go faster", "i think it goes faster",
     "it passes the cup lower than the bowl",
     "it darts about like it's in a hurry",  # "like it's" is "as if", no new clause
+    "it goes just a bit faster",  # says how it goes
+    "i hate how slow it is",
 ])
 def test_no_cut_inside_one_clause(line):
     assert restore_clause_breaks(line) == (line, None)
@@ -173,6 +175,13 @@ def test_slips_in_correction_words(typed, meant):
     ("u r going way 2 fast", ["speed_decrease"]),
     ("go up n slow down", ["z_cart_increase", "speed_decrease"]),
     ("yeah its good but can u go higher", ["z_cart_increase"]),
+    # a fourth list of our own (25 of 30 at first run; main 25 of 30): "its perfect just a bit faster"
+    # went SLOWER, "how slow it is" was cut before "it is"
+    ("its perfect just a bit faster", ["speed_increase"]),
+    ("looks great just a touch higher", ["z_cart_increase"]),
+    ("i hate how slow it is make it quicker", ["speed_increase"]),
+    ("its kind of jerky slow it down a bit", ["speed_decrease"]),
+    ("the path dips too low near the bowl raise it", ["z_cart_increase"]),
 ])
 def test_typed_as_in_a_chat(matcher, kitchen, line, want):
     r = matcher.match(line, kitchen)
