@@ -151,8 +151,8 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
         nxt = low[i + 1] if i + 1 < len(low) and text[m.end():words[i + 1].start()].strip() == "" else None
         nxt2 = low[i + 2] if nxt is not None and i + 2 < len(low) else None
         start, end, meant = m.start(), m.end(), None
-        if w in named or "'" in text[max(0, m.start() - 1):m.start()]:
-            continue  # part of a name, or after an apostrophe ("'n'")
+        if w in named or text[max(0, m.start() - 1):m.start()] in ("'", "-") or text[m.end():m.end() + 1] == "-":
+            continue  # part of a name, after an apostrophe ("'n'"), or of a compound ("u-turn", "rock-n-roll")
         if w in _CONTRACTIONS and _CONTRACTIONS[w] != w:
             meant = _CONTRACTIONS[w]
         elif w in _TEXTING:

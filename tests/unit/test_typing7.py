@@ -43,6 +43,7 @@ from tests.conftest import ids
     ("abit more", "a bit more"),
     ("can u go up", "can you go up"),
     ("make a u turn", "make a u turn"),
+    ("u-turn at the cup", "u-turn at the cup"),
     ("ur too close", "you're too close"),
     ("put ur foot down", "put your foot down"),
     ("r u able to", "are you able to"),
