@@ -105,6 +105,8 @@ _CLAUSE_START = re.compile(
     rf"\s(?=(?:{_ORDER_VERB})\b)"
     # a request that starts with its own frame: "please ...", "just go ...", "can you ...", "never mind ...",
     # "i want ...": "it's kinda slow can you speed it up", "the robot goes very fast i want slow"
+    # and a participle or "while" clause: "slower near the box keeping the drill bit pointed down" (refused once cut)
+    rf"|\s(?=(?:keeping|holding|while|whilst)\s)"
     rf"|\s(?=(?:please|just\s+(?:{_ORDER_VERB})|(?:can|could|would|will)\s+(?:you|it|we)|never\s+mind|no\s+need|"
     # "it's ..." starts a clause, but not "how slow it is make it quicker" (an order follows, no predicate)
     rf"(?:you|we)\s+(?:can|could|may|might)|it(?:'s|\s+is)\s+(?!been\b|(?:{_ORDER_VERB})\b)(?=\w)|"
@@ -121,6 +123,8 @@ _TWO_OBJECTS = re.compile(
     r"\b(?:give|gives|giving|gave|leave|leaves|leaving|allow|allowing|afford|grant|offer|make|makes|making|keep|"
     r"keeps|keeping|get|gets|getting|take|takes|taking|want|need|needs)\s+(?:the|a|an|his|her|my|your|its|their|this|that)"
     r"\s+[a-z]+(?:\s+[a-z]+)?\s*$", re.IGNORECASE)
+_NOUN_AHEAD = re.compile(r"\b(?:(?:a|an|some|another|one|any|no)(?:\s+\w+)?|the|this|that|my|your|his|her)\s*$",
+                         re.IGNORECASE)
 _JUST = re.compile(r"\s*just\s", re.IGNORECASE)
 _AUXILIARY_END = re.compile(r"\b(?:to|can|could|will|would|should|must|may|might|do|does|did|\w+n'?t|not|never|is|are|"
                             r"was|were|be|i|you|we|they|it|it's|goes|go|moves|move|runs|seems|looks|feels|gets|got|"
@@ -180,6 +184,8 @@ def restore_clause_breaks(text: str) -> tuple[str, str | None]:
             continue  # "just" starts a clause of its own: "it's nearly there just a tad closer"
         if not (_SUBJECT.match(since) or _CLAUSE_OPENING.match(since) or cuts):
             continue
+        if not elliptic and _NOUN_AHEAD.search(left):
+            continue  # "give it a light nudge up": the verb's word is a noun after an article
         if elliptic and _JUST.match(right):
             if _AUXILIARY_END.search(left):
                 continue  # "it goes just a bit faster" says how it goes

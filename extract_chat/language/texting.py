@@ -21,7 +21,7 @@ What it does, in one pass of one compiled pattern (no per-line compile):
 - texting forms: "pls"/"plz" -> "please", "abit" -> "a bit", "alot", "lil", "u" -> "you" (not
   "u turn"), "ur" -> "you're" before what one is ("ur too close") else "your" ("ur foot"), "r"
   -> "are" beside a pronoun, "n" -> "and" between two words, "v" -> "very" before a word,
-  "tho", "cuz", "rn"/"atm" -> "now", "w/" -> "with", "af" after a word -> dropped (an
+  "tho", "cuz", "w/" -> "with", "rn"/"atm" left out (it says when, and "go right rn" is no "at once"), "af" after a word -> dropped (an
   intensifier: "slow af" is "really slow");
 - grammar of a learner: "the robot go" -> "the robot goes" (not after "make it", "can it", ...),
   "more slow" -> "slower" (the comparatives of the direction and speed
@@ -53,7 +53,7 @@ _TEXTING = {
     "pls": "please", "plz": "please", "plss": "please", "plez": "please", "pleez": "please", "pleeze": "please",
     "plse": "please", "abit": "a bit", "alil": "a little", "lil": "little", "alot": "a lot", "abt": "about",
     "bout": "about", "tho": "though", "altho": "although", "cuz": "because", "coz": "because", "bcuz": "because",
-    "becuz": "because", "bc": "because", "rn": "now", "atm": "now", "thru": "through", "b4": "before",
+    "becuz": "because", "bc": "because", "rn": "", "atm": "", "thru": "through", "b4": "before",
     "rly": "really", "rlly": "really", "smth": "something", "sth": "something", "prolly": "probably",
     "nd": "and", "wat": "what", "wut": "what", "da": "the", "4ever": "forever", "in2": "into", "on2": "onto",
     "2day": "today", "2nite": "tonight",
@@ -157,8 +157,8 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
             meant = _CONTRACTIONS[w]
         elif w in _TEXTING:
             meant = _TEXTING[w]
-            if w in ("rn", "atm") and prev == "right":
-                start, meant = words[i - 1].end(), ""  # "go right rn" is no "go right now" (at once)
+            if w in ("rn", "atm"):
+                start, meant = (words[i - 1].end() if i else m.start()), ""  # no "go right now" (at once)
         elif w == "its":
             owned = nxt in _OWNED or (nxt2 in _OWNED and nxt not in ("too", "so", "very", "way", "a", "not"))
             if nxt in _DIRECTION_AFTER_ITS:

@@ -50,8 +50,8 @@ from tests.conftest import ids
     ("up n left", "up and left"),
     ("v close to it", "very close to it"),
     ("its slow af", "it's slow"),
-    ("slow down rn", "slow down now"),
-    ("go right rn", "go right"),  # not "go right now" (at once)
+    ("slow down rn", "slow down"),
+    ("go rigth rn", "go rigth"),  # not "go right now" (at once) once the slip is read
     # grammar of a learner
     ("more slow please", "slower please"),
     ("go more slower", "go slower"),
@@ -86,6 +86,7 @@ def test_a_word_of_an_object_name_is_never_rewritten():
     ("it scrapes the lid every time more room", "it scrapes the lid every time, more room"),
     ("faster over the bowl slower near the cup", "faster over the bowl, slower near the cup"),
     ("ignore that scratch never mind it just go lower", "ignore that scratch, never mind it, just go lower"),
+    ("faster past the jug holding the lid shut", "faster past the jug, holding the lid shut"),
 ])
 def test_a_run_on_line_is_cut_where_its_next_clause_starts(line, cut):
     assert restore_clause_breaks(line)[0] == cut
@@ -99,6 +100,7 @@ def test_a_run_on_line_is_cut_where_its_next_clause_starts(line, cut):
     "it darts about like it's in a hurry",  # "like it's" is "as if", no new clause
     "it goes just a bit faster",  # says how it goes
     "i hate how slow it is",
+    "don't give it a small push up",  # "a small push": a noun after an article, no order
 ])
 def test_no_cut_inside_one_clause(line):
     assert restore_clause_breaks(line) == (line, None)
