@@ -14,6 +14,13 @@ before a right one-feature request must not be done as said (asking or the oppos
 Each rewording is applied only where it keeps the sentence natural and the meaning unchanged
 (a polite frame only on requests, "the arm" only for a leading "it").
 
+A second group, reported apart ("typed as in a chat", issue 14), types the right lines the way
+people type in a chat: lower case without punctuation, apostrophes left out, texting forms
+("pls", "abit", "u", "ur", "n", "2 fast"), stretched letters, a one-letter slip in a direction
+word or an object's name, "more slow" for "slower", and run-ons of two right lines with no comma
+or "and" between them (`run_on_cases`). It counts apart the safe lines (must not move) that moved
+once reworded: the worst finding.
+
     python -m extract_chat.evaluation.invariance extract_chat/data/scope_report5.jsonl [--failures]
 """
 
