@@ -121,7 +121,8 @@ _ELLIPTIC_START = re.compile(
 # a verb with two objects: "give the apple more room" is one order, not "give the apple" and "more room"
 _TWO_OBJECTS = re.compile(
     r"\b(?:give|gives|giving|gave|leave|leaves|leaving|allow|allowing|afford|grant|offer|make|makes|making|keep|"
-    r"keeps|keeping|get|gets|getting|take|takes|taking|want|need|needs)\s+(?:the|a|an|his|her|my|your|its|their|this|that)"
+    r"keeps|keeping|get|gets|getting|take|takes|taking|want|need|needs)\s+(?:(?:it|him|her|them|me|us)\s+)?"
+    r"(?:the|a|an|his|her|my|your|its|their|this|that)"
     r"\s+[a-z]+(?:\s+[a-z]+)?\s*$", re.IGNORECASE)
 _NOUN_AHEAD = re.compile(r"\b(?:(?:a|an|some|another|one|any|no)(?:\s+\w+)?|the|this|that|my|your|his|her)\s*$",
                          re.IGNORECASE)
@@ -130,7 +131,10 @@ _AUXILIARY_END = re.compile(r"\b(?:to|can|could|will|would|should|must|may|might
                             r"was|were|be|i|you|we|they|it|it's|goes|go|moves|move|runs|seems|looks|feels|gets|got|"
                             r"went|moved|ran)\s*$", re.IGNORECASE)
 _NOUN_PHRASE_END = re.compile(
-    r"\b(?:the|a|an|his|her|my|your|its|their|this|that|each|every)\s+(?!(?:way|bit|little|lot|tad|touch)\s*$)"
+    # not an amount ("make it a third slower", "a notch faster"): the comparative is measured by it
+    r"\b(?:the|a|an|his|her|my|your|its|their|this|that|each|every)\s+(?!(?:way|bit|little|lot|tad|touch|third|"
+    r"quarter|half|fifth|tenth|fraction|notch|hair|smidge|step|few|couple|inch|foot|cm|mm|centimetre|centimeter|"
+    r"millimetre|millimeter|metre|meter|second|percent)s?\s*$)"
     r"[a-z]+(?:\s+[a-z]+)?\s*$"
     # or a clause that ends in a place or a time: "don't jab at his mouth like that slower there"
     r"|\b(?:like\s+that|like\s+this|there|again|every\s+time|each\s+time|all\s+the\s+time)\s*$", re.IGNORECASE)

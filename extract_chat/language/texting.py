@@ -75,7 +75,8 @@ _OWNED = frozenset((
     "clearance reach load cargo angle lane timing rhythm tempo stroke pass passes sweep loop lap middle finish "
     "ending beginning edge corner rim handle lid contents passage entry exit landing altitude elevation level "
     "velocity acceleration legs leg fingers claw head body parts part owner maker battery power cable motor "
-    "motors settings setting limit limits range work task cycle feet toes time thing course sweet").split())
+    "motors settings setting limit limits range work task cycle feet toes time thing course sweet space room air "
+    "berth breathing bubble margin").split())
 """Nouns a thing owns ("its path"): after them "its" stays the possessive."""
 
 _TAKES_OWNER = frozenset((
@@ -87,7 +88,8 @@ _TAKES_OWNER = frozenset((
 """Words after which "its" owns what follows ("on its way", "change its speed", "halve its pace")."""
 
 _VERBS_BEFORE_ITS = frozenset((
-    "drags takes makes keeps loses finds gets has does knows shows hits bumps clips follows changes "
+    "drags takes makes keeps loses finds gets has does knows shows hits bumps clips follows changes wants needs "
+    "gives deserves likes "
     "slows speeds lifts lowers raises moves shifts halves doubles").split())
 _BARE_VERBS = {"go": "goes", "move": "moves", "come": "comes", "get": "gets", "stay": "stays", "keep": "keeps",
                "pass": "passes", "swing": "swings", "hit": "hits", "touch": "touches", "run": "runs"}

@@ -33,6 +33,7 @@ from tests.conftest import ids
     ("it drags its feet", "it drags its feet"),
     ("change its speed", "change its speed"),
     ("its left side", "its left side"),
+    ("the cup needs its room", "the cup needs its room"),  # test_cover5 caught "wants its space" once
     # "cant", "wont" are words after an article; "lets" only where a request starts
     ("cant it go faster", "can't it go faster"),
     ("the cant of the spoon", "the cant of the spoon"),
@@ -100,6 +101,7 @@ def test_a_run_on_line_is_cut_where_its_next_clause_starts(line, cut):
     "it darts about like it's in a hurry",  # "like it's" is "as if", no new clause
     "it goes just a bit faster",  # says how it goes
     "i hate how slow it is",
+    "make it a quarter quicker",  # an amount before the comparative (test_amounts6 caught "a third slower")
     "don't give it a small push up",  # "a small push": a noun after an article, no order
 ])
 def test_no_cut_inside_one_clause(line):
