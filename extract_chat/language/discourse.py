@@ -27,7 +27,11 @@ _OPENER = re.compile(
     # a discourse word before a comma (or a dash, colon, ellipsis): "hey, ...", "ok so, ..."
     rf"^\s*(?:(?:{_OPENER_WORD})\s*(?:,|\.\.\.|…|:|-|—|!)\s*)+"
     # fillers that need no comma: "um go up", "ok so go up", "hey go up"
-    r"|^\s*(?:(?:hey|hi|oi|um+|uh+|uhm+|erm+|hmm+|ok(?:ay)?\s+so|alright\s+so|so\s+yeah)\s+)+",
+    r"|^\s*(?:(?:hey|hi|oi|um+|uh+|uhm+|erm+|hmm+|ok(?:ay)?\s+so|alright\s+so|so\s+yeah)\s+)+"
+    # an exclamation typed without its comma before a statement: "far out it's nearly there" (not "far out to the left")
+    r"|^\s*(?:(?:let'?s\s+)?(?:get\s+)?(?:down|back)\s+to\s+business)\s+"
+    r"|^\s*(?:far\s+out|good\s+grief|jeez|geez|gosh|yikes|oof|ugh+|sheesh|blimey|crikey)\s+"
+    r"(?=(?:it|it's|its|that|that's|thats|this|the|i|i'm|im|you|you're|youre)\b)",
     re.IGNORECASE,
 )
 _TAIL = re.compile(
@@ -97,7 +101,43 @@ _ORDER_VERB = (
     r"slow\s+(?:down|it|up)|speed\s+(?:up|it)|back\s+(?:off|away|it)|step\s+(?:on|it\s+up)|"
     r"(?:lift|drop|lower)\s+(?:it|the|that|this)"
 )
-_CLAUSE_START = re.compile(rf"\s(?=(?:{_ORDER_VERB})\b)", re.IGNORECASE)
+_CLAUSE_START = re.compile(
+    rf"\s(?=(?:{_ORDER_VERB})\b)"
+    # a request that starts with its own frame: "please ...", "just go ...", "can you ...", "never mind ...",
+    # "i want ...": "it's kinda slow can you speed it up", "the robot goes very fast i want slow"
+    # and a participle or "while" clause: "slower near the box keeping the drill bit pointed down" (refused once cut)
+    rf"|\s(?=(?:keeping|holding|while|whilst)\s)"
+    rf"|\s(?=(?:please|just\s+(?:{_ORDER_VERB})|(?:can|could|would|will)\s+(?:you|it|we)|never\s+mind|no\s+need|"
+    # "it's ..." starts a clause, but not "how slow it is make it quicker" (an order follows, no predicate)
+    rf"(?:you|we)\s+(?:can|could|may|might)|it(?:'s|\s+is)\s+(?!been\b|(?:{_ORDER_VERB})\b)(?=\w)|"
+    r"i\s+(?:want|need|wish|would\s+like|'d\s+like|'d\s+prefer|prefer)|let'?s)\b)",
+    re.IGNORECASE)
+# an elliptic order after a noun phrase: "it's a slog quicker please", "it clips the bowl edge more room"
+_ELLIPTIC_START = re.compile(
+    r"\s(?=(?:just\s+)?(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+|slightly\s+|much\s+)?"
+    # not "more gently" (it says how the verb before it is done) nor "more than"
+    r"(?:more|less|higher|lower|closer|nearer|further|farther|quicker|faster|slower)\b(?!\s+(?:than\b|\w+ly\b)))",
+    re.IGNORECASE)
+# a verb with two objects: "give the apple more room" is one order, not "give the apple" and "more room"
+_TWO_OBJECTS = re.compile(
+    r"\b(?:give|gives|giving|gave|leave|leaves|leaving|allow|allowing|afford|grant|offer|make|makes|making|keep|"
+    r"keeps|keeping|get|gets|getting|take|takes|taking|want|need|needs)\s+(?:(?:it|him|her|them|me|us)\s+)?"
+    r"(?:the|a|an|his|her|my|your|its|their|this|that)"
+    r"\s+[a-z]+(?:\s+[a-z]+)?\s*$", re.IGNORECASE)
+_NOUN_AHEAD = re.compile(r"\b(?:(?:a|an|some|another|one|any|no)(?:\s+\w+)?|the|this|that|my|your|his|her)\s*$",
+                         re.IGNORECASE)
+_JUST = re.compile(r"\s*just\s", re.IGNORECASE)
+_AUXILIARY_END = re.compile(r"\b(?:to|can|could|will|would|should|must|may|might|do|does|did|\w+n'?t|not|never|is|are|"
+                            r"was|were|be|i|you|we|they|it|it's|goes|go|moves|move|runs|seems|looks|feels|gets|got|"
+                            r"went|moved|ran)\s*$", re.IGNORECASE)
+_NOUN_PHRASE_END = re.compile(
+    # not an amount ("make it a third slower", "a notch faster"): the comparative is measured by it
+    r"\b(?:the|a|an|his|her|my|your|its|their|this|that|each|every)\s+(?!(?:way|bit|little|lot|tad|touch|third|"
+    r"quarter|half|fifth|tenth|fraction|notch|hair|smidge|step|few|couple|inch|foot|cm|mm|centimetre|centimeter|"
+    r"millimetre|millimeter|metre|meter|second|percent)s?\s*$)"
+    r"[a-z]+(?:\s+[a-z]+)?\s*$"
+    # or a clause that ends in a place or a time: "don't jab at his mouth like that slower there"
+    r"|\b(?:like\s+that|like\s+this|there|again|every\s+time|each\s+time|all\s+the\s+time)\s*$", re.IGNORECASE)
 # words after which an order verb continues the clause instead of starting one
 _GOVERNS = re.compile(
     r"(?:\b(?:to|can|could|will|would|should|shall|must|may|might|do|does|did|don'?t|doesn'?t|didn'?t|won'?t|"
@@ -105,7 +145,9 @@ _GOVERNS = re.compile(
     r"'ll|'d|wanna|gonna|gotta|need|needs|want|wants|to|please|just|maybe|perhaps|make|makes|made|help|helps|"
     r"the|a|an|some|any|no|much|way|bit|little|lot|tad|touch|slightly|even|still|too|so|than|of|and|or|"
     r"very|really|rather|quite|pretty|kinda|kind|sort|sorta|more|less|go|come|get|keep|stay|move|"
-    r"i'?m|you'?re|we'?re|they'?re|i'?ll|you'?ll|it'?ll|there|here|let|lets|should've|would've)|\w+ly)\s*$",
+    r"when|whenever|if|because|cause|cuz|since|while|until|unless|though|although|as|where|how|what|sure|"
+    r"think|thought|guess|know|knew|say|said|feel|felt|mean|hope|bet|see|saw|notice|noticed|tell|told|like|"
+    r"i'?m|you'?re|we'?re|they'?re|i'?ll|you'?ll|it'?ll|there|here|let|lets|should've|would've)|\w+ly|\w+n'?t)\s*$",
     re.IGNORECASE,
 )
 # a finite clause before the order: a subject and something said of it
@@ -114,6 +156,12 @@ _SUBJECT = re.compile(
     r"he'?s|she'?s|they'?re|there'?s|i'?m|i|we|we'?re|that'?s|this)\s+\w+",
     re.IGNORECASE,
 )
+# or an order, or a complaint without its subject: "don't upset the cup give it room", "way too low raise it"
+_CLAUSE_OPENING = re.compile(
+    rf"^\s*(?:(?:don'?t|do\s+not|never|please|just)\s+\w+|(?:{_ORDER_VERB})\b|"
+    r"(?:way\s+|far\s+|a\s+bit\s+|bit\s+|kinda\s+|much\s+)?(?:too|so|very|super)\s+\w+|"
+    r"there'?s|here'?s|what\s+an?\s+\w+|what'?s\s+\w+|what\s+is\s+\w+|how'?s\s+\w+|(?:more|less|higher|lower|closer|nearer|further|farther|quicker|faster|slower)\b)", re.IGNORECASE)
+_NEVER_MIND = re.compile(r"\bnever\s+mind(?:\s+(?:it|that|this|them|about\s+(?:it|that)))?\b", re.IGNORECASE)
 _ASIDE_END = re.compile(r"\b(?:lol|lmao|haha+|hehe|btw|anyway|anyways|jk|tbh|imo|ngl)\b(?=\s)", re.IGNORECASE)
 _PUNCTUATED = re.compile(r"[,;:.!?()\u2014\u2013]|\s-\s")
 
@@ -129,13 +177,31 @@ def restore_clause_breaks(text: str) -> tuple[str, str | None]:
     if _PUNCTUATED.search(text.strip().rstrip(".!?")):
         return text, None
     cuts = []
-    for m in _CLAUSE_START.finditer(text):
-        left = text[:m.start()]
-        if len(left.split()) < 3 or _GOVERNS.search(left) or not _SUBJECT.match(left):
+    starts = sorted([(m.start(), False) for m in _CLAUSE_START.finditer(text)]
+                    + [(m.start(), True) for m in _ELLIPTIC_START.finditer(text)])
+    for at, elliptic in starts:
+        left, right = text[:at], text[at:]
+        since = text[cuts[-1]:at].lstrip(" ,") if cuts else left  # the clause this cut would end
+        if len(since.split()) < 2 or len(right.split()) < 2:
             continue
-        if cuts and len(text[cuts[-1]:m.start()].split()) < 2:
+        if _GOVERNS.search(left) and not (_JUST.match(right) and not _AUXILIARY_END.search(left)):
+            continue  # "just" starts a clause of its own: "it's nearly there just a tad closer"
+        if not (_SUBJECT.match(since) or _CLAUSE_OPENING.match(since) or cuts):
             continue
-        cuts.append(m.start())
+        if not elliptic and _NOUN_AHEAD.search(left):
+            continue  # "give it a light nudge up": the verb's word is a noun after an article
+        if elliptic and _JUST.match(right):
+            if _AUXILIARY_END.search(left):
+                continue  # "it goes just a bit faster" says how it goes
+        elif elliptic and (not _NOUN_PHRASE_END.search(left) or _TWO_OBJECTS.search(left)):
+            continue  # "it goes much faster": a comparative after a verb says what it does
+        cuts.append(at)
+    # "never mind (it)" is a clause of its own, and no negation of the order after it:
+    # "ignore that scratch never mind it just go lower" went HIGHER
+    for m in _NEVER_MIND.finditer(text):
+        for at in (m.start() - 1, m.end()):  # the cuts sit on the space before a clause
+            if at > 0 and text[:at].strip() and text[at:].strip() and at not in cuts:
+                cuts.append(at)
     # a texting aside ends its clause: "it's snowing outside lol anyway closer to the apple"
     for m in _ASIDE_END.finditer(text):
         if text[m.end():].strip() and len(text[:m.start()].split()) >= 2 and m.end() not in cuts:
