@@ -104,6 +104,7 @@ from extract_chat.language.polarity import (
     LATERAL,
     LOCATIVE,
     SPEED,
+    STATE_ADJECTIVE,
     VERTICAL,
     Evidence,
     Hit,
@@ -1194,6 +1195,7 @@ class Matcher:
                 (thing,) = remarked
                 request = _PRONOUN_PLACE.sub(lambda p: f"{p.group(1)} the {thing}", request)
                 query = query_of_whole
+            request = _complaint_after_but(text, request)
             one = self._decide_one(request, query, scene, index)
             said = tuple(f"{p!r} is a remark beside the request: not a part of its own" for p in remarks)
             return replace(one, utterance=text, notes=(*one.notes, *said))
@@ -2012,6 +2014,21 @@ _OTHER_SUBJECT = re.compile(
 )
 """A line that opens by saying something about a thing that is neither a scene object
 ("object" once masked) nor the arm or its motion ("a drop is coming up on the left")."""
+
+
+_DEGREE_ADJECTIVE = re.compile(r"^(?:(?:a\s+)?(?:bit|little|tad|touch)|a\s+little\s+bit|kinda|kind\s+of|sort\s+of|quite|"
+                               rf"rather|slightly|still|pretty|very|way|far|too|so)\s+(?:too\s+)?{STATE_ADJECTIVE}",
+                               re.IGNORECASE)
+
+
+def _complaint_after_but(text: str, request: str) -> str:
+    """The request part with its "but" when a remark came before it and it is a degree word and
+    a plain adjective ("fine but a little fast"): "but" is what makes it say what is wrong (a
+    complaint, `polarity`), where alone "a little fast" read as an order and went FASTER."""
+    at = text.lower().find(request.lower())
+    if at <= 0 or not _DEGREE_ADJECTIVE.match(request) or not re.search(r"\bbut\s*$", text[:at].lower()):
+        return request
+    return f"but {request}"
 
 
 def _praise_only(text: str, names: Sequence[str]) -> bool:

@@ -842,6 +842,11 @@ _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis,
 ]
 """(regex, axis, side, weak, fixed): idioms first, so they claim their words."""
 
+STATE_ADJECTIVE = (r"(?:fast|quick|rapid|speedy|hasty|rushed|slow|sluggish|close|near|far|high|low|jerky|rough|shaky|"
+                   r"sudden|abrupt|tight|wide|cramped|bumpy|fiddly)\b")
+"""Plain adjectives of how the motion is (no comparatives, no "more"): after "but" and a degree
+word they say what is wrong ("fine but a little fast"), where "but a bit more to the left" asks."""
+
 _MOTION_SUBJECT = (r"(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?(?:arm|robot|motion|movement|"
                    r"path|trajectory|thing|gripper|tool|run|route|pass|approach|move|hand|spoon|end\s+effector)")
 """The arm or its motion as the subject of a description ("the whole path", "its approach",
@@ -879,6 +884,13 @@ _COMPLAINT = re.compile(
     # "its" typed for "it's" ("its riding really low"), not the possessive ("its path")
     r"|\bits\s+(?=(?:too|so|way|really|very|quite|pretty|kinda|rather|still|just|always|far|much|a\s+bit|a\s+little|"
     r"[a-z]+ing)\b)"
+    # "it's ok, but a bit slow", "fine but a little fast": after "but", a degree word and a plain adjective
+    # say what is wrong with it (read as an order they went the wrong way); "but a bit slower" still asks
+    r"|\bbut\s+(?=(?:(?:a\s+)?(?:bit|little|tad|touch)|a\s+little\s+bit|kinda|kind\s+of|sort\s+of|quite|rather|"
+    rf"slightly|still|pretty|very|way|far|too|so)\s+(?:too\s+)?{STATE_ADJECTIVE}(?!\s+(?:down|up|it|things|off)\b))"
+    # ... or with "though" after it: "not bad, a bit slow though"
+    rf"|(?:^|(?<=[,;.!?]\s))(?=(?:(?:a\s+)?(?:bit|little|tad)|kinda|quite|rather|pretty|very|still)\s+{STATE_ADJECTIVE}"
+    r"\s+though\b)"
     # "why so close to the jug?": a complaint asked without a subject
     r"|\b(?:why|how\s+come)\s+(?:so|that|this|such\s+a)\b"
     # "so close to the jug it makes me nervous": a line that opens on "so" + a degree word complains

@@ -121,3 +121,24 @@ def test_lengths_still_read(said, metres):
     from extract_chat.language.intensity import parse_modifiers
 
     assert parse_modifiers(f"go up {said}").amount_m == pytest.approx(metres)
+
+
+@pytest.mark.parametrize("line, want", [
+    ("it's ok, but a bit slow", ["speed_increase"]), ("fine but a little fast", ["speed_decrease"]),
+    ("not bad, a bit slow though", ["speed_increase"]), ("its good but a tad close to the cup", ["obj_distance_increase:cup"]),
+    ("looks alright but kinda jerky and fast", ["speed_decrease"])])
+def test_after_but_a_degree_word_and_a_plain_adjective_complain(matcher, demo, line, want):
+    """These went the WRONG way (reported by typing7): the remark before "but" was dropped and
+    "a little fast" was read alone, as an order."""
+    got = matcher.match(line, demo)
+    assert ids(got) == want or (got.needs_clarification and not got.features), ids(got)
+    opposite = {"speed_increase": "speed_decrease", "speed_decrease": "speed_increase",
+                "obj_distance_increase:cup": "obj_distance_decrease:cup"}[want[0]]
+    assert opposite not in ids(got)
+
+
+@pytest.mark.parametrize("line, want", [
+    ("ok but a bit slower please", ["speed_decrease"]), ("fine, but a bit more to the left", ["y_cart_decrease"]),
+    ("nice but a little higher", ["z_cart_increase"]), ("good but slow down near the cup", ["obj_speed_decrease:cup"])])
+def test_after_but_a_request_stays_a_request(matcher, demo, line, want):
+    assert ids(matcher.match(line, demo)) == want
