@@ -135,7 +135,14 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # the speed said to be too high or too low: speed, not height ("the speed is way too high"
     # moved the path lower)
     (r"(?:speed|pace|velocity|tempo|feed\s*rate|rate|rpm|throughput)\s*(?:is|'s|feels|seems|looks|was)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|"
-     r"really|just|still)\s+)?too\s+high", SPEED, -1),
+     r"really|just|still)\s+)?(?:too\s+(?:high|much|great|intense|aggressive|extreme)|excessive|a\s+lot|insane|overkill)\b"
+     # "..., bring it down": the speed brought down (its "down" moved the path down too)
+     r"(?:\s*[,;.]?\s*(?:so\s+|please\s+|just\s+|pls\s+)?(?:bring|turn|take|knock|dial|get|tone|pull|wind|drop|ease)\s+(?:it|that)\s+"
+     r"(?:right\s+|way\s+)?(?:down|back)\b)?", SPEED, -1),
+    # heavy on the pedal is driving too fast, light on it slower: "a bit heavy on the gas there", "not so
+    # heavy on the throttle", "go light on the gas" (fixed: negated it still wants less)
+    (r"(?:heavy|hard|leaden)\s+on\s+(?:the\s+)?(?:gas|throttle|accelerator|pedal|go\s+pedal|juice)|heavy[\s-]+footed|lead\s+foot(?:ed)?|"
+     r"(?:light|lighter|easy|easier|gentle|gentler|soft|softer)\s+on\s+(?:the\s+)?(?:gas|throttle|accelerator|pedal)", SPEED, -1),
     (r"(?:speed|pace|velocity|tempo|feed\s*rate|rate|rpm|throughput)\s*(?:is|'s|feels|seems|looks|was)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|"
      r"really|just|still)\s+)?too\s+low", SPEED, +1),
     # too much care is a complaint about slowness (before "careful" is claimed as a hedge below)
@@ -358,6 +365,11 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # "it's nowhere near the bowl": too far from it (before "nowhere near" is claimed as "not near
     # enough", which needs no object: "nowhere near fast enough")
     (r"nowhere\s+near(?=\s+(?:the|its|my|your|that|this)\s+(?!(?:speed|pace|height|level|mark|target)\b))", DISTANCE, -1),
+    # a surface cleared by a hair is too low, whatever frames it: "it barely clears the tabletop", "it only
+    # just clears the table" (a thing cleared by a hair, "it barely clears the cup", may be passed over or
+    # beside: it asks)
+    (rf"(?:barely|hardly|scarcely|only\s+just|just\s+about|just\s+barely)\s+(?:manag(?:es|ed|ing)\s+to\s+)?clear(?:s|ed|ing)?\s+(?:of\s+)?{_SURFACE}",
+     VERTICAL, +1),
     # "right up against the jug": touching it (its "right" and "up" moved the path right and up)
     (r"(?:right\s+|practically\s+|almost\s+|nearly\s+)?up\s+against", DISTANCE, +1),
     # a thing sat on: "it's practically sitting on the bowl", "it sits right on top of the apple",
@@ -818,7 +830,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"seconds|while|minute|minutes|tick|beat|mo)\b)|tak(?:e|es|ing)\s+its\s+(?:sweet\s+)?time|took\s+its\s+(?:sweet\s+)?time",
      SPEED, -1, False),
     # single words
-    (r"up(?:wards?)?|higher|high|raise[sd]?|raising|rise[sn]?|rising|rose|lift(?:s|ed|ing)?|top|upper|elevate[sd]?|elevating|ascend(?:s|ing)?|taller", VERTICAL, +1, False),
+    (r"up(?:wards?)?|higher|high|raise[sd]?|raising|rise[sn]?|rising|rose|lift(?:s|ed|ing)?|top|upper|elevate[sd]?|elevating|ascend(?:s|ing)?|taller|"
+     # "tall" of the motion, judged: "it's sitting too tall", "not tall enough" ("the tower is tall" is a thing's)
+     r"(?:(?<=\btoo\s)|(?<=\bso\s)|(?<=\bbit\s)|(?<=\bquite\s)|(?<=\bpretty\s)|(?<=\brather\s)|(?<=\boverly\s)|"
+     r"(?<=\bsitting\s)|(?<=\bsits\s)|(?<=\briding\s)|(?<=\brides\s))tall|tall(?=\s+enough\b)", VERTICAL, +1, False),
     (r"down(?:wards?)?|lower(?:s|ed|ing)?|low|bottom|descend(?:s|ing)?|drop(?:s|ped|ping)?|dip(?:s|ped|ping)?|sink(?:s|ing)?|sag(?:s|ged|ging)?|duck(?:s|ing)?(?:\s+under)?", VERTICAL, -1, False),
     (r"right(?:wards?)?|righter|starboard", LATERAL, +1, False),
     (r"left(?:wards?)?|lefter|port", LATERAL, -1, False),
@@ -879,6 +894,10 @@ _COMPLAINT = re.compile(
     # "its" typed for "it's" ("its riding really low"), not the possessive ("its path")
     r"|\bits\s+(?=(?:too|so|way|really|very|quite|pretty|kinda|rather|still|just|always|far|much|a\s+bit|a\s+little|"
     r"[a-z]+ing)\b)"
+    # the motion as a question's topic: "what's with it racing past the jug?", "is there a reason it's hugging
+    # the jug?", "any reason the arm hugs the cup" (what follows is what it does, the problem)
+    r"|\b(?:reason\s+(?:why\s+|that\s+)?|what'?s\s+(?:up\s+)?with\s+|what\s+is\s+(?:up\s+)?with\s+|what'?s\s+the\s+deal\s+with\s+)"
+    r"(?:it|the\s+(?:arm|robot|motion|path|spoon))\b"
     # "why so close to the jug?": a complaint asked without a subject
     r"|\b(?:why|how\s+come)\s+(?:so|that|this|such\s+a)\b"
     # "so close to the jug it makes me nervous": a line that opens on "so" + a degree word complains
@@ -1118,6 +1137,8 @@ _PEDAL_IDIOM = re.compile(r"throttle|floor\s+it|foot\s+down|step\s+on\s+it|\bgas
                           r"flat\s+out|top\s+speed|like\s+the\s+(?:wind|clappers)|hell\s+for\s+leather")
 """Speed idioms that say "as fast as it goes" and carry no negation of their own (unlike
 "we haven't got all day"): said after a negation, the line is unsure."""
+_HEAVY_FOOT = re.compile(r"(?:heavy|hard|leaden)\s")
+"""A pedal idiom of too much ("heavy on the gas"): negated ("not so heavy on the gas") it still wants less."""
 _NEGATED_IDIOM_CUE = re.compile(r"(?:not|no|never|don'?t|doesn'?t|didn'?t|won'?t|shouldn'?t|mustn'?t|n't)\b", re.IGNORECASE)
 """The negations that make a speed idiom after them unsure (not "too", "less", "stop")."""
 _NEGATED_ORDER = re.compile(
@@ -1669,7 +1690,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
             hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
             continue
-        if fixed and axis == SPEED and _PEDAL_IDIOM.search(text[start:end]) and any(
+        if fixed and axis == SPEED and _PEDAL_IDIOM.search(text[start:end]) and not _HEAVY_FOOT.match(text, start) and any(
                 n_end <= start and clause[n_start] == c and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS
                 and _NEGATED_IDIOM_CUE.match(text[n_start:n_end]) for n_start, n_end in negations):
             # a speed idiom said negated ("don't go full throttle", "no need to floor it"): its

@@ -55,6 +55,10 @@ _REQUEST_QUESTION = re.compile(
     # a question that complains of slowness: "is it even moving?", "did it fall asleep?", "are we there yet?"
     r"(?:is|was)\s+it\s+(?:even|actually|still|really)\s+moving|(?:did|has)\s+it\s+(?:fall(?:en)?|gone|dozed\s+off)\s*(?:asleep)?|"
     r"are\s+we\s+there\s+yet|"
+    # a reason asked for what the motion does: "is there a reason it's hugging the jug?" (a reason for a
+    # thing, "is there a reason for the speed?", stays a question)
+    r"(?:is\s+there\s+)?(?:a|any)\s+(?:good\s+|particular\s+|special\s+)?reason\s+(?:why\s+|that\s+)?"
+    r"(?:it|the\s+(?:arm|robot|motion|path|spoon))(?:'s|\s+(?:is|keeps|has\s+to|needs\s+to|always|\w+s))\b|"
     # a negative question that judges the motion: "isn't it a bit too low?", "isn't that a bit close to the cup"
     r"(?:isn'?t|aren'?t|wasn'?t|ain'?t)\s+(?:it|that|this|the\s+(?:arm|path|motion|robot))\s+(?:(?:a\s+)?(?:bit|little|tad|touch)\s+|"
     r"(?:way|far|rather|quite|kind\s+of|sort\s+of|kinda|pretty|just|even)\s+)*(?:(?:too|so|a\s+bit|a\s+little|rather|quite|"

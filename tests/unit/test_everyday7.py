@@ -175,3 +175,41 @@ FEEDING = (("bowl", (0.0, 0.1, 0.03)), ("mouth", (0.2, -0.1, 0.3)))
 def test_the_person_fed_stretching_for_the_spoon_is_closer(matcher, line):
     r = matcher.match(line, line_scene(FEEDING))
     assert ids(r) == ["obj_distance_decrease:mouth"], r.explain()
+
+
+# --- complaints said as a question, pedal and size words, a surface cleared by a hair -------------
+# "is there a reason it's hugging the jug?" was refused as a question, "what's with it racing past the
+# jug?" went FASTER (its "what's with" read as a request), "the pace is too much, bring it down" moved
+# the path DOWN, "not so heavy on the gas", "it's sitting too tall in the air" and "it barely clears the
+# tabletop" were out of scope. A reason asked for what the motion does, and "what's with it ...", frame
+# a description (the problem); the speed said too much and a heavy foot are slower; "tall" judged of
+# the motion is height (not "the tower is tall"); a surface cleared by a hair is too low.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("is there a reason it's crowding the bowl?", "obj_distance_increase:bowl"),
+    ("any reason it hugs the apple so tightly?", "obj_distance_increase:apple"),
+    ("what's with it racing past the jug?", "obj_speed_decrease:water jug"),
+    ("could it not crowd the cup so much", "obj_distance_increase:cup"),
+    ("the pace is too much, bring it down", "speed_decrease"),
+    ("a bit heavy on the gas there", "speed_decrease"),
+    ("don't be so heavy on the throttle", "speed_decrease"),
+    ("it's riding too tall over the table", "z_cart_decrease"),
+    ("the arm sits way too tall", "z_cart_decrease"),
+    ("it only just clears the table", "z_cart_increase"),
+    ("the tower is tall, so lower please", "z_cart_decrease"),
+    ("it's a tall order, but go faster", "speed_increase"),
+])
+def test_complaints_asked_or_said_with_pedal_and_size_words(matcher, kitchen, line, expected):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [expected], r.explain()
+
+
+@pytest.mark.parametrize("line", [
+    "is there a reason for the speed?",   # a reason for a thing: a question
+    "don't ease off the gas",             # a negated pedal idiom of less: unsure
+    "it barely clears the bowl",          # over it or beside it: asks
+])
+def test_a_question_or_an_unsure_pedal_moves_nothing(matcher, kitchen, line):
+    r = matcher.match(line, kitchen)
+    assert not r.features, r.explain()
