@@ -86,7 +86,8 @@ _DEGREE_PAIR = (r"(?:too|so|way\s+too|far\s+too|overly|much\s+too)\s+(?!(?:fast|
 
 _ROOM_WORDS = r"(?:room|space|distance|clearance|gap|margin|berth|buffer|leeway|detour|daylight)"
 _NEAR_HARM = (
-    r"(?<!\bi\s)(?<!\bwe\s)(?<!\bi\sjust\s)(?<!\bi'd\s)(?:very\s+|so\s+|damn\s+|darn\s+)?"
+    # (the first letter before the look-behinds: this runs at every position of every line)
+    r"(?=[najpvw])(?<!\bi\s)(?<!\bwe\s)(?<!\bi\sjust\s)(?<!\bi'd\s)"
     r"(?:nearly|almost|practically|just\s+about|all\s+but|virtually|within\s+an\s+inch\s+of)\s+"
     # verbs of arriving, finishing, holding or a place: their stems, any ending
     r"(?!(?:reach|arriv|gett?|got|mak|made|com|came|go|went|gone|finish|stopp?|end|miss|land|pass|pick|grab|grasp|lift|"
@@ -326,7 +327,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"on\s+the\s+low\s+side", VERTICAL, +1),
     (r"on\s+the\s+(?:close|near|tight|cosy|cozy)\s+side", DISTANCE, +1),
     (r"on\s+the\s+(?:fast|quick)\s+side|hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
-     r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+it\s+easy|relax|breakneck|"
+     r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+(?:it|things)\s+(?:nice\s+and\s+|real\s+|really\s+|very\s+|super\s+)?easy|relax|breakneck|"
      r"(?:scary|dangerously|insanely|ridiculously|terrifyingly|too|way\s+too|far\s+too|so)\s+(?:fast|quick(?:ly)?|hasty|hastily|hurried|speedy)|"
      r"late\s+for\s+a\s+train|like\s+a\s+(?:maniac|race\s*car|rocket|bullet|madman|bat\s+out\s+of\s+hell)|"
      r"tone\s+(?:it\s+)?down(?:\s+the\s+(?:speed|pace))?|(?:take|knock|dial)\s+it\s+down\s+a\s+(?:notch|peg|gear)|go\s+easier|take\s+it\s+easier|easier\s+(?:on|around|by|near|past|when)|"

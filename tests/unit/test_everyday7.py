@@ -199,6 +199,7 @@ def test_the_person_fed_stretching_for_the_spoon_is_closer(matcher, line):
     ("it only just clears the table", "z_cart_increase"),
     ("the tower is tall, so lower please", "z_cart_decrease"),
     ("it's a tall order, but go faster", "speed_increase"),
+    ("take things real easy near the cup", "obj_speed_decrease:cup"),   # "take it nice and easy" was out of scope
 ])
 def test_complaints_asked_or_said_with_pedal_and_size_words(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
@@ -209,6 +210,7 @@ def test_complaints_asked_or_said_with_pedal_and_size_words(matcher, kitchen, li
     "is there a reason for the speed?",   # a reason for a thing: a question
     "don't ease off the gas",             # a negated pedal idiom of less: unsure
     "it barely clears the bowl",          # over it or beside it: asks
+    "don't take it easy",                 # a negated idiom: unsure
 ])
 def test_a_question_or_an_unsure_pedal_moves_nothing(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
