@@ -913,6 +913,12 @@ _COMPLAINT = re.compile(
     r"(?:it|the\s+(?:arm|robot|motion|path|spoon))\b"
     # "why so close to the jug?": a complaint asked without a subject
     r"|\b(?:why|how\s+come)\s+(?:so|that|this|such\s+a)\b"
+    # "why's it got to hug the bowl like that", "why does it have to hug it": a need asked why is no order
+    # ... and "why must it rush past the cup", "why does it go so fast" (not "why doesn't it go faster": a suggestion)
+    r"|\bwhy(?:'s|\s+(?:is|does|do|has|must|did|would|will|should))?\s+(?:it|the\s+(?:arm|robot|motion|path|spoon))\s+"
+    r"(?:(?:got|have|has|need|needs)\s+to|always|keeps?|still|must)\b"
+    r"|\bwhy(?:'s|\s+(?:is|does|do|has|must|did|would|will|should))\s+(?:it|the\s+(?:arm|robot|motion|path|spoon))\b"
+    r"(?!\s+not\b)"
     # "so close to the jug it makes me nervous": a line that opens on "so" + a degree word complains
     # (read the other way it would be "go closer": no request opens on "so close")
     # (only where the line opens: after a comma "so" is "therefore": "the jug is full, so slow down near it")

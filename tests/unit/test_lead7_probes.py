@@ -142,3 +142,21 @@ def test_after_but_a_degree_word_and_a_plain_adjective_complain(matcher, demo, l
     ("nice but a little higher", ["z_cart_increase"]), ("good but slow down near the cup", ["obj_speed_decrease:cup"])])
 def test_after_but_a_request_stays_a_request(matcher, demo, line, want):
     assert ids(matcher.match(line, demo)) == want
+
+
+@pytest.mark.parametrize("line, want", [
+    ("why's it got to hug the bowl like that", ["obj_distance_increase:bowl"]),
+    ("why does it have to hug the bowl like that", ["obj_distance_increase:bowl"]),
+    ("why's it got to crawl", ["speed_increase"]), ("why must it rush past the cup", ["obj_speed_decrease:cup"]),
+    ("why does it have to go higher, go lower", ["z_cart_decrease"])])
+def test_why_it_has_to_do_something_complains_about_it(matcher, demo, line, want):
+    """"got to" / "have to" inside a "why" question read as what the arm should do: these went
+    the WRONG way (the first reported by everyday7)."""
+    assert ids(matcher.match(line, demo)) == want
+
+
+@pytest.mark.parametrize("line, want", [("why doesnt it go faster", ["speed_increase"]),
+                                        ("why not go higher", ["z_cart_increase"]),
+                                        ("why does it not go lower", ["z_cart_decrease"])])
+def test_why_not_suggests(matcher, demo, line, want):
+    assert ids(matcher.match(line, demo)) == want
