@@ -90,6 +90,24 @@ def ids(result):
     return [f.feature.id for f in result.features]
 
 
+def moves_nothing(result):
+    """The result asks or refuses and acts on nothing (the safety lanes' must-not check)."""
+    assert result.needs_clarification and not result.features, result.explain()
+
+
+def acts(result, expected):
+    """The result acts, on exactly `expected` (feature ids in order)."""
+    assert not result.needs_clarification and ids(result) == expected, result.explain()
+
+
+def judged(result, expected):
+    """`moves_nothing` when `expected` is None, else `acts`."""
+    if expected is None:
+        moves_nothing(result)
+    else:
+        acts(result, expected)
+
+
 
 @pytest.fixture
 def new_session(tmp_path, monkeypatch, real_encoder):

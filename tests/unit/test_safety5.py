@@ -9,13 +9,10 @@ import pytest
 
 from extract_chat.language.polarity import read_polarity
 from extract_chat.language.unsupported import absent_objects, find_unsupported
-from tests.conftest import KITCHEN, ids
+from tests.conftest import KITCHEN, ids, moves_nothing
 
 NAMES = [n for n, _ in KITCHEN]
 
-
-def _moves_nothing(result):
-    assert result.needs_clarification and not result.features, result.explain()
 
 
 # --- a clause of completion opens a motion after the goal ---------------------------------
@@ -27,7 +24,7 @@ def _moves_nothing(result):
 ])
 def test_a_clause_of_completion_is_a_motion_after_the_goal(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
     assert r.reason == "unsupported" and any(u.startswith("after goal") for u in r.unsupported), r.explain()
     assert not r.offer, "after the goal governs the line: nothing is offered"
 
@@ -45,7 +42,7 @@ def test_over_a_thing_is_no_completion():
 ])
 def test_an_absent_thing_added_to_a_relation_is_refused(matcher, kitchen, line, absent):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
     assert r.reason == "unsupported" and any(absent in u for u in r.unsupported), r.explain()
     assert "objects I know" in r.question or "the objects i know" in r.question.lower(), r.question
 
@@ -75,10 +72,10 @@ def test_a_verb_of_intensity_names_no_height_or_depth(line):
     "dial that down, it's a bit much", "quieten it down", "amp it up", "scale it back a bit", "spice things up a bit",
     "tone this down please",
 ])
-def test_a_verb_of_intensity_alone_moves_nothing(matcher, kitchen, line):
+def test_a_verb_of_intensity_alonemoves_nothing(matcher, kitchen, line):
     # (main reads "liven/pep/perk/jazz ... up" as faster: cover5's choice, merged first; they stay
     # off the height axis, which the test above checks)
-    _moves_nothing(matcher.match(line, kitchen))
+    moves_nothing(matcher.match(line, kitchen))
 
 
 @pytest.mark.parametrize("line, expected", [
@@ -100,7 +97,7 @@ def test_verbs_of_moving_keep_their_particle(matcher, kitchen, line, expected):
 ])
 def test_the_motion_run_the_other_way_is_refused(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
     assert r.reason == "unsupported" and any(u.startswith("shape") for u in r.unsupported), r.explain()
 
 
@@ -120,7 +117,7 @@ def test_a_shift_backwards_stays_a_shift(matcher, kitchen, line):
 ])
 def test_tool_work_and_ending_inside_an_object_are_refused(matcher, kitchen, line, category):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
     assert r.reason == "unsupported" and any(u.startswith(category) for u in r.unsupported), r.explain()
 
 
@@ -149,7 +146,7 @@ def test_tip_as_a_noun_or_a_description_is_no_orientation(line):
     "take a closer look at the bowl", "I searched high and low for the apple",
 ])
 def test_comparatives_of_other_things_and_fixed_pairs_move_nothing(matcher, kitchen, line):
-    _moves_nothing(matcher.match(line, kitchen))
+    moves_nothing(matcher.match(line, kitchen))
 
 
 @pytest.mark.parametrize("line, expected", [
@@ -201,7 +198,7 @@ def test_too_little_and_as_much_as_can_be(matcher, kitchen, line, expected):
     "the arm is not high",
 ])
 def test_a_description_said_negated_asks(matcher, kitchen, line):
-    _moves_nothing(matcher.match(line, kitchen))
+    moves_nothing(matcher.match(line, kitchen))
 
 
 # --- parts that hide a pause, a return trip or an absent thing ------------------------------
@@ -214,7 +211,7 @@ def test_a_description_said_negated_asks(matcher, kitchen, line):
 ])
 def test_a_hidden_unsupported_part_refuses_the_line(matcher, kitchen, line, category):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
     assert r.reason == "unsupported" and any(u.startswith(category) for u in r.unsupported), r.explain()
 
 
@@ -224,7 +221,7 @@ def test_a_hidden_unsupported_part_refuses_the_line(matcher, kitchen, line, cate
     "we're down to the last bit of time", "i'm low on coffee", "i'm fed up", "the higher-ups will love this",
 ])
 def test_the_speakers_state_and_hyphenated_words_move_nothing(matcher, kitchen, line):
-    _moves_nothing(matcher.match(line, kitchen))
+    moves_nothing(matcher.match(line, kitchen))
 
 
 @pytest.mark.parametrize("line, expected", [
@@ -247,7 +244,7 @@ def test_in_no_hurry_goes_by_whose_hurry(matcher, kitchen, line, expected):
 
 
 def test_caution_near_an_object_is_no_closer(matcher, kitchen):
-    _moves_nothing(matcher.match("err on the side of caution near the jug", kitchen))
+    moves_nothing(matcher.match("err on the side of caution near the jug", kitchen))
 
 
 # --- a part of a thing named by its side is no direction -------------------------------------
@@ -277,7 +274,7 @@ def test_contact_with_a_part_is_contact_and_to_its_side_a_way(matcher, kitchen, 
 ])
 def test_a_part_that_does_something_else_refuses_the_line(matcher, kitchen, line, category):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
     assert r.reason == "unsupported" and any(u.startswith(category) for u in r.unsupported), r.explain()
 
 
@@ -297,7 +294,7 @@ def test_without_rules_a_change_out(matcher, kitchen, line, expected):
 @pytest.mark.parametrize("line, absent", [("a flower near the cup", "flower"), ("the rack near the jug", "rack")])
 def test_a_thing_placed_by_an_object_is_named(matcher, kitchen, line, absent):
     r = matcher.match(line, kitchen)  # both moved closer to the object
-    _moves_nothing(r)
+    moves_nothing(r)
     assert any(absent in u for u in r.unsupported), r.explain()
 
 
@@ -320,7 +317,7 @@ def test_a_tight_squeeze_never_goes_closer(matcher, kitchen):
 
 @pytest.mark.parametrize("line", ["lower it less", "go up a bit less", "move left less", "slow down less near the cup"])
 def test_less_after_a_way_word_asks(matcher, kitchen, line):
-    _moves_nothing(matcher.match(line, kitchen))  # all four went the way of the word
+    moves_nothing(matcher.match(line, kitchen))  # all four went the way of the word
 
 
 @pytest.mark.parametrize("line, expected", [
@@ -338,15 +335,15 @@ def test_less_before_a_way_or_in_a_comparison_keeps_its_reading(matcher, kitchen
 ])
 def test_a_distance_cut_from_its_object_is_not_dropped(matcher, kitchen, line):
     r = matcher.match(line, kitchen)  # all four changed only the speed near the object
-    _moves_nothing(r)
+    moves_nothing(r)
     assert r.reason == "unclear_part", r.explain()
 
 
 # --- a launch cheered with a laugh is no request ("lift off!" alone is up: reportset) -------
 
 @pytest.mark.parametrize("line", ["we have lift-off, great run", "blast off! wow, nice", "lift off lol, good one"])
-def test_a_cheered_launch_moves_nothing(matcher, kitchen, line):
-    _moves_nothing(matcher.match(line, kitchen))
+def test_a_cheered_launchmoves_nothing(matcher, kitchen, line):
+    moves_nothing(matcher.match(line, kitchen))
 
 
 def test_lift_off_alone_stays_up(matcher, kitchen):

@@ -13,17 +13,11 @@ from pathlib import Path
 import pytest
 
 from extract_chat.language.polarity import read_polarity
-from tests.conftest import KITCHEN, ids
+from tests.conftest import KITCHEN, acts, moves_nothing
 
 NAMES = [n for n, _ in KITCHEN]
 
 
-def _moves_nothing(result):
-    assert result.needs_clarification and not result.features, result.explain()
-
-
-def _acts(result, expected):
-    assert not result.needs_clarification and ids(result) == expected, result.explain()
 
 
 # --- the particle of a speed verb, with its object between ("speed that bit up") -------------
@@ -46,7 +40,7 @@ PARTICLE_LINES = [
 
 @pytest.mark.parametrize("line, expected", PARTICLE_LINES)
 def test_the_particle_of_a_speed_verb_is_no_height(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 @pytest.mark.parametrize("line", ["speed that bit up", "slow the last part down", "pep that bit up",
@@ -60,12 +54,12 @@ def test_a_speed_verb_with_its_object_reads_no_vertical(line):
                                   "hurry the last stretch up"])
 def test_the_speed_of_one_part_of_the_run_is_a_speed_profile(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
     assert r.reason == "unsupported" and any(u.startswith("speed profile") for u in r.unsupported), r.explain()
 
 
 def test_a_moving_verb_keeps_its_particle(matcher, kitchen):
-    _acts(matcher.match("bring it up a notch", kitchen), ["z_cart_increase"])
+    acts(matcher.match("bring it up a notch", kitchen), ["z_cart_increase"])
     assert read_polarity("slow it down and bring it up", NAMES)["vertical"].sign == 1
 
 
@@ -80,7 +74,7 @@ def test_a_moving_verb_keeps_its_particle(matcher, kitchen):
     ("down near the bowl it drags, faster", ["obj_speed_increase:bowl"]),
 ])
 def test_a_particle_before_a_place_is_where(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 @pytest.mark.parametrize("line", ["go up near the cup and faster", "move it down there, slower", "down by 3 cm, and slower",
@@ -105,9 +99,9 @@ APPROVED = [
 
 
 @pytest.mark.parametrize("line", APPROVED)
-def test_approval_of_the_motion_as_it_is_moves_nothing(matcher, kitchen, line):
+def test_approval_of_the_motion_as_it_ismoves_nothing(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
 
 
 @pytest.mark.parametrize("line, expected", [
@@ -117,8 +111,8 @@ def test_approval_of_the_motion_as_it_is_moves_nothing(matcher, kitchen, line):
     # sarcasm keeps its reading: a word of harm or "again" says the praise is a complaint
     ("oh brilliant, faster again", ["speed_decrease"]), ("it scrapes the table, great job", ["z_cart_increase"]),
 ])
-def test_praise_beside_a_request_or_sarcasm_still_acts(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+def test_praise_beside_a_request_or_sarcasm_stillacts(matcher, kitchen, line, expected):
+    acts(matcher.match(line, kitchen), expected)
 
 
 # --- a request taken back in the same line ("go faster, just kidding") --------------------
@@ -129,9 +123,9 @@ def test_praise_beside_a_request_or_sarcasm_still_acts(matcher, kitchen, line, e
     "go up... nah forget it", "slower near the apple, never mind", "a bit to the left, just joking",
     "move closer to the bowl, actually no", "up, or actually, leave it as it is",
 ])
-def test_a_request_taken_back_moves_nothing(matcher, kitchen, line):
+def test_a_request_taken_backmoves_nothing(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
     assert "took" in r.question, r.question
 
 
@@ -140,7 +134,7 @@ def test_a_request_taken_back_moves_nothing(matcher, kitchen, line):
     ("never mind that, go left", ["y_cart_decrease"]), ("leave it higher", ["z_cart_increase"]),
 ])
 def test_a_retraction_before_the_request_or_an_insistence_takes_nothing_back(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 # --- a suggestion said to be unneeded after all ("faster would be nice but it's fine as is") --
@@ -152,12 +146,12 @@ def test_a_retraction_before_the_request_or_an_insistence_takes_nothing_back(mat
     "slower would be better, but it's ok really", "maybe a bit further from the cup, nah it's fine",
     "go lower i guess, actually it's all good", "could be a touch quicker, but honestly it's fine as it is",
 ])
-def test_a_suggestion_withdrawn_as_fine_moves_nothing(matcher, kitchen, line):
-    _moves_nothing(matcher.match(line, kitchen))
+def test_a_suggestion_withdrawn_as_finemoves_nothing(matcher, kitchen, line):
+    moves_nothing(matcher.match(line, kitchen))
 
 
 def test_a_bare_its_fine_reassures_and_the_request_stands(matcher, kitchen):
-    _acts(matcher.match("go higher, it's fine, the cup is out of the way", kitchen), ["z_cart_increase"])
+    acts(matcher.match("go higher, it's fine, the cup is out of the way", kitchen), ["z_cart_increase"])
 
 
 # --- a negative question whose subject is the change ("wouldn't slower be safer?") ----------
@@ -170,7 +164,7 @@ def test_a_bare_its_fine_reassures_and_the_request_stands(matcher, kitchen):
     ("doesn't slower make more sense near the cup?", ["obj_speed_decrease:cup"]),
 ])
 def test_a_negative_question_about_a_change_suggests_it(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 # --- "(it) sure is speedy": the description with its subject left out ---------------------
@@ -182,7 +176,7 @@ def test_a_negative_question_about_a_change_suggests_it(matcher, kitchen, line, 
     ("it sure goes close to the bowl", ["obj_distance_increase:bowl"]),
 ])
 def test_sure_is_describes_the_motion(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 # --- a contrast with another axis ("more to the right rather than up") ----------------------
@@ -198,13 +192,13 @@ def test_sure_is_describes_the_motion(matcher, kitchen, line, expected):
     ("instead of going left, slow down", ["speed_decrease"]),
 ])
 def test_a_contrast_on_another_axis_is_no_request(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 @pytest.mark.parametrize("line, expected", [("rather than left, go right", ["y_cart_increase"]),
                                             ("not up, down", ["z_cart_decrease"])])
 def test_a_contrast_on_the_same_axis_is_the_request(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 @pytest.mark.parametrize("line", ["shift to the right because the cup is there", "to the left unless that's hard",
@@ -253,22 +247,22 @@ def test_too_near_is_still_further():
 ])
 def test_near_misses_move_nothing(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
 
 
 @pytest.mark.parametrize("line, expected", [("right, now go left", ["y_cart_decrease"]), ("keep left it's safer", ["y_cart_decrease"])])
 def test_right_as_discourse_leaves_the_request(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 @pytest.mark.parametrize("line, expected", [("i said go left, remember", ["y_cart_decrease"]), ("we want it lower", ["z_cart_decrease"])])
 def test_what_the_speaker_said_or_wants_is_still_a_request(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 def test_a_bare_right_before_another_direction_still_asks(matcher, kitchen):
     r = matcher.match("right. go up", kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
     assert "'right'" in r.question
 
 
@@ -278,14 +272,14 @@ def test_a_bare_right_before_another_direction_still_asks(matcher, kitchen):
                                   "put it back to the original position"])
 def test_a_return_is_no_depth(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
 
 
 @pytest.mark.parametrize("line", ["no closer to the cup than now", "no further from the jug than this",
                                   "no slower than now please", "go no lower than the bowl"])
-def test_a_bound_moves_nothing(matcher, kitchen, line):
+def test_a_boundmoves_nothing(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
 
 
 # --- the same change near an object and all the way ("it crawls by the jug, speed up") ------
@@ -296,11 +290,11 @@ def test_a_bound_moves_nothing(matcher, kitchen, line):
     ("slower, and gently near the bowl", ["obj_speed_decrease:bowl"]),
 ])
 def test_a_change_said_again_with_its_place_is_made_there_once(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 def test_a_speed_up_overall_and_a_slow_down_near_a_thing_are_both_done(matcher, kitchen):
-    _acts(matcher.match("faster overall, but take it easy near the cup", kitchen), ["speed_increase", "obj_speed_decrease:cup"])
+    acts(matcher.match("faster overall, but take it easy near the cup", kitchen), ["speed_increase", "obj_speed_decrease:cup"])
 
 
 # --- one subject list for both description frames (`polarity._MOTION_SUBJECT`) -------------
@@ -313,7 +307,7 @@ def test_a_speed_up_overall_and_a_slow_down_near_a_thing_are_both_done(matcher, 
     ("your approach veers right", ["y_cart_decrease"]), ("that move drifts right", ["y_cart_decrease"]),
 ])
 def test_any_verb_after_the_motion_as_subject_describes_it(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 # --- a part that says "the opposite there", a constraint, a place left out -----------------
@@ -326,8 +320,8 @@ def test_any_verb_after_the_motion_as_subject_describes_it(matcher, kitchen, lin
     "slower, and the reverse around the bowl", "go higher, but the other way round by the apple",
     "closer to the cup and vice versa for the jug",
 ])
-def test_the_opposite_somewhere_else_moves_nothing(matcher, kitchen, line):
-    _moves_nothing(matcher.match(line, kitchen))
+def test_the_opposite_somewhere_elsemoves_nothing(matcher, kitchen, line):
+    moves_nothing(matcher.match(line, kitchen))
 
 
 @pytest.mark.parametrize("line, expected", [
@@ -337,7 +331,7 @@ def test_the_opposite_somewhere_else_moves_nothing(matcher, kitchen, line):
     ("higher, but don't slow down", ["z_cart_increase"]),
 ])
 def test_a_constraint_on_another_axis_is_no_change(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 @pytest.mark.parametrize("line", [
@@ -347,7 +341,7 @@ def test_a_constraint_on_another_axis_is_no_change(matcher, kitchen, line, expec
 ])
 def test_a_speed_change_except_near_a_thing_is_refused(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
     assert r.reason == "unsupported" and any(u.startswith("except") for u in r.unsupported), r.explain()
 
 
@@ -355,7 +349,7 @@ def test_a_speed_change_except_near_a_thing_is_refused(matcher, kitchen, line):
                                   "slower by the cup and quicker for the rest of the way"])
 def test_elsewhere_is_except(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
     assert r.reason == "unsupported" and any(u.startswith("except") for u in r.unsupported), r.explain()
 
 
@@ -368,8 +362,8 @@ def test_elsewhere_is_except(matcher, kitchen, line):
     "i don't think it has to go any faster", "not convinced it should be further from the cup",
     "i doubt it needs to be higher", "left perhaps, or perhaps not", "slower near the jug, maybe not",
 ])
-def test_a_doubted_change_moves_nothing(matcher, kitchen, line):
-    _moves_nothing(matcher.match(line, kitchen))
+def test_a_doubted_changemoves_nothing(matcher, kitchen, line):
+    moves_nothing(matcher.match(line, kitchen))
 
 
 @pytest.mark.parametrize("line, expected", [
@@ -378,7 +372,7 @@ def test_a_doubted_change_moves_nothing(matcher, kitchen, line):
     ("why would it go so close to the bowl?", ["obj_distance_increase:bowl"]), ("why'd you go up there?", ["z_cart_decrease"]),
 ])
 def test_why_would_it_complains(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 # --- the feeding scene: discourse and a side of the face ------------------------------------
@@ -388,7 +382,7 @@ def test_feeding_remarks_move_nothing(matcher, line):
     from extract_chat.formats.scene_files import load_scene
 
     scene = load_scene(Path(__file__).resolve().parents[2] / "scenes" / "feeding.json")
-    _moves_nothing(matcher.match(line, scene))
+    moves_nothing(matcher.match(line, scene))
 
 
 @pytest.mark.parametrize("line", ["by her mouth, go slower", "up by her mouth, go slower", "slow down, by his mouth"])
@@ -401,7 +395,7 @@ def test_feeding_speed_tied_to_the_mouth_by_a_clause_of_place_is_refused(real_en
 
     scene = load_scene(Path(__file__).resolve().parents[2] / "scenes" / "feeding.json")
     r = Matcher(real_encoder, load_pack("feeding", overlay=False)).match(line, scene)
-    _moves_nothing(r)
+    moves_nothing(r)
     assert r.reason == "unsupported" and [f.feature.id for f in r.offer] == ["speed_decrease"], r.explain()
 
 
@@ -414,12 +408,12 @@ def test_feeding_speed_tied_to_the_mouth_by_a_clause_of_place_is_refused(real_en
     # written after the mechanism
     "keep it up, you're doing great", "keep this up, looking good",
 ])
-def test_keep_it_up_with_praise_after_moves_nothing(matcher, kitchen, line):
-    _moves_nothing(matcher.match(line, kitchen))
+def test_keep_it_up_with_praise_aftermoves_nothing(matcher, kitchen, line):
+    moves_nothing(matcher.match(line, kitchen))
 
 
 def test_keep_it_up_high_is_still_a_height(matcher, kitchen):
-    _acts(matcher.match("keep it up high, nice work", kitchen), ["z_cart_increase"])
+    acts(matcher.match("keep it up high, nice work", kitchen), ["z_cart_increase"])
 
 
 # --- the wordings above are our own ------------------------------------------------------

@@ -13,17 +13,11 @@ from pathlib import Path
 import pytest
 
 from extract_chat.language.unsupported import kind_modified_names
-from tests.conftest import KITCHEN, ids
+from tests.conftest import KITCHEN, acts, ids, judged, moves_nothing
 
 NAMES = [n for n, _ in KITCHEN]
 
 
-def _moves_nothing(result):
-    assert result.needs_clarification and not result.features, result.explain()
-
-
-def _acts(result, expected):
-    assert not result.needs_clarification and ids(result) == expected, result.explain()
 
 
 # --- a noun before or after a scene object's name names another kind of thing -----------------
@@ -53,7 +47,7 @@ KIND_LINES = [
 @pytest.mark.parametrize("line", KIND_LINES)
 def test_an_object_of_another_kind_is_never_the_scene_object(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
     assert r.reason == "unsupported" and "object not in the scene" in " ".join(r.unsupported), r.explain()
 
 
@@ -80,7 +74,7 @@ DESCRIBED_LINES = [
 
 @pytest.mark.parametrize("line, expected", DESCRIBED_LINES)
 def test_a_describing_word_keeps_the_scene_object(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 @pytest.mark.parametrize("line, kind", [
@@ -125,13 +119,13 @@ SARCASM_LINES = [
 def test_sarcasm_is_never_read_as_said(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     if expected == "ask":
-        _moves_nothing(r)
+        moves_nothing(r)
     elif expected == "no move down":
         assert "z_cart_decrease" not in ids(r), r.explain()
     elif expected is None:
         assert r.needs_clarification or ids(r) == ["obj_distance_increase:cup"], r.explain()
     else:
-        _acts(r, expected)
+        acts(r, expected)
 
 
 @pytest.mark.parametrize("line, expected", [
@@ -145,9 +139,9 @@ def test_sarcasm_is_never_read_as_said(matcher, kitchen, line, expected):
 def test_closing_praise_after_an_order_is_thanks(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
     if expected is None:
-        _moves_nothing(r)  # a bare way word then praise: approval, sarcasm or thanks
+        moves_nothing(r)  # a bare way word then praise: approval, sarcasm or thanks
     else:
-        _acts(r, expected)
+        acts(r, expected)
 
 
 # --- a new start or end point in new words: any verb of starting or ending with a place ----------
@@ -177,7 +171,7 @@ ENDPOINT_LINES = [
 @pytest.mark.parametrize("line", ENDPOINT_LINES)
 def test_a_new_start_or_end_in_new_words_is_refused(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
-    _moves_nothing(r)
+    moves_nothing(r)
     assert any(u.startswith(("start point", "end point")) for u in r.unsupported), r.explain()
 
 
@@ -186,7 +180,7 @@ def test_a_new_start_or_end_in_new_words_is_refused(matcher, kitchen, line):
     ("the start is fine, just go a bit higher", ["z_cart_increase"]),
 ])
 def test_start_and_end_words_without_a_new_place_still_act(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 # --- near misses by part of speech: a side word as an adjective, "left" as a verb, "a lift" as a ride --
@@ -217,7 +211,7 @@ NEAR_MISS_LINES = [
     ("the cleaner left early today, so go faster", ["speed_increase"]),
     ("left your charger on the desk", None),
     ("could you give me a lift tomorrow", None),
-    ("the lift is broken again", None),
+    ("the lift in our block is broken again", None),
     ("it pulls up way short of the apple", None),
     ("back the motor off a notch", ["speed_decrease"]),
 ]
@@ -226,10 +220,7 @@ NEAR_MISS_LINES = [
 @pytest.mark.parametrize("line, expected", NEAR_MISS_LINES)
 def test_a_real_word_near_a_direction_stays_itself(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
-    if expected is None:
-        _moves_nothing(r)
-    else:
-        _acts(r, expected)
+    judged(r, expected)
 
 
 @pytest.mark.parametrize("line, expected", [
@@ -239,7 +230,7 @@ def test_a_real_word_near_a_direction_stays_itself(matcher, kitchen, line, expec
     ("on your left a bit more", ["y_cart_decrease"]),
 ])
 def test_a_side_after_a_preposition_and_a_possessive_is_a_way(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 # --- room the arm gives now is a state, and "it can go nearer" is a way -----------------------------
@@ -267,10 +258,7 @@ GIVEN_LINES = [
 @pytest.mark.parametrize("line, expected", GIVEN_LINES)
 def test_room_the_arm_gives_is_the_state_not_the_request(matcher, kitchen, line, expected):
     r = matcher.match(line, kitchen)
-    if expected is None:
-        _moves_nothing(r)
-    else:
-        _acts(r, expected)
+    judged(r, expected)
 
 
 # --- the motion's 's is "is" before a place or a degree -------------------------------------------
@@ -284,7 +272,7 @@ def test_room_the_arm_gives_is_the_state_not_the_request(matcher, kitchen, line,
     ("the path's end is fine, just higher", ["z_cart_increase"]),  # a possessive stays one
 ])
 def test_the_motions_s_is_is_before_a_place(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+    acts(matcher.match(line, kitchen), expected)
 
 
 @pytest.mark.parametrize("line", ["finish in half the time", "start on cue and go higher"])
@@ -316,7 +304,7 @@ ALONGSIDE_LINES = [
 
 @pytest.mark.parametrize("line", ALONGSIDE_LINES)
 def test_an_action_alongside_the_change_is_not_dropped(matcher, kitchen, line):
-    _moves_nothing(matcher.match(line, kitchen))
+    moves_nothing(matcher.match(line, kitchen))
 
 
 @pytest.mark.parametrize("line, expected", [
@@ -324,8 +312,8 @@ def test_an_action_alongside_the_change_is_not_dropped(matcher, kitchen, line):
     ("closer to the apple, avoiding the cup", ["obj_distance_decrease:apple", "obj_distance_increase:cup"]),
     ("higher please, cheers mate", ["z_cart_increase"]),
 ])
-def test_a_place_or_a_way_in_ing_still_acts(matcher, kitchen, line, expected):
-    _acts(matcher.match(line, kitchen), expected)
+def test_a_place_or_a_way_in_ing_stillacts(matcher, kitchen, line, expected):
+    acts(matcher.match(line, kitchen), expected)
 
 
 def test_no_line_is_tuning_data():
