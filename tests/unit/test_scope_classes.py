@@ -444,11 +444,14 @@ def test_a_compound_without_a_joiner_is_cut_where_a_new_axis_starts(matcher, kit
 
 
 def test_a_weak_part_without_a_joiner_asks(matcher, kitchen):
-    """"higher pls" scores under `PART_RESCUE_FLOOR`: the line asks rather than acting on a part
+    """"higher lol" scores under `PART_RESCUE_FLOOR`: the line asks rather than acting on a part
     only its direction word reads (an exemption for lone direction words added wrong moves on
-    the session-5 validation set), and nothing is half done."""
-    r = matcher.match("slower higher pls", kitchen)
+    the session-5 validation set), and nothing is half done. ("slower higher pls" was the case
+    here; since the texting reader reads "pls" as "please" that part scores over the floor and
+    both changes are made, as said.)"""
+    r = matcher.match("slower higher lol", kitchen)
     assert not r.features and r.needs_clarification, r.explain()
+    assert ids(matcher.match("slower higher pls", kitchen)) == ["speed_decrease", "z_cart_increase"]
 
 
 def test_a_line_that_would_be_half_done_asks(matcher, kitchen):
