@@ -44,6 +44,7 @@ from dataclasses import dataclass, replace
 from extract_chat.features.model import Feature
 from extract_chat.language.discourse import strip_discourse
 from extract_chat.language.intensity import (
+    length_unit,
     parse_modifiers,
     reword_amount_on_a_quantity,
     reword_clearance,
@@ -633,17 +634,13 @@ def _with_words(m: FeatureMatch, text: str, *, keep_when_plain: bool, scene=None
     return replace(m, intensity=mods.intensity, amount=None, text=text, amount_words="", amount_note="")
 
 
-_LENGTH_UNIT = re.compile(r"\d(?:[.,]\d+)?\s*(?P<unit>mm|cm|m|in|inch(?:es)?|millimet(?:re|er)s?|"
-                          r"centimet(?:re|er)s?|met(?:re|er)s?)\b", re.IGNORECASE)
-
-
 def unit_of_change(change: Change | None) -> str | None:
     """The unit of length the change in effect was said in ("go up 5 cm": "cm"), or None:
     what "2 more" most likely means, offered as the answer to "2 what?" (never assumed:
     on a metric scene a bare number is asked about, issue 15)."""
     if change is None:
         return None
-    units = {u.group("unit").lower() for m in change.matches if (u := _LENGTH_UNIT.search(m.amount_words or ""))}
+    units = {u for m in change.matches if (u := length_unit(m.amount_words or ""))}
     return units.pop() if len(units) == 1 else None
 
 

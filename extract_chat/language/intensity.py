@@ -125,11 +125,20 @@ _INCH_RE = re.compile(rf"(?<![\w.])(?P<num>{_DIGITS})(?:in\b|\s*in(?=\s*(?:[.,;!
 """Inches as "in": glued to the number ("2in"), or where "in" does not start a phrase: at the end,
 before punctuation or any word a preposition "in" does not take ("up 2 in", "2 in higher", "back
 2.5 in please": it asked "2.5 what?"; not "2 in the middle", "3 in total")."""
-_LENGTH_RE = re.compile(rf"(?<![\w.])(?P<num>{_WORDS})(?:(?<=[^a-z])\s*-?\s*|\s+-?\s*|\s*-\s*)(?:(?P<more>more|extra)\s+)?"
+_UNIT_GAP = r"(?:(?<=[^a-z])\s*-?\s*|\s+-?\s*|\s*-\s*)"
+"""Between a number and its unit: none after a digit ("5cm"), a space or a hyphen after a word
+("five cm", "an inch"): "I am too low" is no metre ("a" + "m")."""
+_LENGTH_RE = re.compile(rf"(?<![\w.])(?P<num>{_WORDS}){_UNIT_GAP}(?:(?P<more>more|extra)\s+)?"
                         rf"(?P<unit>{_UNIT_RE})"
                         rf"(?P<half>{_HALF})?", re.IGNORECASE)
 """A length: "5 cm", "five centimetres", "half an inch", "an inch and a half", and in a
-follow-up "2 more cm". A number in words is apart from its unit: "I am too low" is no metre."""
+follow-up "2 more cm"."""
+
+
+def length_unit(words: str) -> str | None:
+    """The unit a length is said in ("5 cm": "cm", "five centimetres": "centimetres"), or None."""
+    m = _LENGTH_RE.search(words)
+    return m.group("unit").lower() if m else None
 _OTHER_RE = re.compile(rf"(?<![\w.])(?P<num>{_NUMERAL})\s*-?\s*(?P<unit>(?:{_OTHER_UNITS})\b|°)(?!\s+{_DIGIT_WORD}\b)",
                        re.IGNORECASE)
 _SCENE_UNITS_RE = re.compile(rf"(?<![\w.])(?P<num>{_NUMERAL})\s*(?:scene\s+|normali[sz]ed\s+)?units?\b", re.IGNORECASE)
@@ -1121,7 +1130,7 @@ _TAKE_OFF_VERB = (r"(?:take[sn]?|taking|took|knock(?:s|ed|ing)?|shave[sd]?|shavi
                   r"chop(?:s|ped|ping)?|lop(?:s|ped)?|shed|remove[sd]?|removing|subtract(?:s|ed|ing)?|lose|losing)")
 _ADD_VERB = r"(?:add(?:s|ed|ing)?|put(?:s|ting)?|stick|tack|throw)"
 _STRESS = r"(?:(?:a\s+)?(?:good|full|solid|whole|decent)\s+)"
-_LENGTH_AMOUNT = rf"(?:{_STRESS}?(?:(?:{_WORDS})\s*-?\s*)?(?:{_UNIT_RE}))"
+_LENGTH_AMOUNT = rf"(?:{_STRESS}?(?:(?:{_WORDS}){_UNIT_GAP})?(?:{_UNIT_RE}))"
 _PART_AMOUNT = rf"(?:(?:{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)|{_FRACTION}|half)"
 _NOUN_OWNER = r"(?:(?:the|its|it'?s|your|this|that|our|my|overall|current|whole)\s+)*"
 _ON_A_QUANTITY_RE = re.compile(
