@@ -17,6 +17,7 @@ told about it, so recording lives outside the dialogue.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 from pathlib import Path
 
@@ -30,6 +31,7 @@ from extract_chat.dialogue import (
     planning,
     questions,
     running,
+    stop_words,
 )
 from extract_chat.dialogue.capability_questions import (
     asks_what_it_can_do,
@@ -42,10 +44,21 @@ from extract_chat.dialogue.turns import Reply, record
 from extract_chat.errors import ExtractChatError
 from extract_chat.features.model import Feature
 from extract_chat.language.matcher import Matcher, clean_utterance
+from extract_chat.language.questions import describe
 from extract_chat.language.scope import capabilities_question
 from extract_chat.scene import Scene
 
 __all__ = ["Reply", "Session", "Snapshot", "generalise"]
+
+
+
+NOTHING_RUNNING = ("Nothing is running, so there is nothing to stop: the arm moves only on /run (then Escape or "
+                   "'stop' stops it). 'undo' takes back the last change.")
+"""'stop' / 'ok stop' / 'wait' typed with no run going: it was refused as "I can't pause, stop or
+wait along the way", which reads as if the assistant could not stop the arm."""
+_HUH = re.compile(r"^\W*(?:what|wut|wat|huh|eh|sorry|pardon(?:\s+me)?|come\s+again|say\s+(?:that\s+)?again|"
+                  r"what\s+(?:was\s+that|did\s+you\s+say|do\s+you\s+mean))\W*$", re.IGNORECASE)
+""""what?", "huh?", "sorry?", "come again?": the last reply again (they were refused as remarks)."""
 
 
 class Session:
@@ -178,13 +191,21 @@ class Session:
         stray = self._stray_answer(text)
         if stray is not None:
             return stray
+        if stop_words.means_stop(text):  # "stop" with nothing running (a run's "stop" never gets here)
+            return self.reply("info", NOTHING_RUNNING, utterance=text, kind="command", decision="info",
+                              reason="stop with nothing running")
+        if _HUH.match(text) and any(t.get("reply") for t in self.turns):
+            said = next(t["reply"] for t in reversed(self.turns) if t.get("reply"))
+            return self.reply("info", f"I said: {said}", utterance=text, kind="command", decision="info",
+                              reason="asked to say it again")
         if motion_questions.asks_if_safe(text):
             return self.reply("info", motion_questions.safety_answer(self), utterance=text, kind="command",
                               decision="info", reason="asked if it is safe")
         if motion_questions.asks_to_run(text):
             return self.reply("info", motion_questions.RUN_HINT, utterance=text, kind="command",
                               decision="info", reason="asked to run")
-        if motion_questions.asks_why(text):
+        if motion_questions.asks_why(text) or (motion_questions.asks_about_last_change(text) and any(
+                t.get("decision") == "applied" and t.get("features") for t in self.turns)):
             return self.reply("info", motion_questions.why_answer(self), utterance=text, kind="command",
                               decision="info", reason="asked why")
         if asks_what_it_can_do(text):
@@ -214,6 +235,14 @@ class Session:
         features = self.matcher.index(self.scene).features
         names = [o.name for o in self.scene.objects]
         last = self.current.change
+        if followups.back_up_is_unclear(text, last):
+            by_id = {f.id: f for f in features}
+            options = [by_id[i] for i in ("z_cart_increase", "x_cart_decrease") if i in by_id]
+            if len(options) == 2:
+                question = (f"'{text}' after going down: 1) {describe(options[0])} or 2) {describe(options[1])}? "
+                            f"{questions.ANSWER_HINT}")
+                return self._ask_options(text, self.matcher.match(text, self.scene), options, question,
+                                         "back_up_after_down")
         # "no, move closer" / "no, I meant sideways": a replacement that lacks an object or a
         # direction asks first, and the answer replaces the change in effect
         rest = followups.replacement_text(text) if last is not None else None

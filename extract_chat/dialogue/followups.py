@@ -465,6 +465,46 @@ _LESS_VERBS = ("reduce", "decrease", "cut", "shorten", "trim", "take off", "knoc
                "take away", "remove")
 
 
+_NOT_ENOUGH = re.compile(
+    r"^(?:(?:hmm+|hm+|still|no|ok|okay|so|but|its|it's|it\s+is|thats|that's|that\s+is|that\s+was|still)\s+)*"
+    r"(?:still\s+)?not\s+(?:quite\s+|really\s+)?(?:(?P<adj>[a-z]+)\s+)?enough(?:\s+(?:yet|still|though))?$")
+_ENOUGH_AS = {None: "more", "far": "further", "high": "higher", "low": "lower", "fast": "faster", "quick": "faster",
+              "slow": "slower", "close": "closer", "near": "closer", "much": "more", "big": "more"}
+_SAME_BUT = re.compile(
+    r"^(?:(?:ok|okay|so|now|and|then)\s+)*(?:do\s+)?(?:the\s+)?(?:same(?:\s+(?:again|thing))?|again|that\s+again)"
+    r"\s+(?:but|only|just)\s+(?P<k>bigger|larger|more|further|farther|stronger|harder|smaller|less|"
+    r"not\s+as\s+(?:much|far)|gentler|softer)(?:\s+(?:this\s+time|please))*$")
+
+
+def _said_plainly(norm: str) -> str | None:
+    """The follow-up a roundabout one means: "not enough" / "hmm, still not enough" is "more",
+    "not far enough" "further" (and "not high enough" "higher": a fresh line when it is not
+    the last change's way); "the same again but bigger" "a lot more", "again but smaller"
+    "a bit more". They were refused as out of scope or as a "same again" of nothing."""
+    hit = _NOT_ENOUGH.fullmatch(norm)
+    if hit is not None:
+        return _ENOUGH_AS.get(hit.group("adj"))
+    hit = _SAME_BUT.fullmatch(norm)
+    if hit is not None:
+        k = " ".join(hit.group("k").split())
+        return "a bit more" if k in ("smaller", "less", "not as much", "not as far", "gentler", "softer") else "a lot more"
+    return None
+
+
+_BACK_UP = re.compile(r"^(?:(?:ok|okay|now|then|and|so|no|hmm+|um)\s+)*(?:(?:go|come|move)\s+)?back\s+up"
+                      r"(?:\s+(?:a\s+(?:bit|little|touch|tad|smidge|lot)|slightly|some|please|again))*$")
+
+
+def back_up_is_unclear(text: str, last: Change | None) -> bool:
+    """"back up (a bit)" right after a move down: a return upwards or a move back (reversing),
+    which is how "back up" alone reads (the tuning data's reading). Asked, not guessed: moving
+    back when the person wanted the height back is a wrong way."""
+    if last is None or not _BACK_UP.fullmatch(normalise(text)):
+        return False
+    return any(m.feature.template.deformation == "cartesian" and m.feature.template.params.get("direction") == "down"
+               for m in last.matches)
+
+
 def _arithmetic(norm: str, mods) -> str | None:
     """The follow-up an `_ARITHMETIC` line means ("1 cm less"), or None: its one amount is a
     length or a bare number, and nothing else stands in the line."""
@@ -555,7 +595,9 @@ _OTHER_OBJECT_WORDS = {"same", "for", "with", "the", "and", "too", "also", "as",
 
 _REPLACE_START = re.compile(r"^\s*(?:(?:no|nope|nah|sorry|oops|actually|wait|hmm|(?:that's\s+|that\s+is\s+)?"
                             r"(?:the\s+)?wrong\s+(?:way|direction)|(?:that'?s|thats|it'?s|that\s+is)\s+(?:all\s+)?"
-                            r"(?:backwards?|back\s+to\s+front))\s*)+[,.!;:\-]+\s*", re.IGNORECASE)
+                            r"(?:backwards?|back\s+to\s+front)|(?:the\s+|that'?s\s+the\s+)?wrong\s+(?:one|object|thing))\s*)+"
+                            # typed without the comma before another object: "actually the bowl", "no the water jug"
+                            r"(?:[,.!;:\-]+\s*|(?<=[a-z])\s+(?=the\s+[a-z]))", re.IGNORECASE)
 # "hmm, ..." / "actually, ..." change the mind only about the same thing: "go left" "hmm,
 # faster" adds speed (it used to replace the move left with it); "hmm, right" is the other way
 _WANTED_INSTEAD = re.compile(r"^\s*(?:i\s+(?:wanted|meant|said|asked\s+for|want)|what\s+i\s+(?:wanted|meant)\s+(?:was|is))\b",
@@ -727,7 +769,7 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                           explanation=f"'{words}' of what, and which way? Say e.g. '{words} faster' or "
                                       f"'{words} slower' for the speed, or a distance, e.g. '5 cm lower'",
                           reason="amount_no_direction")
-    said_as = _arithmetic(norm, mods) if last is not None else None
+    said_as = (_arithmetic(norm, mods) or _said_plainly(norm)) if last is not None else None
     if said_as is not None:  # "reduce that by 1 cm" is "1 cm less"
         res = read_followup(said_as, last, features, object_names, scene)
         if res is not None:

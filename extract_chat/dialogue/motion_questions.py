@@ -36,6 +36,29 @@ _WHY = re.compile(
 )
 
 
+# a question about a change already made, naming it: "why did you move it up", "by how much did
+# you raise it", "did it speed up?", "how far did it go left". Read as a correction, "why did you
+# move it up" moved the path DOWN (a complaint's reading) and "by how much did you raise it" raised
+# it 10 cm more: a question must never move the arm. "why didn't you go higher" is a complaint
+# (no negation here), and so is "why is it so high" (no past action of the assistant's).
+_ABOUT_LAST = re.compile(
+    r"^(?:(?:so|ok|okay|and|but|hey|um|hm+|wait|sorry|erm?)[\s,]+)*(?:"
+    r"(?:why|how\s+come|by\s+how\s+(?:much|many\s+\w+)|how\s+(?:much|far|many\s+\w+))\s+(?:did|has|have)"
+    r"|why'?d|did)\s+(?:you|it|the\s+(?:arm|robot|path|motion|spoon|tool))\s+(?:just\s+|really\s+|actually\s+)?"
+    r"(?!not\b|never\b)(?:[a-z]+\s*){1,5}[?!.]*$",
+    re.IGNORECASE,
+)
+
+
+def asks_about_last_change(text: str) -> bool:
+    """"why did you move it up?", "by how much did you raise it", "did it speed up?": a
+    question about the change made, answered like "why did you do that?" (`why_answer`:
+    what was understood and its effect, with 'undo' offered). Whole lines, no negation,
+    and the session must have changed something (see `engine`)."""
+    line = " ".join(text.split())
+    return bool(_ABOUT_LAST.match(line)) and not re.search(r"n'?t\b|\bnot\b|\bnever\b", line, re.IGNORECASE)
+
+
 _RUN = re.compile(
     r"^(?:(?:so|ok|okay|now|alright|then|great|good)[\s,]+)*(?:please\s+)?(?:can\s+you\s+|could\s+you\s+)?"
     r"(?:run|execute|simulate|play|try|test)(?:\s+(?:it|this|that|the\s+(?:motion|path|trajectory|movement)))?"

@@ -582,6 +582,11 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"back(?=\s+(?:(?:too|so|way|far|much|that|this|very|quite|rather|a\s+(?:bit|little|tad|touch|lot))\s+){0,3}(?:far|away)\b)|"
      # holding back is restraint, not a way ("don't hold back, go faster" shifted forward)
      r"(?:hold|holds|holding|held)\s+back", None, 0, False),
+    # "back" as a return before a height word, not depth: "ok now back down a little" after going up,
+    # "come back down a bit", "bring it back up 1 cm" (each also moved the path back); "back up" on
+    # its own stays a move back (reversing), as the tuning data reads it
+    (r"back(?=\s+down\b)|(?:it|them|come|comes|came|coming|go|goes|went|going|bring|get|move|put|take|raise|lift|"
+     r"nudge|ease|float|drift|inch)\s+back(?=\s+up\b)", None, 0, False),
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
     # ("right" = all the way before a word of nearness, which is left to be read: "bring it right up to her
     # mouth" is closer to the mouth; the place words below it swallows whole)
