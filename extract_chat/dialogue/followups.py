@@ -190,7 +190,9 @@ def history_word(text: str) -> str | None:
 
 _ACK_CORE = {"thanks", "thank", "thx", "thnx", "thanx", "ty", "tysm", "cheers", "ta", "perfect", "great", "good", "nice", "lovely", "fine", "excellent",
              "cool", "brilliant", "awesome", "wonderful", "exactly", "enough", "better", "works", "worked", "done",
-             "ok", "okay", "alright", "yes", "yep", "spot", "super", "fantastic", "sweet", "neat", "right"}
+             "ok", "okay", "alright", "yes", "yep", "spot", "super", "fantastic", "sweet", "neat", "right",
+             # typed as in a chat: "ya", "k thx", "kk", "yup", "ta very much"
+             "ya", "yah", "yeah", "yup", "yh", "k", "kk", "okey", "thnks", "thankyou", "tq", "gr8"}
 _ACK_WORDS = _ACK_CORE | {"that", "that's", "thats", "it", "is", "it's", "looks", "look", "you", "very", "much", "so",
                           "all", "really", "pretty", "quite", "that'll", "do", "will", "the", "one", "on", "like",
                           "this", "wow", "now", "job", "a", "lot", "just", "what", "i", "wanted", "want", "for",
@@ -198,6 +200,11 @@ _ACK_WORDS = _ACK_CORE | {"that", "that's", "thats", "it", "is", "it's", "looks"
 _ACK_RIGHT = re.compile(r"\b(?:looks|look|that's|thats|that\s+is|all|seems|it's|just)\s+right\b"
                         r"|^(?:that's|thats|that\s+is)\s+it$|\bspot\s+on\b|\bthere\s+you\s+go\b|\bnailed\s+it\b")
 
+
+_STOP_THERE = re.compile(r"^(?:(?:ok|okay|k|yes|yeah|ya|good|great|perfect|right|nice|fine)\s+)*(?:you\s+can\s+)?"
+                         r"stop\s+(?:it\s+|right\s+)?(?:there|here|now)(?:\s+(?:thanks|thank\s+you|thx|ty|please|pls|"
+                         r"that'?s\s+(?:good|enough|fine|it)))*$")
+"""After a change: "ok stop there", "stop there thanks": no more of it (refused as a pause of the motion)."""
 
 _KEEP_IT_UP = re.compile(r"^(?:(?:great|good|nice|ok|okay)\W+)*keep\s+(?:it|that)\s+up(?:\W+(?:the\s+good\s+work|great|good|"
                          r"nice|thanks))*\W*$|^keep\s+up\s+the\s+good\s+work\W*$")
@@ -211,7 +218,7 @@ def is_acknowledgement(text: str) -> bool:
     "looks"/"that's"/"all"."""
     norm = normalise(text)
     words = _words(norm)
-    if _KEEP_IT_UP.match(norm):
+    if _KEEP_IT_UP.match(norm) or _STOP_THERE.match(norm):
         return True
     if not words or not _only(norm, _ACK_WORDS):
         return False
@@ -562,7 +569,9 @@ _OPPOSITE_WORDS = {"no", "nope", "the", "please", "go", "do", "it", "that", "way
                    "sorry", "in", "direction", "opposite", "other", "wrong", "round", "around", "reverse", "side",
                    "you", "went", "move", "instead", "one", "try", "should", "be", "oops", "not", "it's", "its",
                    "was", "is", "wanted", "want", "to", "of", "that's", "thats", "a", "bit", "little", "exact",
-                   "backwards", "backward", "back", "front", "all", "completely", "totally", "did"}
+                   "backwards", "backward", "back", "front", "all", "completely", "totally", "did",
+                   # typed as in a chat: "u went the wrong way", "ur going the wrong way lol"
+                   "u", "ur", "going", "gone", "lol", "haha", "pls", "plz", "again", "dude", "mate"}
 
 _MISTAKE_CUE = re.compile(r"\b(?:no|nope|nah|wrong|oops|sorry|meant|mean|instead|rather|should|wanted|actually|"
                          r"make\s+it|not\s+that)\b")
@@ -597,7 +606,8 @@ _REPLACE_START = re.compile(r"^\s*(?:(?:no|nope|nah|sorry|oops|actually|wait|hmm
                             r"(?:the\s+)?wrong\s+(?:way|direction)|(?:that'?s|thats|it'?s|that\s+is)\s+(?:all\s+)?"
                             r"(?:backwards?|back\s+to\s+front)|(?:the\s+|that'?s\s+the\s+)?wrong\s+(?:one|object|thing))\s*)+"
                             # typed without the comma before another object: "actually the bowl", "no the water jug"
-                            r"(?:[,.!;:\-]+\s*|(?<=[a-z])\s+(?=the\s+[a-z]))", re.IGNORECASE)
+                            r"(?:[,.!;:\-]+\s*|(?<=[a-z])\s+(?=the\s+[a-z])|(?<=[a-z])\s+(?:like|i\s+said|just)\s+(?=[a-z]))",
+                            re.IGNORECASE)
 # "hmm, ..." / "actually, ..." change the mind only about the same thing: "go left" "hmm,
 # faster" adds speed (it used to replace the move left with it); "hmm, right" is the other way
 _WANTED_INSTEAD = re.compile(r"^\s*(?:i\s+(?:wanted|meant|said|asked\s+for|want)|what\s+i\s+(?:wanted|meant)\s+(?:was|is))\b",

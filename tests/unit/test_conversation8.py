@@ -156,3 +156,36 @@ def test_stop_with_nothing_running_says_so(new_session, stop):
     r = s.handle(stop)
     assert r.kind == "info" and "Nothing is running" in r.text, r.text
     assert np.array_equal(s.current.trajectory.positions, before)
+
+
+# the same probe's chat-typed conversations (notes/probes8/convs8b.txt)
+
+@pytest.mark.parametrize("line", ["no like way up", "no i said way up"])
+def test_no_like_way_up_is_more_up_never_down(new_session, line):
+    """'no like way up' after 'move up' moved the path DOWN 10.5 cm: 'no' read as negating 'way up'."""
+    s = new_session()
+    start = _end(s)
+    assert s.handle("move up").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied", r.text
+    assert _shift(s, start)[2] > 0.08
+
+
+@pytest.mark.parametrize("ack", ["ya", "k thx", "kk", "yup", "ok stop there", "stop there thanks"])
+def test_chat_acknowledgements_change_nothing(new_session, ack):
+    s = new_session()
+    assert s.handle("closer to the cup").kind == "applied"
+    before = s.current.trajectory.positions.copy()
+    r = s.handle(ack)
+    assert r.kind == "info", r.text
+    assert np.array_equal(s.current.trajectory.positions, before)
+
+
+@pytest.mark.parametrize("line", ["u went the wrong way", "ur going the wrong way lol"])
+def test_wrong_way_typed_as_in_a_chat(new_session, line):
+    s = new_session()
+    start = _end(s)
+    assert s.handle("right").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied", r.text
+    assert _shift(s, start)[1] > 0.02  # left is +y on the demo scene: right was replaced by left
