@@ -148,13 +148,18 @@ def test_what_says_the_last_reply_again(new_session, huh):
     assert np.array_equal(s.current.trajectory.positions, before)
 
 
-@pytest.mark.parametrize("stop", ["stop", "ok stop", "STOP!", "wait"])
-def test_stop_with_nothing_running_says_so(new_session, stop):
+_STOPS = ["stop", "ok stop", "STOP!", "wait"]
+_ACKS = ["ya", "k thx", "kk", "yup", "ok stop there", "stop there thanks"]  # probe 8b, typed as in a chat
+
+
+@pytest.mark.parametrize("first, line, said", [("go up", s, "Nothing is running") for s in _STOPS]
+                         + [("closer to the cup", a, "Good") for a in _ACKS])
+def test_stops_and_acknowledgements_change_nothing(new_session, first, line, said):
     s = new_session()
-    assert s.handle("go up").kind == "applied"
+    assert s.handle(first).kind == "applied"
     before = s.current.trajectory.positions.copy()
-    r = s.handle(stop)
-    assert r.kind == "info" and "Nothing is running" in r.text, r.text
+    r = s.handle(line)
+    assert r.kind == "info" and said in r.text, r.text
     assert np.array_equal(s.current.trajectory.positions, before)
 
 
@@ -169,16 +174,6 @@ def test_no_like_way_up_is_more_up_never_down(new_session, line):
     r = s.handle(line)
     assert r.kind == "applied", r.text
     assert _shift(s, start)[2] > 0.08
-
-
-@pytest.mark.parametrize("ack", ["ya", "k thx", "kk", "yup", "ok stop there", "stop there thanks"])
-def test_chat_acknowledgements_change_nothing(new_session, ack):
-    s = new_session()
-    assert s.handle("closer to the cup").kind == "applied"
-    before = s.current.trajectory.positions.copy()
-    r = s.handle(ack)
-    assert r.kind == "info", r.text
-    assert np.array_equal(s.current.trajectory.positions, before)
 
 
 @pytest.mark.parametrize("line", ["u went the wrong way", "ur going the wrong way lol"])
