@@ -108,6 +108,55 @@ _OWNED = (r"(?:mouth|lips|face|chin|nose|cheek|plate|bowl|spoon|fork|cup|glass|h
 """What "her" / "him" own after "up to": "right up to her mouth" is a place, "it's up to her" a choice."""
 
 _IDIOMS: list[tuple[str, str | None, int]] = [
+    # safety8: a person as the object of a phrasal verb: "don't let me down now", "it won't let her down",
+    # "hold us up", "cheer him up": the particle is about the person, no way of the motion (it went UP)
+    (r"(?:let|lets|letting|get|gets|getting|got|put|puts|putting|back|backs|backing|cheer|cheers|cheered|cheering|"
+     r"butter|pick|picks|picked|picking|hold|holds|held|holding|keep|keeps|kept|keeping|talk|talked|talking|wind|winds|"
+     r"wound|winding|bring|brings|brought|bringing|wear|wears|wore|wearing|tie|tied|tying)\s+"
+     r"(?:me|us|him|her|them|you|everyone|everybody|anyone|people)\s+(?:up|down)(?!\s+(?:to|towards?|from|near|by|at|a\s+bit|"
+     r"a\s+little|lower|higher|closer|further|more)\b)", None, 0),
+    # safety8: "left" as the verb of leaving room ("it's left a lot of space by the cup", "you've left loads of
+    # room", "it left too much space next to the jug"): no side (it moved LEFT or RIGHT); the room is read after it
+    (r"left(?=\s+(?:(?:a|an|the|so|too|way|far|much|such|some|no|loads|lots|plenty|heaps|tons|masses|enough|more|"
+     r"a\s+lot|a\s+bit|a\s+little|of|big|huge|massive|large|wide|great|giant|ridiculous|silly|little|small|tiny|extra|"
+     r"generous|loads\s+of|lots\s+of|plenty\s+of|heaps\s+of|tons\s+of)\s+){1,4}"
+     r"(?:room|space|gap|margin|berth|clearance|distance|buffer|leeway|daylight)\b)", None, 0),
+    # safety8: the time the motion takes (a time-to-finish reader): less time, sooner, a shorter run time is
+    # faster; longer, more time is slower ("it should take less time to finish" went SLOWER: its "time to
+    # finish" read as the person's time to finish eating)
+    (r"(?:(?:take|takes|taking|took|taken|need|needs|needing|use|uses|using|spend|spends|spending)\s+"
+     r"(?:(?:a\s+(?:bit|lot|little|good\s+bit|touch|tad)|much|far|way|quite\s+a\s+bit|a\s+fair\s+bit)\s+)?"
+     r"(?:less|fewer)\s+(?:time|seconds|secs|minutes)|(?:in|within)\s+(?:(?:a\s+(?:bit|lot|little)|much|far|way)\s+)?"
+     r"less\s+time|(?:be\s+)?(?:done|over|finished|there|through)\s+(?:(?:a\s+(?:bit|lot|little|touch|tad)|much|way)\s+)?"
+     r"(?:sooner|earlier)|(?:finish|finishes|finishing|end|ends|ending|arrive|arrives|arriving|get\s+there|gets\s+there|"
+     r"complete|completes|wrap\s+up|wraps\s+up)\s+(?:(?:a\s+(?:bit|lot|little|touch|tad)|much|way)\s+)?(?:sooner|earlier)|"
+     r"(?:shorter|less|lower|reduced?|cut|cuts|cutting|trim|shave|shaves)\s+(?:the\s+|its\s+|our\s+)?"
+     r"(?:overall\s+|total\s+)?(?:cycle|run|running|travel|execution|motion|movement|total|overall)\s+time)", SPEED, +1),
+    (r"(?:take|takes|taking|took|taken|need|needs|spend|spends|use|uses)\s+"
+     r"(?:(?:a\s+(?:bit|lot|little|good\s+bit|touch|tad|fair\s+bit)|much|slightly|way|far|somewhat|quite\s+a\s+bit)\s+)?"
+     r"(?:longer|more\s+time)(?!\s+than\b)", SPEED, -1),
+    (r"(?:cycle|run|running|travel|execution|total|overall)\s+time\s+(?:is|'s|seems|feels|was)\s+"
+     r"(?:(?:way|far|much|a\s+bit|a\s+little|still|really|just)\s+)?(?:too\s+(?:long|high)|(?:so\s+|really\s+)?long)", SPEED, +1),
+    # safety8: said to be more or less of a slow or a hasty manner, the comparison is the way: "make it more
+    # sluggish" is slower, "less sluggish" faster (its fixed complaint read "sluggish" as faster alone)
+    (r"(?<!\bit's\s)(?<!\bit\sis\s)(?<!\bit\swas\s)(?<!\bit\sgets\s)(?<!\bit\sseems\s)(?<!\bit\sfeels\s)(?<!\bit\slooks\s)"
+     r"more\s+(?:sluggish|leisurely|unhurried|relaxed|sedate|lazy|sleepy|languid|laid[\s-]+back|poky|stately|measured)",
+     SPEED, -1),
+    (r"less\s+(?:sluggish|sleepy|lazy|poky|sedate|languid|leisurely|laid[\s-]+back|plodding|slow\s*-?\s*moving)", SPEED, +1),
+    (r"(?<!\bit's\s)(?<!\bit\sis\s)(?<!\bit\swas\s)(?<!\bit\sgets\s)(?<!\bit\sseems\s)(?<!\bit\sfeels\s)(?<!\bit\slooks\s)"
+     r"more\s+(?:rushed|hasty|hurried|frantic|urgent|frenetic|brisk|sprightly|zippy|snappy|nippy|lively|energetic)", SPEED, +1),
+    (r"less\s+(?:rushed|hasty|hurried|frantic|frenetic|manic|jumpy|twitchy|aggressive|rushy)", SPEED, -1),
+    # safety8: the room said as too much with "such" or "so much": "don't give the toast rack such a wide berth",
+    # "stop giving the cup such a wide berth" (it went FURTHER): the size given is the problem, whatever frames it
+    (r"(?:such\s+an?|so\s+much|that\s+much)\s+(?:(?:wide|big|huge|large|massive|generous|enormous|giant)\s+)?"
+     r"(?:room|space|gap|margin|berth|clearance|distance|buffer|leeway|daylight)", DISTANCE, -1),
+    # safety8: a slow or a hurrying verb ending the clause: "speed along", "hurry along" (with "lighten up"
+    # before it the line read only the calming verb: SLOWER)
+    (r"(?:speed|speeds|speeding|hurry|hurries|hurrying|zip|zips|zipping|bustle|scoot|whizz)\s+(?:it\s+|things\s+)?along"
+     r"(?=\s*(?:[,.;!?]|$|(?:now|please|pls|then|a\s+bit|a\s+little|more|already|will\s+you|would\s+you)\b))", SPEED, +1),
+    (r"(?:it'?s|it\s+is|is|it\s+keeps|keeps)\s+dragging(?!\s+(?:on|along|across|over|against|through|its)\s+(?:the\s+)?"
+     r"(?:table|floor|surface|ground|desk|bench|feet|heels))(?=\s*(?:[,.;!?]|$|(?:a\s+bit|a\s+lot|so|again|badly|today)\b))",
+     SPEED, +1),
     # near misses by part of speech, claimed first so no direction reads their words:
     # - a side word between a possessive and a noun is an adjective of the speaker's world: "my upper back
     #   aches", "her right knee is bad", "my left hand is full" (they moved the path up, down, left); "to my
@@ -1090,6 +1139,18 @@ _GIVEN_STATE = re.compile(
     rf"\b(?:it|{_MOTION_SUBJECT})\s+(?:(?:always|still|really|just|even|usually|often|\w+ly)\s+)?"
     r"(?:gives|gave|(?:'s|is|was|keeps)\s+giving|leaves|left|(?:'s|is|was)\s+leaving|allows|allowed|(?:'s|is|was)\s+allowing)\b(?!\s+(?:me|us|him|her|them|you|everyone)\b)"
 )
+_GIVEN_ROOM = re.compile(
+    r"\b(?:it|you)(?:'s|'re|'ve|\s+(?:has|have|is|are|was|were|keeps|kept))\s+(?:(?:always|still|really|just|even|\w+ly)\s+)?"
+    r"(?:giving|given|leaving|left|allowing|allowed)\b(?!\s+(?:me|us|him|her|them|you|everyone|it)\b)"
+)
+"""safety8: `_GIVEN_STATE` with the verb's "'s" or "has" joined to the subject, for room only ("it's giving the cup
+a wide berth", "it's left a lot of space by the cup", "you've left loads of room"): that regex needs a space after
+"it", so these read as the wish for room (FURTHER)."""
+_NEEDLESS = re.compile(
+    r"\b(?:for\s+no\s+(?:good\s+|real\s+|apparent\s+)?reason|no\s+need(?!\s+to\s+(?:go|get|move|be|stay|keep))|needless(?:ly)?|"
+    r"unnecessar(?:y|ily)|pointless(?:ly)?|overkill|without\s+(?:any\s+)?(?:need|reason)|over\s+the\s+top|excessive(?:ly)?)\b")
+"""safety8: a line saying the room the arm gives now is needless ("it's giving the cup a wide berth for no
+reason"): the room is the problem, so less of it is asked for (it moved FURTHER)."""
 """The arm as the subject of a verb of giving or leaving room, in the present or the past ("it gives the
 jug a wide berth", "the arm left loads of room"): what it does, not what is asked."""
 _GIVEN_DEGREE = re.compile(r"(?:too|so|way|far|much|not|hardly|barely|nowhere|less|more)\b")
@@ -1636,6 +1697,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     gerunds = {m.span() for m in _GERUND_DESCRIPTION.finditer(text)}
     complaints += sorted(gerunds)
     given_state = list(_GIVEN_STATE.finditer(text))
+    given_room = list(_GIVEN_ROOM.finditer(text))
     exclaimed = [m.span("word") for m in _EXCLAMATIVE.finditer(text)]
     liked = bool(exclaimed) and _LIKED.search(text) is not None
     sarcastic = _SARCASM.search(text)
@@ -1701,9 +1763,14 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         if weak and axis == DISTANCE and not _MOTION_VERB.search(clause_texts.get(c, "")):
             continue
         flipped = False
-        if not _GIVEN_DEGREE.match(text[start:end]) and any(
+        if not _GIVEN_DEGREE.match(text[start:end]) and not (axis == DISTANCE and side < 0 and fixed) and any(
                 m.end() <= start and clause[m.start()] == c and len(text[m.end():start].split()) <= NEGATION_WINDOW_WORDS
-                for m in given_state):
+                for m in (*given_state, *(given_room if axis == DISTANCE else ()))):
+            if axis == DISTANCE and text[start:end] in _PLACE_WORDS:
+                continue  # safety8: "it left too much space next to the jug": "next to" is where, no way
+            if axis == DISTANCE and side > 0 and _NEEDLESS.search(text):
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+                continue  # safety8: the room given is needless (`_NEEDLESS`): closer
             # "it gives the cup a wide berth", "the arm leaves loads of room by the bowl": the idiom of a request said
             # of what the arm does now is the state, wanted or not; the words cannot tell, so it asks (it moved FURTHER)
             hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
@@ -1726,7 +1793,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 n_end <= start and clause[n_start] == c and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS
                 and _NEGATED_ORDER.search(text[:n_end]) and _NEGATED_ORDER.search(text[:n_end]).end() == n_end
                 and not re.match(r"\s*be\b", text[n_end:start]) for n_start, n_end in (*negations, *soft)) \
-                and not re.match(r"(?:too|way\s+too|far\s+too|so|that)\s", text[start:end]) and not _CONTACT.search(text[start:end]):
+                and not re.match(r"(?:too|way\s+too|far\s+too|so|that|such)\s", text[start:end]) and not _CONTACT.search(text[start:end]):
             # a negated order holding an idiom ("don't hurry it along", "never give the bowl a wide
             # berth"): the idiom keeps its way inside, so the line asks (both were done as said)
             hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
