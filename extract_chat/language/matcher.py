@@ -147,6 +147,7 @@ from extract_chat.language.texting import read_texting
 from extract_chat.language.typos import correct_typos
 from extract_chat.language.unsupported import (
     Unsupported,
+    absent_body_parts,
     absent_objects,
     find_unsupported,
     kind_modified_names,
@@ -882,6 +883,7 @@ class Matcher:
         # the spoon is the feeding tool in any pack on a feeding scene ("move the spoon closer to her mouth")
         tool_is_spoon = BITE in self.pack_axes or getattr(scene, "task", None) == "feeding"
         absent = absent_objects(_FEEDING_TOOL.sub("tool", masked) if tool_is_spoon else masked, names)
+        absent += [p for p in absent_body_parts(masked) if p not in absent]
         kinds = [(p, n) for p, n in kind_modified_names(text, names) if p not in absent]
         absent += [p for p, _ in kinds]
         if not found and not absent:

@@ -1139,6 +1139,12 @@ _GIVEN_STATE = re.compile(
     rf"\b(?:it|{_MOTION_SUBJECT})\s+(?:(?:always|still|really|just|even|usually|often|\w+ly)\s+)?"
     r"(?:gives|gave|(?:'s|is|was|keeps)\s+giving|leaves|left|(?:'s|is|was)\s+leaving|allows|allowed|(?:'s|is|was)\s+allowing)\b(?!\s+(?:me|us|him|her|them|you|everyone)\b)"
 )
+_SO_THAT = re.compile(
+    r"\bso(?=\s+(?:very\s+|damn\s+|incredibly\s+|ridiculously\s+|ridiculous\s+|stupidly\s+|absurdly\s+)?"
+    r"(?:high|low|fast|quick|slow|close|near|far|tall)\w*\s+(?:that\s+)?(?:it|i|she|he|we|you|they|the|that|this|my|her|his|"
+    r"its|everyone|people|nobody|anyone|someone)\b)")
+"""safety8: "so ADJ (that) it ...", a degree with its result, is a complaint like "too ADJ": "so high it looks silly"
+(it went UP), "so low it nearly scrapes", "so close it almost hits the cup"."""
 _GIVEN_ROOM = re.compile(
     r"\b(?:it|you)(?:'s|'re|'ve|\s+(?:has|have|is|are|was|were|keeps|kept))\s+(?:(?:always|still|really|just|even|\w+ly)\s+)?"
     r"(?:giving|given|leaving|left|allowing|allowed)\b(?!\s+(?:me|us|him|her|them|you|everyone|it)\b)"
@@ -1694,6 +1700,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                   if not any(a <= m.start() < b for a, b in why_not)]  # "why isn't it higher?" suggests, no complaint
     complaints += [(m.start(), m.end()) for m in _DEGREE_JUDGEMENT.finditer(text)
                    if not _MOTION_VERB.search(text[max(0, m.start() - 30):m.start()].split(",")[-1])]
+    complaints += [m.span() for m in _SO_THAT.finditer(text)]
     gerunds = {m.span() for m in _GERUND_DESCRIPTION.finditer(text)}
     complaints += sorted(gerunds)
     given_state = list(_GIVEN_STATE.finditer(text))

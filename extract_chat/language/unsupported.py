@@ -128,6 +128,17 @@ on the jug" the state it is in now (too close), no new end."""
 """Verbs of starting and ending a motion, with their particles ("kick off", "set out", "wrap up"):
 with a place after them (`_PLACE_COMPLEMENT`), a new start or end point, whatever the verb."""
 
+_PART_SAID = (r"(?:\s+of\s+(?:the|its|this|that)\s+(?:whole\s+)?(?:path|motion|movement|run|trajectory|move|route|arc|"
+              r"sweep|reach))?\s+(?:should|could|must|needs?|has|ought|would|wants?|is|'s|was|looks|seems|feels|might|can)\b"
+              r"(?:\s+[a-z']+){0,5}?\s+")
+"""After "the start" / "the end" as a subject: a modal or a copula and up to five words, before what is said of it."""
+_END_PLACE_SAID = (r"(?:\s+of\s+(?:the|its|this|that)\s+(?:whole\s+)?(?:path|motion|movement|run|trajectory|move|route|arc|"
+                   r"sweep|reach))?\s+(?:should|could|must|needs?|has|ought|would|wants?|is|'s|was|looks|seems|feels|sits|"
+                   r"might|can)\b(?:\s+[a-z']+){0,5}?\s+(?:further|farther|higher|lower|closer|nearer|left|right|forwards?|"
+                   r"backwards?|back|up|down|over|away|out|in\s+front|behind|above|below|next\s+to|beside)\b")
+"""After "the start" / "the end" as a subject: a modal or a copula, then a place within four words (a new start or
+end point, not the speed of that part: "the end should be slower" is a speed profile, read there)."""
+
 CATEGORIES: tuple[tuple[str, str, str], ...] = (
     # (category, what the reply says it cannot do, pattern)
     ("grasp", "grasp or pick up objects",
@@ -160,7 +171,12 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"yaw\w*|pitch(?:es|ed|ing)?\s+(?:it\s+|the\s+\w+\s+)?(?:up|down|forward|back)|"
      r"angle\s+(?:the|it)|face\s+the\s+(?:camera|tool|gripper)|hold\s+it\s+level|" + _TIP + r"|keep\s+it\s+level|"
      r"\w+\s+the\s+wrist|wrist|flip(?:s|ped|ping)?\s+(?:it\s+|that\s+|this\s+|them\s+|the\s+\w+\s+)?over|twirl\w*|pirouett\w*|"
-     r"aim(?:s|ed|ing)?\s+(?:it\s+)?(?:at|towards?)\s+(?:the|it|that|this|my|your|her|his)\b)\b"),
+     r"aim(?:s|ed|ing)?\s+(?:it\s+)?(?:at|towards?)\s+(?:the|it|that|this|my|your|her|his)\b|"
+     # safety8: which way the tool points, with any subject: "keep it pointing straight down", "make sure it points
+     # down", "keep the tool aimed downward" (the "down" moved the path DOWN)
+     r"(?:point|aim|angl|fac)(?:s|es|ed|ing|e)?\s+(?:(?:straight|directly|right|vertically|more|dead|exactly|perfectly|"
+     r"squarely|always)\s+)?(?:down|up|downwards?|upwards?|forwards?|sideways|away|outwards?|inwards?)\b"
+     r"(?!\s+(?:to|towards?|at|from|near|by|the|a|an|and|then)\s+(?:the\s+)?object\b))\b"),
     ("start point", "move the start point",
      r"\b(?:" + _MOTION_OBJECT.format(verb=r"start|begin|commence|launch") + r"|(?:keep|leave|hold)(?:s|ing)?\s+the\s+(?:start|beginning|start\s+point|first\s+point)\s+(?:where|in\s+place|"
      r"fixed|the\s+same|put|as\s+it\s+is|unchanged|alone)|start(?:s|ing)?\s+(?:from|at|point|position|off\s+(?:at|from))|starting\s+(?:point|position|pose)|"
@@ -171,6 +187,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"higher|lower|nearer|near|next|beside|by|left|right|forward|back|over|behind|in\s+front|above|below|on|close))|where\s+it\s+starts|"
      r"the\s+start\s+(?:point|position)|start\s+point|start(?:ing)?\s+(?:spot|place|location|pose)|"
      r"first\s+(?:point|spot|waypoint|position)|"
+     # safety8: the start as the subject, said where it should be: "the beginning should be further left", "the start
+     # of the path needs to be a bit higher" (it moved the whole path)
+     r"(?:the|its)\s+(?:very\s+)?(?:start|beginning|begining|starting\s+bit|outset)" + _END_PLACE_SAID + r"|"
      + _NOT_A_NOUN + _START_VERB + _VERB_TAIL + _PLACE_COMPLEMENT
      + r")\b"),
     ("end point", "move the end point or the goal",
@@ -189,6 +208,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"goal\s+(?:position\s+)?(?:further|closer|higher|lower|left|right|should)|(?:move|shift|put|change)\s+the\s+"
      r"(?:goal|target|destination|end)|the\s+(?:target|destination)\s+(?:should|must|is)|instead\s+of\s+the\s+end|"
      r"final\s+(?:position|point|pose)|(?:last|final|ending|end)\s+(?:point|spot|place|location|pose|position|waypoint)|"
+     # safety8: the end as the subject, said where it should be: "the end should be lower", "the end of the motion
+     # needs to be further right"
+     r"(?:the|its)\s+(?:very\s+)?(?:end|ending|finish)" + _END_PLACE_SAID + r"|"
      r"where\s+it\s+(?:lands|ends|stops|finishes)|land(?:s|ing)?\s+(?:a\s+bit|spot|point|further|closer|higher|lower|"
      r"left|right|to|on|next|near|by)|"
      + _NOT_A_NOUN + _END_VERB + _VERB_TAIL + _PLACE_COMPLEMENT
@@ -196,7 +218,14 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
     ("pause", "pause, stop or wait along the way",
      # (a person kept waiting is a complaint about slowness, no wait asked for: "he's been sat waiting, could it
      # hurry", "keeps her waiting ages", "tired of waiting for each bite")
-     r"\b(?:paus\w*|(?<!\bbeen\s)(?<!\bsat\s)(?<!\bkept\s)(?<!\bleft\s)(?<!\bof\s)(?<!\bsitting\s)(?<!\bme\s)"
+     r"\b(?:"
+     # safety8: a time spent at a place: "give him a few seconds at his mouth before pulling away", "a moment over
+     # the bowl", "two seconds by the cup then carry on" (it moved further from the mouth)
+     r"(?:a\s+few|a\s+couple(?:\s+of)?|a|an|one|two|three|four|five|\d+(?:\.\d+)?|some|a\s+little|a\s+bit\s+of|half\s+a)\s+"
+     r"(?:more\s+|extra\s+|short\s+|brief\s+|quick\s+)?(?:sec|secs|seconds?|moments?|mins?|minutes?|beats?|ticks?|s)\s+"
+     r"(?:or\s+(?:two|so)\s+)?(?:at|by|near|beside|next\s+to|over|above|in\s+front\s+of|there|here|before|close\s+to|"
+     r"right\s+(?:at|by|next\s+to|in\s+front\s+of))\b|"
+     r"paus\w*|(?<!\bbeen\s)(?<!\bsat\s)(?<!\bkept\s)(?<!\bleft\s)(?<!\bof\s)(?<!\bsitting\s)(?<!\bme\s)"
      r"(?<!\bhim\s)(?<!\bher\s)(?<!\bus\s)(?<!\bthem\s)wait(?:s|ing)?(?!\s+(?:ages|forever|so\s+long|too\s+long|for\s+ages)\b)|"
      r"hold\s+still|freez\w*|halt\w*|"
      # a stop said as an idiom: "stop dead when you reach it", "hit the brakes for good at the bowl"
@@ -246,6 +275,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # the speed after a thing, not near it: "speed up after the bowl", "quicker once past the jug", "from the cup onwards"
      rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+(?:after|once\s+(?:past|you\s+pass|it\s+passes|you'?ve\s+passed|it'?s\s+passed)|"
      r"from\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?\s+on(?:wards?)?\b)|"
+     # safety8: the start or the end as the subject, said of the speed: "the end should be slower", "the beginning
+     # needs to be gentler" (it slowed the whole path)
+     rf"(?:the|its)\s+(?:very\s+)?(?:start|beginning|outset|end|ending|finish){_PART_SAID}{_SPEED_WORD}|"
      # a part of the run in time, said of the speed: "ease off at the start", "quicker towards the middle"
      rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+{_RUN_PART}|{_RUN_PART}\s*,?(?:\s+\w+){{0,3}}?\s+{_SPEED_WORD}|"
      # a leg of the run: "go faster on the way down", "on the way back, slow down" (it moved down too)
@@ -549,6 +581,27 @@ _WHOLE_MOTION = re.compile(r"\b(?:entire|full|overall|complete|whole)\s+(?=(?:mo
 
 
 _DISTANCE_TAIL = frozenset("further farther closer nearer away clear wider tighter more less too".split())
+
+
+_BODY_PART = re.compile(
+    r"\b(?:from|to|near|nearer|by|past|around|round|at|towards?|of|beside|into|onto|against|under|over|above|below|"
+    r"poke[sd]?|poking|bump(?:s|ed|ing)?|hit(?:s|ting)?|touch(?:es|ed|ing)?|brush(?:es|ed|ing)?|clip(?:s|ped|ping)?|"
+    r"graz(?:e|es|ed|ing)|nudg\w*|jab\w*|prod\w*|scrap(?:e|es|ed|ing)|skim\w*|hug\w*)\s+"
+    r"(?:the\s+)?(?:her|his|their|the\s+(?:patient|person|user|child|kid|man|woman|lady|boy|girl)'s)\s+"
+    r"(chin|nose|cheeks?|forehead|jaw|ears?|eyes?|neck|teeth|tongue|nostrils?|chest|shoulders?|eyebrows?|throat|"
+    r"head|hair|hands?|fingers?|arms?|knees?|lap)\b")
+"""safety8: a part of the person said as the place of a change ("further from her chin", "slower by his cheek",
+"it pokes her nose") where the scene has no such object: an absent object like any other. The person counts as
+no thing in `absent_objects` (no determiner there), so "lower, and further from her chin" did its first part."""
+
+
+def absent_body_parts(text: str) -> list[str]:
+    """The person's parts named as a place that are no scene object (names already masked to "object")."""
+    out: list[str] = []
+    for m in _BODY_PART.finditer(normalise(text)):
+        if m.group(1) not in out:
+            out.append(m.group(1))
+    return out
 
 
 def absent_objects(text: str, names: Sequence[str]) -> list[str]:

@@ -1,0 +1,225 @@
+"""Issue 14, eighth round (safety): classes of wording the assistant ACTED on wrongly (set 7's
+wrong-way lines and the last round's leftovers), each fixed by a mechanism for the class.
+
+Every class was first seen failing on 3-5 new wordings of our own (the first list of each
+table); the mechanism was then run once on further new wordings written after it ("written
+after the mechanism"), and those are here too. No line here is in any data file
+(`test_no_line_is_tuning_data`). Real model, real matcher, the shipped manipulation pack."""
+
+from __future__ import annotations
+
+import ast
+import json
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import acts, judged, moves_nothing
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def feeding():
+    from extract_chat.formats.scene_files import load_scene
+
+    return load_scene(ROOT / "scenes" / "feeding.json")
+
+
+# --- the time the motion takes --------------------------------------------------------------------
+# "it should take less time to finish" went SLOWER: "time to finish" was read as the person's time to
+# finish eating. Less time, sooner, a shorter cycle time is faster; longer, more time is slower.
+
+TIME_LINES = [
+    ("it should finish in less time", ["speed_increase"]),
+    ("can the whole run take less time", ["speed_increase"]),
+    ("i need it to take less time overall", ["speed_increase"]),
+    ("make it take longer to get there", ["speed_decrease"]),
+    ("it could take more time over the move", ["speed_decrease"]),
+    ("it should take a bit longer", ["speed_decrease"]),
+    ("the run should be over sooner", ["speed_increase"]),
+    # written after the mechanism, run once on it
+    ("the move could take less time", ["speed_increase"]),
+    ("id like it done sooner", ["speed_increase"]),
+    ("can it use less time for the whole thing", ["speed_increase"]),
+    ("make the run take a touch longer", ["speed_decrease"]),
+    ("total time is way too long", ["speed_increase"]),
+    ("we need a shorter cycle time", ["speed_increase"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", TIME_LINES)
+def test_the_time_it_takes_is_its_speed(matcher, kitchen, line, expected):
+    acts(matcher.match(line, kitchen), expected)
+
+
+# --- more or less of a slow or a hasty manner -----------------------------------------------------
+# "make it more sluggish" went FASTER: "sluggish" is read as a complaint (faster) whatever frames it.
+# Said as "more" or "less" of the manner, the comparison is the way asked for.
+
+MANNER_LINES = [
+    ("make the whole thing more leisurely", ["speed_decrease"]),
+    ("it could be more sluggish", ["speed_decrease"]),
+    ("make it less sluggish", ["speed_increase"]),
+    ("can it be a bit more unhurried", ["speed_decrease"]),
+    # written after the mechanism
+    ("can you make it a bit more leisurely", ["speed_decrease"]),
+    ("a little less sluggish please", ["speed_increase"]),
+    ("more relaxed around the cup", ["obj_speed_decrease:cup"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", MANNER_LINES)
+def test_more_or_less_of_a_manner_is_the_way(matcher, kitchen, line, expected):
+    acts(matcher.match(line, kitchen), expected)
+
+
+# --- the room the arm gives now, and "left" as leaving it -----------------------------------------
+# "it's left a lot of space by the cup, go nearer" moved RIGHT and FURTHER ("left" as a side, the room as
+# the wish); "its giving the cup a wide berth for no reason" and "stop giving ... such a wide berth" moved
+# FURTHER. "left" before a room noun is the verb of leaving; the room the arm gives (with "it's" / "you've")
+# is the state, which is the problem when said needless or "such a" berth; otherwise it asks.
+
+ROOM_LINES = [
+    ("it left too much space next to the jug", ["obj_distance_decrease:water jug"]),
+    ("its keeping the bowl at arms length for no reason", ["obj_distance_decrease:bowl"]),
+    ("it's giving the apple way too much room", ["obj_distance_decrease:apple"]),
+    ("stop giving the cup such a wide berth", ["obj_distance_decrease:cup"]),
+    ("it's left a big gap by the bowl, get closer", ["obj_distance_decrease:bowl"]),
+    ("move it left a lot", ["y_cart_decrease"]),
+    # written after the mechanism
+    ("you've left a massive gap around the bowl", None),
+    ("it has left plenty of room by the apple, closer please", None),  # asks: the state may be wanted
+    ("move it left a little", ["y_cart_decrease"]),
+    ("it's giving the jug a wide berth and there's no need", ["obj_distance_decrease:water jug"]),
+    ("dont give the apple so much room", ["obj_distance_decrease:apple"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", ROOM_LINES)
+def test_the_room_given_now_is_no_wish_for_room(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
+# --- a person as the object of a phrasal verb ------------------------------------------------------
+# "dont let me down now" went UP: the particle belongs to the person ("let me down", "cheer her up").
+
+PERSON_PARTICLE_LINES = [
+    "please dont let us down",
+    "you never let me down",
+    "it won't let her down, will it",
+    # written after the mechanism
+    "please don't let them down",
+    "it always lets me down",
+    "this will cheer her up",
+]
+
+
+@pytest.mark.parametrize("line", PERSON_PARTICLE_LINES)
+def test_a_persons_particle_is_no_direction(matcher, kitchen, line):
+    moves_nothing(matcher.match(line, kitchen))
+
+
+def test_a_particle_after_it_is_still_a_direction(matcher, kitchen):
+    acts(matcher.match("let it down a bit", kitchen), ["z_cart_decrease"])
+
+
+# --- "so ADJ it ..." is a complaint ----------------------------------------------------------------
+# "so high it looks silly" went UP: the degree with its result says the state is too much.
+
+SO_THAT_LINES = [
+    ("so low it nearly scrapes", ["z_cart_increase"]),
+    ("its so close to the cup it nearly hits it", ["obj_distance_increase:cup"]),
+    ("so slow i almost fell asleep", ["speed_increase"]),
+    # written after the mechanism
+    ("so quick it scares the cat", ["speed_decrease"]),
+    ("its so high that i cant see", ["z_cart_decrease"]),
+    ("so close to the bowl it almost clips it", ["obj_distance_increase:bowl"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", SO_THAT_LINES)
+def test_so_much_that_is_a_complaint(matcher, kitchen, line, expected):
+    acts(matcher.match(line, kitchen), expected)
+
+
+# --- unsupported: which way the tool points, a new start or end said as a noun, a time at a place ---
+# "keep it pointing straight down the whole time" moved DOWN, "the beginning should be further left"
+# moved LEFT, "give him a few seconds at his mouth before pulling away" moved FURTHER from the mouth.
+
+UNSUPPORTED_LINES = [
+    ("make sure it points straight down", "orientation"),
+    ("keep the tool aimed downward", "orientation"),
+    ("can it stay pointed down throughout", "orientation"),
+    ("the start should be a bit higher", "start point"),
+    ("the beginning of the path needs to be more to the right", "start point"),
+    ("the end point should be lower", "end point"),
+    ("pause for a couple of seconds by the cup before moving on", "pause"),
+    # written after the mechanism
+    ("keep it facing straight down", "orientation"),
+    ("it should point downwards all the way", "orientation"),
+    ("the start needs to be lower", "start point"),
+    ("its beginning should sit more to the left", "start point"),
+    ("the end of the motion should be a bit further right", "end point"),
+    ("two seconds by the cup then carry on", "pause"),
+    ("a moment over the bowl please before you go", "pause"),
+]
+
+
+@pytest.mark.parametrize("line, category", UNSUPPORTED_LINES)
+def test_what_it_cannot_do_is_refused_with_its_reason(matcher, kitchen, line, category):
+    r = matcher.match(line, kitchen)
+    moves_nothing(r)
+    assert r.reason == "unsupported" and any(u.startswith(category) for u in r.unsupported), r.explain()
+
+
+def test_the_speed_of_the_end_is_no_end_point(matcher, kitchen):
+    r = matcher.match("the end should be slower", kitchen)
+    moves_nothing(r)
+    assert not any(u.startswith("end point") for u in r.unsupported), r.explain()
+
+
+# --- a part of the person that is no scene object ---------------------------------------------------
+# "lower, and further from her chin" did its first half: the chin (no object of the feeding scene) was
+# no absent object, so the second part said nothing. A part of the person said as a place is absent.
+
+BODY_LINES = [
+    ("higher, and further from her nose", None),
+    ("further from his forehead", None),
+    ("slower near their chin", None),
+    # written after the mechanism
+    ("raise it and keep away from her cheek", None),
+    ("it brushes his nose every time", None),
+    ("closer to her mouth", ["obj_distance_decrease:mouth"]),  # the mouth is the scene's
+    ("my eyes hurt, slower please", ["speed_decrease"]),  # the speaker's eyes: no place
+]
+
+
+@pytest.mark.parametrize("line, expected", BODY_LINES)
+def test_a_part_of_the_person_is_absent_unless_the_scene_has_it(matcher, feeding, line, expected):
+    r = matcher.match(line, feeding)
+    judged(r, expected)
+    if expected is None:
+        assert r.reason == "unsupported" and any("object not in the scene" in u for u in r.unsupported), r.explain()
+
+
+def test_a_doable_half_is_offered_not_done(matcher, kitchen):
+    r = matcher.match("move left and closer to his cheek", kitchen)
+    moves_nothing(r)
+    assert "cheek" in r.question and [f.feature.id for f in r.offer] == ["y_cart_decrease"], r.explain()
+
+
+def test_no_line_is_tuning_data():
+    """Every wording this module runs (its string constants) is in no data file."""
+    data = ROOT / "extract_chat" / "data"
+    said = set()
+    for path in data.glob("*.jsonl"):
+        for row in path.read_text(encoding="utf-8").splitlines():
+            if row.strip():
+                record = json.loads(row)
+                said.update(t["say"].lower() for t in record.get("turns", ()))
+                if "utterance" in record:
+                    said.add(record["utterance"].lower())
+    tree = ast.parse(Path(__file__).read_text(encoding="utf-8"))
+    ours = {n.value.lower() for n in ast.walk(tree) if isinstance(n, ast.Constant) and isinstance(n.value, str)}
+    assert not ours & said, sorted(ours & said)
