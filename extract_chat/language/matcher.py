@@ -143,6 +143,7 @@ from extract_chat.language.scope import (
     looks_like_chitchat,
 )
 from extract_chat.language.speech_acts import is_description, is_question, strip_opener, strip_tag
+from extract_chat.language.speed_talk import speed_aside, speed_idiom_spans
 from extract_chat.language.texting import read_texting
 from extract_chat.language.typos import correct_typos
 from extract_chat.language.unsupported import (
@@ -676,6 +677,7 @@ class Matcher:
           "slower" and "near the table", and moved the path DOWN)."""
         if result.needs_clarification or not result.features:
             return result
+        result = _measure_is_no_place(text, result)
         speeds = [f for f in result.features if f.feature.object is None and "speed" in f.feature.template.id]
         if not speeds:
             return result
@@ -884,6 +886,9 @@ class Matcher:
         absent = absent_objects(_FEEDING_TOOL.sub("tool", masked) if tool_is_spoon else masked, names)
         kinds = [(p, n) for p, n in kind_modified_names(text, names) if p not in absent]
         absent += [p for p, _ in kinds]
+        if not found and not absent:
+            return None
+        found, absent = _outside_speed_idioms(found, absent, searched)
         if not found and not absent:
             return None
         named = named_objects(text, names)
@@ -1095,7 +1100,8 @@ class Matcher:
         if repeated is not None:
             return repeated
         for part in parts:
-            if _ELLIPSIS.search(part.lower()) or (part not in directed and _LINE_PRONOUN.search(part.lower())):
+            if _ELLIPSIS.search(part.lower()) or (part not in directed and _LINE_PRONOUN.search(part.lower())
+                                                  and not speed_aside(part)):
                 # "higher, and the same near the cup", "slower near the cup and further from it" with two
                 # objects named: what the part refers to is another part's change or an object it cannot
                 # tell; doing the rest would be half the line
@@ -2198,6 +2204,47 @@ def _outside_idioms(found: list, masked: str) -> list:
              if h.fixed and h.start >= 0 and h.axis in (SPEED, VERTICAL)]
     return [u for u in found if u.category not in _IDIOM_CAN_HOLD
             or not any(a <= u.start < b for a, b in spans)]
+
+
+def _measure_is_no_place(text: str, result: MatchResult) -> MatchResult:
+    """A speed near an object whose name the line says only as a measure of something else ("I
+    could make a cup of tea in the time this takes": a cup of tea, not the scene's cup): the
+    speed of the whole motion, same way, when the pack has it; the note says why."""
+    swapped = []
+    for fm in result.features:
+        obj = fm.feature.object
+        if obj is None or "speed" not in fm.feature.template.id:
+            swapped.append(fm)
+            continue
+        name = re.escape(obj.name.lower())
+        said = list(compiled(rf"\b{name}s?\b").finditer(text.lower()))
+        measures = [m for m in said if compiled(r"\b(?:a|an|one|another|my|your|his|her|our|their)\s+(?:\w+\s+)?$")
+                    .search(text.lower(), 0, m.start()) and compiled(r"\s+of\s+(?!(?:it|the|that|this|them)\b)[a-z]")
+                    .match(text.lower(), m.end())]
+        side = _side(fm.feature)
+        whole = next((c for c in result.candidates if c.feature.object is None and "speed" in c.feature.template.id
+                      and _side(c.feature) == side), None)
+        if not said or len(measures) != len(said) or whole is None:
+            swapped.append(fm)
+            continue
+        swapped.append(replace(fm, feature=whole.feature, confidence=whole.score, phrase=whole.phrase))
+        result = replace(result, notes=(*result.notes, f"'{said[0].group(0)} of ...' is a measure of something "
+                                                       f"else, not the scene's {obj.name}: {whole.feature.id}"))
+    return replace(result, features=tuple(swapped))
+
+
+def _outside_speed_idioms(found: list, absent: list[str], searched: str) -> tuple[list, list[str]]:
+    """The unsupported parts and absent things that are not words of an everyday speed idiom
+    (`speed_talk`): "I've aged a year waiting" asks for no wait, "ease off the throttle" names no
+    throttle, "never mind the careful stuff" no careful stuff."""
+    low = " ".join(searched.lower().replace("\u2019", "'").split())
+    spans = speed_idiom_spans(low)
+    if not spans:
+        return found, absent
+    inside = lambda at: any(a <= at < b for a, b in spans)  # noqa: E731
+    kept = [u for u in found if not (len(low) == len(searched) and inside(u.start))]
+    there = [a for a in absent if not all(inside(m.start()) for m in compiled(rf"\b{re.escape(a)}\b").finditer(low))]
+    return kept, there
 
 
 _NEGATED_START = re.compile(r"^(?:but|though|although|yet|just|only|mind\s+you|and|so)?\s*,?\s*(?:not|don'?t|never|neither)\b")

@@ -30,6 +30,7 @@ from dataclasses import dataclass, replace
 
 from extract_chat.language.patterns import compiled
 from extract_chat.language.politeness import POLITE_IF
+from extract_chat.language.speed_talk import speed_idioms
 
 VERTICAL, LATERAL, DEPTH, DISTANCE, SPEED = "vertical", "lateral", "depth", "distance", "speed"
 BITE = "bite"
@@ -858,6 +859,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      rf"less\s+(?:(?:food|of\s+it|please)\s+)?(?:{_ON_THE_SPOON})",
      BITE, -1, False),
 ]
+# everyday speed talk (`speed_talk`, one data file): claimed before every other word, so an idiom's words are
+# no height, object or distance ("the cycle time needs to come down", "ease off the throttle", "I'm afraid of it")
+_IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]
 _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis, side in _IDIOMS] + [
     (re.compile(rf"\b(?:{p})\b"), axis, side, weak, False) for p, axis, side, weak in _LEXICON
 ]

@@ -55,6 +55,10 @@ _REQUEST_QUESTION = re.compile(
     # a question that complains of slowness: "is it even moving?", "did it fall asleep?", "are we there yet?"
     r"(?:is|was)\s+it\s+(?:even|actually|still|really)\s+moving|(?:did|has)\s+it\s+(?:fall(?:en)?|gone|dozed\s+off)\s*(?:asleep)?|"
     r"are\s+we\s+there\s+yet|"
+    # "how fast it goes makes me jumpy", "how quick it moves is scary": the how-clause is the subject of a
+    # remark about the speed, no question (`speed_talk` reads what it wants)
+    r"how\s+(?:fast|quick(?:ly)?|slow(?:ly)?|speedily)\s+(?:it|the\s+(?:arm|robot|thing))\s+[a-z]+\s+(?:\w+\s+)?"
+    r"(?:makes|made|gives|gave|scares|frightens|terrifies|worries|puts|bothers|gets|freaks|is|was|'s)\b|"
     # a reason asked for what the motion does: "is there a reason it's hugging the jug?" (a reason for a
     # thing, "is there a reason for the speed?", stays a question)
     r"(?:is\s+there\s+)?(?:a|any)\s+(?:good\s+|particular\s+|special\s+)?reason\s+(?:why\s+|that\s+)?"
