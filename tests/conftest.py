@@ -145,3 +145,29 @@ def demo_session(tmp_path, monkeypatch, real_encoder):
     shutil.copytree(root / "templates", tmp_path / "templates")
     return build_session(root / "scenes" / "demo.json", templates_dir=tmp_path / "templates", robot="none",
                          encoder=real_encoder)
+
+
+def tuning_utterances() -> set[str]:
+    """Every utterance and dialogue turn of the tuning data (extract_chat/data/*.jsonl), lower case:
+    for the checks that a test's fresh wordings are in no data file."""
+    import json
+    from pathlib import Path
+
+    said = set()
+    for path in (Path(__file__).resolve().parents[1] / "extract_chat" / "data").glob("*.jsonl"):
+        for row in path.read_text(encoding="utf-8").splitlines():
+            if row.strip():
+                record = json.loads(row)
+                said.update(t["say"].lower() for t in record.get("turns", ()))
+                if "utterance" in record:
+                    said.add(record["utterance"].lower())
+    return said
+
+
+def module_strings(path) -> set[str]:
+    """The string constants of a test module, lower case."""
+    import ast
+    from pathlib import Path
+
+    tree = ast.parse(Path(path).read_text(encoding="utf-8"))
+    return {n.value.lower() for n in ast.walk(tree) if isinstance(n, ast.Constant) and isinstance(n.value, str)}

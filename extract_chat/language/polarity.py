@@ -1003,8 +1003,18 @@ _COMPLAINT = re.compile(
 """A description of the motion as it is ("it's hugging the bowl", "it drifts left"): a
 direction word after it in the same clause is the problem, so it is flipped, like "too"
 (past tenses too: "it scraped along the table" wants higher)."""
+_JUDGED = r"(?:slow|fast|quick|high|low|close|near|far|rushed|hurried|hasty|speedy|rapid|sluggish)\b"
 _DEGREE_JUDGEMENT = re.compile(
-    r"\b(?:kinda|kind\s+of|sorta|sort\s+of|rather|quite|pretty|fairly|somewhat)(?=\s+(?:slow|fast|quick|high|low|close|near|far)\b)"
+    rf"\b(?:kinda|kind\s+of|sorta|sort\s+of|rather|quite|pretty|fairly|somewhat)(?=\s+{_JUDGED})"
+    # a sensory verb with no subject, as typed in a chat: "feels slow", "seems a bit quick", "looks
+    # rushed" (each went the way of its adjective: "feels slow" slower); and a small degree before a
+    # plain adjective opening a clause: "a bit rushed", "a lil fast", "a tad high" (the comparatives,
+    # "a bit faster", are requests: `_JUDGED` takes the plain forms only)
+    r"|(?:^|(?<=[,;.!?]\s))(?:(?:feels?|felt|seems?|seemed|looks?|looked|sounds?)\s+(?:like\s+)?(?:it'?s\s+)?)?"
+    r"(?:(?:a\s+)?(?:bit|little|lil|tad|touch)|a\s+little\s+bit|slightly|kinda|kind\s+of|sorta|sort\s+of|rather|quite|"
+    rf"pretty|fairly|somewhat)(?:\s+too)?(?=\s+{_JUDGED}(?!\s+(?:down|up|it|things|off)\b))"
+    rf"|(?:^|(?<=[,;.!?]\s))(?:feels?|felt|seems?|seemed|looks?|looked|sounds?)(?=\s+(?:too\s+)?{_JUDGED}"
+    r"(?!\s+(?:down|up|it|things|off)\b))"
 )
 """A plain adjective after a degree word and no motion verb judges the motion ("sorta slow if
 you ask me", "pretty low", "rather fast, no?"): a complaint, so the word is flipped like
