@@ -90,7 +90,7 @@ from extract_chat.language.intensity import (
 from extract_chat.language.jargon import read_jargon
 from extract_chat.language.labels import read_axis_label
 from extract_chat.language.local_speed import SUPPORT_WORDS, speed_place
-from extract_chat.language.notation import read_axis_notation
+from extract_chat.language.notation import read_axis_notation, read_axis_words
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
     _ALARM,
@@ -498,6 +498,8 @@ class Matcher:
             if self.use_words:
                 text, shouted = unshout(text)
                 fixed, axes = read_axis_notation(text)  # typos were read before the pronoun reader (`early`)
+                fixed, axis_words = read_axis_words(fixed)
+                axes = "; ".join(n for n in (axes, axis_words) if n) or None
                 fixed, trade = read_jargon(fixed, bites=bites)
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)

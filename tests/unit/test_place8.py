@@ -1,0 +1,58 @@
+"""Issue 14, eighth round (place8): clear in-scope PLACE and DISTANCE lines that the policy asked
+about or refused. Each class is tested with wordings written for this round that are in no data
+file (each was seen failing before its fix), and lines of the same shape that must keep asking or
+stay refused. Real model, real matcher."""
+
+from __future__ import annotations
+
+import pytest
+
+from extract_chat.language.notation import read_axis_words
+from tests.conftest import judged
+
+# --- a technician's verbs and sign words on an axis letter ------------------------------------------
+# "bump the z up a little" was refused as a contact, "drop the z height a touch" as putting something
+# down, "z plus a little" and "offset it negative in z" as out of scope, "increase x a bit" asked: the
+# lexicon reads neither a verb of amount on a letter nor a sign word after it (`notation.read_axis_words`).
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("nudge the z up a hair", "z_cart_increase"),
+    ("lower the z a little please", "z_cart_decrease"),
+    ("bump x up a bit", "x_cart_increase"),
+    ("decrease y a little", "y_cart_decrease"),
+    ("increase the y value a touch", "y_cart_increase"),
+    ("shift it positive in x", "x_cart_increase"),
+    ("move it negative along y", "y_cart_decrease"),
+    ("x minus a bit", "x_cart_decrease"),
+    ("more z please", "z_cart_increase"),
+    ("the z is a bit low, raise it", "z_cart_increase"),
+    ("knock the z down a notch", "z_cart_decrease"),
+    ("reduce the z height slightly", "z_cart_decrease"),
+    ("add 2 cm to z", "z_cart_increase"),
+    ("take a bit off the z height", "z_cart_decrease"),
+    ("bring x down", "x_cart_decrease"),   # a letter's value, not a height (it moved DOWN)
+])
+def test_a_verb_or_sign_word_on_an_axis_letter_says_the_way(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
+@pytest.mark.parametrize("line", [
+    "the x factor is missing",
+    "from a to z it was fine",
+    "thanks x",
+    "the x and y look fine",
+    "raise the z down",          # a verb and a sign word that disagree
+    "the z is fine",
+    "what is the z value now",
+    "it's 2 x 3 cm",
+])
+def test_a_letter_that_is_no_axis_or_no_way_moves_nothing(matcher, kitchen, line):
+    judged(matcher.match(line, kitchen), None)
+
+
+def test_axis_words_leave_other_lines_as_typed():
+    assert read_axis_words("2x faster") == ("2x faster", None)
+    assert read_axis_words("y is it so slow") == ("y is it so slow", None)
+    assert read_axis_words("raise the z down")[1] is None
+    assert read_axis_words("drop the z height a touch")[0] == "go down a touch"
