@@ -36,7 +36,13 @@ BITE = "bite"
 """Feeding's bite size: only read where the pack has bite features, so a generic "more"
 never moves a manipulation path."""
 
-_SURFACE = r"(?:the\s+)?(?:table(?:\s*top)?|surface|floor|ground)"
+_SURFACE = (r"(?:the\s+)?(?:table(?:\s*top)?|surface|floor|ground|desk(?:\s*top)?|work\s*bench|bench(?:\s*top)?|counter(?:\s*top)?|"
+            r"work\s*top|work\s+surface)")
+"""The support surface, by any of its names ("the desk", "the bench", "the counter", "the worktop"): a place
+under the path, never a scene object (set 7: "it sails over the bench too high" was refused, the bench
+being no object of the scene)."""
+_HIGH_PLACE = r"(?:the\s+)?(?:ceiling|roof|rafters|stratosphere|heavens|moon)"
+"""Places high above the work ("near the ceiling"): said of the motion, too high."""
 
 _WHY_NOT = (r"why\s+(?:not|don'?t|doesn'?t|isn'?t|aren'?t|won'?t|wouldn'?t|can'?t|couldn'?t|didn'?t|"
             r"(?:is|are|does|do|did|will|would|can|could)\s+(?:it|this|that|you|we|the\s+\w+)\s+not)")
@@ -227,6 +233,14 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?:less|not|never)\s+(?:so\s+|as\s+)?in\s+(?:a|such\s+a)\s+hurry|"
      r"(?:it'?s|it\s+is|it\s+was|you'?re|you\s+are|seems|seemed|looks|looked)\s+(?:\w+\s+)?in\s+(?:a|such\s+a)\s+hurry",
      SPEED, -1),
+    # the path said to touch the high places is too high ("it's practically touching the ceiling"; a near
+    # collision, claimed before `_NEAR_HARM`, which made it a distance to an absent "ceiling")
+    (r"(?:(?:nearly|almost|practically|basically|just\s+about|virtually)\s+)?(?:kiss|touch|scrap|brush|graz|bump|hit|skim|scuff)\w*\s+"
+     rf"(?:(?:against|on|along)\s+)?{_HIGH_PLACE}", VERTICAL, -1),
+    # the path said to touch the table in passing ("it's practically kissing the table", "it brushes the desk"):
+    # too low; only the forms of a description, so "touch the table" as an order is not read here
+    (r"(?:(?:nearly|almost|practically|basically|just\s+about|virtually)\s+)?(?:kiss(?:es|ed|ing)|touch(?:es|ed|ing)|brush(?:es|ed|ing))\s+"
+     rf"(?:(?:against|on|along)\s+)?{_SURFACE}", VERTICAL, +1),
     # contact with the table is never wanted: scraping it wants higher, said or negated
     (r"(?:scrap\w*|grind\w*|graz\w*|scratch\w*|skid\w*|rub\w*|bump\w*(?:\s+into)?|hit(?:s|ting)?|knock\w*|"
      r"crash\w*(?:\s+into)?|smash\w*(?:\s+into)?)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+|into\s+)?" + _SURFACE,
@@ -243,7 +257,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # reaching out too far is too far forward, said or not: "it reaches out too far, keep it closer in to the
     # robot", "it stretches too far out"
     (r"(?:(?:reach|stretch|stick|extend|lean)(?:es|s|ed|ing)?\s+out\s+(?:(?:way|much|a\s+bit|a\s+little)\s+)?too\s+far|"
-     r"(?:way\s+|much\s+|a\s+bit\s+)?too\s+far\s+out\b(?!\s+(?:of|from|to|towards?|on|left|right|up|down|in\s+front)\b)|over-?reach(?:es|ed|ing)?)", DEPTH, -1),
+     r"(?:way\s+|much\s+|a\s+bit\s+)?too\s+far\s+out(?:\s+front|\s+forwards?)?\b(?!\s+(?:of|from|to|towards?|on|left|right|up|down|in\s+front)\b)|"
+     r"over-?reach(?:es|ed|ing)?)", DEPTH, -1),
     # the motion as if it had all the time in the world is too slow ("we have all the time in the world" is
     # the speaker's, and stays unread)
     (r"(?:like|as\s+if|as\s+though)\s+(?:it|you)(?:'s|'ve|\s+has|\s+have|\s+had)?\s+(?:got\s+)?all\s+the\s+time\s+in\s+the\s+world",
@@ -571,7 +586,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # the robot's own base is behind the path: away from it is forward, towards it back
     (r"(?:(?:further|farther)\s+(?:away\s+|out\s+)?from|away\s+from|out\s+from)\s+(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
      DEPTH, +1, False),
-    (r"(?:towards?|(?:closer|nearer)(?:\s+in)?(?:\s+(?:to|towards?))?|in\s+(?:closer\s+|nearer\s+)?(?:to|towards?)|back\s+towards?)\s+"
+    (r"(?:towards?|(?:closer|nearer)(?:\s+in)?(?:\s+(?:to|towards?))?|(?:close|near)(?:\s+to)?|hug(?:s|ged|ging)?|"
+     r"in\s+(?:closer\s+|nearer\s+)?(?:to|towards?)|back\s+towards?)\s+"
      r"(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
      DEPTH, -1, False),  # "hold up, ..." is "wait a second", no height
     # "back" with the thing it is back from is a distance, not a shift towards the base: "stay back
@@ -764,6 +780,13 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # said of the motion ("it's up in the clouds", "it zips past the cup") these are the
     # problem, so a description frame flips them; said as a request they are the wish
     (r"up\s+in\s+the\s+(?:clouds|air|sky)|sky\s*high", VERTICAL, +1, False),
+    # near the high places: "it's floating up near the ceiling" (described: too high), "take it up towards the roof"
+    (rf"(?:up\s+)?(?:in|into|near|by|at|against|to|towards?|halfway\s+to|(?:close|closer|nearer)\s+to)\s+{_HIGH_PLACE}",
+     VERTICAL, +1, False),
+    # a height said as further above or below ("could it hover a touch further above everything"): not a distance
+    (r"(?:further|farther|higher|more|well|way)\s+(?:up\s+)?above", VERTICAL, +1, False),
+    (r"(?:further|farther|lower|more|well|way)\s+(?:down\s+)?(?:below|beneath|under(?:neath)?)(?!\s+(?:the\s+)?(?:speed|limit))",
+     VERTICAL, -1, False),
     (r"zip(?:s|ped|ping)?(?:\s+(?:through|along|past|by))?|whizz?(?:es|ed|ing)?", SPEED, +1, False),
     (r"(?:at\s+)?warp\s+speed|like\s+the\s+clappers|(?:at\s+)?full\s+(?:tilt|pelt)|hell\s+for\s+leather|like\s+greased\s+lightning|"
      r"lightning[\s-]+(?:fast|quick|speed)|rocket(?:s|ed|ing)?(?:\s+(?:past|by|through|along))?", SPEED, +1, False),

@@ -352,7 +352,17 @@ deadline maniac gas brake brakes pedal accelerator moment second seconds bit lot
 previous current original upper lower part section half last first next new old usual other object objects obstacle obstacles things
 very least most moment minute minutes rate pace level lead way base metal run pass approach journey trip
 move moves swing sweep arc attempt try go runs passes feed feedrate rpm throughput tempo velocity
+ceiling roof rafters stratosphere heavens
 """.split())
+
+_WORK_SURFACES = frozenset("desk desktop bench benchtop workbench counter countertop worktop".split())
+"""Other names of the surface under the path. Said as a place the path passes over or touches ("it sails
+over the bench too high", "it brushes the desk") it is the surface (a height), never an absent object;
+as the aim of a distance ("closer to the workbench") it stays an absent object (the tuning data's
+convention), since it may be a thing beside the path."""
+_OVER_A_SURFACE = re.compile(
+    r"\b(?:over|above|across|along|on|onto|under|below|beneath|kiss(?:es|ed|ing)|touch(?:es|ed|ing)|brush(?:es|ed|ing)|"
+    r"scrap(?:e|es|ed|ing)|graz(?:e|es|ed|ing)|skim(?:s|med|ming)?|drag(?:s|ged|ging)?)\s+(?:the|that|this|my|your)\s+([a-z]+)\b")
 
 _SLOT_WORDS = (
     r"\b(?:from|to|towards?|near|nearer|past|by|around|avoid(?:ing)?|of|beside|next\s+to|bump(?:ing)?(?:\s+into)?|"
@@ -559,6 +569,7 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     heads = _object_words(re.findall(r"[a-z0-9'-]+$", n.lower())[0] for n in names if re.search(r"[a-z0-9]", n.lower()))
     out: list[str] = []
     slots = [(m.start(), m.group(1), m.group(2)) for m in _OBJECT_SLOT.finditer(low)]
+    surfaces_under = {m.group(1) for m in _OVER_A_SURFACE.finditer(low)} & _WORK_SURFACES
     slots += [(m.start(), m.group(1), m.group(2)) for m in _SUBJECT_SLOT.finditer(low)]
     slots += [(m.start(1), m.group(1), m.group(2)) for m in _CONJUNCT_SLOT.finditer(low)]
     slots += [(m.start(1), m.group(1), _second_of_name(m.group(2))) for m in _DISTANCE_SLOT.finditer(low)]
@@ -581,12 +592,14 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
             if noun not in out:
                 out.append(noun)
             continue
-        if (first in ("table", "desk", "floor", "ground", "surface") and second and not _stop(second)
+        if (first in ("table", "desk", "floor", "ground", "surface", *_WORK_SURFACES) and second and not _stop(second)
                 and second not in NOT_OBJECTS and second not in known and re.fullmatch(r"[a-z]+", second)):
             noun = f"{first} {second}"  # "the table lamp": a thing, not the table
             if noun not in out:
                 out.append(noun)
             continue
+        if first in _WORK_SURFACES and first in surfaces_under:
+            continue  # "over the bench": the surface under the path (`_WORK_SURFACES`)
         if (first in known and first not in heads and (second is None or _stop(second) or second in NOT_OBJECTS)
                 and first not in NOT_OBJECTS):
             # "the glass" beside a "glass jar", "the coffee" beside a "coffee mug": a word of a

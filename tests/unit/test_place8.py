@@ -56,3 +56,44 @@ def test_axis_words_leave_other_lines_as_typed():
     assert read_axis_words("y is it so slow") == ("y is it so slow", None)
     assert read_axis_words("raise the z down")[1] is None
     assert read_axis_words("drop the z height a touch")[0] == "go down a touch"
+
+
+# --- a place told as a picture: the surface by any name, the high places, "out front", the robot -------
+# "it sails over the bench too high" and "sit a fair bit lower over the desk" were refused (the bench and
+# the desk are no objects of the scene), "its floating up near the ceiling" too, "its practically kissing
+# the table" asked, "too far out front" disagreed with itself, "could it hover a touch further above
+# everything" was out of scope, "it stays too close to the robot" read nothing.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("its practically touching the ceiling", "z_cart_decrease"),
+    ("it skims over the desk too low", "z_cart_increase"),
+    ("it could pass a bit higher over the counter", "z_cart_increase"),
+    ("it brushes the desk on the way", "z_cart_increase"),
+    ("it's practically scraping the worktop", "z_cart_increase"),
+    ("it keeps touching the table", "z_cart_increase"),
+    ("it should be well above the bench", "z_cart_increase"),
+    ("can it go up towards the ceiling a bit", "z_cart_increase"),
+    ("it's hugging the robot too much, push it out further", "x_cart_increase"),
+    ("it's a bit too close to the robot", "x_cart_increase"),
+    ("hug the robot base a bit more", "x_cart_decrease"),
+    ("could it go a little further above the objects", "z_cart_increase"),
+    ("it should sit a bit further below where it is", "z_cart_decrease"),
+])
+def test_a_place_told_as_a_picture_says_the_way(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
+@pytest.mark.parametrize("line", [
+    "closer to the workbench",        # the aim of a distance: an absent object, asked about
+    "put it on the desk",
+    "the desk lamp is too bright",
+    "the moon is full tonight",
+    "the roof is leaking again",
+    "the ceiling light is flickering",
+    "i put my coffee on the counter",
+    "it's nowhere near the ceiling",
+    "touch the table with the tip",
+])
+def test_surfaces_and_high_places_alone_move_nothing(matcher, kitchen, line):
+    judged(matcher.match(line, kitchen), None)
