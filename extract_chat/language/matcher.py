@@ -136,6 +136,7 @@ from extract_chat.language.references import (
     read_pronoun,
     read_reference,
 )
+from extract_chat.language.room_talk import read_room_talk
 from extract_chat.language.scope import (
     DEFAULT_FLOOR,
     capabilities_question,
@@ -501,6 +502,7 @@ class Matcher:
                 fixed, axis_words = read_axis_words(fixed)
                 axes = "; ".join(n for n in (axes, axis_words) if n) or None
                 fixed, trade = read_jargon(fixed, bites=bites)
+                fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
                 fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
@@ -510,7 +512,7 @@ class Matcher:
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, axes, trade, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
+                said = tuple(n for n in (shouted, axes, trade, room, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:
                 read.append((text, ()))
@@ -2123,7 +2125,8 @@ def _changes_in_clause(text: str, at: int, names: Sequence[str]) -> bool:
     starts = [0, *(m.end() for m in re.finditer(r"[,;.!?]|\b(?:and|but|then)\b", text[:at]))]
     ends = [m.start() for m in re.finditer(r"[,;.!?]|\b(?:and|but|then)\b", text[at:])]
     clause = text[max(starts):at + (ends[0] if ends else len(text) - at)]
-    return any(not h.weak and h.words not in _PLACE_ONLY
+    # a place word negated or complained about is a change too: "don't go so near it"
+    return any(not h.weak and (h.words not in _PLACE_ONLY or h.flipped)
                for e in read_polarity(clause, names).values() for h in e.hits)
 
 

@@ -91,6 +91,9 @@ _DEGREE_PAIR = (r"(?:too|so|way\s+too|far\s+too|overly|much\s+too)\s+(?!(?:fast|
 """A degree word, another adjective and "and": the degree is also the next adjective's."""
 
 _ROOM_WORDS = r"(?:room|space|distance|clearance|gap|margin|berth|buffer|leeway|detour|daylight)"
+_ROOM_WHERE = (r"(?:\s+(?:next\s+to|beside|alongside|near|by|around|round|at|close\s+to|in\s+front\s+of|on)"
+               r"(?=\s+(?:the|that|this|its|my|your|his|her|it)\b))?")
+"""Where the room is, after the room asked for ("more space beside the cup"): part of the room's phrase."""
 _NEAR_HARM = (
     # (the first letter before the look-behinds: this runs at every position of every line)
     r"(?=[najpvw])(?<!\bi\s)(?<!\bwe\s)(?<!\bi\sjust\s)(?<!\bi'd\s)"
@@ -429,7 +432,12 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      # ("bump the speed", "bump up the clearance": an amount turned up, no contact)
      r"bump(?:s|ed|ing)?(?:\s+into)?(?!\s+(?:up\s+)?(?:the\s+|its\s+|your\s+|that\s+)?(?:speed|pace|tempo|velocity|clearance|gap|"
      r"margin|berth|height)\b)|"
-     r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
+     r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|collisions?|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
+     # a thing said to be touched in passing, or about to be knocked flying: "the apple gets buzzed every pass",
+     # "the cup gets skimmed", "the egg timer's gonna go flying" (a speed word, "flying", read alone)
+     r"(?:got|get|gets|getting|was|were|been|is|being)\s+(?:\w+\s+)?(?:buzzed|skimmed|shaved|nicked|grazed|clipped|scraped|"
+     r"bumped|knocked|whacked|bashed|hit)|buzz(?:es|ed|ing)?(?=\s+(?:the|that|this|my|your|his|her)\b)|"
+     r"(?:go|goes|going|went|gone|send(?:s|ing)?\s+(?:it|\w+)|sent\s+(?:it|\w+))\s+flying|"
      # a narrow escape: "tight squeeze near the cup", "a close shave by the bowl", "missed it by a whisker"
      r"close\s+shave|(?:tight|narrow)\s+(?:squeeze|fit|escape|spot|gap|margin)|by\s+a\s+(?:whisker|hair|hair'?s\s+breadth)|hair'?s\s+breadth|"
      # squeezed past a thing, come within a hair of it: "it's squeezing past the bowl", "within a whisker of the cup"
@@ -606,7 +614,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
     # ("right" = all the way before a word of nearness, which is left to be read: "bring it right up to her
     # mouth" is closer to the mouth; the place words below it swallows whole)
-    (r"right(?=\s+(?:up\s+to|up\s+close|up\s+against|into|onto)\b)|"
+    (r"right(?=\s+(?:up\s+(?:to|close|against|in|into|next|by|beside|near|on|at|over|under|alongside)|into|onto)\b)|"
      r"right\s+(?:next\s+to|against|beside|alongside|by|now|away|there|here|above|over|before|after|past|through|across|"
      r"along|around|under|in\s+front|on\s+top|at|"
      # "right" = directly, before a place word: "right in my face", "right behind the cup", "right out over"
@@ -749,8 +757,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # they count only when nothing stronger speaks for height
     (rf"(?:above|over|off)\s+{_SURFACE}", VERTICAL, +1, True),
     (rf"(?:along|onto|on|to)\s+{_SURFACE}", VERTICAL, -1, True),
-    # distance, as phrases
-    (r"(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the))\s+(?:extra\s+)?"
+    # distance, as phrases (the room's place after it is where the room is, not a nearness: "more gap next
+    # to the apple", "extra clearance near the jug" disagreed with themselves: `_ROOM_WHERE`)
+    (r"(?:(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the))\s+(?:extra\s+)?"
      r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+|personal\s+)?(?:distance|room|space|gap|clearance|berth|daylight|leeway|buffer)|"
      # room with its modifiers, given to a thing: "some more breathing room", "a little extra elbow room"
      r"(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|plenty\s+of|lots\s+of|a\s+lot\s+of)\s+(?:more\s+|extra\s+)?"
@@ -761,17 +770,20 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:make|leave|allow|give)\s+(?:some|more|a\s+bit\s+(?:of|more)|plenty\s+of)\s+(?:room|space|distance|clearance|daylight|leeway|buffer)|"
      # "make room for the cup", "the long way round the apple", "out of the bowl's way",
      # "put some distance between it and the cup"
-     r"(?:make|leave)\s+(?:room|space)\s+for|(?:the\s+)?long\s+way\s+(?:round|around)|"
+     r"(?:make|leave)\s+(?:room|space)\s+for(?!\s+(?:the|that|this|it|them|her|him|my|your)\b)|(?:the\s+)?long\s+way\s+(?:round|around)|"
+     rf"(?:make|leave)\s+(?:room|space)\s+for){_ROOM_WHERE}|"
      r"out\s+of\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?'s\s+way|out\s+of\s+(?:its|their|his|her)\s+way|"
      r"(?:put|get|keep|leave)\s+(?:some\s+|more\s+|a\s+bit\s+of\s+|a\s+little\s+|a\s+lot\s+of\s+)?(?:distance|space|room|daylight)\s+(?:between|from)",
      DISTANCE, +1, False),
-    (r"(?:less|smaller|shorter|decrease(?:d)?(?:\s+the)?|reduce(?:d)?(?:\s+the)?)\s+(?:distance|room|space|gap|clearance)", DISTANCE, -1, False),
-    (r"next\s+to|up\s+to|get\s+to|come\s+to|go\s+by|on\s+top\s+of|cut(?:s|ting)?\s+(?:the\s+)?corners?\s+(?:at|by|near|round|around)",
-     DISTANCE, -1, False),
-    # closeness as friendship: "get cozier with the board", "cosy up to the apple", "snug with the bowl"
+    (r"(?:less|smaller|shorter|decrease(?:d)?(?:\s+the)?|reduce(?:d)?(?:\s+the)?)\s+(?:distance|room|space|gap|clearance)"
+     rf"{_ROOM_WHERE}", DISTANCE, -1, False),
+    # closeness as friendship: "get cozier with the board", "cosy up to the apple", "snug with the bowl" (before
+    # "up to", which claimed "cosy up to it" as a bare place, so "it" was not read as the thing named before)
     (r"(?:cos|coz)(?:y|ier|ied|ies|ying)(?:\s+up)?(?:\s+(?:to|with))?|snug(?:gle|gles|gled|gling|ger|gly)?(?:\s+up)?(?:\s+(?:to|with))?|"
      r"cuddl(?:e|es|ed|ing)(?:\s+up)?(?:\s+to)?|(?:friendl(?:y|ier)|chumm(?:y|ier)|intimate|cosier)\s+with|"
      r"tighten\s+(?:it|that|this|things|the\s+(?:path|turn|curve|gap))?\s*up|tuck\s+(?:it\s+|that\s+)?in", DISTANCE, -1, False),
+    (r"next\s+to|up\s+to|get\s+to|come\s+to|go\s+by|on\s+top\s+of|cut(?:s|ting)?\s+(?:the\s+)?corners?\s+(?:at|by|near|round|around)",
+     DISTANCE, -1, False),
     # height, speed, as phrases
     (r"(?:more|increase(?:\s+the)?|greater)\s+(?:height|altitude|elevation)", VERTICAL, +1, False),
     (r"(?:less|reduce(?:\s+the)?|decrease(?:\s+the)?|lower\s+the)\s+(?:height|altitude|elevation)", VERTICAL, -1, False),

@@ -97,3 +97,50 @@ def test_a_place_told_as_a_picture_says_the_way(matcher, kitchen, line, expected
 ])
 def test_surfaces_and_high_places_alone_move_nothing(matcher, kitchen, line):
     judged(matcher.match(line, kitchen), None)
+
+
+# --- what a complaint about the room around a thing wants -------------------------------------------
+# "it gives the bowl a huge wide margin for no reason" and "don't give the toast rack such a wide berth"
+# disagreed with themselves, "its giving the cup a wide berth for no reason" moved FURTHER, "the big
+# distance from apple, is not necessary" asked, "the drill press is miles from the path" read "miles
+# from" as the wish, "more gap next to the apple" read its "next to" as a nearness, "nearly a collision
+# with the cup" and "the apple gets buzzed every pass" read nothing, "the egg timer's gonna go flying,
+# ease off it" read two speeds (`language.room_talk`, `polarity`).
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it leaves the jug a massive gap for no reason, get closer", "obj_distance_decrease:water jug"),
+    ("there's no need for such a big margin around the cup", "obj_distance_decrease:cup"),
+    ("stop giving the apple so much room", "obj_distance_decrease:apple"),
+    ("the big distance from the cup is not needed", "obj_distance_decrease:cup"),
+    ("the bowl is miles away from it, bring it nearer", "obj_distance_decrease:bowl"),
+    ("a bit more space beside the cup please", "obj_distance_increase:cup"),
+    ("extra clearance near the jug", "obj_distance_increase:water jug"),
+    ("nearly a collision with the jug there", "obj_distance_increase:water jug"),
+    ("the cup gets skimmed every time", "obj_distance_increase:cup"),
+    ("the apple's going to go flying, back off it", "obj_distance_increase:apple"),
+    ("give the bowl such a wide berth, it's fragile", "obj_distance_increase:bowl"),  # the wish, no excess judged
+])
+def test_a_complaint_about_room_says_which_way(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
+@pytest.mark.parametrize("line", [
+    "the room is fine for no reason",
+    "the cup is miles better now",
+    "the bowl is far from perfect",
+    "the jug is miles away, thank god",
+    "the gap to the jug is not necessary to change",
+])
+def test_room_words_that_judge_nothing_move_nothing(matcher, kitchen, line):
+    judged(matcher.match(line, kitchen), None)
+
+
+def test_room_talk_reads_only_judged_room():
+    from extract_chat.language.room_talk import read_room_talk
+
+    names = ["cup", "bowl"]
+    assert read_room_talk("give the cup a huge berth", names) == ("give the cup a huge berth", None)
+    assert read_room_talk("it gives the cup a wide berth for no reason", names)[0] == "it gives the cup too much berth"
+    assert read_room_talk("ease off the bowl", names)[0] == "back off the bowl"
+    assert read_room_talk("ease off a bit", names)[1] is None

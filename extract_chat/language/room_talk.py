@@ -1,0 +1,134 @@
+"""What a complaint about the room around a thing wants, read into the words the lexicon knows.
+
+Why: the room the arm keeps from a thing is often judged rather than asked for. "it gives the bowl a
+huge wide margin for no reason", "don't give the toast rack such a wide berth", "the big distance from
+the apple is not necessary", "there's no need for such a big margin around the cup": the room is
+named, then judged excessive by words after it ("for no reason", "is not necessary") or before it
+("no need for", a refused giving of "such a" room). The direction lexicon (`polarity`) reads the room
+noun as the wish (further) or, said of what the arm does, cannot tell, so such lines asked or went the
+wrong way ("its giving the cup a wide berth for no reason" moved FURTHER). A thing said to be far from
+the path ("the drill press is miles from the path") is the same complaint from the other side, and
+"ease off the egg timer" is room from it, not a speed. Each is rewritten here, once, into the plain
+complaint ("too much room", "it's too far from the drill press", "back off the egg timer"), so every
+later reader decides as for the plain words.
+
+Only a room noun phrase with a judgement of excess in the same sentence is read; a size alone ("give it
+a huge berth") is the wish and is left as typed.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from extract_chat.language.patterns import compiled
+
+_ROOM_NOUN = r"(?P<noun>room|space|distance|gap|margin|berth|clearance|buffer|leeway|cushion)"
+_SIZE = (r"(?:wide|big|huge|massive|large|enormous|giant|generous|broad|vast|long|great|ridiculous|crazy|silly|"
+         r"insane|mega|whopping|wide\s+old)")
+_QUANT = (r"(?P<quant>such\s+an?|so\s+much|so\s+big\s+an?|this\s+much|that\s+much|all\s+that|all\s+this|an?|the|that|this|"
+          r"some|lots\s+of|loads\s+of|a\s+lot\s+of|plenty\s+of|tons\s+of|(?:its|their)\s+own)")
+_ROOM_NP = re.compile(
+    rf"\b(?:{_QUANT}\s+)?(?:(?:really|very|super|so|such|a|an)\s+)*(?P<size>(?:{_SIZE}\s+){{0,3}}){_ROOM_NOUN}\b",
+    re.IGNORECASE)
+"""A room noun with its quantity and size words: "a huge wide margin", "such a wide berth", "so much room"."""
+_EXCESS_AFTER = re.compile(
+    r"(?P<gap>(?:\s+[\w']+){0,6}?)(?P<judged>\s*,?\s*(?:and\s+|which\s+|that\s+)?(?:"
+    r"for\s+no\s+(?:good\s+|real\s+|apparent\s+|obvious\s+|particular\s+)?reason(?:\s+at\s+all)?|for\s+nothing|"
+    r"(?:(?:is|are|was|it'?s|its|that'?s)\s+)?(?:not|isn'?t|aren'?t|wasn'?t|never)\s+(?:really\s+|at\s+all\s+|even\s+)?"
+    r"(?:necessary|needed|required|called\s+for|warranted)|"
+    r"(?:(?:is|it'?s|its|that'?s)\s+)?(?:unnecessary|needless|pointless|overkill|excessive|(?:a\s+)?(?:bit\s+)?(?:much|silly)|"
+    r"a\s+waste)|"
+    r"(?:which|that)\s+(?:it\s+)?(?:doesn'?t|does\s+not|don'?t|do\s+not)\s+need))"
+    r"(?=\s*(?:$|[,.;!?]|\b(?:and|so|but|just|hug|get|go|come|move|bring|please|pls|honestly|really)\b))",
+    re.IGNORECASE)
+"""A judgement of excess after the room (and its object): "... for no reason", "..., is not necessary"."""
+_NO_NEED_BEFORE = re.compile(r"(?:\b(?:there'?s|there\s+is|there\s+was)\s+)?\bno\s+need\s+(?:for|of)\s+$", re.IGNORECASE)
+""""there's no need for such a big margin": the need denied, right before the room."""
+_REFUSED_GIVING = re.compile(
+    r"\b(?:don'?t|do\s+not|never|stop|quit|no\s+more|not)\s+(?:\w+\s+)?(?:giv\w*|leav\w*|keep\w*|mak\w*|allow\w*)\s+"
+    r"(?:(?:it|them|the|that|this|her|his|their|my|your)\s+)?(?:[\w']+\s+){0,2}$", re.IGNORECASE)
+"""A refused giving right before the room ("don't give the toast rack such a wide berth"): counts
+only with a quantity of excess ("such a", "so much", "that much", "all that")."""
+_EXCESS_QUANT = re.compile(r"such\s+an?|so\s+much|so\s+big\s+an?|this\s+much|that\s+much|all\s+(?:that|this)", re.IGNORECASE)
+_SENTENCE_END = re.compile(r"[.;!?]|\bbut\b")
+
+_FAR = (r"(?P<far>miles|a\s+mile|a\s+long\s+way|ages|way\s+off|way\s+away|a\s+country\s+mile|a\s+million\s+miles|"
+        r"so\s+far|(?:way\s+|far\s+|much\s+)?too\s+far)")
+_FROM_PATH = (r"(?:\s+(?:away|off|out))?(?:\s+from\s+(?:the\s+(?:path|arm|robot|motion|gripper|spoon|tool|route|trajectory|"
+              r"hand)|it|us|everything|where\s+it\s+(?:goes|passes)|(?:the\s+)?(?P=obj)))?")
+"""From the path, or from the thing itself ("the bowl is miles away from it": the pronoun reader has already
+written "it" as the bowl)."""
+_STATE_VERB = (r"(?:'s|\s+is|\s+sits|\s+stays|\s+seems|\s+looks|\s+feels|\s+ends\s+up|\s+was|\s+remains)\s+"
+               r"(?:(?:still|always|just|like|basically|literally|so|way|really|honestly)\s+)*")
+_FAR_AFTER = r"(?=\s*(?:$|[,.;!?]|\b(?:and|but|so|bring|get|go|come|move|pull|please|can|could|lol)\b))"
+
+_EASE_OFF = r"\b(?P<verb>ease|eases|eased|easing)\s+off\s+(?:of\s+)?"
+_CUES = ("room", "space", "distance", "gap", "margin", "berth", "clearance", "buffer", "leeway", "cushion", "mile",
+         "long way", "ages", "way off", "way away", "far", "ease")
+
+
+def _object_pattern(names: Sequence[str]) -> str | None:
+    alts = sorted({re.escape(n.lower()) for n in names if n.strip()}, key=len, reverse=True)
+    return "|".join(alts) or None
+
+
+def read_room_talk(text: str, names: Sequence[str]) -> tuple[str, str | None]:
+    """(the line with judged room and far things said plainly, a note) or (text, None)."""
+    low = text.lower()
+    if not any(c in low for c in _CUES):
+        return text, None  # the cheap test first
+    said: list[str] = []
+    out = _judged_room(text, said)
+    objects = _object_pattern(names)
+    if objects is not None and ("far" in low or "mile" in low or "way" in low or "ages" in low):
+        far = compiled(rf"\b(?:the\s+|her\s+|his\s+|their\s+)?(?P<obj>{objects}){_STATE_VERB}{_FAR}{_FROM_PATH}{_FAR_AFTER}",
+                       re.IGNORECASE)
+
+        def far_thing(m: re.Match) -> str:
+            plain = f"it's too far from the {m.group('obj')}"
+            said.append(f"{m.group(0)!r} as {plain!r}")
+            return plain
+
+        out = far.sub(far_thing, out)
+    if objects is not None and "ease" in low:
+        ease = compiled(rf"{_EASE_OFF}(?P<det>(?:the|that|this|her|his)\s+)?(?P<obj>{objects})\b", re.IGNORECASE)
+
+        def backed_off(m: re.Match) -> str:
+            plain = f"back off {m.group('det') or 'the '}{m.group('obj')}"
+            said.append(f"{m.group(0)!r} as {plain!r}")
+            return plain
+
+        out = ease.sub(backed_off, out)
+    if not said:
+        return text, None
+    return out, "read the room said of a thing: " + ", ".join(said)
+
+
+def _judged_room(text: str, said: list[str]) -> str:
+    """Each room noun phrase judged excessive, said as "too much <noun>" (the judgement after it dropped)."""
+    for m in reversed(list(_ROOM_NP.finditer(text))):
+        before = text[:m.start()]
+        quant = m.group("quant") or ""
+        if re.search(r"\btoo\s+(?:much\s+)?$|\bmore\s+$|\bless\s+$|\bextra\s+$", before, re.IGNORECASE):
+            continue  # "too much room", "more room": already plain
+        sentence_end = _SENTENCE_END.search(text, m.end())
+        limit = sentence_end.start() if sentence_end is not None else len(text)
+        after = _EXCESS_AFTER.match(text, m.end(), limit) if m.end() <= limit else None
+        plain = f"too much {m.group('noun')}"
+        if after is not None:
+            gap = after.group("gap")
+            if re.search(r"\b(?:more|less|than|enough|but)\b", gap, re.IGNORECASE):
+                continue
+            said.append(f"{text[m.start():after.end()]!r} as {plain + gap!r}")
+            text = text[:m.start()] + plain + gap + text[after.end():]
+            continue
+        need = _NO_NEED_BEFORE.search(before)
+        if need is not None:
+            said.append(f"{text[need.start():m.end()]!r} as {plain!r}")
+            text = text[:need.start()] + plain + text[m.end():]
+            continue
+        if _EXCESS_QUANT.fullmatch(quant.strip()) and _REFUSED_GIVING.search(before):
+            said.append(f"{text[m.start():m.end()]!r} as {plain!r}")
+            text = text[:m.start()] + plain + text[m.end():]
+    return text
