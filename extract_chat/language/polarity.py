@@ -484,7 +484,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
 _MOVING_VERBS = "|".join(rf"{v}(?:s|es|ed|d|ing)?" for v in """
 move mov bring lift rais raise lower push pull shift nudg nudge bump put get set inch eas ease edge drop dropp drag dragg
 hike hik hoist jack prop propp send pop popp hitch carry carri keep hold have hav tak take scoot slid slide swing float
-steer guide sweep angle tilt pitch point bob bobb kick nose jog jogg budg budge boost tweak adjust scooch shove shov heave
+steer guide sweep angle tilt pitch point bob bobb kick nose jog jogg budg budge boost tweak adjust scooch scootch shimmy shove shov heave
 heav haul yank wheel roll fly sail tuck tuckk slip slipp let leav leave start end finish step stepp lead pick pack
 give wrap hang show mix sum shut warm boot power load clean tidy catch fire break write note jot make own fess mess tear
 screw speak wake sit stand listen grow calm slow speed hurry creep
@@ -564,7 +564,12 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # "creep it back", "creep it closer": a verb of moving a little, not of speed
     (r"creep(?=\s+(?:it|them|the\s+\w+)\s+(?:back|forward|up|down|left|right|over|in|out|along|closer|nearer|further|"
      r"farther|away|towards?|a\s+(?:bit|little|touch|tad))\b)", None, 0, False),
-    (r"back(?=\s+(?:to\s+the\s+)?(?:right|left)\b)", None, 0, False),  # "bring it back right": a return, not depth
+    # "bring it back right", "bring it back across to the left", "back over to the right": a return, not depth
+    (r"back(?=\s+(?:(?:across|over|round|around)\s+)?(?:(?:to|towards?)\s+(?:the\s+)?)?(?:right|left)\b)", None, 0, False),
+    # "it's creeping too far to the right", "it creeps over to the left": a verb of drifting, not of speed
+    (r"creep(?:s|ing)?(?=\s+(?:(?:too|so|way|a\s+bit|a\s+little|further|farther|much|ever|slowly|gradually)\s+)*(?:far\s+)?"
+     r"(?:(?:over|across|out|off)\s+)?(?:(?:to|towards?|into)\s+(?:the\s+|her\s+|his\s+|my\s+|your\s+|their\s+)?)?"
+     r"(?:left|right|up|down|forwards?|backwards?|closer|nearer|lower|higher|sideways)\b)", None, 0, False),
     # a return to an earlier state, not a way: "then back to where it was", "put it back how it was"
     (r"back\s+(?:to\s+)?(?:where|how)\s+(?:it|you|we|things|they)\s+(?:was|were|started|began|used\s+to\s+be)|"
      r"back\s+(?:to\s+)?the\s+way\s+(?:it|things)\s+(?:was|were)|back\s+as\s+(?:it\s+was|before)|"
@@ -666,7 +671,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # ("left the tiniest bit", "left the same again", "left the width of a finger" stay a side)
      r"(?:i|we|they|he|she|someone|somebody|everyone|everybody|nobody|who|had|has)\s+left\b|"
      r"left(?=\s+(?:the|my|your|his|her|our|their|this|that)\s+(?!(?:side|edge|hand|corner|end|half|part|way|bit|"
-     r"one|lane|wall|rim|same|whole|full|width|length|distance|amount|size|[a-z]+est)s?\b)[a-z]+)|left(?=\s+(?:over|behind|alone|early|home|work|school|town|for\s+(?:work|home|"
+     r"one|lane|wall|rim|same|whole|full|width|length|distance|amount|size|[a-z]+est|"
+     # ("further left that would be perfect": "that" opens a clause of its own, no thing left)
+     r"would|will|could|should|might|may|is|was|works|seems|looks|feels|sounds|be|'d)s?\b)[a-z]+)|left(?=\s+(?:over|behind|alone|early|home|work|school|town|for\s+(?:work|home|"
      r"lunch|a\s+(?:sec|second|minute|moment|bit|while)))\b)|(?:what's|whats|nothing|anything|something|none|"
      r"any\s+(?:food|time|water|coffee|tea|milk|soup|room\s+on\s+the\s+plate))\s+left(?=\s*(?:$|[?.!,]|\s+(?:to|in|on|of|over)\b))|"
      # speed as the software's, not the arm's: "that was slow to load", "quick to respond"
@@ -928,6 +935,9 @@ _COMPLAINT = re.compile(
     # ("need" is no past tense: "it need go more up" in learners' English went DOWN)
     r"(?!need\b)[a-z]{2,}(?:s|ed)\b"
     r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were)\b|\bbe\s+any\b"
+    # "the spoon's veering off to her right": the motion's subject with "'s" before a verb in -ing (not a
+    # possessive: "the spoon's handle")
+    rf"|\b{_MOTION_SUBJECT}'s(?=\s+(?:\w+ly\s+)?[a-z]{{2,}}ing\b)"
     # "you keep drifting left" says what it does; "could you keep away from the cup" asks
     # (after a modal, "why don't", "please" or "if", "you keep" is a request or a condition)
     r"|(?<!could\s)(?<!can\s)(?<!would\s)(?<!will\s)(?<!won't\s)(?<!can't\s)(?<!couldn't\s)(?<!wouldn't\s)"

@@ -85,6 +85,8 @@ NEAR_MISS_WORDS = frozenset({
     "pack", "hack", "rack", "sack", "lack", "black", "bark", "buck", "froward", "coward",
     # near "closer" / "further" / "away"
     "closet", "closed", "poser", "father", "sway", "array", "awry",
+    # verbs of a small move, near words of the scope's lists ("scootch it left" was read as "smooth": a shape)
+    "scootch", "scootches", "scootched", "scooch", "scooches", "scooched", "scoot", "scoots", "scooted", "shimmy",
 })
 """Real words one or two edits from a direction word: they always stay themselves."""
 

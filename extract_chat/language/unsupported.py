@@ -449,11 +449,16 @@ _WISH_ADVERBS = (r"(?:(?:really|much|so|honestly|just|truly|actually|very|very\s
                  r"super|hugely|immensely|extremely|incredibly)\s+){0,3}")
 """Adverbs inside a wish frame ("I'd really like it if", "we would very much appreciate it if",
 "I would much prefer it if"): they soften or stress the wish, they make it no condition."""
+_MORE_PRAISE = (r"ace|brill|class|champion|magic|smashing|top|bang\s+on|sound|mint|peachy|swell|terrific|marvell?ous|superb|"
+                r"excellent|fantastic|wonderful|neat|handy|useful|welcome|splendid|fabulous|lush|epic|sick|dope|rad|"
+                r"just\s+the\s+ticket|the\s+dream|a\s+(?:big\s+)?help|a\s+relief|a\s+treat|a\s+win|a\s+plus|an\s+improvement")
+"""More words of praise a wish is said with ("would be ace if it came nearer", "that'd be bang on"): only
+praise (a positive list), so "it would be dangerous if it went closer" stays a condition."""
 _WISH = re.compile(
     r"\b(?:(?:would|'d|will|'ll|might|could|may)\s+(?:be|look|seem|feel|work|go)\s+" + _WISH_ADVERBS + r"(?:\w+\s+)?(?:nice|nicer|neater|cleaner|safer|"
     r"easier|great|good|better|best|lovely|ideal|cool|awesome|helpful|happy|happier|glad|grateful|thankful|thrilled|"
     r"delighted|pleased|chuffed|relieved|"
-    r"preferable|perfect|grand|fab|brilliant|amazing)|(?:would|'d|will|'ll|might|could)\s+(?:really\s+|also\s+)?help|"
+    r"preferable|perfect|grand|fab|brilliant|amazing|" + _MORE_PRAISE + r")|(?:would|'d|will|'ll|might|could)\s+(?:really\s+|also\s+)?help|"
     r"(?:i'?d|i\s+would|i\s+will|i'?ll|we'?d|we\s+would)\s+" + _WISH_ADVERBS + r"(?:like|prefer|love|appreciate)"
     r"(?:\s+it)?(?:\s+" + _WISH_ADVERBS.replace("{0,3}", "{1,3}") + r")?|(?:i\s+)?(?:wouldn'?t|would\s+not|don'?t|do\s+not)\s+mind(?:\s+it)?|"
     # asked: "would you mind terribly if it came further left", "do you mind if it goes slower"
@@ -467,7 +472,7 @@ _WISH_AFTER = re.compile(
     r"\b(if)\s+(?=[^,;.!?]+?[,;]?\s*(?:(?:then|well)\s+)?(?:(?:that|it|this|which|i|we)\s*(?:'d|would|will|'ll|might|could)\s+"
     r"(?:(?:really|also|just)\s+)?(?:be\s+)?" + _WISH_ADVERBS + r"(?:\w+\s+)?(?:nice|nicer|great|good|better|best|lovely|ideal|cool|"
     r"awesome|helpful|grateful|thankful|perfect|grand|fab|brilliant|amazing|wonderful|fantastic|super|magic|help|appreciate\w*|"
-    r"preferable|dandy|sweet|spot\s+on)|great|perfect|ideal|lovely|brilliant|grand|cheers|thanks|thank\s+you|ta|please|pls|"
+    r"preferable|dandy|sweet|spot\s+on|" + _MORE_PRAISE + r")|great|perfect|ideal|lovely|brilliant|grand|cheers|thanks|thank\s+you|ta|please|pls|"
     r"much\s+appreciated|appreciated)\s*[.!]*\s*$)")
 """A wish said after its "if": "if it could come back a bit toward the robot, that'd be ideal", "if it
 could hurry a bit, great". The "if" clause is then the whole request (a tail of praise or thanks is

@@ -144,3 +144,49 @@ def test_room_talk_reads_only_judged_room():
     assert read_room_talk("it gives the cup a wide berth for no reason", names)[0] == "it gives the cup too much berth"
     assert read_room_talk("ease off the bowl", names)[0] == "back off the bowl"
     assert read_room_talk("ease off a bit", names)[1] is None
+
+
+# --- a drift said, then the way back; a side from a person's words ------------------------------------
+# "bring it back across to the left" read its "back" as a depth (asked), "it's creeping too far to the
+# right" read "creeping" as a speed, "the spoon's veering off to her right" was no description of the
+# motion (its "'s"), so its "right" was the wish and the line disagreed with itself.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it's creeping too far to the right, bring it back over to the left", "y_cart_decrease"),
+    ("it drifts over to the left, bring it back to the right", "y_cart_increase"),
+    ("the spoon's veering off to the left, shift it right a touch", "y_cart_increase"),
+    ("it creeps over to the right every time, nudge it left", "y_cart_decrease"),
+])
+def test_a_drift_then_the_way_back_is_the_way_back(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
+# --- terse notes, a small move's verbs, wishes said with praise -------------------------------------
+# "further fwd" was out of scope, "scootch it left" was read as "smooth" (a shape, refused), "if it were
+# a smidge further left that would be perfect" read "left that" as the past of "leave", "would be ace if
+# it came a bit nearer" was a condition (its praise word unknown).
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("a bit more fwd", "x_cart_increase"),
+    ("bit further bwd", "x_cart_decrease"),
+    ("scootch it up a bit", "z_cart_increase"),
+    ("scooched a bit right", "y_cart_increase"),
+    ("would be ace if it came a bit nearer the bowl", "obj_distance_decrease:bowl"),
+    ("that'd be bang on if it sat a bit lower", "z_cart_decrease"),
+    ("if it were a little further right that would be great", "y_cart_increase"),
+    ("it would be a big help if it went a touch further from the cup", "obj_distance_increase:cup"),
+])
+def test_terse_notes_and_wishes_say_the_way(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
+@pytest.mark.parametrize("line", [
+    "it would be dangerous if it went closer to the cup",   # a warning, no wish: a condition
+    "it'd be bad if it got nearer the bowl",
+    "would be a disaster if it went lower",
+    "fwd this to my boss",
+])
+def test_conditions_that_are_no_wish_move_nothing(matcher, kitchen, line):
+    judged(matcher.match(line, kitchen), None)
