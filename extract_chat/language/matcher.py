@@ -90,7 +90,7 @@ from extract_chat.language.intensity import (
 from extract_chat.language.jargon import read_jargon
 from extract_chat.language.labels import read_axis_label
 from extract_chat.language.local_speed import SUPPORT_WORDS, speed_place
-from extract_chat.language.notation import read_axis_notation
+from extract_chat.language.notation import read_axis_notation, read_axis_words
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
     _ALARM,
@@ -136,6 +136,7 @@ from extract_chat.language.references import (
     read_pronoun,
     read_reference,
 )
+from extract_chat.language.room_talk import read_room_talk
 from extract_chat.language.scope import (
     DEFAULT_FLOOR,
     capabilities_question,
@@ -500,7 +501,10 @@ class Matcher:
             if self.use_words:
                 text, shouted = unshout(text)
                 fixed, axes = read_axis_notation(text)  # typos were read before the pronoun reader (`early`)
+                fixed, axis_words = read_axis_words(fixed)
+                axes = "; ".join(n for n in (axes, axis_words) if n) or None
                 fixed, trade = read_jargon(fixed, bites=bites)
+                fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
                 fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
@@ -510,7 +514,7 @@ class Matcher:
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, axes, trade, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
+                said = tuple(n for n in (shouted, axes, trade, room, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:
                 read.append((text, ()))
@@ -2129,7 +2133,8 @@ def _changes_in_clause(text: str, at: int, names: Sequence[str]) -> bool:
     starts = [0, *(m.end() for m in re.finditer(r"[,;.!?]|\b(?:and|but|then)\b", text[:at]))]
     ends = [m.start() for m in re.finditer(r"[,;.!?]|\b(?:and|but|then)\b", text[at:])]
     clause = text[max(starts):at + (ends[0] if ends else len(text) - at)]
-    return any(not h.weak and h.words not in _PLACE_ONLY
+    # a place word negated or complained about is a change too: "don't go so near it"
+    return any(not h.weak and (h.words not in _PLACE_ONLY or h.flipped)
                for e in read_polarity(clause, names).values() for h in e.hits)
 
 

@@ -37,7 +37,13 @@ BITE = "bite"
 """Feeding's bite size: only read where the pack has bite features, so a generic "more"
 never moves a manipulation path."""
 
-_SURFACE = r"(?:the\s+)?(?:table(?:\s*top)?|surface|floor|ground)"
+_SURFACE = (r"(?:the\s+)?(?:table(?:\s*top)?|surface|floor|ground|desk(?:\s*top)?|work\s*bench|bench(?:\s*top)?|counter(?:\s*top)?|"
+            r"work\s*top|work\s+surface)")
+"""The support surface, by any of its names ("the desk", "the bench", "the counter", "the worktop"): a place
+under the path, never a scene object (set 7: "it sails over the bench too high" was refused, the bench
+being no object of the scene)."""
+_HIGH_PLACE = r"(?:the\s+)?(?:ceiling|roof|rafters|stratosphere|heavens|moon)"
+"""Places high above the work ("near the ceiling"): said of the motion, too high."""
 
 _WHY_NOT = (r"why\s+(?:not|don'?t|doesn'?t|isn'?t|aren'?t|won'?t|wouldn'?t|can'?t|couldn'?t|didn'?t|"
             r"(?:is|are|does|do|did|will|would|can|could)\s+(?:it|this|that|you|we|the\s+\w+)\s+not)")
@@ -86,6 +92,9 @@ _DEGREE_PAIR = (r"(?:too|so|way\s+too|far\s+too|overly|much\s+too)\s+(?!(?:fast|
 """A degree word, another adjective and "and": the degree is also the next adjective's."""
 
 _ROOM_WORDS = r"(?:room|space|distance|clearance|gap|margin|berth|buffer|leeway|detour|daylight)"
+_ROOM_WHERE = (r"(?:\s+(?:next\s+to|beside|alongside|near|by|around|round|at|close\s+to|in\s+front\s+of|on)"
+               r"(?=\s+(?:the|that|this|its|my|your|his|her|it)\b))?")
+"""Where the room is, after the room asked for ("more space beside the cup"): part of the room's phrase."""
 _NEAR_HARM = (
     # (the first letter before the look-behinds: this runs at every position of every line)
     r"(?=[najpvw])(?<!\bi\s)(?<!\bwe\s)(?<!\bi\sjust\s)(?<!\bi'd\s)"
@@ -277,6 +286,14 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?:less|not|never)\s+(?:so\s+|as\s+)?in\s+(?:a|such\s+a)\s+hurry|"
      r"(?:it'?s|it\s+is|it\s+was|you'?re|you\s+are|seems|seemed|looks|looked)\s+(?:\w+\s+)?in\s+(?:a|such\s+a)\s+hurry",
      SPEED, -1),
+    # the path said to touch the high places is too high ("it's practically touching the ceiling"; a near
+    # collision, claimed before `_NEAR_HARM`, which made it a distance to an absent "ceiling")
+    (r"(?:(?:nearly|almost|practically|basically|just\s+about|virtually)\s+)?(?:kiss|touch|scrap|brush|graz|bump|hit|skim|scuff)\w*\s+"
+     rf"(?:(?:against|on|along)\s+)?{_HIGH_PLACE}", VERTICAL, -1),
+    # the path said to touch the table in passing ("it's practically kissing the table", "it brushes the desk"):
+    # too low; only the forms of a description, so "touch the table" as an order is not read here
+    (r"(?:(?:nearly|almost|practically|basically|just\s+about|virtually)\s+)?(?:kiss(?:es|ed|ing)|touch(?:es|ed|ing)|brush(?:es|ed|ing))\s+"
+     rf"(?:(?:against|on|along)\s+)?{_SURFACE}", VERTICAL, +1),
     # contact with the table is never wanted: scraping it wants higher, said or negated
     (r"(?:scrap\w*|grind\w*|graz\w*|scratch\w*|skid\w*|rub\w*|bump\w*(?:\s+into)?|hit(?:s|ting)?|knock\w*|"
      r"crash\w*(?:\s+into)?|smash\w*(?:\s+into)?)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+|into\s+)?" + _SURFACE,
@@ -293,7 +310,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # reaching out too far is too far forward, said or not: "it reaches out too far, keep it closer in to the
     # robot", "it stretches too far out"
     (r"(?:(?:reach|stretch|stick|extend|lean)(?:es|s|ed|ing)?\s+out\s+(?:(?:way|much|a\s+bit|a\s+little)\s+)?too\s+far|"
-     r"(?:way\s+|much\s+|a\s+bit\s+)?too\s+far\s+out\b(?!\s+(?:of|from|to|towards?|on|left|right|up|down|in\s+front)\b)|over-?reach(?:es|ed|ing)?)", DEPTH, -1),
+     r"(?:way\s+|much\s+|a\s+bit\s+)?too\s+far\s+out(?:\s+front|\s+forwards?)?\b(?!\s+(?:of|from|to|towards?|on|left|right|up|down|in\s+front)\b)|"
+     r"over-?reach(?:es|ed|ing)?)", DEPTH, -1),
     # the motion as if it had all the time in the world is too slow ("we have all the time in the world" is
     # the speaker's, and stays unread)
     (r"(?:like|as\s+if|as\s+though)\s+(?:it|you)(?:'s|'ve|\s+has|\s+have|\s+had)?\s+(?:got\s+)?all\s+the\s+time\s+in\s+the\s+world",
@@ -464,7 +482,12 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      # ("bump the speed", "bump up the clearance": an amount turned up, no contact)
      r"bump(?:s|ed|ing)?(?:\s+into)?(?!\s+(?:up\s+)?(?:the\s+|its\s+|your\s+|that\s+)?(?:speed|pace|tempo|velocity|clearance|gap|"
      r"margin|berth|height)\b)|"
-     r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
+     r"hit(?:s|ting)?|graz(?:e|es|ed|ing)|collid\w*|collisions?|crash\w*|smash\w*|near\s+miss|close\s+call|for\s+comfort|"
+     # a thing said to be touched in passing, or about to be knocked flying: "the apple gets buzzed every pass",
+     # "the cup gets skimmed", "the egg timer's gonna go flying" (a speed word, "flying", read alone)
+     r"(?:got|get|gets|getting|was|were|been|is|being)\s+(?:\w+\s+)?(?:buzzed|skimmed|shaved|nicked|grazed|clipped|scraped|"
+     r"bumped|knocked|whacked|bashed|hit)|buzz(?:es|ed|ing)?(?=\s+(?:the|that|this|my|your|his|her)\b)|"
+     r"(?:go|goes|going|went|gone|send(?:s|ing)?\s+(?:it|\w+)|sent\s+(?:it|\w+))\s+flying|"
      # a narrow escape: "tight squeeze near the cup", "a close shave by the bowl", "missed it by a whisker"
      r"close\s+shave|(?:tight|narrow)\s+(?:squeeze|fit|escape|spot|gap|margin)|by\s+a\s+(?:whisker|hair|hair'?s\s+breadth)|hair'?s\s+breadth|"
      # squeezed past a thing, come within a hair of it: "it's squeezing past the bowl", "within a whisker of the cup"
@@ -511,7 +534,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
 _MOVING_VERBS = "|".join(rf"{v}(?:s|es|ed|d|ing)?" for v in """
 move mov bring lift rais raise lower push pull shift nudg nudge bump put get set inch eas ease edge drop dropp drag dragg
 hike hik hoist jack prop propp send pop popp hitch carry carri keep hold have hav tak take scoot slid slide swing float
-steer guide sweep angle tilt pitch point bob bobb kick nose jog jogg budg budge boost tweak adjust scooch shove shov heave
+steer guide sweep angle tilt pitch point bob bobb kick nose jog jogg budg budge boost tweak adjust scooch scootch shimmy shove shov heave
 heav haul yank wheel roll fly sail tuck tuckk slip slipp let leav leave start end finish step stepp lead pick pack
 give wrap hang show mix sum shut warm boot power load clean tidy catch fire break write note jot make own fess mess tear
 screw speak wake sit stand listen grow calm slow speed hurry creep
@@ -591,7 +614,12 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # "creep it back", "creep it closer": a verb of moving a little, not of speed
     (r"creep(?=\s+(?:it|them|the\s+\w+)\s+(?:back|forward|up|down|left|right|over|in|out|along|closer|nearer|further|"
      r"farther|away|towards?|a\s+(?:bit|little|touch|tad))\b)", None, 0, False),
-    (r"back(?=\s+(?:to\s+the\s+)?(?:right|left)\b)", None, 0, False),  # "bring it back right": a return, not depth
+    # "bring it back right", "bring it back across to the left", "back over to the right": a return, not depth
+    (r"back(?=\s+(?:(?:across|over|round|around)\s+)?(?:(?:to|towards?)\s+(?:the\s+)?)?(?:right|left)\b)", None, 0, False),
+    # "it's creeping too far to the right", "it creeps over to the left": a verb of drifting, not of speed
+    (r"creep(?:s|ing)?(?=\s+(?:(?:too|so|way|a\s+bit|a\s+little|further|farther|much|ever|slowly|gradually)\s+)*(?:far\s+)?"
+     r"(?:(?:over|across|out|off)\s+)?(?:(?:to|towards?|into)\s+(?:the\s+|her\s+|his\s+|my\s+|your\s+|their\s+)?)?"
+     r"(?:left|right|up|down|forwards?|backwards?|closer|nearer|lower|higher|sideways)\b)", None, 0, False),
     # a return to an earlier state, not a way: "then back to where it was", "put it back how it was"
     (r"back\s+(?:to\s+)?(?:where|how)\s+(?:it|you|we|things|they)\s+(?:was|were|started|began|used\s+to\s+be)|"
      r"back\s+(?:to\s+)?the\s+way\s+(?:it|things)\s+(?:was|were)|back\s+as\s+(?:it\s+was|before)|"
@@ -621,7 +649,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # the robot's own base is behind the path: away from it is forward, towards it back
     (r"(?:(?:further|farther)\s+(?:away\s+|out\s+)?from|away\s+from|out\s+from)\s+(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
      DEPTH, +1, False),
-    (r"(?:towards?|(?:closer|nearer)(?:\s+in)?(?:\s+(?:to|towards?))?|in\s+(?:closer\s+|nearer\s+)?(?:to|towards?)|back\s+towards?)\s+"
+    (r"(?:towards?|(?:closer|nearer)(?:\s+in)?(?:\s+(?:to|towards?))?|(?:close|near)(?:\s+to)?|hug(?:s|ged|ging)?|"
+     r"in\s+(?:closer\s+|nearer\s+)?(?:to|towards?)|back\s+towards?)\s+"
      r"(?:the\s+)?(?:robot(?:'s)?\s+|arm'?s\s+)?(?:base|robot)\b",
      DEPTH, -1, False),  # "hold up, ..." is "wait a second", no height
     # "back" with the thing it is back from is a distance, not a shift towards the base: "stay back
@@ -640,7 +669,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
     # ("right" = all the way before a word of nearness, which is left to be read: "bring it right up to her
     # mouth" is closer to the mouth; the place words below it swallows whole)
-    (r"right(?=\s+(?:up\s+to|up\s+close|up\s+against|into|onto)\b)|"
+    (r"right(?=\s+(?:up\s+(?:to|close|against|in|into|next|by|beside|near|on|at|over|under|alongside)|into|onto)\b)|"
      r"right\s+(?:next\s+to|against|beside|alongside|by|now|away|there|here|above|over|before|after|past|through|across|"
      r"along|around|under|in\s+front|on\s+top|at|"
      # "right" = directly, before a place word: "right in my face", "right behind the cup", "right out over"
@@ -692,7 +721,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # ("left the tiniest bit", "left the same again", "left the width of a finger" stay a side)
      r"(?:i|we|they|he|she|someone|somebody|everyone|everybody|nobody|who|had|has)\s+left\b|"
      r"left(?=\s+(?:the|my|your|his|her|our|their|this|that)\s+(?!(?:side|edge|hand|corner|end|half|part|way|bit|"
-     r"one|lane|wall|rim|same|whole|full|width|length|distance|amount|size|[a-z]+est)s?\b)[a-z]+)|left(?=\s+(?:over|behind|alone|early|home|work|school|town|for\s+(?:work|home|"
+     r"one|lane|wall|rim|same|whole|full|width|length|distance|amount|size|[a-z]+est|"
+     # ("further left that would be perfect": "that" opens a clause of its own, no thing left)
+     r"would|will|could|should|might|may|is|was|works|seems|looks|feels|sounds|be|'d)s?\b)[a-z]+)|left(?=\s+(?:over|behind|alone|early|home|work|school|town|for\s+(?:work|home|"
      r"lunch|a\s+(?:sec|second|minute|moment|bit|while)))\b)|(?:what's|whats|nothing|anything|something|none|"
      r"any\s+(?:food|time|water|coffee|tea|milk|soup|room\s+on\s+the\s+plate))\s+left(?=\s*(?:$|[?.!,]|\s+(?:to|in|on|of|over)\b))|"
      # speed as the software's, not the arm's: "that was slow to load", "quick to respond"
@@ -783,8 +814,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # they count only when nothing stronger speaks for height
     (rf"(?:above|over|off)\s+{_SURFACE}", VERTICAL, +1, True),
     (rf"(?:along|onto|on|to)\s+{_SURFACE}", VERTICAL, -1, True),
-    # distance, as phrases
-    (r"(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the))\s+(?:extra\s+)?"
+    # distance, as phrases (the room's place after it is where the room is, not a nearness: "more gap next
+    # to the apple", "extra clearance near the jug" disagreed with themselves: `_ROOM_WHERE`)
+    (r"(?:(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the))\s+(?:extra\s+)?"
      r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+|personal\s+)?(?:distance|room|space|gap|clearance|berth|daylight|leeway|buffer)|"
      # room with its modifiers, given to a thing: "some more breathing room", "a little extra elbow room"
      r"(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|plenty\s+of|lots\s+of|a\s+lot\s+of)\s+(?:more\s+|extra\s+)?"
@@ -795,17 +827,20 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:make|leave|allow|give)\s+(?:some|more|a\s+bit\s+(?:of|more)|plenty\s+of)\s+(?:room|space|distance|clearance|daylight|leeway|buffer)|"
      # "make room for the cup", "the long way round the apple", "out of the bowl's way",
      # "put some distance between it and the cup"
-     r"(?:make|leave)\s+(?:room|space)\s+for|(?:the\s+)?long\s+way\s+(?:round|around)|"
+     r"(?:make|leave)\s+(?:room|space)\s+for(?!\s+(?:the|that|this|it|them|her|him|my|your)\b)|(?:the\s+)?long\s+way\s+(?:round|around)|"
+     rf"(?:make|leave)\s+(?:room|space)\s+for){_ROOM_WHERE}|"
      r"out\s+of\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?'s\s+way|out\s+of\s+(?:its|their|his|her)\s+way|"
      r"(?:put|get|keep|leave)\s+(?:some\s+|more\s+|a\s+bit\s+of\s+|a\s+little\s+|a\s+lot\s+of\s+)?(?:distance|space|room|daylight)\s+(?:between|from)",
      DISTANCE, +1, False),
-    (r"(?:less|smaller|shorter|decrease(?:d)?(?:\s+the)?|reduce(?:d)?(?:\s+the)?)\s+(?:distance|room|space|gap|clearance)", DISTANCE, -1, False),
-    (r"next\s+to|up\s+to|get\s+to|come\s+to|go\s+by|on\s+top\s+of|cut(?:s|ting)?\s+(?:the\s+)?corners?\s+(?:at|by|near|round|around)",
-     DISTANCE, -1, False),
-    # closeness as friendship: "get cozier with the board", "cosy up to the apple", "snug with the bowl"
+    (r"(?:less|smaller|shorter|decrease(?:d)?(?:\s+the)?|reduce(?:d)?(?:\s+the)?)\s+(?:distance|room|space|gap|clearance)"
+     rf"{_ROOM_WHERE}", DISTANCE, -1, False),
+    # closeness as friendship: "get cozier with the board", "cosy up to the apple", "snug with the bowl" (before
+    # "up to", which claimed "cosy up to it" as a bare place, so "it" was not read as the thing named before)
     (r"(?:cos|coz)(?:y|ier|ied|ies|ying)(?:\s+up)?(?:\s+(?:to|with))?|snug(?:gle|gles|gled|gling|ger|gly)?(?:\s+up)?(?:\s+(?:to|with))?|"
      r"cuddl(?:e|es|ed|ing)(?:\s+up)?(?:\s+to)?|(?:friendl(?:y|ier)|chumm(?:y|ier)|intimate|cosier)\s+with|"
      r"tighten\s+(?:it|that|this|things|the\s+(?:path|turn|curve|gap))?\s*up|tuck\s+(?:it\s+|that\s+)?in", DISTANCE, -1, False),
+    (r"next\s+to|up\s+to|get\s+to|come\s+to|go\s+by|on\s+top\s+of|cut(?:s|ting)?\s+(?:the\s+)?corners?\s+(?:at|by|near|round|around)",
+     DISTANCE, -1, False),
     # height, speed, as phrases
     (r"(?:more|increase(?:\s+the)?|greater)\s+(?:height|altitude|elevation)", VERTICAL, +1, False),
     (r"(?:less|reduce(?:\s+the)?|decrease(?:\s+the)?|lower\s+the)\s+(?:height|altitude|elevation)", VERTICAL, -1, False),
@@ -814,6 +849,13 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # said of the motion ("it's up in the clouds", "it zips past the cup") these are the
     # problem, so a description frame flips them; said as a request they are the wish
     (r"up\s+in\s+the\s+(?:clouds|air|sky)|sky\s*high", VERTICAL, +1, False),
+    # near the high places: "it's floating up near the ceiling" (described: too high), "take it up towards the roof"
+    (rf"(?:up\s+)?(?:in|into|near|by|at|against|to|towards?|halfway\s+to|(?:close|closer|nearer)\s+to)\s+{_HIGH_PLACE}",
+     VERTICAL, +1, False),
+    # a height said as further above or below ("could it hover a touch further above everything"): not a distance
+    (r"(?:further|farther|higher|more|well|way)\s+(?:up\s+)?above", VERTICAL, +1, False),
+    (r"(?:further|farther|lower|more|well|way)\s+(?:down\s+)?(?:below|beneath|under(?:neath)?)(?!\s+(?:the\s+)?(?:speed|limit))",
+     VERTICAL, -1, False),
     (r"zip(?:s|ped|ping)?(?:\s+(?:through|along|past|by))?|whizz?(?:es|ed|ing)?", SPEED, +1, False),
     (r"(?:at\s+)?warp\s+speed|like\s+the\s+clappers|(?:at\s+)?full\s+(?:tilt|pelt)|hell\s+for\s+leather|like\s+greased\s+lightning|"
      r"lightning[\s-]+(?:fast|quick|speed)|rocket(?:s|ed|ing)?(?:\s+(?:past|by|through|along))?", SPEED, +1, False),
@@ -946,6 +988,9 @@ _COMPLAINT = re.compile(
     # ("need" is no past tense: "it need go more up" in learners' English went DOWN)
     r"(?!need\b)[a-z]{2,}(?:s|ed)\b"
     r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were)\b|\bbe\s+any\b"
+    # "the spoon's veering off to her right": the motion's subject with "'s" before a verb in -ing (not a
+    # possessive: "the spoon's handle")
+    rf"|\b{_MOTION_SUBJECT}'s(?=\s+(?:\w+ly\s+)?[a-z]{{2,}}ing\b)"
     # "you keep drifting left" says what it does; "could you keep away from the cup" asks
     # (after a modal, "why don't", "please" or "if", "you keep" is a request or a condition)
     r"|(?<!could\s)(?<!can\s)(?<!would\s)(?<!will\s)(?<!won't\s)(?<!can't\s)(?<!couldn't\s)(?<!wouldn't\s)"

@@ -384,7 +384,17 @@ deadline maniac gas brake brakes pedal accelerator moment second seconds bit lot
 previous current original upper lower part section half last first next new old usual other object objects obstacle obstacles things
 very least most moment minute minutes rate pace level lead way base metal run pass approach journey trip
 move moves swing sweep arc attempt try go runs passes feed feedrate rpm throughput tempo velocity
+ceiling roof rafters stratosphere heavens
 """.split())
+
+_WORK_SURFACES = frozenset("desk desktop bench benchtop workbench counter countertop worktop".split())
+"""Other names of the surface under the path. Said as a place the path passes over or touches ("it sails
+over the bench too high", "it brushes the desk") it is the surface (a height), never an absent object;
+as the aim of a distance ("closer to the workbench") it stays an absent object (the tuning data's
+convention), since it may be a thing beside the path."""
+_OVER_A_SURFACE = re.compile(
+    r"\b(?:over|above|across|along|on|onto|under|below|beneath|kiss(?:es|ed|ing)|touch(?:es|ed|ing)|brush(?:es|ed|ing)|"
+    r"scrap(?:e|es|ed|ing)|graz(?:e|es|ed|ing)|skim(?:s|med|ming)?|drag(?:s|ged|ging)?)\s+(?:the|that|this|my|your)\s+([a-z]+)\b")
 
 _SLOT_WORDS = (
     r"\b(?:from|to|towards?|near|nearer|past|by|around|avoid(?:ing)?|of|beside|next\s+to|bump(?:ing)?(?:\s+into)?|"
@@ -471,11 +481,16 @@ _WISH_ADVERBS = (r"(?:(?:really|much|so|honestly|just|truly|actually|very|very\s
                  r"super|hugely|immensely|extremely|incredibly)\s+){0,3}")
 """Adverbs inside a wish frame ("I'd really like it if", "we would very much appreciate it if",
 "I would much prefer it if"): they soften or stress the wish, they make it no condition."""
+_MORE_PRAISE = (r"ace|brill|class|champion|magic|smashing|top|bang\s+on|sound|mint|peachy|swell|terrific|marvell?ous|superb|"
+                r"excellent|fantastic|wonderful|neat|handy|useful|welcome|splendid|fabulous|lush|epic|sick|dope|rad|"
+                r"just\s+the\s+ticket|the\s+dream|a\s+(?:big\s+)?help|a\s+relief|a\s+treat|a\s+win|a\s+plus|an\s+improvement")
+"""More words of praise a wish is said with ("would be ace if it came nearer", "that'd be bang on"): only
+praise (a positive list), so "it would be dangerous if it went closer" stays a condition."""
 _WISH = re.compile(
     r"\b(?:(?:would|'d|will|'ll|might|could|may)\s+(?:be|look|seem|feel|work|go)\s+" + _WISH_ADVERBS + r"(?:\w+\s+)?(?:nice|nicer|neater|cleaner|safer|"
     r"easier|great|good|better|best|lovely|ideal|cool|awesome|helpful|happy|happier|glad|grateful|thankful|thrilled|"
     r"delighted|pleased|chuffed|relieved|"
-    r"preferable|perfect|grand|fab|brilliant|amazing)|(?:would|'d|will|'ll|might|could)\s+(?:really\s+|also\s+)?help|"
+    r"preferable|perfect|grand|fab|brilliant|amazing|" + _MORE_PRAISE + r")|(?:would|'d|will|'ll|might|could)\s+(?:really\s+|also\s+)?help|"
     r"(?:i'?d|i\s+would|i\s+will|i'?ll|we'?d|we\s+would)\s+" + _WISH_ADVERBS + r"(?:like|prefer|love|appreciate)"
     r"(?:\s+it)?(?:\s+" + _WISH_ADVERBS.replace("{0,3}", "{1,3}") + r")?|(?:i\s+)?(?:wouldn'?t|would\s+not|don'?t|do\s+not)\s+mind(?:\s+it)?|"
     # asked: "would you mind terribly if it came further left", "do you mind if it goes slower"
@@ -489,7 +504,7 @@ _WISH_AFTER = re.compile(
     r"\b(if)\s+(?=[^,;.!?]+?[,;]?\s*(?:(?:then|well)\s+)?(?:(?:that|it|this|which|i|we)\s*(?:'d|would|will|'ll|might|could)\s+"
     r"(?:(?:really|also|just)\s+)?(?:be\s+)?" + _WISH_ADVERBS + r"(?:\w+\s+)?(?:nice|nicer|great|good|better|best|lovely|ideal|cool|"
     r"awesome|helpful|grateful|thankful|perfect|grand|fab|brilliant|amazing|wonderful|fantastic|super|magic|help|appreciate\w*|"
-    r"preferable|dandy|sweet|spot\s+on)|great|perfect|ideal|lovely|brilliant|grand|cheers|thanks|thank\s+you|ta|please|pls|"
+    r"preferable|dandy|sweet|spot\s+on|" + _MORE_PRAISE + r")|great|perfect|ideal|lovely|brilliant|grand|cheers|thanks|thank\s+you|ta|please|pls|"
     r"much\s+appreciated|appreciated)\s*[.!]*\s*$)")
 """A wish said after its "if": "if it could come back a bit toward the robot, that'd be ideal", "if it
 could hurry a bit, great". The "if" clause is then the whole request (a tail of praise or thanks is
@@ -612,6 +627,7 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     heads = _object_words(re.findall(r"[a-z0-9'-]+$", n.lower())[0] for n in names if re.search(r"[a-z0-9]", n.lower()))
     out: list[str] = []
     slots = [(m.start(), m.group(1), m.group(2)) for m in _OBJECT_SLOT.finditer(low)]
+    surfaces_under = {m.group(1) for m in _OVER_A_SURFACE.finditer(low)} & _WORK_SURFACES
     slots += [(m.start(), m.group(1), m.group(2)) for m in _SUBJECT_SLOT.finditer(low)]
     slots += [(m.start(1), m.group(1), m.group(2)) for m in _CONJUNCT_SLOT.finditer(low)]
     slots += [(m.start(1), m.group(1), _second_of_name(m.group(2))) for m in _DISTANCE_SLOT.finditer(low)]
@@ -634,12 +650,14 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
             if noun not in out:
                 out.append(noun)
             continue
-        if (first in ("table", "desk", "floor", "ground", "surface") and second and not _stop(second)
+        if (first in ("table", "desk", "floor", "ground", "surface", *_WORK_SURFACES) and second and not _stop(second)
                 and second not in NOT_OBJECTS and second not in known and re.fullmatch(r"[a-z]+", second)):
             noun = f"{first} {second}"  # "the table lamp": a thing, not the table
             if noun not in out:
                 out.append(noun)
             continue
+        if first in _WORK_SURFACES and first in surfaces_under:
+            continue  # "over the bench": the surface under the path (`_WORK_SURFACES`)
         if (first in known and first not in heads and (second is None or _stop(second) or second in NOT_OBJECTS)
                 and first not in NOT_OBJECTS):
             # "the glass" beside a "glass jar", "the coffee" beside a "coffee mug": a word of a
