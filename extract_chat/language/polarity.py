@@ -156,6 +156,11 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?<!\bit's\s)(?<!\bit\sis\s)(?<!\bit\swas\s)(?<!\bit\sgets\s)(?<!\bit\sseems\s)(?<!\bit\sfeels\s)(?<!\bit\slooks\s)"
      r"more\s+(?:rushed|hasty|hurried|frantic|urgent|frenetic|brisk|sprightly|zippy|snappy|nippy|lively|energetic)", SPEED, +1),
     (r"less\s+(?:rushed|hasty|hurried|frantic|frenetic|manic|jumpy|twitchy|aggressive|rushy)", SPEED, -1),
+    # ... but an order to give it that room opening the clause is the wish: "give the bowl such a wide berth,
+    # it's fragile" (the rule below moved it CLOSER)
+    (r"(?:^|(?<=[,;.!?]\s))(?:(?:please|pls|and|just|so)\s+)?(?:give|leave|allow)\s+(?:(?:the|that|this|it|him|her|them|"
+     r"\w+)\s+){1,3}(?:such\s+an?|so\s+much)\s+(?:(?:wide|big|huge|large|massive|generous|enormous|giant)\s+)?"
+     r"(?:room|space|gap|margin|berth|clearance|distance|buffer|leeway|daylight)", DISTANCE, +1),
     # safety8: the room said as too much with "such" or "so much": "don't give the toast rack such a wide berth",
     # "stop giving the cup such a wide berth" (it went FURTHER): the size given is the problem, whatever frames it
     (r"(?:such\s+an?|so\s+much|that\s+much)\s+(?:(?:wide|big|huge|large|massive|generous|enormous|giant)\s+)?"
