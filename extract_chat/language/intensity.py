@@ -473,11 +473,15 @@ def _lexicon_way(clause: str, comparative: bool) -> bool | None:
     off the speed, say 20 percent", "dial the speed back by 25%": asked "can't use '25%'").
     Strong hits only, all one way. An idiom read whole (`fixed`) after "N% more / less"
     (`comparative`) leaves it None, and the amount is asked about: the lexicon reads
-    "sluggish" as a complaint (faster), so "10% more sluggish" would go the wrong way."""
+    "sluggish" as a complaint (faster), so "10% more sluggish" would go the wrong way, unless the
+    idiom read holds the comparative ("more sluggish")."""
     evidence = read_polarity(clause).get(SPEED)
     if evidence is None or evidence.sign == 0 or not evidence.hits:
         return None
-    if any(h.weak or h.side != evidence.sign or (h.fixed and comparative) for h in evidence.hits):
+    # (an idiom that holds the comparative itself, "more leisurely" / "less sluggish", is the
+    # comparative's own reading: "20% more leisurely" is 20% slower)
+    if any(h.weak or h.side != evidence.sign
+           or (h.fixed and comparative and not re.match(r"(?:more|less)\b", h.words, re.I)) for h in evidence.hits):
         return None
     return evidence.sign < 0
 

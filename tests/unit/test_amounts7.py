@@ -9,8 +9,9 @@ Classes (the first wordings seen failing, then the mechanism, then fresh wording
   snappier", "pick up the pace by 30%", "dial the speed back by 25%": asked "can't use '15%'"):
   its way is the direction lexicon's strong speed reading of its part, or of the line when its
   part is the amount and hedges ("maybe", "say", "like", "call it"); an idiom the lexicon reads
-  whole after "N% more/less" ("10% more sluggish": the lexicon reads "sluggish" as a complaint,
-  so faster) is still asked about;
+  whole after "N% more/less" is still asked about (the lexicon read "sluggish" alone as a
+  complaint, so faster), unless the idiom holds the comparative (safety8's "more sluggish" is
+  slower, so "10 per cent more sluggish" is x0.9: the lead's review of round 8);
 - minimum bounds said after the amount or negated ("six inches or more away from", "16 cm
   minimum distance to", "15 cm min from", "never under 15 cm from", "never less than 6 inches":
   asked which way, or moved 15 cm further as a change), "give the jug no less than 13 cm", and
@@ -72,7 +73,7 @@ dial the speed back by 25% | speed_decrease | speed_factor:0.75
 step on it, 40% | speed_increase | speed_factor:1.4
 relax the pace 10 percent | speed_decrease | speed_factor:0.9
 20% more leisurely | speed_decrease | speed_factor:0.8
-10 per cent more sluggish | ask
+10 per cent more sluggish | speed_decrease | speed_factor:0.9
 not less than 14 cm from the bowl | obj_distance_increase:bowl | min_distance:0.14:bowl
 never under 15 centimetres from the cup | obj_distance_increase:cup | min_distance:0.15:cup
 six inches or more away from the apple | obj_distance_increase:apple | min_distance:0.1524:apple
@@ -242,7 +243,7 @@ def test_halves_that_say_how_much_are_not_parts_of_a_referent(text):
 def test_a_per_cent_takes_the_lexicon_s_way_but_not_after_more_of_an_idiom():
     assert parse_modifiers("make it 25% snappier").factor == pytest.approx(1.25)
     assert parse_modifiers("dial the speed back by 25%").factor == pytest.approx(0.75)
-    assert parse_modifiers("10 per cent more sluggish").factor is None
+    assert parse_modifiers("10 per cent more sluggish").factor == pytest.approx(0.9)  # "more sluggish": slower
     assert parse_modifiers("go up 20%").factor is None  # no speed words: of what?
     q, = find_quantities("go up 20%")
     assert q.kind == "unknown"
