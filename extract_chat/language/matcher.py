@@ -136,6 +136,7 @@ from extract_chat.language.references import (
     read_pronoun,
     read_reference,
 )
+from extract_chat.language.robot_frame import read_robot_frame
 from extract_chat.language.room_talk import read_room_talk
 from extract_chat.language.scope import (
     DEFAULT_FLOOR,
@@ -505,6 +506,7 @@ class Matcher:
                 axes = "; ".join(n for n in (axes, axis_words) if n) or None
                 fixed, trade = read_jargon(fixed, bites=bites)
                 fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
+                fixed, by_robot = read_robot_frame(fixed, [o.name for o in scene.objects])
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
                 fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
@@ -514,7 +516,7 @@ class Matcher:
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, axes, trade, room, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
+                said = tuple(n for n in (shouted, axes, trade, room, by_robot, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:
                 read.append((text, ()))
@@ -1282,8 +1284,14 @@ class Matcher:
         from the cup, and more from the jug too"): the same change for each of them, in order
         (they asked, "unclear_part"). None unless every later part is such a repeat
         (`_repeat_target`) and the first acts on one object's feature."""
-        if len(parts) < 2 or not _REPEAT_CUE.search(text.lower()) or re.search(r"\bboth\b", text.lower()):
+        low = text.lower()
+        if len(parts) < 2 or re.search(r"\bboth\b", low):
             return None  # "stay away from both the cup and the bowl" is one line about two objects: it asks
+        cued = _REPEAT_CUE.search(low) is not None
+        if not cued and (_BARE_CONJUNCT.search(low) is None or re.search(r"\b(?:between|or|either|neither|nor)\b", low)):
+            return None
+        if not cued and not all(_BARE_OBJECT_PART.fullmatch(p.strip(" ,.!").lower()) for p in parts[1:]):
+            return None  # without a cue only a bare "and the bowl" shares the change
         names = [o.name for o in scene.objects]
         first = self._decide_one(parts[0], part_queries[0], scene, index)
         if first.needs_clarification or len(first.features) != 1 or first.features[0].feature.object is None:
@@ -2160,6 +2168,10 @@ the bowl"), or its opposite ("the other way near the jug"): its own words say wh
 _REPEAT_CUE = re.compile(r"\b(?:too|also|as\s+well|likewise|same|ditto|do\s+(?:that|this|it)|again|plus)\b")
 """A word that says a change is said again for another thing: without one ("further from the
 cup and the bowl"), a second object is not read as a repeat."""
+_BARE_CONJUNCT = re.compile(r"\band\s+(?:also\s+)?(?:the|that|this|her|his|my|your)\s+[a-z][a-z' -]*[.!]*\s*$")
+"""A line that ends with "and the X": a second object joined to the first part's change ("further from the
+cup and the bowl", set 7), the one case where no repeat cue is needed (`Matcher._repeated_for_objects`)."""
+_BARE_OBJECT_PART = re.compile(r"(?:and\s+)?(?:also\s+)?(?:the|that|this|her|his|my|your)\s+[a-z][a-z' -]*")
 _REPEAT_WORDS = frozenset("""
 and also too as well likewise same for with the do that this then please again plus ditto both here there thing
 goes go applies apply way

@@ -290,6 +290,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:take|snap)\s+(?:a\s+)?(?:picture|photo|photograph|snapshot|video|pic|selfie)|record\s+(?:a\s+)?video|scan\s+(?:the|it)|"
      # work done with the tool: "scoop some food", "sweep the crumbs", "draw a line", "stack the plates"
      r"(?!sort(?:s|ed|ing)?\s+(?:it|that|this|things|them)\s+out\b)"  # "sort that out": fix it
+     # "draw it back in": a move with its way, not drawing
+     r"(?!draw(?:s|n|ing)?\s+(?:it|them|things|that|this|everything|the\s+(?:arm|path|spoon))\s+(?:back|in|closer|nearer|away|up|down|"
+     r"out|further|farther|left|right|over)\b)"
      r"(?:scoop|sweep|draw|write|paint|sketch|spread|chop|slice|whisk|serve|sort|stack|unload|dust|polish|scrub|rinse|"
      r"clean|tidy|plug|unplug|type|stamp|label|weigh|mop|vacuum|hoover|iron|knead|stamp)(?:s|es|ed|ing)?\s+"
      r"(?:up\s+|out\s+|off\s+)?(?:some|the|a|an|that|this|it|them|my|your|all|up|out)\b|" + _TOOL_WORK + r")"),

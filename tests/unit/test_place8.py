@@ -8,7 +8,7 @@ from __future__ import annotations
 import pytest
 
 from extract_chat.language.notation import read_axis_words
-from tests.conftest import judged
+from tests.conftest import ids, judged
 
 # --- a technician's verbs and sign words on an axis letter ------------------------------------------
 # "bump the z up a little" was refused as a contact, "drop the z height a touch" as putting something
@@ -190,3 +190,47 @@ def test_terse_notes_and_wishes_say_the_way(matcher, kitchen, line, expected):
 ])
 def test_conditions_that_are_no_wish_move_nothing(matcher, kitchen, line):
     judged(matcher.match(line, kitchen), None)
+
+
+# --- two objects that share one change; the robot as the place ---------------------------------------
+# "further from the cup and the bowl" asked ("the bowl" named an object but no way); "pull it in towards
+# the robot and lower it a bit" asked (the robot-relative part scored under the part floor), and "reel
+# it in toward the robot" reads "back" only as a verb's particle: it must never do the other half alone.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("closer to the bowl and the water jug", ["obj_distance_decrease:bowl", "obj_distance_decrease:water jug"]),
+    ("keep away from the apple and the cup", ["obj_distance_increase:apple", "obj_distance_increase:cup"]),
+    ("slower near the cup and the jug", ["obj_speed_decrease:cup", "obj_speed_decrease:water jug"]),
+    ("further from the cup and faster", ["obj_distance_increase:cup", "speed_increase"]),
+    ("pull it in towards the robot and lower it a bit", ["x_cart_decrease", "z_cart_decrease"]),
+    ("move it towards the robot and lower it", ["x_cart_decrease", "z_cart_decrease"]),
+    ("draw it back in towards the robot", ["x_cart_decrease"]),
+    ("reel it back", ["x_cart_decrease"]),
+])
+def test_shared_changes_and_places_by_the_robot(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
+@pytest.mark.parametrize("line", [
+    "stay away from both the cup and the bowl",   # one line about two objects (tuning data: asks)
+    "stay between the cup and the bowl",
+    "further from the cup or the bowl",
+    "away from the cup and the mug",               # the mug is no object of the scene
+])
+def test_two_objects_without_a_shared_change_move_nothing(matcher, kitchen, line):
+    judged(matcher.match(line, kitchen), None)
+
+
+def test_a_place_by_the_robot_is_never_dropped_from_a_compound(matcher, kitchen):
+    """Said as "back", "reel it in toward the robot" was a verb's particle, and the drop was done alone."""
+    r = matcher.match("reel it in toward the robot and drop it a touch", kitchen)
+    assert ids(r) in ([], ["x_cart_decrease", "z_cart_decrease"]), r.explain()
+
+
+def test_the_robot_frame_keeps_scene_objects_named_robot():
+    from extract_chat.language.robot_frame import read_robot_frame
+
+    assert read_robot_frame("closer to the robot", ["toy robot"]) == ("closer to the robot", None)
+    assert read_robot_frame("too close to the robot", ["cup"])[0] == "too far back"
+    assert read_robot_frame("keep away from her arm", ["mouth"])[1] is None

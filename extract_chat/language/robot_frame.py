@@ -1,0 +1,55 @@
+"""Places said relative to the robot itself ("in towards the robot", "further from the base", "too close
+to the robot"), read as the depth words they mean.
+
+Why: the robot's base stands behind the path (the features' "back" is towards it, "forward" away from
+it), and people say the depth by the robot: "reel it in toward the robot", "it stays too close to the
+robot", "pull it in towards the base". The direction lexicon (`polarity`) reads those words, but the
+embedding does not: such a part of a compound scored under the part floor ("reel it in toward the
+robot and drop it a touch" asked, all or nothing), and a line alone was rescued only by the words.
+Said as "further back" and "forward", both readers read them.
+
+Only the robot or its base counts (never "the arm" alone: "her arm" is a person's), and only in a scene
+with no object of that name.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+_ROBOT = r"(?:the\s+|its\s+own\s+)?(?:robot(?:'s)?(?:\s+(?:base|itself|arm))?|(?:robot\s+)?base|arm'?s\s+base)\b(?!\s*(?:plate|layer|coat|camp))"
+_RULES = (
+    # "too close to the robot", "way too near the base": the complaint, kept a complaint
+    (re.compile(rf"\b(?P<deg>(?:(?:way|far|much|a\s+bit|a\s+little)\s+)?too|so)\s+(?:close|near)\s+(?:in\s+)?(?:to\s+)?{_ROBOT}",
+                re.IGNORECASE), lambda m: f"{m.group('deg')} far back"),
+    # "closer to the robot", "in nearer the base", "back in towards the robot", "towards the robot"
+    (re.compile(rf"\b(?:(?:back\s+)?in\s+)?(?:closer|nearer)\s+(?:in\s+)?(?:(?:to|towards?)\s+)?{_ROBOT}", re.IGNORECASE),
+     lambda m: "further back"),
+    # ("further back", not "back": "reel it back" is read as a verb's particle, no way, and the line's
+    # other part was done alone)
+    (re.compile(rf"\b(?:(?:back\s+)?in\s+|back\s+)?(?:towards?|to)\s+{_ROBOT}", re.IGNORECASE), lambda m: "further back"),
+    (re.compile(rf"\b(?:close|near)\s+(?:to\s+)?{_ROBOT}", re.IGNORECASE), lambda m: "far back"),
+    # "further from the robot", "away from the base", "out from the robot"
+    (re.compile(rf"\b(?:further|farther)\s+(?:away\s+|out\s+)?from\s+{_ROBOT}", re.IGNORECASE), lambda m: "further forward"),
+    (re.compile(rf"\b(?:away|out)\s+from\s+{_ROBOT}", re.IGNORECASE), lambda m: "forward"),
+)
+
+
+def read_robot_frame(text: str, names: Sequence[str]) -> tuple[str, str | None]:
+    """(the line with places by the robot said as back / forward, a note) or (text, None)."""
+    low = text.lower()
+    if "robot" not in low and "base" not in low:
+        return text, None  # the cheap test first
+    if any("robot" in n.lower() or "base" in n.lower() for n in names):
+        return text, None  # a scene object of that name: the words are about it
+    said: list[str] = []
+    out = text
+    for pattern, plain in _RULES:
+        def sub(m: re.Match, plain=plain) -> str:
+            meant = plain(m)
+            said.append(f"{m.group(0)!r} as {meant!r}")
+            return meant
+        out = pattern.sub(sub, out)
+    if not said:
+        return text, None
+    return out, "read a place by the robot (its base is behind the path): " + ", ".join(said)
