@@ -721,6 +721,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"not|much|far|still|really|quite|pretty)\b))|"
      # "left" as the past of "leave": "left it running overnight", "I left them on"
      r"left(?=\s+(?:it|them|him|her|me|us)(?!')\b)|look(?:s|ed|ing)?\s+forward\s+to|"
+     # ... with the room it leaves: "it's left a lot of space by the cup" (went RIGHT, and further)
+     r"left(?=\s+(?:(?:a\s+lot|lots|loads|plenty|tons|heaps|bags)\s+of\s+|(?:so|too|that|this)\s+much\s+|"
+     r"(?:a|an|some|the|such\s+a)\s+(?:(?:huge|big|massive|wide|large|generous|lot\s+of|bit\s+of|little)\s+){0,2}|more\s+|less\s+|no\s+)?"
+     r"(?:room|space|gap|margin|clearance|berth|distance|buffer)\b)|"
      # ... with a subject or a thing left ("I left the room for a sec", "someone left the door open", "we left
      # early", "any food left?"): a side never has a subject, and "left the room" is no way to say "go left"
      # ("left the tiniest bit", "left the same again", "left the width of a finger" stay a side)

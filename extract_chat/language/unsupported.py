@@ -256,7 +256,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"\b(?:loop\w*|circl\w*|spiral\w*|wav(?:e|es|y|ing)|wiggl(?!e\s+room)\w*|zig\s*-?\s*zag\w*|(?<!'s\s)(?<!\bis\s)(?<!\bwas\s)(?<!\bwas\sa\s)(?<!'s\sa\s)(?<!\bis\sa\s)smooth(?:er|ing|en|ed)?(?!ly)\b|wobbl\w*|jerk\w*|"
      r"revers\w*|backwards\s+along|" + _BACKWARDS_RUN + r"|rewind\w*|retrac(?:e|es|ed|ing)|(?:re)?sampl\w*|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
      r"(?:the\s+)?other\s+side\s+of|(?:the\s+)?(?:far|opposite)\s+side\s+of\s+(?:the|it)\b(?=.*\b(?:go|pass|take|round|around)\b)|"
-     r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b|bounc\w*|curv\w*|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path)"),
+     r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b(?!\s+(?:is|'s|was|looks|seems|gets|goes|sits)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|bounc\w*|curv\w*\b(?!\s+(?:is|'s|was|looks|seems|gets|goes|sits)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path)"),
     ("speed profile", "change the speed over time (only the whole path's speed, or the speed near an object)",
      r"\b(?:constant\s+(?:speed|pace|velocity)|(?:speed|pace|velocity)\s+(?:constant|(?:the\s+)?same|steady|even)|same\s+(?:speed|pace)|"
      r"steady\s+(?:speed|pace)|even\s+pace|accelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|"
@@ -387,7 +387,7 @@ deadline maniac gas brake brakes pedal accelerator moment second seconds bit lot
 previous current original upper lower part section half last first next new old usual other object objects obstacle obstacles things
 very least most moment minute minutes rate pace level lead way base metal run pass approach journey trip
 move moves swing sweep arc attempt try go runs passes feed feedrate rpm throughput tempo velocity
-ceiling roof rafters stratosphere heavens
+ceiling roof rafters stratosphere heavens curve hump
 """.split())
 
 _WORK_SURFACES = frozenset("desk desktop bench benchtop workbench counter countertop worktop".split())
@@ -428,7 +428,9 @@ names the vase as much as "further from the vase" does (the part was dropped unr
 _LOCATED_THING = re.compile(
     r"^(?:the|a|an|that|this|my|your|some)\s+(?!(?:close|closer|tight|narrow|near|nearer|quick|slow|fast|high|low|good|nice|bad|"
     r"real|bit|little|lot|tiny|wee|big|small|long|short|slight|touch|tad|half|third|quarter|fifth|tenth|fraction|"
-    r"couple|few)\b)([a-z][a-z'-]*)"
+    # (a quantity of room is no thing: "some extra space next to the jug" was refused as an absent "extra space")
+    r"couple|few)\b)(?!(?:extra|more|added|additional|spare|breathing|elbow|wiggle)\s+(?:room|space|clearance|gap|distance|"
+    r"margin|berth|buffer|leeway)\b)([a-z][a-z'-]*)"
     r"(?:\s+(?!(?:is|are|was|were|sits?|stands?|hangs?|lies|lie|looks?|seems?|feels?|has|have|goes|went|"
     r"\w+er|more|less)\b)([a-z][a-z'-]*))?\s+"
     r"(?:right\s+)?(?:near|by|next\s+to|beside|behind|in\s+front\s+of|under|underneath|on|on\s+top\s+of|in|inside)\s+"

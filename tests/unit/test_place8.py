@@ -234,3 +234,30 @@ def test_the_robot_frame_keeps_scene_objects_named_robot():
     assert read_robot_frame("closer to the robot", ["toy robot"]) == ("closer to the robot", None)
     assert read_robot_frame("too close to the robot", ["cup"])[0] == "too far back"
     assert read_robot_frame("keep away from her arm", ["mouth"])[1] is None
+
+
+# --- the path's shape said with a height; room a thing is left; a quantity of room beside a thing -----
+# "the arc is too tall, flatten it down toward the tabletop" was refused as a change of shape, "it's left
+# a lot of space by the cup, go nearer" went RIGHT and FURTHER ("left" as a side), "some extra space next
+# to the jug" was refused as an absent "extra space".
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("the curve is way too high", "z_cart_decrease"),
+    ("the arc is too tall", "z_cart_decrease"),
+    ("it has left a huge gap by the bowl, get closer", "obj_distance_decrease:bowl"),
+    ("it's left heaps of room by the jug, go in nearer", "obj_distance_decrease:water jug"),
+    ("some extra space next to the jug please", "obj_distance_increase:water jug"),
+    ("a bit of breathing room beside the cup", "obj_distance_increase:cup"),
+])
+def test_shape_words_with_a_height_and_room_left(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
+@pytest.mark.parametrize("line", [
+    "make it arc over the cup",        # a shape: refused
+    "curve around the bowl",
+    "the extra chair next to the jug",  # a thing that is not in the scene
+])
+def test_shapes_and_absent_things_stay_refused(matcher, kitchen, line):
+    judged(matcher.match(line, kitchen), None)
