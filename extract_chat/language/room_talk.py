@@ -63,9 +63,14 @@ _STATE_VERB = (r"(?:'s|\s+is|\s+sits|\s+stays|\s+seems|\s+looks|\s+feels|\s+ends
                r"(?:(?:still|always|just|like|basically|literally|so|way|really|honestly)\s+)*")
 _FAR_AFTER = r"(?=\s*(?:$|[,.;!?]|\b(?:and|but|so|bring|get|go|come|move|pull|please|can|could|lol)\b))"
 
+_RISK = re.compile(r"\b(?:(?:sail(?:s|ed|ing)?|going|goes|runs|running)\s+)?too\s+close\s+to\s+the\s+wind", re.IGNORECASE)
+"""Sailing too close to the wind ("its sailing too close to the wind round the jug"): said of the path by a
+thing, too close to it (the "wind" was refused as an absent object). Said as "cutting it fine", which the
+lexicon reads as a distance only in a clause that names a thing. Other idioms of risk ("playing with fire
+near the cup") may be the speed as well: they are left as typed."""
 _EASE_OFF = r"\b(?P<verb>ease|eases|eased|easing)\s+off\s+(?:of\s+)?"
 _CUES = ("room", "space", "distance", "gap", "margin", "berth", "clearance", "buffer", "leeway", "cushion", "mile",
-         "long way", "ages", "way off", "way away", "far", "ease")
+         "long way", "ages", "way off", "way away", "far", "ease", "wind")
 
 
 def _object_pattern(names: Sequence[str]) -> str | None:
@@ -100,6 +105,12 @@ def read_room_talk(text: str, names: Sequence[str]) -> tuple[str, str | None]:
             return plain
 
         out = ease.sub(backed_off, out)
+    if "wind" in low:
+        def risky(m: re.Match) -> str:
+            said.append(f"{m.group(0)!r} as 'cutting it fine'")
+            return "cutting it fine"
+
+        out = _RISK.sub(risky, out)
     if not said:
         return text, None
     return out, "read the room said of a thing: " + ", ".join(said)

@@ -249,6 +249,7 @@ def test_the_robot_frame_keeps_scene_objects_named_robot():
     ("it's left heaps of room by the jug, go in nearer", "obj_distance_decrease:water jug"),
     ("some extra space next to the jug please", "obj_distance_increase:water jug"),
     ("a bit of breathing room beside the cup", "obj_distance_increase:cup"),
+    ("it keeps sailing too close to the wind by the bowl", "obj_distance_increase:bowl"),   # "wind" was an absent thing
 ])
 def test_shape_words_with_a_height_and_room_left(matcher, kitchen, line, expected):
     judged(matcher.match(line, kitchen), [expected])
@@ -258,6 +259,8 @@ def test_shape_words_with_a_height_and_room_left(matcher, kitchen, line, expecte
     "make it arc over the cup",        # a shape: refused
     "curve around the bowl",
     "the extra chair next to the jug",  # a thing that is not in the scene
+    "it's playing with fire near the cup",   # a risk, but of speed or of room: asks
+    "the wind is strong today",
 ])
 def test_shapes_and_absent_things_stay_refused(matcher, kitchen, line):
     judged(matcher.match(line, kitchen), None)
