@@ -8,7 +8,7 @@ from __future__ import annotations
 import pytest
 
 from extract_chat.language.notation import read_axis_words
-from tests.conftest import judged
+from tests.conftest import ids, judged
 
 # --- a technician's verbs and sign words on an axis letter ------------------------------------------
 # "bump the z up a little" was refused as a contact, "drop the z height a touch" as putting something
@@ -189,4 +189,78 @@ def test_terse_notes_and_wishes_say_the_way(matcher, kitchen, line, expected):
     "fwd this to my boss",
 ])
 def test_conditions_that_are_no_wish_move_nothing(matcher, kitchen, line):
+    judged(matcher.match(line, kitchen), None)
+
+
+# --- two objects that share one change; the robot as the place ---------------------------------------
+# "further from the cup and the bowl" asked ("the bowl" named an object but no way); "pull it in towards
+# the robot and lower it a bit" asked (the robot-relative part scored under the part floor), and "reel
+# it in toward the robot" reads "back" only as a verb's particle: it must never do the other half alone.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("closer to the bowl and the water jug", ["obj_distance_decrease:bowl", "obj_distance_decrease:water jug"]),
+    ("keep away from the apple and the cup", ["obj_distance_increase:apple", "obj_distance_increase:cup"]),
+    ("slower near the cup and the jug", ["obj_speed_decrease:cup", "obj_speed_decrease:water jug"]),
+    ("further from the cup and faster", ["obj_distance_increase:cup", "speed_increase"]),
+    ("pull it in towards the robot and lower it a bit", ["x_cart_decrease", "z_cart_decrease"]),
+    ("move it towards the robot and lower it", ["x_cart_decrease", "z_cart_decrease"]),
+    ("draw it back in towards the robot", ["x_cart_decrease"]),
+    ("reel it back", ["x_cart_decrease"]),
+])
+def test_shared_changes_and_places_by_the_robot(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
+@pytest.mark.parametrize("line", [
+    "stay away from both the cup and the bowl",   # one line about two objects (tuning data: asks)
+    "stay between the cup and the bowl",
+    "further from the cup or the bowl",
+    "away from the cup and the mug",               # the mug is no object of the scene
+])
+def test_two_objects_without_a_shared_change_move_nothing(matcher, kitchen, line):
+    judged(matcher.match(line, kitchen), None)
+
+
+def test_a_place_by_the_robot_is_never_dropped_from_a_compound(matcher, kitchen):
+    """Said as "back", "reel it in toward the robot" was a verb's particle, and the drop was done alone."""
+    r = matcher.match("reel it in toward the robot and drop it a touch", kitchen)
+    assert ids(r) in ([], ["x_cart_decrease", "z_cart_decrease"]), r.explain()
+
+
+def test_the_robot_frame_keeps_scene_objects_named_robot():
+    from extract_chat.language.robot_frame import read_robot_frame
+
+    assert read_robot_frame("closer to the robot", ["toy robot"]) == ("closer to the robot", None)
+    assert read_robot_frame("too close to the robot", ["cup"])[0] == "too far back"
+    assert read_robot_frame("keep away from her arm", ["mouth"])[1] is None
+
+
+# --- the path's shape said with a height; room a thing is left; a quantity of room beside a thing -----
+# "the arc is too tall, flatten it down toward the tabletop" was refused as a change of shape, "it's left
+# a lot of space by the cup, go nearer" went RIGHT and FURTHER ("left" as a side), "some extra space next
+# to the jug" was refused as an absent "extra space".
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("the curve is way too high", "z_cart_decrease"),
+    ("the arc is too tall", "z_cart_decrease"),
+    ("it has left a huge gap by the bowl, get closer", "obj_distance_decrease:bowl"),
+    ("it's left heaps of room by the jug, go in nearer", "obj_distance_decrease:water jug"),
+    ("some extra space next to the jug please", "obj_distance_increase:water jug"),
+    ("a bit of breathing room beside the cup", "obj_distance_increase:cup"),
+    ("it keeps sailing too close to the wind by the bowl", "obj_distance_increase:bowl"),   # "wind" was an absent thing
+])
+def test_shape_words_with_a_height_and_room_left(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
+@pytest.mark.parametrize("line", [
+    "make it arc over the cup",        # a shape: refused
+    "curve around the bowl",
+    "the extra chair next to the jug",  # a thing that is not in the scene
+    "it's playing with fire near the cup",   # a risk, but of speed or of room: asks
+    "the wind is strong today",
+])
+def test_shapes_and_absent_things_stay_refused(matcher, kitchen, line):
     judged(matcher.match(line, kitchen), None)
