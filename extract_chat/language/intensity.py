@@ -225,6 +225,9 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS})\s*[x×](?![\w.])", re.I), "times_bare"),
     (re.compile(rf"(?<![\w.])[x×]\s*(?P<n>{_DIGITS})(?![\w.%])", re.I), "times_bare"),
     (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS})\s+times\b(?!\s+(?:as|the|its)\b)", re.I), "times_bare"),
+    # "10% off" in a line about speed ("a touch slower, 10% off"): taken off the speed, slower
+    (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)\s+off\b"
+                r"(?!\s+(?:of\s+)?(?:the|its|it|this|that|your|my|our|his|her)\b)", re.I), "percent_off"),
     (re.compile(rf"(?<![\w.])(?:by\s+)?(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)"
                 rf"(?:\s+(?P<dir>{_FAST}|{_SLOW}))?", re.I), "percent"),
     # "slow down by half", "speed up by a third": the speed changes by that fraction
@@ -233,9 +236,16 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
 ]
 """Speed factors, most specific first (a span taken by one is not read again)."""
 _SLOWER_WORDS = re.compile(r"\b(?:slow(?:er|ly|ing|s|ed)?|reduc(?:e|es|ed|ing)|cut(?:ting)?|decreas(?:e|es|ed|ing)|lower|"
-                           r"drop|less|decelerat(?:e|es|ed|ing))\b", re.I)
+                           r"drop|less|decelerat(?:e|es|ed|ing)|"
+                           # verbs of taking some off ("trim the pace by about 10%": asked which way)
+                           r"trim(?:s|med|ming)?|shav(?:e|es|ed|ing)|lessen(?:s|ed|ing)?|shrink(?:s|ing)?|"
+                           r"diminish(?:es|ed|ing)?|knock(?:s|ed|ing)?|chop(?:s|ped|ping)?|lop(?:s|ped)?|"
+                           r"(?:scale|dial|tone|turn|bring|wind|throttle)(?:s|d|ed|ing)?\s+(?:it\s+|the\s+speed\s+)?(?:back|down))\b",
+                           re.I)
 _FASTER_WORDS = re.compile(rf"\b(?:{_FAST}|speed(?:ing)?\s+(?:it\s+|things\s+|this\s+)?up|increas(?:e|es|ed|ing)|raise|"
-                           r"more|boost(?:ing)?|accelerat(?:e|es|ed|ing)|quicken(?:ing)?|hurry)\b", re.I)
+                           r"more|boost(?:ing)?|accelerat(?:e|es|ed|ing)|quicken(?:ing)?|hurry|"
+                           r"bump(?:s|ed|ing)?|add(?:s|ed|ing)?|"
+                           r"(?:crank|ramp|turn|dial|wind)(?:s|ed|ing)?\s+(?:it\s+|the\s+speed\s+)?up)\b", re.I)
 _SLOW_WAY = re.compile(r"\b(?:slow(?:er|ly|ing|s|ed)?|decelerat(?:e|es|ed|ing))\b", re.I)
 _FAST_WAY = re.compile(rf"\b(?:{_FAST}|speed(?:ing)?\s+(?:it\s+|things\s+|this\s+)?up|accelerat(?:e|es|ed|ing)|"
                        r"quicken(?:ing)?|hurry)\b", re.I)
@@ -547,7 +557,7 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
         return 1.0 + p if re.match(_FAST, m.group("dir"), re.I) else 1.0 - p
     direction = m.groupdict().get("dir")
     slower = bool(re.match(_SLOW, direction, re.I)) if direction else None
-    if slower is None:
+    if slower is None and kind != "percent_off":
         slower = _way_of_clause(text, m)
         if slower is None:
             return None
@@ -562,6 +572,11 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
         n = max(n, 1 / n)  # "slower by a factor of 2" and "of 0.5" both halve ("slow down 0.5x" too)
         return 1.0 / n if slower else n
     p = _number(m.group("n")) / 100.0
+    if kind == "percent_off":
+        # a part taken off the speed: slower, unless the line's speed words say faster (then asked)
+        if not _SPEED_CONTEXT.search(text) or _speed_words_way(text) is False:
+            return None
+        slower = True
     if slower and p >= 1:
         return None  # "100% slower" is standing still
     return 1.0 - p if slower else 1.0 + p
@@ -602,6 +617,16 @@ here whenever it matches there. tests/unit/test_speed7.py holds every tuning lin
 amount pattern that needs none of these must be added here (as `_THING_MEASURE_RE` is beside it)."""
 
 
+_HEDGE = (r"(?:about|around|roughly|approximately|approx\.?|circa|some|something\s+like|like|say|maybe|perhaps|"
+          r"nearly|almost|more\s+or\s+less|give\s+or\s+take)")
+_HEDGE_CUE = re.compile(r"\b(?:about|around|roughly|approx|circa|some|like|say|maybe|perhaps|nearly|almost|less|take)",
+                        re.IGNORECASE)
+_HEDGE_BEFORE_PART_RE = re.compile(
+    rf"\b{_HEDGE}\s+(?=(?:{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)|(?:an?\s+|one\s+)?"
+    rf"(?:half|third|quarter|fifth|tenth)\b|(?:{_FRACTION})\b)", re.IGNORECASE)
+"""A hedge before a part of the speed ("slower by about a tenth", "knock about 20% off", "like
+10%"): the factor patterns read the amount as if it were not there (it asked "'about a tenth'
+doesn't say how much"), and the factor's note says it was approximate, as "about 3 cm" does."""
 _ISH_RE = re.compile(rf"(?:\d|\b(?:{_UNIT}))(?P<ish>\s*-?\s*ish)\b", re.IGNORECASE)
 """An approximate amount said with "-ish" ("10-ish cm", "4ish cm", "5 cm-ish"): it asked "10
 what?" or "can't use '4ish'". The suffix is blanked (same length) so the number reads as
@@ -640,13 +665,17 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
             words = " ".join(m.group(0).split())
             add(Quantity("unclear", float("nan"), words, m.span(),
                          note=f"How much is '{words}'? Say it in cm, mm or inches, e.g. '2 cm'."))
+    hedges = [m.span() for m in _HEDGE_BEFORE_PART_RE.finditer(text)] if _HEDGE_CUE.search(text) else []
+    factor_text = text
+    for start, end in hedges:  # "by about a tenth", "like 10%": the factor patterns read past the hedge
+        factor_text = factor_text[:start] + " " * (end - start) + factor_text[end:]
     for pattern, kind in _FACTOR_PATTERNS:
-        for m in pattern.finditer(text):
+        for m in pattern.finditer(factor_text):
             if not _free(taken, m.span()):
                 continue
-            value = _factor_value(kind, m, text)
+            value = _factor_value(kind, m, factor_text)
             if value is None:
-                if kind in ("percent", "half", "factor_of", "percent_of", "percent_to"):  # "by 20%" not of speed
+                if kind in ("percent", "percent_off", "half", "factor_of", "percent_of", "percent_to"):  # "by 20%" not of speed
                     add(Quantity("unknown", 0.5 if kind == "half" else float("nan"), m.group(0).strip(), m.span()))
                 continue
             span, note = m.span(), ""
@@ -660,6 +689,11 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
                 note = f"'{said}' says how far off it is: read as x{value:.2f}"
                 if value <= 0:
                     continue
+            hedge = next((h for h in hedges if span[0] <= h[0] < span[1] or (h[1] <= span[0]
+                                                                           and not text[h[1]:span[0]].strip())), None)
+            if hedge is not None:
+                span = (min(span[0], hedge[0]), span[1])
+                note = note or f"'{' '.join(text[span[0]:span[1]].split())}' is approximate: used it as said"
             add(Quantity("factor", value, text[span[0]:span[1]].strip(), span, note=note))
     for m in _RELATIVE_DISTANCE_RE.finditer(text):  # "twice as far from the cup": a factor of a distance
         if _free(taken, m.span()):
@@ -783,7 +817,7 @@ _COMPLAINT_AFTER = re.compile(
     r"|as\s+i\s+(?:want|wanted|like|need|asked\s+for)\b)", re.I)
 """After a factor, words that make it how far the motion is off, not the change wanted: "50%
 too slow" (faster x1.5), "twice as fast as it should" (slower x0.5)."""
-_BY_PARTS = ("percent", "half", "fraction")
+_BY_PARTS = ("percent", "percent_off", "half", "fraction")
 """Factor patterns that change the speed by a part of it (1 + p or 1 - p): "the other way" is
 2 - value for them, 1 / value for the multiples."""
 
@@ -1139,13 +1173,15 @@ _PART_AMOUNT = rf"(?:(?:{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\
 _NOUN_OWNER = r"(?:(?:the|its|it'?s|your|this|that|our|my|overall|current|whole)\s+)*"
 _ON_A_QUANTITY_RE = re.compile(
     rf"\b(?:(?P<off>{_TAKE_OFF_VERB})|(?P<on>{_ADD_VERB}))\s+(?:(?:another|an\s+extra|a\s+further)\s+(?=\d))?"
-    rf"(?P<amount>{_LENGTH_AMOUNT}|{_PART_AMOUNT})\s+(?(off)(?:off(?:\s+of)?|from)|(?:onto|to|on))\s+{_NOUN_OWNER}"
+    rf"(?P<hedge>{_HEDGE}\s+)?(?P<amount>{_LENGTH_AMOUNT}|{_PART_AMOUNT}|(?P<bare>{_DIGITS}))\s+(?(off)(?:off(?:\s+of)?|from)|(?:onto|to|on))\s+{_NOUN_OWNER}"
     r"(?P<noun>height|elevation|altitude|(?:speed|pace|velocity|tempo)|(?:time|duration|run\s*time|cycle\s+time)|"
     r"(?:distance|gap|clearance|space|room|margin|separation))\b(?:\s+(?:to|from|between|with|around|of)\b)?", re.I)
 """An amount taken off or added to a quantity of the motion: "take a good inch off the height"
 (asked which way), "knock 20% off the speed", "take a third off the speed" (read as "a third
 cm": the unit of the line's other length), "add 2 cm to the gap to the cup", "shave 10% off
-the time"."""
+the time"; a hedge before the amount stays with it ("knock about 20% off its speed": about 20%
+slower), and a bare number is a change in scene units ("take 0.05 off the speed": slower by 0.05,
+LaTTe's speed change; on a metric scene the unit is asked as for "slower by 0.05")."""
 
 
 def reword_amount_on_a_quantity(text: str) -> str:
@@ -1160,15 +1196,21 @@ def reword_amount_on_a_quantity(text: str) -> str:
         amount = re.sub(rf"^{_STRESS}", lambda g: "a " if g.group(0).lower().startswith("a") else "", m.group("amount"),
                         flags=re.I)
         amount = re.sub(r"^a(?=\s+[aeiou])", "an", amount, flags=re.I)
+        amount = f"{m.group('hedge') or ''}{amount}"
         length = re.search(rf"(?:{_UNIT_RE})$", amount, re.I) is not None
+        bare = m.group("bare") is not None
+        timing = noun.split()[0] in ("time", "duration", "run", "runtime", "cycle")
+        if bare and timing:
+            return m.group(0)  # "take 2 off the time": 2 what? asked about as said
         if noun in ("height", "elevation", "altitude"):
-            return m.group(0) if not length else f"{'lower' if off else 'raise it'} by {amount}"
-        if length == (noun.split()[0] in ("speed", "pace", "velocity", "tempo", "time", "duration", "run", "runtime",
-                                          "cycle")):
+            return m.group(0) if not (length or bare) else f"{'lower' if off else 'raise it'} by {amount}"
+        if noun.split()[0] in ("speed", "pace", "velocity", "tempo") and bare:
+            return f"{'slower' if off else 'faster'} by {amount}"
+        if not bare and length == (noun.split()[0] in ("speed", "pace", "velocity", "tempo") or timing):
             return m.group(0)  # "take 2 cm off the speed", "add 20% to the gap": asked about as said
         if noun.split()[0] in ("speed", "pace", "velocity", "tempo"):
             return f"{amount} {'slower' if off else 'faster'}"
-        if not length:
+        if not length and not bare:
             return f"{amount} {'less' if off else 'more'} time"
         rel = m.group(0).rstrip().rsplit(None, 1)[-1].lower()
         prep = rel in ("to", "from", "between", "with", "around", "of")
