@@ -173,6 +173,9 @@ value `_fraction` reads (they were asked about: "'four fifths' doesn't say how m
 def _fraction(raw: str) -> float:
     said = " ".join(raw.lower().split())
     return _FRACTIONS[said] if said in _FRACTIONS else _number(said)
+_NOT_BEFORE_A_PART = ("the", "first", "second", "third", "last", "top", "bottom", "other", "back", "front", "lower",
+                      "upper", "this", "that", "its", "my", "your", "and", "an", "a", "one", "by", "in", "of", "into",
+                      "latter", "former", "each", "either", "next", "final")
 _NOT_A_CHANGE_NOUN = r"(?!\s*(?:increase|boost|gain|reduction|decrease|drop|cut|change|up|down)\b)"
 _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"\b(?:twice|double)\s+(?:as\s+)?(?:{_FAST})(?:\s+as\s+(?:now|before|that))?\b"
@@ -233,6 +236,11 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     # "slow down by half", "speed up by a third": the speed changes by that fraction
     (re.compile(rf"\bby\s+(?:a\s+|one\s+)?(?P<part>half|third|quarter|fifth|tenth)\b(?!\s+(?:an?|of)\b|\s*-?\s*{_UNIT_RE})",
                 re.I), "half"),  # not "by a quarter inch" (a length)
+    # "slower near the bowl, about half": a part of the speed said alone at the end of its part, after
+    # a part about speed (the default x0.67 was applied and the half dropped)
+    # (not a part of something: "in the second half", "the top half", "and a half", "in half")
+    (re.compile(r"(?<![\w'])" + "".join(rf"(?<!\b{w}\s)" for w in _NOT_BEFORE_A_PART)
+                + r"(?:(?:a|one)\s+)?(?P<part>half|third|quarter|fifth|tenth)\b(?=\s*(?:[,.;!?]|$))", re.I), "part_alone"),
 ]
 """Speed factors, most specific first (a span taken by one is not read again)."""
 _SLOWER_WORDS = re.compile(r"\b(?:slow(?:er|ly|ing|s|ed)?|reduc(?:e|es|ed|ing)|cut(?:ting)?|decreas(?:e|es|ed|ing)|lower|"
@@ -521,6 +529,24 @@ def _way_of_clause(text: str, m: re.Match) -> bool | None:
     return None
 
 
+def _way_before(text: str, start: int) -> bool | None:
+    """Slower (True) / faster (False) by the speed words just before `start`: its own part when that
+    says a speed ("slower about half"), else the part before it ("slower near the bowl, about half");
+    None when neither is about speed or they say both (the amount is then left to be asked about)."""
+    cuts = [c for c in _CLAUSE_CUT.finditer(text, 0, start)]
+    own_start = cuts[-1].end() if cuts else 0
+    own = text[own_start:start]
+    for where in (own, text[cuts[-2].end() if len(cuts) > 1 else 0:cuts[-1].start()] if cuts else ""):
+        if not where.strip():
+            continue
+        if _SPEED_CONTEXT.search(where):
+            return _speed_words_way(where)
+        way = _lexicon_way(where, False)
+        if way is not None or where is own and _AMOUNT_ONLY_WORDS.match(where) is None:
+            return way
+    return None
+
+
 def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
     """new speed / old speed for a factor pattern's match; None when the words do not
     say which way (then the amount is asked about)."""
@@ -555,6 +581,12 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
     if kind == "fraction":
         p = _fraction(m.group("frac"))
         return 1.0 + p if re.match(_FAST, m.group("dir"), re.I) else 1.0 - p
+    if kind == "part_alone":
+        slower = _way_before(text, m.start())
+        if slower is None:
+            return None
+        p = {"half": 0.5, "third": 1 / 3, "quarter": 0.25, "fifth": 0.2, "tenth": 0.1}[m.group("part").lower()]
+        return 1.0 - p if slower else 1.0 + p
     direction = m.groupdict().get("dir")
     slower = bool(re.match(_SLOW, direction, re.I)) if direction else None
     if slower is None and kind != "percent_off":
@@ -675,7 +707,9 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
                 continue
             value = _factor_value(kind, m, factor_text)
             if value is None:
-                if kind in ("percent", "percent_off", "half", "factor_of", "percent_of", "percent_to"):  # "by 20%" not of speed
+                if kind in ("percent", "percent_off", "half", "factor_of", "percent_of", "percent_to") or (
+                        kind == "part_alone" and m.group("part").lower() == "half"):
+                    # "by 20%" not of speed, "up 2 cm, half": of what? ("down a tenth" is a number: 0.1)
                     add(Quantity("unknown", 0.5 if kind == "half" else float("nan"), m.group(0).strip(), m.span()))
                 continue
             span, note = m.span(), ""
@@ -901,6 +935,16 @@ bowl to 14 cm"): no feature sets a distance to a value (it moved 15 cm further, 
 asked about; with a bound it is a minimum (`_NOUN_FIRST_RE`)."""
 
 
+_CONSTANCY = re.compile(r"\b(?:always|at\s+all\s+times|(?:the|for\s+the)\s+(?:whole|entire)\s+(?:time|way|path|motion|run)|"
+                        r"all\s+the\s+(?:time|way)|throughout|constantly|continuously|all\s+along|the\s+whole\s+way)\b", re.I)
+_MOVE_BEFORE = re.compile(r"\b(?:move|go|push|shift|get|come|bring|put|take|nudge|step|drift|pull|slide|back|set|"
+                          r"moving|going|pushing|shifting)\b", re.I)
+"""A distance kept all the time ("six inches clear of the jug at all times", "always 18 cm clear of
+the apple": a push of that much) is a minimum, as "keep" makes it, and so is "D clear of X" (a
+state, as "stay clear of"); not after a verb of moving in its part ("move 5 cm away from the bowl
+the whole way", "move 5 cm clear of the bowl" are changes)."""
+
+
 def _with_role(q: Quantity, text: str) -> Quantity:
     """A length or number is a minimum distance when its words say so, a maximum (asked
     about) when they say that, and a change of distance with its side when a distance
@@ -940,6 +984,9 @@ def _with_role(q: Quantity, text: str) -> Quantity:
     head = _MIN_BEFORE.search(before)
     if head is None and tail.group("bound"):  # "15 cm or more from X", "16 cm minimum distance to X"
         head = re.search(r"$", before)
+    if head is None and (_CONSTANCY.search(_clause(text, q.span)) or re.match(r"\s*clear\b", after, re.I)) \
+            and not _MOVE_BEFORE.search(_clause(text, (q.span[0], q.span[0]))):
+        head = re.search(r"$", before)  # "six inches clear of the jug at all times": a bound kept all the way
     if head is None:  # "move 4 cm away from X" is a change; "keep 4 cm away from X" a minimum
         maximum = _MAX_BEFORE.search(before)
         if maximum is None:
@@ -1072,15 +1119,39 @@ UNIT_WORDS = tuple(u for u in _UNITS_M if u != '"')
 _SELF = r"(?:it|you|yourself|the\s+(?:arm|gripper|robot|hand|path|tool|end[\s-]+effector))"
 _BETWEEN_SELF_RE = re.compile(rf"\bbetween\s+{_SELF}\s+and\s+(?=\S)", re.I)
 _BETWEEN_SELF_AFTER_RE = re.compile(rf"\bbetween\s+(?P<obj>(?:(?!\band\b)[\w'-]+\s+){{1,4}}?)and\s+{_SELF}\b", re.I)
+_BOUND_AFTER = r"(?P<after>\s*,?\s+(?:minimum|min\b\.?|at\s+(?:the\s+)?(?:very\s+)?least|at\s+(?:a\s+)?minimum|or\s+more)\b)?"
+"""A bound said after the amount ("give the apple 22 cm minimum", "the bowl needs 18 cm at least")."""
 _GIVE_ROOM_RE = re.compile(
-    rf"\bgive\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|at|a)\b)[\w'-]+\s+){{1,4}}?)(?P<least>(?:at\s+least|no\s+less\s+than|not\s+less\s+than|never\s+less\s+than|a\s+minimum\s+of|"
+    rf"\b(?:give|allow|leave)\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|at|a)\b)[\w'-]+\s+){{1,4}}?)(?P<least>(?:at\s+least|no\s+less\s+than|not\s+less\s+than|never\s+less\s+than|a\s+minimum\s+of|"
     r"at\s+(?:a\s+)?minimum|minimum(?:\s+of)?)\s+)?(?:an?\s+(?=\d))?"
     rf"(?P<good>(?:a\s+)?(?:good|full|solid|safe|clear|generous)\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*"
-    rf"(?:{_UNIT_RE}))(?:\s+(?:of\s+)?(?P<noun>room|space|clearance|berth|margin|distance|buffer)\b"
-    # no noun: only after "at least" or "a good" (the conditionals), and at the end of a clause
-    r"|(?(least)|(?(good)|(?!)))(?=\s*(?:[,.;!?]|$|\s+(?:and|then|but|please|too)\b)))", re.I)
+    rf"(?:{_UNIT_RE})){_BOUND_AFTER}(?:\s+(?:of\s+)?(?P<noun>room|space|clearance|berth|margin|distance|buffer)\b"
+    # no noun: only after "at least" or "a good" or before "minimum" (the conditionals), and at the end of a clause
+    r"|(?(least)|(?(good)|(?(after)|(?!))))(?=\s*(?:[,.;!?]|$|\s+(?:and|then|but|please|too|at\s+all\s+times|always)\b)))",
+    re.I)
 """"give the jug 10 cm of room"; without the noun only with "at least" or "a good" ("give the
-bowl at least 15 cm", "give the cup a good 10 cm"), where nothing else can be meant."""
+bowl at least 15 cm", "give the cup a good 10 cm") or a bound after it ("give the apple 22 cm
+minimum", "allow the jug 20 cm, minimum"), where nothing else can be meant; "allow" and "leave"
+as "give"."""
+_SELF_WORDS = r"(?:it|you|yourself|the\s+(?:arm|gripper|robot|hand|path|tool|motion|movement|end[\s-]+effector))"
+_OBJECT_NEEDS_RE = re.compile(
+    rf"\b(?P<obj>(?:the|that|this|my|your|her|his|our)\s+(?!(?:arm|gripper|robot|hand|path|tool|motion|movement|end)\b)"
+    r"[\w'-]+(?:\s+(?!(?:needs?|wants?|should|must|gets?|deserves?|requires?)\b)[\w'-]+)?)\s+"
+    r"(?:needs?|wants?|should\s+(?:get|have)|must\s+(?:get|have)|gets?|deserves?|requires?|has\s+to\s+(?:get|have))\s+"
+    rf"(?P<least>(?:at\s+least|no\s+less\s+than|a\s+minimum\s+of|minimum(?:\s+of)?)\s+)?"
+    rf"(?:(?:a\s+)?(?:good|full|solid|safe|clear|generous)\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE})){_BOUND_AFTER}"
+    r"(?:\s+(?:of\s+)?(?P<noun>room|space|clearance|berth|margin|distance|buffer)\b)?", re.I)
+""""the bowl needs 18 cm minimum", "the cup should get at least 20 cm of room": a minimum distance
+said of the object; only with a bound or a noun of room (`_object_needs`), never of the arm itself."""
+
+
+_NEEDS_CUE = re.compile(r"\b(?:needs?|wants?|should|must|gets?|deserves?|requires?|has)\b", re.I)
+
+
+def _object_needs(m: re.Match) -> str:
+    if not (m.group("least") or m.group("after") or m.group("noun")):
+        return m.group(0)
+    return f"keep at least {m.group('amount')} from {m.group('obj')}"
 _GIVE_NOUN_OF_RE = re.compile(
     rf"\bgive\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|at|a|an)\b)[\w'-]+\s+){{1,4}}?)an?\s+(?:(?:wide|good|safe|clear|"
     rf"generous|full)\s+)?(?:berth|margin|clearance|gap|buffer)\s+of\s+(?:at\s+least\s+)?"
@@ -1154,6 +1225,8 @@ def reword_clearance(text: str) -> str:
     out = _BETWEEN_SELF_AFTER_RE.sub(lambda m: f"from {m.group('obj').strip()}", out)
     out = _GIVE_NOUN_OF_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
     out = _GIVE_ROOM_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
+    if _NEEDS_CUE.search(out) and _AMOUNT_CUE.search(out):
+        out = _OBJECT_NEEDS_RE.sub(_object_needs, out)
     out = _TO_SPARE_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
     out = _FROM_THEN_AT_LEAST_RE.sub(lambda m: f"at least {m.group('amount')} from {m.group('obj').strip()}", out)
     out = _AMOUNT_MINIMUM_FROM_RE.sub(lambda m: f"at least {m.group('amount')} ", out)

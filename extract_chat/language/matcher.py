@@ -1630,14 +1630,17 @@ def _amounts_to_their_part(parts: Sequence[str], queries: Sequence[np.ndarray], 
     stripped before embedding)."""
     out_parts, out_queries, out_directed = [], [], list(directed)
     for part, query in zip(parts, queries, strict=True):
-        found = find_quantities(part, names) if part not in directed else ()
+        found = find_quantities(part, names)
+        if part in directed and not (len(found) == 1 and found[0].kind == "factor" and out_parts
+                                     and SPEED in read_polarity(out_parts[-1], names)):
+            found = ()  # a directed part keeps its own amount, but for a factor alone after a speed part
         rest = part
         for q in found:
             rest = rest[:q.span[0]] + " " * (q.span[1] - q.span[0]) + rest[q.span[1]:]
         if (len(found) == 1 and found[0].kind != "unclear" and out_parts and out_parts[-1] in out_directed
                 and all(w.strip(".,!?-").lower() in _HEDGE_WORDS for w in rest.split())
                 and parse_modifiers(out_parts[-1], names).count == 0):
-            joined = f"{out_parts[-1].rstrip(' ,')} {part.strip(' ,')}"
+            joined = f"{out_parts[-1].rstrip(' ,')}, {part.strip(' ,')}"  # the comma: "slower, about half"
             out_directed[out_directed.index(out_parts[-1])] = joined
             out_parts[-1] = joined
             continue

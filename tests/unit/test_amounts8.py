@@ -5,7 +5,29 @@ model, the xArm6 stage on the demo scene, or the LaTTe rule file) and the amount
 (`evaluation.amounts.judge_case`) reads the applied magnitude off the trajectories, as it does
 for the dev sets.
 
-Classes (the set 7 wordings first, then the mechanism, then fresh wordings of it):
+Classes (the set 7 wordings first, then the mechanism, then fresh wordings of it; the wrong
+features first):
+- "back" of returning ("too much, bring it back up 1 cm" after "down 3 cm" moved down at half
+  the weight and BACK 1 cm; "move it back up 2 cm" moved back only): before another direction
+  word and after a verb or its object, "back" is left out (`language.returns`); a take-back
+  ("too much", "too far", "overdid it") followed by the other way with an amount goes on top by
+  that amount alone; without an amount it is the take-back (half the change), an amount as big as
+  the change is asked, and "back" towards the base after a change of another axis is asked;
+  "too far, knock 2 cm off it" / "a bit much, take 1 cm off" (refused) are the arithmetic of
+  "2 cm less" ("too much, add 1 cm" is not: both ways at once);
+- a minimum said by how it is kept ("six inches clear of the jug at all times": a 15 cm push;
+  "give the apple 22 cm minimum": asked which way): a distance kept all the time ("at all times",
+  "always", "the whole time", "throughout") or "D clear of X" without a verb of moving is a
+  minimum; "give" / "allow" / "leave" X D with a bound after the amount, and "X needs D minimum"
+  ("the cup should get at least 20 cm of room") are minimums; "move 5 cm clear of the bowl" and
+  "move 5 cm away ... the whole way" stay changes;
+- a part of the speed said alone at the end of a compound's part ("right 25 mm and slower near the
+  bowl, about half": the default x0.67 applied, the half dropped; "left 3 cm and slower overall,
+  about a third" read "a third cm"): a bare "half" / "a third" / "a quarter" ending its part is a
+  factor by the speed words of its own part or of the part before it (slower by it, or faster),
+  and asked about when neither is about speed ("up 2 cm, half"); not a part of something ("in the
+  second half", "the top half", "an inch and a half"); a factor alone after a speed part ("slower
+  past the jug, say half speed": slowed there and everywhere) is that part's amount;
 - an amount taken off the speed ("take 0.05 off the speed" on LaTTe, "knock about 20% off its
   speed", "go slower by about a tenth", "a touch slower, 10% off": asked which way, or "doesn't
   say how much"): a hedge before a part of the speed ("about", "roughly", "something like") is
@@ -54,6 +76,32 @@ add 0.1 to the speed | speed_increase | speed_change:0.1 | | latte
 shave about 0.05 off the speed | speed_decrease | speed_change:-0.05 | | latte
 put 0.05 on the speed | speed_increase | speed_change:0.05 | | latte
 take 0.1 off its speed | ask
+too far, raise it back up by a centimetre | z_cart_increase | shift:0.01:up | lower it 4 cm
+overdid it, move it back up 2 cm | z_cart_increase | shift:0.02:up | go down 5 cm
+too far, bring it back right 1 cm | y_cart_increase | shift:0.01:right | move left 3 cm
+overshot, bring it back right by 1.5 cm | y_cart_increase | shift:0.015:right | go left 4 cm
+too much, bring it back up 5 cm | ask | | go down 3 cm
+move it back up 2 cm | z_cart_increase | shift:0.02:up
+lower it back down 3 cm | z_cart_decrease | shift:0.03:down
+too far, knock 2 cm off it | z_cart_increase | shift:0.02:down | go up 5 cm
+a bit much, take 1 cm off | y_cart_decrease | shift:0.01:right | move left 4 cm
+too much, shave 5 mm off that | z_cart_decrease | shift:0.005:up | go down 4 cm
+too much, back up 1 cm | z_cart_decrease | shift:0.01:up | down by 3 cm
+stay 20 cm clear of the cup the whole time | obj_distance_increase:cup | min_distance:0.20:cup
+always 18 cm clear of the apple | obj_distance_increase:apple | min_distance:0.18:apple
+the bowl needs 18 cm minimum | obj_distance_increase:bowl | min_distance:0.18:bowl
+allow the jug 20 cm minimum | obj_distance_increase:water jug | min_distance:0.20:water jug
+leave the bowl 16 cm minimum | obj_distance_increase:bowl | min_distance:0.16:bowl
+give the cup 20 cm, minimum | obj_distance_increase:cup | min_distance:0.20:cup
+20 cm clear of the bowl | obj_distance_increase:bowl | min_distance:0.20:bowl
+move 5 cm clear of the bowl | obj_distance_increase:bowl | distance_change:0.05:bowl
+move 5 cm away from the bowl the whole way | obj_distance_increase:bowl | distance_change:0.05:bowl
+up 2 cm and slower near the cup, roughly half | z_cart_increase,obj_speed_decrease:cup | shift:0.02:up,speed_factor:0.5:cup
+forward 2 cm then slower near the cup, maybe half | x_cart_increase,obj_speed_decrease:cup | shift:0.02:forward,speed_factor:0.5:cup
+left 3 cm and slower overall, about a third | y_cart_decrease,speed_decrease | shift:0.03:left,speed_factor:0.6667
+raise it 1 cm, slower past the jug, say half speed | z_cart_increase,obj_speed_decrease:water jug | shift:0.01:up,speed_factor:0.5:water jug
+down 2 cm and slower near the bowl about half | z_cart_decrease,obj_speed_decrease:bowl | shift:0.02:down,speed_factor:0.5:bowl
+up 2 cm, half | ask
 """
 
 
@@ -108,3 +156,66 @@ def test_per_cent_off_is_slower_only_in_a_line_about_speed():
     assert parse_modifiers("faster, 10% off").factor is None  # the words say faster: asked
     assert [q.kind for q in find_quantities("left 2 cm, 10% off")] == ["length", "unknown"]
     assert [q.kind for q in find_quantities("10% off")] == ["unknown"]  # of what? asked
+
+
+@pytest.mark.parametrize("text, said", [
+    ("too much, bring it back up 1 cm", "too much, bring it up 1 cm"),
+    ("lower it back down", "lower it down"),
+    ("move the path back to the left a bit", "move the path to the left a bit"),
+    ("back up a little", "back up a little"),  # the verb of reversing
+    ("move back and up", "move back and up"),
+    ("step back from the jug", "step back from the jug"),
+    ("slower near the bowl, then speed back up", "slower near the bowl, then speed back up"),  # unsupported's
+])
+def test_back_of_returning_is_left_out(text, said):
+    from extract_chat.language.returns import reword_return_back
+    assert reword_return_back(text) == said
+
+
+@pytest.mark.parametrize("context, line", [
+    ("down by 3 cm", "too much, move back 1 cm"),  # back where it was, or towards the robot?
+    ("go up 4 cm", "too much, add 1 cm"),  # both ways at once
+])
+def test_an_unclear_take_back_moves_nothing(context, line, session_for):
+    session = session_for(SCENES["demo"])
+    session.handle(context)
+    before = session.current
+    reply = session.handle(line)
+    assert session.current is before, reply.text
+
+
+@pytest.mark.parametrize("text, said", [
+    ("give the apple 22 cm minimum", "keep at least 22 cm from the apple"),
+    ("the bowl needs 18 cm minimum", "keep at least 18 cm from the bowl"),
+    ("the cup should get at least 20 cm of room", "keep at least 20 cm from the cup"),
+    ("the arm needs 5 cm of room", "the arm needs 5 cm of room"),  # the arm itself: no object
+    ("leave the cup 2 cm higher", "leave the cup 2 cm higher"),  # no bound, no room: not a minimum
+])
+def test_a_minimum_said_of_the_object(text, said):
+    from extract_chat.language.intensity import reword_clearance
+    assert reword_clearance(text) == said
+
+
+@pytest.mark.parametrize("text, least", [
+    ("six inches clear of the jug at all times", True), ("always 18 cm clear of the apple", True),
+    ("20 cm clear of the bowl", True), ("move 5 cm clear of the bowl", False),
+    ("move 5 cm away from the bowl the whole way", False), ("5 cm further from the cup at all times", False),
+])
+def test_a_distance_kept_all_the_time_is_a_minimum(text, least):
+    assert parse_modifiers(text).at_least is least
+
+
+@pytest.mark.parametrize("text, kinds", [
+    ("slower near the bowl, about half", [("factor", 0.5)]),
+    ("faster, about half", [("factor", 1.5)]),
+    ("up 2 cm, half", [("length", 0.02), ("unknown", None)]),
+    ("slow down in the second half", []),
+    ("only do the top half", []),
+    ("up an inch and a half", [("length", 0.0381)]),
+])
+def test_a_part_of_the_speed_said_alone(text, kinds):
+    got = find_quantities(text)
+    assert [q.kind for q in got] == [k for k, _ in kinds]
+    for q, (_, value) in zip(got, kinds, strict=True):
+        if value is not None:
+            assert q.value == pytest.approx(value, rel=1e-3)
