@@ -228,18 +228,17 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS})\s*[x×](?![\w.])", re.I), "times_bare"),
     (re.compile(rf"(?<![\w.])[x×]\s*(?P<n>{_DIGITS})(?![\w.%])", re.I), "times_bare"),
     (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS})\s+times\b(?!\s+(?:as|the|its)\b)", re.I), "times_bare"),
-    # "10% off" in a line about speed ("a touch slower, 10% off"): taken off the speed, slower
-    (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)\s+off\b"
-                r"(?!\s+(?:of\s+)?(?:the|its|it|this|that|your|my|our|his|her)\b)", re.I), "percent_off"),
+    # (and "10% off" in a line about speed, "a touch slower, 10% off": taken off the speed, slower)
     (re.compile(rf"(?<![\w.])(?:by\s+)?(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)"
-                rf"(?:\s+(?P<dir>{_FAST}|{_SLOW}))?", re.I), "percent"),
+                rf"(?:\s+(?P<dir>{_FAST}|{_SLOW})|(?P<off>\s+off\b(?!\s+(?:of\s+)?(?:the|its|it|this|that|your|my|our|his|her)\b)))?",
+                re.I), "percent"),
     # "slow down by half", "speed up by a third": the speed changes by that fraction
     (re.compile(rf"\bby\s+(?:a\s+|one\s+)?(?P<part>half|third|quarter|fifth|tenth)\b(?!\s+(?:an?|of)\b|\s*-?\s*{_UNIT_RE})",
                 re.I), "half"),  # not "by a quarter inch" (a length)
     # "slower near the bowl, about half": a part of the speed said alone at the end of its part, after
     # a part about speed (the default x0.67 was applied and the half dropped)
     # (not a part of something: "in the second half", "the top half", "and a half", "in half")
-    (re.compile(r"(?<![\w'])" + "".join(rf"(?<!\b{w}\s)" for w in _NOT_BEFORE_A_PART)
+    (re.compile(r"(?=(?:a\s+|one\s+)?(?:half|third|quarter|fifth|tenth)\b)(?<![\w'])" + "".join(rf"(?<!\b{w}\s)" for w in _NOT_BEFORE_A_PART)
                 + r"(?:(?:a|one)\s+)?(?P<part>half|third|quarter|fifth|tenth)\b(?=\s*(?:[,.;!?]|$))", re.I), "part_alone"),
 ]
 """Speed factors, most specific first (a span taken by one is not read again)."""
@@ -589,6 +588,8 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
         return 1.0 - p if slower else 1.0 + p
     direction = m.groupdict().get("dir")
     slower = bool(re.match(_SLOW, direction, re.I)) if direction else None
+    if kind == "percent" and m.group("off"):
+        kind = "percent_off"
     if slower is None and kind != "percent_off":
         slower = _way_of_clause(text, m)
         if slower is None:
@@ -651,7 +652,7 @@ amount pattern that needs none of these must be added here (as `_THING_MEASURE_R
 
 _HEDGE = (r"(?:about|around|roughly|approximately|approx\.?|circa|some|something\s+like|like|say|maybe|perhaps|"
           r"nearly|almost|more\s+or\s+less|give\s+or\s+take)")
-_HEDGE_CUE = re.compile(r"\b(?:about|around|roughly|approx|circa|some|like|say|maybe|perhaps|nearly|almost|less|take)",
+_HEDGE_CUE = re.compile(r"\b(?:about|around|roughly|approx|circa|some|like|say|maybe|perhaps|nearly|almost|or\s+(?:less|take))",
                         re.IGNORECASE)
 _HEDGE_BEFORE_PART_RE = re.compile(
     rf"\b{_HEDGE}\s+(?=(?:{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)|(?:an?\s+|one\s+)?"
@@ -707,7 +708,7 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
                 continue
             value = _factor_value(kind, m, factor_text)
             if value is None:
-                if kind in ("percent", "percent_off", "half", "factor_of", "percent_of", "percent_to") or (
+                if kind in ("percent", "half", "factor_of", "percent_of", "percent_to") or (
                         kind == "part_alone" and m.group("part").lower() == "half"):
                     # "by 20%" not of speed, "up 2 cm, half": of what? ("down a tenth" is a number: 0.1)
                     add(Quantity("unknown", 0.5 if kind == "half" else float("nan"), m.group(0).strip(), m.span()))
@@ -851,7 +852,7 @@ _COMPLAINT_AFTER = re.compile(
     r"|as\s+i\s+(?:want|wanted|like|need|asked\s+for)\b)", re.I)
 """After a factor, words that make it how far the motion is off, not the change wanted: "50%
 too slow" (faster x1.5), "twice as fast as it should" (slower x0.5)."""
-_BY_PARTS = ("percent", "percent_off", "half", "fraction")
+_BY_PARTS = ("percent", "half", "fraction")
 """Factor patterns that change the speed by a part of it (1 + p or 1 - p): "the other way" is
 2 - value for them, 1 / value for the multiples."""
 
