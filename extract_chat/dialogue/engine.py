@@ -260,6 +260,9 @@ class Session:
             return self._resolved(*resolved, text)
         if not followups.may_lack_direction(text, names):
             return None
+        named = followups.with_last_object(text, last, names)
+        if named is not None:  # "another couple of cm away" after a change of distance to the cup: the cup
+            return corrections.correct(self, named)
         result = self.matcher.match(text, self.scene)
         missing = questions.missing_part(text, result, features, names)
         if missing is None:

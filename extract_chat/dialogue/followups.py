@@ -232,7 +232,10 @@ _REPEAT_CUE = re.compile(
     r"\b(?:more|again|keep\s+(?:it\s+|on\s+)?going|carry\s+on|continue|further\s+still|farther\s+still|even\s+further|"
     r"even\s+farther|once\s+more|one\s+more\s+time|another\s+(?:one|time|bit)|same\s+again|repeat|same\s+thing|"
     r"the\s+same|another)\b")
-_REPEAT_WORDS = _INTENSITY_WORDS | {"more", "again", "keep", "going", "carry", "on", "continue", "further", "farther",
+_REPEAT_WORDS = _INTENSITY_WORDS | {
+                                    # a yes before the repeat: "yep same again, that amount" was out of scope
+                                    "yes", "yep", "yup", "yeah", "ya", "yea", "sure",
+                                    "more", "again", "keep", "going", "carry", "on", "continue", "further", "farther",
                                     "still", "even", "once", "one", "time", "another", "same", "do", "it", "that",
                                     "the", "repeat", "and", "yet", "go", "please", "this", "thing", "times", "extra",
                                     "an", "additional", "by", "move", "push", "take",
@@ -1451,6 +1454,32 @@ def distance_without_object(text: str, object_names: Sequence[str]) -> int:
     if ev.sign == 0 or all(h.weak for h in ev.hits):
         return 0
     return ev.sign
+
+
+_LAST_DISTANCE_WORD = re.compile(r"\b(?:away|further|farther|closer|nearer|clear|back\s+off)\b(?!.*\b(?:away|further|farther|"
+                                 r"closer|nearer|clear)\b)", re.IGNORECASE)
+
+
+def with_last_object(text: str, last: Change | None, object_names: Sequence[str]) -> str | None:
+    """"another couple of cm away" after "3 cm further from the cup": the line with the object of
+    the change in effect put after its distance word ("... away from the cup"), when that change
+    is a change of distance to one object only (it asked "relative to which object?" although the
+    last turn said it); None otherwise (then it is asked, as before), and for "further" the other way
+    of that change ("a little further" after "3 cm closer to the bowl": more of it, or away?)."""
+    if last is None or not last.matches:
+        return None
+    if any(m.feature.template.deformation != "object_distance" or m.feature.object is None for m in last.matches):
+        return None
+    objects = {m.feature.object.name for m in last.matches}
+    sign = distance_without_object(text, object_names)
+    hit = _LAST_DISTANCE_WORD.search(text)
+    if len(objects) != 1 or not sign or hit is None:
+        return None
+    ways = {1 if "increase" in m.feature.id else -1 for m in last.matches}
+    if ways != {sign} and re.match(r"f[au]rther", hit.group(0), re.IGNORECASE):
+        return None  # "a little further" after "3 cm closer to the bowl": more of it, or away? asked
+    name = objects.pop()
+    return f"{text[:hit.end()]} {'from' if sign > 0 else 'to'} the {name}{text[hit.end():]}"
 
 
 def may_lack_direction(text: str, object_names: Sequence[str]) -> bool:

@@ -28,6 +28,10 @@ features first):
   and asked about when neither is about speed ("up 2 cm, half"); not a part of something ("in the
   second half", "the top half", "an inch and a half"); a factor alone after a speed part ("slower
   past the jug, say half speed": slowed there and everywhere) is that part's amount;
+- follow-ups that lose the last turn's object or amount ("another couple of cm away" after "3 cm
+  further from the cup" asked which object; "yep same again, that amount" was out of scope): a
+  distance word without an object after a change of distance to one object is about that object
+  (`followups.with_last_object`); a yes before a repeat ("yep", "yup", "sure") is a filler of it;
 - an amount taken off the speed ("take 0.05 off the speed" on LaTTe, "knock about 20% off its
   speed", "go slower by about a tenth", "a touch slower, 10% off": asked which way, or "doesn't
   say how much"): a hedge before a part of the speed ("about", "roughly", "something like") is
@@ -102,6 +106,11 @@ left 3 cm and slower overall, about a third | y_cart_decrease,speed_decrease | s
 raise it 1 cm, slower past the jug, say half speed | z_cart_increase,obj_speed_decrease:water jug | shift:0.01:up,speed_factor:0.5:water jug
 down 2 cm and slower near the bowl about half | z_cart_decrease,obj_speed_decrease:bowl | shift:0.02:down,speed_factor:0.5:bowl
 up 2 cm, half | ask
+a further 2 cm away | obj_distance_increase:bowl | distance_change:0.02:bowl | move 2 cm away from the bowl
+2 cm more away | obj_distance_increase:bowl | distance_change:0.02:bowl | keep 3 cm further from the bowl
+another cm closer | obj_distance_decrease:apple | distance_change:-0.01:apple | 2 cm closer to the apple
+yes do that again, same distance | z_cart_increase | shift:0.02:up | go up 2 cm
+yup, again, that amount | y_cart_decrease | shift:0.03:left | go left 3 cm
 """
 
 
@@ -175,6 +184,7 @@ def test_back_of_returning_is_left_out(text, said):
 @pytest.mark.parametrize("context, line", [
     ("down by 3 cm", "too much, move back 1 cm"),  # back where it was, or towards the robot?
     ("go up 4 cm", "too much, add 1 cm"),  # both ways at once
+    ("go up 2 cm", "another 2 cm closer"),  # no object in the change in effect: which one?
 ])
 def test_an_unclear_take_back_moves_nothing(context, line, session_for):
     session = session_for(SCENES["demo"])
