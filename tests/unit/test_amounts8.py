@@ -7,14 +7,11 @@ for the dev sets.
 
 Classes (the set 7 wordings first, then the mechanism, then fresh wordings of it; the wrong
 features first):
-- "back" of returning ("too much, bring it back up 1 cm" after "down 3 cm" moved down at half
-  the weight and BACK 1 cm; "move it back up 2 cm" moved back only): before another direction
-  word and after a verb or its object, "back" is left out (`language.returns`); a take-back
-  ("too much", "too far", "overdid it") followed by the other way with an amount goes on top by
-  that amount alone; without an amount it is the take-back (half the change), an amount as big as
-  the change is asked, and "back" towards the base after a change of another axis is asked;
-  "too far, knock 2 cm off it" / "a bit much, take 1 cm off" (refused) are the arithmetic of
-  "2 cm less" ("too much, add 1 cm" is not: both ways at once);
+- "back" of returning before another direction word ("too much, bring it back up 1 cm" after
+  "down 3 cm" moved down at half the weight and BACK 1 cm): now read by the lead's polarity rule
+  ("bring it back up" is up). amounts8's own reader of it (`language.returns`, commit 9440ed6)
+  was left out at the merge: on the lead's validation set it turned one follow-up from refused
+  into a wrong feature;
 - a minimum said by how it is kept ("six inches clear of the jug at all times": a 15 cm push;
   "give the apple 22 cm minimum": asked which way): a distance kept all the time ("at all times",
   "always", "the whole time", "throughout") or "D clear of X" without a verb of moving is a
@@ -84,12 +81,8 @@ too far, raise it back up by a centimetre | z_cart_increase | shift:0.01:up | lo
 overdid it, move it back up 2 cm | z_cart_increase | shift:0.02:up | go down 5 cm
 too far, bring it back right 1 cm | y_cart_increase | shift:0.01:right | move left 3 cm
 overshot, bring it back right by 1.5 cm | y_cart_increase | shift:0.015:right | go left 4 cm
-too much, bring it back up 5 cm | ask | | go down 3 cm
 move it back up 2 cm | z_cart_increase | shift:0.02:up
 lower it back down 3 cm | z_cart_decrease | shift:0.03:down
-too far, knock 2 cm off it | z_cart_increase | shift:0.02:down | go up 5 cm
-a bit much, take 1 cm off | y_cart_decrease | shift:0.01:right | move left 4 cm
-too much, shave 5 mm off that | z_cart_decrease | shift:0.005:up | go down 4 cm
 too much, back up 1 cm | z_cart_decrease | shift:0.01:up | down by 3 cm
 stay 20 cm clear of the cup the whole time | obj_distance_increase:cup | min_distance:0.20:cup
 always 18 cm clear of the apple | obj_distance_increase:apple | min_distance:0.18:apple
@@ -167,22 +160,7 @@ def test_per_cent_off_is_slower_only_in_a_line_about_speed():
     assert [q.kind for q in find_quantities("10% off")] == ["unknown"]  # of what? asked
 
 
-@pytest.mark.parametrize("text, said", [
-    ("too much, bring it back up 1 cm", "too much, bring it up 1 cm"),
-    ("lower it back down", "lower it down"),
-    ("move the path back to the left a bit", "move the path to the left a bit"),
-    ("back up a little", "back up a little"),  # the verb of reversing
-    ("move back and up", "move back and up"),
-    ("step back from the jug", "step back from the jug"),
-    ("slower near the bowl, then speed back up", "slower near the bowl, then speed back up"),  # unsupported's
-])
-def test_back_of_returning_is_left_out(text, said):
-    from extract_chat.language.returns import reword_return_back
-    assert reword_return_back(text) == said
-
-
 @pytest.mark.parametrize("context, line", [
-    ("down by 3 cm", "too much, move back 1 cm"),  # back where it was, or towards the robot?
     ("go up 4 cm", "too much, add 1 cm"),  # both ways at once
     ("go up 2 cm", "another 2 cm closer"),  # no object in the change in effect: which one?
 ])
