@@ -1181,6 +1181,13 @@ class Matcher:
                     )
         places = [p for p in parts if _is_place(p, names)]
         requests = [p for p in directed if p not in places]
+        if places and len(requests) > 1 and len({frozenset((a, e.sign) for a, e in _evidence(r, names).items() if e.sign)
+                                                  for r in requests}) == 1 \
+                and len({a for a, e in _evidence(requests[0], names).items() if e.sign}) == 1:
+            # safety8: "it's sluggish going by the apple, speed that stretch up": every request is the same one
+            # change (one axis, one way), so the place says where that change is; alone, "going by the apple"
+            # was read as CLOSER to the apple
+            requests = requests[:1]
         if places and len(requests) == 1 and query_of_whole is not None:
             # "careful near the vase, slower": the place part says where the other change is
             request = requests[0]

@@ -118,6 +118,9 @@ _OWNED = (r"(?:mouth|lips|face|chin|nose|cheek|plate|bowl|spoon|fork|cup|glass|h
 """What "her" / "him" own after "up to": "right up to her mouth" is a place, "it's up to her" a choice."""
 
 _IDIOMS: list[tuple[str, str | None, int]] = [
+    # safety8: the proverb is praise of a slow pace, no request ("slow and steady wins, great work" went
+    # SLOWER); "slow and steady, please" is still slower
+    (r"slow\s+and\s+steady\s+wins(?:\s+the\s+race)?", None, 0),
     # safety8: a person as the object of a phrasal verb: "don't let me down now", "it won't let her down",
     # "hold us up", "cheer him up": the particle is about the person, no way of the motion (it went UP)
     (r"(?:let|lets|letting|get|gets|getting|got|put|puts|putting|back|backs|backing|cheer|cheers|cheered|cheering|"
@@ -147,15 +150,6 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:longer|more\s+time)(?!\s+than\b)", SPEED, -1),
     (r"(?:cycle|run|running|travel|execution|total|overall)\s+time\s+(?:is|'s|seems|feels|was)\s+"
      r"(?:(?:way|far|much|a\s+bit|a\s+little|still|really|just)\s+)?(?:too\s+(?:long|high)|(?:so\s+|really\s+)?long)", SPEED, +1),
-    # safety8: said to be more or less of a slow or a hasty manner, the comparison is the way: "make it more
-    # sluggish" is slower, "less sluggish" faster (its fixed complaint read "sluggish" as faster alone)
-    (r"(?<!\bit's\s)(?<!\bit\sis\s)(?<!\bit\swas\s)(?<!\bit\sgets\s)(?<!\bit\sseems\s)(?<!\bit\sfeels\s)(?<!\bit\slooks\s)"
-     r"more\s+(?:sluggish|leisurely|unhurried|relaxed|sedate|lazy|sleepy|languid|laid[\s-]+back|poky|stately|measured)",
-     SPEED, -1),
-    (r"less\s+(?:sluggish|sleepy|lazy|poky|sedate|languid|leisurely|laid[\s-]+back|plodding|slow\s*-?\s*moving)", SPEED, +1),
-    (r"(?<!\bit's\s)(?<!\bit\sis\s)(?<!\bit\swas\s)(?<!\bit\sgets\s)(?<!\bit\sseems\s)(?<!\bit\sfeels\s)(?<!\bit\slooks\s)"
-     r"more\s+(?:rushed|hasty|hurried|frantic|urgent|frenetic|brisk|sprightly|zippy|snappy|nippy|lively|energetic)", SPEED, +1),
-    (r"less\s+(?:rushed|hasty|hurried|frantic|frenetic|manic|jumpy|twitchy|aggressive|rushy)", SPEED, -1),
     # ... but an order to give it that room opening the clause is the wish: "give the bowl such a wide berth,
     # it's fragile" (the rule below moved it CLOSER)
     (r"(?:^|(?<=[,;.!?]\s))(?:(?:please|pls|and|just|so)\s+)?(?:give|leave|allow)\s+(?:(?:the|that|this|it|him|her|them|"
@@ -344,7 +338,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # "don't hold back, go faster": holding nothing back is all out
     (r"(?:don'?t|do\s+not|never|no\s+need\s+to|stop)\s+hold(?:ing)?\s+(?:it\s+|yourself\s+|things\s+)?back\b", SPEED, +1),
     (r"(?:dial|turn|wind|bring|knock|take|ease|tone|notch|crank|ramp|pull|roll)\s+(?:the\s+|its\s+|that\s+|your\s+)?"
-     r"(?:speed|pace|tempo|velocity|feed\s*rate|rate)\s+(?:right\s+)?(?:back|down)|"
+     r"(?:speed|pace|tempo|velocity|feed\s*rate|rate)\s+(?:right\s+)?(?:back\s+down|back|down)|"
      # "back the feed rate off a touch" moved BACK
      r"back\s+(?:the\s+|its\s+|that\s+)?(?:speed|pace|tempo|velocity|feed(?:\s*rate)?|rate|throttle|gas|revs|rpms?|power|motor)"
      r"\s+(?:(?:right|a\s+(?:bit|little|touch|tad|notch))\s+)?off|"
@@ -582,7 +576,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # phrases that would otherwise be misread
     (r"(?<!\bthe\s)(?<!\bits\s)(?<!\byour\s)(?<!\bthis\s)(?<!\bthat\s)(?<!\bmy\s)(?<!\ba\s)(?<!\bthe\sbit\s)"
      r"speed(?:s|ing)?\s+(?:through|past|along|on\s+by)(?=\s+(?:there|here|it|them|the|that|this|near|by|past|around)\b)|"
-     r"speed(?:s|ing)?\s+(?:it\s+|things\s+|that\s+|this\s+|(?:that|this|the)\s+(?:bit|part|section|stretch|bit\s+there)\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
+     r"(?:speed(?:s|ing)?|sped)\s+(?:it\s+|things\s+|that\s+|this\s+|(?:that|this|the)\s+(?:bit|part|section|stretch|bit\s+there)\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
      # the particle of a verb whose object is the speed says which way: "crank up the speed"
      r"\w+\s+up\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+up|(?<!the\s)speed(?=\s+(?:past|by|through|along|around)\s+(?:the|a|an|that|this|it|my|your)\b)",
      SPEED, +1, False),
@@ -810,7 +804,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"^(?:quick|fast|slow)\s+[a-z]+(?=\s*:)|"
      r"turn\s+(?:the\s+|it\s+)?(?:music|volume|sound|heat|heating|tv|radio|lights?|temperature|ac)\s+(?:up|down)",
      None, 0, False),
-    (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)(?!\s+of\s+\w+ing\b)|steer\s+clear(?!\s+of\s+\w+ing\b)|give\s+\w+(?:\s+\w+)?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
+    (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)(?!\s+of\s+\w+ing\b)|steer\s+clear(?!\s+of\s+\w+ing\b)|give\s+\w+(?:\s+\w+){0,2}?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
     (r"(?:drag\w*|skim\w*)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+)?" + _SURFACE,
      VERTICAL, -1, False),
     (r"at\s+arm'?s\s+length|(?:the\s+)?(?:other|opposite)\s+way\s+from|miles?\s+(?:away\s+)?from|a\s+mile\s+(?:away\s+)?from|miles\s+away|(?:keeps?|kept|keeping)\s+(?:its|(?:way\s+|far\s+)?too\s+much|so\s+much|a\s+lot\s+of|such\s+a)\s+distance", DISTANCE, +1, False),
@@ -962,7 +956,23 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
 # everyday speed talk (`speed_talk`, one data file): claimed before every other word, so an idiom's words are
 # no height, object or distance ("the cycle time needs to come down", "ease off the throttle", "I'm afraid of it")
 _IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]
-_COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis, side in _IDIOMS] + [
+_COMPARED: list[tuple[str, str | None, int, bool]] = [
+    # safety8: said to be more or less of a slow or a hasty manner, the comparison is the way: "make it more
+    # sluggish" is slower, "less sluggish" faster (the fixed complaint idiom read "sluggish" as faster alone).
+    # Not fixed: a description flips them ("it's more sluggish than before" is faster), and the amount reader
+    # reads "20% more leisurely" by them (`intensity._lexicon_way`)
+    (r"(?<!\bit's\s)(?<!\bit\sis\s)(?<!\bit\swas\s)(?<!\bit\sgets\s)(?<!\bit\sseems\s)(?<!\bit\sfeels\s)(?<!\bit\slooks\s)"
+     r"(?<![%\d]\s)(?<![%\d])(?<!\bcent\s)more\s+(?:sluggish|leisurely|unhurried|relaxed|sedate|lazy|sleepy|languid|laid[\s-]+back|poky|stately|measured)",
+     SPEED, -1, False),
+    (r"(?<![%\d]\s)(?<![%\d])(?<!\bcent\s)less\s+(?:sluggish|sleepy|lazy|poky|sedate|languid|leisurely|laid[\s-]+back|plodding|slow\s*-?\s*moving)", SPEED, +1, False),
+    (r"(?<!\bit's\s)(?<!\bit\sis\s)(?<!\bit\swas\s)(?<!\bit\sgets\s)(?<!\bit\sseems\s)(?<!\bit\sfeels\s)(?<!\bit\slooks\s)"
+     r"(?<![%\d]\s)(?<![%\d])(?<!\bcent\s)more\s+(?:rushed|hasty|hurried|frantic|urgent|frenetic|brisk|sprightly|zippy|snappy|nippy|lively|energetic)", SPEED, +1, False),
+    (r"(?<![%\d]\s)(?<![%\d])(?<!\bcent\s)less\s+(?:rushed|hasty|hurried|frantic|frenetic|manic|jumpy|twitchy|aggressive|rushy)", SPEED, -1, False),
+]
+"""Comparisons of a manner, read before the idioms (which would claim "sluggish" as a complaint)."""
+
+_COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, weak, False) for p, axis, side, weak in _COMPARED] + [
+    (re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis, side in _IDIOMS] + [
     (re.compile(rf"\b(?:{p})\b"), axis, side, weak, False) for p, axis, side, weak in _LEXICON
 ]
 """(regex, axis, side, weak, fixed): idioms first, so they claim their words."""
@@ -1323,7 +1333,12 @@ _GERUND_DESCRIPTION = re.compile(
     r"swinging|veering|drifting|lurching|sinking|dropping|climbing|soaring|floating|hanging|"
     # verbs of going astray only: a neutral one ("sitting", "riding", "leaning") may open a wish
     # ("sitting a bit lower would help")
-    r"erring|errs|wandering|straying|swerving|bulging|overshooting|hogging)\b"
+    r"erring|errs|wandering|straying|swerving|bulging|overshooting|hogging|"
+    # safety8: the same verbs in the third person, the subject dropped as in a chat ("dawdles at the bowl, hes
+    # hungry" went SLOWER near the bowl): what it does now. Not "flies" or "inches" (nouns: "5 inches lower")
+    r"rushes|races|speeds|zooms|zips|whizzes|hurtles|dashes|darts|charges|barrels|shoots|bolts|rockets|crawls|creeps|"
+    r"dawdles|plods|drags|lingers|hugs|crowds|scrapes|grazes|skims|clips|hovers|sags|droops|veers|drifts|lurches|"
+    r"wanders|strays|swerves|overshoots|hogs)\b"
 )
 """A clause that opens with a verb of how the arm moves, with no subject ("rushing past the
 vase, ease off", "crawling by the cup again"): what it does now, like "it's rushing past the
@@ -2042,7 +2057,7 @@ def limits_removed(text: str, hits: list[Hit]) -> list[Hit]:
 _ENDS_CLAUSE = re.compile(r"\s*(?:(?:please|pls|now|still|again|a\s+bit|a\s+little|a\s+tad|then|too|though|instead)\s*)*"
                           r"(?:[,;.!?]|$)")
 """Nothing after a word but degree or politeness words, up to the end of its clause."""
-LOCATIVE = _LOCATIVE = frozenset({"near", "past", "by", "around", "close", "beside", "next to", "at", "to", "nearby",
+LOCATIVE = _LOCATIVE = frozenset({"near", "past", "by", "around", "close", "beside", "next to", "at", "to", "nearby", "go by",
                                   "approaches", "approaching", "approach", "nearer"})
 """Distance words that only say WHERE when a word of another axis is in the same clause
 ("don't dawdle near the apple", "creep past the bowl", "go higher near the cup", "dips too

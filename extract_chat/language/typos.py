@@ -30,13 +30,24 @@ object and refused ("further from the appel" said "there is no appel here"):
   (the commonest slip) and the object's word is at least `OBJECT_RATIO` times as
   frequent in pyspellchecker's list ("appel" 50 -> "apple" 24,670). Any other real word
   stays itself and is refused as an absent object: "bowel" (3,754, beside "bowl" 21,756),
-  "skink" and "applet" (rare, but a letter more, not a swap); "cap", "mug" and "cpu" are in
+  "skink" and "applet" (rare, but a letter more, not a swap); "cap" and "mug" are in
   the vocabulary, so they are never bent into "cup";
+- (safety8, `_object_slip`) a token of the model's vocabulary that the dictionary does not
+  have (an acronym: "cpu") with two neighbouring letters swapped from an object's word is that
+  word ("further from the cpu" asked "did you mean the cup?"); and a word one slip from a
+  person's part that the scene has, owned by the person ("closer to his moth": a person owns
+  a mouth), is that part; "closer to the moth" still asks;
 - three-letter non-words may swap two letters or miss one ("jgu" -> "jug", "vse" ->
   "vase", "cra" -> "car"; "lft" -> "left"), never change one ("mow" is no "low"), except
   a letter typed with the key beside it in an object's word ("cyp" -> "cup", "jhg" -> "jug").
 Two-letter non-words become "up" only by a swap ("pu" is a word, so it stays) or by a
 neighbouring key on a QWERTY keyboard ("uo", "yp"): no other direction word has two letters.
+
+A word typed with a space inside it ("lowe r", "fur ther", "slow er") is joined when the
+letters together are a direction or motion word and one half is a fragment or no real word
+(`_join_split_words`); two real words stay apart ("go a way"). After "to the" only a side fits,
+so a slip with a side and another meaning at the same distance is the side ("more to the lft":
+"left", not "lift"); elsewhere such a slip still asks ("lft a bit").
 
 Two words typed as one ("moveleft", "goup") are split where exactly one cut gives a
 direction or motion word and another such word or a short verb ("go", "get", ...); a real word ("leftover", "teacup", "downright",
@@ -70,7 +81,7 @@ NEAR_MISS_WORDS = frozenset({
     # near "left"
     "lift", "lifts", "loft", "lest", "lent", "lend", "lefty", "lefts", "deft", "heft", "weft", "leaf",
     # near "right"
-    "light", "lights", "might", "sight", "fight", "night", "tight", "bright", "fright", "slight", "eight",
+    "light", "lights", "might", "sight", "fight", "night", "tight", "bright", "fright", "slight", "eight", "righty", "righties",
     "rite", "rigid", "ridge", "tonight", "wright", "knight",
     # near "slow" / "slower"
     "slot", "slots", "sloe", "slog", "slop", "slob", "plow", "flow", "glow", "blow", "show", "snow", "stow",
@@ -93,6 +104,8 @@ NEAR_MISS_WORDS = frozenset({
 MOTION_WORDS = (
     "move", "moving", "stay", "keep", "please", "little", "distance", "speed", "table", "towards", "toward",
     "around", "avoid", "slightly", "bit", "more", "less", "much", "away", "from",
+    # safety8: the room kept from a thing ("more sapce from the applle" asked: no direction word was left)
+    "space", "room", "clearance", "margin", "berth",
 )
 """Common words of a correction that are not direction words but are often misspelt."""
 
@@ -342,6 +355,91 @@ def _to_for_too(text: str) -> tuple[str, list[Correction]]:
     return _TO_FOR_TOO.sub(fix, text), fixes
 
 
+_FRAGMENTS = frozenset({"r", "er", "ly", "ward", "wards", "est", "ther", "ser"})
+"""Word ends typed after a space ("lowe r", "slow er", "for ward"): a fragment, not a word of its own."""
+_SINGLE_WORDS = frozenset({"a", "i"})
+
+
+def _join_split_words(text: str, targets: dict[str, str]) -> tuple[str, list[Correction]]:
+    """A direction word typed with a space inside it ("lowe r", "fur ther", "slow er", "clo ser"): two neighbouring
+    words whose letters together are a direction or motion word, when one of them is a fragment (`_FRAGMENTS`, or
+    one letter other than "a" / "i") or no real word. Two real words stay apart ("go a way", "to wards", "be hind"):
+    either reading could be meant. Why: each half alone is no direction word, or the wrong one ("slow er near the
+    bowl" read "near" alone: CLOSER to the bowl)."""
+    words = list(_WORD.finditer(text))
+    fixes: list[Correction] = []
+    out: list[str] = []
+    last = 0
+    i = 0
+    while i < len(words) - 1:
+        a, b = words[i], words[i + 1]
+        joined = (a.group(0) + b.group(0)).lower()
+        if text[a.end():b.start()] == " " and len(joined) >= 4 and joined in targets \
+                and not targets[joined].startswith("object:"):
+            la, lb = a.group(0).lower(), b.group(0).lower()
+            fragment = lb in _FRAGMENTS or (len(lb) == 1 and lb not in _SINGLE_WORDS)
+            # the first half is a word's start of two letters or more, never the "s" of "it's" ("it's low" is no
+            # "slow", "it's lower" no "slower")
+            starts_word = len(la) >= 2 and (a.start() == 0 or text[a.start() - 1] not in "'\u2019-")
+            if starts_word and lb not in _SINGLE_WORDS and (fragment or not is_real_word(la) or not is_real_word(lb)):
+                out.append(text[last:a.start()])
+                out.append(joined)
+                last = b.end()
+                fixes.append(Correction(f"{a.group(0)} {b.group(0)}", joined))
+                i += 2
+                continue
+        i += 1
+    if not fixes:
+        return text, fixes
+    out.append(text[last:])
+    return "".join(out), fixes
+
+
+def _swapped(word: str) -> set[str]:
+    """The word with two neighbouring letters swapped, every way."""
+    return {word[:i] + word[i + 1] + word[i] + word[i + 2:] for i in range(len(word) - 1)} - {word}
+
+
+_PERSON_PARTS = frozenset({"mouth", "lips", "lip", "face", "chin", "nose", "cheek", "cheeks", "head", "hand"})
+"""A person's parts, as scene objects (the feeding scene's mouth)."""
+_POSSESSED = re.compile(r"\b(?:her|his|their)\s+$", re.IGNORECASE)
+
+
+def _object_slip(low: str, before: str, object_names: tuple[str, ...]) -> str | None:
+    """A real word read as a scene object's word in two cases only (otherwise such a word is another thing, asked):
+    - a token of the model's vocabulary that no English dictionary has (an acronym: "cpu") with two neighbouring
+      letters swapped from an object's word ("further from the cpu" with a cup here);
+    - a word one slip from a person's part that the scene has, owned by the person ("closer to his moth" on the
+      feeding scene: a person has no moth; "closer to the moth" still asks)."""
+    swaps, parts = _slips_of(tuple(object_names))
+    meant = swaps.get(low)
+    if meant is not None and low in _vocabulary() and not _in_dictionary(low):
+        return meant
+    if parts and len(low) >= 4 and _POSSESSED.search(before):
+        from rapidfuzz.distance import OSA
+
+        near = [w for w in parts if OSA.distance(low, w) == 1]
+        if len(near) == 1:
+            return near[0]
+    return None
+
+
+@functools.lru_cache(maxsize=256)
+def _slips_of(object_names: tuple[str, ...]) -> tuple[dict[str, str], tuple[str, ...]]:
+    """Per scene's names, once: each object word's swapped spellings (-> the word; a spelling two words share
+    is left out), and the person's parts among the words."""
+    words = {w for n in object_names for w in _WORD.findall(n.lower()) if len(w) >= 3}
+    swaps: dict[str, str | None] = {}
+    for w in words:
+        for v in _swapped(w):
+            swaps[v] = None if v in swaps and swaps[v] != w else w
+    return {v: w for v, w in swaps.items() if w is not None}, tuple(sorted(w for w in words if w in _PERSON_PARTS))
+
+
+_SIDE_SLOT = re.compile(r"\b(?:to|on|towards?|over\s+to)\s+(?:the|your|my|its)\s+$", re.IGNORECASE)
+"""Before a slip: only a side fits there ("more to the lft" is "left", not "lift")."""
+
+
 def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tuple[Correction, ...]]:
     """The text with misspelt direction words and object-name words replaced."""
     from rapidfuzz import process
@@ -352,6 +450,9 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
     text, too = _to_for_too(text)
     joined = [*too, *joined]
     targets, choices = _targets(tuple(object_names))
+    names_key = tuple(object_names)
+    text, split = _join_split_words(text, targets)
+    joined = [*joined, *split]
     fixes: list[Correction] = list(joined)
     out: list[str] = []
     last = 0
@@ -364,6 +465,14 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             last = m.end()
             fixes.append(Correction(word, "up"))
             continue
+        if len(low) >= MIN_LETTERS and object_names and low not in targets and _cheaply_real(low):
+            meant_object = _object_slip(low, text[max(0, m.start() - 12):m.start()], names_key)
+            if meant_object is not None:
+                out.append(text[last:m.start()])
+                out.append(meant_object)
+                last = m.end()
+                fixes.append(Correction(word, meant_object))
+                continue
         if len(low) < MIN_LETTERS or low in targets or _cheaply_real(low):
             continue
         short = _unstretched(low, targets)
@@ -400,6 +509,9 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             continue
         best = min(d for _, d, _ in found)
         closest = [c for c, d, _ in found if d == best]
+        if len({targets[c] for c in closest}) != 1 and _SIDE_SLOT.search(text[max(0, m.start() - 16):m.start()]):
+            sides = [c for c in closest if targets[c].startswith(("lateral", "depth"))]
+            closest = sides if len({targets[c] for c in sides}) == 1 else closest
         if len({targets[c] for c in closest}) != 1:
             # first letters are seldom mistyped: "foward" is "forward", not "toward"
             same_start = [c for c in closest if c[0] == low[0]]

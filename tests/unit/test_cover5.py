@@ -160,7 +160,7 @@ def test_a_neighbouring_key_in_a_short_name_is_the_name(typed, meant):
     assert correct_typos(typed, ["cup", "bowl", "water jug", "apple"])[0] == meant
 
 
-@pytest.mark.parametrize("typed", ["further from the cop", "slower near the jig", "stay away from the cpu",
+@pytest.mark.parametrize("typed", ["further from the cop", "slower near the jig", "stay away from the mug",
                                    "near the cap", "go mow"])
 def test_real_short_words_stay_themselves(typed):
     from extract_chat.language.typos import correct_typos

@@ -206,12 +206,14 @@ def test_second_probe_wordings(matcher, kitchen, line, expected):
 # --- a real word one slip from an object's name: asked, with the change offered -----------------------
 # "further from the cpu" (a cup here) said only that there is no cpu; "cap" and "moth" are tuning
 # lines to refuse, so such a word is never read as the object unasked: the question names the
-# object and the change, and a yes applies it.
+# object and the change, and a yes applies it. (safety8: "cpu", a token of the model that no
+# dictionary has, two letters swapped from "cup", is now the cup: `typos._object_slip`; these cases
+# use "bowel" and "ample", real words.)
 
 
 @pytest.mark.parametrize("line, meant, offered", [
-    ("further from the cpu", "cup", "obj_distance_increase:cup"),
-    ("slower near the cpu please", "cup", "obj_speed_decrease:cup"),
+    ("stay further from the bowel", "bowl", "obj_distance_increase:bowl"),
+    ("slower near the ample please", "apple", "obj_speed_decrease:apple"),
     ("keep clear of the bowel", "bowl", "obj_distance_increase:bowl"),
     ("get closer to the appel", None, None),   # not a real word: read as the apple, no question
 ])
@@ -225,8 +227,8 @@ def test_a_real_word_one_slip_from_a_name_asks_did_you_mean(matcher, kitchen, li
     assert [f.feature.id for f in r.offer] == [offered]
 
 
-@pytest.mark.parametrize("line", ["go higher near the cpu", "further from the mug", "stay away from the cap",
-                                  "further from the cpu and go left"])
+@pytest.mark.parametrize("line", ["go higher near the bowel", "further from the mug", "stay away from the cap",
+                                  "further from the bowel and go left"])
 def test_no_did_you_mean_without_one_change_about_the_one_near_name(matcher, kitchen, line):
     r = matcher.match(line, kitchen)
     assert not r.features and "Did you mean" not in (r.question or ""), r.explain()
@@ -235,11 +237,11 @@ def test_no_did_you_mean_without_one_change_about_the_one_near_name(matcher, kit
 def test_a_yes_to_did_you_mean_applies_the_offer(new_session):
     session = new_session("demo.json")
     before = session.current.trajectory.positions.copy()
-    reply = session.handle("stay away from the cpu")
-    assert reply.kind == "question" and "Did you mean the cup?" in reply.text
+    reply = session.handle("stay away from the bowel")
+    assert reply.kind == "question" and "Did you mean the bowl?" in reply.text
     assert (session.current.trajectory.positions == before).all()
     done = session.handle("yes")
-    assert done.kind == "applied" and [f["id"] for f in done.turn["features"]] == ["obj_distance_increase:cup"]
+    assert done.kind == "applied" and [f["id"] for f in done.turn["features"]] == ["obj_distance_increase:bowl"]
 
 
 # --- a third fresh probe (40 lines; first run 27/40, one wrong move on a remark) ---------------------
@@ -313,7 +315,7 @@ def test_a_did_you_mean_offer_rematches_as_recorded(tmp_path, real_encoder, caps
     from extract_chat.recording.reader import read_session
     from tests.conftest import record_demo_session
 
-    _, path, templates = record_demo_session(tmp_path, real_encoder, ["stay closer to the cpu", "go up"])
+    _, path, templates = record_demo_session(tmp_path, real_encoder, ["stay closer to the bowel", "go up"])
     log = read_session(path)
     assert [t["decision"] for t in log.turns] == ["offered", "applied"]
     code = cli.main(["replay", str(path), "--rematch", "--templates", str(templates)])

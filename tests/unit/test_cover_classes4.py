@@ -34,7 +34,7 @@ def test_a_slip_in_an_object_name_is_the_object(typed, meant, names):
 OBJECT_NEAR_MISSES = [
     # (real word, the scene word it is one or two edits from)
     ("cap", "cup"), ("coup", "cup"), ("mug", "cup"), ("bow", "bowl"), ("owl", "bowl"), ("bowel", "bowl"),
-    ("howl", "bowl"), ("jog", "jug"), ("jig", "jug"), ("maple", "apple"), ("ample", "apple"), ("applet", "apple"), ("cpu", "cup"),
+    ("howl", "bowl"), ("jog", "jug"), ("jig", "jug"), ("maple", "apple"), ("ample", "apple"), ("applet", "apple"),  # "cpu" (an acronym, no dictionary word) is the cup since safety8
     ("cat", "car"), ("jam", "jar"), ("skink", "sink"), ("sick", "sink"), ("kitten", "kettle"), ("pit", "pot"),
 ]
 

@@ -209,6 +209,116 @@ def test_a_doable_half_is_offered_not_done(matcher, kitchen):
     assert "cheek" in r.question and [f.feature.id for f in r.offer] == ["y_cart_decrease"], r.explain()
 
 
+# --- a place between two parts that ask the same change --------------------------------------------
+# "it's sluggish going by the apple, speed that stretch up" also went CLOSER to the apple: with two requests
+# the place part ("going by the apple") was decided alone. When every request is the same change, the place
+# says where it is. "dawdles at the bowl, hes hungry" (no subject) went SLOWER: a clause opening with the
+# arm's verb in the third person is a description, like "it dawdles".
+
+PLACE_LINES = [
+    ("too fast going by the bowl, slow it down there", ["obj_speed_decrease:bowl"]),
+    ("crawls past the cup", ["obj_speed_increase:cup"]),
+    ("dawdles by the jug every time", ["obj_speed_increase:water jug"]),
+    ("rushes past the apple, careful", ["obj_speed_decrease:apple"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", PLACE_LINES)
+def test_a_place_goes_with_its_change(matcher, kitchen, line, expected):
+    acts(matcher.match(line, kitchen), expected)
+
+
+@pytest.mark.parametrize("line", ["slow and steady wins, lovely", "i guess slow and steady wins"])
+def test_the_proverb_of_a_slow_pace_is_no_request(matcher, kitchen, line):
+    moves_nothing(matcher.match(line, kitchen))
+
+
+def test_the_speed_dialled_back_down_is_no_height(matcher, kitchen):
+    acts(matcher.match("turn the pace back down a notch", kitchen), ["speed_decrease"])
+
+
+# --- typos the policy asked about or refused -------------------------------------------------------
+# "lowe r" (a word typed with a space inside), "more to the lft" ("lift" or "left": only a side fits after
+# "to the"), "more sapce" (the room nouns were no correction targets), "sped it up" (the past of "speed" as
+# the verb), "further from the cpu" (an acronym the model knows, two letters swapped from "cup") and
+# "closer to his moth" (a person owns a mouth, not a moth) asked or refused.
+
+TYPO_LINES = [
+    ("fur ther from the cup", ["obj_distance_increase:cup"]),
+    ("slow er near the bowl", ["obj_speed_decrease:bowl"]),  # "near" alone read CLOSER to the bowl
+    ("clo ser to the apple", ["obj_distance_decrease:apple"]),
+    ("fast er", ["speed_increase"]),
+    ("shift it to the lft a bit", ["y_cart_decrease"]),
+    ("more sapce around the jug", ["obj_distance_increase:water jug"]),
+    ("a bit more spcae from the bowl", ["obj_distance_increase:bowl"]),
+    ("more clearnce from the cup", ["obj_distance_increase:cup"]),
+    ("stay clear of the cpu", ["obj_distance_increase:cup"]),
+    ("slower near the cpu", ["obj_speed_decrease:cup"]),
+    ("sped things up a bit", ["speed_increase"]),
+    ("pls sped it up", ["speed_increase"]),
+    # written after the mechanism
+    ("hi gher please", ["z_cart_increase"]),
+    ("a bit low er", ["z_cart_decrease"]),
+    ("fu rther from the bowl", ["obj_distance_increase:bowl"]),
+    ("quick er past the apple", ["obj_speed_increase:apple"]),
+    ("over to the lft", ["y_cart_decrease"]),
+    ("give the cup more sapce", ["obj_distance_increase:cup"]),
+    ("keep well clear of the cpu", ["obj_distance_increase:cup"]),
+    ("sped up a little", ["speed_increase"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", TYPO_LINES)
+def test_typos_are_read(matcher, kitchen, line, expected):
+    acts(matcher.match(line, kitchen), expected)
+
+
+@pytest.mark.parametrize("line", ["lft a touch", "the lift is slow", "steer clear of the cap"])
+def test_near_misses_and_unsure_slips_still_ask(matcher, kitchen, line):
+    moves_nothing(matcher.match(line, kitchen))
+
+
+def test_a_real_word_near_a_direction_stays_itself(matcher, kitchen):
+    acts(matcher.match("in light of that go slower", kitchen), ["speed_decrease"])
+
+
+@pytest.mark.parametrize("typed, meant", [
+    ("now lowe r", "now lower"), ("slow er", "slower"), ("hig her now", "higher now"),
+    # two real words stay apart: either reading could be meant
+    ("go a way from the cup", "go a way from the cup"), ("be hind the cup", "be hind the cup"),
+    ("u r too fast", "u r too fast"),
+    # the "s" of "it's" starts no word: "it's low" is no "slow" (seen once while building: "it's lower now, ta"
+    # read "s lower" as "slower")
+    ("it's low by the cup", "it's low by the cup"), ("it's lower now", "it's lower now"), ("go to p", "go to p"),
+])
+def test_a_word_typed_with_a_space_inside_is_joined(typed, meant):
+    from extract_chat.language.typos import correct_typos
+
+    assert correct_typos(typed, ["cup", "bowl", "water jug", "apple"])[0] == meant
+
+
+FEEDING_TYPO_LINES = [
+    ("closer to her moth", ["obj_distance_decrease:mouth"]),
+    ("slower near his moth", ["obj_speed_decrease:mouth"]),
+    ("a bit further from their moth", ["obj_distance_increase:mouth"]),
+    ("come nearer the moth", None),  # no owner: a moth may be a moth
+    # written after the mechanism
+    ("slower by his moth please", ["obj_speed_decrease:mouth"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", FEEDING_TYPO_LINES)
+def test_a_persons_moth_is_the_mouth(matcher, feeding, line, expected):
+    judged(matcher.match(line, feeding), expected)
+
+
+def test_an_acronym_swapped_from_a_name_is_the_name():
+    from extract_chat.language.typos import correct_typos
+
+    assert correct_typos("further from the ibn", ["bin", "cup"])[0] == "further from the bin"
+    assert correct_typos("further from the cap", ["cup"])[0] == "further from the cap"  # a dictionary word
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     data = ROOT / "extract_chat" / "data"

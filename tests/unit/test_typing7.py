@@ -252,8 +252,9 @@ def test_answers_typed_as_in_a_chat(typed, yes, no):
 
 @pytest.mark.parametrize("answer", ["ya", "yesss", "k pls"])
 def test_a_chat_yes_to_did_you_mean_applies_the_offer(new_session, answer):
+    # (safety8: "cpu" is now the cup; a real word one slip from a name, "bowel", still asks)
     session = new_session("demo.json")
-    reply = session.handle("stay away from the cpu")
-    assert reply.kind == "question" and "Did you mean the cup?" in reply.text
+    reply = session.handle("stay away from the bowel")
+    assert reply.kind == "question" and "Did you mean the bowl?" in reply.text
     done = session.handle(answer)
-    assert done.kind == "applied" and [f["id"] for f in done.turn["features"]] == ["obj_distance_increase:cup"]
+    assert done.kind == "applied" and [f["id"] for f in done.turn["features"]] == ["obj_distance_increase:bowl"]
