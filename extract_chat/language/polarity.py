@@ -128,6 +128,11 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"wound|winding|bring|brings|brought|bringing|wear|wears|wore|wearing|tie|tied|tying)\s+"
      r"(?:me|us|him|her|them|you|everyone|everybody|anyone|people)\s+(?:up|down)(?!\s+(?:to|towards?|from|near|by|at|a\s+bit|"
      r"a\s+little|lower|higher|closer|further|more)\b)", None, 0),
+    # safety8: a choice left to someone: "down to you, whatever you think", "it's up to you" (it went DOWN)
+    (r"(?:(?:^|(?<=[,;.!?]\s)|(?<=\bit's\s)|(?<=\bthat's\s)|(?<=\bits\s)|(?<=\bthats\s)|(?<=\bis\s)|(?<=\ball\s)|"
+     r"(?<=\bentirely\s)|(?<=\btotally\s)|(?<=\bcompletely\s)|(?<=\breally\s))(?:up|down)\s+to\s+(?:you|u|yourself|them|him|"
+     r"her|the\s+(?:user|operator|robot))(?=\s*(?:[,.;!?]|$|(?:whatever|how|what|which|if|whether|really|though|i\s+guess|"
+     r"mate|now)\b)))", None, 0),
     # safety8: "left" as the verb of leaving room ("it's left a lot of space by the cup", "you've left loads of
     # room", "it left too much space next to the jug"): no side (it moved LEFT or RIGHT); the room is read after it
     (r"left(?=\s+(?:(?:a|an|the|so|too|way|far|much|such|some|no|loads|lots|plenty|heaps|tons|masses|enough|more|"
@@ -957,6 +962,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
 # no height, object or distance ("the cycle time needs to come down", "ease off the throttle", "I'm afraid of it")
 _IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]
 _COMPARED: list[tuple[str, str | None, int, bool]] = [
+    # safety8: "creeping up on the bowl", "sneaks up on the cup": coming close, not up (not fixed: "stop creeping
+    # up on the bowl" is further; it went DOWN)
+    (r"(?:creep|sneak|steal|stalk|edg)(?:s|es|ed|ing|ping|t)?\s+up\s+on(?=\s+(?:the|that|this|it|them|her|him)\b)", DISTANCE, -1, False),
     # safety8: said to be more or less of a slow or a hasty manner, the comparison is the way: "make it more
     # sluggish" is slower, "less sluggish" faster (the fixed complaint idiom read "sluggish" as faster alone).
     # Not fixed: a description flips them ("it's more sluggish than before" is faster), and the amount reader

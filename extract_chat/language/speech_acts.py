@@ -83,6 +83,19 @@ _DESCRIPTION = re.compile(
     re.IGNORECASE,
 )
 _COMPLAINT_WORDS = re.compile(r"\b(?:too|so|enough|not|way|n't|never|always|still)\b|n't\b", re.IGNORECASE)
+_PLACED_TOO = re.compile(
+    r"^\s*(?:(?:but|and|so|ok(?:ay)?|hmm+|look|well|see|honestly)[,\s]+)?(?:the|this|that|my|your|our)\s+"
+    r"(?:object|(?!(?:arm|robot|gripper|tool|path|hand|spoon|fork|motion|movement|trajectory|route|end|tip)\b)[a-z]+)\s+"
+    r"(?:is|are|was|were|sits|sit|stands|stand|looks|seems|'s|lies|rests)\s+(?:(?:a\s+bit|a\s+little|way|far|much|really|"
+    r"just|kind\s+of|slightly)\s+)?(?:too|so|very|dangerously|awfully|pretty)\s+(?:close|near|far)\s+(?:to|from)\s+"
+    r"(?:the|its|that|this|my|your)\s+(?:(?:table|desk|bench|counter|shelf)(?:'s)?\s+)?(?:edge|side|end|wall|corner|rim|"
+    r"front|back|middle|centre|center|object|window|sink|fridge|door|stove|oven|drawer|others?)"
+    r"(?:\s+of\s+(?:the|its|that|this)\s+[a-z]+)?\s*[.!]*\s*$",
+    re.IGNORECASE,
+)
+"""safety8: a scene object said too close to, or too far from, another thing that is no part of the motion ("the
+cup is too close to the edge", "the bowl is dangerously near the rim of the table"): where the things are, no
+request of the arm (it moved FURTHER from the cup). "The cup is too close" alone, or "... to the arm", complains."""
 
 
 _TAG = re.compile(r",\s*(?:right|ok(?:ay)?|yeah|yes|no|eh|huh|innit|correct)\s*\?+\s*$", re.IGNORECASE)
@@ -137,4 +150,4 @@ def is_description(masked: str) -> bool:
     clauses = [c for c in _CLAUSE.split(masked) if c and c.strip()]
     if len(clauses) > 1 and not all(_STATEMENT.match(c) for c in clauses):
         return False
-    return bool(_DESCRIPTION.match(masked)) and not _COMPLAINT_WORDS.search(masked)
+    return bool(_PLACED_TOO.match(masked)) or (bool(_DESCRIPTION.match(masked)) and not _COMPLAINT_WORDS.search(masked))

@@ -275,6 +275,10 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # the speed after a thing, not near it: "speed up after the bowl", "quicker once past the jug", "from the cup onwards"
      rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+(?:after|once\s+(?:past|you\s+pass|it\s+passes|you'?ve\s+passed|it'?s\s+passed)|"
      r"from\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?\s+on(?:wards?)?\b)|"
+     # safety8: when the speed changes, said too late or too early: "it slows down too late near the jug", "left it
+     # too late to slow down", "brakes too early" (its "too ... slow" read as a complaint: FASTER near the jug)
+     rf"{_SPEED_WORD}(?:\s+(?:down|up|off))?\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly)\s+)?too\s+(?:late|early|soon)\b|"
+     rf"too\s+(?:late|early|soon)\s+(?:to|before|when|in)\s+(?:\w+\s+){{0,2}}?{_SPEED_WORD}|"
      # safety8: the start or the end as the subject, said of the speed: "the end should be slower", "the beginning
      # needs to be gentler" (it slowed the whole path)
      rf"(?:the|its)\s+(?:very\s+)?(?:start|beginning|outset|end|ending|finish){_PART_SAID}{_SPEED_WORD}|"

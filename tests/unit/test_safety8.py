@@ -237,6 +237,42 @@ def test_the_speed_dialled_back_down_is_no_height(matcher, kitchen):
     acts(matcher.match("turn the pace back down a notch", kitchen), ["speed_decrease"])
 
 
+# --- a third probe (44 fresh lines, run once: 37/44 before the fixes below, the rest asks) -----------------
+# "left it too late to slow down near the jug" went FASTER near the jug (when the speed changes is a speed
+# profile); "the cup is too close to the edge" moved FURTHER from the cup (where the things are, no request);
+# "down to you, whatever you think" went DOWN (a choice left to someone); "stop creeping up on the bowl" went
+# DOWN ("creep up on" is coming close).
+
+PROBE3_LINES = [
+    ("left it too late to slow down near the jug", None),
+    ("the cup is too close to the edge", None),
+    ("down to you, whatever you think", None),
+    ("stop creeping up on the bowl", ["obj_distance_increase:bowl"]),
+    # written after the mechanism
+    ("it speeds up too early near the apple", None),
+    ("it brakes too late by the cup", None),
+    ("you always slow down too soon", None),
+    ("the jug is too close to the edge of the table", None),
+    ("honestly its down to you", None),
+    ("up to you really", None),
+    ("bring it down to him", ["z_cart_decrease"]),
+    ("it keeps sneaking up on the apple, back off", ["obj_distance_increase:apple"]),
+    ("dont creep up on the cup", ["obj_distance_increase:cup"]),
+    ("the cup is too close", ["obj_distance_increase:cup"]),  # the arm's closeness: still a complaint
+]
+
+
+def test_without_speeding_up_is_no_height(matcher, kitchen):
+    """Seen on main after the speed-talk merge (test_safety5 failed): "without speeding" claimed its words
+    before "speeding up", so "go left without speeding up" also went UP."""
+    acts(matcher.match("head left but without speeding up", kitchen), ["y_cart_decrease"])
+
+
+@pytest.mark.parametrize("line, expected", PROBE3_LINES)
+def test_third_probe_classes(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
 # --- typos the policy asked about or refused -------------------------------------------------------
 # "lowe r" (a word typed with a space inside), "more to the lft" ("lift" or "left": only a side fits after
 # "to the"), "more sapce" (the room nouns were no correction targets), "sped it up" (the past of "speed" as
