@@ -832,13 +832,21 @@ class Matcher:
             cached = self._pack_axes = (self.pack, axes)
         return set(cached[1])
 
-    def _absent_axis_parts(self, text: str, names: Sequence[str]) -> list[Unsupported]:
+    def _absent_axis_parts(self, text: str, names: Sequence[str], feeding: bool = False) -> list[Unsupported]:
         """Direction words on an axis the pack has no feature for ("further from her mouth",
         "raise the spoon higher", "a bit to the left" in the feeding task): a change it cannot
         make, refused with the reason like any other, never read as the nearest feature it has
         (the embedding offered a bigger bite for "keep further from her mouth"). The person fed
         counts as a thing to keep a distance from ("closer to her lips"), though no scene object."""
         missing = [a for a in (VERTICAL, LATERAL, DEPTH, DISTANCE) if a not in self.pack_axes]
+        if feeding and BITE not in self.pack_axes and self.pack_axes & {VERTICAL, LATERAL, DEPTH, DISTANCE}:
+            # safety8: a bite size asked in a task without bites ("slower at the bowl, scooping deeper" on the
+            # feeding scene in the manipulation task did the slower part alone): refused like any change it cannot make
+            ev = _evidence(text, [*names, *_PERSON_WORDS]).get(BITE)
+            strong = [h for h in ev.hits if not h.weak] if ev is not None and ev.sign else []
+            if strong:
+                return [Unsupported(BITE, f"change the bite size in the {self.pack.name} task", strong[0].words,
+                                    max(strong[0].start, 0))]
         if not missing or self.pack_axes & {VERTICAL, LATERAL, DEPTH, DISTANCE}:
             return []  # only a pack with none of them (a pack with some keeps `_whole_or_nothing`'s reading)
         evidence = _evidence(text, [*names, *_PERSON_WORDS])
@@ -886,7 +894,7 @@ class Matcher:
             # the motion is the reason for the change the line asks for, not a shape asked for (alone,
             # "it's way too jerky" is still refused: smoothing is no feature)
             found = [u for u in found if not (_SHAKING.fullmatch(u.words) and _DESCRIBED_AS.search(searched[:u.start]))]
-        places = self._absent_axis_parts(text, names)
+        places = self._absent_axis_parts(text, names, getattr(scene, "task", None) == "feeding")
         found = sorted([*found, *places], key=lambda u: u.start)
         # the spoon is the feeding tool in any pack on a feeding scene ("move the spoon closer to her mouth")
         tool_is_spoon = BITE in self.pack_axes or getattr(scene, "task", None) == "feeding"
@@ -970,7 +978,7 @@ class Matcher:
         else:
             tail = capabilities_question(self.pack, names)
             question = f"{cannot[0].upper()}{cannot[1:]}. {tail}"
-        if places:
+        if any(u.category != BITE for u in places):
             question += (f" The {self.pack.name} task changes no heights, sides or distances; the manipulation task "
                          "does (start with `--task manipulation`).")
         notes.insert(0, "scope: decided before matching; nothing applied")

@@ -262,6 +262,25 @@ PROBE3_LINES = [
 ]
 
 
+# --- a bite size asked on the feeding scene in the manipulation task ---------------------------------------
+# "slower at the bowl, scooping deeper" did the slower part alone: the manipulation task has no bite, so the
+# bite part said nothing and was dropped. Refused with the doable part offered, on the feeding scene only.
+
+BITE_LINES = [
+    "slower near her mouth, smaller bites",
+    "closer to the bowl and a bigger scoop",
+    "a bit higher and fuller spoonfuls",
+]
+
+
+@pytest.mark.parametrize("line", BITE_LINES)
+def test_a_bite_in_a_task_without_bites_is_refused(matcher, feeding, line):
+    r = matcher.match(line, feeding)
+    moves_nothing(r)
+    assert r.reason == "unsupported" and any(u.startswith("bite") for u in r.unsupported), r.explain()
+    assert "changes no heights" not in r.question, r.question
+
+
 def test_without_speeding_up_is_no_height(matcher, kitchen):
     """Seen on main after the speed-talk merge (test_safety5 failed): "without speeding" claimed its words
     before "speeding up", so "go left without speeding up" also went UP."""
