@@ -37,7 +37,9 @@ _AFTER_VERB = "".join(rf"(?<!\b{v})" for v in ("keep", "keeps", "stop", "stops",
                                                  "the", "a", "an", "this", "that", "my", "your",
                                                  # after a form of "be" it is the verb of the clause, no
                                                  # clause of its own ("the apple's going to go flying")
-                                                 "is", "are", "was", "were", "be", "been", "am", "'s", "'re"))
+                                                 "is", "are", "was", "were", "be", "been", "am", "'s", "'re",
+                                                 # typed in a chat: "its going very slow", "im going"
+                                                 "its", "'m", "im"))
 _PAIRED = r"(?:low|dry|mighty|wide|far|running|about|coming|large|loose)\b"
 """The second word of a fixed pair ("high and low", "up and running", "by and large"; "slowly
 but surely" for "but"): no cut inside it (`polarity` reads the pair as no direction)."""

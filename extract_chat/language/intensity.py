@@ -45,6 +45,7 @@ from functools import lru_cache
 
 from extract_chat.language.patterns import compiled, guarded
 from extract_chat.language.polarity import DISTANCE, SPEED, read_polarity
+from extract_chat.language.speed_talk import speed_idiom_spans
 
 W_SMALL, W_PLAIN, W_LARGE = 0.7, 1.0, 1.5
 
@@ -622,6 +623,8 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
     for start, end in ish:
         text = text[:start] + " " * (end - start) + text[end:]
     taken = [False] * len(text)
+    for span in speed_idiom_spans(text.lower()):
+        _take(taken, span)  # "I've aged ten years waiting", "she's 94": words of a speed story, no amount
     found: list[Quantity] = []
 
     def add(q: Quantity) -> None:

@@ -46,3 +46,26 @@ def speed_place(text: str, object_names: Sequence[str]) -> str | None:
             if compiled(rf"\b{where}").search(clause) or any(compiled(rf"^\s*{where}\s*$").match(c) for c in beside):
                 return name
     return None
+
+
+_PATH_PART = (r"(?:(?:the|that|this|its|a)\s+)(?:(?:final|last|end|first|early|next|short|little|whole|tricky|slow|fast|"
+              r"quick)\s+)*(?:bit|part|stretch|section|segment|leg|portion|piece|stage|phase|approach|run|pass|"
+              r"patch|length|chunk|end\s+part|home\s+stretch)(?:\s+of\s+(?:the\s+)?(?:path|motion|move|movement|run|way))?")
+_AT_THING = (r"(?:(?:where|when)\s+(?:it|you)\s+(?:passes|pass|goes|go|gets|get|comes|come)\s+(?:past|by|near|close\s+to|to)?|"
+             r"(?:that\s+(?:goes|passes|runs)\s+)?(?:by|near|past|around|round|at|beside|next\s+to|close\s+to|to|towards?|"
+             r"into|up\s+to|over|alongside))\s+(?:the|her|his|their|my|your)\s+")
+
+
+def path_parts_at_objects(low: str, object_names: Sequence[str]) -> list[tuple[int, int, str]]:
+    """(start, end, object) of each part of the path said by a scene object ("the final bit by her
+    mouth", "the stretch by the cup", "the part where it passes the bowl") in `low` (lower case).
+
+    Why: such a part is where the object is, so a speed said of it is the speed near that object,
+    not a speed over time ("slow the final bit" alone is, and stays refused), and its noun ("the
+    stretch") is no object missing from the scene."""
+    out = []
+    for name in object_names:
+        said = "|".join(dict.fromkeys(re.escape(n) for n in (name.lower(), name.lower().split()[-1])))
+        pattern = compiled(rf"\b{_PATH_PART}\s+{_AT_THING}(?:{said})\b")
+        out.extend((m.start(), m.end(), name) for m in pattern.finditer(low))
+    return out

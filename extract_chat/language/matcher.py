@@ -89,7 +89,7 @@ from extract_chat.language.intensity import (
 )
 from extract_chat.language.jargon import read_jargon
 from extract_chat.language.labels import read_axis_label
-from extract_chat.language.local_speed import SUPPORT_WORDS, speed_place
+from extract_chat.language.local_speed import SUPPORT_WORDS, path_parts_at_objects, speed_place
 from extract_chat.language.notation import read_axis_notation, read_axis_words
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
@@ -111,6 +111,7 @@ from extract_chat.language.polarity import (
     approves_state,
     closing_praise,
     contrasts,
+    danger_marker,
     find_hits,
     is_sarcastic,
     locative_particles,
@@ -145,7 +146,7 @@ from extract_chat.language.scope import (
     looks_like_chitchat,
 )
 from extract_chat.language.speech_acts import is_description, is_question, strip_opener, strip_tag
-from extract_chat.language.speed_talk import speed_aside, speed_idiom_spans
+from extract_chat.language.speed_talk import speed_aside, speed_idiom_side, speed_idiom_spans
 from extract_chat.language.texting import read_texting
 from extract_chat.language.typos import correct_typos
 from extract_chat.language.unsupported import (
@@ -744,7 +745,8 @@ class Matcher:
                          f"(under {self.rescue_floor:.2f}) and nothing in {part!r} asks for a change")
                 break
         if doubt is None and _ASIDE.search(text) and not _REQUEST.search(" ".join(text.lower().split())) \
-                and min(fm.confidence for fm in result.features) < ASIDE_FLOOR:
+                and min(fm.confidence for fm in result.features) < ASIDE_FLOOR \
+                and not all(_idiom_reads_speed(fm.text or text, result, text) for fm in result.features):
             doubt = "a joke or an aside ('lol', 'ignore me') with no request, at a low similarity"
         lead = "That doesn't sound like a change I should make, so I haven't moved anything."
         taken_back = _retraction(text, names)
@@ -897,6 +899,8 @@ class Matcher:
         if not found and not absent:
             return None
         found, absent = _outside_speed_idioms(found, absent, searched)
+        found, absent = _outside_path_parts(found, absent, masked if BITE not in self.pack_axes else searched,
+                                            text, names)
         if not found and not absent:
             return None
         named = named_objects(text, names)
@@ -1181,9 +1185,12 @@ class Matcher:
                     )
         places = [p for p in parts if _is_place(p, names)]
         requests = [p for p in directed if p not in places]
-        if places and len(requests) == 1 and query_of_whole is not None:
-            # "careful near the vase, slower": the place part says where the other change is
-            request = requests[0]
+        one_speed = len(requests) > 1 and len(_said_changes(requests, names)) == 1 and all(
+            {a for a, e in _evidence(r, names).items() if e.sign} == {SPEED} for r in requests)
+        if places and (len(requests) == 1 or one_speed) and query_of_whole is not None:
+            # "careful near the vase, slower": the place part says where the other change is; one speed change
+            # said twice around it is one request ("it's sluggish going by the apple, speed that stretch up")
+            request = requests[0] if len(requests) == 1 else ", ".join(requests)
             cautious = [p for p in places if _CAUTION.search(p.lower())]
             speed = _evidence(request, names).get(SPEED)
             if cautious and (speed is None or speed.sign != -1 or len(_strong_axes(request, names)) > 1):
@@ -1227,7 +1234,7 @@ class Matcher:
             r = self._decide_one(part, q, scene, index)
             if r.needs_clarification or len(r.features) != 1:
                 return self._unclear_part(text, whole, part, r)
-            if r.candidates and r.candidates[0].score < PART_RESCUE_FLOOR:
+            if r.candidates and r.candidates[0].score < PART_RESCUE_FLOOR and not _idiom_reads_speed(part, r, text):
                 # "it swings out to the left, tone that down": a direction word is all that reads the part
                 weak = replace(r, reason=f"best similarity {r.candidates[0].score:.2f}, under {PART_RESCUE_FLOOR:.2f} "
                                          "for a part of a line")
@@ -1246,6 +1253,14 @@ class Matcher:
             chosen = kept
         ids = {f.feature.id for f in chosen}
         clash = next((f for f in chosen if f.feature.opposite_id in ids), None)
+        mocked = _mocked_praise(text, chosen) if clash is not None else None
+        if mocked is not None:
+            # "oh wow so speedy, I've aged a year waiting": the praise opening the line is mocked by the
+            # complaint after it, whose idiom says the way
+            kept, praise = mocked
+            return MatchResult(text, tuple(kept), whole.candidates, notes=(
+                *notes, f"compound: {praise!r} opens the line with praise of the speed that the complaint after it "
+                        f"mocks ({kept[0].text!r}, an everyday speed idiom): {kept[0].feature.id}"))
         if clash is not None:
             # "higher, then lower": the parts undo each other; applying both in order is no request
             return MatchResult(
@@ -1509,6 +1524,7 @@ def _split_outside_idioms(text: str, names: Sequence[str]) -> list[str]:
     spans = _idiom_spans(text, names)
     if spans is None:
         return parts
+    spans += speed_idiom_spans(text)  # the lexicon's own, negated or not ("no need to go at it hammer and tongs")
     chars = list(text)
     for start, end in spans:
         for i in range(start, end):
@@ -2058,8 +2074,8 @@ def _praise_only(text: str, names: Sequence[str]) -> bool:
     low = " ".join(text.lower().replace("\u2019", "'").split())
     opener = re.match(r"^(?:oh\s+)?\w+\s*[,!.]", low) if is_sarcastic(text) else None
     rest = low[opener.end():] if opener else low
-    if _asks_for_change(text, names, False):
-        return False
+    if _asks_for_change(text, names, False) or danger_marker(low):
+        return False  # "..., what could go wrong": the danger before the marker is the complaint
     if _ACCLAIM.search(rest):
         return True
     return opener is not None and not _FRAME.search(rest)
@@ -2225,6 +2241,40 @@ def _outside_idioms(found: list, masked: str) -> list:
             or not any(a <= u.start < b for a, b in spans)]
 
 
+_PRAISE_OPENER = re.compile(r"^(?:(?:oh|ooh|ah|yeah|well)\s+)?(?:wow+|great|brilliant|wonderful|lovely|fantastic|amazing|"
+                            r"sure|superb|terrific|nice|impressive|incredible)\b", re.IGNORECASE)
+
+
+def _mocked_praise(text: str, chosen: Sequence[FeatureMatch]) -> tuple[list[FeatureMatch], str] | None:
+    """(the changes the complaint asks for, the praise) when a line opens with praise of the speed and
+    a later part complains the other way in an everyday idiom (`speed_talk`): "oh wow so speedy, I've
+    aged a year waiting" is sarcasm, faster. Only speed; only when every other change is the idiom's
+    way; else None (the clash asks)."""
+    if not _PRAISE_OPENER.match(text.strip()) or len(chosen) < 2:
+        return None
+    first, rest = chosen[0], chosen[1:]
+    sides = {speed_idiom_side(f.text) for f in rest}
+    if len(sides) != 1 or 0 in sides or speed_idiom_side(first.text):
+        return None
+    side = sides.pop()
+    if not all("speed" in f.feature.template.id and (_side(f.feature) or ("", 0))[1] == side for f in rest) \
+            or "speed" not in first.feature.template.id or (_side(first.feature) or ("", 0))[1] != -side:
+        return None
+    return list(rest), first.text
+
+
+def _idiom_reads_speed(part: str, r: MatchResult, line: str) -> bool:
+    """Whether an everyday speed idiom of `speed_talk` says the way of every speed change `r` makes
+    from `part` ("I've aged a year waiting", "lol it's like watching paint dry"): the idiom names
+    the speed and its way by itself, so a low similarity to the phrases is no doubt. The idiom must
+    read so in the whole `line` too ("it lingers" is one, "it lingers too far from my mouth" none)."""
+    side = speed_idiom_side(part)
+    if side and part != line and speed_idiom_side(line) != side:
+        return False
+    return bool(side) and bool(r.features) and all(
+        "speed" in f.feature.template.id and (_side(f.feature) or ("", 0))[1] == side for f in r.features)
+
+
 def _measure_is_no_place(text: str, result: MatchResult) -> MatchResult:
     """A speed near an object whose name the line says only as a measure of something else ("I
     could make a cup of tea in the time this takes": a cup of tea, not the scene's cup): the
@@ -2250,6 +2300,29 @@ def _measure_is_no_place(text: str, result: MatchResult) -> MatchResult:
         result = replace(result, notes=(*result.notes, f"'{said[0].group(0)} of ...' is a measure of something "
                                                        f"else, not the scene's {obj.name}: {whole.feature.id}"))
     return replace(result, features=tuple(swapped))
+
+
+def _outside_path_parts(found: list, absent: list[str], searched: str, text: str,
+                        names: Sequence[str]) -> tuple[list, list[str]]:
+    """The unsupported speed profiles and absent things that are not a part of the path said by a scene
+    object (`local_speed.path_parts_at_objects`): "slow the final bit by her mouth" is the speed near
+    the mouth, "the stretch by the cup" names no stretch (each was refused)."""
+    if not any(u.category == "speed profile" for u in found) and not absent:
+        return found, absent
+    low = " ".join(text.lower().replace("\u2019", "'").split())
+    parts = path_parts_at_objects(low, names)
+    if not parts:
+        return found, absent
+    nouns = {w for a, b, _ in parts for w in re.findall(r"[a-z]+", low[a:b])}
+    kept = [u for u in found if not (u.category == "speed profile" and set(re.findall(r"[a-z]+", u.words))
+                                     - {"object", *_SPEED_PROFILE_WORDS} <= nouns)]
+    there = [a for a in absent if not set(a.split()) <= nouns]
+    return kept, there
+
+
+_SPEED_PROFILE_WORDS = frozenset("slow slower slowly slowed slowing fast faster quick quicker quickly speed speeds sped "
+                                 "take go ease gentle gentler gently calm up down it".split())
+"""The speed words a speed profile's match holds beside the part of the path ("slow the final bit")."""
 
 
 def _outside_speed_idioms(found: list, absent: list[str], searched: str) -> tuple[list, list[str]]:

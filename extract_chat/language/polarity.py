@@ -962,6 +962,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
 # everyday speed talk (`speed_talk`, one data file): claimed before every other word, so an idiom's words are
 # no height, object or distance ("the cycle time needs to come down", "ease off the throttle", "I'm afraid of it")
 _IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]
+_N_TALK = len(speed_idioms())
 _COMPILED = [(re.compile(rf"\b(?:{p})\b"), axis, side, False, True) for p, axis, side in _IDIOMS] + [
     (re.compile(rf"\b(?:{p})\b"), axis, side, weak, False) for p, axis, side, weak in _LEXICON
 ]
@@ -1179,6 +1180,13 @@ _ORDER_IN_BODY = re.compile(
     r"raise|lift|push|pull|steer|ease|hurry|speed\s+(?:it\s+)?up|slow\s+(?:it\s+)?down|try|need|want)\b"
 )
 """An order in the line before closing praise ("go lower, lovely"): a request with thanks."""
+_DANGER_MARKER = re.compile(
+    r"\b(?:what\s+could\s+(?:possibly\s+)?go\s+wrong|nothing\s+(?:could|can)\s+(?:possibly\s+)?go\s+wrong|"
+    r"what'?s\s+the\s+worst\s+(?:that\s+)?(?:could|can)\s+happen|(?:that|this)(?:'ll|\s+will)\s+(?:surely\s+)?end\s+well|"
+    r"(?:totally|perfectly|completely)\s+safe,?\s+(?:i'?m\s+sure|obviously|right))\b"
+)
+"""A closing remark that the danger just described is no danger ("..., what could go wrong", "nothing
+could possibly go wrong"): it makes the line certain sarcasm, the ways before it the ones not wanted."""
 _SARCASTIC_TAG = re.compile(r"\b(?:shall\s+we|why\s+not)\s*[?!.]*$")
 _LETS_JUST = re.compile(r"\blet'?s\s+just\b")
 """A mock proposal: "let's just skim the table, shall we", "sure, let's just crash into the cup"."""
@@ -1293,7 +1301,7 @@ thing or which part, not a way to move (it moved the arm left, and right; the pa
 left of the cup" is a way."""
 
 _PEDAL_IDIOM = re.compile(r"throttle|floor\s+it|foot\s+down|step\s+on\s+it|\bgas\b|pedal|full\s+(?:speed|tilt|pelt|blast)|"
-                          r"flat\s+out|top\s+speed|like\s+the\s+(?:wind|clappers)|hell\s+for\s+leather")
+                          r"flat\s+out|top\s+speed|like\s+the\s+(?:wind|clappers)|hell\s+for\s+leather|hammer\s+and\s+tongs")
 """Speed idioms that say "as fast as it goes" and carry no negation of their own (unlike
 "we haven't got all day"): said after a negation, the line is unsure."""
 _HEAVY_FOOT = re.compile(r"(?:heavy|hard|leaden)\s")
@@ -1458,6 +1466,11 @@ class Evidence:
     def explain(self) -> str:
         parts = [f"'{h.words}'" + (" (negated)" if h.flipped else "") for h in self.hits]
         return ", ".join(parts)
+
+
+def danger_marker(text: str) -> bool:
+    """Whether the line closes by saying its danger is none ("..., what could go wrong"): `_DANGER_MARKER`."""
+    return _DANGER_MARKER.search(_normalise(text)) is not None
 
 
 def is_sarcastic(text: str) -> bool:
@@ -1746,13 +1759,16 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             taken[i] = True
     clause = _clause_of(text)
     raw: list[tuple[int, int, str | None, int, bool, bool]] = []
-    for pattern, axis, side, weak, fixed in _COMPILED:
+    talk: set[int] = set()  # where an idiom of `speed_talk` starts (the first `_N_TALK` patterns)
+    for k, (pattern, axis, side, weak, fixed) in enumerate(_COMPILED):
         for m in pattern.finditer(text):
             if any(taken[m.start():m.end()]) and not _spans_whole_names(m, taken, name_spans):
                 continue
             for i in range(m.start(), m.end()):
                 taken[i] = True
             raw.append((m.start(), m.end(), axis, side, weak, fixed))
+            if k < _N_TALK:
+                talk.add(m.start())
     singles = _one_word_name_spans(text, names)
     if singles:  # "keep clear of the sink": the sink, not "sink" (down); patterns over the name still count
         raw = [r for r in raw if not any(a <= r[0] and r[1] <= b for a, b in singles)]
@@ -1785,9 +1801,16 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         unsure_opener = None if _SINCERE.match(text[sarcastic.end():]) else sarcastic
         sarcastic = None
     sarcasm_end = len(text)
+    danger = _DANGER_MARKER.search(text)
+    if danger is not None:
+        # "oh wonderful, full pelt right past the cup, what could go wrong": the marker makes the line before
+        # it certain sarcasm, so its ways are what is not wanted (a bare "oh wonderful," left it unsure)
+        sarcastic, unsure_opener = _EMPTY.match(text), None
     if sarcastic is not None or unsure_opener is not None:
         order = _ORDER_SENTENCE.search(text, (sarcastic or unsure_opener).end())
         sarcasm_end = order.start() if order is not None else len(text)
+    if danger is not None:
+        sarcasm_end = danger.start()
     unsure_closer = None
     if sarcastic is None and unsure_opener is None and (closer := closing_praise(text)) is not None:
         if closer[1] == "sarcastic":
@@ -1850,6 +1873,20 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             # of what the arm does now is the state, wanted or not; the words cannot tell, so it asks (it moved FURTHER)
             hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
             hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+            continue
+        if start in talk and (any(
+                n_end <= start and clause[n_start] == c and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS
+                for n_start, n_end in negations) or (_BEFORE.search(text) and not _REDO.search(text))):
+            # an everyday speed idiom said negated or of the past ("it never takes forever", "i'm not bored
+            # waiting", "the run took a week last time, now it's fine"): a remark, or a wish, the words cannot
+            # tell which way (they went faster)
+            hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+            hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+            continue
+        if fixed and danger is not None and start < sarcasm_end and axis == SPEED and side > 0 \
+                and _PEDAL_IDIOM.search(text[start:end]):
+            # "full pelt right past the cup, what could go wrong": as fast as it goes is what is feared
+            hits.append(Hit(axis, -side, text[start:end], True, weak, c, start, fixed))
             continue
         if fixed and _INTENSIFIED.match(text[start:end]) and _COPULA_NOT_END.search(text[max(0, start - 40):start]):
             # "it isn't too slow": the negated complaint idiom says which way no more

@@ -116,3 +116,17 @@ def speed_idiom_spans(low: str) -> list[tuple[int, int]]:
     check: a word inside one names no unsupported thing and no object ("I've aged a year
     waiting" is no wait, "ease off the throttle" no throttle)."""
     return [m.span() for m in _all_ways().finditer(low)]
+
+
+@lru_cache(maxsize=1)
+def _sided() -> tuple[tuple[re.Pattern, int], ...]:
+    return tuple((re.compile(rf"\b(?:{p})\b"), side) for p, side in speed_idioms() if side)
+
+
+def speed_idiom_side(text: str) -> int:
+    """+1 or -1 when the file's idioms in `text` all say that way ("the cycle time is too long": +1),
+    else 0 (none, or both ways). An idiom of the file names the speed by itself, so a line or a
+    part it reads needs no help from the embedding to know it is about the speed."""
+    low = " ".join(text.lower().replace("\u2019", "'").split())
+    sides = {side for pattern, side in _sided() if pattern.search(low)}
+    return sides.pop() if len(sides) == 1 else 0

@@ -56,7 +56,7 @@ _TEXTING = {
     "becuz": "because", "bc": "because", "rn": "", "atm": "", "thru": "through", "b4": "before",
     "rly": "really", "rlly": "really", "smth": "something", "sth": "something", "prolly": "probably",
     "nd": "and", "wat": "what", "wut": "what", "da": "the", "4ever": "forever", "in2": "into", "on2": "onto",
-    "2day": "today", "2nite": "tonight",
+    "2day": "today", "2nite": "tonight", "fastly": "fast",
     # ways, shortened as in a note ("further fwd", "a bit more bwd")
     "fwd": "forward", "fwds": "forwards", "fwrd": "forward", "frwd": "forward", "bwd": "backward", "bwds": "backwards",
     "bkwd": "backward", "bkwds": "backwards", "dwn": "down",
@@ -65,7 +65,7 @@ _TEXTING = {
 
 _MORE = {"slow": "slower", "fast": "faster", "quick": "quicker", "high": "higher", "low": "lower",
          "close": "closer", "near": "nearer", "far": "further", "rapid": "faster", "speedy": "faster"}
-_COMPARATIVES = ("slower", "faster", "quicker", "higher", "lower", "closer", "nearer", "further", "farther")
+_COMPARATIVES = ("slower", "faster", "quicker", "higher", "lower", "closer", "nearer", "further", "farther", "better")
 _TOO_MUCH_WAY = {"up": "too high", "down": "too low", "forward": "too far forward", "forwards": "too far forward",
                  "back": "too far back", "backward": "too far back", "backwards": "too far back",
                  "left": "too far left", "right": "too far right"}
@@ -115,17 +115,39 @@ _YOU_ARE_NEXT = frozenset((
     "never just like super quite pretty all totally definitely clearly way better worse slower faster closer "
     "higher lower further done over under off on in at headed heading").split())
 
+_BARE_SUBJECT = frozenset("robot arm machine".split())
+_SUBJECT_NEXT = frozenset("is was are go goes move moves run runs come comes very too so always still really".split())
+"""A learner leaves the article out: "robot is very slowly" is "the robot is very slow"; and the
+copula before a verb in -ing: "robot going very slow" is "the robot is going very slow". Both only
+where a clause starts, so the complaint frames ("the robot is ...") read them."""
+_ADVERB_AS_STATE = {"slowly": "slow", "quickly": "quick", "fastly": "fast", "speedily": "speedy"}
+_COPULA = frozenset("is are was were it's its am be".split())
+_DEGREE = frozenset("very too so really quite much extremely rather".split())
+"""A manner adverb said after a copula is the learner's adjective: "is very slowly" is "is very slow"."""
+
 _PRONOUN = frozenset("u you we they these those ur".split())
 _U_KEEPS = frozenset("turn turns shape shaped bend bends bolt joint".split())
 _REQUEST_START = frozenset("ok okay so now and then please pls plz hey um well alright".split())
 _WANTING = frozenset("like love prefer rather want say feel be think appreciate go need".split())
 
 _WORD = re.compile(r"(?:[A-Za-z]|\d(?=[A-Za-z]))[A-Za-z0-9/]*(?:['\u2019][A-Za-z]+)*")  # "can't", "4ever": one word
-_CANDIDATES = frozenset({*_CONTRACTIONS, *_TEXTING, *_BARE_VERBS, "its", "cant", "wont", "lets", "id", "u", "ur", "r", "n",
-                         "v", "w/", "w/o", "af", "more", "much", "to", "go", "please"})
+_CANDIDATES = frozenset({*_CONTRACTIONS, *_TEXTING, *_BARE_VERBS, *_BARE_SUBJECT, *_ADVERB_AS_STATE, "its", "cant", "wont",
+                         "lets", "id", "u", "ur", "r", "n", "v", "w/", "w/o", "af", "more", "much", "to", "go", "please"})
 # a cheap gate: does the line hold any word the reader may rewrite?
 _GATE = re.compile(r"(?i)(?<![\w'])(?:" + "|".join(sorted((re.escape(w) for w in _CANDIDATES), key=len, reverse=True))
                    + r")(?![\w'])")
+
+
+_NOT_GERUND = frozenset("thing nothing something anything everything bring ring string".split())
+_CLAUSE_END_WORDS = frozenset("and but please so now then more can could make".split())
+
+
+def _after_copula(low: list[str], i: int) -> bool:
+    """Whether the word at `i` follows a copula, degree words between ("is very ...", "are too ...")."""
+    j = i - 1
+    while j >= 0 and low[j] in _DEGREE:
+        j -= 1
+    return j >= 0 and low[j] in _COPULA
 
 
 def _meaning(word: str) -> str:
@@ -207,6 +229,14 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
             if prev is not None and prev.isalpha():
                 start = words[i - 1].end()
                 meant = ""
+        elif w in _BARE_SUBJECT and nxt is not None and (prev is None or prev == "the") and (
+                nxt in _SUBJECT_NEXT or (nxt.endswith("ing") and nxt not in _NOT_GERUND)):
+            if prev is None:
+                meant = f"the {w} is" if nxt.endswith("ing") else f"the {w}"
+            elif nxt.endswith("ing"):
+                meant = f"{w} is"
+        elif w in _ADVERB_AS_STATE and _after_copula(low, i) and (nxt is None or nxt in _CLAUSE_END_WORDS):
+            meant = _ADVERB_AS_STATE[w]
         elif w in _BARE_VERBS and prev in _THIRD_PERSON and (
                 i < 2 or (_meaning(low[i - 2]) not in _TAKES_BARE_VERB and not low[i - 2].endswith(("n't", "n\u2019t")))):
             meant = _BARE_VERBS[w]  # "the robot go very fast" is "the robot goes" ("make it go" stays)
@@ -215,9 +245,11 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
                 end, meant, skip_to = words[i + 1].end(), _MORE[nxt], i + 1
             elif nxt in _COMPARATIVES and prev not in ("no", "any", "the"):
                 end, meant, skip_to = words[i + 1].end(), nxt, i + 1
+            elif nxt == "good" and prev not in ("no", "any", "the"):
+                end, meant, skip_to = words[i + 1].end(), "better", i + 1  # a learner's "more good"
         elif w == "much" and prev == "too" and nxt is not None:
-            if nxt in _MORE or nxt in ("quickly", "slowly", "rapid", "speedy"):
-                start, end, meant, skip_to = words[i - 1].start(), words[i + 1].end(), "too " + nxt, i + 1
+            if nxt in _MORE or nxt in ("quickly", "slowly", "rapid", "speedy", "fastly"):
+                start, end, meant, skip_to = words[i - 1].start(), words[i + 1].end(), "too " + nxt.replace("fastly", "fast"), i + 1
             elif nxt in _TOO_MUCH_WAY and nxt2 not in ("and", "or"):
                 start, end, meant, skip_to = words[i - 1].start(), words[i + 1].end(), _TOO_MUCH_WAY[nxt], i + 1
         elif w == "to" and prev in ("go", "move", "come", "get") and nxt == "more":
