@@ -1356,6 +1356,9 @@ _GERUND_DESCRIPTION = re.compile(
     r"rushes|races|speeds|zooms|zips|whizzes|hurtles|dashes|darts|charges|barrels|shoots|bolts|rockets|crawls|creeps|"
     r"dawdles|plods|drags|lingers|hugs|crowds|scrapes|grazes|skims|clips|hovers|sags|droops|veers|drifts|lurches|"
     r"wanders|strays|swerves|overshoots|hogs)\b"
+    # ... but "please" in the clause makes it an order said in the third person ("speeds up near the cup
+    # please": the frame read it as a complaint, SLOWER near the cup; pace8's test caught it at the merge)
+    r"(?![^,.;!?]*\b(?:please|pls|plz)\b)"
 )
 """A clause that opens with a verb of how the arm moves, with no subject ("rushing past the
 vase, ease off", "crawling by the cup again"): what it does now, like "it's rushing past the
