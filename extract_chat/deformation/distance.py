@@ -64,8 +64,16 @@ def clearance(request: DeformRequest) -> float:
     return 0.05
 
 
+def _offsets_and_distances(positions: np.ndarray, center: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(positions - center, each waypoint's distance to center): `np.linalg.norm(.., axis=1)`'s
+    own arithmetic (the square root of the row sums of squares, bit for bit) without its Python
+    layers, worked out once per path and reused (a distance change read them three times)."""
+    offsets = positions - center[None, :]
+    return offsets, np.sqrt(np.add.reduce(offsets * offsets, axis=1))
+
+
 def closest_distance(positions: np.ndarray, center: np.ndarray) -> float:
-    return float(np.min(np.linalg.norm(positions - center[None, :], axis=1)))
+    return float(np.min(_offsets_and_distances(positions, center)[1]))
 
 
 def path_distance(positions: np.ndarray, center: np.ndarray) -> float:
@@ -74,7 +82,7 @@ def path_distance(positions: np.ndarray, center: np.ndarray) -> float:
     ab = b - a
     t = np.einsum("ij,ij->i", center[None, :] - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-18)
     foot = a + np.clip(t, 0.0, 1.0)[:, None] * ab
-    return float(np.min(np.linalg.norm(foot - center[None, :], axis=1)))
+    return float(np.min(_offsets_and_distances(foot, center)[1]))
 
 
 def surface_gap(positions: np.ndarray, obj) -> float:
@@ -100,10 +108,10 @@ to a minimum distance too (`_reach_minimum`)."""
 
 
 def _push(positions: np.ndarray, center: np.ndarray, sign: float, change: float, outer: float,
-          limit: float) -> tuple[np.ndarray, bool]:
-    """The paper's force for a closest-distance change `change`; True when the clearance stopped it."""
-    offsets = positions - center[None, :]
-    d = np.linalg.norm(offsets, axis=1)
+          limit: float, measured: tuple[np.ndarray, np.ndarray] | None = None) -> tuple[np.ndarray, bool]:
+    """The paper's force for a closest-distance change `change`; True when the clearance stopped it.
+    `measured`: `_offsets_and_distances(positions, center)` when the caller has it already."""
+    offsets, d = measured if measured is not None else _offsets_and_distances(positions, center)
     weight = falloff(d, float(d.min()), outer) * start_ramp(len(positions))
     delta = sign * change * weight
     stopped = False
@@ -133,7 +141,8 @@ def object_distance(request: DeformRequest) -> DeformResult:
 
     center = obj.position
     positions = traj.positions
-    d_min = closest_distance(positions, center)
+    measured = _offsets_and_distances(positions, center)
+    d_min = float(np.min(measured[1]))
     notes: list[str] = []
     outer = radius
     if d_min + MIN_BAND_FRACTION * radius > radius:
@@ -148,16 +157,17 @@ def object_distance(request: DeformRequest) -> DeformResult:
     report = None
     stopped = False
     if request.min_distance is not None:
-        new_positions, report = _reach_minimum(request, positions, outer, notes)
+        new_positions, report = _reach_minimum(request, positions, outer, notes, measured)
     else:
-        new_positions, stopped = _push(positions, center, sign, change, outer, limit)
+        new_positions, stopped = _push(positions, center, sign, change, outer, limit, measured)
         if stopped:
             notes.append(f"stopped at {obj.readable}'s clearance "
                          f"({format_gap(limit - obj.size_radius_m, units)} from its surface)")
-    after = closest_distance(new_positions, center)
+    new_d = _offsets_and_distances(new_positions, center)[1]
+    after = float(np.min(new_d))
     # the closest point is now where the robot starts (or on the ramp away from it)
     start_limits = (sign > 0 and after < d_min + change - 1e-6
-                    and np.argmin(np.linalg.norm(new_positions - center, axis=1)) < START_RAMP_WAYPOINTS)
+                    and np.argmin(new_d) < START_RAMP_WAYPOINTS)
     if request.min_distance is None and start_limits:
         notes.append(f"the start of the path, where the robot is now, stays "
                      f"{format_gap(surface_gap(new_positions, obj), units)} from {obj.readable}'s surface")
@@ -187,9 +197,10 @@ def object_distance(request: DeformRequest) -> DeformResult:
 
 
 def _reach_minimum(request: DeformRequest, positions: np.ndarray, outer: float,
-                   notes: list[str]) -> tuple[np.ndarray, AmountReport]:
+                   notes: list[str], measured: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, AmountReport]:
     """Push away until the path's closest approach to the surface is the target (or the
-    fixed start stops it); the notes say which."""
+    fixed start stops it); the notes say which. `measured`: `_offsets_and_distances` of
+    `positions`, which every push below starts from."""
     obj = request.obj
     units = request.scene.units
     center, surface = obj.position, obj.size_radius_m
@@ -207,7 +218,7 @@ def _reach_minimum(request: DeformRequest, positions: np.ndarray, outer: float,
     # target is sought on the rest; what the start leaves short is reported below.
     first = min(START_RAMP_WAYPOINTS, len(positions) - 2)
     for _ in range(MIN_DISTANCE_ITERATIONS):
-        new, _ = _push(positions, center, 1.0, change, outer, 0.0)
+        new, _ = _push(positions, center, 1.0, change, outer, 0.0, measured)
         rest = path_distance(new[first:], center) - surface
         if rest >= target - MIN_DISTANCE_TOLERANCE / 2:
             break
@@ -223,7 +234,7 @@ def _reach_minimum(request: DeformRequest, positions: np.ndarray, outer: float,
             if reached >= target - MIN_DISTANCE_TOLERANCE / 2 or change >= most:
                 break
             change = min(most, change + target - reached + MIN_DISTANCE_TOLERANCE / 4)
-            harder, _ = _push(positions, center, 1.0, change, outer, 0.0)
+            harder, _ = _push(positions, center, 1.0, change, outer, 0.0, measured)
             better = path_distance(harder, center) - surface
             if better <= reached:
                 break

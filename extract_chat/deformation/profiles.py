@@ -6,6 +6,8 @@ force starts or stops, and all are pure numpy on arrays of any length.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 START_RAMP_WAYPOINTS = 4
@@ -22,9 +24,17 @@ def smoothstep(t: np.ndarray) -> np.ndarray:
 def start_ramp(n: int, ramp_waypoints: int = START_RAMP_WAYPOINTS) -> np.ndarray:
     """Weights (n,) rising smoothly from 0 at waypoint 0 to 1 at `ramp_waypoints`.
 
-    The first waypoint is where the robot is, so it never moves."""
+    The first waypoint is where the robot is, so it never moves. Read-only and made once
+    per length (every correction of a path reads it)."""
+    return _start_ramp(n, ramp_waypoints)
+
+
+@lru_cache(maxsize=256)
+def _start_ramp(n: int, ramp_waypoints: int) -> np.ndarray:
     k = max(1, min(ramp_waypoints, n - 1))
-    return smoothstep(np.arange(n) / k)
+    ramp = smoothstep(np.arange(n) / k)
+    ramp.setflags(write=False)
+    return ramp
 
 
 def falloff(d: np.ndarray, inner: float, outer: float) -> np.ndarray:

@@ -136,12 +136,19 @@ def register(name: str) -> Callable[[DeformationFn], DeformationFn]:
 BUILTIN_MODULES = ("cartesian", "distance", "speed", "feeding")
 
 
+_BUILTIN_LOADED: list[bool] = []
+
+
 def _load_builtin() -> None:
-    """Import the built-in deformation modules; importing registers their functions."""
+    """Import the built-in deformation modules; importing registers their functions (once:
+    every deformation asks)."""
+    if _BUILTIN_LOADED:
+        return
     import importlib
 
     for module in BUILTIN_MODULES:
         importlib.import_module(f"extract_chat.deformation.{module}")
+    _BUILTIN_LOADED.append(True)
 
 
 def get(name: str) -> DeformationFn:

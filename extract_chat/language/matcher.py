@@ -60,6 +60,7 @@ import threading
 import unicodedata
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -386,19 +387,27 @@ class SceneIndex:
         """(Q, F) confidence per feature and (Q, F) row of the best phrase."""
         sims = queries @ self.vectors.T
         best = np.maximum.reduceat(sims, self.starts, axis=1)
-        counts = np.diff(np.append(self.starts, len(self.phrases)))
+        counts, owner, columns = self._layout
         # the row of each feature's best phrase: the first row that equals its feature's best
         # (argmax's choice), for all features at once
         width = sims.shape[1]
-        if counts.size and counts.min() > 0:
-            at_best = sims == np.repeat(best, counts, axis=1)
-            rows = np.minimum.reduceat(np.where(at_best, np.arange(width), width), self.starts, axis=1)
+        if owner is not None:
+            at_best = sims == best[:, owner]
+            rows = np.minimum.reduceat(np.where(at_best, columns, width), self.starts, axis=1)
             if not (rows >= width).any():  # (a NaN equals nothing: the loop below decides)
                 return best, rows
         rows = np.empty_like(best, dtype=int)
         for j, (s, c) in enumerate(zip(self.starts, counts, strict=True)):
             rows[:, j] = s + np.argmax(sims[:, s:s + c], axis=1)
         return best, rows
+
+    @cached_property
+    def _layout(self) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+        """(phrases per feature, the feature of each phrase row or None when a feature has no
+        phrase, the row numbers): fixed for the index, so worked out once, not per line."""
+        counts = np.diff(np.append(self.starts, len(self.phrases)))
+        owner = np.repeat(np.arange(len(counts)), counts) if counts.size and counts.min() > 0 else None
+        return counts, owner, np.arange(len(self.phrases))
 
 
 class Matcher:
@@ -907,11 +916,7 @@ class Matcher:
         if (not absent and all(u.category == "task" for u in found) and len(parts) <= 1 and looks_like_chitchat(text)
                 and not any(e.sign for e in _evidence(text, names).values())):
             return None  # a new task said alone ("bring me a coffee"): out of scope, with the capabilities
-        best, rows = index.scores(query)
-        order = np.argsort(-best[0], kind="stable")
-        candidates = tuple(
-            Candidate(index.features[j], float(best[0, j]), index.phrases[rows[0, j]]) for j in order
-        )
+        candidates = _candidates(index, query)
         pieces = list(parts) if len(parts) > 1 else [text]
         lowered = [mask_objects(p, names) for p in pieces]
         blocked = [
@@ -1333,11 +1338,7 @@ class Matcher:
 
     def _decide_one(self, text: str, query: np.ndarray, scene: Scene, index: SceneIndex) -> MatchResult:
         """The policy of the module docstring for one correction (no splitting)."""
-        best, rows = index.scores(query)
-        order = np.argsort(-best[0], kind="stable")
-        candidates = tuple(
-            Candidate(index.features[j], float(best[0, j]), index.phrases[rows[0, j]]) for j in order
-        )
+        candidates = _candidates(index, query)
         top = candidates[0]
         if not self.use_words:
             return self._paper_rule(text, candidates, scene)
@@ -1659,10 +1660,13 @@ def scene_extent(scene: Scene) -> float:
 
 
 def _candidates(index: SceneIndex, query: np.ndarray) -> tuple[Candidate, ...]:
-    """Every feature of the scene, best first, for one query."""
+    """Every feature of the scene, best first, for one query (the scores read as Python
+    floats in one go: the same values `float()` gives each)."""
     best, rows = index.scores(query)
-    order = np.argsort(-best[0], kind="stable")
-    return tuple(Candidate(index.features[j], float(best[0, j]), index.phrases[rows[0, j]]) for j in order)
+    order = np.argsort(-best[0], kind="stable").tolist()
+    scores, phrase_rows = best[0].tolist(), rows[0].tolist()
+    features, phrases = index.features, index.phrases
+    return tuple(Candidate(features[j], scores[j], phrases[phrase_rows[j]]) for j in order)
 
 
 def _candidate(candidates: Sequence[Candidate], feature_id: str) -> Candidate | None:
