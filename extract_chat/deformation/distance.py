@@ -81,8 +81,10 @@ def path_distance(positions: np.ndarray, center: np.ndarray) -> float:
     a, b = positions[:-1], positions[1:]
     ab = b - a
     t = np.einsum("ij,ij->i", center[None, :] - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-18)
-    foot = a + np.clip(t, 0.0, 1.0)[:, None] * ab
-    return float(np.min(_offsets_and_distances(foot, center)[1]))
+    # np.clip's value without its Python layers (it differs at most in the sign of a zero t,
+    # which moves no foot point)
+    foot = a + np.minimum(np.maximum(t, 0.0), 1.0)[:, None] * ab
+    return float(_offsets_and_distances(foot, center)[1].min())
 
 
 def surface_gap(positions: np.ndarray, obj) -> float:

@@ -584,6 +584,14 @@ def _object_words(names: Iterable[str]) -> set[str]:
     return out
 
 
+@lru_cache(maxsize=4096)
+def _scene_object_words(names: tuple[str, ...]) -> tuple[frozenset[str], frozenset[str]]:
+    """(`_object_words` of the names, of their last words): the same for every line of a scene,
+    so worked out once per scene's names."""
+    heads = (re.findall(r"[a-z0-9'-]+$", n.lower())[0] for n in names if re.search(r"[a-z0-9]", n.lower()))
+    return frozenset(_object_words(names)), frozenset(_object_words(heads))
+
+
 @lru_cache(maxsize=16384)
 def _name_object_words(name: str) -> frozenset[str]:
     """`_object_words` of one name, remembered (every line reads its scene's names)."""
@@ -628,8 +636,7 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     """Nouns in an object slot that name no scene object ("the vase" in a kitchen scene)."""
     low = _WHOLE_MOTION.sub("", normalise(text).replace("'s ", " "))  # "the entire movement" is the motion
     low = _without_parts(low, names)
-    known = _object_words(names)
-    heads = _object_words(re.findall(r"[a-z0-9'-]+$", n.lower())[0] for n in names if re.search(r"[a-z0-9]", n.lower()))
+    known, heads = _scene_object_words(tuple(names))
     out: list[str] = []
     slots = [(m.start(), m.group(1), m.group(2)) for m in _OBJECT_SLOT.finditer(low)]
     surfaces_under = {m.group(1) for m in _OVER_A_SURFACE.finditer(low)} & _WORK_SURFACES
@@ -807,14 +814,15 @@ def kind_modified_names(text: str, names: Sequence[str]) -> list[tuple[str, str]
     `_DESCRIPTION_WORDS` and adjective endings); nor is a possessive ("the baby's cup") or a word of
     the scene's own names ("the water jug"). Objects not named this way come from `absent_objects`."""
     low = normalise(text)
-    known = _object_words(names)
+    known = _scene_object_words(tuple(names))[0]
     out: list[tuple[str, str]] = []
     for name in dict.fromkeys(names):
-        words = [w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an")]
-        if not words:
+        made = _kind_patterns(name)
+        if made is None:
             continue
-        said = compiled(rf"\b{_DETERMINERS_BEFORE}\s+(?:[a-z][a-z'-]*\s+)?([a-z][a-z'-]*)\s+"
-                        + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b")
+        words, said, after = made
+        if not all(w in low for w in words):
+            continue  # both patterns spell every word of the name: a name not said matches neither (most lines)
         for m in said.finditer(low):
             word = m.group(1)
             if (word in known or word in _DESCRIPTION_WORDS or word in _STOP or word in _ADVERBS or word in _DETERMINER_WORDS
@@ -824,9 +832,6 @@ def kind_modified_names(text: str, names: Sequence[str]) -> list[tuple[str, str]
             phrase = f"{word} {' '.join(words)}"
             if all(p != phrase for p, _ in out):
                 out.append((phrase, name))
-        after = compiled(_SLOT_WORDS + rf"{_DETERMINERS_BEFORE}\s+(?:[a-z][a-z'-]*\s+)?"
-                         + r"[\s-]+".join(re.escape(w) for w in words)
-                         + r"\s+([a-z][a-z-]*)(?=\s*(?:[,;.!?]|$|\b(?:and|but|please|pls|then|too|again|now)\b))")
         for m in after.finditer(low):
             word = m.group(1)
             if (word in known or word in _DESCRIPTION_WORDS or word in _STOP or word in _ADVERBS or word in _PARTS
@@ -837,6 +842,21 @@ def kind_modified_names(text: str, names: Sequence[str]) -> list[tuple[str, str]
             if all(p != phrase for p, _ in out):
                 out.append((phrase, name))
     return out
+
+
+@lru_cache(maxsize=4096)
+def _kind_patterns(name: str) -> tuple[tuple[str, ...], re.Pattern, re.Pattern] | None:
+    """(the name's words, the pattern of a word before the name, of a word after it) for
+    `kind_modified_names`: made once per name, not per line; None for a name of no words."""
+    words = tuple(w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an"))
+    if not words:
+        return None
+    said = compiled(rf"\b{_DETERMINERS_BEFORE}\s+(?:[a-z][a-z'-]*\s+)?([a-z][a-z'-]*)\s+"
+                    + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b")
+    after = compiled(_SLOT_WORDS + rf"{_DETERMINERS_BEFORE}\s+(?:[a-z][a-z'-]*\s+)?"
+                     + r"[\s-]+".join(re.escape(w) for w in words)
+                     + r"\s+([a-z][a-z-]*)(?=\s*(?:[,;.!?]|$|\b(?:and|but|please|pls|then|too|again|now)\b))")
+    return words, said, after
 
 
 _PARTS = frozenset("""
