@@ -160,6 +160,11 @@ class OnnxEncoder:
         checker.start()
         options = ort.SessionOptions()
         options.log_severity_level = 3  # warnings about unused initialisers are noise here
+        # ONNX Runtime's worker threads busy-wait for work by default, during a run and after it. On
+        # this shared 2-core machine that spinning competes with every other process and with our own
+        # thread reading the line after the encode: measured under load, a correction took less wall
+        # time and half the CPU with them sleeping instead (README, Speed: speed8)
+        options.add_session_config_entry("session.intra_op.allow_spinning", "0")
         try:
             session = ort.InferenceSession(str(self.path), options, providers=["CPUExecutionProvider"])
         except Exception:  # e.g. "protobuf parsing failed", or no file
