@@ -116,6 +116,7 @@ _YOU_ARE_NEXT = frozenset((
     "higher lower further done over under off on in at headed heading").split())
 
 _BARE_SUBJECT = frozenset("robot arm machine".split())
+_ARTICLES = frozenset("the this that my your its his her our their".split())
 _SUBJECT_NEXT = frozenset("is was are go goes move moves run runs come comes very too so always still really".split())
 """A learner leaves the article out: "robot is very slowly" is "the robot is very slow"; and the
 copula before a verb in -ing: "robot going very slow" is "the robot is going very slow". Both only
@@ -238,7 +239,10 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
         elif w in _ADVERB_AS_STATE and _after_copula(low, i) and (nxt is None or nxt in _CLAUSE_END_WORDS):
             meant = _ADVERB_AS_STATE[w]
         elif w in _BARE_VERBS and prev in _THIRD_PERSON and (
-                i < 2 or (_meaning(low[i - 2]) not in _TAKES_BARE_VERB and not low[i - 2].endswith(("n't", "n\u2019t")))):
+                i < 2 or (_meaning(low[i - 2]) not in _TAKES_BARE_VERB and not low[i - 2].endswith(("n't", "n\u2019t"))
+                          # "make the arm go a little lower": the verb before the subject's article takes the bare
+                          # verb too (read as "the arm goes ... lower", a description, it went HIGHER)
+                          and not (i >= 3 and low[i - 2] in _ARTICLES and _meaning(low[i - 3]) in _TAKES_BARE_VERB))):
             meant = _BARE_VERBS[w]  # "the robot go very fast" is "the robot goes" ("make it go" stays)
         elif w == "more" and nxt is not None:
             if nxt in _MORE and prev not in ("no", "any", "the"):

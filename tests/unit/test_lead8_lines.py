@@ -40,6 +40,17 @@ REQUESTS = [
 ]
 
 
+# after the final run of set 8 (now tuning data): "... make the arm go a little bit lower than it is
+# now ..." went HIGHER: the chat reader took "the arm go" for a learner's "the arm goes" (a description),
+# though "make" before the article takes the bare verb. Fixed after the measurement; these are new wordings.
+CAUSATIVE = [
+    ("have the arm go a touch lower", ["z_cart_decrease"]),
+    ("let the arm move a bit higher", ["z_cart_increase"]),
+    ("make the robot go slower", ["speed_decrease"]),
+    ("the robot go very fast", ["speed_decrease"]),  # a learner's description still
+]
+
+
 @pytest.fixture(scope="module")
 def demo():
     from extract_chat.formats.scene_files import load_scene
@@ -47,7 +58,7 @@ def demo():
     return load_scene(ROOT / "scenes" / "demo.json")
 
 
-@pytest.mark.parametrize("line, expected", JUDGED + REQUESTS)
+@pytest.mark.parametrize("line, expected", JUDGED + REQUESTS + CAUSATIVE)
 def test_a_judged_adjective_without_a_subject_is_a_complaint(matcher, demo, line, expected):
     acts(matcher.match(line, demo), expected)
 
