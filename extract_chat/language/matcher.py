@@ -855,6 +855,9 @@ class Matcher:
             # feeding scene in the manipulation task did the slower part alone): refused like any change it cannot make
             ev = _evidence(text, [*names, *_PERSON_WORDS]).get(BITE)
             strong = [h for h in ev.hits if not h.weak] if ev is not None and ev.sign else []
+            # ... but not the spoon as the owner of a speed ("double the spoon's speed" is x2, no bite)
+            strong = [h for h in strong if h.start < 0 or not re.match(
+                r"(?:'s|s'|\u2019s)?\s+(?:speed|pace|tempo|velocity)\b", text[h.start + len(h.words):], re.I)]
             if strong:
                 return [Unsupported(BITE, f"change the bite size in the {self.pack.name} task", strong[0].words,
                                     max(strong[0].start, 0))]

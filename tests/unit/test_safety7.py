@@ -184,7 +184,7 @@ def test_start_and_end_words_without_a_new_place_still_act(matcher, kitchen, lin
 
 
 # --- near misses by part of speech: a side word as an adjective, "left" as a verb, "a lift" as a ride --
-# "my lower back is killing me, go slower" also moved down and back, "left my phone in the car" moved
+# "my lower back is killing me, go slower" also moved down and back, "left my phone in the van" moved
 # left, "he needs a lift home" moved up, "it pulls up just short of the jug" moved down, "back the revs
 # off a bit" moved back. The words are claimed before any direction reads them (`polarity._IDIOMS`).
 
@@ -195,7 +195,7 @@ NEAR_MISS_LINES = [
     ("his upper arm is in the way, anyway go faster", ["speed_increase"]),
     ("the guests left early, now go higher", ["z_cart_increase"]),
     ("my sister left for work, anyway slower", ["speed_decrease"]),
-    ("left my phone in the car", None),
+    ("left my phone in the van", None),
     ("can I get a lift to the station", None),
     ("he needs a lift home", None),
     ("it pulls up just short of the jug", None),

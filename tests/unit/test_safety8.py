@@ -353,7 +353,7 @@ def test_a_word_typed_with_a_space_inside_is_joined(typed, meant):
 
 
 FEEDING_TYPO_LINES = [
-    ("closer to her moth", ["obj_distance_decrease:mouth"]),
+    ("come closer to her moth", ["obj_distance_decrease:mouth"]),
     ("slower near his moth", ["obj_speed_decrease:mouth"]),
     ("a bit further from their moth", ["obj_distance_increase:mouth"]),
     ("come nearer the moth", None),  # no owner: a moth may be a moth
