@@ -6,8 +6,6 @@ matcher; the idioms come from the shipped `language/speed_idioms.txt`."""
 
 from __future__ import annotations
 
-import ast
-import json
 import re
 from pathlib import Path
 
@@ -19,7 +17,7 @@ from extract_chat.language.speed_talk import (
     speed_aside,
     speed_idioms,
 )
-from tests.conftest import acts, moves_nothing
+from tests.conftest import acts, module_strings, moves_nothing, tuning_utterances
 
 # --- the lexicon file ------------------------------------------------------------------------------
 
@@ -390,16 +388,6 @@ def test_a_subjectless_description_and_a_speed_said_twice_round_its_place(matche
 
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
-    data = Path(__file__).resolve().parents[2] / "extract_chat" / "data"
-    said = set()
-    for path in data.glob("*.jsonl"):
-        for row in path.read_text(encoding="utf-8").splitlines():
-            if row.strip():
-                record = json.loads(row)
-                said.update(t["say"].lower() for t in record.get("turns", ()))
-                if "utterance" in record:
-                    said.add(record["utterance"].lower())
-    tree = ast.parse(Path(__file__).read_text(encoding="utf-8"))
-    ours = {n.value.lower() for n in ast.walk(tree) if isinstance(n, ast.Constant) and isinstance(n.value, str)}
+    ours, said = module_strings(__file__), tuning_utterances()
     assert len(ours) > 30 and len(said) > 1000
     assert not sorted(ours & said)

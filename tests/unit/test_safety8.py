@@ -8,13 +8,11 @@ after the mechanism"), and those are here too. No line here is in any data file
 
 from __future__ import annotations
 
-import ast
-import json
 from pathlib import Path
 
 import pytest
 
-from tests.conftest import acts, judged, moves_nothing
+from tests.conftest import acts, judged, module_strings, moves_nothing, tuning_utterances
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -376,15 +374,6 @@ def test_an_acronym_swapped_from_a_name_is_the_name():
 
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
-    data = ROOT / "extract_chat" / "data"
-    said = set()
-    for path in data.glob("*.jsonl"):
-        for row in path.read_text(encoding="utf-8").splitlines():
-            if row.strip():
-                record = json.loads(row)
-                said.update(t["say"].lower() for t in record.get("turns", ()))
-                if "utterance" in record:
-                    said.add(record["utterance"].lower())
-    tree = ast.parse(Path(__file__).read_text(encoding="utf-8"))
-    ours = {n.value.lower() for n in ast.walk(tree) if isinstance(n, ast.Constant) and isinstance(n.value, str)}
-    assert not ours & said, sorted(ours & said)
+    ours, said = module_strings(__file__), tuning_utterances()
+    assert len(ours) > 30 and len(said) > 1000
+    assert not sorted(ours & said)
