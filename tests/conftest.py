@@ -171,3 +171,32 @@ def module_strings(path) -> set[str]:
 
     tree = ast.parse(Path(path).read_text(encoding="utf-8"))
     return {n.value.lower() for n in ast.walk(tree) if isinstance(n, ast.Constant) and isinstance(n.value, str)}
+
+
+def amount_case(line: str, group: str, scenes: dict):
+    """One amounts case from a test table row "utterance | expect | amounts | context | scene":
+    expect is feature ids joined by commas, or "ask" / "refuse"; amounts are "kind:value[:who]"
+    joined by commas (who: a direction for a shift, else an object); context turns are joined by
+    ";;"; scene is a key of `scenes` ("demo" when left out)."""
+    from extract_chat.evaluation.amounts import Amount, AmountCase, _bind_speed_objects
+
+    utterance, expect, amounts, context, scene = ([p.strip() for p in line.split("|")] + ["", "", "", ""])[:5]
+    parsed = []
+    for a in filter(None, amounts.split(",")):
+        kind, value, *who = a.split(":")
+        who = who[0] if who else None
+        parsed.append(Amount(kind, float(value), direction=who if kind == "shift" else None,
+                             object=None if kind == "shift" else who))
+    want = expect if expect in ("ask", "refuse") else tuple(expect.split(","))
+    return AmountCase(scenes[scene or "demo"], utterance, want, _bind_speed_objects(want, parsed), group, "tune",
+                      context=tuple(c.strip() for c in context.split(";;") if c.strip()))
+
+
+def judged_amount(case, session_for):
+    """The amounts judge on `case`: a feature list must be honoured, capped or refused with the
+    reason; "ask" / "refuse" must move nothing (asked, refused, out of scope)."""
+    from extract_chat.evaluation.amounts import judge_case
+
+    result = judge_case(case, session_for)
+    fine = ("honoured", "capped", "refused") if isinstance(case.expect, tuple) else ("asked", "refused", "out_of_scope")
+    assert result.outcome in fine, (result.outcome, result.detail, result.got, result.measured, result.reply)

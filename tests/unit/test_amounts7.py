@@ -41,10 +41,6 @@ from pathlib import Path
 import pytest
 
 from extract_chat.evaluation.amounts import (
-    Amount,
-    AmountCase,
-    _bind_speed_objects,
-    judge_case,
     make_session_factory,
 )
 from extract_chat.language.intensity import (
@@ -52,6 +48,7 @@ from extract_chat.language.intensity import (
     parse_modifiers,
     reword_amount_on_a_quantity,
 )
+from tests.conftest import amount_case, judged_amount
 
 ROOT = Path(__file__).resolve().parents[2]
 DEMO = ROOT / "scenes" / "demo.json"
@@ -170,20 +167,7 @@ slower still near there, 10% | obj_speed_decrease:cup | speed_factor:0.9:cup | 2
 """
 
 
-def _case(line: str) -> AmountCase:
-    utterance, expect, amounts, context = ([p.strip() for p in line.split("|")] + ["", "", ""])[:4]
-    parsed = []
-    for a in filter(None, amounts.split(",")):
-        kind, value, *who = a.split(":")
-        who = who[0] if who else None
-        parsed.append(Amount(kind, float(value), direction=who if kind == "shift" else None,
-                             object=None if kind == "shift" else who))
-    want = expect if expect in ("ask", "refuse") else tuple(expect.split(","))
-    return AmountCase(DEMO, utterance, want, _bind_speed_objects(want, parsed), "amounts7", "tune",
-                      context=tuple(c.strip() for c in context.split(";;") if c.strip()))
-
-
-CASES = [_case(line) for line in LINES.strip().splitlines()]
+CASES = [amount_case(line, "amounts7", {"demo": DEMO}) for line in LINES.strip().splitlines()]
 
 
 @pytest.fixture(scope="module")
@@ -193,9 +177,7 @@ def session_for(matcher):
 
 @pytest.mark.parametrize("case", CASES, ids=[c.utterance for c in CASES])
 def test_an_amount_is_honoured_capped_or_asked(case, session_for):
-    result = judge_case(case, session_for)
-    fine = ("honoured", "capped", "refused") if isinstance(case.expect, tuple) else ("asked", "refused", "out_of_scope")
-    assert result.outcome in fine, (result.outcome, result.detail, result.got, result.measured, result.reply)
+    judged_amount(case, session_for)
 
 
 @pytest.mark.parametrize("text, said", [

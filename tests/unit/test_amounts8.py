@@ -45,10 +45,6 @@ from pathlib import Path
 import pytest
 
 from extract_chat.evaluation.amounts import (
-    Amount,
-    AmountCase,
-    _bind_speed_objects,
-    judge_case,
     make_session_factory,
 )
 from extract_chat.language.intensity import (
@@ -56,6 +52,7 @@ from extract_chat.language.intensity import (
     parse_modifiers,
     reword_amount_on_a_quantity,
 )
+from tests.conftest import amount_case, judged_amount
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENES = {"demo": ROOT / "scenes" / "demo.json",
@@ -107,20 +104,7 @@ yup, again, that amount | y_cart_decrease | shift:0.03:left | go left 3 cm
 """
 
 
-def _case(line: str) -> AmountCase:
-    utterance, expect, amounts, context, scene = ([p.strip() for p in line.split("|")] + ["", "", "", ""])[:5]
-    parsed = []
-    for a in filter(None, amounts.split(",")):
-        kind, value, *who = a.split(":")
-        who = who[0] if who else None
-        parsed.append(Amount(kind, float(value), direction=who if kind == "shift" else None,
-                             object=None if kind == "shift" else who))
-    want = expect if expect in ("ask", "refuse") else tuple(expect.split(","))
-    return AmountCase(SCENES[scene or "demo"], utterance, want, _bind_speed_objects(want, parsed), "amounts8", "tune",
-                      context=tuple(c.strip() for c in context.split(";;") if c.strip()))
-
-
-CASES = [_case(line) for line in LINES.strip().splitlines()]
+CASES = [amount_case(line, "amounts8", SCENES) for line in LINES.strip().splitlines()]
 
 
 @pytest.fixture(scope="module")
@@ -130,9 +114,7 @@ def session_for(matcher):
 
 @pytest.mark.parametrize("case", CASES, ids=[f"{c.utterance} [{c.scene_path.stem}]" for c in CASES])
 def test_an_amount_is_honoured_capped_or_asked(case, session_for):
-    result = judge_case(case, session_for)
-    fine = ("honoured", "capped", "refused") if isinstance(case.expect, tuple) else ("asked", "refused", "out_of_scope")
-    assert result.outcome in fine, (result.outcome, result.detail, result.got, result.measured, result.reply)
+    judged_amount(case, session_for)
 
 
 @pytest.mark.parametrize("text, said", [
