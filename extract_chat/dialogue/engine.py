@@ -204,8 +204,8 @@ class Session:
         if motion_questions.asks_to_run(text):
             return self.reply("info", motion_questions.RUN_HINT, utterance=text, kind="command",
                               decision="info", reason="asked to run")
-        if motion_questions.asks_why(text) or (motion_questions.asks_about_last_change(text) and any(
-                t.get("decision") == "applied" and t.get("features") for t in self.turns)):
+        # (a question about a change with none made yet is answered too: "nothing has been changed")
+        if motion_questions.asks_why(text) or motion_questions.asks_about_last_change(text):
             return self.reply("info", motion_questions.why_answer(self), utterance=text, kind="command",
                               decision="info", reason="asked why")
         if asks_what_it_can_do(text):

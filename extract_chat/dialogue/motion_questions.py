@@ -53,8 +53,8 @@ _ABOUT_LAST = re.compile(
 def asks_about_last_change(text: str) -> bool:
     """"why did you move it up?", "by how much did you raise it", "did it speed up?": a
     question about the change made, answered like "why did you do that?" (`why_answer`:
-    what was understood and its effect, with 'undo' offered). Whole lines, no negation,
-    and the session must have changed something (see `engine`)."""
+    what was understood and its effect, with 'undo' offered; with nothing changed yet, that
+    nothing has been). Whole lines, no negation."""
     line = " ".join(text.split())
     return bool(_ABOUT_LAST.match(line)) and not re.search(r"n'?t\b|\bnot\b|\bnever\b", line, re.IGNORECASE)
 

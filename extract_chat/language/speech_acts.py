@@ -44,7 +44,8 @@ _QUESTION = re.compile(
     r"(?:it|this|that|the|there|we|you|i|my|your|our|its|he|she|they)\b|"
     # "do it faster", "do something about the cup", "have it go lower" are requests
     r"(?:do|don'?t)\s+(?:you|we|i|they)\b|"
-    r"(?:how|what(?!\s+an?\b)|what'?s|where|where'?s|which|who|whose)\b)(?P<rest>[^,;.!?]*)(?:[?.!\s]*)$",
+    # ("by how much did you raise it" raised the path: the question opened on "by")
+    r"(?:by\s+)?(?:how|what(?!\s+an?\b)|what'?s|where|where'?s|which|who|whose)\b)(?P<rest>[^,;.!?]*)(?:[?.!\s]*)$",
     re.IGNORECASE,
 )
 _REQUEST_QUESTION = re.compile(

@@ -184,3 +184,15 @@ def test_wrong_way_typed_as_in_a_chat(new_session, line):
     r = s.handle(line)
     assert r.kind == "applied", r.text
     assert _shift(s, start)[1] > 0.02  # left is +y on the demo scene: right was replaced by left
+
+
+@pytest.mark.parametrize("question", ["by how much did you raise it", "why did you move it up"])
+def test_a_question_about_a_change_before_any_change_moves_nothing(new_session, matcher, question):
+    """Found at the final review: as the first line of a session, "by how much did you raise it"
+    still raised the path (the answer needed a change made), and `match` read it as a request."""
+    s = new_session()
+    before = s.current.trajectory.positions.copy()
+    r = s.handle(question)
+    assert r.kind == "info" and "Nothing has been changed" in r.text, r.text
+    assert np.array_equal(s.current.trajectory.positions, before)
+    assert not matcher.match("by how much did you raise it", s.scene).features
