@@ -171,8 +171,15 @@ def object_distance(request: DeformRequest) -> DeformResult:
     start_limits = (sign > 0 and after < d_min + change - 1e-6
                     and np.argmin(new_d) < START_RAMP_WAYPOINTS)
     if request.min_distance is None and start_limits:
+        # what did move: the closest approach past the start's ramp ("18.0 cm -> 18.0 cm" alone
+        # read as if nothing had changed)
+        first = min(START_RAMP_WAYPOINTS, len(positions) - 2)
+        rest_before = path_distance(positions[first:], center) - obj.size_radius_m
+        rest_after = path_distance(new_positions[first:], center) - obj.size_radius_m
+        past = (f"; past the start, the closest approach goes {format_gap(rest_before, units)} -> "
+                f"{format_gap(rest_after, units)}" if rest_after - rest_before > MIN_DISTANCE_TOLERANCE else "")
         notes.append(f"the start of the path, where the robot is now, stays "
-                     f"{format_gap(surface_gap(new_positions, obj), units)} from {obj.readable}'s surface")
+                     f"{format_gap(surface_gap(new_positions, obj), units)} from {obj.readable}'s surface{past}")
     if request.amount is not None and request.min_distance is None:
         reached = after - d_min
         short = sign * reached < change - max(MIN_DISTANCE_TOLERANCE, 0.02 * change)

@@ -38,9 +38,10 @@ from extract_chat.dialogue.capability_questions import (
     capability_answer,
     example_lines,
 )
-from extract_chat.dialogue.history import Snapshot, Timeline
+from extract_chat.dialogue.history import Snapshot, Timeline, step_words
 from extract_chat.dialogue.learning import generalise
 from extract_chat.dialogue.turns import Reply, record
+from extract_chat.dialogue.undo_talk import UndoRequest, read_undo, steps_back_to
 from extract_chat.errors import ExtractChatError
 from extract_chat.features.model import Feature
 from extract_chat.language.matcher import Matcher, clean_utterance
@@ -185,6 +186,12 @@ class Session:
                 return learning.learn(self, pending.feature, pending.phrase, utterance=text)
             if remember is False:
                 return self.reply("info", "OK, I won't remember it.", utterance=text, kind="answer", decision="info")
+        undo = read_undo(text)
+        if undo is not None:
+            return self._undo_several(text, undo)
+        if motion_questions.asks_about_progress(text):  # before follow-ups: "so far" is no distance
+            return self.reply("info", motion_questions.progress_answer(self), utterance=text, kind="command",
+                              decision="info", reason="asked about the changes so far")
         followup = self._followup(text)
         if followup is not None:
             return followup
@@ -217,6 +224,35 @@ class Session:
                               utterance=text, kind="command", decision="info", reason="asked what it can do")
         return corrections.correct(self, text)
 
+    def _undo_several(self, text: str, undo: UndoRequest) -> Reply:
+        """"undo both", "undo the last two": that many undos, one reply; "undo the left one":
+        an undo when the last change is the one named, else how many undos reach it
+        (`undo_talk`: the stack is never cut in the middle)."""
+        labels = [step_words(s) for s in reversed(self.history[1:self.cursor + 1])]
+        if not labels:
+            return self.reply("error", "Nothing to undo: this is the initial trajectory.", utterance=text,
+                              kind="command", decision="error", reason="nothing to undo")
+        count = undo.count
+        if count is None:
+            k = steps_back_to(labels, undo.named)
+            if k is None:
+                listed = "; ".join(f"'{label}'" for label in labels)
+                return self.reply("info", f"No change in effect is the {undo.named} one; the changes, newest first: "
+                                  f"{listed}. 'undo' takes back the newest.", utterance=text, kind="command",
+                                  decision="info", reason="undo: no such change")
+            if k > 1:
+                newer = "; ".join(f"'{label}'" for label in labels[:k - 1])
+                return self.reply("info", f"'{labels[k - 1]}' was made before {newer}, which build on it, so I can "
+                                  f"only take it back with them: 'undo the last {k}' takes back {'both' if k == 2 else f'all {k}'}; "
+                                  "then say again what you want to keep.", utterance=text, kind="command", decision="info",
+                                  reason="undo: not the last change")
+            count = 1
+        undone = [step_words(self.timeline.undo()) for _ in range(min(count, len(labels)))]
+        short = (f" (there {'was' if len(undone) == 1 else 'were'} only {len(undone)} to take back)"
+                 if count > len(undone) else "")
+        return self.reply("applied", f"Undone: {'; '.join(undone)}{short}.", utterance=text, kind="command",
+                          decision="undo", reason=f"undo {len(undone)}")
+
     def _stray_answer(self, text: str) -> Reply | None:
         """A bare number or "no" with no question open is an answer to nothing: say so, not
         "That's not something I can do to the motion" with the whole feature list. Recorded
@@ -231,7 +267,19 @@ class Session:
                           reason="no question open")
 
     def _followup(self, text: str) -> Reply | None:
-        """A line read against the conversation (`followups`), or None: a fresh correction."""
+        """A line read against the conversation (`followups`), or None: a fresh correction.
+
+        A short line that is no follow-up as typed is read again with its slips corrected
+        (`typos`: "mroe", "agian", "undp" were refused as out of scope after a change)."""
+        reply = self._followup_as_typed(text)
+        if reply is not None or len(text.split()) > 4:
+            return reply
+        from extract_chat.language.typos import correct_typos
+
+        fixed, fixes = correct_typos(text, [o.name for o in self.scene.objects])
+        return self._followup_as_typed(fixed) if fixes and fixed != text else None
+
+    def _followup_as_typed(self, text: str) -> Reply | None:
         features = self.matcher.index(self.scene).features
         names = [o.name for o in self.scene.objects]
         last = self.current.change
@@ -248,6 +296,12 @@ class Session:
         rest = followups.replacement_text(text) if last is not None else None
         if rest and followups.read_followup(text, last, features, names, self.scene) is None and \
                 not followups.object_swap(rest, last, features, names) and followups.may_lack_direction(rest, names):
+            named = followups.with_last_object(rest, last, names, replacing=True)
+            if named is not None:  # "no, I meant closer" after "further from the cup": closer to the cup
+                resolved = followups.resolve(f"no, {named}", last, features, names,
+                                             lambda t: self.matcher.match(t, self.scene), scene=self.scene)
+                if resolved is not None and resolved[0].action == "replace":
+                    return self._resolved(*resolved, text)
             result = self.matcher.match(rest, self.scene)
             missing = questions.missing_part(rest, result, features, names)
             if missing is not None:

@@ -96,7 +96,9 @@ class Resolution:
 
 
 _FILLER = {"please", "pls", "plz", "ok", "okay", "so", "um", "uh", "hmm", "well", "just", "now", "then", "oh", "ah",
-           "yeah"}
+           "yeah",
+           # interjections before a follow-up: "woah too much" asked slower / faster / back
+           "woah", "whoa", "wow", "oops", "yikes", "oof", "jeez", "gosh", "erm", "er", "hm", "eek", "argh"}
 _INTENSITY_WORDS = {"a", "bit", "little", "tiny", "wee", "tad", "touch", "slightly", "lot", "much", "way", "lots",
                     "very", "really", "somewhat", "some", "far", "bunch", "smidge", "notch", "hair"}
 
@@ -211,6 +213,13 @@ _KEEP_IT_UP = re.compile(r"^(?:(?:great|good|nice|ok|okay)\W+)*keep\s+(?:it|that
 """Praise, not a height: "keep it up" after "go up" moved the arm up again."""
 
 
+_ENOUGH_ACK = re.compile(r"^(?:(?:ok|okay|k|yes|yeah|ya|yep|good|great|right|hmm+|alright)\s+)*"
+                         r"(?:(?:that'?s|thats|that\s+is|it'?s|its|it\s+is)\s+)?(?:(?:close|near|far|high|low|fast|quick|"
+                         r"slow|good|big|small|much)\s+)?enough(?:\s+(?:now|then|thanks|thank\s+you|thx|ty|cheers|for\s+now))*$")
+""""that's close enough", "far enough now", "ok good enough": stop there (it was refused as out of
+scope). A line with "not" never matches: "not close enough" is more of the change."""
+
+
 def is_acknowledgement(text: str) -> bool:
     """"thanks", "perfect", "that's good", "looks right", "that's enough": nothing to do.
 
@@ -218,7 +227,7 @@ def is_acknowledgement(text: str) -> bool:
     "looks"/"that's"/"all"."""
     norm = normalise(text)
     words = _words(norm)
-    if _KEEP_IT_UP.match(norm) or _STOP_THERE.match(norm):
+    if _KEEP_IT_UP.match(norm) or _STOP_THERE.match(norm) or _ENOUGH_ACK.match(norm):
         return True
     if not words or not _only(norm, _ACK_WORDS):
         return False
@@ -427,13 +436,18 @@ _PART_WORD_RE = re.compile(r"\b(?P<part>half|(?:a|one)\s+(?:third|quarter|fifth|
                            r"|(?P<pc>\d{1,2})\s*(?:%|percent|per\s+cent))")
 _PART_OF = r"(?:\s+of)?(?:\s+(?:that|it|this|the\s+(?:last\s+)?(?:change|step|move|one)|my\s+last\s+(?:change|one)))?"
 _UNDO_PART = re.compile(
+    r"^(?:(?:ok|okay|so|please|now|then|and|just|hmm|actually|no|maybe|can\s+you|could\s+you|woah|whoa|oops)\s+)*"
+    r"(?:(?:that'?s\s+|thats\s+|it'?s\s+|way\s+)?too\s+(?:much|far)\s+|overdid\s+it\s+|overshot\s+)?"
+    r"(?:(?:go|come|move|bring\s+it|take\s+it|put\s+it)\s+)?(?:(?:half\s*way|half\s+the\s+way)\s+back|back\s+half\s*way)"
+    r"(?:\s+(?:please|again|then))*$|"
     r"^(?:(?:ok|okay|so|please|now|then|and|just|hmm|actually|no|maybe|can\s+you|could\s+you)\s+)*"
     rf"(?:(?:undo|revert|reverse|cancel|remove|drop|take\s+back|back\s+out|roll\s+back|give\s+back)\s+{_PART_WORD}{_PART_OF}"
     rf"|take\s+{_PART_WORD}{_PART_OF}\s+back|(?:undo|take\s+back|revert)\s+(?:that|it|this)\s+by\s+{_PART_WORD})"
     r"(?:\s+(?:please|again))*$")
 """A part of the change in effect taken back: "undo half of that", "take back a third of it",
-"take half of it back", "roll back 50% of that". "take back half of it" moved the arm BACK
-("back" read as a direction): the words name a part of the last change, never a way. The
+"take half of it back", "roll back 50% of that", "(too much,) go halfway back". "take back half
+of it" and "too much, go halfway back" moved the arm BACK ("back" read as a direction): the
+words name a part of the last change, never a way. The
 change is made (1 - part) as big, one history entry instead of it."""
 _PARTS_K = {"half": 0.5, "third": 1 / 3, "quarter": 0.25, "fifth": 0.2, "tenth": 0.1, "two thirds": 2 / 3,
             "three quarters": 0.75}
@@ -836,18 +850,14 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
             and not re.search(re.escape(normalise(mods.words[0])) + r"\s+(?:less|more|fewer)\b", norm)):
         # "less, only 1 cm", "too much, only 3 cm": the change by this amount instead
         return _re_amount(text, last, scene, object_names)
+    if last is not None and _not_that_way_of(norm, last):  # "not that close" after "closer to the bowl"
+        return _take_back_some(text, last)
     if usable and _TAKE_BACK_CUE.search(bare) and _only(core, _TAKE_BACK_WORDS):
         if last is None:
             return Resolution("nothing", "take_back", explanation="there is no change to take back yet")
         if length:
             return _take_back_by(text, last, by_id, scene, object_names)
-        problem = _target_problem(text, last, "take_back")
-        if problem is not None:
-            return problem
-        matches = tuple(_scaled(m, TAKE_BACK_FACTOR) for m in last.matches)
-        how = "".join(f" (x{m.factor:.2f})" for m in matches[:1] if m.factor is not None) or " at half the weight"
-        return Resolution("replace", "take_back", matches, last.turn_index,
-                          f"{quoted} takes some back: {_say(matches)}{how} (turn {last.turn_index + 1})")
+        return _take_back_some(text, last)
     opposite = _OPPOSITE_CUE.search(norm) or (length and _REVERSE_BY.search(norm))
     if usable and opposite and _only(bare if length else norm, _OPPOSITE_WORDS | {"by", "reverse", "it", "that"}):
         if last is None:
@@ -919,6 +929,44 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                                   f"{quoted} does the same for {' and '.join('the ' + n for n in named)}: "
                                   f"{_say(matches)} (as turn {last.turn_index + 1})")
     return None
+
+
+def _take_back_some(text: str, last: Change) -> Resolution:
+    """"too much", "not that close": the change in effect at half its size, instead of it."""
+    problem = _target_problem(text, last, "take_back")
+    if problem is not None:
+        return problem
+    matches = tuple(_scaled(m, TAKE_BACK_FACTOR) for m in last.matches)
+    how = "".join(f" (x{m.factor:.2f})" for m in matches[:1] if m.factor is not None) or " at half the weight"
+    return Resolution("replace", "take_back", matches, last.turn_index,
+                      f"{text!r} takes some back: {_say(matches)}{how} (turn {last.turn_index + 1})")
+
+
+_NOT_THAT_ADJ = re.compile(
+    r"^(?:(?:ok|okay|so|hmm+|hm|um|oh|but|no|woah|whoa|oops|well|just|now)\s+)*(?:(?:maybe|perhaps)\s+)?"
+    r"not\s+(?:quite\s+|really\s+)?(?:that|so|as|this|too)\s+(?P<adj>close|near|high|low|fast|quick|slow|"
+    r"far\s+(?:left|right|forward|back|up|down)|left|right)(?:\s+(?:please|pls|then|now|though|maybe|this\s+time))*$")
+"""The state the last change made, wanted less of: "not that close" right after "closer to the
+bowl" (refused as out of scope), "not so high" after "higher" (it moved down by a whole step,
+undoing the change): some of that change taken back. The adjective must be the way the last
+change went; otherwise the line is read on its own ("not that slow" after "further from the cup")."""
+_ADJ_WAY = {"close": ("obj_distance_decrease",), "near": ("obj_distance_decrease",), "high": ("z_cart_increase",),
+            "low": ("z_cart_decrease",), "fast": ("speed_increase", "obj_speed_increase"),
+            "quick": ("speed_increase", "obj_speed_increase"), "slow": ("speed_decrease", "obj_speed_decrease")}
+
+
+def _not_that_way_of(norm: str, last: Change) -> bool:
+    """Is `norm` a `_NOT_THAT_ADJ` line whose adjective is the way every part of `last` went?"""
+    hit = _NOT_THAT_ADJ.fullmatch(norm)
+    if hit is None or not last.matches:
+        return False
+    adj = hit.group("adj").split()[-1]
+    ways = _ADJ_WAY.get(adj)
+    if ways is None:  # "not that far left": the side of a cartesian move
+        side = {"left": "y_cart_decrease", "right": "y_cart_increase", "forward": "x_cart_increase",
+                "back": "x_cart_decrease", "up": "z_cart_increase", "down": "z_cart_decrease"}.get(adj)
+        ways = (side,) if side else ()
+    return all(m.feature.id.split(":")[0] in ways for m in last.matches)
 
 
 _FURTHER = re.compile(r"\b(?:further|farther)\b")
@@ -1268,8 +1316,24 @@ def resolve(text: str, last: Change | None, features: Sequence[Feature], object_
         # replacement by the same change would leave the motion as it was)
         why = f"{text!r} asks for more of {_say(last.matches)} (turn {last.turn_index + 1}): {_say(matches)} again"
         return Resolution("apply", "repeat", matches, last.turn_index, why), result
-    why = f"{text!r} replaces {_say(last.matches)} (turn {last.turn_index + 1}) with {_say(matches)}"
+    matches, kept = _keep_amount_the_other_way(matches, last)
+    why = f"{text!r} replaces {_say(last.matches)} (turn {last.turn_index + 1}) with {_say(matches)}{kept}"
     return Resolution("replace", "replace", matches, last.turn_index, why), result
+
+
+def _keep_amount_the_other_way(matches: tuple[FeatureMatch, ...], last: Change) -> tuple[tuple[FeatureMatch, ...], str]:
+    """"left 5 cm" then "sorry, I meant right": right by the same 5 cm (it moved the default
+    7 cm). Only for one change replaced by its own opposite with no amount of its own: the
+    person corrected the way, not the size. Returns the matches and the words that say so."""
+    if len(matches) != 1 or len(last.matches) != 1:
+        return matches, ""
+    new, old = matches[0], last.matches[0]
+    if (old.amount is None or new.amount is not None or new.factor is not None or new.min_distance is not None
+            or old.feature.opposite_id != new.feature.id):
+        return matches, ""
+    said = old.amount_words or ""
+    return (replace(new, amount=old.amount, amount_words=old.amount_words),), (
+        f", by the same amount{f' ({said})' if said else ''}")
 
 
 _MORE_OF_IT = re.compile(r"\b(?:more|further|farther|even|still|extra|another)\b", re.IGNORECASE)
@@ -1456,16 +1520,20 @@ def distance_without_object(text: str, object_names: Sequence[str]) -> int:
     return ev.sign
 
 
-_LAST_DISTANCE_WORD = re.compile(r"\b(?:away|further|farther|closer|nearer|clear|back\s+off)\b(?!.*\b(?:away|further|farther|"
-                                 r"closer|nearer|clear)\b)", re.IGNORECASE)
+_LAST_DISTANCE_WORD = re.compile(r"\b(?:away|further|farther|closer|nearer|close|near|clear|back\s+off)\b(?!.*\b(?:away|"
+                                 r"further|farther|closer|nearer|close|near|clear)\b)", re.IGNORECASE)
+"""The last distance word of a line ("still too close", "not that close": the state words as
+well, which asked "relative to which object?" right after a change of distance to the bowl)."""
 
 
-def with_last_object(text: str, last: Change | None, object_names: Sequence[str]) -> str | None:
+def with_last_object(text: str, last: Change | None, object_names: Sequence[str], *,
+                     replacing: bool = False) -> str | None:
     """"another couple of cm away" after "3 cm further from the cup": the line with the object of
     the change in effect put after its distance word ("... away from the cup"), when that change
     is a change of distance to one object only (it asked "relative to which object?" although the
     last turn said it); None otherwise (then it is asked, as before), and for "further" the other way
-    of that change ("a little further" after "3 cm closer to the bowl": more of it, or away?)."""
+    of that change ("a little further" after "3 cm closer to the bowl": more of it, or away?) unless
+    `replacing`: the words replace the change ("sorry, further": away from the bowl)."""
     if last is None or not last.matches:
         return None
     if any(m.feature.template.deformation != "object_distance" or m.feature.object is None for m in last.matches):
@@ -1476,8 +1544,10 @@ def with_last_object(text: str, last: Change | None, object_names: Sequence[str]
     if len(objects) != 1 or not sign or hit is None:
         return None
     ways = {1 if "increase" in m.feature.id else -1 for m in last.matches}
-    if ways != {sign} and re.match(r"f[au]rther", hit.group(0), re.IGNORECASE):
+    if ways != {sign} and re.match(r"f[au]rther", hit.group(0), re.IGNORECASE) and not replacing:
         return None  # "a little further" after "3 cm closer to the bowl": more of it, or away? asked
+    if hit.group(0).lower() in ("close", "near") and not re.search(r"\btoo\s+$", text[:hit.start()], re.IGNORECASE):
+        return None  # a bare state word reads one way only after "too" ("still a bit close to the bowl" went closer)
     name = objects.pop()
     return f"{text[:hit.end()]} {'from' if sign > 0 else 'to'} the {name}{text[hit.end():]}"
 

@@ -155,3 +155,69 @@ def why_answer(session) -> str:
     undo = "" if session.cursor == 0 else " Say 'undo' to take it back."
     return (f"The last change, {turn['utterance']!r}: {how}. Effect: {turn.get('effect') or 'none'}."
             + (f" Notes: {notes}." if notes else "") + undo)
+
+
+# "how fast is it now?", "how far is that now", "what have you changed so far": the net effect of
+# the changes in effect, against the scene's own motion. "how fast is it now?" was answered with
+# "there is no robot in this session ..." (the safety answer, which gives no speed), and "how far is
+# that now" after "forward 2 cm" "and 2 more" was refused: a person keeping count needs the total.
+_PROGRESS = re.compile(
+    r"^(?:(?:so|ok|okay|and|but|hey|um|hm+|right|wait)[\s,]+)*(?:"
+    r"how\s+(?:fast|quick|slow|far|high|low|close|near|much\s+(?:faster|slower|quicker|higher|lower|further|farther|"
+    r"closer|nearer|more|less|has\s+(?:it|that)\s+(?:moved|changed)))\s+(?:is|are|does|has|did)\s+"
+    r"(?:it|that|this|the\s+(?:arm|path|motion|robot|tool|trajectory|spoon))(?:\s+(?:go|get|gone|got|moved?|come|changed?))?"
+    r"(?:\s+(?:now|so\s+far|in\s+(?:all|total)|altogether|then|overall))+"
+    r"|how\s+(?:far|much)\s+(?:is\s+that|is\s+it|have\s+(?:we|you)\s+(?:moved|changed|gone)(?:\s+(?:it|the\s+path))?)"
+    r"(?:\s+(?:now|so\s+far|in\s+(?:all|total)|altogether|overall))*"
+    r"|how\s+(?:far|much)\s+in\s+(?:all|total)|what(?:'s|\s+is)\s+the\s+(?:speed|height|total)(?:\s+(?:now|so\s+far))+"
+    r"|where\s+(?:is\s+it|are\s+we)\s+(?:now|at)(?:\s+now)?"
+    r"|what\s+(?:have\s+(?:you|we)\s+(?:changed|done)|has\s+changed|(?:is|are)\s+the\s+changes?)(?:\s+so\s+far)?(?:\s+in\s+(?:all|total))?"
+    r"|(?:show|list|tell)\s+(?:me\s+)?(?:the\s+|all\s+the\s+|my\s+)?changes(?:\s+so\s+far)?"
+    r")[\s?!.]*$",
+    re.IGNORECASE,
+)
+
+
+def asks_about_progress(text: str) -> bool:
+    """"how fast is it now?", "how far is that now", "what have you changed so far?": a
+    question about the changes in effect taken together (whole lines only)."""
+    return bool(_PROGRESS.match(" ".join(text.split())))
+
+
+_SHIFT_TOLERANCE_M = 1e-3
+"""Shifts smaller than this (and speed ratios within 0.5%) are not reported as changes."""
+
+
+def progress_answer(session) -> str:
+    """The net effect of the changes in effect against the scene's own motion: the speed
+    ratio, the largest shift along each of the person's directions, the closest approach to
+    each object that changed; and which changes those are (the history up to the cursor)."""
+    scene, start, now = session.scene, session.initial.trajectory, session.current.trajectory
+    if session.cursor == 0:
+        return "Nothing has been changed yet: this is the scene's own motion. " + safety_answer(session)
+    parts = []
+    plan_before, plan_now = session.initial.plan, session.current.plan
+    if plan_before is not None and plan_now is not None:
+        parts.append(f"it takes {plan_now.duration_s:.1f} s (was {plan_before.duration_s:.1f} s)")
+    speed_before = float(np.mean(start.speed)) if start.speed is not None else 1.0
+    speed_now = float(np.mean(now.speed)) if now.speed is not None else 1.0
+    if abs(speed_before) > 1e-9 and abs(speed_now / speed_before - 1.0) > 0.005:
+        parts.append(f"speed x{speed_now / speed_before:.2f} of the original")
+    if now.positions.shape == start.positions.shape:
+        shift = now.positions - start.positions
+        for positive, negative in (("up", "down"), ("right", "left"), ("forward", "back")):
+            along = shift @ np.asarray(scene.frame.direction(positive))
+            k = int(np.argmax(np.abs(along)))
+            if abs(along[k]) > _SHIFT_TOLERANCE_M:
+                way = positive if along[k] > 0 else negative
+                parts.append(f"{way} by up to {format_length(abs(float(along[k])), scene.units)}")
+    for obj in scene.objects:
+        before, after = surface_gap(start.positions, obj), surface_gap(now.positions, obj)
+        if abs(after - before) > _SHIFT_TOLERANCE_M:
+            parts.append(f"closest approach to the {obj.name} {format_gap(before, scene.units)} -> "
+                         f"{format_gap(after, scene.units)}")
+    steps = [s.label for s in session.history[1:session.cursor + 1]]
+    listed = "; ".join(steps)
+    effect = "; ".join(parts) if parts else "no measurable difference in speed, place or closest approaches"
+    count = f"{len(steps)} change{'s' if len(steps) != 1 else ''} in effect"
+    return f"Compared with the scene's own motion ({count}: {listed}): {effect}. 'undo' takes back the last one."

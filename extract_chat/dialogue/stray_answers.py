@@ -6,6 +6,7 @@ the whole feature list, which is what both used to reply."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 
@@ -16,12 +17,28 @@ class StrayAnswer:
     text: str
 
 
+_GREETING = re.compile(r"^\W*(?:hi+|hello+|hey+|hiya|howdy|yo|good\s+(?:morning|afternoon|evening)|greetings|"
+                       r"hi\s+there|hello\s+there|hey\s+there)(?:\s+(?:robot|there|all|everyone|buddy|mate))?\W*$",
+                       re.IGNORECASE)
+""""hi", "hello robot", "good morning": the first thing many people type (it was refused as "That's
+not something I can do to the motion" with the whole feature list)."""
+_HESITATION = re.compile(r"^\W*(?:h+m+|u+h+m*|u+m+|e+r+m*|a+h+|o+k+a*y*\s+h+m+|well|let\s+me\s+think|"
+                         r"hang\s+on|one\s+(?:sec|second|moment)|just\s+a\s+(?:sec|second|moment))\W*$", re.IGNORECASE)
+""""hmm", "um", "let me think": thinking aloud, not a request (refused as out of scope)."""
+
+
 def stray_answer(text: str, current_label: str | None, example: str = "go a bit lower") -> StrayAnswer | None:
     """The reply to `text` when it is a bare option number or a bare "no" (None otherwise).
     `current_label`: the change in effect ("up 7.0 cm"), None when nothing was changed;
     `example`: a line this task takes, for the hint."""
     from extract_chat.language.answers import NO, answer_word
 
+    if _GREETING.match(text):
+        return StrayAnswer("info", f"Hello. Tell me how the arm's motion should change (e.g. '{example}'); "
+                                   "'what can you do?' lists what I can change.")
+    if _HESITATION.match(text):
+        undo = f", or 'undo' to take back '{current_label}'" if current_label is not None else ""
+        return StrayAnswer("info", f"Take your time. Say how the motion should change (e.g. '{example}'){undo}.")
     word = answer_word(text)
     if word.isdigit():
         return StrayAnswer("info", f"There is no open question for '{word}' to answer. Say how the motion "

@@ -106,6 +106,8 @@ MOTION_WORDS = (
     "around", "avoid", "slightly", "bit", "more", "less", "much", "away", "from",
     # safety8: the room kept from a thing ("more sapce from the applle" asked: no direction word was left)
     "space", "room", "clearance", "margin", "berth",
+    # the words of a follow-up ("mroe", "agian", "undp"): refused as out of scope after a change
+    "again", "undo", "same", "enough",
 )
 """Common words of a correction that are not direction words but are often misspelt."""
 

@@ -13,4 +13,4 @@ for conv in convs:
     print('----')
     for line in conv:
         r = s.handle(line.strip())
-        print(f'  > {line.strip()!r}: [{r.kind}] {r.text[:110]}')
+        print(f'  > {line.strip()!r}: [{r.kind}] {r.text[:int(os.environ.get("W","110"))]}')

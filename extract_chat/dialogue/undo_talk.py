@@ -1,0 +1,76 @@
+"""Undo said in words that name how many changes, or which one: "undo both", "undo the last
+two", "undo the left one".
+
+Why: "can you undo both" after two moves down was refused as out of scope, and "undo the left
+one" after "up 2 cm" then "left 2 cm" asked "did you mean 1) move left, 2) move right, 3) move
+back?", a question about a motion the person wanted gone. The history is a stack (`history`),
+so a named change is undone when it is the last one, and otherwise the reply says how many
+undos reach it; nothing is taken out of the middle of the stack, since the later changes were
+made on top of it."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+_COUNT_WORDS = {"both": 2, "two": 2, "2": 2, "three": 3, "3": 3, "four": 4, "4": 4, "twice": 2}
+_LEAD = r"^(?:(?:ok|okay|so|please|now|then|and|hmm|actually|no|can\s+you|could\s+you|pls)\s+)*"
+_UNDO_VERB = r"(?:undo|revert|take\s+back|scrap|remove|drop)"
+_UNDO_COUNT = re.compile(
+    _LEAD + _UNDO_VERB + r"\s+(?:"
+    r"(?P<both>both)(?:\s+of\s+(?:them|those|these|the\s+changes))?"
+    r"|(?:the\s+)?(?:last|previous)\s+(?P<n1>two|three|four|[234])(?:\s+(?:changes|ones|steps|moves))?"
+    r"|(?:those|these|the)\s+(?P<n2>two|three|four|[234])(?:\s+(?:changes|ones|steps|moves))?"
+    r"|(?P<n3>two|three|four|[234])\s+(?:changes|steps|moves|times)"
+    r"|(?P<twice>twice)"
+    r"|(?:them|those|these)\s+(?P<both2>both)"
+    r")(?:\s+(?:please|pls|thanks))*[\s.!?]*$",
+    re.IGNORECASE,
+)
+_UNDO_NAMED = re.compile(
+    _LEAD + _UNDO_VERB + r"\s+(?:the|that|my)\s+(?P<what>[a-z]+(?:\s+[a-z]+)?)\s+(?:one|change|move|bit|step)"
+    r"(?:\s+(?:please|pls|thanks))*[\s.!?]*$",
+    re.IGNORECASE,
+)
+_NAMED_AS = {"faster": "faster", "quicker": "faster", "speed": "er x", "slower": "slower", "higher": "up",
+             "lower": "down", "up": "up", "down": "down", "left": "left", "right": "right", "forward": "forward",
+             "back": "back", "backward": "back"}
+"""The word of "undo the X one" -> the word it shows as in a step's label ("faster x1.50",
+"up 7.0 cm", "closest approach to the cup's surface ..."); any other word is looked for as it is
+(an object's name)."""
+
+
+@dataclass(frozen=True)
+class UndoRequest:
+    count: int | None = None
+    """How many changes to take back ("undo both": 2), or None for a named one."""
+    named: str | None = None
+    """The word naming the change ("left" of "undo the left one")."""
+
+
+def read_undo(text: str) -> UndoRequest | None:
+    """The undo a line asks for by count or by name, or None (plain "undo" is `followups`')."""
+    line = " ".join(text.lower().replace("\u2019", "'").split()).strip(" ,")
+    line = re.sub(r"[,;]", " ", line)
+    line = " ".join(line.split())
+    hit = _UNDO_COUNT.match(line)
+    if hit is not None:
+        word = next(g for g in (hit.group("both"), hit.group("both2"), hit.group("n1"), hit.group("n2"),
+                                hit.group("n3"), hit.group("twice")) if g)
+        return UndoRequest(count=_COUNT_WORDS[word])
+    hit = _UNDO_NAMED.match(line)
+    if hit is not None and hit.group("what") not in ("last", "previous", "other", "first"):
+        return UndoRequest(named=hit.group("what"))
+    return None
+
+
+def steps_back_to(labels_newest_first: list[str], named: str) -> int | None:
+    """How many undos take back the newest change whose label shows `named` (1 = the last
+    change), or None when no change in effect shows it."""
+    words = named.split()
+    key = _NAMED_AS.get(words[-1], words[-1])
+    pattern = re.compile(rf"\b{re.escape(key)}" if key != "er x" else r"(?:faster|slower) x")
+    for k, label in enumerate(labels_newest_first, start=1):
+        if pattern.search(label.lower()):
+            return k
+    return None
