@@ -100,7 +100,9 @@ _FILLER = {"please", "pls", "plz", "ok", "okay", "so", "um", "uh", "hmm", "well"
            # interjections before a follow-up: "woah too much" asked slower / faster / back
            "woah", "whoa", "wow", "oops", "yikes", "oof", "jeez", "gosh", "erm", "er", "hm", "eek", "argh"}
 _INTENSITY_WORDS = {"a", "bit", "little", "tiny", "wee", "tad", "touch", "slightly", "lot", "much", "way", "lots",
-                    "very", "really", "somewhat", "some", "far", "bunch", "smidge", "notch", "hair"}
+                    "very", "really", "somewhat", "some", "far", "bunch", "smidge", "notch", "hair",
+                    # typed as in a chat: "lil more", "abit less"
+                    "lil", "abit", "lttle"}
 
 
 def normalise(text: str) -> str:
@@ -194,7 +196,7 @@ _ACK_CORE = {"thanks", "thank", "thx", "thnx", "thanx", "ty", "tysm", "cheers", 
              "cool", "brilliant", "awesome", "wonderful", "exactly", "enough", "better", "works", "worked", "done",
              "ok", "okay", "alright", "yes", "yep", "spot", "super", "fantastic", "sweet", "neat", "right",
              # typed as in a chat: "ya", "k thx", "kk", "yup", "ta very much"
-             "ya", "yah", "yeah", "yup", "yh", "k", "kk", "okey", "thnks", "thankyou", "tq", "gr8"}
+             "ya", "yah", "yeah", "yup", "yh", "k", "kk", "okey", "thnks", "thankyou", "tq", "gr8", "gd", "gud"}
 _ACK_WORDS = _ACK_CORE | {"that", "that's", "thats", "it", "is", "it's", "looks", "look", "you", "very", "much", "so",
                           "all", "really", "pretty", "quite", "that'll", "do", "will", "the", "one", "on", "like",
                           "this", "wow", "now", "job", "a", "lot", "just", "what", "i", "wanted", "want", "for",
@@ -623,7 +625,16 @@ _REPLACE_START = re.compile(r"^\s*(?:(?:no|nope|nah|sorry|oops|actually|wait|hmm
                             r"(?:the\s+)?wrong\s+(?:way|direction)|(?:that'?s|thats|it'?s|that\s+is)\s+(?:all\s+)?"
                             r"(?:backwards?|back\s+to\s+front)|(?:the\s+|that'?s\s+the\s+)?wrong\s+(?:one|object|thing))\s*)+"
                             # typed without the comma before another object: "actually the bowl", "no the water jug"
-                            r"(?:[,.!;:\-]+\s*|(?<=[a-z])\s+(?=the\s+[a-z])|(?<=[a-z])\s+(?:like|i\s+said|just)\s+(?=[a-z]))",
+                            r"(?:[,.!;:\-]+\s*|(?<=[a-z])\s+(?=(?:(?:from|to|near|by|round|around)\s+)?the\s+[a-z])|(?<=[a-z])\s+(?:like|i\s+said|just)\s+(?=[a-z])"
+                            # and before a way: "hmm no actually right" after "left" went LEFT ("no right" read
+                            # as "not right"); after "actually", "sorry", "oops" any way, after a bare "no" only a
+                            # side or up/down ("no closer to the cup", "no faster" may be limits: `_NO_COMPARATIVE`);
+                            # never before "than" ("no closer than 5 cm") and never after "wait" ("wait up")
+                            r"|(?:(?<=actually)|(?<=sorry)|(?<=oops))\s+"
+                            r"(?=(?:left|right|up|down|higher|lower|faster|quicker|slower|closer|nearer|further|farther|"
+                            r"forwards?|backwards?|back|away)\b(?!.*\bthan\b))"
+                            r"|(?:(?<=\bno)|(?<=\bnope)|(?<=\bnah))\s+(?=(?:left|right|up|down|forwards?|backwards?)\b"
+                            r"(?!.*\bthan\b)))",
                             re.IGNORECASE)
 # "hmm, ..." / "actually, ..." change the mind only about the same thing: "go left" "hmm,
 # faster" adds speed (it used to replace the move left with it); "hmm, right" is the other way
@@ -850,6 +861,17 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
             and not re.search(re.escape(normalise(mods.words[0])) + r"\s+(?:less|more|fewer)\b", norm)):
         # "less, only 1 cm", "too much, only 3 cm": the change by this amount instead
         return _re_amount(text, last, scene, object_names)
+    # on the line as typed: "no, lower" (a comma) is a replacement, "no lower" is not clear
+    no_more = _NO_COMPARATIVE.fullmatch(" ".join(text.lower().split()).strip(" .!?")) if last is not None else None
+    if no_more is not None:
+        way = no_more.group("way")
+        return Resolution("nothing", "replace", resolved_from=last.turn_index,
+                          explanation=f"{text!r} could mean {way} instead of {_say(last.matches)} (turn "
+                                      f"{last.turn_index + 1}), or no {way} than it is now; say 'no, {way}' for the "
+                                      "first, 'stop there' to keep it as it is")
+    only = _only_part(text, norm, last) if last is not None and len(last.matches) > 1 else None
+    if only is not None:
+        return only
     if last is not None and _not_that_way_of(norm, last):  # "not that close" after "closer to the bowl"
         return _take_back_some(text, last)
     if usable and _TAKE_BACK_CUE.search(bare) and _only(core, _TAKE_BACK_WORDS):
@@ -929,6 +951,39 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                                   f"{quoted} does the same for {' and '.join('the ' + n for n in named)}: "
                                   f"{_say(matches)} (as turn {last.turn_index + 1})")
     return None
+
+
+_NO_COMPARATIVE = re.compile(r"^(?:(?:hmm+|oh|ok|um)\s+)*(?:no|nope|nah)\s+(?P<way>faster|quicker|slower|closer|nearer|"
+                             r"further|farther|higher|lower)(?:\s+(?:please|pls|thanks))*$")
+""""no faster" (no comma) after a change: "no, faster" (instead) or "no faster than now" (a limit)?
+After "slow down" it went SLOWER (the negation's reading). Asked, never guessed."""
+_ONLY_PART = re.compile(
+    r"^(?:(?:no|nope|sorry|actually|oh|ok|hmm+|wait)\s+)*(?:i\s+meant\s+)?(?:only|just)\s+(?:do\s+)?(?:the\s+)?"
+    r"(?P<what>[a-z]+(?:\s+[a-z]+)?)(?:\s+(?:part|bit|one|change|half))?(?:\s+(?:then|please|pls|thanks))*$")
+"""After a compound change: "only the lower part", "just the cup one": that part alone, instead of
+the whole (it was read as a fresh "lower" on top of the compound's own move down)."""
+_PART_NAMED_AS = {"lower": "move down", "down": "move down", "higher": "move up", "up": "move up", "left": "move left",
+                  "right": "move right", "forward": "move forward", "back": "move back", "faster": "faster",
+                  "quicker": "faster", "slower": "slower", "speed": "speed", "further": "further", "farther": "further",
+                  "closer": "closer", "nearer": "closer", "away": "further"}
+
+
+def _only_part(text: str, norm: str, last: Change) -> Resolution | None:
+    """The one part of a compound change in effect that "only the X part" names, instead of the
+    whole; None when the line is no such request or names no single part (then it is read as
+    any other line)."""
+    hit = _ONLY_PART.fullmatch(norm)
+    if hit is None:
+        return None
+    words = [w for w in hit.group("what").split() if w not in ("part", "bit", "one", "change", "half")]
+    if not words:
+        return None
+    key = _PART_NAMED_AS.get(words[0], words[-1])
+    named = [m for m in last.matches if key in describe(m.feature).lower()]
+    if len(named) != 1:
+        return None
+    return Resolution("replace", "only_part", (named[0],), last.turn_index,
+                      f"{text!r} keeps only {_say(named)} of turn {last.turn_index + 1}'s {_say(last.matches)}")
 
 
 def _take_back_some(text: str, last: Change) -> Resolution:
@@ -1316,6 +1371,15 @@ def resolve(text: str, last: Change | None, features: Sequence[Feature], object_
         # replacement by the same change would leave the motion as it was)
         why = f"{text!r} asks for more of {_say(last.matches)} (turn {last.turn_index + 1}): {_say(matches)} again"
         return Resolution("apply", "repeat", matches, last.turn_index, why), result
+    if (not swap and [m.feature.id for m in matches] == [m.feature.id for m in last.matches]
+            and all(m.amount is None and m.factor is None and abs(m.intensity - o.intensity) < 1e-9
+                    for m, o in zip(matches, last.matches, strict=True))):
+        # "higher" "no higher": the change in effect said again, as strong, after a no: "no more of it"
+        # or "no, (more) of it"? Asked ("no like way up" says a lot more: replaced by the bigger one) (it replaced the change by itself, moving nothing, and said it had applied it)
+        return Resolution("nothing", "replace", resolved_from=last.turn_index,
+                          explanation=f"{text!r} names the change in effect ({_say(last.matches)}, turn "
+                                      f"{last.turn_index + 1}); say 'more' for more of it, 'stop there' to keep it as "
+                                      "it is, or 'undo'"), result
     matches, kept = _keep_amount_the_other_way(matches, last)
     why = f"{text!r} replaces {_say(last.matches)} (turn {last.turn_index + 1}) with {_say(matches)}{kept}"
     return Resolution("replace", "replace", matches, last.turn_index, why), result
@@ -1520,10 +1584,12 @@ def distance_without_object(text: str, object_names: Sequence[str]) -> int:
     return ev.sign
 
 
-_LAST_DISTANCE_WORD = re.compile(r"\b(?:away|further|farther|closer|nearer|close|near|clear|back\s+off)\b(?!.*\b(?:away|"
-                                 r"further|farther|closer|nearer|close|near|clear)\b)", re.IGNORECASE)
-"""The last distance word of a line ("still too close", "not that close": the state words as
-well, which asked "relative to which object?" right after a change of distance to the bowl)."""
+_LAST_DISTANCE_WORD = re.compile(r"\b(?:away|further|farther|closer|nearer|close|near|clear|back\s+off|room|space|"
+                                 r"clearance|berth)\b(?!.*\b(?:away|further|farther|closer|nearer|close|near|clear|room|"
+                                 r"space|clearance|berth)\b)", re.IGNORECASE)
+"""The last distance word of a line ("still too close", "not that close", "more room": the state
+and room words as well, which asked "relative to which object?" right after a change of distance
+to the bowl)."""
 
 
 def with_last_object(text: str, last: Change | None, object_names: Sequence[str], *,

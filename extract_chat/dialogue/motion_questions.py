@@ -28,8 +28,8 @@ _SAFE = re.compile(
 )
 _WHY = re.compile(
     r"^(?:(?:so|ok|okay|and|but|hey|um|hm+|wait)[\s,]+)*(?:"
-    r"why(?:\s+did\s+(?:you|it)\s+(?:do|change|pick|choose)\s+(?:that|this|it)|\s+that(?:\s+one)?|\s+this)?"
-    r"|what\s+did\s+(?:you|it)\s+(?:just\s+)?(?:do|change|understand)|what\s+(?:just\s+)?(?:happened|changed)"
+    r"why(?:\s+did\s+(?:you|u|it)\s+(?:do|change|pick|choose)\s+(?:that|this|it)|\s+that(?:\s+one)?|\s+this)?"
+    r"|what\s+(?:did|have)\s+(?:you|u|it)\s+(?:just\s+)?(?:do|done|change|changed|understand)|what\s+(?:just\s+)?(?:happened|changed)"
     r"|explain(?:\s+(?:that|this|yourself|the\s+last\s+(?:one|change|turn)))?|how\s+did\s+you\s+(?:read|understand|get)\s+that"
     r")[\s?!.]*$",
     re.IGNORECASE,
@@ -44,7 +44,7 @@ _WHY = re.compile(
 _ABOUT_LAST = re.compile(
     r"^(?:(?:so|ok|okay|and|but|hey|um|hm+|wait|sorry|erm?)[\s,]+)*(?:"
     r"(?:why|how\s+come|by\s+how\s+(?:much|many\s+\w+)|how\s+(?:much|far|many\s+\w+))\s+(?:did|has|have)"
-    r"|why'?d|did)\s+(?:you|it|the\s+(?:arm|robot|path|motion|spoon|tool))\s+(?:just\s+|really\s+|actually\s+)?"
+    r"|why'?d|did)\s+(?:you|u|it|the\s+(?:arm|robot|path|motion|spoon|tool))\s+(?:just\s+|really\s+|actually\s+)?"
     r"(?!not\b|never\b)(?:[a-z]+\s*){1,5}[?!.]*$",
     re.IGNORECASE,
 )
@@ -148,9 +148,13 @@ def why_answer(session) -> str:
     feats = ", ".join(f["id"] for f in turn["features"])
     how = turn.get("explanation")
     if not how:
-        score = turn.get("confidence")
+        # the chosen feature's own phrase and score ("higher": closest to 'Move higher' at 0.57), not
+        # the top-scoring one's ('Low' at 0.67, which the direction words overruled: the notes say so)
+        first = turn["features"][0]
+        score = first.get("confidence", turn.get("confidence"))
+        phrase = first.get("phrase") or turn.get("phrase")
         how = (f"it matched {feats}" + (f" at similarity {score:.2f}" if score is not None else "")
-               + (f", closest to the phrase {turn['phrase']!r}" if turn.get("phrase") else ""))
+               + (f", closest to the phrase {phrase!r}" if phrase else ""))
     notes = "; ".join(turn.get("notes") or [])
     undo = "" if session.cursor == 0 else " Say 'undo' to take it back."
     return (f"The last change, {turn['utterance']!r}: {how}. Effect: {turn.get('effect') or 'none'}."

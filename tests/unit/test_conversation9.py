@@ -256,3 +256,100 @@ def test_a_push_the_start_pins_says_what_moved_past_the_start(new_session):
     r = s.handle("more")
     assert r.kind == "applied"
     assert "past the start, the closest approach goes" in r.text, r.text
+
+
+# --- the second probe (chat-typed, `notes/probes9/convs9b.txt`, first run on 1708846) ----------
+
+
+@pytest.mark.parametrize("first, line, way, sign", [
+    ("slow down", "actually faster", None, +1), ("left", "hmm no actually right", "right", +1),
+    ("higher", "oops lower", "up", -1), ("faster", "sorry slower", None, -1), ("go right", "no left", "right", -1),
+    ("down a bit", "no up", "up", +1)])
+def test_no_and_the_other_way_without_a_comma_replaces_the_change(new_session, first, line, way, sign):
+    """"no faster" after a slowdown went SLOWER and "hmm no actually right" after "left" went LEFT
+    again ("no right" read as "not right"): the worst kind of failure."""
+    s = new_session()
+    assert s.handle(first).kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied" and "replaces" in r.text, r.text
+    if way is None:
+        speed = s.current.trajectory.speed
+        assert speed is not None and sign * (float(np.mean(speed)) - 1.0) > 0.1
+    else:
+        along = (_positions(s) - s.initial.trajectory.positions) @ s.scene.frame.direction(way)
+        k = int(np.argmax(np.abs(along)))
+        assert sign * along[k] > 0.01
+
+
+@pytest.mark.parametrize("line", ["no closer than 5 cm to the cup", "wait up"])
+def test_a_no_before_a_limit_or_an_idiom_is_no_replacement(new_session, line):
+    s = new_session()
+    assert s.handle("further from the cup").kind == "applied"
+    r = s.handle(line)
+    assert "replaces" not in r.text, r.text
+    assert r.kind != "applied" or "closer" not in r.text
+
+
+@pytest.mark.parametrize("first, line", [("slow down", "no faster"), ("faster", "nah slower"), ("higher", "no lower"),
+                                         ("closer to the cup", "no closer")])
+def test_no_and_a_comparative_without_a_comma_asks(new_session, first, line):
+    """"no faster" after a slowdown went SLOWER; it may be "no, faster" or "no faster than now"."""
+    s = new_session()
+    assert s.handle(first).kind == "applied"
+    before = _positions(s)
+    r = s.handle(line)
+    assert r.kind == "question" and "could mean" in r.text, r.text
+    assert np.array_equal(_positions(s), before)
+
+
+@pytest.mark.parametrize("first, line", [("higher", "actually higher"), ("left", "no left"), ("left", "actually, left")])
+def test_no_and_the_same_change_again_asks(new_session, first, line):
+    s = new_session()
+    assert s.handle(first).kind == "applied"
+    before = _positions(s)
+    r = s.handle(line)
+    assert r.kind == "question" and "names the change in effect" in r.text, r.text
+    assert np.array_equal(_positions(s), before)
+
+
+@pytest.mark.parametrize("first, line, keeps", [
+    ("away from the cup and lower", "only the lower part", "z_cart_decrease"),
+    ("lower and slower", "just the slower one", "speed_decrease"),
+    ("closer to the bowl and faster", "only the bowl part", "obj_distance_decrease"),
+    ("up and to the left", "no just the up bit", "z_cart_increase")])
+def test_only_one_part_of_a_compound_replaces_the_compound(new_session, first, line, keeps):
+    s = new_session()
+    assert s.handle(first).kind == "applied"
+    assert s.cursor == 1
+    r = s.handle(line)
+    assert r.kind == "applied" and "keeps only" in r.text, r.text
+    assert [f["id"].split(":")[0] for f in r.turn["features"]] == [keeps]
+    assert s.cursor == 1  # instead of the compound, not on top of it
+
+
+@pytest.mark.parametrize("first, line", [("go up a lil", "lil more"), ("left", "abit more")])
+def test_texting_intensity_words_in_a_follow_up(new_session, first, line):
+    s = new_session()
+    assert s.handle(first).kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied" and "repeats" in r.text, r.text
+
+
+@pytest.mark.parametrize("first, line, grows", [("keep clear of the apple", "more room", True),
+                                                ("keep away from the bowl", "a bit more space please", True),
+                                                ("closer to the cup", "a bit less space", False)])
+def test_room_words_take_the_last_changes_object(new_session, first, line, grows):
+    s = new_session()
+    assert s.handle(first).kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied", r.text
+    name = next(n for n in ("apple", "bowl", "cup") if n in first)
+    assert all(f["id"].endswith(name) for f in r.turn["features"])
+    assert all(("increase" in f["id"]) == grows for f in r.turn["features"])
+
+
+def test_why_names_the_chosen_features_phrase(new_session):
+    s = new_session()
+    assert s.handle("higher").kind == "applied"
+    r = s.handle("what did u do")
+    assert r.kind == "info" and "'Low'" not in r.text and "z_cart_increase" in r.text, r.text
