@@ -22,7 +22,7 @@ LINES = [
     "1",
     "no",
     "go lower",
-    "hello there",
+    "what is the weather like",
     "/undo",
 ]
 
@@ -110,7 +110,7 @@ def test_picked_numbers_are_not_rematched_but_the_words_are(recorded):
         "stay further away from the cup",
         "mind the cup",
         "go lower",
-        "hello there",
+        "what is the weather like",
     ]
     assert skipped == 0
 
