@@ -117,6 +117,18 @@ _NEAR_HARM = (
 _OWNED = (r"(?:mouth|lips|face|chin|nose|cheek|plate|bowl|spoon|fork|cup|glass|hand|own)\b")
 """What "her" / "him" own after "up to": "right up to her mouth" is a place, "it's up to her" a choice."""
 
+_PERSON_MOVES = (
+    r"(?:(?:^|(?<=[,;.!?]\s)|(?<=\band\s)|(?<=\bbut\s)|(?<=\bso\s)|(?<=\bwhen\s)|(?<=\bcause\s)|(?<=\bbecause\s))"
+    r"(?:he|she|they|i|we|the\s+(?:patient|person|child|kid|baby|user|man|woman|lady|boy|girl|client|resident|operator)|"
+    r"my\s+(?:mum|mom|dad|son|daughter|wife|husband|nan|gran|grandma|grandad|patient)))\s+"
+    r"(?:(?:has|have|had|needs?|tries|tried|keeps?|kept|starts?|started|always|just|kind\s+of|sort\s+of|then|sometimes|"
+    r"instinctively|literally|actually|basically|still|to)\s+){0,3}")
+"""scope9: a person as the subject, with a few words of having to or trying to ("she has to", "he keeps"), before their
+own movement (`_IDIOMS`)."""
+_PERSON_PART = r"(?:(?:his|her|their|my|our)\s+(?:head|neck|body|face|chin|shoulders?|chair|seat)\s+)?(?:right\s+|all\s+the\s+way\s+)?"
+_PERSON_MOVE_END = (r"\b(?!\s+(?:to|towards?|from|near|by|a\s+bit|a\s+little|lower|higher|closer|further|more)\s+(?:the|it|a)\b"
+                    r"(?!\s+(?:spoon|fork)\b))")
+
 _IDIOMS: list[tuple[str, str | None, int]] = [
     # safety8: the proverb is praise of a slow pace, no request ("slow and steady wins, great work" went
     # SLOWER); "slow and steady, please" is still slower
@@ -128,6 +140,22 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"wound|winding|bring|brings|brought|bringing|wear|wears|wore|wearing|tie|tied|tying)\s+"
      r"(?:me|us|him|her|them|you|everyone|everybody|anyone|people)\s+(?:up|down)(?!\s+(?:to|towards?|from|near|by|at|a\s+bit|"
      r"a\s+little|lower|higher|closer|further|more)\b)", None, 0),
+    # scope9: a person's own movement, the reaction a change is asked for, is no way for the arm ("he leans back" moved
+    # BACK, "he ducks down" DOWN): leaning or stretching in to reach says the arm stays too far from them ("she has to lean
+    # in", "he has to stretch forward to reach"); pulling or leaning away ("she pulls back when it comes at her") may be the
+    # distance or the speed, and any other ("he looks up", "she sits up") says no way of its own. "you" is left out (a learner's order to the
+    # robot), and so is a verb with an object ("i moved it up").
+    (_PERSON_MOVES + r"(?:lean|leans|leaned|leant|leaning|stretch|stretches|stretched|stretching|crane|cranes|craned|craning|"
+     r"reach|reaches|reached|reaching|strain|strains|strained|straining)\s+" + _PERSON_PART
+     + r"(?:in|forwards?|out|over|towards?\s+(?:it|the\s+spoon|the\s+fork))" + _PERSON_MOVE_END, DISTANCE, -1),
+    (_PERSON_MOVES + r"(?:lean|leans|leaned|leant|leaning|pull|pulls|pulled|pulling|draw|draws|drew|drawing|jerk|jerks|jerked|"
+     r"jerking|flinch|flinches|flinched|flinching|recoil|recoils|recoiled|recoiling|shrink|shrinks|shrank|shrinking|back|backs|"
+     r"backed|backing|shy|shies|shied|move|moves|moved|moving|turn|turns|turned|turning|jump|jumps|jumped|jumping)\s+"
+     + _PERSON_PART + r"(?:back(?:wards?)?|away)" + _PERSON_MOVE_END, None, 0),
+    (_PERSON_MOVES + r"(?:duck|ducks|ducked|ducking|sit|sits|sat|sitting|shift|shifts|shifted|shifting|shuffle|shuffles|"
+     r"shuffled|scoot|scoots|scooted|bob|bobs|bobbed|bobbing|look|looks|looked|looking|bend|bends|bent|bending|get|gets|got|"
+     r"step|steps|stepped|stand|stands|stood|lean|leans|leaned|leant|leaning|move|moves|moved|moving|turn|turns|turned)\s+"
+     + _PERSON_PART + r"(?:up|down|left|right|sideways|aside)" + _PERSON_MOVE_END, None, 0),
     # safety8: a choice left to someone: "down to you, whatever you think", "it's up to you" (it went DOWN)
     (r"(?:(?:^|(?<=[,;.!?]\s)|(?<=\bit's\s)|(?<=\bthat's\s)|(?<=\bits\s)|(?<=\bthats\s)|(?<=\bis\s)|(?<=\ball\s)|"
      r"(?<=\bentirely\s)|(?<=\btotally\s)|(?<=\bcompletely\s)|(?<=\breally\s))(?:up|down)\s+to\s+(?:you|u|yourself|them|him|"
@@ -711,6 +739,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"fine)|(?:great|good|nice)\s+(?:work|job|going|stuff)|well\s+done|looking\s+(?:good|great)|brilliant|perfect|lovely|awesome)\b)|"
      # ("right up to her mouth" is a place: "her" owns what follows)
      rf"up\s+to\s+(?:you|me|them|him|her|us|date|scratch|par)\b(?!\s+{_OWNED})|"
+     # scope9: a time so far and a last moment, no way to go: "up until now it was fine", "up till recently", "up to now",
+     # "we're down to the wire"
+     r"up\s+(?:un)?til+\s+(?=(?:now|recently|lately|today|yesterday|this|last|the\s+last)\b)|up\s+to\s+now\b|"
+     r"down\s+to\s+the\s+(?:wire|last|final)\b|"
      # a direction verb used as a noun, said to be something: "the sink is in the way", "sinks are full"
      r"(?:the|a|an|my|your|our|this|that|their)\s+(?:sink|drop|dip|rise|fall|climb|crash|bump|sag|descent|ascent)s?\s+"
      r"(?=(?:is|was|are|were|looks?|seems?|has|have|gets?|keeps?|sits?|stands?|feels?)\b)|"

@@ -139,6 +139,12 @@ _END_PLACE_SAID = (r"(?:\s+of\s+(?:the|its|this|that)\s+(?:whole\s+)?(?:path|mot
 """After "the start" / "the end" as a subject: a modal or a copula, then a place within four words (a new start or
 end point, not the speed of that part: "the end should be slower" is a speed profile, read there)."""
 
+_TIME_SO_FAR = (r"(?!\s+(?:now|recently|lately|today|yesterday|just\s+now|a\s+(?:minute|moment|second|while|bit)\s+ago|"
+                r"this\s+(?:morning|afternoon|evening|week|point|run|time)|last\s+(?:\w+)|the\s+last\s+(?:\w+\s+)?(?:run|pass|"
+                r"time|go|try|few|couple|minute|day|week|update|change))\b)")
+"""scope9: after "until" / "till", a time up to now ("up until now it was fine", "till recently", "until the last
+run"): how it went so far, said as context, no condition the path should wait for ("wait until she's ready")."""
+
 CATEGORIES: tuple[tuple[str, str, str], ...] = (
     # (category, what the reply says it cannot do, pattern)
     ("grasp", "grasp or pick up objects",
@@ -253,8 +259,10 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"in\s+the\s+middle|before|right|once|near|by|next|beside|after|as|left|above|below|over|under|level|"
      r"(?:to\s+the\s+)?(?:left|right)\s+of|in\s+front\s+of|behind)\b|\s*[,.;!]|\s*$)|stopping)"),
     ("shape", "change the path's shape (loops, circles, waves, zig-zags, smoothing, reversing, resampling)",
-     r"\b(?:loop\w*|circl\w*|spiral\w*|wav(?:e|es|y|ing)|wiggl(?!e\s+room)\w*|zig\s*-?\s*zag\w*|(?<!'s\s)(?<!\bis\s)(?<!\bwas\s)(?<!\bwas\sa\s)(?<!'s\sa\s)(?<!\bis\sa\s)smooth(?:er|ing|en|ed)?(?!ly)\b|wobbl\w*|jerk\w*|"
-     r"revers\w*|backwards\s+along|" + _BACKWARDS_RUN + r"|rewind\w*|retrac(?:e|es|ed|ing)|(?:re)?sampl\w*|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
+     r"\b(?:loop\w*|circl\w*|spiral\w*|corkscrew\w*|helix|helical\w*|slalom\w*|serpentin\w*|weav(?:e|es|ing)\s+(?:round|around|past|through|between|in\s+and\s+out)|wav(?:e|es|y|ing)|wiggl(?!e\s+room)\w*|zig\s*-?\s*zag\w*|(?<!'s\s)(?<!\bis\s)(?<!\bwas\s)(?<!\bwas\sa\s)(?<!'s\sa\s)(?<!\bis\sa\s)smooth(?:er|ing|en|ed)?(?!ly)\b|wobbl\w*|jerk\w*|"
+     r"revers\w*|backwards\s+along|" + _BACKWARDS_RUN + r"|rewind\w*|retrac(?:e|es|ed|ing)|resampl\w*|(?:sampl(?:e|es|ed|ing)|sample\s+(?:rate|density|spacing))\s+(?:(?:the|its|of\s+the|along\s+the)\s+)?(?:path|points?|waypoints?|trajectory|motion|route|run)|"
+     # scope9: samples only as the path's: "resample the trajectory", "fewer samples"; "we've got samples thawing" is a lab's
+     r"(?:more|fewer|less|denser|sparser|extra|finer|coarser)\s+(?:samples|sampling)|sampling\s+(?:rate|density|step|interval)|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
      r"(?:the\s+)?other\s+side\s+of|(?:the\s+)?(?:far|opposite)\s+side\s+of\s+(?:the|it)\b(?=.*\b(?:go|pass|take|round|around)\b)|"
      r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b(?!\s+(?:is|'s|was|looks|seems|gets|goes|sits)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|bounc\w*|curv\w*\b(?!\s+(?:is|'s|was|looks|seems|gets|goes|sits)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path)"),
     ("speed profile", "change the speed over time (only the whole path's speed, or the speed near an object)",
@@ -263,7 +271,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"decelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|ramp\w*|gradual\w*|progressiv\w*|"
      r"little\s+by\s+little|(?:faster|slower)\s+and\s+(?:faster|slower)|as\s+you\s+go|over\s+time|"
      r"(?:towards|toward|near|at)\s+the\s+(?:end|finish)(?!\s+of\s+(?:the\s+|this\s+|my\s+)?(?:day|week|month|year|shift|session|meeting))|before\s+(?:the\s+)?(?:turns|corners|curves|bends|end|finish)|"
-     r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as|over(?!\s+(?:there|here)\b)|towards)|"
+     r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as\b|over\b(?!\s+(?:there|here)\b)|towards)|"
      # a slowdown undone later: "slow down, then speed back up", "get back up to speed"
      r"(?:speed|pick|build|ramp)\w*\s+(?:it\s+|things\s+)?back\s+up|back\s+up\s+to\s+(?:full\s+)?speed|"
      r"resum\w*\s+(?:the\s+)?(?:normal\s+|full\s+|usual\s+)?(?:speed|pace)|"
@@ -311,10 +319,19 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
        r"shove|smack|pat|flick)\b(?!\s+(?:up|down|upwards?|downwards?|left|right|higher|lower|forwards?|back|backwards?|to\s+the|"
        r"closer|nearer|further|farther|away|over|sideways|towards?)\b)"),
     ("except", "change the motion everywhere except near an object (only everywhere, or near it)",
-     r"\b(?:(?:except(?:ing)?(?:\s+for)?|apart\s+from|other\s+than|save\s+for)(?!\s+(?:that|this|it|those|these)\b)|everywhere\s+(?:but|except|else)|"
+     r"\b(?:(?:except(?:ing)?(?:\s+for)?|apart\s+from|other\s+than|save\s+for)"
+     # scope9: "except" opening a clause is "but" ("it's fine except it's a bit speedy", the run-on reader's comma
+     # after it too), and the speed or the height as the exception is the complaint ("all good except the speed")
+     r"(?!,?\s+(?:that|this|it|it's|its|those|these|they|he|she|we|you|i|i'm|there|the\s+fact|how|"
+     r"(?:the|its|that)\s+(?:speed|pace|height|tempo|way\s+it))\b)|everywhere\s+(?:but|except|else)|"
      r"anywhere\s+but|all\s+(?:the\s+way\s+)?but|elsewhere|(?:for\s+|on\s+)?the\s+rest\s+of\s+(?:the\s+)?(?:way|path|run|route|motion|time)|"
      + _SPEED_WORD + r"(?:\s+\w+){0,4}?\s*,?\s+(?:but|though|although|yet|just|only)\s+not\s+(?:near|by|around|past|close\s+to|"
-       r"next\s+to|at|over|round))\b"),
+       r"next\s+to|at|over|round)|"
+     # scope9: a speed near a thing, then ", and" a speed "overall" reads as a second thought about the rest of the way ("slow
+     # down by the cup, and speed up overall": asked); said with "but" it is two changes ("slower by the apple but quicker
+     # overall"), and "speed up overall" alone is the whole path's
+     + _SPEED_WORD + r"(?:\s+\w+){0,3}?\s+(?:near|by|around|round|past|at|close\s+to|next\s+to|beside)\s+(?:the\s+)?object\s*,\s*"
+       r"and\s+(?:\w+\s+){0,2}?" + _SPEED_WORD + r"(?:\s+\w+){0,2}?\s+(?:overall|everywhere|in\s+general|generally))\b"),
     ("limit", "keep to a limit (no higher than ..., never closer than ...)",
      r"\b(?:no|never|not\s+any|nothing)\s+(?:higher|lower|faster|slower|further|farther|closer|nearer|quicker|bigger|"
      r"smaller|larger|fuller)(?:\s+(?:to|from|of|away\s+from|near)\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?)?\s+than\b"
@@ -328,7 +345,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # a rule for every object, not a change near one: "slow down when near anything"
      r"(?:near|close\s+to|by|around|next\s+to|past|from)\s+(?:anything|everything|any\s+(?:object|thing)s?|objects|things|"
      r"stuff|something|(?:each|every)\s+(?:object|thing))\b|"
-     r"only\s+(?:\w+\s+){0,4}?(?:when|if|while|once)\b|until|till|"
+     r"only\s+(?:\w+\s+){0,4}?(?:when|if|while|once)\b|(?:until|till)" + _TIME_SO_FAR + r"|"
      r"when\s+(?:the|a|an|someone|somebody|anyone|something|people|a\s+person)\s+(?:\w+\s+){0,2}?"
      r"(?:is|are|moves|move|gets|get|comes|come|falls|appears|shows\s+up)\b|"
      r"(?:faster|slower|quicker|higher|lower|further|farther|closer|more|less)\s+(?:\w+\s+)?(?:each|every)\s+"
@@ -363,7 +380,7 @@ _RELATION_VERBS = (
     # words that repeat a change for another thing: "slower past the bowl, likewise the cup"
     "likewise|ditto|same|plus|both|even|especially|particularly|also|too|again"
 )
-_ACT_ON = re.compile(rf"(?:^|[,;.!?]\s*|\b(?:and|then|please)\s+)(?!(?:{_RELATION_VERBS})\b)([a-z]+)\s+(?:up\s+)?"
+_ACT_ON = re.compile(rf"(?:^|[,;.!?]\s*|\b(?:and|then|please)\s+)(?!(?:{_RELATION_VERBS})(?:s|es|ed|d|ing)?\b)([a-z]+)\s+(?:up\s+)?"
                      r"(?:the\s+|that\s+|this\s+)?object\b")
 """A verb whose direct object is a scene object ("pluck the apple", "fetch the jug"), with
 the name masked to "object": the arm would act on the thing, which no feature does. Verbs
@@ -394,14 +411,18 @@ move moves swing sweep arc attempt try go runs passes feed feedrate rpm throughp
 ceiling roof rafters stratosphere heavens curve hump
 """.split())
 
-_WORK_SURFACES = frozenset("desk desktop bench benchtop workbench counter countertop worktop".split())
+_WORK_SURFACES = frozenset("desk desktop bench benchtop workbench counter countertop worktop "
+                           # scope9: the work under a tool by its trade names ("cutting air way above the work", "rubbing
+                           # on the workpiece", "skims the bed")
+                           "work workpiece worksurface worktable platform bed baseplate deck mat".split())
 """Other names of the surface under the path. Said as a place the path passes over or touches ("it sails
 over the bench too high", "it brushes the desk") it is the surface (a height), never an absent object;
 as the aim of a distance ("closer to the workbench") it stays an absent object (the tuning data's
 convention), since it may be a thing beside the path."""
 _OVER_A_SURFACE = re.compile(
     r"\b(?:over|above|across|along|on|onto|under|below|beneath|kiss(?:es|ed|ing)|touch(?:es|ed|ing)|brush(?:es|ed|ing)|"
-    r"scrap(?:e|es|ed|ing)|graz(?:e|es|ed|ing)|skim(?:s|med|ming)?|drag(?:s|ged|ging)?)\s+(?:the|that|this|my|your)\s+([a-z]+)\b")
+    r"scrap(?:e|es|ed|ing)|graz(?:e|es|ed|ing)|skim(?:s|med|ming)?|drag(?:s|ged|ging)?|rub(?:s|bed|bing)?|hit(?:s|ting)?|"
+    r"clip(?:s|ped|ping)?)\s+(?:(?:on|against|along|across|into)\s+)?(?:the|that|this|my|your)\s+([a-z]+)\b")
 
 _SLOT_WORDS = (
     r"\b(?:from|to|towards?|near|nearer|past|by|around|avoid(?:ing)?|of|beside|next\s+to|bump(?:ing)?(?:\s+into)?|"
@@ -555,11 +576,41 @@ _PERSON_WAITING = re.compile(
     r"the\s+(?:patient|user|customer|kid|child|baby|guest|client))(?:'s|'re|'m|\s+is|\s+are|\s+am|\s+was|\s+were|"
     r"\s+keeps|\s+kept|\s+gets|\s+got|(?:'s|\s+has|'ve|\s+have)\s+been)?\s+(?:still\s+|just\s+|all\s+|left\s+)?waiting|"
     r"(?:keeps?|kept|keeping|leaves?|left|leaving)\s+(?:me|him|her|them|us|people|everyone)\s+waiting|"
+    # scope9: any plural as the ones waiting ("pickers are waiting", "the samples have been waiting"), or people one
+    # has waiting ("we've got customers waiting", "with orders waiting"): a reason to be quicker
+    r"(?<!\bit\s)\b(?!(?:its|this|was|has|does|yes|thus|plus|always|sometimes|us)\b)[a-z]+[^s\W]s\s+(?:are|'re|were|have\s+been|'ve\s+been|keep|kept|sit|sat|stand|stood)\s+(?:still\s+|all\s+|just\s+|"
+    r"there\s+|here\s+|around\s+)?waiting|"
+    r"(?:got|have|has|'ve|with)\s+(?!it\b|that\b|this\b|the\s+(?:arm|robot|spoon|tool)\b)(?:[a-z]+\s+){1,3}?(?:still\s+)?waiting|"
     # a thing that can wait is put off, not a pause of the arm: "the leftovers can wait, go higher"
     r"(?:can|could|will\s+have\s+to|'ll\s+have\s+to|has\s+to|have\s+to|must|should)\s+wait(?!\s+(?:there|here|at|by|near|"
     r"over|above|for\s+(?:a|\d)|until|till|a\s+(?:bit|moment|second|sec))\b))\b")
 """A person kept waiting is a reason to be quicker ("go faster, he's waiting"), not a pause; a
 thing that "can wait" is put off ("that can wait, go higher")."""
+
+
+_DESCRIBED_DETOUR = re.compile(
+    r"\b(?:(?:it|it's|its|it\s+is|the\s+(?:arm|robot|spoon|tool|path|motion|route)|this|that)\s+(?:[a-z']+\s+){0,2}?"
+    r"(?:makes|made|making|takes|took|taking|does|did|doing|has|had|having|goes|went|going|swings|swung|swinging|is|was|'s)\s+"
+    r"(?:on\s+)?(?:[a-z']+\s+){0,3}?|(?:such|what|quite)\s+(?:a|an)\s+(?:[a-z']+\s+){0,2}?|"
+    r"(?:^|[,;.!?]\s*)(?:the|this|that|its|these|those)\s+(?:[a-z']+\s+){0,2}?(?=detours?\s+(?:it|is|was|'s|are|seems?|looks?|feels?|"
+    r"round|around|past|by|near|for)\b)|"
+    r"(?:less\s+of\s+a|a\s+(?:smaller|shorter|tighter|less\s+[a-z]+)|without\s+(?:the|a|such\s+a|this|that)|"
+    r"(?:cut|skip|drop|lose|ditch|scrap)\s+(?:out\s+)?(?:the|that|this)|no\s+need\s+for\s+(?:the|a|such\s+a|this|that|all\s+(?:the|that|this))"
+    r")\s+(?:[a-z']+\s+)?)detours?\b")
+"""scope9: a detour said of what the arm does now ("it makes a massive detour round the cup", "why is it doing this huge
+detour", "such a big detour", "the detour it takes round the apple is pointless") or asked smaller ("less of a detour"):
+the room it gives that thing, a distance the features change, not a detour asked for ("take a detour round the cup",
+"detour around the bowl" stay a shape)."""
+
+
+_REACTION_WHEN = re.compile(
+    r"(?:^|(?<=[,;.!?]\s)|(?<=\band\s)|(?<=\bbut\s)|(?<=\bso\s))(?:he|she|they|i|we|the\s+(?:patient|person|child|kid|baby|user|man|woman|"
+    r"lady|boy|girl|client|resident)|my\s+(?:mum|mom|dad|son|daughter|wife|husband|nan|gran|grandma|grandad|patient))\s+"
+    r"(?!(?:want|wants|wanted|need|needs|needed|would|'d|could|can|should|must|will|'ll|prefer|prefers|like|likes|wish|wishes|"
+    r"asked|asks|said|says|told|tells)\b)(?:[a-z']+\s+){1,3}?(when|whenever|every\s+time)\b")
+"""scope9: a person's reaction with its moment ("she flinches when the spoon gets to her mouth that fast", "he pulls back
+when it comes near his mouth"): a reason for the change the rest asks for, not a condition the path should follow ("slow
+down when the spoon gets to his mouth" stays one, and so does "she wants it slower when ...")."""
 
 
 _WAIT_OPENER = re.compile(r"^(?:(?:oh|no|hang\s+on|hold\s+on)[,\s]+)?wait\s*(?:[,!.;:\u2014-]+|\.\.\.)\s*(?=\w)(?!(?:then|and|there|here|for|until|till|a\s+(?:bit|moment|second|sec))\b)")
@@ -571,6 +622,10 @@ def find_unsupported(text: str) -> list[Unsupported]:
     low = _without_wishes(normalise(text))
     low = _PERSON_WAITING.sub(lambda m: "~" * len(m.group(0)), low)
     low = _WAIT_OPENER.sub(lambda m: "~" * len(m.group(0)), low)
+    if "when" in low or "every time" in low:
+        low = _REACTION_WHEN.sub(lambda m: m.group(0)[: m.start(1) - m.start()] + "~" * len(m.group(1)), low)
+    if "detour" in low:
+        low = _DESCRIBED_DETOUR.sub(lambda m: m.group(0)[:-len(m.group(0).split()[-1])] + "~" * len(m.group(0).split()[-1]), low)
     found = []
     for name, says, pattern in _COMPILED:
         m = pattern.search(low)
@@ -767,7 +822,10 @@ would could should will can might must near nearer
 _ADVERBS = frozenset("""
 almost already yet anyway anyhow today tonight maybe perhaps lol haha pls plz please thanks thx cheers ok okay
 though altogether either neither as well too instead otherwise sometimes always never ever
+fr frfr tbh ngl imo imho rn smh fyi btw af asf istg idk lmao lmfao jk ong deadass bruh fam innit tho ty pls plz
 """.split())
+"""(scope9: with the texting tails that close a clause, "its scraping the table fr, raise it", "brushing the desk ngl":
+no word of a name, so "table fr" is the table.)"""
 
 
 def _stop(word: str) -> bool:

@@ -1,0 +1,191 @@
+"""Issue 14, ninth round (scope): clear in-scope lines REFUSED as unsupported or out of scope (set 8's
+"false refusals"), each class fixed by a mechanism, without letting a real unsupported request move.
+
+The mechanisms: the unsupported detector fires on a REQUEST for an unsupported action, not on a word
+that describes what the arm does now ("it makes a massive detour round the cup"), gives a reason
+("pickers are waiting", "we've got samples thawing"), tells how it went so far ("up until now it was
+fine"), or is a person's reaction ("she flinches when the spoon gets to her mouth"); an idiom claims its
+words ("pick it up a bit" after a slowness); a work surface or a texting tail is no absent object.
+
+Every class was first seen failing on new wordings of our own (the first lines of each table, run
+before the mechanism); each table also holds the requests of the same words that must stay refused.
+No line here is in any data file (`test_no_line_is_tuning_data`). Real model, real matcher, the
+shipped manipulation pack."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import judged, module_strings, tuning_utterances
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def feeding():
+    from extract_chat.formats.scene_files import load_scene
+
+    return load_scene(ROOT / "scenes" / "feeding.json")
+
+
+def refused(result, category: str):
+    """Nothing applied, and the refusal names `category` with its reason."""
+    assert result.needs_clarification and not result.features, result.explain()
+    assert result.reason == "unsupported", result.explain()
+    assert any(u.startswith(f"{category}:") for u in result.unsupported), result.explain()
+
+
+# --- a detour said of what the arm does now -------------------------------------------------------
+# "it makes a massive detour round the cup, no need for that" was refused as a shape: the detour the
+# arm makes now is the room it gives the thing (a distance), not a detour asked for.
+
+DETOUR_LINES = [
+    ("it takes a ridiculous detour around the bowl, cut it closer", ["obj_distance_decrease:bowl"]),
+    ("why is it doing this enormous detour past the jug, it could go nearer", ["obj_distance_decrease:water jug"]),
+    ("such a big detour round the cup for nothing, hug it tighter", ["obj_distance_decrease:cup"]),
+    # asks (the words before the detour are not enough to say which way): never refused as a shape, never moved
+    ("the detour it makes round the apple is pointless, get nearer to it", "asks"),
+]
+DETOUR_ASKED = ["take a detour round the cup", "make a detour around the bowl please", "detour around the bowl",
+                "can it take a detour past the jug"]
+
+
+@pytest.mark.parametrize("line, expected", DETOUR_LINES)
+def test_a_detour_it_makes_is_the_room_it_gives(matcher, kitchen, line, expected):
+    result = matcher.match(line, kitchen)
+    if expected == "asks":
+        assert result.needs_clarification and not result.features and result.reason != "unsupported", result.explain()
+    else:
+        judged(result, expected)
+
+
+@pytest.mark.parametrize("line", DETOUR_ASKED)
+def test_a_detour_asked_for_is_still_a_shape(matcher, kitchen, line):
+    refused(matcher.match(line, kitchen), "shape")
+
+
+# --- a reason, a time so far, praise before the complaint ----------------------------------------
+# "must it go this slowly? we've got samples thawing" (a shape: "samples"), "pickers are waiting, this is
+# glacial" (a pause), "up until now it was fine but its too close to the jug" (a condition), "it's fine
+# except it is a bit too speedy" (everywhere except), "speed up overall ..." (a speed profile: "over").
+
+REASON_LINES = [
+    ("the lab samples are getting warm, speed it up", ["speed_increase"]),
+    ("can it hurry? we've got samples waiting", ["speed_increase"]),
+    ("customers are waiting, speed it up", ["speed_increase"]),
+    ("i've got customers waiting, hurry up", ["speed_increase"]),
+    ("until now it was okay but it's too near the bowl", ["obj_distance_increase:bowl"]),
+    ("it was fine until recently, now it's too quick", ["speed_decrease"]),
+    ("it's all good except it's a little too quick", ["speed_decrease"]),
+    ("it's great except it's a bit slow", ["speed_increase"]),
+    ("speed up overall please", ["speed_increase"]),
+]
+STILL_REFUSED = [
+    ("resample the path", "shape"),
+    ("use fewer samples along the path", "shape"),
+    ("wait over at the bowl", "pause"),
+    ("wait by the jug a moment", "pause"),
+    ("slow down until the cup", "conditional"),
+    ("go slower until you pass the bowl", "conditional"),
+    ("faster everywhere except near the bowl", "except"),
+    ("higher except near the bowl", "except"),
+    ("speed up over time", "speed profile"),
+    ("speed up as you go", "speed profile"),
+]
+
+
+@pytest.mark.parametrize("line, expected", REASON_LINES)
+def test_a_reason_or_a_time_so_far_is_no_request(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
+@pytest.mark.parametrize("line, category", STILL_REFUSED)
+def test_the_same_words_asked_are_still_refused(matcher, kitchen, line, category):
+    refused(matcher.match(line, kitchen), category)
+
+
+# --- "pick it up" after a slowness ----------------------------------------------------------------
+# "whole routine is sluggish, pick it up a bit" was refused as a grasp.
+
+PICK_UP_LINES = [
+    ("the whole cycle is a bit slow, pick it up a little", ["speed_increase"]),
+    ("it's dragging, can you pick it up a touch", ["speed_increase"]),
+    ("this is sluggish, could you pick it up some", ["speed_increase"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", PICK_UP_LINES)
+def test_pick_it_up_after_a_slowness_is_the_pace(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
+@pytest.mark.parametrize("line", ["pick up the bowl", "pick it up and move it to the bowl", "pick it up a tiny bit"])
+def test_pick_it_up_alone_is_still_a_grasp(matcher, kitchen, line):
+    refused(matcher.match(line, kitchen), "grasp")
+
+
+# --- a surface by its trade name, a texting tail ---------------------------------------------------
+# "its cutting air way above the work, bring it down" ('work' not in the scene) and "its scraping the
+# table fr, raise it" ('table fr') were refused as absent objects.
+
+SURFACE_LINES = [
+    ("its way too high over the work, drop it", ["z_cart_decrease"]),
+    ("it's rubbing on the workpiece, raise it", ["z_cart_increase"]),
+    ("its brushing the table ngl, go higher", ["z_cart_increase"]),
+    ("it's skimming the table tbh, lift it", ["z_cart_increase"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", SURFACE_LINES)
+def test_a_surface_under_the_path_is_context(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
+def test_an_absent_thing_as_a_place_is_still_refused(matcher, kitchen):
+    refused(matcher.match("further from the lamp tbh", kitchen), "object not in the scene")
+
+
+# --- shapes said as a verb -------------------------------------------------------------------------
+# "corkscrew down into the bowl" went DOWN.
+
+@pytest.mark.parametrize("line", ["corkscrew around the cup", "slalom between the cup and the bowl",
+                                  "weave round the apple", "corkscrew down to the jug"])
+def test_a_shape_verb_is_a_shape(matcher, kitchen, line):
+    refused(matcher.match(line, kitchen), "shape")
+
+
+# --- a person's reaction and its moment -----------------------------------------------------------
+# "she flinches when the spoon gets to her mouth that fast" was refused as a condition; with the
+# condition gone, "he pulls back when ..." must not move the arm BACK, nor "he ducks down" DOWN.
+
+REACTION_LINES = [
+    ("he leans back, it's too close to his mouth", ["obj_distance_increase:mouth"]),
+    ("he ducks down when it comes, slower please", ["speed_decrease"]),
+    ("it stops a bit short of his mouth, he has to lean in", ["obj_distance_decrease:mouth"]),
+    ("he pulls back when the spoon gets near his mouth, it's too fast", None),
+    ("she winces when the spoon comes at her that quickly", None),
+]
+
+
+@pytest.mark.parametrize("line, expected", REACTION_LINES)
+def test_a_persons_reaction_is_no_condition_and_no_way(matcher, feeding, line, expected):
+    result = matcher.match(line, feeding)
+    judged(result, expected)
+    assert not any(u.startswith("conditional:") for u in result.unsupported), result.explain()
+
+
+@pytest.mark.parametrize("line", ["slow down when the spoon gets to his mouth", "wait when the spoon gets to her mouth",
+                                  "she wants it slower when the spoon gets near her mouth"])
+def test_a_when_asked_is_still_a_condition_or_a_wait(matcher, feeding, line):
+    result = matcher.match(line, feeding)
+    assert result.needs_clarification and not result.features, result.explain()
+    assert result.reason == "unsupported", result.explain()
+
+
+def test_no_line_is_tuning_data():
+    """Every wording this module runs (its string constants) is in no data file."""
+    ours, said = module_strings(__file__), tuning_utterances()
+    assert len(ours) > 30 and len(said) > 1000
+    assert not sorted(ours & said)
