@@ -151,6 +151,7 @@ from extract_chat.language.speed_talk import speed_aside, speed_idiom_side, spee
 from extract_chat.language.texting import read_texting
 from extract_chat.language.typos import correct_typos
 from extract_chat.language.unsupported import (
+    PART_NOUNS,
     Unsupported,
     absent_body_parts,
     absent_objects,
@@ -916,6 +917,9 @@ class Matcher:
         absent += [p for p in absent_body_parts(masked) if p not in absent]
         kinds = [(p, n) for p, n in kind_modified_names(text, names) if p not in absent]
         absent += [p for p, _ in kinds]
+        context_notes: list[str] = []
+        if absent:
+            absent, context_notes = _absent_as_context(absent, [p for p, _ in kinds], text, parts, names)
         if not found and not absent:
             return None
         found, absent = _outside_speed_idioms(found, absent, searched)
@@ -944,7 +948,7 @@ class Matcher:
         unsupported = tuple(
             [f"{u.category}: {quoted(u)}" for u in found] + [f"object not in the scene: {a!r}" for a in absent]
         )
-        notes = [f"cannot {u.says} ({quoted(u)})" for u in found]
+        notes = [*context_notes, *(f"cannot {u.says} ({quoted(u)})" for u in found)]
         notes += [f"{a!r} is not an object of this scene; it is not mapped to another object" for a in absent]
         offer: list[FeatureMatch] = []
         unclear: list[str] = []
@@ -2245,6 +2249,66 @@ def _repeat_target(part: str, done: Feature, names: Sequence[str]) -> str | None
     if not words or not all(w in allowed for w in words):
         return None
     return named[0]
+
+
+_CONTEXT_OPENER = compiled(
+    r"^(?:(?:oh|well|so|and|but|also|plus|just|ok|okay|honestly|look|um|erm|anyway)\s+)*(?:in\s+light\s+of|because(?:\s+of)?|"
+    r"since|cause|cos|coz|given|due\s+to|what\s+with|now\s+that|thanks\s+to|owing\s+to|with\s+(?:all\s+)?(?:the|that|this))\b")
+_STATEMENT = compiled(
+    r"^(?:(?:oh|well|so|and|but|also|plus|just|ok|okay|honestly|look|um|erm|like|anyway)\s+)*(?:(?:it's|we're|i'm|they're|"
+    r"he's|she's|that's|there's|we've|i've|they've)\b|(?:it|its|he|she|they|we|"
+    r"i|there|that|this|the|my|his|her|our|their|a|an)\b(?:\s+[a-z'-]+){0,6}?\s+(?:is|was|are|were|"
+    r"'s|'re|might|may|could|would|will|has|had|have|seems?|looks?|feels?|worries|worried|scares|bothers|annoys|[a-z]+ed)\b)")
+_PLACES_IT = compiled(
+    r"\b(?:(?:right|just|over|sitting|sits|stands|is|'s|are|'re|lives|lies)\s+(?:there|here)|in\s+the\s+way|close|closer|near|nearer|next\s+to|beside|under|below|above|over|behind|in\s+front|"
+    r"by\s+(?:it|the)|right\s+by|mind|watch|avoid|careful|dodge|miss|steer|clear|keep|stay|look\s+out|beware|around|round|past|"
+    r"knock\w*|hit|hits|hitting|bump\w*|touch\w*|brush\w*|clip\w*|graz\w*|scrap\w*|smash\w*|crash\w*|nudg\w*|tip\w*|spill\w*)\b")
+_AT_IT = compiled(
+    r"\b(?:from|near|nearer|round|around|past|by|of|off|avoid|mind|clear|to|towards?|beside|behind|over|under|dodge|miss|"
+    r"skirt|into|hit|knock|bump|touch)\s+(?:it|them|that|this\s+one)\b")
+
+
+def _absent_as_context(absent: list[str], kinds: Sequence[str], text: str, parts: Sequence[str],
+                       names: Sequence[str]) -> tuple[list[str], list[str]]:
+    """(the absent things that still block, notes on those that do not). scope9: a thing the scene lacks that
+    is only context is no place of the change:
+    - a part said bare ("it's too close to the pill organiser, it might knock the lid", "the spoon nearly hit my
+      lip, give the mouth more room") when the line names one scene object: that object's part (`unsupported.PART_NOUNS`);
+    - a thing in a part that is a reason or a statement with no direction, no place and no contact of its own
+      ("the light from the window is fine, just keep further from the cup", "in light of the spill, take it
+      slower", "we're down to the wire here, hurry it along"), while another part asks for a change that
+      names no "it" to point back at it. "it nearly hit the cat, keep away from it", "mind the vase, go
+      higher", "slower, the plant is right there", "further from the cup, and the vase too" still block."""
+    notes: list[str] = []
+    named = named_objects(text, names)
+    if len(named) == 1:
+        parts_of = [a for a in absent if a in PART_NOUNS and a not in kinds]
+        if parts_of:
+            notes += [f"'the {a}' is read as a part of the {named[0]}, not another object" for a in parts_of]
+            absent = [a for a in absent if a not in parts_of]
+    if not absent or len(parts) < 2:
+        return absent, notes
+    low = [" ".join(mask_objects(p, names).lower().replace("\u2019", "'").split()) for p in parts]
+    said_in = {a: [i for i, p in enumerate(low) if compiled(rf"\b{re.escape(a)}\b").search(p)] for a in absent}
+    if any(not where for where in said_in.values()):
+        return absent, notes  # named across a cut: not safe to call context
+    with_absent = {i for where in said_in.values() for i in where}
+    asking = [i for i, p in enumerate(low) if i not in with_absent and any(e.sign for e in _evidence(parts[i], names).values())]
+    if not asking or any(_AT_IT.search(low[i]) for i in asking):
+        return absent, notes
+
+    def context(i: int) -> bool:
+        p = low[i]
+        blanked = compiled(r"\b(?:" + "|".join(re.escape(a) for a in absent) + r")\b").sub(" ", p)  # "the spill" is no verb
+        return (bool(_CONTEXT_OPENER.search(p) or _STATEMENT.search(p)) and not _PLACES_IT.search(blanked)
+                and not any(e.sign for e in _evidence(parts[i], names).values()))
+    kept = []
+    for a in absent:
+        if all(context(i) for i in said_in[a]):
+            notes.append(f"{a!r} is said as context (a reason or a remark), not as the place of the change")
+        else:
+            kept.append(a)
+    return kept, notes
 
 
 _IDIOM_CAN_HOLD = frozenset({"shape", "task", "release"})

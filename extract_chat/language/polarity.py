@@ -797,7 +797,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:wrap|wrapped|wrapping|give|gave|giving|set|setting|hang|hung|show|showed|mix|mixed|sum|summed|shut|warm|"
      r"warmed|boot|booted|power|powered|load|loaded|clean|cleaned|tidy|tidied|catch|caught|fire|fired|break|broke|write|"
      r"wrote|note|noted|jot|jotted|make|made|own|owned|fess|mess|messed|pack|packed|packing|tear|tore|screw|screwed|speak|"
-     r"wake|woke|sit|stand|listen|grow|shut|calm\s+me|back\s+(?:me|us|him|her|them))\s+(?:it\s+|that\s+|this\s+)?(?:up|down)"
+     # (scope9: "ends up", "ended up" where it gets to now: "it always ends up way too close to the bowl" went DOWN)
+     r"wake|woke|sit|stand|listen|grow|shut|calm\s+me|back\s+(?:me|us|him|her|them)|ends|ended|ending|winds|wound)\s+"
+     r"(?:it\s+|that\s+|this\s+)?(?:up|down)"
      r"(?!\s+(?:a\s+(?:bit|little|tad|touch|notch)|higher|lower|more|further|slightly|some)\b)|"
      # a height word whose object is someone's thing: "lower your expectations", "raise your voice"
      r"(?:raise|lower|lift|drop|keep)\s+(?:your|my|his|her|our|their)\s+(?!(?:arm|gripper|hand|tool|path|speed|pace|"
@@ -906,6 +908,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"dart(?:s|ed|ing)?|charg(?:e|es|ed|ing)|blast(?:s|ed|ing)?|whip(?:s|ped|ping)?|bolt(?:s|ed|ing)?|career(?:s|ed|ing)|"
      r"rush(?:es)?|buzz(?:es|ed|ing)?|whoosh(?:es|ed|ing)?|streak(?:s|ed|ing)?|careen(?:s|ed|ing)?|zoom(?:s|ed|ing)?|"
      r"fl(?:y|ies|ew|ying)|speeding|sped|bomb(?:s|ed|ing)?)\s+(?:right\s+)?(?:past|by|through|around|along|over|near)", SPEED, +1, False),
+    # scope9: a thing let breathe is given room ("let the apple breathe a bit", "let the jug breathe")
+    (r"\blet\s+(?:the|that|this|my|your|his|her|our)\s+(?:[a-z]+\s+){1,2}?breathe\b", DISTANCE, +1, False),
     # a thing said to need room: "the bowl could use some breathing room", "the apple wants its space"
     (r"(?:needs?|wants?|could\s+(?:use|do\s+with)|deserves?|would\s+like|likes?|craves?)\s+(?:its|their|some|more|a\s+bit\s+(?:of|more)|"
      r"a\s+little\s+(?:more)?|a\s+lot\s+more|much\s+more|extra|plenty\s+of)?\s*(?:own\s+)?(?:breathing\s+)?(?:room|space|clearance|berth)",

@@ -152,7 +152,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # lifting, holding or carrying a thing (not the arm): "lift the cup", "while holding the bowl"
      # (the spoon or fork lifted is the feeding tool's height: "lift the spoon a bit higher" was a grasp)
      r"(?:lift|rais|hoist)(?:s|e|es|ed|ing)?\s+(?:up\s+)?(?:the|a|an|that|this|my)\s+(?!(?:spoon|fork)\b)" + _NOT_THE_ARM + r"\w+|"
-     r"(?:hold|carr(?:y|ie))(?:s|e|es|ed|ing)?\s+(?:up\s+)?(?:the|a|an|that|this|my)\s+" + _NOT_THE_ARM + r"\w+|"
+     r"(?:hold|carr(?:y|ie))(?:s|e|es|ed|ing)?\s+(?:up\s+)?(?:the|a|an|that|this|my)\s+" + _NOT_THE_ARM + r"\w+"
+     # scope9: a thing held at a distance is the room given it ("it holds the jug at arm's length, get nearer")
+     r"(?!(?:\s+[a-z]+)?\s+at\s+(?:(?:an?\s+)?arm'?s'?[\s-]*length|a\s+distance|bay))|"
      r"hold(?:s|ing)?\s+(?:it|them)\s+(?:steady|tight(?:ly)?|firm(?:ly)?)|"
      r"pick(?:s|ed|ing)?\s+up\s+(?!(?:the\s+)?(?:pace|speed|steam|tempo|rate)\b)" + _OBJ + r"|pick(?:s|ed|ing)?\s+" + _OBJ + r"(?:\s+\w+)?\s+up(?!\s+(?:a\s+(?:notch|gear)|[^.!?]*\b(?:pace|speed|tempo)))|"
      r"grip\s+(?:the|it|that|this))\b"),
@@ -167,7 +169,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"on|onto|in|into|inside|there|here|next\s+to|beside)|drop\s+off)\b"),
     ("gripper", "open or close the gripper",
      r"\b(?:(?:open|close|shut)\w*\s+(?:up\s+)?(?:the\s+|your\s+)?(?:gripper|hand|claw|fingers|jaws)|clamp\w*|"
-     r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|(?<!\ba\s)(?<!\btight\s)squeez\w*\b(?!\s+(?:past|by|through|between|around|round|in\s+between|beside|under|over)\b)|pinch\w*|loosen\w*)"),
+     r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|(?<!\ba\s)(?<!\btight\s)(?<!\bgetting\s)(?<!\bgets\s)(?<!\bget\s)(?<!\bgot\s)(?<!\bbeing\s)(?<!\bbeen\s)(?<!\bis\s)(?<!'s\s)squeez\w*\b(?!\s+(?:past|by|through|between|around|round|in\s+between|beside|under|over)\b)|pinch\w*|loosen\w*)"),
     ("orientation", "change the tool's orientation",
      r"\b(?:rotat\w*|(?<!full\s)tilt\w*|spin(?:s|ning)?|twist\w*|orient\w*|upright|"
      r"(?:turn|roll|angle|flip|aim)(?:s|ed|ing)?\s+(?:the\s+|your\s+)?(?:wrist|tool|gripper|hand|end\s+effector|camera|head|tip)|"
@@ -241,7 +243,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # bowl forever", "it's lingering too long near the tray": `polarity` reads it as a speed word)
      r"(?<!\bit\s)(?<!\bit's\s)(?<!\bit\sis\s)(?<!\byou\s)(?<!\byou're\s)(?<!\balways\s)(?<!\bkeeps\s)"
      r"linger\w*(?!(?:\s+[a-z]+){0,5}?\s+(?:too\s+long|forever|for\s+ages|ages|so\s+long|an\s+eternity)\b)|"
-     r"take\s+a\s+(?:\w+\s+)?(?:break|breather|rest|pause|moment|second)|hold\s+(?:the\s+)?position|"
+     r"take\s+a\s+(?:\w+\s+)?(?:break|breather|rest|pause|moment|second)(?!\s+from\s+(?:the|all\s+(?:the|this|that)|this|that|so\s+much)\s+"
+     # scope9: a break from a manner is less of it ("take a break from all the rushing, slower")
+     r"(?:\w+\s+)?(?:speed|pace|rushing|rush|hurry|hurrying|racing|zooming|dashing|haste|dawdling|crawling|slowness))|hold\s+(?:the\s+)?position|"
      r"hover\w*(?=(?:\s+\w+){0,4}\s+(?:for|in\s+place|still|a\s+(?:moment|second|while))\b)|"
      # a break: "a short break near the jug", "have a quick rest by the cup"
      r"(?:a|an)\s+(?:short|quick|little|brief|tiny|small|wee)\s+(?:break|breather|rest|pause|stop|halt)|"
@@ -305,6 +309,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # "draw it back in": a move with its way, not drawing
      r"(?!draw(?:s|n|ing)?\s+(?:it|them|things|that|this|everything|the\s+(?:arm|path|spoon))\s+(?:back|in|closer|nearer|away|up|down|"
      r"out|further|farther|left|right|over)\b)"
+     r"(?!(?:write|note|jot|take)\s+(?:this|that|it)\s+down\s*[:,;\-])"  # scope9: "write this down: higher" dictates the request
      r"(?:scoop|sweep|draw|write|paint|sketch|spread|chop|slice|whisk|serve|sort|stack|unload|dust|polish|scrub|rinse|"
      r"clean|tidy|plug|unplug|type|stamp|label|weigh|mop|vacuum|hoover|iron|knead|stamp)(?:s|es|ed|ing)?\s+"
      r"(?:up\s+|out\s+|off\s+)?(?:some|the|a|an|that|this|it|them|my|your|all|up|out)\b|" + _TOOL_WORK + r")"),
@@ -380,7 +385,10 @@ _RELATION_VERBS = (
     # words that repeat a change for another thing: "slower past the bowl, likewise the cup"
     "likewise|ditto|same|plus|both|even|especially|particularly|also|too|again"
 )
-_ACT_ON = re.compile(rf"(?:^|[,;.!?]\s*|\b(?:and|then|please)\s+)(?!(?:{_RELATION_VERBS})(?:s|es|ed|d|ing)?\b)([a-z]+)\s+(?:up\s+)?"
+_ACT_ON = re.compile(rf"(?:^|[,;.!?]\s*|\b(?:and|then|please)\s+)(?!(?:{_RELATION_VERBS})(?:s|es|ed|d|ing)?\b)"
+                     # scope9: "let the apple breathe", "let the jug have some room": the thing is the subject of what follows
+                     r"(?!let\s+(?:the\s+|that\s+|this\s+)?object\s+(?!(?:go|drop|fall|slip|down|loose|rip)\b)[a-z])"
+                     r"([a-z]+)\s+(?:up\s+)?"
                      r"(?:the\s+|that\s+|this\s+)?object\b")
 """A verb whose direct object is a scene object ("pluck the apple", "fetch the jug"), with
 the name masked to "object": the arm would act on the thing, which no feature does. Verbs
@@ -613,6 +621,16 @@ when it comes near his mouth"): a reason for the change the rest asks for, not a
 down when the spoon gets to his mouth" stays one, and so does "she wants it slower when ...")."""
 
 
+_DESCRIBED_END = re.compile(
+    r"(?:\b(make\s+sure|ensure|so\s+that|so|until|till|as\s+long\s+as|want|wanted|need|needs|like|prefer)\s+)?"
+    r"(?:\b(?:it|it's|its|this|that|the\s+[a-z]+|the\s+[a-z]+\s+[a-z]+)\s+|^)"
+    r"(?:(?:always|just|still|usually|often|keeps|kept|kind\s+of|sort\s+of|somehow|then)\s+)*"
+    r"(ends|ended|ending|winds|wound)\s+up\b")
+"""scope9: where the motion ends up now, with its subject ("the spoon ends up right in his face", "it always ends up
+way too close to the bowl"): a closeness said of the end, read by the distance words around it, not a new end asked
+for ("end up next to the bowl", "make sure it ends up by the cup", "i want it to end up ..." stay one)."""
+
+
 _WAIT_OPENER = re.compile(r"^(?:(?:oh|no|hang\s+on|hold\s+on)[,\s]+)?wait\s*(?:[,!.;:\u2014-]+|\.\.\.)\s*(?=\w)(?!(?:then|and|there|here|for|until|till|a\s+(?:bit|moment|second|sec))\b)")
 """"wait, actually slower": an opening "wait" before more words holds the speaker's thought, not the arm."""
 
@@ -624,6 +642,9 @@ def find_unsupported(text: str) -> list[Unsupported]:
     low = _WAIT_OPENER.sub(lambda m: "~" * len(m.group(0)), low)
     if "when" in low or "every time" in low:
         low = _REACTION_WHEN.sub(lambda m: m.group(0)[: m.start(1) - m.start()] + "~" * len(m.group(1)), low)
+    if " up" in low:
+        low = _DESCRIBED_END.sub(lambda m: m.group(0) if m.group(1) else
+                                 m.group(0)[: m.start(2) - m.start()] + "~" * len(m.group(2)) + m.group(0)[m.end(2) - m.start():], low)
     if "detour" in low:
         low = _DESCRIBED_DETOUR.sub(lambda m: m.group(0)[:-len(m.group(0).split()[-1])] + "~" * len(m.group(0).split()[-1]), low)
     found = []
@@ -929,6 +950,8 @@ rim edge handle lid side top bottom base lip spout stem neck mouth spout cap bri
 area region end ends corner part half surface outside inside front back rear skin core tip
 """.split())
 """Parts of a thing said after its name ("the bowl rim", "the cup handle"): that thing, no other."""
+PART_NOUNS = _PARTS
+"""The same, for the matcher (a part said bare beside one scene object's name is that object's part)."""
 _TRAILING = frozenset("""
 quicker faster slower higher lower sooner later better worse gentler softer harder tho though thx ty mate pal buddy
 dude man guys folks everyone sir maam ma'am boss chief yet still instead either anymore altogether overall entirely

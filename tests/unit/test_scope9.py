@@ -18,7 +18,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.conftest import judged, module_strings, tuning_utterances
+from tests.conftest import judged, module_strings, moves_nothing, tuning_utterances
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -182,6 +182,86 @@ def test_a_when_asked_is_still_a_condition_or_a_wait(matcher, feeding, line):
     result = matcher.match(line, feeding)
     assert result.needs_clarification and not result.features, result.explain()
     assert result.reason == "unsupported", result.explain()
+
+
+# --- a thing the scene lacks, said only as context -------------------------------------------------
+# "it's too close to the pill organiser, it might knock the lid", "the light from the window is fine, just
+# keep further from the cup", "we're down to the wire here, hurry it along" were refused as absent objects.
+# A part said bare beside one scene object is that object's part; a reason or a remark with no direction,
+# no place and no contact of its own does not block the change another part asks for. Said as a place, a
+# thing to mind, or pointed back at by "it", the thing still blocks.
+
+CONTEXT_LINES = [
+    ("because of the noise from the fan, take it slower", ["speed_decrease"]),
+    ("we're behind on the orders from the morning shift, hurry it up", ["speed_increase"]),
+    ("the glare from the lamp is fine, just go a bit higher", ["z_cart_increase"]),
+    ("since the delivery from the supplier is late, speed it up", ["speed_increase"]),
+    ("it's too close to the bowl, it could chip the rim", ["obj_distance_increase:bowl"]),
+    ("too near the cup, it might knock the handle off", ["obj_distance_increase:cup"]),
+]
+CONTEXT_STILL_BLOCKS = [
+    "it nearly hit the lamp, keep away from it",
+    "the vase is fragile, keep away from it",
+    "mind the vase, go lower",
+    "further from the cup, and the vase too",
+    "the vase is in the way, go round it",
+    "higher, the lamp is too close",
+    "slower, the plant is right there",
+    "the plant is near the cup, slower there",
+    "the kettle is next to the bowl, go higher",
+    "careful of the vase, go higher",
+    "go higher, you'll hit the lamp",
+]
+
+
+@pytest.mark.parametrize("line, expected", CONTEXT_LINES)
+def test_an_absent_thing_said_as_context_does_not_block(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
+@pytest.mark.parametrize("line", CONTEXT_STILL_BLOCKS)
+def test_an_absent_thing_said_as_a_place_still_blocks(matcher, kitchen, line):
+    result = matcher.match(line, kitchen)
+    moves_nothing(result)  # refused, or asked (some name no absent thing the scope check reads)
+    assert not any("said as context" in n for n in result.notes), result.explain()
+
+
+# --- what the arm does now, said with an unsupported verb -------------------------------------------
+# "the spoon ends up right in his face" (an end point), "it holds the cup at arm's length" (a grasp), "the
+# apple is getting squeezed" (the gripper), "write this down: slower near the bowl" (a task), "take a break
+# from the speed, slower" (a pause), "let the apple breathe a bit" (acting on it) were refused.
+
+DESCRIBED_LINES = [
+    ("it ends up practically on top of the cup, further please", ["obj_distance_increase:cup"]),
+    # (the "up" of "ends up" went DOWN once the end point was no longer read)
+    ("it always ends up way too close to the bowl", ["obj_distance_increase:bowl"]),
+    ("it keeps the bowl at arm's length, get in closer", ["obj_distance_decrease:bowl"]),
+    ("it holds the jug at arm's length, get nearer", ["obj_distance_decrease:water jug"]),
+    ("the bowl is getting squeezed, back off", ["obj_distance_increase:bowl"]),
+    ("the jug gets squeezed every pass", ["obj_distance_increase:water jug"]),
+    ("note this down: faster near the jug", ["obj_speed_increase:water jug"]),
+    ("write this down: higher", ["z_cart_increase"]),
+    ("let the apple have some room", ["obj_distance_increase:apple"]),
+    ("let the jug breathe a little", ["obj_distance_increase:water jug"]),
+]
+DESCRIBED_ASKED = [
+    ("make it end up next to the bowl", "end point"),
+    ("make sure it ends up by the cup", "end point"),
+    ("hold the cup", "grasp"),
+    ("squeeze the apple", "gripper"),
+    ("let go of the jug now", "release"),
+    ("take a break by the cup", "pause"),
+]
+
+
+@pytest.mark.parametrize("line, expected", DESCRIBED_LINES)
+def test_what_it_does_now_is_no_request(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
+@pytest.mark.parametrize("line, category", DESCRIBED_ASKED)
+def test_the_same_verbs_asked_are_still_refused(matcher, kitchen, line, category):
+    refused(matcher.match(line, kitchen), category)
 
 
 def test_no_line_is_tuning_data():
