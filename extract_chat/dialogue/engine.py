@@ -189,6 +189,10 @@ class Session:
         undo = read_undo(text)
         if undo is not None:
             return self._undo_several(text, undo)
+        unit = motion_questions.asks_in_unit(text)
+        if unit is not None:
+            return self.reply("info", motion_questions.in_unit_answer(self, unit), utterance=text, kind="command",
+                              decision="info", reason="asked for another unit")
         if motion_questions.asks_about_progress(text):  # before follow-ups: "so far" is no distance
             return self.reply("info", motion_questions.progress_answer(self), utterance=text, kind="command",
                               decision="info", reason="asked about the changes so far")

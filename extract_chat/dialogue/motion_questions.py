@@ -31,6 +31,9 @@ _WHY = re.compile(
     r"why(?:\s+did\s+(?:you|u|it)\s+(?:do|change|pick|choose)\s+(?:that|this|it)|\s+that(?:\s+one)?|\s+this)?"
     r"|what\s+(?:did|have)\s+(?:you|u|it)\s+(?:just\s+)?(?:do|done|change|changed|understand)|what\s+(?:just\s+)?(?:happened|changed)"
     r"|explain(?:\s+(?:that|this|yourself|the\s+last\s+(?:one|change|turn)))?|how\s+did\s+you\s+(?:read|understand|get)\s+that"
+    # "which way did it go?", "where did it move?", "what direction did you move it": the last change
+    r"|(?:which\s+way|what\s+(?:way|direction)|where|in\s+which\s+direction)\s+did\s+(?:it|you|u|the\s+(?:arm|path|robot))"
+    r"\s+(?:just\s+)?(?:go|move|change|shift|get\s+moved)(?:\s+(?:it|the\s+path))?(?:\s+(?:just\s+now|then|now))?"
     r")[\s?!.]*$",
     re.IGNORECASE,
 )
@@ -225,3 +228,46 @@ def progress_answer(session) -> str:
     effect = "; ".join(parts) if parts else "no measurable difference in speed, place or closest approaches"
     count = f"{len(steps)} change{'s' if len(steps) != 1 else ''} in effect"
     return f"Compared with the scene's own motion ({count}: {listed}): {effect}. 'undo' takes back the last one."
+
+
+# "in cm please" after "down 2 inches", "what's that in inches?": the last change's lengths said in
+# that unit (it was refused as out of scope)
+_IN_UNIT = re.compile(
+    r"^(?:(?:ok|okay|so|and|sorry|um|hmm+)[\s,]+)*(?:(?:can|could)\s+(?:you|u)\s+(?:say|give|tell\s+me)\s+(?:it|that)\s+)?"
+    r"(?:(?:what'?s|what\s+is|how\s+much\s+is|how\s+far\s+is)\s+(?:that|it)\s+)?in\s+"
+    r"(?P<unit>cm|centimet(?:er|re)s?|mm|millimet(?:er|re)s?|inch(?:es)?|in|metres?|meters?|m)"
+    r"(?:\s+(?:please|pls|then|instead))*[\s?!.]*$",
+    re.IGNORECASE,
+)
+_UNIT_M = {"cm": 0.01, "mm": 0.001, "in": 0.0254, "m": 1.0}
+_CM = re.compile(r"(\d+(?:\.\d+)?) cm\b")
+
+
+def asks_in_unit(text: str) -> str | None:
+    """The unit ("cm", "mm", "in", "m") a line like "in cm please" asks for, or None."""
+    hit = _IN_UNIT.match(" ".join(text.split()))
+    if hit is None:
+        return None
+    unit = hit.group("unit").lower()
+    return ("mm" if unit.startswith("mil") or unit == "mm" else "cm" if unit.startswith("cent") or unit == "cm"
+            else "in" if unit.startswith("in") else "m")
+
+
+def in_unit_answer(session, unit: str) -> str:
+    """The change in effect's lengths in `unit` (metric scenes: their labels are in cm)."""
+    if session.cursor == 0:
+        return "Nothing has been changed yet, so there is no length to say in another unit."
+    label = session.current.label
+    if session.scene.units != "m":
+        return (f"The last change, '{label}', is in this scene's own units ({session.scene.units}); "
+                "it has no metric scale to convert.")
+
+    def convert(hit: re.Match) -> str:
+        value = float(hit.group(1)) * 0.01 / _UNIT_M[unit]
+        return f"{value:.{0 if unit == 'mm' else 2 if unit == 'm' else 1}f} {unit}"
+
+    converted = _CM.sub(convert, label)
+    if converted == label and unit != "cm":
+        return f"The last change, '{label}', has no length to convert."
+    name = {"cm": "centimetres", "mm": "millimetres", "in": "inches", "m": "metres"}[unit]
+    return f"The last change in {name}: {converted}."

@@ -353,3 +353,25 @@ def test_why_names_the_chosen_features_phrase(new_session):
     assert s.handle("higher").kind == "applied"
     r = s.handle("what did u do")
     assert r.kind == "info" and "'Low'" not in r.text and "z_cart_increase" in r.text, r.text
+
+
+@pytest.mark.parametrize("question", ["which way did it go", "where did it move?", "what direction did you move it",
+                                      "in which direction did the arm go"])
+def test_which_way_did_it_go_is_answered_never_acted_on(new_session, question):
+    s = new_session()
+    assert s.handle("closer to the cup").kind == "applied"
+    before = _positions(s)
+    r = s.handle(question)
+    assert r.kind == "info" and "The last change" in r.text, r.text
+    assert np.array_equal(_positions(s), before)
+
+
+@pytest.mark.parametrize("line, expect", [("in cm please", "down 5.1 cm"), ("what's that in mm?", "down 51 mm"),
+                                          ("in inches", "down 2.0 in"), ("can you say that in centimetres", "5.1 cm")])
+def test_the_last_change_said_in_another_unit(new_session, line, expect):
+    s = new_session()
+    assert s.handle("down 2 inches").kind == "applied"
+    before = _positions(s)
+    r = s.handle(line)
+    assert r.kind == "info" and expect in r.text, r.text
+    assert np.array_equal(_positions(s), before)
