@@ -156,6 +156,31 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"shuffled|scoot|scoots|scooted|bob|bobs|bobbed|bobbing|look|looks|looked|looking|bend|bends|bent|bending|get|gets|got|"
      r"step|steps|stepped|stand|stands|stood|lean|leans|leaned|leant|leaning|move|moves|moved|moving|turn|turns|turned)\s+"
      + _PERSON_PART + r"(?:up|down|left|right|sideways|aside)" + _PERSON_MOVE_END, None, 0),
+    # scope9: an amount taken off a measure is less of it, said or negated ("shave a bit off the height", "knock a
+    # touch off the speed": out of scope, "take a bit off the pace near the cup" went CLOSER); (time taken off is
+    # faster: `_LEXICON`)
+    (r"(?:shave|shaves|shaved|shaving|take|takes|took|taking|knock|knocks|knocked|knocking|trim|trims|trimmed|trimming|cut|"
+     r"cuts|cutting|chop|chops|chopped|chopping|lop|lops|lopped|nip|nips|nipped|pare|pares|pared|skim|skims|skimmed)\s+"
+     r"(?:(?:a\s+(?:bit|little|touch|tad|smidge|smidgen|fraction|hair|wee\s+bit|few\s+(?:cm|mm|centimet\w+|millimet\w+|inches|"
+     r"percent))|some|a\s+little\s+bit|an?\s+(?:inch|centimet\w+|millimet\w+)|(?:a\s+)?(?:couple|few)\s+of\s+\w+)\s+)?"
+     r"off\s+(?:the|its|that|this|your)\s+(?:height|altitude|elevation|top)\b", VERTICAL, -1),
+    (r"(?:shave|shaves|shaved|shaving|take|takes|took|taking|knock|knocks|knocked|knocking|trim|trims|trimmed|trimming|cut|"
+     r"cuts|cutting|chop|chops|chopped|chopping|lop|lops|lopped|nip|nips|nipped|pare|pares|pared)\s+"
+     r"(?:(?:a\s+(?:bit|little|touch|tad|smidge|smidgen|fraction|hair|wee\s+bit)|some|a\s+little\s+bit)\s+)?"
+     r"off\s+(?:the|its|that|this|your)\s+(?:speed|pace|tempo|velocity)\b", SPEED, -1),
+    # scope9: rushing about is too fast, said, wished away or negated ("i wish it wouldn't dash about so much", "don't
+    # dash around", "stop darting about": out of scope)
+    (r"(?:dash|dashes|dashed|dashing|dart|darts|darted|darting|tear|tears|tearing|tore|whizz|whizzes|whizzed|whizzing|"
+     r"whiz|zip|zips|zipped|zipping|zoom|zooms|zoomed|zooming|race|races|raced|racing|rush|rushes|rushed|rushing|hurtle|"
+     r"hurtles|hurtled|hurtling|charge|charges|charged|charging|career|careers|careered|careering|pelt|pelts|pelting|"
+     r"scurry|scurries|scurried|scurrying|scamper|scampers|scampering|flit|flits|flitting|fly|flies|flew|flying|bomb|bombs|"
+     r"bombing)\s+(?:about|around|round|all\s+over(?:\s+the\s+place)?)\b(?!\s+(?:the|that|this|it|my|your|a|an)\b)", SPEED, -1),
+    # scope9: a simile of slowness or of speed said of the motion ("it is as slow as a wet week", "it's as slow as a
+    # funeral procession", "it goes as fast as a rocket"); "go as slow as possible" is an order, read elsewhere
+    (r"(?:it'?s|it\s+is|its|is|was|been|this\s+is|that'?s|moves|moving|goes|going|runs|running|(?:^|(?<=[,;.!?]\s)))\s*"
+     r"(?:\w+\s+)?as\s+(?:slow|sluggish)\s+as\s+(?:a|an|my|your|the)\s+[a-z]+", SPEED, +1),
+    (r"(?:it'?s|it\s+is|its|is|was|been|this\s+is|that'?s|moves|moving|goes|going|runs|running|(?:^|(?<=[,;.!?]\s)))\s*"
+     r"(?:\w+\s+)?as\s+(?:fast|quick|speedy)\s+as\s+(?:a|an|my|your|the)\s+[a-z]+", SPEED, -1),
     # safety8: a choice left to someone: "down to you, whatever you think", "it's up to you" (it went DOWN)
     (r"(?:(?:^|(?<=[,;.!?]\s)|(?<=\bit's\s)|(?<=\bthat's\s)|(?<=\bits\s)|(?<=\bthats\s)|(?<=\bis\s)|(?<=\ball\s)|"
      r"(?<=\bentirely\s)|(?<=\btotally\s)|(?<=\bcompletely\s)|(?<=\breally\s))(?:up|down)\s+to\s+(?:you|u|yourself|them|him|"
@@ -985,7 +1010,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"closer|close(?:ly)?|near(?:er|by)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|crowded|crowd(?:s|ing)?(?=\s+(?:the|it|that|this|them|its|my|your|his|her|in|around|round|up|out)\b)|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?|against", DISTANCE, -1, False),
     (r"to|at|by|past", DISTANCE, -1, True),
     (r"around", DISTANCE, +1, True),  # "go around the cup"; but "tighter around the box" is closer
-    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:es|ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|speedy|urgen(?:cy|t|tly)|haste|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|sprint(?:s|ed|ing)?|scurr(?:y|ies|ied|ying)|scamper(?:s|ed|ing)?|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
+    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:es|ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|zoom(?:y|ier)|speedy|urgen(?:cy|t|tly)|haste|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|sprint(?:s|ed|ing)?|scurr(?:y|ies|ied|ying)|scamper(?:s|ed|ing)?|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
     (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|carefully|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:s|ing)?|creep(?:s|ing)?", SPEED, -1, False),
     (r"big(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|(?<=too\s)(?:big|large)\b|bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|more\s+(?:food|of\s+it)|(?<=too\s)much\s+(?:food|of\s+it)|"
      # a quantity of food where it goes ("a bit more on the spoon", "more per spoonful")

@@ -318,7 +318,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:^|[,;.!?]\s*|\b(?:and|then|please|now|just|also|go|try\s+to)\s+)(?:knock|hit|bump|touch|smack|strike|bash|clip|graze|"
      r"brush|kiss|whack|ram|crash|smash|nudge)(?:\s+(?:into|against|over))?\s+(?:the|a|an|that|this|my|your)\s+"
      r"(?!(?:table|surface|floor|ground|desk|path|arm|gripper|tool|speed|height|pace|brakes?|gas|pedal|accelerator|throttle|"
-     r"clutch|clearance|gap|margin|berth|tempo|velocity)\b)[a-z]+|" + _INTO_OBJECT
+     # (scope9: an amount knocked off a measure is no knock: "knock a touch off the height")
+     r"clutch|clearance|gap|margin|berth|tempo|velocity|bit|little|touch|tad|smidge|fraction|hair|notch|few|couple|wee)\b)[a-z]+|" + _INTO_OBJECT
      + r"|\bgiv(?:e|es|ing)\s+(?:it|that|this|them|the\s+\w+)\s+a\s+(?:\w+\s+)?(?:tap|nudge|poke|push|knock|bump|kiss|prod|whack|"
        # a nudge with a way is a small move: "give it a light nudge up", "a little push to the left"
        r"shove|smack|pat|flick)\b(?!\s+(?:up|down|upwards?|downwards?|left|right|higher|lower|forwards?|back|backwards?|to\s+the|"

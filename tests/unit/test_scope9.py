@@ -264,6 +264,37 @@ def test_the_same_verbs_asked_are_still_refused(matcher, kitchen, line, category
     refused(matcher.match(line, kitchen), category)
 
 
+# --- clear wants refused as out of scope ------------------------------------------------------------
+# "shave a bit off the height", "i'd prefer if it didn't dash about so", "it is as slow as a wet week", "bit too
+# zoomy for my liking tbh" had no direction word; "take a bit off the pace near the cup" went CLOSER.
+
+WANT_LINES = [
+    ("shave a little off the height", ["z_cart_decrease"]),
+    ("take a bit off the height please", ["z_cart_decrease"]),
+    ("knock a touch off the height", ["z_cart_decrease"]),
+    ("trim some off the speed", ["speed_decrease"]),
+    ("take a bit off the pace near the cup", ["obj_speed_decrease:cup"]),
+    ("i wish it wouldn't dash about so much", ["speed_decrease"]),
+    ("it'd be nice if it didn't race around", ["speed_decrease"]),
+    ("stop dashing around", ["speed_decrease"]),
+    ("it's as slow as a funeral procession", ["speed_increase"]),
+    ("this is as slow as a week of sundays", ["speed_increase"]),
+    ("it moves as fast as a rocket, too much", ["speed_decrease"]),
+    ("a bit too zoomy", ["speed_decrease"]),
+    ("i could read the paper in the time it makes one pass", ["speed_increase"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", WANT_LINES)
+def test_a_clear_want_without_a_direction_word_is_read(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
+def test_an_order_with_a_simile_word_is_not_a_complaint(matcher, kitchen):
+    judged(matcher.match("go as slow as possible", kitchen), ["speed_decrease"])
+    moves_nothing(matcher.match("keep it as slow as it is now", kitchen))
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     ours, said = module_strings(__file__), tuning_utterances()
