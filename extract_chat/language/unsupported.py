@@ -306,6 +306,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:take|snap)\s+(?:a\s+)?(?:picture|photo|photograph|snapshot|video|pic|selfie)|record\s+(?:a\s+)?video|scan\s+(?:the|it)|"
      # work done with the tool: "scoop some food", "sweep the crumbs", "draw a line", "stack the plates"
      r"(?!sort(?:s|ed|ing)?\s+(?:it|that|this|things|them)\s+out\b)"  # "sort that out": fix it
+     # scope9: the work said as a noun is the motion's part ("the scoop out of the bowl is too rough", "every sweep past the jug")
+     r"(?<!\bthe\s)(?<!\bthis\s)(?<!\bthat\s)(?<!\beach\s)(?<!\bevery\s)(?<!\bits\s)(?<!\byour\s)"
      # "draw it back in": a move with its way, not drawing
      r"(?!draw(?:s|n|ing)?\s+(?:it|them|things|that|this|everything|the\s+(?:arm|path|spoon))\s+(?:back|in|closer|nearer|away|up|down|"
      r"out|further|farther|left|right|over)\b)"
@@ -419,6 +421,11 @@ very least most moment minute minutes rate pace level lead way base metal run pa
 move moves swing sweep arc attempt try go runs passes feed feedrate rpm throughput tempo velocity
 ceiling roof rafters stratosphere heavens curve hump
 """.split())
+
+_OUTINGS = frozenset("tour tours excursion expedition odyssey voyage safari pilgrimage outing jaunt stroll saga ordeal "
+                     "marathon".split())
+"""scope9: the motion called an outing, with any word before it ("another ten minutes of this sightseeing tour", "the
+scenic tour it takes"): the motion, no thing."""
 
 _WORK_SURFACES = frozenset("desk desktop bench benchtop workbench counter countertop worktop "
                            # scope9: the work under a tool by its trade names ("cutting air way above the work", "rubbing
@@ -764,6 +771,8 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
         if any(w in known for w in words):
             continue
         if first in NOT_OBJECTS or first.rstrip("s") in NOT_OBJECTS or _MOTION_GERUND.fullmatch(first):
+            continue
+        if first in _OUTINGS or second in _OUTINGS:
             continue
         noun = first if second is None or _stop(second) else f"{first} {second}"
         if noun not in out:

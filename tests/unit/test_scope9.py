@@ -295,6 +295,82 @@ def test_an_order_with_a_simile_word_is_not_a_complaint(matcher, kitchen):
     moves_nothing(matcher.match("keep it as slow as it is now", kitchen))
 
 
+# --- stopped, an outing, a scoop: the motion said with the words of a pause, a thing, a task ----------
+# "it's got two speeds, slow and stopped" (a pause), "great, another ten minutes of this sightseeing tour"
+# (an absent "sightseeing tour"), "the scoop out of the bowl is too rough and fast" (a task) were refused.
+
+MOTION_WORD_LINES = [
+    ("it's practically stopped, get a move on", ["speed_increase"]),
+    ("it's basically standing still", ["speed_increase"]),
+    ("honestly it's as good as stationary", ["speed_increase"]),
+    ("the sweep past the jug is too quick", ["obj_speed_decrease:water jug"]),
+    ("every scoop from the bowl is too fast", ["obj_speed_decrease:bowl"]),
+]
+MOTION_WORD_ASKED = [("stop by the cup", "pause"), ("it stops at the bowl and waits", "pause"),
+                     ("scoop some soup from the bowl", "task"), ("sweep the crumbs off the table", "task")]
+
+
+@pytest.mark.parametrize("line, expected", MOTION_WORD_LINES)
+def test_the_motion_said_with_other_words(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
+@pytest.mark.parametrize("line, category", MOTION_WORD_ASKED)
+def test_the_same_words_as_requests_are_refused(matcher, kitchen, line, category):
+    refused(matcher.match(line, kitchen), category)
+
+
+def test_an_outing_is_the_motion_not_a_thing(matcher, kitchen):
+    result = matcher.match("another hour of this scenic tour, great", kitchen)
+    assert not any("not in the scene" in u for u in result.unsupported), result.explain()
+    judged(result, ["speed_increase"])
+
+
+# --- written after the mechanisms, run once on them (22 of 25 as first written; the 3 others were the
+# list's own mistakes: two mouth lines put on the kitchen scene, right on the feeding scene, and "jot this
+# down: lower near the bowl", which the policy reads as "lower near the bowl" is read: lower) ---------------
+
+AFTER_LINES = [
+    ("it goes on this long detour round the jug, tighten it up", ["obj_distance_decrease:water jug"]),
+    ("what a pointless detour past the bowl, get closer to it", ["obj_distance_decrease:bowl"]),
+    ("the kids are waiting for lunch, speed up", ["speed_increase"]),
+    ("we've got patients waiting, it needs to move faster", ["speed_increase"]),
+    ("until today it was fine, now it's too low", ["z_cart_increase"]),
+    ("it's alright except it goes a tad fast", ["speed_decrease"]),
+    ("everything's fine except the speed, it's way too fast", ["speed_decrease"]),
+    ("it's crawling, can you pick it up a bit", ["speed_increase"]),
+    ("it just about clears the apple, give it more space", ["obj_distance_increase:apple"]),
+    ("it keeps grazing the worktop fr, lift it", ["z_cart_increase"]),
+    ("its hovering way above the workpiece, lower it", ["z_cart_decrease"]),
+    ("because of the steam from the pot, go a bit slower", ["speed_decrease"]),
+    ("the noise from the compressor is fine, just go further from the cup", ["obj_distance_increase:cup"]),
+    ("too near the jug, it could knock the spout", ["obj_distance_increase:water jug"]),
+    ("it ended up right against the bowl, further away please", ["obj_distance_increase:bowl"]),
+    ("it keeps the cup at arm's length, it could come in nearer", ["obj_distance_decrease:cup"]),
+    ("the cup gets squeezed on the way past, more room", ["obj_distance_increase:cup"]),
+    ("jot this down: lower near the bowl", ["z_cart_decrease"]),
+    ("let the cup breathe a bit more", ["obj_distance_increase:cup"]),
+    ("take a little off the height", ["z_cart_decrease"]),
+    ("chop a bit off the speed", ["speed_decrease"]),
+    ("i wish it wouldn't tear around like that", ["speed_decrease"]),
+    ("it's as slow as a queue at the post office", ["speed_increase"]),
+]
+AFTER_FEEDING_LINES = [
+    ("he recoils when the spoon gets to his mouth that quick", ["obj_speed_decrease:mouth"]),
+    ("she has to lean right in to get the food, bring it closer to her mouth", ["obj_distance_decrease:mouth"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", AFTER_LINES)
+def test_written_after_the_mechanisms(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
+@pytest.mark.parametrize("line, expected", AFTER_FEEDING_LINES)
+def test_written_after_the_mechanisms_feeding(matcher, feeding, line, expected):
+    judged(matcher.match(line, feeding), expected)
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     ours, said = module_strings(__file__), tuning_utterances()
