@@ -118,7 +118,8 @@ _OWNED = (r"(?:mouth|lips|face|chin|nose|cheek|plate|bowl|spoon|fork|cup|glass|h
 """What "her" / "him" own after "up to": "right up to her mouth" is a place, "it's up to her" a choice."""
 
 _PERSON_MOVES = (
-    r"(?:(?:^|(?<=[,;.!?]\s)|(?<=\band\s)|(?<=\bbut\s)|(?<=\bso\s)|(?<=\bwhen\s)|(?<=\bcause\s)|(?<=\bbecause\s))"
+    # (the first letters of the subjects before the look-behinds: this runs at every position of every line)
+    r"(?=[hstiwm])(?:(?:^|(?<=[,;.!?]\s)|(?<=\band\s)|(?<=\bbut\s)|(?<=\bso\s)|(?<=\bwhen\s)|(?<=\bcause\s)|(?<=\bbecause\s))"
     r"(?:he|she|they|i|we|the\s+(?:patient|person|child|kid|baby|user|man|woman|lady|boy|girl|client|resident|operator)|"
     r"my\s+(?:mum|mom|dad|son|daughter|wife|husband|nan|gran|grandma|grandad|patient)))\s+"
     r"(?:(?:has|have|had|needs?|tries|tried|keeps?|kept|starts?|started|always|just|kind\s+of|sort\s+of|then|sometimes|"
@@ -159,27 +160,27 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # scope9: an amount taken off a measure is less of it, said or negated ("shave a bit off the height", "knock a
     # touch off the speed": out of scope, "take a bit off the pace near the cup" went CLOSER); (time taken off is
     # faster: `_LEXICON`)
-    (r"(?:shave|shaves|shaved|shaving|take|takes|took|taking|knock|knocks|knocked|knocking|trim|trims|trimmed|trimming|cut|"
-     r"cuts|cutting|chop|chops|chopped|chopping|lop|lops|lopped|nip|nips|nipped|pare|pares|pared|skim|skims|skimmed)\s+"
+    (r"(?=[stkclnp])(?:shave|shaves|shaved|shaving|take|takes|took|taking|knock|knocks|knocked|knocking|trim|trims|trimmed|"
+     r"trimming|cut|cuts|cutting|chop|chops|chopped|chopping|lop|lops|lopped|nip|nips|nipped|pare|pares|pared|skim|skims|skimmed)\s+"
      r"(?:(?:a\s+(?:bit|little|touch|tad|smidge|smidgen|fraction|hair|wee\s+bit|few\s+(?:cm|mm|centimet\w+|millimet\w+|inches|"
      r"percent))|some|a\s+little\s+bit|an?\s+(?:inch|centimet\w+|millimet\w+)|(?:a\s+)?(?:couple|few)\s+of\s+\w+)\s+)?"
      r"off\s+(?:the|its|that|this|your)\s+(?:height|altitude|elevation|top)\b", VERTICAL, -1),
-    (r"(?:shave|shaves|shaved|shaving|take|takes|took|taking|knock|knocks|knocked|knocking|trim|trims|trimmed|trimming|cut|"
-     r"cuts|cutting|chop|chops|chopped|chopping|lop|lops|lopped|nip|nips|nipped|pare|pares|pared)\s+"
+    (r"(?=[stkclnp])(?:shave|shaves|shaved|shaving|take|takes|took|taking|knock|knocks|knocked|knocking|trim|trims|trimmed|"
+     r"trimming|cut|cuts|cutting|chop|chops|chopped|chopping|lop|lops|lopped|nip|nips|nipped|pare|pares|pared)\s+"
      r"(?:(?:a\s+(?:bit|little|touch|tad|smidge|smidgen|fraction|hair|wee\s+bit)|some|a\s+little\s+bit)\s+)?"
      r"off\s+(?:the|its|that|this|your)\s+(?:speed|pace|tempo|velocity)\b", SPEED, -1),
     # scope9: rushing about is too fast, said, wished away or negated ("i wish it wouldn't dash about so much", "don't
     # dash around", "stop darting about": out of scope)
-    (r"(?:dash|dashes|dashed|dashing|dart|darts|darted|darting|tear|tears|tearing|tore|whizz|whizzes|whizzed|whizzing|"
+    (r"(?=[dtwzrhcpsfb])(?:dash|dashes|dashed|dashing|dart|darts|darted|darting|tear|tears|tearing|tore|whizz|whizzes|whizzed|whizzing|"
      r"whiz|zip|zips|zipped|zipping|zoom|zooms|zoomed|zooming|race|races|raced|racing|rush|rushes|rushed|rushing|hurtle|"
      r"hurtles|hurtled|hurtling|charge|charges|charged|charging|career|careers|careered|careering|pelt|pelts|pelting|"
      r"scurry|scurries|scurried|scurrying|scamper|scampers|scampering|flit|flits|flitting|fly|flies|flew|flying|bomb|bombs|"
      r"bombing)\s+(?:about|around|round|all\s+over(?:\s+the\s+place)?)\b(?!\s+(?:the|that|this|it|my|your|a|an)\b)", SPEED, -1),
     # scope9: a simile of slowness or of speed said of the motion ("it is as slow as a wet week", "it's as slow as a
     # funeral procession", "it goes as fast as a rocket"); "go as slow as possible" is an order, read elsewhere
-    (r"(?:it'?s|it\s+is|its|is|was|been|this\s+is|that'?s|moves|moving|goes|going|runs|running|(?:^|(?<=[,;.!?]\s)))\s*"
+    (r"(?=[itbmgr])(?:it'?s|it\s+is|its|is|was|been|this\s+is|that'?s|moves|moving|goes|going|runs|running)\s+"
      r"(?:\w+\s+)?as\s+(?:slow|sluggish)\s+as\s+(?:a|an|my|your|the)\s+[a-z]+", SPEED, +1),
-    (r"(?:it'?s|it\s+is|its|is|was|been|this\s+is|that'?s|moves|moving|goes|going|runs|running|(?:^|(?<=[,;.!?]\s)))\s*"
+    (r"(?=[itbmgr])(?:it'?s|it\s+is|its|is|was|been|this\s+is|that'?s|moves|moving|goes|going|runs|running)\s+"
      r"(?:\w+\s+)?as\s+(?:fast|quick|speedy)\s+as\s+(?:a|an|my|your|the)\s+[a-z]+", SPEED, -1),
     # safety8: a choice left to someone: "down to you, whatever you think", "it's up to you" (it went DOWN)
     (r"(?:(?:^|(?<=[,;.!?]\s)|(?<=\bit's\s)|(?<=\bthat's\s)|(?<=\bits\s)|(?<=\bthats\s)|(?<=\bis\s)|(?<=\ball\s)|"

@@ -646,11 +646,12 @@ _WAIT_OPENER = re.compile(r"^(?:(?:oh|no|hang\s+on|hold\s+on)[,\s]+)?wait\s*(?:[
 def find_unsupported(text: str) -> list[Unsupported]:
     """Every unsupported category the text names, in reading order (one per category)."""
     low = _without_wishes(normalise(text))
-    low = _PERSON_WAITING.sub(lambda m: "~" * len(m.group(0)), low)
+    if "wait" in low:  # (most lines have none)
+        low = _PERSON_WAITING.sub(lambda m: "~" * len(m.group(0)), low)
     low = _WAIT_OPENER.sub(lambda m: "~" * len(m.group(0)), low)
     if "when" in low or "every time" in low:
         low = _REACTION_WHEN.sub(lambda m: m.group(0)[: m.start(1) - m.start()] + "~" * len(m.group(1)), low)
-    if " up" in low:
+    if "nds up" in low or "nded up" in low or "nding up" in low or "wound up" in low:
         low = _DESCRIBED_END.sub(lambda m: m.group(0) if m.group(1) else
                                  m.group(0)[: m.start(2) - m.start()] + "~" * len(m.group(2)) + m.group(0)[m.end(2) - m.start():], low)
     if "detour" in low:
