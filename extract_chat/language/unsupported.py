@@ -306,6 +306,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:take|snap)\s+(?:a\s+)?(?:picture|photo|photograph|snapshot|video|pic|selfie)|record\s+(?:a\s+)?video|scan\s+(?:the|it)|"
      # work done with the tool: "scoop some food", "sweep the crumbs", "draw a line", "stack the plates"
      r"(?!sort(?:s|ed|ing)?\s+(?:it|that|this|things|them)\s+out\b)"  # "sort that out": fix it
+     # scope9: the work said as a noun is the motion's part ("the scoop out of the bowl is too rough", "every sweep past the jug")
+     r"(?<!\bthe\s)(?<!\bthis\s)(?<!\bthat\s)(?<!\beach\s)(?<!\bevery\s)(?<!\bits\s)(?<!\byour\s)"
      # "draw it back in": a move with its way, not drawing
      r"(?!draw(?:s|n|ing)?\s+(?:it|them|things|that|this|everything|the\s+(?:arm|path|spoon))\s+(?:back|in|closer|nearer|away|up|down|"
      r"out|further|farther|left|right|over)\b)"
@@ -318,7 +320,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:^|[,;.!?]\s*|\b(?:and|then|please|now|just|also|go|try\s+to)\s+)(?:knock|hit|bump|touch|smack|strike|bash|clip|graze|"
      r"brush|kiss|whack|ram|crash|smash|nudge)(?:\s+(?:into|against|over))?\s+(?:the|a|an|that|this|my|your)\s+"
      r"(?!(?:table|surface|floor|ground|desk|path|arm|gripper|tool|speed|height|pace|brakes?|gas|pedal|accelerator|throttle|"
-     r"clutch|clearance|gap|margin|berth|tempo|velocity)\b)[a-z]+|" + _INTO_OBJECT
+     # (scope9: an amount knocked off a measure is no knock: "knock a touch off the height")
+     r"clutch|clearance|gap|margin|berth|tempo|velocity|bit|little|touch|tad|smidge|fraction|hair|notch|few|couple|wee)\b)[a-z]+|" + _INTO_OBJECT
      + r"|\bgiv(?:e|es|ing)\s+(?:it|that|this|them|the\s+\w+)\s+a\s+(?:\w+\s+)?(?:tap|nudge|poke|push|knock|bump|kiss|prod|whack|"
        # a nudge with a way is a small move: "give it a light nudge up", "a little push to the left"
        r"shove|smack|pat|flick)\b(?!\s+(?:up|down|upwards?|downwards?|left|right|higher|lower|forwards?|back|backwards?|to\s+the|"
@@ -418,6 +421,11 @@ very least most moment minute minutes rate pace level lead way base metal run pa
 move moves swing sweep arc attempt try go runs passes feed feedrate rpm throughput tempo velocity
 ceiling roof rafters stratosphere heavens curve hump
 """.split())
+
+_OUTINGS = frozenset("tour tours excursion expedition odyssey voyage safari pilgrimage outing jaunt stroll saga ordeal "
+                     "marathon".split())
+"""scope9: the motion called an outing, with any word before it ("another ten minutes of this sightseeing tour", "the
+scenic tour it takes"): the motion, no thing."""
 
 _WORK_SURFACES = frozenset("desk desktop bench benchtop workbench counter countertop worktop "
                            # scope9: the work under a tool by its trade names ("cutting air way above the work", "rubbing
@@ -638,11 +646,12 @@ _WAIT_OPENER = re.compile(r"^(?:(?:oh|no|hang\s+on|hold\s+on)[,\s]+)?wait\s*(?:[
 def find_unsupported(text: str) -> list[Unsupported]:
     """Every unsupported category the text names, in reading order (one per category)."""
     low = _without_wishes(normalise(text))
-    low = _PERSON_WAITING.sub(lambda m: "~" * len(m.group(0)), low)
+    if "wait" in low:  # (most lines have none)
+        low = _PERSON_WAITING.sub(lambda m: "~" * len(m.group(0)), low)
     low = _WAIT_OPENER.sub(lambda m: "~" * len(m.group(0)), low)
     if "when" in low or "every time" in low:
         low = _REACTION_WHEN.sub(lambda m: m.group(0)[: m.start(1) - m.start()] + "~" * len(m.group(1)), low)
-    if " up" in low:
+    if "nds up" in low or "nded up" in low or "nding up" in low or "wound up" in low:
         low = _DESCRIBED_END.sub(lambda m: m.group(0) if m.group(1) else
                                  m.group(0)[: m.start(2) - m.start()] + "~" * len(m.group(2)) + m.group(0)[m.end(2) - m.start():], low)
     if "detour" in low:
@@ -763,6 +772,8 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
         if any(w in known for w in words):
             continue
         if first in NOT_OBJECTS or first.rstrip("s") in NOT_OBJECTS or _MOTION_GERUND.fullmatch(first):
+            continue
+        if first in _OUTINGS or second in _OUTINGS:
             continue
         noun = first if second is None or _stop(second) else f"{first} {second}"
         if noun not in out:
