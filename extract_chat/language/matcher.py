@@ -113,12 +113,14 @@ from extract_chat.language.polarity import (
     closing_praise,
     contrasts,
     danger_marker,
+    dismissed_spans,
     find_hits,
     is_sarcastic,
     locative_particles,
     mask_objects,
     mentions_object,
     named_objects,
+    other_topic_spans,
     read_polarity,
     sarcastic_opener,
     template_side,
@@ -1548,6 +1550,8 @@ def _split_outside_idioms(text: str, names: Sequence[str]) -> list[str]:
     if spans is None:
         return parts
     spans += speed_idiom_spans(text)  # the lexicon's own, negated or not ("no need to go at it hammer and tongs")
+    low = " ".join(text.lower().replace("\u2019", "'").split())
+    spans += other_topic_spans(low) + dismissed_spans(low)  # "back then", "down the hall", "slow and steady is fine"
     chars = list(text)
     for start, end in spans:
         for i in range(start, end):
@@ -2322,6 +2326,12 @@ def _outside_idioms(found: list, masked: str) -> list:
     whole ("get a wiggle on" is no wiggle of the path, "shake a leg" no shaking): the idiom
     (`polarity`, fixed hits) claims its words first, so a keyword of `_IDIOM_CAN_HOLD` inside
     it names nothing unsupported."""
+    if found:
+        # safety9: a phrase about another topic names nothing unsupported ("up until yesterday it was fine" is no
+        # condition, "back when it worked" no stop): `polarity._OTHER_TOPIC`
+        low = " ".join(masked.lower().split())
+        topic = other_topic_spans(low) if len(low) == len(masked) else []
+        found = [u for u in found if not any(a <= u.start < b for a, b in topic)]
     if not any(u.category in _IDIOM_CAN_HOLD for u in found):
         return found  # (the lexicon is read only for lines that name one of those categories)
     spans = [(h.start, h.start + len(h.words)) for h in find_hits(masked, ["object"])

@@ -129,6 +129,41 @@ _PERSON_PART = r"(?:(?:his|her|their|my|our)\s+(?:head|neck|body|face|chin|shoul
 _PERSON_MOVE_END = (r"\b(?!\s+(?:to|towards?|from|near|by|a\s+bit|a\s+little|lower|higher|closer|further|more)\s+(?:the|it|a)\b"
                     r"(?!\s+(?:spoon|fork)\b))")
 
+# safety9: another topic than the arm, said with a direction word (claimed, no way; the line's other words
+# still count): time ("up next is the stock take", "up until now it was fine", "back when it worked it was
+# faster", "back then"), a route through a building ("down the hall second door on the left", "up the stairs",
+# "the first door on the right"), the speaker's own state ("sorry i'm a bit slow today", "i was slow to reply"),
+# cooking ("slow cook the beef"), an intransitive "step up" (do better; "it needs to step up, way too
+# leisurely" also went UP; "step up the pace" stays a speed). Each moved the arm.
+_OTHER_TOPIC = (
+    r"up\s+(?:next|until|till|til|to\s+now|to\s+this\s+point|to\s+then|to\s+yesterday|to\s+today)\b"
+    r"|(?:^|(?<=[,;:.!?]\s))(?:(?:we'?re|we\s+are|you'?re|you\s+are|i'?m|i\s+am|they'?re|he'?s|she'?s|it'?s)\s+)?up\s+next"
+    r"|back\s+(?:when|then|in\s+the\s+day|in\s+(?:my|our|the|those)\s+\w+\s+days|in\s+(?:january|february|march|april|may|june|"
+    r"july|august|september|october|november|december|spring|summer|autumn|winter|\d{4}))\b"
+    r"|(?:up|down)\s+(?:the\s+|those\s+|that\s+)?(?:hall|hallway|corridor|stairs|staircase|steps|road|street|lane|aisle|"
+    r"passage|passageway|ramp)\b(?:\s+(?:and\s+)?(?:it'?s\s+|its\s+)?(?:(?:the\s+)?(?:first|second|third|fourth|last|next)\s+"
+    r"(?:door|room|turn|turning|exit|one)\s+)?(?:on|to)\s+(?:the|your)\s+(?:left|right))?"
+    r"|(?:first|second|third|fourth|fifth|last|next|1st|2nd|3rd|4th)\s+(?:door|room|turn|turning|exit|office|house|street|road|"
+    r"corridor|aisle)\s+(?:on|to)\s+(?:the|your)\s+(?:left|right)"
+    r"|(?:(?:i'?m|i\s+am|i\s+was|i'?ve\s+been|i\s+feel|i\s+felt|i'?m\s+being|i\s+was\s+being)\s+)"
+    r"(?:(?:a\s+(?:bit|little|tad|touch)|so|really|very|too|kind\s+of|sort\s+of|rather|quite|pretty|being|just|always|"
+    r"such\s+a)\s+)*(?:slow(?:coach|poke)?|quick|fast|behind)(?!\s+(?:near|by|past|around|round|from|than|with\s+the|"
+    r"to\s+the)\b)(?:\s+(?:today|tonight|this\s+morning|this\s+afternoon|this\s+week|at\s+(?:the\s+moment|typing|"
+    r"this|reading)|to\s+(?:reply|answer|respond|notice|catch\s+on))\b)?"
+    r"|slow[\s-]+(?:cook|cooks|cooking|roast|roasts|roasting|braise|braising|simmer|simmering)\b"
+    r"|step(?:s|ped|ping)?\s+(?:it\s+|things\s+)?up(?!\s+(?:the\s+)?(?:speed|pace|tempo|velocity|rate)\b)"
+)
+"""Direction words in a phrase about another topic than the arm (time, a route, the speaker, cooking): claimed
+first, with no way, and never cut by the clause splitter (`other_topic_spans`)."""
+_OTHER_TOPIC_RE = re.compile(rf"\b(?:{_OTHER_TOPIC})")
+
+
+def other_topic_spans(low: str) -> list[tuple[int, int]]:
+    """Where `_OTHER_TOPIC`'s phrases stand in `low` (lower-cased, space-normalised): a cut inside one would
+    leave its direction word alone in a part ("back | then it used to go faster" moved BACK)."""
+    return [m.span() for m in _OTHER_TOPIC_RE.finditer(low)]
+
+
 _IDIOMS: list[tuple[str, str | None, int]] = [
     # safety8: the proverb is praise of a slow pace, no request ("slow and steady wins, great work" went
     # SLOWER); "slow and steady, please" is still slower
@@ -998,6 +1033,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
 # no height, object or distance ("the cycle time needs to come down", "ease off the throttle", "I'm afraid of it")
 _IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]
 _COMPARED: list[tuple[str, str | None, int, bool]] = [
+    (_OTHER_TOPIC, None, 0, False),  # safety9: claimed before the speed talk ("i'm so slow at typing")
     # safety8: "creeping up on the bowl", "sneaks up on the cup": coming close, not up (not fixed: "stop creeping
     # up on the bowl" is further; it went DOWN)
     (r"(?:creep|sneak|steal|stalk|edg)(?:s|es|ed|ing|ping|t)?\s+up\s+on(?=\s+(?:the|that|this|it|them|her|him)\b)", DISTANCE, -1, False),
@@ -1165,7 +1201,10 @@ _PAST_FRAME = re.compile(r"\b(?:was|were|went|came|did|had|stayed|sat|moved|ran|
 _THEN = re.compile(
     r"(?<!than\s)(?<!as\s)\b(?:yesterday|earlier(?:\s+(?:on|today))?|last\s+(?:week|night|run|go|try|attempt|session)|"
     r"this\s+morning|the\s+other\s+day|(?:a|an|one)\s+(?:minute|moment|second|hour|while|run)\s+ago|"
-    r"(?:two|a\s+few|few|some)\s+(?:minutes|runs|tries|hours)\s+ago)\b"
+    r"(?:two|a\s+few|few|some)\s+(?:minutes|runs|tries|hours)\s+ago|"
+    # safety9: "back when it worked it was faster", "up until now it was fine": a time before now, as when
+    r"back\s+(?:when|then|in)|up\s+(?:until|till|to)\s+(?:now|yesterday|today|then)|when\s+(?:it|i|we)\s+(?:first\s+)?"
+    r"(?:started|worked|began|got\s+it|set\s+it\s+up))\b"
 )
 """More times before now than `_BEFORE` knows, never after "than" ("it was quicker yesterday"
 went SLOWER; "lower than yesterday" is a comparison, a complaint as ever): with a past frame
@@ -1439,6 +1478,27 @@ _FINE = re.compile(
 )
 """A clause that says a part is fine ("the upper part looks fine"): its direction words name
 what is fine, so they ask for no change (unless it is negated: "the height is not fine")."""
+_DISMISSED = re.compile(
+    r"(?:^|(?<=[,;:.!?]\s)|(?<=[,;:.!?]))[^,;:.!?]{0,50}?(?:"
+    r"\b(?:is|are|'s|'re|seems?|looks?|feels?)\s+(?:(?:all|perfectly|totally|really|just|quite|absolutely|completely)\s+)?"
+    r"(?:fine|ok(?:ay)?|good|alright|all\s+right|perfect|great|spot\s+on)(?:\s+(?:by|with)\s+me|\s+as\s+(?:it\s+is|is))?"
+    r"|\b(?:doesn'?t|does\s+not|don'?t|do\s+not)\s+(?:really\s+)?matter(?:\s+(?:to\s+me|much|at\s+all))?"
+    r"|\b(?:isn'?t|is\s+not|aren'?t|are\s+not|'s\s+not)\s+(?:really\s+)?(?:the|a|an|my)\s+(?:problem|issue|worry|concern|point)"
+    r"|\bi\s+(?:don'?t|do\s+not)\s+(?:really\s+)?(?:care|mind)(?:\s+(?:about\s+(?:that|it)|either\s+way|much))?"
+    r"|\b(?:is|are)\s+(?:irrelevant|neither\s+here\s+nor\s+there|whatever|up\s+to\s+you)"
+    r")(?=\s*(?:[,;:.!?]|$|(?:but|just|only|it|its|it's|the)\b))"
+)
+"""safety9: a dimension dismissed in a clause of its own ("slow and steady is fine, it's just too high", "left or
+right doesn't matter, it just needs to go higher", "the height isn't the problem"): its direction words name
+what needs no change (the first also slowed; the second asked). Read as spans from the clause's start, since a
+clause break inside ("slow | and steady is fine") would leave the word outside (`dismissed_spans`)."""
+
+
+def dismissed_spans(low: str) -> list[tuple[int, int]]:
+    """Where `_DISMISSED`'s clauses stand in `low` (lower-cased, space-normalised), for the clause splitter."""
+    return [m.span() for m in _DISMISSED.finditer(low)]
+
+
 _NO_NEED = re.compile(
     r"\b(?:(?:there'?s\s+|there\s+is\s+)?no\s+(?:need|point|reason)\s+(?:to|for|in)|(?:doesn'?t|does\s+not|don'?t|do\s+not|won'?t)\s+need\s+to|"
     r"needn'?t|need\s+not|without|(?:don'?t|do\s+not)\s+bother)\b"
@@ -1891,6 +1951,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         clause_texts[c] = clause_texts.get(c, "") + text[i]
     rejected = max((clause[m.start()] for m in _REJECTION.finditer(text)), default=-1)
     fine = {c for c, t in clause_texts.items() if _FINE.search(t) and not _NEGATOR.search(t)}
+    dismissed = [m.span() for m in _DISMISSED.finditer(text)] if len(clause_texts) > 1 else []
     hits: list[Hit] = []
     for start, end, axis, side, weak, fixed in raw:
         if axis is None:
@@ -1898,6 +1959,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         c = clause[start]
         if c in fine:
             continue  # "the upper part looks fine": what is fine is no change (`_FINE`)
+        if dismissed and any(a <= start < b for a, b in dismissed):
+            continue  # safety9: "left or right doesn't matter, ...": a dimension dismissed (`_DISMISSED`)
         if c < rejected and fixed:
             described = any(clause[c_start] == c and c_start < start for c_start, _ in complaints)
             if described:

@@ -438,6 +438,64 @@ def _slips_of(object_names: tuple[str, ...]) -> tuple[dict[str, str], tuple[str,
     return {v: w for v, w in swaps.items() if w is not None}, tuple(sorted(w for w in words if w in _PERSON_PARTS))
 
 
+def _completes_name(word: str, before: str, after: str, object_names: tuple[str, ...]) -> bool:
+    """Whether `word`, put between `before` and `after`, completes a scene object's name of two words or more
+    ("stok pot": "stock" and "pot" make "stock pot")."""
+    low_before, low_after = " ".join(before.lower().split()), " ".join(after.lower().split())
+    for name in object_names:
+        words = _WORD.findall(name.lower())
+        if len(words) < 2 or word not in words:
+            continue
+        i = words.index(word)
+        head, tail = " ".join(words[:i]), " ".join(words[i + 1:])
+        if (not head or low_before.endswith(head)) and (not tail or low_after.startswith(tail)):
+            return True
+    return False
+
+
+_VARIANT_ENDS = (("ise", "ize"), ("ised", "ized"), ("iser", "izer"), ("isers", "izers"), ("ising", "izing"),
+                 ("isation", "ization"), ("our", "or"), ("ours", "ors"), ("tre", "ter"), ("tres", "ters"),
+                 ("yse", "yze"), ("ogue", "og"), ("ium", "um"))
+"""British and American endings of one word ("organiser" / "organizer", "colour" / "color", "centre" / "center")."""
+_VARIANT_WORDS = {"grey": "gray", "gray": "grey", "tyre": "tire", "mould": "mold", "mold": "mould", "plough": "plow",
+                  "aluminium": "aluminum", "aluminum": "aluminium", "cosy": "cozy", "cozy": "cosy", "mum": "mom", "mom": "mum"}
+
+
+@functools.lru_cache(maxsize=256)
+def _variants_of(object_names: tuple[str, ...]) -> tuple[re.Pattern | None, dict[str, str]]:
+    """Per scene's names, once: the other spelling of each object word with a British / American pair (-> the
+    scene's spelling), as one compiled pattern (None when no word has one)."""
+    meant: dict[str, str] = {}
+    for w in {w for n in object_names for w in _WORD.findall(n.lower()) if len(w) >= 4}:
+        others = {_VARIANT_WORDS[w]} if w in _VARIANT_WORDS else set()
+        for a, b in _VARIANT_ENDS:
+            for x, y in ((a, b), (b, a)):
+                if w.endswith(x) and len(w) > len(x) + 2:
+                    others.add(w[:-len(x)] + y)
+        for o in others - {w}:
+            meant.setdefault(o, w)
+    if not meant:
+        return None, {}
+    return re.compile(r"\b(?:" + "|".join(sorted(map(re.escape, meant), key=len, reverse=True)) + r")\b",
+                      re.IGNORECASE), meant
+
+
+def _spelling_variants(text: str, object_names: tuple[str, ...]) -> tuple[str, list[Correction]]:
+    """An object's word in the other spelling (British / American: "pill organizer" for the scene's "pill
+    organiser", "color chart" for "colour chart") written as the scene spells it; it was refused as an absent
+    object. Only words of the scene's own names are read, so no other word changes."""
+    pattern, meant = _variants_of(object_names)
+    if pattern is None:
+        return text, []
+    fixes: list[Correction] = []
+
+    def one(m: re.Match) -> str:
+        fixes.append(Correction(m.group(0), meant[m.group(0).lower()]))
+        return meant[m.group(0).lower()]
+
+    return pattern.sub(one, text), fixes
+
+
 _SIDE_SLOT = re.compile(r"\b(?:to|on|towards?|over\s+to)\s+(?:the|your|my|its)\s+$", re.IGNORECASE)
 """Before a slip: only a side fits there ("more to the lft" is "left", not "lift")."""
 
@@ -447,10 +505,14 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
     from rapidfuzz import process
     from rapidfuzz.distance import OSA
 
+    from extract_chat.language.homophones import read_homophones
+
     object_names = list(object_names)
     text, joined = _rejoin_names(text, object_names)
+    text, variants = _spelling_variants(text, tuple(object_names))
+    text, heard = read_homophones(text)
     text, too = _to_for_too(text)
-    joined = [*too, *joined]
+    joined = [*too, *joined, *variants, *(Correction(typed, meant) for typed, meant in heard)]
     targets, choices = _targets(tuple(object_names))
     names_key = tuple(object_names)
     text, split = _join_split_words(text, targets)
@@ -511,6 +573,12 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             continue
         best = min(d for _, d, _ in found)
         closest = [c for c, d, _ in found if d == best]
+        if len({targets[c] for c in closest}) != 1:
+            # safety9: a slip beside the rest of a scene object's name is that name's word ("the stok pot": "stock",
+            # not "stop"; it was refused as a stop)
+            named = [c for c in closest if targets[c].startswith("object:")
+                     and _completes_name(c, text[max(0, m.start() - 24):m.start()], text[m.end():m.end() + 24], names_key)]
+            closest = named if len(named) == 1 else closest
         if len({targets[c] for c in closest}) != 1 and _SIDE_SLOT.search(text[max(0, m.start() - 16):m.start()]):
             sides = [c for c in closest if targets[c].startswith(("lateral", "depth"))]
             closest = sides if len({targets[c] for c in sides}) == 1 else closest

@@ -1,0 +1,74 @@
+"""Words that sound like a direction, degree or amount word, read as it only where the slot says so (issue 14).
+
+Why: people dictate to the assistant, and voice typing writes what it hears: "write" for right, "to"
+for too, "hole" for whole, "fore" for four. Chat typing does the same by hand ("les fast", "tto
+fast"). These are real words, so the typo reader (`typos`) never touches them, and each one broke a
+reader the worst way: "tto fast" and "les fast pls" went FASTER (the "too" and the "less" were lost,
+leaving "fast"), "to slow, hurry up" asked, "rite a bit" and "the hole feeding is too fast" were
+refused.
+
+How: a small table, one compiled pattern per homophone, each matching only in a slot where the
+homophone cannot be the word it is: "to" before a degree word at the start of a clause (not "to slow
+down", an infinitive); "write" / "rite" after "to the" or before a small amount at a move's start,
+never before a thing written ("write a note", "write that down"); "hole" between an article and a
+word for the whole motion ("the hole thing"), never "a hole in the table"; "fore" and "to" before a
+unit or "times". A word is otherwise left as typed, so real near misses stay themselves. Each
+reading is reported like a typo (`typos.Correction`).
+"""
+
+from __future__ import annotations
+
+import re
+
+_DEGREE = r"(?:fast|quick|quickly|slow|slowly|high|low|close|near|far|speedy|rushed|jerky|rough|sluggish|much|tight)"
+_NO_VERB_AFTER = r"(?!\s+(?:down|up|it|things|them|the|this|that|her|him|its|our|your|to\s+a)\b)"
+
+
+def _after(words: str) -> str:
+    """A lookbehind for any of the space-separated `words` (each fixed-width, as `re` needs)."""
+    return "|".join(rf"(?<=\b{w}\s)" for w in words.split())
+
+
+_CLAUSE_START = rf"(?:^|(?<=[,;:.!?]\s)|(?<=[,;:.!?])|{_after('and but so oh')})"
+_SMALL = r"(?:a\s+(?:bit|little|tad|touch|smidge|smidgen|fraction|hair)|abit|slightly|more|some|please|pls|now|again|then)"
+_MOVE_BEFORE = (rf"(?:^|(?<=[,;:.!?]\s)|{_after('go move shift nudge scoot slide bit more further slightly and then it little tad over way too')})")
+_WHOLE_NOUN = (r"(?:thing|path|way|route|motion|movement|move|run|routine|feeding|trajectory|process|cycle|sequence|"
+               r"journey|trip|job|task|approach|lot|time|sweep|pass|arc|operation|manoeuvre|maneuver)")
+_UNIT = r"(?:cm|mm|m|cms|mms|centimet\w*|millimet\w*|mil|mils|inch(?:es)?|in|times|x)"
+
+HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
+    # "tto fast", "tooo fast": a doubled letter of "too" before a degree word
+    (re.compile(rf"\btt+o+(?=\s+{_DEGREE}\b)", re.IGNORECASE), "too"),
+    # "to fast near the cup", "ok, to slow": "to" opening a clause before a degree word (not "to slow down")
+    (re.compile(rf"{_CLAUSE_START}to(?=\s+{_DEGREE}\b{_NO_VERB_AFTER})", re.IGNORECASE), "too"),
+    # "les fast pls", "les high": "less" before a degree word or a room / speed noun
+    (re.compile(rf"\bles(?=\s+(?:{_DEGREE}|speed|room|space|clearance|gap|haste|rushing)\b)", re.IGNORECASE), "less"),
+    # "to the write", "more to the rite": a side slot
+    (re.compile(r"(?P<pre>\b(?:to|on|towards?|over\s+to)\s+(?:the|your|my|its)\s+)(?:write|rite)\b", re.IGNORECASE), "right"),
+    # "rite a bit", "go write a little", "more write": a move's start, a small amount or the line's end after it
+    (re.compile(rf"{_MOVE_BEFORE}(?:write|rite)(?=\s*(?:$|[,.!?;]|\s+{_SMALL}\b))", re.IGNORECASE), "right"),
+    # "the hole thing", "the hole feeding": the whole motion
+    (re.compile(rf"(?:{_after('the this that its my our')})hole(?=\s+{_WHOLE_NOUN}\b)", re.IGNORECASE), "whole"),
+    # "fore cm lower", "to times faster": an amount before a unit
+    (re.compile(rf"\bfore(?=\s*{_UNIT}\b)", re.IGNORECASE), "four"),
+    (re.compile(rf"(?<=\bby\s)to(?=\s*{_UNIT}\b)|^to(?=\s+(?:cm|mm|centimet\w*|millimet\w*|inch(?:es)?|times)\b)",
+                re.IGNORECASE), "two"),
+)
+"""(pattern, the word meant): compiled once, at import. A group `pre` is context kept as typed."""
+
+_GATE = re.compile(r"\b(?:tt+o+|to|les|write|rite|hole|fore)\b", re.IGNORECASE)
+
+
+def read_homophones(text: str) -> tuple[str, list[tuple[str, str]]]:
+    """The text with each homophone in its slot replaced, and (typed, meant) per replacement."""
+    if not _GATE.search(text):
+        return text, []
+    fixes: list[tuple[str, str]] = []
+    for pattern, meant in HOMOPHONES:
+        def one(m: re.Match, meant: str = meant) -> str:
+            pre = m.groupdict().get("pre") or ""
+            typed = m.group(0)[len(pre):]
+            fixes.append((typed, meant))
+            return pre + (meant.capitalize() if typed[:1].isupper() else meant)
+        text = pattern.sub(one, text)
+    return text, fixes
