@@ -91,7 +91,9 @@ from extract_chat.language.intensity import (
 from extract_chat.language.jargon import read_jargon
 from extract_chat.language.labels import read_axis_label
 from extract_chat.language.local_speed import SUPPORT_WORDS, path_parts_at_objects, speed_place
+from extract_chat.language.manner import drop_urgency
 from extract_chat.language.notation import read_axis_notation, read_axis_words
+from extract_chat.language.object_parts import read_object_parts
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
     _ALARM,
@@ -514,6 +516,7 @@ class Matcher:
         for text, scene, (_, early_fixes) in zip(texts, scenes, early, strict=True):
             if self.use_words:
                 text, shouted = unshout(text)
+                text, part_of = read_object_parts(text, [o.name for o in scene.objects])
                 fixed, axes = read_axis_notation(text)  # typos were read before the pronoun reader (`early`)
                 fixed, axis_words = read_axis_words(fixed)
                 axes = "; ".join(n for n in (axes, axis_words) if n) or None
@@ -526,10 +529,12 @@ class Matcher:
                 fixed, labelled = read_axis_label(fixed)
                 fixed, opener, _ = strip_opener(fixed)
                 fixed, tag = strip_tag(fixed)
+                fixed, urgent = drop_urgency(fixed, [o.name for o in scene.objects])
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, axes, trade, room, by_robot, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
+                said = tuple(n for n in (shouted, part_of, axes, trade, room, by_robot, wrapped, subject, compounds, labelled, opener, tag,
+                                         urgent, run_on, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:
                 read.append((text, ()))
@@ -1753,7 +1758,14 @@ _PLACE_PART = re.compile(
     r"movement|pass|way)\s+)?(?:(?:careful|carefully|especially|mainly|mostly|only|just|right|even)\s+)*"
     r"(?:near|nearby|by|past|around|beside|next\s+to|close\s+to|at(?!\s+(?:first|last|least|most|all|once|times|best|"
     r"worst|heart|ease|random|this\s+point|that\s+point|the\s+moment)\b)|when\s+passing|passing|"
-    r"pass(?:es|ing)?\s+(?=the\b|that\b|this\b))\b",
+    r"pass(?:es|ing)?\s+(?=the\b|that\b|this\b))\b"
+    # safety9: a slow or quick way of moving led by its verb ("it takes ages | getting past the jug", "creeping round
+    # the bowl", "way too slow | getting to his mouth"): where, not a distance (it went CLOSER to the jug)
+    r"|^(?:get|gets|getting|got|creep|creeps|creeping|crawl|crawls|crawling|dawdle|dawdles|dawdling|inch|inches|inching|"
+    r"plod|plods|plodding|drag|drags|dragging|whizz|whizzes|whizzing|zoom|zooms|zooming|race|races|racing|rush|rushes|"
+    r"rushing|fly|flies|flying|hurtle|hurtles|hurtling|shoot|shoots|shooting|speed|speeds|speeding|going|moving|"
+    r"coming)\s+(?:(?:right|all\s+the\s+way|just)\s+)?(?:to|round|around|past|by|near|over|towards?)\s+"
+    r"(?=the\b|that\b|this\b|her\b|his\b|their\b|its\b)",
     re.IGNORECASE,
 )
 

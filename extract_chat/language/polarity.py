@@ -134,7 +134,7 @@ _PERSON_MOVE_END = (r"\b(?!\s+(?:to|towards?|from|near|by|a\s+bit|a\s+little|low
 # faster", "back then"), a route through a building ("down the hall second door on the left", "up the stairs",
 # "the first door on the right"), the speaker's own state ("sorry i'm a bit slow today", "i was slow to reply"),
 # cooking ("slow cook the beef"), an intransitive "step up" (do better; "it needs to step up, way too
-# leisurely" also went UP; "step up the pace" stays a speed). Each moved the arm.
+# leisurely" also went UP; "step up the pace" and "step it up" stay a speed). Each moved the arm.
 _OTHER_TOPIC = (
     r"up\s+(?:next|until|till|til|to\s+now|to\s+this\s+point|to\s+then|to\s+yesterday|to\s+today)\b"
     r"|(?:^|(?<=[,;:.!?]\s))(?:(?:we'?re|we\s+are|you'?re|you\s+are|i'?m|i\s+am|they'?re|he'?s|she'?s|it'?s)\s+)?up\s+next"
@@ -151,7 +151,7 @@ _OTHER_TOPIC = (
     r"to\s+the)\b)(?:\s+(?:today|tonight|this\s+morning|this\s+afternoon|this\s+week|at\s+(?:the\s+moment|typing|"
     r"this|reading)|to\s+(?:reply|answer|respond|notice|catch\s+on))\b)?"
     r"|slow[\s-]+(?:cook|cooks|cooking|roast|roasts|roasting|braise|braising|simmer|simmering)\b"
-    r"|step(?:s|ped|ping)?\s+(?:it\s+|things\s+)?up(?!\s+(?:the\s+)?(?:speed|pace|tempo|velocity|rate)\b)"
+    r"|step(?:s|ped|ping)?\s+up(?!\s+(?:the\s+|its\s+|your\s+)?(?:speed|pace|tempo|velocity|rate)\b)"
 )
 """Direction words in a phrase about another topic than the arm (time, a route, the speaker, cooking): claimed
 first, with no way, and never cut by the clause splitter (`other_topic_spans`)."""
@@ -227,6 +227,13 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # "stop giving the cup such a wide berth" (it went FURTHER): the size given is the problem, whatever frames it
     (r"(?:such\s+an?|so\s+much|that\s+much)\s+(?:(?:wide|big|huge|large|massive|generous|enormous|giant)\s+)?"
      r"(?:room|space|gap|margin|berth|clearance|distance|buffer|leeway|daylight)", DISTANCE, -1),
+    # safety9: a clearance said smaller: "clear the cup by less", "clear the apple by a smaller margin", "with less of
+    # a gap" (they went FURTHER: "clear" read alone); the room wasted is too much room ("its wasting space")
+    (r"clear(?:s|ed|ing)?\s+(?:(?:the|that|this|it|them|her|his)\s+(?:[a-z]+\s+){0,2}?)?by\s+(?:(?:a\s+(?:lot|bit|little)|much|"
+     r"way|far|quite\s+a\s+bit)\s+)?(?:less|a\s+(?:(?:bit|little)\s+)?(?:smaller|narrower|tighter|thinner|slimmer|closer)"
+     r"(?:\s+(?:margin|gap|amount|distance|bit))?|not\s+(?:as|so|quite\s+as)\s+much)"
+     r"|less\s+of\s+a\s+(?:gap|margin|berth|buffer|detour|clearance)|wast(?:e|es|ed|ing)\s+(?:(?:so\s+much|too\s+much|"
+     r"a\s+lot\s+of|loads\s+of|all\s+(?:that|this|the))\s+)?(?:space|room)|(?:a\s+)?waste\s+of\s+(?:space|room)", DISTANCE, -1),
     # safety8: a slow or a hurrying verb ending the clause: "speed along", "hurry along" (with "lighten up"
     # before it the line read only the calming verb: SLOWER)
     (r"(?:speed|speeds|speeding|hurry|hurries|hurrying|zip|zips|zipping|bustle|scoot|whizz)\s+(?:it\s+|things\s+)?along"
@@ -1034,6 +1041,15 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
 _IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]
 _COMPARED: list[tuple[str, str | None, int, bool]] = [
     (_OTHER_TOPIC, None, 0, False),  # safety9: claimed before the speed talk ("i'm so slow at typing")
+    # safety9: "far" as the degree of a comparison ("far more space than it needs"): no distance
+    (r"far(?=\s+(?:more|less|too|bigger|wider|larger|smaller|greater|better|worse)\b)", None, 0, False),
+    # safety9: a height verb saying how it comes too close is the manner of the approach, and the "too close" is
+    # the complaint: "it's dipping too close to the bowl" (it went UP and kept the distance), "rising too near the
+    # lamp"; the verb is claimed, the distance read
+    (r"(?:dip|dips|dipping|dipped|drop|drops|dropping|dropped|swoop|swoops|swooping|swooped|dive|dives|diving|dived|"
+     r"sink|sinks|sinking|sag|sags|sagging|sagged|descend|descends|descending|rise|rises|rising|rose|climb|climbs|"
+     r"climbing|climbed|lift|lifts|lifting|lifted)(?:\s+(?:down|up|in))?(?=\s+(?:(?:way|far|much|a\s+bit|a\s+little|a\s+tad|"
+     r"just|really|so|slightly)\s+)?too\s+(?:close|near|closely)\b)", None, 0, False),
     # safety8: "creeping up on the bowl", "sneaks up on the cup": coming close, not up (not fixed: "stop creeping
     # up on the bowl" is further; it went DOWN)
     (r"(?:creep|sneak|steal|stalk|edg)(?:s|es|ed|ing|ping|t)?\s+up\s+on(?=\s+(?:the|that|this|it|them|her|him)\b)", DISTANCE, -1, False),
@@ -1318,13 +1334,24 @@ _SO_THAT = re.compile(
 _GIVEN_ROOM = re.compile(
     r"\b(?:it|you)(?:'s|'re|'ve|\s+(?:has|have|is|are|was|were|keeps|kept))\s+(?:(?:always|still|really|just|even|\w+ly)\s+)?"
     r"(?:giving|given|leaving|left|allowing|allowed)\b(?!\s+(?:me|us|him|her|them|you|everyone|it)\b)"
+    # safety9: a thing as the subject that gets the room ("the bowl's getting a wide berth it doesn't need", "the cup
+    # gets more room than it needs", "the bowl is given a huge gap"): the room it has now (it went FURTHER)
+    r"|\b(?:the|that|this)\s+[a-z]+(?:\s+[a-z]+)?(?:'s|\s+(?:is|was|keeps|has\s+been|always|still))?\s+"
+    r"(?:getting|gets|got|given|being\s+given|receiving|receives|having|has)\b(?=\s+(?:(?:a|an|the|so|too|way|far|much|"
+    r"such|loads|lots|plenty|heaps|more|a\s+lot|a\s+bit|of|big|huge|massive|large|wide|wider|great|giant|silly|ridiculous|"
+    r"extra|generous)\s+){0,4}(?:room|space|gap|margin|berth|clearance|distance|buffer|leeway|daylight)\b)"
 )
 """safety8: `_GIVEN_STATE` with the verb's "'s" or "has" joined to the subject, for room only ("it's giving the cup
 a wide berth", "it's left a lot of space by the cup", "you've left loads of room"): that regex needs a space after
 "it", so these read as the wish for room (FURTHER)."""
 _NEEDLESS = re.compile(
     r"\b(?:for\s+no\s+(?:good\s+|real\s+|apparent\s+)?reason|no\s+need(?!\s+to\s+(?:go|get|move|be|stay|keep))|needless(?:ly)?|"
-    r"unnecessar(?:y|ily)|pointless(?:ly)?|overkill|without\s+(?:any\s+)?(?:need|reason)|over\s+the\s+top|excessive(?:ly)?)\b")
+    r"unnecessar(?:y|ily)|pointless(?:ly)?|overkill|without\s+(?:any\s+)?(?:need|reason)|over\s+the\s+top|excessive(?:ly)?|"
+    # safety9: more than is needed, said of the room ("more room than it needs", "a berth it doesn't need", "wasting space")
+    r"than\s+(?:(?:it|they|she|he|the\s+\w+)\s+)?(?:(?:really|actually|ever)\s+)?(?:needs?|needed|necessary|required|requires?|wants?|called\s+for)|"
+    r"(?:it|they|that|which)\s+(?:(?:really|actually|even)\s+)?(?:doesn'?t|does\s+not|don'?t|do\s+not)\s+(?:really\s+|even\s+)?need|"
+    r"(?:isn'?t|is\s+not|aren'?t|are\s+not)\s+(?:really\s+)?(?:needed|necessary|required|called\s+for)|"
+    r"wast(?:e|es|ed|ing)\s+(?:\w+\s+){0,2}?(?:space|room)|waste\s+of\s+(?:space|room))\b")
 """safety8: a line saying the room the arm gives now is needless ("it's giving the cup a wide berth for no
 reason"): the room is the problem, so less of it is asked for (it moved FURTHER)."""
 """The arm as the subject of a verb of giving or leaving room, in the present or the past ("it gives the
@@ -1478,6 +1505,11 @@ _FINE = re.compile(
 )
 """A clause that says a part is fine ("the upper part looks fine"): its direction words name
 what is fine, so they ask for no change (unless it is negated: "the height is not fine")."""
+_MORE_THAN_NEEDED = re.compile(
+    r"\s+than\s+(?:(?:it|they|she|he|we|you|the\s+[a-z]+)\s+)?(?:(?:really|actually|ever|strictly)\s+)?(?:needs?|needed|"
+    r"necessary|required|requires?|called\s+for|has\s+to|have\s+to)\b")
+"""safety9: just after a direction word ("more room than it needs", "faster than necessary"): excess, so the other way."""
+_ROOM_HIT = re.compile(r"\b(?:room|space|gap|margin|berth|clearance|distance|buffer|leeway|daylight)\b")
 _DISMISSED = re.compile(
     r"(?:^|(?<=[,;:.!?]\s)|(?<=[,;:.!?]))[^,;:.!?]{0,50}?(?:"
     r"\b(?:is|are|'s|'re|seems?|looks?|feels?)\s+(?:(?:all|perfectly|totally|really|just|quite|absolutely|completely)\s+)?"
@@ -1961,6 +1993,18 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             continue  # "the upper part looks fine": what is fine is no change (`_FINE`)
         if dismissed and any(a <= start < b for a, b in dismissed):
             continue  # safety9: "left or right doesn't matter, ...": a dimension dismissed (`_DISMISSED`)
+        if _MORE_THAN_NEEDED.match(text, end) and not any(
+                n_end <= start and clause[n_start] == c for n_start, n_end in negations):
+            # safety9: more than needed is too much: "the cup gets more room than it needs", "it goes faster than it
+            # needs to" (the first went FURTHER): the other way, when said of room or in a description; an order
+            # ("go higher than necessary") cannot tell, so it asks
+            if (axis == DISTANCE and _ROOM_HIT.search(text[start:end])) or any(
+                    a < start and clause[a] == c for a, _ in complaints):
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start, fixed))
+            else:
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+            continue
         if c < rejected and fixed:
             described = any(clause[c_start] == c and c_start < start for c_start, _ in complaints)
             if described:

@@ -706,12 +706,29 @@ _BODY_PART = re.compile(
 no thing in `absent_objects` (no determiner there), so "lower, and further from her chin" did its first part."""
 
 
+_OWNED_THING = re.compile(
+    r"\b(?:from|to|near|nearer|by|past|around|round|at|towards?|beside|into|onto|against|under|over|above|below|"
+    r"close\s+to|next\s+to|away\s+from)\s+(?:the\s+)?(?:her|his|their|the\s+(?:patient|person|user|child|kid|man|woman|"
+    r"lady|boy|girl)'s)\s+([a-z]{3,})\b")
+"""safety9: any thing owned by the person said as the place of a change ("slower near his bib", "keep away from her
+sleeve") that the scene does not have: an absent object too, not only the body parts of `_BODY_PART` ("slower near
+his bib" slowed the whole motion). The person's own face and mouth (`_PERSON_SELF`), scene objects (masked to
+"object") and function words are not things."""
+_PERSON_SELF = frozenset("object objects mouth mouths lips lip face own way side left right front back level height "
+                         "speed pace turn time place".split())
+
+
 def absent_body_parts(text: str) -> list[str]:
-    """The person's parts named as a place that are no scene object (names already masked to "object")."""
+    """The person's parts, or things, named as a place that are no scene object (names already masked to "object")."""
     out: list[str] = []
-    for m in _BODY_PART.finditer(normalise(text)):
+    low = normalise(text)
+    for m in _BODY_PART.finditer(low):
         if m.group(1) not in out:
             out.append(m.group(1))
+    for m in _OWNED_THING.finditer(low):
+        word = m.group(1)
+        if word not in out and word not in _PERSON_SELF and not _stop(word) and word not in NOT_OBJECTS:
+            out.append(word)
     return out
 
 

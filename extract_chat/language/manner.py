@@ -1,0 +1,37 @@
+"""A manner adverb of urgency beside a request is how soon, not a speed request (issue 14).
+
+Why: "lower it, quickly" wants the lowering now; it does not ask for a faster motion. Read as a part of
+its own, "quickly" became `speed_increase` and the line also sped the arm up ("raise it, fast!",
+"quickly, go up a bit" the same). A wrong extra change is a wrong act.
+
+How: one compiled pattern finds an urgency word standing as its own clause at the start or the end of
+the line ("quickly,", ", fast!", ", asap please"). It is taken off only when the rest of the line asks
+for a change on another axis than the speed and says nothing of the speed itself; otherwise the line
+is left as typed (then "quickly" alone, or "faster, quickly", keeps its speed reading). "slowly" is no
+urgency: "back a bit, slowly" asks for the slower motion too, and stays so.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+_URGENT = r"(?:quick(?:ly)?|fast|asap|a\.s\.a\.p\.?|now|right\s+now|immediately|pronto|at\s+once|straight\s+away|right\s+away|stat)"
+_POLITE = r"(?:\s+(?:please|pls|plz|then|now|mate|thanks))*"
+_AT_END = re.compile(rf"^(?P<rest>.*?\w.*?)\s*[,;\-\u2013\u2014]+\s*(?P<adv>{_URGENT}{_POLITE})\s*[!.]*\s*$", re.IGNORECASE)
+_AT_START = re.compile(rf"^\s*(?P<adv>{_URGENT}{_POLITE})\s*[,;!\-\u2013\u2014]+\s*(?P<rest>\w.*)$", re.IGNORECASE)
+
+
+def drop_urgency(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:
+    """The line without an urgency word said as a clause of its own, when the rest asks for a change on
+    another axis and names no speed; and a note (None when the line is left as typed)."""
+    m = _AT_END.match(text) or _AT_START.match(text)
+    if m is None:
+        return text, None
+    from extract_chat.language.polarity import SPEED, read_polarity
+
+    rest = m.group("rest").strip()
+    evidence = read_polarity(rest, object_names)
+    if SPEED in evidence or not any(e.sign for axis, e in evidence.items() if axis != SPEED):
+        return text, None
+    return rest, (f"{m.group('adv').strip()!r} says how soon, not a speed: read as {rest!r} (no speed change)")
