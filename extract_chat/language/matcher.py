@@ -1758,23 +1758,30 @@ _PLACE_PART = re.compile(
     r"movement|pass|way)\s+)?(?:(?:careful|carefully|especially|mainly|mostly|only|just|right|even)\s+)*"
     r"(?:near|nearby|by|past|around|beside|next\s+to|close\s+to|at(?!\s+(?:first|last|least|most|all|once|times|best|"
     r"worst|heart|ease|random|this\s+point|that\s+point|the\s+moment)\b)|when\s+passing|passing|"
-    r"pass(?:es|ing)?\s+(?=the\b|that\b|this\b))\b"
-    # safety9: a slow or quick way of moving led by its verb ("it takes ages | getting past the jug", "creeping round
-    # the bowl", "way too slow | getting to his mouth"): where, not a distance (it went CLOSER to the jug)
-    r"|^(?:get|gets|getting|got|creep|creeps|creeping|crawl|crawls|crawling|dawdle|dawdles|dawdling|inch|inches|inching|"
-    r"plod|plods|plodding|drag|drags|dragging|whizz|whizzes|whizzing|zoom|zooms|zooming|race|races|racing|rush|rushes|"
-    r"rushing|fly|flies|flying|hurtle|hurtles|hurtling|shoot|shoots|shooting|speed|speeds|speeding|going|moving|"
-    r"coming)\s+(?:(?:right|all\s+the\s+way|just)\s+)?(?:to|round|around|past|by|near|over|towards?)\s+"
-    r"(?=the\b|that\b|this\b|her\b|his\b|their\b|its\b)",
+    r"pass(?:es|ing)?\s+(?=the\b|that\b|this\b))\b",
     re.IGNORECASE,
 )
+
+_MOVING_PLACE = re.compile(
+    # safety9: a slow or quick way of moving led by its verb ("it takes ages | getting past the jug", "creeping round
+    # the bowl", "way too slow | getting to his mouth"): where, not a distance (it went CLOSER to the jug)
+    # (described, never bare: "get near the bin and then go higher" is two requests)
+    r"^(?:getting|creeps|creeping|crawls|crawling|dawdles|dawdling|inches|inching|plods|plodding|drags|dragging|"
+    r"whizzes|whizzing|zooms|zooming|races|racing|rushes|rushing|flies|flying|hurtles|hurtling|shoots|shooting|speeds|"
+    r"speeding)\s+(?:(?:right|all\s+the\s+way|just)\s+)?(?:to|round|around|past|by|near|over|towards?)\s+"
+    r"(?:the|that|this|her|his|their|its)\s+(?P<place>[a-z][a-z' -]*?)\s*[.!?]*$",
+    re.IGNORECASE,
+)
+"""(the place must be a scene object's name and nothing after it: "getting round the bowl twice" is a loop, refused)"""
 
 
 def _is_place(part: str, names: Sequence[str]) -> bool:
     """A part that only says where ("careful near the vase", "around the bowl"): its one
     direction word is a place word, so it is no change of its own."""
     if not _PLACE_PART.match(part.strip()):
-        return False
+        moving = _MOVING_PLACE.match(part.strip())
+        return moving is not None and moving.group("place").lower() in {
+            w for n in names for w in (n.lower(), n.lower().split()[-1] if n.split() else "")}
     evidence = {a: e for a, e in _evidence(part, names).items() if e.sign}
     return set(evidence) <= {DISTANCE} and all(h.words in LOCATIVE for e in evidence.values() for h in e.hits)
 

@@ -1042,14 +1042,14 @@ _IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]
 _COMPARED: list[tuple[str, str | None, int, bool]] = [
     (_OTHER_TOPIC, None, 0, False),  # safety9: claimed before the speed talk ("i'm so slow at typing")
     # safety9: "far" as the degree of a comparison ("far more space than it needs"): no distance
-    (r"far(?=\s+(?:more|less|too|bigger|wider|larger|smaller|greater|better|worse)\b)", None, 0, False),
+    (r"far(?=\s+(?:more|less|bigger|wider|larger|smaller|greater)\b)", None, 0, False),
     # safety9: a height verb saying how it comes too close is the manner of the approach, and the "too close" is
-    # the complaint: "it's dipping too close to the bowl" (it went UP and kept the distance), "rising too near the
-    # lamp"; the verb is claimed, the distance read
+    # the complaint: "it's dipping too close to the bowl" (it went UP and kept the distance), "rising too close to
+    # the lamp"; the verb is claimed, the distance read ("dips too near the apple" may be "too much near": a height)
     (r"(?:dip|dips|dipping|dipped|drop|drops|dropping|dropped|swoop|swoops|swooping|swooped|dive|dives|diving|dived|"
      r"sink|sinks|sinking|sag|sags|sagging|sagged|descend|descends|descending|rise|rises|rising|rose|climb|climbs|"
      r"climbing|climbed|lift|lifts|lifting|lifted)(?:\s+(?:down|up|in))?(?=\s+(?:(?:way|far|much|a\s+bit|a\s+little|a\s+tad|"
-     r"just|really|so|slightly)\s+)?too\s+(?:close|near|closely)\b)", None, 0, False),
+     r"just|really|so|slightly)\s+)?too\s+(?:close|closely)\b)", None, 0, False),
     # safety8: "creeping up on the bowl", "sneaks up on the cup": coming close, not up (not fixed: "stop creeping
     # up on the bowl" is further; it went DOWN)
     (r"(?:creep|sneak|steal|stalk|edg)(?:s|es|ed|ing|ping|t)?\s+up\s+on(?=\s+(?:the|that|this|it|them|her|him)\b)", DISTANCE, -1, False),
@@ -1517,6 +1517,8 @@ _DISMISSED = re.compile(
     r"|\b(?:doesn'?t|does\s+not|don'?t|do\s+not)\s+(?:really\s+)?matter(?:\s+(?:to\s+me|much|at\s+all))?"
     r"|\b(?:isn'?t|is\s+not|aren'?t|are\s+not|'s\s+not)\s+(?:really\s+)?(?:the|a|an|my)\s+(?:problem|issue|worry|concern|point)"
     r"|\bi\s+(?:don'?t|do\s+not)\s+(?:really\s+)?(?:care|mind)(?:\s+(?:about\s+(?:that|it)|either\s+way|much))?"
+    r"|\bi\s+(?:don'?t|do\s+not)\s+(?:really\s+)?(?:care|mind)\s+(?:about|how|which|whether|if)\b[^,;:.!?]{0,40}?"
+    r"|\bno\s+matter\s+(?:how|which|what)\b[^,;:.!?]{0,40}?"
     r"|\b(?:is|are)\s+(?:irrelevant|neither\s+here\s+nor\s+there|whatever|up\s+to\s+you)"
     r")(?=\s*(?:[,;:.!?]|$|(?:but|just|only|it|its|it's|the)\b))"
 )
@@ -1983,7 +1985,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         clause_texts[c] = clause_texts.get(c, "") + text[i]
     rejected = max((clause[m.start()] for m in _REJECTION.finditer(text)), default=-1)
     fine = {c for c, t in clause_texts.items() if _FINE.search(t) and not _NEGATOR.search(t)}
-    dismissed = [m.span() for m in _DISMISSED.finditer(text)] if len(clause_texts) > 1 else []
+    dismissed = [m.span() for m in _DISMISSED.finditer(text)]
     hits: list[Hit] = []
     for start, end, axis, side, weak, fixed in raw:
         if axis is None:
