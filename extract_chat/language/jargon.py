@@ -27,7 +27,9 @@ _SPEED_COMPOUND = re.compile(
 _BARE_FEED = re.compile(
     r"\b(?P<pre>(?:the|its|your|that|this|our|whole|entire|overall|reduce|increase|bump|raise|boost|up|drop|lower|cut|slash|"
     r"halve|double|more|less|back|ease|trim|lift|dial|crank|turn)\s+)(?:feed|traverse)\b"
-    r"(?!\s+(?:her|him|them|me|it|us|you|the|an|his|their|my|your|this|that|these|those|to|with|into|in)\b|-|"
+    # (nor a height or a path named by the traverse: "raise the traverse height" went FASTER, safety9)
+    r"(?!\s+(?:her|him|them|me|it|us|you|the|an|his|their|my|your|this|that|these|those|to|with|into|in|height|heights|"
+    r"level|plane|altitude|clearance|path|line|route|move|moves|z)\b|-|"
     r"\s+a\s+(?!(?:bit|touch|tad|little|lot|notch|smidge|fraction|hair)\b))",
     re.IGNORECASE)
 """"feed" or "traverse" as a noun: after a determiner or a verb of amount ("reduce feed", "back the

@@ -145,6 +145,8 @@ _OTHER_TOPIC = (
     r"(?:door|room|turn|turning|exit|one)\s+)?(?:on|to)\s+(?:the|your)\s+(?:left|right))?"
     r"|(?:first|second|third|fourth|fifth|last|next|1st|2nd|3rd|4th)\s+(?:door|room|turn|turning|exit|office|house|street|road|"
     r"corridor|aisle)\s+(?:on|to)\s+(?:the|your)\s+(?:left|right)"
+    r"|(?:take\s+(?:the\s+)?|(?<=\band\s))?(?:first|second|third|fourth|1st|2nd|3rd|4th)\s+(?:left|right)"
+    r"(?=\s*(?:[,.;!?]|$|(?:and|then|is|after|past|into|onto|at)\b))"
     r"|(?:(?:i'?m|i\s+am|i\s+was|i'?ve\s+been|i\s+feel|i\s+felt|i'?m\s+being|i\s+was\s+being)\s+)"
     r"(?:(?:a\s+(?:bit|little|tad|touch)|so|really|very|too|kind\s+of|sort\s+of|rather|quite|pretty|being|just|always|"
     r"such\s+a)\s+)*(?:slow(?:coach|poke)?|quick|fast|behind)(?!\s+(?:near|by|past|around|round|from|than|with\s+the|"
