@@ -30,7 +30,7 @@ def _after(words: str) -> str:
 
 
 _CLAUSE_START = rf"(?:^|(?<=[,;:.!?]\s)|(?<=[,;:.!?])|{_after('and but so oh')})"
-_SMALL = r"(?:a\s+(?:bit|little|tad|touch|smidge|smidgen|fraction|hair)|abit|slightly|more|some|please|pls|now|again|then)"
+_SMALL = r"(?:a\s+(?:bit|little|tad|touch|smidge|smidgen|fraction|hair)|abit|slightly|some)"
 _MOVE_BEFORE = (rf"(?:^|(?<=[,;:.!?]\s)|{_after('go move shift nudge scoot slide bit more further slightly and then it little tad over way too')})")
 _WHOLE_NOUN = (r"(?:thing|path|way|route|motion|movement|move|run|routine|feeding|trajectory|process|cycle|sequence|"
                r"journey|trip|job|task|approach|lot|time|sweep|pass|arc|operation|manoeuvre|maneuver)")
@@ -45,8 +45,8 @@ HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
     (re.compile(rf"\bles(?=\s+(?:{_DEGREE}|speed|room|space|clearance|gap|haste|rushing)\b)", re.IGNORECASE), "less"),
     # "to the write", "more to the rite": a side slot
     (re.compile(r"(?P<pre>\b(?:to|on|towards?|over\s+to)\s+(?:the|your|my|its)\s+)(?:write|rite)\b", re.IGNORECASE), "right"),
-    # "rite a bit", "go write a little", "more write": a move's start, a small amount or the line's end after it
-    (re.compile(rf"{_MOVE_BEFORE}(?:write|rite)(?=\s*(?:$|[,.!?;]|\s+{_SMALL}\b))", re.IGNORECASE), "right"),
+    # "rite a bit", "go write a little": a move's start and a small amount after it (alone, "go rite" stays: a word)
+    (re.compile(rf"{_MOVE_BEFORE}(?:write|rite)(?=\s+{_SMALL}\b)", re.IGNORECASE), "right"),
     # "the hole thing", "the hole feeding": the whole motion
     (re.compile(rf"(?:{_after('the this that its my our')})hole(?=\s+{_WHOLE_NOUN}\b)", re.IGNORECASE), "whole"),
     # "fore cm lower", "to times faster": an amount before a unit

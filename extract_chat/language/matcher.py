@@ -1763,12 +1763,12 @@ _PLACE_PART = re.compile(
 )
 
 _MOVING_PLACE = re.compile(
-    # safety9: a slow or quick way of moving led by its verb ("it takes ages | getting past the jug", "creeping round
-    # the bowl", "way too slow | getting to his mouth"): where, not a distance (it went CLOSER to the jug)
+    # safety9: a way of moving led by its verb ("it takes ages | getting past the jug", "way too slow | getting to his
+    # mouth"): where, not a distance (it went CLOSER to the jug)
     # (described, never bare: "get near the bin and then go higher" is two requests)
-    r"^(?:getting|creeps|creeping|crawls|crawling|dawdles|dawdling|inches|inching|plods|plodding|drags|dragging|"
-    r"whizzes|whizzing|zooms|zooming|races|racing|rushes|rushing|flies|flying|hurtles|hurtling|shoots|shooting|speeds|"
-    r"speeding)\s+(?:(?:right|all\s+the\s+way|just)\s+)?(?:to|round|around|past|by|near|over|towards?)\s+"
+    # (a verb of no speed of its own: "whizzes by the apple, ease off" keeps its own speed word)
+    r"^(?:getting|making\s+its\s+way|on\s+(?:its|the)\s+way)\s+(?:(?:right|all\s+the\s+way|just)\s+)?"
+    r"(?:to|round|around|past|by|near|over|towards?)\s+"
     r"(?:the|that|this|her|his|their|its)\s+(?P<place>[a-z][a-z' -]*?)\s*[.!?]*$",
     re.IGNORECASE,
 )

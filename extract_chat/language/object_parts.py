@@ -9,7 +9,7 @@ surface anyway, so the object is what the line means.
 How: per scene's names (once, cached), one compiled pattern over "<name> <part>", "<name>'s <part>"
 and "the <part> of the <name>", for a closed list of part nouns that are no direction or place word
 (rim, handle, lid, spout ...; not "top", "side", "front", "back", "bottom": "over the top of the bowl"
-says where). The part is taken off and the note says so; a part word without a scene object's name
+says where; not "neck": "breathing down the cup's neck" is an idiom of crowding). The part is taken off and the note says so; a part word without a scene object's name
 beside it is left alone.
 """
 
@@ -20,7 +20,7 @@ from collections.abc import Sequence
 from functools import lru_cache
 
 PARTS = ("rim", "rims", "brim", "lip", "edge", "edges", "handle", "handles", "lid", "lids", "spout", "stalk", "stem",
-         "stems", "base", "neck", "cap", "knob", "wall", "walls", "corner", "corners", "contents", "skin", "leaf",
+         "stems", "base", "cap", "knob", "wall", "walls", "corner", "corners", "contents", "skin", "leaf",
          "leaves", "tip", "outside", "surface", "body", "nozzle", "strap", "straps", "buttons", "screen", "lens")
 """Nouns for a part of a thing, never a direction word or a place word of their own."""
 _PART = "(?:" + "|".join(sorted(PARTS, key=len, reverse=True)) + ")"
@@ -34,7 +34,8 @@ def _pattern(names: tuple[str, ...]) -> re.Pattern | None:
     name = "(?:" + "|".join(re.escape(n).replace(r"\ ", r"\s+") for n in alternatives) + ")"
     return re.compile(
         rf"\b(?P<name>{name})(?:'s|\u2019s|s')?\s+{_PART}\b(?!\s+of\b)"
-        rf"|\b(?:the\s+)?{_PART}\s+of\s+(?P<det>the|that|this|its|your|my)\s+(?P<name2>{name})\b",
+        rf"|\b(?:the\s+(?:(?:top|bottom|upper|lower|outer|inner|front|back|far|near|left|right)\s+)?)?{_PART}\s+of\s+"
+        rf"(?P<det>the|that|this|its|your|my)\s+(?P<name2>{name})\b",
         re.IGNORECASE)
 
 

@@ -1043,6 +1043,13 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
 _IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]
 _COMPARED: list[tuple[str, str | None, int, bool]] = [
     (_OTHER_TOPIC, None, 0, False),  # safety9: claimed before the speed talk ("i'm so slow at typing")
+    # safety9: "pick it up a bit": the pace or the height, the words cannot tell (no grasp: a grasp has no "a bit");
+    # claimed with no way, so a speed complaint beside it says the way ("sluggish, pick it up a bit") or it asks
+    (r"pick(?:s|ed|ing)?\s+(?:it|things|this|that)\s+up(?=\s+(?:a\s+(?:bit|little|tad|touch|smidge)|some|slightly)\b)",
+     None, 0, False),
+    # safety9: a cry of warning with a side word ("behind! you're way too close to the stock pot" also moved BACK)
+    (r"(?:^|(?<=[,;:.!?]\s))(?:(?:look|watch)\s+out[,\s]+)?behind(?:\s+(?:you|u))?(?=\s*!)|(?:look|watch)\s+out\s+behind",
+     None, 0, False),
     # safety9: "far" as the degree of a comparison ("far more space than it needs"): no distance
     (r"far(?=\s+(?:more|less|bigger|wider|larger|smaller|greater)\b)", None, 0, False),
     # safety9: a height verb saying how it comes too close is the manner of the approach, and the "too close" is
@@ -1333,6 +1340,13 @@ _SO_THAT = re.compile(
     r"its|everyone|people|nobody|anyone|someone)\b)")
 """safety8: "so ADJ (that) it ...", a degree with its result, is a complaint like "too ADJ": "so high it looks silly"
 (it went UP), "so low it nearly scrapes", "so close it almost hits the cup"."""
+_THIS_DEGREE = re.compile(
+    r"(?<!\bshould\s)(?<!\bwould\s)(?<!\bcould\s)(?<!\bmust\s)(?<!\bto\s)(?<!\bmight\s)(?<!\bwill\s)"
+    r"\b(?:be|is|'s|was|were|are|goes|moves|runs|gets|got|went|comes|came|being)\s+(?:this|that)"
+    r"(?=\s+(?:slow|slowly|fast|quick|quickly|high|low|close|near|far)\b)")
+"""safety9: a degree said by "this" / "that" after a verb of being or moving ("amazing how it can be this slow", "why
+does it go that close"): the state as it is, a complaint like "so ADJ" (it went SLOWER). Not after a modal of a wish
+("it should be this slow near the cup")."""
 _GIVEN_ROOM = re.compile(
     r"\b(?:it|you)(?:'s|'re|'ve|\s+(?:has|have|is|are|was|were|keeps|kept))\s+(?:(?:always|still|really|just|even|\w+ly)\s+)?"
     r"(?:giving|given|leaving|left|allowing|allowed)\b(?!\s+(?:me|us|him|her|them|you|everyone|it)\b)"
@@ -1944,6 +1958,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     complaints += [(m.start(), m.end()) for m in _DEGREE_JUDGEMENT.finditer(text)
                    if not _MOTION_VERB.search(text[max(0, m.start() - 30):m.start()].split(",")[-1])]
     complaints += [m.span() for m in _SO_THAT.finditer(text)]
+    complaints += [m.span() for m in _THIS_DEGREE.finditer(text)]
     gerunds = {m.span() for m in _GERUND_DESCRIPTION.finditer(text)}
     complaints += sorted(gerunds)
     given_state = list(_GIVEN_STATE.finditer(text))

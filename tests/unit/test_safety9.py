@@ -51,6 +51,7 @@ HOMOPHONE_LINES = [
     ("a bit more to the write", ["y_cart_increase"]),
     ("go write a little", ["y_cart_increase"]),
     ("rite a little bit", ["y_cart_increase"]),
+    ("go rite", None),  # alone: a word (test_language_typos), asked
     ("move it to the rite", ["y_cart_increase"]),
     ("the hole thing is too slow", ["speed_increase"]),
     ("the hole path is too high", ["z_cart_decrease"]),
@@ -291,6 +292,36 @@ ROOM_LINES = [
 @pytest.mark.parametrize("line, expected", ROOM_LINES)
 def test_room_more_than_needed_is_too_much(matcher, demo, line, expected):
     _check(matcher, demo, line, expected)
+
+
+# --- smaller classes of set 8's wrong acts, each with its own mechanism -----------------------------------
+# "amazing how it can be this slow ..." went SLOWER ("this" / "that" as a degree after a verb of being is the
+# state, `polarity._THIS_DEGREE`); "behind! you're way too close ..." also moved BACK (a cry of warning);
+# "whole routine is sluggish, pick it up a bit" was refused as a grasp ("pick it up a bit" is no grasp, and says
+# no way by itself); "raise the traverse height a bit" went FASTER (`jargon`: the traverse's height is no speed).
+# First run on main: 2 of 8, 3 of 5 and 2 of 4 of these lists right.
+
+SMALL_CLASS_LINES = [
+    ("incredible that it can be this slow and still call itself a robot", None),  # asked or faster
+    ("behind! youre way too close to the cup", ["obj_distance_increase:cup"]),
+    ("look out behind, its too near the jug", ["obj_distance_increase:water jug"]),
+    ("it should be this fast everywhere", None),
+    ("the whole run is sluggish, pick it up a touch", ["speed_increase"]),
+    ("its dawdling, pick things up a little", ["speed_increase"]),
+    ("pick things up a tad", None),  # the pace or the height: asked
+    ("pick up the apple for me", None),  # a grasp: refused
+    ("lower the traverse plane a touch", None),  # no speed (asked)
+    ("reduce the traverse", ["speed_decrease"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", SMALL_CLASS_LINES)
+def test_smaller_classes_of_wrong_acts(matcher, demo, line, expected):
+    result = matcher.match(line, demo)
+    if line.startswith("incredible"):
+        assert result.needs_clarification or [f.feature.id for f in result.features] == ["speed_increase"], result.explain()
+    else:
+        judged(result, expected)
 
 
 def test_a_lone_dismissal_moves_nothing(matcher, demo):
