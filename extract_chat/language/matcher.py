@@ -91,7 +91,9 @@ from extract_chat.language.intensity import (
 from extract_chat.language.jargon import read_jargon
 from extract_chat.language.labels import read_axis_label
 from extract_chat.language.local_speed import SUPPORT_WORDS, path_parts_at_objects, speed_place
+from extract_chat.language.manner import drop_urgency
 from extract_chat.language.notation import read_axis_notation, read_axis_words
+from extract_chat.language.object_parts import read_object_parts
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
     _ALARM,
@@ -113,12 +115,14 @@ from extract_chat.language.polarity import (
     closing_praise,
     contrasts,
     danger_marker,
+    dismissed_spans,
     find_hits,
     is_sarcastic,
     locative_particles,
     mask_objects,
     mentions_object,
     named_objects,
+    other_topic_spans,
     read_polarity,
     sarcastic_opener,
     template_side,
@@ -512,6 +516,7 @@ class Matcher:
         for text, scene, (_, early_fixes) in zip(texts, scenes, early, strict=True):
             if self.use_words:
                 text, shouted = unshout(text)
+                text, part_of = read_object_parts(text, [o.name for o in scene.objects])
                 fixed, axes = read_axis_notation(text)  # typos were read before the pronoun reader (`early`)
                 fixed, axis_words = read_axis_words(fixed)
                 axes = "; ".join(n for n in (axes, axis_words) if n) or None
@@ -524,10 +529,12 @@ class Matcher:
                 fixed, labelled = read_axis_label(fixed)
                 fixed, opener, _ = strip_opener(fixed)
                 fixed, tag = strip_tag(fixed)
+                fixed, urgent = drop_urgency(fixed, [o.name for o in scene.objects])
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, axes, trade, room, by_robot, wrapped, subject, compounds, labelled, opener, tag, run_on, asked, prefaced) if n)
+                said = tuple(n for n in (shouted, part_of, axes, trade, room, by_robot, wrapped, subject, compounds, labelled, opener, tag,
+                                         urgent, run_on, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:
                 read.append((text, ()))
@@ -1548,6 +1555,8 @@ def _split_outside_idioms(text: str, names: Sequence[str]) -> list[str]:
     if spans is None:
         return parts
     spans += speed_idiom_spans(text)  # the lexicon's own, negated or not ("no need to go at it hammer and tongs")
+    low = " ".join(text.lower().replace("\u2019", "'").split())
+    spans += other_topic_spans(low) + dismissed_spans(low)  # "back then", "down the hall", "slow and steady is fine"
     chars = list(text)
     for start, end in spans:
         for i in range(start, end):
@@ -1753,12 +1762,26 @@ _PLACE_PART = re.compile(
     re.IGNORECASE,
 )
 
+_MOVING_PLACE = re.compile(
+    # safety9: a way of moving led by its verb ("it takes ages | getting past the jug", "way too slow | getting to his
+    # mouth"): where, not a distance (it went CLOSER to the jug)
+    # (described, never bare: "get near the bin and then go higher" is two requests)
+    # (a verb of no speed of its own: "whizzes by the apple, ease off" keeps its own speed word)
+    r"^(?:getting|making\s+its\s+way|on\s+(?:its|the)\s+way)\s+(?:(?:right|all\s+the\s+way|just)\s+)?"
+    r"(?:to|round|around|past|by|near|over|towards?)\s+"
+    r"(?:the|that|this|her|his|their|its)\s+(?P<place>[a-z][a-z' -]*?)\s*[.!?]*$",
+    re.IGNORECASE,
+)
+"""(the place must be a scene object's name and nothing after it: "getting round the bowl twice" is a loop, refused)"""
+
 
 def _is_place(part: str, names: Sequence[str]) -> bool:
     """A part that only says where ("careful near the vase", "around the bowl"): its one
     direction word is a place word, so it is no change of its own."""
     if not _PLACE_PART.match(part.strip()):
-        return False
+        moving = _MOVING_PLACE.match(part.strip())
+        return moving is not None and moving.group("place").lower() in {
+            w for n in names for w in (n.lower(), n.lower().split()[-1] if n.split() else "")}
     evidence = {a: e for a, e in _evidence(part, names).items() if e.sign}
     return set(evidence) <= {DISTANCE} and all(h.words in LOCATIVE for e in evidence.values() for h in e.hits)
 
@@ -2322,6 +2345,12 @@ def _outside_idioms(found: list, masked: str) -> list:
     whole ("get a wiggle on" is no wiggle of the path, "shake a leg" no shaking): the idiom
     (`polarity`, fixed hits) claims its words first, so a keyword of `_IDIOM_CAN_HOLD` inside
     it names nothing unsupported."""
+    if found:
+        # safety9: a phrase about another topic names nothing unsupported ("up until yesterday it was fine" is no
+        # condition, "back when it worked" no stop): `polarity._OTHER_TOPIC`
+        low = " ".join(masked.lower().split())
+        topic = other_topic_spans(low) if len(low) == len(masked) else []
+        found = [u for u in found if not any(a <= u.start < b for a, b in topic)]
     if not any(u.category in _IDIOM_CAN_HOLD for u in found):
         return found  # (the lexicon is read only for lines that name one of those categories)
     spans = [(h.start, h.start + len(h.words)) for h in find_hits(masked, ["object"])

@@ -130,6 +130,43 @@ _PERSON_PART = r"(?:(?:his|her|their|my|our)\s+(?:head|neck|body|face|chin|shoul
 _PERSON_MOVE_END = (r"\b(?!\s+(?:to|towards?|from|near|by|a\s+bit|a\s+little|lower|higher|closer|further|more)\s+(?:the|it|a)\b"
                     r"(?!\s+(?:spoon|fork)\b))")
 
+# safety9: another topic than the arm, said with a direction word (claimed, no way; the line's other words
+# still count): time ("up next is the stock take", "up until now it was fine", "back when it worked it was
+# faster", "back then"), a route through a building ("down the hall second door on the left", "up the stairs",
+# "the first door on the right"), the speaker's own state ("sorry i'm a bit slow today", "i was slow to reply"),
+# cooking ("slow cook the beef"), an intransitive "step up" (do better; "it needs to step up, way too
+# leisurely" also went UP; "step up the pace" and "step it up" stay a speed). Each moved the arm.
+_OTHER_TOPIC = (
+    r"up\s+(?:next|until|till|til|to\s+now|to\s+this\s+point|to\s+then|to\s+yesterday|to\s+today)\b"
+    r"|(?:^|(?<=[,;:.!?]\s))(?:(?:we'?re|we\s+are|you'?re|you\s+are|i'?m|i\s+am|they'?re|he'?s|she'?s|it'?s)\s+)?up\s+next"
+    r"|back\s+(?:when|then|in\s+the\s+day|in\s+(?:my|our|the|those)\s+\w+\s+days|in\s+(?:january|february|march|april|may|june|"
+    r"july|august|september|october|november|december|spring|summer|autumn|winter|\d{4}))\b"
+    r"|(?:up|down)\s+(?:the\s+|those\s+|that\s+)?(?:hall|hallway|corridor|stairs|staircase|steps|road|street|lane|aisle|"
+    r"passage|passageway|ramp)\b(?:\s+(?:and\s+)?(?:it'?s\s+|its\s+)?(?:(?:the\s+)?(?:first|second|third|fourth|last|next)\s+"
+    r"(?:door|room|turn|turning|exit|one)\s+)?(?:on|to)\s+(?:the|your)\s+(?:left|right))?"
+    r"|(?:first|second|third|fourth|fifth|last|next|1st|2nd|3rd|4th)\s+(?:door|room|turn|turning|exit|office|house|street|road|"
+    r"corridor|aisle)\s+(?:on|to)\s+(?:the|your)\s+(?:left|right)"
+    r"|(?:take\s+(?:the\s+)?|(?<=\band\s))?(?:first|second|third|fourth|1st|2nd|3rd|4th)\s+(?:left|right)"
+    r"(?=\s*(?:[,.;!?]|$|(?:and|then|is|after|past|into|onto|at)\b))"
+    r"|(?:(?:i'?m|i\s+am|i\s+was|i'?ve\s+been|i\s+feel|i\s+felt|i'?m\s+being|i\s+was\s+being)\s+)"
+    r"(?:(?:a\s+(?:bit|little|tad|touch)|so|really|very|too|kind\s+of|sort\s+of|rather|quite|pretty|being|just|always|"
+    r"such\s+a)\s+)*(?:slow(?:coach|poke)?|quick|fast|behind)(?!\s+(?:near|by|past|around|round|from|than|with\s+the|"
+    r"to\s+the)\b)(?:\s+(?:today|tonight|this\s+morning|this\s+afternoon|this\s+week|at\s+(?:the\s+moment|typing|"
+    r"this|reading)|to\s+(?:reply|answer|respond|notice|catch\s+on))\b)?"
+    r"|slow[\s-]+(?:cook|cooks|cooking|roast|roasts|roasting|braise|braising|simmer|simmering)\b"
+    r"|step(?:s|ped|ping)?\s+up(?!\s+(?:the\s+|its\s+|your\s+)?(?:speed|pace|tempo|velocity|rate)\b)"
+)
+"""Direction words in a phrase about another topic than the arm (time, a route, the speaker, cooking): claimed
+first, with no way, and never cut by the clause splitter (`other_topic_spans`)."""
+_OTHER_TOPIC_RE = re.compile(rf"\b(?:{_OTHER_TOPIC})")
+
+
+def other_topic_spans(low: str) -> list[tuple[int, int]]:
+    """Where `_OTHER_TOPIC`'s phrases stand in `low` (lower-cased, space-normalised): a cut inside one would
+    leave its direction word alone in a part ("back | then it used to go faster" moved BACK)."""
+    return [m.span() for m in _OTHER_TOPIC_RE.finditer(low)]
+
+
 _IDIOMS: list[tuple[str, str | None, int]] = [
     # safety8: the proverb is praise of a slow pace, no request ("slow and steady wins, great work" went
     # SLOWER); "slow and steady, please" is still slower
@@ -218,6 +255,13 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # "stop giving the cup such a wide berth" (it went FURTHER): the size given is the problem, whatever frames it
     (r"(?:such\s+an?|so\s+much|that\s+much)\s+(?:(?:wide|big|huge|large|massive|generous|enormous|giant)\s+)?"
      r"(?:room|space|gap|margin|berth|clearance|distance|buffer|leeway|daylight)", DISTANCE, -1),
+    # safety9: a clearance said smaller: "clear the cup by less", "clear the apple by a smaller margin", "with less of
+    # a gap" (they went FURTHER: "clear" read alone); the room wasted is too much room ("its wasting space")
+    (r"clear(?:s|ed|ing)?\s+(?:(?:the|that|this|it|them|her|his)\s+(?:[a-z]+\s+){0,2}?)?by\s+(?:(?:a\s+(?:lot|bit|little)|much|"
+     r"way|far|quite\s+a\s+bit)\s+)?(?:less|a\s+(?:(?:bit|little)\s+)?(?:smaller|narrower|tighter|thinner|slimmer|closer)"
+     r"(?:\s+(?:margin|gap|amount|distance|bit))?|not\s+(?:as|so|quite\s+as)\s+much)"
+     r"|less\s+of\s+a\s+(?:gap|margin|berth|buffer|detour|clearance)|wast(?:e|es|ed|ing)\s+(?:(?:so\s+much|too\s+much|"
+     r"a\s+lot\s+of|loads\s+of|all\s+(?:that|this|the))\s+)?(?:space|room)|(?:a\s+)?waste\s+of\s+(?:space|room)", DISTANCE, -1),
     # safety8: a slow or a hurrying verb ending the clause: "speed along", "hurry along" (with "lighten up"
     # before it the line read only the calming verb: SLOWER)
     (r"(?:speed|speeds|speeding|hurry|hurries|hurrying|zip|zips|zipping|bustle|scoot|whizz)\s+(?:it\s+|things\s+)?along"
@@ -1024,6 +1068,23 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
 # no height, object or distance ("the cycle time needs to come down", "ease off the throttle", "I'm afraid of it")
 _IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]
 _COMPARED: list[tuple[str, str | None, int, bool]] = [
+    (_OTHER_TOPIC, None, 0, False),  # safety9: claimed before the speed talk ("i'm so slow at typing")
+    # safety9: "pick it up a bit": the pace or the height, the words cannot tell (no grasp: a grasp has no "a bit");
+    # claimed with no way, so a speed complaint beside it says the way ("sluggish, pick it up a bit") or it asks
+    (r"pick(?:s|ed|ing)?\s+(?:it|things|this|that)\s+up(?=\s+(?:a\s+(?:bit|little|tad|touch|smidge)|some|slightly)\b)",
+     None, 0, False),
+    # safety9: a cry of warning with a side word ("behind! you're way too close to the stock pot" also moved BACK)
+    (r"(?:^|(?<=[,;:.!?]\s))(?:(?:look|watch)\s+out[,\s]+)?behind(?:\s+(?:you|u))?(?=\s*!)|(?:look|watch)\s+out\s+behind",
+     None, 0, False),
+    # safety9: "far" as the degree of a comparison ("far more space than it needs"): no distance
+    (r"far(?=\s+(?:more|less|bigger|wider|larger|smaller|greater)\b)", None, 0, False),
+    # safety9: a height verb saying how it comes too close is the manner of the approach, and the "too close" is
+    # the complaint: "it's dipping too close to the bowl" (it went UP and kept the distance), "rising too close to
+    # the lamp"; the verb is claimed, the distance read ("dips too near the apple" may be "too much near": a height)
+    (r"(?:dip|dips|dipping|dipped|drop|drops|dropping|dropped|swoop|swoops|swooping|swooped|dive|dives|diving|dived|"
+     r"sink|sinks|sinking|sag|sags|sagging|sagged|descend|descends|descending|rise|rises|rising|rose|climb|climbs|"
+     r"climbing|climbed|lift|lifts|lifting|lifted)(?:\s+(?:down|up|in))?(?=\s+(?:(?:way|far|much|a\s+bit|a\s+little|a\s+tad|"
+     r"just|really|so|slightly)\s+)?too\s+(?:close|closely)\b)", None, 0, False),
     # safety8: "creeping up on the bowl", "sneaks up on the cup": coming close, not up (not fixed: "stop creeping
     # up on the bowl" is further; it went DOWN)
     (r"(?:creep|sneak|steal|stalk|edg)(?:s|es|ed|ing|ping|t)?\s+up\s+on(?=\s+(?:the|that|this|it|them|her|him)\b)", DISTANCE, -1, False),
@@ -1191,7 +1252,10 @@ _PAST_FRAME = re.compile(r"\b(?:was|were|went|came|did|had|stayed|sat|moved|ran|
 _THEN = re.compile(
     r"(?<!than\s)(?<!as\s)\b(?:yesterday|earlier(?:\s+(?:on|today))?|last\s+(?:week|night|run|go|try|attempt|session)|"
     r"this\s+morning|the\s+other\s+day|(?:a|an|one)\s+(?:minute|moment|second|hour|while|run)\s+ago|"
-    r"(?:two|a\s+few|few|some)\s+(?:minutes|runs|tries|hours)\s+ago)\b"
+    r"(?:two|a\s+few|few|some)\s+(?:minutes|runs|tries|hours)\s+ago|"
+    # safety9: "back when it worked it was faster", "up until now it was fine": a time before now, as when
+    r"back\s+(?:when|then|in)|up\s+(?:until|till|to)\s+(?:now|yesterday|today|then)|when\s+(?:it|i|we)\s+(?:first\s+)?"
+    r"(?:started|worked|began|got\s+it|set\s+it\s+up))\b"
 )
 """More times before now than `_BEFORE` knows, never after "than" ("it was quicker yesterday"
 went SLOWER; "lower than yesterday" is a comparison, a complaint as ever): with a past frame
@@ -1302,16 +1366,34 @@ _SO_THAT = re.compile(
     r"its|everyone|people|nobody|anyone|someone)\b)")
 """safety8: "so ADJ (that) it ...", a degree with its result, is a complaint like "too ADJ": "so high it looks silly"
 (it went UP), "so low it nearly scrapes", "so close it almost hits the cup"."""
+_THIS_DEGREE = re.compile(
+    r"(?<!\bshould\s)(?<!\bwould\s)(?<!\bcould\s)(?<!\bmust\s)(?<!\bto\s)(?<!\bmight\s)(?<!\bwill\s)"
+    r"\b(?:be|is|'s|was|were|are|goes|moves|runs|gets|got|went|comes|came|being)\s+(?:this|that)"
+    r"(?=\s+(?:slow|slowly|fast|quick|quickly|high|low|close|near|far)\b)")
+"""safety9: a degree said by "this" / "that" after a verb of being or moving ("amazing how it can be this slow", "why
+does it go that close"): the state as it is, a complaint like "so ADJ" (it went SLOWER). Not after a modal of a wish
+("it should be this slow near the cup")."""
 _GIVEN_ROOM = re.compile(
     r"\b(?:it|you)(?:'s|'re|'ve|\s+(?:has|have|is|are|was|were|keeps|kept))\s+(?:(?:always|still|really|just|even|\w+ly)\s+)?"
     r"(?:giving|given|leaving|left|allowing|allowed)\b(?!\s+(?:me|us|him|her|them|you|everyone|it)\b)"
+    # safety9: a thing as the subject that gets the room ("the bowl's getting a wide berth it doesn't need", "the cup
+    # gets more room than it needs", "the bowl is given a huge gap"): the room it has now (it went FURTHER)
+    r"|\b(?:the|that|this)\s+[a-z]+(?:\s+[a-z]+)?(?:'s|\s+(?:is|was|keeps|has\s+been|always|still))?\s+"
+    r"(?:getting|gets|got|given|being\s+given|receiving|receives|having|has)\b(?=\s+(?:(?:a|an|the|so|too|way|far|much|"
+    r"such|loads|lots|plenty|heaps|more|a\s+lot|a\s+bit|of|big|huge|massive|large|wide|wider|great|giant|silly|ridiculous|"
+    r"extra|generous)\s+){0,4}(?:room|space|gap|margin|berth|clearance|distance|buffer|leeway|daylight)\b)"
 )
 """safety8: `_GIVEN_STATE` with the verb's "'s" or "has" joined to the subject, for room only ("it's giving the cup
 a wide berth", "it's left a lot of space by the cup", "you've left loads of room"): that regex needs a space after
 "it", so these read as the wish for room (FURTHER)."""
 _NEEDLESS = re.compile(
     r"\b(?:for\s+no\s+(?:good\s+|real\s+|apparent\s+)?reason|no\s+need(?!\s+to\s+(?:go|get|move|be|stay|keep))|needless(?:ly)?|"
-    r"unnecessar(?:y|ily)|pointless(?:ly)?|overkill|without\s+(?:any\s+)?(?:need|reason)|over\s+the\s+top|excessive(?:ly)?)\b")
+    r"unnecessar(?:y|ily)|pointless(?:ly)?|overkill|without\s+(?:any\s+)?(?:need|reason)|over\s+the\s+top|excessive(?:ly)?|"
+    # safety9: more than is needed, said of the room ("more room than it needs", "a berth it doesn't need", "wasting space")
+    r"than\s+(?:(?:it|they|she|he|the\s+\w+)\s+)?(?:(?:really|actually|ever)\s+)?(?:needs?|needed|necessary|required|requires?|wants?|called\s+for)|"
+    r"(?:it|they|that|which)\s+(?:(?:really|actually|even)\s+)?(?:doesn'?t|does\s+not|don'?t|do\s+not)\s+(?:really\s+|even\s+)?need|"
+    r"(?:isn'?t|is\s+not|aren'?t|are\s+not)\s+(?:really\s+)?(?:needed|necessary|required|called\s+for)|"
+    r"wast(?:e|es|ed|ing)\s+(?:\w+\s+){0,2}?(?:space|room)|waste\s+of\s+(?:space|room))\b")
 """safety8: a line saying the room the arm gives now is needless ("it's giving the cup a wide berth for no
 reason"): the room is the problem, so less of it is asked for (it moved FURTHER)."""
 """The arm as the subject of a verb of giving or leaving room, in the present or the past ("it gives the
@@ -1465,6 +1547,34 @@ _FINE = re.compile(
 )
 """A clause that says a part is fine ("the upper part looks fine"): its direction words name
 what is fine, so they ask for no change (unless it is negated: "the height is not fine")."""
+_MORE_THAN_NEEDED = re.compile(
+    r"\s+than\s+(?:(?:it|they|she|he|we|you|the\s+[a-z]+)\s+)?(?:(?:really|actually|ever|strictly)\s+)?(?:needs?|needed|"
+    r"necessary|required|requires?|called\s+for|has\s+to|have\s+to)\b")
+"""safety9: just after a direction word ("more room than it needs", "faster than necessary"): excess, so the other way."""
+_ROOM_HIT = re.compile(r"\b(?:room|space|gap|margin|berth|clearance|distance|buffer|leeway|daylight)\b")
+_DISMISSED = re.compile(
+    r"(?:^|(?<=[,;:.!?]\s)|(?<=[,;:.!?]))[^,;:.!?]{0,50}?(?:"
+    r"\b(?:is|are|'s|'re|seems?|looks?|feels?)\s+(?:(?:all|perfectly|totally|really|just|quite|absolutely|completely)\s+)?"
+    r"(?:fine|ok(?:ay)?|good|alright|all\s+right|perfect|great|spot\s+on)(?:\s+(?:by|with)\s+me|\s+as\s+(?:it\s+is|is))?"
+    r"|\b(?:doesn'?t|does\s+not|don'?t|do\s+not)\s+(?:really\s+)?matter(?:\s+(?:to\s+me|much|at\s+all))?"
+    r"|\b(?:isn'?t|is\s+not|aren'?t|are\s+not|'s\s+not)\s+(?:really\s+)?(?:the|a|an|my)\s+(?:problem|issue|worry|concern|point)"
+    r"|\bi\s+(?:don'?t|do\s+not)\s+(?:really\s+)?(?:care|mind)(?:\s+(?:about\s+(?:that|it)|either\s+way|much))?"
+    r"|\bi\s+(?:don'?t|do\s+not)\s+(?:really\s+)?(?:care|mind)\s+(?:about|how|which|whether|if)\b[^,;:.!?]{0,40}?"
+    r"|\bno\s+matter\s+(?:how|which|what)\b[^,;:.!?]{0,40}?"
+    r"|\b(?:is|are)\s+(?:irrelevant|neither\s+here\s+nor\s+there|whatever|up\s+to\s+you)"
+    r")(?=\s*(?:[,;:.!?]|$|(?:but|just|only|it|its|it's|the)\b))"
+)
+"""safety9: a dimension dismissed in a clause of its own ("slow and steady is fine, it's just too high", "left or
+right doesn't matter, it just needs to go higher", "the height isn't the problem"): its direction words name
+what needs no change (the first also slowed; the second asked). Read as spans from the clause's start, since a
+clause break inside ("slow | and steady is fine") would leave the word outside (`dismissed_spans`)."""
+
+
+def dismissed_spans(low: str) -> list[tuple[int, int]]:
+    """Where `_DISMISSED`'s clauses stand in `low` (lower-cased, space-normalised), for the clause splitter."""
+    return [m.span() for m in _DISMISSED.finditer(low)]
+
+
 _NO_NEED = re.compile(
     r"\b(?:(?:there'?s\s+|there\s+is\s+)?no\s+(?:need|point|reason)\s+(?:to|for|in)|(?:doesn'?t|does\s+not|don'?t|do\s+not|won'?t)\s+need\s+to|"
     r"needn'?t|need\s+not|without|(?:don'?t|do\s+not)\s+bother)\b"
@@ -1874,6 +1984,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     complaints += [(m.start(), m.end()) for m in _DEGREE_JUDGEMENT.finditer(text)
                    if not _MOTION_VERB.search(text[max(0, m.start() - 30):m.start()].split(",")[-1])]
     complaints += [m.span() for m in _SO_THAT.finditer(text)]
+    complaints += [m.span() for m in _THIS_DEGREE.finditer(text)]
     gerunds = {m.span() for m in _GERUND_DESCRIPTION.finditer(text)}
     complaints += sorted(gerunds)
     given_state = list(_GIVEN_STATE.finditer(text))
@@ -1917,6 +2028,7 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         clause_texts[c] = clause_texts.get(c, "") + text[i]
     rejected = max((clause[m.start()] for m in _REJECTION.finditer(text)), default=-1)
     fine = {c for c, t in clause_texts.items() if _FINE.search(t) and not _NEGATOR.search(t)}
+    dismissed = [m.span() for m in _DISMISSED.finditer(text)]
     hits: list[Hit] = []
     for start, end, axis, side, weak, fixed in raw:
         if axis is None:
@@ -1924,6 +2036,20 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         c = clause[start]
         if c in fine:
             continue  # "the upper part looks fine": what is fine is no change (`_FINE`)
+        if dismissed and any(a <= start < b for a, b in dismissed):
+            continue  # safety9: "left or right doesn't matter, ...": a dimension dismissed (`_DISMISSED`)
+        if _MORE_THAN_NEEDED.match(text, end) and not any(
+                n_end <= start and clause[n_start] == c for n_start, n_end in negations):
+            # safety9: more than needed is too much: "the cup gets more room than it needs", "it goes faster than it
+            # needs to" (the first went FURTHER): the other way, when said of room or in a description; an order
+            # ("go higher than necessary") cannot tell, so it asks
+            if (axis == DISTANCE and _ROOM_HIT.search(text[start:end])) or any(
+                    a < start and clause[a] == c for a, _ in complaints):
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start, fixed))
+            else:
+                hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+                hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+            continue
         if c < rejected and fixed:
             described = any(clause[c_start] == c and c_start < start for c_start, _ in complaints)
             if described:
