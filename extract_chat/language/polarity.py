@@ -1115,8 +1115,11 @@ STATE_ADJECTIVE = (r"(?:fast|quick|rapid|speedy|hasty|rushed|slow|sluggish|close
 """Plain adjectives of how the motion is (no comparatives, no "more"): after "but" and a degree
 word they say what is wrong ("fine but a little fast"), where "but a bit more to the left" asks."""
 
-_MOTION_SUBJECT = (r"(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?(?:arm|robot|motion|movement|"
-                   r"path|trajectory|thing|gripper|tool|run|route|pass|approach|move|hand|spoon|end\s+effector)")
+_MOTION_SUBJECT = (r"(?:(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?(?:arm|robot|motion|movement|"
+                   r"path|trajectory|thing|gripper|tool|run|route|pass|approach|move|hand|spoon|end\s+effector|"
+                   # the motion by the name of the job it does ("the whole cycle is a bit slow" went SLOWER)
+                   r"cycle|routine|sequence|process|operation|program|programme|procedure|toolpath|feeding|pace)"
+                   r"|everything|it\s+all)")
 """The arm or its motion as the subject of a description ("the whole path", "its approach",
 "the end effector"): one list for both kinds of description frame in `_COMPLAINT`."""
 _COMPLAINT = re.compile(
@@ -1858,6 +1861,7 @@ velocity rate clip lick speeds setting spot place distance course orbit loop lap
 height level position point way line angle turn turns curve stretch leg stage altitude elevation clearance
 distance gap margin trip journey go setting enough gear swoop dive dip climb descent ascent drop rise glide flight
 flyby hover lift landing entry exit pull push sweep pass
+cycle routine sequence process operation program programme procedure toolpath
 """.split())
 _COMPARATIVES = frozenset("""
 tighter wider snappier gentler smoother sooner later earlier more less higher lower faster slower quicker closer nearer

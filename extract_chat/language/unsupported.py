@@ -421,6 +421,7 @@ previous current original upper lower part section half last first next new old 
 very least most moment minute minutes rate pace level lead way base metal run pass approach journey trip
 move moves swing sweep arc attempt try go runs passes feed feedrate rpm throughput tempo velocity
 ceiling roof rafters stratosphere heavens curve hump
+cycle cycles routine routines sequence process operation program programme job procedure toolpath everything feeding
 """.split())
 
 _OUTINGS = frozenset("tour tours excursion expedition odyssey voyage safari pilgrimage outing jaunt stroll saga ordeal "
