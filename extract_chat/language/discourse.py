@@ -31,7 +31,11 @@ _OPENER = re.compile(
     # an exclamation typed without its comma before a statement: "far out it's nearly there" (not "far out to the left")
     r"|^\s*(?:(?:let'?s\s+)?(?:get\s+)?(?:down|back)\s+to\s+business)\s+"
     r"|^\s*(?:far\s+out|good\s+grief|jeez|geez|gosh|yikes|oof|ugh+|sheesh|blimey|crikey)\s+"
-    r"(?=(?:it|it's|its|that|that's|thats|this|the|i|i'm|im|you|you're|youre)\b)",
+    r"(?=(?:it|it's|its|that|that's|thats|this|the|i|i'm|im|you|you're|youre)\b)"
+    # the robot addressed by name, typed without its comma: "ok robot it keeps almost bumping the jug please give
+    # it some room" (the name kept the run-on reader from seeing the statement's subject, and it asked)
+    r"|^\s*(?:(?:hey|hi|ok(?:ay)?|oi|yo|alright|so|um+|well)\s+)*(?:robot|bot|robo|mr\.?\s+robot|(?<=\s)arm)\s*[,!:]?\s+"
+    r"(?=(?:it|it's|its|you|you're|youre|u|please|pls|can|could|would|will|i|i'm|im|the|that|this|just|why)\b)",
     re.IGNORECASE,
 )
 _TAIL = re.compile(

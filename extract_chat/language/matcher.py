@@ -92,6 +92,7 @@ from extract_chat.language.jargon import read_jargon
 from extract_chat.language.labels import read_axis_label
 from extract_chat.language.local_speed import SUPPORT_WORDS, path_parts_at_objects, speed_place
 from extract_chat.language.manner import drop_urgency
+from extract_chat.language.near_talk import read_near_talk
 from extract_chat.language.notation import read_axis_notation, read_axis_words
 from extract_chat.language.object_parts import read_object_parts
 from extract_chat.language.patterns import compiled
@@ -522,6 +523,7 @@ class Matcher:
                 axes = "; ".join(n for n in (axes, axis_words) if n) or None
                 fixed, trade = read_jargon(fixed, bites=bites)
                 fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
+                fixed, near = read_near_talk(fixed, [o.name for o in scene.objects])
                 fixed, by_robot = read_robot_frame(fixed, [o.name for o in scene.objects])
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
@@ -533,7 +535,7 @@ class Matcher:
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, part_of, axes, trade, room, by_robot, wrapped, subject, compounds, labelled, opener, tag,
+                said = tuple(n for n in (shouted, part_of, axes, trade, room, near, by_robot, wrapped, subject, compounds, labelled, opener, tag,
                                          urgent, run_on, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:

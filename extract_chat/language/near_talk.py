@@ -1,0 +1,273 @@
+"""What worry about the arm coming near a thing wants, said plainly: "it's too close to the X".
+
+Why: people seldom ask for room in the lexicon's words; they say what the arm does and how they feel
+about it. "it seems to go awfully near that cup, i do worry", "the arm is going really close to the
+apple and i dont like it", "does it have to go so near the apple?", "oh sure, just skim the apple, why
+not", "i am afraid he touch it", "nearly knocked the jug flying". The direction lexicon (`polarity`)
+reads "near" and "close" after a degree word as a place or as the wish itself, the worry clause as a
+part of its own with no direction, the sarcastic contact as a request to touch (refused), and
+"flying" as a speed, so such lines asked, were refused, or named two features. Set 8 had a dozen.
+
+The class, read here once, before the other readers, into the plain complaint every later reader
+decides alike:
+- closeness judged: the arm (or "he", "you") described as going near a named thing with a degree
+  word ("awfully near", "really close to"). A degree that is itself a judgement ("dangerously",
+  "uncomfortably", "awfully") is enough; a plain one ("really", "so", "very") only with a worry or
+  dislike in the line that is not denied ("i'm worried", "i don't like it", "makes me nervous",
+  "can it not do that"), or in a question of need ("does it have to go so near the apple?");
+- a feared contact: "i'm afraid it'll touch the cup", "scared he hits it" (the thing named, or the
+  one thing the line names);
+- contact allowed sarcastically: "oh sure, just skim the apple, why not", "graze the cup, what could
+  go wrong" (an ironic closing, or an opening "oh sure" / "yeah sure");
+- a thing nearly sent flying ("knocked the jug flying": "flying" is the knock's, no speed);
+- a worry or dislike clause beside a closeness complaint says nothing more: it is dropped, so the
+  complaint is not made "all or nothing" by a part with no direction ("..., i do worry").
+
+Nothing is read when the worry is denied ("i'm not worried, it can go closer"), when no thing of the
+scene is named, or when the closeness has no judgement ("it goes really close to the apple,
+perfect"): those keep asking.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from extract_chat.language.patterns import compiled
+
+_CUES = ("near", "close", "worr", "afraid", "scared", "fear", "nervous", "flying", "sure", "why not", "guest",
+         "go wrong", "not like", "like it", "like that", "liking", "terrified", "frightened", "concerned")
+"""Words one of which every rewrite here needs: the cheap test first."""
+
+_SUBJECT = r"(?:it|he|she|you|the\s+(?:arm|robot|spoon|gripper|tool|path|motion|hand|fork|thing))"
+_FILLER = r"(?:(?:always|still|often|just|really|constantly|usually|sometimes|again)\s+)?"
+_VERB = (
+    r"(?:'s|'re|\s+is|\s+are|\s+was|\s+were)(?:\s+(?:going|getting|coming|passing|swinging|moving|cutting|running|"
+    r"sailing|swooping|dipping|drifting|heading|staying|sitting|hanging))?"
+    rf"|\s+{_FILLER}(?:goes|gets|comes|passes|swings|moves|cuts|runs|sails|swoops|dips|drifts|heads|stays|sits|hangs|"
+    r"went|got|came|passed|swung|moved|ran|go|get|come|pass)"
+    rf"|\s+{_FILLER}(?:seems|seemed|tends|tended|has|had|needs|got|gotta|keeps|kept)\s+(?:to\s+)?(?:have\s+to\s+)?"
+    r"(?:go|get|come|pass|be|swing|going|getting|coming|passing|swinging)"
+    r"|\s+(?:really\s+)?(?:have|has|need|needs|got)\s+to\s+(?:go|get|come|pass|be|swing)"
+)
+"""What the arm does, said of it ("it's going", "it seems to go", "the arm passes", "it have to go" after
+"does": `_NEED_QUESTION`)."""
+_JUDGING_DEGREE = (r"dangerously|worryingly|alarmingly|uncomfortably|scarily|perilously|frighteningly|precariously|"
+                   r"awfully|terribly|horribly|ridiculously|insanely|stupidly|unnecessarily|needlessly|riskily|"
+                   r"nerve-?wrackingly|unsafely|crazy|madly")
+"""A degree that is a judgement by itself: "dangerously close" needs no worry beside it."""
+_PLAIN_DEGREE = (r"really|very|so|super|pretty|quite|rather|real|proper|incredibly|extremely|seriously|this|that|"
+                 r"such|bloody|damn|way|a\s+bit|a\s+little|kind\s+of|kinda|sort\s+of")
+_CLOSE = r"(?:close|near)(?:\s+(?:to|by|up\s+to))?|up\s+close\s+(?:to|with)"
+_DET = r"(?:the|that|this|his|her|my|your|their|our)\s+"
+
+_WORRY = re.compile(
+    r"\b(?:worried|worries|worry|worrying|nervous|scared|afraid|anxious|uneasy|concerned|terrified|frightened|frightening|"
+    r"scary|jumpy|twitchy|edgy|on\s+edge|panicky|unnerv\w+|nerve-?wracking|freaks?\s+me\s+out|stresses\s+me\s+out|"
+    r"spooks?\s+me|scares?\s+me)\b"
+    r"|\bi\s+(?:do\s+not|don'?t|really\s+don'?t)\s+(?:really\s+)?(?:like|love|want)\s+(?:it|that|this|how|the\s+way)\b"
+    r"|\bi\s+(?:hate|dislike|can'?t\s+stand|am\s+not\s+(?:happy|comfortable)|'m\s+not\s+(?:happy|comfortable))\b"
+    r"|\bfor\s+(?:my|our|his|her)\s+liking\b|\bfor\s+comfort\b|\buncomfortable\b"
+    r"|\b(?:not|isn'?t)\s+(?:ok|okay|cool|safe|great|good|on)\b"
+    r"|\b(?:can|could)\s+(?:it|you|he|she)\s+not\b",
+    re.IGNORECASE)
+"""A worry or a dislike in the line: what makes a plain degree a complaint."""
+_DENIED = re.compile(r"(?:\bnot|n'?t|\bnever|\bno|\bnothing\s+to|\bwithout)\s+(?:\w+\s+)?$", re.IGNORECASE)
+"""Before a worry word, denying it: "i'm not worried", "don't worry", "no worries", "nothing to worry about"."""
+_OWN_NEGATION = re.compile(r"^(?:i\s+(?:do\s+not|don'?t|really\s+don'?t)|(?:can|could)\s+(?:it|you|he|she)\s+not|"
+                           r"i\s+(?:am|'m)\s+not|(?:not|isn'?t))\b", re.IGNORECASE)
+"""The dislike forms whose "not" is their own ("i don't like it"): no denial of a worry."""
+_NEED_QUESTION = re.compile(
+    r"^(?:\w+[,\s]+)?(?:why\s+)?(?:does|do|did|must|has|is|why)\s+(?:it|he|she|you|the\s+(?:arm|robot|spoon))\s+"
+    r"(?:really\s+|always\s+)?(?:(?:have|need|got)\s+to\b|need\b|gotta\b|go\b|get\b|come\b|pass\b|be\b)", re.IGNORECASE)
+"""A question of need about what the arm does ("does it have to go so near the apple?", "must it pass so
+close", "why does it go so close"): with "so" / "that" / "this", a complaint."""
+_NEED_DEGREE = re.compile(r"^(?:so|that|this|such)\b", re.IGNORECASE)
+
+_FEAR = (r"(?:afraid|scared|worried|terrified|frightened|nervous|concerned|worry|worrying|fear|fearing)\s+(?:that\s+)?"
+         rf"(?:{_SUBJECT})\s*(?:'ll\s+|\s+will\s+|\s+might\s+|\s+may\s+|\s+could\s+|\s+would\s+|'d\s+|\s+is\s+going\s+to\s+|"
+         r"'s\s+going\s+to\s+|\s+gonna\s+|\s+is\s+gonna\s+|\s+)(?:\w+ly\s+|actually\s+|eventually\s+|one\s+day\s+)?"
+         r"(?:touch|hit|bump|knock|clip|graze|brush|scrape|tip|topple|spill|smash|crash|bang|nudge|rub|skim|catch|scratch|"
+         r"break|damage|ding|nick|whack|smack|bash|collide|run|ram|take\s+out)(?:es|s|ed|ing)?"
+         r"(?:\s+(?:into|against|over|with))?")
+"""A feared contact: "afraid it'll touch", "scared he hits", "worry the arm might clip" (learners' "he touch")."""
+
+_IRONY_OPENER = re.compile(r"^\s*(?:(?:oh|yeah|yes|ya|yea|ah|o)\s*,?\s+)+(?:sure|go\s+on|go\s+ahead|by\s+all\s+means|"
+                           r"great\s+idea|please\s+do|why\s+not)\b|^\s*sure\s*,?\s+sure\b", re.IGNORECASE)
+"""An opening that grants sarcastically: "oh sure,", "yeah go on,", "yeah sure"."""
+_IRONY_CLOSER = re.compile(
+    r"(?:^|[,;.!?\s])\s*(?:(?:oh\s+)?why\s+not|be\s+my\s+guest|what\s+could\s+(?:possibly\s+)?go\s+wrong|who\s+cares|"
+    r"see\s+if\s+i\s+care|knock\s+yourself\s+out|what'?s\s+the\s+worst\s+that\s+could\s+happen|no\s+biggie|"
+    r"(?:it'?s|its|it\s+is)\s+not\s+like\s+(?:it'?ll|itll|it\s+will|it\s+would|it\s+could|it\s+can|that\s+will|they'?ll)\b"
+    r"[^,.;!?]*)\s*[.!?]*\s*$", re.IGNORECASE)
+"""A closing that mocks the request before it ("..., why not", "..., be my guest", "..., it's not like
+it'll fall over")."""
+_GRANTING = re.compile(r"^\s*(?:(?:oh|yeah|yes|ya|yea|ah|o)\s*,?\s+)*(?:sure|go\s+on|go\s+ahead|by\s+all\s+means|great\s+idea|"
+                       r"please\s+do)\s*[,.!]*\s*", re.IGNORECASE)
+_CONTACT = (r"(?:(?:just|go\s+ahead\s+and|go\s+on\s+and|why\s+not|feel\s+free\s+to|you\s+might\s+as\s+well|might\s+as\s+well)\s+)?"
+            r"(?:skim|brush|graze|clip|bump|hit|smash|bash|knock|scrape|nick|ding|whack|smack|crash|slam|ram|plough|plow|"
+            r"run|touch|kiss|scratch|shave|sideswipe|swipe|tap|nudge|rub|bang|take\s+out|wallop|thump|clobber|hug|"
+            r"squash|crush|flatten|topple|tip)(?:\s+(?:into|against|past|over|up\s+against))?\s+(?:right\s+)?")
+"""A contact asked for (in the mocking frame only): "just skim", "go ahead and brush", "smash into"."""
+
+_ATTITUDE_CLAUSE_END = re.compile(r"[,;.!?]|\b(?:and|but|so)\b", re.IGNORECASE)
+_DIRECTION_WORD = re.compile(
+    r"\b(?:up|down|left|right|high|higher|low|lower|closer|nearer|further|farther|away|forward|forwards|back|"
+    r"backwards|fast|faster|slow|slower|quick|quicker|room|space|more|less|speed|raise|drop|lift)\b", re.IGNORECASE)
+_COMPLAINED = re.compile(r"\btoo\s+(?:close|near)\b", re.IGNORECASE)
+"""A closeness complaint, typed or read here: a worry beside it adds nothing."""
+_FLYING = r"(?P<knock>\b(?:knock|knocks|knocked|knocking|send|sends|sent|sending)\s+(?:{det})?(?:{obj}))\s+flying\b"
+
+
+def _object_alternation(names: Sequence[str]) -> str | None:
+    """The names, and the last word of each name of several words ("the jug" for the water jug: the later
+    readers bind it as they do when typed)."""
+    words = {n.lower().strip() for n in names if n.strip()}
+    words |= {w.split()[-1] for w in words if len(w.split()) > 1}
+    alts = sorted((re.escape(w).replace(r"\ ", r"\s+") for w in words), key=len, reverse=True)
+    return "|".join(alts) or None
+
+
+def _worry_in(text: str) -> bool:
+    """Whether the line holds a worry or dislike that is not denied."""
+    for m in _WORRY.finditer(text):
+        if _OWN_NEGATION.match(m.group(0)):
+            return True
+        if not _DENIED.search(text[max(0, m.start() - 24):m.start()]):
+            return True
+    return False
+
+
+def read_near_talk(text: str, names: Sequence[str]) -> tuple[str, str | None]:
+    """(the line with worry about a near collision said as "it's too close to the X", a note) or (text, None)."""
+    low = text.lower()
+    if not any(c in low for c in _CUES):
+        return text, None
+    objects = _object_alternation(names)
+    if objects is None:
+        return text, None
+    said: list[str] = []
+    out = _mocked_contact(text, objects, said)
+    out = _knocked_flying(out, objects, said)
+    out = _judged_closeness(out, objects, said)
+    out = _feared_contact(out, objects, said)
+    out = _drop_attitude(out, said)
+    if not said:
+        return text, None
+    return out, "read worry about a near collision as a complaint of closeness: " + ", ".join(said)
+
+
+def _mocked_contact(text: str, objects: str, said: list[str]) -> str:
+    """"oh sure, just skim the apple, why not" -> "keep further from the apple"."""
+    closer = _IRONY_CLOSER.search(text)
+    opener = _IRONY_OPENER.match(text)
+    if closer is None and opener is None:
+        return text
+    body_end = closer.start() if closer is not None else len(text)
+    body = _GRANTING.sub("", text[:body_end], count=1).strip(" ,.!")
+    m = compiled(rf"^{_CONTACT}(?:{_DET})?(?P<obj>{objects})\b(?:\s+(?:over|flying|again|every\s+time|a\s+bit))*$",
+                 re.IGNORECASE).match(body)
+    if m is None:
+        return text
+    plain = f"keep further from the {m.group('obj').lower()}"
+    said.append(f"{text.strip()!r} (contact granted in mockery) as {plain!r}")
+    return plain
+
+
+def _knocked_flying(text: str, objects: str, said: list[str]) -> str:
+    """"nearly knocked the jug flying" -> "nearly knocked the jug over" ("flying" is the knock's, not a speed)."""
+    if "flying" not in text.lower():
+        return text
+    pattern = compiled(_FLYING.format(det=_DET, obj=objects), re.IGNORECASE)
+
+    def over(m: re.Match) -> str:
+        said.append(f"{m.group(0)!r} as {m.group('knock') + ' over'!r}")
+        return m.group("knock") + " over"
+
+    return pattern.sub(over, text)
+
+
+def _judged_closeness(text: str, objects: str, said: list[str]) -> str:
+    """"it seems to go awfully near that cup" (+ a worry) -> "it's too close to the cup"."""
+    low = text.lower()
+    if "near" not in low and "close" not in low:
+        return text
+    pattern = compiled(
+        rf"\b{_SUBJECT}(?:{_VERB})\s+(?:(?:even|just|still)\s+)?(?P<deg>(?:(?:{_JUDGING_DEGREE}|{_PLAIN_DEGREE})\s+){{1,2}})"
+        rf"(?:{_CLOSE})\s+(?:{_DET})?(?P<obj>{objects})\b", re.IGNORECASE)
+    worried: bool | None = None
+    need = _NEED_QUESTION.match(text)
+
+    def plain(m: re.Match) -> str:
+        nonlocal worried
+        degree = m.group("deg").strip()
+        judging = compiled(rf"\b(?:{_JUDGING_DEGREE})\b", re.IGNORECASE).search(degree) is not None
+        if not judging:
+            if worried is None:
+                worried = _worry_in(text)
+            asked = need is not None and need.end() <= m.end() and _NEED_DEGREE.match(degree) is not None
+            if not (worried or asked):
+                return m.group(0)
+        meant = f"it's too close to the {m.group('obj').lower()}"
+        said.append(f"{m.group(0)!r} as {meant!r}")
+        return meant
+
+    out = pattern.sub(plain, text)
+    if out != text and need is not None and need.start() == 0:
+        out = out.rstrip(" ?")  # "does it have to go so near the apple?" is no question once said plainly
+        lead = re.match(r"^(?:\w+[,\s]+)?(?:why\s+)?(?:does|do|did|must|has|is|why)\s+(?=it's\s+too)", out, re.IGNORECASE)
+        if lead is not None:
+            out = out[lead.end():]
+    return out
+
+
+def _feared_contact(text: str, objects: str, said: list[str]) -> str:
+    """"i'm afraid it'll touch the cup" -> "it's too close to the cup" (with "it", the line's one named thing)."""
+    low = text.lower()
+    if not any(w in low for w in ("afraid", "scared", "worr", "terrified", "frightened", "nervous", "concerned", "fear")):
+        return text
+    if _COMPLAINED.search(text):
+        return text  # the complaint is said already: the fear is a clause of attitude (`_drop_attitude`)
+    pattern = compiled(
+        rf"\b(?:(?:i'?m|im|i\s+am|i\s+get|i\s+feel|we'?re|we\s+are)\s+(?:a\s+bit\s+|so\s+|really\s+|very\s+|just\s+)?)?"
+        rf"{_FEAR}\s+(?:(?:{_DET})?(?P<obj>{objects})\b|(?P<it>it|them)\b)", re.IGNORECASE)
+    named = {n.lower() for n in compiled(rf"\b(?:{objects})\b", re.IGNORECASE).findall(text)}
+
+    def plain(m: re.Match) -> str:
+        if _DENIED.search(text[max(0, m.start() - 24):m.start()]):
+            return m.group(0)
+        obj = m.group("obj")
+        if obj is None:
+            if len(named) != 1:
+                return m.group(0)
+            obj = next(iter(named))
+        meant = f"it's too close to the {obj.lower()}"
+        said.append(f"{m.group(0)!r} as {meant!r}")
+        return meant
+
+    return pattern.sub(plain, text)
+
+
+def _drop_attitude(text: str, said: list[str]) -> str:
+    """A clause of worry, dislike or feared contact beside a closeness complaint ("it's too close to the
+    cup, i do worry", "..., i am afraid he touch it", "... and i don't like it can it not do that"): dropped."""
+    if not _COMPLAINED.search(text):
+        return text
+    cuts = [m for m in _ATTITUDE_CLAUSE_END.finditer(text)]
+    bounds = [0, *[m.start() for m in cuts], len(text)]
+    kept: list[str] = []
+    dropped: list[str] = []
+    for a, b in zip(bounds, bounds[1:], strict=False):
+        clause = text[a:b]
+        words = clause.strip(" ,;.!?")
+        core = re.sub(r"^(?:and|but|so)\s+", "", words, flags=re.IGNORECASE)
+        if (core and not _COMPLAINED.search(clause) and _worry_in(core) and _DIRECTION_WORD.search(core) is None
+                and len(core.split()) <= 12):
+            dropped.append(core)
+            continue
+        kept.append(clause)
+    if not dropped or not "".join(kept).strip(" ,;.!?"):
+        return text
+    out = "".join(kept).strip(" ,;")
+    said.append(f"the worry {', '.join(repr(d) for d in dropped)} dropped beside the complaint")
+    return out

@@ -1,0 +1,82 @@
+"""Issue 14, ninth round (place9): clear in-scope PLACE and DISTANCE lines the policy asked about.
+Each class is tested with wordings written for this round that are in no data file (each was seen
+failing before its fix, unless marked as a guard), and lines of the same shape that must keep asking
+or stay as they were. Real model, real matcher."""
+
+from __future__ import annotations
+
+import pytest
+
+from extract_chat.language.near_talk import read_near_talk
+from tests.conftest import judged, module_strings, tuning_utterances
+
+# --- worry about a near collision (`language.near_talk`) ---------------------------------------------
+# "it seems to go awfully near that cup, i do worry" and "does it have to go so near the apple?" asked
+# (no direction words: "near" after a degree is a place), "oh sure, just skim the apple, why not" was
+# refused as a contact, "nearly knocked the jug flying" read "flying" as a speed.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("the arm passes really near the cup and i'm scared it'll tip", "obj_distance_increase:cup"),
+    ("it seems to pass rather near the water jug, that worries me", "obj_distance_increase:water jug"),
+    ("it's uncomfortably near the cup", "obj_distance_increase:cup"),
+    ("does it need to get that near the bowl?", "obj_distance_increase:bowl"),
+    ("must it pass so close to the cup?", "obj_distance_increase:cup"),   # a guard: passed before
+    ("it goes terribly close to the bowl, makes me nervous", "obj_distance_increase:bowl"),   # a guard
+    ("honestly it gets very close to the apple, i'm a bit worried", "obj_distance_increase:apple"),   # a guard
+])
+def test_closeness_judged_with_a_worry_is_too_close(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("great, nearly sent the cup flying", "obj_distance_increase:cup"),
+    ("oh sure, just bash the bowl, why not", "obj_distance_increase:bowl"),
+    ("yeah go on, graze the cup, what could go wrong", "obj_distance_increase:cup"),
+    ("sure, clip the apple, be my guest", "obj_distance_increase:apple"),
+    ("im afraid it will hit the apple", "obj_distance_increase:apple"),   # a guard: passed before
+    ("it's too close to the bowl, i'm worried she knocks it", "obj_distance_increase:bowl"),   # a guard
+])
+def test_contact_mocked_feared_or_nearly_made_is_further(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it goes really close to the apple, perfect", None),
+    ("it gets really close to the cup, nice", None),
+    ("don't worry, it passes very near the apple on purpose", None),
+    ("i'm not worried, it goes really close to the bowl and that's fine", None),
+    ("it goes near the cup, which is fine", None),
+    ("can it go really close to the apple", "obj_distance_decrease:apple"),
+    ("i'm not worried about the cup, it can go closer", "obj_distance_decrease:cup"),
+])
+def test_closeness_without_a_worry_is_left_as_typed(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected] if expected else None)
+
+
+def test_near_talk_reads_only_what_it_claims():
+    names = ["cup", "bowl", "water jug", "apple"]
+    assert read_near_talk("it passes awfully near the jug", names)[0] == "it's too close to the jug"
+    assert read_near_talk("it passes really near the jug", names) == ("it passes really near the jug", None)
+    assert read_near_talk("i'm not scared it'll hit the cup", names)[1] is None
+    assert read_near_talk("it passes awfully near the vase", names)[1] is None   # no scene object named
+    assert read_near_talk("sure, go closer to the cup", names)[1] is None   # a grant, but no contact
+
+
+# --- the robot addressed by name, typed without a comma (`discourse.strip_discourse`) ------------------
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("ok robot it keeps nearly hitting the bowl please back off", "obj_distance_increase:bowl"),
+    ("hey robot you keep going too high", "z_cart_decrease"),
+    ("yo robot can you go higher", "z_cart_increase"),
+])
+def test_the_robot_addressed_by_name_changes_nothing(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
+def test_no_line_is_tuning_data():
+    """Every wording this module runs (its string constants) is in no data file."""
+    ours, said = module_strings(__file__), tuning_utterances()
+    assert len(ours) > 20 and len(said) > 1000
+    assert not sorted(ours & said)
