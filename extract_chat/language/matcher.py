@@ -78,6 +78,7 @@ from extract_chat.language.discourse import (
     unshout,
 )
 from extract_chat.language.encoder import CachedEncoder
+from extract_chat.language.height_talk import read_height_talk
 from extract_chat.language.intensity import (
     Modifiers,
     find_quantities,
@@ -524,6 +525,7 @@ class Matcher:
                 fixed, trade = read_jargon(fixed, bites=bites)
                 fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
                 fixed, near = read_near_talk(fixed, [o.name for o in scene.objects])
+                fixed, pictured = read_height_talk(fixed)
                 fixed, by_robot = read_robot_frame(fixed, [o.name for o in scene.objects])
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
@@ -535,7 +537,7 @@ class Matcher:
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, part_of, axes, trade, room, near, by_robot, wrapped, subject, compounds, labelled, opener, tag,
+                said = tuple(n for n in (shouted, part_of, axes, trade, room, near, pictured, by_robot, wrapped, subject, compounds, labelled, opener, tag,
                                          urgent, run_on, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import pytest
 
+from extract_chat.language.height_talk import read_height_talk
 from extract_chat.language.near_talk import read_near_talk
 from tests.conftest import judged, module_strings, tuning_utterances
 
@@ -73,6 +74,45 @@ def test_near_talk_reads_only_what_it_claims():
 ])
 def test_the_robot_addressed_by_name_changes_nothing(matcher, kitchen, line, expected):
     judged(matcher.match(line, kitchen), [expected])
+
+
+# --- a height told as a picture (`language.height_talk`) -------------------------------------------------
+# "way up in the stratosphere as usual" went UP (a high place read as the wish), "sky high again, bring it
+# down" and "its way too low, practically dragging on the surface" asked (the picture a part with no way),
+# "it hovers miles above everything" was out of scope.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("way up in the stratosphere as usual", "z_cart_decrease"),
+    ("sky high again, bring it down", "z_cart_decrease"),
+    ("it hovers miles above everything", "z_cart_decrease"),
+    ("up with the birds again i see", "z_cart_decrease"),
+    ("its towering over the bowl like a crane", "z_cart_decrease"),
+    ("dragging along the table the whole way, lift it", "z_cart_increase"),
+    ("it's at ankle height, come on", "z_cart_increase"),
+    ("the path is sweeping the floor", "z_cart_increase"),
+    ("it's up in the clouds, come down a bit", "z_cart_decrease"),   # a guard: passed before
+    ("it's too low, basically skimming the floor", "z_cart_increase"),   # a guard
+])
+def test_a_height_told_as_a_picture_is_a_complaint(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("take it up into the clouds", "z_cart_increase"),   # an order carries the picture: the wish
+    ("can it go up near the ceiling", "z_cart_increase"),
+    ("stop dragging on the table", "z_cart_increase"),
+    ("it's nowhere near the ceiling", None),
+])
+def test_a_picture_after_an_order_or_a_denial_is_left_as_typed(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected] if expected else None)
+
+
+def test_height_talk_reads_only_pictures():
+    assert read_height_talk("its hovering way above the jug")[0] == "it's too high above the jug"
+    assert read_height_talk("could it hover way above the jug")[1] is None
+    assert read_height_talk("it's looming over his face")[1] is None   # over a person: too close, not high
+    assert read_height_talk("the floor is wet") == ("the floor is wet", None)
 
 
 def test_no_line_is_tuning_data():
