@@ -2001,7 +2001,9 @@ _ACCOMPANYING = re.compile(r"^\s*(?:(?:and|while|whilst|but|all|by|just)\s+)*(?P
 _NOT_A_PARTICIPLE = frozenset("""
 thing nothing something anything everything morning evening during king ring spring string wing ceiling pudding
 building according including considering assuming seeing being bring sing sting swing
+wasting
 """.split())
+"""(and "wasting": "wasting time", "wasting space" is the cost of the motion complained of, no action)"""
 
 
 def _accompanying_action(part: str, names: Sequence[str]) -> bool:

@@ -119,7 +119,7 @@ _COMPLAINED = re.compile(r"\btoo\s+(?:close|near)\b", re.IGNORECASE)
 _FLYING = r"(?P<knock>\b(?:knock|knocks|knocked|knocking|send|sends|sent|sending)\s+(?:{det})?(?:{obj}))\s+flying\b"
 
 
-def _object_alternation(names: Sequence[str]) -> str | None:
+def object_alternation(names: Sequence[str]) -> str | None:
     """The names, and the last word of each name of several words ("the jug" for the water jug: the later
     readers bind it as they do when typed)."""
     words = {n.lower().strip() for n in names if n.strip()}
@@ -143,7 +143,7 @@ def read_near_talk(text: str, names: Sequence[str]) -> tuple[str, str | None]:
     low = text.lower()
     if not any(c in low for c in _CUES):
         return text, None
-    objects = _object_alternation(names)
+    objects = object_alternation(names)
     if objects is None:
         return text, None
     said: list[str] = []

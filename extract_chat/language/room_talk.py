@@ -23,10 +23,13 @@ from collections.abc import Sequence
 
 from extract_chat.language.patterns import compiled
 
-_ROOM_NOUN = r"(?P<noun>room|space|distance|gap|margin|berth|clearance|buffer|leeway|cushion)"
+_ROOM_NOUN = r"(?P<noun>room|space|distance|gap|margin|berth|clearance|buffer|leeway|cushion|detour|swerve|arc)"
 _SIZE = (r"(?:wide|big|huge|massive|large|enormous|giant|generous|broad|vast|long|great|ridiculous|crazy|silly|"
          r"insane|mega|whopping|wide\s+old)")
-_QUANT = (r"(?P<quant>such\s+an?|so\s+much|so\s+big\s+an?|this\s+much|that\s+much|all\s+that|all\s+this|an?|the|that|this|"
+_MEASURE = (r"(?:a\s+(?:country\s+)?mile|miles|acres|oceans|an\s+ocean|a\s+sea|seas|a\s+ton|tons|heaps|a\s+world|worlds|"
+            r"a\s+mountain|mountains|buckets|a\s+football\s+field|a\s+metre|a\s+meter)\s+of")
+"""A room measured in hyperbole ("a mile of space", "acres of room"): excess when the arm gives it."""
+_QUANT = (rf"(?P<quant>{_MEASURE}|such\s+an?|so\s+much|so\s+big\s+an?|this\s+much|that\s+much|all\s+that|all\s+this|an?|the|that|this|"
           r"some|lots\s+of|loads\s+of|a\s+lot\s+of|plenty\s+of|tons\s+of|(?:its|their)\s+own)")
 _ROOM_NP = re.compile(
     rf"\b(?:{_QUANT}\s+)?(?:(?:really|very|super|so|such|a|an)\s+)*(?P<size>(?:{_SIZE}\s+){{0,3}}){_ROOM_NOUN}\b",
@@ -35,11 +38,13 @@ _ROOM_NP = re.compile(
 _EXCESS_AFTER = re.compile(
     r"(?P<gap>(?:\s+[\w']+){0,6}?)(?P<judged>\s*,?\s*(?:and\s+|which\s+|that\s+)?(?:"
     r"for\s+no\s+(?:good\s+|real\s+|apparent\s+|obvious\s+|particular\s+)?reason(?:\s+at\s+all)?|for\s+nothing|"
+    r"(?:there'?s\s+)?no\s+need(?:\s+for\s+(?:that|it|this|all\s+that))?|"
     r"(?:(?:is|are|was|it'?s|its|that'?s)\s+)?(?:not|isn'?t|aren'?t|wasn'?t|never)\s+(?:really\s+|at\s+all\s+|even\s+)?"
     r"(?:necessary|needed|required|called\s+for|warranted)|"
     r"(?:(?:is|it'?s|its|that'?s)\s+)?(?:unnecessary|needless|pointless|overkill|excessive|(?:a\s+)?(?:bit\s+)?(?:much|silly)|"
     r"a\s+waste)|"
-    r"(?:which|that)\s+(?:it\s+)?(?:doesn'?t|does\s+not|don'?t|do\s+not)\s+need))"
+    r"(?:which|that|it)\s+(?:it\s+)?(?:doesn'?t|does\s+not|don'?t|do\s+not|really\s+doesn'?t)\s+(?:really\s+)?need"
+    r"(?:\s+(?:that|it|this|all\s+that))?))"
     r"(?=\s*(?:$|[,.;!?]|\b(?:and|so|but|just|hug|get|go|come|move|bring|please|pls|honestly|really)\b))",
     re.IGNORECASE)
 """A judgement of excess after the room (and its object): "... for no reason", "..., is not necessary"."""
@@ -50,6 +55,10 @@ _REFUSED_GIVING = re.compile(
     r"(?:(?:it|them|the|that|this|her|his|their|my|your)\s+)?(?:[\w']+\s+){0,2}$", re.IGNORECASE)
 """A refused giving right before the room ("don't give the toast rack such a wide berth"): counts
 only with a quantity of excess ("such a", "so much", "that much", "all that")."""
+_WHY_GIVING = re.compile(r"\b(?:why|how\s+come)(?:'s|\s+(?:does|do|did|is|must|would|has))?\s+(?:it|the\s+(?:arm|robot|path|spoon))\s+"
+                         r"(?:(?:have|has|need|needs|got)\s+to\s+)?(?:\w+\s+){0,2}$", re.IGNORECASE)
+"""A giving asked why, right before the room ("why does it make such a huge detour round the apple"): with a
+quantity of excess, the room is judged too much."""
 _EXCESS_QUANT = re.compile(r"such\s+an?|so\s+much|so\s+big\s+an?|this\s+much|that\s+much|all\s+(?:that|this)", re.IGNORECASE)
 _SENTENCE_END = re.compile(r"[.;!?]|\bbut\b")
 
@@ -63,6 +72,21 @@ _STATE_VERB = (r"(?:'s|\s+is|\s+sits|\s+stays|\s+seems|\s+looks|\s+feels|\s+ends
                r"(?:(?:still|always|just|like|basically|literally|so|way|really|honestly)\s+)*")
 _FAR_AFTER = r"(?=\s*(?:$|[,.;!?]|\b(?:and|but|so|bring|get|go|come|move|pull|please|can|could|lol)\b))"
 
+_DETOUR_VERB = (r"(?:swerve|loop|swing|swung|go|goes|went|arc|curve|circle|detour|veer|bend|bent|sweep|swept|swoop|steer|"
+                r"travel|pass|skirt|track|stay|stays|stayed|keep|keeps|kept|head|wander|drift|dodge|avoid)(?:s|es|ed|d|ing)?")
+_DETOUR = (r"\b(?:it|the\s+(?:arm|robot|path|spoon|tool|motion|gripper|route))\s+(?:\w+ly\s+|always\s+|still\s+|just\s+)?"
+           rf"(?:is\s+|'s\s+)?{_DETOUR_VERB}\s+(?P<far>miles|a\s+(?:country\s+)?mile|way|way\s+wide|really\s+wide|so\s+wide|"
+           r"wide|ages|so\s+far|far|a\s+long\s+way)\s+(?:out\s+|wide\s+|off\s+|over\s+)?"
+           r"(?:round|around|past|of|from|away\s+from|clear\s+of|outside|by)\s+(?:the\s+|that\s+|this\s+)?(?P<obj>{objects})\b")
+"""The arm said to pass a thing by a far way ("it swerves miles round the jug", "it detours way out around the
+apple"): hyperbole ("miles", "a mile") is the complaint itself; "way", "wide", "far" only with a judgement of
+excess in the line ("for no reason", "pointless"). What the arm does only: "swing miles round the jug" asks it."""
+_EXCESS_ANYWHERE = re.compile(
+    r"\bfor\s+no\s+(?:good\s+|real\s+|apparent\s+|obvious\s+|particular\s+)?reason|\bno\s+need\b|\bpointless|\bneedless|"
+    r"\bunnecessar|\bdoesn'?t\s+need|\bdoes\s+not\s+need|\boverkill|\bwast(?:e|es|ing)\b|\bwhy\b|\bexcessive|\bover\s+the\s+top",
+    re.IGNORECASE)
+_HYPERBOLE = re.compile(r"miles|a\s+(?:country\s+)?mile", re.IGNORECASE)
+
 _RISK = re.compile(r"\b(?:(?:sail(?:s|ed|ing)?|going|goes|runs|running)\s+)?too\s+close\s+to\s+the\s+wind", re.IGNORECASE)
 """Sailing too close to the wind ("its sailing too close to the wind round the jug"): said of the path by a
 thing, too close to it (the "wind" was refused as an absent object). Said as "cutting it fine", which the
@@ -70,6 +94,7 @@ lexicon reads as a distance only in a clause that names a thing. Other idioms of
 near the cup") may be the speed as well: they are left as typed."""
 _EASE_OFF = r"\b(?P<verb>ease|eases|eased|easing)\s+off\s+(?:of\s+)?"
 _CUES = ("room", "space", "distance", "gap", "margin", "berth", "clearance", "buffer", "leeway", "cushion", "mile",
+         "way", "wide", "detour", "swerve", "arc",
          "long way", "ages", "way off", "way away", "far", "ease", "wind")
 
 
@@ -96,6 +121,8 @@ def read_room_talk(text: str, names: Sequence[str]) -> tuple[str, str | None]:
             return plain
 
         out = far.sub(far_thing, out)
+    if objects is not None and any(w in low for w in ("mile", "way", "wide", "far", "ages")):
+        out = _far_detour(out, names, said)
     if objects is not None and "ease" in low:
         ease = compiled(rf"{_EASE_OFF}(?P<det>(?:the|that|this|her|his)\s+)?(?P<obj>{objects})\b", re.IGNORECASE)
 
@@ -116,6 +143,25 @@ def read_room_talk(text: str, names: Sequence[str]) -> tuple[str, str | None]:
     return out, "read the room said of a thing: " + ", ".join(said)
 
 
+def _far_detour(text: str, names: Sequence[str], said: list[str]) -> str:
+    """"it swerves miles round the jug (for no reason)" -> "it's too far from the jug"."""
+    from extract_chat.language.near_talk import object_alternation
+
+    objects = object_alternation(names)
+    if objects is None:
+        return text
+    judged = _EXCESS_ANYWHERE.search(text) is not None
+
+    def far(m: re.Match) -> str:
+        if not (judged or _HYPERBOLE.fullmatch(m.group("far"))):
+            return m.group(0)
+        plain = f"it's too far from the {m.group('obj').lower()}"
+        said.append(f"{m.group(0)!r} as {plain!r}")
+        return plain
+
+    return compiled(_DETOUR.format(objects=objects), re.IGNORECASE).sub(far, text)
+
+
 def _judged_room(text: str, said: list[str]) -> str:
     """Each room noun phrase judged excessive, said as "too much <noun>" (the judgement after it dropped)."""
     for m in reversed(list(_ROOM_NP.finditer(text))):
@@ -126,7 +172,8 @@ def _judged_room(text: str, said: list[str]) -> str:
         sentence_end = _SENTENCE_END.search(text, m.end())
         limit = sentence_end.start() if sentence_end is not None else len(text)
         after = _EXCESS_AFTER.match(text, m.end(), limit) if m.end() <= limit else None
-        plain = f"too much {m.group('noun')}"
+        noun = m.group("noun").lower()
+        plain = f"too much {'room' if noun in ('detour', 'swerve', 'arc') else noun}"  # a detour judged is room
         if after is not None:
             gap = after.group("gap")
             if re.search(r"\b(?:more|less|than|enough|but)\b", gap, re.IGNORECASE):
@@ -139,7 +186,7 @@ def _judged_room(text: str, said: list[str]) -> str:
             said.append(f"{text[need.start():m.end()]!r} as {plain!r}")
             text = text[:need.start()] + plain + text[m.end():]
             continue
-        if _EXCESS_QUANT.fullmatch(quant.strip()) and _REFUSED_GIVING.search(before):
+        if _EXCESS_QUANT.fullmatch(quant.strip()) and (_REFUSED_GIVING.search(before) or _WHY_GIVING.search(before)):
             said.append(f"{text[m.start():m.end()]!r} as {plain!r}")
             text = text[:m.start()] + plain + text[m.end():]
     return text

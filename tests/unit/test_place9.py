@@ -115,6 +115,34 @@ def test_height_talk_reads_only_pictures():
     assert read_height_talk("the floor is wet") == ("the floor is wet", None)
 
 
+# --- room judged excessive: a hyperbolic measure, a far detour, a detour judged (`language.room_talk`) ----
+# "it gives the bowl a mile of space it doesnt need that" and "it swerves miles round the jug for no reason"
+# asked, "it makes a massive detour round the cup, no need for that" was refused as a shape.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it leaves the cup a mile of room it doesnt need", "obj_distance_decrease:cup"),
+    ("it loops miles around the bowl for no reason", "obj_distance_decrease:bowl"),
+    ("the arm arcs a mile out round the cup", "obj_distance_decrease:cup"),
+    ("it detours way out around the apple, pointless", "obj_distance_decrease:apple"),
+    ("it leaves oceans of room round the bowl, it doesnt need it", "obj_distance_decrease:bowl"),
+    ("it takes a huge swerve around the bowl for no reason", "obj_distance_decrease:bowl"),
+    ("it swings way wide of the jug, no need", "obj_distance_decrease:water jug"),   # a guard: passed before
+    ("it goes miles round the apple, wasting time", "obj_distance_decrease:apple"),
+])
+def test_room_measured_in_hyperbole_or_judged_is_too_much(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it swerves round the jug nicely", None),
+    ("swing miles round the jug", None),   # asked for, not said of the arm: it asks (never closer)
+    ("make a detour round the cup", None),
+])
+def test_room_asked_for_or_not_judged_is_left_as_typed(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected] if expected else None)
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     ours, said = module_strings(__file__), tuning_utterances()
