@@ -1,5 +1,5 @@
 """A technician's words for what the features change, read as the plain words ("reduce feed",
-"more standoff at the jug", "run the traverse hotter"), and a direction word hedged with "-ish" ("leftish") as the word.
+"more standoff at the jug", "run the traverse hotter", "raise the clearance plane", "the toolpath"), and a direction word hedged with "-ish" ("leftish") as the word.
 
 Why: people who set up machines name the speed and the room around a thing by the nouns of
 their trade: the feed or feed rate, the traverse, the standoff. The direction lexicon
@@ -21,6 +21,14 @@ from __future__ import annotations
 
 import re
 
+_HEIGHT_NOUN = re.compile(
+    r"\b(?:traverse|travel|transit|safe|safety|clearance|retract|rapid|approach|working|work|cruise|cruising)[\s-]+"
+    r"(?:height|plane|level|altitude|elevation)s?\b", re.IGNORECASE)
+"""A height of the tool's travel ("the traverse height", "the clearance plane", "the safe height"): the
+path's height, read before the speed words ("raise the traverse height a bit" went FASTER: "traverse" is
+the speed alone)."""
+_PATH_NOUN = re.compile(r"\btool[\s-]?paths?\b|\bcutter[\s-]+paths?\b|\btool[\s-]+track\b", re.IGNORECASE)
+"""The toolpath: the path ("offset the whole toolpath up by a hair" asked: nothing asked for a change)."""
 _SPEED_COMPOUND = re.compile(
     r"\b(?:feed|traverse|travel|cutting|cycle)[\s-]*(?:rate|speed)s?\b|\bfeedrates?\b", re.IGNORECASE)
 """A rate of feed or travel: always the speed ("the feed rate", "feedrate", "traverse speed")."""
@@ -46,7 +54,8 @@ _ISH = re.compile(r"\b(left|right|up|down|high|low|higher|lower|fast|faster|slow
                   r"nearer|far|further|farther|forward|back|backward)-?ish\b", re.IGNORECASE)
 """A hedged direction word ("leftish", "a bit higher-ish", "slow-ish"): the word, hedged; the hedge
 changes no way (issue 14: hedges flip nothing)."""
-_CUES = ("ish", "feed", "travers", "travel", "cutting", "cycle", "stand", "offset", " hot", " cool", " cold")
+_CUES = ("ish", "feed", "travers", "travel", "cutting", "cycle", "stand", "offset", " hot", " cool", " cold", "path",
+         "plane", "height", "level", "track")
 
 
 def read_jargon(text: str, *, bites: bool = False) -> tuple[str, str | None]:
@@ -64,7 +73,9 @@ def read_jargon(text: str, *, bites: bool = False) -> tuple[str, str | None]:
             return f"{pre}{plain}"
         return sub
 
-    out = _SPEED_COMPOUND.sub(renamed("speed"), text)
+    out = _HEIGHT_NOUN.sub(renamed("height"), text)
+    out = _PATH_NOUN.sub(renamed("path"), out)
+    out = _SPEED_COMPOUND.sub(renamed("speed"), out)
     if not bites:
         out = _BARE_FEED.sub(renamed("speed"), out)
     out = _STANDOFF.sub(renamed("clearance"), out)

@@ -573,7 +573,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"lands|landed|finish(?:es|ed)|hovers|hovered|hovering|stays|stayed|staying|is|'s|was|ends|ended|halts|halted)\s+"
      r"(?:(?:a\s+(?:bit|little|touch|tad|fair\s+bit|good\s+bit|few\s+\w+)|just|way|well|slightly|quite\s+a\s+bit|a\s+long\s+way|"
      r"miles|still|always)\s+)?short\s+of|(?:doesn'?t|does\s+not|didn'?t|never)\s+quite\s+(?:reach|get\s+to|make\s+it\s+to)|"
-     r"(?:he|she|they|i|we|you)\s+(?:has|have|had|keeps?|kept)\s+(?:got\s+)?(?:to\s+)?(?:stretch|lean(?:ing)?\s+(?:in|forward|over|out)|"
+     r"(?:he|she|they|i|we|you)\s+(?:has|have|had|keeps?|kept)\s+(?:got\s+)?(?:to\s+)?(?:stretch|lean(?:ing)?(?:\s+(?:in|forward|over|out)|(?!\s+(?:back|away|backwards|off|from)\b))|"
      r"crane|reach(?:ing)?\s+(?:out|forward|for\s+it))|(?:he|she|they|i|we|you)(?:'s|'re|\s+is|\s+are)\s+(?:always\s+|still\s+)?"
      r"(?:stretching|craning|leaning\s+(?:in|forward|over|out))", DISTANCE, -1),
     # contact with an object is never wanted: these always mean further
@@ -1034,12 +1034,17 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (_UNSAID_CHANGE, None, 0, False),
     # verbs of moving slowly, like "dawdle": said of the motion they are the problem ("it loiters near the
     # jug", "it tiptoes around the cup"), negated the wish ("no need to tiptoe", "quit dithering")
-    (r"linger(?:s|ed|ing)?|loiter(?:s|ed|ing)?|tiptoe(?:s|d|ing)?|dill?y-?dall(?:y|ies|ied|ying)|dither(?:s|ed|ing)?|"
+    # (before a place they say where it stays, not how fast: "could it not hang about so far to the right?" and "it
+    # lingers too far from my mouth" named a speed beside the place, and asked)
+    (r"(?:linger(?:s|ed|ing)?|loiter(?:s|ed|ing)?|tiptoe(?:s|d|ing)?|dill?y-?dall(?:y|ies|ied|ying)|dither(?:s|ed|ing)?|"
      r"ambl(?:e|es|ed|ing)|mosey(?:s|ed|ing)?|saunter(?:s|ed|ing)?|stroll(?:s|ed|ing)?|tarr(?:ies|ied|ying)|lollygag\w*|"
      r"pok(?:e|es|ing)\s+along|(?:potter|putter)(?:s|ed|ing)?\s+(?:along|about|around)|sleepwalk(?:s|ed|ing)?|slow-?pokes?|slow-?coach(?:es)?|"
      # (hanging around for a moment is a pause asked for: no speed)
      r"(?:hang(?:s|ing)?|hung)\s+(?:around|about)(?![^,.;!?]*\bfor\s+(?:a|one|two|a\s+few|\d+)\s+(?:bit|moment|second|sec|secs|"
-     r"seconds|while|minute|minutes|tick|beat|mo)\b)|tak(?:e|es|ing)\s+its\s+(?:sweet\s+)?time|took\s+its\s+(?:sweet\s+)?time",
+     r"seconds|while|minute|minutes|tick|beat|mo)\b)|tak(?:e|es|ing)\s+its\s+(?:sweet\s+)?time|took\s+its\s+(?:sweet\s+)?time)"
+     r"(?!\s+(?:(?:a\s+bit|a\s+little|way|much|far|so|too|rather|right|out|over|about|around)\s+)*(?:far|high|low|"
+     r"away|up|down|above|left|right|under|below|behind|in\s+front|to\s+the\s+(?:left|right))\b|"
+     r"\s+(?:(?:a\s+bit|way|much|far)\s+)?(?:too|so)\s+(?:close|near)\b)",
      SPEED, -1, False),
     # single words
     (r"up(?:wards?)?|higher|high|raise[sd]?|raising|rise[sn]?|rising|rose|lift(?:s|ed|ing)?|top|upper|elevate[sd]?|elevating|ascend(?:s|ing)?|taller|"

@@ -35,15 +35,32 @@ _RULES = (
 )
 
 
+_ARM_PLACE = re.compile(
+    r"\b(?P<prep>(?:away|out)\s+from|(?:further|farther)\s+(?:away\s+|out\s+)?from|(?:back\s+)?in\s+(?:closer\s+|nearer\s+)?"
+    r"(?:to|towards?)|(?:closer|nearer|close|near)\s+(?:in\s+)?(?:to\s+|towards?\s+)?|(?:back\s+)?towards?|(?:too|so)\s+close\s+to)"
+    r"\s+the\s+arm\b(?!\s*'s|\s+(?:rest|of|chair))", re.IGNORECASE)
+"""The arm as a place ("away from the arm", "in closer to the arm"): the robot, in a scene with no person."""
+_PERSON = re.compile(r"\b(?:mouth|face|lips?|chin|head|hand|arm|shoulder|person|patient|user|child|him|her|body)\b", re.IGNORECASE)
+
+
 def read_robot_frame(text: str, names: Sequence[str]) -> tuple[str, str | None]:
-    """(the line with places by the robot said as back / forward, a note) or (text, None)."""
+    """(the line with places by the robot said as back / forward, a note) or (text, None).
+
+    "the arm" counts as the robot only as a place ("further out, away from the arm") and only in a scene
+    with no person's body among its objects (feeding's mouth: "away from the arm" may be the person's)."""
     low = text.lower()
+    said: list[str] = []
+    out = text
+    if "arm" in low and "robot" not in low and not any(_PERSON.search(n) for n in names):
+        def robot(m: re.Match) -> str:
+            said.append(f"'the arm' ({m.group(0)!r}) as the robot")
+            return f"{m.group('prep')} the robot"
+        out = _ARM_PLACE.sub(robot, out)
+        low = out.lower()
     if "robot" not in low and "base" not in low:
         return text, None  # the cheap test first
     if any("robot" in n.lower() or "base" in n.lower() for n in names):
         return text, None  # a scene object of that name: the words are about it
-    said: list[str] = []
-    out = text
     for pattern, plain in _RULES:
         def sub(m: re.Match, plain=plain) -> str:
             meant = plain(m)

@@ -94,7 +94,7 @@ lexicon reads as a distance only in a clause that names a thing. Other idioms of
 near the cup") may be the speed as well: they are left as typed."""
 _EASE_OFF = r"\b(?P<verb>ease|eases|eased|easing)\s+off\s+(?:of\s+)?"
 _CUES = ("room", "space", "distance", "gap", "margin", "berth", "clearance", "buffer", "leeway", "cushion", "mile",
-         "way", "wide", "detour", "swerve", "arc",
+         "way", "wide", "detour", "swerve", "arc", "lean", "stretch", "cran", "reach", "pull",
          "long way", "ages", "way off", "way away", "far", "ease", "wind")
 
 
@@ -123,6 +123,10 @@ def read_room_talk(text: str, names: Sequence[str]) -> tuple[str, str | None]:
         out = far.sub(far_thing, out)
     if objects is not None and any(w in low for w in ("mile", "way", "wide", "far", "ages")):
         out = _far_detour(out, names, said)
+    if objects is not None and any(w in low for w in ("long way", "mile", "way off", "far")):
+        out = _tool_far(out, names, said)
+    if "mouth" in (n.lower() for n in names) and any(w in low for w in _REACH_CUES):
+        out = _person_reaches(out, names, said)
     if objects is not None and "ease" in low:
         ease = compiled(rf"{_EASE_OFF}(?P<det>(?:the|that|this|her|his)\s+)?(?P<obj>{objects})\b", re.IGNORECASE)
 
@@ -160,6 +164,74 @@ def _far_detour(text: str, names: Sequence[str], said: list[str]) -> str:
         return plain
 
     return compiled(_DETOUR.format(objects=objects), re.IGNORECASE).sub(far, text)
+
+
+_TOOL_FAR = (r"\b(?:it|the\s+(?:arm|robot|spoon|fork|tool|gripper|path))(?:'s|\s+is|\s+(?:\w+ly\s+|always\s+|still\s+|just\s+)?"
+             r"(?:stays|stayed|sits|sat|stops|stopped|ends\s+up|ended\s+up|hovers|hovered|hangs|hung|pulls\s+up|halts|waits|"
+             r"remains|is\s+staying|is\s+stopping|keeps|kept|comes|came|gets|got))\s+"
+             r"(?:(?:still|always|just|like|basically|literally|so|really)\s+)*"
+             r"(?P<far>miles|a\s+mile|a\s+long\s+way|ages|way|so\s+far|far|a\s+good\s+way|a\s+fair\s+way|a\s+fair\s+bit|well)\s+"
+             r"(?:off|from|away\s+from|short\s+of|out\s+from|back\s+from)\s+(?:the\s+|her\s+|his\s+|their\s+|that\s+|this\s+)?"
+             r"(?P<obj>{objects})\b")
+"""The tool said to stay a far way off a thing ("the spoon stays a long way off his mouth", "it stops miles from
+her mouth"): too far from it (what it does; "stay a long way off the cup" is asked and left as typed)."""
+_REACH_CUES = ("lean", "stretch", "cran", "reach", "pull")
+_PERSON_REACHES = re.compile(
+    r"\b(?:he|she|they|dad|mum|mom|grandma|grandpa|nan|the\s+patient)\s+(?:has|have|had|needs?|keeps?|kept|is|'s)\s+"
+    r"(?:got\s+)?(?:to\s+)?(?:always\s+|still\s+|really\s+)?(?:lean|leaning|stretch|stretching|crane|craning|reach|reaching)\b"
+    r"(?!\s+(?:back|away|backwards|off|from)\b)(?:\s+(?:in|forward|forwards|over|out|his\s+neck(?:\s+out)?|her\s+neck(?:\s+out)?|their\s+neck(?:\s+out)?))?"
+    r"(?:\s+(?:to\s+(?:reach|get)(?:\s+(?:it|the\s+spoon|the\s+food|the\s+bite|the\s+fork))?|for\s+(?:it|the\s+spoon|the\s+food)))?",
+    re.IGNORECASE)
+"""The person fed reaching for the spoon ("he has to lean", "she keeps stretching to reach it"): the spoon
+stops too far from the mouth. Only in a scene with a mouth, and only when the line names no other thing."""
+_PERSON_RECOILS = re.compile(
+    r"\b(?:he|she|they|dad|mum|mom|grandma|grandpa|nan|the\s+patient)\s+(?:(?:has|have|had|needs?|keeps?|kept|is|'s)\s+)?"
+    r"(?:got\s+)?(?:to\s+)?(?:always\s+|still\s+|really\s+)?(?:lean|leans|leaned|leaning|pull|pulls|pulled|pulling|draw|draws|drew|"
+    r"drawing|tilt|tilts|tilted|tilting)\b\s*(?:(?:her|his|their)\s+head\s+)?(?:back|away|backwards)\b",
+    re.IGNORECASE)
+"""The person fed leaning back or away from the spoon ("she has to lean back"): it comes too close to the
+mouth ("lean back" read as the robot's way went BACK)."""
+
+
+def _tool_far(text: str, names: Sequence[str], said: list[str]) -> str:
+    """"the spoon stays a long way off his mouth" -> "it's too far from the mouth"."""
+    from extract_chat.language.near_talk import object_alternation
+
+    objects = object_alternation(names)
+    if objects is None:
+        return text
+
+    def far(m: re.Match) -> str:
+        plain = f"it's too far from the {m.group('obj').lower()}"
+        said.append(f"{m.group(0)!r} as {plain!r}")
+        return plain
+
+    return compiled(_TOOL_FAR.format(objects=objects), re.IGNORECASE).sub(far, text)
+
+
+def _person_reaches(text: str, names: Sequence[str], said: list[str]) -> str:
+    """"he has to stretch to reach the spoon" -> "it's too far from the mouth" (feeding: the one person's mouth);
+    beside a complaint that says so already, the reaching is its reason and is dropped."""
+    from extract_chat.language.near_talk import object_alternation
+
+    objects = object_alternation([n for n in names if n.lower() != "mouth"])
+    if objects is not None and compiled(rf"\b(?:{objects})\b", re.IGNORECASE).search(text):
+        return text  # another thing named: the reach may be towards it
+    m, way = _PERSON_REACHES.search(text), "far from"
+    if m is None:
+        m, way = _PERSON_RECOILS.search(text), "close to"
+    if m is None:
+        return text
+    complaint = (r"\btoo\s+far\s+(?:from|off)\s+(?:the\s+|his\s+|her\s+|their\s+)?mouth\b" if way == "far from" else
+                 r"\btoo\s+(?:close|near)\b")
+    if re.search(complaint, text, re.IGNORECASE) and re.search(r"\bmouth\b", text, re.IGNORECASE):
+        rest = (text[:m.start()] + text[m.end():]).strip(" ,;.")
+        rest = re.sub(r"\s*(?:,|\band\b)\s*$", "", rest).strip(" ,;.")
+        said.append(f"{m.group(0)!r} dropped: the reason of the complaint beside it")
+        return rest
+    plain = f"it's too {way} the mouth"
+    said.append(f"{m.group(0)!r} as {plain!r}")
+    return text[:m.start()] + plain + text[m.end():]
 
 
 def _judged_room(text: str, said: list[str]) -> str:

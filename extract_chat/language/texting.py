@@ -60,6 +60,8 @@ _TEXTING = {
     # ways, shortened as in a note ("further fwd", "a bit more bwd")
     "fwd": "forward", "fwds": "forwards", "fwrd": "forward", "frwd": "forward", "bwd": "backward", "bwds": "backwards",
     "bkwd": "backward", "bkwds": "backwards", "dwn": "down",
+    # words spelt with a digit ("too high m8" asked about the amount "m8": 8 of a unit "m")
+    "m8": "mate", "m8s": "mates", "gr8": "great", "l8r": "later", "l8": "late",
 }
 """Texting forms that stand for one reading wherever they are typed."""
 

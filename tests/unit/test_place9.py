@@ -5,11 +5,31 @@ or stay as they were. Real model, real matcher."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from extract_chat.language.height_talk import read_height_talk
 from extract_chat.language.near_talk import read_near_talk
 from tests.conftest import judged, module_strings, tuning_utterances
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def feeding():
+    from extract_chat.formats.scene_files import load_scene
+
+    return load_scene(ROOT / "scenes" / "feeding.json")
+
+
+@pytest.fixture(scope="module")
+def feeding_matcher(real_encoder):
+    """The feeding pack, as the assistant runs a feeding scene."""
+    from extract_chat.features.templates import load_pack
+    from extract_chat.language.matcher import Matcher
+
+    return Matcher(real_encoder, load_pack("feeding", overlay=False))
 
 # --- worry about a near collision (`language.near_talk`) ---------------------------------------------
 # "it seems to go awfully near that cup, i do worry" and "does it have to go so near the apple?" asked
@@ -141,6 +161,81 @@ def test_room_measured_in_hyperbole_or_judged_is_too_much(matcher, kitchen, line
 ])
 def test_room_asked_for_or_not_judged_is_left_as_typed(matcher, kitchen, line, expected):
     judged(matcher.match(line, kitchen), [expected] if expected else None)
+
+
+# --- a technician's heights and paths (`language.jargon`), the arm as a place (`language.robot_frame`),
+# words spelt with a digit (`language.texting`) -----------------------------------------------------------
+# "raise the traverse height a bit" went FASTER ("traverse" alone is the speed), "offset the whole toolpath
+# plus z by a hair" asked, "shove the whole thing a bit further out, away from the arm" asked (only "the
+# robot" was a place), "too high m8" asked about the amount "m8".
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("drop the traverse height", "z_cart_decrease"),
+    ("lift the clearance plane a little", "z_cart_increase"),
+    ("raise the safe height a bit", "z_cart_increase"),
+    ("nudge the toolpath up a touch", "z_cart_increase"),
+    ("bring the approach height down a touch", "z_cart_decrease"),
+    ("shift the tool path left a bit", "y_cart_decrease"),
+    ("please run the traverse hotter", "speed_increase"),   # guards: the speed and the room stay themselves
+    ("more clearance around the cup", "obj_distance_increase:cup"),
+    ("push it further out, away from the arm", "x_cart_increase"),
+    ("bring it in closer to the arm", "x_cart_decrease"),
+    ("it's too close to the arm, move it out", "x_cart_increase"),
+    ("the arm goes too close to the cup", "obj_distance_increase:cup"),   # a guard: the arm as the subject
+    ("too low m8", "z_cart_increase"),
+    ("bit more left m8", "y_cart_decrease"),
+])
+def test_machine_words_the_arm_as_a_place_and_digit_words(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
+# --- a verb of lingering before a place says where it stays (`polarity`) ----------------------------------
+# "could it not hang about so far to the right?" named a speed beside the side and asked; "it loiters too far
+# left" went FASTER and left.
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it hangs around way too high", "z_cart_decrease"),
+    ("it loiters too far left", "y_cart_increase"),
+    ("why does it linger so low", "z_cart_increase"),
+    ("it lingers too far from the cup", "obj_distance_decrease:cup"),
+    ("it lingers near the cup", "obj_speed_increase:cup"),   # guards: a place of lingering stays a speed there
+    ("stop loitering by the bowl", "obj_speed_increase:bowl"),
+])
+def test_lingering_before_a_place_is_the_place(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
+# --- the spoon far from the mouth, the person reaching or leaning back (`language.room_talk`) -------------
+# "the spoon stays a long way off his mouth, he has to lean" asked, "she has to lean back, its too close" went
+# BACK (the person's lean read as the robot's way).
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("the spoon stays miles from her mouth, she has to lean forward", "obj_distance_decrease:mouth"),
+    ("it stops a long way off his mouth", "obj_distance_decrease:mouth"),
+    ("he has to stretch to reach the spoon", "obj_distance_decrease:mouth"),
+    ("she keeps craning her neck out for the spoon", "obj_distance_decrease:mouth"),
+    ("she has to lean back, its too close", "obj_distance_increase:mouth"),
+    ("he leans away from the spoon", "obj_distance_increase:mouth"),
+    ("stay a long way off his mouth", None),   # asked for, not said of the spoon: it asks
+])
+def test_the_spoon_far_off_or_the_person_reaching(matcher, feeding, line, expected):
+    """On the feeding scene with the manipulation pack (as the dev sets are run)."""
+    judged(matcher.match(line, feeding), [expected] if expected else None)
+
+
+@pytest.mark.parametrize("line", [
+    "it stops a long way off his mouth",
+    "she has to lean back, its too close",
+    "he has to stretch to reach the spoon",
+])
+def test_in_the_feeding_pack_the_reach_is_refused_never_a_way(feeding_matcher, feeding, line):
+    """The feeding pack has no distance: refused, and never read as a way ("lean back" went BACK)."""
+    r = feeding_matcher.match(line, feeding)
+    judged(r, None)
+    assert r.reason == "unsupported", r.explain()
 
 
 def test_no_line_is_tuning_data():
