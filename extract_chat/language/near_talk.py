@@ -45,7 +45,7 @@ _VERB = (
     r"(?:'s|'re|\s+is|\s+are|\s+was|\s+were)(?:\s+(?:going|getting|coming|passing|swinging|moving|cutting|running|"
     r"sailing|swooping|dipping|drifting|heading|staying|sitting|hanging))?"
     rf"|\s+{_FILLER}(?:goes|gets|comes|passes|swings|moves|cuts|runs|sails|swoops|dips|drifts|heads|stays|sits|hangs|"
-    r"went|got|came|passed|swung|moved|ran|go|get|come|pass)"
+    r"went|got|came|passed|swung|moved|ran|go|get|come|pass|swing|move|run|sail|swoop|dip|drift|head|stay|sit|hang|be)"
     rf"|\s+{_FILLER}(?:seems|seemed|tends|tended|has|had|needs|got|gotta|keeps|kept)\s+(?:to\s+)?(?:have\s+to\s+)?"
     r"(?:go|get|come|pass|be|swing|going|getting|coming|passing|swinging)"
     r"|\s+(?:really\s+)?(?:have|has|need|needs|got)\s+to\s+(?:go|get|come|pass|be|swing)"
@@ -79,9 +79,13 @@ _OWN_NEGATION = re.compile(r"^(?:i\s+(?:do\s+not|don'?t|really\s+don'?t)|(?:can|
 """The dislike forms whose "not" is their own ("i don't like it"): no denial of a worry."""
 _NEED_QUESTION = re.compile(
     r"^(?:\w+[,\s]+)?(?:why\s+)?(?:does|do|did|must|has|is|why)\s+(?:it|he|she|you|the\s+(?:arm|robot|spoon))\s+"
-    r"(?:really\s+|always\s+)?(?:(?:have|need|got)\s+to\b|need\b|gotta\b|go\b|get\b|come\b|pass\b|be\b)", re.IGNORECASE)
+    r"(?:really\s+|always\s+)?(?:(?:have|need|got)\s+to\b|need\b|gotta\b|[a-z]+\b)", re.IGNORECASE)
 """A question of need about what the arm does ("does it have to go so near the apple?", "must it pass so
 close", "why does it go so close"): with "so" / "that" / "this", a complaint."""
+_ASKED_FOR = re.compile(r"\b(?:can|could|would|will|should|shall|may|might|let|make|to|please|pls|if|want|wish|rather|"
+                        r"prefer|ok\s+for|fine\s+for|allowed\s+to)\s+$", re.IGNORECASE)
+"""Right before the arm's words, a modal, a wish or a condition: the closeness is asked for or allowed, not
+described ("can it go really close to the apple", "i'd rather it went really close")."""
 _NEED_DEGREE = re.compile(r"^(?:so|that|this|such)\b", re.IGNORECASE)
 
 _FEAR = (r"(?:afraid|scared|worried|terrified|frightened|nervous|concerned|worry|worrying|fear|fearing)\s+(?:that\s+)?"
@@ -200,6 +204,8 @@ def _judged_closeness(text: str, objects: str, said: list[str]) -> str:
 
     def plain(m: re.Match) -> str:
         nonlocal worried
+        if _ASKED_FOR.search(text[max(0, m.start() - 40):m.start()]):
+            return m.group(0)  # "i'm worried it won't reach, can it go really close to the cup": the closeness asked for
         degree = m.group("deg").strip()
         judging = compiled(rf"\b(?:{_JUDGING_DEGREE})\b", re.IGNORECASE).search(degree) is not None
         if not judging:

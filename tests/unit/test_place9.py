@@ -78,6 +78,26 @@ def test_closeness_without_a_worry_is_left_as_typed(matcher, kitchen, line, expe
     judged(matcher.match(line, kitchen), [expected] if expected else None)
 
 
+@pytest.mark.parametrize("line, expected", [
+    # written after the fixes and run once (29 of 30 of that list right; 12 of 30 on main d00c79c)
+    ("the arm keeps getting really near the apple and i hate it", "obj_distance_increase:apple"),
+    ("yeah sure, bump the bowl, what could possibly go wrong", "obj_distance_increase:bowl"),
+    ("nearly sent the apple flying there", "obj_distance_increase:apple"),
+    ("it's halfway to the moon, lower", "z_cart_decrease"),
+    ("practically scraping the bench the whole time", "z_cart_increase"),
+    ("it curves way out past the bowl for no good reason", "obj_distance_decrease:bowl"),
+    ("raise the retract plane a touch", "z_cart_increase"),
+    ("ok robot you keep going too far left", "y_cart_increase"),
+    ("it stays a good way off the bowl and i dont like it", "obj_distance_decrease:bowl"),
+    # seen failing after them: a question of need on any verb
+    ("must it swing so near the jug?", "obj_distance_increase:water jug"),
+    # a guard: a worry beside a closeness asked for with a modal reads nothing
+    ("i'm nervous but could it get really near the bowl", "obj_distance_decrease:bowl"),
+])
+def test_fresh_wordings_after_the_fixes(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), [expected])
+
+
 def test_near_talk_reads_only_what_it_claims():
     names = ["cup", "bowl", "water jug", "apple"]
     assert read_near_talk("it passes awfully near the jug", names)[0] == "it's too close to the jug"
@@ -85,6 +105,7 @@ def test_near_talk_reads_only_what_it_claims():
     assert read_near_talk("i'm not scared it'll hit the cup", names)[1] is None
     assert read_near_talk("it passes awfully near the vase", names)[1] is None   # no scene object named
     assert read_near_talk("sure, go closer to the cup", names)[1] is None   # a grant, but no contact
+    assert read_near_talk("i'm worried, can it go really close to the cup", names)[1] is None   # asked for
 
 
 # --- the robot addressed by name, typed without a comma (`discourse.strip_discourse`) ------------------
