@@ -179,7 +179,7 @@ _REACH_CUES = ("lean", "stretch", "cran", "reach", "pull")
 _PERSON_REACHES = re.compile(
     r"\b(?:he|she|they|dad|mum|mom|grandma|grandpa|nan|the\s+patient)\s+(?:has|have|had|needs?|keeps?|kept|is|'s)\s+"
     r"(?:got\s+)?(?:to\s+)?(?:always\s+|still\s+|really\s+)?(?:lean|leaning|stretch|stretching|crane|craning|reach|reaching)\b"
-    r"(?!\s+(?:back|away|backwards|off|from)\b)(?:\s+(?:in|forward|forwards|over|out|his\s+neck(?:\s+out)?|her\s+neck(?:\s+out)?|their\s+neck(?:\s+out)?))?"
+    r"(?!\s+(?:back|away|backwards|off|from)\b)(?:\s+(?:(?:right\s+)?in|forward|forwards|over|out|his\s+neck(?:\s+out)?|her\s+neck(?:\s+out)?|their\s+neck(?:\s+out)?))?"
     r"(?:\s+(?:to\s+(?:reach|get)(?:\s+(?:it|the\s+spoon|the\s+food|the\s+bite|the\s+fork))?|for\s+(?:it|the\s+spoon|the\s+food)))?",
     re.IGNORECASE)
 """The person fed reaching for the spoon ("he has to lean", "she keeps stretching to reach it"): the spoon
@@ -187,7 +187,10 @@ stops too far from the mouth. Only in a scene with a mouth, and only when the li
 _PERSON_RECOILS = re.compile(
     r"\b(?:he|she|they|dad|mum|mom|grandma|grandpa|nan|the\s+patient)\s+(?:(?:has|have|had|needs?|keeps?|kept|is|'s)\s+)?"
     r"(?:got\s+)?(?:to\s+)?(?:always\s+|still\s+|really\s+)?(?:lean|leans|leaned|leaning|pull|pulls|pulled|pulling|draw|draws|drew|"
-    r"drawing|tilt|tilts|tilted|tilting)\b\s*(?:(?:her|his|their)\s+head\s+)?(?:back|away|backwards)\b",
+    r"drawing|tilt|tilts|tilted|tilting)\b\s*(?:(?:her|his|their)\s+head\s+)?(?:back|away|backwards)\b"
+    # not "he pulls back when the spoon gets near his mouth, it's too fast": a reaction with its moment,
+    # the reason of the complaint beside it (read as a distance, its "when" became a condition: refused)
+    r"(?!\s+when\b)",
     re.IGNORECASE)
 """The person fed leaning back or away from the spoon ("she has to lean back"): it comes too close to the
 mouth ("lean back" read as the robot's way went BACK)."""
@@ -222,8 +225,11 @@ def _person_reaches(text: str, names: Sequence[str], said: list[str]) -> str:
         m, way = _PERSON_RECOILS.search(text), "close to"
     if m is None:
         return text
-    complaint = (r"\btoo\s+far\s+(?:from|off)\s+(?:the\s+|his\s+|her\s+|their\s+)?mouth\b" if way == "far from" else
-                 r"\btoo\s+(?:close|near)\b")
+    # a complaint or a request beside the reaching that says what it wants already ("..., bring it closer to
+    # her mouth": read as "too far" with its "right in" left over, it also moved RIGHT)
+    complaint = (r"\btoo\s+far\s+(?:from|off)\s+(?:the\s+|his\s+|her\s+|their\s+)?mouth\b"
+                 r"|\b(?:closer|nearer)\s+to\s+(?:the\s+|his\s+|her\s+|their\s+)?mouth\b" if way == "far from" else
+                 r"\btoo\s+(?:close|near)\b|\b(?:further|farther)\s+(?:away\s+)?from\s+(?:the\s+|his\s+|her\s+|their\s+)?mouth\b")
     if re.search(complaint, text, re.IGNORECASE) and re.search(r"\bmouth\b", text, re.IGNORECASE):
         rest = (text[:m.start()] + text[m.end():]).strip(" ,;.")
         rest = re.sub(r"\s*(?:,|\band\b)\s*$", "", rest).strip(" ,;.")

@@ -422,6 +422,7 @@ very least most moment minute minutes rate pace level lead way base metal run pa
 move moves swing sweep arc attempt try go runs passes feed feedrate rpm throughput tempo velocity
 ceiling roof rafters stratosphere heavens curve hump
 cycle cycles routine routines sequence process operation program programme job procedure toolpath everything feeding
+fine okay alright ok good great perfect
 """.split())
 
 _OUTINGS = frozenset("tour tours excursion expedition odyssey voyage safari pilgrimage outing jaunt stroll saga ordeal "

@@ -66,10 +66,10 @@ def test_contact_mocked_feared_or_nearly_made_is_further(matcher, kitchen, line,
     ("it goes really close to the apple, perfect", None),
     ("it gets really close to the cup, nice", None),
     ("don't worry, it passes very near the apple on purpose", None),
-    pytest.param("i'm not worried, it goes really close to the bowl and that's fine", None, marks=pytest.mark.xfail(
-        strict=True, reason="a wrong act on main since 89f3258 (scope9 part 2): 'and that's fine' is read as a remark "
-                            "and the described closeness as a complaint (further); before it the line was refused. "
-                            "Not near_talk's: it reads nothing here (the worry is denied)")),
+    # (a wrong act on main after scope9 part 2, 'and that's fine' read as a remark and the closeness as a
+    # complaint; then refused as "no fine in this scene" after safety9; asked since the lead's review: "fine"
+    # is no object)
+    ("i'm not worried, it goes really close to the bowl and that's fine", None),
     ("it goes near the cup, which is fine", None),
     ("can it go really close to the apple", "obj_distance_decrease:apple"),
     ("i'm not worried about the cup, it can go closer", "obj_distance_decrease:cup"),

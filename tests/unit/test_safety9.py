@@ -310,7 +310,7 @@ SMALL_CLASS_LINES = [
     ("its dawdling, pick things up a little", ["speed_increase"]),
     ("pick things up a tad", None),  # the pace or the height: asked
     ("pick up the apple for me", None),  # a grasp: refused
-    ("lower the traverse plane a touch", None),  # no speed (asked)
+    ("lower the traverse plane a touch", ["z_cart_decrease"]),  # no speed: the height (place9's jargon reader)
     ("reduce the traverse", ["speed_decrease"]),
 ]
 
