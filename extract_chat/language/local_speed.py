@@ -69,3 +69,45 @@ def path_parts_at_objects(low: str, object_names: Sequence[str]) -> list[tuple[i
         pattern = compiled(rf"\b{_PATH_PART}\s+{_AT_THING}(?:{said})\b")
         out.extend((m.start(), m.end(), name) for m in pattern.finditer(low))
     return out
+
+
+_APPROACH_CUES = ("com", "head", "getting", "gets", "nearing", "closing", "way", "approach", "moving", "moves",
+                  "reach", "drawing", "going", "goes")
+_APPROACH = (
+    r"(?:(?:as|when|while|once|where)\s+(?:it(?:'s|\s+is)?|you(?:'re|\s+are)?|the\s+arm(?:'s|\s+is)?)\s+"
+    r"(?:com(?:e|es|ing)|head(?:s|ing)?|mov(?:e|es|ing)|go(?:es|ing)?|get(?:s|ting)?)"
+    r"|coming|heading|moving|going|getting)"
+    r"(?:\s+(?:up|in|over|down|back|across|round|around))?"
+    r"\s+(?:to|towards?|into|in\s+to|up\s+to|for|close\s+to|closer\s+to|near(?:er)?(?:\s+to)?)"
+    r"|(?:as\s+(?:it|you)\s+)?(?:nearing|reaching|approach(?:es|ing)?|closing\s+in\s+on|drawing\s+near(?:\s+to)?)"
+    r"|(?:on|in|during)\s+(?:the|its|the\s+arm's|her|his)\s+(?:way|approach|run)(?:\s+(?:up|in|over|down|across))?"
+    r"\s+(?:to|towards?|into|in\s+to|up\s+to)")
+"""A motion towards a thing said as a stretch of the path: "coming up to her mouth", "as it
+comes in towards the bowl", "heading for the cup", "on the way up to the jug"."""
+_DET = r"(?:the|her|his|their|my|your|its|that)\s+"
+
+
+def read_approach_place(text: str, object_names: Sequence[str]) -> tuple[str, str | None]:
+    """(the line with an approach to a scene object said as "near" it, a note) or (text, None),
+    in a line that says a speed ("half speed coming up to her mouth").
+
+    Why: the approach there is where the speed applies, not a request to come closer. Cut at
+    its participle, "coming up to her mouth" was a change of its own and moved the path INTO
+    the mouth while slowing everywhere (a wrong feature). Said as "near the mouth" it is the
+    speed near the mouth, the feature the line asks for. A line without a speed word is left
+    as it is ("keep coming up to the bowl" is about distance)."""
+    low = text.lower()
+    if not object_names or not any(c in low for c in _APPROACH_CUES) or not _SPEED_WORD.search(low):
+        return text, None
+    said = "|".join(dict.fromkeys(p for n in object_names for p in (re.escape(n.lower()), re.escape(n.lower().split()[-1]))))
+    pattern = compiled(rf"\b(?:{_APPROACH})\s+(?P<det>{_DET})?(?P<obj>{said})\b", re.IGNORECASE)
+    hits = list(pattern.finditer(text))
+    if len(hits) != 1:
+        return text, None
+    hit = hits[0]
+    rest = text[:hit.start()] + text[hit.end():]
+    if not _SPEED_WORD.search(rest.lower()):
+        return text, None  # the speed word was inside the approach ("as it speeds up to the bowl")
+    plain = f"near {hit.group('det') or 'the '}{hit.group('obj')}"
+    out = text[:hit.start()] + plain + text[hit.end():]
+    return out, f"read {hit.group(0)!r} as the place of the speed: {plain!r}"
