@@ -47,6 +47,7 @@ from extract_chat.language.intensity import (
     length_unit,
     parse_modifiers,
     reword_amount_on_a_quantity,
+    reword_clause_hedges,
     reword_clearance,
 )
 from extract_chat.language.matcher import FeatureMatch, MatchResult, resolve_amount
@@ -109,7 +110,7 @@ def normalise(text: str) -> str:
     """Lower case without punctuation; a point or comma inside a number stays ("0.05 more").
     The words around the line go first ("hey, more", "the other way, thanks": `strip_discourse`),
     and "nah" / "nope" are "no"."""
-    text = strip_discourse(text)[0].lower().replace("\u2019", "'")
+    text = reword_clause_hedges(strip_discourse(text)[0].lower().replace("\u2019", "'"))
     text = re.sub(r"^\s*(?:nah|nope|naw|nay)\b", "no", text)
     # praise before a follow-up: "good, a bit more", "perfect, now the other way" (praise alone is an ack)
     text = re.sub(r"^\s*(?:(?:good|great|perfect|nice|lovely|cool|brilliant|excellent|awesome|better|sweet)\s*[,.!]+\s*)+"
@@ -266,7 +267,13 @@ _TAKE_BACK_WORDS = _INTENSITY_WORDS | {"too", "much", "far", "many", "big", "str
                                        "overdid", "overdone", "overshot", "overshoot", "halve", "half", "of", "take",
                                        "that's", "thats", "was", "is", "it's", "i", "you", "went", "go", "gone",
                                        "moved", "maybe", "make", "try", "bit", "now", "change", "step",
-                                       "no", "by", "the", "one", "need", "little", "than", "before", "quite"}
+                                       "no", "by", "the", "one", "need", "little", "than", "before", "quite",
+                                       # "too far, knock a centimetre off that" (refused as touching)
+                                       "knock", "shave", "trim"}
+_OVERSHOOT = re.compile(r"\b(?:too\s+(?:much|far|big)|overd(?:id|one)|overshot|overshoot)\b")
+"""A take-back that says the change went past where it should ("too far", "overshot"): a length with
+it is how far back from where the path is now ("too far, 1 cm the other way", "too much, knock a
+centimetre off that"), on top, by the opposite of the change."""
 
 _PERCENT_MORE = re.compile(
     r"(?:(?:and|please|then|so|ok|okay|just|now|yet|go)\s+)*"
@@ -274,7 +281,7 @@ _PERCENT_MORE = re.compile(
     r"(?P<way>more|faster|quicker|slower)(?:\s+(?:still|please|again|yet))*\s+)?"
     r"(?P<cue>another|a\s+further|an\s+extra|further|more|"
     r"again)?\s*(?:by\s+)?(?P<p>\d+(?:[.,]\d+)?)\s*(?:%|percent|per\s+cent)(?:\s+(?P<cue2>more|again|further|extra))?"
-    r"(?:\s+(?:on\s+top(?:\s+of\s+(?:that|it))?|please))*")
+    r"(?:\s+(?:on\s+top(?:\s+of\s+(?:that|it))?|please|again|still|too|as\s+well|then))*")
 """A speed follow-up in per cent: "another 20%", "20% more", "a further 10 percent", and after words
 of more of it ("bit more, another 25%", "slower still, another 10%": out of scope); a way word
 there must agree with the change in effect ("faster, another 10%" after a slowdown is a fresh line)."""
@@ -500,6 +507,35 @@ _SAME_BUT = re.compile(
     r"^(?:(?:ok|okay|so|now|and|then)\s+)*(?:do\s+)?(?:the\s+)?(?:same(?:\s+(?:again|thing))?|again|that\s+again)"
     r"\s+(?:but|only|just)\s+(?P<k>bigger|larger|more|further|farther|stronger|harder|smaller|less|"
     r"not\s+as\s+(?:much|far)|gentler|softer)(?:\s+(?:this\s+time|please))*$")
+
+
+_ROOM = re.compile(r"\s*\b(?:of\s+)?(?:(?:breathing|elbow|wiggle)\s+)?(?:room|space|clearance|berth|margin|gap|leeway)\b")
+"""Room said of the change in effect ("2 more cm of room then", "1 cm more clearance please")."""
+_THOSE = re.compile(r"\b(?P<n>\d+(?:[.,]\d+)?|two|three|four|five|six|seven|eight|nine|ten|a\s+couple)"
+                    r"(?P<more>\s+(?:more|extra))?\s+of\s+(?:those|these|them)\b")
+""""another 2 of those", "3 more of them": a count of the unit of the change in effect (plural:
+"one more of those" is the change once more, a repeat)."""
+
+
+def _room_or_those(norm: str, last: Change, object_names: Sequence[str]) -> str | None:
+    """The follow-up a line means when it says room or "of those" (None when it says neither):
+    - after a change away from one object (or a minimum distance from it), room is that change:
+      "2 more cm of room then" is "2 more cm then", "less room" is "less" (it was refused, or asked
+      which object, though the last turn named one). After a change closer, room is the other way,
+      which is left to be asked;
+    - "another 2 of those" after "4 cm to the right" is "another 2 cm" (the last change's unit; with
+      none, `read_followup` asks)."""
+    out = norm
+    if _ROOM.search(out) and len({m.feature.object.name for m in last.matches if m.feature.object}) == 1 \
+            and all(_goes_on(m) and m.feature.template.deformation == "object_distance" for m in last.matches) \
+            and not named_objects(out, object_names):
+        out = " ".join(_ROOM.sub(" ", out).split())
+    hit = _THOSE.search(out)
+    unit = unit_of_change(last) if hit is not None else None
+    if hit is not None and unit is not None:
+        n = hit.group("n")
+        out = f"{out[:hit.start()]}{n}{hit.group('more') or ''}{' of' if n.startswith('a ') else ''} {unit}{out[hit.end():]}"
+    return out if out != norm and out else None
 
 
 def _said_plainly(norm: str) -> str | None:
@@ -784,7 +820,8 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
     if speed is not None:
         return speed
     percent = _PERCENT_MORE.fullmatch(norm)
-    if percent and percent.group("way") in ("faster", "quicker", "slower") and (
+    own_way = bool(percent and percent.group("way") in ("faster", "quicker", "slower"))
+    if own_way and (
             last is None or any(m.feature.template.deformation != "speed"
                                 or (_speed_sign(m) > 0) != (percent.group("way") != "slower") for m in last.matches)):
         percent = None  # "faster, another 10%" after a slowdown: the line says its own way (the matcher's)
@@ -799,15 +836,24 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         if all(0 < m.factor for m in matches):
             return Resolution("apply", "repeat", matches, last.turn_index,
                               f"{quoted} repeats: {_say(matches)} by {percent.group('p')}% (turn {last.turn_index + 1})")
-    if percent is not None or _PERCENT_MORE.fullmatch(norm):
+    fresh_way = own_way and (last is None or not any(m.feature.template.deformation == "speed" for m in last.matches))
+    if (percent is not None or _PERCENT_MORE.fullmatch(norm)) and not fresh_way:
         # "20%" alone, or "another 20%" after a change that is not a speed: per cent of
-        # what, and which way, is not said; asked, never guessed
+        # what, and which way, is not said; asked, never guessed ("slower by 10%" with no
+        # speed change before says both: the matcher's; it was asked as a session's first line)
         words = _PERCENT_MORE.fullmatch(norm).group("p") + "%"
         return Resolution("ask_amount", "percent", resolved_from=last.turn_index if last is not None else None,
                           explanation=f"'{words}' of what, and which way? Say e.g. '{words} faster' or "
                                       f"'{words} slower' for the speed, or a distance, e.g. '5 cm lower'",
                           reason="amount_no_direction")
-    said_as = (_arithmetic(norm, mods) or _said_plainly(norm)) if last is not None else None
+    those = _THOSE.search(norm) if last is not None else None
+    if those is not None and unit_of_change(last) is None:
+        n = those.group("n")
+        return Resolution("ask_amount", "repeat", resolved_from=last.turn_index, reason="amount_unit",
+                          explanation=f"'{n} of those': {n} of what? Turn {last.turn_index + 1} said no unit I can "
+                                      f"count in; say it, e.g. '{n} cm more'")
+    said_as = (_arithmetic(norm, mods) or _said_plainly(norm) or _room_or_those(norm, last, object_names)
+               if last is not None else None)
     if said_as is not None:  # "reduce that by 1 cm" is "1 cm less"
         res = read_followup(said_as, last, features, object_names, scene)
         if res is not None:
@@ -878,10 +924,20 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         if last is None:
             return Resolution("nothing", "take_back", explanation="there is no change to take back yet")
         if length:
+            if _OVERSHOOT.search(bare):
+                back = _back_from_here(text, last, by_id, scene, object_names)
+                if back is not None:
+                    return back
             return _take_back_by(text, last, by_id, scene, object_names)
         return _take_back_some(text, last)
     opposite = _OPPOSITE_CUE.search(norm) or (length and _REVERSE_BY.search(norm))
-    if usable and opposite and _only(bare if length else norm, _OPPOSITE_WORDS | {"by", "reverse", "it", "that"}):
+    overshot = bool(length and _OVERSHOOT.search(bare))
+    if usable and opposite and _only(bare if length else norm, _OPPOSITE_WORDS | {"by", "reverse", "it", "that"}
+                                     | (_TAKE_BACK_WORDS if overshot else set())):
+        if overshot and last is not None:  # "bit too far, 1 cm the other way": back from where it is now
+            back = _back_from_here(text, last, by_id, scene, object_names)
+            if back is not None:
+                return back
         if last is None:
             return Resolution("nothing", "opposite", explanation="there is no change to reverse yet")
         problem = None if length else _target_problem(text, last, "opposite")
@@ -1259,6 +1315,36 @@ def _scale_change(text: str, last: Change, k: float, *, on_top: bool) -> Resolut
                       f"{text!r} makes turn {last.turn_index + 1}'s change {_part_words(k) if _is_fraction(k) else f'{k:g} times'} as big: "
                       f"{_say_amounts(matches)} "
                       "instead")
+
+
+def _back_from_here(text: str, last: Change, by_id: dict[str, Feature], scene, object_names: Sequence[str]
+                    ) -> Resolution | None:
+    """"too far, 1 cm the other way" / "too much, knock a centimetre off that" after a move or a
+    change of distance (`_OVERSHOOT`): the opposite of each change by the line's length, on top of
+    where the path is now (set 7's and set 8's authors read it so; for a move the path is the one
+    "the rest instead" gave). None for a speed or a minimum distance (a factor taken back, a target
+    lowered: `_take_back_by` reads those), or a change with no opposite."""
+    if any(m.factor is not None or m.min_distance is not None
+           or m.feature.template.deformation not in ("cartesian", "object_distance") for m in last.matches):
+        return None
+    out = []
+    for m in last.matches:
+        opposite = by_id.get(m.feature.opposite_id or "")
+        if opposite is None:
+            return None
+        other = replace(m, feature=opposite, phrase=opposite.phrases[0], text=text)
+        try:
+            other = _with_words(other, text, keep_when_plain=False, scene=scene, object_names=object_names)
+        except AmountProblem as problem:
+            return Resolution("ask_amount", "take_back", resolved_from=last.turn_index, explanation=problem.question,
+                              reason=problem.reason)
+        if other.amount is None:
+            return None
+        out.append(other)
+    matches = tuple(out)
+    return Resolution("apply", "take_back", matches, last.turn_index,
+                      f"{text!r} went too far: {_say_amounts(matches)} back from where it is now "
+                      f"(turn {last.turn_index + 1} went past it)")
 
 
 def _take_back_by(text: str, last: Change, by_id: dict[str, Feature], scene, object_names: Sequence[str]

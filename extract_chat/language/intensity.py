@@ -302,7 +302,7 @@ that bound alone makes the amount a minimum."""
 _CHANGE_WORDS = re.compile(r"\b(?:more|less|further|farther|closer|nearer|extra)\b", re.I)
 
 _REPEAT = re.compile(
-    r"^(?:(?:and|please|ok|okay|so|just|now|then|go|move|push|take|yet|do|it|that|same|again,?|by)\s+)*"
+    r"^(?:(?:and|please|ok|okay|so|just|now|then|go|move|push|take|give|yet|do|it|that|same|again,?|by)\s+)*"
     r"(?:another|more|again,?|extra|further|a\s+further|an\s+extra|additional|an\s+additional|"
     r"(?:(?:a|one|the)\s+)?(?:last|final))?(?:\s+by)?"
     r"\s*(?:<n>)\s*(?:more|again|extra|further)?"
@@ -665,6 +665,10 @@ _ISH_RE = re.compile(rf"(?:\d|\b(?:{_UNIT}))(?P<ish>\s*-?\s*ish)\b", re.IGNORECA
 """An approximate amount said with "-ish" ("10-ish cm", "4ish cm", "5 cm-ish"): it asked "10
 what?" or "can't use '4ish'". The suffix is blanked (same length) so the number reads as
 itself, and the amount's note says it was approximate, as "about 10 cm" does."""
+_MIL_RE = re.compile(rf"(?<![\w.])(?:{_DIGITS}|{_CARDINAL})(?:\s*-?\s*)(?P<mil>mils?|mill)\b", re.IGNORECASE)
+"""Millimetres said as "mil" ("scooch it right by twenty mil", "up 15 mils"): it asked "20 what?".
+Only after a number ("thanks a mil" is no length); the word is read as "mm" (same length) and the
+amount's note says so."""
 _OR_MORE_RE = re.compile(rf"(?<![\w.])(?P<lo>{_WORDS})\s*-?\s*(?P<unit>{_UNIT_RE})\s+or\s+(?P<hi>{_NUMERAL})\b"
                          rf"(?!\s*(?:{_UNIT_RE}|[.,]\d|more|less|so)\b)", re.IGNORECASE)
 """A range with its unit after the first number ("an inch or two", "a centimetre or two", "5 cm
@@ -677,6 +681,9 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
     several times (the scope check, the modifiers, the compound parts)."""
     said = text
     text = _HYPHENATED_FACTOR.sub(lambda m: m.group(1) + " ", _mask(text, object_names))  # same length
+    mils = [m.span("mil") for m in _MIL_RE.finditer(text)] if "mil" in text.lower() else []
+    for start, end in mils:  # "20 mil" reads as "20 mm"
+        text = text[:start] + "mm".ljust(end - start) + text[end:]
     ish = [m.span("ish") for m in _ISH_RE.finditer(text)]
     for start, end in ish:
         text = text[:start] + " " * (end - start) + text[end:]
@@ -688,6 +695,12 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
     def add(q: Quantity) -> None:
         if ish:
             q = _ish(q, ish, said)
+        mil = next(((a, b) for a, b in mils if q.span[0] <= a < q.span[1]), None) if q.kind == "length" else None
+        if mil is not None and not q.note:
+            span = (q.span[0], max(q.span[1], mil[1]))
+            words = " ".join(said[span[0]:span[1]].split())
+            q = replace(q, words=words, span=span,
+                        note=f"'{words}' read as {_show(q.value * 1000, 'mm')} ('mil' is a millimetre)")
         _take(taken, q.span)
         found.append(q)
 
@@ -804,7 +817,7 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
         if end > start and _free(taken, (start, end)):
             add(Quantity("unknown", float("nan"), text[start:end], (start, end)))
     found.sort(key=lambda q: q.span)
-    found = _carry_unit(found, text)
+    found = _carry_unit(_restated(found, text), text)
     return tuple(_approximate(_with_role(q, text), text) for q in found)
 
 
@@ -816,6 +829,49 @@ def _ish(q: Quantity, ish: list[tuple[int, int]], said: str) -> Quantity:
             words = " ".join(said[span[0]:span[1]].split())
             return replace(q, words=words, span=span, note=q.note or f"'{words}' is approximate: used it as said")
     return q
+
+
+_RESTATE_MARK = (r"(?:call\s+it|(?:let'?s|lets|i'?d)\s+say|say|like|more\s+like|maybe|perhaps|so|i\.?e\.?|"
+                 r"exactly|precisely|make\s+(?:it|that)|about|roughly|around|approximately)")
+_RESTATE_GAP = re.compile(rf"^\s*(?:[,;:(]|-+|\.\.\.)\s*(?:(?:or|well|actually|i\s+mean)\s*,?\s*)?(?P<mark>{_RESTATE_MARK}\s*,?\s*)?$"
+                          rf"|^\s+(?:or\s+)?(?P<mark2>{_RESTATE_MARK})\s*,?\s*$", re.IGNORECASE)
+_VAGUE_FIRST = re.compile(r"^(?:a\s+couple|another\s+couple|a\s+few|several|some|a\s+handful|a\s+number)\b", re.IGNORECASE)
+_UNIT_OF_VAGUE = re.compile(rf"(?P<unit>{_UNIT_RE})\s*$", re.IGNORECASE)
+
+
+def _restated(found: list[Quantity], text: str) -> list[Quantity]:
+    """One amount said twice, the second time exactly ("up a couple of centimetres, call it 2",
+    "a few mm, say 5", "a couple of inches, let's say 2"): the exact one, in the first one's unit
+    when it has none, over both spans, said so. It asked "I read 2 amounts but only one change"
+    (or "'a few mm' is not a number"). Only a vague amount ("a couple of", "a few", "some") or one
+    with a word of restating between them ("call it", "say", "like", "make it") is restated:
+    "2 cm up, 3 cm left" stays two amounts."""
+    if len(found) < 2:
+        return found
+    out = [found[0]]
+    for q in found[1:]:
+        first = out[-1]
+        gap = _RESTATE_GAP.match(text[first.span[1]:q.span[0]])
+        unit = _UNIT_OF_VAGUE.search(first.words)
+        vague = bool(_VAGUE_FIRST.match(first.words))
+        marked = gap is not None and bool(gap.group("mark") or gap.group("mark2"))
+        if (gap is None or unit is None or first.at_least or q.at_least or first.kind not in ("length", "unclear")
+                or q.kind not in ("length", "number") or not (vague or marked)
+                or (first.kind == "unclear" and not vague)):
+            out.append(q)
+            continue
+        name = unit.group("unit").lower()
+        scale = _UNITS_M.get(name, 0.0254 if name == '"' else None)
+        if scale is None:
+            out.append(q)
+            continue
+        value = q.value if q.kind == "length" else q.value * scale
+        shown = q.words if q.kind == "length" else f"{q.words} {name}"
+        span = (first.span[0], q.span[1])
+        words = " ".join(text[span[0]:span[1]].split())
+        out[-1] = replace(q, kind="length", value=value, words=words, span=span,
+                          note=f"'{words}' is one amount said again exactly: used {shown}")
+    return out
 
 
 _UNIT_IN_RE = re.compile(rf"(?<![a-z])(?P<unit>{_UNIT_RE})\s*$", re.IGNORECASE)
@@ -895,21 +951,41 @@ def _reading(words: str, value: float, unit: str) -> str:
     return ""
 
 
+_CLAUSE_HEDGE = re.compile(r"(?:^|[,;:(-])\s*(?P<hedge>(?:let'?s|lets|i'?d)\s+say|say|like|more\s+like|maybe|perhaps|"
+                           r"call\s+it|something\s+like)\s*,?\s*$", re.IGNORECASE)
+"""A hedge that opens a clause before its amount ("bit more, say 2 cm", "more, like 3 cm", "a little
+more, maybe 1 cm"): approximate, as "about 2 cm" is (the follow-up reader took "say" for a word
+of its own and asked). Not inside a clause: "I'd like 2 cm more" has no hedge."""
+
+
+_CLAUSE_HEDGE_BEFORE_NUMBER = re.compile(
+    r"(?P<lead>(?:^|[,;:(-])\s*)(?:(?:let'?s|lets|i'?d)\s+say|say|like|more\s+like|maybe|perhaps|call\s+it|"
+    rf"something\s+like)\s*,?\s*(?=(?:{_DIGITS}|{_CARDINAL}|an?|half)\b|\.\d)", re.IGNORECASE)
+
+
+def reword_clause_hedges(text: str) -> str:
+    """`_CLAUSE_HEDGE` said as "about" ("bit more, say 2 cm" -> "bit more, about 2 cm"), for
+    readers that drop the punctuation that marks the clause (the follow-ups')."""
+    return _CLAUSE_HEDGE_BEFORE_NUMBER.sub(lambda m: f"{m.group('lead')}about ", text)
+
+
 def _approximate(q: Quantity, text: str) -> Quantity:
     """"about 3 cm", "roughly 0.1", "3 cm or so": used as said, and the note says so."""
     if q.kind not in ("length", "number") or q.note:
         return q
     before, after = text[: q.span[0]], text[q.span[1]:]
     head = re.search(rf"(?<![\w]){_APPROX}\s*$", before, re.I)
+    clause = _CLAUSE_HEDGE.search(before) if head is None else None
     tail = re.match(r"\s*or\s+so\b", after, re.I)
-    if head is None and tail is None:
+    if head is None and clause is None and tail is None:
         return q
     if q.at_least:
         return replace(q, note=f"'{q.words}' is approximate: used it as said")
-    start = head.start() if head else q.span[0]
+    start = head.start() if head else clause.start("hedge") if clause else q.span[0]
     end = q.span[1] + (tail.end() if tail else 0)
     words = text[start:end].strip()
-    return replace(q, words=words, span=(start, end), note=f"'{words}' is approximate: used it as said")
+    shown = text[q.span[0]:end].strip() if clause else words  # "move up by 2 cm", not "by say 2 cm"
+    return replace(q, words=shown, span=(start, end), note=f"'{words}' is approximate: used it as said")
 
 
 _MAX_BEFORE = re.compile(

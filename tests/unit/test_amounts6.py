@@ -316,8 +316,10 @@ CASES = [
     Case('demo.json', 'y -3cm', ('y_cart_decrease',), (('shift', 0.03, 'left'),)),
     Case('demo.json', 'up by a centimetre and a half', ('z_cart_increase',), (('shift', 0.015, 'up'),)),
     Case('demo.json', 'one centimetre and a half lower', ('z_cart_decrease',), (('shift', 0.015, 'down'),)),
-    Case('demo.json', 'up ten mil', 'ask', ()),
-    Case('demo.json', 'down 2 mils', 'ask', ()),
+    # "mil" was asked here (a US mil is a thousandth of an inch); set 8's author wrote "scooch it right by
+    # twenty mil" for 20 mm, the everyday reading, so round 9 reads it as millimetres and says so
+    Case('demo.json', 'up ten mil', ('z_cart_increase',), (('shift', 0.01, 'up'),)),
+    Case('demo.json', 'down 2 mils', ('z_cart_decrease',), (('shift', 0.002, 'down'),)),
     # fifth wordings: amounts it cannot honour (all asked or refused on their first run), and arithmetic on
     # the change in effect ("reduce that by 1 cm", "add 1 cm to that": out of scope; the last six of the
     # arithmetic lines were written after the mechanism and right on their first run)
@@ -345,7 +347,9 @@ CASES = [
     Case('demo.json', 'and again', ('y_cart_decrease',), (('shift', 0.02, 'left'),), context=('left 2 cm',)),
     Case('demo.json', 'same again', ('obj_distance_increase:cup',), (('distance_change', 0.02, 'cup'),), context=('2 cm further from the cup',)),
     Case('demo.json', 'once more but half as much', ('z_cart_decrease',), (('shift', 0.02, 'down'),), context=('down 4 cm',)),
-    Case('demo.json', 'that was too much, take off 1 cm', ('x_cart_increase',), (('shift', -0.01, 'forward'),), context=('forward 3 cm',)),
+    # round 9: a length after "too much" is how far back from where the path is now (sets 7 and 8 read it so), on
+    # top, the opposite way; the path is the one "forward by the rest instead" gave
+    Case('demo.json', 'that was too much, take off 1 cm', ('x_cart_decrease',), (('shift', 0.01, 'back'),), context=('forward 3 cm',)),
     Case('demo.json', 'reduce that by 1 cm', ('z_cart_increase',), (('shift', -0.01, 'up'),), context=('up 3 cm',)),
     Case('demo.json', 'add 1 cm to that', ('z_cart_increase',), (('shift', 0.01, 'up'),), context=('up 3 cm',)),
     Case('demo.json', 'make it 5 cm in total', ('y_cart_increase',), (('shift', 0.02, 'right'),), context=('right 3 cm',)),

@@ -80,7 +80,7 @@ too far, bring it back right 1 cm | y_cart_increase | shift:0.01:right | move le
 overshot, bring it back right by 1.5 cm | y_cart_increase | shift:0.015:right | go left 4 cm
 move it back up 2 cm | z_cart_increase | shift:0.02:up
 lower it back down 3 cm | z_cart_decrease | shift:0.03:down
-too much, back up 1 cm | z_cart_decrease | shift:0.01:up | down by 3 cm
+too much, back up 1 cm | z_cart_increase | shift:0.01:up | down by 3 cm
 stay 20 cm clear of the cup the whole time | obj_distance_increase:cup | min_distance:0.20:cup
 always 18 cm clear of the apple | obj_distance_increase:apple | min_distance:0.18:apple
 the bowl needs 18 cm minimum | obj_distance_increase:bowl | min_distance:0.18:bowl

@@ -9,7 +9,24 @@ Classes (set 8's wording first, then the mechanism):
   everywhere AND moved the path into the mouth: a wrong feature): in a line that says a speed, an
   approach to a scene object ("coming up to", "as it comes in towards", "heading for", "on the way
   up to", "getting close to") is where the speed applies, said as "near" it
-  (`local_speed.read_approach_place`); a line without a speed word keeps it.
+  (`local_speed.read_approach_place`); a line without a speed word keeps it;
+- follow-ups that lost the last change's object, unit or way:
+  - room said of the change in effect ("2 more cm of room then" was refused, "2 cm more room please"
+    asked which object): after a change away from one object, room is that change
+    (`followups._room_or_those`);
+  - a count "of those" ("another 2 of those" was refused): the unit of the change in effect, asked
+    when it had none; "one more of those" stays a repeat;
+  - per cent again with "again" after it ("ok now 10% more again" was refused); "slower by 10%" as a
+    session's first line was asked "10% of what?" (it says both);
+  - a hedge opening a clause before the amount ("bit more, say 2 cm" was asked: "say" read as a word
+    of its own): approximate, as "about 2 cm" (`intensity.reword_clause_hedges`, `_CLAUSE_HEDGE`);
+  - an overshoot with a length ("bit too far, 1 cm the other way" asked which object, "too far, knock
+    a centimetre off that" was refused as touching): the opposite of the change by that length, on top
+    of where the path is now (`followups._back_from_here`; the path is the one "the rest instead" gave);
+- units and amounts: "mil" after a number is a millimetre ("scooch it right by twenty mil" asked "20
+  what?"; "thanks a mil" is no length); one amount said again exactly ("nudge it up a couple of
+  centimetres, call it 2" asked "I read 2 amounts"; "a few mm, say 5" asked "not a number"): the exact
+  one, in the first one's unit (`intensity._restated`); "up 2 cm, 3 cm left" stays two.
 """
 
 from __future__ import annotations
@@ -33,6 +50,34 @@ half speed as it comes up to the bowl | obj_speed_decrease:bowl | speed_factor:0
 30% slower coming in towards the bowl | obj_speed_decrease:bowl | speed_factor:0.7:bowl
 a third slower on the way up to the jug | obj_speed_decrease:water jug | speed_factor:0.667:water jug
 half speed coming in to the mouth | obj_speed_decrease:mouth | speed_factor:0.5:mouth | | feeding
+another 3 cm of space | obj_distance_increase:bowl | distance_change:0.03:bowl | further from the bowl by 2 cm
+1 cm more clearance please | obj_distance_increase:water jug | distance_change:0.01:water jug | keep 2 cm further from the jug
+a bit more room, 1 cm | obj_distance_increase:bowl | distance_change:0.01:bowl | keep 2 cm further from the bowl
+more room please | obj_distance_increase:cup | distance_change:0.01:cup | 2 cm further from the cup
+3 more of those | z_cart_increase | shift:0.03:up | up 2 cm
+another 5 of those | z_cart_decrease | shift:0.005:down | lower it 10 mm
+2 more of them | y_cart_decrease | shift:0.02:left | 3 cm to the left
+another 2 of those | ask | | up 0.1 | latte
+ok now 20% more again | speed_decrease | speed_factor:0.8 | slower by 10%
+slower by 15% | speed_decrease | speed_factor:0.85
+a little more, maybe 1 cm | z_cart_increase | shift:0.01:up | raise it 2 cm
+more, like 3 cm | y_cart_increase | shift:0.03:right | go right 2 cm
+bit further, call it 2 cm | z_cart_decrease | shift:0.02:down | down 3 cm
+too much, go 1 cm the opposite way | z_cart_decrease | shift:0.01:down | up 3 cm
+a touch too far, 2 cm in the other direction | y_cart_decrease | shift:0.02:left | move right 5 cm
+went too far, 5 mm the other way | z_cart_increase | shift:0.005:up | lower it 3 cm
+overshot, 1 cm the opposite direction | y_cart_increase | shift:0.01:right | 4 cm to the left
+too much, take 1 cm off | z_cart_decrease | shift:0.01:down | raise it 4 cm
+overdid it, shave 5 mm off that | y_cart_increase | shift:0.005:right | move left 3 cm
+too far, trim a centimetre off it | z_cart_increase | shift:0.01:up | lower it 5 cm
+bit too much, knock 1 cm off | y_cart_decrease | shift:0.01:left | go right 4 cm
+raise it 15 mil | z_cart_increase | shift:0.015:up
+lower by thirty mils | z_cart_decrease | shift:0.03:down
+bring it 25 mil to the right | y_cart_increase | shift:0.025:right
+lower it a few mm, say 5 | z_cart_decrease | shift:0.005:down
+shift left a couple of inches, let's say 2 | y_cart_decrease | shift:0.0508:left
+up a couple of cm, call it 2 | z_cart_increase | shift:0.02:up
+move it right a few centimetres, like 3 | y_cart_increase | shift:0.03:right
 """
 
 CASES = [amount_case(line, "amounts9", SCENES) for line in LINES.strip().splitlines()]
@@ -69,6 +114,21 @@ def test_an_approach_beside_a_speed_matches_the_speed_there(line, want, matcher)
     from extract_chat.formats.scene_files import load_scene
 
     assert [f.feature.id for f in matcher.match(line, load_scene(SCENES["demo"])).features] == want
+
+
+@pytest.mark.parametrize("text, words, metres", [
+    ("thanks a mil", (), None),  # no number before it: no length
+    ("the mill is loud", (), None),
+    ("up 2 cm, 3 cm left", ("2 cm", "3 cm"), 0.02),  # two amounts, no restating word: two
+    ("I would like 2 cm more", ("2 cm",), 0.02),  # "like" inside a clause is no hedge
+    ("left 3 cm, make it 4 cm", ("3 cm, make it 4 cm",), 0.04),
+])
+def test_mil_and_restated_amounts_only_where_they_are(text, words, metres):
+    from extract_chat.language.intensity import parse_modifiers
+
+    m = parse_modifiers(text)
+    assert m.words[: len(words)] == words and m.count == len(words)
+    assert m.amount_m == (pytest.approx(metres) if metres is not None else None)
 
 
 def test_no_line_is_tuning_data():
