@@ -8,12 +8,21 @@ robot cannot do it, in which case callers keep the previous trajectory.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from types import MappingProxyType
 
+import numpy as np
+
 from extract_chat.deformation import registry
-from extract_chat.deformation.registry import DeformRequest, DeformResult
+from extract_chat.deformation.distance import (
+    MIN_DISTANCE_TOLERANCE,
+    closest_distance,
+    format_gap,
+    surface_gap,
+)
+from extract_chat.deformation.registry import AmountReport, DeformRequest, DeformResult
 from extract_chat.language.matcher import FeatureMatch
 from extract_chat.scene import Scene, Trajectory
 
@@ -45,7 +54,140 @@ def apply_matches(
     matches: Sequence[FeatureMatch],
     state: Mapping[str, float] | None = None,
 ) -> Applied:
-    """Apply each feature to the result of the one before (pure: inputs untouched)."""
+    """Apply each feature to the result of the one before (pure: inputs untouched); two or
+    more distance changes by an amount are solved together (`_joint_distances`)."""
+    applied = _apply_in_order(scene, trajectory, matches, state)
+    return _joint_distances(scene, trajectory, matches, state, applied)
+
+
+JOINT_ITERATIONS = 6
+"""Rounds of `_joint_distances` at most (it converges in 2-3 when the objects are apart)."""
+JOINT_TOLERANCE = 0.05
+"""A distance change counts as met within this part of its amount (or `MIN_DISTANCE_TOLERANCE`)."""
+JOINT_MAX_SCALE = 3.0
+"""No part is pushed by more than this many times its amount: past it the two pull against each other."""
+
+
+_JOINT_OWN_AMOUNT = re.compile(r", so the closest approach changes by [^;]*? asked$")
+
+
+def _joint_distances(scene: Scene, trajectory: Trajectory, matches: Sequence[FeatureMatch],
+                     state: Mapping[str, float] | None, applied: Applied) -> Applied:
+    """Two changes of distance by an amount to different objects in one line ("further from the cup
+    by 2 cm and 4 cm closer to the apple"), each measured on the path the whole line gives.
+
+    Why: applied in order, the second acts within the paper's radius around its object, which
+    can hold the first one's closest point too: the closer-to-the-apple push pulled the path back
+    towards the cup, and the cup ended 1.2 cm CLOSER, while the reply said 14.7 -> 16.7 cm (what
+    the first step alone did). Here each part's amount is corrected by what the whole line still
+    misses, a few rounds (`JOINT_ITERATIONS`); the records and effects are the whole line's, and a
+    part still short (the two pull against each other) is capped and says so."""
+    idx = [i for i, m in enumerate(matches) if m.feature.template.deformation == "object_distance"
+           and m.amount is not None and m.min_distance is None and m.factor is None and m.feature.object is not None]
+    if len(idx) < 2 or len({matches[i].feature.object.ref for i in idx}) < 2:
+        return applied
+    objects = {i: matches[i].feature.object for i in idx}
+    start = trajectory.positions
+    sign = {i: 1.0 if float(matches[i].feature.template.params.get("sign", 1)) >= 0 else -1.0 for i in idx}
+    target = {i: sign[i] * float(matches[i].amount) for i in idx}
+    before = {i: closest_distance(start, objects[i].position) for i in idx}
+
+    def net(a: Applied) -> dict[int, float]:
+        return {i: closest_distance(a.trajectory.positions, objects[i].position) - before[i] for i in idx}
+
+    def tol(i: int) -> float:
+        return max(MIN_DISTANCE_TOLERANCE, JOINT_TOLERANCE * abs(target[i]))
+
+    def miss(reached: dict[int, float]) -> float:
+        return max(abs(reached[i] - target[i]) / max(abs(target[i]), 1e-9) for i in idx)
+
+    def run(signed: dict[int, float]) -> tuple[Applied, dict[int, float]]:
+        trial = list(matches)
+        for i in idx:
+            trial[i] = replace(matches[i], amount=signed[i] / sign[i])
+        candidate = _apply_in_order(scene, trajectory, trial, state)
+        return candidate, net(candidate)
+
+    def within_box(signed: dict[int, float], delta: dict[int, float]) -> dict[int, float]:
+        """The step `delta` shortened so that each part keeps its own way and is at most
+        `JOINT_MAX_SCALE` times its amount (along the step, so the parts stay in proportion)."""
+        t = 1.0
+        for i in idx:
+            low, high = 0.1 * abs(target[i]), JOINT_MAX_SCALE * abs(target[i])
+            here, move = signed[i] * sign[i], delta[i] * sign[i]  # the push along the part's own way
+            if here + move > high:
+                t = min(t, (high - here) / move)
+            elif here + move < low:
+                t = min(t, (here - low) / -move)
+        t = max(t, 0.0)
+        return {i: signed[i] + t * delta[i] for i in idx}
+
+    def met(got: dict[int, float]) -> bool:
+        return all(abs(got[i] - target[i]) <= tol(i) for i in idx)
+
+    reached = net(applied)
+    best, best_reached = applied, reached
+    signed = dict(target)
+    for _ in range(JOINT_ITERATIONS):  # each part by what it still misses: enough when the parts barely interact
+        if met(reached):
+            break
+        signed = within_box(signed, {i: target[i] - reached[i] for i in idx})
+        candidate, reached = run(signed)
+        if miss(reached) < miss(best_reached):
+            best, best_reached = candidate, reached
+    reached = net(applied)
+    if not met(best_reached):
+        # how each part's push moves every closest approach (one trial push per part), then chord
+        # steps of Newton's method on it: the parts act on each other, so one at a time diverges
+        signed = dict(target)
+        jac = np.zeros((len(idx), len(idx)))
+        for col, j in enumerate(idx):
+            step = 0.5 * target[j]
+            _, moved = run({**signed, j: signed[j] + step})
+            jac[:, col] = [(moved[i] - reached[i]) / step for i in idx]
+        if abs(np.linalg.det(jac)) > 1e-6:
+            for _ in range(JOINT_ITERATIONS):
+                delta = np.linalg.solve(jac, [target[i] - reached[i] for i in idx])
+                step = None
+                for t in (1.0, 0.5, 0.25):  # the best of three lengths: a part that cannot go further spoils a full step
+                    tried = within_box(signed, {i: t * float(d) for i, d in zip(idx, delta, strict=True)})
+                    candidate, got = run(tried)
+                    if miss(got) < miss(step[2] if step else reached):
+                        step = (tried, candidate, got)
+                if step is None:
+                    break
+                signed, candidate, reached = step
+                if miss(reached) < miss(best_reached):
+                    best, best_reached = candidate, reached
+                if all(abs(reached[i] - target[i]) <= tol(i) for i in idx):
+                    break
+    units = scene.units
+    final = best.trajectory.positions
+    steps = list(best.steps)
+    for i in idx:
+        obj, got = objects[i], best_reached[i]
+        short = sign[i] * got < abs(target[i]) - tol(i)
+        others = " and ".join(objects[j].readable for j in idx if j != i)
+        why = (f"the change for {others} in the same line pulls the path back near {obj.readable}, so its closest "
+               f"approach changes by {format_gap(abs(got), units)} of the {format_gap(abs(target[i]), units)} asked"
+               if short else "")
+        report = AmountReport("distance_change", target[i], got, units, capped=short, why=why)
+        effect = (f"closest approach to {obj.readable}'s surface {format_gap(surface_gap(start, obj), units)} -> "
+                  f"{format_gap(surface_gap(final, obj), units)} (the whole line)")
+        # the step's own words of its amount are about the push tried, not what was asked: the whole line's replace them
+        notes = tuple(_JOINT_OWN_AMOUNT.sub("", n) for n in steps[i].result.notes if not n.startswith("the closest approach to"))
+        result = replace(steps[i].result, amount=report, effect=effect, notes=(*notes, why) if why else notes)
+        steps[i] = Step(matches[i], result)
+    return Applied(best.trajectory, best.state, tuple(steps))
+
+
+def _apply_in_order(
+    scene: Scene,
+    trajectory: Trajectory,
+    matches: Sequence[FeatureMatch],
+    state: Mapping[str, float] | None = None,
+) -> Applied:
+    """Each feature applied to the result of the one before."""
     state = MappingProxyType(dict(state or {}))
     steps = []
     for m in matches:

@@ -1291,10 +1291,12 @@ def _scale_change(text: str, last: Change, k: float, *, on_top: bool) -> Resolut
         if m.factor is not None and (on_top or k < 1):  # "half that" of x0.8 is x0.89, as "too much" is
             out.append(replace(m, factor=m.factor ** k, text=text, amount_words=_scaled_words(m, k)))
             continue
-        if m.factor is not None:
+        if m.factor is not None:  # "ok now twice that" after half speed: twice the slow-down, or twice the speed?
+            times = "twice" if k == 2 else f"{k:g} times"
             return Resolution("nothing", "scale", resolved_from=last.turn_index,
-                              explanation=f"{text!r} of a speed factor (x{m.factor:.2g}) could mean more than one "
-                                          "factor; say it, e.g. 'x3 faster'")
+                              explanation=f"{text!r} after {_say_amounts(last.matches)} could mean that change "
+                                          f"{times} over (x{m.factor ** k:.2f} of the speed before it: say 'again') "
+                                          f"or {times} the speed it has now (say '{times} as fast')")
         if m.min_distance is not None:
             if on_top:
                 return Resolution("nothing", "scale", resolved_from=last.turn_index,

@@ -26,7 +26,13 @@ Classes (set 8's wording first, then the mechanism):
 - units and amounts: "mil" after a number is a millimetre ("scooch it right by twenty mil" asked "20
   what?"; "thanks a mil" is no length); one amount said again exactly ("nudge it up a couple of
   centimetres, call it 2" asked "I read 2 amounts"; "a few mm, say 5" asked "not a number"): the exact
-  one, in the first one's unit (`intensity._restated`); "up 2 cm, 3 cm left" stays two.
+  one, in the first one's unit (`intensity._restated`); "up 2 cm, 3 cm left" stays two;
+- two distance changes by an amount in one line ("further from the cup by 2 cm and 4 cm closer to the
+  apple" ended 1.2 cm CLOSER to the cup, and the reply said 14.7 -> 16.7 cm: the second push acts
+  where the first one's closest point is): solved together, each measured on the whole line's path;
+  a part the other one still holds back is capped and says so (`pipeline._joint_distances`);
+- "ok now twice that" after half speed is asked, and the question says both readings (it said
+  "could mean more than one factor").
 """
 
 from __future__ import annotations
@@ -78,6 +84,10 @@ lower it a few mm, say 5 | z_cart_decrease | shift:0.005:down
 shift left a couple of inches, let's say 2 | y_cart_decrease | shift:0.0508:left
 up a couple of cm, call it 2 | z_cart_increase | shift:0.02:up
 move it right a few centimetres, like 3 | y_cart_increase | shift:0.03:right
+2 cm closer to the cup and 2 cm closer to the apple | obj_distance_decrease:cup,obj_distance_decrease:apple | distance_change:-0.02:cup,distance_change:-0.02:apple
+3 cm further from the apple and 3 cm further from the cup | obj_distance_increase:apple,obj_distance_increase:cup | distance_change:0.03:apple,distance_change:0.03:cup
+2 cm further from the bowl and 3 cm closer to the cup | obj_distance_increase:bowl,obj_distance_decrease:cup | distance_change:0.02:bowl,distance_change:-0.03:cup
+so now twice that | ask | | slow it to half speed
 """
 
 CASES = [amount_case(line, "amounts9", SCENES) for line in LINES.strip().splitlines()]
@@ -129,6 +139,26 @@ def test_mil_and_restated_amounts_only_where_they_are(text, words, metres):
     m = parse_modifiers(text)
     assert m.words[: len(words)] == words and m.count == len(words)
     assert m.amount_m == (pytest.approx(metres) if metres is not None else None)
+
+
+def test_two_distance_changes_pulling_apart_are_capped_the_right_way_with_the_reason(matcher):
+    """The cup and the apple lie on the same side of the demo path: 2 cm further from the one and
+    4 cm closer to the other cannot both be met. Each part still goes its own way, the records are
+    the whole line's, and the reply's note says which part holds which back."""
+    from extract_chat.deformation.distance import closest_distance
+    from extract_chat.formats.scene_files import load_scene
+    from extract_chat.pipeline import apply_matches
+
+    scene = load_scene(SCENES["demo"])
+    result = matcher.match("3 cm away from the cup, and 4 cm nearer the apple", scene)
+    applied = apply_matches(scene, scene.trajectory, result.features)
+    cup, apple = (m.feature.object.position for m in result.features)
+    start, end = scene.trajectory.positions, applied.trajectory.positions
+    moved = [closest_distance(end, c) - closest_distance(start, c) for c in (cup, apple)]
+    assert moved[0] > 0 > moved[1]  # each its own way (in order, the cup ended closer)
+    reports = [s.result.amount for s in applied.steps]
+    assert [r.reached for r in reports] == pytest.approx(moved)
+    assert any(r.capped and "pulls the path back" in r.why for r in reports)
 
 
 def test_no_line_is_tuning_data():
