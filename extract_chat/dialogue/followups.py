@@ -99,7 +99,9 @@ class Resolution:
 _FILLER = {"please", "pls", "plz", "ok", "okay", "so", "um", "uh", "hmm", "well", "just", "now", "then", "oh", "ah",
            "yeah",
            # interjections before a follow-up: "woah too much" asked slower / faster / back
-           "woah", "whoa", "wow", "oops", "yikes", "oof", "jeez", "gosh", "erm", "er", "hm", "eek", "argh"}
+           "woah", "whoa", "wow", "oops", "yikes", "oof", "jeez", "gosh", "erm", "er", "hm", "eek", "argh",
+           # round 9: "and 1 cm less room" (asked which object), "whoah too far, 2 cm back the other way"
+           "and", "whoah"}
 _INTENSITY_WORDS = {"a", "bit", "little", "tiny", "wee", "tad", "touch", "slightly", "lot", "much", "way", "lots",
                     "very", "really", "somewhat", "some", "far", "bunch", "smidge", "notch", "hair",
                     # typed as in a chat: "lil more", "abit less"

@@ -88,9 +88,37 @@ move it right a few centimetres, like 3 | y_cart_increase | shift:0.03:right
 3 cm further from the apple and 3 cm further from the cup | obj_distance_increase:apple,obj_distance_increase:cup | distance_change:0.03:apple,distance_change:0.03:cup
 2 cm further from the bowl and 3 cm closer to the cup | obj_distance_increase:bowl,obj_distance_decrease:cup | distance_change:0.02:bowl,distance_change:-0.03:cup
 so now twice that | ask | | slow it to half speed
+# a second list, written after the fixes and run once: 22/25 on its first run (the misses: "and 1 cm less room",
+# "whoa too far, 2 cm back the other way" went slower and back: 'and' and 'whoa' are fillers of a follow-up now;
+# one line's context was itself refused)
+go 40% slower as you come in to the cup | obj_speed_decrease:cup | speed_factor:0.6:cup
+half the pace when heading towards the apple | obj_speed_decrease:apple | speed_factor:0.5:apple
+twice as quick moving up to the bowl | obj_speed_increase:bowl | speed_factor:2.0:bowl
+slow it to a quarter speed on its approach to her mouth | obj_speed_decrease:mouth | speed_factor:0.25:mouth | | feeding
+ok another 2 cm of clearance | obj_distance_increase:apple | distance_change:0.02:apple | 3 cm further from the apple
+bit more space please, say 1 cm | obj_distance_increase:cup | distance_change:0.01:cup | keep 2 cm further from the cup
+4 more of those please | y_cart_increase | shift:0.04:right | 2 cm to the right
+two more of those | x_cart_increase | shift:0.02:forward | forward 5 cm
+and 1 cm less room | obj_distance_increase:bowl | distance_change:-0.01:bowl | 3 cm further from the bowl
+then 5% more again | speed_increase | speed_factor:1.05 | 10% faster
+and another 10 percent again | speed_decrease | speed_factor:0.9 | 20% slower
+bit more, maybe half a centimetre | z_cart_increase | shift:0.005:up | up 2 cm
+go further, like 4 cm | y_cart_decrease | shift:0.04:left | 2 cm left
+lower still, say 1 cm | z_cart_decrease | shift:0.01:down | lower it 2 cm
+whoa too far, 2 cm back the other way | z_cart_decrease | shift:0.02:down | raise it 6 cm
+too much, 1 cm in the opposite direction please | y_cart_increase | shift:0.01:right | go left 5 cm
+overshot it, knock off half a centimetre | z_cart_increase | shift:0.005:up | down 3 cm
+too far, take 2 cm off that | obj_distance_decrease:cup | distance_change:-0.02:cup | 5 cm further from the cup
+up twelve mil | z_cart_increase | shift:0.012:up
+raise it by about 30 mil | z_cart_increase | shift:0.03:up
+go left a few cm, say 4 | y_cart_decrease | shift:0.04:left
+drop it a couple of inches, call it 2 | z_cart_decrease | shift:0.0508:down
+forward a bit, maybe 3 cm | x_cart_increase | shift:0.03:forward
+1 cm further from the jug and 2 cm closer to the bowl | obj_distance_increase:water jug,obj_distance_decrease:bowl | distance_change:0.01:water jug,distance_change:-0.02:bowl
+2 cm nearer the apple and 2 cm nearer the bowl | obj_distance_decrease:apple,obj_distance_decrease:bowl | distance_change:-0.02:apple,distance_change:-0.02:bowl
 """
 
-CASES = [amount_case(line, "amounts9", SCENES) for line in LINES.strip().splitlines()]
+CASES = [amount_case(line, "amounts9", SCENES) for line in LINES.strip().splitlines() if not line.startswith("#")]
 
 
 @pytest.fixture(scope="module")
