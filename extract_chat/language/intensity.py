@@ -166,9 +166,10 @@ _FRACTIONS = {"half": 0.5, "a half": 0.5, "one half": 0.5, "a third": 1 / 3, "on
               "one quarter": 0.25, "quarter": 0.25, "a fifth": 0.2, "a tenth": 0.1, "two thirds": 2 / 3,
               "three quarters": 0.75, "three-quarters": 0.75, "three quarter": 0.75, "three-quarter": 0.75}
 _FRACTION = "|".join(sorted((re.escape(k).replace(r"\ ", r"\s+") for k in _FRACTIONS), key=len, reverse=True))
-_FRACTION = rf"{_FRACTION}|(?:{_CARDINAL})\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse=True))})\b"
-"""A fraction: the named ones, and any count of parts ("four fifths", "three tenths"), whose
-value `_fraction` reads (they were asked about: "'four fifths' doesn't say how much")."""
+_FRACTION = rf"{_FRACTION}|(?:{_CARDINAL})\s+(?:{'|'.join(sorted(_PARTS, key=len, reverse=True))})\b|(?<![\d.])[1-9]/[1-9]\d?(?![\d/])"
+"""A fraction: the named ones, any count of parts ("four fifths", "three tenths"), whose
+value `_fraction` reads (they were asked about: "'four fifths' doesn't say how much"), and one in
+digits ("at 3/4 speed", "2/3 of the speed": asked which way, the digits read as a bare number)."""
 
 
 def _fraction(raw: str) -> float:
@@ -835,6 +836,12 @@ _RESTATE_MARK = (r"(?:call\s+it|(?:let'?s|lets|i'?d)\s+say|say|like|more\s+like|
                  r"exactly|precisely|make\s+(?:it|that)|about|roughly|around|approximately)")
 _RESTATE_GAP = re.compile(rf"^\s*(?:[,;:(]|-+|\.\.\.)\s*(?:(?:or|well|actually|i\s+mean)\s*,?\s*)?(?P<mark>{_RESTATE_MARK}\s*,?\s*)?$"
                           rf"|^\s+(?:or\s+)?(?P<mark2>{_RESTATE_MARK})\s*,?\s*$", re.IGNORECASE)
+_STRONG_RESTATE = re.compile(r"call\s+it|make\s+(?:it|that)|exactly|precisely|i\.?e\.?", re.IGNORECASE)
+"""The words that restate even an exact amount ("left 3 cm, make it 4 cm"); "say" / "like" / "maybe"
+restate only a vague one ("up 2 cm, maybe 3 cm left too" is two)."""
+_RESTATE_END = re.compile(r"\s*(?:(?:or\s+so|please|pls|ok|okay|yeah|maybe|perhaps|i\s+think|i\s+guess|instead|thanks|"
+                          r"ish)\b\s*)*(?:[,.;!?)]|$|\b(?:and|then|but)\b)", re.IGNORECASE)
+"""A restated amount ends its clause: in "a couple of cm up, say 3 cm left" the 3 cm is a change of its own."""
 _VAGUE_FIRST = re.compile(r"^(?:a\s+couple|another\s+couple|a\s+few|several|some|a\s+handful|a\s+number)\b", re.IGNORECASE)
 _UNIT_OF_VAGUE = re.compile(rf"(?P<unit>{_UNIT_RE})\s*$", re.IGNORECASE)
 
@@ -854,9 +861,10 @@ def _restated(found: list[Quantity], text: str) -> list[Quantity]:
         gap = _RESTATE_GAP.match(text[first.span[1]:q.span[0]])
         unit = _UNIT_OF_VAGUE.search(first.words)
         vague = bool(_VAGUE_FIRST.match(first.words))
-        marked = gap is not None and bool(gap.group("mark") or gap.group("mark2"))
+        mark = (gap.group("mark") or gap.group("mark2") or "") if gap is not None else ""
+        strong = bool(_STRONG_RESTATE.search(mark))
         if (gap is None or unit is None or first.at_least or q.at_least or first.kind not in ("length", "unclear")
-                or q.kind not in ("length", "number") or not (vague or marked)
+                or q.kind not in ("length", "number") or not (vague or strong) or not _RESTATE_END.match(text, q.span[1])
                 or (first.kind == "unclear" and not vague)):
             out.append(q)
             continue

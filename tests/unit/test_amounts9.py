@@ -116,6 +116,29 @@ drop it a couple of inches, call it 2 | z_cart_decrease | shift:0.0508:down
 forward a bit, maybe 3 cm | x_cart_increase | shift:0.03:forward
 1 cm further from the jug and 2 cm closer to the bowl | obj_distance_increase:water jug,obj_distance_decrease:bowl | distance_change:0.01:water jug,distance_change:-0.02:bowl
 2 cm nearer the apple and 2 cm nearer the bowl | obj_distance_decrease:apple,obj_distance_decrease:bowl | distance_change:-0.02:apple,distance_change:-0.02:bowl
+# a third list across the groups, run once: 19/21 ("run it at 3/4 speed" asked which way: a fraction in digits
+# is a fraction of the speed now; "shift it 2 cm towards me and 1 cm up" asked, left: the person's frame)
+bump it up by an inch and a half | z_cart_increase | shift:0.0381:up
+hmm drop it 15mm | z_cart_decrease | shift:0.015:down
+slide it over to the right 3 cms | y_cart_increase | shift:0.03:right
+can you take it 0.5 cm lower | z_cart_decrease | shift:0.005:down
+run it at 3/4 speed | speed_decrease | speed_factor:0.75
+make it a third quicker | speed_increase | speed_factor:1.333
+slow it right down to a tenth of the speed | speed_decrease | speed_factor:0.1
+50 percent faster near the jug | obj_speed_increase:water jug | speed_factor:1.5:water jug
+never come within 12 cm of the bowl | obj_distance_increase:bowl | min_distance:0.12:bowl
+stay a good 20 cm clear of the cup | obj_distance_increase:cup | min_distance:0.2:cup
+up 0.15 | z_cart_increase | shift:0.15:up | | latte
+left 2 then | ask
+raise it 2 cm and slow it by a quarter | z_cart_increase,speed_decrease | shift:0.02:up,speed_factor:0.75
+move 3 cm left and keep at least 15 cm from the bowl | y_cart_decrease,obj_distance_increase:bowl | shift:0.03:left,min_distance:0.15:bowl
+a smidge more, 5 mm | z_cart_increase | shift:0.005:up | up 2 cm
+same again but 1 cm | y_cart_decrease | shift:0.01:left | left 3 cm
+1 cm less than that | z_cart_increase | shift:-0.01:up | raise it 4 cm
+another 15% | speed_decrease | speed_factor:0.85 | slow down 10%
+2 cm further still | obj_distance_increase:apple | distance_change:0.02:apple | 3 cm further from the apple
+move it 2 light years left | ask
+go at 1/2 speed near the cup | obj_speed_decrease:cup | speed_factor:0.5:cup
 """
 
 CASES = [amount_case(line, "amounts9", SCENES) for line in LINES.strip().splitlines() if not line.startswith("#")]
@@ -147,6 +170,12 @@ def test_an_approach_beside_a_speed_is_its_place(text, said):
     ("slow down coming in towards the cup", ["obj_speed_decrease:cup"]),
     ("half speed heading for the cup", ["obj_speed_decrease:cup"]),
     ("go slower heading to the apple", ["obj_speed_decrease:apple"]),
+    # a third list, run once after the change (main: 2 of these 5 right, one of them further from the bowl)
+    ("it's coming up to the bowl too fast", ["obj_speed_decrease:bowl"]),
+    ("way too slow heading for the cup", ["obj_speed_increase:cup"]),
+    ("don't rush coming in to the apple", ["obj_speed_decrease:apple"]),
+    ("go faster on the way to the jug", ["obj_speed_increase:water jug"]),
+    ("keep coming closer to the bowl", ["obj_distance_decrease:bowl"]),  # no speed: a distance
 ])
 def test_an_approach_beside_a_speed_matches_the_speed_there(line, want, matcher):
     from extract_chat.formats.scene_files import load_scene
@@ -160,6 +189,8 @@ def test_an_approach_beside_a_speed_matches_the_speed_there(line, want, matcher)
     ("up 2 cm, 3 cm left", ("2 cm", "3 cm"), 0.02),  # two amounts, no restating word: two
     ("I would like 2 cm more", ("2 cm",), 0.02),  # "like" inside a clause is no hedge
     ("left 3 cm, make it 4 cm", ("3 cm, make it 4 cm",), 0.04),
+    ("up 2 cm, maybe 3 cm left too", ("2 cm", "3 cm"), 0.02),  # "maybe" restates only a vague amount
+    ("up a couple of cm, say 3 cm left", ("a couple of cm", "3 cm"), 0.02),  # a change of its own after it
 ])
 def test_mil_and_restated_amounts_only_where_they_are(text, words, metres):
     from extract_chat.language.intensity import parse_modifiers
