@@ -272,6 +272,9 @@ _TAKE_BACK_WORDS = _INTENSITY_WORDS | {"too", "much", "far", "many", "big", "str
                                        "no", "by", "the", "one", "need", "little", "than", "before", "quite",
                                        # "too far, knock a centimetre off that" (refused as touching)
                                        "knock", "shave", "trim"}
+_MOVE_BACK = re.compile(r"\b(?:move|go|bring\s+it|take\s+it|come|put\s+it|step)\s+(?:it\s+)?back\b"
+                        r"(?!\s+(?:up|down|left|right|in|out|over|off|away|towards?|to|closer|nearer|the\s+other))")
+"""A verb of moving with "back" and no other way after it ("too much, move back 1 cm")."""
 _OVERSHOOT = re.compile(r"\b(?:too\s+(?:much|far|big)|overd(?:id|one)|overshot|overshoot)\b")
 """A take-back that says the change went past where it should ("too far", "overshot"): a length with
 it is how far back from where the path is now ("too far, 1 cm the other way", "too much, knock a
@@ -854,6 +857,21 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         return Resolution("ask_amount", "repeat", resolved_from=last.turn_index, reason="amount_unit",
                           explanation=f"'{n} of those': {n} of what? Turn {last.turn_index + 1} said no unit I can "
                                       f"count in; say it, e.g. '{n} cm more'")
+    length = mods.count == 1 and (mods.amount_m is not None or mods.number is not None) and not mods.at_least
+    if last is not None and length and _OVERSHOOT.search(norm) and _MOVE_BACK.search(norm) \
+            and _only(_without_modifiers(norm), _TAKE_BACK_WORDS | {"move", "bring", "it", "take"}):
+        # "too much, move back 1 cm" after a move down: back the way it came, or backwards? It did both
+        # (half the move down taken back, then 1 cm back). Only a move forward settles it.
+        if all(m.feature.template.deformation == "cartesian" and m.feature.template.params.get("direction") == "forward"
+               and m.factor is None and m.min_distance is None for m in last.matches):
+            back = _back_from_here(text, last, by_id, scene, object_names)
+            if back is not None:
+                return back
+        return Resolution("ask_amount", "take_back", resolved_from=last.turn_index, reason=AMBIGUOUS_FOLLOWUP,
+                          explanation=f"{quoted} after {_say_amounts(last.matches)} could mean back the way it came "
+                                      f"(the other way of turn {last.turn_index + 1}) or backwards, away from the "
+                                      f"front; say e.g. 'too far, {mods.words[0]} the other way' or "
+                                      f"'move back {mods.words[0]} as well'")
     said_as = (_arithmetic(norm, mods) or _said_plainly(norm) or _room_or_those(norm, last, object_names)
                if last is not None else None)
     if said_as is not None:  # "reduce that by 1 cm" is "1 cm less"

@@ -32,7 +32,9 @@ Classes (set 8's wording first, then the mechanism):
   where the first one's closest point is): solved together, each measured on the whole line's path;
   a part the other one still holds back is capped and says so (`pipeline._joint_distances`);
 - "ok now twice that" after half speed is asked, and the question says both readings (it said
-  "could mean more than one factor").
+  "could mean more than one factor");
+- "back" after an overshoot ("too much, move back 1 cm" after a move down took half of it back AND
+  moved back 1 cm): asked, back the way it came or backwards, unless the change was a move forward.
 """
 
 from __future__ import annotations
@@ -139,6 +141,10 @@ another 15% | speed_decrease | speed_factor:0.85 | slow down 10%
 2 cm further still | obj_distance_increase:apple | distance_change:0.02:apple | 3 cm further from the apple
 move it 2 light years left | ask
 go at 1/2 speed near the cup | obj_speed_decrease:cup | speed_factor:0.5:cup
+# "back" after an overshoot: back the way it came, or backwards? only a move forward settles it (it did both)
+too much, move back 1 cm | ask | | down 3 cm
+overdid it, go back 2 cm | ask | | shift it left 4 cm
+too far, bring it back 5 mm | x_cart_decrease | shift:0.005:back | move forward 3 cm
 """
 
 CASES = [amount_case(line, "amounts9", SCENES) for line in LINES.strip().splitlines() if not line.startswith("#")]
