@@ -516,7 +516,7 @@ _SAME_BUT = re.compile(
 
 _ROOM = re.compile(r"\s*\b(?:of\s+)?(?:(?:breathing|elbow|wiggle)\s+)?(?:room|space|clearance|berth|margin|gap|leeway)\b")
 """Room said of the change in effect ("2 more cm of room then", "1 cm more clearance please")."""
-_THOSE = re.compile(r"\b(?P<n>\d+(?:[.,]\d+)?|two|three|four|five|six|seven|eight|nine|ten|a\s+couple)"
+_THOSE = re.compile(r"\b(?P<n>\d+(?:[.,]\d+)?|two|three|four|five|six|seven|eight|nine|ten|(?:a|another)\s+couple)"
                     r"(?P<more>\s+(?:more|extra))?\s+of\s+(?:those|these|them)\b")
 """"another 2 of those", "3 more of them": a count of the unit of the change in effect (plural:
 "one more of those" is the change once more, a repeat)."""
@@ -539,7 +539,7 @@ def _room_or_those(norm: str, last: Change, object_names: Sequence[str]) -> str 
     unit = unit_of_change(last) if hit is not None else None
     if hit is not None and unit is not None:
         n = hit.group("n")
-        out = f"{out[:hit.start()]}{n}{hit.group('more') or ''}{' of' if n.startswith('a ') else ''} {unit}{out[hit.end():]}"
+        out = f"{out[:hit.start()]}{n}{' of' if 'couple' in n else ''} {unit}{hit.group('more') or ''}{out[hit.end():]}"
     return out if out != norm and out else None
 
 

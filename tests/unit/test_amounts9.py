@@ -145,6 +145,20 @@ go at 1/2 speed near the cup | obj_speed_decrease:cup | speed_factor:0.5:cup
 too much, move back 1 cm | ask | | down 3 cm
 overdid it, go back 2 cm | ask | | shift it left 4 cm
 too far, bring it back 5 mm | x_cart_decrease | shift:0.005:back | move forward 3 cm
+# a fourth list, follow-ups only, run once: 11/12 ("another couple of those" was refused: a couple is a count too)
+nah too far, 1 cm back the other way | y_cart_decrease | shift:0.01:left | shift right 4 cm
+another 3 cm of room from it | obj_distance_increase:bowl | distance_change:0.03:bowl | move 2 cm away from the bowl
+a little extra clearance, 5 mm | obj_distance_increase:cup | distance_change:0.005:cup | 3 cm further from the cup
+ok 2 more of those then | z_cart_decrease | shift:0.02:down | drop it 3 cm
+and 10% more again please | speed_increase | speed_factor:1.1 | speed it up 10%
+slightly more, like 1 cm | x_cart_increase | shift:0.01:forward | forward 2 cm
+hmm too much, knock off 1 cm | y_cart_increase | shift:0.01:right | go 3 cm left
+that went too far, shave 2 mm off | z_cart_decrease | shift:0.002:down | up 1 cm
+way too far, go 2 cm the opposite way | z_cart_decrease | shift:0.02:down | raise it 5 cm
+more room, about 2 cm | obj_distance_increase:water jug | distance_change:0.02:water jug | keep 1 cm further from the jug
+another couple of those | y_cart_increase | shift:0.02:right | 3 cm to the right
+20% more again | speed_decrease | speed_factor:0.8 | half speed
+a couple more of those | z_cart_increase | shift:0.02:up | up 1 cm
 """
 
 CASES = [amount_case(line, "amounts9", SCENES) for line in LINES.strip().splitlines() if not line.startswith("#")]
