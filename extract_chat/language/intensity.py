@@ -671,6 +671,33 @@ _OR_MORE_RE = re.compile(rf"(?<![\w.])(?P<lo>{_WORDS})\s*-?\s*(?P<unit>{_UNIT_RE
 or 6"): it asked "I read 2 amounts". Read as its middle, as "2-3 cm" is, and said so."""
 
 
+_STEP_NOUNS = (r"notch(?:es)?|steps?|clicks?|ticks?|bits?|increments?|units?|levels?|spots?|places?|positions?|pegs?|"
+               r"marks?|grades?|settings?|stages?|gears?|nudges?|tads?|touches|hairs?|fingers?|widths?|lengths?|"
+               r"hands?|thumbs?|rungs?|squares?|tiles?|blocks?|slots?|lines?|times|percent|pcs?|lots?|sizes?|speeds?|"
+               r"paces?|rates?|shades?|bars?|dots?|pixels?|px|turns?|revolutions?|rotations?|loops?|passes|cycles?|"
+               r"halves|ways?|fold|sides?|directions?|axes|degrees?|waypoints?|points?|seconds?|secs?|minutes?|mins?|"
+               r"hours?|hrs?|ms|milliseconds?|kilos?|grams?|pounds?|lbs|newtons?|radians?")
+_COUNT_RE = re.compile(
+    rf"(?<![\w.])(?:{_NUMERAL})\s+(?:(?:more|extra|other|odd|whole|big|small|new|different|separate|full|hungry|"
+    rf"grumpy|angry|waiting)\s+)?(?!(?:{_UNIT}|{'|'.join(_PARTS)}|{_STEP_NOUNS})\b)"
+    r"(?:[a-z]{2,}s|people|men|women|children|staff|folk)\b", re.IGNORECASE)
+"""pace9: a count of things ("i have 200 orders to pick", "it's had ten espressos", "3 more batches today",
+"12 patients waiting"): how many things there are in the speaker's story, never how far or how fast, so
+no amount. A count of steps or units ("two notches", "3 times", "5 seconds") is none of these and is read
+as before."""
+_EVENT_TIME_RE = re.compile(
+    rf"(?<=[a-z])\s+in\s+(?:{_NUMERAL})(?=\s*(?:[,;.!?]|$|\s+(?:and|so|but|or|mins?|minutes?|hours?|hrs?)\b))|"
+    rf"\b(?:at|by|before|until|till|for|after)\s+(?:{_NUMERAL})\s*(?:o'?clock|am|pm|a\.m\.|p\.m\.)|"
+    r"\b\d{1,2}:\d{2}\s*(?:am|pm)?", re.IGNORECASE)
+"""pace9: when something else happens ("i have a demo in ten", "my bus is in 15", "lunch at 12 o'clock"):
+a time in the speaker's story, no amount ("in ten" with no unit at a clause end is ten minutes away)."""
+
+
+_CARDINAL_CUE = re.compile(r"one|two|thr|four|five|six|seven|eight|nine|ten|eleven|twel|twen|thirt|fort|fift|hundred",
+                           re.IGNORECASE)
+"""Letters one of which a number in words holds: the cheap test before the story patterns."""
+
+
 @lru_cache(maxsize=4096)
 def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity, ...]:
     """`find_quantities`, remembered (Quantity is frozen): one line is read for amounts
@@ -683,6 +710,9 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
     taken = [False] * len(text)
     for span in speed_idiom_spans(text.lower()):
         _take(taken, span)  # "I've aged ten years waiting", "she's 94": words of a speed story, no amount
+    if any(c.isdigit() for c in text) or _CARDINAL_CUE.search(text):
+        for m in (*_COUNT_RE.finditer(text), *_EVENT_TIME_RE.finditer(text)):
+            _take(taken, m.span())  # a count of things or a time in a story, no amount (`_COUNT_RE`)
     found: list[Quantity] = []
 
     def add(q: Quantity) -> None:

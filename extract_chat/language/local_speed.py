@@ -13,6 +13,7 @@ import re
 from collections.abc import Sequence
 
 from extract_chat.language.patterns import compiled
+from extract_chat.language.speed_talk import speed_idiom_side
 
 SUPPORT_WORDS = ("table", "tabletop", "table top", "floor", "ground", "surface", "counter", "worktop")
 """What the arm works over: no scene object, so no speed near it can be set."""
@@ -69,3 +70,44 @@ def path_parts_at_objects(low: str, object_names: Sequence[str]) -> list[tuple[i
         pattern = compiled(rf"\b{_PATH_PART}\s+{_AT_THING}(?:{said})\b")
         out.extend((m.start(), m.end(), name) for m in pattern.finditer(low))
     return out
+
+
+_STRETCH_CUES = ("getting", "going", "coming", "heading", "moving", "swinging", "travel", "making", "reaching",
+                 "passing", "approaching", "nearing")
+"""Words one of which a stretch of the path said by a participle holds (the cheap test first)."""
+_STRETCH = (r"(?P<verb>(?:getting|going|coming|heading|moving|swinging|travel+ing|making\s+its\s+way)\s+"
+            r"(?:(?:up|over|down|back|out)\s+)?(?:to|towards?|past|by|round|around|into|near|over)|"
+            r"reaching|passing|approaching|nearing)\s+(?P<det>the|his|her|their|my|your|its)\s+")
+_NOT_BEFORE_STRETCH = re.compile(r"(?:^|\s)(?:before|after|when|while|whilst|until|till|on|by|from|without|of|for|"
+                                 r"keep|keeps|kept|stop|stops|start|starts|avoid|avoids|quit|try|trying)$")
+_CLAUSE_END = re.compile(r"[,;:.!?]|\b(?:and|but|then|so|because|cause|cos)\b")
+
+
+def read_speed_stretch(text: str, names: Sequence[str]) -> tuple[str, str | None]:
+    """(the line with a stretch of the path said by a participle put as 'when passing', a note), or
+    (text, None).
+
+    Why: a speed said of the time it takes to get somewhere ("way too slow getting to his mouth",
+    "it takes ages getting past the jug", "too quick reaching the bowl") is the speed near that
+    object. The clause splitter cut the participle off as a part of its own, and "getting to his
+    mouth" moved the path CLOSER beside the speed change. Only right after a speed word of the same
+    clause (no comma between: "it's slow, getting close to the cup" stays two parts), and never
+    after a word that makes the participle a time or an object of its own ("slow down before
+    reaching the cup", "keep going past the cup")."""
+    low = text.lower()
+    if not any(c in low for c in _STRETCH_CUES) or not names:
+        return text, None
+    said = sorted({w for n in names if n.strip() for w in (n.lower(), n.lower().split()[-1])}, key=len, reverse=True)
+    pattern = compiled(rf"\s+{_STRETCH}(?P<obj>{'|'.join(re.escape(w) for w in said)})\b", re.IGNORECASE)
+    for m in pattern.finditer(text):
+        before = low[:m.start()]
+        ends = [e.end() for e in _CLAUSE_END.finditer(before)]
+        clause = before[ends[-1] if ends else 0:]
+        if _NOT_BEFORE_STRETCH.search(clause) or not clause.strip():
+            continue
+        if not _SPEED_WORD.search(clause) and not speed_idiom_side(clause) != 0:
+            continue
+        plain = f" when passing {m.group('det')} {m.group('obj')}"
+        return (text[:m.start()] + plain + text[m.end():],
+                f"read {m.group(0).strip()!r} as {plain.strip()!r}: the stretch of the path the speed is said of")
+    return text, None

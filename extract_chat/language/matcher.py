@@ -91,7 +91,12 @@ from extract_chat.language.intensity import (
 )
 from extract_chat.language.jargon import read_jargon
 from extract_chat.language.labels import read_axis_label
-from extract_chat.language.local_speed import SUPPORT_WORDS, path_parts_at_objects, speed_place
+from extract_chat.language.local_speed import (
+    SUPPORT_WORDS,
+    path_parts_at_objects,
+    read_speed_stretch,
+    speed_place,
+)
 from extract_chat.language.manner import drop_urgency
 from extract_chat.language.near_talk import read_near_talk
 from extract_chat.language.notation import read_axis_notation, read_axis_words
@@ -526,6 +531,7 @@ class Matcher:
                 fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
                 fixed, near = read_near_talk(fixed, [o.name for o in scene.objects])
                 fixed, pictured = read_height_talk(fixed)
+                fixed, stretch = read_speed_stretch(fixed, [o.name for o in scene.objects])
                 fixed, by_robot = read_robot_frame(fixed, [o.name for o in scene.objects])
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
@@ -537,7 +543,7 @@ class Matcher:
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, part_of, axes, trade, room, near, pictured, by_robot, wrapped, subject, compounds, labelled, opener, tag,
+                said = tuple(n for n in (shouted, part_of, axes, trade, room, stretch, near, pictured, by_robot, wrapped, subject, compounds, labelled, opener, tag,
                                          urgent, run_on, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:

@@ -1523,7 +1523,10 @@ _EXCLAMATIVE = re.compile(
     r"(?P<word>[a-z]+)\s+(?:[a-z]+\s+){0,4}?(?:it|the\s+(?:arm|robot|motion|movement|path|thing)|things|this|that|everything)"
     r"(?:'s|\s+(?:is|was|gets|got|goes|went|moves|moved|comes|came|passes|passed|seems|looks|feels|runs|ran|swings|"
     r"swung|sits|sat|stays|keeps|kept|flies|flew|crawls|creeps|rushes|races|drops|dips|sags|hangs|travels|heads|"
-    r"brushes|skims|zooms|whizzes|charges|approaches|does|did))\b"
+    r"brushes|skims|zooms|whizzes|charges|approaches|does|did|can|could|manages|managed|keeps|is\s+able))\b|"
+    # pace9: the way word after the subject, as a degree of what it can be or do ("amazing how it can be this
+    # slow", "incredible how it can move this slowly", "i hate how it always goes so fast")
+    r"\bhow\s+(?:it|the\s+(?:arm|robot|motion|movement|thing))\s+(?:[a-z']+\s+){0,4}?(?:this|that|so)\s+(?P<after>[a-z]+)\b"
 )
 """An exclamative ("how fast it goes", "how close it gets to the apple", "how slowly the arm
 moves"): the word after "how" says how the motion IS, so, like a complaint frame, it is
@@ -1535,6 +1538,14 @@ _LIKED = re.compile(
     r"great|cool|brilliant|wonderful|lovely|fantastic|awesome|perfect|neat|beautiful|glad|happy|pleased|nice|incredible|"
     r"wow)\b"
 )
+_MOCKED_FEAT = re.compile(
+    r"\b(?:(?:still\s+)?technically|somehow|manages?\s+to|managed\s+to|managing\s+to|is\s+able\s+to|possible|"
+    r"possibly|humanly|in\s+the\s+world)\b"
+)
+"""pace9: a feat made of a failing, the mark of sarcasm in a liked exclamative ("amazing how it can be this slow and
+still technically be moving", "impressive how slow it manages to be"): liking the slowness as an achievement is a
+complaint about it, so the way word is flipped as in a plain exclamative. Without the mark, liking stays unsure
+("I love how slowly it moves near the baby" may be sincere) and the matcher asks."""
 """Liking said of an exclamative ("I love how fast it goes", "amazing how close it gets"):
 what it describes is wanted (a negated liking, "I don't like how low it goes", is a complaint)."""
 _CLAUSE_BREAK = re.compile(r"[,;:.!?](?!\d)|\b(?:but|and|then|instead|rather(?=\s+than\b)|(?<=or\s)rather|also|plus)\b")
@@ -1998,8 +2009,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     complaints += sorted(gerunds)
     given_state = list(_GIVEN_STATE.finditer(text))
     given_room = list(_GIVEN_ROOM.finditer(text))
-    exclaimed = [m.span("word") for m in _EXCLAMATIVE.finditer(text)]
-    liked = bool(exclaimed) and _LIKED.search(text) is not None
+    exclaimed = [m.span("word" if m.group("word") else "after") for m in _EXCLAMATIVE.finditer(text)]
+    liked = bool(exclaimed) and _LIKED.search(text) is not None and not _MOCKED_FEAT.search(text)
     sarcastic = _SARCASM.search(text)
     if sarcastic is None and (tag := _SARCASTIC_TAG.search(text)) is not None and _LETS_JUST.search(text, 0, tag.start()):
         sarcastic = _EMPTY.match(text)  # "let's just skim the table, shall we": the tag is the sarcasm
