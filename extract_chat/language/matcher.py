@@ -2509,7 +2509,9 @@ def _strong_axes(text: str, names: Sequence[str]) -> set[str]:
     return {a for a, e in _evidence(text, names).items() if e.sign and any(not h.weak for h in e.hits)}
 
 
-_PLACE = re.compile(r"\b(?:past|by|near|nearer|around|beside|next\s+to|close\s+to|from|at|towards?|of|passing|round)\b",
+_PLACE = re.compile(r"\b(?:past|by|near|nearer|beside|next\s+to|close\s+to|from|at|towards?|of|passing|"
+                    # pace9: "around" only before a thing: "it races around like it's late" goes about, nowhere
+                    r"a?round(?=\s+(?:the|a|an|that|this|these|those|my|your|his|her|their|its|it|them|there|here)\b))\b",
                     re.IGNORECASE)
 
 

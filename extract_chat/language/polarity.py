@@ -1202,6 +1202,11 @@ _COMPLAINT = re.compile(
     # a complaint asked as a question: "why is it going left?", "how come it's so far right"
     r"|\b(?:why|how\s+come)(?:'[sd](?=\s))?(?:\s+(?:on\s+earth|in\s+the\s+world|the\s+(?:hell|heck|devil)|ever))?\s+"
     r"(?:is|does|did|was|are|do|has|would|'d)?\s*(?:it|this|that|you|the\s+(?:arm|robot|motion|path))\b"
+    # pace9: an emphatic "does" says what it does ("Dear me, it does go rather quickly", "it really does move
+    # slowly"): a description, like "it goes" ("does" alone was kept out above: "it does what I ask")
+    rf"|\b(?:it|{_MOTION_SUBJECT})\s+(?:really\s+|certainly\s+|sure\s+|just\s+|definitely\s+|rather\s+)?(?:does|did)\s+"
+    r"(?=(?:really\s+|seem\s+to\s+)?(?:go|move|run|travel|come|swing|get|rush|race|crawl|creep|dawdle|zoom|fly|drag|hurry|"
+    r"seem|feel|look|take)\b)"
     # a rhetorical question about what it does: "does it have to go so close to the jug?"
     r"|^(?:\w+[,\s]+)?(?:does|do|did|must)\s+(?:it|you|the\s+(?:arm|robot))\s+(?:really\s+)?(?:(?:have|need)\s+to\b|(?=\w+\s+(?:so|that|this)\s))"
 )
@@ -1242,7 +1247,14 @@ _HYPOTHETICAL = re.compile(
 """Just before a description frame, a wish ("I wish it moved more to the left", "would be
 great if it went higher", "it was better when it was higher"): the frame says what is
 wanted, so it flips nothing."""
-_BEFORE = re.compile(r"\b(?:in\s+the\s+past|before|earlier|last\s+time|previously|originally|at\s+first|the\s+first\s+time)\b")
+_BEFORE = re.compile(r"\b(?:in\s+the\s+past|before(?!\s+(?:lunch|lunchtime|noon|midday|dinner|tea|teatime|breakfast|supper|"
+                     r"close|closing|bedtime|midnight|tonight|tomorrow|\d|(?:the|my|our|his|her|their)\s+(?:end|deadline|shift|"
+                     r"break|meeting|demo|bus|train|flight|next|lunch|dinner|visit|appointment|guests?|customers?|inspection)|"
+                     r"(?:we|i|they|he|she|you)\s+(?:close|finish|go|leave|have\s+to|need\s+to|get|run)|"
+                     r"(?:one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve)\b))|"
+                     r"earlier|last\s+time|previously|originally|at\s+first|the\s+first\s+time)\b")
+"""The past as a frame ("it was faster before", "last time"); pace9: not a deadline ("200 orders to pick before
+lunch", "before we close": the time the speaker has left, which says nothing of the past)."""
 _NO_MORE = re.compile(r"\b(?:no|not\s+any)\s+(?:more|further|farther)\s+(?:(?:to|towards)\s+the\s+)?$")
 """Just before a side word: "no more to the left" stops a change, it asks for no opposite (a way of
 moving after it is different: "no more crawling" wants faster)."""
@@ -1542,6 +1554,13 @@ _MOCKED_FEAT = re.compile(
     r"\b(?:(?:still\s+)?technically|somehow|manages?\s+to|managed\s+to|managing\s+to|is\s+able\s+to|possible|"
     r"possibly|humanly|in\s+the\s+world)\b"
 )
+_LIKED_HOW = re.compile(
+    r"\b(?<!not\s)(?<!n't\s)(?:love|loving|like|liking|enjoy|enjoying|adore|admire|impressed|impressive|amazing|great|cool|"
+    r"brilliant|wonderful|lovely|fantastic|awesome|perfect|neat|beautiful|glad|happy|pleased|nice|incredible)\s+"
+    r"(?:\w+\s+){0,2}?(?:how|that|the\s+way)\s+$"
+)
+"""pace9: liking said just before an everyday speed idiom ("i love how it zooms", "i like that it crawls near the
+baby"): what is liked is how it goes, no way to go, so the idiom is unsure and the matcher asks (it went slower)."""
 """pace9: a feat made of a failing, the mark of sarcasm in a liked exclamative ("amazing how it can be this slow and
 still technically be moving", "impressive how slow it manages to be"): liking the slowness as an achievement is a
 complaint about it, so the way word is flipped as in a plain exclamative. Without the mark, liking stays unsure
@@ -2109,7 +2128,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
             hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
             continue
-        if start in talk and (any(
+        if start in talk and (_LIKED_HOW.search(text, max(0, start - 60), start) and not _MOCKED_FEAT.search(text)
+                              or unsure_closer is not None and start < unsure_closer or any(
                 n_end <= start and clause[n_start] == c and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS
                 for n_start, n_end in negations) or (_BEFORE.search(text) and not _REDO.search(text))):
             # an everyday speed idiom said negated or of the past ("it never takes forever", "i'm not bored
