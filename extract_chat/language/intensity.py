@@ -676,7 +676,11 @@ _STEP_NOUNS = (r"notch(?:es)?|steps?|clicks?|ticks?|bits?|increments?|units?|lev
                r"hands?|thumbs?|rungs?|squares?|tiles?|blocks?|slots?|lines?|times|percent|pcs?|lots?|sizes?|speeds?|"
                r"paces?|rates?|shades?|bars?|dots?|pixels?|px|turns?|revolutions?|rotations?|loops?|passes|cycles?|"
                r"halves|ways?|fold|sides?|directions?|axes|degrees?|waypoints?|points?|seconds?|secs?|minutes?|mins?|"
-               r"hours?|hrs?|ms|milliseconds?|kilos?|grams?|pounds?|lbs|newtons?|radians?")
+               r"hours?|hrs?|ms|milliseconds?|kilos?|grams?|pounds?|lbs|newtons?|radians?|"
+               # words of a chat or of a way that end in s: "forward 5 pls", "up 5 towards the cup"
+               r"pls|plz|please|thanks|thx|tks|cheers|yes|is|as|us|its|was|has|his|this|does|thus|plus|less|unless|"
+               r"across|towards|upwards|downwards|sideways|backwards|forwards|afterwards|always|perhaps|besides|"
+               r"whereas|yours|ours|theirs|hers|els|ish|cms|mms|ins|metres|meters|inches|feet|yards?|miles?|kms?")
 _COUNT_RE = re.compile(
     rf"(?<![\w.])(?:{_NUMERAL})\s+(?:(?:more|extra|other|odd|whole|big|small|new|different|separate|full|hungry|"
     rf"grumpy|angry|waiting)\s+)?(?!(?:{_UNIT}|{'|'.join(_PARTS)}|{_STEP_NOUNS})\b)"
