@@ -1170,6 +1170,12 @@ class Matcher:
             said = tuple(f"{p!r} rules a change out: nothing done on it" for p in ruled_out)
             return replace(one, utterance=text, notes=(*one.notes, *said))
         remarks = [p for p in described if p not in directed]  # where a thing is, the speaker's body
+        judged = _speed_judgements(directed, names)
+        if judged:
+            # pace9: "to slow, hurry up", "the feeding is rushed overall, she can't keep up": the judgement is the
+            # problem the request answers, not a change of its own (read as an order it asked "opposites")
+            directed = [p for p in directed if p not in judged]
+            remarks.extend(judged)
         sarcastic = is_sarcastic(text)  # "oh great, even slower": the praise is the complaint
         wheres = _places_by_deixis(parts, directed, names)
         if directed and wheres and len(_said_changes(directed, names)) == 1:
@@ -2502,6 +2508,49 @@ def _only_choice(candidates: Sequence[Candidate], clear: dict[str, Evidence], na
     if len(fits) != 1 and not named:
         fits = [c for c in fits if c.feature.object is None]
     return fits[0] if len(fits) == 1 else None
+
+
+_SPEED_JUDGEMENT = re.compile(
+    r"^(?:(?:it'?s|its|it\s+is|it\s+was|is|was|that'?s|this\s+is|(?:the\s+)?(?:whole\s+)?(?:[a-z]+\s+){1,2}?(?:is|was|feels|seems|looks)|"
+    r"(?:[a-z]+\s+)?finds\s+it|it\s+(?:feels|seems|looks)|(?:it'?s\s+)?(?:more\s+)?like|downright|so|to|too|way\s+too|far\s+too|"
+    r"really|very|bit|a\s+bit|a\s+little|a\s+tad|kinda|kind\s+of|sort\s+of|rather|quite|pretty|honestly|just|still|"
+    r"overall|such|a|ugh|man|god|jeez|wow)\s+)*"
+    r"(?:(?P<slow>slow|sluggish|glacial|crawl|crawling|sleepy|leisurely|snail'?s\s+pace|trickle|plod|dawdle|shuffle|"
+    r"amble|stroll|funeral\s+procession)|"
+    r"(?P<fast>fast|quick|rushed|hurried|hasty|speedy|rapid|brisk|frantic|zippy|zoomy|sprint|race|dash|blur|gallop|"
+    r"stampede|frenzy|drag\s+race|grand\s+prix))"
+    r"(?:\s+(?!(?:down|up|it|things|off|near|nearer|by|past|around|round|at|to|when|while|please|pls|and|but)\b)[a-z]+)?"
+    r"(?:\s+(?:overall|today|again|now|tbh|honestly|as\s+(?:anything|hell)))?\s*[?!.]*$"
+)
+"""A part that only judges the speed as it is, with no order ("to slow", "downright slow", "the feeding is rushed
+overall", "mum finds it a bit brisk", "slow jog? more like a crawl"): the problem a request beside it answers."""
+
+
+def _speed_judgements(directed: Sequence[str], names: Sequence[str]) -> list[str]:
+    """The parts of `directed` that only judge the speed (`_SPEED_JUDGEMENT`) when exactly one other part asks for a
+    speed change, the way that undoes every judgement ("too slow": faster); else none. A request the other way
+    ("it's slow, slower still") keeps the line as it was read (it asks)."""
+    judged = [p for p in directed if all(_SPEED_JUDGEMENT.match(j) for j in _judgement_pieces(p))]
+    requests = [p for p in directed if p not in judged]
+    if not judged or len(requests) != 1 or _strong_axes(requests[0], names) != {SPEED}:
+        return []
+    speed = _evidence(requests[0], names).get(SPEED)
+    if speed is None or not speed.sign:
+        return []
+    for p in judged:
+        own = _evidence(p, names).get(SPEED)
+        if own is not None and own.sign == speed.sign:
+            return []  # "too slow, quicker": read as it is, the two agree already (one change said twice)
+        if _strong_axes(p, names) - {SPEED} or any(
+                (+1 if _SPEED_JUDGEMENT.match(j).group("slow") else -1) != speed.sign for j in _judgement_pieces(p)):
+            return []
+    return judged
+
+
+def _judgement_pieces(part: str) -> list[str]:
+    """The sentences of a part ("slow jog? more like a crawl": two judgements of one way)."""
+    low = " ".join(part.lower().replace("\u2019", "'").split())
+    return [j.strip() for j in re.split(r"(?<=[?!.])\s+", low) if j.strip()] or [low]
 
 
 def _strong_axes(text: str, names: Sequence[str]) -> set[str]:

@@ -1462,6 +1462,18 @@ _NEGATOR = re.compile(
     r"|(?:^|(?<=[,;:]\s))(?:any|much|even\s+a\s+(?:bit|little|touch|tad))(?=\s+(?:\w+\s+){0,5}?and\s+(?:it|you|we|that|this|"
     r"the\s+\w+)(?:'ll|'d|\s+will|\s+would|\s+might|\s+could|\s+may|\s+hits|\s+is\s+going|'s\s+going))"
 )
+_REMAINING = re.compile(
+    r"\b(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|twenty|thirty|forty|fifty|hundred|"
+    r"a\s+hundred|dozens?|hundreds|loads|lots|tons|heaps|plenty|a\s+few|a\s+couple|several|many)\s+"
+    r"(?:(?:more|other|big|small|of)\s+)?"
+    r"(?!(?:cms|mms|inches|metres|meters|feet|steps|notches|bits|units|clicks|ticks|points|degrees|millimet\w+|"
+    r"centimet\w+|tads|touches|nudges|spaces|places)\b)(?:[a-z]{2,}s|people)\s+left\b"
+    r"(?!\s+(?:of|side|hand|edge|corner|bit|part|a\s+bit|a\s+little|a\s+tad|please|pls|more|slightly|then)\b)|"
+    r"\b(?:nothing|none|not\s+much|not\s+many|very\s+little|no\s+time|hardly\s+any|barely\s+any|(?:the\s+)?time)\s+left\b|"
+    r"\bleft\s+to\s+(?:do|go|pick|pack|make|load|sort|process|finish|get\s+through|cook|serve|feed|clean|ship|check|run)\b"
+)
+"""pace9: "left" as what remains ("i've got 200 picks left", "not much time left", "three trays left to load"): a
+count in the speaker's story, no side ("its slow as anything and i've got 200 picks left" asked about the left)."""
 _SIDE_REFERENCE = re.compile(r"\b(?:the|that|this|those|these)\s+"
                              r"(?!(?:arm|path|trajectory|motion|movement|route|gripper|tool|hand|robot|whole|end|start|line|"
                              r"spoon|speed|pace|height|way|move|run|pass|rest|middle|bit|little|tad)\b)[a-z]+s?\s+"
@@ -2012,6 +2024,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         raw = [r for r in raw if not any(a <= r[0] and r[1] <= b for a, b in singles)]
     raw.sort()
     sides_named = [m.span() for m in _SIDE_REFERENCE.finditer(text)]
+    if "left" in text:
+        sides_named += [m.span() for m in _REMAINING.finditer(text)]  # "200 picks left": what remains, no side
     raw = [r for r in raw if not any(a <= r[0] and r[1] <= b for a, b in sides_named)]  # "the one on the left"
     raw = [r for r in raw if not (r[2] is not None and not r[5] and (_judgement_adjective(text, r[0], r[1], names)
                                                                   or _height_verb_on_a_thing(text, r[0], r[1], names)))]

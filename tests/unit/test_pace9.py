@@ -245,6 +245,39 @@ def test_a_manner_verb_and_a_distance_complaint(matcher, demo, line, expected):
     acts(_one(matcher, line, demo), expected)
 
 
+# --- a judgement of the speed beside a request the other way --------------------------------------
+# "to slow, hurry up", "downright slow, speed it up" asked "opposites"; "mum finds it a bit brisk, could it be
+# gentler" asked (the judgement was a part under the similarity floor)
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("dad finds it a bit fast, could it go easier", ["speed_decrease"]),
+    ("downright sluggish, hurry it up", ["speed_increase"]),
+    ("the whole motion is hasty, slow it down", ["speed_decrease"]),
+    ("honestly glacial, faster", ["speed_increase"]),
+    ("fast walk? more like a sprint, slower please", ["speed_decrease"]),
+    ("so slow, speed up please", ["speed_increase"]),
+])
+def test_a_judgement_is_the_problem_the_request_answers(matcher, demo, line, expected):
+    acts(_one(matcher, line, demo), expected)
+
+
+# --- "left" as what remains ----------------------------------------------------------------------
+# "its slow as anything and i've got 200 picks left" asked about the left
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it's crawling and we've got 50 boxes left", ["speed_increase"]),
+    ("hurry, not much time left", ["speed_increase"]),
+    ("so slow, i have three trays left to load", ["speed_increase"]),
+    ("move 2 cm left", ["y_cart_decrease"]),
+    ("go a bit more left", ["y_cart_decrease"]),
+    ("a few more cm left", ["y_cart_decrease"]),
+])
+def test_left_as_what_remains_is_no_side(matcher, demo, line, expected):
+    acts(_one(matcher, line, demo), expected)
+
+
 def test_a_story_of_waiting_things_is_no_pause(matcher, demo):
     acts(_one(matcher, "it's crawling and there are 300 parcels waiting", demo), ["speed_increase"])
 
