@@ -157,7 +157,13 @@ from extract_chat.language.scope import (
     is_out_of_scope,
     looks_like_chitchat,
 )
-from extract_chat.language.speech_acts import is_description, is_question, strip_opener, strip_tag
+from extract_chat.language.speech_acts import (
+    is_description,
+    is_question,
+    strip_opener,
+    strip_reported,
+    strip_tag,
+)
 from extract_chat.language.speed_talk import speed_aside, speed_idiom_side, speed_idiom_spans
 from extract_chat.language.texting import read_texting
 from extract_chat.language.typos import correct_typos
@@ -538,12 +544,13 @@ class Matcher:
                 fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
                 fixed, labelled = read_axis_label(fixed)
                 fixed, opener, _ = strip_opener(fixed)
+                fixed, reported = strip_reported(fixed)
                 fixed, tag = strip_tag(fixed)
                 fixed, urgent = drop_urgency(fixed, [o.name for o in scene.objects])
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, part_of, axes, trade, room, stretch, near, pictured, by_robot, wrapped, subject, compounds, labelled, opener, tag,
+                said = tuple(n for n in (shouted, part_of, axes, trade, room, stretch, near, pictured, by_robot, wrapped, subject, compounds, labelled, opener, reported, tag,
                                          urgent, run_on, asked, prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:

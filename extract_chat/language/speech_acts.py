@@ -152,3 +152,25 @@ def is_description(masked: str) -> bool:
     if len(clauses) > 1 and not all(_STATEMENT.match(c) for c in clauses):
         return False
     return bool(_PLACED_TOO.match(masked)) or (bool(_DESCRIPTION.match(masked)) and not _COMPLAINT_WORDS.search(masked))
+
+
+_REPORTED = re.compile(
+    r"^\s*(?:(?:so|and|but|well|honestly|apparently|fyi|btw)[,\s]+)?"
+    r"(?P<who>(?:the|my|our|his|her|their|one\s+of\s+(?:the|my|our))\s+[a-z]+(?:\s+[a-z]+)?|everyone|everybody|people|"
+    r"someone|somebody|they|he|she|mum|mom|dad|nan|gran|grandma|grandad)\s+"
+    r"(?:says|said|reckons|reckoned|thinks|thought|feels|felt|told\s+(?:me|us)|tells\s+(?:me|us)|mentioned|complained|"
+    r"complains|keeps\s+saying|kept\s+saying|noticed|reckon|think|say|reports|reported|insists|swears)\s+(?:that\s+)?"
+    r"(?=(?:it|it's|its|the\s+(?:arm|robot|motion|movement|path|spoon|thing|whole\s+thing)|this|that)\b)",
+    re.IGNORECASE,
+)
+"""pace9: speech reported from someone else ("the pharmacist says it moves too quickly overall", "my boss reckons it's
+far too slow"): what they say about the arm is the complaint; the reporter is no object ("pharmacist" was read as
+the scene's pill organiser, and it asked)."""
+
+
+def strip_reported(text: str) -> tuple[str, str | None]:
+    """(the reported words alone, a note) or (text, None)."""
+    m = _REPORTED.match(text)
+    if m is None or not text[m.end():].strip():
+        return text, None
+    return text[m.end():], f"read {text[:m.end()].strip()!r} as speech reported: the words after it are the complaint"

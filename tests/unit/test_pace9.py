@@ -278,6 +278,64 @@ def test_left_as_what_remains_is_no_side(matcher, demo, line, expected):
     acts(_one(matcher, line, demo), expected)
 
 
+# --- speech reported from someone else -----------------------------------------------------------
+# "the pharmacist says it moves too quickly overall" asked: "pharmacist" was read as the pill organiser
+
+
+PHARMACY = (("pill organiser", (0.4, 0.05, 0.03)), ("pulse oximeter", (0.5, -0.18, 0.05)),
+            ("rapid test kit", (0.58, 0.22, 0.02)))
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("the pharmacist thinks it's a bit rapid", ["speed_decrease"]),
+    ("my colleague reckons it goes too fast", ["speed_decrease"]),
+    ("the nurse says it's far too slow", ["speed_increase"]),
+])
+def test_reported_speech_reads_as_its_content(matcher, line, expected):
+    from tests.conftest import line_scene
+
+    acts(_one(matcher, line, line_scene(PHARMACY)), expected)
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("the carer said it comes too close to the bowl", ["obj_distance_increase:bowl"]),
+    ("my colleague thinks it's a bit too quick near the cup", ["obj_speed_decrease:cup"]),
+    ("the chef reckons it's far too slow", ["speed_increase"]),
+])
+def test_reported_speech_in_the_demo_scene(matcher, demo, line, expected):
+    acts(_one(matcher, line, demo), expected)
+
+
+def test_reported_praise_moves_nothing(matcher, demo):
+    moves_nothing(_one(matcher, "the nurse says it's fine", demo))
+
+
+# --- a simile of timidity after a verb of slowness is its manner, no distance ----------------------
+# "it creeps past the cup like it's scared of it, speed up there" also moved CLOSER to the cup
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("it tiptoes around the bowl like it's nervous, go faster there", ["obj_speed_increase:bowl"]),
+    ("it inches past the bowl like it's afraid of it", ["obj_speed_increase:bowl"]),
+    # no verb of slowness: the fear is of coming near, a distance
+    ("it swerves round the cup like it's scared of it", ["obj_distance_decrease:cup"]),
+])
+def test_a_timid_simile(matcher, demo, line, expected):
+    acts(_one(matcher, line, demo), expected)
+
+
+# --- "easy" at a place is a manner ---------------------------------------------------------------
+# "faster overall, but easy near the bowl" asked: "easy near the bowl" named an object and no way
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("faster in general, but easy past the jug", ["speed_increase", "obj_speed_decrease:water jug"]),
+    ("nice and easy near the apple", ["obj_speed_decrease:apple"]),
+])
+def test_easy_at_a_place(matcher, demo, line, expected):
+    acts(_one(matcher, line, demo), expected)
+
+
 def test_a_story_of_waiting_things_is_no_pause(matcher, demo):
     acts(_one(matcher, "it's crawling and there are 300 parcels waiting", demo), ["speed_increase"])
 
