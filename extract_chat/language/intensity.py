@@ -680,19 +680,32 @@ _STEP_NOUNS = (r"notch(?:es)?|steps?|clicks?|ticks?|bits?|increments?|units?|lev
                # words of a chat or of a way that end in s: "forward 5 pls", "up 5 towards the cup"
                r"pls|plz|please|thanks|thx|tks|cheers|yes|is|as|us|its|was|has|his|this|does|thus|plus|less|unless|"
                r"across|towards|upwards|downwards|sideways|backwards|forwards|afterwards|always|perhaps|besides|"
-               r"whereas|yours|ours|theirs|hers|els|ish|cms|mms|ins|metres|meters|inches|feet|yards?|miles?|kms?")
+               r"whereas|yours|ours|theirs|hers|els|ish|cms|mms|ins|metres|meters|inches|feet|yards?|miles?|kms?|"
+               # a length by a nickname or a size ("down 2 mils", "3 thous", "two paces"): an amount it asks about
+               r"mils?|thous?|microns?|klicks?|paces|strides|spans|handspans|hairs|whiskers|smidges|smidgens|"
+               r"pips|pts|degs|revs|rpms?|percents|pcts?|mms?|cms?|ccs?|fingerwidths|widths|sizes|shades|bars|ticks")
+_COUNTED = (rf"(?:{_NUMERAL})\s+(?:(?:more|extra|other|odd|whole|big|small|new|different|separate|full|hungry|"
+            rf"grumpy|angry|waiting)\s+)?(?!(?:{_UNIT}|{'|'.join(_PARTS)}|{_STEP_NOUNS})\b)"
+            r"(?:[a-z]{2,}s|people|men|women|children|staff|folk)\b")
 _COUNT_RE = re.compile(
-    rf"(?<![\w.])(?:{_NUMERAL})\s+(?:(?:more|extra|other|odd|whole|big|small|new|different|separate|full|hungry|"
-    rf"grumpy|angry|waiting)\s+)?(?!(?:{_UNIT}|{'|'.join(_PARTS)}|{_STEP_NOUNS})\b)"
-    r"(?:[a-z]{2,}s|people|men|women|children|staff|folk)\b", re.IGNORECASE)
-"""pace9: a count of things ("i have 200 orders to pick", "it's had ten espressos", "3 more batches today",
-"12 patients waiting"): how many things there are in the speaker's story, never how far or how fast, so
-no amount. A count of steps or units ("two notches", "3 times", "5 seconds") is none of these and is read
-as before."""
+    r"(?<![\w.])(?:(?:have|has|had|'ve|'d|got|gotten|there\s+(?:are|is|were|'re|'s)|drank|drunk|downed|necked|with|"
+    r"pick|picking|load|loading|pack|packing|do|doing|make|making|serve|serving|feed|feeding|see|seeing|process|"
+    r"processing|run|running|sort|sorting|ship|finish|get\s+through)\s+(?:(?:another|only|about|around|over|nearly|"
+    rf"almost|like|at\s+least|a\s+good)\s+)?{_COUNTED}|"
+    rf"(?<![\w.]){_COUNTED}(?=\s+(?:to\s+[a-z]+|left|waiting|today|tonight|before|still|queued|queuing|stacked|"
+    r"piling|in\s+the\s+queue|on\s+the\s+(?:list|board|way)|due)\b))", re.IGNORECASE)
+"""pace9: a count of things in the speaker's story ("i have 200 orders to pick", "it's had ten espressos", "3 more
+batches today", "12 patients waiting"): how many things there are, never how far or how fast, so no amount. Only
+after a verb of having or doing or before a word of a to-do list ("to pick", "left", "waiting"): a bare "down 2
+mils" is a length said by a nickname, and asks. A count of steps or units ("two notches", "3 times") is none."""
 _EVENT_TIME_RE = re.compile(
     rf"(?<=[a-z])\s+in\s+(?:{_NUMERAL})(?=\s*(?:[,;.!?]|$|\s+(?:and|so|but|or|mins?|minutes?|hours?|hrs?)\b))|"
     rf"\b(?:at|by|before|until|till|for|after)\s+(?:{_NUMERAL})\s*(?:o'?clock|am|pm|a\.m\.|p\.m\.)|"
-    r"\b\d{1,2}:\d{2}\s*(?:am|pm)?", re.IGNORECASE)
+    r"\b\d{1,2}:\d{2}\s*(?:am|pm)?|"
+    rf"\b(?:train|bus|flight|plane|ferry|meeting|appointment|class|lecture|lesson|demo|shift|call|interview|match|game|"
+    rf"dinner|lunch|date|delivery|pickup|pick-up|inspection|visit|tour|show|service|round|handover)\s+"
+    rf"(?:(?:is|leaves|goes|starts|begins|ends|finishes|arrives|due|booked|coming|'s)\s+)*(?:at|in|by|for)\s+(?:{_NUMERAL})\b",
+    re.IGNORECASE)
 """pace9: when something else happens ("i have a demo in ten", "my bus is in 15", "lunch at 12 o'clock"):
 a time in the speaker's story, no amount ("in ten" with no unit at a clause end is ten minutes away)."""
 
@@ -700,6 +713,14 @@ a time in the speaker's story, no amount ("in ten" with no unit at a clause end 
 _CARDINAL_CUE = re.compile(r"one|two|thr|four|five|six|seven|eight|nine|ten|eleven|twel|twen|thirt|fort|fift|hundred",
                            re.IGNORECASE)
 """Letters one of which a number in words holds: the cheap test before the story patterns."""
+
+
+def story_spans(low: str) -> list[tuple[int, int]]:
+    """Where a count of things or an event's time stands in `low` (`_COUNT_RE`, `_EVENT_TIME_RE`): for the scope
+    check, a word inside one names no unsupported thing ("i've got 80 samples to run" asks for no resampling)."""
+    if not (any(c.isdigit() for c in low) or _CARDINAL_CUE.search(low)):
+        return []
+    return [m.span() for m in (*_COUNT_RE.finditer(low), *_EVENT_TIME_RE.finditer(low))]
 
 
 @lru_cache(maxsize=4096)
@@ -714,9 +735,8 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
     taken = [False] * len(text)
     for span in speed_idiom_spans(text.lower()):
         _take(taken, span)  # "I've aged ten years waiting", "she's 94": words of a speed story, no amount
-    if any(c.isdigit() for c in text) or _CARDINAL_CUE.search(text):
-        for m in (*_COUNT_RE.finditer(text), *_EVENT_TIME_RE.finditer(text)):
-            _take(taken, m.span())  # a count of things or a time in a story, no amount (`_COUNT_RE`)
+    for span in story_spans(text):
+        _take(taken, span)  # a count of things or a time in a story, no amount (`_COUNT_RE`)
     found: list[Quantity] = []
 
     def add(q: Quantity) -> None:

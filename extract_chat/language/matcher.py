@@ -87,6 +87,7 @@ from extract_chat.language.intensity import (
     reword_carried_units,
     reword_clearance,
     reword_same_amount,
+    story_spans,
     strip_modifiers,
 )
 from extract_chat.language.jargon import read_jargon
@@ -106,6 +107,7 @@ from extract_chat.language.polarity import (
     _ALARM,
     _CAUTION,
     _GERUND_DESCRIPTION,
+    _MOCKED_FEAT,
     _NO_NEED,
     _PRAISE,
     BITE,
@@ -2151,8 +2153,10 @@ def _praise_only(text: str, names: Sequence[str]) -> bool:
     low = " ".join(text.lower().replace("\u2019", "'").split())
     opener = re.match(r"^(?:oh\s+)?\w+\s*[,!.]", low) if is_sarcastic(text) else None
     rest = low[opener.end():] if opener else low
-    if _asks_for_change(text, names, False) or danger_marker(low):
-        return False  # "..., what could go wrong": the danger before the marker is the complaint
+    if _asks_for_change(text, names, False) or danger_marker(low) or _MOCKED_FEAT.search(low):
+        # "..., what could go wrong": the danger before the marker is the complaint; "impressive how it somehow
+        # manages to be this slow": a failing praised as a feat (pace9)
+        return False
     if _ACCLAIM.search(rest):
         return True
     return opener is not None and not _FRAME.search(rest)
@@ -2473,7 +2477,7 @@ def _outside_speed_idioms(found: list, absent: list[str], searched: str) -> tupl
     (`speed_talk`): "I've aged a year waiting" asks for no wait, "ease off the throttle" names no
     throttle, "never mind the careful stuff" no careful stuff."""
     low = " ".join(searched.lower().replace("\u2019", "'").split())
-    spans = speed_idiom_spans(low)
+    spans = speed_idiom_spans(low) + story_spans(low)  # pace9: "80 samples to run" is a count, no resampling
     if not spans:
         return found, absent
     inside = lambda at: any(a <= at < b for a, b in spans)  # noqa: E731

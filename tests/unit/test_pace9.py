@@ -43,6 +43,9 @@ def _one(matcher, line, scene):
     ("hurry up, my bus is in 15", ["speed_increase"]),
     ("faster please, i've got 12 patients to see", ["speed_increase"]),
     ("hurry, i've got 6 more boxes to pack", ["speed_increase"]),
+    ("it's dawdling, i've a train at 5", ["speed_increase"]),  # an event's time
+    ("ugh it's so slow and i've got 80 samples to run", ["speed_increase"]),  # a count, no resampling
+    ("come on, quicker, the guests arrive in 20", ["speed_increase"]),
 ])
 def test_a_count_or_a_time_in_a_story_is_no_amount(matcher, demo, line, expected):
     acts(_one(matcher, line, demo), expected)
@@ -59,7 +62,8 @@ def test_a_count_or_a_time_in_a_story_is_no_amount(matcher, demo, line, expected
     ("3 times faster", 1),
     ("slower by 20 percent", 1),
     ("lower 2 inches", 1),
-    ("up 3 cm, 2 guys are watching", 1),
+    ("up 3 cm, i've got 2 guys watching", 1),
+    ("down 2 mils", 1),  # a length by a nickname: asked about, never dropped
 ])
 def test_what_counts_as_an_amount(line, count):
     assert parse_modifiers(line).count == count
@@ -107,6 +111,7 @@ def test_what_is_no_stretch(line):
     "wow, so impressive how slow it manages to be",
     "incredible how it somehow manages to move this slowly",
     "amazing how it can be so slow and technically still count as moving",
+    "wow, impressive how it somehow manages to be this slow",  # was taken for praise only
 ])
 def test_a_liked_failing_said_as_a_feat_is_a_complaint(matcher, demo, line):
     acts(_one(matcher, line, demo), ["speed_increase"])
