@@ -689,8 +689,8 @@ _COUNTED = (rf"(?:{_NUMERAL})\s+(?:(?:more|extra|other|odd|whole|big|small|new|d
             r"(?:[a-z]{2,}s|people|men|women|children|staff|folk)\b")
 _COUNT_RE = re.compile(
     r"(?<![\w.])(?:(?:have|has|had|'ve|'d|got|gotten|there\s+(?:are|is|were|'re|'s)|drank|drunk|downed|necked|with|"
-    r"pick|picking|load|loading|pack|packing|do|doing|make|making|serve|serving|feed|feeding|see|seeing|process|"
-    r"processing|run|running|sort|sorting|ship|finish|get\s+through)\s+(?:(?:another|only|about|around|over|nearly|"
+    r"pick|picking|load|loading|pack|packing|serve|serving|feed|feeding|see|seeing|process|"
+    r"processing|sort|sorting|ship|finish|get\s+through)\s+(?:(?:another|only|about|around|over|nearly|"
     rf"almost|like|at\s+least|a\s+good)\s+)?{_COUNTED}|"
     rf"(?<![\w.]){_COUNTED}(?=\s+(?:to\s+[a-z]+|left|waiting|today|tonight|before|still|queued|queuing|stacked|"
     r"piling|in\s+the\s+queue|on\s+the\s+(?:list|board|way)|due)\b))", re.IGNORECASE)
@@ -715,12 +715,18 @@ _CARDINAL_CUE = re.compile(r"one|two|thr|four|five|six|seven|eight|nine|ten|elev
 """Letters one of which a number in words holds: the cheap test before the story patterns."""
 
 
-def story_spans(low: str) -> list[tuple[int, int]]:
-    """Where a count of things or an event's time stands in `low` (`_COUNT_RE`, `_EVENT_TIME_RE`): for the scope
-    check, a word inside one names no unsupported thing ("i've got 80 samples to run" asks for no resampling)."""
+_HAD = re.compile(r"(?:have|has|had|'ve|'d|got|gotten|there\s+(?:are|is|were|'re|'s)|drank|drunk|downed|necked|with)\s",
+                  re.IGNORECASE)
+
+
+def story_spans(low: str, had_only: bool = False) -> list[tuple[int, int]]:
+    """Where a count of things or an event's time stands in `low` (`_COUNT_RE`, `_EVENT_TIME_RE`). `had_only`: for
+    the scope check, only counts of what someone has ("i've got 80 samples to run" asks for no resampling, while
+    "do 5 circles round the jug" is a shape asked for and stays refused) and event times."""
     if not (any(c.isdigit() for c in low) or _CARDINAL_CUE.search(low)):
         return []
-    return [m.span() for m in (*_COUNT_RE.finditer(low), *_EVENT_TIME_RE.finditer(low))]
+    counts = [m for m in _COUNT_RE.finditer(low) if not had_only or _HAD.match(m.group(0))]
+    return [m.span() for m in (*counts, *_EVENT_TIME_RE.finditer(low))]
 
 
 @lru_cache(maxsize=4096)

@@ -2477,7 +2477,7 @@ def _outside_speed_idioms(found: list, absent: list[str], searched: str) -> tupl
     (`speed_talk`): "I've aged a year waiting" asks for no wait, "ease off the throttle" names no
     throttle, "never mind the careful stuff" no careful stuff."""
     low = " ".join(searched.lower().replace("\u2019", "'").split())
-    spans = speed_idiom_spans(low) + story_spans(low)  # pace9: "80 samples to run" is a count, no resampling
+    spans = speed_idiom_spans(low) + story_spans(low, had_only=True)  # pace9: "80 samples to run" is a count, no resampling
     if not spans:
         return found, absent
     inside = lambda at: any(a <= at < b for a, b in spans)  # noqa: E731
@@ -2525,7 +2525,7 @@ _SPEED_JUDGEMENT = re.compile(
     r"^(?:(?:it'?s|its|it\s+is|it\s+was|is|was|that'?s|this\s+is|(?:the\s+)?(?:whole\s+)?(?:[a-z]+\s+){1,2}?(?:is|was|feels|seems|looks)|"
     r"(?:[a-z]+\s+)?finds\s+it|it\s+(?:feels|seems|looks)|(?:it'?s\s+)?(?:more\s+)?like|downright|so|to|too|way\s+too|far\s+too|"
     r"really|very|bit|a\s+bit|a\s+little|a\s+tad|kinda|kind\s+of|sort\s+of|rather|quite|pretty|honestly|just|still|"
-    r"overall|such|a|ugh|man|god|jeez|wow)\s+)*"
+    r"overall|such|a|ugh|man|god|jeez|wow|dead|[a-z]+ly)\s+)*"
     r"(?:(?P<slow>slow|sluggish|glacial|crawl|crawling|sleepy|leisurely|snail'?s\s+pace|trickle|plod|dawdle|shuffle|"
     r"amble|stroll|funeral\s+procession)|"
     r"(?P<fast>fast|quick|rushed|hurried|hasty|speedy|rapid|brisk|frantic|zippy|zoomy|sprint|race|dash|blur|gallop|"

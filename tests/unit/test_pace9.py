@@ -142,6 +142,11 @@ def test_liking_the_speed_without_a_marker_still_asks(matcher, demo, line):
     ("the robot careers past the apple", ["obj_speed_decrease:apple"]),
     ("it scurries about, makes me nervous", ["speed_decrease"]),
     ("it really does crawl", ["speed_increase"]),
+    # a second fresh list (run once before these were fixed): a verb and a sedation not in the classes yet, a
+    # simile claimed after its verb, an emphatic "does" before a plain verb
+    ("it bumbles about like it's had a sleeping pill", ["speed_increase"]),
+    ("it's barrelling about like it's in a race", ["speed_decrease"]),
+    ("it truly does plod", ["speed_increase"]),
 ])
 def test_a_manner_verb_of_the_arm_says_the_speed(matcher, demo, line, expected):
     acts(_one(matcher, line, demo), expected)
@@ -262,6 +267,7 @@ def test_a_manner_verb_and_a_distance_complaint(matcher, demo, line, expected):
     ("honestly glacial, faster", ["speed_increase"]),
     ("fast walk? more like a sprint, slower please", ["speed_decrease"]),
     ("so slow, speed up please", ["speed_increase"]),
+    ("horribly slow, get a move on", ["speed_increase"]),  # any -ly degree word
 ])
 def test_a_judgement_is_the_problem_the_request_answers(matcher, demo, line, expected):
     acts(_one(matcher, line, demo), expected)
@@ -339,6 +345,35 @@ def test_a_timid_simile(matcher, demo, line, expected):
 ])
 def test_easy_at_a_place(matcher, demo, line, expected):
     acts(_one(matcher, line, demo), expected)
+
+
+# --- the speaker's own time and the speaker's own speed -------------------------------------------
+# "no need to rush it, we've got all afternoon" asked (read as the arm taking all afternoon: faster); "as a
+# slowpoke myself I get it, but go faster" and "I'm on a fast, so no snacks; make it run slower" asked "opposites"
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("there's no hurry, i've got all morning", ["speed_decrease"]),
+    ("take it slow, we have all the time in the world", ["speed_decrease"]),
+    ("relax, there's plenty of time", ["speed_decrease"]),
+    ("it's like it has all day", ["speed_increase"]),  # the arm's time: too slow
+    ("i'm a slow eater, so slower please", ["speed_decrease"]),
+    ("being a bit of a slowcoach myself i sympathise, but speed up", ["speed_increase"]),
+    ("i'm quick at this, so faster is fine", ["speed_increase"]),
+])
+def test_the_speakers_own_time_and_speed(matcher, demo, line, expected):
+    acts(_one(matcher, line, demo), expected)
+
+
+@pytest.mark.parametrize("line", ["im so slow today lol", "being slow near the cup is good"])
+def test_the_speakers_own_slowness_moves_nothing(matcher, demo, line):
+    moves_nothing(_one(matcher, line, demo))
+
+
+def test_a_count_asked_for_is_no_story(matcher, demo):
+    """A count after an order ("do 3 circles") is what is asked for: the shape stays refused."""
+    result = _one(matcher, "do 3 circles around the bowl", demo)
+    assert result.reason == "unsupported" and not result.features, result.explain()
 
 
 def test_a_story_of_waiting_things_is_no_pause(matcher, demo):
