@@ -1571,6 +1571,9 @@ _LIKED_HOW = re.compile(
     r"brilliant|wonderful|lovely|fantastic|awesome|perfect|neat|beautiful|glad|happy|pleased|nice|incredible)\s+"
     r"(?:\w+\s+){0,2}?(?:how|that|the\s+way)\s+$"
 )
+_USED_TO = re.compile(r"\bused\s+to\s+(?:\w+\s+){0,2}$")
+"""pace9: a habit of the past just before an everyday speed idiom ("it used to zoom about but it's fine now" went
+slower): the past may be the problem or the wish, the words cannot tell, so it asks (as `_BEFORE` does)."""
 """pace9: liking said just before an everyday speed idiom ("i love how it zooms", "i like that it crawls near the
 baby"): what is liked is how it goes, no way to go, so the idiom is unsure and the matcher asks (it went slower)."""
 """pace9: a feat made of a failing, the mark of sarcasm in a liked exclamative ("amazing how it can be this slow and
@@ -2149,6 +2152,11 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             # an everyday speed idiom said negated or of the past ("it never takes forever", "i'm not bored
             # waiting", "the run took a week last time, now it's fine"): a remark, or a wish, the words cannot
             # tell which way (they went faster)
+            hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+            hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+            continue
+        if fixed and axis == SPEED and _USED_TO.search(text, max(0, start - 40), start):
+            # pace9: "it used to zoom about but it's fine now" (went slower): a past habit, the problem or the wish
             hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
             hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
             continue

@@ -166,6 +166,7 @@ def test_a_manner_verb_before_a_way_is_how_it_goes_over(matcher, demo, line, exp
     "it drags the cup along",  # a thing it acts on
     "it zips up nicely",
     "it used to crawl but now it's fine",
+    "it used to zoom about but it's fine now",  # a habit of the past before an idiom (went slower on 62ca100)
 ])
 def test_a_manner_verb_that_says_no_speed_change_moves_nothing(matcher, demo, line):
     result = _one(matcher, line, demo)
