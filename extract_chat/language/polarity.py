@@ -1571,6 +1571,10 @@ _LIKED_HOW = re.compile(
     r"brilliant|wonderful|lovely|fantastic|awesome|perfect|neat|beautiful|glad|happy|pleased|nice|incredible)\s+"
     r"(?:\w+\s+){0,2}?(?:how|that|the\s+way)\s+$"
 )
+_TIME_TAKEN = re.compile(r"\b(?:another|takes?|took|taking|waiting|wait|aged|forever|ages|hours?|minutes?|years?)\b")
+"""pace9: a speed idiom of time taken or waited ("it takes forever, great", "another hour of this, great") is never a
+state one could like, so praise closing it is sarcasm; a picture of how it goes ("it zooms about, lovely", "slow as a
+snail, perfect") may be liked, so praise closing it asks."""
 _USED_TO = re.compile(r"\bused\s+to\s+(?:\w+\s+){0,2}$")
 """pace9: a habit of the past just before an everyday speed idiom ("it used to zoom about but it's fine now" went
 slower): the past may be the problem or the wish, the words cannot tell, so it asks (as `_BEFORE` does)."""
@@ -2146,7 +2150,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
             continue
         if start in talk and (_LIKED_HOW.search(text, max(0, start - 60), start) and not _MOCKED_FEAT.search(text)
-                              or unsure_closer is not None and start < unsure_closer or any(
+                              or unsure_closer is not None and start < unsure_closer
+                              and not _TIME_TAKEN.search(text, start, end) or any(
                 n_end <= start and clause[n_start] == c and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS
                 for n_start, n_end in negations) or (_BEFORE.search(text) and not _REDO.search(text))):
             # an everyday speed idiom said negated or of the past ("it never takes forever", "i'm not bored

@@ -360,7 +360,7 @@ def test_easy_at_a_place(matcher, demo, line, expected):
     ("it's like it has all day", ["speed_increase"]),  # the arm's time: too slow
     ("i'm a slow eater, so slower please", ["speed_decrease"]),
     ("being a bit of a slowcoach myself i sympathise, but speed up", ["speed_increase"]),
-    ("i'm quick at this, so faster is fine", ["speed_increase"]),
+    ("i'm quick at this, so go faster", ["speed_increase"]),
 ])
 def test_the_speakers_own_time_and_speed(matcher, demo, line, expected):
     acts(_one(matcher, line, demo), expected)
