@@ -87,6 +87,7 @@ from extract_chat.language.intensity import (
     reword_carried_units,
     reword_clearance,
     reword_same_amount,
+    story_spans,
     strip_modifiers,
 )
 from extract_chat.language.jargon import read_jargon
@@ -95,6 +96,7 @@ from extract_chat.language.local_speed import (
     SUPPORT_WORDS,
     path_parts_at_objects,
     read_approach_place,
+    read_speed_stretch,
     speed_place,
 )
 from extract_chat.language.manner import drop_urgency
@@ -106,6 +108,7 @@ from extract_chat.language.polarity import (
     _ALARM,
     _CAUTION,
     _GERUND_DESCRIPTION,
+    _MOCKED_FEAT,
     _NO_NEED,
     _PRAISE,
     BITE,
@@ -157,7 +160,13 @@ from extract_chat.language.scope import (
     is_out_of_scope,
     looks_like_chitchat,
 )
-from extract_chat.language.speech_acts import is_description, is_question, strip_opener, strip_tag
+from extract_chat.language.speech_acts import (
+    is_description,
+    is_question,
+    strip_opener,
+    strip_reported,
+    strip_tag,
+)
 from extract_chat.language.speed_talk import speed_aside, speed_idiom_side, speed_idiom_spans
 from extract_chat.language.texting import read_texting
 from extract_chat.language.typos import correct_typos
@@ -531,6 +540,7 @@ class Matcher:
                 fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
                 fixed, near = read_near_talk(fixed, [o.name for o in scene.objects])
                 fixed, pictured = read_height_talk(fixed)
+                fixed, stretch = read_speed_stretch(fixed, [o.name for o in scene.objects])
                 fixed, by_robot = read_robot_frame(fixed, [o.name for o in scene.objects])
                 fixed, approach = read_approach_place(fixed, [o.name for o in scene.objects])
                 fixed, wrapped = strip_discourse(fixed)
@@ -538,13 +548,15 @@ class Matcher:
                 fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
                 fixed, labelled = read_axis_label(fixed)
                 fixed, opener, _ = strip_opener(fixed)
+                fixed, reported = strip_reported(fixed)
                 fixed, tag = strip_tag(fixed)
                 fixed, urgent = drop_urgency(fixed, [o.name for o in scene.objects])
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, part_of, axes, trade, room, near, pictured, by_robot, approach, wrapped, subject,
-                                         compounds, labelled, opener, tag, urgent, run_on, asked, prefaced) if n)
+                said = tuple(n for n in (shouted, part_of, axes, trade, room, stretch, near, pictured, by_robot, approach,
+                                         wrapped, subject, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
+                                         prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:
                 read.append((text, ()))
@@ -1170,6 +1182,12 @@ class Matcher:
             said = tuple(f"{p!r} rules a change out: nothing done on it" for p in ruled_out)
             return replace(one, utterance=text, notes=(*one.notes, *said))
         remarks = [p for p in described if p not in directed]  # where a thing is, the speaker's body
+        judged = _speed_judgements(directed, names)
+        if judged:
+            # pace9: "to slow, hurry up", "the feeding is rushed overall, she can't keep up": the judgement is the
+            # problem the request answers, not a change of its own (read as an order it asked "opposites")
+            directed = [p for p in directed if p not in judged]
+            remarks.extend(judged)
         sarcastic = is_sarcastic(text)  # "oh great, even slower": the praise is the complaint
         wheres = _places_by_deixis(parts, directed, names)
         if directed and wheres and len(_said_changes(directed, names)) == 1:
@@ -2138,8 +2156,10 @@ def _praise_only(text: str, names: Sequence[str]) -> bool:
     low = " ".join(text.lower().replace("\u2019", "'").split())
     opener = re.match(r"^(?:oh\s+)?\w+\s*[,!.]", low) if is_sarcastic(text) else None
     rest = low[opener.end():] if opener else low
-    if _asks_for_change(text, names, False) or danger_marker(low):
-        return False  # "..., what could go wrong": the danger before the marker is the complaint
+    if _asks_for_change(text, names, False) or danger_marker(low) or _MOCKED_FEAT.search(low):
+        # "..., what could go wrong": the danger before the marker is the complaint; "impressive how it somehow
+        # manages to be this slow": a failing praised as a feat (pace9)
+        return False
     if _ACCLAIM.search(rest):
         return True
     return opener is not None and not _FRAME.search(rest)
@@ -2460,7 +2480,7 @@ def _outside_speed_idioms(found: list, absent: list[str], searched: str) -> tupl
     (`speed_talk`): "I've aged a year waiting" asks for no wait, "ease off the throttle" names no
     throttle, "never mind the careful stuff" no careful stuff."""
     low = " ".join(searched.lower().replace("\u2019", "'").split())
-    spans = speed_idiom_spans(low)
+    spans = speed_idiom_spans(low) + story_spans(low, had_only=True)  # pace9: "80 samples to run" is a count, no resampling
     if not spans:
         return found, absent
     inside = lambda at: any(a <= at < b for a, b in spans)  # noqa: E731
@@ -2504,12 +2524,57 @@ def _only_choice(candidates: Sequence[Candidate], clear: dict[str, Evidence], na
     return fits[0] if len(fits) == 1 else None
 
 
+_SPEED_JUDGEMENT = re.compile(
+    r"^(?:(?:it'?s|its|it\s+is|it\s+was|is|was|that'?s|this\s+is|(?:the\s+)?(?:whole\s+)?(?:[a-z]+\s+){1,2}?(?:is|was|feels|seems|looks)|"
+    r"(?:[a-z]+\s+)?finds\s+it|it\s+(?:feels|seems|looks)|(?:it'?s\s+)?(?:more\s+)?like|downright|so|to|too|way\s+too|far\s+too|"
+    r"really|very|bit|a\s+bit|a\s+little|a\s+tad|kinda|kind\s+of|sort\s+of|rather|quite|pretty|honestly|just|still|"
+    r"overall|such|a|ugh|man|god|jeez|wow|dead|[a-z]+ly)\s+)*"
+    r"(?:(?P<slow>slow|sluggish|glacial|crawl|crawling|sleepy|leisurely|snail'?s\s+pace|trickle|plod|dawdle|shuffle|"
+    r"amble|stroll|funeral\s+procession)|"
+    r"(?P<fast>fast|quick|rushed|hurried|hasty|speedy|rapid|brisk|frantic|zippy|zoomy|sprint|race|dash|blur|gallop|"
+    r"stampede|frenzy|drag\s+race|grand\s+prix))"
+    r"(?:\s+(?!(?:down|up|it|things|off|near|nearer|by|past|around|round|at|to|when|while|please|pls|and|but)\b)[a-z]+)?"
+    r"(?:\s+(?:overall|today|again|now|tbh|honestly|as\s+(?:anything|hell)))?\s*[?!.]*$"
+)
+"""A part that only judges the speed as it is, with no order ("to slow", "downright slow", "the feeding is rushed
+overall", "mum finds it a bit brisk", "slow jog? more like a crawl"): the problem a request beside it answers."""
+
+
+def _speed_judgements(directed: Sequence[str], names: Sequence[str]) -> list[str]:
+    """The parts of `directed` that only judge the speed (`_SPEED_JUDGEMENT`) when exactly one other part asks for a
+    speed change, the way that undoes every judgement ("too slow": faster); else none. A request the other way
+    ("it's slow, slower still") keeps the line as it was read (it asks)."""
+    judged = [p for p in directed if all(_SPEED_JUDGEMENT.match(j) for j in _judgement_pieces(p))]
+    requests = [p for p in directed if p not in judged]
+    if not judged or len(requests) != 1 or _strong_axes(requests[0], names) != {SPEED}:
+        return []
+    speed = _evidence(requests[0], names).get(SPEED)
+    if speed is None or not speed.sign:
+        return []
+    for p in judged:
+        own = _evidence(p, names).get(SPEED)
+        if own is not None and own.sign == speed.sign:
+            return []  # "too slow, quicker": read as it is, the two agree already (one change said twice)
+        if _strong_axes(p, names) - {SPEED} or any(
+                (+1 if _SPEED_JUDGEMENT.match(j).group("slow") else -1) != speed.sign for j in _judgement_pieces(p)):
+            return []
+    return judged
+
+
+def _judgement_pieces(part: str) -> list[str]:
+    """The sentences of a part ("slow jog? more like a crawl": two judgements of one way)."""
+    low = " ".join(part.lower().replace("\u2019", "'").split())
+    return [j.strip() for j in re.split(r"(?<=[?!.])\s+", low) if j.strip()] or [low]
+
+
 def _strong_axes(text: str, names: Sequence[str]) -> set[str]:
     """Axes the words point along with at least one strong (not "to"/"at") word."""
     return {a for a, e in _evidence(text, names).items() if e.sign and any(not h.weak for h in e.hits)}
 
 
-_PLACE = re.compile(r"\b(?:past|by|near|nearer|around|beside|next\s+to|close\s+to|from|at|towards?|of|passing|round)\b",
+_PLACE = re.compile(r"\b(?:past|by|near|nearer|beside|next\s+to|close\s+to|from|at|towards?|of|passing|"
+                    # pace9: "around" only before a thing: "it races around like it's late" goes about, nowhere
+                    r"a?round(?=\s+(?:the|a|an|that|this|these|those|my|your|his|her|their|its|it|them|there|here)\b))\b",
                     re.IGNORECASE)
 
 

@@ -1202,6 +1202,11 @@ _COMPLAINT = re.compile(
     # a complaint asked as a question: "why is it going left?", "how come it's so far right"
     r"|\b(?:why|how\s+come)(?:'[sd](?=\s))?(?:\s+(?:on\s+earth|in\s+the\s+world|the\s+(?:hell|heck|devil)|ever))?\s+"
     r"(?:is|does|did|was|are|do|has|would|'d)?\s*(?:it|this|that|you|the\s+(?:arm|robot|motion|path))\b"
+    # pace9: an emphatic "does" says what it does ("Dear me, it does go rather quickly", "it really does move
+    # slowly"): a description, like "it goes" ("does" alone was kept out above: "it does what I ask")
+    rf"|\b(?:it|{_MOTION_SUBJECT})\s+(?:really\s+|certainly\s+|sure\s+|just\s+|definitely\s+|rather\s+)?(?:does|did)\s+"
+    r"(?=(?:really\s+|seem\s+to\s+)?(?:go|move|run|travel|come|swing|get|rush|race|crawl|creep|dawdle|zoom|fly|drag|hurry|"
+    r"seem|feel|look|take)\b)"
     # a rhetorical question about what it does: "does it have to go so close to the jug?"
     r"|^(?:\w+[,\s]+)?(?:does|do|did|must)\s+(?:it|you|the\s+(?:arm|robot))\s+(?:really\s+)?(?:(?:have|need)\s+to\b|(?=\w+\s+(?:so|that|this)\s))"
 )
@@ -1242,7 +1247,14 @@ _HYPOTHETICAL = re.compile(
 """Just before a description frame, a wish ("I wish it moved more to the left", "would be
 great if it went higher", "it was better when it was higher"): the frame says what is
 wanted, so it flips nothing."""
-_BEFORE = re.compile(r"\b(?:in\s+the\s+past|before|earlier|last\s+time|previously|originally|at\s+first|the\s+first\s+time)\b")
+_BEFORE = re.compile(r"\b(?:in\s+the\s+past|before(?!\s+(?:lunch|lunchtime|noon|midday|dinner|tea|teatime|breakfast|supper|"
+                     r"close|closing|bedtime|midnight|tonight|tomorrow|\d|(?:the|my|our|his|her|their)\s+(?:end|deadline|shift|"
+                     r"break|meeting|demo|bus|train|flight|next|lunch|dinner|visit|appointment|guests?|customers?|inspection)|"
+                     r"(?:we|i|they|he|she|you)\s+(?:close|finish|go|leave|have\s+to|need\s+to|get|run)|"
+                     r"(?:one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve)\b))|"
+                     r"earlier|last\s+time|previously|originally|at\s+first|the\s+first\s+time)\b")
+"""The past as a frame ("it was faster before", "last time"); pace9: not a deadline ("200 orders to pick before
+lunch", "before we close": the time the speaker has left, which says nothing of the past)."""
 _NO_MORE = re.compile(r"\b(?:no|not\s+any)\s+(?:more|further|farther)\s+(?:(?:to|towards)\s+the\s+)?$")
 """Just before a side word: "no more to the left" stops a change, it asks for no opposite (a way of
 moving after it is different: "no more crawling" wants faster)."""
@@ -1450,6 +1462,18 @@ _NEGATOR = re.compile(
     r"|(?:^|(?<=[,;:]\s))(?:any|much|even\s+a\s+(?:bit|little|touch|tad))(?=\s+(?:\w+\s+){0,5}?and\s+(?:it|you|we|that|this|"
     r"the\s+\w+)(?:'ll|'d|\s+will|\s+would|\s+might|\s+could|\s+may|\s+hits|\s+is\s+going|'s\s+going))"
 )
+_REMAINING = re.compile(
+    r"\b(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|twenty|thirty|forty|fifty|hundred|"
+    r"a\s+hundred|dozens?|hundreds|loads|lots|tons|heaps|plenty|a\s+few|a\s+couple|several|many)\s+"
+    r"(?:(?:more|other|big|small|of)\s+)?"
+    r"(?!(?:cms|mms|inches|metres|meters|feet|steps|notches|bits|units|clicks|ticks|points|degrees|millimet\w+|"
+    r"centimet\w+|tads|touches|nudges|spaces|places)\b)(?:[a-z]{2,}s|people)\s+left\b"
+    r"(?!\s+(?:of|side|hand|edge|corner|bit|part|a\s+bit|a\s+little|a\s+tad|please|pls|more|slightly|then)\b)|"
+    r"\b(?:nothing|none|not\s+much|not\s+many|very\s+little|no\s+time|hardly\s+any|barely\s+any|(?:the\s+)?time)\s+left\b|"
+    r"\bleft\s+to\s+(?:do|go|pick|pack|make|load|sort|process|finish|get\s+through|cook|serve|feed|clean|ship|check|run)\b"
+)
+"""pace9: "left" as what remains ("i've got 200 picks left", "not much time left", "three trays left to load"): a
+count in the speaker's story, no side ("its slow as anything and i've got 200 picks left" asked about the left)."""
 _SIDE_REFERENCE = re.compile(r"\b(?:the|that|this|those|these)\s+"
                              r"(?!(?:arm|path|trajectory|motion|movement|route|gripper|tool|hand|robot|whole|end|start|line|"
                              r"spoon|speed|pace|height|way|move|run|pass|rest|middle|bit|little|tad)\b)[a-z]+s?\s+"
@@ -1523,7 +1547,10 @@ _EXCLAMATIVE = re.compile(
     r"(?P<word>[a-z]+)\s+(?:[a-z]+\s+){0,4}?(?:it|the\s+(?:arm|robot|motion|movement|path|thing)|things|this|that|everything)"
     r"(?:'s|\s+(?:is|was|gets|got|goes|went|moves|moved|comes|came|passes|passed|seems|looks|feels|runs|ran|swings|"
     r"swung|sits|sat|stays|keeps|kept|flies|flew|crawls|creeps|rushes|races|drops|dips|sags|hangs|travels|heads|"
-    r"brushes|skims|zooms|whizzes|charges|approaches|does|did))\b"
+    r"brushes|skims|zooms|whizzes|charges|approaches|does|did|can|could|manages|managed|keeps|is\s+able))\b|"
+    # pace9: the way word after the subject, as a degree of what it can be or do ("amazing how it can be this
+    # slow", "incredible how it can move this slowly", "i hate how it always goes so fast")
+    r"\bhow\s+(?:it|the\s+(?:arm|robot|motion|movement|thing))\s+(?:[a-z']+\s+){0,4}?(?:this|that|so)\s+(?P<after>[a-z]+)\b"
 )
 """An exclamative ("how fast it goes", "how close it gets to the apple", "how slowly the arm
 moves"): the word after "how" says how the motion IS, so, like a complaint frame, it is
@@ -1535,6 +1562,28 @@ _LIKED = re.compile(
     r"great|cool|brilliant|wonderful|lovely|fantastic|awesome|perfect|neat|beautiful|glad|happy|pleased|nice|incredible|"
     r"wow)\b"
 )
+_MOCKED_FEAT = re.compile(
+    r"\b(?:(?:still\s+)?technically|somehow|manages?\s+to|managed\s+to|managing\s+to|is\s+able\s+to|possible|"
+    r"possibly|humanly|in\s+the\s+world)\b"
+)
+_LIKED_HOW = re.compile(
+    r"\b(?<!not\s)(?<!n't\s)(?:love|loving|like|liking|enjoy|enjoying|adore|admire|impressed|impressive|amazing|great|cool|"
+    r"brilliant|wonderful|lovely|fantastic|awesome|perfect|neat|beautiful|glad|happy|pleased|nice|incredible)\s+"
+    r"(?:\w+\s+){0,2}?(?:how|that|the\s+way)\s+$"
+)
+_TIME_TAKEN = re.compile(r"\b(?:another|takes?|took|taking|waiting|wait|aged|forever|ages|hours?|minutes?|years?)\b")
+"""pace9: a speed idiom of time taken or waited ("it takes forever, great", "another hour of this, great") is never a
+state one could like, so praise closing it is sarcasm; a picture of how it goes ("it zooms about, lovely", "slow as a
+snail, perfect") may be liked, so praise closing it asks."""
+_USED_TO = re.compile(r"\bused\s+to\s+(?:\w+\s+){0,2}$")
+"""pace9: a habit of the past just before an everyday speed idiom ("it used to zoom about but it's fine now" went
+slower): the past may be the problem or the wish, the words cannot tell, so it asks (as `_BEFORE` does)."""
+"""pace9: liking said just before an everyday speed idiom ("i love how it zooms", "i like that it crawls near the
+baby"): what is liked is how it goes, no way to go, so the idiom is unsure and the matcher asks (it went slower)."""
+"""pace9: a feat made of a failing, the mark of sarcasm in a liked exclamative ("amazing how it can be this slow and
+still technically be moving", "impressive how slow it manages to be"): liking the slowness as an achievement is a
+complaint about it, so the way word is flipped as in a plain exclamative. Without the mark, liking stays unsure
+("I love how slowly it moves near the baby" may be sincere) and the matcher asks."""
 """Liking said of an exclamative ("I love how fast it goes", "amazing how close it gets"):
 what it describes is wanted (a negated liking, "I don't like how low it goes", is a complaint)."""
 _CLAUSE_BREAK = re.compile(r"[,;:.!?](?!\d)|\b(?:but|and|then|instead|rather(?=\s+than\b)|(?<=or\s)rather|also|plus)\b")
@@ -1982,6 +2031,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         raw = [r for r in raw if not any(a <= r[0] and r[1] <= b for a, b in singles)]
     raw.sort()
     sides_named = [m.span() for m in _SIDE_REFERENCE.finditer(text)]
+    if "left" in text:
+        sides_named += [m.span() for m in _REMAINING.finditer(text)]  # "200 picks left": what remains, no side
     raw = [r for r in raw if not any(a <= r[0] and r[1] <= b for a, b in sides_named)]  # "the one on the left"
     raw = [r for r in raw if not (r[2] is not None and not r[5] and (_judgement_adjective(text, r[0], r[1], names)
                                                                   or _height_verb_on_a_thing(text, r[0], r[1], names)))]
@@ -1998,8 +2049,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     complaints += sorted(gerunds)
     given_state = list(_GIVEN_STATE.finditer(text))
     given_room = list(_GIVEN_ROOM.finditer(text))
-    exclaimed = [m.span("word") for m in _EXCLAMATIVE.finditer(text)]
-    liked = bool(exclaimed) and _LIKED.search(text) is not None
+    exclaimed = [m.span("word" if m.group("word") else "after") for m in _EXCLAMATIVE.finditer(text)]
+    liked = bool(exclaimed) and _LIKED.search(text) is not None and not _MOCKED_FEAT.search(text)
     sarcastic = _SARCASM.search(text)
     if sarcastic is None and (tag := _SARCASTIC_TAG.search(text)) is not None and _LETS_JUST.search(text, 0, tag.start()):
         sarcastic = _EMPTY.match(text)  # "let's just skim the table, shall we": the tag is the sarcasm
@@ -2098,12 +2149,19 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
             hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
             continue
-        if start in talk and (any(
+        if start in talk and (_LIKED_HOW.search(text, max(0, start - 60), start) and not _MOCKED_FEAT.search(text)
+                              or unsure_closer is not None and start < unsure_closer
+                              and not _TIME_TAKEN.search(text, start, end) or any(
                 n_end <= start and clause[n_start] == c and len(text[n_end:start].split()) <= NEGATION_WINDOW_WORDS
                 for n_start, n_end in negations) or (_BEFORE.search(text) and not _REDO.search(text))):
             # an everyday speed idiom said negated or of the past ("it never takes forever", "i'm not bored
             # waiting", "the run took a week last time, now it's fine"): a remark, or a wish, the words cannot
             # tell which way (they went faster)
+            hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
+            hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
+            continue
+        if fixed and axis == SPEED and _USED_TO.search(text, max(0, start - 40), start):
+            # pace9: "it used to zoom about but it's fine now" (went slower): a past habit, the problem or the wish
             hits.append(Hit(axis, side, text[start:end], False, weak, c, start))
             hits.append(Hit(axis, -side, text[start:end], True, weak, c, start))
             continue
