@@ -1570,6 +1570,7 @@ _DISMISSED = re.compile(
     r"|\bi\s+(?:don'?t|do\s+not)\s+(?:really\s+)?(?:care|mind)\s+(?:about|how|which|whether|if)\b[^,;:.!?]{0,40}?"
     r"|\bno\s+matter\s+(?:how|which|what)\b[^,;:.!?]{0,40}?"
     r"|\b(?:is|are)\s+(?:irrelevant|neither\s+here\s+nor\s+there|whatever|up\s+to\s+you)"
+    r"|\b(?:whatever|either\s+way|who\s+cares|no\s+matter)"
     r")(?=\s*(?:[,;:.!?]|$|(?:but|just|only|it|its|it's|the)\b))"
 )
 """safety9: a dimension dismissed in a clause of its own ("slow and steady is fine, it's just too high", "left or

@@ -324,6 +324,56 @@ def test_smaller_classes_of_wrong_acts(matcher, demo, line, expected):
         judged(result, expected)
 
 
+# --- a second fresh list, all classes mixed, written after the mechanisms above and run once (27 of 30 right, none
+# acted on wrongly; the three asked). Two of the misses were then fixed: "write" after a degree word is "right" even
+# at the line's end ("shift a bit write"), "whatever" / "either way" / "who cares" closing a clause dismiss it
+# ("left right whatever, ..."). The third ("the cup doesnt need that big a gap") still asks.
+# And a shape set 8 found moving: "corkscrew down into the bowl" went DOWN (first run on main: 1 of 4 right).
+
+FRESH_LINES = [
+    ("its going way to fast round the bowl", ["obj_speed_decrease:bowl"]),
+    ("to low over the apple", ["z_cart_increase"]),
+    ("les speed near the cup please", ["obj_speed_decrease:cup"]),
+    ("hire a bit", None),
+    ("i'll be back in ten minutes", None),
+    ("back in a sec, keep going", None),
+    ("down the road theres a cafe", None),
+    ("im slow at this, sorry, can you make it lower", ["z_cart_decrease"]),
+    ("the speeds fine, its just clipping the jug", ["obj_distance_increase:water jug"]),
+    ("height is whatever, but slow it down", ["speed_decrease"]),
+    ("move it up, quickly", ["z_cart_increase"]),
+    ("quickly now, closer to the apple", ["obj_distance_decrease:apple"]),
+    ("its grazing the bowls edge", ["obj_distance_increase:bowl"]),
+    ("it nicks the handle of the jug", ["obj_distance_increase:water jug"]),
+    ("it wastes a lot of room around the cup", ["obj_distance_decrease:cup"]),
+    ("give the jug less of a berth", ["obj_distance_decrease:water jug"]),
+    ("it takes ages getting round the cup", ["obj_speed_increase:cup"]),
+    ("it takes forever getting to the bowl", ["obj_speed_increase:bowl"]),
+    ("slower past her handbag", None),
+    ("keep clear of his walking stick", None),
+    ("it needs to step up its game", None),
+    ("honestly step it up", ["speed_increase"]),
+    ("whats up next", None),
+    ("up until now its been great", None),
+    ("back then we had a different robot", None),
+    ("lower, right now", ["z_cart_decrease"]),
+    ("right now its too high", ["z_cart_decrease"]),
+    # the two fixed after the run
+    ("shift a bit write", ["y_cart_increase"]),
+    ("left right whatever, just stop hitting the cup", ["obj_distance_increase:cup"]),
+    ("i had to write more", None),
+    # shapes
+    ("corkscrew it over the cup", None),
+    ("go down in a helix", None),
+    ("lower it in a helical path", None),
+]
+
+
+@pytest.mark.parametrize("line, expected", FRESH_LINES)
+def test_a_second_fresh_list(matcher, demo, line, expected):
+    _check(matcher, demo, line, expected)
+
+
 def test_a_lone_dismissal_moves_nothing(matcher, demo):
     moves_nothing(matcher.match("going up is fine by me", demo))
 
