@@ -48,7 +48,8 @@ HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
     # "rite a bit", "go write a little": a move's start and a small amount after it (alone, "go rite" stays: a word)
     (re.compile(rf"{_MOVE_BEFORE}(?:write|rite)(?=\s+{_SMALL}\b)", re.IGNORECASE), "right"),
     # "shift a bit write", "a tad more rite": after a degree word no verb "write" fits, even at the end
-    (re.compile(rf"(?:{_after('bit tad touch more little slightly smidge')})(?:write|rite)(?=\s*(?:$|[,.!?;]))", re.IGNORECASE),
+    (re.compile(rf"(?:{_after('bit tad touch more little slightly smidge')})(?:write|rite)"
+                rf"(?=\s*(?:$|[,.!?;]|(?:please|pls|plz|now|then|again|side)\b))", re.IGNORECASE),
      "right"),
     # "the hole thing", "the hole feeding": the whole motion
     (re.compile(rf"(?:{_after('the this that its my our')})hole(?=\s+{_WHOLE_NOUN}\b)", re.IGNORECASE), "whole"),

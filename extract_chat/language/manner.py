@@ -18,8 +18,9 @@ from collections.abc import Sequence
 
 _URGENT = r"(?:quick(?:ly)?|fast|asap|a\.s\.a\.p\.?|now|right\s+now|immediately|pronto|at\s+once|straight\s+away|right\s+away|stat)"
 _POLITE = r"(?:\s+(?:please|pls|plz|then|now|mate|thanks))*"
-_AT_END = re.compile(rf"^(?P<rest>.*?\w.*?)\s*[,;\-\u2013\u2014]+\s*(?P<adv>{_URGENT}{_POLITE})\s*[!.]*\s*$", re.IGNORECASE)
-_AT_START = re.compile(rf"^\s*(?P<adv>{_URGENT}{_POLITE})\s*[,;!\-\u2013\u2014]+\s*(?P<rest>\w.*)$", re.IGNORECASE)
+_URGENTS = rf"{_URGENT}(?:[\s,!]+{_URGENT})*"  # "quick quick", "now, now"
+_AT_END = re.compile(rf"^(?P<rest>.*?\w.*?)\s*[,;\-\u2013\u2014]+\s*(?P<adv>{_URGENTS}{_POLITE})\s*[!.]*\s*$", re.IGNORECASE)
+_AT_START = re.compile(rf"^\s*(?P<adv>{_URGENTS}{_POLITE})\s*[,;!\-\u2013\u2014]+\s*(?P<rest>\w.*)$", re.IGNORECASE)
 
 
 def drop_urgency(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:

@@ -1074,6 +1074,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
 _IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]
 _COMPARED: list[tuple[str, str | None, int, bool]] = [
     (_OTHER_TOPIC, None, 0, False),  # safety9: claimed before the speed talk ("i'm so slow at typing")
+    # safety9: "behind the cup" is a place by a thing, not the way back: "move behind the bowl" is a new place (no
+    # feature), "behind the cup, slower" where (both moved BACK); claimed with no way, so the line asks
+    (r"(?:(?:right|just|directly|straight)\s+)?behind(?=\s+(?:the|that|this|her|his|their|your|my)\s+[a-z])", None, 0, False),
     # safety9: "pick it up a bit": the pace or the height, the words cannot tell (no grasp: a grasp has no "a bit");
     # claimed with no way, so a speed complaint beside it says the way ("sluggish, pick it up a bit") or it asks
     (r"pick(?:s|ed|ing)?\s+(?:it|things|this|that)\s+up(?=\s+(?:a\s+(?:bit|little|tad|touch|smidge)|some|slightly)\b)",
@@ -1374,6 +1377,9 @@ _SO_THAT = re.compile(
     r"its|everyone|people|nobody|anyone|someone)\b)")
 """safety8: "so ADJ (that) it ...", a degree with its result, is a complaint like "too ADJ": "so high it looks silly"
 (it went UP), "so low it nearly scrapes", "so close it almost hits the cup"."""
+_FEAR_SIMILE = re.compile(r"\blike\s+(?:it'?s|it\s+is|it\s+was|it'?d\s+be|he'?s|she'?s)\s+(?:(?:really|so|a\s+bit|kind\s+of|"
+                          r"genuinely|properly)\s+)?(?=(?:scared|afraid|frightened|terrified|nervous|wary|shy)\b)")
+"""safety9: "like it's" before a word of fear: a simile (`find_hits`)."""
 _THIS_DEGREE = re.compile(
     r"(?<!\bshould\s)(?<!\bwould\s)(?<!\bcould\s)(?<!\bmust\s)(?<!\bto\s)(?<!\bmight\s)(?<!\bwill\s)"
     r"\b(?:be|is|'s|was|were|are|goes|moves|runs|gets|got|went|comes|came|being)\s+(?:this|that)"
@@ -1982,6 +1988,13 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     if singles:  # "keep clear of the sink": the sink, not "sink" (down); patterns over the name still count
         raw = [r for r in raw if not any(a <= r[0] and r[1] <= b for a, b in singles)]
     raw.sort()
+    if len(raw) > 1 and "like" in text:
+        # safety9: a simile of fear after a described manner explains it ("it creeps past the cup like it's scared of
+        # it, speed up there" also went CLOSER): no change of its own; alone ("it's like it's scared of the apple") it
+        # is the complaint, and stays
+        similes = {m.end(): m.start() for m in _FEAR_SIMILE.finditer(text)}
+        raw = [r for r in raw if not (r[2] is not None and r[0] in similes
+                                      and any(o[2] is not None and o[0] < similes[r[0]] for o in raw))]
     sides_named = [m.span() for m in _SIDE_REFERENCE.finditer(text)]
     raw = [r for r in raw if not any(a <= r[0] and r[1] <= b for a, b in sides_named)]  # "the one on the left"
     raw = [r for r in raw if not (r[2] is not None and not r[5] and (_judgement_adjective(text, r[0], r[1], names)

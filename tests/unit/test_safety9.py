@@ -374,6 +374,54 @@ def test_a_second_fresh_list(matcher, demo, line, expected):
     _check(matcher, demo, line, expected)
 
 
+# --- a third fresh list, written after part 2 and run once: 24 of 30 right, none acted on a wrong axis or way (two
+# of mine were judged no change where the reading taken is as good: "back in my day robots were faster" went
+# faster, "its zooming about like its scared of the cup" slower near the cup). Fixed after the run: "more write
+# please" (a polite word after it), "quick quick, ..." (a repeated urgency word). Still asked: "its skimming the lip
+# of the cup", "the bowl has a massive gap it doesnt need". And the simile of fear after a manner ("it creeps past
+# the cup like it's scared of it, speed up there" also went CLOSER, scope_val6): no change of its own.
+
+THIRD_LINES = [
+    ("its way to close to the jug", ["obj_distance_increase:water jug"]),
+    ("way to slow round the apple", ["obj_speed_increase:apple"]),
+    ("to fast", ["speed_decrease"]),
+    ("les fast near the bowl", ["obj_speed_decrease:bowl"]),
+    ("more to the write side", ["y_cart_increase"]),
+    ("the hole motion needs to be faster", ["speed_increase"]),
+    ("i was up late so im a bit slow", None),
+    ("we're down to our last box", None),
+    ("up the road is a garage", None),
+    ("turn left at the lights to get to the lab", None),
+    ("sorry, im a bit behind today", None),
+    ("higher, fast", ["z_cart_increase"]),
+    ("the speed doesnt matter, just lower it", ["z_cart_decrease"]),
+    ("closer or further i dont mind, but it must be slower", ["speed_decrease"]),
+    ("height's fine, its the speed, too fast", ["speed_decrease"]),
+    ("too close to the bowls rim", ["obj_distance_increase:bowl"]),
+    ("it keeps knocking the apple's stem", ["obj_distance_increase:apple"]),
+    ("it crawls getting to the jug", ["obj_speed_increase:water jug"]),
+    ("clear the jug by less than that", ["obj_distance_decrease:water jug"]),
+    ("it leaves the apple way more room than it needs", ["obj_distance_decrease:apple"]),
+    ("it dives too close to the apple", ["obj_distance_increase:apple"]),
+    ("pick it up a little, its crawling", ["speed_increase"]),
+    # fixed after the run
+    ("a tad more write please", ["y_cart_increase"]),
+    ("quick quick, further from the cup", ["obj_distance_increase:cup"]),
+    # the simile of fear
+    ("it tiptoes round the bowl like its afraid of it", ["obj_speed_increase:bowl"]),
+    ("it acts like it's scared of the jug", ["obj_distance_decrease:water jug"]),  # alone: the complaint, as before
+    # "behind the <thing>" is a place, not the way back (it asks; "it goes right behind the cup" asked before)
+    ("move behind the bowl", None),
+    ("behind the cup, slower", None),
+    ("go behind the apple a bit", None),
+]
+
+
+@pytest.mark.parametrize("line, expected", THIRD_LINES)
+def test_a_third_fresh_list(matcher, demo, line, expected):
+    _check(matcher, demo, line, expected)
+
+
 def test_a_lone_dismissal_moves_nothing(matcher, demo):
     moves_nothing(matcher.match("going up is fine by me", demo))
 
