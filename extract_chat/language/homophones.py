@@ -37,6 +37,22 @@ _WHOLE_NOUN = (r"(?:thing|path|way|route|motion|movement|move|run|routine|feedin
 _UNIT = r"(?:cm|mm|m|cms|mms|centimet\w*|millimet\w*|mil|mils|inch(?:es)?|in|times|x)"
 
 HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
+    # "its to hi", "a bit lo", "go a bit hire": a height after a degree word, with nothing after it that a verb or a
+    # greeting would take ("hi there", "hire a van" stay)
+    (re.compile(rf"(?:{_after('too to so bit tad very really quite way more little slightly touch')})hi"
+                rf"(?=\s*(?:$|[,.!?;]|(?:over|above|near|by|around|at|now|please|pls|up)\b))", re.IGNORECASE), "high"),
+    (re.compile(rf"(?:{_after('too to so bit tad very really quite way more little slightly touch')})lo"
+                rf"(?=\s*(?:$|[,.!?;]|(?:over|above|near|by|around|at|now|please|pls|down)\b))", re.IGNORECASE), "low"),
+    (re.compile(rf"(?:{_after('bit tad little slightly touch much way lot')})hire"
+                rf"(?=\s*(?:$|[,.!?;]|(?:please|pls|now|up)\b))", re.IGNORECASE), "higher"),
+    # "too fare from the bowl", "to clothes to the apple": far and close heard after a degree word
+    (re.compile(rf"(?:{_after('too to so how that bit way')})fare(?=\s*(?:$|[,.!?;]|(?:from|away|off|out|back|left|right)\b))",
+                re.IGNORECASE), "far"),
+    (re.compile(rf"(?:{_after('too to so very quite bit way getting got get come comes coming go goes going')})clothes"
+                rf"(?=\s*(?:$|[,.!?;]|(?:to|by|near|with)\b))", re.IGNORECASE), "close"),
+    # "hit the breaks", "slam on the breaks": the brakes
+    (re.compile(r"(?P<pre>\b(?:hit|hits|hitting|slam|slams|slamming|put|puts|putting|apply|applies|applying|tap|tapping|"
+                r"touch)\s+(?:on\s+)?the\s+)breaks\b", re.IGNORECASE), "brakes"),
     # "tto fast", "tooo fast": a doubled letter of "too" before a degree word
     (re.compile(rf"\btt+o+(?=\s+{_DEGREE}\b)", re.IGNORECASE), "too"),
     # "to fast near the cup", "ok, to slow": "to" opening a clause before a degree word (not "to slow down")
@@ -58,9 +74,10 @@ HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
     (re.compile(rf"(?<=\bby\s)to(?=\s*{_UNIT}\b)|^to(?=\s+(?:cm|mm|centimet\w*|millimet\w*|inch(?:es)?|times)\b)",
                 re.IGNORECASE), "two"),
 )
-"""(pattern, the word meant): compiled once, at import. A group `pre` is context kept as typed."""
+"""(pattern, the word meant), applied in order (a height, far or close heard first, so "to clothes" then reads as
+"too close"): compiled once, at import. A group `pre` is context kept as typed."""
 
-_GATE = re.compile(r"\b(?:tt+o+|to|les|write|rite|hole|fore)\b", re.IGNORECASE)
+_GATE = re.compile(r"\b(?:tt+o+|to|les|write|rite|hole|fore|hi|lo|hire|fare|clothes|breaks)\b", re.IGNORECASE)
 
 
 def read_homophones(text: str) -> tuple[str, list[tuple[str, str]]]:

@@ -133,7 +133,7 @@ _PERSON_MOVE_END = (r"\b(?!\s+(?:to|towards?|from|near|by|a\s+bit|a\s+little|low
 # safety9: another topic than the arm, said with a direction word (claimed, no way; the line's other words
 # still count): time ("up next is the stock take", "up until now it was fine", "back when it worked it was
 # faster", "back then"), a route through a building ("down the hall second door on the left", "up the stairs",
-# "the first door on the right"), the speaker's own state ("sorry i'm a bit slow today", "i was slow to reply"),
+# "the first door on the right"), a price that went up, the speaker's own state ("sorry i'm a bit slow today", "i was slow to reply"),
 # cooking ("slow cook the beef"), an intransitive "step up" (do better; "it needs to step up, way too
 # leisurely" also went UP; "step up the pace" and "step it up" stay a speed). Each moved the arm.
 _OTHER_TOPIC = (
@@ -154,6 +154,10 @@ _OTHER_TOPIC = (
     r"to\s+the)\b)(?:\s+(?:today|tonight|this\s+morning|this\s+afternoon|this\s+week|at\s+(?:the\s+moment|typing|"
     r"this|reading)|to\s+(?:reply|answer|respond|notice|catch\s+on))\b)?"
     r"|slow[\s-]+(?:cook|cooks|cooking|roast|roasts|roasting|braise|braising|simmer|simmering)\b"
+    # a price or an amount that went up or down ("the bus fare went up", "prices have gone down")
+    r"|(?:price|prices|fare|fares|cost|costs|rent|bill|bills|temperature|temperatures|taxes|tax|sales|numbers|shares|fees?|"
+    r"wages?|salary|salaries|rates?|interest|profits?|inflation)\s+(?:has\s+|have\s+|had\s+|is\s+|are\s+|keeps?\s+)?"
+    r"(?:gone|went|go|goes|going|come|came|coming|shot|gone\s+way)\s+(?:up|down)\b"
     r"|step(?:s|ped|ping)?\s+up(?!\s+(?:the\s+|its\s+|your\s+)?(?:speed|pace|tempo|velocity|rate)\b)"
 )
 """Direction words in a phrase about another topic than the arm (time, a route, the speaker, cooking): claimed
@@ -356,7 +360,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # "why not go higher?", "why don't you go left", "why is it not higher?": a suggestion, its "not" negates nothing
     (_WHY_NOT, None, 0),
     (r"bump\s+it\s+up", VERTICAL, +1),
-    (r"(?:hit|pump|tap|slam\s+on|apply|touch|step\s+on|put\s+on)\s+the\s+brakes?|rein\s+(?:it\s+|things\s+|that\s+)?in|"
+    (r"(?:hit|pump|tap|slam\s+on|apply|touch|step\s+on|put\s+on)\s+the\s+brakes?|put\s+the\s+brakes?\s+on|rein\s+(?:it\s+|things\s+|that\s+)?in|"
      r"throttle\s+(?:it\s+|things\s+)?(?:back|down)|dial\s+(?:it|things|that)\s+back|\w+\s+(?:it\s+)?back\s+(?:on\s+)?the\s+(?:speed|pace|tempo)", SPEED, -1),
     # a particle said of the speed: "crank it up a notch, speed-wise", "throttle it up"
     (r"(?:crank|turn|dial|ramp|kick|notch|bump|step|throttle)\s+(?:it\s+|things\s+)?up(?=[^.!?]*\b(?:speed|pace|tempo)(?:-?wise)?\b)|"

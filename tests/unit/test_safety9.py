@@ -422,6 +422,40 @@ def test_a_third_fresh_list(matcher, demo, line, expected):
     _check(matcher, demo, line, expected)
 
 
+# --- words heard by dictation: a height, far, close, the brakes (`language.homophones`, after part 3) -----------
+# First run on the code before these readings: 7 of 13 ("its to hi", "a bit to lo", "go a bit hire" were no
+# motion; "to clothes to the apple" asked; "hit the breaks near the cup" was refused as putting a thing down).
+# Written after, run once: 5 of 7 ("the bus fare went up" went UP: a price that went up or down is another topic
+# now; "put the breaks on near the bowl" was refused: "put the brakes on" is the brakes too).
+
+HEARD_LINES = [
+    ("too fare from the bowl", ["obj_distance_decrease:bowl"]),
+    ("to clothes to the apple", ["obj_distance_increase:apple"]),
+    ("its to hi", ["z_cart_decrease"]),
+    ("a bit to lo", ["z_cart_increase"]),
+    ("hit the breaks near the cup", ["obj_speed_decrease:cup"]),
+    ("go a bit hire", ["z_cart_increase"]),
+    ("hi there", None),
+    ("i'll weigh the flour", None),
+    ("take off your clothes", None),
+    # written after
+    ("its way to hi over the bowl", ["z_cart_decrease"]),
+    ("a bit hire please", ["z_cart_increase"]),
+    ("its so fare away from the cup", ["obj_distance_decrease:cup"]),
+    ("its getting to clothes to the jug", ["obj_distance_increase:water jug"]),
+    ("put the breaks on near the bowl", ["obj_speed_decrease:bowl"]),
+    ("say hi to everyone", None),
+    ("the bus fare went up", None),
+    ("prices have gone down a lot", None),
+    ("the temperature went up in here", None),
+]
+
+
+@pytest.mark.parametrize("line, expected", HEARD_LINES)
+def test_words_heard_by_dictation(matcher, demo, line, expected):
+    _check(matcher, demo, line, expected)
+
+
 def test_a_lone_dismissal_moves_nothing(matcher, demo):
     moves_nothing(matcher.match("going up is fine by me", demo))
 
