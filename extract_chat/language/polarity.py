@@ -153,6 +153,12 @@ _OTHER_TOPIC = (
     r"such\s+a)\s+)*(?:slow(?:coach|poke)?|quick|fast|behind)(?!\s+(?:near|by|past|around|round|from|than|with\s+the|"
     r"to\s+the)\b)(?:\s+(?:today|tonight|this\s+morning|this\s+afternoon|this\s+week|at\s+(?:the\s+moment|typing|"
     r"this|reading)|to\s+(?:reply|answer|respond|notice|catch\s+on))\b)?"
+    # another person's state, said with what marks a person ("he's slow to warm up", "she's been down with a cold")
+    r"|(?:he|she|they)(?:'s|'re|\s+is|\s+are|\s+was|\s+were|'s\s+been|\s+has\s+been|\s+have\s+been)\s+(?:(?:a\s+(?:bit|little)|so|"
+    r"really|very|quite|pretty|always|just)\s+)*(?:slow|quick|fast|down|low|up|behind)\s+(?=(?:to\s+(?!the\b|her\b|his\b)[a-z]+|"
+    r"with\s+(?:a|the)\s+[a-z]+|today|tonight|this\s+(?:morning|week)|at\s+[a-z]+ing)\b)"
+    r"|(?:keep|keeps|kept|keeping)\s+(?:your|his|her|my|our|their)\s+(?:chin|pecker|spirits)\s+up"
+    r"|down\s+to\s+(?:the|my|our|her|his|their|your|its)\s+(?:very\s+)?last\b"
     r"|slow[\s-]+(?:cook|cooks|cooking|roast|roasts|roasting|braise|braising|simmer|simmering)\b"
     # a price or an amount that went up or down ("the bus fare went up", "prices have gone down")
     r"|(?:price|prices|fare|fares|cost|costs|rent|bill|bills|temperature|temperatures|taxes|tax|sales|numbers|shares|fees?|"

@@ -456,6 +456,39 @@ def test_words_heard_by_dictation(matcher, demo, line, expected):
     _check(matcher, demo, line, expected)
 
 
+# --- a fresh list of asides about other things (after part 4, run once): 27 of 30 moved nothing; the three that
+# moved ("he's been down with a cold" DOWN, "keep your chin up" UP, "he's slow to warm up" SLOWER) are another
+# person's state said with what marks a person, and an idiom: other topics now. "she is down to her last bite"
+# went DOWN on the feeding scene (a quantity: "down to her last"); "he's up to the mouth already" still moves
+# closer (a report of where it is, not fixed).
+
+ASIDE_LINES = [
+    ("im heading down to the canteen", None),
+    ("right, where was i", None),
+    ("left my glasses at home", None),
+    ("the wifi is slow today", None),
+    ("traffic was backed up all the way", None),
+    ("turn the music down a bit", None),
+    ("fast forward to the end of the meeting", None),
+    ("the meeting got pushed back", None),
+    ("im close to finishing the report", None),
+    ("that's a high bar", None),
+    ("he's been down with a cold", None),
+    ("keep your chin up", None),
+    ("he's slow to warm up", None),
+]
+
+
+@pytest.mark.parametrize("line, expected", ASIDE_LINES)
+def test_an_aside_about_another_thing_moves_nothing(matcher, demo, line, expected):
+    _check(matcher, demo, line, expected)
+
+
+def test_a_quantity_down_to_the_last_is_no_height(matcher, feeding):
+    moves_nothing(matcher.match("she is down to her last bite", feeding))
+    moves_nothing(matcher.match("she's too slow to eat if you rush", feeding))
+
+
 def test_a_lone_dismissal_moves_nothing(matcher, demo):
     moves_nothing(matcher.match("going up is fine by me", demo))
 
