@@ -56,7 +56,8 @@ HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
     # "tto fast", "tooo fast": a doubled letter of "too" before a degree word
     (re.compile(rf"\btt+o+(?=\s+{_DEGREE}\b)", re.IGNORECASE), "too"),
     # "to fast near the cup", "ok, to slow": "to" opening a clause before a degree word (not "to slow down")
-    (re.compile(rf"{_CLAUSE_START}to(?=\s+{_DEGREE}\b{_NO_VERB_AFTER})", re.IGNORECASE), "too"),
+    # (never before an adverb: "and to quickly go left" is an infinitive)
+    (re.compile(rf"{_CLAUSE_START}to(?=\s+(?!quickly|slowly){_DEGREE}\b{_NO_VERB_AFTER})", re.IGNORECASE), "too"),
     # "les fast pls", "les high": "less" before a degree word or a room / speed noun
     (re.compile(rf"\bles(?=\s+(?:{_DEGREE}|speed|room|space|clearance|gap|haste|rushing)\b)", re.IGNORECASE), "less"),
     # "to the write", "more to the rite": a side slot

@@ -21,7 +21,7 @@ from functools import lru_cache
 
 PARTS = ("rim", "rims", "brim", "lip", "edge", "edges", "handle", "handles", "lid", "lids", "spout", "stalk", "stem",
          "stems", "base", "cap", "knob", "wall", "walls", "corner", "corners", "contents", "skin", "leaf",
-         "leaves", "tip", "outside", "surface", "body", "nozzle", "strap", "straps", "buttons", "screen", "lens")
+         "leaves", "tip", "surface", "body", "nozzle", "strap", "straps", "buttons", "screen", "lens")
 """Nouns for a part of a thing, never a direction word or a place word of their own."""
 _PART = "(?:" + "|".join(sorted(PARTS, key=len, reverse=True)) + ")"
 

@@ -727,7 +727,7 @@ sleeve") that the scene does not have: an absent object too, not only the body p
 his bib" slowed the whole motion). The person's own face and mouth (`_PERSON_SELF`), scene objects (masked to
 "object") and function words are not things."""
 _PERSON_SELF = frozenset("object objects mouth mouths lips lip face own way side left right front back level height "
-                         "speed pace turn time place".split())
+                         "speed pace turn time place spoon fork tool".split())
 
 
 def absent_body_parts(text: str) -> list[str]:

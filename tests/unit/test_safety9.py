@@ -85,7 +85,8 @@ def test_homophone_reader_leaves_real_words():
     from extract_chat.language.homophones import read_homophones
 
     for line in ("i want it to slow down", "a hole in the table", "write a note", "go to high ground",
-                 "i have to write a bit more", "to slow down near the cup"):
+                 "i have to write a bit more", "to slow down near the cup", "and to quickly go left", "hire a van",
+                 "the fare is expensive", "fold the clothes", "lo and behold", "say hi to the team"):
         assert read_homophones(line) == (line, []), line
     assert read_homophones("rite a tad")[0] == "right a tad"
     assert read_homophones("its tto fast")[0] == "its too fast"
