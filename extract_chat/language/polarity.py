@@ -1087,10 +1087,6 @@ _COMPARED: list[tuple[str, str | None, int, bool]] = [
     # safety9: "behind the cup" is a place by a thing, not the way back: "move behind the bowl" is a new place (no
     # feature), "behind the cup, slower" where (both moved BACK); claimed with no way, so the line asks
     (r"(?:(?:right|just|directly|straight)\s+)?behind(?=\s+(?:the|that|this|her|his|their|your|my)\s+[a-z])", None, 0, False),
-    # safety9: "pick it up a bit": the pace or the height, the words cannot tell (no grasp: a grasp has no "a bit");
-    # claimed with no way, so a speed complaint beside it says the way ("sluggish, pick it up a bit") or it asks
-    (r"pick(?:s|ed|ing)?\s+(?:it|things|this|that)\s+up(?=\s+(?:a\s+(?:bit|little|tad|touch|smidge)|some|slightly)\b)",
-     None, 0, False),
     # safety9: a cry of warning with a side word ("behind! you're way too close to the stock pot" also moved BACK)
     (r"(?:^|(?<=[,;:.!?]\s))(?:(?:look|watch)\s+out[,\s]+)?behind(?:\s+(?:you|u))?(?=\s*!)|(?:look|watch)\s+out\s+behind",
      None, 0, False),

@@ -298,8 +298,9 @@ def test_room_more_than_needed_is_too_much(matcher, demo, line, expected):
 # --- smaller classes of set 8's wrong acts, each with its own mechanism -----------------------------------
 # "amazing how it can be this slow ..." went SLOWER ("this" / "that" as a degree after a verb of being is the
 # state, `polarity._THIS_DEGREE`); "behind! you're way too close ..." also moved BACK (a cry of warning);
-# "whole routine is sluggish, pick it up a bit" was refused as a grasp ("pick it up a bit" is no grasp, and says
-# no way by itself); "raise the traverse height a bit" went FASTER (`jargon`: the traverse's height is no speed).
+# "whole routine is sluggish, pick it up a bit" was refused as a grasp (scope9's reading after a slowness is kept
+# here: a claim of mine that read it as no way turned "the whole cycle is a bit slow, pick it up a little" SLOWER
+# in the merge, and was dropped); "raise the traverse height a bit" went FASTER (`jargon`: the traverse's height is no speed).
 # First run on main: 2 of 8, 3 of 5 and 2 of 4 of these lists right.
 
 SMALL_CLASS_LINES = [
@@ -309,7 +310,7 @@ SMALL_CLASS_LINES = [
     ("it should be this fast everywhere", None),
     ("the whole run is sluggish, pick it up a touch", ["speed_increase"]),
     ("its dawdling, pick things up a little", ["speed_increase"]),
-    ("pick things up a tad", None),  # the pace or the height: asked
+    ("pick things up a tad", None),  # the pace, the height or a grasp: refused
     ("pick up the apple for me", None),  # a grasp: refused
     ("lower the traverse plane a touch", ["z_cart_decrease"]),  # no speed: the height (place9's jargon reader)
     ("reduce the traverse", ["speed_decrease"]),
@@ -404,7 +405,7 @@ THIRD_LINES = [
     ("clear the jug by less than that", ["obj_distance_decrease:water jug"]),
     ("it leaves the apple way more room than it needs", ["obj_distance_decrease:apple"]),
     ("it dives too close to the apple", ["obj_distance_increase:apple"]),
-    ("pick it up a little, its crawling", ["speed_increase"]),
+    ("pick it up a little, its crawling", None),  # (scope9 reads "pick it up" after the slowness only: refused)
     # fixed after the run
     ("a tad more write please", ["y_cart_increase"]),
     ("quick quick, further from the cup", ["obj_distance_increase:cup"]),
