@@ -133,7 +133,7 @@ _PERSON_MOVE_END = (r"\b(?!\s+(?:to|towards?|from|near|by|a\s+bit|a\s+little|low
 # safety9: another topic than the arm, said with a direction word (claimed, no way; the line's other words
 # still count): time ("up next is the stock take", "up until now it was fine", "back when it worked it was
 # faster", "back then"), a route through a building ("down the hall second door on the left", "up the stairs",
-# "the first door on the right"), the speaker's own state ("sorry i'm a bit slow today", "i was slow to reply"),
+# "the first door on the right"), a price that went up, the speaker's own state ("sorry i'm a bit slow today", "i was slow to reply"),
 # cooking ("slow cook the beef"), an intransitive "step up" (do better; "it needs to step up, way too
 # leisurely" also went UP; "step up the pace" and "step it up" stay a speed). Each moved the arm.
 _OTHER_TOPIC = (
@@ -153,7 +153,17 @@ _OTHER_TOPIC = (
     r"such\s+a)\s+)*(?:slow(?:coach|poke)?|quick|fast|behind)(?!\s+(?:near|by|past|around|round|from|than|with\s+the|"
     r"to\s+the)\b)(?:\s+(?:today|tonight|this\s+morning|this\s+afternoon|this\s+week|at\s+(?:the\s+moment|typing|"
     r"this|reading)|to\s+(?:reply|answer|respond|notice|catch\s+on))\b)?"
+    # another person's state, said with what marks a person ("he's slow to warm up", "she's been down with a cold")
+    r"|(?:he|she|they)(?:'s|'re|\s+is|\s+are|\s+was|\s+were|'s\s+been|\s+has\s+been|\s+have\s+been)\s+(?:(?:a\s+(?:bit|little)|so|"
+    r"really|very|quite|pretty|always|just)\s+)*(?:slow|quick|fast|down|low|up|behind)\s+(?=(?:to\s+(?!the\b|her\b|his\b)[a-z]+|"
+    r"with\s+(?:a|the)\s+[a-z]+|today|tonight|this\s+(?:morning|week)|at\s+[a-z]+ing)\b)"
+    r"|(?:keep|keeps|kept|keeping)\s+(?:your|his|her|my|our|their)\s+(?:chin|pecker|spirits)\s+up"
+    r"|down\s+to\s+(?:the|my|our|her|his|their|your|its)\s+(?:very\s+)?last\b"
     r"|slow[\s-]+(?:cook|cooks|cooking|roast|roasts|roasting|braise|braising|simmer|simmering)\b"
+    # a price or an amount that went up or down ("the bus fare went up", "prices have gone down")
+    r"|(?:price|prices|fare|fares|cost|costs|rent|bill|bills|temperature|temperatures|taxes|tax|sales|numbers|shares|fees?|"
+    r"wages?|salary|salaries|rates?|interest|profits?|inflation)\s+(?:has\s+|have\s+|had\s+|is\s+|are\s+|keeps?\s+)?"
+    r"(?:gone|went|go|goes|going|come|came|coming|shot|gone\s+way)\s+(?:up|down)\b"
     r"|step(?:s|ped|ping)?\s+up(?!\s+(?:the\s+|its\s+|your\s+)?(?:speed|pace|tempo|velocity|rate)\b)"
 )
 """Direction words in a phrase about another topic than the arm (time, a route, the speaker, cooking): claimed
@@ -356,7 +366,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # "why not go higher?", "why don't you go left", "why is it not higher?": a suggestion, its "not" negates nothing
     (_WHY_NOT, None, 0),
     (r"bump\s+it\s+up", VERTICAL, +1),
-    (r"(?:hit|pump|tap|slam\s+on|apply|touch|step\s+on|put\s+on)\s+the\s+brakes?|rein\s+(?:it\s+|things\s+|that\s+)?in|"
+    (r"(?:hit|pump|tap|slam\s+on|apply|touch|step\s+on|put\s+on)\s+the\s+brakes?|put\s+the\s+brakes?\s+on|rein\s+(?:it\s+|things\s+|that\s+)?in|"
      r"throttle\s+(?:it\s+|things\s+)?(?:back|down)|dial\s+(?:it|things|that)\s+back|\w+\s+(?:it\s+)?back\s+(?:on\s+)?the\s+(?:speed|pace|tempo)", SPEED, -1),
     # a particle said of the speed: "crank it up a notch, speed-wise", "throttle it up"
     (r"(?:crank|turn|dial|ramp|kick|notch|bump|step|throttle)\s+(?:it\s+|things\s+)?up(?=[^.!?]*\b(?:speed|pace|tempo)(?:-?wise)?\b)|"
@@ -1074,10 +1084,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
 _IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]
 _COMPARED: list[tuple[str, str | None, int, bool]] = [
     (_OTHER_TOPIC, None, 0, False),  # safety9: claimed before the speed talk ("i'm so slow at typing")
-    # safety9: "pick it up a bit": the pace or the height, the words cannot tell (no grasp: a grasp has no "a bit");
-    # claimed with no way, so a speed complaint beside it says the way ("sluggish, pick it up a bit") or it asks
-    (r"pick(?:s|ed|ing)?\s+(?:it|things|this|that)\s+up(?=\s+(?:a\s+(?:bit|little|tad|touch|smidge)|some|slightly)\b)",
-     None, 0, False),
+    # safety9: "behind the cup" is a place by a thing, not the way back: "move behind the bowl" is a new place (no
+    # feature), "behind the cup, slower" where (both moved BACK); claimed with no way, so the line asks
+    (r"(?:(?:right|just|directly|straight)\s+)?behind(?=\s+(?:the|that|this|her|his|their|your|my)\s+[a-z])", None, 0, False),
     # safety9: a cry of warning with a side word ("behind! you're way too close to the stock pot" also moved BACK)
     (r"(?:^|(?<=[,;:.!?]\s))(?:(?:look|watch)\s+out[,\s]+)?behind(?:\s+(?:you|u))?(?=\s*!)|(?:look|watch)\s+out\s+behind",
      None, 0, False),
@@ -1386,6 +1395,9 @@ _SO_THAT = re.compile(
     r"its|everyone|people|nobody|anyone|someone)\b)")
 """safety8: "so ADJ (that) it ...", a degree with its result, is a complaint like "too ADJ": "so high it looks silly"
 (it went UP), "so low it nearly scrapes", "so close it almost hits the cup"."""
+_FEAR_SIMILE = re.compile(r"\blike\s+(?:it'?s|it\s+is|it\s+was|it'?d\s+be|he'?s|she'?s)\s+(?:(?:really|so|a\s+bit|kind\s+of|"
+                          r"genuinely|properly)\s+)?(?=(?:scared|afraid|frightened|terrified|nervous|wary|shy)\b)")
+"""safety9: "like it's" before a word of fear: a simile (`find_hits`)."""
 _THIS_DEGREE = re.compile(
     r"(?<!\bshould\s)(?<!\bwould\s)(?<!\bcould\s)(?<!\bmust\s)(?<!\bto\s)(?<!\bmight\s)(?<!\bwill\s)"
     r"\b(?:be|is|'s|was|were|are|goes|moves|runs|gets|got|went|comes|came|being)\s+(?:this|that)"
@@ -1619,6 +1631,7 @@ _DISMISSED = re.compile(
     r"|\bi\s+(?:don'?t|do\s+not)\s+(?:really\s+)?(?:care|mind)\s+(?:about|how|which|whether|if)\b[^,;:.!?]{0,40}?"
     r"|\bno\s+matter\s+(?:how|which|what)\b[^,;:.!?]{0,40}?"
     r"|\b(?:is|are)\s+(?:irrelevant|neither\s+here\s+nor\s+there|whatever|up\s+to\s+you)"
+    r"|\b(?:whatever|either\s+way|who\s+cares|no\s+matter)"
     r")(?=\s*(?:[,;:.!?]|$|(?:but|just|only|it|its|it's|the)\b))"
 )
 """safety9: a dimension dismissed in a clause of its own ("slow and steady is fine, it's just too high", "left or
@@ -2030,6 +2043,13 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     if singles:  # "keep clear of the sink": the sink, not "sink" (down); patterns over the name still count
         raw = [r for r in raw if not any(a <= r[0] and r[1] <= b for a, b in singles)]
     raw.sort()
+    if len(raw) > 1 and "like" in text:
+        # safety9: a simile of fear after a described manner explains it ("it creeps past the cup like it's scared of
+        # it, speed up there" also went CLOSER): no change of its own; alone ("it's like it's scared of the apple") it
+        # is the complaint, and stays
+        similes = {m.end(): m.start() for m in _FEAR_SIMILE.finditer(text)}
+        raw = [r for r in raw if not (r[2] is not None and r[0] in similes
+                                      and any(o[2] is not None and o[0] < similes[r[0]] for o in raw))]
     sides_named = [m.span() for m in _SIDE_REFERENCE.finditer(text)]
     if "left" in text:
         sides_named += [m.span() for m in _REMAINING.finditer(text)]  # "200 picks left": what remains, no side

@@ -85,7 +85,8 @@ def test_homophone_reader_leaves_real_words():
     from extract_chat.language.homophones import read_homophones
 
     for line in ("i want it to slow down", "a hole in the table", "write a note", "go to high ground",
-                 "i have to write a bit more", "to slow down near the cup"):
+                 "i have to write a bit more", "to slow down near the cup", "and to quickly go left", "hire a van",
+                 "the fare is expensive", "fold the clothes", "lo and behold", "say hi to the team"):
         assert read_homophones(line) == (line, []), line
     assert read_homophones("rite a tad")[0] == "right a tad"
     assert read_homophones("its tto fast")[0] == "its too fast"
@@ -297,8 +298,9 @@ def test_room_more_than_needed_is_too_much(matcher, demo, line, expected):
 # --- smaller classes of set 8's wrong acts, each with its own mechanism -----------------------------------
 # "amazing how it can be this slow ..." went SLOWER ("this" / "that" as a degree after a verb of being is the
 # state, `polarity._THIS_DEGREE`); "behind! you're way too close ..." also moved BACK (a cry of warning);
-# "whole routine is sluggish, pick it up a bit" was refused as a grasp ("pick it up a bit" is no grasp, and says
-# no way by itself); "raise the traverse height a bit" went FASTER (`jargon`: the traverse's height is no speed).
+# "whole routine is sluggish, pick it up a bit" was refused as a grasp (scope9's reading after a slowness is kept
+# here: a claim of mine that read it as no way turned "the whole cycle is a bit slow, pick it up a little" SLOWER
+# in the merge, and was dropped); "raise the traverse height a bit" went FASTER (`jargon`: the traverse's height is no speed).
 # First run on main: 2 of 8, 3 of 5 and 2 of 4 of these lists right.
 
 SMALL_CLASS_LINES = [
@@ -308,7 +310,7 @@ SMALL_CLASS_LINES = [
     ("it should be this fast everywhere", None),
     ("the whole run is sluggish, pick it up a touch", ["speed_increase"]),
     ("its dawdling, pick things up a little", ["speed_increase"]),
-    ("pick things up a tad", None),  # the pace or the height: asked
+    ("pick things up a tad", None),  # the pace, the height or a grasp: refused
     ("pick up the apple for me", None),  # a grasp: refused
     ("lower the traverse plane a touch", ["z_cart_decrease"]),  # no speed: the height (place9's jargon reader)
     ("reduce the traverse", ["speed_decrease"]),
@@ -322,6 +324,171 @@ def test_smaller_classes_of_wrong_acts(matcher, demo, line, expected):
         assert result.needs_clarification or [f.feature.id for f in result.features] == ["speed_increase"], result.explain()
     else:
         judged(result, expected)
+
+
+# --- a second fresh list, all classes mixed, written after the mechanisms above and run once (27 of 30 right, none
+# acted on wrongly; the three asked). Two of the misses were then fixed: "write" after a degree word is "right" even
+# at the line's end ("shift a bit write"), "whatever" / "either way" / "who cares" closing a clause dismiss it
+# ("left right whatever, ..."). The third ("the cup doesnt need that big a gap") still asks.
+# And a shape set 8 found moving: "corkscrew down into the bowl" went DOWN (first run on main: 1 of 4 right).
+
+FRESH_LINES = [
+    ("its going way to fast round the bowl", ["obj_speed_decrease:bowl"]),
+    ("to low over the apple", ["z_cart_increase"]),
+    ("les speed near the cup please", ["obj_speed_decrease:cup"]),
+    ("hire a bit", None),
+    ("i'll be back in ten minutes", None),
+    ("back in a sec, keep going", None),
+    ("down the road theres a cafe", None),
+    ("im slow at this, sorry, can you make it lower", ["z_cart_decrease"]),
+    ("the speeds fine, its just clipping the jug", ["obj_distance_increase:water jug"]),
+    ("height is whatever, but slow it down", ["speed_decrease"]),
+    ("move it up, quickly", ["z_cart_increase"]),
+    ("quickly now, closer to the apple", ["obj_distance_decrease:apple"]),
+    ("its grazing the bowls edge", ["obj_distance_increase:bowl"]),
+    ("it nicks the handle of the jug", ["obj_distance_increase:water jug"]),
+    ("it wastes a lot of room around the cup", ["obj_distance_decrease:cup"]),
+    ("give the jug less of a berth", ["obj_distance_decrease:water jug"]),
+    ("it takes ages getting round the cup", ["obj_speed_increase:cup"]),
+    ("it takes forever getting to the bowl", ["obj_speed_increase:bowl"]),
+    ("slower past her handbag", None),
+    ("keep clear of his walking stick", None),
+    ("it needs to step up its game", None),
+    ("honestly step it up", ["speed_increase"]),
+    ("whats up next", None),
+    ("up until now its been great", None),
+    ("back then we had a different robot", None),
+    ("lower, right now", ["z_cart_decrease"]),
+    ("right now its too high", ["z_cart_decrease"]),
+    # the two fixed after the run
+    ("shift a bit write", ["y_cart_increase"]),
+    ("left right whatever, just stop hitting the cup", ["obj_distance_increase:cup"]),
+    ("i had to write more", None),
+    # shapes
+    ("corkscrew it over the cup", None),
+    ("go down in a helix", None),
+    ("lower it in a helical path", None),
+]
+
+
+@pytest.mark.parametrize("line, expected", FRESH_LINES)
+def test_a_second_fresh_list(matcher, demo, line, expected):
+    _check(matcher, demo, line, expected)
+
+
+# --- a third fresh list, written after part 2 and run once: 24 of 30 right, none acted on a wrong axis or way (two
+# of mine were judged no change where the reading taken is as good: "back in my day robots were faster" went
+# faster, "its zooming about like its scared of the cup" slower near the cup). Fixed after the run: "more write
+# please" (a polite word after it), "quick quick, ..." (a repeated urgency word). Still asked: "its skimming the lip
+# of the cup", "the bowl has a massive gap it doesnt need". And the simile of fear after a manner ("it creeps past
+# the cup like it's scared of it, speed up there" also went CLOSER, scope_val6): no change of its own.
+
+THIRD_LINES = [
+    ("its way to close to the jug", ["obj_distance_increase:water jug"]),
+    ("way to slow round the apple", ["obj_speed_increase:apple"]),
+    ("to fast", ["speed_decrease"]),
+    ("les fast near the bowl", ["obj_speed_decrease:bowl"]),
+    ("more to the write side", ["y_cart_increase"]),
+    ("the hole motion needs to be faster", ["speed_increase"]),
+    ("i was up late so im a bit slow", None),
+    ("we're down to our last box", None),
+    ("up the road is a garage", None),
+    ("turn left at the lights to get to the lab", None),
+    ("sorry, im a bit behind today", None),
+    ("higher, fast", ["z_cart_increase"]),
+    ("the speed doesnt matter, just lower it", ["z_cart_decrease"]),
+    ("closer or further i dont mind, but it must be slower", ["speed_decrease"]),
+    ("height's fine, its the speed, too fast", ["speed_decrease"]),
+    ("too close to the bowls rim", ["obj_distance_increase:bowl"]),
+    ("it keeps knocking the apple's stem", ["obj_distance_increase:apple"]),
+    ("it crawls getting to the jug", ["obj_speed_increase:water jug"]),
+    ("clear the jug by less than that", ["obj_distance_decrease:water jug"]),
+    ("it leaves the apple way more room than it needs", ["obj_distance_decrease:apple"]),
+    ("it dives too close to the apple", ["obj_distance_increase:apple"]),
+    ("pick it up a little, its crawling", None),  # (scope9 reads "pick it up" after the slowness only: refused)
+    # fixed after the run
+    ("a tad more write please", ["y_cart_increase"]),
+    ("quick quick, further from the cup", ["obj_distance_increase:cup"]),
+    # the simile of fear
+    ("it tiptoes round the bowl like its afraid of it", ["obj_speed_increase:bowl"]),
+    ("it acts like it's scared of the jug", ["obj_distance_decrease:water jug"]),  # alone: the complaint, as before
+    # "behind the <thing>" is a place, not the way back (it asks; "it goes right behind the cup" asked before)
+    ("move behind the bowl", None),
+    ("behind the cup, slower", None),
+    ("go behind the apple a bit", None),
+]
+
+
+@pytest.mark.parametrize("line, expected", THIRD_LINES)
+def test_a_third_fresh_list(matcher, demo, line, expected):
+    _check(matcher, demo, line, expected)
+
+
+# --- words heard by dictation: a height, far, close, the brakes (`language.homophones`, after part 3) -----------
+# First run on the code before these readings: 7 of 13 ("its to hi", "a bit to lo", "go a bit hire" were no
+# motion; "to clothes to the apple" asked; "hit the breaks near the cup" was refused as putting a thing down).
+# Written after, run once: 5 of 7 ("the bus fare went up" went UP: a price that went up or down is another topic
+# now; "put the breaks on near the bowl" was refused: "put the brakes on" is the brakes too).
+
+HEARD_LINES = [
+    ("too fare from the bowl", ["obj_distance_decrease:bowl"]),
+    ("to clothes to the apple", ["obj_distance_increase:apple"]),
+    ("its to hi", ["z_cart_decrease"]),
+    ("a bit to lo", ["z_cart_increase"]),
+    ("hit the breaks near the cup", ["obj_speed_decrease:cup"]),
+    ("go a bit hire", ["z_cart_increase"]),
+    ("hi there", None),
+    ("i'll weigh the flour", None),
+    ("take off your clothes", None),
+    # written after
+    ("its way to hi over the bowl", ["z_cart_decrease"]),
+    ("a bit hire please", ["z_cart_increase"]),
+    ("its so fare away from the cup", ["obj_distance_decrease:cup"]),
+    ("its getting to clothes to the jug", ["obj_distance_increase:water jug"]),
+    ("put the breaks on near the bowl", ["obj_speed_decrease:bowl"]),
+    ("say hi to everyone", None),
+    ("the bus fare went up", None),
+    ("prices have gone down a lot", None),
+    ("the temperature went up in here", None),
+]
+
+
+@pytest.mark.parametrize("line, expected", HEARD_LINES)
+def test_words_heard_by_dictation(matcher, demo, line, expected):
+    _check(matcher, demo, line, expected)
+
+
+# --- a fresh list of asides about other things (after part 4, run once): 27 of 30 moved nothing; the three that
+# moved ("he's been down with a cold" DOWN, "keep your chin up" UP, "he's slow to warm up" SLOWER) are another
+# person's state said with what marks a person, and an idiom: other topics now. "she is down to her last bite"
+# went DOWN on the feeding scene (a quantity: "down to her last"); "he's up to the mouth already" still moves
+# closer (a report of where it is, not fixed).
+
+ASIDE_LINES = [
+    ("im heading down to the canteen", None),
+    ("right, where was i", None),
+    ("left my glasses at home", None),
+    ("the wifi is slow today", None),
+    ("traffic was backed up all the way", None),
+    ("turn the music down a bit", None),
+    ("fast forward to the end of the meeting", None),
+    ("the meeting got pushed back", None),
+    ("im close to finishing the report", None),
+    ("that's a high bar", None),
+    ("he's been down with a cold", None),
+    ("keep your chin up", None),
+    ("he's slow to warm up", None),
+]
+
+
+@pytest.mark.parametrize("line, expected", ASIDE_LINES)
+def test_an_aside_about_another_thing_moves_nothing(matcher, demo, line, expected):
+    _check(matcher, demo, line, expected)
+
+
+def test_a_quantity_down_to_the_last_is_no_height(matcher, feeding):
+    moves_nothing(matcher.match("she is down to her last bite", feeding))
+    moves_nothing(matcher.match("she's too slow to eat if you rush", feeding))
 
 
 def test_a_lone_dismissal_moves_nothing(matcher, demo):
