@@ -256,6 +256,20 @@ _DESCRIBED_AS = re.compile(
     r"kind\s+of|kinda|sort\s+of|quite|pretty|rather|still|always|just|all|bit)\s+)*$"
 )
 """Just before such a word: the motion as it is ("it jerks", "the motion is jerky", "it's so wobbly")."""
+_ROUTE_SHAPE = re.compile(r"(?:loop|circl|curv|arc|swing|swung|bend|detour|spiral|wav)\w*")
+"""scope9: words of the way round a thing, which the scope check reads as a shape change."""
+_ROUTE_DESCRIBED = re.compile(
+    r"\b(?:it|it's|its|it\s+is|the\s+(?:arm|robot|motion|movement|path|thing|spoon))\s+"
+    r"(?:(?:always|just|still|keeps|kind\s+of|sort\s+of|really|then|now)\s+)*"
+    r"(?:(?:[a-z]+(?:s|es|ed|ing)|takes|took|makes|made|does|did|goes|went|has|had)\s+(?:(?:way|right|out|off|wide)\s+)*"
+    r"(?:(?:in|on|into)\s+)?(?:(?:a|an|the|this|that|such\s+a|some)\s+)?(?:[a-z']+\s+){0,2}?)?$|"
+    r"\b(?:such\s+a|what\s+a)\s+(?:[a-z']+\s+)?$")
+_ROUTE_AS_SUBJECT = re.compile(
+    r"\s+(?:it\s+(?:takes|makes|does|goes|swings|has)|(?:is|was|'s|seems|looks|feels)\b|"
+    r"(?:round|around|past|by)\s+(?:the|that|this)\s+(?:[a-z]+\s+){1,2}?(?:is|was|'s|seems|looks|feels)\b)")
+"""scope9: just before such a word, the route as it is now, with an inflected verb ("it loops way out", "it swings in a
+big circle", "such a wide curve"), or after it as a subject ("the curve it takes", `_ROUTE_AS_SUBJECT`): said with a
+distance asked in the same line, the room round that thing. "can it do a loop", "make it do a loop" ask for one."""
 
 
 def clean_utterance(text: str) -> str:
@@ -938,6 +952,15 @@ class Matcher:
             # the motion is the reason for the change the line asks for, not a shape asked for (alone,
             # "it's way too jerky" is still refused: smoothing is no feature)
             found = [u for u in found if not (_SHAKING.fullmatch(u.words) and _DESCRIBED_AS.search(searched[:u.start]))]
+        if (found and any(u.category == "shape" and _ROUTE_SHAPE.fullmatch(u.words) for u in found)
+                and (near := _evidence(text, names).get(DISTANCE)) is not None and near.sign and named_objects(text, names)):
+            # scope9: "it loops way out past the bowl, bring it in closer", "it swings in a big circle round the jug, it
+            # can cut closer": the route it takes now is the room it gives the thing, when the line asks a distance
+            # ("loop round the cup" alone, or with a height, stays a shape)
+            found = [u for u in found if not (u.category == "shape" and _ROUTE_SHAPE.fullmatch(u.words) and (
+                _ROUTE_DESCRIBED.search(searched[:u.start]) or (
+                    re.search(r"\b(?:the|this|that|its)\s+(?:[a-z']+\s+)?$", searched[:u.start])
+                    and _ROUTE_AS_SUBJECT.match(searched, u.start + len(u.words)))))]
         places = self._absent_axis_parts(text, names, getattr(scene, "task", None) == "feeding")
         found = sorted([*found, *places], key=lambda u: u.start)
         # the spoon is the feeding tool in any pack on a feeding scene ("move the spoon closer to her mouth")

@@ -219,6 +219,13 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:\w+\s+)?as\s+(?:slow|sluggish)\s+as\s+(?:a|an|my|your|the)\s+[a-z]+", SPEED, +1),
     (r"(?=[itbmgr])(?:it'?s|it\s+is|its|is|was|been|this\s+is|that'?s|moves|moving|goes|going|runs|running)\s+"
      r"(?:\w+\s+)?as\s+(?:fast|quick|speedy)\s+as\s+(?:a|an|my|your|the)\s+[a-z]+", SPEED, -1),
+    # scope9: a spinning top is no top ("it spins past the bowl like a top" went UP)
+    (r"like\s+a\s+(?:spinning\s+|whirling\s+)?top\b", None, 0),
+    # scope9: work that accumulates is no way to go: "our line is backed up because it's so slow", "the orders keep piling
+    # up while it dawdles" (read as BACK and UP)
+    (r"(?:is|are|was|were|'s|'re|gets?|getting|got|been|all|completely|totally|badly)\s+backed\s+up|back-?log\w*|"
+     r"(?:pil|stack|queu|mount|build)(?:e|es|ed|ing|s)?\s+up(?=\s+(?:while|as|because|cause|since|behind|here|there|waiting|"
+     r"and)\b|\s*(?:[,.;!?]|$))", None, 0),
     # safety8: a choice left to someone: "down to you, whatever you think", "it's up to you" (it went DOWN)
     (r"(?:(?:^|(?<=[,;.!?]\s)|(?<=\bit's\s)|(?<=\bthat's\s)|(?<=\bits\s)|(?<=\bthats\s)|(?<=\bis\s)|(?<=\ball\s)|"
      r"(?<=\bentirely\s)|(?<=\btotally\s)|(?<=\bcompletely\s)|(?<=\breally\s))(?:up|down)\s+to\s+(?:you|u|yourself|them|him|"

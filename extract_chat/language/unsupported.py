@@ -172,7 +172,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"\b(?:(?:open|close|shut)\w*\s+(?:up\s+)?(?:the\s+|your\s+)?(?:gripper|hand|claw|fingers|jaws)|clamp\w*|"
      r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|(?<!\ba\s)(?<!\btight\s)(?<!\bgetting\s)(?<!\bgets\s)(?<!\bget\s)(?<!\bgot\s)(?<!\bbeing\s)(?<!\bbeen\s)(?<!\bis\s)(?<!'s\s)squeez\w*\b(?!\s+(?:past|by|through|between|around|round|in\s+between|beside|under|over)\b)|pinch\w*|loosen\w*)"),
     ("orientation", "change the tool's orientation",
-     r"\b(?:rotat\w*|(?<!full\s)tilt\w*|spin(?:s|ning)?|twist\w*|orient\w*|upright|"
+     r"\b(?:rotat\w*|(?<!full\s)tilt\w*|spin(?:s|ning)?(?!\s+(?:right\s+)?(?:past|by|through|along|round\s+the\s+object))|twist\w*|orient\w*|upright|"
      r"(?:turn|roll|angle|flip|aim)(?:s|ed|ing)?\s+(?:the\s+|your\s+)?(?:wrist|tool|gripper|hand|end\s+effector|camera|head|tip)|"
      r"upside\s+down|facing\s+(?:forward|down|up|back|away|left|right|the|towards?)|"
      r"(?:wrist|tool|gripper|hand|end\s+effector|camera)\s+(?:\w+\s+){0,2}(?:point\w*|facing|level|angled|tilted|still)|"
@@ -235,7 +235,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:or\s+(?:two|so)\s+)?(?:at|by|near|beside|next\s+to|over|above|in\s+front\s+of|there|here|before|close\s+to|"
      r"right\s+(?:at|by|next\s+to|in\s+front\s+of))\b|"
      r"paus\w*|(?<!\bbeen\s)(?<!\bsat\s)(?<!\bkept\s)(?<!\bleft\s)(?<!\bof\s)(?<!\bsitting\s)(?<!\bme\s)"
-     r"(?<!\bhim\s)(?<!\bher\s)(?<!\bus\s)(?<!\bthem\s)wait(?:s|ing)?(?!\s+(?:ages|forever|so\s+long|too\s+long|for\s+ages)\b)|"
+     r"(?<!\bhim\s)(?<!\bher\s)(?<!\bus\s)(?<!\bthem\s)wait(?:s|ing)?\b(?!\s+(?:(?:around|about)\s+)?(?:ages|forever|so\s+long|too\s+long|for\s+ages)\b)|"
      r"hold\s+still|freez\w*|halt\w*|"
      # a stop said as an idiom: "stop dead when you reach it", "hit the brakes for good at the bowl"
      r"stop(?:s|ped|ping)?\s+dead|(?:come|comes|coming|bring\s+it)\s+to\s+a\s+(?:dead\s+|full\s+|complete\s+)?(?:stop|halt|standstill)|"
@@ -642,6 +642,22 @@ way too close to the bowl"): a closeness said of the end, read by the distance w
 for ("end up next to the bowl", "make sure it ends up by the cup", "i want it to end up ..." stay one)."""
 
 
+_NEAR_MISS = re.compile(
+    r"\b(?:nearly|almost|practically|just\s+about|all\s+but|virtually|close\s+to)\s+(?:[a-z]+\s+)?"
+    r"(?=(?:grab|grabb|grasp|pick|push|press|knock|hit|tip|pull|drag|nudg|shov|bump|clip|snag|catch|caught|squash|squeez|"
+    r"crush|smash|spill|topple|lift)[a-z]*\b)([a-z])")
+"""scope9: an act said nearly done ("it keeps almost grabbing the cup", "it nearly pushed the cup over"): a near miss, the
+arm too close to the thing, not the act asked for (blanked with the act's first word, `find_unsupported`)."""
+_HABIT_WHEN = re.compile(
+    r"\b((?:every|each)\s+time|whenever|when)\s+(?:it|the\s+(?:arm|robot|spoon))\s+(?:[a-z']+\s+){0,5}?"
+    r"(?=(?:it|it's|the\s+(?:arm|robot|spoon))\s+(?:(?:nearly|almost|always|just|practically|basically|kind\s+of|sort\s+of|"
+    r"still|then|comes|goes|gets)\s+)?[a-z]+(?:s|es|ed)\b)")
+"""scope9: a habit told with its moment, both clauses statements ("every time it passes the apple it nearly clips it"): what
+happens now, the reason for the change, not a condition ("every time it passes the cup, slow down" stays one)."""
+_RHETORICAL_IF = re.compile(r"\b(if)\s+(?:it'?s|it\s+is|its|this\s+is)\s+(?:going\s+to|gonna)\s+(?:be|go|move|take)\s+(?:this|that|so)\b")
+"""scope9: "if it's going to be this slow we'll be here all day": a complaint, no condition."""
+
+
 _WAIT_OPENER = re.compile(r"^(?:(?:oh|no|hang\s+on|hold\s+on)[,\s]+)?wait\s*(?:[,!.;:\u2014-]+|\.\.\.)\s*(?=\w)(?!(?:then|and|there|here|for|until|till|a\s+(?:bit|moment|second|sec))\b)")
 """"wait, actually slower": an opening "wait" before more words holds the speaker's thought, not the arm."""
 
@@ -652,6 +668,13 @@ def find_unsupported(text: str) -> list[Unsupported]:
     if "wait" in low:  # (most lines have none)
         low = _PERSON_WAITING.sub(lambda m: "~" * len(m.group(0)), low)
     low = _WAIT_OPENER.sub(lambda m: "~" * len(m.group(0)), low)
+    if "time" in low or "when" in low:
+        low = _HABIT_WHEN.sub(lambda m: "~" * len(m.group(1)) + m.group(0)[len(m.group(1)):], low)
+    if "nearly" in low or "almost" in low or "practically" in low or "all but" in low or "just about" in low \
+            or "virtually" in low or "close to" in low:
+        low = _NEAR_MISS.sub(lambda m: m.group(0)[:-1] + "~", low)  # "almost ~rabbing": no verb of any category
+    if "if" in low:
+        low = _RHETORICAL_IF.sub(lambda m: "~~" + m.group(0)[2:], low)
     if "when" in low or "every time" in low:
         low = _REACTION_WHEN.sub(lambda m: m.group(0)[: m.start(1) - m.start()] + "~" * len(m.group(1)), low)
     if "nds up" in low or "nded up" in low or "nding up" in low or "wound up" in low:

@@ -371,6 +371,50 @@ def test_written_after_the_mechanisms_feeding(matcher, feeding, line, expected):
     judged(matcher.match(line, feeding), expected)
 
 
+# --- second fresh list (25 wordings; 13 of 25 right on main and before this part): the route it takes, a near
+# miss, a habit with its moment, a rhetorical "if", waiting too long, work piling up ---------------------------
+
+ROUND_TWO_LINES = [
+    ("it loops way out past the bowl, bring it in closer", ["obj_distance_decrease:bowl"]),
+    ("the curve it takes round the cup is too wide, tighten it", ["obj_distance_decrease:cup"]),
+    ("it swings in a big circle round the jug, it can cut closer", ["obj_distance_decrease:water jug"]),
+    ("it makes a wide arc round the bowl, no need, closer", ["obj_distance_decrease:bowl"]),
+    ("the arc round the jug is too wide, go closer", ["obj_distance_decrease:water jug"]),
+    ("every time it passes the apple it nearly clips it, more room", ["obj_distance_increase:apple"]),
+    ("every time it goes by the cup it almost hits it, further please", ["obj_distance_increase:cup"]),
+    ("it keeps almost grabbing the cup, keep further away", ["obj_distance_increase:cup"]),
+    ("it nearly pushed the cup over, back off from it", ["obj_distance_increase:cup"]),
+    ("it almost knocked the jug, stay back from it", ["obj_distance_increase:water jug"]),
+    # ("like a top" went UP once the spin was no longer a turn of the tool)
+    ("honestly it spins past the bowl like a top, slow down there", ["obj_speed_decrease:bowl"]),
+    ("if it's going to be this slow we'll be here all day", ["speed_increase"]),
+    ("it's waiting around too long, hurry up", ["speed_increase"]),
+    ("our line is backed up because it's so slow", ["speed_increase"]),
+    ("the orders keep piling up while it dawdles", ["speed_increase"]),
+]
+ROUND_TWO_ASKED = [
+    ("loop around the cup and come closer", "shape"),
+    ("can it do a loop round the bowl, a bit closer", "shape"),
+    ("make it do a circle round the jug, closer", "shape"),
+    ("do the loop round the cup but tighter", "shape"),
+    ("curve round the apple more tightly", "shape"),
+    ("every time it passes the cup, slow down", "conditional"),
+    ("if it goes near the cup, slow down", "conditional"),
+    ("nearly there, now grab the cup", "grasp"),
+    ("spin the tool", "orientation"),
+]
+
+
+@pytest.mark.parametrize("line, expected", ROUND_TWO_LINES)
+def test_round_two_descriptions_are_no_request(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
+@pytest.mark.parametrize("line, category", ROUND_TWO_ASKED)
+def test_round_two_requests_are_still_refused(matcher, kitchen, line, category):
+    refused(matcher.match(line, kitchen), category)
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     ours, said = module_strings(__file__), tuning_utterances()
