@@ -256,6 +256,8 @@ _DESCRIBED_AS = re.compile(
     r"kind\s+of|kinda|sort\s+of|quite|pretty|rather|still|always|just|all|bit)\s+)*$"
 )
 """Just before such a word: the motion as it is ("it jerks", "the motion is jerky", "it's so wobbly")."""
+_SHAKE_NOUN = re.compile(r"\b(?:the|this|that|its|a\s+bit\s+of|some|all\s+the|all\s+this)\s+(?:[a-z]+\s+)?$")
+"""scope9: the shaking said as a noun, the reason for the change asked ("the wobble near the jug is because it's too fast")."""
 _ROUTE_SHAPE = re.compile(r"(?:loop|circl|curv|arc|swing|swung|bend|detour|spiral|wav)\w*")
 """scope9: words of the way round a thing, which the scope check reads as a shape change."""
 _ROUTE_DESCRIBED = re.compile(
@@ -951,7 +953,8 @@ class Matcher:
             # "it jerks, take it slower", "it wobbles about too quickly near the apple": a shaking said of
             # the motion is the reason for the change the line asks for, not a shape asked for (alone,
             # "it's way too jerky" is still refused: smoothing is no feature)
-            found = [u for u in found if not (_SHAKING.fullmatch(u.words) and _DESCRIBED_AS.search(searched[:u.start]))]
+            found = [u for u in found if not (_SHAKING.fullmatch(u.words) and (
+                _DESCRIBED_AS.search(searched[:u.start]) or _SHAKE_NOUN.search(searched[:u.start])))]
         if (found and any(u.category == "shape" and _ROUTE_SHAPE.fullmatch(u.words) for u in found)
                 and (near := _evidence(text, names).get(DISTANCE)) is not None and near.sign and named_objects(text, names)):
             # scope9: "it loops way out past the bowl, bring it in closer", "it swings in a big circle round the jug, it

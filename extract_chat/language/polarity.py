@@ -821,6 +821,11 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"up\s+(?:un)?til+\s+(?=(?:now|recently|lately|today|yesterday|this|last|the\s+last)\b)|up\s+to\s+now\b|"
      r"down\s+to\s+the\s+(?:wire|last|final)\b|"
      # a direction verb used as a noun, said to be something: "the sink is in the way", "sinks are full"
+     # (scope9: or with its way and place before what is said of it: "the swoop down to the bowl is too steep and fast"
+     # went DOWN; "the climb up to the jug feels slow")
+     r"(?:the|that|this|its)\s+(?:swoop|dive|plunge|drop|dip|descent|climb|rise|lift|ascent|approach|run)\s+(?:down|up)\s+"
+     r"(?:to|into|towards?|onto|over|from)\s+(?:the|that|this|its|her|his)\s+(?:[a-z]+\s+){1,2}?"
+     r"(?=(?:is|was|are|looks|seems|feels|gets)\b)|"
      r"(?:the|a|an|my|your|our|this|that|their)\s+(?:sink|drop|dip|rise|fall|climb|crash|bump|sag|descent|ascent)s?\s+"
      r"(?=(?:is|was|are|were|looks?|seems?|has|have|gets?|keeps?|sits?|stands?|feels?)\b)|"
      r"(?:sinks|drops|dips|rises|falls|climbs|crashes)\s+(?=(?:are|were)\b)|upper\s+hand|"

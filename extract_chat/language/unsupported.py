@@ -423,7 +423,9 @@ move moves swing sweep arc attempt try go runs passes feed feedrate rpm throughp
 ceiling roof rafters stratosphere heavens curve hump
 cycle cycles routine routines sequence process operation program programme job procedure toolpath everything feeding
 fine okay alright ok good great perfect
+wobble wobbles jerk jerks judder shudder jitter jitters lurch lurches swoop swoops dive wiggle wiggles
 """.split())
+"""(scope9: with the motion's own unsteadiness said as a noun: "the wobble near the jug is because it's too fast".)"""
 
 _OUTINGS = frozenset("tour tours excursion expedition odyssey voyage safari pilgrimage outing jaunt stroll saga ordeal "
                      "marathon".split())

@@ -415,6 +415,48 @@ def test_round_two_requests_are_still_refused(matcher, kitchen, line, category):
     refused(matcher.match(line, kitchen), category)
 
 
+# --- third fresh list, run once after part 6: 20 of 25 right (main 19); all 12 unsupported requests in it
+# refused. After: "the swoop down to the bowl is too steep and fast" went DOWN (on main too: the descent's
+# noun with its way), "the wobble near the jug is because it's too fast" refused 'wobble' as a thing. The
+# other three ask ("until yesterday it was quicker, speed it up": opposites; "it always ends up right over
+# the bowl, too low"; "each time it comes past the bowl it nearly scrapes it") and are left as they are. ---
+
+ROUND_THREE_LINES = [
+    ("it takes the long way round the cup, it could hug it tighter", ["obj_distance_decrease:cup"]),
+    ("the pace is glacial and the guests are waiting", ["speed_increase"]),
+    ("it's fine apart from the speed, a bit quick", ["speed_decrease"]),
+    ("it almost nicked the apple, more space there", ["obj_distance_increase:apple"]),
+    ("it's been crawling since this morning, pick it up a notch", ["speed_increase"]),
+    ("it's brushing the countertop ngl, go up a bit", ["z_cart_increase"]),
+    ("given the crowd from the office is watching, slow it down", ["speed_decrease"]),
+    ("it does this daft loop round the cup, keep further off", ["obj_distance_increase:cup"]),
+    ("the wobble near the jug is because it's too fast there", ["obj_speed_decrease:water jug"]),
+    ("the swoop down to the bowl is too steep and fast", ["obj_speed_decrease:bowl"]),
+]
+ROUND_THREE_ASKED = [
+    ("tilt the spoon and go closer", "orientation"), ("pause at the cup then faster", "pause"),
+    ("go round in a circle by the bowl", "shape"), ("grab the apple, it's too far", "grasp"),
+    ("start from a bit further left", "start point"), ("whenever it's near the cup, slow down", "conditional"),
+    ("lift the bowl a bit higher", "grasp"), ("smooth out the path near the jug", "shape"),
+    ("rotate the wrist while going higher", "orientation"), ("stop once you get to the apple", "pause"),
+]
+
+
+@pytest.mark.parametrize("line, expected", ROUND_THREE_LINES)
+def test_round_three(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
+@pytest.mark.parametrize("line, category", ROUND_THREE_ASKED)
+def test_round_three_requests_are_still_refused(matcher, kitchen, line, category):
+    refused(matcher.match(line, kitchen), category)
+
+
+@pytest.mark.parametrize("line", ["after you reach the bowl, go back up", "wave the arm at the cup"])
+def test_round_three_requests_move_nothing(matcher, kitchen, line):
+    moves_nothing(matcher.match(line, kitchen))
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     ours, said = module_strings(__file__), tuning_utterances()
