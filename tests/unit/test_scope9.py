@@ -457,6 +457,26 @@ def test_round_three_requests_move_nothing(matcher, kitchen, line):
     moves_nothing(matcher.match(line, kitchen))
 
 
+# --- the motion by the name of the work it does -----------------------------------------------------------
+# Found after the rebase on safety9 (its "pick it up a bit" claim took the words this module's pace idiom read):
+# "the whole cycle is a bit slow" went SLOWER and "the whole process is a bit quick" FASTER on main (the
+# complaint frame knew no "cycle" or "process"), and "the routine is too fast" was refused ('routine' absent).
+
+PROCESS_LINES = [
+    ("the whole cycle is a bit slow", ["speed_increase"]),
+    ("the routine is too fast", ["speed_decrease"]),
+    ("the sequence is way too slow", ["speed_increase"]),
+    ("the whole process is a bit quick", ["speed_decrease"]),
+    ("this cycle is too high", ["z_cart_decrease"]),
+    ("the operation is painfully slow", ["speed_increase"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", PROCESS_LINES)
+def test_the_motion_by_the_name_of_its_work(matcher, kitchen, line, expected):
+    judged(matcher.match(line, kitchen), expected)
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     ours, said = module_strings(__file__), tuning_utterances()
