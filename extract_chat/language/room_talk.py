@@ -179,7 +179,9 @@ _REACH_CUES = ("lean", "stretch", "cran", "reach", "pull")
 _PERSON_REACHES = re.compile(
     r"\b(?:he|she|they|dad|mum|mom|grandma|grandpa|nan|the\s+patient)\s+(?:has|have|had|needs?|keeps?|kept|is|'s)\s+"
     r"(?:got\s+)?(?:to\s+)?(?:always\s+|still\s+|really\s+)?(?:lean|leaning|stretch|stretching|crane|craning|reach|reaching)\b"
-    r"(?!\s+(?:back|away|backwards|off|from)\b)(?:\s+(?:(?:right\s+)?in|forward|forwards|over|out|his\s+neck(?:\s+out)?|her\s+neck(?:\s+out)?|their\s+neck(?:\s+out)?))?"
+    # (scope9: "right in", "all the way forward": the degree is the reaching's; left behind, "she has to lean right in"
+    # also moved RIGHT)
+    r"(?!\s+(?:back|away|backwards|off|from)\b)(?:\s+(?:right\s+|all\s+the\s+way\s+|way\s+)?(?:in|forward|forwards|over|out|his\s+neck(?:\s+out)?|her\s+neck(?:\s+out)?|their\s+neck(?:\s+out)?))?"
     r"(?:\s+(?:to\s+(?:reach|get)(?:\s+(?:it|the\s+spoon|the\s+food|the\s+bite|the\s+fork))?|for\s+(?:it|the\s+spoon|the\s+food)))?",
     re.IGNORECASE)
 """The person fed reaching for the spoon ("he has to lean", "she keeps stretching to reach it"): the spoon
