@@ -1096,6 +1096,12 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
 _IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]
 _COMPARED: list[tuple[str, str | None, int, bool]] = [
     (_OTHER_TOPIC, None, 0, False),  # safety9: claimed before the speed talk ("i'm so slow at typing")
+    # "pick it up a bit": the pace or the height, the words cannot tell (no grasp: a grasp has no "a bit"); claimed
+    # with no way, so a speed complaint beside it says the way ("sluggish, pick it up a bit") or it asks. (The lead,
+    # review of the merges: safety9 parts 2-5 had dropped it with scope9's grasp exclusion, and the two merged kept
+    # neither: "pick things up a tad" went UP and "it's crawling, can you pick it up a bit" was refused as a grasp.)
+    (r"pick(?:s|ed|ing)?\s+(?:it|things|this|that)\s+up(?=\s+(?:a\s+(?:bit|little|tad|touch|smidge)|some|slightly)\b)",
+     None, 0, False),
     # safety9: "behind the cup" is a place by a thing, not the way back: "move behind the bowl" is a new place (no
     # feature), "behind the cup, slower" where (both moved BACK); claimed with no way, so the line asks
     (r"(?:(?:right|just|directly|straight)\s+)?behind(?=\s+(?:the|that|this|her|his|their|your|my)\s+[a-z])", None, 0, False),

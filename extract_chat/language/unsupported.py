@@ -156,7 +156,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # scope9: a thing held at a distance is the room given it ("it holds the jug at arm's length, get nearer")
      r"(?!(?:\s+[a-z]+)?\s+at\s+(?:(?:an?\s+)?arm'?s'?[\s-]*length|a\s+distance|bay))|"
      r"hold(?:s|ing)?\s+(?:it|them)\s+(?:steady|tight(?:ly)?|firm(?:ly)?)|"
-     r"pick(?:s|ed|ing)?\s+up\s+(?!(?:the\s+)?(?:pace|speed|steam|tempo|rate)\b)" + _OBJ + r"|pick(?:s|ed|ing)?\s+" + _OBJ + r"(?:\s+\w+)?\s+up(?!\s+(?:a\s+(?:notch|gear)|[^.!?]*\b(?:pace|speed|tempo)))|"
+     r"pick(?:s|ed|ing)?\s+up\s+(?!(?:the\s+)?(?:pace|speed|steam|tempo|rate)\b)" + _OBJ + r"|pick(?:s|ed|ing)?\s+" + _OBJ + r"(?:\s+\w+)?\s+up(?!\s+(?:a\s+(?:notch|gear|bit|little|tad|touch|smidge)|some|slightly|"
+     r"[^.!?]*\b(?:pace|speed|tempo)))|"
      r"grip\s+(?:the|it|that|this))\b"),
     ("release", "release or put down objects",
      r"\b(?:release\w*|let\s+go|let\s+(?:it|them|that|this)\s+(?:drop|fall)|drop(?:s|ped|ping)?\s+(?:the|a|an|that|this)\s+" + _NOT_THE_ARM + r"\w+|"

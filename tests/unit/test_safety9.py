@@ -405,7 +405,9 @@ THIRD_LINES = [
     ("clear the jug by less than that", ["obj_distance_decrease:water jug"]),
     ("it leaves the apple way more room than it needs", ["obj_distance_decrease:apple"]),
     ("it dives too close to the apple", ["obj_distance_increase:apple"]),
-    ("pick it up a little, its crawling", None),  # (scope9 reads "pick it up" after the slowness only: refused)
+    # (scope9 reads "pick it up" after the slowness only; with "pick it up a bit" claimed with no way, the
+    # slowness after it says the way: faster, which is what the line wants)
+    ("pick it up a little, its crawling", ["speed_increase"]),
     # fixed after the run
     ("a tad more write please", ["y_cart_increase"]),
     ("quick quick, further from the cup", ["obj_distance_increase:cup"]),
