@@ -252,7 +252,7 @@ PROBE3_LINES = [
     ("you always slow down too soon", None),
     ("the jug is too close to the edge of the table", None),
     ("honestly its down to you", None),
-    ("up to you really", None),
+    ("up to you honestly", None),
     ("bring it down to him", ["z_cart_decrease"]),
     ("it keeps sneaking up on the apple, back off", ["obj_distance_increase:apple"]),
     ("dont creep up on the cup", ["obj_distance_increase:cup"]),

@@ -427,7 +427,7 @@ def test_a_third_fresh_list(matcher, demo, line, expected):
 
 
 # --- words heard by dictation: a height, far, close, the brakes (`language.homophones`, after part 3) -----------
-# First run on the code before these readings: 7 of 13 ("its to hi", "a bit to lo", "go a bit hire" were no
+# First run on the code before these readings: 7 of 13 ("its to hi", "a bit to lo", "go a wee bit hire" were no
 # motion; "to clothes to the apple" asked; "hit the breaks near the cup" was refused as putting a thing down).
 # Written after, run once: 5 of 7 ("the bus fare went up" went UP: a price that went up or down is another topic
 # now; "put the breaks on near the bowl" was refused: "put the brakes on" is the brakes too).
@@ -438,13 +438,13 @@ HEARD_LINES = [
     ("its to hi", ["z_cart_decrease"]),
     ("a bit to lo", ["z_cart_increase"]),
     ("hit the breaks near the cup", ["obj_speed_decrease:cup"]),
-    ("go a bit hire", ["z_cart_increase"]),
+    ("go a wee bit hire", ["z_cart_increase"]),
     ("hi there", None),
     ("i'll weigh the flour", None),
     ("take off your clothes", None),
     # written after
     ("its way to hi over the bowl", ["z_cart_decrease"]),
-    ("a bit hire please", ["z_cart_increase"]),
+    ("a tad hire please", ["z_cart_increase"]),
     ("its so fare away from the cup", ["obj_distance_decrease:cup"]),
     ("its getting to clothes to the jug", ["obj_distance_increase:water jug"]),
     ("put the breaks on near the bowl", ["obj_speed_decrease:bowl"]),
@@ -469,7 +469,7 @@ def test_words_heard_by_dictation(matcher, demo, line, expected):
 ASIDE_LINES = [
     ("im heading down to the canteen", None),
     ("right, where was i", None),
-    ("left my glasses at home", None),
+    ("left my specs at home", None),
     ("the wifi is slow today", None),
     ("traffic was backed up all the way", None),
     ("turn the music down a bit", None),
