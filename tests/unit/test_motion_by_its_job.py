@@ -41,3 +41,18 @@ def test_the_motion_named_by_its_job_is_the_subject_of_a_complaint(matcher, demo
 def test_the_job_is_no_absent_object(matcher, demo_scene, line):
     result = matcher.match(line, demo_scene)
     assert result.reason != "absent_object" and "There is no" not in " ".join(result.notes), result.notes
+
+
+# also found in review (pace9's report, wrong on main): a simile of slowness said as an ORDER is slower;
+# said of the arm it stays the complaint (faster)
+@pytest.mark.parametrize("line, expected", [
+    ("go slow as a snail near the cup", "obj_speed_decrease:cup"),
+    ("move slow as a snail", "speed_decrease"),
+    ("please go slow as a tortoise past the bowl", "obj_speed_decrease:bowl"),
+    ("can you go slow as a snail", "speed_decrease"),
+    ("it's slow as a snail", "speed_increase"),
+    ("it goes as slow as a snail", "speed_increase"),
+])
+def test_slow_as_a_snail_as_an_order_or_a_complaint(matcher, demo_scene, line, expected):
+    result = matcher.match(line, demo_scene)
+    assert [m.feature.id for m in result.features] == [expected], result.notes
