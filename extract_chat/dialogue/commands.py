@@ -126,10 +126,13 @@ def _quit(session: Session, args, info) -> Reply:
     return session.reply("info", "Bye.", decision="info", quit=True, **info)
 
 
+NOTHING_TO_UNDO = "Nothing to undo: this is the initial trajectory."
+
+
 def _undo(session: Session, args, info) -> Reply:
     undone = session.timeline.undo()
     if undone is None:
-        return session.reply("error", "Nothing to undo: this is the initial trajectory.", decision="error",
+        return session.reply("error", NOTHING_TO_UNDO, decision="error",
                              reason="nothing to undo", **info)
     return session.reply("applied", f"Undone: {step_words(undone)}.", decision="undo", **info)
 

@@ -186,6 +186,13 @@ class Session:
                 return learning.learn(self, pending.feature, pending.phrase, utterance=text)
             if remember is False:
                 return self.reply("info", "OK, I won't remember it.", utterance=text, kind="answer", decision="info")
+        return self._fresh_line(text)
+
+    def _fresh_line(self, text: str) -> Reply:
+        """A line that answers no open question: an undo by count or name, a question about
+        the motion, a follow-up, a stray answer, or else a correction. An open question's
+        non-answer comes here too ("what have you changed so far?" while "which object?" was
+        open was read as a correction and asked "which object?" again)."""
         undo = read_undo(text)
         if undo is not None:
             return self._undo_several(text, undo)
@@ -232,13 +239,16 @@ class Session:
         """"undo both", "undo the last two": that many undos, one reply; "undo the left one":
         an undo when the last change is the one named, else how many undos reach it
         (`undo_talk`: the stack is never cut in the middle)."""
-        labels = [step_words(s) for s in reversed(self.history[1:self.cursor + 1])]
+        steps = list(reversed(self.history[1:self.cursor + 1]))
+        labels = [step_words(s) for s in steps]
         if not labels:
-            return self.reply("error", "Nothing to undo: this is the initial trajectory.", utterance=text,
+            return self.reply("error", commands.NOTHING_TO_UNDO, utterance=text,
                               kind="command", decision="error", reason="nothing to undo")
         count = undo.count
         if count is None:
-            k = steps_back_to(labels, undo.named)
+            words = [[label] + ([describe(m.feature) for m in s.change.matches] if s.change is not None else [])
+                     for s, label in zip(steps, labels, strict=True)]
+            k = steps_back_to(words, undo.named)
             if k is None:
                 listed = "; ".join(f"'{label}'" for label in labels)
                 return self.reply("info", f"No change in effect is the {undo.named} one; the changes, newest first: "
@@ -407,10 +417,7 @@ class Session:
         if questions.names_an_option(result, pending):
             return corrections.apply(self, text, result, result.features, learn_from=learn_from,
                                      answer_to=pending.turn_index, kind="answer", **instead)
-        followup = self._followup(text)
-        if followup is not None:
-            return followup
-        return corrections.correct(self, text)
+        return self._fresh_line(text)
 
     def _instead(self, replaces: int | None) -> dict:
         """How an answer applies: instead of the change of turn `replaces` when that change

@@ -41,6 +41,7 @@ import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
+from extract_chat.dialogue.way_words import WAY_WORDS, names_change
 from extract_chat.features.model import Feature
 from extract_chat.language.discourse import strip_discourse
 from extract_chat.language.intensity import (
@@ -1038,10 +1039,6 @@ _ONLY_PART = re.compile(
     r"(?P<what>[a-z]+(?:\s+[a-z]+)?)(?:\s+(?:part|bit|one|change|half))?(?:\s+(?:then|please|pls|thanks))*$")
 """After a compound change: "only the lower part", "just the cup one": that part alone, instead of
 the whole (it was read as a fresh "lower" on top of the compound's own move down)."""
-_PART_NAMED_AS = {"lower": "move down", "down": "move down", "higher": "move up", "up": "move up", "left": "move left",
-                  "right": "move right", "forward": "move forward", "back": "move back", "faster": "faster",
-                  "quicker": "faster", "slower": "slower", "speed": "speed", "further": "further", "farther": "further",
-                  "closer": "closer", "nearer": "closer", "away": "further"}
 
 
 def _only_part(text: str, norm: str, last: Change) -> Resolution | None:
@@ -1054,8 +1051,8 @@ def _only_part(text: str, norm: str, last: Change) -> Resolution | None:
     words = [w for w in hit.group("what").split() if w not in ("part", "bit", "one", "change", "half")]
     if not words:
         return None
-    key = _PART_NAMED_AS.get(words[0], words[-1])
-    named = [m for m in last.matches if key in describe(m.feature).lower()]
+    word = words[0] if words[0] in WAY_WORDS else words[-1]
+    named = [m for m in last.matches if names_change(word, [describe(m.feature)])]
     if len(named) != 1:
         return None
     return Resolution("replace", "only_part", (named[0],), last.turn_index,

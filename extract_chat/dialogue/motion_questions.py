@@ -174,12 +174,15 @@ _PROGRESS = re.compile(
     r"closer|nearer|more|less|has\s+(?:it|that)\s+(?:moved|changed)))\s+(?:is|are|does|has|did)\s+"
     r"(?:it|that|this|the\s+(?:arm|path|motion|robot|tool|trajectory|spoon))(?:\s+(?:go|get|gone|got|moved?|come|changed?))?"
     r"(?:\s+(?:now|so\s+far|in\s+(?:all|total)|altogether|then|overall))+"
-    r"|how\s+(?:far|much)\s+(?:is\s+that|is\s+it|have\s+(?:we|you)\s+(?:moved|changed|gone)(?:\s+(?:it|the\s+path))?)"
+    r"|how\s+(?:far|much)\s+(?:is\s+that|is\s+it|have\s+(?:we|you|i)\s+(?:moved|changed|gone|come|got(?:ten)?)(?:\s+(?:it|the\s+path))?)"
     r"(?:\s+(?:now|so\s+far|in\s+(?:all|total)|altogether|overall))*"
     r"|how\s+(?:far|much)\s+in\s+(?:all|total)|what(?:'s|\s+is)\s+the\s+(?:speed|height|total)(?:\s+(?:now|so\s+far))+"
     r"|where\s+(?:is\s+it|are\s+we)\s+(?:now|at)(?:\s+now)?"
     r"|what\s+(?:have\s+(?:you|we)\s+(?:changed|done)|has\s+changed|(?:is|are)\s+the\s+changes?)(?:\s+so\s+far)?(?:\s+in\s+(?:all|total))?"
     r"|(?:show|list|tell)\s+(?:me\s+)?(?:the\s+|all\s+the\s+|my\s+)?changes(?:\s+so\s+far)?"
+    # "recap please", "can you summarise the changes", "what's different now?"
+    r"|(?:(?:can|could)\s+(?:you|u)\s+)?(?:give\s+(?:me\s+)?)?(?:a\s+)?(?:recap|summary|summari[sz]e)(?:\s+(?:the\s+changes|of\s+the\s+changes|so\s+far|please|pls))*"
+    r"|what(?:'s|\s+is)\s+different(?:\s+(?:now|so\s+far))*|what\s+did\s+(?:we|you)\s+change(?:\s+so\s+far)?"
     r")[\s?!.]*$",
     re.IGNORECASE,
 )
@@ -193,6 +196,30 @@ def asks_about_progress(text: str) -> bool:
 
 _SHIFT_TOLERANCE_M = 1e-3
 """Shifts smaller than this (and speed ratios within 0.5%) are not reported as changes."""
+
+
+def _largest_shifts(scene, start, now) -> list[tuple[str, float]]:
+    """The largest shift between two trajectories along each of the person's directions that
+    moved: ("down", 0.051) [scene units]."""
+    if now.positions.shape != start.positions.shape:
+        return []
+    shift, found = now.positions - start.positions, []
+    for positive, negative in (("up", "down"), ("right", "left"), ("forward", "back")):
+        along = shift @ np.asarray(scene.frame.direction(positive))
+        k = int(np.argmax(np.abs(along)))
+        if abs(along[k]) > _SHIFT_TOLERANCE_M:
+            found.append((positive if along[k] > 0 else negative, abs(float(along[k]))))
+    return found
+
+
+def _approach_changes(objects, start, now) -> list[tuple[str, float, float]]:
+    """Each object's closest approach (`surface_gap`) that changed: (name, before, after)."""
+    found = []
+    for obj in objects:
+        before, after = surface_gap(start.positions, obj), surface_gap(now.positions, obj)
+        if abs(after - before) > _SHIFT_TOLERANCE_M:
+            found.append((obj.name, before, after))
+    return found
 
 
 def progress_answer(session) -> str:
@@ -210,19 +237,9 @@ def progress_answer(session) -> str:
     speed_now = float(np.mean(now.speed)) if now.speed is not None else 1.0
     if abs(speed_before) > 1e-9 and abs(speed_now / speed_before - 1.0) > 0.005:
         parts.append(f"speed x{speed_now / speed_before:.2f} of the original")
-    if now.positions.shape == start.positions.shape:
-        shift = now.positions - start.positions
-        for positive, negative in (("up", "down"), ("right", "left"), ("forward", "back")):
-            along = shift @ np.asarray(scene.frame.direction(positive))
-            k = int(np.argmax(np.abs(along)))
-            if abs(along[k]) > _SHIFT_TOLERANCE_M:
-                way = positive if along[k] > 0 else negative
-                parts.append(f"{way} by up to {format_length(abs(float(along[k])), scene.units)}")
-    for obj in scene.objects:
-        before, after = surface_gap(start.positions, obj), surface_gap(now.positions, obj)
-        if abs(after - before) > _SHIFT_TOLERANCE_M:
-            parts.append(f"closest approach to the {obj.name} {format_gap(before, scene.units)} -> "
-                         f"{format_gap(after, scene.units)}")
+    parts += [f"{way} by up to {format_length(value, scene.units)}" for way, value in _largest_shifts(scene, start, now)]
+    parts += [f"closest approach to the {name} {format_gap(before, scene.units)} -> {format_gap(after, scene.units)}"
+              for name, before, after in _approach_changes(scene.objects, start, now)]
     steps = [s.label for s in session.history[1:session.cursor + 1]]
     listed = "; ".join(steps)
     effect = "; ".join(parts) if parts else "no measurable difference in speed, place or closest approaches"
@@ -240,7 +257,6 @@ _IN_UNIT = re.compile(
     re.IGNORECASE,
 )
 _UNIT_M = {"cm": 0.01, "mm": 0.001, "in": 0.0254, "m": 1.0}
-_CM = re.compile(r"(\d+(?:\.\d+)?) cm\b")
 
 
 def asks_in_unit(text: str) -> str | None:
@@ -254,20 +270,28 @@ def asks_in_unit(text: str) -> str | None:
 
 
 def in_unit_answer(session, unit: str) -> str:
-    """The change in effect's lengths in `unit` (metric scenes: their labels are in cm)."""
+    """The last change's lengths in `unit`, measured between the trajectory before it and
+    the one in effect: its largest shift along each direction and the closest approach to
+    each object it names (metric scenes only: a LaTTe file's units have no metric scale)."""
     if session.cursor == 0:
         return "Nothing has been changed yet, so there is no length to say in another unit."
     label = session.current.label
     if session.scene.units != "m":
         return (f"The last change, '{label}', is in this scene's own units ({session.scene.units}); "
                 "it has no metric scale to convert.")
+    digits = 0 if unit == "mm" else 2 if unit == "m" else 1
 
-    def convert(hit: re.Match) -> str:
-        value = float(hit.group(1)) * 0.01 / _UNIT_M[unit]
-        return f"{value:.{0 if unit == 'mm' else 2 if unit == 'm' else 1}f} {unit}"
+    def length(value_m: float) -> str:
+        return f"{abs(value_m) / _UNIT_M[unit]:.{digits}f} {unit}"
 
-    converted = _CM.sub(convert, label)
-    if converted == label and unit != "cm":
+    scene, change = session.scene, session.current.change
+    before, now = session.history[session.cursor - 1].trajectory, session.current.trajectory
+    named = {m.feature.object.name for m in (change.matches if change is not None else ()) if m.feature.object}
+    parts = [f"{way} {length(value)}" for way, value in _largest_shifts(scene, before, now)]
+    parts += [f"closest approach to the {name} {length(gap_before)}{' inside it' if gap_before < 0 else ''} -> "
+              f"{length(gap_after)}{' inside it' if gap_after < 0 else ''}"
+              for name, gap_before, gap_after in _approach_changes(scene.objects, before, now) if name in named]
+    if not parts:
         return f"The last change, '{label}', has no length to convert."
     name = {"cm": "centimetres", "mm": "millimetres", "in": "inches", "m": "metres"}[unit]
-    return f"The last change in {name}: {converted}."
+    return f"The last change ('{label}') in {name}: {'; '.join(parts)}."

@@ -13,6 +13,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from extract_chat.dialogue.way_words import WAY_WORDS, names_change
+
 _COUNT_WORDS = {"both": 2, "two": 2, "2": 2, "three": 3, "3": 3, "four": 4, "4": 4, "twice": 2}
 _LEAD = r"^(?:(?:ok|okay|so|please|now|then|and|hmm|actually|no|can\s+you|could\s+you|pls)\s+)*"
 _UNDO_VERB = r"(?:undo|revert|take\s+back|scrap|remove|drop)"
@@ -32,14 +34,6 @@ _UNDO_NAMED = re.compile(
     r"(?:\s+(?:please|pls|thanks))*[\s.!?]*$",
     re.IGNORECASE,
 )
-_NAMED_AS = {"faster": "faster", "quicker": "faster", "speed": "er x", "slower": "slower", "higher": "up",
-             "lower": "down", "up": "up", "down": "down", "left": "left", "right": "right", "forward": "forward",
-             "back": "back", "backward": "back"}
-"""The word of "undo the X one" -> the word it shows as in a step's label ("faster x1.50",
-"up 7.0 cm", "closest approach to the cup's surface ..."); any other word is looked for as it is
-(an object's name)."""
-
-
 @dataclass(frozen=True)
 class UndoRequest:
     count: int | None = None
@@ -50,9 +44,7 @@ class UndoRequest:
 
 def read_undo(text: str) -> UndoRequest | None:
     """The undo a line asks for by count or by name, or None (plain "undo" is `followups`')."""
-    line = " ".join(text.lower().replace("\u2019", "'").split()).strip(" ,")
-    line = re.sub(r"[,;]", " ", line)
-    line = " ".join(line.split())
+    line = " ".join(re.sub(r"[,;]", " ", text.lower().replace("\u2019", "'")).split())
     hit = _UNDO_COUNT.match(line)
     if hit is not None:
         word = next(g for g in (hit.group("both"), hit.group("both2"), hit.group("n1"), hit.group("n2"),
@@ -64,13 +56,13 @@ def read_undo(text: str) -> UndoRequest | None:
     return None
 
 
-def steps_back_to(labels_newest_first: list[str], named: str) -> int | None:
-    """How many undos take back the newest change whose label shows `named` (1 = the last
-    change), or None when no change in effect shows it."""
+def steps_back_to(steps_newest_first: list[list[str]], named: str) -> int | None:
+    """How many undos take back the newest change that `named` names (1 = the last change),
+    or None when no change in effect is named so. Each step is given by its words: its label
+    and its features' descriptions (`way_words.names_change`)."""
     words = named.split()
-    key = _NAMED_AS.get(words[-1], words[-1])
-    pattern = re.compile(rf"\b{re.escape(key)}" if key != "er x" else r"(?:faster|slower) x")
-    for k, label in enumerate(labels_newest_first, start=1):
-        if pattern.search(label.lower()):
+    word = next((w for w in words if w in WAY_WORDS), words[-1])
+    for k, descriptions in enumerate(steps_newest_first, start=1):
+        if names_change(word, descriptions):
             return k
     return None

@@ -1,0 +1,109 @@
+"""Conversation mends of 2026-12-17 (session 10), from the review of round 9's conversation
+code and the lead's probes:
+
+- "undo the further one" / "undo the nearer one" found no change (a distance change's label
+  says "closest approach", not the way), and "only the speed part" named no part: undo by name
+  and "only the X part" now test the word against the change's own descriptions
+  (`dialogue/way_words.py`, one map for both);
+- "in mm" re-read the numbers printed in the last label; it now measures the last change
+  (before vs after) in the unit asked;
+- a line that answers no open question skipped the conversation's readers: "what have you
+  changed so far?" while "which object?" was open asked "which object?" again;
+- "how far have we come so far", "recap please", "what's different now?" were read as
+  corrections.
+
+Real model, shipped templates, measured on the trajectory."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+
+def _closest(s, name, snapshot=None):
+    from extract_chat.deformation.distance import surface_gap
+
+    traj = (snapshot or s.current).trajectory
+    return surface_gap(traj.positions, s.scene.find_object(name))
+
+
+@pytest.mark.parametrize("named", ["further", "farther", "away"])
+def test_undo_a_distance_change_named_by_its_way(new_session, named):
+    s = new_session()
+    assert s.handle("further from the cup").kind == "applied"
+    r = s.handle(f"undo the {named} one")
+    assert r.kind == "applied" and "Undone" in r.text, r.text
+    assert s.cursor == 0
+
+
+def test_undo_the_nearer_one_under_a_newer_change_explains_and_moves_nothing(new_session):
+    s = new_session()
+    assert s.handle("closer to the bowl").kind == "applied"
+    assert s.handle("go up 2 cm").kind == "applied"
+    before = s.current.trajectory.positions.copy()
+    r = s.handle("undo the nearer one")
+    assert r.kind == "info" and "undo the last 2" in r.text, r.text
+    assert np.array_equal(s.current.trajectory.positions, before)
+
+
+@pytest.mark.parametrize("line", ["only the speed part", "just the speed bit"])
+def test_only_the_speed_part_of_a_compound(new_session, line):
+    s = new_session()
+    assert s.handle("up and faster").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied" and "keeps only" in r.text, r.text
+    assert [f["id"] for f in r.turn["features"]] == ["speed_increase"]
+    assert s.cursor == 1
+
+
+def test_up_is_not_found_in_cup(new_session):
+    """Whole words: "undo the up one" must not pick a change whose words only contain 'cup'."""
+    s = new_session()
+    assert s.handle("go up 2 cm").kind == "applied"
+    assert s.handle("further from the cup").kind == "applied"
+    r = s.handle("undo the up one")
+    assert r.kind == "info" and "undo the last 2" in r.text, r.text
+
+
+def test_the_unit_answer_is_measured_on_the_trajectory(new_session):
+    s = new_session()
+    assert s.handle("further from the cup").kind == "applied"
+    before, after = _closest(s, "cup", s.history[0]), _closest(s, "cup")
+    r = s.handle("in mm")
+    assert r.kind == "info", r.text
+    assert f"closest approach to the cup {before * 1000:.0f} mm -> {after * 1000:.0f} mm" in r.text, r.text
+    assert "bowl" not in r.text  # only the object the change names
+
+
+def test_the_unit_answer_of_a_cartesian_move(new_session):
+    s = new_session()
+    assert s.handle("up 3 cm").kind == "applied"
+    r = s.handle("in inches please")
+    assert r.kind == "info" and "up 1.2 in" in r.text, r.text
+
+
+@pytest.mark.parametrize("question", ["what have you changed so far?", "how fast is it now?", "undo both"])
+def test_an_open_question_does_not_swallow_a_question_about_the_motion(new_session, question):
+    s = new_session()
+    assert s.handle("faster").kind == "applied"
+    assert s.handle("down 2 cm").kind == "applied"
+    assert s.handle("closer").kind == "question"  # which object?
+    before = s.current.trajectory.positions.copy()
+    r = s.handle(question)
+    assert "Relative to which object" not in r.text, r.text
+    if question == "undo both":
+        assert r.kind == "applied" and s.cursor == 0, r.text
+    else:
+        assert r.kind == "info" and "Compared with the scene's own motion" in r.text, r.text
+        assert np.array_equal(s.current.trajectory.positions, before)
+
+
+@pytest.mark.parametrize("question", ["how far have we come so far", "recap please", "can you summarise the changes",
+                                      "what's different now?", "what did we change"])
+def test_more_ways_to_ask_for_the_changes_so_far(new_session, question):
+    s = new_session()
+    assert s.handle("left 3 cm").kind == "applied"
+    before = s.current.trajectory.positions.copy()
+    r = s.handle(question)
+    assert r.kind == "info" and "Compared with the scene's own motion" in r.text, r.text
+    assert np.array_equal(s.current.trajectory.positions, before)
