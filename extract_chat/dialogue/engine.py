@@ -31,6 +31,7 @@ from extract_chat.dialogue import (
     planning,
     questions,
     running,
+    speed_reset,
     stop_words,
 )
 from extract_chat.dialogue.capability_questions import (
@@ -44,7 +45,7 @@ from extract_chat.dialogue.turns import Reply, record
 from extract_chat.dialogue.undo_talk import UndoRequest, read_undo, steps_back_to
 from extract_chat.errors import ExtractChatError
 from extract_chat.features.model import Feature
-from extract_chat.language.matcher import Matcher, clean_utterance
+from extract_chat.language.matcher import FeatureMatch, Matcher, clean_utterance
 from extract_chat.language.questions import describe
 from extract_chat.language.scope import capabilities_question
 from extract_chat.scene import Scene
@@ -196,6 +197,8 @@ class Session:
         undo = read_undo(text)
         if undo is not None:
             return self._undo_several(text, undo)
+        if speed_reset.asks_for_original_speed(text):
+            return self._original_speed(text)
         unit = motion_questions.asks_in_unit(text)
         if unit is not None:
             return self.reply("info", motion_questions.in_unit_answer(self, unit), utterance=text, kind="command",
@@ -266,6 +269,37 @@ class Session:
                  if count > len(undone) else "")
         return self.reply("applied", f"Undone: {'; '.join(undone)}{short}.", utterance=text, kind="command",
                           decision="undo", reason=f"undo {len(undone)}")
+
+    def _original_speed(self, text: str) -> Reply:
+        """"back to normal speed": one change by the inverse of the speed scale in effect
+        (`speed_reset`), or why it cannot be done in one."""
+        info = dict(utterance=text, kind="followup", decision="info")
+        if self.scene.units != "m":
+            return self.reply("info", "A LaTTe file's speed is a column of its own, not a scale of the scene's motion; "
+                              "'undo' takes back the speed changes one by one, '/reset' all changes.",
+                              reason="original speed: not a native scene", **info)
+        scale = speed_reset.speed_scale(self.initial.trajectory, self.current.trajectory)
+        if scale is None:
+            return self.reply("info", "I can't compare this motion's speed with the original one; '/reset' goes "
+                              "back to the scene's own motion.", reason="original speed: not comparable", **info)
+        low, high = scale
+        if high - low > speed_reset.SAME_SPEED_TOLERANCE * max(1.0, high):
+            return self.reply("info", f"The speed differs along the path now (x{low:.2f} to x{high:.2f} of the original, "
+                              "a change near an object), so one change cannot set it back; 'undo' takes back the "
+                              "last change, '/reset' all of them.", reason="original speed: not uniform", **info)
+        if abs(low - 1.0) <= speed_reset.SAME_SPEED_TOLERANCE:
+            return self.reply("info", "It already moves at the scene's own speed.",
+                              reason="original speed: unchanged", **info)
+        by_id = {f.id: f for f in self.matcher.index(self.scene).features}
+        feature = by_id.get("speed_decrease" if low > 1.0 else "speed_increase")
+        if feature is None:
+            return self.reply("info", "This task has no speed change to set it back with; '/reset' goes back to the "
+                              "scene's own motion.", reason="original speed: no speed feature", **info)
+        match = FeatureMatch(feature, 1.0, "back to the original speed", factor=1.0 / low, text=text,
+                             amount_words="back to the original speed")
+        return corrections.apply(self, text, None, [match], kind="followup",
+                                 explanation=f"{text!r} sets the speed back to the scene's own: x{1.0 / low:.2f} "
+                                             f"(it was x{low:.2f} of the original)")
 
     def _stray_answer(self, text: str) -> Reply | None:
         """A bare number or "no" with no question open is an answer to nothing: say so, not

@@ -197,6 +197,8 @@ def history_word(text: str) -> str | None:
 # --- acknowledgements ---------------------------------------------------------------
 
 _ACK_CORE = {"thanks", "thank", "thx", "thnx", "thanx", "ty", "tysm", "cheers", "ta", "perfect", "great", "good", "nice", "lovely", "fine", "excellent",
+             # "ok thats plenty", "thanks that fixed it", "that did the trick", "sorted" were refused
+             "plenty", "fixed", "sorted", "solved", "trick", "ideal", "magic",
              "cool", "brilliant", "awesome", "wonderful", "exactly", "enough", "better", "works", "worked", "done",
              "ok", "okay", "alright", "yes", "yep", "spot", "super", "fantastic", "sweet", "neat", "right",
              # typed as in a chat: "ya", "k thx", "kk", "yup", "ta very much"
@@ -204,7 +206,8 @@ _ACK_CORE = {"thanks", "thank", "thx", "thnx", "thanx", "ty", "tysm", "cheers", 
 _ACK_WORDS = _ACK_CORE | {"that", "that's", "thats", "it", "is", "it's", "looks", "look", "you", "very", "much", "so",
                           "all", "really", "pretty", "quite", "that'll", "do", "will", "the", "one", "on", "like",
                           "this", "wow", "now", "job", "a", "lot", "just", "what", "i", "wanted", "want", "for",
-                          "be", "fine", "way", "seems", "seem", "well", "thx", "ty", "there", "go", "nailed"}
+                          "be", "fine", "way", "seems", "seem", "well", "thx", "ty", "there", "go", "nailed",
+                          "did", "has", "got", "problem", "issue"}
 _ACK_RIGHT = re.compile(r"\b(?:looks|look|that's|thats|that\s+is|all|seems|it's|just)\s+right\b"
                         r"|^(?:that's|thats|that\s+is)\s+it$|\bspot\s+on\b|\bthere\s+you\s+go\b|\bnailed\s+it\b")
 
@@ -687,7 +690,9 @@ _WEAK_START = re.compile(r"^\s*(?:sorry|oops|actually|wait|hmm)\b", re.IGNORECAS
 _STRONG_CUE = re.compile(r"\b(?:no|nope|nah|instead|rather|i\s+meant|i\s+mean|i\s+wanted|i\s+said)\b", re.IGNORECASE)
 _REPLACE_MEANT = re.compile(r"\b(?:i\s+meant|i\s+mean|i\s+wanted|i\s+said)\b\s*(?:to\s+)?", re.IGNORECASE)
 _REPLACE_INSTEAD = re.compile(r"\s*\b(?:instead|rather)\b\s*", re.IGNORECASE)
-_REPLACE_LEAD = re.compile(r"^(?:no|nope|sorry|actually|oops|wait)\b\s*", re.IGNORECASE)
+_REPLACE_LEAD = re.compile(r"^(?:(?:no|nope|nah|sorry|actually|oops|wait|oh|hmm+|um+|well)\b[\s,.!]*)+", re.IGNORECASE)
+"""The discourse words left before a replacement's new words, all of them: "actually no go down
+instead" kept "no go down", read as "don't go down" (= up, the change in effect), and asked."""
 
 
 def replacement_text(text: str) -> str | None:

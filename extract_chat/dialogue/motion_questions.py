@@ -183,6 +183,10 @@ _PROGRESS = re.compile(
     # "recap please", "can you summarise the changes", "what's different now?"
     r"|(?:(?:can|could)\s+(?:you|u)\s+)?(?:give\s+(?:me\s+)?)?(?:a\s+)?(?:recap|summary|summari[sz]e)(?:\s+(?:the\s+changes|of\s+the\s+changes|so\s+far|please|pls))*"
     r"|what(?:'s|\s+is)\s+different(?:\s+(?:now|so\s+far))*|what\s+did\s+(?:we|you)\s+change(?:\s+so\s+far)?"
+    # "is that back to normal?", "is it the original speed now", "which way is it now"
+    r"|(?:is|are)\s+(?:it|that|this|we)\s+(?:back\s+(?:to\s+)?)?(?:(?:the\s+)?(?:normal|original|usual)|how\s+it\s+was)"
+    r"(?:\s+(?:speed|pace|path|height|motion))?(?:\s+(?:now|again))*"
+    r"|which\s+way\s+is\s+it\s+(?:now|off|out|going\s+now)"
     r")[\s?!.]*$",
     re.IGNORECASE,
 )

@@ -107,3 +107,75 @@ def test_more_ways_to_ask_for_the_changes_so_far(new_session, question):
     r = s.handle(question)
     assert r.kind == "info" and "Compared with the scene's own motion" in r.text, r.text
     assert np.array_equal(s.current.trajectory.positions, before)
+
+
+# --- the lead's probe of 30 fresh conversations (notes/probes10/convs10.txt; first run kept in
+# convs10.first.txt, on main 71060a4) ---------------------------------------------------------
+
+def _speed_scale(s):
+    from extract_chat.dialogue.speed_reset import speed_scale
+
+    return speed_scale(s.initial.trajectory, s.current.trajectory)
+
+
+@pytest.mark.parametrize("line", ["actually no go down instead", "oh no wait go down instead", "hmm no, down instead"])
+def test_discourse_words_before_a_replacement_are_no_negation(new_session, line):
+    """"actually no go down instead" kept "no go down" (= don't go down = up, the change in
+    effect) and asked."""
+    s = new_session()
+    assert s.handle("go up").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied" and "replaces" in r.text, r.text
+    assert [f["id"] for f in r.turn["features"]] == ["z_cart_decrease"]
+    assert s.cursor == 1
+
+
+@pytest.mark.parametrize("line", ["ok thats plenty", "thanks that fixed it", "that did the trick", "sorted, cheers"])
+def test_more_acknowledgements(new_session, line):
+    s = new_session()
+    assert s.handle("a touch higher").kind == "applied"
+    before = s.current.trajectory.positions.copy()
+    r = s.handle(line)
+    assert r.kind == "info" and r.text.startswith("Good."), r.text
+    assert np.array_equal(s.current.trajectory.positions, before)
+
+
+@pytest.mark.parametrize("line", ["ok go back to normal speed", "original speed please", "reset the speed",
+                                  "put it back to the original speed"])
+def test_back_to_the_original_speed_is_one_measured_change(new_session, line):
+    s = new_session()
+    assert s.handle("slow it down").kind == "applied"
+    assert s.handle("even slower").kind == "applied"
+    low, high = _speed_scale(s)
+    assert high < 0.9  # slowed down
+    r = s.handle(line)
+    assert r.kind == "applied" and "sets the speed back" in r.text, r.text
+    low, high = _speed_scale(s)
+    assert abs(low - 1.0) < 0.01 and abs(high - 1.0) < 0.01
+    assert s.handle("undo").kind == "applied"
+    assert _speed_scale(s)[1] < 0.9
+
+
+def test_back_to_normal_speed_with_nothing_changed_moves_nothing(new_session):
+    s = new_session()
+    assert s.handle("up 2 cm").kind == "applied"
+    r = s.handle("back to normal speed")
+    assert r.kind == "info" and "already moves at the scene's own speed" in r.text, r.text
+    assert s.cursor == 1
+
+
+def test_back_to_normal_speed_after_a_local_change_says_why_not(new_session):
+    s = new_session()
+    assert s.handle("slow near the jug").kind == "applied"
+    r = s.handle("back to normal speed")
+    assert r.kind == "info" and "differs along the path" in r.text, r.text
+    assert s.cursor == 1
+
+
+@pytest.mark.parametrize("question", ["is that back to normal", "is it the original speed now", "which way is it now"])
+def test_is_it_back_to_normal_is_a_question(new_session, question):
+    s = new_session()
+    assert s.handle("half speed").kind == "applied"
+    r = s.handle(question)
+    assert r.kind == "info" and "Compared with the scene's own motion" in r.text, r.text
+    assert s.cursor == 1

@@ -5,6 +5,7 @@ expectation is a failure, with the right one it is not."""
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 from extract_chat.evaluation.tuning_failures import main
 
@@ -16,7 +17,7 @@ def _write(path, rows):
 def test_failures_follow_the_ground_truth(tmp_path, capsys, real_encoder):
     data, out = tmp_path / "data", tmp_path / "out"
     data.mkdir()
-    scene = str((__import__("pathlib").Path(__file__).resolve().parents[2] / "scenes" / "demo.json"))
+    scene = str(Path(__file__).resolve().parents[2] / "scenes" / "demo.json")
     line = {"scene": scene, "utterance": "go up a bit", "group": "everyday", "split": "report"}
     _write(data / "scope_a.jsonl", [dict(line, expect=["z_cart_increase"])])
     _write(data / "scope_b.jsonl", [dict(line, expect=["z_cart_decrease"])])
