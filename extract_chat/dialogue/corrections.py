@@ -138,13 +138,20 @@ def refuse_unsupported(session: Session, text: str, result: MatchResult, *, answ
                          amounts=amounts.asked_amounts(text, "unsupported", result.question, session.scene, status="refused"))
 
 
+NOT_LEARNABLE_REASONS = ("opposites", "unclear_part")
+"""Questions whose answer says which part was meant, not what the words mean."""
+
+
 def ask(session: Session, text: str, result: MatchResult, *, learn_from: str | None = None,
         answer_to: int | None = None, replaces: int | None = None) -> Reply:
     """Put the matcher's question to the person and remember its options for the answer
     (`replaces`: the turn a replacement's answer replaces the change of; its words,
     "no, I meant ...", are not offered for learning)."""
+    # a line whose parts pull opposite ways, or one with an unclear part, is never a phrase for the
+    # option chosen ("go left then right", answered "just left", offered to learn it as "move left")
+    learnable = replaces is None and result.reason not in NOT_LEARNABLE_REASONS
     session._pending = questions.Clarify(learn_from or text, result, questions.options(result), len(session.turns),
-                                         session.scene, learnable=replaces is None, replaces=replaces)
+                                         session.scene, learnable=learnable, replaces=replaces)
     return session.reply("question", questions.question_text(result), match=result, utterance=text,
                          decision="clarified", reason=result.reason, question=None, answer_to=answer_to,
                          kind="followup" if replaces is not None else "correction", resolved_from=replaces)

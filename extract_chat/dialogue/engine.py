@@ -22,6 +22,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from extract_chat.dialogue import (
+    absent_object_answer,
     amounts,
     commands,
     corrections,
@@ -199,6 +200,9 @@ class Session:
             return self._undo_several(text, undo)
         if speed_reset.asks_for_original_speed(text):
             return self._original_speed(text)
+        instead = self._absent_object_named(text)
+        if instead is not None:
+            return instead
         unit = motion_questions.asks_in_unit(text)
         if unit is not None:
             return self.reply("info", motion_questions.in_unit_answer(self, unit), utterance=text, kind="command",
@@ -269,6 +273,28 @@ class Session:
                  if count > len(undone) else "")
         return self.reply("applied", f"Undone: {'; '.join(undone)}{short}.", utterance=text, kind="command",
                           decision="undo", reason=f"undo {len(undone)}")
+
+    def _absent_object_named(self, text: str) -> Reply | None:
+        """"the cup then" after "further from the glass" was refused (no glass here): the
+        refused line with the cup (`absent_object_answer`), applied when it is clear, else
+        its question; None when the line or the last turn is no such case."""
+        # the refused turn, past at most two that changed nothing and asked nothing ("hmm", "ok")
+        last_turn = next((t for t in reversed(self.turns[-3:]) if t.get("decision") != "info"), None)
+        if last_turn is None or any(t.get("decision") != "info" for t in self.turns[last_turn["index"] + 1:]):
+            return None
+        absent = absent_object_answer.absent_word(last_turn)
+        if absent is None:
+            return None
+        name = absent_object_answer.named_instead(text, [o.name for o in self.scene.objects])
+        swapped = absent_object_answer.with_object(last_turn.get("utterance") or "", absent, name) if name else None
+        if swapped is None:
+            return None
+        result = self.matcher.match(swapped, self.scene)
+        if result.out_of_scope or result.needs_clarification or not result.features:
+            return corrections.correct(self, swapped, answer_to=last_turn["index"])
+        return corrections.apply(self, text, result, result.features, kind="followup", resolved_from=last_turn["index"],
+                                 explanation=f"{text!r} names the {name} for the {absent} of turn "
+                                             f"{last_turn['index'] + 1}: {swapped!r}")
 
     def _original_speed(self, text: str) -> Reply:
         """"back to normal speed": one change by the inverse of the speed scale in effect

@@ -15,15 +15,18 @@ from collections.abc import Iterable
 _CANONICAL = {"lower": "down", "higher": "up", "quicker": "faster", "nearer": "closer", "farther": "further",
               "away": "further", "backward": "back", "backwards": "back"}
 """A way word -> the word the feature descriptions use for it (`templates/*.toml`)."""
-_SPEED = re.compile(r"\b(?:faster|slower)\b")
-WAY_WORDS = frozenset(_CANONICAL) | {"down", "up", "left", "right", "forward", "back", "faster", "slower",
-                                     "closer", "further", "speed"}
+_DIMENSIONS = {"speed": r"faster|slower", "pace": r"faster|slower", "height": r"up|down", "side": r"left|right",
+               "sideways": r"left|right", "depth": r"forward|back", "distance": r"closer|further",
+               "bite": r"scoop\s+(?:more|less)", "bites": r"scoop\s+(?:more|less)"}
+"""A word that names a dimension, not one way: "only the height" keeps the move down or up."""
+WAY_WORDS = frozenset(_CANONICAL) | frozenset(_DIMENSIONS) | {"down", "up", "left", "right", "forward", "back",
+                                                              "faster", "slower", "closer", "further"}
 """Words that name a change by its way (any other word is looked for as it is: an object's name)."""
 
 
 def _pattern(word: str) -> re.Pattern[str]:
     key = _CANONICAL.get(word, word)
-    return _SPEED if key == "speed" else re.compile(rf"\b{re.escape(key)}\b")
+    return re.compile(rf"\b(?:{_DIMENSIONS.get(key, re.escape(key))})\b")
 
 
 def names_change(word: str, descriptions: Iterable[str]) -> bool:

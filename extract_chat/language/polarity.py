@@ -1086,9 +1086,12 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|carefully|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:s|ing)?|creep(?:s|ing)?", SPEED, -1, False),
     (r"big(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|(?<=too\s)(?:big|large)\b|bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|more\s+(?:food|of\s+it)|(?<=too\s)much\s+(?:food|of\s+it)|"
      # a quantity of food where it goes ("a bit more on the spoon", "more per spoonful")
-     rf"(?:more|(?<=too\s)much)\s+(?:(?:food|of\s+it|please)\s+)?(?:{_ON_THE_SPOON})", BITE, +1, False),
+     rf"(?:more|(?<=too\s)much)\s+(?:(?:food|of\s+it|please)\s+)?(?:{_ON_THE_SPOON})|"
+     # the lead, probe 10: "scoop less" asked scoop less / more / slower ("scoop less food" is the template)
+     r"scoop(?:s|ing)?\s+(?:up\s+)?(?:(?:a\s+)?(?:bit|little|lot|tad|touch)\s+)?more\b", BITE, +1, False),
     (r"(?<=too\s)small\b|small(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|smaller|shallower|fewer|lighter|tin(?:y|ier)(?!\s+(?:bit|little|touch|amount|notch|tad|fraction|smidge|hair|step)\b)|skimp\w*|less\s+(?:food|of\s+it|full)|"
-     rf"less\s+(?:(?:food|of\s+it|please)\s+)?(?:{_ON_THE_SPOON})",
+     rf"less\s+(?:(?:food|of\s+it|please)\s+)?(?:{_ON_THE_SPOON})|"
+     r"scoop(?:s|ing)?\s+(?:up\s+)?(?:(?:a\s+)?(?:bit|little|lot|tad|touch)\s+)?less\b",
      BITE, -1, False),
 ]
 # everyday speed talk (`speed_talk`, one data file): claimed before every other word, so an idiom's words are

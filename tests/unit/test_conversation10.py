@@ -179,3 +179,60 @@ def test_is_it_back_to_normal_is_a_question(new_session, question):
     r = s.handle(question)
     assert r.kind == "info" and "Compared with the scene's own motion" in r.text, r.text
     assert s.cursor == 1
+
+
+# --- probes 10b (feeding) and 10c (demo): notes/probes10/convs10b.txt, convs10c.txt ---------------
+
+@pytest.mark.parametrize("line, feature", [("scoop less", "bitesize_decrease"), ("scoop a bit more", "bitesize_increase"),
+                                           ("it should scoop a little less", "bitesize_decrease")])
+def test_scoop_more_or_less_is_the_bite_size(new_session, line, feature):
+    """"scoop less" asked scoop less / scoop more / slower on the feeding scene."""
+    s = new_session("feeding.json")
+    r = s.handle(line)
+    assert r.kind == "applied", r.text
+    assert [f["id"] for f in r.turn["features"]] == [feature]
+
+
+def test_an_answer_to_opposite_parts_is_never_offered_for_learning(new_session):
+    """"go left then right" asked which; "ok just left" applied it AND offered to learn
+    "go left then right" as "move left"."""
+    s = new_session()
+    assert s.handle("go left then right").kind == "question"
+    r = s.handle("ok just left")
+    assert r.kind == "applied" and [f["id"] for f in r.turn["features"]] == ["y_cart_decrease"], r.text
+    assert "remember" not in r.text
+
+
+@pytest.mark.parametrize("first, line, keeps", [("it's too fast and too high", "only the height", "z_cart_decrease"),
+                                                ("up and left", "just the sideways part", "y_cart_decrease"),
+                                                ("faster and closer to the cup", "only the distance part",
+                                                 "obj_distance_decrease:cup")])
+def test_only_a_dimension_of_a_compound(new_session, first, line, keeps):
+    s = new_session()
+    assert s.handle(first).kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied" and "keeps only" in r.text, r.text
+    assert [f["id"] for f in r.turn["features"]] == [keeps]
+    assert s.cursor == 1
+
+
+@pytest.mark.parametrize("first, answer, feature", [
+    ("further from the glass", "the cup then", "obj_distance_increase:cup"),
+    ("slow down near the kettle", "ok the water jug", "obj_speed_decrease:water jug"),
+    ("closer to the plate", "i meant the bowl", "obj_distance_decrease:bowl")])
+def test_an_object_named_after_an_absent_one_was_refused(new_session, first, answer, feature):
+    s = new_session()
+    r = s.handle(first)
+    assert r.kind == "refused" and "There is no" in r.text, r.text
+    r = s.handle(answer)
+    assert r.kind == "applied", r.text
+    assert [f["id"] for f in r.turn["features"]] == [feature]
+    assert r.turn["utterance"] == answer  # the log keeps what was typed
+
+
+def test_an_object_alone_with_no_refusal_before_still_asks(new_session):
+    s = new_session()
+    assert s.handle("go up").kind == "applied"
+    r = s.handle("the cup")
+    assert r.kind == "question", r.text
+    assert s.cursor == 1
