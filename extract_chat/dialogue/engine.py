@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 
 from extract_chat.dialogue import (
@@ -29,6 +30,7 @@ from extract_chat.dialogue import (
     followups,
     learning,
     motion_questions,
+    only_near,
     planning,
     questions,
     running,
@@ -171,6 +173,11 @@ class Session:
             if completed is not None:  # "2 more" + "cm" is the follow-up "2 cm more"
                 return self._followup(completed) or corrections.correct(
                     self, completed, answer_to=pending.turn_index, **self._instead(pending.replaces))
+            if questions.read_yes_no(text) is True:  # "3 what?" "yes": which unit is still not said
+                self._pending = pending
+                return self.reply("question", "Which unit: cm, mm, m or inches (e.g. '3 cm')?", utterance=text,
+                                  kind="answer", decision="clarified", reason="amount_unit",
+                                  answer_to=pending.turn_index)
         if isinstance(pending, questions.Rephrase):
             return corrections.correct(self, text, learn_from=pending.utterance, answer_to=pending.turn_index)
         if isinstance(pending, questions.OfferRest):
@@ -203,6 +210,9 @@ class Session:
         instead = self._absent_object_named(text)
         if instead is not None:
             return instead
+        local = self._only_near(text)
+        if local is not None:
+            return local
         unit = motion_questions.asks_in_unit(text)
         if unit is not None:
             return self.reply("info", motion_questions.in_unit_answer(self, unit), utterance=text, kind="command",
@@ -295,6 +305,34 @@ class Session:
         return corrections.apply(self, text, result, result.features, kind="followup", resolved_from=last_turn["index"],
                                  explanation=f"{text!r} names the {name} for the {absent} of turn "
                                              f"{last_turn['index'] + 1}: {swapped!r}")
+
+    def _only_near(self, text: str) -> Reply | None:
+        """"near the cup only" after a change of the whole motion (`only_near`): a speed
+        change becomes its local form near that object, instead of it; a move along an axis
+        has no local form, so the reply says so and moves nothing."""
+        last = self.current.change
+        if last is None:
+            return None
+        name = only_near.only_near(text, [o.name for o in self.scene.objects])
+        if name is None:
+            return None
+        info = dict(utterance=text, kind="followup", decision="info", resolved_from=last.turn_index)
+        features = self.matcher.index(self.scene).features
+        local = []
+        for m in last.matches:
+            template = m.feature.template.id
+            if m.feature.object is not None:
+                return None  # already near an object: an ordinary line ("the cup only" swaps objects elsewhere)
+            wanted = {"speed_increase": "obj_speed_increase", "speed_decrease": "obj_speed_decrease"}.get(template)
+            found = [f for f in features if f.template.id == wanted and f.object is not None and f.object.name == name]
+            if not found:
+                return self.reply("info", f"I can't limit '{describe(m.feature)}' to near the {name}: "
+                                  f"{'this task changes it' if wanted else 'that change applies'} along the whole path. "
+                                  "'undo' takes it back.", reason="only near: no local form", **info)
+            local.append(replace(m, feature=found[0]))
+        return corrections.apply(self, text, None, local, kind="followup", replace_last=True,
+                                 resolved_from=last.turn_index,
+                                 explanation=f"{text!r} limits turn {last.turn_index + 1}'s change to near the {name}")
 
     def _original_speed(self, text: str) -> Reply:
         """"back to normal speed": one change by the inverse of the speed scale in effect

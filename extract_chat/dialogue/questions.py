@@ -174,11 +174,38 @@ def read_clarify_answer(pending: Clarify, text: str, scene=None) -> ClarifyAnswe
     picked = option_by_words(text, pending.options, [] if scene is None else [o.name for o in scene.objects])
     if picked is not None:
         return ClarifyAnswer("choose", *chosen_match(pending, picked, text))
+    picked = _object_by_place(pending, text, scene)
+    if picked is not None:
+        return ClarifyAnswer("choose", *chosen_match(pending, picked[0], text), why=picked[1])
     if means_yes(word):
         if not pending.yes_picks_first and len(pending.options) > 1:
             return ClarifyAnswer("which")
         return ClarifyAnswer("choose", *chosen_match(pending, pending.options[0], text))
     return ClarifyAnswer("other")
+
+
+_ONE = re.compile(r"\b(?:one|thing|object)\b")
+
+
+def _object_by_place(pending: Clarify, text: str, scene) -> tuple[Feature, str] | None:
+    """"the one on the left" to "closer: which object? 1) the cup, 2) the bowl ...": the one
+    option whose object the words place (`references.read_instance_answer`: left of, behind,
+    nearest to ...). Only when the options are one change for different objects, and the
+    answer says "one"/"thing" ("the left one"), so "left" alone stays a direction word. It
+    was asked "move left, right or forward?", and a yes applied "move left"."""
+    options = pending.options
+    if scene is None or len(options) < 2 or not _ONE.search(text.lower()):
+        return None
+    objects = [f.object for f in options]
+    if any(o is None for o in objects) or len({o.ref for o in objects}) != len(objects) \
+            or len({f.template.id for f in options}) != 1:
+        return None
+    from extract_chat.language.references import read_instance_answer
+
+    obj, why = read_instance_answer(text, objects, scene)
+    if obj is None:
+        return None
+    return next(f for f in options if f.object is obj), why
 
 
 def ask_again(pending: Clarify, answer: ClarifyAnswer, scene) -> tuple[Clarify, str]:

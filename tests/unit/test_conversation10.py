@@ -236,3 +236,49 @@ def test_an_object_alone_with_no_refusal_before_still_asks(new_session):
     r = s.handle("the cup")
     assert r.kind == "question", r.text
     assert s.cursor == 1
+
+
+# --- probe 10d: the assistant's own questions answered in a word (notes/probes10/convs10d.txt) ---
+
+@pytest.mark.parametrize("answer, obj", [("the one on the left", "cup"), ("the one at the back", "apple"),
+                                         ("the left one", "cup")])
+def test_which_object_answered_by_its_place(new_session, answer, obj):
+    """"closer" "the one on the left" asked move left / right / forward, and "ok" then
+    applied "move left" and offered to learn "the one on the left" as it."""
+    s = new_session()
+    assert s.handle("closer").kind == "question"
+    r = s.handle(answer)
+    assert r.kind == "applied", r.text
+    assert [f["id"] for f in r.turn["features"]] == [f"obj_distance_decrease:{obj}"]
+    assert "remember" not in r.text
+
+
+@pytest.mark.parametrize("first, line, expect", [("slower", "near the cup only", "obj_speed_decrease:cup"),
+                                                 ("faster", "just when passing the water jug", "obj_speed_increase:water jug"),
+                                                 ("slow down", "i meant only around the bowl", "obj_speed_decrease:bowl")])
+def test_only_near_an_object_makes_a_speed_change_local(new_session, first, line, expect):
+    """"near the cup only" after "slower" moved the path CLOSER to the cup."""
+    s = new_session()
+    assert s.handle(first).kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied" and "limits" in r.text, r.text
+    assert [f["id"] for f in r.turn["features"]] == [expect]
+    assert s.cursor == 1  # instead of the change of the whole motion
+
+
+def test_only_near_an_object_after_a_move_up_says_it_cannot(new_session):
+    s = new_session()
+    assert s.handle("go up 3 cm").kind == "applied"
+    before = s.current.trajectory.positions.copy()
+    r = s.handle("i mean only near the bowl")
+    assert r.kind == "info" and "can't limit" in r.text, r.text
+    assert np.array_equal(s.current.trajectory.positions, before)
+
+
+def test_yes_to_which_unit_without_a_suggestion_asks_again(new_session):
+    s = new_session()
+    assert s.handle("up 3").kind == "question"
+    r = s.handle("yes")
+    assert r.kind == "question" and "Which unit" in r.text, r.text
+    r = s.handle("cm")
+    assert r.kind == "applied" and "3.0 cm" in r.text, r.text
