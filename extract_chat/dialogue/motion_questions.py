@@ -187,6 +187,8 @@ _PROGRESS = re.compile(
     r"|(?:is|are)\s+(?:it|that|this|we)\s+(?:back\s+(?:to\s+)?)?(?:(?:the\s+)?(?:normal|original|usual)|how\s+it\s+was)"
     r"(?:\s+(?:speed|pace|path|height|motion))?(?:\s+(?:now|again))*"
     r"|which\s+way\s+is\s+it\s+(?:now|off|out|going\s+now)"
+    # "is that enough?", "is it far enough now", "is that better": asked, so answered with what changed
+    r"|(?:is|was)\s+(?:that|it|this)\s+(?:(?:far|high|low|close|fast|slow|quick|much)\s+)?(?:enough|better|right|correct)(?:\s+(?:now|then))*"
     r")[\s?!.]*$",
     re.IGNORECASE,
 )

@@ -104,6 +104,7 @@ from extract_chat.language.near_talk import read_near_talk
 from extract_chat.language.notation import read_axis_notation, read_axis_words
 from extract_chat.language.object_parts import read_object_parts
 from extract_chat.language.patterns import compiled
+from extract_chat.language.keep_same import kept_dimension
 from extract_chat.language.polarity import (
     _ALARM,
     _CAUTION,
@@ -1186,6 +1187,16 @@ class Matcher:
         repeated = self._repeated_for_objects(text, parts, part_queries, scene, index)
         if repeated is not None:
             return repeated
+        kept = {p: kept_dimension(p) for p in parts if p not in directed}
+        kept = {p: d for p, d in kept.items() if d is not None}
+        if kept and len(directed) == 1 and len(parts) - len(kept) == 1:
+            # "faster but keep the same path": a dimension kept that the change does not touch is no
+            # second request; one that it does ("higher but keep the same path") is left to ask below
+            dims = {SPEED if axis == SPEED else "place" for axis in _evidence(directed[0], names)}
+            if dims and all((SPEED if d == "speed" else "place") not in dims for d in kept.values()):
+                one = self._decide_one(directed[0], part_queries[list(parts).index(directed[0])], scene, index)
+                said = tuple(f"{p!r} keeps the {d} as it is: {directed[0]!r} does not change it" for p, d in kept.items())
+                return replace(one, utterance=text, notes=(*one.notes, *said))
         for part in parts:
             if _ELLIPSIS.search(part.lower()) or (part not in directed and _LINE_PRONOUN.search(part.lower())
                                                   and not speed_aside(part)):
