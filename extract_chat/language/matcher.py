@@ -91,6 +91,7 @@ from extract_chat.language.intensity import (
     strip_modifiers,
 )
 from extract_chat.language.jargon import read_jargon
+from extract_chat.language.keep_same import kept_dimension
 from extract_chat.language.labels import read_axis_label
 from extract_chat.language.local_speed import (
     SUPPORT_WORDS,
@@ -104,7 +105,6 @@ from extract_chat.language.near_talk import read_near_talk
 from extract_chat.language.notation import read_axis_notation, read_axis_words
 from extract_chat.language.object_parts import read_object_parts
 from extract_chat.language.patterns import compiled
-from extract_chat.language.keep_same import kept_dimension
 from extract_chat.language.polarity import (
     _ALARM,
     _CAUTION,

@@ -282,3 +282,12 @@ def test_yes_to_which_unit_without_a_suggestion_asks_again(new_session):
     assert r.kind == "question" and "Which unit" in r.text, r.text
     r = s.handle("cm")
     assert r.kind == "applied" and "3.0 cm" in r.text, r.text
+
+
+@pytest.mark.parametrize("question", ["is that enough", "is it far enough now?", "is that better"])
+def test_is_that_enough_is_answered_with_what_changed(new_session, question):
+    """"is that enough" after "at least 20 cm from the bowl" was taken for an acknowledgement."""
+    s = new_session()
+    assert s.handle("at least 20 cm from the bowl").kind == "applied"
+    r = s.handle(question)
+    assert r.kind == "info" and "Compared with the scene's own motion" in r.text, r.text
