@@ -509,6 +509,13 @@ class Session:
         if answer.kind == "cancel":
             return self.reply("info", "Cancelled; the trajectory is unchanged.", utterance=text, kind="answer",
                               decision="info", answer_to=pending.turn_index)
+        from extract_chat.dialogue.stray_answers import is_hesitation
+
+        if is_hesitation(text):  # "hmm not sure" to "which object?": the question stays open
+            self._pending = pending
+            asked = (pending.question or questions.question_text(pending.result)).removesuffix(questions.ANSWER_HINT).strip()
+            return self.reply("question", f"Take your time. {asked} {questions.ANSWER_HINT}", utterance=text,
+                              kind="answer", decision="clarified", reason="hesitation", answer_to=pending.turn_index)
         # words that act on one of the options pick it; anything else is a new correction, and
         # the question is dropped (its words are never learned from a guess)
         result = self.matcher.match(text, self.scene)

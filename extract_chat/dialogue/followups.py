@@ -563,7 +563,10 @@ def _said_plainly(norm: str) -> str | None:
 
 
 _BACK_UP = re.compile(r"^(?:(?:ok|okay|now|then|and|so|no|hmm+|um)\s+)*(?:(?:go|come|move)\s+)?back\s+up"
-                      r"(?:\s+(?:a\s+(?:bit|little|touch|tad|smidge|lot)|slightly|some|please|again))*$")
+                      r"(?:\s+(?:a\s+(?:bit|little|touch|tad|smidge|lot)|slightly|some|please|again|"
+                      # with an amount: "back up by 1 inch" after "down by 1 inch" moved BACK 2.5 cm
+                      r"(?:by\s+)?(?:an?|one|\d+(?:\.\d+)?)\s*(?:cm|mm|m|in|inch(?:es)?|centimet(?:er|re)s?|"
+                      r"millimet(?:er|re)s?|met(?:er|re)s?)))*$")
 
 
 def back_up_is_unclear(text: str, last: Change | None) -> bool:
@@ -688,7 +691,10 @@ _WANTED_INSTEAD = re.compile(r"^\s*(?:i\s+(?:wanted|meant|said|asked\s+for|want)
 """After "that's the wrong way": what was wanted instead of the change, not something to add to its opposite."""
 _WEAK_START = re.compile(r"^\s*(?:sorry|oops|actually|wait|hmm)\b", re.IGNORECASE)
 _STRONG_CUE = re.compile(r"\b(?:no|nope|nah|instead|rather|i\s+meant|i\s+mean|i\s+wanted|i\s+said)\b", re.IGNORECASE)
-_REPLACE_MEANT = re.compile(r"\b(?:i\s+meant|i\s+mean|i\s+wanted|i\s+said)\b\s*(?:to\s+)?", re.IGNORECASE)
+_REPLACE_MEANT = re.compile(r"\b(?:i\s+meant|i\s+mean|i\s+wanted|i\s+said|i\s+told\s+you|i\s+asked\s+for)\b\s*(?:to\s+)?",
+                            re.IGNORECASE)
+_INSIST = re.compile(r"^(?:(?:no|ok|well|but|look)[\s,]+)*i\s+(?:said|told\s+you|asked\s+for|wanted)\b", re.IGNORECASE)
+""""i said slower" right after "slower": the same change insisted on (more of it)."""
 _REPLACE_INSTEAD = re.compile(r"\s*\b(?:instead|rather)\b\s*", re.IGNORECASE)
 _REPLACE_LEAD = re.compile(r"^(?:(?:no|nope|nah|sorry|actually|oops|wait|oh|hmm+|um+|well)\b[\s,.!]*)+", re.IGNORECASE)
 """The discourse words left before a replacement's new words, all of them: "actually no go down
@@ -1484,6 +1490,10 @@ def resolve(text: str, last: Change | None, features: Sequence[Feature], object_
     if (not swap and [m.feature.id for m in matches] == [m.feature.id for m in last.matches]
             and all(m.amount is None and m.factor is None and abs(m.intensity - o.intensity) < 1e-9
                     for m, o in zip(matches, last.matches, strict=True))):
+        if _INSIST.search(text):
+            # "slower" "i said slower": insisting on the change in effect, not enough of it yet (it asked)
+            why = f"{text!r} insists on {_say(last.matches)} (turn {last.turn_index + 1}): {_say(matches)} again"
+            return Resolution("apply", "repeat", matches, last.turn_index, why), result
         # "higher" "no higher": the change in effect said again, as strong, after a no: "no more of it"
         # or "no, (more) of it"? Asked ("no like way up" says a lot more: replaced by the bigger one) (it replaced the change by itself, moving nothing, and said it had applied it)
         return Resolution("nothing", "replace", resolved_from=last.turn_index,
@@ -1722,7 +1732,8 @@ def with_last_object(text: str, last: Change | None, object_names: Sequence[str]
     ways = {1 if "increase" in m.feature.id else -1 for m in last.matches}
     if ways != {sign} and re.match(r"f[au]rther", hit.group(0), re.IGNORECASE) and not replacing:
         return None  # "a little further" after "3 cm closer to the bowl": more of it, or away? asked
-    if hit.group(0).lower() in ("close", "near") and not re.search(r"\btoo\s+$", text[:hit.start()], re.IGNORECASE):
+    # ("as close as you can" after "closer to the jug" is a want: asked which object)
+    if hit.group(0).lower() in ("close", "near") and not re.search(r"\b(?:too|as)\s+$", text[:hit.start()], re.IGNORECASE):
         return None  # a bare state word reads one way only after "too" ("still a bit close to the bowl" went closer)
     name = objects.pop()
     return f"{text[:hit.end()]} {'from' if sign > 0 else 'to'} the {name}{text[hit.end():]}"

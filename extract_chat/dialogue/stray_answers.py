@@ -22,9 +22,19 @@ _GREETING = re.compile(r"^\W*(?:hi+|hello+|hey+|hiya|howdy|yo|good\s+(?:morning|
                        re.IGNORECASE)
 """"hi", "hello robot", "good morning": the first thing many people type (it was refused as "That's
 not something I can do to the motion" with the whole feature list)."""
-_HESITATION = re.compile(r"^\W*(?:h+m+|u+h+m*|u+m+|e+r+m*|a+h+|o+k+a*y*\s+h+m+|well|let\s+me\s+think|"
-                         r"hang\s+on|one\s+(?:sec|second|moment)|just\s+a\s+(?:sec|second|moment))\W*$", re.IGNORECASE)
+_HESITATION = re.compile(r"^\W*(?:(?:h+m+|u+h+m*|u+m+|e+r+m*|a+h+|o+k+a*y*|well)[\s,.]+)*(?:h+m+|u+h+m*|u+m+|e+r+m*|a+h+|"
+                         r"o+k+a*y*\s+h+m+|well|let\s+me\s+think|hang\s+on|one\s+(?:sec|second|moment)|"
+                         r"just\s+a\s+(?:sec|second|moment)|"
+                         # "hmm not sure" was refused as out of scope
+                         r"(?:i'?m\s+|i\s+am\s+)?(?:not\s+(?:so\s+|too\s+|really\s+|quite\s+)?sure|unsure)(?:\s+(?:yet|now|really))?|"
+                         r"i\s+(?:don'?t|do\s+not|dunno)\s+know(?:\s+yet)?|dunno|no\s+idea|let\s+me\s+see|"
+                         r"(?:i'?m\s+|i\s+am\s+)?thinking)\W*$", re.IGNORECASE)
 """"hmm", "um", "let me think": thinking aloud, not a request (refused as out of scope)."""
+
+
+def is_hesitation(text: str) -> bool:
+    """"hmm", "not sure", "let me think": no answer and no request (an open question stays open)."""
+    return bool(_HESITATION.match(text))
 
 
 def stray_answer(text: str, current_label: str | None, example: str = "go a bit lower") -> StrayAnswer | None:

@@ -291,3 +291,53 @@ def test_is_that_enough_is_answered_with_what_changed(new_session, question):
     assert s.handle("at least 20 cm from the bowl").kind == "applied"
     r = s.handle(question)
     assert r.kind == "info" and "Compared with the scene's own motion" in r.text, r.text
+
+
+# --- probe 10f (notes/probes10/convs10f.txt) ---------------------------------------------------
+
+@pytest.mark.parametrize("line", ["as close as you can", "as close as possible"])
+def test_as_close_as_you_can_keeps_the_last_object(new_session, line):
+    s = new_session()
+    assert s.handle("closer to the jug").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied", r.text
+    assert [f["id"] for f in r.turn["features"]] == ["obj_distance_decrease:water jug"]
+
+
+@pytest.mark.parametrize("line", ["back up by 1 inch", "back up 2 cm"])
+def test_back_up_with_an_amount_after_going_down_asks(new_session, line):
+    """"back up by 1 inch" after "down by 1 inch" moved BACK 2.5 cm (plain "back up" asked)."""
+    s = new_session()
+    assert s.handle("down by 1 inch").kind == "applied"
+    before = s.current.trajectory.positions.copy()
+    r = s.handle(line)
+    assert r.kind == "question" and "move up or" in r.text, r.text
+    assert np.array_equal(s.current.trajectory.positions, before)
+    r = s.handle("1")
+    assert r.kind == "applied" and [f["id"] for f in r.turn["features"]] == ["z_cart_increase"], r.text
+    assert r.turn["features"][0]["amount"] is not None  # the amount said is kept
+
+
+@pytest.mark.parametrize("line", ["hmm not sure", "um i dont know", "let me see"])
+def test_hesitation_is_no_request_and_keeps_an_open_question(new_session, line):
+    s = new_session()
+    assert s.handle("higher").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "info" and r.text.startswith("Take your time"), r.text
+    assert s.handle("closer").kind == "question"
+    r = s.handle(line)
+    assert r.kind == "question" and "Relative to which object" in r.text, r.text
+    r = s.handle("2")
+    assert r.kind == "applied" and [f["id"] for f in r.turn["features"]] == ["obj_distance_decrease:bowl"], r.text
+
+
+@pytest.mark.parametrize("first, line", [("slower", "i said slower"), ("up", "no, i said up"),
+                                         ("left", "i told you left")])
+def test_insisting_on_the_change_in_effect_is_more_of_it(new_session, first, line):
+    s = new_session()
+    first_reply = s.handle(first)
+    assert first_reply.kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied" and "insists" in r.text, r.text
+    assert [f["id"] for f in r.turn["features"]] == [f["id"] for f in first_reply.turn["features"]]
+    assert s.cursor == 2
