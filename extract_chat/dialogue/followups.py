@@ -1450,6 +1450,31 @@ def _unwrapped(text: str) -> str:
     return _WRAP_TAIL.sub("", _WRAP_HEAD.sub("", text)).strip()
 
 
+_MORE_FROM = re.compile(
+    r"^(?:(?:and|ok|okay|now|then|also|but)\s+)*(?:(?:a\s+)?(?:bit|little|tad|touch|lot|fair\s+bit)\s+|even\s+|much\s+|way\s+)?"
+    r"(?:more|further|farther)\s+(?:away\s+)?from\s+(?:the\s+|that\s+)?(?P<obj>[a-z][a-z ]*?)"
+    r"(?:\s+(?:please|pls|then|too|as\s+well|still))*$")
+""""more from the jug" after a change that keeps away from it (alone or in a compound): more of
+that part (it asked closer / further / faster near the jug)."""
+
+
+def _more_from_named(text: str, last: Change | None, object_names: Sequence[str]) -> Resolution | None:
+    if last is None:
+        return None
+    hit = _MORE_FROM.match(normalise(text))
+    if hit is None:
+        return None
+    name = next((n for n in object_names if n.lower() == hit.group("obj") or n.lower().endswith(" " + hit.group("obj"))), None)
+    part = [m for m in last.matches if m.feature.object is not None and m.feature.object.name == name
+            and m.feature.template.deformation == "object_distance" and "increase" in m.feature.id]
+    if name is None or len(part) != 1:
+        return None
+    small = re.match(r"^(?:(?:and|ok|okay|now|then|also|but)\s+)*(?:a\s+)?(?:bit|little|tad|touch)\b", hit.group(0))
+    matches = (_scaled(part[0], SMALL_REPEAT_FRACTION) if small else part[0],)
+    return Resolution("apply", "repeat", matches, last.turn_index,
+                      f"{text!r} repeats the {name} part of turn {last.turn_index + 1}: {_say(matches)}")
+
+
 def resolve(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str],
             match: Callable[[str], MatchResult], scene=None) -> tuple[Resolution, MatchResult | None] | None:
     """`read_followup`, then a replacement ("no, left", "I meant the bowl"): the new words
@@ -1458,6 +1483,9 @@ def resolve(text: str, last: Change | None, features: Sequence[Feature], object_
     Returns the resolution and the match of the replacing words (None otherwise), or None
     when the line is not a follow-up. The session and `replay --rematch` both call this,
     so a recorded follow-up is re-resolved in its context, not matched alone."""
+    res = _more_from_named(text, last, object_names)
+    if res is not None:
+        return res, None
     res = read_followup(text, last, features, object_names, scene)
     if res is None and last is not None and _unwrapped(text) != text:
         res = read_followup(_unwrapped(text), last, features, object_names, scene)

@@ -341,3 +341,18 @@ def test_insisting_on_the_change_in_effect_is_more_of_it(new_session, first, lin
     assert r.kind == "applied" and "insists" in r.text, r.text
     assert [f["id"] for f in r.turn["features"]] == [f["id"] for f in first_reply.turn["features"]]
     assert s.cursor == 2
+
+
+# --- probe 10h: out-of-scope first, then what can be done (notes/probes10/convs10h.txt) -----------
+
+@pytest.mark.parametrize("first, line, obj", [("avoid the jug", "more from the jug", "water jug"),
+                                              ("avoid the bowl, and also avoid the jug", "more from the jug", "water jug"),
+                                              ("keep away from the bowl and the cup", "a bit more from the bowl", "bowl")])
+def test_more_from_a_named_object_repeats_that_part(new_session, first, line, obj):
+    """"more from the jug" after keeping away from the jug (alone or in a compound) asked
+    closer / further / faster near the jug."""
+    s = new_session()
+    assert s.handle(first).kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied" and "repeats the" in r.text, r.text
+    assert [f["id"] for f in r.turn["features"]] == [f"obj_distance_increase:{obj}"]
