@@ -50,12 +50,65 @@ _RUN_HOT = re.compile(
 """Run hotter: faster; run cooler: slower (a machine's load said as its heat)."""
 
 
+_SPEED_OBJECT = r"(?:(?:the|its|it's|your|that|this)\s+)?(?:speed|pace|velocity|tempo)"
+_GAMER_VERB = re.compile(
+    rf"\b(?P<verb>nerf(?:s|ed|ing)?|buff(?:s|ed|ing)?)(?=\s+{_SPEED_OBJECT}\b|\s+(?:it|that|this)\b(?=.*\b(?:speed|pace|fast|"
+    rf"quick|slow|op|overpowered)\b)|(?=.*\b(?:speed|pace)\b))",
+    re.IGNORECASE)
+"""asks10: a gamer's nerf (make weaker: less) and buff (make stronger: more) of the speed ("nerf the speed a bit its op",
+"buff its speed"): "reduce" and "boost". Only with the speed named in the line ("buff the table" is a polish)."""
+_SPEED_OFF = re.compile(
+    r"\b(?P<verb>take|takes|taking|took|knock|knocks|knocking|knocked|shave|shaves|shaving|shaved|trim|trims|trimming|"
+    r"trimmed|cut|cuts|cutting|chop|chops|chopping|chopped)\s+(?:(?:some|a\s+(?:bit|little|touch|tad|lot)(?:\s+of)?|"
+    r"a\s+little\s+bit\s+of|loads\s+of|lots\s+of|a\s+few\s+notches\s+of)\s+)?(?:the\s+)?(?P<noun>speed|pace)"
+    r"\s+off\b(?:\s+(?:it|that|this))?", re.IGNORECASE)
+"""asks10: speed taken off is less speed ("take some speed off", "knock a bit of pace off it")."""
+_SPEED_ON = re.compile(
+    r"\b(?:put|puts|putting|add|adds|adding|stick|throw|pile)\s+(?:(?:some|a\s+(?:bit|little|touch|tad|lot)(?:\s+of)?|"
+    r"a\s+little\s+bit\s+of|loads\s+of|lots\s+of|more)\s+)?(?:the\s+)?(?P<noun>speed|pace)\s+on\b"
+    r"(?:\s+(?:it|that|this))?", re.IGNORECASE)
+"""asks10: speed put on is more ("put some pace on it")."""
+_FULL_OUT = (r"(?:go\s+|going\s+|run\s+|be\s+|at\s+)?(?:full[\s-]+(?:throttle|tilt|pelt|blast|speed|bore|whack)|flat[\s-]+out|"
+             r"all[\s-]+out|pedal\s+to\s+the\s+metal|max(?:imum)?\s+speed|top\s+speed|warp\s+speed|ludicrous\s+speed)")
+_NO_FULL_OUT = re.compile(
+    rf"\b(?:(?:there'?s\s+)?no\s+need\s+(?:to\s+|for\s+)|(?:you\s+)?(?:don'?t|do\s+not|doesn'?t|does\s+not)\s+"
+    rf"(?:need\s+to\s+|have\s+to\s+)?|not\s+|never\s+|no\s+more\s+|stop\s+(?:going\s+)?){_FULL_OUT}\b", re.IGNORECASE)
+"""asks10: full throttle ruled out is slower ("no need to go full throttle", "don't go flat out"): the plain idiom."""
+_BARE_SPEED = re.compile(r"^\s*(?:(?:some|a\s+bit\s+of|a\s+little|more)\s+)?speed\s*(?:please|pls|plz|now|thanks)?\s*[!.]*\s*$",
+                         re.IGNORECASE)
+"""asks10: the speed asked for by its noun alone ("speed pls", "some speed please"): faster (a request for speed is
+for more of it; "speed" with a way, "speed down", is read elsewhere)."""
+_SPEED_JUDGED = re.compile(
+    r"\b(?P<noun>speed|pace|velocity|tempo)\s*(?:is|'s|seems|feels|looks|was|are)\s+(?P<deg>(?:(?:way|far|much|a\s+bit|"
+    r"a\s+little|slightly|really|just|still|very|so|kind\s+of|kinda|pretty|quite|rather|overly|super)\s+)*)(?:too\s+)?"
+    r"(?P<adj>conservative|cautious|timid|tame|gentle|lazy|sleepy|pedestrian|leisurely|careful|sedate|glacial|"
+    r"aggressive|punchy|spicy|wild|frantic|frenetic|manic|hot|op|overpowered|insane|mental|bonkers)\b", re.IGNORECASE)
+"""asks10: the speed judged by a word of temper ("feedrate is way too conservative", "the pace is too aggressive"): too
+slow or too fast, said plainly."""
+_SLOW_TEMPER = frozenset("conservative cautious timid tame gentle lazy sleepy pedestrian leisurely careful sedate glacial".split())
+_ROOM_NOUNS = r"(?:clearance|gap|margin|berth|room|space|buffer|distance)"
+_ROOM_VERB = re.compile(
+    rf"\b(?P<verb>tighten(?:s|ed|ing)?|narrow(?:s|ed|ing)?|shrink(?:s|ing)?|loosen(?:s|ed|ing)?|widen(?:s|ed|ing)?|"
+    rf"open(?:s|ed|ing)?)\s+(?:up\s+)?(?:(?:the|its|that|this|your)\s+)?(?P<noun>{_ROOM_NOUNS})\b", re.IGNORECASE)
+"""asks10: the room worked like a fitting: tightened or narrowed is less of it, loosened, widened or opened up more
+("tighten the standoff to the cup", "open up the clearance to the cup": "up" read as a height)."""
+_OPEN_IT_UP = re.compile(r"\b(?P<verb>open|opens|opening|loosen|loosens|widen|widens)\s+(?P<what>it|that|this|things)\s+up\b",
+                         re.IGNORECASE)
+"""asks10: "open it up" about room named in the line: widen it (its "up" is no height)."""
+_ROOM_SCANT = re.compile(
+    rf"\b(?P<head>{_ROOM_NOUNS}(?:\s+(?:to|from|around|round|near|by|with|at|past)\s+(?:the\s+|that\s+|this\s+)?[a-z]+"
+    rf"(?:\s+[a-z]+)?)?\s+(?:is|'s|seems|looks|feels|was|gets)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|just|still|"
+    rf"really|kind\s+of|pretty|very|quite|so)\s+)*)(?P<adj>marginal|borderline|thin|slim|skinny|scant|meagre|meager|minimal|"
+    rf"razor[\s-]+thin|paper[\s-]+thin|tight)\b", re.IGNORECASE)
+"""asks10: the room said marginal or thin ("clearance to the jug is marginal"): too small, said plainly."""
 _ISH = re.compile(r"\b(left|right|up|down|high|low|higher|lower|fast|faster|slow|slower|quick|quicker|close|closer|near|"
                   r"nearer|far|further|farther|forward|back|backward)-?ish\b", re.IGNORECASE)
 """A hedged direction word ("leftish", "a bit higher-ish", "slow-ish"): the word, hedged; the hedge
 changes no way (issue 14: hedges flip nothing)."""
 _CUES = ("ish", "feed", "travers", "travel", "cutting", "cycle", "stand", "offset", " hot", " cool", " cold", "path",
-         "plane", "height", "level", "track")
+         "plane", "height", "level", "track", "nerf", "buff", "speed", "pace", "tight", "narrow", "shrink", "loosen",
+         "widen", "open", "velocity", "tempo", "full", "flat", "all out", "all-out", "pedal", "max", "warp", "ludicrous",
+         "marginal", "borderline", "thin", "slim", "skinny", "scant", "meag", "minimal")
 
 
 def read_jargon(text: str, *, bites: bool = False) -> tuple[str, str | None]:
@@ -92,6 +145,42 @@ def read_jargon(text: str, *, bites: bool = False) -> tuple[str, str | None]:
         return m.group(1)
 
     out = _ISH.sub(unhedged, out)
+    out = _read_trade_ways(out, said)
     if not said:
         return text, None
     return out, "read the words " + ", ".join(said)
+
+
+def _read_trade_ways(text: str, said: list[str]) -> str:
+    """asks10: the small lexicon of trade and gamer words that carry their way: each said in the plain words the
+    direction lexicon knows (`_GAMER_VERB`, `_SPEED_OFF`, `_SPEED_ON`, `_NO_FULL_OUT`, `_BARE_SPEED`,
+    `_SPEED_JUDGED`, `_ROOM_VERB`, `_OPEN_IT_UP`, `_ROOM_SCANT`)."""
+    low = text.lower()
+
+    def swap(pattern: re.Pattern, plain) -> None:
+        nonlocal text
+        def sub(m: re.Match) -> str:
+            new = plain(m)
+            said.append(f"{m.group(0).strip()!r} as {new.strip()!r}")
+            return new
+        text = pattern.sub(sub, text)
+
+    if "nerf" in low or "buff" in low:
+        swap(_GAMER_VERB, lambda m: "reduce" if m.group("verb").lower().startswith("nerf") else "boost")
+    if "off" in low:
+        swap(_SPEED_OFF, lambda m: f"reduce the {m.group('noun').lower()}")
+    if " on" in low:
+        swap(_SPEED_ON, lambda m: f"increase the {m.group('noun').lower()}")
+    if any(w in low for w in ("full", "flat", "all out", "all-out", "pedal", "max", "top speed", "warp", "ludicrous")):
+        swap(_NO_FULL_OUT, lambda m: "no need to rush")
+    if "speed" in low:
+        swap(_BARE_SPEED, lambda m: "faster please")
+    swap(_SPEED_JUDGED, lambda m: f"{m.group('noun')} is {m.group('deg')}too "
+                                  f"{'slow' if m.group('adj').lower() in _SLOW_TEMPER else 'fast'}")
+    if any(w in low for w in ("tight", "narrow", "shrink", "loosen", "widen", "open")):
+        swap(_ROOM_VERB, lambda m: f"{'reduce' if m.group('verb').lower()[:3] in ('tig', 'nar', 'shr') else 'increase'} "
+                                   f"the {m.group('noun').lower()}")
+        if re.search(rf"\b{_ROOM_NOUNS}\b", text, re.IGNORECASE):
+            swap(_OPEN_IT_UP, lambda m: f"widen {m.group('what')}")
+    swap(_ROOM_SCANT, lambda m: f"{m.group('head')}too small")
+    return text

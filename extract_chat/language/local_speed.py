@@ -120,6 +120,18 @@ _STRETCH_CUES = ("getting", "going", "coming", "heading", "moving", "swinging", 
 _STRETCH = (r"(?P<verb>(?:getting|going|coming|heading|moving|swinging|travel+ing|making\s+its\s+way)\s+"
             r"(?:(?:up|over|down|back|out)\s+)?(?:to|towards?|past|by|round|around|into|near|over)|"
             r"reaching|passing|approaching|nearing)\s+(?P<det>the|his|her|their|my|your|its)\s+")
+_MANNER_STRETCH = (r"(?P<verb>(?:rush|race|zoom|hurtle|speed|charge|whizz|whiz|barrel|career|crawl|creep|dawdle|plod|trundle|"
+                   r"lumber|dither|amble|mosey|hurry|dash|bomb|fly)(?:s|es|ing|ed)?|flies|flew|tearing|tears)\s+"
+                   r"(?:(?:up|in|over|down|along|back|right|straight|all\s+the\s+way)\s+)?(?:to|towards?|past|by|into|at|near|"
+                   r"round|around|up\s+to)\s+(?P<det>the|his|her|their|my|your|its)\s+")
+"""asks10: a manner of moving said with its way to a thing ("it's rushing towards the apple", "it crawls up to the
+bowl", "it races past the cup"): the speed of that stretch of the path. Cut between the verb and its "towards", the
+place was a part of its own and moved the path CLOSER ("its rushing towards the apple, stay further off")."""
+_MANNER_SUBJECT = re.compile(r"\b(?:it|it'?s|it\s+is|its|it\s+keeps|it\s+always|the\s+(?:arm|robot|spoon|gripper|motion)"
+                             r"(?:'s|\s+is|\s+keeps)?)\s+(?:(?:\w+ly|always|just|still|kind\s+of|kinda|sort\s+of)\s+)?$")
+"""Only said of the arm, as what it does: an order ("hurry to the cup") is left to the other readers."""
+_MANNER_CUES = ("rush", "rac", "zoom", "hurtl", "speed", "charg", "whiz", "barrel", "career", "crawl", "creep", "dawdl",
+                "plod", "trundl", "lumber", "dither", "ambl", "mosey", "hurr", "dash", "bomb", "fl", "tear")
 _NOT_BEFORE_STRETCH = re.compile(r"(?:^|\s)(?:before|after|when|while|whilst|until|till|on|by|from|without|of|for|"
                                  r"keep|keeps|kept|stop|stops|start|starts|avoid|avoids|quit|try|trying)$")
 _CLAUSE_END = re.compile(r"[,;:.!?]|\b(?:and|but|then|so|because|cause|cos)\b")
@@ -137,9 +149,18 @@ def read_speed_stretch(text: str, names: Sequence[str]) -> tuple[str, str | None
     after a word that makes the participle a time or an object of its own ("slow down before
     reaching the cup", "keep going past the cup")."""
     low = text.lower()
-    if not any(c in low for c in _STRETCH_CUES) or not names:
+    if not names:
         return text, None
     said = sorted({w for n in names if n.strip() for w in (n.lower(), n.lower().split()[-1])}, key=len, reverse=True)
+    if any(c in low for c in _MANNER_CUES):
+        manner = compiled(rf"\b{_MANNER_STRETCH}(?P<obj>{'|'.join(re.escape(w) for w in said)})\b", re.IGNORECASE)
+        m = manner.search(text)
+        if m is not None and _MANNER_SUBJECT.search(low[:m.start()]):
+            plain = f"{m.group('verb')} when passing {m.group('det')} {m.group('obj')}"
+            return (text[:m.start()] + plain + text[m.end():],
+                    f"read {m.group(0).strip()!r} as {plain!r}: the stretch of the path the speed is said of")
+    if not any(c in low for c in _STRETCH_CUES):
+        return text, None
     pattern = compiled(rf"\s+{_STRETCH}(?P<obj>{'|'.join(re.escape(w) for w in said)})\b", re.IGNORECASE)
     for m in pattern.finditer(text):
         before = low[:m.start()]

@@ -1197,7 +1197,16 @@ class Matcher:
                 one = self._decide_one(directed[0], part_queries[list(parts).index(directed[0])], scene, index)
                 said = tuple(f"{p!r} keeps the {d} as it is: {directed[0]!r} does not change it" for p, d in kept.items())
                 return replace(one, utterance=text, notes=(*one.notes, *said))
+        postures, posture_clash = _postures(parts, directed, names)
+        if posture_clash:
+            return MatchResult(
+                text, (), whole.candidates, True,
+                "The height you ask for and how the person has to move pull opposite ways, so I haven't changed "
+                "anything. Should it go higher or lower?", "opposites",
+                notes=("compound: the person's posture shows the other height than the one asked for; asking",))
         for part in parts:
+            if part in postures:
+                continue  # "she's craning up at it": the person looks at the spoon (`_agreeing_postures`)
             if _ELLIPSIS.search(part.lower()) or (part not in directed and _LINE_PRONOUN.search(part.lower())
                                                   and not speed_aside(part)):
                 # "higher, and the same near the cup", "slower near the cup and further from it" with two
@@ -1225,6 +1234,12 @@ class Matcher:
             # problem the request answers, not a change of its own (read as an order it asked "opposites")
             directed = [p for p in directed if p not in judged]
             remarks.extend(judged)
+        if postures:
+            # asks10: "the arm is too high for him, he's looking up at it": the person's posture shows the height
+            # complaint beside it (its "duck" or "up" is the person's, no way for the arm); no part of its own
+            # (`_postures`)
+            directed = [p for p in directed if p not in postures]
+            remarks.extend(p for p in postures if p not in remarks)
         sarcastic = is_sarcastic(text)  # "oh great, even slower": the praise is the complaint
         wheres = _places_by_deixis(parts, directed, names)
         if directed and wheres and len(_said_changes(directed, names)) == 1:
@@ -1246,6 +1261,21 @@ class Matcher:
                     one = self._decide_one(request, part_queries[list(parts).index(request)], scene, index)
                     return _made_local(one, text, named_objects(text, names), scene,
                                        (f"{part!r} says what the motion does where: the place of {request!r}",))
+                if (part not in directed and len(directed) == 1 and len(named_objects(text, names)) == 1
+                        and not named_objects(directed[0], names) and _SCANT_PASS.match(mask_objects(part, names))):
+                    # asks10: "it barely clears the cup, more height": passing a thing by a hair is too close, and the
+                    # one request beside it says how to get room; only a request for room (up, further, slower) fits
+                    request = directed[0]
+                    ways = {(a, e.sign) for a, e in _evidence(request, names).items() if e.sign}
+                    if ways and ways <= _ROOM_WAYS:
+                        (thing,) = named_objects(text, names)
+                        if (DISTANCE, +1) in ways:
+                            request = f"{request.rstrip(' ,.!')} from the {thing}"
+                        one = self._decide_one(request, part_queries[list(parts).index(directed[0])]
+                                               if request == directed[0] else query_of_whole, scene, index)
+                        return _made_local(one, text, [thing], scene,
+                                           (f"{part!r} says the arm passes the {thing} by a hair: {request!r} is how "
+                                            "to give it room",))
                 if part not in directed and named_objects(part, names) and not _QUALIFIER.match(part) \
                         and not _is_place(part, names):
                     # "move up, then go the bowl": the second part is about an object, but says nothing
@@ -2279,8 +2309,67 @@ def _changes_in_clause(text: str, at: int, names: Sequence[str]) -> bool:
     ends = [m.start() for m in re.finditer(r"[,;.!?]|\b(?:and|but|then)\b", text[at:])]
     clause = text[max(starts):at + (ends[0] if ends else len(text) - at)]
     # a place word negated or complained about is a change too: "don't go so near it"
+    if _ORDERED_NEARER.match(clause):
+        return True  # asks10: "get nearer to it", "get right up to it": an order to go there, no "keep at it"
     return any(not h.weak and (h.words not in _PLACE_ONLY or h.flipped)
                for e in read_polarity(clause, names).values() for h in e.hits)
+
+
+_PERSON_SUBJECT = (r"(?:he|she|they|i|we|the\s+(?:patient|kid|child|baby|toddler|boy|girl|man|woman|lady|gentleman|client|"
+                   r"resident|user)|(?:my|our|his|her)\s+(?:son|daughter|dad|mum|mom|mother|father|gran|nan|grandad|husband|wife))")
+_POSTURE_ROOT = (rf"^\s*(?:(?:and|so|but|now|cause|cos|because)\s+)?{_PERSON_SUBJECT}(?:'s|'re|\s+is|\s+are|\s+was)?\s+"
+                 r"(?:(?:always|still|just|constantly|basically|literally|really|having\s+to|got\s+to|has\s+to|have\s+to|"
+                 r"had\s+to|needs\s+to|need\s+to|keeps|kept|ends\s+up|end\s+up)\s+)*")
+_POSTURE_HIGH = re.compile(
+    _POSTURE_ROOT + r"(?:look(?:s|ing|ed)?\s+up|crane[sd]?|craning|tip(?:s|ping|ped)?\s+(?:his|her|their|my)\s+head\s+back|"
+    r"tilt(?:s|ing|ed)?\s+(?:his|her|their|my)\s+head\s+(?:back|up)|reach(?:es|ing|ed)?\s+up|stretch(?:es|ing|ed)?\s+up|"
+    r"strain(?:s|ing|ed)?\s+(?:up|upwards)|sit(?:s|ting)?\s+up\s+(?:really\s+)?(?:tall|straight)|get(?:s|ting)?\s+on\s+"
+    r"(?:his|her|their|my)\s+tip\s*toes)\b", re.IGNORECASE)
+"""A person raising head or body to meet the spoon: the arm is too high for them."""
+_POSTURE_LOW = re.compile(
+    _POSTURE_ROOT + r"(?:duck(?:s|ing|ed)?|stoop(?:s|ing|ed)?|bend(?:s|ing)?\s+(?:right\s+|all\s+the\s+way\s+)?down|bent\s+down|"
+    r"hunch(?:es|ing|ed)?(?:\s+over|\s+down)?|lean(?:s|ing|ed)?\s+(?:right\s+)?down|look(?:s|ing|ed)?\s+down|"
+    r"bow(?:s|ing|ed)?\s+(?:his|her|their|my)\s+head|crouch(?:es|ing|ed)?|dip(?:s|ping|ped)?\s+(?:his|her|their|my)\s+head|"
+    r"slouch(?:es|ing|ed)?|slump(?:s|ing|ed)?)\b", re.IGNORECASE)
+"""A person lowering head or body to meet the spoon: the arm is too low for them."""
+
+
+def _postures(parts: Sequence[str], directed: Sequence[str], names: Sequence[str]) -> tuple[list[str], bool]:
+    """asks10: (the parts that only say the person's posture ("he's looking up at it", "she has to duck her head")
+    when another part asks for the height change that posture shows (too high: lower; too low: higher), whether a
+    posture and a height asked for disagree ("it's too high for her, she has to duck her head")). Empty and False
+    when no other part names a height."""
+    if len(parts) < 2:
+        return [], False
+    shown = {p: (-1 if _POSTURE_HIGH.match(p) else +1) for p in parts
+             if not named_objects(p, names) and (_POSTURE_HIGH.match(p) or _POSTURE_LOW.match(p))}
+    if not shown:
+        return [], False
+    heights = [e.sign for p in directed if p not in shown for a, e in _evidence(p, names).items()
+               if a == VERTICAL and e.sign]
+    if not heights:
+        return [], False
+    if len(set(shown.values())) != 1 or any(h != next(iter(shown.values())) for h in heights):
+        return [], True
+    return list(shown), False
+
+
+_SCANT_PASS = re.compile(
+    r"^\s*(?:(?:and|but|so|well|ugh|hmm|look|honestly)[,\s]+)?(?:it|the\s+(?:arm|robot|spoon|gripper|path|motion))\s+"
+    r"(?:(?:'s|is|keeps|always|still|only)\s+)?(?:barely|hardly|scarcely|only\s+just|just\s+about|just\s+barely|just)\s+"
+    r"(?:manag(?:es|ed|ing)\s+to\s+)?(?:clear(?:s|ed|ing)?|miss(?:es|ed|ing)?|avoid(?:s|ed|ing)?|gets?\s+past|got\s+past|"
+    r"scrapes?\s+(?:past|by|over)|squeezes?\s+(?:past|by))\s+(?:the\s+)?object(?:\s+(?:again|every\s+time|each\s+time))?"
+    r"\s*[,.!]*\s*$", re.IGNORECASE)
+"""asks10: the arm passing a thing by a hair ("it barely clears the cup", "it only just misses the bowl"): too close, but
+whether over it or beside it the words do not say; a request beside it says which."""
+_ROOM_WAYS = frozenset({(VERTICAL, +1), (DISTANCE, +1), (SPEED, -1)})
+"""The ways that give a thing passed by a hair more room: higher, further, slower."""
+_ORDERED_NEARER = re.compile(
+    r"^\s*(?:(?:and|so|just|now|then|please|pls)\s+)*(?:get|go|move|come|edge|inch|creep|head|sidle|scoot|snuggle|cosy|cozy)\s+"
+    r"(?:(?:a\s+(?:bit|little|touch|tad)|much|way|right|all\s+the\s+way|properly|in)\s+)*(?:nearer|right\s+up|up\s+close|in\s+close)"
+    r"(?:\s+(?:to|towards?))?\s+the\s", re.IGNORECASE)
+"""asks10: an order to go nearer a thing ("get nearer to it", "get right up to it"): its place words ("nearer", "up
+to") say where as well, so alone they do not count as a change (`_PLACE_ONLY`), but the order verb before them does."""
 
 
 _WARNING = re.compile(

@@ -36,7 +36,8 @@ from collections.abc import Sequence
 from extract_chat.language.patterns import compiled
 
 _CUES = ("near", "close", "worr", "afraid", "scared", "fear", "nervous", "flying", "sure", "why not", "guest",
-         "go wrong", "not like", "like it", "like that", "liking", "terrified", "frightened", "concerned")
+         "go wrong", "not like", "like it", "like that", "liking", "terrified", "frightened", "concerned", "approaching",
+         "skim", "shav", "scrap", "brush", "graz", "kiss", "buzz", "clip")
 """Words one of which every rewrite here needs: the cheap test first."""
 
 _SUBJECT = r"(?:it|he|she|you|the\s+(?:arm|robot|spoon|gripper|tool|path|motion|hand|fork|thing))"
@@ -65,6 +66,10 @@ _WORRY = re.compile(
     r"\b(?:worried|worries|worry|worrying|nervous|scared|afraid|anxious|uneasy|concerned|terrified|frightened|frightening|"
     r"scary|jumpy|twitchy|edgy|on\s+edge|panicky|unnerv\w+|nerve-?wracking|freaks?\s+me\s+out|stresses\s+me\s+out|"
     r"spooks?\s+me|scares?\s+me)\b"
+    # asks10: a body's start of fright is the worry said by what the speaker does ("it goes so near the bowl i flinch")
+    r"|\b(?:i|we|you)\s+(?:(?:always|just|actually|literally|still)\s+)?(?:flinch|wince|cringe|jump|shudder|tense\s+up|"
+    r"hold\s+(?:my|our)\s+breath|can'?t\s+(?:bear\s+to\s+)?(?:look|watch))\b|\bheart\s+in\s+my\s+mouth\b|"
+    r"\bon\s+(?:edge|tenterhooks)\b"
     r"|\bi\s+(?:do\s+not|don'?t|really\s+don'?t)\s+(?:really\s+)?(?:like|love|want)\s+(?:it|that|this|how|the\s+way)\b"
     r"|\bi\s+(?:hate|dislike|can'?t\s+stand|am\s+not\s+(?:happy|comfortable)|'m\s+not\s+(?:happy|comfortable))\b"
     r"|\bfor\s+(?:my|our|his|her)\s+liking\b|\bfor\s+comfort\b|\buncomfortable\b"
@@ -152,6 +157,8 @@ def read_near_talk(text: str, names: Sequence[str]) -> tuple[str, str | None]:
         return text, None
     said: list[str] = []
     out = _mocked_contact(text, objects, said)
+    out = _fast_approaching(out, objects, said)
+    out = _grazing_picture(out, objects, said)
     out = _knocked_flying(out, objects, said)
     out = _judged_closeness(out, objects, said)
     out = _feared_contact(out, objects, said)
@@ -176,6 +183,46 @@ def _mocked_contact(text: str, objects: str, said: list[str]) -> str:
     plain = f"keep further from the {m.group('obj').lower()}"
     said.append(f"{text.strip()!r} (contact granted in mockery) as {plain!r}")
     return plain
+
+
+_FAST_APPROACHING = (r"\b(?P<subj>it'?s|it\s+is|its|the\s+(?:arm|robot|spoon|gripper)(?:'s|\s+is))\s+"
+                     r"(?:(?:really|so|very|just|always|still)\s+)?(?:fast|rapidly|quickly)\s+approaching\s+"
+                     r"(?:{det})?(?P<obj>{obj})\b")
+"""asks10: "it's fast approaching the cup" is the idiom of nearing, not a speed: "fast" is how soon it gets there
+(read as a speed near the cup, ", keep further off" beside it made the line ask)."""
+_GRAZING = (r"\b(?P<subj>it'?s|it\s+is|its|it\s+(?:keeps|kept|is\s+always|'s\s+always)|the\s+(?:arm|robot|spoon|gripper)"
+            r"(?:'s|\s+is|\s+keeps)?)\s+(?:(?:just|practically|basically|nearly|almost|literally|constantly|always)\s+)?"
+            r"(?:skimming|shaving|scraping|brushing|grazing|kissing|buzzing|clipping)"
+            r"(?:\s+(?:right\s+)?(?:past|by|round|around|along|against|over))?\s+(?:{det})?(?P<obj>{obj})\b")
+"""asks10: what the arm keeps doing to a thing, said as a picture of contact ("its skimming the jug", "it keeps
+shaving past the jug"): the arm passes too close. Only a statement of what it does (a progressive or "keeps"):
+an order ("skim the jug") is a request to touch, read elsewhere, and a surface is a height ("skimming the table")."""
+
+
+def _fast_approaching(text: str, objects: str, said: list[str]) -> str:
+    """"it's fast approaching the cup" -> "it's getting close to the cup"."""
+    if "approaching" not in text.lower():
+        return text
+    pattern = compiled(_FAST_APPROACHING.format(det=_DET, obj=objects), re.IGNORECASE)
+
+    def plain(m: re.Match) -> str:
+        meant = f"it's getting close to the {m.group('obj').lower()}"
+        said.append(f"{m.group(0)!r} (nearing, no speed) as {meant!r}")
+        return meant
+
+    return pattern.sub(plain, text)
+
+
+def _grazing_picture(text: str, objects: str, said: list[str]) -> str:
+    """"its skimming the jug", "it keeps shaving past the jug" -> "it's too close to the jug"."""
+    pattern = compiled(_GRAZING.format(det=_DET, obj=objects), re.IGNORECASE)
+
+    def plain(m: re.Match) -> str:
+        meant = f"it's too close to the {m.group('obj').lower()}"
+        said.append(f"{m.group(0)!r} (a picture of contact) as {meant!r}")
+        return meant
+
+    return pattern.sub(plain, text)
 
 
 def _knocked_flying(text: str, objects: str, said: list[str]) -> str:

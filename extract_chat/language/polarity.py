@@ -178,6 +178,33 @@ def other_topic_spans(low: str) -> list[tuple[int, int]]:
 
 
 _IDIOMS: list[tuple[str, str | None, int]] = [
+    # asks10: timidity towards a thing keeps the arm too far from it, said, asked or told off ("it's shy around the
+    # bowl", "don't be shy with the bowl", "too timid by the apple"): closer; "don't be shy" negates the vice, not
+    # the way (an idiom: negation flips it never). "get (right) in there" said with a thing named is the same wish.
+    (r"(?:shy|timid|bashful|coy|skittish|standoffish|tentative)(?:ly)?\s+(?:around|round|near|by|with|of|about|towards?|"
+     r"at|when\s+it\s+comes\s+to)\b(?=\s+(?:the|that|this|its|my|your|his|her)\b)", DISTANCE, -1),
+    (r"get\s+(?:right\s+|properly\s+|stuck\s+)?in\s+(?:there|close)(?!\s+(?:and|to)\b)", DISTANCE, -1),
+    # asks10: room over the support surface is height: too much is too high ("the end effector clearance over the table is
+    # excessive, reduce z" read "over the table" as up, against "reduce z"), too little too low
+    (rf"(?:(?:way\s+|far\s+|much\s+|a\s+bit\s+|a\s+little\s+)?too\s+much|excessive|so\s+much|a\s+lot\s+of|loads\s+of)\s+"
+     rf"(?:clearance|room|space|gap|height|air|daylight)\s+(?:over|above|off)\s+{_SURFACE}", VERTICAL, -1),
+    (rf"(?:(?:way\s+|far\s+|much\s+)?too\s+little|not\s+enough|barely\s+any|hardly\s+any|no)\s+"
+     rf"(?:clearance|room|space|gap|height|air|daylight)\s+(?:over|above|off)\s+{_SURFACE}", VERTICAL, +1),
+    # asks10: a person moving their own head says no way for the arm ("she has to tip her head back to reach it" read
+    # "back" as a depth, "she has to duck her head" as down); what it shows is read beside a height complaint
+    # (`matcher._agreeing_postures`)
+    (r"(?:tip|tips|tipped|tipping|tilt|tilts|tilted|tilting|throw|throws|threw|throwing|duck|ducks|ducked|ducking|bow|bows|"
+     r"bowed|bowing|bob|bobs|bobbed|bobbing|crane|cranes|craned|craning|lift|lifts|lifted|lifting|lower|lowers|lowered|"
+     r"lowering|raise|raises|raised|raising|dip|dips|dipped|dipping)\s+(?:his|her|their|my)\s+(?:head|neck|chin|face)"
+     r"(?:\s+(?:right\s+)?(?:back|up|down|forward|forwards))?", None, 0),
+    (r"(?:look|looks|looking|looked|peer|peers|peering|gaze|gazes|gazing|crane|cranes|craned|craning|strain|strains|straining)"
+     r"\s+(?:right\s+)?up\s+(?:at|to|towards?|for)\s+(?:it|the\s+(?:spoon|arm|fork|robot|food))", None, 0),
+    # asks10: rubbing shoulders is keeping company, no contact ("it should rub shoulders with the cup, get tighter"
+    # read "rub" as a contact: further, against "tighter"); the words around it say the way
+    (r"rub(?:s|bing|bed)?\s+shoulders(?=\s+with\b)", None, 0),
+    # asks10: moving off from a thing is further from it ("way too near the jug there, move off from it")
+    (r"(?:move|moves|moving|back|backs|pull|pulls|step|steps|come|comes|get|gets|keep|stay|ease|edge|drift|veer|peel)\s+"
+     r"(?:(?:right|well|a\s+bit|a\s+little|way)\s+)?off\s+from(?=\s+(?:the|that|this|it|its|them|her|his)\b)", DISTANCE, +1),
     # safety8: the proverb is praise of a slow pace, no request ("slow and steady wins, great work" went
     # SLOWER); "slow and steady, please" is still slower
     (r"slow\s+and\s+steady\s+wins(?:\s+the\s+race)?", None, 0),
@@ -519,7 +546,11 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"late\s+for\s+a\s+train|like\s+a\s+(?:maniac|race\s*car|rocket|bullet|madman|bat\s+out\s+of\s+hell)|"
      r"tone\s+(?:it\s+)?down(?:\s+the\s+(?:speed|pace))?|(?:take|knock|dial)\s+it\s+down\s+a\s+(?:notch|peg|gear)|go\s+easier|take\s+it\s+easier|easier\s+(?:on|around|by|near|past|when)|"
      r"(?:down|back)\s+a\s+gear|(?:into\s+)?(?:a\s+)?lower\s+gear|calm\s+it\s+down|steady\s+on|not\s+so\s+fast|whoa|"
-     r"easy\s+there|slow\s+and\s+steady|no\s+deadline|go\s+easy", SPEED, -1),
+     r"easy\s+there|slow\s+and\s+steady|no\s+deadline|go\s+easy|"
+     # asks10: going steady is going slow and careful ("go steady when its close to the cup"); "keep it steady" may be
+     # an even speed (a profile), so it is not here
+     r"(?:go|going|goes|move|moving)\s+(?:nice\s+and\s+|real\s+|really\s+|very\s+)?steady|take\s+(?:it|things)\s+"
+     r"(?:nice\s+and\s+|real\s+|really\s+|very\s+)?steady|steady\s+as\s+(?:she|you|it)\s+goes", SPEED, -1),
     # feeding (BITE is read only where the pack has bites): the bites described as they are want the
     # other size ("those mouthfuls are huge", "the spoon is overloaded", "the bites are tiny"); a
     # ratio of food says its way ("half as much food", "twice as much"); "not enough food" wants more
@@ -2164,9 +2195,11 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             continue
         if axis == DISTANCE and text[start:end] in LOCATIVE and _ADJUST.search(clause_texts.get(c, "")):
             continue  # "adjust it near the bowl": where to change, not "closer"
-        if axis == DISTANCE and text[start:end] in LOCATIVE and _CAUTION.search(text[:start]) and \
-                clause[_CAUTION.search(text[:start]).start()] == c:
-            continue  # "watch out near the bowl": where to take care, not "closer"
+        if axis == DISTANCE and text[start:end] in LOCATIVE and any(
+                clause[w.start()] == c for w in _CAUTION.finditer(text, 0, start)):
+            # "watch out near the bowl": where to take care, not "closer"; any care word of the clause, not only the
+            # line's first ("take it easy there, careful near the kettle" read its "near" as closer: asks10)
+            continue
         if axis == DISTANCE and text[start:end] in _PLACE_PREPOSITIONS and _MANNER_BEFORE.search(text[:start]):
             continue  # "lazier near the cup", "hasten near the apple": a manner at a place, not "closer"
         if axis == DISTANCE and text[start:end] in LOCATIVE and (too := _TOO_SOMETHING_ELSE.search(text[:start])) \

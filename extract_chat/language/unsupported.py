@@ -664,9 +664,21 @@ _WAIT_OPENER = re.compile(r"^(?:(?:oh|no|hang\s+on|hold\s+on)[,\s]+)?wait\s*(?:[
 """"wait, actually slower": an opening "wait" before more words holds the speaker's thought, not the arm."""
 
 
+_PERSON_HEAD = re.compile(
+    r"\b(?:tip|tips|tipped|tipping|tilt|tilts|tilted|tilting|throw|throws|threw|throwing|duck|ducks|ducked|ducking|bow|bows|"
+    r"bowed|bowing|bob|bobs|bobbed|bobbing|crane|cranes|craned|craning|lift|lifts|lifted|lifting|lower|lowers|lowered|"
+    r"lowering|raise|raises|raised|raising|turn|turns|turned|turning|twist|twists|twisted|twisting|dip|dips|dipped|dipping)\s+"
+    r"(?:his|her|their|my|your)\s+(?:head|neck|chin|face)(?:\s+(?:right\s+)?(?:back|up|down|forward|forwards|away|round|around|"
+    r"sideways))?\b")
+"""asks10: a person moving their own head ("she has to tip her head back to reach it", "he ducks his head"): the
+person's posture, no orientation of the tool and no motion after the goal ("tip her" and "head back" refused it)."""
+
+
 def find_unsupported(text: str) -> list[Unsupported]:
     """Every unsupported category the text names, in reading order (one per category)."""
     low = _without_wishes(normalise(text))
+    if "head" in low or "neck" in low or "chin" in low or "face" in low:
+        low = _PERSON_HEAD.sub(lambda m: "~" * len(m.group(0)), low)
     if "wait" in low:  # (most lines have none)
         low = _PERSON_WAITING.sub(lambda m: "~" * len(m.group(0)), low)
     low = _WAIT_OPENER.sub(lambda m: "~" * len(m.group(0)), low)
