@@ -105,7 +105,9 @@ from extract_chat.language.near_talk import read_near_talk
 from extract_chat.language.notation import read_axis_notation, read_axis_words
 from extract_chat.language.object_parts import read_object_parts
 from extract_chat.language.patterns import compiled
+from extract_chat.language.sarcasm_marks import read_sarcasm_marks
 from extract_chat.language.polarity import (
+    EXTREME_STATE,
     _ALARM,
     _CAUTION,
     _GERUND_DESCRIPTION,
@@ -567,6 +569,8 @@ class Matcher:
                 fixed, opener, _ = strip_opener(fixed)
                 fixed, reported = strip_reported(fixed)
                 fixed, tag = strip_tag(fixed)
+                fixed, marked = read_sarcasm_marks(fixed)
+                tag = "; ".join(n for n in (tag, marked) if n) or None
                 fixed, urgent = drop_urgency(fixed, [o.name for o in scene.objects])
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
@@ -2164,6 +2168,11 @@ _REQUEST = re.compile(
     r"\b(?:have|has|got)\s+to\b|\bwant\b|\b(?:i'?d|i\s+would|we'?d|we\s+would)\s+(?:\w+\s+){0,2}?(?:like|prefer|rather|love|appreciate)\b|\blet'?s\b|\bhow\s+about\b|\bmore\b|"
     r"\bless\b|\b(?:too|so|way|far)\s+\w+|\benough\b|\bany\s+\w+er\b|"
     r"\b(?:a\s+(?:little|bit|tad|touch|notch|smidge)|bit|tad|notch|smidge|slightly)\b"
+    # asks10: a wish said as what would be nice ("itd be nice if it kept a respectful distance from the cup"): its
+    # "nice" is no praise of the motion as it is
+    r"|\b(?:it'?d|it\s+would|that'?d|that\s+would|would|'?twould|it\s+might|might)\s+be\s+(?:(?:so|really|very|rather|quite|"
+    r"super|much|a\s+lot|just)\s+)?(?:nice|great|lovely|good|ideal|better|cool|brilliant|helpful|fab|wonderful|super|grand|"
+    r"perfect|smashing|handy|safer|kinder|preferable)\s+(?:if|for|to)\b"
 )
 """Words that ask for a change: an imperative opening a clause ("now go faster"), a request
 frame ("could you", "please", "needs to"), a comparison or an amount ("more", "too slow",
@@ -2227,9 +2236,18 @@ def _praise_only(text: str, names: Sequence[str]) -> bool:
         # "..., what could go wrong": the danger before the marker is the complaint; "impressive how it somehow
         # manages to be this slow": a failing praised as a feat (pace9)
         return False
+    if opener is not None and (_NOW_STATE.search(rest) and _ACCLAIM.search(rest) or _EXTREME_STATE.search(rest)):
+        # asks10: "great, now it's a race car. lovely": praise on both sides of the state the change made is the
+        # clear marker of sarcasm, the state the complaint
+        return False
     if _ACCLAIM.search(rest):
         return True
     return opener is not None and not _FRAME.search(rest)
+
+
+_EXTREME_STATE = re.compile(EXTREME_STATE)
+_NOW_STATE = re.compile(r"^\s*now\s+(?:it'?s|it\s+is|its|we'?re|we\s+are|it\s+goes|it\s+moves)\s+(?!(?:fine|good|great|perfect|"
+                        r"better|right|ok|okay|spot\s+on)\b)")
 
 
 _LINE_PRONOUN = re.compile(

@@ -37,7 +37,8 @@ from extract_chat.language.patterns import compiled
 
 _CUES = ("near", "close", "worr", "afraid", "scared", "fear", "nervous", "flying", "sure", "why not", "guest",
          "go wrong", "not like", "like it", "like that", "liking", "terrified", "frightened", "concerned", "approaching",
-         "skim", "shav", "scrap", "brush", "graz", "kiss", "buzz", "clip")
+         "skim", "shav", "scrap", "brush", "graz", "kiss", "buzz", "clip", "practically", "nearly", "almost",
+         "basically", "virtually", "all but", "pretty much", "literally")
 """Words one of which every rewrite here needs: the cheap test first."""
 
 _SUBJECT = r"(?:it|he|she|you|the\s+(?:arm|robot|spoon|gripper|tool|path|motion|hand|fork|thing))"
@@ -119,7 +120,10 @@ _CONTACT = (r"(?:(?:just|go\s+ahead\s+and|go\s+on\s+and|why\s+not|feel\s+free\s+
             r"squash|crush|flatten|topple|tip)(?:\s+(?:into|against|past|over|up\s+against))?\s+(?:right\s+)?")
 """A contact asked for (in the mocking frame only): "just skim", "go ahead and brush", "smash into"."""
 
-_ATTITUDE_CLAUSE_END = re.compile(r"[,;.!?]|\b(?:and|but|so)\b", re.IGNORECASE)
+_ATTITUDE_CLAUSE_END = re.compile(
+    r"[,;.!?]|\b(?:and|but|so)\b|(?=\s(?:i|we)\s+(?:(?:always|just|actually|literally)\s+)?(?:flinch|wince|cringe|jump|shudder|"
+    r"tense\s+up|hold\s+(?:my|our)\s+breath|can'?t\s+(?:bear\s+to\s+)?(?:look|watch))\b)", re.IGNORECASE)
+"""(and, asks10, a fright said with no comma before it: "it gets that close to the apple i hold my breath")"""
 _DIRECTION_WORD = re.compile(
     r"\b(?:up|down|left|right|high|higher|low|lower|closer|nearer|further|farther|away|forward|forwards|back|"
     r"backwards|fast|faster|slow|slower|quick|quicker|room|space|more|less|speed|raise|drop|lift)\b", re.IGNORECASE)
@@ -159,6 +163,7 @@ def read_near_talk(text: str, names: Sequence[str]) -> tuple[str, str | None]:
     out = _mocked_contact(text, objects, said)
     out = _fast_approaching(out, objects, said)
     out = _grazing_picture(out, objects, said)
+    out = _nearly_in(out, objects, said)
     out = _knocked_flying(out, objects, said)
     out = _judged_closeness(out, objects, said)
     out = _feared_contact(out, objects, said)
@@ -197,6 +202,33 @@ _GRAZING = (r"\b(?P<subj>it'?s|it\s+is|its|it\s+(?:keeps|kept|is\s+always|'s\s+a
 """asks10: what the arm keeps doing to a thing, said as a picture of contact ("its skimming the jug", "it keeps
 shaving past the jug"): the arm passes too close. Only a statement of what it does (a progressive or "keeps"):
 an order ("skim the jug") is a request to touch, read elsewhere, and a surface is a height ("skimming the table")."""
+
+
+_NEARLY_IN = re.compile(
+    r"\b(?:you'?re|you\s+are|youre|it'?s|it\s+is|its|the\s+(?:arm|robot|spoon|gripper)(?:'s|\s+is))\s+(?:(?:practically|"
+    r"nearly|almost|basically|just\s+about|virtually|all\s+but|pretty\s+much|literally)\s+)+(?:in|inside|into|on\s+top\s+of|"
+    r"touching|sitting\s+in)\s+(?:it|there|the\s+[a-z]+)\b", re.IGNORECASE)
+"""asks10: the arm "practically in" the thing ("mind the bowl, you're practically in it", "mind the stock pot, you're
+nearly in the soup"): too close to the one thing the line names."""
+
+
+def _nearly_in(text: str, objects: str, said: list[str]) -> str:
+    """"you're practically in it" (one thing named in the line) -> "it's too close to the X"."""
+    low = text.lower()
+    if not any(w in low for w in ("practically", "nearly", "almost", "basically", "just about", "virtually", "all but",
+                                  "pretty much", "literally")):
+        return text
+    named = {n.lower() for n in compiled(rf"\b(?:{objects})\b", re.IGNORECASE).findall(text)}
+    if len(named) != 1:
+        return text
+    (thing,) = named
+
+    def plain(m: re.Match) -> str:
+        meant = f"it's too close to the {thing}"
+        said.append(f"{m.group(0)!r} as {meant!r}")
+        return meant
+
+    return _NEARLY_IN.sub(plain, text)
 
 
 def _fast_approaching(text: str, objects: str, said: list[str]) -> str:

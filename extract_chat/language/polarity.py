@@ -178,10 +178,10 @@ def other_topic_spans(low: str) -> list[tuple[int, int]]:
 
 
 _IDIOMS: list[tuple[str, str | None, int]] = [
-    # asks10: timidity towards a thing keeps the arm too far from it, said, asked or told off ("it's shy around the
-    # bowl", "don't be shy with the bowl", "too timid by the apple"): closer; "don't be shy" negates the vice, not
-    # the way (an idiom: negation flips it never). "get (right) in there" said with a thing named is the same wish.
-    (r"(?:shy|timid|bashful|coy|skittish|standoffish|tentative)(?:ly)?\s+(?:around|round|near|by|with|of|about|towards?|"
+    # asks10: shyness towards a thing keeps the arm too far from it, said, asked or told off ("it's shy around the
+    # bowl", "don't be shy with the bowl"): closer; "don't be shy" negates the vice, not the way (an idiom: negation
+    # flips it never). ("timid near the bowl" alone may be slowness there: it asks, and "too timid by" is below.) "get (right) in there" said with a thing named is the same wish.
+    (r"(?:shy|bashful|coy|standoffish)(?:ly)?\s+(?:around|round|near|by|with|of|about|towards?|"
      r"at|when\s+it\s+comes\s+to)\b(?=\s+(?:the|that|this|its|my|your|his|her)\b)", DISTANCE, -1),
     (r"get\s+(?:right\s+|properly\s+|stuck\s+)?in\s+(?:there|close)(?!\s+(?:and|to)\b)", DISTANCE, -1),
     # asks10: room over the support surface is height: too much is too high ("the end effector clearance over the table is
@@ -969,7 +969,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)(?!\s+of\s+\w+ing\b)|steer\s+clear(?!\s+of\s+\w+ing\b)|give\s+\w+(?:\s+\w+){0,2}?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
     (r"(?:drag\w*|skim\w*)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+)?" + _SURFACE,
      VERTICAL, -1, False),
-    (r"at\s+arm'?s\s+length|(?:the\s+)?(?:other|opposite)\s+way\s+from|miles?\s+(?:away\s+)?from|a\s+mile\s+(?:away\s+)?from|miles\s+away|(?:keeps?|kept|keeping)\s+(?:its|(?:way\s+|far\s+)?too\s+much|so\s+much|a\s+lot\s+of|such\s+a)\s+distance", DISTANCE, +1, False),
+    (r"at\s+arm'?s\s+length|(?:the\s+)?(?:other|opposite)\s+way\s+from|miles?\s+(?:away\s+)?from|a\s+mile\s+(?:away\s+)?from|(?:a\s+mile|miles)\s+off(?=\s+(?:the|that|this|its|my|your)\s)|miles\s+away|(?:keeps?|kept|keeping)\s+(?:its|(?:way\s+|far\s+)?too\s+much|so\s+much|a\s+lot\s+of|such\s+a)\s+distance", DISTANCE, +1, False),
     # the support surface means vertical
     (rf"(?:(?:further|farther)\s+(?:away\s+)?from|away\s+from)\s+{_SURFACE}|"
      rf"clear(?:s|ing)?\s+(?:of\s+)?{_SURFACE}\s+(?:by\s+(?:more|a\s+(?:bigger|wider|larger)|extra)|better|more|higher|with\s+more)",
@@ -988,7 +988,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+)?(?:room|space|clearance|berth|daylight|leeway|buffer)|"
      r"(?:extra|added|additional)\s+(?:breathing\s+|elbow\s+|wiggle\s+)?(?:room|space|clearance|distance|daylight|leeway|buffer)|"
      r"(?:breathing|elbow|wiggle)\s+room|"
-     r"(?:a|some)\s+(?:good|safe|fair|decent|healthy|respectful|bigger|larger)\s+distance|"
+     r"(?:a|some)\s+(?:good|safe|fair|decent|healthy|respectful|bigger|larger|polite|courteous|sensible|comfortable|"
+     r"reasonable|proper|respectable)\s+distance|"
      r"(?:make|leave|allow|give)\s+(?:some|more|a\s+bit\s+(?:of|more)|plenty\s+of)\s+(?:room|space|distance|clearance|daylight|leeway|buffer)|"
      # "make room for the cup", "the long way round the apple", "out of the bowl's way",
      # "put some distance between it and the cup"
@@ -1364,15 +1365,23 @@ _COPULA_NOT_END = re.compile(_COPULA_NOT + r"(?:\w+\s+)?$")
 _INTENSIFIED = re.compile(r"(?:too|way\s+too|far\s+too)\s")
 """A complaint idiom that starts with its intensifier ("too slow")."""
 _SARCASM = re.compile(
-    r"^(?:oh\s+)?(?:great|brilliant|fantastic|lovely|wonderful|perfect|sure|wow|terrific|superb|marvell?ous|"
+    r"^(?:(?:oh|yeah|yea|ya|ah)\s*,?\s+)?(?:great|brilliant|fantastic|lovely|wonderful|perfect|sure|wow|terrific|superb|marvell?ous|"
     r"splendid|awesome)\s*[,!.]"
 )
 """A sarcastic opener: every flippable direction word after it is a complaint, when the rest
 of the line says so too (`_SARCASM_CUE`)."""
+EXTREME_STATE = (r"\b(?:super|ultra|mega|so|such|very|blazing(?:ly)?|lightning)\s+(?:fast|quick|speedy|rapid|slow|sluggish|"
+                 r"high|low)\w*\s*[.!]*\s*$")
+"""asks10: a bare state pushed to its extreme, closing the line ("super speedy", "so slow"): after a sarcastic opener
+("oh great, super speedy") the mark of sarcasm; alone it is a description."""
 _SARCASM_CUE = re.compile(
     r"\b(?:even|again|some\s+more|any\s+\w+er|why\s+not|why\s+don'?t\s+you|another|just\s+what|exactly\s+what|"
     r"practically|barely|hardly|love\s+(?:that|it)|thanks\s+a\s+lot|so\s+much\s+for|as\s+if|yet|ever)\b|"
-    r"\b(?:it|that|this)(?:'s|\s+is|\s+was)\b|\breal(?:ly)?\s+\w+"
+    r"\b(?:it|that|this)(?:'s|\s+is|\s+was)\b|\breal(?:ly)?\s+\w+|"
+    # asks10: a bare state pushed to its extreme ("oh great, super speedy"), and a mock fear of a harmless thing ("sure,
+    # keep a mile from the apple, it might bite")
+    + EXTREME_STATE + r"|\b(?:it|they)\s+(?:might|could|may|will|'ll|would)\s+(?:\w+\s+)?(?:bite|attack|explode|escape|run\s+away)\b|"
+    r"\b(?:it|they)\s+(?:won'?t|doesn'?t|don'?t|can'?t)\s+bite\b"
 )
 """What makes a praise opener sarcastic ("oh great, even slower", "sure, why not brush the cup",
 "lovely, now it's practically touching the bowl"). Without it the opener may be sincere."""
