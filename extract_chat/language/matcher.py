@@ -2341,9 +2341,10 @@ _POSTURE_ROOT = (rf"^\s*(?:(?:and|so|but|now|cause|cos|because)\s+)?{_PERSON_SUB
 _POSTURE_HIGH = re.compile(
     _POSTURE_ROOT + r"(?:look(?:s|ing|ed)?\s+up|crane[sd]?|craning|tip(?:s|ping|ped)?\s+(?:his|her|their|my)\s+head\s+back|"
     r"tilt(?:s|ing|ed)?\s+(?:his|her|their|my)\s+head\s+(?:back|up)|reach(?:es|ing|ed)?\s+up|stretch(?:es|ing|ed)?\s+up|"
-    r"strain(?:s|ing|ed)?\s+(?:up|upwards)|sit(?:s|ting)?\s+up\s+(?:really\s+)?(?:tall|straight)|get(?:s|ting)?\s+on\s+"
+    r"strain(?:s|ing|ed)?\s+(?:up|upwards)|get(?:s|ting)?\s+on\s+"
     r"(?:his|her|their|my)\s+tip\s*toes)\b", re.IGNORECASE)
-"""A person raising head or body to meet the spoon: the arm is too high for them."""
+"""A person raising head or body to meet the spoon: the arm is too high for them (not "sitting up tall", which
+says the person is higher: the arm may need to be higher too)."""
 _POSTURE_LOW = re.compile(
     _POSTURE_ROOT + r"(?:duck(?:s|ing|ed)?|stoop(?:s|ing|ed)?|bend(?:s|ing)?\s+(?:right\s+|all\s+the\s+way\s+)?down|bent\s+down|"
     r"hunch(?:es|ing|ed)?(?:\s+over|\s+down)?|lean(?:s|ing|ed)?\s+(?:right\s+)?down|look(?:s|ing|ed)?\s+down|"
@@ -2383,7 +2384,8 @@ whether over it or beside it the words do not say; a request beside it says whic
 _ROOM_WAYS = frozenset({(VERTICAL, +1), (DISTANCE, +1), (SPEED, -1)})
 """The ways that give a thing passed by a hair more room: higher, further, slower."""
 _ORDERED_NEARER = re.compile(
-    r"^\s*(?:(?:and|so|just|now|then|please|pls)\s+)*(?:get|go|move|come|edge|inch|creep|head|sidle|scoot|snuggle|cosy|cozy)\s+"
+    r"^\s*(?:(?:and|so|just|now|then|please|pls)\s+)*(?:(?:you|it|we|the\s+arm|the\s+robot)\s+(?:can|could|should|may|might|"
+    r"ought\s+to|need\s+to|needs\s+to)\s+(?:(?:easily|safely|really|definitely|probably|just)\s+)?)?(?:get|go|move|come|edge|inch|creep|head|sidle|scoot|snuggle|cosy|cozy)\s+"
     r"(?:(?:a\s+(?:bit|little|touch|tad)|much|way|right|all\s+the\s+way|properly|in)\s+)*(?:nearer|right\s+up|up\s+close|in\s+close)"
     r"(?:\s+(?:to|towards?))?\s+the\s", re.IGNORECASE)
 """asks10: an order to go nearer a thing ("get nearer to it", "get right up to it"): its place words ("nearer", "up

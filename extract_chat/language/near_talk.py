@@ -204,10 +204,10 @@ shaving past the jug"): the arm passes too close. Only a statement of what it do
 an order ("skim the jug") is a request to touch, read elsewhere, and a surface is a height ("skimming the table")."""
 
 
-_NEARLY_IN = re.compile(
+_NEARLY_IN = (
     r"\b(?:you'?re|you\s+are|youre|it'?s|it\s+is|its|the\s+(?:arm|robot|spoon|gripper)(?:'s|\s+is))\s+(?:(?:practically|"
     r"nearly|almost|basically|just\s+about|virtually|all\s+but|pretty\s+much|literally)\s+)+(?:in|inside|into|on\s+top\s+of|"
-    r"touching|sitting\s+in)\s+(?:it|there|the\s+[a-z]+)\b", re.IGNORECASE)
+    r"sitting\s+in)\s+(?:it|there|(?:{det})?(?:{obj})|the\s+[a-z]+)\b")
 """asks10: the arm "practically in" the thing ("mind the bowl, you're practically in it", "mind the stock pot, you're
 nearly in the soup"): too close to the one thing the line names."""
 
@@ -228,7 +228,7 @@ def _nearly_in(text: str, objects: str, said: list[str]) -> str:
         said.append(f"{m.group(0)!r} as {meant!r}")
         return meant
 
-    return _NEARLY_IN.sub(plain, text)
+    return compiled(_NEARLY_IN.format(det=_DET, obj=objects), re.IGNORECASE).sub(plain, text)
 
 
 def _fast_approaching(text: str, objects: str, said: list[str]) -> str:
