@@ -45,8 +45,9 @@ DETOUR_LINES = [
     ("it takes a ridiculous detour around the bowl, cut it closer", ["obj_distance_decrease:bowl"]),
     ("why is it doing this enormous detour past the jug, it could go nearer", ["obj_distance_decrease:water jug"]),
     ("such a big detour round the cup for nothing, hug it tighter", ["obj_distance_decrease:cup"]),
-    # asks (the words before the detour are not enough to say which way): never refused as a shape, never moved
-    ("the detour it makes round the apple is pointless, get nearer to it", "asks"),
+    # asks10: the pointless detour (too much room) and the fix ("get nearer to it": "it" is the apple, an order to go
+    # nearer) agree, so they are one request (it asked before: "nearer to it" alone counted as a place, no change)
+    ("the detour it makes round the apple is pointless, get nearer to it", ["obj_distance_decrease:apple"]),
 ]
 DETOUR_ASKED = ["take a detour round the cup", "make a detour around the bowl please", "detour around the bowl",
                 "can it take a detour past the jug"]
