@@ -105,9 +105,7 @@ from extract_chat.language.near_talk import read_near_talk
 from extract_chat.language.notation import read_axis_notation, read_axis_words
 from extract_chat.language.object_parts import read_object_parts
 from extract_chat.language.patterns import compiled
-from extract_chat.language.sarcasm_marks import read_sarcasm_marks
 from extract_chat.language.polarity import (
-    EXTREME_STATE,
     _ALARM,
     _CAUTION,
     _GERUND_DESCRIPTION,
@@ -117,6 +115,7 @@ from extract_chat.language.polarity import (
     BITE,
     DEPTH,
     DISTANCE,
+    EXTREME_STATE,
     LATERAL,
     LOCATIVE,
     SPEED,
@@ -157,6 +156,7 @@ from extract_chat.language.references import (
 )
 from extract_chat.language.robot_frame import read_robot_frame
 from extract_chat.language.room_talk import read_room_talk
+from extract_chat.language.sarcasm_marks import read_sarcasm_marks
 from extract_chat.language.scope import (
     DEFAULT_FLOOR,
     capabilities_question,
