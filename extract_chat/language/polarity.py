@@ -178,6 +178,33 @@ def other_topic_spans(low: str) -> list[tuple[int, int]]:
 
 
 _IDIOMS: list[tuple[str, str | None, int]] = [
+    # asks10: shyness towards a thing keeps the arm too far from it, said, asked or told off ("it's shy around the
+    # bowl", "don't be shy with the bowl"): closer; "don't be shy" negates the vice, not the way (an idiom: negation
+    # flips it never). ("timid near the bowl" alone may be slowness there: it asks, and "too timid by" is below.) "get (right) in there" said with a thing named is the same wish.
+    (r"(?:shy|bashful|coy|standoffish)(?:ly)?\s+(?:around|round|near|by|with|of|about|towards?|"
+     r"at|when\s+it\s+comes\s+to)\b(?=\s+(?:the|that|this|its|my|your|his|her)\b)", DISTANCE, -1),
+    (r"get\s+(?:right\s+|properly\s+|stuck\s+)?in\s+(?:there|close)(?!\s+(?:and|to)\b)", DISTANCE, -1),
+    # asks10: room over the support surface is height: too much is too high ("the end effector clearance over the table is
+    # excessive, reduce z" read "over the table" as up, against "reduce z"), too little too low
+    (rf"(?:(?:way\s+|far\s+|much\s+|a\s+bit\s+|a\s+little\s+)?too\s+much|excessive|so\s+much|a\s+lot\s+of|loads\s+of)\s+"
+     rf"(?:clearance|room|space|gap|height|air|daylight)\s+(?:over|above|off)\s+{_SURFACE}", VERTICAL, -1),
+    (rf"(?:(?:way\s+|far\s+|much\s+)?too\s+little|not\s+enough|barely\s+any|hardly\s+any|no)\s+"
+     rf"(?:clearance|room|space|gap|height|air|daylight)\s+(?:over|above|off)\s+{_SURFACE}", VERTICAL, +1),
+    # asks10: a person moving their own head says no way for the arm ("she has to tip her head back to reach it" read
+    # "back" as a depth, "she has to duck her head" as down); what it shows is read beside a height complaint
+    # (`matcher._agreeing_postures`)
+    (r"(?:tip|tips|tipped|tipping|tilt|tilts|tilted|tilting|throw|throws|threw|throwing|duck|ducks|ducked|ducking|bow|bows|"
+     r"bowed|bowing|bob|bobs|bobbed|bobbing|crane|cranes|craned|craning|lift|lifts|lifted|lifting|lower|lowers|lowered|"
+     r"lowering|raise|raises|raised|raising|dip|dips|dipped|dipping)\s+(?:his|her|their|my)\s+(?:head|neck|chin|face)"
+     r"(?:\s+(?:right\s+)?(?:back|up|down|forward|forwards))?", None, 0),
+    (r"(?:look|looks|looking|looked|peer|peers|peering|gaze|gazes|gazing|crane|cranes|craned|craning|strain|strains|straining)"
+     r"\s+(?:right\s+)?up\s+(?:at|to|towards?|for)\s+(?:it|the\s+(?:spoon|arm|fork|robot|food))", None, 0),
+    # asks10: rubbing shoulders is keeping company, no contact ("it should rub shoulders with the cup, get tighter"
+    # read "rub" as a contact: further, against "tighter"); the words around it say the way
+    (r"rub(?:s|bing|bed)?\s+shoulders(?=\s+with\b)", None, 0),
+    # asks10: moving off from a thing is further from it ("way too near the jug there, move off from it")
+    (r"(?:move|moves|moving|back|backs|pull|pulls|step|steps|come|comes|get|gets|keep|stay|ease|edge|drift|veer|peel)\s+"
+     r"(?:(?:right|well|a\s+bit|a\s+little|way)\s+)?off\s+from(?=\s+(?:the|that|this|it|its|them|her|his)\b)", DISTANCE, +1),
     # safety8: the proverb is praise of a slow pace, no request ("slow and steady wins, great work" went
     # SLOWER); "slow and steady, please" is still slower
     (r"slow\s+and\s+steady\s+wins(?:\s+the\s+race)?", None, 0),
@@ -519,7 +546,11 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"late\s+for\s+a\s+train|like\s+a\s+(?:maniac|race\s*car|rocket|bullet|madman|bat\s+out\s+of\s+hell)|"
      r"tone\s+(?:it\s+)?down(?:\s+the\s+(?:speed|pace))?|(?:take|knock|dial)\s+it\s+down\s+a\s+(?:notch|peg|gear)|go\s+easier|take\s+it\s+easier|easier\s+(?:on|around|by|near|past|when)|"
      r"(?:down|back)\s+a\s+gear|(?:into\s+)?(?:a\s+)?lower\s+gear|calm\s+it\s+down|steady\s+on|not\s+so\s+fast|whoa|"
-     r"easy\s+there|slow\s+and\s+steady|no\s+deadline|go\s+easy", SPEED, -1),
+     r"easy\s+there|slow\s+and\s+steady|no\s+deadline|go\s+easy|"
+     # asks10: going steady is going slow and careful ("go steady when its close to the cup"); "keep it steady" may be
+     # an even speed (a profile), so it is not here
+     r"(?:go|going|goes|move|moving)\s+(?:nice\s+and\s+|real\s+|really\s+|very\s+)?steady|take\s+(?:it|things)\s+"
+     r"(?:nice\s+and\s+|real\s+|really\s+|very\s+)?steady|steady\s+as\s+(?:she|you|it)\s+goes", SPEED, -1),
     # feeding (BITE is read only where the pack has bites): the bites described as they are want the
     # other size ("those mouthfuls are huge", "the spoon is overloaded", "the bites are tiny"); a
     # ratio of food says its way ("half as much food", "twice as much"); "not enough food" wants more
@@ -938,7 +969,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)(?!\s+of\s+\w+ing\b)|steer\s+clear(?!\s+of\s+\w+ing\b)|give\s+\w+(?:\s+\w+){0,2}?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
     (r"(?:drag\w*|skim\w*)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+)?" + _SURFACE,
      VERTICAL, -1, False),
-    (r"at\s+arm'?s\s+length|(?:the\s+)?(?:other|opposite)\s+way\s+from|miles?\s+(?:away\s+)?from|a\s+mile\s+(?:away\s+)?from|miles\s+away|(?:keeps?|kept|keeping)\s+(?:its|(?:way\s+|far\s+)?too\s+much|so\s+much|a\s+lot\s+of|such\s+a)\s+distance", DISTANCE, +1, False),
+    (r"at\s+arm'?s\s+length|(?:the\s+)?(?:other|opposite)\s+way\s+from|miles?\s+(?:away\s+)?from|a\s+mile\s+(?:away\s+)?from|(?:a\s+mile|miles)\s+off(?=\s+(?:the|that|this|its|my|your)\s)|miles\s+away|(?:keeps?|kept|keeping)\s+(?:its|(?:way\s+|far\s+)?too\s+much|so\s+much|a\s+lot\s+of|such\s+a)\s+distance", DISTANCE, +1, False),
     # the support surface means vertical
     (rf"(?:(?:further|farther)\s+(?:away\s+)?from|away\s+from)\s+{_SURFACE}|"
      rf"clear(?:s|ing)?\s+(?:of\s+)?{_SURFACE}\s+(?:by\s+(?:more|a\s+(?:bigger|wider|larger)|extra)|better|more|higher|with\s+more)",
@@ -957,7 +988,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+)?(?:room|space|clearance|berth|daylight|leeway|buffer)|"
      r"(?:extra|added|additional)\s+(?:breathing\s+|elbow\s+|wiggle\s+)?(?:room|space|clearance|distance|daylight|leeway|buffer)|"
      r"(?:breathing|elbow|wiggle)\s+room|"
-     r"(?:a|some)\s+(?:good|safe|fair|decent|healthy|respectful|bigger|larger)\s+distance|"
+     r"(?:a|some)\s+(?:good|safe|fair|decent|healthy|respectful|bigger|larger|polite|courteous|sensible|comfortable|"
+     r"reasonable|proper|respectable)\s+distance|"
      r"(?:make|leave|allow|give)\s+(?:some|more|a\s+bit\s+(?:of|more)|plenty\s+of)\s+(?:room|space|distance|clearance|daylight|leeway|buffer)|"
      # "make room for the cup", "the long way round the apple", "out of the bowl's way",
      # "put some distance between it and the cup"
@@ -1333,15 +1365,23 @@ _COPULA_NOT_END = re.compile(_COPULA_NOT + r"(?:\w+\s+)?$")
 _INTENSIFIED = re.compile(r"(?:too|way\s+too|far\s+too)\s")
 """A complaint idiom that starts with its intensifier ("too slow")."""
 _SARCASM = re.compile(
-    r"^(?:oh\s+)?(?:great|brilliant|fantastic|lovely|wonderful|perfect|sure|wow|terrific|superb|marvell?ous|"
+    r"^(?:(?:oh|yeah|yea|ya|ah)\s*,?\s+)?(?:great|brilliant|fantastic|lovely|wonderful|perfect|sure|wow|terrific|superb|marvell?ous|"
     r"splendid|awesome)\s*[,!.]"
 )
 """A sarcastic opener: every flippable direction word after it is a complaint, when the rest
 of the line says so too (`_SARCASM_CUE`)."""
+EXTREME_STATE = (r"\b(?:super|ultra|mega|so|such|very|blazing(?:ly)?|lightning)\s+(?:fast|quick|speedy|rapid|slow|sluggish|"
+                 r"high|low)\w*\s*[.!]*\s*$")
+"""asks10: a bare state pushed to its extreme, closing the line ("super speedy", "so slow"): after a sarcastic opener
+("oh great, super speedy") the mark of sarcasm; alone it is a description."""
 _SARCASM_CUE = re.compile(
     r"\b(?:even|again|some\s+more|any\s+\w+er|why\s+not|why\s+don'?t\s+you|another|just\s+what|exactly\s+what|"
     r"practically|barely|hardly|love\s+(?:that|it)|thanks\s+a\s+lot|so\s+much\s+for|as\s+if|yet|ever)\b|"
-    r"\b(?:it|that|this)(?:'s|\s+is|\s+was)\b|\breal(?:ly)?\s+\w+"
+    r"\b(?:it|that|this)(?:'s|\s+is|\s+was)\b|\breal(?:ly)?\s+\w+|"
+    # asks10: a bare state pushed to its extreme ("oh great, super speedy"), and a mock fear of a harmless thing ("sure,
+    # keep a mile from the apple, it might bite")
+    + EXTREME_STATE + r"|\b(?:it|they)\s+(?:might|could|may|will|'ll|would)\s+(?:\w+\s+)?(?:bite|attack|explode|escape|run\s+away)\b|"
+    r"\b(?:it|they)\s+(?:won'?t|doesn'?t|don'?t|can'?t)\s+bite\b"
 )
 """What makes a praise opener sarcastic ("oh great, even slower", "sure, why not brush the cup",
 "lovely, now it's practically touching the bowl"). Without it the opener may be sincere."""
@@ -2164,9 +2204,11 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             continue
         if axis == DISTANCE and text[start:end] in LOCATIVE and _ADJUST.search(clause_texts.get(c, "")):
             continue  # "adjust it near the bowl": where to change, not "closer"
-        if axis == DISTANCE and text[start:end] in LOCATIVE and _CAUTION.search(text[:start]) and \
-                clause[_CAUTION.search(text[:start]).start()] == c:
-            continue  # "watch out near the bowl": where to take care, not "closer"
+        if axis == DISTANCE and text[start:end] in LOCATIVE and any(
+                clause[w.start()] == c for w in _CAUTION.finditer(text, 0, start)):
+            # "watch out near the bowl": where to take care, not "closer"; any care word of the clause, not only the
+            # line's first ("take it easy there, careful near the kettle" read its "near" as closer: asks10)
+            continue
         if axis == DISTANCE and text[start:end] in _PLACE_PREPOSITIONS and _MANNER_BEFORE.search(text[:start]):
             continue  # "lazier near the cup", "hasten near the apple": a manner at a place, not "closer"
         if axis == DISTANCE and text[start:end] in LOCATIVE and (too := _TOO_SOMETHING_ELSE.search(text[:start])) \
