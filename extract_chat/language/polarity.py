@@ -181,7 +181,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # asks10: shyness towards a thing keeps the arm too far from it, said, asked or told off ("it's shy around the
     # bowl", "don't be shy with the bowl"): closer; "don't be shy" negates the vice, not the way (an idiom: negation
     # flips it never). ("timid near the bowl" alone may be slowness there: it asks, and "too timid by" is below.) "get (right) in there" said with a thing named is the same wish.
-    (r"(?:shy|bashful|coy|standoffish)(?:ly)?\s+(?:around|round|near|by|with|of|about|towards?|"
+    # (the lead, merge review: only told off as an order; "it acts shy around the jug" / "it seems a little shy
+    # near the cup" said alone may be slowness there, and two earlier tests ask: test_cover5, test_scope_classes4)
+    (r"(?:don'?t|do\s+not|stop|quit|no\s+need\s+to)\s+(?:be(?:ing)?\s+)?(?:so\s+|too\s+|that\s+)?"
+     r"(?:shy|bashful|coy|standoffish)(?:ly)?\s+(?:around|round|near|by|with|of|about|towards?|"
      r"at|when\s+it\s+comes\s+to)\b(?=\s+(?:the|that|this|its|my|your|his|her)\b)", DISTANCE, -1),
     (r"get\s+(?:right\s+|properly\s+|stuck\s+)?in\s+(?:there|close)(?!\s+(?:and|to)\b)", DISTANCE, -1),
     # asks10: room over the support surface is height: too much is too high ("the end effector clearance over the table is

@@ -132,7 +132,9 @@ def test_trade_and_gamer_words_carry_their_way(matcher, demo, line, expected):
     ("mind the bowl, youre practically in it", ["obj_distance_increase:bowl"]),
     ("dont be so shy around the apple", ["obj_distance_decrease:apple"]),  # passed on main too
     ("too cautious by the cup, get right in there", ["obj_distance_decrease:cup"]),
-    ("its a bit bashful with the water jug", ["obj_distance_decrease:water jug"]),
+    # (the lead, merge review: shyness said alone asks, as timidity does here and as test_cover5 and
+    # test_scope_classes4 ask "it acts shy around the jug": it may be slowness there; told off as an order it is closer)
+    ("its a bit bashful with the water jug", None),
     ("its plodding along like a tired donkey", ["speed_increase"]),  # passed on main too
     ("the thing's trudging about like it's wading through custard", ["speed_increase"]),  # passed on main too
     ("it's racing along like a kid on a sugar rush", ["speed_decrease"]),
