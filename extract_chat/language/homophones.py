@@ -58,6 +58,10 @@ HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
     # "to fast near the cup", "ok, to slow": "to" opening a clause before a degree word (not "to slow down")
     # (never before an adverb: "and to quickly go left" is an infinitive)
     (re.compile(rf"{_CLAUSE_START}to(?=\s+(?!quickly|slowly){_DEGREE}\b{_NO_VERB_AFTER})", re.IGNORECASE), "too"),
+    # safety10: "a tad more too the left", "over too the right": "too" before a determiner after a word of moving or of
+    # degree is the preposition (a "too" of complaint needs an adjective after it; the side went the other way)
+    (re.compile(rf"(?:{_after('more bit tad over go move shift way further slightly little nudge it closer nearer back up down')})"
+                r"too(?=\s+(?:the|your|my|its)\s+[a-z])", re.IGNORECASE), "to"),
     # "les fast pls", "les high": "less" before a degree word or a room / speed noun
     (re.compile(rf"\bles(?=\s+(?:{_DEGREE}|speed|room|space|clearance|gap|haste|rushing)\b)", re.IGNORECASE), "less"),
     # "to the write", "more to the rite": a side slot
@@ -78,7 +82,7 @@ HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
 """(pattern, the word meant), applied in order (a height, far or close heard first, so "to clothes" then reads as
 "too close"): compiled once, at import. A group `pre` is context kept as typed."""
 
-_GATE = re.compile(r"\b(?:tt+o+|to|les|write|rite|hole|fore|hi|lo|hire|fare|clothes|breaks)\b", re.IGNORECASE)
+_GATE = re.compile(r"\b(?:tt+o+|to|too|les|write|rite|hole|fore|hi|lo|hire|fare|clothes|breaks)\b", re.IGNORECASE)
 
 
 def read_homophones(text: str) -> tuple[str, list[tuple[str, str]]]:

@@ -23,16 +23,45 @@ _AT_END = re.compile(rf"^(?P<rest>.*?\w.*?)\s*[,;\-\u2013\u2014]+\s*(?P<adv>{_UR
 _AT_START = re.compile(rf"^\s*(?P<adv>{_URGENTS}{_POLITE})\s*[,;!\-\u2013\u2014]+\s*(?P<rest>\w.*)$", re.IGNORECASE)
 
 
+_BEFORE_QUESTION = re.compile(
+    rf"^\s*(?P<adv>{_URGENTS}{_POLITE})\s*[,;:!\-\u2013\u2014]*\s+"
+    r"(?P<rest>(?:what|what'?s|whats|when|where|who|whose|why|how|which|is|are|was|do|does|did|have|has)\b.*)$",
+    re.IGNORECASE)
+"""safety10: an urgency word before a question ("quickly what time is it", "quick, where's the manual"): how soon the
+answer is wanted, not a speed (it went FASTER)."""
+
+
+_BARE_URGENT = r"(?:quickly|asap|immediately|right\s+away|at\s+once|straight\s+away|pronto)"
+_AT_END_BARE = re.compile(rf"^(?P<rest>.*?\w.*?)\s+(?P<adv>{_BARE_URGENT}{_POLITE})\s*[!.]*\s*$", re.IGNORECASE)
+_AT_START_BARE = re.compile(
+    rf"^\s*(?P<adv>{_BARE_URGENT}|quick)\s+(?P<rest>(?:go|move|raise|lower|lift|drop|bring|shift|get|take|come|back|up|down|"
+    r"left|right|forward|forwards|higher)\b.*)$", re.IGNORECASE)
+"""safety10: the same urgency typed without its comma ("lower it quickly", "quickly go up": both also went FASTER). Only
+the adverbs of how soon (never "fast" or "slowly"), and only before or after a change of place that names no object:
+"go past the cup quickly" may well be the speed there, so it is left as typed."""
+
+
 def drop_urgency(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:
     """The line without an urgency word said as a clause of its own, when the rest asks for a change on
     another axis and names no speed; and a note (None when the line is left as typed)."""
+    from extract_chat.language.polarity import SPEED, read_polarity
+
+    q = _BEFORE_QUESTION.match(text)
+    if q is not None and not read_polarity(q.group("rest"), object_names):
+        rest = q.group("rest").strip()
+        return rest, f"{q.group('adv').strip()!r} says how soon an answer is wanted, not a speed: read as {rest!r}"
     m = _AT_END.match(text) or _AT_START.match(text)
+    bare = False
+    if m is None:
+        m = _AT_END_BARE.match(text) or _AT_START_BARE.match(text)
+        bare = True
     if m is None:
         return text, None
-    from extract_chat.language.polarity import SPEED, read_polarity
 
     rest = m.group("rest").strip()
     evidence = read_polarity(rest, object_names)
     if SPEED in evidence or not any(e.sign for axis, e in evidence.items() if axis != SPEED):
+        return text, None
+    if bare and "distance" in evidence:
         return text, None
     return rest, (f"{m.group('adv').strip()!r} says how soon, not a speed: read as {rest!r} (no speed change)")

@@ -1138,7 +1138,17 @@ class Matcher:
                                out_of_scope=True, notes=(note,))
         if strip_opener(text)[2]:
             rest = text.split(",", 1)[1] if "," in text else text.split(None, 1)[-1]
-            others = [a for a, e in _evidence(rest, names).items() if e.sign and a != LATERAL]
+            rest_evidence = _evidence(rest, names)
+            others = [a for a, e in rest_evidence.items() if e.sign and a != LATERAL]
+            if not any(e.sign for e in rest_evidence.values()) and other_topic_spans(" ".join(rest.lower().split())):
+                # safety10: "right, back after lunch": the rest is about another topic (time, the speaker), so the
+                # opening "right" is "OK", and nothing is asked for (it went RIGHT)
+                tail = capabilities_question(self.pack, list(dict.fromkeys(names)))
+                return MatchResult(text, (), _candidates(index, query), True,
+                                   f"That sounds like a remark, not a change, so I haven't moved anything. {tail}",
+                                   "out_of_scope", out_of_scope=True,
+                                   notes=("an opening 'right' before words about another topic (a time, the speaker): "
+                                          "'OK', no request; nothing moves",))
             if others:
                 return MatchResult(
                     text, (), _candidates(index, query), True,
