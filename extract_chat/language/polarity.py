@@ -186,7 +186,26 @@ def other_topic_spans(low: str) -> list[tuple[int, int]]:
     return [m.span() for m in _OTHER_TOPIC_RE.finditer(low)]
 
 
+_FEAR_ADJECTIVE = (r"(?:timid|shy|scared|afraid|frightened|nervous|hesitant|cautious|wary|careful|fearful|reluctant|worried|"
+                   r"tentative|skittish|jumpy|twitchy|precious|fussy|squeamish|cagey|coy)")
+_APPROACHING = (r"(?:(?:getting|going|coming|moving|being|swinging|heading|reaching|sitting|staying|passing|brushing|get|go|come|"
+                r"move|be|pass)\s+)?(?:(?:so|too|that|any|in|right|really|very|quite|a\s+bit|real)\s+)*"
+                r"(?:near(?:er)?|close(?:r)?|up\s+close|in\s+close|up\s+to)")
+"""safety10: a fear of getting near, said of the motion ("timid about getting near the bowl"): the fear is a way of the
+distance, further; "less" / "don't be so" / "too" before the fear turn it round, closer."""
+
 _IDIOMS: list[tuple[str, str | None, int]] = [
+    # safety10: keeping the degree as it is asks for no change ("keep going that fast" went FASTER): claimed, no way
+    (r"(?:keep|keeps|stay|stays)\s+(?:it\s+|going\s+|moving\s+|at\s+)*(?:this|that|the\s+same)\s+"
+     r"(?:slow|fast|quick|high|low|close|near|far)(?:\s+(?:from|to|of)\b)?", None, 0),
+    # safety10: the fear of an approach turned round: "can it be less timid about getting near the bowl" went FURTHER
+    # (the "less" read as negating "near"), "don't be so scared of going near the bowl" asked; "be more careful about
+    # getting close to the cup" is the fear asked for, further
+    (r"(?:less|not\s+(?:so|as|be\s+so)|(?:don'?t|do\s+not|dont|never)\s+be(?:\s+so)?|no\s+need\s+to\s+be(?:\s+so)?|"
+     r"(?:stop|quit)\s+being(?:\s+so)?|too|way\s+too|far\s+too|overly|a\s+bit\s+too)\s+"
+     rf"{_FEAR_ADJECTIVE}\s+(?:about|of|when|to|at|around)\s+{_APPROACHING}", DISTANCE, -1),
+    (r"(?:(?:be\s+|a\s+bit\s+|a\s+little\s+|much\s+|lot\s+)?more|extra|be(?:\s+(?:a\s+bit|really|very|extra))?)\s+"
+     rf"{_FEAR_ADJECTIVE}\s+(?:about|of|when|around)\s+{_APPROACHING}", DISTANCE, +1),
     # safety8: the proverb is praise of a slow pace, no request ("slow and steady wins, great work" went
     # SLOWER); "slow and steady, please" is still slower
     (r"slow\s+and\s+steady\s+wins(?:\s+the\s+race)?", None, 0),
@@ -1435,6 +1454,14 @@ _THIS_DEGREE = re.compile(
 """safety9: a degree said by "this" / "that" after a verb of being or moving ("amazing how it can be this slow", "why
 does it go that close"): the state as it is, a complaint like "so ADJ" (it went SLOWER). Not after a modal of a wish
 ("it should be this slow near the cup")."""
+_MOVING_THIS_DEGREE = re.compile(
+    r"(?<!\bkeep\s)(?<!\bkeeps\s)(?<!\bkept\s)(?<!\bstart\s)(?<!\blike\s)(?<!\bprefer\s)(?<!\bwant\s)(?<!\bbe\s)"
+    r"\b(?!(?:keeping|being|having|getting\s+it|making)\b)[a-z]{2,}ing(?:\s+(?:in|up|down|past|by|round|around|over|along|through|out|about))?"
+    r"\s+(?:this|that|so)(?=\s+(?:slow|slowly|fast|quick|quickly|high|low|close|closely|near|far)\b)")
+"""safety10: the manner of the motion said with "that" / "so" after its verb in -ing ("you'll upset the bees swinging that
+close to the queen cage" went CLOSER, "you'll spill everything moving that fast" FASTER): the degree as it is, the
+cause of the harm said around it, a complaint like `_THIS_DEGREE`. Not after a wish ("keep going that fast", "I like it
+moving this slow")."""
 _GIVEN_ROOM = re.compile(
     r"\b(?:it|you)(?:'s|'re|'ve|\s+(?:has|have|is|are|was|were|keeps|kept))\s+(?:(?:always|still|really|just|even|\w+ly)\s+)?"
     r"(?:giving|given|leaving|left|allowing|allowed)\b(?!\s+(?:me|us|him|her|them|you|everyone|it)\b)"
@@ -2095,6 +2122,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                    if not _MOTION_VERB.search(text[max(0, m.start() - 30):m.start()].split(",")[-1])]
     complaints += [m.span() for m in _SO_THAT.finditer(text)]
     complaints += [m.span() for m in _THIS_DEGREE.finditer(text)]
+    if "ing " in text:
+        complaints += [m.span() for m in _MOVING_THIS_DEGREE.finditer(text)]
     gerunds = {m.span() for m in _GERUND_DESCRIPTION.finditer(text)}
     complaints += sorted(gerunds)
     given_state = list(_GIVEN_STATE.finditer(text))

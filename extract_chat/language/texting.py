@@ -145,6 +145,24 @@ _NOT_GERUND = frozenset("thing nothing something anything everything bring ring 
 _CLAUSE_END_WORDS = frozenset("and but please so now then more can could make".split())
 
 
+_POLITE_WORDS = frozenset("please pls plz kindly".split())
+_SMALL_WORDS = frozenset("a bit little tad lil touch".split())
+
+
+def _asked_comparative(low: list[str], i: int) -> bool:
+    """safety10: the bare verb before a comparative in a line that says please ("robot go more slow please, is
+    scary"): the learner's order to the robot, not a description ("the robot goes slower" read as the complaint went
+    FASTER). A "than" after it compares, a description, and stays."""
+    if not _POLITE_WORDS.intersection(low) or "than" in low[i + 1:]:
+        return False
+    j = i + 1
+    while j < len(low) and low[j] in _SMALL_WORDS:
+        j += 1
+    if j < len(low) and low[j] == "more":
+        return j + 1 < len(low) and low[j + 1] in _MORE
+    return j < len(low) and low[j] in _COMPARATIVES
+
+
 def _after_copula(low: list[str], i: int) -> bool:
     """Whether the word at `i` follows a copula, degree words between ("is very ...", "are too ...")."""
     j = i - 1
@@ -240,7 +258,7 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
                 meant = f"{w} is"
         elif w in _ADVERB_AS_STATE and _after_copula(low, i) and (nxt is None or nxt in _CLAUSE_END_WORDS):
             meant = _ADVERB_AS_STATE[w]
-        elif w in _BARE_VERBS and prev in _THIRD_PERSON and (
+        elif w in _BARE_VERBS and prev in _THIRD_PERSON and not _asked_comparative(low, i) and (
                 i < 2 or (_meaning(low[i - 2]) not in _TAKES_BARE_VERB and not low[i - 2].endswith(("n't", "n\u2019t"))
                           # "make the arm go a little lower": the verb before the subject's article takes the bare
                           # verb too (read as "the arm goes ... lower", a description, it went HIGHER)
