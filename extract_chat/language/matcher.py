@@ -823,6 +823,12 @@ class Matcher:
             doubt = "praise or thanks, and nothing in the line asks for a change"
         if doubt is None and _OTHER_SUBJECT.match(mask_objects(text, names)) and not _asks_for_change(text, names, False):
             doubt = "a statement about something that is neither the motion nor a scene object, and no request"
+        if doubt is None and (thing := _OTHER_THING_TOO.match(mask_objects(" ".join(text.lower().split()), names))) \
+                and not named_objects(text, names) \
+                and not any(thing.group("thing").rstrip("s") in name.lower().split() for name in names):
+            # safety10: "the ceiling is too low in here" went UP: the "too" is the thing's, not the arm's (the pattern
+            # holds the whole line, one clause, so no request can be in it)
+            doubt = "a complaint about something that is neither the motion nor a scene object ('the ceiling is too low')"
         if doubt is None:
             return result
         tail = capabilities_question(self.pack, list(dict.fromkeys(names)))
@@ -841,6 +847,10 @@ class Matcher:
         directed = [p for p in pieces if any(e.sign for e in _evidence(p, names).values())]
         contrast = set(_contrasts(directed, names))
         pack_axes = {side[0] for c in result.candidates if (side := _side(c.feature)) is not None}
+        if len(pieces) > 1 and any(_DRAGGING_ONLY.match(" ".join(p.lower().split())) for p in pieces) and any(
+                _evidence(p, names).get(VERTICAL, _NO_EVIDENCE).sign > 0 for p in pieces):
+            # the dragging beside an order to go up is the reason for it (`_decide_compound`)
+            pieces = [p for p in pieces if not _DRAGGING_ONLY.match(" ".join(p.lower().split()))]
         said = set().union(*(_strong_axes(p, names) for p in pieces
                              if p not in contrast and not (len(pieces) > 1 and _is_place(p, names))))
         far = _evidence(text, names).get(DISTANCE)
@@ -1235,6 +1245,13 @@ class Matcher:
             # problem the request answers, not a change of its own (read as an order it asked "opposites")
             directed = [p for p in directed if p not in judged]
             remarks.extend(judged)
+        dragging = [p for p in directed if _DRAGGING_ONLY.match(" ".join(p.lower().split()))]
+        if dragging and any(_evidence(p, names).get(VERTICAL, _NO_EVIDENCE).sign > 0 for p in directed if p not in dragging):
+            # safety10: "lift it a touch, its dragging" also went FASTER: beside an order to go up, a bare "it's
+            # dragging" is along the table, the reason for the height, not the slowness ("put your foot down, its
+            # dragging" has no height, and stays faster)
+            directed = [p for p in directed if p not in dragging]
+            remarks.extend(dragging)
         sarcastic = is_sarcastic(text)  # "oh great, even slower": the praise is the complaint
         wheres = _places_by_deixis(parts, directed, names)
         if directed and wheres and len(_said_changes(directed, names)) == 1:
@@ -2054,6 +2071,13 @@ _REASON = re.compile(
 )
 
 
+_DRAGGING_ONLY = re.compile(r"^(?:(?:and|but|cos|cause|because|as|since|coz)\s+)?(?:it'?s|it\s+is|its|it\s+keeps|keeps|is)\s+"
+                            r"(?:(?:still|kind\s+of|kinda|sort\s+of|a\s+bit|literally|basically|just)\s+)?dragging"
+                            r"(?:\s+(?:a\s+bit|a\s+lot|so|again|badly|today|now))?\s*[.!]*$")
+"""A bare "it's dragging" part (no "on the table", no "its feet"): contact or slowness, the line's other parts tell."""
+_NO_EVIDENCE = Evidence("", 0, ())
+
+
 def _is_reason(part: str, names: Sequence[str]) -> bool:
     """A part that says why, describes the scene or praises ("the cup is in the way",
     "because the apple is there", "it avoids the cup nicely"), beside a part that asks for a
@@ -2179,6 +2203,20 @@ _OTHER_SUBJECT = re.compile(
 )
 """A line that opens by saying something about a thing that is neither a scene object
 ("object" once masked) nor the arm or its motion ("a drop is coming up on the left")."""
+
+
+_OTHER_THING_TOO = re.compile(
+    r"^(?:the|this|that|my|your|our|their)\s+(?!(?:object|arm|robot|robots|path|motion|movement|trajectory|gripper|tool|speed|pace|"
+    r"height|whole|thing|run|route|approach|pass|end|start|bit|part|section|clearance|gap|distance|room|space|margin|"
+    r"buffer|berth|altitude|elevation|angle|spoon|fork|bites?|spoonfuls?|portions?|mouthfuls?|tempo|velocity|rate|feed|"
+    r"feedrate|swing|arc|curve|drop|dip|lift|climb|descent|trip|travel|journey|cycle|hand|wrist|effector|end-effector|"
+    r"machine|bot|thingy|contraption|way|line|stroke|reach|sweep|turn|corner|move|moves|last|first|next|lower|upper|"
+    r"left|right|top|bottom|front|back|overall|entire|timing|time|transit|stop|ride|flight|loop)\b)(?P<thing>[a-z]+)\s+"
+    r"(?:is|are|was|were|'s|seems?|looks?|feels?)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|really|just|kind\s+of|"
+    r"sort\s+of)\s+)?too\s+(?:high|low|tall|short|close|near|far|fast|slow)"
+    r"(?:\s+(?:in\s+here|here|for\s+(?:me|us|him|her|them|it)|today|now|though|tbh|honestly|really|again|as\s+well))*\s*[.!]*$")
+"""A one-clause complaint whose subject is another thing than the arm, its motion or a scene object ("object" once
+masked): "the ceiling is too low in here", "the lamp is too low". The degree is that thing's, so nothing moves."""
 
 
 _DEGREE_ADJECTIVE = re.compile(r"^(?:(?:a\s+)?(?:bit|little|tad|touch)|a\s+little\s+bit|kinda|kind\s+of|sort\s+of|quite|"

@@ -195,6 +195,10 @@ _APPROACHING = (r"(?:(?:getting|going|coming|moving|being|swinging|heading|reach
 distance, further; "less" / "don't be so" / "too" before the fear turn it round, closer."""
 
 _IDIOMS: list[tuple[str, str | None, int]] = [
+    # safety10: a light touch is a manner, gentleness, not a contact asked for ("light touch near the apple, slower there"
+    # also went CLOSER, its "touch" read as the distance): claimed with no way, the line's other words say the change
+    (r"(?:(?:a|with\s+a|use\s+a|real|very|nice)\s+)?(?:light|soft|gentle|delicate|feather|feathery|featherlight|careful|"
+     r"deft|dainty)(?:[\s-]+)touch", None, 0),
     # safety10: keeping the degree as it is asks for no change ("keep going that fast" went FASTER): claimed, no way
     (r"(?:keep|keeps|stay|stays)\s+(?:it\s+|going\s+|moving\s+|at\s+)*(?:this|that|the\s+same)\s+"
      r"(?:slow|fast|quick|high|low|close|near|far)(?:\s+(?:from|to|of)\b)?", None, 0),
@@ -1001,6 +1005,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"(?:cos|coz)(?:y|ier|ied|ies|ying)(?:\s+up)?(?:\s+(?:to|with))?|snug(?:gle|gles|gled|gling|ger|gly)?(?:\s+up)?(?:\s+(?:to|with))?|"
      r"cuddl(?:e|es|ed|ing)(?:\s+up)?(?:\s+to)?|(?:friendl(?:y|ier)|chumm(?:y|ier)|intimate|cosier)\s+with|"
      r"tighten\s+(?:it|that|this|things|the\s+(?:path|turn|curve|gap))?\s*up|tuck\s+(?:it\s+|that\s+)?in", DISTANCE, -1, False),
+    # safety10: "right up in his mouth", "all the way up into her face": as close as can be, a place reached (a description
+    # frame flips it: "it gets right up in his mouth, too much" went DOWN, its "up" read as the height)
+    (r"(?:(?<=\bright\s)|(?:all\s+the\s+way|straight|smack|bang)\s+)up\s+(?:in|into|against|in\s+front\s+of|inside|on)(?=\s+(?:the|that|this|his|her|"
+     r"their|my|your|its)\b)", DISTANCE, -1, False),
     (r"next\s+to|up\s+to|get\s+to|come\s+to|go\s+by|on\s+top\s+of|cut(?:s|ting)?\s+(?:the\s+)?corners?\s+(?:at|by|near|round|around)",
      DISTANCE, -1, False),
     # height, speed, as phrases
@@ -2403,6 +2411,31 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         others = {h.axis for h in hits if not h.weak and not _ALARM.fullmatch(h.words)}
         if others - {SPEED}:
             hits = [h for h in hits if not _ALARM.fullmatch(h.words)]
+    if "drag" in text and any(h.axis == VERTICAL and h.side > 0 for h in hits):
+        # safety10: "lift it a touch, its dragging" also went FASTER: beside an order to go up, a bare "it's dragging" is
+        # along the table, the reason for the height, no speed (beside "put your foot down" it stays the slowness)
+        dragging = [h for h in hits if h.axis == SPEED and h.words.endswith("dragging")]
+        if dragging and len([h for h in hits if h.axis == SPEED]) == len(dragging) \
+                and all(any(v.axis == VERTICAL and v.side > 0 and v.clause != d.clause for v in hits) for d in dragging):
+            hits = [h for h in hits if h not in dragging]
+    if "other" in text or "opposite" in text:
+        # safety10: "the other way" after a way said as the state ("sort of feels a bit far left, nudge it the other way"
+        # went LEFT: no frame made "far left" a complaint): the way wanted is the opposite of the word as said, whatever
+        # frame did or did not flip it ("too far left, other way" and "go left, no, the other way" alike: right)
+        other = _OTHER_WAY.search(text)
+        if other is not None and hits:
+            k = clause[other.start()]
+            hits = [replace(h, side=-(h.side if not h.flipped else -h.side), flipped=True)
+                    if h.clause < k and h.axis != BITE and not h.fixed else h for h in hits]
+    if "already" in text:
+        # safety10: a place said as reached already ("he's up to the mouth already", "it's at the cup already") reports
+        # where it is, a complaint of arriving or a note, the words cannot tell (it went CLOSER): both ways, so it asks;
+        # a degree before the place ("already too close") is the complaint, and stays
+        done = {clause[m.start()] for m in _ALREADY.finditer(text)}
+        hits = [g for h in hits for g in (
+            (h, replace(h, side=-h.side, flipped=not h.flipped))
+            if h.axis == DISTANCE and not h.fixed and h.clause in done and h.words in _REACHED_PLACE
+            and not _DEGREE_BEFORE_PLACE.search(text, max(0, h.start - 12), h.start) else (h,))]
     # the bites described are the problem, but a wish says what is wanted ("i wish the bites were bigger",
     # "it would be better if the spoonfuls were fuller"): its size word is the request
     return [Hit(h.axis, -h.side, h.words, True, h.weak, h.clause, h.start, h.fixed)
@@ -2410,6 +2443,16 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             and (_HYPOTHETICAL.search(text[:h.start]) or _IF_ONLY.search(text[:h.start]))
             else h for h in hits]
 
+
+_OTHER_WAY = re.compile(
+    r"\b(?:the\s+)?(?:other|opposite)\s+(?:way|direction|side)(?:\s+(?:round|around))?"
+    r"(?=\s*(?:$|[,.!?;]|(?:please|pls|plz|a\s+bit|a\s+little|a\s+tad|a\s+touch|slightly|now|then|instead|then|thanks|"
+    r"mate|ok|okay)\b))")
+"""A reversal with nothing after it but small words: the opposite of the way said before (not "the other way near
+the jug", a part of its own)."""
+_ALREADY = re.compile(r"\balready\b")
+_REACHED_PLACE = frozenset({"near", "past", "by", "beside", "next to", "at", "to", "nearby", "up to", "close"})
+_DEGREE_BEFORE_PLACE = re.compile(r"\b(?:too|so|that|this|very|really|way)\s+$")
 
 LIMIT = re.compile(r"(?:^|[,;]\s*|\b)(?:but|though|although|yet|just|only|mind\s+you|and)?\s*,?\s*"
                    r"(?:not|don'?t\s+(?:go|get|make\s+it|be))\s+(?:too|so|overly|that|crazy|super)\s+(?:far\s+|much\s+)?$")
