@@ -746,6 +746,23 @@ class Matcher:
         if not speeds:
             return result
         local_speed = any(t.scene_specific and "speed" in t.id for t in self.pack.templates)
+        if local_speed and len(result.features) == 1:
+            # safety10: the speed tied to a scene object was read for the whole motion ("too fast near his mouth"
+            # slowed everywhere: the embedding's top was the whole motion's, and the words agreed on the way): the
+            # same way near that object, when the pack has it, else ask
+            near = None if _NOT_ONLY_THERE.search(text.lower()) else speed_place(text, [o.name for o in scene.objects])
+            if near is not None:
+                chosen = speeds[0].feature
+                local = next((c for c in result.candidates if c.feature.object is not None
+                              and c.feature.object.name == near and c.feature.template.id == f"obj_{chosen.template.id}"),
+                             None)
+                if local is None:
+                    return self._ask(text, result.candidates, "low_confidence", scene, notes=(
+                        *result.notes, f"{chosen.id} is the whole motion's but the line ties the speed to the {near}: "
+                                       "asking"))
+                return self._act(text, local, result.candidates, (
+                    *result.notes, f"the speed is tied to the {near} ('near the {near}'): {local.feature.id} "
+                                   f"over the whole motion's {chosen.id}"), scene)
         place = None if local_speed else speed_place(text, [o.name for o in scene.objects])
         support = speed_place(text, SUPPORT_WORDS)
         if place is None and support is None:
@@ -2205,6 +2222,9 @@ _OTHER_SUBJECT = re.compile(
 ("object" once masked) nor the arm or its motion ("a drop is coming up on the left")."""
 
 
+_NOT_ONLY_THERE = re.compile(r"\b(?:everywhere|overall|whole|entire|all\s+the\s+way|in\s+general|generally|throughout|"
+                             r"except|apart\s+from|other\s+than|not|but|even|including|as\s+well|too|also|and)\b(?!\s+(?:fast|quick|slow)\b)")
+"""Words that say the speed is not (only) the one place's: the whole motion's speed stays as read."""
 _OTHER_THING_TOO = re.compile(
     r"^(?:the|this|that|my|your|our|their)\s+(?!(?:object|arm|robot|robots|path|motion|movement|trajectory|gripper|tool|speed|pace|"
     r"height|whole|thing|run|route|approach|pass|end|start|bit|part|section|clearance|gap|distance|room|space|margin|"

@@ -1741,7 +1741,9 @@ _MANNER_BEFORE = re.compile(
     r"only|clearly|really|early|lower|higher|upper|inner|outer|neither|whether|together|hover|linger|wander|corner|"
     r"water|rubber|paper|power|tower|border|matter|order|answer|silver|counter|center|centre|anywhere|everywhere|"
     r"somewhere|there|here|where|more|less|steer|veer|peer|enter|gather|scatter|deliver|wonder)\b)"
-    r"(?:[a-z]+(?:ier|er|ly)|hasten|hurry|rush|dawdle|dilly-?dally|amble|saunter|stroll|dash|race|zip|zoom|crawl|creep|plod)"
+    r"(?:[a-z]+(?:ier|er|ly)|hasten|hurry|rush|dawdle|dilly-?dally|amble|saunter|stroll|dash|race|zip|zoom|crawl|creep|plod|"
+    # safety10: a light touch is the manner there ("light touch near the apple, slower there" also went CLOSER)
+    r"(?:light|soft|gentle|delicate|feather|careful|deft|dainty)[\s-]+touch)"
     r"\s+(?:a\s+(?:bit|little|touch|tad)\s+)?$")
 """A manner word right before a place preposition: the preposition says where, not "closer"."""
 _CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|caution|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently|"
@@ -2121,7 +2123,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     raw = [r for r in raw if not any(a <= r[0] and r[1] <= b for a, b in sides_named)]  # "the one on the left"
     raw = [r for r in raw if not (r[2] is not None and not r[5] and (_judgement_adjective(text, r[0], r[1], names)
                                                                   or _height_verb_on_a_thing(text, r[0], r[1], names)))]
-    negations = [(m.start(), m.end()) for m in _NEGATOR.finditer(text) if not any(taken[m.start():m.end()])]
+    negations = [(m.start(), m.end()) for m in _NEGATOR.finditer(text) if not any(taken[m.start():m.end()])
+                 and not _FEARED_BEFORE.search(text, max(0, m.start() - 40), m.start())]
     soft = [(m.start(), m.end()) for m in _NO_NEED.finditer(text)]
     why_not = [m.span() for m in re.finditer(rf"\b{_WHY_NOT}\b", text)]
     complaints = [(m.start(), m.end()) for m in _COMPLAINT.finditer(text)
@@ -2361,8 +2364,11 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 continue
             if complained and not negated and _PRAISE.search(clause_texts.get(c, "")):
                 continue  # "it goes up nicely": a description of what is fine
-            if (weak or (axis == DISTANCE and text[start:end] in _PLACE_WORDS)) and complained and not negated \
-                    and not in_exclamative:
+            if (weak or (axis == DISTANCE and (text[start:end] in _PLACE_WORDS or text[start:end] == "up to"
+                                                and not _DEGREE_OF_REACH.search(text, max(0, start - 16), start)))) \
+                    and complained and not negated and not in_exclamative:
+                # (safety10: "it lumbers up to the cup" went FURTHER: "up to" after a verb of going is where it goes;
+                # "right up to", "all the way up to" say how close, and stay)
                 continue  # "it goes by the bowl", "it's near the apple now": a place in a description, no wish
             if negated and _DOUBLE_NEGATION.search(text[max(0, start - 40):start]):
                 # "it isn't too high": it says all is fine, not which way (`_DOUBLE_NEGATION`)
@@ -2411,6 +2417,14 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         others = {h.axis for h in hits if not h.weak and not _ALARM.fullmatch(h.words)}
         if others - {SPEED}:
             hits = [h for h in hits if not _ALARM.fullmatch(h.words)]
+    if " too " in text and len(hits) > 2:
+        # safety10: a verb of speed before a way up or down and its "too" ("it races up too high", "it zooms up way too
+        # high" went SLOWER and kept the height): the verb is the manner of the rise, the complaint is the height
+        manner = {h for h in hits if h.axis == SPEED and not h.fixed and any(
+            g.axis == VERTICAL and g.clause == h.clause and g.start == h.start + len(h.words) + 1 and g.words in ("up", "down")
+            and any(t.axis == VERTICAL and t.clause == h.clause and t.start > g.start and t.flipped
+                    and _TOO_BEFORE.search(text, max(0, t.start - 14), t.start) for t in hits) for g in hits)}
+        hits = [h for h in hits if h not in manner]
     if "drag" in text and any(h.axis == VERTICAL and h.side > 0 for h in hits):
         # safety10: "lift it a touch, its dragging" also went FASTER: beside an order to go up, a bare "it's dragging" is
         # along the table, the reason for the height, no speed (beside "put your foot down" it stays the slowness)
@@ -2450,6 +2464,13 @@ _OTHER_WAY = re.compile(
     r"mate|ok|okay)\b))")
 """A reversal with nothing after it but small words: the opposite of the way said before (not "the other way near
 the jug", a part of its own)."""
+_TOO_BEFORE = re.compile(r"\btoo\s+$")
+_DEGREE_OF_REACH = re.compile(r"\b(?:right|all\s+the\s+way|straight|so|too|way|really|very|smack|bang)\s+$")
+_FEARED_BEFORE = re.compile(
+    r"\b(?:worried|afraid|scared|concerned|nervous|frightened|fear|worry|worries|panicking|paranoid|anxious)\s+(?:that\s+)?"
+    r"(?:it|the\s+(?:arm|robot|spoon|gripper|thing)|you|we|it'?ll)\s+$")
+"""safety10: a fear that it will NOT do a thing ("i'm worried it won't reach, can it go really close to the cup" went
+FURTHER): the thing is what is wanted, so the negation after the fear flips nothing."""
 _ALREADY = re.compile(r"\balready\b")
 _REACHED_PLACE = frozenset({"near", "past", "by", "beside", "next to", "at", "to", "nearby", "up to", "close"})
 _DEGREE_BEFORE_PLACE = re.compile(r"\b(?:too|so|that|this|very|really|way)\s+$")

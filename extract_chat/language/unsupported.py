@@ -351,6 +351,12 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"\b(?:whenever(?!\s+you(?:'re|\s+are)\s+ready|\s+you\s+(?:can|like|want|get\s+a\s+(?:chance|moment|sec|minute)))|(?:every|each)\s+time\s+(?=you|it|we|the|someone|somebody|anyone|there)|in\s+case|unless|as\s+soon\s+as|"
      r"(?:^|(?<=[,;]\s))should\s+(?:a|an|the|someone|somebody|anyone|anything|something|there)\b|provid(?:ed|ing)(?:\s+that)?|"
      r"as\s+long\s+as|so\s+long\s+as|in\s+the\s+event|"
+     # safety10: a step timed by what the person does ("after she eats go back to the bowl" did the step at once, and the
+     # lowering beside it: half the line): the arm cannot wait for an event of the person
+     r"(?:after|once|as\s+soon\s+as|before)\s+(?:she|he|they|the\s+(?:patient|child|kid|baby|person|user|man|woman|lady|boy|girl|"
+     r"resident|client|customer))(?:'s|'ve|\s+(?:has|have|is|are|had))?\s+(?:(?:just|finished|done|stopped)\s+)?[a-z]+|"
+     r"when\s+(?:she|he|they|the\s+(?:patient|child|kid|baby|person))(?:'s|\s+(?:has|is))?\s+(?:finish\w*|swallow\w*|done|ready|"
+     r"chewed|eaten|full)\b|"
      # a rule for every object, not a change near one: "slow down when near anything"
      r"(?:near|close\s+to|by|around|next\s+to|past|from)\s+(?:anything|everything|any\s+(?:object|thing)s?|objects|things|"
      r"stuff|something|(?:each|every)\s+(?:object|thing))\b|"
