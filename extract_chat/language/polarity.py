@@ -199,6 +199,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # also went CLOSER, its "touch" read as the distance): claimed with no way, the line's other words say the change
     (r"(?:(?:a|with\s+a|use\s+a|real|very|nice)\s+)?(?:light|soft|gentle|delicate|feather|feathery|featherlight|careful|"
      r"deft|dainty)(?:[\s-]+)touch", None, 0),
+    # safety10: a bound said with "no less" / "no more" and a way ("no less slow than now" went FASTER): no change asked,
+    # so no way (an amount after it, "no less than 5 cm", is the amount reader's minimum and is not read here)
+    (r"(?:no|not\s+any|never\s+any|never)\s+(?:less|more)\s+(?:slow|fast|quick|high|low|close|near|far)\w*\s+than\b", None, 0),
     # safety10: keeping the degree as it is asks for no change ("keep going that fast" went FASTER): claimed, no way
     (r"(?:keep|keeps|stay|stays)\s+(?:it\s+|going\s+|moving\s+|at\s+)*(?:this|that|the\s+same)\s+"
      r"(?:slow|fast|quick|high|low|close|near|far)(?:\s+(?:from|to|of)\b)?", None, 0),
@@ -1743,7 +1746,7 @@ _MANNER_BEFORE = re.compile(
     r"somewhere|there|here|where|more|less|steer|veer|peer|enter|gather|scatter|deliver|wonder)\b)"
     r"(?:[a-z]+(?:ier|er|ly)|hasten|hurry|rush|dawdle|dilly-?dally|amble|saunter|stroll|dash|race|zip|zoom|crawl|creep|plod|"
     # safety10: a light touch is the manner there ("light touch near the apple, slower there" also went CLOSER)
-    r"(?:light|soft|gentle|delicate|feather|careful|deft|dainty)[\s-]+touch)"
+    r"(?:light|soft|gentle|delicate|feather|careful|deft|dainty)[\s-]+touch|chill(?:ax)?(?:\s+out)?)"
     r"\s+(?:a\s+(?:bit|little|touch|tad)\s+)?$")
 """A manner word right before a place preposition: the preposition says where, not "closer"."""
 _CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|caution|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently|"

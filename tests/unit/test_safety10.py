@@ -121,6 +121,9 @@ SLANG = [
     ("slo-mo by the apple pls", ["obj_speed_decrease:apple"]),
     ("just fast forward it a bit", ["speed_increase"]),
     ("like its on fast forward, calm it", ["speed_decrease"]),
+    # a wider list after the mechanisms: "chill near his mouth" went CLOSER (the chill read only at a clause's end)
+    ("chill out by the cup", ["obj_speed_decrease:cup"]),
+    ("chill a bit around the bowl pls", ["obj_speed_decrease:bowl"]),
 ]
 
 
@@ -139,6 +142,7 @@ NO_REQUEST = [
     ("quickly, whats the date today", None),
     ("quickly, how far is it from the cup?", None),
     ("go back a touch", ["x_cart_decrease"]),
+    ("no less slow than now", None),  # a bound, no change: main went FASTER
     ("move back in towards the robot", ["x_cart_decrease"]),
     # written after
     ("back in twenty minutes", None),
@@ -250,6 +254,7 @@ MANNER_DEMO = [
     ("too slow near the apple", ["obj_speed_increase:apple"]),
 ]
 MANNER_FEEDING = [
+    ("chill near his mouth", ["obj_speed_decrease:mouth"]),  # main: CLOSER
     ("way to fast near her mouth", ["obj_speed_decrease:mouth"]),  # main: slower everywhere
     ("too fast near his mouth", ["obj_speed_decrease:mouth"]),  # main: slower everywhere
 ]
