@@ -151,7 +151,9 @@ _GOVERNS = re.compile(
     r"very|really|rather|quite|pretty|kinda|kind|sort|sorta|more|less|go|come|get|keep|stay|move|"
     r"when|whenever|if|because|cause|cuz|since|while|until|unless|though|although|as|where|how|what|sure|"
     r"think|thought|guess|know|knew|say|said|feel|felt|mean|hope|bet|see|saw|notice|noticed|tell|told|like|"
-    r"i'?m|you'?re|we'?re|they'?re|i'?ll|you'?ll|it'?ll|there|here|let|lets|should've|would've)|\w+ly|\w+n'?t)\s*$",
+    r"i'?m|you'?re|we'?re|they'?re|i'?ll|you'?ll|it'?ll|there|here|let|lets|should've|would've|"
+    # safety10: "don't you dare speed up" went FASTER, cut as "don't you dare, speed up"
+    r"dare|dares|daring|think\s+about|even)|\w+ly|\w+n'?t)\s*$",
     re.IGNORECASE,
 )
 # a finite clause before the order: a subject and something said of it

@@ -179,6 +179,9 @@ _NOT_BEFORE_A_PART = ("the", "first", "second", "third", "last", "top", "bottom"
                       "upper", "this", "that", "its", "my", "your", "and", "an", "a", "one", "by", "in", "of", "into",
                       "latter", "former", "each", "either", "next", "final")
 _NOT_A_CHANGE_NOUN = r"(?!\s*(?:increase|boost|gain|reduction|decrease|drop|cut|change|up|down)\b)"
+_TOO_BY_HALF = "".join(rf"(?<!\btoo\s{w}\s)" for w in ("slow", "fast", "quick", "high", "low", "close", "near", "far",
+                                                              "slowly", "quickly", "clever", "cautious", "careful"))
+"""safety10: "too slow by half" is the idiom of a degree (far too slow), no half."""
 _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"\b(?:twice|double)\s+(?:as\s+)?(?:{_FAST})(?:\s+as\s+(?:now|before|that))?\b"
                 rf"|\b(?:twice|double)\s+{_SPEED_NP}\b", re.I), 2.0),
@@ -235,7 +238,8 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
                 rf"(?:\s+(?P<dir>{_FAST}|{_SLOW})|(?P<off>\s+off\b(?!\s+(?:of\s+)?(?:the|its|it|this|that|your|my|our|his|her)\b)))?",
                 re.I), "percent"),
     # "slow down by half", "speed up by a third": the speed changes by that fraction
-    (re.compile(rf"\bby\s+(?:a\s+|one\s+)?(?P<part>half|third|quarter|fifth|tenth)\b(?!\s+(?:an?|of)\b|\s*-?\s*{_UNIT_RE})",
+    # (safety10: not the idiom "too slow by half", far too slow: it went SLOWER by half)
+    (re.compile(rf"{_TOO_BY_HALF}\bby\s+(?:a\s+|one\s+)?(?P<part>half|third|quarter|fifth|tenth)\b(?!\s+(?:an?|of)\b|\s*-?\s*{_UNIT_RE})",
                 re.I), "half"),  # not "by a quarter inch" (a length)
     # "slower near the bowl, about half": a part of the speed said alone at the end of its part, after
     # a part about speed (the default x0.67 was applied and the half dropped)

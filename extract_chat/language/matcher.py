@@ -840,6 +840,9 @@ class Matcher:
             doubt = "praise or thanks, and nothing in the line asks for a change"
         if doubt is None and _OTHER_SUBJECT.match(mask_objects(text, names)) and not _asks_for_change(text, names, False):
             doubt = "a statement about something that is neither the motion nor a scene object, and no request"
+        if doubt is None and _SIDE_PART_SUBJECT.search(" ".join(text.lower().split())):
+            # safety10: "the left is too high": a change on one side of the path only, which no feature makes
+            doubt = "the line judges one side or part of the path ('the left is too high'); the changes move the whole path"
         if doubt is None and (thing := _OTHER_THING_TOO.match(mask_objects(" ".join(text.lower().split()), names))) \
                 and not named_objects(text, names) \
                 and not any(thing.group("thing").rstrip("s") in name.lower().split() for name in names):
@@ -2222,6 +2225,13 @@ _OTHER_SUBJECT = re.compile(
 ("object" once masked) nor the arm or its motion ("a drop is coming up on the left")."""
 
 
+_SIDE_PART_SUBJECT = re.compile(
+    r"(?:^|(?<=[,;:.!?]\s)|(?<=\bbut\s)|(?<=\band\s)|(?<=\bwhile\s)|(?<=\bthough\s))(?:(?:hmm|ok|so|well|honestly)\s+)?"
+    r"the\s+(?:left|right|upper|lower|top|bottom|front|back|far|near)(?:[\s-]+(?:hand\s+)?(?:side|part|bit|end|half|section|one|"
+    r"stretch|leg))?\s+(?:is|was|looks|seems|feels|'s|are|goes|gets|sits)\s+(?:(?:a\s+bit|a\s+little|way|far|much|slightly|still|"
+    r"really|kind\s+of|sort\s+of)\s+)?(?:too|so|not|a\s+bit|a\s+little|still|way)\b")
+"""A side or a part of the path named as the subject of a judgement ("the left is too high", "the far end is a bit
+close"): a change of that part only."""
 _NOT_ONLY_THERE = re.compile(r"\b(?:everywhere|overall|whole|entire|all\s+the\s+way|in\s+general|generally|throughout|"
                              r"except|apart\s+from|other\s+than|not|but|even|including|as\s+well|too|also|and)\b(?!\s+(?:fast|quick|slow)\b)")
 """Words that say the speed is not (only) the one place's: the whole motion's speed stays as read."""

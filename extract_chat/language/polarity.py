@@ -165,6 +165,17 @@ _OTHER_TOPIC = (
     r"wages?|salary|salaries|rates?|interest|profits?|inflation)\s+(?:has\s+|have\s+|had\s+|is\s+|are\s+|keeps?\s+)?"
     r"(?:gone|went|go|goes|going|come|came|coming|shot|gone\s+way)\s+(?:up|down)\b"
     r"|step(?:s|ped|ping)?\s+up(?!\s+(?:the\s+|its\s+|your\s+)?(?:speed|pace|tempo|velocity|rate)\b)"
+    # safety10: copies of files ("back up the files first" went BACK), the speaker's manner ("i'll be quick, one thing"
+    # went FASTER) and the speaker's past act with its subject left out ("left a message for you" went LEFT: "left"
+    # before a thing left, never before an amount or a room)
+    r"|back(?:s|ed|ing)?\s+up\s+(?:the\s+|my\s+|your\s+|our\s+|all\s+(?:the\s+|my\s+)?|these\s+|those\s+|this\s+|that\s+)?"
+    r"(?:files?|data|work|logs?|recordings?|settings|configs?|computer|laptop|phone|drive|disk|database|session|project|"
+    r"progress|everything|photos?|pictures?|videos?|documents?|docs?)\b"
+    r"|(?:i'?ll|i\s+will|i'?d|let\s+me|we'?ll|we\s+will)\s+be\s+(?:really\s+|very\s+|super\s+|real\s+|dead\s+)?"
+    r"(?:quick|fast|brief|slow|speedy|rapid)\b"
+    r"|(?:^|(?<=[,;:.!?]\s)|(?<=\bjust\s)|(?<=\balso\s))left\s+(?:a|an|my|your|his|her|our|their|some)\s+"
+    r"(?!(?:bit|little|tad|touch|fraction|smidge|smidgen|hair|few|couple|notch|step|inch|inches|cm|mm|space|room|gap|margin|"
+    r"clearance|distance|lot|load|loads|ton|tons|bunch|heap|way)\b)[a-z]+"
     # safety10: the speaker's own return, told as a time ("back in five minutes", "back after lunch", "be right back"):
     # a note about the speaker, no request (set 9: "back in five minutes" went BACK). A time after "back in" needs a
     # count or "a" before a unit of time (no "a bit": "back in a bit" may be the depth), or a meal / break / day.
@@ -199,6 +210,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # also went CLOSER, its "touch" read as the distance): claimed with no way, the line's other words say the change
     (r"(?:(?:a|with\s+a|use\s+a|real|very|nice)\s+)?(?:light|soft|gentle|delicate|feather|feathery|featherlight|careful|"
      r"deft|dainty)(?:[\s-]+)touch", None, 0),
+    # safety10: a side of the path named as the thing judged ("the right side is fine, the left is too high" went LEFT and
+    # lower): a part, not a way; the matcher asks (`matcher._SIDE_PART_SUBJECT`), the features change the whole path
+    (r"(?<=\bthe\s)(?:left|right|upper|lower|top|bottom|front|back|near|far)(?:[\s-]+(?:hand\s+)?(?:side|part|bit|end|half|"
+     r"section|one|stretch|leg))?(?=\s+(?:is|was|looks|seems|feels|'s|are|goes|gets|sits|part|bit)\b)", None, 0),
     # safety10: a bound said with "no less" / "no more" and a way ("no less slow than now" went FASTER): no change asked,
     # so no way (an amount after it, "no less than 5 cm", is the amount reader's minimum and is not read here)
     (r"(?:no|not\s+any|never\s+any|never)\s+(?:less|more)\s+(?:slow|fast|quick|high|low|close|near|far)\w*\s+than\b", None, 0),
@@ -587,6 +602,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:personal|own)\s+(?:space|bubble)", DISTANCE, +1),
     # "it's nowhere near the bowl": too far from it (before "nowhere near" is claimed as "not near
     # enough", which needs no object: "nowhere near fast enough")
+    # safety10: wished, it is far from it: "it needs to be nowhere near the cup", "keep it nowhere near the bowl" (went CLOSER)
+    (r"(?<=\bbe\s)nowhere\s+near(?=\s+(?:the|its|my|your|that|this)\s+(?!(?:speed|pace|height|level|mark|target)\b))|"
+     r"(?:keep|keeps|stay|stays|go|goes)\s+(?:it\s+|well\s+)?nowhere\s+near", DISTANCE, +1),
     (r"nowhere\s+near(?=\s+(?:the|its|my|your|that|this)\s+(?!(?:speed|pace|height|level|mark|target)\b))", DISTANCE, -1),
     # a surface cleared by a hair is too low, whatever frames it: "it barely clears the tabletop", "it only
     # just clears the table" (a thing cleared by a hair, "it barely clears the cup", may be passed over or

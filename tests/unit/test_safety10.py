@@ -292,6 +292,38 @@ def test_fear_and_timed_steps(matcher, demo, feeding):
     _run(matcher, feeding, TIMED_FEEDING)
 
 
+# --- a wider list of fresh wordings, written after the mechanisms above and run once --------------------------
+# 121 lines in four lists (near misses, everyday complaints, slang, feeding): 10 acted wrongly on that first run. Two
+# are in the tables above ("no less slow than now", "chill near his mouth"); one is left ("she flinches when it comes
+# in that fast" slows the whole motion: the line names no object, the mouth is only implied); the other seven, each a
+# class of its own, are fixed by their mechanism: a backup of files, the speaker's manner ("i'll be quick"), the speaker's past act with no
+# subject ("left a message"), "don't you dare" governing its verb (a run-on cut made it "speed up"), the idiom "too slow
+# by half" (read as half the speed), "nowhere near" wished (`be` / `keep it` before it: further), a side of the path
+# judged ("the left is too high": asks, the features move the whole path).
+WIDER = [
+    ("back up the files first", None),  # main: BACK
+    ("i'll be quick, one thing", None),  # main: FASTER
+    ("left a message for you", None),  # main: LEFT
+    ("just left my bag here sorry", None),
+    ("left a touch please", ["y_cart_decrease"]),
+    ("back up a bit", ["x_cart_decrease"]),
+    ("be quick", ["speed_increase"]),
+    ("dont you dare speed up", None),  # main: FASTER
+    ("too slow by half", ["speed_increase"]),  # main: SLOWER (by half)
+    ("slow it right down by half", ["speed_decrease"]),
+    ("it needs to be nowhere near the cup", ["obj_distance_increase:cup"]),  # main: CLOSER
+    ("keep it nowhere near the bowl", ["obj_distance_increase:bowl"]),
+    ("it's nowhere near the bowl", ["obj_distance_decrease:bowl"]),
+    ("the right side is fine, the left is too high", None),  # main: LEFT and lower
+    ("the left side is a bit too low", None),
+    ("the cup on the left is too close", ["obj_distance_increase:cup"]),
+]
+
+
+def test_wider_list(matcher, demo):
+    _run(matcher, demo, WIDER)
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     ours, said = module_strings(__file__), tuning_utterances()
