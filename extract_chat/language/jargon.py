@@ -20,6 +20,7 @@ only as how something is run ("run it hotter", "run the traverse cooler").
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 
 _HEIGHT_NOUN = re.compile(
     r"\b(?:traverse|travel|transit|safe|safety|clearance|retract|rapid|approach|working|work|cruise|cruising)[\s-]+"
@@ -54,15 +55,29 @@ _ISH = re.compile(r"\b(left|right|up|down|high|low|higher|lower|fast|faster|slow
                   r"nearer|far|further|farther|forward|back|backward)-?ish\b", re.IGNORECASE)
 """A hedged direction word ("leftish", "a bit higher-ish", "slow-ish"): the word, hedged; the hedge
 changes no way (issue 14: hedges flip nothing)."""
+_KEPT = re.compile("\u0001(\\d+)\u0001")
 _CUES = ("ish", "feed", "travers", "travel", "cutting", "cycle", "stand", "offset", " hot", " cool", " cold", "path",
          "plane", "height", "level", "track")
 
 
-def read_jargon(text: str, *, bites: bool = False) -> tuple[str, str | None]:
-    """(the line with trade nouns renamed to the plain ones, a note) or (text, None)."""
+def read_jargon(text: str, *, bites: bool = False, names: Sequence[str] = ()) -> tuple[str, str | None]:
+    """(the line with trade nouns renamed to the plain ones, a note) or (text, None).
+
+    `names`: the scene's object names, whose words are never renamed (safety10: "less dawdling over the feed trough"
+    read "feed" as "speed" and sped the whole motion up)."""
     low = text.lower()
     if not any(w in low for w in _CUES):
         return text, None  # the cheap test first: most lines have none of these
+    kept: list[str] = []
+    for name in names:
+        if any(w in name.lower() for w in _CUES) and name.lower() in text.lower():
+            def keep(m: re.Match) -> str:
+                kept.append(m.group(0))
+                return f"\u0001{len(kept) - 1}\u0001"
+            text = re.sub(re.escape(name), keep, text, flags=re.IGNORECASE)
+    if kept:
+        out, note = read_jargon(text, bites=bites)
+        return _KEPT.sub(lambda m: kept[int(m.group(1))], out), note
     said: list[str] = []
 
     def renamed(plain: str):

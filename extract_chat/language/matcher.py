@@ -553,7 +553,7 @@ class Matcher:
                 fixed, axes = read_axis_notation(text)  # typos were read before the pronoun reader (`early`)
                 fixed, axis_words = read_axis_words(fixed)
                 axes = "; ".join(n for n in (axes, axis_words) if n) or None
-                fixed, trade = read_jargon(fixed, bites=bites)
+                fixed, trade = read_jargon(fixed, bites=bites, names=[o.name for o in scene.objects])
                 fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
                 fixed, near = read_near_talk(fixed, [o.name for o in scene.objects])
                 fixed, pictured = read_height_talk(fixed)

@@ -2237,6 +2237,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         if axis == DISTANCE and text[start:end] in LOCATIVE and _CAUTION.search(text[:start]) and \
                 clause[_CAUTION.search(text[:start]).start()] == c:
             continue  # "watch out near the bowl": where to take care, not "closer"
+        if axis == DISTANCE and text[start:end] in LOCATIVE and _SPEED_NOUN_BEFORE.search(text, max(0, start - 30), start):
+            continue  # safety10: "nerf the speed near the monitor" went CLOSER: the speed there, not "closer"
         if axis == DISTANCE and text[start:end] in _PLACE_PREPOSITIONS and _MANNER_BEFORE.search(text[:start]):
             continue  # "lazier near the cup", "hasten near the apple": a manner at a place, not "closer"
         if axis == DISTANCE and text[start:end] in LOCATIVE and (too := _TOO_SOMETHING_ELSE.search(text[:start])) \
@@ -2485,6 +2487,8 @@ _OTHER_WAY = re.compile(
     r"mate|ok|okay)\b))")
 """A reversal with nothing after it but small words: the opposite of the way said before (not "the other way near
 the jug", a part of its own)."""
+_SPEED_NOUN_BEFORE = re.compile(r"\b(?:the|its|your|this|that|a|some)\s+(?:speed|pace|tempo|velocity|rate)\s+(?:a\s+(?:bit|little|"
+                                r"tad|touch)\s+)?$")
 _TOO_BEFORE = re.compile(r"\btoo\s+$")
 _DEGREE_OF_REACH = re.compile(r"\b(?:right|all\s+the\s+way|straight|so|too|way|really|very|smack|bang)\s+$")
 _FEARED_BEFORE = re.compile(

@@ -159,7 +159,7 @@ def _asked_comparative(low: list[str], i: int) -> bool:
     while j < len(low) and low[j] in _SMALL_WORDS:
         j += 1
     if j < len(low) and low[j] == "more":
-        return j + 1 < len(low) and low[j + 1] in _MORE
+        return j + 1 < len(low) and low[j + 1].isalpha() and low[j + 1] not in ("than", "and", "or", "of")
     return j < len(low) and low[j] in _COMPARATIVES
 
 

@@ -324,6 +324,31 @@ def test_wider_list(matcher, demo):
     _run(matcher, demo, WIDER)
 
 
+# --- a persona list (barista, farmer, gamer, dental nurse, second-language carer), written after, run once --------
+# 25 lines, 2 wrong acts on the first run, both fixed: a trade word inside an object's name was renamed ("less dawdling
+# over the feed trough" read "feed" as the feed rate and sped the whole motion up: `jargon.read_jargon` keeps the
+# scene's names), and a learner's "robot go more gentle please" went FASTER (any "more" + adjective after the bare
+# verb in a line with please is the order). A third, "nerf the speed near the monitor", went CLOSER: a place word
+# right after a speed noun says where the speed is (now it asks: "nerf" is read by no lexicon).
+def test_persona_list(matcher, feeding):
+    farm = line_scene((("feed trough", (0.4, 0.1, 0.06)), ("gate", (0.5, -0.1, 0.1)), ("water tank", (0.55, 0.15, 0.12))))
+    _run(matcher, farm, [
+        ("less dawdling over the feed trough", ["obj_speed_increase:feed trough"]),  # main: faster everywhere
+        ("youll dent the water tank coming in that close", ["obj_distance_increase:water tank"]),
+        ("the cows spook when it swings that fast by the gate", ["obj_speed_decrease:gate"]),
+        ("back after milking", None),
+    ])
+    desk = line_scene((("controller", (0.4, 0.1, 0.06)), ("headset", (0.5, -0.1, 0.1)), ("monitor", (0.55, 0.15, 0.12))))
+    _run(matcher, desk, [
+        ("nerf the speed near the monitor", None),  # main: CLOSER
+        ("brb mum's calling", None),
+    ])
+    _run(matcher, feeding, [
+        ("he is scared, robot go more gentle please", ["speed_decrease"]),  # main: FASTER
+        ("please not so fast to the mouth", ["obj_speed_decrease:mouth"]),
+    ])
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     ours, said = module_strings(__file__), tuning_utterances()
