@@ -175,7 +175,8 @@ _OTHER_TOPIC = (
     r"(?:quick|fast|brief|slow|speedy|rapid)\b"
     r"|(?:^|(?<=[,;:.!?]\s)|(?<=\bjust\s)|(?<=\balso\s))left\s+(?:a|an|my|your|his|her|our|their|some)\s+"
     r"(?!(?:bit|little|tad|touch|fraction|smidge|smidgen|hair|few|couple|notch|step|inch|inches|cm|mm|space|room|gap|margin|"
-    r"clearance|distance|lot|load|loads|ton|tons|bunch|heap|way)\b)[a-z]+"
+    r"clearance|distance|lot|load|loads|ton|tons|bunch|heap|way|tiny|small|wee|teeny|teensy|weeny|tiniest|smidgeon|fair|good|"
+    r"short|quick|further|lil|tad|hint|shade|nudge|click|notches|centimetre|centimeter|millimetre|millimeter|foot|feet)\b)[a-z]+"
     # safety10: the speaker's own return, told as a time ("back in five minutes", "back after lunch", "be right back"):
     # a note about the speaker, no request (set 9: "back in five minutes" went BACK). A time after "back in" needs a
     # count or "a" before a unit of time (no "a bit": "back in a bit" may be the depth), or a meal / break / day.
@@ -213,7 +214,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # safety10: a side of the path named as the thing judged ("the right side is fine, the left is too high" went LEFT and
     # lower): a part, not a way; the matcher asks (`matcher._SIDE_PART_SUBJECT`), the features change the whole path
     (r"(?<=\bthe\s)(?:left|right|upper|lower|top|bottom|front|back|near|far)(?:[\s-]+(?:hand\s+)?(?:side|part|bit|end|half|"
-     r"section|one|stretch|leg))?(?=\s+(?:is|was|looks|seems|feels|'s|are|goes|gets|sits|part|bit)\b)", None, 0),
+     r"section|one|stretch|leg))?(?=\s+(?:is|was|looks|seems|feels|'s|are|goes|gets|sits)\b)", None, 0),
     # safety10: a bound said with "no less" / "no more" and a way ("no less slow than now" went FASTER): no change asked,
     # so no way (an amount after it, "no less than 5 cm", is the amount reader's minimum and is not read here)
     (r"(?:no|not\s+any|never\s+any|never)\s+(?:less|more)\s+(?:slow|fast|quick|high|low|close|near|far)\w*\s+than\b", None, 0),
