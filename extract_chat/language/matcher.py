@@ -2243,10 +2243,12 @@ _OTHER_THING_TOO = re.compile(
     r"machine|bot|thingy|contraption|way|line|stroke|reach|sweep|turn|corner|move|moves|last|first|next|lower|upper|"
     r"left|right|top|bottom|front|back|overall|entire|timing|time|transit|stop|ride|flight|loop)\b)(?P<thing>[a-z]+)\s+"
     r"(?:is|are|was|were|'s|seems?|looks?|feels?)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|really|just|kind\s+of|"
-    r"sort\s+of)\s+)?too\s+(?:high|low|tall|short|close|near|far|fast|slow)"
+    r"sort\s+of)\s+)?too\s+(?:high|low|tall|short|close|near|far)"
     r"(?:\s+(?:in\s+here|here|for\s+(?:me|us|him|her|them|it)|today|now|though|tbh|honestly|really|again|as\s+well))*\s*[.!]*$")
 """A one-clause complaint whose subject is another thing than the arm, its motion or a scene object ("object" once
-masked): "the ceiling is too low in here", "the lamp is too low". The degree is that thing's, so nothing moves."""
+masked): "the ceiling is too low in here", "the lamp is too low". The degree is that thing's, so nothing moves. Only
+a place (high, low, close, far): a thing said to be too fast or too slow is the motion by the name of its job ("the
+routine is too fast", `test_motion_by_its_job`)."""
 
 
 _DEGREE_ADJECTIVE = re.compile(r"^(?:(?:a\s+)?(?:bit|little|tad|touch)|a\s+little\s+bit|kinda|kind\s+of|sort\s+of|quite|"
