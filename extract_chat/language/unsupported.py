@@ -301,6 +301,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+{_WAY_LEG}|{_WAY_LEG}\s*,?(?:\s+\w+){{0,3}}?\s+{_SPEED_WORD})"),
     ("task", "do other tasks (pour, push, press, stir, wipe, shake, throw, fetch ...)",
      r"\b(?:pour\w*|nod(?:s|ded|ding)?|stir(?:s|red|ring)?|wip(?:e|es|ed|ing)|throw\w*|toss\w*|shak(?:e|es|ing)\b|wash\w*|"
+     # safety10: the task said as a noun given ("closer to the apple and give it a little shake" moved CLOSER)
+     r"(?:give|gives|giving|gave)\s+(?:it|them|that|this|the\s+\w+)\s+(?:a\s+)?(?:(?:little|quick|good|gentle|small|wee|"
+     r"bit\s+of\s+a|couple\s+of)\s+)?(?:shake|shakes|wiggle|jiggle|twist|spin|stir|tap|taps|wobble|swirl|wipe|rinse|squeeze)\b|"
      r"fetch\w*|(?:push|press|poke|prod|tap|flick|kick|pull|drag|slide)(?:es|s|ed|ing)?\s+(?!on\s+the\s+(?:table|surface|floor|ground|desk)\b)(?:on\s+)?(?:the|a|an|that|this)\s+"
      + _NOT_THE_ARM + r"\w+|(?:bring|hand|pass)\s+(?:me|us)\b|fill\s+(?:up\s+)?(?:the|it|a)\b|empty\s+(?:the|it)\b|"
      r"turn\s+(?:on|off)\s+the|switch\s+(?:on|off)|water(?:s|ed|ing)?\s+(?:it|them|the)\b|"
@@ -351,6 +354,12 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"\b(?:whenever(?!\s+you(?:'re|\s+are)\s+ready|\s+you\s+(?:can|like|want|get\s+a\s+(?:chance|moment|sec|minute)))|(?:every|each)\s+time\s+(?=you|it|we|the|someone|somebody|anyone|there)|in\s+case|unless|as\s+soon\s+as|"
      r"(?:^|(?<=[,;]\s))should\s+(?:a|an|the|someone|somebody|anyone|anything|something|there)\b|provid(?:ed|ing)(?:\s+that)?|"
      r"as\s+long\s+as|so\s+long\s+as|in\s+the\s+event|"
+     # safety10: a change from a place on ("higher, then once it's past the jug come back down" went UP: half the line),
+     # and a change timed by an event of another thing ("faster when the door opens" sped up)
+     r"once\s+(?:it'?s|it\s+is|it\s+has|you'?re|you\s+are|you'?ve|you\s+have|we'?re)\s+(?:gone\s+|got\s+|moved\s+|been\s+)?"
+     r"(?:past|passed|beyond|clear\s+of|through|round|around)\b|"
+     r"when\s+(?:the|a|an|someone|somebody)\s+(?:\w+\s+)?(?:opens|closes|beeps|rings|goes\s+off|lights\s+up|flashes|buzzes|"
+     r"sounds|arrives|enters|leaves|starts|stops|finishes|ends|begins|switches|shuts|knocks|calls|shouts|cries|wakes)\b|"
      # safety10: a step timed by what the person does ("after she eats go back to the bowl" did the step at once, and the
      # lowering beside it: half the line): the arm cannot wait for an event of the person
      r"(?:after|once|as\s+soon\s+as|before)\s+(?:she|he|they|the\s+(?:patient|child|kid|baby|person|user|man|woman|lady|boy|girl|"

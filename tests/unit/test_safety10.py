@@ -349,6 +349,25 @@ def test_persona_list(matcher, feeding):
     ])
 
 
+# --- half-doable and unsupported lines, written after, run once ---------------------------------------------
+# 20 lines, 3 moved on that first run, each fixed: a task said as a noun given ("give it a little shake"), a change from
+# a place on ("once it's past the jug come back down"), a change timed by another thing's event ("when the door opens").
+HALF_DOABLE = [
+    ("closer to the apple and give it a little shake", None),  # main: CLOSER
+    ("higher, then once it's past the jug come back down", None),  # main: UP
+    ("faster when the door opens", None),  # main: FASTER
+    ("slower once it's past the cup", None),
+    ("lower a bit then hold there for two seconds", None),
+    ("up a touch, keeping the tool level", None),
+    ("slower when passing the jug", ["obj_speed_decrease:water jug"]),
+    ("give it a bit more room by the cup", ["obj_distance_increase:cup"]),
+]
+
+
+def test_half_doable_lines(matcher, demo):
+    _run(matcher, demo, HALF_DOABLE)
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     ours, said = module_strings(__file__), tuning_utterances()
