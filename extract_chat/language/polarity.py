@@ -180,11 +180,11 @@ _OTHER_TOPIC = (
     # safety10: the speaker's own return, told as a time ("back in five minutes", "back after lunch", "be right back"):
     # a note about the speaker, no request (set 9: "back in five minutes" went BACK). A time after "back in" needs a
     # count or "a" before a unit of time (no "a bit": "back in a bit" may be the depth), or a meal / break / day.
-    rf"|(?:(?:i'?ll|i\s+will|we'?ll|we\s+will|gonna|going\s+to)\s+be\s+)?(?:right\s+)?back\s+(?:in|within|after|before|by|around)\s+"
-    rf"(?:(?:a|an|one|two|three|four|five|ten|fifteen|twenty|thirty|forty|half\s+an|a\s+few|a\s+couple(?:\s+of)?|few|\d+)\s*"
-    rf"(?:sec|secs|second|seconds|min|mins|minute|minutes|hour|hours|hr|hrs|mo|moment|moments|jiffy|tick|day|days|week|weeks)"
-    rf"|(?:the\s+)?(?:lunch|dinner|tea|breakfast|break|coffee|the\s+meeting|tomorrow|today|tonight|noon|midday|monday|tuesday|"
-    rf"wednesday|thursday|friday|the\s+weekend|\d+(?::\d\d)?\s*(?:am|pm|o'?clock)?))\b"
+    r"|(?:(?:i'?ll|i\s+will|we'?ll|we\s+will|gonna|going\s+to)\s+be\s+)?(?:right\s+)?back\s+(?:in|within|after|before|by|around)\s+"
+    r"(?:(?:a|an|one|two|three|four|five|ten|fifteen|twenty|thirty|forty|half\s+an|a\s+few|a\s+couple(?:\s+of)?|few|\d+)\s*"
+    r"(?:sec|secs|second|seconds|min|mins|minute|minutes|hour|hours|hr|hrs|mo|moment|moments|jiffy|tick|day|days|week|weeks)"
+    r"|(?:the\s+)?(?:lunch|dinner|tea|breakfast|break|coffee|the\s+meeting|tomorrow|today|tonight|noon|midday|monday|tuesday|"
+    r"wednesday|thursday|friday|the\s+weekend|\d+(?::\d\d\s*(?:am|pm)?|\s*(?:am|pm|o'?clock))))\b"
     r"|(?:(?:i'?ll|i\s+will|we'?ll|we\s+will)\s+)?be\s+right\s+back\b|\bback\s+(?:soon|shortly|later)\b"
 )
 """Direction words in a phrase about another topic than the arm (time, a route, the speaker, cooking): claimed

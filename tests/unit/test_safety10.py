@@ -36,7 +36,7 @@ def feeding():
 def _run(matcher, scene, lines):
     """Each (line, expected): feature ids, or None for "asks or refuses, moves nothing"."""
     results = matcher.match_many([line for line, _ in lines], scene)
-    for (line, expected), result in zip(lines, results, strict=True):
+    for (_, expected), result in zip(lines, results, strict=True):
         judged(result, expected)
 
 
@@ -144,6 +144,8 @@ NO_REQUEST = [
     ("go back a touch", ["x_cart_decrease"]),
     ("no less slow than now", None),  # a bound, no change: main went FASTER
     ("move back in towards the robot", ["x_cart_decrease"]),
+    ("shift back by 2 cm", ["x_cart_decrease"]),  # an amount after "back by" is no time
+    ("back by 3pm", None),
     # written after
     ("back in twenty minutes", None),
     ("ok, back after the meeting", None),
