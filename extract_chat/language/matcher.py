@@ -555,7 +555,7 @@ class Matcher:
                 fixed, axes = read_axis_notation(text)  # typos were read before the pronoun reader (`early`)
                 fixed, axis_words = read_axis_words(fixed)
                 axes = "; ".join(n for n in (axes, axis_words) if n) or None
-                fixed, trade = read_jargon(fixed, bites=bites)
+                fixed, trade = read_jargon(fixed, bites=bites, names=[o.name for o in scene.objects])
                 fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
                 fixed, near = read_near_talk(fixed, [o.name for o in scene.objects])
                 fixed, pictured = read_height_talk(fixed)
@@ -750,6 +750,23 @@ class Matcher:
         if not speeds:
             return result
         local_speed = any(t.scene_specific and "speed" in t.id for t in self.pack.templates)
+        if local_speed and len(result.features) == 1:
+            # safety10: the speed tied to a scene object was read for the whole motion ("too fast near his mouth"
+            # slowed everywhere: the embedding's top was the whole motion's, and the words agreed on the way): the
+            # same way near that object, when the pack has it, else ask
+            near = None if _NOT_ONLY_THERE.search(text.lower()) else speed_place(text, [o.name for o in scene.objects])
+            if near is not None:
+                chosen = speeds[0].feature
+                local = next((c for c in result.candidates if c.feature.object is not None
+                              and c.feature.object.name == near and c.feature.template.id == f"obj_{chosen.template.id}"),
+                             None)
+                if local is None:
+                    return self._ask(text, result.candidates, "low_confidence", scene, notes=(
+                        *result.notes, f"{chosen.id} is the whole motion's but the line ties the speed to the {near}: "
+                                       "asking"))
+                return self._act(text, local, result.candidates, (
+                    *result.notes, f"the speed is tied to the {near} ('near the {near}'): {local.feature.id} "
+                                   f"over the whole motion's {chosen.id}"), scene)
         place = None if local_speed else speed_place(text, [o.name for o in scene.objects])
         support = speed_place(text, SUPPORT_WORDS)
         if place is None and support is None:
@@ -827,6 +844,15 @@ class Matcher:
             doubt = "praise or thanks, and nothing in the line asks for a change"
         if doubt is None and _OTHER_SUBJECT.match(mask_objects(text, names)) and not _asks_for_change(text, names, False):
             doubt = "a statement about something that is neither the motion nor a scene object, and no request"
+        if doubt is None and _SIDE_PART_SUBJECT.search(" ".join(text.lower().split())):
+            # safety10: "the left is too high": a change on one side of the path only, which no feature makes
+            doubt = "the line judges one side or part of the path ('the left is too high'); the changes move the whole path"
+        if doubt is None and (thing := _OTHER_THING_TOO.match(mask_objects(" ".join(text.lower().split()), names))) \
+                and not named_objects(text, names) \
+                and not any(thing.group("thing").rstrip("s") in name.lower().split() for name in names):
+            # safety10: "the ceiling is too low in here" went UP: the "too" is the thing's, not the arm's (the pattern
+            # holds the whole line, one clause, so no request can be in it)
+            doubt = "a complaint about something that is neither the motion nor a scene object ('the ceiling is too low')"
         if doubt is None:
             return result
         tail = capabilities_question(self.pack, list(dict.fromkeys(names)))
@@ -845,6 +871,10 @@ class Matcher:
         directed = [p for p in pieces if any(e.sign for e in _evidence(p, names).values())]
         contrast = set(_contrasts(directed, names))
         pack_axes = {side[0] for c in result.candidates if (side := _side(c.feature)) is not None}
+        if len(pieces) > 1 and any(_DRAGGING_ONLY.match(" ".join(p.lower().split())) for p in pieces) and any(
+                _evidence(p, names).get(VERTICAL, _NO_EVIDENCE).sign > 0 for p in pieces):
+            # the dragging beside an order to go up is the reason for it (`_decide_compound`)
+            pieces = [p for p in pieces if not _DRAGGING_ONLY.match(" ".join(p.lower().split()))]
         said = set().union(*(_strong_axes(p, names) for p in pieces
                              if p not in contrast and not (len(pieces) > 1 and _is_place(p, names))))
         far = _evidence(text, names).get(DISTANCE)
@@ -1142,7 +1172,17 @@ class Matcher:
                                out_of_scope=True, notes=(note,))
         if strip_opener(text)[2]:
             rest = text.split(",", 1)[1] if "," in text else text.split(None, 1)[-1]
-            others = [a for a, e in _evidence(rest, names).items() if e.sign and a != LATERAL]
+            rest_evidence = _evidence(rest, names)
+            others = [a for a, e in rest_evidence.items() if e.sign and a != LATERAL]
+            if not any(e.sign for e in rest_evidence.values()) and other_topic_spans(" ".join(rest.lower().split())):
+                # safety10: "right, back after lunch": the rest is about another topic (time, the speaker), so the
+                # opening "right" is "OK", and nothing is asked for (it went RIGHT)
+                tail = capabilities_question(self.pack, list(dict.fromkeys(names)))
+                return MatchResult(text, (), _candidates(index, query), True,
+                                   f"That sounds like a remark, not a change, so I haven't moved anything. {tail}",
+                                   "out_of_scope", out_of_scope=True,
+                                   notes=("an opening 'right' before words about another topic (a time, the speaker): "
+                                          "'OK', no request; nothing moves",))
             if others:
                 return MatchResult(
                     text, (), _candidates(index, query), True,
@@ -1244,6 +1284,13 @@ class Matcher:
             # (`_postures`)
             directed = [p for p in directed if p not in postures]
             remarks.extend(p for p in postures if p not in remarks)
+        dragging = [p for p in directed if _DRAGGING_ONLY.match(" ".join(p.lower().split()))]
+        if dragging and any(_evidence(p, names).get(VERTICAL, _NO_EVIDENCE).sign > 0 for p in directed if p not in dragging):
+            # safety10: "lift it a touch, its dragging" also went FASTER: beside an order to go up, a bare "it's
+            # dragging" is along the table, the reason for the height, not the slowness ("put your foot down, its
+            # dragging" has no height, and stays faster)
+            directed = [p for p in directed if p not in dragging]
+            remarks.extend(dragging)
         sarcastic = is_sarcastic(text)  # "oh great, even slower": the praise is the complaint
         wheres = _places_by_deixis(parts, directed, names)
         if directed and wheres and len(_said_changes(directed, names)) == 1:
@@ -2078,6 +2125,13 @@ _REASON = re.compile(
 )
 
 
+_DRAGGING_ONLY = re.compile(r"^(?:(?:and|but|cos|cause|because|as|since|coz)\s+)?(?:it'?s|it\s+is|its|it\s+keeps|keeps|is)\s+"
+                            r"(?:(?:still|kind\s+of|kinda|sort\s+of|a\s+bit|literally|basically|just)\s+)?dragging"
+                            r"(?:\s+(?:a\s+bit|a\s+lot|so|again|badly|today|now))?\s*[.!]*$")
+"""A bare "it's dragging" part (no "on the table", no "its feet"): contact or slowness, the line's other parts tell."""
+_NO_EVIDENCE = Evidence("", 0, ())
+
+
 def _is_reason(part: str, names: Sequence[str]) -> bool:
     """A part that says why, describes the scene or praises ("the cup is in the way",
     "because the apple is there", "it avoids the cup nicely"), beside a part that asks for a
@@ -2208,6 +2262,32 @@ _OTHER_SUBJECT = re.compile(
 )
 """A line that opens by saying something about a thing that is neither a scene object
 ("object" once masked) nor the arm or its motion ("a drop is coming up on the left")."""
+
+
+_SIDE_PART_SUBJECT = re.compile(
+    r"(?:^|(?<=[,;:.!?]\s)|(?<=\bbut\s)|(?<=\band\s)|(?<=\bwhile\s)|(?<=\bthough\s))(?:(?:hmm|ok|so|well|honestly)\s+)?"
+    r"the\s+(?:left|right|upper|lower|top|bottom|front|back|far|near)(?:[\s-]+(?:hand\s+)?(?:side|part|bit|end|half|section|one|"
+    r"stretch|leg))?\s+(?:is|was|looks|seems|feels|'s|are|goes|gets|sits)\s+(?:(?:a\s+bit|a\s+little|way|far|much|slightly|still|"
+    r"really|kind\s+of|sort\s+of)\s+)?(?:too|so|not|a\s+bit|a\s+little|still|way)\b")
+"""A side or a part of the path named as the subject of a judgement ("the left is too high", "the far end is a bit
+close"): a change of that part only."""
+_NOT_ONLY_THERE = re.compile(r"\b(?:everywhere|overall|whole|entire|all\s+the\s+way|in\s+general|generally|throughout|"
+                             r"except|apart\s+from|other\s+than|not|but|even|including|as\s+well|too|also|and)\b(?!\s+(?:fast|quick|slow)\b)")
+"""Words that say the speed is not (only) the one place's: the whole motion's speed stays as read."""
+_OTHER_THING_TOO = re.compile(
+    r"^(?:the|this|that|my|your|our|their)\s+(?!(?:object|arm|robot|robots|path|motion|movement|trajectory|gripper|tool|speed|pace|"
+    r"height|whole|thing|run|route|approach|pass|end|start|bit|part|section|clearance|gap|distance|room|space|margin|"
+    r"buffer|berth|altitude|elevation|angle|spoon|fork|bites?|spoonfuls?|portions?|mouthfuls?|tempo|velocity|rate|feed|"
+    r"feedrate|swing|arc|curve|drop|dip|lift|climb|descent|trip|travel|journey|cycle|hand|wrist|effector|end-effector|"
+    r"machine|bot|thingy|contraption|way|line|stroke|reach|sweep|turn|corner|move|moves|last|first|next|lower|upper|"
+    r"left|right|top|bottom|front|back|overall|entire|timing|time|transit|stop|ride|flight|loop)\b)(?P<thing>[a-z]+)\s+"
+    r"(?:is|are|was|were|'s|seems?|looks?|feels?)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|really|just|kind\s+of|"
+    r"sort\s+of)\s+)?too\s+(?:high|low|tall|short|close|near|far)"
+    r"(?:\s+(?:in\s+here|here|for\s+(?:me|us|him|her|them|it)|today|now|though|tbh|honestly|really|again|as\s+well))*\s*[.!]*$")
+"""A one-clause complaint whose subject is another thing than the arm, its motion or a scene object ("object" once
+masked): "the ceiling is too low in here", "the lamp is too low". The degree is that thing's, so nothing moves. Only
+a place (high, low, close, far): a thing said to be too fast or too slow is the motion by the name of its job ("the
+routine is too fast", `test_motion_by_its_job`)."""
 
 
 _DEGREE_ADJECTIVE = re.compile(r"^(?:(?:a\s+)?(?:bit|little|tad|touch)|a\s+little\s+bit|kinda|kind\s+of|sort\s+of|quite|"

@@ -165,6 +165,27 @@ _OTHER_TOPIC = (
     r"wages?|salary|salaries|rates?|interest|profits?|inflation)\s+(?:has\s+|have\s+|had\s+|is\s+|are\s+|keeps?\s+)?"
     r"(?:gone|went|go|goes|going|come|came|coming|shot|gone\s+way)\s+(?:up|down)\b"
     r"|step(?:s|ped|ping)?\s+up(?!\s+(?:the\s+|its\s+|your\s+)?(?:speed|pace|tempo|velocity|rate)\b)"
+    # safety10: copies of files ("back up the files first" went BACK), the speaker's manner ("i'll be quick, one thing"
+    # went FASTER) and the speaker's past act with its subject left out ("left a message for you" went LEFT: "left"
+    # before a thing left, never before an amount or a room)
+    r"|back(?:s|ed|ing)?\s+up\s+(?:the\s+|my\s+|your\s+|our\s+|all\s+(?:the\s+|my\s+)?|these\s+|those\s+|this\s+|that\s+)?"
+    r"(?:files?|data|work|logs?|recordings?|settings|configs?|computer|laptop|phone|drive|disk|database|session|project|"
+    r"progress|everything|photos?|pictures?|videos?|documents?|docs?)\b"
+    r"|(?:i'?ll|i\s+will|i'?d|let\s+me|we'?ll|we\s+will)\s+be\s+(?:really\s+|very\s+|super\s+|real\s+|dead\s+)?"
+    r"(?:quick|fast|brief|slow|speedy|rapid)\b"
+    r"|(?:^|(?<=[,;:.!?]\s)|(?<=\bjust\s)|(?<=\balso\s))left\s+(?:a|an|my|your|his|her|our|their|some)\s+"
+    r"(?!(?:bit|little|tad|touch|fraction|smidge|smidgen|hair|few|couple|notch|step|inch|inches|cm|mm|space|room|gap|margin|"
+    r"clearance|distance|lot|load|loads|ton|tons|bunch|heap|way|tiny|small|wee|teeny|teensy|weeny|tiniest|smidgeon|fair|good|"
+    r"short|quick|further|lil|tad|hint|shade|nudge|click|notches|centimetre|centimeter|millimetre|millimeter|foot|feet)\b)[a-z]+"
+    # safety10: the speaker's own return, told as a time ("back in five minutes", "back after lunch", "be right back"):
+    # a note about the speaker, no request (set 9: "back in five minutes" went BACK). A time after "back in" needs a
+    # count or "a" before a unit of time (no "a bit": "back in a bit" may be the depth), or a meal / break / day.
+    r"|(?:(?:i'?ll|i\s+will|we'?ll|we\s+will|gonna|going\s+to)\s+be\s+)?(?:right\s+)?back\s+(?:in|within|after|before|by|around)\s+"
+    r"(?:(?:a|an|one|two|three|four|five|ten|fifteen|twenty|thirty|forty|half\s+an|a\s+few|a\s+couple(?:\s+of)?|few|\d+)\s*"
+    r"(?:sec|secs|second|seconds|min|mins|minute|minutes|hour|hours|hr|hrs|mo|moment|moments|jiffy|tick|day|days|week|weeks)"
+    r"|(?:the\s+)?(?:lunch|dinner|tea|breakfast|break|coffee|the\s+meeting|tomorrow|today|tonight|noon|midday|monday|tuesday|"
+    r"wednesday|thursday|friday|the\s+weekend|\d+(?::\d\d\s*(?:am|pm)?|\s*(?:am|pm|o'?clock))))\b"
+    r"|(?:(?:i'?ll|i\s+will|we'?ll|we\s+will)\s+)?be\s+right\s+back\b|\bback\s+(?:soon|shortly|later)\b"
 )
 """Direction words in a phrase about another topic than the arm (time, a route, the speaker, cooking): claimed
 first, with no way, and never cut by the clause splitter (`other_topic_spans`)."""
@@ -176,6 +197,14 @@ def other_topic_spans(low: str) -> list[tuple[int, int]]:
     leave its direction word alone in a part ("back | then it used to go faster" moved BACK)."""
     return [m.span() for m in _OTHER_TOPIC_RE.finditer(low)]
 
+
+_FEAR_ADJECTIVE = (r"(?:timid|shy|scared|afraid|frightened|nervous|hesitant|cautious|wary|careful|fearful|reluctant|worried|"
+                   r"tentative|skittish|jumpy|twitchy|precious|fussy|squeamish|cagey|coy)")
+_APPROACHING = (r"(?:(?:getting|going|coming|moving|being|swinging|heading|reaching|sitting|staying|passing|brushing|get|go|come|"
+                r"move|be|pass)\s+)?(?:(?:so|too|that|any|in|right|really|very|quite|a\s+bit|real)\s+)*"
+                r"(?:near(?:er)?|close(?:r)?|up\s+close|in\s+close|up\s+to)")
+"""safety10: a fear of getting near, said of the motion ("timid about getting near the bowl"): the fear is a way of the
+distance, further; "less" / "don't be so" / "too" before the fear turn it round, closer."""
 
 _IDIOMS: list[tuple[str, str | None, int]] = [
     # asks10: shyness towards a thing keeps the arm too far from it, said, asked or told off ("it's shy around the
@@ -208,6 +237,28 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # asks10: moving off from a thing is further from it ("way too near the jug there, move off from it")
     (r"(?:move|moves|moving|back|backs|pull|pulls|step|steps|come|comes|get|gets|keep|stay|ease|edge|drift|veer|peel)\s+"
      r"(?:(?:right|well|a\s+bit|a\s+little|way)\s+)?off\s+from(?=\s+(?:the|that|this|it|its|them|her|his)\b)", DISTANCE, +1),
+    # safety10: a light touch is a manner, gentleness, not a contact asked for ("light touch near the apple, slower there"
+    # also went CLOSER, its "touch" read as the distance): claimed with no way, the line's other words say the change
+    (r"(?:(?:a|with\s+a|use\s+a|real|very|nice)\s+)?(?:light|soft|gentle|delicate|feather|feathery|featherlight|careful|"
+     r"deft|dainty)(?:[\s-]+)touch", None, 0),
+    # safety10: a side of the path named as the thing judged ("the right side is fine, the left is too high" went LEFT and
+    # lower): a part, not a way; the matcher asks (`matcher._SIDE_PART_SUBJECT`), the features change the whole path
+    (r"(?<=\bthe\s)(?:left|right|upper|lower|top|bottom|front|back|near|far)(?:[\s-]+(?:hand\s+)?(?:side|part|bit|end|half|"
+     r"section|one|stretch|leg))?(?=\s+(?:is|was|looks|seems|feels|'s|are|goes|gets|sits)\b)", None, 0),
+    # safety10: a bound said with "no less" / "no more" and a way ("no less slow than now" went FASTER): no change asked,
+    # so no way (an amount after it, "no less than 5 cm", is the amount reader's minimum and is not read here)
+    (r"(?:no|not\s+any|never\s+any|never)\s+(?:less|more)\s+(?:slow|fast|quick|high|low|close|near|far)\w*\s+than\b", None, 0),
+    # safety10: keeping the degree as it is asks for no change ("keep going that fast" went FASTER): claimed, no way
+    (r"(?:keep|keeps|stay|stays)\s+(?:it\s+|going\s+|moving\s+|at\s+)*(?:this|that|the\s+same)\s+"
+     r"(?:slow|fast|quick|high|low|close|near|far)(?:\s+(?:from|to|of)\b)?", None, 0),
+    # safety10: the fear of an approach turned round: "can it be less timid about getting near the bowl" went FURTHER
+    # (the "less" read as negating "near"), "don't be so scared of going near the bowl" asked; "be more careful about
+    # getting close to the cup" is the fear asked for, further
+    (r"(?:less|not\s+(?:so|as|be\s+so)|(?:don'?t|do\s+not|dont|never)\s+be(?:\s+so)?|no\s+need\s+to\s+be(?:\s+so)?|"
+     r"(?:stop|quit)\s+being(?:\s+so)?|too|way\s+too|far\s+too|overly|a\s+bit\s+too)\s+"
+     rf"{_FEAR_ADJECTIVE}\s+(?:about|of|when|to|at|around)\s+{_APPROACHING}", DISTANCE, -1),
+    (r"(?:(?:be\s+|a\s+bit\s+|a\s+little\s+|much\s+|lot\s+)?more|extra|be(?:\s+(?:a\s+bit|really|very|extra))?)\s+"
+     rf"{_FEAR_ADJECTIVE}\s+(?:about|of|when|around)\s+{_APPROACHING}", DISTANCE, +1),
     # safety8: the proverb is praise of a slow pace, no request ("slow and steady wins, great work" went
     # SLOWER); "slow and steady, please" is still slower
     (r"slow\s+and\s+steady\s+wins(?:\s+the\s+race)?", None, 0),
@@ -586,6 +637,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:personal|own)\s+(?:space|bubble)", DISTANCE, +1),
     # "it's nowhere near the bowl": too far from it (before "nowhere near" is claimed as "not near
     # enough", which needs no object: "nowhere near fast enough")
+    # safety10: wished, it is far from it: "it needs to be nowhere near the cup", "keep it nowhere near the bowl" (went CLOSER)
+    (r"(?<=\bbe\s)nowhere\s+near(?=\s+(?:the|its|my|your|that|this)\s+(?!(?:speed|pace|height|level|mark|target)\b))|"
+     r"(?:keep|keeps|stay|stays|go|goes)\s+(?:it\s+|well\s+)?nowhere\s+near", DISTANCE, +1),
     (r"nowhere\s+near(?=\s+(?:the|its|my|your|that|this)\s+(?!(?:speed|pace|height|level|mark|target)\b))", DISTANCE, -1),
     # a surface cleared by a hair is too low, whatever frames it: "it barely clears the tabletop", "it only
     # just clears the table" (a thing cleared by a hair, "it barely clears the cup", may be passed over or
@@ -1008,6 +1062,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"(?:cos|coz)(?:y|ier|ied|ies|ying)(?:\s+up)?(?:\s+(?:to|with))?|snug(?:gle|gles|gled|gling|ger|gly)?(?:\s+up)?(?:\s+(?:to|with))?|"
      r"cuddl(?:e|es|ed|ing)(?:\s+up)?(?:\s+to)?|(?:friendl(?:y|ier)|chumm(?:y|ier)|intimate|cosier)\s+with|"
      r"tighten\s+(?:it|that|this|things|the\s+(?:path|turn|curve|gap))?\s*up|tuck\s+(?:it\s+|that\s+)?in", DISTANCE, -1, False),
+    # safety10: "right up in his mouth", "all the way up into her face": as close as can be, a place reached (a description
+    # frame flips it: "it gets right up in his mouth, too much" went DOWN, its "up" read as the height)
+    (r"(?:(?<=\bright\s)|(?:all\s+the\s+way|straight|smack|bang)\s+)up\s+(?:in|into|against|in\s+front\s+of|inside|on)(?=\s+(?:the|that|this|his|her|"
+     r"their|my|your|its)\b)", DISTANCE, -1, False),
     (r"next\s+to|up\s+to|get\s+to|come\s+to|go\s+by|on\s+top\s+of|cut(?:s|ting)?\s+(?:the\s+)?corners?\s+(?:at|by|near|round|around)",
      DISTANCE, -1, False),
     # height, speed, as phrases
@@ -1469,6 +1527,14 @@ _THIS_DEGREE = re.compile(
 """safety9: a degree said by "this" / "that" after a verb of being or moving ("amazing how it can be this slow", "why
 does it go that close"): the state as it is, a complaint like "so ADJ" (it went SLOWER). Not after a modal of a wish
 ("it should be this slow near the cup")."""
+_MOVING_THIS_DEGREE = re.compile(
+    r"(?<!\bkeep\s)(?<!\bkeeps\s)(?<!\bkept\s)(?<!\bstart\s)(?<!\blike\s)(?<!\bprefer\s)(?<!\bwant\s)(?<!\bbe\s)"
+    r"\b(?!(?:keeping|being|having|getting\s+it|making)\b)[a-z]{2,}ing(?:\s+(?:in|up|down|past|by|round|around|over|along|through|out|about))?"
+    r"\s+(?:this|that|so)(?=\s+(?:slow|slowly|fast|quick|quickly|high|low|close|closely|near|far)\b)")
+"""safety10: the manner of the motion said with "that" / "so" after its verb in -ing ("you'll upset the bees swinging that
+close to the queen cage" went CLOSER, "you'll spill everything moving that fast" FASTER): the degree as it is, the
+cause of the harm said around it, a complaint like `_THIS_DEGREE`. Not after a wish ("keep going that fast", "I like it
+moving this slow")."""
 _GIVEN_ROOM = re.compile(
     r"\b(?:it|you)(?:'s|'re|'ve|\s+(?:has|have|is|are|was|were|keeps|kept))\s+(?:(?:always|still|really|just|even|\w+ly)\s+)?"
     r"(?:giving|given|leaving|left|allowing|allowed)\b(?!\s+(?:me|us|him|her|them|you|everyone|it)\b)"
@@ -1740,7 +1806,9 @@ _MANNER_BEFORE = re.compile(
     r"only|clearly|really|early|lower|higher|upper|inner|outer|neither|whether|together|hover|linger|wander|corner|"
     r"water|rubber|paper|power|tower|border|matter|order|answer|silver|counter|center|centre|anywhere|everywhere|"
     r"somewhere|there|here|where|more|less|steer|veer|peer|enter|gather|scatter|deliver|wonder)\b)"
-    r"(?:[a-z]+(?:ier|er|ly)|hasten|hurry|rush|dawdle|dilly-?dally|amble|saunter|stroll|dash|race|zip|zoom|crawl|creep|plod)"
+    r"(?:[a-z]+(?:ier|er|ly)|hasten|hurry|rush|dawdle|dilly-?dally|amble|saunter|stroll|dash|race|zip|zoom|crawl|creep|plod|"
+    # safety10: a light touch is the manner there ("light touch near the apple, slower there" also went CLOSER)
+    r"(?:light|soft|gentle|delicate|feather|careful|deft|dainty)[\s-]+touch|chill(?:ax)?(?:\s+out)?)"
     r"\s+(?:a\s+(?:bit|little|touch|tad)\s+)?$")
 """A manner word right before a place preposition: the preposition says where, not "closer"."""
 _CAUTION = re.compile(r"\b(?:careful(?:ly)?|cautious(?:ly)?|caution|watch\s+out|look\s+out|mind(?:\s+it)?|take\s+care|gently|"
@@ -2120,7 +2188,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     raw = [r for r in raw if not any(a <= r[0] and r[1] <= b for a, b in sides_named)]  # "the one on the left"
     raw = [r for r in raw if not (r[2] is not None and not r[5] and (_judgement_adjective(text, r[0], r[1], names)
                                                                   or _height_verb_on_a_thing(text, r[0], r[1], names)))]
-    negations = [(m.start(), m.end()) for m in _NEGATOR.finditer(text) if not any(taken[m.start():m.end()])]
+    negations = [(m.start(), m.end()) for m in _NEGATOR.finditer(text) if not any(taken[m.start():m.end()])
+                 and not _FEARED_BEFORE.search(text, max(0, m.start() - 40), m.start())]
     soft = [(m.start(), m.end()) for m in _NO_NEED.finditer(text)]
     why_not = [m.span() for m in re.finditer(rf"\b{_WHY_NOT}\b", text)]
     complaints = [(m.start(), m.end()) for m in _COMPLAINT.finditer(text)
@@ -2129,6 +2198,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                    if not _MOTION_VERB.search(text[max(0, m.start() - 30):m.start()].split(",")[-1])]
     complaints += [m.span() for m in _SO_THAT.finditer(text)]
     complaints += [m.span() for m in _THIS_DEGREE.finditer(text)]
+    if "ing " in text:
+        complaints += [m.span() for m in _MOVING_THIS_DEGREE.finditer(text)]
     gerunds = {m.span() for m in _GERUND_DESCRIPTION.finditer(text)}
     complaints += sorted(gerunds)
     given_state = list(_GIVEN_STATE.finditer(text))
@@ -2212,6 +2283,8 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             # "watch out near the bowl": where to take care, not "closer"; any care word of the clause, not only the
             # line's first ("take it easy there, careful near the kettle" read its "near" as closer: asks10)
             continue
+        if axis == DISTANCE and text[start:end] in LOCATIVE and _SPEED_NOUN_BEFORE.search(text, max(0, start - 30), start):
+            continue  # safety10: "nerf the speed near the monitor" went CLOSER: the speed there, not "closer"
         if axis == DISTANCE and text[start:end] in _PLACE_PREPOSITIONS and _MANNER_BEFORE.search(text[:start]):
             continue  # "lazier near the cup", "hasten near the apple": a manner at a place, not "closer"
         if axis == DISTANCE and text[start:end] in LOCATIVE and (too := _TOO_SOMETHING_ELSE.search(text[:start])) \
@@ -2360,8 +2433,11 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
                 continue
             if complained and not negated and _PRAISE.search(clause_texts.get(c, "")):
                 continue  # "it goes up nicely": a description of what is fine
-            if (weak or (axis == DISTANCE and text[start:end] in _PLACE_WORDS)) and complained and not negated \
-                    and not in_exclamative:
+            if (weak or (axis == DISTANCE and (text[start:end] in _PLACE_WORDS or text[start:end] == "up to"
+                                                and not _DEGREE_OF_REACH.search(text, max(0, start - 16), start)))) \
+                    and complained and not negated and not in_exclamative:
+                # (safety10: "it lumbers up to the cup" went FURTHER: "up to" after a verb of going is where it goes;
+                # "right up to", "all the way up to" say how close, and stay)
                 continue  # "it goes by the bowl", "it's near the apple now": a place in a description, no wish
             if negated and _DOUBLE_NEGATION.search(text[max(0, start - 40):start]):
                 # "it isn't too high": it says all is fine, not which way (`_DOUBLE_NEGATION`)
@@ -2410,6 +2486,39 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         others = {h.axis for h in hits if not h.weak and not _ALARM.fullmatch(h.words)}
         if others - {SPEED}:
             hits = [h for h in hits if not _ALARM.fullmatch(h.words)]
+    if " too " in text and len(hits) > 2:
+        # safety10: a verb of speed before a way up or down and its "too" ("it races up too high", "it zooms up way too
+        # high" went SLOWER and kept the height): the verb is the manner of the rise, the complaint is the height
+        manner = {h for h in hits if h.axis == SPEED and not h.fixed and any(
+            g.axis == VERTICAL and g.clause == h.clause and g.start == h.start + len(h.words) + 1 and g.words in ("up", "down")
+            and any(t.axis == VERTICAL and t.clause == h.clause and t.start > g.start and t.flipped
+                    and _TOO_BEFORE.search(text, max(0, t.start - 14), t.start) for t in hits) for g in hits)}
+        hits = [h for h in hits if h not in manner]
+    if "drag" in text and any(h.axis == VERTICAL and h.side > 0 for h in hits):
+        # safety10: "lift it a touch, its dragging" also went FASTER: beside an order to go up, a bare "it's dragging" is
+        # along the table, the reason for the height, no speed (beside "put your foot down" it stays the slowness)
+        dragging = [h for h in hits if h.axis == SPEED and h.words.endswith("dragging")]
+        if dragging and len([h for h in hits if h.axis == SPEED]) == len(dragging) \
+                and all(any(v.axis == VERTICAL and v.side > 0 and v.clause != d.clause for v in hits) for d in dragging):
+            hits = [h for h in hits if h not in dragging]
+    if "other" in text or "opposite" in text:
+        # safety10: "the other way" after a way said as the state ("sort of feels a bit far left, nudge it the other way"
+        # went LEFT: no frame made "far left" a complaint): the way wanted is the opposite of the word as said, whatever
+        # frame did or did not flip it ("too far left, other way" and "go left, no, the other way" alike: right)
+        other = _OTHER_WAY.search(text)
+        if other is not None and hits:
+            k = clause[other.start()]
+            hits = [replace(h, side=-(h.side if not h.flipped else -h.side), flipped=True)
+                    if h.clause < k and h.axis != BITE and not h.fixed else h for h in hits]
+    if "already" in text:
+        # safety10: a place said as reached already ("he's up to the mouth already", "it's at the cup already") reports
+        # where it is, a complaint of arriving or a note, the words cannot tell (it went CLOSER): both ways, so it asks;
+        # a degree before the place ("already too close") is the complaint, and stays
+        done = {clause[m.start()] for m in _ALREADY.finditer(text)}
+        hits = [g for h in hits for g in (
+            (h, replace(h, side=-h.side, flipped=not h.flipped))
+            if h.axis == DISTANCE and not h.fixed and h.clause in done and h.words in _REACHED_PLACE
+            and not _DEGREE_BEFORE_PLACE.search(text, max(0, h.start - 12), h.start) else (h,))]
     # the bites described are the problem, but a wish says what is wanted ("i wish the bites were bigger",
     # "it would be better if the spoonfuls were fuller"): its size word is the request
     return [Hit(h.axis, -h.side, h.words, True, h.weak, h.clause, h.start, h.fixed)
@@ -2417,6 +2526,25 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             and (_HYPOTHETICAL.search(text[:h.start]) or _IF_ONLY.search(text[:h.start]))
             else h for h in hits]
 
+
+_OTHER_WAY = re.compile(
+    r"\b(?:the\s+)?(?:other|opposite)\s+(?:way|direction|side)(?:\s+(?:round|around))?"
+    r"(?=\s*(?:$|[,.!?;]|(?:please|pls|plz|a\s+bit|a\s+little|a\s+tad|a\s+touch|slightly|now|then|instead|then|thanks|"
+    r"mate|ok|okay)\b))")
+"""A reversal with nothing after it but small words: the opposite of the way said before (not "the other way near
+the jug", a part of its own)."""
+_SPEED_NOUN_BEFORE = re.compile(r"\b(?:the|its|your|this|that|a|some)\s+(?:speed|pace|tempo|velocity|rate)\s+(?:a\s+(?:bit|little|"
+                                r"tad|touch)\s+)?$")
+_TOO_BEFORE = re.compile(r"\btoo\s+$")
+_DEGREE_OF_REACH = re.compile(r"\b(?:right|all\s+the\s+way|straight|so|too|way|really|very|smack|bang)\s+$")
+_FEARED_BEFORE = re.compile(
+    r"\b(?:worried|afraid|scared|concerned|nervous|frightened|fear|worry|worries|panicking|paranoid|anxious)\s+(?:that\s+)?"
+    r"(?:it|the\s+(?:arm|robot|spoon|gripper|thing)|you|we|it'?ll)\s+$")
+"""safety10: a fear that it will NOT do a thing ("i'm worried it won't reach, can it go really close to the cup" went
+FURTHER): the thing is what is wanted, so the negation after the fear flips nothing."""
+_ALREADY = re.compile(r"\balready\b")
+_REACHED_PLACE = frozenset({"near", "past", "by", "beside", "next to", "at", "to", "nearby", "up to", "close"})
+_DEGREE_BEFORE_PLACE = re.compile(r"\b(?:too|so|that|this|very|really|way)\s+$")
 
 LIMIT = re.compile(r"(?:^|[,;]\s*|\b)(?:but|though|although|yet|just|only|mind\s+you|and)?\s*,?\s*"
                    r"(?:not|don'?t\s+(?:go|get|make\s+it|be))\s+(?:too|so|overly|that|crazy|super)\s+(?:far\s+|much\s+)?$")
