@@ -388,6 +388,8 @@ def missing_part(text: str, result: MatchResult, features: Sequence[Feature], ob
 
     if result.reason == "unsupported":
         return None  # "the vase" with no vase: the scope refusal names what is there
+    if _object_read_from_slip(result):
+        return None  # words10: "further from the bowel" acted on as the bowl (`language.name_slips`)
     sign = followups.distance_without_object(text, object_names)
     if sign:
         options = which_object_options(features, sign, object_names)
@@ -401,6 +403,17 @@ def missing_part(text: str, result: MatchResult, features: Sequence[Feature], ob
         if options:
             return MissingPart("no_direction", options, which_way_question(options))
     return None
+
+
+def _object_read_from_slip(result: MatchResult) -> bool:
+    """Whether the matcher acted on an object it read from a slip in the typed name ("typo: read 'bowel' as
+    'bowl'"): the line names that object, though not as the scene spells it."""
+    read_as = {n.split(" as ", 1)[1].split("'")[1] for n in result.notes
+               if n.startswith("typo: read ") and " as '" in n}
+    return bool(read_as) and bool(result.features) and all(
+        f.feature.object is not None and any(w in read_as or f.feature.object.name.lower() in read_as
+                                             for w in f.feature.object.name.lower().split())
+        for f in result.features)
 
 
 def ask_what_is_missing(result: MatchResult, features: Sequence[Feature], object_names: Sequence[str]) -> MatchResult:

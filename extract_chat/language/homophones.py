@@ -58,6 +58,18 @@ HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
     # "to fast near the cup", "ok, to slow": "to" opening a clause before a degree word (not "to slow down")
     # (never before an adverb: "and to quickly go left" is an infinitive)
     (re.compile(rf"{_CLAUSE_START}to(?=\s+(?!quickly|slowly){_DEGREE}\b{_NO_VERB_AFTER})", re.IGNORECASE), "too"),
+    # words10: "its two close to the bowl", "way two fast": "two" heard for "too" before a degree word (no amount is a
+    # bare number before an adjective; "the two close ones", "two slow passes" stay numbers)
+    (re.compile(rf"(?<!\bthe\s)(?<!\bthese\s)(?<!\bthose\s)(?<!\bboth\s)(?<!\ball\s)\btwo(?=\s+(?:{_DEGREE}|many)\b"
+                r"(?!\s+(?!(?:is|was|as|this|has|does|always|pls|plus|thanks|us)\b)[a-z]+s\b)(?!\s+ones?\b))",
+                re.IGNORECASE), "too"),
+    # words10: "a tad more too the left", "move it too the cup": "too" before an article is always "to"
+    (re.compile(r"\btoo(?=\s+(?:the|my|your|his|her|their)\s)", re.IGNORECASE), "to"),
+    # words10: "a bit more pu", "go pu a little": "pu" typed for "up" after a move or a degree word, before the
+    # line's end or an amount ("pu" alone is a word: it stays)
+    (re.compile(rf"(?:{_after('more bit tad little touch slightly go move it nudge lift')})pu"
+                r"(?=\s*(?:$|[,.!?;]|(?:please|pls|plz|now|a\s+(?:bit|little|tad|touch)|slightly|more|again)\b))",
+                re.IGNORECASE), "up"),
     # "les fast pls", "les high": "less" before a degree word or a room / speed noun
     (re.compile(rf"\bles(?=\s+(?:{_DEGREE}|speed|room|space|clearance|gap|haste|rushing)\b)", re.IGNORECASE), "less"),
     # "to the write", "more to the rite": a side slot
@@ -78,7 +90,7 @@ HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
 """(pattern, the word meant), applied in order (a height, far or close heard first, so "to clothes" then reads as
 "too close"): compiled once, at import. A group `pre` is context kept as typed."""
 
-_GATE = re.compile(r"\b(?:tt+o+|to|les|write|rite|hole|fore|hi|lo|hire|fare|clothes|breaks)\b", re.IGNORECASE)
+_GATE = re.compile(r"\b(?:tt+o+|to|too\s+(?:the|my|your|his|her|their)|two|pu|les|write|rite|hole|fore|hi|lo|hire|fare|clothes|breaks)\b", re.IGNORECASE)
 
 
 def read_homophones(text: str) -> tuple[str, list[tuple[str, str]]]:

@@ -101,6 +101,7 @@ from extract_chat.language.local_speed import (
     speed_place,
 )
 from extract_chat.language.manner import drop_urgency
+from extract_chat.language.name_slips import NameSlip, ask_before_acting, slips_of
 from extract_chat.language.near_talk import read_near_talk
 from extract_chat.language.notation import read_axis_notation, read_axis_words
 from extract_chat.language.object_parts import read_object_parts
@@ -1028,9 +1029,25 @@ class Matcher:
             notes.append(f"{governing[0].category} governs the whole line: nothing is offered")
         if unclear or governing or len({f.feature.id for f in offer}) != len(offer):
             offer = []
+        slips = [] if found or len(absent) != 1 or kinds else slips_of(absent[0], names)
+        if len(slips) > 1:
+            # words10: "stay clear of the damp" beside a lamp and a ramp: one slip from each, so which is asked
+            listed = " or the ".join(dict.fromkeys(s.name for s in slips))
+            notes.append(f"{absent[0]!r} is one letter from {len(slips)} objects: asking which")
+            return MatchResult(text, (), candidates, True, f"There is no {absent[0]} in this scene. Did you mean the "
+                               f"{listed}?", "unsupported", notes=tuple(["scope: decided before matching; nothing "
+                                                                         "applied", *notes]), unsupported=unsupported)
         meant = None if found or len(absent) != 1 else (
             self._meant_kind(text, kinds[0], query, scene, index) if kinds
-            else self._meant_object(text, absent[0], query, scene, index))
+            else self._meant_object(text, slips[0], query, scene, index) if slips else None)
+        if meant is not None and slips and (why := ask_before_acting(slips[0], meant[1].feature.id)) is None:
+            # words10: a real word one letter from exactly one object's name, in an object slot ("further from the
+            # bowel", "nearer the glob", "the stem wand"): that object, said in the notes (`name_slips`)
+            fm = meant[1]
+            acted = MatchResult(fm.text or text, (fm,), candidates, notes=(slips[0].explain(), *context_notes))
+            return self._check_acted(fm.text or text, acted, scene)
+        if meant is not None and slips:
+            notes.append(f"asked: {why}")
         if meant is not None:
             # "further from the cpu" with a cup here: a real word one slip from one object's name may be a
             # slip or another thing; "the sugar bowl" with a bowl here may be that bowl or another one:
@@ -1063,33 +1080,17 @@ class Matcher:
             notes=tuple(notes), unsupported=unsupported, offer=tuple(offer),
         )
 
-    def _meant_object(self, text: str, word: str, query: np.ndarray, scene: Scene,
+    def _meant_object(self, text: str, slip: NameSlip, query: np.ndarray, scene: Scene,
                       index: SceneIndex) -> tuple[str, FeatureMatch] | None:
-        """(the object, the change) when an absent thing is one slip (RapidFuzz OSA distance 1) from a word
-        of exactly one scene object's name ("cpu" / "cup", "moth" / "mouth", "bowel" / "bowl", "vice" /
-        "vise") and the line read with that name makes one change about it; else None. Only for the
-        question: such real words are never read as the object unasked (the tuning data has "closer to the
-        moth" and "stay away from the cap" to refuse), and the offer uses the line's own embedding."""
-        from rapidfuzz.distance import OSA
-
-        if " " in word or len(word) < 3:
-            return None
-        def slip(w: str) -> bool:
-            # a three-letter word only by two letters swapped ("cpu"): one changed letter makes too many
-            # other things ("cap", "mug" beside a cup and a jug)
-            if len(w) < 3 or OSA.distance(word, w) != 1:
-                return False
-            return len(word) > 3 or (sorted(word) == sorted(w) and word != w)
-
-        near = {o.name for o in scene.objects for w in re.findall(r"[a-z]+", o.name.lower()) if slip(w)}
-        if len(near) != 1:
-            return None
-        (name,) = near
-        target = next(w for w in re.findall(r"[a-z]+", name.lower()) if slip(w))
-        fixed = re.sub(rf"\b{re.escape(word)}\b", target, text, flags=re.IGNORECASE)
+        """(the object, the change) for an absent thing one slip from exactly one scene object's name
+        (`name_slips.slips_of`: "bowel" / bowl, "stem wand" / steam wand) when the line read with that name makes
+        one change about it; else None. The change is chosen by the line's own words and embedding
+        (`_offer_for`)."""
+        typed = r"\s+".join(map(re.escape, slip.typed.split()))
+        fixed = compiled(rf"\b{typed}\b", re.IGNORECASE).sub(slip.meant, text)
         if fixed == text:
             return None
-        return self._offer_for(fixed, name, query, scene, index)
+        return self._offer_for(fixed, slip.name, query, scene, index)
 
     def _meant_kind(self, text: str, kind: tuple[str, str], query: np.ndarray, scene: Scene,
                     index: SceneIndex) -> tuple[str, FeatureMatch] | None:
@@ -2073,7 +2074,11 @@ _REASON = re.compile(
     # a thing of the scene said to be there or to do something: "there's a cable by the bowl",
     # "the light reflects off the bowl"
     r"there'?s\b|there\s+(?:is|are|was|were)\b|(?:the|a|an)\s+(?!object\b)[a-z]+\s+(?:reflects|shines|glares|sits|lies|hangs|"
-    r"stands|is|are)\b)",
+    r"stands|is|are)\b|"
+    # words10: the speaker's fear for a thing ("i am afraid for the cup", "im worried about the bowl"): why, beside the
+    # change asked ("the robot it go too fast, i am afraid for the cup" asked what the fear should change)
+    r"(?:i\s+am|i'?m|we\s+are|we'?re)\s+(?:(?:so|very|a\s+bit|a\s+little|really|quite|little)\s+)?(?:afraid|scared|worried|"
+    r"nervous|concerned|anxious|fearful)\s+(?:for|about)\s+(?:the|my|this|that|our|your)\s+object\b\W*$)",
     re.IGNORECASE,
 )
 

@@ -535,6 +535,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      rf"|(?:give|put|add|inject|bring)\s+(?:it\s+)?(?:some|more|a\s+bit\s+(?:more\s+)?of|a\s+little|extra)?\s*(?:energy|{_ENERGY})",
      SPEED, +1),
     (rf"(?:less|(?:too|way\s+too|far\s+too|so)\s+much)\s+{_ENERGY}", SPEED, -1),
+    # words10: speed itself said to be too much ("too much speed near the apple" moved FURTHER from it: "near" was
+    # the only direction word; "to much speed" asked)
+    (r"(?:too|way\s+too|far\s+too|much\s+too)\s+much\s+(?:speed|pace|haste|velocity|momentum)", SPEED, -1),
     # speed idioms that want slower
     # time for the person to chew or swallow: slower ("she needs more time to chew", "give him time to swallow")
     (r"(?:(?:more|enough|some|extra|plenty\s+of|a\s+(?:bit|little)\s+(?:more|of))\s+)?time\s+to\s+(?:chew|swallow|finish|"

@@ -141,6 +141,31 @@ _GATE = re.compile(r"(?i)(?<![\w'])(?:" + "|".join(sorted((re.escape(w) for w in
                    + r")(?![\w'])")
 
 
+_ORDER_CUES = frozenset("please pls plz".split())
+_DESCRIBING = frozenset("too so very really always still quite just".split())
+_DROPPED_IT_NEXT = frozenset("going moving getting coming running very too so really quite way kind".split())
+"""After a copula that opens a line with no subject: the learner's "is going very slowly" is "it is going ..."."""
+
+
+def _orders_the_robot(low: list[str], gaps: list[str], i: int) -> bool:
+    """Whether "robot go more slow please" (the bare subject at `i`, a bare verb after it) is an order to the robot
+    rather than a description: a comparative or "please" in the clause and no degree word that describes ("robot
+    go too fast" is a complaint). A learner leaves the comma of address out; read as "the robot goes slower", the
+    line described the motion, and "..., is scary" then went FASTER."""
+    for j in range(i + 2, len(low)):
+        if any(ch in gaps[j] for ch in ",;.!?"):
+            break
+        w = low[j]
+        if w in _DESCRIBING:
+            return False
+        if w in _ORDER_CUES or w in _COMPARATIVES or (w == "more" and j + 1 < len(low) and low[j + 1] in _MORE):
+            return True
+    return False
+
+
+_DROPPED_IT = re.compile(r"(?:^|[,;.!?]\s*)(?:is|was)\s+(?:" + "|".join(sorted(_DROPPED_IT_NEXT)) + r")\b", re.IGNORECASE)
+
+
 _NOT_GERUND = frozenset("thing nothing something anything everything bring ring string".split())
 _CLAUSE_END_WORDS = frozenset("and but please so now then more can could make".split())
 
@@ -164,7 +189,7 @@ def _case_like(typed: str, meant: str) -> str:
 
 def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> tuple[str, str | None]:
     """(the line in the words the policy reads, a note); see the module docstring."""
-    if _GATE.search(text) is None:
+    if _GATE.search(text) is None and _DROPPED_IT.search(text) is None:
         return text, None
     named = {w for n in object_names for w in n.lower().split()}
     words = list(_WORD.finditer(text))
@@ -173,6 +198,8 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
     last = 0
     said: list[tuple[str, str]] = []
     skip_to = -1
+    gaps = [text[words[k - 1].end():words[k].start()] if k else text[:words[0].start()] for k in range(len(words))]
+    addressed = -1  # the index of a bare verb that orders the robot ("robot go more slow please"): not conjugated
     for i, m in enumerate(words):
         if i <= skip_to:
             continue
@@ -232,6 +259,14 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
             if prev is not None and prev.isalpha():
                 start = words[i - 1].end()
                 meant = ""
+        elif w in _BARE_SUBJECT and prev is None and i == 0 and nxt in _BARE_VERBS and _orders_the_robot(low, gaps, i):
+            meant, addressed = f"{w},", i + 1  # words10: "robot go more slow please" is "robot, go slower please"
+        elif w in _THIRD_PERSON and w != "it" and prev == "the" and nxt == "it" and nxt2 in _BARE_VERBS:
+            end, meant, skip_to = words[i + 1].end(), w, i + 1  # words10: a learner's "the robot it go": one subject
+        elif w in ("is", "was") and (prev is None or any(ch in gaps[i] for ch in ",;.!?")) and nxt in _DROPPED_IT_NEXT:
+            meant = f"it {w}"  # words10: "is going very slowly, can be more rapid?" ("is going" read as an order)
+        elif w == "keep" and nxt == "distance" and (nxt2 is None or nxt2 not in ("from", "to", "with", "of")):
+            end, meant, skip_to = words[i + 1].end(), "keep your distance", i + 1  # words10: a learner drops "your"
         elif w in _BARE_SUBJECT and nxt is not None and (prev is None or prev == "the") and (
                 nxt in _SUBJECT_NEXT or (nxt.endswith("ing") and nxt not in _NOT_GERUND)):
             if prev is None:
@@ -240,7 +275,7 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
                 meant = f"{w} is"
         elif w in _ADVERB_AS_STATE and _after_copula(low, i) and (nxt is None or nxt in _CLAUSE_END_WORDS):
             meant = _ADVERB_AS_STATE[w]
-        elif w in _BARE_VERBS and prev in _THIRD_PERSON and (
+        elif w in _BARE_VERBS and i != addressed and prev in _THIRD_PERSON and (
                 i < 2 or (_meaning(low[i - 2]) not in _TAKES_BARE_VERB and not low[i - 2].endswith(("n't", "n\u2019t"))
                           # "make the arm go a little lower": the verb before the subject's article takes the bare
                           # verb too (read as "the arm goes ... lower", a description, it went HIGHER)

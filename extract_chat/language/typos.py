@@ -93,7 +93,7 @@ NEAR_MISS_WORDS = frozenset({
     # near "higher" / "high" / "up"
     "hire", "hiker", "hither", "thigh", "sigh",
     # near "back" / "forward"
-    "pack", "hack", "rack", "sack", "lack", "black", "bark", "buck", "froward", "coward",
+    "pack", "hack", "rack", "sack", "lack", "black", "bark", "buck", "coward",
     # near "closer" / "further" / "away"
     "closet", "closed", "poser", "father", "sway", "array", "awry",
     # verbs of a small move, near words of the scope's lists ("scootch it left" was read as "smooth": a shape)
@@ -108,6 +108,9 @@ MOTION_WORDS = (
     "space", "room", "clearance", "margin", "berth",
     # the words of a follow-up ("mroe", "agian", "undp"): refused as out of scope after a change
     "again", "undo", "same", "enough",
+    # words10: the words of the speed and room idioms ("taek it easy", "stop hugigng the jug": the idiom was lost)
+    "take", "easy", "gentle", "gently", "careful", "carefully", "steady", "hug", "hugs", "hugging", "hugged",
+    "rush", "rushing", "crawl", "crawling",
 )
 """Common words of a correction that are not direction words but are often misspelt."""
 
@@ -276,6 +279,11 @@ def _targets(object_names: tuple[str, ...]) -> tuple[dict[str, str], list[str]]:
     return targets, list(targets)
 
 
+_MORE_DIRECTION_VERBS = {"ascend": "vertical+1", "ascends": "vertical+1", "ascending": "vertical+1",
+                         "descending": "vertical-1", "descends": "vertical-1"}
+"""Verbs of a height the lexicon reads through the embedding only, as targets of a slip."""
+
+
 @functools.cache
 def _direction_targets() -> dict[str, str]:
     """Every single-word direction word of the lexicon -> its meaning ("vertical+1")."""
@@ -283,6 +291,8 @@ def _direction_targets() -> dict[str, str]:
     from extract_chat.language.unsupported import KEYWORDS
 
     out = {w: meaning for w, meaning in single_words()}
+    for w, meaning in _MORE_DIRECTION_VERBS.items():  # "acsend slightly" was refused: no lexicon word was near it
+        out.setdefault(w, meaning)
     for w in MOTION_WORDS:
         out.setdefault(w, w)
     for w in KEYWORDS:  # what cannot be done must be read too: "pasue" is "pause", not a filler
@@ -456,8 +466,9 @@ def _completes_name(word: str, before: str, after: str, object_names: tuple[str,
 _VARIANT_ENDS = (("ise", "ize"), ("ised", "ized"), ("iser", "izer"), ("isers", "izers"), ("ising", "izing"),
                  ("isation", "ization"), ("our", "or"), ("ours", "ors"), ("tre", "ter"), ("tres", "ters"),
                  ("yse", "yze"), ("ogue", "og"), ("ium", "um"))
-"""British and American endings of one word ("organiser" / "organizer", "colour" / "color", "centre" / "center")."""
-_VARIANT_WORDS = {"grey": "gray", "gray": "grey", "tyre": "tire", "mould": "mold", "mold": "mould", "plough": "plow",
+"""British and American endings of one word ("organiser" / "organizer", "colour" / "color", "centre" / "center");
+and whole words (words10: "vice" is the British "vise": "nearer the vice" was refused; "vice versa" stays)."""
+_VARIANT_WORDS = {"vice": "vise", "vise": "vice", "grey": "gray", "gray": "grey", "tyre": "tire", "mould": "mold", "mold": "mould", "plough": "plow",
                   "aluminium": "aluminum", "aluminum": "aluminium", "cosy": "cozy", "cozy": "cosy", "mum": "mom", "mom": "mum"}
 
 
@@ -476,7 +487,7 @@ def _variants_of(object_names: tuple[str, ...]) -> tuple[re.Pattern | None, dict
             meant.setdefault(o, w)
     if not meant:
         return None, {}
-    return re.compile(r"\b(?:" + "|".join(sorted(map(re.escape, meant), key=len, reverse=True)) + r")\b",
+    return re.compile(r"\b(?:" + "|".join(sorted(map(re.escape, meant), key=len, reverse=True)) + r")\b(?!\s+versa\b)",
                       re.IGNORECASE), meant
 
 
@@ -495,6 +506,29 @@ def _spelling_variants(text: str, object_names: tuple[str, ...]) -> tuple[str, l
 
     return pattern.sub(one, text), fixes
 
+
+_COMPARATIVES_OF_ROOM = ("closer", "nearer", "further", "farther")
+_TO_AN_OBJECT = re.compile(r"\s+(?:to|from)\s+(?:the\s+|her\s+|his\s+|my\s+|your\s+|that\s+|this\s+)?([a-z]+)",
+                           re.IGNORECASE)
+
+
+def _comparative_slip(low: str, before: str, after: str, object_names: tuple[str, ...]) -> str | None:
+    """words10: a real word one slip from "closer" / "nearer" / "further" / "farther" in that word's own slot,
+    before "to" or "from" and a scene object, and in no noun's slot ("closet to the apple", "father from the cup":
+    the line had no direction word and asked; "the closet to the left" stays)."""
+    from rapidfuzz.distance import OSA
+
+    if _DETERMINER_BEFORE.search(before):
+        return None
+    m = _TO_AN_OBJECT.match(after)
+    if m is None or m.group(1).lower() not in {w for n in object_names for w in _WORD.findall(n.lower())}:
+        return None
+    near = [c for c in _COMPARATIVES_OF_ROOM if OSA.distance(low, c) == 1]
+    return near[0] if len(near) == 1 and is_real_word(low) else None
+
+
+_DETERMINER_BEFORE = re.compile(r"\b(?:the|a|an|this|that|my|your|his|her|its|our|their)\s+$", re.IGNORECASE)
+"""Before a word: a noun's slot ("the froward" is a word of its own)."""
 
 _SIDE_SLOT = re.compile(r"\b(?:to|on|towards?|over\s+to)\s+(?:the|your|my|its)\s+$", re.IGNORECASE)
 """Before a slip: only a side fits there ("more to the lft" is "left", not "lift")."""
@@ -537,6 +571,14 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
                 last = m.end()
                 fixes.append(Correction(word, meant_object))
                 continue
+        if len(low) >= 5 and object_names and low not in targets and text[m.end():m.end() + 1] == " ":
+            way = _comparative_slip(low, text[max(0, m.start() - 8):m.start()], text[m.end():m.end() + 40], names_key)
+            if way is not None:
+                out.append(text[last:m.start()])
+                out.append(way)
+                last = m.end()
+                fixes.append(Correction(word, way))
+                continue
         if len(low) < MIN_LETTERS or low in targets or _cheaply_real(low):
             continue
         short = _unstretched(low, targets)
@@ -552,7 +594,11 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
         found = process.extract(low, choices, scorer=OSA.distance, score_cutoff=limit, limit=None)
         if found and _in_dictionary(low):
             # a rare real word: only a scene object's far more frequent word, two letters swapped ("appel")
-            found = [f for f in found if f[1] <= 1 and targets[f[0]].startswith("object:")
+            # (words10: or a direction word so swapped, where no noun fits: "move it froward", "froward a bit";
+            # "the froward" stays)
+            noun_slot = _DETERMINER_BEFORE.search(text[max(0, m.start() - 8):m.start()]) is not None
+            found = [f for f in found if f[1] <= 1 and (targets[f[0]].startswith("object:") or (
+                         not noun_slot and targets[f[0]][-2:] in ("+1", "-1")))
                      and len(f[0]) == len(low) and sorted(f[0]) == sorted(low)
                      and _frequency(f[0]) >= OBJECT_RATIO * max(_frequency(low), 1)]
         if len(low) == 3:  # a doubled or stray letter ("uup"), a swap or a missed one; never "lol" -> "low"

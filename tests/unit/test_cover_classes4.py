@@ -75,7 +75,9 @@ def test_a_two_letter_slip_of_up_is_up(typed):
     assert fixed.split()[-1] == "up" or " up " in fixed
 
 
-@pytest.mark.parametrize("typed", ["go on", "go in", "move it us", "a bit more pu", "go ip", "go to"])
+# (words10: "pu" after a move or a degree word at the line's end is "up" (`homophones`), the tuning line "a bit more
+# pu" asked; alone, or elsewhere, "pu" stays)
+@pytest.mark.parametrize("typed", ["go on", "go in", "move it us", "the pu", "go ip", "go to"])
 def test_two_letter_real_words_stay(typed):
     fixed, fixes = correct_typos(typed, NAMES)
     assert fixed == typed and not fixes

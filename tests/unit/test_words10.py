@@ -1,0 +1,258 @@
+"""Issue 14 item 4, tenth round (words10): typos that spell real words, voice dictation, texting and a learner's
+English, each read by a mechanism for its class.
+
+Every class was first seen failing on new wordings of our own (written before the mechanism, run on main
+27d5440 and failing there); the tables say which lines were written after the mechanism. No line here is in any
+data file (`test_no_line_is_tuning_data`). Real model, real matcher, the shipped manipulation pack; the demo scene
+(cup, bowl, water jug, apple), the feeding scene (bowl, mouth) and small scenes of our own."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import judged, line_scene, module_strings, moves_nothing, tuning_utterances
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def demo():
+    from extract_chat.formats.scene_files import load_scene
+
+    return load_scene(ROOT / "scenes" / "demo.json")
+
+
+@pytest.fixture(scope="module")
+def feeding():
+    from extract_chat.formats.scene_files import load_scene
+
+    return load_scene(ROOT / "scenes" / "feeding.json")
+
+
+KITCHEN = (("lamp", (0.45, 0.1, 0.08)), ("toaster", (0.35, -0.15, 0.1)), ("plant pot", (0.55, -0.05, 0.02)),
+           ("kettle", (0.5, 0.2, 0.05)))
+TWINS = (("lamp", (0.45, 0.1, 0.08)), ("ramp", (0.35, -0.15, 0.1)), ("boat", (0.55, -0.05, 0.02)),
+         ("bolt", (0.5, 0.2, 0.05)))
+
+
+# --- an object's name typed one letter wrong as a real word (`language.name_slips`) -------------------------
+# "further from the stem wand", "slower by the eg crate", "the hey bale" were refused as absent objects ("there is no
+# stem wand here"); "slower near the moth" (the feeding scene) asked. A real word one edit from exactly one object's
+# name, in an object slot: a person's part is acted on (the notes say so) unless the change moves towards it; any
+# other object is asked about with the change offered (the tuning data disagrees about acting on those); two objects
+# as close are asked about by name.
+
+OFFERED = [
+    ("take it slower past the apply", "apple", "obj_speed_decrease:apple"),
+    ("keep away from the water jig", "water jug", "obj_distance_increase:water jug"),   # was refused: no offer
+    ("give the bowel a bit more room", "bowl", "obj_distance_increase:bowl"),
+]
+KITCHEN_OFFERED = [
+    ("keep clear of the lump", "lamp", "obj_distance_increase:lamp"),
+    ("move away from the toasted", "toaster", "obj_distance_increase:toaster"),
+    ("closer to the plant pit", "plant pot", "obj_distance_decrease:plant pot"),     # was refused: no offer
+    ("nearer to the lamb please", "lamp", "obj_distance_decrease:lamp"),
+]
+FEEDING_SLIPS = [
+    ("slower near the month", ["obj_speed_decrease:mouth"]),
+    ("a little further from the moth", ["obj_distance_increase:mouth"]),
+    ("slow down around the moth a bit", ["obj_speed_decrease:mouth"]),
+    ("get closer to the month", None),             # towards a person's part on a guess: asked
+    ("come closer to the mouse", None),
+]
+
+
+@pytest.mark.parametrize("line, name, offered", OFFERED)
+def test_a_real_word_one_letter_from_a_name_asks_with_the_change(matcher, demo, line, name, offered):
+    r = matcher.match(line, demo)
+    moves_nothing(r)
+    assert f"Did you mean the {name}?" in r.question and [f.feature.id for f in r.offer] == [offered], r.explain()
+
+
+@pytest.mark.parametrize("line, name, offered", KITCHEN_OFFERED)
+def test_slips_in_names_of_another_scene(matcher, line, name, offered):
+    r = matcher.match(line, line_scene(KITCHEN))
+    moves_nothing(r)
+    assert f"Did you mean the {name}?" in r.question and [f.feature.id for f in r.offer] == [offered], r.explain()
+
+
+def test_three_letters_one_changed_is_a_thing_of_its_own(matcher, demo):
+    r = matcher.match("go a bit further from the jog", demo)
+    moves_nothing(r)
+    assert "Did you mean" not in r.question
+
+
+@pytest.mark.parametrize("line, expected", FEEDING_SLIPS)
+def test_slips_of_a_persons_part(matcher, feeding, line, expected):
+    r = matcher.match(line, feeding)
+    judged(r, expected)
+    if expected is not None:
+        assert any(n.startswith("typo: read ") and "no other object" in n for n in r.notes), r.notes
+
+
+def test_a_guess_towards_a_persons_part_asks_with_the_change_offered(matcher, feeding):
+    r = matcher.match("get closer to the month", feeding)
+    moves_nothing(r)
+    assert "Did you mean the mouth?" in r.question and [f.feature.id for f in r.offer] == ["obj_distance_decrease:mouth"]
+
+
+def test_the_british_vise_is_the_vise(matcher):
+    scene = line_scene((("vise", (0.35, 0.05, 0.08)), ("drill", (0.45, 0.1, 0.06))))
+    judged(matcher.match("keep well clear of the vice", scene), ["obj_distance_increase:vise"])
+    judged(matcher.match("slower near the drill and vice versa", scene), None)
+
+
+@pytest.mark.parametrize("line, both", [
+    ("stay clear of the damp", ("lamp", "ramp")),
+    ("further from the boot", ("boat", "bolt")),
+    ("slower near the camp", ("lamp", "ramp")),
+])
+def test_two_objects_as_close_are_asked_about_by_name(matcher, line, both):
+    r = matcher.match(line, line_scene(TWINS))
+    moves_nothing(r)
+    assert all(f"the {n}" in r.question for n in both), r.question
+
+
+def test_a_word_used_as_no_thing_is_never_read_as_an_object(matcher):
+    # "pace" is one letter from "pack", but it is no object slot: the speed is read
+    scene = line_scene((("pack", (0.45, 0.1, 0.08)), ("lamp", (0.35, -0.15, 0.1))))
+    r = matcher.match("pick up the pace near the lamp", scene)
+    assert all("pack" not in f.feature.id for f in r.features), r.explain()
+
+
+def test_the_chat_applies_an_offered_slip_on_yes(new_session):
+    session = new_session("demo.json")
+    reply = session.handle("keep away from the water jig")
+    assert reply.kind == "question" and "Did you mean the water jug?" in reply.text
+    done = session.handle("yes")
+    assert done.kind == "applied" and [f["id"] for f in done.turn["features"]] == ["obj_distance_increase:water jug"]
+
+
+# --- dictation and chat slips in a degree slot (`language.homophones`) --------------------------------------
+# "its two close to the bowl" asked for a unit ("two" heard for "too"); "a tad more too the left" went RIGHT ("too
+# the left" read as a complaint that it is too far left); "to much speed" asked. The first list was written before
+# the mechanism (all failed on main, three of them the wrong way or the wrong feature).
+
+DICTATION = [
+    ("its two fast", ["speed_decrease"]),
+    ("way two close to the cup", ["obj_distance_increase:cup"]),
+    ("it is two high over the bowl", ["z_cart_decrease"]),
+    ("thats two slow honestly", ["speed_increase"]),
+    ("its getting two near the jug", ["obj_distance_increase:water jug"]),
+    ("a bit more too the right", ["y_cart_increase"]),            # went LEFT on main
+    ("move it too the left a little", ["y_cart_decrease"]),       # went RIGHT on main
+    ("shift over too the right", ["y_cart_increase"]),            # went LEFT on main
+    ("to much speed near the apple", ["obj_speed_decrease:apple"]),   # moved FURTHER from the apple on main
+    ("way to much speed", ["speed_decrease"]),
+    # written after the mechanism, run once
+    ("its two quick near the apple", ["obj_speed_decrease:apple"]),
+    ("a little more pu please", ["z_cart_increase"]),
+    ("go pu a bit", ["z_cart_increase"]),
+    ("move it pu slightly", ["z_cart_increase"]),
+    ("it has way too much speed by the bowl", ["obj_speed_decrease:bowl"]),
+    ("slide it too the left", ["y_cart_decrease"]),
+    ("its two near the apple", ["obj_distance_increase:apple"]),
+    ("two slow mate", ["speed_increase"]),
+    ("nudge it too the right", ["y_cart_increase"]),
+    ("way two much speed", ["speed_decrease"]),
+    # numbers and words that stay themselves
+    ("the two close ones are fine", None),
+    ("two slow passes please", None),
+]
+
+
+@pytest.mark.parametrize("line, expected", DICTATION)
+def test_dictation_in_a_degree_slot(matcher, demo, line, expected):
+    judged(matcher.match(line, demo), expected)
+
+
+# --- direction and idiom words typed wrong (`language.typos`) -------------------------------------------------
+# "froward" is a dictionary word (so it was never corrected), "closet" a common one, "acsend" had no target near it,
+# "hugigng" and "taek" were no target's slips: each line asked or was refused. The first list was written before
+# the mechanism (the five first lines failed on main).
+
+DIRECTION_SLIPS = [
+    ("go froward a touch", ["x_cart_increase"]),
+    ("bring it froward slightly", ["x_cart_increase"]),
+    ("acsend a little more", ["z_cart_increase"]),
+    ("stop huggign the bowl", ["obj_distance_increase:bowl"]),
+    ("closet to the jug", ["obj_distance_decrease:water jug"]),
+    ("decsend a bit", ["z_cart_decrease"]),                       # (these passed on main already)
+    ("tkae it slow near the cup", ["obj_speed_decrease:cup"]),
+    # written after the mechanism, run once
+    ("push it froward a little", ["x_cart_increase"]),
+    ("dorp a bit lower", ["z_cart_decrease"]),
+    ("get father from the jug", ["obj_distance_increase:water jug"]),
+    ("neater to the bowl please", ["obj_distance_decrease:bowl"]),
+    ("taek it slow by the cup", ["obj_speed_decrease:cup"]),
+    ("stop huggin the apple", ["obj_distance_increase:apple"]),
+    ("acsend a touch", ["z_cart_increase"]),
+    ("be gentel near the bowl", ["obj_speed_decrease:bowl"]),
+    # nouns stay nouns
+    ("put it in the closet to the left", None),
+]
+
+
+@pytest.mark.parametrize("line, expected", DIRECTION_SLIPS)
+def test_direction_and_idiom_slips(matcher, demo, line, expected):
+    judged(matcher.match(line, demo), expected)
+
+
+@pytest.mark.parametrize("typed", ["the froward please", "the closet to the cup", "the pu", "the fats are bad"])
+def test_words_in_a_nouns_slot_stay_themselves(typed):
+    from extract_chat.language.typos import correct_typos
+
+    assert correct_typos(typed, ["cup", "bowl", "water jug", "apple"]) == (typed, ())
+
+
+# --- a learner's English (`language.texting`, the reasons of `matcher`) ----------------------------------------
+# "robot go more slow please, is scary" went FASTER (read as "the robot goes slower": a description, complained of);
+# "is going very slowly, can be more rapid?" asked opposites ("is going very slowly" read as an order);
+# "the robot it go too fast, i am afraid for the cup" asked what the fear should change. The first list was written
+# before the mechanism (two failed on main, one the wrong way).
+
+LEARNER = [
+    ("robot go more slow please", ["speed_decrease"]),
+    ("can be more slow?", ["speed_decrease"]),
+    ("please robot, more rapid", ["speed_increase"]),
+    ("is very fast, can be slow more?", ["speed_decrease"]),
+    ("it go very near the cup, please go far", ["obj_distance_increase:cup"]),
+    ("the arm it is too much near bowl", ["obj_distance_increase:bowl"]),
+    ("i am afraid, robot go too quick", ["speed_decrease"]),
+    ("is going very slowly, can be more quick?", ["speed_increase"]),        # asked opposites on main
+    ("robot is go very high, more low please", ["z_cart_decrease"]),
+    ("please make more distance to apple", ["obj_distance_increase:apple"]),
+    ("why robot go so slow? more fast please", ["speed_increase"]),
+    ("the robot it is very near to bowl, please keep the distance", ["obj_distance_increase:bowl"]),
+    ("robot move more slow near cup, i am scared", ["obj_speed_decrease:cup"]),   # went FASTER near the cup on main
+    # written after the mechanism, run once
+    ("robot come more slow near bowl please", ["obj_speed_decrease:bowl"]),
+    ("arm go more fast please", ["speed_increase"]),
+    ("is moving very slow, please more quick", ["speed_increase"]),
+    ("was going too high, please more low", ["z_cart_decrease"]),
+    ("please keep distance, it go very near to apple", ["obj_distance_increase:apple"]),
+    ("robot go more high please", ["z_cart_increase"]),
+    ("is very fast, i am afraid for the apple", ["speed_decrease"]),
+    ("machine move more slow please, i am nervous", ["speed_decrease"]),
+    ("its way too quick, im worried about the bowl", ["speed_decrease"]),
+    ("go lower, i am a bit scared for the apple", ["z_cart_decrease"]),
+    # descriptions stay descriptions, questions stay questions
+    ("robot go too fast", ["speed_decrease"]),
+    ("robot go very slow", ["speed_increase"]),
+    ("is it going slower now?", None),
+    ("i am worried about the bowl", None),
+]
+
+
+@pytest.mark.parametrize("line, expected", LEARNER)
+def test_a_learners_english(matcher, demo, line, expected):
+    judged(matcher.match(line, demo), expected)
+
+
+def test_no_line_is_tuning_data():
+    """Every wording this module runs (its string constants) is in no data file."""
+    ours, said = module_strings(__file__), tuning_utterances()
+    assert len(ours) > 20 and len(said) > 1000
+    assert not sorted(ours & said)
