@@ -135,12 +135,13 @@ _WANTING = frozenset("like love prefer rather want say feel be think appreciate 
 
 _WORD = re.compile(r"(?:[A-Za-z]|\d(?=[A-Za-z]))[A-Za-z0-9/]*(?:['\u2019][A-Za-z]+)*")  # "can't", "4ever": one word
 _CANDIDATES = frozenset({*_CONTRACTIONS, *_TEXTING, *_BARE_VERBS, *_BARE_SUBJECT, *_ADVERB_AS_STATE, "its", "cant", "wont",
-                         "lets", "id", "u", "ur", "r", "n", "v", "w/", "w/o", "af", "more", "much", "to", "go", "please"})
+                         "lets", "id", "u", "ur", "r", "n", "v", "b", "w/", "w/o", "af", "more", "much", "to", "go", "please"})
 # a cheap gate: does the line hold any word the reader may rewrite?
 _GATE = re.compile(r"(?i)(?<![\w'])(?:" + "|".join(sorted((re.escape(w) for w in _CANDIDATES), key=len, reverse=True))
                    + r")(?![\w'])")
 
 
+_BEFORE_BE = frozenset("please pls plz can could will would should must to u you it just gonna wanna cud shud wud".split())
 _ORDER_CUES = frozenset("please pls plz".split())
 _DESCRIBING = frozenset("too so very really always still quite just".split())
 _DROPPED_IT_NEXT = frozenset("going moving getting coming running very too so really quite way kind".split())
@@ -253,6 +254,9 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
         elif w == "v":
             if nxt is not None and nxt.isalpha() and nxt not in ("shape", "shaped", "neck"):
                 meant = "very"
+        elif w == "b":
+            if prev in _BEFORE_BE and nxt is not None and nxt.isalpha():
+                meant = "be"  # words10: "plz b more careful near da bowl" ("plan b", "part b" stay)
         elif w in ("w/", "w/o"):
             meant = "with" if w == "w/" else "without"
         elif w == "af":

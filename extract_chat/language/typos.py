@@ -325,7 +325,13 @@ def _unstretched(low: str, targets: dict[str, str]) -> str | None:
 
 _TO_FOR_TOO = re.compile(
     r"\b(?P<lead>is|its|it's|it\s+is|was|way|much|far|bit|little|so|getting|got|goes|moves|still|just|"
-    r"really|feels|seems|looks)\s+(?P<to>to)\s+(?=(?:close|near|far|fast|quick|slow|high|low|much|tight)\b)",
+    r"really|feels|seems|looks|"
+    # words10: "your to close to the cup" (your / you're typed for "you're") moved CLOSER
+    r"your|you're|youre|ur|you\s+are|u\s+r|are|am)\s+(?P<to>to)\s+(?=(?:close|near|far|fast|quick|slow|high|low|much|tight)\b)"
+    # words10: after a verb in -ing only a degree word that is no verb, or one followed by no verb's particle ("your
+    # going to fast" went FASTER; "it's going to close in on the cup", "going to slow down" stay)
+    r"|\b(?P<ing>going|moving|coming|running|swinging|getting)\s+(?P<to2>to)\s+(?=(?:fast|quick|high|low|far|much|tight)\b|"
+    r"(?:close|near|slow)\b(?!\s+(?:in|down|up|off|it|the|them|this|that|out)\b))",
     re.IGNORECASE)
 """"its to close", "way to fast": "to" typed for "too" before a degree word (read as "to close",
 the complaint was lost and "its to close to the jug" moved CLOSER). Only after a word that
@@ -351,6 +357,26 @@ _TEXTING = (
 """Texting shorthand that hides a direction frame: "closer 2 the bowl" asked "2 what?"."""
 
 
+_TWO_BEFORE_A_WORD = re.compile(r"(?<=[a-z] )2 (?=([a-z]+)\b)", re.IGNORECASE)
+
+
+def _to_before_an_object(text: str, object_names: Iterable[str]) -> tuple[str, list[Correction]]:
+    """words10: "2" for "to" before a scene object's word with its article left out ("closer 2 apple" asked "2
+    what?": no amount is a bare number before a thing the scene has)."""
+    if "2 " not in text:
+        return text, []
+    words = {w for n in object_names for w in _WORD.findall(n.lower())}
+    fixes: list[Correction] = []
+
+    def one(m: re.Match) -> str:
+        if m.group(1).lower() not in words:
+            return m.group(0)
+        fixes.append(Correction("2", "to"))
+        return "to "
+
+    return _TWO_BEFORE_A_WORD.sub(one, text), fixes
+
+
 def _to_for_too(text: str) -> tuple[str, list[Correction]]:
     fixes: list[Correction] = []
     for pattern, meant in _TEXTING:
@@ -359,6 +385,9 @@ def _to_for_too(text: str) -> tuple[str, list[Correction]]:
         text = pattern.sub(meant, text)
 
     def fix(m: re.Match) -> str:
+        if m.group("ing") is not None:
+            fixes.append(Correction(m.group("to2"), "too"))
+            return f"{m.group('ing')} too "
         if m.group("lead").lower() == "way" and _A_WAY.search(text[:m.start()]):
             return m.group(0)
         fixes.append(Correction(m.group("to"), "too"))
@@ -546,6 +575,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
     text, variants = _spelling_variants(text, tuple(object_names))
     text, heard = read_homophones(text)
     text, too = _to_for_too(text)
+    text, to_thing = _to_before_an_object(text, object_names)
+    too += to_thing
     joined = [*too, *joined, *variants, *(Correction(typed, meant) for typed, meant in heard)]
     targets, choices = _targets(tuple(object_names))
     names_key = tuple(object_names)

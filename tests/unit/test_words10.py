@@ -163,6 +163,46 @@ DICTATION = [
 ]
 
 
+# a second fresh list of the three classes (30 lines, run once on the mechanisms above: 27/30; the two wrong ways,
+# "your going to fast" FASTER and "your to close to the cup" CLOSER, were "to" for "too" after a subject or a verb in
+# -ing, now read; "plz b more careful near da bowl" asked for "b": now "be", and it asks, as "be more careful near the
+# bowl" does: further or slower)
+SECOND_LIST = [
+    ("slighlty higher please", ["z_cart_increase"]),
+    ("moev it left a bit", ["y_cart_decrease"]),
+    ("sloww down near the bowl", ["obj_speed_decrease:bowl"]),
+    ("your going to fast", ["speed_decrease"]),                   # went FASTER
+    ("your to close to the cup", ["obj_distance_increase:cup"]),  # went CLOSER
+    ("you are to slow", ["speed_increase"]),
+    ("its to far from the bowl", ["obj_distance_decrease:bowl"]),
+    ("u r 2 close 2 the cup", ["obj_distance_increase:cup"]),
+    ("ur 2 fast", ["speed_decrease"]),
+    ("mor slow pls", ["speed_decrease"]),
+    ("please, more far from the cup", ["obj_distance_increase:cup"]),
+    ("it is too much fast", ["speed_decrease"]),
+    ("more little fast please", ["speed_increase"]),
+    ("is too near of the bowl", ["obj_distance_increase:bowl"]),
+    ("make more slow near apple", ["obj_speed_decrease:apple"]),
+    ("the arm is very near of jug, go more far", ["obj_distance_increase:water jug"]),
+    ("closer 2 apple please", ["obj_distance_decrease:apple"]),   # "2" before a thing of the scene
+    ("move 2 bowl a bit", ["obj_distance_decrease:bowl"]),
+    ("plz b more careful near da bowl", None),
+]
+
+
+@pytest.mark.parametrize("line, expected", SECOND_LIST)
+def test_a_second_fresh_list(matcher, demo, line, expected):
+    judged(matcher.match(line, demo), expected)
+
+
+@pytest.mark.parametrize("typed", ["it's going to close in on the cup", "its going to slow down", "plan b is fine",
+                                   "we are going to move it", "keep 2 cm from the cup"])
+def test_an_infinitive_and_a_number_stay(typed):
+    from extract_chat.language.typos import correct_typos
+
+    assert correct_typos(typed, ["cup", "bowl", "water jug", "apple"])[0] == typed
+
+
 @pytest.mark.parametrize("line, expected", DICTATION)
 def test_dictation_in_a_degree_slot(matcher, demo, line, expected):
     judged(matcher.match(line, demo), expected)
