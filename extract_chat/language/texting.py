@@ -57,6 +57,8 @@ _TEXTING = {
     "rly": "really", "rlly": "really", "smth": "something", "sth": "something", "prolly": "probably",
     "nd": "and", "wat": "what", "wut": "what", "da": "the", "4ever": "forever", "in2": "into", "on2": "onto",
     "2day": "today", "2nite": "tonight", "fastly": "fast",
+    # words10: "cn u go slwr", "thx, now slwr pls"
+    "cn": "can", "thx": "thanks", "thnx": "thanks", "thnks": "thanks",
     # ways, shortened as in a note ("further fwd", "a bit more bwd")
     "fwd": "forward", "fwds": "forwards", "fwrd": "forward", "frwd": "forward", "bwd": "backward", "bwds": "backwards",
     "bkwd": "backward", "bkwds": "backwards", "dwn": "down",

@@ -212,6 +212,33 @@ def _split_joined(low: str, targets: dict[str, str]) -> str | None:
     return cuts[0] if len(cuts) == 1 else None
 
 
+_VOWEL = re.compile(r"[aeiou]")
+
+
+@functools.cache
+def _skeletons() -> dict[str, tuple[str, ...]]:
+    """Each direction or motion word's letters without their vowels ("slower" -> "slwr") -> the words with that
+    skeleton (read only; made once)."""
+    out: dict[str, list[str]] = {}
+    for w, meaning in _direction_targets().items():
+        if meaning.startswith(("unsupported:", "unit:")):
+            continue  # a texted "stp" or "smth" is no request to refuse ("smth" is "something")
+        bare = _VOWEL.sub("", w)
+        if len(bare) >= 3 and bare != w:
+            out.setdefault(bare, []).append(w)
+    return {k: tuple(v) for k, v in out.items()}
+
+
+def _skeleton_target(low: str) -> str | None:
+    """words10: a word typed without its vowels, as in a text ("go fstr", "a bit slwr"), is the one direction or
+    motion word with those consonants, when every word with them means the same ("lft" is "left" or "lift": it
+    stays, and the line asks)."""
+    words = _skeletons().get(low)
+    if not words or len({_direction_targets()[w] for w in words}) != 1:
+        return None
+    return min(words, key=len)
+
+
 RARE_RANK = 10_000
 """Vocabulary rank past which a word counts as rare when unstretching ("soo" 17,111,
 "goo" 27,571; "too" is 2,205 and "so" 2,061): the WordPiece list is roughly ordered by
@@ -640,6 +667,12 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             # taken only from a longer target with the same first and last letters
             found = [f for f in process.extract(low, choices, scorer=OSA.distance, score_cutoff=2, limit=None)
                      if len(f[0]) > len(low) and f[0][0] == low[0] and f[0][-1] == low[-1]]
+        if not found and not _VOWEL.search(low) and (skeleton := _skeleton_target(low)) is not None:
+            out.append(text[last:m.start()])  # words10: a word typed without its vowels ("slwr", "fstr", "hghr")
+            out.append(skeleton)
+            last = m.end()
+            fixes.append(Correction(word, skeleton))
+            continue
         if not found:
             joined = None if _in_dictionary(low) else _split_joined(low, targets)
             if joined is not None:  # "moveleft", "goup": two words typed without the space

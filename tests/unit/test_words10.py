@@ -190,6 +190,33 @@ SECOND_LIST = [
 ]
 
 
+# texting (15 lines written before the mechanism: 12/15; "cn u go slwr", "go fstr", "thx, now slwr pls" were
+# refused: a word typed without its vowels is the one direction word with those consonants (`typos`), "cn", "thx")
+TEXTED = [
+    ("pls go hgher", ["z_cart_increase"]),
+    ("cn u go slwr", ["speed_decrease"]),
+    ("gt closer 2 da cup", ["obj_distance_decrease:cup"]),
+    ("ur way 2 close 2 the bowl", ["obj_distance_increase:bowl"]),
+    ("go fstr", ["speed_increase"]),
+    ("its 2 fast ngl", ["speed_decrease"]),
+    ("thx, now slwr pls", ["speed_decrease"]),
+    ("can u b quicker", ["speed_increase"]),
+    # written after the mechanism, run once
+    ("a bit fstr near the cup", ["obj_speed_increase:cup"]),
+    ("hghr pls", ["z_cart_increase"]),
+    ("go lwr a bit", ["z_cart_decrease"]),
+    ("clsr 2 the bowl", ["obj_distance_decrease:bowl"]),
+    ("slwr near the jug thx", ["obj_speed_decrease:water jug"]),
+    ("lft a touch", None),          # "left" or "lift": the same consonants, so it asks
+    ("stp near the cup", None),
+]
+
+
+@pytest.mark.parametrize("line, expected", TEXTED)
+def test_texting(matcher, demo, line, expected):
+    judged(matcher.match(line, demo), expected)
+
+
 @pytest.mark.parametrize("line, expected", SECOND_LIST)
 def test_a_second_fresh_list(matcher, demo, line, expected):
     judged(matcher.match(line, demo), expected)
