@@ -144,6 +144,8 @@ _GATE = re.compile(r"(?i)(?<![\w'])(?:" + "|".join(sorted((re.escape(w) for w in
 
 
 _BEFORE_BE = frozenset("please pls plz can could will would should must to u you it just gonna wanna cud shud wud".split())
+_YOU_GERUND = {"go": "going", "move": "moving", "come": "coming", "run": "running", "swing": "swinging"}
+_DESCRIBING_DEGREE = frozenset("too so very really quite way".split())
 _ORDER_CUES = frozenset("please pls plz".split())
 _DESCRIBING = frozenset("too so very really always still quite just".split())
 _DROPPED_IT_NEXT = frozenset("going moving getting coming running very too so really quite way kind".split())
@@ -239,6 +241,11 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
         elif w == "id":
             if (prev is None or prev in _REQUEST_START or prev in ("but", "so", "and")) and nxt in _WANTING:
                 meant = "I'd"
+        elif w in ("you", "u") and nxt in _YOU_GERUND and nxt2 in _DESCRIBING_DEGREE and (
+                prev is None or any(ch in gaps[i] for ch in ",;.!?") or (i == 1 and prev in _BARE_SUBJECT)):
+            # words10: a learner's present simple describes: "robot you go very fast, please slow" went FASTER ("you
+            # go very fast" read as an order); "you go too close" is "you're going too close"
+            end, meant, skip_to = words[i + 1].end(), f"you're {_YOU_GERUND[nxt]}", i + 1
         elif w == "u":
             if nxt not in _U_KEEPS and prev not in ("a", "the"):
                 meant = "you"

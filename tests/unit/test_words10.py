@@ -305,6 +305,20 @@ LEARNER = [
     ("machine move more slow please, i am nervous", ["speed_decrease"]),
     ("its way too quick, im worried about the bowl", ["speed_decrease"]),
     ("go lower, i am a bit scared for the apple", ["z_cart_decrease"]),
+    # a third list (15, run once after the mechanisms above: 14/15; "robot you go very fast, please slow" went FASTER:
+    # a learner's "you go very fast" describes, now "you're going very fast")
+    ("robot you go very fast, please slow", ["speed_decrease"]),
+    ("it is moving too much quick near the bowl", ["obj_speed_decrease:bowl"]),
+    ("i want that robot go more far from cup", ["obj_distance_increase:cup"]),
+    ("is possible more fast?", ["speed_increase"]),
+    ("it pass very close the apple, more far please", ["obj_distance_increase:apple"]),
+    ("is too much high, you can go down?", ["z_cart_decrease"]),
+    ("it touch almost the jug, please more distance", ["obj_distance_increase:water jug"]),
+    # written after that fix, run once
+    ("you go too close to the cup", ["obj_distance_increase:cup"]),
+    ("u go way too slow", ["speed_increase"]),
+    ("robot, you move so fast, i am scared", ["speed_decrease"]),
+    ("you go very close the bowl, more far please", ["obj_distance_increase:bowl"]),
     # descriptions stay descriptions, questions stay questions
     ("robot go too fast", ["speed_decrease"]),
     ("robot go very slow", ["speed_increase"]),
