@@ -44,7 +44,12 @@ HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
     (re.compile(rf"(?:{_after('too to so bit tad very really quite way more little slightly touch')})lo"
                 rf"(?=\s*(?:$|[,.!?;]|(?:over|above|near|by|around|at|now|please|pls|down)\b))", re.IGNORECASE), "low"),
     (re.compile(rf"(?:{_after('bit tad little slightly touch much way lot')})hire"
-                rf"(?=\s*(?:$|[,.!?;]|(?:please|pls|now|up)\b))", re.IGNORECASE), "higher"),
+                rf"(?=\s*(?:$|[,.!?;]|(?:please|pls|now|up|over|above|near|by|around|at|than)\b))", re.IGNORECASE), "higher"),
+    # words10: "move it foreword a bit": the book's foreword only after an article or an owner
+    (re.compile(r"(?<!\bthe\s)(?<!\ba\s)(?<!\bits\s)(?<!\bthis\s)(?<!\bthat\s)(?<!\bher\s)(?<!\bhis\s)(?<!\bmy\s)"
+                r"(?<!\byour\s)\bforewords?\b", re.IGNORECASE), "forward"),
+    # words10: "way two fast four me": "four" / "fore" heard for "for" before a person
+    (re.compile(r"\b(?:four|fore)(?=\s+(?:me|us|him|her|them|you)\b)", re.IGNORECASE), "for"),
     # "too fare from the bowl", "to clothes to the apple": far and close heard after a degree word
     (re.compile(rf"(?:{_after('too to so how that bit way')})fare(?=\s*(?:$|[,.!?;]|(?:from|away|off|out|back|left|right)\b))",
                 re.IGNORECASE), "far"),
@@ -90,7 +95,7 @@ HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
 """(pattern, the word meant), applied in order (a height, far or close heard first, so "to clothes" then reads as
 "too close"): compiled once, at import. A group `pre` is context kept as typed."""
 
-_GATE = re.compile(r"\b(?:tt+o+|to|too\s+(?:the|my|your|his|her|their)|two|pu|les|write|rite|hole|fore|hi|lo|hire|fare|clothes|breaks)\b", re.IGNORECASE)
+_GATE = re.compile(r"\b(?:tt+o+|to|too\s+(?:the|my|your|his|her|their)|two|pu|foreword|forewords|four|les|write|rite|hole|fore|hi|lo|hire|fare|clothes|breaks)\b", re.IGNORECASE)
 
 
 def read_homophones(text: str) -> tuple[str, list[tuple[str, str]]]:

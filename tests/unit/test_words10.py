@@ -157,6 +157,14 @@ DICTATION = [
     ("two slow mate", ["speed_increase"]),
     ("nudge it too the right", ["y_cart_increase"]),
     ("way two much speed", ["speed_decrease"]),
+    # a second dictation list (12, run once after the mechanisms above: 9/12; "foreword" for forward, "hire" before
+    # a place, "four me" for "for me" were then read)
+    ("slower buy the cup", ["obj_speed_decrease:cup"]),
+    ("move it foreword a bit", ["x_cart_increase"]),
+    ("go a bit hire over the bowl", ["z_cart_increase"]),
+    ("it's way two fast four me", ["speed_decrease"]),
+    ("its to close too the bowl", ["obj_distance_increase:bowl"]),
+    ("dont go sew fast", ["speed_decrease"]),
     # numbers and words that stay themselves
     ("the two close ones are fine", None),
     ("two slow passes please", None),
@@ -220,6 +228,13 @@ def test_texting(matcher, demo, line, expected):
 @pytest.mark.parametrize("line, expected", SECOND_LIST)
 def test_a_second_fresh_list(matcher, demo, line, expected):
     judged(matcher.match(line, demo), expected)
+
+
+@pytest.mark.parametrize("typed", ["the foreword of the book", "four cm lower", "go up four times"])
+def test_homophones_outside_their_slot_stay(typed):
+    from extract_chat.language.homophones import read_homophones
+
+    assert read_homophones(typed)[0] == typed
 
 
 @pytest.mark.parametrize("typed", ["it's going to close in on the cup", "its going to slow down", "plan b is fine",
