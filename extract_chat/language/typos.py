@@ -352,13 +352,13 @@ def _unstretched(low: str, targets: dict[str, str]) -> str | None:
 
 _TO_FOR_TOO = re.compile(
     r"\b(?P<lead>is|its|it's|it\s+is|was|way|much|far|bit|little|so|getting|got|goes|moves|still|just|"
-    r"really|feels|seems|looks|"
-    # words10: "your to close to the cup" (your / you're typed for "you're") moved CLOSER
-    r"your|you're|youre|ur|you\s+are|u\s+r|are|am)\s+(?P<to>to)\s+(?=(?:close|near|far|fast|quick|slow|high|low|much|tight)\b)"
-    # words10: after a verb in -ing only a degree word that is no verb, or one followed by no verb's particle ("your
-    # going to fast" went FASTER; "it's going to close in on the cup", "going to slow down" stay)
-    r"|\b(?P<ing>going|moving|coming|running|swinging|getting)\s+(?P<to2>to)\s+(?=(?:fast|quick|high|low|far|much|tight)\b|"
-    r"(?:close|near|slow)\b(?!\s+(?:in|down|up|off|it|the|them|this|that|out)\b))",
+    r"really|feels|seems|looks)\s+(?P<to>to)\s+(?=(?:close|near|far|fast|quick|slow|high|low|much|tight)\b)"
+    # words10: "your to close to the cup" (your / you're typed for "you're") moved CLOSER, and "your going to fast" went
+    # FASTER: after a subject or a verb in -ing only a degree word that is no verb, or one followed by no verb's particle
+    # ("it's going to close in on the cup", "going to slow down", "you are to slow down" stay)
+    r"|\b(?P<ing>your|you're|youre|ur|you\s+are|u\s+r|are|am|going|moving|coming|running|swinging|getting)\s+"
+    r"(?P<to2>to)\s+(?=(?:fast|quick|high|low|far|much|tight)\b|"
+    r"(?:close|near|slow)\b(?!\s+(?:in|down|up|off|it|the|them|this|that|out|things)\b))",
     re.IGNORECASE)
 """"its to close", "way to fast": "to" typed for "too" before a degree word (read as "to close",
 the complaint was lost and "its to close to the jug" moved CLOSER). Only after a word that

@@ -238,7 +238,8 @@ def test_homophones_outside_their_slot_stay(typed):
 
 
 @pytest.mark.parametrize("typed", ["it's going to close in on the cup", "its going to slow down", "plan b is fine",
-                                   "we are going to move it", "keep 2 cm from the cup"])
+                                   "we are going to move it", "keep 2 cm from the cup",
+                                   "you are to slow down near the cup"])
 def test_an_infinitive_and_a_number_stay(typed):
     from extract_chat.language.typos import correct_typos
 
