@@ -44,7 +44,12 @@ HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
     (re.compile(rf"(?:{_after('too to so bit tad very really quite way more little slightly touch')})lo"
                 rf"(?=\s*(?:$|[,.!?;]|(?:over|above|near|by|around|at|now|please|pls|down)\b))", re.IGNORECASE), "low"),
     (re.compile(rf"(?:{_after('bit tad little slightly touch much way lot')})hire"
-                rf"(?=\s*(?:$|[,.!?;]|(?:please|pls|now|up)\b))", re.IGNORECASE), "higher"),
+                rf"(?=\s*(?:$|[,.!?;]|(?:please|pls|now|up|over|above|near|by|around|at|than)\b))", re.IGNORECASE), "higher"),
+    # words10: "move it foreword a bit": the book's foreword only after an article or an owner
+    (re.compile(r"(?<!\bthe\s)(?<!\ba\s)(?<!\bits\s)(?<!\bthis\s)(?<!\bthat\s)(?<!\bher\s)(?<!\bhis\s)(?<!\bmy\s)"
+                r"(?<!\byour\s)\bforewords?\b", re.IGNORECASE), "forward"),
+    # words10: "way two fast four me": "four" / "fore" heard for "for" before a person
+    (re.compile(r"\b(?:four|fore)(?=\s+(?:me|us|him|her|them|you)\b)", re.IGNORECASE), "for"),
     # "too fare from the bowl", "to clothes to the apple": far and close heard after a degree word
     (re.compile(rf"(?:{_after('too to so how that bit way')})fare(?=\s*(?:$|[,.!?;]|(?:from|away|off|out|back|left|right)\b))",
                 re.IGNORECASE), "far"),
@@ -62,6 +67,18 @@ HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
     # degree is the preposition (a "too" of complaint needs an adjective after it; the side went the other way)
     (re.compile(rf"(?:{_after('more bit tad over go move shift way further slightly little nudge it closer nearer back up down')})"
                 r"too(?=\s+(?:the|your|my|its)\s+[a-z])", re.IGNORECASE), "to"),
+    # words10: "its two close to the bowl", "way two fast": "two" heard for "too" before a degree word (no amount is a
+    # bare number before an adjective; "the two close ones", "two slow passes" stay numbers)
+    (re.compile(rf"(?<!\bthe\s)(?<!\bthese\s)(?<!\bthose\s)(?<!\bboth\s)(?<!\ball\s)\btwo(?=\s+(?:{_DEGREE}|many)\b"
+                r"(?!\s+(?!(?:is|was|as|this|has|does|always|pls|plus|thanks|us)\b)[a-z]+s\b)(?!\s+ones?\b))",
+                re.IGNORECASE), "too"),
+    # words10: "a tad more too the left", "move it too the cup": "too" before an article is always "to"
+    (re.compile(r"\btoo(?=\s+(?:the|my|your|his|her|their)\s)", re.IGNORECASE), "to"),
+    # words10: "a bit more pu", "go pu a little": "pu" typed for "up" after a move or a degree word, before the
+    # line's end or an amount ("pu" alone is a word: it stays)
+    (re.compile(rf"(?:{_after('more bit tad little touch slightly go move it nudge lift')})pu"
+                r"(?=\s*(?:$|[,.!?;]|(?:please|pls|plz|now|a\s+(?:bit|little|tad|touch)|slightly|more|again)\b))",
+                re.IGNORECASE), "up"),
     # "les fast pls", "les high": "less" before a degree word or a room / speed noun
     (re.compile(rf"\bles(?=\s+(?:{_DEGREE}|speed|room|space|clearance|gap|haste|rushing)\b)", re.IGNORECASE), "less"),
     # "to the write", "more to the rite": a side slot
@@ -82,7 +99,7 @@ HOMOPHONES: tuple[tuple[re.Pattern, str], ...] = (
 """(pattern, the word meant), applied in order (a height, far or close heard first, so "to clothes" then reads as
 "too close"): compiled once, at import. A group `pre` is context kept as typed."""
 
-_GATE = re.compile(r"\b(?:tt+o+|to|too|les|write|rite|hole|fore|hi|lo|hire|fare|clothes|breaks)\b", re.IGNORECASE)
+_GATE = re.compile(r"\b(?:tt+o+|to|too\s+(?:the|my|your|his|her|their)|two|pu|foreword|forewords|four|les|write|rite|hole|fore|hi|lo|hire|fare|clothes|breaks)\b", re.IGNORECASE)
 
 
 def read_homophones(text: str) -> tuple[str, list[tuple[str, str]]]:

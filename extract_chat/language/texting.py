@@ -57,6 +57,8 @@ _TEXTING = {
     "rly": "really", "rlly": "really", "smth": "something", "sth": "something", "prolly": "probably",
     "nd": "and", "wat": "what", "wut": "what", "da": "the", "4ever": "forever", "in2": "into", "on2": "onto",
     "2day": "today", "2nite": "tonight", "fastly": "fast",
+    # words10: "cn u go slwr", "thx, now slwr pls"
+    "cn": "can", "thx": "thanks", "thnx": "thanks", "thnks": "thanks",
     # ways, shortened as in a note ("further fwd", "a bit more bwd")
     "fwd": "forward", "fwds": "forwards", "fwrd": "forward", "frwd": "forward", "bwd": "backward", "bwds": "backwards",
     "bkwd": "backward", "bkwds": "backwards", "dwn": "down",
@@ -135,10 +137,38 @@ _WANTING = frozenset("like love prefer rather want say feel be think appreciate 
 
 _WORD = re.compile(r"(?:[A-Za-z]|\d(?=[A-Za-z]))[A-Za-z0-9/]*(?:['\u2019][A-Za-z]+)*")  # "can't", "4ever": one word
 _CANDIDATES = frozenset({*_CONTRACTIONS, *_TEXTING, *_BARE_VERBS, *_BARE_SUBJECT, *_ADVERB_AS_STATE, "its", "cant", "wont",
-                         "lets", "id", "u", "ur", "r", "n", "v", "w/", "w/o", "af", "more", "much", "to", "go", "please"})
+                         "lets", "id", "u", "ur", "r", "n", "v", "b", "w/", "w/o", "af", "more", "much", "to", "go", "please"})
 # a cheap gate: does the line hold any word the reader may rewrite?
 _GATE = re.compile(r"(?i)(?<![\w'])(?:" + "|".join(sorted((re.escape(w) for w in _CANDIDATES), key=len, reverse=True))
                    + r")(?![\w'])")
+
+
+_BEFORE_BE = frozenset("please pls plz can could will would should must to u you it just gonna wanna cud shud wud".split())
+_YOU_GERUND = {"go": "going", "move": "moving", "come": "coming", "run": "running", "swing": "swinging"}
+_DESCRIBING_DEGREE = frozenset("too so very really quite way".split())
+_ORDER_CUES = frozenset("please pls plz".split())
+_DESCRIBING = frozenset("too so very really always still quite just".split())
+_DROPPED_IT_NEXT = frozenset("going moving getting coming running very too so really quite way kind".split())
+"""After a copula that opens a line with no subject: the learner's "is going very slowly" is "it is going ..."."""
+
+
+def _orders_the_robot(low: list[str], gaps: list[str], i: int) -> bool:
+    """Whether "robot go more slow please" (the bare subject at `i`, a bare verb after it) is an order to the robot
+    rather than a description: a comparative or "please" in the clause and no degree word that describes ("robot
+    go too fast" is a complaint). A learner leaves the comma of address out; read as "the robot goes slower", the
+    line described the motion, and "..., is scary" then went FASTER."""
+    for j in range(i + 2, len(low)):
+        if any(ch in gaps[j] for ch in ",;.!?"):
+            break
+        w = low[j]
+        if w in _DESCRIBING:
+            return False
+        if w in _ORDER_CUES or w in _COMPARATIVES or (w == "more" and j + 1 < len(low) and low[j + 1] in _MORE):
+            return True
+    return False
+
+
+_DROPPED_IT = re.compile(r"(?:^|[,;.!?]\s*)(?:is|was)\s+(?:" + "|".join(sorted(_DROPPED_IT_NEXT)) + r")\b", re.IGNORECASE)
 
 
 _NOT_GERUND = frozenset("thing nothing something anything everything bring ring string".split())
@@ -182,7 +212,7 @@ def _case_like(typed: str, meant: str) -> str:
 
 def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> tuple[str, str | None]:
     """(the line in the words the policy reads, a note); see the module docstring."""
-    if _GATE.search(text) is None:
+    if _GATE.search(text) is None and _DROPPED_IT.search(text) is None:
         return text, None
     named = {w for n in object_names for w in n.lower().split()}
     words = list(_WORD.finditer(text))
@@ -191,6 +221,8 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
     last = 0
     said: list[tuple[str, str]] = []
     skip_to = -1
+    gaps = [text[words[k - 1].end():words[k].start()] if k else text[:words[0].start()] for k in range(len(words))]
+    addressed = -1  # the index of a bare verb that orders the robot ("robot go more slow please"): not conjugated
     for i, m in enumerate(words):
         if i <= skip_to:
             continue
@@ -227,6 +259,11 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
         elif w == "id":
             if (prev is None or prev in _REQUEST_START or prev in ("but", "so", "and")) and nxt in _WANTING:
                 meant = "I'd"
+        elif w in ("you", "u") and nxt in _YOU_GERUND and nxt2 in _DESCRIBING_DEGREE and (
+                prev is None or any(ch in gaps[i] for ch in ",;.!?") or (i == 1 and prev in _BARE_SUBJECT)):
+            # words10: a learner's present simple describes: "robot you go very fast, please slow" went FASTER ("you
+            # go very fast" read as an order); "you go too close" is "you're going too close"
+            end, meant, skip_to = words[i + 1].end(), f"you're {_YOU_GERUND[nxt]}", i + 1
         elif w == "u":
             if nxt not in _U_KEEPS and prev not in ("a", "the"):
                 meant = "you"
@@ -244,12 +281,23 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
         elif w == "v":
             if nxt is not None and nxt.isalpha() and nxt not in ("shape", "shaped", "neck"):
                 meant = "very"
+        elif w == "b":
+            if prev in _BEFORE_BE and nxt is not None and nxt.isalpha():
+                meant = "be"  # words10: "plz b more careful near da bowl" ("plan b", "part b" stay)
         elif w in ("w/", "w/o"):
             meant = "with" if w == "w/" else "without"
         elif w == "af":
             if prev is not None and prev.isalpha():
                 start = words[i - 1].end()
                 meant = ""
+        elif w in _BARE_SUBJECT and prev is None and i == 0 and nxt in _BARE_VERBS and _orders_the_robot(low, gaps, i):
+            meant, addressed = f"{w},", i + 1  # words10: "robot go more slow please" is "robot, go slower please"
+        elif w in _THIRD_PERSON and w != "it" and prev == "the" and nxt == "it" and nxt2 in _BARE_VERBS:
+            end, meant, skip_to = words[i + 1].end(), w, i + 1  # words10: a learner's "the robot it go": one subject
+        elif w in ("is", "was") and (prev is None or any(ch in gaps[i] for ch in ",;.!?")) and nxt in _DROPPED_IT_NEXT:
+            meant = f"it {w}"  # words10: "is going very slowly, can be more rapid?" ("is going" read as an order)
+        elif w == "keep" and nxt == "distance" and (nxt2 is None or nxt2 not in ("from", "to", "with", "of")):
+            end, meant, skip_to = words[i + 1].end(), "keep your distance", i + 1  # words10: a learner drops "your"
         elif w in _BARE_SUBJECT and nxt is not None and (prev is None or prev == "the") and (
                 nxt in _SUBJECT_NEXT or (nxt.endswith("ing") and nxt not in _NOT_GERUND)):
             if prev is None:
@@ -258,7 +306,7 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
                 meant = f"{w} is"
         elif w in _ADVERB_AS_STATE and _after_copula(low, i) and (nxt is None or nxt in _CLAUSE_END_WORDS):
             meant = _ADVERB_AS_STATE[w]
-        elif w in _BARE_VERBS and prev in _THIRD_PERSON and not _asked_comparative(low, i) and (
+        elif w in _BARE_VERBS and i != addressed and prev in _THIRD_PERSON and not _asked_comparative(low, i) and (
                 i < 2 or (_meaning(low[i - 2]) not in _TAKES_BARE_VERB and not low[i - 2].endswith(("n't", "n\u2019t"))
                           # "make the arm go a little lower": the verb before the subject's article takes the bare
                           # verb too (read as "the arm goes ... lower", a description, it went HIGHER)

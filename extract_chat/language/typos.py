@@ -93,7 +93,7 @@ NEAR_MISS_WORDS = frozenset({
     # near "higher" / "high" / "up"
     "hire", "hiker", "hither", "thigh", "sigh",
     # near "back" / "forward"
-    "pack", "hack", "rack", "sack", "lack", "black", "bark", "buck", "froward", "coward",
+    "pack", "hack", "rack", "sack", "lack", "black", "bark", "buck", "coward",
     # near "closer" / "further" / "away"
     "closet", "closed", "poser", "father", "sway", "array", "awry",
     # verbs of a small move, near words of the scope's lists ("scootch it left" was read as "smooth": a shape)
@@ -108,6 +108,9 @@ MOTION_WORDS = (
     "space", "room", "clearance", "margin", "berth",
     # the words of a follow-up ("mroe", "agian", "undp"): refused as out of scope after a change
     "again", "undo", "same", "enough",
+    # words10: the words of the speed and room idioms ("taek it easy", "stop hugigng the jug": the idiom was lost)
+    "take", "easy", "gentle", "gently", "careful", "carefully", "steady", "hug", "hugs", "hugging", "hugged",
+    "rush", "rushing", "crawl", "crawling",
 )
 """Common words of a correction that are not direction words but are often misspelt."""
 
@@ -209,6 +212,33 @@ def _split_joined(low: str, targets: dict[str, str]) -> str | None:
     return cuts[0] if len(cuts) == 1 else None
 
 
+_VOWEL = re.compile(r"[aeiou]")
+
+
+@functools.cache
+def _skeletons() -> dict[str, tuple[str, ...]]:
+    """Each direction or motion word's letters without their vowels ("slower" -> "slwr") -> the words with that
+    skeleton (read only; made once)."""
+    out: dict[str, list[str]] = {}
+    for w, meaning in _direction_targets().items():
+        if meaning.startswith(("unsupported:", "unit:")):
+            continue  # a texted "stp" or "smth" is no request to refuse ("smth" is "something")
+        bare = _VOWEL.sub("", w)
+        if len(bare) >= 3 and bare != w:
+            out.setdefault(bare, []).append(w)
+    return {k: tuple(v) for k, v in out.items()}
+
+
+def _skeleton_target(low: str) -> str | None:
+    """words10: a word typed without its vowels, as in a text ("go fstr", "a bit slwr"), is the one direction or
+    motion word with those consonants, when every word with them means the same ("lft" is "left" or "lift": it
+    stays, and the line asks)."""
+    words = _skeletons().get(low)
+    if not words or len({_direction_targets()[w] for w in words}) != 1:
+        return None
+    return min(words, key=len)
+
+
 RARE_RANK = 10_000
 """Vocabulary rank past which a word counts as rare when unstretching ("soo" 17,111,
 "goo" 27,571; "too" is 2,205 and "so" 2,061): the WordPiece list is roughly ordered by
@@ -276,6 +306,11 @@ def _targets(object_names: tuple[str, ...]) -> tuple[dict[str, str], list[str]]:
     return targets, list(targets)
 
 
+_MORE_DIRECTION_VERBS = {"ascend": "vertical+1", "ascends": "vertical+1", "ascending": "vertical+1",
+                         "descending": "vertical-1", "descends": "vertical-1"}
+"""Verbs of a height the lexicon reads through the embedding only, as targets of a slip."""
+
+
 @functools.cache
 def _direction_targets() -> dict[str, str]:
     """Every single-word direction word of the lexicon -> its meaning ("vertical+1")."""
@@ -283,6 +318,8 @@ def _direction_targets() -> dict[str, str]:
     from extract_chat.language.unsupported import KEYWORDS
 
     out = {w: meaning for w, meaning in single_words()}
+    for w, meaning in _MORE_DIRECTION_VERBS.items():  # "acsend slightly" was refused: no lexicon word was near it
+        out.setdefault(w, meaning)
     for w in MOTION_WORDS:
         out.setdefault(w, w)
     for w in KEYWORDS:  # what cannot be done must be read too: "pasue" is "pause", not a filler
@@ -315,7 +352,13 @@ def _unstretched(low: str, targets: dict[str, str]) -> str | None:
 
 _TO_FOR_TOO = re.compile(
     r"\b(?P<lead>is|its|it's|it\s+is|was|way|much|far|bit|little|so|getting|got|goes|moves|still|just|"
-    r"really|feels|seems|looks)\s+(?P<to>to)\s+(?=(?:close|near|far|fast|quick|slow|high|low|much|tight)\b)",
+    r"really|feels|seems|looks)\s+(?P<to>to)\s+(?=(?:close|near|far|fast|quick|slow|high|low|much|tight)\b)"
+    # words10: "your to close to the cup" (your / you're typed for "you're") moved CLOSER, and "your going to fast" went
+    # FASTER: after a subject or a verb in -ing only a degree word that is no verb, or one followed by no verb's particle
+    # ("it's going to close in on the cup", "going to slow down", "you are to slow down" stay)
+    r"|\b(?P<ing>your|you're|youre|ur|you\s+are|u\s+r|are|am|going|moving|coming|running|swinging|getting)\s+"
+    r"(?P<to2>to)\s+(?=(?:fast|quick|high|low|far|much|tight)\b|"
+    r"(?:close|near|slow)\b(?!\s+(?:in|down|up|off|it|the|them|this|that|out|things)\b))",
     re.IGNORECASE)
 """"its to close", "way to fast": "to" typed for "too" before a degree word (read as "to close",
 the complaint was lost and "its to close to the jug" moved CLOSER). Only after a word that
@@ -341,6 +384,26 @@ _TEXTING = (
 """Texting shorthand that hides a direction frame: "closer 2 the bowl" asked "2 what?"."""
 
 
+_TWO_BEFORE_A_WORD = re.compile(r"(?<=[a-z] )2 (?=([a-z]+)\b)", re.IGNORECASE)
+
+
+def _to_before_an_object(text: str, object_names: Iterable[str]) -> tuple[str, list[Correction]]:
+    """words10: "2" for "to" before a scene object's word with its article left out ("closer 2 apple" asked "2
+    what?": no amount is a bare number before a thing the scene has)."""
+    if "2 " not in text:
+        return text, []
+    words = {w for n in object_names for w in _WORD.findall(n.lower())}
+    fixes: list[Correction] = []
+
+    def one(m: re.Match) -> str:
+        if m.group(1).lower() not in words:
+            return m.group(0)
+        fixes.append(Correction("2", "to"))
+        return "to "
+
+    return _TWO_BEFORE_A_WORD.sub(one, text), fixes
+
+
 def _to_for_too(text: str) -> tuple[str, list[Correction]]:
     fixes: list[Correction] = []
     for pattern, meant in _TEXTING:
@@ -349,6 +412,9 @@ def _to_for_too(text: str) -> tuple[str, list[Correction]]:
         text = pattern.sub(meant, text)
 
     def fix(m: re.Match) -> str:
+        if m.group("ing") is not None:
+            fixes.append(Correction(m.group("to2"), "too"))
+            return f"{m.group('ing')} too "
         if m.group("lead").lower() == "way" and _A_WAY.search(text[:m.start()]):
             return m.group(0)
         fixes.append(Correction(m.group("to"), "too"))
@@ -456,8 +522,9 @@ def _completes_name(word: str, before: str, after: str, object_names: tuple[str,
 _VARIANT_ENDS = (("ise", "ize"), ("ised", "ized"), ("iser", "izer"), ("isers", "izers"), ("ising", "izing"),
                  ("isation", "ization"), ("our", "or"), ("ours", "ors"), ("tre", "ter"), ("tres", "ters"),
                  ("yse", "yze"), ("ogue", "og"), ("ium", "um"))
-"""British and American endings of one word ("organiser" / "organizer", "colour" / "color", "centre" / "center")."""
-_VARIANT_WORDS = {"grey": "gray", "gray": "grey", "tyre": "tire", "mould": "mold", "mold": "mould", "plough": "plow",
+"""British and American endings of one word ("organiser" / "organizer", "colour" / "color", "centre" / "center");
+and whole words (words10: "vice" is the British "vise": "nearer the vice" was refused; "vice versa" stays)."""
+_VARIANT_WORDS = {"vice": "vise", "vise": "vice", "grey": "gray", "gray": "grey", "tyre": "tire", "mould": "mold", "mold": "mould", "plough": "plow",
                   "aluminium": "aluminum", "aluminum": "aluminium", "cosy": "cozy", "cozy": "cosy", "mum": "mom", "mom": "mum"}
 
 
@@ -476,7 +543,7 @@ def _variants_of(object_names: tuple[str, ...]) -> tuple[re.Pattern | None, dict
             meant.setdefault(o, w)
     if not meant:
         return None, {}
-    return re.compile(r"\b(?:" + "|".join(sorted(map(re.escape, meant), key=len, reverse=True)) + r")\b",
+    return re.compile(r"\b(?:" + "|".join(sorted(map(re.escape, meant), key=len, reverse=True)) + r")\b(?!\s+versa\b)",
                       re.IGNORECASE), meant
 
 
@@ -496,6 +563,29 @@ def _spelling_variants(text: str, object_names: tuple[str, ...]) -> tuple[str, l
     return pattern.sub(one, text), fixes
 
 
+_COMPARATIVES_OF_ROOM = ("closer", "nearer", "further", "farther")
+_TO_AN_OBJECT = re.compile(r"\s+(?:to|from)\s+(?:the\s+|her\s+|his\s+|my\s+|your\s+|that\s+|this\s+)?([a-z]+)",
+                           re.IGNORECASE)
+
+
+def _comparative_slip(low: str, before: str, after: str, object_names: tuple[str, ...]) -> str | None:
+    """words10: a real word one slip from "closer" / "nearer" / "further" / "farther" in that word's own slot,
+    before "to" or "from" and a scene object, and in no noun's slot ("closet to the apple", "father from the cup":
+    the line had no direction word and asked; "the closet to the left" stays)."""
+    from rapidfuzz.distance import OSA
+
+    if _DETERMINER_BEFORE.search(before):
+        return None
+    m = _TO_AN_OBJECT.match(after)
+    if m is None or m.group(1).lower() not in {w for n in object_names for w in _WORD.findall(n.lower())}:
+        return None
+    near = [c for c in _COMPARATIVES_OF_ROOM if OSA.distance(low, c) == 1]
+    return near[0] if len(near) == 1 and is_real_word(low) else None
+
+
+_DETERMINER_BEFORE = re.compile(r"\b(?:the|a|an|this|that|my|your|his|her|its|our|their)\s+$", re.IGNORECASE)
+"""Before a word: a noun's slot ("the froward" is a word of its own)."""
+
 _SIDE_SLOT = re.compile(r"\b(?:to|on|towards?|over\s+to)\s+(?:the|your|my|its)\s+$", re.IGNORECASE)
 """Before a slip: only a side fits there ("more to the lft" is "left", not "lift")."""
 
@@ -512,6 +602,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
     text, variants = _spelling_variants(text, tuple(object_names))
     text, heard = read_homophones(text)
     text, too = _to_for_too(text)
+    text, to_thing = _to_before_an_object(text, object_names)
+    too += to_thing
     joined = [*too, *joined, *variants, *(Correction(typed, meant) for typed, meant in heard)]
     targets, choices = _targets(tuple(object_names))
     names_key = tuple(object_names)
@@ -537,6 +629,14 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
                 last = m.end()
                 fixes.append(Correction(word, meant_object))
                 continue
+        if len(low) >= 5 and object_names and low not in targets and text[m.end():m.end() + 1] == " ":
+            way = _comparative_slip(low, text[max(0, m.start() - 8):m.start()], text[m.end():m.end() + 40], names_key)
+            if way is not None:
+                out.append(text[last:m.start()])
+                out.append(way)
+                last = m.end()
+                fixes.append(Correction(word, way))
+                continue
         if len(low) < MIN_LETTERS or low in targets or _cheaply_real(low):
             continue
         short = _unstretched(low, targets)
@@ -552,7 +652,11 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
         found = process.extract(low, choices, scorer=OSA.distance, score_cutoff=limit, limit=None)
         if found and _in_dictionary(low):
             # a rare real word: only a scene object's far more frequent word, two letters swapped ("appel")
-            found = [f for f in found if f[1] <= 1 and targets[f[0]].startswith("object:")
+            # (words10: or a direction word so swapped, where no noun fits: "move it froward", "froward a bit";
+            # "the froward" stays)
+            noun_slot = _DETERMINER_BEFORE.search(text[max(0, m.start() - 8):m.start()]) is not None
+            found = [f for f in found if f[1] <= 1 and (targets[f[0]].startswith("object:") or (
+                         not noun_slot and targets[f[0]][-2:] in ("+1", "-1")))
                      and len(f[0]) == len(low) and sorted(f[0]) == sorted(low)
                      and _frequency(f[0]) >= OBJECT_RATIO * max(_frequency(low), 1)]
         if len(low) == 3:  # a doubled or stray letter ("uup"), a swap or a missed one; never "lol" -> "low"
@@ -563,6 +667,12 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             # taken only from a longer target with the same first and last letters
             found = [f for f in process.extract(low, choices, scorer=OSA.distance, score_cutoff=2, limit=None)
                      if len(f[0]) > len(low) and f[0][0] == low[0] and f[0][-1] == low[-1]]
+        if not found and not _VOWEL.search(low) and (skeleton := _skeleton_target(low)) is not None:
+            out.append(text[last:m.start()])  # words10: a word typed without its vowels ("slwr", "fstr", "hghr")
+            out.append(skeleton)
+            last = m.end()
+            fixes.append(Correction(word, skeleton))
+            continue
         if not found:
             joined = None if _in_dictionary(low) else _split_joined(low, targets)
             if joined is not None:  # "moveleft", "goup": two words typed without the space
