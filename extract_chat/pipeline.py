@@ -17,6 +17,7 @@ import numpy as np
 
 from extract_chat.deformation import registry
 from extract_chat.deformation.distance import (
+    DEFAULT_RADIUS,
     MIN_DISTANCE_TOLERANCE,
     closest_distance,
     format_gap,
@@ -84,7 +85,11 @@ def _joint_distances(scene: Scene, trajectory: Trajectory, matches: Sequence[Fea
     part still short (the two pull against each other) is capped and says so."""
     idx = [i for i, m in enumerate(matches) if m.feature.template.deformation == "object_distance"
            and m.amount is not None and m.min_distance is None and m.factor is None and m.feature.object is not None]
-    if len(idx) < 2 or len({matches[i].feature.object.ref for i in idx}) < 2:
+    moves = [i for i, m in enumerate(matches) if m.feature.template.deformation == "cartesian"]
+    joint = len(idx) >= 2 and len({matches[i].feature.object.ref for i in idx}) >= 2
+    if not joint and not (len(idx) == 1 and moves):
+        # (one distance change beside a move by an amount, "up 0.1 and further from the crane by
+        # 0.05": the move shifts the closest approach too, 0.02 of the 0.05 was reached, said as met)
         return applied
     objects = {i: matches[i].feature.object for i in idx}
     start = trajectory.positions
@@ -113,7 +118,7 @@ def _joint_distances(scene: Scene, trajectory: Trajectory, matches: Sequence[Fea
         `JOINT_MAX_SCALE` times its amount (along the step, so the parts stay in proportion)."""
         t = 1.0
         for i in idx:
-            low, high = 0.1 * abs(target[i]), JOINT_MAX_SCALE * abs(target[i])
+            low, high = (0.1 if joint else 0.0) * abs(target[i]), JOINT_MAX_SCALE * abs(target[i])
             here, move = signed[i] * sign[i], delta[i] * sign[i]  # the push along the part's own way
             if here + move > high:
                 t = min(t, (high - here) / move)
@@ -161,24 +166,102 @@ def _joint_distances(scene: Scene, trajectory: Trajectory, matches: Sequence[Fea
                     best, best_reached = candidate, reached
                 if all(abs(reached[i] - target[i]) <= tol(i) for i in idx):
                     break
+    if not joint and best is not applied:
+        # a move and a distance change: the solved path may keep the distance by taking the move back near
+        # the object; the one that misses its amounts least is kept (in order, or solved)
+        def worst(a: Applied, got: dict[int, float]) -> float:
+            shifts = _shifts(scene, start, a.trajectory.positions, matches, moves, matches[idx[0]])
+            return max(miss(got), *(max(0.0, 1 - shifts[j] / asked) for j, asked in _asked_shifts(a, moves).items()))
+        if worst(applied, net(applied)) < worst(best, best_reached):
+            best, best_reached = applied, net(applied)
     units = scene.units
     final = best.trajectory.positions
     steps = list(best.steps)
     for i in idx:
         obj, got = objects[i], best_reached[i]
         short = sign[i] * got < abs(target[i]) - tol(i)
+        over = not joint and sign[i] * got > abs(target[i]) * (1 + JOINT_TOLERANCE) + tol(i)
         others = " and ".join(objects[j].readable for j in idx if j != i)
-        why = (f"the change for {others} in the same line pulls the path back near {obj.readable}, so its closest "
-               f"approach changes by {format_gap(abs(got), units)} of the {format_gap(abs(target[i]), units)} asked"
-               if short else "")
-        report = AmountReport("distance_change", target[i], got, units, capped=short, why=why)
+        if not joint:
+            others = " and ".join(f"move {matches[j].feature.template.params.get('direction', '')}".rstrip()
+                                  for j in moves)
+        why = ""
+        if short:
+            why = (f"the change for {others} in the same line pulls the path back near {obj.readable}, so its closest "
+                   f"approach changes by {format_gap(abs(got), units)} of the {format_gap(abs(target[i]), units)} asked"
+                   if joint else
+                   f"the {others} in the same line takes the path nearer {obj.readable}, so its closest approach "
+                   f"changes by {format_gap(abs(got), units)} of the {format_gap(abs(target[i]), units)} asked")
+        elif over:
+            why = (f"the {others} in the same line already takes the path that far from {obj.readable}: its closest "
+                   f"approach changes by {format_gap(abs(got), units)}, more than the {format_gap(abs(target[i]), units)} "
+                   "asked")
+        report = AmountReport("distance_change", target[i], got, units, capped=short or over, why=why)
         effect = (f"closest approach to {obj.readable}'s surface {format_gap(surface_gap(start, obj), units)} -> "
                   f"{format_gap(surface_gap(final, obj), units)} (the whole line)")
         # the step's own words of its amount are about the push tried, not what was asked: the whole line's replace them
         notes = tuple(_JOINT_OWN_AMOUNT.sub("", n) for n in steps[i].result.notes if not n.startswith("the closest approach to"))
         result = replace(steps[i].result, amount=report, effect=effect, notes=(*notes, why) if why else notes)
         steps[i] = Step(matches[i], result)
+    if not joint:
+        steps = _moves_kept(scene, start, final, matches, steps, moves, matches[idx[0]])
     return Applied(best.trajectory, best.state, tuple(steps))
+
+
+FULL_WEIGHT_FROM = 4
+"""The first full-weight waypoint of a cartesian shift (after the start ramp; issue 15's measure)."""
+SHIFT_TOLERANCE = 0.2
+"""A move short of its amount by more than this part (issue 15's 20%) is reported capped."""
+
+
+def _asked_shifts(applied: Applied, moves: Sequence[int]) -> dict[int, float]:
+    reports = {j: applied.steps[j].result.amount for j in moves}
+    return {j: r.asked for j, r in reports.items() if r is not None and r.kind == "shift" and r.asked > 0}
+
+
+def _shifts(scene: Scene, start: np.ndarray, final: np.ndarray, matches: Sequence[FeatureMatch],
+            moves: Sequence[int], distance: FeatureMatch) -> dict[int, float]:
+    """Each move's shift along its way: the median over the full-weight waypoints, those outside
+    the distance change's radius when there are a few (issue 15's measure)."""
+    obj = distance.feature.object
+    radius = float(distance.feature.template.params.get("radius", DEFAULT_RADIUS))
+    outside = np.linalg.norm(start[FULL_WEIGHT_FROM:] - obj.position, axis=1) > radius
+    out = {}
+    for j in moves:
+        way = matches[j].feature.template.params.get("direction")
+        if not way:
+            continue
+        shift = ((final - start) @ scene.frame.direction(way))[FULL_WEIGHT_FROM:]
+        if np.count_nonzero(outside) >= 3:
+            shift = shift[outside]
+        out[j] = float(np.median(shift)) if len(shift) else 0.0
+    return out
+
+
+def _moves_kept(scene: Scene, start: np.ndarray, final: np.ndarray, matches: Sequence[FeatureMatch],
+                steps: list[Step], moves: Sequence[int], distance: FeatureMatch) -> list[Step]:
+    """Each move's shift as the whole line left it (the median over the full-weight waypoints,
+    those outside the distance change's radius when there are a few): "lower it 3 cm and 2 cm
+    further from the apple", with the apple under most of the path, keeps the path up near the
+    apple, so it moved down 0.1 cm of the 3 cm while the reply said "Down 3.0 cm". Short by more
+    than `SHIFT_TOLERANCE`: capped, and the reason says which change takes it back."""
+    obj = distance.feature.object
+    shifts = _shifts(scene, start, final, matches, moves, distance)
+    out = list(steps)
+    for j in moves:
+        report = steps[j].result.amount
+        way = matches[j].feature.template.params.get("direction")
+        if report is None or report.kind != "shift" or j not in shifts or report.asked <= 0:
+            continue
+        got = shifts[j]
+        if got >= report.asked * (1 - SHIFT_TOLERANCE):
+            continue
+        why = (f"the change for {obj.readable} in the same line holds the path back near it, so it moves {way} "
+               f"{format_gap(max(got, 0.0), scene.units)} of the {format_gap(report.asked, scene.units)} asked")
+        result = replace(steps[j].result, amount=replace(report, reached=got, capped=True, why=why),
+                         notes=(*steps[j].result.notes, why))
+        out[j] = Step(matches[j], result)
+    return out
 
 
 def _apply_in_order(

@@ -8,6 +8,7 @@ previous one kept), and only then makes it the current step.
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
@@ -87,6 +88,10 @@ def ask_amount(session: Session, text: str, result: MatchResult, *, answer_to: i
     if result.reason == "amount_unit":
         words = result.utterance if replaces is not None else text
         session._pending = questions.UnitQuestion(words, len(session.turns), replaces=replaces)
+    elif result.reason == "amount" and _numberless(session, text) is not None:
+        words, unit = _numberless(session, text)  # "how many cm?": "3 cm" (or "3") answers it
+        session._pending = questions.UnitQuestion(text, len(session.turns), replaces=replaces, count_for=words,
+                                                  count_unit=unit)
     elif result.reason == "amount" and session.scene.units != "m":
         words = result.utterance if replaces is not None else text
         length = _the_one_length(session, words)
@@ -97,6 +102,24 @@ def ask_amount(session: Session, text: str, result: MatchResult, *, answer_to: i
                          reason=result.reason, answer_to=answer_to, kind="followup" if replaces is not None else "correction",
                          resolved_from=replaces,
                          amounts=amounts.asked_amounts(text, result.reason, result.question, session.scene))
+
+
+_UNIT_AT_END = re.compile(r"(?P<unit>centimet(?:er|re)s?|millimet(?:er|re)s?|inch(?:es)?|cms?|mms?|m|feet|foot|ft)\s*$",
+                          re.IGNORECASE)
+
+
+def _numberless(session: Session, text: str) -> tuple[str, str] | None:
+    """The words and unit of the line's one amount that has a unit but no number ("a few cm",
+    "centimetres" alone), when that is what the question asks about; else None."""
+    from extract_chat.language.intensity import find_quantities
+
+    found = find_quantities(text, [o.name for o in session.scene.objects])
+    if len(found) != 1 or found[0].kind != "unclear" or not found[0].note.lower().startswith(("how many", "'")):
+        return None
+    unit = _UNIT_AT_END.search(found[0].words)
+    if unit is None or "how many" not in found[0].note.lower() or found[0].words not in text:
+        return None
+    return found[0].words, unit.group("unit")
 
 
 def _the_one_length(session: Session, text: str) -> str | None:

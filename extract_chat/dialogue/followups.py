@@ -50,6 +50,8 @@ from extract_chat.language.intensity import (
     reword_amount_on_a_quantity,
     reword_clause_hedges,
     reword_clearance,
+    reword_heard_numbers,
+    with_unit,
 )
 from extract_chat.language.matcher import FeatureMatch, MatchResult, resolve_amount
 from extract_chat.language.patterns import compiled
@@ -262,7 +264,10 @@ _REPEAT_WORDS = _INTENSITY_WORDS | {
                                     # fillers around an amount: "another 2 cm of that", "do that again but 1 cm",
                                     # "again, only 1 cm this time", "repeat it with 3 cm", "1 cm more on top"
                                     "of", "but", "with", "only", "top", "amount", "distance", "as", "before", "plus",
-                                    "give", "now", "last", "final", "too"}
+                                    "give", "now", "last", "final", "too",
+                                    # the way of the change in effect: "one more inch that way", "2 cm more in the
+                                    # same direction" (asked right / faster / slower)
+                                    "way", "direction", "in"}
 
 _TAKE_BACK_CUE = re.compile(
     r"\b(?:too\s+(?:much|far|many|big|strong|hard)|less|not\s+(?:quite\s+)?(?:that|so|as|this)\s+(?:much|far)|"
@@ -562,6 +567,17 @@ def _said_plainly(norm: str) -> str | None:
     return None
 
 
+_MORE_IN_AMOUNT = re.compile(r"\b(?:more|extra)\b")
+_SHORT_LEAD = re.compile(
+    r"^(?P<lead>(?:(?:still|yeah|hmm+|ok|okay|but|it's|its|it\s+is|that's|thats|that\s+is|is|too|way|a\s+bit|bit|quite|"
+    r"pretty|so|really|very|a\s+little)\s+)*(?:(?P<enough>not\s+(?:quite\s+)?(?:enough|far\s+enough|there\s+yet))|"
+    r"(?:tight|cramped|snug|squeezed|close|near))\s+)(?P<rest>\S.*)$")
+"""A lead that says the change in effect fell short, then the follow-up ("still tight, give it 2
+extra cm" was refused as out of scope): read without the lead when the rest repeats the change;
+"tight" / "close" only after a change away from an object (after "closer to the cup", "too close"
+is the other way)."""
+
+
 _BACK_UP = re.compile(r"^(?:(?:ok|okay|now|then|and|so|no|hmm+|um)\s+)*(?:(?:go|come|move)\s+)?back\s+up"
                       r"(?:\s+(?:a\s+(?:bit|little|touch|tad|smidge|lot)|slightly|some|please|again|"
                       # with an amount: "back up by 1 inch" after "down by 1 inch" moved BACK 2.5 cm
@@ -620,6 +636,64 @@ def _speed_scale_again(text: str, hit: re.Match, last: Change | None) -> Resolut
                             amount_note="") for m in speeds)
     return Resolution("apply", "repeat", matches, last.turn_index,
                       f"{text!r} repeats: {_say(matches)} by {words} (turn {last.turn_index + 1})")
+
+
+_SPEED_SCALED = re.compile(
+    r"^(?P<lead>(?:[\w']+\s+){0,6}?)(?:(?P<verb>halve|double|triple|quarter)\s+(?:it|that|this|(?:the|its|it's|your)\s+"
+    r"(?:speed|pace|velocity|tempo))|(?P<k>twice|double|half|three\s+times)\s+(?:of\s+)?(?:that|this)(?:\s+(?:speed|pace))?"
+    r"|(?P<cut>cut)\s+(?:it|that|this|the\s+speed)\s+in\s+half)(?P<tail>(?:\s+(?:now|then|please|again|instead|ok))*)$")
+"""A factor of the speed the motion has now, after a change of speed: "too quick now, halve it"
+(after "twice as fast"), "ok now twice that" (after half speed: back to the speed before), "even
+slower, half of that", "way too fast, cut it in half". Set 8's and set 9's authors read them all
+as a factor of the speed now ("halve it" went slower x0.67, "twice that" was asked); the way
+words before it must agree with the factor (`_SPEED_LEAD_DOWN`, `_SPEED_LEAD_UP`), else it is asked."""
+_SPEED_LEAD_WORDS = _FILLER | _INTENSITY_WORDS | {
+    "too", "fast", "quick", "speedy", "slow", "faster", "quicker", "slower", "still", "even", "it's", "its", "it", "is",
+    "that's", "thats", "that", "right", "yet", "more", "again", "this", "now", "way", "ok", "hmm", "no", "nope", "actually",
+    "let's", "lets", "please", "just", "go", "and", "getting", "got", "looks", "feels", "seems"}
+_SPEED_LEAD_DOWN = re.compile(r"\btoo\s+(?:fast|quick|speedy)\b|\b(?:slower|even\s+slower)\b")
+_SPEED_LEAD_UP = re.compile(r"\btoo\s+slow\b|\b(?:faster|quicker)\b")
+_SPEED_SCALED_K = {"halve": 0.5, "half": 0.5, "cut": 0.5, "double": 2.0, "twice": 2.0, "triple": 3.0,
+                   "three times": 3.0, "quarter": 0.25}
+
+
+def _speed_scaled(text: str, norm: str, last: Change, by_id: dict[str, Feature]) -> Resolution | None:
+    """`_SPEED_SCALED` after a change of speed only: the factor on the speed now, the way the factor
+    goes (the opposite feature when it undoes the change: "twice that" after half speed is faster x2)."""
+    hit = _SPEED_SCALED.fullmatch(norm)
+    if hit is None or not last.matches or any(m.feature.template.deformation != "speed" for m in last.matches):
+        return None
+    lead = hit.group("lead").strip()
+    if not _only(lead, _SPEED_LEAD_WORDS):
+        return None
+    word = " ".join((hit.group("verb") or hit.group("k") or hit.group("cut")).split())
+    k = _SPEED_SCALED_K[word]
+    down, up = bool(_SPEED_LEAD_DOWN.search(lead)), bool(_SPEED_LEAD_UP.search(lead))
+    if (down and up) or (down and k > 1) or (up and k < 1):
+        way = "slower" if down else "faster"
+        return Resolution("ask_amount", "scale", resolved_from=last.turn_index, reason="amount",
+                          explanation=f"{text!r} says {way} but x{k:g} of the speed now is "
+                                      f"{'faster' if k > 1 else 'slower'}: say e.g. 'half the speed' or 'twice as fast'")
+    now = re.search(r"\bnow\b", lead) is not None or re.search(r"\b(?:speed|pace|velocity|tempo)\b", hit.group(0)) is not None
+    if not (down or up or now):
+        # "half that", "double it" after half speed: the change twice over (x0.25) or twice the speed now (x2)?
+        # (opposite ways), "double that" after x1.5 (x3 or x2.25?): it stays asked (`_BARE_PART`,
+        # `_scale_change`); "now", "the speed" or a way word says the speed now
+        return None
+    out = []
+    for m in last.matches:
+        feature = m.feature
+        if (k > 1) != (_speed_sign(m) > 0):
+            feature = by_id.get(m.feature.opposite_id or "")
+            if feature is None:
+                return None
+        out.append(replace(m, feature=feature, phrase=feature.phrases[0], factor=k, amount=None,
+                           min_distance=None, intensity=1.0, text=text, amount_words=f"x{k:g} of the speed now",
+                           amount_note=""))
+    matches = tuple(out)
+    return Resolution("apply", "scale", matches, last.turn_index,
+                      f"{text!r} is a factor of the speed it has now (after turn {last.turn_index + 1}'s "
+                      f"{_say_amounts(last.matches)}): {_say(matches)} x{k:g}")
 
 
 _SCALED_AGAIN = re.compile(
@@ -890,6 +964,14 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         res = read_followup(said_as, last, features, object_names, scene)
         if res is not None:
             return replace(res, explanation=f"{quoted} read as {said_as!r}: {res.explanation}")
+    short = _SHORT_LEAD.match(norm) if last is not None else None
+    if short is not None and (short.group("enough") or all(
+            m.feature.template.deformation == "object_distance" and _goes_on(m) for m in last.matches)):
+        # "still tight, give it 2 extra cm", "not enough, 3 more cm": the lead says the change fell short
+        res = read_followup(short.group("rest"), last, features, object_names, scene)
+        if res is not None and res.category == "repeat" and res.action in ("apply", "ask_amount"):
+            return replace(res, explanation=f"{quoted}: {short.group('lead').strip()!r} says turn "
+                                            f"{last.turn_index + 1}'s change fell short; {res.explanation}")
     undo_part = _UNDO_PART.fullmatch(norm)
     if undo_part is None and last is not None and not all(m.feature.template.deformation == "speed"
                                                            for m in last.matches):
@@ -906,6 +988,9 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
     speed_again = _SPEED_SCALE_AGAIN.fullmatch(norm)
     if speed_again:
         return _speed_scale_again(text, speed_again, last)
+    scaled = _speed_scaled(text, norm, last, by_id) if last is not None else None
+    if scaled is not None:
+        return scaled
     again = _SCALED_AGAIN.fullmatch(norm)
     if again:
         if last is None:
@@ -998,9 +1083,10 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                           f"{quoted} is the other way: {_say(matches)} instead of {_say(last.matches)} "
                           f"(turn {last.turn_index + 1})")
     another = any(w.lower().startswith("another ") for w in mods.words)  # "another centimetre"
+    more_inside = any(_MORE_IN_AMOUNT.search(w) for w in mods.words[: mods.count])  # "one more inch that way"
     further = last is not None and _FURTHER.search(bare) is not None and all(_goes_on(m) for m in last.matches)
     closer = last is not None and _CLOSER.search(bare) is not None and all(_comes_closer(m) for m in last.matches)
-    if usable and (_REPEAT_CUE.search(bare) or mods.repeat or another or further or closer) \
+    if usable and (_REPEAT_CUE.search(bare) or mods.repeat or another or further or closer or more_inside) \
             and _only(core, _REPEAT_WORDS | ({"closer", "nearer"} if closer else set())):
         if last is None:
             return Resolution("nothing", "repeat", explanation="there is no change to repeat yet")
@@ -1008,13 +1094,20 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
             return Resolution("nothing", "repeat", resolved_from=last.turn_index,
                               explanation=f"{quoted} after a minimum distance does not say how far; say e.g. "
                                           "'2 cm more' or 'at least 15 cm'")
+        said, carried = text, ""
+        unit = unit_of_change(last) if (mods.count == 1 and mods.number is not None and mods.amount_m is None
+                                        and scene is not None and getattr(scene, "units", None) == "m") else None
+        if unit is not None and with_unit(text, unit) is not None:
+            # "another 2" after "move up 2 cm": 2 cm more (it asked "2 what?"); the unit of the change it repeats
+            said = with_unit(text, unit)
+            carried = f" ('{mods.words[0]}' in {unit}, the unit of turn {last.turn_index + 1})"
         try:
-            matches = tuple(_as_target(m, _again(m, text, scene, object_names), add=True) for m in last.matches)
+            matches = tuple(_as_target(m, _again(m, said, scene, object_names), add=True) for m in last.matches)
         except AmountProblem as problem:
             return Resolution("ask_amount", "repeat", resolved_from=last.turn_index, explanation=problem.question,
                               reason=problem.reason)
         return Resolution("apply", "repeat", matches, last.turn_index,
-                          f"{quoted} repeats: {_say_amounts(matches)} (turn {last.turn_index + 1})")
+                          f"{quoted} repeats: {_say_amounts(matches)} (turn {last.turn_index + 1}){carried}")
     if length and last is not None and not _words(core):
         return Resolution("nothing", "bare_amount", resolved_from=last.turn_index,
                           explanation=f"{mods.words[0]!r} alone could be that much more or that much instead of "
@@ -1719,7 +1812,7 @@ def distance_without_object(text: str, object_names: Sequence[str]) -> int:
     Distance words only count next to an object (`polarity`), so the line is read as
     if it ended with one, after the amount readers' rewording ("knock a centimetre off the
     height" is a move down, not a knock)."""
-    norm = normalise(reword_amount_on_a_quantity(text))
+    norm = normalise(reword_amount_on_a_quantity(reword_heard_numbers(text)))  # "go up to inches": 2 inches
     if not object_names or named_objects(norm, object_names) or _REFERRING.search(norm):
         return 0  # "further from it", "the red one": the object is referred to (`language.references`)
     probe = f"{norm} {object_names[0]}"

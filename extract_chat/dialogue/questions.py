@@ -85,6 +85,11 @@ class UnitQuestion:
     number_for: str | None = None
     suggested_unit: str | None = None
     """The unit the change in effect was said in ("go up 5 cm", "2 more"): a yes means it."""
+    count_for: str | None = None
+    count_unit: str | None = None
+    """"How many cm?" is open (a unit with no number, "a few cm"): the words `count_for` stand
+    for the amount the answer gives ("3 cm", or "3" in `count_unit`); it was refused as a line
+    of its own, so the amount asked about was lost."""
 
 
 @dataclass(frozen=True)
@@ -281,6 +286,8 @@ def complete_unit(pending: UnitQuestion, text: str) -> str | None:
     """The utterance with the unit the answer names ("cm"), or with the plain number it
     gives in place of the length words ("go up 5 cm", "0.1" -> "go up 0.1"); None when the
     answer is neither (it is then read as a new line)."""
+    if pending.count_for is not None:
+        return _with_count(pending, text)
     if pending.number_for is not None:
         number = _BARE_NUMBER.match(text)
         if number is None or pending.number_for not in pending.utterance:
@@ -289,6 +296,30 @@ def complete_unit(pending: UnitQuestion, text: str) -> str | None:
     if pending.suggested_unit is not None and read_yes_no(text) is True:  # "2 what? ... 'yes' = cm"
         return with_unit(pending.utterance, pending.suggested_unit)
     return with_unit(pending.utterance, text)
+
+
+_COUNT_ANSWER = re.compile(r"^\s*(?:(?:about|around|say|maybe|like|oh|ok|okay|um|uh|erm|just|make\s+it|let'?s\s+say)"
+                           r"[\s,]+)*(?P<amount>.+?)[\s,]*(?:please|pls|thanks|then|i\s+guess|i\s+think)?[\s.!]*$",
+                           re.IGNORECASE)
+
+
+def _with_count(pending: UnitQuestion, text: str) -> str | None:
+    """`pending.utterance` with its numberless amount replaced by the answer's ("3 cm", "3",
+    "about 4 inches"); None when the answer is not one amount of length (a new line)."""
+    said = _COUNT_ANSWER.match(text)
+    if said is None or pending.count_for not in pending.utterance:
+        return None
+    answer = said.group("amount")
+    mods = parse_modifiers(answer)
+    if mods.count != 1 or not mods.words or mods.at_least or mods.factor is not None or mods.unclear:
+        return None
+    if mods.residual.strip(" .,!"):
+        return None  # "3 cm to the left": a line of its own
+    if mods.amount_m is None and mods.number is not None and pending.count_unit:
+        answer = f"{answer} {pending.count_unit}"
+    elif mods.amount_m is None:
+        return None
+    return pending.utterance.replace(pending.count_for, answer, 1)
 
 
 def names_an_option(result: MatchResult, pending: Clarify) -> bool:

@@ -642,7 +642,8 @@ def find_quantities(text: str, object_names=()) -> list[Quantity]:
 _AMOUNT_CUE = re.compile(
     rf"\d|[{''.join(_VULGAR)}]|\b(?:{'|'.join((*_UNITS_WORDS, *_TENS_WORDS, *_PARTS))}|hundred|point|"
     r"half|halve|twice|double|triple|treble|thrice|factor)"
-    rf"|(?:an?|another|couple|of|more|extra|single|whole|full|additional|further|few|several|some)\s*-?\s*{_UNIT_RE}",
+    rf"|(?:an?|another|couple|of|more|extra|single|whole|full|additional|further|few|several|some)\s*-?\s*{_UNIT_RE}"
+    r"|centim|millim|inch|\bcms?\b",  # a unit alone (`_LONE_UNIT_RE`: its number was lost, or heard as "to")
     re.IGNORECASE)
 """What every amount holds somewhere (a cheap check before the ~35 amount patterns): a digit
 or a fraction sign, a number word ("five", "point", "a quarter"), a word of a factor ("half",
@@ -862,6 +863,21 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
                          note=f"'{words}' read as {_show(k * value, unit)}"))
             continue
         add(Quantity("length", value * _UNITS_M[unit], m.group(0).strip(), m.span(), note=_reading(m.group(0), value, unit)))
+    if _LONE_UNIT_CUE.search(text) and not _ABOUT_UNITS.search(text):
+        for m in _LONE_UNIT_RE.finditer(text):
+            if not _free(taken, m.span()) or _DIGIT_WORD_BEFORE.search(text, 0, m.start()):
+                continue  # ("go up 5b cm": the "5b" is the amount, asked about below)
+            unit = m.group("unit")
+            if m.group("two"):  # "lift it to centimetres": dictation's "two centimetres"
+                words = " ".join(m.group(0).split())
+                add(Quantity("length", 2 * _UNITS_M[unit.lower()], words, m.span(),
+                             note=f"'{words}' read as {_show(2, unit)} ('{m.group('two')}' heard for 'two': say the "
+                                  "number if not)"))
+            else:
+                span = (m.start("unit"), m.end())
+                many = unit if unit.lower().endswith(("s", "cm")) else unit + ("es" if unit.lower() == "inch" else "s")
+                add(Quantity("unclear", float("nan"), unit, span,
+                             note=f"How many {many}? '{unit}' came with no number: say it, e.g. '2 {many}'."))
     for regex, kind in ((_SCENE_UNITS_RE, "number"), (_OTHER_RE, "unknown"), (_BARE_RE, "number")):
         for m in regex.finditer(text):
             if not _free(taken, m.span()):
@@ -880,6 +896,23 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
     found.sort(key=lambda q: q.span)
     found = _carry_unit(_restated(found, text), text)
     return tuple(_approximate(_with_role(q, text), text) for q in found)
+
+
+_LONE_UNIT_CUE = re.compile(r"centim|millim|inch|\bcms?\b", re.I)
+_LONE_UNIT_RE = re.compile(
+    r"(?<![\w.])(?<!\bin\s)(?<!\bper\s)(?<!\bof\s)(?<!\bthe\s)(?<!\bwhat\s)(?<!\bwhich\s)(?<!\binto\s)(?<!\bor\s)"
+    r"(?<!\band\s)(?<!\bfew\s)(?<!\bmany\s)(?<!\bsome\s)(?:(?P<two>to|too|tu)\s+)?"
+    r"(?P<unit>centimet(?:er|re)s?|millimet(?:er|re)s?|inches|cms?)\b"
+    r"(?=\s*(?:[,.;:!?)]|$|(?:please|pls|thanks|then|and|but|now|ok|okay)\b))", re.I)
+"""A length unit with no number ("shift right centimetres"; "lift it to centimetres", dictation's
+"two"): the amount was lost (the usual step, 7 cm, was applied for it: an amount silently
+dropped); "to"/"too" before it is read as two, said so; any other is asked how many. Only at the
+end of a clause ("inch back a bit", "it inches along": the verb), never "inch" alone. Not after
+"in", "per", "of" ("in cm please", "per cm", "a couple of inches" has its own reader), nor in
+a line about units ("show it in inches", "convert to cm"). "mm" alone is a murmur, not a unit."""
+_DIGIT_WORD_BEFORE = re.compile(r"\d\S*\s*$")
+_ABOUT_UNITS = re.compile(r"\b(?:units?|convert|switch|display|show|report|measure[sd]?|tell|say|answer|metric|"
+                          r"imperial|precision|accuracy|resolution|steps?|increments?)\b", re.I)
 
 
 def _ish(q: Quantity, ish: list[tuple[int, int]], said: str) -> Quantity:
@@ -1093,6 +1126,14 @@ state, as "stay clear of"); not after a verb of moving in its part ("move 5 cm a
 the whole way", "move 5 cm clear of the bowl" are changes)."""
 
 
+_BOUND_NOUN_AFTER = re.compile(
+    r"^\s*(?:minimum|min\b\.?|at\s+(?:the\s+)?(?:very\s+)?least)\s+(?:of\s+)?(?:distance|gap|clearance|space|room|margin|"
+    r"separation|buffer)\b(?!\s+(?:from|to|of|off|around|round|between|with|near|by)\b)", re.I)
+"""A bound and a noun of room after the amount, with no object after them ("apple: 22 cm minimum
+gap", "cup 12cm min clearance", "for the jug, 20 cm minimum distance"): a minimum distance from
+the object the line names elsewhere (it asked which way)."""
+
+
 def _with_role(q: Quantity, text: str) -> Quantity:
     """A length or number is a minimum distance when its words say so, a maximum (asked
     about) when they say that, and a change of distance with its side when a distance
@@ -1128,7 +1169,11 @@ def _with_role(q: Quantity, text: str) -> Quantity:
                              f"'at least {q.words} from the cup' or '2 cm closer to the cup'.")
     tail = _MIN_AFTER.match(after)
     if tail is None:
-        return q
+        bound = _BOUND_NOUN_AFTER.match(after)
+        if bound is None:
+            return q
+        end = q.span[1] + bound.end()  # "apple: 22 cm minimum gap": a minimum from the object the line names
+        return Quantity(q.kind, q.value, text[q.span[0]:end].strip(), (q.span[0], end), at_least=True, note=q.note)
     head = _MIN_BEFORE.search(before)
     if head is None and tail.group("bound"):  # "15 cm or more from X", "16 cm minimum distance to X"
         head = re.search(r"$", before)
@@ -1307,7 +1352,8 @@ _GIVE_NOUN_OF_RE = re.compile(
 """"give the jug a berth of 10 cm", "give the bowl a margin of at least 12 cm": a minimum distance
 (as "give the jug a 10 cm berth", which `_GIVE_ROOM_RE` reads)."""
 _TRAILING_AT_LEAST_RE = re.compile(
-    rf"(?<![\w.])(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))(?P<rest>\s+(?:away\s+|clear\s+)?from\s+"
+    rf"(?<![\w.])(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))(?P<rest>\s+(?:away\s+|clear\s+|(?:of\s+)?(?:clearance|"
+    r"room|space|gap|margin|distance|separation|buffer)\s+)?from\s+"
     r"(?:(?!\b(?:and|then|but)\b)[^,;])*?)\s*,?\s+(?:at\s+(?:the\s+)?(?:least|minimum|very\s+least)|minimum)\b", re.I)
 
 _KEEP_OBJECT_AWAY_RE = re.compile(
@@ -1338,6 +1384,44 @@ _FROM_THEN_AT_LEAST_RE, _AMOUNT_MINIMUM_FROM_RE, _TRAILING_AT_LEAST_RE, _CLEARAN
     _FROM_THEN_AT_LEAST_RE, _AMOUNT_MINIMUM_FROM_RE, _TRAILING_AT_LEAST_RE, _CLEARANCE_AROUND_RE))
 """Every line is reworded, and few hold a clearance said this way: the patterns that cost most
 to scan first check for the words they need ("least", "minimum", "room": `patterns.guarded`)."""
+
+
+_MORE_OF = r"(?:extra|additional|another|further|added|more)"
+_EXTRA_ROOM_RE = re.compile(
+    rf"\b(?:(?P<verb>give|allow|leave|add|adds|adding)\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|an?|at|some|{_MORE_OF})\b)"
+    rf"[\w'-]+\s+){{1,4}}?)?)?(?:(?P<art>an?|some)\s+)?(?:(?P<more>{_MORE_OF})\s+)?(?:(?P<num>{_WORDS}){_UNIT_GAP}|(?<=\s))"
+    rf"(?:(?P<more2>more|extra)\s+)?(?P<unit>{_UNIT_RE})\s+(?:(?P<more3>more|extra)\s+)?(?:of\s+)?"
+    r"(?:(?:breathing|elbow|wiggle|head)\s+)?(?P<noun>room|space|clearance|gap|margin|berth|buffer|distance|separation)\b"
+    r"(?:\s+(?P<prep>around|round|from|to|near|by|between|with|off)\b)?", re.I)
+"""Room said as MORE of it: "give the apple an extra 3 cm of space", "an additional 5 cm of clearance
+from the bowl", "add 3 cm of space around the jug", "leave another 2 cm of room around the apple": a
+change of distance (further by that much), not a minimum; read as "3 cm further from the apple" (the
+clearance readers below took it for "at least 3 cm", which the path already kept: nothing moved, an
+amount silently dropped). Without a word of more (or "add") it is left to them ("give the cup 10 cm
+of room" is a minimum)."""
+
+
+_EXTRA_ROOM_RE = guarded(_EXTRA_ROOM_RE)
+
+
+def _extra_room(m: re.Match) -> str:
+    more = m.group("more") or m.group("more2") or m.group("more3")
+    verb = (m.group("verb") or "").lower()
+    if not more and not verb.startswith("add"):
+        return m.group(0)
+    num = m.group("num") or ("1" if (m.group("art") or "").lower() in ("a", "an") and m.group("more") else None)
+    if num is None:
+        return m.group(0)  # "some extra cm of room": how many is asked
+    amount = f"{num.strip()} {m.group('unit')}"
+    obj = (m.group("obj") or "").strip()
+    if obj.lower() in ("it", "yourself", "me", "us", "them"):
+        obj = "it" if obj.lower() == "it" else ""
+    lead = "move " if verb else ""
+    if obj and not verb.startswith("add"):
+        return f"{lead}{amount} further from {obj}" + (f" {m.group('prep')}" if m.group("prep") else "")
+    if m.group("prep"):
+        return f"{lead}{amount} further from"
+    return f"{lead}{amount} further" + (f" from {obj}" if obj else "")
 
 
 _TARGET_LINK = (r"(?:,|:|-|at|to|of|is|'s|be|equal\s+to|(?:should|must|shall|has\s+to|needs?\s+to|ought\s+to)\s+"
@@ -1371,6 +1455,7 @@ def reword_clearance(text: str) -> str:
     Also "keep the bowl 15 cm away" and "15 cm clearance around the bowl"."""
     out = _BETWEEN_SELF_RE.sub("from ", text)
     out = _BETWEEN_SELF_AFTER_RE.sub(lambda m: f"from {m.group('obj').strip()}", out)
+    out = _EXTRA_ROOM_RE.sub(_extra_room, out)
     out = _GIVE_NOUN_OF_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
     out = _GIVE_ROOM_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
     if _NEEDS_CUE.search(out) and _AMOUNT_CUE.search(out):
@@ -1458,6 +1543,35 @@ def reword_same_amount(text: str) -> str:
         return text
     amount = before[0].words
     return text[: hit.start("same")] + amount + text[hit.end("same"):]
+
+
+_TOPIC_RE = re.compile(r"^\s*(?:(?:as\s+)?for|with|regarding|re|about)?\s*(?P<topic>(?:the|that|this|your|my)\s+)?"
+                       r"(?P<name>[\w' -]+?)\s*,\s+(?=\S)", re.I)
+
+
+def reword_topic(text: str, object_names=()) -> str:
+    """"for the jug, 20 cm minimum distance" / "the apple, 25 cm minimum clearance" as "the jug: ...":
+    a scene object said first as the topic, then an amount (cut at the comma, "for the jug" alone was
+    refused as a part it could not read, and the amount with it). Only when the topic is a name and
+    nothing else, and the rest holds an amount."""
+    if "," not in text or not object_names:
+        return text
+    m = _TOPIC_RE.match(text)
+    if m is None or not _AMOUNT_CUE.search(text[m.end():]):
+        return text
+    name = m.group("name").strip().lower()
+    if not any(name == n.lower() or name == n.lower().split()[-1] for n in object_names):
+        return text
+    return f"{(m.group('topic') or '')}{m.group('name').strip()}: {text[m.end():]}"
+
+
+def reword_heard_numbers(text: str) -> str:
+    """"go up to inches" as "go up 2 inches": a unit with "to"/"too" before it and no number is
+    dictation's "two" (`_LONE_UNIT_RE`); written out so that no reader takes "up to" for an
+    approach ("go up to inches" asked which object to get closer to)."""
+    if not _LONE_UNIT_CUE.search(text) or _ABOUT_UNITS.search(text):
+        return text
+    return _LONE_UNIT_RE.sub(lambda m: f"2 {m.group('unit')}" if m.group("two") else m.group(0), text)
 
 
 _CARRIED = "the unit said in the same line"

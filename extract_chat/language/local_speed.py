@@ -29,6 +29,12 @@ _JOINER = re.compile(r"[,;:]|\b(?:and|then|but|also|plus)\b")
 _SPEED_WORD = re.compile(r"\b(?:slow\w*|fast\w*|quick\w*|speed\w*|pace|rush\w*|hurr\w*|brake\w*|tempo|gentl\w*|"
                          r"eas(?:e|y|ier)|faster|slower|zoom\w*|crawl\w*|race\w*|racing)\b")
 
+_MOVE_WORD = re.compile(r"\b(?:up|down|higher|lower|raise|lift|drop|left|right|forwards?|backwards?|back)\b")
+"""A move along an axis ("go up 2 cm coming up to the bowl"): an approach beside it is where, as
+beside a speed (it moved up AND closer to the bowl: a wrong feature)."""
+_JOINED = re.compile(r"\b(?:then|and|also|plus|after\s+that)\b")
+_DISTANCE_WORD = re.compile(r"\b(?:closer|nearer|further|farther|away|clear|room|space|distance|gap)\b")
+
 
 def speed_place(text: str, object_names: Sequence[str]) -> str | None:
     """The object (or support word) a speed request is tied to ("slower near the mouth":
@@ -98,7 +104,8 @@ def read_approach_place(text: str, object_names: Sequence[str]) -> tuple[str, st
     speed near the mouth, the feature the line asks for. A line without a speed word is left
     as it is ("keep coming up to the bowl" is about distance)."""
     low = text.lower()
-    if not object_names or not any(c in low for c in _APPROACH_CUES) or not _SPEED_WORD.search(low):
+    if not object_names or not any(c in low for c in _APPROACH_CUES) or not (_SPEED_WORD.search(low)
+                                                                             or _MOVE_WORD.search(low)):
         return text, None
     said = "|".join(dict.fromkeys(p for n in object_names for p in (re.escape(n.lower()), re.escape(n.lower().split()[-1]))))
     pattern = compiled(rf"\b(?:{_APPROACH})\s+(?P<det>{_DET})?(?P<obj>{said})\b", re.IGNORECASE)
@@ -107,11 +114,13 @@ def read_approach_place(text: str, object_names: Sequence[str]) -> tuple[str, st
         return text, None
     hit = hits[0]
     rest = text[:hit.start()] + text[hit.end():]
-    if not _SPEED_WORD.search(rest.lower()):
+    speed = _SPEED_WORD.search(rest.lower()) is not None
+    if not speed and not (_MOVE_WORD.search(rest.lower()) and not _DISTANCE_WORD.search(rest.lower())
+                          and not _JOINED.search(rest.lower())):  # "go up, then keep coming up to the bowl": two
         return text, None  # the speed word was inside the approach ("as it speeds up to the bowl")
     plain = f"near {hit.group('det') or 'the '}{hit.group('obj')}"
     out = text[:hit.start()] + plain + text[hit.end():]
-    return out, f"read {hit.group(0)!r} as the place of the speed: {plain!r}"
+    return out, f"read {hit.group(0)!r} as the place of the {'speed' if speed else 'move'}: {plain!r}"
 
 
 _STRETCH_CUES = ("getting", "going", "coming", "heading", "moving", "swinging", "travel", "making", "reaching",

@@ -86,7 +86,9 @@ from extract_chat.language.intensity import (
     reword_amount_on_a_quantity,
     reword_carried_units,
     reword_clearance,
+    reword_heard_numbers,
     reword_same_amount,
+    reword_topic,
     story_spans,
     strip_modifiers,
 )
@@ -528,9 +530,10 @@ class Matcher:
         # punctuated words only (`texting`)
         texted = [read_texting(t, [o.name for o in s.objects]) if self.use_words else (t, None)
                   for t, s in zip(originals, scenes, strict=True)]
-        worded = [reword_carried_units(reword_same_amount(reword_amount_on_a_quantity(reword_clearance(t))))
+        worded = [reword_carried_units(reword_same_amount(reword_amount_on_a_quantity(reword_clearance(
+                      reword_heard_numbers(reword_topic(t, [o.name for o in s.objects]))))))
                   if self.use_words else t
-                  for t, _ in texted]
+                  for (t, _), s in zip(texted, scenes, strict=True)]
         # typos first: the pronoun and reference readers look for direction and object words too
         # ("the lamp is too bright, keep awaay from it" did not bind "it" to the lamp)
         early = [correct_typos(unshout(t)[0], [o.name for o in s.objects]) if self.use_words else (t, ())

@@ -31,7 +31,8 @@ Classes (set 8's wording first, then the mechanism):
   apple" ended 1.2 cm CLOSER to the cup, and the reply said 14.7 -> 16.7 cm: the second push acts
   where the first one's closest point is): solved together, each measured on the whole line's path;
   a part the other one still holds back is capped and says so (`pipeline._joint_distances`);
-- "ok now twice that" after half speed is asked, and the question says both readings (it said
+- "ok now twice that" after half speed was asked, and the question says both readings (round 10: a
+  factor of the speed it has now, as sets 8 and 9 read it, `followups._speed_scaled`; it said
   "could mean more than one factor");
 - "back" after an overshoot ("too much, move back 1 cm" after a move down took half of it back AND
   moved back 1 cm): asked, back the way it came or backwards, unless the change was a move forward.
@@ -89,7 +90,7 @@ move it right a few centimetres, like 3 | y_cart_increase | shift:0.03:right
 2 cm closer to the cup and 2 cm closer to the apple | obj_distance_decrease:cup,obj_distance_decrease:apple | distance_change:-0.02:cup,distance_change:-0.02:apple
 3 cm further from the apple and 3 cm further from the cup | obj_distance_increase:apple,obj_distance_increase:cup | distance_change:0.03:apple,distance_change:0.03:cup
 2 cm further from the bowl and 3 cm closer to the cup | obj_distance_increase:bowl,obj_distance_decrease:cup | distance_change:0.02:bowl,distance_change:-0.03:cup
-so now twice that | ask | | slow it to half speed
+so now twice that | speed_increase | speed_factor:2.0 | slow it to half speed
 # a second list, written after the fixes and run once: 22/25 on its first run (the misses: "and 1 cm less room",
 # "whoa too far, 2 cm back the other way" went slower and back: 'and' and 'whoa' are fillers of a follow-up now;
 # one line's context was itself refused)
@@ -180,7 +181,7 @@ def test_an_amount_is_honoured_capped_or_asked(case, session_for):
     ("20% faster getting close to the cup", "20% faster near the cup"),
     ("coming up to the jug go slower", "near the jug go slower"),
     ("keep coming up to the bowl", "keep coming up to the bowl"),  # no speed: a distance, as said
-    ("go up 2 cm coming up to the bowl", "go up 2 cm coming up to the bowl"),  # no speed word
+    ("go up 2 cm coming up to the bowl", "go up 2 cm near the bowl"),  # round 10: a move's place too
 ])
 def test_an_approach_beside_a_speed_is_its_place(text, said):
     assert read_approach_place(text, ["cup", "bowl", "water jug", "apple"])[0] == said

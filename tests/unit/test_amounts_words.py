@@ -259,14 +259,22 @@ def test_a_bare_number_more_is_scene_units_on_latte(templates, real_encoder):
 
 
 def test_a_bare_number_more_on_a_metric_scene_asks_the_unit_then_repeats(templates, real_encoder):
+    """After a change with no unit ("go higher") "2 more" asks the unit; after one said in cm it is
+    2 cm more, said so (round 10, the brief: the last change's unit carries; it asked "2 what?")."""
     s = _session(templates, real_encoder)
-    s.handle("go 3 cm higher")
+    s.handle("go higher")
     z = _z(s).copy()
     q = s.handle("2 more")
     assert q.kind == "question" and q.turn["reason"] == "amount_unit" and np.array_equal(_z(s), z)
     assert q.turn["amounts"] == [{"words": "2", "status": "asked", "reason": "amount_unit", "why": q.text}]
     a = s.handle("cm")
     assert a.kind == "applied" and a.turn["kind"] == "followup"
+    assert np.median(_z(s) - z) == pytest.approx(0.02, abs=1e-4)
+    s = _session(templates, real_encoder)
+    s.handle("go 3 cm higher")
+    z = _z(s).copy()
+    r = s.handle("2 more")
+    assert r.kind == "applied" and "in cm, the unit of turn 1" in r.text
     assert np.median(_z(s) - z) == pytest.approx(0.02, abs=1e-4)
 
 
