@@ -841,6 +841,20 @@ def _with_words(m: FeatureMatch, text: str, *, keep_when_plain: bool, scene=None
     return replace(m, intensity=mods.intensity, amount=None, text=text, amount_words="", amount_note="")
 
 
+CARRY_RATIO = (0.2, 3.0)
+"""A bare count after a change in a unit takes that unit when it is this many times the change's own
+number at most / at least ("another 2" after "up 2 cm", "2 more" after 5 cm): "20 more" after 5 cm
+(20 mm? 20 cm?) is asked, offering the unit."""
+
+
+def _like_the_last(number: float, unit: str, last: Change) -> bool:
+    """Whether `number` in `unit` is of the size of the change in effect (`CARRY_RATIO`)."""
+    scale = parse_modifiers(f"1 {unit}").amount_m
+    said = [abs(m.amount) / scale for m in last.matches if m.amount is not None and scale]
+    low, high = CARRY_RATIO
+    return bool(said) and all(low <= number / s <= high for s in said if s > 0)
+
+
 def unit_of_change(change: Change | None) -> str | None:
     """The unit of length the change in effect was said in ("go up 5 cm": "cm"), or None:
     what "2 more" most likely means, offered as the answer to "2 what?" (never assumed:
@@ -1097,7 +1111,7 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         said, carried = text, ""
         unit = unit_of_change(last) if (mods.count == 1 and mods.number is not None and mods.amount_m is None
                                         and scene is not None and getattr(scene, "units", None) == "m") else None
-        if unit is not None and with_unit(text, unit) is not None:
+        if unit is not None and _like_the_last(mods.number, unit, last) and with_unit(text, unit) is not None:
             # "another 2" after "move up 2 cm": 2 cm more (it asked "2 what?"); the unit of the change it repeats
             said = with_unit(text, unit)
             carried = f" ('{mods.words[0]}' in {unit}, the unit of turn {last.turn_index + 1})"

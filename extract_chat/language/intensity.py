@@ -1490,12 +1490,40 @@ slower), and a bare number is a change in scene units ("take 0.05 off the speed"
 LaTTe's speed change; on a metric scene the unit is asked as for "slower by 0.05")."""
 
 
+_SPEED_TARGET = (rf"(?:(?:an?|one)\s+)?(?:{_FRACTION}|\d+(?:\.\d+)?\s*(?:%|percent\b|per\s+cent\b))\s+(?:of\s+)?"
+                 r"(?:(?:the|its|it'?s|your|normal|full|usual|current)\s+)*(?:speed|pace|tempo|velocity)\b")
+_VERB_TO_A_SPEED_RE = re.compile(
+    r"\b(?:(?P<down>drop|lower|dial|knock|ease|wind|throttle)|(?P<up>raise|push|crank|bump)|(?P<either>bring|take|turn|put|set))"
+    r"(?:\s+(?:it|things|this|that|everything))?(?:\s+(?P<way>down|back|up))?\s+to\s+(?=" + _SPEED_TARGET + ")", re.I)
+"""A verb of height said of a speed it goes to: "drop to half speed", "lower it to half speed",
+"bring it down to 60% speed" (refused: it also named vertical; "drop it down" was refused as
+letting go of an object): the verb is the speed's, read as "slow down to" ("speed up to" with
+"up", "raise", "push", "crank", "bump")."""
+
+
+def reword_verb_to_a_speed(text: str) -> str:
+    """`_VERB_TO_A_SPEED_RE`: "lower it to half speed" as "slow down to half speed"."""
+    if " to " not in text.lower():
+        return text
+
+    def said(m: re.Match) -> str:
+        way = (m.group("way") or "").lower()
+        if way in ("down", "back") or (m.group("down") and way != "up"):
+            return "slow down to "
+        if way == "up" or m.group("up"):
+            return "speed up to "
+        return "go to "  # "bring it to 150% speed": the target says which way
+    return _VERB_TO_A_SPEED_RE.sub(said, text)
+
+
 def reword_amount_on_a_quantity(text: str) -> str:
     """`_ON_A_QUANTITY_RE` said as a change the readers know: "take a good inch off the height"
     as "lower by an inch", "add 20% to the speed" as "20% faster", "take 2 cm off the gap to the
     cup" as "2 cm closer to the cup", "shave 10% off the time" as "10% less time". A length
     said of the speed or a per cent of the height keeps its words and is asked about (the
     reword stays out of it)."""
+    text = reword_verb_to_a_speed(text)
+
     def said(m: re.Match) -> str:
         off = m.group("off") is not None
         noun = m.group("noun").lower()

@@ -33,7 +33,9 @@ Classes (set 9's wording first, then the mechanism):
   "1 more centimetre that way" were refused or asked), a bare count after a change in a unit
   ("another 2" after "move up 2 cm" asked "2 what?": the unit of the change it repeats, said so);
 - a move beside an approach ("go up 2 cm coming up to the bowl" moved up AND closer): the approach
-  is where the move is said, "near the bowl" (`local_speed.read_approach_place`).
+  is where the move is said, "near the bowl" (`local_speed.read_approach_place`);
+- a verb of height said of the speed it goes to ("drop to half speed", "lower it to half speed"
+  were refused as also vertical): the speed's verb (`intensity.reword_verb_to_a_speed`).
 """
 
 from __future__ import annotations
@@ -125,6 +127,13 @@ a whisker quicker, say 5 percent | speed_increase | speed_factor:1.05
 take about an inch off the height | z_cart_decrease | shift:0.0254:down
 add a couple of centimetres to the height | z_cart_increase | shift:0.02:up
 dial the speed back a touch, maybe 15% | speed_decrease | speed_factor:0.85
+# a verb of height said of the speed it goes to ("drop to half speed" was refused: it also named
+# vertical; found by this round's chat test): the speed's verb (`intensity.reword_verb_to_a_speed`)
+lower it to half speed | speed_decrease | speed_factor:0.5
+bring it down to 60% speed | speed_decrease | speed_factor:0.6
+drop it down to a third of the speed | speed_decrease | speed_factor:0.333
+take it to half speed | speed_decrease | speed_factor:0.5
+bring it up to the cup | obj_distance_decrease:cup |
 give the bowl a thumb's width of extra room | ask
 keep a ruler's length from the jug | ask
 """

@@ -106,19 +106,20 @@ def test_more_from_it_repeats_the_distance_change(new_session):
     assert _closest(s, "bowl") > once + 0.01
 
 
-@pytest.mark.parametrize("more", ["2 more", "another 2"])
-def test_a_bare_number_is_asked_with_the_unit_of_the_change_in_effect_offered(new_session, more):
-    """Issue 15: a bare number on a metric scene is asked about, never assumed; the question
-    offers the unit the person just used, and a yes applies it."""
+@pytest.mark.parametrize("more, total", [("5 more", 0.06), ("another 4", 0.05)])
+def test_a_bare_number_is_asked_with_the_unit_of_the_change_in_effect_offered(new_session, more, total):
+    """Issue 15: a bare number on a metric scene is asked about; the question offers the unit the
+    person just used, and a yes applies it. (Round 10: of the size of the change in effect, "2 more"
+    after 5 cm, it takes that unit and says so: `followups.CARRY_RATIO`; these are 5 and 4 times it.)"""
     s = new_session()
     start = _end(s)
-    assert s.handle("go up 5 cm").kind == "applied"
+    assert s.handle("go up 1 cm").kind == "applied"
     q = s.handle(more)
     assert q.kind == "question" and "'yes' means cm" in q.text, q.text
-    assert _end(s)[2] - start[2] == pytest.approx(0.05, abs=0.004)
+    assert _end(s)[2] - start[2] == pytest.approx(0.01, abs=0.004)
     r = s.handle("yes")
     assert r.kind == "applied", r.text
-    assert _end(s)[2] - start[2] == pytest.approx(0.07, abs=0.004)
+    assert _end(s)[2] - start[2] == pytest.approx(total, abs=0.004)
 
 
 def test_the_offered_unit_can_be_overridden(new_session):
