@@ -664,11 +664,14 @@ def _speed_scaled(text: str, norm: str, last: Change, by_id: dict[str, Feature])
     if hit is None or not last.matches or any(m.feature.template.deformation != "speed" for m in last.matches):
         return None
     lead = hit.group("lead").strip()
-    if not _only(lead, _SPEED_LEAD_WORDS):
-        return None
+    evidence = read_polarity(lead, ()) if lead and not _only(lead, _SPEED_LEAD_WORDS) else {}
+    if lead and not _only(lead, _SPEED_LEAD_WORDS) and (set(evidence) != {SPEED} or not evidence[SPEED].sign):
+        return None  # a lead that is no complaint of the speed ("ugh it's crawling" is: the speed lexicon)
     word = " ".join((hit.group("verb") or hit.group("k") or hit.group("cut")).split())
     k = _SPEED_SCALED_K[word]
     down, up = bool(_SPEED_LEAD_DOWN.search(lead)), bool(_SPEED_LEAD_UP.search(lead))
+    if evidence:
+        down, up = down or evidence[SPEED].sign < 0, up or evidence[SPEED].sign > 0
     if (down and up) or (down and k > 1) or (up and k < 1):
         way = "slower" if down else "faster"
         return Resolution("ask_amount", "scale", resolved_from=last.turn_index, reason="amount",

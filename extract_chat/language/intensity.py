@@ -1127,10 +1127,12 @@ the whole way", "move 5 cm clear of the bowl" are changes)."""
 
 
 _BOUND_NOUN_AFTER = re.compile(
-    r"^\s*(?:minimum|min\b\.?|at\s+(?:the\s+)?(?:very\s+)?least)\s+(?:of\s+)?(?:distance|gap|clearance|space|room|margin|"
-    r"separation|buffer)\b(?!\s+(?:from|to|of|off|around|round|between|with|near|by)\b)", re.I)
+    r"^\s*(?:(?:minimum|min\b\.?|at\s+(?:the\s+)?(?:very\s+)?least)\s+(?:of\s+)?(?:distance|gap|clearance|space|room|margin|"
+    r"separation|buffer)\b|(?:clear|away)\s*,?\s+(?:minimum|min\b\.?|at\s+(?:the\s+)?(?:very\s+)?least|at\s+(?:a\s+)?minimum)\b)"
+    r"(?!\s+(?:from|to|of|off|around|round|between|with|near|by)\b)", re.I)
 """A bound and a noun of room after the amount, with no object after them ("apple: 22 cm minimum
-gap", "cup 12cm min clearance", "for the jug, 20 cm minimum distance"): a minimum distance from
+gap", "cup 12cm min clearance", "for the jug, 20 cm minimum distance", "the bowl: keep 12 cm clear
+minimum"): a minimum distance from
 the object the line names elsewhere (it asked which way)."""
 
 
@@ -1388,7 +1390,7 @@ to scan first check for the words they need ("least", "minimum", "room": `patter
 
 _MORE_OF = r"(?:extra|additional|another|further|added|more)"
 _EXTRA_ROOM_RE = re.compile(
-    rf"\b(?:(?P<verb>give|allow|leave|add|adds|adding)\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|an?|at|some|{_MORE_OF})\b)"
+    rf"\b(?:(?P<verb>give|allow|leave|add|adds|adding|(?:throw|chuck|put|stick|add)\s+in)\s+(?P<obj>(?:(?!\b(?:{_NUMERAL}|an?|at|some|{_MORE_OF})\b)"
     rf"[\w'-]+\s+){{1,4}}?)?)?(?:(?P<art>an?|some)\s+)?(?:(?P<more>{_MORE_OF})\s+)?(?:(?P<num>{_WORDS}){_UNIT_GAP}|(?<=\s))"
     rf"(?:(?P<more2>more|extra)\s+)?(?P<unit>{_UNIT_RE})\s+(?:(?P<more3>more|extra)\s+)?(?:of\s+)?"
     r"(?:(?:breathing|elbow|wiggle|head)\s+)?(?P<noun>room|space|clearance|gap|margin|berth|buffer|distance|separation)\b"
@@ -1406,7 +1408,9 @@ _EXTRA_ROOM_RE = guarded(_EXTRA_ROOM_RE)
 
 def _extra_room(m: re.Match) -> str:
     more = m.group("more") or m.group("more2") or m.group("more3")
-    verb = (m.group("verb") or "").lower()
+    verb = " ".join((m.group("verb") or "").lower().split())
+    if verb.endswith(" in"):
+        verb = "add"  # "throw in an extra 2 cm of clearance" (it was refused as throwing)
     if not more and not verb.startswith("add"):
         return m.group(0)
     num = m.group("num") or ("1" if (m.group("art") or "").lower() in ("a", "an") and m.group("more") else None)

@@ -118,7 +118,28 @@ still cramped, 2 extra cm please | obj_distance_increase:bowl | distance_change:
 two more centimetres the same way | y_cart_increase | shift:0.02:right | shift right 3 cm
 ok 4 more | z_cart_decrease | shift:0.004:down | lower it 5 mm
 and another 1 | x_cart_decrease | shift:0.0254:back | back 2 inches
-# the chat's follow-ups with amounts (the brief's list), each said after a change of its own
+# a third list across the classes, written after both, run once: 14/17 (the misses: "throw in an extra 2 cm"
+# was refused as throwing; "as for the bowl, keep 12 cm clear minimum" moved 12 cm as a change; "ugh now
+# it's crawling, double it" after half speed went x1.5: a complaint the word list lacked, now the speed lexicon)
+throw in an extra 2 cm of clearance around the cup | obj_distance_increase:cup | distance_change:0.02:cup
+the apple needs another 3 cm of room | obj_distance_increase:apple | distance_change:0.03:apple
+bring it over to the left too inches | y_cart_decrease | shift:0.0508:left
+take it down millimetres | ask
+jug 14 cm minimum separation | obj_distance_increase:water jug | min_distance:0.14:water jug
+as for the bowl, keep 12 cm clear minimum | obj_distance_increase:bowl | min_distance:0.12:bowl
+forward 0.1 and 0.05 further from the basenji | x_cart_increase,obj_distance_increase:basenji | shift:0.1:forward,distance_change:0.05:basenji | | tub
+shift right 2 cm and get 2 cm nearer the bowl | y_cart_increase,obj_distance_decrease:bowl | shift:0.02:right,distance_change:-0.02:bowl
+ugh now it's crawling, double it | speed_increase | speed_factor:2.0 | slow down to half speed
+still too fast, halve it again | speed_decrease | speed_factor:0.5 | a bit slower
+still not far enough, 2 more centimetres | obj_distance_increase:water jug | distance_change:0.02:water jug | keep 3 cm further from the jug
+3 mm more that way please | z_cart_decrease | shift:0.003:down | go down 5 mm
+ok and 3 more | x_cart_decrease | shift:0.03:back | move it back 2 cm
+lift it 2 cm heading for the jug | z_cart_increase | shift:0.02:up
+go 3 cm left as it gets close to the apple | y_cart_decrease | shift:0.03:left
+dial it down to 70% speed | speed_decrease | speed_factor:0.7
+knock it back to half speed please | speed_decrease | speed_factor:0.5
+# the chat's follow-ups with amounts (the brief's list; some of these words are in data files too), each
+# said after a change of its own
 5 cm more | z_cart_increase | shift:0.05:up | raise it 2 cm
 double it | y_cart_decrease | shift:0.02:left | 2 cm to the left
 same again but 3 cm | x_cart_increase | shift:0.03:forward | forward 2 cm
