@@ -32,6 +32,7 @@ _SPEED_WORD = re.compile(r"\b(?:slow\w*|fast\w*|quick\w*|speed\w*|pace|rush\w*|h
 _MOVE_WORD = re.compile(r"\b(?:up|down|higher|lower|raise|lift|drop|left|right|forwards?|backwards?|back)\b")
 """A move along an axis ("go up 2 cm coming up to the bowl"): an approach beside it is where, as
 beside a speed (it moved up AND closer to the bowl: a wrong feature)."""
+_COMPARATIVE = re.compile(r"\b(?:closer|nearer)\b")
 _JOINED = re.compile(r"\b(?:then|and|also|plus|after\s+that)\b")
 _DISTANCE_WORD = re.compile(r"\b(?:closer|nearer|further|farther|away|clear|room|space|distance|gap)\b")
 
@@ -116,7 +117,8 @@ def read_approach_place(text: str, object_names: Sequence[str]) -> tuple[str, st
     rest = text[:hit.start()] + text[hit.end():]
     speed = _SPEED_WORD.search(rest.lower()) is not None
     if not speed and not (_MOVE_WORD.search(rest.lower()) and not _DISTANCE_WORD.search(rest.lower())
-                          and not _JOINED.search(rest.lower())):  # "go up, then keep coming up to the bowl": two
+                          and not _JOINED.search(rest.lower()) and not _COMPARATIVE.search(hit.group(0).lower())):
+        # "go up, then keep coming up to the bowl", "lower, going nearer the box": two changes
         return text, None  # the speed word was inside the approach ("as it speeds up to the bowl")
     plain = f"near {hit.group('det') or 'the '}{hit.group('obj')}"
     out = text[:hit.start()] + plain + text[hit.end():]

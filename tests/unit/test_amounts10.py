@@ -264,6 +264,19 @@ def test_an_object_said_as_the_topic(text, said):
     assert reword_topic(text, NAMES) == said
 
 
+@pytest.mark.parametrize("text, said", [
+    ("lift it 2 cm heading for the jug", "lift it 2 cm near the jug"),
+    ("shift left coming in to the bowl", "shift left near the bowl"),
+    ("raise it, getting closer to the jug", "raise it, getting closer to the jug"),  # a change of its own
+    ("go down, then keep heading for the cup", "go down, then keep heading for the cup"),  # two parts
+    ("keep heading for the cup", "keep heading for the cup"),  # no move: a distance
+])
+def test_an_approach_beside_a_move_is_its_place(text, said):
+    from extract_chat.language.local_speed import read_approach_place
+
+    assert read_approach_place(text, NAMES)[0] == said
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     ours, said = module_strings(__file__), tuning_utterances()
