@@ -86,7 +86,6 @@ from extract_chat.language.intensity import (
     reword_amount_on_a_quantity,
     reword_carried_units,
     reword_clearance,
-    reword_heard_numbers,
     reword_same_amount,
     reword_topic,
     story_spans,
@@ -531,7 +530,7 @@ class Matcher:
         texted = [read_texting(t, [o.name for o in s.objects]) if self.use_words else (t, None)
                   for t, s in zip(originals, scenes, strict=True)]
         worded = [reword_carried_units(reword_same_amount(reword_amount_on_a_quantity(reword_clearance(
-                      reword_heard_numbers(reword_topic(t, [o.name for o in s.objects]))))))
+                      reword_topic(t, [o.name for o in s.objects])))))
                   if self.use_words else t
                   for (t, _), s in zip(texted, scenes, strict=True)]
         # typos first: the pronoun and reference readers look for direction and object words too
