@@ -1,8 +1,8 @@
 """Issue 15, tenth round: the amount classes set 9 showed failing (its validation set dropped 4
 amounts silently), each fixed by a mechanism and checked on wordings written for this round (none
 is in a data file; each list was run on the code before its change and failed there: the first
-list 12 of 41 right where an amount was said, the second, written after the fixes, 19 of 24 on its
-first run). Every line runs through a real `Session` (the real model, the xArm6 stage on the demo
+list 15 of 41 right, the second, written after the fixes, 20 of 24 on its first run, the third 14
+of 17). Every line runs through a real `Session` (the real model, the xArm6 stage on the demo
 scene, or a LaTTe file) and the amounts judge (`evaluation.amounts.judge_case`) reads the applied
 magnitude off the trajectories.
 
@@ -93,7 +93,7 @@ not enough, give it 3 extra cm | obj_distance_increase:apple | distance_change:0
 go up 3 cm as it approaches the bowl | z_cart_increase | shift:0.03:up
 move 2 cm lower on the way to the cup | z_cart_decrease | shift:0.02:down
 raise it 2 cm when coming up to the apple | z_cart_increase | shift:0.02:up
-# the second list, written after the fixes and run once: 19/24 (the misses: "an extra inch" with no
+# the second list, written after the fixes and run once: 20/24 (the misses: "an extra inch" with no
 # digit, an object as a topic before a comma, "lower it 3 cm and 2 cm further from the apple" moved
 # down 0.1 cm of the 3 cm while it said "Down 3.0 cm": now capped with the reason)
 could you leave the jug an extra inch of room | obj_distance_increase:water jug | distance_change:0.0254:water jug
