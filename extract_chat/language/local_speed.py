@@ -132,6 +132,11 @@ _MANNER_SUBJECT = re.compile(r"\b(?:it|it'?s|it\s+is|its|it\s+keeps|it\s+always|
 """Only said of the arm, as what it does: an order ("hurry to the cup") is left to the other readers."""
 _MANNER_CUES = ("rush", "rac", "zoom", "hurtl", "speed", "charg", "whiz", "barrel", "career", "crawl", "creep", "dawdl",
                 "plod", "trundl", "lumber", "dither", "ambl", "mosey", "hurr", "dash", "bomb", "fl", "tear")
+_STRETCH_HEAD = re.compile(rf"\s+{_STRETCH}", re.IGNORECASE)
+"""The stretch up to the thing, compiled once: a line without it needs no pattern of its scene's names (a
+LaTTe run has new names on nearly every sample)."""
+_MANNER_HEAD = re.compile(rf"\b{_MANNER_STRETCH}", re.IGNORECASE)
+"""The manner and its way up to the thing, compiled once (as `_STRETCH_HEAD`)."""
 _NOT_BEFORE_STRETCH = re.compile(r"(?:^|\s)(?:before|after|when|while|whilst|until|till|on|by|from|without|of|for|"
                                  r"keep|keeps|kept|stop|stops|start|starts|avoid|avoids|quit|try|trying)$")
 _CLAUSE_END = re.compile(r"[,;:.!?]|\b(?:and|but|then|so|because|cause|cos)\b")
@@ -152,15 +157,15 @@ def read_speed_stretch(text: str, names: Sequence[str]) -> tuple[str, str | None
     if not names:
         return text, None
     said = sorted({w for n in names if n.strip() for w in (n.lower(), n.lower().split()[-1])}, key=len, reverse=True)
-    if any(c in low for c in _MANNER_CUES):
+    if any(c in low for c in _MANNER_CUES) and _MANNER_HEAD.search(text) is not None:
         manner = compiled(rf"\b{_MANNER_STRETCH}(?P<obj>{'|'.join(re.escape(w) for w in said)})\b", re.IGNORECASE)
         m = manner.search(text)
         if m is not None and _MANNER_SUBJECT.search(low[:m.start()]):
             plain = f"{m.group('verb')} when passing {m.group('det')} {m.group('obj')}"
             return (text[:m.start()] + plain + text[m.end():],
                     f"read {m.group(0).strip()!r} as {plain!r}: the stretch of the path the speed is said of")
-    if not any(c in low for c in _STRETCH_CUES):
-        return text, None
+    if not any(c in low for c in _STRETCH_CUES) or _STRETCH_HEAD.search(text) is None:
+        return text, None  # every match below starts so: no scene pattern to build for this line
     pattern = compiled(rf"\s+{_STRETCH}(?P<obj>{'|'.join(re.escape(w) for w in said)})\b", re.IGNORECASE)
     for m in pattern.finditer(text):
         before = low[:m.start()]

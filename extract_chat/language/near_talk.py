@@ -270,14 +270,22 @@ def _knocked_flying(text: str, objects: str, said: list[str]) -> str:
     return pattern.sub(over, text)
 
 
+_CLOSENESS_WORDS = (rf"\b{_SUBJECT}(?:{_VERB})\s+(?:(?:even|just|still)\s+)?"
+                    rf"(?P<deg>(?:(?:{_JUDGING_DEGREE}|{_PLAIN_DEGREE})\s+){{1,2}})(?:{_CLOSE})\s+")
+"""The head of a judged closeness, up to the thing: "it seems to go awfully near "."""
+_CLOSENESS_HEAD = re.compile(_CLOSENESS_WORDS, re.IGNORECASE)
+"""The head alone, compiled once: every match of the scene's pattern starts with a match of it, so a line
+without one needs no scene pattern (a LaTTe run has new names on nearly every sample)."""
+
+
 def _judged_closeness(text: str, objects: str, said: list[str]) -> str:
     """"it seems to go awfully near that cup" (+ a worry) -> "it's too close to the cup"."""
     low = text.lower()
     if "near" not in low and "close" not in low:
         return text
-    pattern = compiled(
-        rf"\b{_SUBJECT}(?:{_VERB})\s+(?:(?:even|just|still)\s+)?(?P<deg>(?:(?:{_JUDGING_DEGREE}|{_PLAIN_DEGREE})\s+){{1,2}})"
-        rf"(?:{_CLOSE})\s+(?:{_DET})?(?P<obj>{objects})\b", re.IGNORECASE)
+    if _CLOSENESS_HEAD.search(text) is None:
+        return text  # the pattern below starts with these words: without them, no need to build it for this scene
+    pattern = compiled(rf"{_CLOSENESS_WORDS}(?:{_DET})?(?P<obj>{objects})\b", re.IGNORECASE)
     worried: bool | None = None
     need = _NEED_QUESTION.match(text)
 

@@ -24,6 +24,10 @@ PARTS = ("rim", "rims", "brim", "lip", "edge", "edges", "handle", "handles", "li
          "leaves", "tip", "surface", "body", "nozzle", "strap", "straps", "buttons", "screen", "lens")
 """Nouns for a part of a thing, never a direction word or a place word of their own."""
 _PART = "(?:" + "|".join(sorted(PARTS, key=len, reverse=True)) + ")"
+_ANY_PART = re.compile(rf"\b{_PART}\b", re.IGNORECASE)
+"""A part noun as a word: every match of `_pattern` holds one (after a space or a word boundary, before a
+word boundary), so a line without one is left alone before its scene's pattern is built (a LaTTe run has
+new names on nearly every sample: building the pattern was a fifth of `correct --each`)."""
 
 
 @lru_cache(maxsize=256)
@@ -42,6 +46,8 @@ def _pattern(names: tuple[str, ...]) -> re.Pattern | None:
 def read_object_parts(text: str, object_names: Sequence[str]) -> tuple[str, str | None]:
     """The text with "<object> <part>" / "the <part> of the <object>" read as the object, and a note (None when
     nothing was read)."""
+    if _ANY_PART.search(text) is None:
+        return text, None
     pattern = _pattern(tuple(object_names))
     if pattern is None:
         return text, None

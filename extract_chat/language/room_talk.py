@@ -111,7 +111,8 @@ def read_room_talk(text: str, names: Sequence[str]) -> tuple[str, str | None]:
     said: list[str] = []
     out = _judged_room(text, said)
     objects = _object_pattern(names)
-    if objects is not None and ("far" in low or "mile" in low or "way" in low or "ages" in low):
+    if (objects is not None and ("far" in low or "mile" in low or "way" in low or "ages" in low)
+            and _THING_FAR_TAIL.search(out) is not None):
         far = compiled(rf"\b(?:the\s+|her\s+|his\s+|their\s+)?(?P<obj>{objects}){_STATE_VERB}{_FAR}{_FROM_PATH}{_FAR_AFTER}",
                        re.IGNORECASE)
 
@@ -127,7 +128,7 @@ def read_room_talk(text: str, names: Sequence[str]) -> tuple[str, str | None]:
         out = _tool_far(out, names, said)
     if "mouth" in (n.lower() for n in names) and any(w in low for w in _REACH_CUES):
         out = _person_reaches(out, names, said)
-    if objects is not None and "ease" in low:
+    if objects is not None and "ease" in low and _EASE_OFF_WORDS.search(out) is not None:
         ease = compiled(rf"{_EASE_OFF}(?P<det>(?:the|that|this|her|his)\s+)?(?P<obj>{objects})\b", re.IGNORECASE)
 
         def backed_off(m: re.Match) -> str:
@@ -163,6 +164,8 @@ def _far_detour(text: str, names: Sequence[str], said: list[str]) -> str:
         said.append(f"{m.group(0)!r} as {plain!r}")
         return plain
 
+    if _DETOUR_HEAD.search(text) is None:
+        return text
     return compiled(_DETOUR.format(objects=objects), re.IGNORECASE).sub(far, text)
 
 
@@ -175,6 +178,14 @@ _TOOL_FAR = (r"\b(?:it|the\s+(?:arm|robot|spoon|fork|tool|gripper|path))(?:'s|\s
              r"(?P<obj>{objects})\b")
 """The tool said to stay a far way off a thing ("the spoon stays a long way off his mouth", "it stops miles from
 her mouth"): too far from it (what it does; "stay a long way off the cup" is asked and left as typed)."""
+_SLOT = "(?P<obj>{objects})"
+_DETOUR_HEAD = re.compile(_DETOUR.split(_SLOT)[0].format(), re.IGNORECASE)
+_TOOL_FAR_HEAD = re.compile(_TOOL_FAR.split(_SLOT)[0].format(), re.IGNORECASE)
+_THING_FAR_TAIL = re.compile(_STATE_VERB + _FAR, re.IGNORECASE)
+_EASE_OFF_WORDS = re.compile(_EASE_OFF, re.IGNORECASE)
+"""The words before (or after) the thing in each pattern built per scene, compiled once: every match of the
+scene's pattern holds a match of them, so a line without one needs no pattern of its own scene's names (a
+LaTTe run has new names on nearly every sample: building them was a tenth of `correct --each`)."""
 _REACH_CUES = ("lean", "stretch", "cran", "reach", "pull")
 _PERSON_REACHES = re.compile(
     r"\b(?:he|she|they|dad|mum|mom|grandma|grandpa|nan|the\s+patient)\s+(?:has|have|had|needs?|keeps?|kept|is|'s)\s+"
@@ -211,6 +222,8 @@ def _tool_far(text: str, names: Sequence[str], said: list[str]) -> str:
         said.append(f"{m.group(0)!r} as {plain!r}")
         return plain
 
+    if _TOOL_FAR_HEAD.search(text) is None:
+        return text
     return compiled(_TOOL_FAR.format(objects=objects), re.IGNORECASE).sub(far, text)
 
 

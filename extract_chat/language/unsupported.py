@@ -843,6 +843,9 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
 _DETERMINER = r"(?:the|that|this|my|your|its|our|her|his|their)"
 
 
+_PART_OF_HEAD = re.compile(rf"\b{_DETERMINER}\s+(?:[a-z][a-z'-]*\s+)?[a-z][a-z'-]*\s+of\s+(?={_DETERMINER}\s+)")
+
+
 def _without_parts(low: str, names: Sequence[str]) -> str:
     """The text with "the <part> of" dropped before a scene object's name ("clips the rim of
     the bowl", "grazes the handle of the cup", "the lid of the water jug" are the bowl, the
@@ -851,6 +854,8 @@ def _without_parts(low: str, names: Sequence[str]) -> str:
     name already comes first. (The matcher passes the text with names masked as "object".)"""
     if " of " not in low:  # (before spelling the names: most lines have no "of")
         return low
+    if _PART_OF_HEAD.search(low) is None:
+        return low  # the pattern below with its lookahead cut to the determiner: no match, no names to spell
     spelled = sorted({"object", *(n.lower() for n in names if re.search(r"[a-z]", n.lower())),
                       *(w for n in names for w in re.findall(r"[a-z0-9'-]+$", n.lower()))}, key=len, reverse=True)
     if not spelled:
@@ -971,13 +976,11 @@ def kind_modified_names(text: str, names: Sequence[str]) -> list[tuple[str, str]
     known = _scene_object_words(tuple(names))[0]
     out: list[tuple[str, str]] = []
     for name in dict.fromkeys(names):
-        made = _kind_patterns(name)
-        if made is None:
-            continue
-        words, said, after = made
-        if not all(w in low for w in words):
-            continue  # both patterns spell every word of the name: a name not said matches neither (most lines)
-        for m in said.finditer(low):
+        words = _name_words(name)
+        if not words or not all(w in low for w in words):
+            continue  # both patterns spell every word of the name: a name not said matches neither (most lines),
+            # so their patterns are not even built (a LaTTe run meets new names on every sample)
+        for m in (_said_pattern(words).finditer(low) if _may_say_kind(low, words[0]) else ()):
             word = m.group(1)
             if (word in known or word in _DESCRIPTION_WORDS or word in _STOP or word in _ADVERBS or word in _DETERMINER_WORDS
                     or word in NOT_OBJECTS or not re.search(r"[aeiouy]", word) or word.endswith(("'s", "s'")) or word.endswith(_ADJECTIVE_ENDINGS)
@@ -986,7 +989,7 @@ def kind_modified_names(text: str, names: Sequence[str]) -> list[tuple[str, str]
             phrase = f"{word} {' '.join(words)}"
             if all(p != phrase for p, _ in out):
                 out.append((phrase, name))
-        for m in after.finditer(low):
+        for m in (_after_pattern(words).finditer(low) if _may_say_after(low, words[-1]) else ()):
             word = m.group(1)
             if (word in known or word in _DESCRIPTION_WORDS or word in _STOP or word in _ADVERBS or word in _PARTS
                     or word.rstrip("s") in _PARTS or word in _DISTANCE_TAIL or not re.search(r"[aeiouy]", word) or word in _TRAILING or word in NOT_OBJECTS
@@ -998,19 +1001,62 @@ def kind_modified_names(text: str, names: Sequence[str]) -> list[tuple[str, str]
     return out
 
 
+@lru_cache(maxsize=16384)
+def _name_words(name: str) -> tuple[str, ...]:
+    """The words of a scene name that `_kind_patterns` spells (articles left out)."""
+    return tuple(w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an"))
+
+
 @lru_cache(maxsize=4096)
 def _kind_patterns(name: str) -> tuple[tuple[str, ...], re.Pattern, re.Pattern] | None:
     """(the name's words, the pattern of a word before the name, of a word after it) for
     `kind_modified_names`: made once per name, not per line; None for a name of no words."""
-    words = tuple(w for w in re.findall(r"[a-z0-9']+", name.lower()) if w not in ("the", "a", "an"))
+    words = _name_words(name)
     if not words:
         return None
-    said = compiled(rf"\b{_DETERMINERS_BEFORE}\s+(?:[a-z][a-z'-]*\s+)?([a-z][a-z'-]*)\s+"
-                    + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b")
-    after = compiled(_SLOT_WORDS + rf"{_DETERMINERS_BEFORE}\s+(?:[a-z][a-z'-]*\s+)?"
-                     + r"[\s-]+".join(re.escape(w) for w in words)
-                     + r"\s+([a-z][a-z-]*)(?=\s*(?:[,;.!?]|$|\b(?:and|but|please|pls|then|too|again|now)\b))")
-    return words, said, after
+    return words, _said_pattern(words), _after_pattern(words)
+
+
+_KIND_BEFORE = rf"\b{_DETERMINERS_BEFORE}\s+(?:[a-z][a-z'-]*\s+)?([a-z][a-z'-]*)\s+"
+_WORD_AFTER = r"\s+([a-z][a-z-]*)(?=\s*(?:[,;.!?]|$|\b(?:and|but|please|pls|then|too|again|now)\b))"
+_KIND_BEFORE_AT_END = re.compile(_KIND_BEFORE + r"\Z")
+_WORD_AFTER_HERE = re.compile(_WORD_AFTER)
+
+
+@lru_cache(maxsize=4096)
+def _said_pattern(words: tuple[str, ...]) -> re.Pattern:
+    """A word before the name ("the sugar bowl"): its group 1."""
+    return compiled(_KIND_BEFORE + r"[\s-]+".join(re.escape(w) for w in words) + r"s?\b")
+
+
+@lru_cache(maxsize=4096)
+def _after_pattern(words: tuple[str, ...]) -> re.Pattern:
+    """A word after the name in an object's slot ("from the bowl lid", at a clause's end): its group 1."""
+    return compiled(_SLOT_WORDS + rf"{_DETERMINERS_BEFORE}\s+(?:[a-z][a-z'-]*\s+)?"
+                    + r"[\s-]+".join(re.escape(w) for w in words) + _WORD_AFTER)
+
+
+def _may_say_kind(low: str, first: str) -> bool:
+    """Whether the name's first word is somewhere right after what `_said_pattern` needs before the name
+    (a determiner and a word): False means that pattern cannot match, so it is not built for this name
+    (building both patterns was a tenth of a LaTTe run, whose names are new on nearly every sample)."""
+    at = low.find(first)
+    while at >= 0:
+        if _KIND_BEFORE_AT_END.search(low, 0, at) is not None:
+            return True
+        at = low.find(first, at + 1)
+    return False
+
+
+def _may_say_after(low: str, last: str) -> bool:
+    """Whether the name's last word is somewhere right before what `_after_pattern` needs after the name (a
+    word closing the clause): False means that pattern cannot match (see `_may_say_kind`)."""
+    at = low.find(last)
+    while at >= 0:
+        if _WORD_AFTER_HERE.match(low, at + len(last)) is not None:
+            return True
+        at = low.find(last, at + 1)
+    return False
 
 
 _PARTS = frozenset("""
