@@ -167,7 +167,7 @@ def _match_group(members: list[_Item]) -> None:
 
     matcher = members[0].matcher
     phrases = {p for it in members for f in generate_features(it.scene, matcher.pack) for p in f.phrases}
-    matcher.encoder.encode_phrases(sorted(phrases))
+    matcher.encoder.ensure_phrases(sorted(phrases))
     texts = [u for it in members for u in it.utterances]
     scenes = [it.scene for it in members for _ in it.utterances]
     try:

@@ -193,7 +193,10 @@ class CachedEncoder:
     def encode(self, texts: Sequence[str]) -> np.ndarray:
         return self.encode_phrases(texts)
 
-    def encode_phrases(self, texts: Sequence[str]) -> np.ndarray:
+    def ensure_phrases(self, texts: Sequence[str]) -> None:
+        """The texts not cached yet encoded, in one model call, and cached; nothing returned (a run that
+        only warms the cache for a batch of scenes, `correct --each`, skips stacking tens of thousands of
+        rows it would throw away)."""
         with self._lock:
             missing = list(dict.fromkeys(t for t in texts if t not in self._memory))
         if missing:
@@ -202,6 +205,9 @@ class CachedEncoder:
             with self._lock:
                 self._memory.update(zip(missing, vecs, strict=True))
                 self._dirty = True
+
+    def encode_phrases(self, texts: Sequence[str]) -> np.ndarray:
+        self.ensure_phrases(texts)
         with self._lock:
             if not texts:
                 return np.zeros((0, 1), dtype=np.float32)

@@ -465,6 +465,22 @@ _VARIANT_WORDS = {"grey": "gray", "gray": "grey", "tyre": "tire", "mould": "mold
 def _variants_of(object_names: tuple[str, ...]) -> tuple[re.Pattern | None, dict[str, str]]:
     """Per scene's names, once: the other spelling of each object word with a British / American pair (-> the
     scene's spelling), as one compiled pattern (None when no word has one)."""
+    meant = _variant_spellings(object_names)
+    if not meant:
+        return None, {}
+    return _variant_pattern(tuple(meant)), meant
+
+
+@functools.lru_cache(maxsize=256)
+def _variant_pattern(spellings: tuple[str, ...]) -> re.Pattern:
+    return re.compile(r"\b(?:" + "|".join(sorted(map(re.escape, spellings), key=len, reverse=True)) + r")\b",
+                      re.IGNORECASE)
+
+
+@functools.lru_cache(maxsize=4096)
+def _variant_spellings(object_names: tuple[str, ...]) -> dict[str, str]:
+    """The other spelling of each object word with a British / American pair -> the scene's spelling (the
+    pattern of `_variants_of` is built only for a line that may hold one: see `_spelling_variants`)."""
     meant: dict[str, str] = {}
     for w in {w for n in object_names for w in _WORD.findall(n.lower()) if len(w) >= 4}:
         others = {_VARIANT_WORDS[w]} if w in _VARIANT_WORDS else set()
@@ -474,19 +490,21 @@ def _variants_of(object_names: tuple[str, ...]) -> tuple[re.Pattern | None, dict
                     others.add(w[:-len(x)] + y)
         for o in others - {w}:
             meant.setdefault(o, w)
-    if not meant:
-        return None, {}
-    return re.compile(r"\b(?:" + "|".join(sorted(map(re.escape, meant), key=len, reverse=True)) + r")\b",
-                      re.IGNORECASE), meant
+    return meant
 
 
 def _spelling_variants(text: str, object_names: tuple[str, ...]) -> tuple[str, list[Correction]]:
     """An object's word in the other spelling (British / American: "pill organizer" for the scene's "pill
     organiser", "color chart" for "colour chart") written as the scene spells it; it was refused as an absent
     object. Only words of the scene's own names are read, so no other word changes."""
-    pattern, meant = _variants_of(object_names)
-    if pattern is None:
+    meant = _variant_spellings(object_names)
+    if not meant:
         return text, []
+    if text.isascii():
+        low = text.lower()
+        if not any(spelling in low for spelling in meant):
+            return text, []  # the pattern matches an ASCII line only where it holds a spelling, in any case
+    pattern, meant = _variants_of(object_names)
     fixes: list[Correction] = []
 
     def one(m: re.Match) -> str:

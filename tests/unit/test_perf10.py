@@ -21,7 +21,14 @@ import re
 
 import pytest
 
-from extract_chat.language import local_speed, near_talk, object_parts, room_talk, unsupported
+from extract_chat.language import (
+    local_speed,
+    near_talk,
+    object_parts,
+    room_talk,
+    typos,
+    unsupported,
+)
 from tests.conftest import line_scene, module_strings, tuning_utterances
 
 CHECKS = [
@@ -41,18 +48,21 @@ CHECKS = [
 _ALWAYS = re.compile("")
 """Matches every text at every position: the check as if it were not there."""
 
+FRESH_NAMES = ("samovar", "bird cage", "ukulele")
+VARIANT_NAMES = ("pill organiser", "colour chart", "grey mug", "centre table", "tyre")
 NAME_SETS = (
     ("cup", "bowl", "water jug", "apple"),
     ("bowl", "mouth"),
     ("vase", "flower pot", "coffee mug", "stock pot", "plant", "laptop", "glass jar", "sugar bowl", "tea pot",
      "left shoe", "hen-of-the-woods", "o'brien's hat", "table lamp", "red box"),
-    ("samovar", "bird cage", "ukulele"),
+    FRESH_NAMES,
+    VARIANT_NAMES,
 )
 """The scenes' names: the demo and feeding scenes, names of the tuning data's inline scenes and other
 tests, and names of no data file."""
 
 FRESH = [
-    # (reader, line): each is rewritten in the scene of samovar, bird cage, ukulele
+    # (reader, line): each is rewritten in the scene of `FRESH_NAMES`
     ("object_parts", "careful, it keeps brushing the samovar spout"),
     ("object_parts", "too near the lid of the samovar"),
     ("near_talk", "it goes dangerously close to the samovar"),
@@ -108,8 +118,7 @@ def test_the_checks_change_no_reader_result_on_any_tuning_or_fresh_line(monkeypa
 
 @pytest.mark.parametrize("reader, line", FRESH)
 def test_a_fresh_line_of_each_class_is_still_read(reader, line):
-    names = NAME_SETS[-1]
-    got = _readers(line, names)
+    got = _readers(line, FRESH_NAMES)
     if reader == "kind":
         assert got["kind"], line
     elif reader == "parts_of":
@@ -144,6 +153,42 @@ def test_fresh_lines_decide_through_the_matcher(matcher, line, expected):
 def test_fresh_lines_are_in_no_data_file():
     said = tuning_utterances()
     ours = module_strings(__file__)
-    fresh = {line.lower() for _, line in FRESH}
+    fresh = {line.lower() for _, line in FRESH} | {line.lower() for line in VARIANT_LINES}
     assert fresh <= ours
     assert not fresh & said
+
+
+VARIANT_LINES = [
+    "nudge it away from the pill organizer a touch",
+    "go slower past the Color Chart",
+    "can it swing wide of the gray mug",
+    "a little higher over the center table please",
+]
+"""Fresh lines with the other spelling of a scene name (`VARIANT_NAMES`): each is written as the scene
+spells it."""
+
+
+def _plain_variants(text: str, names: tuple[str, ...]):
+    """`typos._spelling_variants` as it was: the scene's pattern applied to every line."""
+    pattern, meant = typos._variants_of(names)
+    if pattern is None:
+        return text, []
+    fixes = []
+
+    def one(m):
+        fixes.append(typos.Correction(m.group(0), meant[m.group(0).lower()]))
+        return meant[m.group(0).lower()]
+
+    return pattern.sub(one, text), fixes
+
+
+def test_spelling_variants_skip_only_lines_without_a_variant():
+    for line in [*_lines(), *VARIANT_LINES, "NUDGE IT FROM THE PILL ORGANIZER", "the colour chart, not the color chart"]:
+        for names in NAME_SETS:
+            assert typos._spelling_variants(line, names) == _plain_variants(line, names), (line, names)
+
+
+@pytest.mark.parametrize("line", VARIANT_LINES)
+def test_a_fresh_variant_spelling_is_still_written_as_the_scene_spells_it(line):
+    fixed, fixes = typos._spelling_variants(line, VARIANT_NAMES)
+    assert fixes and fixed != line, line
