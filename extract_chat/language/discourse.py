@@ -32,6 +32,11 @@ _OPENER = re.compile(
     r"|^\s*(?:(?:let'?s\s+)?(?:get\s+)?(?:down|back)\s+to\s+business)\s+"
     r"|^\s*(?:far\s+out|good\s+grief|jeez|geez|gosh|yikes|oof|ugh+|sheesh|blimey|crikey)\s+"
     r"(?=(?:it|it's|its|that|that's|thats|this|the|i|i'm|im|you|you're|youre)\b)"
+    # scope10: a word of candour typed without its comma before a degree ("tbh a bit high", "honestly a bit slow",
+    # "frankly way too close to the cup" went UP, SLOWER, CLOSER: the complaint frame did not see its opening)
+    r"|^\s*(?:honestly|frankly|tbh|ngl|truthfully|seriously|genuinely|basically|literally|imo|imho|to\s+be\s+(?:honest|fair|"
+    r"frank))\s+(?=(?:a\s+(?:bit|little|tad|touch|wee\s+bit|smidge)|too|way\s+too|far\s+too|much\s+too|so|kind\s+of|sort\s+of|"
+    r"quite|really|pretty|rather|slightly|very|super|bit|little|tad)\b)"
     # the robot addressed by name, typed without its comma: "ok robot it keeps almost bumping the jug please give
     # it some room" (the name kept the run-on reader from seeing the statement's subject, and it asked)
     r"|^\s*(?:(?:hey|hi|ok(?:ay)?|oi|yo|alright|so|um+|well)\s+)*(?:robot|bot|robo|mr\.?\s+robot|(?<=\s)arm)\s*[,!:]?\s+"

@@ -734,6 +734,42 @@ def story_spans(low: str, had_only: bool = False) -> list[tuple[int, int]]:
     return [m.span() for m in (*counts, *_EVENT_TIME_RE.finditer(low))]
 
 
+_SLOT_BEFORE = re.compile(
+    r"(?:\b(?:up|down|left|right|forwards?|backwards?|back|high|higher|low|lower|close|closer|near|nearer|far|further|"
+    r"farther|away|fast|faster|slow|slower|quick|quicker|sideways|upwards?|downwards?|in|out|over|by|of|another|extra|"
+    r"additional|plus|more|than|least|most|but|instead|raise|lift|drop|sink|move|go|shift|slide|nudge|bump|scoot|bring|"
+    r"take|push|pull|speed|pace|quicken|slow|tuck|get|keep|stay|sit|it|them|that|this|everything|reduce|increase|"
+    r"decrease|cut|add|knock|trim|boost|come|head|step|dip|edge|opposite|reverse|way|again|same)"
+    r"|[(=~+-])\s*(?:(?:about|around|roughly|approximately|approx\.?|some|like|maybe|perhaps|say|just|another|"
+    r"a\s+further|an?\s+extra|a)\s+)*$", re.IGNORECASE)
+"""scope10: the words before a number that make it an amount: a way or a verb of moving ("up 2", "lower it 3"), "by",
+"another", "than" ..., with hedges between ("left about 0.1")."""
+_CLAUSE_START = re.compile(r"(?:^|[,;:]|\b(?:and|then|or|now|so|no|yes|ok|okay|make\s+it|make\s+that|call\s+it)\b)\s*"
+                           r"(?:(?:about|around|roughly|approximately|approx\.?|some|like|maybe|perhaps|say|just|only|"
+                           r"another|a\s+further|an?\s+extra|a)\s+)*$", re.IGNORECASE)
+_SLOT_AFTER = re.compile(
+    r"\s*(?:(?:more|extra|further|farther|closer|nearer|higher|lower|up|down|left|right|forwards?|back(?:wards?)?|away|off|"
+    r"clear|faster|slower|quicker|speedier|sideways|upwards?|downwards?|times|x|to\s+the|towards?|in\b|out\b|over\b|ish|"
+    r"shift|change|step|nudge|bump|drop|rise|raise|lift|notch(?:es)?|of\s+(?:that|those|it|these|this|the\s+speed|"
+    r"the\s+pace))\b|-)", re.IGNORECASE)
+"""After a number: a way, a comparative or "more" ("0.05 closer", "2 more", "a 0.3 shift to the right")."""
+_CLAUSE_END = re.compile(r"\s*(?:(?:or\s+so|please|pls|thanks|thank\s+you|cheers|then|instead|too|again|ok|okay|yeah|"
+                         r"would\s+you|will\s+you|if\s+you\s+can|maybe|perhaps|i\s+think|i\s+guess)\b\s*,?\s*)*"
+                         r"(?:[,.;!?)]|$)", re.IGNORECASE)
+
+
+def in_amount_slot(text: str, start: int, end: int) -> bool:
+    """scope10: whether a number with no unit of length (a bare one, or in seconds, degrees ...) stands where an amount
+    stands: after a way, a verb of moving or "by" ("up 2", "lower it 3", "by 0.1"), before a way or "more" ("0.05
+    closer", "2 more"), or alone as its clause ("a bit higher, 0.2", "make it 0.05 instead"). Elsewhere it counts
+    something in the speaker's story ("we're three deep at the counter", "he's only two", "it's got two speeds", "at
+    like 10 fps", "took like 30 seconds last time"): no amount to ask about."""
+    before = text[:start]
+    if _SLOT_BEFORE.search(before) or _SLOT_AFTER.match(text, end):
+        return True
+    return bool(_CLAUSE_START.search(before) and _CLAUSE_END.match(text, end))
+
+
 @lru_cache(maxsize=4096)
 def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity, ...]:
     """`find_quantities`, remembered (Quantity is frozen): one line is read for amounts
@@ -865,6 +901,9 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
     for regex, kind in ((_SCENE_UNITS_RE, "number"), (_OTHER_RE, "unknown"), (_BARE_RE, "number")):
         for m in regex.finditer(text):
             if not _free(taken, m.span()):
+                continue
+            if regex is not _SCENE_UNITS_RE and not in_amount_slot(text, m.start(), m.end()):
+                _take(taken, m.span())  # "he's only two", "it's got two speeds", "at like 10 fps": no amount
                 continue
             value = _number(m.group("num"))
             add(Quantity(kind, value, m.group(0).strip(), m.span(),

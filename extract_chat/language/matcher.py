@@ -154,6 +154,7 @@ from extract_chat.language.references import (
     read_pronoun,
     read_reference,
 )
+from extract_chat.language.repairs import read_self_repair
 from extract_chat.language.robot_frame import read_robot_frame
 from extract_chat.language.room_talk import read_room_talk
 from extract_chat.language.sarcasm_marks import read_sarcasm_marks
@@ -540,6 +541,12 @@ class Matcher:
                   for t, s in zip(worded, scenes, strict=True)]
         worded = [t if i is None else i[0] for t, i in zip(worded, inline, strict=True)]
         if self.use_words:
+            # scope10: a slip mended in the line ("more to the left no wait sorry i mean right"): the last said wins
+            # (after the pronouns: "further from the apple, scratch that, closer to it" keeps the apple)
+            mended = [read_self_repair(t, [o.name for o in s.objects]) for t, s in zip(worded, scenes, strict=True)]
+            inline = [i if n is None else (t, n if i is None else f"{i[1]}; {n}")
+                      for i, (t, n) in zip(inline, mended, strict=True)]
+            worded = [t for t, _ in mended]
             placed = [_without_asides_of_place(t, [o.name for o in s.objects]) for t, s in zip(worded, scenes, strict=True)]
             inline = [i if p is None else (p[0], p[1] if i is None else f"{i[1]}; {p[1]}")
                       for i, p in zip(inline, placed, strict=True)]
@@ -1874,9 +1881,19 @@ _MOVING_PLACE = re.compile(
 """(the place must be a scene object's name and nothing after it: "getting round the bowl twice" is a loop, refused)"""
 
 
+_TIME_OF_DAY = re.compile(
+    r"\b(?:at|by|around|round|before|after|since|until|till|from|over|during)\s+(?:dawn|dusk|noon|midday|midnight|night|"
+    r"sunrise|sunset|first\s+light|daybreak|nightfall|lunch(?:time)?|breakfast|brunch|dinner(?:time)?|supper|teatime|bedtime|"
+    r"(?:the\s+)?(?:start|beginning|end)\s+of\s+(?:the\s+|my\s+|our\s+)?(?:day|shift|week|session)|"
+    r"\d{1,2}(?::\d\d)?\s*(?:am|pm|o'?clock))\b", re.IGNORECASE)
+"""scope10: a time of day after a word of place ("at dawn", "by lunchtime", "around 9 am"): when, not where."""
+
+
 def _is_place(part: str, names: Sequence[str]) -> bool:
     """A part that only says where ("careful near the vase", "around the bowl"): its one
     direction word is a place word, so it is no change of its own."""
+    if _TIME_OF_DAY.search(part) and not named_objects(part, names):
+        return False  # scope10: "at dawn it worked fine": a time, no place ("no direction words": refused)
     if not _PLACE_PART.match(part.strip()):
         moving = _MOVING_PLACE.match(part.strip())
         return moving is not None and moving.group("place").lower() in {
@@ -2630,7 +2647,10 @@ def _outside_speed_idioms(found: list, absent: list[str], searched: str) -> tupl
     if not spans:
         return found, absent
     inside = lambda at: any(a <= at < b for a, b in spans)  # noqa: E731
-    kept = [u for u in found if not (len(low) == len(searched) and inside(u.start))]
+    # (scope10: "speed back up" after a slowdown asked is a speed over time even though the idiom reads it as faster:
+    # `unsupported` keeps it only then)
+    kept = [u for u in found if not (len(low) == len(searched) and inside(u.start))
+            or (u.category == "speed profile" and "back up" in u.words)]
     there = [a for a in absent if not all(inside(m.start()) for m in compiled(rf"\b{re.escape(a)}\b").finditer(low))]
     return kept, there
 

@@ -621,7 +621,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:too\s+(?:small|tight|narrow|little|short|thin)|(?:tiny|minimal|nonexistent|non-existent))\b", DISTANCE, +1),
     # (what it does, never the order: "stop short of the mouth" is a stop, refused)
     (r"(?:stops|stopped|stopping|pulls\s+up|pulled\s+up|pulling\s+up|falls|fell|falling|comes\s+up|came\s+up|coming\s+up|"
-     r"lands|landed|finish(?:es|ed)|hovers|hovered|hovering|stays|stayed|staying|is|'s|was|ends|ended|halts|halted)\s+"
+     r"lands|landed|finish(?:es|ed)|hovers|hovered|hovering|stays|stayed|staying|is|'s|was|ends|ended|halts|halted|halting|"
+     r"pauses|paused|pausing|landing|ending|finishing)\s+"
      r"(?:(?:a\s+(?:bit|little|touch|tad|fair\s+bit|good\s+bit|few\s+\w+)|just|way|well|slightly|quite\s+a\s+bit|a\s+long\s+way|"
      r"miles|still|always)\s+)?short\s+of|(?:doesn'?t|does\s+not|didn'?t|never)\s+quite\s+(?:reach|get\s+to|make\s+it\s+to)|"
      r"(?:he|she|they|i|we|you)\s+(?:has|have|had|keeps?|kept)\s+(?:got\s+)?(?:to\s+)?(?:stretch|lean(?:ing)?(?:\s+(?:in|forward|over|out)|(?!\s+(?:back|away|backwards|off|from)\b))|"
@@ -644,6 +645,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      # a narrow escape: "tight squeeze near the cup", "a close shave by the bowl", "missed it by a whisker"
      r"close\s+shave|(?:tight|narrow)\s+(?:squeeze|fit|escape|spot|gap|margin)|by\s+a\s+(?:whisker|hair|hair'?s\s+breadth)|hair'?s\s+breadth|"
      # squeezed past a thing, come within a hair of it: "it's squeezing past the bowl", "within a whisker of the cup"
+     # scope10: a thing passed too close, told in passing ("great job scraping past the bowl again", "it keeps shaving
+     # past the jug"): said of the arm only, an order "scrape past it" is no such report
+     r"(?:scraping|scrapes|scraped|shaving|shaves|shaved|brushing|brushes|skimming|skims|skimmed)\s+(?:right\s+)?(?:past|by|against|"
+     r"alongside)(?=\s+(?:the|that|this|its|my|your|his|her)\b)|"
      r"swip(?:e|es|ed|ing)(?=\s+(?:the|that|this|its|my|your)\b)|flirt(?:s|ed|ing)?\s+with|squeez(?:e|es|ed|ing)\s+(?:right\s+)?(?:past|by|through|between|around|round|beside)|(?:smack|whack|thump|slam|plough|plow|clobber|wallop|thwack)(?:s|ed|ing|med|ming)?\s+(?:right\s+)?into|smacked|whacked|thumped|clobbered|walloped|within\s+(?:a|an)\s+(?:hair|whisker|hair'?s\s+breadth)\s+of|"
      r"rub(?:s|bing|bed)?(?:\s+(?:against|up\s+against|on))?|hands\s+off|(?:nearly|almost|practically|just\s+about)\s+(?:took|take|takes|taken|taking)\s+out|wide\s+berth|kiss(?:es|ed|ing)?|personal\s+space|run(?:s|ning)?\s+into|ram(?:s|med|ming)?\s+into|"
      # a contact that happened is reported, not asked for: "it touched the cup", "brushed by the arm"
@@ -1008,6 +1013,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"(?:cos|coz)(?:y|ier|ied|ies|ying)(?:\s+up)?(?:\s+(?:to|with))?|snug(?:gle|gles|gled|gling|ger|gly)?(?:\s+up)?(?:\s+(?:to|with))?|"
      r"cuddl(?:e|es|ed|ing)(?:\s+up)?(?:\s+to)?|(?:friendl(?:y|ier)|chumm(?:y|ier)|intimate|cosier)\s+with|"
      r"tighten\s+(?:it|that|this|things|the\s+(?:path|turn|curve|gap))?\s*up|tuck\s+(?:it\s+|that\s+)?in", DISTANCE, -1, False),
+    # scope10: its twin, the room let out ("loosen up round the cup, too tight"): "loosen the grip" is the gripper's
+    (r"loosen\s+(?:it|that|this|things|the\s+(?:path|turn|curve|gap))?\s*up(?!\s+(?:(?:the|your|its|that)\s+)?(?:grip|gripper|hand|"
+     r"fingers|claw|jaws|hold)\b)", DISTANCE, +1, False),
     (r"next\s+to|up\s+to|get\s+to|come\s+to|go\s+by|on\s+top\s+of|cut(?:s|ting)?\s+(?:the\s+)?corners?\s+(?:at|by|near|round|around)",
      DISTANCE, -1, False),
     # height, speed, as phrases
@@ -1316,6 +1324,10 @@ _BEFORE = re.compile(r"\b(?:in\s+the\s+past|before(?!\s+(?:lunch|lunchtime|noon|
                      r"close|closing|bedtime|midnight|tonight|tomorrow|\d|(?:the|my|our|his|her|their)\s+(?:end|deadline|shift|"
                      r"break|meeting|demo|bus|train|flight|next|lunch|dinner|visit|appointment|guests?|customers?|inspection)|"
                      r"(?:we|i|they|he|she|you)\s+(?:close|finish|go|leave|have\s+to|need\s+to|get|run)|"
+                     # scope10: the arm's own task as the time of the speaker's errand ("i could fetch a coffee before it
+                     # finishes"): a time ahead, no past
+                     r"(?:it|this|that|the\s+(?:arm|robot|thing|machine))\s+(?:thing\s+)?(?:even\s+)?(?:finishes|gets\s+(?:there|done|through)|"
+                     r"is\s+done|completes|reaches|manages|makes\s+it)|"
                      r"(?:one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve)\b))|"
                      r"earlier|last\s+time|previously|originally|at\s+first|the\s+first\s+time)\b")
 """The past as a frame ("it was faster before", "last time"); pace9: not a deadline ("200 orders to pick before

@@ -17,7 +17,17 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
-_ROBOT = r"(?:the\s+|its\s+own\s+)?(?:robot(?:'s)?(?:\s+(?:base|itself|arm))?|(?:robot\s+)?base|arm'?s\s+base)\b(?!\s*(?:plate|layer|coat|camp))"
+_ROBOT = (r"(?:the\s+|its\s+own\s+|its\s+)?(?:robot(?:'s|s'|s)?(?:\s+(?:own\s+)?(?:base|itself|arm|body|chassis|torso|column|"
+          r"pedestal|mount|stand|trunk|shoulder))?|(?:robot(?:'s|s)?\s+)?base|arm'?s\s+base|(?<=\bits\s)(?:own\s+)?body)\b"
+          r"(?!\s*(?:plate|layer|coat|camp))")
+"""The robot, its base or its body ("the robots body", "its own base": scope10), as typed in a chat too."""
+_REACH_OUT = re.compile(
+    r"\b(?P<verb>(?:(?:over)?(?:reach|stretch|extend))(?:es|s|ed|ing)?)\b(?P<obj>\s+(?:it|itself|the\s+arm|the\s+path))?"
+    r"(?P<mid>(?:\s+(?:so|too|way|that|this|quite|very|a\s+bit|a\s+little|a\s+lot|far|much|further|farther|enough|right|"
+    r"really|pretty))*)\s+out\b(?:\s+from\s+" + _ROBOT + r")?(?!\s+(?:to|towards?|for|and|at)\b)", re.IGNORECASE)
+"""scope10: an arm reaching or stretching out goes away from its base: forward ("dont stretch so far out", "it
+doesnt reach out far enough from the base", "its reaching too far out from its base"). Not reaching out to a
+thing ("reach out to the cup", "reach out for the bowl": a distance to it, read there)."""
 _RULES = (
     # "too close to the robot", "way too near the base": the complaint, kept a complaint
     (re.compile(rf"\b(?P<deg>(?:(?:way|far|much|a\s+bit|a\s+little)\s+)?too|so)\s+(?:close|near)\s+(?:in\s+)?(?:to\s+)?{_ROBOT}",
@@ -51,13 +61,21 @@ def read_robot_frame(text: str, names: Sequence[str]) -> tuple[str, str | None]:
     low = text.lower()
     said: list[str] = []
     out = text
+    if "out" in low and not any("robot" in n.lower() or "base" in n.lower() for n in names):
+        def forward(m: re.Match) -> str:
+            said.append(f"{m.group(0)!r} as reaching forward, away from the base")
+            return f"{m.group('verb')}{m.group('obj') or ''}{m.group('mid')} forward"
+        out = _REACH_OUT.sub(forward, out)
+        low = out.lower()
     if "arm" in low and "robot" not in low and not any(_PERSON.search(n) for n in names):
         def robot(m: re.Match) -> str:
             said.append(f"'the arm' ({m.group(0)!r}) as the robot")
             return f"{m.group('prep')} the robot"
         out = _ARM_PLACE.sub(robot, out)
         low = out.lower()
-    if "robot" not in low and "base" not in low:
+    if "robot" not in low and "base" not in low and "body" not in low:
+        if said:
+            return out, "read a place by the robot (its base is behind the path): " + ", ".join(said)
         return text, None  # the cheap test first
     if any("robot" in n.lower() or "base" in n.lower() for n in names):
         return text, None  # a scene object of that name: the words are about it

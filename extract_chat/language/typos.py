@@ -68,7 +68,7 @@ from __future__ import annotations
 
 import functools
 import re
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -341,6 +341,25 @@ _TEXTING = (
 """Texting shorthand that hides a direction frame: "closer 2 the bowl" asked "2 what?"."""
 
 
+_TWO_AFTER_A_WORD = re.compile(r"(?<=[a-z] )2 (?=[a-z])", re.IGNORECASE)
+
+
+def _two_before_a_name(text: str, object_names: Sequence[str]) -> tuple[str, list[Correction]]:
+    """scope10: "2" typed for "to" right before a scene object's name ("closer 2 apple", "nearer 2 the bowl" is
+    `_TEXTING`'s): no amount stands between a word and a thing's name ("cup 2" after the name is the name's own)."""
+    low = text.lower()
+    names = [n.lower() for n in object_names if n.strip()]
+    fixes: list[Correction] = []
+    out, last = [], 0
+    for m in _TWO_AFTER_A_WORD.finditer(text):
+        rest = low[m.end():]
+        if any(rest.startswith(n) and (len(rest) == len(n) or not rest[len(n)].isalnum()) for n in names):
+            out += [text[last:m.start()], "to "]
+            last = m.end()
+            fixes.append(Correction("2", "to"))
+    return ("".join(out) + text[last:], fixes) if fixes else (text, [])
+
+
 def _to_for_too(text: str) -> tuple[str, list[Correction]]:
     fixes: list[Correction] = []
     for pattern, meant in _TEXTING:
@@ -512,6 +531,9 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
     text, variants = _spelling_variants(text, tuple(object_names))
     text, heard = read_homophones(text)
     text, too = _to_for_too(text)
+    if " 2 " in text:
+        text, to_name = _two_before_a_name(text, object_names)
+        too += to_name
     joined = [*too, *joined, *variants, *(Correction(typed, meant) for typed, meant in heard)]
     targets, choices = _targets(tuple(object_names))
     names_key = tuple(object_names)

@@ -170,7 +170,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"on|onto|in|into|inside|there|here|next\s+to|beside)|drop\s+off)\b"),
     ("gripper", "open or close the gripper",
      r"\b(?:(?:open|close|shut)\w*\s+(?:up\s+)?(?:the\s+|your\s+)?(?:gripper|hand|claw|fingers|jaws)|clamp\w*|"
-     r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|(?<!\ba\s)(?<!\btight\s)(?<!\bgetting\s)(?<!\bgets\s)(?<!\bget\s)(?<!\bgot\s)(?<!\bbeing\s)(?<!\bbeen\s)(?<!\bis\s)(?<!'s\s)squeez\w*\b(?!\s+(?:past|by|through|between|around|round|in\s+between|beside|under|over)\b)|pinch\w*|loosen\w*)"),
+     r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|(?<!\ba\s)(?<!\btight\s)(?<!\bgetting\s)(?<!\bgets\s)(?<!\bget\s)(?<!\bgot\s)(?<!\bbeing\s)(?<!\bbeen\s)(?<!\bis\s)(?<!'s\s)squeez\w*\b(?!\s+(?:past|by|through|between|around|round|in\s+between|beside|under|over)\b)|pinch\w*|"
+     # scope10: "loosen up" with no hold after it relaxes the path's room ("loosen up round the cup, too tight")
+     r"loosen\w*(?!\s+up\b(?!\s+(?:(?:the|your|its|that|on\s+the|on\s+your)\s+)?(?:grip|gripper|hand|fingers|claw|jaws|hold)\b)))"),
     ("orientation", "change the tool's orientation",
      r"\b(?:rotat\w*|(?<!full\s)tilt\w*|spin(?:s|ning)?(?!\s+(?:right\s+)?(?:past|by|through|along|round\s+the\s+object))|twist\w*|orient\w*|upright|"
      r"(?:turn|roll|angle|flip|aim)(?:s|ed|ing)?\s+(?:the\s+|your\s+)?(?:wrist|tool|gripper|hand|end\s+effector|camera|head|tip)|"
@@ -360,7 +362,13 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:faster|slower|quicker|higher|lower|further|farther|closer|more|less)\s+(?:\w+\s+)?(?:each|every)\s+"
      r"(?:time|run|pass|round)(?=\s*(?:$|[,.;!?]))|"
      r"if\s+(?!only\b|you\s+(?:can|could|don'?t\s+mind|like|want|please|ask\s+me)|poss(?:ible)?\b|feasible|doable|that'?s\s+(?:ok|okay|fine)|"
-     r"i\s+were\s+you|anything\b|so\b|needed|necessary|need\s+be))\b"),
+     r"i\s+were\s+you|anything\b|so\b|needed|necessary|need\s+be|"
+     # scope10: a hedge on the speaker's own words ("kind of too fast if i'm honest", "if i'm being picky", "if that
+     # makes sense", "if i remember right"): no condition
+     r"(?:i'm|im|i\s+am)\s+(?:being\s+)?(?:(?:totally|completely|really|brutally|very|quite|100%)\s+)?(?:honest|frank|truthful|"
+     r"picky|fussy|pedantic|critical|brutal|blunt|nitpicking|realistic|fair|not\s+mistaken|right)|i\s+(?:may|might|can)\s+"
+     r"(?:say|be\s+(?:honest|frank|blunt))|that\s+makes\s+(?:any\s+)?sense|i\s+(?:remember|recall)\s+(?:right|rightly|correctly)|"
+     r"(?:you're|you\s+are)\s+asking(?:\s+me)?|we're\s+(?:being\s+)?honest))\b"),
     ("after goal", "add motions after the goal",
      r"\b(?:" + _DONE + r"|(?:after|once)\s+(?!that\b|this\b)(?:you\s+|it\s+|we\s+)?(?:reach|arriv|get|are\s+done|'re\s+done|finish|"
      r"the\s+goal|the\s+end|you'?re\s+there)\w*|at\s+the\s+(?:very\s+)?end|when\s+(?:you'?re\s+|you\s+are\s+|it'?s\s+|"
@@ -424,6 +432,7 @@ ceiling roof rafters stratosphere heavens curve hump
 cycle cycles routine routines sequence process operation program programme job procedure toolpath everything feeding
 fine okay alright ok good great perfect
 wobble wobbles jerk jerks judder shudder jitter jitters lurch lurches swoop swoops dive wiggle wiggles
+leeway headroom clearances gaps
 """.split())
 """(scope9: with the motion's own unsteadiness said as a noun: "the wobble near the jug is because it's too fast".)"""
 
@@ -594,6 +603,8 @@ def _without_wishes(low: str) -> str:
 
 _PERSON_WAITING = re.compile(
     r"\b(?:(?:he|she|they|i|we|you|someone|somebody|everyone|everybody|people|mum|mom|dad|grandma|grandpa|"
+    # scope10: a group of people ("the 2 of us are waiting", "all of them are waiting")
+    r"(?:the\s+)?(?:two|three|four|five|six|both|all|rest|lot|\d+)\s+of\s+(?:us|them|you|yous)|"
     r"the\s+(?:patient|user|customer|kid|child|baby|guest|client))(?:'s|'re|'m|\s+is|\s+are|\s+am|\s+was|\s+were|"
     r"\s+keeps|\s+kept|\s+gets|\s+got|(?:'s|\s+has|'ve|\s+have)\s+been)?\s+(?:still\s+|just\s+|all\s+|left\s+)?waiting|"
     r"(?:keeps?|kept|keeping|leaves?|left|leaving)\s+(?:me|him|her|them|us|people|everyone)\s+waiting|"
@@ -674,6 +685,82 @@ _PERSON_HEAD = re.compile(
 person's posture, no orientation of the tool and no motion after the goal ("tip her" and "head back" refused it)."""
 
 
+_DESCRIBABLE = frozenset({"pause", "task"})
+"""scope10: the categories whose verbs also tell what the arm does now ("it's stopping a bit short of his mouth", "it
+scoops out of the bowl way too quick"). An orientation, a grasp or a shape said of the arm stays refused: the wish
+is to change that very thing ("it tilts the spoon too far down" asks less tilt, never a shift up)."""
+_DESCRIBING_SUBJECT = re.compile(
+    r"(?:\b(?:it|it's|it\s+is|it\s+was|this|that|this\s+thing|that\s+thing|the\s+(?:arm|robot|spoon|fork|tool|gripper|"
+    r"hand|machine|thing|motion|path|bot))\s+(?:(?:keeps|kept|always|still|just|constantly|often|sometimes|usually|again|"
+    r"kind\s+of|sort\s+of|basically|literally|seems\s+to\s+be|is|was|'s|has\s+been|been|now|then)\s+)*"
+    r"|(?:^|[,;.!?]\s*|\b(?:and|but|so)\s+)(?:(?:it\s+)?(?:keeps|kept|always|still|constantly)\s+)+)$")
+"""What stands before a verb that tells what the arm does: its subject ("it", "the spoon", "it's", "it keeps"), or
+"keeps" opening a clause. A modal, a negation or a wish between them ("it should stop", "it doesn't stop", "make it
+stop", "i want it to pause") is no part of it: those ask for the act."""
+_FINITE = re.compile(r"[a-z]+(?:s|ed|ing)\b(?!\s+(?:for\b|too\s+long|so\s+long|ages|forever|a\s+while))")
+"""The verb said as what happens ("stops", "stopping", "scooped"), not how long a pause lasts ("it stops for ages
+at the cup" is a pause said too long: refused)."""
+
+
+_PICTURABLE = frozenset({"grasp", "release", "task", "gripper"})
+"""scope10: the categories whose acts a comparison may picture as the manner of the motion ("move it like you carry a
+full frame of honey", "slower than a pour-over"): carrying, holding, pouring, fetching are no ways to move. A shape,
+an orientation or a pause pictured is still that thing asked ("move like a wave" asks a wave)."""
+_PICTURE = re.compile(
+    r"(?:(?<!\bwould\s)(?<!'d\s)(?<!\bi\s)(?<!\bwe\s)(?<!\bthey\s)(?<!\byou\s)(?<!\bto\s)(?<!\bfeel\s)\blike\s+"
+    r"(?=(?:you|you're|you\s+are|you'd|you\s+were|it|it's|its|it\s+is|it\s+was|it\s+were|someone|somebody|a\s+person|"
+    r"people|they|they're|he's|she's|he|she|a|an|the|my|your|his|her)\b(?!\s+to\b))"
+    r"|\bas\s+(?:if|though|~~)\s+"
+    r"|\b(?:slower|faster|quicker|speedier|worse|longer|more\s+slowly|more\s+carefully|more\s+gently)\s+than\s+)"
+    r"([^,;.!?]+)")
+"""A comparison, and the picture it draws to its clause's end: "like you're holding a newborn", "as if it were
+carrying eggs", "slower than pouring cold honey". Not a wish ("i'd like you to grab the cup", "would like it to")."""
+
+
+_HAZARDS = frozenset("""
+boiling scalding steaming sizzling burning scorching searing smoking sharp pointy spiky jagged breakable slippery
+greasy oily sticky wet live electric electrified toxic loaded brimming overfull wobbly tippy unstable precarious
+""".split())
+"""scope10: what makes a thing a hazard, said before its name ("hot steam wand, dont get near it", "boiling milk
+pitcher, keep clear of it"): a reason to keep away, no verb acting on the thing."""
+
+
+_HAZARD_STATES = frozenset("""
+hot warm cold icy frozen full fragile delicate heavy precious expensive valuable breakable glass ceramic china porcelain
+""".split())
+"""scope10: the states of a thing that make it one to keep away from ("fragile bowl, give it room", "full water jug"):
+a word of praise before a name ("nice apple") is chit-chat, refused as before."""
+
+
+def _describes_thing(word: str) -> bool:
+    """Whether the word right before a scene object's name (no determiner between: "hot cup", not "open the laptop")
+    says why to keep away from the thing, not an act done to it."""
+    return word in _HAZARDS or word in _HAZARD_STATES
+
+
+_SLOWED_FIRST = re.compile(r"\b(?:slow|ease|brake|decelerat|gentl|careful|easy|creep|crawl|stop|paus)\w*\b(?![^,;.!?]*\b(?:was|were|used\s+to|"
+                           r"before)\b)")
+"""scope10: a slowdown asked before "speed (it) back up": the two make a speed over time ("slow down by the cup, then
+speed back up"). With none, "back up" returns to the speed it had ("back in the day it was quicker, speed it back up",
+"it used to be quicker, get it back up to speed"): faster, no profile."""
+
+
+_WHAT_IS_WRONG = re.compile(r"\b(?:too|short\s+of|(?:not\s+)?(?:near|close|far|fast|quick|slow|high|low)\s+enough|so\s+(?:close|near|far|"
+                            r"fast|quick|slow|high|low)|miles\s+(?:from|short|off|away)|nowhere\s+near|way\s+(?:off|short))\b")
+"""What a description of the arm's act says is wrong ("too close", "short of his mouth", "not near enough"): with none
+("it stops at the bowl and then goes left") the line tells a route and asks for nothing the features can do, so the
+act's words stay refused."""
+
+
+def _described_act(low: str, m: re.Match) -> bool:
+    """Whether the category's words at `m` tell what the arm does now (a reason or a complaint), not what to do:
+    a finite verb after the arm as its subject ("it's stopping a bit short of his mouth", "it keeps wiping past
+    the cup"). The complaint's own direction words then decide, or it asks ("it pauses at the cup" has none)."""
+    if not _FINITE.match(low, m.start()) or not _WHAT_IS_WRONG.search(low):
+        return False
+    return bool(_DESCRIBING_SUBJECT.search(low, 0, m.start()))
+
+
 def find_unsupported(text: str) -> list[Unsupported]:
     """Every unsupported category the text names, in reading order (one per category)."""
     low = _without_wishes(normalise(text))
@@ -697,12 +784,25 @@ def find_unsupported(text: str) -> list[Unsupported]:
     if "detour" in low:
         low = _DESCRIBED_DETOUR.sub(lambda m: m.group(0)[:-len(m.group(0).split()[-1])] + "~" * len(m.group(0).split()[-1]), low)
     found = []
+    pictures = [f.span(1) for f in _PICTURE.finditer(low)] if ("like" in low or "than" in low or " as " in low) else []
+
+    def told(name: str, m: re.Match) -> bool:
+        """Words of the category that ask for nothing: a described act, or a picture of the manner."""
+        return ((name in _DESCRIBABLE and _described_act(low, m))
+                or (m.group(0) in _HAZARDS and low.startswith(" object", m.end()))  # "wobbly water jug, keep away"
+                or (name in _PICTURABLE and any(a <= m.start() < b for a, b in pictures))
+                or (name == "speed profile" and "back up" in m.group(0) and not _SLOWED_FIRST.search(low, 0, m.start())))
     for name, says, pattern in _COMPILED:
         m = pattern.search(low)
+        if m and told(name, m):
+            m = next((n for n in pattern.finditer(low, m.end()) if not told(name, n)), None)
         if m:
             found.append(Unsupported(name, says, m.group(0).strip(), m.start()))
     if not any(u.category in ("grasp", "release", "task", "gripper", "orientation") for u in found):
         m = _ACT_ON.search(low)
+        if m and (any(a <= m.start(1) < b for a, b in pictures)
+                  or (_describes_thing(m.group(1)) and low.startswith(" object", m.end(1)))):
+            m = None
         if m:
             found.append(Unsupported("act on objects", "do things to objects (pick, place, fetch, push ...)",
                                      m.group(0).strip(" ,;.!?"), m.start(1)))
@@ -786,6 +886,9 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     low = _WHOLE_MOTION.sub("", normalise(text).replace("'s ", " "))  # "the entire movement" is the motion
     low = _without_parts(low, names)
     known, heads = _scene_object_words(tuple(names))
+    if " in" in low or " within " in low:
+        low = _CONTENTS.sub(lambda m: m.group(0)[m.start(1) - m.start():] if m.group(2) in known or m.group(2) == "object"
+                            else m.group(0), low)
     out: list[str] = []
     slots = [(m.start(), m.group(1), m.group(2)) for m in _OBJECT_SLOT.finditer(low)]
     surfaces_under = {m.group(1) for m in _OVER_A_SURFACE.finditer(low)} & _WORK_SURFACES
@@ -819,6 +922,10 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
             continue
         if first in _WORK_SURFACES and first in surfaces_under:
             continue  # "over the bench": the surface under the path (`_WORK_SURFACES`)
+        if second in _PLACE_HEADS and (first in _DESCRIPTION_WORDS or first in _PLACE_ADJECTIVES):
+            continue  # scope10: "the rightful place", "the ideal spot": a place of the path, described
+        if second and _CONSEQUENCE.fullmatch(second):
+            continue  # scope10: "and the soup spills": what happens to a thing, a reason, no place of a change
         if (first in known and first not in heads and (second is None or _stop(second) or second in NOT_OBJECTS)
                 and first not in NOT_OBJECTS):
             # "the glass" beside a "glass jar", "the coffee" beside a "coffee mug": a word of a
@@ -838,6 +945,22 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     # "the vase further": the distance word is no part of the name ("vase further" beside "vase")
     out = [n for n in out if n.split()[-1] not in _DISTANCE_TAIL or len(n.split()) == 1]
     return out
+
+
+_CONTENTS = re.compile(
+    r"\b(?:the|that|this|those|these|some|his|her|my|its|all\s+the)\s+(?:[a-z'-]+\s+)?[a-z'-]+\s+(?:in|inside|within|sitting\s+in)\s+"
+    r"((?:the|that|this|his|her|my|your)\s+([a-z'-]+))")
+"""scope10: what a scene object holds ("the roses in the rose bucket", "the water in the jug", "the fruit in the bowl",
+the names masked to "object"): near it is near that object, no other thing."""
+_PLACE_ADJECTIVES = frozenset("ideal proper correct right rightful perfect best safe safer normal natural preferred "
+                              "original intended planned desired target".split())
+"""scope10: words that say which place of the path is meant ("the ideal spot is further from the bowl")."""
+_PLACE_HEADS = frozenset("place spot point position location area side height level way route path course line distance "
+                         "gap space room".split())
+"""scope10: the places of the path those words describe (never a thing: "the hive tool" is an absent tool)."""
+_CONSEQUENCE = re.compile(r"(?:spill|splash|slosh|drip|dribble|fall|topple|tip|wobble|shake|rattle|break|crack|flinch|jump|"
+                          r"splatter|leak|overflow|smash|shatter|tumble|jiggle|quiver|shudder)(?:s|es|ed|ped|ped|ping|ing)?")
+"""scope10: what happens to a thing because of the motion ("it scoops way too quick and the soup spills")."""
 
 
 _DETERMINER = r"(?:the|that|this|my|your|its|our|her|his|their)"
