@@ -1210,7 +1210,7 @@ class Matcher:
                 notes=("compound: the person's posture shows the other height than the one asked for; asking",))
         for part in parts:
             if part in postures:
-                continue  # "she's craning up at it": the person looks at the spoon (`_agreeing_postures`)
+                continue  # "she's craning up at it": the person looks at the spoon (`_postures`)
             if _ELLIPSIS.search(part.lower()) or (part not in directed and _LINE_PRONOUN.search(part.lower())
                                                   and not speed_aside(part)):
                 # "higher, and the same near the cup", "slower near the cup and further from it" with two
@@ -2073,7 +2073,10 @@ _REASON = re.compile(
     # a thing of the scene said to be there or to do something: "there's a cable by the bowl",
     # "the light reflects off the bowl"
     r"there'?s\b|there\s+(?:is|are|was|were)\b|(?:the|a|an)\s+(?!object\b)[a-z]+\s+(?:reflects|shines|glares|sits|lies|hangs|"
-    r"stands|is|are)\b)",
+    r"stands|is|are)\b|"
+    # asks10: a worry for a thing of the scene ("the robot it go too fast, i am afraid for the cup"): why, not what
+    r"(?:i'?m|i\s+am|im|we'?re|we\s+are)\s+(?:(?:a\s+bit|so|really|very|quite|a\s+little|kind\s+of)\s+)?(?:afraid|worried|scared|"
+    r"nervous|concerned|anxious|frightened|fearful)\s+(?:for|about)\s+(?:the|my|our|that|this)\s+object\s*[.!]*\s*$)",
     re.IGNORECASE,
 )
 

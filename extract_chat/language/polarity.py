@@ -202,6 +202,26 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:\s+(?:right\s+)?(?:back|up|down|forward|forwards))?", None, 0),
     (r"(?:look|looks|looking|looked|peer|peers|peering|gaze|gazes|gazing|crane|cranes|craned|craning|strain|strains|straining)"
      r"\s+(?:right\s+)?up\s+(?:at|to|towards?|for)\s+(?:it|the\s+(?:spoon|arm|fork|robot|food))", None, 0),
+    # asks10: a state said to frighten or to be disliked is a complaint of it, whatever the order beside it says ("lower
+    # please, high up is scary" asked: "high up" read as the wish; "bees hate fast movement, take it slower")
+    (r"(?:high\s+up|up\s+high|that\s+high|so\s+high|this\s+high|the\s+height|heights?)\s+(?:is|are|'s|feels|seems|looks|gets)\s+"
+     r"(?:(?:really|so|a\s+bit|kind\s+of|quite|very|pretty|too|a\s+little|super)\s+)?(?:scary|frightening|terrifying|dangerous|"
+     r"unnerving|risky|unsafe|worrying|nerve-?wracking|alarming|too\s+much)", VERTICAL, -1),
+    (r"(?:(?:that|so|this)\s+)?(?:fast|quick|speedy|rapid)(?:\s+(?:movement|motion|moves|moving|speed))?\s+(?:is|are|'s|feels|seems|"
+     r"looks)\s+(?:(?:really|so|a\s+bit|kind\s+of|quite|very|pretty|too|a\s+little|super)\s+)?(?:scary|frightening|terrifying|"
+     r"dangerous|unnerving|risky|unsafe|worrying|nerve-?wracking|alarming|too\s+much)|"
+     r"(?:hate|hates|dislike|dislikes|can'?t\s+stand|can'?t\s+bear|don'?t\s+like|doesn'?t\s+like|fear|fears|are\s+scared\s+of|"
+     r"is\s+scared\s+of|get\s+spooked\s+by|gets\s+spooked\s+by)\s+(?:(?:sudden|quick|fast|rapid|jerky|speedy|hasty)\s+)+"
+     r"(?:movements?|motions?|moves|moving|things|stuff|speeds?)", SPEED, -1),
+    # asks10: the arm that does not reach a thing is too far from it ("closer to the top feeder please it doesnt reach";
+    # "i'm worried it won't reach, can it go really close to the cup" went FURTHER): said of the arm, never negated
+    (r"(?:it|the\s+(?:arm|robot|spoon|gripper|hand|tool))\s+(?:still\s+|just\s+|always\s+)?(?:doesn'?t|does\s+not|didn'?t|can'?t|"
+     r"cannot|won'?t|will\s+not|never|isn'?t\s+able\s+to)\s+(?:quite\s+|even\s+|always\s+|really\s+)?(?:reach(?:es)?|gets?\s+there|makes?\s+it)"
+     r"(?!\s+(?:any|the\s+(?:speed|height|end|goal|target))\b)", DISTANCE, -1),
+    # asks10: the arm dipping or scooping into a thing is what it does there, no way ("it dips into the bowl so
+    # hesitantly, speed up at the bowl" asked: "dips" named a height beside the speed)
+    (r"(?<=\bit\s)(?:\w+ly\s+)?(?:dips|dipped|dipping|scoops|scooped|scooping|plunges|plunged|dives|dived|dunks|dunked)\s+"
+     r"(?:into|in\s+to|in)(?=\s+(?:the|her|his|its|that|this)\b)", None, 0),
     # asks10: rubbing shoulders is keeping company, no contact ("it should rub shoulders with the cup, get tighter"
     # read "rub" as a contact: further, against "tighter"); the words around it say the way
     (r"rub(?:s|bing|bed)?\s+shoulders(?=\s+with\b)", None, 0),
@@ -984,7 +1004,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (rf"(?:along|onto|on|to)\s+{_SURFACE}", VERTICAL, -1, True),
     # distance, as phrases (the room's place after it is where the room is, not a nearness: "more gap next
     # to the apple", "extra clearance near the jug" disagreed with themselves: `_ROOM_WHERE`)
-    (r"(?:(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the))\s+(?:extra\s+)?"
+    (r"(?:(?:more|bigger|larger|greater|wider|increase(?:d)?(?:\s+the)?|keep\s+(?:your|a|some|the)|keep(?=\s+(?:distance|space)\b))\s+(?:extra\s+)?"
      r"(?:breathing\s+|elbow\s+|wiggle\s+|head\s+|personal\s+)?(?:distance|room|space|gap|clearance|berth|daylight|leeway|buffer)|"
      # room with its modifiers, given to a thing: "some more breathing room", "a little extra elbow room"
      r"(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|plenty\s+of|lots\s+of|a\s+lot\s+of)\s+(?:more\s+|extra\s+)?"
@@ -2646,8 +2666,27 @@ def _read_polarity(text: str, object_names: tuple[str, ...]) -> tuple[tuple[str,
         strong = [h for h in hits if not h.weak]
         used = strong or hits
         sides = {h.side for h in used}
+        if len(sides) > 1:
+            sides = _unsure_resolved(used) or sides
         out[axis] = Evidence(axis, sides.pop() if len(sides) == 1 else 0, tuple(used))
     return tuple(out.items())
+
+
+def _unsure_resolved(used: list[Hit]) -> set[int] | None:
+    """asks10: the one way of an axis whose only disagreement is a words' double reading (the same words read both
+    ways: a state said as it is, "it's left a lot of space by the cup", wanted or not) beside a plain order of
+    another clause ("..., go nearer"): the order says which reading is meant. None otherwise (the words disagree)."""
+    keys = {}
+    for h in used:
+        keys.setdefault((h.start, h.words), set()).add(h.side)
+    unsure = {k for k, v in keys.items() if v == {-1, +1}}
+    if not unsure:
+        return None
+    pair_clauses = {h.clause for h in used if (h.start, h.words) in unsure}
+    others = [h for h in used if (h.start, h.words) not in unsure]
+    if not others or any(h.flipped or h.clause in pair_clauses for h in others) or len({h.side for h in others}) != 1:
+        return None
+    return {others[0].side}
 
 
 SINGLE_WORDS: dict[str, tuple[str, int]] = {

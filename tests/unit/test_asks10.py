@@ -215,6 +215,36 @@ def test_sarcasm_with_a_clear_marker(matcher, demo, line, expected):
     _check(matcher, demo, line, expected)
 
 
+# --- a reason or a state said beside the order agrees with it --------------------------------------------
+# "lower please, high up is scary", "bees hate fast movement, take it slower everywhere", "closer to the top feeder
+# please it doesnt reach", "it's left a lot of space by the cup, go nearer" asked (opposites); "the robot it go too
+# fast, i am afraid for the cup" and "sir it is going very near to jug, please keep distance" asked
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("drop it lower, that high is scary for her", ["z_cart_decrease"]),
+    ("the cat hates quick movements, go slower", ["speed_decrease"]),
+    ("get nearer to the apple, it never quite reaches", ["obj_distance_decrease:apple"]),
+    ("it cant reach the bowl, bring it closer", ["obj_distance_decrease:bowl"]),
+    ("slow down, im worried about the water jug", ["speed_decrease"]),
+    ("it gives the water jug loads of space, go nearer", ["obj_distance_decrease:water jug"]),  # passed on main too
+    ("it goes really near the bowl, keep distance", ["obj_distance_increase:bowl"]),
+    # the state alone, or against the order: asks ("high up is scary, go higher" went UP on main)
+    ("it gives the bowl a wide berth", None),
+    ("high up is scary, go higher", None),
+    ("it doesnt reach the cup, move away from it", None),
+])
+def test_a_reason_beside_the_order_agrees_with_it(matcher, demo, line, expected):
+    _check(matcher, demo, line, expected)
+
+
+def test_what_the_arm_does_in_a_thing_is_no_height(matcher, feeding):
+    """'it dips into the bowl so hesitantly, speed up at the bowl' asked ('dips' named a height); the scooping
+    line passed on main too, and the height said with the dip still counts."""
+    acts(matcher.match("it scoops into the bowl so slowly, faster at the bowl", feeding), ["obj_speed_increase:bowl"])
+    acts(matcher.match("it dips much too low into the bowl", feeding), ["z_cart_increase"])
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     ours, said = module_strings(__file__), tuning_utterances()
