@@ -555,6 +555,7 @@ class Matcher:
                 fixed, axes = read_axis_notation(text)  # typos were read before the pronoun reader (`early`)
                 fixed, axis_words = read_axis_words(fixed)
                 axes = "; ".join(n for n in (axes, axis_words) if n) or None
+                fixed, marked = read_sarcasm_marks(fixed)  # before the readers of closings ("..., why not")
                 fixed, trade = read_jargon(fixed, bites=bites)
                 fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
                 fixed, near = read_near_talk(fixed, [o.name for o in scene.objects])
@@ -569,8 +570,7 @@ class Matcher:
                 fixed, opener, _ = strip_opener(fixed)
                 fixed, reported = strip_reported(fixed)
                 fixed, tag = strip_tag(fixed)
-                fixed, marked = read_sarcasm_marks(fixed)
-                tag = "; ".join(n for n in (tag, marked) if n) or None
+                tag = "; ".join(n for n in (marked, tag) if n) or None
                 fixed, urgent = drop_urgency(fixed, [o.name for o in scene.objects])
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])

@@ -217,7 +217,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # "i'm worried it won't reach, can it go really close to the cup" went FURTHER): said of the arm, never negated
     (r"(?:it|the\s+(?:arm|robot|spoon|gripper|hand|tool))\s+(?:still\s+|just\s+|always\s+)?(?:doesn'?t|does\s+not|didn'?t|can'?t|"
      r"cannot|won'?t|will\s+not|never|isn'?t\s+able\s+to)\s+(?:quite\s+|even\s+|always\s+|really\s+)?(?:reach(?:es)?|gets?\s+there|makes?\s+it)"
-     r"(?!\s+(?:any|the\s+(?:speed|height|end|goal|target))\b)", DISTANCE, -1),
+     # (a way said after it is its own: "it doesnt reach far enough forward" is a depth)
+     r"(?!\s+(?:any|far|further|farther|forwards?|out|up|down|high|higher|low|lower|back|left|right|enough|across|over|"
+     r"the\s+(?:speed|height|end|goal|target|top|bottom|side|front|back))\b)", DISTANCE, -1),
     # asks10: the arm dipping or scooping into a thing is what it does there, no way ("it dips into the bowl so
     # hesitantly, speed up at the bowl" asked: "dips" named a height beside the speed)
     (r"(?<=\bit\s)(?:\w+ly\s+)?(?:dips|dipped|dipping|scoops|scooped|scooping|plunges|plunged|dives|dived|dunks|dunked)\s+"

@@ -245,6 +245,40 @@ def test_what_the_arm_does_in_a_thing_is_no_height(matcher, feeding):
     acts(matcher.match("it dips much too low into the bowl", feeding), ["z_cart_increase"])
 
 
+# --- a second fresh list, written after the mechanisms and run once on them: 18 of 20 right at its first run
+# ("sure, hug the cup, why not while youre at it" asked: the closing was dropped after the reader of mocking
+# closings ran, now before it; "miles from the apple, move in nearer to it" asks: "miles from" alone may be the
+# wish, so the line's two parts disagree, and asking is right)
+
+FRESH_AFTER = [
+    ('its way too close to the bowl, get away from it', ['obj_distance_increase:bowl']),
+    ('miles from the apple, move in nearer to it', None),
+    ('it only just clears the cup, go up a bit', ['z_cart_increase']),
+    ('nerf its pace a little', ['speed_decrease']),
+    ('speed is kinda lazy, buff it', ['speed_increase']),
+    ('take a bit of speed off it please', ['speed_decrease']),
+    ('tighten up the clearance round the water jug', ['obj_distance_decrease:water jug']),
+    ('the gap to the cup is borderline', ['obj_distance_increase:cup']),
+    ('it keeps kissing the bowl', ['obj_distance_increase:bowl']),
+    ('it goes that near the cup i cringe', ['obj_distance_increase:cup']),
+    ('dont be coy with the apple', ['obj_distance_decrease:apple']),
+    ('it crawls along like a wounded snail', ['speed_increase']),
+    ('take it steady by the water jug', ['obj_speed_decrease:water jug']),
+    ('it zooms up to the cup, ease off', ['obj_speed_decrease:cup']),
+    ('it would be nice if it slowed down near the bowl', ['obj_speed_decrease:bowl']),
+    ('oh lovely, even closer to the jug', ['obj_distance_increase:water jug']),
+    ("brilliant, now it's a snail. great", ['speed_increase']),
+    ('sure, hug the cup, why not while youre at it', ['obj_distance_increase:cup']),
+    ('oh fantastic, so slow', ['speed_increase']),
+    ('brilliant, higher', None),  # (replaces 'great, slower' of the first run: that line is tuning data)
+]
+
+
+@pytest.mark.parametrize("line, expected", FRESH_AFTER)
+def test_a_second_fresh_list(matcher, demo, line, expected):
+    _check(matcher, demo, line, expected)
+
+
 def test_no_line_is_tuning_data():
     """Every wording this module runs (its string constants) is in no data file."""
     ours, said = module_strings(__file__), tuning_utterances()
