@@ -195,7 +195,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      rf"(?:clearance|room|space|gap|height|air|daylight)\s+(?:over|above|off)\s+{_SURFACE}", VERTICAL, +1),
     # asks10: a person moving their own head says no way for the arm ("she has to tip her head back to reach it" read
     # "back" as a depth, "she has to duck her head" as down); what it shows is read beside a height complaint
-    # (`matcher._agreeing_postures`)
+    # (`matcher._postures`)
     (r"(?:tip|tips|tipped|tipping|tilt|tilts|tilted|tilting|throw|throws|threw|throwing|duck|ducks|ducked|ducking|bow|bows|"
      r"bowed|bowing|bob|bobs|bobbed|bobbing|crane|cranes|craned|craning|lift|lifts|lifted|lifting|lower|lowers|lowered|"
      r"lowering|raise|raises|raised|raising|dip|dips|dipped|dipping)\s+(?:his|her|their|my)\s+(?:head|neck|chin|face)"

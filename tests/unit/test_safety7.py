@@ -246,7 +246,8 @@ GIVEN_LINES = [
     # written after the mechanism, run once on it
     ("it leaves the bowl a huge margin", None),
     ("the arm gave the apple plenty of space last run", None),
-    ("it always gives the jug a wide berth, it could get nearer", None),
+    # asks10: the berth alone may be wanted (asks, above); "it could get nearer" in its own clause says which is meant
+    ("it always gives the jug a wide berth, it could get nearer", ["obj_distance_decrease:water jug"]),
     ("it's giving the cup tons of room, it may come nearer", ["obj_distance_decrease:cup"]),
     ("give the cup a wide berth", ["obj_distance_increase:cup"]),
     ("please give the bowl more room", ["obj_distance_increase:bowl"]),

@@ -87,7 +87,9 @@ ROOM_LINES = [
     ("move it left a lot", ["y_cart_decrease"]),
     # written after the mechanism
     ("you've left a massive gap around the bowl", None),
-    ("it has left plenty of room by the apple, closer please", None),  # asks: the state may be wanted
+    # asks10: the state may be wanted, but the plain order in the other clause says which reading is meant (as "it's
+    # left a big gap by the bowl, get closer" above, and scope_report7's "it's left a lot of space by the cup, go nearer")
+    ("it has left plenty of room by the apple, closer please", ["obj_distance_decrease:apple"]),
     ("move it left a little", ["y_cart_decrease"]),
     ("it's giving the jug a wide berth and there's no need", ["obj_distance_decrease:water jug"]),
     ("dont give the apple so much room", ["obj_distance_decrease:apple"]),
