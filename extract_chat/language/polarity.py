@@ -2675,15 +2675,15 @@ def _read_polarity(text: str, object_names: tuple[str, ...]) -> tuple[tuple[str,
 
 
 def _unsure_resolved(used: list[Hit]) -> set[int] | None:
-    """asks10: the one way of an axis whose only disagreement is a words' double reading (the same words read both
-    ways: a state said as it is, "it's left a lot of space by the cup", wanted or not) beside a plain order of
-    another clause ("..., go nearer"): the order says which reading is meant. None otherwise (the words disagree)."""
+    """asks10: the one way of an axis whose only disagreement is the double reading of room said as it is (the same
+    words read both ways: "it's left a lot of space by the cup", wanted or not) beside a plain order of another
+    clause ("..., go nearer"): the order says which reading is meant. None otherwise (the words disagree)."""
     keys = {}
     for h in used:
         keys.setdefault((h.start, h.words), set()).add(h.side)
     unsure = {k for k, v in keys.items() if v == {-1, +1}}
-    if not unsure:
-        return None
+    if not unsure or not all(_ROOM_HIT.search(words) for _, words in unsure):
+        return None  # only the room given read both ways; "it's not too slow, go faster" contradicts itself and asks
     pair_clauses = {h.clause for h in used if (h.start, h.words) in unsure}
     others = [h for h in used if (h.start, h.words) not in unsure]
     if not others or any(h.flipped or h.clause in pair_clauses for h in others) or len({h.side for h in others}) != 1:
