@@ -565,6 +565,7 @@ class Matcher:
                 fixed, axes = read_axis_notation(text)  # typos were read before the pronoun reader (`early`)
                 fixed, axis_words = read_axis_words(fixed)
                 axes = "; ".join(n for n in (axes, axis_words) if n) or None
+                fixed, marked = read_sarcasm_marks(fixed)  # before the readers of closings ("..., why not")
                 fixed, trade = read_jargon(fixed, bites=bites, names=[o.name for o in scene.objects])
                 fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
                 fixed, near = read_near_talk(fixed, [o.name for o in scene.objects])
@@ -579,8 +580,7 @@ class Matcher:
                 fixed, opener, _ = strip_opener(fixed)
                 fixed, reported = strip_reported(fixed)
                 fixed, tag = strip_tag(fixed)
-                fixed, marked = read_sarcasm_marks(fixed)
-                tag = "; ".join(n for n in (tag, marked) if n) or None
+                tag = "; ".join(n for n in (marked, tag) if n) or None
                 fixed, urgent = drop_urgency(fixed, [o.name for o in scene.objects])
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
@@ -1260,7 +1260,7 @@ class Matcher:
                 notes=("compound: the person's posture shows the other height than the one asked for; asking",))
         for part in parts:
             if part in postures:
-                continue  # "she's craning up at it": the person looks at the spoon (`_agreeing_postures`)
+                continue  # "she's craning up at it": the person looks at the spoon (`_postures`)
             if _ELLIPSIS.search(part.lower()) or (part not in directed and _LINE_PRONOUN.search(part.lower())
                                                   and not speed_aside(part)):
                 # "higher, and the same near the cup", "slower near the cup and further from it" with two
