@@ -245,8 +245,14 @@ def _fast_approaching(text: str, objects: str, said: list[str]) -> str:
     return pattern.sub(plain, text)
 
 
+_GRAZING_HEAD = re.compile(_GRAZING.split("(?P<obj>{obj})")[0].format(det=_DET), re.IGNORECASE)
+"""`_GRAZING` up to the thing, compiled once (as `_CLOSENESS_HEAD`)."""
+
+
 def _grazing_picture(text: str, objects: str, said: list[str]) -> str:
     """"its skimming the jug", "it keeps shaving past the jug" -> "it's too close to the jug"."""
+    if _GRAZING_HEAD.search(text) is None:
+        return text  # every match below starts so: no pattern of this scene's names to build
     pattern = compiled(_GRAZING.format(det=_DET, obj=objects), re.IGNORECASE)
 
     def plain(m: re.Match) -> str:

@@ -34,6 +34,7 @@ from tests.conftest import line_scene, module_strings, tuning_utterances
 CHECKS = [
     (object_parts, "_ANY_PART"),
     (near_talk, "_CLOSENESS_HEAD"),
+    (near_talk, "_GRAZING_HEAD"),
     (room_talk, "_THING_FAR_TAIL"),
     (room_talk, "_EASE_OFF_WORDS"),
     (room_talk, "_DETOUR_HEAD"),
@@ -67,6 +68,7 @@ FRESH = [
     ("object_parts", "too near the lid of the samovar"),
     ("near_talk", "it goes dangerously close to the samovar"),
     ("near_talk", "the arm always gets really near the bird cage and i hate it"),
+    ("near_talk", "it's basically skimming the bird cage"),
     ("room_talk", "honestly the ukulele is a long way from the arm"),
     ("room_talk", "the path loops a country mile around the ukulele"),
     ("room_talk", "the gripper hovers a fair way off the ukulele"),
