@@ -770,9 +770,14 @@ def in_amount_slot(text: str, start: int, end: int) -> bool:
     something in the speaker's story ("we're three deep at the counter", "he's only two", "it's got two speeds", "at
     like 10 fps", "took like 30 seconds last time"): no amount to ask about."""
     before = text[:start]
-    if _SLOT_BEFORE.search(before) or _SLOT_AFTER.match(text, end):
+    if _SLOT_BEFORE.search(before) or _SLOT_AFTER.match(text, end) or _RUNS_AFTER.match(text, end):
         return True
     return bool(_CLAUSE_START.search(before) and _CLAUSE_END.match(text, end))
+
+
+_RUNS_AFTER = re.compile(r"\s+(?:[a-z]+\s+)?(?:passes|runs|laps|cycles|rounds|repeats|reps|goes|tries)\b", re.IGNORECASE)
+"""A count of runs of the motion ("two slow passes please"): no story, so still asked about (the lead, merge review:
+scope10's slot reader read it as no amount, and the line went slower: half of a line words10's test asks about)."""
 
 
 @lru_cache(maxsize=4096)

@@ -62,15 +62,17 @@ def test_proposes_only_what_the_person_confirmed_with_its_evidence(recording, pr
     assert set(proposals) == {
         ("x_cart_increase", "drift"),                      # answered "2"
         ("z_cart_increase", "hover above it more"),        # rephrased after "no"
-        ("speed_decrease", "gently by the bowl"),         # undone, then "slow down"
         ("obj_distance_decrease", "mind the {obj}"),       # answered, offer accepted
     }
     assert "answered '2'" in proposals[("x_cart_increase", "drift")]["evidence"][0]
     assert "said no" in proposals[("z_cart_increase", "hover above it more")]["evidence"][0]
-    assert "undone; then speed_decrease" in proposals[("speed_decrease", "gently by the bowl")]["evidence"][0]
     assert "accepted to remember it" in proposals[("obj_distance_decrease", "mind the {obj}")]["evidence"][0]
     why = {u["utterance"]: u["why"] for u in plan["not_proposed"]}
     assert "decided alone" in why["hug the apple"]
+    # undone, then "slow down": a failure (below), but since round 10 the word reader reads "gently by the bowl"
+    # as slower near the bowl whatever its phrases say, so adding it to speed_decrease would change nothing:
+    # the curator's effect check leaves it out, with that reason
+    assert "would not change its decision" in why["gently by the bowl"]
     assert "no direction" in why["the bowl"] and "no direction" in why["adjust it"]
     said = {f["utterance"] for f in plan["failures"]}
     assert "a bit more" not in said  # a follow-up is never a failure, so never a proposal

@@ -192,7 +192,9 @@ REACHED_FEEDING = [
 REACHED_DEMO = [
     ("its near the apple already", None),
     ("it's already too close to the cup", ["obj_distance_increase:cup"]),
-    ("it trundles up to the bowl", None),  # main: FURTHER
+    # main: FURTHER; since asks10 (a manner verb with its way is the speed of that stretch) slowness near the bowl
+    # complained of: faster there, the reading of "its plodding along" said of one stretch (the lead, merge review)
+    ("it trundles up to the bowl", ["obj_speed_increase:bowl"]),
     ("it goes right up to the cup", ["obj_distance_increase:cup"]),
     # written after
     ("it's at the bowl already", None),
@@ -342,7 +344,7 @@ def test_persona_list(matcher, feeding):
     ])
     desk = line_scene((("controller", (0.4, 0.1, 0.06)), ("headset", (0.5, -0.1, 0.1)), ("monitor", (0.55, 0.15, 0.12))))
     _run(matcher, desk, [
-        ("nerf the speed near the monitor", None),  # main: CLOSER
+        ("nerf the speed near the monitor", ["obj_speed_decrease:monitor"]),  # main: CLOSER; asks10 reads "nerf" (reduce)
         ("brb mum's calling", None),
     ])
     _run(matcher, feeding, [
