@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -78,6 +79,22 @@ def matcher(real_encoder, manipulation_pack):
     from extract_chat.language.matcher import Matcher
 
     return Matcher(real_encoder, manipulation_pack)
+
+
+@pytest.fixture(scope="module")
+def demo():
+    """The bundled demo scene (one per test module, as the language tests' own copies had it)."""
+    from extract_chat.formats.scene_files import load_scene
+
+    return load_scene(Path(__file__).resolve().parents[1] / "scenes" / "demo.json")
+
+
+@pytest.fixture(scope="module")
+def feeding():
+    """The bundled feeding scene (one per test module)."""
+    from extract_chat.formats.scene_files import load_scene
+
+    return load_scene(Path(__file__).resolve().parents[1] / "scenes" / "feeding.json")
 
 
 @pytest.fixture(scope="module")

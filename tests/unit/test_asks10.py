@@ -25,24 +25,9 @@ The classes and their mechanisms:
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
-from extract_chat.formats.scene_files import load_scene
 from tests.conftest import acts, module_strings, moves_nothing, tuning_utterances
-
-SCENES = Path(__file__).resolve().parents[2] / "scenes"
-
-
-@pytest.fixture(scope="module")
-def demo():
-    return load_scene(SCENES / "demo.json")
-
-
-@pytest.fixture(scope="module")
-def feeding():
-    return load_scene(SCENES / "feeding.json")
 
 
 def _check(matcher, scene, line, expected):

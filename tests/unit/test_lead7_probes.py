@@ -12,19 +12,9 @@ Real model, the shipped manipulation pack, the demo scene."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
-from extract_chat.formats.scene_files import load_scene
 from tests.conftest import ids
-
-ROOT = Path(__file__).resolve().parents[2]
-
-
-@pytest.fixture(scope="module")
-def demo():
-    return load_scene(ROOT / "scenes" / "demo.json")
 
 
 @pytest.mark.parametrize("line", [
@@ -72,11 +62,6 @@ def test_so_as_therefore_after_a_comma_is_no_complaint(matcher, demo):
 def test_a_rule_for_every_object_is_refused(matcher, demo, line):
     got = matcher.match(line, demo)
     assert got.features == () and got.reason == "unsupported", (ids(got), got.reason)
-
-
-@pytest.fixture(scope="module")
-def feeding():
-    return load_scene(ROOT / "scenes" / "feeding.json")
 
 
 @pytest.mark.parametrize("line", ["bring it right up to her mouth", "take the spoon right up to his mouth",

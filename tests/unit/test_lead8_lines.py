@@ -9,13 +9,9 @@ second was written after the change and run once on it. Real model, the shipped 
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 from tests.conftest import acts, module_strings, tuning_utterances
-
-ROOT = Path(__file__).resolve().parents[2]
 
 JUDGED = [
     ("feels rushed", ["speed_decrease"]),
@@ -49,13 +45,6 @@ CAUSATIVE = [
     ("make the robot go slower", ["speed_decrease"]),
     ("the robot go very fast", ["speed_decrease"]),  # a learner's description still
 ]
-
-
-@pytest.fixture(scope="module")
-def demo():
-    from extract_chat.formats.scene_files import load_scene
-
-    return load_scene(ROOT / "scenes" / "demo.json")
 
 
 @pytest.mark.parametrize("line, expected", JUDGED + REQUESTS + CAUSATIVE)

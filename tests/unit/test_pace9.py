@@ -6,26 +6,11 @@ or act on something else. Real model, real matcher, the shipped `language/speed_
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
-from extract_chat.formats.scene_files import load_scene
 from extract_chat.language.intensity import parse_modifiers
 from extract_chat.language.local_speed import read_speed_stretch
 from tests.conftest import acts, module_strings, moves_nothing, tuning_utterances
-
-SCENES = Path(__file__).resolve().parents[2] / "scenes"
-
-
-@pytest.fixture(scope="module")
-def demo():
-    return load_scene(SCENES / "demo.json")
-
-
-@pytest.fixture(scope="module")
-def feeding():
-    return load_scene(SCENES / "feeding.json")
 
 
 def _one(matcher, line, scene):

@@ -9,27 +9,9 @@ the bundled demo scene (cup, bowl, water jug, apple)."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 from tests.conftest import judged, line_scene, module_strings, moves_nothing, tuning_utterances
-
-ROOT = Path(__file__).resolve().parents[2]
-
-
-@pytest.fixture(scope="module")
-def demo():
-    from extract_chat.formats.scene_files import load_scene
-
-    return load_scene(ROOT / "scenes" / "demo.json")
-
-
-@pytest.fixture(scope="module")
-def feeding():
-    from extract_chat.formats.scene_files import load_scene
-
-    return load_scene(ROOT / "scenes" / "feeding.json")
 
 
 def _check(matcher, scene, line, expected):

@@ -8,28 +8,9 @@ data file (`test_no_line_is_tuning_data`). Real model, real matcher, the shipped
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 from tests.conftest import judged, line_scene, module_strings, moves_nothing, tuning_utterances
-
-ROOT = Path(__file__).resolve().parents[2]
-
-
-@pytest.fixture(scope="module")
-def demo():
-    from extract_chat.formats.scene_files import load_scene
-
-    return load_scene(ROOT / "scenes" / "demo.json")
-
-
-@pytest.fixture(scope="module")
-def feeding():
-    from extract_chat.formats.scene_files import load_scene
-
-    return load_scene(ROOT / "scenes" / "feeding.json")
-
 
 KITCHEN = (("lamp", (0.45, 0.1, 0.08)), ("toaster", (0.35, -0.15, 0.1)), ("plant pot", (0.55, -0.05, 0.02)),
            ("kettle", (0.5, 0.2, 0.05)))
