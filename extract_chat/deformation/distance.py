@@ -195,6 +195,13 @@ def object_distance(request: DeformRequest) -> DeformResult:
     # amount record's change is the same from the centre or the surface
     effect = (f"closest approach to {obj.readable}'s surface {format_gap(surface_gap(positions, obj), units)} -> "
               f"{format_gap(surface_gap(new_positions, obj), units)}")
+    moved = float(np.max(sign * (new_d - measured[1]))) if len(new_d) else 0.0
+    if abs(after - d_min) < MIN_DISTANCE_TOLERANCE and moved > MIN_DISTANCE_TOLERANCE:
+        # the closest point is held (a clearance, the fixed start): "5.5 cm -> 5.5 cm" alone read as if
+        # nothing had moved, while the path around it did
+        effect = (f"closest approach to {obj.readable}'s surface stays {format_gap(surface_gap(new_positions, obj), units)}"
+                  f"; the path near it comes {'further off' if sign > 0 else 'closer'} by up to "
+                  f"{format_length(moved, units)}")
     return DeformResult(
         trajectory=traj.with_positions(new_positions),
         effect=effect,

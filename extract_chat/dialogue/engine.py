@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
-from dataclasses import replace
 from pathlib import Path
 
 from extract_chat.dialogue import (
@@ -29,8 +28,8 @@ from extract_chat.dialogue import (
     corrections,
     followups,
     learning,
+    local_scope,
     motion_questions,
-    only_near,
     planning,
     questions,
     running,
@@ -210,13 +209,16 @@ class Session:
         instead = self._absent_object_named(text)
         if instead is not None:
             return instead
-        local = self._only_near(text)
+        local = self._local_scope(text)
         if local is not None:
             return local
         unit = motion_questions.asks_in_unit(text)
         if unit is not None:
             return self.reply("info", motion_questions.in_unit_answer(self, unit), utterance=text, kind="command",
                               decision="info", reason="asked for another unit")
+        if motion_questions.asks_if_at_limit(text):
+            return self.reply("info", motion_questions.limit_answer(self), utterance=text, kind="command",
+                              decision="info", reason="asked if the change is at a limit")
         if motion_questions.asks_about_progress(text):  # before follow-ups: "so far" is no distance
             return self.reply("info", motion_questions.progress_answer(self), utterance=text, kind="command",
                               decision="info", reason="asked about the changes so far")
@@ -306,33 +308,30 @@ class Session:
                                  explanation=f"{text!r} names the {name} for the {absent} of turn "
                                              f"{last_turn['index'] + 1}: {swapped!r}")
 
-    def _only_near(self, text: str) -> Reply | None:
-        """"near the cup only" after a change of the whole motion (`only_near`): a speed
-        change becomes its local form near that object, instead of it; a move along an axis
-        has no local form, so the reply says so and moves nothing."""
+    def _local_scope(self, text: str) -> Reply | None:
+        """"near the cup only" after a change of the whole motion, "everywhere" after a change
+        near an object (`local_scope`): the change in its other form, instead of it; or why it
+        has none, and nothing moves."""
         last = self.current.change
         if last is None:
             return None
-        name = only_near.only_near(text, [o.name for o in self.scene.objects])
-        if name is None:
-            return None
-        info = dict(utterance=text, kind="followup", decision="info", resolved_from=last.turn_index)
         features = self.matcher.index(self.scene).features
-        local = []
-        for m in last.matches:
-            template = m.feature.template.id
-            if m.feature.object is not None:
-                return None  # already near an object: an ordinary line ("the cup only" swaps objects elsewhere)
-            wanted = {"speed_increase": "obj_speed_increase", "speed_decrease": "obj_speed_decrease"}.get(template)
-            found = [f for f in features if f.template.id == wanted and f.object is not None and f.object.name == name]
-            if not found:
-                return self.reply("info", f"I can't limit '{describe(m.feature)}' to near the {name}: "
-                                  f"{'this task changes it' if wanted else 'that change applies'} along the whole path. "
-                                  "'undo' takes it back.", reason="only near: no local form", **info)
-            local.append(replace(m, feature=found[0]))
-        return corrections.apply(self, text, None, local, kind="followup", replace_last=True,
-                                 resolved_from=last.turn_index,
-                                 explanation=f"{text!r} limits turn {last.turn_index + 1}'s change to near the {name}")
+        name = local_scope.only_near(text, [o.name for o in self.scene.objects])
+        if name is not None:
+            plan = local_scope.narrowed(last.matches, name, features)
+            said = f"limits turn {last.turn_index + 1}'s change to near the {name}"
+        elif local_scope.means_everywhere(text):
+            plan = local_scope.widened(last.matches, features)
+            said = f"makes turn {last.turn_index + 1}'s change along the whole path"
+        else:
+            return None
+        if plan is None:
+            return None
+        if not plan.matches:
+            return self.reply("info", plan.message, utterance=text, kind="followup", decision="info",
+                              resolved_from=last.turn_index, reason=plan.reason)
+        return corrections.apply(self, text, None, list(plan.matches), kind="followup", replace_last=True,
+                                 resolved_from=last.turn_index, explanation=f"{text!r} {said}")
 
     def _original_speed(self, text: str) -> Reply:
         """"back to normal speed": one change by the inverse of the speed scale in effect

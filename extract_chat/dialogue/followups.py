@@ -231,6 +231,17 @@ _ENOUGH_ACK = re.compile(r"^(?:(?:ok|okay|k|yes|yeah|ya|yep|good|great|right|hmm
 scope). A line with "not" never matches: "not close enough" is more of the change."""
 
 
+_LEAVE_IT = re.compile(
+    r"^(?:(?:ok|okay|k|yes|yeah|ya|good|great|perfect|nice|fine|lovely|right|thanks|brilliant|cool|alright)\s+)*"
+    r"(?:(?:you\s+can\s+|just\s+|please\s+)?stop\s+(?:there\s+|now\s+)?)?(?:(?:you\s+can\s+|just\s+|please\s+)?"
+    r"(?:leave|keep)\s+(?:it|that|this)\s+(?:there|here|like\s+(?:that|this)|as\s+it\s+is|as\s+is|at\s+that|where\s+it\s+is)"
+    r"|(?:that'?s|thats|that\s+is|it'?s|its|it\s+is)\s+(?:close|near|far|high|low|fast|quick|slow|good|big|small)\s+enough)"
+    r"(?:\s+(?:now|then|thanks|thank\s+you|thx|ty|cheers|please|pls))*$")
+""""perfect leave it there", "stop thats close enough", "keep it like that": the motion stays as it
+is. "leave it there" was refused as putting an object down, "stop thats close enough" asked which
+object to get closer to."""
+
+
 def is_acknowledgement(text: str) -> bool:
     """"thanks", "perfect", "that's good", "looks right", "that's enough": nothing to do.
 
@@ -238,7 +249,7 @@ def is_acknowledgement(text: str) -> bool:
     "looks"/"that's"/"all"."""
     norm = normalise(text)
     words = _words(norm)
-    if _KEEP_IT_UP.match(norm) or _STOP_THERE.match(norm) or _ENOUGH_ACK.match(norm):
+    if _KEEP_IT_UP.match(norm) or _STOP_THERE.match(norm) or _ENOUGH_ACK.match(norm) or _LEAVE_IT.match(norm):
         return True
     if not words or not _only(norm, _ACK_WORDS):
         return False
@@ -267,7 +278,10 @@ _REPEAT_WORDS = _INTENSITY_WORDS | {
                                     "give", "now", "last", "final", "too",
                                     # the way of the change in effect: "one more inch that way", "2 cm more in the
                                     # same direction" (asked right / faster / slower)
-                                    "way", "direction", "in"}
+                                    "way", "direction", "in",
+                                    # the place of the change in effect: "even more there" after "slow down
+                                    # around the apple" was refused
+                                    "there", "here"}
 
 _TAKE_BACK_CUE = re.compile(
     r"\b(?:too\s+(?:much|far|many|big|strong|hard)|less|not\s+(?:quite\s+)?(?:that|so|as|this)\s+(?:much|far)|"
@@ -460,9 +474,15 @@ _PART_WORD_RE = re.compile(r"\b(?P<part>half|(?:a|one)\s+(?:third|quarter|fifth|
 _PART_OF = r"(?:\s+of)?(?:\s+(?:that|it|this|the\s+(?:last\s+)?(?:change|step|move|one)|my\s+last\s+(?:change|one)))?"
 _UNDO_PART = re.compile(
     r"^(?:(?:ok|okay|so|please|now|then|and|just|hmm|actually|no|maybe|can\s+you|could\s+you|woah|whoa|oops)\s+)*"
-    r"(?:(?:that'?s\s+|thats\s+|it'?s\s+|way\s+)?too\s+(?:much|far)\s+|overdid\s+it\s+|overshot\s+)?"
+    # the complaint before it may name the change's own way: "too fast, go half way back" after
+    # "twice as fast" slowed it AND moved the arm back 10.5 cm
+    r"(?:(?:that'?s\s+|thats\s+|it'?s\s+|its\s+|way\s+|now\s+)?too\s+[a-z]+\s+(?:now\s+)?|overdid\s+it\s+|overshot\s+)?"
     r"(?:(?:go|come|move|bring\s+it|take\s+it|put\s+it)\s+)?(?:(?:half\s*way|half\s+the\s+way)\s+back|back\s+half\s*way)"
     r"(?:\s+(?:please|again|then))*$|"
+    # between the motion before the last change and after it: "somewhere in between", "meet in the middle"
+    r"^(?:(?:ok|okay|so|please|now|then|and|just|hmm|maybe|try|let's|lets|go)\s+)*"
+    r"(?P<between>(?:somewhere\s+)?in\s+between(?:\s+the\s+two)?|half\s*way\s+between(?:\s+(?:the\s+two|them|those))?"
+    r"|meet\s+(?:me\s+)?in\s+the\s+middle|split\s+the\s+difference)(?:\s+(?:please|then|maybe))*$|"
     r"^(?:(?:ok|okay|so|please|now|then|and|just|hmm|actually|no|maybe|can\s+you|could\s+you)\s+)*"
     rf"(?:(?:undo|revert|reverse|cancel|remove|drop|take\s+back|back\s+out|roll\s+back|give\s+back)\s+{_PART_WORD}{_PART_OF}"
     rf"|take\s+{_PART_WORD}{_PART_OF}\s+back|(?:undo|take\s+back|revert)\s+(?:that|it|this)\s+by\s+{_PART_WORD})"
@@ -478,6 +498,8 @@ _PARTS_K = {"half": 0.5, "third": 1 / 3, "quarter": 0.25, "fifth": 0.2, "tenth":
 
 def _undo_part_k(line: re.Match) -> float | None:
     """The part of the change a `_UNDO_PART` line takes back (0 < part < 1), or None."""
+    if "between" in line.re.groupindex and line.group("between"):
+        return 0.5
     hit = _PART_WORD_RE.search(line.group(0))
     if hit is None:
         return None
@@ -741,10 +763,11 @@ _REVERSE_BY = re.compile(r"^(?:(?:no|ok|so|now|please)\s+)*reverse\s+(?:it|that|
 path backwards (unsupported), so it counts only with a length."""
 
 _OTHER_OBJECT_CUE = re.compile(
-    r"\b(?:same|too|also|as\s+well|likewise|similarly|do\s+(?:that|this|it)|and|(?:what|how)\s+about)\b")
+    # "now the bowl", "the bowl now" after "closer to the cup" were refused as picking up the bowl
+    r"\b(?:same|too|also|as\s+well|likewise|similarly|do\s+(?:that|this|it)|and|(?:what|how)\s+about|now)\b")
 _OTHER_OBJECT_WORDS = {"same", "for", "with", "the", "and", "too", "also", "as", "well", "likewise", "similarly",
                        "do", "that", "this", "it", "near", "from", "around", "by", "past", "to", "of", "please",
-                       "again", "what", "about", "how", "one", "a", "an", "there", "at", "next", "thing", "go"}
+                       "again", "what", "about", "how", "one", "a", "an", "there", "at", "next", "thing", "go", "now"}
 
 _REPLACE_START = re.compile(r"^\s*(?:(?:no|nope|nah|sorry|oops|actually|wait|hmm|(?:that's\s+|that\s+is\s+)?"
                             r"(?:the\s+)?wrong\s+(?:way|direction)|(?:that'?s|thats|it'?s|that\s+is)\s+(?:all\s+)?"
@@ -1133,6 +1156,9 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
     if length and last is not None and _RE_AMOUNT_CUE.search(core) and _only(core, _RE_AMOUNT_WORDS):
         # "no, 4 cm", "make it 4 cm instead", "I meant 1 cm": the same change, by this amount
         return _re_amount(text, last, scene, object_names)
+    swapped = _not_this_but_that(text, norm, last, by_id, object_names, scene) if last is not None else None
+    if swapped is not None:
+        return swapped
     if last is None or not _OTHER_OBJECT_CUE.search(norm):
         return None  # (checked first: finding the named objects is most of this function's time)
     named = named_objects(norm, object_names)
@@ -1149,6 +1175,30 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                                   f"{quoted} does the same for {' and '.join('the ' + n for n in named)}: "
                                   f"{_say(matches)} (as turn {last.turn_index + 1})")
     return None
+
+
+_NOT_THIS_BUT = re.compile(r"^(?:(?:no|nope|nah|sorry|oops|wait|actually)\s+)*not\s+(?:the\s+)?(?P<was>.+?)\s+"
+                           r"(?:but\s+|i\s+meant\s+|rather\s+)?(?P<now>the\s+.+?)(?:\s+(?:please|instead))*$")
+
+
+def _not_this_but_that(text: str, norm: str, last: Change, by_id: dict[str, Feature], object_names: Sequence[str],
+                       scene) -> Resolution | None:
+    """"not the bowl, the cup" after "further from the bowl": the same change for the cup,
+    instead of the bowl's (it asked which change for the bowl). Only when the first object
+    is the one the change was about and the second is one other scene object."""
+    hit = _NOT_THIS_BUT.match(norm)
+    if hit is None:
+        return None
+    was, now = named_objects(hit.group("was"), object_names), named_objects(hit.group("now"), object_names)
+    about = {m.feature.object.name for m in last.matches if m.feature.object is not None}
+    if len(was) != 1 or len(now) != 1 or was[0] not in about or now[0] in about \
+            or _words(_without_names(hit.group("now"), now)):
+        return None
+    matches = _for_objects(last.matches, now, by_id, text, scene)
+    if not matches:
+        return None
+    return Resolution("replace", "other_object", matches, last.turn_index,
+                      f"{text!r} replaces turn {last.turn_index + 1}'s {_say(last.matches)} with {_say(matches)}")
 
 
 _NO_COMPARATIVE = re.compile(r"^(?:(?:hmm+|oh|ok|um)\s+)*(?:no|nope|nah)\s+(?P<way>faster|quicker|slower|closer|nearer|"

@@ -48,7 +48,10 @@ _ABOUT_LAST = re.compile(
     r"^(?:(?:so|ok|okay|and|but|hey|um|hm+|wait|sorry|erm?)[\s,]+)*(?:"
     r"(?:why|how\s+come|by\s+how\s+(?:much|many\s+\w+)|how\s+(?:much|far|many\s+\w+))\s+(?:did|has|have)"
     r"|why'?d|did)\s+(?:you|u|it|the\s+(?:arm|robot|path|motion|spoon|tool))\s+(?:just\s+|really\s+|actually\s+)?"
-    r"(?!not\b|never\b)(?:[a-z]+\s*){1,5}[?!.]*$",
+    r"(?!not\b|never\b)(?:[a-z]+\s*){1,5}[?!.]*$"
+    # "by how much?" right after a change (it was refused as a remark about the scene)
+    r"|^(?:(?:so|ok|okay|and|but|um|hm+|wait|sorry)[\s,]+)*(?:by\s+)?how\s+(?:much|far)"
+    r"(?:\s+(?:was\s+(?:that|it)|did\s+(?:it|you)\s+(?:go|move)|then|exactly))?[?!.]*$",
     re.IGNORECASE,
 )
 
@@ -95,13 +98,52 @@ _HOW = re.compile(
 )
 
 
+_GOING_TO_HIT = re.compile(
+    r"^(?:(?:so|ok|okay|and|but|hey|um|hm+|wait)[\s,]+)*(?:is|are)\s+(?:it|we|the\s+(?:arm|robot|spoon|tool))\s+"
+    r"(?:going\s+to|gonna|about\s+to|likely\s+to)\s+(?:hit|touch|collide(?:\s+with)?|crash\s+into|bump(?:\s+into)?|"
+    r"knock(?:\s+over)?|clip)\s+(?:anything|something|stuff|the\s+\w+(?:\s+\w+)?)[\s?!.]*$", re.IGNORECASE)
+"""'is it going to hit the cup' was refused as a remark about the scene."""
+
+
 def asks_if_safe(text: str) -> bool:
     """"is it safe?", and the questions its answer answers ("how long does it take?", "how
     far is it from the cup?", "how low does it go?"), which were refused as "a question or
     a remark about the scene": the answer gives the duration, the closest approach to each
     object and the lowest point. Whole lines only."""
     line = " ".join(text.split())
-    return bool(_SAFE.match(line) or _HOW.match(line))
+    return bool(_SAFE.match(line) or _HOW.match(line) or _GOING_TO_HIT.match(line))
+
+
+_AT_LIMIT = re.compile(
+    r"^(?:(?:so|ok|okay|and|but|hey|um|hm+|wait)[\s,]+)*(?:"
+    r"(?:is|was)\s+(?:that|this|it)\s+(?:the\s+)?(?:max(?:imum)?|most|limit|furthest|farthest|highest|lowest|fastest|"
+    r"slowest|closest|as\s+(?:far|high|low|fast|slow|close|much)\s+as\s+it\s+(?:goes|can\s+go|gets|will\s+go))"
+    r"(?:\s+(?:it\s+(?:can|will)\s+(?:go|do)|possible|you\s+can\s+do))?"
+    r"|(?:can|could)\s+(?:it|you)\s+(?:go|get|do)\s+(?:any\s+)?(?:further|farther|higher|lower|faster|slower|closer|"
+    r"more)(?:\s+than\s+that)?"
+    r")[\s?!.]*$", re.IGNORECASE)
+_LIMIT_NOTES = ("stopped at", "stays", "edge of", "capped", "limit", "cannot", "can't")
+
+
+def asks_if_at_limit(text: str) -> bool:
+    """"is that the max?", "is that as far as it goes", "can it go any further?" after a change."""
+    return bool(_AT_LIMIT.match(" ".join(text.split())))
+
+
+def limit_answer(session) -> str:
+    """Whether the last change stopped at a limit, by its own notes (a clearance, the fixed
+    start, the edge of an object's reach, a speed cap), or else that it can go on."""
+    applied = [t for t in session.turns if t.get("decision") == "applied" and t.get("features")]
+    if not applied:
+        return "Nothing has been changed yet. Say how the motion should change."
+    turn = applied[-1]
+    limits = [n for n in turn.get("notes") or [] if any(k in n.lower() for k in _LIMIT_NOTES)]
+    said = f"The last change, {turn['utterance']!r} ({turn.get('effect') or 'no effect'})"
+    if limits:
+        return f"{said}, reached a limit: {'; '.join(limits)}."
+    reach = (" No robot is loaded, so the arm's reach and joint limits are not checked (/robot NAME loads one)."
+             if session.robot is None else "")
+    return f"{said}, hit no limit: 'more' does it again, and the reply says if a limit stops it.{reach}"
 
 
 def asks_why(text: str) -> bool:
@@ -187,6 +229,9 @@ _PROGRESS = re.compile(
     r"|(?:is|are)\s+(?:it|that|this|we)\s+(?:back\s+(?:to\s+)?)?(?:(?:the\s+)?(?:normal|original|usual)|how\s+it\s+was)"
     r"(?:\s+(?:speed|pace|path|height|motion))?(?:\s+(?:now|again))*"
     r"|which\s+way\s+is\s+it\s+(?:now|off|out|going\s+now)"
+    # "how far left is it now", "how much higher has it gone"
+    r"|how\s+(?:far|much)\s+(?:left|right|up|down|forward|back|higher|lower|further|farther|closer|nearer|faster|slower)"
+    r"\s+(?:is\s+(?:it|that)|has\s+(?:it|that)\s+(?:moved|gone|got(?:ten)?)|did\s+(?:it|that)\s+go)(?:\s+(?:now|so\s+far|in\s+(?:all|total)))*"
     # "is that enough?", "is it far enough now", "is that better": asked, so answered with what changed
     r"|(?:is|was)\s+(?:that|it|this)\s+(?:(?:far|high|low|close|fast|slow|quick|much)\s+)?(?:enough|better|right|correct)(?:\s+(?:now|then))*"
     r")[\s?!.]*$",

@@ -1,0 +1,102 @@
+"""Where the last change acts, said after it: "near the cup only" narrows a change of the
+whole motion to near one object; "everywhere" / "the whole way" widens a change near an
+object to the whole motion. Either is the same change in its other form, instead of it.
+
+Why: after "slower", "near the cup only" was read as a fresh line and moved the path CLOSER to
+the cup (a wrong feature), and "make it higher near the bowl" then "i mean only near the bowl"
+replaced the move up by "get closer to the bowl". After "slower near the cup", "actually
+everywhere" was refused. A speed change has both forms (slower, slower near an object); a move
+along an axis or a distance change has only one, so the reply says so and nothing moves.
+"only"/"just" (or "i mean") must be said: "near the cup" alone after "slower" stays an ordinary
+line.
+
+The readers match one pattern compiled at import and then look the captured words up among
+the scene's names (no pattern per name per line)."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+from extract_chat.features.model import Feature
+from extract_chat.language.questions import describe
+
+_NEAR = (r"(?:near|around|round|by|close\s+to|next\s+to|beside|at|when\s+(?:it'?s\s+|it\s+is\s+)?(?:near|passing|"
+         r"going\s+past|close\s+to|by)|while\s+(?:passing|near)|as\s+it\s+passes|passing)")
+_LEAD = r"^(?:(?:ok|okay|no|sorry|actually|oh|hmm+|well|but|and)\s+)*"
+_OBJ = r"(?:the\s+|that\s+|my\s+)?(?P<{g}>[a-z][a-z' -]*?)"
+_TAIL = r"(?:\s+(?:please|pls|then|thanks))*$"
+_ONLY_NEAR = re.compile(
+    _LEAD + rf"(?:(?:i\s+mean(?:t)?|i\s+said)\s+(?:only\s+|just\s+)?{_NEAR}\s+{_OBJ.format(g='a')}(?:\s+only)?"
+    rf"|(?:only|just)\s+(?:do\s+it\s+|do\s+that\s+)?{_NEAR}\s+{_OBJ.format(g='b')}(?:\s+only)?"
+    rf"|{_NEAR}\s+{_OBJ.format(g='c')}\s+only)" + _TAIL)
+_EVERYWHERE = re.compile(
+    _LEAD + r"(?:i\s+mean(?:t)?\s+|i\s+said\s+)?(?:do\s+(?:it|that)\s+|make\s+it\s+|(?:do\s+it\s+)?(?:along|over)\s+)?"
+    r"(?:everywhere(?:\s+else)?|all\s+the\s+way(?:\s+(?:along|through|round))?|all\s+along(?:\s+the\s+(?:path|way))?"
+    r"|the\s+whole\s+(?:way|path|motion|time|thing|trip)(?:\s+(?:along|through))?|overall|throughout)"
+    r"(?:\s+(?:too|as\s+well|instead|please|pls|then|thanks|not\s+just\s+there))*$")
+
+_LOCAL = {"speed_increase": "obj_speed_increase", "speed_decrease": "obj_speed_decrease"}
+_WHOLE = {local: whole for whole, local in _LOCAL.items()}
+
+
+def _line(text: str) -> str:
+    return " ".join(re.sub(r"[,.!?;:]", " ", text.lower()).split())
+
+
+def only_near(text: str, names: Sequence[str]) -> str | None:
+    """The object a line limits the last change to ("near the cup only" -> "cup"), or None."""
+    hit = _ONLY_NEAR.match(_line(text))
+    if hit is None:
+        return None
+    said = next(g for g in hit.groups() if g is not None)
+    return next((n for n in names if n.lower() == said), None)
+
+
+def means_everywhere(text: str) -> bool:
+    """"actually everywhere", "the whole way", "all the way along": the last change along the whole motion."""
+    return bool(_EVERYWHERE.match(_line(text)))
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The last change in its other form (`matches`), or why it has none (`message`, `reason`)."""
+
+    matches: tuple = ()
+    message: str = ""
+    reason: str = ""
+
+
+def narrowed(last_matches: Sequence, name: str, features: Sequence[Feature]) -> Plan | None:
+    """The last change limited to near `name`; None when a part of it is near an object
+    already (then the line is an ordinary one: "the cup only" swaps objects elsewhere)."""
+    local = []
+    for m in last_matches:
+        if m.feature.object is not None:
+            return None
+        wanted = _LOCAL.get(m.feature.template.id)
+        found = [f for f in features if f.template.id == wanted and f.object is not None and f.object.name == name]
+        if not found:
+            where = "this task changes it" if wanted else "that change applies"
+            return Plan(message=f"I can't limit '{describe(m.feature)}' to near the {name}: {where} along the whole "
+                                "path. 'undo' takes it back.", reason="only near: no local form")
+        local.append(replace(m, feature=found[0]))
+    return Plan(tuple(local))
+
+
+def widened(last_matches: Sequence, features: Sequence[Feature]) -> Plan:
+    """The last change made along the whole motion, or why it cannot be."""
+    by_id = {f.id: f for f in features}
+    whole = []
+    for m in last_matches:
+        if m.feature.object is None:
+            return Plan(message=f"'{describe(m.feature)}' already applies along the whole path.",
+                        reason="everywhere: already the whole path")
+        wanted = by_id.get(_WHOLE.get(m.feature.template.id, ""))
+        if wanted is None:
+            return Plan(message=f"'{describe(m.feature)}' is about the {m.feature.object.name} itself; it has no "
+                                "form along the whole path. 'undo' takes it back.",
+                        reason="everywhere: no whole-path form")
+        whole.append(replace(m, feature=wanted, phrase=wanted.phrases[0]))
+    return Plan(tuple(whole))

@@ -1,0 +1,160 @@
+"""Conversation mends of 2026-12-17 (session 11), from the lead's probe of 42 fresh
+conversations (notes/probes11/convs11.txt and convs11_feed.txt; first run kept in the
+*.first.txt files, on main f79a130). Each case below went wrong there:
+
+- "too fast, go half way back" after "twice as fast" moved the arm BACK 10.5 cm and slowed it
+  (the take-back only knew "too much / too far" before "half way back");
+- "stop thats close enough" asked "relative to which object?", and "perfect leave it there"
+  was refused as putting an object down: both keep the motion as it is;
+- "now the bowl" after "closer to the cup" was refused as a pick-and-place; "not the bowl, the
+  cup" after "further from the bowl" asked which change for the bowl;
+- "actually everywhere" after "slower near the cup" and "even more there" after "slow down
+  around the apple" were refused; "somewhere in between" refused;
+- "by how much", "how far left is it now", "is it going to hit the cup", "is that the max"
+  were refused as remarks about the scene;
+- "closer still" at the cup's clearance headlined "5.5 cm -> 5.5 cm" although the path near
+  the cup came closer by up to 5 cm.
+
+Real model, shipped templates, effects measured on the trajectory."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+
+def _speed_scale(s):
+    from extract_chat.dialogue.speed_reset import speed_scale
+
+    return speed_scale(s.initial.trajectory, s.current.trajectory)
+
+
+def _ids(reply):
+    return [f["id"] for f in reply.turn.get("features") or []]
+
+
+def test_half_way_back_after_a_speed_complaint_takes_back_half_and_never_moves_back(new_session):
+    s = new_session()
+    assert s.handle("twice as fast").kind == "applied"
+    start = s.current.trajectory.positions.copy()
+    r = s.handle("too fast, go half way back")
+    assert r.kind == "applied", r.text
+    assert "x_cart_decrease" not in _ids(r), r.text
+    np.testing.assert_allclose(s.current.trajectory.positions, start, atol=1e-9)  # the path itself unchanged
+    low, high = _speed_scale(s)
+    assert 1.2 < low <= high < 1.8, (low, high)  # between the original speed and twice it
+    assert s.cursor == 1  # instead of the change, not on top of it
+
+
+@pytest.mark.parametrize("line", ["somewhere in between", "meet in the middle", "halfway between the two"])
+def test_in_between_takes_back_half_of_the_last_change(new_session, line):
+    s = new_session()
+    assert s.handle("up 4 cm").kind == "applied"
+    z0 = s.initial.trajectory.positions[:, 2].max()
+    r = s.handle(line)
+    assert r.kind == "applied", r.text
+    rise = s.current.trajectory.positions[:, 2].max() - z0
+    assert 0.015 < rise < 0.025, rise
+    assert s.cursor == 1
+
+
+@pytest.mark.parametrize("line", ["stop thats close enough", "ok stop, that's far enough", "perfect leave it there",
+                                  "leave it like that", "great, keep it like that", "leave it as it is thanks"])
+def test_keep_it_as_it_is_moves_nothing(new_session, line):
+    s = new_session()
+    assert s.handle("closer to the cup").kind == "applied"
+    before = s.current.trajectory.positions.copy()
+    r = s.handle(line)
+    assert r.kind == "info", r.text
+    assert "can't" not in r.text and "?" not in r.text, r.text
+    assert np.array_equal(s.current.trajectory.positions, before)
+    assert s.cursor == 1
+
+
+@pytest.mark.parametrize("line", ["now the bowl", "the bowl now", "now for the bowl"])
+def test_now_the_other_object_does_the_same_for_it(new_session, line):
+    s = new_session()
+    assert s.handle("closer to the cup").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied", r.text
+    assert _ids(r) == ["obj_distance_decrease:bowl"], r.text
+
+
+@pytest.mark.parametrize("line", ["not the bowl, the cup", "no not the bowl the cup", "not the bowl but the cup"])
+def test_not_this_object_but_that_one_replaces_the_change(new_session, line):
+    s = new_session()
+    assert s.handle("further from the bowl").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied", r.text
+    assert _ids(r) == ["obj_distance_increase:cup"], r.text
+    assert s.cursor == 1  # instead of the bowl change
+
+
+@pytest.mark.parametrize("line", ["actually everywhere", "everywhere", "no, the whole way", "all the way along"])
+def test_a_local_speed_change_made_global(new_session, line):
+    s = new_session()
+    assert s.handle("slower near the cup").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied", r.text
+    assert _ids(r) == ["speed_decrease"], r.text
+    low, high = _speed_scale(s)
+    assert high < 0.9 and high - low < 0.02, (low, high)
+    assert s.cursor == 1
+
+
+def test_everywhere_after_a_global_change_changes_nothing(new_session):
+    s = new_session()
+    assert s.handle("go up").kind == "applied"
+    before = s.current.trajectory.positions.copy()
+    s.handle("everywhere")
+    assert np.array_equal(s.current.trajectory.positions, before)
+    assert s.cursor == 1
+
+
+def test_even_more_there_repeats_a_local_change(new_session):
+    s = new_session()
+    assert s.handle("slow down around the apple").kind == "applied"
+    r = s.handle("even more there")
+    assert r.kind == "applied", r.text
+    assert _ids(r) == ["obj_speed_decrease:apple"], r.text
+    assert s.cursor == 2
+
+
+@pytest.mark.parametrize("first,line,word", [
+    ("lower", "by how much", "Down"),
+    ("more to the left", "how far left is it now", "left"),
+    ("further away from the apple", "is that the max", "apple"),
+    ("further from the cup", "is that as far as it goes", "cup"),
+])
+def test_questions_about_the_change_are_answered(new_session, first, line, word):
+    s = new_session()
+    assert s.handle(first).kind == "applied"
+    before = s.current.trajectory.positions.copy()
+    r = s.handle(line)
+    assert r.kind == "info", r.text
+    assert word.lower() in r.text.lower(), r.text
+    assert np.array_equal(s.current.trajectory.positions, before)
+
+
+@pytest.mark.parametrize("line", ["is it going to hit the cup", "is it gonna hit the bowl?", "are we going to knock the jug"])
+def test_will_it_hit_questions_are_answered_with_the_approaches(new_session, line):
+    s = new_session()
+    r = s.handle(line)
+    assert r.kind == "info" and "Closest approach" in r.text, r.text
+
+
+def test_a_held_closest_approach_says_what_moved(new_session):
+    """"closer still" at the cup's clearance headlined "5.5 cm -> 5.5 cm", as if nothing had
+    moved; the path around the closest point did come closer (measured here), so the headline
+    says the closest approach stays and by how much the path near it moved."""
+    s = new_session()
+    for line in ("closer to the cup", "closer"):
+        assert s.handle(line).kind == "applied"
+    cup = s.scene.find_object("cup")
+    before = np.linalg.norm(s.current.trajectory.positions - cup.position, axis=1)
+    r = s.handle("closer still")
+    after = np.linalg.norm(s.current.trajectory.positions - cup.position, axis=1)
+    assert r.kind == "applied", r.text
+    assert "stays 5.5 cm" in r.text and "comes closer by up to" in r.text, r.text
+    said = float(r.text.split("comes closer by up to ")[1].split(" cm")[0]) / 100
+    assert abs(said - float(np.max(before - after))) < 0.001
