@@ -44,7 +44,13 @@ from extract_chat.dialogue.capability_questions import (
 from extract_chat.dialogue.history import Snapshot, Timeline, step_words
 from extract_chat.dialogue.learning import generalise
 from extract_chat.dialogue.turns import Reply, record
-from extract_chat.dialogue.undo_talk import UndoRequest, read_undo, steps_back_to
+from extract_chat.dialogue.undo_talk import (
+    UndoRequest,
+    read_keep_only,
+    read_undo,
+    says_misread,
+    steps_back_to,
+)
 from extract_chat.errors import ExtractChatError
 from extract_chat.features.model import Feature
 from extract_chat.language.matcher import FeatureMatch, Matcher, clean_utterance
@@ -204,6 +210,11 @@ class Session:
         undo = read_undo(text)
         if undo is not None:
             return self._undo_several(text, undo)
+        if says_misread(text):
+            return self._misread(text)
+        kept = read_keep_only(text) if self.cursor > 1 else None
+        if kept is not None:
+            return self._keep_only(text, kept)
         if speed_reset.asks_for_original_speed(text):
             return self._original_speed(text)
         instead = self._absent_object_named(text)
@@ -285,6 +296,39 @@ class Session:
                  if count > len(undone) else "")
         return self.reply("applied", f"Undone: {'; '.join(undone)}{short}.", utterance=text, kind="command",
                           decision="undo", reason=f"undo {len(undone)}")
+
+    def _misread(self, text: str) -> Reply:
+        """"that's not what I meant" right after a change: it is taken back (a misreading must
+        not stay in effect while the person rephrases) and the reply asks what was meant."""
+        last = self.turns[-1] if self.turns else None
+        if self.cursor == 0 or last is None or last.get("decision") != "applied":
+            return self.reply("info", f"Sorry. Nothing I changed is in effect from your last line; say how the motion "
+                              f"should change (e.g. '{self.examples()[-1]}').", utterance=text, kind="command",
+                              decision="info", reason="misread: no change to take back")
+        undone = step_words(self.timeline.undo())
+        return self.reply("applied", f"Sorry: I took back '{undone}'. What did you mean? Say it another way "
+                          "('redo' puts it back).", utterance=text, kind="command", decision="undo",
+                          reason="misread: undo 1")
+
+    def _keep_only(self, text: str, named: str) -> Reply:
+        """"now only the cup one" with several changes in effect: the history is a stack, so
+        the others cannot be taken out from under it; the reply says how to get there and
+        nothing moves (it applied the cup's change a second time)."""
+        steps = list(reversed(self.history[1:self.cursor + 1]))
+        labels = [step_words(s) for s in steps]
+        words = [[label] + ([describe(m.feature) for m in s.change.matches] if s.change is not None else [])
+                 for s, label in zip(steps, labels, strict=True)]
+        k = steps_back_to(words, named)
+        listed = "; ".join(f"'{label}'" for label in labels)
+        if k is None:
+            return self.reply("info", f"No change in effect is the {named} one; the changes, newest first: {listed}.",
+                              utterance=text, kind="command", decision="info", reason="keep only: no such change")
+        n, kept = len(labels), steps[k - 1].change
+        say = " and ".join(describe(m.feature) for m in kept.matches) if kept is not None else labels[k - 1]
+        return self.reply("info", f"To keep only '{labels[k - 1]}' of the {n} changes in effect ({listed}): "
+                          f"'undo the last {n}' takes them all back (the history is a stack), then say "
+                          f"'{say}' again. Nothing changed yet.", utterance=text, kind="command",
+                          decision="info", reason="keep only one change")
 
     def _absent_object_named(self, text: str) -> Reply | None:
         """"the cup then" after "further from the glass" was refused (no glass here): the

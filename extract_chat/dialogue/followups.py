@@ -205,7 +205,7 @@ _ACK_CORE = {"thanks", "thank", "thx", "thnx", "thanx", "ty", "tysm", "cheers", 
              "ok", "okay", "alright", "yes", "yep", "spot", "super", "fantastic", "sweet", "neat", "right",
              # typed as in a chat: "ya", "k thx", "kk", "yup", "ta very much"
              "ya", "yah", "yeah", "yup", "yh", "k", "kk", "okey", "thnks", "thankyou", "tq", "gr8", "gd", "gud"}
-_ACK_WORDS = _ACK_CORE | {"that", "that's", "thats", "it", "is", "it's", "looks", "look", "you", "very", "much", "so",
+_ACK_WORDS = _ACK_CORE | {"that", "that's", "thats", "it", "is", "it's", "its", "looks", "look", "you", "very", "much", "so",
                           "all", "really", "pretty", "quite", "that'll", "do", "will", "the", "one", "on", "like",
                           "this", "wow", "now", "job", "a", "lot", "just", "what", "i", "wanted", "want", "for",
                           "be", "fine", "way", "seems", "seem", "well", "thx", "ty", "there", "go", "nailed",
@@ -281,7 +281,10 @@ _REPEAT_WORDS = _INTENSITY_WORDS | {
                                     "way", "direction", "in",
                                     # the place of the change in effect: "even more there" after "slow down
                                     # around the apple" was refused
-                                    "there", "here"}
+                                    "there", "here",
+                                    # a hedge flips nothing: "maybe a bit more" was refused (normalise says
+                                    # "about" for maybe / perhaps)
+                                    "maybe", "perhaps", "possibly", "probably", "about"}
 
 _TAKE_BACK_CUE = re.compile(
     r"\b(?:too\s+(?:much|far|many|big|strong|hard)|less|not\s+(?:quite\s+)?(?:that|so|as|this)\s+(?:much|far)|"
@@ -1012,6 +1015,16 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         if res is not None and res.category == "repeat" and res.action in ("apply", "ask_amount"):
             return replace(res, explanation=f"{quoted}: {short.group('lead').strip()!r} says turn "
                                             f"{last.turn_index + 1}'s change fell short; {res.explanation}")
+    bare_less = _BARE_LESS.fullmatch(norm) if last is not None and getattr(scene, "units", None) == "m" else None
+    unit = unit_of_change(last) if bare_less is not None else None
+    if unit is not None and _like_the_last(float(bare_less.group("n").replace(",", ".")), unit, last):
+        # "1 less" after "2 more cm": 1 cm less (it asked down / closer / left); the unit of the change
+        # it takes from, as "another 2" carries it
+        said = f"{bare_less.group('n')} {unit} less"
+        res = read_followup(said, last, features, object_names, scene)
+        if res is not None:
+            return replace(res, explanation=f"{res.explanation} ('{bare_less.group('n')}' in {unit}, the unit of "
+                                            f"turn {last.turn_index + 1})")
     undo_part = _UNDO_PART.fullmatch(norm)
     if undo_part is None and last is not None and not all(m.feature.template.deformation == "speed"
                                                            for m in last.matches):
@@ -1148,6 +1161,10 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                               reason=problem.reason)
         return Resolution("apply", "repeat", matches, last.turn_index,
                           f"{quoted} repeats: {_say_amounts(matches)} (turn {last.turn_index + 1}){carried}")
+    if (length and last is not None and _BY_ONLY.fullmatch(core)
+            and all(m.amount is None and m.factor is None and m.min_distance is None for m in last.matches)):
+        # "by 10 cm" after "keep away from the cup": how much of that change (it was refused)
+        return _re_amount(text, last, scene, object_names)
     if length and last is not None and not _words(core):
         return Resolution("nothing", "bare_amount", resolved_from=last.turn_index,
                           explanation=f"{mods.words[0]!r} alone could be that much more or that much instead of "
@@ -1199,6 +1216,10 @@ def _not_this_but_that(text: str, norm: str, last: Change, by_id: dict[str, Feat
         return None
     return Resolution("replace", "other_object", matches, last.turn_index,
                       f"{text!r} replaces turn {last.turn_index + 1}'s {_say(last.matches)} with {_say(matches)}")
+
+
+_BY_ONLY = re.compile(r"(?:(?:ok|okay|so|and|just|no)\s+)*by(?:\s+(?:about|roughly|around))?(?:\s+(?:please|pls|then))*")
+_BARE_LESS = re.compile(r"(?P<n>\d+(?:[.,]\d+)?)\s+(?:less|fewer)(?:\s+(?:please|pls|then|now))*")
 
 
 _NO_COMPARATIVE = re.compile(r"^(?:(?:hmm+|oh|ok|um)\s+)*(?:no|nope|nah)\s+(?P<way>faster|quicker|slower|closer|nearer|"

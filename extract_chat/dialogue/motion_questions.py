@@ -229,6 +229,9 @@ _PROGRESS = re.compile(
     r"|(?:is|are)\s+(?:it|that|this|we)\s+(?:back\s+(?:to\s+)?)?(?:(?:the\s+)?(?:normal|original|usual)|how\s+it\s+was)"
     r"(?:\s+(?:speed|pace|path|height|motion))?(?:\s+(?:now|again))*"
     r"|which\s+way\s+is\s+it\s+(?:now|off|out|going\s+now)"
+    # "is it faster now", "is it any slower" (refused as a remark about the scene)
+    r"|(?:is|was)\s+(?:it|that|this|the\s+(?:arm|motion|path))\s+(?:any\s+|much\s+|a\s+bit\s+)?(?:faster|slower|quicker|higher|"
+    r"lower|further|farther|closer|nearer|further\s+away)(?:\s+(?:now|then|than\s+before))*"
     # "how far left is it now", "how much higher has it gone"
     r"|how\s+(?:far|much)\s+(?:left|right|up|down|forward|back|higher|lower|further|farther|closer|nearer|faster|slower)"
     r"\s+(?:is\s+(?:it|that)|has\s+(?:it|that)\s+(?:moved|gone|got(?:ten)?)|did\s+(?:it|that)\s+go)(?:\s+(?:now|so\s+far|in\s+(?:all|total)))*"

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from extract_chat.dialogue.way_words import WAY_WORDS, names_change
 
-_COUNT_WORDS = {"both": 2, "two": 2, "2": 2, "three": 3, "3": 3, "four": 4, "4": 4, "twice": 2}
+_COUNT_WORDS = {"one": 1, "1": 1, "both": 2, "two": 2, "2": 2, "three": 3, "3": 3, "four": 4, "4": 4, "twice": 2}
 _LEAD = r"^(?:(?:ok|okay|so|please|now|then|and|hmm|actually|no|can\s+you|could\s+you|pls)\s+)*"
 _UNDO_VERB = r"(?:undo|revert|take\s+back|scrap|remove|drop)"
 _UNDO_COUNT = re.compile(
@@ -26,6 +26,8 @@ _UNDO_COUNT = re.compile(
     r"|(?P<n3>two|three|four|[234])\s+(?:changes|steps|moves|times)"
     r"|(?P<twice>twice)"
     r"|(?:them|those|these)\s+(?P<both2>both)"
+    # "no, undo one", "undo just 1" (refused as out of scope)
+    r"|(?:just\s+|only\s+)?(?P<one>one|1)(?:\s+(?:change|step|move|time))?"
     r")(?:\s+(?:please|pls|thanks))*[\s.!?]*$",
     re.IGNORECASE,
 )
@@ -48,12 +50,26 @@ def read_undo(text: str) -> UndoRequest | None:
     hit = _UNDO_COUNT.match(line)
     if hit is not None:
         word = next(g for g in (hit.group("both"), hit.group("both2"), hit.group("n1"), hit.group("n2"),
-                                hit.group("n3"), hit.group("twice")) if g)
+                                hit.group("n3"), hit.group("twice"), hit.group("one")) if g)
         return UndoRequest(count=_COUNT_WORDS[word])
     hit = _UNDO_NAMED.match(line)
     if hit is not None and hit.group("what") not in ("last", "previous", "other", "first"):
         return UndoRequest(named=hit.group("what"))
     return None
+
+
+_KEEP_ONLY = re.compile(
+    r"^(?:(?:ok|okay|so|now|then|no|sorry|actually|hmm|wait)\s+)*(?:i\s+meant\s+|i\s+want\s+|keep\s+)?"
+    r"(?:only|just)\s+(?:keep\s+)?(?:the|that|my)\s+(?P<what>[a-z]+(?:\s+[a-z]+)?)\s+(?:one|change)"
+    r"(?:\s+(?:please|pls|thanks|then))*[\s.!?]*$", re.IGNORECASE)
+
+
+def read_keep_only(text: str) -> str | None:
+    """"now only the cup one" after two changes: the word naming the one change to keep, or
+    None. (After "slower near the bowl", "and slower near the cup", it did the cup's change a
+    second time.)"""
+    hit = _KEEP_ONLY.match(" ".join(re.sub(r"[,;]", " ", text.lower().replace("\u2019", "'")).split()))
+    return hit.group("what") if hit is not None else None
 
 
 def steps_back_to(steps_newest_first: list[list[str]], named: str) -> int | None:
@@ -66,3 +82,16 @@ def steps_back_to(steps_newest_first: list[list[str]], named: str) -> int | None
         if names_change(word, descriptions):
             return k
     return None
+
+
+_MISREAD = re.compile(
+    r"^(?:(?:no|nope|nah|oh|hmm+|um|sorry|wait|ugh|argh)\s+)*(?:(?:that'?s|thats|that\s+is|that\s+was|it'?s|its)\s+)?"
+    r"(?:not\s+what\s+i\s+(?:meant|wanted|asked\s+for|said|asked)|wrong|the\s+wrong\s+(?:thing|change)"
+    r"|you\s+(?:misunderstood|got\s+it\s+wrong|got\s+that\s+wrong)|(?:i\s+)?didn'?t\s+(?:mean|want|ask\s+for)\s+that)"
+    r"(?:\s+(?:at\s+all|though|mate|sorry|please))*[\s.!?]*$", re.IGNORECASE)
+
+
+def says_misread(text: str) -> bool:
+    """"that's not what I meant", "no that's wrong": the last change was a misreading. (It
+    was refused as out of scope, and the misread change stayed in effect.)"""
+    return bool(_MISREAD.match(" ".join(re.sub(r"[,;]", " ", text.lower().replace("\u2019", "'")).split())))

@@ -158,3 +158,90 @@ def test_a_held_closest_approach_says_what_moved(new_session):
     assert "stays 5.5 cm" in r.text and "comes closer by up to" in r.text, r.text
     said = float(r.text.split("comes closer by up to ")[1].split(" cm")[0]) / 100
     assert abs(said - float(np.max(before - after))) < 0.001
+
+
+# --- the second probe list (notes/probes11/convs11b.txt, first run on fc46544) -------------
+
+@pytest.mark.parametrize("line", ["is it faster now", "is it slower now?", "is it any faster"])
+def test_is_it_faster_now_is_answered(new_session, line):
+    s = new_session()
+    assert s.handle("make it faster").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "info" and "speed x1.50" in r.text, r.text
+
+
+def test_only_the_cup_one_after_two_local_changes_never_doubles_it(new_session):
+    """It applied "slower near the cup" a second time (slower than asked)."""
+    s = new_session()
+    assert s.handle("slower near the bowl").kind == "applied"
+    assert s.handle("and slower near the cup").kind == "applied"
+    before = s.current.trajectory.copy() if hasattr(s.current.trajectory, "copy") else s.current.trajectory
+    r = s.handle("now only the cup one")
+    assert r.kind == "info", r.text
+    assert "undo" in r.text, r.text
+    assert s.cursor == 2
+    assert np.array_equal(s.current.trajectory.positions, before.positions)
+
+
+@pytest.mark.parametrize("line", ["no, undo one", "undo one", "undo 1", "undo just one"])
+def test_undo_one(new_session, line):
+    s = new_session()
+    assert s.handle("left").kind == "applied"
+    assert s.handle("left").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied" and "Undone" in r.text, r.text
+    assert s.cursor == 1
+
+
+@pytest.mark.parametrize("line", ["maybe a bit more", "perhaps a little more", "probably a bit more"])
+def test_a_hedged_more_repeats(new_session, line):
+    s = new_session()
+    assert s.handle("speed up").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "applied" and "repeats" in r.text, r.text
+    assert _ids(r) == ["speed_increase"]
+
+
+@pytest.mark.parametrize("line", ["by 10 cm", "10 cm", "by 10 cm please"])
+def test_by_a_length_after_a_change_with_none_sets_its_amount(new_session, line):
+    s = new_session()
+    assert s.handle("keep away from the cup").kind == "applied"
+    r = s.handle(line)
+    if line == "10 cm":  # a length alone could be more or instead: asked, as before
+        assert r.kind == "question", r.text
+        return
+    assert r.kind == "applied", r.text
+    assert _ids(r) == ["obj_distance_increase:cup"], r.text
+    assert s.cursor == 1  # instead of the change without an amount
+
+
+@pytest.mark.parametrize("line", ["ok now its fine", "its fine now", "thats fine now thanks", "ok its good now"])
+def test_its_fine_now_is_an_acknowledgement(new_session, line):
+    s = new_session()
+    assert s.handle("down").kind == "applied"
+    assert s.handle("too far").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "info" and "Good" in r.text, r.text
+
+
+@pytest.mark.parametrize("line", ["thats not what i meant", "that's not what I wanted", "no that's wrong",
+                                  "not what i asked for"])
+def test_not_what_i_meant_takes_the_change_back_and_asks_again(new_session, line):
+    s = new_session()
+    assert s.handle("up").kind == "applied"
+    r = s.handle(line)
+    assert s.cursor == 0, r.text
+    assert "redo" in r.text.lower() and "?" in r.text, r.text
+    assert np.array_equal(s.current.trajectory.positions, s.initial.trajectory.positions)
+
+
+def test_one_less_after_a_distance_amount_carries_its_unit(new_session):
+    s = new_session()
+    assert s.handle("move away from the cup").kind == "applied"
+    assert s.handle("2 more cm").kind == "applied"
+    r = s.handle("1 less")
+    assert r.kind in ("applied", "question"), r.text
+    if r.kind == "question":  # asking the unit is honest; asking down / closer / left is not
+        assert "unit" in r.text.lower() or "cm" in r.text, r.text
+    else:
+        assert _ids(r) == ["obj_distance_increase:cup"], r.text
