@@ -45,6 +45,7 @@ from extract_chat.dialogue.way_words import WAY_WORDS, names_change
 from extract_chat.features.model import Feature
 from extract_chat.language.discourse import strip_discourse
 from extract_chat.language.intensity import (
+    W_SMALL,
     length_unit,
     parse_modifiers,
     reword_amount_on_a_quantity,
@@ -1025,6 +1026,10 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
         if res is not None:
             return replace(res, explanation=f"{res.explanation} ('{bare_less.group('n')}' in {unit}, the unit of "
                                             f"turn {last.turn_index + 1})")
+    if last is not None and _ONLY_A_BIT.fullmatch(norm):
+        small = _only_a_bit(text, last)
+        if small is not None:
+            return small
     undo_part = _UNDO_PART.fullmatch(norm)
     if undo_part is None and last is not None and not all(m.feature.template.deformation == "speed"
                                                            for m in last.matches):
@@ -1140,7 +1145,8 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
     further = last is not None and _FURTHER.search(bare) is not None and all(_goes_on(m) for m in last.matches)
     closer = last is not None and _CLOSER.search(bare) is not None and all(_comes_closer(m) for m in last.matches)
     if usable and (_REPEAT_CUE.search(bare) or mods.repeat or another or further or closer or more_inside) \
-            and _only(core, _REPEAT_WORDS | ({"closer", "nearer"} if closer else set())):
+            and _only(core, _REPEAT_WORDS | ({"closer", "nearer", "less", "far"} if closer else set())
+                      | ({"less", "close", "near"} if further else set())):
         if last is None:
             return Resolution("nothing", "repeat", explanation="there is no change to repeat yet")
         if not mods.count and any(m.min_distance is not None for m in last.matches):
@@ -1218,6 +1224,25 @@ def _not_this_but_that(text: str, norm: str, last: Change, by_id: dict[str, Feat
                       f"{text!r} replaces turn {last.turn_index + 1}'s {_say(last.matches)} with {_say(matches)}")
 
 
+_ONLY_A_BIT = re.compile(r"(?:(?:just|only|but|ok|okay|and|no|um|well)\s+)*(?:a\s+(?:tad|bit|little(?:\s+bit)?|touch|smidge|"
+                         r"smidgen|hair|wee\s+bit|tiny\s+bit)|slightly|marginally|a\s+fraction)"
+                         r"(?:\s+(?:please|pls|though|only|then|mind))*")
+"""A size alone right after a change said without one: "speed it up" then "a tad" is one request
+in two messages (it was refused); never more than the change it qualifies."""
+def _only_a_bit(text: str, last: Change) -> Resolution | None:
+    """The change in effect at the weight of "a bit", instead of it; None when it had an amount
+    of its own (then a size alone is not clear and is left to the matcher)."""
+    if any(m.amount is not None or m.factor is not None or m.min_distance is not None for m in last.matches):
+        return None
+    if all(m.intensity <= W_SMALL for m in last.matches):
+        return Resolution("nothing", "scale", resolved_from=last.turn_index,
+                          explanation=f"turn {last.turn_index + 1}'s change ({_say(last.matches)}) is a small one "
+                                      "already; say 'less' for smaller or 'more' for more of it")
+    matches = tuple(replace(m, intensity=min(m.intensity, W_SMALL), text=text) for m in last.matches)
+    return Resolution("replace", "scale", matches, last.turn_index,
+                      f"{text!r} makes turn {last.turn_index + 1}'s change a small one: {_say(matches)} (a bit) instead")
+
+
 _BY_ONLY = re.compile(r"(?:(?:ok|okay|so|and|just|no)\s+)*by(?:\s+(?:about|roughly|around))?(?:\s+(?:please|pls|then))*")
 _BARE_LESS = re.compile(r"(?P<n>\d+(?:[.,]\d+)?)\s+(?:less|fewer)(?:\s+(?:please|pls|then|now))*")
 
@@ -1289,8 +1314,10 @@ def _not_that_way_of(norm: str, last: Change) -> bool:
     return all(m.feature.id.split(":")[0] in ways for m in last.matches)
 
 
-_FURTHER = re.compile(r"\b(?:further|farther)\b")
-_CLOSER = re.compile(r"\b(?:closer|nearer)\b")
+_FURTHER = re.compile(r"\b(?:further|farther|less\s+(?:close|near))\b")
+_CLOSER = re.compile(r"\b(?:closer|nearer|less\s+far)\b")
+"""More of a distance change in its own words; "a bit less close" after "that's too close" (read
+further from the apple) asked which object."""
 _AT_LEAST = re.compile(r"\b(?:at\s+least|a\s+minimum\s+of|minimum|min)\b")
 _AT_LEAST_WORDS = {"at", "least", "minimum", "min", "then", "of", "okay", "ok", "so"}
 

@@ -226,7 +226,11 @@ _PROGRESS = re.compile(
     r"|(?:(?:can|could)\s+(?:you|u)\s+)?(?:give\s+(?:me\s+)?)?(?:a\s+)?(?:recap|summary|summari[sz]e)(?:\s+(?:the\s+changes|of\s+the\s+changes|so\s+far|please|pls))*"
     r"|what(?:'s|\s+is)\s+different(?:\s+(?:now|so\s+far))*|what\s+did\s+(?:we|you)\s+change(?:\s+so\s+far)?"
     # "is that back to normal?", "is it the original speed now", "which way is it now"
-    r"|(?:is|are)\s+(?:it|that|this|we)\s+(?:back\s+(?:to\s+)?)?(?:(?:the\s+)?(?:normal|original|usual)|how\s+it\s+was)"
+    # "how many changes so far" (asked "relative to which object?")
+    r"|how\s+many\s+(?:changes|corrections|steps)(?:\s+(?:have\s+(?:you|we)\s+made|are\s+there|in\s+effect))?"
+    r"(?:\s+(?:now|so\s+far|in\s+(?:all|total)))*"
+    r"|(?:is|are)\s+(?:it|that|this|we)\s+(?:back\s+(?:to\s+)?)?(?:(?:the\s+)?(?:normal|original|usual)|how\s+it\s+was"
+    r"|where\s+(?:it|we)\s+(?:was|were|started)|the\s+(?:start|beginning))"
     r"(?:\s+(?:speed|pace|path|height|motion))?(?:\s+(?:now|again))*"
     r"|which\s+way\s+is\s+it\s+(?:now|off|out|going\s+now)"
     # "is it faster now", "is it any slower" (refused as a remark about the scene)

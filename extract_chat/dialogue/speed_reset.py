@@ -25,6 +25,10 @@ _BACK_TO_SPEED = re.compile(
     r"|(?:(?:go|make\s+it|set\s+it)\s+)?(?:at\s+)?(?:the\s+)?" + _ORIGINAL + r"\s+" + _SPEED + r"(?:\s+again)?"
     r"|reset\s+the\s+" + _SPEED +
     r"|undo\s+(?:all\s+)?the\s+speed\s+changes"
+    # "same speed as before", "the speed it had before" (refused as a speed profile)
+    r"|(?:(?:go|make\s+it|set\s+it|put\s+it|back\s+to)\s+)?(?:at\s+)?(?:the\s+)?same\s+" + _SPEED
+    + r"\s+as\s+(?:before|at\s+first|it\s+was|originally)"
+    r"|(?:back\s+to\s+)?the\s+" + _SPEED + r"\s+it\s+(?:had|was\s+at|was)\s+(?:before|at\s+first|originally)"
     r")(?:\s+(?:please|pls|thanks|again))*[\s.!?]*$",
     re.IGNORECASE,
 )

@@ -245,3 +245,54 @@ def test_one_less_after_a_distance_amount_carries_its_unit(new_session):
         assert "unit" in r.text.lower() or "cm" in r.text, r.text
     else:
         assert _ids(r) == ["obj_distance_increase:cup"], r.text
+
+
+# --- the third probe list (notes/probes11/convs11c.txt, first run on ac01ba0) --------------
+
+def test_same_speed_as_before_sets_the_original_speed(new_session):
+    s = new_session()
+    assert s.handle("slower").kind == "applied"
+    r = s.handle("same speed as before")
+    assert r.kind == "applied", r.text
+    low, high = _speed_scale(s)
+    assert abs(low - 1) < 0.02 and abs(high - 1) < 0.02, (low, high)
+
+
+@pytest.mark.parametrize("line", ["how many changes so far", "how many changes have you made"])
+def test_how_many_changes_is_answered(new_session, line):
+    s = new_session()
+    for first in ("down", "up", "down"):
+        assert s.handle(first).kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "info" and "3 changes in effect" in r.text, r.text
+
+
+def test_a_bit_less_close_after_moving_away_goes_on(new_session):
+    s = new_session()
+    assert s.handle("closer to the apple").kind == "applied"
+    assert s.handle("thats too close").kind == "applied"
+    r = s.handle("a bit less close")
+    assert r.kind == "applied" and _ids(r) == ["obj_distance_increase:apple"], r.text
+
+
+def test_is_it_back_to_where_it_was_is_answered(new_session):
+    s = new_session()
+    assert s.handle("left 2 cm").kind == "applied"
+    assert s.handle("right 2 cm").kind == "applied"
+    r = s.handle("is it back to where it was")
+    assert r.kind == "info" and "Compared with the scene's own motion" in r.text, r.text
+
+
+@pytest.mark.parametrize("line", ["a tad", "just a bit", "only a little", "slightly"])
+def test_a_bare_intensity_after_a_change_makes_it_that_small(new_session, line):
+    """"speed it up" then "a tad": the change said in two messages, a small one (it was
+    refused); never more than the change it qualifies."""
+    s = new_session()
+    assert s.handle("speed it up").kind == "applied"
+    full = _speed_scale(s)[0]
+    r = s.handle(line)
+    assert r.kind == "applied", r.text
+    assert _ids(r) == ["speed_increase"]
+    low, high = _speed_scale(s)
+    assert 1.0 < low <= high < full, (low, full)
+    assert s.cursor == 1
