@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 
 from extract_chat.deformation.profiles import format_length
 from extract_chat.deformation.speed import LATTE_FORMATS
-from extract_chat.dialogue import amounts, followups, learning, planning, questions
+from extract_chat.dialogue import amounts, followups, learning, local_scope, planning, questions
 from extract_chat.dialogue.followups import Change
 from extract_chat.dialogue.history import Snapshot, changed
 from extract_chat.dialogue.turns import Reply
@@ -284,6 +284,9 @@ def apply(session: Session, text: str, result: MatchResult | None, matches: Sequ
     if smaller_note is not None:
         notes.insert(0, smaller_note)
     notes += [m.amount_note for m in matches if m.amount_note and m.amount_note not in notes]
+    whole = local_scope.whole_path_note(text, matches, [o.name for o in session.scene.objects])
+    if whole is not None:
+        notes.append(whole)
     resolution = [*(result.resolution if result is not None else ()), *resolution]
     if resolution:  # which cup, and why ("'the left cup' = cup#1, 30 cm left of cup#2")
         text_out += " (" + "; ".join(resolution) + ".)"

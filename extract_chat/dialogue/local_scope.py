@@ -100,3 +100,26 @@ def widened(last_matches: Sequence, features: Sequence[Feature]) -> Plan:
                         reason="everywhere: no whole-path form")
         whole.append(replace(m, feature=wanted, phrase=wanted.phrases[0]))
     return Plan(tuple(whole))
+
+
+_PLACE = re.compile(r"\b(?:near|around|round|by|over|above|past|beside|next\s+to|close\s+to|at)\s+(?:the\s+|that\s+|my\s+)?"
+                    r"(?P<obj>[a-z][a-z' -]*)")
+
+
+def whole_path_note(text: str, matches: Sequence, names: Sequence[str]) -> str | None:
+    """The note for a move along an axis said with a place ("higher near the apple"): the
+    move applies along the whole path, since no feature moves the path near one object only.
+    It was applied with no word about the place, as if that part of the line had been done."""
+    axis_moves = [m for m in matches if m.feature.template.deformation == "cartesian" and m.feature.object is None]
+    if not axis_moves or any(m.feature.object is not None for m in matches):
+        return None
+    line = _line(text)
+    for hit in _PLACE.finditer(line):
+        said = hit.group("obj")
+        name = next((n for n in sorted(names, key=len, reverse=True)
+                     if said == n.lower() or said.startswith(n.lower() + " ")), None)
+        if name is not None:
+            ways = " and ".join(f"'{describe(m.feature)}'" for m in axis_moves)
+            return (f"{ways} moves the whole path, not only near the {name} (no change here moves the path near one "
+                    "object only); 'undo' takes it back")
+    return None

@@ -296,3 +296,22 @@ def test_a_bare_intensity_after_a_change_makes_it_that_small(new_session, line):
     low, high = _speed_scale(s)
     assert 1.0 < low <= high < full, (low, full)
     assert s.cursor == 1
+
+
+@pytest.mark.parametrize("line,name", [("higher near the apple", "apple"), ("go 5 cm higher near the cup", "cup"),
+                                       ("lift it over the bowl", "bowl")])
+def test_a_move_said_with_a_place_says_it_moves_the_whole_path(new_session, line, name):
+    """"higher near the apple" moved the whole path up with no word about the place: half of the
+    line done in silence. The move stays (the data read it so), and the reply says what it did."""
+    s = new_session()
+    r = s.handle(line)
+    assert r.kind == "applied", r.text
+    assert f"moves the whole path, not only near the {name}" in r.text, r.text
+    assert any("whole path" in n for n in r.turn["notes"])
+
+
+@pytest.mark.parametrize("line", ["up", "up and slower near the bowl", "further from the cup"])
+def test_no_whole_path_note_without_a_place_for_the_move(new_session, line):
+    s = new_session()
+    r = s.handle(line)
+    assert r.kind == "applied" and "whole path" not in r.text, r.text
