@@ -43,6 +43,7 @@ from extract_chat.dialogue.capability_questions import (
 )
 from extract_chat.dialogue.history import Snapshot, Timeline, step_words
 from extract_chat.dialogue.learning import generalise
+from extract_chat.dialogue.orphan_pronouns import without_orphan_pronoun
 from extract_chat.dialogue.turns import Reply, record
 from extract_chat.dialogue.undo_talk import (
     UndoRequest,
@@ -467,13 +468,16 @@ class Session:
                                      scene=self.scene)
         if resolved is not None:
             return self._resolved(*resolved, text)
-        if not followups.may_lack_direction(text, names):
+        # "closer to it" with no object named yet: read as "closer" (which object?), asked with the words as typed
+        bare = without_orphan_pronoun(text) if corrections.last_object(self) is None else None
+        probe = bare or text
+        if not followups.may_lack_direction(probe, names):
             return None
         named = followups.with_last_object(text, last, names)
         if named is not None:  # "another couple of cm away" after a change of distance to the cup: the cup
             return corrections.correct(self, named)
-        result = self.matcher.match(text, self.scene)
-        missing = questions.missing_part(text, result, features, names)
+        result = self.matcher.match(probe, self.scene)
+        missing = questions.missing_part(probe, result, features, names)
         if missing is None:
             return None
         question = f"{missing.question} {questions.ANSWER_HINT}"

@@ -315,3 +315,15 @@ def test_no_whole_path_note_without_a_place_for_the_move(new_session, line):
     s = new_session()
     r = s.handle(line)
     assert r.kind == "applied" and "whole path" not in r.text, r.text
+
+
+@pytest.mark.parametrize("line,then,expect", [("closer to it", "the bowl", "obj_distance_decrease:bowl"),
+                                              ("further from it", "2", "obj_distance_increase:bowl")])
+def test_an_object_pronoun_with_nothing_named_asks_which_object(new_session, line, then, expect):
+    """It was refused as not a motion correction ("closer" alone asked which object)."""
+    s = new_session()
+    r = s.handle(line)
+    assert r.kind == "question" and "which object" in r.text.lower(), r.text
+    assert r.turn["utterance"] == line
+    r = s.handle(then)
+    assert r.kind == "applied" and _ids(r) == [expect], r.text
