@@ -54,7 +54,7 @@ from extract_chat.dialogue.undo_talk import (
 )
 from extract_chat.errors import ExtractChatError
 from extract_chat.features.model import Feature
-from extract_chat.language.matcher import FeatureMatch, Matcher, clean_utterance
+from extract_chat.language.matcher import Matcher, clean_utterance
 from extract_chat.language.questions import describe
 from extract_chat.language.scope import capabilities_question
 from extract_chat.scene import Scene
@@ -380,34 +380,13 @@ class Session:
 
     def _original_speed(self, text: str) -> Reply:
         """"back to normal speed": one change by the inverse of the speed scale in effect
-        (`speed_reset`), or why it cannot be done in one."""
-        info = dict(utterance=text, kind="followup", decision="info")
-        if self.scene.units != "m":
-            return self.reply("info", "A LaTTe file's speed is a column of its own, not a scale of the scene's motion; "
-                              "'undo' takes back the speed changes one by one, '/reset' all changes.",
-                              reason="original speed: not a native scene", **info)
-        scale = speed_reset.speed_scale(self.initial.trajectory, self.current.trajectory)
-        if scale is None:
-            return self.reply("info", "I can't compare this motion's speed with the original one; '/reset' goes "
-                              "back to the scene's own motion.", reason="original speed: not comparable", **info)
-        low, high = scale
-        if high - low > speed_reset.SAME_SPEED_TOLERANCE * max(1.0, high):
-            return self.reply("info", f"The speed differs along the path now (x{low:.2f} to x{high:.2f} of the original, "
-                              "a change near an object), so one change cannot set it back; 'undo' takes back the "
-                              "last change, '/reset' all of them.", reason="original speed: not uniform", **info)
-        if abs(low - 1.0) <= speed_reset.SAME_SPEED_TOLERANCE:
-            return self.reply("info", "It already moves at the scene's own speed.",
-                              reason="original speed: unchanged", **info)
-        by_id = {f.id: f for f in self.matcher.index(self.scene).features}
-        feature = by_id.get("speed_decrease" if low > 1.0 else "speed_increase")
-        if feature is None:
-            return self.reply("info", "This task has no speed change to set it back with; '/reset' goes back to the "
-                              "scene's own motion.", reason="original speed: no speed feature", **info)
-        match = FeatureMatch(feature, 1.0, "back to the original speed", factor=1.0 / low, text=text,
-                             amount_words="back to the original speed")
-        return corrections.apply(self, text, None, [match], kind="followup",
-                                 explanation=f"{text!r} sets the speed back to the scene's own: x{1.0 / low:.2f} "
-                                             f"(it was x{low:.2f} of the original)")
+        (`speed_reset.reset_plan`), or why it cannot be done in one."""
+        plan = speed_reset.reset_plan(text, self.scene.units, self.initial.trajectory, self.current.trajectory,
+                                      self.matcher.index(self.scene).features)
+        if plan.match is None:
+            return self.reply("info", plan.message, utterance=text, kind="followup", decision="info",
+                              reason=plan.reason)
+        return corrections.apply(self, text, None, [plan.match], kind="followup", explanation=plan.explanation)
 
     def _stray_answer(self, text: str) -> Reply | None:
         """A bare number or "no" with no question open is an answer to nothing: say so, not

@@ -11,8 +11,11 @@ restore it: the reply says so and moves nothing."""
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
 
 import numpy as np
+
+from extract_chat.language.matcher import FeatureMatch
 
 _LEAD = r"^(?:(?:ok|okay|so|now|and|please|actually|hmm+|no|right|just|can\s+(?:you|u)|could\s+(?:you|u))[\s,]+)*"
 _SPEED = r"(?:speed|pace|tempo)"
@@ -52,3 +55,43 @@ def speed_scale(initial, current) -> tuple[float, float] | None:
         return None
     ratio = now / start
     return float(np.min(ratio)), float(np.max(ratio))
+
+
+@dataclass(frozen=True)
+class Reset:
+    """The one change that sets the speed back (`match`, with how it reads), or why there is
+    none (`message`, `reason`): the engine only says it."""
+
+    match: FeatureMatch | None = None
+    explanation: str = ""
+    message: str = ""
+    reason: str = ""
+
+
+def reset_plan(text: str, units: str, initial, current, features) -> Reset:
+    """"back to normal speed" on this motion: one change by the inverse of the speed scale in
+    effect, or why it cannot be done in one."""
+    if units != "m":
+        return Reset(message="A LaTTe file's speed is a column of its own, not a scale of the scene's motion; "
+                             "'undo' takes back the speed changes one by one, '/reset' all changes.",
+                     reason="original speed: not a native scene")
+    scale = speed_scale(initial, current)
+    if scale is None:
+        return Reset(message="I can't compare this motion's speed with the original one; '/reset' goes back to the "
+                             "scene's own motion.", reason="original speed: not comparable")
+    low, high = scale
+    if high - low > SAME_SPEED_TOLERANCE * max(1.0, high):
+        return Reset(message=f"The speed differs along the path now (x{low:.2f} to x{high:.2f} of the original, a "
+                             "change near an object), so one change cannot set it back; 'undo' takes back the last "
+                             "change, '/reset' all of them.", reason="original speed: not uniform")
+    if abs(low - 1.0) <= SAME_SPEED_TOLERANCE:
+        return Reset(message="It already moves at the scene's own speed.", reason="original speed: unchanged")
+    by_id = {f.id: f for f in features}
+    feature = by_id.get("speed_decrease" if low > 1.0 else "speed_increase")
+    if feature is None:
+        return Reset(message="This task has no speed change to set it back with; '/reset' goes back to the scene's "
+                             "own motion.", reason="original speed: no speed feature")
+    match = FeatureMatch(feature, 1.0, "back to the original speed", factor=1.0 / low, text=text,
+                         amount_words="back to the original speed")
+    return Reset(match, f"{text!r} sets the speed back to the scene's own: x{1.0 / low:.2f} (it was x{low:.2f} of "
+                        "the original)")
