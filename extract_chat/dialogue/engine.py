@@ -33,6 +33,7 @@ from extract_chat.dialogue import (
     planning,
     questions,
     running,
+    scene_questions,
     speed_reset,
     stop_words,
 )
@@ -228,6 +229,19 @@ class Session:
         if unit is not None:
             return self.reply("info", motion_questions.in_unit_answer(self, unit), utterance=text, kind="command",
                               decision="info", reason="asked for another unit")
+        names = [o.name for o in self.scene.objects]
+        if scene_questions.asks_for_objects(text):
+            return self.reply("info", scene_questions.objects_answer(self.scene, self.current.trajectory),
+                              utterance=text, kind="command", decision="info", reason="asked which objects")
+        where = scene_questions.asks_where(text, names)
+        if where is not None:
+            return self.reply("info", scene_questions.where_answer(self.scene, self.current.trajectory, [where]),
+                              utterance=text, kind="command", decision="info", reason="asked where an object is")
+        which = scene_questions.asks_which(text, names)
+        one = scene_questions.which_answer(self.scene, self.current.trajectory, which) if which else None
+        if one is not None:
+            return self.reply("info", one, utterance=text, kind="command", decision="info",
+                              reason="asked which object")
         if motion_questions.asks_if_at_limit(text):
             return self.reply("info", motion_questions.limit_answer(self), utterance=text, kind="command",
                               decision="info", reason="asked if the change is at a limit")

@@ -1248,9 +1248,11 @@ _BARE_LESS = re.compile(r"(?P<n>\d+(?:[.,]\d+)?)\s+(?:less|fewer)(?:\s+(?:please
 
 
 _NO_COMPARATIVE = re.compile(r"^(?:(?:hmm+|oh|ok|um)\s+)*(?:no|nope|nah)\s+(?P<way>faster|quicker|slower|closer|nearer|"
-                             r"further|farther|higher|lower)(?:\s+(?:please|pls|thanks))*$")
+                             r"further|farther|higher|lower)(?:\s+(?:there|here|near\s+(?:it|there)|by\s+it))?"
+                             r"(?:\s+(?:please|pls|thanks))*$")
 """"no faster" (no comma) after a change: "no, faster" (instead) or "no faster than now" (a limit)?
-After "slow down" it went SLOWER (the negation's reading). Asked, never guessed."""
+After "slow down" it went SLOWER (the negation's reading), and "no faster there" after "slower
+near the jug" slowed it there again. Asked, never guessed."""
 _ONLY_PART = re.compile(
     r"^(?:(?:no|nope|sorry|actually|oh|ok|hmm+|wait)\s+)*(?:i\s+meant\s+)?(?:only|just)\s+(?:do\s+)?(?:the\s+)?"
     r"(?P<what>[a-z]+(?:\s+[a-z]+)?)(?:\s+(?:part|bit|one|change|half))?(?:\s+(?:then|please|pls|thanks))*$")

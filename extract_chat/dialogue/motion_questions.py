@@ -30,6 +30,7 @@ _WHY = re.compile(
     r"^(?:(?:so|ok|okay|and|but|hey|um|hm+|wait)[\s,]+)*(?:"
     r"why(?:\s+did\s+(?:you|u|it)\s+(?:do|change|pick|choose)\s+(?:that|this|it)|\s+that(?:\s+one)?|\s+this)?"
     r"|what\s+(?:did|have)\s+(?:you|u|it)\s+(?:just\s+)?(?:do|done|change|changed|understand)|what\s+(?:just\s+)?(?:happened|changed)"
+    r"|what'?s\s+(?:just\s+)?(?:happened|changed)"
     r"|explain(?:\s+(?:that|this|yourself|the\s+last\s+(?:one|change|turn)))?|how\s+did\s+you\s+(?:read|understand|get)\s+that"
     # "which way did it go?", "where did it move?", "what direction did you move it": the last change
     r"|(?:which\s+way|what\s+(?:way|direction)|where|in\s+which\s+direction)\s+did\s+(?:it|you|u|the\s+(?:arm|path|robot))"

@@ -327,3 +327,44 @@ def test_an_object_pronoun_with_nothing_named_asks_which_object(new_session, lin
     assert r.turn["utterance"] == line
     r = s.handle(then)
     assert r.kind == "applied" and _ids(r) == [expect], r.text
+
+
+# --- the fourth probe list (notes/probes11/convs11d.txt, first run on 5d4356e) -------------
+
+def test_no_faster_there_after_a_local_slow_down_never_slows_again(new_session):
+    """It applied "slower near the water jug" a second time."""
+    s = new_session()
+    assert s.handle("slower near the jug").kind == "applied"
+    before = s.current.trajectory
+    r = s.handle("no faster there")
+    assert r.kind == "question", r.text
+    assert s.cursor == 1
+    assert s.current.trajectory is before
+
+
+@pytest.mark.parametrize("line", ["whats changed", "what's changed?", "what has changed"])
+def test_whats_changed_is_answered(new_session, line):
+    s = new_session()
+    assert s.handle("up").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "info" and "up 7.0 cm" in r.text.lower(), r.text
+
+
+@pytest.mark.parametrize("line", ["what objects are there", "which objects do you know", "what's in the scene?",
+                                  "where is the cup", "where's the water jug?"])
+def test_questions_about_the_scene_objects_are_answered(new_session, line):
+    s = new_session()
+    r = s.handle(line)
+    assert r.kind == "info", r.text
+    for name in (["cup", "bowl", "water jug", "apple"] if "where" not in line else [line.split("the ")[-1].strip("?")]):
+        assert name in r.text, r.text
+    assert s.cursor == 0
+
+
+@pytest.mark.parametrize("line", ["wait which cup", "which cup?", "which bowl do you mean"])
+def test_which_object_when_there_is_one_says_so(new_session, line):
+    s = new_session()
+    assert s.handle("closer to the cup").kind == "applied"
+    r = s.handle(line)
+    assert r.kind == "info" and "only one" in r.text, r.text
+    assert s.cursor == 1
