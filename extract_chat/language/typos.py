@@ -347,7 +347,16 @@ def _unstretched(low: str, targets: dict[str, str]) -> str | None:
         return one  # a word of a correction beats a name: "moooore" is "more", not "moore"
     if known_two and not (known_one and _ranks().get(two, 0) > RARE_RANK):
         return two
+    if known_one and one not in targets and _one_from_an_object(two, targets):
+        return two  # words11: "the apppe" is the apple (one letter from "appe"), not "the ape"
     return one if known_one else two
+
+
+def _one_from_an_object(word: str, targets: dict[str, str]) -> bool:
+    """Whether a scene object's word is one edit from `word` (RapidFuzz)."""
+    from rapidfuzz.distance import OSA
+
+    return any(meaning.startswith("object:") and OSA.distance(word, t) <= 1 for t, meaning in targets.items())
 
 
 _TO_FOR_TOO = re.compile(
@@ -461,6 +470,26 @@ def _join_split_words(text: str, targets: dict[str, str]) -> tuple[str, list[Cor
         return text, fixes
     out.append(text[last:])
     return "".join(out), fixes
+
+
+def _two_slips_in_a_name(low: str, choices: list[str], targets: dict[str, str]) -> list[tuple[str, int, int]]:
+    """A non-word of five letters or more two edits from exactly one scene object's word that starts with the same
+    two letters, when no direction or motion word is as close ("eskie" for the esky; a spelling of the name more
+    than a slip): the found list of `process.extract`, or empty. A slip this far from a direction word is never
+    read: a wrong way is worse than a question."""
+    from rapidfuzz import process
+    from rapidfuzz.distance import OSA
+
+    near = process.extract(low, choices, scorer=OSA.distance, score_cutoff=2, limit=None)
+    if any(not targets[c].startswith("object:") for c, _, _ in near):
+        return []
+    names = [f for f in near if f[0][:2] == low[:2] and len(f[0]) >= 4]
+    return names if len({targets[c] for c, _, _ in names}) == 1 else []
+
+
+def _undoubled(word: str) -> set[str]:
+    """The word with one letter of a doubled pair left out, every way ("loow" -> "low")."""
+    return {word[:i] + word[i + 1:] for i in range(len(word) - 1) if word[i] == word[i + 1]}
 
 
 def _swapped(word: str) -> set[str]:
@@ -613,12 +642,15 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
     from rapidfuzz import process
     from rapidfuzz.distance import OSA
 
+    from extract_chat.language.autocorrect_words import read_autocorrected
     from extract_chat.language.homophones import read_homophones
 
     object_names = list(object_names)
     text, joined = _rejoin_names(text, object_names)
     text, variants = _spelling_variants(text, tuple(object_names))
     text, heard = read_homophones(text)
+    text, autocorrected = read_autocorrected(text, object_names)  # words11: "a bit lover", "to the tight"
+    heard = [*heard, *autocorrected]
     text, too = _to_for_too(text)
     text, to_thing = _to_before_an_object(text, object_names)
     too += to_thing
@@ -685,6 +717,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             # taken only from a longer target with the same first and last letters
             found = [f for f in process.extract(low, choices, scorer=OSA.distance, score_cutoff=2, limit=None)
                      if len(f[0]) > len(low) and f[0][0] == low[0] and f[0][-1] == low[-1]]
+        if not found and len(low) >= 5 and not _in_dictionary(low):
+            found = _two_slips_in_a_name(low, choices, targets)  # words11: "the eskie" (the esky)
         if not found and not _VOWEL.search(low) and (skeleton := _skeleton_target(low)) is not None:
             out.append(text[last:m.start()])  # words10: a word typed without its vowels ("slwr", "fstr", "hghr")
             out.append(skeleton)
@@ -707,6 +741,10 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             named = [c for c in closest if targets[c].startswith("object:")
                      and _completes_name(c, text[max(0, m.start() - 24):m.start()], text[m.end():m.end() + 24], names_key)]
             closest = named if len(named) == 1 else closest
+        if len({targets[c] for c in closest}) != 1:
+            # words11: a key held a moment too long ("loow": "low", not "loop"): one letter of a double left out
+            undoubled = [c for c in closest if c in _undoubled(low)]
+            closest = undoubled if len({targets[c] for c in undoubled}) == 1 else closest
         if len({targets[c] for c in closest}) != 1 and _SIDE_SLOT.search(text[max(0, m.start() - 16):m.start()]):
             sides = [c for c in closest if targets[c].startswith(("lateral", "depth"))]
             closest = sides if len({targets[c] for c in sides}) == 1 else closest
@@ -727,5 +765,7 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
         return text, ()
     out.append(text[last:])
     fixed, late = _to_for_too("".join(out))  # "way to fsat": the degree word is known once corrected
+    fixed, heard_late = read_homophones(fixed)  # words11: "to hgih" opens with "to" + a degree word once corrected
+    late = [*late, *(Correction(typed, meant) for typed, meant in heard_late)]
     fixed = re.sub(r"\bslower(?= down\b)", "slow", fixed) if any(f.meant == "slower" for f in fixes) else fixed  # "slowr down"
     return fixed, tuple(fixes + late)
