@@ -21,7 +21,7 @@ from __future__ import annotations
 import re
 
 _DEGREE = r"(?:fast|quick|quickly|slow|slowly|high|low|close|near|far|speedy|rushed|jerky|rough|sluggish|much|tight)"
-_NO_VERB_AFTER = r"(?!\s+(?:down|up|it|things|them|the|this|that|her|him|its|our|your|to\s+a)\b)"
+_NO_VERB_AFTER = r"(?!\s+(?:down|up|it|things|them|the|this|that|her|him|its|our|your|to\s+a|you|me|us|in\s+on)\b)"
 
 
 def _after(words: str) -> str:
@@ -29,7 +29,9 @@ def _after(words: str) -> str:
     return "|".join(rf"(?<=\b{w}\s)" for w in words.split())
 
 
-_CLAUSE_START = rf"(?:^|(?<=[,;:.!?]\s)|(?<=[,;:.!?])|{_after('and but so oh')})"
+_CLAUSE_START = rf"(?:^|(?<=[,;:.!?]\s)|(?<=[,;:.!?])|{_after('and but so oh ugh argh hmm hm wow man dude bro jeez geez god gosh yikes omg lol sorry honestly seriously literally ok okay yeah yep nope well')})"
+"""Where a clause starts: the line's start, punctuation, a joining word or an interjection typed without its comma
+("ugh to slow", "honestly to high": words11, they went the wrong way)."""
 _SMALL = r"(?:a\s+(?:bit|little|tad|touch|smidge|smidgen|fraction|hair)|abit|slightly|some)"
 _MOVE_BEFORE = (rf"(?:^|(?<=[,;:.!?]\s)|{_after('go move shift nudge scoot slide bit more further slightly and then it little tad over way too')})")
 _WHOLE_NOUN = (r"(?:thing|path|way|route|motion|movement|move|run|routine|feeding|trajectory|process|cycle|sequence|"

@@ -533,6 +533,19 @@ def _slips_of(object_names: tuple[str, ...]) -> tuple[dict[str, str], tuple[str,
     return {v: w for v, w in swaps.items() if w is not None}, tuple(sorted(w for w in words if w in _PERSON_PARTS))
 
 
+def _slip_in_a_long_name(low: str, before: str, after: str, object_names: tuple[str, ...]) -> str | None:
+    """words11: a token of the model's vocabulary that no English dictionary has ("musik") one edit from a word of a
+    scene object's name of two words or more, with the rest of that name beside it ("the musik stand"): that word.
+    A real English word so placed ("the stem wand") is still asked about (`name_slips`)."""
+    from rapidfuzz.distance import OSA
+
+    if len(low) < 4 or _in_dictionary(low):
+        return None
+    words = {w for n in object_names if len(_WORD.findall(n)) >= 2 for w in _WORD.findall(n.lower()) if len(w) >= 4}
+    near = [w for w in words if OSA.distance(low, w) == 1 and _completes_name(w, before, after, object_names)]
+    return near[0] if len(near) == 1 else None
+
+
 def _completes_name(word: str, before: str, after: str, object_names: tuple[str, ...]) -> bool:
     """Whether `word`, put between `before` and `after`, completes a scene object's name of two words or more
     ("stok pot": "stock" and "pot" make "stock pot")."""
@@ -633,6 +646,9 @@ def _comparative_slip(low: str, before: str, after: str, object_names: tuple[str
 _DETERMINER_BEFORE = re.compile(r"\b(?:the|a|an|this|that|my|your|his|her|its|our|their)\s+$", re.IGNORECASE)
 """Before a word: a noun's slot ("the froward" is a word of its own)."""
 
+_DEGREE_BEFORE = re.compile(r"\b(?:too|to|so|very|how)\s+$", re.IGNORECASE)
+"""Before a slip: a degree word, after which an adjective fits and its comparative does not ("too slower")."""
+
 _SIDE_SLOT = re.compile(r"\b(?:to|on|towards?|over\s+to)\s+(?:the|your|my|its)\s+$", re.IGNORECASE)
 """Before a slip: only a side fits there ("more to the lft" is "left", not "lift")."""
 
@@ -672,7 +688,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             fixes.append(Correction(word, "up"))
             continue
         if len(low) >= MIN_LETTERS and object_names and low not in targets and _cheaply_real(low):
-            meant_object = _object_slip(low, text[max(0, m.start() - 12):m.start()], names_key)
+            meant_object = _object_slip(low, text[max(0, m.start() - 12):m.start()], names_key) or _slip_in_a_long_name(
+                low, text[max(0, m.start() - 24):m.start()], text[m.end():m.end() + 24], names_key)
             if meant_object is not None:
                 out.append(text[last:m.start()])
                 out.append(meant_object)
@@ -690,7 +707,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
         if len(low) < MIN_LETTERS or low in targets or _cheaply_real(low):
             continue
         short = _unstretched(low, targets)
-        if short is not None and (short in targets or is_real_word(short)):
+        if short is not None and (short in targets or _cheaply_real(short)
+                                  or (is_real_word(short) and not _one_from_an_object(short, targets))):
             out.append(text[last:m.start()])
             out.append(short)
             last = m.end()
@@ -756,6 +774,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             closest = same_start
         if low.endswith("r") and not low.endswith("er") and any(c.endswith("er") for c in closest):
             closest = [c for c in closest if c.endswith("er")]  # "closr": the "e" of "-er" left out, not "close"
+        if _DEGREE_BEFORE.search(text[max(0, m.start() - 8):m.start()]) and any(not c.endswith("er") for c in closest):
+            closest = [c for c in closest if not c.endswith("er")]  # words11: "to slowe" is "too slow", no "too slower"
         meant = min(closest, key=lambda c: (abs(len(c) - len(low)), -len(c), c))
         out.append(text[last:m.start()])
         out.append(meant)
