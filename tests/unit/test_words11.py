@@ -132,9 +132,9 @@ NEAR_MISSES = [
 
 @pytest.mark.parametrize("line", NEAR_MISSES)
 def test_near_miss_real_words_are_never_turned_into_direction_words(line):
-    from extract_chat.language.autocorrect_words import read_autocorrected
+    from extract_chat.language.typos import correct_typos
 
-    assert read_autocorrected(line, [n for n, _ in STUDIO]) == (line, [])
+    assert correct_typos(line, [n for n, _ in STUDIO]) == (line, ())
 
 
 @pytest.mark.parametrize("line", ["my lover is waiting", "the closet door squeaks", "my father made the easel",
@@ -144,9 +144,9 @@ def test_near_miss_lines_move_nothing(matcher, camp, line):
 
 
 def test_a_name_word_is_never_read_as_a_comparative():
-    from extract_chat.language.autocorrect_words import read_autocorrected
+    from extract_chat.language.typos import correct_typos
 
-    assert read_autocorrected("a bit closet please", ["closet", "chair"]) == ("a bit closet please", [])
+    assert correct_typos("a bit closet please", ["closet", "chair"]) == ("a bit closet please", ())
 
 
 def test_no_line_is_tuning_data():
