@@ -347,7 +347,16 @@ def _unstretched(low: str, targets: dict[str, str]) -> str | None:
         return one  # a word of a correction beats a name: "moooore" is "more", not "moore"
     if known_two and not (known_one and _ranks().get(two, 0) > RARE_RANK):
         return two
+    if known_one and one not in targets and _one_from_an_object(two, targets):
+        return two  # words11: "the apppe" is the apple (one letter from "appe"), not "the ape"
     return one if known_one else two
+
+
+def _one_from_an_object(word: str, targets: dict[str, str]) -> bool:
+    """Whether a scene object's word is one edit from `word` (RapidFuzz)."""
+    from rapidfuzz.distance import OSA
+
+    return any(meaning.startswith("object:") and OSA.distance(word, t) <= 1 for t, meaning in targets.items())
 
 
 _TO_FOR_TOO = re.compile(
@@ -463,6 +472,26 @@ def _join_split_words(text: str, targets: dict[str, str]) -> tuple[str, list[Cor
     return "".join(out), fixes
 
 
+def _two_slips_in_a_name(low: str, choices: list[str], targets: dict[str, str]) -> list[tuple[str, int, int]]:
+    """A non-word of five letters or more two edits from exactly one scene object's word that starts with the same
+    two letters, when no direction or motion word is as close ("eskie" for the esky; a spelling of the name more
+    than a slip): the found list of `process.extract`, or empty. A slip this far from a direction word is never
+    read: a wrong way is worse than a question."""
+    from rapidfuzz import process
+    from rapidfuzz.distance import OSA
+
+    near = process.extract(low, choices, scorer=OSA.distance, score_cutoff=2, limit=None)
+    if any(not targets[c].startswith("object:") for c, _, _ in near):
+        return []
+    names = [f for f in near if f[0][:2] == low[:2] and len(f[0]) >= 4]
+    return names if len({targets[c] for c, _, _ in names}) == 1 else []
+
+
+def _undoubled(word: str) -> set[str]:
+    """The word with one letter of a doubled pair left out, every way ("loow" -> "low")."""
+    return {word[:i] + word[i + 1:] for i in range(len(word) - 1) if word[i] == word[i + 1]}
+
+
 def _swapped(word: str) -> set[str]:
     """The word with two neighbouring letters swapped, every way."""
     return {word[:i] + word[i + 1] + word[i] + word[i + 2:] for i in range(len(word) - 1)} - {word}
@@ -502,6 +531,19 @@ def _slips_of(object_names: tuple[str, ...]) -> tuple[dict[str, str], tuple[str,
         for v in _swapped(w):
             swaps[v] = None if v in swaps and swaps[v] != w else w
     return {v: w for v, w in swaps.items() if w is not None}, tuple(sorted(w for w in words if w in _PERSON_PARTS))
+
+
+def _slip_in_a_long_name(low: str, before: str, after: str, object_names: tuple[str, ...]) -> str | None:
+    """words11: a token of the model's vocabulary that no English dictionary has ("musik") one edit from a word of a
+    scene object's name of two words or more, with the rest of that name beside it ("the musik stand"): that word.
+    A real English word so placed ("the stem wand") is still asked about (`name_slips`)."""
+    from rapidfuzz.distance import OSA
+
+    if len(low) < 4 or _in_dictionary(low):
+        return None
+    words = {w for n in object_names if len(_WORD.findall(n)) >= 2 for w in _WORD.findall(n.lower()) if len(w) >= 4}
+    near = [w for w in words if OSA.distance(low, w) == 1 and _completes_name(w, before, after, object_names)]
+    return near[0] if len(near) == 1 else None
 
 
 def _completes_name(word: str, before: str, after: str, object_names: tuple[str, ...]) -> bool:
@@ -604,6 +646,9 @@ def _comparative_slip(low: str, before: str, after: str, object_names: tuple[str
 _DETERMINER_BEFORE = re.compile(r"\b(?:the|a|an|this|that|my|your|his|her|its|our|their)\s+$", re.IGNORECASE)
 """Before a word: a noun's slot ("the froward" is a word of its own)."""
 
+_DEGREE_BEFORE = re.compile(r"\b(?:too|to|so|very|how)\s+$", re.IGNORECASE)
+"""Before a slip: a degree word, after which an adjective fits and its comparative does not ("too slower")."""
+
 _SIDE_SLOT = re.compile(r"\b(?:to|on|towards?|over\s+to)\s+(?:the|your|my|its)\s+$", re.IGNORECASE)
 """Before a slip: only a side fits there ("more to the lft" is "left", not "lift")."""
 
@@ -613,12 +658,15 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
     from rapidfuzz import process
     from rapidfuzz.distance import OSA
 
+    from extract_chat.language.autocorrect_words import read_autocorrected
     from extract_chat.language.homophones import read_homophones
 
     object_names = list(object_names)
     text, joined = _rejoin_names(text, object_names)
     text, variants = _spelling_variants(text, tuple(object_names))
     text, heard = read_homophones(text)
+    text, autocorrected = read_autocorrected(text, object_names)  # words11: "a bit lover", "to the tight"
+    heard = [*heard, *autocorrected]
     text, too = _to_for_too(text)
     text, to_thing = _to_before_an_object(text, object_names)
     too += to_thing
@@ -640,7 +688,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             fixes.append(Correction(word, "up"))
             continue
         if len(low) >= MIN_LETTERS and object_names and low not in targets and _cheaply_real(low):
-            meant_object = _object_slip(low, text[max(0, m.start() - 12):m.start()], names_key)
+            meant_object = _object_slip(low, text[max(0, m.start() - 12):m.start()], names_key) or _slip_in_a_long_name(
+                low, text[max(0, m.start() - 24):m.start()], text[m.end():m.end() + 24], names_key)
             if meant_object is not None:
                 out.append(text[last:m.start()])
                 out.append(meant_object)
@@ -658,7 +707,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
         if len(low) < MIN_LETTERS or low in targets or _cheaply_real(low):
             continue
         short = _unstretched(low, targets)
-        if short is not None and (short in targets or is_real_word(short)):
+        if short is not None and (short in targets or _cheaply_real(short)
+                                  or (is_real_word(short) and not _one_from_an_object(short, targets))):
             out.append(text[last:m.start()])
             out.append(short)
             last = m.end()
@@ -685,6 +735,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             # taken only from a longer target with the same first and last letters
             found = [f for f in process.extract(low, choices, scorer=OSA.distance, score_cutoff=2, limit=None)
                      if len(f[0]) > len(low) and f[0][0] == low[0] and f[0][-1] == low[-1]]
+        if not found and len(low) >= 5 and not _in_dictionary(low):
+            found = _two_slips_in_a_name(low, choices, targets)  # words11: "the eskie" (the esky)
         if not found and not _VOWEL.search(low) and (skeleton := _skeleton_target(low)) is not None:
             out.append(text[last:m.start()])  # words10: a word typed without its vowels ("slwr", "fstr", "hghr")
             out.append(skeleton)
@@ -707,6 +759,10 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             named = [c for c in closest if targets[c].startswith("object:")
                      and _completes_name(c, text[max(0, m.start() - 24):m.start()], text[m.end():m.end() + 24], names_key)]
             closest = named if len(named) == 1 else closest
+        if len({targets[c] for c in closest}) != 1:
+            # words11: a key held a moment too long ("loow": "low", not "loop"): one letter of a double left out
+            undoubled = [c for c in closest if c in _undoubled(low)]
+            closest = undoubled if len({targets[c] for c in undoubled}) == 1 else closest
         if len({targets[c] for c in closest}) != 1 and _SIDE_SLOT.search(text[max(0, m.start() - 16):m.start()]):
             sides = [c for c in closest if targets[c].startswith(("lateral", "depth"))]
             closest = sides if len({targets[c] for c in sides}) == 1 else closest
@@ -718,6 +774,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             closest = same_start
         if low.endswith("r") and not low.endswith("er") and any(c.endswith("er") for c in closest):
             closest = [c for c in closest if c.endswith("er")]  # "closr": the "e" of "-er" left out, not "close"
+        if _DEGREE_BEFORE.search(text[max(0, m.start() - 8):m.start()]) and any(not c.endswith("er") for c in closest):
+            closest = [c for c in closest if not c.endswith("er")]  # words11: "to slowe" is "too slow", no "too slower"
         meant = min(closest, key=lambda c: (abs(len(c) - len(low)), -len(c), c))
         out.append(text[last:m.start()])
         out.append(meant)
@@ -727,5 +785,7 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
         return text, ()
     out.append(text[last:])
     fixed, late = _to_for_too("".join(out))  # "way to fsat": the degree word is known once corrected
+    fixed, heard_late = read_homophones(fixed)  # words11: "to hgih" opens with "to" + a degree word once corrected
+    late = [*late, *(Correction(typed, meant) for typed, meant in heard_late)]
     fixed = re.sub(r"\bslower(?= down\b)", "slow", fixed) if any(f.meant == "slower" for f in fixes) else fixed  # "slowr down"
     return fixed, tuple(fixes + late)
