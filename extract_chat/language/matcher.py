@@ -70,6 +70,7 @@ from extract_chat.features.generate import generate_features
 from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
 from extract_chat.language.compound import MAX_PARTS, split_between_directions, split_clauses
+from extract_chat.language.cue_conflicts import Acted, conflicting_cue
 from extract_chat.language.discourse import (
     join_word_compounds,
     read_subject,
@@ -831,6 +832,10 @@ class Matcher:
                 doubt = (f"{fm.feature.id} comes from the words alone at similarity {fm.confidence:.2f} "
                          f"(under {self.rescue_floor:.2f}) and nothing in {part!r} asks for a change")
                 break
+        if doubt is None:
+            # safety11: one guard for every kind of cue that conflicts with the change read (`cue_conflicts`)
+            doubt = conflicting_cue(text, [Acted(s[0] if (s := _side(fm.feature)) else None, s[1] if s else 0,
+                                                 fm.text or text, fm.feature.id) for fm in result.features], names)
         if doubt is None and _ASIDE.search(text) and not _REQUEST.search(" ".join(text.lower().split())) \
                 and min(fm.confidence for fm in result.features) < ASIDE_FLOOR \
                 and not all(_idiom_reads_speed(fm.text or text, result, text) for fm in result.features):
