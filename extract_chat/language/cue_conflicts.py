@@ -38,7 +38,13 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from extract_chat.language.polarity import DISTANCE, SPEED, mask_objects, named_objects, read_polarity
+from extract_chat.language.polarity import (
+    DISTANCE,
+    SPEED,
+    mask_objects,
+    named_objects,
+    read_polarity,
+)
 
 
 @dataclass(frozen=True)
