@@ -96,7 +96,7 @@ NON_MOTION_PHRASES: tuple[tuple[str, re.Pattern], ...] = (
 pattern, over the line with the scene's objects masked as "object")."""
 
 SPEED_PHRASAL = _rx(r"\b(?:turn(?:s|ed|ing)?|crank(?:s|ed|ing)?|ramp(?:s|ed|ing)?|dial(?:s|led|ling)?|tone|wind|calm|"
-                    r"speed(?:s|ing)?|hurry|hurries|slow(?:s|ed|ing)?|step|bump|knock|ease)\s+(?:it\s+|things\s+|that\s+)?"
+                    r"speed(?:s|ing)?|hurry|hurries|slow(?:s|ed|ing)?)\s+(?:it\s+|things\s+|that\s+)?"
                     r"(?:up|down|back)\b")
 """A verb of speed with a particle ("speed it up", "dial it back", "calm down"): read as a height
 or a depth, its particle is the wrong cue; read as a speed, the phrase is explained."""
@@ -113,8 +113,35 @@ _COUNT = _rx(r"\b(?:sort|fix|do|change|mend)\s+(?:both|the\s+two|all\s+three|the
              r"\bboth\s+(?:please|things|problems|issues)\b")
 _TO_FOR_TOO = _rx(r"(?:^|\b(?:it|its|it's|is|way|far|much|bit|just|abit)\s+)to\s+(?:high|low|fast|slow|quick|close|near|"
                   r"far|hi|lo)(?=\s*(?:$|[,.!?;]|(?:and|but|now|today|again|there|here|mate|please|pls)\b))")
+_COMPLAINT = _rx(r"\b(?:too|so|way|overly|far)\s+(?:[a-z]+\s+)?(?:high|low|fast|slow|quick|close|near|far|rushed|sluggish)|"
+                 r"\bnot\s+(?:fast|slow|quick|high|low|close|far)\s+enough\b")
+_FRAME_OPENER = _rx(r"^(?:in|at|over|out|round|around)\s+(?:the|my|our|their|his|her|that)\s+[a-z]+(?:\s+[a-z]+)?\s+"
+                    r"(?:we|they|people|folks|i|he|she|arms|robots|everyone|everything)\b")
+"""A line opening on another place or time with its own subject ("in the lab we ...", "in my
+day arms were ..."; a reader may have taken off the "down" / "back" before it already)."""
 _CLAUSE = re.compile(r"\s*(?:[,;.!?]|\bbut\b|\band\b|\bthen\b)\s*")
 _SPEED_JUDGED = _rx(r"\b(?:speed|pace|tempo|velocity)\s+(?:is|was|'s)\s+(?:fine|ok|okay|good|great|right|perfect)\b")
+
+
+_SPEAKER_PLACE = _rx(r"(?:^|\b(?:from|over|out|in|around|round)\s+)(?:up|down|back)\s+(?:here|there)"
+                     r"(?:\s+(?:on|in|at|by)\s+(?:the|my|this|that)\s+[a-z]+)?(?:\s*,)?(?=\s+(?:on|in|at|by|it|the|i|we|you|they|"
+                     r"its|it's|everything)\b)|\b(?:down\s+under|up\s+north|down\s+south)\b")
+"""Where the speaker is, said with a direction word: "from up here it looks too close", "up here on
+the ladder i can see it ...", "down under we like it fast". Only at a clause's start or after
+"from" / "over" / "in", and never with an object in it."""
+
+
+def without_speaker_places(low: str, names: Sequence[str]) -> tuple[str, str | None]:
+    """The (normalised) line without the phrases that say where the speaker is (`_SPEAKER_PLACE`),
+    and a note (None when there is none). A reader, not the guard: with the place taken off, the
+    rest of the line is read as it is meant ("it looks too close to the apple": further)."""
+    spans = [m.span() for m in _SPEAKER_PLACE.finditer(low) if not named_objects(m.group(0), names)]
+    if not spans:
+        return low, None
+    words = [low[a:b].strip(" ,") for a, b in spans]
+    for a, b in reversed(spans):
+        low = (low[:a].rstrip() + " " + low[b:].lstrip(" ,")).strip()
+    return low, f"{', '.join(repr(w) for w in words)} says where the speaker is: no height or depth"
 
 
 def _blanked(text: str, span: tuple[int, int]) -> str:
@@ -131,11 +158,18 @@ def _decided_by(phrase: re.Match, masked: str, acted: Acted, names: Sequence[str
     return left is None or left.sign != acted.side
 
 
-def conflicting_cue(text: str, acted: Sequence[Acted], names: Sequence[str]) -> str | None:
+def conflicting_cue(text: str, acted: Sequence[Acted], names: Sequence[str], requested: bool = True) -> str | None:
     """The cue of the line that conflicts with the changes `acted` and that none of them
-    explains, said for the notes; None when there is none (the result may act)."""
+    explains, said for the notes; None when there is none (the result may act). `requested`:
+    whether the line holds a request cue (the matcher's `_REQUEST`): a line set in another place
+    or time with none ("back in my day arms were slower") describes, it does not ask."""
     line = mask_objects(text, names)
     axes = {a.axis for a in acted}
+    if not requested and not _COMPLAINT.search(line) and (
+            frame := next((m for what, p in NON_MOTION_PHRASES if what in ("a place", "a time")
+                           and (m := p.search(line)) is not None), None) or _FRAME_OPENER.search(line)) is not None:
+        return (f"the line is set in another place or time ({frame.group(0)!r}) and asks for nothing: it describes, "
+                f"it does not ask for {', '.join(a.feature_id for a in acted)}")
     if _NO_CHANGE.search(line):
         return f"the line asks for no change ({_NO_CHANGE.search(line).group(0)!r})"
     if (wait := _WAIT.search(line)) is not None:

@@ -70,7 +70,7 @@ from extract_chat.features.generate import generate_features
 from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
 from extract_chat.language.compound import MAX_PARTS, split_between_directions, split_clauses
-from extract_chat.language.cue_conflicts import Acted, conflicting_cue
+from extract_chat.language.cue_conflicts import Acted, conflicting_cue, without_speaker_places
 from extract_chat.language.discourse import (
     join_word_compounds,
     read_subject,
@@ -835,7 +835,8 @@ class Matcher:
         if doubt is None:
             # safety11: one guard for every kind of cue that conflicts with the change read (`cue_conflicts`)
             doubt = conflicting_cue(text, [Acted(s[0] if (s := _side(fm.feature)) else None, s[1] if s else 0,
-                                                 fm.text or text, fm.feature.id) for fm in result.features], names)
+                                                 fm.text or text, fm.feature.id) for fm in result.features], names,
+                                    requested=bool(_REQUEST.search(" ".join(text.lower().split()))))
         if doubt is None and _ASIDE.search(text) and not _REQUEST.search(" ".join(text.lower().split())) \
                 and min(fm.confidence for fm in result.features) < ASIDE_FLOOR \
                 and not all(_idiom_reads_speed(fm.text or text, result, text) for fm in result.features):
@@ -2390,6 +2391,9 @@ def _without_asides_of_place(text: str, names: Sequence[str]) -> tuple[str, str]
         for a, b in reversed(spans):
             low = (low[:a].rstrip(" ,") + " " + low[b:].lstrip(" ,")).strip(" ,")
         said.append(f"{', '.join(repr(w) for w in words)} only sets a reading against the request: left out")
+    low, where = without_speaker_places(low, names)  # safety11: "from up here it looks too close to the apple"
+    if where is not None:
+        said.append(where)
     if not said:
         return None
     return low, "; ".join(said)
