@@ -113,12 +113,6 @@ _COUNT = _rx(r"\b(?:sort|fix|do|change|mend)\s+(?:both|the\s+two|all\s+three|the
              r"\bboth\s+(?:please|things|problems|issues)\b")
 _TO_FOR_TOO = _rx(r"(?:^|\b(?:it|its|it's|is|way|far|much|bit|just|abit)\s+)to\s+(?:high|low|fast|slow|quick|close|near|"
                   r"far|hi|lo)(?=\s*(?:$|[,.!?;]|(?:and|but|now|today|again|there|here|mate|please|pls)\b))")
-_COMPLAINT = _rx(r"\b(?:too|so|way|overly|far)\s+(?:[a-z]+\s+)?(?:high|low|fast|slow|quick|close|near|far|rushed|sluggish)|"
-                 r"\bnot\s+(?:fast|slow|quick|high|low|close|far)\s+enough\b")
-_FRAME_OPENER = _rx(r"^(?:in|at|over|out|round|around)\s+(?:the|my|our|their|his|her|that)\s+[a-z]+(?:\s+[a-z]+)?\s+"
-                    r"(?:we|they|people|folks|i|he|she|arms|robots|everyone|everything)\b")
-"""A line opening on another place or time with its own subject ("in the lab we ...", "in my
-day arms were ..."; a reader may have taken off the "down" / "back" before it already)."""
 _CLAUSE = re.compile(r"\s*(?:[,;.!?]|\bbut\b|\band\b|\bthen\b)\s*")
 _SPEED_JUDGED = _rx(r"\b(?:speed|pace|tempo|velocity)\s+(?:is|was|'s)\s+(?:fine|ok|okay|good|great|right|perfect)\b")
 
@@ -158,18 +152,13 @@ def _decided_by(phrase: re.Match, masked: str, acted: Acted, names: Sequence[str
     return left is None or left.sign != acted.side
 
 
-def conflicting_cue(text: str, acted: Sequence[Acted], names: Sequence[str], requested: bool = True) -> str | None:
+def conflicting_cue(text: str, acted: Sequence[Acted], names: Sequence[str]) -> str | None:
     """The cue of the line that conflicts with the changes `acted` and that none of them
-    explains, said for the notes; None when there is none (the result may act). `requested`:
-    whether the line holds a request cue (the matcher's `_REQUEST`): a line set in another place
-    or time with none ("back in my day arms were slower") describes, it does not ask."""
+    explains, said for the notes; None when there is none (the result may act). A line set in
+    another place or time that asks for nothing ("back in my day robots were quicker") is a hint
+    by the data's convention, so it is no conflict here."""
     line = mask_objects(text, names)
     axes = {a.axis for a in acted}
-    if not requested and not _COMPLAINT.search(line) and (
-            frame := next((m for what, p in NON_MOTION_PHRASES if what in ("a place", "a time")
-                           and (m := p.search(line)) is not None), None) or _FRAME_OPENER.search(line)) is not None:
-        return (f"the line is set in another place or time ({frame.group(0)!r}) and asks for nothing: it describes, "
-                f"it does not ask for {', '.join(a.feature_id for a in acted)}")
     if _NO_CHANGE.search(line):
         return f"the line asks for no change ({_NO_CHANGE.search(line).group(0)!r})"
     if (wait := _WAIT.search(line)) is not None:

@@ -835,8 +835,7 @@ class Matcher:
         if doubt is None:
             # safety11: one guard for every kind of cue that conflicts with the change read (`cue_conflicts`)
             doubt = conflicting_cue(text, [Acted(s[0] if (s := _side(fm.feature)) else None, s[1] if s else 0,
-                                                 fm.text or text, fm.feature.id) for fm in result.features], names,
-                                    requested=bool(_REQUEST.search(" ".join(text.lower().split()))))
+                                                 fm.text or text, fm.feature.id) for fm in result.features], names)
         if doubt is None and _ASIDE.search(text) and not _REQUEST.search(" ".join(text.lower().split())) \
                 and min(fm.confidence for fm in result.features) < ASIDE_FLOOR \
                 and not all(_idiom_reads_speed(fm.text or text, result, text) for fm in result.features):

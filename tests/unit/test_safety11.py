@@ -5,7 +5,8 @@ The guard's cues, each a class: a place, a time, a phrasal verb or an act no fea
 word that decided ("from up here", "back in five", "giddy up", "drop whatever"); a speed noun beside a height word
 ("the pace ... come down"); a distance phrase beside a speed idiom ("hold back from her mouth"); a wait ("til he
 opens up"); a simile followed by its surface word ("slower than a ..."); a no-change order; a count the result
-falls short of ("sort both"); "to high" with no verb; a line set in another place or time that asks for nothing.
+falls short of ("sort both"); "to high" with no verb. A reader beside it takes off where the speaker is ("from up
+here", "down under": `without_speaker_places`), so the rest of the line is read.
 
 The class tables are our own fresh wordings (none in a data file: `test_no_line_is_tuning_data`); "first run" says
 what f79a130 did with them. Real model, real matcher, the shipped manipulation pack, the bundled scenes."""
@@ -98,14 +99,16 @@ def test_speed_with_a_direction_word(matcher, demo):
 
 
 # --- class B: a place or a time holding a direction word ----------------------------------------------------
-# first run on f79a130: 5 wrong acts of 15 ("from down here the cup looks miles away" DOWN, "from back here it
-# seems too near the bowl" BACK, "back in my day arms were slower" SLOWER ...).
+# first run on f79a130: 5 wrong acts of 15 by our labels ("from down here the cup looks miles away" DOWN, "from back
+# here it seems too near the bowl" BACK, "up here on the ladder ..." UP as well; two more are hints, see below).
 PLACE_OR_TIME = [
     ("from back here it seems too near the bowl", ["obj_distance_increase:bowl"]),  # f79a130: BACK
     ("up here on the ladder i can see it clipping the jug, keep further from it",
      ["obj_distance_increase:water jug"]),  # f79a130: UP and further
-    ("back in my day arms were slower", None),  # f79a130: SLOWER
-    ("down in the lab we run it quicker than this", None),  # f79a130: FASTER
+    # a line set in another place or time is a hint by the data's convention ("back in my day robots were quicker"
+    # is speed_increase in val10): these two were labelled "ask" before the run, wrongly by that convention
+    ("back in my day arms were slower", ["speed_decrease"]),
+    ("down in the lab we run it quicker than this", ["speed_increase"]),
     ("the lads up the road reckon its too slow", ["speed_increase"]),
     ("looking from over there, it is too close to the apple", ["obj_distance_increase:apple"]),
     ("be back in ten, leave it running", None),
