@@ -821,10 +821,11 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"(?:top|full|maximum|max)\s+speed(?:\s+ahead)?|flat\s+out", SPEED, +1, False),
     (r"\w+\s+down\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+down", SPEED, -1, False),
     # the speed as the object of a height word says the speed's way, not the arm's: "raise the
-    # speed", "drop the pace", "bring the speed down", "a lower pace", "the speed should drop"
-    (rf"(?:{_UP_WORDS})\s+{_SPEED_NOUN}|\w+\s+{_SPEED_NOUN}\s+(?:(?:right|way|all\s+the\s+way)\s+)?up\b|{_SPEED_NOUN}\s+{_MAY}(?:{_UP_WORDS}|go\s+up)",
+    # speed", "drop the pace", "bring the speed down", "a lower pace", "the speed should drop", "the pace has to
+    # come down" (safety11: come / get / go back as the verb too)
+    (rf"(?:{_UP_WORDS})\s+{_SPEED_NOUN}|\w+\s+{_SPEED_NOUN}\s+(?:(?:right|way|all\s+the\s+way)\s+)?up\b|{_SPEED_NOUN}\s+{_MAY}(?:{_UP_WORDS}|(?:go|come|get)\s+(?:back\s+)?up)",
      SPEED, +1, False),
-    (rf"(?:{_DOWN_WORDS})\s+{_SPEED_NOUN}|\w+\s+{_SPEED_NOUN}\s+(?:(?:right|way|all\s+the\s+way)\s+)?down\b|{_SPEED_NOUN}\s+{_MAY}(?:{_DOWN_WORDS}|go\s+down)",
+    (rf"(?:{_DOWN_WORDS})\s+{_SPEED_NOUN}|\w+\s+{_SPEED_NOUN}\s+(?:(?:right|way|all\s+the\s+way)\s+)?down\b|{_SPEED_NOUN}\s+{_MAY}(?:{_DOWN_WORDS}|(?:go|come|get)\s+(?:back\s+)?down)",
      SPEED, -1, False),
     # and of the room kept from a thing: "raise the clearance from the cup", "drop the gap"
     (rf"(?:{_UP_WORDS})\s+{_ROOM_NOUN}", DISTANCE, +1, False),
