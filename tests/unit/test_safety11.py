@@ -31,7 +31,7 @@ def _run(matcher, scene, lines):
 # --- the guard alone: which cue conflicts with which reading (no model) ---------------------------------------
 CONFLICTS = [
     # (line, axis, side, feature id, a word the note must quote) -> asks
-    ("the pace ought to come down a bit", "vertical", -1, "z_cart_decrease", "pace"),
+    ("the tempo is up in the clouds", "vertical", -1, "z_cart_decrease", "tempo"),  # read as "too high": down
     ("from up there its fine", "vertical", +1, "z_cart_increase", "from up there"),
     ("back in two shakes", "depth", -1, "x_cart_decrease", "back in two"),
     ("giddy up there", "vertical", +1, "z_cart_increase", "a phrasal verb"),
@@ -89,8 +89,15 @@ SPEED_WITH_A_DIRECTION = [
     ("crank the speed up, we are in a hurry", ["speed_increase"]),
     ("knock the speed back a bit, its frantic", ["speed_decrease"]),
     ("wind the speed down for the old fella", ["speed_decrease"]),
-    ("its velocity should come down some", None),  # f79a130: DOWN
+    ("its velocity should come down some", ["speed_decrease"]),  # f79a130: DOWN
     ("pace is way up there, ease it", None),  # f79a130: UP
+    # written after the guard, run once (7 of 10 right, 0 wrong; the three asks now act, by the speed noun's verb)
+    ("the pace has to come down, she gets dizzy", ["speed_decrease"]),
+    ("the pace needs to go back down to what it was", ["speed_decrease"]),
+    ("can the tempo go down a notch", ["speed_decrease"]),
+    ("rev the pace up a bit", ["speed_increase"]),
+    ("get the velocity down some", ["speed_decrease"]),
+    ("speed is up too high, bring it lower", None),  # "up" and "lower" about the speed: which way is asked
 ]
 
 
@@ -112,6 +119,12 @@ PLACE_OR_TIME = [
     ("the lads up the road reckon its too slow", ["speed_increase"]),
     ("looking from over there, it is too close to the apple", ["obj_distance_increase:apple"]),
     ("be back in ten, leave it running", None),
+    # written after, run once (8 of 10 by our labels; the 2 "wrong" were hints of the data's convention)
+    ("from over here it looks to be hugging the bowl", ["obj_distance_increase:bowl"]),
+    ("up here in the gallery it looks like it skims the cup, more room please", ["obj_distance_increase:cup"]),
+    ("from down there it seems too fast", ["speed_decrease"]),
+    ("back in a minute, keep it as it is", None),
+    ("be back after the break, dont move", None),
 ]
 
 
@@ -127,6 +140,10 @@ UNSUPPORTED_ACTS = [
     ("hand it back to me", None),
     ("throw it back in the bowl", None),
     ("once the cup is full, lift it up", None),
+    # written after, run once (10 of 10)
+    ("grab the apple and bring it back here", None),
+    ("wait till i say go, then come down", None),
+    ("toss the apple back to me", None),
 ]
 
 
@@ -138,6 +155,8 @@ def test_feeding_waits_and_distances(matcher, feeding):
     _run(matcher, feeding, [
         ("dont come up til she looks at you", None),
         ("after she swallows, go back to the bowl", None),
+        ("after each bite, go back to the bowl", None),  # written after: the guard asks ('back to the bowl')
+        ("drop the pace a little near her mouth", ["obj_speed_decrease:mouth"]),
     ])
 
 
