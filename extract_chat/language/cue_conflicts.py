@@ -68,7 +68,8 @@ NON_MOTION_PHRASES: tuple[tuple[str, re.Pattern], ...] = (
     # a place the speaker is at or talks about
     ("a place", _rx(r"\b(?:from|over|out|in|around|round)\s+(?:up|down|back)\s+(?:here|there|this\s+end|that\s+end)\b")),
     ("a place", _rx(rf"^(?:up|down|back)\s+(?:here|there)\b(?=\s+(?:on|in|at|by|{_SUBJECT})\b)")),
-    ("a place", _rx(r"\b(?:down|up)\s+(?:in|at)\s+(?:the|my|our|their|his|her)\s+(?!object\b)[a-z]+")),
+    ("a place", _rx(r"\b(?:down|up)\s+(?:in|at)\s+(?:the|my|our|their|his|her)\s+(?!(?:object|air|clouds|sky|rafters|ceiling|"
+                    r"stratosphere|heavens|dirt|weeds|gutter)\b)[a-z]+")),  # "up in the clouds" is a height
     ("a place", _rx(r"\b(?:down\s+under|up\s+north|down\s+south|back\s+home|up\s+country|down\s+town|up\s+town)\b")),
     ("a place", _rx(r"\b(?:down|up)\s+(?:the|that|this)\s+(?:hall|hallway|corridor|road|street|lane|stairs|pub|shop|"
                     r"ward|garden|way)\b")),
