@@ -76,7 +76,7 @@ NON_MOTION_PHRASES: tuple[tuple[str, re.Pattern], ...] = (
     ("a place", _rx(r"\b(?:heading|going|popping|nipping|running|off)\s+(?:down|up|back)\s+(?:to|for)\b")),
     # a time
     ("a time", _rx(r"\b(?:be|i'?ll\s+be|i\s+will\s+be|i'?m|we'?ll\s+be|be\s+right)\s+(?:right\s+)?back\b")),
-    ("a time", _rx(r"\bback\s+(?:in|after|by|at)\s+(?:a|an|one|two|three|five|ten|fifteen|twenty|half|\d+|lunch|"
+    ("a time", _rx(r"\bback\s+(?:in|after|at)\s+(?:a|an|one|two|three|five|ten|fifteen|twenty|half|\d+|lunch|"
                    r"my|our|the\s+day|the\s+old)\b")),
     ("a time", _rx(r"\bback\s+(?:soon|later|shortly|then|when|in\s+the\s+day)\b")),
     ("a time", _rx(r"\bup\s+(?:late|early|all\s+night)\b")),
@@ -104,8 +104,8 @@ or a depth, its particle is the wrong cue; read as a speed, the phrase is explai
 
 _SPEED_NOUN = _rx(r"\b(?:speed|pace|tempo|velocity)\b")
 _DISTANCE_PHRASE = _rx(r"\b(?:back|away|off)\s+from\s+(?:the\s+|her\s+|his\s+|its\s+)?object\b")
-_WAIT = _rx(rf"\b(?:til|till|until|untill|unless|once|as\s+soon\s+as)\s+{_SUBJECT}\b|^after\s+[a-z]+ing\b|"
-            rf"\bwait\s+(?:for|til|till|until)\b")
+_WAIT = _rx(r"\b(?:til|till|until|untill|unless|once|as\s+soon\s+as)\s+(?:he|she|they|i|you|we)\b|^after\s+[a-z]+ing\b|"
+            r"\bwait\s+(?:for|til|till|until)\b")
 _SIMILE = _rx(r"\b(?:[a-z]+er|more\s+[a-z]+|less\s+[a-z]+)\s+than\s+(?:a|an|my|your|his|her|our|their|treacle|"
               r"molasses|honey|glue|lightning|grass\s+growing|paint\s+drying)\b")
 _NO_CHANGE = _rx(r"\b(?:don'?t|do\s+not|dont)\s+(?:do|touch|change|move)\s+anything\b|\bdo\s+nothing\b|"
@@ -170,7 +170,8 @@ def conflicting_cue(text: str, acted: Sequence[Acted], names: Sequence[str]) -> 
         part = mask_objects(a.part, names) if a.part else line
         if a.axis is None:
             continue
-        for what, pattern in NON_MOTION_PHRASES:
+        for what, pattern in NON_MOTION_PHRASES if a.axis != SPEED else ():
+            # a speed read from such a phrase is an idiom's ("pick it up", "settle down", "fed up waiting")
             phrase = pattern.search(part)
             if phrase is not None and _decided_by(phrase, part, a, names):
                 return (f"{a.feature_id} comes from {phrase.group(0)!r}, {what}, not a direction of the path, "

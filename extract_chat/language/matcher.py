@@ -832,10 +832,6 @@ class Matcher:
                 doubt = (f"{fm.feature.id} comes from the words alone at similarity {fm.confidence:.2f} "
                          f"(under {self.rescue_floor:.2f}) and nothing in {part!r} asks for a change")
                 break
-        if doubt is None:
-            # safety11: one guard for every kind of cue that conflicts with the change read (`cue_conflicts`)
-            doubt = conflicting_cue(text, [Acted(s[0] if (s := _side(fm.feature)) else None, s[1] if s else 0,
-                                                 fm.text or text, fm.feature.id) for fm in result.features], names)
         if doubt is None and _ASIDE.search(text) and not _REQUEST.search(" ".join(text.lower().split())) \
                 and min(fm.confidence for fm in result.features) < ASIDE_FLOOR \
                 and not all(_idiom_reads_speed(fm.text or text, result, text) for fm in result.features):
@@ -868,6 +864,10 @@ class Matcher:
             # safety10: "the ceiling is too low in here" went UP: the "too" is the thing's, not the arm's (the pattern
             # holds the whole line, one clause, so no request can be in it)
             doubt = "a complaint about something that is neither the motion nor a scene object ('the ceiling is too low')"
+        if doubt is None:
+            # safety11: one guard for every kind of cue that conflicts with the change read (`cue_conflicts`)
+            doubt = conflicting_cue(text, [Acted(s[0] if (s := _side(fm.feature)) else None, s[1] if s else 0,
+                                                 fm.text or text, fm.feature.id) for fm in result.features], names)
         if doubt is None:
             return result
         tail = capabilities_question(self.pack, list(dict.fromkeys(names)))
