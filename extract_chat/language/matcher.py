@@ -185,6 +185,7 @@ from extract_chat.language.unsupported import (
     kind_modified_names,
     known_objects_text,
 )
+from extract_chat.language.warning_talk import read_warning
 from extract_chat.scene import Scene
 
 MAX_UTTERANCE_CHARS = 1000
@@ -566,6 +567,7 @@ class Matcher:
                 fixed, axis_words = read_axis_words(fixed)
                 axes = "; ".join(n for n in (axes, axis_words) if n) or None
                 fixed, marked = read_sarcasm_marks(fixed)  # before the readers of closings ("..., why not")
+                fixed, warned = read_warning(fixed)  # asks11: "any closer and it'll smash it": don't go any closer
                 fixed, trade = read_jargon(fixed, bites=bites, names=[o.name for o in scene.objects])
                 fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
                 fixed, near = read_near_talk(fixed, [o.name for o in scene.objects])
@@ -585,7 +587,7 @@ class Matcher:
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, part_of, axes, trade, room, stretch, near, pictured, by_robot, approach,
+                said = tuple(n for n in (shouted, part_of, axes, warned, trade, room, stretch, near, pictured, by_robot, approach,
                                          wrapped, subject, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
                                          prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
