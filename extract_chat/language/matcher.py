@@ -70,6 +70,7 @@ from extract_chat.features.generate import generate_features
 from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
 from extract_chat.language.compound import MAX_PARTS, split_between_directions, split_clauses
+from extract_chat.language.concessions import read_concession
 from extract_chat.language.discourse import (
     join_word_compounds,
     read_subject,
@@ -568,6 +569,7 @@ class Matcher:
                 axes = "; ".join(n for n in (axes, axis_words) if n) or None
                 fixed, marked = read_sarcasm_marks(fixed)  # before the readers of closings ("..., why not")
                 fixed, warned = read_warning(fixed)  # asks11: "any closer and it'll smash it": don't go any closer
+                fixed, granted = read_concession(fixed, [o.name for o in scene.objects])  # asks11: "she likes it slow but"
                 fixed, trade = read_jargon(fixed, bites=bites, names=[o.name for o in scene.objects])
                 fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
                 fixed, near = read_near_talk(fixed, [o.name for o in scene.objects])
@@ -587,7 +589,7 @@ class Matcher:
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, part_of, axes, warned, trade, room, stretch, near, pictured, by_robot, approach,
+                said = tuple(n for n in (shouted, part_of, axes, warned, granted, trade, room, stretch, near, pictured, by_robot, approach,
                                          wrapped, subject, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
                                          prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
@@ -1395,6 +1397,10 @@ class Matcher:
                     notes=(f"compound: {cautious[0]!r} asks for care, which is no place for {request!r}; all or nothing",),
                 )
             merged = " ".join([request, *places])
+            if _place_flipped_by_request(request, places, names):
+                # asks11: "it is too far from the cup, please go near": the complaint's "too" flipped the place's own
+                # "near" once joined (opposites); the place is a clause of its own, so it keeps its own way
+                merged = "; ".join([request, *places])
             one = self._decide_one(merged, query_of_whole, scene, index)
             said = tuple(f"{p!r} says where, so it goes with {request!r}" for p in places)
             return replace(one, utterance=text, notes=(*one.notes, *said))
@@ -1939,6 +1945,15 @@ _TIME_OF_DAY = re.compile(
     r"(?:the\s+)?(?:start|beginning|end)\s+of\s+(?:the\s+|my\s+|our\s+)?(?:day|shift|week|session)|"
     r"\d{1,2}(?::\d\d)?\s*(?:am|pm|o'?clock))\b", re.IGNORECASE)
 """scope10: a time of day after a word of place ("at dawn", "by lunchtime", "around 9 am"): when, not where."""
+
+
+def _place_flipped_by_request(request: str, places: Sequence[str], names: Sequence[str]) -> bool:
+    """Whether joining the places after the request flips a place word that the places alone do not flip ("too
+    far from the cup" + "please go near": the complaint's "too" reached "near")."""
+    joined = " ".join([request, *places])
+    after = len(" ".join(request.lower().split())) + 1
+    flipped_joined = any(h.flipped and h.start >= after for e in _evidence(joined, names).values() for h in e.hits)
+    return flipped_joined and not any(h.flipped for e in _evidence(" ".join(places), names).values() for h in e.hits)
 
 
 def _is_place(part: str, names: Sequence[str]) -> bool:

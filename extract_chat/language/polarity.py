@@ -45,9 +45,19 @@ being no object of the scene)."""
 _HIGH_PLACE = r"(?:the\s+)?(?:ceiling|roof|rafters|stratosphere|heavens|moon)"
 """Places high above the work ("near the ceiling"): said of the motion, too high."""
 
-_WHY_NOT = (r"why\s+(?:not|don'?t|doesn'?t|isn'?t|aren'?t|won'?t|wouldn'?t|can'?t|couldn'?t|didn'?t|"
-            r"(?:is|are|does|do|did|will|would|can|could)\s+(?:it|this|that|you|we|the\s+\w+)\s+not)")
-"""A why-question with a negation suggests what follows ("why not go higher?")."""
+_WHY_NOT = (r"(?:why\s+(?:not|don'?t|doesn'?t|isn'?t|aren'?t|won'?t|wouldn'?t|can'?t|couldn'?t|didn'?t|"
+            r"(?:is|are|does|do|did|will|would|can|could)\s+(?:it|this|that|you|we|the\s+\w+)\s+not)|"
+            # asks11: the same plea without "why", the negated modal before its subject ("couldn't it go higher",
+            # "can't you go a bit quicker"), or "could it not" with a small amount of a comparative ("could it not go a
+            # bit quicker"); the statement form ("it couldn't go any slower") has the subject first and is no plea, and
+            # a bare "could you not rush it" / "could you not go higher" is the British "please don't" (left alone)
+            r"(?<!\bit\s)(?<!\byou\s)(?:(?:can'?t|couldn'?t|won'?t|wouldn'?t)\s+(?:it|you|we|the\s+(?:arm|robot|spoon|gripper))(?=\s+"
+            r"(?:just\s+|maybe\s+|please\s+)?(?:go|get|move|be|come|stay|keep|try)\b)|"
+            r"(?:could|can|would)\s+(?:it|you|we|the\s+(?:arm|robot|spoon|gripper))\s+not(?=\s+(?:just\s+)?(?:go|get|move|be|come|stay|keep)\s+"
+            r"(?:(?:a\s+(?:bit|little|touch|tad|wee\s+bit|fair\s+bit)|any|slightly|somewhat|much|just\s+a\s+(?:bit|little|touch|tad))\s+)"
+            r"(?:\w+er|more|less|further|farther)\b)))")
+"""A why-question with a negation suggests what follows ("why not go higher?"), as does a negated modal question
+("couldn't it go higher?", "could it not go a bit quicker?")."""
 _UP_WORDS = r"(?<![\w'-]\s)up(?=\s+(?:the|its|your|this|that|our)\s)|raise[sd]?|raising|lift(?:s|ed|ing)?|higher|increase[sd]?|boost(?:s|ed)?|bump(?:s|ed)?(?:\s+up)?"
 _DOWN_WORDS = r"eas(?:e|es|ed|ing)|drop(?:s|ped|ping)?|lower(?:s|ed|ing)?|reduce[sd]?|cut(?:s|ting)?|decrease[sd]?|sink|knock(?:s|ed)?\s+down"
 _SPEED_NOUN = r"(?:the\s+|its\s+|your\s+|this\s+|that\s+|a\s+|overall\s+)*(?:speed|pace|tempo|velocity)"
@@ -1303,6 +1313,11 @@ _COMPLAINT = re.compile(
     r"perhaps|needed|wanted|used|is|was|as|thus|plus|less|this|yes)\b)"
     # ("need" is no past tense: "it need go more up" in learners' English went DOWN)
     r"(?!need\b)[a-z]{2,}(?:s|ed)\b"
+    # asks11: the same said in learners' English, the verb with no ending ("it travel far from apple", "it go very
+    # close the cup"): what it does, when a plain degree follows (not "it go more far", a change asked for)
+    r"|(?:^|[,;:.!?]\s*|\b(?:and|but|so)\s+)it\s+(?:always\s+|still\s+|just\s+|really\s+)?"
+    r"(?:go|travel|move|pass|come|run|swing|fly|drive|hang|stay|get)(?=\s+(?:(?:too|so|very|really|very\s+much|much|always)\s+)?"
+    r"(?:far|close|near|high|low|fast|slow|quick|quickly|slowly)\b(?!\s+more\b))"
     r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were)\b|\bbe\s+any\b"
     # "the spoon's veering off to her right": the motion's subject with "'s" before a verb in -ing (not a
     # possessive: "the spoon's handle")
@@ -1381,6 +1396,10 @@ _DEGREE_JUDGEMENT = re.compile(
     rf"pretty|fairly|somewhat)(?:\s+too)?(?=\s+{_JUDGED}(?!\s+(?:down|up|it|things|off)\b))"
     rf"|(?:^|(?<=[,;.!?]\s))(?:feels?|felt|seems?|seemed|looks?|looked|sounds?)(?=\s+(?:too\s+)?{_JUDGED}"
     r"(?!\s+(?:down|up|it|things|off)\b))"
+    # asks11: a state that persists, said with "still" opening a clause ("faster. still slow. faster", "higher.
+    # still low"): it is still as it was, the complaint the orders beside it answer ("still slower" asks)
+    r"|(?:^|(?<=[,;.!?]\s)|(?<=\band\s)|(?<=\bbut\s))still(?:\s+(?:so|very|really|quite|pretty|rather|"
+    rf"way|a\s+bit|a\s+little|a\s+tad|kinda|kind\s+of))?(?=\s+{_JUDGED}(?!\s+(?:down|up|it|things|off)\b))"
 )
 """A plain adjective after a degree word and no motion verb judges the motion ("sorta slow if
 you ask me", "pretty low", "rather fast, no?"): a complaint, so the word is flipped like

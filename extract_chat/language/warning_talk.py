@@ -16,7 +16,8 @@ What counts as a warning (the class, not its lines):
 - a small amount of a change ("a touch closer", "one more inch to the left", "a hair nearer") is an order as
   often as a warning ("a bit lower and it'll be perfect"): a warning only when its consequence names harm
   or failure ("smash", "fall off", "won't reach", "be here all night");
-- a change "than that" ("closer to the jug than that and it'll knock it flying"): a warning.
+- a change "than that" opening the line ("closer to the jug than that and it'll knock it flying"): a warning
+  ("my nan moves quicker than that and she's 94" is a comparison, not a change: no comparative first).
 The consequence must follow at once, as a clause of its own with a subject and a future or present verb.
 """
 
@@ -52,7 +53,7 @@ _SURE = re.compile(rf"{_OPEN}(?P<opener>{_ANY}){_CHANGE}{_THAN}?{_AND}{_CONSEQUE
 _SURE_IF = re.compile(rf"{_OPEN}(?P<opener>{_IF}){_CHANGE}{_THAN}?(?:\s*,\s*|\s+)(?:then\s+)?"
                       rf"(?P<consequence>{_PRONOUN}{_VERB}[^,;.!?]*)", re.IGNORECASE)
 _SMALL = re.compile(rf"{_OPEN}(?P<opener>{_BIT}){_CHANGE}{_THAN}?{_AND}{_CONSEQUENCE}", re.IGNORECASE)
-_COMPARED = re.compile(rf"{_OPEN}(?P<opener>){_CHANGE}{_THAN}{_AND}{_CONSEQUENCE}", re.IGNORECASE)
+_COMPARED = re.compile(rf"{_OPEN}(?P<opener>)(?=(?:[a-z]+er|more|less|further|farther)\s){_CHANGE}{_THAN}{_AND}{_CONSEQUENCE}", re.IGNORECASE)
 
 _HARM = re.compile(
     r"\b(?:smash|crash|crack|break|broke|snap|shatter|spill|knock|tip|topple|fall|fell|drop|fly|flies|flying|bruise|dent|"
