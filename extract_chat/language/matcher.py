@@ -2298,7 +2298,10 @@ _FRAME = re.compile(r"\b(?:it|this|that)(?:'s|\s+(?:is|was|seems|looks|keeps|get
 
 _OTHER_SUBJECT = re.compile(
     r"^(?:a|an|the|this|that|my|your|our|their|some)\s+(?!(?:object|arm|robot|path|motion|movement|trajectory|gripper|tool|"
-    r"speed|pace|height|whole|thing|run|route|approach|pass|end|start|bit|part|section)\b)[a-z]+(?:\s+[a-z]+)?\s+"
+    r"speed|pace|height|whole|thing|run|route|approach|pass|end|start|bit|part|section)\b)"
+    # asks11: the arm with a word of feeling is the arm ("that wee arm is dawdling")
+    r"(?!(?:wee|little|old|poor|stupid|silly|daft|dumb|lazy|bloody|damn|darn|flipping|blessed|blasted|big|robot|robotic|"
+    r"metal)\s+(?:arm|robot|machine|thing|gripper|spoon)\b)[a-z]+(?:\s+[a-z]+)?\s+"
     r"(?:is|are|was|were|'s|seems?|looks?)\b(?!\s+(?:to|that|it|we|you|for|how|when|if|just|simply)\b)"
 )
 """A line that opens by saying something about a thing that is neither a scene object

@@ -1230,6 +1230,24 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"scoop(?:s|ing)?\s+(?:up\s+)?(?:(?:a\s+)?(?:bit|little|lot|tad|touch)\s+)?less\b",
      BITE, -1, False),
 ]
+_ARM_IS = (r"(?:(?:it|this|that|the\s+(?:arm|robot|thing|machine|spoon))(?:'s|\s+is|\s+was|\s+'s\s+been|\s+has\s+been|\s+is\s+being|"
+           r"'s\s+being|\s+being)|(?<![\w'])(?:being|what|such))")
+_PICTURES: list[tuple[str, str | None, int]] = [
+    # asks11: the arm pictured as a slow or a fast one ("what a dawdler", "it's a right slowpoke", "such a speed demon"):
+    # the name judges its manner, the other way is wanted (the agent noun read as the speed itself went SLOWER); a person
+    # so named ("she's a slowcoach") is no subject here (`_ARM_IS`)
+    (rf"{_ARM_IS}\s+(?:an?\s+)?(?:(?:right|real|proper|total|complete|bit\s+of\s+an?|such\s+an?)\s+)?(?:old\s+)?"
+     r"(?:dawdlers?|slow\s*coach(?:es)?|slow\s*pokes?|plodders?|laggards?|stragglers?|sluggards?|slugabeds?)\b", SPEED, +1),
+    (rf"{_ARM_IS}\s+(?:an?\s+)?(?:(?:right|real|proper|total|complete|bit\s+of\s+an?|such\s+an?)\s+)?"
+     r"(?:speed\s*(?:demon|freak|merchant)s?|boy\s+racers?|road\s*runners?|hooligans?|tearaways?|racing\s+drivers?)\b", SPEED, -1),
+    # a picture of closeness said of what the arm does to a thing ("it's tailgating the bowl", "its giving the apple a
+    # cuddle", "stop smothering the cup"): too close, whether said or stopped (the forms of a report only: "give the
+    # apple a cuddle", an order, is no such picture)
+    (r"tail[\s-]*gat(?:es|ed|ing)|on\s+(?:the\s+[a-z]+(?:'s)?|its|their)\s+tail|smother(?:s|ed|ing)|nuzzl(?:es|ed|ing)|"
+     r"(?:giving|gives|gave|given)\s+(?:the\s+[a-z]+(?:\s+[a-z]+)?|it|them|that|this)\s+(?:a\s+)?(?:(?:big|little|wee|proper|real|right)\s+)?"
+     r"(?:cuddles?|hugs?|kiss(?:es)?|squeezes?|smooch(?:es)?|snogs?|pecks?|nuzzles?|snuggles?)", DISTANCE, +1),
+]
+_IDIOMS[:0] = _PICTURES
 # everyday speed talk (`speed_talk`, one data file): claimed before every other word, so an idiom's words are
 # no height, object or distance ("the cycle time needs to come down", "ease off the throttle", "I'm afraid of it")
 _IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]
@@ -1286,7 +1304,10 @@ STATE_ADJECTIVE = (r"(?:fast|quick|rapid|speedy|hasty|rushed|slow|sluggish|close
 """Plain adjectives of how the motion is (no comparatives, no "more"): after "but" and a degree
 word they say what is wrong ("fine but a little fast"), where "but a bit more to the left" asks."""
 
-_MOTION_SUBJECT = (r"(?:(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?(?:arm|robot|motion|movement|"
+_MOTION_SUBJECT = (r"(?:(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?"
+                   # asks11: the arm with a word of feeling ("that wee arm is dawdling", "the stupid robot crawls")
+                   r"(?:(?:wee|little|old|poor|stupid|silly|daft|dumb|lazy|bloody|damn|darn|flipping|blessed|blasted|big|"
+                   r"robot|robotic|metal)\s+)?(?:arm|robot|motion|movement|"
                    r"path|trajectory|thing|gripper|tool|run|route|pass|approach|move|hand|spoon|end\s+effector|"
                    # the motion by the name of the job it does ("the whole cycle is a bit slow" went SLOWER)
                    r"cycle|routine|sequence|process|operation|program|programme|procedure|toolpath|feeding|pace)"
@@ -2205,6 +2226,12 @@ def _spans_whole_names(m: re.Match, taken: list[bool], name_spans: list[tuple[in
     return all(any(a <= i < b for a, b in inside) for i in range(m.start(), m.end()) if taken[i])
 
 
+_SIMILE_HEAD = re.compile(r"\b(?:like|as)\s+(?:a|an|the|some|my|your|his|her)\b")
+"""A picture of the manner inside an idiom's words ("it's moving like a snail")."""
+_CLAUSE_TURN = re.compile(r"\b(?:but|then|except|although|though|yet|so|and\s+then)\b")
+"""A turn after the picture that starts a thought of its own ("like a snail but then races past the cup")."""
+
+
 def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     """Direction words in reading order, flipped where negated or complained about,
     distance only near objects."""
@@ -2238,6 +2265,12 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         similes = {m.end(): m.start() for m in _FEAR_SIMILE.finditer(text)}
         raw = [r for r in raw if not (r[2] is not None and r[0] in similes
                                       and any(o[2] is not None and o[0] < similes[r[0]] for o in raw))]
+    if len(raw) > 1 and "like" in text:
+        # asks11: the rest of a picture of the manner is the picture's ("it's moving like a snail out for a sunday
+        # stroll": "stroll" is the snail's, and the line asked, the simile's way and the stroll's disagreeing)
+        pictures = [r for r in raw if r[5] and r[2] is not None and _SIMILE_HEAD.search(text, r[0], r[1])]
+        raw = [r for r in raw if not any(not r[5] and r[2] == p[2] and r[0] >= p[1] and clause[r[0]] == clause[p[0]]
+                                         and not _CLAUSE_TURN.search(text, p[1], r[0]) for p in pictures)]
     sides_named = [m.span() for m in _SIDE_REFERENCE.finditer(text)]
     if "left" in text:
         sides_named += [m.span() for m in _REMAINING.finditer(text)]  # "200 picks left": what remains, no side
