@@ -186,7 +186,7 @@ from extract_chat.language.unsupported import (
     kind_modified_names,
     known_objects_text,
 )
-from extract_chat.language.warning_talk import read_warning
+from extract_chat.language.warning_talk import read_warning, unsure_warning
 from extract_chat.scene import Scene
 
 MAX_UTTERANCE_CHARS = 1000
@@ -858,6 +858,10 @@ class Matcher:
             doubt = "praise or thanks, and nothing in the line asks for a change"
         if doubt is None and _OTHER_SUBJECT.match(mask_objects(text, names)) and not _asks_for_change(text, names, False):
             doubt = "a statement about something that is neither the motion nor a scene object, and no request"
+        if doubt is None and unsure_warning(text):
+            # asks11: "one more cm towards the bowl and we'll have soup everywhere": a warning or a goal
+            doubt = "a small change and what would follow it, neither harm nor the goal: a warning or an order"
+            lead = "I can't tell whether that's a warning or what you want, so I haven't moved anything."
         if doubt is None and _SIDE_PART_SUBJECT.search(" ".join(text.lower().split())):
             # safety10: "the left is too high": a change on one side of the path only, which no feature makes
             doubt = "the line judges one side or part of the path ('the left is too high'); the changes move the whole path"

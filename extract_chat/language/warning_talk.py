@@ -91,3 +91,12 @@ def read_warning(text: str) -> tuple[str, str | None]:
         return (f"{m.group('lead')}{order}{rest}",
                 f"{said!r} warns of what a change would do: read as {order!r} (the consequence is the reason)")
     return text, None
+
+
+def unsure_warning(text: str) -> bool:
+    """A small amount of a change and what would follow that names neither harm nor the goal ("one more cm towards the
+    bowl and we'll have soup everywhere"): a warning or an order with its goal, the words do not say which, so the
+    matcher asks (acting, it went CLOSER to the bowl)."""
+    m = _SMALL.match(text)
+    return (m is not None and _DIRECTION.search(m.group("change").strip()) is not None
+            and not _PRAISE.search(m.group("consequence")) and not _HARM.search(m.group("consequence")))
