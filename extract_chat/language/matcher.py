@@ -167,6 +167,7 @@ from extract_chat.language.scope import (
     is_out_of_scope,
     looks_like_chitchat,
 )
+from extract_chat.language.scots import read_scots
 from extract_chat.language.speech_acts import (
     is_description,
     is_question,
@@ -533,6 +534,11 @@ class Matcher:
         # punctuated words only (`texting`)
         texted = [read_texting(t, [o.name for o in s.objects]) if self.use_words else (t, None)
                   for t, s in zip(originals, scenes, strict=True)]
+        if self.use_words:
+            # asks11: Scots words ("dinnae", "ower close", "awfy", "tae") before the typo reader took "awfy" for "away"
+            scots = [read_scots(t) for t, _ in texted]
+            texted = [(t, n if sn is None else (sn if n is None else f"{n}; {sn}"))
+                      for (_, n), (t, sn) in zip(texted, scots, strict=True)]
         worded = [reword_carried_units(reword_same_amount(reword_amount_on_a_quantity(reword_clearance(
                       reword_topic(t, [o.name for o in s.objects])))))
                   if self.use_words else t

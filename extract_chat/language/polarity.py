@@ -1063,7 +1063,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"^(?:quick|fast|slow)\s+[a-z]+(?=\s*:)|"
      r"turn\s+(?:the\s+|it\s+)?(?:music|volume|sound|heat|heating|tv|radio|lights?|temperature|ac)\s+(?:up|down)",
      None, 0, False),
-    (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)(?!\s+of\s+\w+ing\b)|steer\s+clear(?!\s+of\s+\w+ing\b)|give\s+\w+(?:\s+\w+){0,2}?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
+    (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)(?!\s+of\s+\w+ing\b)|"
+     # asks11: "hold off the cup" (Scots "haud aff"), with the thing after it ("hold off on that" is a wait)
+     r"hold\s+(?:it\s+)?off(?=\s+(?:the|that|this|it|them|its)\b(?!\s+(?:change|edit|order|request|idea|plan)\b))|steer\s+clear(?!\s+of\s+\w+ing\b)|give\s+\w+(?:\s+\w+){0,2}?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
     (r"(?:drag\w*|skim\w*)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+)?" + _SURFACE,
      VERTICAL, -1, False),
     (r"at\s+arm'?s\s+length|(?:the\s+)?(?:other|opposite)\s+way\s+from|miles?\s+(?:away\s+)?from|a\s+mile\s+(?:away\s+)?from|(?:a\s+mile|miles)\s+off(?=\s+(?:the|that|this|its|my|your)\s)|miles\s+away|(?:keeps?|kept|keeping)\s+(?:its|(?:way\s+|far\s+)?too\s+much|so\s+much|a\s+lot\s+of|such\s+a)\s+distance", DISTANCE, +1, False),
@@ -1421,6 +1423,10 @@ _DEGREE_JUDGEMENT = re.compile(
     # still low"): it is still as it was, the complaint the orders beside it answer ("still slower" asks)
     r"|(?:^|(?<=[,;.!?]\s)|(?<=\band\s)|(?<=\bbut\s))still(?:\s+(?:so|very|really|quite|pretty|rather|"
     rf"way|a\s+bit|a\s+little|a\s+tad|kinda|kind\s+of))?(?=\s+{_JUDGED}(?!\s+(?:down|up|it|things|off)\b))"
+    # asks11: a degree that is a judgement by itself, before the plain adjective ("dangerously close to the cup",
+    # "awfully close to the jug there" both went CLOSER): no one asks for danger, so it is the state complained of
+    r"|\b(?:dangerously|worryingly|alarmingly|uncomfortably|scarily|perilously|frighteningly|precariously|awfully|"
+    rf"terribly|horribly|ridiculously|insanely|stupidly|unnecessarily|needlessly|riskily|painfully|unbearably)(?=\s+{_JUDGED})"
 )
 """A plain adjective after a degree word and no motion verb judges the motion ("sorta slow if
 you ask me", "pretty low", "rather fast, no?"): a complaint, so the word is flipped like

@@ -1,0 +1,48 @@
+"""Scots words read as the English words they are ("dinnae hug the cup" is "don't hug the cup").
+
+Why: Scots speakers type as they speak, and the words of negation and degree are the ones that decide the way:
+"dinnae" (don't), "ower close" (too close), "awfy" (awfully), "tae" (to), "gie" (give), "mair" (more), "aff"
+(off). Unread, the negation was lost ("dinnae hug the apple" went CLOSER, "dinnae go sae fast" FASTER), "ower"
+read as "over" (height), and the typo reader took "awfy" for "away" (so "awfy close tae the jug" held two
+opposite ways and asked). This reader runs before the typo reader, one word for one word, with no guess: a
+word is read only if it is in the table, and only whole.
+"""
+
+from __future__ import annotations
+
+import re
+
+_WORDS = {
+    "dinnae": "don't", "dinna": "don't", "dinny": "don't", "disnae": "doesn't", "disna": "doesn't",
+    "didnae": "didn't", "didna": "didn't", "cannae": "can't", "canna": "can't", "couldnae": "couldn't",
+    "couldna": "couldn't", "wouldnae": "wouldn't", "wouldna": "wouldn't", "shouldnae": "shouldn't",
+    "shouldna": "shouldn't", "willnae": "won't", "winnae": "won't", "wullnae": "won't", "isnae": "isn't",
+    "isna": "isn't", "wasnae": "wasn't", "wasna": "wasn't", "arenae": "aren't", "hasnae": "hasn't",
+    "havenae": "haven't", "mustnae": "mustn't",
+    "awfy": "awfully", "tae": "to", "gie": "give", "gies": "give me", "mair": "more", "sae": "so", "aff": "off",
+    "doon": "down", "oot": "out", "ye": "you", "ye're": "you're", "yer": "your", "gaun": "going", "haud": "hold",
+    "fae": "from", "frae": "from", "wi": "with", "nae": "no", "richt": "right", "hing": "hang", "hingin": "hanging",
+    "stoap": "stop", "slaw": "slow",
+}
+_WORD = re.compile(r"(?<![\w'])(?:" + "|".join(sorted(map(re.escape, _WORDS), key=len, reverse=True)) + r")(?![\w'])",
+                   re.IGNORECASE)
+_TOO_OWER = re.compile(r"(?<![\w'])ower(?=\s+(?:close|near|far|fast|slow|high|low|quick|quickly|slowly|much|tight|"
+                       r"big|wide|rushed|sluggish)\b)", re.IGNORECASE)
+""""ower" before a degree is "too" ("ower close"); elsewhere it is "over" ("ower the bowl")."""
+_OWER = re.compile(r"(?<![\w'])ower(?![\w'])", re.IGNORECASE)
+
+
+def read_scots(text: str) -> tuple[str, str | None]:
+    """(the line with its Scots words read as English, a note naming them); unchanged and None when it has none."""
+    said: list[str] = []
+
+    def swap(m: re.Match[str], word: str | None = None) -> str:
+        said.append(m.group(0))
+        return word if word is not None else _WORDS[m.group(0).lower()]
+
+    out = _WORD.sub(swap, text)
+    out = _TOO_OWER.sub(lambda m: swap(m, "too"), out)
+    out = _OWER.sub(lambda m: swap(m, "over"), out)
+    if not said:
+        return text, None
+    return out, f"read Scots words as English: {', '.join(repr(w) for w in dict.fromkeys(said))}"
