@@ -13,9 +13,9 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
-_PERSON = (r"(?:she|he|they|i|we|(?:my|our|his|her|their|the)\s+(?:\w+\s+)?(?:patient|kid|child|son|daughter|dad|mum|mom|"
+_PERSON = (r"(?:she|he|they|i|we|(?:my|our|his|her|their|the)\s+(?:\w+\s+)?(?:(?:patient|kid|child|son|daughter|dad|mum|mom|"
            r"mother|father|gran|granny|nan|nana|grandma|grandpa|grandad|granddad|husband|wife|partner|client|resident|boss|"
-           r"customer|customers|user|users|guests?|team|crew|chef|nurse|carer|folks|parents|friend|mate)|"
+           r"customer|user|guest|team|crew|chef|nurse|carer|folk|parent|friend|mate|resident|kiddie|toddler)s?|children)|"
            r"(?:grandma|grandpa|granny|nan|nana|mum|mom|dad|gran|grandad))")
 _TASTE = (r"(?:likes?|liked|prefers?|preferred|enjoys?|enjoyed|loves?|loved|(?:is|are|was|were|'s|'re|am|'m)\s+"
           r"(?:used\s+to|fine\s+with|ok(?:ay)?\s+with|happy\s+with|into)|(?:does|do)(?:n'?t|\s+not)\s+mind|(?:can|could)\s+"
