@@ -1250,6 +1250,11 @@ _PICTURES: list[tuple[str, str | None, int]] = [
      r"(?:cuddles?|hugs?|kiss(?:es)?|squeezes?|smooch(?:es)?|snogs?|pecks?|nuzzles?|snuggles?)", DISTANCE, +1),
 ]
 _IDIOMS[:0] = _PICTURES
+# asks11: the particle of a verb of arriving before a judged height ("the spoon is coming up too low for him" asked,
+# its "up" and "too low" disagreeing): the height judged says the way, the particle none
+_IDIOMS[:0] = [(r"(?:com(?:e|es|ing)|came|go(?:es|ing)?|went|head(?:s|ing)?|swing(?:s|ing)?|swung|mov(?:e|es|ing)|sweep(?:s|ing)?|"
+                r"swoop(?:s|ing)?)\s+(?:up|down|in)(?=\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|just)\s+)?(?:too|so|really|"
+                r"very|quite|pretty|rather|awfully)\s+(?:high|low)\b)", None, 0)]
 # everyday speed talk (`speed_talk`, one data file): claimed before every other word, so an idiom's words are
 # no height, object or distance ("the cycle time needs to come down", "ease off the throttle", "I'm afraid of it")
 _IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]

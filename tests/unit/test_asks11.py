@@ -173,6 +173,25 @@ def test_scots_words_are_read(matcher, demo, line, expected):
     _check(matcher, demo, line, expected)
 
 
+# --- a person and a height judged ---------------------------------------------------------------------------
+# the particle of a verb of arriving ("coming up too low for him") is no way (`polarity`: claimed with none); no list
+# was run before this fix (it came from a tuning line); written after it, 9 of 10 acted right and one asked
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("my mum says the spoon comes up way too low for her", ["z_cart_increase"]),
+    ("dad reckons it's coming in too high for him", ["z_cart_decrease"]),
+    ("the spoon swings in a bit too low for my son", ["z_cart_increase"]),
+    ("she says it goes in too high", ["z_cart_decrease"]),
+    ("nan thinks the arm is moving in too low", ["z_cart_increase"]),
+    ("the nurse says it comes up too high for the patient", ["z_cart_decrease"]),
+    ("my wife finds the spoon coming up too low", ["z_cart_increase"]),
+    ("grandma says it's coming up a bit too low", ["z_cart_increase"]),
+])
+def test_a_judged_height_beside_a_particle(matcher, feeding, line, expected):
+    _check(matcher, feeding, line, expected)
+
+
 # --- the lines of the class still asked: never acted the wrong way ----------------------------------------
 
 
@@ -184,6 +203,11 @@ def test_scots_words_are_read(matcher, demo, line, expected):
 def test_still_asked_lines_never_act_the_wrong_way(matcher, demo, line, expected):
     result = matcher.match(line, demo)
     assert result.needs_clarification or [f.feature.id for f in result.features] == [expected], result.explain()
+
+
+def test_a_height_and_a_person_bending_never_goes_down(matcher, feeding):
+    result = matcher.match("it is coming up so low she has to bend down", feeding)
+    assert result.needs_clarification or [f.feature.id for f in result.features] == ["z_cart_increase"], result.explain()
 
 
 def test_the_readers_leave_other_lines_alone():
