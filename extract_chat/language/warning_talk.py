@@ -53,7 +53,8 @@ _SURE = re.compile(rf"{_OPEN}(?P<opener>{_ANY}){_CHANGE}{_THAN}?{_AND}{_CONSEQUE
 _SURE_IF = re.compile(rf"{_OPEN}(?P<opener>{_IF}){_CHANGE}{_THAN}?(?:\s*,\s*|\s+)(?:then\s+)?"
                       rf"(?P<consequence>{_PRONOUN}{_VERB}[^,;.!?]*)", re.IGNORECASE)
 _SMALL = re.compile(rf"{_OPEN}(?P<opener>{_BIT}){_CHANGE}{_THAN}?{_AND}{_CONSEQUENCE}", re.IGNORECASE)
-_COMPARED = re.compile(rf"{_OPEN}(?P<opener>)(?=(?:[a-z]+er|more|less|further|farther)\s){_CHANGE}{_THAN}{_AND}{_CONSEQUENCE}", re.IGNORECASE)
+_COMPARED = re.compile(rf"{_OPEN}(?P<opener>)(?=(?:higher|lower|faster|slower|quicker|closer|nearer|further|farther|more|"
+                       r"less)\s){_CHANGE}{_THAN}{_AND}{_CONSEQUENCE}", re.IGNORECASE)
 
 _HARM = re.compile(
     r"\b(?:smash|crash|crack|break|broke|snap|shatter|spill|knock|tip|topple|fall|fell|drop|fly|flies|flying|bruise|dent|"
@@ -65,11 +66,12 @@ _HARM = re.compile(
 _PRAISE = re.compile(r"\b(?:perfect|perfectly|great|fine|spot\s+on|ideal|good|nice|better|lovely|right|bang\s+on|there)\b",
                      re.IGNORECASE)
 """A consequence that is the goal ("a bit lower and it'll be perfect"): an order, no warning."""
-_DIRECTION = re.compile(
-    r"\b(?:[a-z]+er|more|less|further|farther|left|right|up|down|forwards?|backwards?|back|towards?|away|in|out|"
-    r"over|under)\b", re.IGNORECASE)
-"""The change names a way (a comparative or a side); "any time now and ..." names none."""
-_COMPARATIVE = re.compile(r"^(?:[a-z]+er|more|less|further|farther)\b", re.IGNORECASE)
+_WAY_WORDS = (r"(?:higher|lower|faster|slower|quicker|speedier|closer|nearer|further|farther|tighter|wider|left|right|"
+              r"up|down|forwards?|backwards?|back|towards?|away|in|out|over|under|more|less)")
+_DIRECTION = re.compile(rf"\b{_WAY_WORDS}\b", re.IGNORECASE)
+"""The change names a way (a comparative of a way or a side); "any time now and ...", "much better, and ..." name none."""
+_COMPARATIVE = re.compile(r"^(?:higher|lower|faster|slower|quicker|speedier|closer|nearer|further|farther|tighter|wider|"
+                          r"more|less)\b", re.IGNORECASE)
 
 
 def read_warning(text: str) -> tuple[str, str | None]:
@@ -99,4 +101,10 @@ def unsure_warning(text: str) -> bool:
     matcher asks (acting, it went CLOSER to the bowl)."""
     m = _SMALL.match(text)
     return (m is not None and _DIRECTION.search(m.group("change").strip()) is not None
+            and _FUTURE.search(m.group("consequence")) is not None
             and not _PRAISE.search(m.group("consequence")) and not _HARM.search(m.group("consequence")))
+
+
+_FUTURE = re.compile(r"(?:'ll|\bwill|'d|\bwould|\bgonna|\bgoing\s+to|\bmight|\bcould)\b", re.IGNORECASE)
+"""What would follow, said as to come ("we'll have soup everywhere"); a present verb ("and the bowl needs more room")
+may be a second request of its own."""
