@@ -54,7 +54,7 @@ _SURE_IF = re.compile(rf"{_OPEN}(?P<opener>{_IF}){_CHANGE}{_THAN}?(?:\s*,\s*|\s+
                       rf"(?P<consequence>{_PRONOUN}{_VERB}[^,;.!?]*)", re.IGNORECASE)
 _SMALL = re.compile(rf"{_OPEN}(?P<opener>{_BIT}){_CHANGE}{_THAN}?{_AND}{_CONSEQUENCE}", re.IGNORECASE)
 _COMPARED = re.compile(rf"{_OPEN}(?P<opener>)(?=(?:higher|lower|faster|slower|quicker|closer|nearer|further|farther|more|"
-                       r"less)\s){_CHANGE}{_THAN}{_AND}{_CONSEQUENCE}", re.IGNORECASE)
+                       rf"less)\s){_CHANGE}{_THAN}{_AND}{_CONSEQUENCE}", re.IGNORECASE)
 
 _HARM = re.compile(
     r"\b(?:smash|crash|crack|break|broke|snap|shatter|spill|knock|tip|topple|fall|fell|drop|fly|flies|flying|bruise|dent|"
