@@ -70,6 +70,7 @@ from extract_chat.features.generate import generate_features
 from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
 from extract_chat.language.compound import MAX_PARTS, split_between_directions, split_clauses
+from extract_chat.language.concessions import read_concession
 from extract_chat.language.cue_conflicts import Acted, conflicting_cue, without_speaker_places
 from extract_chat.language.discourse import (
     join_word_compounds,
@@ -167,6 +168,7 @@ from extract_chat.language.scope import (
     is_out_of_scope,
     looks_like_chitchat,
 )
+from extract_chat.language.scots import read_scots
 from extract_chat.language.speech_acts import (
     is_description,
     is_question,
@@ -186,6 +188,7 @@ from extract_chat.language.unsupported import (
     kind_modified_names,
     known_objects_text,
 )
+from extract_chat.language.warning_talk import read_warning, unsure_warning
 from extract_chat.scene import Scene
 
 MAX_UTTERANCE_CHARS = 1000
@@ -532,6 +535,11 @@ class Matcher:
         # punctuated words only (`texting`)
         texted = [read_texting(t, [o.name for o in s.objects]) if self.use_words else (t, None)
                   for t, s in zip(originals, scenes, strict=True)]
+        if self.use_words:
+            # asks11: Scots words ("dinnae", "ower close", "awfy", "tae") before the typo reader took "awfy" for "away"
+            scots = [read_scots(t) for t, _ in texted]
+            texted = [(t, n if sn is None else (sn if n is None else f"{n}; {sn}"))
+                      for (_, n), (t, sn) in zip(texted, scots, strict=True)]
         worded = [reword_carried_units(reword_same_amount(reword_amount_on_a_quantity(reword_clearance(
                       reword_topic(t, [o.name for o in s.objects])))))
                   if self.use_words else t
@@ -567,6 +575,8 @@ class Matcher:
                 fixed, axis_words = read_axis_words(fixed)
                 axes = "; ".join(n for n in (axes, axis_words) if n) or None
                 fixed, marked = read_sarcasm_marks(fixed)  # before the readers of closings ("..., why not")
+                fixed, warned = read_warning(fixed)  # asks11: "any closer and it'll smash it": don't go any closer
+                fixed, granted = read_concession(fixed, [o.name for o in scene.objects])  # asks11: "she likes it slow but"
                 fixed, trade = read_jargon(fixed, bites=bites, names=[o.name for o in scene.objects])
                 fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
                 fixed, near = read_near_talk(fixed, [o.name for o in scene.objects])
@@ -586,7 +596,7 @@ class Matcher:
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, part_of, axes, trade, room, stretch, near, pictured, by_robot, approach,
+                said = tuple(n for n in (shouted, part_of, axes, warned, granted, trade, room, stretch, near, pictured, by_robot, approach,
                                          wrapped, subject, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
                                          prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
@@ -855,6 +865,10 @@ class Matcher:
             doubt = "praise or thanks, and nothing in the line asks for a change"
         if doubt is None and _OTHER_SUBJECT.match(mask_objects(text, names)) and not _asks_for_change(text, names, False):
             doubt = "a statement about something that is neither the motion nor a scene object, and no request"
+        if doubt is None and unsure_warning(text):
+            # asks11: "one more cm towards the bowl and we'll have soup everywhere": a warning or a goal
+            doubt = "a small change and what would follow it, neither harm nor the goal: a warning or an order"
+            lead = "I can't tell whether that's a warning or what you want, so I haven't moved anything."
         if doubt is None and _SIDE_PART_SUBJECT.search(" ".join(text.lower().split())):
             # safety10: "the left is too high": a change on one side of the path only, which no feature makes
             doubt = "the line judges one side or part of the path ('the left is too high'); the changes move the whole path"
@@ -1398,6 +1412,10 @@ class Matcher:
                     notes=(f"compound: {cautious[0]!r} asks for care, which is no place for {request!r}; all or nothing",),
                 )
             merged = " ".join([request, *places])
+            if _place_flipped_by_request(request, places, names):
+                # asks11: "it is too far from the cup, please go near": the complaint's "too" flipped the place's own
+                # "near" once joined (opposites); the place is a clause of its own, so it keeps its own way
+                merged = "; ".join([request, *places])
             one = self._decide_one(merged, query_of_whole, scene, index)
             said = tuple(f"{p!r} says where, so it goes with {request!r}" for p in places)
             return replace(one, utterance=text, notes=(*one.notes, *said))
@@ -1944,6 +1962,15 @@ _TIME_OF_DAY = re.compile(
 """scope10: a time of day after a word of place ("at dawn", "by lunchtime", "around 9 am"): when, not where."""
 
 
+def _place_flipped_by_request(request: str, places: Sequence[str], names: Sequence[str]) -> bool:
+    """Whether joining the places after the request flips a place word that the places alone do not flip ("too
+    far from the cup" + "please go near": the complaint's "too" reached "near")."""
+    joined = " ".join([request, *places])
+    after = len(" ".join(request.lower().split())) + 1
+    flipped_joined = any(h.flipped and h.start >= after for e in _evidence(joined, names).values() for h in e.hits)
+    return flipped_joined and not any(h.flipped for e in _evidence(" ".join(places), names).values() for h in e.hits)
+
+
 def _is_place(part: str, names: Sequence[str]) -> bool:
     """A part that only says where ("careful near the vase", "around the bowl"): its one
     direction word is a place word, so it is no change of its own."""
@@ -2286,7 +2313,10 @@ _FRAME = re.compile(r"\b(?:it|this|that)(?:'s|\s+(?:is|was|seems|looks|keeps|get
 
 _OTHER_SUBJECT = re.compile(
     r"^(?:a|an|the|this|that|my|your|our|their|some)\s+(?!(?:object|arm|robot|path|motion|movement|trajectory|gripper|tool|"
-    r"speed|pace|height|whole|thing|run|route|approach|pass|end|start|bit|part|section)\b)[a-z]+(?:\s+[a-z]+)?\s+"
+    r"speed|pace|height|whole|thing|run|route|approach|pass|end|start|bit|part|section)\b)"
+    # asks11: the arm with a word of feeling is the arm ("that wee arm is dawdling")
+    r"(?!(?:wee|little|old|poor|stupid|silly|daft|dumb|lazy|bloody|damn|darn|flipping|blessed|blasted|big|robot|robotic|"
+    r"metal)\s+(?:arm|robot|machine|thing|gripper|spoon)\b)[a-z]+(?:\s+[a-z]+)?\s+"
     r"(?:is|are|was|were|'s|seems?|looks?)\b(?!\s+(?:to|that|it|we|you|for|how|when|if|just|simply)\b)"
 )
 """A line that opens by saying something about a thing that is neither a scene object

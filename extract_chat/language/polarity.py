@@ -45,9 +45,19 @@ being no object of the scene)."""
 _HIGH_PLACE = r"(?:the\s+)?(?:ceiling|roof|rafters|stratosphere|heavens|moon)"
 """Places high above the work ("near the ceiling"): said of the motion, too high."""
 
-_WHY_NOT = (r"why\s+(?:not|don'?t|doesn'?t|isn'?t|aren'?t|won'?t|wouldn'?t|can'?t|couldn'?t|didn'?t|"
-            r"(?:is|are|does|do|did|will|would|can|could)\s+(?:it|this|that|you|we|the\s+\w+)\s+not)")
-"""A why-question with a negation suggests what follows ("why not go higher?")."""
+_WHY_NOT = (r"(?:why\s+(?:not|don'?t|doesn'?t|isn'?t|aren'?t|won'?t|wouldn'?t|can'?t|couldn'?t|didn'?t|"
+            r"(?:is|are|does|do|did|will|would|can|could)\s+(?:it|this|that|you|we|the\s+\w+)\s+not)|"
+            # asks11: the same plea without "why", the negated modal before its subject ("couldn't it go higher",
+            # "can't you go a bit quicker"), or "could it not" with a small amount of a comparative ("could it not go a
+            # bit quicker"); the statement form ("it couldn't go any slower") has the subject first and is no plea, and
+            # a bare "could you not rush it" / "could you not go higher" is the British "please don't" (left alone)
+            r"(?<!\bit\s)(?<!\byou\s)(?:(?:can'?t|couldn'?t|won'?t|wouldn'?t)\s+(?:it|you|we|the\s+(?:arm|robot|spoon|gripper))(?=\s+"
+            r"(?:just\s+|maybe\s+|please\s+)?(?:go|get|move|be|come|stay|keep|try)\b)|"
+            r"(?:could|can|would)\s+(?:it|you|we|the\s+(?:arm|robot|spoon|gripper))\s+not(?=\s+(?:just\s+)?(?:go|get|move|be|come|stay|keep)\s+"
+            r"(?:(?:a\s+(?:bit|little|touch|tad|wee\s+bit|fair\s+bit)|any|slightly|somewhat|much|just\s+a\s+(?:bit|little|touch|tad))\s+)"
+            r"(?:\w+er|more|less|further|farther)\b)))")
+"""A why-question with a negation suggests what follows ("why not go higher?"), as does a negated modal question
+("couldn't it go higher?", "could it not go a bit quicker?")."""
 _UP_WORDS = r"(?<![\w'-]\s)up(?=\s+(?:the|its|your|this|that|our)\s)|raise[sd]?|raising|lift(?:s|ed|ing)?|higher|increase[sd]?|boost(?:s|ed)?|bump(?:s|ed)?(?:\s+up)?"
 _DOWN_WORDS = r"eas(?:e|es|ed|ing)|drop(?:s|ped|ping)?|lower(?:s|ed|ing)?|reduce[sd]?|cut(?:s|ting)?|decrease[sd]?|sink|knock(?:s|ed)?\s+down"
 _SPEED_NOUN = r"(?:the\s+|its\s+|your\s+|this\s+|that\s+|a\s+|overall\s+)*(?:speed|pace|tempo|velocity)"
@@ -1054,7 +1064,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"^(?:quick|fast|slow)\s+[a-z]+(?=\s*:)|"
      r"turn\s+(?:the\s+|it\s+)?(?:music|volume|sound|heat|heating|tv|radio|lights?|temperature|ac)\s+(?:up|down)",
      None, 0, False),
-    (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)(?!\s+of\s+\w+ing\b)|steer\s+clear(?!\s+of\s+\w+ing\b)|give\s+\w+(?:\s+\w+){0,2}?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
+    (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)(?!\s+of\s+\w+ing\b)|"
+     # asks11: "hold off the cup" (Scots "haud aff"), with the thing after it ("hold off on that" is a wait)
+     r"hold\s+(?:it\s+)?off(?=\s+(?:the|that|this|it|them|its)\b(?!\s+(?:change|edit|order|request|idea|plan)\b))|steer\s+clear(?!\s+of\s+\w+ing\b)|give\s+\w+(?:\s+\w+){0,2}?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
     (r"(?:drag\w*|skim\w*)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+)?" + _SURFACE,
      VERTICAL, -1, False),
     (r"at\s+arm'?s\s+length|(?:the\s+)?(?:other|opposite)\s+way\s+from|miles?\s+(?:away\s+)?from|a\s+mile\s+(?:away\s+)?from|(?:a\s+mile|miles)\s+off(?=\s+(?:the|that|this|its|my|your)\s)|miles\s+away|(?:keeps?|kept|keeping)\s+(?:its|(?:way\s+|far\s+)?too\s+much|so\s+much|a\s+lot\s+of|such\s+a)\s+distance", DISTANCE, +1, False),
@@ -1221,6 +1233,29 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"scoop(?:s|ing)?\s+(?:up\s+)?(?:(?:a\s+)?(?:bit|little|lot|tad|touch)\s+)?less\b",
      BITE, -1, False),
 ]
+_ARM_IS = (r"(?:(?:it|this|that|the\s+(?:arm|robot|thing|machine|spoon))(?:'s|\s+is|\s+was|\s+'s\s+been|\s+has\s+been|\s+is\s+being|"
+           r"'s\s+being|\s+being)|(?<![\w'])(?:being|what|such))")
+_PICTURES: list[tuple[str, str | None, int]] = [
+    # asks11: the arm pictured as a slow or a fast one ("what a dawdler", "it's a right slowpoke", "such a speed demon"):
+    # the name judges its manner, the other way is wanted (the agent noun read as the speed itself went SLOWER); a person
+    # so named ("she's a slowcoach") is no subject here (`_ARM_IS`)
+    (rf"{_ARM_IS}\s+(?:an?\s+)?(?:(?:right|real|proper|total|complete|bit\s+of\s+an?|such\s+an?)\s+)?(?:old\s+)?"
+     r"(?:dawdlers?|slow\s*coach(?:es)?|slow\s*pokes?|plodders?|laggards?|stragglers?|sluggards?|slugabeds?)\b", SPEED, +1),
+    (rf"{_ARM_IS}\s+(?:an?\s+)?(?:(?:right|real|proper|total|complete|bit\s+of\s+an?|such\s+an?)\s+)?"
+     r"(?:speed\s*(?:demon|freak|merchant)s?|boy\s+racers?|road\s*runners?|hooligans?|tearaways?|racing\s+drivers?)\b", SPEED, -1),
+    # a picture of closeness said of what the arm does to a thing ("it's tailgating the bowl", "its giving the apple a
+    # cuddle", "stop smothering the cup"): too close, whether said or stopped (the forms of a report only: "give the
+    # apple a cuddle", an order, is no such picture)
+    (r"tail[\s-]*gat(?:es|ed|ing)|on\s+(?:the\s+[a-z]+(?:'s)?|its|their)\s+tail|smother(?:s|ed|ing)|nuzzl(?:es|ed|ing)|"
+     r"(?:giving|gives|gave|given)\s+(?:the\s+[a-z]+(?:\s+[a-z]+)?|it|them|that|this)\s+(?:a\s+)?(?:(?:big|little|wee|proper|real|right)\s+)?"
+     r"(?:cuddles?|hugs?|kiss(?:es)?|squeezes?|smooch(?:es)?|snogs?|pecks?|nuzzles?|snuggles?)", DISTANCE, +1),
+]
+_IDIOMS[:0] = _PICTURES
+# asks11: the particle of a verb of arriving before a judged height ("the spoon is coming up too low for him" asked,
+# its "up" and "too low" disagreeing): the height judged says the way, the particle none
+_IDIOMS[:0] = [(r"(?:com(?:e|es|ing)|came|go(?:es|ing)?|went|head(?:s|ing)?|swing(?:s|ing)?|swung|mov(?:e|es|ing)|sweep(?:s|ing)?|"
+                r"swoop(?:s|ing)?)\s+(?:up|down|in)(?=\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|just)\s+)?(?:too|so|really|"
+                r"very|quite|pretty|rather|awfully)\s+(?:high|low)\b)", None, 0)]
 # everyday speed talk (`speed_talk`, one data file): claimed before every other word, so an idiom's words are
 # no height, object or distance ("the cycle time needs to come down", "ease off the throttle", "I'm afraid of it")
 _IDIOMS[:0] = [(p, SPEED if side else None, side) for p, side in speed_idioms()]
@@ -1277,7 +1312,10 @@ STATE_ADJECTIVE = (r"(?:fast|quick|rapid|speedy|hasty|rushed|slow|sluggish|close
 """Plain adjectives of how the motion is (no comparatives, no "more"): after "but" and a degree
 word they say what is wrong ("fine but a little fast"), where "but a bit more to the left" asks."""
 
-_MOTION_SUBJECT = (r"(?:(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?(?:arm|robot|motion|movement|"
+_MOTION_SUBJECT = (r"(?:(?:the|its|your|this|that)\s+(?:(?:whole|entire|new|current|last)\s+)?"
+                   # asks11: the arm with a word of feeling ("that wee arm is dawdling", "the stupid robot crawls")
+                   r"(?:(?:wee|little|old|poor|stupid|silly|daft|dumb|lazy|bloody|damn|darn|flipping|blessed|blasted|big|"
+                   r"robot|robotic|metal)\s+)?(?:arm|robot|motion|movement|"
                    r"path|trajectory|thing|gripper|tool|run|route|pass|approach|move|hand|spoon|end\s+effector|"
                    # the motion by the name of the job it does ("the whole cycle is a bit slow" went SLOWER)
                    r"cycle|routine|sequence|process|operation|program|programme|procedure|toolpath|feeding|pace)"
@@ -1304,6 +1342,11 @@ _COMPLAINT = re.compile(
     r"perhaps|needed|wanted|used|is|was|as|thus|plus|less|this|yes)\b)"
     # ("need" is no past tense: "it need go more up" in learners' English went DOWN)
     r"(?!need\b)[a-z]{2,}(?:s|ed)\b"
+    # asks11: the same said in learners' English, the verb with no ending ("it travel far from apple", "it go very
+    # close the cup"): what it does, when a plain degree follows (not "it go more far", a change asked for)
+    r"|(?:^|[,;:.!?]\s*|\b(?:and|but|so)\s+)it\s+(?:always\s+|still\s+|just\s+|really\s+)?"
+    r"(?:go|travel|move|pass|come|run|swing|fly|drive|hang|stay|get)(?=\s+(?:(?:too|so|very|really|very\s+much|much|always)\s+)?"
+    r"(?:far|close|near|high|low|fast|slow|quick|quickly|slowly)\b(?!\s+more\b))"
     r"|\b(?:it|this|that)'s\b|\byou(?:'re|\s+are|\s+were)\b|\bbe\s+any\b"
     # "the spoon's veering off to her right": the motion's subject with "'s" before a verb in -ing (not a
     # possessive: "the spoon's handle")
@@ -1382,6 +1425,14 @@ _DEGREE_JUDGEMENT = re.compile(
     rf"pretty|fairly|somewhat)(?:\s+too)?(?=\s+{_JUDGED}(?!\s+(?:down|up|it|things|off)\b))"
     rf"|(?:^|(?<=[,;.!?]\s))(?:feels?|felt|seems?|seemed|looks?|looked|sounds?)(?=\s+(?:too\s+)?{_JUDGED}"
     r"(?!\s+(?:down|up|it|things|off)\b))"
+    # asks11: a state that persists, said with "still" opening a clause ("faster. still slow. faster", "higher.
+    # still low"): it is still as it was, the complaint the orders beside it answer ("still slower" asks)
+    r"|(?:^|(?<=[,;.!?]\s)|(?<=\band\s)|(?<=\bbut\s))still(?:\s+(?:so|very|really|quite|pretty|rather|"
+    rf"way|a\s+bit|a\s+little|a\s+tad|kinda|kind\s+of))?(?=\s+{_JUDGED}(?!\s+(?:down|up|it|things|off)\b))"
+    # asks11: a degree that is a judgement by itself, before the plain adjective ("dangerously close to the cup",
+    # "awfully close to the jug there" both went CLOSER): no one asks for danger, so it is the state complained of
+    r"|\b(?:dangerously|worryingly|alarmingly|uncomfortably|scarily|perilously|frighteningly|precariously|awfully|"
+    rf"terribly|horribly|ridiculously|insanely|stupidly|unnecessarily|needlessly|riskily|painfully|unbearably)(?=\s+{_JUDGED})"
 )
 """A plain adjective after a degree word and no motion verb judges the motion ("sorta slow if
 you ask me", "pretty low", "rather fast, no?"): a complaint, so the word is flipped like
@@ -2187,6 +2238,12 @@ def _spans_whole_names(m: re.Match, taken: list[bool], name_spans: list[tuple[in
     return all(any(a <= i < b for a, b in inside) for i in range(m.start(), m.end()) if taken[i])
 
 
+_SIMILE_HEAD = re.compile(r"\b(?:like|as)\s+(?:a|an|the|some|my|your|his|her)\b")
+"""A picture of the manner inside an idiom's words ("it's moving like a snail")."""
+_CLAUSE_TURN = re.compile(r"\b(?:but|then|except|although|though|yet|so|and\s+then)\b")
+"""A turn after the picture that starts a thought of its own ("like a snail but then races past the cup")."""
+
+
 def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
     """Direction words in reading order, flipped where negated or complained about,
     distance only near objects."""
@@ -2220,6 +2277,12 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
         similes = {m.end(): m.start() for m in _FEAR_SIMILE.finditer(text)}
         raw = [r for r in raw if not (r[2] is not None and r[0] in similes
                                       and any(o[2] is not None and o[0] < similes[r[0]] for o in raw))]
+    if len(raw) > 1 and "like" in text:
+        # asks11: the rest of a picture of the manner is the picture's ("it's moving like a snail out for a sunday
+        # stroll": "stroll" is the snail's, and the line asked, the simile's way and the stroll's disagreeing)
+        pictures = [r for r in raw if r[5] and r[2] is not None and _SIMILE_HEAD.search(text, r[0], r[1])]
+        raw = [r for r in raw if not any(not r[5] and r[2] == p[2] and r[0] >= p[1] and clause[r[0]] == clause[p[0]]
+                                         and not _CLAUSE_TURN.search(text, p[1], r[0]) for p in pictures)]
     sides_named = [m.span() for m in _SIDE_REFERENCE.finditer(text)]
     if "left" in text:
         sides_named += [m.span() for m in _REMAINING.finditer(text)]  # "200 picks left": what remains, no side
