@@ -69,6 +69,8 @@ from extract_chat.errors import UserInputError
 from extract_chat.features.generate import generate_features
 from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
+from extract_chat.language.aside_ifs import blank_aside_ifs
+from extract_chat.language.bare_parts import said_by_direction_words
 from extract_chat.language.compound import MAX_PARTS, split_between_directions, split_clauses
 from extract_chat.language.discourse import (
     join_word_compounds,
@@ -166,6 +168,7 @@ from extract_chat.language.scope import (
     is_out_of_scope,
     looks_like_chitchat,
 )
+from extract_chat.language.speaker_asides import blank_speaker_asides
 from extract_chat.language.speech_acts import (
     is_description,
     is_question,
@@ -988,6 +991,8 @@ class Matcher:
         names = [o.name for o in scene.objects]
         masked = mask_objects(text, names)  # words of a name are the name ("upright piano")
         searched = self._own_words_blanked(text, names) if BITE in self.pack_axes else masked
+        # scope11: "it rings if touched", "if ye can" set no rule; "my head spins", "with my eyes" are no scene's
+        searched = blank_speaker_asides(blank_aside_ifs(searched, (*names, "object")))
         found = _outside_idioms(find_unsupported(searched), searched)
         if searched is not masked:  # a limit or a profile is made of the comparatives a bite reads ("no bigger than that")
             found += [u for u in find_unsupported(masked) if u.category in ("limit", "speed profile")
@@ -1013,7 +1018,7 @@ class Matcher:
         found = sorted([*found, *places], key=lambda u: u.start)
         # the spoon is the feeding tool in any pack on a feeding scene ("move the spoon closer to her mouth")
         tool_is_spoon = BITE in self.pack_axes or getattr(scene, "task", None) == "feeding"
-        absent = absent_objects(_FEEDING_TOOL.sub("tool", masked) if tool_is_spoon else masked, names)
+        absent = absent_objects(blank_speaker_asides(_FEEDING_TOOL.sub("tool", masked) if tool_is_spoon else masked), names)
         absent += [p for p in absent_body_parts(masked) if p not in absent]
         kinds = [(p, n) for p, n in kind_modified_names(text, names) if p not in absent]
         absent += [p for p, _ in kinds]
@@ -1424,7 +1429,8 @@ class Matcher:
             r = self._decide_one(part, q, scene, index)
             if r.needs_clarification or len(r.features) != 1:
                 return self._unclear_part(text, whole, part, r)
-            if r.candidates and r.candidates[0].score < PART_RESCUE_FLOOR and not _idiom_reads_speed(part, r, text):
+            if r.candidates and r.candidates[0].score < PART_RESCUE_FLOOR and not _idiom_reads_speed(part, r, text) \
+                    and not _bare_part_agrees(part, r, names):
                 # "it swings out to the left, tone that down": a direction word is all that reads the part
                 weak = replace(r, reason=f"best similarity {r.candidates[0].score:.2f}, under {PART_RESCUE_FLOOR:.2f} "
                                          "for a part of a line")
@@ -2661,6 +2667,16 @@ def _mocked_praise(text: str, chosen: Sequence[FeatureMatch]) -> tuple[list[Feat
             or "speed" not in first.feature.template.id or (_side(first.feature) or ("", 0))[1] != -side:
         return None
     return list(rest), first.text
+
+
+def _bare_part_agrees(part: str, r: MatchResult, names: Sequence[str]) -> bool:
+    """scope11: a part made of its direction words alone ("calmer", "a couple of notches to the right":
+    `bare_parts`), whose one change goes the way those words say: a low similarity is no doubt there."""
+    evidence = _evidence(part, names)
+    if len(r.features) != 1 or not said_by_direction_words(part, evidence):
+        return False
+    ((axis, e),) = [(a, e) for a, e in evidence.items() if e.sign]
+    return _side(r.features[0].feature) == (axis, e.sign)
 
 
 def _idiom_reads_speed(part: str, r: MatchResult, line: str) -> bool:

@@ -1,0 +1,164 @@
+"""Issue 14, eleventh round (scope): clear in-scope lines REFUSED, fixed by class of wording, not by line.
+
+The classes (each first run on fresh wordings of our own on main f79a130 before its mechanism):
+- an "if" that sets no rule on the path: the hearer's leave in any spelling ("if ye can", "if u dont mind"),
+  an apology for the speaker's own words ("sorry if this sounds dumb"), a consequence said as a statement
+  ("it rings if touched", "my boss will kill me if ...") (`language/aside_ifs.py`);
+- the speaker's own words about themselves: an address before the clause ("my friend it is slow"), their
+  means ("with my eyes", "with my glasses off"), their body reacting ("my head spins") (`speaker_asides.py`);
+- a part of a compound said by its direction words alone ("calmer", "less rushed", "a couple of notches to
+  the right"): too short to embed near a phrase, no doubt about the way (`bare_parts.py`).
+Each class holds lines of the same words that must stay refused or asked. No line here is in any data file.
+Real model, real matcher, the shipped manipulation pack."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.conftest import judged, line_scene, module_strings, moves_nothing, tuning_utterances
+
+
+@pytest.fixture(scope="module")
+def bakery():
+    return line_scene((("flour bin", (0.0, 0.1, 0.06)), ("cake stand", (0.1, -0.08, 0.05)),
+                       ("egg tray", (-0.1, -0.1, 0.02))))
+
+
+@pytest.fixture(scope="module")
+def lab():
+    return line_scene((("beaker", (0.0, 0.1, 0.05)), ("burner", (0.1, -0.1, 0.04)),
+                       ("test tube rack", (-0.1, -0.12, 0.06))))
+
+
+# --- an "if" that sets no rule ----------------------------------------------------------------------------
+
+ASIDE_IFS = [
+    ("a touch higher if you're able", ["z_cart_increase"]),
+    ("slower please if ya dont mind", ["speed_decrease"]),
+    ("sorry if im being a pain but its too close to the apple", ["obj_distance_increase:apple"]),
+    ("faster please, the kids get restless if it drags", ["speed_increase"]),
+    ("keep well away from the jug, it tips over if bumped", ["obj_distance_increase:water jug"]),
+    ("move it down a little, forgive me if thats a silly request", ["z_cart_decrease"]),
+    ("sorry if this sounds dumb, can it go more to the left", ["y_cart_decrease"]),
+    ("lower it a tad, if thats not asking too much", ["z_cart_decrease"]),
+    ("further from the apple please, it bruises if you touch it", ["obj_distance_increase:apple"]),
+    ("quicker, ill miss my train if this goes on", ["speed_increase"]),
+    ("bit more to the right if yous can", ["y_cart_increase"]),
+    ("apologies if i'm repeating myself, but it still needs to be higher", ["z_cart_increase"]),
+    ("pardon me if this is obvious, it should be further left", ["y_cart_decrease"]),
+]
+RULES = [
+    "if it gets near the cup, slow down", "slow down if the bowl is full", "it should go faster if nobody is around",
+    "go higher if the jug is in the way", "she screams if it goes faster", "careful, it spills if it goes faster",
+    "sorry, but only go left if the cup moves", "move closer to the cup if it is empty",
+    "faster if possible but slower if the cup is full", "i want it slower if the kid is near",
+]
+
+
+@pytest.mark.parametrize("line, expected", ASIDE_IFS)
+def test_an_aside_if_is_no_condition(matcher, demo, line, expected):
+    judged(matcher.match(line, demo), expected)
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("give the cake stand more room, it wobbles if you knock it", ["obj_distance_increase:cake stand"]),
+])
+def test_a_consequence_with_a_contact_verb_is_a_reason(matcher, bakery, line, expected):
+    judged(matcher.match(line, bakery), expected)
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("stay further from the burner, the glove melts if it gets hot", ["obj_distance_increase:burner"]),
+])
+def test_a_consequence_in_a_lab(matcher, lab, line, expected):
+    judged(matcher.match(line, lab), expected)
+
+
+@pytest.mark.parametrize("line", RULES)
+def test_a_rule_with_if_stays_refused(matcher, demo, line):
+    result = matcher.match(line, demo)
+    moves_nothing(result)
+    assert result.reason == "unsupported", result.explain()
+
+
+def test_the_aside_reader_keeps_rules():
+    from extract_chat.language.aside_ifs import aside_if_starts
+
+    names = ("cup", "bowl", "water jug", "apple")
+    assert aside_if_starts("keep off the cup, it rings if touched", names) == [26]
+    assert aside_if_starts("wee bit lower if ye can", names) == [14]
+    assert aside_if_starts("if it gets near the cup, slow down", names) == []
+    assert aside_if_starts("slow down if the bowl is full", names) == []
+    assert aside_if_starts("it should go faster if nobody is around, and higher", names) == []
+
+
+# --- the speaker's own words about themselves ---------------------------------------------------------------
+
+SPEAKER = [
+    ("it moves so fast my head spins, slower", ["speed_decrease"]),
+    ("with my glasses off i can barely see it, its so quick, slow down", ["speed_decrease"]),
+    ("my dear it is far too slow, speed it up", ["speed_increase"]),
+    ("im getting dizzy, i cant track it with my eyes, ease off", ["speed_decrease"]),
+]
+STILL_ABSENT = ["keep away from my laptop", "further from the vase please", "slower near my keyboard",
+                "the vase it is too close, keep away"]
+
+
+@pytest.mark.parametrize("line, expected", SPEAKER)
+def test_the_speaker_is_no_object(matcher, demo, line, expected):
+    judged(matcher.match(line, demo), expected)
+
+
+@pytest.mark.parametrize("line", STILL_ABSENT)
+def test_a_thing_the_scene_lacks_stays_refused(matcher, demo, line):
+    result = matcher.match(line, demo)
+    moves_nothing(result)
+    assert any(u.startswith("object not in the scene") for u in result.unsupported), result.explain()
+
+
+def test_the_blanker_keeps_places():
+    from extract_chat.language.speaker_asides import blank_speaker_asides
+
+    assert blank_speaker_asides("further from her head towards the bowl") == "further from her head towards the bowl"
+    assert blank_speaker_asides("keep away from my laptop") == "keep away from my laptop"
+    assert "spins" not in blank_speaker_asides("so fast my head spins, slower")
+
+
+# --- a compound part said by its direction words alone ------------------------------------------------------
+
+BARE = [
+    ("a bit higher then slow it down", ["z_cart_increase", "speed_decrease"]),
+    ("calmer, and a notch higher", ["speed_decrease", "z_cart_increase"]),
+    ("nudge it right then give the apple more room", ["y_cart_increase", "obj_distance_increase:apple"]),
+    ("more gently overall and keep clear of the cup", ["speed_decrease", "obj_distance_increase:cup"]),
+    ("come forward a bit and speed up", ["x_cart_increase", "speed_increase"]),
+    ("quicker, and a smidge lower", ["speed_increase", "z_cart_decrease"]),
+    ("less hurried and a bit further forward", ["speed_decrease", "x_cart_increase"]),
+]
+BARE_STILL_ASKED = ["it swings out to the left, tone that down", "go higher and liven it up there"]
+
+
+@pytest.mark.parametrize("line, expected", BARE)
+def test_a_bare_part_is_read_by_its_words(matcher, demo, line, expected):
+    judged(matcher.match(line, demo), expected)
+
+
+@pytest.mark.parametrize("line", BARE_STILL_ASKED)
+def test_an_aside_around_a_direction_word_still_asks(matcher, demo, line):
+    moves_nothing(matcher.match(line, demo))
+
+
+def test_bare_parts_reader():
+    from extract_chat.language.bare_parts import said_by_direction_words
+    from extract_chat.language.polarity import read_polarity
+
+    assert said_by_direction_words("a couple of notches to the right", read_polarity("a couple of notches to the right"))
+    assert said_by_direction_words("calmer", read_polarity("calmer"))
+    assert not said_by_direction_words("tone that down", read_polarity("tone that down"))
+
+
+def test_no_line_is_tuning_data():
+    """Every wording this module runs (its string constants) is in no data file."""
+    ours, said = module_strings(__file__), tuning_utterances()
+    assert len(ours) > 30 and len(said) > 1000
+    assert not sorted(ours & said)
