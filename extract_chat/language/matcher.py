@@ -159,6 +159,7 @@ from extract_chat.language.references import (
     read_reference,
 )
 from extract_chat.language.repairs import read_self_repair
+from extract_chat.language.rest_of_way import read_rest_of_way
 from extract_chat.language.robot_frame import read_robot_frame
 from extract_chat.language.room_talk import read_room_talk
 from extract_chat.language.sarcasm_marks import read_sarcasm_marks
@@ -575,6 +576,7 @@ class Matcher:
                 fixed, pictured = read_height_talk(fixed)
                 fixed, stretch = read_speed_stretch(fixed, [o.name for o in scene.objects])
                 fixed, by_robot = read_robot_frame(fixed, [o.name for o in scene.objects])
+                fixed, rest_of_way = read_rest_of_way(fixed, [o.name for o in scene.objects])  # scope11
                 fixed, approach = read_approach_place(fixed, [o.name for o in scene.objects])
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
@@ -588,7 +590,8 @@ class Matcher:
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, part_of, axes, trade, room, stretch, near, pictured, by_robot, approach,
+                said = tuple(n for n in (shouted, part_of, axes, trade, room, stretch, near, pictured, by_robot, rest_of_way,
+                                         approach,
                                          wrapped, subject, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
                                          prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
