@@ -152,6 +152,7 @@ from extract_chat.language.questions import (
 from extract_chat.language.questions import (
     describe as describe,  # re-exported: imported from here before
 )
+from extract_chat.language.reach_talk import read_reach_talk
 from extract_chat.language.references import (
     Reference,
     describe_options,
@@ -178,6 +179,7 @@ from extract_chat.language.speech_acts import (
     strip_tag,
 )
 from extract_chat.language.speed_talk import speed_aside, speed_idiom_side, speed_idiom_spans
+from extract_chat.language.stop_nouns import blank_stop_nouns
 from extract_chat.language.texting import read_texting
 from extract_chat.language.typos import correct_typos
 from extract_chat.language.unsupported import (
@@ -577,6 +579,7 @@ class Matcher:
                 fixed, stretch = read_speed_stretch(fixed, [o.name for o in scene.objects])
                 fixed, by_robot = read_robot_frame(fixed, [o.name for o in scene.objects])
                 fixed, rest_of_way = read_rest_of_way(fixed, [o.name for o in scene.objects])  # scope11
+                fixed, reach = read_reach_talk(fixed, [o.name for o in scene.objects])  # scope11
                 fixed, approach = read_approach_place(fixed, [o.name for o in scene.objects])
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
@@ -591,7 +594,7 @@ class Matcher:
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
                 said = tuple(n for n in (shouted, part_of, axes, trade, room, stretch, near, pictured, by_robot, rest_of_way,
-                                         approach,
+                                         reach, approach,
                                          wrapped, subject, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
                                          prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
@@ -994,8 +997,9 @@ class Matcher:
         names = [o.name for o in scene.objects]
         masked = mask_objects(text, names)  # words of a name are the name ("upright piano")
         searched = self._own_words_blanked(text, names) if BITE in self.pack_axes else masked
-        # scope11: "it rings if touched", "if ye can" set no rule; "my head spins", "with my eyes" are no scene's
-        searched = blank_speaker_asides(blank_aside_ifs(searched, (*names, "object")))
+        # scope11: "it rings if touched", "if ye can" set no rule; "my head spins", "with my eyes" are no scene's;
+        # "a pit stop", "full stop" ask no pause
+        searched = blank_stop_nouns(blank_speaker_asides(blank_aside_ifs(searched, (*names, "object"))))
         found = _outside_idioms(find_unsupported(searched), searched)
         if searched is not masked:  # a limit or a profile is made of the comparatives a bite reads ("no bigger than that")
             found += [u for u in find_unsupported(masked) if u.category in ("limit", "speed profile")

@@ -9,7 +9,11 @@ The classes (each first run on fresh wordings of our own on main f79a130 before 
 - a part of a compound said by its direction words alone ("calmer", "less rushed", "a couple of notches to
   the right"): too short to embed near a phrase, no doubt about the way (`bare_parts.py`);
 - "everywhere else", "elsewhere", "for the rest of the way" beside a speed said near a scene object: the
-  whole motion's other speed, as "overall" (`rest_of_way.py`); alone it stays an exception it cannot make.
+  whole motion's other speed, as "overall" (`rest_of_way.py`); alone it stays an exception it cannot make;
+- the arm's reach ("overextending", "tuck it in", "less far out", "pull it in" with no thing after): the
+  depth, as "further back" / "too far forward" (`reach_talk.py`);
+- "stop" in a compound noun ("a pit stop", "bus stop", "non-stop", "full stop"): no pause, unless the stop is
+  made or come to ("make a pit stop at the bowl") (`stop_nouns.py`).
 Each class holds lines of the same words that must stay refused or asked. No line here is in any data file.
 Real model, real matcher, the shipped manipulation pack."""
 
@@ -190,6 +194,68 @@ def test_an_exception_with_no_change_said_stays_refused(matcher, demo, line):
     result = matcher.match(line, demo)
     moves_nothing(result)
     assert result.reason == "unsupported", result.explain()
+
+
+# --- the arm's reach -------------------------------------------------------------------------------------------
+
+REACH = [
+    ("the arm is overextended, pull it in", ["x_cart_decrease"]),
+    ("not so far out please", ["x_cart_decrease"]),
+    ("tuck it in a little", ["x_cart_decrease"]),
+    ("stop overextending the arm", ["x_cart_decrease"]),
+    ("it hangs out too far, bring it in nearer", ["x_cart_decrease"]),
+    ("pull the arm in towards itself a bit", ["x_cart_decrease"]),
+    ("its way too far out, tuck it in", ["x_cart_decrease"]),
+    ("too tucked in, extend out further", ["x_cart_increase"]),
+]
+
+
+@pytest.mark.parametrize("line, expected", REACH)
+def test_the_reach_is_the_depth(matcher, demo, line, expected):
+    judged(matcher.match(line, demo), expected)
+
+
+def test_less_far_out_never_goes_down(matcher, demo):
+    """"less far out over the table" went DOWN (the table's "over" read alone): now the depth is read too, and
+    with the height the table's "over" suggests, it asks."""
+    result = matcher.match("less far out over the table", demo)
+    assert "z_cart_decrease" not in [f.feature.id for f in result.features], result.explain()
+
+
+def test_the_reach_reader_leaves_things_alone():
+    from extract_chat.language.reach_talk import read_reach_talk
+
+    names = ("cup", "bowl", "water jug", "apple")
+    for line in ("pull it in closer to the cup", "bring it in to the bowl", "tuck the apple in the bowl",
+                 "bring it in nearer the cup", "put it in the bowl"):
+        assert read_reach_talk(line, names) == (line, None)
+    assert read_reach_talk("tuck it in a little", ("robot base",))[1] is None
+
+
+# --- "stop" in a compound noun ---------------------------------------------------------------------------------
+
+STOP_NOUNS = [
+    ("it crawls like a bus between every bus stop, speed up", ["speed_increase"]),
+    ("higher. full stop.", ["z_cart_increase"]),
+    ("slower please, no need to go non-stop at this pace", ["speed_decrease"]),
+    ("ease off, this kitchen isnt a pit-stop", ["speed_decrease"]),
+    ("lower please, full stop, no arguments", ["z_cart_decrease"]),
+    ("it rushes non-stop, take it slower", ["speed_decrease"]),
+]
+STOPS_MADE = ["make a stop at the cup", "a quick stop by the bowl", "come to a full stop at the cup",
+              "make a pit stop at the bowl", "pull in for a pit stop by the apple"]
+
+
+@pytest.mark.parametrize("line, expected", STOP_NOUNS)
+def test_a_stop_noun_asks_no_pause(matcher, demo, line, expected):
+    judged(matcher.match(line, demo), expected)
+
+
+@pytest.mark.parametrize("line", STOPS_MADE)
+def test_a_stop_made_stays_a_pause(matcher, demo, line):
+    result = matcher.match(line, demo)
+    moves_nothing(result)
+    assert any(u.startswith("pause:") for u in result.unsupported), result.explain()
 
 
 def test_no_line_is_tuning_data():
