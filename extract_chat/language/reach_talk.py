@@ -10,13 +10,18 @@ over-reach, a tuck, a pull "in" with no thing after it, and "less far out". Said
 or "too far forward", both readers read them.
 
 Never when "in" goes on to a thing ("pull it in closer to the cup", "bring it in to the bowl": a
-distance to that thing), and never in a scene with an object named like the robot or its base.
+distance to that thing), no tuck, pull or hang in a line that names a scene object ("it loops out past
+the bowl, bring it in closer", "its miles off the cup, tuck it in" are closer to it), no hang out to a
+side ("why is it hanging out so far to the right"), and never in a scene with an object named like the
+robot or its base.
 """
 
 from __future__ import annotations
 
 import re
 from collections.abc import Sequence
+
+from extract_chat.language.polarity import named_objects
 
 _NO_THING_AFTER = (r"(?!\s+(?:to|towards?|toward|by(?!\s+(?:the\s+|its\s+)?(?:base|robot|body)\b)|at|on|near|next|beside|over|under|the|that|this|(?:closer|nearer)\s+(?:to|the)|"
                    r"(?:a|an)\s+(?!(?:bit|little|touch|tad|smidge|notch|wee|fraction|hair|tiny)\b))\b)")
@@ -38,8 +43,9 @@ _RULES: tuple[tuple[re.Pattern, str], ...] = (
                 r"\s+(?:back\s+)?in(?:\s+(?:closer|nearer)(?!\s+(?:to|the|towards?)\b))?(?:\s+(?:towards?|to)\s+itself)?\b"
                 + _NO_THING_AFTER, re.I), "{verb} {what} further back"),
     # "it hangs out too far", "it sticks way out": the reach too long
-    (re.compile(r"\b(?:hangs?|hanging|sticks?|sticking|juts?|jutting|pokes?|poking)\s+(?:way\s+|too\s+far\s+|so\s+far\s+)?out"
-                r"(?:\s+(?:too|so|way)\s+far)?\b" + _NO_THING_AFTER, re.I), "goes too far forward"),
+    (re.compile(r"\b(?:hangs?|hanging|sticks?|sticking|juts?|jutting|pokes?|poking)\s+(?:(?:way|too\s+far|so\s+far)\s+out|"
+                r"out\s+(?:too|so|way)\s+far)\b(?!\s+(?:to|towards?|from|of|past|over|beside|on|at|by|round|around|left|"
+                r"right|sideways|there)\b)" + _NO_THING_AFTER, re.I), "goes too far forward"),
 )
 
 
@@ -52,7 +58,10 @@ def read_reach_talk(text: str, names: Sequence[str]) -> tuple[str, str | None]:
         return text, None  # a scene object of that name: the words may be about it
     said: list[str] = []
     out = text
-    for pattern, plain in _RULES:
+    # "it loops out past the bowl, bring it in closer", "its miles off the bowl, tuck it in": with a thing
+    # named, the tuck, the pull or the hang may be toward it; only the over-reach and "less far out" are read
+    rules = _RULES if not named_objects(text, names) else _RULES[:2]
+    for pattern, plain in rules:
         def sub(m: re.Match, plain=plain) -> str:
             meant = plain.format(**{k: ("going " if k == "ing" else v) if v else "" for k, v in m.groupdict().items()})
             said.append(f"{m.group(0)!r} as {meant!r}")

@@ -173,7 +173,7 @@ REST_OF_WAY = [
     ("less speed near the jug, more speed elsewhere", ["obj_speed_decrease:water jug", "speed_increase"]),
     ("quicker by the apple but calmer elsewhere", ["obj_speed_increase:apple", "speed_decrease"]),
 ]
-REST_STILL_REFUSED = ["faster everywhere else", "slower everywhere but around the bowl",
+REST_STILL_REFUSED = ["faster everywhere else", "quicker everywhere but near the cup",
                       "higher near the cup, lower elsewhere", "go faster apart from near the apple",
                       "slower near the cup, slower everywhere else too", "stay left everywhere else"]
 
