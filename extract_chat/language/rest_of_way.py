@@ -9,7 +9,8 @@ cannot make ("slower near the tulip crate, quicker everywhere else" was refused)
 
 The rest of the way means the whole motion only when the exception is itself a change said:
 one part of the line names a scene object with a speed one way, and the part with "everywhere
-else" asks the other way and names no object. Then its words are read as "overall". Alone
+else" asks the other way and names no object, joined by "but" or a comma (with "and" the convention
+of `unsupported`'s "except" holds: a second thought, refused). Then its words are read as "overall". Alone
 ("faster everywhere else", "slower everywhere but around the bowl"), with the same way twice,
 or with a height or a distance near the thing ("higher near the cup, lower elsewhere": no
 height near an object), nothing is rewritten and the line is refused as before.
@@ -39,7 +40,9 @@ def read_rest_of_way(text: str, names: Sequence[str]) -> tuple[str, str | None]:
     """(`text` with "everywhere else" read as "overall", a note) when a speed near a scene
     object is said beside the other speed for the rest of the way; (`text`, None) otherwise."""
     rest = list(_REST.finditer(text))
-    if len(rest) != 1:
+    if len(rest) != 1 or re.search(r"\band\b", text[:rest[0].start()], re.I):
+        # "gentle round the jug, and faster elsewhere": said with "and" it is a second thought about the
+        # rest of the way, refused as before (`unsupported`, "except"); with "but" or a comma, two changes
         return text, None
     parts = split_clauses(text)
     if len(parts) < 2:

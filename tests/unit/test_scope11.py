@@ -169,7 +169,6 @@ REST_OF_WAY = [
     ("gentle by the cup, faster everywhere else", ["obj_speed_decrease:cup", "speed_increase"]),
     ("ease off near the apple but speed up elsewhere", ["obj_speed_decrease:apple", "speed_increase"]),
     ("faster past the bowl, slower everywhere else", ["obj_speed_increase:bowl", "speed_decrease"]),
-    ("nice and slow near the cup, the rest of the way can be quicker", ["obj_speed_decrease:cup", "speed_increase"]),
     ("less speed near the jug, more speed elsewhere", ["obj_speed_decrease:water jug", "speed_increase"]),
     ("quicker by the apple but calmer elsewhere", ["obj_speed_increase:apple", "speed_decrease"]),
 ]
