@@ -69,6 +69,8 @@ from extract_chat.errors import UserInputError
 from extract_chat.features.generate import generate_features
 from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
+from extract_chat.language.aside_ifs import blank_aside_ifs
+from extract_chat.language.bare_parts import said_by_direction_words
 from extract_chat.language.compound import MAX_PARTS, split_between_directions, split_clauses
 from extract_chat.language.concessions import read_concession
 from extract_chat.language.cue_conflicts import Acted, conflicting_cue, without_speaker_places
@@ -152,6 +154,7 @@ from extract_chat.language.questions import (
 from extract_chat.language.questions import (
     describe as describe,  # re-exported: imported from here before
 )
+from extract_chat.language.reach_talk import read_reach_talk
 from extract_chat.language.references import (
     Reference,
     describe_options,
@@ -159,6 +162,7 @@ from extract_chat.language.references import (
     read_reference,
 )
 from extract_chat.language.repairs import read_self_repair
+from extract_chat.language.rest_of_way import read_rest_of_way
 from extract_chat.language.robot_frame import read_robot_frame
 from extract_chat.language.room_talk import read_room_talk
 from extract_chat.language.sarcasm_marks import read_sarcasm_marks
@@ -169,6 +173,7 @@ from extract_chat.language.scope import (
     looks_like_chitchat,
 )
 from extract_chat.language.scots import read_scots
+from extract_chat.language.speaker_asides import blank_speaker_asides
 from extract_chat.language.speech_acts import (
     is_description,
     is_question,
@@ -177,6 +182,7 @@ from extract_chat.language.speech_acts import (
     strip_tag,
 )
 from extract_chat.language.speed_talk import speed_aside, speed_idiom_side, speed_idiom_spans
+from extract_chat.language.stop_nouns import blank_stop_nouns
 from extract_chat.language.texting import read_texting
 from extract_chat.language.typos import correct_typos
 from extract_chat.language.unsupported import (
@@ -583,6 +589,8 @@ class Matcher:
                 fixed, pictured = read_height_talk(fixed)
                 fixed, stretch = read_speed_stretch(fixed, [o.name for o in scene.objects])
                 fixed, by_robot = read_robot_frame(fixed, [o.name for o in scene.objects])
+                fixed, rest_of_way = read_rest_of_way(fixed, [o.name for o in scene.objects])  # scope11
+                fixed, reach = read_reach_talk(fixed, [o.name for o in scene.objects])  # scope11
                 fixed, approach = read_approach_place(fixed, [o.name for o in scene.objects])
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
@@ -596,7 +604,8 @@ class Matcher:
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, part_of, axes, warned, granted, trade, room, stretch, near, pictured, by_robot, approach,
+                said = tuple(n for n in (shouted, part_of, axes, warned, granted, trade, room, stretch, near, pictured, by_robot,
+                                         rest_of_way, reach, approach,
                                          wrapped, subject, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
                                          prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
@@ -1007,6 +1016,9 @@ class Matcher:
         names = [o.name for o in scene.objects]
         masked = mask_objects(text, names)  # words of a name are the name ("upright piano")
         searched = self._own_words_blanked(text, names) if BITE in self.pack_axes else masked
+        # scope11: "it rings if touched", "if ye can" set no rule; "my head spins", "with my eyes" are no scene's;
+        # "a pit stop", "full stop" ask no pause
+        searched = blank_stop_nouns(blank_speaker_asides(blank_aside_ifs(searched, (*names, "object"))))
         found = _outside_idioms(find_unsupported(searched), searched)
         if searched is not masked:  # a limit or a profile is made of the comparatives a bite reads ("no bigger than that")
             found += [u for u in find_unsupported(masked) if u.category in ("limit", "speed profile")
@@ -1032,7 +1044,7 @@ class Matcher:
         found = sorted([*found, *places], key=lambda u: u.start)
         # the spoon is the feeding tool in any pack on a feeding scene ("move the spoon closer to her mouth")
         tool_is_spoon = BITE in self.pack_axes or getattr(scene, "task", None) == "feeding"
-        absent = absent_objects(_FEEDING_TOOL.sub("tool", masked) if tool_is_spoon else masked, names)
+        absent = absent_objects(blank_speaker_asides(_FEEDING_TOOL.sub("tool", masked) if tool_is_spoon else masked), names)
         absent += [p for p in absent_body_parts(masked) if p not in absent]
         kinds = [(p, n) for p, n in kind_modified_names(text, names) if p not in absent]
         absent += [p for p, _ in kinds]
@@ -1447,7 +1459,8 @@ class Matcher:
             r = self._decide_one(part, q, scene, index)
             if r.needs_clarification or len(r.features) != 1:
                 return self._unclear_part(text, whole, part, r)
-            if r.candidates and r.candidates[0].score < PART_RESCUE_FLOOR and not _idiom_reads_speed(part, r, text):
+            if r.candidates and r.candidates[0].score < PART_RESCUE_FLOOR and not _idiom_reads_speed(part, r, text) \
+                    and not _bare_part_agrees(part, r, names):
                 # "it swings out to the left, tone that down": a direction word is all that reads the part
                 weak = replace(r, reason=f"best similarity {r.candidates[0].score:.2f}, under {PART_RESCUE_FLOOR:.2f} "
                                          "for a part of a line")
@@ -2699,6 +2712,16 @@ def _mocked_praise(text: str, chosen: Sequence[FeatureMatch]) -> tuple[list[Feat
             or "speed" not in first.feature.template.id or (_side(first.feature) or ("", 0))[1] != -side:
         return None
     return list(rest), first.text
+
+
+def _bare_part_agrees(part: str, r: MatchResult, names: Sequence[str]) -> bool:
+    """scope11: a part made of its direction words alone ("calmer", "a couple of notches to the right":
+    `bare_parts`), whose one change goes the way those words say: a low similarity is no doubt there."""
+    evidence = _evidence(part, names)
+    if len(r.features) != 1 or not said_by_direction_words(part, evidence):
+        return False
+    ((axis, e),) = [(a, e) for a, e in evidence.items() if e.sign]
+    return _side(r.features[0].feature) == (axis, e.sign)
 
 
 def _idiom_reads_speed(part: str, r: MatchResult, line: str) -> bool:
