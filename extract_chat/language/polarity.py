@@ -149,7 +149,10 @@ _PERSON_MOVE_END = (r"\b(?!\s+(?:to|towards?|from|near|by|a\s+bit|a\s+little|low
 _OTHER_TOPIC = (
     r"up\s+(?:next|until|till|til|to\s+now|to\s+this\s+point|to\s+then|to\s+yesterday|to\s+today)\b"
     r"|(?:^|(?<=[,;:.!?]\s))(?:(?:we'?re|we\s+are|you'?re|you\s+are|i'?m|i\s+am|they'?re|he'?s|she'?s|it'?s)\s+)?up\s+next"
-    r"|back\s+(?:when|then|in\s+the\s+day|in\s+(?:my|our|the|those)\s+\w+\s+days|in\s+(?:january|february|march|april|may|june|"
+    # "back then" is no time when an order follows ("move it further back then speed it up" did only the speed-up)
+    r"|back\s+(?:when|then(?!\s+(?:speed|slow|quicken|hurry|go|move|make|bring|take|raise|lower|lift|drop|push|pull|shift|get|"
+    r"come|keep|stay|nudge|ease|give|do|turn|faster|slower|quicker|up|down|left|right)\b)|in\s+the\s+day|"
+    r"in\s+(?:my|our|the|those)\s+\w+\s+days|in\s+(?:january|february|march|april|may|june|"
     r"july|august|september|october|november|december|spring|summer|autumn|winter|\d{4}))\b"
     r"|(?:up|down)\s+(?:the\s+|those\s+|that\s+)?(?:hall|hallway|corridor|stairs|staircase|steps|road|street|lane|aisle|"
     r"passage|passageway|ramp)\b(?:\s+(?:and\s+)?(?:it'?s\s+|its\s+)?(?:(?:the\s+)?(?:first|second|third|fourth|last|next)\s+"
@@ -1040,7 +1043,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # "back" = the body or again, the volume's "up"/"down"
      r"(?:i|we|they|he|she|you|nothing|something|anything|everything|none|what'?s|who'?s|is\s+there\s+any(?:thing)?|"
      r"(?:not|how)\s+much|(?:still\s+)?(?:have|has|had))\s+left|"
-     r"(?:my|his|her|our|their)\s+back|back\s+to\s+you|back\s+then|back\s+in\s+the\s+day|welcome\s+back|"
+     r"(?:my|his|her|our|their)\s+back|back\s+to\s+you|back\s+then(?!\s+(?:speed|slow|quicken|hurry|go|move|make|bring|take|raise|lower|lift|drop|push|pull|shift|get|come|keep|stay|nudge|ease|give|do|turn|faster|slower|quicker|up|down|left|right)\b)|back\s+in\s+the\s+day|welcome\s+back|"
      r"right\s+on\b(?!\s+(?:the|top|it|course))|lift\s+(?:your|my|our|his|her|their|the)\s+(?:spirits|mood)|"
      r"cheer\s+up|fast[\s-]+forward|"
      # feelings with a motion word in them: "it gives me the creeps", "on edge", "the jitters"
