@@ -17,6 +17,7 @@ from extract_chat.deformation.speed import LATTE_FORMATS
 from extract_chat.dialogue import amounts, followups, learning, planning, questions
 from extract_chat.dialogue.followups import Change
 from extract_chat.dialogue.history import Snapshot, changed
+from extract_chat.dialogue.thing_measures import thing_measure_words
 from extract_chat.dialogue.turns import Reply
 from extract_chat.errors import InfeasibleTrajectory
 from extract_chat.language.matcher import FeatureMatch, MatchResult
@@ -92,6 +93,8 @@ def ask_amount(session: Session, text: str, result: MatchResult, *, answer_to: i
         words, unit = _numberless(session, text)  # "how many cm?": "3 cm" (or "3") answers it
         session._pending = questions.UnitQuestion(text, len(session.turns), replaces=replaces, count_for=words,
                                                   count_unit=unit)
+    elif result.reason == "amount" and (thing := thing_measure_words(text, [o.name for o in session.scene.objects])):
+        session._pending = questions.UnitQuestion(text, len(session.turns), replaces=replaces, count_for=thing)
     elif result.reason == "amount" and session.scene.units != "m":
         words = result.utterance if replaces is not None else text
         length = _the_one_length(session, words)

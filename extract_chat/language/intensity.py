@@ -820,7 +820,7 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
         if _free(taken, m.span()):
             words = " ".join(m.group(0).split())
             add(Quantity("unclear", float("nan"), words, m.span(),
-                         note=f"How much is '{words}'? Say it in cm, mm or inches, e.g. '2 cm'."))
+                         note=f"{THING_MEASURE_NOTE} '{words}'? Say it in cm, mm or inches, e.g. '2 cm'."))
     hedges = [m.span() for m in _HEDGE_BEFORE_PART_RE.finditer(text)] if _HEDGE_CUE.search(text) else []
     factor_text = text
     for start, end in hedges:  # "by about a tenth", "like 10%": the factor patterns read past the hedge
@@ -1075,6 +1075,9 @@ _PART_OF_THAT_RE = re.compile(
 """A part of a referent ("half of that", "a third of it", "20% of that") in a line the follow-up reader
 does not take whole: it has no value alone ("even slower, half of that" kept turn 1's x0.8 and dropped
 the half; "slower by half of that" too), so it is asked about."""
+THING_MEASURE_NOTE = "How much is"
+"""The start of the note (and question) for a length said by a thing's size; the dialogue
+keeps that question open so the answer ("4 cm") completes the line."""
 _THING_MEASURE_RE = re.compile(
     r"(?<![\w.])(?:(?:an?|one|two|three|four|half\s+an?|a\s+couple\s+of|a\s+few|(?:about|around|roughly)\s+an?)\s+"
     r"(?!(?:hair|whisker|gnat|smidge)\b)[a-z]+(?:'s|s'|\u2019s)\s+(?:width|breadth|length|thickness|depth|height)s?"
@@ -1184,6 +1187,39 @@ minimum"): a minimum distance from
 the object the line names elsewhere (it asked which way)."""
 
 
+_KEEP_CUE = re.compile(r"\b(?:keep(?:s|ing)?|stay(?:s|ing)?|remain(?:s|ing)?|hold(?:s|ing)?|maintain(?:s|ing)?|"
+                       r"leav(?:e|es|ing)|give(?:s)?|clear)\b", re.I)
+_OBJECT_PLACE = re.compile(r"\b(?:clear\s+of|away\s+from|from|off(?:\s+of)?)\s+(?:the|that|this|your|my|its)?\s*\S*", re.I)
+_TRAILING_BOUND = re.compile(r"^\s*,?\s*(?:at\s+(?:the\s+)?(?:very\s+)?least|at\s+(?:a\s+|the\s+)?minimum|minimum|min\b\.?|"
+                             r"or\s+(?:more|further|farther|over))", re.I)
+_PART_CUT = re.compile(r"[;.!?]|\b(?:and|then|but|while|plus)\b", re.I)
+
+
+def _object_first_minimum(before: str, after: str) -> tuple[int, int] | None:
+    """(start in `before`, end in `after`) of the words of a minimum distance said object first ("from the
+    apple keep 12 cm at least", "stay clear of the bowl by at least 14 cm", "the jug: keep 15 cm
+    off it minimum"), else None. amounts11: the minimum patterns read the object after the amount
+    only, so these were a 14 cm push (or an absent "apple keep"). A bound must be said (before or
+    after the amount) and a word of keeping, in the same part of the line, with no change word
+    ("further from the cup, 2 cm at least" is a change) and no object after the amount."""
+    cuts = list(_PART_CUT.finditer(before))
+    part_start = cuts[-1].end() if cuts else 0
+    part = before[part_start:]
+    place = _OBJECT_PLACE.search(part)
+    if place is None or not _KEEP_CUE.search(part) or _CHANGE_WORDS.search(part) or _CHANGE_WORDS.search(after):
+        return None
+    head = _MIN_BEFORE.search(part, place.end())
+    trailing = _TRAILING_BOUND.match(after)
+    if trailing is None and (head is None or not re.search(r"\b(?:least|minimum|less\s+than|min)\b", head.group(0), re.I)):
+        return None  # "from the bowl keep 3 cm" alone: a bound is not said
+    rest = after[trailing.end():] if trailing else after
+    if _MIN_AFTER.match(rest) or _CHANGE_WORDS.match(rest.lstrip()):
+        return None
+    # the span leaves the object's name out (the feature reads it): "keep 12 cm at least", "by at least 14 cm"
+    start = part_start + (head.start() if head is not None else len(part))
+    return start, trailing.end() if trailing else 0
+
+
 def _with_role(q: Quantity, text: str) -> Quantity:
     """A length or number is a minimum distance when its words say so, a maximum (asked
     about) when they say that, and a change of distance with its side when a distance
@@ -1218,6 +1254,9 @@ def _with_role(q: Quantity, text: str) -> Quantity:
                              f"{q.words} from the object, or move it closer or further by an amount: say e.g. "
                              f"'at least {q.words} from the cup' or '2 cm closer to the cup'.")
     tail = _MIN_AFTER.match(after)
+    if tail is None and (first := _object_first_minimum(before, after)) is not None:
+        start, end = first[0], q.span[1] + first[1]  # "from the apple keep 12 cm at least"
+        return Quantity(q.kind, q.value, text[start:end].strip(), (start, end), at_least=True, note=q.note)
     if tail is None:
         bound = _BOUND_NOUN_AFTER.match(after)
         if bound is None:

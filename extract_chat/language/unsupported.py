@@ -448,8 +448,10 @@ cycle cycles routine routines sequence process operation program programme job p
 fine okay alright ok good great perfect
 wobble wobbles jerk jerks judder shudder jitter jitters lurch lurches swoop swoops dive wiggle wiggles
 leeway headroom clearances gaps
+width widths breadth length thickness minimum min maximum max tops
 """.split())
-"""(scope9: with the motion's own unsteadiness said as a noun: "the wobble near the jug is because it's too fast".)"""
+"""(amounts11: a size or bound said of an amount is no thing: "the width of my hand", "14 cm clear of the jug
+minimum", "3 cm tops".) (scope9: with the motion's own unsteadiness said as a noun: "the wobble near the jug is because it's too fast".)"""
 
 _OUTINGS = frozenset("tour tours excursion expedition odyssey voyage safari pilgrimage outing jaunt stroll saga ordeal "
                      "marathon".split())
@@ -1208,6 +1210,7 @@ _TRAILING = frozenset("""
 quicker faster slower higher lower sooner later better worse gentler softer harder tho though thx ty mate pal buddy
 dude man guys folks everyone sir maam ma'am boss chief yet still instead either anymore altogether overall entirely
 fine forever today tonight already anyway okay alright
+keep keeps stay stays remain remains
 """.split())
 """Words that may close a line after an object's name and are no noun of a kind ("past the cup quicker",
 "further from the bowl, mate")."""
