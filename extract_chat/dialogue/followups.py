@@ -700,10 +700,13 @@ def _speed_scaled(text: str, norm: str, last: Change, by_id: dict[str, Feature])
 
 
 _SCALED_AGAIN = re.compile(
-    r"^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*(?:(?:the\s+)?same\s+(?:again|thing)|again|do\s+(?:it|that|this)"
-    r"\s+again|once\s+more|repeat\s+(?:it|that|this))\s+(?:but\s+)?(?P<k>twice|double|three\s+times|triple|half)"
-    r"\s+(?:as\s+(?:much|far)|that|the\s+amount)(?:\s+please)?$")
-""""same again but twice as much", "do it again, half as far": the change k times, on top."""
+    r"^(?:(?:ok|okay|so|please|now|then|and|just)\s+)*(?:(?:(?:the\s+)?same\s+(?:again|thing)|again|(?:do\s+)?(?:it|that|this)"
+    r"\s+again|once\s+more|repeat\s+(?:it|that|this))[\s,]+(?:but\s+)?(?:make\s+it\s+)?"
+    r"(?P<k>twice|double|three\s+times|triple|half)(?:\s+(?:as\s+(?:much|far)|that|the\s+amount|it))?"
+    r"|(?P<k2>twice|double|three\s+times|triple)\s+(?:that|it|this|the\s+amount|as\s+much)(?:\s+much)?"
+    r"\s+(?:again|more|on\s+top))(?:\s+please)?$")
+""""same again but twice as much", "do it again, half as far": the change k times, on top; amounts11:
+"that again but double", "twice that again", "double it again" (they were refused as no motion)."""
 
 _OPPOSITE_CUE = re.compile(
     r"\b(?:opposite|other\s+(?:way|direction|side)|wrong\s+(?:way|direction)|reverse\s+direction|the\s+reverse|"
@@ -1012,7 +1015,8 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
     if again:
         if last is None:
             return Resolution("nothing", "scale", explanation="there is no change to repeat yet")
-        k = {"twice": 2.0, "double": 2.0, "three times": 3.0, "triple": 3.0, "half": 0.5}[" ".join(again["k"].split())]
+        k = {"twice": 2.0, "double": 2.0, "three times": 3.0, "triple": 3.0, "half": 0.5}[
+            " ".join((again["k"] or again["k2"]).split())]
         return _scale_change(text, last, k, on_top=True)
     part = _BARE_PART.fullmatch(norm)
     k = None if part is None else _part_k(part)

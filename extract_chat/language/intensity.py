@@ -182,6 +182,10 @@ _NOT_A_CHANGE_NOUN = r"(?!\s*(?:increase|boost|gain|reduction|decrease|drop|cut|
 _TOO_BY_HALF = "".join(rf"(?<!\btoo\s{w}\s)" for w in ("slow", "fast", "quick", "high", "low", "close", "near", "far",
                                                               "slowly", "quickly", "clever", "cautious", "careful"))
 """safety10: "too slow by half" is the idiom of a degree (far too slow), no half."""
+_PART_OFF_VERB = (r"take[sn]?|taking|took|knock(?:s|ed|ing)?|shave[sd]?|shaving|trim(?:s|med|ming)?|cut(?:s|ting)?|"
+                  r"chop(?:s|ped|ping)?|lop(?:s|ped)?|shed(?:s|ding)?|remove[sd]?|removing|lose|loses|losing|lost|"
+                  r"drop(?:s|ped|ping)?|strip(?:s|ped|ping)?|slash(?:es|ed|ing)?|sacrifice[sd]?|give\s+up|dock(?:s|ed)?")
+"""Verbs of taking a part away ("lose a third of the speed": x2/3, not x1/3)."""
 _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"\b(?:twice|double)\s+(?:as\s+)?(?:{_FAST})(?:\s+as\s+(?:now|before|that))?\b"
                 rf"|\b(?:twice|double)\s+{_SPEED_NP}\b", re.I), 2.0),
@@ -208,6 +212,12 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
      "duration_percent"),
     (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)\s+"
                 r"(?P<way>more\s+time|less\s+time|sooner|earlier)\b", re.I), "duration_percent"),
+    # amounts11: a part taken off the speed ("a quarter off the speed", "20% off the pace", "lose a third of the
+    # speed", "shave 10 percent off its speed"): slower by that part; "of" needs the verb of taking ("a third of
+    # the speed" alone is the new speed, below)
+    (re.compile(rf"\b(?:(?P<verb>{_PART_OFF_VERB})\s+(?:(?:about|around|roughly|some|maybe|like|just|only)\s+)?)?"
+                rf"(?:(?P<frac>{_FRACTION})|(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b))\s+"
+                rf"(?P<prep>off|of)\s+(?:of\s+)?{_SPEED_NP}\b{_NOT_A_CHANGE_NOUN}", re.I), "part_off"),
     # "at a quarter of the speed", "three-quarter speed": the new speed as a fraction of the old
     (re.compile(rf"\b(?P<frac>{_FRACTION})\s+(?:of\s+)?"
                 rf"{_SPEED_NP}\b{_NOT_A_CHANGE_NOUN}", re.I), "fraction_of"),
@@ -472,14 +482,19 @@ def _speed_line_for(text: str, clause: str, m: re.Match) -> str | None:
     return text
 
 
+_TOO_FAST = re.compile(rf"\btoo\s+(?:(?:damn|darn|bloody|much|very)\s+)?(?:{_FAST})\b", re.I)
+_TOO_SLOW = re.compile(rf"\btoo\s+(?:(?:damn|darn|bloody|much|very)\s+)?(?:{_SLOW})\b", re.I)
+
+
 def _speed_words_way(clause: str) -> bool | None:
     """Slower (True) or faster (False) by the amount reader's own speed words, None when
     they are silent or say both."""
     # "10% less slow" is faster, "20% less fast" slower (the "less" and the speed word
     # read apart said slower, and both ways: the wrong way, or a question)
-    less_slow = bool(_LESS_SLOW.search(clause))
-    less_fast = bool(_LESS_FAST.search(clause))
-    rest = _LESS_FAST.sub(" ", _LESS_SLOW.sub(" ", clause))
+    # amounts11: a complaint says the other way ("too fast now, take 25% off" is slower: it was asked)
+    less_slow = bool(_LESS_SLOW.search(clause) or _TOO_SLOW.search(clause))
+    less_fast = bool(_LESS_FAST.search(clause) or _TOO_FAST.search(clause))
+    rest = _TOO_SLOW.sub(" ", _TOO_FAST.sub(" ", _LESS_FAST.sub(" ", _LESS_SLOW.sub(" ", clause))))
     # a word of speed itself says the way over "more"/"less"/"cut" ("slow it by half once
     # more" was asked about: "more" read as faster)
     down = less_fast or bool(_SLOW_WAY.search(rest))
@@ -583,6 +598,11 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
         if kind == "times_of":
             return n
         return n if re.match(_FAST, m.group("dir"), re.I) else 1.0 / n
+    if kind == "part_off":
+        if m.group("prep").lower() == "of" and not m.group("verb"):
+            return None  # (the pattern needs the verb for "of"; kept for safety)
+        p = _fraction(m.group("frac")) if m.group("frac") else _number(m.group("n")) / 100.0
+        return 1.0 - p if 0 < p < 1 else None
     if kind == "fraction":
         p = _fraction(m.group("frac"))
         return 1.0 + p if re.match(_FAST, m.group("dir"), re.I) else 1.0 - p
@@ -638,7 +658,7 @@ def _show(value: float, unit: str) -> str:
 def find_quantities(text: str, object_names=()) -> list[Quantity]:
     """Every amount in the text, in reading order (see the module docstring); numbers
     inside object names ("cup 2") are not amounts."""
-    if not _AMOUNT_CUE.search(text) and not _THING_MEASURE_RE.search(text):
+    if not _AMOUNT_CUE.search(text) and not _THING_MEASURE_RE.search(text) and not _BARE_THING_RE.search(text):
         return []  # no digit, number word, factor word, unit or thing's size: no amount (most lines)
     return list(_find_quantities(text, tuple(object_names)))
 
@@ -816,7 +836,8 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
         add(Quantity("unclear", float("nan"), words, m.span(),
                      note=f"'{words}' could mean that part of the last change, on top of it or instead of it, or of "
                           "the motion itself: say how much, e.g. '2 cm lower', 'half the speed' or '10% slower'."))
-    for m in _THING_MEASURE_RE.finditer(text):  # "a finger's width": how many cm is that?
+    thing_measures = [*_THING_MEASURE_RE.finditer(text), *_BARE_THING_RE.finditer(text)]
+    for m in sorted(thing_measures, key=lambda m: m.start()):  # "a finger's width": how many cm is that?
         if _free(taken, m.span()):
             words = " ".join(m.group(0).split())
             add(Quantity("unclear", float("nan"), words, m.span(),
@@ -1088,6 +1109,24 @@ _THING_MEASURE_RE = re.compile(
 """A length said by a thing's size ("a finger's width lower", "left a thumb's width", "a pencil's
 width closer to the cup", "the width of a finger"): the plain step was applied and the amount
 dropped; no unit is said, so it is asked about ("a hair's breadth" is a small word)."""
+_MEASURE_COUNT = r"(?:an?|one|two|three|four|half\s+an?|a\s+couple\s+of|a\s+few|a\s+single)"
+_MEASURE_THING = (r"(?:(?:little|index|middle|whole)\s+)?(?:finger\s*tip|fingertip|finger|thumb|knuckle|hand|palm|fist|pinky|"
+                  r"ruler|pencil|pen|coin|credit\s+card|matchbox)")
+_MEASURE_WAY_AFTER = (r"(?:away|off|clear|lower|higher|further|farther|closer|nearer|more|less|up|down|left|right|"
+                      r"forwards?|backwards?|back|to\s+the|from|of\s+(?:space|room|clearance|gap))\b")
+_MEASURE_BEFORE = "|".join(rf"(?<=\b{w}\s)" for w in (
+    "by", "up", "down", "left", "right", "forward", "back", "lower", "higher", "it", "about", "around", "roughly",
+    "maybe", "like", "just", "only", "another", "say"))
+_BARE_THING_RE = re.compile(
+    rf"(?:{_MEASURE_BEFORE}|^)(?:{_MEASURE_COUNT})\s+{_MEASURE_THING}(?:e?s)?(?:'s\s+worth|\s+worth)?"
+    rf"(?=\s*(?:[,.;!?]|$)|\s+(?:and|then|but|please|or|more|{_MEASURE_WAY_AFTER}))"
+    rf"|(?<![\w.]){_MEASURE_COUNT}\s+{_MEASURE_THING}(?:e?s)?(?:'s\s+worth|\s+worth)?(?=\s+{_MEASURE_WAY_AFTER})", re.I)
+"""amounts11: a length said by a thing alone ("lower it by about a thumb", "up a couple of fingers",
+"stay a hand away from the jug", "a fingertip lower", "left by a knuckle"): the plain 7 cm step was
+applied and the amount dropped. A thing counts as a measure only in an amount's place (after a
+direction or "by", before a way word or at the end of its part), so "give me a hand" or "the hand
+is too low" say no amount. The issue's units are mm, cm, m and inches: these are asked about, as
+`_THING_MEASURE_RE`."""
 _HYPHENATED_FACTOR = re.compile(r"\b(half|and|a|one|two|three|quarter)-(?=(?:and|a|half|speed|pace|times?)\b)", re.I)
 """Hyphens inside factor words ("half-speed", "one-and-a-half times"): read as spaces."""
 
