@@ -170,6 +170,7 @@ def object_distance(request: DeformRequest) -> DeformResult:
     # the closest point is now where the robot starts (or on the ramp away from it)
     start_limits = (sign > 0 and after < d_min + change - 1e-6
                     and np.argmin(new_d) < START_RAMP_WAYPOINTS)
+    moved_past_start = None
     if request.min_distance is None and start_limits:
         # what did move: the closest approach past the start's ramp ("18.0 cm -> 18.0 cm" alone
         # read as if nothing had changed)
@@ -178,6 +179,8 @@ def object_distance(request: DeformRequest) -> DeformResult:
         rest_after = path_distance(new_positions[first:], center) - obj.size_radius_m
         past = (f"; past the start, the closest approach goes {format_gap(rest_before, units)} -> "
                 f"{format_gap(rest_after, units)}" if rest_after - rest_before > MIN_DISTANCE_TOLERANCE else "")
+        if past:
+            moved_past_start = (rest_before, rest_after)
         notes.append(f"the start of the path, where the robot is now, stays "
                      f"{format_gap(surface_gap(new_positions, obj), units)} from {obj.readable}'s surface{past}")
     if request.amount is not None and request.min_distance is None:
@@ -195,6 +198,12 @@ def object_distance(request: DeformRequest) -> DeformResult:
     # amount record's change is the same from the centre or the surface
     effect = (f"closest approach to {obj.readable}'s surface {format_gap(surface_gap(positions, obj), units)} -> "
               f"{format_gap(surface_gap(new_positions, obj), units)}")
+    if moved_past_start is not None:
+        # amounts11: the headline says what moved ("18.0 cm -> 18.0 cm" alone, on a "more" the fixed start
+        # pins, read as if nothing had changed); the start's own gap follows it
+        effect = (f"closest approach to {obj.readable}'s surface past the start {format_gap(moved_past_start[0], units)} "
+                  f"-> {format_gap(moved_past_start[1], units)} (the start stays "
+                  f"{format_gap(surface_gap(new_positions, obj), units)})")
     return DeformResult(
         trajectory=traj.with_positions(new_positions),
         effect=effect,

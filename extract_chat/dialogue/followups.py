@@ -1006,6 +1006,9 @@ def read_followup(text: str, last: Change | None, features: Sequence[Feature], o
                                           "e.g. 'at least 10 cm'")
         return _scale_change(text, last, 1 - k, on_top=False)
     speed_again = _SPEED_SCALE_AGAIN.fullmatch(norm)
+    if speed_again and last is not None and _SCALED_AGAIN.fullmatch(norm) and not any(
+            m.feature.template.deformation == "speed" for m in last.matches):
+        speed_again = None  # amounts11: "double that again" after "lift it 2 cm": twice that on top (`_SCALED_AGAIN`)
     if speed_again:
         return _speed_scale_again(text, speed_again, last)
     scaled = _speed_scaled(text, norm, last, by_id) if last is not None else None

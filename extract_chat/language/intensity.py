@@ -215,7 +215,7 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     # amounts11: a part taken off the speed ("a quarter off the speed", "20% off the pace", "lose a third of the
     # speed", "shave 10 percent off its speed"): slower by that part; "of" needs the verb of taking ("a third of
     # the speed" alone is the new speed, below)
-    (re.compile(rf"\b(?:(?P<verb>{_PART_OFF_VERB})\s+(?:(?:about|around|roughly|some|maybe|like|just|only)\s+)?)?"
+    (re.compile(rf"\b(?:(?P<verb>{_PART_OFF_VERB})\s+(?:off\s+|away\s+)?(?:(?:about|around|roughly|some|maybe|like|just|only)\s+)?)?"
                 rf"(?:(?P<frac>{_FRACTION})|(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b))\s+"
                 rf"(?P<prep>off|of)\s+(?:of\s+)?{_SPEED_NP}\b{_NOT_A_CHANGE_NOUN}", re.I), "part_off"),
     # "at a quarter of the speed", "three-quarter speed": the new speed as a fraction of the old
@@ -1226,11 +1226,29 @@ minimum"): a minimum distance from
 the object the line names elsewhere (it asked which way)."""
 
 
+_KEPT_BEFORE = re.compile(rf"\b{_STAY}\s+(?:(?:at\s+(?:the\s+)?(?:very\s+)?least|a\s+good|a\s+full|a\s+safe)\s+)?$", re.I)
+_FROM_AFTER = re.compile(r"^\s*(?:(?:away|clear|back)\s+)?(?:from|of|off)\b", re.I)
+
+
+def _kept_from(q: Quantity, text: str) -> Quantity:
+    """A length with no number kept from a thing ("keep a few inches from the cup", "stay a hand
+    away from the jug") says the way (further) though not how much: amounts11, it was asked which
+    way first, and only then how many, so the way rides with the amount (`implied`) and the one
+    question left is how much."""
+    if not (_KEPT_BEFORE.search(text[: q.span[0]]) and _FROM_AFTER.match(text[q.span[1]:])):
+        return q
+    return replace(q, distance_side=1)
+
+
 _KEEP_CUE = re.compile(r"\b(?:keep(?:s|ing)?|stay(?:s|ing)?|remain(?:s|ing)?|hold(?:s|ing)?|maintain(?:s|ing)?|"
                        r"leav(?:e|es|ing)|give(?:s)?|clear)\b", re.I)
 _OBJECT_PLACE = re.compile(r"\b(?:clear\s+of|away\s+from|from|off(?:\s+of)?)\s+(?:the|that|this|your|my|its)?\s*\S*", re.I)
 _TRAILING_BOUND = re.compile(r"^\s*,?\s*(?:at\s+(?:the\s+)?(?:very\s+)?least|at\s+(?:a\s+|the\s+)?minimum|minimum|min\b\.?|"
                              r"or\s+(?:more|further|farther|over))", re.I)
+_TOPIC_BEFORE = re.compile(r"\s*(?:(?:for|as\s+for|regarding)\s+)?(?:the|that|this|your)?\s{3,}[:\-\u2013]\s*"
+                           r"(?:(?:keep|stay|leave|give\s+it)\s+)?", re.I)
+"""A scene object said first as the topic (its name blanked by `_mask`), then the amount: "the jug: 15 cm
+at the very least"."""
 _PART_CUT = re.compile(r"[;.!?]|\b(?:and|then|but|while|plus)\b", re.I)
 
 
@@ -1241,6 +1259,8 @@ def _object_first_minimum(before: str, after: str) -> tuple[int, int] | None:
     only, so these were a 14 cm push (or an absent "apple keep"). A bound must be said (before or
     after the amount) and a word of keeping, in the same part of the line, with no change word
     ("further from the cup, 2 cm at least" is a change) and no object after the amount."""
+    if _TOPIC_BEFORE.fullmatch(before) and _TRAILING_BOUND.match(after) and not _CHANGE_WORDS.search(after):
+        return len(before), _TRAILING_BOUND.match(after).end()  # "the water jug: 15 cm at the very least"
     cuts = list(_PART_CUT.finditer(before))
     part_start = cuts[-1].end() if cuts else 0
     part = before[part_start:]
@@ -1263,6 +1283,8 @@ def _with_role(q: Quantity, text: str) -> Quantity:
     """A length or number is a minimum distance when its words say so, a maximum (asked
     about) when they say that, and a change of distance with its side when a distance
     word and "more"/"less" stand around it ("a distance of 0.1 more from X")."""
+    if q.kind == "unclear":
+        return _kept_from(q, text)
     if q.kind not in ("length", "number"):
         return q
     before, after = text[: q.span[0]], text[q.span[1]:]
