@@ -102,6 +102,10 @@ def format_gap(gap: float, units: str) -> str:
 
 
 MIN_DISTANCE_TOLERANCE = 1e-3
+PINNED_HEADLINE_FRACTION = 0.25
+"""When the start's closest approach moves by less than this part of what moved past the start (a
+"more" on a push the start already pins: "18.0 cm -> 18.0 cm"), the headline gives the change past
+the start instead (amounts11)."""
 """A minimum distance counts as reached within this much [scene units]."""
 MIN_DISTANCE_ITERATIONS = 8
 MIN_DISTANCE_RAMP_PUSH = 2.0
@@ -198,9 +202,10 @@ def object_distance(request: DeformRequest) -> DeformResult:
     # amount record's change is the same from the centre or the surface
     effect = (f"closest approach to {obj.readable}'s surface {format_gap(surface_gap(positions, obj), units)} -> "
               f"{format_gap(surface_gap(new_positions, obj), units)}")
-    if moved_past_start is not None:
-        # amounts11: the headline says what moved ("18.0 cm -> 18.0 cm" alone, on a "more" the fixed start
-        # pins, read as if nothing had changed); the start's own gap follows it
+    if moved_past_start is not None and (surface_gap(new_positions, obj) - surface_gap(positions, obj)
+                                         < PINNED_HEADLINE_FRACTION * (moved_past_start[1] - moved_past_start[0])):
+        # amounts11: when the start pins the closest approach where it was, the headline says what moved
+        # ("18.0 cm -> 18.0 cm" alone, on a "more", read as if nothing had changed); the start's gap follows
         effect = (f"closest approach to {obj.readable}'s surface past the start {format_gap(moved_past_start[0], units)} "
                   f"-> {format_gap(moved_past_start[1], units)} (the start stays "
                   f"{format_gap(surface_gap(new_positions, obj), units)})")

@@ -491,10 +491,9 @@ def _speed_words_way(clause: str) -> bool | None:
     they are silent or say both."""
     # "10% less slow" is faster, "20% less fast" slower (the "less" and the speed word
     # read apart said slower, and both ways: the wrong way, or a question)
-    # amounts11: a complaint says the other way ("too fast now, take 25% off" is slower: it was asked)
-    less_slow = bool(_LESS_SLOW.search(clause) or _TOO_SLOW.search(clause))
-    less_fast = bool(_LESS_FAST.search(clause) or _TOO_FAST.search(clause))
-    rest = _TOO_SLOW.sub(" ", _TOO_FAST.sub(" ", _LESS_FAST.sub(" ", _LESS_SLOW.sub(" ", clause))))
+    less_slow = bool(_LESS_SLOW.search(clause))
+    less_fast = bool(_LESS_FAST.search(clause))
+    rest = _LESS_FAST.sub(" ", _LESS_SLOW.sub(" ", clause))
     # a word of speed itself says the way over "more"/"less"/"cut" ("slow it by half once
     # more" was asked about: "more" read as faster)
     down = less_fast or bool(_SLOW_WAY.search(rest))
@@ -633,7 +632,9 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
     p = _number(m.group("n")) / 100.0
     if kind == "percent_off":
         # a part taken off the speed: slower, unless the line's speed words say faster (then asked)
-        if not _SPEED_CONTEXT.search(text) or _speed_words_way(text) is False:
+        # amounts11: a complaint says the other way ("too fast now, take 25% off" is slower: it was asked);
+        # only here, where the part is taken off (the "N% too slow" readers take the complaint as said)
+        if not _SPEED_CONTEXT.search(text) or _speed_words_way(_TOO_SLOW.sub(" faster ", _TOO_FAST.sub(" slower ", text))) is False:
             return None
         slower = True
     if slower and p >= 1:
