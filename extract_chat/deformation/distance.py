@@ -102,6 +102,10 @@ def format_gap(gap: float, units: str) -> str:
 
 
 MIN_DISTANCE_TOLERANCE = 1e-3
+PINNED_HEADLINE_FRACTION = 0.25
+"""When the start's closest approach moves by less than this part of what moved past the start (a
+"more" on a push the start already pins: "18.0 cm -> 18.0 cm"), the headline gives the change past
+the start instead (amounts11)."""
 """A minimum distance counts as reached within this much [scene units]."""
 MIN_DISTANCE_ITERATIONS = 8
 MIN_DISTANCE_RAMP_PUSH = 2.0
@@ -170,6 +174,7 @@ def object_distance(request: DeformRequest) -> DeformResult:
     # the closest point is now where the robot starts (or on the ramp away from it)
     start_limits = (sign > 0 and after < d_min + change - 1e-6
                     and np.argmin(new_d) < START_RAMP_WAYPOINTS)
+    moved_past_start = None
     if request.min_distance is None and start_limits:
         # what did move: the closest approach past the start's ramp ("18.0 cm -> 18.0 cm" alone
         # read as if nothing had changed)
@@ -178,6 +183,8 @@ def object_distance(request: DeformRequest) -> DeformResult:
         rest_after = path_distance(new_positions[first:], center) - obj.size_radius_m
         past = (f"; past the start, the closest approach goes {format_gap(rest_before, units)} -> "
                 f"{format_gap(rest_after, units)}" if rest_after - rest_before > MIN_DISTANCE_TOLERANCE else "")
+        if past:
+            moved_past_start = (rest_before, rest_after)
         notes.append(f"the start of the path, where the robot is now, stays "
                      f"{format_gap(surface_gap(new_positions, obj), units)} from {obj.readable}'s surface{past}")
     if request.amount is not None and request.min_distance is None:
@@ -196,9 +203,16 @@ def object_distance(request: DeformRequest) -> DeformResult:
     effect = (f"closest approach to {obj.readable}'s surface {format_gap(surface_gap(positions, obj), units)} -> "
               f"{format_gap(surface_gap(new_positions, obj), units)}")
     moved = float(np.max(sign * (new_d - measured[1]))) if len(new_d) else 0.0
-    if abs(after - d_min) < MIN_DISTANCE_TOLERANCE and moved > MIN_DISTANCE_TOLERANCE:
-        # the closest point is held (a clearance, the fixed start): "5.5 cm -> 5.5 cm" alone read as if
-        # nothing had moved, while the path around it did
+    if moved_past_start is not None and (surface_gap(new_positions, obj) - surface_gap(positions, obj)
+                                         < PINNED_HEADLINE_FRACTION * (moved_past_start[1] - moved_past_start[0])):
+        # amounts11: when the start pins the closest approach where it was, the headline says what moved
+        # ("18.0 cm -> 18.0 cm" alone, on a "more", read as if nothing had changed); the start's gap follows
+        effect = (f"closest approach to {obj.readable}'s surface past the start {format_gap(moved_past_start[0], units)} "
+                  f"-> {format_gap(moved_past_start[1], units)} (the start stays "
+                  f"{format_gap(surface_gap(new_positions, obj), units)})")
+    elif abs(after - d_min) < MIN_DISTANCE_TOLERANCE and moved > MIN_DISTANCE_TOLERANCE:
+        # the closest point is held by a clearance: "5.5 cm -> 5.5 cm" alone read as if nothing had
+        # moved, while the path around it did
         effect = (f"closest approach to {obj.readable}'s surface stays {format_gap(surface_gap(new_positions, obj), units)}"
                   f"; the path near it comes {'further off' if sign > 0 else 'closer'} by up to "
                   f"{format_length(moved, units)}")

@@ -182,6 +182,10 @@ _NOT_A_CHANGE_NOUN = r"(?!\s*(?:increase|boost|gain|reduction|decrease|drop|cut|
 _TOO_BY_HALF = "".join(rf"(?<!\btoo\s{w}\s)" for w in ("slow", "fast", "quick", "high", "low", "close", "near", "far",
                                                               "slowly", "quickly", "clever", "cautious", "careful"))
 """safety10: "too slow by half" is the idiom of a degree (far too slow), no half."""
+_PART_OFF_VERB = (r"take[sn]?|taking|took|knock(?:s|ed|ing)?|shave[sd]?|shaving|trim(?:s|med|ming)?|cut(?:s|ting)?|"
+                  r"chop(?:s|ped|ping)?|lop(?:s|ped)?|shed(?:s|ding)?|remove[sd]?|removing|lose|loses|losing|lost|"
+                  r"drop(?:s|ped|ping)?|strip(?:s|ped|ping)?|slash(?:es|ed|ing)?|sacrifice[sd]?|give\s+up|dock(?:s|ed)?")
+"""Verbs of taking a part away ("lose a third of the speed": x2/3, not x1/3)."""
 _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"\b(?:twice|double)\s+(?:as\s+)?(?:{_FAST})(?:\s+as\s+(?:now|before|that))?\b"
                 rf"|\b(?:twice|double)\s+{_SPEED_NP}\b", re.I), 2.0),
@@ -208,6 +212,12 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
      "duration_percent"),
     (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)\s+"
                 r"(?P<way>more\s+time|less\s+time|sooner|earlier)\b", re.I), "duration_percent"),
+    # amounts11: a part taken off the speed ("a quarter off the speed", "20% off the pace", "lose a third of the
+    # speed", "shave 10 percent off its speed"): slower by that part; "of" needs the verb of taking ("a third of
+    # the speed" alone is the new speed, below)
+    (re.compile(rf"\b(?:(?P<verb>{_PART_OFF_VERB})\s+(?:off\s+|away\s+)?(?:(?:about|around|roughly|some|maybe|like|just|only)\s+)?)?"
+                rf"(?:(?P<frac>{_FRACTION})|(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b))\s+"
+                rf"(?P<prep>off|of)\s+(?:of\s+)?{_SPEED_NP}\b{_NOT_A_CHANGE_NOUN}", re.I), "part_off"),
     # "at a quarter of the speed", "three-quarter speed": the new speed as a fraction of the old
     (re.compile(rf"\b(?P<frac>{_FRACTION})\s+(?:of\s+)?"
                 rf"{_SPEED_NP}\b{_NOT_A_CHANGE_NOUN}", re.I), "fraction_of"),
@@ -472,6 +482,10 @@ def _speed_line_for(text: str, clause: str, m: re.Match) -> str | None:
     return text
 
 
+_TOO_FAST = re.compile(rf"\btoo\s+(?:(?:damn|darn|bloody|much|very)\s+)?(?:{_FAST})\b", re.I)
+_TOO_SLOW = re.compile(rf"\btoo\s+(?:(?:damn|darn|bloody|much|very)\s+)?(?:{_SLOW})\b", re.I)
+
+
 def _speed_words_way(clause: str) -> bool | None:
     """Slower (True) or faster (False) by the amount reader's own speed words, None when
     they are silent or say both."""
@@ -583,6 +597,11 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
         if kind == "times_of":
             return n
         return n if re.match(_FAST, m.group("dir"), re.I) else 1.0 / n
+    if kind == "part_off":
+        if m.group("prep").lower() == "of" and not m.group("verb"):
+            return None  # (the pattern needs the verb for "of"; kept for safety)
+        p = _fraction(m.group("frac")) if m.group("frac") else _number(m.group("n")) / 100.0
+        return 1.0 - p if 0 < p < 1 else None
     if kind == "fraction":
         p = _fraction(m.group("frac"))
         return 1.0 + p if re.match(_FAST, m.group("dir"), re.I) else 1.0 - p
@@ -613,7 +632,9 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
     p = _number(m.group("n")) / 100.0
     if kind == "percent_off":
         # a part taken off the speed: slower, unless the line's speed words say faster (then asked)
-        if not _SPEED_CONTEXT.search(text) or _speed_words_way(text) is False:
+        # amounts11: a complaint says the other way ("too fast now, take 25% off" is slower: it was asked);
+        # only here, where the part is taken off (the "N% too slow" readers take the complaint as said)
+        if not _SPEED_CONTEXT.search(text) or _speed_words_way(_TOO_SLOW.sub(" faster ", _TOO_FAST.sub(" slower ", text))) is False:
             return None
         slower = True
     if slower and p >= 1:
@@ -638,7 +659,7 @@ def _show(value: float, unit: str) -> str:
 def find_quantities(text: str, object_names=()) -> list[Quantity]:
     """Every amount in the text, in reading order (see the module docstring); numbers
     inside object names ("cup 2") are not amounts."""
-    if not _AMOUNT_CUE.search(text) and not _THING_MEASURE_RE.search(text):
+    if not _AMOUNT_CUE.search(text) and not _THING_MEASURE_RE.search(text) and not _BARE_THING_RE.search(text):
         return []  # no digit, number word, factor word, unit or thing's size: no amount (most lines)
     return list(_find_quantities(text, tuple(object_names)))
 
@@ -816,11 +837,12 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
         add(Quantity("unclear", float("nan"), words, m.span(),
                      note=f"'{words}' could mean that part of the last change, on top of it or instead of it, or of "
                           "the motion itself: say how much, e.g. '2 cm lower', 'half the speed' or '10% slower'."))
-    for m in _THING_MEASURE_RE.finditer(text):  # "a finger's width": how many cm is that?
+    thing_measures = [*_THING_MEASURE_RE.finditer(text), *_BARE_THING_RE.finditer(text)]
+    for m in sorted(thing_measures, key=lambda m: m.start()):  # "a finger's width": how many cm is that?
         if _free(taken, m.span()):
             words = " ".join(m.group(0).split())
             add(Quantity("unclear", float("nan"), words, m.span(),
-                         note=f"How much is '{words}'? Say it in cm, mm or inches, e.g. '2 cm'."))
+                         note=f"{THING_MEASURE_NOTE} '{words}'? Say it in cm, mm or inches, e.g. '2 cm'."))
     hedges = [m.span() for m in _HEDGE_BEFORE_PART_RE.finditer(text)] if _HEDGE_CUE.search(text) else []
     factor_text = text
     for start, end in hedges:  # "by about a tenth", "like 10%": the factor patterns read past the hedge
@@ -1075,6 +1097,9 @@ _PART_OF_THAT_RE = re.compile(
 """A part of a referent ("half of that", "a third of it", "20% of that") in a line the follow-up reader
 does not take whole: it has no value alone ("even slower, half of that" kept turn 1's x0.8 and dropped
 the half; "slower by half of that" too), so it is asked about."""
+THING_MEASURE_NOTE = "How much is"
+"""The start of the note (and question) for a length said by a thing's size; the dialogue
+keeps that question open so the answer ("4 cm") completes the line."""
 _THING_MEASURE_RE = re.compile(
     r"(?<![\w.])(?:(?:an?|one|two|three|four|half\s+an?|a\s+couple\s+of|a\s+few|(?:about|around|roughly)\s+an?)\s+"
     r"(?!(?:hair|whisker|gnat|smidge)\b)[a-z]+(?:'s|s'|\u2019s)\s+(?:width|breadth|length|thickness|depth|height)s?"
@@ -1085,6 +1110,24 @@ _THING_MEASURE_RE = re.compile(
 """A length said by a thing's size ("a finger's width lower", "left a thumb's width", "a pencil's
 width closer to the cup", "the width of a finger"): the plain step was applied and the amount
 dropped; no unit is said, so it is asked about ("a hair's breadth" is a small word)."""
+_MEASURE_COUNT = r"(?:an?|one|two|three|four|half\s+an?|a\s+couple\s+of|a\s+few|a\s+single)"
+_MEASURE_THING = (r"(?:(?:little|index|middle|whole)\s+)?(?:finger\s*tip|fingertip|finger|thumb|knuckle|hand|palm|fist|pinky|"
+                  r"ruler|pencil|pen|coin|credit\s+card|matchbox)")
+_MEASURE_WAY_AFTER = (r"(?:away|off|clear|lower|higher|further|farther|closer|nearer|more|less|up|down|left|right|"
+                      r"forwards?|backwards?|back|to\s+the|from|of\s+(?:space|room|clearance|gap))\b")
+_MEASURE_BEFORE = "|".join(rf"(?<=\b{w}\s)" for w in (
+    "by", "up", "down", "left", "right", "forward", "back", "lower", "higher", "it", "about", "around", "roughly",
+    "maybe", "like", "just", "only", "another", "say"))
+_BARE_THING_RE = re.compile(
+    rf"(?:{_MEASURE_BEFORE}|^)(?:{_MEASURE_COUNT})\s+{_MEASURE_THING}(?:e?s)?(?:'s\s+worth|\s+worth)?"
+    rf"(?=\s*(?:[,.;!?]|$)|\s+(?:and|then|but|please|or|more|{_MEASURE_WAY_AFTER}))"
+    rf"|(?<![\w.]){_MEASURE_COUNT}\s+{_MEASURE_THING}(?:e?s)?(?:'s\s+worth|\s+worth)?(?=\s+{_MEASURE_WAY_AFTER})", re.I)
+"""amounts11: a length said by a thing alone ("lower it by about a thumb", "up a couple of fingers",
+"stay a hand away from the jug", "a fingertip lower", "left by a knuckle"): the plain 7 cm step was
+applied and the amount dropped. A thing counts as a measure only in an amount's place (after a
+direction or "by", before a way word or at the end of its part), so "give me a hand" or "the hand
+is too low" say no amount. The issue's units are mm, cm, m and inches: these are asked about, as
+`_THING_MEASURE_RE`."""
 _HYPHENATED_FACTOR = re.compile(r"\b(half|and|a|one|two|three|quarter)-(?=(?:and|a|half|speed|pace|times?)\b)", re.I)
 """Hyphens inside factor words ("half-speed", "one-and-a-half times"): read as spaces."""
 
@@ -1184,10 +1227,65 @@ minimum"): a minimum distance from
 the object the line names elsewhere (it asked which way)."""
 
 
+_KEPT_BEFORE = re.compile(rf"\b{_STAY}\s+(?:(?:at\s+(?:the\s+)?(?:very\s+)?least|a\s+good|a\s+full|a\s+safe)\s+)?$", re.I)
+_FROM_AFTER = re.compile(r"^\s*(?:(?:away|clear|back)\s+)?(?:from|of|off)\b", re.I)
+
+
+def _kept_from(q: Quantity, text: str) -> Quantity:
+    """A length with no number kept from a thing ("keep a few inches from the cup", "stay a hand
+    away from the jug") says the way (further) though not how much: amounts11, it was asked which
+    way first, and only then how many, so the way rides with the amount (`implied`) and the one
+    question left is how much."""
+    if not (_KEPT_BEFORE.search(text[: q.span[0]]) and _FROM_AFTER.match(text[q.span[1]:])):
+        return q
+    return replace(q, distance_side=1)
+
+
+_KEEP_CUE = re.compile(r"\b(?:keep(?:s|ing)?|stay(?:s|ing)?|remain(?:s|ing)?|hold(?:s|ing)?|maintain(?:s|ing)?|"
+                       r"leav(?:e|es|ing)|give(?:s)?|clear)\b", re.I)
+_OBJECT_PLACE = re.compile(r"\b(?:clear\s+of|away\s+from|from|off(?:\s+of)?)\s+(?:the|that|this|your|my|its)?\s*\S*", re.I)
+_TRAILING_BOUND = re.compile(r"^\s*,?\s*(?:at\s+(?:the\s+)?(?:very\s+)?least|at\s+(?:a\s+|the\s+)?minimum|minimum|min\b\.?|"
+                             r"or\s+(?:more|further|farther|over))", re.I)
+_TOPIC_BEFORE = re.compile(r"\s*(?:(?:for|as\s+for|regarding)\s+)?(?:the|that|this|your)?\s{3,}[:\-\u2013]\s*"
+                           r"(?:(?:keep|stay|leave|give\s+it)\s+)?", re.I)
+"""A scene object said first as the topic (its name blanked by `_mask`), then the amount: "the jug: 15 cm
+at the very least"."""
+_PART_CUT = re.compile(r"[;.!?]|\b(?:and|then|but|while|plus)\b", re.I)
+
+
+def _object_first_minimum(before: str, after: str) -> tuple[int, int] | None:
+    """(start in `before`, end in `after`) of the words of a minimum distance said object first ("from the
+    apple keep 12 cm at least", "stay clear of the bowl by at least 14 cm", "the jug: keep 15 cm
+    off it minimum"), else None. amounts11: the minimum patterns read the object after the amount
+    only, so these were a 14 cm push (or an absent "apple keep"). A bound must be said (before or
+    after the amount) and a word of keeping, in the same part of the line, with no change word
+    ("further from the cup, 2 cm at least" is a change) and no object after the amount."""
+    if _TOPIC_BEFORE.fullmatch(before) and _TRAILING_BOUND.match(after) and not _CHANGE_WORDS.search(after):
+        return len(before), _TRAILING_BOUND.match(after).end()  # "the water jug: 15 cm at the very least"
+    cuts = list(_PART_CUT.finditer(before))
+    part_start = cuts[-1].end() if cuts else 0
+    part = before[part_start:]
+    place = _OBJECT_PLACE.search(part)
+    if place is None or not _KEEP_CUE.search(part) or _CHANGE_WORDS.search(part) or _CHANGE_WORDS.search(after):
+        return None
+    head = _MIN_BEFORE.search(part, place.end())
+    trailing = _TRAILING_BOUND.match(after)
+    if trailing is None and (head is None or not re.search(r"\b(?:least|minimum|less\s+than|min)\b", head.group(0), re.I)):
+        return None  # "from the bowl keep 3 cm" alone: a bound is not said
+    rest = after[trailing.end():] if trailing else after
+    if _MIN_AFTER.match(rest) or _CHANGE_WORDS.match(rest.lstrip()):
+        return None
+    # the span leaves the object's name out (the feature reads it): "keep 12 cm at least", "by at least 14 cm"
+    start = part_start + (head.start() if head is not None else len(part))
+    return start, trailing.end() if trailing else 0
+
+
 def _with_role(q: Quantity, text: str) -> Quantity:
     """A length or number is a minimum distance when its words say so, a maximum (asked
     about) when they say that, and a change of distance with its side when a distance
     word and "more"/"less" stand around it ("a distance of 0.1 more from X")."""
+    if q.kind == "unclear":
+        return _kept_from(q, text)
     if q.kind not in ("length", "number"):
         return q
     before, after = text[: q.span[0]], text[q.span[1]:]
@@ -1218,6 +1316,9 @@ def _with_role(q: Quantity, text: str) -> Quantity:
                              f"{q.words} from the object, or move it closer or further by an amount: say e.g. "
                              f"'at least {q.words} from the cup' or '2 cm closer to the cup'.")
     tail = _MIN_AFTER.match(after)
+    if tail is None and (first := _object_first_minimum(before, after)) is not None:
+        start, end = first[0], q.span[1] + first[1]  # "from the apple keep 12 cm at least"
+        return Quantity(q.kind, q.value, text[start:end].strip(), (start, end), at_least=True, note=q.note)
     if tail is None:
         bound = _BOUND_NOUN_AFTER.match(after)
         if bound is None:
