@@ -66,14 +66,16 @@ def task_for(args: argparse.Namespace, scene=None) -> str:
     return "manipulation"
 
 
-def build_matcher(args: argparse.Namespace, task: str, *, encoder=None, use_words: bool = True):
+def build_matcher(args: argparse.Namespace, task: str, *, encoder=None, use_words: bool = True,
+                  second_reader: bool = True):
     """The task pack (validated) and the real model behind the caches (or `encoder`)."""
     from extract_chat.features.templates import load_pack
     from extract_chat.language.encoder import default_encoder
     from extract_chat.language.matcher import Matcher
 
     pack = load_pack(task, args.templates)
-    return Matcher(encoder or default_encoder(encoder_backend(args)), pack, threshold=args.threshold, use_words=use_words)
+    return Matcher(encoder or default_encoder(encoder_backend(args)), pack, threshold=args.threshold, use_words=use_words,
+                   second_reader=second_reader)
 
 
 def encoder_backend(args: argparse.Namespace) -> str:

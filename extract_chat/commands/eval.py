@@ -51,8 +51,9 @@ def register(subparsers) -> None:
     p.add_argument("--split", choices=("tune", "report", "all"), default="all",
                    help="dev sets only (language, amounts, referring-expression, dialogue): score this half; "
                         "LaTTe samples have no halves")
-    p.add_argument("--policy", choices=("words", "embedding"), default="words",
-                   help="words: embedding + direction words (default); embedding: the paper's embedding-only policy")
+    p.add_argument("--policy", choices=("words", "rules", "embedding"), default="words",
+                   help="words: embedding + direction words + the learned reader where they ask (default); "
+                        "rules: without the learned reader; embedding: the paper's embedding-only policy")
     add_language_args(p)
     add_robot_arg(p)
     p.set_defaults(func=run)
@@ -64,7 +65,8 @@ def build_eval_matcher(args: argparse.Namespace, task: str):
     from extract_chat.language.encoder import default_encoder
 
     return build_matcher(args, task, encoder=default_encoder(encoder_backend(args)),
-                         use_words=getattr(args, "policy", "words") == "words")
+                         use_words=getattr(args, "policy", "words") != "embedding",
+                         second_reader=getattr(args, "policy", "words") == "words")
 
 
 def run(args: argparse.Namespace) -> int:

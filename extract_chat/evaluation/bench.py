@@ -181,7 +181,8 @@ def bench_decision(matcher, repeats: int) -> dict:
     lines = list(DECISION_UTTERANCES)
     out = {}
     for use_words, key in ((False, "embedding_only"), (True, "words")):
-        m = Matcher(memo, matcher.pack, threshold=matcher.threshold, use_words=use_words)
+        m = Matcher(memo, matcher.pack, threshold=matcher.threshold, use_words=use_words,
+                    second_reader=matcher.second_reader and use_words)
         m.match_many(lines, scene)
         def once(m=m):
             forget_readings()  # the direction-word memo would make repeats free: time a first reading
@@ -201,7 +202,8 @@ def bench_policy(matcher, repeats: int) -> dict:
     scene = bench_scene(40, objects=(SceneObject("cup", np.array([0.0, 0.1, 0.05])),))
     out = {}
     for use_words, key in ((False, "embedding_only"), (True, "words")):
-        m = Matcher(matcher.encoder, matcher.pack, threshold=matcher.threshold, use_words=use_words)
+        m = Matcher(matcher.encoder, matcher.pack, threshold=matcher.threshold, use_words=use_words,
+                    second_reader=matcher.second_reader and use_words)
         m.match(POLICY_UTTERANCES[0], scene)  # warm the scene index
         out[f"{key}_ms"] = percentiles(_timed(lambda m=m: [m.match(u, scene) for u in POLICY_UTTERANCES], repeats))
     out["utterances"] = len(POLICY_UTTERANCES)

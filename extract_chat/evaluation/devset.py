@@ -253,7 +253,7 @@ def format_report(report: dict) -> str:
     return "\n".join(lines)
 
 
-def shipped_matcher(*, use_words: bool = True):
+def shipped_matcher(*, use_words: bool = True, second_reader: bool = True):
     """(encoder, matcher) on the shipped manipulation phrases only, so a figure does not
     depend on phrases someone learned on this machine (the evaluation commands share it)."""
     from extract_chat.features.templates import load_pack
@@ -261,7 +261,8 @@ def shipped_matcher(*, use_words: bool = True):
     from extract_chat.language.matcher import Matcher
 
     encoder = default_encoder()
-    return encoder, Matcher(encoder, load_pack("manipulation", overlay=False), use_words=use_words)
+    return encoder, Matcher(encoder, load_pack("manipulation", overlay=False), use_words=use_words,
+                            second_reader=second_reader)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -270,14 +271,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--split", choices=(*SPLITS, "all"), default="all")
     p.add_argument("--failures", action="store_true", help="list the lines it got wrong")
     p.add_argument("--json", action="store_true", help="print the report as JSON")
-    p.add_argument("--policy", choices=("words", "embedding"), default="words",
-                   help="embedding: the paper's embedding-only policy, for before/after comparisons")
+    p.add_argument("--policy", choices=("words", "rules", "embedding"), default="words",
+                   help="rules: without the learned reader's second opinion; embedding: the paper's "
+                        "embedding-only policy (for before/after comparisons)")
     args = p.parse_args(argv)
 
     cases = load_devset(args.path)
     if args.split != "all":
         cases = [c for c in cases if c.split == args.split]
-    encoder, matcher = shipped_matcher(use_words=args.policy == "words")
+    encoder, matcher = shipped_matcher(use_words=args.policy != "embedding",
+                                       second_reader=args.policy == "words")
     matcher.match_many(["warm up"], cases[0].scene)  # the first call pays for torch's warm-up
     report = evaluate_devset(matcher, cases)
     encoder.save()

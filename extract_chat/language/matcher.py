@@ -98,6 +98,7 @@ from extract_chat.language.intensity import (
 from extract_chat.language.jargon import read_jargon
 from extract_chat.language.keep_same import kept_dimension
 from extract_chat.language.labels import read_axis_label
+from extract_chat.language.learned_reader import shipped_reader
 from extract_chat.language.local_speed import (
     SUPPORT_WORDS,
     path_parts_at_objects,
@@ -173,6 +174,7 @@ from extract_chat.language.scope import (
     looks_like_chitchat,
 )
 from extract_chat.language.scots import read_scots
+from extract_chat.language.second_reading import second_reading, why_not
 from extract_chat.language.speaker_asides import blank_speaker_asides
 from extract_chat.language.speech_acts import (
     is_description,
@@ -478,8 +480,11 @@ class Matcher:
         switch_margin: float = DEFAULT_SWITCH_MARGIN,
         scope_floor: float = DEFAULT_FLOOR,
         use_words: bool = True,
+        second_reader: bool = True,
     ):
-        """`use_words=False` is the paper's embedding-only policy (for comparisons)."""
+        """`use_words=False` is the paper's embedding-only policy (for comparisons);
+        `second_reader=False` the rules alone, without the learned reader's second opinion
+        where they ask (`language.second_reading`)."""
         self.encoder = encoder
         self.pack = pack
         self.threshold = threshold
@@ -488,6 +493,7 @@ class Matcher:
         self.switch_margin = switch_margin
         self.scope_floor = scope_floor
         self.use_words = use_words
+        self.second_reader = second_reader and use_words
         self._indexes: dict[tuple, SceneIndex] = {}
         self._lock = threading.Lock()
         self._pack_axes: tuple[TemplatePack, frozenset[str]] | None = None
@@ -497,7 +503,7 @@ class Matcher:
         return Matcher(
             self.encoder, pack, threshold=self.threshold, opposite_margin=self.opposite_margin,
             rescue_floor=self.rescue_floor, switch_margin=self.switch_margin,
-            scope_floor=self.scope_floor, use_words=self.use_words,
+            scope_floor=self.scope_floor, use_words=self.use_words, second_reader=self.second_reader,
         )
 
     # --- the scene's phrase matrix ---------------------------------------------------
@@ -631,6 +637,8 @@ class Matcher:
                 part_vectors = [vectors[row + i][None, :] for i in range(len(parts))]
                 row += len(parts)
             result = self._decide(fixed, whole, scene, parts, part_vectors)
+            if self.second_reader and result.needs_clarification:
+                result = self._read_again(original, fixed, result, scene)
             if self.use_words and result.features and not result.needs_clarification and fixed != ref.text \
                     and approves_state(ref.text, [o.name for o in scene.objects]):
                 # the approval may be a closing word the discourse reader took off ("..., cheers")
@@ -764,6 +772,31 @@ class Matcher:
             return result
         checked = self._local_speed_check(text, self._whole_or_nothing(text, result, parts, scene), scene)
         return self._check_acted(text, checked, scene)
+
+    def _read_again(self, line: str, text: str, result: MatchResult, scene: Scene) -> MatchResult:
+        """The rules asked: the learned reader's second opinion, acted on only where
+        `second_reading` allows it; the question stands otherwise (and when the act would
+        ask again: an amount to settle, an object the line does not name)."""
+        if why_not(result.reason, result.unsupported, bool(result.offer)) is not None:
+            return result
+        reader = shipped_reader()
+        names = [o.name for o in scene.objects]
+        reading = reader.read(line, names)
+        index = self.index(scene)
+        again = second_reading(reading, result.reason or "", named_objects(text, names),
+                               {f.template.id for f in index.features}, reader.trained_on)
+        if again is None:
+            return result
+        feature = next((f for f in index.features if f.template.id == again.template
+                        and (again.object_name is None or f.object is not None and f.object.name == again.object_name)),
+                       None)
+        if feature is None:
+            return result
+        chosen = Candidate(feature, reading.probability, feature.phrases[0] if feature.phrases else feature.id)
+        acted = self._act(text, chosen, result.candidates, (*result.notes, again.note), scene)
+        if acted.needs_clarification or not acted.features:
+            return result
+        return self._local_speed_check(text, acted, scene)
 
     def _local_speed_check(self, text: str, result: MatchResult, scene: Scene) -> MatchResult:
         """A whole-motion speed change read from a line that ties the speed to one place the

@@ -1,0 +1,81 @@
+"""When the rules ask, a second opinion from the learned reader; when may it act instead.
+
+Why: on the blind sets most in-scope lines the assistant got wrong were not wrong acts but
+questions: the rules asked about "it slow like a Sunday, pick it up nuh" or "that's not right,
+it's too far left" because a word in them looked like something else. The learned reader
+(`language.learned_reader`) reads such lines right far more often than the embedding does. It
+may turn a question into an act only where a question was the rules' doubt, not their finding:
+
+- the rules asked for low similarity, for words pointing both ways, for a part they could not
+  read, for a line that looked out of scope, or for a word that looked like an unsupported act;
+- never where they found an object that is not in the scene (it is never mapped to another), a
+  part they can do beside a part they cannot (all or nothing: no half-done request), which of
+  several objects is meant, or an amount they need to know;
+- the reader must read ONE change at a probability at least the floor of that doubt, and a
+  change about an object must name exactly one object of the scene.
+
+The floors were chosen with the reader trained without set 11 and its validation set: on the
+validation set (the rules asked about 35 in-scope lines there) and checked on set 11; an
+unsupported-looking word needs the most certainty because it is also where half-doable lines
+live ("mek it go faster an' pick up di apple" read as faster at 0.69).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from extract_chat.language.learned_reader import Reading
+
+FLOORS = {
+    "low_confidence": 0.7,
+    "opposites": 0.7,
+    "out_of_scope": 0.7,
+    "unclear_part": 0.8,
+    "unsupported": 0.85,
+}
+"""The reader's probability needed to act, by the reason the rules asked."""
+
+ABSENT = "object not in the scene"
+"""How `MatchResult.unsupported` names an object the scene lacks (`language.unsupported`)."""
+
+NOT_ONE_CHANGE = ("MULTI", "NO_unsupp", "NO_clarify")
+
+
+@dataclass(frozen=True)
+class SecondReading:
+    template: str
+    """The feature kind to act on ("obj_speed_increase")."""
+    object_name: str | None
+    note: str
+
+
+def why_not(reason: str | None, unsupported: Sequence[str], offered: bool) -> str | None:
+    """Why the reader may not act on this question at all, or None when it may."""
+    if reason not in FLOORS:
+        return f"the rules asked for {reason or 'no reason'}: not the reader's to answer"
+    if offered:
+        return "a part can be done and a part cannot: all or nothing"
+    if any(u.startswith(ABSENT) for u in unsupported):
+        return "an object the scene lacks is never mapped to another"
+    return None
+
+
+def second_reading(reading: Reading, reason: str, named: Sequence[str], templates: set[str],
+                   trained_on: int) -> SecondReading | None:
+    """The change to make instead of asking, or None (keep the question).
+
+    `named`: the scene objects the line names; `templates`: the feature kinds the scene has."""
+    floor = FLOORS[reason]
+    if reading.label in NOT_ONE_CHANGE or reading.probability < floor or reading.label not in templates:
+        return None
+    obj = None
+    if reading.label.startswith("obj_"):
+        if len(named) != 1:
+            return None
+        obj = named[0]
+    words = ", ".join(repr(w) for w in reading.evidence) or "its letters"
+    note = (f"second reading: the rules asked ({reason.replace('_', ' ')}); the learned reader (trained on "
+            f"{trained_on} tuning lines) reads {reading.label}{'' if obj is None else ' of the ' + obj} at p="
+            f"{reading.probability:.2f} (floor {floor:.2f}), most from {words}: acting on it")
+    return SecondReading(reading.label, obj, note)

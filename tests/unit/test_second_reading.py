@@ -1,0 +1,180 @@
+"""Issue 14, twelfth round: the learned reader and where its second opinion may act.
+
+Eleven rounds of rules stood at 88-89% of in-scope lines on each fresh blind set; most of the rest were questions,
+not wrong acts. The reader (`language.learned_reader`: tf-idf over letter and word n-grams, logistic regression,
+trained on the tuning files by `evaluation.train_reader`) is asked only where the rules asked, and acts only where
+`language.second_reading` allows it. What is tested here:
+- the reader is what the training command makes of the shipped data (hash, and a retrain reads the same);
+- its numpy tf-idf is scikit-learn's (the two must not drift);
+- the policy: which questions it may answer, the floors, and the questions it never answers (an absent object, a
+  half-doable line, which of several objects, an amount);
+- in the matcher: lines the rules ask about that it reads right, its note, and the rules-only policy beside it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from extract_chat.evaluation.train_reader import data_hash, main, train
+from extract_chat.evaluation.tuning_failures import tuning_files
+from extract_chat.language.learned_reader import BLOCKS, Reading, reader_text, shipped_reader
+from extract_chat.language.second_reading import FLOORS, second_reading, why_not
+from tests.conftest import acts, moves_nothing
+
+DEMO = ["cup", "bowl", "water jug", "apple"]
+TEMPLATES = {"z_cart_increase", "z_cart_decrease", "speed_increase", "speed_decrease", "obj_distance_increase",
+             "obj_distance_decrease", "obj_speed_increase", "obj_speed_decrease"}
+
+
+@pytest.fixture(scope="module")
+def reader():
+    return shipped_reader()
+
+
+@pytest.fixture(scope="module")
+def rules_only(real_encoder, manipulation_pack):
+    from extract_chat.language.matcher import Matcher
+
+    return Matcher(real_encoder, manipulation_pack, second_reader=False)
+
+
+# --- the reader is the one the data make ------------------------------------------------------------------
+
+
+def test_shipped_reader_was_trained_on_the_shipped_tuning_files(reader):
+    assert reader.data_hash == data_hash(tuning_files()), (
+        "extract_chat/data changed since the reader was trained: run python -m extract_chat.evaluation.train_reader")
+    assert reader.trained_on > 8000
+
+
+def test_retraining_on_the_shipped_data_reads_as_the_shipped_reader(reader):
+    again = train(tuning_files())
+    lines = ["it slow like a sunday, pick it up", "that's not right, it's too far left", "give the thing more room",
+             "a bit lower over the beds please", "how are you today", "pause at the thing", "higher and faster"]
+    for line in lines:
+        a, b = reader.read(line, []), again.read(line, [])
+        assert a.label == b.label and abs(a.probability - b.probability) < 1e-3, line
+
+
+def test_numpy_tfidf_is_scikit_learns(reader):
+    from sklearn.feature_extraction.text import TfidfVectorizer
+
+    texts = ["it slow like a sunday, pick it up nuh", "stay further from the thing!!", "lower lower lower", "xyzzy"]
+    start = 0
+    blocks = []
+    for block in BLOCKS:
+        size = sum(1 for t in reader.terms if t.startswith("c:" if block is BLOCKS[0] else "w:"))
+        vocab = {t: i for i, t in enumerate(reader.terms[start:start + size])}
+        v = TfidfVectorizer(analyzer=block, vocabulary=vocab, sublinear_tf=True)
+        v.fit(["x"])  # fitting with a vocabulary given only sets it up; the idf is the shipped one
+        v.idf_ = reader.idf[start:start + size]
+        blocks.append((start, v))
+        start += size
+    for text in texts:
+        dense = np.zeros(len(reader.terms))
+        for offset, v in blocks:
+            row = v.transform([text]).toarray()[0]
+            dense[offset:offset + len(row)] = row
+        idx, values = reader.vector(text)
+        mine = np.zeros(len(reader.terms))
+        mine[idx] = values
+        assert np.allclose(mine, dense, atol=1e-6), text
+
+
+def test_reader_text_masks_the_scene_objects_and_mends_typos():
+    assert reader_text("further from water jug", DEMO) == "further from the thing"
+    assert reader_text("go a bit hgiher please", DEMO) == "go a bit higher please"
+
+
+def test_train_command_names_a_missing_held_out_file(capsys):
+    assert main(["--hold-out", "no_such_file.jsonl"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: --hold-out") and err.count("\n") == 1
+
+
+# --- the policy ---------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("reason", ["which_object", "several_objects", "amount", "no_features", None])
+def test_questions_that_are_not_the_readers_to_answer(reason):
+    assert why_not(reason, (), False) is not None
+
+
+def test_an_absent_object_or_a_half_doable_line_is_never_answered():
+    assert "never mapped" in why_not("unsupported", ("object not in the scene: 'monitor'",), False)
+    assert "all or nothing" in why_not("unsupported", ("pause: 'pausing'",), True)
+    assert why_not("unsupported", ("pause: 'stop'",), False) is None
+
+
+@pytest.mark.parametrize("reason", sorted(FLOORS))
+def test_the_floor_of_each_doubt(reason):
+    floor = FLOORS[reason]
+    assert second_reading(Reading("z_cart_decrease", floor - 0.01, ()), reason, [], TEMPLATES, 1) is None
+    got = second_reading(Reading("z_cart_decrease", floor, ("lower",)), reason, [], TEMPLATES, 1)
+    assert got is not None and got.template == "z_cart_decrease" and got.object_name is None
+    assert "'lower'" in got.note and f"p={floor:.2f}" in got.note
+
+
+def test_an_unsupported_looking_word_needs_the_most_certainty():
+    assert FLOORS["unsupported"] == max(FLOORS.values())
+
+
+@pytest.mark.parametrize("label", ["MULTI", "NO_unsupp", "NO_clarify", "bite_size_increase"])
+def test_no_single_change_of_this_scene_no_act(label):
+    assert second_reading(Reading(label, 0.99, ()), "low_confidence", ["cup"], TEMPLATES, 1) is None
+
+
+def test_an_object_change_needs_exactly_one_named_object():
+    reading = Reading("obj_distance_increase", 0.95, ())
+    assert second_reading(reading, "opposites", [], TEMPLATES, 1) is None
+    assert second_reading(reading, "opposites", ["cup", "bowl"], TEMPLATES, 1) is None
+    assert second_reading(reading, "opposites", ["cup"], TEMPLATES, 1).object_name == "cup"
+
+
+# --- in the matcher -----------------------------------------------------------------------------------------
+
+# Lines the rules alone ask about (each checked below with `rules_only`), read right by the reader. Written for
+# this round (in no data file) as twenty lines of complaints with their remedy, sarcasm, dialect and bare nouns, and
+# run once before any of this was tuned: the rules 15 of 20 right, with the reader 18 of 20, no wrong act either way
+# ("it is not too slow, it is too fast" and "it nah move quick enough, mek it hurry" are still asked about).
+ANSWERED = [
+    ("oh brilliant, another snail race. not. hurry it up", ["speed_increase"]),
+    ("clearance over the bowl: more", ["obj_distance_increase:bowl"]),
+    ("not enough room round the cup, widen it", ["obj_distance_increase:cup"]),
+]
+
+# The reader must not answer these, whatever it reads.
+STILL_ASKED = [
+    "get closer to the cup holder",              # an absent object (a kind of cup) is never the cup
+    "keep away from the bowl, and pause by the cup",  # half-doable: all or nothing
+    "quicker past the apple then grab it",       # half-doable: the grasp
+    "closer to the cup or the bowl",             # which of two objects
+    "wait by the bowl for a second",             # a wait: no change of the path
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), ANSWERED)
+def test_rules_ask_the_reader_answers(matcher, rules_only, demo, line, expected):
+    moves_nothing(rules_only.match(line, demo))
+    result = matcher.match(line, demo)
+    acts(result, expected)
+    assert any(n.startswith("second reading: the rules asked") for n in result.notes), result.notes
+
+
+@pytest.mark.parametrize("line", STILL_ASKED)
+def test_questions_the_reader_never_answers(matcher, demo, line):
+    moves_nothing(matcher.match(line, demo))
+
+
+def test_fresh_lines_are_in_no_data_file():
+    from tests.conftest import tuning_utterances
+
+    said = tuning_utterances()
+    assert not [line for line, _ in ANSWERED if line in said] and not [line for line in STILL_ASKED if line in said]
+
+
+def test_embedding_only_policy_has_no_second_reader(real_encoder, manipulation_pack):
+    from extract_chat.language.matcher import Matcher
+
+    assert not Matcher(real_encoder, manipulation_pack, use_words=False, second_reader=True).second_reader
