@@ -779,8 +779,10 @@ class Matcher:
         ask again: an amount to settle, an object the line does not name)."""
         if why_not(result.reason, result.unsupported, bool(result.offer)) is not None:
             return result
-        reader = shipped_reader()
         names = [o.name for o in scene.objects]
+        if not _asks_for_change(text, names, True):
+            return result  # a question or a remark asks for nothing: the reader may not make it a change
+        reader = shipped_reader()
         reading = reader.read(line, names)
         index = self.index(scene)
         again = second_reading(reading, result.reason or "", named_objects(text, names),

@@ -7,10 +7,13 @@ it's too far left" because a word in them looked like something else. The learne
 may turn a question into an act only where a question was the rules' doubt, not their finding:
 
 - the rules asked for low similarity, for words pointing both ways, for a part they could not
-  read, for a line that looked out of scope, or for a word that looked like an unsupported act;
+  read, or for a word that looked like an unsupported act;
 - never where they found an object that is not in the scene (it is never mapped to another), a
   part they can do beside a part they cannot (all or nothing: no half-done request), which of
-  several objects is meant, or an amount they need to know;
+  several objects is meant, an amount they need to know, or a line that is no request at all
+  ("out_of_scope": a question, chit-chat, a new task: "does it go too far left?" read as "left"
+  at 0.90 until this was so; the matcher also keeps lines its `_asks_for_change` finds asking
+  for nothing);
 - the reader must read ONE change at a probability at least the floor of that doubt, and a
   change about an object must name exactly one object of the scene.
 
@@ -30,7 +33,6 @@ from extract_chat.language.learned_reader import Reading
 FLOORS = {
     "low_confidence": 0.7,
     "opposites": 0.7,
-    "out_of_scope": 0.7,
     "unclear_part": 0.8,
     "unsupported": 0.85,
 }

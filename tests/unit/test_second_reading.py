@@ -7,7 +7,7 @@ trained on the tuning files by `evaluation.train_reader`) is asked only where th
 - the reader is what the training command makes of the shipped data (hash, and a retrain reads the same);
 - its numpy tf-idf is scikit-learn's (the two must not drift);
 - the policy: which questions it may answer, the floors, and the questions it never answers (an absent object, a
-  half-doable line, which of several objects, an amount);
+  half-doable line, which of several objects, an amount, a line that asks for no change);
 - in the matcher: lines the rules ask about that it reads right, its note, and the rules-only policy beside it.
 """
 
@@ -23,7 +23,8 @@ from extract_chat.language.second_reading import FLOORS, second_reading, why_not
 from tests.conftest import acts, moves_nothing
 
 DEMO = ["cup", "bowl", "water jug", "apple"]
-TEMPLATES = {"z_cart_increase", "z_cart_decrease", "speed_increase", "speed_decrease", "obj_distance_increase",
+TEMPLATES = {"x_cart_increase", "x_cart_decrease", "y_cart_increase", "y_cart_decrease", "z_cart_increase", "z_cart_decrease",
+             "speed_increase", "speed_decrease", "obj_distance_increase",
              "obj_distance_decrease", "obj_speed_increase", "obj_speed_decrease"}
 
 
@@ -96,7 +97,7 @@ def test_train_command_names_a_missing_held_out_file(capsys):
 # --- the policy ---------------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("reason", ["which_object", "several_objects", "amount", "no_features", None])
+@pytest.mark.parametrize("reason", ["which_object", "several_objects", "amount", "no_features", "out_of_scope", None])
 def test_questions_that_are_not_the_readers_to_answer(reason):
     assert why_not(reason, (), False) is not None
 
@@ -167,11 +168,26 @@ def test_questions_the_reader_never_answers(matcher, demo, line):
     moves_nothing(matcher.match(line, demo))
 
 
+# Questions and remarks the rules find are no request ("out_of_scope"), which the reader on its own reads as one
+# change at a floor or above: that finding is not the reader's to overrule ("does it go too far left?" moved LEFT
+# until it was so).
+REMARKS = ["does it go too far left?", "the cup is closer than the bowl"]
+
+
+@pytest.mark.parametrize("line", REMARKS)
+def test_a_question_or_a_remark_is_not_made_a_change(matcher, rules_only, reader, demo, line):
+    asked = rules_only.match(line, demo)
+    reading = reader.read(line, DEMO)
+    assert asked.needs_clarification and asked.reason == "out_of_scope"
+    assert reading.label in TEMPLATES and reading.probability >= min(FLOORS.values())  # the reader alone would act
+    moves_nothing(matcher.match(line, demo))
+
+
 def test_fresh_lines_are_in_no_data_file():
     from tests.conftest import tuning_utterances
 
     said = tuning_utterances()
-    assert not [line for line, _ in ANSWERED if line in said] and not [line for line in STILL_ASKED if line in said]
+    assert not [line for line in [*(a for a, _ in ANSWERED), *STILL_ASKED, *REMARKS] if line in said]
 
 
 def test_embedding_only_policy_has_no_second_reader(real_encoder, manipulation_pack):
