@@ -173,6 +173,14 @@ def ask(session: Session, text: str, result: MatchResult, *, learn_from: str | N
     """Put the matcher's question to the person and remember its options for the answer
     (`replaces`: the turn a replacement's answer replaces the change of; its words,
     "no, I meant ...", are not offered for learning)."""
+    if result.offer:
+        # the learned reader's best reading, offered ("my best reading is to move up: do that?",
+        # `language.second_reading`): a yes applies exactly it, a no leaves the motion, anything else is a new line
+        session._pending = questions.OfferRest(text, result, result.offer, len(session.turns),
+                                               replace_last=replaces is not None, resolved_from=replaces)
+        return session.reply("question", result.question, match=result, utterance=text, decision="offered",
+                             reason=result.reason, answer_to=answer_to,
+                             kind="followup" if replaces is not None else "correction", resolved_from=replaces)
     # a line whose parts pull opposite ways, or one with an unclear part, is never a phrase for the
     # option chosen ("go left then right", answered "just left", offered to learn it as "move left")
     learnable = replaces is None and result.reason not in NOT_LEARNABLE_REASONS

@@ -150,7 +150,9 @@ def judge(case: DevCase, result) -> dict:
     out = {"line": case.line, "utterance": case.utterance, "group": case.group, "got": list(chosen),
            "asked": not acted, "reason": result.reason, "out_of_scope": result.out_of_scope,
            "turned": acted and any(c in case.confusable for c in chosen)}
+    offered = tuple(f.feature.id for f in getattr(result, "offer", ()) or ())
     if case.expect is None:
+        out["offered"] = not acted and bool(offered)  # a yes would move it
         out["correct"] = not acted and (result.out_of_scope or not case.out_of_scope)
         out["refused"] = not acted
         out["moved"] = acted
@@ -163,6 +165,9 @@ def judge(case: DevCase, result) -> dict:
     out["matched"] = matched
     out["wrong_direction"] = acted and any(opp.get(c) in wanted and c not in wanted for c in chosen)
     out["wrong"] = acted and not matched
+    out["offered_right"] = not acted and offered in accepted
+    out["offered_wrong_way"] = not acted and any(opp.get(c) in wanted and c not in wanted for c in offered)
+    out["right_or_offered"] = matched or out["offered_right"]
     ok = matched
     if ok and case.intensity is not None:
         ok = all(abs(f.intensity - w) < 1e-9 for f, w in zip(result.features, case.intensity, strict=False))
@@ -210,6 +215,10 @@ def evaluate_devset(matcher, cases: Sequence[DevCase]) -> dict:
         "wrong_direction_rate": rate(in_scope, "wrong_direction"),
         "wrong_applied_rate": rate(in_scope, "wrong"),
         "ask_rate": rate(in_scope, "asked"),
+        "offered_right_rate": rate(in_scope, "offered_right"),
+        "offered_wrong_way_rate": rate(in_scope, "offered_wrong_way"),
+        "right_or_offered_rate": rate(in_scope, "right_or_offered"),
+        "must_not_offered_rate": rate(unclear, "offered"),
         "out_of_scope_refusal_rate": rate(oos, "refused"),
         "false_refusal_rate": rate(in_scope, "out_of_scope"),
         "acted_when_unclear_rate": None if not unclear else sum(not r["asked"] for r in unclear) / len(unclear),
@@ -236,9 +245,13 @@ def format_report(report: dict) -> str:
         f"in-scope applied in the wrong direction:  {pct(report['wrong_direction_rate'])}",
         f"in-scope applied with any wrong feature:  {pct(report['wrong_applied_rate'])}",
         f"in-scope asked instead of acting:         {pct(report['ask_rate'])}",
+        f"  ... the right change offered (yes does it): {pct(report.get('offered_right_rate'))}",
+        f"  ... a wrong-way change offered:           {pct(report.get('offered_wrong_way_rate'))}",
+        f"in-scope right, or right after a yes:     {pct(report.get('right_or_offered_rate'))}",
         f"in-scope refused as out of scope:         {pct(report['false_refusal_rate'])}",
         f"out-of-scope refused:                     {pct(report['out_of_scope_refusal_rate'])}",
         f"'clarify' lines acted on anyway:          {pct(report['acted_when_unclear_rate'])}",
+        f"'clarify' lines offered a change:         {pct(report.get('must_not_offered_rate'))}",
     ]
     if report.get("unsupported_moved_rate") is not None:
         lines += [

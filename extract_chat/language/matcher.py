@@ -174,7 +174,7 @@ from extract_chat.language.scope import (
     looks_like_chitchat,
 )
 from extract_chat.language.scots import read_scots
-from extract_chat.language.second_reading import second_reading, why_not
+from extract_chat.language.second_reading import offered_question, second_reading, why_not
 from extract_chat.language.speaker_asides import blank_speaker_asides
 from extract_chat.language.speech_acts import (
     is_description,
@@ -774,14 +774,15 @@ class Matcher:
         return self._check_acted(text, checked, scene)
 
     def _read_again(self, line: str, text: str, result: MatchResult, scene: Scene) -> MatchResult:
-        """The rules asked: the learned reader's second opinion, acted on only where
-        `second_reading` allows it; the question stands otherwise (and when the act would
-        ask again: an amount to settle, an object the line does not name)."""
-        if why_not(result.reason, result.unsupported, bool(result.offer)) is not None:
+        """The rules asked: the learned reader's second opinion, OFFERED, never applied: the
+        question gains "my best reading is ...: do that?" and a yes applies it (`dialogue`).
+        Only where `second_reading` allows it; the question stands as it was otherwise (and
+        when the change would ask again: an amount to settle, an object the line does not name)."""
+        if why_not(result.reason, result.unsupported, bool(result.offer), result.notes) is not None:
             return result
         names = [o.name for o in scene.objects]
         if not _asks_for_change(text, names, True):
-            return result  # a question or a remark asks for nothing: the reader may not make it a change
+            return result  # a question or a remark asks for nothing: the reader may not offer a change
         reader = shipped_reader()
         reading = reader.read(line, names)
         index = self.index(scene)
@@ -795,10 +796,14 @@ class Matcher:
         if feature is None:
             return result
         chosen = Candidate(feature, reading.probability, feature.phrases[0] if feature.phrases else feature.id)
-        acted = self._act(text, chosen, result.candidates, (*result.notes, again.note), scene)
+        acted = self._act(text, chosen, result.candidates, (), scene)
         if acted.needs_clarification or not acted.features:
             return result
-        return self._local_speed_check(text, acted, scene)
+        acted = self._local_speed_check(text, acted, scene)
+        if acted.needs_clarification or not acted.features:
+            return result
+        return replace(result, offer=acted.features, question=offered_question(result.question or "", describe(
+            acted.features[0].feature)), notes=(*result.notes, again.note))
 
     def _local_speed_check(self, text: str, result: MatchResult, scene: Scene) -> MatchResult:
         """A whole-motion speed change read from a line that ties the speed to one place the

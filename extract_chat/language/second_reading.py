@@ -1,4 +1,4 @@
-"""When the rules ask, a second opinion from the learned reader; when may it act instead.
+"""When the rules ask, a second opinion from the learned reader, offered as "do that?".
 
 Why: on the blind sets most in-scope lines the assistant got wrong were not wrong acts but
 questions: the rules asked about "it slow like a Sunday, pick it up nuh" or "that's not right,
@@ -25,6 +25,7 @@ live ("mek it go faster an' pick up di apple" read as faster at 0.69).
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -41,6 +42,16 @@ FLOORS = {
 ABSENT = "object not in the scene"
 """How `MatchResult.unsupported` names an object the scene lacks (`language.unsupported`)."""
 
+FINDINGS = (
+    "that no feature can do", "says no change I can make",  # an undoable part ("..., then hand it to me")
+    "takes back what was said",  # "go faster, just kidding"
+    "approves the motion",  # "it's further from the bowl now, cheers"
+    "governs the whole line",  # a condition, a motion after the goal, "everywhere but near it"
+    "are both limits, no request",  # "not too fast and not too slow"
+    "posture shows",  # "it's too high for her, she has to duck her head"
+)
+"""How the rules' notes say a question is a finding, not a doubt: no change is offered for it."""
+
 NOT_ONE_CHANGE = ("MULTI", "NO_unsupp", "NO_clarify")
 
 
@@ -52,12 +63,14 @@ class SecondReading:
     note: str
 
 
-def why_not(reason: str | None, unsupported: Sequence[str], offered: bool) -> str | None:
+def why_not(reason: str | None, unsupported: Sequence[str], offered: bool, notes: Sequence[str] = ()) -> str | None:
     """Why the reader may not act on this question at all, or None when it may."""
     if reason not in FLOORS:
         return f"the rules asked for {reason or 'no reason'}: not the reader's to answer"
     if offered:
         return "a part can be done and a part cannot: all or nothing"
+    if any(f in n for n in notes for f in FINDINGS):
+        return "the rules found why the line changes nothing (their note says so)"
     if any(u.startswith(ABSENT) for u in unsupported):
         return "an object the scene lacks is never mapped to another"
     return None
@@ -79,5 +92,14 @@ def second_reading(reading: Reading, reason: str, named: Sequence[str], template
     words = ", ".join(repr(w) for w in reading.evidence) or "its letters"
     note = (f"second reading: the rules asked ({reason.replace('_', ' ')}); the learned reader (trained on "
             f"{trained_on} tuning lines) reads {reading.label}{'' if obj is None else ' of the ' + obj} at p="
-            f"{reading.probability:.2f} (floor {floor:.2f}), most from {words}: acting on it")
+            f"{reading.probability:.2f} (floor {floor:.2f}), most from {words}: offered, not applied")
     return SecondReading(reading.label, obj, note)
+
+
+def offered_question(question: str, change: str) -> str:
+    """The rules' question with the reader's reading offered: its first sentence (why it asks)
+    kept, its numbered options dropped (a yes or a no answers the offer; anything else is read
+    as a new line)."""
+    first = re.split(r"(?<=[.?!])\s+", question.strip(), maxsplit=1)[0] if question.strip() else ""
+    lead = "" if not first or re.search(r"\b1\)", first) or first.endswith("?") else first + " "
+    return f"{lead or 'I am not sure what you meant, so I have not changed anything. '}My best reading is to {change}: do that?"

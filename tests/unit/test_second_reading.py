@@ -8,7 +8,8 @@ trained on the tuning files by `evaluation.train_reader`) is asked only where th
 - its numpy tf-idf is scikit-learn's (the two must not drift);
 - the policy: which questions it may answer, the floors, and the questions it never answers (an absent object, a
   half-doable line, which of several objects, an amount, a line that asks for no change);
-- in the matcher: lines the rules ask about that it reads right, its note, and the rules-only policy beside it.
+- in the matcher: lines the rules ask about, where it offers the right change ("my best reading is ...: do that?")
+  and never applies it; in the chat a yes applies the offer and a no leaves the motion.
 """
 
 from __future__ import annotations
@@ -106,6 +107,11 @@ def test_an_absent_object_or_a_half_doable_line_is_never_answered():
     assert "never mapped" in why_not("unsupported", ("object not in the scene: 'monitor'",), False)
     assert "all or nothing" in why_not("unsupported", ("pause: 'pausing'",), True)
     assert why_not("unsupported", ("pause: 'stop'",), False) is None
+    undoable = ("compound: 'hand it to me' comes after 'then' but says no change I can make; all or nothing",)
+    assert "their note says so" in why_not("unclear_part", (), False, undoable)
+    taken_back = ("last check: 'just kidding' takes back what was said before it: asking, nothing applied",)
+    assert why_not("low_confidence", (), False, taken_back) is not None
+    assert why_not("unclear_part", (), False, ("compound: 'go the bowl' names an object but no direction",)) is None
 
 
 @pytest.mark.parametrize("reason", sorted(FLOORS))
@@ -135,10 +141,10 @@ def test_an_object_change_needs_exactly_one_named_object():
 
 # --- in the matcher -----------------------------------------------------------------------------------------
 
-# Lines the rules alone ask about (each checked below with `rules_only`), read right by the reader. Written for
+# Lines the rules alone ask about (each checked below with `rules_only`), read right by the reader (offered). Written for
 # this round (in no data file) as twenty lines of complaints with their remedy, sarcasm, dialect and bare nouns, and
-# run once before any of this was tuned: the rules 15 of 20 right, with the reader 18 of 20, no wrong act either way
-# ("it is not too slow, it is too fast" and "it nah move quick enough, mek it hurry" are still asked about).
+# run once before any of this was tuned: the rules 15 of 20 right; with the reader then applied outright 18 of 20, no
+# wrong act either way ("it is not too slow, it is too fast" and "it nah move quick enough, mek it hurry" asked).
 ANSWERED = [
     ("oh brilliant, another snail race. not. hurry it up", ["speed_increase"]),
     ("clearance over the bowl: more", ["obj_distance_increase:bowl"]),
@@ -152,20 +158,53 @@ STILL_ASKED = [
     "quicker past the apple then grab it",       # half-doable: the grasp
     "closer to the cup or the bowl",             # which of two objects
     "wait by the bowl for a second",             # a wait: no change of the path
+    "slower near the bowl, then hand it to me",  # a next step no feature can do (unclear_part, a finding)
+    "a bit higher, then do a little dance",
 ]
 
 
+def _offered_by_reader(result) -> list[str]:
+    return [f.feature.id for f in result.offer] if any(n.startswith("second reading:") for n in result.notes) else []
+
+
 @pytest.mark.parametrize(("line", "expected"), ANSWERED)
-def test_rules_ask_the_reader_answers(matcher, rules_only, demo, line, expected):
+def test_rules_ask_the_reader_offers(matcher, rules_only, demo, line, expected):
     moves_nothing(rules_only.match(line, demo))
+    assert not rules_only.match(line, demo).offer
     result = matcher.match(line, demo)
-    acts(result, expected)
-    assert any(n.startswith("second reading: the rules asked") for n in result.notes), result.notes
+    moves_nothing(result)  # offered, never applied
+    assert _offered_by_reader(result) == expected, result.notes
+    assert "My best reading is to " in result.question and result.question.endswith(": do that?")
 
 
 @pytest.mark.parametrize("line", STILL_ASKED)
 def test_questions_the_reader_never_answers(matcher, demo, line):
-    moves_nothing(matcher.match(line, demo))
+    result = matcher.match(line, demo)
+    moves_nothing(result)
+    assert not _offered_by_reader(result), result.notes
+
+
+SNAIL = "oh brilliant, another snail race. not. hurry it up"
+
+
+def test_a_yes_applies_the_offer_and_a_no_leaves_the_motion(demo_session):
+    s = demo_session
+    r = s.handle(SNAIL)
+    assert r.kind == "question" and r.text.endswith("My best reading is to move faster: do that?"), r.text
+    assert s.cursor == 0
+    r = s.handle("yes")
+    assert r.kind == "applied", r.text
+    assert [f["id"] for f in r.turn["features"]] == ["speed_increase"]
+    assert s.handle(SNAIL).kind == "question"
+    r = s.handle("no")
+    assert r.kind == "info" and s.cursor == 1, r.text
+
+
+def test_another_line_after_an_offer_is_read_as_a_new_line(demo_session):
+    s = demo_session
+    assert s.handle(SNAIL).kind == "question"
+    r = s.handle("go a bit lower")
+    assert r.kind == "applied" and [f["id"] for f in r.turn["features"]] == ["z_cart_decrease"], r.text
 
 
 # Questions and remarks the rules find are no request ("out_of_scope"), which the reader on its own reads as one
@@ -180,7 +219,9 @@ def test_a_question_or_a_remark_is_not_made_a_change(matcher, rules_only, reader
     reading = reader.read(line, DEMO)
     assert asked.needs_clarification and asked.reason == "out_of_scope"
     assert reading.label in TEMPLATES and reading.probability >= min(FLOORS.values())  # the reader alone would act
-    moves_nothing(matcher.match(line, demo))
+    result = matcher.match(line, demo)
+    moves_nothing(result)
+    assert not _offered_by_reader(result)
 
 
 def test_fresh_lines_are_in_no_data_file():
