@@ -21,7 +21,7 @@ from extract_chat.evaluation.train_reader import data_hash, main, train
 from extract_chat.evaluation.tuning_failures import tuning_files
 from extract_chat.language.learned_reader import BLOCKS, Reading, reader_text, shipped_reader
 from extract_chat.language.second_reading import FLOORS, second_reading, why_not
-from tests.conftest import acts, moves_nothing
+from tests.conftest import moves_nothing
 
 DEMO = ["cup", "bowl", "water jug", "apple"]
 TEMPLATES = {"x_cart_increase", "x_cart_decrease", "y_cart_increase", "y_cart_decrease", "z_cart_increase", "z_cart_decrease",
