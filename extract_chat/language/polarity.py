@@ -146,12 +146,16 @@ _PERSON_MOVE_END = (r"\b(?!\s+(?:to|towards?|from|near|by|a\s+bit|a\s+little|low
 # "the first door on the right"), a price that went up, the speaker's own state ("sorry i'm a bit slow today", "i was slow to reply"),
 # cooking ("slow cook the beef"), an intransitive "step up" (do better; "it needs to step up, way too
 # leisurely" also went UP; "step up the pace" and "step it up" stay a speed). Each moved the arm.
+# "back then" is a time only when no order follows it ("move it further back then speed it up" did only the
+# speed-up): one list of order words for both "back then" entries (the other topic here, the other senses below)
+_NO_ORDER_AFTER = (r"(?!\s+(?:speed|slow|quicken|hurry|go|move|make|bring|take|raise|lower|lift|drop|push|pull|shift|get|"
+                   r"come|keep|stay|nudge|ease|give|do|turn|faster|slower|quicker|up|down|left|right)\b)")
+"""A negative look-ahead: no order verb or direction word follows (what makes "back then" a time)."""
+
 _OTHER_TOPIC = (
     r"up\s+(?:next|until|till|til|to\s+now|to\s+this\s+point|to\s+then|to\s+yesterday|to\s+today)\b"
     r"|(?:^|(?<=[,;:.!?]\s))(?:(?:we'?re|we\s+are|you'?re|you\s+are|i'?m|i\s+am|they'?re|he'?s|she'?s|it'?s)\s+)?up\s+next"
-    # "back then" is no time when an order follows ("move it further back then speed it up" did only the speed-up)
-    r"|back\s+(?:when|then(?!\s+(?:speed|slow|quicken|hurry|go|move|make|bring|take|raise|lower|lift|drop|push|pull|shift|get|"
-    r"come|keep|stay|nudge|ease|give|do|turn|faster|slower|quicker|up|down|left|right)\b)|in\s+the\s+day|"
+    r"|back\s+(?:when|then" + _NO_ORDER_AFTER + r"|in\s+the\s+day|"
     r"in\s+(?:my|our|the|those)\s+\w+\s+days|in\s+(?:january|february|march|april|may|june|"
     r"july|august|september|october|november|december|spring|summer|autumn|winter|\d{4}))\b"
     r"|(?:up|down)\s+(?:the\s+|those\s+|that\s+)?(?:hall|hallway|corridor|stairs|staircase|steps|road|street|lane|aisle|"
@@ -1043,7 +1047,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # "back" = the body or again, the volume's "up"/"down"
      r"(?:i|we|they|he|she|you|nothing|something|anything|everything|none|what'?s|who'?s|is\s+there\s+any(?:thing)?|"
      r"(?:not|how)\s+much|(?:still\s+)?(?:have|has|had))\s+left|"
-     r"(?:my|his|her|our|their)\s+back|back\s+to\s+you|back\s+then(?!\s+(?:speed|slow|quicken|hurry|go|move|make|bring|take|raise|lower|lift|drop|push|pull|shift|get|come|keep|stay|nudge|ease|give|do|turn|faster|slower|quicker|up|down|left|right)\b)|back\s+in\s+the\s+day|welcome\s+back|"
+     r"(?:my|his|her|our|their)\s+back|back\s+to\s+you|back\s+then" + _NO_ORDER_AFTER + r"|back\s+in\s+the\s+day|welcome\s+back|"
      r"right\s+on\b(?!\s+(?:the|top|it|course))|lift\s+(?:your|my|our|his|her|their|the)\s+(?:spirits|mood)|"
      r"cheer\s+up|fast[\s-]+forward|"
      # feelings with a motion word in them: "it gives me the creeps", "on edge", "the jitters"
