@@ -280,19 +280,26 @@ class Session:
                               utterance=text, kind="command", decision="info", reason="asked what it can do")
         return corrections.correct(self, text)
 
+    def _steps_newest_first(self) -> tuple[list[Snapshot], list[str], list[list[str]]]:
+        """The changes in effect, newest first, with their labels and the words each can be
+        named by (its label and its features): what an undo by name and "only the cup one"
+        both search (`steps_back_to`), so the two read a name the same way."""
+        steps = list(reversed(self.history[1:self.cursor + 1]))
+        labels = [step_words(s) for s in steps]
+        words = [[label] + ([describe(m.feature) for m in s.change.matches] if s.change is not None else [])
+                 for s, label in zip(steps, labels, strict=True)]
+        return steps, labels, words
+
     def _undo_several(self, text: str, undo: UndoRequest) -> Reply:
         """"undo both", "undo the last two": that many undos, one reply; "undo the left one":
         an undo when the last change is the one named, else how many undos reach it
         (`undo_talk`: the stack is never cut in the middle)."""
-        steps = list(reversed(self.history[1:self.cursor + 1]))
-        labels = [step_words(s) for s in steps]
+        steps, labels, words = self._steps_newest_first()
         if not labels:
             return self.reply("error", commands.NOTHING_TO_UNDO, utterance=text,
                               kind="command", decision="error", reason="nothing to undo")
         count = undo.count
         if count is None:
-            words = [[label] + ([describe(m.feature) for m in s.change.matches] if s.change is not None else [])
-                     for s, label in zip(steps, labels, strict=True)]
             k = steps_back_to(words, undo.named)
             if k is None:
                 listed = "; ".join(f"'{label}'" for label in labels)
@@ -329,10 +336,7 @@ class Session:
         """"now only the cup one" with several changes in effect: the history is a stack, so
         the others cannot be taken out from under it; the reply says how to get there and
         nothing moves (it applied the cup's change a second time)."""
-        steps = list(reversed(self.history[1:self.cursor + 1]))
-        labels = [step_words(s) for s in steps]
-        words = [[label] + ([describe(m.feature) for m in s.change.matches] if s.change is not None else [])
-                 for s, label in zip(steps, labels, strict=True)]
+        steps, labels, words = self._steps_newest_first()
         k = steps_back_to(words, named)
         listed = "; ".join(f"'{label}'" for label in labels)
         if k is None:
