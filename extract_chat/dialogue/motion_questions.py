@@ -131,13 +131,18 @@ def asks_if_at_limit(text: str) -> bool:
     return bool(_AT_LIMIT.match(" ".join(text.split())))
 
 
+def _last_applied(session) -> dict | None:
+    """The newest turn that applied a change with features (asks, refusals and undos are
+    skipped): what "is that the max?" and "why?" are both about."""
+    return next((t for t in reversed(session.turns) if t.get("decision") == "applied" and t.get("features")), None)
+
+
 def limit_answer(session) -> str:
     """Whether the last change stopped at a limit, by its own notes (a clearance, the fixed
     start, the edge of an object's reach, a speed cap), or else that it can go on."""
-    applied = [t for t in session.turns if t.get("decision") == "applied" and t.get("features")]
-    if not applied:
+    turn = _last_applied(session)
+    if turn is None:
         return "Nothing has been changed yet. Say how the motion should change."
-    turn = applied[-1]
     limits = [n for n in turn.get("notes") or [] if any(k in n.lower() for k in _LIMIT_NOTES)]
     said = f"The last change, {turn['utterance']!r} ({turn.get('effect') or 'no effect'})"
     if limits:
@@ -187,10 +192,9 @@ def _approaches(path: np.ndarray, points: np.ndarray, scene) -> str:
 
 def why_answer(session) -> str:
     """How the last applied turn was read: its words, the feature, the similarity and phrase, notes."""
-    applied = [t for t in session.turns if t.get("decision") == "applied" and t.get("features")]
-    if not applied:
+    turn = _last_applied(session)
+    if turn is None:
         return "Nothing has been changed yet, so there is nothing to explain. Say how the motion should change."
-    turn = applied[-1]
     feats = ", ".join(f["id"] for f in turn["features"])
     how = turn.get("explanation")
     if not how:
