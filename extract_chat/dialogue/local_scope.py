@@ -19,6 +19,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
+from extract_chat.dialogue.plain_line import plain_line
 from extract_chat.features.model import Feature
 from extract_chat.language.questions import describe
 
@@ -37,17 +38,15 @@ _EVERYWHERE = re.compile(
     r"|the\s+whole\s+(?:way|path|motion|time|thing|trip)(?:\s+(?:along|through))?|overall|throughout)"
     r"(?:\s+(?:too|as\s+well|instead|please|pls|then|thanks|not\s+just\s+there))*$")
 
+_PUNCTUATION = ",.!?;:"
+"""Dropped before these readers read a line (`plain_line`)."""
 _LOCAL = {"speed_increase": "obj_speed_increase", "speed_decrease": "obj_speed_decrease"}
 _WHOLE = {local: whole for whole, local in _LOCAL.items()}
 
 
-def _line(text: str) -> str:
-    return " ".join(re.sub(r"[,.!?;:]", " ", text.lower()).split())
-
-
 def only_near(text: str, names: Sequence[str]) -> str | None:
     """The object a line limits the last change to ("near the cup only" -> "cup"), or None."""
-    hit = _ONLY_NEAR.match(_line(text))
+    hit = _ONLY_NEAR.match(plain_line(text, _PUNCTUATION))
     if hit is None:
         return None
     said = next(g for g in hit.groups() if g is not None)
@@ -56,7 +55,7 @@ def only_near(text: str, names: Sequence[str]) -> str | None:
 
 def means_everywhere(text: str) -> bool:
     """"actually everywhere", "the whole way", "all the way along": the last change along the whole motion."""
-    return bool(_EVERYWHERE.match(_line(text)))
+    return bool(_EVERYWHERE.match(plain_line(text, _PUNCTUATION)))
 
 
 @dataclass(frozen=True)
@@ -113,7 +112,7 @@ def whole_path_note(text: str, matches: Sequence, names: Sequence[str]) -> str |
     axis_moves = [m for m in matches if m.feature.template.deformation == "cartesian" and m.feature.object is None]
     if not axis_moves or any(m.feature.object is not None for m in matches):
         return None
-    line = _line(text)
+    line = plain_line(text, _PUNCTUATION)
     for hit in _PLACE.finditer(line):
         said = hit.group("obj")
         name = next((n for n in sorted(names, key=len, reverse=True)

@@ -16,6 +16,7 @@ import numpy as np
 
 from extract_chat.deformation.distance import format_gap, surface_gap
 from extract_chat.deformation.profiles import format_length
+from extract_chat.dialogue.plain_line import plain_line
 
 _LEAD = r"^(?:(?:so|ok|okay|and|but|hey|um|hm+|wait|sorry|erm?)[\s,]+)*"
 _OBJECTS = re.compile(
@@ -29,12 +30,8 @@ _WHICH = re.compile(_LEAD + r"which\s+(?P<name>[a-z][a-z' -]*?)(?:\s+(?:do\s+you
                     r"one))?[\s?!.]*$", re.IGNORECASE)
 
 
-def _line(text: str) -> str:
-    return " ".join(text.lower().replace("\u2019", "'").split())
-
-
 def asks_for_objects(text: str) -> bool:
-    return bool(_OBJECTS.match(_line(text)))
+    return bool(_OBJECTS.match(plain_line(text)))
 
 
 def _named(hit: re.Match | None, names: Sequence[str]) -> str | None:
@@ -46,12 +43,12 @@ def _named(hit: re.Match | None, names: Sequence[str]) -> str | None:
 
 def asks_where(text: str, names: Sequence[str]) -> str | None:
     """The scene object a "where is the X?" asks about, or None."""
-    return _named(_WHERE.match(_line(text)), names)
+    return _named(_WHERE.match(plain_line(text)), names)
 
 
 def asks_which(text: str, names: Sequence[str]) -> str | None:
     """The scene object a "which X?" asks about, or None."""
-    return _named(_WHICH.match(_line(text)), names)
+    return _named(_WHICH.match(plain_line(text)), names)
 
 
 def _place(scene, obj, start) -> str:

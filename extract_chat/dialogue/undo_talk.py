@@ -13,6 +13,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from extract_chat.dialogue.plain_line import plain_line
 from extract_chat.dialogue.way_words import WAY_WORDS, names_change
 
 _COUNT_WORDS = {"one": 1, "1": 1, "both": 2, "two": 2, "2": 2, "three": 3, "3": 3, "four": 4, "4": 4, "twice": 2}
@@ -46,7 +47,7 @@ class UndoRequest:
 
 def read_undo(text: str) -> UndoRequest | None:
     """The undo a line asks for by count or by name, or None (plain "undo" is `followups`')."""
-    line = " ".join(re.sub(r"[,;]", " ", text.lower().replace("\u2019", "'")).split())
+    line = plain_line(text, ",;")
     hit = _UNDO_COUNT.match(line)
     if hit is not None:
         word = next(g for g in (hit.group("both"), hit.group("both2"), hit.group("n1"), hit.group("n2"),
@@ -68,7 +69,7 @@ def read_keep_only(text: str) -> str | None:
     """"now only the cup one" after two changes: the word naming the one change to keep, or
     None. (After "slower near the bowl", "and slower near the cup", it did the cup's change a
     second time.)"""
-    hit = _KEEP_ONLY.match(" ".join(re.sub(r"[,;]", " ", text.lower().replace("\u2019", "'")).split()))
+    hit = _KEEP_ONLY.match(plain_line(text, ",;"))
     return hit.group("what") if hit is not None else None
 
 
@@ -94,4 +95,4 @@ _MISREAD = re.compile(
 def says_misread(text: str) -> bool:
     """"that's not what I meant", "no that's wrong": the last change was a misreading. (It
     was refused as out of scope, and the misread change stayed in effect.)"""
-    return bool(_MISREAD.match(" ".join(re.sub(r"[,;]", " ", text.lower().replace("\u2019", "'")).split())))
+    return bool(_MISREAD.match(plain_line(text, ",;")))
