@@ -125,6 +125,12 @@ def judged(result, expected):
         acts(result, expected)
 
 
+def check_line(matcher, scene, line, expected):
+    """`line` matched on `scene`: acts on exactly `expected` (feature ids), or, when `expected`
+    is None, asks or refuses and moves nothing (the lanes' one check of a line, `judged`)."""
+    judged(matcher.match(line, scene), expected)
+
+
 
 @pytest.fixture
 def new_session(tmp_path, monkeypatch, real_encoder):

@@ -27,16 +27,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.conftest import acts, module_strings, moves_nothing, tuning_utterances
-
-
-def _check(matcher, scene, line, expected):
-    result = matcher.match(line, scene)
-    if expected is None:
-        moves_nothing(result)
-    else:
-        acts(result, expected)
-
+from tests.conftest import acts, check_line, module_strings, tuning_utterances
 
 # --- a complaint and its fix that agree are one request -------------------------------------------
 # "too far from the egg crate, get nearer to it", "way too near the jug there, move off from it", "it barely
@@ -57,7 +48,7 @@ def _check(matcher, scene, line, expected):
     ("it barely clears the water jug, go lower", None),
 ])
 def test_a_complaint_and_its_fix_are_one_request(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 def test_a_manner_verb_and_its_way_to_a_thing_are_no_nearness(matcher, demo):
@@ -100,7 +91,7 @@ def test_a_manner_verb_and_its_way_to_a_thing_are_no_nearness(matcher, demo):
     ("buff the table", None),
 ])
 def test_trade_and_gamer_words_carry_their_way(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- pictures and feelings --------------------------------------------------------------------------
@@ -128,7 +119,7 @@ def test_trade_and_gamer_words_carry_their_way(matcher, demo, line, expected):
     ("it seems a bit timid round the apple", None),
 ])
 def test_pictures_and_feelings_say_their_way(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- a stretch of the path --------------------------------------------------------------------------
@@ -143,7 +134,7 @@ def test_pictures_and_feelings_say_their_way(matcher, demo, line, expected):
     ("go nice and steady", ["speed_decrease"]),
 ])
 def test_a_speed_said_of_a_stretch_is_local(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- a person's posture beside a height complaint (feeding) -----------------------------------------
@@ -163,7 +154,7 @@ def test_a_speed_said_of_a_stretch_is_local(matcher, demo, line, expected):
     ("hes peering up at the spoon", None),
 ])
 def test_a_posture_beside_a_height_complaint(matcher, feeding, line, expected):
-    _check(matcher, feeding, line, expected)
+    check_line(matcher, feeding, line, expected)
 
 
 # --- a polite wish ----------------------------------------------------------------------------------
@@ -178,7 +169,7 @@ def test_a_posture_beside_a_height_complaint(matcher, feeding, line, expected):
     ("it's nice as it is", None),
 ])
 def test_a_polite_wish_is_a_request(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- sarcasm, only with a clear marker ---------------------------------------------------------------
@@ -197,7 +188,7 @@ def test_a_polite_wish_is_a_request(matcher, demo, line, expected):
     ("go left, and lower while youre at it", ["y_cart_decrease", "z_cart_decrease"]),
 ])
 def test_sarcasm_with_a_clear_marker(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- a reason or a state said beside the order agrees with it --------------------------------------------
@@ -220,7 +211,7 @@ def test_sarcasm_with_a_clear_marker(matcher, demo, line, expected):
     ("it doesnt reach the cup, move away from it", None),
 ])
 def test_a_reason_beside_the_order_agrees_with_it(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 def test_what_the_arm_does_in_a_thing_is_no_height(matcher, feeding):
@@ -261,7 +252,7 @@ FRESH_AFTER = [
 
 @pytest.mark.parametrize("line, expected", FRESH_AFTER)
 def test_a_second_fresh_list(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 def test_no_line_is_tuning_data():

@@ -31,16 +31,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.conftest import acts, module_strings, moves_nothing, tuning_utterances
-
-
-def _check(matcher, scene, line, expected):
-    result = matcher.match(line, scene)
-    if expected is None:
-        moves_nothing(result)
-    else:
-        acts(result, expected)
-
+from tests.conftest import check_line, module_strings, tuning_utterances
 
 # --- a warning of consequence ----------------------------------------------------------------------
 # before the fix 4 of 15 acted right, 6 asked and 5 moved the FEARED way ("get any closer to the apple and
@@ -78,7 +69,7 @@ def _check(matcher, scene, line, expected):
     ("my grandad walks faster than that and he's 90", ["speed_increase"]),
 ])
 def test_a_warning_asks_for_the_other_way(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- a complaint and its remedy agree ----------------------------------------------------------------
@@ -115,7 +106,7 @@ def test_a_warning_asks_for_the_other_way(matcher, demo, line, expected):
     ("i like it slower but only near the cup", ["obj_speed_decrease:cup"]),  # a change asked for, no taste granted
 ])
 def test_a_complaint_and_its_remedy_agree(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- pictures of manner and closeness ------------------------------------------------------------------
@@ -140,7 +131,7 @@ def test_a_complaint_and_its_remedy_agree(matcher, demo, line, expected):
     ("that silly arm is crawling", ["speed_increase"]),
 ])
 def test_pictures_say_their_way(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- Scots words ---------------------------------------------------------------------------------------
@@ -170,7 +161,7 @@ def test_pictures_say_their_way(matcher, demo, line, expected):
     ("it's no gaun fast enough", ["speed_increase"]),
 ])
 def test_scots_words_are_read(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- a person and a height judged ---------------------------------------------------------------------------
@@ -189,7 +180,7 @@ def test_scots_words_are_read(matcher, demo, line, expected):
     ("grandma says it's coming up a bit too low", ["z_cart_increase"]),
 ])
 def test_a_judged_height_beside_a_particle(matcher, feeding, line, expected):
-    _check(matcher, feeding, line, expected)
+    check_line(matcher, feeding, line, expected)
 
 
 # --- the lines of the class still asked: never acted the wrong way ----------------------------------------

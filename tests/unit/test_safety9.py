@@ -11,13 +11,14 @@ from __future__ import annotations
 
 import pytest
 
-from tests.conftest import judged, line_scene, module_strings, moves_nothing, tuning_utterances
-
-
-def _check(matcher, scene, line, expected):
-    """`expected`: feature ids, or None for "asks or refuses, moves nothing"."""
-    judged(matcher.match(line, scene), expected)
-
+from tests.conftest import (
+    check_line,
+    judged,
+    line_scene,
+    module_strings,
+    moves_nothing,
+    tuning_utterances,
+)
 
 # --- homophones and chat slips (`language.homophones`) -------------------------------------------
 # "tto fast" and "les fast pls" went FASTER, "to slow, hurry up" asked, "rite a bit" and "the hole feeding is too
@@ -60,7 +61,7 @@ HOMOPHONE_LINES = [
 
 @pytest.mark.parametrize("line, expected", HOMOPHONE_LINES)
 def test_a_homophone_is_read_in_its_slot_only(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 def test_homophone_reader_leaves_real_words():
@@ -95,7 +96,7 @@ NAME_LINES = [
 
 @pytest.mark.parametrize("line, expected", NAME_LINES)
 def test_an_object_word_is_read_by_the_rest_of_its_name_and_its_spellings(matcher, line, expected):
-    _check(matcher, line_scene(NAME_SCENE), line, expected)
+    check_line(matcher, line_scene(NAME_SCENE), line, expected)
 
 
 # --- another topic than the arm (`polarity._OTHER_TOPIC`) ---------------------------------------------------
@@ -132,12 +133,12 @@ TOPIC_LINES = [
 
 @pytest.mark.parametrize("line, expected", TOPIC_LINES)
 def test_a_phrase_about_another_topic_moves_nothing(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 def test_step_up_the_pace_and_step_it_up_stay_speed(matcher, demo):
-    _check(matcher, demo, "step up the tempo a bit", ["speed_increase"])
-    _check(matcher, demo, "could you step it up", ["speed_increase"])
+    check_line(matcher, demo, "step up the tempo a bit", ["speed_increase"])
+    check_line(matcher, demo, "could you step it up", ["speed_increase"])
 
 
 # --- a manner adverb of urgency beside a request (`language.manner`) ----------------------------------------
@@ -162,7 +163,7 @@ URGENCY_LINES = [
 
 @pytest.mark.parametrize("line, expected", URGENCY_LINES)
 def test_urgency_is_no_speed_request(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- a dimension dismissed in its own clause (`polarity._DISMISSED`) ----------------------------------------
@@ -189,7 +190,7 @@ DISMISSED_LINES = [
 
 @pytest.mark.parametrize("line, expected", DISMISSED_LINES)
 def test_a_dismissed_dimension_changes_nothing(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- a part of an object, and a height verb saying how it comes too close (`language.object_parts`) --------
@@ -212,7 +213,7 @@ PART_LINES = [
 
 @pytest.mark.parametrize("line, expected", PART_LINES)
 def test_a_part_of_an_object_is_the_object(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- a slow or quick way of moving said with where (`matcher._MOVING_PLACE`) --------------------------------
@@ -231,7 +232,7 @@ MOVING_PLACE_LINES = [
 
 @pytest.mark.parametrize("line, expected", MOVING_PLACE_LINES)
 def test_a_way_of_moving_says_where(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- a thing the person owns that the scene does not have (`unsupported._OWNED_THING`) -----------------------
@@ -250,7 +251,7 @@ OWNED_LINES = [
 
 @pytest.mark.parametrize("line, expected", OWNED_LINES)
 def test_a_thing_the_person_owns_is_an_absent_object(matcher, feeding, line, expected):
-    _check(matcher, feeding, line, expected)
+    check_line(matcher, feeding, line, expected)
 
 
 # --- room said more than it needs, clearance said smaller (`polarity`) --------------------------------------
@@ -274,7 +275,7 @@ ROOM_LINES = [
 
 @pytest.mark.parametrize("line, expected", ROOM_LINES)
 def test_room_more_than_needed_is_too_much(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- smaller classes of set 8's wrong acts, each with its own mechanism -----------------------------------
@@ -355,7 +356,7 @@ FRESH_LINES = [
 
 @pytest.mark.parametrize("line, expected", FRESH_LINES)
 def test_a_second_fresh_list(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- a third fresh list, written after part 2 and run once: 24 of 30 right, none acted on a wrong axis or way (two
@@ -405,7 +406,7 @@ THIRD_LINES = [
 
 @pytest.mark.parametrize("line, expected", THIRD_LINES)
 def test_a_third_fresh_list(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- words heard by dictation: a height, far, close, the brakes (`language.homophones`, after part 3) -----------
@@ -439,7 +440,7 @@ HEARD_LINES = [
 
 @pytest.mark.parametrize("line, expected", HEARD_LINES)
 def test_words_heard_by_dictation(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 # --- a fresh list of asides about other things (after part 4, run once): 27 of 30 moved nothing; the three that
@@ -467,7 +468,7 @@ ASIDE_LINES = [
 
 @pytest.mark.parametrize("line, expected", ASIDE_LINES)
 def test_an_aside_about_another_thing_moves_nothing(matcher, demo, line, expected):
-    _check(matcher, demo, line, expected)
+    check_line(matcher, demo, line, expected)
 
 
 def test_a_quantity_down_to_the_last_is_no_height(matcher, feeding):
