@@ -1264,7 +1264,8 @@ _ONLY_PART = re.compile(
     r"^(?:(?:no|nope|sorry|actually|oh|ok|hmm+|wait)\s+)*(?:i\s+meant\s+)?(?:only|just)\s+(?:do\s+)?(?:the\s+)?"
     r"(?P<what>[a-z]+(?:\s+[a-z]+)?)(?:\s+(?:part|bit|one|change|half))?(?:\s+(?:then|please|pls|thanks))*$")
 """After a compound change: "only the lower part", "just the cup one": that part alone, instead of
-the whole (it was read as a fresh "lower" on top of the compound's own move down)."""
+the whole (it was read as a fresh "lower" on top of the compound's own move down). The stricter
+`undo_talk.read_keep_only` ("only the cup one" with several changes in effect) is read first."""
 
 
 def _only_part(text: str, norm: str, last: Change) -> Resolution | None:

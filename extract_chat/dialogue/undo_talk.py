@@ -68,7 +68,11 @@ _KEEP_ONLY = re.compile(
 def read_keep_only(text: str) -> str | None:
     """"now only the cup one" after two changes: the word naming the one change to keep, or
     None. (After "slower near the bowl", "and slower near the cup", it did the cup's change a
-    second time.)"""
+    second time.) `followups._ONLY_PART` reads the same wording for one part of a compound change
+    in effect; they stay two readers: this one needs "the/that/my ... one/change" (it is read
+    before the follow-ups, whenever two changes are in effect, so a looser "just the cup" would
+    take lines that are fresh corrections), that one is looser but only asked when the last
+    change has several parts, on the follow-ups' own normalised text."""
     hit = _KEEP_ONLY.match(plain_line(text, ",;"))
     return hit.group("what") if hit is not None else None
 
