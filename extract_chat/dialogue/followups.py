@@ -445,19 +445,35 @@ def _part_words(k: float) -> str:
 
 
 def _ask_part(text: str, last: Change, k: float) -> Resolution:
-    """"half that": both readings, with what to say for each (see `_BARE_PART`). A
-    minimum distance is a target, so only "instead" reads: that one is applied."""
+    """"half that": a length said in the last change is made that part as big, instead of
+    it ("lower it 4 cm", "half that": 2 cm down in all; the lead's reading, as a person
+    correcting the amount means it; "half that again" adds it on top), and the reply says
+    so. A minimum distance is a target, so only "instead" reads. A change without a length
+    (a plain "higher", a speed factor: "half that" of half speed could be x0.25 or x0.71,
+    opposite ways from now) is asked about (see `_BARE_PART`)."""
     on_top = _scale_change(text, last, k, on_top=True)
     instead = _scale_change(text, last, k, on_top=False)
     if on_top.action != "apply":
         return instead
     n, part = last.turn_index + 1, _part_words(k)
     cue = "half that again" if k == 0.5 else f"{part} of that again"
+    if last.matches and all(_said_length(m) for m in last.matches):
+        return replace(instead, explanation=f"{instead.explanation} ('{cue}' adds it on top)")
+    if not any(m.amount is not None or m.factor is not None or m.min_distance is not None for m in last.matches):
+        return Resolution("ask_amount", "scale", resolved_from=last.turn_index, reason=AMBIGUOUS_FOLLOWUP,
+                          explanation=f"{text!r}: turn {n}'s change ({_say(last.matches)}) had no amount, so "
+                                      f"{part} of it is not clear. Say how much (e.g. '2 cm'), or 'make it {part}' "
+                                      f"for {part} of that change instead of it")
     return Resolution("ask_amount", "scale", resolved_from=last.turn_index, reason=AMBIGUOUS_FOLLOWUP,
                       explanation=f"{text!r} could mean {part} of turn {n}'s change again, on top of it "
                                   f"({_say_amounts(on_top.matches)} more), or turn {n}'s change made {part} as big "
                                   f"({_say_amounts(instead.matches)} instead of {_say_amounts(last.matches)}, which "
                                   f"takes part of it back). Say '{cue}' or 'make it {part}'")
+
+
+def _said_length(m: FeatureMatch) -> bool:
+    """A change with a length of its own ("4 cm"), not a speed factor or a minimum distance."""
+    return m.amount is not None and m.factor is None and m.min_distance is None
 
 
 _HALF_AGAIN = re.compile(
@@ -1940,6 +1956,9 @@ def distance_without_object(text: str, object_names: Sequence[str]) -> int:
     norm = normalise(reword_amount_on_a_quantity(reword_heard_numbers(text)))  # "go up to inches": 2 inches
     if not object_names or named_objects(norm, object_names) or _REFERRING.search(norm):
         return 0  # "further from it", "the red one": the object is referred to (`language.references`)
+    mods = parse_modifiers(norm, object_names)
+    if mods.factor is not None or any(axis == SPEED for axis, _ in mods.implied):
+        return 0  # "knock off 25% of the speed": a speed factor (the "off" asked "relative to which object?")
     probe = f"{norm} {object_names[0]}"
     evidence = read_polarity(probe, object_names)
     if set(evidence) != {DISTANCE}:

@@ -243,6 +243,13 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS})\s*[x×](?![\w.])", re.I), "times_bare"),
     (re.compile(rf"(?<![\w.])[x×]\s*(?P<n>{_DIGITS})(?![\w.%])", re.I), "times_bare"),
     (re.compile(rf"(?<![\w.])(?P<n>{_DIGITS})\s+times\b(?!\s+(?:as|the|its)\b)", re.I), "times_bare"),
+    # mend12: a part added, said with a verb of adding and no noun ("too slow, add 10%", "bit sluggish, add
+    # another 15%"): asked "I can't use '10%'"; the rest of the line must be about speed and say faster
+    # (`_factor_value`), else the plain reader below asks as before ("too fast, add 10%": which?)
+    (re.compile(rf"\b(?:add(?:s|ed|ing)?|plus|tack\s+on|throw\s+in|bump\s+it(?:\s+up)?(?:\s+by)?)\s+"
+                rf"(?:(?:another|an?\s+extra|extra|an\s+additional|about|around|roughly|maybe|like|just|only|some|say)\s+)*"
+                rf"(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)(?:\s+(?:more|extra))?"
+                rf"(?!\s*(?:to|of|off|on|from|onto|in|for)\b)(?!\s+(?:{_FAST}|{_SLOW})\b)", re.I), "percent_add"),
     # (and "10% off" in a line about speed, "a touch slower, 10% off": taken off the speed, slower)
     (re.compile(rf"(?<![\w.])(?:by\s+)?(?P<n>{_DIGITS}|{_BARE_WORDS_RE})\s*(?:%|percent\b|per\s+cent\b)"
                 rf"(?:\s+(?P<dir>{_FAST}|{_SLOW})|(?P<off>\s+off\b(?!\s+(?:of\s+)?(?:the|its|it|this|that|your|my|our|his|her)\b)))?",
@@ -597,6 +604,13 @@ def _factor_value(kind: object, m: re.Match, text: str) -> float | None:
         if kind == "times_of":
             return n
         return n if re.match(_FAST, m.group("dir"), re.I) else 1.0 / n
+    if kind == "percent_add":
+        # only faster: the other parts of the line say the speed is to go up ("too slow", "sluggish"); a
+        # part added to a slow-down, or to nothing said, is left to be asked about
+        rest = text[:m.start()] + " " * (m.end() - m.start()) + text[m.end():]
+        evidence = read_polarity(rest, ())
+        p = _number(m.group("n")) / 100.0
+        return 1.0 + p if set(evidence) == {SPEED} and evidence[SPEED].sign > 0 and 0 < p else None
     if kind == "part_off":
         if m.group("prep").lower() == "of" and not m.group("verb"):
             return None  # (the pattern needs the verb for "of"; kept for safety)
