@@ -34,6 +34,7 @@ from extract_chat.dialogue import (
     questions,
     running,
     scene_questions,
+    speed_question,
     speed_reset,
     stop_words,
 )
@@ -44,7 +45,7 @@ from extract_chat.dialogue.capability_questions import (
 )
 from extract_chat.dialogue.history import Snapshot, Timeline, step_words
 from extract_chat.dialogue.learning import generalise
-from extract_chat.dialogue.orphan_pronouns import without_orphan_pronoun
+from extract_chat.dialogue.orphan_pronouns import names_orphan_place, without_orphan_pronoun
 from extract_chat.dialogue.turns import Reply, record
 from extract_chat.dialogue.undo_talk import (
     UndoRequest,
@@ -242,6 +243,9 @@ class Session:
         if one is not None:
             return self.reply("info", one, utterance=text, kind="command", decision="info",
                               reason="asked which object")
+        if speed_question.asks_about_speed(text):  # before the safety and progress answers, which give no speed
+            return self.reply("info", speed_question.speed_answer(self), utterance=text, kind="command",
+                              decision="info", reason="asked about the speed")
         if motion_questions.asks_if_at_limit(text):
             return self.reply("info", motion_questions.limit_answer(self), utterance=text, kind="command",
                               decision="info", reason="asked if the change is at a limit")
@@ -467,6 +471,12 @@ class Session:
             return self._resolved(*resolved, text)
         # "closer to it" with no object named yet: read as "closer" (which object?), asked with the words as typed
         bare = without_orphan_pronoun(text) if corrections.last_object(self) is None else None
+        if bare is not None and names_orphan_place(text):  # "slower near it": near which object?
+            result = self.matcher.match(bare, self.scene)
+            options = local_scope.local_options(result.features, features, names) if not result.needs_clarification else ()
+            if options:
+                question = f"{questions.which_object_question(options, 'Near which object?')} {questions.ANSWER_HINT}"
+                return self._ask_options(text, result, options, question, "which_object")
         probe = bare or text
         if not followups.may_lack_direction(probe, names):
             return None

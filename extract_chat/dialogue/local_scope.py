@@ -84,6 +84,18 @@ def narrowed(last_matches: Sequence, name: str, features: Sequence[Feature]) -> 
     return Plan(tuple(local))
 
 
+def local_options(matches: Sequence, features: Sequence[Feature], names: Sequence[str]) -> tuple[Feature, ...]:
+    """"slower near it" with no object named yet: the local form of its one whole-path change,
+    per scene object (the options of "near which object?"); () when the line is not one such
+    change (then it is read as any other)."""
+    if len(matches) != 1 or matches[0].feature.object is not None:
+        return ()
+    wanted = _LOCAL.get(matches[0].feature.template.id)
+    found = (next((f for f in features if f.template.id == wanted and f.object is not None and f.object.name == name),
+                  None) for name in names)
+    return tuple(f for f in found if f is not None) if wanted else ()
+
+
 def widened(last_matches: Sequence, features: Sequence[Feature]) -> Plan:
     """The last change made along the whole motion, or why it cannot be."""
     by_id = {f.id: f for f in features}

@@ -388,9 +388,9 @@ def which_way_question(options: Sequence[Feature]) -> str:
     return f"Which way? Did you mean {listed}?"
 
 
-def which_object_question(options: Sequence[Feature]) -> str:
+def which_object_question(options: Sequence[Feature], lead: str = "Relative to which object?") -> str:
     listed = ", ".join(f"{i}) {describe(f)}" for i, f in enumerate(options, 1))
-    return f"Relative to which object? {listed}?"
+    return f"{lead} {listed}?"
 
 
 @dataclass(frozen=True)
