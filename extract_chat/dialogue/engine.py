@@ -34,6 +34,7 @@ from extract_chat.dialogue import (
     questions,
     running,
     scene_questions,
+    speed_question,
     speed_reset,
     stop_words,
 )
@@ -44,7 +45,7 @@ from extract_chat.dialogue.capability_questions import (
 )
 from extract_chat.dialogue.history import Snapshot, Timeline, step_words
 from extract_chat.dialogue.learning import generalise
-from extract_chat.dialogue.orphan_pronouns import without_orphan_pronoun
+from extract_chat.dialogue.orphan_pronouns import names_orphan_place, without_orphan_pronoun
 from extract_chat.dialogue.turns import Reply, record
 from extract_chat.dialogue.undo_talk import (
     UndoRequest,
@@ -242,6 +243,9 @@ class Session:
         if one is not None:
             return self.reply("info", one, utterance=text, kind="command", decision="info",
                               reason="asked which object")
+        if speed_question.asks_about_speed(text):  # before the safety and progress answers, which give no speed
+            return self.reply("info", speed_question.speed_answer(self), utterance=text, kind="command",
+                              decision="info", reason="asked about the speed")
         if motion_questions.asks_if_at_limit(text):
             return self.reply("info", motion_questions.limit_answer(self), utterance=text, kind="command",
                               decision="info", reason="asked if the change is at a limit")
@@ -280,19 +284,26 @@ class Session:
                               utterance=text, kind="command", decision="info", reason="asked what it can do")
         return corrections.correct(self, text)
 
+    def _steps_newest_first(self) -> tuple[list[Snapshot], list[str], list[list[str]]]:
+        """The changes in effect, newest first, with their labels and the words each can be
+        named by (its label and its features): what an undo by name and "only the cup one"
+        both search (`steps_back_to`), so the two read a name the same way."""
+        steps = list(reversed(self.history[1:self.cursor + 1]))
+        labels = [step_words(s) for s in steps]
+        words = [[label] + ([describe(m.feature) for m in s.change.matches] if s.change is not None else [])
+                 for s, label in zip(steps, labels, strict=True)]
+        return steps, labels, words
+
     def _undo_several(self, text: str, undo: UndoRequest) -> Reply:
         """"undo both", "undo the last two": that many undos, one reply; "undo the left one":
         an undo when the last change is the one named, else how many undos reach it
         (`undo_talk`: the stack is never cut in the middle)."""
-        steps = list(reversed(self.history[1:self.cursor + 1]))
-        labels = [step_words(s) for s in steps]
+        steps, labels, words = self._steps_newest_first()
         if not labels:
             return self.reply("error", commands.NOTHING_TO_UNDO, utterance=text,
                               kind="command", decision="error", reason="nothing to undo")
         count = undo.count
         if count is None:
-            words = [[label] + ([describe(m.feature) for m in s.change.matches] if s.change is not None else [])
-                     for s, label in zip(steps, labels, strict=True)]
             k = steps_back_to(words, undo.named)
             if k is None:
                 listed = "; ".join(f"'{label}'" for label in labels)
@@ -329,10 +340,7 @@ class Session:
         """"now only the cup one" with several changes in effect: the history is a stack, so
         the others cannot be taken out from under it; the reply says how to get there and
         nothing moves (it applied the cup's change a second time)."""
-        steps = list(reversed(self.history[1:self.cursor + 1]))
-        labels = [step_words(s) for s in steps]
-        words = [[label] + ([describe(m.feature) for m in s.change.matches] if s.change is not None else [])
-                 for s, label in zip(steps, labels, strict=True)]
+        steps, labels, words = self._steps_newest_first()
         k = steps_back_to(words, named)
         listed = "; ".join(f"'{label}'" for label in labels)
         if k is None:
@@ -463,6 +471,12 @@ class Session:
             return self._resolved(*resolved, text)
         # "closer to it" with no object named yet: read as "closer" (which object?), asked with the words as typed
         bare = without_orphan_pronoun(text) if corrections.last_object(self) is None else None
+        if bare is not None and names_orphan_place(text):  # "slower near it": near which object?
+            result = self.matcher.match(bare, self.scene)
+            options = local_scope.local_options(result.features, features, names) if not result.needs_clarification else ()
+            if options:
+                question = f"{questions.which_object_question(options, 'Near which object?')} {questions.ANSWER_HINT}"
+                return self._ask_options(text, result, options, question, "which_object")
         probe = bare or text
         if not followups.may_lack_direction(probe, names):
             return None
