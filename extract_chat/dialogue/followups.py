@@ -445,20 +445,18 @@ def _part_words(k: float) -> str:
 
 
 def _ask_part(text: str, last: Change, k: float) -> Resolution:
-    """"half that": a length said in the last change is made that part as big, instead of
-    it ("lower it 4 cm", "half that": 2 cm down in all; the lead's reading, as a person
-    correcting the amount means it; "half that again" adds it on top), and the reply says
-    so. A minimum distance is a target, so only "instead" reads. A change without a length
-    (a plain "higher", a speed factor: "half that" of half speed could be x0.25 or x0.71,
-    opposite ways from now) is asked about (see `_BARE_PART`)."""
+    """"half that": both readings, with what to say for each (see `_BARE_PART`): our own data
+    authors read it both ways after a length (set 4: half again on top; the first dev set: the
+    change made half as big), and the two move opposite ways from where the arm is, so it asks
+    (round 12 tried "instead" and went back: when unsure, ask). A minimum distance is a target,
+    so only "instead" reads: that one is applied. A change with no amount at all asks what
+    half of it means."""
     on_top = _scale_change(text, last, k, on_top=True)
     instead = _scale_change(text, last, k, on_top=False)
     if on_top.action != "apply":
         return instead
     n, part = last.turn_index + 1, _part_words(k)
     cue = "half that again" if k == 0.5 else f"{part} of that again"
-    if last.matches and all(_said_length(m) for m in last.matches):
-        return replace(instead, explanation=f"{instead.explanation} ('{cue}' adds it on top)")
     if not any(m.amount is not None or m.factor is not None or m.min_distance is not None for m in last.matches):
         return Resolution("ask_amount", "scale", resolved_from=last.turn_index, reason=AMBIGUOUS_FOLLOWUP,
                           explanation=f"{text!r}: turn {n}'s change ({_say(last.matches)}) had no amount, so "
@@ -469,11 +467,6 @@ def _ask_part(text: str, last: Change, k: float) -> Resolution:
                                   f"({_say_amounts(on_top.matches)} more), or turn {n}'s change made {part} as big "
                                   f"({_say_amounts(instead.matches)} instead of {_say_amounts(last.matches)}, which "
                                   f"takes part of it back). Say '{cue}' or 'make it {part}'")
-
-
-def _said_length(m: FeatureMatch) -> bool:
-    """A change with a length of its own ("4 cm"), not a speed factor or a minimum distance."""
-    return m.amount is not None and m.factor is None and m.min_distance is None
 
 
 _HALF_AGAIN = re.compile(

@@ -18,10 +18,10 @@ UP = 2
 HEIGHTS = [
     ("lift it 3 cm", "applied", 0.03),
     ("another 2 of those", "applied", 0.05),  # the last change's unit
-    ("half that", "applied", 0.04),  # the 2 cm more made half as big, instead of it (round 12)
-    ("a bit less", "applied", 0.035),  # that 1 cm more made half as big
-    ("whoa, bit too far, 1 cm the other way", "applied", 0.025),  # back from where it is now
-    ("overdid it, knock 5 mm off that", "applied", 0.03),  # of the 1 cm down
+    ("half that", "question", 0.05),  # on top or instead? asked, nothing moves
+    ("a bit less", "applied", 0.04),  # the 2 cm more made half as big
+    ("whoa, bit too far, 1 cm the other way", "applied", 0.03),  # back from where it is now
+    ("overdid it, knock 5 mm off that", "applied", 0.035),  # of the 1 cm down
 ]
 
 

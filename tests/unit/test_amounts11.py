@@ -12,8 +12,8 @@ off the trajectories.
   third of the speed" went x0.33; `intensity` "part_off"), a complaint that gives the way ("too
   fast now, take 25% off" asked "I can't use '25% off'");
 - follow-ups that scale the last change on top ("twice that again", "that again but double" were
-  refused as no motion; `followups._SCALED_AGAIN`); a bare "half that" after a length makes it
-  half as big, instead of it (round 12, the lead's reading; it was asked before);
+  refused as no motion; `followups._SCALED_AGAIN`); a bare "half that" stays asked (its two
+  readings move opposite ways);
 - lengths said by a thing (a hand's width, a finger, a thumb, a ruler): not a unit of the issue, so
   asked "How much is 'a thumb'?", and the answer ("2 cm") completes the line
   (`dialogue.thing_measures`); before, the answer was refused and the amount lost, or the plain
@@ -50,6 +50,7 @@ too fast now, take 25% off | speed_decrease | speed_factor:0.75 | make it twice 
 twice that again | z_cart_increase | shift:0.04:up | raise it 2 cm
 that again but double | z_cart_decrease | shift:0.04:down | down 2 cm
 double that again | z_cart_increase | shift:0.04:up | lift it 2 cm
+half that | ask | | lower it 6 cm
 """
 
 CASES = [amount_case(line, "amounts11", SCENES) for line in LINES.strip().splitlines() if not line.startswith("#")]

@@ -9,7 +9,6 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from extract_chat.evaluation import amounts as judge
@@ -157,37 +156,23 @@ def test_right_by_an_object_still_names_no_way(new_session):
     assert reply.kind == "question", reply.text
 
 
-# --- follow-ups our data authors read two ways -----------------------------------------------
+# --- follow-ups our data authors read two ways: asked, never guessed -------------------------
 # "half that" after "go down 4 cm": set 4 labels 2 cm more down, the first dev set (after "go up
-# 4 cm") 2 cm up in all, i.e. 2 cm back; the two move opposite ways. Round 12 (the lead): after a
-# length it is that length made half as big, instead of it, and the reply says so ('half that
-# again' adds it on top); after a speed factor it stays asked. "the other way, 3 cm": set 4 labels
-# 3 cm from where the path is, the first dev set 3 cm instead of the change.
+# 4 cm") 2 cm up in all, i.e. 2 cm back; the two move opposite ways. "the other way, 3 cm":
+# set 4 labels 3 cm from where the path is, the first dev set 3 cm instead of the change.
 
 def _end(session):
     return session.current.trajectory.positions[-1].copy()
 
 
-@pytest.mark.parametrize("first, line, k", [
-    ("lower it 6 cm", "half that", 0.5),
-    ("raise it by 2 cm", "ok, half of that", 0.5),
-    ("move 3 cm to the left", "a third of that", 1 / 3),
-])
-def test_a_bare_part_of_a_length_makes_it_that_part_as_big(new_session, first, line, k):
-    session = new_session("demo.json")
-    start = _end(session)
-    first_reply = session.handle(first)
-    whole = float(np.linalg.norm(_end(session) - start))
-    reply = session.handle(line)
-    assert reply.kind == "applied" and session.cursor == 1, reply.text
-    assert "instead" in reply.text and "adds it on top" in reply.text, reply.text
-    assert float(np.linalg.norm(_end(session) - start)) == pytest.approx(whole * k, abs=1e-3), first_reply.text
-
-
 @pytest.mark.parametrize("first, line", [
+    ("lower it 6 cm", "half that"),
+    ("raise it by 2 cm", "ok, half of that"),
+    ("move 3 cm to the left", "a third of that"),
     ("go 30% slower", "half that much"),
+    ("stay 4 cm further from the bowl", "0.5 times that"),
 ])
-def test_a_bare_part_of_a_speed_factor_asks_on_top_or_instead(new_session, first, line):
+def test_a_bare_part_of_the_change_asks_on_top_or_instead(new_session, first, line):
     session = new_session("demo.json")
     session.handle(first)
     before = session.current
@@ -215,20 +200,9 @@ def test_a_part_said_with_which_reading_is_applied_that_way(new_session, first, 
     assert session.cursor == (2 if on_top else 1)
 
 
-def test_a_bare_part_in_a_compound_is_read_as_alone(new_session):
-    """Round 12: the part makes the 4 cm up 2 cm, instead of it, and the fresh part is added."""
+def test_a_bare_part_in_a_compound_asks_for_the_whole_line(new_session):
     session = new_session("demo.json")
-    start = _end(session)
     session.handle("go up 4 cm")
-    reply = session.handle("half of that and 2 cm to the left")
-    assert reply.kind == "applied" and session.cursor == 1, reply.text
-    shift = _end(session) - start
-    assert float(shift[2]) == pytest.approx(0.02, abs=1e-3) and "instead" in reply.text, reply.text
-
-
-def test_a_bare_part_of_a_factor_in_a_compound_asks_for_the_whole_line(new_session):
-    session = new_session("demo.json")
-    session.handle("go 30% slower")
     before = session.current
     reply = session.handle("half of that and 2 cm to the left")
     assert reply.kind == "question" and session.current is before, reply.text

@@ -7,9 +7,10 @@
   a thing is an approach, so it asks which object to get closer to (`orphan_pronouns._APPROACH`);
 - "how fast is it" before any change gave the safety answer, with no speed: it answers with the
   speed scale, and the duration when a robot times the motion (`dialogue.speed_question`);
-- "half that" after "lower it 4 cm" asked on top or instead: a length is made half as big,
-  instead of it, and the reply says so; after a change with no amount it asks
-  (`followups._ask_part`);
+- "half that" after "lower it 4 cm" asks on top or instead, as before (our data authors read it both
+  ways, opposite ways from where the arm is; mend12 made it "instead" and the lead took that back:
+  when unsure, ask); "halve that" and "only half that" are "instead"; after a change with no amount
+  "half that" now asks what half of it means (`followups._ask_part`);
 - "knock off 25% of the speed" asked "relative to which object?" (the "off"), and "too slow, add
   10%" asked "I can't use '10%'": x0.75 and x1.1 of the speed (`followups.distance_without_object`,
   `intensity` "percent_add").
@@ -136,16 +137,16 @@ def test_other_how_fast_lines_are_not_a_speed_question(line):
 
 
 # --- "half that" after an amount ------------------------------------------------------------------
-# before: 4 of 5 right on 092fb11 ("half that please" after "down 5 cm" asked on top or instead)
-# after: 5 of 5
-HALF_AFTER_A_LENGTH = [("lower it 4 cm", "half that", 2, 0.02), ("left 6 cm", "halve that", 1, 0.03),
-                       ("up 3 cm", "only half that", 2, 0.015), ("down 5 cm", "half that please", 2, 0.025),
-                       ("move it 8 cm forward", "half of that", 0, 0.04), ("raise it 5 cm", "ok, half that", 2, 0.025),
-                       ("shift it 3 cm right", "half that please", 1, 0.015)]
+# before: 4 of 5 right on 092fb11 ("half that please" after "down 5 cm" asked on top or instead), as mend12 read
+# them ("instead"); the lead's reading since: only the words that say "instead" are instead
+HALF_AFTER_A_LENGTH = [("left 6 cm", "halve that", 1, 0.03), ("up 3 cm", "only half that", 2, 0.015)]
+BARE_HALF = [("lower it 4 cm", "half that"), ("down 5 cm", "half that please"), ("move it 8 cm forward", "half of that"),
+             ("raise it 5 cm", "ok, half that"), ("shift it 3 cm right", "half that please"),
+             ("4 cm further from the apple", "half that")]
 
 
 @pytest.mark.parametrize("first, line, axis, shift", HALF_AFTER_A_LENGTH)
-def test_half_that_after_a_length_makes_it_half_instead_and_says_so(new_session, first, line, axis, shift):
+def test_halve_that_after_a_length_makes_it_half_instead_and_says_so(new_session, first, line, axis, shift):
     s = new_session()
     start = np.median(s.current.trajectory.positions[5:, axis])
     assert s.handle(first).kind == "applied"
@@ -156,12 +157,18 @@ def test_half_that_after_a_length_makes_it_half_instead_and_says_so(new_session,
     assert "half" in reply.text, reply.text
 
 
-@pytest.mark.parametrize("first, line", [("closer to the cup by 4 cm", "make it half that"),
-                                         ("4 cm further from the apple", "half that")])
-def test_half_that_after_a_distance_amount_halves_it(new_session, first, line):
+@pytest.mark.parametrize("first, line", BARE_HALF)
+def test_a_bare_half_that_after_a_length_asks_which_of_the_two(new_session, first, line):
     s = new_session()
     assert s.handle(first).kind == "applied"
-    reply = s.handle(line)
+    reply = _asks_without_moving(s, line)
+    assert "half that again" in reply.text and "make it half" in reply.text, reply.text
+
+
+def test_make_it_half_that_after_a_distance_amount_halves_it(new_session):
+    s = new_session()
+    assert s.handle("closer to the cup by 4 cm").kind == "applied"
+    reply = s.handle("make it half that")
     assert reply.kind == "applied" and s.cursor == 1 and "half of 4 cm instead" in reply.text, reply.text
 
 
