@@ -527,10 +527,18 @@ class Session:
     def _ask_options(self, text: str, result, options, question: str, reason: str,
                      replaces: int | None = None) -> Reply:
         """Ask our own question (which way / which object); the answer is read as any other
-        (`replaces`: the turn whose change it replaces)."""
+        (`replaces`: the turn whose change it replaces). Our "which way?" lists no guess, so a
+        yes takes nothing, unless the learned reader offered one of its options: then that one
+        comes first and a yes takes it."""
+        best = questions.best_reading(result) if reason == "no_direction" else None
+        ids = [o.id for o in options]
+        if best is not None and best.id in ids:
+            options = (options[ids.index(best.id)], *[o for o in options if o.id != best.id])
+            question = (f"{questions.which_way_question(options)} (1 is my best reading: 'yes' does it.) "
+                        f"{questions.ANSWER_HINT}")
         self._pending = questions.Clarify(text, result, tuple(options), len(self.turns), scene=self.scene,
                                           learnable=False, replaces=replaces, question=question,
-                                          yes_picks_first=False)
+                                          yes_picks_first=best is not None and best.id in ids)
         return self.reply("question", question, match=result, utterance=text, decision="clarified",
                           reason=reason, features=[])
 

@@ -383,6 +383,14 @@ def which_object_options(features: Sequence[Feature], sign: int, object_names: S
     return tuple(out)
 
 
+def best_reading(result: MatchResult | None) -> Feature | None:
+    """The one change the learned reader offered for this question (`language.second_reading`),
+    or None: the chat's own "which way?" lists it first and lets a yes take it."""
+    if result is None or len(result.offer) != 1 or not any(n.startswith("second reading:") for n in result.notes):
+        return None
+    return result.offer[0].feature
+
+
 def which_way_question(options: Sequence[Feature]) -> str:
     listed = ", ".join(f"{i}) {describe(f)}" for i, f in enumerate(options, 1))
     return f"Which way? Did you mean {listed}?"

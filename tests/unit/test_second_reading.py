@@ -235,3 +235,19 @@ def test_embedding_only_policy_has_no_second_reader(real_encoder, manipulation_p
     from extract_chat.language.matcher import Matcher
 
     assert not Matcher(real_encoder, manipulation_pack, use_words=False, second_reader=True).second_reader
+
+
+def test_the_chats_which_way_lists_the_readers_change_first_and_a_yes_takes_it(demo_session):
+    s = demo_session
+    r = s.handle("clearance over the bowl: more")
+    assert r.kind == "question" and "1) keep further away from the bowl" in r.text and "best reading" in r.text, r.text
+    r = s.handle("yes")
+    assert r.kind == "applied" and [f["id"] for f in r.turn["features"]] == ["obj_distance_increase:bowl"], r.text
+
+
+def test_without_a_reading_the_chats_which_way_takes_no_yes(demo_session):
+    s = demo_session
+    r = s.handle("adjust the height")
+    assert r.kind == "question" and "best reading" not in r.text, r.text
+    r = s.handle("yes")
+    assert r.kind == "question" and s.cursor == 0, r.text
