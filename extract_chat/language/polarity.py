@@ -55,7 +55,12 @@ _WHY_NOT = (r"(?:why\s+(?:not|don'?t|doesn'?t|isn'?t|aren'?t|won'?t|wouldn'?t|ca
             r"(?:just\s+|maybe\s+|please\s+)?(?:go|get|move|be|come|stay|keep|try)\b)|"
             r"(?:could|can|would)\s+(?:it|you|we|the\s+(?:arm|robot|spoon|gripper))\s+not(?=\s+(?:just\s+)?(?:go|get|move|be|come|stay|keep)\s+"
             r"(?:(?:a\s+(?:bit|little|touch|tad|wee\s+bit|fair\s+bit)|any|slightly|somewhat|much|just\s+a\s+(?:bit|little|touch|tad))\s+)"
-            r"(?:\w+er|more|less|further|farther)\b)))")
+            r"(?:\w+er|more|less|further|farther)\b))|"
+            # round 12: with the arm as the subject a bare comparative is the same plea ("could it not stay nearer to
+            # the jug" went FURTHER); "you" stays the British "please don't", "so ..." stays negated ("could it not be
+            # so quick")
+            r"(?:could|can|would)\s+(?:it|the\s+(?:arm|robot|spoon|gripper))\s+not(?=\s+(?:just\s+)?"
+            r"(?:go|get|move|be|come|stay|keep)\s+(?:\w+er|further|farther)\b(?!\s+than\b)))")
 """A why-question with a negation suggests what follows ("why not go higher?"), as does a negated modal question
 ("couldn't it go higher?", "could it not go a bit quicker?")."""
 _UP_WORDS = r"(?<![\w'-]\s)up(?=\s+(?:the|its|your|this|that|our)\s)|raise[sd]?|raising|lift(?:s|ed|ing)?|higher|increase[sd]?|boost(?:s|ed)?|bump(?:s|ed)?(?:\s+up)?"
