@@ -778,7 +778,7 @@ class Matcher:
         question gains "my best reading is ...: do that?" and a yes applies it (`dialogue`).
         Only where `second_reading` allows it; the question stands as it was otherwise (and
         when the change would ask again: an amount to settle, an object the line does not name)."""
-        if why_not(result.reason, result.unsupported, bool(result.offer), result.notes) is not None:
+        if why_not(result.reason, result.unsupported, bool(result.offer), result.notes, line) is not None:
             return result
         names = [o.name for o in scene.objects]
         if not _asks_for_change(text, names, True):

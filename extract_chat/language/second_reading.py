@@ -52,6 +52,10 @@ FINDINGS = (
 )
 """How the rules' notes say a question is a finding, not a doubt: no change is offered for it."""
 
+_NOT_THIS_BUT_THAT = re.compile(r"\b(?:not|isn'?t|wasn'?t|n't)\s+(?:too|so)\s+\w+.*\btoo\s+\w+")
+""""it's not too low, it's too high": both ways said, one denied. The reader of n-grams took the
+wrong one on all three such lines of set 12 (offered up, left, further), so it offers nothing."""
+
 NOT_ONE_CHANGE = ("MULTI", "NO_unsupp", "NO_clarify")
 
 
@@ -63,14 +67,17 @@ class SecondReading:
     note: str
 
 
-def why_not(reason: str | None, unsupported: Sequence[str], offered: bool, notes: Sequence[str] = ()) -> str | None:
-    """Why the reader may not act on this question at all, or None when it may."""
+def why_not(reason: str | None, unsupported: Sequence[str], offered: bool, notes: Sequence[str] = (),
+            line: str = "") -> str | None:
+    """Why the reader may not offer a change for this question at all, or None when it may."""
     if reason not in FLOORS:
         return f"the rules asked for {reason or 'no reason'}: not the reader's to answer"
     if offered:
         return "a part can be done and a part cannot: all or nothing"
     if any(f in n for n in notes for f in FINDINGS):
         return "the rules found why the line changes nothing (their note says so)"
+    if _NOT_THIS_BUT_THAT.search(" ".join(line.lower().replace("\u2019", "'").split())):
+        return "one way denied and the other said: the reader cannot tell which it keeps"
     if any(u.startswith(ABSENT) for u in unsupported):
         return "an object the scene lacks is never mapped to another"
     return None
