@@ -209,6 +209,19 @@ def test_another_line_after_an_offer_is_read_as_a_new_line(demo_session):
     assert r.kind == "applied" and [f["id"] for f in r.turn["features"]] == ["z_cart_decrease"], r.text
 
 
+# The rules' findings, named in their notes (a take-back, a condition over the whole line, a posture that shows the
+# other way): the reader reads each as its change (it did, before `second_reading.FINDINGS`), so no offer.
+FINDING_LINES = ["go up a bit, just kidding", "raise it, never mind", "if it comes close to the bowl, go slower",
+                 "it's too high for him, he has to duck his head"]
+
+
+@pytest.mark.parametrize("line", FINDING_LINES)
+def test_a_finding_of_the_rules_gets_no_offer(matcher, demo, line):
+    result = matcher.match(line, demo)
+    moves_nothing(result)
+    assert not _offered_by_reader(result), result.notes
+
+
 # Questions and remarks the rules find are no request ("out_of_scope"), which the reader on its own reads as one
 # change at a floor or above: that finding is not the reader's to overrule ("does it go too far left?" moved LEFT
 # until it was so).
@@ -230,7 +243,7 @@ def test_fresh_lines_are_in_no_data_file():
     from tests.conftest import tuning_utterances
 
     said = tuning_utterances()
-    assert not [line for line in [*(a for a, _ in ANSWERED), *STILL_ASKED, *REMARKS] if line in said]
+    assert not [line for line in [*(a for a, _ in ANSWERED), *STILL_ASKED, *REMARKS, *FINDING_LINES] if line in said]
 
 
 def test_embedding_only_policy_has_no_second_reader(real_encoder, manipulation_pack):
