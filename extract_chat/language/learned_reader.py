@@ -116,18 +116,15 @@ class LearnedReader:
             return np.zeros(0, dtype=int), np.zeros(0)
         return np.concatenate(indices), np.concatenate(values)
 
-    def probabilities(self, text: str) -> np.ndarray:
-        idx, values = self.vector(text)
+    def _softmax(self, idx: np.ndarray, values: np.ndarray) -> np.ndarray:
         scores = self.intercept + self.coef[:, idx] @ values
         scores = np.exp(scores - scores.max())
         return scores / scores.sum()
 
     def read(self, utterance: str, object_names: Iterable[str]) -> Reading:
-        names = list(object_names)
-        text = reader_text(utterance, names)
-        p = self.probabilities(text)
+        idx, values = self.vector(reader_text(utterance, list(object_names)))
+        p = self._softmax(idx, values)
         best = int(p.argmax())
-        idx, values = self.vector(text)
         weight = self.coef[best, idx] * values
         words = [(w, self.terms[i][2:]) for w, i in zip(weight, idx, strict=True) if self.terms[i].startswith("w:") and w > 0]
         evidence = tuple(t for _, t in sorted(words, reverse=True)[:3])
