@@ -26,6 +26,7 @@ from extract_chat.language.intensity import parse_modifiers, with_unit
 from extract_chat.language.matcher import FeatureMatch, MatchResult, resolve_amount
 from extract_chat.language.polarity import named_objects, read_polarity, template_side
 from extract_chat.language.questions import clarification_options, describe
+from extract_chat.language.second_reading import NOTE_PREFIX
 from extract_chat.scene import Scene
 
 ANSWER_HINT = "(a number, 'no' to say it differently, or 'cancel')"
@@ -386,7 +387,7 @@ def which_object_options(features: Sequence[Feature], sign: int, object_names: S
 def best_reading(result: MatchResult | None) -> Feature | None:
     """The one change the learned reader offered for this question (`language.second_reading`),
     or None: the chat's own "which way?" lists it first and lets a yes take it."""
-    if result is None or len(result.offer) != 1 or not any(n.startswith("second reading:") for n in result.notes):
+    if result is None or len(result.offer) != 1 or not any(n.startswith(NOTE_PREFIX) for n in result.notes):
         return None
     return result.offer[0].feature
 

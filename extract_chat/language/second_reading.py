@@ -58,6 +58,9 @@ wrong one on all three such lines of set 12 (offered up, left, further), so it o
 
 NOT_ONE_CHANGE = ("MULTI", "NO_unsupp", "NO_clarify")
 
+NOTE_PREFIX = "second reading:"
+"""How the result's notes mark the reader's offer (the chat's "which way?" looks for it)."""
+
 
 @dataclass(frozen=True)
 class SecondReading:
@@ -97,7 +100,7 @@ def second_reading(reading: Reading, reason: str, named: Sequence[str], template
             return None
         obj = named[0]
     words = ", ".join(repr(w) for w in reading.evidence) or "its letters"
-    note = (f"second reading: the rules asked ({reason.replace('_', ' ')}); the learned reader (trained on "
+    note = (f"{NOTE_PREFIX} the rules asked ({reason.replace('_', ' ')}); the learned reader (trained on "
             f"{trained_on} tuning lines) reads {reading.label}{'' if obj is None else ' of the ' + obj} at p="
             f"{reading.probability:.2f} (floor {floor:.2f}), most from {words}: offered, not applied")
     return SecondReading(reading.label, obj, note)
