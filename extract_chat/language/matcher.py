@@ -111,6 +111,7 @@ from extract_chat.language.name_slips import NameSlip, ask_before_acting, slips_
 from extract_chat.language.near_talk import read_near_talk
 from extract_chat.language.notation import read_axis_notation, read_axis_words
 from extract_chat.language.object_parts import read_object_parts
+from extract_chat.language.particles import drop_particles
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
     _ALARM,
@@ -548,6 +549,10 @@ class Matcher:
         texted = [read_texting(t, [o.name for o in s.objects]) if self.use_words else (t, None)
                   for t, s in zip(originals, scenes, strict=True)]
         if self.use_words:
+            # round 12: Singlish sentence particles ("... off the cup lah" was an absent "cup lah")
+            bare = [drop_particles(t) for t, _ in texted]
+            texted = [(t, n if pn is None else (pn if n is None else f"{n}; {pn}"))
+                      for (_, n), (t, pn) in zip(texted, bare, strict=True)]
             # asks11: Scots words ("dinnae", "ower close", "awfy", "tae") before the typo reader took "awfy" for "away"
             scots = [read_scots(t) for t, _ in texted]
             texted = [(t, n if sn is None else (sn if n is None else f"{n}; {sn}"))

@@ -40,12 +40,18 @@ _NOT_THE_ARM = (r"(?!(?:arm|gripper|tool|hand|path|trajectory|height|speed|pace|
                 r"volume|voice|tone|hopes|expectations|standard|standards)\b)")
 """After "lift the" / "push the": what moves is the arm, not a thing ("lift the arm higher")."""
 
-_MOTION_OBJECT = (r"(?:{verb})(?:s|es|ed|ing)?\s+(?:the|its|your|this|that)\s+(?:whole\s+)?(?:motion|movement|move|path|"
-                  r"trajectory|run|route|trip|journey|sweep|pass|reach|arc|stroke)\s+(?:off\s+)?(?:(?:a\s+)?(?:bit|little|tad|"
-                  r"touch|lot)\s+)?(?:at|by|near|next|beside|over|under|closer|nearer|further|farther|higher|lower|left|right|"
+_MOTION_OBJECT = (r"(?:{verb})(?:s|es|ed|ing)?\s+(?:(?:the|its|your|this|that)\s+(?:whole\s+)?(?:motion|movement|move|path|"
+                  r"trajectory|run|route|trip|journey|sweep|pass|reach|arc|stroke)|it(?=\s+(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\b|\d|"
+                  r"(?:one|two|three|four|five|ten)\s|further|farther|higher|lower|closer|nearer|(?:more\s+)?to\s+the\s+(?:left|right))))"
+                  r"\s+(?:off\s+)?(?:(?:a\s+)?(?:bit|little|tad|"
+                  r"touch|lot)\s+|(?:\d+(?:[.,]\d+)?|one|two|three|four|five|ten)\s*(?:cm|mm|m|in|inch(?:es)?|centimet(?:re|er)s?|"
+                  r"millimet(?:re|er)s?)\s+)?(?:(?:more\s+)?to\s+the\s+(?=left|right))?"
+                  r"(?:at|by|near|next|beside|over|under|closer|nearer|further|farther|higher|lower|left|right|"
                   r"on|in|inside|above|below|behind|more|just|right|against|up|from)")
-"""An end or a start said with the motion as the verb's object: "end the motion next to the
-apple", "finish the run closer to the jug", "start the motion by the bowl"."""
+"""An end or a start said with the motion (or "it") as the verb's object: "end the motion next to
+the apple", "finish the run closer to the jug", "start the motion by the bowl"; round 12: with an
+amount, "start the path 3 cm higher", "start it 3 cm to the right" (both blind sets had it, and it
+moved the whole path)."""
 
 _SPEED_WORD = (r"(?:slow\w*|fast\w*|quick\w*|speed\w*|pace|brisk\w*|eas(?:e|y)|gentl\w*|brak\w*|hurr\w*|rush\w*|"
                r"accelerat\w*|decelerat\w*)")
