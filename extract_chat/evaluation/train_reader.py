@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 import scipy.sparse
 
+from extract_chat.atomic import atomic_open
 from extract_chat.errors import UserInputError
 from extract_chat.evaluation.devset import DevCase, load_devset
 from extract_chat.evaluation.tuning_failures import tuning_files
@@ -75,9 +76,11 @@ def train(files: Sequence[Path]) -> LearnedReader:
 
 
 def save(reader: LearnedReader, path: Path) -> None:
-    np.savez_compressed(path, terms=np.array(reader.terms), idf=reader.idf.astype(np.float32),
-                        coef=reader.coef.astype(np.float32), intercept=reader.intercept.astype(np.float32),
-                        labels=np.array(reader.labels), trained_on=reader.trained_on, data_hash=reader.data_hash)
+    """Write the weights whole or not at all (`atomic.atomic_open`): a crash never leaves half a reader."""
+    with atomic_open(path, "wb") as f:
+        np.savez_compressed(f, terms=np.array(reader.terms), idf=reader.idf.astype(np.float32),
+                            coef=reader.coef.astype(np.float32), intercept=reader.intercept.astype(np.float32),
+                            labels=np.array(reader.labels), trained_on=reader.trained_on, data_hash=reader.data_hash)
 
 
 def report(reader: LearnedReader, files: Sequence[Path]) -> str:
@@ -112,6 +115,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         for h in held:
             if not h.is_file():
                 raise UserInputError(f"--hold-out: no file {h}")
+        if args.out is not None and not args.out.parent.is_dir():
+            raise UserInputError(f"--out: no folder {args.out.parent} (create it, or name a file in an existing one)")
         train_files = [f for f in files if f.resolve() not in {h.resolve() for h in held}]
         reader = train(train_files)
         print(f"trained on {reader.trained_on} lines from {len(train_files)} files")
@@ -119,7 +124,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(report(reader, held))
         if args.out is not None or not held:
             path = args.out or READER_FILE
-            save(reader, path)
+            try:
+                save(reader, path)
+            except OSError as err:
+                raise UserInputError(f"cannot write {path}: {err.strerror or err}") from None
             print(f"wrote {path}")
     except UserInputError as err:
         print(f"error: {err}", file=sys.stderr)

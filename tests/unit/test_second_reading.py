@@ -89,6 +89,12 @@ def test_reader_text_masks_the_scene_objects_and_mends_typos():
     assert reader_text("go a bit hgiher please", DEMO) == "go a bit higher please"
 
 
+def test_train_command_names_a_missing_output_folder_before_training(capsys, tmp_path):
+    assert main(["--out", str(tmp_path / "no_such_folder" / "reader.npz")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: --out: no folder") and err.count("\n") == 1
+
+
 def test_train_command_names_a_missing_held_out_file(capsys):
     assert main(["--hold-out", "no_such_file.jsonl"]) == 2
     err = capsys.readouterr().err
