@@ -55,6 +55,7 @@ from extract_chat.language.intensity import (
     with_unit,
 )
 from extract_chat.language.matcher import FeatureMatch, MatchResult, resolve_amount
+from extract_chat.language.particles import drop_particles
 from extract_chat.language.patterns import compiled
 from extract_chat.language.polarity import (
     DISTANCE,
@@ -114,9 +115,9 @@ _INTENSITY_WORDS = {"a", "bit", "little", "tiny", "wee", "tad", "touch", "slight
 
 def normalise(text: str) -> str:
     """Lower case without punctuation; a point or comma inside a number stays ("0.05 more").
-    The words around the line go first ("hey, more", "the other way, thanks": `strip_discourse`),
-    and "nah" / "nope" are "no"."""
-    text = reword_clause_hedges(strip_discourse(text)[0].lower().replace("\u2019", "'"))
+    The words around the line go first ("hey, more", "the other way, thanks": `strip_discourse`;
+    "one more centimetre lah": `drop_particles`), and "nah" / "nope" are "no"."""
+    text = reword_clause_hedges(strip_discourse(drop_particles(text)[0])[0].lower().replace("\u2019", "'"))
     text = re.sub(r"^\s*(?:nah|nope|naw|nay)\b", "no", text)
     # praise before a follow-up: "good, a bit more", "perfect, now the other way" (praise alone is an ack)
     text = re.sub(r"^\s*(?:(?:good|great|perfect|nice|lovely|cool|brilliant|excellent|awesome|better|sweet)\s*[,.!]+\s*)+"

@@ -45,7 +45,14 @@ _OPENER = re.compile(
 )
 _TAIL = re.compile(
     r"(?:[\s,.!]+(?:thanks(?:\s+a\s+lot|\s+so\s+much)?|thank\s+you(?:\s+so\s+much)?|thx|ty|cheers|ta|"
-    r"much\s+appreciated|appreciated|mate|buddy|pal))+\s*[.!]*\s*$",
+    r"much\s+appreciated|appreciated|mate|buddy|pal|"
+    # round 13 (its validation set): a term of address or endearment after the request ("slower past the spray
+    # bottle hun" was refused for an absent "spray bottle hun"; "another 10 percent, boy" was no follow-up), and
+    # a thanks or a "well" in the speaker's language ("2 cm more, takk", "go up 0.2 then, jaeja")
+    r"(?<!\bi )(?<!\bwe )(?<!you )(?<!they )(?<!'d )(?<!\boh )(?<!would )(?<!\bso )(?<!the )(?<!\ba )(?<!his )(?<!her )(?<!your )(?<!our )(?<!this )(?<!that )"
+    r"(?:my\s+)?"
+    r"(?:hun|hon|honey|love|luv|pet|dear|darling|babe|bro|bruv|boyo|boy|our\s+kid|handsome|sweetheart|sweetie|"
+    r"chief|boss|takk|jæja|ishi)))+\s*[.!]*\s*$",
     re.IGNORECASE,
 )
 
@@ -91,12 +98,23 @@ _MOTION_IS = re.compile(
 "the route's way too low"); before a noun it is a possessive ("the path's end") and stays."""
 
 
+_TOOL_FIRST = re.compile(
+    r"(?:^|(?<=\band\s)|(?<=,\s))(?:the|your|that)\s+(?:spoon|fork|arm|robot\s+arm|robot|tool|gripper|tip)\s+"
+    r"(?=(?:\d|(?:a\s+)?(?:bit|little|touch|tad|smidge)\b|slightly\b|much\b|way\b|higher\b|lower\b|further\b|farther\b|"
+    r"closer\b|nearer\b|faster\b|slower\b|quicker\b))",
+    re.IGNORECASE,
+)
+"""round 13 (its validation set): the tool named before a verbless change, "the spoon 2 cm higher and 25 percent
+slower": the part "the spoon 2 cm higher" was too unlike any phrase for a part of a line and the whole line asked."""
+
+
 def read_subject(text: str) -> tuple[str, str | None]:
     """(text with "the arm's" / "the robot is" read as "it's", a note).
 
     Every complaint frame of the policy starts with "it" ("it's too low", "it's going at a
-    glacial pace"); users name the arm instead. A possessive ("the arm's path") stays."""
-    out = _MOTION_IS.sub("it's ", _SUBJECT_IS.sub("it's ", text))
+    glacial pace"); users name the arm instead. A possessive ("the arm's path") stays. The tool
+    named before a change with no verb ("the spoon a bit higher") is left out: it is what moves."""
+    out = _TOOL_FIRST.sub("", _MOTION_IS.sub("it's ", _SUBJECT_IS.sub("it's ", text)))
     if out == text:
         return text, None
     return out, f"read {text!r} as {out!r}"

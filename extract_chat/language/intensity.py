@@ -747,12 +747,14 @@ _EVENT_TIME_RE = re.compile(
     rf"(?<=[a-z])\s+in\s+(?:{_NUMERAL})(?=\s*(?:[,;.!?]|$|\s+(?:and|so|but|or|mins?|minutes?|hours?|hrs?)\b))|"
     rf"\b(?:at|by|before|until|till|for|after)\s+(?:{_NUMERAL})\s*(?:o'?clock|am|pm|a\.m\.|p\.m\.)|"
     r"\b\d{1,2}:\d{2}\s*(?:am|pm)?|"
+    # round 13 (its validation set): the hour said alone, "sorry its 4am, its too fast" asked what '4am' measures
+    r"(?<![\w.])\d{1,2}\s*(?:am|pm|a\.m\.|p\.m\.|o'?clock)(?!\w)|"
     rf"\b(?:train|bus|flight|plane|ferry|meeting|appointment|class|lecture|lesson|demo|shift|call|interview|match|game|"
     rf"dinner|lunch|date|delivery|pickup|pick-up|inspection|visit|tour|show|service|round|handover)\s+"
     rf"(?:(?:is|leaves|goes|starts|begins|ends|finishes|arrives|due|booked|coming|'s)\s+)*(?:at|in|by|for)\s+(?:{_NUMERAL})\b",
     re.IGNORECASE)
 """pace9: when something else happens ("i have a demo in ten", "my bus is in 15", "lunch at 12 o'clock"):
-a time in the speaker's story, no amount ("in ten" with no unit at a clause end is ten minutes away)."""
+a time in the speaker's story, no amount ("in ten" with no unit at a clause end is ten minutes away; "it's 3am": an hour)."""
 
 
 _CARDINAL_CUE = re.compile(r"one|two|thr|four|five|six|seven|eight|nine|ten|eleven|twel|twen|thirt|fort|fift|hundred",

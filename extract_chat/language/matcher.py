@@ -74,6 +74,7 @@ from extract_chat.language.bare_parts import said_by_direction_words
 from extract_chat.language.compound import MAX_PARTS, split_between_directions, split_clauses
 from extract_chat.language.concessions import read_concession
 from extract_chat.language.cue_conflicts import Acted, conflicting_cue, without_speaker_places
+from extract_chat.language.denied_state import read_denied_state
 from extract_chat.language.discourse import (
     join_word_compounds,
     read_subject,
@@ -605,6 +606,7 @@ class Matcher:
                 fixed, approach = read_approach_place(fixed, [o.name for o in scene.objects])
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
+                fixed, denied = read_denied_state(fixed, [o.name for o in scene.objects])  # round 13
                 fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
                 fixed, labelled = read_axis_label(fixed)
                 fixed, opener, _ = strip_opener(fixed)
@@ -617,7 +619,7 @@ class Matcher:
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
                 said = tuple(n for n in (shouted, part_of, axes, warned, granted, trade, room, stretch, near, pictured, by_robot,
                                          rest_of_way, reach, approach,
-                                         wrapped, subject, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
+                                         wrapped, subject, denied, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
                                          prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:

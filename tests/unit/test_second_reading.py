@@ -166,8 +166,8 @@ STILL_ASKED = [
     "wait by the bowl for a second",             # a wait: no change of the path
     "slower near the bowl, then hand it to me",  # a next step no feature can do (unclear_part, a finding)
     "a bit higher, then do a little dance",
-    "it isn't too slow, it's too fast",          # one way denied, the other said (set 12 had three, all offered wrong)
-    "not too far right, too far left now",
+    "it isn't too slow, it's too high",          # one way denied, another axis said (round 13: one axis is the rules')
+    "it's not too low, but it isn't too high either",
 ]
 
 

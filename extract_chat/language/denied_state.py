@@ -1,0 +1,66 @@
+"""One state denied and its opposite said: "it's not too low, it's too high" is "it's too high".
+
+Why: every blind set since round 11 had such lines ("it is not too slow, it is too fast", "it's not
+far from the apple, it's too close", "it's not too far forward, it's too far back"), and the rules
+saw both ways on one axis and asked, every time; the learned reader, which does not read "not",
+offered the denied way on all three of set 12's. The line is plain to a person: the second clause
+says what is wrong, the first only rules out the other reading. So the denied clause is left out,
+and the complaint that is left is read as any complaint is ("too high": lower).
+
+Only when the two states are the two ends of ONE axis (low/high, slow/fast, close/far, left/right,
+forward/back) and the denial comes first: "not too fast, but not too slow either" (two limits) and
+"it's not too fast, it's too high" (two axes) are left to the rules. An object named in the denied
+clause goes with the said one ("it isn't too far from the cup, it's too close" is "it's too close to
+the cup"), since leaving the clause out would otherwise drop it.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+_ENDS = {
+    "low": ("height", -1), "high": ("height", 1),
+    "slow": ("speed", -1), "fast": ("speed", 1), "quick": ("speed", 1),
+    "close": ("distance", -1), "near": ("distance", -1), "far": ("distance", 1),
+    "left": ("side", -1), "right": ("side", 1),
+    "forward": ("depth", 1), "back": ("depth", -1),
+}
+_STATE = r"(?:far\s+)?(?:to\s+the\s+)?(?:low|high|slow|fast|quick|close|near|far|left|right|forward|back)"
+_SUBJECT = r"(?:it'?s|it\s+is|its|it\s+was|it|the\s+\w+(?:'s|\s+is)?)?"
+_DENIED_THEN_SAID = re.compile(
+    rf"^(?P<pre>(?:[^,;.]*?[,;.]\s*|(?:honestly|frankly|well|so|ok|okay|no|nah|um+|hmm+|actually)\s+)?)(?P<denied>{_SUBJECT}\s*(?:not|isn'?t|is\s+not|'s\s+not|ain'?t|wasn'?t)\s+"
+    rf"(?:(?:too|so|that|very)\s+)?(?P<a>{_STATE})\b(?P<rest>[^,;.]*?))\s*(?:,|;|\.|\bbut\b|-)\s*(?:but\s+|rather\s+|"
+    rf"actually\s+|instead\s+)*(?P<said>{_SUBJECT}\s*(?:(?:way|much|far|a\s+bit|a\s+little|slightly)\s+)?too\s+"
+    rf"(?P<b>{_STATE})\b.*)$",
+    re.IGNORECASE,
+)
+
+
+def _end(state: str) -> tuple[str, int]:
+    return _ENDS[state.lower().split()[-1]]  # "far left" is left, "to the right" right
+
+
+def read_denied_state(text: str, object_names: Sequence[str]) -> tuple[str, str | None]:
+    """(the line with its denied state left out, a note), or (text, None) when it is not of that shape."""
+    m = _DENIED_THEN_SAID.match(text.strip())
+    if m is None:
+        return text, None
+    (axis_a, sign_a), (axis_b, sign_b) = _end(m.group("a")), _end(m.group("b"))
+    if axis_a != axis_b or sign_a == sign_b:
+        return text, None
+    said = m.group("said").strip()
+    if re.search(r"\b(?:not|n't|never)\b", said, re.IGNORECASE):
+        return text, None  # "..., it's not too fast either": two limits, no request
+    low_said = said.lower()
+    named = [n for n in object_names if re.search(rf"\b{re.escape(n.lower())}\b", m.group("rest").lower())]
+    if axis_b == "distance" and len(named) == 1 and not any(
+            re.search(rf"\b{re.escape(n.lower())}\b", low_said) for n in object_names):
+        obj = named[0]
+        if re.search(r"\b(?:from|to|of)\s+it\b", said, re.IGNORECASE):
+            said = re.sub(r"\b(from|to|of)\s+it\b", rf"\1 the {obj}", said, count=1, flags=re.IGNORECASE)
+        else:
+            said = f"{said.rstrip(' .!')} {'from' if sign_b > 0 else 'to'} the {obj}"
+    out = f"{m.group('pre')}{said}".strip()
+    return out, (f"read {text.strip()!r} as {out!r}: {m.group('denied').strip()!r} only rules out the other way; "
+                 f"the state said is what changes")

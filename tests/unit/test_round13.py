@@ -1,0 +1,116 @@
+"""Round 13, found on its validation set (`notes/val13.md`, written blind by a helper; the report set 13 was
+frozen beside it and is not read here):
+
+- one state denied and its opposite said ("it is not too slow, it is too fast") asked every time
+  (`language.denied_state`); the learned reader offered the denied way on such lines of set 12;
+- a term of address after the request ("slower past the spray bottle hun") was refused as an absent
+  "spray bottle hun", and made a follow-up ("another 10 percent, boy") no follow-up (`discourse._TAIL`);
+- an hour ("sorry its 4am, its too fast") was read as an amount and asked about (`intensity._EVENT_TIME_RE`);
+- the tool named before a verbless change ("the spoon 2 cm higher and 25 percent slower") made the part
+  unreadable and the line asked (`discourse._TOOL_FIRST`);
+- a Geordie "divvent" (don't) was lost once the address "pet" was read (`language.scots`): it went CLOSER;
+- a Singlish particle after a follow-up ("one more centimetre lah", round 12's note) was no follow-up.
+
+Every line here is fresh (in no data file)."""
+
+from __future__ import annotations
+
+import pytest
+
+from extract_chat.language.denied_state import read_denied_state
+from tests.conftest import acts, moves_nothing, tuning_utterances
+
+DENIED_THEN_SAID = [
+    ("it's not too high, it's too low", ["z_cart_increase"]),
+    ("it isn't too quick, it's too slow", ["speed_increase"]),
+    ("honestly it is not too fast, it is too slow", ["speed_increase"]),
+    ("it's not too far right, it's too far left", ["y_cart_increase"]),
+    ("it isn't too near the bowl, it's too far from it", ["obj_distance_decrease:bowl"]),
+    ("it's not far from the water jug, it's too close", ["obj_distance_increase:water jug"]),
+    ("the arm isn't too low, it's way too high", ["z_cart_decrease"]),
+]
+"""Both ways of every axis, with an object carried from the denied clause, a hedge and a degree."""
+
+LEFT_TO_THE_RULES = [
+    "it's not too slow, it's too high",               # two axes: the rules ask
+    "it isn't too fast, but it's not too slow either",  # two limits, no request
+    "not too high and not too low",
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), DENIED_THEN_SAID)
+def test_the_state_said_is_what_changes(matcher, demo, line, expected):
+    result = matcher.match(line, demo)
+    acts(result, expected)
+    assert any("only rules out the other way" in n for n in result.notes), result.notes
+
+
+@pytest.mark.parametrize("line", LEFT_TO_THE_RULES)
+def test_other_denials_are_not_rewritten(matcher, demo, line):
+    assert read_denied_state(line, ["cup", "bowl"]) == (line, None)
+    moves_nothing(matcher.match(line, demo))
+
+
+def test_the_object_goes_with_the_state_said():
+    out, note = read_denied_state("it isnt too far from the cup, its too close", ["cup", "bowl"])
+    assert out == "its too close to the cup" and note
+    out, _ = read_denied_state("it's not too close to the bowl, it's too far from it", ["cup", "bowl"])
+    assert out == "it's too far from the bowl"
+
+
+ADDRESSED = [
+    ("a little lower hun", ["z_cart_decrease"]),
+    ("keep clear of the bowl, love", ["obj_distance_increase:bowl"]),
+    ("slower by the apple my dear", ["obj_speed_decrease:apple"]),
+    ("closer to the cup, boss", ["obj_distance_decrease:cup"]),
+]
+STILL_AN_OBJECT = [("move away from the boy", "boy"), ("get closer to that pet", "pet")]
+
+
+@pytest.mark.parametrize(("line", "expected"), ADDRESSED)
+def test_a_term_of_address_is_left_out(matcher, demo, line, expected):
+    acts(matcher.match(line, demo), expected)
+
+
+@pytest.mark.parametrize(("line", "word"), STILL_AN_OBJECT)
+def test_a_word_after_the_or_that_stays_a_thing(matcher, demo, line, word):
+    result = matcher.match(line, demo)
+    moves_nothing(result)
+    assert any(word in u for u in result.unsupported), result.unsupported  # absent, never mapped to another
+
+
+def test_geordie_dont_keeps_its_negation(matcher, demo):
+    acts(matcher.match("divvent gan near the bowl pet", demo), ["obj_distance_increase:bowl"])
+
+
+@pytest.mark.parametrize(("line", "expected"), [
+    ("it's 2am and it's too quick, slow it", ["speed_decrease"]),
+    ("a bit higher, it's 11 pm here", ["z_cart_increase"]),
+])
+def test_an_hour_is_no_amount(matcher, demo, line, expected):
+    result = matcher.match(line, demo)
+    acts(result, expected)
+    assert all(f.amount is None for f in result.features)
+
+
+def test_the_tool_named_before_a_verbless_change(matcher, demo):
+    result = matcher.match("the spoon 3 cm lower and 10 percent faster", demo)
+    acts(result, ["z_cart_decrease", "speed_increase"])
+    assert result.features[0].amount == pytest.approx(0.03)
+
+
+@pytest.mark.parametrize("follow", ["another 2 cm lah", "2 cm more, love", "and another 2 cm, boss"])
+def test_a_follow_up_with_a_particle_or_an_address(demo_session, follow):
+    s = demo_session
+    assert s.handle("go up 2 cm").kind == "applied"
+    r = s.handle(follow)
+    assert r.kind == "applied", r.text
+    assert [f["id"] for f in r.turn["features"]] == ["z_cart_increase"]
+
+
+def test_fresh_lines_are_in_no_data_file():
+    said = tuning_utterances()
+    lines = [*(a for a, _ in DENIED_THEN_SAID), *LEFT_TO_THE_RULES, *(a for a, _ in ADDRESSED),
+             *(a for a, _ in STILL_AN_OBJECT), "divvent gan near the bowl pet", "it's 2am and it's too quick, slow it",
+             "a bit higher, it's 11 pm here", "the spoon 3 cm lower and 10 percent faster"]
+    assert not [line for line in lines if line in said]
