@@ -359,6 +359,14 @@ class FeatureMatch:
         }
 
 
+FINDING_KINDS = ("undoable_part", "take_back", "approval", "condition", "limits", "posture")
+"""The kinds of `MatchResult.finding`: a part no feature can do beside the change ("..., then hand it to me"), a
+take-back ("go faster, just kidding"), an approval of the motion as it is ("it's further from the bowl now,
+cheers"), a condition or the like over the whole line ("if it comes close to the bowl, go slower"), two limits and
+no request ("not too fast and not too slow"), a posture that shows the other height ("it's too high for her, she has
+to duck her head")."""
+
+
 @dataclass(frozen=True)
 class MatchResult:
     utterance: str
@@ -379,6 +387,9 @@ class MatchResult:
     """What the line asks for that the features cannot do ("pause: 'pause at the cup'")."""
     offer: tuple[FeatureMatch, ...] = ()
     """The parts it could do, NOT applied: applied only if the person says yes."""
+    finding: str | None = None
+    """Why the rules' question is a finding, the line changes nothing on purpose, not a doubt: one of
+    `FINDING_KINDS`, or None. The learned reader offers no change for a finding (`second_reading.why_not`)."""
 
     @property
     def best(self) -> Candidate | None:
@@ -404,6 +415,7 @@ class MatchResult:
             "offer": [f.to_json() for f in self.offer],
             "notes": list(self.notes),
             "options": list(self.options),
+            "finding": self.finding,
         }
 
     def explain(self) -> str:
@@ -653,7 +665,8 @@ class Matcher:
                     "That sounds like you're happy with it as it is, so I haven't changed anything. "
                     f"{capabilities_question(self.pack, names)}", "low_confidence",
                     notes=(*result.notes, "last check: the line approves the motion as it is now ('it's further from "
-                                          "the bowl now, cheers') and asks for no change: asking, nothing applied"))
+                                          "the bowl now, cheers') and asks for no change: asking, nothing applied"),
+                    finding="approval")
             if self.use_words:
                 result = self._bind_instances(result, ref, scene, last)
             if typo_notes:
@@ -752,7 +765,7 @@ class Matcher:
         question = which_object_question([c.feature for c in options], labels)
         notes = (*result.notes, *([why] if why else []))
         return MatchResult(result.utterance, (), result.candidates, True, question, "which_object",
-                           notes=notes, options=tuple(c.feature.id for c in options))
+                           notes=notes, options=tuple(c.feature.id for c in options), finding=result.finding)
 
     def _decide(
         self, text: str, query: np.ndarray, scene: Scene,
@@ -783,7 +796,7 @@ class Matcher:
         question gains "my best reading is ...: do that?" and a yes applies it (`dialogue`).
         Only where `second_reading` allows it; the question stands as it was otherwise (and
         when the change would ask again: an amount to settle, an object the line does not name)."""
-        if why_not(result.reason, result.unsupported, bool(result.offer), result.notes, line) is not None:
+        if why_not(result.reason, result.unsupported, bool(result.offer), result.finding, line) is not None:
             return result
         names = [o.name for o in scene.objects]
         if not _asks_for_change(text, names, True):
@@ -838,7 +851,7 @@ class Matcher:
                 if local is None:
                     return self._ask(text, result.candidates, "low_confidence", scene, notes=(
                         *result.notes, f"{chosen.id} is the whole motion's but the line ties the speed to the {near}: "
-                                       "asking"))
+                                       "asking"), finding=result.finding)
                 return self._act(text, local, result.candidates, (
                     *result.notes, f"the speed is tied to the {near} ('near the {near}'): {local.feature.id} "
                                    f"over the whole motion's {chosen.id}"), scene)
@@ -856,7 +869,7 @@ class Matcher:
             "unsupported",
             notes=(*result.notes, f"speed tied to the {where} ({why}): nothing applied, the whole-motion speed "
                                   "change offered"),
-            unsupported=(f"local speed: near the {where}",), offer=tuple(speeds),
+            unsupported=(f"local speed: near the {where}",), offer=tuple(speeds), finding=result.finding,
         )
 
     def _act_on_only_choice(self, text: str, candidates, clear, scene: Scene, before: str,
@@ -901,9 +914,11 @@ class Matcher:
                 and not all(_idiom_reads_speed(fm.text or text, result, text) for fm in result.features):
             doubt = "a joke or an aside ('lol', 'ignore me') with no request, at a low similarity"
         lead = "That doesn't sound like a change I should make, so I haven't moved anything."
+        finding = None
         taken_back = _retraction(text, names)
         if doubt is None and taken_back is not None:
             doubt = f"{taken_back!r} takes back what was said before it"
+            finding = "take_back"
             lead = ("You took that back, so I haven't moved anything." if not _directed_after(text, taken_back, names)
                     else "You took part of that back, so I haven't moved anything: say the one change you want.")
         if doubt is None and not _evidence(text, names) and any(
@@ -914,6 +929,7 @@ class Matcher:
             doubt = "the line read whole has no direction word: its parts' words are read out of context"
         if doubt is None and approves_state(text, names):
             doubt = "the line approves the motion as it is now ('now it's lower, perfect') and asks for no change"
+            finding = "approval"
             lead = "That sounds like you're happy with it as it is, so I haven't changed anything."
         if doubt is None and _praise_only(text, names):
             doubt = "praise or thanks, and nothing in the line asks for a change"
@@ -942,6 +958,7 @@ class Matcher:
         return MatchResult(
             text, (), result.candidates, True, f"{lead} {tail}",
             "low_confidence", notes=(*result.notes, f"last check: {doubt}: asking, nothing applied"),
+            finding=finding or result.finding,
         )
 
     def _whole_or_nothing(self, text: str, result: MatchResult, parts: Sequence[str], scene: Scene) -> MatchResult:
@@ -981,6 +998,7 @@ class Matcher:
                 notes=(*result.notes, f"the words also name {', '.join(beyond)}, which the {self.pack.name} pack "
                                       "cannot change: nothing applied, the rest offered"),
                 unsupported=tuple(f"{a}: not in the {self.pack.name} task" for a in beyond), offer=result.features,
+                finding=result.finding,
             )
         missing = sorted(wanted - got)
         if not missing or not got:
@@ -992,6 +1010,7 @@ class Matcher:
             f"'go up and to the left'.", "unclear_part",
             notes=(*result.notes, f"would apply {', '.join(f.feature.id for f in result.features)} but the words "
                                   f"also name {', '.join(missing)}: all or nothing, asking"),
+            finding=result.finding,
         )
 
     # --- scope: what the features cannot express, decided before matching -------------
@@ -1140,8 +1159,10 @@ class Matcher:
             offer.append(r.features[0])
             notes.append(f"could do {piece!r}: {r.features[0].feature.id} (not applied)")
         governing = [u for u in found if u.category in GOVERNING]
+        finding = None
         if governing:
             notes.append(f"{governing[0].category} governs the whole line: nothing is offered")
+            finding = "condition"
         if unclear or governing or len({f.feature.id for f in offer}) != len(offer):
             offer = []
         slips = [] if found or len(absent) != 1 or kinds else slips_of(absent[0], names)
@@ -1151,7 +1172,8 @@ class Matcher:
             notes.append(f"{absent[0]!r} is one letter from {len(slips)} objects: asking which")
             return MatchResult(text, (), candidates, True, f"There is no {absent[0]} in this scene. Did you mean the "
                                f"{listed}?", "unsupported", notes=tuple(["scope: decided before matching; nothing "
-                                                                         "applied", *notes]), unsupported=unsupported)
+                                                                         "applied", *notes]), unsupported=unsupported,
+                               finding=finding)
         meant = None if found or len(absent) != 1 else (
             self._meant_kind(text, kinds[0], query, scene, index) if kinds
             else self._meant_object(text, slips[0], query, scene, index) if slips else None)
@@ -1173,7 +1195,8 @@ class Matcher:
             question = (f"There is no {absent[0]} in this scene. Did you mean the {name}? "
                         f"I can {describe(fm.feature)}: do that?")
             return MatchResult(text, (), candidates, True, question, "unsupported", notes=tuple(
-                ["scope: decided before matching; nothing applied", *notes]), unsupported=unsupported, offer=(fm,))
+                ["scope: decided before matching; nothing applied", *notes]), unsupported=unsupported, offer=(fm,),
+                finding=finding)
         cannot = "; ".join(
             [f"I can't {u.says} ({quoted(u)})" for u in found]
             + [f"there is no {a} in this scene" for a in absent]
@@ -1192,7 +1215,7 @@ class Matcher:
         notes.insert(0, "scope: decided before matching; nothing applied")
         return MatchResult(
             text, (), candidates, True, question, "unsupported", out_of_scope=not offer,
-            notes=tuple(notes), unsupported=unsupported, offer=tuple(offer),
+            notes=tuple(notes), unsupported=unsupported, offer=tuple(offer), finding=finding,
         )
 
     def _meant_object(self, text: str, slip: NameSlip, query: np.ndarray, scene: Scene,
@@ -1296,7 +1319,8 @@ class Matcher:
                     text, (), whole.candidates, True,
                     f"'{request}' and '{limits[0]}' only set bounds, not a change, so I haven't changed anything. "
                     "Which way should it change (e.g. 'a bit slower' or 'a bit faster')?", "opposites",
-                    notes=(f"compound: {request!r} and {limits[0]!r} are both limits, no request; asking",))
+                    notes=(f"compound: {request!r} and {limits[0]!r} are both limits, no request; asking",),
+                    finding="limits")
             one = self._decide_one(request, part_queries[list(parts).index(request)], scene, index)
             said = tuple(f"{p!r} only limits how much of {request!r}: no change of its own" for p in limits)
             return replace(one, utterance=text, notes=(*one.notes, *said))
@@ -1333,7 +1357,8 @@ class Matcher:
                 text, (), whole.candidates, True,
                 "The height you ask for and how the person has to move pull opposite ways, so I haven't changed "
                 "anything. Should it go higher or lower?", "opposites",
-                notes=("compound: the person's posture shows the other height than the one asked for; asking",))
+                notes=("compound: the person's posture shows the other height than the one asked for; asking",),
+                finding="posture")
         for part in parts:
             if part in postures:
                 continue  # "she's craning up at it": the person looks at the spoon (`_postures`)
@@ -1433,6 +1458,7 @@ class Matcher:
                         f"none of it): say the change on its own if that is all you want.", "unclear_part",
                         notes=(f"compound: {part!r} is an action alongside the change that no feature can do; "
                                "all or nothing",),
+                        finding="undoable_part",
                     )
                 if part not in directed and _is_next_action(text, part):
                     # "go left, then do a little dance": a next step it cannot read is not a filler
@@ -1441,6 +1467,7 @@ class Matcher:
                         f"I can't tell what {part!r} asks for, so I haven't changed anything (all of a line or "
                         f"none of it). {capabilities_question(self.pack, list(dict.fromkeys(names)))}", "unclear_part",
                         notes=(f"compound: {part!r} comes after 'then' but says no change I can make; all or nothing",),
+                        finding="undoable_part",
                     )
         places = [p for p in parts if _is_place(p, names)]
         requests = [p for p in directed if p not in places]
@@ -1609,12 +1636,14 @@ class Matcher:
                 q.kind == "number" for q in find_quantities(text, [o.name for o in whole_scene_objects(whole)])) > 1
             question = r.question + (" (The unit goes with every number in the line.)" if several else "")
             return MatchResult(text, (), whole.candidates, True, question, r.reason,
-                               notes=(f"compound: {part!r}: {r.reason.replace('_', ' ')}; nothing applied", *r.notes))
+                               notes=(f"compound: {part!r}: {r.reason.replace('_', ' ')}; nothing applied", *r.notes),
+                               finding=r.finding)
         return MatchResult(
             text, (), whole.candidates, True,
             f"I'm not sure what {part!r} should change, so I haven't changed anything (all of a line or "
             f"none of it): say the whole change again in other words.", "unclear_part",
             notes=(f"compound: {part!r} is unclear ({r.reason}); all or nothing, so nothing applied", *r.notes),
+            finding=r.finding,
         )
 
     def _decide_one(self, text: str, query: np.ndarray, scene: Scene, index: SceneIndex) -> MatchResult:
@@ -1771,12 +1800,12 @@ class Matcher:
 
     def _ask(
         self, text: str, candidates: tuple[Candidate, ...], reason: str, scene: Scene | None = None,
-        notes: tuple[str, ...] = (), named=(),
+        notes: tuple[str, ...] = (), named=(), finding: str | None = None,
     ) -> MatchResult:
         """Ask, with the one question builder the dialogue uses too (`language.questions`)."""
         options = [c.feature for c in clarification_options(candidates, reason)]
         question = clarifying_question(reason, options, named=named)
-        return MatchResult(text, (), candidates, True, question, reason, notes=notes)
+        return MatchResult(text, (), candidates, True, question, reason, notes=notes, finding=finding)
 
 
 _JOIN = "\u2060"  # a word joiner: not a space to `\s`, so no cut there

@@ -42,16 +42,6 @@ FLOORS = {
 ABSENT = "object not in the scene"
 """How `MatchResult.unsupported` names an object the scene lacks (`language.unsupported`)."""
 
-FINDINGS = (
-    "that no feature can do", "says no change I can make",  # an undoable part ("..., then hand it to me")
-    "takes back what was said",  # "go faster, just kidding"
-    "approves the motion",  # "it's further from the bowl now, cheers"
-    "governs the whole line",  # a condition, a motion after the goal, "everywhere but near it"
-    "are both limits, no request",  # "not too fast and not too slow"
-    "posture shows",  # "it's too high for her, she has to duck her head"
-)
-"""How the rules' notes say a question is a finding, not a doubt: no change is offered for it."""
-
 _NOT_THIS_BUT_THAT = re.compile(r"\b(?:not|isn'?t|wasn'?t|n't)\s+(?:too|so)\s+\w+.*\btoo\s+\w+")
 """"it's not too low, it's too high": both ways said, one denied. The reader of n-grams took the
 wrong one on all three such lines of set 12 (offered up, left, further), so it offers nothing."""
@@ -70,15 +60,19 @@ class SecondReading:
     note: str
 
 
-def why_not(reason: str | None, unsupported: Sequence[str], offered: bool, notes: Sequence[str] = (),
+def why_not(reason: str | None, unsupported: Sequence[str], offered: bool, finding: str | None = None,
             line: str = "") -> str | None:
-    """Why the reader may not offer a change for this question at all, or None when it may."""
+    """Why the reader may not offer a change for this question at all, or None when it may.
+
+    `finding`: the rules' `MatchResult.finding` (a take-back, an approval, a condition over the whole line, ...: one
+    of `matcher.FINDING_KINDS`), set where the rules found why the line changes nothing; no change is offered for it.
+    (It was read from the wording of their notes, which a rewording would have silently undone.)"""
     if reason not in FLOORS:
         return f"the rules asked for {reason or 'no reason'}: not the reader's to answer"
     if offered:
         return "a part can be done and a part cannot: all or nothing"
-    if any(f in n for n in notes for f in FINDINGS):
-        return "the rules found why the line changes nothing (their note says so)"
+    if finding is not None:
+        return f"the rules found why the line changes nothing ({finding.replace('_', ' ')})"
     if _NOT_THIS_BUT_THAT.search(" ".join(line.lower().replace("\u2019", "'").split())):
         return "one way denied and the other said: the reader cannot tell which it keeps"
     if any(u.startswith(ABSENT) for u in unsupported):

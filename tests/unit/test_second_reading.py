@@ -113,11 +113,9 @@ def test_an_absent_object_or_a_half_doable_line_is_never_answered():
     assert "never mapped" in why_not("unsupported", ("object not in the scene: 'monitor'",), False)
     assert "all or nothing" in why_not("unsupported", ("pause: 'pausing'",), True)
     assert why_not("unsupported", ("pause: 'stop'",), False) is None
-    undoable = ("compound: 'hand it to me' comes after 'then' but says no change I can make; all or nothing",)
-    assert "their note says so" in why_not("unclear_part", (), False, undoable)
-    taken_back = ("last check: 'just kidding' takes back what was said before it: asking, nothing applied",)
-    assert why_not("low_confidence", (), False, taken_back) is not None
-    assert why_not("unclear_part", (), False, ("compound: 'go the bowl' names an object but no direction",)) is None
+    assert "changes nothing (undoable part)" in why_not("unclear_part", (), False, "undoable_part")
+    assert why_not("low_confidence", (), False, "take_back") is not None
+    assert why_not("unclear_part", (), False, None) is None  # "move up, then go the bowl": a doubt, no finding
 
 
 @pytest.mark.parametrize("reason", sorted(FLOORS))
@@ -215,17 +213,38 @@ def test_another_line_after_an_offer_is_read_as_a_new_line(demo_session):
     assert r.kind == "applied" and [f["id"] for f in r.turn["features"]] == ["z_cart_decrease"], r.text
 
 
-# The rules' findings, named in their notes (a take-back, a condition over the whole line, a posture that shows the
-# other way): the reader reads each as its change (it did, before `second_reading.FINDINGS`), so no offer.
-FINDING_LINES = ["go up a bit, just kidding", "raise it, never mind", "if it comes close to the bowl, go slower",
-                 "it's too high for him, he has to duck his head"]
+# The rules' findings (`MatchResult.finding`: a take-back, a condition over the whole line, a posture that shows the
+# other way, ...): the reader reads the first four as their change (it did, before findings were kept from it, then
+# read from the notes' wording), so no offer. One line or more for each kind, each site that finds one.
+FINDING_LINES = [
+    ("go up a bit, just kidding", "take_back"), ("raise it, never mind", "take_back"),
+    ("if it comes close to the bowl, go slower", "condition"),
+    ("it's too high for him, he has to duck his head", "posture"),
+    ("go slower, then do a little jig", "undoable_part"),  # after 'then'
+    ("a bit lower, keeping the spoon level", "undoable_part"),  # an action alongside the change
+    ("it's higher over the cup now, cheers", "approval"),  # the closing word taken off first (`match_many`)
+    ("well done, it's slower near the cup now", "approval"),  # `_check_acted`
+    ("not too slow and not too quick please", "limits"),
+]
 
 
-@pytest.mark.parametrize("line", FINDING_LINES)
-def test_a_finding_of_the_rules_gets_no_offer(matcher, demo, line):
+@pytest.mark.parametrize(("line", "kind"), FINDING_LINES)
+def test_a_finding_of_the_rules_gets_no_offer(matcher, demo, line, kind):
     result = matcher.match(line, demo)
     moves_nothing(result)
+    assert result.finding == kind, result.notes
     assert not _offered_by_reader(result), result.notes
+
+
+def test_every_kind_of_finding_is_found_in_a_real_line(matcher, demo):
+    from extract_chat.language.matcher import FINDING_KINDS
+
+    assert {matcher.match(line, demo).finding for line, _ in FINDING_LINES} >= set(FINDING_KINDS)
+
+
+@pytest.mark.parametrize("line", [line for line, _ in ANSWERED] + ["move up, then go the bowl"])
+def test_a_doubt_is_no_finding(matcher, demo, line):
+    assert matcher.match(line, demo).finding is None
 
 
 # Questions and remarks the rules find are no request ("out_of_scope"), which the reader on its own reads as one
@@ -249,7 +268,8 @@ def test_fresh_lines_are_in_no_data_file():
     from tests.conftest import tuning_utterances
 
     said = tuning_utterances()
-    assert not [line for line in [*(a for a, _ in ANSWERED), *STILL_ASKED, *REMARKS, *FINDING_LINES] if line in said]
+    assert not [line for line in [*(a for a, _ in ANSWERED), *STILL_ASKED, *REMARKS,
+                                  *(a for a, _ in FINDING_LINES)] if line in said]
 
 
 def test_embedding_only_policy_has_no_second_reader(real_encoder, manipulation_pack):
