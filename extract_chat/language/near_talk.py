@@ -33,7 +33,7 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
-from extract_chat.language.patterns import compiled
+from extract_chat.language.patterns import compiled, sub_saying
 
 _CUES = ("near", "close", "worr", "afraid", "scared", "fear", "nervous", "flying", "sure", "why not", "guest",
          "go wrong", "not like", "like it", "like that", "liking", "terrified", "frightened", "concerned", "approaching",
@@ -223,12 +223,8 @@ def _nearly_in(text: str, objects: str, said: list[str]) -> str:
         return text
     (thing,) = named
 
-    def plain(m: re.Match) -> str:
-        meant = f"it's too close to the {thing}"
-        said.append(f"{m.group(0)!r} as {meant!r}")
-        return meant
-
-    return compiled(_NEARLY_IN.format(det=_DET, obj=objects), re.IGNORECASE).sub(plain, text)
+    return sub_saying(compiled(_NEARLY_IN.format(det=_DET, obj=objects), re.IGNORECASE), text,
+                      lambda m: f"it's too close to the {thing}", said)
 
 
 def _fast_approaching(text: str, objects: str, said: list[str]) -> str:
@@ -237,12 +233,8 @@ def _fast_approaching(text: str, objects: str, said: list[str]) -> str:
         return text
     pattern = compiled(_FAST_APPROACHING.format(det=_DET, obj=objects), re.IGNORECASE)
 
-    def plain(m: re.Match) -> str:
-        meant = f"it's getting close to the {m.group('obj').lower()}"
-        said.append(f"{m.group(0)!r} (nearing, no speed) as {meant!r}")
-        return meant
-
-    return pattern.sub(plain, text)
+    return sub_saying(pattern, text, lambda m: f"it's getting close to the {m.group('obj').lower()}", said,
+                      "nearing, no speed")
 
 
 _GRAZING_HEAD = re.compile(_GRAZING.split("(?P<obj>{obj})")[0].format(det=_DET), re.IGNORECASE)
@@ -255,12 +247,8 @@ def _grazing_picture(text: str, objects: str, said: list[str]) -> str:
         return text  # every match below starts so: no pattern of this scene's names to build
     pattern = compiled(_GRAZING.format(det=_DET, obj=objects), re.IGNORECASE)
 
-    def plain(m: re.Match) -> str:
-        meant = f"it's too close to the {m.group('obj').lower()}"
-        said.append(f"{m.group(0)!r} (a picture of contact) as {meant!r}")
-        return meant
-
-    return pattern.sub(plain, text)
+    return sub_saying(pattern, text, lambda m: f"it's too close to the {m.group('obj').lower()}", said,
+                      "a picture of contact")
 
 
 def _knocked_flying(text: str, objects: str, said: list[str]) -> str:
@@ -269,11 +257,7 @@ def _knocked_flying(text: str, objects: str, said: list[str]) -> str:
         return text
     pattern = compiled(_FLYING.format(det=_DET, obj=objects), re.IGNORECASE)
 
-    def over(m: re.Match) -> str:
-        said.append(f"{m.group(0)!r} as {m.group('knock') + ' over'!r}")
-        return m.group("knock") + " over"
-
-    return pattern.sub(over, text)
+    return sub_saying(pattern, text, lambda m: m.group("knock") + " over", said)
 
 
 _CLOSENESS_WORDS = (rf"\b{_SUBJECT}(?:{_VERB})\s+(?:(?:even|just|still)\s+)?"
@@ -295,10 +279,10 @@ def _judged_closeness(text: str, objects: str, said: list[str]) -> str:
     worried: bool | None = None
     need = _NEED_QUESTION.match(text)
 
-    def plain(m: re.Match) -> str:
+    def plain(m: re.Match) -> str | None:
         nonlocal worried
         if _ASKED_FOR.search(text[max(0, m.start() - 40):m.start()]):
-            return m.group(0)  # "i'm worried it won't reach, can it go really close to the cup": the closeness asked for
+            return None  # "i'm worried it won't reach, can it go really close to the cup": the closeness asked for
         degree = m.group("deg").strip()
         judging = compiled(rf"\b(?:{_JUDGING_DEGREE})\b", re.IGNORECASE).search(degree) is not None
         if not judging:
@@ -306,12 +290,10 @@ def _judged_closeness(text: str, objects: str, said: list[str]) -> str:
                 worried = _worry_in(text)
             asked = need is not None and need.end() <= m.end() and _NEED_DEGREE.match(degree) is not None
             if not (worried or asked):
-                return m.group(0)
-        meant = f"it's too close to the {m.group('obj').lower()}"
-        said.append(f"{m.group(0)!r} as {meant!r}")
-        return meant
+                return None
+        return f"it's too close to the {m.group('obj').lower()}"
 
-    out = pattern.sub(plain, text)
+    out = sub_saying(pattern, text, plain, said)
     if out != text and need is not None and need.start() == 0:
         out = out.rstrip(" ?")  # "does it have to go so near the apple?" is no question once said plainly
         lead = re.match(r"^(?:\w+[,\s]+)?(?:why\s+)?(?:does|do|did|must|has|is|why)\s+(?=it's\s+too)", out, re.IGNORECASE)
@@ -332,19 +314,17 @@ def _feared_contact(text: str, objects: str, said: list[str]) -> str:
         rf"{_FEAR}\s+(?:(?:{_DET})?(?P<obj>{objects})\b|(?P<it>it|them)\b)", re.IGNORECASE)
     named = {n.lower() for n in compiled(rf"\b(?:{objects})\b", re.IGNORECASE).findall(text)}
 
-    def plain(m: re.Match) -> str:
+    def plain(m: re.Match) -> str | None:
         if _DENIED.search(text[max(0, m.start() - 24):m.start()]):
-            return m.group(0)
+            return None
         obj = m.group("obj")
         if obj is None:
             if len(named) != 1:
-                return m.group(0)
+                return None
             obj = next(iter(named))
-        meant = f"it's too close to the {obj.lower()}"
-        said.append(f"{m.group(0)!r} as {meant!r}")
-        return meant
+        return f"it's too close to the {obj.lower()}"
 
-    return pattern.sub(plain, text)
+    return sub_saying(pattern, text, plain, said)
 
 
 def _drop_attitude(text: str, said: list[str]) -> str:

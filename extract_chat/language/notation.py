@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import re
 
+from extract_chat.language.patterns import sub_saying
+
 WORDS = {("z", "+"): "up", ("z", "-"): "down", ("x", "+"): "forward", ("x", "-"): "back",
          ("y", "+"): "right", ("y", "-"): "left"}
 """(axis letter, sign) -> the direction word the features use for it."""
@@ -46,10 +48,9 @@ def read_axis_notation(text: str) -> tuple[str, str | None]:
         else:
             axis = (m.group("axis") or m.group("axis2")).lower()
             sign = m.group("sign") or m.group("sign2")
-        meant = WORDS[(axis, sign)]
-        said.append(f"{m.group(0)!r} as {meant!r}")
-        return meant
+        return WORDS[(axis, sign)]
 
+    # these two say the direction word, not what the words became (the amount kept, a space): no `sub_saying`
     def amount_first(m: re.Match) -> str:
         meant = WORDS[(m.group("axis").lower(), m.group("sign"))]
         said.append(f"{m.group(0)!r} as {meant!r}")
@@ -62,7 +63,7 @@ def read_axis_notation(text: str) -> tuple[str, str | None]:
 
     out = _SIGNED_AMOUNT_ON_AXIS.sub(amount_first, text)
     out = _AXIS_THEN_SIGNED_AMOUNT.sub(axis_first, out)
-    out = _SIGNED.sub(word, out)
+    out = sub_saying(_SIGNED, out, word, said)
     if not said:
         return text, None
     return out, "read axis notation " + ", ".join(said)
@@ -141,7 +142,7 @@ def read_axis_words(text: str) -> tuple[str, str | None]:
     said: list[str] = []
     disagree: list[str] = []
 
-    def verb_first(m: re.Match) -> str:
+    def verb_first(m: re.Match) -> str | None:
         sign = "+" if m.group("plus") else "-" if m.group("minus") else None
         if m.group("plain") and m.group("plain").lower().startswith("bump") and not (m.group("part") or m.group("pre")):
             sign = "+"  # "bump the z" alone is an increase
@@ -149,46 +150,36 @@ def read_axis_words(text: str) -> tuple[str, str | None]:
         meant = _way_on_axis(m.group("ax").lower(), sign, part)
         if meant is None:
             disagree.append(m.group(0))
-            return m.group(0)
-        said.append(f"{m.group(0)!r} as {'go ' + meant!r}")
+            return None
         return f"go {meant}"
 
-    def sign_after(m: re.Match) -> str:
+    def sign_after(m: re.Match) -> str | None:
         meant = _way_on_axis(m.group("ax").lower(), None, m.group("part"))
-        if meant is None:
-            return m.group(0)
-        said.append(f"{m.group(0)!r} as {'go ' + meant!r}")
-        return f"go {meant}"
+        return None if meant is None else f"go {meant}"
 
     def more_less(m: re.Match) -> str:
-        meant = WORDS[(m.group("ax").lower(), "+" if m.group("plus") else "-")]
-        said.append(f"{m.group(0)!r} as {'go ' + meant!r}")
-        return f"go {meant}"
+        return f"go {WORDS[(m.group('ax').lower(), '+' if m.group('plus') else '-')]}"
 
     def state(m: re.Match) -> str:
         meant = WORDS[(m.group("ax").lower(), "+" if m.group("low") else "-")]
         deg = (m.group("deg") or "").strip()
         deg = deg if deg.lower() in ("a bit", "a touch", "a tad", "a little", "slightly", "a fair bit", "a lot", "bit") else ""
-        out = f"go {meant} {deg}".strip()
-        said.append(f"{m.group(0)!r} as {out!r}")
-        return out
+        return f"go {meant} {deg}".strip()
 
-    def amount(m: re.Match) -> str:
+    def amount(m: re.Match) -> str | None:
         meant = WORDS[(m.group("ax").lower(), "+" if m.group("plus") else "-")]
         if m.group("plus") and not m.group("to") or m.group("minus") and m.group("to"):
-            return m.group(0)  # "add 2 cm from z", "take 2 cm to z": no way said
-        out = f"go {meant} {m.group('amount')}"
-        said.append(f"{m.group(0)!r} as {out!r}")
-        return out
+            return None  # "add 2 cm from z", "take 2 cm to z": no way said
+        return f"go {meant} {m.group('amount')}"
 
-    out = _AMOUNT_TO_AXIS.sub(amount, text)
-    out = _AXIS_STATE.sub(state, out)
-    out = _VERB_ON_AXIS.sub(verb_first, out)
+    out = sub_saying(_AMOUNT_TO_AXIS, text, amount, said)
+    out = sub_saying(_AXIS_STATE, out, state, said)
+    out = sub_saying(_VERB_ON_AXIS, out, verb_first, said)
     if disagree:
         return text, None  # "raise the z down": the words disagree, the line stays as typed (and asks)
-    out = _SIGN_IN_AXIS.sub(sign_after, out)
-    out = _AXIS_THEN_SIGN.sub(sign_after, out)
-    out = _MORE_AXIS.sub(more_less, out)
+    out = sub_saying(_SIGN_IN_AXIS, out, sign_after, said)
+    out = sub_saying(_AXIS_THEN_SIGN, out, sign_after, said)
+    out = sub_saying(_MORE_AXIS, out, more_less, said)
     if not said:
         return text, None
     return out, "read an axis said by its letter: " + ", ".join(said)

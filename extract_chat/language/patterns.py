@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import os
 import re
+from collections.abc import Callable
 from functools import lru_cache
 
 _CHECK = os.environ.get("EXTRACT_CHAT_CHECK_GUARDS") == "1"
@@ -224,3 +225,23 @@ def guarded(pattern: re.Pattern) -> Guarded:
     """`pattern` behind its word check (see the module docstring)."""
     return Guarded(pattern)
 
+
+
+def sub_saying(pattern: re.Pattern | Guarded, text: str, rewrite: Callable[[re.Match], str | None], said: list[str],
+               why: str = "") -> str:
+    """`pattern.sub` with each rewrite said: every match is replaced by what `rewrite` makes of it, and
+    "'<the words>' as '<what they became>'" (with " (<why>)" after the words, when given) is added to `said`,
+    in the order of the matches; where `rewrite` gives None the words stay as typed and nothing is said.
+
+    Why: the rewordings of `near_talk`, `notation`, `robot_frame` and `reach_talk` each wrote this loop (a
+    function per pattern that rewrote the match and noted it), so the note's shape could drift from one
+    to the next; the notes it writes are those they wrote."""
+
+    def one(m: re.Match) -> str:
+        meant = rewrite(m)
+        if meant is None:
+            return m.group(0)
+        said.append(f"{m.group(0)!r}{f' ({why})' if why else ''} as {meant!r}")
+        return meant
+
+    return pattern.sub(one, text)

@@ -21,6 +21,7 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
+from extract_chat.language.patterns import sub_saying
 from extract_chat.language.polarity import named_objects
 
 _NO_THING_AFTER = (r"(?!\s+(?:to|towards?|toward|by(?!\s+(?:the\s+|its\s+)?(?:base|robot|body)\b)|at|on|near|next|beside|over|under|the|that|this|(?:closer|nearer)\s+(?:to|the)|"
@@ -62,11 +63,8 @@ def read_reach_talk(text: str, names: Sequence[str]) -> tuple[str, str | None]:
     # named, the tuck, the pull or the hang may be toward it; only the over-reach and "less far out" are read
     rules = _RULES if not named_objects(text, names) else _RULES[:2]
     for pattern, plain in rules:
-        def sub(m: re.Match, plain=plain) -> str:
-            meant = plain.format(**{k: ("going " if k == "ing" else v) if v else "" for k, v in m.groupdict().items()})
-            said.append(f"{m.group(0)!r} as {meant!r}")
-            return meant
-        out = pattern.sub(sub, out)
+        out = sub_saying(pattern, out, lambda m, plain=plain: plain.format(
+            **{k: ("going " if k == "ing" else v) if v else "" for k, v in m.groupdict().items()}), said)
     if not said:
         return text, None
     return out, "read the arm's reach as the depth (its base is behind the path): " + ", ".join(said)

@@ -17,6 +17,8 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
+from extract_chat.language.patterns import sub_saying
+
 _ROBOT = (r"(?:the\s+|its\s+own\s+|its\s+)?(?:robot(?:'s|s'|s)?(?:\s+(?:own\s+)?(?:base|itself|arm|body|chassis|torso|column|"
           r"pedestal|mount|stand|trunk|shoulder))?|(?:robot(?:'s|s)?\s+)?base|arm'?s\s+base|(?<=\bits\s)(?:own\s+)?body)\b"
           r"(?!\s*(?:plate|layer|coat|camp))")
@@ -80,11 +82,7 @@ def read_robot_frame(text: str, names: Sequence[str]) -> tuple[str, str | None]:
     if any("robot" in n.lower() or "base" in n.lower() for n in names):
         return text, None  # a scene object of that name: the words are about it
     for pattern, plain in _RULES:
-        def sub(m: re.Match, plain=plain) -> str:
-            meant = plain(m)
-            said.append(f"{m.group(0)!r} as {meant!r}")
-            return meant
-        out = pattern.sub(sub, out)
+        out = sub_saying(pattern, out, plain, said)
     if not said:
         return text, None
     return out, "read a place by the robot (its base is behind the path): " + ", ".join(said)
