@@ -90,9 +90,12 @@ _SLOW_TEMPER = frozenset("conservative cautious timid tame gentle lazy sleepy pe
 _ROOM_NOUNS = r"(?:clearance|gap|margin|berth|room|space|buffer|distance)"
 _ROOM_VERB = re.compile(
     rf"\b(?P<verb>tighten(?:s|ed|ing)?|narrow(?:s|ed|ing)?|shrink(?:s|ing)?|loosen(?:s|ed|ing)?|widen(?:s|ed|ing)?|"
-    rf"open(?:s|ed|ing)?)\s+(?:up\s+)?(?:(?:the|its|that|this|your)\s+)?(?P<noun>{_ROOM_NOUNS})\b", re.IGNORECASE)
+    rf"open(?:s|ed|ing)?)\s+(?:up\s+)?(?:(?:the|its|that|this|your)\s+)?(?P<noun>{_ROOM_NOUNS}|spacing|separation)\b",
+    re.IGNORECASE)
 """asks10: the room worked like a fitting: tightened or narrowed is less of it, loosened, widened or opened up more
 ("tighten the standoff to the cup", "open up the clearance to the cup": "up" read as a height)."""
+_ROOM_SAID = {"spacing": "gap", "separation": "gap"}
+"""round 13: "widen your spacing from the water jug" (its validation set) asked: the room by another name."""
 _OPEN_IT_UP = re.compile(r"\b(?P<verb>open|opens|opening|loosen|loosens|widen|widens)\s+(?P<what>it|that|this|things)\s+up\b",
                          re.IGNORECASE)
 """asks10: "open it up" about room named in the line: widen it (its "up" is no height)."""
@@ -194,7 +197,7 @@ def _read_trade_ways(text: str, said: list[str]) -> str:
                                   f"{'slow' if m.group('adj').lower() in _SLOW_TEMPER else 'fast'}")
     if any(w in low for w in ("tight", "narrow", "shrink", "loosen", "widen", "open")):
         swap(_ROOM_VERB, lambda m: f"{'reduce' if m.group('verb').lower()[:3] in ('tig', 'nar', 'shr') else 'increase'} "
-                                   f"the {m.group('noun').lower()}")
+                                   f"the {_ROOM_SAID.get(m.group('noun').lower(), m.group('noun').lower())}")
         if re.search(rf"\b{_ROOM_NOUNS}\b", text, re.IGNORECASE):
             swap(_OPEN_IT_UP, lambda m: f"widen {m.group('what')}")
     swap(_ROOM_SCANT, lambda m: f"{m.group('head')}too small")

@@ -177,6 +177,7 @@ from extract_chat.language.scope import (
 )
 from extract_chat.language.scots import read_scots
 from extract_chat.language.second_reading import offered_question, second_reading, why_not
+from extract_chat.language.similes import drop_trailing_simile
 from extract_chat.language.speaker_asides import blank_speaker_asides
 from extract_chat.language.speech_acts import (
     is_description,
@@ -619,6 +620,7 @@ class Matcher:
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
                 fixed, denied = read_denied_state(fixed, [o.name for o in scene.objects])  # round 13
+                fixed, simile = drop_trailing_simile(fixed)  # round 13
                 fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
                 fixed, labelled = read_axis_label(fixed)
                 fixed, opener, _ = strip_opener(fixed)
@@ -631,7 +633,7 @@ class Matcher:
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
                 said = tuple(n for n in (shouted, part_of, axes, warned, granted, trade, room, stretch, near, pictured, by_robot,
                                          rest_of_way, reach, approach,
-                                         wrapped, subject, denied, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
+                                         wrapped, subject, denied, simile, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
                                          prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:
@@ -803,6 +805,8 @@ class Matcher:
         names = [o.name for o in scene.objects]
         if not _asks_for_change(text, names, True):
             return result  # a question or a remark asks for nothing: the reader may not offer a change
+        if approves_state(text, names):
+            return result  # "now it's lower, perfect": the rules asked at a low similarity before their approval check
         reader = shipped_reader()
         reading = reader.read(line, names)
         index = self.index(scene)

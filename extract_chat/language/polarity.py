@@ -471,6 +471,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"if\s+(?:it'?s|its|it\s+is|that'?s)\s+not\s+too\s+much\s+(?:trouble|bother|hassle)|" + POLITE_IF + r"|i\s+might\s+be\s+wrong|no\s+problem|not\s+a\s+problem|not\s+bad|careful|"
      # "up" = awake (before "all night" is read as a speed idiom), "down" = sad (before "kind of")
      r"(?:was|were|stayed|been|be|i'?m)\s+up\s+(?:all\s+night|late|till|until|early)|"
+     # round 13: said with no subject, "up all night, sorry if i'm slow today" went UP and FASTER
+     r"(?:^|(?<=[,;.!?]\s))up\s+(?:all|half\s+the|most\s+of\s+the)\s+night|"
      r"(?:feel|feels|feeling|felt|i'?m|i\s+am)\s+(?:(?:a\s+(?:bit|little|tad|touch)|so|really|kind\s+of|sort\s+of|kinda|slightly|rather|"
      r"quite|pretty|very|a\s+wee\s+bit|somewhat|totally|well|bit)\s+)*(?:down|low)|"
      # "straight-up too slow": frankly, not a height

@@ -111,6 +111,8 @@ MOTION_WORDS = (
     # words10: the words of the speed and room idioms ("taek it easy", "stop hugigng the jug": the idiom was lost)
     "take", "easy", "gentle", "gently", "careful", "carefully", "steady", "hug", "hugs", "hugging", "hugged",
     "rush", "rushing", "crawl", "crawling",
+    # round 13 (its validation set): "reduse speed" asked; the verbs of "reduce speed" / "increase the gap"
+    "reduce", "increase", "decrease",
 )
 """Common words of a correction that are not direction words but are often misspelt."""
 

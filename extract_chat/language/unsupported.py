@@ -449,7 +449,7 @@ deadline maniac gas brake brakes pedal accelerator moment second seconds bit lot
 previous current original upper lower part section half last first next new old usual other object objects obstacle obstacles things
 very least most moment minute minutes rate pace level lead way base metal run pass approach journey trip
 move moves swing sweep arc attempt try go runs passes feed feedrate rpm throughput tempo velocity
-ceiling roof rafters stratosphere heavens curve hump
+ceiling roof rafters stratosphere heavens curve hump elevation altitude
 cycle cycles routine routines sequence process operation program programme job procedure toolpath everything feeding
 fine okay alright ok good great perfect
 wobble wobbles jerk jerks judder shudder jitter jitters lurch lurches swoop swoops dive wiggle wiggles
@@ -904,11 +904,17 @@ def absent_body_parts(text: str) -> list[str]:
     return out
 
 
+_WHOSE = re.compile(r"\b([a-z]+)\s+of\s+(?:my|his|her|our|their|your)\s+[a-z]+")
+
+
 def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     """Nouns in an object slot that name no scene object ("the vase" in a kitchen scene)."""
     low = _WHOLE_MOTION.sub("", normalise(text).replace("'s ", " "))  # "the entire movement" is the motion
     low = _without_parts(low, names)
     known, heads = _scene_object_words(tuple(names))
+    if " of " in low:
+        # round 13: whose a scene object is, "the mouth of my father" (a person's, no other thing: 'father' was absent)
+        low = _WHOSE.sub(lambda m: m.group(1) if m.group(1) in known or m.group(1) == "object" else m.group(0), low)
     if " in" in low or " within " in low:
         low = _CONTENTS.sub(lambda m: m.group(0)[m.start(1) - m.start():] if m.group(2) in known or m.group(2) == "object"
                             else m.group(0), low)

@@ -114,3 +114,50 @@ def test_fresh_lines_are_in_no_data_file():
              *(a for a, _ in STILL_AN_OBJECT), "divvent gan near the bowl pet", "it's 2am and it's too quick, slow it",
              "a bit higher, it's 11 pm here", "the spoon 3 cm lower and 10 percent faster"]
     assert not [line for line in lines if line in said]
+
+
+@pytest.mark.parametrize("line", ["now it's lower, perfect", "oh nice, it's quicker now, thanks"])
+def test_an_approval_is_offered_no_change(matcher, demo, line):
+    """The rules ask at a low similarity before their approval check: the learned reader offered "lower" for
+    "now it's lower, perfect" (mend13 saw it)."""
+    result = matcher.match(line, demo)
+    moves_nothing(result)
+    assert not result.offer, result.notes
+
+
+SAID_ANOTHER_WAY = [
+    ("a bit lower, like you're sliding under a shelf", "demo", ["z_cart_decrease"]),   # a simile: no grasp, no shelf
+    ("go a touch higher, like stepping over a puddle", "demo", ["z_cart_increase"]),
+    ("the altitude is too low, raise it", "demo", ["z_cart_increase"]),               # a height by another name
+    ("widen the separation from the bowl", "demo", ["obj_distance_increase:bowl"]),
+    ("redcue the speed", "demo", ["speed_decrease"]),                                  # a typo of "reduce"
+    ("slower near the mouth of my grandma", "feeding", ["obj_speed_decrease:mouth"]),  # whose mouth: no absent grandma
+]
+STILL_ASKED_OR_REFUSED = [
+    "up all night, so sorry",               # awake: no height, no speed
+    "like watching paint dry",              # the simile IS the request: left to the speed idioms (it asks or acts faster)
+]
+
+
+@pytest.mark.parametrize(("line", "scene", "expected"), SAID_ANOTHER_WAY)
+def test_other_ways_of_saying_a_change(matcher, request, line, scene, expected):
+    acts(matcher.match(line, request.getfixturevalue(scene)), expected)
+
+
+def test_up_all_night_is_no_height(matcher, demo):
+    result = matcher.match(STILL_ASKED_OR_REFUSED[0], demo)
+    moves_nothing(result)
+
+
+def test_a_simile_that_is_the_request_is_kept():
+    from extract_chat.language.similes import drop_trailing_simile
+
+    assert drop_trailing_simile(STILL_ASKED_OR_REFUSED[1]) == (STILL_ASKED_OR_REFUSED[1], None)
+    assert drop_trailing_simile("it's like watching paint dry, speed up")[1] is None
+    assert drop_trailing_simile("slower, like carrying soup")[0] == "slower"
+
+
+def test_more_fresh_lines_are_in_no_data_file():
+    said = tuning_utterances()
+    lines = [*(a for a, _, _ in SAID_ANOTHER_WAY), *STILL_ASKED_OR_REFUSED]
+    assert not [line for line in lines if line in said]
