@@ -50,7 +50,7 @@ _TAIL = re.compile(
     # bottle hun" was refused for an absent "spray bottle hun"; "another 10 percent, boy" was no follow-up), and
     # a thanks or a "well" in the speaker's language ("2 cm more, takk", "go up 0.2 then, jaeja")
     r"(?<!\bi )(?<!\bwe )(?<!you )(?<!they )(?<!'d )(?<!\boh )(?<!would )(?<!\bso )(?<!the )(?<!\ba )(?<!his )(?<!her )(?<!your )(?<!our )(?<!this )(?<!that )"
-    r"(?:my\s+)?"
+    r"(?<!to )(?<!for )(?<!with )(?<!from )(?<!\bat )(?<!\bby )(?<!\bmy )(?:my\s+)?"
     r"(?:hun|hon|honey|love|luv|pet|dear|darling|babe|bro|bruv|boyo|boy|our\s+kid|handsome|sweetheart|sweetie|"
     r"chief|boss|takk|jæja|ishi)))+\s*[.!]*\s*$",
     re.IGNORECASE,
