@@ -1804,6 +1804,9 @@ def _followup_and_more(text: str, last: Change | None, features: Sequence[Featur
         return None  # "the same but to the left": one change said differently, not a sequence (`same_amount`)
     from extract_chat.language.compound import split_clauses
 
+    # the words around the request first: "too much, bring it back up 1 cm, boy" was cut into three parts (round 13)
+    text = strip_discourse(drop_particles(text)[0])[0]
+
     parts = split_clauses(text)
     for cut in range(1, len(parts)):
         head = ", ".join(parts[:cut])

@@ -62,10 +62,13 @@ _LARGE_RE = re.compile(rf"\b(?:{_LARGE})\b", re.IGNORECASE)
 _UNITS_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven",
                 "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen")
 _TENS_WORDS = ("twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety")
-_CARDINAL = (r"(?:a|one)\s+hundred|"
+_CARDINAL = (r"(?:a|one)\s+(?:hundred|thousand|million|billion|trillion|zillion|gazillion|bazillion)|"
              rf"(?:{'|'.join(_TENS_WORDS)})(?:[\s-]+(?:{'|'.join(_UNITS_WORDS[1:10])}))?"
              rf"|(?:{'|'.join(sorted(_UNITS_WORDS, key=len, reverse=True))})")
-"""A number in words, nought to ninety-nine ("five", "twenty-five", "thirty two"), and "a hundred"."""
+"""A number in words, nought to ninety-nine ("five", "twenty-five", "thirty two"), and "a hundred" (a thousand, a
+million ...: round 13, "make it a million times faster" was plain "faster", its amount dropped)."""
+_LARGE_WORDS = {"hundred": 100.0, "thousand": 1e3, "million": 1e6, "billion": 1e9, "trillion": 1e12, "zillion": 1e12,
+                "gazillion": 1e12, "bazillion": 1e12}
 _VULGAR = {"½": 0.5, "¼": 0.25, "¾": 0.75, "⅓": 1 / 3, "⅔": 2 / 3, "⅛": 0.125}
 _DIGITS = (r"\d+\s+\d+/\d+(?![\d/])|\d*[½¼¾⅓⅔⅛]|"
            r"\d{1,3}(?:,\d{3})+(?![\d,])|\d+,\d{1,2}(?![\d,])|\d+/\d+|\d+(?:\.\d+)?|\.\d+")
@@ -402,8 +405,8 @@ def _number(raw: str) -> float:
         raw = re.sub(r"\s+(?:of\s+)?an?$", "", raw)
     if any(w in _PARTS for w in raw.split()):  # "three quarters of an" (inch) is three quarters
         raw = re.sub(r"\s+of(?:\s+an?)?$", "", raw)
-    if re.fullmatch(r"(?:a|one) hundred", raw):
-        return 100.0
+    if (large := re.fullmatch(r"(?:a|one) ([a-z]+)", raw)) and large.group(1) in _LARGE_WORDS:
+        return _LARGE_WORDS[large.group(1)]
     words = raw.split()
     if len(words) == 4 and words[:3] == ["a", "couple", "of"] and words[3] in _PARTS:  # "a couple of tenths"
         return 2 * _PARTS[words[3]]
@@ -679,7 +682,7 @@ def find_quantities(text: str, object_names=()) -> list[Quantity]:
 
 
 _AMOUNT_CUE = re.compile(
-    rf"\d|[{''.join(_VULGAR)}]|\b(?:{'|'.join((*_UNITS_WORDS, *_TENS_WORDS, *_PARTS))}|hundred|point|"
+    rf"\d|[{''.join(_VULGAR)}]|\b(?:{'|'.join((*_UNITS_WORDS, *_TENS_WORDS, *_PARTS))}|hundred|thousand|million|billion|trillion|zillion|gazillion|bazillion|point|"
     r"half|halve|twice|double|triple|treble|thrice|factor)"
     rf"|(?:an?|another|couple|of|more|extra|single|whole|full|additional|further|few|several|some)\s*-?\s*{_UNIT_RE}"
     r"|centim|millim|inch|\bcms?\b",  # a unit alone (`_LONE_UNIT_RE`: its number was lost, or heard as "to")
