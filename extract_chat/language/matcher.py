@@ -187,6 +187,7 @@ from extract_chat.language.speech_acts import (
     strip_tag,
 )
 from extract_chat.language.speed_talk import speed_aside, speed_idiom_side, speed_idiom_spans
+from extract_chat.language.state_then_remedy import read_state_then_remedy
 from extract_chat.language.stop_nouns import blank_stop_nouns
 from extract_chat.language.texting import read_texting
 from extract_chat.language.typos import correct_typos
@@ -621,6 +622,7 @@ class Matcher:
                 fixed, subject = read_subject(fixed)
                 fixed, denied = read_denied_state(fixed, [o.name for o in scene.objects])  # round 13
                 fixed, simile = drop_trailing_simile(fixed)  # round 13
+                fixed, remedy = read_state_then_remedy(fixed, [o.name for o in scene.objects])  # round 13
                 fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
                 fixed, labelled = read_axis_label(fixed)
                 fixed, opener, _ = strip_opener(fixed)
@@ -633,7 +635,7 @@ class Matcher:
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
                 said = tuple(n for n in (shouted, part_of, axes, warned, granted, trade, room, stretch, near, pictured, by_robot,
                                          rest_of_way, reach, approach,
-                                         wrapped, subject, denied, simile, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
+                                         wrapped, subject, denied, simile, remedy, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
                                          prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:

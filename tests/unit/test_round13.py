@@ -161,3 +161,34 @@ def test_more_fresh_lines_are_in_no_data_file():
     said = tuning_utterances()
     lines = [*(a for a, _, _ in SAID_ANOTHER_WAY), *STILL_ASKED_OR_REFUSED]
     assert not [line for line in lines if line in said]
+
+
+STATE_THEN_REMEDY = [
+    ("well slow mate, quicker", ["speed_increase"]),
+    ("fast. slower please", ["speed_decrease"]),
+    ("this one low, higher", ["z_cart_increase"]),
+    ("a million times faster", ["speed_increase"]),  # a large number word is a factor (capped, with the reason)
+]
+LEFT_AS_SAID = ["slower, faster", "still fast, faster", "slow near the cup, faster after it", "not slow, faster"]
+
+
+@pytest.mark.parametrize(("line", "expected"), STATE_THEN_REMEDY)
+def test_a_bare_state_then_its_remedy(matcher, demo, line, expected):
+    acts(matcher.match(line, demo), expected)
+
+
+def test_a_large_number_word_is_a_factor(matcher, demo):
+    (change,) = matcher.match("a million times faster", demo).features
+    assert change.factor == pytest.approx(1e6)
+
+
+@pytest.mark.parametrize("line", LEFT_AS_SAID)
+def test_other_pairs_are_left_as_said(line):
+    from extract_chat.language.state_then_remedy import read_state_then_remedy
+
+    assert read_state_then_remedy(line, ["cup"]) == (line, None)
+
+
+def test_state_lines_are_fresh():
+    said = tuning_utterances()
+    assert not [line for line in [*(a for a, _ in STATE_THEN_REMEDY), *LEFT_AS_SAID] if line in said]

@@ -1,0 +1,58 @@
+"""How it is, then what to do: "dead slow, quicker" is "quicker".
+
+Why: round 13's validation set had "dead slwo our kid, quikcer", "betam slwo, faster plz", "proper slow
+this, quicker, and a tad to the left" and "boy this thing slow for so, make it go faster": a bare state
+("slow", with no "too" and no "it's") then its remedy. The rules read a bare "slow" as the order "go
+slow", saw it beside "quicker" and asked which way (opposites). A person reads the first clause as the
+complaint and the comparative as the order. So where a clause holds only a bare state word and a later
+clause the comparative of the OTHER end of that axis, the state's clause is left out (and said).
+
+Only the two ends of one axis (slow/fast, low/high, close/far), only a state word not in a comparative
+("slower, faster" is two orders), with no negation in its clause ("not slow, faster" is left to the
+rules), and only when the state's clause has no other direction word.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+_STATE = {"slow": ("speed", -1), "fast": ("speed", 1), "quick": ("speed", 1), "low": ("height", -1),
+          "high": ("height", 1), "close": ("distance", -1), "near": ("distance", -1), "far": ("distance", 1)}
+_REMEDY = {"faster": ("speed", 1), "quicker": ("speed", 1), "slower": ("speed", -1), "higher": ("height", 1),
+           "lower": ("height", -1), "closer": ("distance", -1), "nearer": ("distance", -1), "further": ("distance", 1),
+           "farther": ("distance", 1)}
+_DIRECTION = re.compile(r"\b(?:up|down|left|right|forwards?|backwards?|away|towards?|raise|drop|lift|speed\s+up|"
+                        r"slow\s+down|hurry|rush|" + "|".join((*_STATE, *_REMEDY)) + r")\b")
+_NEGATION = re.compile(r"\b(?:not|no|never|nothing|isn'?t|wasn'?t|don'?t|doesn'?t|without)\b|n't\b")
+_CLAUSE = re.compile(r"[^,;.!?]+[,;.!?]*")
+
+
+def _words(clause: str) -> list[str]:
+    return re.findall(r"[a-z']+", clause.lower())
+
+
+_PLACE = re.compile(r"\b(?:near|by|past|around|round|at|over|under|beside|next|there|here|when|where|while|time)\b")
+"""A state said of a place or a moment ("slow near the cup, faster after it") is no complaint about the whole motion."""
+
+
+def read_state_then_remedy(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:
+    """(the line without its bare state clause, a note), or (text, None)."""
+    clauses = [c for c in _CLAUSE.findall(text) if c.strip(" ,;.!?")]
+    if len(clauses) < 2:
+        return text, None
+    first = clauses[0]
+    states = [w for w in _words(first) if w in _STATE]
+    low = first.lower()
+    if len(states) != 1 or _NEGATION.search(low) or len(_DIRECTION.findall(low)) != 1 or _PLACE.search(low) \
+            or any(re.search(rf"\b{re.escape(n.lower())}\b", low) for n in object_names):
+        return text, None
+    if re.search(r"\b(?:too|so|way|much|far)\s+(?:\w+\s+)?" + states[0], first.lower()):
+        return text, None  # "too slow" / "so slow": the complaint frames read it already
+    axis, sign = _STATE[states[0]]
+    rest = "".join(clauses[1:])
+    remedies = [_REMEDY[w] for w in _words(rest) if w in _REMEDY]
+    if not remedies or remedies[0] != (axis, -sign) or _NEGATION.search(clauses[1].lower()):
+        return text, None
+    out = rest.strip(" ,;")
+    return out, f"read {first.strip(' ,;.!?')!r} as how it is now, and {out!r} as the change asked"
