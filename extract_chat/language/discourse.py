@@ -300,3 +300,27 @@ def unshout(text: str) -> tuple[str, str | None]:
     if len(letters) < 3 or sum(c.isupper() for c in letters) < 0.8 * len(letters):
         return text, None
     return text.lower(), "read the line in capitals as lower case"
+
+
+_SPEED_NAMED = re.compile(r"\b(?:speed|pace|tempo|velocity)\b", re.IGNORECASE)
+_HEIGHT_NAMED = re.compile(r"\b(?:high|higher|low|lower|height|tall|above|below|over|under|spoon|floor|table|ceiling)\b",
+                           re.IGNORECASE)
+_IT_UP_DOWN = re.compile(r"\b(?P<verb>bring|turn|take|knock|dial|tone|wind|crank|ramp)\s+(?:it|that|her|him)\s+"
+                         r"(?P<way>down|up)\b", re.IGNORECASE)
+_SPEED_FINE = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:'s|\s+is|\s+seems|\s+looks|\s+feels)\s+(?:\w+\s+)?"
+                         r"(?:fine|ok|okay|good|right|perfect|great|spot\s+on)\b", re.IGNORECASE)
+"""The speed named to say it is fine: "the speed is fine, bring it down" is about something else (the height)."""
+_SLOW_HER_DOWN = re.compile(r"\bslow\s+(?:her|him|them|things|everything)\s+down\b", re.IGNORECASE)
+
+
+def read_speed_pronoun(text: str) -> tuple[str, str | None]:
+    """(the line with "it" read as the speed it names, a note): set 13 (after its measurement, as tuning data) had
+    "that's a lot of speed for a first try, bring it down" applied as LOWER and "too much way on, slow her down" as
+    slower and lower. Where the line names the speed and nothing of height, "bring it down" is the speed's; "slow
+    her down" is "slow it down" (the boat's "her", the arm's "him")."""
+    out = _SLOW_HER_DOWN.sub("slow it down", text)
+    if _SPEED_NAMED.search(out) and not _HEIGHT_NAMED.search(out) and not _SPEED_FINE.search(out):
+        out = _IT_UP_DOWN.sub(lambda m: f"{m.group('verb')} the speed {m.group('way')}", out)
+    if out == text:
+        return text, None
+    return out, f"read {text!r} as {out!r}"

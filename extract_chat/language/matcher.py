@@ -77,6 +77,7 @@ from extract_chat.language.cue_conflicts import Acted, conflicting_cue, without_
 from extract_chat.language.denied_state import read_denied_state
 from extract_chat.language.discourse import (
     join_word_compounds,
+    read_speed_pronoun,
     read_subject,
     restore_clause_breaks,
     strip_discourse,
@@ -177,7 +178,7 @@ from extract_chat.language.scope import (
 )
 from extract_chat.language.scots import read_scots
 from extract_chat.language.second_reading import offered_question, second_reading, why_not
-from extract_chat.language.similes import drop_trailing_simile
+from extract_chat.language.similes import drop_manner, drop_trailing_simile
 from extract_chat.language.speaker_asides import blank_speaker_asides
 from extract_chat.language.speech_acts import (
     is_description,
@@ -620,8 +621,10 @@ class Matcher:
                 fixed, approach = read_approach_place(fixed, [o.name for o in scene.objects])
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
+                fixed, speed_it = read_speed_pronoun(fixed)  # round 13, after set 13's measurement
                 fixed, denied = read_denied_state(fixed, [o.name for o in scene.objects])  # round 13
                 fixed, simile = drop_trailing_simile(fixed)  # round 13
+                fixed, manner = drop_manner(fixed)  # round 13, after set 13's measurement
                 fixed, remedy = read_state_then_remedy(fixed, [o.name for o in scene.objects])  # round 13
                 fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
                 fixed, labelled = read_axis_label(fixed)
@@ -635,7 +638,7 @@ class Matcher:
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
                 said = tuple(n for n in (shouted, part_of, axes, warned, granted, trade, room, stretch, near, pictured, by_robot,
                                          rest_of_way, reach, approach,
-                                         wrapped, subject, denied, simile, remedy, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
+                                         wrapped, subject, speed_it, denied, simile, manner, remedy, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
                                          prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:

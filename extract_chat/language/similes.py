@@ -1,10 +1,16 @@
-"""A simile after a change says how it should look, not another change: "a touch higher, like lifting a gather".
+"""How a change should look is not another change: a simile ("a touch higher, like lifting a gather") or a
+manner word beside a move ("gently drift to the left").
 
 Why: round 13's validation set had "a touch higher, like lifting a gather" refused as a grasp ("lifting") and
 "go lower, like skimming the bottom of the wall" refused for an absent wall: the simile's verb and its things were
 read as requests. A trailing "like <verb>-ing ..." clause, after a part that already names a way, is left out (and
 said). Where the simile IS the request ("it's like watching paint dry": a speed idiom) no way stands before it, and
 the line is left as it is.
+
+The same for a word of manner (softly, gently, carefully, tenderly, delicately, smoothly) beside a move along a
+place axis: set 13 (after its measurement, as tuning data) had "let it float a little higher, softly", "gently
+drift to the left" and "carefully, the spoon should come a touch closer to his mouth" each applied as the move AND
+slower, a change no one asked for. Alone ("gently") or with a speed word ("gently, slower") it stays the rules'.
 """
 
 from __future__ import annotations
@@ -27,3 +33,24 @@ def drop_trailing_simile(text: str) -> tuple[str, str | None]:
     if m is None or not _WAY.search(m.group("main")):
         return text, None
     return m.group("main").rstrip(" ,"), f"left out {m.group('simile')!r}: a simile of how the change should look"
+
+
+_MANNER = re.compile(r"(?:^|(?<=[\s,]))(?:softly|gently|carefully|tenderly|delicately|smoothly)(?:\s+does\s+it)?(?=$|[\s,.!])[,.!]?\s*",
+                     re.IGNORECASE)
+_PLACE_MOVE = re.compile(
+    r"\b(?:higher|lower|up|down|left|right|closer|nearer|further|farther|away|forwards?|backwards?|raise|lift|drop|"
+    r"sink|rise|drift|float|settle)\b", re.IGNORECASE)
+_SPEED_WORD = re.compile(r"\b(?:slow|slower|slowly|fast|faster|quick|quicker|quickly|speed|pace|rush|rushing|hurry|"
+                         r"gentler|softer|calmer|ease|easy|steady)\b", re.IGNORECASE)
+
+
+def drop_manner(text: str) -> tuple[str, str | None]:
+    """(the line without its word of manner, a note), or (text, None): only beside a move along a place axis and
+    with no speed word in the line."""
+    found = [m.group(0).strip(" ,.!") for m in _MANNER.finditer(text)]
+    if not found or _SPEED_WORD.search(text):
+        return text, None
+    rest = " ".join(_MANNER.sub(" ", text).split()).strip(" ,")
+    if not rest or not _PLACE_MOVE.search(rest):
+        return text, None
+    return rest, f"left out {', '.join(repr(f) for f in found)}: how the move should look, not a change of speed"

@@ -192,3 +192,52 @@ def test_other_pairs_are_left_as_said(line):
 def test_state_lines_are_fresh():
     said = tuning_utterances()
     assert not [line for line in [*(a for a, _ in STATE_THEN_REMEDY), *LEFT_AS_SAID] if line in said]
+
+
+# --- found on set 13 after its one measurement (tuning data then: no blind figure) ---------------------------------
+
+MANNER_IS_NO_SPEED = [
+    ("ease it a touch higher, smoothly", ["z_cart_increase"]),
+    ("delicately, slide a bit to the right", ["y_cart_increase"]),
+    ("tenderly come closer to the bowl", ["obj_distance_decrease:bowl"]),
+]
+MANNER_KEPT = [("gently past the cup", None), ("gently, and slower", ["speed_decrease"])]
+SPEED_IT = [
+    ("way too much speed on that, take it down", ["speed_decrease"]),
+    ("the pace is sluggish, crank it up", ["speed_increase"]),
+    ("slow him down a bit", ["speed_decrease"]),
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), MANNER_IS_NO_SPEED)
+def test_a_word_of_manner_beside_a_move_is_no_speed(matcher, demo, line, expected):
+    acts(matcher.match(line, demo), expected)
+
+
+def test_a_word_of_manner_alone_or_with_a_speed_stays():
+    from extract_chat.language.similes import drop_manner
+
+    for line, _ in MANNER_KEPT:
+        assert drop_manner(line) == (line, None)
+
+
+@pytest.mark.parametrize(("line", "expected"), SPEED_IT)
+def test_it_is_the_speed_the_line_names(matcher, demo, line, expected):
+    acts(matcher.match(line, demo), expected)
+
+
+def test_it_is_the_height_when_the_speed_is_fine(matcher, demo):
+    acts(matcher.match("the pace is fine now, bring it down", demo), ["z_cart_decrease"])
+
+
+def test_a_speed_kept_perfectly_constant_is_a_profile(matcher, demo):
+    result = matcher.match("bit quicker, but hold the pace completely steady", demo)
+    moves_nothing(result)
+    assert any(u.startswith("speed profile") for u in result.unsupported), result.unsupported
+
+
+def test_set13_lines_are_fresh():
+    said = tuning_utterances()
+    lines = [*(a for a, _ in (*MANNER_IS_NO_SPEED, *MANNER_KEPT, *SPEED_IT)), "the pace is fine now, bring it down",
+             "bit quicker, but hold the pace completely steady"]
+    assert not [line for line in lines if line in said]
