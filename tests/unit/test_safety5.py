@@ -330,13 +330,20 @@ def test_less_before_a_way_or_in_a_comparison_keeps_its_reading(matcher, kitchen
 # --- a distance word cut off from its object still counts for all or nothing ---------------
 
 @pytest.mark.parametrize("line", [
-    "back away slowly from the cup", "move away slowly from the bowl", "edge away gently from the jug",
-    "pull away quickly from the apple",
+    "back away slowly from the cup", "move away slowly from the bowl", "pull away quickly from the apple",
 ])
 def test_a_distance_cut_from_its_object_is_not_dropped(matcher, kitchen, line):
-    r = matcher.match(line, kitchen)  # all four changed only the speed near the object
+    r = matcher.match(line, kitchen)  # all of them changed only the speed near the object
     moves_nothing(r)
     assert r.reason == "unclear_part", r.explain()
+
+
+def test_a_word_of_manner_with_the_distance_is_how_it_moves(matcher, kitchen):
+    """Round 13: "gently" beside a move is how the move should look, not a speed change (set 13's authors:
+    "gently drift to the left" is left only; `similes.drop_manner`). The distance is kept, said in the notes."""
+    r = matcher.match("edge away gently from the jug", kitchen)
+    assert not r.needs_clarification and [f.feature.id for f in r.features] == ["obj_distance_increase:water jug"]
+    assert any("left out 'gently'" in n for n in r.notes), r.notes
 
 
 # --- a launch cheered with a laugh is no request ("lift off!" alone is up: reportset) -------
