@@ -28,6 +28,9 @@ _OPENER = re.compile(
     rf"^\s*(?:(?:{_OPENER_WORD})\s*(?:,|\.\.\.|…|:|-|—|!)\s*)+"
     # fillers that need no comma: "um go up", "ok so go up", "hey go up"
     r"|^\s*(?:(?:hey|hi|oi|um+|uh+|uhm+|erm+|hmm+|ok(?:ay)?\s+so|alright\s+so|so\s+yeah)\s+)+"
+    # round 13, after set 13's measurement: the speaker's own reckoning, with or without its comma ("by my count 0.15
+    # lower" was refused for an absent "count")
+    r"|^\s*by\s+my\s+(?:count|reckoning|estimate|estimation|calculations?|measurements?|eye)\s*,?\s+"
     # an exclamation typed without its comma before a statement: "far out it's nearly there" (not "far out to the left")
     r"|^\s*(?:(?:let'?s\s+)?(?:get\s+)?(?:down|back)\s+to\s+business)\s+"
     r"|^\s*(?:far\s+out|good\s+grief|jeez|geez|gosh|yikes|oof|ugh+|sheesh|blimey|crikey)\s+"
@@ -52,7 +55,7 @@ _TAIL = re.compile(
     r"(?<!\bi )(?<!\bwe )(?<!you )(?<!they )(?<!'d )(?<!\boh )(?<!would )(?<!\bso )(?<!the )(?<!\ba )(?<!his )(?<!her )(?<!your )(?<!our )(?<!this )(?<!that )"
     r"(?<!to )(?<!for )(?<!with )(?<!from )(?<!\bat )(?<!\bby )(?<!\bmy )(?:my\s+)?"
     r"(?:hun|hon|honey|love|luv|pet|dear|darling|babe|bro|bruv|boyo|boy|our\s+kid|handsome|sweetheart|sweetie|"
-    r"chief|boss|takk|jæja|ishi)))+\s*[.!]*\s*$",
+    r"chief|boss|takk|jæja|ishi|krub|khrub|krap|khrap)))+\s*[.!]*\s*$",
     re.IGNORECASE,
 )
 

@@ -39,7 +39,8 @@ _MANNER = re.compile(r"(?:^|(?<=[\s,]))(?:softly|gently|carefully|tenderly|delic
                      re.IGNORECASE)
 _PLACE_MOVE = re.compile(
     r"\b(?:higher|lower|up|down|left|right|closer|nearer|further|farther|away|forwards?|backwards?|raise|lift|drop|"
-    r"sink|rise|drift|float|settle)\b", re.IGNORECASE)
+    r"sink|rise|drift|float|settle|at\s+least|clearance|room|berth|\d+(?:\.\d+)?\s*(?:cm|mm|centimet(?:er|re)s?))\b",
+    re.IGNORECASE)
 _SPEED_WORD = re.compile(r"\b(?:slow|slower|slowly|fast|faster|quick|quicker|quickly|speed|pace|rush|rushing|hurry|"
                          r"gentler|softer|calmer|ease|easy|steady)\b", re.IGNORECASE)
 

@@ -241,3 +241,20 @@ def test_set13_lines_are_fresh():
     lines = [*(a for a, _ in (*MANNER_IS_NO_SPEED, *MANNER_KEPT, *SPEED_IT)), "the pace is fine now, bring it down",
              "bit quicker, but hold the pace completely steady"]
     assert not [line for line in lines if line in said]
+
+
+@pytest.mark.parametrize(("line", "expected"), [
+    ("by my reckoning it wants to go 3 cm lower", ["z_cart_decrease"]),   # the speaker's reckoning: no absent "reckoning"
+    ("by my count, the bowl is too close, further from it", ["obj_distance_increase:bowl"]),
+    ("keep at least 18 cm from the cup, gently", ["obj_distance_increase:cup"]),  # manner beside a minimum distance
+    ("2 cm further left, krub", ["y_cart_decrease"]),
+])
+def test_found_on_set13_amounts(matcher, demo, line, expected):
+    acts(matcher.match(line, demo), expected)
+
+
+def test_set13_amount_lines_are_fresh():
+    said = tuning_utterances()
+    lines = ["by my reckoning it wants to go 3 cm lower", "by my count, the bowl is too close, further from it",
+             "keep at least 18 cm from the cup, gently", "2 cm further left, krub"]
+    assert not [line for line in lines if line in said]
