@@ -113,11 +113,17 @@ _INTENSITY_WORDS = {"a", "bit", "little", "tiny", "wee", "tad", "touch", "slight
                     "lil", "abit", "lttle"}
 
 
+def without_surrounding_words(text: str) -> str:
+    """The line without the words around its request: "hey, more", "the other way, thanks"
+    (`strip_discourse`), "one more centimetre lah" (`drop_particles`). One place for both readers
+    of a follow-up (`normalise`, `_followup_and_more`), which had each spelt it out."""
+    return strip_discourse(drop_particles(text)[0])[0]
+
+
 def normalise(text: str) -> str:
     """Lower case without punctuation; a point or comma inside a number stays ("0.05 more").
-    The words around the line go first ("hey, more", "the other way, thanks": `strip_discourse`;
-    "one more centimetre lah": `drop_particles`), and "nah" / "nope" are "no"."""
-    text = reword_clause_hedges(strip_discourse(drop_particles(text)[0])[0].lower().replace("\u2019", "'"))
+    The words around the line go first (`without_surrounding_words`), and "nah" / "nope" are "no"."""
+    text = reword_clause_hedges(without_surrounding_words(text).lower().replace("\u2019", "'"))
     text = re.sub(r"^\s*(?:nah|nope|naw|nay)\b", "no", text)
     # praise before a follow-up: "good, a bit more", "perfect, now the other way" (praise alone is an ack)
     text = re.sub(r"^\s*(?:(?:good|great|perfect|nice|lovely|cool|brilliant|excellent|awesome|better|sweet)\s*[,.!]+\s*)+"
@@ -1805,7 +1811,7 @@ def _followup_and_more(text: str, last: Change | None, features: Sequence[Featur
     from extract_chat.language.compound import split_clauses
 
     # the words around the request first: "too much, bring it back up 1 cm, boy" was cut into three parts (round 13)
-    text = strip_discourse(drop_particles(text)[0])[0]
+    text = without_surrounding_words(text)
 
     parts = split_clauses(text)
     for cut in range(1, len(parts)):

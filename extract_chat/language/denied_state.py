@@ -19,13 +19,9 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
-_ENDS = {
-    "low": ("height", -1), "high": ("height", 1),
-    "slow": ("speed", -1), "fast": ("speed", 1), "quick": ("speed", 1),
-    "close": ("distance", -1), "near": ("distance", -1), "far": ("distance", 1),
-    "left": ("side", -1), "right": ("side", 1),
-    "forward": ("depth", 1), "back": ("depth", -1),
-}
+from extract_chat.language.axis_ends import ENDS
+
+_ENDS = ENDS
 _STATE = r"(?:far\s+)?(?:to\s+the\s+)?(?:low|high|slow|fast|quick|close|near|far|left|right|forward|back)"
 _SUBJECT = r"(?:it'?s|it\s+is|its|it\s+was|it|the\s+\w+(?:'s|\s+is)?)?"
 _DENIED_THEN_SAID = re.compile(

@@ -17,8 +17,10 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
-_STATE = {"slow": ("speed", -1), "fast": ("speed", 1), "quick": ("speed", 1), "low": ("height", -1),
-          "high": ("height", 1), "close": ("distance", -1), "near": ("distance", -1), "far": ("distance", 1)}
+from extract_chat.language.axis_ends import ENDS
+
+_STATE = {word: end for word, end in ENDS.items() if end[0] in ("speed", "height", "distance")}
+"""Only the axes with a comparative remedy below: "left" and "back" are orders, not states, in a bare clause."""
 _REMEDY = {"faster": ("speed", 1), "quicker": ("speed", 1), "slower": ("speed", -1), "higher": ("height", 1),
            "lower": ("height", -1), "closer": ("distance", -1), "nearer": ("distance", -1), "further": ("distance", 1),
            "farther": ("distance", 1)}
