@@ -177,7 +177,7 @@ from extract_chat.language.scope import (
     looks_like_chitchat,
 )
 from extract_chat.language.scots import read_scots
-from extract_chat.language.second_reading import offered_question, second_reading, why_not
+from extract_chat.language.second_reading import may_apply, offered_question, second_reading, why_not
 from extract_chat.language.similes import drop_manner, drop_trailing_simile
 from extract_chat.language.speaker_asides import blank_speaker_asides
 from extract_chat.language.speech_acts import (
@@ -801,8 +801,10 @@ class Matcher:
         return self._check_acted(text, checked, scene)
 
     def _read_again(self, line: str, text: str, result: MatchResult, scene: Scene) -> MatchResult:
-        """The rules asked: the learned reader's second opinion, OFFERED, never applied: the
-        question gains "my best reading is ...: do that?" and a yes applies it (`dialogue`).
+        """The rules asked: the learned reader's second opinion, OFFERED: the question gains "my
+        best reading is ...: do that?" and a yes applies it (`dialogue`). APPLIED without a yes only
+        where the rules merely doubted, the reader is sure and no word turns a direction
+        (`second_reading.may_apply`).
         Only where `second_reading` allows it; the question stands as it was otherwise (and
         when the change would ask again: an amount to settle, an object the line does not name)."""
         if why_not(result.reason, result.unsupported, bool(result.offer), result.finding, line) is not None:
@@ -831,6 +833,9 @@ class Matcher:
         acted = self._local_speed_check(text, acted, scene)
         if acted.needs_clarification or not acted.features:
             return result
+        if may_apply(reading, result.reason or "", line):
+            note = again.note.replace(": offered, not applied", ": applied (no word in the line turns a direction)")
+            return replace(acted, notes=(*result.notes, note, *acted.notes))
         return replace(result, offer=acted.features, question=offered_question(result.question or "", describe(
             acted.features[0].feature)), notes=(*result.notes, again.note))
 

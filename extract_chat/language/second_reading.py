@@ -29,6 +29,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from extract_chat.language.axis_ends import ENDS
 from extract_chat.language.learned_reader import Reading
 
 FLOORS = {
@@ -47,6 +48,93 @@ _NOT_THIS_BUT_THAT = re.compile(r"\b(?:not|isn'?t|wasn'?t|n't)\s+(?:too|so)\s+\w
 wrong one on all three such lines of set 12 (offered up, left, further), so it offers nothing."""
 
 NOT_ONE_CHANGE = ("MULTI", "NO_unsupp", "NO_clarify")
+
+APPLY_FLOOR = 0.8
+"""The reader's probability needed to APPLY its reading instead of offering it (`may_apply`)."""
+
+APPLY_REASONS = ("low_confidence", "opposites", "unclear_part")
+"""The rules' doubts after which a sure reading may be applied. Not "unsupported": half-doable
+lines live there, and the two must-not lines of three held-out pairs the reader offered a change
+for were such ("further from the boat hook, zig zagging like tacking")."""
+
+_RISK = re.compile(
+    r"\b(?:"
+    # a denial, a doubt, or the state ruled out: "the speed isn't too fast", "i doubt it needs to be higher"
+    r"not|no|never|nothing|without|neither|nor|needn'?t|doubt|doubts|convinced|sure|wonder|maybe|might|"
+    # how it was, not what to do: "it was quicker yesterday", "earlier it went lower"
+    r"was|were|went|did|had|earlier|yesterday|before|used\s+to|ago|last\s+time|"
+    # praise or liking, sincere ("now it's lower, perfect") or sarcastic ("great, faster", "terrific, higher")
+    r"perfect|great|good|better|best|nice|like|likes|love|brilliant|splendid|fine|lovely|excellent|awesome|"
+    r"amazing|wow|superb|fantastic|wonderful|marvellous|terrific|cool|"
+    # a fear given as the reason, which may be for or against the order ("high up is scary, go higher")
+    r"scary|scared|afraid|fear|worried|nervous|dangerous|"
+    # amount words that turn the way, and a state to keep
+    r"less|keep|stay|same|still|again|enough|"
+    # a condition or a moment, a price ("slower once it's past the cup" is a speed after the cup)
+    r"if|when|whenever|unless|once|until|till|price|cost|"
+    # a second part: the reader reads one change, so a line of two parts may be half done
+    # ("go higher and liven it up there")
+    r"and|then|also|plus|while|whilst|after|as\s+well"
+    r")\b|n't\b|\?|&|\+|\blol\b|/s\b|:\)|:\(|:-\)|;\)"
+)
+"""Words after which a reading of n-grams may be read the wrong way: the reader keys on the
+direction word and cannot read what turns it. Round 13 tried applying every sure reading that
+was also the rules' best candidate and the suite caught 31 lines it moved wrongly, nearly all
+with one of these ("the speed isn't too fast" went slower, "now it's lower, perfect" lower, "it
+was quicker yesterday" faster, "lower it less" lower). On such lines the reading is still OFFERED."""
+
+_ORDER = re.compile(
+    r"\b(?:too|higher|lower|closer|nearer|further|farther|faster|slower|quicker|more|up|down|left|right|"
+    r"forwards?|backwards?|back|away|off|in|out|raise|lift|drop|slow|speed|ease|hurry|move|go|come|bring|get|"
+    r"put|take|push|pull|give|reduce|increase|decrease|room|space|clearance|please|pls|plz)\b"
+)
+"""A word of an order, or a "too" complaint: a line with neither only says how the motion is ("it
+gives the bowl a wide berth", "it almost got to the apple"), which a person may say in praise."""
+
+_COMPLAINT = re.compile(
+    r"\b(?:(?:too|so|very|dead|way|really|quite|pretty|bit|real|medyo)\s+(?:\w+\s+)?(?P<state>" + "|".join(ENDS) + r")\b"
+    r"|miles\s+(?:from|off|away)|(?:is|it'?s|are)\s+far\s+from)"
+)
+"""A complaint of the motion as it is ("too close to the cup", "so far from the bowl", "miles from the apple")."""
+
+_WAY = {"z_cart": ("height", 1), "y_cart": ("side", 1), "x_cart": ("depth", 1), "speed": ("speed", 1),
+        "obj_speed": ("speed", 1), "obj_distance": ("distance", 1)}
+"""Each feature kind's axis, and the sign of its "increase", in the terms of `axis_ends.ENDS`."""
+
+
+def _against_complaint(label: str, line: str) -> bool:
+    """Whether the change is not the remedy of what the line complains of: "too close to the cup,
+    get nearer to it" read as nearer (the order and the complaint disagree, and a person asks), "the
+    left side is a bit too low" read as left (the complaint is of height). A line with no complaint
+    found passes. And where the line speaks of the speed, only a speed change passes: "speed is up
+    too high, bring it lower" was read as LOWER."""
+    kind, _, way = label.rpartition("_")
+    if kind not in _WAY:
+        return True
+    axis, sign = _WAY[kind]
+    sign = sign if way == "increase" else -sign
+    if axis != "speed" and _SPEED_WORD.search(line):
+        return True
+    states = [ENDS[m.group("state")] if m.group("state") else ("distance", 1) for m in _COMPLAINT.finditer(line)]
+    return bool(states) and any(state != (axis, -sign) for state in states)
+
+
+_SPEED_WORD = re.compile(r"\b(?:speed|speeds|pace|tempo|velocity|fast|faster|slow|slower|quick|quicker|rush|rushing|hurry)\b")
+
+
+def may_apply(reading: Reading, reason: str, line: str) -> bool:
+    """Whether an offer of the reader may be APPLIED without a yes: the rules only doubted (a low
+    similarity, words both ways, a part they could not read), the reader is sure, the line gives an
+    order or a "too" complaint (`_ORDER`), has none of the words that turn a direction or add a
+    part (`_RISK`), and complains of nothing the change would make worse (`_against_complaint`).
+
+    Chosen on three held-out pairs (sets 11-13 with their validation sets, the reader trained
+    without each pair: `notes/round14/apply_gate.py`): the reader offered 56 changes there, 54
+    right; this applies 28 of them, 0 wrong and 0 on must-not lines."""
+    low = " ".join(line.lower().replace("\u2019", "'").split())
+    return (reason in APPLY_REASONS and reading.probability >= APPLY_FLOOR and _RISK.search(low) is None
+            and _ORDER.search(low) is not None and not _against_complaint(reading.label, low))
+
 
 NOTE_PREFIX = "second reading:"
 """How the result's notes mark the reader's offer (the chat's "which way?" looks for it)."""

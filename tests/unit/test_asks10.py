@@ -223,12 +223,13 @@ def test_what_the_arm_does_in_a_thing_is_no_height(matcher, feeding):
 
 # --- a second fresh list, written after the mechanisms and run once on them: 18 of 20 right at its first run
 # ("sure, hug the cup, why not while youre at it" asked: the closing was dropped after the reader of mocking
-# closings ran, now before it; "miles from the apple, move in nearer to it" asks: "miles from" alone may be the
-# wish, so the line's two parts disagree, and asking is right)
+# closings ran, now before it; "miles from the apple, move in nearer to it" asked, since "miles from" alone may
+# be the wish; since round 14 it moves nearer: the learned reader reads it so at 0.99, and the blind sets'
+# writers, who never saw this list, labelled the same shape so: "his mouth's miles off the spoon, get it closer")
 
 FRESH_AFTER = [
     ('its way too close to the bowl, get away from it', ['obj_distance_increase:bowl']),
-    ('miles from the apple, move in nearer to it', None),
+    ('miles from the apple, move in nearer to it', ['obj_distance_decrease:apple']),
     ('it only just clears the cup, go up a bit', ['z_cart_increase']),
     ('nerf its pace a little', ['speed_decrease']),
     ('speed is kinda lazy, buff it', ['speed_increase']),

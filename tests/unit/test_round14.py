@@ -1,0 +1,132 @@
+"""Issue 14, fourteenth round: where the learned reader's sure reading is APPLIED, not offered.
+
+Until round 13 the reader's second opinion was always offered ("my best reading is ...: do that?"). On three
+held-out pairs (sets 11-13 with their validation sets, the reader trained without each pair) 54 of its 56 offers
+were right; the two wrong ones were half-doable lines. Round 13 tried applying every sure reading that was also the
+rules' best candidate and the suite caught 31 lines moved wrongly: the reader keys on the direction word and does
+not read what turns it. So `second_reading.may_apply` applies a reading only after a doubt (not an unsupported
+word), at p >= 0.8, on a line with an order or a "too" complaint, none of the words that turn a direction or add a
+part, and no complaint the change would not remedy. Tested here: each of those conditions both ways, with the
+reader's probability given; then real lines through the matcher (applied, or still only offered) and the chat.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from extract_chat.language.learned_reader import Reading
+from extract_chat.language.second_reading import APPLY_FLOOR, may_apply
+from tests.conftest import moves_nothing
+
+
+def sure(label: str, p: float = 0.95) -> Reading:
+    return Reading(label, p, ())
+
+
+# --- the gate, with the reading given ------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(("label", "line"), [
+    ("obj_distance_decrease", "the path is way out from the thing, come in closer to it"),
+    ("z_cart_increase", "it's sitting too low, lift it a touch"),
+    ("speed_increase", "crawling along, speed it up"),
+    ("obj_distance_increase", "too near the thing, shift away from it"),
+])
+def test_a_sure_reading_of_a_plain_order_is_applied(label, line):
+    for reason in ("low_confidence", "opposites", "unclear_part"):
+        assert may_apply(sure(label), reason, line), (reason, line)
+
+
+def test_not_after_an_unsupported_looking_word_or_another_question():
+    line = "crawling along, speed it up"
+    for reason in ("unsupported", "out_of_scope", "amount", "which_object", None):
+        assert not may_apply(sure("speed_increase"), reason or "", line), reason
+
+
+def test_the_probability_floor():
+    line = "crawling along, speed it up"
+    assert may_apply(sure("speed_increase", APPLY_FLOOR), "low_confidence", line)
+    assert not may_apply(sure("speed_increase", APPLY_FLOOR - 0.01), "low_confidence", line)
+
+
+@pytest.mark.parametrize("line", [
+    "the pace isn't too quick",                      # a state denied
+    "it never crawls, speed it up",                  # never
+    "i doubt it should go higher",                   # doubt
+    "it was snappier this morning, speed it up",     # how it was
+    "higher, splendid",                              # praise, sincere or not
+    "terrific, even lower",                          # sarcasm's opener
+    "lift it, i like it up there",                   # liking
+    "up high is frightening, so go up, i'm scared",  # a fear as the reason
+    "lower it less",                                 # an amount word that turns the way
+    "keep it this high",                             # a state to keep
+    "faster once it clears the thing",               # a moment: a speed after the object
+    "could it go higher?",                           # a question
+    "higher and give it some pizzazz",               # a second part
+    "go up, then wiggle",                            # a second part
+    "up a bit lol",                                  # a laugh: maybe not meant
+])
+def test_a_word_that_turns_the_way_or_adds_a_part_keeps_it_an_offer(line):
+    assert not may_apply(sure("z_cart_increase"), "low_confidence", line), line
+
+
+@pytest.mark.parametrize("line", [
+    "it gives the thing plenty of berth",   # how it is: no order, no "too"
+    "it nearly reached the thing",
+])
+def test_a_line_with_no_order_and_no_complaint_is_not_acted_on(line):
+    assert not may_apply(sure("obj_distance_decrease"), "low_confidence", line)
+
+
+@pytest.mark.parametrize(("label", "line"), [
+    ("obj_distance_decrease", "that's too close to the thing, move nearer to it"),  # the order makes it worse
+    ("y_cart_decrease", "the left end is much too low"),                             # the complaint is of height
+    ("z_cart_decrease", "the speed is too high, bring it lower"),                    # speed said: only a speed change
+])
+def test_a_change_that_is_not_the_remedy_of_the_complaint_is_not_applied(label, line):
+    assert not may_apply(sure(label), "opposites", line)
+
+
+def test_the_remedy_of_the_complaint_is_applied():
+    assert may_apply(sure("obj_distance_increase"), "opposites", "so close to the thing, move away from it")
+    assert may_apply(sure("z_cart_increase"), "opposites", "very low now, bring it up a bit")
+    assert may_apply(sure("obj_distance_decrease"), "opposites", "it's miles off the thing, bring it closer")
+
+
+# --- real lines through the matcher ----------------------------------------------------------------------------
+
+
+def _reader_applied(result) -> bool:
+    return any(n.startswith("second reading:") and n.endswith("(no word in the line turns a direction)")
+               for n in result.notes)
+
+
+def test_a_sure_clean_reading_is_applied_with_its_note(matcher, demo):
+    result = matcher.match("the jug is far from it, go closer to the jug", demo)
+    assert [f.feature.id for f in result.features] == ["obj_distance_decrease:water jug"], result.notes
+    assert not result.needs_clarification and _reader_applied(result), result.notes
+
+
+@pytest.mark.parametrize("line", [
+    "that's too close to the cup, go nearer to it",   # complaint and order disagree
+    "the left side is way too low",                   # the reading is of another axis
+])
+def test_a_reading_the_gate_stops_is_still_only_offered(matcher, demo, line):
+    result = matcher.match(line, demo)
+    moves_nothing(result)
+    assert not _reader_applied(result), result.notes
+
+
+def test_in_the_chat_the_applied_reading_is_one_turn_and_undoes(demo_session):
+    s = demo_session
+    r = s.handle("the jug is far from it, go closer to the jug")
+    assert r.kind == "applied", r.text
+    assert [f["id"] for f in r.turn["features"]] == ["obj_distance_decrease:water jug"]
+    assert s.cursor == 1
+    assert s.handle("undo").kind != "question" and s.cursor == 0
+
+
+def test_fresh_lines_are_in_no_data_file():
+    from tests.conftest import module_strings, tuning_utterances
+
+    assert not sorted((module_strings(__file__) - {"undo"}) & tuning_utterances())  # "undo" is a command
