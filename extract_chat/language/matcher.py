@@ -177,7 +177,12 @@ from extract_chat.language.scope import (
     looks_like_chitchat,
 )
 from extract_chat.language.scots import read_scots
-from extract_chat.language.second_reading import may_apply, offered_question, second_reading, why_not
+from extract_chat.language.second_reading import (
+    may_apply,
+    offered_question,
+    second_reading,
+    why_not,
+)
 from extract_chat.language.similes import drop_manner, drop_trailing_simile
 from extract_chat.language.speaker_asides import blank_speaker_asides
 from extract_chat.language.speech_acts import (
