@@ -26,6 +26,7 @@ _PLACE = (r"(?:near|nearer\s+to|close\s+to|closer\s+to|by|around|at|past|next\s+
 
 
 _JOINER = re.compile(r"[,;:]|\b(?:and|then|but|also|plus)\b")
+_THAN = re.compile(r"\bthan\s+(?:a|an|some|any)\s.*$")
 _SPEED_WORD = re.compile(r"\b(?:slow\w*|fast\w*|quick\w*|speed\w*|pace|rush\w*|hurr\w*|brake\w*|tempo|gentl\w*|"
                          r"eas(?:e|y|ier)|faster|slower|zoom\w*|crawl\w*|race\w*|racing)\b")
 
@@ -42,7 +43,9 @@ def speed_place(text: str, object_names: Sequence[str]) -> str | None:
     "mouth"), or None. Only within the clause that says the speed: in "slower, and closer to
     the table" the table belongs to a change of its own."""
     low = " ".join(text.lower().split())
-    clauses = _JOINER.split(low)
+    # round 14: what a comparison likens the speed to is no place ("slower than a saturday queue at my counter, speed
+    # it up" was refused: the speed tied to the counter)
+    clauses = [_THAN.sub("", c) for c in _JOINER.split(low)]
     for i, clause in enumerate(clauses):
         if not _SPEED_WORD.search(clause):
             continue

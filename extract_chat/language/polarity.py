@@ -281,6 +281,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # asks10: moving off from a thing is further from it ("way too near the jug there, move off from it")
     (r"(?:move|moves|moving|back|backs|pull|pulls|step|steps|come|comes|get|gets|keep|stay|ease|edge|drift|veer|peel)\s+"
      r"(?:(?:right|well|a\s+bit|a\s+little|way)\s+)?off\s+from(?=\s+(?:the|that|this|it|its|them|her|his)\b)", DISTANCE, +1),
+    # round 14: "move it off a bit" after the thing was named ("proper close to the water jug, move it off a bit" went
+    # CLOSER: only "close" was read); "off" with no thing after it, the thing being the one the line named
+    (r"(?:move|get|take|pull|ease|edge|shift|back|nudge|bring)\s+(?:it|her|him|the\s+(?:arm|spoon|path))\s+off"
+     r"(?=\s*(?:$|[,.;!]|a\s+(?:bit|little|touch|tad|smidge)|slightly|some|please|pls|now)\b)", DISTANCE, +1),
     # safety10: a light touch is a manner, gentleness, not a contact asked for ("light touch near the apple, slower there"
     # also went CLOSER, its "touch" read as the distance): claimed with no way, the line's other words say the change
     (r"(?:(?:a|with\s+a|use\s+a|real|very|nice)\s+)?(?:light|soft|gentle|delicate|feather|feathery|featherlight|careful|"

@@ -27,7 +27,10 @@ _REPAIR = re.compile(
     r"(?:\s*[,;.!\u2014]+\s*|\s+-+\s+|\s+)(?:(?:oh|er|erm|uh|um|hmm|ah)\s*,?\s+)?"
     r"(?:no+,?\s+wait|wait,?\s+no+|wait,?\s+(?:sorry|actually)|no+,?\s+sorry|sorry,?\s+no+|"
     r"(?:no+,?\s+|wait,?\s+)?sorry,?\s+i\s+mean(?:t)?|no+,?\s+i\s+mean(?:t)?|i\s+meant|or\s+rather|scratch\s+that|"
-    r"make\s+that|correction|no+,?\s+actually|actually,?\s+no+|oops|whoops|my\s+bad|sorry)\b"
+    r"make\s+that|correction|no+,?\s+actually|actually,?\s+no+|oops|whoops|my\s+bad|sorry|"
+    # round 14: a bare "i mean" after a comma, before an order ("fast forward a bit, i mean move it forward")
+    r"(?<=[,;])\s*i\s+mean(?=\s+(?:move|go|bring|take|get|put|shift|more|less|up|down|left|right|forwards?|"
+    r"backwards?|closer|nearer|further|farther|higher|lower|faster|slower|quicker)\b))\b"
     r"(?:\s*,?\s*(?:i\s+mean(?:t)?|sorry|actually|no+|wait)\b)*\s*[,:;.!\u2014-]*\s*",
     re.IGNORECASE)
 """A marker of a repair between what was said and what replaces it."""

@@ -164,6 +164,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"hold(?:s|ing)?\s+(?:it|them)\s+(?:steady|tight(?:ly)?|firm(?:ly)?)|"
      r"pick(?:s|ed|ing)?\s+up\s+(?!(?:the\s+)?(?:pace|speed|steam|tempo|rate)\b)" + _OBJ + r"|pick(?:s|ed|ing)?\s+" + _OBJ + r"(?:\s+\w+)?\s+up(?!\s+(?:a\s+(?:notch|gear|bit|little|tad|touch|smidge)|some|slightly|"
      r"[^.!?]*\b(?:pace|speed|tempo)))|"
+     # round 14: fastening the tool to a thing ("clip onto the carabiner" moved the path AWAY: "clip" reads as grazing)
+     r"(?:clip|hook|latch|clamp|fasten|attach|lock)(?:s|es|ed|ped|ping|ing)?\s+(?:it\s+|yourself\s+)?(?:onto|on\s+to)\s+|"
+     r"(?:attach|fasten|clip|hook)(?:es|ed|ped|ing|ping|s)?\s+(?:it|the\s+\w+)\s+to\s+(?:the|a|that|this)\s+|"
      r"grip\s+(?:the|it|that|this))\b"),
     ("release", "release or put down objects",
      r"\b(?:release\w*|let\s+go|let\s+(?:it|them|that|this)\s+(?:drop|fall)|drop(?:s|ped|ping)?\s+(?:the|a|an|that|this)\s+" + _NOT_THE_ARM + r"\w+|"
@@ -251,7 +254,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # lingering said of the motion, or for too long, is slowness, no pause asked for ("it lingers over the
      # bowl forever", "it's lingering too long near the tray": `polarity` reads it as a speed word)
      r"(?<!\bit\s)(?<!\bit's\s)(?<!\bit\sis\s)(?<!\byou\s)(?<!\byou're\s)(?<!\balways\s)(?<!\bkeeps\s)"
-     r"linger\w*(?!(?:\s+[a-z]+){0,5}?\s+(?:too\s+long|forever|for\s+ages|ages|so\s+long|an\s+eternity)\b)|"
+     r"(?<!need\sto\s)(?<!don't\s)(?<!never\s)(?<!not\s)linger\w*(?!(?:\s+[a-z]+){0,5}?\s+(?:too\s+long|forever|for\s+ages|ages|so\s+long|an\s+eternity)\b)|"
      r"take\s+a\s+(?:\w+\s+)?(?:break|breather|rest|pause|moment|second)(?!\s+from\s+(?:the|all\s+(?:the|this|that)|this|that|so\s+much)\s+"
      # scope9: a break from a manner is less of it ("take a break from all the rushing, slower")
      r"(?:\w+\s+)?(?:speed|pace|rushing|rush|hurry|hurrying|racing|zooming|dashing|haste|dawdling|crawling|slowness))|hold\s+(?:the\s+)?position|"
@@ -283,7 +286,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"absolutely|really|nice\s+and)\s+)?(?:constant|(?:the\s+)?same|steady|even)|same\s+(?:speed|pace)|"
      r"steady\s+(?:speed|pace)|even\s+pace|accelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|"
      r"decelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|ramp\w*|gradual\w*|progressiv\w*|"
-     r"little\s+by\s+little|(?:faster|slower)\s+and\s+(?:faster|slower)|as\s+you\s+go|over\s+time|"
+     r"little\s+by\s+little|(?:faster|slower)\s+and\s+(?:faster|slower)|"
+     # round 14: "as you go by the prop basket" is a place, the speed near it
+     r"as\s+you\s+go(?!\s+(?:by|past|near|round|around|over|under|beside)\b)|over\s+time|"
      r"(?:towards|toward|near|at)\s+the\s+(?:end|finish)(?!\s+of\s+(?:the\s+|this\s+|my\s+)?(?:day|week|month|year|shift|session|meeting))|before\s+(?:the\s+)?(?:turns|corners|curves|bends|end|finish)|"
      r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as\b|over\b(?!\s+(?:there|here)\b)|towards)|"
      # a slowdown undone later: "slow down, then speed back up", "get back up to speed"
@@ -1224,6 +1229,7 @@ quicker faster slower higher lower sooner later better worse gentler softer hard
 dude man guys folks everyone sir maam ma'am boss chief yet still instead either anymore altogether overall entirely
 fine forever today tonight already anyway okay alright
 keep keeps stay stays remain remains
+itself themselves
 """.split())
 """Words that may close a line after an object's name and are no noun of a kind ("past the cup quicker",
-"further from the bowl, mate")."""
+"further from the bowl, mate"; round 14: "very near to the cup itself" was refused for an absent "cup itself")."""

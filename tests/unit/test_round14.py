@@ -130,3 +130,38 @@ def test_fresh_lines_are_in_no_data_file():
     from tests.conftest import module_strings, tuning_utterances
 
     assert not sorted((module_strings(__file__) - {"undo"}) & tuning_utterances())  # "undo" is a command
+
+
+# --- mends found on round 14's validation set (fresh wordings of what failed there) ------------------------------
+
+
+@pytest.mark.parametrize(("line", "expected"), [
+    ("hook onto the bowl for me", None),                                # fastening is a grasp: refused, not "further"
+    ("latch on to the cup please", None),
+    ("clamp it onto the apple", None),
+    ("it clips the bowl, more room from it", ["obj_distance_increase:bowl"]),   # "clips" as grazing keeps its way
+    ("really close to the cup, ease it off a touch", ["obj_distance_increase:cup"]),  # "off": away from the named thing
+    ("quicker by the bowl, no need to linger there", ["obj_speed_increase:bowl"]),     # a pause denied is none asked
+    ("linger by the bowl", None),                                                      # a pause asked: refused
+    ("slow down a bit as you go past the cup", ["obj_speed_decrease:cup"]),           # "as you go past" is a place
+    ("slower as you go", None),                                                        # a speed over time: refused
+    ("further from the bowl itself", ["obj_distance_increase:bowl"]),                 # "itself" is no part of a name
+    ("nearer to the cup bre", ["obj_distance_decrease:cup"]),                          # a sentence particle
+    ("a bit lower chetta", ["z_cart_decrease"]),                                       # a term of address
+    ("slow it down, i mean move it down", ["z_cart_decrease"]),                        # "i mean" mends the line
+    ("it's slower than a wet weekend at the table, speed it up", ["speed_increase"]),  # a simile's place is no place
+    ("slower than that near the table", None),                                         # the table is the place: refused
+])
+def test_round_14_validation_mends(matcher, demo, line, expected):
+    from tests.conftest import check_line
+
+    check_line(matcher, demo, line, expected)
+
+
+def test_a_follow_up_with_a_word_of_address_or_thanks(demo_session):
+    s = demo_session
+    assert s.handle("lower it 2 cm").kind == "applied"
+    r = s.handle("1 cm more, kid")
+    assert r.kind == "applied", r.text
+    r = s.handle("1 cm more, hvala")
+    assert r.kind == "applied", r.text
