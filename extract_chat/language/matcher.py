@@ -181,6 +181,7 @@ from extract_chat.language.second_reading import (
     may_apply,
     offered_question,
     second_reading,
+    vouches_for_part,
     why_not,
 )
 from extract_chat.language.similes import drop_manner, drop_trailing_simile
@@ -843,6 +844,13 @@ class Matcher:
             return replace(acted, notes=(*result.notes, note, *acted.notes))
         return replace(result, offer=acted.features, question=offered_question(result.question or "", describe(
             acted.features[0].feature)), notes=(*result.notes, again.note))
+
+    def _reader_vouches(self, part: str, r: MatchResult, line: str, names: Sequence[str]) -> bool:
+        """Whether the learned reader, reading this weak part of a compound alone, reads the change
+        the rules chose for it (`second_reading.vouches_for_part`); never in the rules-only policy."""
+        if not self.second_reader or len(r.features) != 1:
+            return False
+        return vouches_for_part(shipped_reader().read(part, names), r.features[0].feature.template.id, part, line)
 
     def _local_speed_check(self, text: str, result: MatchResult, scene: Scene) -> MatchResult:
         """A whole-motion speed change read from a line that ties the speed to one place the
@@ -1553,7 +1561,7 @@ class Matcher:
             if r.needs_clarification or len(r.features) != 1:
                 return self._unclear_part(text, whole, part, r)
             if r.candidates and r.candidates[0].score < PART_RESCUE_FLOOR and not _idiom_reads_speed(part, r, text) \
-                    and not _bare_part_agrees(part, r, names):
+                    and not _bare_part_agrees(part, r, names) and not self._reader_vouches(part, r, text, names):
                 # "it swings out to the left, tone that down": a direction word is all that reads the part
                 weak = replace(r, reason=f"best similarity {r.candidates[0].score:.2f}, under {PART_RESCUE_FLOOR:.2f} "
                                          "for a part of a line")

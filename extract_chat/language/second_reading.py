@@ -122,6 +122,29 @@ def _against_complaint(label: str, line: str) -> bool:
 _SPEED_WORD = re.compile(r"\b(?:speed|speeds|pace|tempo|velocity|fast|faster|slow|slower|quick|quicker|rush|rushing|hurry)\b")
 
 
+_JOINERS = re.compile(r"\b(?:and|then|also|plus)\b|&|\+")
+
+
+def vouches_for_part(reading: Reading, feature_kind: str, part: str, line: str) -> bool:
+    """Whether the reader, reading one part of a compound line alone, vouches for the change the
+    rules' direction words chose for it at a low similarity: the same feature kind, at p >= 0.8, a
+    part with an order and no word that turns a direction, and a whole line with none either (its
+    joiners aside: a compound has them by definition).
+
+    Why: "pan it left and bring it down a touch", "a seam lower, and a touch to the right", "lower
+    the spoon and come closer to the mouth" asked, all or nothing, because one part's similarity to
+    the phrases was under the floor for parts ("pan", "seam", "the spoon" are no phrase words); a
+    weak part is usually an aside around a direction word ("liven it up there"), which the reader,
+    trained on such lines, reads otherwise."""
+    if reading.label != feature_kind:
+        return False
+    whole = _JOINERS.sub(" ", " ".join(line.lower().replace("\u2019", "'").split()))
+    low = part.lower()
+    if "speed" not in reading.label and _SPEED_WORD.search(whole) and re.search(r"\b(?:it|that|this|her|him)\b", low):
+        return False  # "the speed's too hot, pull it down a couple of db": "it" may be the speed the line names
+    return may_apply(reading, "unclear_part", part) and _RISK.search(whole) is None
+
+
 def may_apply(reading: Reading, reason: str, line: str) -> bool:
     """Whether an offer of the reader may be APPLIED without a yes: the rules only doubted (a low
     similarity, words both ways, a part they could not read), the reader is sure, the line gives an

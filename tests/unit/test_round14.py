@@ -165,3 +165,47 @@ def test_a_follow_up_with_a_word_of_address_or_thanks(demo_session):
     assert r.kind == "applied", r.text
     r = s.handle("1 cm more, hvala")
     assert r.kind == "applied", r.text
+
+
+# --- a weak part of a compound, vouched for by the reader ------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def rules_only(real_encoder, manipulation_pack):
+    from extract_chat.language.matcher import Matcher
+
+    return Matcher(real_encoder, manipulation_pack, second_reader=False)
+
+
+@pytest.mark.parametrize(("line", "expected"), [
+    ("pan it right and bring it up a touch", ["y_cart_increase", "z_cart_increase"]),
+    ("a seam higher, and a touch to the left", ["z_cart_increase", "y_cart_decrease"]),
+])
+def test_a_weak_part_the_reader_reads_the_same_way_is_done(matcher, rules_only, demo, line, expected):
+    moves_nothing(rules_only.match(line, demo))  # the rules alone: the weak part makes the whole line ask
+    result = matcher.match(line, demo)
+    assert [f.feature.id for f in result.features] == expected, result.notes
+
+
+@pytest.mark.parametrize("line", [
+    "nudge it left and liven it up there",       # an aside around a direction word: the reader reads no such change
+    "pan it right and bring it up, i guess not",  # a word that turns the way, in the whole line
+])
+def test_a_weak_part_is_not_vouched_for_against_the_line(matcher, demo, line):
+    moves_nothing(matcher.match(line, demo))
+
+
+def test_it_may_be_the_speed_the_line_names():
+    from extract_chat.language.second_reading import vouches_for_part
+
+    reading = sure("z_cart_decrease")
+    assert vouches_for_part(reading, "z_cart_decrease", "bring it down a notch", "go left and bring it down a notch")
+    assert not vouches_for_part(reading, "z_cart_decrease", "bring it down a notch",
+                                "the pace is too hot, and bring it down a notch")
+    assert not vouches_for_part(reading, "z_cart_increase", "bring it down a notch", "go left and bring it down a notch")
+
+
+def test_the_spoon_lowered_beside_a_second_change(matcher, rules_only, feeding):
+    line = "lower the spoon and go slower near her mouth"
+    moves_nothing(rules_only.match(line, feeding))
+    assert [f.feature.id for f in matcher.match(line, feeding).features] == ["z_cart_decrease", "obj_speed_decrease:mouth"]
