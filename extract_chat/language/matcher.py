@@ -839,7 +839,7 @@ class Matcher:
         acted = self._local_speed_check(text, acted, scene)
         if acted.needs_clarification or not acted.features:
             return result
-        if may_apply(reading, result.reason or "", line):
+        if may_apply(reading, result.reason or "", line, names):
             note = again.note.replace(": offered, not applied", ": applied (no word in the line turns a direction)")
             return replace(acted, notes=(*result.notes, note, *acted.notes))
         return replace(result, offer=acted.features, question=offered_question(result.question or "", describe(
@@ -850,7 +850,7 @@ class Matcher:
         the rules chose for it (`second_reading.vouches_for_part`); never in the rules-only policy."""
         if not self.second_reader or len(r.features) != 1:
             return False
-        return vouches_for_part(shipped_reader().read(part, names), r.features[0].feature.template.id, part, line)
+        return vouches_for_part(shipped_reader().read(part, names), r.features[0].feature.template.id, part, line, names)
 
     def _local_speed_check(self, text: str, result: MatchResult, scene: Scene) -> MatchResult:
         """A whole-motion speed change read from a line that ties the speed to one place the

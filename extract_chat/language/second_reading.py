@@ -125,7 +125,8 @@ _SPEED_WORD = re.compile(r"\b(?:speed|speeds|pace|tempo|velocity|fast|faster|slo
 _JOINERS = re.compile(r"\b(?:and|then|also|plus)\b|&|\+")
 
 
-def vouches_for_part(reading: Reading, feature_kind: str, part: str, line: str) -> bool:
+def vouches_for_part(reading: Reading, feature_kind: str, part: str, line: str,
+                     object_names: Sequence[str] = ()) -> bool:
     """Whether the reader, reading one part of a compound line alone, vouches for the change the
     rules' direction words chose for it at a low similarity: the same feature kind, at p >= 0.8, a
     part with an order and no word that turns a direction, and a whole line with none either (its
@@ -142,10 +143,30 @@ def vouches_for_part(reading: Reading, feature_kind: str, part: str, line: str) 
     low = part.lower()
     if "speed" not in reading.label and _SPEED_WORD.search(whole) and re.search(r"\b(?:it|that|this|her|him)\b", low):
         return False  # "the speed's too hot, pull it down a couple of db": "it" may be the speed the line names
-    return may_apply(reading, "unclear_part", part) and _RISK.search(whole) is None
+    if re.search(r"\b(?:she|he|her|his|him|they|them|their)\b", low):
+        return False  # "the spoon is too high for her, ...": a person beside the way, read with the other parts
+    return may_apply(reading, "unclear_part", part, object_names) and _RISK.search(whole) is None
 
 
-def may_apply(reading: Reading, reason: str, line: str) -> bool:
+_THE_NOUN = re.compile(r"\bthe\s+([a-z]+)")
+_MOTION_NOUNS = frozenset("""
+arm robot spoon fork path route motion movement move moves speed pace tempo gripper tool tip hand end whole way
+side front back top bottom table line trajectory thing bit rest approach start other first last next same
+clearance gap distance room space height air daylight edge middle centre center person patient user lid
+left right far near
+""".split())
+"""What "the ..." may name in a line whose reading is applied without a yes, besides the scene's
+objects: the arm, its tool, its path and their parts. "lower the volume" was read as LOWER at 0.85
+(the rules asked: no object of the scene is a volume); a thing that is neither the scene's nor the
+motion's is another topic, and the reading stays an offer."""
+
+
+def _names_only_the_scene(line: str, object_names: Sequence[str]) -> bool:
+    words = {w for name in object_names for w in name.lower().split()}
+    return all(m.group(1) in words or m.group(1) in _MOTION_NOUNS for m in _THE_NOUN.finditer(line))
+
+
+def may_apply(reading: Reading, reason: str, line: str, object_names: Sequence[str] = ()) -> bool:
     """Whether an offer of the reader may be APPLIED without a yes: the rules only doubted (a low
     similarity, words both ways, a part they could not read), the reader is sure, the line gives an
     order or a "too" complaint (`_ORDER`), has none of the words that turn a direction or add a
@@ -156,7 +177,8 @@ def may_apply(reading: Reading, reason: str, line: str) -> bool:
     right; this applies 28 of them, 0 wrong and 0 on must-not lines."""
     low = " ".join(line.lower().replace("\u2019", "'").split())
     return (reason in APPLY_REASONS and reading.probability >= APPLY_FLOOR and _RISK.search(low) is None
-            and _ORDER.search(low) is not None and not _against_complaint(reading.label, low))
+            and _ORDER.search(low) is not None and not _against_complaint(reading.label, low)
+            and _names_only_the_scene(low, object_names))
 
 
 NOTE_PREFIX = "second reading:"

@@ -209,3 +209,18 @@ def test_the_spoon_lowered_beside_a_second_change(matcher, rules_only, feeding):
     line = "lower the spoon and go slower near her mouth"
     moves_nothing(rules_only.match(line, feeding))
     assert [f.feature.id for f in matcher.match(line, feeding).features] == ["z_cart_decrease", "obj_speed_decrease:mouth"]
+
+
+def test_a_thing_neither_the_scenes_nor_the_motions_keeps_it_an_offer(matcher, demo):
+    assert not may_apply(sure("z_cart_decrease"), "low_confidence", "lower the radio", ["cup"])
+    assert may_apply(sure("z_cart_decrease"), "low_confidence", "lower the spoon", ["cup"])
+    assert may_apply(sure("obj_distance_decrease"), "low_confidence", "way out from the cup, come closer", ["cup"])
+    result = matcher.match("lower the music", demo)
+    moves_nothing(result)
+
+
+def test_a_person_in_the_weak_part_is_not_vouched_for():
+    from extract_chat.language.second_reading import vouches_for_part
+
+    assert not vouches_for_part(sure("z_cart_decrease"), "z_cart_decrease", "bring it down for her",
+                                "bring it down for her and go left")
