@@ -21,7 +21,7 @@ from extract_chat.language.denied_state import read_denied_state
 from tests.conftest import acts, moves_nothing, tuning_utterances
 
 DENIED_THEN_SAID = [
-    ("it's not too high, it's too low", ["z_cart_increase"]),
+    ("it's not too high, it is too low", ["z_cart_increase"]),
     ("it isn't too quick, it's too slow", ["speed_increase"]),
     ("honestly it is not too fast, it is too slow", ["speed_increase"]),
     ("it's not too far right, it's too far left", ["y_cart_increase"]),
