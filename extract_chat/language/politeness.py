@@ -24,7 +24,8 @@ POLITE_IF = (
     # "if it's no trouble", "if it isn't too much bother", "if that's not a problem"
     rf"{_IT}{_BE}\s+(?:(?:no|not|not\s+too\s+much|too\s+much|not\s+a|not\s+any|any|a)\s+)?{_TROUBLE}|"
     # "if it's ok (with you)", "if that's alright", "if it's all the same to you"
-    rf"{_IT}{_BE}\s+(?:ok(?:ay)?|alright|all\s+right|fine|possible|cool|convenient|doable|all\s+the\s+same)"
+    # (round 14: "if it is at all possible", "if it's at all ok")
+    rf"{_IT}{_BE}\s+(?:at\s+all\s+)?(?:ok(?:ay)?|alright|all\s+right|fine|possible|cool|convenient|doable|all\s+the\s+same)"
     r"(?:\s+(?:with|to|by|for)\s+(?:you|everyone|you\s+guys))?|"
     # "if you would", "if you'd be so kind", "if you have a moment", "if you don't mind"
     r"you(?:\s+(?:would|could|can|will|wouldn'?t\s+mind|don'?t\s+mind|do\s+not\s+mind|like|please|want|"

@@ -578,7 +578,7 @@ praise (a positive list), so "it would be dangerous if it went closer" stays a c
 _WISH = re.compile(
     r"\b(?:(?:would|'d|will|'ll|might|could|may)\s+(?:be|look|seem|feel|work|go)\s+" + _WISH_ADVERBS + r"(?:\w+\s+)?(?:nice|nicer|neater|cleaner|safer|"
     r"easier|great|good|better|best|lovely|ideal|cool|awesome|helpful|happy|happier|glad|grateful|thankful|thrilled|"
-    r"delighted|pleased|chuffed|relieved|"
+    r"delighted|pleased|chuffed|relieved|obliged|indebted|"  # round 14: "i would be obliged if it kept ..."
     r"preferable|perfect|grand|fab|brilliant|amazing|" + _MORE_PRAISE + r")|(?:would|'d|will|'ll|might|could)\s+(?:really\s+|also\s+)?help|"
     # a learner's wish, the "it" or the "would" left out: "i think is better if it goes slower", "it is better if"
     r"(?:(?<=\bthink\s)|(?<=\bmaybe\s)|(?<=\bguess\s)|(?<=\breckon\s)|^)(?:it\s+)?is\s+(?:much\s+|a\s+lot\s+|far\s+)?(?:better|best|nicer|safer)|"

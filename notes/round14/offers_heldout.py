@@ -27,7 +27,7 @@ for f in held:
         top = r.candidates[0].feature.id if r.candidates else None
         rows.append(dict(f=f, u=c.utterance, exp=None if c.expect is None else ",".join(c.expect), group=c.group,
                          reason=r.reason, finding=r.finding, top=top, rl=rd.label, rp=round(rd.probability, 3),
-                         offer=[x.feature.id for x in r.offer],
+                         offer=[x.feature.id for x in r.offer], unsupported=list(r.unsupported),
                          reader_offer=any(n.startswith("second reading:") for n in r.notes)))
 json.dump(rows, open(f"/work/notes/r14/offers_{held[0]}.json", "w"), indent=0)
 print(len(rows), Counter(r['reason'] for r in rows), sum(r['reader_offer'] for r in rows))

@@ -151,6 +151,9 @@ def test_fresh_lines_are_in_no_data_file():
     ("slow it down, i mean move it down", ["z_cart_decrease"]),                        # "i mean" mends the line
     ("it's slower than a wet weekend at the table, speed it up", ["speed_increase"]),  # a simile's place is no place
     ("slower than that near the table", None),                                         # the table is the place: refused
+    ("if it's at all possible, a touch further from the apple", ["obj_distance_increase:apple"]),  # politeness
+    ("we would be obliged if it went a little slower", ["speed_decrease"]),                        # politeness
+    ("if it goes near the apple, go slower", None),                                                 # a condition
 ])
 def test_round_14_validation_mends(matcher, demo, line, expected):
     from tests.conftest import check_line
