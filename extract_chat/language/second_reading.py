@@ -92,10 +92,12 @@ _ORDER = re.compile(
 gives the bowl a wide berth", "it almost got to the apple"), which a person may say in praise."""
 
 _COMPLAINT = re.compile(
-    r"\b(?:(?:too|so|very|dead|way|really|quite|pretty|bit|real|medyo)\s+(?:\w+\s+)?(?P<state>" + "|".join(ENDS) + r")\b"
+    r"\b(?:(?:too|so|very|dead|way|really|quite|pretty|bit|real|medyo)\s+(?:(?!(?:" + "|".join(ENDS) + r")\b)\w+\s+)?"
+    r"(?P<state>" + "|".join(ENDS) + r")\b"
     r"|miles\s+(?:from|off|away)|(?:is|it'?s|are)\s+far\s+from)"
 )
-"""A complaint of the motion as it is ("too close to the cup", "so far from the bowl", "miles from the apple")."""
+"""A complaint of the motion as it is ("too close to the cup", "so far from the bowl", "miles from the apple"). The
+word between the degree and the state is never a state itself: "its too fast slow it" is "too fast", not "too ... slow"."""
 
 _WAY = {"z_cart": ("height", 1), "y_cart": ("side", 1), "x_cart": ("depth", 1), "speed": ("speed", 1),
         "obj_speed": ("speed", 1), "obj_distance": ("distance", 1)}

@@ -227,3 +227,9 @@ def test_a_person_in_the_weak_part_is_not_vouched_for():
 
     assert not vouches_for_part(sure("z_cart_decrease"), "z_cart_decrease", "bring it down for her",
                                 "bring it down for her and go left")
+
+
+def test_the_word_after_the_degree_is_not_taken_for_the_state():
+    # "too fast slow it": the complaint is "too fast" (the held-out pairs' "sorry walking. its too fast slow it")
+    assert may_apply(sure("speed_decrease"), "low_confidence", "on a bus. its too fast slow it down")
+    assert not may_apply(sure("speed_increase"), "low_confidence", "on a bus. its too fast slow it down")
