@@ -178,6 +178,7 @@ from extract_chat.language.scope import (
 )
 from extract_chat.language.scots import read_scots
 from extract_chat.language.second_reading import (
+    MOTION_NOUNS,
     may_apply,
     offered_question,
     second_reading,
@@ -938,6 +939,11 @@ class Matcher:
                 doubt = (f"{fm.feature.id} comes from the words alone at similarity {fm.confidence:.2f} "
                          f"(under {self.rescue_floor:.2f}) and nothing in {part!r} asks for a change")
                 break
+        if doubt is None and min(fm.confidence for fm in result.features) < OTHER_SUBJECT_FLOOR:
+            other = _other_subject(text, names)
+            if other is not None:
+                doubt = (f"the line says how {other!r} is, a thing neither of the scene nor of the motion, and the "
+                         f"change comes from its words at a low similarity")
         if doubt is None and _ASIDE.search(text) and not _REQUEST.search(" ".join(text.lower().split())) \
                 and min(fm.confidence for fm in result.features) < ASIDE_FLOOR \
                 and not all(_idiom_reads_speed(fm.text or text, result, text) for fm in result.features):
@@ -1338,6 +1344,16 @@ class Matcher:
         None when the line is one correction."""
         names = [o.name for o in scene.objects]
         directed = [p for p in parts if any(e.sign for e in _evidence(p, names).values())]
+        torn = next((p for p in parts if p not in directed and _both_ways_unnegated(p, names)), None)
+        if torn is not None:
+            # round 14 (its report set, after the measurement): "lidt lower, and further from the water jug" (Danish
+            # "lidt", a little, mended to "lift") did only the distance: "lift lower" says up and down, so it counted as
+            # no part at all, and the line was half done in silence
+            return MatchResult(
+                text, (), whole.candidates, True,
+                f"{torn!r} says both ways, so I haven't changed anything (all of a line or none of it): say which way "
+                "you mean.", "opposites",
+                notes=(f"compound: {torn!r} has words both ways on one axis; all or nothing",))
         limits = _limit_parts(text, parts, directed, names)
         if limits and len(directed) - len(limits) == 1:
             # "slower, but not too slow": the second part only limits how much of the first
@@ -2815,6 +2831,45 @@ def _mocked_praise(text: str, chosen: Sequence[FeatureMatch]) -> tuple[list[Feat
             or "speed" not in first.feature.template.id or (_side(first.feature) or ("", 0))[1] != -side:
         return None
     return list(rest), first.text
+
+
+def _both_ways_unnegated(part: str, names: Sequence[str]) -> bool:
+    """Whether a part says both ways on one axis of the frame or the speed, neither negated ("lift lower"): no part to
+    drop as a filler. (Not the distance, whose idioms say both ways in irony: "let's brush right up against the bowl,
+    what could go wrong" is one sarcastic request, read so elsewhere.)"""
+    return any(a != DISTANCE and e.sign == 0 and {h.side for h in e.hits if not h.flipped and not h.weak} == {1, -1}
+               for a, e in _evidence(part, names).items())
+
+
+OTHER_SUBJECT_FLOOR = 0.5
+"""Under this similarity a change read from direction words is not made where the line says how some other thing is
+(`_other_subject`)."""
+_SUBJECT_THEN_BE = re.compile(r"^(?:[^,]{0,20},\s*)?(?:the|that|this)\s+([a-z]+)(?:\s+([a-z]+))?\b(?:\s+[a-z]+){0,3}?"
+                              r"(?:\s+(?:is|was|were|are|has|had|keeps|went)\b|'s\b)")
+_ORDER_CLAUSE = re.compile(
+    r"(?:^|[,;.!?:]\s*|\b(?:so|and|but|then)\s+)(?:(?:please|pls|plz|just|now|then|ok|okay|so|and|but)\s+)*"
+    r"(?:(?:a\s+)?(?:bit|little|touch|tad|lot|wee|smidge)\s+|much\s+|way\s+)?"
+    r"(?:go|move|make|bring|raise|lower|lift|drop|take|get|keep|slow|speed|ease|give|push|pull|put|shift|nudge|flatten|"
+    r"turn|try|stay|come|back|could|can|would|let|let's|higher|closer|nearer|further|farther|faster|slower|quicker|up|"
+    r"down|left|right|forwards?|backwards?|more|less|increase|reduce|decrease|fix|sort|avoid|mind|hurry)\b")
+"""A clause that gives an order: "..., bring it lower", "so could you go slower", "a bit lower, ..."."""
+_NOT_THE_HEAD = frozenset({"last", "first", "next", "other", "same", "whole"})
+
+
+def _other_subject(text: str, names: Sequence[str]) -> str | None:
+    """The thing a line opens by saying how it is, when it is neither a scene object nor the arm, its tool or its
+    motion (`second_reading.MOTION_NOUNS`), and no clause of the line gives an order: "the lift at work is broken again
+    so i took the stairs" went UP, "the tide is on the way down, we'll go out later" DOWN, "that track last night was
+    proper fast, loved it" FASTER (round 14's report set, after its measurement). None otherwise."""
+    low = " ".join(text.lower().replace("\u2019", "'").split())
+    m = _SUBJECT_THEN_BE.match(low)
+    if m is None or _ORDER_CLAUSE.search(low):
+        return None
+    known = {w for name in names for w in name.lower().split()}
+    head = [w for w in (m.group(1), m.group(2)) if w and w not in _NOT_THE_HEAD]
+    if not head or any(w in known or w in MOTION_NOUNS or w.rstrip("s") in known for w in head):
+        return None
+    return head[0]
 
 
 def _bare_part_agrees(part: str, r: MatchResult, names: Sequence[str]) -> bool:

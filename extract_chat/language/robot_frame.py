@@ -44,6 +44,9 @@ _RULES = (
     # "further from the robot", "away from the base", "out from the robot"
     (re.compile(rf"\b(?:further|farther)\s+(?:away\s+|out\s+)?from\s+{_ROBOT}", re.IGNORECASE), lambda m: "further forward"),
     (re.compile(rf"\b(?:away|out)\s+from\s+{_ROBOT}", re.IGNORECASE), lambda m: "forward"),
+    # round 14 (its report set, after the measurement): "it goes more forward, far from the robot base" went BACK ("far
+    # from" read as a denial of "forward"); a wish to be far from the robot is forward
+    (re.compile(rf"(?<!\btoo\s)(?<!\bso\s)\bfar\s+from\s+{_ROBOT}", re.IGNORECASE), lambda m: "forward"),
 )
 
 

@@ -151,11 +151,12 @@ def vouches_for_part(reading: Reading, feature_kind: str, part: str, line: str,
 
 
 _THE_NOUN = re.compile(r"\bthe\s+([a-z]+)")
-_MOTION_NOUNS = frozenset("""
+MOTION_NOUNS = frozenset("""
 arm robot spoon fork path route motion movement move moves speed pace tempo gripper tool tip hand end whole way
 side front back top bottom table line trajectory thing bit rest approach start other first last next same
 clearance gap distance room space height air daylight edge middle centre center person patient user lid
-left right far near
+left right far near machine bot elbow wrist joint base effector feeding spoonful bite bites scoop velocity timing
+one part stretch section run pass
 """.split())
 """What "the ..." may name in a line whose reading is applied without a yes, besides the scene's
 objects: the arm, its tool, its path and their parts. "lower the volume" was read as LOWER at 0.85
@@ -165,7 +166,7 @@ motion's is another topic, and the reading stays an offer."""
 
 def _names_only_the_scene(line: str, object_names: Sequence[str]) -> bool:
     words = {w for name in object_names for w in name.lower().split()}
-    return all(m.group(1) in words or m.group(1) in _MOTION_NOUNS for m in _THE_NOUN.finditer(line))
+    return all(m.group(1) in words or m.group(1) in MOTION_NOUNS for m in _THE_NOUN.finditer(line))
 
 
 def may_apply(reading: Reading, reason: str, line: str, object_names: Sequence[str] = ()) -> bool:

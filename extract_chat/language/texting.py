@@ -276,7 +276,9 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
             if prev in _PRONOUN or nxt in _PRONOUN:
                 meant = "are"
         elif w == "n":
-            if prev is not None and nxt is not None and not prev.isdigit():
+            # round 14: "too close 2 the water jug n 2 slow" ("2" is "too", a number to this reader, not a word)
+            before_two = i + 1 < len(words) and re.fullmatch(r"\s+[24]\s+", text[m.end():words[i + 1].start()])
+            if prev is not None and (nxt is not None or before_two) and not prev.isdigit():
                 meant = "and"
         elif w == "v":
             if nxt is not None and nxt.isalpha() and nxt not in ("shape", "shaped", "neck"):

@@ -439,6 +439,7 @@ KEYWORDS = tuple("""
 pause pausing wait waiting stop stopping halt freeze linger hover grab grabbing grasp grip release releasing
 gripper rotate rotating rotation tilt tilting spin spinning twist twisting orientation upright start starting
 finish finishing circle circles circling loop loops looping spiral wave waves wavy wiggle zigzag smooth smoother
+zig zag zags zagging zagged zigzags zigzagging zigzagged
 smoothing reverse reversing waypoints constant accelerate accelerating decelerate decelerating gradually whenever
 unless return returning pour pouring push pushing press pressing wipe wiping shake shaking holding carry carrying
 """.split())
@@ -491,7 +492,9 @@ _SLOT_WORDS = (
     # verbs of contact and places around a thing: "it nearly knocked the mug", "don't touch the glass"
     r"knock(?:s|ed|ing)?|clip(?:s|ped|ping)?|touch(?:es|ed|ing)?|graz(?:e|es|ed|ing)|brush(?:es|ed|ing)?(?:\s+(?:past|against))?|"
     r"scrap(?:e|es|ed|ing)|smash(?:es|ed|ing)?(?:\s+into)?|crash(?:es|ed|ing)?(?:\s+into)?|into|against|with|over|above|under|"
-    r"below|behind|beyond|toward)\s+"
+    r"below|behind|beyond|toward|"
+    # round 14 (its report set, after the measurement): a speed at a thing ("slower at the toolbox" slowed the whole motion)
+    r"(?:slower|faster|quicker|slowly|quickly)\s+at)\s+"
 )
 _OBJECT_SLOT = re.compile(_SLOT_WORDS + r"(?:the|that|this|my|your)\s+([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?")
 _CONJUNCT_SLOT = re.compile(

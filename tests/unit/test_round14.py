@@ -233,3 +233,24 @@ def test_the_word_after_the_degree_is_not_taken_for_the_state():
     # "too fast slow it": the complaint is "too fast" (the held-out pairs' "sorry walking. its too fast slow it")
     assert may_apply(sure("speed_decrease"), "low_confidence", "on a bus. its too fast slow it down")
     assert not may_apply(sure("speed_increase"), "low_confidence", "on a bus. its too fast slow it down")
+
+
+# --- mends found on round 14's report set after its one measurement (fresh wordings) -----------------------------
+
+
+@pytest.mark.parametrize(("line", "expected"), [
+    ("the elevator in our block is out again so i walked up", None),      # how another thing is: no change
+    ("the river is on the way down after the rain", None),
+    ("that song on the radio was really fast, loved it", None),
+    ("the arm is a bit low", ["z_cart_increase"]),                          # the arm's state is a complaint
+    ("it should go further forward, far from the robot", ["x_cart_increase"]),
+    ("faster while zig zagging round the apple", None),                     # a shape beside a speed: all or nothing
+    ("quicker at the lamp", None),                                          # a thing the scene lacks
+    ("slower at the cup", ["obj_speed_decrease:cup"]),
+    ("lift lower, and closer to the apple", None),                          # a part both ways is no filler
+    ("too far from the apple n 2 fast, fix pls", ["obj_distance_decrease:apple", "speed_decrease"]),
+])
+def test_round_14_report_mends(matcher, demo, line, expected):
+    from tests.conftest import check_line
+
+    check_line(matcher, demo, line, expected)
