@@ -52,11 +52,12 @@ _TAIL = re.compile(
     # round 13 (its validation set): a term of address or endearment after the request ("slower past the spray
     # bottle hun" was refused for an absent "spray bottle hun"; "another 10 percent, boy" was no follow-up), and
     # a thanks or a "well" in the speaker's language ("2 cm more, takk", "go up 0.2 then, jaeja")
-    # (round 14, its validation set: "kid" and the Malayalam "chetta" as address, the Serbian "hvala" as thanks)
+    # (round 14, its validation set: "kid" and the Malayalam "chetta" as address, the Serbian "hvala" as thanks; its
+    # report set, after the measurement: the Urdu "yaar", the Tamil "da", the Brummie "bab", the Danish "tak")
     r"(?<!\bi )(?<!\bwe )(?<!you )(?<!they )(?<!'d )(?<!\boh )(?<!would )(?<!\bso )(?<!the )(?<!\ba )(?<!his )(?<!her )(?<!your )(?<!our )(?<!this )(?<!that )"
     r"(?<!to )(?<!for )(?<!with )(?<!from )(?<!\bat )(?<!\bby )(?<!\bmy )(?:my\s+)?"
     r"(?:hun|hon|honey|love|luv|pet|dear|darling|babe|bro|bruv|boyo|boy|our\s+kid|handsome|sweetheart|sweetie|"
-    r"chief|boss|kid|takk|hvala|jæja|ishi|krub|khrub|krap|khrap|chetta|chettan|chechi|bhai|bhaiya)))+\s*[.!]*\s*$",
+    r"chief|boss|kid|yaar|bab|da|takk|tak|hvala|jæja|ishi|krub|khrub|krap|khrap|chetta|chettan|chechi|bhai|bhaiya)))+\s*[.!]*\s*$",
     re.IGNORECASE,
 )
 

@@ -1490,7 +1490,8 @@ _GIVE_ROOM_RE = re.compile(
     rf"(?P<good>(?:a\s+)?(?:good|full|solid|safe|clear|generous)\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*"
     rf"(?:{_UNIT_RE})){_BOUND_AFTER}(?:\s+(?:of\s+)?(?P<noun>room|space|clearance|berth|margin|distance|buffer)\b"
     # no noun: only after "at least" or "a good" or before "minimum" (the conditionals), and at the end of a clause
-    r"|(?(least)|(?(good)|(?(after)|(?!))))(?=\s*(?:[,.;!?]|$|\s+(?:and|then|but|please|too|at\s+all\s+times|always)\b)))",
+    # (round 14: an emoji may close the clause, "give the water jug 17 cm at least 🙏")
+    r"|(?(least)|(?(good)|(?(after)|(?!))))(?=\s*(?:[,.;!?]|$|[^\w\s]|\s+(?:and|then|but|please|too|at\s+all\s+times|always)\b)))",
     re.I)
 """"give the jug 10 cm of room"; without the noun only with "at least" or "a good" ("give the
 bowl at least 15 cm", "give the cup a good 10 cm") or a bound after it ("give the apple 22 cm
@@ -1506,6 +1507,16 @@ _OBJECT_NEEDS_RE = re.compile(
     r"(?:\s+(?:of\s+)?(?P<noun>room|space|clearance|berth|margin|distance|buffer)\b)?", re.I)
 """"the bowl needs 18 cm minimum", "the cup should get at least 20 cm of room": a minimum distance
 said of the object; only with a bound or a noun of room (`_object_needs`), never of the arm itself."""
+
+
+_OBJECT_NEEDS_NOUN_OF_RE = re.compile(
+    rf"\b(?P<obj>(?:the|that|this|my|your|her|his|our)\s+(?!(?:arm|gripper|robot|hand|path|tool|motion|movement|end)\b)"
+    r"[\w'-]+(?:\s+(?!(?:needs?|wants?|should|must|gets?|deserves?|requires?)\b)[\w'-]+)?)\s+"
+    r"(?:needs?|wants?|should\s+(?:get|have)|must\s+(?:get|have)|gets?|deserves?|requires?|has\s+to\s+(?:get|have))\s+"
+    r"(?:an?\s+)?(?:minimum|min\b\.?|minimal|least)\s+(?:clearance|distance|gap|margin|berth|buffer|separation|room|space)\s+"
+    rf"of\s+(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))", re.I)
+""""the water jug needs a minimum clearance of 140 mm": the noun of room before the amount (round 14's report set,
+after its measurement: it asked which way)."""
 
 
 _NEEDS_CUE = re.compile(r"\b(?:needs?|wants?|should|must|gets?|deserves?|requires?|has)\b", re.I)
@@ -1631,6 +1642,7 @@ def reword_clearance(text: str) -> str:
     out = _GIVE_NOUN_OF_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
     out = _GIVE_ROOM_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
     if _NEEDS_CUE.search(out) and _AMOUNT_CUE.search(out):
+        out = _OBJECT_NEEDS_NOUN_OF_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj')}", out)
         out = _OBJECT_NEEDS_RE.sub(_object_needs, out)
     out = _TO_SPARE_RE.sub(lambda m: f"keep at least {m.group('amount')} from {m.group('obj').strip()}", out)
     out = _FROM_THEN_AT_LEAST_RE.sub(lambda m: f"at least {m.group('amount')} from {m.group('obj').strip()}", out)

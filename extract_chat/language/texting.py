@@ -235,6 +235,8 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
             continue  # part of a name, after an apostrophe ("'n'"), or of a compound ("u-turn", "rock-n-roll")
         if w in _CONTRACTIONS and _CONTRACTIONS[w] != w:
             meant = _CONTRACTIONS[w]
+        elif w == "da" and nxt is None:
+            pass  # round 14: a closing "da" is the Tamil word of address ("closer to the cup da"), no "the"
         elif w in _TEXTING:
             meant = _TEXTING[w]
             if w in ("rn", "atm"):

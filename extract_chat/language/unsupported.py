@@ -462,6 +462,7 @@ fine okay alright ok good great perfect
 wobble wobbles jerk jerks judder shudder jitter jitters lurch lurches swoop swoops dive wiggle wiggles
 leeway headroom clearances gaps
 width widths breadth length thickness minimum min maximum max tops
+millimetre millimeter millimetres millimeters centimetre centimeter centimetres centimeters inch inches letter
 """.split())
 """(amounts11: a size or bound said of an amount is no thing: "the width of my hand", "14 cm clear of the jug
 minimum", "3 cm tops".) (scope9: with the motion's own unsteadiness said as a noun: "the wobble near the jug is because it's too fast".)"""

@@ -254,3 +254,20 @@ def test_round_14_report_mends(matcher, demo, line, expected):
     from tests.conftest import check_line
 
     check_line(matcher, demo, line, expected)
+
+
+@pytest.mark.parametrize(("line", "least"), [
+    ("the apple needs a minimum clearance of 230 mm", 0.23),   # the noun of room before the amount
+    ("give the apple 22 cm at least 👍", 0.22),                  # an emoji closes the clause
+    ("at least 22 cm from the apple, to the centimetre", 0.22),  # "to the centimetre" is precision, no object
+])
+def test_round_14_minimum_distances(matcher, demo, line, least):
+    result = matcher.match(line, demo)
+    assert [f.feature.id for f in result.features] == ["obj_distance_increase:apple"], result.notes
+    assert result.features[0].min_distance == pytest.approx(least)
+
+
+@pytest.mark.parametrize("word", ["yaar", "bab", "da", "tak"])
+def test_round_14_words_of_address_after_a_request(matcher, demo, word):
+    result = matcher.match(f"a bit closer to the cup {word}", demo)
+    assert [f.feature.id for f in result.features] == ["obj_distance_decrease:cup"], result.notes
