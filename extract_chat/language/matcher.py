@@ -200,6 +200,7 @@ from extract_chat.language.stop_nouns import blank_stop_nouns
 from extract_chat.language.texting import read_texting
 from extract_chat.language.typos import correct_typos
 from extract_chat.language.unsupported import (
+    NOT_OBJECTS,
     PART_NOUNS,
     Unsupported,
     absent_body_parts,
@@ -2863,13 +2864,20 @@ def _other_subject(text: str, names: Sequence[str]) -> str | None:
     proper fast, loved it" FASTER (round 14's report set, after its measurement). None otherwise."""
     low = " ".join(text.lower().replace("\u2019", "'").split())
     m = _SUBJECT_THEN_BE.match(low)
-    if m is None or _ORDER_CLAUSE.search(low):
+    if m is None or _ORDER_CLAUSE.search(low) or not _SPEAKERS_LIFE.search(low):
         return None
     known = {w for name in names for w in name.lower().split()}
     head = [w for w in (m.group(1), m.group(2)) if w and w not in _NOT_THE_HEAD]
-    if not head or any(w in known or w in MOTION_NOUNS or w.rstrip("s") in known for w in head):
+    if not head or any(w in known or w in MOTION_NOUNS or w in NOT_OBJECTS or w.rstrip("s") in known for w in head):
         return None
     return head[0]
+
+
+_SPEAKERS_LIFE = re.compile(r"\b(?:i|we|i'm|we're|we'll|i'll|i've|we've|loved|last\s+night|yesterday|tonight|later|"
+                            r"this\s+morning|at\s+work|at\s+home|on\s+the\s+radio|on\s+tv)\b")
+"""The speaker's own life beside it ("so i took the stairs", "we'll go out later", "last night"): without it, a thing
+said of is most often the motion by another name ("the arc is too high", "the portions are a bit stingy", "the whole
+cycle is a bit fast"), which the suite keeps."""
 
 
 def _bare_part_agrees(part: str, r: MatchResult, names: Sequence[str]) -> bool:

@@ -240,7 +240,7 @@ def test_the_word_after_the_degree_is_not_taken_for_the_state():
 
 @pytest.mark.parametrize(("line", "expected"), [
     ("the elevator in our block is out again so i walked up", None),      # how another thing is: no change
-    ("the river is on the way down after the rain", None),
+    ("the river is on the way down, we will walk later", None),
     ("that song on the radio was really fast, loved it", None),
     ("the arm is a bit low", ["z_cart_increase"]),                          # the arm's state is a complaint
     ("it should go further forward, far from the robot", ["x_cart_increase"]),

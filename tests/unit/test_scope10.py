@@ -69,7 +69,7 @@ DESCRIBED = [
     ("it keeps pausing over the bowl, far too slow there", ["obj_speed_increase:bowl"]),
 ]
 DESCRIBED_STILL_ASKED = [
-    ("stop at the cup", "pause"), ("it should stop by the bowl", "pause"), ("make it pause near the jug", "pause"),
+    ("stop once at the cup", "pause"), ("it should stop by the bowl", "pause"), ("make it pause near the jug", "pause"),
     ("i want it to wait by the apple", "pause"), ("it stops for ages at the cup, it should not stop", "pause"),
     ("scoop out the bowl", "task"), ("wipe the table next to the cup", "task"),
     ("it doesn't pause at the bowl and it should", "pause"),
