@@ -1,4 +1,6 @@
-"""When the rules ask, a second opinion from the learned reader, offered as "do that?".
+"""When the rules ask, a second opinion from the learned reader: offered as "do that?", or, where
+nothing in the line can turn it round, applied (`may_apply`, round 14), and a vouch for a weak part
+of a compound (`vouches_for_part`).
 
 Why: on the blind sets most in-scope lines the assistant got wrong were not wrong acts but
 questions: the rules asked about "it slow like a Sunday, pick it up nuh" or "that's not right,
@@ -176,8 +178,8 @@ def may_apply(reading: Reading, reason: str, line: str, object_names: Sequence[s
     part (`_RISK`), and complains of nothing the change would make worse (`_against_complaint`).
 
     Chosen on three held-out pairs (sets 11-13 with their validation sets, the reader trained
-    without each pair: `notes/round14/apply_gate.py`): the reader offered 56 changes there, 54
-    right; this applies 28 of them, 0 wrong and 0 on must-not lines."""
+    without each pair: `notes/round14/offers_heldout.py`, then `apply_gate.py`): the reader offered
+    56 changes there, 54 right; this applies 27 of them, 0 wrong and 0 on must-not lines."""
     low = " ".join(line.lower().replace("\u2019", "'").split())
     return (reason in APPLY_REASONS and reading.probability >= APPLY_FLOOR and _RISK.search(low) is None
             and _ORDER.search(low) is not None and not _against_complaint(reading.label, low)

@@ -1,7 +1,14 @@
 """Round 14: what `second_reading.may_apply` would have applied on the held-out pairs.
 
-Reads /work/notes/r14/offers_<pair>.json, written by offers_heldout.py (the reader trained without
-the pair), and counts, among the reader's offers, those the gate applies: right, wrong, must-not."""
+Reads the offers_<pair>.json that offers_heldout.py writes (the reader trained without the pair),
+and counts, among the reader's offers, those the gate applies: right, wrong, must-not. Run
+offers_heldout.py in a checkout from BEFORE the gate (main ec16eed), where every reading is still an
+offer, then this script in this round's checkout:
+
+    (main)  python notes/round14/offers_heldout.py scope_report13.jsonl,scope_val13.jsonl   # and 12, 11
+    (here)  python notes/round14/apply_gate.py /work/notes/r14/offers_scope_report1[123].jsonl.json
+
+Round 14: 56 offers, 54 right; the gate applies 27, none wrong, none on a must-not line."""
 import json
 import sys
 
@@ -17,7 +24,7 @@ for f in sys.argv[1:]:
         right = r['exp'] is not None and r['offer'] == r['exp'].split(',')
         total["offers"] += 1
         total["offers right"] += right
-        if not may_apply(Reading(r['rl'], r['rp'], ()), r['reason'], r['u']):
+        if not may_apply(Reading(r['rl'], r['rp'], ()), r['reason'], r['u'], r.get('names', ())):
             continue
         kind = "right" if right else ("must-not" if r['exp'] is None else "wrong")
         n[kind] += 1

@@ -25,7 +25,7 @@ for f in held:
         names = [o.name for o in c.scene.objects]
         rd = reader.read(c.utterance, names)
         top = r.candidates[0].feature.id if r.candidates else None
-        rows.append(dict(f=f, u=c.utterance, exp=None if c.expect is None else ",".join(c.expect), group=c.group,
+        rows.append(dict(f=f, u=c.utterance, names=names, exp=None if c.expect is None else ",".join(c.expect), group=c.group,
                          reason=r.reason, finding=r.finding, top=top, rl=rd.label, rp=round(rd.probability, 3),
                          offer=[x.feature.id for x in r.offer], unsupported=list(r.unsupported),
                          reader_offer=any(n.startswith("second reading:") for n in r.notes)))
