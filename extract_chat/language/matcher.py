@@ -922,7 +922,9 @@ class Matcher:
         - the line praises or thanks and asks for no change ("quick thinking, nice one",
           "that's the right idea, thanks"): no request cue, no idiom, no negation;
         - the side comes from the words alone at a similarity under `rescue_floor` and nothing
-          in the part asks for a change (no request cue, no idiom, no complaint or negation).
+          in the part asks for a change (no request cue, no idiom, no complaint or negation);
+        - the line only says how another thing is, beside the speaker's own life, at a similarity
+          under `OTHER_SUBJECT_FLOOR` ("the tide is on the way down, we'll go out later": `_other_subject`).
         (`_asks_for_change` says what counts as asking for a change.)"""
         if result.needs_clarification or not result.features:
             return result
@@ -2859,7 +2861,8 @@ _NOT_THE_HEAD = frozenset({"last", "first", "next", "other", "same", "whole"})
 
 def _other_subject(text: str, names: Sequence[str]) -> str | None:
     """The thing a line opens by saying how it is, when it is neither a scene object nor the arm, its tool or its
-    motion (`second_reading.MOTION_NOUNS`), and no clause of the line gives an order: "the lift at work is broken again
+    motion (`second_reading.MOTION_NOUNS`, `unsupported.NOT_OBJECTS`), the line speaks of the speaker's own life
+    (`_SPEAKERS_LIFE`) and no clause of it gives an order: "the lift at work is broken again
     so i took the stairs" went UP, "the tide is on the way down, we'll go out later" DOWN, "that track last night was
     proper fast, loved it" FASTER (round 14's report set, after its measurement). None otherwise."""
     low = " ".join(text.lower().replace("\u2019", "'").split())
