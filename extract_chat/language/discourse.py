@@ -53,13 +53,32 @@ _TAIL = re.compile(
     # bottle hun" was refused for an absent "spray bottle hun"; "another 10 percent, boy" was no follow-up), and
     # a thanks or a "well" in the speaker's language ("2 cm more, takk", "go up 0.2 then, jaeja")
     # (round 14, its validation set: "kid" and the Malayalam "chetta" as address, the Serbian "hvala" as thanks; its
-    # report set, after the measurement: the Urdu "yaar", the Tamil "da", the Brummie "bab", the Danish "tak")
+    # report set, after the measurement: the Urdu "yaar", the Tamil "da", the Brummie "bab", the Danish "tak"; round
+    # 15's validation set: the Cumbrian "marra"; words no English list has go by `_without_foreign_tail`)
     r"(?<!\bi )(?<!\bwe )(?<!you )(?<!they )(?<!'d )(?<!\boh )(?<!would )(?<!\bso )(?<!the )(?<!\ba )(?<!his )(?<!her )(?<!your )(?<!our )(?<!this )(?<!that )"
     r"(?<!to )(?<!for )(?<!with )(?<!from )(?<!\bat )(?<!\bby )(?<!\bmy )(?:my\s+)?"
     r"(?:hun|hon|honey|love|luv|pet|dear|darling|babe|bro|bruv|boyo|boy|our\s+kid|handsome|sweetheart|sweetie|"
-    r"chief|boss|kid|yaar|bab|da|takk|tak|hvala|jæja|ishi|krub|khrub|krap|khrap|chetta|chettan|chechi|bhai|bhaiya)))+\s*[.!]*\s*$",
+    r"chief|boss|kid|marra|yaar|bab|da|takk|tak|hvala|jæja|ishi|krub|khrub|krap|khrap|chetta|chettan|chechi|bhai|bhaiya)))+\s*[.!]*\s*$",
     re.IGNORECASE,
 )
+
+
+_LAST_WORD_AFTER_COMMA = re.compile(r",\s*([^\W\d_][^\W\d_']{2,})\s*[.!]*\s*$")
+
+
+def _without_foreign_tail(text: str) -> str:
+    """val15: a last word after a comma that no English word list has and that is no slip of a word the assistant reads
+    is a word of address or thanks of another language ("another 2 cm, marra", "1 cm more, walaal", "make that at
+    least 17 cm, aper"): each follow-up asked what the word meant. A slip ("go up, fastr") is mended, not dropped."""
+    m = _LAST_WORD_AFTER_COMMA.search(text)
+    if m is None or len(text[:m.start()].split()) < 2:
+        return text
+    from extract_chat.language.typos import correct_typos, is_real_word
+
+    word = m.group(1).lower()
+    if is_real_word(word) or correct_typos(word, [])[1]:
+        return text
+    return text[:m.start()]
 
 
 def strip_discourse(text: str) -> tuple[str, str | None]:
@@ -77,6 +96,7 @@ def strip_discourse(text: str) -> tuple[str, str | None]:
     m = _TAIL.search(out)
     if m and out[:m.start()].strip(" .!?,"):
         out = out[:m.start()].rstrip(" ,")
+    out = _without_foreign_tail(out)
     out = out.strip()
     if out == text.strip():
         return text, None
@@ -198,6 +218,12 @@ _CLAUSE_OPENING = re.compile(
 _NEVER_MIND = re.compile(r"\bnever\s+mind(?:\s+(?:it|that|this|them|about\s+(?:it|that)))?\b", re.IGNORECASE)
 _ASIDE_END = re.compile(r"\b(?:lol|lmao|haha+|hehe|btw|anyway|anyways|jk|tbh|imo|ngl)\b(?=\s)", re.IGNORECASE)
 _PUNCTUATED = re.compile(r"[,;:.!?()\u2014\u2013]|\s-\s")
+_ENDS_THE_MOTION = re.compile(
+    r"\b(?:end|ends|ending|finish|finishes|finishing|stop|stops|complete|completes|conclude|concludes)\s+"
+    r"(?:the|its|your|this|that)\s+(?:whole\s+)?(?:motion|movement|move|path|trajectory|run|route|trip|journey|sweep|pass|"
+    r"reach|arc|stroke)\s*$", re.IGNORECASE)
+"""val15: "the spoon should end its trip closer to the bowl" is where the motion ends (an end point, refused), not
+"..., closer to the bowl" (cut so, it moved closer)."""
 
 
 def restore_clause_breaks(text: str) -> tuple[str, str | None]:
@@ -227,7 +253,7 @@ def restore_clause_breaks(text: str) -> tuple[str, str | None]:
         if elliptic and _JUST.match(right):
             if _AUXILIARY_END.search(left):
                 continue  # "it goes just a bit faster" says how it goes
-        elif elliptic and (not _NOUN_PHRASE_END.search(left) or _TWO_OBJECTS.search(left)):
+        elif elliptic and (not _NOUN_PHRASE_END.search(left) or _TWO_OBJECTS.search(left) or _ENDS_THE_MOTION.search(left)):
             continue  # "it goes much faster": a comparative after a verb says what it does
         cuts.append(at)
     # "never mind (it)" is a clause of its own, and no negation of the order after it:

@@ -41,6 +41,13 @@ the adverbs of how soon (never "fast" or "slowly"), and only before or after a c
 "go past the cup quickly" may well be the speed there, so it is left as typed."""
 
 
+_AFTER_A_REPAIR = re.compile(
+    r"^(?P<rest>.*\b(?:fix|fixes|sort|correct|sort\s+out|change|adjust|amend|mend)\s+(?:it|that|this)(?:\s+(?:out|up))?)"
+    rf"\s+(?P<adv>(?:quick|quickly|fast|asap|now|right\s+now|pronto){_POLITE})\s*[!.]*\s*$", re.IGNORECASE)
+"""val15: how soon after a verb of repair ("it's too close to the bowl, fix that quick"): a repair is never a speed, so
+the bare adverb goes whatever the rest asks (it also sped the arm up)."""
+
+
 def drop_urgency(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:
     """The line without an urgency word said as a clause of its own, when the rest asks for a change on
     another axis and names no speed; and a note (None when the line is left as typed)."""
@@ -50,6 +57,10 @@ def drop_urgency(text: str, object_names: Sequence[str] = ()) -> tuple[str, str 
     if q is not None and not read_polarity(q.group("rest"), object_names):
         rest = q.group("rest").strip()
         return rest, f"{q.group('adv').strip()!r} says how soon an answer is wanted, not a speed: read as {rest!r}"
+    fix = _AFTER_A_REPAIR.match(text)
+    if fix is not None and SPEED not in read_polarity(fix.group("rest"), object_names):
+        rest = fix.group("rest").strip()
+        return rest, f"{fix.group('adv').strip()!r} says how soon, not a speed: read as {rest!r} (no speed change)"
     m = _AT_END.match(text) or _AT_START.match(text)
     bare = False
     if m is None:

@@ -27,12 +27,25 @@ _TRAILING_SIMILE = re.compile(
 )
 
 
+_SIMILE_BETWEEN_COMMAS = re.compile(
+    r"^(?P<main>.*?\S)\s*,\s+(?P<simile>(?:just\s+)?like\s+(?:you'?re\s+|you\s+are\s+|it'?s\s+|its\s+|it\s+is\s+|"
+    r"someone\s+|somebody\s+)?[a-z]+ing\b[^,.;!?]*)\s*,\s*(?P<rest>\S.*)$",
+    re.IGNORECASE,
+)
+"""val15: the simile between two parts ("slow it down, like pouring a stout, no rush": "pouring" was refused as a
+task); what comes after it is kept."""
+
+
 def drop_trailing_simile(text: str) -> tuple[str, str | None]:
-    """(the line without a trailing simile, a note), or (text, None)."""
+    """(the line without a trailing simile, or one between commas after a way, a note), or (text, None)."""
     m = _TRAILING_SIMILE.match(text)
-    if m is None or not _WAY.search(m.group("main")):
-        return text, None
-    return m.group("main").rstrip(" ,"), f"left out {m.group('simile')!r}: a simile of how the change should look"
+    if m is not None and _WAY.search(m.group("main")):
+        return m.group("main").rstrip(" ,"), f"left out {m.group('simile')!r}: a simile of how the change should look"
+    m = _SIMILE_BETWEEN_COMMAS.match(text)
+    if m is not None and _WAY.search(m.group("main")):
+        return (f"{m.group('main').rstrip(' ,')}, {m.group('rest')}",
+                f"left out {m.group('simile')!r}: a simile of how the change should look")
+    return text, None
 
 
 _MANNER = re.compile(r"(?:^|(?<=[\s,]))(?:softly|gently|carefully|tenderly|delicately|smoothly)(?:\s+does\s+it)?(?=$|[\s,.!])[,.!]?\s*",

@@ -46,6 +46,7 @@ _CONTRACTIONS = {
     "wheres": "where's", "hows": "how's", "whos": "who's", "itll": "it'll", "thatll": "that'll",
     "u're": "you're", "u'll": "you'll", "u've": "you've", "u'd": "you'd", "itd": "it'd", "thatd": "that'd", "hes": "he's", "shes": "she's", "shouldve": "should've",
     "wouldve": "would've", "couldve": "could've", "cmon": "c'mon", "yall": "y'all",
+    "doan": "don't",  # val15: Caribbean "doan rush so past de bowl" was read "down" (a slip), it went LOWER
 }
 """Contractions typed without the apostrophe that are no English word without it."""
 
@@ -193,6 +194,25 @@ def _asked_comparative(low: list[str], i: int) -> bool:
     return j < len(low) and low[j] in _COMPARATIVES
 
 
+_WAYS = frozenset("left right up down forward forwards back backward backwards higher lower".split())
+
+
+def _names_a_way(low: list[str], gaps: list[str], i: int) -> bool:
+    """val15: the bare verb at `i` followed, in its clause, by a way to go before any word that describes ("it go
+    more to de left", "it go higher"): the learner's "let it go ...", an order. Read as "it goes more to the left",
+    a description of the motion, it went RIGHT. A degree word anywhere in the clause keeps it a description ("the
+    robot go very fast", "it go up too much"), and so does "than"."""
+    way = False
+    for j in range(i + 1, len(low)):
+        if j > i + 1 and any(ch in gaps[j] for ch in ",;.!?"):
+            break
+        w = low[j]
+        if w in _DESCRIBING or w == "than":
+            return False
+        way = way or w in _WAYS or w in _COMPARATIVES or (w == "more" and j + 1 < len(low) and low[j + 1] in _MORE)
+    return way
+
+
 def _after_copula(low: list[str], i: int) -> bool:
     """Whether the word at `i` follows a copula, degree words between ("is very ...", "are too ...")."""
     j = i - 1
@@ -310,7 +330,7 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
                 meant = f"{w} is"
         elif w in _ADVERB_AS_STATE and _after_copula(low, i) and (nxt is None or nxt in _CLAUSE_END_WORDS):
             meant = _ADVERB_AS_STATE[w]
-        elif w in _BARE_VERBS and i != addressed and prev in _THIRD_PERSON and not _asked_comparative(low, i) and (
+        elif w in _BARE_VERBS and i != addressed and prev in _THIRD_PERSON and not _asked_comparative(low, i) and not _names_a_way(low, gaps, i) and (
                 i < 2 or (_meaning(low[i - 2]) not in _TAKES_BARE_VERB and not low[i - 2].endswith(("n't", "n\u2019t"))
                           # "make the arm go a little lower": the verb before the subject's article takes the bare
                           # verb too (read as "the arm goes ... lower", a description, it went HIGHER)

@@ -354,6 +354,25 @@ def _unstretched(low: str, targets: dict[str, str]) -> str | None:
     return one if known_one else two
 
 
+def _held_key_word(low: str, targets: dict[str, str]) -> str | None:
+    """val15: a non-word with a letter typed twice is the word with it typed once where that is a word ("slooww" ->
+    "slow", "waay" -> "way", "lefft" -> "left"): the commonest slip of a held key, and a stretch of two. The
+    nearest-word search read "waay too fast" as "wavy" (a shape: refused) and left "slooww" unread. The fewest
+    letters left out wins; where two words are that close and mean different things, None (the search decides), and
+    a word one slip from a scene object's word is left to the search ("the rattel" is the rattle, not a "ratel")."""
+    if _one_from_an_object(low, targets):
+        return None
+    level = {low}
+    for _ in range(3):
+        level = {w for word in level for w in _undoubled(word)}
+        found = {w for w in level if w in targets or is_real_word(w)}
+        if found:
+            return found.pop() if len({targets.get(w, w) for w in found}) == 1 else None
+        if not level:
+            return None
+    return None
+
+
 def _one_from_an_object(word: str, targets: dict[str, str]) -> bool:
     """Whether a scene object's word is one edit from `word` (RapidFuzz)."""
     from rapidfuzz.distance import OSA
@@ -709,6 +728,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
         if len(low) < MIN_LETTERS or low in targets or _cheaply_real(low):
             continue
         short = _unstretched(low, targets)
+        if short is None:
+            short = _held_key_word(low, targets)
         if short is not None and (short in targets or _cheaply_real(short)
                                   or (is_real_word(short) and not _one_from_an_object(short, targets))):
             out.append(text[last:m.start()])

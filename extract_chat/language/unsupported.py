@@ -47,11 +47,11 @@ _MOTION_OBJECT = (r"(?:{verb})(?:s|es|ed|ing)?\s+(?:(?:the|its|your|this|that)\s
                   r"touch|lot)\s+|(?:\d+(?:[.,]\d+)?|one|two|three|four|five|ten)\s*(?:cm|mm|m|in|inch(?:es)?|centimet(?:re|er)s?|"
                   r"millimet(?:re|er)s?)\s+)?(?:(?:more\s+)?to\s+the\s+(?=left|right))?"
                   r"(?:at|by|near|next|beside|over|under|closer|nearer|further|farther|higher|lower|left|right|"
-                  r"on|in|inside|above|below|behind|more|just|right|against|up|from)")
+                  r"on|in|inside|above|below|behind|more|just|right|against|up|from|past|beyond|short\s+of)")
 """An end or a start said with the motion (or "it") as the verb's object: "end the motion next to
 the apple", "finish the run closer to the jug", "start the motion by the bowl"; round 12: with an
 amount, "start the path 3 cm higher", "start it 3 cm to the right" (both blind sets had it, and it
-moved the whole path)."""
+moved the whole path); round 15's validation set: "end the path 5 cm past the cup" moved closer to the cup."""
 
 _SPEED_WORD = (r"(?:slow\w*|fast\w*|quick\w*|speed\w*|pace|brisk\w*|eas(?:e|y)|gentl\w*|brak\w*|hurr\w*|rush\w*|"
                r"accelerat\w*|decelerat\w*)")
@@ -173,9 +173,11 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"drop(?:s|ped|ping)?\s+it\s+(?:in|into|on|onto|off)|put\s+(?:it|the\s+\w+(?:\s+\w+)?|that)\s+down|"
      r"set\s+(?:it|the\s+\w+)\s+down|place\s+(?:it|the)|"
      # putting a thing somewhere: "leave the cup on the table", "dump it in the bowl"
+     # "drop it down a tad" is a height change: "down" with an amount after it is the arm's way; so is "drop it down"
+     # said alone, an order to the arm (val15: "it's running a course too high, drop it down" was refused)
+     r"(?!drop\s+it\s+down\s*(?:[,;.!?]|$))"
      r"(?:put|set|leave|lay|rest|deposit|dump|drop)(?:s|ped|ping)?\s+(?:it|them|that|this|the\s+\w+(?:\s+\w+)?)\s+"
-     # "drop it down a tad" is a height change: "down" with an amount after it is the arm's way
-     r"(?:down(?!\s+(?:a\s+)?(?:bit|little|tad|touch|notch|smidge|hair|fraction|few|lot|some|lower|more|further|slightly|\d))|"
+     r"(?:down(?!\s+(?:a\s+)?(?:bit|little|tad|touch|notch|smidge|hair|fraction|few|lot|some|lower|more|further|slightly|course|level|\d))|"
      r"on|onto|in|into|inside|there|here|next\s+to|beside)|drop\s+off)\b"),
     ("gripper", "open or close the gripper",
      r"\b(?:(?:open|close|shut)\w*\s+(?:up\s+)?(?:the\s+|your\s+)?(?:gripper|hand|claw|fingers|jaws)|clamp\w*|"
@@ -1155,12 +1157,22 @@ def kind_modified_names(text: str, names: Sequence[str]) -> list[tuple[str, str]
             word = m.group(1)
             if (word in known or word in _DESCRIPTION_WORDS or word in _STOP or word in _ADVERBS or word in _PARTS
                     or word.rstrip("s") in _PARTS or word in _DISTANCE_TAIL or not re.search(r"[aeiouy]", word) or word in _TRAILING or word in NOT_OBJECTS
-                    or len(word) < 3 or word.endswith("ly")):
+                    or len(word) < 3 or word.endswith("ly") or _no_english_word(word)):
                 continue
             phrase = f"{' '.join(words)} {word}"
             if all(p != phrase for p, _ in out):
                 out.append((phrase, name))
     return out
+
+
+def _no_english_word(word: str) -> bool:
+    """val15: a word after a name at a clause's end that no English word list has is a particle or a word of
+    address of another language ("move away from the bowl ftit", "too near the cup kasi", "from the water jug
+    walaal"), not a kind of thing: "the cup holder" stays another thing. The model's vocabulary is asked first, so
+    the dictionary is read only for such rare words (`typos.is_real_word` asks it last)."""
+    from extract_chat.language.typos import is_real_word
+
+    return not is_real_word(word)
 
 
 @lru_cache(maxsize=16384)
@@ -1230,7 +1242,7 @@ PART_NOUNS = _PARTS
 """The same, for the matcher (a part said bare beside one scene object's name is that object's part)."""
 _TRAILING = frozenset("""
 quicker faster slower higher lower sooner later better worse gentler softer harder tho though thx ty mate pal buddy
-dude man guys folks everyone sir maam ma'am boss chief yet still instead either anymore altogether overall entirely
+dude man guys folks everyone sir maam ma'am boss chief bro bruv bestie fam hun yet still instead either anymore altogether overall entirely
 fine forever today tonight already anyway okay alright
 keep keeps stay stays remain remains
 itself themselves

@@ -1,0 +1,66 @@
+"""Issue 14 and 15, fifteenth round: mends found on round 15's validation set, tested on fresh wordings.
+
+Each mend is a reading the rules got wrong on the validation set (`notes/val15.md`), written here in words that
+are in no data file (`test_fresh_lines_are_in_no_data_file`), both ways where a rule could overreach: the line it
+mends and the nearby line it must leave as it was.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.conftest import check_line
+
+
+@pytest.mark.parametrize(("line", "expected"), [
+    # a learner's bare verb before a way is an order ("let it go ..."), not a description to remedy
+    ("it go a bit more to the right", ["y_cart_increase"]),
+    ("the arm go a little higher", ["z_cart_increase"]),
+    ("it go up way too much", ["z_cart_decrease"]),                    # a degree word keeps it a complaint
+    # Caribbean "doan" is "don't", not a slip of "down"
+    ("doan rush it", ["speed_decrease"]),
+    # a letter typed twice
+    ("shift it a tad lefft", ["y_cart_decrease"]),
+    ("it is sooo sloww", ["speed_increase"]),
+    ("waay too high", ["z_cart_decrease"]),
+    # a word no English list has, after a name at a clause's end: a particle or a word of address
+    ("move away from the cup habibi", ["obj_distance_increase:cup"]),
+    ("closer to the apple kanka, please", ["obj_distance_decrease:apple"]),
+    ("further from the cup holder", None),                             # a real noun: another thing, refused
+    # "drop it down" said alone is the arm's height; onto a thing it is a release
+    ("it sits too high over the table, drop it down", ["z_cart_decrease"]),
+    ("drop it down on the apple", None),
+    # a simile between two parts is left out, the part after it kept
+    ("a bit higher, like lifting a kite, please", ["z_cart_increase"]),
+    # "right" = fully after a verb of easing
+    ("ease right off by the apple", ["obj_speed_decrease:apple"]),
+    # how soon after a verb of repair is no speed
+    ("it's much too close to the apple, sort that out quick", ["obj_distance_increase:apple"]),
+    # where the motion ends is an end point, not a cut before "nearer"
+    ("the arm should finish its journey nearer the cup", None),
+    ("end the motion 3 cm beyond the apple", None),
+    # asleep is too slow
+    ("honestly it's half asleep", ["speed_increase"]),
+])
+def test_round_15_validation_mends(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
+def test_a_follow_up_with_a_word_of_another_language_after_a_comma(demo_session):
+    s = demo_session
+    assert s.handle("lower it 2 cm").kind == "applied"
+    r = s.handle("1 cm more, mijo")
+    assert r.kind == "applied", r.text
+
+
+def test_a_slip_after_the_comma_is_mended_not_dropped():
+    from extract_chat.language.discourse import strip_discourse
+
+    assert strip_discourse("go up, fastr")[0] == "go up, fastr"   # the typo reader mends it later
+    assert strip_discourse("nudge it up a smidgeon, mijo")[0] == "nudge it up a smidgeon"
+
+
+def test_fresh_lines_are_in_no_data_file():
+    from tests.conftest import module_strings, tuning_utterances
+
+    assert not sorted((module_strings(__file__) - {"undo"}) & tuning_utterances())
