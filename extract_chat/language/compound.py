@@ -97,6 +97,20 @@ def split_between_directions(text: str, names, axes_known=None) -> list[str] | N
     return parts if all(parts) else None
 
 
+_CLOSING_BOTH = re.compile(
+    r"(?:[,.;!]\s*|\s+(?:and|so|now|then)\s+)(?:please\s+)?(?:(?:fix|sort\s+out|do|change|correct|adjust|mend)\s+)?(?:both|them\s+both|"
+    r"both\s+of\s+them|the\s+two|all\s+of\s+(?:that|them|those)|it\s+all)(?:\s+(?:please|pls|plz|now|then|thanks))*"
+    r"[\s.!]*$", re.IGNORECASE)
+
+
+def without_closing_both(text: str) -> str:
+    """Round 15: the line without a last clause that asks for the changes before it ("too fast. too high. fix both",
+    "too low and too slow, fix both please"): that clause is no change of its own; read as a part it was unclear,
+    and all or nothing asked."""
+    m = _CLOSING_BOTH.search(text)
+    return text[:m.start()] if m is not None and m.start() > 0 else text
+
+
 def split_clauses(text: str) -> list[str]:
     """The parts of a possibly compound correction; [text] when there is nothing to cut."""
     parts = [_LEADING.sub("", p.strip(" ,.;")).strip() for p in _SEQUENCE.split(text)]

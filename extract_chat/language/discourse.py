@@ -21,7 +21,10 @@ _OPENER_WORD = (
     r"hey|hi|hello|oi|um+|uh+|uhm+|erm*|hmm+|mm+|oh|ah|look|listen|so|well|alright|all\s+right|"
     r"ok(?:ay)?|k|yeah|honestly|seriously|basically|anyway|anyways|good\s+grief|jeez|geez|gosh|man|dude|yikes|oof|"
     r"ugh+|meh|blimey|crikey|ooh|eh|sheesh|phew|"
-    r"ok(?:ay)?\s+so|alright\s+so|so\s+yeah|right\s+so"
+    r"ok(?:ay)?\s+so|alright\s+so|so\s+yeah|right\s+so|"
+    # round 15 (val15 and the tuning sets): exclamations of other languages before their comma ("aduh, too fast and too
+    # high, slower and lower please" asked; "ħej, ...", "ejja, ...", "nossa, ...")
+    r"aduh|aiyo+h?|aiya+h?|alamak|wah+|ejja|ħej|hej|ej|nossa|arre+y?|ayy+|oye|uff+|ajde|hajde|haide|joj|jao|yalla|bre"
 )
 _OPENER = re.compile(
     # a discourse word before a comma (or a dash, colon, ellipsis): "hey, ...", "ok so, ..."
@@ -40,6 +43,10 @@ _OPENER = re.compile(
     r"|^\s*(?:honestly|frankly|tbh|ngl|truthfully|seriously|genuinely|basically|literally|imo|imho|to\s+be\s+(?:honest|fair|"
     r"frank))\s+(?=(?:a\s+(?:bit|little|tad|touch|wee\s+bit|smidge)|too|way\s+too|far\s+too|much\s+too|so|kind\s+of|sort\s+of|"
     r"quite|really|pretty|rather|slightly|very|super|bit|little|tad)\b)"
+    # round 15: a word of address typed without its comma before a statement ("bro its too high and too slow" read
+    # "bro it's too high" as one unclear part and asked)
+    r"|^\s*(?:bro|bruv|mate|dude|fam|babe|hun|boss|chief|man)\s+(?=(?:it|it's|its|that|that's|thats|this|you|you're|youre|"
+    r"u|ur|can|could|please|pls)\b)"
     # the robot addressed by name, typed without its comma: "ok robot it keeps almost bumping the jug please give
     # it some room" (the name kept the run-on reader from seeing the statement's subject, and it asked)
     r"|^\s*(?:(?:hey|hi|ok(?:ay)?|oi|yo|alright|so|um+|well)\s+)*(?:robot|bot|robo|mr\.?\s+robot|(?<=\s)arm)\s*[,!:]?\s+"

@@ -71,7 +71,7 @@ from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
 from extract_chat.language.aside_ifs import blank_aside_ifs
 from extract_chat.language.bare_parts import said_by_direction_words
-from extract_chat.language.compound import MAX_PARTS, split_between_directions, split_clauses
+from extract_chat.language.compound import MAX_PARTS, split_between_directions, split_clauses, without_closing_both
 from extract_chat.language.concessions import read_concession
 from extract_chat.language.cue_conflicts import Acted, conflicting_cue, without_speaker_places
 from extract_chat.language.denied_state import read_denied_state
@@ -195,6 +195,7 @@ from extract_chat.language.speech_acts import (
     strip_tag,
 )
 from extract_chat.language.speed_talk import speed_aside, speed_idiom_side, speed_idiom_spans
+from extract_chat.language.rhetorical import read_rhetorical_request
 from extract_chat.language.state_then_remedy import read_state_then_remedy
 from extract_chat.language.stop_nouns import blank_stop_nouns
 from extract_chat.language.texting import read_texting
@@ -630,6 +631,7 @@ class Matcher:
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
                 fixed, speed_it = read_speed_pronoun(fixed)  # round 13, after set 13's measurement
+                fixed, rhetorical = read_rhetorical_request(fixed)  # round 15
                 fixed, denied = read_denied_state(fixed, [o.name for o in scene.objects])  # round 13
                 fixed, simile = drop_trailing_simile(fixed)  # round 13
                 fixed, manner = drop_manner(fixed)  # round 13, after set 13's measurement
@@ -642,11 +644,12 @@ class Matcher:
                 tag = "; ".join(n for n in (marked, tag) if n) or None
                 fixed, urgent = drop_urgency(fixed, [o.name for o in scene.objects])
                 fixed, run_on = restore_clause_breaks(fixed)
+                fixed, both = _without_closing_both(fixed, [o.name for o in scene.objects])  # round 15
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
                 said = tuple(n for n in (shouted, part_of, axes, warned, granted, trade, room, stretch, near, pictured, by_robot,
                                          rest_of_way, reach, approach,
-                                         wrapped, subject, speed_it, denied, simile, manner, remedy, compounds, labelled, opener, reported, tag, urgent, run_on, asked,
+                                         wrapped, subject, speed_it, rhetorical, denied, simile, manner, remedy, compounds, labelled, opener, reported, tag, urgent, run_on, both, asked,
                                          prefaced) if n)
                 read.append((fixed, tuple(f"typo: {f.explain()}" for f in early_fixes) + said))
             else:
@@ -3048,6 +3051,16 @@ def _judgement_pieces(part: str) -> list[str]:
     """The sentences of a part ("slow jog? more like a crawl": two judgements of one way)."""
     low = " ".join(part.lower().replace("\u2019", "'").split())
     return [j.strip() for j in re.split(r"(?<=[?!.])\s+", low) if j.strip()] or [low]
+
+
+def _without_closing_both(text: str, names: Sequence[str]) -> tuple[str, str | None]:
+    """(the line without a last clause that asks for the changes before it, a note): "too fast. too high. fix both"
+    is two changes (`compound.without_closing_both`), only where the rest names two axes; "sort out both" was also
+    refused as a task."""
+    trimmed = without_closing_both(text)
+    if trimmed == text or len(_strong_axes(trimmed, names)) < 2:
+        return text, None
+    return trimmed, f"read {text!r} as {trimmed!r}: its last words ask for the changes before them"
 
 
 def _strong_axes(text: str, names: Sequence[str]) -> set[str]:

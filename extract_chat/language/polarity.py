@@ -65,8 +65,16 @@ _WHY_NOT = (r"(?:why\s+(?:not|don'?t|doesn'?t|isn'?t|aren'?t|won'?t|wouldn'?t|ca
 ("couldn't it go higher?", "could it not go a bit quicker?")."""
 _UP_WORDS = r"(?<![\w'-]\s)up(?=\s+(?:the|its|your|this|that|our)\s)|raise[sd]?|raising|lift(?:s|ed|ing)?|higher|increase[sd]?|boost(?:s|ed)?|bump(?:s|ed)?(?:\s+up)?"
 _DOWN_WORDS = r"eas(?:e|es|ed|ing)|drop(?:s|ped|ping)?|lower(?:s|ed|ing)?|reduce[sd]?|cut(?:s|ting)?|decrease[sd]?|sink|knock(?:s|ed)?\s+down"
-_SPEED_NOUN = r"(?:the\s+|its\s+|your\s+|this\s+|that\s+|a\s+|overall\s+)*(?:speed|pace|tempo|velocity)"
-_ROOM_NOUN = r"(?:the\s+|its\s+|your\s+|a\s+)*(?:clearance|gap|margin|berth)"
+_SPEED_NOUN = (r"(?:the\s+|its\s+|your\s+|this\s+|that\s+|a\s+|overall\s+)*"
+               # round 15: a noun before it ("reduce the tool speed in the vicinity of the bowl" asked)
+               r"(?:(?:tool|arm|travel|traverse|motion|movement|approach|joint|robot|feed)\s+)?(?:speed|pace|tempo|velocity)")
+_ROOM_NOUN = r"(?:the\s+|its\s+|your\s+|a\s+)*(?:clearance|gap|margin|berth|offset|separation|stand-?off)"
+_MADE_MORE = (r"(?:should|must|needs?\s+to|has\s+to|have\s+to|ought\s+to|will\s+have\s+to|to)\s+be\s+(?:\w+\s+)?"
+              r"(?:increased|widened|enlarged|extended|raised|boosted|made\s+(?:bigger|larger|wider|greater|higher))")
+_MADE_LESS = (r"(?:should|must|needs?\s+to|has\s+to|have\s+to|ought\s+to|will\s+have\s+to|to)\s+be\s+(?:\w+\s+)?"
+              r"(?:reduced|decreased|narrowed|shortened|lowered|cut|made\s+(?:smaller|narrower|tighter|lower|less))")
+"""Round 15: a quantity said to be made more or less, in the passive ("the clearance to the water jug is
+insufficient and must be increased", "the speed is insufficient; it should be increased": both asked)."""
 _MAY = r"(?:(?:should|could|can|must|might|needs?\s+to|has\s+to|ought\s+to|to)\s+)?(?:\w+\s+)?"
 """A height word whose object is the speed ("drop the speed a little") or the room ("raise the
 clearance"): the words of that noun's axis, claimed before the height words."""
@@ -844,7 +852,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"speed(?:s|ing)?\s+(?:through|past|along|on\s+by)(?=\s+(?:there|here|it|them|the|that|this|near|by|past|around)\b)|"
      r"(?:speed(?:s|ing)?|sped)\s+(?:it\s+|things\s+|that\s+|this\s+|(?:that|this|the)\s+(?:bit|part|section|stretch|bit\s+there)\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
      # the particle of a verb whose object is the speed says which way: "crank up the speed"
-     r"\w+\s+up\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+up|(?<!the\s)speed(?=\s+(?:past|by|through|along|around)\s+(?:the|a|an|that|this|it|my|your)\b)",
+     r"\w+\s+up\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+up|(?<!the\s)(?<!its\s)(?<!your\s)(?<!this\s)(?<!that\s)(?<!overall\s)(?<!tool\s)(?<!arm\s)(?<!travel\s)(?<!traverse\s)(?<!motion\s)(?<!movement\s)(?<!approach\s)(?<!joint\s)(?<!robot\s)(?<!feed\s)speed(?=\s+(?:past|by|through|along|around)\s+(?:the|a|an|that|this|it|my|your)\b)",
      SPEED, +1, False),
     (r"(?:top|full|maximum|max)\s+speed(?:\s+ahead)?|flat\s+out", SPEED, +1, False),
     (r"\w+\s+down\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+down", SPEED, -1, False),
@@ -858,6 +866,15 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # and of the room kept from a thing: "raise the clearance from the cup", "drop the gap"
     (rf"(?:{_UP_WORDS})\s+{_ROOM_NOUN}", DISTANCE, +1, False),
     (rf"(?:{_DOWN_WORDS})\s+{_ROOM_NOUN}", DISTANCE, -1, False),
+    # the passive, after the quantity or after an "it" that points back at it (`_MADE_MORE`)
+    (rf"{_ROOM_NOUN}\b(?:\s+[a-z']+){{0,7}}?\s+{_MADE_MORE}|{_ROOM_NOUN}\b[^.!?]{{0,60}}?[,;]\s*(?:so\s+)?it\s+{_MADE_MORE}",
+     DISTANCE, +1, False),
+    (rf"{_ROOM_NOUN}\b(?:\s+[a-z']+){{0,7}}?\s+{_MADE_LESS}|{_ROOM_NOUN}\b[^.!?]{{0,60}}?[,;]\s*(?:so\s+)?it\s+{_MADE_LESS}",
+     DISTANCE, -1, False),
+    (rf"{_SPEED_NOUN}\b(?:\s+[a-z']+){{0,7}}?\s+{_MADE_MORE}|{_SPEED_NOUN}\b[^.!?]{{0,60}}?[,;]\s*(?:so\s+)?it\s+{_MADE_MORE}",
+     SPEED, +1, False),
+    (rf"{_SPEED_NOUN}\b(?:\s+[a-z']+){{0,7}}?\s+{_MADE_LESS}|{_SPEED_NOUN}\b[^.!?]{{0,60}}?[,;]\s*(?:so\s+)?it\s+{_MADE_LESS}",
+     SPEED, -1, False),
     (r"slow(?:s|ed|ing)?\s+(?:it\s+|things\s+|everything\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|"
      r"run|path|thing|pace|speed|approach)\s+|(?:the\s+)?(?:whole|entire)\s+(?:thing|motion|movement|run)\s+|"
      # a place as the object: "slow this part down" (its "down" moved the path down too)

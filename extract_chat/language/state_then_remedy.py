@@ -24,6 +24,15 @@ _STATE = {word: end for word, end in ENDS.items() if end[0] in ("speed", "height
 _REMEDY = {"faster": ("speed", 1), "quicker": ("speed", 1), "slower": ("speed", -1), "higher": ("height", 1),
            "lower": ("height", -1), "closer": ("distance", -1), "nearer": ("distance", -1), "further": ("distance", 1),
            "farther": ("distance", 1)}
+_REMEDY_PHRASES = (
+    (re.compile(r"\b(?:speed\s+(?:it\s+|things\s+)?up|hurry(?:\s+(?:it|things))?(?:\s+up)?|quicken|pick\s+up\s+(?:the\s+)?(?:speed|pace))\b"),
+     ("speed", 1)),
+    (re.compile(r"\b(?:slow\s+(?:it\s+|things\s+)?down|ease\s+(?:it\s+)?off|calm\s+(?:it\s+)?down)\b"), ("speed", -1)),
+    (re.compile(r"\b(?:(?:bring|move|put|take|get)\s+it\s+down|lower\s+it|drop\s+it)\b"), ("height", -1)),
+    (re.compile(r"\b(?:(?:bring|move|put|take|get)\s+it\s+up|raise\s+it|lift\s+it)\b"), ("height", 1)),
+)
+"""Round 15: a remedy said as a verb ("wicked slow, the soup's getting cold, speed it up"; "very high, bring it
+down"): the line asked which way (opposites), as with a comparative before round 15."""
 _DIRECTION = re.compile(r"\b(?:up|down|left|right|forwards?|backwards?|away|towards?|raise|drop|lift|speed\s+up|"
                         r"slow\s+down|hurry|rush|" + "|".join((*_STATE, *_REMEDY)) + r")\b")
 _NEGATION = re.compile(r"\b(?:not|no|never|nothing|isn'?t|wasn'?t|don'?t|doesn'?t|without)\b|n't\b")
@@ -34,8 +43,10 @@ def _words(clause: str) -> list[str]:
     return re.findall(r"[a-z']+", clause.lower())
 
 
-_PLACE = re.compile(r"\b(?:near|by|past|around|round|at|over|under|beside|next|there|here|when|where|while|time)\b")
-"""A state said of a place or a moment ("slow near the cup, faster after it") is no complaint about the whole motion."""
+_PLACE = re.compile(r"\b(?:near|by|past|around|round|at|over|under|beside|next|there|here|when|where|while|time|"
+                    r"start\w*|begin\w*|first|initially|early|then|later|after|before|end\w*|finish\w*)\b")
+"""A state said of a place or a moment ("slow near the cup, faster after it", "start off slow, then pick up the
+pace": a speed profile, refused) is no complaint about the whole motion."""
 
 
 def read_state_then_remedy(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:
@@ -53,7 +64,10 @@ def read_state_then_remedy(text: str, object_names: Sequence[str] = ()) -> tuple
         return text, None  # "too slow" / "so slow": the complaint frames read it already
     axis, sign = _STATE[states[0]]
     rest = "".join(clauses[1:])
-    remedies = [_REMEDY[w] for w in _words(rest) if w in _REMEDY]
+    low_rest = rest.lower()
+    found = [(m.start(), _REMEDY[m.group(0)]) for m in re.finditer(r"[a-z']+", low_rest) if m.group(0) in _REMEDY]
+    found += [(m.start(), end) for pattern, end in _REMEDY_PHRASES for m in pattern.finditer(low_rest)]
+    remedies = [end for _, end in sorted(found, key=lambda f: f[0])]
     if not remedies or remedies[0] != (axis, -sign) or _NEGATION.search(clauses[1].lower()):
         return text, None
     out = rest.strip(" ,;")

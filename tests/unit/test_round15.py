@@ -46,6 +46,30 @@ def test_round_15_validation_mends(matcher, demo, line, expected):
     check_line(matcher, demo, line, expected)
 
 
+@pytest.mark.parametrize(("line", "expected"), [
+    # an exclamation of another language before its comma, a word of address before a statement
+    ("alamak, much too slow and much too low, quicker and higher please", ["speed_increase", "z_cart_increase"]),
+    ("dude it's too low and too quick", ["z_cart_increase", "speed_decrease"]),
+    # a last clause that asks for the changes before it
+    ("too slow. too low. sort out both", ["speed_increase", "z_cart_increase"]),
+    # how it is, then its remedy said as a verb
+    ("proper slow, my tea's gone cold, hurry it up", ["speed_increase"]),
+    ("awfully high, bring it down", ["z_cart_decrease"]),
+    # a negative question asks for the change
+    ("couldn't it sit a touch higher", ["z_cart_increase"]),
+    ("this is taking an age, could it not speed up", ["speed_increase"]),
+    ("couldn't it go quite so fast", ["speed_decrease"]),            # a degree word keeps the negation
+    ("can it not sweep past the apple so closely", ["obj_distance_increase:apple"]),
+    # a quantity made more or less, in the passive, or with a noun before the speed
+    ("the standoff from the apple needs to be increased", ["obj_distance_increase:apple"]),
+    ("cut the approach speed around the apple", ["obj_speed_decrease:apple"]),
+    # a state said of a moment is a profile, not a complaint
+    ("begin slow, then quicken", None),
+])
+def test_round_15_tuning_mends(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
 def test_a_follow_up_with_a_word_of_another_language_after_a_comma(demo_session):
     s = demo_session
     assert s.handle("lower it 2 cm").kind == "applied"
