@@ -71,7 +71,12 @@ from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
 from extract_chat.language.aside_ifs import blank_aside_ifs
 from extract_chat.language.bare_parts import said_by_direction_words
-from extract_chat.language.compound import MAX_PARTS, split_between_directions, split_clauses, without_closing_both
+from extract_chat.language.compound import (
+    MAX_PARTS,
+    split_between_directions,
+    split_clauses,
+    without_closing_both,
+)
 from extract_chat.language.concessions import read_concession
 from extract_chat.language.cue_conflicts import Acted, conflicting_cue, without_speaker_places
 from extract_chat.language.denied_state import read_denied_state
@@ -167,6 +172,7 @@ from extract_chat.language.references import (
 )
 from extract_chat.language.repairs import read_self_repair
 from extract_chat.language.rest_of_way import read_rest_of_way
+from extract_chat.language.rhetorical import read_rhetorical_request
 from extract_chat.language.robot_frame import read_robot_frame
 from extract_chat.language.room_talk import read_room_talk
 from extract_chat.language.sarcasm_marks import read_sarcasm_marks
@@ -195,7 +201,6 @@ from extract_chat.language.speech_acts import (
     strip_tag,
 )
 from extract_chat.language.speed_talk import speed_aside, speed_idiom_side, speed_idiom_spans
-from extract_chat.language.rhetorical import read_rhetorical_request
 from extract_chat.language.state_then_remedy import read_state_then_remedy
 from extract_chat.language.stop_nouns import blank_stop_nouns
 from extract_chat.language.texting import read_texting
