@@ -799,10 +799,13 @@ class Matcher:
         index = self.index(scene)
         if not index.features:
             return MatchResult(text, (), (), True, NO_FEATURES_QUESTION, "no_features")
+        context: tuple[str, ...] = ()
         if self.use_words:
-            refusal = self._decide_scope(text, query, scene, index, parts, part_queries)
-            if refusal is None:
-                refusal = self._decide_speech_act(text, query, scene, index)
+            scoped = self._decide_scope(text, query, scene, index, parts, part_queries)
+            if isinstance(scoped, MatchResult):
+                return scoped
+            context = scoped
+            refusal = self._decide_speech_act(text, query, scene, index)
             if refusal is not None:
                 return refusal
         whole = self._decide_one(text, query, scene, index)
@@ -814,7 +817,8 @@ class Matcher:
         if not self.use_words:
             return result
         checked = self._local_speed_check(text, self._whole_or_nothing(text, result, parts, scene), scene)
-        return self._check_acted(text, checked, scene)
+        acted = self._check_acted(text, checked, scene)
+        return replace(acted, notes=(*acted.notes, *context)) if context else acted
 
     def _read_again(self, line: str, text: str, result: MatchResult, scene: Scene) -> MatchResult:
         """The rules asked: the learned reader's second opinion, OFFERED: the question gains "my
@@ -1119,10 +1123,12 @@ class Matcher:
     def _decide_scope(
         self, text: str, query: np.ndarray, scene: Scene, index: SceneIndex,
         parts: Sequence[str], part_queries: Sequence[np.ndarray],
-    ) -> MatchResult | None:
+    ) -> MatchResult | tuple[str, ...]:
         """A refusal when any part of the line is unsupported or names an object the
-        scene does not have; None when the whole line is within scope. Nothing is
-        applied; the parts that could be done are offered (`MatchResult.offer`)."""
+        scene does not have; when the whole line is within scope, the notes on things the scene
+        lacks that were read as context (`_absent_as_context`; often none), which the result
+        must still say. Nothing is applied; the parts that could be done are offered
+        (`MatchResult.offer`)."""
         names = [o.name for o in scene.objects]
         masked = mask_objects(text, names)  # words of a name are the name ("upright piano")
         searched = self._own_words_blanked(text, names) if BITE in self.pack_axes else masked
@@ -1162,12 +1168,12 @@ class Matcher:
         if absent:
             absent, context_notes = _absent_as_context(absent, [p for p, _ in kinds], text, parts, names)
         if not found and not absent:
-            return None
+            return tuple(context_notes)
         found, absent = _outside_speed_idioms(found, absent, searched)
         found, absent = _outside_path_parts(found, absent, masked if BITE not in self.pack_axes else searched,
                                             text, names)
         if not found and not absent:
-            return None
+            return tuple(context_notes)
         named = named_objects(text, names)
 
         def quoted(u) -> str:
@@ -1175,7 +1181,7 @@ class Matcher:
             return repr(re.sub(r"\bobject\b", named[0], u.words) if len(named) == 1 else u.words)
         if (not absent and all(u.category == "task" for u in found) and len(parts) <= 1 and looks_like_chitchat(text)
                 and not any(e.sign for e in _evidence(text, names).values())):
-            return None  # a new task said alone ("bring me a coffee"): out of scope, with the capabilities
+            return tuple(context_notes)  # a new task said alone ("bring me a coffee"): out of scope, with the capabilities
         candidates = _candidates(index, query)
         pieces = list(parts) if len(parts) > 1 else [text]
         lowered = [mask_objects(p, names) for p in pieces]
@@ -2754,6 +2760,15 @@ _AT_IT = compiled(
     r"skirt|into|hit|knock|bump|touch)\s+(?:it|them|that|this\s+one)\b")
 
 
+_ORDER_ABOUT_IT = compiled(
+    r"\b(?:mind|watch|avoid\w*|careful|dodge|miss|steer|clear|keep|stay|look\s+out|beware|away|closer|nearer|further|farther|"
+    r"towards?|past|round|around|skirt|give|leave|allow|room|space|berth|clearance|distance|gap|margin|"
+    r"slow\w*|fast\w*|quick\w*|speed\w*|"
+    # a negation makes a contact an order too: "go higher and don't hit the lamp" is half doable
+    r"not|no|never|don'?t|dont|do\s+not|won'?t|shouldn'?t|mustn'?t|stop|without)\b")
+"""Words that make a part about a thing an order about it, or a speed (round 15, `_absent_as_context`)."""
+
+
 def _absent_as_context(absent: list[str], kinds: Sequence[str], text: str, parts: Sequence[str],
                        names: Sequence[str]) -> tuple[list[str], list[str]]:
     """(the absent things that still block, notes on those that do not). scope9: a thing the scene lacks that
@@ -2764,7 +2779,12 @@ def _absent_as_context(absent: list[str], kinds: Sequence[str], text: str, parts
       ("the light from the window is fine, just keep further from the cup", "in light of the spill, take it
       slower", "we're down to the wire here, hurry it along"), while another part asks for a change that
       names no "it" to point back at it. "it nearly hit the cat, keep away from it", "mind the vase, go
-      higher", "slower, the plant is right there", "further from the cup, and the vase too" still block."""
+      higher", "slower, the plant is right there", "further from the cup, and the vase too" still block;
+    - round 15: beside a part that asks only a way to go (up/down, left/right, forward/back), a part that says
+      nothing of the thing but a place or a contact, and no way but the same ("move it right a bit, it's in the
+      way of my monitor", "too low to my eye, nudge it up", "we need it lower, the audience can see it over the
+      flat"): the way asked needs no object, and the thing is why it is asked. A part that orders about the
+      thing (`_ORDER_ABOUT_IT`: "mind", "keep", "away", "past", a speed) still blocks."""
     notes: list[str] = []
     named = named_objects(text, names)
     if len(named) == 1:
@@ -2783,11 +2803,17 @@ def _absent_as_context(absent: list[str], kinds: Sequence[str], text: str, parts
     if not asking or any(_AT_IT.search(low[i]) for i in asking):
         return absent, notes
 
+    ways = {a: e.sign for i in asking for a, e in _evidence(parts[i], names).items() if e.sign}
+    cartesian = bool(ways) and set(ways) <= {VERTICAL, LATERAL, DEPTH}
+
     def context(i: int) -> bool:
         p = low[i]
         blanked = compiled(r"\b(?:" + "|".join(re.escape(a) for a in absent) + r")\b").sub(" ", p)  # "the spill" is no verb
+        own = {a: e.sign for a, e in _evidence(parts[i], names).items() if e.sign}
+        if cartesian and not _ORDER_ABOUT_IT.search(blanked) and all(ways.get(a) == sign for a, sign in own.items()):
+            return True  # round 15: beside a way to go, a thing the scene lacks is the reason for it
         return (bool(_CONTEXT_OPENER.search(p) or _STATEMENT.search(p)) and not _PLACES_IT.search(blanked)
-                and not any(e.sign for e in _evidence(parts[i], names).values()))
+                and not own)
     kept = []
     for a in absent:
         if all(context(i) for i in said_in[a]):

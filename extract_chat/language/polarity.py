@@ -66,8 +66,9 @@ _WHY_NOT = (r"(?:why\s+(?:not|don'?t|doesn'?t|isn'?t|aren'?t|won'?t|wouldn'?t|ca
 _UP_WORDS = r"(?<![\w'-]\s)up(?=\s+(?:the|its|your|this|that|our)\s)|raise[sd]?|raising|lift(?:s|ed|ing)?|higher|increase[sd]?|boost(?:s|ed)?|bump(?:s|ed)?(?:\s+up)?"
 _DOWN_WORDS = r"eas(?:e|es|ed|ing)|drop(?:s|ped|ping)?|lower(?:s|ed|ing)?|reduce[sd]?|cut(?:s|ting)?|decrease[sd]?|sink|knock(?:s|ed)?\s+down"
 _SPEED_NOUN = (r"(?:the\s+|its\s+|your\s+|this\s+|that\s+|a\s+|overall\s+)*"
-               # round 15: a noun before it ("reduce the tool speed in the vicinity of the bowl" asked)
-               r"(?:(?:tool|arm|travel|traverse|motion|movement|approach|joint|robot|feed)\s+)?(?:speed|pace|tempo|velocity)")
+               # round 15: a noun before it ("reduce the tool speed in the vicinity of the bowl" asked), and the revs or
+               # the beat as the speed ("take the revs down a bit", "bring the bpm up": both moved the path)
+               r"(?:(?:tool|arm|travel|traverse|motion|movement|approach|joint|robot|feed)\s+)?(?:speed|pace|tempo|velocity|revs|rpm|bpm)")
 _ROOM_NOUN = r"(?:the\s+|its\s+|your\s+|a\s+)*(?:clearance|gap|margin|berth|offset|separation|stand-?off)"
 _MADE_MORE = (r"(?:should|must|needs?\s+to|has\s+to|have\s+to|ought\s+to|will\s+have\s+to|to)\s+be\s+(?:\w+\s+)?"
               r"(?:increased|widened|enlarged|extended|raised|boosted|made\s+(?:bigger|larger|wider|greater|higher))")
@@ -450,7 +451,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:short|shy|early|before|ahead)\b", None, 0),
     # the speed said to be too high or too low: speed, not height ("the speed is way too high"
     # moved the path lower)
-    (r"(?:speed|pace|velocity|tempo|feed\s*rate|rate|rpm|throughput)\s*(?:is|'s|feels|seems|looks|was)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|"
+    # (round 15: the verb left out, "robot, speed too high, reduce speed, over", and the revs or the beat: "she's revving
+    # too high", "the bpm is too high" each moved the path lower)
+    (r"(?:speed|pace|velocity|tempo|feed\s*rate|rate|rpm|revs|bpm|throughput|revving)(?:\s*(?:is|'s|feels|seems|looks|was|are|gets|getting))?\s+"
+     r"(?:(?:way|far|much|a\s+bit|a\s+little|slightly|"
      r"really|just|still)\s+)?(?:too\s+(?:high|much|great|intense|aggressive|extreme)|excessive|a\s+lot|insane|overkill)\b"
      # "..., bring it down": the speed brought down (its "down" moved the path down too)
      r"(?:\s*[,;.]?\s*(?:so\s+|please\s+|just\s+|pls\s+)?(?:bring|turn|take|knock|dial|get|tone|pull|wind|drop|ease)\s+(?:it|that)\s+"
@@ -459,8 +463,12 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # heavy on the throttle", "go light on the gas" (fixed: negated it still wants less)
     (r"(?:heavy|hard|leaden)\s+on\s+(?:the\s+)?(?:gas|throttle|accelerator|pedal|go\s+pedal|juice)|heavy[\s-]+footed|lead\s+foot(?:ed)?|"
      r"(?:light|lighter|easy|easier|gentle|gentler|soft|softer)\s+on\s+(?:the\s+)?(?:gas|throttle|accelerator|pedal)", SPEED, -1),
-    (r"(?:speed|pace|velocity|tempo|feed\s*rate|rate|rpm|throughput)\s*(?:is|'s|feels|seems|looks|was)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|"
-     r"really|just|still)\s+)?too\s+low", SPEED, +1),
+    (r"(?:speed|pace|velocity|tempo|feed\s*rate|rate|rpm|revs|bpm|throughput|revving)(?:\s*(?:is|'s|feels|seems|looks|was|are|gets|getting))?\s+"
+     r"(?:(?:way|far|much|a\s+bit|a\s+little|slightly|really|just|still)\s+)?too\s+low", SPEED, +1),
+    # a wait too long is too slow: "latency near the bowl is too high" (it went LOWER)
+    (r"(?:latency|lag|delay|wait|waiting\s+time|dwell\s+time)(?:\s+(?:near|by|around|round|at|past|over)\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?)?"
+     r"(?:\s*(?:is|'s|feels|seems|looks|was|gets|getting))?\s+"
+     r"(?:(?:way|far|much|a\s+bit|a\s+little|slightly|really|just|still)\s+)?(?:too\s+(?:high|long|big|much)|excessive)\b", SPEED, +1),
     # too much care is a complaint about slowness (before "careful" is claimed as a hedge below)
     (r"(?:so|too|overly|way\s+too|far\s+too|really)\s+(?:timid|shy|hesitant)(?:ly)?\s+(?:around|round|near|by|with|of|about)\b",
      DISTANCE, -1),
@@ -655,7 +663,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"on\s+the\s+(?:high|tall|lofty)\s+side", VERTICAL, -1),
     (r"on\s+the\s+low\s+side", VERTICAL, +1),
     (r"on\s+the\s+(?:close|near|tight|cosy|cozy)\s+side", DISTANCE, +1),
-    (r"on\s+the\s+(?:fast|quick)\s+side|hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry|race)|what'?s\s+the\s+(?:rush|hurry)|"
+    (r"on\s+the\s+(?:fast|quick)\s+side|hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry(?:\s+up)?|race)|what'?s\s+the\s+(?:rush|hurry)|"
      r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+(?:it|things)\s+(?:nice\s+and\s+|real\s+|really\s+|very\s+|super\s+)?easy|relax|breakneck|"
      r"(?:scary|dangerously|insanely|ridiculously|terrifyingly|too|way\s+too|far\s+too|so)\s+(?:fast|quick(?:ly)?|hasty|hastily|hurried|speedy)|"
      r"late\s+for\s+a\s+train|like\s+a\s+(?:maniac|race\s*car|rocket|bullet|madman|bat\s+out\s+of\s+hell)|"
@@ -852,7 +860,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"speed(?:s|ing)?\s+(?:through|past|along|on\s+by)(?=\s+(?:there|here|it|them|the|that|this|near|by|past|around)\b)|"
      r"(?:speed(?:s|ing)?|sped)\s+(?:it\s+|things\s+|that\s+|this\s+|(?:that|this|the)\s+(?:bit|part|section|stretch|bit\s+there)\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
      # the particle of a verb whose object is the speed says which way: "crank up the speed"
-     r"\w+\s+up\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+up|(?<!the\s)(?<!its\s)(?<!your\s)(?<!this\s)(?<!that\s)(?<!overall\s)(?<!tool\s)(?<!arm\s)(?<!travel\s)(?<!traverse\s)(?<!motion\s)(?<!movement\s)(?<!approach\s)(?<!joint\s)(?<!robot\s)(?<!feed\s)speed(?=\s+(?:past|by|through|along|around)\s+(?:the|a|an|that|this|it|my|your)\b)",
+     r"(?!keep\b|keeps\b|keeping\b)\w+\s+up\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+up|(?<!the\s)(?<!its\s)(?<!your\s)(?<!this\s)(?<!that\s)(?<!overall\s)(?<!tool\s)(?<!arm\s)(?<!travel\s)(?<!traverse\s)(?<!motion\s)(?<!movement\s)(?<!approach\s)(?<!joint\s)(?<!robot\s)(?<!feed\s)speed(?=\s+(?:past|by|through|along|around)\s+(?:the|a|an|that|this|it|my|your)\b)",
      SPEED, +1, False),
     (r"(?:top|full|maximum|max)\s+speed(?:\s+ahead)?|flat\s+out", SPEED, +1, False),
     (r"\w+\s+down\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+down", SPEED, -1, False),
@@ -971,7 +979,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # idioms with a direction word that ask for no motion: "behind schedule", "sit back and watch",
      # "keep up the good work", "things are looking up", "the bottom line", "it's high time"
      r"(?:behind|ahead\s+of)\s+(?:schedule|time|the\s+curve|the\s+game)|sit\s+back|back\s+to\s+(?:square\s+one|it|work|business|the\s+(?:task|job|plan|point)|normal)\b(?!\s+(?:the|a|an|my|your)\s)|"
-     r"keep\s+up\s+the\s+(?:good\s+)?work|step\s+up\s+(?:your|my|our|the)\s+game|(?:a|one)\s+step\s+up|"
+     r"keep\s+up\s+the\s+(?:good\s+)?work|keep\s+up\s+(?:the|this|that|your|its)\s+(?:speed|pace|tempo|rhythm)|"
+     # round 15: "keep up the speed but go lower" (the speed kept, not raised), "the down side is it's too slow"
+     r"(?:the\s+|a\s+|one\s+)?(?:down|up)[\s-]?side\b(?=\s+(?:is|was|of|being|here)\b)|step\s+up\s+(?:your|my|our|the)\s+game|(?:a|one)\s+step\s+up|"
      r"(?:looking|look|looks)\s+up(?!\s+(?:at|to|there|here|higher|more)\b)|bottom\s+line|back\s+on\s+track|"
      r"(?:'ll\s+be|will\s+be|be|'m|am)\s+down\s+(?:in|soon|shortly|later)|high\s+time|"
      # "that's backwards, I wanted closer": the last change was the wrong way, not a way to go
@@ -2185,6 +2195,7 @@ height level position point way line angle turn turns curve stretch leg stage al
 distance gap margin trip journey go setting enough gear swoop dive dip climb descent ascent drop rise glide flight
 flyby hover lift landing entry exit pull push sweep pass
 cycle routine sequence process operation program programme procedure toolpath
+revs rpm bpm lag latency delay offset separation standoff
 """.split())
 _COMPARATIVES = frozenset("""
 tighter wider snappier gentler smoother sooner later earlier more less higher lower faster slower quicker closer nearer

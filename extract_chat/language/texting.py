@@ -201,7 +201,10 @@ def _names_a_way(low: list[str], gaps: list[str], i: int) -> bool:
     """val15: the bare verb at `i` followed, in its clause, by a way to go before any word that describes ("it go
     more to de left", "it go higher"): the learner's "let it go ...", an order. Read as "it goes more to the left",
     a description of the motion, it went RIGHT. A degree word anywhere in the clause keeps it a description ("the
-    robot go very fast", "it go up too much"), and so does "than"."""
+    robot go very fast", "it go up too much"), and so does "than". A slip right after the verb may be the way ("mek
+    it go lowa" went HIGHER), so it counts as one."""
+    from extract_chat.language.typos import is_real_word
+
     way = False
     for j in range(i + 1, len(low)):
         if j > i + 1 and any(ch in gaps[j] for ch in ",;.!?"):
@@ -210,6 +213,8 @@ def _names_a_way(low: list[str], gaps: list[str], i: int) -> bool:
         if w in _DESCRIBING or w == "than":
             return False
         way = way or w in _WAYS or w in _COMPARATIVES or (w == "more" and j + 1 < len(low) and low[j + 1] in _MORE)
+        # a slip where the way should be ("mek it go lowa"): the typo reader comes after this one, so the verb stays bare
+        way = way or (j == i + 1 and len(w) >= 3 and w.isalpha() and not is_real_word(w))
     return way
 
 

@@ -465,9 +465,12 @@ wobble wobbles jerk jerks judder shudder jitter jitters lurch lurches swoop swoo
 leeway headroom clearances gaps
 width widths breadth length thickness minimum min maximum max tops
 millimetre millimeter millimetres millimeters centimetre centimeter centimetres centimeters inch inches letter
+revs revolutions bpm lag latency delay offset separation standoff stand-off
 """.split())
 """(amounts11: a size or bound said of an amount is no thing: "the width of my hand", "14 cm clear of the jug
-minimum", "3 cm tops".) (scope9: with the motion's own unsteadiness said as a noun: "the wobble near the jug is because it's too fast".)"""
+minimum", "3 cm tops".) (scope9: with the motion's own unsteadiness said as a noun: "the wobble near the jug is because it's too fast".)
+(round 15: the speed as revs or a beat, a wait, and the room as an offset: "the revs are way too high", "the lag by
+the apple is too long".)"""
 
 _OUTINGS = frozenset("tour tours excursion expedition odyssey voyage safari pilgrimage outing jaunt stroll saga ordeal "
                      "marathon".split())

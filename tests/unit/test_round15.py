@@ -65,9 +65,36 @@ def test_round_15_validation_mends(matcher, demo, line, expected):
     ("cut the approach speed around the apple", ["obj_speed_decrease:apple"]),
     # a state said of a moment is a profile, not a complaint
     ("begin slow, then quicken", None),
+    # the speed, the revs, the beat or a wait said too high is no height
+    ("arm, velocity too high, cut it", ["speed_decrease"]),
+    ("the revs are way too high", ["speed_decrease"]),
+    ("take the bpm down a notch", ["speed_decrease"]),
+    ("the lag by the apple is too long", ["obj_speed_increase:apple"]),
+    # the speed kept, the downside of it, a hurry denied with its "up"
+    ("keep up the pace and go left", ["y_cart_decrease"]),
+    ("the downside is it's sluggish, speed it up", ["speed_increase"]),
+    ("there's no need to hurry up, ease off", ["speed_decrease"]),
+    # a slip right after a learner's bare verb may be the way
+    ("mek it go hihger", ["z_cart_increase"]),
 ])
 def test_round_15_tuning_mends(matcher, demo, line, expected):
     check_line(matcher, demo, line, expected)
+
+
+@pytest.mark.parametrize(("line", "expected"), [
+    ("lift it a touch, it's in the way of my monitor", ["z_cart_increase"]),
+    ("a bit further left, the lamp is right there", ["y_cart_decrease"]),
+    ("slower, the lamp is right there", None),          # a speed beside a place: maybe the speed there, refused
+    ("go higher, mind the lamp", None),                 # an order about the thing the scene lacks
+    ("a bit further left, and away from the lamp", None),
+    ("a touch higher and don't hit the lamp", None),    # a negated contact is an order about it: half doable
+    ("higher, and give the lamp more room", None),
+])
+def test_a_thing_the_scene_lacks_beside_a_way_to_go_is_its_reason(matcher, demo, line, expected):
+    result = matcher.match(line, demo)
+    check_line(matcher, demo, line, expected)
+    if expected:
+        assert any("'lamp' is said as context" in n or "'monitor' is said as context" in n for n in result.notes), result.notes
 
 
 def test_a_follow_up_with_a_word_of_another_language_after_a_comma(demo_session):
