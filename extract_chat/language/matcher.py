@@ -2488,7 +2488,8 @@ _OTHER_THING_TOO = re.compile(
     r"buffer|berth|altitude|elevation|angle|spoon|fork|bites?|spoonfuls?|portions?|mouthfuls?|tempo|velocity|rate|feed|"
     r"feedrate|swing|arc|curve|drop|dip|lift|climb|descent|trip|travel|journey|cycle|hand|wrist|effector|end-effector|"
     r"machine|bot|thingy|contraption|way|line|stroke|reach|sweep|turn|corner|move|moves|last|first|next|lower|upper|"
-    r"left|right|top|bottom|front|back|overall|entire|timing|time|transit|stop|ride|flight|loop)\b)(?P<thing>[a-z]+)\s+"
+    r"left|right|top|bottom|front|back|overall|entire|timing|time|transit|stop|ride|flight|loop|revs|rpm|bpm|lag|latency|delay|"
+    r"offset|separation|standoff)\b)(?P<thing>[a-z]+)\s+"
     r"(?:is|are|was|were|'s|seems?|looks?|feels?)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|really|just|kind\s+of|"
     r"sort\s+of)\s+)?too\s+(?:high|low|tall|short|close|near|far)"
     r"(?:\s+(?:in\s+here|here|for\s+(?:me|us|him|her|them|it)|today|now|though|tbh|honestly|really|again|as\s+well))*\s*[.!]*$")
