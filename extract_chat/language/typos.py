@@ -329,7 +329,13 @@ def _direction_targets() -> dict[str, str]:
     for w, metres in UNIT_LENGTHS.items():  # "centimters", "milimeters", "inchs": it asked "5 what?"
         if len(w) >= 4:
             out.setdefault(w, f"unit:{metres:g}")
+    for w in TOOL_WORDS:  # round 15: "the spon is too high" was read "spin" (refused as a turn of the tool)
+        out.setdefault(w, f"tool:{w}")
     return out
+
+
+TOOL_WORDS = ("spoon", "gripper", "robot")
+"""The arm and its tool, as a slip's targets: a noun where a slip sits in a noun's slot (`_NOUN_SLOT_AFTER`)."""
 
 
 _WORD = re.compile(r"[A-Za-z]+")
@@ -382,7 +388,7 @@ def _one_from_an_object(word: str, targets: dict[str, str]) -> bool:
 
 _TO_FOR_TOO = re.compile(
     r"\b(?P<lead>is|its|it's|it\s+is|was|way|much|far|bit|little|so|getting|got|goes|moves|still|just|"
-    r"really|feels|seems|looks)\s+(?P<to>to)\s+(?=(?:close|near|far|fast|quick|slow|high|low|much|tight)\b)"
+    r"really|feels|seems|looks|(?:(?<=^)|(?<=^the\s)|(?<=^this\s)|(?<=^that\s)|(?<=^your\s))(?:spoon|arm|robot))\s+(?P<to>to)\s+(?=(?:close|near|far|fast|quick|slow|high|low|much|tight)\b)"
     # words10: "your to close to the cup" (your / you're typed for "you're") moved CLOSER, and "your going to fast" went
     # FASTER: after a subject or a verb in -ing only a degree word that is no verb, or one followed by no verb's particle
     # ("it's going to close in on the cup", "going to slow down", "you are to slow down" stay)
@@ -670,6 +676,9 @@ _DETERMINER_BEFORE = re.compile(r"\b(?:the|a|an|this|that|my|your|his|her|its|ou
 _DEGREE_BEFORE = re.compile(r"\b(?:too|to|so|very|how)\s+$", re.IGNORECASE)
 """Before a slip: a degree word, after which an adjective fits and its comparative does not ("too slower")."""
 
+_NOUN_SLOT_AFTER = re.compile(r"\s*(?:is|'s|was|to|too|so|goes|moves|keeps|needs|should|must|can|could)\b", re.IGNORECASE)
+"""After a slip: a noun's slot, its verb next ("spon is too hihg", "spon to fast": the spoon, not "spin")."""
+
 _SIDE_SLOT = re.compile(r"\b(?:to|on|towards?|over\s+to)\s+(?:the|your|my|its)\s+$", re.IGNORECASE)
 """Before a slip: only a side fits there ("more to the lft" is "left", not "lift")."""
 
@@ -786,6 +795,9 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             # words11: a key held a moment too long ("loow": "low", not "loop"): one letter of a double left out
             undoubled = [c for c in closest if c in _undoubled(low)]
             closest = undoubled if len({targets[c] for c in undoubled}) == 1 else closest
+        if len({targets[c] for c in closest}) != 1 and any(targets[c].startswith("tool:") for c in closest) and (
+                _DETERMINER_BEFORE.search(text[max(0, m.start() - 8):m.start()]) or _NOUN_SLOT_AFTER.match(text, m.end())):
+            closest = [c for c in closest if targets[c].startswith("tool:")]  # round 15: the tool's name in a noun's slot
         if len({targets[c] for c in closest}) != 1 and _SIDE_SLOT.search(text[max(0, m.start() - 16):m.start()]):
             sides = [c for c in closest if targets[c].startswith(("lateral", "depth"))]
             closest = sides if len({targets[c] for c in sides}) == 1 else closest

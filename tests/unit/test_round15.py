@@ -97,6 +97,15 @@ def test_a_thing_the_scene_lacks_beside_a_way_to_go_is_its_reason(matcher, demo,
         assert any("'lamp' is said as context" in n or "'monitor' is said as context" in n for n in result.notes), result.notes
 
 
+@pytest.mark.parametrize(("line", "expected"), [
+    ("the spon is way too low", ["z_cart_increase"]),      # the tool's name slipped, in a noun's slot: not "spin"
+    ("spon much too quick", ["speed_decrease"]),
+    ("spin the spoon", None),                               # a turn of the tool: refused
+])
+def test_the_tools_name_slipped_is_the_tool(matcher, feeding, line, expected):
+    check_line(matcher, feeding, line, expected)
+
+
 def test_a_follow_up_with_a_word_of_another_language_after_a_comma(demo_session):
     s = demo_session
     assert s.handle("lower it 2 cm").kind == "applied"
