@@ -2882,8 +2882,13 @@ def _both_ways_unnegated(part: str, names: Sequence[str]) -> bool:
 OTHER_SUBJECT_FLOOR = 0.5
 """Under this similarity a change read from direction words is not made where the line says how some other thing is
 (`_other_subject`)."""
-_SUBJECT_THEN_BE = re.compile(r"^(?:[^,]{0,20},\s*)?(?:the|that|this)\s+([a-z]+)(?:\s+([a-z]+))?\b(?:\s+[a-z]+){0,3}?"
-                              r"(?:\s+(?:is|was|were|are|has|had|keeps|went)\b|'s\b)")
+_SUBJECT_THEN_BE = re.compile(r"^(?:[^,]{0,20},\s*)?(?:the|that|this|my|our)\s+([a-z]+)(?:\s+([a-z]+))?\b(?:\s+[a-z]+){0,3}?"
+                              r"(?:\s+(?:is|was|were|are|has|had|keeps|went|needs|need)\b|'s\b)")
+_THE_ARM_AS_SUBJECT = re.compile(r"\b(?:it's|its|it\s+(?:is|was|goes|went|moves|keeps|seems|looks|feels|gets|runs|comes|needs|"
+                                 r"should|could|can)|you're|you\s+are|you\s+(?:go|move|keep))\b"
+                                 r"|(?:^|[,;.!?]\s*)(?:(?:way|far|much|a\s+bit|bit|a\s+little|so|just)\s+)?too\s+[a-z]+")
+"""Round 15: a clause said of the arm beside the other thing ("my nan is scared, it's too fast", "..., too fast"):
+the line is about the motion too, and no remark only."""
 _ORDER_CLAUSE = re.compile(
     r"(?:^|[,;.!?:]\s*|\b(?:so|and|but|then)\s+)(?:(?:please|pls|plz|just|now|then|ok|okay|so|and|but)\s+)*"
     r"(?:(?:a\s+)?(?:bit|little|touch|tad|lot|wee|smidge)\s+|much\s+|way\s+)?"
@@ -2902,7 +2907,7 @@ def _other_subject(text: str, names: Sequence[str]) -> str | None:
     proper fast, loved it" FASTER (round 14's report set, after its measurement). None otherwise."""
     low = " ".join(text.lower().replace("\u2019", "'").split())
     m = _SUBJECT_THEN_BE.match(low)
-    if m is None or _ORDER_CLAUSE.search(low) or not _SPEAKERS_LIFE.search(low):
+    if m is None or _ORDER_CLAUSE.search(low) or not _SPEAKERS_LIFE.search(low) or _THE_ARM_AS_SUBJECT.search(low):
         return None
     known = {w for name in names for w in name.lower().split()}
     head = [w for w in (m.group(1), m.group(2)) if w and w not in _NOT_THE_HEAD]
@@ -2912,7 +2917,9 @@ def _other_subject(text: str, names: Sequence[str]) -> str | None:
 
 
 _SPEAKERS_LIFE = re.compile(r"\b(?:i|we|i'm|we're|we'll|i'll|i've|we've|loved|last\s+night|yesterday|tonight|later|"
-                            r"this\s+morning|at\s+work|at\s+home|on\s+the\s+radio|on\s+tv)\b")
+                            r"this\s+morning|at\s+work|at\s+home|on\s+the\s+radio|on\s+tv|"
+                            # round 15: "the mixing desk upstairs is down again", "my feet are killing me"
+                            r"my|our|upstairs|downstairs|next\s+door|outside)\b")
 """The speaker's own life beside it ("so i took the stairs", "we'll go out later", "last night"): without it, a thing
 said of is most often the motion by another name ("the arc is too high", "the portions are a bit stingy", "the whole
 cycle is a bit fast"), which the suite keeps."""

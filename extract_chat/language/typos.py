@@ -365,9 +365,10 @@ def _held_key_word(low: str, targets: dict[str, str]) -> str | None:
     "slow", "waay" -> "way", "lefft" -> "left"): the commonest slip of a held key, and a stretch of two. The
     nearest-word search read "waay too fast" as "wavy" (a shape: refused) and left "slooww" unread. The fewest
     letters left out wins; where two words are that close and mean different things, None (the search decides), and
-    a word one slip from a scene object's word is left to the search ("the rattel" is the rattle, not a "ratel")."""
-    if _one_from_an_object(low, targets):
-        return None
+    a word one slip from a scene object's word is left to the search ("the rattel" is the rattle, not a "ratel"); a word
+    of the dictionary is no slip at all ("she has to stoop" is no stop)."""
+    if _one_from_an_object(low, targets) or _in_dictionary(low):
+        return None  # a real word stays itself ("stoop" is no "stop")
     level = {low}
     for _ in range(3):
         level = {w for word in level for w in _undoubled(word)}

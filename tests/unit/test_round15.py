@@ -74,6 +74,10 @@ def test_round_15_validation_mends(matcher, demo, line, expected):
     ("keep up the pace and go left", ["y_cart_decrease"]),
     ("the downside is it's sluggish, speed it up", ["speed_increase"]),
     ("there's no need to hurry up, ease off", ["speed_decrease"]),
+    # another thing said of, beside the speaker's own life and no order: nothing moves; beside a complaint, the complaint
+    ("the printer downstairs is down again", None),
+    ("my knees are killing me from kneeling all day", None),
+    ("my gran is nervous, way too quick", ["speed_decrease"]),
     # a slip right after a learner's bare verb may be the way
     ("mek it go hihger", ["z_cart_increase"]),
 ])
