@@ -2886,9 +2886,10 @@ _SUBJECT_THEN_BE = re.compile(r"^(?:[^,]{0,20},\s*)?(?:the|that|this|my|our)\s+(
                               r"(?:\s+(?:is|was|were|are|has|had|keeps|went|needs|need)\b|'s\b)")
 _THE_ARM_AS_SUBJECT = re.compile(r"\b(?:it's|its|it\s+(?:is|was|goes|went|moves|keeps|seems|looks|feels|gets|runs|comes|needs|"
                                  r"should|could|can)|you're|you\s+are|you\s+(?:go|move|keep))\b"
-                                 r"|(?:^|[,;.!?]\s*)(?:(?:way|far|much|a\s+bit|bit|a\s+little|so|just)\s+)?too\s+[a-z]+")
-"""Round 15: a clause said of the arm beside the other thing ("my nan is scared, it's too fast", "..., too fast"):
-the line is about the motion too, and no remark only."""
+                                 r"|(?:^|[,;.!?]\s*)(?:(?:way|far|much|a\s+bit|bit|a\s+little|so|just)\s+)?too\s+[a-z]+"
+                                 r"|\b(?:the|this|that|your|its)\s+(?:arm|arms|arm's|robot|robots|robot's|machine|motion|path|speed|pace)\b")
+"""Round 15: a clause said of the arm beside the other thing ("my nan is scared, it's too fast", "..., too fast"), or
+the arm named ("my internet ping is better than this arm's speed"): the line is about the motion too, no remark only."""
 _ORDER_CLAUSE = re.compile(
     r"(?:^|[,;.!?:]\s*|\b(?:so|and|but|then)\s+)(?:(?:please|pls|plz|just|now|then|ok|okay|so|and|but)\s+)*"
     r"(?:(?:a\s+)?(?:bit|little|touch|tad|lot|wee|smidge)\s+|much\s+|way\s+)?"
