@@ -282,7 +282,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # scope9: samples only as the path's: "resample the trajectory", "fewer samples"; "we've got samples thawing" is a lab's
      r"(?:more|fewer|less|denser|sparser|extra|finer|coarser)\s+(?:samples|sampling)|sampling\s+(?:rate|density|step|interval)|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
      r"(?:the\s+)?other\s+side\s+of|(?:the\s+)?(?:far|opposite)\s+side\s+of\s+(?:the|it)\b(?=.*\b(?:go|pass|take|round|around)\b)|"
-     r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b(?!\s+(?:is|'s|was|looks|seems|gets|goes|sits)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|bounc\w*|curv\w*\b(?!\s+(?:is|'s|was|looks|seems|gets|goes|sits)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path)"),
+     r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b(?!\s+(?:is|'s|was|looks|seems|gets|goes|sits)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|bounc\w*|curv\w*\b(?!\s+(?:is|'s|was|looks|seems|gets|goes|sits)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path|"
+     # round 15: laps run round a thing ("run laps around the traffic cone" went FURTHER from it)
+     r"(?:run|runs|running|do|does|doing|make|making|take|taking)\s+(?:a\s+|some\s+|two\s+|three\s+|a\s+few\s+)?laps?\b|laps?\s+(?:around|round)\b)"),
     ("speed profile", "change the speed over time (only the whole path's speed, or the speed near an object)",
      r"\b(?:constant\s+(?:speed|pace|velocity)|(?:speed|pace|velocity)\s+(?:(?:perfectly|completely|totally|exactly|"
      r"absolutely|really|nice\s+and)\s+)?(?:constant|(?:the\s+)?same|steady|even)|same\s+(?:speed|pace)|"
@@ -298,7 +300,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"resum\w*\s+(?:the\s+)?(?:normal\s+|full\s+|usual\s+)?(?:speed|pace)|"
      # the path's turns are no object: "ease off before each turn", "brake into every corner",
      # "take the corners more gently", "a bit faster coming out of each bend"
-     r"(?:each|every|all\s+the|any)\s+(?:sharp\s+|tight\s+)?(?:turn|corner|curve|bend)s?|"
+     r"(?:each|every|all\s+the|any)\s+(?:single\s+)?(?:sharp\s+|tight\s+)?(?:turn|corner|curve|bend)s?|"
      r"(?:before|after|at|in|into|on|through|around|round|out\s+of|entering|leaving|exiting|approaching|taking|take|takes)"
      r"\s+(?:the|those|these)\s+(?:sharp\s+|tight\s+)?(?:turns?|corners?|curves?|bends?)|"
      # the speed after a thing, not near it: "speed up after the bowl", "quicker once past the jug", "from the cup onwards"
@@ -979,6 +981,12 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
             continue
         if any(w in known for w in words):
             continue
+        if (first in _POSITION_WORDS and second and not _stop(second) and second not in NOT_OBJECTS
+                and second.rstrip("s") not in NOT_OBJECTS and re.fullmatch(r"[a-z]+", second)):
+            noun = f"{first} {second}"  # round 15: "slower near the side plate" is a thing, no side (it went slower overall)
+            if noun not in out:
+                out.append(noun)
+            continue
         if first in NOT_OBJECTS or first.rstrip("s") in NOT_OBJECTS or _MOTION_GERUND.fullmatch(first):
             continue
         if first in _OUTINGS or second in _OUTINGS:
@@ -996,6 +1004,9 @@ _CONTENTS = re.compile(
     r"((?:the|that|this|his|her|my|your)\s+([a-z'-]+))")
 """scope10: what a scene object holds ("the roses in the rose bucket", "the water in the jug", "the fruit in the bowl",
 the names masked to "object"): near it is near that object, no other thing."""
+_POSITION_WORDS = frozenset("side top bottom front back rear end corner middle centre center upper lower".split())
+"""A word of position before a noun makes a thing's name ("the side plate", "the top shelf", "the back door"); alone, or
+before a word of `NOT_OBJECTS` ("the top edge", "the left side"), it is a part of the path or of a thing."""
 _PLACE_ADJECTIVES = frozenset("ideal proper correct right rightful perfect best safe safer normal natural preferred "
                               "original intended planned desired target".split())
 """scope10: words that say which place of the path is meant ("the ideal spot is further from the bowl")."""
