@@ -81,7 +81,7 @@ def test_round_15_validation_mends(matcher, demo, line, expected):
     # a speed before every turn is a profile; laps are a shape; a position word before a noun names a thing
     ("ease off before every single bend", None),
     ("do three laps round the apple", None),
-    ("slower near the side table", None),
+    ("slower near the side cabinet", None),
     # a slip right after a learner's bare verb may be the way
     ("mek it go hihger", ["z_cart_increase"]),
 ])
