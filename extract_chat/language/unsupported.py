@@ -124,7 +124,9 @@ the jug", "wrap up the motion on top of the bowl", "set off from", "finish up ov
 _START_VERB = (r"(?:start(?:s|ed|ing)?|begin(?:s|ning)?|began|commenc\w+|launch(?:es|ed|ing)?|"
                r"(?:kick|set|head|push|take|tee|lead)(?:s|ed|ing)?\s+(?:off|out)|depart\w*|originat\w+|embark\w*)")
 _END_VERB = (r"(?:end(?:s|ed|ing)?|finish(?:es|ed|ing)?|wrap(?:s|ped|ping)?\s+(?:up|things\s+up)|terminat\w+|"
-             r"conclud\w+|land(?:s|ed|ing)?|settl(?:e|es|ed|ing)|park(?:s|ed|ing)?|wind(?:s|ing)?\s+up|wound\s+up|"
+             # (round 15: "settle it lower", "let it settle a little lower" ask the height, no end: both were refused)
+             r"conclud\w+|land(?:s|ed|ing)?|settl(?:e|es|ed|ing)(?!\s+(?:it\s+)?(?:(?:a\s+)?(?:bit|little|touch|tad|hair|smidge|"
+             r"fraction)\s+)?(?:lower|higher|deeper)\b)|park(?:s|ed|ing)?|wind(?:s|ing)?\s+up|wound\s+up|"
              r"touch(?:es|ed|ing)?\s+down|sign(?:s|ed|ing)?\s+off|clos(?:e|es|ed|ing)\s+out|"
              r"(?:come|comes|coming|came)\s+to\s+(?:a\s+)?(?:rest|stop|halt))")
 _NOT_A_NOUN = (r"(?<!\bthe\s)(?<!\bits\s)(?<!\bthat\s)(?<!\bthis\s)(?<!\ba\s)(?<!\bone\s)"

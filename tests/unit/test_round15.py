@@ -82,6 +82,10 @@ def test_round_15_validation_mends(matcher, demo, line, expected):
     ("ease off before every single bend", None),
     ("do three laps round the apple", None),
     ("slower near the side cabinet", None),
+    # settling lower is the height, no end point; a complaint asked as a question is a complaint
+    ("settle it a touch lower", ["z_cart_decrease"]),
+    ("settle beside the apple", None),
+    ("is it just me or is this horribly sluggish?", ["speed_increase"]),
     # a slip right after a learner's bare verb may be the way
     ("mek it go hihger", ["z_cart_increase"]),
 ])
