@@ -48,7 +48,10 @@ _QUESTION = re.compile(
     # "do it faster", "do something about the cup", "have it go lower" are requests
     r"(?:do|don'?t)\s+(?:you|we|i|they)\b|"
     # ("by how much did you raise it" raised the path: the question opened on "by")
-    r"(?:by\s+)?(?:how|what(?!\s+an?\b)|what'?s|where|where'?s|which|who|whose)\b)(?P<rest>[^,;.!?]*)(?:[?.!\s]*)$",
+    r"(?:by\s+)?(?:how|what(?!\s+an?\b)|what'?s|where|where'?s|which|who|whose)\b)(?P<rest>[^,;.!?]*)"
+    # round 15: an aside after the question ("how fast can it go, in theory?" went FASTER)
+    r"(?:\s*,\s*(?:in\s+theory|out\s+of\s+(?:interest|curiosity)|just\s+(?:curious|wondering|asking)|i\s+wonder|by\s+the\s+way|"
+    r"btw|roughly|approximately|exactly|though|then|mate|again|at\s+most|at\s+best|max))?(?:[?.!\s]*)$",
     re.IGNORECASE,
 )
 _REQUEST_QUESTION = re.compile(

@@ -86,6 +86,9 @@ def test_round_15_validation_mends(matcher, demo, line, expected):
     ("settle it a touch lower", ["z_cart_decrease"]),
     ("settle beside the apple", None),
     ("is it just me or is this horribly sluggish?", ["speed_increase"]),
+    # a question with an aside after its comma is still a question
+    ("how high can it reach, out of curiosity?", None),
+    ("how about slower, then", ["speed_decrease"]),          # a suggestion stays one
     # a slip right after a learner's bare verb may be the way
     ("mek it go hihger", ["z_cart_increase"]),
 ])
