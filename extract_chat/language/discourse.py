@@ -112,7 +112,8 @@ def strip_discourse(text: str) -> tuple[str, str | None]:
 
 # "the arm's going ..." is "it's going ...", "the arm's path" is a possessive
 _SUBJECT_IS = re.compile(
-    r"\b(?:the|this|that|your|our|my)\s+(?:robot\s+arm|robot|arm|machine|thing|bot)(?:'s|\s+is)\s+"
+    # (not after "of": "the speed of the robot is insufficient" is the speed's, read "the speed of it's ..." it asked)
+    r"(?<!\bof\s)\b(?:the|this|that|your|our|my)\s+(?:robot\s+arm|robot|arm|machine|thing|bot)(?:'s|\s+is)\s+"
     r"(?!(?:path|route|motion|movement|trajectory|speed|pace|arm|hand|gripper|tool|tip|end|elbow|wrist|base|"
     r"spoon|way|line|course|position|height|own)\b)",
     re.IGNORECASE,
@@ -345,6 +346,12 @@ _HEIGHT_NAMED = re.compile(r"\b(?:high|higher|low|lower|height|tall|above|below|
                            re.IGNORECASE)
 _IT_UP_DOWN = re.compile(r"\b(?P<verb>bring|turn|take|knock|dial|tone|wind|crank|ramp)\s+(?:it|that|her|him)\s+"
                          r"(?P<way>down|up)\b", re.IGNORECASE)
+_RAISE_IT = re.compile(r"\b(?P<verb>raise|lift|increase|boost|lower|drop|reduce|decrease|cut)\s+(?:it|that)\b(?!\s+(?:up|down)\b)",
+                       re.IGNORECASE)
+"""Round 15: "the speed is too low, raise it please" also went HIGHER (a verb of height with "it", the speed named)."""
+_SPEED_STATE = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:'s|\s+is|\s+seems|\s+looks|\s+feels|\s+was)?\s+(?:\w+\s+)?(?:too\s+)?"
+                          r"(?:high|low)\b", re.IGNORECASE)
+""""the speed is too low": a height word that is the speed's, not a height named."""
 _SPEED_FINE = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:'s|\s+is|\s+seems|\s+looks|\s+feels)\s+(?:\w+\s+)?"
                          r"(?:fine|ok|okay|good|right|perfect|great|spot\s+on)\b", re.IGNORECASE)
 """The speed named to say it is fine: "the speed is fine, bring it down" is about something else (the height)."""
@@ -357,8 +364,9 @@ def read_speed_pronoun(text: str) -> tuple[str, str | None]:
     slower and lower. Where the line names the speed and nothing of height, "bring it down" is the speed's; "slow
     her down" is "slow it down" (the boat's "her", the arm's "him")."""
     out = _SLOW_HER_DOWN.sub("slow it down", text)
-    if _SPEED_NAMED.search(out) and not _HEIGHT_NAMED.search(out) and not _SPEED_FINE.search(out):
+    if _SPEED_NAMED.search(out) and not _HEIGHT_NAMED.search(_SPEED_STATE.sub(" ", out)) and not _SPEED_FINE.search(out):
         out = _IT_UP_DOWN.sub(lambda m: f"{m.group('verb')} the speed {m.group('way')}", out)
+        out = _RAISE_IT.sub(lambda m: f"{m.group('verb')} the speed", out)
     if out == text:
         return text, None
     return out, f"read {text!r} as {out!r}"

@@ -463,8 +463,11 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # heavy on the throttle", "go light on the gas" (fixed: negated it still wants less)
     (r"(?:heavy|hard|leaden)\s+on\s+(?:the\s+)?(?:gas|throttle|accelerator|pedal|go\s+pedal|juice)|heavy[\s-]+footed|lead\s+foot(?:ed)?|"
      r"(?:light|lighter|easy|easier|gentle|gentler|soft|softer)\s+on\s+(?:the\s+)?(?:gas|throttle|accelerator|pedal)", SPEED, -1),
-    (r"(?:speed|pace|velocity|tempo|feed\s*rate|rate|rpm|revs|bpm|throughput|revving)(?:\s*(?:is|'s|feels|seems|looks|was|are|gets|getting))?\s+"
-     r"(?:(?:way|far|much|a\s+bit|a\s+little|slightly|really|just|still)\s+)?too\s+low", SPEED, +1),
+    (r"(?:speed|pace|velocity|tempo|feed\s*rate|rate|rpm|revs|bpm|throughput|revving)"
+     r"(?:\s+of\s+(?:the\s+)?(?:robot|arm|motion|movement|path|it))?(?:\s*(?:is|'s|feels|seems|looks|was|are|gets|getting))?\s+"
+     r"(?:(?:way|far|much|a\s+bit|a\s+little|slightly|really|just|still|quite|rather)\s+)?"
+     # round 15: "the speed of the robot is insufficient, please increase it" asked
+     r"(?:too\s+low|insufficient|inadequate|lacking|not\s+(?:enough|sufficient|adequate))", SPEED, +1),
     # a wait too long is too slow: "latency near the bowl is too high" (it went LOWER)
     (r"(?:latency|lag|delay|wait|waiting\s+time|dwell\s+time)(?:\s+(?:near|by|around|round|at|past|over)\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?)?"
      r"(?:\s*(?:is|'s|feels|seems|looks|was|gets|getting))?\s+"

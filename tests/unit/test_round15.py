@@ -86,6 +86,10 @@ def test_round_15_validation_mends(matcher, demo, line, expected):
     ("settle it a touch lower", ["z_cart_decrease"]),
     ("settle beside the apple", None),
     ("is it just me or is this horribly sluggish?", ["speed_increase"]),
+    # the speed of the robot is the speed's, said not enough
+    ("the velocity of the arm is inadequate, raise it please", ["speed_increase"]),   # "it" is the speed
+    ("the pace is much too low, boost it", ["speed_increase"]),
+    ("the speed is fine, lift it", ["z_cart_increase"]),
     # a question with an aside after its comma is still a question
     ("how high can it reach, out of curiosity?", None),
     ("how about slower, then", ["speed_decrease"]),          # a suggestion stays one
