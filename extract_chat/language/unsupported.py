@@ -981,6 +981,14 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
             if first not in out:
                 out.append(first)
             continue
+        if (second and second in known and second not in heads and first not in known and not _stop(first)
+                and first not in NOT_OBJECTS and re.fullmatch(r"[a-z]+", first)):
+            # round 15: "the gold ring" in a scene with a ring mandrel: a word of a name, not its head, said as the thing
+            # with a word before it (alone, "the ring", it was already so); it went FURTHER from the mandrel
+            noun = f"{first} {second}"
+            if noun not in out:
+                out.append(noun)
+            continue
         if any(w in known for w in words):
             continue
         if (first in _POSITION_WORDS and second and not _stop(second) and second not in NOT_OBJECTS

@@ -125,6 +125,21 @@ def test_the_tools_name_slipped_is_the_tool(matcher, feeding, line, expected):
     check_line(matcher, feeding, line, expected)
 
 
+MANDREL = {"objects": [{"name": "ring mandrel", "position": [0.45, 0.1, 0.05]},
+                       {"name": "water jug", "position": [0.4, -0.1, 0.05]}]}
+
+
+@pytest.mark.parametrize(("line", "expected"), [
+    ("a touch further from the silver ring", None),      # a word of a name, not its head, with a word before it
+    ("a touch further from the mandrel", ["obj_distance_increase:ring mandrel"]),
+    ("slower by the cold water jug", ["obj_speed_decrease:water jug"]),   # a word before the whole name describes it
+])
+def test_a_word_of_a_name_said_as_another_thing(matcher, line, expected):
+    from extract_chat.evaluation.devset import _inline_scene
+
+    check_line(matcher, _inline_scene(MANDREL, "test"), line, expected)
+
+
 def test_a_follow_up_with_a_word_of_another_language_after_a_comma(demo_session):
     s = demo_session
     assert s.handle("lower it 2 cm").kind == "applied"
