@@ -158,7 +158,7 @@ _RELATIVE_DISTANCE_RE = re.compile(
     r"(?:double|halve|triple|half)\s+(?:the\s+)?(?:distance|gap|clearance|height))\b", re.I)
 """A factor of a distance or height ("twice as far from the cup", "halve the distance"):
 asked about, since the features change a distance by an amount."""
-_SPEED_NOUN = r"(?:speed|pace|velocity|tempo)"
+_SPEED_NOUN = r"(?:speed|pace|velocity|tempo|revs|rpm|bpm)"  # round 15: "double the bpm" was refused
 _OWNER = (r"(?:(?:the|its|it'?s|your|his|her|their|our|my|this|that|overall|current|normal|original|usual|present|"
           r"(?:the\s+)?(?:robot|arm|gripper|motion|movement)s?|(?:the\s+)?[a-z]+'s)\s+)*")
 """Whose speed, said before the noun ("double its speed", "halve the robot's pace", "triple your
@@ -983,7 +983,7 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
         if end > start and _free(taken, (start, end)):
             add(Quantity("unknown", float("nan"), text[start:end], (start, end)))
     found.sort(key=lambda q: q.span)
-    found = _carry_unit(_restated(found, text), text)
+    found = _carry_unit(_complained_then_ordered(_restated(found, text), text), text)
     return tuple(_approximate(_with_role(q, text), text) for q in found)
 
 
@@ -1026,6 +1026,21 @@ _RESTATE_END = re.compile(r"\s*(?:(?:or\s+so|please|pls|ok|okay|yeah|maybe|perha
 """A restated amount ends its clause: in "a couple of cm up, say 3 cm left" the 3 cm is a change of its own."""
 _VAGUE_FIRST = re.compile(r"^(?:a\s+couple|another\s+couple|a\s+few|several|some|a\s+handful|a\s+number)\b", re.IGNORECASE)
 _UNIT_OF_VAGUE = re.compile(rf"(?P<unit>{_UNIT_RE})\s*$", re.IGNORECASE)
+
+
+_TOO_AFTER = re.compile(r"\s+(?:too|out|off)\b", re.IGNORECASE)
+
+
+def _complained_then_ordered(found: list[Quantity], text: str) -> list[Quantity]:
+    """Round 15 (set 14, tuning): one length said first of the fault, then of the remedy ("the line is offset 12 mm
+    too far left, correct it right by 12 mm"): one amount, the remedy's. It asked "I read 2 amounts but only one
+    change". Only two lengths of the same value, the first followed by "too" (or "out", "off": what is wrong)."""
+    if len(found) != 2 or any(q.kind != "length" or q.at_least for q in found):
+        return found
+    first, second = found
+    if abs(first.value - second.value) > 1e-9 or not _TOO_AFTER.match(text, first.span[1]):
+        return found
+    return [second]
 
 
 def _restated(found: list[Quantity], text: str) -> list[Quantity]:

@@ -158,3 +158,19 @@ def test_fresh_lines_are_in_no_data_file():
     from tests.conftest import module_strings, tuning_utterances
 
     assert not sorted((module_strings(__file__) - {"undo"}) & tuning_utterances())
+
+
+@pytest.mark.parametrize(("line", "feature", "metres"), [
+    ("it sits 3 cm too far right, shift it left by 3 cm", "y_cart_decrease", 0.03),   # the fault's amount is the remedy's
+    ("it's 15 mm out, bring it down 15 mm", "z_cart_decrease", 0.015),
+])
+def test_one_amount_said_of_the_fault_and_of_the_remedy(matcher, demo, line, feature, metres):
+    result = matcher.match(line, demo)
+    assert [f.feature.id for f in result.features] == [feature], result.notes
+    assert result.features[0].amount == pytest.approx(metres)
+
+
+def test_the_beat_doubled_is_the_speed(matcher, demo):
+    result = matcher.match("could you double the bpm", demo)
+    assert [f.feature.id for f in result.features] == ["speed_increase"], result.notes
+
