@@ -349,6 +349,9 @@ _IT_UP_DOWN = re.compile(r"\b(?P<verb>bring|turn|take|knock|dial|tone|wind|crank
 _RAISE_IT = re.compile(r"\b(?P<verb>raise|lift|increase|boost|lower|drop|reduce|decrease|cut)\s+(?:it|that)\b(?!\s+(?:up|down)\b)",
                        re.IGNORECASE)
 """Round 15: "the speed is too low, raise it please" also went HIGHER (a verb of height with "it", the speed named)."""
+_SPEED_AS_SUBJECT = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:\s+of\s+(?:the\s+)?[a-z]+)?(?:'s|\s+is|\s+was|\s+seems|\s+looks|"
+                               r"\s+feels)\b", re.IGNORECASE)
+"""The speed as the subject of what is said ("the speed is too low, raise it"): only then is a bare "it" the speed's."""
 _SPEED_STATE = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:'s|\s+is|\s+seems|\s+looks|\s+feels|\s+was)?\s+(?:\w+\s+)?(?:too\s+)?"
                           r"(?:high|low)\b", re.IGNORECASE)
 """"the speed is too low": a height word that is the speed's, not a height named."""
@@ -366,7 +369,8 @@ def read_speed_pronoun(text: str) -> tuple[str, str | None]:
     out = _SLOW_HER_DOWN.sub("slow it down", text)
     if _SPEED_NAMED.search(out) and not _HEIGHT_NAMED.search(_SPEED_STATE.sub(" ", out)) and not _SPEED_FINE.search(out):
         out = _IT_UP_DOWN.sub(lambda m: f"{m.group('verb')} the speed {m.group('way')}", out)
-        out = _RAISE_IT.sub(lambda m: f"{m.group('verb')} the speed", out)
+        if _SPEED_AS_SUBJECT.search(out):  # "speed it up and raise it a tad" raises the arm
+            out = _RAISE_IT.sub(lambda m: f"{m.group('verb')} the speed", out)
     if out == text:
         return text, None
     return out, f"read {text!r} as {out!r}"

@@ -22,14 +22,15 @@ _WAY = re.compile(
     r"backwards?|raise|lift|drop|speed\s+up|slow\s+down)\b", re.IGNORECASE)
 _TRAILING_SIMILE = re.compile(
     r"^(?P<main>.*?\S)\s*,?\s+(?P<simile>(?:just\s+)?like\s+(?:you'?re\s+|you\s+are\s+|it'?s\s+|its\s+|it\s+is\s+|"
-    r"someone\s+|somebody\s+)?[a-z]+ing\b[^,.;!?]*)[.!]*\s*$",
+    # (round 15: a thing doing it, "like the shoulders dropping")
+    r"someone\s+|somebody\s+|(?:the|a|an|my|your|his|her|its|their)\s+[a-z]+\s+(?:[a-z]+\s+)?)?[a-z]+ing\b[^,.;!?]*)[.!]*\s*$",
     re.IGNORECASE,
 )
 
 
 _SIMILE_BETWEEN_COMMAS = re.compile(
     r"^(?P<main>.*?\S)\s*,\s+(?P<simile>(?:just\s+)?like\s+(?:you'?re\s+|you\s+are\s+|it'?s\s+|its\s+|it\s+is\s+|"
-    r"someone\s+|somebody\s+)?[a-z]+ing\b[^,.;!?]*)\s*,\s*(?P<rest>\S.*)$",
+    r"someone\s+|somebody\s+|(?:the|a|an|my|your|his|her|its|their)\s+[a-z]+\s+(?:[a-z]+\s+)?)?[a-z]+ing\b[^,.;!?]*)\s*,\s*(?P<rest>\S.*)$",
     re.IGNORECASE,
 )
 """val15: the simile between two parts ("slow it down, like pouring a stout, no rush": "pouring" was refused as a

@@ -32,6 +32,8 @@ from tests.conftest import check_line
     ("drop it down on the apple", None),
     # a simile between two parts is left out, the part after it kept
     ("a bit higher, like lifting a kite, please", ["z_cart_increase"]),
+    ("drift a touch lower, like a leaf settling", ["z_cart_decrease"]),   # a thing doing it
+    ("speed it up and lift it a smidge", ["speed_increase", "z_cart_increase"]),  # "speed it up" names no speed noun
     # "right" = fully after a verb of easing
     ("ease right off by the apple", ["obj_speed_decrease:apple"]),
     # how soon after a verb of repair is no speed
