@@ -2766,8 +2766,14 @@ _ORDER_ABOUT_IT = compiled(
     r"towards?|past|round|around|skirt|give|leave|allow|room|space|berth|clearance|distance|gap|margin|"
     r"slow\w*|fast\w*|quick\w*|speed\w*|"
     # a negation makes a contact an order too: "go higher and don't hit the lamp" is half doable
-    r"not|no|never|don'?t|dont|do\s+not|won'?t|shouldn'?t|mustn'?t|stop|without)\b")
-"""Words that make a part about a thing an order about it, or a speed (round 15, `_absent_as_context`)."""
+    r"not|no|never|don'?t|dont|do\s+not|won'?t|shouldn'?t|mustn'?t|stop|without|"
+    # the thing said near the path, or touched: "higher, the lamp is too close", "the kettle is next to the bowl, go
+    # higher", "go higher, you'll hit the lamp" (scope9's lines that still block); and the thing added ("same for")
+    r"close|closer|near|nearer|next|beside|by|there|here|in\s+the\s+way|fragile|"
+    r"hit\w*|knock\w*|bump\w*|touch\w*|brush\w*|clip\w*|graz\w*|scrap\w*|smash\w*|crash\w*|tip\w*|spill\w*|"
+    r"same|too(?=\s*[.!?]*\s*$)|also|likewise|ditto|as\s+well)\b")
+"""Words that make a part about a thing an order about it, its place beside the path or a contact with it, the
+same change for it, or a speed (round 15, `_absent_as_context`): there the thing still blocks."""
 
 
 def _absent_as_context(absent: list[str], kinds: Sequence[str], text: str, parts: Sequence[str],
@@ -2782,10 +2788,10 @@ def _absent_as_context(absent: list[str], kinds: Sequence[str], text: str, parts
       names no "it" to point back at it. "it nearly hit the cat, keep away from it", "mind the vase, go
       higher", "slower, the plant is right there", "further from the cup, and the vase too" still block;
     - round 15: beside a part that asks only a way to go (up/down, left/right, forward/back), a part that says
-      nothing of the thing but a place or a contact, and no way but the same ("move it right a bit, it's in the
-      way of my monitor", "too low to my eye, nudge it up", "we need it lower, the audience can see it over the
-      flat"): the way asked needs no object, and the thing is why it is asked. A part that orders about the
-      thing (`_ORDER_ABOUT_IT`: "mind", "keep", "away", "past", a speed) still blocks."""
+      of the thing no order, no nearness and no contact, and no way but the same ("too low to my eye, nudge it
+      up", "we need it lower, the audience can see it over the flat"): the way asked needs no object, and the
+      thing is why it is asked. An order about it, its nearness or a contact (`_ORDER_ABOUT_IT`: "mind", "keep",
+      "away", "too close", "next to", "you'll hit", "same for", a speed) still blocks."""
     notes: list[str] = []
     named = named_objects(text, names)
     if len(named) == 1:

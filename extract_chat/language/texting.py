@@ -205,6 +205,8 @@ def _names_a_way(low: list[str], gaps: list[str], i: int) -> bool:
     it go lowa" went HIGHER), so it counts as one."""
     from extract_chat.language.typos import is_real_word
 
+    if i >= 2 and low[i - 2] in ("if", "when", "whether", "that", "because", "cause", "until", "unless"):
+        return False  # "is more good if it go more fast": a clause of condition describes ("if it goes faster")
     way = False
     for j in range(i + 1, len(low)):
         if j > i + 1 and any(ch in gaps[j] for ch in ",;.!?"):

@@ -176,8 +176,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"set\s+(?:it|the\s+\w+)\s+down|place\s+(?:it|the)|"
      # putting a thing somewhere: "leave the cup on the table", "dump it in the bowl"
      # "drop it down a tad" is a height change: "down" with an amount after it is the arm's way; so is "drop it down"
-     # said alone, an order to the arm (val15: "it's running a course too high, drop it down" was refused)
-     r"(?!drop\s+it\s+down\s*(?:[,;.!?]|$))"
+     # after a clause that says why (val15: "it's running a course too high, drop it down" was refused); alone it
+     # stays a release
+     r"(?!(?<=[,;.]\s)drop\s+it\s+down\s*(?:[,;.!?]|$))"
      r"(?:put|set|leave|lay|rest|deposit|dump|drop)(?:s|ped|ping)?\s+(?:it|them|that|this|the\s+\w+(?:\s+\w+)?)\s+"
      r"(?:down(?!\s+(?:a\s+)?(?:bit|little|tad|touch|notch|smidge|hair|fraction|few|lot|some|lower|more|further|slightly|course|level|\d))|"
      r"on|onto|in|into|inside|there|here|next\s+to|beside)|drop\s+off)\b"),

@@ -103,8 +103,10 @@ def test_round_15_tuning_mends(matcher, demo, line, expected):
 
 
 @pytest.mark.parametrize(("line", "expected"), [
-    ("lift it a touch, it's in the way of my monitor", ["z_cart_increase"]),
-    ("a bit further left, the lamp is right there", ["y_cart_decrease"]),
+    ("lower it a touch, the audience sees it over the curtain", ["z_cart_decrease"]),
+    ("we want it higher, the crowd can't see it over the lamp", ["z_cart_increase"]),
+    ("a bit further left, the lamp is right there", None),   # the thing near the path: still blocks (scope9)
+    ("lift it a touch, it's in the way of my lamp", None),
     ("slower, the lamp is right there", None),          # a speed beside a place: maybe the speed there, refused
     ("go higher, mind the lamp", None),                 # an order about the thing the scene lacks
     ("a bit further left, and away from the lamp", None),
@@ -115,7 +117,7 @@ def test_a_thing_the_scene_lacks_beside_a_way_to_go_is_its_reason(matcher, demo,
     result = matcher.match(line, demo)
     check_line(matcher, demo, line, expected)
     if expected:
-        assert any("'lamp' is said as context" in n or "'monitor' is said as context" in n for n in result.notes), result.notes
+        assert any(" is said as context" in n for n in result.notes), result.notes
 
 
 @pytest.mark.parametrize(("line", "expected"), [
