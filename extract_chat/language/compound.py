@@ -40,13 +40,13 @@ _AFTER_VERB = "".join(rf"(?<!\b{v})" for v in ("keep", "keeps", "stop", "stops",
                                                  "is", "are", "was", "were", "be", "been", "am", "'s", "'re",
                                                  # typed in a chat: "its going very slow", "im going"
                                                  "its", "'m", "im"))
-_PAIRED = r"(?:low|dry|mighty|wide|far|running|about|coming|large|loose)\b"
-"""The second word of a fixed pair ("high and low", "up and running", "by and large"; "slowly
-but surely" for "but"): no cut inside it (`polarity` reads the pair as no direction)."""
+_PAIRED = r"(?:low|dry|mighty|wide|far|running|about|coming|large|loose|cent(?:re|er))\b"
+"""The second word of a fixed pair ("high and low", "up and running", "by and large", "left, right and centre";
+"slowly but surely" for "but"): no cut inside it (`polarity` reads the pair as no direction)."""
 _SEQUENCE = re.compile(
     r"\s*(?:;|\s*&\s*|\s+\+\s+|,?\s+and\s+then\s+|,?\s+then\s+|,?\s+after\s+that,?\s+|,?\s+afterwards,?\s+|"
     r",?\s+and\s+also\s+|,?\s+and\s+(?!" + _PAIRED + r")|,?\s+also\s+|,?\s+plus\s+|,?\s+but\s+(?!sure(?:ly)?\b)|,?\s+whil(?:e|st)\s+(?!(?:passing|going\s+(?:past|by)|near|close|next)\b)|"
-    r",\s+|" + _AFTER_VERB + r"\s+(?=(?:" + "|".join(PARTICIPLES) + r")\b))\s*",
+    r",\s+(?!right\s+and\s+cent(?:re|er)\b)|" + _AFTER_VERB + r"\s+(?=(?:" + "|".join(PARTICIPLES) + r")\b))\s*",
     re.IGNORECASE,
 )
 _SEQUENCE = guarded(_SEQUENCE)  # most lines hold none of its joiners (`patterns.guarded`)

@@ -353,7 +353,7 @@ _SPEED_AS_SUBJECT = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:\s+of\s+(?:th
                                r"\s+feels)\b", re.IGNORECASE)
 """The speed as the subject of what is said ("the speed is too low, raise it"): only then is a bare "it" the speed's."""
 _SPEED_STATE = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:'s|\s+is|\s+seems|\s+looks|\s+feels|\s+was)?\s+(?:\w+\s+)?(?:too\s+)?"
-                          r"(?:high|low)\b", re.IGNORECASE)
+                          r"(?:high|low)\b|\b(?:over|above)\s+the\s+(?:line\s+)?speed(?:\s+limit)?", re.IGNORECASE)
 """"the speed is too low": a height word that is the speed's, not a height named."""
 _SPEED_FINE = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:'s|\s+is|\s+seems|\s+looks|\s+feels)\s+(?:\w+\s+)?"
                          r"(?:fine|ok|okay|good|right|perfect|great|spot\s+on)\b", re.IGNORECASE)

@@ -136,7 +136,7 @@ _STRETCH = (r"(?P<verb>(?:getting|going|coming|heading|moving|swinging|travel+in
             r"reaching|passing|approaching|nearing)\s+(?P<det>the|his|her|their|my|your|its)\s+")
 _MANNER_STRETCH = (r"(?P<verb>(?:rush|race|zoom|hurtle|speed|charge|whizz|whiz|barrel|career|crawl|creep|dawdle|plod|trundle|"
                    r"lumber|dither|amble|mosey|hurry|dash|bomb|fly)(?:s|es|ing|ed)?|flies|flew|tearing|tears)\s+"
-                   r"(?:(?:up|in|over|down|along|back|right|straight|all\s+the\s+way)\s+)?(?:to|towards?|past|by|into|at|near|"
+                   r"(?:(?P<particle>up|in|over|down|along|back|right|straight|all\s+the\s+way)\s+)?(?:to|towards?|past|by|into|at|near|"
                    r"round|around|up\s+to)\s+(?P<det>the|his|her|their|my|your|its)\s+")
 """asks10: a manner of moving said with its way to a thing ("it's rushing towards the apple", "it crawls up to the
 bowl", "it races past the cup"): the speed of that stretch of the path. Cut between the verb and its "towards", the
@@ -175,7 +175,9 @@ def read_speed_stretch(text: str, names: Sequence[str]) -> tuple[str, str | None
         manner = compiled(rf"\b{_MANNER_STRETCH}(?P<obj>{'|'.join(re.escape(w) for w in said)})\b", re.IGNORECASE)
         m = manner.search(text)
         if m is not None and _MANNER_SUBJECT.search(low[:m.start()]):
-            plain = f"{m.group('verb')} when passing {m.group('det')} {m.group('obj')}"
+            up = " up" if (m.group("particle") or "").lower() == "up" and m.group("verb").lower().startswith(("speed", "hurr")) else ""
+            # round 15: "could it speed up around the bowl?" lost its "up" ("speed when passing the bowl" asked)
+            plain = f"{m.group('verb')}{up} when passing {m.group('det')} {m.group('obj')}"
             return (text[:m.start()] + plain + text[m.end():],
                     f"read {m.group(0).strip()!r} as {plain!r}: the stretch of the path the speed is said of")
     if not any(c in low for c in _STRETCH_CUES) or _STRETCH_HEAD.search(text) is None:

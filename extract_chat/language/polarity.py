@@ -468,6 +468,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:(?:way|far|much|a\s+bit|a\s+little|slightly|really|just|still|quite|rather)\s+)?"
      # round 15: "the speed of the robot is insufficient, please increase it" asked
      r"(?:too\s+low|insufficient|inadequate|lacking|not\s+(?:enough|sufficient|adequate))", SPEED, +1),
+    # round 15 (set 15, tuning): over the line speed, or the limit, is too fast ("we're over the line speed, bring it
+    # down" went LOWER too)
+    (r"(?:over|above|exceeding|past|breaking)\s+the\s+(?:line\s+)?speed(?:\s+limit)?|(?:over|above)\s+the\s+limit", SPEED, -1),
     # a wait too long is too slow: "latency near the bowl is too high" (it went LOWER)
     (r"(?:latency|lag|delay|wait|waiting\s+time|dwell\s+time)(?:\s+(?:near|by|around|round|at|past|over)\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?)?"
      r"(?:\s*(?:is|'s|feels|seems|looks|was|gets|getting))?\s+"
@@ -983,6 +986,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # "keep up the good work", "things are looking up", "the bottom line", "it's high time"
      r"(?:behind|ahead\s+of)\s+(?:schedule|time|the\s+curve|the\s+game)|sit\s+back|back\s+to\s+(?:square\s+one|it|work|business|the\s+(?:task|job|plan|point)|normal)\b(?!\s+(?:the|a|an|my|your)\s)|"
      r"keep\s+up\s+the\s+(?:good\s+)?work|keep\s+up\s+(?:the|this|that|your|its)\s+(?:speed|pace|tempo|rhythm)|"
+     # round 15 (set 15, tuning): "down the line it's too fast", "it's going left, right and centre too fast"
+     r"down\s+the\s+line\b(?!\s+(?:of|to|towards?)\b)|left,?\s+right\s+and\s+cent(?:re|er)|"
+     r"circle\s+back(?=\s*(?:[.,;:!?]|$|on\b|to\b|later\b))|"
      # round 15: "keep up the speed but go lower" (the speed kept, not raised), "the down side is it's too slow"
      r"(?:the\s+|a\s+|one\s+)?(?:down|up)[\s-]?side\b(?=\s+(?:is|was|of|being|here)\b)|step\s+up\s+(?:your|my|our|the)\s+game|(?:a|one)\s+step\s+up|"
      r"(?:looking|look|looks)\s+up(?!\s+(?:at|to|there|here|higher|more)\b)|bottom\s+line|back\s+on\s+track|"
@@ -1263,13 +1269,16 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"down(?:wards?)?|lower(?:s|ed|ing)?|low|bottom|descend(?:s|ing)?|drop(?:s|ped|ping)?|dip(?:s|ped|ping)?|sink(?:s|ing)?|sag(?:s|ged|ging)?|duck(?:s|ing)?(?:\s+under)?", VERTICAL, -1, False),
     (r"right(?:wards?)?|righter|starboard", LATERAL, +1, False),
     (r"left(?:wards?)?|lefter|port", LATERAL, -1, False),
-    (r"forwards?|front|ahead|advance[sd]?|onwards?", DEPTH, +1, False),
+    (r"forwards?|front|(?<!\brace\s)(?<!\bracing\s)(?<!\braces\s)(?<!\brushes\s)(?<!\brushed\s)(?<!\brushing\s)(?<!\brush\s)ahead|advance[sd]?|onwards?",
+     DEPTH, +1, False),
     (r"back(?:wards?)?|behind|rear|retreat(?:s|ing)?", DEPTH, -1, False),
     (r"further|farther|away|avoid(?:s|ed|ing)?(?!\s+(?:\w+ing|the\s+(?:left|right|top|bottom|front|back))\b)|clear(?!\s+of\s+\w+ing\b)|distant|far|apart|wide(?:r|ly)?", DISTANCE, +1, False),
     (r"closer|close(?:ly)?|near(?:er|by)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|crowded|crowd(?:s|ing)?(?=\s+(?:the|it|that|this|them|its|my|your|his|her|in|around|round|up|out)\b)|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?|against", DISTANCE, -1, False),
     (r"to|at|by|past", DISTANCE, -1, True),
     (r"around", DISTANCE, +1, True),  # "go around the cup"; but "tighter around the box" is closer
-    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:es|ed|ing)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|rac(?:e|es|ing)|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|zoom(?:y|ier)|speedy|urgen(?:cy|t|tly)|haste|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|sprint(?:s|ed|ing)?|scurr(?:y|ies|ied|ying)|scamper(?:s|ed|ing)?|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
+    (r"faster|fast|quick(?:er|ly)?|hurry|hurried|rush(?:es|ed|ing)?(?:\s+ahead)?|rapid(?:ly)?|swift(?:ly)?|speedier|quicken|accelerate|"
+     # (round 15: "it's racing ahead of the room" also went FORWARD)
+     r"rac(?:e|es|ing)(?:\s+ahead)?|zoom(?:s|ing)?|flying(?!\s+(?:\w+\s+){0,2}(?:high|higher|low|lower|close|closer|near|far|over|above|under|left|right)\b)|zipp(?:y|ier)|zoom(?:y|ier)|speedy|urgen(?:cy|t|tly)|haste|snapp(?:y|ier)|brisk(?:ly|er)?|nippy|nippier|peppier|sprint(?:s|ed|ing)?|scurr(?:y|ies|ied|ying)|scamper(?:s|ed|ing)?|fl(?:y|ies|ying|ew)\s+(?:past|by|through|around|along)", SPEED, +1, False),
     (r"slower|slow(?:ly|ing)?|gentl[ey]|gentler|carefully|sluggish(?:ly)?|dawdl\w*|leisurely|decelerate|crawl(?:s|ing)?|creep(?:s|ing)?", SPEED, -1, False),
     (r"big(?=\s+(?:bites?|spoon(?:ful)?s?|portions?|mouthfuls?|scoops?|helpings?)\b)|(?<=too\s)(?:big|large)\b|bigger|larger|deeper|heap(?:ing|ed)?|fuller|generous|more\s+(?:food|of\s+it)|(?<=too\s)much\s+(?:food|of\s+it)|"
      # a quantity of food where it goes ("a bit more on the spoon", "more per spoonful")
@@ -1586,7 +1595,11 @@ _SARCASM_CUE = re.compile(
 _ORDER_SENTENCE = re.compile(
     r"[.!?]+\s+(?:(?:please|pls|just|now|so|then|ok(?:ay)?|right)\s*,?\s+)*(?:back|move|keep|stay|go|get|give|slow|speed|"
     r"hurry|ease|take|bring|make|put|steer|pull|come|shift|nudge|raise|lift|drop|leave|quit|stop\s+\w+ing|let'?s\s+(?:go|move|get|keep|stay)|"
-    r"(?:could|can|would|will)\s+(?:you|it))\b"
+    r"(?:could|can|would|will)\s+(?:you|it)|"
+    # round 15 (sets 13-15, tuning): the order said as its way ("oh great, it nearly hit the water jug. further from it
+    # please", "great, it nearly knocked the cup over again. more room around the cup" asked)
+    r"further|farther|closer|nearer|higher|lower|faster|slower|quicker|more\s+(?:room|space|distance|clearance|berth)|"
+    r"(?:a\s+)?(?:bit|little|touch|tad)\s+(?:further|farther|closer|nearer|higher|lower|faster|slower|quicker))\b"
 )
 """A later sentence that opens with an order ("wow, it really loves that jug. back off"): a
 praise opener's sarcasm describes what the arm does, and ends with its sentence; the order is

@@ -280,7 +280,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"in\s+the\s+middle|before|right|once|near|by|next|beside|after|as|left|above|below|over|under|level|"
      r"(?:to\s+the\s+)?(?:left|right)\s+of|in\s+front\s+of|behind)\b|\s*[,.;!]|\s*$)|stopping)"),
     ("shape", "change the path's shape (loops, circles, waves, zig-zags, smoothing, reversing, resampling)",
-     r"\b(?:loop\w*|circl\w*|spiral\w*|corkscrew\w*|helix|helical\w*|slalom\w*|serpentin\w*|weav(?:e|es|ing)\s+(?:round|around|past|through|between|in\s+and\s+out)|wav(?:e|es|y|ing)|wiggl(?!e\s+room)\w*|zig\s*-?\s*zag\w*|(?<!'s\s)(?<!\bis\s)(?<!\bwas\s)(?<!\bwas\sa\s)(?<!'s\sa\s)(?<!\bis\sa\s)smooth(?:er|ing|en|ed)?(?!ly)\b|wobbl\w*|jerk\w*|"
+     r"\b(?:loop\w*|circl(?!e\s+back\s*(?:[.,;:!?]|$|on\b|to\b|later\b))\w*|spiral\w*|corkscrew\w*|helix|helical\w*|slalom\w*|serpentin\w*|weav(?:e|es|ing)\s+(?:round|around|past|through|between|in\s+and\s+out)|wav(?:e|es|y|ing)|wiggl(?!e\s+room)\w*|zig\s*-?\s*zag\w*|(?<!'s\s)(?<!\bis\s)(?<!\bwas\s)(?<!\bwas\sa\s)(?<!'s\sa\s)(?<!\bis\sa\s)smooth(?:er|ing|en|ed)?(?!ly)\b|wobbl\w*|jerk\w*|"
      r"revers\w*|backwards\s+along|" + _BACKWARDS_RUN + r"|rewind\w*|retrac(?:e|es|ed|ing)|resampl\w*|(?:sampl(?:e|es|ed|ing)|sample\s+(?:rate|density|spacing))\s+(?:(?:the|its|of\s+the|along\s+the)\s+)?(?:path|points?|waypoints?|trajectory|motion|route|run)|"
      # scope9: samples only as the path's: "resample the trajectory", "fewer samples"; "we've got samples thawing" is a lab's
      r"(?:more|fewer|less|denser|sparser|extra|finer|coarser)\s+(?:samples|sampling)|sampling\s+(?:rate|density|step|interval)|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
@@ -304,6 +304,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # the path's turns are no object: "ease off before each turn", "brake into every corner",
      # "take the corners more gently", "a bit faster coming out of each bend"
      r"(?:each|every|all\s+the|any)\s+(?:single\s+)?(?:sharp\s+|tight\s+)?(?:turn|corner|curve|bend)s?|"
+     # round 15 (set 15, tuning): "faster overall, with a slow start and a fast finish" went faster
+     r"(?:a|the)\s+(?:slow|slower|fast|faster|quick|quicker|gentle|gentler|gradual|soft|softer|brisk)\s+(?:start|finish|end|ending|"
+     r"beginning|take-?off|exit|departure|arrival)\b|"
      r"(?:before|after|at|in|into|on|through|around|round|out\s+of|entering|leaving|exiting|approaching|taking|take|takes)"
      r"\s+(?:the|those|these)\s+(?:sharp\s+|tight\s+)?(?:turns?|corners?|curves?|bends?)|"
      # the speed after a thing, not near it: "speed up after the bowl", "quicker once past the jug", "from the cup onwards"

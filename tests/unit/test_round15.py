@@ -178,3 +178,21 @@ def test_the_beat_doubled_is_the_speed(matcher, demo):
     result = matcher.match("could you double the bpm", demo)
     assert [f.feature.id for f in result.features] == ["speed_increase"], result.notes
 
+
+# --- after set 15's measurement (set 15 then tuning data; fresh wordings) ---------------------------------------
+
+
+@pytest.mark.parametrize(("line", "expected"), [
+    ("could it hurry up around the apple?", ["obj_speed_increase:apple"]),     # the "up" of "hurry up" kept
+    ("down the line it gets too quick, ease off", ["speed_decrease"]),           # an idiom, no height
+    ("it's flailing left, right and centre far too fast, calm down", ["speed_decrease"]),
+    ("let's circle back on that. a touch lower", ["z_cart_decrease"]),         # a meeting's idiom, no shape
+    ("circle round the apple", None),                                           # a shape: refused
+    ("we're above the speed limit, take it down", ["speed_decrease"]),          # "it" is the speed
+    ("quicker overall, but a gentle start", None),                              # a profile: refused
+    ("it's rushing ahead of us, slower", ["speed_decrease"]),                   # no forward
+    ("oh brilliant, it nearly clipped the apple. further from it please", ["obj_distance_increase:apple"]),
+])
+def test_round_15_report_mends(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
