@@ -24,7 +24,11 @@ _OPENER_WORD = (
     r"ok(?:ay)?\s+so|alright\s+so|so\s+yeah|right\s+so|"
     # round 15 (val15 and the tuning sets): exclamations of other languages before their comma ("aduh, too fast and too
     # high, slower and lower please" asked; "ħej, ...", "ejja, ...", "nossa, ...")
-    r"aduh|aiyo+h?|aiya+h?|alamak|wah+|ejja|ħej|hej|ej|nossa|arre+y?|ayy+|oye|uff+|ajde|hajde|haide|joj|jao|yalla|bre"
+    r"aduh|aiyo+h?|aiya+h?|alamak|wah+|ejja|ħej|hej|ej|nossa|arre+y?|ayy+|oye|uff+|ajde|hajde|haide|joj|jao|yalla|bre|"
+    # round 15 (set 15, tuning): a video call's asides before their dash ("sorry, one sec - yes I'm here - can you make
+    # the arm slower" read "one sec" as an amount)
+    r"sorry|one\s+sec|a\s+sec|one\s+second|one\s+moment|just\s+a\s+(?:sec|second|moment|minute)|hang\s+on|"
+    r"yes,?\s+i'?m\s+(?:here|back|listening)|can\s+you\s+hear\s+me"
 )
 _OPENER = re.compile(
     # a discourse word before a comma (or a dash, colon, ellipsis): "hey, ...", "ok so, ..."

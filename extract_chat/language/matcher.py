@@ -2746,7 +2746,9 @@ def _repeat_target(part: str, done: Feature, names: Sequence[str]) -> str | None
 
 _CONTEXT_OPENER = compiled(
     r"^(?:(?:oh|well|so|and|but|also|plus|just|ok|okay|honestly|look|um|erm|anyway)\s+)*(?:in\s+light\s+of|because(?:\s+of)?|"
-    r"since|cause|cos|coz|given|due\s+to|what\s+with|now\s+that|thanks\s+to|owing\s+to|with\s+(?:all\s+)?(?:the|that|this))\b")
+    r"since|cause|cos|coz|given|due\s+to|what\s+with|now\s+that|thanks\s+to|owing\s+to|with\s+(?:all\s+)?(?:the|that|this)|"
+    # round 15 (set 15, tuning): "on a call with the ward, can the spoon come closer to his mouth" refused the ward
+    r"on\s+(?:a|the)\s+(?:call|phone|line|video\s+call)|in\s+(?:a|the)\s+meeting)\b")
 _STATEMENT = compiled(
     r"^(?:(?:oh|well|so|and|but|also|plus|just|ok|okay|honestly|look|um|erm|like|anyway)\s+)*(?:(?:it's|we're|i'm|they're|"
     r"he's|she's|that's|there's|we've|i've|they've)\b|(?:it|its|he|she|they|we|"
