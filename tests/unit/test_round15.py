@@ -67,6 +67,7 @@ def test_round_15_validation_mends(matcher, demo, line, expected):
     ("cut the approach speed around the apple", ["obj_speed_decrease:apple"]),
     # a state said of a moment is a profile, not a complaint
     ("begin slow, then quicken", None),
+    ("slow down for two seconds, then hurry up", None),       # an order, then another: a profile, no state
     # the speed, the revs, the beat or a wait said too high is no height
     ("arm, velocity too high, cut it", ["speed_decrease"]),
     ("the revs are way too high", ["speed_decrease"]),
