@@ -930,6 +930,12 @@ def absent_body_parts(text: str) -> list[str]:
 _WHOSE = re.compile(r"\b([a-z]+)\s+of\s+(?:my|his|her|our|their|your)\s+[a-z]+")
 
 
+def _add(found: list[str], noun: str) -> None:
+    """`noun` appended to `found` once (`absent_objects` keeps the order the line says them in)."""
+    if noun not in found:
+        found.append(noun)
+
+
 def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     """Nouns in an object slot that name no scene object ("the vase" in a kitchen scene)."""
     low = _WHOLE_MOTION.sub("", normalise(text).replace("'s ", " "))  # "the entire movement" is the motion
@@ -956,21 +962,15 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
         if (first in known and first not in heads and second and second not in known and not _stop(second)
                 and second not in NOT_OBJECTS and re.fullmatch(r"[a-z]+", second)):
             # "the water bottle" in a scene with a water jug: a word of a name before another noun
-            noun = f"{first} {second}"
-            if noun not in out:
-                out.append(noun)
+            _add(out, f"{first} {second}")
             continue
         if second and second in heads and _conflicting_modifier(first, second, names):
             # "the right shoe" in a scene with a left shoe: same thing, another one
-            noun = f"{first} {second}"
-            if noun not in out:
-                out.append(noun)
+            _add(out, f"{first} {second}")
             continue
         if (first in ("table", "desk", "floor", "ground", "surface", *_WORK_SURFACES) and second and not _stop(second)
                 and second not in NOT_OBJECTS and second not in known and re.fullmatch(r"[a-z]+", second)):
-            noun = f"{first} {second}"  # "the table lamp": a thing, not the table
-            if noun not in out:
-                out.append(noun)
+            _add(out, f"{first} {second}")  # "the table lamp": a thing, not the table
             continue
         if first in _WORK_SURFACES and first in surfaces_under:
             continue  # "over the bench": the surface under the path (`_WORK_SURFACES`)
@@ -982,32 +982,25 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
                 and first not in NOT_OBJECTS):
             # "the glass" beside a "glass jar", "the coffee" beside a "coffee mug": a word of a
             # name, not its head, said as the thing: another thing, or unclear which
-            if first not in out:
-                out.append(first)
+            _add(out, first)
             continue
         if (second and second in known and second not in heads and first not in known and not _stop(first)
                 and first not in NOT_OBJECTS and re.fullmatch(r"[a-z]+", first)):
             # round 15: "the gold ring" in a scene with a ring mandrel: a word of a name, not its head, said as the thing
             # with a word before it (alone, "the ring", it was already so); it went FURTHER from the mandrel
-            noun = f"{first} {second}"
-            if noun not in out:
-                out.append(noun)
+            _add(out, f"{first} {second}")
             continue
         if any(w in known for w in words):
             continue
         if (first in _POSITION_WORDS and second and not _stop(second) and second not in NOT_OBJECTS
                 and second.rstrip("s") not in NOT_OBJECTS and re.fullmatch(r"[a-z]+", second)):
-            noun = f"{first} {second}"  # round 15: "slower near the side plate" is a thing, no side (it went slower overall)
-            if noun not in out:
-                out.append(noun)
+            _add(out, f"{first} {second}")  # round 15: "slower near the side plate" is a thing, no side (it went slower overall)
             continue
         if first in NOT_OBJECTS or first.rstrip("s") in NOT_OBJECTS or _MOTION_GERUND.fullmatch(first):
             continue
         if first in _OUTINGS or second in _OUTINGS:
             continue
-        noun = first if second is None or _stop(second) else f"{first} {second}"
-        if noun not in out:
-            out.append(noun)
+        _add(out, first if second is None or _stop(second) else f"{first} {second}")
     # "the vase further": the distance word is no part of the name ("vase further" beside "vase")
     out = [n for n in out if n.split()[-1] not in _DISTANCE_TAIL or len(n.split()) == 1]
     return out
