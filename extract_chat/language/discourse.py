@@ -25,9 +25,9 @@ _OPENER_WORD = (
     # round 15 (val15 and the tuning sets): exclamations of other languages before their comma ("aduh, too fast and too
     # high, slower and lower please" asked; "ħej, ...", "ejja, ...", "nossa, ...")
     r"aduh|aiyo+h?|aiya+h?|alamak|wah+|ejja|ħej|hej|ej|nossa|arre+y?|ayy+|oye|uff+|ajde|hajde|haide|joj|jao|yalla|bre|"
-    # round 15 (set 15, tuning): a video call's asides before their dash ("sorry, one sec - yes I'm here - can you make
-    # the arm slower" read "one sec" as an amount)
-    r"sorry|one\s+sec|a\s+sec|one\s+second|one\s+moment|just\s+a\s+(?:sec|second|moment|minute)|hang\s+on|"
+    # round 15 (set 15, tuning): a video call's asides before their dash ("one sec - yes I'm here - can you make the arm
+    # slower" read "one sec" as an amount; not "sorry": "sorry, i was just writing something down" then went DOWN)
+    r"one\s+sec|a\s+sec|one\s+second|one\s+moment|just\s+a\s+(?:sec|second|moment|minute)|hang\s+on|"
     r"yes,?\s+i'?m\s+(?:here|back|listening)|can\s+you\s+hear\s+me"
 )
 _OPENER = re.compile(

@@ -1068,6 +1068,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?<!twice\s)(?<!half\s)(?<!times\s)(?:just\s+)?as\s+(?:high|low|fast|slow|quick|close|far|near|left|right|much)\s+"
      r"(?:\w+\s+){0,4}?as\s+(?!(?:possible|you\s+can|it\s+can|we\s+can|you\s+could|it\s+could|can\s+be|is\s+safe|"
      r"safely|ever|humanly)\b)|"
+     # round 15: what is written down, with its object ("sorry, i was just jotting a number down" went DOWN)
+     r"(?:write|writes|writing|wrote|written|jot|jots|jotting|jotted|note|notes|noting|noted|scribbl\w*|copy|copying|copied)\s+"
+     r"(?:(?:it|that|this|something|some|a|an|the|those|these|my|your|his|her|them)\s+(?:\w+\s+)?)?down\b|"
      # the particle of a phrasal verb that is no motion: "wrap up", "set up", "shut down", "write it down"
      r"(?:wrap|wrapped|wrapping|give|gave|giving|set|setting|hang|hung|show|showed|mix|mixed|sum|summed|shut|warm|"
      r"warmed|boot|booted|power|powered|load|loaded|clean|cleaned|tidy|tidied|catch|caught|fire|fired|break|broke|write|"

@@ -62,8 +62,9 @@ def read_state_then_remedy(text: str, object_names: Sequence[str] = ()) -> tuple
         return text, None
     if re.search(r"\b(?:too|so|way|much|far)\s+(?:\w+\s+)?" + states[0], first.lower()):
         return text, None  # "too slow" / "so slow": the complaint frames read it already
-    if re.search(rf"\b{states[0]}\s+(?:down|up|it|things|everything|the|that|this|for)\b", low):
+    if re.search(rf"\b{states[0]}\s+(?:down|up|it|things|everything|for)\b", low):
         return text, None  # round 15: "slow down for 3 seconds, then speed up" is an order (a profile), no state
+        # ("proper slow this, quicker" is Yorkshire's "this is proper slow": "this" after it stays a state)
     axis, sign = _STATE[states[0]]
     rest = "".join(clauses[1:])
     low_rest = rest.lower()

@@ -194,6 +194,7 @@ def test_the_beat_doubled_is_the_speed(matcher, demo):
     ("it's rushing ahead of us, slower", ["speed_decrease"]),                   # no forward
     ("oh brilliant, it nearly clipped the apple. further from it please", ["obj_distance_increase:apple"]),
     ("hang on - can you hear me - make it a bit faster", ["speed_increase"]),   # a call's asides, no amount
+    ("sorry, i was just jotting a number down", None),                        # an apology is no opener to cut
     ("in a meeting with the supplier, go a touch higher", ["z_cart_increase"]),  # the supplier is context
 ])
 def test_round_15_report_mends(matcher, demo, line, expected):
