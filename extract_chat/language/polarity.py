@@ -70,12 +70,16 @@ _SPEED_NOUN = (r"(?:the\s+|its\s+|your\s+|this\s+|that\s+|a\s+|overall\s+)*"
                # the beat as the speed ("take the revs down a bit", "bring the bpm up": both moved the path)
                r"(?:(?:tool|arm|travel|traverse|motion|movement|approach|joint|robot|feed)\s+)?(?:speed|pace|tempo|velocity|revs|rpm|bpm)")
 _ROOM_NOUN = r"(?:the\s+|its\s+|your\s+|a\s+)*(?:clearance|gap|margin|berth|offset|separation|stand-?off)"
-_MADE_MORE = (r"(?:should|must|needs?\s+to|has\s+to|have\s+to|ought\s+to|will\s+have\s+to|to)\s+be\s+(?:\w+\s+)?"
-              r"(?:increased|widened|enlarged|extended|raised|boosted|made\s+(?:bigger|larger|wider|greater|higher))")
-_MADE_LESS = (r"(?:should|must|needs?\s+to|has\s+to|have\s+to|ought\s+to|will\s+have\s+to|to)\s+be\s+(?:\w+\s+)?"
-              r"(?:reduced|decreased|narrowed|shortened|lowered|cut|made\s+(?:smaller|narrower|tighter|lower|less))")
+_TO_BE = r"(?:should|must|needs?\s+to|has\s+to|have\s+to|ought\s+to|will\s+have\s+to|to)\s+be\s+(?:\w+\s+)?"
+_MADE_MORE = _TO_BE + r"(?:increased|widened|enlarged|extended|raised|boosted|made\s+(?:bigger|larger|wider|greater|higher))"
+_MADE_LESS = _TO_BE + r"(?:reduced|decreased|narrowed|shortened|lowered|cut|made\s+(?:smaller|narrower|tighter|lower|less))"
 """Round 15: a quantity said to be made more or less, in the passive ("the clearance to the water jug is
 insufficient and must be increased", "the speed is insufficient; it should be increased": both asked)."""
+
+
+def _made(noun: str, made: str) -> str:
+    """The passive said of `noun`, after it or after an "it" that points back at it (`_MADE_MORE`, `_MADE_LESS`)."""
+    return rf"{noun}\b(?:\s+[a-z']+){{0,7}}?\s+{made}|{noun}\b[^.!?]{{0,60}}?[,;]\s*(?:so\s+)?it\s+{made}"
 _MAY = r"(?:(?:should|could|can|must|might|needs?\s+to|has\s+to|ought\s+to|to)\s+)?(?:\w+\s+)?"
 """A height word whose object is the speed ("drop the speed a little") or the room ("raise the
 clearance"): the words of that noun's axis, claimed before the height words."""
@@ -881,14 +885,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (rf"(?:{_UP_WORDS})\s+{_ROOM_NOUN}", DISTANCE, +1, False),
     (rf"(?:{_DOWN_WORDS})\s+{_ROOM_NOUN}", DISTANCE, -1, False),
     # the passive, after the quantity or after an "it" that points back at it (`_MADE_MORE`)
-    (rf"{_ROOM_NOUN}\b(?:\s+[a-z']+){{0,7}}?\s+{_MADE_MORE}|{_ROOM_NOUN}\b[^.!?]{{0,60}}?[,;]\s*(?:so\s+)?it\s+{_MADE_MORE}",
-     DISTANCE, +1, False),
-    (rf"{_ROOM_NOUN}\b(?:\s+[a-z']+){{0,7}}?\s+{_MADE_LESS}|{_ROOM_NOUN}\b[^.!?]{{0,60}}?[,;]\s*(?:so\s+)?it\s+{_MADE_LESS}",
-     DISTANCE, -1, False),
-    (rf"{_SPEED_NOUN}\b(?:\s+[a-z']+){{0,7}}?\s+{_MADE_MORE}|{_SPEED_NOUN}\b[^.!?]{{0,60}}?[,;]\s*(?:so\s+)?it\s+{_MADE_MORE}",
-     SPEED, +1, False),
-    (rf"{_SPEED_NOUN}\b(?:\s+[a-z']+){{0,7}}?\s+{_MADE_LESS}|{_SPEED_NOUN}\b[^.!?]{{0,60}}?[,;]\s*(?:so\s+)?it\s+{_MADE_LESS}",
-     SPEED, -1, False),
+    (_made(_ROOM_NOUN, _MADE_MORE), DISTANCE, +1, False),
+    (_made(_ROOM_NOUN, _MADE_LESS), DISTANCE, -1, False),
+    (_made(_SPEED_NOUN, _MADE_MORE), SPEED, +1, False),
+    (_made(_SPEED_NOUN, _MADE_LESS), SPEED, -1, False),
     (r"slow(?:s|ed|ing)?\s+(?:it\s+|things\s+|everything\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|"
      r"run|path|thing|pace|speed|approach)\s+|(?:the\s+)?(?:whole|entire)\s+(?:thing|motion|movement|run)\s+|"
      # a place as the object: "slow this part down" (its "down" moved the path down too)
