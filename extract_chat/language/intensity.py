@@ -732,7 +732,7 @@ _STEP_NOUNS = (r"notch(?:es)?|steps?|clicks?|ticks?|bits?|increments?|units?|lev
                # a length by a nickname or a size ("down 2 mils", "3 thous", "two paces"): an amount it asks about
                r"mils?|thous?|microns?|klicks?|paces|strides|spans|handspans|hairs|whiskers|smidges|smidgens|"
                r"pips|pts|degs|revs|rpms?|percents|pcts?|mms?|cms?|ccs?|fingerwidths|widths|sizes|shades|bars|ticks")
-_COUNTED = (rf"(?:{_NUMERAL})\s+(?:(?:more|extra|other|odd|whole|big|small|new|different|separate|full|hungry|"
+_COUNTED = (rf"(?:{_NUMERAL})\s+(?:(?:more|less|fewer|extra|other|odd|whole|big|small|new|different|separate|full|hungry|"
             rf"grumpy|angry|waiting)\s+)?(?!(?:{_UNIT}|{'|'.join(_PARTS)}|{_STEP_NOUNS})\b)"
             r"(?:[a-z]{2,}s|people|men|women|children|staff|folk)\b")
 _COUNT_RE = re.compile(
@@ -793,11 +793,12 @@ _CLAUSE_START = re.compile(r"(?:^|[,;:]|\b(?:and|then|or|now|so|no|yes|ok|okay|m
                            r"(?:(?:about|around|roughly|approximately|approx\.?|some|like|maybe|perhaps|say|just|only|"
                            r"another|a\s+further|an?\s+extra|a)\s+)*$", re.IGNORECASE)
 _SLOT_AFTER = re.compile(
-    r"\s*(?:(?:more|extra|further|farther|closer|nearer|higher|lower|up|down|left|right|forwards?|back(?:wards?)?|away|off|"
+    r"\s*(?:(?:more|less|extra|further|farther|closer|nearer|higher|lower|up|down|left|right|forwards?|back(?:wards?)?|away|off|"
     r"clear|faster|slower|quicker|speedier|sideways|upwards?|downwards?|times|x|to\s+the|towards?|in\b|out\b|over\b|ish|"
     r"shift|change|step|nudge|bump|drop|rise|raise|lift|notch(?:es)?|of\s+(?:that|those|it|these|this|the\s+speed|"
     r"the\s+pace))\b|-)", re.IGNORECASE)
-"""After a number: a way, a comparative or "more" ("0.05 closer", "2 more", "a 0.3 shift to the right")."""
+"""After a number: a way, a comparative, "more" or "less" ("0.05 closer", "2 more", "a 0.3 shift to the right";
+round 16: "slower, 0.05 less speed" dropped its amount while "0.1 more speed" kept it)."""
 _CLAUSE_END = re.compile(r"\s*(?:(?:or\s+so|please|pls|thanks|thank\s+you|cheers|then|instead|too|again|ok|okay|yeah|"
                          r"would\s+you|will\s+you|if\s+you\s+can|maybe|perhaps|i\s+think|i\s+guess)\b\s*,?\s*)*"
                          r"(?:[,.;!?)]|$)", re.IGNORECASE)

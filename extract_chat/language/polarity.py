@@ -31,6 +31,7 @@ from dataclasses import dataclass, replace
 from extract_chat.language.patterns import compiled
 from extract_chat.language.politeness import POLITE_IF
 from extract_chat.language.speed_talk import speed_idioms
+from extract_chat.language.vocabulary import MOTION_NAMES
 
 VERTICAL, LATERAL, DEPTH, DISTANCE, SPEED = "vertical", "lateral", "depth", "distance", "speed"
 BITE = "bite"
@@ -2207,14 +2208,9 @@ _ADJECTIVES = frozenset("right left low high top bottom upper back front fast sl
                         "far closer nearer higher lower faster slower quicker further farther".split())
 """Direction words that may be the adjective of a noun; comparatives too: "a closer look", "a
 higher score", "a quicker answer" name no way ("a closer pass", "a slower rate" do: motion nouns)."""
-_MOTION_NOUNS = frozenset("""
-path paths route trajectory motion movement move moves pass passes arc sweep swing run runs approach speed pace tempo
-velocity rate clip lick speeds setting spot place distance course orbit loop lap
-height level position point way line angle turn turns curve stretch leg stage altitude elevation clearance
-distance gap margin trip journey go setting enough gear swoop dive dip climb descent ascent drop rise glide flight
-flyby hover lift landing entry exit pull push sweep pass
-cycle routine sequence process operation program programme procedure toolpath
-revs rpm bpm lag latency delay offset separation standoff
+_MOTION_NOUNS = MOTION_NAMES | frozenset("""
+angle ascent clearance climb clip descent dip drop enough entry exit flight flyby gear glide hover landing lap leg
+lick lift loop margin orbit paths position pull push rise setting speeds stage stretch turn
 """.split())
 _COMPARATIVES = frozenset("""
 tighter wider snappier gentler smoother sooner later earlier more less higher lower faster slower quicker closer nearer

@@ -33,6 +33,7 @@ from dataclasses import dataclass
 
 from extract_chat.language.axis_ends import ENDS
 from extract_chat.language.learned_reader import Reading
+from extract_chat.language.vocabulary import ARM_AND_SIDES, MOTION_NAMES
 
 FLOORS = {
     "low_confidence": 0.7,
@@ -153,17 +154,15 @@ def vouches_for_part(reading: Reading, feature_kind: str, part: str, line: str,
 
 
 _THE_NOUN = re.compile(r"\bthe\s+([a-z]+)")
-MOTION_NOUNS = frozenset("""
-arm robot spoon fork path route motion movement move moves speed pace tempo gripper tool tip hand end whole way
-side front back top bottom table line trajectory thing bit rest approach start other first last next same
-clearance gap distance room space height air daylight edge middle centre center person patient user lid
-left right far near machine bot elbow wrist joint base effector feeding spoonful bite bites scoop velocity timing
-one part stretch section run pass
+MOTION_NOUNS = MOTION_NAMES | ARM_AND_SIDES | frozenset("""
+bite bites bot clearance daylight effector elbow far fork joint lid machine near patient person scoop spoon spoonful
+stretch timing tip user
 """.split())
 """What "the ..." may name in a line whose reading is applied without a yes, besides the scene's
 objects: the arm, its tool, its path and their parts. "lower the volume" was read as LOWER at 0.85
 (the rules asked: no object of the scene is a volume); a thing that is neither the scene's nor the
-motion's is another topic, and the reading stays an offer."""
+motion's is another topic, and the reading stays an offer. (Round 16: built on `vocabulary`, so every name of the
+motion the other readers know counts here too: "the arc", "the sweep", "the revs" were another topic here only.)"""
 
 
 def _names_only_the_scene(line: str, object_names: Sequence[str]) -> bool:

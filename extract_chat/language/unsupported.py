@@ -26,6 +26,7 @@ from functools import lru_cache
 
 from extract_chat.language.patterns import compiled
 from extract_chat.language.politeness import POLITE_IF
+from extract_chat.language.vocabulary import ARM_AND_SIDES, MOTION_NAMES
 
 _OBJ = r"(?:the|a|an|it|that|this|them|my|your|\w+)"
 _NOT_THE_ARM = (r"(?!(?:arm|gripper|tool|hand|path|trajectory|height|speed|pace|motion|movement|whole|end|wrist|"
@@ -457,23 +458,15 @@ unless return returning pour pouring push pushing press pressing wipe wiping sha
 as "pause" and the line is refused, not read as a filler beside the part it could do."""
 
 # Words in an object slot that are not objects: the arm, the path, the table, directions.
-NOT_OBJECTS = frozenset("""
-table tabletop surface floor ground arm robot gripper tool hand wrist path route trajectory motion movement
-way side left right top bottom middle center centre front back rear end start beginning goal target speed pace
-distance height gap space room edge corner corners turns line point points thing stuff it them one other same
-whole rest area spot place line course camera finish halfway clouds sky air earth comfort liking taste train
-deadline maniac gas brake brakes pedal accelerator moment second seconds bit lot little time day afternoon morning evening night week
-previous current original upper lower part section half last first next new old usual other object objects obstacle obstacles things
-very least most moment minute minutes rate pace level lead way base metal run pass approach journey trip
-move moves swing sweep arc attempt try go runs passes feed feedrate rpm throughput tempo velocity
-ceiling roof rafters stratosphere heavens curve hump elevation altitude
-cycle cycles routine routines sequence process operation program programme job procedure toolpath everything feeding
-fine okay alright ok good great perfect
-wobble wobbles jerk jerks judder shudder jitter jitters lurch lurches swoop swoops dive wiggle wiggles
-leeway headroom clearances gaps
-width widths breadth length thickness minimum min maximum max tops
-millimetre millimeter millimetres millimeters centimetre centimeter centimetres centimeters inch inches letter
-revs revolutions bpm lag latency delay offset separation standoff stand-off
+NOT_OBJECTS = MOTION_NAMES | ARM_AND_SIDES | frozenset("""
+accelerator afternoon alright area attempt beginning brake brakes breadth camera ceiling centimeter centimeters
+centimetre centimetres clearances clouds comfort corner corners current cycles day deadline earth evening everything
+feed feedrate fine finish floor gaps gas goal good great ground half halfway headroom heavens hump inch inches it
+jerk jerks jitter jitters job judder lead least leeway length letter liking little lot lower lurch lurches maniac
+max maximum metal millimeter millimeters millimetre millimetres min minimum minute minutes moment morning most new
+night object objects obstacle obstacles ok okay old original pedal perfect points previous rafters rear revolutions
+roof routines second seconds shudder sky stand-off stratosphere stuff surface swoops tabletop target taste them
+thickness things throughput time tops train try upper usual very week width widths wiggle wiggles wobble wobbles
 """.split())
 """(amounts11: a size or bound said of an amount is no thing: "the width of my hand", "14 cm clear of the jug
 minimum", "3 cm tops".) (scope9: with the motion's own unsteadiness said as a noun: "the wobble near the jug is because it's too fast".)
