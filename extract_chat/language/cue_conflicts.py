@@ -28,6 +28,10 @@ How, per kind of cue (each a class of wording, never one line):
 - a line that asks for NO change ("don't do anything", "leave it alone") yet acted;
 - a COUNT the result falls short of ("sort both" with one change done): half a request;
 - "to <adjective>" with no verb ("to high"): likely "too high", a complaint the other way.
+- WORDS OF ANOTHER LANGUAGE before a place ("pavoli near the bowl please", "thodu dhire near her mouth"):
+  the foreign words are the request, whose meaning is unknown, and "near the bowl" is only where; read
+  as "closer to the bowl" it moved closer where the speaker asked to go slowly (round 16's validation set).
+  (`foreign_words_before_place`: the matcher asks with its own lead, which names the words.)
 
 The guard only turns acts into questions, so it can never add a wrong-way move; it is kept
 because it removes wrong acts at a small cost in right ones (the lane notes give the counts)."""
@@ -188,6 +192,22 @@ def conflicting_cue(text: str, acted: Sequence[Acted], names: Sequence[str]) -> 
         if (too := _TO_FOR_TOO.search(part)) is not None:
             return f"{too.group(0).strip()!r} has no verb: likely 'too', a complaint, not {a.feature_id}"
     return None
+
+
+_WORDS_BEFORE_PLACE = _rx(r"^\s*(?:please\s+|pls\s+|just\s+)?(?P<words>[a-z]+(?:\s+[a-z]+){0,2}?)(?:\s+please|\s+pls)?\s+"
+                         r"(?:near|by|around|round|past|next\s+to|at|beside)\s+(?:the\s+|her\s+|his\s+|their\s+|my\s+)?object\b")
+
+
+def foreign_words_before_place(part: str) -> str | None:
+    """The words opening a part before a place ("pavoli" in "pavoli near the object please") when each is a word of
+    another language (`typos.foreign_word`); None otherwise ("slow near the object", "slo near the object": a slip)."""
+    m = _WORDS_BEFORE_PLACE.match(part.lower())
+    if m is None:
+        return None
+    from extract_chat.language.typos import foreign_word
+
+    words = m.group("words").split()
+    return m.group("words") if all(foreign_word(w) for w in words) else None
 
 
 def _speed_noun_beside(part: str, acted: Acted, names: Sequence[str]) -> str | None:

@@ -84,10 +84,9 @@ def _without_foreign_tail(text: str) -> str:
     m = _LAST_WORD_AFTER_COMMA.search(text)
     if m is None or len(text[:m.start()].split()) < 2:
         return text
-    from extract_chat.language.typos import correct_typos, is_real_word
+    from extract_chat.language.typos import foreign_word
 
-    word = m.group(1).lower()
-    if is_real_word(word) or correct_typos(word, [])[1]:
+    if not foreign_word(m.group(1).lower()):
         return text
     return text[:m.start()]
 

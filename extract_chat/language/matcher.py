@@ -78,7 +78,12 @@ from extract_chat.language.compound import (
     without_closing_both,
 )
 from extract_chat.language.concessions import read_concession
-from extract_chat.language.cue_conflicts import Acted, conflicting_cue, without_speaker_places
+from extract_chat.language.cue_conflicts import (
+    Acted,
+    conflicting_cue,
+    foreign_words_before_place,
+    without_speaker_places,
+)
 from extract_chat.language.denied_state import read_denied_state
 from extract_chat.language.discourse import (
     join_word_compounds,
@@ -998,6 +1003,11 @@ class Matcher:
             # safety10: "the ceiling is too low in here" went UP: the "too" is the thing's, not the arm's (the pattern
             # holds the whole line, one clause, so no request can be in it)
             doubt = "a complaint about something that is neither the motion nor a scene object ('the ceiling is too low')"
+        if doubt is None and (foreign := _foreign_request(result, text, names)) is not None:
+            words, thing = foreign
+            doubt = f"{words!r} is no English word and asks for the change; the words after it only say where"
+            lead = (f"I don't know {words!r}, so I haven't moved anything: say the change in English, e.g. "
+                    f"'slower near the {thing}' or 'closer to the {thing}'.")
         if doubt is None:
             # safety11: one guard for every kind of cue that conflicts with the change read (`cue_conflicts`)
             doubt = conflicting_cue(text, [Acted(s[0] if (s := _side(fm.feature)) else None, s[1] if s else 0,
@@ -2855,6 +2865,20 @@ def _outside_idioms(found: list, masked: str) -> list:
              if h.fixed and h.start >= 0 and h.axis in (SPEED, VERTICAL)]
     return [u for u in found if u.category not in _IDIOM_CAN_HOLD
             or not any(a <= u.start < b for a, b in spans)]
+
+
+def _foreign_request(result: MatchResult, text: str, names: Sequence[str]) -> tuple[str, str] | None:
+    """(the words of another language, the object) when a distance change was read from a part that opens with
+    words no English list has before the object's place ("pavoli near the bowl please": `foreign_words_before_place`);
+    None otherwise."""
+    for fm in result.features:
+        side = _side(fm.feature)
+        if fm.feature.object is None or side is None or side[0] != DISTANCE:
+            continue
+        words = foreign_words_before_place(mask_objects(fm.text or text, names))
+        if words is not None:
+            return words, fm.feature.object.name
+    return None
 
 
 _PRAISE_OPENER = re.compile(r"^(?:(?:oh|ooh|ah|yeah|well)\s+)?(?:wow+|great|brilliant|wonderful|lovely|fantastic|amazing|"

@@ -284,6 +284,13 @@ def is_real_word(word: str) -> bool:
     return word in NEAR_MISS_WORDS or word in _vocabulary() or _in_dictionary(word)
 
 
+def foreign_word(word: str, object_names: Iterable[str] = ()) -> bool:
+    """A word that no English word list has and that is no slip of a word the assistant reads: a word of another
+    language ("walaal", "pavoli", "thodu"). Its meaning is unknown, so it is never read as a direction, and a
+    direction read beside it in its place may be its place only (`cue_conflicts`)."""
+    return not is_real_word(word) and not correct_typos(word, tuple(object_names))[1]
+
+
 def _cheaply_real(word: str) -> bool:
     """A real word by the model's vocabulary or the near-miss list (no dictionary read)."""
     return word in NEAR_MISS_WORDS or word in _vocabulary()
