@@ -78,6 +78,9 @@ NON_MOTION_PHRASES: tuple[tuple[str, re.Pattern], ...] = (
     ("a place", _rx(r"\b(?:down|up)\s+(?:the|that|this)\s+(?:hall|hallway|corridor|road|street|lane|stairs|pub|shop|"
                     r"ward|garden|way)\b")),
     ("a place", _rx(r"\b(?:heading|going|popping|nipping|running|off)\s+(?:down|up|back)\s+(?:to|for)\b")),
+    # round 16 (val16): the speaker's mood ("b'y, I'm feelin' some low today" went DOWN)
+    ("the speaker's mood", _rx(r"\bi'?m\s+(?:(?:feel(?:ing|in'?)|getting|a|bit|some|proper|really|so|pretty|quite|well|"
+                               r"little)\s+){1,3}(?:low|down|blue)\b(?!\s+(?:on|to|for|with|by|near|from)\b)")),
     # a time
     ("a time", _rx(r"\b(?:be|i'?ll\s+be|i\s+will\s+be|i'?m|we'?ll\s+be|be\s+right)\s+(?:right\s+)?back\b")),
     ("a time", _rx(r"\bback\s+(?:in|after|at)\s+(?:a|an|one|two|three|five|ten|fifteen|twenty|half|\d+|lunch|"

@@ -28,7 +28,9 @@ _OPENER_WORD = (
     # round 15 (set 15, tuning): a video call's asides before their dash ("one sec - yes I'm here - can you make the arm
     # slower" read "one sec" as an amount; not "sorry": "sorry, i was just writing something down" then went DOWN)
     r"one\s+sec|a\s+sec|one\s+second|one\s+moment|just\s+a\s+(?:sec|second|moment|minute)|hang\s+on|"
-    r"yes,?\s+i'?m\s+(?:here|back|listening)|can\s+you\s+hear\s+me"
+    r"yes,?\s+i'?m\s+(?:here|back|listening)|can\s+you\s+hear\s+me|"
+    # round 16 (val16): the North's greeting and Newfoundland's word of address ("eh up, is it on?" went UP, "b'y, ...")
+    r"(?:eh|ey|ay|'?ey)\s+up|b'y"
 )
 _OPENER = re.compile(
     # a discourse word before a comma (or a dash, colon, ellipsis): "hey, ...", "ok so, ..."

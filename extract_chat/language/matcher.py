@@ -196,7 +196,7 @@ from extract_chat.language.second_reading import (
     vouches_for_part,
     why_not,
 )
-from extract_chat.language.similes import drop_manner, drop_trailing_simile
+from extract_chat.language.similes import drop_manner, drop_trailing_maxim, drop_trailing_simile
 from extract_chat.language.speaker_asides import blank_speaker_asides
 from extract_chat.language.speech_acts import (
     is_description,
@@ -644,6 +644,8 @@ class Matcher:
                 fixed, rhetorical = read_rhetorical_request(fixed)  # round 15
                 fixed, denied = read_denied_state(fixed, [o.name for o in scene.objects])  # round 13
                 fixed, simile = drop_trailing_simile(fixed)  # round 13
+                if simile is None:
+                    fixed, simile = drop_trailing_maxim(fixed)  # round 16
                 fixed, manner = drop_manner(fixed)  # round 13, after set 13's measurement
                 fixed, remedy = read_state_then_remedy(fixed, [o.name for o in scene.objects])  # round 13
                 fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])

@@ -49,6 +49,24 @@ def drop_trailing_simile(text: str) -> tuple[str, str | None]:
     return text, None
 
 
+_TRAILING_MAXIM = re.compile(
+    r"^(?P<main>.*?\S)\s*[,;.!-]+\s*(?P<maxim>(?:you|one)\s+(?:don'?t|do\s+not|does\s+not|doesn'?t|never)\s+"
+    r"(?!(?:want|need|have|get|go|come|move|stay|keep|let|make|give|touch|hit)\b)[a-z]+\s+(?:a|an)\s+[^,.;!?]*)[.!]*\s*$",
+    re.IGNORECASE,
+)
+"""Round 16 (val16): a trade's saying after the change ("slower mate, you don't rush a big limb down", "one does not
+rush a pour"): the reason for the change, said of any such thing ("a"), not a second change ("down" went LOWER).
+Not a verb of moving or of wanting ("you don't want a crash", "you never go a bit left": an order or its goal)."""
+
+
+def drop_trailing_maxim(text: str) -> tuple[str, str | None]:
+    """(the line without a trailing saying, a note), or (text, None): only after a part that names a way."""
+    m = _TRAILING_MAXIM.match(text)
+    if m is None or not _WAY.search(m.group("main")):
+        return text, None
+    return m.group("main").rstrip(" ,"), f"left out {m.group('maxim')!r}: a saying, the reason for the change"
+
+
 _MANNER = re.compile(r"(?:^|(?<=[\s,]))(?:softly|gently|carefully|tenderly|delicately|smoothly)(?:\s+does\s+it)?(?=$|[\s,.!])[,.!]?\s*",
                      re.IGNORECASE)
 _PLACE_MOVE = re.compile(
