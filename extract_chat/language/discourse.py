@@ -67,11 +67,14 @@ _TAIL = re.compile(
     # a thanks or a "well" in the speaker's language ("2 cm more, takk", "go up 0.2 then, jaeja")
     # (round 14, its validation set: "kid" and the Malayalam "chetta" as address, the Serbian "hvala" as thanks; its
     # report set, after the measurement: the Urdu "yaar", the Tamil "da", the Brummie "bab", the Danish "tak"; round
-    # 15's validation set: the Cumbrian "marra"; words no English list has go by `_without_foreign_tail`)
+    # 15's validation set: the Cumbrian "marra"; words no English list has go by `_without_foreign_tail`; round 16 below)
     r"(?<!\bi )(?<!\bwe )(?<!you )(?<!they )(?<!'d )(?<!\boh )(?<!would )(?<!\bso )(?<!the )(?<!\ba )(?<!his )(?<!her )(?<!your )(?<!our )(?<!this )(?<!that )"
     r"(?<!to )(?<!for )(?<!with )(?<!from )(?<!\bat )(?<!\bby )(?<!\bmy )(?:my\s+)?"
     r"(?:hun|hon|honey|love|luv|pet|dear|darling|babe|bro|bruv|boyo|boy|our\s+kid|handsome|sweetheart|sweetie|"
-    r"chief|boss|kid|marra|yaar|bab|da|takk|tak|hvala|jæja|ishi|krub|khrub|krap|khrap|chetta|chettan|chechi|bhai|bhaiya)))+\s*[.!]*\s*$",
+    r"chief|boss|kid|marra|yaar|bab|da|takk|tak|hvala|jæja|ishi|krub|khrub|krap|khrap|chetta|chettan|chechi|bhai|bhaiya|"
+    # round 16 (val16): Newfoundland's "b'y", the Khmer "bong" and the Uzbek "aka" (brother) ("raise her 1 b'y" dropped
+    # its "1"; "keep at least 16 cm from the cup bong" was refused for an absent "cup bong")
+    r"b'y|bong|aka)))+\s*[.!]*\s*$",
     re.IGNORECASE,
 )
 

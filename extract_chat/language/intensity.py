@@ -783,12 +783,13 @@ _SLOT_BEFORE = re.compile(
     r"(?:\b(?:up|down|left|right|forwards?|backwards?|back|high|higher|low|lower|close|closer|near|nearer|far|further|"
     r"farther|away|fast|faster|slow|slower|quick|quicker|sideways|upwards?|downwards?|in|out|over|by|of|another|extra|"
     r"additional|plus|more|than|least|most|but|instead|raise|lift|drop|sink|move|go|shift|slide|nudge|bump|scoot|bring|"
-    r"take|push|pull|speed|pace|quicken|slow|tuck|get|keep|stay|sit|it|them|that|this|everything|reduce|increase|"
+    r"take|push|pull|speed|pace|quicken|slow|tuck|get|keep|stay|sit|it|(?:raise|lift|lower|drop|move|bring|take|push|pull|shift|nudge|bump|put|slide|sink|tuck|get|ease)\s+(?:her|him)|them|that|this|everything|reduce|increase|"
     r"decrease|cut|add|knock|trim|boost|come|head|step|dip|edge|opposite|reverse|way|again|same)"
     r"|[(=~+-])\s*(?:(?:about|around|roughly|approximately|approx\.?|some|like|maybe|perhaps|say|just|another|"
     r"a\s+further|an?\s+extra|a)\s+)*$", re.IGNORECASE)
 """scope10: the words before a number that make it an amount: a way or a verb of moving ("up 2", "lower it 3"), "by",
-"another", "than" ..., with hedges between ("left about 0.1")."""
+"another", "than" ..., with hedges between ("left about 0.1"); round 16: the arm called "her" ("raise her 1 b'y" moved
+7 cm, its "1" not read)."""
 _CLAUSE_START = re.compile(r"(?:^|[,;:]|\b(?:and|then|or|now|so|no|yes|ok|okay|make\s+it|make\s+that|call\s+it)\b)\s*"
                            r"(?:(?:about|around|roughly|approximately|approx\.?|some|like|maybe|perhaps|say|just|only|"
                            r"another|a\s+further|an?\s+extra|a)\s+)*$", re.IGNORECASE)

@@ -19,7 +19,9 @@ import re
 
 _WAY = re.compile(
     r"\b(?:higher|lower|up|down|left|right|closer|nearer|further|farther|away|faster|slower|quicker|forwards?|"
-    r"backwards?|raise|lift|drop|speed\s+up|slow\s+down|slow|slowly|quick|quickly)\b", re.IGNORECASE)
+    r"backwards?|raise|lift|drop|speed\s+up|slow\s+down|slow|slowly|quick|quickly|"
+    # round 16 (val16): a complaint's way ("it's too low, like a sole dragging on cobbles, lift it")
+    r"too\s+(?:low|high|fast|close|near|far))\b", re.IGNORECASE)
 _TRAILING_SIMILE = re.compile(
     r"^(?P<main>.*?\S)\s*,?\s+(?P<simile>(?:just\s+)?like\s+(?:you'?re\s+|you\s+are\s+|it'?s\s+|its\s+|it\s+is\s+|"
     # (round 15: a thing doing it, "like the shoulders dropping")
