@@ -22,7 +22,7 @@ _TASTE = (r"(?:likes?|liked|prefers?|preferred|enjoys?|enjoyed|loves?|loved|(?:i
           r"(?:handle|take|cope\s+with|manage))")
 _CONCESSION = re.compile(
     rf"^\s*(?:(?:i\s+know|sure|ok(?:ay)?|yes|yeah|granted|look|now|normally|usually|generally|i\s+get\s+(?:it|that))\s*,?\s+)?"
-    rf"(?:(?:normally|usually|generally|always|really)\s+)?{_PERSON}\s+(?:(?:normally|usually|generally|always|really|"
+    rf"(?:(?:normally|usually|generally|always|really)\s+)?{_PERSON}(?:\s+|(?='))(?:(?:normally|usually|generally|always|really|"
     rf"quite|does)\s+)?{_TASTE}\b(?P<granted>[^,;.!?]{{0,50}}?)\s*,?\s+(?:but|though|although|yet)\s+(?P<rest>\S.*)$",
     re.IGNORECASE)
 

@@ -122,7 +122,7 @@ _COUNT = _rx(r"\b(?:sort|fix|do|change|mend)\s+(?:both|the\s+two|all\s+three|the
 _TO_FOR_TOO = _rx(r"(?:^|\b(?:it|its|it's|is|way|far|much|bit|just|abit)\s+)to\s+(?:high|low|fast|slow|quick|close|near|"
                   r"far|hi|lo)(?=\s*(?:$|[,.!?;]|(?:and|but|now|today|again|there|here|mate|please|pls)\b))")
 _CLAUSE = re.compile(r"\s*(?:[,;.!?]|\bbut\b|\band\b|\bthen\b)\s*")
-_SPEED_JUDGED = _rx(r"\b(?:speed|pace|tempo|velocity)\s+(?:is|was|'s)\s+(?:fine|ok|okay|good|great|right|perfect)\b")
+_SPEED_JUDGED = _rx(r"\b(?:speed|pace|tempo|velocity)(?:\s+(?:is|was)|\s*'s)\s+(?:fine|ok|okay|good|great|right|perfect)\b")
 
 
 _SPEAKER_PLACE = _rx(r"(?:^|\b(?:from|over|out|in|around|round)\s+)(?:up|down|back)\s+(?:here|there)"

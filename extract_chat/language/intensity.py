@@ -736,7 +736,7 @@ _COUNTED = (rf"(?:{_NUMERAL})\s+(?:(?:more|less|fewer|extra|other|odd|whole|big|
             rf"grumpy|angry|waiting)\s+)?(?!(?:{_UNIT}|{'|'.join(_PARTS)}|{_STEP_NOUNS})\b)"
             r"(?:[a-z]{2,}s|people|men|women|children|staff|folk)\b")
 _COUNT_RE = re.compile(
-    r"(?<![\w.])(?:(?:have|has|had|'ve|'d|got|gotten|there\s+(?:are|is|were|'re|'s)|drank|drunk|downed|necked|with|"
+    r"(?<![\w.])(?:(?:have|has|had|'ve|'d|got|gotten|there(?:\s+(?:are|is|were|'re)|\s*'s)|drank|drunk|downed|necked|with|"
     r"pick|picking|load|loading|pack|packing|serve|serving|feed|feeding|see|seeing|process|"
     r"processing|sort|sorting|ship|finish|get\s+through)\s+(?:(?:another|only|about|around|over|nearly|"
     rf"almost|like|at\s+least|a\s+good)\s+)?{_COUNTED}|"
@@ -765,7 +765,7 @@ _CARDINAL_CUE = re.compile(r"one|two|thr|four|five|six|seven|eight|nine|ten|elev
 """Letters one of which a number in words holds: the cheap test before the story patterns."""
 
 
-_HAD = re.compile(r"(?:have|has|had|'ve|'d|got|gotten|there\s+(?:are|is|were|'re|'s)|drank|drunk|downed|necked|with)\s",
+_HAD = re.compile(r"(?:have|has|had|'ve|'d|got|gotten|there(?:\s+(?:are|is|were|'re)|\s*'s)|drank|drunk|downed|necked|with)\s",
                   re.IGNORECASE)
 
 

@@ -101,7 +101,7 @@ _OPEN_IT_UP = re.compile(r"\b(?P<verb>open|opens|opening|loosen|loosens|widen|wi
 """asks10: "open it up" about room named in the line: widen it (its "up" is no height)."""
 _ROOM_SCANT = re.compile(
     rf"\b(?P<head>{_ROOM_NOUNS}(?:\s+(?:to|from|around|round|near|by|with|at|past)\s+(?:the\s+|that\s+|this\s+)?[a-z]+"
-    rf"(?:\s+[a-z]+)?)?\s+(?:is|'s|seems|looks|feels|was|gets)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|just|still|"
+    rf"(?:\s+[a-z]+)?)?(?:\s+(?:is|seems|looks|feels|was|gets)|\s*'s)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|just|still|"
     rf"really|kind\s+of|pretty|very|quite|so)\s+)*)(?P<adj>marginal|borderline|thin|slim|skinny|scant|meagre|meager|minimal|"
     rf"razor[\s-]+thin|paper[\s-]+thin|tight)\b", re.IGNORECASE)
 """asks10: the room said marginal or thin ("clearance to the jug is marginal"): too small, said plainly."""

@@ -709,6 +709,8 @@ class Matcher:
                 result = replace(result, notes=(f"read {original!r} as {reworded!r}", *result.notes))
             if chat_note is not None:
                 result = replace(result, notes=(chat_note, *result.notes))
+            if len(set(result.notes)) < len(result.notes):  # a reader run twice says its note once
+                result = replace(result, notes=tuple(dict.fromkeys(result.notes)))
             results.append(replace(result, utterance=original) if original != result.utterance else result)
         return results
 
@@ -2328,8 +2330,8 @@ def _after_colon(text: str, names: Sequence[str]) -> tuple[str, str | None]:
 
 
 _REASON = re.compile(
-    r"^(?:(?:because|since|cause|cos|as)\b|(?:the|this|that|my|your|our)\s+object\s+(?:is|'s|was|are|were|looks|seems|"
-    r"isn'?t|wasn'?t|aren'?t|won'?t)\b|"
+    r"^(?:(?:because|since|cause|cos|as)\b|(?:the|this|that|my|your|our)\s+object(?:\s+(?:is|was|are|were|looks|seems|"
+    r"isn'?t|wasn'?t|aren'?t|won'?t)|\s*'s)\b|"
     # a thing of the scene said to be there or to do something: "there's a cable by the bowl",
     # "the light reflects off the bowl"
     r"there'?s\b|there\s+(?:is|are|was|were)\b|(?:the|a|an)\s+(?!object\b)[a-z]+\s+(?:reflects|shines|glares|sits|lies|hangs|"
@@ -2487,7 +2489,7 @@ _OTHER_SUBJECT = re.compile(
 _SIDE_PART_SUBJECT = re.compile(
     r"(?:^|(?<=[,;:.!?]\s)|(?<=\bbut\s)|(?<=\band\s)|(?<=\bwhile\s)|(?<=\bthough\s))(?:(?:hmm|ok|so|well|honestly)\s+)?"
     r"the\s+(?:left|right|upper|lower|top|bottom|front|back|far|near)(?:[\s-]+(?:hand\s+)?(?:side|part|bit|end|half|section|one|"
-    r"stretch|leg))?\s+(?:is|was|looks|seems|feels|'s|are|goes|gets|sits)\s+(?:(?:a\s+bit|a\s+little|way|far|much|slightly|still|"
+    r"stretch|leg))?(?:\s+(?:is|was|looks|seems|feels|are|goes|gets|sits)|\s*'s)\s+(?:(?:a\s+bit|a\s+little|way|far|much|slightly|still|"
     r"really|kind\s+of|sort\s+of)\s+)?(?:too|so|not|a\s+bit|a\s+little|still|way)\b")
 """A side or a part of the path named as the subject of a judgement ("the left is too high", "the far end is a bit
 close"): a change of that part only."""

@@ -105,7 +105,7 @@ _MORE_AXIS = re.compile(
     r"(?:a\s+)?(?:bit|touch|tad|little|smidge|hair|notch)\b|on\b|in\b|across\b|over\b|for\b))", re.IGNORECASE)
 """"more z please", "a bit less x"."""
 _AXIS_STATE = re.compile(
-    rf"\b(?:the|its|your)\s+{_AXIS_LETTER}{_AXIS_NOUN}\s+(?:is|'s|looks|seems|sits|was|feels)\s+"
+    rf"\b(?:the|its|your)\s+{_AXIS_LETTER}{_AXIS_NOUN}(?:\s+(?:is|looks|seems|sits|was|feels)|\s*'s)\s+"
     r"(?P<deg>(?:(?:a\s+)?(?:bit|touch|tad|little|smidge|fair\s+bit|lot)|slightly|way|far|much|quite|really|very|still)\s+)?"
     r"(?:too\s+)?(?:(?P<low>low|small|short|little|under)|(?P<high>high|big|large|over|much))\b", re.IGNORECASE)
 """"the z is a bit low" (raise it), "the x value is too big" (lower it): the state said, the other way wanted."""

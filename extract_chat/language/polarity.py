@@ -269,7 +269,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"\s+(?:right\s+)?up\s+(?:at|to|towards?|for)\s+(?:it|the\s+(?:spoon|arm|fork|robot|food))", None, 0),
     # asks10: a state said to frighten or to be disliked is a complaint of it, whatever the order beside it says ("lower
     # please, high up is scary" asked: "high up" read as the wish; "bees hate fast movement, take it slower")
-    (r"(?:high\s+up|up\s+high|that\s+high|so\s+high|this\s+high|the\s+height|heights?)\s+(?:is|are|'s|feels|seems|looks|gets)\s+"
+    (r"(?:high\s+up|up\s+high|that\s+high|so\s+high|this\s+high|the\s+height|heights?)(?:\s+(?:is|are|feels|seems|looks|gets)|\s*'s)\s+"
      r"(?:(?:really|so|a\s+bit|kind\s+of|quite|very|pretty|too|a\s+little|super)\s+)?(?:scary|frightening|terrifying|dangerous|"
      r"unnerving|risky|unsafe|worrying|nerve-?wracking|alarming|too\s+much)", VERTICAL, -1),
     (r"(?:(?:that|so|this)\s+)?(?:fast|quick|speedy|rapid)(?:\s+(?:movement|motion|moves|moving|speed))?\s+(?:is|are|'s|feels|seems|"
@@ -306,7 +306,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # safety10: a side of the path named as the thing judged ("the right side is fine, the left is too high" went LEFT and
     # lower): a part, not a way; the matcher asks (`matcher._SIDE_PART_SUBJECT`), the features change the whole path
     (r"(?<=\bthe\s)(?:left|right|upper|lower|top|bottom|front|back|near|far)(?:[\s-]+(?:hand\s+)?(?:side|part|bit|end|half|"
-     r"section|one|stretch|leg))?(?=\s+(?:is|was|looks|seems|feels|'s|are|goes|gets|sits)\b)", None, 0),
+     r"section|one|stretch|leg))?(?=(?:\s+(?:is|was|looks|seems|feels|are|goes|gets|sits)|\s*'s)\b)", None, 0),
     # safety10: a bound said with "no less" / "no more" and a way ("no less slow than now" went FASTER): no change asked,
     # so no way (an amount after it, "no less than 5 cm", is the amount reader's minimum and is not read here)
     (r"(?:no|not\s+any|never\s+any|never)\s+(?:less|more)\s+(?:slow|fast|quick|high|low|close|near|far)\w*\s+than\b", None, 0),
@@ -404,7 +404,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?:take|takes|taking|took|taken|need|needs|spend|spends|use|uses)\s+"
      r"(?:(?:a\s+(?:bit|lot|little|good\s+bit|touch|tad|fair\s+bit)|much|slightly|way|far|somewhat|quite\s+a\s+bit)\s+)?"
      r"(?:longer|more\s+time)(?!\s+than\b)", SPEED, -1),
-    (r"(?:cycle|run|running|travel|execution|total|overall)\s+time\s+(?:is|'s|seems|feels|was)\s+"
+    (r"(?:cycle|run|running|travel|execution|total|overall)\s+time(?:\s+(?:is|seems|feels|was)|\s*'s)\s+"
      r"(?:(?:way|far|much|a\s+bit|a\s+little|still|really|just)\s+)?(?:too\s+(?:long|high)|(?:so\s+|really\s+)?long)", SPEED, +1),
     # ... but an order to give it that room opening the clause is the wish: "give the bowl such a wide berth,
     # it's fragile" (the rule below moved it CLOSER)
@@ -645,7 +645,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?:is|was)\s+it\s+(?:even|actually)\s+moving|are\s+we\s+there\s+yet|pick(?:s|ing)?\\s+it\\s+up(?=\\s+(?:a\\s+(?:notch|bit|little|tad|touch|gear|smidge)|[^.!?]*\\b(?:pace|speed|tempo)))|pick(?:s|ing)?\s+it\s+up(?=\s+(?:a\s+(?:notch|gear)|[^.!?]*\b(?:pace|speed|tempo)))|shake\s+a\s+leg|look\s+lively|chop-chop|step\s+lively|get\s+cracking|pick\s+up\s+the\s+slack|"
      r"(?:put|get)\s+a\s+spring\s+in\s+(?:its|your)\s+step", SPEED, +1),
     (r"cool\s+your\s+jets|slow\s+your\s+roll|easy,?\s+tiger|(?:a\s+|one\s+)?(?:million|hundred|thousand)\s+miles\s+an\s+hour|"
-     r"(?:pace|speed|tempo)\s+(?:is|'s|seems|feels)\s+(?:\w+\s+)?(?:insane|crazy|mad|nuts|bonkers|ridiculous|frightening|scary|manic|wild)",
+     r"(?:pace|speed|tempo)(?:\s+(?:is|seems|feels)|\s*'s)\s+(?:\w+\s+)?(?:insane|crazy|mad|nuts|bonkers|ridiculous|frightening|scary|manic|wild)",
      SPEED, -1),
     # a race or a chase denied: the motion is told it is not competing ("you're not in a race", "this
     # isn't the grand prix", "nobody's chasing you"): slower in any frame (the negated description of
@@ -748,10 +748,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:wide|big|large|huge|generous|roomy|broad|long)(?:\s+an?)?)\s+"
      rf"(?:(?:amount|bit)\s+of\s+)?{_ROOM_WORDS}", DISTANCE, -1),
     (rf"{_ROOM_WORDS}(?:\s+(?:to|from|around|round|between|near|by|with|for)\s+(?:the\s+|that\s+|this\s+)?[a-z]+(?:\s+[a-z]+)?)?"
-     r"\s+(?:is|'s|seems|looks|feels|was|gets)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|just|still|really|kind\s+of)\s+)?"
+     r"(?:\s+(?:is|seems|looks|feels|was|gets)|\s*'s)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|just|still|really|kind\s+of)\s+)?"
      r"(?:too\s+(?:big|wide|large|much|generous|long|great)|(?:excessive|overkill|huge|massive|enormous|ridiculous))\b", DISTANCE, -1),
     (rf"{_ROOM_WORDS}(?:\s+(?:to|from|around|round|between|near|by|with|for)\s+(?:the\s+|that\s+|this\s+)?[a-z]+(?:\s+[a-z]+)?)?"
-     r"\s+(?:is|'s|seems|looks|feels|was|gets)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|just|still|really|kind\s+of)\s+)?"
+     r"(?:\s+(?:is|seems|looks|feels|was|gets)|\s*'s)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|just|still|really|kind\s+of)\s+)?"
      r"(?:too\s+(?:small|tight|narrow|little|short|thin)|(?:tiny|minimal|nonexistent|non-existent))\b", DISTANCE, +1),
     # (what it does, never the order: "stop short of the mouth" is a stop, refused)
     (r"(?:stops|stopped|stopping|pulls\s+up|pulled\s+up|pulling\s+up|falls|fell|falling|comes\s+up|came\s+up|coming\s+up|"
@@ -990,6 +990,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # round 15 (set 15, tuning): "down the line it's too fast", "it's going left, right and centre too fast"
      r"down\s+the\s+line\b(?!\s+(?:of|to|towards?)\b)|left,?\s+right\s+and\s+cent(?:re|er)|"
      r"circle\s+back(?=\s*(?:[.,;:!?]|$|on\b|to\b|later\b))|"
+     # round 16 (val16): a topic put off, "we'll come back to that after the break" (went BACK)
+     r"(?:come|get|circle)\s+back\s+to\s+(?:that|this)\b(?!\s+(?:object|side|spot|place|point|position)\b)|"
      # round 15: "keep up the speed but go lower" (the speed kept, not raised), "the down side is it's too slow"
      r"(?:the\s+|a\s+|one\s+)?(?:down|up)[\s-]?side\b(?=\s+(?:is|was|of|being|here)\b)|step\s+up\s+(?:your|my|our|the)\s+game|(?:a|one)\s+step\s+up|"
      r"(?:looking|look|looks)\s+up(?!\s+(?:at|to|there|here|higher|more)\b)|bottom\s+line|back\s+on\s+track|"
@@ -1449,7 +1451,7 @@ _COMPLAINT = re.compile(
     r"|^\s*so\b(?=\s+(?:close|near|fast|quick|slow|high|low|far)\b(?!\s+(?:down|up|it|things|off)\b))"
     # the speed or the height as the subject described ("honestly the speed is glacial" went slower),
     # and a copula with no subject in learners' English ("is very fast, please less" went faster)
-    r"|\b(?:the|its|this|that)\s+(?:speed|pace|tempo|velocity|height|altitude)\s+(?:is|was|seems|feels|looks|'s)\b"
+    r"|\b(?:the|its|this|that)\s+(?:speed|pace|tempo|velocity|height|altitude)(?:\s+(?:is|was|seems|feels|looks)|\s*'s)\b"
     r"|(?:^|(?<=[,;.!?]\s))(?:is|was)\s+(?=(?:very|so|really|quite|much|too|way|kinda|pretty|a\s+bit|extremely)\b)"
     # "(it) sure is speedy today": the subject left out before "sure"
     r"|(?:^|(?<=[,;.!?]\s))(?:(?:it|this|that|the\s+(?:arm|robot))\s+)?sure\s+(?:is|was|looks|seems|goes|gets|moves|likes)\b"

@@ -188,7 +188,7 @@ scene's pattern holds a match of them, so a line without one needs no pattern of
 LaTTe run has new names on nearly every sample: building them was a tenth of `correct --each`)."""
 _REACH_CUES = ("lean", "stretch", "cran", "reach", "pull")
 _PERSON_REACHES = re.compile(
-    r"\b(?:he|she|they|dad|mum|mom|grandma|grandpa|nan|the\s+patient)\s+(?:has|have|had|needs?|keeps?|kept|is|'s)\s+"
+    r"\b(?:he|she|they|dad|mum|mom|grandma|grandpa|nan|the\s+patient)(?:\s+(?:has|have|had|needs?|keeps?|kept|is)|\s*'s)\s+"
     r"(?:got\s+)?(?:to\s+)?(?:always\s+|still\s+|really\s+)?(?:lean|leaning|stretch|stretching|crane|craning|reach|reaching)\b"
     # (scope9: "right in", "all the way forward": the degree is the reaching's; left behind, "she has to lean right in"
     # also moved RIGHT)

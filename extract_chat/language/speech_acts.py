@@ -80,9 +80,11 @@ _REQUEST_QUESTION = re.compile(
     re.IGNORECASE,
 )
 _DESCRIPTION = re.compile(
-    r"^\s*(?:(?:but|and|so|ok(?:ay)?|hmm+|look|well|see)[,\s]+)?(?:the|this|that|my|your|our)\s+object\s+"
-    r"(?:is|are|was|were|sits|sit|stands|stand|looks|seems|'s|lies|rests)\s+(?:\w+ly\s+)?"
+    # (round 16, val16: "the cup's alright, it's the apple it's too close to" asked: "'s" was only read after a space)
+    r"^\s*(?:(?:but|and|so|ok(?:ay)?|hmm+|look|well|see)[,\s]+)?(?:the|this|that|my|your|our)\s+object"
+    r"(?:\s+(?:is|are|was|were|sits|sit|stands|stand|looks|seems|lies|rests)|\s*'s)\s+(?:\w+ly\s+)?"
     r"(?:on|in|at|to|near|next|beside|behind|by|under|over|above|below|left|right|here|there|fine|ok|okay|full|empty|"
+    r"alright|all\s+right|safe|good|great|perfect|"
     r"where|nice|lovely|pretty|beautiful|red|green|blue|yellow|white|black|shiny|new|old|mine|yours|"
     # a comparison of scene objects: "the apple is higher than the cup"
     r"(?:a\s+bit\s+|a\s+little\s+|much\s+|slightly\s+)?(?:higher|lower|taller|shorter|closer|nearer|further|farther|bigger|"

@@ -138,7 +138,7 @@ on the jug" the state it is in now (too close), no new end."""
 with a place after them (`_PLACE_COMPLEMENT`), a new start or end point, whatever the verb."""
 
 _PART_SAID = (r"(?:\s+of\s+(?:the|its|this|that)\s+(?:whole\s+)?(?:path|motion|movement|run|trajectory|move|route|arc|"
-              r"sweep|reach))?\s+(?:should|could|must|needs?|has|ought|would|wants?|is|'s|was|looks|seems|feels|might|can)\b"
+              r"sweep|reach))?(?:\s+(?:should|could|must|needs?|has|ought|would|wants?|is|was|looks|seems|feels|might|can)|\s*'s)\b"
               r"(?:\s+[a-z']+){0,5}?\s+")
 """After "the start" / "the end" as a subject: a modal or a copula and up to five words, before what is said of it."""
 _END_PLACE_SAID = (r"(?:\s+of\s+(?:the|its|this|that)\s+(?:whole\s+)?(?:path|motion|movement|run|trajectory|move|route|arc|"
@@ -289,7 +289,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # scope9: samples only as the path's: "resample the trajectory", "fewer samples"; "we've got samples thawing" is a lab's
      r"(?:more|fewer|less|denser|sparser|extra|finer|coarser)\s+(?:samples|sampling)|sampling\s+(?:rate|density|step|interval)|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
      r"(?:the\s+)?other\s+side\s+of|(?:the\s+)?(?:far|opposite)\s+side\s+of\s+(?:the|it)\b(?=.*\b(?:go|pass|take|round|around)\b)|"
-     r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b(?!\s+(?:is|'s|was|looks|seems|gets|goes|sits)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|bounc\w*|curv\w*\b(?!\s+(?:is|'s|was|looks|seems|gets|goes|sits)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path|"
+     r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b(?!(?:\s+(?:is|was|looks|seems|gets|goes|sits)|\s*'s)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|bounc\w*|curv\w*\b(?!(?:\s+(?:is|was|looks|seems|gets|goes|sits)|\s*'s)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path|"
      # round 15: laps run round a thing ("run laps around the traffic cone" went FURTHER from it)
      r"(?:run|runs|running|do|does|doing|make|making|take|taking)\s+(?:a\s+|some\s+|two\s+|three\s+|a\s+few\s+)?laps?\b|laps?\s+(?:around|round)\b)"),
     ("speed profile", "change the speed over time (only the whole path's speed, or the speed near an object)",
@@ -413,7 +413,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
     ("after goal", "add motions after the goal",
      r"\b(?:" + _DONE + r"|(?:after|once)\s+(?!that\b|this\b)(?:you\s+|it\s+|we\s+)?(?:reach|arriv|get|are\s+done|'re\s+done|finish|"
      r"the\s+goal|the\s+end|you'?re\s+there)\w*|at\s+the\s+(?:very\s+)?end|when\s+(?:you'?re\s+|you\s+are\s+|it'?s\s+|"
-     r"it\s+is\s+)?(?:done|finished|there)|return(?:s|ing)?\s+(?:home|to\s+(?:the\s+)?start)|come\s+back\s+to|"
+     r"it\s+is\s+)?(?:done|finished|there)|return(?:s|ing)?\s+(?:home|to\s+(?:the\s+)?start)|"
+     # (round 16, val16: "we'll come back to that after the break" is a topic put off, no return trip)
+     r"(?<!we'll\s)(?<!we\s)(?<!let's\s)(?<!i'll\s)come\s+back\s+to(?!\s+(?:that|this)\b(?!\s+(?:spot|place|point|position|side|object|end)\b))|"
      r"go\s+back\s+to\s+the\s+start|(?:back\s+)?the\s+way\s+(?:you|it|we)\s+came|(?:go|goes|going|head|come|get)\s+(?:back\s+)?home|once\s+(?:done|finished|complete)|"
      r"^\s*(?:and\s+)?(?:afterwards|after\s+that|later)\b|afterwards|head(?:s|ing)?\s+back\b|"
      r"back\s+(?:to\s+)?where\s+(?:you|it|we)\s+(?:started|began|were|came\s+from)|^\s*(?:finish|end|arrive|get\s+there)\w*\s*(?:,|and)?\s*then\b|rest\s+position|home\s+position|"
@@ -878,6 +880,10 @@ def _name_object_words(name: str) -> frozenset[str]:
     return frozenset(out)
 
 
+_IDIOM_THINGS = re.compile(r"\b(?:down\s+to\s+the\s+wire|(?:after|before)\s+the\s+break|round\s+the\s+clock|"
+                           r"by\s+the\s+book|on\s+the\s+fly|off\s+the\s+cuff|in\s+the\s+zone|at\s+the\s+double)\b")
+"""Round 16 (val16): an idiom's "the" names no thing ("down to the wire here, go faster" was refused for an absent
+"wire"; "after the break" for an absent "after the")."""
 _WHOLE_MOTION = re.compile(r"\b(?:entire|full|overall|complete|whole)\s+(?=(?:motion|movement|path|trajectory|run|route|"
                            r"move|pass|approach|journey|trip|thing)\b)")
 
@@ -935,6 +941,7 @@ def _add(found: list[str], noun: str) -> None:
 def absent_objects(text: str, names: Sequence[str]) -> list[str]:
     """Nouns in an object slot that name no scene object ("the vase" in a kitchen scene)."""
     low = _WHOLE_MOTION.sub("", normalise(text).replace("'s ", " "))  # "the entire movement" is the motion
+    low = _IDIOM_THINGS.sub(" ", low)
     low = _without_parts(low, names)
     known, heads = _scene_object_words(tuple(names))
     if " of " in low:
