@@ -1040,7 +1040,8 @@ class Matcher:
             # the dragging beside an order to go up is the reason for it (`_decide_compound`)
             pieces = [p for p in pieces if not _DRAGGING_ONLY.match(" ".join(p.lower().split()))]
         said = set().union(*(_strong_axes(p, names) for p in pieces
-                             if p not in contrast and not (len(pieces) > 1 and _is_place(p, names))))
+                             if p not in contrast and not (len(pieces) > 1 and (_is_place(p, names) or (
+                                 _POSTURE_DEPTH.match(p) and not named_objects(p, names))))))
         far = _evidence(text, names).get(DISTANCE)
         if len(pieces) > 1 and far is not None and far.sign and any(not h.weak and h.words not in LOCATIVE for h in far.hits) and not any(
                 DISTANCE in _strong_axes(p, names) for p in contrast):
@@ -1471,6 +1472,10 @@ class Matcher:
             # (`_postures`)
             directed = [p for p in directed if p not in postures]
             remarks.extend(p for p in postures if p not in remarks)
+        leaning = [p for p in parts if _POSTURE_DEPTH.match(p) and not named_objects(p, names)]
+        if leaning and any(_evidence(p, names).get(DISTANCE, _NO_EVIDENCE).sign for p in directed if p not in leaning):
+            directed = [p for p in directed if p not in leaning]  # the posture is why (`_POSTURE_DEPTH`)
+            remarks.extend(p for p in leaning if p not in remarks)
         dragging = [p for p in directed if _DRAGGING_ONLY.match(" ".join(p.lower().split()))]
         if dragging and any(_evidence(p, names).get(VERTICAL, _NO_EVIDENCE).sign > 0 for p in directed if p not in dragging):
             # safety10: "lift it a touch, its dragging" also went FASTER: beside an order to go up, a bare "it's
@@ -2657,6 +2662,15 @@ _POSTURE_LOW = re.compile(
     r"bow(?:s|ing|ed)?\s+(?:his|her|their|my)\s+head|crouch(?:es|ing|ed)?|dip(?:s|ping|ped)?\s+(?:his|her|their|my)\s+head|"
     r"slouch(?:es|ing|ed)?|slump(?:s|ing|ed)?)\b", re.IGNORECASE)
 """A person lowering head or body to meet the spoon: the arm is too low for them."""
+_POSTURE_DEPTH = re.compile(
+    rf"^\s*(?:(?:and|so|but|now|cause|cos|because)\s+)?{_PERSON_SUBJECT}(?:'s|'re|\s+is|\s+are|\s+was)?\s+"
+    r"(?:(?:can'?t|cannot|can\s+not|isn'?t\s+able\s+to|won'?t|doesn'?t|always|still|just|really|sort\s+of|kind\s+of)\s+)*"
+    r"(?:sit(?:s|ting)?|sat|lean(?:s|ing|ed)?|lie|lies|lying|lay)\s+(?:right\s+|well\s+|all\s+the\s+way\s+)?"
+    r"(?:back|forwards?|in|up(?:\s+straight)?|straight)\b(?:\s+(?:in|on|against)\s+(?:the|her|his|their|my)\s+[a-z]+)?"
+    r"(?:\s+(?:today|now|again|right\s+now))?\s*[,.!]*\s*$", re.IGNORECASE)
+"""Round 16 (val16): how the person sits or leans ("she's sitting back in the chair", "he can't lean forward"),
+beside an order to bring the spoon nearer or take it away: the reason for it, not a way for the arm ("back" went
+BACK and asked; set 15's "he's sitting up straight today" asked too)."""
 
 
 def _postures(parts: Sequence[str], directed: Sequence[str], names: Sequence[str]) -> tuple[list[str], bool]:

@@ -1897,13 +1897,14 @@ _REJECTION = re.compile(
 for that"): a description before it is the problem, so it is read the other way; anything
 else before it is unsure, so the axis is made contradictory and the matcher asks."""
 _FINE = re.compile(
-    r"(?:^|\s)(?:the\s+\w+(?:\s+\w+)?|it|that|this|everything|she|he|^\w+)(?:\s+(?:looks?|is|seems?|feels?)|\s*'s)\s+(?:\w+\s+)?"
+    r"(?<!\bif)(?<!\bhope)(?<!\bunless)(?<!\bwhether)(?:^|\s)(?:the\s+\w+(?:\s+\w+)?|it|that|this|everything|she|he|^\w+)(?:\s+(?:looks?|is|seems?|feels?)|\s*'s)\s+(?:\w+\s+)?"
     r"(?:fine|good|ok(?:ay)?|great|perfect|alright)\b(?!\s+(?:to(?!\s+(?:me|us)\b)|if|when|as|except|once|now)\b)"
 )
 """A clause that says a part is fine ("the upper part looks fine"): its direction words name
 what is fine, so they ask for no change (unless it is negated: "the height is not fine"). Round 16 (its validation
 set): "she's alright on the right, just a bit too high" went RIGHT and "it's alright on the left" RIGHT: "'s" was only
-read after a space, and the arm called "she" was no subject here."""
+read after a space, and the arm called "she" was no subject here (not in a clause of asking leave: "faster if
+that's ok")."""
 _MORE_THAN_NEEDED = re.compile(
     r"\s+than\s+(?:(?:it|they|she|he|we|you|the\s+[a-z]+)\s+)?(?:(?:really|actually|ever|strictly)\s+)?(?:needs?|needed|"
     r"necessary|required|requires?|called\s+for|has\s+to|have\s+to)\b")
