@@ -1124,7 +1124,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"^(?:quick|fast|slow)\s+[a-z]+(?=\s*:)|"
      r"turn\s+(?:the\s+|it\s+)?(?:music|volume|sound|heat|heating|tv|radio|lights?|temperature|ac)\s+(?:up|down)",
      None, 0, False),
-    (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+)?(?:off|clear)(?!\s+of\s+\w+ing\b)|"
+    # (round 16, val16: "keep well off the pole saw" asked: a degree word before "off")
+    (r"(?:keep|stay|go)\s+(?:it\s+)?(?:nice\s+and\s+|well\s+|right\s+|way\s+|further\s+|farther\s+)?(?:off|clear)(?!\s+of\s+\w+ing\b)|"
+     # ("move her off it": the arm called "her", taken off the thing)
+     r"(?:move|get|take|pull|ease|back)\s+(?:it|her|him)\s+off(?=\s+(?:it|them|the|that|this|its)\b)|"
      # asks11: "hold off the cup" (Scots "haud aff"), with the thing after it ("hold off on that" is a wait)
      r"hold\s+(?:it\s+)?off(?=\s+(?:the|that|this|it|them|its)\b(?!\s+(?:change|edit|order|request|idea|plan)\b))|steer\s+clear(?!\s+of\s+\w+ing\b)|give\s+\w+(?:\s+\w+){0,2}?\s+(?:a\s+(?:little|bit|lot)\s+)?(?:more\s+|some\s+|plenty\s+of\s+|a\s+(?:wide\s+|wider\s+)?)?(?:room|space|berth)", DISTANCE, +1, False),
     (r"(?:drag\w*|skim\w*)\s+(?:along\s+|on\s+|across\s+|against\s+|over\s+)?" + _SURFACE,

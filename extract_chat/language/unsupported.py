@@ -559,10 +559,12 @@ _SUBJECT_SLOT = re.compile(
     r"(?:\s+be)?)\s+(?:(?:too|so|way|far|a\s+bit|a\s+little|a\s+tad|really|very|still|kind\s+of|much|slightly|quite|"
     r"pretty|rather|bit|little)\s+)*(?:high|higher|low|lower|up|down|left|right|fast|faster|slow|slower|close|closer|near|"
     r"nearer|far|further|farther|back|forward|top|bottom|quick|quicker)\b"
+    r"(?!\s+than\s+(?:you|u|ya|this|that|it|the\s+(?:arm|robot|machine|bot))\b)"
 )
 """A thing said to be high, low, fast ... as the subject of the clause ("the battery is low",
 "my chair is too high", "the lamp should be higher"): when it is no scene object and no word
-for the arm or the path, the line is about something else."""
+for the arm or the path, the line is about something else. Not a thing the arm is compared with (round 16, val16:
+"the slot machine is faster than you, hurry up" was refused for an absent "slot machine"): a measure of the arm."""
 
 
 @dataclass(frozen=True)
