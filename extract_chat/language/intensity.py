@@ -760,6 +760,10 @@ _EVENT_TIME_RE = re.compile(
 a time in the speaker's story, no amount ("in ten" with no unit at a clause end is ten minutes away; "it's 3am": an hour)."""
 
 
+_ORDINAL_RE = re.compile(r"(?<![\w.])\d+(?:st|nd|rd|th)\b", re.IGNORECASE)
+"""An ordinal in digits ("for the 3rd time", "5th go"): which one, never how far or how fast."""
+
+
 _CARDINAL_CUE = re.compile(r"one|two|thr|four|five|six|seven|eight|nine|ten|eleven|twel|twen|thirt|fort|fift|hundred",
                            re.IGNORECASE)
 """Letters one of which a number in words holds: the cheap test before the story patterns."""
@@ -839,6 +843,8 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
         _take(taken, span)  # "I've aged ten years waiting", "she's 94": words of a speed story, no amount
     for span in story_spans(text):
         _take(taken, span)  # a count of things or a time in a story, no amount (`_COUNT_RE`)
+    for m in _ORDINAL_RE.finditer(text):
+        _take(taken, m.span())  # round 16: "for the 3rd time, lower" asked what '3rd' measures
     found: list[Quantity] = []
 
     def add(q: Quantity) -> None:

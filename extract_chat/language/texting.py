@@ -65,6 +65,8 @@ _TEXTING = {
     "bkwd": "backward", "bkwds": "backwards", "dwn": "down",
     # words spelt with a digit ("too high m8" asked about the amount "m8": 8 of a unit "m")
     "m8": "mate", "m8s": "mates", "gr8": "great", "l8r": "later", "l8": "late",
+    # round 16 (val16): "a bit mor to th lft" (the slip of "left" after "to th" was no side)
+    "th": "the",
 }
 """Texting forms that stand for one reading wherever they are typed."""
 
