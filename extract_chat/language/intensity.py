@@ -992,7 +992,8 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
             add(Quantity("unknown", float("nan"), text[start:end], (start, end)))
     found.sort(key=lambda q: q.span)
     found = _carry_unit(_complained_then_ordered(_restated(found, text), text), text)
-    return tuple(_approximate(_with_role(q, text), text) for q in found)
+    roled = (_approximate(_with_role(q, text), text) for q in found)
+    return tuple(q for q in roled if q.kind != "state")  # how it is now, the reason for an order (`_STATE_BEFORE`)
 
 
 _LONE_UNIT_CUE = re.compile(r"centim|millim|inch|\bcms?\b", re.I)
@@ -1232,6 +1233,12 @@ _HEIGHT_AFTER = re.compile(r"^\s*(?:high\b|tall\b|(?:above|below|over|under|bene
 _HEIGHT_BEFORE = re.compile(r"\b(?:(?:a|the)\s+)?(?:height|altitude|elevation)\s+(?:of\s+)?$", re.I)
 """A height, not a change ("stay at least 10 cm above the table", "at a height of 20 cm"):
 asked about, since the features move the path by an amount."""
+_STATE_BEFORE = re.compile(r"(?:^|[,;.!?]\s*)(?:it'?s|it\s+is|its|it\s+was|she'?s|he'?s|the\s+[a-z]+(?:'s|\s+is))\s+"
+                           r"(?:(?:only|just|barely|hardly|nobbut|not\s+even|less\s+than|about|maybe|like|so)\s+)*$", re.I)
+_ORDER_AFTER = re.compile(r"[,;.!?]\s*(?:(?:so|and|please|pls|just|now)\s+)*(?:lift|raise|bring|take|move|go|get|put|lower|"
+                          r"drop)\b", re.I)
+"""Round 16 (val16): a height said as how it is now ("it's only 2 cm off the table"), before an order of its own
+("..., lift it up"): no amount of the change (`_find_quantities` leaves it out; the order takes its usual step)."""
 _DISTANCE_NOUN = r"(?:distance|gap|clearance|space|room|margin|separation)"
 _MORE_AFTER = re.compile(rf"^\s*(?P<side>more|extra|bigger|larger|greater|less|smaller)\b(?:\s+{_DISTANCE_NOUN}\b)?", re.I)
 _MORE_FROM_AFTER = re.compile(r"^\s*(?P<more>more|extra)\s+(?:away\s+)?(?P<way>from|towards?)\b", re.I)
@@ -1348,6 +1355,9 @@ def _with_role(q: Quantity, text: str) -> Quantity:
     if height is not None or _HEIGHT_BEFORE.search(before):
         end = q.span[1] + (height.end() if height is not None else 0)
         words = text[q.span[0]:end].strip()
+        if height is not None and _STATE_BEFORE.search(before) and _ORDER_AFTER.search(text, end):
+            # round 16 (val16): "it's nobbut an inch off the table, lift it up": how high it is now, the reason
+            return Quantity("state", q.value, words, (q.span[0], end))
         return Quantity("unclear", q.value, words, (q.span[0], end),
                         note=f"I can move the path up or down by an amount, not to a height ('{words}'). "
                              "Say how much higher or lower instead, e.g. 'go up 5 cm'.")
