@@ -24,9 +24,12 @@ a an the it this that them its bit little tiny wee teeny tad touch smidge smidge
 couple few lot lots much way far more less slightly somewhat bit fair amount step steps inch inches degree
 of to and just please pls plz now overall everywhere generally throughout whole entire motion movement path
 move moving go going get bring take make keep put shift nudge step come set let
+it's is too miles mile so very really still rather quite pretty
 """.split())
 """Words that only size, place or carry a change: with the direction words gone, a part made
-of these alone asked for that change and nothing else."""
+of these alone asked for that change and nothing else. (Round 16, val16: and the complaint's own words, "it's miles
+left", "it's too high": the part says one way and nothing else; "it's crawling and it's miles left, sort both"
+asked.)"""
 _WORD = re.compile(r"[a-z']+")
 
 
