@@ -1915,6 +1915,8 @@ _MORE_THAN_NEEDED = re.compile(
 _ROOM_HIT = re.compile(r"\b(?:room|space|gap|margin|berth|clearance|distance|buffer|leeway|daylight)\b")
 _DISMISSED = re.compile(
     r"(?:^|(?<=[,;:.!?]\s)|(?<=[,;:.!?]))[^,;:.!?]{0,50}?(?:"
+    # (not asking leave, round 16: "could we go a bit faster if that's alright" dismissed its own "faster")
+    r"(?<!\bif\sthat)(?<!\bif\sthat\s)(?<!\bif\sit)(?<!\bif\sit\s)(?<!\bif\sthis)(?<!\bif\sthis\s)"
     r"\b(?:is|are|'s|'re|seems?|looks?|feels?)\s+(?:(?:all|perfectly|totally|really|just|quite|absolutely|completely)\s+)?"
     r"(?:fine|ok(?:ay)?|good|alright|all\s+right|perfect|great|spot\s+on)(?:\s+(?:by|with)\s+me|\s+as\s+(?:it\s+is|is))?"
     r"|\b(?:doesn'?t|does\s+not|don'?t|do\s+not)\s+(?:really\s+)?matter(?:\s+(?:to\s+me|much|at\s+all))?"

@@ -472,6 +472,7 @@ max maximum metal millimeter millimeters millimetre millimetres min minimum minu
 night object objects obstacle obstacles ok okay old original pedal perfect points previous rafters rear revolutions
 roof routines second seconds shudder sky stand-off stratosphere stuff surface swoops tabletop target taste them
 thickness things throughput time tops train try upper usual very week width widths wiggle wiggles wobble wobbles
+later sooner today tonight tomorrow now
 """.split())
 """(amounts11: a size or bound said of an amount is no thing: "the width of my hand", "14 cm clear of the jug
 minimum", "3 cm tops".) (scope9: with the motion's own unsteadiness said as a noun: "the wobble near the jug is because it's too fast".)
