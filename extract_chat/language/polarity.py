@@ -908,7 +908,13 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # (everywhere), "up and running", "sooner or later", "far and wide", "by and large"
     (r"slow(?:ly)?\s+but\s+sure(?:ly)?|high\s+and\s+(?:low|dry|mighty)|far\s+and\s+(?:wide|near)|near\s+and\s+far|"
      r"up\s+and\s+(?:running|about|coming|at\s+(?:it|them|'em))|ups\s+and\s+downs|fast\s+(?:asleep|and\s+loose)|"
-     r"down\s+and\s+out|by\s+and\s+large|sooner\s+or\s+later|back\s+to\s+front|inside\s+out", None, 0, False),
+     r"down\s+and\s+out|by\s+and\s+large|sooner\s+or\s+later|back\s+to\s+front|inside\s+out|"
+     # round 16 (the tuning files): a boat secured, "made fast and tied up, now go further from the foghorn" (went
+     # FASTER and UP); a motion named by its gerund as the subject of a speed complaint, "lifting over the bowl is
+     # too fast, slower there" (went UP)
+     r"made\s+fast\b|tied\s+up\b|"
+     r"^(?:the\s+)?[a-z]+ing\s+(?:[a-z]+\s+){0,4}?(?=(?:is|was|feels|seems|gets|'s)\s+(?:(?:way|far|much|a\s+bit|a\s+little|"
+     r"so|just|still)\s+)*too\s+(?:fast|quick|slow|rushed|hasty|speedy|sluggish)\b)", None, 0, False),
     # "creep it back", "creep it closer": a verb of moving a little, not of speed
     (r"creep(?=\s+(?:it|them|the\s+\w+)\s+(?:back|forward|up|down|left|right|over|in|out|along|closer|nearer|further|"
      r"farther|away|towards?|a\s+(?:bit|little|touch|tad))\b)", None, 0, False),

@@ -200,7 +200,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:keep|hold|have)(?:s|ing)?\s+(?:it|the\s+(?:spoon|fork|tool|gripper|hand|tip|head|nozzle|camera|scoop|blade))\s+"
      r"(?:(?:nice\s+and|dead|perfectly|completely)\s+)?(?:flat|level|horizontal|vertical|upright|tilted|angled)\b(?!\s+with\b)|"
      r"\w+\s+the\s+wrist|wrist|flip(?:s|ped|ping)?\s+(?:it\s+|that\s+|this\s+|them\s+|the\s+\w+\s+)?over|twirl\w*|pirouett\w*|"
-     r"aim(?:s|ed|ing)?\s+(?:it\s+)?(?:at|towards?)\s+(?:the|it|that|this|my|your|her|his)\b|"
+     r"(?:aim|point)(?:s|ed|ing)?\s+(?:it\s+)?(?:at|towards?)\s+(?:the|it|that|this|my|your|her|his)\b|"
      # safety8: which way the tool points, with any subject: "keep it pointing straight down", "make sure it points
      # down", "keep the tool aimed downward" (the "down" moved the path DOWN)
      r"(?:point|aim|angl|fac)(?:s|es|ed|ing|e)?\s+(?:(?:straight|directly|right|vertically|more|dead|exactly|perfectly|"
@@ -210,7 +210,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"\b(?:" + _MOTION_OBJECT.format(verb=r"start|begin|commence|launch") + r"|(?:keep|leave|hold)(?:s|ing)?\s+the\s+(?:start|beginning|start\s+point|first\s+point)\s+(?:where|in\s+place|"
      r"fixed|the\s+same|put|as\s+it\s+is|unchanged|alone)|start(?:s|ing)?\s+(?:from|at|point|position|off\s+(?:at|from))|starting\s+(?:point|position|pose)|"
      r"start(?:s|ing)?\s+(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+|(?:\d+(?:[.,]\d+)?|one|two|three|four|five|ten)\s*"
-     r"(?:cm|mm|m|in|inch(?:es)?|centimet(?:re|er)s?|millimet(?:re|er)s?)\s+)?(?:(?:more\s+)?to\s+the\s+)?(?:further|farther|higher|lower|closer|nearer|more|"
+     r"(?:cm|mm|m|in|inch(?:es)?|centimet(?:re|er)s?|millimet(?:re|er)s?)\s+)?(?:(?:so|too|as|that)\s+far\s+)?(?:(?:more\s+)?to\s+the\s+)?(?:further|farther|higher|lower|closer|nearer|more|"
      r"left|right|forward|back|over|out|behind|in\s+front|above|below|next)\b|"
      r"begin(?:s|ning)?\s+(?:from|at|the\s+motion|(?:(?:a\s+)?(?:bit|little|tad|touch|lot)\s+)?(?:(?:more\s+)?to\s+the\s+)?(?:closer|further|farther|"
      r"higher|lower|nearer|near|next|beside|by|left|right|forward|back|over|behind|in\s+front|above|below|on|close))|where\s+it\s+starts|"
