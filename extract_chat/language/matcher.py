@@ -2144,12 +2144,18 @@ def _is_place(part: str, names: Sequence[str]) -> bool:
     direction word is a place word, so it is no change of its own."""
     if _TIME_OF_DAY.search(part) and not named_objects(part, names):
         return False  # scope10: "at dawn it worked fine": a time, no place ("no direction words": refused)
-    if not _PLACE_PART.match(part.strip()):
+    if not _PLACE_PART.match(part.strip()) and not _WORDS_THEN_PLACE.match(part.strip()):
         moving = _MOVING_PLACE.match(part.strip())
         return moving is not None and moving.group("place").lower() in {
             w for n in names for w in (n.lower(), n.lower().split()[-1] if n.split() else "")}
     evidence = {a: e for a, e in _evidence(part, names).items() if e.sign}
     return set(evidence) <= {DISTANCE} and all(h.words in LOCATIVE for e in evidence.values() for h in e.hits)
+
+
+_WORDS_THEN_PLACE = re.compile(r"^(?:[a-z'-]+\s+){1,3}(?:near|by|around|round|past|beside|next\s+to)\s+", re.IGNORECASE)
+"""Round 16: words before a place whose only direction word is the place's ("piano piano near the apple, is too fast
+there", "ejja, bil-mod near the cup, slowly there" went CLOSER and slower): with a change said there in another part,
+the part says where, whatever the words before it ask (their own direction words would make it more than a place)."""
 
 
 _LOCATED = re.compile(
