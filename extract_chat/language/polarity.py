@@ -775,7 +775,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      # "the cup gets skimmed", "the egg timer's gonna go flying" (a speed word, "flying", read alone)
      r"(?:got|get|gets|getting|was|were|been|is|being)\s+(?:\w+\s+)?(?:buzzed|skimmed|shaved|nicked|grazed|clipped|scraped|"
      r"bumped|knocked|whacked|bashed|hit)|buzz(?:es|ed|ing)?(?=\s+(?:the|that|this|my|your|his|her)\b)|"
-     r"(?:go|goes|going|went|gone|send(?:s|ing)?\s+(?:it|\w+)|sent\s+(?:it|\w+))\s+flying|"
+     r"(?:go|goes|going|went|gone|(?:send(?:s|ing)?|sent|knock(?:s|ed|ing)?)\s+(?:it|\w+))\s+flying|"
      # a narrow escape: "tight squeeze near the cup", "a close shave by the bowl", "missed it by a whisker"
      r"close\s+shave|(?:tight|narrow)\s+(?:squeeze|fit|escape|spot|gap|margin)|by\s+a\s+(?:whisker|hair|hair'?s\s+breadth)|hair'?s\s+breadth|"
      # squeezed past a thing, come within a hair of it: "it's squeezing past the bowl", "within a whisker of the cup"
@@ -895,7 +895,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # a place as the object: "slow this part down" (its "down" moved the path down too)
      r"(?:that|this|the)\s+(?:bit|part|section|stretch|corner)(?:\s+there)?\s+)?"
      r"(?:right\s+|way\s+|all\s+the\s+way\s+)?down|"
-     r"(?:calm|tone|wind|settle|cool)\s+(?:it\s+|things\s+)?(?:right|way|all\s+the\s+way)\s+down|calm\s+down|ease\s+(?:right\s+)?(?:off|up)(?:\s+the\s+speed)?|take\s+(?:it\s+slow|your\s+time)|"
+     # (round 16, the tuning files: "ease it right down" went RIGHT and DOWN as well)
+     r"(?:calm|tone|wind|settle|cool)\s+(?:it\s+|things\s+)?(?:right|way|all\s+the\s+way)\s+down|calm\s+down|"
+     r"ease\s+(?:it\s+)?(?:right|way|all\s+the\s+way)\s+down(?!\s+(?:to|onto|into|on|over|towards?)\b)|ease\s+(?:right\s+)?(?:off|up)(?:\s+the\s+speed)?|take\s+(?:it\s+slow|your\s+time)|"
      # phrasal verbs of calming whose particle is no direction
      r"let\s+up|lighten\s+up|settle\s+down|simmer\s+down|wind\s+(?:it\s+)?down|cool\s+(?:it\s+)?down|chill\s+out", SPEED, -1, False),
     (r"hold\s+up(?=\s*(?:[,.!;:-]|$))", None, 0, False),
@@ -973,7 +975,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
     # ("right" = all the way before a word of nearness, which is left to be read: "bring it right up to her
     # mouth" is closer to the mouth; the place words below it swallows whole)
-    (r"right(?=\s+(?:up\s+(?:to|close|against|in|into|next|by|beside|near|on|at|over|under|alongside)|into|onto)\b)|"
+    # (round 16: "ease it right down to the table" went RIGHT as well)
+    (r"right(?=\s+(?:(?:up|down)\s+(?:to|close|against|in|into|next|by|beside|near|on|onto|at|over|under|alongside)|into|onto)\b)|"
      r"right\s+(?:next\s+to|against|beside|alongside|by|now|away|there|here|above|over|before|after|past|through|across|"
      r"along|around|under|in\s+front|on\s+top|at|"
      # "right" = directly, before a place word: "right in my face", "right behind the cup", "right out over"
