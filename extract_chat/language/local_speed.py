@@ -129,11 +129,13 @@ def read_approach_place(text: str, object_names: Sequence[str]) -> tuple[str, st
 
 
 _STRETCH_CUES = ("getting", "going", "coming", "heading", "moving", "swinging", "travel", "making", "reaching",
-                 "passing", "approaching", "nearing")
+                 "passing", "approaching", "nearing", "to reach", "to get")
 """Words one of which a stretch of the path said by a participle holds (the cheap test first)."""
 _STRETCH = (r"(?P<verb>(?:getting|going|coming|heading|moving|swinging|travel+ing|making\s+its\s+way)\s+"
             r"(?:(?:up|over|down|back|out)\s+)?(?:to|towards?|past|by|round|around|into|near|over)|"
-            r"reaching|passing|approaching|nearing)\s+(?P<det>the|his|her|their|my|your|its)\s+")
+            r"reaching|passing|approaching|nearing|"
+            # (round 16: the infinitive, "the spoon is too slow to reach the mouth" also went CLOSER)
+            r"to\s+reach|to\s+get\s+(?:to|near))\s+(?P<det>the|his|her|their|my|your|its)\s+")
 _MANNER_STRETCH = (r"(?P<verb>(?:rush|race|zoom|hurtle|speed|charge|whizz|whiz|barrel|career|crawl|creep|dawdle|plod|trundle|"
                    r"lumber|dither|amble|mosey|hurry|dash|bomb|fly)(?:s|es|ing|ed)?|flies|flew|tearing|tears)\s+"
                    r"(?:(?P<particle>up|in|over|down|along|back|right|straight|all\s+the\s+way)\s+)?(?:to|towards?|past|by|into|at|near|"
