@@ -645,7 +645,7 @@ class Matcher:
                 fixed, denied = read_denied_state(fixed, [o.name for o in scene.objects])  # round 13
                 fixed, simile = drop_trailing_simile(fixed)  # round 13
                 if simile is None:
-                    fixed, simile = drop_trailing_maxim(fixed)  # round 16
+                    fixed, simile = drop_trailing_maxim(fixed, [o.name for o in scene.objects])  # round 16
                 fixed, manner = drop_manner(fixed)  # round 13, after set 13's measurement
                 fixed, remedy = read_state_then_remedy(fixed, [o.name for o in scene.objects])  # round 13
                 fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
@@ -2805,7 +2805,8 @@ _ORDER_ABOUT_IT = compiled(
     r"not|no|never|don'?t|dont|do\s+not|won'?t|shouldn'?t|mustn'?t|stop|without|"
     # the thing said near the path, or touched: "higher, the lamp is too close", "the kettle is next to the bowl, go
     # higher", "go higher, you'll hit the lamp" (scope9's lines that still block); and the thing added ("same for")
-    r"close|closer|near|nearer|next|beside|by|there|here|in\s+the\s+way|fragile|"
+    # (not the arm in the way of the speaker's own thing, round 16: "move it right a bit, it's in the way of my monitor")
+    r"close|closer|near|nearer|next|beside|by|there|here|in\s+the\s+way(?!\s+of\s+(?:my|our)\b)|fragile|"
     r"hit\w*|knock\w*|bump\w*|touch\w*|brush\w*|clip\w*|graz\w*|scrap\w*|smash\w*|crash\w*|tip\w*|spill\w*|"
     r"same|too(?=\s*[.!?]*\s*$)|also|likewise|ditto|as\s+well)\b")
 """Words that make a part about a thing an order about it, its place beside the path or a contact with it, the

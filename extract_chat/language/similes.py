@@ -16,12 +16,13 @@ slower, a change no one asked for. Alone ("gently") or with a speed word ("gentl
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 
 _WAY = re.compile(
     r"\b(?:higher|lower|up|down|left|right|closer|nearer|further|farther|away|faster|slower|quicker|forwards?|"
     r"backwards?|raise|lift|drop|speed\s+up|slow\s+down|slow|slowly|quick|quickly|"
     # round 16 (val16): a complaint's way ("it's too low, like a sole dragging on cobbles, lift it")
-    r"too\s+(?:low|high|fast|close|near|far))\b", re.IGNORECASE)
+    r"too\s+(?:low|high|fast|close|near|far)|room|space|berth|clearance)\b", re.IGNORECASE)
 _TRAILING_SIMILE = re.compile(
     r"^(?P<main>.*?\S)\s*,?\s+(?P<simile>(?:just\s+)?like\s+(?:you'?re\s+|you\s+are\s+|it'?s\s+|its\s+|it\s+is\s+|"
     # (round 15: a thing doing it, "like the shoulders dropping")
@@ -53,7 +54,8 @@ def drop_trailing_simile(text: str) -> tuple[str, str | None]:
 
 _TRAILING_MAXIM = re.compile(
     r"^(?P<main>.*?\S)\s*[,;.!-]+\s*(?P<maxim>(?:you|one)\s+(?:don'?t|do\s+not|does\s+not|doesn'?t|never)\s+"
-    r"(?!(?:want|need|have|get|go|come|move|stay|keep|let|make|give|touch|hit)\b)[a-z]+\s+(?:a|an)\s+[^,.;!?]*)[.!]*\s*$",
+    r"(?!(?:want|need|have|get|go|come|move|stay|keep|let|make|give|touch|hit)\b)[a-z]+\s+(?:a|an|the\s+(?P<thing>[a-z]+))\b"
+    r"[^,.;!?]*)[.!]*\s*$",
     re.IGNORECASE,
 )
 """Round 16 (val16): a trade's saying after the change ("slower mate, you don't rush a big limb down", "one does not
@@ -61,10 +63,14 @@ rush a pour"): the reason for the change, said of any such thing ("a"), not a se
 Not a verb of moving or of wanting ("you don't want a crash", "you never go a bit left": an order or its goal)."""
 
 
-def drop_trailing_maxim(text: str) -> tuple[str, str | None]:
-    """(the line without a trailing saying, a note), or (text, None): only after a part that names a way."""
+def drop_trailing_maxim(text: str, names: Sequence[str] = ()) -> tuple[str, str | None]:
+    """(the line without a trailing saying, a note), or (text, None): only after a part that names a way. A saying
+    of "the" thing is one only when the thing is no object of the scene ("you don't crowd the client"): "..., you
+    don't crowd the cup" is about the cup."""
     m = _TRAILING_MAXIM.match(text)
     if m is None or not _WAY.search(m.group("main")):
+        return text, None
+    if m.group("thing") and any(m.group("thing") in n.lower().split() for n in names):
         return text, None
     return m.group("main").rstrip(" ,"), f"left out {m.group('maxim')!r}: a saying, the reason for the change"
 
