@@ -159,6 +159,7 @@ from extract_chat.language.polarity import (
     sarcastic_opener,
     template_side,
 )
+from extract_chat.language.postures import height_shown, leaning
 from extract_chat.language.questions import (
     NO_FEATURES_QUESTION,
     clarification_options,
@@ -1041,7 +1042,7 @@ class Matcher:
             pieces = [p for p in pieces if not _DRAGGING_ONLY.match(" ".join(p.lower().split()))]
         said = set().union(*(_strong_axes(p, names) for p in pieces
                              if p not in contrast and not (len(pieces) > 1 and (_is_place(p, names) or (
-                                 _POSTURE_DEPTH.match(p) and not named_objects(p, names))))))
+                                 leaning(p, names))))))
         far = _evidence(text, names).get(DISTANCE)
         if len(pieces) > 1 and far is not None and far.sign and any(not h.weak and h.words not in LOCATIVE for h in far.hits) and not any(
                 DISTANCE in _strong_axes(p, names) for p in contrast):
@@ -1472,10 +1473,11 @@ class Matcher:
             # (`_postures`)
             directed = [p for p in directed if p not in postures]
             remarks.extend(p for p in postures if p not in remarks)
-        leaning = [p for p in parts if _POSTURE_DEPTH.match(p) and not named_objects(p, names)]
-        if leaning and any(_evidence(p, names).get(DISTANCE, _NO_EVIDENCE).sign for p in directed if p not in leaning):
-            directed = [p for p in directed if p not in leaning]  # the posture is why (`_POSTURE_DEPTH`)
-            remarks.extend(p for p in leaning if p not in remarks)
+        leaning_parts = [p for p in parts if leaning(p, names)]
+        if leaning_parts and any(_evidence(p, names).get(DISTANCE, _NO_EVIDENCE).sign
+                                 for p in directed if p not in leaning_parts):
+            directed = [p for p in directed if p not in leaning_parts]  # the posture is why (`postures.leaning`)
+            remarks.extend(p for p in leaning_parts if p not in remarks)
         dragging = [p for p in directed if _DRAGGING_ONLY.match(" ".join(p.lower().split()))]
         if dragging and any(_evidence(p, names).get(VERTICAL, _NO_EVIDENCE).sign > 0 for p in directed if p not in dragging):
             # safety10: "lift it a touch, its dragging" also went FASTER: beside an order to go up, a bare "it's
@@ -2650,44 +2652,14 @@ def _changes_in_clause(text: str, at: int, names: Sequence[str]) -> bool:
                for e in read_polarity(clause, names).values() for h in e.hits)
 
 
-_PERSON_SUBJECT = (r"(?:he|she|they|i|we|the\s+(?:patient|kid|child|baby|toddler|boy|girl|man|woman|lady|gentleman|client|"
-                   r"resident|user)|(?:my|our|his|her)\s+(?:son|daughter|dad|mum|mom|mother|father|gran|nan|grandad|husband|wife))")
-_POSTURE_ROOT = (rf"^\s*(?:(?:and|so|but|now|cause|cos|because)\s+)?{_PERSON_SUBJECT}(?:'s|'re|\s+is|\s+are|\s+was)?\s+"
-                 r"(?:(?:always|still|just|constantly|basically|literally|really|having\s+to|got\s+to|has\s+to|have\s+to|"
-                 r"had\s+to|needs\s+to|need\s+to|keeps|kept|ends\s+up|end\s+up)\s+)*")
-_POSTURE_HIGH = re.compile(
-    _POSTURE_ROOT + r"(?:look(?:s|ing|ed)?\s+up|crane[sd]?|craning|tip(?:s|ping|ped)?\s+(?:his|her|their|my)\s+head\s+back|"
-    r"tilt(?:s|ing|ed)?\s+(?:his|her|their|my)\s+head\s+(?:back|up)|reach(?:es|ing|ed)?\s+up|stretch(?:es|ing|ed)?\s+up|"
-    r"strain(?:s|ing|ed)?\s+(?:up|upwards)|get(?:s|ting)?\s+on\s+"
-    r"(?:his|her|their|my)\s+tip\s*toes)\b", re.IGNORECASE)
-"""A person raising head or body to meet the spoon: the arm is too high for them (not "sitting up tall", which
-says the person is higher: the arm may need to be higher too)."""
-_POSTURE_LOW = re.compile(
-    _POSTURE_ROOT + r"(?:duck(?:s|ing|ed)?|stoop(?:s|ing|ed)?|bend(?:s|ing)?\s+(?:right\s+|all\s+the\s+way\s+)?down|bent\s+down|"
-    r"hunch(?:es|ing|ed)?(?:\s+over|\s+down)?|lean(?:s|ing|ed)?\s+(?:right\s+)?down|look(?:s|ing|ed)?\s+down|"
-    r"bow(?:s|ing|ed)?\s+(?:his|her|their|my)\s+head|crouch(?:es|ing|ed)?|dip(?:s|ping|ped)?\s+(?:his|her|their|my)\s+head|"
-    r"slouch(?:es|ing|ed)?|slump(?:s|ing|ed)?)\b", re.IGNORECASE)
-"""A person lowering head or body to meet the spoon: the arm is too low for them."""
-_POSTURE_DEPTH = re.compile(
-    rf"^\s*(?:(?:and|so|but|now|cause|cos|because)\s+)?{_PERSON_SUBJECT}(?:'s|'re|\s+is|\s+are|\s+was)?\s+"
-    r"(?:(?:can'?t|cannot|can\s+not|isn'?t\s+able\s+to|won'?t|doesn'?t|always|still|just|really|sort\s+of|kind\s+of)\s+)*"
-    r"(?:sit(?:s|ting)?|sat|lean(?:s|ing|ed)?|lie|lies|lying|lay)\s+(?:right\s+|well\s+|all\s+the\s+way\s+)?"
-    r"(?:back|forwards?|in|up(?:\s+straight)?|straight)\b(?:\s+(?:in|on|against)\s+(?:the|her|his|their|my)\s+[a-z]+)?"
-    r"(?:\s+(?:today|now|again|right\s+now))?\s*[,.!]*\s*$", re.IGNORECASE)
-"""Round 16 (val16): how the person sits or leans ("she's sitting back in the chair", "he can't lean forward"),
-beside an order to bring the spoon nearer or take it away: the reason for it, not a way for the arm ("back" went
-BACK and asked; set 15's "he's sitting up straight today" asked too)."""
-
-
 def _postures(parts: Sequence[str], directed: Sequence[str], names: Sequence[str]) -> tuple[list[str], bool]:
     """asks10: (the parts that only say the person's posture ("he's looking up at it", "she has to duck her head")
     when another part asks for the height change that posture shows (too high: lower; too low: higher), whether a
     posture and a height asked for disagree ("it's too high for her, she has to duck her head")). Empty and False
-    when no other part names a height."""
+    when no other part names a height. (`postures.height_shown`.)"""
     if len(parts) < 2:
         return [], False
-    shown = {p: (-1 if _POSTURE_HIGH.match(p) else +1) for p in parts
-             if not named_objects(p, names) and (_POSTURE_HIGH.match(p) or _POSTURE_LOW.match(p))}
+    shown = {p: side for p in parts if not named_objects(p, names) and (side := height_shown(p))}
     if not shown:
         return [], False
     heights = [e.sign for p in directed if p not in shown for a, e in _evidence(p, names).items()

@@ -107,7 +107,9 @@ def test_round_15_tuning_mends(matcher, demo, line, expected):
     ("lower it a touch, the audience sees it over the curtain", ["z_cart_decrease"]),
     ("we want it higher, the crowd can't see it over the lamp", ["z_cart_increase"]),
     ("a bit further left, the lamp is right there", None),   # the thing near the path: still blocks (scope9)
-    ("lift it a touch, it's in the way of my lamp", None),
+    # (round 16: the arm in the way of the speaker's own thing is the reason for the way asked, as set 14's "move it
+    # right a bit its in the way of my monitor" reads)
+    ("lift it a touch, it's in the way of my lamp", ["z_cart_increase"]),
     ("slower, the lamp is right there", None),          # a speed beside a place: maybe the speed there, refused
     ("go higher, mind the lamp", None),                 # an order about the thing the scene lacks
     ("a bit further left, and away from the lamp", None),
