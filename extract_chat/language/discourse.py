@@ -357,6 +357,8 @@ _IT_UP_DOWN = re.compile(r"\b(?P<verb>bring|turn|take|knock|dial|tone|wind|crank
 _RAISE_IT = re.compile(r"\b(?P<verb>raise|lift|increase|boost|lower|drop|reduce|decrease|cut)\s+(?:it|that)\b(?!\s+(?:up|down)\b)",
                        re.IGNORECASE)
 """Round 15: "the speed is too low, raise it please" also went HIGHER (a verb of height with "it", the speed named)."""
+_ALSO = re.compile(r"\b(?:also|as\s+well)\b|\btoo\s*[.!?]*\s*$", re.IGNORECASE)
+"""A second change said to come as well ("..., and lower it too"): "it" may be the arm there."""
 _SPEED_AS_SUBJECT = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:\s+of\s+(?:the\s+)?[a-z]+)?(?:'s|\s+is|\s+was|\s+seems|\s+looks|"
                                r"\s+feels)\b", re.IGNORECASE)
 """The speed as the subject of what is said ("the speed is too low, raise it"): only then is a bare "it" the speed's."""
@@ -375,7 +377,10 @@ def read_speed_pronoun(text: str) -> tuple[str, str | None]:
     slower and lower. Where the line names the speed and nothing of height, "bring it down" is the speed's; "slow
     her down" is "slow it down" (the boat's "her", the arm's "him")."""
     out = _SLOW_HER_DOWN.sub("slow it down", text)
-    if _SPEED_NAMED.search(out) and not _HEIGHT_NAMED.search(_SPEED_STATE.sub(" ", out)) and not _SPEED_FINE.search(out):
+    rest = _SPEED_STATE.sub(" ", out)
+    if _SPEED_AS_SUBJECT.search(out) and not _ALSO.search(out):
+        rest = _RAISE_IT.sub(" ", rest)  # round 16: "the speed is too high, lower it" ("lower" is the verb, of "it")
+    if _SPEED_NAMED.search(out) and not _HEIGHT_NAMED.search(rest) and not _SPEED_FINE.search(out):
         out = _IT_UP_DOWN.sub(lambda m: f"{m.group('verb')} the speed {m.group('way')}", out)
         if _SPEED_AS_SUBJECT.search(out):  # "speed it up and raise it a tad" raises the arm
             out = _RAISE_IT.sub(lambda m: f"{m.group('verb')} the speed", out)

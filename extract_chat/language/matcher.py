@@ -310,8 +310,8 @@ _ROUTE_DESCRIBED = re.compile(
     r"(?:(?:in|on|into)\s+)?(?:(?:a|an|the|this|that|such\s+a|some)\s+)?(?:[a-z']+\s+){0,2}?)?$|"
     r"\b(?:such\s+a|what\s+a)\s+(?:[a-z']+\s+)?$")
 _ROUTE_AS_SUBJECT = re.compile(
-    r"\s+(?:it\s+(?:takes|makes|does|goes|swings|has)|(?:is|was|'s|seems|looks|feels)\b|"
-    r"(?:round|around|past|by)\s+(?:the|that|this)\s+(?:[a-z]+\s+){1,2}?(?:is|was|'s|seems|looks|feels)\b)")
+    r"(?:\s+(?:it\s+(?:takes|makes|does|goes|swings|has)|(?:is|was|seems|looks|feels)\b|"
+    r"(?:round|around|past|by)\s+(?:the|that|this)\s+(?:[a-z]+\s+){0,1}?[a-z]+(?:\s+(?:is|was|seems|looks|feels)|'s)\b)|'s\b)")
 """scope9: just before such a word, the route as it is now, with an inflected verb ("it loops way out", "it swings in a
 big circle", "such a wide curve"), or after it as a subject ("the curve it takes", `_ROUTE_AS_SUBJECT`): said with a
 distance asked in the same line, the room round that thing. "can it do a loop", "make it do a loop" ask for one."""
@@ -1041,8 +1041,8 @@ class Matcher:
             # the dragging beside an order to go up is the reason for it (`_decide_compound`)
             pieces = [p for p in pieces if not _DRAGGING_ONLY.match(" ".join(p.lower().split()))]
         said = set().union(*(_strong_axes(p, names) for p in pieces
-                             if p not in contrast and not (len(pieces) > 1 and (_is_place(p, names) or (
-                                 leaning(p, names))))))
+                             if p not in contrast and not (len(pieces) > 1 and (
+                                 _is_place(p, names) or leaning(p, names) or _other_subject(p, names, life=False)))))
         far = _evidence(text, names).get(DISTANCE)
         if len(pieces) > 1 and far is not None and far.sign and any(not h.weak and h.words not in LOCATIVE for h in far.hits) and not any(
                 DISTANCE in _strong_axes(p, names) for p in contrast):
@@ -1473,6 +1473,11 @@ class Matcher:
             # (`_postures`)
             directed = [p for p in directed if p not in postures]
             remarks.extend(p for p in postures if p not in remarks)
+        others = [p for p in directed if len(directed) > 1 and _other_subject(p, names, life=False)]
+        if others and len(others) < len(directed):
+            # round 16: "the wifi's down, go left" also went DOWN: how another thing is, beside the request
+            directed = [p for p in directed if p not in others]
+            remarks.extend(p for p in others if p not in remarks)
         leaning_parts = [p for p in parts if leaning(p, names)]
         if leaning_parts and any(_evidence(p, names).get(DISTANCE, _NO_EVIDENCE).sign
                                  for p in directed if p not in leaning_parts):
@@ -2146,18 +2151,12 @@ def _is_place(part: str, names: Sequence[str]) -> bool:
     direction word is a place word, so it is no change of its own."""
     if _TIME_OF_DAY.search(part) and not named_objects(part, names):
         return False  # scope10: "at dawn it worked fine": a time, no place ("no direction words": refused)
-    if not _PLACE_PART.match(part.strip()) and not _WORDS_THEN_PLACE.match(part.strip()):
+    if not _PLACE_PART.match(part.strip()):
         moving = _MOVING_PLACE.match(part.strip())
         return moving is not None and moving.group("place").lower() in {
             w for n in names for w in (n.lower(), n.lower().split()[-1] if n.split() else "")}
     evidence = {a: e for a, e in _evidence(part, names).items() if e.sign}
     return set(evidence) <= {DISTANCE} and all(h.words in LOCATIVE for e in evidence.values() for h in e.hits)
-
-
-_WORDS_THEN_PLACE = re.compile(r"^(?:[a-z'-]+\s+){1,3}(?:near|by|around|round|past|beside|next\s+to)\s+", re.IGNORECASE)
-"""Round 16: words before a place whose only direction word is the place's ("piano piano near the apple, is too fast
-there", "ejja, bil-mod near the cup, slowly there" went CLOSER and slower): with a change said there in another part,
-the part says where, whatever the words before it ask (their own direction words would make it more than a place)."""
 
 
 _LOCATED = re.compile(
@@ -2492,8 +2491,8 @@ _OTHER_SUBJECT = re.compile(
     r"speed|pace|height|whole|thing|run|route|approach|pass|end|start|bit|part|section)\b)"
     # asks11: the arm with a word of feeling is the arm ("that wee arm is dawdling")
     r"(?!(?:wee|little|old|poor|stupid|silly|daft|dumb|lazy|bloody|damn|darn|flipping|blessed|blasted|big|robot|robotic|"
-    r"metal)\s+(?:arm|robot|machine|thing|gripper|spoon)\b)[a-z]+(?:\s+[a-z]+)?\s+"
-    r"(?:is|are|was|were|'s|seems?|looks?)\b(?!\s+(?:to|that|it|we|you|for|how|when|if|just|simply)\b)"
+    r"metal)\s+(?:arm|robot|machine|thing|gripper|spoon)\b)[a-z]+(?:\s+[a-z]+)?"
+    r"(?:\s+(?:is|are|was|were|seems?|looks?)|'s)\b(?!\s+(?:to|that|it|we|you|for|how|when|if|just|simply)\b)"
 )
 """A line that opens by saying something about a thing that is neither a scene object
 ("object" once masked) nor the arm or its motion ("a drop is coming up on the left")."""
@@ -2516,8 +2515,8 @@ _OTHER_THING_TOO = re.compile(
     r"feedrate|swing|arc|curve|drop|dip|lift|climb|descent|trip|travel|journey|cycle|hand|wrist|effector|end-effector|"
     r"machine|bot|thingy|contraption|way|line|stroke|reach|sweep|turn|corner|move|moves|last|first|next|lower|upper|"
     r"left|right|top|bottom|front|back|overall|entire|timing|time|transit|stop|ride|flight|loop|revs|rpm|bpm|lag|latency|delay|"
-    r"offset|separation|standoff)\b)(?P<thing>[a-z]+)\s+"
-    r"(?:is|are|was|were|'s|seems?|looks?|feels?)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|really|just|kind\s+of|"
+    r"offset|separation|standoff)\b)(?P<thing>[a-z]+)"
+    r"(?:\s+(?:is|are|was|were|seems?|looks?|feels?)|'s)\s+(?:(?:way|far|much|a\s+bit|a\s+little|slightly|really|just|kind\s+of|"
     r"sort\s+of)\s+)?too\s+(?:high|low|tall|short|close|near|far)"
     r"(?:\s+(?:in\s+here|here|for\s+(?:me|us|him|her|them|it)|today|now|though|tbh|honestly|really|again|as\s+well))*\s*[.!]*$")
 """A one-clause complaint whose subject is another thing than the arm, its motion or a scene object ("object" once
@@ -2758,8 +2757,8 @@ _CONTEXT_OPENER = compiled(
 _STATEMENT = compiled(
     r"^(?:(?:oh|well|so|and|but|also|plus|just|ok|okay|honestly|look|um|erm|like|anyway)\s+)*(?:(?:it's|we're|i'm|they're|"
     r"he's|she's|that's|there's|we've|i've|they've)\b|(?:it|its|he|she|they|we|"
-    r"i|there|that|this|the|my|his|her|our|their|a|an)\b(?:\s+[a-z'-]+){0,6}?\s+(?:is|was|are|were|"
-    r"'s|'re|might|may|could|would|will|has|had|have|seems?|looks?|feels?|worries|worried|scares|bothers|annoys|[a-z]+ed)\b)")
+    r"i|there|that|this|the|my|his|her|our|their|a|an)\b(?:\s+[a-z'-]+){0,6}?(?:\s+(?:is|was|are|were|"
+    r"might|may|could|would|will|has|had|have|seems?|looks?|feels?|worries|worried|scares|bothers|annoys|[a-z]+ed)|'s|'re)\b)")
 _PLACES_IT = compiled(
     r"\b(?:(?:right|just|over|sitting|sits|stands|is|'s|are|'re|lives|lies)\s+(?:there|here)|in\s+the\s+way|close|closer|near|nearer|next\s+to|beside|under|below|above|over|behind|in\s+front|"
     r"by\s+(?:it|the)|right\s+by|mind|watch|avoid|careful|dodge|miss|steer|clear|keep|stay|look\s+out|beware|around|round|past|"
@@ -2929,15 +2928,17 @@ _ORDER_CLAUSE = re.compile(
 _NOT_THE_HEAD = frozenset({"last", "first", "next", "other", "same", "whole"})
 
 
-def _other_subject(text: str, names: Sequence[str]) -> str | None:
+def _other_subject(text: str, names: Sequence[str], life: bool = True) -> str | None:
     """The thing a line opens by saying how it is, when it is neither a scene object nor the arm, its tool or its
     motion (`second_reading.MOTION_NOUNS`, `unsupported.NOT_OBJECTS`), the line speaks of the speaker's own life
     (`_SPEAKERS_LIFE`) and no clause of it gives an order: "the lift at work is broken again
     so i took the stairs" went UP, "the tide is on the way down, we'll go out later" DOWN, "that track last night was
-    proper fast, loved it" FASTER (round 14's report set, after its measurement). None otherwise."""
+    proper fast, loved it" FASTER (round 14's report set, after its measurement). None otherwise. `life=False`: for a
+    part of a line beside a request (`_decide_compound`), where the request shows the rest is about something else.)"""
     low = " ".join(text.lower().replace("\u2019", "'").split())
     m = _SUBJECT_THEN_BE.match(low)
-    if m is None or _ORDER_CLAUSE.search(low) or not _SPEAKERS_LIFE.search(low) or _THE_ARM_AS_SUBJECT.search(low):
+    if m is None or _ORDER_CLAUSE.search(low) or (life and not _SPEAKERS_LIFE.search(low)) \
+            or _THE_ARM_AS_SUBJECT.search(low):
         return None
     known = {w for name in names for w in name.lower().split()}
     head = [w for w in (m.group(1), m.group(2)) if w and w not in _NOT_THE_HEAD]

@@ -95,8 +95,8 @@ _PORTION = (r"(?:bites?|spoonfuls?|mouthfuls?|portions?|scoops?|helpings?|servin
 _BITE_DEGREE = (r"so|really|way|a\s+bit|a\s+little|rather|quite|pretty|very|far|too|still|just|kind\s+of|sort\s+of|always|"
                 r"much|even|a\s+lot|slightly|somewhat|noticeably|getting|bit")
 _BITE_DESCRIBED = (rf"(?:(?:the|these|those|that|this|her|his|their|your|my|each|every|all\s+the|its)\s+)?"
-                   rf"(?:{_BITE_NOUN}|(?:(?<=the\s)|(?<=that\s)|(?<=this\s))(?:last|first|next|previous)?\s*one)\s+"
-                   r"(?:are|is|were|was|looks?|seems?|feels?|'s|'re|gets?|keeps?\s+being|looked|seemed|felt|got)\s+"
+                   rf"(?:{_BITE_NOUN}|(?:(?<=the\s)|(?<=that\s)|(?<=this\s))(?:last|first|next|previous)?\s*one)"
+                   r"(?:\s+(?:are|is|were|was|looks?|seems?|feels?|gets?|keeps?\s+being|looked|seemed|felt|got)|'s|'re)\s+"
                    rf"(?:(?:{_BITE_DEGREE}|a\s+bit\s+on\s+the)\s+)*")
 """The bites said to be as they are ("those mouthfuls are huge", "that spoonful was way bigger than
 she can manage"): the other size is wanted, unless it is a wish ("I wish the bites were bigger":

@@ -555,9 +555,9 @@ one before ("further from the cup, and also the mug", "slower near the bowl, plu
 kettle", "the vase too"): it is in the object slot of that relation. Only a noun phrase
 that ends its part counts ("and the path is fine" says something of its own)."""
 _SUBJECT_SLOT = re.compile(
-    r"(?:^|[,;.!?]\s*|\b(?:but|and|so)\s+)(?:the|my|your|our|this|that|his|her|their)\s+([a-z][a-z'-]*)(?:\s+([a-z][a-z'-]*))?\s+"
-    r"(?:is|was|are|were|seems?|looks?|feels?|sits?|stands?|hangs?|(?:should|could|must|needs?\s+to|has\s+to|ought\s+to)"
-    r"(?:\s+be)?)\s+(?:(?:too|so|way|far|a\s+bit|a\s+little|a\s+tad|really|very|still|kind\s+of|much|slightly|quite|"
+    r"(?:^|[,;.!?]\s*|\b(?:but|and|so)\s+)(?:the|my|your|our|this|that|his|her|their)\s+([a-z][a-z-]*)(?:\s+([a-z][a-z-]*))?"
+    r"(?:\s+(?:is|was|are|were|seems?|looks?|feels?|sits?|stands?|hangs?|(?:should|could|must|needs?\s+to|has\s+to|ought\s+to)"
+    r"(?:\s+be)?)|'s)\s+(?:(?:too|so|way|far|a\s+bit|a\s+little|a\s+tad|really|very|still|kind\s+of|much|slightly|quite|"
     r"pretty|rather|bit|little)\s+)*(?:high|higher|low|lower|up|down|left|right|fast|faster|slow|slower|close|closer|near|"
     r"nearer|far|further|farther|back|forward|top|bottom|quick|quicker)\b"
     r"(?!\s+than\s+(?:you|u|ya|this|that|it|the\s+(?:arm|robot|machine|bot))\b)"
