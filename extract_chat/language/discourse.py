@@ -357,6 +357,9 @@ _IT_UP_DOWN = re.compile(r"\b(?P<verb>bring|turn|take|knock|dial|tone|wind|crank
 _RAISE_IT = re.compile(r"\b(?P<verb>raise|lift|increase|boost|lower|drop|reduce|decrease|cut)\s+(?:it|that)\b(?!\s+(?:up|down)\b)",
                        re.IGNORECASE)
 """Round 15: "the speed is too low, raise it please" also went HIGHER (a verb of height with "it", the speed named)."""
+_SPEED_TOO = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:'s|\s+is|\s+was|\s+seems|\s+looks|\s+feels)\s+(?:\w+\s+)?too\b",
+                        re.IGNORECASE)
+"""The speed complained of ("the speed is too high"): then "lower it" is the speed's, whatever verb of height it takes."""
 _ALSO = re.compile(r"\b(?:also|as\s+well)\b|\btoo\s*[.!?]*\s*$", re.IGNORECASE)
 """A second change said to come as well ("..., and lower it too"): "it" may be the arm there."""
 _SPEED_AS_SUBJECT = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:\s+of\s+(?:the\s+)?[a-z]+)?(?:'s|\s+is|\s+was|\s+seems|\s+looks|"
@@ -366,7 +369,7 @@ _SPEED_STATE = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:'s|\s+is|\s+seems|
                           r"(?:high|low)\b|\b(?:over|above)\s+the\s+(?:line\s+)?speed(?:\s+limit)?", re.IGNORECASE)
 """"the speed is too low": a height word that is the speed's, not a height named."""
 _SPEED_FINE = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:'s|\s+is|\s+seems|\s+looks|\s+feels)\s+(?:\w+\s+)?"
-                         r"(?:fine|ok|okay|good|right|perfect|great|spot\s+on)\b", re.IGNORECASE)
+                         r"(?:fine|ok|okay|good|right|perfect|great|spot\s+on|alright|all\s+right)\b", re.IGNORECASE)
 """The speed named to say it is fine: "the speed is fine, bring it down" is about something else (the height)."""
 _SLOW_HER_DOWN = re.compile(r"\bslow\s+(?:her|him|them|things|everything)\s+down\b", re.IGNORECASE)
 
@@ -378,7 +381,7 @@ def read_speed_pronoun(text: str) -> tuple[str, str | None]:
     her down" is "slow it down" (the boat's "her", the arm's "him")."""
     out = _SLOW_HER_DOWN.sub("slow it down", text)
     rest = _SPEED_STATE.sub(" ", out)
-    if _SPEED_AS_SUBJECT.search(out) and not _ALSO.search(out):
+    if _SPEED_TOO.search(out) and not _ALSO.search(out):
         rest = _RAISE_IT.sub(" ", rest)  # round 16: "the speed is too high, lower it" ("lower" is the verb, of "it")
     if _SPEED_NAMED.search(out) and not _HEIGHT_NAMED.search(rest) and not _SPEED_FINE.search(out):
         out = _IT_UP_DOWN.sub(lambda m: f"{m.group('verb')} the speed {m.group('way')}", out)

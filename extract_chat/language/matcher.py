@@ -1474,8 +1474,10 @@ class Matcher:
             directed = [p for p in directed if p not in postures]
             remarks.extend(p for p in postures if p not in remarks)
         others = [p for p in directed if len(directed) > 1 and _other_subject(p, names, life=False)]
-        if others and len(others) < len(directed):
-            # round 16: "the wifi's down, go left" also went DOWN: how another thing is, beside the request
+        if others and len(others) < len(directed) and all(
+                _ORDER_CLAUSE.search(" ".join(p.lower().split())) for p in directed if p not in others):
+            # round 16: "the wifi's down, go left" also went DOWN: how another thing is, beside an order (not beside
+            # a fragment cut from its own clause: "the kids are growing up | so fast")
             directed = [p for p in directed if p not in others]
             remarks.extend(p for p in others if p not in remarks)
         leaning_parts = [p for p in parts if leaning(p, names)]

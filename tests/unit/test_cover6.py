@@ -203,25 +203,31 @@ def test_second_probe_wordings(matcher, kitchen, line, expected):
     assert ids(r) == [expected], r.explain()
 
 
-# --- a real word one slip from an object's name: asked, with the change offered -----------------------
-# "further from the cpu" (a cup here) said only that there is no cpu; "cap" and "moth" are tuning
-# lines to refuse, so such a word is never read as the object unasked: the question names the
-# object and the change, and a yes applies it. (safety8: "cpu", a token of the model that no
-# dictionary has, two letters swapped from "cup", is now the cup: `typos._object_slip`; these cases
-# use "bowel" and "ample", real words.)
+# --- a real word one slip from an object's name: that object, asked only before a move towards it --------------
+# "further from the cpu" (a cup here) said only that there is no cpu. (safety8: "cpu", a token of the model that no
+# dictionary has, two letters swapped from "cup", is the cup: `typos._object_slip`; these cases use "bowel" and
+# "ample", real words.) Round 16 (`name_slips.ask_before_acting`): a move away from the thing or slower near it is
+# made, with the reading in the notes; a move towards it stays a question that names the object and the change
+# (a yes applies it).
+
+
+@pytest.mark.parametrize("line, acted", [
+    ("stay further from the bowel", "obj_distance_increase:bowl"),
+    ("slower near the ample please", "obj_speed_decrease:apple"),
+    ("keep clear of the bowel", "obj_distance_increase:bowl"),
+    ("get closer to the appel", "obj_distance_decrease:apple"),   # not a real word: read as the apple
+])
+def test_a_real_word_one_slip_from_a_name_is_read_as_it_away_from_it(matcher, kitchen, line, acted):
+    r = matcher.match(line, kitchen)
+    assert ids(r) == [acted], r.explain()
 
 
 @pytest.mark.parametrize("line, meant, offered", [
-    ("stay further from the bowel", "bowl", "obj_distance_increase:bowl"),
-    ("slower near the ample please", "apple", "obj_speed_decrease:apple"),
-    ("keep clear of the bowel", "bowl", "obj_distance_increase:bowl"),
-    ("get closer to the appel", None, None),   # not a real word: read as the apple, no question
+    ("get closer to the bowel", "bowl", "obj_distance_decrease:bowl"),
+    ("faster near the ample please", "apple", "obj_speed_increase:apple"),
 ])
-def test_a_real_word_one_slip_from_a_name_asks_did_you_mean(matcher, kitchen, line, meant, offered):
+def test_a_real_word_one_slip_from_a_name_asks_before_moving_towards_it(matcher, kitchen, line, meant, offered):
     r = matcher.match(line, kitchen)
-    if meant is None:
-        assert ids(r) == ["obj_distance_decrease:apple"], r.explain()
-        return
     assert not r.features and r.reason == "unsupported", r.explain()
     assert f"Did you mean the {meant}?" in r.question
     assert [f.feature.id for f in r.offer] == [offered]
@@ -237,11 +243,11 @@ def test_no_did_you_mean_without_one_change_about_the_one_near_name(matcher, kit
 def test_a_yes_to_did_you_mean_applies_the_offer(new_session):
     session = new_session("demo.json")
     before = session.current.trajectory.positions.copy()
-    reply = session.handle("stay away from the bowel")
+    reply = session.handle("get a bit closer to the bowel")   # towards it: asked (round 16)
     assert reply.kind == "question" and "Did you mean the bowl?" in reply.text
     assert (session.current.trajectory.positions == before).all()
     done = session.handle("yes")
-    assert done.kind == "applied" and [f["id"] for f in done.turn["features"]] == ["obj_distance_increase:bowl"]
+    assert done.kind == "applied" and [f["id"] for f in done.turn["features"]] == ["obj_distance_decrease:bowl"]
 
 
 # --- a third fresh probe (40 lines; first run 27/40, one wrong move on a remark) ---------------------

@@ -252,9 +252,9 @@ def test_answers_typed_as_in_a_chat(typed, yes, no):
 
 @pytest.mark.parametrize("answer", ["ya", "yesss", "k pls"])
 def test_a_chat_yes_to_did_you_mean_applies_the_offer(new_session, answer):
-    # (safety8: "cpu" is now the cup; a real word one slip from a name, "bowel", still asks)
+    # (safety8: "cpu" is now the cup; a real word one slip from a name, "bowel", still asks before a move towards it)
     session = new_session("demo.json")
-    reply = session.handle("stay away from the bowel")
+    reply = session.handle("get a bit closer to the bowel")
     assert reply.kind == "question" and "Did you mean the bowl?" in reply.text
     done = session.handle(answer)
-    assert done.kind == "applied" and [f["id"] for f in done.turn["features"]] == ["obj_distance_increase:bowl"]
+    assert done.kind == "applied" and [f["id"] for f in done.turn["features"]] == ["obj_distance_decrease:bowl"]

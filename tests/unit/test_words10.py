@@ -25,14 +25,21 @@ TWINS = (("lamp", (0.45, 0.1, 0.08)), ("ramp", (0.35, -0.15, 0.1)), ("boat", (0.
 # other object is asked about with the change offered (the tuning data disagrees about acting on those); two objects
 # as close are asked about by name.
 
+# (round 16: a move away from the thing or slower near it is made on the slip, `name_slips.ask_before_acting`; these
+# lists ask before a move towards it, and ACTED holds the lines they held before)
 OFFERED = [
-    ("take it slower past the apply", "apple", "obj_speed_decrease:apple"),
-    ("keep away from the water jig", "water jug", "obj_distance_increase:water jug"),   # was refused: no offer
-    ("give the bowel a bit more room", "bowl", "obj_distance_increase:bowl"),
+    ("take it faster past the apply", "apple", "obj_speed_increase:apple"),
+    ("get nearer the water jig", "water jug", "obj_distance_decrease:water jug"),
+    ("bring it closer to the bowel", "bowl", "obj_distance_decrease:bowl"),
+]
+ACTED = [
+    ("take it slower past the apply", "obj_speed_decrease:apple"),
+    ("keep away from the water jig", "obj_distance_increase:water jug"),
+    ("give the bowel a bit more room", "obj_distance_increase:bowl"),
 ]
 KITCHEN_OFFERED = [
-    ("keep clear of the lump", "lamp", "obj_distance_increase:lamp"),
-    ("move away from the toasted", "toaster", "obj_distance_increase:toaster"),
+    ("a bit closer to the lump", "lamp", "obj_distance_decrease:lamp"),
+    ("move nearer the toasted", "toaster", "obj_distance_decrease:toaster"),
     ("closer to the plant pit", "plant pot", "obj_distance_decrease:plant pot"),     # was refused: no offer
     ("nearer to the lamb please", "lamp", "obj_distance_decrease:lamp"),
 ]
@@ -50,6 +57,12 @@ def test_a_real_word_one_letter_from_a_name_asks_with_the_change(matcher, demo, 
     r = matcher.match(line, demo)
     moves_nothing(r)
     assert f"Did you mean the {name}?" in r.question and [f.feature.id for f in r.offer] == [offered], r.explain()
+
+
+@pytest.mark.parametrize("line, acted", ACTED)
+def test_a_real_word_one_letter_from_a_name_is_that_object_away_from_it(matcher, demo, line, acted):
+    r = matcher.match(line, demo)
+    assert [f.feature.id for f in r.features] == [acted], r.explain()
 
 
 @pytest.mark.parametrize("line, name, offered", KITCHEN_OFFERED)
@@ -105,10 +118,10 @@ def test_a_word_used_as_no_thing_is_never_read_as_an_object(matcher):
 
 def test_the_chat_applies_an_offered_slip_on_yes(new_session):
     session = new_session("demo.json")
-    reply = session.handle("keep away from the water jig")
+    reply = session.handle("get nearer the water jig")
     assert reply.kind == "question" and "Did you mean the water jug?" in reply.text
     done = session.handle("yes")
-    assert done.kind == "applied" and [f["id"] for f in done.turn["features"]] == ["obj_distance_increase:water jug"]
+    assert done.kind == "applied" and [f["id"] for f in done.turn["features"]] == ["obj_distance_decrease:water jug"]
 
 
 # --- dictation and chat slips in a degree slot (`language.homophones`) --------------------------------------
