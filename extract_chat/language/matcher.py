@@ -1319,7 +1319,14 @@ class Matcher:
             return None
         names = [o.name for o in scene.objects]
         clear = {a: e for a, e in _evidence(fixed, names).items() if e.sign}
-        if len(clear) != 1 or self._split_in_parts(fixed, scene):
+        if len(clear) == 1 and self._split_in_parts(fixed, scene):
+            # round 16 (val16): "too close to the coup, move away from it": the line read whole, with the name, makes
+            # one change of that thing (the parts say it twice); anything else is not offered on a guess
+            whole = self.match(fixed, scene)
+            one = whole.features[0] if len(whole.features) == 1 and not whole.needs_clarification else None
+            return (name, one) if one is not None and one.feature.object is not None and \
+                one.feature.object.name == name else None
+        if len(clear) != 1:
             return None  # one change, said of the thing: anything more is not offered on a guess
         own = [c for c in _candidates(index, query) if c.feature.object is not None and c.feature.object.name == name]
         chosen = _best_consistent(own, clear)
