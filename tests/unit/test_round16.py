@@ -76,6 +76,36 @@ def test_round_16_mends_on_the_feeding_scene(matcher, feeding, line, expected):
     check_line(matcher, feeding, line, expected)
 
 
+# --- from the tuning files' remaining failures (fresh wordings; each read otherwise on main) ---------------------
+
+
+@pytest.mark.parametrize(("line", "expected"), [
+    ("it's too close to the bowl, it'll knock it flying", ["obj_distance_increase:bowl"]),   # a thing hit: no speed
+    ("woah, it's racing, ease it right down", ["speed_decrease"]),        # main also went RIGHT and DOWN
+    ("ease it right down to the table", ["z_cart_decrease"]),             # "right" = all the way (main: RIGHT too)
+    ("lower and point it at the apple", None),                            # which way the tool points: refused
+    ("a touch slower, and don't start so far right", None),               # the start point
+    ("made fast at last, now further from the cup", ["obj_distance_increase:cup"]),   # a boat secured, no speed
+    ("lifting over the apple is far too fast, slower there", ["obj_speed_decrease:apple"]),   # the gerund names where
+    ("the speed is too high, lower it a bit", ["speed_decrease"]),       # "it" is the speed (main: LOWER too)
+    ("the speed is alright, just lower it a bit", ["z_cart_decrease"]),
+    ("the router's down, go left", ["y_cart_decrease"]),                  # another thing's state (main: DOWN too)
+    ("the kids are growing up so quickly", None),
+    ("move it left a bit, it's in the way of my screen", ["y_cart_decrease"]),
+    ("give the bowl some space, you don't crowd the customer", ["obj_distance_increase:bowl"]),
+    ("that's the fastest we've ever set one up", None),                   # main went DOWN
+    ("that's the quickest I've ever seen one, lower it", ["z_cart_decrease"]),
+    ("far too near the coup, move away from it", ["obj_distance_increase:cup"]),   # a slip in a line of two parts
+    ("far too near the coup, go left", None),
+])
+def test_round_16_tuning_mends(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
+def test_a_speed_said_of_the_time_to_reach_a_thing(matcher, feeding):
+    check_line(matcher, feeding, "the spoon is too slow to reach her mouth", ["obj_speed_increase:mouth"])
+
+
 def test_words_of_another_language_are_named_in_the_question(matcher, demo):
     result = matcher.match("zazo near the apple please", demo)
     assert result.needs_clarification and not result.features
