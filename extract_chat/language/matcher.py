@@ -2355,7 +2355,10 @@ def _after_colon(text: str, names: Sequence[str]) -> tuple[str, str | None]:
 
 
 _REASON = re.compile(
-    r"^(?:(?:because|since|cause|cos|as)\b|(?:the|this|that|my|your|our)\s+object(?:\s+(?:is|was|are|were|looks|seems|"
+    # round 16 (the tuning files): the thing ruled out before the one meant, "it's not the apple, it's the water jug
+    # that it crowds" (it asked what "it's not the apple" should change)
+    r"^(?:(?:it'?s|it\s+is|its)\s+not\s+(?:the|this|that|my|your|our)\s+object\s*$|"
+    r"(?:because|since|cause|cos|as)\b|(?:the|this|that|my|your|our)\s+object(?:\s+(?:is|was|are|were|looks|seems|"
     r"isn'?t|wasn'?t|aren'?t|won'?t)|\s*'s)\b|"
     # a thing of the scene said to be there or to do something: "there's a cable by the bowl",
     # "the light reflects off the bowl"
