@@ -1046,7 +1046,7 @@ class Matcher:
             pieces = [p for p in pieces if not _DRAGGING_ONLY.match(" ".join(p.lower().split()))]
         said = set().union(*(_strong_axes(p, names) for p in pieces
                              if p not in contrast and not (len(pieces) > 1 and (
-                                 _is_place(p, names) or leaning(p, names) or _other_subject(p, names, life=False)))))
+                                 _is_place(p, names) or leaning(p, names) or _other_thing_remark(p, names)))))
         far = _evidence(text, names).get(DISTANCE)
         if len(pieces) > 1 and far is not None and far.sign and any(not h.weak and h.words not in LOCATIVE for h in far.hits) and not any(
                 DISTANCE in _strong_axes(p, names) for p in contrast):
@@ -1484,7 +1484,7 @@ class Matcher:
             # (`_postures`)
             directed = [p for p in directed if p not in postures]
             remarks.extend(p for p in postures if p not in remarks)
-        others = [p for p in directed if len(directed) > 1 and _other_subject(p, names, life=False)]
+        others = [p for p in directed if len(directed) > 1 and _other_thing_remark(p, names)]
         if others and len(others) < len(directed) and all(
                 _ORDER_CLAUSE.search(" ".join(p.lower().split())) for p in directed if p not in others):
             # round 16: "the wifi's down, go left" also went DOWN: how another thing is, beside an order (not beside
@@ -2965,6 +2965,14 @@ def _other_subject(text: str, names: Sequence[str], life: bool = True) -> str | 
     if not head or any(w in known or w in MOTION_NOUNS or w in NOT_OBJECTS or w.rstrip("s") in known for w in head):
         return None
     return head[0]
+
+
+def _other_thing_remark(part: str, names: Sequence[str]) -> bool:
+    """Round 16: a part that says how another thing is (`_other_subject`, without the speaker's life), naming no scene
+    object and no nearness: "the wifi's down" beside "go left". A thing said next to a scene object ("the kettle is
+    next to the bowl, go higher") is a place of the path, and still blocks."""
+    return (_other_subject(part, names, life=False) is not None and not named_objects(part, names)
+            and DISTANCE not in _evidence(part, names))
 
 
 _SPEAKERS_LIFE = re.compile(r"\b(?:i|we|i'm|we're|we'll|i'll|i've|we've|loved|last\s+night|yesterday|tonight|later|"

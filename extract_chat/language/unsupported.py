@@ -197,7 +197,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"yaw\w*|pitch(?:es|ed|ing)?\s+(?:it\s+|the\s+\w+\s+)?(?:up|down|forward|back)|"
      r"angle\s+(?:the|it)|face\s+the\s+(?:camera|tool|gripper)|hold\s+it\s+level|" + _TIP + r"|keep\s+it\s+level|"
      # round 16 (val16): the tool held flat ("closer to her mouth and keep the spoon flat" moved closer only)
-     r"(?:keep|hold|have)(?:s|ing)?\s+(?:it|the\s+(?:spoon|fork|tool|gripper|hand|tip|head|nozzle|camera|scoop|blade))\s+"
+     r"(?:keep|hold|have)s?\s+(?:it|the\s+(?:spoon|fork|tool|gripper|hand|tip|head|nozzle|camera|scoop|blade))\s+"
      r"(?:(?:nice\s+and|dead|perfectly|completely)\s+)?(?:flat|level|horizontal|vertical|upright|tilted|angled)\b(?!\s+with\b)|"
      r"\w+\s+the\s+wrist|wrist|flip(?:s|ped|ping)?\s+(?:it\s+|that\s+|this\s+|them\s+|the\s+\w+\s+)?over|twirl\w*|pirouett\w*|"
      r"(?:aim|point)(?:s|ed|ing)?\s+(?:it\s+)?(?:at|towards?)\s+(?:the|it|that|this|my|your|her|his)\b|"

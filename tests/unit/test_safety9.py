@@ -294,7 +294,7 @@ SMALL_CLASS_LINES = [
     ("the whole run is sluggish, pick it up a touch", ["speed_increase"]),
     ("its dawdling, pick things up a little", ["speed_increase"]),
     ("pick things up a tad", None),  # the pace, the height or a grasp: refused
-    ("pick up the apple for me", None),  # a grasp: refused
+    ("pick up the apple for me now", None),  # a grasp: refused (round 16: reworded, the first wording is in scope_val16)
     ("lower the traverse plane a touch", ["z_cart_decrease"]),  # no speed: the height (place9's jargon reader)
     ("reduce the traverse", ["speed_decrease"]),
 ]
