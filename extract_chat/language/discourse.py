@@ -27,14 +27,16 @@ _OPENER_WORD = (
     r"aduh|aiyo+h?|aiya+h?|alamak|wah+|ejja|ħej|hej|ej|nossa|arre+y?|ayy+|oye|uff+|ajde|hajde|haide|joj|jao|yalla|bre|"
     # round 15 (set 15, tuning): a video call's asides before their dash ("one sec - yes I'm here - can you make the arm
     # slower" read "one sec" as an amount; not "sorry": "sorry, i was just writing something down" then went DOWN)
-    r"one\s+sec|a\s+sec|one\s+second|one\s+moment|just\s+a\s+(?:sec|second|moment|minute)|hang\s+on|"
+    r"one\s+sec|a\s+sec|one\s+second|one\s+moment|one\s+minute|just\s+a\s+(?:sec|second|moment|minute)|hang\s+on|"
+    # round 16 (set 16, after its measurement): a phone's signature pasted in ("Sent from my iPhone. ok lower it")
+    r"sent\s+from\s+my\s+(?:iphone|ipad|phone|android|samsung|galaxy|pixel|mobile)|"
     r"yes,?\s+i'?m\s+(?:here|back|listening)|can\s+you\s+hear\s+me|"
     # round 16 (val16): the North's greeting and Newfoundland's word of address ("eh up, is it on?" went UP, "b'y, ...")
-    r"(?:eh|ey|ay|'?ey)\s+up|b'y"
+    r"(?:eh|ey|ay|'?ey)\s+up|b'y|uff\s+da|mais"
 )
 _OPENER = re.compile(
     # a discourse word before a comma (or a dash, colon, ellipsis): "hey, ...", "ok so, ..."
-    rf"^\s*(?:(?:{_OPENER_WORD})\s*(?:,|\.\.\.|…|:|-|—|!)\s*)+"
+    rf"^\s*(?:(?:{_OPENER_WORD})\s*(?:,|\.\.\.|…|:|-|—|!|\.(?!\d))\s*)+"
     # fillers that need no comma: "um go up", "ok so go up", "hey go up"
     r"|^\s*(?:(?:hey|hi|oi|um+|uh+|uhm+|erm+|hmm+|ok(?:ay)?\s+so|alright\s+so|so\s+yeah)\s+)+"
     # round 13, after set 13's measurement: the speaker's own reckoning, with or without its comma ("by my count 0.15

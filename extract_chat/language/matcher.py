@@ -993,8 +993,8 @@ class Matcher:
             lead = "That sounds like you're happy with it as it is, so I haven't changed anything."
         if doubt is None and _praise_only(text, names):
             doubt = "praise or thanks, and nothing in the line asks for a change"
-        if doubt is None and _EVER_STORY.search(low_text := " ".join(text.lower().split())) \
-                and not _ORDER_CLAUSE.search(low_text):
+        if doubt is None and (story := _EVER_STORY.search(low_text := " ".join(text.lower().split()))) is not None \
+                and not any(o.start() >= story.end() or o.end() <= story.start() for o in _ORDER_CLAUSE.finditer(low_text)):
             # round 16 (set 15, tuning): "that's the fastest I've ever set one up" went DOWN
             doubt = "a superlative of the speaker's own experience ('the fastest I've ever ...'), and no order"
         if doubt is None and _OTHER_SUBJECT.match(mask_objects(text, names)) and not _asks_for_change(text, names, False):
@@ -2893,8 +2893,10 @@ def _foreign_request(result: MatchResult, text: str, names: Sequence[str]) -> tu
     return None
 
 
-_EVER_STORY = re.compile(r"\b(?:the\s+|my\s+)?[a-z]+est\b[^,.;!?]{0,30}?\b(?:i|we|you)(?:'ve|\s+have|'d|\s+had)?\s+ever\b")
-"""A superlative of experience: "the fastest I've ever set one up", "the best we've ever had"."""
+_EVER_STORY = re.compile(r"\b(?:the\s+|my\s+)?[a-z]+est\b[^.;!?]{0,30}?\b(?:i|we|you)(?:'ve|\s+have|'d|\s+had)?\s+"
+                         r"(?:ever|had|seen|done|worked|known)\b")
+"""A superlative of experience: "the fastest I've ever set one up", "the best we've ever had", "that was the quickest
+shift I've had all week" (set 16, after its measurement: it went FASTER)."""
 
 
 _PRAISE_OPENER = re.compile(r"^(?:(?:oh|ooh|ah|yeah|well)\s+)?(?:wow+|great|brilliant|wonderful|lovely|fantastic|amazing|"

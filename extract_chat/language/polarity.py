@@ -608,7 +608,12 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:she|he|they|i|we|you)(?:'s|'re|'m|\s+is|\s+are|\s+am|\s+was|\s+were|\s+keeps?|\s+kept|'s\s+been|'ve\s+been|"
      r"\s+has\s+been|\s+have\s+been)\s+(?:left\s+|still\s+|always\s+|just\s+)?waiting(?=\s+(?:ages|forever|so\s+long|too\s+long|"
      r"a\s+long\s+time|for\s+(?:ages|ever|each|every|the\s+next)|between|around)\b)|"
-     r"(?:painfully|agoni[sz]ingly|unbearably|ridiculously|annoyingly|so|really|too|way\s+too|far\s+too)\s+"
+     # ("really" only after what says how it is: "it's really slow", "it moves really slowly"; "go gently past the
+     # perch, really slow" is the order's degree, as "very slow" is; round 16's report set, after its measurement:
+     # it also sped up)
+     r"(?:painfully|agoni[sz]ingly|unbearably|ridiculously|annoyingly|so|"
+     r"(?:(?<=it's\s)|(?<=its\s)|(?<=is\s)|(?<=was\s)|(?<=moves\s)|(?<=goes\s)|(?<=going\s)|(?<=moving\s)|(?<=runs\s)|"
+     r"(?<=running\s)|(?<=seems\s)|(?<=looks\s)|(?<=feels\s)|(?<=proper\s))really|too|way\s+too|far\s+too)\s+"
      r"(?:slow(?:ly)?(?!\s+(?:it\s+|things\s+|(?:the|your|its)\s+(?:whole\s+thing|arm|robot|motion|movement|run|path|thing)\s+)?down\b)|sluggish)|sluggish(?!ly)|(?:it'?s|is)\s+crawling|(?:it'?s|it\s+is|you'?re|you\s+are)\s+(?:half\s+|fast\s+|falling\s+)?(?:sleeping|asleep|napping|dozing)\b|hurry\s+(?:it|things)\s+(?:up|along)|speed\s+things\s+up|"
      r"put\s+(?:some|more|a\s+bit\s+of)\s+(?:pep|speed|hustle|oomph|zip)|floor\s+it(?=\s*(?:[!.,]|$|(?:already|now|please|then|mate|buddy|pal|man|will\s+you|would\s+you)\b))|speed\s+(?:it|things)\s+along|(?:barely|hardly|scarcely)\s+(?:moving|moves|crawling|creeping|going)", SPEED, +1),
     # the speed turned like a dial, time cut off the run, a bull in a china shop, held back
@@ -844,7 +849,8 @@ _UNSAID_CHANGE = (rf"(?=[a-z]+\s+{_PRONOUN_OBJECT}\s+(?:up|down|back)\b)(?!(?:{_
 
 _NOT_IN_OBJECT = r"(?!(?:and|but|then|or|so|up|down|to|too|please|now|again)\b)"
 _PARTICLE_OBJECT = (
-    rf"(?:it|that|this|things|everything|(?:the|that|this|those|these|its|your|each|every)\s+(?:{_NOT_IN_OBJECT}[a-z']+\s+){{0,2}}"
+    # (round 16, set 16 after its measurement: the arm as "her", "speed 'er up" also went UP)
+    rf"(?:it|that|this|things|everything|her|him|'er|(?:the|that|this|those|these|its|your|each|every)\s+(?:{_NOT_IN_OBJECT}[a-z']+\s+){{0,2}}"
     rf"{_NOT_IN_OBJECT}[a-z']+)"
     r"(?:\s+(?:near|by|past|around|round|beside|at|over|through|next\s+to|close\s+to)\s+(?:the\s+|that\s+|this\s+)?[a-z']+"
     r"(?:\s+[a-z']+)?)?")
@@ -869,7 +875,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # phrases that would otherwise be misread
     (r"(?<!\bthe\s)(?<!\bits\s)(?<!\byour\s)(?<!\bthis\s)(?<!\bthat\s)(?<!\bmy\s)(?<!\ba\s)(?<!\bthe\sbit\s)"
      r"speed(?:s|ing)?\s+(?:through|past|along|on\s+by)(?=\s+(?:there|here|it|them|the|that|this|near|by|past|around)\b)|"
-     r"(?:speed(?:s|ing)?|sped)\s+(?:it\s+|things\s+|that\s+|this\s+|(?:that|this|the)\s+(?:bit|part|section|stretch|bit\s+there)\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|step\s+on\s+it|"
+     r"(?:speed(?:s|ing)?|sped)\s+(?:it\s+|things\s+|that\s+|this\s+|(?:that|this|the)\s+(?:bit|part|section|stretch|bit\s+there)\s+)?up|hurry\s+up|pick\s+up\s+(?:the\s+)?(?:pace|speed|tempo)|"
+     r"pick\s+(?:the\s+)?(?:pace|speed|tempo)\s+up|step\s+on\s+it|"
      # the particle of a verb whose object is the speed says which way: "crank up the speed"
      r"(?!keep\b|keeps\b|keeping\b)\w+\s+up\s+the\s+(?:speed|pace|tempo)|(?:speed|pace|tempo)\s+up|(?<!the\s)(?<!its\s)(?<!your\s)(?<!this\s)(?<!that\s)(?<!overall\s)(?<!tool\s)(?<!arm\s)(?<!travel\s)(?<!traverse\s)(?<!motion\s)(?<!movement\s)(?<!approach\s)(?<!joint\s)(?<!robot\s)(?<!feed\s)speed(?=\s+(?:past|by|through|along|around)\s+(?:the|a|an|that|this|it|my|your)\b)",
      SPEED, +1, False),
@@ -985,6 +992,12 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"between|within)|all\s+right|that's\s+right|"
      # fixed expressions with a direction word in them that ask for no motion
      r"you(?:'re|\s+are)\s+right|what'?s\s+up|"
+     # round 16 (set 16, after its measurement): Cajun "you right" (agreeing; it went RIGHT), a call's "might drop"
+     # (it went DOWN), where the speaker is and how it feels there ("uff da, it's cold up here" went DOWN)
+     r"you\s+right(?=\s*(?:[,.;!?]|$))|(?:i|we|they|he|she)\s+(?:usually\s+|always\s+|often\s+|sometimes\s+)?"
+     r"fast(?:s|ed|ing)?\s+(?:on|during|for|every|in|till|until|before|today|tomorrow|this)\b|(?:might|may|could|'ll|will|gonna|going\s+to)\s+drop(?:\s+(?:out|off))?(?=\s*(?:[,.;!?]|$))|"
+     r"(?:cold|hot|warm|chilly|freezing|boiling|quiet|noisy|loud|dark|bright|busy|windy|lovely|nice|grim|lonely)\s+"
+     r"(?:up|down|out|back)\s+(?:here|there)\b|"
      # "right" = correct before a noun of judgement: "the right idea", "right call", "on the right track"
      r"right\s+(?:idea|ideas|call|choice|decision|answer|approach|pick|track|amount|move|thing|stuff|result|spot|"
      r"place|kind|sort|time|moment|balance|way\s+(?:to|of)|direction,|height|speed|pace|distance|level|position|tempo|"
