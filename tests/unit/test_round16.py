@@ -147,3 +147,24 @@ def test_fresh_lines_are_in_no_data_file():
     from tests.conftest import module_strings, tuning_utterances
 
     assert not sorted(module_strings(__file__) & tuning_utterances())
+
+
+# --- after set 16's measurement (set 16 then tuning data; fresh wordings, each read otherwise on main) ----------
+
+
+@pytest.mark.parametrize(("line", "expected"), [
+    ("go really slow", ["speed_decrease"]),                               # main went FASTER: "really slow" a complaint
+    ("go gently round the bowl, really slow", ["obj_speed_decrease:bowl"]),   # main also sped up
+    ("it's really slow", ["speed_increase"]),                             # said of how it is: still the complaint
+    ("scoot it on over to the left a touch", ["y_cart_decrease"]),        # main also sped up
+    ("it's crawling, speed 'er up", ["speed_increase"]),                  # the arm as "'er" (main: UP too)
+    ("bit sluggish, pick the speed up", ["speed_increase"]),
+    ("yeah you right, just a touch higher", ["z_cart_increase"]),         # agreeing (main: RIGHT too)
+    ("entering a tunnel, might drop. faster near the bowl", ["obj_speed_increase:bowl"]),   # a call (main: DOWN too)
+    ("I fast on fridays", None),                                          # fasting (main went FASTER)
+    ("the longest day I've had in ages", None),
+    ("one minute, a touch more to the left", ["y_cart_decrease"]),        # main asked about "one minute"
+    ("Sent from my phone. ok raise it a bit", ["z_cart_increase"]),       # a pasted signature (main: an absent phone)
+])
+def test_round_16_mends_after_the_measurement(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
