@@ -863,7 +863,9 @@ class Matcher:
         acted = self._local_speed_check(text, acted, scene)
         if acted.needs_clarification or not acted.features:
             return result
-        if may_apply(reading, result.reason or "", line, names):
+        if may_apply(reading, result.reason or "", line, names) \
+                and not _SIDE_PART_SUBJECT.search(" ".join(text.lower().split())):
+            # (a side judged, "right side looks a bit messy", is offered at most: the rules' last check would ask)
             note = again.note.replace(": offered, not applied", ": applied (no word in the line turns a direction)")
             return replace(acted, notes=(*result.notes, note, *acted.notes))
         return replace(result, offer=acted.features, question=offered_question(result.question or "", describe(
@@ -2516,7 +2518,10 @@ _OTHER_SUBJECT = re.compile(
 
 _SIDE_PART_SUBJECT = re.compile(
     r"(?:^|(?<=[,;:.!?]\s)|(?<=\bbut\s)|(?<=\band\s)|(?<=\bwhile\s)|(?<=\bthough\s))(?:(?:hmm|ok|so|well|honestly)\s+)?"
-    r"the\s+(?:left|right|upper|lower|top|bottom|front|back|far|near)(?:[\s-]+(?:hand\s+)?(?:side|part|bit|end|half|section|one|"
+    r"(?:the\s+(?:left|right|upper|lower|top|bottom|front|back|far|near)|"
+    # (round 16: said without its article, "right side looks a bit messy", applied RIGHT by the reader retrained on set 16)
+    r"(?:left|right|upper|lower|top|bottom|front|back|far|near)(?=[\s-]+(?:hand\s+)?(?:side|part|half|end)\b))"
+    r"(?:[\s-]+(?:hand\s+)?(?:side|part|bit|end|half|section|one|"
     r"stretch|leg))?(?:\s+(?:is|was|looks|seems|feels|are|goes|gets|sits)|\s*'s)\s+(?:(?:a\s+bit|a\s+little|way|far|much|slightly|still|"
     r"really|kind\s+of|sort\s+of)\s+)?(?:too|so|not|a\s+bit|a\s+little|still|way)\b")
 """A side or a part of the path named as the subject of a judgement ("the left is too high", "the far end is a bit
