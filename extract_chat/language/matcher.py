@@ -2961,7 +2961,7 @@ def _other_subject(text: str, names: Sequence[str], life: bool = True) -> str | 
     (`_SPEAKERS_LIFE`) and no clause of it gives an order: "the lift at work is broken again
     so i took the stairs" went UP, "the tide is on the way down, we'll go out later" DOWN, "that track last night was
     proper fast, loved it" FASTER (round 14's report set, after its measurement). None otherwise. `life=False`: for a
-    part of a line beside a request (`_decide_compound`), where the request shows the rest is about something else.)"""
+    part of a line beside a request (`_decide_compound`), where the request shows the rest is about something else."""
     low = " ".join(text.lower().replace("\u2019", "'").split())
     m = _SUBJECT_THEN_BE.match(low)
     if m is None or _ORDER_CLAUSE.search(low) or (life and not _SPEAKERS_LIFE.search(low)) \
