@@ -62,10 +62,12 @@ from extract_chat.language.polarity import (
     LATERAL,
     SPEED,
     VERTICAL,
+    mask_objects,
     named_objects,
     read_polarity,
 )
 from extract_chat.language.questions import describe
+from extract_chat.language.unsupported import absent_objects
 
 TAKE_BACK_FACTOR = 0.5
 """A take-back ("too much") reapplies the last change at this fraction of its weight."""
@@ -1959,6 +1961,10 @@ def distance_without_object(text: str, object_names: Sequence[str]) -> int:
     norm = normalise(reword_amount_on_a_quantity(reword_heard_numbers(text)))  # "go up to inches": 2 inches
     if not object_names or named_objects(norm, object_names) or _REFERRING.search(norm):
         return 0  # "further from it", "the red one": the object is referred to (`language.references`)
+    if absent_objects(mask_objects(norm, object_names), object_names):
+        # round 16: "get a bit closer to the bowel" after a change at the bowl was read "closer to the bowl to the
+        # bowel" and applied: the line names a thing, one the scope reader answers for (a slip towards it asks)
+        return 0
     mods = parse_modifiers(norm, object_names)
     if mods.factor is not None or any(axis == SPEED for axis, _ in mods.implied):
         return 0  # "knock off 25% of the speed": a speed factor (the "off" asked "relative to which object?")

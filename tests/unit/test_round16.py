@@ -168,3 +168,12 @@ def test_fresh_lines_are_in_no_data_file():
 ])
 def test_round_16_mends_after_the_measurement(matcher, demo, line, expected):
     check_line(matcher, demo, line, expected)
+
+
+def test_a_slip_towards_the_thing_still_asks_after_a_change_at_it(new_session):
+    # (found driving the chat: the follow-up reader put "to the bowl" after "closer" and the slip's question was skipped)
+    session = new_session("demo.json")
+    assert session.handle("keep further from the bowel").kind == "applied"
+    reply = session.handle("get a bit closer to the bowel")
+    assert reply.kind == "question" and "Did you mean the bowl?" in reply.text
+    assert session.handle("a bit closer").kind == "applied"           # a follow-up with no thing still takes the bowl
