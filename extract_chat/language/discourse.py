@@ -376,16 +376,23 @@ _SPEED_FINE = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:'s|\s+is|\s+seems|\
 _SLOW_HER_DOWN = re.compile(r"\bslow\s+(?:her|him|them|things|everything)\s+down\b", re.IGNORECASE)
 
 
+def _names_height(text: str) -> bool:
+    """Whether a line that names the speed also names a height: not the speed's own "too high" (`_SPEED_STATE`), nor,
+    where the speed is complained of, a verb of height with "it" (round 16: "the speed is too high, lower it"; "..., and
+    lower it too" may be the arm's)."""
+    rest = _SPEED_STATE.sub(" ", text)
+    if _SPEED_TOO.search(text) and not _ALSO.search(text):
+        rest = _RAISE_IT.sub(" ", rest)
+    return bool(_HEIGHT_NAMED.search(rest))
+
+
 def read_speed_pronoun(text: str) -> tuple[str, str | None]:
     """(the line with "it" read as the speed it names, a note): set 13 (after its measurement, as tuning data) had
     "that's a lot of speed for a first try, bring it down" applied as LOWER and "too much way on, slow her down" as
     slower and lower. Where the line names the speed and nothing of height, "bring it down" is the speed's; "slow
     her down" is "slow it down" (the boat's "her", the arm's "him")."""
     out = _SLOW_HER_DOWN.sub("slow it down", text)
-    rest = _SPEED_STATE.sub(" ", out)
-    if _SPEED_TOO.search(out) and not _ALSO.search(out):
-        rest = _RAISE_IT.sub(" ", rest)  # round 16: "the speed is too high, lower it" ("lower" is the verb, of "it")
-    if _SPEED_NAMED.search(out) and not _HEIGHT_NAMED.search(rest) and not _SPEED_FINE.search(out):
+    if _SPEED_NAMED.search(out) and not _names_height(out) and not _SPEED_FINE.search(out):
         out = _IT_UP_DOWN.sub(lambda m: f"{m.group('verb')} the speed {m.group('way')}", out)
         if _SPEED_AS_SUBJECT.search(out):  # "speed it up and raise it a tad" raises the arm
             out = _RAISE_IT.sub(lambda m: f"{m.group('verb')} the speed", out)
