@@ -49,6 +49,7 @@ from extract_chat.language.polarity import (
     named_objects,
     read_polarity,
 )
+from extract_chat.language.vocabulary import SPEED_NOUN
 
 
 @dataclass(frozen=True)
@@ -109,7 +110,7 @@ SPEED_PHRASAL = _rx(r"\b(?:turn(?:s|ed|ing)?|crank(?:s|ed|ing)?|ramp(?:s|ed|ing)
 """A verb of speed with a particle ("speed it up", "dial it back", "calm down"): read as a height
 or a depth, its particle is the wrong cue; read as a speed, the phrase is explained."""
 
-_SPEED_NOUN = _rx(r"\b(?:speed|pace|tempo|velocity)\b")
+_SPEED_NOUN = _rx(rf"\b{SPEED_NOUN}\b")
 _DISTANCE_PHRASE = _rx(r"\b(?:back|away|off)\s+from\s+(?:the\s+|her\s+|his\s+|its\s+)?object\b")
 _WAIT = _rx(r"\b(?:til|till|until|untill|unless|once|as\s+soon\s+as)\s+(?:he|she|they|i|you|we)\b|^after\s+[a-z]+ing\b|"
             r"\bwait\s+(?:for|til|till|until)\b")

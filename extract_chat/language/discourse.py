@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import re
 
+from extract_chat.language.vocabulary import SPEED_COPULA, SPEED_NOUN
+
 _OPENER_WORD = (
     r"hey|hi|hello|oi|um+|uh+|uhm+|erm*|hmm+|mm+|oh|ah|look|listen|so|well|alright|all\s+right|"
     r"ok(?:ay)?|k|yeah|honestly|seriously|basically|anyway|anyways|good\s+grief|jeez|geez|gosh|man|dude|yikes|oof|"
@@ -351,7 +353,7 @@ def unshout(text: str) -> tuple[str, str | None]:
     return text.lower(), "read the line in capitals as lower case"
 
 
-_SPEED_NAMED = re.compile(r"\b(?:speed|pace|tempo|velocity)\b", re.IGNORECASE)
+_SPEED_NAMED = re.compile(rf"\b{SPEED_NOUN}\b", re.IGNORECASE)
 _HEIGHT_NAMED = re.compile(r"\b(?:high|higher|low|lower|height|tall|above|below|over|under|spoon|floor|table|ceiling)\b",
                            re.IGNORECASE)
 _IT_UP_DOWN = re.compile(r"\b(?P<verb>bring|turn|take|knock|dial|tone|wind|crank|ramp)\s+(?:it|that|her|him)\s+"
@@ -359,18 +361,17 @@ _IT_UP_DOWN = re.compile(r"\b(?P<verb>bring|turn|take|knock|dial|tone|wind|crank
 _RAISE_IT = re.compile(r"\b(?P<verb>raise|lift|increase|boost|lower|drop|reduce|decrease|cut)\s+(?:it|that)\b(?!\s+(?:up|down)\b)",
                        re.IGNORECASE)
 """Round 15: "the speed is too low, raise it please" also went HIGHER (a verb of height with "it", the speed named)."""
-_SPEED_TOO = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:'s|\s+is|\s+was|\s+seems|\s+looks|\s+feels)\s+(?:\w+\s+)?too\b",
+_SPEED_TOO = re.compile(rf"\b{SPEED_NOUN}{SPEED_COPULA}\s+(?:\w+\s+)?too\b",
                         re.IGNORECASE)
 """The speed complained of ("the speed is too high"): then "lower it" is the speed's, whatever verb of height it takes."""
 _ALSO = re.compile(r"\b(?:also|as\s+well)\b|\btoo\s*[.!?]*\s*$", re.IGNORECASE)
 """A second change said to come as well ("..., and lower it too"): "it" may be the arm there."""
-_SPEED_AS_SUBJECT = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:\s+of\s+(?:the\s+)?[a-z]+)?(?:'s|\s+is|\s+was|\s+seems|\s+looks|"
-                               r"\s+feels)\b", re.IGNORECASE)
+_SPEED_AS_SUBJECT = re.compile(rf"\b{SPEED_NOUN}(?:\s+of\s+(?:the\s+)?[a-z]+)?{SPEED_COPULA}\b", re.IGNORECASE)
 """The speed as the subject of what is said ("the speed is too low, raise it"): only then is a bare "it" the speed's."""
-_SPEED_STATE = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:'s|\s+is|\s+seems|\s+looks|\s+feels|\s+was)?\s+(?:\w+\s+)?(?:too\s+)?"
+_SPEED_STATE = re.compile(rf"\b{SPEED_NOUN}{SPEED_COPULA}?\s+(?:\w+\s+)?(?:too\s+)?"
                           r"(?:high|low)\b|\b(?:over|above)\s+the\s+(?:line\s+)?speed(?:\s+limit)?", re.IGNORECASE)
 """"the speed is too low": a height word that is the speed's, not a height named."""
-_SPEED_FINE = re.compile(r"\b(?:speed|pace|tempo|velocity)(?:'s|\s+is|\s+seems|\s+looks|\s+feels)\s+(?:\w+\s+)?"
+_SPEED_FINE = re.compile(rf"\b{SPEED_NOUN}{SPEED_COPULA}\s+(?:\w+\s+)?"
                          r"(?:fine|ok|okay|good|right|perfect|great|spot\s+on|alright|all\s+right)\b", re.IGNORECASE)
 """The speed named to say it is fine: "the speed is fine, bring it down" is about something else (the height)."""
 _SLOW_HER_DOWN = re.compile(r"\bslow\s+(?:her|him|them|things|everything)\s+down\b", re.IGNORECASE)

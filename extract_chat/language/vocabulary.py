@@ -19,3 +19,11 @@ part rest right robot room same section side space start table thing tool top wh
 """.split())
 """The arm, its tool and parts, the table it works on, and the sides and parts of anything: "the wrist", "the
 left", "the rest", "the middle"."""
+
+SPEED_NOUN = r"(?:speed|pace|tempo|velocity)"
+"""The four nouns that name the speed itself, as a regular-expression group: the readers that ask whether a line
+speaks of the speed ("the pace is too high, bring it down") build their patterns on this one group, so a noun added
+here is heard by all of them."""
+
+SPEED_COPULA = r"(?:'s|\s+is|\s+was|\s+seems|\s+looks|\s+feels)"
+"""What follows the speed as the subject of a remark: "the speed's", "the pace seems"."""
