@@ -198,7 +198,7 @@ def conflicting_cue(text: str, acted: Sequence[Acted], names: Sequence[str]) -> 
     return None
 
 
-_WORDS_BEFORE_PLACE = _rx(r"^\s*(?:please\s+|pls\s+|just\s+)?(?P<words>[a-z]+(?:\s+[a-z]+){0,2}?)(?:\s+please|\s+pls)?\s+"
+_WORDS_BEFORE_PLACE = _rx(r"^\s*(?:please\s+|pls\s+|just\s+)?(?P<words>[a-z]+(?:-[a-z]+)*(?:\s+[a-z]+(?:-[a-z]+)*){0,2}?)(?:\s+please|\s+pls)?\s+"
                          r"(?:near|by|around|round|past|next\s+to|at|beside)\s+(?:the\s+|her\s+|his\s+|their\s+|my\s+)?object\b")
 
 

@@ -78,7 +78,9 @@ _TAIL = re.compile(
     r"chief|boss|kid|marra|yaar|bab|da|takk|tak|hvala|jæja|ishi|krub|khrub|krap|khrap|chetta|chettan|chechi|bhai|bhaiya|"
     # round 16 (val16): Newfoundland's "b'y", the Khmer "bong" and the Uzbek "aka" (brother) ("raise her 1 b'y" dropped
     # its "1"; "keep at least 16 cm from the cup bong" was refused for an absent "cup bong")
-    r"b'y|bong|aka)))+\s*[.!]*\s*$",
+    r"b'y|bong|aka|"
+    # round 17 (val17): the East Midlands' "me duck" (a bare "duck" may be the order to go under)
+    r"(?:me|mi|m')\s*duck)))+\s*[.!]*\s*$",
     re.IGNORECASE,
 )
 
@@ -153,6 +155,16 @@ _TOOL_FIRST = re.compile(
 slower": the part "the spoon 2 cm higher" was too unlike any phrase for a part of a line and the whole line asked."""
 
 
+_CLEFT = re.compile(
+    r"\bit(?:'s|\s+is|\s+was)\s+(?P<thing>(?:the|that|this|my|your)\s+[a-z]+(?:\s+(?!that\b|which\b|it\b)[a-z]+)?)\s+"
+    r"(?:that\s+|which\s+)?it\s+(?P<verb>(?:crowd|hug|hit|bump|brush|brushe|clip|graze|scrape|knock|nudge|squeeze|rub|"
+    r"touche|skim|crowd)s|(?:clatters|bangs|crashes|runs)\s+into|(?:gets|comes|goes)\s+(?:too|so|way\s+too)\s+"
+    r"(?:close|near)\s+to)(?=\s*(?:$|[,.!?;]))",
+    re.IGNORECASE)
+"""round 17 (val17): the thing put first, "it's the cup it crowds", is "it crowds the cup" (read as typed, no word
+said which way: it asked)."""
+
+
 def read_subject(text: str) -> tuple[str, str | None]:
     """(text with "the arm's" / "the robot is" read as "it's", a note).
 
@@ -160,6 +172,7 @@ def read_subject(text: str) -> tuple[str, str | None]:
     glacial pace"); users name the arm instead. A possessive ("the arm's path") stays. The tool
     named before a change with no verb ("the spoon a bit higher") is left out: it is what moves."""
     out = _TOOL_FIRST.sub("", _MOTION_IS.sub("it's ", _SUBJECT_IS.sub("it's ", text)))
+    out = _CLEFT.sub(lambda m: f"it {m.group('verb')} {m.group('thing')}", out)
     if out == text:
         return text, None
     return out, f"read {text!r} as {out!r}"
@@ -174,7 +187,8 @@ _ORDER_VERB = (
     r"(?:lift|drop|lower)\s+(?:it|the|that|this)"
 )
 _CLAUSE_START = re.compile(
-    rf"\s(?=(?:{_ORDER_VERB})\b)"
+    # (not a noun before its verb: "the signal box shift went slow today", round 17)
+    rf"\s(?=(?:{_ORDER_VERB})\b(?!\s+(?:went|was|were|is|are|has|had|did)\b))"
     # a request that starts with its own frame: "please ...", "just go ...", "can you ...", "never mind ...",
     # "i want ...": "it's kinda slow can you speed it up", "the robot goes very fast i want slow"
     # and a participle or "while" clause: "slower near the box keeping the drill bit pointed down" (refused once cut)

@@ -1015,7 +1015,16 @@ class Matcher:
             # holds the whole line, one clause, so no request can be in it)
             doubt = "a complaint about something that is neither the motion nor a scene object ('the ceiling is too low')"
         if doubt is None and (foreign := _foreign_request(result, text, names)) is not None:
-            words, thing = foreign
+            words, thing, said = foreign
+            if any(fm is not said and fm.feature.object is not None and fm.feature.object.name == thing
+                   for fm in result.features):
+                # round 17 (val17): "alon-alon near the cup, too fast there": the foreign words name the same change
+                # at the same place as the English part beside them, not a distance of their own
+                result = replace(result, features=tuple(fm for fm in result.features if fm is not said), notes=(
+                    *result.notes, f"{words!r} is no English word; the English part beside it says the change near "
+                                   f"the {thing}: that change alone"))
+                foreign = None
+        if doubt is None and foreign is not None:
             doubt = f"{words!r} is no English word and asks for the change; the words after it only say where"
             lead = (f"I don't know {words!r}, so I haven't moved anything: say the change in English, e.g. "
                     f"'slower near the {thing}' or 'closer to the {thing}'.")
@@ -2884,17 +2893,17 @@ def _outside_idioms(found: list, masked: str) -> list:
             or not any(a <= u.start < b for a, b in spans)]
 
 
-def _foreign_request(result: MatchResult, text: str, names: Sequence[str]) -> tuple[str, str] | None:
-    """(the words of another language, the object) when a distance change was read from a part that opens with
-    words no English list has before the object's place ("pavoli near the bowl please": `foreign_words_before_place`);
-    None otherwise."""
+def _foreign_request(result: MatchResult, text: str, names: Sequence[str]) -> tuple[str, str, FeatureMatch] | None:
+    """(the words of another language, the object, the change read from them) when a distance change was read from a
+    part that opens with words no English list has before the object's place ("pavoli near the bowl please":
+    `foreign_words_before_place`); None otherwise."""
     for fm in result.features:
         side = _side(fm.feature)
         if fm.feature.object is None or side is None or side[0] != DISTANCE:
             continue
         words = foreign_words_before_place(mask_objects(fm.text or text, names))
         if words is not None:
-            return words, fm.feature.object.name
+            return words, fm.feature.object.name, fm
     return None
 
 
@@ -2953,6 +2962,8 @@ _ORDER_CLAUSE = re.compile(
     r"down|left|right|forwards?|backwards?|more|less|increase|reduce|decrease|fix|sort|avoid|mind|hurry)\b")
 """A clause that gives an order: "..., bring it lower", "so could you go slower", "a bit lower, ..."."""
 _NOT_THE_HEAD = frozenset({"last", "first", "next", "other", "same", "whole"})
+_TIME_BEFORE_HEAD = frozenset({"night", "day", "morning", "evening", "afternoon", "weekend", "early", "late"})
+"""A time before the head noun says which one ("the night shift"): no word of its own to test (round 17, val17)."""
 
 
 def _other_subject(text: str, names: Sequence[str], life: bool = True) -> str | None:
@@ -2968,7 +2979,8 @@ def _other_subject(text: str, names: Sequence[str], life: bool = True) -> str | 
             or _THE_ARM_AS_SUBJECT.search(low):
         return None
     known = {w for name in names for w in name.lower().split()}
-    head = [w for w in (m.group(1), m.group(2)) if w and w not in _NOT_THE_HEAD]
+    head = [w for w in (m.group(1), m.group(2)) if w and w not in _NOT_THE_HEAD
+            and not (w == m.group(1) and m.group(2) and w in _TIME_BEFORE_HEAD)]
     if not head or any(w in known or w in MOTION_NOUNS or w in NOT_OBJECTS or w.rstrip("s") in known for w in head):
         return None
     return head[0]
@@ -2985,7 +2997,9 @@ def _other_thing_remark(part: str, names: Sequence[str]) -> bool:
 _SPEAKERS_LIFE = re.compile(r"\b(?:i|we|i'm|we're|we'll|i'll|i've|we've|loved|last\s+night|yesterday|tonight|later|"
                             r"this\s+morning|at\s+work|at\s+home|on\s+the\s+radio|on\s+tv|"
                             # round 15: "the mixing desk upstairs is down again", "my feet are killing me"
-                            r"my|our|upstairs|downstairs|next\s+door|outside)\b")
+                            r"my|our|upstairs|downstairs|next\s+door|outside|"
+                            # round 17 (val17): "the signal box shift went slow today" (went SLOWER)
+                            r"today|this\s+(?:week|afternoon|evening)|all\s+day)\b")
 """The speaker's own life beside it ("so i took the stairs", "we'll go out later", "last night"): without it, a thing
 said of is most often the motion by another name ("the arc is too high", "the portions are a bit stingy", "the whole
 cycle is a bit fast"), which the suite keeps."""

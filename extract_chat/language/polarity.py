@@ -922,6 +922,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # FASTER and UP); a motion named by its gerund as the subject of a speed complaint, "lifting over the bowl is
      # too fast, slower there" (went UP)
      r"made\s+fast\b|tied\s+up\b|"
+     # round 17 (val17): "fast" as "quickly becoming", "you are fast becoming my favourite machine" (went SLOWER)
+     r"fast\s+(?:becoming|turning\s+into|approaching|running\s+out|disappearing|friends)\b|"
      r"^(?:the\s+)?[a-z]+ing\s+(?:[a-z]+\s+){0,4}?(?=(?:is|was|feels|seems|gets|'s)\s+(?:(?:way|far|much|a\s+bit|a\s+little|"
      r"so|just|still)\s+)*too\s+(?:fast|quick|slow|rushed|hasty|speedy|sluggish)\b)", None, 0, False),
     # "creep it back", "creep it closer": a verb of moving a little, not of speed
@@ -1007,11 +1009,15 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"up|next|by|over|past|around|there|here|please|away|back|so|then|and|this|that)\b)|"
      # idioms with a direction word that ask for no motion: "behind schedule", "sit back and watch",
      # "keep up the good work", "things are looking up", "the bottom line", "it's high time"
-     r"(?:behind|ahead\s+of)\s+(?:schedule|time|the\s+curve|the\s+game)|sit\s+back|back\s+to\s+(?:square\s+one|it|work|business|the\s+(?:task|job|plan|point)|normal)\b(?!\s+(?:the|a|an|my|your)\s)|"
+     r"(?:(?:fallen|falling|fell|fall|slipped|slipping|slip|dropped|got|getting|run|running)\s+(?:way\s+|well\s+|a\s+bit\s+|so\s+)?"
+     r"back\s+)?(?:behind|ahead\s+of)\s+(?:schedule|time|the\s+curve|the\s+game)|sit\s+back|back\s+to\s+(?:square\s+one|it|work|business|the\s+(?:task|job|plan|point)|normal)\b(?!\s+(?:the|a|an|my|your)\s)|"
      r"keep\s+up\s+the\s+(?:good\s+)?work|keep\s+up\s+(?:the|this|that|your|its)\s+(?:speed|pace|tempo|rhythm)|"
      # round 15 (set 15, tuning): "down the line it's too fast", "it's going left, right and centre too fast"
      r"down\s+the\s+line\b(?!\s+(?:of|to|towards?)\b)|left,?\s+right\s+and\s+cent(?:re|er)|"
      r"circle\s+back(?=\s*(?:[.,;:!?]|$|on\b|to\b|later\b))|"
+     # round 17 (val17): where the speaker works, "down the chimney is my job" (went DOWN)
+     r"(?:up|down|over|under|behind|back\s+of)\s+(?:the|a|an)\s+[a-z]+(?=\s+(?:is|was|'s)\s+(?:my|our|his|her|their)\s+"
+     r"(?:job|work|trade|department|patch|end|side\s+of\s+things))|"
      # round 16 (val16): a topic put off, "we'll come back to that after the break" (went BACK)
      r"(?:come|get|circle)\s+back\s+to\s+(?:that|this)\b(?!\s+(?:object|side|spot|place|point|position)\b)|"
      # round 15: "keep up the speed but go lower" (the speed kept, not raised), "the down side is it's too slow"

@@ -23,19 +23,28 @@ from collections.abc import Sequence
 
 from extract_chat.language.polarity import LOCATIVE, named_objects, read_polarity
 
+_WAY_WORD = (r"(?:up|down|left|right|forwards?|backwards?|closer|nearer|further|farther|higher|lower|faster|slower|"
+             r"quicker)\b")
+"""A way said alone: what a bare "no" or "actually" must be followed by to mend the line."""
+_ORDER_WORD = rf"(?:move|go|bring|take|get|put|shift|more|less|{_WAY_WORD[3:-3]})\b"
+"""An order or a way: what a bare "i mean" after a comma must be followed by."""
 _REPAIR = re.compile(
     r"(?:\s*[,;.!\u2014]+\s*|\s+-+\s+|\s+)(?:(?:oh|er|erm|uh|um|hmm|ah)\s*,?\s+)?"
     r"(?:no+,?\s+wait|wait,?\s+no+|wait,?\s+(?:sorry|actually)|no+,?\s+sorry|sorry,?\s+no+|"
     r"(?:no+,?\s+|wait,?\s+)?sorry,?\s+i\s+mean(?:t)?|no+,?\s+i\s+mean(?:t)?|i\s+meant|or\s+rather|scratch\s+that|"
     r"make\s+that|correction|no+,?\s+actually|actually,?\s+no+|oops|whoops|my\s+bad|sorry|"
     # round 14: a bare "i mean" after a comma, before an order ("fast forward a bit, i mean move it forward")
-    r"(?<=[,;])\s*i\s+mean(?=\s+(?:move|go|bring|take|get|put|shift|more|less|up|down|left|right|forwards?|"
-    r"backwards?|closer|nearer|further|farther|higher|lower|faster|slower|quicker)\b))\b"
+    rf"(?<=[,;])\s*i\s+mean(?=\s+{_ORDER_WORD})|"
+    # round 17 (val17): a bare "no" or "actually" between commas, before a way ("left, no, right", "go up, um,
+    # actually down"); not before a limit ("slow down, no faster than a walk" keeps "no faster than")
+    rf"(?:(?<=[,;])|(?<=[,;]\s))(?:no+|actually)(?=\s*,?\s*(?:a\s+(?:bit|little|touch)\s+)?{_WAY_WORD}(?!\s+than\b)))\b"
     r"(?:\s*,?\s*(?:i\s+mean(?:t)?|sorry|actually|no+|wait)\b)*\s*[,:;.!\u2014-]*\s*",
     re.IGNORECASE)
 """A marker of a repair between what was said and what replaces it."""
-_CUE = re.compile(r"\b(?:wait|sorry|mean|meant|rather|scratch|make\s+that|correction|actually|oops|whoops|bad)\b",
+_CUE = re.compile(r"\b(?:wait|sorry|mean|meant|rather|scratch|make\s+that|correction|actually|oops|whoops|bad|no+)\b",
                   re.IGNORECASE)
+_RIGHT_FIRST = re.compile(r"right\s*[,;]")
+"""A mended line that opens with "right,": read alone it could be "OK, ..."; here it is the way that mends one."""
 _SHORT_WORDS = 5
 """A repair of at most this many words that says a way of the same axis mends that way only."""
 
@@ -53,9 +62,14 @@ def read_self_repair(text: str, names: Sequence[str]) -> tuple[str, str | None]:
     if not first or not repair:
         return text, None
     said = f"{m.group(0).strip(' ,;.!-')!r} mends the line: the last said wins"
+    if len(found) > 1:
+        # round 17 (val17): "lfet, no rigth, I mean rihgt": the first part mends itself before the last repair
+        first = read_self_repair(first, names)[0]
     mended = _mend(first, repair, names)
     if mended is None:
         return text, None
+    if _RIGHT_FIRST.match(mended):
+        mended = "go " + mended  # "left, no, right, and ...": the "right" that mends a way is a way, not "OK"
     return mended, f"{said} (read as {mended!r})"
 
 
@@ -72,7 +86,9 @@ def _mend(first: str, repair: str, names: Sequence[str]) -> str | None:
         if old is None:
             return repair if len(before) == 1 else None  # "left, no wait, higher": the other change instead
         if old.sign == way.sign:
-            return None  # "left, no wait, more left": no way mended, unclear what changes
+            # "right, i mean right": the same way said again, the line kept; "left, no wait, more left": no way
+            # mended, unclear what changes
+            return first if repair == way.hits[-1].words == old.hits[-1].words else None
         hit, new = old.hits[-1], way.hits[-1]
         if hit.start < 0 or new.start < 0 or first[hit.start:hit.start + len(hit.words)] != hit.words:
             return None

@@ -5,7 +5,8 @@ Why: Scots speakers type as they speak, and the words of negation and degree are
 (off). Unread, the negation was lost ("dinnae hug the apple" went CLOSER, "dinnae go sae fast" FASTER), "ower"
 read as "over" (height), and the typo reader took "awfy" for "away" (so "awfy close tae the jug" held two
 opposite ways and asked). This reader runs before the typo reader, one word for one word, with no guess: a
-word is read only if it is in the table, and only whole. A few Geordie words of the same kinds are in the table too.
+word is read only if it is in the table, and only whole. A few Geordie words of the same kinds are in the table too, and Philadelphia's
+"wooder" (water).
 """
 
 from __future__ import annotations
@@ -25,6 +26,8 @@ _WORDS = {
     "stoap": "stop", "slaw": "slow",
     # Geordie (round 13: "divvent gan so close to the cup pet" went CLOSER once the "pet" was read as an address)
     "divvent": "don't", "divvint": "don't", "gan": "go", "gannin": "going", "howay": "come on",
+    # Philadelphia's "wooder" (round 17, val17: "too close to the wooder jug" was refused for an absent "wooder jug")
+    "wooder": "water",
 }
 _WORD = re.compile(r"(?<![\w'])(?:" + "|".join(sorted(map(re.escape, _WORDS), key=len, reverse=True)) + r")(?![\w'])",
                    re.IGNORECASE)

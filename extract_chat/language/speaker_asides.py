@@ -9,7 +9,9 @@ address in the same line as the request, and those lines were refused:
   my eyes", "with my glasses off i can barely see it" read "eyes" and "glasses" as absent
   objects;
 - the speaker's (or the person's) body doing something: "it's so fast my head spins" read
-  "spins" as a change of the tool's orientation.
+  "spins" as a change of the tool's orientation;
+- where the speaker is, on the phone: "on hold with the insurer, but can you make it slower"
+  read "insurer" as an absent object (round 17).
 None of them is a place of the change or an act asked of the arm. A thing of the speaker in
 a place slot still counts ("keep away from my laptop", "further from her chin"), and so does
 anything said with the scene's article ("the vase it is too close" is an absent vase).
@@ -39,6 +41,11 @@ _BODY_REACTS = re.compile(
     r"actually|already)\s+)?(?!(?:towards|afterwards|sideways|always|backwards|forwards|downwards|upwards|unless|across|"
     r"plus|less|thus|this|does|has|was|is)\b)[a-z]{2,}(?:ing|s|ed)\b")
 """The body reacting: "my head spins", "her stomach turns", "my heart stops", "my eyes are watering"."""
+_ON_THE_PHONE = re.compile(
+    r"\b(?:on\s+hold|on\s+the\s+(?:phone|line|blower)|on\s+a\s+call|stuck\s+on\s+a\s+call)\s+(?:with|to)\s+"
+    r"(?:the|my|our|a|an|some)\s+[a-z][a-z'-]*")
+"""Where the speaker is, on the phone: "sorry, on hold with the bank, but can you make it quicker" (round 17, val17:
+"bank" was refused as a thing the scene lacks)."""
 _PLACE_WORD = re.compile(r"\b(?:from|to|near|nearer|by|past|around|round|at|towards?|into|onto|against|beside|under|over|"
                          r"above|below|of|off|with|behind|in|on|clear\s+of|next\s+to|close\s+to|away\s+from)\s*$")
 """A place slot before the body: then it is the place of a change ("further from her head"), no reaction."""
@@ -52,7 +59,7 @@ def blank_speaker_asides(text: str) -> str:
     """`text` (any case; found in its lower case, so positions stay) with the address, the speaker's means and the body's
     reactions blanked ("~", same length)."""
     low = text.lower()
-    if len(low) != len(text) or ("my " not in low and "our " not in low
+    if len(low) != len(text) or ("my " not in low and "our " not in low and " on " not in low
                                  and not re.search(r"\b(?:his|her|their|your)\s", low)):
         return text
     blanked = _blank_lower(low)
@@ -62,5 +69,6 @@ def blank_speaker_asides(text: str) -> str:
 def _blank_lower(text: str) -> str:
     text = _blank(text, _ADDRESS)
     text = _blank(text, _WITH_MINE)
+    text = _blank(text, _ON_THE_PHONE)
     return _BODY_REACTS.sub(lambda m: m.group(0) if _PLACE_WORD.search(text, 0, m.start()) else "~" * len(m.group(0)),
                             text)

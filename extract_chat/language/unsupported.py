@@ -660,6 +660,9 @@ _PERSON_WAITING = re.compile(
     r"(?<!\bit\s)\b(?!(?:its|this|was|has|does|yes|thus|plus|always|sometimes|us)\b)[a-z]+[^s\W]s\s+(?:are|'re|were|have\s+been|'ve\s+been|keep|kept|sit|sat|stand|stood)\s+(?:still\s+|all\s+|just\s+|"
     r"there\s+|here\s+|around\s+)?waiting|"
     r"(?:got|have|has|'ve|with)\s+(?!it\b|that\b|this\b|the\s+(?:arm|robot|spoon|tool)\b)(?:[a-z]+\s+){1,3}?(?:still\s+)?waiting|"
+    # round 17 (val17): waiting as the simile of slowness, "watching this is like waiting for a bus"
+    r"(?:like|as\s+if|as\s+though)\s+(?:(?:i'?m|we'?re|you'?re|i\s+am|we\s+are|you\s+are|just|forever|always)\s+)?waiting\s+"
+    r"(?:for|on|in)\b|"
     # a thing that can wait is put off, not a pause of the arm: "the leftovers can wait, go higher"
     r"(?:can|could|will\s+have\s+to|'ll\s+have\s+to|has\s+to|have\s+to|must|should)\s+wait(?!\s+(?:there|here|at|by|near|"
     r"over|above|for\s+(?:a|\d)|until|till|a\s+(?:bit|moment|second|sec))\b))\b")

@@ -1,0 +1,72 @@
+"""Issue 14 and 15, seventeenth round: mends found on round 17's validation set and the tuning files, tested on fresh
+wordings.
+
+Each mend is a reading the rules got wrong on the validation set (`notes/val17.md`) or a tuning file, written here in
+words that are in no data file (`test_fresh_lines_are_in_no_data_file`), both ways where a rule could overreach: the
+line it mends and the nearby line it must leave as it was. Every mended line here was checked against main before the
+mend (it read otherwise there); the lines marked "as before" read the same on main and guard the rule's edge.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.conftest import check_line, tuning_utterances
+
+DEMO = [
+    # a slip mended by a bare "no" or "actually" between commas: the last said wins
+    ("go higher, er, actually lower", ["z_cart_decrease"]),               # main asked "opposites"
+    ("faster, no, slower please", ["speed_decrease"]),
+    ("up, no dwon, I mean down", ["z_cart_decrease"]),                     # two repairs, the first mended first
+    ("right, no, left, and further from the apple", ["y_cart_decrease", "obj_distance_increase:apple"]),
+    ("left, no, more left", ["y_cart_decrease"]),                          # as before: no way mended
+    ("pause, then faster", None),                                          # as before: a pause is refused
+    # the thing put first: "it's the apple that it hugs" is "it hugs the apple"
+    ("the cup's fine, it's the apple that it hugs", ["obj_distance_increase:apple"]),
+    ("it's the bowl it bumps", ["obj_distance_increase:bowl"]),
+    # down to a walker's pace is the speed's "down"
+    ("take it down to a snail's pace", ["speed_decrease"]),                # main asked
+    ("bring it down to the table", ["z_cart_decrease"]),                   # as before: a height
+    # waiting as the simile of slowness is no pause
+    ("it's like waiting for a kettle to boil, quicker please", ["speed_increase"]),   # main refused a wait
+    # where the speaker is on the phone names no thing of the scene
+    ("sorry on hold with the insurer, but can you make it slower", ["speed_decrease"]),   # main: an absent insurer
+    # behind schedule, however one fell behind it, is no way back
+    ("we've slipped back behind schedule, faster", ["speed_increase"]),    # main asked: "back" read as a depth
+    # where the speaker works is no way down
+    ("up the mast is my job, keep further from the cup", ["obj_distance_increase:cup"]),
+    # "fast becoming" is "quickly becoming"
+    ("you're fast becoming a pain, lower please", ["z_cart_decrease"]),   # main also went SLOWER
+    ("it's fast becoming my favourite", None),                             # main went SLOWER
+    # another thing's day, with a time before its head noun
+    ("the day shift went slow today", None),                               # main went SLOWER
+    # a word of another language before the place of the English change beside it
+    ("pelan-pelan near the bowl, too fast there", ["obj_speed_decrease:bowl"]),   # main also went CLOSER
+    ("pelan-pelan near the bowl", None),                                   # alone, the unknown word is the request
+    # regional words and address
+    ("it's miles too close to the wooder jug", ["obj_distance_increase:water jug"]),
+    ("further from the cup me duck", ["obj_distance_increase:cup"]),       # main also went DOWN
+    ("go left and duck", ["y_cart_decrease", "z_cart_decrease"]),         # as before: "and duck" is an order
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), DEMO)
+def test_round_17_mends_on_the_demo_scene(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
+def test_a_limit_after_no_is_no_repair(matcher, demo):
+    """"no faster than a walk" says a limit, not "faster" in place of "slow down"."""
+    result = matcher.match("slow down a bit, no faster than a walk", demo)
+    assert not any("mends the line" in n for n in result.notes), result.notes
+
+
+def test_a_mended_right_is_a_way_not_an_ok(matcher, demo):
+    result = matcher.match("left, no, right, and closer to the apple", demo)
+    assert [f.feature.id for f in result.features] == ["y_cart_increase", "obj_distance_decrease:apple"], result.notes
+    assert any("mends the line" in n for n in result.notes), result.notes
+
+
+def test_fresh_lines_are_in_no_data_file():
+    said = tuning_utterances()
+    assert not [line for line, _ in DEMO if line.lower() in said]
