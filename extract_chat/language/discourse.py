@@ -80,7 +80,9 @@ _TAIL = re.compile(
     # its "1"; "keep at least 16 cm from the cup bong" was refused for an absent "cup bong")
     r"b'y|bong|aka|"
     # round 17 (val17): the East Midlands' "me duck" (a bare "duck" may be the order to go under)
-    r"(?:me|mi|m')\s*duck)))+\s*[.!]*\s*$",
+    r"(?:me|mi|m')\s*duck)|"
+    # round 17 (val17): the Midlands' greeting after the request, after its comma ("ten percent quicker, ay up" went UP)
+    r"(?<=,)\s*(?:ay|ey|eh|'?ey)\s+up(?:\s+(?:me|mi|m')\s*duck)?))+\s*[.!]*\s*$",
     re.IGNORECASE,
 )
 

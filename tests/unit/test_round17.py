@@ -69,4 +69,19 @@ def test_a_mended_right_is_a_way_not_an_ok(matcher, demo):
 
 def test_fresh_lines_are_in_no_data_file():
     said = tuning_utterances()
-    assert not [line for line, _ in DEMO if line.lower() in said]
+    assert not [line for line in [*(d[0] for d in DEMO), *(a[0] for a in AMOUNTS)] if line.lower() in said]
+
+
+AMOUNTS = [
+    ("2.5 cm to the right, no, to the left", "y_cart_decrease", 0.025, None),   # main asked "opposites"
+    ("20 percent slower, ay up", "speed_decrease", None, 0.8),                  # main also went UP
+    ("move it 4 cm left, ey up me duck", "y_cart_decrease", 0.04, None),
+]
+
+
+@pytest.mark.parametrize(("line", "feature", "amount", "factor"), AMOUNTS)
+def test_round_17_amounts_are_kept(matcher, demo, line, feature, amount, factor):
+    result = matcher.match(line, demo)
+    assert [f.feature.id for f in result.features] == [feature], result.notes
+    (fm,) = result.features
+    assert fm.amount == pytest.approx(amount) if amount is not None else fm.factor == pytest.approx(factor), fm
