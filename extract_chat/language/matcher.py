@@ -207,6 +207,7 @@ from extract_chat.language.speech_acts import (
     strip_tag,
 )
 from extract_chat.language.speed_talk import speed_aside, speed_idiom_side, speed_idiom_spans
+from extract_chat.language.speed_words import read_speed_words
 from extract_chat.language.state_then_remedy import read_state_then_remedy
 from extract_chat.language.stop_nouns import blank_stop_nouns
 from extract_chat.language.texting import read_texting
@@ -593,6 +594,10 @@ class Matcher:
             scots = [read_scots(t) for t, _ in texted]
             texted = [(t, n if sn is None else (sn if n is None else f"{n}; {sn}"))
                       for (_, n), (t, sn) in zip(texted, scots, strict=True)]
+            # round 17: the speed said in another language ("piano piano near the apple", "siga siga, and higher")
+            spoken = [read_speed_words(t) for t, _ in texted]
+            texted = [(t, n if wn is None else (wn if n is None else f"{n}; {wn}"))
+                      for (_, n), (t, wn) in zip(texted, spoken, strict=True)]
         worded = [reword_carried_units(reword_same_amount(reword_amount_on_a_quantity(reword_clearance(
                       reword_topic(t, [o.name for o in s.objects])))))
                   if self.use_words else t

@@ -43,6 +43,13 @@ DEMO = [
     # a word of another language before the place of the English change beside it
     ("pelan-pelan near the bowl, too fast there", ["obj_speed_decrease:bowl"]),   # main also went CLOSER
     ("pelan-pelan near the bowl", None),                                   # alone, the unknown word is the request
+    # the speed said in another language (`speed_words`)
+    ("despacio, and a bit to the left", ["speed_decrease", "y_cart_decrease"]),   # main moved left only
+    ("langsam near the cup please", ["obj_speed_decrease:cup"]),           # main asked
+    ("dahan-dahan please, and lower", ["speed_decrease", "z_cart_decrease"]),
+    ("a little more schnell", ["speed_increase"]),
+    ("lower and then jaldi karo", ["z_cart_decrease", "speed_increase"]),
+    ("the pole near the cup is in the way", None),                         # as before: one "pole" is English
     # regional words and address
     ("it's miles too close to the wooder jug", ["obj_distance_increase:water jug"]),
     ("further from the cup me duck", ["obj_distance_increase:cup"]),       # main also went DOWN
@@ -85,3 +92,8 @@ def test_round_17_amounts_are_kept(matcher, demo, line, feature, amount, factor)
     assert [f.feature.id for f in result.features] == [feature], result.notes
     (fm,) = result.features
     assert fm.amount == pytest.approx(amount) if amount is not None else fm.factor == pytest.approx(factor), fm
+
+
+def test_a_word_of_another_language_is_named_with_its_language(matcher, demo):
+    result = matcher.match("langsam near the cup please", demo)
+    assert any("'langsam' (German: slowly)" in n for n in result.notes), result.notes

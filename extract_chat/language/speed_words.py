@@ -1,0 +1,60 @@
+"""Words for "slowly", "quickly" and "a little" from other languages, read as the English words they are
+("piano piano near the apple" is "slowly near the apple").
+
+Why: people who speak another language first say the speed in it, in the middle of an English line: "siga siga,
+and higher please", "polako near the mouth", "a bit more devagar", "thoda jaldi karo". Unread, the word was no word at
+all: the line asked what it meant (`cue_conflicts.foreign_words_before_place`), read its place alone as a distance
+("piano piano near the apple" went CLOSER to the apple) or did the English half only ("siga siga, and higher" went
+higher and no slower). The table holds well-known words only, each with its language for the note, and only words
+no English line uses: a word that is also English ("piano", "pole", "siga", "small") is read only doubled, as it is
+said ("piano piano", "pole pole", "small small"). A word is read whole, never guessed from a near spelling.
+"""
+
+from __future__ import annotations
+
+import re
+
+_SLOWLY = {
+    # doubled: the single word is English or a name
+    "piano piano": "Italian", "pian piano": "Italian", "siga siga": "Greek", "pole pole": "Swahili",
+    "small small": "West African Pidgin", "pelan pelan": "Malay", "pelan-pelan": "Malay", "pelan2": "Malay",
+    "alon alon": "Javanese", "alon-alon": "Javanese", "dahan dahan": "Tagalog", "dahan-dahan": "Tagalog",
+    "dheere dheere": "Hindi", "dheere": "Hindi", "aahista": "Hindi", "ahista": "Hindi",
+    "polako": "Serbo-Croatian", "pomalu": "Czech", "powoli": "Polish", "lassan": "Hungarian",
+    "devagar": "Portuguese", "devagarinho": "Portuguese", "despacio": "Spanish", "despacito": "Spanish",
+    "langsam": "German", "langsamer": "German", "doucement": "French", "lentement": "French",
+    "sakte": "Norwegian", "sakta": "Swedish", "hitaasti": "Finnish", "yavas": "Turkish", "yavaş": "Turkish",
+    "medlenno": "Russian", "pomalo": "Slovak", "yukkuri": "Japanese", "nemmadiga": "Telugu", "mella": "Tamil",
+    "mellaga": "Tamil", "nidhanavagi": "Kannada",
+}
+_QUICKLY = {
+    "jaldi": "Hindi", "jaldi jaldi": "Hindi", "schnell": "German", "schneller": "German", "vite": "French",
+    "plus vite": "French", "rapido": "Spanish", "rápido": "Spanish", "pobrzo": "Macedonian", "brzo": "Serbo-Croatian",
+    "brže": "Serbo-Croatian", "bystro": "Russian", "hayaku": "Japanese", "tondaraga": "Telugu",
+}
+_A_LITTLE = {
+    "thoda": "Hindi", "thora": "Hindi", "thodu": "Gujarati", "konchem": "Telugu", "swalpa": "Kannada",
+}
+_ENGLISH = {**{w: "slowly" for w in _SLOWLY}, **{w: "faster" for w in _QUICKLY}, **{w: "a bit" for w in _A_LITTLE}}
+_LANGUAGE = {**_SLOWLY, **_QUICKLY, **_A_LITTLE}
+_WORD = re.compile(r"(?<![\w'-])(?:" + "|".join(sorted(map(re.escape, _ENGLISH), key=len, reverse=True))
+                   + r")(?![\w'-])", re.IGNORECASE)
+_DO_IT = re.compile(r"(?<=faster)\s+karo\b|(?<=slowly)\s+karo\b", re.IGNORECASE)
+"""Hindi's "karo" (do it) after the word: "jaldi karo" is "faster"."""
+
+
+def read_speed_words(text: str) -> tuple[str, str | None]:
+    """(the line with its other languages' speed words read as English, a note naming them and their languages);
+    unchanged and None when it has none."""
+    said: list[str] = []
+
+    def swap(m: re.Match[str]) -> str:
+        word = " ".join(m.group(0).lower().split())
+        said.append(f"{m.group(0)!r} ({_LANGUAGE[word]}: {_ENGLISH[word]})")
+        return _ENGLISH[word]
+
+    out = _WORD.sub(swap, text)
+    if not said:
+        return text, None
+    out = _DO_IT.sub("", out)
+    return out, f"read words of other languages as English: {', '.join(dict.fromkeys(said))}"
