@@ -41,8 +41,9 @@ DEMO = [
     # another thing's day, with a time before its head noun
     ("the day shift went slow today", None),                               # main went SLOWER
     # a word of another language before the place of the English change beside it
-    ("pelan-pelan near the bowl, too fast there", ["obj_speed_decrease:bowl"]),   # main also went CLOSER
-    ("pelan-pelan near the bowl", None),                                   # alone, the unknown word is the request
+    ("tuku-tuku near the bowl, too fast there", ["obj_speed_decrease:bowl"]),   # main also went CLOSER
+    ("tuku-tuku near the bowl", None),                                     # alone, the unknown word is the request
+    ("pelan-pelan near the bowl", ["obj_speed_decrease:bowl"]),           # a word `speed_words` knows
     # the speed said in another language (`speed_words`)
     ("despacio, and a bit to the left", ["speed_decrease", "y_cart_decrease"]),   # main moved left only
     ("langsam near the cup please", ["obj_speed_decrease:cup"]),           # main asked
