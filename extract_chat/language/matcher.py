@@ -1033,6 +1033,12 @@ class Matcher:
             doubt = f"{words!r} is no English word and asks for the change; the words after it only say where"
             lead = (f"I don't know {words!r}, so I haven't moved anything: say the change in English, e.g. "
                     f"'slower near the {thing}' or 'closer to the {thing}'.")
+        if doubt is None and (unknown := _unknown_coordinated_part(text, names)) is not None:
+            # round 17: "zazo and slower", "a bit upar and a bit slower": one of two things asked is in words the
+            # assistant does not know; doing the other alone is half the request
+            doubt = f"{unknown!r} is no English word, and it is asked for beside the change read"
+            lead = (f"I don't know {unknown!r}, so I haven't moved anything: say that part in English "
+                    "(e.g. 'higher', 'slower', 'closer to the cup').")
         if doubt is None:
             # safety11: one guard for every kind of cue that conflicts with the change read (`cue_conflicts`)
             doubt = conflicting_cue(text, [Acted(s[0] if (s := _side(fm.feature)) else None, s[1] if s else 0,
@@ -2909,6 +2915,31 @@ def _foreign_request(result: MatchResult, text: str, names: Sequence[str]) -> tu
         words = foreign_words_before_place(mask_objects(fm.text or text, names))
         if words is not None:
             return words, fm.feature.object.name, fm
+    return None
+
+
+_COORDINATED = re.compile(r"\s*(?:,\s*)?\b(?:and|then|and\s+then|also|plus)\b\s*", re.IGNORECASE)
+"""Where a line joins two requests: "and", "then", "also", "plus" (not a comma alone: "..., seri?", "..., ta-ra" are
+a tag or a goodbye of the speaker's own)."""
+_FILLER = frozenset("a an bit little more move go it please pls just now also too make get slightly tad touch lot "
+                    "much very bring put take".split())
+"""Words that carry no change of their own around an unknown word ("a bit zazo", "move zazo please")."""
+
+
+def _unknown_coordinated_part(text: str, names: Sequence[str]) -> str | None:
+    """The words of a part joined to the rest by "and"/"then" that are, besides filler, all words no
+    English list has (`typos.foreign_word`): "zazo and slower", "a bit upar and a bit slower". None otherwise (an
+    opener before its comma, "bre, more forward", is no part joined so)."""
+    low = " ".join(mask_objects(text, names).lower().split())
+    parts = _COORDINATED.split(low)
+    if len(parts) < 2:
+        return None
+    from extract_chat.language.typos import foreign_word
+
+    for part in parts:
+        words = [w for w in re.findall(r"[a-z][a-z'-]*", part) if w not in _FILLER and w != "object"]
+        if words and all(foreign_word(w, names) for w in words):
+            return " ".join(words)
     return None
 
 

@@ -19,7 +19,8 @@ _SLOWLY = {
     "piano piano": "Italian", "pian piano": "Italian", "siga siga": "Greek", "pole pole": "Swahili",
     "small small": "West African Pidgin", "pelan pelan": "Malay", "pelan-pelan": "Malay", "pelan2": "Malay",
     "alon alon": "Javanese", "alon-alon": "Javanese", "dahan dahan": "Tagalog", "dahan-dahan": "Tagalog",
-    "dheere dheere": "Hindi", "dheere": "Hindi", "aahista": "Hindi", "ahista": "Hindi",
+    "dheere dheere": "Hindi", "dheere": "Hindi", "dhire dhire": "Hindi", "dhire": "Hindi", "aahista": "Hindi",
+    "ahista": "Hindi",
     "polako": "Serbo-Croatian", "pomalu": "Czech", "powoli": "Polish", "lassan": "Hungarian",
     "devagar": "Portuguese", "devagarinho": "Portuguese", "despacio": "Spanish", "despacito": "Spanish",
     "langsam": "German", "langsamer": "German", "doucement": "French", "lentement": "French",
@@ -39,6 +40,13 @@ _ENGLISH = {**{w: "slowly" for w in _SLOWLY}, **{w: "faster" for w in _QUICKLY},
 _LANGUAGE = {**_SLOWLY, **_QUICKLY, **_A_LITTLE}
 _WORD = re.compile(r"(?<![\w'-])(?:" + "|".join(sorted(map(re.escape, _ENGLISH), key=len, reverse=True))
                    + r")(?![\w'-])", re.IGNORECASE)
+_COMPARATIVE = {"slow": "slower", "fast": "faster", "quick": "quicker", "high": "higher", "low": "lower",
+                "close": "closer", "near": "nearer", "far": "further"}
+_LITTLE_THEN_STATE = re.compile(
+    r"(?<![\w'-])(?P<little>" + "|".join(map(re.escape, _A_LITTLE)) + r")\s+(?P<state>" + "|".join(_COMPARATIVE)
+    + r")(?![\w'-])", re.IGNORECASE)
+""""a little" before a bare adjective says the change, as in the speaker's language: "thoda slow" is "a bit slower"
+(read "a bit slow", it was the complaint, and went FASTER)."""
 _DO_IT = re.compile(r"(?<=faster)\s+karo\b|(?<=slowly)\s+karo\b", re.IGNORECASE)
 """Hindi's "karo" (do it) after the word: "jaldi karo" is "faster"."""
 
@@ -53,7 +61,12 @@ def read_speed_words(text: str) -> tuple[str, str | None]:
         said.append(f"{m.group(0)!r} ({_LANGUAGE[word]}: {_ENGLISH[word]})")
         return _ENGLISH[word]
 
-    out = _WORD.sub(swap, text)
+    def swap_comparative(m: re.Match[str]) -> str:
+        word = m.group("little").lower()
+        said.append(f"{m.group('little')!r} ({_LANGUAGE[word]}: a bit)")
+        return f"a bit {_COMPARATIVE[m.group('state').lower()]}"
+
+    out = _WORD.sub(swap, _LITTLE_THEN_STATE.sub(swap_comparative, text))
     if not said:
         return text, None
     out = _DO_IT.sub("", out)

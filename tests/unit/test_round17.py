@@ -51,6 +51,11 @@ DEMO = [
     ("a little more schnell", ["speed_increase"]),
     ("lower and then jaldi karo", ["z_cart_decrease", "speed_increase"]),
     ("the pole near the cup is in the way", None),                         # as before: one "pole" is English
+    ("thoda high and thoda fast", ["z_cart_increase", "speed_increase"]),  # "a bit" before a bare adjective: the change
+    # an unknown word joined by "and" is half the request: ask, naming it
+    ("go a bit xoxa and slower", None),                                    # main went SLOWER, the rest dropped
+    ("closer to the cup then kuvu", None),
+    ("faster, seri?", ["speed_increase"]),                                 # as before: a tag after a comma
     # regional words and address
     ("it's miles too close to the wooder jug", ["obj_distance_increase:water jug"]),
     ("further from the cup me duck", ["obj_distance_increase:cup"]),       # main also went DOWN
@@ -98,3 +103,8 @@ def test_round_17_amounts_are_kept(matcher, demo, line, feature, amount, factor)
 def test_a_word_of_another_language_is_named_with_its_language(matcher, demo):
     result = matcher.match("langsam near the cup please", demo)
     assert any("'langsam' (German: slowly)" in n for n in result.notes), result.notes
+
+
+def test_an_unknown_part_is_named_in_the_question(matcher, demo):
+    result = matcher.match("go a bit xoxa and slower", demo)
+    assert not result.features and "'xoxa'" in result.question, result.question
