@@ -129,7 +129,9 @@ def strip_discourse(text: str) -> tuple[str, str | None]:
 # "the arm's going ..." is "it's going ...", "the arm's path" is a possessive
 _SUBJECT_IS = re.compile(
     # (not after "of": "the speed of the robot is insufficient" is the speed's, read "the speed of it's ..." it asked)
-    r"(?<!\bof\s)\b(?:the|this|that|your|our|my)\s+(?:robot\s+arm|robot|arm|machine|thing|bot)(?:'s|\s+is)\s+"
+    # (round 17: or with no article at the start of a clause, "robot's slow" went SLOWER)
+    r"(?:(?<!\bof\s)\b(?:the|this|that|your|our|my)\s+|^\s*|(?<=[,;.!?]\s))(?:robot\s+arm|robot|arm|machine|thing|bot)"
+    r"(?:'s|\s+is)\s+"
     r"(?!(?:path|route|motion|movement|trajectory|speed|pace|arm|hand|gripper|tool|tip|end|elbow|wrist|base|"
     r"spoon|way|line|course|position|height|own)\b)",
     re.IGNORECASE,

@@ -222,6 +222,7 @@ from extract_chat.language.unsupported import (
     kind_modified_names,
     known_objects_text,
 )
+from extract_chat.language.vocabulary import ARM_AND_SIDES
 from extract_chat.language.warning_talk import read_warning, unsure_warning
 from extract_chat.scene import Scene
 
@@ -1004,7 +1005,8 @@ class Matcher:
                 and not any(o.start() >= story.end() or o.end() <= story.start() for o in _ORDER_CLAUSE.finditer(low_text)):
             # round 16 (set 15, tuning): "that's the fastest I've ever set one up" went DOWN
             doubt = "a superlative of the speaker's own experience ('the fastest I've ever ...'), and no order"
-        if doubt is None and _OTHER_SUBJECT.match(mask_objects(text, names)) and not _asks_for_change(text, names, False):
+        if doubt is None and (_OTHER_SUBJECT.match(masked := mask_objects(text, names)) or _bare_other_subject(masked)) \
+                and not _asks_for_change(text, names, False):
             doubt = "a statement about something that is neither the motion nor a scene object, and no request"
         if doubt is None and unsure_warning(text):
             # asks11: "one more cm towards the bowl and we'll have soup everywhere": a warning or a goal
@@ -2984,6 +2986,20 @@ OTHER_SUBJECT_FLOOR = 0.5
 (`_other_subject`)."""
 _SUBJECT_THEN_BE = re.compile(r"^(?:[^,]{0,20},\s*)?(?:the|that|this|my|our)\s+([a-z]+)(?:\s+([a-z]+))?\b(?:\s+[a-z]+){0,3}?"
                               r"(?:\s+(?:is|was|were|are|has|had|keeps|went|needs|need)\b|'s\b)")
+_BARE_SUBJECT_IS = re.compile(
+    r"^(?:[^,]{0,20},\s*)?(?!(?:it|that|this|what|there|here|he|she|who|one|all|everything|something|nothing|anything|"
+    r"which|where|how|why|when|let|today|tomorrow|yesterday)'s)([a-z]+)()'s\s+(?!(?:\w+\s+)?(?:too|so|way|far|much)\b)")
+"""Round 17 (set 15 and 16, tuning): a thing without its article, "train's running slow this morning", "signal's down,
+you might lose me" (went SLOWER, DOWN); not a pronoun ("that's too fast") nor a thing said to be too much of
+something ("everything's too fast")."""
+def _bare_other_subject(masked: str) -> bool:
+    """A line that opens with a thing without its article, neither a scene object (masked) nor the motion nor the arm
+    and its sides (`_BARE_SUBJECT_IS`): "train's running slow this morning"."""
+    m = _BARE_SUBJECT_IS.match(" ".join(masked.lower().replace("\u2019", "'").split()))
+    return m is not None and m.group(1) not in MOTION_NOUNS and m.group(1) not in ARM_AND_SIDES \
+        and m.group(1) not in {"object", "spoon", "fork", "gripper", "tool", "tip", "machine", "bot", "robo"}
+
+
 _THE_ARM_AS_SUBJECT = re.compile(r"\b(?:it's|its|it\s+(?:is|was|goes|went|moves|keeps|seems|looks|feels|gets|runs|comes|needs|"
                                  r"should|could|can)|you're|you\s+are|you\s+(?:go|move|keep))\b"
                                  r"|(?:^|[,;.!?]\s*)(?:(?:way|far|much|a\s+bit|bit|a\s+little|so|just)\s+)?too\s+[a-z]+"
@@ -3010,7 +3026,7 @@ def _other_subject(text: str, names: Sequence[str], life: bool = True) -> str | 
     proper fast, loved it" FASTER (round 14's report set, after its measurement). None otherwise. `life=False`: for a
     part of a line beside a request (`_decide_compound`), where the request shows the rest is about something else."""
     low = " ".join(text.lower().replace("\u2019", "'").split())
-    m = _SUBJECT_THEN_BE.match(low)
+    m = _SUBJECT_THEN_BE.match(low) or _BARE_SUBJECT_IS.match(low)
     if m is None or _ORDER_CLAUSE.search(low) or (life and not _SPEAKERS_LIFE.search(low)) \
             or _THE_ARM_AS_SUBJECT.search(low):
         return None
@@ -3035,7 +3051,9 @@ _SPEAKERS_LIFE = re.compile(r"\b(?:i|we|i'm|we're|we'll|i'll|i've|we've|loved|la
                             # round 15: "the mixing desk upstairs is down again", "my feet are killing me"
                             r"my|our|upstairs|downstairs|next\s+door|outside|"
                             # round 17 (val17): "the signal box shift went slow today" (went SLOWER)
-                            r"today|this\s+(?:week|afternoon|evening)|all\s+day)\b")
+                            r"today|this\s+(?:week|afternoon|evening)|all\s+day|"
+                            # round 17: "signal's down, you might lose me"
+                            r"lose\s+me|hear\s+me)\b")
 """The speaker's own life beside it ("so i took the stairs", "we'll go out later", "last night"): without it, a thing
 said of is most often the motion by another name ("the arc is too high", "the portions are a bit stingy", "the whole
 cycle is a bit fast"), which the suite keeps."""

@@ -1015,6 +1015,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # round 15 (set 15, tuning): "down the line it's too fast", "it's going left, right and centre too fast"
      r"down\s+the\s+line\b(?!\s+(?:of|to|towards?)\b)|left,?\s+right\s+and\s+cent(?:re|er)|"
      r"circle\s+back(?=\s*(?:[.,;:!?]|$|on\b|to\b|later\b))|"
+     # round 17 (set 16, tuning): what remains, "the streaks are left over" (refused for an absent "streaks", once LEFT)
+     r"(?:is|are|was|were|'s|'re|got|get|gets|be)\s+left\s+over\b(?!\s+(?:the|a|an|there|here)\b)|"
      # round 17 (val17): where the speaker works, "down the chimney is my job" (went DOWN)
      r"(?:up|down|over|under|behind|back\s+of)\s+(?:the|a|an)\s+[a-z]+(?=\s+(?:is|was|'s)\s+(?:my|our|his|her|their)\s+"
      r"(?:job|work|trade|department|patch|end|side\s+of\s+things))|"

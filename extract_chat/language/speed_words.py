@@ -26,12 +26,13 @@ _SLOWLY = {
     "langsam": "German", "langsamer": "German", "doucement": "French", "lentement": "French",
     "sakte": "Norwegian", "sakta": "Swedish", "hitaasti": "Finnish", "yavas": "Turkish", "yavaş": "Turkish",
     "medlenno": "Russian", "pomalo": "Slovak", "yukkuri": "Japanese", "nemmadiga": "Telugu", "mella": "Tamil",
-    "mellaga": "Tamil", "nidhanavagi": "Kannada",
+    "mellaga": "Tamil", "nidhanavagi": "Kannada", "mora mora": "Malagasy", "moramora": "Malagasy", "sekin": "Uzbek",
 }
 _QUICKLY = {
     "jaldi": "Hindi", "jaldi jaldi": "Hindi", "schnell": "German", "schneller": "German", "vite": "French",
     "plus vite": "French", "rapido": "Spanish", "rápido": "Spanish", "pobrzo": "Macedonian", "brzo": "Serbo-Croatian",
     "brže": "Serbo-Croatian", "bystro": "Russian", "hayaku": "Japanese", "tondaraga": "Telugu",
+    "shesha": "Zulu", "tezroq": "Uzbek", "khutchej": "Belarusian",
 }
 _A_LITTLE = {
     "thoda": "Hindi", "thora": "Hindi", "thodu": "Gujarati", "konchem": "Telugu", "swalpa": "Kannada",

@@ -422,6 +422,9 @@ _TEXTING = (
                 re.IGNORECASE), "too"),
     # (at the start of a line too: "2 the right a bit")
     (re.compile(r"(?:(?<=[a-z] )|^)2(?= (?:the|it|her|his|my|your|that|this)\b)", re.IGNORECASE), "to"),
+    # round 17 (val11, tuning): "back of" at the end of a clause is "back off" ("to clsoe to the bowl, back of" also
+    # went BACK: "back of" before a thing is a place, "the back of the bowl", and stays)
+    (re.compile(r"\b(?<=back )of(?=\s*(?:[,.!;]|$|(?:a\s+)?(?:bit|little|touch|tad|please|pls)\b))", re.IGNORECASE), "off"),
     # "ur" before what one keeps: "keep ur distance" (elsewhere "ur too close" reads as it is)
     (re.compile(r"\bur(?= (?:distance|space|speed|pace|arm|hand|own)\b)", re.IGNORECASE), "your"),
 )

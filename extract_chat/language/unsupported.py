@@ -533,7 +533,10 @@ _LOCATED_THING = re.compile(
     r"margin|berth|buffer|leeway)\b)([a-z][a-z'-]*)"
     r"(?:\s+(?!(?:is|are|was|were|sits?|stands?|hangs?|lies|lie|looks?|seems?|feels?|has|have|goes|went|"
     r"\w+er|more|less)\b)([a-z][a-z'-]*))?\s+"
-    r"(?:right\s+)?(?:near|by|next\s+to|beside|behind|in\s+front\s+of|under|underneath|on|on\s+top\s+of|in|inside)\s+"
+    # (round 17: or over it, "the lamp hangs over the cup, go higher" went up towards a lamp it cannot see)
+    r"(?:(?:is|are|was|were|sits?|stands?|hangs?|lies|lie)\s+)?"
+    r"(?:right\s+)?(?:near|by|next\s+to|beside|behind|in\s+front\s+of|under|underneath|on|on\s+top\s+of|in|inside|over|"
+    r"above|below|beneath)\s+"
     r"(?:the|a|an|that|this|my|your)\s+(?!(?:left|right|top|bottom|front|back|side|middle|end|edge|way)\b)"
     # a thing at the speaker's own body is no thing of the scene placed: "the light's in my eyes, move it to
     # the left", "the sun's in my face" (refused as an absent light)
@@ -887,7 +890,9 @@ def _name_object_words(name: str) -> frozenset[str]:
 
 
 _IDIOM_THINGS = re.compile(r"\b(?:down\s+to\s+the\s+wire|(?:after|before)\s+the\s+break|round\s+the\s+clock|"
-                           r"by\s+the\s+book|on\s+the\s+fly|off\s+the\s+cuff|in\s+the\s+zone|at\s+the\s+double)\b")
+                           r"by\s+the\s+book|on\s+the\s+fly|off\s+the\s+cuff|in\s+the\s+zone|at\s+the\s+double)\b"
+                           # round 17 (set 16, tuning): what remains, "the streaks are left over" (an absent "streaks")
+                           r"|\b(?:the|some|my|our|a\s+few)\s+[a-z]+\s+(?:is|are|was|were)\s+left\s+over\b(?!\s+(?:the|a|an)\b)")
 """Round 16 (val16): an idiom's "the" names no thing ("down to the wire here, go faster" was refused for an absent
 "wire"; "after the break" for an absent "after the")."""
 _WHOLE_MOTION = re.compile(r"\b(?:entire|full|overall|complete|whole)\s+(?=(?:motion|movement|path|trajectory|run|route|"

@@ -56,6 +56,23 @@ DEMO = [
     ("go a bit xoxa and slower", None),                                    # main went SLOWER, the rest dropped
     ("closer to the cup then kuvu", None),
     ("faster, seri?", ["speed_increase"]),                                 # as before: a tag after a comma
+    ("mora mora past the apple please", ["obj_speed_decrease:apple"]),
+    ("tezroq, it plods", ["speed_increase"]),
+    # the arm named without its article is the arm
+    ("robot's too slow", ["speed_increase"]),                              # main went SLOWER
+    ("arm's slow today", ["speed_increase"]),
+    # a thing named without its article, said of in passing
+    ("bus's running slow this evening", None),                             # main went SLOWER
+    ("everything's too slow", ["speed_increase"]),                         # as before
+    # "no running" is slower; "no rush" puts no speed on the arm
+    ("no running, and a bit more to the right", ["speed_decrease", "y_cart_increase"]),   # main moved right only
+    ("no running into the bowl", ["obj_distance_increase:bowl"]),
+    ("no rush, but a bit more to the right", ["y_cart_increase"]),         # as before
+    # "back of" ending a clause is "back off"; before a thing it is a place
+    ("way too near the bowl, back of", ["obj_distance_increase:bowl"]),   # main also went BACK
+    ("the back of the cup is too close", ["obj_distance_increase:cup"]),  # as before
+    # what is left over is no way left
+    ("the crumbs are left over, just go nearer the apple", ["obj_distance_decrease:apple"]),
     # regional words and address
     ("it's miles too close to the wooder jug", ["obj_distance_increase:water jug"]),
     ("further from the cup me duck", ["obj_distance_increase:cup"]),       # main also went DOWN
