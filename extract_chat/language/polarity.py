@@ -1004,6 +1004,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"right\s+(?:idea|ideas|call|choice|decision|answer|approach|pick|track|amount|move|thing|stuff|result|spot|"
      r"place|kind|sort|time|moment|balance|way\s+(?:to|of)|direction,|height|speed|pace|distance|level|position|tempo|"
      r"gap|clearance|angle|amount)|"
+     # "right" = correctly after doing: "i hope i'm doing it right" (round 17: it asked for a way right)
+     r"(?:doing|do|did|done|does|get|got|getting|gets|have|has|had)\s+(?:it|this|that|things|everything)\s+right"
+     r"(?=\s*(?:$|[,.!?;]|and\b|but\b|so\b|now\b|then\b|though\b|this\s+time\b|for\s+once\b))|"
      # "right" = correct after a degree word: "not quite right", "exactly right", "just right, thanks"
      r"(?:quite|exactly|just|dead|about|spot\s+on|all)\s+right(?!\s+(?:of|side|hand|a\s+(?:bit|little|tad|touch)|more|slightly|now|"
      r"up|next|by|over|past|around|there|here|please|away|back|so|then|and|this|that)\b)|"

@@ -73,6 +73,9 @@ DEMO = [
     ("the back of the cup is too close", ["obj_distance_increase:cup"]),  # as before
     # what is left over is no way left
     ("the crumbs are left over, just go nearer the apple", ["obj_distance_decrease:apple"]),
+    # "doing it right" is doing it correctly
+    ("not sure i'm doing this right, but slower please", ["speed_decrease"]),
+    ("get it right this time, more to the right", ["y_cart_increase"]),
     # regional words and address
     ("it's miles too close to the wooder jug", ["obj_distance_increase:water jug"]),
     ("further from the cup me duck", ["obj_distance_increase:cup"]),       # main also went DOWN
