@@ -33,13 +33,19 @@ _DENIED_THEN_SAID = re.compile(
 )
 
 
+_ADDRESS_BETWEEN = re.compile(r",\s*(?:bro|bruv|mate|man|dude|pal|buddy|love|hun|boss|chief|fam|sis|my\s+friend)\s*,",
+                              re.IGNORECASE)
+"""A word of address between the two clauses ("it's not too slow, bro, it's too fast": set 17, after its measurement,
+asked "opposites")."""
+
+
 def _end(state: str) -> tuple[str, int]:
     return _ENDS[state.lower().split()[-1]]  # "far left" is left, "to the right" right
 
 
 def read_denied_state(text: str, object_names: Sequence[str]) -> tuple[str, str | None]:
     """(the line with its denied state left out, a note), or (text, None) when it is not of that shape."""
-    m = _DENIED_THEN_SAID.match(text.strip())
+    m = _DENIED_THEN_SAID.match(_ADDRESS_BETWEEN.sub(",", text.strip()))
     if m is None:
         return text, None
     (axis_a, sign_a), (axis_b, sign_b) = _end(m.group("a")), _end(m.group("b"))

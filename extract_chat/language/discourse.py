@@ -34,7 +34,10 @@ _OPENER_WORD = (
     r"sent\s+from\s+my\s+(?:iphone|ipad|phone|android|samsung|galaxy|pixel|mobile)|"
     r"yes,?\s+i'?m\s+(?:here|back|listening)|can\s+you\s+hear\s+me|"
     # round 16 (val16): the North's greeting and Newfoundland's word of address ("eh up, is it on?" went UP, "b'y, ...")
-    r"(?:eh|ey|ay|'?ey)\s+up|b'y|uff\s+da|mais"
+    r"(?:eh|ey|ay|'?ey)\s+up|b'y|uff\s+da|mais|"
+    # round 17 (val17 and set 17): thanks and please of other languages before their comma or point ("jërëjëf.
+    # higher. and quicker.", "zehmet olmasa, to the right", "daalụ, now ...")
+    r"jërëjëf|jerejef|zehmet\s+olmasa|zəhmət\s+olmasa|daalụ|daalu|biko|na\s+gode|yekenyeley"
 )
 _OPENER = re.compile(
     # a discourse word before a comma (or a dash, colon, ellipsis): "hey, ...", "ok so, ..."
@@ -80,7 +83,7 @@ _TAIL = re.compile(
     # its "1"; "keep at least 16 cm from the cup bong" was refused for an absent "cup bong")
     r"b'y|bong|aka|"
     # round 17 (val17): the East Midlands' "me duck" (a bare "duck" may be the order to go under)
-    r"(?:me|mi|m')\s*duck)|"
+    r"(?:me|mi|m')\s*duck|biko|daalụ|daalu|jërëjëf|jerejef)|"
     # round 17 (val17): the Midlands' greeting after the request, after its comma ("ten percent quicker, ay up" went UP)
     r"(?<=,)\s*(?:ay|ey|eh|'?ey)\s+up(?:\s+(?:me|mi|m')\s*duck)?))+\s*[.!]*\s*$",
     re.IGNORECASE,

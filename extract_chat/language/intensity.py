@@ -780,7 +780,16 @@ def story_spans(low: str, had_only: bool = False) -> list[tuple[int, int]]:
     if not (any(c.isdigit() for c in low) or _CARDINAL_CUE.search(low)):
         return []
     counts = [m for m in _COUNT_RE.finditer(low) if not had_only or _HAD.match(m.group(0))]
-    return [m.span() for m in (*counts, *_EVENT_TIME_RE.finditer(low))]
+    return [m.span() for m in (*counts, *_EVENT_TIME_RE.finditer(low), *_NAMED_NUMBER_RE.finditer(low))]
+
+
+_NAMED_NUMBER_RE = re.compile(
+    r"(?<![\w.])(?![xyz]-?\d)[a-z]{1,3}-?\d+\b(?!\s*(?:mm|cm|m|in|inch|inches|%))|"
+    r"(?<![\w.])\d+\s*%\s*(?:left|remaining|battery|charge|charged)\b|\b(?:battery|charge|phone)\s+(?:is\s+)?(?:at|on)\s+\d+\s*%",
+    re.IGNORECASE)
+"""Round 17 (set 17, after its measurement): a number that is part of a name ("like a grockle on the A30", "the M25")
+or a phone's charge ("2% left. closer to mouth"): no amount of the change (each asked "how much?"). Not an axis
+and its number ("x2", "z-5"): a factor or a move said in notation."""
 
 
 _SLOT_BEFORE = re.compile(

@@ -71,6 +71,7 @@ from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
 from extract_chat.language.aside_ifs import blank_aside_ifs
 from extract_chat.language.bare_parts import said_by_direction_words
+from extract_chat.language.brackets import read_brackets
 from extract_chat.language.compound import (
     MAX_PARTS,
     split_between_directions,
@@ -584,8 +585,13 @@ class Matcher:
         lasts = list(last_objects) if last_objects is not None else [None] * len(originals)
         # a line typed as in a chat ("dont", "its", "pls", "ur", "more slow") first: every reader below knows the
         # punctuated words only (`texting`)
+        # round 17: the speed said in another language ("piano piano near the apple", "da sauri"), before the chat
+        # reader takes its words for English shorthand ("da" for "the")
+        spoken = [read_speed_words(t) if self.use_words else (t, None) for t in originals]
         texted = [read_texting(t, [o.name for o in s.objects]) if self.use_words else (t, None)
-                  for t, s in zip(originals, scenes, strict=True)]
+                  for (t, _), s in zip(spoken, scenes, strict=True)]
+        texted = [(t, n if wn is None else (wn if n is None else f"{wn}; {n}"))
+                  for (t, n), (_, wn) in zip(texted, spoken, strict=True)]
         if self.use_words:
             # round 12: Singlish sentence particles ("... off the cup lah" was an absent "cup lah")
             bare = [drop_particles(t) for t, _ in texted]
@@ -595,10 +601,10 @@ class Matcher:
             scots = [read_scots(t) for t, _ in texted]
             texted = [(t, n if sn is None else (sn if n is None else f"{n}; {sn}"))
                       for (_, n), (t, sn) in zip(texted, scots, strict=True)]
-            # round 17: the speed said in another language ("piano piano near the apple", "siga siga, and higher")
-            spoken = [read_speed_words(t) for t, _ in texted]
-            texted = [(t, n if wn is None else (wn if n is None else f"{n}; {wn}"))
-                      for (_, n), (t, wn) in zip(texted, spoken, strict=True)]
+            # round 17: an aside in brackets ("too slow (I think it's the default speed) so faster please")
+            bracketed = [read_brackets(t, [o.name for o in s.objects]) for (t, _), s in zip(texted, scenes, strict=True)]
+            texted = [(t, n if bn is None else (bn if n is None else f"{n}; {bn}"))
+                      for (_, n), (t, bn) in zip(texted, bracketed, strict=True)]
         worded = [reword_carried_units(reword_same_amount(reword_amount_on_a_quantity(reword_clearance(
                       reword_topic(t, [o.name for o in s.objects])))))
                   if self.use_words else t
@@ -2391,7 +2397,11 @@ _REASON = re.compile(
     # words10: the speaker's fear for a thing ("i am afraid for the cup", "im worried about the bowl"): why, beside the
     # change asked ("the robot it go too fast, i am afraid for the cup" asked what the fear should change)
     r"(?:i\s+am|i'?m|we\s+are|we'?re)\s+(?:(?:so|very|a\s+bit|a\s+little|really|quite|little)\s+)?(?:afraid|scared|worried|"
-    r"nervous|concerned|anxious|fearful)\s+(?:for|about)\s+(?:the|my|this|that|our|your)\s+object\b\W*$)",
+    r"nervous|concerned|anxious|fearful)\s+(?:for|about)\s+(?:the|my|this|that|our|your)\s+object\b\W*$|"
+    # round 17 (set 17, after its measurement): a thing set aside before the one meant, "never mind the bowl, go
+    # nearer the water jug" (it asked what "never mind the bowl" should change)
+    r"(?:never\s+mind|forget(?:\s+about)?|don'?t\s+worry\s+about|leave)\s+(?:the|that|this)\s+object(?:\s+(?:for\s+now|alone|"
+    r"be|then))?\W*$)",
     re.IGNORECASE,
 )
 

@@ -1004,6 +1004,11 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"right\s+(?:idea|ideas|call|choice|decision|answer|approach|pick|track|amount|move|thing|stuff|result|spot|"
      r"place|kind|sort|time|moment|balance|way\s+(?:to|of)|direction,|height|speed|pace|distance|level|position|tempo|"
      r"gap|clearance|angle|amount)|"
+     # a phone's charge: "2% left. closer to mouth" (set 17, after its measurement: it asked "how much?")
+     r"\d+\s*%\s*(?:left|remaining)\b|"
+     # "right" = very before nearness: "it's right close", "right next to the cup" (set 17: also went LEFT)
+     r"right(?=\s+(?:close|closer|near|nearer|next\s+to|by|beside|up\s+against|against|on\s+top\s+of|over|above|under|"
+     r"underneath|below|in\s+front\s+of|behind|alongside|at)\b)|"
      # "right" = correctly after doing: "i hope i'm doing it right" (round 17: it asked for a way right)
      r"(?:doing|do|did|done|does|get|got|getting|gets|have|has|had)\s+(?:it|this|that|things|everything)\s+right"
      r"(?=\s*(?:$|[,.!?;]|and\b|but\b|so\b|now\b|then\b|though\b|this\s+time\b|for\s+once\b))|"
@@ -1314,7 +1319,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"forwards?|front|(?<!\brace\s)(?<!\bracing\s)(?<!\braces\s)(?<!\brushes\s)(?<!\brushed\s)(?<!\brushing\s)(?<!\brush\s)ahead|advance[sd]?|onwards?",
      DEPTH, +1, False),
     (r"back(?:wards?)?|behind|rear|retreat(?:s|ing)?", DEPTH, -1, False),
-    (r"further|farther|away|avoid(?:s|ed|ing)?(?!\s+(?:\w+ing|the\s+(?:left|right|top|bottom|front|back))\b)|clear(?!\s+of\s+\w+ing\b)|distant|far|apart|wide(?:r|ly)?", DISTANCE, +1, False),
+    (r"further|farther|away|fend(?:s|ed|ing)?\s+off|avoid(?:s|ed|ing)?(?!\s+(?:\w+ing|the\s+(?:left|right|top|bottom|front|back))\b)|clear(?!\s+of\s+\w+ing\b)|distant|far|apart|wide(?:r|ly)?", DISTANCE, +1, False),
     (r"closer|close(?:ly)?|near(?:er|by)?|towards?|approach(?:es|ed|ing)?|hug(?:s|ging)?|crowded|crowd(?:s|ing)?(?=\s+(?:the|it|that|this|them|its|my|your|his|her|in|around|round|up|out)\b)|beside|touch(?:es|ing)?|brush(?:es|ing)?|reach(?:es|ing)?|tight(?:er|ly)?|against", DISTANCE, -1, False),
     (r"to|at|by|past", DISTANCE, -1, True),
     (r"around", DISTANCE, +1, True),  # "go around the cup"; but "tighter around the box" is closer
@@ -1514,7 +1519,9 @@ direction word after it in the same clause is the problem, so it is flipped, lik
 (past tenses too: "it scraped along the table" wants higher)."""
 _JUDGED = r"(?:slow|fast|quick|high|low|close|near|far|rushed|hurried|hasty|speedy|rapid|sluggish)\b"
 _DEGREE_JUDGEMENT = re.compile(
-    rf"\b(?:kinda|kind\s+of|sorta|sort\s+of|rather|quite|pretty|fairly|somewhat)(?=\s+{_JUDGED})"
+    # (not a hedge before an order, "could you kind of slow it down": set 17, after its measurement, went FASTER)
+    rf"\b(?:kinda|kind\s+of|sorta|sort\s+of|rather|quite|pretty|fairly|somewhat)(?=\s+{_JUDGED}"
+    r"(?!\s+(?:down|up|it|things|off|her|him|them|everything|this|that)\b))"
     # a sensory verb with no subject, as typed in a chat: "feels slow", "seems a bit quick", "looks
     # rushed" (each went the way of its adjective: "feels slow" slower); and a small degree before a
     # plain adjective opening a clause: "a bit rushed", "a lil fast", "a tad high" (the comparatives,
@@ -1920,7 +1927,11 @@ complaint about it, so the way word is flipped as in a plain exclamative. Withou
 ("I love how slowly it moves near the baby" may be sincere) and the matcher asks."""
 """Liking said of an exclamative ("I love how fast it goes", "amazing how close it gets"):
 what it describes is wanted (a negated liking, "I don't like how low it goes", is a complaint)."""
-_CLAUSE_BREAK = re.compile(r"[,;:.!?](?!\d)|\b(?:but|and|then|instead|rather(?=\s+than\b)|(?<=or\s)rather|also|plus)\b")
+_CLAUSE_BREAK = re.compile(r"[,;:.!?](?!\d)|\b(?:but|and|then|instead|rather(?=\s+than\b)|(?<=or\s)rather|also|plus)\b"
+                           # round 17 (set 17, after its measurement): "so" that says what follows ("it's too slow (...)
+                           # so faster please" read the "faster" inside the complaint and asked), not the degree "so slow"
+                           r"|\bso(?=\s+(?:faster|slower|quicker|higher|lower|closer|nearer|further|farther|please|"
+                           r"(?:can|could|would|will)\s+(?:you|it|we)|go|make|move|bring|put|get|keep|speed\s+it|slow\s+it)\b)")
 """Where a clause ends: "rather" only in "rather than" / "or rather", not the degree word ("it's
 going rather fast" read "fast" in a clause of its own, without the complaint's "it's": faster)."""
 """Where a clause ends (not at the point or comma of a number: "faster by 0.1 when passing

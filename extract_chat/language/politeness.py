@@ -33,7 +33,9 @@ POLITE_IF = (
     r"(?:'d|\s+would|\s+could)\s+be\s+so\s+kind|(?:'d|\s+would)\s+(?:like|not\s+mind))|"
     # "if it were up to me", "if it was left to me": an opinion, not a condition
     r"(?:it|things)\s+(?:were|was|'?s|is)\s+(?:left\s+)?(?:up\s+)?to\s+me|i\s+(?:had|got)\s+my\s+way|i\s+were\s+you|"
-    r"possible|at\s+all\s+possible|you\s+can\s+manage(?:\s+it)?|that\s+works(?:\s+for\s+you)?)"
+    r"possible|at\s+all\s+possible|you\s+can\s+manage(?:\s+it)?|that\s+works(?:\s+for\s+you)?|"
+    # round 17 (set 17, after its measurement): the old courtesy, "if it please you", "if it pleases you"
+    r"it\s+please(?:s)?\s+(?:you|ye|thee|your\s+\w+))"
     r"(?![a-z'])"
 )
 """The polite frames, as a pattern over lower-case text (no surrounding \\b)."""

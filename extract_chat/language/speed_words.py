@@ -27,12 +27,15 @@ _SLOWLY = {
     "sakte": "Norwegian", "sakta": "Swedish", "hitaasti": "Finnish", "yavas": "Turkish", "yavaş": "Turkish",
     "medlenno": "Russian", "pomalo": "Slovak", "yukkuri": "Japanese", "nemmadiga": "Telugu", "mella": "Tamil",
     "mellaga": "Tamil", "nidhanavagi": "Kannada", "mora mora": "Malagasy", "moramora": "Malagasy", "sekin": "Uzbek",
+    # round 17 (set 17, after its measurement)
+    "nwayọ nwayọ": "Igbo", "nwayo nwayo": "Igbo", "nwayọọ": "Igbo", "nwayoo": "Igbo", "sannu sannu": "Hausa",
+    "qes bel": "Tigrinya", "qes qes": "Tigrinya",
 }
 _QUICKLY = {
     "jaldi": "Hindi", "jaldi jaldi": "Hindi", "schnell": "German", "schneller": "German", "vite": "French",
     "plus vite": "French", "rapido": "Spanish", "rápido": "Spanish", "pobrzo": "Macedonian", "brzo": "Serbo-Croatian",
     "brže": "Serbo-Croatian", "bystro": "Russian", "hayaku": "Japanese", "tondaraga": "Telugu",
-    "shesha": "Zulu", "tezroq": "Uzbek", "khutchej": "Belarusian",
+    "shesha": "Zulu", "tezroq": "Uzbek", "khutchej": "Belarusian", "da sauri": "Hausa",
 }
 _A_LITTLE = {
     "thoda": "Hindi", "thora": "Hindi", "thodu": "Gujarati", "konchem": "Telugu", "swalpa": "Kannada",

@@ -83,6 +83,34 @@ DEMO = [
 ]
 
 
+# --- from set 17's failures, read after its measurement (fresh wordings; each read otherwise on main) -------------
+
+AFTER_SET_17 = [
+    ("could you sort of slow it down a touch", ["speed_decrease"]),       # main went FASTER: a hedge before an order
+    ("it's kind of slow", ["speed_increase"]),                             # as before: a hedged complaint
+    # an aside in brackets (`brackets`)
+    ("further from the apple (the apple, not the cup)", ["obj_distance_increase:apple"]),   # main asked
+    ("a bit lower (and tilt the gripper, if you can)", None),              # as before: a part of its own, refused
+    ("so fast. wow. (not)", ["speed_increase"]),                           # as before: the "(not)" is kept
+    # "right" before nearness is "very"
+    ("mind the bowl, it's right close", ["obj_distance_increase:bowl"]),  # main asked
+    # a number in a name, a phone's charge
+    ("like a tractor on the A30, faster", ["speed_increase"]),            # main asked "A30 what?"
+    ("5% battery, nearer the cup", ["obj_distance_decrease:cup"]),
+    ("never mind the cup, further from the apple", ["obj_distance_increase:apple"]),
+    ("fend off from the bowl", ["obj_distance_increase:bowl"]),
+    ("a little lower, if it please you", ["z_cart_decrease"]),             # main refused a condition
+    ("it's not too low, mate, it's too high", ["z_cart_decrease"]),       # main asked "opposites"
+    ("sannu sannu near the apple", ["obj_speed_decrease:apple"]),
+    ("da sauri please", ["speed_increase"]),                               # before the chat reader's "da" = "the"
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), AFTER_SET_17)
+def test_round_17_mends_after_set_17(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
 @pytest.mark.parametrize(("line", "expected"), DEMO)
 def test_round_17_mends_on_the_demo_scene(matcher, demo, line, expected):
     check_line(matcher, demo, line, expected)
@@ -102,7 +130,7 @@ def test_a_mended_right_is_a_way_not_an_ok(matcher, demo):
 
 def test_fresh_lines_are_in_no_data_file():
     said = tuning_utterances()
-    assert not [line for line in [*(d[0] for d in DEMO), *(a[0] for a in AMOUNTS)] if line.lower() in said]
+    assert not [line for line in [*(d[0] for d in DEMO + AFTER_SET_17), *(a[0] for a in AMOUNTS)] if line.lower() in said]
 
 
 AMOUNTS = [
