@@ -2492,8 +2492,10 @@ def find_hits(text: str, object_names: Iterable[str] = ()) -> list[Hit]:
             continue
         if axis == DISTANCE and not _mentions_object(clause_texts.get(c, ""), names) and (weak or lone is None):
             continue
-        if axis == DISTANCE and text[start:end] in LOCATIVE and _ADJUST.search(clause_texts.get(c, "")):
-            continue  # "adjust it near the bowl": where to change, not "closer"
+        if axis == DISTANCE and text[start:end] in LOCATIVE and _ADJUST.search(mask_objects(clause_texts.get(c, ""), names)):
+            # "adjust it near the bowl": where to change, not "closer" (round 17: not a word of a name, "nearer the
+            # tuning peg" read "tuning" as the verb and asked)
+            continue
         if axis == DISTANCE and text[start:end] in LOCATIVE and any(
                 clause[w.start()] == c for w in _CAUTION.finditer(text, 0, start)):
             # "watch out near the bowl": where to take care, not "closer"; any care word of the clause, not only the

@@ -5,8 +5,8 @@ Why: Scots speakers type as they speak, and the words of negation and degree are
 (off). Unread, the negation was lost ("dinnae hug the apple" went CLOSER, "dinnae go sae fast" FASTER), "ower"
 read as "over" (height), and the typo reader took "awfy" for "away" (so "awfy close tae the jug" held two
 opposite ways and asked). This reader runs before the typo reader, one word for one word, with no guess: a
-word is read only if it is in the table, and only whole. A few Geordie words of the same kinds are in the table too, and Philadelphia's
-"wooder" (water).
+word is read only if it is in the table, and only whole. A few Geordie words of the same kinds are in the table too, Philadelphia's
+"wooder" (water) and Caribbean English's "fastah".
 """
 
 from __future__ import annotations
@@ -28,6 +28,9 @@ _WORDS = {
     "divvent": "don't", "divvint": "don't", "gan": "go", "gannin": "going", "howay": "come on",
     # Philadelphia's "wooder" (round 17, val17: "too close to the wooder jug" was refused for an absent "wooder jug")
     "wooder": "water",
+    # Caribbean English (round 17, set 17 after its measurement: "mek it go fastah" asked)
+    "fastah": "faster", "slowah": "slower", "highah": "higher", "lowah": "lower", "closah": "closer",
+    "quickah": "quicker", "furthah": "further",
 }
 _WORD = re.compile(r"(?<![\w'])(?:" + "|".join(sorted(map(re.escape, _WORDS), key=len, reverse=True)) + r")(?![\w'])",
                    re.IGNORECASE)

@@ -103,7 +103,19 @@ AFTER_SET_17 = [
     ("it's not too low, mate, it's too high", ["z_cart_decrease"]),       # main asked "opposites"
     ("sannu sannu near the apple", ["obj_speed_decrease:apple"]),
     ("da sauri please", ["speed_increase"]),                               # before the chat reader's "da" = "the"
+    ("mek it go slowah", ["speed_decrease"]),
 ]
+
+
+def test_a_word_of_a_name_is_no_verb_of_change(matcher):
+    """"tuning" in "the tuning peg" is the thing's name, not "tune it near ..." (its "nearer" was dropped)."""
+    from extract_chat.evaluation.devset import _inline_scene
+
+    scene = _inline_scene({"objects": [{"name": "tuning fork", "position": [0.4, -0.05, 0.07]},
+                                       {"name": "metronome", "position": [0.2, 0.2, 0.05]}]}, "test")
+    check_line(matcher, scene, "nearer the tuning fork, slower past the metronome",
+               ["obj_distance_decrease:tuning fork", "obj_speed_decrease:metronome"])   # main asked
+    check_line(matcher, scene, "tune it near the metronome", None)
 
 
 @pytest.mark.parametrize(("line", "expected"), AFTER_SET_17)
