@@ -1701,7 +1701,8 @@ class Matcher:
         for local in [f for f in chosen if f.feature.object is not None and _side(f.feature) is not None]:
             everywhere = [g for g in chosen if g.feature.object is None and _side(g.feature) == _side(local.feature)
                           and g.feature.template.deformation == local.feature.template.deformation]
-            if everywhere and not any(f.amount is not None or f.factor is not None for f in (local, *everywhere)):
+            # (round 17: also when only the place's part says how much, "twice as fast past the apple, kick on")
+            if everywhere and not any(f.amount is not None or f.factor is not None for f in everywhere):
                 # "slower, carefully around the apple", "up by the jug it crawls, speed up": one change said
                 # twice, once with the place, which narrows it (doing both sped up twice near the jug)
                 chosen = [f for f in chosen if f not in everywhere]

@@ -149,6 +149,8 @@ AMOUNTS = [
     ("2.5 cm to the right, no, to the left", "y_cart_decrease", 0.025, None),   # main asked "opposites"
     ("20 percent slower, ay up", "speed_decrease", None, 0.8),                  # main also went UP
     ("move it 4 cm left, ey up me duck", "y_cart_decrease", 0.04, None),
+    # the speed said again without a place, beside the one said with its place and its factor: one change, there
+    ("half the speed past the cup, slow down", "obj_speed_decrease:cup", None, 0.5),   # main slowed everywhere too
 ]
 
 
