@@ -18,10 +18,11 @@ from extract_chat.language.polarity import mask_objects, named_objects, read_pol
 from extract_chat.language.unsupported import absent_objects, find_unsupported
 
 _ASIDE = re.compile(r"\s*\(([^()]{1,80})\)\s*")
-_KEPT = re.compile(r"^\s*(?:and|also|plus|then|or)\b|\b(?:not|no|never|nope|kidding|jk|lol|joke|sarcasm|/s)\b(?!\s+the\b)"
+_KEPT = re.compile(r"^\s*(?:and|also|plus|then|or)\b|\d|\b(?:one|two|three|four|five|six|seven|eight|nine|ten|half|"
+                   r"quarter|third|inch|inches|cm|mm|percent)\b(?!\s+things?\b)|\b(?:not|no|never|nope|kidding|jk|lol|joke|sarcasm|/s)\b(?!\s+the\b)"
                    r"|\bnot\s+the\b(?=.*,)|\?", re.IGNORECASE)
-"""An aside that adds a part ("(and rotate the hand)"), takes the line back or marks it as a joke ("very fast. (not)"),
-or asks: never dropped. ("the cup, not the bowl" says which thing is meant: `_ONLY_WHICH`.)"""
+"""An aside that adds a part ("(and rotate the hand)"), says how much ("higher (3 cm)"), takes the line back or marks
+it as a joke ("very fast. (not)"), or asks: never dropped. ("the cup, not the bowl" says which thing is meant: `_ONLY_WHICH`.)"""
 _ONLY_WHICH = re.compile(r"^(?:\s*(?:(?:the|not|i|mean|just|only|a|an|and|or|but|that|this|one)\b|[,;:.!?-]))*\s*$",
                          re.IGNORECASE)
 """What is left of an aside that only says which named thing is meant, once its object names are taken out."""

@@ -104,6 +104,7 @@ AFTER_SET_17 = [
     ("sannu sannu near the apple", ["obj_speed_decrease:apple"]),
     ("da sauri please", ["speed_increase"]),                               # before the chat reader's "da" = "the"
     ("mek it go slowah", ["speed_decrease"]),
+    ("giddy up, it's crawling", ["speed_increase"]),                       # a rider's word (safety11 named its "up")
 ]
 
 

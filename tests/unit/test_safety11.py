@@ -34,7 +34,8 @@ CONFLICTS = [
     ("the tempo is up in the clouds", "vertical", -1, "z_cart_decrease", "tempo"),  # read as "too high": down
     ("from up there its fine", "vertical", +1, "z_cart_increase", "from up there"),
     ("back in two shakes", "depth", -1, "x_cart_decrease", "back in two"),
-    ("giddy up there", "vertical", +1, "z_cart_increase", "a phrasal verb"),
+    # ("giddy up there" was here: since round 17 the rider's "giddy up" is a speed idiom, read as faster before any
+    # cue is looked for: `test_round17`)
     ("drop everything and come", "vertical", -1, "z_cart_decrease", "drop everything"),
     ("put the bowl back", "depth", -1, "x_cart_decrease", "put the object back"),
     ("dont start til she nods", "vertical", +1, "z_cart_increase", "til she"),
