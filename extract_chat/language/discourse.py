@@ -164,8 +164,8 @@ slower": the part "the spoon 2 cm higher" was too unlike any phrase for a part o
 
 _CLEFT = re.compile(
     r"\bit(?:'s|\s+is|\s+was)\s+(?P<thing>(?:the|that|this|my|your)\s+[a-z]+(?:\s+(?!that\b|which\b|it\b)[a-z]+)?)\s+"
-    r"(?:that\s+|which\s+)?it\s+(?P<verb>(?:crowd|hug|hit|bump|brush|brushe|clip|graze|scrape|knock|nudge|squeeze|rub|"
-    r"touche|skim|crowd)s|(?:clatters|bangs|crashes|runs)\s+into|(?:gets|comes|goes)\s+(?:too|so|way\s+too)\s+"
+    r"(?:that\s+|which\s+)?it\s+(?P<verb>crowds|hugs|hits|bumps|brushes|clips|grazes|scrapes|knocks|nudges|squeezes|"
+    r"rubs|touches|skims|(?:clatters|bangs|crashes|runs)\s+into|(?:gets|comes|goes)\s+(?:too|so|way\s+too)\s+"
     r"(?:close|near)\s+to)(?=\s*(?:$|[,.!?;]))",
     re.IGNORECASE)
 """round 17 (val17): the thing put first, "it's the cup it crowds", is "it crowds the cup" (read as typed, no word

@@ -583,11 +583,11 @@ class Matcher:
             scenes = [scenes] * len(utterances)
         originals = [clean_utterance(u) for u in utterances]
         lasts = list(last_objects) if last_objects is not None else [None] * len(originals)
-        # a line typed as in a chat ("dont", "its", "pls", "ur", "more slow") first: every reader below knows the
-        # punctuated words only (`texting`)
         # round 17: the speed said in another language ("piano piano near the apple", "da sauri"), before the chat
         # reader takes its words for English shorthand ("da" for "the")
         spoken = [read_speed_words(t) if self.use_words else (t, None) for t in originals]
+        # a line typed as in a chat ("dont", "its", "pls", "ur", "more slow") first: every reader below knows the
+        # punctuated words only (`texting`)
         texted = [read_texting(t, [o.name for o in s.objects]) if self.use_words else (t, None)
                   for (t, _), s in zip(spoken, scenes, strict=True)]
         texted = [(t, n if wn is None else (wn if n is None else f"{wn}; {n}"))
@@ -2999,10 +2999,12 @@ _SUBJECT_THEN_BE = re.compile(r"^(?:[^,]{0,20},\s*)?(?:the|that|this|my|our)\s+(
                               r"(?:\s+(?:is|was|were|are|has|had|keeps|went|needs|need)\b|'s\b)")
 _BARE_SUBJECT_IS = re.compile(
     r"^(?:[^,]{0,20},\s*)?(?!(?:it|that|this|what|there|here|he|she|who|one|all|everything|something|nothing|anything|"
-    r"which|where|how|why|when|let|today|tomorrow|yesterday)'s)([a-z]+)()'s\s+(?!(?:\w+\s+)?(?:too|so|way|far|much)\b)")
+    r"which|where|how|why|when|let|today|tomorrow|yesterday)'s)([a-z]+)'s\s+(?!(?:\w+\s+)?(?:too|so|way|far|much)\b)")
 """Round 17 (set 15 and 16, tuning): a thing without its article, "train's running slow this morning", "signal's down,
 you might lose me" (went SLOWER, DOWN); not a pronoun ("that's too fast") nor a thing said to be too much of
 something ("everything's too fast")."""
+
+
 def _bare_other_subject(masked: str) -> bool:
     """A line that opens with a thing without its article, neither a scene object (masked) nor the motion nor the arm
     and its sides (`_BARE_SUBJECT_IS`): "train's running slow this morning"."""
@@ -3042,8 +3044,9 @@ def _other_subject(text: str, names: Sequence[str], life: bool = True) -> str | 
             or _THE_ARM_AS_SUBJECT.search(low):
         return None
     known = {w for name in names for w in name.lower().split()}
-    head = [w for w in (m.group(1), m.group(2)) if w and w not in _NOT_THE_HEAD
-            and not (w == m.group(1) and m.group(2) and w in _TIME_BEFORE_HEAD)]
+    first, second = (*m.groups(), None)[:2]  # `_BARE_SUBJECT_IS` has one word, `_SUBJECT_THEN_BE` up to two
+    head = [w for w in (first, second) if w and w not in _NOT_THE_HEAD
+            and not (w == first and second and w in _TIME_BEFORE_HEAD)]
     if not head or any(w in known or w in MOTION_NOUNS or w in NOT_OBJECTS or w.rstrip("s") in known for w in head):
         return None
     return head[0]

@@ -23,10 +23,10 @@ from collections.abc import Sequence
 
 from extract_chat.language.polarity import LOCATIVE, named_objects, read_polarity
 
-_WAY_WORD = (r"(?:up|down|left|right|forwards?|backwards?|closer|nearer|further|farther|higher|lower|faster|slower|"
-             r"quicker)\b")
+_WAYS = "up|down|left|right|forwards?|backwards?|closer|nearer|further|farther|higher|lower|faster|slower|quicker"
+_WAY_WORD = rf"(?:{_WAYS})\b"
 """A way said alone: what a bare "no" or "actually" must be followed by to mend the line."""
-_ORDER_WORD = rf"(?:move|go|bring|take|get|put|shift|more|less|{_WAY_WORD[3:-3]})\b"
+_ORDER_WORD = rf"(?:move|go|bring|take|get|put|shift|more|less|{_WAYS})\b"
 """An order or a way: what a bare "i mean" after a comma must be followed by."""
 _REPAIR = re.compile(
     r"(?:\s*[,;.!\u2014]+\s*|\s+-+\s+|\s+)(?:(?:oh|er|erm|uh|um|hmm|ah)\s*,?\s+)?"
