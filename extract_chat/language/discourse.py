@@ -19,6 +19,11 @@ import re
 
 from extract_chat.language.vocabulary import SPEED_COPULA, SPEED_NOUN
 
+_AY_UP = r"(?:eh|ey|ay|'?ey)\s+up"
+"""The North's and the Midlands' greeting, before a request or after its comma: no way up."""
+_COURTESIES = r"jërëjëf|jerejef|daalụ|daalu|biko"
+"""Thanks and please of other languages (Wolof, Igbo) said before or after a request (round 17)."""
+
 _OPENER_WORD = (
     r"hey|hi|hello|oi|um+|uh+|uhm+|erm*|hmm+|mm+|oh|ah|look|listen|so|well|alright|all\s+right|"
     r"ok(?:ay)?|k|yeah|honestly|seriously|basically|anyway|anyways|good\s+grief|jeez|geez|gosh|man|dude|yikes|oof|"
@@ -34,10 +39,10 @@ _OPENER_WORD = (
     r"sent\s+from\s+my\s+(?:iphone|ipad|phone|android|samsung|galaxy|pixel|mobile)|"
     r"yes,?\s+i'?m\s+(?:here|back|listening)|can\s+you\s+hear\s+me|"
     # round 16 (val16): the North's greeting and Newfoundland's word of address ("eh up, is it on?" went UP, "b'y, ...")
-    r"(?:eh|ey|ay|'?ey)\s+up|b'y|uff\s+da|mais|"
+    rf"{_AY_UP}|b'y|uff\s+da|mais|"
     # round 17 (val17 and set 17): thanks and please of other languages before their comma or point ("jërëjëf.
     # higher. and quicker.", "zehmet olmasa, to the right", "daalụ, now ...")
-    r"jërëjëf|jerejef|zehmet\s+olmasa|zəhmət\s+olmasa|daalụ|daalu|biko|na\s+gode|yekenyeley"
+    rf"{_COURTESIES}|zehmet\s+olmasa|zəhmət\s+olmasa|na\s+gode|yekenyeley"
 )
 _OPENER = re.compile(
     # a discourse word before a comma (or a dash, colon, ellipsis): "hey, ...", "ok so, ..."
@@ -83,9 +88,9 @@ _TAIL = re.compile(
     # its "1"; "keep at least 16 cm from the cup bong" was refused for an absent "cup bong")
     r"b'y|bong|aka|"
     # round 17 (val17): the East Midlands' "me duck" (a bare "duck" may be the order to go under)
-    r"(?:me|mi|m')\s*duck|biko|daalụ|daalu|jërëjëf|jerejef)|"
+    rf"(?:me|mi|m')\s*duck|{_COURTESIES})|"
     # round 17 (val17): the Midlands' greeting after the request, after its comma ("ten percent quicker, ay up" went UP)
-    r"(?<=,)\s*(?:ay|ey|eh|'?ey)\s+up(?:\s+(?:me|mi|m')\s*duck)?))+\s*[.!]*\s*$",
+    rf"(?<=,)\s*{_AY_UP}(?:\s+(?:me|mi|m')\s*duck)?))+\s*[.!]*\s*$",
     re.IGNORECASE,
 )
 
