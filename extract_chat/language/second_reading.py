@@ -214,6 +214,9 @@ def why_not(reason: str | None, unsupported: Sequence[str], offered: bool, findi
         return "one way denied and the other said: the reader cannot tell which it keeps"
     if any(u.startswith(ABSENT) for u in unsupported):
         return "an object the scene lacks is never mapped to another"
+    if any(u.startswith("limit") for u in unsupported):
+        # round 17: "no faster than this" was offered as FASTER, the way the limit forbids
+        return "a limit is no change: the reader's reading of it is the way it forbids"
     return None
 
 

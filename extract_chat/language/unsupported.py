@@ -377,7 +377,14 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"smaller|larger|fuller)(?:\s+(?:to|from|of|away\s+from|near)\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?)?\s+than\b"
      # with an amount it is a maximum distance, which the amounts reading answers ("no further than 15 cm")
      r"(?!\s+(?:\d|about|around|roughly|approximately|one|two|three|four|five|six|seven|eight|nine|ten|twenty|"
-     r"thirty|fifty|half|a\s+(?:few|couple|quarter|third|half)))"),
+     r"thirty|fifty|half|a\s+(?:few|couple|quarter|third|half)))"
+     # round 17: the speed or height kept as it is, then "no faster": a limit said of the motion as it is ("keep it
+     # this speed, no faster" went SLOWER)
+     r"|\b(?:(?:keep|stay|hold)\s+(?:it\s+|things\s+|her\s+)?(?:at\s+)?(?:this|that|the\s+same|the\s+current|its)\s+"
+     r"(?:speed|pace|tempo|height|level|distance)|(?:this|that|the)\s+(?:speed|pace|tempo|height|level|distance)(?:'s|\s+is)\s+"
+     r"(?:fine|good|ok|okay|enough|right|perfect)|(?:keep|leave)\s+it\s+(?:as\s+it\s+is|like\s+(?:this|that)))"
+     r"\s*,\s*(?:but\s+)?(?:no|not\s+any|never)\s+(?:higher|lower|faster|slower|further|farther|closer|nearer|quicker)\b"
+     r"(?!\s+than\b)(?=\s*(?:please|thanks|mate|ok|though)?\s*[.!]*\s*$)"),
     ("conditional", "follow conditions (if / whenever / until ...)",
      r"\b(?:whenever(?!\s+you(?:'re|\s+are)\s+ready|\s+you\s+(?:can|like|want|get\s+a\s+(?:chance|moment|sec|minute)))|(?:every|each)\s+time\s+(?=you|it|we|the|someone|somebody|anyone|there)|in\s+case|unless|as\s+soon\s+as|"
      r"(?:^|(?<=[,;]\s))should\s+(?:a|an|the|someone|somebody|anyone|anything|something|there)\b|provid(?:ed|ing)(?:\s+that)?|"

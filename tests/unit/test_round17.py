@@ -171,3 +171,18 @@ def test_a_word_of_another_language_is_named_with_its_language(matcher, demo):
 def test_an_unknown_part_is_named_in_the_question(matcher, demo):
     result = matcher.match("go a bit xoxa and slower", demo)
     assert not result.features and "'xoxa'" in result.question, result.question
+
+
+@pytest.mark.parametrize(("line", "expected"), [
+    ("hold it at this pace, no quicker", None),                            # main went SLOWER: a limit, refused
+    ("the height is fine, no lower", None),
+    ("keep away from the bowl, no nearer", ["obj_distance_increase:bowl"]),   # as before: a change, then its limit
+])
+def test_a_limit_on_the_motion_as_it_is_is_refused(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
+def test_no_change_is_offered_for_a_limit(matcher, demo):
+    """"no faster than this" is refused; the learned reader read it FASTER, the way the limit forbids, and offered it."""
+    result = matcher.match("never quicker than this please", demo)
+    assert result.reason == "unsupported" and not result.features and not result.offer, result.notes
