@@ -189,7 +189,7 @@ from extract_chat.language.scope import (
     is_out_of_scope,
     looks_like_chitchat,
 )
-from extract_chat.language.scots import read_scots
+from extract_chat.language.dialect_words import read_dialect_words
 from extract_chat.language.second_reading import (
     MOTION_NOUNS,
     may_apply,
@@ -597,10 +597,10 @@ class Matcher:
             bare = [drop_particles(t) for t, _ in texted]
             texted = [(t, n if pn is None else (pn if n is None else f"{n}; {pn}"))
                       for (_, n), (t, pn) in zip(texted, bare, strict=True)]
-            # asks11: Scots words ("dinnae", "ower close", "awfy", "tae") before the typo reader took "awfy" for "away"
-            scots = [read_scots(t) for t, _ in texted]
+            # asks11: dialect words ("dinnae", "ower close", "awfy", "tae") before the typo reader took "awfy" for "away"
+            dialect = [read_dialect_words(t) for t, _ in texted]
             texted = [(t, n if sn is None else (sn if n is None else f"{n}; {sn}"))
-                      for (_, n), (t, sn) in zip(texted, scots, strict=True)]
+                      for (_, n), (t, sn) in zip(texted, dialect, strict=True)]
             # round 17: an aside in brackets ("too slow (I think it's the default speed) so faster please")
             bracketed = [read_brackets(t, [o.name for o in s.objects]) for (t, _), s in zip(texted, scenes, strict=True)]
             texted = [(t, n if bn is None else (bn if n is None else f"{n}; {bn}"))

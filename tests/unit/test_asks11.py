@@ -21,7 +21,7 @@ The classes and their mechanisms:
   picture of closeness done to a thing ("tailgating", "giving the apple a cuddle", "smothering"), the rest of a simile
   is the simile's ("like a snail out for a sunday stroll"), the arm with a word of feeling is the arm ("that wee arm")
   (`polarity._PICTURES`, `_SIMILE_HEAD`, `_MOTION_SUBJECT`, `matcher._OTHER_SUBJECT`);
-- Scots words ("dinnae", "ower close", "awfy", "tae", "gie", "aff", "doon", "haud"): `language.scots`, before the
+- Scots words ("dinnae", "ower close", "awfy", "tae", "gie", "aff", "doon", "haud"): `language.dialect_words`, before the
   typo reader (which took "awfy" for "away").
 """
 
@@ -203,7 +203,7 @@ def test_a_height_and_a_person_bending_never_goes_down(matcher, feeding):
 
 def test_the_readers_leave_other_lines_alone():
     from extract_chat.language.concessions import read_concession
-    from extract_chat.language.scots import read_scots
+    from extract_chat.language.dialect_words import read_dialect_words
     from extract_chat.language.warning_talk import read_warning
 
     assert read_warning("a bit lower and it'll be perfect") == ("a bit lower and it'll be perfect", None)
@@ -211,8 +211,8 @@ def test_the_readers_leave_other_lines_alone():
     assert read_warning("any closer to the cup and it's gonna smash it")[0] == "don't go any closer to the cup"
     assert read_concession("i want it higher but keep it off the cup", ["cup"])[1] is None
     assert read_concession("she likes it close to the cup but this is too close", ["cup"])[1] is None
-    assert read_scots("move it over the bowl")[1] is None
-    assert read_scots("go ower the bowl")[0] == "go over the bowl"
+    assert read_dialect_words("move it over the bowl")[1] is None
+    assert read_dialect_words("go ower the bowl")[0] == "go over the bowl"
 
 
 def test_fresh_lines_are_in_no_data_file():

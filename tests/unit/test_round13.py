@@ -8,7 +8,7 @@ frozen beside it and is not read here):
 - an hour ("sorry its 4am, its too fast") was read as an amount and asked about (`intensity._EVENT_TIME_RE`);
 - the tool named before a verbless change ("the spoon 2 cm higher and 25 percent slower") made the part
   unreadable and the line asked (`discourse._TOOL_FIRST`);
-- a Geordie "divvent" (don't) was lost once the address "pet" was read (`language.scots`): it went CLOSER;
+- a Geordie "divvent" (don't) was lost once the address "pet" was read (`language.dialect_words`): it went CLOSER;
 - a Singlish particle after a follow-up ("one more centimetre lah", round 12's note) was no follow-up.
 
 Every line here is fresh (in no data file)."""

@@ -1,12 +1,13 @@
-"""Scots words read as the English words they are ("dinnae hug the cup" is "don't hug the cup").
+"""Dialect words read as the English words they are ("dinnae hug the cup" is "don't hug the cup").
 
 Why: Scots speakers type as they speak, and the words of negation and degree are the ones that decide the way:
 "dinnae" (don't), "ower close" (too close), "awfy" (awfully), "tae" (to), "gie" (give), "mair" (more), "aff"
 (off). Unread, the negation was lost ("dinnae hug the apple" went CLOSER, "dinnae go sae fast" FASTER), "ower"
 read as "over" (height), and the typo reader took "awfy" for "away" (so "awfy close tae the jug" held two
 opposite ways and asked). This reader runs before the typo reader, one word for one word, with no guess: a
-word is read only if it is in the table, and only whole. A few Geordie words of the same kinds are in the table too, Philadelphia's
-"wooder" (water) and Caribbean English's "fastah".
+word is read only if it is in the table, and only whole. Most of the table is Scots (the module was
+`scots.py` until round 18); Geordie words of the same kinds, Philadelphia's "wooder" (water) and Caribbean
+English's "fastah" joined it, so it is named for what it holds: dialect words, one for one.
 """
 
 from __future__ import annotations
@@ -40,8 +41,8 @@ _TOO_OWER = re.compile(r"(?<![\w'])ower(?=\s+(?:close|near|far|fast|slow|high|lo
 _OWER = re.compile(r"(?<![\w'])ower(?![\w'])", re.IGNORECASE)
 
 
-def read_scots(text: str) -> tuple[str, str | None]:
-    """(the line with its Scots words read as English, a note naming them); unchanged and None when it has none."""
+def read_dialect_words(text: str) -> tuple[str, str | None]:
+    """(the line with its dialect words read as English, a note naming them); unchanged and None when it has none."""
     said: list[str] = []
 
     def swap(m: re.Match[str], word: str | None = None) -> str:
@@ -53,4 +54,4 @@ def read_scots(text: str) -> tuple[str, str | None]:
     out = _OWER.sub(lambda m: swap(m, "over"), out)
     if not said:
         return text, None
-    return out, f"read Scots words as English: {', '.join(repr(w) for w in dict.fromkeys(said))}"
+    return out, f"read dialect words as English: {', '.join(repr(w) for w in dict.fromkeys(said))}"
