@@ -86,6 +86,7 @@ from extract_chat.language.cue_conflicts import (
     without_speaker_places,
 )
 from extract_chat.language.denied_state import read_denied_state
+from extract_chat.language.dialect_words import read_dialect_words
 from extract_chat.language.discourse import (
     join_word_compounds,
     read_speed_pronoun,
@@ -189,7 +190,6 @@ from extract_chat.language.scope import (
     is_out_of_scope,
     looks_like_chitchat,
 )
-from extract_chat.language.dialect_words import read_dialect_words
 from extract_chat.language.second_reading import (
     MOTION_NOUNS,
     may_apply,
