@@ -12,7 +12,9 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
-_ABSENT_NOTE = re.compile(r"^object not in the scene: '(?P<word>[^']+)'$")
+from extract_chat.language.unsupported import ABSENT
+
+_ABSENT_NOTE = re.compile(rf"^{re.escape(ABSENT)}: '(?P<word>[^']+)'$")
 _FILLER = (r"(?:ok|okay|oh|so|then|well|right|sorry|no|nope|actually|fine|alright|please|pls|instead|i\s+meant|i\s+mean|"
            r"meant|try|use|what\s+about|how\s+about|do|it|that|with|for)")
 

@@ -214,8 +214,11 @@ from extract_chat.language.stop_nouns import blank_stop_nouns
 from extract_chat.language.texting import read_texting
 from extract_chat.language.typos import correct_typos
 from extract_chat.language.unsupported import (
+    ABSENT,
+    LIMIT,
     NOT_OBJECTS,
     PART_NOUNS,
+    SPEED_PROFILE,
     Unsupported,
     absent_body_parts,
     absent_objects,
@@ -1187,7 +1190,7 @@ class Matcher:
         searched = blank_stop_nouns(blank_speaker_asides(blank_aside_ifs(searched, (*names, "object"))))
         found = _outside_idioms(find_unsupported(searched), searched)
         if searched is not masked:  # a limit or a profile is made of the comparatives a bite reads ("no bigger than that")
-            found += [u for u in find_unsupported(masked) if u.category in ("limit", "speed profile")
+            found += [u for u in find_unsupported(masked) if u.category in (LIMIT, SPEED_PROFILE)
                       and all(f.category != u.category for f in found)]
         if BITE in self.pack_axes:
             found = [u for u in found if not (u.category == "conditional" and _PER_BITE.fullmatch(u.words))]
@@ -1243,7 +1246,7 @@ class Matcher:
         if len(pieces) > 1 and not any(blocked):
             blocked = [True] * len(pieces)  # named across a cut: nothing in the line is safe to offer
         unsupported = tuple(
-            [f"{u.category}: {quoted(u)}" for u in found] + [f"object not in the scene: {a!r}" for a in absent]
+            [f"{u.category}: {quoted(u)}" for u in found] + [f"{ABSENT}: {a!r}" for a in absent]
         )
         notes = [*context_notes, *(f"cannot {u.says} ({quoted(u)})" for u in found)]
         notes += [f"{a!r} is not an object of this scene; it is not mapped to another object" for a in absent]
@@ -3127,14 +3130,14 @@ def _outside_path_parts(found: list, absent: list[str], searched: str, text: str
     """The unsupported speed profiles and absent things that are not a part of the path said by a scene
     object (`local_speed.path_parts_at_objects`): "slow the final bit by her mouth" is the speed near
     the mouth, "the stretch by the cup" names no stretch (each was refused)."""
-    if not any(u.category == "speed profile" for u in found) and not absent:
+    if not any(u.category == SPEED_PROFILE for u in found) and not absent:
         return found, absent
     low = " ".join(text.lower().replace("\u2019", "'").split())
     parts = path_parts_at_objects(low, names)
     if not parts:
         return found, absent
     nouns = {w for a, b, _ in parts for w in re.findall(r"[a-z]+", low[a:b])}
-    kept = [u for u in found if not (u.category == "speed profile" and set(re.findall(r"[a-z]+", u.words))
+    kept = [u for u in found if not (u.category == SPEED_PROFILE and set(re.findall(r"[a-z]+", u.words))
                                      - {"object", *_SPEED_PROFILE_WORDS} <= nouns)]
     there = [a for a in absent if not set(a.split()) <= nouns]
     return kept, there
@@ -3157,7 +3160,7 @@ def _outside_speed_idioms(found: list, absent: list[str], searched: str) -> tupl
     # (scope10: "speed back up" after a slowdown asked is a speed over time even though the idiom reads it as faster:
     # `unsupported` keeps it only then)
     kept = [u for u in found if not (len(low) == len(searched) and inside(u.start))
-            or (u.category == "speed profile" and "back up" in u.words)]
+            or (u.category == SPEED_PROFILE and "back up" in u.words)]
     there = [a for a in absent if not all(inside(m.start()) for m in compiled(rf"\b{re.escape(a)}\b").finditer(low))]
     return kept, there
 

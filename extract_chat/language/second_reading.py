@@ -33,6 +33,7 @@ from dataclasses import dataclass
 
 from extract_chat.language.axis_ends import ENDS
 from extract_chat.language.learned_reader import Reading
+from extract_chat.language.unsupported import ABSENT, LIMIT
 from extract_chat.language.vocabulary import ARM_AND_SIDES, MOTION_NAMES
 
 FLOORS = {
@@ -43,8 +44,6 @@ FLOORS = {
 }
 """The reader's probability needed to act, by the reason the rules asked."""
 
-ABSENT = "object not in the scene"
-"""How `MatchResult.unsupported` names an object the scene lacks (`language.unsupported`)."""
 
 _NOT_THIS_BUT_THAT = re.compile(r"\b(?:not|isn'?t|wasn'?t|n't)\s+(?:too|so)\s+\w+.*\btoo\s+\w+")
 """"it's not too low, it's too high": both ways said, one denied. The reader of n-grams took the
@@ -214,7 +213,7 @@ def why_not(reason: str | None, unsupported: Sequence[str], offered: bool, findi
         return "one way denied and the other said: the reader cannot tell which it keeps"
     if any(u.startswith(ABSENT) for u in unsupported):
         return "an object the scene lacks is never mapped to another"
-    if any(u.startswith("limit") for u in unsupported):
+    if any(u.startswith(LIMIT) for u in unsupported):
         # round 17: "no faster than this" was offered as FASTER, the way the limit forbids
         return "a limit is no change: the reader's reading of it is the way it forbids"
     return None

@@ -154,6 +154,15 @@ _TIME_SO_FAR = (r"(?!\s+(?:now|recently|lately|today|yesterday|just\s+now|a\s+(?
 """scope9: after "until" / "till", a time up to now ("up until now it was fine", "till recently", "until the last
 run"): how it went so far, said as context, no condition the path should wait for ("wait until she's ready")."""
 
+ABSENT = "object not in the scene"
+"""How `MatchResult.unsupported` names an object the scene lacks ("object not in the scene: 'kettle'"): the dialogue's
+answer to a refusal and the learned reader's second reading read it back, so it is written in one place."""
+LIMIT = "limit"
+"""The category of a limit ("no faster than this"): no change, so the learned reader offers none for it."""
+SPEED_PROFILE = "speed profile"
+"""The category of a speed over time ("speed up gradually"): made of comparatives, so it is looked for again in the
+line a bite's words were masked in."""
+
 CATEGORIES: tuple[tuple[str, str, str], ...] = (
     # (category, what the reply says it cannot do, pattern)
     ("grasp", "grasp or pick up objects",
@@ -292,7 +301,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b(?!(?:\s+(?:is|was|looks|seems|gets|goes|sits)|\s*'s)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|bounc\w*|curv\w*\b(?!(?:\s+(?:is|was|looks|seems|gets|goes|sits)|\s*'s)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path|"
      # round 15: laps run round a thing ("run laps around the traffic cone" went FURTHER from it)
      r"(?:run|runs|running|do|does|doing|make|making|take|taking)\s+(?:a\s+|some\s+|two\s+|three\s+|a\s+few\s+)?laps?\b|laps?\s+(?:around|round)\b)"),
-    ("speed profile", "change the speed over time (only the whole path's speed, or the speed near an object)",
+    (SPEED_PROFILE, "change the speed over time (only the whole path's speed, or the speed near an object)",
      r"\b(?:constant\s+(?:speed|pace|velocity)|(?:speed|pace|velocity)\s+(?:(?:perfectly|completely|totally|exactly|"
      r"absolutely|really|nice\s+and)\s+)?(?:constant|(?:the\s+)?same|steady|even)|same\s+(?:speed|pace)|"
      r"steady\s+(?:speed|pace)|even\s+pace|accelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|"
@@ -372,7 +381,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # overall"), and "speed up overall" alone is the whole path's
      + _SPEED_WORD + r"(?:\s+\w+){0,3}?\s+(?:near|by|around|round|past|at|close\s+to|next\s+to|beside)\s+(?:the\s+)?object\s*,\s*"
        r"and\s+(?:\w+\s+){0,2}?" + _SPEED_WORD + r"(?:\s+\w+){0,2}?\s+(?:overall|everywhere|in\s+general|generally))\b"),
-    ("limit", "keep to a limit (no higher than ..., never closer than ...)",
+    (LIMIT, "keep to a limit (no higher than ..., never closer than ...)",
      r"\b(?:no|never|not\s+any|nothing)\s+(?:higher|lower|faster|slower|further|farther|closer|nearer|quicker|bigger|"
      r"smaller|larger|fuller)(?:\s+(?:to|from|of|away\s+from|near)\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?)?\s+than\b"
      # with an amount it is a maximum distance, which the amounts reading answers ("no further than 15 cm")
@@ -851,7 +860,7 @@ def find_unsupported(text: str) -> list[Unsupported]:
         return ((name in _DESCRIBABLE and _described_act(low, m))
                 or (m.group(0) in _HAZARDS and low.startswith(" object", m.end()))  # "wobbly water jug, keep away"
                 or (name in _PICTURABLE and any(a <= m.start() < b for a, b in pictures))
-                or (name == "speed profile" and "back up" in m.group(0) and not _SLOWED_FIRST.search(low, 0, m.start())))
+                or (name == SPEED_PROFILE and "back up" in m.group(0) and not _SLOWED_FIRST.search(low, 0, m.start())))
     for name, says, pattern in _COMPILED:
         m = pattern.search(low)
         if m and told(name, m):
