@@ -49,7 +49,7 @@ from extract_chat.language.polarity import (
     named_objects,
     read_polarity,
 )
-from extract_chat.language.vocabulary import SPEED_NOUN
+from extract_chat.language.vocabulary import PICTURED_AFTER_THAN, SPEED_NOUN
 
 
 @dataclass(frozen=True)
@@ -114,8 +114,10 @@ _SPEED_NOUN = _rx(rf"\b{SPEED_NOUN}\b")
 _DISTANCE_PHRASE = _rx(r"\b(?:back|away|off)\s+from\s+(?:the\s+|her\s+|his\s+|its\s+)?object\b")
 _WAIT = _rx(r"\b(?:til|till|until|untill|unless|once|as\s+soon\s+as)\s+(?:he|she|they|i|you|we)\b|^after\s+[a-z]+ing\b|"
             r"\bwait\s+(?:for|til|till|until)\b")
-_SIMILE = _rx(r"\b(?:[a-z]+er|more\s+[a-z]+|less\s+[a-z]+)\s+than\s+(?:a|an|my|your|his|her|our|their|treacle|"
-              r"molasses|honey|glue|lightning|grass\s+growing|paint\s+drying)\b")
+_SIMILE = _rx(r"\b(?:[a-z]+er|more\s+[a-z]+|less\s+[a-z]+)\s+than\s+(?:" + PICTURED_AFTER_THAN + r"|treacle|molasses|"
+              # round 18 (val18): "the" and a thing no run, setting or object ("slower than the incline on a Sunday"
+              # went SLOWER): a picture of the motion as it is, as with "a"
+              r"honey|glue|lightning|grass\s+growing|paint\s+drying)\b")
 _NO_CHANGE = _rx(r"\b(?:don'?t|do\s+not|dont)\s+(?:do|touch|change|move)\s+anything\b|\bdo\s+nothing\b|"
                  r"\bleave\s+(?:it|everything)\s+(?:alone|be|as\s+(?:it\s+)?is)\b")
 _COUNT = _rx(r"\b(?:sort|fix|do|change|mend)\s+(?:both|the\s+two|all\s+three|them\s+all|all\s+of\s+(?:it|them))\b|"

@@ -7,7 +7,8 @@ read as "over" (height), and the typo reader took "awfy" for "away" (so "awfy cl
 opposite ways and asked). This reader runs before the typo reader, one word for one word, with no guess: a
 word is read only if it is in the table, and only whole. Most of the table is Scots (the module was
 `scots.py` until round 18); Geordie words of the same kinds, Philadelphia's "wooder" (water) and Caribbean
-English's "fastah" joined it, so it is named for what it holds: dialect words, one for one.
+English's "fastah" joined it, so it is named for what it holds: dialect words, one for one (and one form of
+grammar, "needs brought": "needs to be brought").
 """
 
 from __future__ import annotations
@@ -39,6 +40,11 @@ _TOO_OWER = re.compile(r"(?<![\w'])ower(?=\s+(?:close|near|far|fast|slow|high|lo
                        r"big|wide|rushed|sluggish)\b)", re.IGNORECASE)
 """"ower" before a degree is "too" ("ower close"); elsewhere it is "over" ("ower the bowl")."""
 _OWER = re.compile(r"(?<![\w'])ower(?![\w'])", re.IGNORECASE)
+_NEEDS_DONE = re.compile(
+    r"\b(needs|need|wants|want)\s+(?=(?:brought|moved|lifted|raised|lowered|pushed|pulled|slowed|sped|speeded|taken|"
+    r"shifted|put|nudged|kept|dropped|eased|turned|bumped|backed|pulled|tucked|edged|swung|set|given)\b)", re.IGNORECASE)
+""""needs" before a past participle, as Pittsburgh, Scotland and the Midlands say it: "the arm needs brought back"
+is "needs to be brought back" (round 18, val18: unread, nothing in the line asked for a change)."""
 
 
 def read_dialect_words(text: str) -> tuple[str, str | None]:
@@ -46,12 +52,13 @@ def read_dialect_words(text: str) -> tuple[str, str | None]:
     said: list[str] = []
 
     def swap(m: re.Match[str], word: str | None = None) -> str:
-        said.append(m.group(0))
+        said.append(m.group(0).strip())
         return word if word is not None else _WORDS[m.group(0).lower()]
 
     out = _WORD.sub(swap, text)
     out = _TOO_OWER.sub(lambda m: swap(m, "too"), out)
     out = _OWER.sub(lambda m: swap(m, "over"), out)
+    out = _NEEDS_DONE.sub(lambda m: swap(m, f"{m.group(1)} to be "), out)
     if not said:
         return text, None
     return out, f"read dialect words as English: {', '.join(repr(w) for w in dict.fromkeys(said))}"

@@ -52,6 +52,8 @@ _OPENER = re.compile(
     # round 13, after set 13's measurement: the speaker's own reckoning, with or without its comma ("by my count 0.15
     # lower" was refused for an absent "count")
     r"|^\s*by\s+my\s+(?:count|reckoning|estimate|estimation|calculations?|measurements?|eye)\s*,?\s+"
+    # round 18: leave given before the request ("go ahead and lower it", "yes go ahead, slower" went FORWARD too)
+    r"|^\s*(?:(?:yes|yeah|yep|ok(?:ay)?|sure|right|alright|so)[,\s]+)?go\s+ahead\s*(?:,|\.|!|:|-|—|\s+and\b)\s*(?=\S)"
     # an exclamation typed without its comma before a statement: "far out it's nearly there" (not "far out to the left")
     r"|^\s*(?:(?:let'?s\s+)?(?:get\s+)?(?:down|back)\s+to\s+business)\s+"
     r"|^\s*(?:far\s+out|good\s+grief|jeez|geez|gosh|yikes|oof|ugh+|sheesh|blimey|crikey)\s+"
@@ -333,6 +335,7 @@ _KEEPS_DIRECTION = (
 _COMPOUND = re.compile(r"\b([a-z]+)-([a-z]+)\b", re.IGNORECASE)
 _DIR = re.compile(rf"(?:{_DIRECTION_PART})", re.IGNORECASE)
 _KEEP = re.compile(rf"(?:{_KEEPS_DIRECTION})", re.IGNORECASE)
+_SPEED_HEAD = re.compile(r"(?:fast|faster|slow|slower|quick|quicker)", re.IGNORECASE)
 
 
 def join_word_compounds(text: str, names: tuple[str, ...] | list[str] = ()) -> tuple[str, str | None]:
@@ -355,6 +358,9 @@ def join_word_compounds(text: str, names: tuple[str, ...] | list[str] = ()) -> t
             return m.group(0)
         if (a_dir and _KEEP.fullmatch(b)) or (b_dir and _KEEP.fullmatch(a)):
             return m.group(0)
+        if b_dir and not a_dir and _SPEED_HEAD.fullmatch(b):
+            # round 18 (val18): a speed word heads the compound, and says its way: "jerky-quick", "lightning-fast"
+            return f"{a} {b}"
         joined.append(m.group(0))
         return a + b
 

@@ -127,6 +127,7 @@ from extract_chat.language.notation import read_axis_notation, read_axis_words
 from extract_chat.language.object_parts import read_object_parts
 from extract_chat.language.particles import drop_particles
 from extract_chat.language.patterns import compiled
+from extract_chat.language.pidgin import read_pidgin
 from extract_chat.language.polarity import (
     _ALARM,
     _CAUTION,
@@ -161,6 +162,7 @@ from extract_chat.language.polarity import (
     sarcastic_opener,
     template_side,
 )
+from extract_chat.language.politeness import POLITE_IF
 from extract_chat.language.postures import height_shown, leaning
 from extract_chat.language.questions import (
     NO_FEATURES_QUESTION,
@@ -226,7 +228,7 @@ from extract_chat.language.unsupported import (
     kind_modified_names,
     known_objects_text,
 )
-from extract_chat.language.vocabulary import ARM_AND_SIDES
+from extract_chat.language.vocabulary import ARM_AND_SIDES, PICTURED_AFTER_THAN
 from extract_chat.language.warning_talk import read_warning, unsure_warning
 from extract_chat.scene import Scene
 
@@ -301,7 +303,9 @@ _SHAKING = re.compile(r"(?:jerk|wobbl|shak|judder|shudder|jitter|vibrat|twitch|s
 """Words of an unsteady motion, which the scope check reads as a shape change (smoothing)."""
 _DESCRIBED_AS = re.compile(
     r"\b(?:it|it's|its|it\s+is|this|that|the\s+(?:arm|robot|motion|movement|path|thing|trajectory|whole\s+thing|spoon))"
-    r"(?:'s|\s+is|\s+was|\s+gets|\s+looks|\s+seems|\s+feels)?\s+(?:(?:so|too|way\s+too|really|very|a\s+bit|a\s+little|"
+    # (round 18, val18: or how it moves, "it moves too jerky-quick for delicate work. slower, please" was refused)
+    r"(?:'s|\s+is|\s+was|\s+gets|\s+looks|\s+seems|\s+feels|\s+moves|\s+goes|\s+runs|\s+travels|\s+comes|"
+    r"(?:'s|\s+is)\s+(?:moving|going|running))?\s+(?:(?:so|too|way\s+too|really|very|a\s+bit|a\s+little|"
     r"kind\s+of|kinda|sort\s+of|quite|pretty|rather|still|always|just|all|bit)\s+)*$"
 )
 """Just before such a word: the motion as it is ("it jerks", "the motion is jerky", "it's so wobbly")."""
@@ -589,6 +593,11 @@ class Matcher:
         # round 17: the speed said in another language ("piano piano near the apple", "da sauri"), before the chat
         # reader takes its words for English shorthand ("da" for "the")
         spoken = [read_speed_words(t) if self.use_words else (t, None) for t in originals]
+        # round 18 (val18): West African Pidgin ("e slow too much" went SLOWER: "slow" read as the request), before the
+        # chat reader reads "too much near" as "too near"
+        pidgin = [read_pidgin(t) if self.use_words else (t, None) for t, _ in spoken]
+        spoken = [(t, n if pn is None else (pn if n is None else f"{n}; {pn}"))
+                  for (_, n), (t, pn) in zip(spoken, pidgin, strict=True)]
         # a line typed as in a chat ("dont", "its", "pls", "ur", "more slow") first: every reader below knows the
         # punctuated words only (`texting`)
         texted = [read_texting(t, [o.name for o in s.objects]) if self.use_words else (t, None)
@@ -1594,7 +1603,7 @@ class Matcher:
                                "all or nothing",),
                         finding="undoable_part",
                     )
-                if part not in directed and _is_next_action(text, part):
+                if part not in directed and (_is_next_action(text, part) or _ASKED_ACT.match(part)):
                     # "go left, then do a little dance": a next step it cannot read is not a filler
                     return MatchResult(
                         text, (), whole.candidates, True,
@@ -1693,6 +1702,14 @@ class Matcher:
             return MatchResult(text, tuple(kept), whole.candidates, notes=(
                 *notes, f"compound: {praise!r} opens the line with praise of the speed that the complaint after it "
                         f"mocks ({kept[0].text!r}, an everyday speed idiom): {kept[0].feature.id}"))
+        pictured = _pictured_comparison(chosen) if clash is not None and mocked is None else None
+        if pictured is not None:
+            # round 18 (val18): "slower than my nan, speed up": the comparison with a picture opening the line says
+            # how the motion is; the request after it answers that complaint
+            kept, picture = pictured
+            return MatchResult(text, tuple(kept), whole.candidates, notes=(
+                *notes, f"compound: {picture!r} compares the motion with a picture: how it is, the complaint the "
+                        f"request after it answers ({kept[0].feature.id})"))
         if clash is not None:
             # "higher, then lower": the parts undo each other; applying both in order is no request
             return MatchResult(
@@ -2453,10 +2470,21 @@ def _accompanying_action(part: str, names: Sequence[str]) -> bool:
                 or _GERUND_DESCRIPTION.match(low))
 
 
+_ASKED_ACT = re.compile(
+    r"^\s*(?:(?:and|also|plus|then|now|just|please|pls|can\s+you|could\s+you|will\s+you|would\s+you)\s+)*"
+    r"(?:do\s+(?:a|an|some|another|your)\s+[a-z]|(?:dance|sing|spin|twirl|twist|wave|wiggle|jiggle|shake|"
+    r"flip|bounce|hop|jump|bow|nod|clap|whistle|beep|flash|blink|salute|juggle|somersault)\b)", re.IGNORECASE)
+"""round 18: a part that asks the arm for an act, with no change of the path ("go left, and do a dance", "higher, then
+spin round"): the change alone would be half the line, so it asks (it did the move and dropped the act)."""
+_POLITE_PART = re.compile(rf"^\s*(?:(?:and|so|but|now|just)\s+)?{POLITE_IF}\s*[,.!]*\s*$", re.IGNORECASE)
+"""A part that is a polite frame and nothing else ("right then, if I may, ..."): no next step."""
+
+
 def _is_next_action(text: str, part: str) -> bool:
-    """A part said as the next step ("..., then <part>") that has words besides fillers."""
+    """A part said as the next step ("..., then <part>") that has words besides fillers (a polite frame alone, "if I
+    may", "if you don't mind", is none: round 18, val18)."""
     at = text.lower().find(part.lower())
-    if at <= 0 or not _NEXT.search(text[:at]):
+    if at <= 0 or not _NEXT.search(text[:at]) or _POLITE_PART.match(part):
         return False
     words = re.findall(r"[a-z']+", part.lower())
     return any(w not in _FILLER_WORDS for w in words)
@@ -2499,7 +2527,10 @@ _REQUEST = re.compile(
     r"(?:^|[,;.!?]\s*|\b(?:and|but|then|now|so|just|please|also)\s+)(?:go|move|make|keep|stay|get|bring|take|put|give|"
     r"speed|slow|raise|lift|drop|lower|ease|step|hurry|back|shift|try|head|steer|pass|swing|come|hold|let|push|nudge|"
     r"quit|avoid|mind|watch|aim|pull|turn|cut|tone|calm|pick|crank|dial|bump|knock|give|leave|clear|skip|reduce|"
-    r"increase|decrease|add|floor|hit|relax|chill|loosen|tighten|inch|creep|drift|veer|edge)\b"
+    r"increase|decrease|add|floor|hit|relax|chill|loosen|tighten|inch|creep|drift|veer|edge|"
+    # round 18 (val18): "Kindly relocate the path forward, cheers fam" read as thanks alone
+    r"relocate|reposition|adjust|alter|modify|change|set|send|route|carry|chuck|shove|scoot|budge)\b"
+    r"|\bkindly\b"
     # a bare way word after "now" / "then" / "next" asks for it: "perfect, now left", "great, then up a touch"
     r"|\b(?:now|then|next)\s+(?:(?:a\s+)?(?:bit|little|touch|tad|smidge)\s+)?(?:left|right|up|down|forwards?|backwards?|back|"
     r"higher|lower|faster|slower|closer|further|farther|nearer)\b(?!\s+(?:is|was|it|that|looks|seems)\b)"
@@ -2983,6 +3014,26 @@ def _mocked_praise(text: str, chosen: Sequence[FeatureMatch]) -> tuple[list[Feat
     side = sides.pop()
     if not all("speed" in f.feature.template.id and (_side(f.feature) or ("", 0))[1] == side for f in rest) \
             or "speed" not in first.feature.template.id or (_side(first.feature) or ("", 0))[1] != -side:
+        return None
+    return list(rest), first.text
+
+
+_PICTURED_COMPARISON = re.compile(r"^(?:way\s+|much\s+|even\s+)?(?:slower|faster|quicker)\s+than\s+" + PICTURED_AFTER_THAN
+                                  + r"\s+[a-z]", re.IGNORECASE)
+
+
+def _pictured_comparison(chosen: Sequence[FeatureMatch]) -> tuple[list[FeatureMatch], str] | None:
+    """(the other changes, the comparison) when the first part compares the speed with a picture ("slower than my
+    nan", "faster than the traffic on the ring road") and every later part asks the speed the other way: the
+    comparison is the complaint, read by its surface word the wrong way. Only the whole path's speed; else None."""
+    if len(chosen) < 2 or not _PICTURED_COMPARISON.match(chosen[0].text.strip()):
+        return None
+    first, rest = chosen[0], chosen[1:]
+    if first.feature.object is not None or "speed" not in first.feature.template.id:
+        return None
+    side = (_side(first.feature) or ("", 0))[1]
+    if not side or not all(f.feature.object is None and "speed" in f.feature.template.id
+                           and (_side(f.feature) or ("", 0))[1] == -side for f in rest):
         return None
     return list(rest), first.text
 

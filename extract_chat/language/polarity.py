@@ -31,7 +31,7 @@ from dataclasses import dataclass, replace
 from extract_chat.language.patterns import compiled
 from extract_chat.language.politeness import POLITE_IF
 from extract_chat.language.speed_talk import speed_idioms
-from extract_chat.language.vocabulary import MOTION_NAMES
+from extract_chat.language.vocabulary import MOTION_NAMES, PICTURED_AFTER_THAN
 
 VERTICAL, LATERAL, DEPTH, DISTANCE, SPEED = "vertical", "lateral", "depth", "distance", "speed"
 BITE = "bite"
@@ -372,6 +372,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:\w+\s+)?as\s+(?:slow|sluggish)\s+as\s+(?:a|an|my|your|the)\s+[a-z]+", SPEED, +1),
     (r"(?=[itbmgr])(?:it'?s|it\s+is|its|is|was|been|this\s+is|that'?s|moves|moving|goes|going|runs|running)\s+"
      r"(?:\w+\s+)?as\s+(?:fast|quick|speedy)\s+as\s+(?:a|an|my|your|the)\s+[a-z]+", SPEED, -1),
+    # round 18 (val18): the same said as "faster than" a picture opening a clause, more said after it ("faster than the
+    # traffic on the ring road, slow down")
+    (r"(?:^|(?<=[,;.!?]\s))(?:way\s+|much\s+|even\s+)?(?:faster|quicker)\s+than\s+" + PICTURED_AFTER_THAN
+     + r"\s+[a-z][^,.;!?]*?(?=\s*[,;.!?]\s*\S)", SPEED, -1),
     # scope9: a spinning top is no top ("it spins past the bowl like a top" went UP)
     (r"like\s+a\s+(?:spinning\s+|whirling\s+)?top\b", None, 0),
     # scope9: work that accumulates is no way to go: "our line is backed up because it's so slow", "the orders keep piling
@@ -454,6 +458,11 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     #   and no distance the words can tell (it asks)
     (r"pull(?:s|ed|ing)?\s+up\s+(?:(?:a\s+(?:bit|little|tad|touch|fair\s+bit)|just|well|way|rather|slightly|too)\s+)?"
      r"(?:short|shy|early|before|ahead)\b", None, 0),
+    # - "go ahead" as leave, after a yes ("yes go ahead", "ok go ahead then" went FORWARD); opening a line before what
+    #   it gives leave for, `discourse` drops it ("go ahead and lower it"); with an amount or a degree after it ("go
+    #   ahead a bit", "go ahead 2 cm") it is the move
+    (r"(?:(?<=\byes\s)|(?<=\byeah\s)|(?<=\byep\s)|(?<=\bok\s)|(?<=\bokay\s)|(?<=\bsure\s)|(?<=\bfine\s)|(?<=\bright\s)|(?<=\balright\s)|(?<=\bplease\s)|(?<=\bso\s)|(?<=\bthen\s)|(?<=\bjust\s))go\s+ahead"
+     r"(?=\s*(?:[,;:.!?]|$)|\s+(?:and|then|with|please|now|if|whenever|when)\b)", None, 0),
     # the speed said to be too high or too low: speed, not height ("the speed is way too high"
     # moved the path lower)
     # (round 15: the verb left out, "robot, speed too high, reduce speed, over", and the revs or the beat: "she's revving
@@ -603,6 +612,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      rf"drag(?:s|ging|ged)?\s+(?:on(?!\s+(?:\w+\s+)?{_SURFACE})|its\s+(?:feet|heels))|get\s+a\s+(?:move|wriggle|shift|hustle|wiggle|jog|spurt)\s+on|get\s+going|chop\s+chop|move\s+it(?=\s*!)|(?:come\s+on|c'?mon|hurry(?:\s+up)?)\W+move\s+it\b|"
      # grandma as the measure of slowness ("like my granny"), not the person fed ("feed grandma slower")
      r"no\s+time\s+to\s+lose|in\s+a\s+hurry|(?:like|than)\s+(?:a\s+|my\s+|your\s+|an?\s+old\s+)?(?:grandma|granny)|"
+     # round 18 (val18): a clause opening on "slower than" a picture, with more said after it ("slower than the
+     # incline on a Sunday, speed it up" asked): the complaint that the request after it answers
+     r"(?:^|(?<=[,;.!?]\s))(?:way\s+|much\s+|even\s+)?slower\s+than\s+" + PICTURED_AFTER_THAN + r"\s+[a-z][^,.;!?]*?(?=\s*[,;.!?]\s*\S)|"
       r"on\s+the\s+slow\s+side|"
     # a person kept waiting by the motion wants it faster ("she's waiting ages between bites")
      r"(?:she|he|they|i|we|you)(?:'s|'re|'m|\s+is|\s+are|\s+am|\s+was|\s+were|\s+keeps?|\s+kept|'s\s+been|'ve\s+been|"
@@ -1220,6 +1232,16 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"(?:less|reduce(?:\s+the)?|decrease(?:\s+the)?|lower\s+the)\s+(?:height|altitude|elevation)", VERTICAL, -1, False),
     (r"(?:more|increase(?:\s+the)?)\s+(?:speed|pace|velocity)", SPEED, +1, False),
     (r"(?:less|reduce(?:\s+the)?|decrease(?:\s+the)?|lower\s+the)\s+(?:speed|pace|velocity)", SPEED, -1, False),
+    # round 18 (val18): the change as a noun, "in" or "of" the measure ("I would kindly request a reduction in speed"
+    # asked: no direction word), or the measure before it ("a speed reduction")
+    (r"(?:reduction|decrease|drop|cut|lowering|slowdown|slowing)\s+(?:in|of)\s+(?:the\s+)?(?:speed|pace|tempo|velocity)|"
+     r"(?:speed|pace|tempo|velocity)\s+(?:reduction|decrease|cut|drop)", SPEED, -1, False),
+    (r"(?:increase|rise|boost|bump|step\s+up)\s+(?:in|of)\s+(?:the\s+)?(?:speed|pace|tempo|velocity)|"
+     r"(?:speed|pace|tempo|velocity)\s+(?:increase|boost|bump)", SPEED, +1, False),
+    (r"(?:reduction|decrease|drop|lowering)\s+(?:in|of)\s+(?:the\s+)?(?:height|altitude|elevation)|"
+     r"(?:height|altitude|elevation)\s+(?:reduction|decrease|drop)", VERTICAL, -1, False),
+    (r"(?:increase|rise|boost|gain)\s+(?:in|of)\s+(?:the\s+)?(?:height|altitude|elevation)|"
+     r"(?:height|altitude|elevation)\s+(?:increase|boost|gain)", VERTICAL, +1, False),
     # said of the motion ("it's up in the clouds", "it zips past the cup") these are the
     # problem, so a description frame flips them; said as a request they are the wish
     (r"up\s+in\s+the\s+(?:clouds|air|sky)|sky\s*high", VERTICAL, +1, False),

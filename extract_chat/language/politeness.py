@@ -35,7 +35,10 @@ POLITE_IF = (
     r"(?:it|things)\s+(?:were|was|'?s|is)\s+(?:left\s+)?(?:up\s+)?to\s+me|i\s+(?:had|got)\s+my\s+way|i\s+were\s+you|"
     r"possible|at\s+all\s+possible|you\s+can\s+manage(?:\s+it)?|that\s+works(?:\s+for\s+you)?|"
     # round 17 (set 17, after its measurement): the old courtesy, "if it please you", "if it pleases you"
-    r"it\s+please(?:s)?\s+(?:you|ye|thee|your\s+\w+))"
+    r"it\s+please(?:s)?\s+(?:you|ye|thee|your\s+\w+)|"
+    # round 18 (val18): leave asked, "if I may", "if I might", "if we may" ("If I may, chuck it forward a bit" was
+    # refused as a condition)
+    r"(?:i|we)\s+(?:may|might)(?:\s+(?:say|suggest|ask|add|be\s+so\s+bold))?(?=\s*(?:[,;:.!?\-]|$)))"
     r"(?![a-z'])"
 )
 """The polite frames, as a pattern over lower-case text (no surrounding \\b)."""

@@ -36,6 +36,8 @@ _QUICKLY = {
     "plus vite": "French", "rapido": "Spanish", "rápido": "Spanish", "pobrzo": "Macedonian", "brzo": "Serbo-Croatian",
     "brže": "Serbo-Croatian", "bystro": "Russian", "hayaku": "Japanese", "tondaraga": "Telugu",
     "shesha": "Zulu", "tezroq": "Uzbek", "khutchej": "Belarusian", "da sauri": "Hausa",
+    # round 18 (val18): doubled, as the single words are English
+    "kwik kwik": "West African Pidgin", "sharp sharp": "West African Pidgin",
 }
 _A_LITTLE = {
     "thoda": "Hindi", "thora": "Hindi", "thodu": "Gujarati", "konchem": "Telugu", "swalpa": "Kannada",

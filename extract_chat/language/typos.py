@@ -98,6 +98,8 @@ NEAR_MISS_WORDS = frozenset({
     "closet", "closed", "poser", "father", "sway", "array", "awry",
     # verbs of a small move, near words of the scope's lists ("scootch it left" was read as "smooth": a shape)
     "scootch", "scootches", "scootched", "scooch", "scooches", "scooched", "scoot", "scoots", "scooted", "shimmy",
+    # round 18 (val18): slang for a throw, said of a move ("yeet it further from the bowl" became "yet it ...")
+    "yeet", "yeets", "yeeted", "yeeting",
 })
 """Real words one or two edits from a direction word: they always stay themselves."""
 

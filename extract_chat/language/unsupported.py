@@ -362,7 +362,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"brush|kiss|whack|ram|crash|smash|nudge)(?:\s+(?:into|against|over))?\s+(?:the|a|an|that|this|my|your)\s+"
      r"(?!(?:table|surface|floor|ground|desk|path|arm|gripper|tool|speed|height|pace|brakes?|gas|pedal|accelerator|throttle|"
      # (scope9: an amount knocked off a measure is no knock: "knock a touch off the height")
-     r"clutch|clearance|gap|margin|berth|tempo|velocity|bit|little|touch|tad|smidge|fraction|hair|notch|few|couple|wee)\b)[a-z]+|" + _INTO_OBJECT
+     r"clutch|clearance|gap|margin|berth|tempo|velocity|bit|little|touch|tad|smidge|fraction|hair|notch|few|couple|wee|"
+     # round 18 (val18): the motion itself is no thing touched ("nudge the line a touch to the left" was refused)
+     + "|".join(sorted(MOTION_NAMES)) + r")\b)[a-z]+|" + _INTO_OBJECT
      + r"|\bgiv(?:e|es|ing)\s+(?:it|that|this|them|the\s+\w+)\s+a\s+(?:\w+\s+)?(?:tap|nudge|poke|push|knock|bump|kiss|prod|whack|"
        # a nudge with a way is a small move: "give it a light nudge up", "a little push to the left"
        r"shove|smack|pat|flick)\b(?!\s+(?:up|down|upwards?|downwards?|left|right|higher|lower|forwards?|back|backwards?|to\s+the|"
@@ -479,6 +481,12 @@ unless return returning pour pouring push pushing press pressing wipe wiping sha
 as "pause" and the line is refused, not read as a filler beside the part it could do."""
 
 # Words in an object slot that are not objects: the arm, the path, the table, directions.
+_SAID = frozenset("""
+remark remarks comment comments message messages request requests suggestion suggestions instruction instructions
+""".split())
+"""What the speaker said, never a thing of the scene: "pursuant to my earlier remark" (round 18, val18: refused for an
+absent "earlier remark"); said last in a noun phrase as well as first."""
+
 NOT_OBJECTS = MOTION_NAMES | ARM_AND_SIDES | frozenset("""
 accelerator afternoon alright area attempt beginning brake brakes breadth camera ceiling centimeter centimeters
 centimetre centimetres clearances clouds comfort corner corners current cycles day deadline earth evening everything
@@ -489,7 +497,7 @@ night object objects obstacle obstacles ok okay old original pedal perfect point
 roof routines second seconds shudder sky stand-off stratosphere stuff surface swoops tabletop target taste them
 thickness things throughput time tops train try upper usual very week width widths wiggle wiggles wobble wobbles
 later sooner today tonight tomorrow now
-""".split())
+""".split()) | _SAID
 """(amounts11: a size or bound said of an amount is no thing: "the width of my hand", "14 cm clear of the jug
 minimum", "3 cm tops".) (scope9: with the motion's own unsteadiness said as a noun: "the wobble near the jug is because it's too fast".)
 (round 15: the speed as revs or a beat, a wait, and the room as an offset: "the revs are way too high", "the lag by
@@ -1026,7 +1034,7 @@ def absent_objects(text: str, names: Sequence[str]) -> list[str]:
                 and second.rstrip("s") not in NOT_OBJECTS and re.fullmatch(r"[a-z]+", second)):
             _add(out, f"{first} {second}")  # round 15: "slower near the side plate" is a thing, no side (it went slower overall)
             continue
-        if first in NOT_OBJECTS or first.rstrip("s") in NOT_OBJECTS or _MOTION_GERUND.fullmatch(first):
+        if first in NOT_OBJECTS or first.rstrip("s") in NOT_OBJECTS or _MOTION_GERUND.fullmatch(first) or second in _SAID:
             continue
         if first in _OUTINGS or second in _OUTINGS:
             continue

@@ -27,3 +27,11 @@ here is heard by all of them."""
 
 SPEED_COPULA = r"(?:'s|\s+is|\s+was|\s+seems|\s+looks|\s+feels)"
 """What follows the speed as the subject of a remark: "the speed's", "the pace seems"."""
+
+PICTURED_AFTER_THAN = (r"(?:a|an|my|your|his|her|our|their|the(?!\s+(?:last|previous|prior|first|second|third|original|"
+                       r"default|usual|normal|standard|current|old|start|other|one|ones|rest|setting|settings|speed|pace|"
+                       r"tempo|limit|height|distance|way|time|run|before|object|objects|demo|plan|path|route|line|"
+                       r"trajectory|motion|robot|arm)\b))")
+"""What opens a thing compared with after "than" that is a picture of the motion, not a measure for it: "slower
+than a wet weekend", "slower than the incline on a Sunday" say how slow it is; "slower than the last run", "than
+the default", "than the cup" (an object, masked as "object") are what the change is measured against."""

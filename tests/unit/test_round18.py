@@ -1,0 +1,97 @@
+"""Issue 14 and 15, eighteenth round: mends found on round 18's validation set and the tuning files, tested on fresh
+wordings.
+
+Each mend is a reading the rules got wrong on the validation set (`notes/val18.md`) or a tuning file, written here in
+words that are in no data file (`test_fresh_lines_are_in_no_data_file`), both ways where a rule could overreach: the
+line it mends and the nearby line it must leave as it was. Every mended line here was checked against main before the
+mend (it read otherwise there); the lines marked "as before" read the same on main and guard the rule's edge.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.conftest import check_line, tuning_utterances
+
+DEMO = [
+    # West African Pidgin (`language.pidgin`): "e" is "it", "ADJ too much" is "too ADJ", "small" after a move "a bit"
+    ("ahah, e slow too much o", ["speed_increase"]),                       # main went SLOWER
+    ("e fast too much near the apple", ["obj_speed_decrease:apple"]),      # main went FASTER ("too much near")
+    ("sharp sharp, it dey drag", ["speed_increase"]),                      # main refused
+    ("make e go higher small", ["z_cart_increase"]),                       # as before
+    ("dont slow too much near the cup", ["obj_speed_increase:cup"]),       # as before: "slow" is the verb here
+    # a comparison with a picture opening the line is how the motion is; the request after it answers it
+    ("slower than a Tuesday queue at the post office, speed up", ["speed_increase"]),   # main asked
+    ("faster than the express on the main line, slow it down", ["speed_decrease"]),     # main asked "opposites"
+    ("slower than the last run, speed up", None),                          # as before: a run is a measure, not a picture
+    ("slower than the ferry at low tide", None),                           # as before: alone it asks
+    # the motion itself is no thing nudged
+    ("nudge the route a little further right", ["y_cart_increase"]),       # main refused a touch
+    ("nudge the cup a little to the right", None),                         # as before: a thing is touched
+    # a speed word heads its compound and keeps its way
+    ("it goes too twitchy-fast near the jug, calm it down", ["obj_speed_decrease:water jug"]),   # main asked
+    ("its blazing-fast", ["speed_decrease"]),                              # main: no direction word
+    # a ship's engine orders
+    ("dead slow ahead past the bowl", ["obj_speed_decrease:bowl"]),        # main also went FORWARD
+    ("full ahead, no dawdling", ["speed_increase"]),                       # main went FORWARD
+    # "go ahead" as leave
+    ("go ahead and raise it", ["z_cart_increase"]),                        # main also went FORWARD
+    ("sure go ahead", None),
+    ("go ahead a touch", ["x_cart_increase"]),                             # as before: with a degree it is the move
+    # the change said as a noun
+    ("a slight reduction in pace would help", ["speed_decrease"]),         # main asked
+    ("could we have an increase of the height", ["z_cart_increase"]),      # main asked
+    # leave asked is no condition
+    ("if we may, a bit further from the bowl", ["obj_distance_increase:bowl"]),   # main refused a condition
+    # an act asked beside a change is half the line
+    ("higher, and then do a little jig", None),                            # as before
+    ("go right, and do a cartwheel", None),                                # main went RIGHT, the act dropped
+    ("please kindly reposition it higher, cheers", ["z_cart_increase"]),   # as before
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), DEMO)
+def test_round_18_mends_on_the_demo_scene(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
+def test_fresh_lines_are_in_no_data_file():
+    said = tuning_utterances()
+    assert not [line for line in [*(d[0] for d in DEMO), *PIDGIN_READ] if line.lower() in said]
+
+
+PIDGIN_READ = {
+    "e slow too much": "it's too slow",
+    "when e reach the jug make e slow down small": "when it reach the jug make it slow down a bit",
+    "make it dey far from the cup": "make it be far from the cup",
+    "the arm quick too much": "the arm is too quick",
+    "e.g. lower it": "e.g. lower it",                  # the letter in an abbreviation is no pronoun
+    "make the bites small": "make the bites small",    # a size, not "a bit"
+}
+
+
+@pytest.mark.parametrize(("line", "english"), PIDGIN_READ.items())
+def test_pidgin_is_read_only_where_it_cannot_be_english(line, english):
+    from extract_chat.language.pidgin import read_pidgin
+
+    out, note = read_pidgin(line)
+    assert out == english
+    assert (note is None) == (line == english), note
+
+
+def test_a_pidgin_reading_is_named_in_the_notes(matcher, demo):
+    result = matcher.match("abeg e fast too much", demo)
+    assert [f.feature.id for f in result.features] == ["speed_decrease"], result.notes
+    assert any("West African Pidgin" in n and "'fast too much' (too fast)" in n for n in result.notes), result.notes
+
+
+def test_needs_with_a_participle_is_needs_to_be():
+    from extract_chat.language.dialect_words import read_dialect_words
+
+    assert read_dialect_words("the spoon needs tucked in a bit")[0] == "the spoon needs to be tucked in a bit"
+    assert read_dialect_words("it needs to be lowered")[1] is None
+
+
+def test_the_speakers_own_words_are_no_absent_thing(matcher, demo):
+    """"my earlier suggestion" is what the speaker said, not a thing the scene lacks (main refused it as absent)."""
+    check_line(matcher, demo, "pursuant to my earlier suggestion, slower past the jug", ["obj_speed_decrease:water jug"])
