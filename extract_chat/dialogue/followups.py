@@ -332,12 +332,14 @@ _SET_LEAD = r"(?:no|nope|actually|make\s+(?:it|that|this)|rather|instead|just|on
 _FACTOR_NUMBER = r"\d+(?:[.,]\d+)?|two|three|four|five|ten"
 _SPEED_FOLLOW = re.compile(
     rf"^(?:(?P<set>(?:{_SET_LEAD}\s+)+)|(?P<more>(?:and\s+)?(?:another|a\s+further|again|then)\s+))?(?:by\s+)?"
-    rf"(?:(?P<p>\d+(?:[.,]\d+)?)\s*(?:%|percent|per\s+cent)|x\s*(?P<a>{_FACTOR_NUMBER})|(?P<b>{_FACTOR_NUMBER})\s*(?:x|times))"
+    rf"(?:(?P<p>\d+(?:[.,]\d+)?)\s*(?:%|percent|per\s+cent)|x\s*(?P<a>{_FACTOR_NUMBER})|(?P<b>{_FACTOR_NUMBER})\s*(?:x|times)|"
+    # round 18 (val18): "twice again" after "twice as fast" (refused as out of scope)
+    r"(?P<b2>twice|thrice))"
     r"(?P<tail>(?:\s+(?:instead|rather|then|please|again|more|over|as\s+much))*)$")
 """A speed follow-up that sets or repeats a factor: "no, 10%", "make it 40% instead", "no,
 three times", "another 1.5x", "x2 again". Per cent on its own and "another 20%" are
 `_PERCENT_MORE`'s."""
-_FACTOR_WORDS = {"two": 2.0, "three": 3.0, "four": 4.0, "five": 5.0, "ten": 10.0}
+_FACTOR_WORDS = {"two": 2.0, "three": 3.0, "four": 4.0, "five": 5.0, "ten": 10.0, "twice": 2.0, "thrice": 3.0}
 
 
 def _speed_follow(norm: str, text: str, last: Change) -> Resolution | None:
@@ -356,7 +358,7 @@ def _speed_follow(norm: str, text: str, last: Change) -> Resolution | None:
         factors = [1 + p if _speed_sign(m) > 0 else 1 - p for m in last.matches]
         words = f"{hit.group('p')}%"
     else:
-        raw = (hit.group("a") or hit.group("b")).replace(",", ".")
+        raw = (hit.group("a") or hit.group("b") or hit.group("b2")).replace(",", ".")
         n = _FACTOR_WORDS.get(raw) or float(raw)
         factors = [n if _speed_sign(m) > 0 else 1 / n for m in last.matches]
         words = f"x{n:g}"

@@ -62,11 +62,15 @@ _LARGE_RE = re.compile(rf"\b(?:{_LARGE})\b", re.IGNORECASE)
 _UNITS_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven",
                 "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen")
 _TENS_WORDS = ("twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety")
-_CARDINAL = (r"(?:a|one)\s+(?:hundred|thousand|million|billion|trillion|zillion|gazillion|bazillion)|"
+_UNDER_HUNDRED = (rf"(?:(?:{'|'.join(_TENS_WORDS)})(?:[\s-]+(?:{'|'.join(_UNITS_WORDS[1:10])}))?"
+                  rf"|{'|'.join(sorted(_UNITS_WORDS[1:], key=len, reverse=True))})")
+_CARDINAL = (rf"(?:a|one|two|three|four|five|six|seven|eight|nine)\s+hundred(?:\s+(?:and\s+)?{_UNDER_HUNDRED}\b)?|"
+             r"(?:a|one)\s+(?:hundred|thousand|million|billion|trillion|zillion|gazillion|bazillion)|"
              rf"(?:{'|'.join(_TENS_WORDS)})(?:[\s-]+(?:{'|'.join(_UNITS_WORDS[1:10])}))?"
              rf"|(?:{'|'.join(sorted(_UNITS_WORDS, key=len, reverse=True))})")
 """A number in words, nought to ninety-nine ("five", "twenty-five", "thirty two"), and "a hundred" (a thousand, a
-million ...: round 13, "make it a million times faster" was plain "faster", its amount dropped)."""
+million ...: round 13, "make it a million times faster" was plain "faster", its amount dropped), and the hundreds
+("one hundred and thirty": round 18, val18, "at least one hundred and thirty mm from the jug" asked)."""
 _LARGE_WORDS = {"hundred": 100.0, "thousand": 1e3, "million": 1e6, "billion": 1e9, "trillion": 1e12, "zillion": 1e12,
                 "gazillion": 1e12, "bazillion": 1e12}
 _VULGAR = {"½": 0.5, "¼": 0.25, "¾": 0.75, "⅓": 1 / 3, "⅔": 2 / 3, "⅛": 0.125}
@@ -407,6 +411,12 @@ def _number(raw: str) -> float:
         raw = re.sub(r"\s+of(?:\s+an?)?$", "", raw)
     if (large := re.fullmatch(r"(?:a|one) ([a-z]+)", raw)) and large.group(1) in _LARGE_WORDS:
         return _LARGE_WORDS[large.group(1)]
+    if (hundreds := re.fullmatch(r"([a-z]+) hundred(?: (?:and )?([a-z ]+))?", raw)) and (
+            hundreds.group(1) in ("a", "one") or _WORD_VALUES.get(hundreds.group(1), 0) > 0):
+        rest = hundreds.group(2)
+        if rest is None or all(w in _WORD_VALUES for w in rest.split()):
+            return 100.0 * (1 if hundreds.group(1) in ("a", "one") else _WORD_VALUES[hundreds.group(1)]) + float(
+                sum(_WORD_VALUES[w] for w in (rest or "").split()))
     words = raw.split()
     if len(words) == 4 and words[:3] == ["a", "couple", "of"] and words[3] in _PARTS:  # "a couple of tenths"
         return 2 * _PARTS[words[3]]

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 
-_PARTICLE = re.compile(r"(?:\s*,)?\s+(lah|leh|lor|hor|sia|alle|bre)\b(?=\s*(?:[,.!?]|$))", re.IGNORECASE)
+_PARTICLE = re.compile(r"(?:\s*,)?\s+(lah|la|leh|lor|hor|sia|alle|bre)\b(?=\s*(?:[,.!?]|$))", re.IGNORECASE)
 """Round 14 (its validation set) added a Malayalam tag, "alle" ("keep some distance alle"), and the Serbian "bre" ("closer
 to the apple bre"): both were read as part of an object's name, an absent object, and refused."""
 

@@ -206,7 +206,8 @@ def test_a_follow_up_of_a_speed_factor_replaces_it_by_the_factor_it_means(plain,
     assert _speed(plain) == pytest.approx(total, rel=0.02)
 
 
-@pytest.mark.parametrize("line, total", [("another 1.5x", 1 / 1.5 ** 2), ("a touch more", 1 / 1.5 ** 1.5)])
+@pytest.mark.parametrize("line, total", [("another 1.5x", 1 / 1.5 ** 2), ("a touch more", 1 / 1.5 ** 1.5),
+                                         ("thrice again", 1 / (1.5 * 3))])   # round 18: was out of scope
 def test_more_of_a_speed_factor_goes_on_top_the_same_way(plain, line, total):
     plain.handle("1.5 times slower")
     reply = plain.handle(line)

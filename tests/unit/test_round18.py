@@ -57,7 +57,8 @@ def test_round_18_mends_on_the_demo_scene(matcher, demo, line, expected):
 
 def test_fresh_lines_are_in_no_data_file():
     said = tuning_utterances()
-    assert not [line for line in [*(d[0] for d in DEMO), *PIDGIN_READ] if line.lower() in said]
+    assert not [line for line in [*(d[0] for d in DEMO), *PIDGIN_READ, "up by one hundred and fifteen mm"]
+                if line.lower() in said]
 
 
 PIDGIN_READ = {
@@ -95,3 +96,20 @@ def test_needs_with_a_participle_is_needs_to_be():
 def test_the_speakers_own_words_are_no_absent_thing(matcher, demo):
     """"my earlier suggestion" is what the speaker said, not a thing the scene lacks (main refused it as absent)."""
     check_line(matcher, demo, "pursuant to my earlier suggestion, slower past the jug", ["obj_speed_decrease:water jug"])
+
+
+@pytest.mark.parametrize(("line", "amount"), [
+    ("up by one hundred and fifteen mm", 0.115),      # main moved 15 mm: "one hundred and" was no number
+    ("up by two hundred millimetres", 0.2),           # main asked
+    ("up by a hundred and five mm", 0.105),
+])
+def test_hundreds_in_words_are_a_number(matcher, demo, line, amount):
+    result = matcher.match(line, demo)
+    assert [(f.feature.id, f.amount) for f in result.features] == [("z_cart_increase", pytest.approx(amount))], result.notes
+
+
+def test_la_closing_a_follow_up_is_a_particle(new_session):
+    """val18: "another 5 mm, la" asked what "la" meant (the particle, as "lah" is)."""
+    session = new_session("demo.json")
+    assert session.handle("raise it 3 cm").kind == "applied"
+    assert session.handle("another 4 mm, la").kind == "applied"
