@@ -40,6 +40,12 @@ _TOO_OWER = re.compile(r"(?<![\w'])ower(?=\s+(?:close|near|far|fast|slow|high|lo
                        r"big|wide|rushed|sluggish)\b)", re.IGNORECASE)
 """"ower" before a degree is "too" ("ower close"); elsewhere it is "over" ("ower the bowl")."""
 _OWER = re.compile(r"(?<![\w'])ower(?![\w'])", re.IGNORECASE)
+_WELL_AS_VERY = re.compile(
+    r"(?:" + "|".join(rf"(?<=\b{w}\s)" for w in ("it's", "its", "is", "was", "that's", "thats", "proper", "be", "being"))
+    + r")well(?=\s+(?:slow|slower|fast|faster|quick|quicker|high|higher|"
+    r"low|lower|close|closer|near|far|rushed|sluggish|speedy)\b)", re.IGNORECASE)
+""""well" before a degree, as England's South and Midlands say it: "it's well slow" is "it's very slow" (round 18:
+read as the filler, the line had no way and asked)."""
 _NEEDS_DONE = re.compile(
     r"\b(needs|need|wants|want)\s+(?=(?:brought|moved|lifted|raised|lowered|pushed|pulled|slowed|sped|speeded|taken|"
     r"shifted|put|nudged|kept|dropped|eased|turned|bumped|backed|pulled|tucked|edged|swung|set|given)\b)", re.IGNORECASE)
@@ -58,6 +64,7 @@ def read_dialect_words(text: str) -> tuple[str, str | None]:
     out = _WORD.sub(swap, text)
     out = _TOO_OWER.sub(lambda m: swap(m, "too"), out)
     out = _OWER.sub(lambda m: swap(m, "over"), out)
+    out = _WELL_AS_VERY.sub(lambda m: swap(m, "very"), out)
     out = _NEEDS_DONE.sub(lambda m: swap(m, f"{m.group(1)} to be "), out)
     if not said:
         return text, None

@@ -52,6 +52,10 @@ _OPENER = re.compile(
     # round 13, after set 13's measurement: the speaker's own reckoning, with or without its comma ("by my count 0.15
     # lower" was refused for an absent "count")
     r"|^\s*by\s+my\s+(?:count|reckoning|estimate|estimation|calculations?|measurements?|eye)\s*,?\s+"
+    # round 18 (val18): the filler "like" before a statement of degree ("like it is dead slow" went SLOWER: the frame
+    # was not at the clause's start)
+    r"|^\s*like,?\s+(?=(?:it'?s|its|it\s+is|this\s+is|that'?s|it\s+was)\s+(?:proper|dead|well|really|so|very|way|super|"
+    r"too|bare|mad|like|literally|honestly|a\s+bit|kind\s+of|sort\s+of)\b)"
     # round 18: leave given before the request ("go ahead and lower it", "yes go ahead, slower" went FORWARD too)
     r"|^\s*(?:(?:yes|yeah|yep|ok(?:ay)?|sure|right|alright|so)[,\s]+)?go\s+ahead\s*(?:,|\.|!|:|-|—|\s+and\b)\s*(?=\S)"
     # an exclamation typed without its comma before a statement: "far out it's nearly there" (not "far out to the left")

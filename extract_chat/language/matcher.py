@@ -205,6 +205,7 @@ from extract_chat.language.speaker_asides import blank_speaker_asides
 from extract_chat.language.speech_acts import (
     is_description,
     is_question,
+    read_tagged_state,
     strip_opener,
     strip_reported,
     strip_tag,
@@ -678,7 +679,8 @@ class Matcher:
                 fixed, opener, _ = strip_opener(fixed)
                 fixed, reported = strip_reported(fixed)
                 fixed, tag = strip_tag(fixed)
-                tag = "; ".join(n for n in (marked, tag) if n) or None
+                fixed, tagged = read_tagged_state(fixed)  # round 18
+                tag = "; ".join(n for n in (marked, tag, tagged) if n) or None
                 fixed, urgent = drop_urgency(fixed, [o.name for o in scene.objects])
                 fixed, run_on = restore_clause_breaks(fixed)
                 fixed, both = _without_closing_both(fixed, [o.name for o in scene.objects])  # round 15

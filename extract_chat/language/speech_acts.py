@@ -119,6 +119,30 @@ def strip_tag(text: str) -> tuple[str, str | None]:
     return text[:m.start()].rstrip(), f"read the closing {text[m.start():].strip(' ,')!r} as a tag question"
 
 
+_TAGGED_STATE = re.compile(
+    r"(?:^|(?<=[,;.!?]\s))(?P<like>like,?\s+)?(?P<state>(?:(?:proper|well|dead|really|so|very|bare|mad|right|pretty|"
+    r"rather|a\s+bit|too|way\s+too)\s+){0,3}(?:slow|fast|quick|sluggish|speedy|high|low|close|near|far|rushed|pokey)\b)"
+    r",?\s+(?:innit|isn'?t\s+it|ain'?t\s+it|eh)\b\s*\??", re.IGNORECASE)
+"""round 18 (val18): a bare state with a tag question ("dead slow innit", "like proper dead slow innit"): the tag
+says it is a statement of how the motion is, so it is read as "it's dead slow" (alone, "dead slow" is the order, and
+the line went SLOWER)."""
+
+
+def read_tagged_state(text: str) -> tuple[str, str | None]:
+    """(text with a tagged bare state said as "it's <state>", a note); unchanged and None when it has none."""
+    said: list[str] = []
+
+    def state(m: re.Match[str]) -> str:
+        said.append(m.group(0).strip())
+        # (a "like" before it is the filler: "like, proper dead slow innit"; "well" is "very", `dialect_words`)
+        return "it's " + re.sub(r"^well\b", "very", m.group("state"), flags=re.IGNORECASE)
+
+    out = _TAGGED_STATE.sub(state, text)
+    if not said:
+        return text, None
+    return out, f"read {', '.join(repr(w) for w in said)} as a statement of how the motion is (a tag question)"
+
+
 def strip_opener(text: str) -> tuple[str, str | None, bool]:
     """(text without an opening "right" that means "OK", a note, ambiguous).
 

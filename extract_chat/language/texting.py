@@ -96,6 +96,9 @@ _TAKES_OWNER = frozenset((
     "start started know get got set follow follows followed halve double cut ease boost up down is like "
     "hate love dislike").split())
 """Words after which "its" owns what follows ("on its way", "change its speed", "halve its pace")."""
+_DEGREE_AFTER_LIKE = frozenset("proper dead well really so very too bare mad literally super".split())
+"""round 18 (val18): after the filler "like", "its" before a degree is "it's" ("like its proper dead slow"); "like its
+speed" still owns."""
 
 _VERBS_BEFORE_ITS = frozenset((
     "drags takes makes keeps loses finds gets has does knows shows hits bumps clips follows changes wants needs "
@@ -279,7 +282,8 @@ def read_texting(text: str, object_names: tuple[str, ...] | list[str] = ()) -> t
                                      "slower", "higher", "lower", "closer", "further", "quicker", "better", "worse")
             # after a verb "its" owns: "dragging its", "drags its", "lost its"
             verb_before = prev is not None and (prev.endswith(("ing", "ed")) or prev in _VERBS_BEFORE_ITS)
-            if nxt in _NEVER_OWNED or (not owned and prev not in _TAKES_OWNER and not verb_before and nxt is not None):
+            if nxt in _NEVER_OWNED or (not owned and prev not in _TAKES_OWNER and not verb_before and nxt is not None) \
+                    or (prev == "like" and nxt in _DEGREE_AFTER_LIKE):
                 meant = "it's"
         elif w in ("cant", "wont"):
             if prev not in ("the", "a", "an", "his", "her", "its", "their", "of"):

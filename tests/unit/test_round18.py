@@ -47,6 +47,14 @@ DEMO = [
     ("higher, and then do a little jig", None),                            # as before
     ("go right, and do a cartwheel", None),                                # main went RIGHT, the act dropped
     ("please kindly reposition it higher, cheers", ["z_cart_increase"]),   # as before
+    # a bare state with a tag question is how the motion is
+    ("well slow innit", ["speed_increase"]),                               # main went SLOWER
+    ("bare quick innit", ["speed_decrease"]),                             # main asked
+    ("way too high, eh", ["z_cart_decrease"]),                             # as before
+    ("dead slow near the cup", ["obj_speed_decrease:cup"]),                # as before: the order
+    # the filler "like" before a statement of degree
+    ("like it is proper slow", ["speed_increase"]),                        # main went SLOWER
+    ("its well slow", ["speed_increase"]),                                 # main asked: "well" is "very"
 ]
 
 
