@@ -212,7 +212,10 @@ from extract_chat.language.speech_acts import (
 )
 from extract_chat.language.speed_talk import speed_aside, speed_idiom_side, speed_idiom_spans
 from extract_chat.language.speed_words import read_speed_words
-from extract_chat.language.state_then_remedy import read_state_then_remedy
+from extract_chat.language.state_then_remedy import (
+    drop_reaction_before_remedy,
+    read_state_then_remedy,
+)
 from extract_chat.language.stop_nouns import blank_stop_nouns
 from extract_chat.language.texting import read_texting
 from extract_chat.language.typos import correct_typos
@@ -656,6 +659,7 @@ class Matcher:
                 fixed, warned = read_warning(fixed)  # asks11: "any closer and it'll smash it": don't go any closer
                 fixed, granted = read_concession(fixed, [o.name for o in scene.objects])  # asks11: "she likes it slow but"
                 fixed, trade = read_jargon(fixed, bites=bites, names=[o.name for o in scene.objects])
+                fixed, reaction = drop_reaction_before_remedy(fixed)  # round 18: before the room reader reads it
                 fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
                 fixed, near = read_near_talk(fixed, [o.name for o in scene.objects])
                 fixed, pictured = read_height_talk(fixed)
@@ -686,7 +690,7 @@ class Matcher:
                 fixed, both = _without_closing_both(fixed, [o.name for o in scene.objects])  # round 15
                 fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
                 fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
-                said = tuple(n for n in (shouted, part_of, axes, warned, granted, trade, room, stretch, near, pictured, by_robot,
+                said = tuple(n for n in (shouted, part_of, axes, warned, granted, trade, reaction, room, stretch, near, pictured, by_robot,
                                          rest_of_way, reach, approach,
                                          wrapped, subject, speed_it, rhetorical, denied, simile, manner, remedy, compounds, labelled, opener, reported, tag, urgent, run_on, both, asked,
                                          prefaced) if n)

@@ -75,3 +75,34 @@ def read_state_then_remedy(text: str, object_names: Sequence[str] = ()) -> tuple
         return text, None
     out = rest.strip(" ,;")
     return out, f"read {first.strip(' ,;.!?')!r} as how it is now, and {out!r} as the change asked"
+
+
+_REACTION = re.compile(
+    r"^\s*(?:(?:oh|well|so|look|see|hmm+|ah)[,\s]+)?"
+    r"(?:he|she|they|grandma|granny|grandad|grandpa|nan|mum|mom|dad|(?:the|my|our|his|her)\s+(?:patient|child|kid|baby|"
+    r"client|resident|son|daughter|mum|mom|dad|father|mother|husband|wife|gran|nan|grandma|grandad|old\s+man|"
+    r"old\s+lady|lady|man|woman|boy|girl))"
+    r"\s+(?:(?:keeps|kept|is|was|just|always)\s+)?"
+    r"(?:lean|leans|leaned|leant|leaning|pull|pulls|pulled|pulling|flinch|flinches|flinched|flinching|back|backs|backed|"
+    r"backing|shy|shies|shied|turn|turns|turned|turning|jerk|jerks|jerked|recoil|recoils|recoiled|draw|draws|drew|"
+    r"shrink|shrinks|shrank|move|moves|moved|lurch|lurches|lurched)"
+    r"\s+(?:(?:right|a\s+bit|a\s+little|slightly|sharply)\s+)?(?:away|back|off)"
+    r"(?:\s+from\s+(?:it|the\s+\w+|that|this))?(?:\s+(?:sharply|quickly|suddenly|again|a\s+bit|a\s+little|every\s+time))?"
+    r"\s*(?:[,;:!]|\.(?!\d)|\s+-|\s+so)\s*(?P<rest>\S.*)$",
+    re.IGNORECASE)
+"""A person's reaction opening the line, then what to do ("he leans away, the spoon should pull back towards the
+robot a bit"; "she flinches back, lower it"): the reaction is why, the rest is the change asked. Read alone, the
+person going away was read as a distance ("further from her mouth") and done beside the change asked (val17)."""
+
+
+def drop_reaction_before_remedy(text: str) -> tuple[str, str | None]:
+    """(the line without a person's reaction that opens it, a note), or (text, None) when the rest asks no way."""
+    m = _REACTION.match(text)
+    if m is None:
+        return text, None
+    rest = m.group("rest").strip()
+    if not _DIRECTION.search(rest.lower()) and not re.search(r"\b(?:back|forward|forwards|closer|further|farther)\b",
+                                                             rest.lower()):
+        return text, None  # "she leans away, poor thing": the reaction is the complaint itself
+    said = text[:m.start("rest")].strip(" ,;:.!-")
+    return rest, f"read {said!r} as the person's reaction, why the change is asked, and {rest!r} as the change"

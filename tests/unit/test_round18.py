@@ -121,3 +121,14 @@ def test_la_closing_a_follow_up_is_a_particle(new_session):
     session = new_session("demo.json")
     assert session.handle("raise it 3 cm").kind == "applied"
     assert session.handle("another 4 mm, la").kind == "applied"
+
+
+@pytest.mark.parametrize(("line", "expected"), [
+    # a person's reaction opening the line is why; the rest is the change asked
+    ("she pulls away, ease the spoon back a touch", ["x_cart_decrease"]),   # main asked
+    ("he pulls back sharply, lower it a bit", ["z_cart_decrease"]),        # main also went FURTHER from the mouth
+    ("grandad recoils, lower it", ["z_cart_decrease"]),                    # as before
+    ("she leans right away from it", None),                                # as before: alone it asks
+])
+def test_round_18_mends_on_the_feeding_scene(matcher, feeding, line, expected):
+    check_line(matcher, feeding, line, expected)
