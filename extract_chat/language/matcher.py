@@ -1032,6 +1032,10 @@ class Matcher:
         if doubt is None and (_OTHER_SUBJECT.match(masked := mask_objects(text, names)) or _bare_other_subject(masked)) \
                 and not _asks_for_change(text, names, False):
             doubt = "a statement about something that is neither the motion nor a scene object, and no request"
+        if doubt is None and _WORD_PUZZLE.search(" ".join(text.lower().split())):
+            # round 18 (tuning files): "seven down: 'slow mover', five letters. any ideas?" went SLOWER
+            doubt = "a word puzzle's clue ('N down', 'N letters'): its words are the clue's, not a request"
+            lead = "That sounds like a crossword clue rather than a change to the motion, so I haven't moved anything."
         if doubt is None and unsure_warning(text):
             # asks11: "one more cm towards the bowl and we'll have soup everywhere": a warning or a goal
             doubt = "a small change and what would follow it, neither harm nor the goal: a warning or an order"
@@ -3000,6 +3004,13 @@ _EVER_STORY = re.compile(r"\b(?:the\s+|my\s+)?[a-z]+est\b[^.;!?]{0,30}?\b(?:i|we
                          r"(?:ever|had|seen|done|worked|known)\b")
 """A superlative of experience: "the fastest I've ever set one up", "the best we've ever had", "that was the quickest
 shift I've had all week" (set 16, after its measurement: it went FASTER)."""
+
+
+_COUNT_WORD = r"(?:\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen)"
+_WORD_PUZZLE = re.compile(rf"\b{_COUNT_WORD}\s+(?:down|across)\s*[:,.-]|\b{_COUNT_WORD}[\s-]+letters?\b(?!\s+(?:to|of)\b)|"
+                          r"\b(?:crossword|anagram|cryptic)\b")
+"""A word puzzle talked about ("seven down: 'slow mover', five letters", "seven across, four letters: lower"): its
+direction words are the clue's or the answer's."""
 
 
 _PRAISE_OPENER = re.compile(r"^(?:(?:oh|ooh|ah|yeah|well)\s+)?(?:wow+|great|brilliant|wonderful|lovely|fantastic|amazing|"

@@ -458,6 +458,14 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     #   and no distance the words can tell (it asks)
     (r"pull(?:s|ed|ing)?\s+up\s+(?:(?:a\s+(?:bit|little|tad|touch|fair\s+bit)|just|well|way|rather|slightly|too)\s+)?"
      r"(?:short|shy|early|before|ahead)\b", None, 0),
+    # - the speaker's phone or link, up or down ("signal's down, you might lose me" went DOWN), and a thing "lifted off"
+    #   a person (taken: "lifted it off a mate" went UP)
+    (r"(?:signal|reception|wifi|wi-fi|internet|connection|network|server|battery|bars?|coverage|data|line)(?:'s|\s+is|\s+was|"
+     r"\s+(?:has\s+)?(?:gone|went|goes|keeps\s+going))?\s+(?:(?:a\s+bit|really|very|so|pretty|well)\s+)?(?:down|low|up|weak|"
+     r"dropping|out)\b|"
+     r"(?:lifted|nicked|pinched|swiped|got|bought|borrowed)\s+(?:it|that|this|one|them)\s+off\s+(?:a|an|my|his|her|some|"
+     r"the|our|their)\s+(?:mate|friend|pal|bloke|guy|neighbour|neighbor|colleague|cousin|brother|sister|dad|mum|uncle|"
+     r"fella|lad|chap|man|woman|someone|somebody)", None, 0),
     # - "go ahead" as leave, after a yes ("yes go ahead", "ok go ahead then" went FORWARD); opening a line before what
     #   it gives leave for, `discourse` drops it ("go ahead and lower it"); with an amount or a degree after it ("go
     #   ahead a bit", "go ahead 2 cm") it is the move
@@ -1734,10 +1742,11 @@ _GIVEN_STATE = re.compile(
 )
 _SO_THAT = re.compile(
     r"\bso(?=\s+(?:very\s+|damn\s+|incredibly\s+|ridiculously\s+|ridiculous\s+|stupidly\s+|absurdly\s+)?"
-    r"(?:high|low|fast|quick|slow|close|near|far|tall)\w*\s+(?:that\s+)?(?:it|i|she|he|we|you|they|the|that|this|my|her|his|"
-    r"its|everyone|people|nobody|anyone|someone)\b)")
+    r"(?:high|low|fast|quick|slow|close|near|far|tall)(?!(?:e?r|ther|est)\b)\w*\s+(?:that\s+)?(?:it|i|she|he|we|you|they|the|"
+    r"that|this|my|her|his|its|everyone|people|nobody|anyone|someone)\b)")
 """safety8: "so ADJ (that) it ...", a degree with its result, is a complaint like "too ADJ": "so high it looks silly"
-(it went UP), "so low it nearly scrapes", "so close it almost hits the cup"."""
+(it went UP), "so low it nearly scrapes", "so close it almost hits the cup". Not a comparative: "so lower it" is
+"so, lower it" (round 18: it went UP)."""
 _FEAR_SIMILE = re.compile(r"\blike\s+(?:it'?s|it\s+is|it\s+was|it'?d\s+be|he'?s|she'?s)\s+(?:(?:really|so|a\s+bit|kind\s+of|"
                           r"genuinely|properly)\s+)?(?=(?:scared|afraid|frightened|terrified|nervous|wary|shy)\b)")
 """safety9: "like it's" before a word of fear: a simile (`find_hits`)."""

@@ -55,6 +55,15 @@ DEMO = [
     # the filler "like" before a statement of degree
     ("like it is proper slow", ["speed_increase"]),                        # main went SLOWER
     ("its well slow", ["speed_increase"]),                                 # main asked: "well" is "very"
+    # the speaker's phone, and a thing got off a friend
+    ("wifi keeps going down here, bear with me", None),                    # main went DOWN
+    ("nicked it off my brother years ago", None),                          # as before
+    ("the battery is low, so lower it quickly", ["z_cart_decrease"]),      # main refused an absent battery
+    ("so lower it, please", ["z_cart_decrease"]),                          # main went UP: "so low(er) it" a complaint
+    ("so low it nearly scrapes", ["z_cart_increase"]),                     # as before
+    # a word puzzle talked about
+    ("nine across, six letters, 'higher up': any thoughts?", None),        # main went UP
+    ("go down 3 cm", ["z_cart_decrease"]),                                 # as before
 ]
 
 
