@@ -44,6 +44,7 @@ from dataclasses import dataclass
 
 from extract_chat.language.polarity import (
     DISTANCE,
+    ORDERED_BACK,
     SPEED,
     mask_objects,
     named_objects,
@@ -86,7 +87,7 @@ NON_MOTION_PHRASES: tuple[tuple[str, re.Pattern], ...] = (
     ("a time", _rx(r"\b(?:be|i'?ll\s+be|i\s+will\s+be|i'?m|we'?ll\s+be|be\s+right)\s+(?:right\s+)?back\b")),
     ("a time", _rx(r"\bback\s+(?:in|after|at)\s+(?:a|an|one|two|three|five|ten|fifteen|twenty|half|\d+|lunch|"
                    r"my|our|the\s+day|the\s+old)\b")),
-    ("a time", _rx(r"\bback\s+(?:soon|later|shortly|then|when|in\s+the\s+day)\b")),
+    ("a time", _rx(r"\b" + ORDERED_BACK + r"back\s+(?:soon|later|shortly|then|when|in\s+the\s+day)\b")),
     ("a time", _rx(r"\bup\s+(?:late|early|all\s+night)\b")),
     # a phrasal verb whose particle is no direction of the path
     ("a phrasal verb", _rx(r"\b(?:giddy|gee|build(?:s|ing)?|built|open(?:s|ing|ed)?|give|gave|giving|shut|shuts|"

@@ -52,6 +52,10 @@ _OPENER = re.compile(
     # round 13, after set 13's measurement: the speaker's own reckoning, with or without its comma ("by my count 0.15
     # lower" was refused for an absent "count")
     r"|^\s*by\s+my\s+(?:count|reckoning|estimate|estimation|calculations?|measurements?|eye)\s*,?\s+"
+    # round 18: "wait" typed without its comma before an order ("wait lower it" was refused as a pause); "wait for
+    # ...", "wait there", "wait 2 seconds" stay pauses
+    r"|^\s*(?:oh\s+)?wait\s+(?=(?:lower|raise|lift|drop|go|move|slow|speed|faster|slower|quicker|higher|closer|nearer|further|"
+    r"farther|left|right|back|forward|forwards|make|bring|take|keep|no|nope|actually|sorry)\b)"
     # round 18 (val18): the filler "like" before a statement of degree ("like it is dead slow" went SLOWER: the frame
     # was not at the clause's start)
     r"|^\s*like,?\s+(?=(?:it'?s|its|it\s+is|this\s+is|that'?s|it\s+was)\s+(?:proper|dead|well|really|so|very|way|super|"
@@ -80,6 +84,8 @@ _OPENER = re.compile(
 _TAIL = re.compile(
     r"(?:[\s,.!]+(?:thanks(?:\s+a\s+lot|\s+so\s+much)?|thank\s+you(?:\s+so\s+much)?|thx|ty|cheers|ta|"
     r"much\s+appreciated|appreciated|mate|buddy|pal|"
+    # round 18: a "yeah" or an "asap" closing the request ("closer to the cup yeah" was refused for an absent "cup yeah")
+    r"yeah|yep|yea|asap|"
     # round 13 (its validation set): a term of address or endearment after the request ("slower past the spray
     # bottle hun" was refused for an absent "spray bottle hun"; "another 10 percent, boy" was no follow-up), and
     # a thanks or a "well" in the speaker's language ("2 cm more, takk", "go up 0.2 then, jaeja")

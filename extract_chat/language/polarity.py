@@ -170,11 +170,15 @@ _PERSON_MOVE_END = (r"\b(?!\s+(?:to|towards?|from|near|by|a\s+bit|a\s+little|low
 _NO_ORDER_AFTER = (r"(?!\s+(?:speed|slow|quicken|hurry|go|move|make|bring|take|raise|lower|lift|drop|push|pull|shift|get|"
                    r"come|keep|stay|nudge|ease|give|do|turn|faster|slower|quicker|up|down|left|right)\b)")
 """A negative look-ahead: no order verb or direction word follows (what makes "back then" a time)."""
+ORDERED_BACK = "".join(rf"(?<!\b{w}\s)" for w in (
+    "move it", "put it", "bring it", "take it", "pull it", "push it", "shift it", "ease it", "nudge it", "go", "move",
+    "step", "come", "further", "farther", "bit", "more", "way", "little"))
+"""round 18: an order before it makes "back then" the way and a "then" ("move it back then" asked: a time)."""
 
 _OTHER_TOPIC = (
     r"up\s+(?:next|until|till|til|to\s+now|to\s+this\s+point|to\s+then|to\s+yesterday|to\s+today)\b"
     r"|(?:^|(?<=[,;:.!?]\s))(?:(?:we'?re|we\s+are|you'?re|you\s+are|i'?m|i\s+am|they'?re|he'?s|she'?s|it'?s)\s+)?up\s+next"
-    r"|back\s+(?:when|then" + _NO_ORDER_AFTER + r"|in\s+the\s+day|"
+    r"|" + ORDERED_BACK + r"back\s+(?:when|then" + _NO_ORDER_AFTER + r"|in\s+the\s+day|"
     r"in\s+(?:my|our|the|those)\s+\w+\s+days|in\s+(?:january|february|march|april|may|june|"
     r"july|august|september|october|november|december|spring|summer|autumn|winter|\d{4}))\b"
     r"|(?:up|down)\s+(?:the\s+|those\s+|that\s+)?(?:hall|hallway|corridor|stairs|staircase|steps|road|street|lane|aisle|"
@@ -1006,7 +1010,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # mouth" is closer to the mouth; the place words below it swallows whole)
     # (round 16: "ease it right down to the table" went RIGHT as well)
     (r"right(?=\s+(?:(?:up|down)\s+(?:to|close|against|in|into|next|by|beside|near|on|onto|at|over|under|alongside)|into|onto)\b)|"
-     r"right\s+(?:next\s+to|against|beside|alongside|by|now|away|there|here|above|over|before|after|past|through|across|"
+     # (round 18: not "the right" before a time or "there", a side: "more to the right now" was "right now", at once)
+     r"(?<!\bthe\s)right\s+(?:now|away|there|here)|"
+     r"right\s+(?:next\s+to|against|beside|alongside|by|above|over|before|after|past|through|across|"
      r"along|around|under|in\s+front|on\s+top|at|"
      # "right" = directly, before a place word: "right in my face", "right behind the cup", "right out over"
      r"in(?=\s+(?:the|my|your|his|her|our|their|its|front|between|there|here)\b)|inside|behind|below|beneath|underneath|"
@@ -1158,7 +1164,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # "back" = the body or again, the volume's "up"/"down"
      r"(?:i|we|they|he|she|you|nothing|something|anything|everything|none|what'?s|who'?s|is\s+there\s+any(?:thing)?|"
      r"(?:not|how)\s+much|(?:still\s+)?(?:have|has|had))\s+left|"
-     r"(?:my|his|her|our|their)\s+back|back\s+to\s+you|back\s+then" + _NO_ORDER_AFTER + r"|back\s+in\s+the\s+day|welcome\s+back|"
+     r"(?:my|his|her|our|their)\s+back|back\s+to\s+you|" + ORDERED_BACK + r"back\s+then" + _NO_ORDER_AFTER + r"|back\s+in\s+the\s+day|welcome\s+back|"
      r"right\s+on\b(?!\s+(?:the|top|it|course))|lift\s+(?:your|my|our|his|her|their|the)\s+(?:spirits|mood)|"
      r"cheer\s+up|fast[\s-]+forward|"
      # feelings with a motion word in them: "it gives me the creeps", "on edge", "the jitters"
@@ -1622,7 +1628,7 @@ _THEN = re.compile(
     r"this\s+morning|the\s+other\s+day|(?:a|an|one)\s+(?:minute|moment|second|hour|while|run)\s+ago|"
     r"(?:two|a\s+few|few|some)\s+(?:minutes|runs|tries|hours)\s+ago|"
     # safety9: "back when it worked it was faster", "up until now it was fine": a time before now, as when
-    r"back\s+(?:when|then|in)|up\s+(?:until|till|to)\s+(?:now|yesterday|today|then)|when\s+(?:it|i|we)\s+(?:first\s+)?"
+    r"" + ORDERED_BACK + r"back\s+(?:when|then|in)|up\s+(?:until|till|to)\s+(?:now|yesterday|today|then)|when\s+(?:it|i|we)\s+(?:first\s+)?"
     r"(?:started|worked|began|got\s+it|set\s+it\s+up))\b"
 )
 """More times before now than `_BEFORE` knows, never after "than" ("it was quicker yesterday"

@@ -304,13 +304,13 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
     (SPEED_PROFILE, "change the speed over time (only the whole path's speed, or the speed near an object)",
      r"\b(?:constant\s+(?:speed|pace|velocity)|(?:speed|pace|velocity)\s+(?:(?:perfectly|completely|totally|exactly|"
      r"absolutely|really|nice\s+and)\s+)?(?:constant|(?:the\s+)?same|steady|even)|same\s+(?:speed|pace)|"
-     r"steady\s+(?:speed|pace)|even\s+pace|accelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|"
+     r"steady\s+(?:speed|pace)|even\s+pace|accelerat\w*\s+(?:to|towards|toward|into|until|at|as(?!\s+well\b)|after|before|gradually)|"
      r"decelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|ramp\w*|gradual\w*|progressiv\w*|"
      r"little\s+by\s+little|(?:faster|slower)\s+and\s+(?:faster|slower)|"
      # round 14: "as you go by the prop basket" is a place, the speed near it
      r"as\s+you\s+go(?!\s+(?:by|past|near|round|around|over|under|beside)\b)|over\s+time|"
      r"(?:towards|toward|near|at)\s+the\s+(?:end|finish)(?!\s+of\s+(?:the\s+|this\s+|my\s+)?(?:day|week|month|year|shift|session|meeting))|before\s+(?:the\s+)?(?:turns|corners|curves|bends|end|finish)|"
-     r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as\b|over\b(?!\s+(?:there|here)\b)|towards)|"
+     r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as\b(?!\s+well\b)|over\b(?!\s+(?:there|here)\b)|towards)|"
      # a slowdown undone later: "slow down, then speed back up", "get back up to speed"
      r"(?:speed|pick|build|ramp)\w*\s+(?:it\s+|things\s+)?back\s+up|back\s+up\s+to\s+(?:full\s+)?speed|"
      r"resum\w*\s+(?:the\s+)?(?:normal\s+|full\s+|usual\s+)?(?:speed|pace)|"

@@ -64,6 +64,15 @@ DEMO = [
     # a word puzzle talked about
     ("nine across, six letters, 'higher up': any thoughts?", None),        # main went UP
     ("go down 3 cm", ["z_cart_decrease"]),                                 # as before
+    # found by a sweep of openers and closings round plain requests (`notes/round18/end.md`)
+    ("a touch more to the right now", ["y_cart_increase"]),                # main: "right now" (at once), it asked
+    ("shift it back then", ["x_cart_decrease"]),                           # main: "back then" (a time), it asked
+    ("i preferred it back then", None),                                    # as before: a time
+    ("and speed up as well", ["speed_increase"]),                          # main refused a speed profile
+    ("speed up as it gets going", None),                                   # as before: a profile
+    ("further from the apple yeah", ["obj_distance_increase:apple"]),      # main: an absent "apple yeah"
+    ("wait go a bit higher", ["z_cart_increase"]),                         # main refused a pause
+    ("wait up, slow down", None),                                          # as before: "wait up" is a wait
 ]
 
 
