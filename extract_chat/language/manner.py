@@ -41,6 +41,11 @@ the adverbs of how soon (never "fast" or "slowly"), and only before or after a c
 "go past the cup quickly" may well be the speed there, so it is left as typed."""
 
 
+_PASSING = re.compile(r"\b(?:past|by|near|around|round|passing|over|through|beside|alongside)\b", re.IGNORECASE)
+"""Words of going past a thing: there a bare "quickly" may be the speed there ("go past the cup quickly"); after a
+change of the room itself ("closer to the cup quickly": round 18, it also sped the arm up) it is how soon."""
+
+
 _AFTER_A_REPAIR = re.compile(
     r"^(?P<rest>.*\b(?:fix|fixes|sort|correct|sort\s+out|change|adjust|amend|mend)\s+(?:it|that|this)(?:\s+(?:out|up))?)"
     rf"\s+(?P<adv>(?:quick|quickly|fast|asap|now|right\s+now|pronto){_POLITE})\s*[!.]*\s*$", re.IGNORECASE)
@@ -73,6 +78,6 @@ def drop_urgency(text: str, object_names: Sequence[str] = ()) -> tuple[str, str 
     evidence = read_polarity(rest, object_names)
     if SPEED in evidence or not any(e.sign for axis, e in evidence.items() if axis != SPEED):
         return text, None
-    if bare and "distance" in evidence:
+    if bare and "distance" in evidence and _PASSING.search(rest):
         return text, None
     return rest, (f"{m.group('adv').strip()!r} says how soon, not a speed: read as {rest!r} (no speed change)")
