@@ -19,7 +19,8 @@ _STATE = r"(?:slow|fast|quick|high|low|close|near|far|rough|jerky|rushed|sluggis
 _PREDICATE = (r"(?:dey|de|don|go|too|no|never|come|pass|reach|move|moves|carry|touch|get|waka|rush|run|dey|really|"
               r"just|still|" + _STATE + r")")
 _E_SUBJECT = re.compile(
-    r"(^|[,.;:!?]\s*|\b(?:make|when|as|because|cos|coz|so|and|but|if|sey|say|till|until|abeg|now|then)\s+)e"
+    r"(^|[,.;:!?]\s*|\b(?:make|when|as|because|cos|coz|so|and|but|if|sey|say|till|until|abeg|now|then|why|how|wetin|"
+    r"where|na)\s+)e"
     r"(?=\s+" + _PREDICATE + r"\b)", re.IGNORECASE)
 """"e" as the subject of a clause ("e slow too much", "make e quick", "when e reach the bowl")."""
 _DEY = re.compile(r"(\b(?:make|let|keep)\s+)?\b(it)\s+(?:dey|de)\b(?=\s+(?:" + _STATE + r"|too|very|so|go|going|move|moving)\b)",
