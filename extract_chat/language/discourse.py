@@ -16,13 +16,18 @@ Each function returns the text and a note for the result's `notes` (None when un
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 
 from extract_chat.language.vocabulary import SPEED_COPULA, SPEED_NOUN
 
 _AY_UP = r"(?:eh|ey|ay|'?ey)\s+up"
 """The North's and the Midlands' greeting, before a request or after its comma: no way up."""
-_COURTESIES = r"jërëjëf|jerejef|daalụ|daalu|biko"
-"""Thanks and please of other languages (Wolof, Igbo) said before or after a request (round 17)."""
+_COURTESIES = (r"jërëjëf|jerejef|daalụ|daalu|biko|"
+               # round 18 (set 18, after its measurement): Sesotho, Kinyarwanda, Tajik, Turkmen, Sinhala
+               r"hle|ke\s+a\s+leboha|nyabuneka|murakoze|yego|lutfan|rahmat|tashakkur|haýyş|hayys|sag\s+bol|hawa|"
+               r"karunakarala|istuti|ayubowan|dumela|mwaramutse|salom")
+"""Thanks, please and yes of other languages (Wolof, Igbo; Sesotho, Kinyarwanda, Tajik, Turkmen, Sinhala) said before
+or after a request (rounds 17, 18)."""
 
 _OPENER_WORD = (
     r"hey|hi|hello|oi|um+|uh+|uhm+|erm*|hmm+|mm+|oh|ah|look|listen|so|well|alright|all\s+right|"
@@ -40,6 +45,8 @@ _OPENER_WORD = (
     r"yes,?\s+i'?m\s+(?:here|back|listening)|can\s+you\s+hear\s+me|"
     # round 16 (val16): the North's greeting and Newfoundland's word of address ("eh up, is it on?" went UP, "b'y, ...")
     rf"{_AY_UP}|b'y|uff\s+da|mais|"
+    # round 18 (set 18): Bermuda's greeting ("wa'appenin bye, this thing slower than the bus ...")
+    r"wa'?appenin(?:\s+bye)?|wagwan|"
     # round 17 (val17 and set 17): thanks and please of other languages before their comma or point ("jërëjëf.
     # higher. and quicker.", "zehmet olmasa, to the right", "daalụ, now ...")
     rf"{_COURTESIES}|zehmet\s+olmasa|zəhmət\s+olmasa|na\s+gode|yekenyeley"
@@ -100,7 +107,7 @@ _TAIL = re.compile(
     # its "1"; "keep at least 16 cm from the cup bong" was refused for an absent "cup bong")
     r"b'y|bong|aka|"
     # round 17 (val17): the East Midlands' "me duck" (a bare "duck" may be the order to go under)
-    rf"(?:me|mi|m')\s*duck|{_COURTESIES})|"
+    rf"(?:me|mi|m')\s*duck|(?<=,\s)duck|{_COURTESIES})|"
     # round 17 (val17): the Midlands' greeting after the request, after its comma ("ten percent quicker, ay up" went UP)
     rf"(?<=,)\s*{_AY_UP}(?:\s+(?:me|mi|m')\s*duck)?))+\s*[.!]*\s*$",
     re.IGNORECASE,
@@ -124,6 +131,10 @@ def _without_foreign_tail(text: str) -> str:
     return text[:m.start()]
 
 
+_REGARDLESS = re.compile(r"\s*,\s*([a-z]+)\s+or\s+no\s+\1\s*[.!]*\s*$", re.IGNORECASE)
+""""X or no X" closing a line ("it needs to get a move on, wedding or no wedding"): "whatever X", no request."""
+
+
 def strip_discourse(text: str) -> tuple[str, str | None]:
     """(text without its opening discourse words and closing thanks, a note).
 
@@ -140,6 +151,9 @@ def strip_discourse(text: str) -> tuple[str, str | None]:
     if m and out[:m.start()].strip(" .!?,"):
         out = out[:m.start()].rstrip(" ,")
     out = _without_foreign_tail(out)
+    regardless = _REGARDLESS.search(out)
+    if regardless and out[:regardless.start()].strip(" .!?,"):
+        out = out[:regardless.start()]  # round 18 (set 18): "..., wedding or no wedding" asked as an act alongside
     out = out.strip()
     if out == text.strip():
         return text, None
@@ -442,3 +456,20 @@ def read_speed_pronoun(text: str) -> tuple[str, str | None]:
     if out == text:
         return text, None
     return out, f"read {text!r} as {out!r}"
+
+
+_TRAILING_OFF = re.compile(
+    r"\b(it'?s|its|it\s+is|it\s+was|this\s+is|that'?s|the|a|an|so|really|too|very|way|bit|just|is|was|kind\s+of|"
+    r"sort\s+of|and|but|a\s+bit)\s*(?:\.{2,}|\u2026)\s*(?=[a-z])", re.IGNORECASE)
+"""An ellipsis after a word no clause ends on ("it's... really slow... faster maybe"): the speaker trailing off in the
+middle of the clause, so the clause goes on."""
+
+
+def join_trailing_off(text: str, names: Sequence[str] = ()) -> tuple[str, str | None]:
+    """(the line with a mid-clause ellipsis read as a space, a note); unchanged and None when it has none. Round 18
+    (set 18, after its measurement): "it's... really slow" lost its "it's" (the frame of the complaint) and asked.
+    `names` is unused: the matcher's early readers share one signature."""
+    out = _TRAILING_OFF.sub(lambda m: f"{m.group(1)} ", text)
+    if out == text:
+        return text, None
+    return out, f"read the trailing-off in {text!r} as one clause: {out!r}"

@@ -88,6 +88,7 @@ from extract_chat.language.cue_conflicts import (
 from extract_chat.language.denied_state import read_denied_state
 from extract_chat.language.dialect_words import read_dialect_words
 from extract_chat.language.discourse import (
+    join_trailing_off,
     join_word_compounds,
     read_speed_pronoun,
     read_subject,
@@ -173,6 +174,7 @@ from extract_chat.language.questions import (
 from extract_chat.language.questions import (
     describe as describe,  # re-exported: imported from here before
 )
+from extract_chat.language.quoted_reply import drop_quoted_reply
 from extract_chat.language.reach_talk import read_reach_talk
 from extract_chat.language.references import (
     Reference,
@@ -599,6 +601,12 @@ class Matcher:
         spoken = [read_speed_words(t) if self.use_words else (t, None) for t in originals]
         # round 18 (val18): West African Pidgin ("e slow too much" went SLOWER: "slow" read as the request), before the
         # chat reader reads "too much near" as "too near"
+        # round 18 (set 18): a reply quoted back at the start, and a clause that trails off ("it's... really slow")
+        for read_early in (drop_quoted_reply, join_trailing_off):
+            early_read = [read_early(t, [o.name for o in s.objects]) if self.use_words else (t, None)
+                          for (t, _), s in zip(spoken, scenes, strict=True)]
+            spoken = [(t, n if qn is None else (qn if n is None else f"{n}; {qn}"))
+                      for (_, n), (t, qn) in zip(spoken, early_read, strict=True)]
         pidgin = [read_pidgin(t) if self.use_words else (t, None) for t, _ in spoken]
         spoken = [(t, n if pn is None else (pn if n is None else f"{n}; {pn}"))
                   for (_, n), (t, pn) in zip(spoken, pidgin, strict=True)]
@@ -3035,7 +3043,8 @@ def _mocked_praise(text: str, chosen: Sequence[FeatureMatch]) -> tuple[list[Feat
     return list(rest), first.text
 
 
-_PICTURED_COMPARISON = re.compile(r"^(?:way\s+|much\s+|even\s+)?(?:slower|faster|quicker)\s+than\s+" + PICTURED_AFTER_THAN
+_PICTURED_COMPARISON = re.compile(r"^(?:(?:this|that|the)\s+(?:thing|arm|robot|machine|one)\s+|it\s+|this\s+)?(?:is\s+|'s\s+)?"
+                                  r"(?:way\s+|much\s+|even\s+)?(?:slower|faster|quicker)\s+than\s+" + PICTURED_AFTER_THAN
                                   + r"\s+[a-z]", re.IGNORECASE)
 
 

@@ -29,8 +29,9 @@ _DEY = re.compile(r"(\b(?:make|let|keep)\s+)?\b(it)\s+(?:dey|de)\b(?=\s+(?:" + _
 cup" is "make it be far from the cup", a request, not the state)."""
 _TOO_MUCH_AFTER = re.compile(
     r"\b(it|it's|its|is|was|go|goes|going|moving|moves|move|arm|robot|spoon|this|that)\s+(?:(?:dey|de|be|is)\s+)?"
-    r"(" + _STATE + r")\s+too\s+much\b", re.IGNORECASE)
-""""(it) slow too much": "too" said after its adjective, as Pidgin says it."""
+    r"(?!far\b)(" + _STATE + r")\s+too\s+much\b", re.IGNORECASE)
+""""(it) slow too much": "too" said after its adjective, as Pidgin says it; never "far too much", the English degree
+("it's far too much food" became "it's too far food", a distance)."""
 _SMALL_AFTER_MOVE = re.compile(
     r"\b((?:up|down|left|right|forward|back|higher|lower|closer|further|farther|faster|slower|quicker|slow\s+down|"
     r"speed\s+up|(?:raise|lift|lower|drop|push|pull|move|bring|carry|shift|take|put)\s+(?:it|am|her))"

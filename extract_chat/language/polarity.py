@@ -617,7 +617,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # speed idioms that want faster
     (r"(?:tak(?:e|es|ing)|took|taken)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day|an?\s+(?:eternity|lifetime|age|century|eon|aeon)|"
      r"years|hours|centuries|eons|aeons)|(?:got|have)\s+all\s+day|"
-     r"all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|grass\s+grow|snail'?s?|tortoise|turtle|molasses|"
+     r"(?<!ing\s)all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|grass\s+grow|snail'?s?|tortoise|turtle|molasses|"
      r"glacier|glacial|sloth|get\s+the\s+lead\s+out|"
      r"slow\s+as\s+(?:molasses|a\s+snail|treacle|a\s+tortoise|a\s+turtle)|"
      # "drags on" is time, "drags on the table" is height (read below)
@@ -626,7 +626,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"no\s+time\s+to\s+lose|in\s+a\s+hurry|(?:like|than)\s+(?:a\s+|my\s+|your\s+|an?\s+old\s+)?(?:grandma|granny)|"
      # round 18 (val18): a clause opening on "slower than" a picture, with more said after it ("slower than the
      # incline on a Sunday, speed it up" asked): the complaint that the request after it answers
-     r"(?:^|(?<=[,;.!?]\s))(?:way\s+|much\s+|even\s+)?slower\s+than\s+" + PICTURED_AFTER_THAN + r"\s+[a-z][^,.;!?]*?(?=\s*[,;.!?]\s*\S)|"
+     r"(?:^|(?<=[,;.!?]\s))(?:(?:this|that)\s+(?:thing|arm|robot|machine)\s+)?(?:way\s+|much\s+|even\s+)?slower\s+than\s+"
+     + PICTURED_AFTER_THAN + r"\s+[a-z][^,.;!?]*?(?=\s*[,;.!?]\s*\S)|"
       r"on\s+the\s+slow\s+side|"
     # a person kept waiting by the motion wants it faster ("she's waiting ages between bites")
      r"(?:she|he|they|i|we|you)(?:'s|'re|'m|\s+is|\s+are|\s+am|\s+was|\s+were|\s+keeps?|\s+kept|'s\s+been|'ve\s+been|"
@@ -2029,7 +2030,9 @@ just slower" is slower (the height stays), "it needn't go faster" changes nothin
 way word only ("higher", "left"); "no need to be so close" keeps its complaint."""
 _SPEAKER_ACTION = re.compile(
     r"^\W*(?:(?:and|but|so|oh|well|sorry|oops)[,\s]+)?(?:i|we)\s+(?:just\s+|already\s+|accidentally\s+|probably\s+)?"
-    r"(?:left|put|set|placed|dropped|spilled|moved|pushed|knocked|forgot|bumped|parked|stacked|shifted)\b"
+    r"(?:left|put|set|placed|dropped|spilled|moved|pushed|knocked|forgot|bumped|parked|stacked|shifted|"
+    # round 18 (set 18): the speaker's own trip ("we went down the ocean last weekend, hon" went DOWN)
+    r"(?:went|drove|came|headed|popped|nipped|go|drive)\s+(?:up|down|over|back)\s+(?:the|to|north|south|town|home)\b)\b"
     r"(?!\s+(?:it|that|this)\s+(?:go|move|come|get)\b)")
 """A clause that says what the speaker did ("i left it on the table", "we moved the cup left"):
 its direction words are the speaker's, not a way for the arm."""

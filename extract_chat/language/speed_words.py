@@ -30,6 +30,10 @@ _SLOWLY = {
     # round 17 (set 17, after its measurement)
     "nwayọ nwayọ": "Igbo", "nwayo nwayo": "Igbo", "nwayọọ": "Igbo", "nwayoo": "Igbo", "sannu sannu": "Hausa",
     "qes bel": "Tigrinya", "qes qes": "Tigrinya",
+    # round 18 (set 18, after its measurement)
+    "butle butle": "Sesotho", "butle": "Sesotho", "buhoro buhoro": "Kinyarwanda", "buhoro": "Kinyarwanda",
+    "ohista ohista": "Tajik", "ohista": "Tajik", "ýuwaş ýuwaş": "Turkmen", "ýuwaş": "Turkmen", "yuwas yuwas": "Turkmen",
+    "hemin hemin": "Sinhala", "hemin": "Sinhala",
 }
 _QUICKLY = {
     "jaldi": "Hindi", "jaldi jaldi": "Hindi", "schnell": "German", "schneller": "German", "vite": "French",
@@ -38,12 +42,19 @@ _QUICKLY = {
     "shesha": "Zulu", "tezroq": "Uzbek", "khutchej": "Belarusian", "da sauri": "Hausa",
     # round 18 (val18): doubled, as the single words are English
     "kwik kwik": "West African Pidgin", "sharp sharp": "West African Pidgin",
+    # round 18 (set 18, after its measurement)
+    "kapele": "Sesotho", "ka bonako": "Tswana", "vuba vuba": "Kinyarwanda", "vuba": "Kinyarwanda", "tez": "Tajik",
+    "çalt": "Turkmen", "ikmanin": "Sinhala",
 }
 _A_LITTLE = {
     "thoda": "Hindi", "thora": "Hindi", "thodu": "Gujarati", "konchem": "Telugu", "swalpa": "Kannada",
+    "hanyane": "Sesotho",
 }
-_ENGLISH = {**{w: "slowly" for w in _SLOWLY}, **{w: "faster" for w in _QUICKLY}, **{w: "a bit" for w in _A_LITTLE}}
-_LANGUAGE = {**_SLOWLY, **_QUICKLY, **_A_LITTLE}
+_LITTLE = {"podi": "Sinhala"}
+"""round 18: "little" itself, said inside the English "a ... bit" ("lower the spoon a podi bit")."""
+_ENGLISH = {**{w: "slowly" for w in _SLOWLY}, **{w: "faster" for w in _QUICKLY}, **{w: "a bit" for w in _A_LITTLE},
+            **{w: "little" for w in _LITTLE}}
+_LANGUAGE = {**_SLOWLY, **_QUICKLY, **_A_LITTLE, **_LITTLE}
 _WORD = re.compile(r"(?<![\w'-])(?:" + "|".join(sorted(map(re.escape, _ENGLISH), key=len, reverse=True))
                    + r")(?![\w'-])", re.IGNORECASE)
 _COMPARATIVE = {"slow": "slower", "fast": "faster", "quick": "quicker", "high": "higher", "low": "lower",

@@ -203,6 +203,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"upside\s+down|facing\s+(?:forward|down|up|back|away|left|right|the|towards?)|"
      r"(?:wrist|tool|gripper|hand|end\s+effector|camera)\s+(?:\w+\s+){0,2}(?:point\w*|facing|level|angled|tilted|still)|"
      r"point(?:s|ed|ing)?\s+(?:the\s+)?(?:tool|gripper|hand|camera|wrist|end\s+effector|tip|nozzle|head|nose|fingers|claw)|"
+     # round 18 (set 18): "point the end towards the sonar console" went CLOSER to it
+     r"point(?:s|ed|ing)?\s+(?:the\s+|its\s+)?(?:end|spoon|front|business\s+end)(?=\s+(?:at|towards?|to|down|up|away|"
+     r"straight|more)\b)|"
      r"yaw\w*|pitch(?:es|ed|ing)?\s+(?:it\s+|the\s+\w+\s+)?(?:up|down|forward|back)|"
      r"angle\s+(?:the|it)|face\s+the\s+(?:camera|tool|gripper)|hold\s+it\s+level|" + _TIP + r"|keep\s+it\s+level|"
      # round 16 (val16): the tool held flat ("closer to her mouth and keep the spoon flat" moved closer only)
@@ -497,6 +500,7 @@ night object objects obstacle obstacles ok okay old original pedal perfect point
 roof routines second seconds shudder sky stand-off stratosphere stuff surface swoops tabletop target taste them
 thickness things throughput time tops train try upper usual very week width widths wiggle wiggles wobble wobbles
 later sooner today tonight tomorrow now
+far near nearest closest furthest farthest opposite
 """.split()) | _SAID
 """(amounts11: a size or bound said of an amount is no thing: "the width of my hand", "14 cm clear of the jug
 minimum", "3 cm tops".) (scope9: with the motion's own unsteadiness said as a noun: "the wobble near the jug is because it's too fast".)

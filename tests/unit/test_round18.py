@@ -94,6 +94,7 @@ PIDGIN_READ = {
     "the arm quick too much": "the arm is too quick",
     "e.g. lower it": "e.g. lower it",                  # the letter in an abbreviation is no pronoun
     "make the bites small": "make the bites small",    # a size, not "a bit"
+    "it's far too much rice": "it's far too much rice",  # the English degree (the suite caught it: a distance)
 }
 
 
@@ -150,3 +151,34 @@ def test_la_closing_a_follow_up_is_a_particle(new_session):
 ])
 def test_round_18_mends_on_the_feeding_scene(matcher, feeding, line, expected):
     check_line(matcher, feeding, line, expected)
+
+
+AFTER_SET_18 = [
+    # set 18's misses, mended after its measurement (set 18 is tuning data now), in fresh words
+    ("abeg, why e dey fast like this", ["speed_decrease"]),                # the end run's one wrong way, reworded
+    ("hle, buhoro buhoro near the cup", ["obj_speed_decrease:cup"]),       # main asked
+    ("yego, and move it a touch left", ["y_cart_decrease"]),               # main asked
+    ("vuba vuba, lutfan", ["speed_increase"]),
+    ("lower the arm a podi bit, karunakarala", ["z_cart_decrease"]),       # main refused
+    ('"moved further from the cup". fine. now a touch higher', ["z_cart_increase"]),   # main also went FURTHER again
+    ('"faster" please', ["speed_increase"]),                               # as before: the request in marks stays
+    ("it's... really quite slow... faster then", ["speed_increase"]),      # main asked
+    ("it has to hurry up, rain or no rain", ["speed_increase"]),           # main asked: an act alongside
+    ("further off the jug, duck", ["obj_distance_increase:water jug"]),    # main also went DOWN
+    ("our guests are waiting, can it go a bit faster", ["speed_increase"]),   # main refused a wait
+    ("my shoulders ache from hammering all week", None),                   # main went FASTER
+    ("we drove down to the coast on sunday, hon", None),                   # as before (main: an absent coast)
+    ("point the spoon towards the bowl", None),                            # main went CLOSER: an orientation
+    ("that thing slower than a bus in traffic, speed it up", ["speed_increase"]),   # as before
+    ("nudge it forward, towards the near edge", ["x_cart_increase"]),      # main refused an absent "near edge"
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), AFTER_SET_18)
+def test_round_18_mends_after_set_18(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
+def test_set_18_lines_are_fresh():
+    said = tuning_utterances()
+    assert not [line for line, _ in AFTER_SET_18 if line.lower() in said]
