@@ -107,7 +107,8 @@ _TAIL = re.compile(
     # its "1"; "keep at least 16 cm from the cup bong" was refused for an absent "cup bong")
     r"b'y|bong|aka|"
     # round 17 (val17): the East Midlands' "me duck" (a bare "duck" may be the order to go under)
-    rf"(?:me|mi|m')\s*duck|(?<=,\s)duck|{_COURTESIES})|"
+    # (round 18, set 18: Sheffield's "duck" and Bermuda's "bye" after a comma: "further form the cup, duck" went DOWN)
+    rf"(?:me|mi|m')\s*duck|(?<=,\s)duck|(?<=,\s)bye|{_COURTESIES})|"
     # round 17 (val17): the Midlands' greeting after the request, after its comma ("ten percent quicker, ay up" went UP)
     rf"(?<=,)\s*{_AY_UP}(?:\s+(?:me|mi|m')\s*duck)?))+\s*[.!]*\s*$",
     re.IGNORECASE,

@@ -140,6 +140,7 @@ def test_la_closing_a_follow_up_is_a_particle(new_session):
     session = new_session("demo.json")
     assert session.handle("raise it 3 cm").kind == "applied"
     assert session.handle("another 4 mm, la").kind == "applied"
+    assert session.handle("another 3 mm, bye").kind == "applied"      # set 18: Bermuda's "bye" (boy), asked on main
 
 
 @pytest.mark.parametrize(("line", "expected"), [
