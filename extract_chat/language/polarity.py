@@ -31,7 +31,7 @@ from dataclasses import dataclass, replace
 from extract_chat.language.patterns import compiled
 from extract_chat.language.politeness import POLITE_IF
 from extract_chat.language.speed_talk import speed_idioms
-from extract_chat.language.vocabulary import MOTION_NAMES, PICTURED_AFTER_THAN
+from extract_chat.language.vocabulary import MOTION_NAMES, PICTURED_AFTER_THAN, SPEED_NOUN
 
 VERTICAL, LATERAL, DEPTH, DISTANCE, SPEED = "vertical", "lateral", "depth", "distance", "speed"
 BITE = "bite"
@@ -1249,10 +1249,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"(?:less|reduce(?:\s+the)?|decrease(?:\s+the)?|lower\s+the)\s+(?:speed|pace|velocity)", SPEED, -1, False),
     # round 18 (val18): the change as a noun, "in" or "of" the measure ("I would kindly request a reduction in speed"
     # asked: no direction word), or the measure before it ("a speed reduction")
-    (r"(?:reduction|decrease|drop|cut|lowering|slowdown|slowing)\s+(?:in|of)\s+(?:the\s+)?(?:speed|pace|tempo|velocity)|"
-     r"(?:speed|pace|tempo|velocity)\s+(?:reduction|decrease|cut|drop)", SPEED, -1, False),
-    (r"(?:increase|rise|boost|bump|step\s+up)\s+(?:in|of)\s+(?:the\s+)?(?:speed|pace|tempo|velocity)|"
-     r"(?:speed|pace|tempo|velocity)\s+(?:increase|boost|bump)", SPEED, +1, False),
+    (rf"(?:reduction|decrease|drop|cut|lowering|slowdown|slowing)\s+(?:in|of)\s+(?:the\s+)?{SPEED_NOUN}|"
+     rf"{SPEED_NOUN}\s+(?:reduction|decrease|cut|drop)", SPEED, -1, False),
+    (rf"(?:increase|rise|boost|bump|step\s+up)\s+(?:in|of)\s+(?:the\s+)?{SPEED_NOUN}|{SPEED_NOUN}\s+(?:increase|boost|bump)",
+     SPEED, +1, False),
     (r"(?:reduction|decrease|drop|lowering)\s+(?:in|of)\s+(?:the\s+)?(?:height|altitude|elevation)|"
      r"(?:height|altitude|elevation)\s+(?:reduction|decrease|drop)", VERTICAL, -1, False),
     (r"(?:increase|rise|boost|gain)\s+(?:in|of)\s+(?:the\s+)?(?:height|altitude|elevation)|"
