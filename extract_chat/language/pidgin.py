@@ -16,7 +16,7 @@ from __future__ import annotations
 import re
 
 _STATE = r"(?:slow|fast|quick|high|low|close|near|far|rough|jerky|rushed|sluggish)"
-_PREDICATE = (r"(?:dey|de|don|go|too|no|never|come|pass|reach|move|moves|carry|touch|get|waka|rush|run|dey|really|"
+_PREDICATE = (r"(?:dey|de|don|go|too|no|never|come|pass|reach|move|moves|carry|touch|get|waka|rush|run|really|"
               r"just|still|" + _STATE + r")")
 _E_SUBJECT = re.compile(
     r"(^|[,.;:!?]\s*|\b(?:make|when|as|because|cos|coz|so|and|but|if|sey|say|till|until|abeg|now|then|why|how|wetin|"

@@ -16,13 +16,10 @@ from collections.abc import Sequence
 _MAIL_QUOTE = re.compile(r"^\s*>+\s*(?P<quote>[^.?!]*[.?!]+)\s+(?P<rest>\S.*)$")
 """"> Done: moved further from the apple.  thanks, ...": the quoted reply is its first sentence."""
 _MARKED_QUOTE = re.compile(r"^\s*(?P<quote>\"[^\"]+\s[^\"]+\"|\u201c[^\u201d]+\s[^\u201d]+\u201d|'[^']+\s[^']+')\s*"
-                           r"(?P<mark>[?!.:,;]*)\s+(?P<rest>\S.*)$")
-"""'"the path is now higher"? it looks the same': a quotation of words in marks opening the line, then a mark of its
-own or a sentence ('"faster" please' is the request in marks, and stays)."""
-
-
-_PREDICATE = re.compile(r"(?:is|was|were|are|means?|meant|sounds?|isn'?t|wasn'?t|doesn'?t|didn'?t|would|should|=)\b",
-                        re.IGNORECASE)
+                           r"[?!.:]+\s+(?P<rest>\S.*)$")
+"""'"the path is now higher"? it looks the same': a quotation of words in marks opening the line, then a mark that
+ends it as a sentence of its own. Without one the quotation is part of the person's sentence ('"faster" please',
+'"move it left" is what i said', '"a bit lower" and slower please': the quoted words are the request) and stays."""
 
 
 _ROOM_WORD = re.compile(r"\b(?:close|closer|near|nearer|far|further|farther|away|clear|room|distance|gap)\b", re.IGNORECASE)
@@ -35,10 +32,6 @@ def drop_quoted_reply(text: str, names: Sequence[str] = ()) -> tuple[str, str | 
     m = _MAIL_QUOTE.match(text) or _MARKED_QUOTE.match(text)
     if m is None or not re.search(r"[a-z]", m.group("rest"), re.IGNORECASE):
         return text, None
-    if "mark" in m.groupdict() and not m.group("mark") and (len(m.group("rest").split()) < 3 or _PREDICATE.match(
-            m.group("rest"))):
-        return text, None  # the quotation is the subject of what follows: '"move it left" is what i said'
-
     quote = m.group("quote").strip(" >")
     rest = m.group("rest").strip()
     named = [n for n in names if re.search(rf"\b{re.escape(n.lower())}\b", quote.lower())]

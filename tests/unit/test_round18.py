@@ -163,6 +163,7 @@ AFTER_SET_18 = [
     ("lower the arm a podi bit, karunakarala", ["z_cart_decrease"]),       # main refused
     ('"moved further from the cup". fine. now a touch higher', ["z_cart_increase"]),   # main also went FURTHER again
     ('"faster" please', ["speed_increase"]),                               # as before: the request in marks stays
+    ('"a touch lower" and slower please', ["z_cart_decrease", "speed_decrease"]),   # quoted words in a sentence stay
     ("it's... really quite slow... faster then", ["speed_increase"]),      # main asked
     ("it has to hurry up, rain or no rain", ["speed_increase"]),           # main asked: an act alongside
     ("further off the jug, duck", ["obj_distance_increase:water jug"]),    # main also went DOWN
