@@ -35,9 +35,10 @@ _TOO_MUCH_AFTER = re.compile(
 _SMALL_AFTER_MOVE = re.compile(
     r"\b((?:up|down|left|right|forward|back|higher|lower|closer|further|farther|faster|slower|quicker|slow\s+down|"
     r"speed\s+up|(?:raise|lift|lower|drop|push|pull|move|bring|carry|shift|take|put)\s+(?:it|am|her))"
-    r"(?:\s+(?:up|down|left|right|forward|back))?)\s+small\b(?!\s+(?:bite|bites|piece|pieces|spoon|one|ones|amount|"
-    r"portion|thing|things)\b)", re.IGNORECASE)
-""""raise it small", "slow down small", "carry it right small": "small" after the move is "a bit"."""
+    r"(?:\s+(?:up|down|left|right|forward|back))?)\s+small\b"
+    r"(?=\s*(?:$|[,.;:!?]|(?:and|then|please|abeg|o|now|but|so|only|pls)\b))", re.IGNORECASE)
+""""raise it small", "slow down small", "carry it right small": "small" after the move is "a bit", where it ends the
+move's clause (never before a noun: "the left small cup", "up small pieces")."""
 _ABEG = re.compile(r"\babeg\b", re.IGNORECASE)
 """"abeg": please."""
 

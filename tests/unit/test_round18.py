@@ -94,6 +94,7 @@ PIDGIN_READ = {
     "the arm quick too much": "the arm is too quick",
     "e.g. lower it": "e.g. lower it",                  # the letter in an abbreviation is no pronoun
     "make the bites small": "make the bites small",    # a size, not "a bit"
+    "the left small cup": "the left small cup",        # "small" before a noun is a size
     "it's far too much rice": "it's far too much rice",  # the English degree (the suite caught it: a distance)
 }
 
