@@ -3015,7 +3015,8 @@ shift I've had all week" (set 16, after its measurement: it went FASTER)."""
 
 
 _COUNT_WORD = r"(?:\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen)"
-_WORD_PUZZLE = re.compile(rf"\b{_COUNT_WORD}\s+(?:down|across)\s*[:,.-]|\b{_COUNT_WORD}[\s-]+letters?\b(?!\s+(?:to|of)\b)|"
+_WORD_PUZZLE = re.compile(rf"(?<![.\d])\b{_COUNT_WORD}\s+(?:down|across)\s*:|(?<![.\d])\b{_COUNT_WORD}[\s-]+letters?\b"
+                          r"(?!\s+(?:to|of)\b)|"
                           r"\b(?:crossword|anagram|cryptic)\b")
 """A word puzzle talked about ("seven down: 'slow mover', five letters", "seven across, four letters: lower"): its
 direction words are the clue's or the answer's."""

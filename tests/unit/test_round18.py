@@ -185,3 +185,16 @@ def test_round_18_mends_after_set_18(matcher, demo, line, expected):
 def test_set_18_lines_are_fresh():
     said = tuning_utterances()
     assert not [line for line, _ in AFTER_SET_18 if line.lower() in said]
+
+
+def test_a_bare_amount_before_down_is_no_word_puzzle(matcher):
+    """"0.1 down, 0.2 left" on a LaTTe file (scene units) is two moves, not a crossword's "N down," (the puzzle reader
+    took it for a clue number on the last read)."""
+    from pathlib import Path
+
+    from extract_chat.formats.scene_files import load_scene
+
+    scene = load_scene(Path(__file__).resolve().parents[2] / "extract_chat" / "data" / "refs" / "latte_two_boxes.json")
+    result = matcher.match("0.1 down, 0.2 left", scene)
+    assert sorted(f.feature.id for f in result.features) == ["y_cart_decrease", "z_cart_decrease"], result.notes
+    assert not any("puzzle" in n for n in result.notes), result.notes
