@@ -53,6 +53,11 @@ _NEEDS_DONE = re.compile(
 is "needs to be brought back" (round 18, val18: unread, nothing in the line asked for a change)."""
 
 
+def well_as_very(text: str) -> str:
+    """The line with "well" before a degree said as "very" ("it's well slow"); the tag-question reader uses it too."""
+    return _WELL_AS_VERY.sub("very", text)
+
+
 def read_dialect_words(text: str) -> tuple[str, str | None]:
     """(the line with its dialect words read as English, a note naming them); unchanged and None when it has none."""
     said: list[str] = []

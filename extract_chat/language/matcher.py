@@ -519,6 +519,32 @@ class SceneIndex:
         return counts, owner, np.arange(len(self.phrases))
 
 
+
+def _merged(old: str | None, new: str | None) -> str | None:
+    """Two readers' notes as one, the earlier first (either may have nothing to say)."""
+    if new is None:
+        return old
+    return new if old is None else f"{old}; {new}"
+
+
+def _read_before_typos(text: str, names: list[str]) -> tuple[str, str | None]:
+    """The readers that rewrite a line's words before the typo reader sees it, in order, and their notes.
+
+    Order matters: the speed said in another language first ("piano piano near the apple", "da sauri"; round 17),
+    before the chat reader takes its words for English shorthand ("da" for "the"); a reply quoted back at the start
+    and a clause that trails off ("it's... really slow"; round 18); West African Pidgin ("e slow too much" went
+    SLOWER; round 18) before the chat reader reads "too much near" as "too near"; then a line typed as in a chat
+    ("dont", "its", "pls", "ur", "more slow": every reader below knows the punctuated words only); Singlish sentence
+    particles (round 12: "... off the cup lah" was an absent "cup lah"); dialect words ("dinnae", "ower close",
+    "awfy", "tae": the typo reader took "awfy" for "away"); an aside in brackets (round 17: "too slow (I think it's
+    the default speed) so faster please")."""
+    text, note = read_speed_words(text)
+    for read in (drop_quoted_reply, join_trailing_off, lambda t, _: read_pidgin(t), read_texting,
+                 lambda t, _: drop_particles(t), lambda t, _: read_dialect_words(t), read_brackets):
+        text, said = read(text, names)
+        note = _merged(note, said)
+    return text, note
+
 class Matcher:
     """Scores utterances against a scene's features and applies the decision policy."""
 
@@ -596,108 +622,78 @@ class Matcher:
             scenes = [scenes] * len(utterances)
         originals = [clean_utterance(u) for u in utterances]
         lasts = list(last_objects) if last_objects is not None else [None] * len(originals)
-        # round 17: the speed said in another language ("piano piano near the apple", "da sauri"), before the chat
-        # reader takes its words for English shorthand ("da" for "the")
-        spoken = [read_speed_words(t) if self.use_words else (t, None) for t in originals]
-        # round 18 (val18): West African Pidgin ("e slow too much" went SLOWER: "slow" read as the request), before the
-        # chat reader reads "too much near" as "too near"
-        # round 18 (set 18): a reply quoted back at the start, and a clause that trails off ("it's... really slow")
-        for read_early in (drop_quoted_reply, join_trailing_off):
-            early_read = [read_early(t, [o.name for o in s.objects]) if self.use_words else (t, None)
-                          for (t, _), s in zip(spoken, scenes, strict=True)]
-            spoken = [(t, n if qn is None else (qn if n is None else f"{n}; {qn}"))
-                      for (_, n), (t, qn) in zip(spoken, early_read, strict=True)]
-        pidgin = [read_pidgin(t) if self.use_words else (t, None) for t, _ in spoken]
-        spoken = [(t, n if pn is None else (pn if n is None else f"{n}; {pn}"))
-                  for (_, n), (t, pn) in zip(spoken, pidgin, strict=True)]
-        # a line typed as in a chat ("dont", "its", "pls", "ur", "more slow") first: every reader below knows the
-        # punctuated words only (`texting`)
-        texted = [read_texting(t, [o.name for o in s.objects]) if self.use_words else (t, None)
-                  for (t, _), s in zip(spoken, scenes, strict=True)]
-        texted = [(t, n if wn is None else (wn if n is None else f"{wn}; {n}"))
-                  for (t, n), (_, wn) in zip(texted, spoken, strict=True)]
-        if self.use_words:
-            # round 12: Singlish sentence particles ("... off the cup lah" was an absent "cup lah")
-            bare = [drop_particles(t) for t, _ in texted]
-            texted = [(t, n if pn is None else (pn if n is None else f"{n}; {pn}"))
-                      for (_, n), (t, pn) in zip(texted, bare, strict=True)]
-            # asks11: dialect words ("dinnae", "ower close", "awfy", "tae") before the typo reader took "awfy" for "away"
-            dialect = [read_dialect_words(t) for t, _ in texted]
-            texted = [(t, n if sn is None else (sn if n is None else f"{n}; {sn}"))
-                      for (_, n), (t, sn) in zip(texted, dialect, strict=True)]
-            # round 17: an aside in brackets ("too slow (I think it's the default speed) so faster please")
-            bracketed = [read_brackets(t, [o.name for o in s.objects]) for (t, _), s in zip(texted, scenes, strict=True)]
-            texted = [(t, n if bn is None else (bn if n is None else f"{n}; {bn}"))
-                      for (_, n), (t, bn) in zip(texted, bracketed, strict=True)]
+        names_of = [[o.name for o in s.objects] for s in scenes]
+        texted = [_read_before_typos(t, names) if self.use_words else (t, None)
+                  for t, names in zip(originals, names_of, strict=True)]
         worded = [reword_carried_units(reword_same_amount(reword_amount_on_a_quantity(reword_clearance(
-                      reword_topic(t, [o.name for o in s.objects])))))
+                      reword_topic(t, names)))))
                   if self.use_words else t
-                  for (t, _), s in zip(texted, scenes, strict=True)]
+                  for (t, _), names in zip(texted, names_of, strict=True)]
         # typos first: the pronoun and reference readers look for direction and object words too
         # ("the lamp is too bright, keep awaay from it" did not bind "it" to the lamp)
-        early = [correct_typos(unshout(t)[0], [o.name for o in s.objects]) if self.use_words else (t, ())
-                 for t, s in zip(worded, scenes, strict=True)]
+        early = [correct_typos(unshout(t)[0], names) if self.use_words else (t, ())
+                 for t, names in zip(worded, names_of, strict=True)]
         worded = [t if not fixes else fixed for t, (fixed, fixes) in zip(worded, early, strict=True)]
-        inline = [_pronoun_in_line(t, [o.name for o in s.objects]) if self.use_words else None
-                  for t, s in zip(worded, scenes, strict=True)]
+        inline = [_pronoun_in_line(t, names) if self.use_words else None
+                  for t, names in zip(worded, names_of, strict=True)]
         worded = [t if i is None else i[0] for t, i in zip(worded, inline, strict=True)]
         if self.use_words:
             # scope10: a slip mended in the line ("more to the left no wait sorry i mean right"): the last said wins
             # (after the pronouns: "further from the apple, scratch that, closer to it" keeps the apple)
-            mended = [read_self_repair(t, [o.name for o in s.objects]) for t, s in zip(worded, scenes, strict=True)]
-            inline = [i if n is None else (t, n if i is None else f"{i[1]}; {n}")
+            mended = [read_self_repair(t, names) for t, names in zip(worded, names_of, strict=True)]
+            inline = [i if n is None else (t, _merged(None if i is None else i[1], n))
                       for i, (t, n) in zip(inline, mended, strict=True)]
             worded = [t for t, _ in mended]
-            placed = [_without_asides_of_place(t, [o.name for o in s.objects]) for t, s in zip(worded, scenes, strict=True)]
-            inline = [i if p is None else (p[0], p[1] if i is None else f"{i[1]}; {p[1]}")
+            placed = [_without_asides_of_place(t, names) for t, names in zip(worded, names_of, strict=True)]
+            inline = [i if p is None else (p[0], _merged(None if i is None else i[1], p[1]))
                       for i, p in zip(inline, placed, strict=True)]
             worded = [t if p is None else p[0] for t, p in zip(worded, placed, strict=True)]
         refs = [self._reference(t, s, last) for t, s, last in zip(worded, scenes, lasts, strict=True)]
         texts = [r.text for r in refs]
         read: list[tuple[str, tuple[str, ...]]] = []
         bites = self.use_words and BITE in self.pack_axes
-        for text, scene, (_, early_fixes) in zip(texts, scenes, early, strict=True):
+        for text, names, (_, early_fixes) in zip(texts, names_of, early, strict=True):
             if self.use_words:
                 text, shouted = unshout(text)
-                text, part_of = read_object_parts(text, [o.name for o in scene.objects])
+                text, part_of = read_object_parts(text, names)
                 fixed, axes = read_axis_notation(text)  # typos were read before the pronoun reader (`early`)
                 fixed, axis_words = read_axis_words(fixed)
                 axes = "; ".join(n for n in (axes, axis_words) if n) or None
                 fixed, marked = read_sarcasm_marks(fixed)  # before the readers of closings ("..., why not")
                 fixed, warned = read_warning(fixed)  # asks11: "any closer and it'll smash it": don't go any closer
-                fixed, granted = read_concession(fixed, [o.name for o in scene.objects])  # asks11: "she likes it slow but"
-                fixed, trade = read_jargon(fixed, bites=bites, names=[o.name for o in scene.objects])
+                fixed, granted = read_concession(fixed, names)  # asks11: "she likes it slow but"
+                fixed, trade = read_jargon(fixed, bites=bites, names=names)
                 fixed, reaction = drop_reaction_before_remedy(fixed)  # round 18: before the room reader reads it
-                fixed, room = read_room_talk(fixed, [o.name for o in scene.objects])
-                fixed, near = read_near_talk(fixed, [o.name for o in scene.objects])
+                fixed, room = read_room_talk(fixed, names)
+                fixed, near = read_near_talk(fixed, names)
                 fixed, pictured = read_height_talk(fixed)
-                fixed, stretch = read_speed_stretch(fixed, [o.name for o in scene.objects])
-                fixed, by_robot = read_robot_frame(fixed, [o.name for o in scene.objects])
-                fixed, rest_of_way = read_rest_of_way(fixed, [o.name for o in scene.objects])  # scope11
-                fixed, reach = read_reach_talk(fixed, [o.name for o in scene.objects])  # scope11
-                fixed, approach = read_approach_place(fixed, [o.name for o in scene.objects])
+                fixed, stretch = read_speed_stretch(fixed, names)
+                fixed, by_robot = read_robot_frame(fixed, names)
+                fixed, rest_of_way = read_rest_of_way(fixed, names)  # scope11
+                fixed, reach = read_reach_talk(fixed, names)  # scope11
+                fixed, approach = read_approach_place(fixed, names)
                 fixed, wrapped = strip_discourse(fixed)
                 fixed, subject = read_subject(fixed)
                 fixed, speed_it = read_speed_pronoun(fixed)  # round 13, after set 13's measurement
                 fixed, rhetorical = read_rhetorical_request(fixed)  # round 15
-                fixed, denied = read_denied_state(fixed, [o.name for o in scene.objects])  # round 13
+                fixed, denied = read_denied_state(fixed, names)  # round 13
                 fixed, simile = drop_trailing_simile(fixed)  # round 13
                 if simile is None:
-                    fixed, simile = drop_trailing_maxim(fixed, [o.name for o in scene.objects])  # round 16
+                    fixed, simile = drop_trailing_maxim(fixed, names)  # round 16
                 fixed, manner = drop_manner(fixed)  # round 13, after set 13's measurement
-                fixed, remedy = read_state_then_remedy(fixed, [o.name for o in scene.objects])  # round 13
-                fixed, compounds = join_word_compounds(fixed, [o.name for o in scene.objects])
+                fixed, remedy = read_state_then_remedy(fixed, names)  # round 13
+                fixed, compounds = join_word_compounds(fixed, names)
                 fixed, labelled = read_axis_label(fixed)
                 fixed, opener, _ = strip_opener(fixed)
                 fixed, reported = strip_reported(fixed)
                 fixed, tag = strip_tag(fixed)
                 fixed, tagged = read_tagged_state(fixed)  # round 18
                 tag = "; ".join(n for n in (marked, tag, tagged) if n) or None
-                fixed, urgent = drop_urgency(fixed, [o.name for o in scene.objects])
+                fixed, urgent = drop_urgency(fixed, names)
                 fixed, run_on = restore_clause_breaks(fixed)
-                fixed, both = _without_closing_both(fixed, [o.name for o in scene.objects])  # round 15
-                fixed, asked = _command_after_question(fixed, [o.name for o in scene.objects])
-                fixed, prefaced = _after_colon(fixed, [o.name for o in scene.objects])
+                fixed, both = _without_closing_both(fixed, names)  # round 15
+                fixed, asked = _command_after_question(fixed, names)
+                fixed, prefaced = _after_colon(fixed, names)
                 said = tuple(n for n in (shouted, part_of, axes, warned, granted, trade, reaction, room, stretch, near, pictured, by_robot,
                                          rest_of_way, reach, approach,
                                          wrapped, subject, speed_it, rhetorical, denied, simile, manner, remedy, compounds, labelled, opener, reported, tag, urgent, run_on, both, asked,
@@ -3037,9 +3033,7 @@ def _mocked_praise(text: str, chosen: Sequence[FeatureMatch]) -> tuple[list[Feat
     sides = {speed_idiom_side(f.text) for f in rest}
     if len(sides) != 1 or 0 in sides or speed_idiom_side(first.text):
         return None
-    side = sides.pop()
-    if not all("speed" in f.feature.template.id and (_side(f.feature) or ("", 0))[1] == side for f in rest) \
-            or "speed" not in first.feature.template.id or (_side(first.feature) or ("", 0))[1] != -side:
+    if not _rest_answers_first(first, rest, whole_path=False) or _speed_side(first, whole_path=False) != -sides.pop():
         return None
     return list(rest), first.text
 
@@ -3056,13 +3050,22 @@ def _pictured_comparison(chosen: Sequence[FeatureMatch]) -> tuple[list[FeatureMa
     if len(chosen) < 2 or not _PICTURED_COMPARISON.match(chosen[0].text.strip()):
         return None
     first, rest = chosen[0], chosen[1:]
-    if first.feature.object is not None or "speed" not in first.feature.template.id:
-        return None
-    side = (_side(first.feature) or ("", 0))[1]
-    if not side or not all(f.feature.object is None and "speed" in f.feature.template.id
-                           and (_side(f.feature) or ("", 0))[1] == -side for f in rest):
-        return None
-    return list(rest), first.text
+    return (list(rest), first.text) if _rest_answers_first(first, rest, whole_path=True) else None
+
+
+def _speed_side(f: FeatureMatch, *, whole_path: bool) -> int:
+    """The way a speed change goes (+1 faster, -1 slower), 0 for any other change (and, with `whole_path`, for the
+    speed near an object)."""
+    if "speed" not in f.feature.template.id or (whole_path and f.feature.object is not None):
+        return 0
+    return (_side(f.feature) or ("", 0))[1]
+
+
+def _rest_answers_first(first: FeatureMatch, rest: Sequence[FeatureMatch], *, whole_path: bool) -> bool:
+    """Whether every later part asks the speed the other way from the first: the first part says how the motion is
+    (mocked praise, a comparison with a picture), read by its surface word the wrong way, and the rest answers it."""
+    side = _speed_side(first, whole_path=whole_path)
+    return side != 0 and all(_speed_side(f, whole_path=whole_path) == -side for f in rest)
 
 
 def _both_ways_unnegated(part: str, names: Sequence[str]) -> bool:

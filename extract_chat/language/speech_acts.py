@@ -29,6 +29,8 @@ from __future__ import annotations
 
 import re
 
+from extract_chat.language.dialect_words import well_as_very
+
 _ASSENT = r"(?:ok(?:ay)?|alright|all\s+right|yes|yeah|yep|so|well|good|great|fine)"
 _OPENER = re.compile(
     rf"^\s*(?:(?P<assent>{_ASSENT}|right)\s*[,.!]?\s+)?right\s*(?:[,.!;:]+\s*|\s+(?=then\b|so\b|ok(?:ay)?\b|let'?s\b|lets\b|let\s+me\b|got\s+it\b|i\s+see\b|"
@@ -134,8 +136,8 @@ def read_tagged_state(text: str) -> tuple[str, str | None]:
 
     def state(m: re.Match[str]) -> str:
         said.append(m.group(0).strip())
-        # (a "like" before it is the filler: "like, proper dead slow innit"; "well" is "very", `dialect_words`)
-        return "it's " + re.sub(r"^well\b", "very", m.group("state"), flags=re.IGNORECASE)
+        # (a "like" before it is the filler: "like, proper dead slow innit"; "proper well slow" is "proper very slow")
+        return well_as_very("it's " + m.group("state"))
 
     out = _TAGGED_STATE.sub(state, text)
     if not said:
