@@ -32,6 +32,8 @@ _WORDS = {
     "wooder": "water",
     # Caribbean English (round 17, set 17 after its measurement: "mek it go fastah" asked)
     "fastah": "faster", "slowah": "slower", "highah": "higher", "lowah": "lower", "closah": "closer",
+    # Vincentian and other Caribbean English (round 19, val19: "wha happen to it? it slow slow, ..." asked)
+    "wha happen": "what happened", "wha' happen": "what happened", "wa happen": "what happened",
     "quickah": "quicker", "furthah": "further",
 }
 _WORD = re.compile(r"(?<![\w'])(?:" + "|".join(sorted(map(re.escape, _WORDS), key=len, reverse=True)) + r")(?![\w'])",

@@ -25,9 +25,14 @@ _AY_UP = r"(?:eh|ey|ay|'?ey)\s+up"
 _COURTESIES = (r"jërëjëf|jerejef|daalụ|daalu|biko|"
                # round 18 (set 18, after its measurement): Sesotho, Kinyarwanda, Tajik, Turkmen, Sinhala
                r"hle|ke\s+a\s+leboha|nyabuneka|murakoze|yego|lutfan|rahmat|tashakkur|haýyş|hayys|sag\s+bol|hawa|"
-               r"karunakarala|istuti|ayubowan|dumela|mwaramutse|salom")
-"""Thanks, please and yes of other languages (Wolof, Igbo; Sesotho, Kinyarwanda, Tajik, Turkmen, Sinhala) said before
-or after a request (rounds 17, 18)."""
+               r"karunakarala|istuti|ayubowan|dumela|mwaramutse|salom|"
+               # round 19 (val19): Chichewa, Cebuano, Sundanese, Ewe, West Frisian, Galician
+               r"chonde|zikomo|palihug|salamat|punten|hatur\s+nuhun|akpe|meɖekuku|medekuku|asjebleaft|tankewol|grazas")
+"""Thanks, please and yes of other languages (Wolof, Igbo; Sesotho, Kinyarwanda, Tajik, Turkmen, Sinhala; Chichewa,
+Cebuano, Sundanese, Ewe, West Frisian, Galician) said before or after a request (rounds 17-19)."""
+_PLEASE_NO_COMMA = r"chonde|palihug|punten|biko|meɖekuku|medekuku"
+"""Please of other languages, which open a request without a comma ("chonde the bowl is too near, ..."; round 19,
+val19: "chonde the bowl" was read as a thing done to the bowl)."""
 
 _OPENER_WORD = (
     r"hey|hi|hello|oi|um+|uh+|uhm+|erm*|hmm+|mm+|oh|ah|look|listen|so|well|alright|all\s+right|"
@@ -47,6 +52,8 @@ _OPENER_WORD = (
     rf"{_AY_UP}|b'y|uff\s+da|mais|"
     # round 18 (set 18): Bermuda's greeting ("wa'appenin bye, this thing slower than the bus ...")
     r"wa'?appenin(?:\s+bye)?|wagwan|"
+    # round 19 (val19): a theatre's cues before their mark ("lights up! now go faster" also went UP)
+    r"(?:house\s+)?lights\s+(?:up|down|out)|curtain\s+(?:up|down)|places(?:\s+please)?|stand\s*by|"
     # round 17 (val17 and set 17): thanks and please of other languages before their comma or point ("jërëjëf.
     # higher. and quicker.", "zehmet olmasa, to the right", "daalụ, now ...")
     rf"{_COURTESIES}|zehmet\s+olmasa|zəhmət\s+olmasa|na\s+gode|yekenyeley"
@@ -55,7 +62,7 @@ _OPENER = re.compile(
     # a discourse word before a comma (or a dash, colon, ellipsis): "hey, ...", "ok so, ..."
     rf"^\s*(?:(?:{_OPENER_WORD})\s*(?:,|\.\.\.|…|:|-|—|!|\.(?!\d))\s*)+"
     # fillers that need no comma: "um go up", "ok so go up", "hey go up"
-    r"|^\s*(?:(?:hey|hi|oi|um+|uh+|uhm+|erm+|hmm+|ok(?:ay)?\s+so|alright\s+so|so\s+yeah)\s+)+"
+    rf"|^\s*(?:(?:hey|hi|oi|um+|uh+|uhm+|erm+|hmm+|ok(?:ay)?\s+so|alright\s+so|so\s+yeah|{_PLEASE_NO_COMMA})\s+)+"
     # round 13, after set 13's measurement: the speaker's own reckoning, with or without its comma ("by my count 0.15
     # lower" was refused for an absent "count")
     r"|^\s*by\s+my\s+(?:count|reckoning|estimate|estimation|calculations?|measurements?|eye)\s*,?\s+"
@@ -432,6 +439,13 @@ _SPEED_FINE = re.compile(rf"\b{SPEED_NOUN}{SPEED_COPULA}\s+(?:\w+\s+)?"
                          r"(?:fine|ok|okay|good|right|perfect|great|spot\s+on|alright|all\s+right)\b", re.IGNORECASE)
 """The speed named to say it is fine: "the speed is fine, bring it down" is about something else (the height)."""
 _SLOW_HER_DOWN = re.compile(r"\bslow\s+(?:her|him|them|things|everything)\s+down\b", re.IGNORECASE)
+_SPEED_COMPLAINT = re.compile(r"\b(?:too|so|way\s+too|far\s+too|much\s+too)\s+(?:(?P<fast>fast|quick|speedy|rushed|zippy)|"
+                              r"(?P<slow>slow|sluggish|sleepy|pokey))\b", re.IGNORECASE)
+_EASE_IT = re.compile(r"\b(?P<verb>bring|take|knock|dial|tone|wind|ease|notch)\s+(?:it|that|things)\s+(?P<way>down|up)\b"
+                      r"(?=\s*(?:$|[,.;!?]|a\s+(?:bit|little|touch|notch|tad|smidge|peg|gear)|(?:please|pls|thanks|abit)\b))",
+                      re.IGNORECASE)
+"""Round 19 (val19): "it going too fast, ease it down a bit" also went DOWN: after a complaint of the speed the same
+way ("too fast" and "down", "too slow" and "up"), a bare "ease it down", "bring it down a notch" is the speed's."""
 
 
 def _names_height(text: str) -> bool:
@@ -454,6 +468,10 @@ def read_speed_pronoun(text: str) -> tuple[str, str | None]:
         out = _IT_UP_DOWN.sub(lambda m: f"{m.group('verb')} the speed {m.group('way')}", out)
         if _SPEED_AS_SUBJECT.search(out):  # "speed it up and raise it a tad" raises the arm
             out = _RAISE_IT.sub(lambda m: f"{m.group('verb')} the speed", out)
+    elif (complaint := _SPEED_COMPLAINT.search(out)) is not None and not _names_height(out):
+        way = "down" if complaint.group("fast") else "up"
+        out = _EASE_IT.sub(lambda m: f"{m.group('verb')} the speed {way}" if m.group("way").lower() == way
+                           and m.start() > complaint.end() else m.group(0), out)
     if out == text:
         return text, None
     return out, f"read {text!r} as {out!r}"

@@ -215,6 +215,8 @@ from extract_chat.language.speech_acts import (
 from extract_chat.language.speed_talk import speed_aside, speed_idiom_side, speed_idiom_spans
 from extract_chat.language.speed_words import read_speed_words
 from extract_chat.language.state_then_remedy import (
+    NEVER_THE_MOTION_DID,
+    drop_other_thing_before_order,
     drop_reaction_before_remedy,
     read_state_then_remedy,
 )
@@ -270,6 +272,12 @@ VERBATIM = 0.9
 size" 1.0): it acts without direction words. Lines that only look like one side of a pair
 score far lower ("what a lefty" 0.63 on "Left", "I'll be right back" 0.61 on "Stay back")."""
 MIN_CANDIDATES = 5
+_GOOD_ENOUGH = re.compile(r"^(?:(?:but|and|so|ok(?:ay)?|well)[,\s]+)?(?:it'?s\s+|its\s+|it\s+is\s+|that'?s\s+)?(?:plenty\s+)?"
+                          r"(?:fast|quick|slow|high|low|close|near|far|wide)\s+enough\b(?!\s+(?:for|that|yet)\b)"
+                          r"(?!\s+to\s+(?!(?:the|it|her|his|its|my|that|this)\b))")
+"""Round 19 (val19): a part that says the motion is good enough somewhere ("fast enough by the cup, slow it near the
+bowl"): how it is there, beside the request, no part of its own (it asked for the part's change). Never negated
+("not fast enough" is the complaint) and never "enough to" (a picture: "slow enough to paint a fence")."""
 _QUALIFIER = re.compile(r"(?:over|above|past|around|near|by|under|beside|along|across|through|passing|when)\b",
                         re.IGNORECASE)
 """A part that starts with a preposition only says where ("move up and over the apple")."""
@@ -664,6 +672,8 @@ class Matcher:
                 fixed, granted = read_concession(fixed, names)  # asks11: "she likes it slow but"
                 fixed, trade = read_jargon(fixed, bites=bites, names=names)
                 fixed, reaction = drop_reaction_before_remedy(fixed)  # round 18: before the room reader reads it
+                if reaction is None:
+                    fixed, reaction = drop_other_thing_before_order(fixed, names)  # round 19
                 fixed, room = read_room_talk(fixed, names)
                 fixed, near = read_near_talk(fixed, names)
                 fixed, pictured = read_height_talk(fixed)
@@ -1033,6 +1043,9 @@ class Matcher:
                 and not any(o.start() >= story.end() or o.end() <= story.start() for o in _ORDER_CLAUSE.finditer(low_text)):
             # round 16 (set 15, tuning): "that's the fastest I've ever set one up" went DOWN
             doubt = "a superlative of the speaker's own experience ('the fastest I've ever ...'), and no order"
+        if doubt is None and NEVER_THE_MOTION_DID.match(low_masked := " ".join(mask_objects(text, names).lower().split())) \
+                and not _ORDER_CLAUSE.search(low_masked) and not _THE_ARM_AS_SUBJECT.search(low_masked):
+            doubt = "a thing that is never the motion did something ('the lights went down too fast'): its ways are its own"
         if doubt is None and (_OTHER_SUBJECT.match(masked := mask_objects(text, names)) or _bare_other_subject(masked)) \
                 and not _asks_for_change(text, names, False):
             doubt = "a statement about something that is neither the motion nor a scene object, and no request"
@@ -1040,6 +1053,12 @@ class Matcher:
             # round 18 (tuning files): "seven down: 'slow mover', five letters. any ideas?" went SLOWER
             doubt = "a word puzzle's clue ('N down', 'N letters'): its words are the clue's, not a request"
             lead = "That sounds like a crossword clue rather than a change to the motion, so I haven't moved anything."
+        if doubt is None and (bare_no := _BARE_NO_COMPARATIVE.match(" ".join(text.lower().split()))) is not None:
+            # round 19 (round 18's note): "no faster please" went SLOWER: "no, faster" or "no faster than this"
+            doubt = "'no' and a comparative alone: 'no, faster' (a change) or 'no faster than it is' (a limit)"
+            way = bare_no.group("way")
+            lead = (f"I can't tell whether you mean \"no, {way}\" or \"no {way} than it is now\", so I haven't "
+                    "changed anything.")
         if doubt is None and unsure_warning(text):
             # asks11: "one more cm towards the bowl and we'll have soup everywhere": a warning or a goal
             doubt = "a small change and what would follow it, neither harm nor the goal: a warning or an order"
@@ -1470,7 +1489,7 @@ class Matcher:
             said = tuple(f"{p!r} only limits how much of {request!r}: no change of its own" for p in limits)
             return replace(one, utterance=text, notes=(*one.notes, *said))
         described = [p for p in parts if is_description(mask_objects(p, names)) or _LOCATED.match(p)
-                     or _SPEAKER_BODY.match(p)]
+                     or _SPEAKER_BODY.match(p) or _GOOD_ENOUGH.match(" ".join(p.lower().split()))]
         if described and any(p not in described for p in directed):
             # "the cup is on the right, go left": where a thing is, beside the request, is no request
             directed = [p for p in directed if p not in described]
@@ -1596,7 +1615,7 @@ class Matcher:
                                            (f"{part!r} says the arm passes the {thing} by a hair: {request!r} is how "
                                             "to give it room",))
                 if part not in directed and named_objects(part, names) and not _QUALIFIER.match(part) \
-                        and not _is_place(part, names):
+                        and not _is_place(part, names) and not _GOOD_ENOUGH.match(" ".join(part.lower().split())):
                     # "move up, then go the bowl": the second part is about an object, but says nothing
                     # of which way; doing only the first would be half the line
                     return MatchResult(
@@ -3017,6 +3036,11 @@ _WORD_PUZZLE = re.compile(rf"(?<![.\d])\b{_COUNT_WORD}\s+(?:down|across)\s*:|(?<
 """A word puzzle talked about ("seven down: 'slow mover', five letters", "seven across, four letters: lower"): its
 direction words are the clue's or the answer's."""
 
+
+_BARE_NO_COMPARATIVE = re.compile(r"^no\s+(?P<way>faster|slower|quicker|higher|lower|closer|further|farther|nearer)"
+                                  r"(?:\s+(?:please|pls|thanks|thank\s+you))?\s*[.!]*$")
+"""A whole line of "no" and a comparative ("no faster please"): without a comma it is "no, faster" (a change) or "no
+faster than it is" (a limit), opposite readings."""
 
 _PRAISE_OPENER = re.compile(r"^(?:(?:oh|ooh|ah|yeah|well)\s+)?(?:wow+|great|brilliant|wonderful|lovely|fantastic|amazing|"
                             r"sure|superb|terrific|nice|impressive|incredible)\b", re.IGNORECASE)

@@ -5,7 +5,8 @@ Why: Nigerian, Ghanaian and Cameroonian speakers type the way they talk, and thr
 - "dey" is the copula ("e dey slow" is "it is slow");
 - "too much" after the adjective is the English "too" before it ("e slow too much" is "it's too slow": read as
   the word "slow", it went SLOWER, the wrong way);
-- "small" after a move is "a bit" ("raise it small", "slow down small"; read as a size, the part was unclear).
+- "small" after a move is "a bit" ("raise it small", "slow down small"; read as a size, the part was unclear);
+- a state said twice after its subject is "very" ("it slow slow", as Caribbean English says it too).
 Each form is read only where it cannot be English: "e" only as a clause's subject before a verb or adjective
 (never "e.g.", never the letter named), "too much" only after a bare adjective said of the motion ("don't slow too
 much" keeps its verb), "small" only right after a move word or "it". No guess from a near spelling.
@@ -39,6 +40,10 @@ _SMALL_AFTER_MOVE = re.compile(
     r"(?=\s*(?:$|[,.;:!?]|(?:and|then|please|abeg|o|now|but|so|only|pls)\b))", re.IGNORECASE)
 """"raise it small", "slow down small", "carry it right small": "small" after the move is "a bit", where it ends the
 move's clause (never before a noun: "the left small cup", "up small pieces")."""
+_DOUBLED_STATE = re.compile(r"\b(it|it's|its|it\s+is|this\s+thing|the\s+arm)\s+(?:(?:dey|de|is|be)\s+)?(" + _STATE + r")\s+\2\b"
+                            r"(?!\s+(?:and|or)\b)", re.IGNORECASE)
+""""it slow slow": a state said twice is "very" (round 19, val19, a Vincentian line: read as the order "slow", it stood
+against the "speed it up" after it and asked); only after its subject ("quick quick" alone is the order, "hurry")."""
 _ABEG = re.compile(r"\babeg\b", re.IGNORECASE)
 """"abeg": please."""
 
@@ -71,6 +76,11 @@ def read_pidgin(text: str) -> tuple[str, str | None]:
         note("small", "a bit")
         return f"{m.group(1)} a bit"
 
+    def doubled(m: re.Match[str]) -> str:
+        note(f"{m.group(2)} {m.group(2)}", f"very {m.group(2).lower()}")
+        subject = m.group(1)
+        return f"{'it' if subject.lower().startswith('it') else subject} is very {m.group(2)}"
+
     def please(m: re.Match[str]) -> str:
         note("abeg", "please")
         return "please"
@@ -78,6 +88,7 @@ def read_pidgin(text: str) -> tuple[str, str | None]:
     out = _E_SUBJECT.sub(subject, text)
     out = _DEY.sub(copula, out)
     out = _TOO_MUCH_AFTER.sub(too_much, out)
+    out = _DOUBLED_STATE.sub(doubled, out)
     out = _SMALL_AFTER_MOVE.sub(small, out)
     out = _ABEG.sub(please, out)
     if not said:

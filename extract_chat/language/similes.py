@@ -37,7 +37,12 @@ _SIMILE_BETWEEN_COMMAS = re.compile(
     re.IGNORECASE,
 )
 """val15: the simile between two parts ("slow it down, like pouring a stout, no rush": "pouring" was refused as a
-task); what comes after it is kept."""
+task); what comes after it is kept. It is dropped after a way, or before one."""
+
+_LEADING_SIMILE = re.compile(
+    r"^\s*(?P<simile>(?:just\s+)?like\s+(?:you'?re\s+|you\s+are\s+|someone\s+|somebody\s+)?[a-z]+ing\b[^,.;!?]*)\s*,\s*"
+    r"(?P<rest>\S.*)$", re.IGNORECASE)
+"""Round 19: the simile opening the line, before the way ("like going up a hill, faster": its "up" also went UP)."""
 
 
 def drop_trailing_simile(text: str) -> tuple[str, str | None]:
@@ -46,9 +51,13 @@ def drop_trailing_simile(text: str) -> tuple[str, str | None]:
     if m is not None and _WAY.search(m.group("main")):
         return m.group("main").rstrip(" ,"), f"left out {m.group('simile')!r}: a simile of how the change should look"
     m = _SIMILE_BETWEEN_COMMAS.match(text)
-    if m is not None and _WAY.search(m.group("main")):
+    # (round 19, val19: or before one, "steady, like walking up on ewes, slower": its "up" stood against the speed)
+    if m is not None and (_WAY.search(m.group("main")) or _WAY.search(m.group("rest"))):
         return (f"{m.group('main').rstrip(' ,')}, {m.group('rest')}",
                 f"left out {m.group('simile')!r}: a simile of how the change should look")
+    m = _LEADING_SIMILE.match(text)
+    if m is not None and _WAY.search(m.group("rest")):
+        return m.group("rest"), f"left out {m.group('simile')!r}: a simile of how the change should look"
     return text, None
 
 

@@ -47,6 +47,9 @@ _PLACE = re.compile(r"\b(?:near|by|past|around|round|at|over|under|beside|next|t
                     r"start\w*|begin\w*|first|initially|early|then|later|after|before|end\w*|finish\w*)\b")
 """A state said of a place or a moment ("slow near the cup, faster after it", "start off slow, then pick up the
 pace": a speed profile, refused) is no complaint about the whole motion."""
+_WHILE_IT_MOVES = re.compile(r"\bwhile\s+(?:it\s+(?:is\s+)?|it'?s\s+)?(?:mov|run|go|travel)\w*")
+"""The whole motion's time ("slow enough to paint a whole fascia while it moves, faster"; round 19, val19: it asked):
+no moment of the path."""
 
 
 def read_state_then_remedy(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:
@@ -57,7 +60,7 @@ def read_state_then_remedy(text: str, object_names: Sequence[str] = ()) -> tuple
     first = clauses[0]
     states = [w for w in _words(first) if w in _STATE]
     low = first.lower()
-    if len(states) != 1 or _NEGATION.search(low) or len(_DIRECTION.findall(low)) != 1 or _PLACE.search(low) \
+    if len(states) != 1 or _NEGATION.search(low) or len(_DIRECTION.findall(low)) != 1 or _PLACE.search(_WHILE_IT_MOVES.sub(" ", low)) \
             or any(re.search(rf"\b{re.escape(n.lower())}\b", low) for n in object_names):
         return text, None
     if re.search(r"\b(?:too|so|way|much|far)\s+(?:\w+\s+)?" + states[0], first.lower()):
@@ -106,3 +109,31 @@ def drop_reaction_before_remedy(text: str) -> tuple[str, str | None]:
         return text, None  # "she leans away, poor thing": the reaction is the complaint itself
     said = text[:m.start("rest")].strip(" ,;:.!-")
     return rest, f"read {said!r} as the person's reaction, why the change is asked, and {rest!r} as the change"
+
+
+NEVER_THE_MOTION_DID = re.compile(
+    r"^(?:the|my|our|your|those|these|all\s+the)\s+(?:stage\s+|house\s+|street\s+)?(?:lights|lighting|curtains?|music|sun|"
+    r"rain|weather|traffic|audience|crowd|queue|photos|pictures|tide|sea|prices|kids|children|dogs?|cats?|sheep|ewes|"
+    r"lambs|cattle|horses?|neighbours|guests)\s+(?:(?:all|just|really|always)\s+)?(?:went|came|go|goes|come|comes|got|get|"
+    r"gets|fell|fall|falls|rose|rise|rises|ran|run|runs|[a-z]+ed)\b", re.IGNORECASE)
+"""Round 19 (val19): a thing that is never the motion doing something ("the lights went down too fast in the last
+scene" went DOWN and SLOWER): its ways and speeds are its own. Only things no arm's run is named for (a job's name,
+"the routine went too fast", is the motion)."""
+_CLAUSE_END = re.compile(r"\s*(?:[,;:!]|\.(?!\d)|\s-|\bso\b)\s*")
+
+
+def drop_other_thing_before_order(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:
+    """(the line without its opening clause about a thing that is never the motion, a note), or (text, None): "the
+    lights went down too fast, slow it down" is "slow it down" (round 19: it also went DOWN). Only when the rest asks a
+    way, and only for a thing no scene object is named for."""
+    m = NEVER_THE_MOTION_DID.match(text)
+    if m is None or any(w in m.group(0).lower().split() for n in object_names for w in n.lower().split()):
+        return text, None
+    brk = _CLAUSE_END.search(text, m.end())
+    if brk is None:
+        return text, None
+    rest = text[brk.end():].strip()
+    if not rest or not (_DIRECTION.search(rest.lower()) or re.search(r"\b(?:back|forward|forwards)\b", rest.lower())):
+        return text, None
+    said = text[:brk.start()].strip()
+    return rest, f"read {said!r} as how another thing is (never the motion), and {rest!r} as the change"

@@ -179,6 +179,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # round 14: fastening the tool to a thing ("clip onto the carabiner" moved the path AWAY: "clip" reads as grazing)
      r"(?:clip|hook|latch|clamp|fasten|attach|lock)(?:s|es|ed|ped|ping|ing)?\s+(?:it\s+|yourself\s+)?(?:onto|on\s+to)\s+|"
      r"(?:attach|fasten|clip|hook)(?:es|ed|ped|ing|ping|s)?\s+(?:it|the\s+\w+)\s+to\s+(?:the|a|that|this)\s+|"
+     # round 19 (val19): a thing taken by its part ("can it take the water jug by the handle?" moved CLOSER to the jug)
+     r"(?:take|takes|taking|took)\s+(?:the|a|an|that|this|my)\s+" + _NOT_THE_ARM + r"\w+(?:\s+\w+)?\s+by\s+(?:the|its)\s+"
+     r"(?:handle|rim|lid|neck|stem|edge|side|base|top|ear|spout|strap)|"
      r"grip\s+(?:the|it|that|this))\b"),
     ("release", "release or put down objects",
      r"\b(?:release\w*|let\s+go|let\s+(?:it|them|that|this)\s+(?:drop|fall)|drop(?:s|ped|ping)?\s+(?:the|a|an|that|this)\s+" + _NOT_THE_ARM + r"\w+|"
@@ -301,7 +304,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # scope9: samples only as the path's: "resample the trajectory", "fewer samples"; "we've got samples thawing" is a lab's
      r"(?:more|fewer|less|denser|sparser|extra|finer|coarser)\s+(?:samples|sampling)|sampling\s+(?:rate|density|step|interval)|waypoints?|(?:more|fewer|less)\s+points|straight(?:er|en)?\s+line|"
      r"(?:the\s+)?other\s+side\s+of|(?:the\s+)?(?:far|opposite)\s+side\s+of\s+(?:the|it)\b(?=.*\b(?:go|pass|take|round|around)\b)|"
-     r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b(?!(?:\s+(?:is|was|looks|seems|gets|goes|sits)|\s*'s)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|bounc\w*|curv\w*\b(?!(?:\s+(?:is|was|looks|seems|gets|goes|sits)|\s*'s)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path|"
+     r"figure\s+(?:eight|8)|back\s+and\s+forth|to\s+and\s+fro|up\s+and\s+down|side\s+to\s+side|\barc\b(?!(?:\s+(?:is|was|looks|seems|gets|goes|sits)|\s*'s)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|bounc\w*\b(?!\s+(?:a\s+bit\s+|way\s+|far\s+)?(?:too|so)\s+(?:close|near|far|high|low|fast|slow|quick)\b)|curv\w*\b(?!(?:\s+(?:is|was|looks|seems|gets|goes|sits)|\s*'s)\s+(?:(?:a\s+bit|way|far|much|really|very|kind\s+of|just|still)\s+)?(?:too|so)\s+(?:tall|high|low|shallow|steep|big))|detour|squiggl\w*|(?:in|on)\s+the\s+same\s+path|"
      # round 15: laps run round a thing ("run laps around the traffic cone" went FURTHER from it)
      r"(?:run|runs|running|do|does|doing|make|making|take|taking)\s+(?:a\s+|some\s+|two\s+|three\s+|a\s+few\s+)?laps?\b|laps?\s+(?:around|round)\b)"),
     (SPEED_PROFILE, "change the speed over time (only the whole path's speed, or the speed near an object)",
@@ -310,8 +313,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"steady\s+(?:speed|pace)|even\s+pace|accelerat\w*\s+(?:to|towards|toward|into|until|at|as(?!\s+well\b)|after|before|gradually)|"
      r"decelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|ramp\w*|gradual\w*|progressiv\w*|"
      r"little\s+by\s+little|(?:faster|slower)\s+and\s+(?:faster|slower)|"
-     # round 14: "as you go by the prop basket" is a place, the speed near it
-     r"as\s+you\s+go(?!\s+(?:by|past|near|round|around|over|under|beside)\b)|over\s+time|"
+     # round 14: "as you go by the prop basket" is a place, the speed near it; round 19 (val19): "steady as you go" is
+     # the helm's order to hold the course, no speed over time
+     r"(?<!\bsteady\s)as\s+you\s+go(?!\s+(?:by|past|near|round|around|over|under|beside)\b)|over\s+time|"
      r"(?:towards|toward|near|at)\s+the\s+(?:end|finish)(?!\s+of\s+(?:the\s+|this\s+|my\s+)?(?:day|week|month|year|shift|session|meeting))|before\s+(?:the\s+)?(?:turns|corners|curves|bends|end|finish)|"
      r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as\b(?!\s+well\b)|over\b(?!\s+(?:there|here)\b)|towards)|"
      # a slowdown undone later: "slow down, then speed back up", "get back up to speed"
@@ -356,6 +360,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?!draw(?:s|n|ing)?\s+(?:it|them|things|that|this|everything|the\s+(?:arm|path|spoon))\s+(?:back|in|closer|nearer|away|up|down|"
      r"out|further|farther|left|right|over)\b)"
      r"(?!(?:write|note|jot|take)\s+(?:this|that|it)\s+down\s*[:,;\-])"  # scope9: "write this down: higher" dictates the request
+     # round 19 (val19): a task only pictured ("slow enough to paint a whole fascia while it moves, faster" was refused)
+     r"(?<!\benough\sto\s)(?<!\bcould\s)"
      r"(?:scoop|sweep|draw|write|paint|sketch|spread|chop|slice|whisk|serve|sort|stack|unload|dust|polish|scrub|rinse|"
      r"clean|tidy|plug|unplug|type|stamp|label|weigh|mop|vacuum|hoover|iron|knead|stamp)(?:s|es|ed|ing)?\s+"
      r"(?:up\s+|out\s+|off\s+)?(?:some|the|a|an|that|this|it|them|my|your|all|up|out)\b|" + _TOOL_WORK + r")"),
@@ -975,6 +981,7 @@ def _add(found: list[str], noun: str) -> None:
     """`noun` appended to `found` once (`absent_objects` keeps the order the line says them in)."""
     if noun not in found:
         found.append(noun)
+
 
 
 def absent_objects(text: str, names: Sequence[str]) -> list[str]:

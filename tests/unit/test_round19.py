@@ -1,0 +1,71 @@
+"""Issue 14 and 15, nineteenth round: mends found on round 19's validation set and the tuning files, tested on fresh
+wordings.
+
+Each mend is a reading the rules got wrong on the validation set (`notes/val19.md`) or a tuning file, written here in
+words that are in no data file (`test_fresh_lines_are_in_no_data_file`), both ways where a rule could overreach: the
+line it mends and the nearby line it must leave as it was. Every mended line here was checked against main before the
+mend (it read otherwise there); the lines marked "as before" read the same on main and guard the rule's edge.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.conftest import check_line, tuning_utterances
+
+DEMO = [
+    # "no" and a comparative alone: "no, slower" or "no slower than this": opposite readings, so it asks
+    ("no slower please", None),                                            # main went FASTER
+    ("no higher thanks", None),                                            # main went DOWN
+    ("no, slower please", ["speed_decrease"]),                             # as before: the comma says it
+    # please of other languages opening a request without its comma
+    ("palihug the cup is too close, keep away from it", ["obj_distance_increase:cup"]),   # main refused a task
+    ("chonde go a bit lower", ["z_cart_decrease"]),                        # as before
+    # a thing taken by its part is a grasp
+    ("could the arm take the cup by the rim?", None),                      # main went CLOSER to the cup
+    # "bounces too near" says how it goes there; a bounce asked for stays a shape
+    ("it bounces too near the jug, give it more room", ["obj_distance_increase:water jug"]),   # main refused
+    ("make it bounce past the bowl", None),                                # as before
+    # the helm's "steady as you go" is no speed over time
+    ("steady as you go, a bit slower", ["speed_decrease"]),                # main refused a speed profile
+    # a task only pictured, over the whole motion's time
+    ("it's slow enough to knit a scarf while it runs, quicker", ["speed_increase"]),   # main asked
+    # a state said twice after its subject is "very"
+    ("it slow slow near the jug", ["obj_speed_increase:water jug"]),       # main went SLOWER there
+    ("it fast fast", ["speed_decrease"]),                                  # main went FASTER
+    ("wha happen? it slow slow, quicken it", ["speed_increase"]),          # main asked "opposites"
+    # after a complaint of the speed the same way, a bare "bring it down" is the speed's
+    ("much too quick, bring it down a touch", ["speed_decrease"]),         # main also went DOWN
+    ("too high, ease it down a touch", ["z_cart_decrease"]),               # as before
+    # a simile before the way, or opening the line
+    ("easy, like climbing up a ladder, slower", ["speed_decrease"]),       # main also went UP
+    ("like stepping down off a kerb, go higher", ["z_cart_increase"]),     # main asked
+    # a theatre's cues and lights: never the motion
+    ("curtain up! a bit to the left", ["y_cart_decrease"]),                # main also went UP
+    ("the lights went down, bring it closer to the cup", ["obj_distance_decrease:cup"]),   # as before
+    # good enough somewhere, beside the request for another place
+    ("quick enough near the jug, slower near the apple", ["obj_speed_decrease:apple"]),   # main asked
+    ("not quick enough near the jug", ["obj_speed_increase:water jug"]),   # as before: negated, the complaint
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), DEMO)
+def test_round_19_mends_on_the_demo_scene(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
+def test_fresh_lines_are_in_no_data_file():
+    said = tuning_utterances()
+    assert not [line for line, _ in DEMO if line.lower() in said]
+
+
+def test_no_and_a_comparative_asks_with_both_readings(matcher, demo):
+    r = matcher.match("no quicker please", demo)
+    assert r.needs_clarification and not r.features
+    assert '"no, quicker"' in r.question and '"no quicker than it is now"' in r.question
+
+
+def test_a_thing_never_the_motion_is_said_in_the_notes(matcher, demo):
+    r = matcher.match("the music went up too fast, go slower", demo)
+    assert [f.feature.id for f in r.features] == ["speed_decrease"]
+    assert any("never the motion" in n for n in r.notes)
