@@ -1554,6 +1554,11 @@ def _scale_change(text: str, last: Change, k: float, *, on_top: bool) -> Resolut
     about."""
     out = []
     for m in last.matches:
+        if m.factor is not None and on_top and abs(m.factor - k) < 1e-9:
+            # round 19 (val19): "half that again" after half the speed is the same halving again (x0.5), as every
+            # writer of our data reads it ("even slower, half again", "slow it down by half again"), not x0.71
+            out.append(replace(m, factor=k, text=text, amount_words=f"x{k:g} again"))
+            continue
         if m.factor is not None and (on_top or k < 1):  # "half that" of x0.8 is x0.89, as "too much" is
             out.append(replace(m, factor=m.factor ** k, text=text, amount_words=_scaled_words(m, k)))
             continue

@@ -45,6 +45,8 @@ _CUE = re.compile(r"\b(?:wait|sorry|mean|meant|rather|scratch|make\s+that|correc
                   re.IGNORECASE)
 _RIGHT_FIRST = re.compile(r"right\s*[,;]")
 """A mended line that opens with "right,": read alone it could be "OK, ..."; here it is the way that mends one."""
+_AMOUNT = re.compile(r"\d")
+"""A repair that says its amount restates the change (`_mend`)."""
 _SHORT_WORDS = 5
 """A repair of at most this many words that says a way of the same axis mends that way only."""
 
@@ -85,6 +87,10 @@ def _mend(first: str, repair: str, names: Sequence[str]) -> str | None:
         old = before.get(axis)
         if old is None:
             return repair if len(before) == 1 else None  # "left, no wait, higher": the other change instead
+        if len(before) == 1 and _AMOUNT.search(repair):
+            # round 19 (val19): the way with its amount said again ("left 2 cm, sorry, left 3 cm"; "left 2 cm, sorry,
+            # right 3 cm" was "right 2 cm", the amount mended lost): the whole change restated, the last said wins
+            return repair
         if old.sign == way.sign:
             # "right, i mean right": the same way said again, the line kept; "left, no wait, more left": no way
             # mended, unclear what changes

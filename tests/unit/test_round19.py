@@ -69,3 +69,32 @@ def test_a_thing_never_the_motion_is_said_in_the_notes(matcher, demo):
     r = matcher.match("the music went up too fast, go slower", demo)
     assert [f.feature.id for f in r.features] == ["speed_decrease"]
     assert any("never the motion" in n for n in r.notes)
+
+
+def test_half_that_again_after_half_the_speed_halves_it_again(new_session):
+    """val19: "half that again" after "half the speed" was x0.71 (half the change, on top); every writer of our data
+    reads it as the same halving again."""
+    session = new_session("demo.json", robot="xarm6")
+    d0 = session.current.plan.duration_s
+    assert session.handle("go at half the speed").kind == "applied"
+    d1 = session.current.plan.duration_s
+    reply = session.handle("half that again")
+    assert reply.kind == "applied", reply.text
+    assert d1 / d0 == pytest.approx(2.0, rel=1e-3)
+    assert session.current.plan.duration_s / d1 == pytest.approx(2.0, rel=1e-3)
+
+
+def test_half_that_again_after_a_length_is_still_half_of_it_on_top(new_session):
+    session = new_session("demo.json")
+    session.handle("lower it 4 cm")
+    assert session.handle("half that again").kind == "applied"   # as before: 2 cm more (`test_amounts5`)
+
+
+@pytest.mark.parametrize(("line", "amount", "feature"), [
+    ("up 3 cm, sorry, up 4 cm", 0.04, "z_cart_increase"),          # main asked: two amounts for one change
+    ("left 2 cm, sorry, right 3 cm", 0.03, "y_cart_increase"),     # main went RIGHT 2 cm: the amount mended lost
+    ("up 2 cm no wait down", 0.02, "z_cart_decrease"),             # as before: the way mended, the amount kept
+])
+def test_a_repair_that_says_its_amount_restates_the_change(matcher, demo, line, amount, feature):
+    result = matcher.match(line, demo)
+    assert [(f.feature.id, f.amount) for f in result.features] == [(feature, pytest.approx(amount))], result.notes
