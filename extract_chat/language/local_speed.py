@@ -18,7 +18,7 @@ from extract_chat.language.speed_talk import speed_idiom_side
 SUPPORT_WORDS = ("table", "tabletop", "table top", "floor", "ground", "surface", "counter", "worktop")
 """What the arm works over: no scene object, so no speed near it can be set."""
 
-_PLACE = (r"(?:near|nearer\s+to|close\s+to|closer\s+to|by|around|at|past|next\s+to|beside|over|above|"
+_PLACE = (r"(?:near|nearer\s+to|close\s+to|closer\s+to|by|around|round|at|past|next\s+to|beside|over|above|"
           r"(?:when|as|once|while)\s+(?:you(?:'re|\s+are)?\s+|it(?:'s|\s+is)?\s+)?(?:get(?:s|ting)?\s+|come(?:s)?\s+|"
           r"(?:is|are)\s+)?(?:close|closer|near|nearer)(?:\s+to)?|"
           r"(?:when|as|before)\s+(?:you\s+|it\s+)?(?:approach|reach|pass|get\s+to)(?:es|ing|s)?|"
@@ -28,7 +28,7 @@ _PLACE = (r"(?:near|nearer\s+to|close\s+to|closer\s+to|by|around|at|past|next\s+
 _JOINER = re.compile(r"[,;:]|\b(?:and|then|but|also|plus)\b")
 _THAN = re.compile(r"\bthan\s+(?:a|an|some|any)\s.*$")
 _SPEED_WORD = re.compile(r"\b(?:slow\w*|fast\w*|quick\w*|speed\w*|pace|rush\w*|hurr\w*|brake\w*|tempo|gentl\w*|"
-                         r"eas(?:e|y|ier)|faster|slower|zoom\w*|crawl\w*|race\w*|racing)\b")
+                         r"eas(?:e|y|ier)|faster|slower|zoom\w*|crawl\w*|race\w*|racing|dawdl\w*|plod\w*|amble\w*|whizz\w*|zip(?:s|ping|py)?)\b")
 
 _MOVE_WORD = re.compile(r"\b(?:up|down|higher|lower|raise|lift|drop|left|right|forwards?|backwards?|back)\b")
 """A move along an axis ("go up 2 cm coming up to the bowl"): an approach beside it is where, as
@@ -36,6 +36,17 @@ beside a speed (it moved up AND closer to the bowl: a wrong feature)."""
 _COMPARATIVE = re.compile(r"\b(?:closer|nearer)\b")
 _JOINED = re.compile(r"\b(?:then|and|also|plus|after\s+that)\b")
 _DISTANCE_WORD = re.compile(r"\b(?:closer|nearer|further|farther|away|clear|room|space|distance|gap)\b")
+
+
+def _said_as(name: str, object_names: Sequence[str]) -> tuple[str, ...]:
+    """How a name is said: whole, or by its head when no other name has that head ("the jug" for the water jug; round
+    19's sweep: "as it passes the jug, slower" slowed the whole motion). A support word is said whole ("top speed" is no
+    table top)."""
+    low = name.lower()
+    head = low.split()[-1] if low.split() else low
+    if head == low or name in SUPPORT_WORDS or sum(1 for n in object_names if n.lower().split()[-1:] == [head]) != 1:
+        return (low,)
+    return (low, head)
 
 
 def speed_place(text: str, object_names: Sequence[str]) -> str | None:
@@ -53,7 +64,8 @@ def speed_place(text: str, object_names: Sequence[str]) -> str | None:
         beside = [c for c in (clauses[i - 1] if i else "", clauses[i + 1] if i + 1 < len(clauses) else "")
                   if c.strip() and not _SPEED_WORD.search(c)]
         for name in object_names:
-            where = rf"{_PLACE}\s+(?:the\s+|my\s+|your\s+|his\s+|her\s+|their\s+)?{re.escape(name.lower())}\b"
+            where = (rf"{_PLACE}\s+(?:the\s+|my\s+|your\s+|his\s+|her\s+|their\s+)?"
+                     rf"(?:{'|'.join(re.escape(n) for n in _said_as(name, object_names))})\b")
             if compiled(rf"\b{where}").search(clause) or any(compiled(rf"^\s*{where}\s*$").match(c) for c in beside):
                 return name
     return None

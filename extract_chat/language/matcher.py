@@ -2207,7 +2207,8 @@ _PLACE_PART = re.compile(
     # near the apple, slower" (read as closer to the apple AND slower)
     r"(?:(?:the|that|this)\s+(?:bit|part|stretch|section|segment|portion|leg|speed|pace|height|path|route|motion|"
     r"movement|pass|way)\s+)?(?:(?:careful|carefully|especially|mainly|mostly|only|just|right|even)\s+)*"
-    r"(?:near|nearby|by|past|around|beside|next\s+to|close\s+to|at(?!\s+(?:first|last|least|most|all|once|times|best|"
+    r"(?:near|nearby|by|past|around|round(?=\s+(?:the|that|this)\s+[a-z]+(?:\s+[a-z]+)?\s*[.!]*$)(?!.*\b(?:twice|thrice|again|once|times|laps?)\b)|beside|next\s+to|close\s+to|"
+    r"at(?!\s+(?:first|last|least|most|all|once|times|best|"
     r"worst|heart|ease|random|this\s+point|that\s+point|the\s+moment)\b)|when\s+passing|passing|"
     r"pass(?:es|ing)?\s+(?=the\b|that\b|this\b))\b",
     re.IGNORECASE,

@@ -176,7 +176,8 @@ ORDERED_BACK = "".join(rf"(?<!\b{w}\s)" for w in (
 """round 18: an order before it makes "back then" the way and a "then" ("move it back then" asked: a time)."""
 
 _OTHER_TOPIC = (
-    r"up\s+(?:next|until|till|til|to\s+now|to\s+this\s+point|to\s+then|to\s+yesterday|to\s+today)\b"
+    # (round 19's sweep: "speed up next to the cup" is no "up next": it had no direction word and asked)
+    r"up\s+(?:next(?!\s+to\b)|until|till|til|to\s+now|to\s+this\s+point|to\s+then|to\s+yesterday|to\s+today)\b"
     r"|(?:^|(?<=[,;:.!?]\s))(?:(?:we'?re|we\s+are|you'?re|you\s+are|i'?m|i\s+am|they'?re|he'?s|she'?s|it'?s)\s+)?up\s+next"
     r"|" + ORDERED_BACK + r"back\s+(?:when|then" + _NO_ORDER_AFTER + r"|in\s+the\s+day|"
     r"in\s+(?:my|our|the|those)\s+\w+\s+days|in\s+(?:january|february|march|april|may|june|"
@@ -1748,12 +1749,13 @@ _GIVEN_STATE = re.compile(
     r"(?:gives|gave|(?:'s|is|was|keeps)\s+giving|leaves|left|(?:'s|is|was)\s+leaving|allows|allowed|(?:'s|is|was)\s+allowing)\b(?!\s+(?:me|us|him|her|them|you|everyone)\b)"
 )
 _SO_THAT = re.compile(
-    r"\bso(?=\s+(?:very\s+|damn\s+|incredibly\s+|ridiculously\s+|ridiculous\s+|stupidly\s+|absurdly\s+)?"
+    r"\bso(?!\s+slow\s+(?:it|things|her|him|them|that|the\s+\w+)\s+down\b)(?=\s+(?:very\s+|damn\s+|incredibly\s+|ridiculously\s+|ridiculous\s+|stupidly\s+|absurdly\s+)?"
     r"(?:high|low|fast|quick|slow|close|near|far|tall)(?!(?:e?r|ther|est)\b)\w*\s+(?:that\s+)?(?:it|i|she|he|we|you|they|the|"
     r"that|this|my|her|his|its|everyone|people|nobody|anyone|someone)\b)")
 """safety8: "so ADJ (that) it ...", a degree with its result, is a complaint like "too ADJ": "so high it looks silly"
 (it went UP), "so low it nearly scrapes", "so close it almost hits the cup". Not a comparative: "so lower it" is
-"so, lower it" (round 18: it went UP)."""
+"so, lower it" (round 18: it went UP), nor the verb: "too fast so slow it down" is "so, slow it down" (round 19's sweep:
+it went FASTER)."""
 _FEAR_SIMILE = re.compile(r"\blike\s+(?:it'?s|it\s+is|it\s+was|it'?d\s+be|he'?s|she'?s)\s+(?:(?:really|so|a\s+bit|kind\s+of|"
                           r"genuinely|properly)\s+)?(?=(?:scared|afraid|frightened|terrified|nervous|wary|shy)\b)")
 """safety9: "like it's" before a word of fear: a simile (`find_hits`)."""
@@ -1969,7 +1971,10 @@ _CLAUSE_BREAK = re.compile(r"[,;:.!?](?!\d)|\b(?:but|and|then|instead|rather(?=\
                            # round 17 (set 17, after its measurement): "so" that says what follows ("it's too slow (...)
                            # so faster please" read the "faster" inside the complaint and asked), not the degree "so slow"
                            r"|\bso(?=\s+(?:faster|slower|quicker|higher|lower|closer|nearer|further|farther|please|"
-                           r"(?:can|could|would|will)\s+(?:you|it|we)|go|make|move|bring|put|get|keep|speed\s+it|slow\s+it)\b)")
+                           r"(?:can|could|would|will)\s+(?:you|it|we)|go|make|move|bring|put|get|keep|speed\s+it|slow\s+it|"
+                           # round 19's sweep: "too close to the cup so back off" read "back off" inside the complaint
+                           r"back\s+off|back\s+away|lift|raise|drop|ease|take|give|pull|calm|hurry|nudge|shift|tone|dial|"
+                           r"let'?s|just|try)\b)")
 """Where a clause ends: "rather" only in "rather than" / "or rather", not the degree word ("it's
 going rather fast" read "fast" in a clause of its own, without the complaint's "it's": faster)."""
 """Where a clause ends (not at the point or comma of a number: "faster by 0.1 when passing

@@ -37,6 +37,7 @@ _DIRECTION = re.compile(r"\b(?:up|down|left|right|forwards?|backwards?|away|towa
                         r"slow\s+down|hurry|rush|" + "|".join((*_STATE, *_REMEDY)) + r")\b")
 _NEGATION = re.compile(r"\b(?:not|no|never|nothing|isn'?t|wasn'?t|don'?t|doesn'?t|without)\b|n't\b")
 _CLAUSE = re.compile(r"[^,;.!?]+[,;.!?]*")
+_DASH = re.compile(r"\s+[-\u2013\u2014]+\s+")
 
 
 def _words(clause: str) -> list[str]:
@@ -53,8 +54,9 @@ no moment of the path."""
 
 
 def read_state_then_remedy(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:
-    """(the line without its bare state clause, a note), or (text, None)."""
-    clauses = [c for c in _CLAUSE.findall(text) if c.strip(" ,;.!?")]
+    """(the line without its bare state clause, a note), or (text, None). A dash between spaces ends a clause too
+    (round 19's sweep: "really low - lift it" asked)."""
+    clauses = [c for c in _CLAUSE.findall(_DASH.sub(", ", text)) if c.strip(" ,;.!?")]
     if len(clauses) < 2:
         return text, None
     first = clauses[0]

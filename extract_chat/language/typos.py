@@ -819,6 +819,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             same_start = [c for c in closest if c[0] == low[0]]
             if not same_start or len({targets[c] for c in same_start}) != 1:
                 continue
+            if any(c[:2] == low[1::-1] and c[2:] == low[2:] for c in closest if c not in same_start):
+                continue  # round 19's typo sweep: "lsower" is "slower" (the first two swapped) or "lower": it asks
             closest = same_start
         if low.endswith("r") and not low.endswith("er") and any(c.endswith("er") for c in closest):
             closest = [c for c in closest if c.endswith("er")]  # "closr": the "e" of "-er" left out, not "close"

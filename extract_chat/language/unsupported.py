@@ -163,6 +163,10 @@ SPEED_PROFILE = "speed profile"
 """The category of a speed over time ("speed up gradually"): made of comparatives, so it is looked for again in the
 line a bite's words were masked in."""
 
+_PASSING_THING = r"(?!\s+(?:it|you)\s+(?:pass(?:es)?|go(?:es)?\s+(?:past|by|over|round|around|near))\s+(?:the|that|this)\b)"
+"""Round 19's sweep: "speed up as it passes the cup" is the speed near the cup, no speed over time (it was refused; "speed
+up as it goes" stays a profile)."""
+
 CATEGORIES: tuple[tuple[str, str, str], ...] = (
     # (category, what the reply says it cannot do, pattern)
     ("grasp", "grasp or pick up objects",
@@ -317,7 +321,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # the helm's order to hold the course, no speed over time
      r"(?<!\bsteady\s)as\s+you\s+go(?!\s+(?:by|past|near|round|around|over|under|beside)\b)|over\s+time|"
      r"(?:towards|toward|near|at)\s+the\s+(?:end|finish)(?!\s+of\s+(?:the\s+|this\s+|my\s+)?(?:day|week|month|year|shift|session|meeting))|before\s+(?:the\s+)?(?:turns|corners|curves|bends|end|finish)|"
-     r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as\b(?!\s+well\b)|over\b(?!\s+(?:there|here)\b)|towards)|"
+     r"(?:start|begin)\w*\s+(?:slow|fast|quick)\w*|speed\s+up\s+(?:as\b(?!\s+well\b)" + _PASSING_THING + r"|"
+     r"over\b(?!\s+(?:there|here)\b)(?!\s+the\s+(?!course|duration|whole|length|last|first|next|time|rest|run|end|start)\w+)|towards)|"
      # a slowdown undone later: "slow down, then speed back up", "get back up to speed"
      r"(?:speed|pick|build|ramp)\w*\s+(?:it\s+|things\s+)?back\s+up|back\s+up\s+to\s+(?:full\s+)?speed|"
      r"resum\w*\s+(?:the\s+)?(?:normal\s+|full\s+|usual\s+)?(?:speed|pace)|"
