@@ -531,7 +531,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      # "straight-up too slow": frankly, not a height
      r"straight-up|^straight\s+up(?=[,\s]+(?:too|so|the|it|this|that|way)\b)", None, 0),
     # a person who cannot reach is too far from it: "he can't reach the spoon" (the negation made it further)
-    (r"(?:he|she|they|i|we|you)\s+(?:can'?t|cannot|couldn'?t|won'?t)\s+(?:quite\s+|really\s+)?reach", DISTANCE, -1),
+    # (round 19's feeding sweep: or their mouth, or "get to" it: "her mouth can't reach the spoon" went FURTHER)
+    (r"(?:he|she|they|i|we|you|(?:his|her|their|my|the)\s+(?:mouth|lips|head|hand|hands|patient|client|resident|child|kid|"
+     r"baby|son|daughter|mum|mom|dad|gran|nan|grandma|grandad))\s+(?:can'?t|cannot|couldn'?t|won'?t|can\s+not)\s+"
+     r"(?:quite\s+|really\s+|even\s+)?(?:reach|get\s+to)", DISTANCE, -1),
     # a negative question asks for what follows ("can't it go any faster?" wants faster): its
     # "can't" negates nothing; the subject after the modal makes it a question even unmarked
     # ("can't you go any faster", "couldn't it be a bit higher" went the other way)
@@ -1320,9 +1323,11 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"give\s+(?:it\s+)?(?:more|some|extra|plenty\s+of|a\s+bit\s+(?:of|more))?\s*(?:space|room|clearance)", DISTANCE, +1, False),
     # separable phrasal verbs: the object between verb and particle ("back it off from the cup" went
     # back, "pep things up" and "rev it up" went up, "ease it off near the bowl" went closer)
-    (r"back(?:s|ed|ing)?\s+(?:it|things|that|this|the\s+arm)\s+(?:off|away)", DISTANCE, +1, False),
+    # (round 19's feeding sweep: the tool too, "back the spoon off from her mouth" went BACK)
+    (r"back(?:s|ed|ing)?\s+(?:it|things|that|this|the\s+(?:arm|spoon|fork|tool|gripper|robot))\s+(?:off|away)", DISTANCE, +1,
+     False),
     (r"(?:liven|pep|rev|perk|jazz|buck|juice)(?:s|ed|ped|ving|ving|ing)?\s+(?:it|things|that|this|the\s+\w+)?\s*up", SPEED, +1, False),
-    (r"eas(?:e|es|ed|ing)\s+(?:it|things|that|this|the\s+arm)\s+off", SPEED, -1, False),
+    (r"eas(?:e|es|ed|ing)\s+(?:it|things|that|this|the\s+(?:arm|spoon|fork|tool|gripper|robot))\s+off", SPEED, -1, False),
     # speed adjectives the single words lack: "less hasty", "it's so frantic", "a bit poky", "too lethargic"
     (r"hast(?:y|ily|ier)|frantic(?:ally)?|hectic|frenzied|manic", SPEED, +1, False),
     (r"pok(?:e)?y|pokier|plod(?:s|ding|ded)?|lethargic(?:ally)?|lazy|lazily|unhurried|ponderous(?:ly)?", SPEED, -1, False),

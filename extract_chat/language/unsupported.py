@@ -316,7 +316,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"absolutely|really|nice\s+and)\s+)?(?:constant|(?:the\s+)?same|steady|even)|same\s+(?:speed|pace)|"
      r"steady\s+(?:speed|pace)|even\s+pace|accelerat\w*\s+(?:to|towards|toward|into|until|at|as(?!\s+well\b)|after|before|gradually)|"
      r"decelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|ramp\w*|gradual\w*|progressiv\w*|"
-     r"little\s+by\s+little|(?:faster|slower)\s+and\s+(?:faster|slower)|"
+     r"little\s+by\s+little|faster\s+and\s+faster|slower\s+and\s+slower|quicker\s+and\s+quicker|"
+     # (round 19's sweep: "a bit slower and faster near the apple" is two changes, no speed over time)
      # round 14: "as you go by the prop basket" is a place, the speed near it; round 19 (val19): "steady as you go" is
      # the helm's order to hold the course, no speed over time
      r"(?<!\bsteady\s)as\s+you\s+go(?!\s+(?:by|past|near|round|around|over|under|beside)\b)|over\s+time|"
@@ -1144,7 +1145,7 @@ _MOTION_GERUND = re.compile(
 """What the motion does, said as a noun ("less of the rushing", "the dipping near the cup"):
 no thing of the scene."""
 _STOP = frozenset("""
-and or but then while please a bit too so more less is was it its by to for with at in on of like as when
+and or but then while plus please a bit too so more less is was it its by to for with at in on of like as when
 if again instead now though either very again slightly little also keeping going
 over off up down out away around into onto past there here this that next time every
 some any much enough all each again

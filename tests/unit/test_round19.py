@@ -46,7 +46,23 @@ DEMO = [
     # good enough somewhere, beside the request for another place
     ("quick enough near the jug, slower near the apple", ["obj_speed_decrease:apple"]),   # main asked
     ("not quick enough near the jug", ["obj_speed_increase:water jug"]),   # as before: negated, the complaint
+
+    # round 19's sweeps: "plus" joins two changes; two different speed words are no speed over time
+    ("further from the bowl plus a touch higher", ["obj_distance_increase:bowl", "z_cart_increase"]),   # main refused
+    ("a touch slower and quicker near the jug", ["speed_decrease", "obj_speed_increase:water jug"]),    # main refused
+    ("quicker and quicker", None),                                         # as before: a speed over time
 ]
+
+FEEDING = [
+    ("his mouth can't quite reach the spoon", ["obj_distance_decrease:mouth"]),   # main went FURTHER
+    ("back the spoon off from his mouth a bit", ["obj_distance_increase:mouth"]),  # main went BACK
+    ("ease off close to his chin", None),                                  # as before: no chin in the scene
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), FEEDING)
+def test_round_19_mends_on_the_feeding_scene(matcher, feeding, line, expected):
+    check_line(matcher, feeding, line, expected)
 
 
 @pytest.mark.parametrize(("line", "expected"), DEMO)
@@ -56,7 +72,7 @@ def test_round_19_mends_on_the_demo_scene(matcher, demo, line, expected):
 
 def test_fresh_lines_are_in_no_data_file():
     said = tuning_utterances()
-    assert not [line for line, _ in DEMO if line.lower() in said]
+    assert not [line for line, _ in [*DEMO, *FEEDING] if line.lower() in said]
 
 
 def test_no_and_a_comparative_asks_with_both_readings(matcher, demo):
