@@ -23,7 +23,9 @@ DEMO = [
     # a comparison with a picture opening the line is how the motion is; the request after it answers it
     ("slower than a Tuesday queue at the post office, speed up", ["speed_increase"]),   # main asked
     ("faster than the express on the main line, slow it down", ["speed_decrease"]),     # main asked "opposites"
-    ("slower than the last run, speed up", None),                          # as before: a run is a measure, not a picture
+    # a run is a measure, not a picture: the rules ask (opposites); since round 19 (the reader retrained with val19) the
+    # learned reader reads it as the complaint it is and applies the speed-up (p=0.80, over its floor of 0.70)
+    ("slower than the last run, speed up", ["speed_increase"]),
     ("slower than the ferry at low tide", None),                           # as before: alone it asks
     # the motion itself is no thing nudged
     ("nudge the route a little further right", ["y_cart_increase"]),       # main refused a touch
