@@ -44,6 +44,7 @@ from dataclasses import dataclass, replace
 from extract_chat.dialogue.way_words import WAY_WORDS, names_change
 from extract_chat.features.model import Feature
 from extract_chat.language.discourse import strip_discourse
+from extract_chat.language.hawaii_pidgin import read_hawaii_pidgin
 from extract_chat.language.intensity import (
     W_SMALL,
     length_unit,
@@ -117,9 +118,9 @@ _INTENSITY_WORDS = {"a", "bit", "little", "tiny", "wee", "tad", "touch", "slight
 
 def without_surrounding_words(text: str) -> str:
     """The line without the words around its request: "hey, more", "the other way, thanks"
-    (`strip_discourse`), "one more centimetre lah" (`drop_particles`). One place for both readers
-    of a follow-up (`normalise`, `_followup_and_more`), which had each spelt it out."""
-    return strip_discourse(drop_particles(text)[0])[0]
+    (`strip_discourse`), "one more centimetre lah" (`drop_particles`), "brah, anodda 1 cm" (`hawaii_pidgin`, round
+    19). One place for both readers of a follow-up (`normalise`, `_followup_and_more`), which had each spelt it out."""
+    return strip_discourse(drop_particles(read_hawaii_pidgin(text)[0])[0])[0]
 
 
 def normalise(text: str) -> str:

@@ -54,6 +54,11 @@ _NEEDS_DONE = re.compile(
 """"needs" before a past participle, as Pittsburgh, Scotland and the Midlands say it: "the arm needs brought back"
 is "needs to be brought back" (round 18, val18: unread, nothing in the line asked for a change)."""
 
+_DOE = re.compile(r"(?<!\bthe\s)(?<!\ba\s)(?<!\bthat\s)(?<!\bthis\s)(?<!\bmy\s)(?<![\w'])doe(?=\s*(?:[,.;!?]|$))",
+                  re.IGNORECASE)
+""""doe" closing a clause, as Detroit says "though" ("too close to the cup doe, back off": round 19, set 19, refused for
+an absent "cup doe"); never the deer ("the doe")."""
+
 
 def well_as_very(text: str) -> str:
     """The line with "well" before a degree said as "very" ("it's well slow"); the tag-question reader uses it too."""
@@ -73,6 +78,7 @@ def read_dialect_words(text: str) -> tuple[str, str | None]:
     out = _OWER.sub(lambda m: swap(m, "over"), out)
     out = _WELL_AS_VERY.sub(lambda m: swap(m, "very"), out)
     out = _NEEDS_DONE.sub(lambda m: swap(m, f"{m.group(1)} to be "), out)
+    out = _DOE.sub(lambda m: swap(m, "though"), out)
     if not said:
         return text, None
     return out, f"read dialect words as English: {', '.join(repr(w) for w in dict.fromkeys(said))}"

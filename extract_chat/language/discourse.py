@@ -27,9 +27,13 @@ _COURTESIES = (r"jërëjëf|jerejef|daalụ|daalu|biko|"
                r"hle|ke\s+a\s+leboha|nyabuneka|murakoze|yego|lutfan|rahmat|tashakkur|haýyş|hayys|sag\s+bol|hawa|"
                r"karunakarala|istuti|ayubowan|dumela|mwaramutse|salom|"
                # round 19 (val19): Chichewa, Cebuano, Sundanese, Ewe, West Frisian, Galician
-               r"chonde|zikomo|palihug|salamat|punten|hatur\s+nuhun|akpe|meɖekuku|medekuku|asjebleaft|tankewol|grazas")
+               r"chonde|zikomo|palihug|salamat|punten|hatur\s+nuhun|akpe|meɖekuku|medekuku|asjebleaft|tankewol|grazas|"
+               # round 19 (set 19, after its measurement): Twi, Lingala, Kikuyu, Uyghur, Faroese, Luxembourgish, Breton
+               r"mepa\s+wo\s+kyew|medaase|matondo|palado|ni\s+ngatho|nĩ\s+ngatho|yaxshimusiz|rehmet|rahmet|takk\s+fyri|"
+               r"wannechgelift|merci\s+villmools|trugarez|mar\s+plij")
 """Thanks, please and yes of other languages (Wolof, Igbo; Sesotho, Kinyarwanda, Tajik, Turkmen, Sinhala; Chichewa,
-Cebuano, Sundanese, Ewe, West Frisian, Galician) said before or after a request (rounds 17-19)."""
+Cebuano, Sundanese, Ewe, West Frisian, Galician; Twi, Lingala, Kikuyu, Uyghur, Faroese, Luxembourgish, Breton) said
+before or after a request (rounds 17-19)."""
 _PLEASE_NO_COMMA = r"chonde|palihug|punten|biko|meɖekuku|medekuku"
 """Please of other languages, which open a request without a comma ("chonde the bowl is too near, ..."; round 19,
 val19: "chonde the bowl" was read as a thing done to the bowl)."""
@@ -37,6 +41,8 @@ val19: "chonde the bowl" was read as a thing done to the bowl)."""
 _OPENER_WORD = (
     r"hey|hi|hello|oi|um+|uh+|uhm+|erm*|hmm+|mm+|oh|ah|look|listen|so|well|alright|all\s+right|"
     r"ok(?:ay)?|k|yeah|honestly|seriously|basically|anyway|anyways|good\s+grief|jeez|geez|gosh|man|dude|yikes|oof|"
+    # round 19 (set 19, after its measurement): a term of address before its comma ("brah, anodda 1 cm" was refused)
+    r"bro|brah|bruh|bruv|cuz|fam|"
     r"ugh+|meh|blimey|crikey|ooh|eh|sheesh|phew|"
     r"ok(?:ay)?\s+so|alright\s+so|so\s+yeah|right\s+so|"
     # round 15 (val15 and the tuning sets): exclamations of other languages before their comma ("aduh, too fast and too

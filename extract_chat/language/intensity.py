@@ -845,6 +845,10 @@ _RUNS_AFTER = re.compile(r"\s+(?:[a-z]+\s+)?(?:passes|runs|laps|cycles|rounds|re
 scope10's slot reader read it as no amount, and the line went slower: half of a line words10's test asks about)."""
 
 
+_ROAD_NAME_RE = re.compile(r"\b(?:(?:I|A|M|B|N|E|US|SR)-?\d{1,3}|(?i:route|highway|hwy|interstate)\s+\d{1,3})\b(?![.,]\d)")
+"""A road's name ("I-94", "the M25", "route 66", "the A1"): its number counts no amount."""
+
+
 @lru_cache(maxsize=4096)
 def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity, ...]:
     """`find_quantities`, remembered (Quantity is frozen): one line is read for amounts
@@ -864,6 +868,8 @@ def _find_quantities(text: str, object_names: tuple[str, ...]) -> tuple[Quantity
         _take(taken, span)  # a count of things or a time in a story, no amount (`_COUNT_RE`)
     for m in _ORDINAL_RE.finditer(text):
         _take(taken, m.span())  # round 16: "for the 3rd time, lower" asked what '3rd' measures
+    for m in _ROAD_NAME_RE.finditer(text):
+        _take(taken, m.span())  # round 19 (set 19): "slower than I-94 in construction season" read "94 in" as inches
     found: list[Quantity] = []
 
     def add(q: Quantity) -> None:

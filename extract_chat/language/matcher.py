@@ -97,6 +97,7 @@ from extract_chat.language.discourse import (
     unshout,
 )
 from extract_chat.language.encoder import CachedEncoder
+from extract_chat.language.hawaii_pidgin import read_hawaii_pidgin
 from extract_chat.language.height_talk import read_height_talk
 from extract_chat.language.intensity import (
     Modifiers,
@@ -122,6 +123,7 @@ from extract_chat.language.local_speed import (
     speed_place,
 )
 from extract_chat.language.manner import drop_urgency
+from extract_chat.language.markdown_marks import read_markdown
 from extract_chat.language.name_slips import NameSlip, ask_before_acting, slips_of
 from extract_chat.language.near_talk import read_near_talk
 from extract_chat.language.notation import read_axis_notation, read_axis_words
@@ -215,9 +217,9 @@ from extract_chat.language.speech_acts import (
 from extract_chat.language.speed_talk import speed_aside, speed_idiom_side, speed_idiom_spans
 from extract_chat.language.speed_words import read_speed_words
 from extract_chat.language.state_then_remedy import (
-    NEVER_THE_MOTION_DID,
     drop_other_thing_before_order,
     drop_reaction_before_remedy,
+    only_other_thing,
     read_state_then_remedy,
 )
 from extract_chat.language.stop_nouns import blank_stop_nouns
@@ -342,9 +344,11 @@ distance asked in the same line, the room round that thing. "can it do a loop", 
 
 
 def clean_utterance(text: str) -> str:
-    """Normalise what was typed; empty, over-long or non-text input is a user error."""
+    """Normalise what was typed; empty, over-long or non-text input is a user error. Markdown's marks are taken off
+    here, before every reader of the line and of a follow-up (`markdown_marks`: "**1.25x** the speed")."""
     if not isinstance(text, str):
         raise UserInputError("a correction must be text")
+    text = read_markdown(text)[0]
     text = _VULGAR_FRACTION.sub(_spelt_fraction, text)
     text = unicodedata.normalize("NFKC", text)
     text = "".join(" " if unicodedata.category(c).startswith("C") else c for c in text)
@@ -541,17 +545,19 @@ def _read_before_typos(text: str, names: list[str]) -> tuple[str, str | None]:
     Order matters: the speed said in another language first ("piano piano near the apple", "da sauri"; round 17),
     before the chat reader takes its words for English shorthand ("da" for "the"); a reply quoted back at the start
     and a clause that trails off ("it's... really slow"; round 18); West African Pidgin ("e slow too much" went
-    SLOWER; round 18) before the chat reader reads "too much near" as "too near"; then a line typed as in a chat
+    SLOWER; round 18) before the chat reader reads "too much near" as "too near", and Hawaiian Pidgin ("stay too fast";
+    round 19); then a line typed as in a chat
     ("dont", "its", "pls", "ur", "more slow": every reader below knows the punctuated words only); Singlish sentence
     particles (round 12: "... off the cup lah" was an absent "cup lah"); dialect words ("dinnae", "ower close",
     "awfy", "tae": the typo reader took "awfy" for "away"); an aside in brackets (round 17: "too slow (I think it's
     the default speed) so faster please")."""
     text, note = read_speed_words(text)
-    for read in (drop_quoted_reply, join_trailing_off, lambda t, _: read_pidgin(t), read_texting,
-                 lambda t, _: drop_particles(t), lambda t, _: read_dialect_words(t), read_brackets):
+    for read in (drop_quoted_reply, join_trailing_off, lambda t, _: read_pidgin(t), lambda t, _: read_hawaii_pidgin(t),
+                 read_texting, lambda t, _: drop_particles(t), lambda t, _: read_dialect_words(t), read_brackets):
         text, said = read(text, names)
         note = _merged(note, said)
     return text, note
+
 
 class Matcher:
     """Scores utterances against a scene's features and applies the decision policy."""
@@ -1043,8 +1049,7 @@ class Matcher:
                 and not any(o.start() >= story.end() or o.end() <= story.start() for o in _ORDER_CLAUSE.finditer(low_text)):
             # round 16 (set 15, tuning): "that's the fastest I've ever set one up" went DOWN
             doubt = "a superlative of the speaker's own experience ('the fastest I've ever ...'), and no order"
-        if doubt is None and NEVER_THE_MOTION_DID.match(low_masked := " ".join(mask_objects(text, names).lower().split())) \
-                and not _ORDER_CLAUSE.search(low_masked) and not _THE_ARM_AS_SUBJECT.search(low_masked):
+        if doubt is None and only_other_thing(text, names):
             doubt = "a thing that is never the motion did something ('the lights went down too fast'): its ways are its own"
         if doubt is None and (_OTHER_SUBJECT.match(masked := mask_objects(text, names)) or _bare_other_subject(masked)) \
                 and not _asks_for_change(text, names, False):

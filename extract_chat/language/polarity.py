@@ -177,6 +177,8 @@ ORDERED_BACK = "".join(rf"(?<!\b{w}\s)" for w in (
 
 _OTHER_TOPIC = (
     # (round 19's sweep: "speed up next to the cup" is no "up next": it had no direction word and asked)
+    # (round 19, set 19: "the cheese went down well at the market" went DOWN: how a thing was liked)
+    r"(?:went|go|goes|going|gone)\s+down\s+(?:well|badly|a\s+treat|a\s+storm|great|fine|nicely)\b|"
     r"up\s+(?:next(?!\s+to\b)|until|till|til|to\s+now|to\s+this\s+point|to\s+then|to\s+yesterday|to\s+today)\b"
     r"|(?:^|(?<=[,;:.!?]\s))(?:(?:we'?re|we\s+are|you'?re|you\s+are|i'?m|i\s+am|they'?re|he'?s|she'?s|it'?s)\s+)?up\s+next"
     r"|" + ORDERED_BACK + r"back\s+(?:when|then" + _NO_ORDER_AFTER + r"|in\s+the\s+day|"
@@ -621,7 +623,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # speed idioms that want faster
     (r"(?:tak(?:e|es|ing)|took|taken)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day|an?\s+(?:eternity|lifetime|age|century|eon|aeon)|"
      r"years|hours|centuries|eons|aeons)|(?:got|have)\s+all\s+day|"
-     r"(?<!ing\s)all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|grass\s+grow|snail'?s?|tortoise|turtle|molasses|"
+     # (round 19, set 19: not the speaker's own work, "that felt hood took me all week" went FASTER near it)
+     r"(?<!ing\s)(?<!\btook\sme\s)(?<!\btook\sus\s)(?<!\btakes\sme\s)(?<!\bspent\s)"
+     r"all\s+(?:day|afternoon|morning|evening|night|week)|paint\s+dry|grass\s+grow|snail'?s?|tortoise|turtle|molasses|"
      r"glacier|glacial|sloth|get\s+the\s+lead\s+out|"
      r"slow\s+as\s+(?:molasses|a\s+snail|treacle|a\s+tortoise|a\s+turtle)|"
      # "drags on" is time, "drags on the table" is height (read below)
@@ -959,7 +963,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"creep(?=\s+(?:it|them|the\s+\w+)\s+(?:back|forward|up|down|left|right|over|in|out|along|closer|nearer|further|"
      r"farther|away|towards?|a\s+(?:bit|little|touch|tad))\b)", None, 0, False),
     # "bring it back right", "bring it back across to the left", "back over to the right": a return, not depth
-    (r"back(?=\s+(?:(?:across|over|round|around)\s+)?(?:(?:to|towards?)\s+(?:the\s+)?)?(?:right|left)\b)", None, 0, False),
+    # (round 19, set 19: or with its amount between, "too far, back 1 cm to the right" also went BACK)
+    (r"back(?=\s+(?:(?:by\s+)?\d+(?:[.,]\d+)?\s*(?:cm|mm|m|in|inch(?:es)?|centimet(?:re|er)s?|millimet(?:re|er)s?)\s+)?"
+     r"(?:(?:across|over|round|around)\s+)?(?:(?:to|towards?)\s+(?:the\s+)?)?(?:right|left)\b)", None, 0, False),
     # "it's creeping too far to the right", "it creeps over to the left": a verb of drifting, not of speed
     (r"creep(?:s|ing)?(?=\s+(?:(?:too|so|way|a\s+bit|a\s+little|further|farther|much|ever|slowly|gradually)\s+)*(?:far\s+)?"
      r"(?:(?:over|across|out|off)\s+)?(?:(?:to|towards?|into)\s+(?:the\s+|her\s+|his\s+|my\s+|your\s+|their\s+)?)?"

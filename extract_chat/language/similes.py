@@ -39,6 +39,17 @@ _SIMILE_BETWEEN_COMMAS = re.compile(
 """val15: the simile between two parts ("slow it down, like pouring a stout, no rush": "pouring" was refused as a
 task); what comes after it is kept. It is dropped after a way, or before one."""
 
+_LIKE_A_THING = (r"like\s+(?:i'?m\s+|i\s+am\s+|we'?re\s+|you'?re\s+|(?:a|an)\s+(?!(?:bit|little|touch|tad|lot|few|couple)\b)"
+                 r"[a-z-]+\b)[^,.;!?]*")
+"""A simile of a thing or the speaker ("like a rope off the drum", "like a reel on fast-forward", "like I'm going up the
+spire rung by rung"): round 19 (set 19, after its measurement), its things were absent objects and its "up" or "fast"
+ways of their own."""
+_THING_SIMILE_BETWEEN_COMMAS = re.compile(
+    r"^(?P<main>.*?\S)\s*,\s+(?P<simile>" + _LIKE_A_THING + r")\s*,\s*(?P<rest>\S.*)$", re.IGNORECASE)
+_SIMILE_AFTER_MOTION = re.compile(
+    r"^(?P<main>.*?\b(?:runs?|running|moves?|moving|goes|going|creeps?|creeping|crawls?|crawling|drags?|dragging|"
+    r"comes?|coming|swings?|swinging)(?:\s+along)?)\s*,?\s+(?P<simile>" + _LIKE_A_THING + r")\s*,\s*(?P<rest>\S.*)$",
+    re.IGNORECASE)
 _LEADING_SIMILE = re.compile(
     r"^\s*(?P<simile>(?:just\s+)?like\s+(?:you'?re\s+|you\s+are\s+|someone\s+|somebody\s+)?[a-z]+ing\b[^,.;!?]*)\s*,\s*"
     r"(?P<rest>\S.*)$", re.IGNORECASE)
@@ -50,11 +61,15 @@ def drop_trailing_simile(text: str) -> tuple[str, str | None]:
     m = _TRAILING_SIMILE.match(text)
     if m is not None and _WAY.search(m.group("main")):
         return m.group("main").rstrip(" ,"), f"left out {m.group('simile')!r}: a simile of how the change should look"
-    m = _SIMILE_BETWEEN_COMMAS.match(text)
+    m = _SIMILE_BETWEEN_COMMAS.match(text) or _THING_SIMILE_BETWEEN_COMMAS.match(text)
     # (round 19, val19: or before one, "steady, like walking up on ewes, slower": its "up" stood against the speed)
     if m is not None and (_WAY.search(m.group("main")) or _WAY.search(m.group("rest"))):
         return (f"{m.group('main').rstrip(' ,')}, {m.group('rest')}",
                 f"left out {m.group('simile')!r}: a simile of how the change should look")
+    m = _SIMILE_AFTER_MOTION.match(text)
+    if m is not None and _WAY.search(m.group("rest")):
+        return (f"{m.group('main').rstrip(' ,')}, {m.group('rest')}",
+                f"left out {m.group('simile')!r}: a simile of how the motion is")
     m = _LEADING_SIMILE.match(text)
     if m is not None and _WAY.search(m.group("rest")):
         return m.group("rest"), f"left out {m.group('simile')!r}: a simile of how the change should look"

@@ -34,6 +34,11 @@ _SLOWLY = {
     "butle butle": "Sesotho", "butle": "Sesotho", "buhoro buhoro": "Kinyarwanda", "buhoro": "Kinyarwanda",
     "ohista ohista": "Tajik", "ohista": "Tajik", "ýuwaş ýuwaş": "Turkmen", "ýuwaş": "Turkmen", "yuwas yuwas": "Turkmen",
     "hemin hemin": "Sinhala", "hemin": "Sinhala",
+    # round 19 (set 19, after its measurement): "asta" and "malembe" only doubled ("asta" is a name; a lone "malembe"
+    # opens a remark as well: "malembe, I am still learning English")
+    "breoo breoo": "Twi", "brɛoo brɛoo": "Twi", "breoo": "Twi", "brɛoo": "Twi", "malembe malembe": "Lingala",
+    "kahora kahora": "Kikuyu", "kahora": "Kikuyu", "asta asta": "Uyghur",
+    "goustadik": "Breton", "goustadig": "Breton",
 }
 _QUICKLY = {
     "jaldi": "Hindi", "jaldi jaldi": "Hindi", "schnell": "German", "schneller": "German", "vite": "French",
@@ -45,6 +50,9 @@ _QUICKLY = {
     # round 18 (set 18, after its measurement)
     "kapele": "Sesotho", "ka bonako": "Tswana", "vuba vuba": "Kinyarwanda", "vuba": "Kinyarwanda", "tez": "Tajik",
     "çalt": "Turkmen", "ikmanin": "Sinhala",
+    # round 19 (set 19, after its measurement)
+    "ntem ntem": "Twi", "ntɛm ntɛm": "Twi", "ntem": "Twi", "ntɛm": "Twi", "noki noki": "Lingala", "noki": "Lingala",
+    "narua": "Kikuyu", "tez tez": "Uyghur", "séier": "Luxembourgish", "seier": "Luxembourgish", "buan": "Breton",
 }
 _A_LITTLE = {
     "thoda": "Hindi", "thora": "Hindi", "thodu": "Gujarati", "konchem": "Telugu", "swalpa": "Kannada",

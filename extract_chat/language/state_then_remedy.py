@@ -116,12 +116,18 @@ def drop_reaction_before_remedy(text: str) -> tuple[str, str | None]:
 NEVER_THE_MOTION_DID = re.compile(
     r"^(?:the|my|our|your|those|these|all\s+the)\s+(?:stage\s+|house\s+|street\s+)?(?:lights|lighting|curtains?|music|sun|"
     r"rain|weather|traffic|audience|crowd|queue|photos|pictures|tide|sea|prices|kids|children|dogs?|cats?|sheep|ewes|"
-    r"lambs|cattle|horses?|neighbours|guests)\s+(?:(?:all|just|really|always)\s+)?(?:went|came|go|goes|come|comes|got|get|"
-    r"gets|fell|fall|falls|rose|rise|rises|ran|run|runs|[a-z]+ed)\b", re.IGNORECASE)
+    r"lambs|cattle|horses?|neighbours|guests)"
+    # (round 19, set 19: where it was, "the traffic on Woodward was so slow this morning" went FASTER)
+    r"(?:\s+(?:on|in|at|along|outside|round|around)\s+(?:the\s+)?[a-z0-9-]+(?:\s+[a-z]+)?)?"
+    r"\s+(?:(?:all|just|really|always)\s+)?(?:went|came|go|goes|come|comes|got|get|"
+    r"gets|fell|fall|falls|rose|rise|rises|ran|run|runs|was|were|is|are|[a-z]+ed)\b", re.IGNORECASE)
 """Round 19 (val19): a thing that is never the motion doing something ("the lights went down too fast in the last
 scene" went DOWN and SLOWER): its ways and speeds are its own. Only things no arm's run is named for (a job's name,
 "the routine went too fast", is the motion)."""
-_CLAUSE_END = re.compile(r"\s*(?:[,;:!]|\.(?!\d)|\s-|\bso\b)\s*")
+_CLAUSE_END = re.compile(r"\s*(?:[,;:!]|\.(?!\d)|\s-|\bso\b(?=\s+(?:please|can|could|would|go|move|make|bring|"
+                         r"slow\s+(?:it|things|down)|speed\s+(?:it|things|up)|lower|raise|lift|get|keep|back|give|take|ease|"
+                         r"drop)\b))\s*")
+"""Where the other thing's clause ends: a mark, a dash, or "so" before an order (never the degree: "was so slow")."""
 
 
 def drop_other_thing_before_order(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:
@@ -139,3 +145,13 @@ def drop_other_thing_before_order(text: str, object_names: Sequence[str] = ()) -
         return text, None
     said = text[:brk.start()].strip()
     return rest, f"read {said!r} as how another thing is (never the motion), and {rest!r} as the change"
+
+
+def only_other_thing(text: str, object_names: Sequence[str] = ()) -> bool:
+    """Whether the whole line says how a thing that is never the motion is or went ("the lights went down too fast in
+    the last scene", "the traffic on Woodward was so slow this morning"), in one clause: no change is asked."""
+    low = " ".join(text.lower().split())
+    m = NEVER_THE_MOTION_DID.match(low)
+    if m is None or any(w in m.group(0).split() for n in object_names for w in n.lower().split()):
+        return False
+    return _CLAUSE_END.search(low, m.end()) is None

@@ -112,13 +112,17 @@ _INTO_OBJECT = (r"(?:^|[,;.!?]\s*|\b(?:and|then|please|now|just|also|so)\s+)(?:g
 cup", "move down onto the apple", "go inside the bowl" is contact, not a distance. Only as a
 request opening its clause: "it nearly went into the bowl" and "don't go into the jug" are not."""
 
+_NOT_A_TIME = (r"(?!\s+(?:then|now|(?:next\s+|this\s+|the\s+end\s+of\s+)?(?:christmas|easter|tomorrow|tonight|"
+               r"midnight|noon|lunch|dinner|teatime|monday|tuesday|wednesday|thursday|friday|saturday|sunday|week|month|year|"
+               r"spring|summer|autumn|winter|morning|evening|the\s+weekend)\b))")
+"""After "by": no time ("finish by then", "we'll finish by Christmas": round 19, set 19, refused as an end point)."""
 _PLACE_COMPLEMENT = (r"(?:from|at(?!\s+(?:once|last|least|most|first|all|(?:a|the\s+same)\s+(?:time|rate|pace|speed)))|"
-                     r"on(?!\s+(?:time|schedule|cue|its\s+own))|onto|into\s+(?:the|that|this)|by(?!\s+(?:\d|half|a\s+|then|now))|near|nearer|next\s+to|beside|over|above|under|below|behind|"
+                     r"on(?!\s+(?:time|schedule|cue|its\s+own))|onto|into\s+(?:the|that|this)|by(?!\s+(?:\d|half|a\s+))" + _NOT_A_TIME + r"|near|nearer|next\s+to|beside|over|above|under|below|behind|"
                      r"on\s+top\s+of|in\s+front\s+of|alongside|closer|further|farther|higher|lower|more\s+to|to\s+the\s+(?:left|right)|"
                      r"somewhere|elsewhere|anywhere|(?:a\s+)?(?:different|new|other)\s+(?:spot|place|point|position|location|side)|"
                      r"another\s+(?:spot|place|point|position|location))\b")
 """Where a motion starts or ends, said after the verb (not a time: "finish in half the time", "end at
-once", "start on cue", "finish by then")."""
+once", "start on cue", "finish by then", "we'll finish by Christmas": round 19, set 19, refused as an end point)."""
 _VERB_TAIL = r"(?:\s+(?!(?:and|but|then|while|or|so|faster|slower|quicker)\b)[a-z']+){0,3}?\s+"
 """Up to three words between a verb of starting or ending and its place ("start its run next to
 the jug", "wrap up the motion on top of the bowl", "set off from", "finish up over the apple")."""
@@ -189,7 +193,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"grip\s+(?:the|it|that|this))\b"),
     ("release", "release or put down objects",
      r"\b(?:release\w*|let\s+go|let\s+(?:it|them|that|this)\s+(?:drop|fall)|drop(?:s|ped|ping)?\s+(?:the|a|an|that|this)\s+" + _NOT_THE_ARM + r"\w+|"
-     r"drop(?:s|ped|ping)?\s+it\s+(?:in|into|on|onto|off)|put\s+(?:it|the\s+\w+(?:\s+\w+)?|that)\s+down|"
+     r"drop(?:s|ped|ping)?\s+it\s+(?:in|into|on|onto|off)|"
+     # round 19 (set 19): a thing left at a place ("lower the spoon, then drop it by her mouth" went LOWER, half the line)
+     r"drop(?:s|ped|ping)?\s+it\s+(?:by|at|near|beside|next\s+to)\s+(?:the|her|his|their|my|your)\s+|put\s+(?:it|the\s+\w+(?:\s+\w+)?|that)\s+down|"
      r"set\s+(?:it|the\s+\w+)\s+down|place\s+(?:it|the)|"
      # putting a thing somewhere: "leave the cup on the table", "dump it in the bowl"
      # "drop it down a tad" is a height change: "down" with an amount after it is the arm's way; so is "drop it down"
@@ -249,7 +255,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # the end kept where it is while the rest moves: "shift it up but keep the end where it is"
      r"(?:keep|leave|hold)(?:s|ing)?\s+the\s+(?:end|goal|target|finish|end\s+point|destination|last\s+point)\s+(?:where|in\s+place|"
      r"fixed|the\s+same|put|as\s+it\s+is|unchanged|alone)|"
-     r"endpoint|end\s+point|finish(?:es|ing)?\s+(?:at|over|near|beside|by|the\s+motion|closer|higher|lower|next|further|"
+     r"endpoint|end\s+point|finish(?:es|ing)?\s+(?:at|over|near|beside|by" + _NOT_A_TIME + r"|the\s+motion|closer|higher|lower|next|further|"
      r"farther|left|right|more|in\s+front|behind|above|below)|"
      r"end(?:s|ing)?\s+(?:a\s+)?(?:bit|little|tad|touch|lot)\s+(?:further|farther|higher|lower|closer|more|left|right|"
      r"forward|back)|"
@@ -317,6 +323,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"steady\s+(?:speed|pace)|even\s+pace|accelerat\w*\s+(?:to|towards|toward|into|until|at|as(?!\s+well\b)|after|before|gradually)|"
      r"decelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|ramp\w*|gradual\w*|progressiv\w*|"
      r"little\s+by\s+little|faster\s+and\s+faster|slower\s+and\s+slower|quicker\s+and\s+quicker|"
+     # round 19 (set 19): "slowing down more and more as it gets there" slowed the whole motion
+     rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+(?:more\s+and\s+more|less\s+and\s+less)\b|"
+     r"(?:more\s+and\s+more|less\s+and\s+less)\s+(?:slowly|quickly|slow|fast|gently)\b|"
      # (round 19's sweep: "a bit slower and faster near the apple" is two changes, no speed over time)
      # round 14: "as you go by the prop basket" is a place, the speed near it; round 19 (val19): "steady as you go" is
      # the helm's order to hold the course, no speed over time

@@ -114,3 +114,65 @@ def test_half_that_again_after_a_length_is_still_half_of_it_on_top(new_session):
 def test_a_repair_that_says_its_amount_restates_the_change(matcher, demo, line, amount, feature):
     result = matcher.match(line, demo)
     assert [(f.feature.id, f.amount) for f in result.features] == [(feature, pytest.approx(amount))], result.notes
+
+
+AFTER_SET_19 = [
+    # Hawaiian Pidgin (`language.hawaii_pidgin`)
+    ("dat ting stay choke fast, ease off", ["speed_decrease"]),            # as before
+    ("shoots, lift um up little bit", ["z_cart_increase"]),                # "shoots" read as a speed on main
+    ("stay close to the jug", ["obj_distance_decrease:water jug"]),         # as before: the English order
+    # a thing that is never the motion, said in one clause, or where it was
+    ("the queue at the bakery was so slow today", None),                   # main went FASTER
+    ("the apples went down a treat at the fete", None),                    # main went DOWN
+    ("that bowl took me all week", None),                                  # main went FASTER near the bowl
+    # a thing left at a place; a speed more and more
+    ("lower, then drop it at the bowl", None),                             # main went LOWER: half the line
+    ("further from the jug, slowing down more and more", None),            # main went further and slower
+    # a road's number is no amount; Detroit's "doe"; similes of a thing or of the speaker
+    ("faster, it crawls like the A1 on a bank holiday", ["speed_increase"]),   # as before
+    ("it's a bit near the bowl doe, give it room", ["obj_distance_increase:bowl"]),   # main refused a "bowl doe"
+    ("it's dragging like a cart with no wheels, quicker", ["speed_increase"]),   # as before
+    ("it's moving like I'm climbing up a ladder, faster please", ["speed_increase"]),   # main asked
+    # a time after "by" is no end point
+    ("it's that slow we'll finish by teatime, speed up", ["speed_increase"]),   # main refused an end point
+    ("finish by the apple", None),                                         # as before: an end point
+    # the speed said in set 19's languages
+    ("kahora near the cup", ["obj_speed_decrease:cup"]),                   # main asked
+    ("noki noki past the cup", ["obj_speed_increase:cup"]),                # main asked
+    ("malembe, that is how we say hello", None),                           # a lone "malembe" opens a remark too
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), AFTER_SET_19)
+def test_round_19_mends_after_set_19(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
+def test_set_19_lines_are_fresh():
+    said = tuning_utterances()
+    assert not [line for line, _ in AFTER_SET_19 if line.lower() in said]
+
+
+@pytest.mark.parametrize(("line", "plain"), [
+    ("**1.25x** the current speed", "1.25x the current speed"),
+    ("`left` by 3 cm", "left by 3 cm"),
+    ("- go higher", "go higher"),
+    ("*slower* please", "slower please"),
+    ("move 5*2 cm", "move 5*2 cm"),                    # a lone star stays
+    ("closer to the water_jug", "closer to the water_jug"),   # so does an underscore inside a word
+])
+def test_markdown_marks_are_taken_off(line, plain):
+    from extract_chat.language.matcher import clean_utterance
+
+    assert clean_utterance(line) == plain
+
+
+def test_a_follow_up_with_hawaiian_pidgin_and_address(new_session):
+    session = new_session("demo.json")
+    assert session.handle("move it 2 cm to the left").kind == "applied"
+    assert session.handle("brah, anodda 2 cm").kind == "applied"          # refused on main
+
+
+def test_back_with_its_amount_before_a_side_is_that_side(matcher, demo):
+    r = matcher.match("back 2 cm to the left", demo)
+    assert [(f.feature.id, f.amount) for f in r.features] == [("y_cart_decrease", pytest.approx(0.02))], r.notes

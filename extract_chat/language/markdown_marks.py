@@ -1,0 +1,29 @@
+"""Markdown's marks read as the plain words they wrap ("**1.25x** the current speed" is "1.25x the current speed").
+
+Why: people who write in chat tools and issue trackers all day type Markdown without thinking: bold or italic for
+the word that matters, backticks round a value, a bullet before each request. Set 19 (after its measurement) had
+"**1.25x** the current speed" ask which way (the factor's "x" was glued to the asterisks) and "`left` by 3 cm" lines.
+The marks carry no meaning for the motion, so they are taken off: bold and italic (`**`, `__`, a single `*` or `_`
+round a word), backticks, and a bullet or a numbered item opening the line. A lone "*" (a footnote, "5*2") and an
+underscore inside a word ("water_jug") stay.
+"""
+
+from __future__ import annotations
+
+import re
+
+_WRAPPED = re.compile(r"(\*\*|__|`+)(?=\S)(.+?)(?<=\S)\1")
+_SINGLE = re.compile(r"(?<![\w*])([*_])(?=[^\s*_])([^*_\n]+?)(?<=[^\s*_])\1(?![\w*])")
+_BULLET = re.compile(r"^\s*(?:[-*+\u2022]|\d{1,2}[.)])\s+(?=\S)")
+
+
+def read_markdown(text: str) -> tuple[str, str | None]:
+    """(the line without its Markdown marks, a note), or (text, None) when it has none."""
+    if not any(c in text for c in "*_`-+\u2022") and not text[:1].isdigit():
+        return text, None
+    out = _WRAPPED.sub(lambda m: m.group(2), text)
+    out = _SINGLE.sub(lambda m: m.group(2), out)
+    out = _BULLET.sub("", out)
+    if out == text:
+        return text, None
+    return out, f"read the Markdown marks in {text!r} as plain words: {out!r}"
