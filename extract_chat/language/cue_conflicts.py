@@ -100,8 +100,8 @@ NON_MOTION_PHRASES: tuple[tuple[str, re.Pattern], ...] = (
                                    r"[a-z]+(?:\s+[a-z]+)?)\s+back\b(?!\s+(?:a\s+bit|a\s+little|a\s+touch|further|more|"
                                    r"from|away|off|slightly|in|out|up|down|closer|nearer|towards?|here|a\s+notch|"
                                    # round 19's sweep: an amount says the move ("take it back 20 mm" asked)
-                                   r"\d+(?:[.,]\d+)?|by|an?\s+(?:inch|cm|centimet(?:re|er)|millimet(?:re|er)|mm)|half|one|two|"
-                                   r"three|four|five|six|seven|eight|nine|ten|fifteen|twenty)\b)")),
+                                   r"by|an?\s+(?:inch|cm|centimet(?:re|er)|millimet(?:re|er)|mm)|half|one|two|"
+                                   r"three|four|five|six|seven|eight|nine|ten|fifteen|twenty)\b)(?!\s+\d)")),
     ("an act no feature does", _rx(r"\bback\s+(?:to|into|onto|in)\s+(?:the\s+|its\s+|her\s+|his\s+)?object\b")),
     ("an act no feature does", _rx(r"\b(?:pick|scoop)\s+(?:it|that|this|them|the\s+object|object)\s+up\b")),
 )

@@ -65,6 +65,8 @@ _RISK = re.compile(
     r"not|no|never|nothing|without|neither|nor|needn'?t|doubt|doubts|convinced|sure|wonder|maybe|might|"
     # how it was, not what to do: "it was quicker yesterday", "earlier it went lower"
     r"was|were|went|did|had|earlier|yesterday|before|used\s+to|ago|last\s+time|"
+    # (round 19: the reader retrained on set 19 applied "it stayed further from the bowl this morning", a past state)
+    r"stayed|seemed|looked|felt|this\s+morning|this\s+afternoon|last\s+night|last\s+week|"
     # praise or liking, sincere ("now it's lower, perfect") or sarcastic ("great, faster", "terrific, higher")
     r"perfect|great|good|better|best|nice|like|likes|love|brilliant|splendid|fine|lovely|excellent|awesome|"
     r"amazing|wow|superb|fantastic|wonderful|marvellous|terrific|cool|"

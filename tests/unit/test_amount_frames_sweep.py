@@ -16,7 +16,7 @@ import pytest
 WAYS = (("up", "z_cart_increase"), ("down", "z_cart_decrease"), ("left", "y_cart_decrease"), ("right", "y_cart_increase"),
         ("forward", "x_cart_increase"), ("back", "x_cart_decrease"), ("higher", "z_cart_increase"),
         ("lower", "z_cart_decrease"), ("to the left", "y_cart_decrease"), ("to the right", "y_cart_increase"))
-AMOUNTS = (("2 cm", 0.02), ("2cm", 0.02), ("20 mm", 0.02), ("two centimetres", 0.02), ("an inch", 0.0254),
+AMOUNTS = (("2 cm", 0.02), ("2cm", 0.02), ("20 mm", 0.02), ("20mm", 0.02), ("two centimetres", 0.02), ("an inch", 0.0254),
            ("1 inch", 0.0254), ("3.5 cm", 0.035), ("0.03 m", 0.03), ("15 millimetres", 0.015),
            ("half a centimetre", 0.005), ("a centimetre", 0.01), ("5 centimeters", 0.05))
 VERBS = ("", "move it ", "take it ", "bring it ", "nudge it ")
