@@ -125,6 +125,19 @@ def judged(result, expected):
         acts(result, expected)
 
 
+def sweep_verdict(lines, results):
+    """(the lines acted on otherwise than expected, with what they did; how many asked) of a sweep over `lines`
+    ((line, expected feature id) pairs) and their results: the sweep tests' one verdict."""
+    wrong, asked = [], 0
+    for (line, expected), result in zip(lines, results, strict=True):
+        got = [] if result.needs_clarification else [f.feature.id for f in result.features]
+        if not got:
+            asked += 1
+        elif got != [expected]:
+            wrong.append((line, got))
+    return wrong, asked
+
+
 def check_line(matcher, scene, line, expected):
     """`line` matched on `scene`: acts on exactly `expected` (feature ids), or, when `expected`
     is None, asks or refuses and moves nothing (the lanes' one check of a line, `judged`)."""

@@ -9,6 +9,8 @@ fails it. Asking is allowed (some frames are ambiguous: "right, faster" may be "
 
 from __future__ import annotations
 
+from tests.conftest import sweep_verdict
+
 OPENERS = ("", "so ", "ok so ", "and so ", "well ", "right so ", "then ", "now ", "alright ", "yeah ", "hmm ", "um ",
            "like ", "also ", "just ", "please ", "can you ", "could you ", "maybe ", "i think ", "so yeah ", "ok then ",
            "and then ", "but ", "oh and ", "hey ", "wait ", "actually ", "honestly ", "mate ", "right, ", "so, ", "ok, ",
@@ -35,13 +37,6 @@ def _lines() -> list[tuple[str, str]]:
 def test_a_frame_round_a_plain_request_never_flips_or_replaces_it(matcher, demo):
     lines = _lines()
     results = matcher.match_many([line for line, _ in lines], demo)
-    wrong = []
-    asked = 0
-    for (line, expected), result in zip(lines, results, strict=True):
-        got = [] if result.needs_clarification else [f.feature.id for f in result.features]
-        if not got:
-            asked += 1
-        elif got != [expected]:
-            wrong.append((line, got))
+    wrong, asked = sweep_verdict(lines, results)
     assert not wrong, wrong
     assert asked < len(lines) // 20, asked   # a frame that makes every line ask is no fix either

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import itertools
 
+from tests.conftest import sweep_verdict
+
 FRAMES = ("it's {d}{s}", "its {d}{s}", "it is {d}{s}", "the arm is {d}{s}", "it {d}{s}", "{d}{s}")
 DEGREES = ("too ", "so ", "way too ", "really ", "a bit too ")
 STATES = (
@@ -34,12 +36,6 @@ def _lines() -> list[tuple[str, str]]:
 def test_a_complaint_and_its_remedy_never_flip_or_replace_it(matcher, demo):
     lines = _lines()
     results = matcher.match_many([line for line, _ in lines], demo)
-    wrong, asked = [], 0
-    for (line, expected), result in zip(lines, results, strict=True):
-        got = [] if result.needs_clarification else [f.feature.id for f in result.features]
-        if not got:
-            asked += 1
-        elif got != [expected]:
-            wrong.append((line, got))
+    wrong, asked = sweep_verdict(lines, results)
     assert not wrong, wrong
     assert asked < len(lines) // 50, asked

@@ -9,6 +9,8 @@ as a test over the real model: a slip that is read as another change fails it; a
 
 from __future__ import annotations
 
+from tests.conftest import sweep_verdict
+
 KEYBOARD = ("qwertyuiop", "asdfghjkl", "zxcvbnm")
 WORDS = {"higher": ("go {} please", "z_cart_increase"), "lower": ("a bit {} please", "z_cart_decrease"),
          "left": ("move it {} a bit", "y_cart_decrease"), "right": ("move it {} a bit", "y_cart_increase"),
@@ -41,12 +43,6 @@ def _slips(word: str) -> set[str]:
 def test_a_one_slip_typo_is_read_as_its_word_or_asked(matcher, demo):
     lines = [(frame.format(slip), expected) for word, (frame, expected) in WORDS.items() for slip in sorted(_slips(word))]
     results = matcher.match_many([line for line, _ in lines], demo)
-    wrong, asked = [], 0
-    for (line, expected), result in zip(lines, results, strict=True):
-        got = [] if result.needs_clarification else [f.feature.id for f in result.features]
-        if not got:
-            asked += 1
-        elif got != [expected]:
-            wrong.append((line, got))
+    wrong, asked = sweep_verdict(lines, results)
     assert not wrong, wrong
     assert asked < len(lines) // 20, asked
