@@ -2,7 +2,8 @@
 
 Why: people who write in chat tools and issue trackers all day type Markdown without thinking: bold or italic for
 the word that matters, backticks round a value, a bullet before each request. Set 19 (after its measurement) had
-"**1.25x** the current speed" ask which way (the factor's "x" was glued to the asterisks) and "`left` by 3 cm" lines.
+"**1.25x** the current speed" ask which way (the factor's "x" was glued to the asterisks), "**up** by `5 cm`" and
+"it should go `faster`".
 The marks carry no meaning for the motion, so they are taken off: bold and italic (`**`, `__`, a single `*` or `_`
 round a word), backticks, and a bullet or a numbered item opening the line. A lone "*" (a footnote, "5*2") and an
 underscore inside a word ("water_jug") stay.
@@ -18,7 +19,8 @@ _BULLET = re.compile(r"^\s*(?:[-*+\u2022]|\d{1,2}[.)])\s+(?=\S)")
 
 
 def read_markdown(text: str) -> tuple[str, str | None]:
-    """(the line without its Markdown marks, a note), or (text, None) when it has none."""
+    """(the line without its Markdown marks, a note), or (text, None) when it has none (`matcher.clean_utterance`
+    keeps the line only: the marks mean nothing for the motion)."""
     if not any(c in text for c in "*_`-+\u2022") and not text[:1].isdigit():
         return text, None
     out = _WRAPPED.sub(lambda m: m.group(2), text)

@@ -45,7 +45,8 @@ _CUE = re.compile(r"\b(?:wait|sorry|mean|meant|rather|scratch|make\s+that|correc
                   re.IGNORECASE)
 _RIGHT_FIRST = re.compile(r"right\s*[,;]")
 """A mended line that opens with "right,": read alone it could be "OK, ..."; here it is the way that mends one."""
-_AMOUNT = re.compile(r"\d")
+_AMOUNT = re.compile(r"\d|\b(?:one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|fifteen|twenty|half|"
+                     r"an?\s+(?:inch|cm|mm|centimet(?:re|er)|millimet(?:re|er)))\b", re.IGNORECASE)
 """A repair that says its amount restates the change (`_mend`)."""
 _SHORT_WORDS = 5
 """A repair of at most this many words that says a way of the same axis mends that way only."""

@@ -188,7 +188,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:clip|hook|latch|clamp|fasten|attach|lock)(?:s|es|ed|ped|ping|ing)?\s+(?:it\s+|yourself\s+)?(?:onto|on\s+to)\s+|"
      r"(?:attach|fasten|clip|hook)(?:es|ed|ped|ing|ping|s)?\s+(?:it|the\s+\w+)\s+to\s+(?:the|a|that|this)\s+|"
      # round 19 (val19): a thing taken by its part ("can it take the water jug by the handle?" moved CLOSER to the jug)
-     r"(?:take|takes|taking|took)\s+(?:the|a|an|that|this|my)\s+" + _NOT_THE_ARM + r"\w+(?:\s+\w+)?\s+by\s+(?:the|its)\s+"
+     r"(?:take|takes|taking|took)\s+(?:the|a|an|that|this|my)\s+" + _NOT_THE_ARM
+     + r"\w+(?:\s+(?!(?:way|route|path|line)\b)\w+)?\s+by\s+(?:the|its)\s+"
      r"(?:handle|rim|lid|neck|stem|edge|side|base|top|ear|spout|strap)|"
      r"grip\s+(?:the|it|that|this))\b"),
     ("release", "release or put down objects",
@@ -322,11 +323,11 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"absolutely|really|nice\s+and)\s+)?(?:constant|(?:the\s+)?same|steady|even)|same\s+(?:speed|pace)|"
      r"steady\s+(?:speed|pace)|even\s+pace|accelerat\w*\s+(?:to|towards|toward|into|until|at|as(?!\s+well\b)|after|before|gradually)|"
      r"decelerat\w*\s+(?:to|towards|toward|into|until|at|as|after|before|gradually)|ramp\w*|gradual\w*|progressiv\w*|"
+     # (round 19's sweep: the same word twice; "a bit slower and faster near the apple" is two changes, no speed over time)
      r"little\s+by\s+little|faster\s+and\s+faster|slower\s+and\s+slower|quicker\s+and\s+quicker|"
      # round 19 (set 19): "slowing down more and more as it gets there" slowed the whole motion
      rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+(?:more\s+and\s+more|less\s+and\s+less)\b|"
      r"(?:more\s+and\s+more|less\s+and\s+less)\s+(?:slowly|quickly|slow|fast|gently)\b|"
-     # (round 19's sweep: "a bit slower and faster near the apple" is two changes, no speed over time)
      # round 14: "as you go by the prop basket" is a place, the speed near it; round 19 (val19): "steady as you go" is
      # the helm's order to hold the course, no speed over time
      r"(?<!\bsteady\s)as\s+you\s+go(?!\s+(?:by|past|near|round|around|over|under|beside)\b)|over\s+time|"

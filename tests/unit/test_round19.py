@@ -23,6 +23,7 @@ DEMO = [
     ("chonde go a bit lower", ["z_cart_decrease"]),                        # as before
     # a thing taken by its part is a grasp
     ("could the arm take the cup by the rim?", None),                      # main went CLOSER to the cup
+    ("take the scenic route by the edge of the table", None),              # as before: a way taken, no grasp
     # "bounces too near" says how it goes there; a bounce asked for stays a shape
     ("it bounces too near the jug, give it more room", ["obj_distance_increase:water jug"]),   # main refused
     ("make it bounce past the bowl", None),                                # as before
