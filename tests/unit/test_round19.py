@@ -107,6 +107,11 @@ def test_half_that_again_after_a_length_is_still_half_of_it_on_top(new_session):
     assert session.handle("half that again").kind == "applied"   # as before: 2 cm more (`test_amounts5`)
 
 
+def test_a_repair_whose_amount_is_in_words_never_keeps_the_old_amount(matcher, demo):
+    r = matcher.match("left 2 cm, sorry, right three cm", demo)   # as before: it asks (never "right 2 cm")
+    assert [(f.feature.id, f.amount) for f in r.features] in ([], [("y_cart_increase", pytest.approx(0.03))]), r.notes
+
+
 @pytest.mark.parametrize(("line", "amount", "feature"), [
     ("up 3 cm, sorry, up 4 cm", 0.04, "z_cart_increase"),          # main asked: two amounts for one change
     ("left 2 cm, sorry, right 3 cm", 0.03, "y_cart_increase"),     # main went RIGHT 2 cm: the amount mended lost
