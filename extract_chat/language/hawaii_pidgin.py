@@ -52,9 +52,10 @@ def read_hawaii_pidgin(text: str) -> tuple[str, str | None]:
         return m.group(1)
 
     def dis(m: re.Match[str]) -> str:
-        said.append(f"{m.group(0)!r}")
         this = "this" if m.group(1).lower() == "dis" else "that"
-        return f"{this} {'thing' if m.group(2).lower() == 'ting' else m.group(2)}"
+        english = f"{this} {'thing' if m.group(2).lower() == 'ting' else m.group(2)}"
+        said.append(f"{m.group(0)!r} ({english})")
+        return english
 
     def another(m: re.Match[str]) -> str:
         said.append(f"{m.group(0)!r} (another)")

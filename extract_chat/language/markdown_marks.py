@@ -18,14 +18,9 @@ _SINGLE = re.compile(r"(?<![\w*])([*_])(?=[^\s*_])([^*_\n]+?)(?<=[^\s*_])\1(?![\
 _BULLET = re.compile(r"^\s*(?:[-*+\u2022]|\d{1,2}[.)])\s+(?=\S)")
 
 
-def read_markdown(text: str) -> tuple[str, str | None]:
-    """(the line without its Markdown marks, a note), or (text, None) when it has none (`matcher.clean_utterance`
-    keeps the line only: the marks mean nothing for the motion)."""
+def strip_markdown(text: str) -> str:
+    """The line without its Markdown marks (`matcher.clean_utterance` calls it: the marks mean nothing for the
+    motion, so no note is kept)."""
     if not any(c in text for c in "*_`-+\u2022") and not text[:1].isdigit():
-        return text, None
-    out = _WRAPPED.sub(lambda m: m.group(2), text)
-    out = _SINGLE.sub(lambda m: m.group(2), out)
-    out = _BULLET.sub("", out)
-    if out == text:
-        return text, None
-    return out, f"read the Markdown marks in {text!r} as plain words: {out!r}"
+        return text
+    return _BULLET.sub("", _SINGLE.sub(lambda m: m.group(2), _WRAPPED.sub(lambda m: m.group(2), text)))

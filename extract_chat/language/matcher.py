@@ -123,7 +123,7 @@ from extract_chat.language.local_speed import (
     speed_place,
 )
 from extract_chat.language.manner import drop_urgency
-from extract_chat.language.markdown_marks import read_markdown
+from extract_chat.language.markdown_marks import strip_markdown
 from extract_chat.language.name_slips import NameSlip, ask_before_acting, slips_of
 from extract_chat.language.near_talk import read_near_talk
 from extract_chat.language.notation import read_axis_notation, read_axis_words
@@ -348,7 +348,7 @@ def clean_utterance(text: str) -> str:
     here, before every reader of the line and of a follow-up (`markdown_marks`: "**1.25x** the speed")."""
     if not isinstance(text, str):
         raise UserInputError("a correction must be text")
-    text = read_markdown(text)[0]
+    text = strip_markdown(text)
     text = _VULGAR_FRACTION.sub(_spelt_fraction, text)
     text = unicodedata.normalize("NFKC", text)
     text = "".join(" " if unicodedata.category(c).startswith("C") else c for c in text)

@@ -130,12 +130,21 @@ _CLAUSE_END = re.compile(r"\s*(?:[,;:!]|\.(?!\d)|\s-|\bso\b(?=\s+(?:please|can|c
 """Where the other thing's clause ends: a mark, a dash, or "so" before an order (never the degree: "was so slow")."""
 
 
+def _other_thing(text: str, object_names: Sequence[str]) -> re.Match[str] | None:
+    """The opening "<thing never the motion> <verb>" of the line (`NEVER_THE_MOTION_DID`), or None, and None too when
+    a scene object is named by one of its words."""
+    m = NEVER_THE_MOTION_DID.match(text)
+    if m is None or any(w in m.group(0).lower().split() for n in object_names for w in n.lower().split()):
+        return None
+    return m
+
+
 def drop_other_thing_before_order(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:
     """(the line without its opening clause about a thing that is never the motion, a note), or (text, None): "the
     lights went down too fast, slow it down" is "slow it down" (round 19: it also went DOWN). Only when the rest asks a
     way, and only for a thing no scene object is named for."""
-    m = NEVER_THE_MOTION_DID.match(text)
-    if m is None or any(w in m.group(0).lower().split() for n in object_names for w in n.lower().split()):
+    m = _other_thing(text, object_names)
+    if m is None:
         return text, None
     brk = _CLAUSE_END.search(text, m.end())
     if brk is None:
@@ -151,7 +160,5 @@ def only_other_thing(text: str, object_names: Sequence[str] = ()) -> bool:
     """Whether the whole line says how a thing that is never the motion is or went ("the lights went down too fast in
     the last scene", "the traffic on Woodward was so slow this morning"), in one clause: no change is asked."""
     low = " ".join(text.lower().split())
-    m = NEVER_THE_MOTION_DID.match(low)
-    if m is None or any(w in m.group(0).split() for n in object_names for w in n.lower().split()):
-        return False
-    return _CLAUSE_END.search(low, m.end()) is None
+    m = _other_thing(low, object_names)
+    return m is not None and _CLAUSE_END.search(low, m.end()) is None
