@@ -166,6 +166,9 @@ def refuse_unsupported(session: Session, text: str, result: MatchResult, *, answ
 
 NOT_LEARNABLE_REASONS = ("opposites", "unclear_part")
 """Questions whose answer says which part was meant, not what the words mean."""
+NOT_LEARNABLE_FINDINGS = ("unsure_slip",)
+"""Round 20: a slip of two direction words ("lsower": slower or lower) answered is that line's slip, not a phrase: the
+next "lsower" may be the other word."""
 
 
 def ask(session: Session, text: str, result: MatchResult, *, learn_from: str | None = None,
@@ -183,7 +186,8 @@ def ask(session: Session, text: str, result: MatchResult, *, learn_from: str | N
                              kind="followup" if replaces is not None else "correction", resolved_from=replaces)
     # a line whose parts pull opposite ways, or one with an unclear part, is never a phrase for the
     # option chosen ("go left then right", answered "just left", offered to learn it as "move left")
-    learnable = replaces is None and result.reason not in NOT_LEARNABLE_REASONS
+    learnable = (replaces is None and result.reason not in NOT_LEARNABLE_REASONS
+                 and result.finding not in NOT_LEARNABLE_FINDINGS)
     session._pending = questions.Clarify(learn_from or text, result, questions.options(result), len(session.turns),
                                          session.scene, learnable=learnable, replaces=replaces)
     return session.reply("question", questions.question_text(result), match=result, utterance=text,

@@ -7,9 +7,10 @@ offered the denied way on all three of set 12's. The line is plain to a person: 
 says what is wrong, the first only rules out the other reading. So the denied clause is left out,
 and the complaint that is left is read as any complaint is ("too high": lower).
 
-Only when the two states are the two ends of ONE axis (low/high, slow/fast, close/far, left/right,
-forward/back) and the denial comes first: "not too fast, but not too slow either" (two limits) and
-"it's not too fast, it's too high" (two axes) are left to the rules. An object named in the denied
+Only when the denial comes first and the second clause says a state of its own: "not too fast, but not too slow
+either" (two limits) is left to the rules. The two states may be of two axes (round 20, val20: "it's not too low, it's
+too fast" asked; the height is ruled fine, the speed is what is wrong), but never the same end twice ("it's not too
+fast, it's too fast" is left alone). An object named in the denied
 clause goes with the said one ("it isn't too far from the cup, it's too close" is "it's too close to
 the cup"), since leaving the clause out would otherwise drop it.
 """
@@ -49,7 +50,7 @@ def read_denied_state(text: str, object_names: Sequence[str]) -> tuple[str, str 
     if m is None:
         return text, None
     (axis_a, sign_a), (axis_b, sign_b) = _end(m.group("a")), _end(m.group("b"))
-    if axis_a != axis_b or sign_a == sign_b:
+    if axis_a == axis_b and sign_a == sign_b:
         return text, None
     said = m.group("said").strip()
     if re.search(r"\b(?:not|n't|never)\b", said, re.IGNORECASE):
@@ -64,5 +65,6 @@ def read_denied_state(text: str, object_names: Sequence[str]) -> tuple[str, str 
         else:
             said = f"{said.rstrip(' .!')} {'from' if sign_b > 0 else 'to'} the {obj}"
     out = f"{m.group('pre')}{said}".strip()
-    return out, (f"read {text.strip()!r} as {out!r}: {m.group('denied').strip()!r} only rules out the other way; "
+    ruled = "only rules out the other way" if axis_a == axis_b else "says what is fine"
+    return out, (f"read {text.strip()!r} as {out!r}: {m.group('denied').strip()!r} {ruled}; "
                  f"the state said is what changes")

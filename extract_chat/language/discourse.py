@@ -30,10 +30,14 @@ _COURTESIES = (r"jërëjëf|jerejef|daalụ|daalu|biko|"
                r"chonde|zikomo|palihug|salamat|punten|hatur\s+nuhun|akpe|meɖekuku|medekuku|asjebleaft|tankewol|grazas|"
                # round 19 (set 19, after its measurement): Twi, Lingala, Kikuyu, Uyghur, Faroese, Luxembourgish, Breton
                r"mepa\s+wo\s+kyew|medaase|matondo|palado|ni\s+ngatho|nĩ\s+ngatho|yaxshimusiz|rehmet|rahmet|takk\s+fyri|"
-               r"wannechgelift|merci\s+villmools|trugarez|mar\s+plij")
+               r"wannechgelift|merci\s+villmools|trugarez|mar\s+plij|"
+               # round 20 (val20): Yiddish, Sicilian, Manx, Guarani, Aymara, Nahuatl, Kashmiri, Maithili, Inuktitut, Mizo
+               r"zay\s+azoy\s+gut|a\s+dank|grazzi|pi\s+piaciri|gura\s+mie\s+ayd|aguyje|yuspagara|tlazohcamati|"
+               r"meharbaeni\s+karith|shukriya|dhanyavaad|qujannamiik|ka\s+lawm\s+e")
 """Thanks, please and yes of other languages (Wolof, Igbo; Sesotho, Kinyarwanda, Tajik, Turkmen, Sinhala; Chichewa,
-Cebuano, Sundanese, Ewe, West Frisian, Galician; Twi, Lingala, Kikuyu, Uyghur, Faroese, Luxembourgish, Breton) said
-before or after a request (rounds 17-19)."""
+Cebuano, Sundanese, Ewe, West Frisian, Galician; Twi, Lingala, Kikuyu, Uyghur, Faroese, Luxembourgish, Breton; Yiddish,
+Sicilian, Manx, Guarani, Aymara, Nahuatl, Kashmiri, Maithili, Inuktitut, Mizo) said before or after a request (rounds
+17-20)."""
 _PLEASE_NO_COMMA = r"chonde|palihug|punten|biko|meɖekuku|medekuku"
 """Please of other languages, which open a request without a comma ("chonde the bowl is too near, ..."; round 19,
 val19: "chonde the bowl" was read as a thing done to the bowl)."""
@@ -60,6 +64,9 @@ _OPENER_WORD = (
     r"wa'?appenin(?:\s+bye)?|wagwan|"
     # round 19 (val19): a theatre's cues before their mark ("lights up! now go faster" also went UP)
     r"(?:house\s+)?lights\s+(?:up|down|out)|curtain\s+(?:up|down)|places(?:\s+please)?|stand\s*by|"
+    # round 20 (val20): a cheer and a commentator's call before their mark ("high five! now a bit slower near the cup"
+    # asked what "five" was an amount of; "and it's off! but ..." asked)
+    r"high[\s-]*fives?|(?:and\s+)?(?:it'?s|they'?re)\s+off|(?:but\s+)?oh\s+dear|dear\s+me|"
     # round 17 (val17 and set 17): thanks and please of other languages before their comma or point ("jërëjëf.
     # higher. and quicker.", "zehmet olmasa, to the right", "daalụ, now ...")
     rf"{_COURTESIES}|zehmet\s+olmasa|zəhmət\s+olmasa|na\s+gode|yekenyeley"
@@ -106,6 +113,8 @@ _TAIL = re.compile(
     r"much\s+appreciated|appreciated|mate|buddy|pal|"
     # round 18: a "yeah" or an "asap" closing the request ("closer to the cup yeah" was refused for an absent "cup yeah")
     r"yeah|yep|yea|asap|"
+    # round 20 (val20): a rhyme's close, "just so" ("..., so make it go faster and higher, just so" asked)
+    r"(?<=,\s)just\s+so|"
     # round 13 (its validation set): a term of address or endearment after the request ("slower past the spray
     # bottle hun" was refused for an absent "spray bottle hun"; "another 10 percent, boy" was no follow-up), and
     # a thanks or a "well" in the speaker's language ("2 cm more, takk", "go up 0.2 then, jaeja")

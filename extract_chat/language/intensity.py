@@ -1601,8 +1601,9 @@ _KEEP_OBJECT_AWAY_RE = re.compile(
 """"keep the bowl (at least) 15 cm away": the object first, as "keep 15 cm away from the bowl"."""
 _CLEARANCE_AROUND_RE = re.compile(
     rf"(?<![\w.])(?:an?\s+)?(?P<amount>(?:{_NUMERAL})\s*-?\s*(?:{_UNIT_RE}))\s+(?:of\s+)?"
-    r"(?P<noun>clearance|room|space|margin|gap|berth)\s+(?:around|from|to|near|by|round)\s+", re.I)
-""""15 cm clearance around the bowl", "a 14 cm margin from the jug": a minimum distance."""
+    r"(?P<noun>clearance|room|space|margin|gap|berth)\s+(?:around|from|to|near|by|round|off)\s+", re.I)
+""""15 cm clearance around the bowl", "a 14 cm margin from the jug": a minimum distance. (Round 20, val20: a berth
+"off" the thing, the helm's word: "keep a 15 cm berth off the water jug" moved 15 cm further.)"""
 _TO_SPARE_RE = re.compile(
     rf"\b(?P<verb>pass(?:es|ing)?|go(?:es|ing)?\s+(?:past|by|around|round)|get\s+past|clear(?:s|ing)?|skirt(?:s|ing)?)\s+"
     rf"(?P<obj>(?:(?!\bwith\b)[\w'-]+\s+){{1,4}}?)with\s+(?:at\s+least\s+)?(?:(?:a\s+)?(?:good|full|solid)\s+)?"

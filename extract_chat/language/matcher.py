@@ -79,6 +79,7 @@ from extract_chat.language.compound import (
     without_closing_both,
 )
 from extract_chat.language.concessions import read_concession
+from extract_chat.language.contrast import read_contrast
 from extract_chat.language.cue_conflicts import (
     Acted,
     conflicting_cue,
@@ -224,7 +225,7 @@ from extract_chat.language.state_then_remedy import (
 )
 from extract_chat.language.stop_nouns import blank_stop_nouns
 from extract_chat.language.texting import read_texting
-from extract_chat.language.typos import correct_typos
+from extract_chat.language.typos import correct_typos, unsure_slips
 from extract_chat.language.unsupported import (
     ABSENT,
     LIMIT,
@@ -411,12 +412,12 @@ class FeatureMatch:
         }
 
 
-FINDING_KINDS = ("undoable_part", "take_back", "approval", "condition", "limits", "posture")
+FINDING_KINDS = ("undoable_part", "take_back", "approval", "condition", "limits", "posture", "unsure_slip")
 """The kinds of `MatchResult.finding`: a part no feature can do beside the change ("..., then hand it to me"), a
 take-back ("go faster, just kidding"), an approval of the motion as it is ("it's further from the bowl now,
 cheers"), a condition or the like over the whole line ("if it comes close to the bowl, go slower"), two limits and
 no request ("not too fast and not too slow"), a posture that shows the other height ("it's too high for her, she has
-to duck her head")."""
+to duck her head"), a slip of two direction words ("lsower": `Matcher._unsure_slip`)."""
 
 
 @dataclass(frozen=True)
@@ -550,10 +551,12 @@ def _read_before_typos(text: str, names: list[str]) -> tuple[str, str | None]:
     ("dont", "its", "pls", "ur", "more slow": every reader below knows the punctuated words only); Singlish sentence
     particles (round 12: "... off the cup lah" was an absent "cup lah"); dialect words ("dinnae", "ower close",
     "awfy", "tae": the typo reader took "awfy" for "away"); an aside in brackets (round 17: "too slow (I think it's
-    the default speed) so faster please")."""
+    the default speed) so faster please"); a first clause that rules out what the rest corrects (round 20: "I don't
+    mean nearer the bowl, I mean nearer the apple" also went further from the bowl)."""
     text, note = read_speed_words(text)
     for read in (drop_quoted_reply, join_trailing_off, lambda t, _: read_pidgin(t), lambda t, _: read_hawaii_pidgin(t),
-                 read_texting, lambda t, _: drop_particles(t), lambda t, _: read_dialect_words(t), read_brackets):
+                 read_texting, lambda t, _: drop_particles(t), lambda t, _: read_dialect_words(t), read_brackets,
+                 read_contrast):
         text, said = read(text, names)
         note = _merged(note, said)
     return text, note
@@ -1619,6 +1622,12 @@ class Matcher:
                         return _made_local(one, text, [thing], scene,
                                            (f"{part!r} says the arm passes the {thing} by a hair: {request!r} is how "
                                             "to give it room",))
+                if part not in directed and directed and named_objects(part, names) \
+                        and _IGNORED_THING.match(" ".join(part.lower().split())):
+                    # round 20 (val20): "ignore the fare box, it's the tram bell it gets too close to": the thing set
+                    # aside is no part of the change (it asked what the part should change)
+                    remarks.append(part)
+                    continue
                 if part not in directed and named_objects(part, names) and not _QUALIFIER.match(part) \
                         and not _is_place(part, names) and not _GOOD_ENOUGH.match(" ".join(part.lower().split())):
                     # "move up, then go the bowl": the second part is about an object, but says nothing
@@ -1904,6 +1913,8 @@ class Matcher:
                                              f"low similarity ({top.score:.2f}), but ", " and")
             if acted is not None:
                 return acted
+        if not evidence and (slip := self._unsure_slip(text, candidates, scene)) is not None:
+            return slip
         if not evidence and is_out_of_scope(text, top.score, False, self.scope_floor):
             return MatchResult(
                 text, (), candidates, True, capabilities_question(self.pack, list(dict.fromkeys(o.name for o in scene.objects))),
@@ -1911,6 +1922,26 @@ class Matcher:
                 notes=(f"no direction words and best similarity {top.score:.2f}: not a motion correction",),
             )
         return self._ask(text, candidates, "low_confidence", scene)
+
+    def _unsure_slip(self, text: str, candidates: tuple[Candidate, ...], scene: Scene) -> MatchResult | None:
+        """A word one slip from two direction words ("lsower": "slower" or "lower"; `typos.unsure_slips`) in a line
+        nothing else could read: the question names the two, each as an option (it listed all the assistant can do)."""
+        slips = unsure_slips(text, [o.name for o in scene.objects])
+        if len(slips) != 1:
+            return None
+        typed, ways = slips[0]
+        options = []
+        for _, axis, sign in ways:
+            match = next((c for c in candidates if c.feature.object is None and _side(c.feature) == (axis, sign)), None)
+            if match is None:
+                return None
+            options.append(match)
+        listed = ", ".join(f"{i}) {describe(c.feature)}" for i, c in enumerate(options, 1))
+        said = " or ".join(repr(w) for w, _, _ in ways)
+        question = f"I'm not sure whether {typed!r} is {said}, so I haven't changed anything. Did you mean {listed}?"
+        rest = tuple(c for c in candidates if c not in options)
+        return MatchResult(text, (), (*options, *rest), True, question, "low_confidence", finding="unsure_slip",
+                           notes=(f"typo: {typed!r} is one slip from {said}, which go different ways: asking",))
 
     def _learned(self, c: Candidate) -> bool:
         """Whether the candidate's best phrase is one the person taught ("mind the {obj}"):
@@ -2795,6 +2826,12 @@ def _postures(parts: Sequence[str], directed: Sequence[str], names: Sequence[str
     if len(set(shown.values())) != 1 or any(h != next(iter(shown.values())) for h in heights):
         return [], True
     return list(shown), False
+
+
+_IGNORED_THING = re.compile(
+    r"^\W*(?:(?:just|please|and|but|oh)\s+)*(?:ignore|forget(?:\s+about)?|never\s+mind|disregard|"
+    r"don'?t\s+(?:worry|bother)\s+about)\s+(?:the|that|this)\s+[a-z]+(?:\s+[a-z]+)?\W*$")
+"""A thing set aside in a clause of its own ("ignore the fare box", "never mind the cup"): no part of the change."""
 
 
 _SCANT_PASS = re.compile(

@@ -38,7 +38,7 @@ from extract_chat.language.patterns import compiled, sub_saying
 _CUES = ("near", "close", "worr", "afraid", "scared", "fear", "nervous", "flying", "sure", "why not", "guest",
          "go wrong", "not like", "like it", "like that", "liking", "terrified", "frightened", "concerned", "approaching",
          "skim", "shav", "scrap", "brush", "graz", "kiss", "buzz", "clip", "practically", "nearly", "almost",
-         "basically", "virtually", "all but", "pretty much", "literally")
+         "basically", "virtually", "all but", "pretty much", "literally", "right on")
 """Words one of which every rewrite here needs: the cheap test first."""
 
 _SUBJECT = r"(?:it|he|she|you|the\s+(?:arm|robot|spoon|gripper|tool|path|motion|hand|fork|thing))"
@@ -206,8 +206,10 @@ an order ("skim the jug") is a request to touch, read elsewhere, and a surface i
 
 _NEARLY_IN = (
     r"\b(?:you'?re|you\s+are|youre|it'?s|it\s+is|its|the\s+(?:arm|robot|spoon|gripper)(?:'s|\s+is))\s+(?:(?:practically|"
-    r"nearly|almost|basically|just\s+about|virtually|all\s+but|pretty\s+much|literally)\s+)+(?:in|inside|into|on\s+top\s+of|"
-    r"sitting\s+in)\s+(?:it|there|(?:{det})?(?:{obj})|the\s+[a-z]+)\b")
+    r"nearly|almost|basically|just\s+about|virtually|all\s+but|pretty\s+much|literally|right(?=\s+on\s+top\s+of\b))\s+)+"
+    # round 20 (val20): "it's nearly dipping into it" (read as a height: the line asked), "it's right on top of the cup"
+    r"(?:(?:dipping|dunking|plunging|sinking|dropping|going|landing|sitting)\s+)?(?:in|inside|into|on\s+top\s+of)\s+"
+    r"(?:it|there|(?:{det})?(?:{obj})|the\s+[a-z]+)\b")
 """asks10: the arm "practically in" the thing ("mind the bowl, you're practically in it", "mind the stock pot, you're
 nearly in the soup"): too close to the one thing the line names."""
 
@@ -216,7 +218,7 @@ def _nearly_in(text: str, objects: str, said: list[str]) -> str:
     """"you're practically in it" (one thing named in the line) -> "it's too close to the X"."""
     low = text.lower()
     if not any(w in low for w in ("practically", "nearly", "almost", "basically", "just about", "virtually", "all but",
-                                  "pretty much", "literally")):
+                                  "pretty much", "literally", "right")):
         return text
     named = {n.lower() for n in compiled(rf"\b(?:{objects})\b", re.IGNORECASE).findall(text)}
     if len(named) != 1:

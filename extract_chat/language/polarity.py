@@ -611,6 +611,9 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
         (r"low", VERTICAL, +1),
         (r"close|near", DISTANCE, +1),
     )],
+    # round 20 (val20): a state and a speed said as how it is, no degree word: "it's shaky and hurried near the apple,
+    # slow it down there" (the "and" cut off "hurried", read as an order: FASTER near the apple against SLOWER)
+    (r"(?:it'?s|it\s+is|its|looks|feels|seems)\s+[a-z]+\s+(?:and|&)\s+(?:rushed|hurried|hasty|frantic)", SPEED, -1),
     # reaching out too far is too far forward, said or not: "it reaches out too far, keep it closer in to the
     # robot", "it stretches too far out"
     (r"(?:(?:reach|stretch|stick|extend|lean)(?:es|s|ed|ing)?\s+out\s+(?:(?:way|much|a\s+bit|a\s+little)\s+)?too\s+far|"
@@ -1014,7 +1017,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # "back" as a return before a height word, not depth: "ok now back down a little" after going up,
     # "come back down a bit", "bring it back up 1 cm" (each also moved the path back); "back up" on
     # its own stays a move back (reversing), as the tuning data reads it
-    (r"back(?=\s+down\b)|(?:it|them|come|comes|came|coming|go|goes|went|going|bring|get|move|put|take|raise|lift|"
+    # (round 20, val20: "back closer to it" returns nearer, no move back: "too much, 1 cm back closer to it" also went BACK)
+    (r"back(?=\s+(?:closer|nearer|towards?)\b)|back(?=\s+down\b)|(?:it|them|come|comes|came|coming|go|goes|went|going|bring|get|move|put|take|raise|lift|"
      r"nudge|ease|float|drift|inch)\s+back(?=\s+up\b)", None, 0, False),
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
     # ("right" = all the way before a word of nearness, which is left to be read: "bring it right up to her
@@ -1023,6 +1027,9 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     (r"right(?=\s+(?:(?:up|down)\s+(?:to|close|against|in|into|next|by|beside|near|on|onto|at|over|under|alongside)|into|onto)\b)|"
      # (round 18: not "the right" before a time or "there", a side: "more to the right now" was "right now", at once)
      r"(?<!\bthe\s)right\s+(?:now|away|there|here)|"
+     # round 20 (val20): a person sat all the way back ("he's sitting right back in the chair, bring the spoon closer"
+     # also went RIGHT and BACK)
+     r"(?:(?<=\bsitting\s)|(?<=\bsat\s)|(?<=\bsits\s)|(?<=\bleaning\s)|(?<=\bleant\s)|(?<=\bleaned\s)|(?<=\bleans\s)|(?<=\blying\s)|(?<=\blay\s)|(?<=\bslumped\s)|(?<=\breclining\s)|(?<=\breclined\s))right(?=\s+back\b)|"
      r"right\s+(?:next\s+to|against|beside|alongside|by|above|over|before|after|past|through|across|"
      r"along|around|under|in\s+front|on\s+top|at|"
      # "right" = directly, before a place word: "right in my face", "right behind the cup", "right out over"
@@ -1055,7 +1062,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      # idioms with a direction word that ask for no motion: "behind schedule", "sit back and watch",
      # "keep up the good work", "things are looking up", "the bottom line", "it's high time"
      r"(?:(?:fallen|falling|fell|fall|slipped|slipping|slip|dropped|got|getting|run|running)\s+(?:way\s+|well\s+|a\s+bit\s+|so\s+)?"
-     r"back\s+)?(?:behind|ahead\s+of)\s+(?:schedule|time|the\s+curve|the\s+game)|sit\s+back|back\s+to\s+(?:square\s+one|it|work|business|the\s+(?:task|job|plan|point)|normal)\b(?!\s+(?:the|a|an|my|your)\s)|"
+     r"back\s+)?(?:behind|ahead\s+of)\s+(?:schedule|time|the\s+curve|the\s+game|the\s+(?:timetable|schedule|clock))|sit\s+back|back\s+to\s+(?:square\s+one|it|work|business|the\s+(?:task|job|plan|point)|normal)\b(?!\s+(?:the|a|an|my|your)\s)|"
      r"keep\s+up\s+the\s+(?:good\s+)?work|keep\s+up\s+(?:the|this|that|your|its)\s+(?:speed|pace|tempo|rhythm)|"
      # round 15 (set 15, tuning): "down the line it's too fast", "it's going left, right and centre too fast"
      r"down\s+the\s+line\b(?!\s+(?:of|to|towards?)\b)|left,?\s+right\s+and\s+cent(?:re|er)|"

@@ -28,7 +28,8 @@ POLITE_IF = (
     rf"{_IT}{_BE}\s+(?:at\s+all\s+)?(?:ok(?:ay)?|alright|all\s+right|fine|possible|cool|convenient|doable|all\s+the\s+same)"
     r"(?:\s+(?:with|to|by|for)\s+(?:you|everyone|you\s+guys))?|"
     # "if you would", "if you'd be so kind", "if you have a moment", "if you don't mind"
-    r"you(?:\s+(?:would|could|can|will|wouldn'?t\s+mind|don'?t\s+mind|do\s+not\s+mind|like|please|want|"
+    # (round 20, val20: "a touch more right, if you might", a rhyme's courtesy)
+    r"you(?:\s+(?:would|could|can|will|might|wouldn'?t\s+mind|don'?t\s+mind|do\s+not\s+mind|like|please|want|"
     r"(?:have|get|got)\s+(?:a|the)\s+(?:moment|minute|second|chance|sec|mo))|"
     r"(?:'d|\s+would|\s+could)\s+be\s+so\s+kind|(?:'d|\s+would)\s+(?:like|not\s+mind))|"
     # "if it were up to me", "if it was left to me": an opinion, not a condition

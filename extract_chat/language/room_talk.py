@@ -192,7 +192,8 @@ _PERSON_REACHES = re.compile(
     r"(?:got\s+)?(?:to\s+)?(?:always\s+|still\s+|really\s+)?(?:lean|leaning|stretch|stretching|crane|craning|reach|reaching)\b"
     # (scope9: "right in", "all the way forward": the degree is the reaching's; left behind, "she has to lean right in"
     # also moved RIGHT)
-    r"(?!\s+(?:back|away|backwards|off|from)\b)(?:\s+(?:right\s+|all\s+the\s+way\s+|way\s+)?(?:in|forward|forwards|over|out|his\s+neck(?:\s+out)?|her\s+neck(?:\s+out)?|their\s+neck(?:\s+out)?))?"
+    # (round 20: not "leaning right back", a recoil: its "right" was left behind and moved RIGHT)
+    r"(?!\s+(?:(?:right|all\s+the\s+way|way)\s+)?(?:back|away|backwards|off|from)\b)(?:\s+(?:right\s+|all\s+the\s+way\s+|way\s+)?(?:in|forward|forwards|over|out|his\s+neck(?:\s+out)?|her\s+neck(?:\s+out)?|their\s+neck(?:\s+out)?))?"
     r"(?:\s+(?:to\s+(?:reach|get)(?:\s+(?:it|the\s+spoon|the\s+food|the\s+bite|the\s+fork))?|for\s+(?:it|the\s+spoon|the\s+food)))?",
     re.IGNORECASE)
 """The person fed reaching for the spoon ("he has to lean", "she keeps stretching to reach it"): the spoon
@@ -200,7 +201,8 @@ stops too far from the mouth. Only in a scene with a mouth, and only when the li
 _PERSON_RECOILS = re.compile(
     r"\b(?:he|she|they|dad|mum|mom|grandma|grandpa|nan|the\s+patient)\s+(?:(?:has|have|had|needs?|keeps?|kept|is|'s)\s+)?"
     r"(?:got\s+)?(?:to\s+)?(?:always\s+|still\s+|really\s+)?(?:lean|leans|leaned|leaning|pull|pulls|pulled|pulling|draw|draws|drew|"
-    r"drawing|tilt|tilts|tilted|tilting)\b\s*(?:(?:her|his|their)\s+head\s+)?(?:back|away|backwards)\b"
+    r"drawing|tilt|tilts|tilted|tilting)\b\s*(?:(?:her|his|their)\s+head\s+)?(?:(?:right|all\s+the\s+way|way)\s+)?"
+    r"(?:back|away|backwards)\b"
     # not "he pulls back when the spoon gets near his mouth, it's too fast": a reaction with its moment,
     # the reason of the complaint beside it (read as a distance, its "when" became a condition: refused)
     r"(?!\s+when\b)",

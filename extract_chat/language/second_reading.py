@@ -186,6 +186,12 @@ def may_apply(reading: Reading, reason: str, line: str, object_names: Sequence[s
             and _names_only_the_scene(low, object_names))
 
 
+_CONTACT_ORDER = re.compile(r"^\W*(?:(?:please|just|now|then|and)\s+)*(?:skim|graze|brush|shave|kiss|clip|scrape)\b")
+"""An order to pass touching a thing ("skim the cup, please"). Round 20 (the distance sweep): the reader learned these
+words from complaints ("it's skimming the jug": further) and APPLIED "skim the cup, please" as further from the cup at
+p=0.81; as an order the word asks to pass close. The rules ask which way; the reader offers nothing."""
+
+
 NOTE_PREFIX = "second reading:"
 """How the result's notes mark the reader's offer (the chat's "which way?" looks for it)."""
 
@@ -213,6 +219,8 @@ def why_not(reason: str | None, unsupported: Sequence[str], offered: bool, findi
         return f"the rules found why the line changes nothing ({finding.replace('_', ' ')})"
     if _NOT_THIS_BUT_THAT.search(" ".join(line.lower().replace("\u2019", "'").split())):
         return "one way denied and the other said: the reader cannot tell which it keeps"
+    if _CONTACT_ORDER.search(" ".join(line.lower().replace("\u2019", "'").split())):
+        return "an order to pass touching a thing: the reader learned its word from complaints of closeness"
     if any(u.startswith(ABSENT) for u in unsupported):
         return "an object the scene lacks is never mapped to another"
     if any(u.startswith(LIMIT) for u in unsupported):

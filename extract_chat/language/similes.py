@@ -56,9 +56,20 @@ _LEADING_SIMILE = re.compile(
 """Round 19: the simile opening the line, before the way ("like going up a hill, faster": its "up" also went UP)."""
 
 
+_TRAILING_THING_SIMILE = re.compile(
+    r"^(?P<main>.*?\S)\s*,?\s+(?P<simile>(?:just\s+)?like\s+(?:a|an)\s+(?!(?:bit|little|touch|tad|lot|few|couple|inch|foot|"
+    r"feet|yard|mile|metre|meter|centimet(?:re|er)|cm|mm|hair|fraction|second|minute)\b)[a-z'-]+(?:\s+[a-z'-]+){0,3})[.!]*\s*$",
+    re.IGNORECASE)
+"""Round 20 (val20): a simile of a thing closing the line ("slow it down there like a signwriter's brush": its
+"brush" was read as contact, a distance, and the line asked). Not an amount said as a thing ("like an inch")."""
+
+
 def drop_trailing_simile(text: str) -> tuple[str, str | None]:
     """(the line without a trailing simile, or one between commas after a way, a note), or (text, None)."""
     m = _TRAILING_SIMILE.match(text)
+    if m is not None and _WAY.search(m.group("main")):
+        return m.group("main").rstrip(" ,"), f"left out {m.group('simile')!r}: a simile of how the change should look"
+    m = _TRAILING_THING_SIMILE.match(text)
     if m is not None and _WAY.search(m.group("main")):
         return m.group("main").rstrip(" ,"), f"left out {m.group('simile')!r}: a simile of how the change should look"
     m = _SIMILE_BETWEEN_COMMAS.match(text) or _THING_SIMILE_BETWEEN_COMMAS.match(text)

@@ -38,6 +38,8 @@ _OPENER = re.compile(
     # typed without its comma, "right" is "OK" only before one of these ("right ok let me think", "right i see")
     r"(?P<next>(?:now|so|then|next|ok(?:ay)?|and\s+now|let'?s|lets|let\s+me|good|great|got\s+it|i\s+see|"
     r"fair\s+enough|i\s+guess|cool|sure|yeah|yep|"
+    # round 20 (val20): an approval after it ("right, grand, now slower at the bowl" asked whether to go right)
+    r"grand|lovely|brilliant|nice|perfect|champion|smashing|splendid|excellent|thanks|cheers|ta|"
     # asks10: a person said to be ready ("right, she's ready, a little slower near the mouth"): "right" is "OK"
     r"(?:she|he|they|we|i|you)(?:'s|'re|'m|\s+is|\s+are|\s+am)\s+(?:all\s+)?(?:ready|set|seated|settled|waiting|comfortable|"
     r"hungry|awake|here|back)(?!\s+(?:to\s+the|on\s+the|of\s+the)\b))\b)?",

@@ -39,6 +39,9 @@ _SLOWLY = {
     "breoo breoo": "Twi", "brɛoo brɛoo": "Twi", "breoo": "Twi", "brɛoo": "Twi", "malembe malembe": "Lingala",
     "kahora kahora": "Kikuyu", "kahora": "Kikuyu", "asta asta": "Uyghur",
     "goustadik": "Breton", "goustadig": "Breton",
+    # round 20 (val20)
+    "pamelekh": "Yiddish", "chianu chianu": "Sicilian", "mbegue mbegue": "Guarani", "mbegue": "Guarani",
+    "k'achata": "Aymara", "yolic": "Nahuatl", "lotte lotte": "Kashmiri", "zawi zawi": "Mizo",
 }
 _QUICKLY = {
     "jaldi": "Hindi", "jaldi jaldi": "Hindi", "schnell": "German", "schneller": "German", "vite": "French",
@@ -53,6 +56,9 @@ _QUICKLY = {
     # round 19 (set 19, after its measurement)
     "ntem ntem": "Twi", "ntɛm ntɛm": "Twi", "ntem": "Twi", "ntɛm": "Twi", "noki noki": "Lingala", "noki": "Lingala",
     "narua": "Kikuyu", "tez tez": "Uyghur", "séier": "Luxembourgish", "seier": "Luxembourgish", "buan": "Breton",
+    # round 20 (val20)
+    "gikh": "Yiddish", "lestu": "Sicilian", "pya'e": "Guarani", "jank'aki": "Aymara", "ihciuhca": "Nahuatl",
+    "rang takin": "Mizo", "tappee": "Manx",
 }
 _A_LITTLE = {
     "thoda": "Hindi", "thora": "Hindi", "thodu": "Gujarati", "konchem": "Telugu", "swalpa": "Kannada",

@@ -839,3 +839,24 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
     late = [*late, *(Correction(typed, meant) for typed, meant in heard_late)]
     fixed = re.sub(r"\bslower(?= down\b)", "slow", fixed) if any(f.meant == "slower" for f in fixes) else fixed  # "slowr down"
     return fixed, tuple(fixes + late)
+
+
+def unsure_slips(text: str, object_names: Iterable[str] = ()) -> tuple[tuple[str, tuple[tuple[str, str, int], ...]], ...]:
+    """Words one slip from two direction words of different meanings, which `correct_typos` leaves as typed
+    ("lsower": "slower" with its first two letters swapped, or "lower" with an "s" added): each as (the word typed,
+    ((a word it may be, its axis, its sign), ...)). Round 19's note: "lsower" alone was answered with the list of all
+    the assistant can do; the matcher now asks which of the two was meant (`Matcher` "unsure_slip")."""
+    from rapidfuzz import process
+    from rapidfuzz.distance import OSA
+
+    targets, choices = _targets(tuple(object_names))
+    out = []
+    for m in _WORD.finditer(text):
+        low = m.group(0).lower()
+        if len(low) < 5 or low in targets or _cheaply_real(low) or _in_dictionary(low):
+            continue
+        found = process.extract(low, choices, scorer=OSA.distance, score_cutoff=1, limit=None)
+        ways = sorted({(c, targets[c]) for c, d, _ in found if d == 1 and targets[c][-2:] in ("+1", "-1")})
+        if len({meaning for _, meaning in ways}) >= 2:
+            out.append((m.group(0), tuple((c, meaning[:-2], int(meaning[-2:])) for c, meaning in ways)))
+    return tuple(out)

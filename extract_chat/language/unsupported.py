@@ -212,7 +212,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # scope10: "loosen up" with no hold after it relaxes the path's room ("loosen up round the cup, too tight")
      r"loosen\w*(?!\s+up\b(?!\s+(?:(?:the|your|its|that|on\s+the|on\s+your)\s+)?(?:grip|gripper|hand|fingers|claw|jaws|hold)\b)))"),
     ("orientation", "change the tool's orientation",
-     r"\b(?:rotat\w*|(?<!full\s)tilt\w*|spin(?:s|ning)?(?!\s+(?:right\s+)?(?:past|by|through|along|round\s+the\s+object))|twist\w*|orient\w*|upright|"
+     # (round 20, val20: "faster than a twister across red dirt" is a storm, no twist)
+     r"\b(?:rotat\w*|(?<!full\s)tilt\w*|spin(?:s|ning)?(?!\s+(?:right\s+)?(?:past|by|through|along|round\s+the\s+object))|twist(?!ers?\b)\w*|orient\w*|upright|"
      r"(?:turn|roll|angle|flip|aim)(?:s|ed|ing)?\s+(?:the\s+|your\s+)?(?:wrist|tool|gripper|hand|end\s+effector|camera|head|tip)|"
      r"upside\s+down|facing\s+(?:forward|down|up|back|away|left|right|the|towards?)|"
      r"(?:wrist|tool|gripper|hand|end\s+effector|camera)\s+(?:\w+\s+){0,2}(?:point\w*|facing|level|angled|tilted|still)|"
@@ -306,6 +307,10 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"minute|minutes|tick|beat|mo|jiffy|s)\b|"
      r"(?:stay|remain|rest|sit)\s+(?:there|here|put)\s+(?:for|a\s+(?:moment|second|sec|bit|while))|"
      r"stay\s+(?:there|put|still)\s+for|"
+     # round 20 (val20): the thing stopped named first ("stop the spoon in front of her mouth" went BACK)
+     r"stop(?:s|ped|ping)?\s+(?:the|its|your|that|this)\s+(?:spoon|arm|robot|gripper|tool|hand|fork|motion|movement|path)\s+"
+     r"(?:(?:just|right|slightly|exactly|directly|a\s+bit|a\s+little)\s+)?(?:at|in\s+front\s+of|by|near|next\s+to|beside|"
+     r"before|short\s+of|over|above|under|below|there|here|level\s+with|halfway)\b|"
      r"stop(?:s|ped|ping)?(?=\s+(?:(?:just|right|slightly|exactly|directly|a\s+bit|a\s+little)\s+)?(?:at|when|for|there|halfway|"
      r"in\s+the\s+middle|before|right|once|near|by|next|beside|after|as|left|above|below|over|under|level|"
      r"(?:to\s+the\s+)?(?:left|right)\s+of|in\s+front\s+of|behind)\b|\s*[,.;!]|\s*$)|stopping)"),
@@ -339,12 +344,12 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"resum\w*\s+(?:the\s+)?(?:normal\s+|full\s+|usual\s+)?(?:speed|pace)|"
      # the path's turns are no object: "ease off before each turn", "brake into every corner",
      # "take the corners more gently", "a bit faster coming out of each bend"
-     r"(?:each|every|all\s+the|any)\s+(?:single\s+)?(?:sharp\s+|tight\s+)?(?:turn|corner|curve|bend)s?|"
+     r"(?:each|every|all\s+the|any)\s+(?:single\s+)?(?:sharp\s+|tight\s+)?(?:turn|corner|curve|bend)s?\b|"
      # round 15 (set 15, tuning): "faster overall, with a slow start and a fast finish" went faster
      r"(?:a|the)\s+(?:slow|slower|fast|faster|quick|quicker|gentle|gentler|gradual|soft|softer|brisk)\s+(?:start|finish|end|ending|"
      r"beginning|take-?off|exit|departure|arrival)\b|"
      r"(?:before|after|at|in|into|on|through|around|round|out\s+of|entering|leaving|exiting|approaching|taking|take|takes)"
-     r"\s+(?:the|those|these)\s+(?:sharp\s+|tight\s+)?(?:turns?|corners?|curves?|bends?)|"
+     r"\s+(?:the|those|these)\s+(?:sharp\s+|tight\s+)?(?:turns?|corners?|curves?|bends?)\b|"  # (round 20: not "the turnpike")
      # the speed after a thing, not near it: "speed up after the bowl", "quicker once past the jug", "from the cup onwards"
      rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+(?:after|once\s+(?:past|you\s+pass|it\s+passes|you'?ve\s+passed|it'?s\s+passed)|"
      r"from\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?\s+on(?:wards?)?\b)|"
@@ -461,6 +466,11 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?<!we'll\s)(?<!we\s)(?<!let's\s)(?<!i'll\s)come\s+back\s+to(?!\s+(?:that|this)\b(?!\s+(?:spot|place|point|position|side|object|end)\b))|"
      r"go\s+back\s+to\s+the\s+start|(?:back\s+)?the\s+way\s+(?:you|it|we)\s+came|(?:go|goes|going|head|come|get)\s+(?:back\s+)?home|once\s+(?:done|finished|complete)|"
      r"^\s*(?:and\s+)?(?:afterwards|after\s+that|later)\b|afterwards|head(?:s|ing)?\s+back\b|"
+     # round 20 (val20): a task after the motion, said mid-line ("slower near her mouth, and after that give her a sip
+     # of water" did the slower part alone)
+     r"(?:[,;.!]\s*|\band\s+)(?:then\s+)?(?:after\s+(?:that|this|which)|once\s+(?:that'?s|it'?s)\s+done)[,\s]+(?:please\s+)?"
+     r"(?:give|feed|wipe|bring|put|take|pour|hand|offer|let|fetch|serve|return|go\s+back|come\s+back|pick|drop|place|"
+     r"clean|fill|tip|scoop)\b|"
      r"back\s+(?:to\s+)?where\s+(?:you|it|we)\s+(?:started|began|were|came\s+from)|^\s*(?:finish|end|arrive|get\s+there)\w*\s*(?:,|and)?\s*then\b|rest\s+position|home\s+position|"
      r"come\s+back(?=\s*(?:$|[,.;!]|\s+(?:again|home|here|afterwards|after|later)\b))|"
      r"back\s+to\s+(?:where\s+(?:you|it|we)\s+(?:started|began|were|came\s+from)|the\s+(?:beginning|start))|"
@@ -472,6 +482,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
 _RELATION_VERBS = (
     "because|since|cause|cos|while|whilst|although|though|if|unless|until|once|whether|without|as|so|"
     "regarding|concerning|re|for|on|wrt|with|like|unlike|versus|vs|"
+    # (round 20, val20: "ignore the fare box, it's the tram bell it gets too close to" was refused as an act on it)
+    "ignore|ignoring|forget|disregard|"
     "avoid|avoiding|approach|approaching|pass|passing|clear|clearing|skirt|dodge|miss|mind|watch|hug|hugging|graze|"
     "grazing|brush|touch|nudge|hit|hitting|bump|bumping|crowd|crowding|near|reach|reaching|follow|circle|round|"
     "give|keep|leave|stay|see|spare|respect|protect|dodge|sidestep|bypass|beware|evade|circumvent|shun|hurry|rush|speed|slow|go|get|come|"
@@ -521,13 +533,13 @@ max maximum metal millimeter millimeters millimetre millimetres min minimum minu
 night object objects obstacle obstacles ok okay old original pedal perfect points previous rafters rear revolutions
 roof routines second seconds shudder sky stand-off stratosphere stuff surface swoops tabletop target taste them
 thickness things throughput time tops train try upper usual very week width widths wiggle wiggles wobble wobbles
-later sooner today tonight tomorrow now
+later sooner today tonight tomorrow now timetable schedule
 far near nearest closest furthest farthest opposite
 """.split()) | _SAID
 """(amounts11: a size or bound said of an amount is no thing: "the width of my hand", "14 cm clear of the jug
 minimum", "3 cm tops".) (scope9: with the motion's own unsteadiness said as a noun: "the wobble near the jug is because it's too fast".)
 (round 15: the speed as revs or a beat, a wait, and the room as an offset: "the revs are way too high", "the lag by
-the apple is too long".)"""
+the apple is too long".) (round 20, val20: a tram's "timetable": "we're running behind the timetable, faster please".)"""
 
 _OUTINGS = frozenset("tour tours excursion expedition odyssey voyage safari pilgrimage outing jaunt stroll saga ordeal "
                      "marathon".split())
