@@ -719,6 +719,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+(?:it|things)\s+(?:nice\s+and\s+|real\s+|really\s+|very\s+|super\s+)?easy|relax|breakneck|"
      r"(?:scary|dangerously|insanely|ridiculously|terrifyingly|too|way\s+too|far\s+too|so)\s+(?:fast|quick(?:ly)?|hasty|hastily|hurried|speedy)|"
      r"late\s+for\s+a\s+train|like\s+a\s+(?:maniac|race\s*car|rocket|bullet|madman|bat\s+out\s+of\s+hell)|"
+     # round 20: a fast thing exclaimed in a sentence of its own, sarcasm ("wow, a rocket. calm down please" asked,
+     # "great, a speed record. can we not?" was no request)
+     r"(?:a|an|what\s+a)\s+(?:rocket|bullet|speed\s+record|race\s*car|racing\s+car|rally\s+car)(?=\s*[.!]|\s*$)|"
+     r"formula\s+(?:one|1)(?:\s+over\s+here)?(?=\s*[.!])|"
      r"tone\s+(?:it\s+)?down(?:\s+the\s+(?:speed|pace))?|(?:take|knock|dial)\s+it\s+down\s+a\s+(?:notch|peg|gear)|go\s+easier|take\s+it\s+easier|easier\s+(?:on|around|by|near|past|when)|"
      r"(?:down|back)\s+a\s+gear|(?:into\s+)?(?:a\s+)?lower\s+gear|calm\s+it\s+down|steady\s+on|not\s+so\s+fast|whoa|"
      r"easy\s+there|slow\s+and\s+steady|no\s+deadline|go\s+easy|"

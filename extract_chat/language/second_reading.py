@@ -253,6 +253,8 @@ def offered_question(question: str, change: str) -> str:
     """The rules' question with the reader's reading offered: its first sentence (why it asks)
     kept, its numbered options dropped (a yes or a no answers the offer; anything else is read
     as a new line)."""
-    first = re.split(r"(?<=[.?!])\s+", question.strip(), maxsplit=1)[0] if question.strip() else ""
+    # (round 20: a sentence ends before a capital only; a quoted line's own full stop, "'wow, a rocket. calm down
+    # please' says both ways", was cut inside the quote)
+    first = re.split(r"(?<=[.?!])\s+(?=[A-Z])", question.strip(), maxsplit=1)[0] if question.strip() else ""
     lead = "" if not first or re.search(r"\b1\)", first) or first.endswith("?") else first + " "
     return f"{lead or 'I am not sure what you meant, so I have not changed anything. '}My best reading is to {change}: do that?"

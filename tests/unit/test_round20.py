@@ -106,3 +106,23 @@ def test_a_slip_of_two_ways_asks_which_of_the_two(new_session):
 
 def test_a_slip_of_one_way_is_still_read(matcher, demo):
     assert [f.feature.id for f in matcher.match("slwoer please", demo).features] == ["speed_decrease"]   # as before
+
+
+def test_an_offer_keeps_a_quoted_line_whole():
+    """The offer's lead is the rules' first sentence; a quoted line's own full stop is no sentence's end (round 19's
+    "wow, a rocket. calm down please" was offered as "'wow, a rocket. My best reading is ...")."""
+    from extract_chat.language.second_reading import offered_question
+
+    asked = "'wow, a rocket. calm down please' says both ways, so I haven't changed anything. Say which way you mean."
+    offered = offered_question(asked, "move slower")
+    assert offered.startswith("'wow, a rocket. calm down please' says both ways"), offered
+    assert offered.endswith("My best reading is to move slower: do that?")
+
+
+@pytest.mark.parametrize(("line", "expected"), [
+    ("great, a speed record. could we not?", ["speed_decrease"]),             # main: no request
+    ("blimey, a bullet. slower please", ["speed_decrease"]),                 # as before
+    ("it rocketed past the bowl", ["obj_speed_decrease:bowl"]),               # as before
+])
+def test_a_fast_thing_exclaimed_is_a_complaint(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
