@@ -2929,7 +2929,8 @@ _WEAK_APPROVAL = re.compile(r"\b(?:thanks|thank\s+you|thx|cheers|ta|nice|great|g
 _APPROVAL_NEGATED = re.compile(r"\b(?:not|n't|never|far\s+from|hardly|less\s+than)\s+(?:\w+\s+){0,2}$")
 _STATE_REQUEST = re.compile(
     r"\b(?:please|pls|plz|could|can|would|will|should|shall|must|need|needs|want|wanted|wish|let'?s|try|more|less|even|still|"
-    r"again|too|enough|bit|tad|touch|notch|little|slightly|smidge|next|not|no|never|don'?t|stop|keep|stay|go|move|make|"
+    # (round 20's negation sweep: "quit being so near the cup, thanks" was an approval)
+    r"again|too|enough|bit|tad|touch|notch|little|slightly|smidge|next|not|no|never|don'?t|stop|quit|keep|stay|go|move|make|"
     r"bring|get|take|put|give|push|pull|shift|nudge|raise|lift|if|but|though|although|only|just\s+a|any|same)\b|n't\b|\?|"
     r"(?:^|[,;.!?]\s*|\b(?:now|then|and|so)\s+)(?:drop|slow|speed|hurry|ease|lower)\s+(?:it|down|up|off|things|the)\b"
 )
