@@ -1022,7 +1022,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
     # "come back down a bit", "bring it back up 1 cm" (each also moved the path back); "back up" on
     # its own stays a move back (reversing), as the tuning data reads it
     # (round 20, val20: "back closer to it" returns nearer, no move back: "too much, 1 cm back closer to it" also went BACK)
-    (r"back(?=\s+(?:closer|nearer|towards?)\b)|back(?=\s+down\b)|(?:it|them|come|comes|came|coming|go|goes|went|going|bring|get|move|put|take|raise|lift|"
+    (r"back(?=\s+(?:closer|nearer)\b)|back(?=\s+down\b)|(?:it|them|come|comes|came|coming|go|goes|went|going|bring|get|move|put|take|raise|lift|"
      r"nudge|ease|float|drift|inch)\s+back(?=\s+up\b)", None, 0, False),
     (r"back(?:ing)?\s+up", DEPTH, -1, False),
     # ("right" = all the way before a word of nearness, which is left to be read: "bring it right up to her

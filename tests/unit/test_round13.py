@@ -32,7 +32,6 @@ DENIED_THEN_SAID = [
 """Both ways of every axis, with an object carried from the denied clause, a hedge and a degree."""
 
 LEFT_TO_THE_RULES = [
-    "it's not too slow, it's too high",               # two axes: the rules ask
     "it isn't too fast, but it's not too slow either",  # two limits, no request
     "not too high and not too low",
 ]
@@ -49,6 +48,14 @@ def test_the_state_said_is_what_changes(matcher, demo, line, expected):
 def test_other_denials_are_not_rewritten(matcher, demo, line):
     assert read_denied_state(line, ["cup", "bowl"]) == (line, None)
     moves_nothing(matcher.match(line, demo))
+
+
+def test_a_state_of_another_axis_said_after_a_denial_is_what_changes(matcher, demo):
+    """Round 20 (val20, a blind writer: "it's not too low, it's too fast" is slower): a denial of one axis, then a state of
+    another, is read as the state said (round 13 left it to the rules, which asked)."""
+    result = matcher.match("it's not too slow, it's too high", demo)
+    acts(result, ["z_cart_decrease"])
+    assert any("says what is fine" in n for n in result.notes), result.notes
 
 
 def test_the_object_goes_with_the_state_said():

@@ -151,7 +151,9 @@ def test_la_closing_a_follow_up_is_a_particle(new_session):
     ("she pulls away, ease the spoon back a touch", ["x_cart_decrease"]),   # main asked
     ("he pulls back sharply, lower it a bit", ["z_cart_decrease"]),        # main also went FURTHER from the mouth
     ("grandad recoils, lower it", ["z_cart_decrease"]),                    # as before
-    ("she leans right away from it", None),                                # as before: alone it asks
+    # (round 20: as "she leans away from it", a recoil: the spoon comes too close; it asked only as its "right"
+    # broke the pattern)
+    ("she leans right away from it", ["obj_distance_increase:mouth"]),
 ])
 def test_round_18_mends_on_the_feeding_scene(matcher, feeding, line, expected):
     check_line(matcher, feeding, line, expected)

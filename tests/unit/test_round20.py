@@ -45,6 +45,9 @@ DEMO = [
     ("never mind the bowl, it's the apple it gets too close to", ["obj_distance_increase:apple"]),   # as before
     # a simile of a thing closing the line
     ("slower near the jug like a painter's brush", ["obj_speed_decrease:water jug"]),   # main asked
+    # a slip decided by the key beside the letter ("d" is beside "e", not "i": "left", not "lift")
+    ("shift it ldft a touch", ["y_cart_decrease"]),                             # main asked
+    ("quit being so near the bowl, cheers", ["obj_distance_increase:bowl"]),  # main: an approval, asked
     # an order to pass touching: the reader offers nothing (it had applied the complaint's way)
     ("skim the apple, please", None),                                          # main went FURTHER from the apple
     ("it's skimming the apple", ["obj_distance_increase:apple"]),              # as before

@@ -164,7 +164,6 @@ STILL_ASKED = [
     "wait by the bowl for a second",             # a wait: no change of the path
     "slower near the bowl, then hand it to me",  # a next step no feature can do (unclear_part, a finding)
     "a bit higher, then do a little dance",
-    "it isn't too slow, it's too high",          # one way denied, another axis said (round 13: one axis is the rules')
     "it's not too low, but it isn't too high either",
 ]
 
@@ -225,6 +224,7 @@ FINDING_LINES = [
     ("it's higher over the cup now, cheers", "approval"),  # the closing word taken off first (`match_many`)
     ("well done, it's slower near the cup now", "approval"),  # `_check_acted`
     ("not too slow and not too quick please", "limits"),
+    ("lsower please", "unsure_slip"),  # one slip from "slower" and from "lower" (round 20)
 ]
 
 
