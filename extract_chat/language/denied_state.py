@@ -34,6 +34,16 @@ _DENIED_THEN_SAID = re.compile(
 )
 
 
+_SAID_THEN_DENIED = re.compile(
+    rf"^(?P<said>{_SUBJECT}\s*(?:(?:way|much|far|a\s+bit|a\s+little|slightly)\s+)?too\s+(?P<b>{_STATE})\b[^,;.]*?)\s*[,;.]\s*"
+    rf"(?:but\s+|and\s+)?(?:it'?s\s+|it\s+is\s+|its\s+)?not\s+(?:too|so)\s+(?P<a>{_STATE})\b[^,;.!?]*[.!]*\s*$",
+    re.IGNORECASE,
+)
+"""Round 20 (set 20, after its measurement): the state said, then its other end denied ("it's too far from the water
+jug, not too close" asked; "it's too high, not too slow" also went FASTER): the denial only rules out another reading,
+as when it comes first."""
+
+
 _ADDRESS_BETWEEN = re.compile(r",\s*(?:bro|bruv|mate|man|dude|pal|buddy|love|hun|boss|chief|fam|sis|my\s+friend)\s*,",
                               re.IGNORECASE)
 """A word of address between the two clauses ("it's not too slow, bro, it's too fast": set 17, after its measurement,
@@ -48,7 +58,14 @@ def read_denied_state(text: str, object_names: Sequence[str]) -> tuple[str, str 
     """(the line with its denied state left out, a note), or (text, None) when it is not of that shape."""
     m = _DENIED_THEN_SAID.match(_ADDRESS_BETWEEN.sub(",", text.strip()))
     if m is None:
-        return text, None
+        after = _SAID_THEN_DENIED.match(text.strip())
+        if after is None:
+            return text, None
+        (axis_a, sign_a), (axis_b, sign_b) = _end(after.group("a")), _end(after.group("b"))
+        if axis_a == axis_b and sign_a == sign_b:
+            return text, None
+        out = after.group("said").strip()
+        return out, f"read {text.strip()!r} as {out!r}: the denial after it only rules out another reading"
     (axis_a, sign_a), (axis_b, sign_b) = _end(m.group("a")), _end(m.group("b"))
     if axis_a == axis_b and sign_a == sign_b:
         return text, None

@@ -26,6 +26,13 @@ _WORDS = {
     "doon": "down", "oot": "out", "ye": "you", "ye're": "you're", "yer": "your", "gaun": "going", "haud": "hold",
     "fae": "from", "frae": "from", "wi": "with", "nae": "no", "richt": "right", "hing": "hang", "hingin": "hanging",
     "stoap": "stop", "slaw": "slow",
+    # Aberdeen's Doric (round 20, set 20 after its measurement: "affa close tae the watter jug" asked; "far's it gaan?"
+    # is "where's it going?", no distance)
+    "affa": "awfully", "watter": "water", "gang": "go", "gaan": "going", "far's it": "where's it", "bittie": "bit",
+    "quine": "girl", "loon": "boy",
+    # Scottish Gaelic's thanks, before the typo reader takes "leat" for "left" (set 20: "tapadh leat, slowre please"
+    # also went LEFT)
+    "tapadh leat": "thank you", "tapadh leibh": "thank you",
     # Geordie (round 13: "divvent gan so close to the cup pet" went CLOSER once the "pet" was read as an address)
     "divvent": "don't", "divvint": "don't", "gan": "go", "gannin": "going", "howay": "come on",
     # Philadelphia's "wooder" (round 17, val17: "too close to the wooder jug" was refused for an absent "wooder jug")

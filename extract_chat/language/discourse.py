@@ -33,7 +33,13 @@ _COURTESIES = (r"jërëjëf|jerejef|daalụ|daalu|biko|"
                r"wannechgelift|merci\s+villmools|trugarez|mar\s+plij|"
                # round 20 (val20): Yiddish, Sicilian, Manx, Guarani, Aymara, Nahuatl, Kashmiri, Maithili, Inuktitut, Mizo
                r"zay\s+azoy\s+gut|a\s+dank|grazzi|pi\s+piaciri|gura\s+mie\s+ayd|aguyje|yuspagara|tlazohcamati|"
-               r"meharbaeni\s+karith|shukriya|dhanyavaad|qujannamiik|ka\s+lawm\s+e")
+               r"meharbaeni\s+karith|shukriya|dhanyavaad|qujannamiik|ka\s+lawm\s+e|"
+               # round 20 (set 20, after its measurement): Scottish Gaelic ("tapadh leat" was read as "left"), Maori,
+               # Xhosa, Kirundi, Bemba, Bambara, Assamese, Konkani, Dhivehi, Occitan, Corsican, Bislama; Doric, Texas
+               r"tapadh\s+leat|tapadh\s+leibh|mas\s+e\s+do\s+thoil\s+e|madainn\s+mhath|ciamar\s+a\s+tha\s+thu|kia\s+ora|"
+               r"tēnā\s+koe|tena\s+koe|ngā\s+mihi|nga\s+mihi|molo|enkosi|nceda|amahoro|mwapoleni|natotela|ee\s+mukwai|"
+               r"i\s+ni\s+ce|nomoskar|dhanyabad|dev\s+borem\s+korum|upkar\s+korun|shukuriyaa|adiu|se\s+vos\s+plai|mercé|"
+               r"bonghjornu|per\s+piacè|tankyu(?:\s+tumas)?|plis|fit\s+like|howdy|ow\s+bist")
 """Thanks, please and yes of other languages (Wolof, Igbo; Sesotho, Kinyarwanda, Tajik, Turkmen, Sinhala; Chichewa,
 Cebuano, Sundanese, Ewe, West Frisian, Galician; Twi, Lingala, Kikuyu, Uyghur, Faroese, Luxembourgish, Breton; Yiddish,
 Sicilian, Manx, Guarani, Aymara, Nahuatl, Kashmiri, Maithili, Inuktitut, Mizo) said before or after a request (rounds

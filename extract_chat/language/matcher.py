@@ -98,6 +98,7 @@ from extract_chat.language.discourse import (
     unshout,
 )
 from extract_chat.language.encoder import CachedEncoder
+from extract_chat.language.hashtags import read_hashtags
 from extract_chat.language.hawaii_pidgin import read_hawaii_pidgin
 from extract_chat.language.height_talk import read_height_talk
 from extract_chat.language.intensity import (
@@ -346,10 +347,11 @@ distance asked in the same line, the room round that thing. "can it do a loop", 
 
 def clean_utterance(text: str) -> str:
     """Normalise what was typed; empty, over-long or non-text input is a user error. Markdown's marks are taken off
-    here, before every reader of the line and of a follow-up (`markdown_marks`: "**1.25x** the speed")."""
+    here, before every reader of the line and of a follow-up (`markdown_marks`: "**1.25x** the speed"), and hashtags read
+    as their words (`hashtags`: "#grabthecup")."""
     if not isinstance(text, str):
         raise UserInputError("a correction must be text")
-    text = strip_markdown(text)
+    text = read_hashtags(strip_markdown(text))
     text = _VULGAR_FRACTION.sub(_spelt_fraction, text)
     text = unicodedata.normalize("NFKC", text)
     text = "".join(" " if unicodedata.category(c).startswith("C") else c for c in text)

@@ -227,7 +227,10 @@ _OTHER_TOPIC = (
     r"(?:(?:a|an|one|two|three|four|five|ten|fifteen|twenty|thirty|forty|half\s+an|a\s+few|a\s+couple(?:\s+of)?|few|\d+)\s*"
     r"(?:sec|secs|second|seconds|min|mins|minute|minutes|hour|hours|hr|hrs|mo|moment|moments|jiffy|tick|day|days|week|weeks)"
     r"|(?:the\s+)?(?:lunch|dinner|tea|breakfast|break|coffee|the\s+meeting|tomorrow|today|tonight|noon|midday|monday|tuesday|"
-    r"wednesday|thursday|friday|the\s+weekend|\d+(?::\d\d\s*(?:am|pm)?|\s*(?:am|pm|o'?clock))))\b"
+    r"wednesday|thursday|friday|the\s+weekend|\d+(?::\d\d\s*(?:am|pm)?|\s*(?:am|pm|o'?clock))"
+    # (round 20, set 20 after its measurement: minutes said as a bare count closing the line, "lunch, back in thirty"
+    # went BACK; a word number only: "back in 5" may be an amount asked for)
+    r"|(?:five|ten|fifteen|twenty|thirty|forty|forty[\s-]+five|sixty)(?=\s*[.!]*\s*$)))\b"
     r"|(?:(?:i'?ll|i\s+will|we'?ll|we\s+will)\s+)?be\s+right\s+back\b|\bback\s+(?:soon|shortly|later)\b"
 )
 """Direction words in a phrase about another topic than the arm (time, a route, the speaker, cooking): claimed
@@ -534,8 +537,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      r"straight-up|^straight\s+up(?=[,\s]+(?:too|so|the|it|this|that|way)\b)", None, 0),
     # a person who cannot reach is too far from it: "he can't reach the spoon" (the negation made it further)
     # (round 19's feeding sweep: or their mouth, or "get to" it: "her mouth can't reach the spoon" went FURTHER)
-    (r"(?:he|she|they|i|we|you|(?:his|her|their|my|the)\s+(?:mouth|lips|head|hand|hands|patient|client|resident|child|kid|"
-     r"baby|son|daughter|mum|mom|dad|gran|nan|grandma|grandad))\s+(?:can'?t|cannot|couldn'?t|won'?t|can\s+not)\s+"
+    # (round 20, set 20 after its measurement: anyone said by a noun, "the quine cannae reach, bring it nearer her mouth"
+    # and "the lady can't reach" went FURTHER)
+    (r"(?:he|she|they|i|we|you|(?:his|her|their|my|the|our|your|this|that)\s+(?:[a-z]+\s+)?(?!(?:spoon|fork|arm|robot|gripper|tool)\b)[a-z]+)"
+     r"\s+(?:can'?t|cannot|couldn'?t|won'?t|can\s+not)\s+"
      r"(?:quite\s+|really\s+|even\s+)?(?:reach|get\s+to)", DISTANCE, -1),
     # a negative question asks for what follows ("can't it go any faster?" wants faster): its
     # "can't" negates nothing; the subject after the modal makes it a question even unmarked

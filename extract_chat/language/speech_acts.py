@@ -55,7 +55,8 @@ _QUESTION = re.compile(
     r"(?:by\s+)?(?:how|what(?!\s+an?\b)|what'?s|where|where'?s|which|who|whose)\b)(?P<rest>[^,;.!?]*)"
     # round 15: an aside after the question ("how fast can it go, in theory?" went FASTER)
     r"(?:\s*,\s*(?:in\s+theory|out\s+of\s+(?:interest|curiosity)|just\s+(?:curious|wondering|asking)|i\s+wonder|by\s+the\s+way|"
-    r"btw|roughly|approximately|exactly|though|then|mate|again|at\s+most|at\s+best|max))?(?:[?.!\s]*)$",
+    # (round 20, set 20 after its measurement: a filler, "how far is the water jug from the robot, um?" went FURTHER)
+    r"btw|roughly|approximately|exactly|though|then|mate|again|at\s+most|at\s+best|max|um+|uh+|erm+|hmm+|eh))?(?:[?.!\s]*)$",
     re.IGNORECASE,
 )
 _REQUEST_QUESTION = re.compile(

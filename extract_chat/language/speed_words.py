@@ -42,6 +42,10 @@ _SLOWLY = {
     # round 20 (val20)
     "pamelekh": "Yiddish", "chianu chianu": "Sicilian", "mbegue mbegue": "Guarani", "mbegue": "Guarani",
     "k'achata": "Aymara", "yolic": "Nahuatl", "lotte lotte": "Kashmiri", "zawi zawi": "Mizo",
+    # round 20 (set 20, after its measurement)
+    "āta haere": "Maori", "ata haere": "Maori", "panono panono": "Bemba", "dooni dooni": "Bambara",
+    "lahe lahe": "Assamese", "plan plan": "Occitan", "pianu pianu": "Corsican", "hallu": "Konkani",
+    "slaodach": "Scottish Gaelic",
 }
 _QUICKLY = {
     "jaldi": "Hindi", "jaldi jaldi": "Hindi", "schnell": "German", "schneller": "German", "vite": "French",
@@ -59,6 +63,9 @@ _QUICKLY = {
     # round 20 (val20)
     "gikh": "Yiddish", "lestu": "Sicilian", "pya'e": "Guarani", "jank'aki": "Aymara", "ihciuhca": "Nahuatl",
     "rang takin": "Mizo", "tappee": "Manx",
+    # round 20 (set 20, after its measurement)
+    "kia tere": "Maori", "khawuleza": "Xhosa", "joona": "Bambara", "khorkoi khorkoi": "Assamese", "lèu lèu": "Occitan",
+    "leu leu": "Occitan", "prestu": "Corsican", "avahah": "Dhivehi",
 }
 _A_LITTLE = {
     "thoda": "Hindi", "thora": "Hindi", "thodu": "Gujarati", "konchem": "Telugu", "swalpa": "Kannada",

@@ -129,3 +129,46 @@ def test_an_offer_keeps_a_quoted_line_whole():
 ])
 def test_a_fast_thing_exclaimed_is_a_complaint(matcher, demo, line, expected):
     check_line(matcher, demo, line, expected)
+
+
+# After set 20's measurement (set 20 then tuning data): mends of its misses, in fresh words
+AFTER_SET_20_DEMO = [
+    ("tapadh leibh, a touch higher", ["z_cart_increase"]),                    # as before ("leibh" is no slip)
+    ("tapadh leat, higher please", ["z_cart_increase"]),                      # main also went LEFT
+    ("how close is the apple to the robot, um?", None),                       # main went CLOSER and BACK
+    ("coffee, back in twenty", None),                                         # as before (asked; now a remark)
+    ("#slower #pickupthecup", None),                                          # main did the slower part alone
+    ("nearer the bowl and turn it", None),                                    # main did the nearer part alone
+    ("it's too slow, not too low", ["speed_increase"]),                       # main also went UP
+    ("it's too close to the apple, not too far", ["obj_distance_increase:apple"]),   # main asked
+    ("pianu pianu near the cup, it rushes there", ["obj_speed_decrease:cup"]),        # as before
+    ("fit like, it's affa fast, slower", ["speed_decrease"]),                 # as before
+]
+AFTER_SET_20_FEEDING = [
+    ("the lassie cannae reach, closer to her mouth", ["obj_distance_decrease:mouth"]),   # main asked
+    ("the old man can't quite reach, bring it nearer his mouth", ["obj_distance_decrease:mouth"]),   # main went FURTHER
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), AFTER_SET_20_DEMO)
+def test_after_set_20_on_the_demo_scene(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
+@pytest.mark.parametrize(("line", "expected"), AFTER_SET_20_FEEDING)
+def test_after_set_20_on_the_feeding_scene(matcher, feeding, line, expected):
+    check_line(matcher, feeding, line, expected)
+
+
+def test_after_set_20_lines_are_in_no_data_file():
+    said = tuning_utterances()
+    assert not [line for line, _ in [*AFTER_SET_20_DEMO, *AFTER_SET_20_FEEDING] if line.lower() in said]
+
+
+def test_a_hashtag_is_read_as_its_words():
+    from extract_chat.language.hashtags import read_hashtags
+
+    assert read_hashtags("#grabthecup now") == "grab the cup now"
+    assert read_hashtags("#slower") == "slower"
+    assert read_hashtags("no tag here, 5# left") == "no tag here, 5# left"
+    assert read_hashtags("#slowre") == "slowre"   # no "slow re" (it went FASTER); the typo reader reads "slower"
