@@ -820,8 +820,10 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             if same_start and len({targets[c] for c in same_start}) != 1:
                 # round 20 (round 19's typo sweep): then one letter typed with the key beside it ("move it ldft a
                 # bit": "left", "d" beside "e"; "lift" would need the "i", three keys off)
+                # (only between direction words: "spon" stays the spoon, not "spin" with the "o" beside the "i")
                 keyed = [c for c in same_start if _neighbour_key_slip(low, c)]
-                same_start = keyed if len({targets[c] for c in keyed}) == 1 else same_start
+                if all(targets[c][-2:] in ("+1", "-1") for c in same_start) and len({targets[c] for c in keyed}) == 1:
+                    same_start = keyed
             if not same_start or len({targets[c] for c in same_start}) != 1:
                 continue
             if any(c[:2] == low[1::-1] and c[2:] == low[2:] for c in closest if c not in same_start):
