@@ -5,8 +5,7 @@ Why: the first clause holds direction words that are not wanted, and read as a p
 negated "nearer"), "it doesn't have to be fast, it has to be further from the pot" also went SLOWER; others asked
 where the second clause says it all ("it doesn't need to go up, it's already too high, lower", "no need to lift
 anything, just go higher", "should it go left? no. right, a little"; a state denied and another said, "it's not too low,
-it's too fast", is `denied_state`'s), and "not as slow as
-that" (a state denied by comparison) is "not so slow".
+it's too fast", is `denied_state`'s), and "not as slow as that" (a state denied by comparison) is "not so slow".
 
 Each form needs a second clause that says the change (a "too"-state, a way word or an order): a line with only the
 denial ("I don't mean nearer the bowl") is left as it is, for the other readers (a denial alone changes nothing).

@@ -217,9 +217,10 @@ def why_not(reason: str | None, unsupported: Sequence[str], offered: bool, findi
         return "a part can be done and a part cannot: all or nothing"
     if finding is not None:
         return f"the rules found why the line changes nothing ({finding.replace('_', ' ')})"
-    if _NOT_THIS_BUT_THAT.search(" ".join(line.lower().replace("\u2019", "'").split())):
+    low = " ".join(line.lower().replace("\u2019", "'").split())
+    if _NOT_THIS_BUT_THAT.search(low):
         return "one way denied and the other said: the reader cannot tell which it keeps"
-    if _CONTACT_ORDER.search(" ".join(line.lower().replace("\u2019", "'").split())):
+    if _CONTACT_ORDER.search(low):
         return "an order to pass touching a thing: the reader learned its word from complaints of closeness"
     if any(u.startswith(ABSENT) for u in unsupported):
         return "an object the scene lacks is never mapped to another"

@@ -66,12 +66,10 @@ _TRAILING_THING_SIMILE = re.compile(
 
 def drop_trailing_simile(text: str) -> tuple[str, str | None]:
     """(the line without a trailing simile, or one between commas after a way, a note), or (text, None)."""
-    m = _TRAILING_SIMILE.match(text)
-    if m is not None and _WAY.search(m.group("main")):
-        return m.group("main").rstrip(" ,"), f"left out {m.group('simile')!r}: a simile of how the change should look"
-    m = _TRAILING_THING_SIMILE.match(text)
-    if m is not None and _WAY.search(m.group("main")):
-        return m.group("main").rstrip(" ,"), f"left out {m.group('simile')!r}: a simile of how the change should look"
+    for trailing in (_TRAILING_SIMILE, _TRAILING_THING_SIMILE):
+        m = trailing.match(text)
+        if m is not None and _WAY.search(m.group("main")):
+            return m.group("main").rstrip(" ,"), f"left out {m.group('simile')!r}: a simile of how the change should look"
     m = _SIMILE_BETWEEN_COMMAS.match(text) or _THING_SIMILE_BETWEEN_COMMAS.match(text)
     # (round 19, val19: or before one, "steady, like walking up on ewes, slower": its "up" stood against the speed)
     if m is not None and (_WAY.search(m.group("main")) or _WAY.search(m.group("rest"))):

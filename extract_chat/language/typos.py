@@ -305,6 +305,11 @@ UNIT_LENGTHS = {"millimeter": 0.001, "millimetre": 0.001, "millimeters": 0.001, 
 are one target ("inchs" is "inch" or "inches": either)."""
 
 
+def _is_way(meaning: str) -> bool:
+    """Whether a target's meaning (`_targets`: "vertical+1", "object:cup", "tool:spoon") is a way along an axis."""
+    return meaning[-2:] in ("+1", "-1")
+
+
 @functools.lru_cache(maxsize=1024)
 def _targets(object_names: tuple[str, ...]) -> tuple[dict[str, str], list[str]]:
     """The words a slip may be corrected to (`_direction_targets` and the scene's object-name
@@ -769,7 +774,7 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             # "the froward" stays)
             noun_slot = _DETERMINER_BEFORE.search(text[max(0, m.start() - 8):m.start()]) is not None
             found = [f for f in found if f[1] <= 1 and (targets[f[0]].startswith("object:") or (
-                         not noun_slot and targets[f[0]][-2:] in ("+1", "-1")))
+                         not noun_slot and _is_way(targets[f[0]])))
                      and len(f[0]) == len(low) and sorted(f[0]) == sorted(low)
                      and _frequency(f[0]) >= OBJECT_RATIO * max(_frequency(low), 1)]
         if len(low) == 3:  # a doubled or stray letter ("uup"), a swap or a missed one; never "lol" -> "low"
@@ -822,7 +827,7 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
                 # bit": "left", "d" beside "e"; "lift" would need the "i", three keys off)
                 # (only between direction words: "spon" stays the spoon, not "spin" with the "o" beside the "i")
                 keyed = [c for c in same_start if _neighbour_key_slip(low, c)]
-                if all(targets[c][-2:] in ("+1", "-1") for c in same_start) and len({targets[c] for c in keyed}) == 1:
+                if all(_is_way(targets[c]) for c in same_start) and len({targets[c] for c in keyed}) == 1:
                     same_start = keyed
             if not same_start or len({targets[c] for c in same_start}) != 1:
                 continue
@@ -863,7 +868,7 @@ def unsure_slips(text: str, object_names: Iterable[str] = ()) -> tuple[tuple[str
         if len(low) < 5 or low in targets or _cheaply_real(low) or _in_dictionary(low):
             continue
         found = process.extract(low, choices, scorer=OSA.distance, score_cutoff=1, limit=None)
-        ways = sorted({(c, targets[c]) for c, d, _ in found if d == 1 and targets[c][-2:] in ("+1", "-1")})
+        ways = sorted({(c, targets[c]) for c, d, _ in found if d == 1 and _is_way(targets[c])})
         if len({meaning for _, meaning in ways}) >= 2:
             out.append((m.group(0), tuple((c, meaning[:-2], int(meaning[-2:])) for c, meaning in ways)))
     return tuple(out)
