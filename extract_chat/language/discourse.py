@@ -39,11 +39,17 @@ _COURTESIES = (r"jërëjëf|jerejef|daalụ|daalu|biko|"
                r"tapadh\s+leat|tapadh\s+leibh|mas\s+e\s+do\s+thoil\s+e|madainn\s+mhath|ciamar\s+a\s+tha\s+thu|kia\s+ora|"
                r"tēnā\s+koe|tena\s+koe|ngā\s+mihi|nga\s+mihi|molo|enkosi|nceda|amahoro|mwapoleni|natotela|ee\s+mukwai|"
                r"i\s+ni\s+ce|nomoskar|dhanyabad|dev\s+borem\s+korum|upkar\s+korun|shukuriyaa|adiu|se\s+vos\s+plai|mercé|"
-               r"bonghjornu|per\s+piacè|tankyu(?:\s+tumas)?|plis|fit\s+like|howdy|ow\s+bist")
+               r"bonghjornu|per\s+piacè|tankyu(?:\s+tumas)?|plis|fit\s+like|howdy|ow\s+bist|"
+               # round 21 (val21): Sakha, Chuvash, Marshallese, Ossetian, Dinka, Balinese, Minangkabau, Waray,
+               # Kapampangan, Tulu, Khasi, Ladino ("söp, that is nearly right, ..." also went RIGHT)
+               r"söp|doroobo|makhtal|tavtapuç|tavtapuc|tarkhasshăn|tarkhasshan|iokwe|kommol(?:\s+tata)?|aet|"
+               r"dæ\s+bon\s+xorz|buznyg|cï\s+yï\s+bäk|yïn\s+acä\s+lec|om\s+swastiastu|suksma|nggih|tarimo\s+kasih|sanak|"
+               r"maupay\s+nga\s+aga|alayon|mayap\s+a\s+abak|dakal\s+a\s+salamat|wa|solmelu|dhanyavada|"
+               r"khublei(?:\s+shibun)?|hooid|grasias|kerida|cor|guv|ayuh")
 """Thanks, please and yes of other languages (Wolof, Igbo; Sesotho, Kinyarwanda, Tajik, Turkmen, Sinhala; Chichewa,
 Cebuano, Sundanese, Ewe, West Frisian, Galician; Twi, Lingala, Kikuyu, Uyghur, Faroese, Luxembourgish, Breton; Yiddish,
-Sicilian, Manx, Guarani, Aymara, Nahuatl, Kashmiri, Maithili, Inuktitut, Mizo) said before or after a request (rounds
-17-20)."""
+Sicilian, Manx, Guarani, Aymara, Nahuatl, Kashmiri, Maithili, Inuktitut, Mizo; val21's twelve) said before or after a
+request (rounds 17-21)."""
 _PLEASE_NO_COMMA = r"chonde|palihug|punten|biko|meɖekuku|medekuku"
 """Please of other languages, which open a request without a comma ("chonde the bowl is too near, ..."; round 19,
 val19: "chonde the bowl" was read as a thing done to the bowl)."""

@@ -69,6 +69,7 @@ from extract_chat.errors import UserInputError
 from extract_chat.features.generate import generate_features
 from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
+from extract_chat.language.abstract_levels import read_abstract_levels
 from extract_chat.language.aside_ifs import blank_aside_ifs
 from extract_chat.language.bare_parts import said_by_direction_words
 from extract_chat.language.brackets import read_brackets
@@ -222,9 +223,11 @@ from extract_chat.language.state_then_remedy import (
     drop_other_thing_before_order,
     drop_reaction_before_remedy,
     only_other_thing,
+    read_speed_picture_then_order,
     read_state_then_remedy,
 )
 from extract_chat.language.stop_nouns import blank_stop_nouns
+from extract_chat.language.telegram import read_telegram
 from extract_chat.language.texting import read_texting
 from extract_chat.language.typos import correct_typos, unsure_slips
 from extract_chat.language.unsupported import (
@@ -554,8 +557,13 @@ def _read_before_typos(text: str, names: list[str]) -> tuple[str, str | None]:
     particles (round 12: "... off the cup lah" was an absent "cup lah"); dialect words ("dinnae", "ower close",
     "awfy", "tae": the typo reader took "awfy" for "away"); an aside in brackets (round 17: "too slow (I think it's
     the default speed) so faster please"); a first clause that rules out what the rest corrects (round 20: "I don't
-    mean nearer the bowl, I mean nearer the apple" also went further from the bowl)."""
-    text, note = read_speed_words(text)
+    mean nearer the bowl, I mean nearer the apple" also went further from the bowl). A telegram's "stop" is read as
+    a full stop before all of them, and a level of something abstract ("a high risk") as no height (round 21)."""
+    text, note = read_telegram(text)
+    text, said = read_abstract_levels(text)
+    note = _merged(note, said)
+    text, said = read_speed_words(text)
+    note = _merged(note, said)
     for read in (drop_quoted_reply, join_trailing_off, lambda t, _: read_pidgin(t), lambda t, _: read_hawaii_pidgin(t),
                  read_texting, lambda t, _: drop_particles(t), lambda t, _: read_dialect_words(t), read_brackets,
                  read_contrast):
@@ -703,6 +711,8 @@ class Matcher:
                     fixed, simile = drop_trailing_maxim(fixed, names)  # round 16
                 fixed, manner = drop_manner(fixed)  # round 13, after set 13's measurement
                 fixed, remedy = read_state_then_remedy(fixed, names)  # round 13
+                if remedy is None:
+                    fixed, remedy = read_speed_picture_then_order(fixed, names)  # round 21
                 fixed, compounds = join_word_compounds(fixed, names)
                 fixed, labelled = read_axis_label(fixed)
                 fixed, opener, _ = strip_opener(fixed)
@@ -1131,7 +1141,8 @@ class Matcher:
             pieces = [p for p in pieces if not _DRAGGING_ONLY.match(" ".join(p.lower().split()))]
         said = set().union(*(_strong_axes(p, names) for p in pieces
                              if p not in contrast and not (len(pieces) > 1 and (
-                                 _is_place(p, names) or leaning(p, names) or _other_thing_remark(p, names)))))
+                                 _is_place(p, names) or leaning(p, names) or _other_thing_remark(p, names)
+                                 or _bare_place(p, names)))))
         far = _evidence(text, names).get(DISTANCE)
         if len(pieces) > 1 and far is not None and far.sign and any(not h.weak and h.words not in LOCATIVE for h in far.hits) and not any(
                 DISTANCE in _strong_axes(p, names) for p in contrast):
@@ -1588,6 +1599,12 @@ class Matcher:
             # dragging" has no height, and stays faster)
             directed = [p for p in directed if p not in dragging]
             remarks.extend(dragging)
+        bare = [p for p in directed if len(directed) > 1 and _bare_place(p, names)]
+        if bare and _changed_there(bare, [p for p in directed if p not in bare], names):
+            # round 21 (val21): "mellange near the water jug, it goes too fast there": words it cannot read before a
+            # place, beside a part that changes the speed at that place, are where (it also went CLOSER)
+            directed = [p for p in directed if p not in bare]
+            remarks.extend(p for p in bare if p not in remarks)
         sarcastic = is_sarcastic(text)  # "oh great, even slower": the praise is the complaint
         wheres = _places_by_deixis(parts, directed, names)
         if directed and wheres and len(_said_changes(directed, names)) == 1:
@@ -1610,6 +1627,12 @@ class Matcher:
                     return _made_local(one, text, named_objects(text, names), scene,
                                        (f"{part!r} says what the motion does where: the place of {request!r}",))
                 if (part not in directed and len(directed) == 1 and len(named_objects(text, names)) == 1
+                        and named_objects(directed[0], names) and _MOTION_AT.match(mask_objects(part, names))):
+                    # round 21 (val21): "it oversteps near the cup, keep further from the cup": what the motion does
+                    # at the thing the one request names is why (it asked, "names an object")
+                    remarks.append(part)
+                    continue
+                if (part not in directed and len(directed) == 1 and len(named_objects(text, names)) == 1
                         and not named_objects(directed[0], names) and _SCANT_PASS.match(mask_objects(part, names))):
                     # asks10: "it barely clears the cup, more height": passing a thing by a hair is too close, and the
                     # one request beside it says how to get room; only a request for room (up, further, slower) fits
@@ -1628,6 +1651,12 @@ class Matcher:
                         and _IGNORED_THING.match(" ".join(part.lower().split())):
                     # round 20 (val20): "ignore the fare box, it's the tram bell it gets too close to": the thing set
                     # aside is no part of the change (it asked what the part should change)
+                    remarks.append(part)
+                    continue
+                if part not in directed and _CAUTION_PART.match(" ".join(part.lower().split())) and named_objects(part, names) \
+                        and any(set(named_objects(part, names)) <= set(named_objects(d, names)) for d in directed):
+                    # round 21 (val21): "kuidado with the cup, it passes too close, keep away from it": a caution about
+                    # the thing the request is about is why (it asked, "names an object")
                     remarks.append(part)
                     continue
                 if part not in directed and named_objects(part, names) and not _QUALIFIER.match(part) \
@@ -2326,6 +2355,38 @@ def _said_changes(directed: Sequence[str], names: Sequence[str]) -> set[frozense
     return {frozenset((a, e.sign) for a, e in _evidence(p, names).items() if e.sign) for p in directed}
 
 
+_CAUTION_PART = re.compile(
+    r"^(?:(?:oh|so|and|but|now|please)[,\s]+)?(?:be\s+)?(?:careful|carefully|caution|cuidado|kuidado|easy|gently|mind|"
+    r"watch(?:\s+out)?)(?:\s+(?:with|around|round|near|of|for|by|past))?\s+(?:the\s+)?[a-z'-]+(?:\s+[a-z'-]+)?\s*[,.!]*$")
+"""A part that only warns about a thing ("careful with the cup", "kuidado with the cup", "mind the jug")."""
+_BARE_PLACE = re.compile(r"^(?P<words>(?:[a-z'-]+\s+){1,3}?)(?:near|nearby|by|around|round|past|beside|next\s+to|"
+                         r"close\s+to)\s+(?:the\s+)?(?P<thing>[a-z'-]+(?:\s+[a-z'-]+){0,2})\s*[.!]*$")
+_NOT_BARE = frozenset("""go goes going gone come comes coming get gets getting move moves moving stay stays keep keeps be
+is are was it it's its too so very more less much way bit closer nearer further farther away not don't dont no stop
+pause wait right even just only real really get got pass passes passing run runs""".split())
+
+
+def _bare_place(part: str, names: Sequence[str]) -> bool:
+    """A part that is a few words with no verb of motion, no degree and no direction or speed word, then a place by
+    one scene object ("mellange near the water jug", "severe weather warning near the jug"): where, not which way."""
+    m = _BARE_PLACE.match(" ".join(part.lower().split()))
+    if m is None or len(named_objects(part, names)) != 1 or named_objects(m["words"], names):
+        return False
+    (thing,) = named_objects(part, names)
+    if m["thing"] not in (thing.lower(), thing.lower().split()[-1]):
+        return False
+    words = m["words"].split()
+    return not (set(words) & _NOT_BARE) and not _evidence(m["words"], names)
+
+
+def _changed_there(bare: Sequence[str], rest: Sequence[str], names: Sequence[str]) -> bool:
+    """Every object of the bare places is named by another part that changes the speed there, and no other part
+    changes a distance (the place is the speed change's)."""
+    things = {n for p in bare for n in named_objects(p, names)}
+    speed_at = {n for p in rest if SPEED in _evidence(p, names) for n in named_objects(p, names)}
+    return bool(things) and things <= speed_at and not any(DISTANCE in _evidence(p, names) for p in rest)
+
+
 def _places_by_deixis(parts: Sequence[str], directed: Sequence[str], names: Sequence[str]) -> list[str]:
     """The parts that say where "there" is: a part asks for a change "there" (or "near it") and
     names no object, and the other parts name one object between them, and say no other
@@ -2596,7 +2657,7 @@ _ACCLAIM = re.compile(
 )
 """Praise, thanks or agreement: such a line asks for a change only if other words do."""
 _REQUEST = re.compile(
-    r"(?:^|[,;.!?]\s*|\b(?:and|but|then|now|so|just|please|also)\s+)(?:go|move|make|keep|stay|get|bring|take|put|give|"
+    r"(?:^|[,;.!?]\s*|\b(?:and|but|then|now|so|just|please|also|still)\s+)(?:go|move|make|keep|stay|get|bring|take|put|give|"
     r"speed|slow|raise|lift|drop|lower|ease|step|hurry|back|shift|try|head|steer|pass|swing|come|hold|let|push|nudge|"
     r"quit|avoid|mind|watch|aim|pull|turn|cut|tone|calm|pick|crank|dial|bump|knock|give|leave|clear|skip|reduce|"
     r"increase|decrease|add|floor|hit|relax|chill|loosen|tighten|inch|creep|drift|veer|edge|"
@@ -2728,6 +2789,8 @@ _NOW_STATE = re.compile(r"^\s*now\s+(?:it'?s|it\s+is|its|we'?re|we\s+are|it\s+go
 _LINE_PRONOUN = re.compile(
     r"\b(?:near|from|to|around|round|by|beside|past|of|towards|toward|at|close\s+to|next\s+to|off|behind|over|above)\s+"
     r"(?P<pronoun>it|that\s+one|this\s+one)\b(?!\s+(?:way|much|bit|far|fast|close|all|up|down|over|off|again))"
+    # round 21 (val21): "the chance of it hitting the cup": the arm doing a thing, no object referred back to
+    r"(?!\s+(?:\w+ing)\b)"
 )
 _THERE = re.compile(
     r"\b(?:slow\w*|fast\w*|quick\w*|speed\w*|hurr\w*|rush\w*|eas(?:e|y)\s+off|gentl\w*|calm\w*|brisk\w*)"
@@ -3173,7 +3236,7 @@ _THE_ARM_AS_SUBJECT = re.compile(r"\b(?:it's|its|it\s+(?:is|was|goes|went|moves|
 """Round 15: a clause said of the arm beside the other thing ("my nan is scared, it's too fast", "..., too fast"), or
 the arm named ("my internet ping is better than this arm's speed"): the line is about the motion too, no remark only."""
 _ORDER_CLAUSE = re.compile(
-    r"(?:^|[,;.!?:]\s*|\b(?:so|and|but|then)\s+)(?:(?:please|pls|plz|just|now|then|ok|okay|so|and|but)\s+)*"
+    r"(?:^|[,;.!?:]\s*|\b(?:so|and|but|then)\s+)(?:(?:please|pls|plz|just|now|then|ok|okay|so|and|but|still)\s+)*"
     r"(?:(?:a\s+)?(?:bit|little|touch|tad|lot|wee|smidge)\s+|much\s+|way\s+)?"
     r"(?:go|move|make|bring|raise|lower|lift|drop|take|get|keep|slow|speed|ease|give|push|pull|put|shift|nudge|flatten|"
     r"turn|try|stay|come|back|could|can|would|let|let's|higher|closer|nearer|further|farther|faster|slower|quicker|up|"

@@ -425,6 +425,10 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"(?:^|(?<=[,;.!?]\s))(?:(?:please|pls|and|just|so)\s+)?(?:give|leave|allow)\s+(?:(?:the|that|this|it|him|her|them|"
      r"\w+)\s+){1,3}(?:such\s+an?|so\s+much)\s+(?:(?:wide|big|huge|large|massive|generous|enormous|giant)\s+)?"
      r"(?:room|space|gap|margin|berth|clearance|distance|buffer|leeway|daylight)", DISTANCE, +1),
+    # round 21 (val21): room added ("cut the speed and add clearance around the water jug" asked what it changes)
+    (r"(?:^|(?<=[,;.!?]\s)|(?<=\band\s)|(?<=\bplease\s)|(?<=\bjust\s))(?:add|adding)\s+(?:(?:some|more|extra|a\s+(?:bit|little)\s+"
+     r"(?:of\s+|more\s+)?|plenty\s+of|lots\s+of|a\s+lot\s+of)\s+)?(?:clearance|room|space|margin|berth|buffer|leeway)\b",
+     DISTANCE, +1),
     # safety8: the room said as too much with "such" or "so much": "don't give the toast rack such a wide berth",
     # "stop giving the cup such a wide berth" (it went FURTHER): the size given is the problem, whatever frames it
     (r"(?:such\s+an?|so\s+much|that\s+much)\s+(?:(?:wide|big|huge|large|massive|generous|enormous|giant)\s+)?"
@@ -1045,6 +1049,10 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"in(?=\s+(?:the|my|your|his|her|our|their|its|front|between|there|here)\b)|inside|behind|below|beneath|underneath|"
      r"out(?=\s+(?:over|of|past|by|near|in|on|at|to|into|onto|beyond)\b)|off\s+(?:the|my|its)|close\s+to|near\s+(?:the|my|it)|"
      r"between|within)|all\s+right|that's\s+right|"
+     # round 21 (val21): a judgement of how near the motion is to what is wanted ("söp, that is nearly right, just a
+     # bit further from the cup" also went RIGHT; "almost right, a bit higher" too)
+     r"(?:nearly|almost|just\s+about|not\s+quite|very\s+nearly|pretty\s+much|more\s+or\s+less)\s+right"
+     r"(?=\s*(?:[,.!;]|$|\s+(?:now|but|though|just|except|apart|already)\b))|"
      # fixed expressions with a direction word in them that ask for no motion
      r"you(?:'re|\s+are)\s+right|what'?s\s+up|"
      # round 16 (set 16, after its measurement): Cajun "you right" (agreeing; it went RIGHT), a call's "might drop"

@@ -46,6 +46,10 @@ _SLOWLY = {
     "āta haere": "Maori", "ata haere": "Maori", "panono panono": "Bemba", "dooni dooni": "Bambara",
     "lahe lahe": "Assamese", "plan plan": "Occitan", "pianu pianu": "Corsican", "hallu": "Konkani",
     "slaodach": "Scottish Gaelic",
+    # round 21 (val21)
+    "mayĕpen": "Chuvash", "mayepen": "Chuvash", "sabyrgai": "Ossetian", "palan-palan": "Minangkabau",
+    "palan palan": "Minangkabau", "hinay-hinay": "Waray", "hinay hinay": "Waray", "hinay": "Waray", "mellange": "Tulu",
+    "suki suki": "Khasi", "avagar avagar": "Ladino", "avagar": "Ladino", "bytaannyk": "Sakha",
 }
 _QUICKLY = {
     "jaldi": "Hindi", "jaldi jaldi": "Hindi", "schnell": "German", "schneller": "German", "vite": "French",
@@ -66,10 +70,14 @@ _QUICKLY = {
     # round 20 (set 20, after its measurement)
     "kia tere": "Maori", "khawuleza": "Xhosa", "joona": "Bambara", "khorkoi khorkoi": "Assamese", "lèu lèu": "Occitan",
     "leu leu": "Occitan", "prestu": "Corsican", "avahah": "Dhivehi",
+    # round 21 (val21)
+    "khăvărt": "Chuvash", "khavart": "Chuvash", "enggal-enggal": "Balinese", "enggal enggal": "Balinese",
+    "dali-dali": "Waray", "dali dali": "Waray", "bega bega": "Tulu", "kloi kloi": "Khasi", "mas presto": "Ladino",
+    "capek": "Minangkabau",
 }
 _A_LITTLE = {
     "thoda": "Hindi", "thora": "Hindi", "thodu": "Gujarati", "konchem": "Telugu", "swalpa": "Kannada",
-    "hanyane": "Sesotho",
+    "hanyane": "Sesotho", "saketek": "Minangkabau",
 }
 _LITTLE = {"podi": "Sinhala"}
 """round 18: "little" itself, said inside the English "a ... bit" ("lower the spoon a podi bit")."""

@@ -114,7 +114,9 @@ def drop_reaction_before_remedy(text: str) -> tuple[str, str | None]:
 
 
 NEVER_THE_MOTION_DID = re.compile(
-    r"^(?:the|my|our|your|those|these|all\s+the)\s+(?:stage\s+|house\s+|street\s+)?(?:lights|lighting|curtains?|music|sun|"
+    r"^(?:the|my|our|your|those|these|all\s+the)\s+(?:stage\s+|house\s+|street\s+|(?!robot|arm)[a-z]+'s\s+)?"
+    # (round 21, val21: "the umpire's finger goes up, but I want the arm down a bit" asked)
+    r"(?:finger|fingers|flag|flags|scoreboard|lights|lighting|curtains?|music|sun|"
     r"rain|weather|traffic|audience|crowd|queue|photos|pictures|tide|sea|prices|kids|children|dogs?|cats?|sheep|ewes|"
     r"lambs|cattle|horses?|neighbours|guests)"
     # (round 19, set 19: where it was, "the traffic on Woodward was so slow this morning" went FASTER)
@@ -162,3 +164,53 @@ def only_other_thing(text: str, object_names: Sequence[str] = ()) -> bool:
     low = " ".join(text.lower().split())
     m = _other_thing(low, object_names)
     return m is not None and _CLAUSE_END.search(low, m.end()) is None
+
+
+_SLOW_PICTURE = re.compile(
+    r"(?<!no\s)\b(?:slower|more\s+slowly)\s+than\b|\b(?:as\s+)?slow\s+as\b|\bno\s+(?:faster|quicker)\s+than\b|"
+    r"\b(?:crawl|creep|plod|dawdl|trundl|ambl|saunter|mosey|drag|lumber|inch)\w*\b[^,;.!?]*\blike\b")
+_FAST_PICTURE = re.compile(
+    r"(?<!no\s)\b(?:faster|quicker)\s+than\b|\b(?:as\s+)?(?:fast|quick)\s+as\b|\bno\s+slower\s+than\b|"
+    r"\b(?:zip|zoom|whizz|whiz|rac|tear|hurtl|bomb|belt|pelt|rocket|career|barrel)\w*\b[^,;.!?]*\blike\b")
+_OTHER_AXIS = re.compile(r"\b(?:up|down|left|right|high|higher|low|lower|forwards?|backwards?|back|close|closer|near|"
+                         r"nearer|far|further|farther|away|towards?|bigger|smaller)\b")
+_SPEED_ORDER = (
+    (re.compile(r"\b(?:faster|quicker|speed\s+(?:it\s+|things\s+|this\s+)?up|hurry(?:\s+(?:it|things))?(?:\s+up)?|quicken|"
+                r"pick\s+(?:it\s+|things\s+)?up|pick\s+up\s+(?:the\s+)?(?:speed|pace)|get\s+(?:on\s+with\s+it|a\s+move\s+on|"
+                r"a\s+wriggle\s+on|(?:it\s+)?moving|going)|step\s+on\s+it|put\s+your\s+foot\s+down|chop\s+chop)\b"), 1),
+    (re.compile(r"\b(?:slower|slow\s+(?:it\s+|things\s+|this\s+)?down|ease\s+(?:it\s+)?off|calm\s+(?:it\s+)?down|"
+                r"take\s+it\s+easy|steady\s+on|easy\s+does\s+it)\b"), -1),
+)
+
+
+def _order_sign(clause: str) -> int | None:
+    """The speed way a clause orders (+1 faster, -1 slower), None for none or both."""
+    signs = {sign for pattern, sign in _SPEED_ORDER if pattern.search(clause)}
+    return signs.pop() if len(signs) == 1 else None
+
+
+def read_speed_picture_then_order(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:
+    """(the line without a clause that pictures the speed as it is, a note), or (text, None).
+
+    Round 21 (val21): "slower than grout curing, get on with it", "slow as a wet shed, get it moving" (went SLOWER),
+    "it's no faster than a hearse, speed it up", "zipping about like it's late for the footy, slow it down": a
+    comparison or simile says how fast it is now, and the order after it says which way. The picture's clause is left
+    out only when the next clause orders the speed the way the picture complains of (slow -> faster, fast -> slower),
+    and the picture names no scene object and no other axis; a picture at odds with its order is left to the rules."""
+    clauses = [c for c in _CLAUSE.findall(_DASH.sub(", ", text)) if c.strip(" ,;.!?")]
+    for i, clause in enumerate(clauses[:-1]):
+        low = clause.lower()
+        slow, fast = _SLOW_PICTURE.search(low), _FAST_PICTURE.search(low)
+        bare = re.sub(r"\b(?:no\s+)?(?:faster|quicker|slower|more\s+slowly)\s+than\b", " ", low)
+        if bool(slow) == bool(fast) or _OTHER_AXIS.search(low) or _order_sign(bare) is not None:
+            continue
+        if any(re.search(rf"\b{re.escape(n.lower())}\b", low) for n in object_names):
+            continue
+        if _NEGATION.search(bare):
+            continue
+        wanted = 1 if slow else -1
+        if _order_sign(clauses[i + 1].lower()) != wanted or _NEGATION.search(clauses[i + 1].lower()):
+            return text, None
+        out = ("".join(clauses[:i]) + "".join(clauses[i + 1:])).strip(" ,;")
+        return out, f"read {clause.strip(' ,;.!?')!r} as a picture of the speed as it is, and {out!r} as the change"
+    return text, None

@@ -24,6 +24,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 
+from extract_chat.language.abstract_levels import ABSTRACT_NOUNS
 from extract_chat.language.patterns import compiled
 from extract_chat.language.politeness import POLITE_IF
 from extract_chat.language.vocabulary import ARM_AND_SIDES, MOTION_NAMES
@@ -253,7 +254,10 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      + r")\b"),
     ("end point", "move the end point or the goal",
      r"\b(?:" + _MOTION_OBJECT.format(verb=r"end|finish|stop|terminate|conclude|complete") + r"|end(?:s|ing)?\s+(?:up|at|point|position|next|over|near|beside|by|closer|further|higher|lower|on|in|under|"
-     r"inside|right|just)|"
+     r"inside|right|just)"
+     # round 21 (val21): how a thing will turn out is no end point ("this'll end in tears, ... slow it down")
+     r"(?!\s+(?:tears|disaster|a\s+(?:disaster|mess|crash|catastrophe)|catastrophe|trouble|grief|misery|the\s+bin|badly|"
+     r"well|in\s+tears|up\s+(?:in\s+tears|broken|smashed|a\s+mess)))|"
      # where the motion comes to rest: "come to rest beside the bowl", "settle next to the cup", "wind up near it"
      r"com(?:e|es|ing)\s+to\s+(?:a\s+)?rest|settl(?:e|es|ed|ing)\s+(?:down\s+)?(?:next|near|by|beside|on|in|at|over|above|"
      r"under|close|right|just)|(?:finish(?:es|ed|ing)?|wind(?:s|ing)?|wound)\s+up\b|"
@@ -264,6 +268,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"farther|left|right|more|in\s+front|behind|above|below)|"
      r"end(?:s|ing)?\s+(?:a\s+)?(?:bit|little|tad|touch|lot)\s+(?:further|farther|higher|lower|closer|more|left|right|"
      r"forward|back)|"
+     # round 21 (val21): the end moved by an amount ("end 5 cm further right, ayuh" moved the whole path right)
+     r"(?:^|(?<=[,;.!?]\s)|(?<=\bthe\s))end(?:s|ing)?\s+(?:up\s+)?\d+(?:\.\d+)?\s*(?:mm|cm|m|millimet\w+|centimet\w+|inch\w*|"
+     r"met(?:er|re)s?)\s+(?:further|farther|higher|lower|closer|nearer|more|left|right|forwards?|back|up|down)|"
      r"goal\s+(?:position\s+)?(?:further|closer|higher|lower|left|right|should)|(?:move|shift|put|change)\s+the\s+"
      r"(?:goal|target|destination|end)|the\s+(?:target|destination)\s+(?:should|must|is)|instead\s+of\s+the\s+end|"
      r"final\s+(?:position|point|pose)|(?:last|final|ending|end)\s+(?:point|spot|place|location|pose|position|waypoint)|"
@@ -417,6 +424,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      + _SPEED_WORD + r"(?:\s+\w+){0,3}?\s+(?:near|by|around|round|past|at|close\s+to|next\s+to|beside)\s+(?:the\s+)?object\s*,\s*"
        r"and\s+(?:\w+\s+){0,2}?" + _SPEED_WORD + r"(?:\s+\w+){0,2}?\s+(?:overall|everywhere|in\s+general|generally))\b"),
     (LIMIT, "keep to a limit (no higher than ..., never closer than ...)",
+     # round 21 (val21): said of the motion as it is, beside a thing, a simile ("it's no faster than a hearse, speed it
+     # up" was refused as a limit)
+     r"(?<!it's\s)(?<!its\s)(?<!it\sis\s)(?<!that's\s)(?<!it\swas\s)(?<!it\sgoes\s)(?<!it\smoves\s)"
      r"\b(?:no|never|not\s+any|nothing)\s+(?:higher|lower|faster|slower|further|farther|closer|nearer|quicker|bigger|"
      r"smaller|larger|fuller)(?:\s+(?:to|from|of|away\s+from|near)\s+(?:the\s+)?[a-z]+(?:\s+[a-z]+)?)?\s+than\b"
      # with an amount it is a maximum distance, which the amounts reading answers ("no further than 15 cm")
@@ -455,6 +465,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:time|run|pass|round)(?=\s*(?:$|[,.;!?]))|"
      r"if\s+(?!only\b|you\s+(?:can|could|don'?t\s+mind|like|want|please|ask\s+me)|poss(?:ible)?\b|feasible|doable|that'?s\s+(?:ok|okay|fine)|"
      r"i\s+were\s+you|anything\b|so\b|needed|necessary|need\s+be|"
+     # round 21 (val21): a sarcastic "if you're a snail" is no condition ("nice speed if you're a snail, faster")
+     r"(?:you're|youre|you\s+are|it\s+were|you\s+were)\s+(?:a|an)\s+(?:\w+\s+)?(?:snail|slug|tortoise|turtle|sloth|glacier|"
+     r"hearse|funeral|cheetah|rocket|racing\s+driver|racer|maniac|speed\s+freak|grandma|granny)|"
      # scope10: a hedge on the speaker's own words ("kind of too fast if i'm honest", "if i'm being picky", "if that
      # makes sense", "if i remember right"): no condition
      r"(?:i'm|im|i\s+am)\s+(?:being\s+)?(?:(?:totally|completely|really|brutally|very|quite|100%)\s+)?(?:honest|frank|truthful|"
@@ -538,7 +551,7 @@ roof routines second seconds shudder sky stand-off stratosphere stuff surface sw
 thickness things throughput time tops train try upper usual very week width widths wiggle wiggles wobble wobbles
 later sooner today tonight tomorrow now timetable schedule
 far near nearest closest furthest farthest opposite
-""".split()) | _SAID
+""".split()) | _SAID | ABSTRACT_NOUNS
 """(amounts11: a size or bound said of an amount is no thing: "the width of my hand", "14 cm clear of the jug
 minimum", "3 cm tops".) (scope9: with the motion's own unsteadiness said as a noun: "the wobble near the jug is because it's too fast".)
 (round 15: the speed as revs or a beat, a wait, and the room as an offset: "the revs are way too high", "the lag by
