@@ -452,6 +452,9 @@ _IT_UP_DOWN = re.compile(r"\b(?P<verb>bring|turn|take|knock|dial|tone|wind|crank
 _RAISE_IT = re.compile(r"\b(?P<verb>raise|lift|increase|boost|lower|drop|reduce|decrease|cut)\s+(?:it|that)\b(?!\s+(?:up|down)\b)",
                        re.IGNORECASE)
 """Round 15: "the speed is too low, raise it please" also went HIGHER (a verb of height with "it", the speed named)."""
+_AMOUNT_IT = re.compile(r"(?<=[,;.!?]\s)(?P<verb>reduce|decrease|cut|increase|boost)\s+it\b(?=\s*(?:$|[,.;!?]|please|pls|"
+                        r"thanks|a\s+(?:bit|little|touch|tad|lot)\b))", re.IGNORECASE)
+"""An order of amount on "it" that opens its clause ("..., reduce it"): not a verb of height."""
 _SPEED_TOO = re.compile(rf"\b{SPEED_NOUN}{SPEED_COPULA}\s+(?:\w+\s+)?too\b",
                         re.IGNORECASE)
 """The speed complained of ("the speed is too high"): then "lower it" is the speed's, whatever verb of height it takes."""
@@ -495,6 +498,11 @@ def read_speed_pronoun(text: str) -> tuple[str, str | None]:
         out = _IT_UP_DOWN.sub(lambda m: f"{m.group('verb')} the speed {m.group('way')}", out)
         if _SPEED_AS_SUBJECT.search(out):  # "speed it up and raise it a tad" raises the arm
             out = _RAISE_IT.sub(lambda m: f"{m.group('verb')} the speed", out)
+        else:
+            # round 21 (val21): "it runs at twice the tolerable speed, reduce it": a verb of amount, no height verb,
+            # after the clause that names the speed, is the speed's (it asked)
+            out = _AMOUNT_IT.sub(lambda m: f"{m.group('verb')} the speed" if _SPEED_NAMED.search(out[:m.start()])
+                                 else m.group(0), out)
     elif (complaint := _SPEED_COMPLAINT.search(out)) is not None and not _names_height(out):
         way = "down" if complaint.group("fast") else "up"
         out = _EASE_IT.sub(lambda m: f"{m.group('verb')} the speed {way}" if m.group("way").lower() == way

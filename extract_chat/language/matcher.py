@@ -1589,7 +1589,9 @@ class Matcher:
             remarks.extend(p for p in others if p not in remarks)
         leaning_parts = [p for p in parts if leaning(p, names)]
         if leaning_parts and any(_evidence(p, names).get(DISTANCE, _NO_EVIDENCE).sign
+                                 or _evidence(p, names).get(VERTICAL, _NO_EVIDENCE).sign
                                  for p in directed if p not in leaning_parts):
+            # (round 21, val21: beside a height too: "she's leaning back, so bring the spoon lower" also went BACK)
             directed = [p for p in directed if p not in leaning_parts]  # the posture is why (`postures.leaning`)
             remarks.extend(p for p in leaning_parts if p not in remarks)
         dragging = [p for p in directed if _DRAGGING_ONLY.match(" ".join(p.lower().split()))]

@@ -1,0 +1,92 @@
+"""Issue 14 and 15, twenty-first round: mends found on round 21's validation set (`notes/val21.md`), tested on fresh
+wordings.
+
+Each mend is a reading the rules got wrong on the validation set, written here in words that are in no data file
+(`test_fresh_lines_are_in_no_data_file`), both ways where a rule could overreach: the line it mends and the nearby
+line it must leave as it was. Every mended line was checked on main before the mend (9baf4c7: the comment says how
+it read there); the lines marked "as before" read the same there and guard the rule's edge.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.conftest import check_line, tuning_utterances
+
+DEMO = [
+    # a telegram's STOP is its full stop (`language.telegram`)
+    ("TOO HIGH STOP BRING IT DOWN STOP", ["z_cart_decrease"]),                 # main refused a pause
+    ("too close to jug stop back off stop", ["obj_distance_increase:water jug"]),   # main refused a pause
+    ("AT LEAST 10 CM FROM CUP STOP", ["obj_distance_increase:cup"]),           # main refused a pause
+    ("GO LEFT AND STOP", None),                                                # as before: a stop, refused
+    ("stop, stop!", None),                                                     # as before
+    # a level of something abstract is no height (`language.abstract_levels`)
+    ("the odds of it clipping the apple are high, keep further from it", ["obj_distance_increase:apple"]),  # main also UP
+    ("the speed is way too high", ["speed_decrease"]),                         # as before: the speed's own "high"
+    ("it sits too high over the bowl", ["z_cart_decrease"]),                   # as before
+    # words before a place, beside a speed change there, are where
+    ("warning light near the bowl, it goes too fast there", ["obj_speed_decrease:bowl"]),   # main also CLOSER
+    ("go near the bowl, slower there", ["obj_speed_decrease:bowl"]),           # as before
+    # a picture of the speed, then its order (`state_then_remedy.read_speed_picture_then_order`)
+    ("it's no quicker than a slug, speed it up", ["speed_increase"]),          # main refused a limit
+    ("go no faster than a walking pace", None),                                # as before: a limit, refused
+    ("slower than a snail, slow down", None),                                  # as before: a picture at odds, asks
+    ("not bad if you're a tortoise, quicker please", ["speed_increase"]),      # main refused a condition
+    ("this'll end in disaster, slow it down", ["speed_decrease"]),             # main refused an end point
+    ("end 3 cm further left", None),                                           # main moved the whole path left
+    # judgements and cautions beside the order are why
+    ("almost right, just a touch lower", ["z_cart_decrease"]),                 # main also RIGHT
+    ("go a little more to the right", ["y_cart_increase"]),                    # as before
+    ("careful with the bowl, go higher", None),                                # as before: the caution names another
+    ("it runs at double a sensible speed, cut it", ["speed_decrease"]),        # main asked
+    ("it's too close to the bowl, reduce it", ["obj_distance_increase:bowl"]),  # as before
+]
+
+FEEDING = [
+    ("he's leaning back in the chair, the spoon should come lower", ["z_cart_decrease"]),   # main also BACK
+    ("hinay hinay near his mouth please", ["obj_speed_decrease:mouth"]),       # main asked
+    ("khublei, a bit closer to her mouth", ["obj_distance_decrease:mouth"]),   # as before
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), DEMO)
+def test_round_21_mends_on_the_demo_scene(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
+@pytest.mark.parametrize(("line", "expected"), FEEDING)
+def test_round_21_mends_on_the_feeding_scene(matcher, feeding, line, expected):
+    check_line(matcher, feeding, line, expected)
+
+
+def test_fresh_lines_are_in_no_data_file():
+    said = tuning_utterances()
+    assert not [line for line, _ in [*DEMO, *FEEDING] if line.lower() in said]
+
+
+@pytest.mark.parametrize(("line", "read"), [
+    ("TOO SLOW STOP FASTER STOP", "TOO SLOW. FASTER."),
+    ("please stop", None),
+    ("stop stop stop", None),
+    ("GO LEFT, STOP", None),
+])
+def test_a_telegram_is_read_by_its_stops(line, read):
+    from extract_chat.language.telegram import read_telegram
+
+    out, note = read_telegram(line)
+    assert (out if note else None) == read
+
+
+def test_an_abstract_level_names_no_height():
+    from extract_chat.language.abstract_levels import read_abstract_levels
+
+    assert read_abstract_levels("a high risk of contact")[0] == "a great risk of contact"
+    assert read_abstract_levels("the chance of it hitting the cup is high")[0] == "the chance of it hitting the cup is great"
+    assert read_abstract_levels("the speed is too high") == ("the speed is too high", None)
+    assert read_abstract_levels("it's too high near the cup") == ("it's too high near the cup", None)
+
+
+def test_the_picture_is_said_in_the_notes(matcher, demo):
+    r = matcher.match("slow as a wet week, get a move on", demo)
+    assert [f.feature.id for f in r.features] == ["speed_increase"]
+    assert any("a picture of the speed as it is" in n for n in r.notes)
