@@ -69,7 +69,7 @@ from extract_chat.errors import UserInputError
 from extract_chat.features.generate import generate_features
 from extract_chat.features.model import Feature, fill_object
 from extract_chat.features.templates import TemplatePack
-from extract_chat.language.abstract_levels import read_abstract_levels
+from extract_chat.language.abstract_levels import ABSTRACT_NOUNS, read_abstract_levels
 from extract_chat.language.aside_ifs import blank_aside_ifs
 from extract_chat.language.bare_parts import said_by_direction_words
 from extract_chat.language.brackets import read_brackets
@@ -225,6 +225,7 @@ from extract_chat.language.state_then_remedy import (
     only_other_thing,
     read_speed_picture_then_order,
     read_state_then_remedy,
+    speed_picture_at_odds,
 )
 from extract_chat.language.stop_nouns import blank_stop_nouns
 from extract_chat.language.telegram import read_telegram
@@ -754,6 +755,16 @@ class Matcher:
             result = self._decide(fixed, whole, scene, parts, part_vectors)
             if self.second_reader and result.needs_clarification:
                 result = self._read_again(original, fixed, result, scene)
+            if self.use_words and (result.features or result.offer) and (odds := speed_picture_at_odds(fixed, [o.name for o in scene.objects])
+                                                         or speed_picture_at_odds(ref.text, [o.name for o in scene.objects])):
+                # round 21's sweep: "slow as a tortoise, ease off" went FASTER, against the order (the rules asked and the
+                # learned reader took the picture's way, or offered it)
+                result = MatchResult(
+                    fixed, (), result.candidates, True,
+                    f"{odds!r} says how fast it is, but the order after it asks the other way, so I haven't changed "
+                    "anything: should it go faster or slower?", "opposites",
+                    notes=(*result.notes, f"last check: {odds!r} pictures the speed the other way from the order "
+                                          "after it: asking, nothing applied"))
             if self.use_words and result.features and not result.needs_clarification and fixed != ref.text \
                     and approves_state(ref.text, [o.name for o in scene.objects]):
                 # the approval may be a closing word the discourse reader took off ("..., cheers")
@@ -1655,6 +1666,12 @@ class Matcher:
                     # aside is no part of the change (it asked what the part should change)
                     remarks.append(part)
                     continue
+                if part not in directed and _ABSTRACT_REMARK.match(" ".join(part.lower().split())) \
+                        and not any(e.sign for e in _evidence(part, names).values()):
+                    # round 21's sweep: "the risk to the cup is low, but still, keep further from the cup": how great a
+                    # risk or a chance is, said of a thing, is why (it asked, "names an object")
+                    remarks.append(part)
+                    continue
                 if part not in directed and _CAUTION_PART.match(" ".join(part.lower().split())) and named_objects(part, names) \
                         and any(set(named_objects(part, names)) <= set(named_objects(d, names)) for d in directed):
                     # round 21 (val21): "kuidado with the cup, it passes too close, keep away from it": a caution about
@@ -2357,6 +2374,10 @@ def _said_changes(directed: Sequence[str], names: Sequence[str]) -> set[frozense
     return {frozenset((a, e.sign) for a, e in _evidence(p, names).items() if e.sign) for p in directed}
 
 
+_ABSTRACT_REMARK = re.compile(
+    r"^(?:(?:oh|so|and|but|well|look|honestly)[,\s]+)?(?:there'?s\s+|there\s+is\s+)?(?:(?:the|a|an|my|our|some|that)\s+)?"
+    r"(?:[a-z]+\s+){0,2}?(?:" + "|".join(sorted(ABSTRACT_NOUNS, key=len, reverse=True)) + r")\b")
+"""A part about how great a risk, a chance or the like is ("the risk to the cup is small", "a great risk of a bump")."""
 _CAUTION_PART = re.compile(
     r"^(?:(?:oh|so|and|but|now|please)[,\s]+)?(?:be\s+)?(?:careful|carefully|caution|cuidado|kuidado|easy|gently|mind|"
     r"watch(?:\s+out)?)(?:\s+(?:with|around|round|near|of|for|by|past))?\s+(?:the\s+)?[a-z'-]+(?:\s+[a-z'-]+)?\s*[,.!]*$")

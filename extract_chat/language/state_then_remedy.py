@@ -189,6 +189,35 @@ def _order_sign(clause: str) -> int | None:
     return signs.pop() if len(signs) == 1 else None
 
 
+def _picture_and_order(text: str, object_names: Sequence[str]) -> tuple[list[str], int, str, int] | None:
+    """(the clauses, the picture's index, the picture, the way it complains of: +1 wants faster) for the first clause
+    that pictures the speed with an order right after it; None when there is none."""
+    clauses = [c for c in _CLAUSE.findall(_DASH.sub(", ", text)) if c.strip(" ,;.!?")]
+    for i, clause in enumerate(clauses[:-1]):
+        low = clause.lower()
+        slow, fast = _SLOW_PICTURE.search(low), _FAST_PICTURE.search(low)
+        bare = re.sub(r"\b(?:no\s+)?(?:faster|quicker|slower|more\s+slowly)\s+than\b", " ", low)
+        if bool(slow) == bool(fast) or _OTHER_AXIS.search(low) or _order_sign(bare) is not None:
+            continue
+        if any(re.search(rf"\b{re.escape(n.lower())}\b", low) for n in object_names) or _NEGATION.search(bare):
+            continue
+        if _order_sign(clauses[i + 1].lower()) is None or _NEGATION.search(clauses[i + 1].lower()):
+            return None
+        return clauses, i, clause, 1 if slow else -1
+    return None
+
+
+def speed_picture_at_odds(text: str, object_names: Sequence[str] = ()) -> str | None:
+    """The picture of the speed when the order right after it asks the other way ("slow as a tortoise, ease off",
+    "faster than a greyhound, get it moving"), else None. Round 21's sweep: such lines went against the order (the
+    picture's complaint won), 92 of 1,704 contradictory lines; the two ways cannot both be meant, so the matcher asks."""
+    found = _picture_and_order(text, object_names)
+    if found is None:
+        return None
+    clauses, i, clause, wanted = found
+    return clause.strip(" ,;.!?") if _order_sign(clauses[i + 1].lower()) != wanted else None
+
+
 def read_speed_picture_then_order(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:
     """(the line without a clause that pictures the speed as it is, a note), or (text, None).
 
@@ -197,20 +226,13 @@ def read_speed_picture_then_order(text: str, object_names: Sequence[str] = ()) -
     comparison or simile says how fast it is now, and the order after it says which way. The picture's clause is left
     out only when the next clause orders the speed the way the picture complains of (slow -> faster, fast -> slower),
     and the picture names no scene object and no other axis; a picture at odds with its order is left to the rules."""
-    clauses = [c for c in _CLAUSE.findall(_DASH.sub(", ", text)) if c.strip(" ,;.!?")]
-    for i, clause in enumerate(clauses[:-1]):
-        low = clause.lower()
-        slow, fast = _SLOW_PICTURE.search(low), _FAST_PICTURE.search(low)
-        bare = re.sub(r"\b(?:no\s+)?(?:faster|quicker|slower|more\s+slowly)\s+than\b", " ", low)
-        if bool(slow) == bool(fast) or _OTHER_AXIS.search(low) or _order_sign(bare) is not None:
-            continue
-        if any(re.search(rf"\b{re.escape(n.lower())}\b", low) for n in object_names):
-            continue
-        if _NEGATION.search(bare):
-            continue
-        wanted = 1 if slow else -1
-        if _order_sign(clauses[i + 1].lower()) != wanted or _NEGATION.search(clauses[i + 1].lower()):
-            return text, None
-        out = ("".join(clauses[:i]) + "".join(clauses[i + 1:])).strip(" ,;")
-        return out, f"read {clause.strip(' ,;.!?')!r} as a picture of the speed as it is, and {out!r} as the change"
-    return text, None
+    found = _picture_and_order(text, object_names)
+    if found is None:
+        return text, None
+    clauses, i, clause, wanted = found
+    if _order_sign(clauses[i + 1].lower()) != wanted:
+        return text, None  # at odds: `speed_picture_at_odds`, and the matcher asks
+    out = ("".join(clauses[:i]) + "".join(clauses[i + 1:])).strip(" ,;")
+    # after a picture of slowness, "get it moving" is the speed's (alone, its "moving" is no way: the sweep's lines asked)
+    out = re.sub(r"\bget\s+(it\s+|things\s+)?(moving|going)\b(?!\s+faster)", r"get \1\2 faster", out)
+    return out, f"read {clause.strip(' ,;.!?')!r} as a picture of the speed as it is, and {out!r} as the change"

@@ -40,6 +40,11 @@ DEMO = [
     ("careful with the bowl, go higher", None),                                # as before: the caution names another
     ("it runs at double a sensible speed, cut it", ["speed_decrease"]),        # main asked
     ("it's too close to the bowl, reduce it", ["obj_distance_increase:bowl"]),  # as before
+    # round 21's sweeps: a picture at odds with its order asks; a risk said of a thing is why
+    ("honestly, slow as a snail, ease off", None),                             # main went FASTER, against the order
+    ("quick as a hare, get it moving", None),                                  # main went faster, the picture unread
+    ("slower than a bank queue, get it moving", ["speed_increase"]),            # as before
+    ("the risk to the apple is small, but still, give it more room", ["obj_distance_increase:apple"]),  # as before
 ]
 
 FEEDING = [
@@ -84,6 +89,12 @@ def test_an_abstract_level_names_no_height():
     assert read_abstract_levels("the chance of it hitting the cup is high")[0] == "the chance of it hitting the cup is great"
     assert read_abstract_levels("the speed is too high") == ("the speed is too high", None)
     assert read_abstract_levels("it's too high near the cup") == ("it's too high near the cup", None)
+
+
+def test_a_picture_at_odds_with_its_order_says_why_it_asks(matcher, demo):
+    r = matcher.match("honestly, slow as a wet week, take it easy", demo)   # main went FASTER
+    assert r.needs_clarification and not r.features and r.reason == "opposites"
+    assert "faster or slower" in r.question, r.question
 
 
 def test_the_picture_is_said_in_the_notes(matcher, demo):
