@@ -209,3 +209,21 @@ def read_speed_stretch(text: str, names: Sequence[str]) -> tuple[str, str | None
         return (text[:m.start()] + plain + text[m.end():],
                 f"read {m.group(0).strip()!r} as {plain.strip()!r}: the stretch of the path the speed is said of")
     return text, None
+
+
+_NO_SUDDEN = re.compile(
+    r"\b(?:no|not\s+any|without)\s+(?:more\s+)?(?:sudden|quick|fast|jerky|rapid|abrupt|hasty|hurried|jarring|violent)\s+"
+    r"(?:moves|movements|motions|jerks|jolts|lunges|swings|turns)\s+(?=(?:near|by|around|round|past|beside|next\s+to|close\s+to)"
+    r"\s+(?:the\s+|her\s+|his\s+)?[a-z])", re.IGNORECASE)
+
+
+def read_no_sudden_moves(text: str) -> tuple[str, str | None]:
+    """(the line with "no sudden moves near the X" read as "slower near the X", a note), or (text, None).
+
+    Round 20's note: "no sudden moves near the jug" also went FURTHER from the jug ("no ... near" read as "not near").
+    Quick moves ruled out at a place ask for slowness there; the place is only where."""
+    m = _NO_SUDDEN.search(text)
+    if m is None:
+        return text, None
+    out = text[:m.start()] + "slower " + text[m.end():]
+    return out, f"read {m.group(0).strip()!r} as 'slower': quick moves ruled out where they are said"

@@ -122,6 +122,7 @@ from extract_chat.language.local_speed import (
     SUPPORT_WORDS,
     path_parts_at_objects,
     read_approach_place,
+    read_no_sudden_moves,
     read_speed_stretch,
     speed_place,
 )
@@ -559,10 +560,12 @@ def _read_before_typos(text: str, names: list[str]) -> tuple[str, str | None]:
     "awfy", "tae": the typo reader took "awfy" for "away"); an aside in brackets (round 17: "too slow (I think it's
     the default speed) so faster please"); a first clause that rules out what the rest corrects (round 20: "I don't
     mean nearer the bowl, I mean nearer the apple" also went further from the bowl). A telegram's "stop" is read as
-    a full stop before all of them, and a level of something abstract ("a high risk") as no height (round 21)."""
+    a full stop before all of them, a level of something abstract ("a high risk") as no height, and "no sudden moves near
+the jug" as slower there (round 21)."""
     text, note = read_telegram(text)
-    text, said = read_abstract_levels(text)
-    note = _merged(note, said)
+    for early in (read_abstract_levels, read_no_sudden_moves):
+        text, said = early(text)
+        note = _merged(note, said)
     text, said = read_speed_words(text)
     note = _merged(note, said)
     for read in (drop_quoted_reply, join_trailing_off, lambda t, _: read_pidgin(t), lambda t, _: read_hawaii_pidgin(t),
@@ -1688,6 +1691,11 @@ class Matcher:
                         f"line or none of it): say the whole change again in other words.", "unclear_part",
                         notes=(f"compound: {part!r} names an object but no direction; all or nothing",),
                     )
+                if part not in directed and _accompanying_action(part, names) and _agreeing_remedy(part, directed, names):
+                    # round 20's note: "14:02 too close to cup, moving away": a log's gerund of the way the complaint
+                    # asks for is the same change said again, no second action (it asked)
+                    remarks.append(part)
+                    continue
                 if part not in directed and _accompanying_action(part, names) \
                         and list(parts).index(part) > list(parts).index(directed[0]):
                     # "further right, keeping the spoon level", "slower at the bowl, scooping deeper": an action
@@ -2611,6 +2619,29 @@ building according including considering assuming seeing being bring sing sting 
 wasting
 """.split())
 """(and "wasting": "wasting time", "wasting space" is the cost of the motion complained of, no action)"""
+
+
+_GERUND_OF_WAY = re.compile(r"^(?:(?:and|so|now|then)\s+)?(?:moving|going|coming|heading|backing|easing|slowing|speeding|"
+                            r"dropping|lowering|raising|lifting|pulling|edging|shifting)\s+(?:it\s+)?(?:[a-z]+\s*){1,3}[.!]*$")
+
+
+_GERUND_TO_ORDER = {"moving": "move", "going": "go", "coming": "come", "heading": "head", "backing": "back",
+                    "easing": "ease", "slowing": "slow", "speeding": "speed", "dropping": "drop", "lowering": "lower",
+                    "raising": "raise", "lifting": "lift", "pulling": "pull", "edging": "edge", "shifting": "shift"}
+_GERUND_VERB = re.compile(r"\b(?:" + "|".join(_GERUND_TO_ORDER) + r")\b")
+
+
+def _agreeing_remedy(part: str, directed: Sequence[str], names: Sequence[str]) -> bool:
+    """A gerund of a way ("moving away", "slowing down") whose one way is that of the one request beside it."""
+    low = " ".join(part.lower().split())
+    if len(directed) != 1 or not _GERUND_OF_WAY.match(low) or named_objects(part, names):
+        return False
+    order = _GERUND_VERB.sub(lambda m: _GERUND_TO_ORDER[m.group(0)], low, count=1)  # "moving away" -> "move away"
+    mine = {(a, e.sign) for a, e in _evidence(order, names).items() if e.sign}
+    if not mine and re.search(r"\b(?:away|off|clear)\s*[.!]*$", order):
+        mine = {(DISTANCE, 1)}  # "moving away": away from the thing the request is about
+    theirs = {(a, e.sign) for a, e in _evidence(directed[0], names).items() if e.sign}
+    return len(mine) == 1 and mine <= theirs
 
 
 def _accompanying_action(part: str, names: Sequence[str]) -> bool:

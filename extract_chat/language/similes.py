@@ -118,9 +118,21 @@ _SPEED_WORD = re.compile(r"\b(?:slow|slower|slowly|fast|faster|quick|quicker|qui
                          r"gentler|softer|calmer|ease|easy|steady)\b", re.IGNORECASE)
 
 
+_MANNER_VERB = re.compile(
+    r"\b(?:mosey|amble|saunter|stroll|toddle|waltz|sashay)\s+(?P<what>it|her|him|the\s+[a-z]+)\s+(?=(?:(?:a\s+)?(?:bit|little|"
+    r"touch|tad|smidge|wee)\s+)?(?:(?:further|farther|more)\s+)?(?:to\s+the\s+)?(?:forwards?|backwards?|back|left|right|up|down|higher|lower|"
+    r"closer|nearer|further|farther|over|across|towards?|away)\b)", re.IGNORECASE)
+"""Round 20's note: a verb of a leisurely walk with what it moves and a way ("mosey it a little further forward" also
+went SLOWER): how the move should look, the way is the change."""
+
+
 def drop_manner(text: str) -> tuple[str, str | None]:
     """(the line without its word of manner, a note), or (text, None): only beside a move along a place axis and
-    with no speed word in the line."""
+    with no speed word in the line. A verb of a leisurely walk with a way (`_MANNER_VERB`) is read as "move"."""
+    walked = _MANNER_VERB.search(text)
+    if walked is not None and not _SPEED_WORD.search(text):
+        out = _MANNER_VERB.sub(lambda m: f"move {m.group('what')} ", text)
+        return out, f"read {walked.group(0).split()[0]!r} as 'move': how the move should look, not a change of speed"
     found = [m.group(0).strip(" ,.!") for m in _MANNER.finditer(text)]
     if not found or _SPEED_WORD.search(text):
         return text, None

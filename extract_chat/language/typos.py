@@ -173,6 +173,20 @@ def _neighbour_key_slip(typed: str, target: str) -> bool:
     return len(diff) == 1 and _neighbour_keys(*diff[0])
 
 
+_VOWELS = frozenset("aeiou")
+
+
+def _far_key_slip(typed: str, target: str) -> bool:
+    """One letter put for another that is neither a key beside it nor a vowel for a vowel ("leat" for "left": the "a"
+    is four keys from the "f"). A hand slips to the next key and an ear mixes up vowels; a letter from across the
+    keyboard is more often another word, so a direction is not read from it (in a short word: a long one, "fhrther",
+    is still plain)."""
+    if len(typed) != len(target):
+        return False
+    diff = [(a, b) for a, b in zip(typed, target, strict=True) if a != b]
+    return len(diff) == 1 and not _neighbour_keys(*diff[0]) and not set(diff[0]) <= _VOWELS
+
+
 def _frequency(word: str) -> int:
     return int(_english().word_frequency[word])
 
@@ -839,6 +853,8 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
         if _DEGREE_BEFORE.search(text[max(0, m.start() - 8):m.start()]) and any(not c.endswith("er") for c in closest):
             closest = [c for c in closest if not c.endswith("er")]  # words11: "to slowe" is "too slow", no "too slower"
         meant = min(closest, key=lambda c: (abs(len(c) - len(low)), -len(c), c))
+        if len(low) <= 5 and _is_way(targets[meant]) and _far_key_slip(low, meant):
+            continue  # round 21: "leat" is no "left" ("tapadh leat" went LEFT): a word of another language, left as typed
         out.append(text[last:m.start()])
         out.append(meant)
         last = m.end()

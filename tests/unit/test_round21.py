@@ -45,6 +45,15 @@ DEMO = [
     ("quick as a hare, get it moving", None),                                  # main went faster, the picture unread
     ("slower than a bank queue, get it moving", ["speed_increase"]),            # as before
     ("the risk to the apple is small, but still, give it more room", ["obj_distance_increase:apple"]),  # as before
+    # round 20's note: a log's gerund of the way asked; a leisurely walk with a way; quick moves ruled out at a place
+    ("15:10 too near the bowl, moving away", ["obj_distance_increase:bowl"]),  # main asked
+    ("too far from the cup, moving away", None),                               # as before: at odds, asks
+    ("mosey it a touch to the left, partner", ["y_cart_decrease"]),            # main also SLOWER
+    ("no jerky moves near the bowl", ["obj_speed_decrease:bowl"]),             # main refused a shape
+    # a letter from across the keyboard makes no direction word of a short word
+    ("go leat a bit", None),                                                   # main went LEFT
+    ("a bit lefy please", ["y_cart_decrease"]),                                # as before: "y" is beside "t"
+    ("bit more roght", ["y_cart_increase"]),                                   # as before: a vowel for a vowel
 ]
 
 FEEDING = [
