@@ -1979,7 +1979,11 @@ class Matcher:
                 "out_of_scope", out_of_scope=True,
                 notes=(f"no direction words and best similarity {top.score:.2f}: not a motion correction",),
             )
-        return self._ask(text, candidates, "low_confidence", scene)
+        unsure = [a for a, e in evidence.items() if e.sign == 0]
+        return self._ask(text, candidates, "low_confidence", scene, notes=(
+            f"best similarity {top.score:.2f}, under {self.threshold:.2f}, and "
+            + (f"the words name {', '.join(unsure)} both ways" if unsure else "no direction word decides")
+            + ": asking",))
 
     def _unsure_slip(self, text: str, candidates: tuple[Candidate, ...], scene: Scene) -> MatchResult | None:
         """A word one slip from two direction words ("lsower": "slower" or "lower"; `typos.unsure_slips`) in a line

@@ -183,6 +183,11 @@ _SPEED_ORDER = (
 )
 
 
+_THAN_THE_ARM = re.compile(r"\b(?:faster|quicker|slower|more\s+slowly)\s+than\s+(?:this|that|you|it|the\s+(?:arm|robot|machine|"
+                           r"thing|spoon|motion))\b")
+"""Another thing compared with the arm: the picture is of the arm the other way round."""
+
+
 def _order_sign(clause: str) -> int | None:
     """The speed way a clause orders (+1 faster, -1 slower), None for none or both."""
     signs = {sign for pattern, sign in _SPEED_ORDER if pattern.search(clause)}
@@ -196,6 +201,8 @@ def _picture_and_order(text: str, object_names: Sequence[str]) -> tuple[list[str
     for i, clause in enumerate(clauses[:-1]):
         low = clause.lower()
         slow, fast = _SLOW_PICTURE.search(low), _FAST_PICTURE.search(low)
+        if _THAN_THE_ARM.search(low):
+            slow, fast = fast, slow  # "i've had hecklers faster than this arm": the arm is the slow one
         bare = re.sub(r"\b(?:no\s+)?(?:faster|quicker|slower|more\s+slowly)\s+than\b", " ", low)
         if bool(slow) == bool(fast) or _OTHER_AXIS.search(low) or _order_sign(bare) is not None:
             continue
@@ -232,7 +239,11 @@ def read_speed_picture_then_order(text: str, object_names: Sequence[str] = ()) -
     clauses, i, clause, wanted = found
     if _order_sign(clauses[i + 1].lower()) != wanted:
         return text, None  # at odds: `speed_picture_at_odds`, and the matcher asks
-    out = ("".join(clauses[:i]) + "".join(clauses[i + 1:])).strip(" ,;")
+    leading = "".join(clauses[:i])
+    if not (_DIRECTION.search(leading.lower()) or _OTHER_AXIS.search(leading.lower())
+            or any(re.search(rf"\b{re.escape(n.lower())}\b", leading.lower()) for n in object_names)):
+        leading = ""  # "lovely, it dawdles like it's on holiday. speed up": the opener went with the picture (sarcasm)
+    out = (leading + "".join(clauses[i + 1:])).strip(" ,;")
     # after a picture of slowness, "get it moving" is the speed's (alone, its "moving" is no way: the sweep's lines asked)
     out = re.sub(r"\bget\s+(it\s+|things\s+)?(moving|going)\b(?!\s+faster)", r"get \1\2 faster", out)
     return out, f"read {clause.strip(' ,;.!?')!r} as a picture of the speed as it is, and {out!r} as the change"

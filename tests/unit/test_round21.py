@@ -45,6 +45,7 @@ DEMO = [
     ("quick as a hare, get it moving", None),                                  # main went faster, the picture unread
     ("slower than a bank queue, get it moving", ["speed_increase"]),            # as before
     ("the risk to the apple is small, but still, give it more room", ["obj_distance_increase:apple"]),  # as before
+    ("the tram is quicker than this arm, hurry up", ["speed_increase"]),       # as before: another thing compared
     # round 20's note: a log's gerund of the way asked; a leisurely walk with a way; quick moves ruled out at a place
     ("15:10 too near the bowl, moving away", ["obj_distance_increase:bowl"]),  # main asked
     ("too far from the cup, moving away", None),                               # as before: at odds, asks
