@@ -174,6 +174,9 @@ def _neighbour_key_slip(typed: str, target: str) -> bool:
 
 
 _VOWELS = frozenset("aeiou")
+_PARTICLES = frozenset({"down", "up", "off", "away", "back"})
+_PARTICLE_VERB = re.compile(r"\b(?:slow|speed|calm|ease|back|go|move|come|bring|turn|step|pull|lift|put|get|keep|stay|"
+                            r"hurry|shift|take)\s+$", re.IGNORECASE)
 
 
 def _far_key_slip(typed: str, target: str) -> bool:
@@ -853,7 +856,9 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
         if _DEGREE_BEFORE.search(text[max(0, m.start() - 8):m.start()]) and any(not c.endswith("er") for c in closest):
             closest = [c for c in closest if not c.endswith("er")]  # words11: "to slowe" is "too slow", no "too slower"
         meant = min(closest, key=lambda c: (abs(len(c) - len(low)), -len(c), c))
-        if len(low) <= 5 and _is_way(targets[meant]) and _far_key_slip(low, meant):
+        if len(low) <= 5 and _is_way(targets[meant]) and _far_key_slip(low, meant) \
+                and not (meant in _PARTICLES and _PARTICLE_VERB.search(text[max(0, m.start() - 12):m.start()])):
+            # ("slow dowd please" is "slow down": a verb that takes the particle stands before it)
             continue  # round 21: "leat" is no "left" ("tapadh leat" went LEFT): a word of another language, left as typed
         out.append(text[last:m.start()])
         out.append(meant)
