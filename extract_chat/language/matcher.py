@@ -126,6 +126,7 @@ from extract_chat.language.local_speed import (
     read_speed_stretch,
     speed_place,
 )
+from extract_chat.language.mandative import read_mandative
 from extract_chat.language.manner import drop_urgency
 from extract_chat.language.markdown_marks import strip_markdown
 from extract_chat.language.name_slips import NameSlip, ask_before_acting, slips_of
@@ -560,10 +561,11 @@ def _read_before_typos(text: str, names: list[str]) -> tuple[str, str | None]:
     "awfy", "tae": the typo reader took "awfy" for "away"); an aside in brackets (round 17: "too slow (I think it's
     the default speed) so faster please"); a first clause that rules out what the rest corrects (round 20: "I don't
     mean nearer the bowl, I mean nearer the apple" also went further from the bowl). A telegram's "stop" is read as
-    a full stop before all of them, a level of something abstract ("a high risk") as no height, and "no sudden moves near
-the jug" as slower there (round 21)."""
+    a full stop before all of them, a level of something abstract ("a high risk") as no height, "no sudden moves near
+the jug" as slower there, and an office's request ("it is requested that the path be lowered") as its order (round
+21)."""
     text, note = read_telegram(text)
-    for early in (read_abstract_levels, read_no_sudden_moves):
+    for early in (read_abstract_levels, read_no_sudden_moves, read_mandative):
         text, said = early(text)
         note = _merged(note, said)
     text, said = read_speed_words(text)

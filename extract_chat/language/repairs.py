@@ -33,6 +33,8 @@ _REPAIR = re.compile(
     r"(?:no+,?\s+wait|wait,?\s+no+|wait,?\s+(?:sorry|actually)|no+,?\s+sorry|sorry,?\s+no+|"
     r"(?:no+,?\s+|wait,?\s+)?sorry,?\s+i\s+mean(?:t)?|no+,?\s+i\s+mean(?:t)?|i\s+meant|or\s+rather|scratch\s+that|"
     r"make\s+that|correction|no+,?\s+actually|actually,?\s+no+|oops|whoops|my\s+bad|sorry|"
+    # round 21 (set 21, after its measurement): "lower... on second thought, higher" asked
+    r"on\s+second\s+thoughts?|on\s+reflection|second\s+thoughts|"
     # round 14: a bare "i mean" after a comma, before an order ("fast forward a bit, i mean move it forward")
     rf"(?<=[,;])\s*i\s+mean(?=\s+{_ORDER_WORD})|"
     # round 17 (val17): a bare "no" or "actually" between commas, before a way ("left, no, right", "go up, um,
@@ -41,7 +43,8 @@ _REPAIR = re.compile(
     r"(?:\s*,?\s*(?:i\s+mean(?:t)?|sorry|actually|no+|wait)\b)*\s*[,:;.!\u2014-]*\s*",
     re.IGNORECASE)
 """A marker of a repair between what was said and what replaces it."""
-_CUE = re.compile(r"\b(?:wait|sorry|mean|meant|rather|scratch|make\s+that|correction|actually|oops|whoops|bad|no+)\b",
+_CUE = re.compile(r"\b(?:wait|sorry|mean|meant|rather|scratch|make\s+that|correction|actually|oops|whoops|bad|no+|second|"
+                  r"reflection)\b",
                   re.IGNORECASE)
 _RIGHT_FIRST = re.compile(r"right\s*[,;]")
 """A mended line that opens with "right,": read alone it could be "OK, ..."; here it is the way that mends one."""
@@ -52,14 +55,19 @@ _SHORT_WORDS = 5
 """A repair of at most this many words that says a way of the same axis mends that way only."""
 
 
+_GIVEN_UP = re.compile(r"(?:\bi\s+(?:just\s+)?(?:don'?t|do\s+not)\s+know|\bdunno|\bnot\s+sure|\bno\s+idea|\bi\s+give\s+up|"
+                       r"\bwhatever|\bi\s+can'?t\s+decide)\W*$")
+"""A speaker who gives up after mending the line: nothing said last is meant, so no repair is read."""
+
+
 def read_self_repair(text: str, names: Sequence[str]) -> tuple[str, str | None]:
     """(the line as meant, a note) or (text, None) when it holds no repair this reader can place."""
     if not _CUE.search(text):
         return text, None  # the cheap test first: most lines mend nothing
     low = " ".join(text.lower().replace("\u2019", "'").split())
     found = list(_REPAIR.finditer(low))
-    if not found:
-        return text, None
+    if not found or _GIVEN_UP.search(low):
+        return text, None  # round 21 (set 21): "higher, no lower, no higher... oh I don't know" went UP: no last word
     m = found[-1]
     first, repair = low[:m.start()].strip(" ,;.!-"), low[m.end():].strip(" ,;.!-")
     if not first or not repair:

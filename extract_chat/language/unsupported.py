@@ -511,14 +511,19 @@ _RELATION_VERBS = (
     # words that repeat a change for another thing: "slower past the bowl, likewise the cup"
     "likewise|ditto|same|plus|both|even|especially|particularly|also|too|again"
 )
-_ACT_ON = re.compile(rf"(?:^|[,;.!?]\s*|\b(?:and|then|please)\s+)(?!(?:{_RELATION_VERBS})(?:s|es|ed|d|ing)?\b)"
+_ACT_ON = re.compile(rf"(?:^|[,;.!?(]\s*|\b(?:and|then|please|na)\s+)(?!(?:{_RELATION_VERBS})(?:s|es|ed|d|ing)?\b)"
                      # scope9: "let the apple breathe", "let the jug have some room": the thing is the subject of what follows
                      r"(?!let\s+(?:the\s+|that\s+|this\s+)?object\s+(?!(?:go|drop|fall|slip|down|loose|rip)\b)[a-z])"
                      r"([a-z]+)\s+(?:up\s+)?"
                      r"(?:the\s+|that\s+|this\s+)?object\b")
 """A verb whose direct object is a scene object ("pluck the apple", "fetch the jug"), with
 the name masked to "object": the arm would act on the thing, which no feature does. Verbs
-of moving relative to a thing ("avoid the cup", "pass the bowl", "mind the jug") are not."""
+of moving relative to a thing ("avoid the cup", "pass the bowl", "mind the jug") are not.
+(Round 21, set 21: an act said in brackets, "go liklik left (take the cup)", was half done.)"""
+_ACT_ON_IT = re.compile(r"(?:^|[,;.!?(]\s*|\b(?:and|then|please)\s+)((?:open|unscrew|unlock|uncork|unwrap|unlid|empty|"
+                        r"fill|refill|pour|stir|wipe|tip\s+over|shake|flip|squeeze|crack)\s+(?:it|them|that|this|its\s+lid|the\s+lid))"
+                        r"\b(?!\s+(?:up|out)\b)")
+"""An act on a thing said by a pronoun ("faster near the humbug jar and open it", set 21: the opening was dropped)."""
 
 _COMPILED = [(name, says, re.compile(p)) for name, says, p in CATEGORIES]
 
@@ -936,7 +941,10 @@ def find_unsupported(text: str) -> list[Unsupported]:
             m = None
         if m:
             found.append(Unsupported("act on objects", "do things to objects (pick, place, fetch, push ...)",
-                                     m.group(0).strip(" ,;.!?"), m.start(1)))
+                                     m.group(0).strip(" ,;.!?("), m.start(1)))
+        elif (it := _ACT_ON_IT.search(low)) is not None:
+            found.append(Unsupported("act on objects", "do things to objects (pick, place, fetch, push ...)",
+                                     it.group(1), it.start(1)))
     return sorted(found, key=lambda u: u.start)
 
 
