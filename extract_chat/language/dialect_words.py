@@ -30,6 +30,9 @@ _WORDS = {
     # is "where's it going?", no distance)
     "affa": "awfully", "watter": "water", "gang": "go", "gaan": "going", "far's it": "where's it", "bittie": "bit",
     "quine": "girl", "loon": "boy",
+    # Orkney and the West Country (round 21, set 21 after its measurement: "hid's no too slow, hid's too fast, beuy"
+    # asked; "gert slow and too low, faster and higher" asked)
+    "hid's": "it's", "gert": "very", "no too": "not too",
     # Scottish Gaelic's thanks, before the typo reader takes "leat" for "left" (set 20: "tapadh leat, slowre please"
     # also went LEFT)
     "tapadh leat": "thank you", "tapadh leibh": "thank you",

@@ -45,7 +45,13 @@ _COURTESIES = (r"jërëjëf|jerejef|daalụ|daalu|biko|"
                r"söp|doroobo|makhtal|tavtapuç|tavtapuc|tarkhasshăn|tarkhasshan|iokwe|kommol(?:\s+tata)?|aet|"
                r"dæ\s+bon\s+xorz|buznyg|cï\s+yï\s+bäk|yïn\s+acä\s+lec|om\s+swastiastu|suksma|nggih|tarimo\s+kasih|sanak|"
                r"maupay\s+nga\s+aga|alayon|mayap\s+a\s+abak|dakal\s+a\s+salamat|wa|solmelu|dhanyavada|"
-               r"khublei(?:\s+shibun)?|hooid|grasias|kerida|cor|guv|ayuh")
+               r"khublei(?:\s+shibun)?|hooid|grasias|kerida|cor|guv|ayuh|"
+               # round 21 (set 21, after its measurement): Upper Sorbian, Ilocano, Friulian, Romansh, Papiamento,
+               # Greenlandic, Northern Sami, Chamorro, Tetum, Kabyle, Tsonga, Tok Pisin; Orkney
+               r"dobry\s+dźeń|dźakuju\s+so|prošu|prosu|naimbag\s+nga\s+aldaw|agyamanak|manong|mandi|graciis|par\s+plasê|"
+               r"allegra|grazia\s+fitg|per\s+plaschair|bon\s+dia|danki|por\s+fabor|aluu|qujanaq|buorre\s+beaivi|giitu|"
+               r"håfa\s+adai|hafa\s+adai|si\s+yu'os\s+ma'åse'|si\s+yu'os\s+ma'ase'|hunggan|bondia|obrigad[ao]|"
+               r"halo\s+favor|azul|tanemmirt|avuxeni|inkomu|tenkyu(?:\s+tru)?|beuy")
 """Thanks, please and yes of other languages (Wolof, Igbo; Sesotho, Kinyarwanda, Tajik, Turkmen, Sinhala; Chichewa,
 Cebuano, Sundanese, Ewe, West Frisian, Galician; Twi, Lingala, Kikuyu, Uyghur, Faroese, Luxembourgish, Breton; Yiddish,
 Sicilian, Manx, Guarani, Aymara, Nahuatl, Kashmiri, Maithili, Inuktitut, Mizo; val21's twelve) said before or after a

@@ -20,6 +20,10 @@ _PARTICIPLES = {
     "held": "hold", "taken": "take", "put": "put", "set": "set", "widened": "widen", "narrowed": "narrow",
     "adjusted": "adjust", "changed": "change", "altered": "alter", "quickened": "quicken", "extended": "extend",
     "diminished": "diminish", "enlarged": "enlarge", "halved": "halve", "doubled": "double",
+    # acts on things, read as orders so the scope reader refuses them ("the bowl be picked up" went DOWN)
+    "picked": "pick", "grabbed": "grab", "grasped": "grasp", "released": "release", "placed": "place",
+    "gripped": "grip", "rotated": "rotate", "tilted": "tilt", "turned": "turn", "paused": "pause", "stopped": "stop",
+    "fetched": "fetch", "pushed": "push", "opened": "open", "emptied": "empty", "poured": "pour",
 }
 _FRAME = (r"(?:it\s+is|it's|it\s+has\s+been|it\s+was)\s+(?:hereby\s+|kindly\s+|respectfully\s+|therefore\s+|formally\s+|"
           r"now\s+|further\s+)?(?:requested|proposed|recommended|suggested|asked|desired|required|advised|preferred|"

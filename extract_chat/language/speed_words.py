@@ -50,6 +50,10 @@ _SLOWLY = {
     "mayĕpen": "Chuvash", "mayepen": "Chuvash", "sabyrgai": "Ossetian", "palan-palan": "Minangkabau",
     "palan palan": "Minangkabau", "hinay-hinay": "Waray", "hinay hinay": "Waray", "hinay": "Waray", "mellange": "Tulu",
     "suki suki": "Khasi", "avagar avagar": "Ladino", "avagar": "Ladino", "bytaannyk": "Sakha",
+    # round 21 (set 21, after its measurement)
+    "pomału": "Upper Sorbian", "pomalu pomalu": "Upper Sorbian", "inayad": "Ilocano", "planc planc": "Friulian",
+    "plaun": "Romansh", "pocopoco": "Papiamento", "poco poco": "Papiamento", "despasio": "Chamorro",
+    "neineik": "Tetum", "hi ku nonoka": "Tsonga", "isi isi": "Tok Pisin",
 }
 _QUICKLY = {
     "jaldi": "Hindi", "jaldi jaldi": "Hindi", "schnell": "German", "schneller": "German", "vite": "French",
@@ -74,6 +78,8 @@ _QUICKLY = {
     "khăvărt": "Chuvash", "khavart": "Chuvash", "enggal-enggal": "Balinese", "enggal enggal": "Balinese",
     "dali-dali": "Waray", "dali dali": "Waray", "bega bega": "Tulu", "kloi kloi": "Khasi", "mas presto": "Ladino",
     "capek": "Minangkabau",
+    # round 21 (set 21, after its measurement)
+    "mas lihé": "Papiamento", "mas lihe": "Papiamento", "chaddek": "Chamorro", "lalais": "Tetum", "hariap": "Tok Pisin",
 }
 _A_LITTLE = {
     "thoda": "Hindi", "thora": "Hindi", "thodu": "Gujarati", "konchem": "Telugu", "swalpa": "Kannada",

@@ -111,3 +111,47 @@ def test_the_picture_is_said_in_the_notes(matcher, demo):
     r = matcher.match("slow as a wet week, get a move on", demo)
     assert [f.feature.id for f in r.features] == ["speed_increase"]
     assert any("a picture of the speed as it is" in n for n in r.notes)
+
+
+# After set 21's measurement (set 21 then tuning data): mends of its misses, in fresh words
+AFTER_SET_21_DEMO = [
+    ("it is requested that the path be raised a little", ["z_cart_increase"]),            # main went DOWN
+    ("it is kindly requested that more clearance be kept from the bowl", ["obj_distance_increase:bowl"]),  # main CLOSER
+    ("it is suggested that the speed be reduced near the cup", ["obj_speed_decrease:cup"]),  # main went FASTER there
+    ("we recommend that the arm be moved closer to the apple", ["obj_distance_decrease:apple"]),  # as before
+    ("it is requested that the bowl be picked up", None),                                  # main went DOWN; a grasp
+    ("how about it comes a touch closer to the bowl", ["obj_distance_decrease:bowl"]),      # main went FURTHER
+    ("what if it went a bit higher", ["z_cart_increase"]),                                 # as before
+    ("don't hurry it up, ease off", ["speed_decrease"]),                                   # main also went UP
+    ("please don't speed it up near the cup", ["obj_speed_decrease:cup"]),                 # main also went UP
+    ("faster... on second thoughts, slower", ["speed_decrease"]),                          # main asked
+    ("left, no, right... I dunno", None),                                                  # as before: no last word
+    ("slower past the bowl and empty it", None),                                           # as before: a task
+    ("go right (it's tight on the left)", ["y_cart_increase"]),                            # as before: an aside
+]
+AFTER_SET_21_FEEDING = [
+    ("planc planc near her mouth please", ["obj_speed_decrease:mouth"]),                   # main asked
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), AFTER_SET_21_DEMO)
+def test_after_set_21_on_the_demo_scene(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
+@pytest.mark.parametrize(("line", "expected"), AFTER_SET_21_FEEDING)
+def test_after_set_21_on_the_feeding_scene(matcher, feeding, line, expected):
+    check_line(matcher, feeding, line, expected)
+
+
+def test_after_set_21_lines_are_in_no_data_file():
+    said = tuning_utterances()
+    assert not [line for line, _ in [*AFTER_SET_21_DEMO, *AFTER_SET_21_FEEDING] if line.lower() in said]
+
+
+def test_an_office_request_is_read_as_its_order():
+    from extract_chat.language.mandative import read_mandative
+
+    assert read_mandative("it is requested that the trajectory be lowered")[0] == "lower the trajectory"
+    assert read_mandative("how about it goes nearer the cup")[0] == "go nearer the cup"
+    assert read_mandative("the path was lowered yesterday") == ("the path was lowered yesterday", None)
