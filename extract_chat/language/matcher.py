@@ -2627,14 +2627,13 @@ wasting
 """(and "wasting": "wasting time", "wasting space" is the cost of the motion complained of, no action)"""
 
 
-_GERUND_OF_WAY = re.compile(r"^(?:(?:and|so|now|then)\s+)?(?:moving|going|coming|heading|backing|easing|slowing|speeding|"
-                            r"dropping|lowering|raising|lifting|pulling|edging|shifting)\s+(?:it\s+)?(?:[a-z]+\s*){1,3}[.!]*$")
-
-
 _GERUND_TO_ORDER = {"moving": "move", "going": "go", "coming": "come", "heading": "head", "backing": "back",
                     "easing": "ease", "slowing": "slow", "speeding": "speed", "dropping": "drop", "lowering": "lower",
                     "raising": "raise", "lifting": "lift", "pulling": "pull", "edging": "edge", "shifting": "shift"}
+"""The gerunds of a way said in a log ("moving away") and the order each is."""
 _GERUND_VERB = re.compile(r"\b(?:" + "|".join(_GERUND_TO_ORDER) + r")\b")
+_GERUND_OF_WAY = re.compile(r"^(?:(?:and|so|now|then)\s+)?(?:" + "|".join(_GERUND_TO_ORDER) + r")\s+(?:it\s+)?"
+                            r"(?:[a-z]+\s*){1,3}[.!]*$")
 
 
 def _agreeing_remedy(part: str, directed: Sequence[str], names: Sequence[str]) -> bool:
