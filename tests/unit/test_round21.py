@@ -122,8 +122,9 @@ AFTER_SET_21_DEMO = [
     ("it is requested that the bowl be picked up", None),                                  # main went DOWN; a grasp
     ("how about it comes a touch closer to the bowl", ["obj_distance_decrease:bowl"]),      # main went FURTHER
     ("what if it went a bit higher", ["z_cart_increase"]),                                 # as before
-    ("don't hurry it up, ease off", ["speed_decrease"]),                                   # main also went UP
+    ("don't hurry it up, ease off", None),                                                # main also went UP; asks
     ("please don't speed it up near the cup", ["obj_speed_decrease:cup"]),                 # main also went UP
+    ("higher, but don't speed it up", ["z_cart_increase"]),                                # main also SLOWER; a limit
     ("faster... on second thoughts, slower", ["speed_decrease"]),                          # main asked
     ("left, no, right... I dunno", None),                                                  # as before: no last word
     ("slower past the bowl and empty it", None),                                           # as before: a task
