@@ -760,8 +760,9 @@ class Matcher:
             result = self._decide(fixed, whole, scene, parts, part_vectors)
             if self.second_reader and result.needs_clarification:
                 result = self._read_again(original, fixed, result, scene)
-            if self.use_words and (result.features or result.offer) and (odds := speed_picture_at_odds(fixed, [o.name for o in scene.objects])
-                                                         or speed_picture_at_odds(ref.text, [o.name for o in scene.objects])):
+            if self.use_words and (result.features or result.offer) and (
+                    odds := speed_picture_at_odds(fixed, names := [o.name for o in scene.objects])
+                    or speed_picture_at_odds(ref.text, names)):
                 # round 21's sweep: "slow as a tortoise, ease off" went FASTER, against the order (the rules asked and the
                 # learned reader took the picture's way, or offered it)
                 result = MatchResult(

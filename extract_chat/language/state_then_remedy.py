@@ -40,6 +40,11 @@ _CLAUSE = re.compile(r"[^,;.!?]+[,;.!?]*")
 _DASH = re.compile(r"\s+[-\u2013\u2014]+\s+")
 
 
+def _names_an_object(low: str, object_names: Sequence[str]) -> bool:
+    """Whether a lower-cased clause names a scene object by its whole name."""
+    return any(re.search(rf"\b{re.escape(n.lower())}\b", low) for n in object_names)
+
+
 def _words(clause: str) -> list[str]:
     return re.findall(r"[a-z']+", clause.lower())
 
@@ -63,7 +68,7 @@ def read_state_then_remedy(text: str, object_names: Sequence[str] = ()) -> tuple
     states = [w for w in _words(first) if w in _STATE]
     low = first.lower()
     if len(states) != 1 or _NEGATION.search(low) or len(_DIRECTION.findall(low)) != 1 or _PLACE.search(_WHILE_IT_MOVES.sub(" ", low)) \
-            or any(re.search(rf"\b{re.escape(n.lower())}\b", low) for n in object_names):
+            or _names_an_object(low, object_names):
         return text, None
     if re.search(r"\b(?:too|so|way|much|far)\s+(?:\w+\s+)?" + states[0], first.lower()):
         return text, None  # "too slow" / "so slow": the complaint frames read it already
@@ -194,9 +199,10 @@ def _order_sign(clause: str) -> int | None:
     return signs.pop() if len(signs) == 1 else None
 
 
-def _picture_and_order(text: str, object_names: Sequence[str]) -> tuple[list[str], int, str, int] | None:
-    """(the clauses, the picture's index, the picture, the way it complains of: +1 wants faster) for the first clause
-    that pictures the speed with an order right after it; None when there is none."""
+def _picture_and_order(text: str, object_names: Sequence[str]) -> tuple[list[str], int, str, int, int] | None:
+    """(the clauses, the picture's index, the picture, the way it complains of: +1 wants faster, the way the order
+    after it asks) for the first clause that pictures the speed with an order right after it; None when there is
+    none."""
     clauses = [c for c in _CLAUSE.findall(_DASH.sub(", ", text)) if c.strip(" ,;.!?")]
     for i, clause in enumerate(clauses[:-1]):
         low = clause.lower()
@@ -206,11 +212,12 @@ def _picture_and_order(text: str, object_names: Sequence[str]) -> tuple[list[str
         bare = re.sub(r"\b(?:no\s+)?(?:faster|quicker|slower|more\s+slowly)\s+than\b", " ", low)
         if bool(slow) == bool(fast) or _OTHER_AXIS.search(low) or _order_sign(bare) is not None:
             continue
-        if any(re.search(rf"\b{re.escape(n.lower())}\b", low) for n in object_names) or _NEGATION.search(bare):
+        if _names_an_object(low, object_names) or _NEGATION.search(bare):
             continue
-        if _order_sign(clauses[i + 1].lower()) is None or _NEGATION.search(clauses[i + 1].lower()):
+        ordered = _order_sign(clauses[i + 1].lower())
+        if ordered is None or _NEGATION.search(clauses[i + 1].lower()):
             return None
-        return clauses, i, clause, 1 if slow else -1
+        return clauses, i, clause, 1 if slow else -1, ordered
     return None
 
 
@@ -221,8 +228,8 @@ def speed_picture_at_odds(text: str, object_names: Sequence[str] = ()) -> str | 
     found = _picture_and_order(text, object_names)
     if found is None:
         return None
-    clauses, i, clause, wanted = found
-    return clause.strip(" ,;.!?") if _order_sign(clauses[i + 1].lower()) != wanted else None
+    _, _, clause, wanted, ordered = found
+    return clause.strip(" ,;.!?") if ordered != wanted else None
 
 
 def read_speed_picture_then_order(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:
@@ -236,12 +243,12 @@ def read_speed_picture_then_order(text: str, object_names: Sequence[str] = ()) -
     found = _picture_and_order(text, object_names)
     if found is None:
         return text, None
-    clauses, i, clause, wanted = found
-    if _order_sign(clauses[i + 1].lower()) != wanted:
+    clauses, i, clause, wanted, ordered = found
+    if ordered != wanted:
         return text, None  # at odds: `speed_picture_at_odds`, and the matcher asks
     leading = "".join(clauses[:i])
     if not (_DIRECTION.search(leading.lower()) or _OTHER_AXIS.search(leading.lower())
-            or any(re.search(rf"\b{re.escape(n.lower())}\b", leading.lower()) for n in object_names)):
+            or _names_an_object(leading.lower(), object_names)):
         leading = ""  # "lovely, it dawdles like it's on holiday. speed up": the opener went with the picture (sarcasm)
     out = (leading + "".join(clauses[i + 1:])).strip(" ,;")
     # after a picture of slowness, "get it moving" is the speed's (alone, its "moving" is no way: the sweep's lines asked)

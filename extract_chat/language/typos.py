@@ -167,10 +167,16 @@ def _neighbour_key_slip(typed: str, target: str) -> bool:
     three-letter non-word and an object's word only. A slip in a short name otherwise read
     as an absent object and refused; direction words keep the stricter rule ("mow" is no
     "low"), and real words ("cap", "cop", "jig") never get here."""
+    put = _letter_put_for(typed, target)
+    return put is not None and _neighbour_keys(*put)
+
+
+def _letter_put_for(typed: str, target: str) -> tuple[str, str] | None:
+    """(the letter typed, the letter meant) when the two words differ in exactly one place, else None."""
     if len(typed) != len(target):
-        return False
+        return None
     diff = [(a, b) for a, b in zip(typed, target, strict=True) if a != b]
-    return len(diff) == 1 and _neighbour_keys(*diff[0])
+    return diff[0] if len(diff) == 1 else None
 
 
 _VOWELS = frozenset("aeiou")
@@ -184,10 +190,8 @@ def _far_key_slip(typed: str, target: str) -> bool:
     is four keys from the "f"). A hand slips to the next key and an ear mixes up vowels; a letter from across the
     keyboard is more often another word, so a direction is not read from it (in a short word: a long one, "fhrther",
     is still plain)."""
-    if len(typed) != len(target):
-        return False
-    diff = [(a, b) for a, b in zip(typed, target, strict=True) if a != b]
-    return len(diff) == 1 and not _neighbour_keys(*diff[0]) and not set(diff[0]) <= _VOWELS
+    put = _letter_put_for(typed, target)
+    return put is not None and not _neighbour_keys(*put) and not set(put) <= _VOWELS
 
 
 def _frequency(word: str) -> int:
