@@ -27,6 +27,13 @@ _SAID_OF_NOUN = re.compile(
     rf"got)\s+{_DEGREE})(?P<level>high|low)(?:er)?\b",
     re.IGNORECASE)
 
+_ROOM_ON_THE_SIDE = re.compile(
+    r"\b(?P<noun>distance|clearance|gap|separation|margin)(?P<of>\s+(?:to|from|between|of)\s+[^,.;:!?]*?)?"
+    r"\s+(?:is|'s|seems|looks|was|stays|remains)\b[^,.;:!?]*?\bon\s+the\s+(?P<level>high|low)\s+side\b",
+    re.IGNORECASE)
+"""A distance said "on the low side": round 22 (val22), "the distance to the water jug is an outlier on the low
+side, increase it" went UP. It is the distance that is small, and "too small" is how the rest of the line reads it."""
+
 
 def _size(level: str) -> str:
     return "great" if level.lower() == "high" else "small"
@@ -36,6 +43,7 @@ def read_abstract_levels(text: str) -> tuple[str, str | None]:
     """(the line with an abstract thing's "high"/"low" read as "great"/"small", a note), or (text, None)."""
     out = _BEFORE_NOUN.sub(lambda m: f"{_size(m['level'])} {m['noun']}", text)
     out = _SAID_OF_NOUN.sub(lambda m: f"{m['noun']}{m['between']}{_size(m['level'])}", out)
+    out = _ROOM_ON_THE_SIDE.sub(lambda m: f"{m['noun']}{m['of'] or ''} is too {_size(m['level'])}", out)
     if out == text:
         return text, None
     return out, f"read a level of something abstract as no height: {out!r}"

@@ -54,8 +54,34 @@ def _end(state: str) -> tuple[str, int]:
     return _ENDS[state.lower().split()[-1]]  # "far left" is left, "to the right" right
 
 
+_UNREACHED = re.compile(
+    r"\b(?P<subject>it|the\s+arm|this\s+arm|the\s+robot|this\s+thing)\s+(?:just\s+|still\s+)?"
+    r"(?:(?:do|does|did|wo|ca|would|could)n'?t|dont|wont|cant|never|will\s+not|does\s+not|can\s+not|cannot)\s+"
+    r"(?:go|goes|get|gets|move|moves|come|comes)\s+any\s+(?P<more>faster|quicker|slower|higher|lower|closer|nearer|"
+    r"further|farther)\b(?:\s+(?P<prep>to|from)\b)?(?P<than>\s+than\b[^,;.!?]*)?",
+    re.IGNORECASE)
+"""A comparative the motion will not reach, said of it: "it don't go no faster than a snail" (read "any" first,
+`dialect_words`) complains that it is too slow; "it never gets any closer to the bowl" that it is too far from it.
+Round 22 (val22): the rules read "faster" negated beside "speed it up" and asked, or refused a limit."""
+_REACHED_END = {"faster": "slow", "quicker": "slow", "slower": "fast", "higher": "low", "lower": "high",
+                "closer": "far", "nearer": "far", "further": "close", "farther": "close"}
+
+
+def _read_unreached(text: str) -> tuple[str, str | None]:
+    m = _UNREACHED.search(text)
+    if m is None:
+        return text, None
+    end = _REACHED_END[m.group("more").lower()]
+    prep = {"far": " from", "close": " to"}.get(end, "") if m.group("prep") else ""
+    out = f"{text[:m.start()]}it's too {end}{prep}{text[m.end():]}"
+    return out, f"read {m.group(0).strip()!r} as the state complained of: 'it's too {end}{prep}'"
+
+
 def read_denied_state(text: str, object_names: Sequence[str]) -> tuple[str, str | None]:
     """(the line with its denied state left out, a note), or (text, None) when it is not of that shape."""
+    text, unreached = _read_unreached(text)
+    if unreached is not None:
+        return text, unreached
     m = _DENIED_THEN_SAID.match(_ADDRESS_BETWEEN.sub(",", text.strip()))
     if m is None:
         after = _SAID_THEN_DENIED.match(text.strip())

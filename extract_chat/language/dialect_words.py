@@ -69,6 +69,13 @@ _DOE = re.compile(r"(?<!\bthe\s)(?<!\ba\s)(?<!\bthat\s)(?<!\bthis\s)(?<!\bmy\s)(
 """"doe" closing a clause, as Detroit says "though" ("too close to the cup doe, back off": round 19, set 19, refused for
 an absent "cup doe"); never the deer ("the doe")."""
 
+_NO_AS_ANY = re.compile(
+    r"\b((?:do|does|did|is|was|ca|wo|ai)n'?t|dont|aint|never)((?:\s+[a-z']+){0,2}?)\s+no(?=\s+(?:fast|slow|quick|high|low|clos|near|"
+    r"furth|farth)[a-z]*r\b|\s+(?:more|less|better)\b)", re.IGNORECASE)
+""""no" after a negation, before a comparative, as many Englishes double a negative: "it don't go no faster than a
+snail" is "it doesn't go any faster" (round 22, val22: refused for a limit, "no faster than", it never set). A comparative
+misspelt keeps its start and its last "r" ("no fastr" is read after the typo reader mends it)."""
+
 
 def well_as_very(text: str) -> str:
     """The line with "well" before a degree said as "very" ("it's well slow"); the tag-question reader uses it too."""
@@ -89,6 +96,7 @@ def read_dialect_words(text: str) -> tuple[str, str | None]:
     out = _WELL_AS_VERY.sub(lambda m: swap(m, "very"), out)
     out = _NEEDS_DONE.sub(lambda m: swap(m, f"{m.group(1)} to be "), out)
     out = _DOE.sub(lambda m: swap(m, "though"), out)
+    out = _NO_AS_ANY.sub(lambda m: swap(m, f"{m.group(1)}{m.group(2)} any"), out)
     if not said:
         return text, None
     return out, f"read dialect words as English: {', '.join(repr(w) for w in dict.fromkeys(said))}"

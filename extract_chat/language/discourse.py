@@ -413,6 +413,7 @@ def join_word_compounds(text: str, names: tuple[str, ...] | list[str] = ()) -> t
     "slow-moving", "far-away"), and inside a scene object's name ("the quick-ship crate")."""
     joined = []
     named = " ".join(n.lower() for n in names)
+    text, stammered = _drop_stammers(text, named)
 
     def one(m: re.Match) -> str:
         a, b = m.group(1), m.group(2)
@@ -433,9 +434,31 @@ def join_word_compounds(text: str, names: tuple[str, ...] | list[str] = ()) -> t
     # "up-to-date", "down-to-earth": three parts, the first a direction word
     out2 = re.sub(r"\b(up|down|back|over|high|low|left|right)-(to|and|of|in|on|the)-([a-z]+)\b",
                   lambda m: (joined.append(m.group(0)), "".join(m.groups()))[1], out, flags=re.IGNORECASE)
-    if not joined:
-        return text, None
-    return out2, "read " + ", ".join(repr(j) for j in joined) + " as one word, not a direction"
+    notes = [f"read {', '.join(map(repr, stammered))} as the word stammered"] if stammered else []
+    if joined:
+        notes.append("read " + ", ".join(repr(j) for j in joined) + " as one word, not a direction")
+    return out2, "; ".join(notes) or None
+
+
+_STAMMER = re.compile(r"\b((?:[a-z]{1,3}-){1,4})([a-z]+)\b", re.IGNORECASE)
+
+
+def _drop_stammers(text: str, named: str) -> tuple[str, list[str]]:
+    """The line with each stammered word said once ("h-h-higher" is "higher", "sl-slower" "slower", "n-no" "no"),
+    and the stammers read. Round 22 (val22): read as a compound, "h-higher, and, um, f-further forward" moved forward
+    only, its height part dropped without a word. A stammer is one to three letters and a hyphen, once or more, each
+    the start of the word after it and shorter than it: "no-no", "so-so", "bye-bye", "re-do" stay as they are."""
+    said: list[str] = []
+
+    def one(m: re.Match) -> str:
+        word = m.group(2)
+        starts = m.group(1).rstrip("-").split("-")
+        if m.group(0).lower() in named or not all(len(s) < len(word) and word.lower().startswith(s.lower()) for s in starts):
+            return m.group(0)
+        said.append(m.group(0))
+        return word
+
+    return _STAMMER.sub(one, text), said
 
 
 def unshout(text: str) -> tuple[str, str | None]:

@@ -118,6 +118,7 @@ from extract_chat.language.jargon import read_jargon
 from extract_chat.language.keep_same import kept_dimension
 from extract_chat.language.labels import read_axis_label
 from extract_chat.language.learned_reader import shipped_reader
+from extract_chat.language.line_breaks import read_line_breaks
 from extract_chat.language.local_speed import (
     SUPPORT_WORDS,
     path_parts_at_objects,
@@ -203,6 +204,8 @@ from extract_chat.language.scope import (
 )
 from extract_chat.language.second_reading import (
     MOTION_NOUNS,
+    NOTE_PREFIX,
+    disagreement,
     may_apply,
     offered_question,
     second_reading,
@@ -563,8 +566,10 @@ def _read_before_typos(text: str, names: list[str]) -> tuple[str, str | None]:
     mean nearer the bowl, I mean nearer the apple" also went further from the bowl). A telegram's "stop" is read as
     a full stop before all of them, a level of something abstract ("a high risk") as no height, "no sudden moves near
 the jug" as slower there, and an office's request ("it is requested that the path be lowered") as its order (round
-21)."""
+21), and a break in verse marked with a slash as the end of a sentence (round 22)."""
     text, note = read_telegram(text)
+    text, said = read_line_breaks(text)
+    note = _merged(note, said)
     for early in (read_abstract_levels, read_no_sudden_moves, read_mandative):
         text, said = early(text)
         note = _merged(note, said)
@@ -760,6 +765,8 @@ class Matcher:
             result = self._decide(fixed, whole, scene, parts, part_vectors)
             if self.second_reader and result.needs_clarification:
                 result = self._read_again(original, fixed, result, scene)
+            elif self.second_reader and len(result.features) == 1:
+                result = self._reader_disagrees(original, fixed, result, scene)
             if self.use_words and (result.features or result.offer) and (
                     odds := speed_picture_at_odds(fixed, names := [o.name for o in scene.objects])
                     or speed_picture_at_odds(ref.text, names)):
@@ -952,6 +959,28 @@ class Matcher:
             return replace(acted, notes=(*result.notes, note, *acted.notes))
         return replace(result, offer=acted.features, question=offered_question(result.question or "", describe(
             acted.features[0].feature)), notes=(*result.notes, again.note))
+
+    def _reader_disagrees(self, line: str, text: str, result: MatchResult, scene: Scene) -> MatchResult:
+        """The rules would apply one change: ask instead where the learned reader, sure of itself, reads the other way
+        (a question of the two ways, nothing offered) or no change at all (the rules' change offered: a yes applies it).
+        `second_reading.disagreement` says when; never in the rules-only policy."""
+        fm = result.features[0]
+        reading = shipped_reader().read(line, [o.name for o in scene.objects])
+        kind = disagreement(reading, fm.feature.template.id, line)
+        if kind is None:
+            return result
+        change = describe(fm.feature)
+        note = (f"{NOTE_PREFIX} the rules read {change!r}; the learned reader reads {reading.label} at "
+                f"p={reading.probability:.2f}, most from {', '.join(map(repr, reading.evidence)) or 'its letters'}: "
+                "asking, nothing applied")
+        if kind == "no_change":
+            return MatchResult(text, (), result.candidates, True, offered_question("", change), "low_confidence",
+                               notes=(*result.notes, note), offer=result.features)
+        other = next((c.feature for c in result.candidates if c.feature.id == fm.feature.opposite_id), None)
+        if other is None:
+            return result
+        return MatchResult(text, (), result.candidates, True, clarifying_question("opposites", [fm.feature, other]),
+                           "opposites", notes=(*result.notes, note), options=(fm.feature.id, other.id))
 
     def _reader_vouches(self, part: str, r: MatchResult, line: str, names: Sequence[str]) -> bool:
         """Whether the learned reader, reading this weak part of a compound alone, reads the change
@@ -1159,7 +1188,7 @@ class Matcher:
         said = set().union(*(_strong_axes(p, names) for p in pieces
                              if p not in contrast and not (len(pieces) > 1 and (
                                  _is_place(p, names) or leaning(p, names) or _other_thing_remark(p, names)
-                                 or _bare_place(p, names)))))
+                                 or _bare_place(p, names) or _LOCATED.match(p)))))
         far = _evidence(text, names).get(DISTANCE)
         if len(pieces) > 1 and far is not None and far.sign and any(not h.weak and h.words not in LOCATIVE for h in far.hits) and not any(
                 DISTANCE in _strong_axes(p, names) for p in contrast):
@@ -2359,12 +2388,13 @@ def _is_place(part: str, names: Sequence[str]) -> bool:
 
 
 _LOCATED = re.compile(
-    r"^\s*(?:(?:so|and|but|well|ok(?:ay)?)[,\s]+)?(?:the|a|an|my|your|our|this|that)\s+[a-z]+(?:\s+[a-z]+)?\s+"
-    r"(?:is|are|sits|sit|stands|stand|hangs|lies|lie|was|were)\s+(?:just\s+|right\s+|over\s+)?"
+    r"^\s*(?:(?:so|and|but|well|ok(?:ay)?)[,\s]+)?(?:the|a|an|my|your|our|this|that)\s+[a-z]+(?:\s+[a-z]+)?"
+    r"(?:\s+(?:is|are|sits|sit|stands|stand|hangs|lies|lie|was|were)|'s)\s+(?:just\s+|right\s+|over\s+)?"
     r"(?:on|to|at|in|near|next|behind|beside|above|below|over|under|by)\b(?![^,;.!?]*\b(?:too|so|enough|not|n't)\b)",
     re.IGNORECASE,
 )
-"""A part saying where a thing is ("the camera is on the left"): beside a request, no request."""
+"""A part saying where a thing is ("the camera is on the left"): beside a request, no request (round 22, val22: nor
+a side of its own: "the cup's on the right, keep further from it" asked, the side left out)."""
 _SPEAKER_BODY = re.compile(
     r"^\s*(?:(?:and|so|because|since|as|cos|cause)\s+)?i\s+(?:can'?t|cannot|could\s*n'?t|have\s+to|had\s+to|need\s+to|must|"
     r"keep\s+having\s+to|'ve\s+got\s+to|got\s+to|am\s+having\s+to|'m\s+having\s+to)\s+(?:\w+\s+)?"

@@ -1054,7 +1054,8 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:nearly|almost|just\s+about|not\s+quite|very\s+nearly|pretty\s+much|more\s+or\s+less)\s+right"
      r"(?=\s*(?:[,.!;]|$|\s+(?:now|but|though|just|except|apart|already)\b))|"
      # fixed expressions with a direction word in them that ask for no motion
-     r"you(?:'re|\s+are)\s+right|what'?s\s+up|"
+     # (round 22, val22: "it's right as rain" went LEFT, a bingo caller's "eyes down" DOWN)
+     r"you(?:'re|\s+are)\s+right|what'?s\s+up|right\s+as\s+rain|eyes\s+down|"
      # round 16 (set 16, after its measurement): Cajun "you right" (agreeing; it went RIGHT), a call's "might drop"
      # (it went DOWN), where the speaker is and how it feels there ("uff da, it's cold up here" went DOWN)
      r"you\s+right(?=\s*(?:[,.;!?]|$))|(?:i|we|they|he|she)\s+(?:usually\s+|always\s+|often\s+|sometimes\s+)?"

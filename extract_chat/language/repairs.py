@@ -35,6 +35,9 @@ _REPAIR = re.compile(
     r"make\s+that|correction|no+,?\s+actually|actually,?\s+no+|oops|whoops|my\s+bad|sorry|"
     # round 21 (set 21, after its measurement): "lower... on second thought, higher" asked
     r"on\s+second\s+thoughts?|on\s+reflection|second\s+thoughts|"
+    # round 22 (val22): a question answered "no" by its asker, before what is meant ("slow down? no, hurry up past
+    # the belisha beacon" slowed everything down as well)
+    r"(?:(?<=\?)|(?<=\?\s))(?:no+|nope|nah)(?=\s*[,.!;:]\s*\S)|"
     # round 14: a bare "i mean" after a comma, before an order ("fast forward a bit, i mean move it forward")
     rf"(?<=[,;])\s*i\s+mean(?=\s+{_ORDER_WORD})|"
     # round 17 (val17): a bare "no" or "actually" between commas, before a way ("left, no, right", "go up, um,
@@ -43,7 +46,7 @@ _REPAIR = re.compile(
     r"(?:\s*,?\s*(?:i\s+mean(?:t)?|sorry|actually|no+|wait)\b)*\s*[,:;.!\u2014-]*\s*",
     re.IGNORECASE)
 """A marker of a repair between what was said and what replaces it."""
-_CUE = re.compile(r"\b(?:wait|sorry|mean|meant|rather|scratch|make\s+that|correction|actually|oops|whoops|bad|no+|second|"
+_CUE = re.compile(r"\b(?:wait|sorry|mean|meant|rather|scratch|make\s+that|correction|actually|oops|whoops|bad|no+|nope|nah|second|"
                   r"reflection)\b",
                   re.IGNORECASE)
 _RIGHT_FIRST = re.compile(r"right\s*[,;]")
@@ -69,7 +72,7 @@ def read_self_repair(text: str, names: Sequence[str]) -> tuple[str, str | None]:
     if not found or _GIVEN_UP.search(low):
         return text, None  # round 21 (set 21): "higher, no lower, no higher... oh I don't know" went UP: no last word
     m = found[-1]
-    first, repair = low[:m.start()].strip(" ,;.!-"), low[m.end():].strip(" ,;.!-")
+    first, repair = low[:m.start()].strip(" ,;.!?-"), low[m.end():].strip(" ,;.!-")
     if not first or not repair:
         return text, None
     said = f"{m.group(0).strip(' ,;.!-')!r} mends the line: the last said wins"

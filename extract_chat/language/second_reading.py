@@ -259,3 +259,60 @@ def offered_question(question: str, change: str) -> str:
     first = re.split(r"(?<=[.?!])\s+(?=[A-Z])", question.strip(), maxsplit=1)[0] if question.strip() else ""
     lead = "" if not first or re.search(r"\b1\)", first) or first.endswith("?") else first + " "
     return f"{lead or 'I am not sure what you meant, so I have not changed anything. '}My best reading is to {change}: do that?"
+
+
+DISAGREE_FLOOR = 0.8
+"""The reader's probability at which its reading of the other way, or of no change at all, makes the assistant ask
+instead of applying the rules' one change (`disagreement`)."""
+
+_TURNING = re.compile(r"\b(?:not|no|never|nothing|neither|nor|without|less|instead|rather|opposite)\b|n't\b")
+"""Words that turn a direction. The reader's n-grams cannot read them ("don't come any closer to the water jug" was
+read as closer at 0.99, "less to the right please" as right at 0.94; the rules read both right), so where one stands
+the reader's other way is no evidence."""
+
+
+def _remedies_complaint(kind_label: str, line: str) -> bool:
+    """Whether the line complains of a state ("too slow", "so close to the cup") and the change remedies every
+    complaint found: the rules then read the line's own reason, and the reader's other way is its slip."""
+    kind, _, way = kind_label.rpartition("_")
+    if kind not in _WAY:
+        return False
+    axis, sign = _WAY[kind]
+    sign = sign if way == "increase" else -sign
+    line = _SIDE_OVERSHOT.sub(lambda m: f"too {m.group('side')}", _FAR_TO_A_SIDE.sub("", line))
+    states = [ENDS[m.group("state")] if m.group("state") else ("distance", 1) for m in _COMPLAINT.finditer(line)]
+    return bool(states) and all(state == (axis, -sign) for state in states)
+
+
+_FAR_TO_A_SIDE = re.compile(r"\bfar\s+(?:(?:over\s+)?to\s+the\s+)?(?=(?:left|right|forward|back)\b)")
+"""The "far" of "too far to the left": a side complained of, not a distance (the fresh-clone tuning lists: "it's too far
+to the left" asked, the reader's "left" taken for evidence against the rules' remedy)."""
+_SIDE_OVERSHOT = re.compile(r"\bovershot\s+(?:it\s+)?(?:(?:a\s+bit|a\s+little|slightly)\s+)?(?:to\s+the\s+)?"
+                            r"(?P<side>left|right)\b")
+""""overshot to the right" is "too far right" ("you overshot left a bit" asked the same way)."""
+
+
+def disagreement(reading: Reading, rules_kind: str, line: str) -> str | None:
+    """Whether the learned reader, sure of itself, reads the line against the one change the rules would apply:
+    "other_way" (it reads the opposite change), "no_change" (no change, or a request the features cannot express),
+    or None. The matcher then asks instead of acting (`Matcher._reader_disagrees`).
+
+    Why: the rules' wrong-way lines on the blind sets were wordings no rule had seen yet (round 21: an office's
+    passive request, "it is proposed that the path be brought nearer to the bowl", went FURTHER), and each round's
+    mends reached its validation set but not the next blind set. The reader, trained on every earlier set, read most
+    of those lines right. Read back on sets 19-21, each with its own round's start (policy and reader before the set
+    was seen: `notes/round22/disagree.py`), this floor and these exemptions ask on 4 of the 6 lines applied the wrong
+    way, on 2 of the 12 must-not lines moved by one change and on none of the 755 lines one change applied right. Never where a word turns a
+    direction (`_TURNING`) or where the change remedies the line's own complaint (`_remedies_complaint`)."""
+    if reading.probability < DISAGREE_FLOOR:
+        return None
+    if reading.label in ("NO_clarify", "NO_unsupp"):
+        return "no_change"
+    kind, _, way = rules_kind.rpartition("_")
+    other = {"increase": "decrease", "decrease": "increase"}.get(way)
+    if other is None or reading.label != f"{kind}_{other}":
+        return None
+    low = " ".join(line.lower().replace("\u2019", "'").split())
+    if _TURNING.search(low) or _remedies_complaint(rules_kind, low):
+        return None
+    return "other_way"

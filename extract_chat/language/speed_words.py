@@ -54,6 +54,8 @@ _SLOWLY = {
     "pomału": "Upper Sorbian", "pomalu pomalu": "Upper Sorbian", "inayad": "Ilocano", "planc planc": "Friulian",
     "plaun": "Romansh", "pocopoco": "Papiamento", "poco poco": "Papiamento", "despasio": "Chamorro",
     "neineik": "Tetum", "hi ku nonoka": "Tsonga", "isi isi": "Tok Pisin",
+    # round 22 (val22)
+    "chiano chiano": "Neapolitan", "a espacio": "Aragonese", "cian cianin": "Ligurian", "agalea": "Aromanian",
 }
 _QUICKLY = {
     "jaldi": "Hindi", "jaldi jaldi": "Hindi", "schnell": "German", "schneller": "German", "vite": "French",
@@ -80,6 +82,8 @@ _QUICKLY = {
     "capek": "Minangkabau",
     # round 21 (set 21, after its measurement)
     "mas lihé": "Papiamento", "mas lihe": "Papiamento", "chaddek": "Chamorro", "lalais": "Tetum", "hariap": "Tok Pisin",
+    # round 22 (val22)
+    "ampressa": "Neapolitan",
 }
 _A_LITTLE = {
     "thoda": "Hindi", "thora": "Hindi", "thodu": "Gujarati", "konchem": "Telugu", "swalpa": "Kannada",

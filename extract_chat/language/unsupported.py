@@ -556,11 +556,13 @@ roof routines second seconds shudder sky stand-off stratosphere stuff surface sw
 thickness things throughput time tops train try upper usual very week width widths wiggle wiggles wobble wobbles
 later sooner today tonight tomorrow now timetable schedule
 far near nearest closest furthest farthest opposite
+mean median average norm baseline benchmark spec specification tolerance deviation deviations outlier percentile
 """.split()) | _SAID | ABSTRACT_NOUNS
 """(amounts11: a size or bound said of an amount is no thing: "the width of my hand", "14 cm clear of the jug
 minimum", "3 cm tops".) (scope9: with the motion's own unsteadiness said as a noun: "the wobble near the jug is because it's too fast".)
 (round 15: the speed as revs or a beat, a wait, and the room as an offset: "the revs are way too high", "the lag by
-the apple is too long".) (round 20, val20: a tram's "timetable": "we're running behind the timetable, faster please".)"""
+the apple is too long".) (round 20, val20: a tram's "timetable": "we're running behind the timetable, faster please".) (round 22, val22: a
+statistician's measures: "its speed is two standard deviations below the mean, faster please" was refused for a 'mean'.)"""
 
 _OUTINGS = frozenset("tour tours excursion expedition odyssey voyage safari pilgrimage outing jaunt stroll saga ordeal "
                      "marathon".split())
