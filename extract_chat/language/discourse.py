@@ -505,6 +505,11 @@ _EASE_IT = re.compile(r"\b(?P<verb>bring|take|knock|dial|tone|wind|ease|notch)\s
                       re.IGNORECASE)
 """Round 19 (val19): "it going too fast, ease it down a bit" also went DOWN: after a complaint of the speed the same
 way ("too fast" and "down", "too slow" and "up"), a bare "ease it down", "bring it down a notch" is the speed's."""
+_FACTOR_IT = re.compile(r"(?<=[,;.!?]\s)(?P<pre>(?:so|then|just|and)\s+)?(?P<verb>double|halve|triple|treble)\s+it\b"
+                        r"(?=\s*(?:$|[,.;!?]|please|pls|thanks))", re.IGNORECASE)
+"""Round 22 (val22): "the speed is too low, double it" and "too slow, so double it" went faster by the usual step, the
+factor dropped without a word. After the speed named, or after a complaint of it the factor mends ("too slow" and
+"double", "too fast" and "halve"), "double it" is "double the speed"."""
 
 
 def _names_height(text: str) -> bool:
@@ -532,10 +537,15 @@ def read_speed_pronoun(text: str) -> tuple[str, str | None]:
             # after the clause that names the speed, is the speed's (it asked)
             out = _AMOUNT_IT.sub(lambda m: f"{m.group('verb')} the speed" if _SPEED_NAMED.search(out[:m.start()])
                                  else m.group(0), out)
+        out = _FACTOR_IT.sub(lambda m: f"{m.group('pre') or ''}{m.group('verb')} the speed"
+                             if _SPEED_NAMED.search(out[:m.start()]) else m.group(0), out)
     elif (complaint := _SPEED_COMPLAINT.search(out)) is not None and not _names_height(out):
         way = "down" if complaint.group("fast") else "up"
         out = _EASE_IT.sub(lambda m: f"{m.group('verb')} the speed {way}" if m.group("way").lower() == way
                            and m.start() > complaint.end() else m.group(0), out)
+        out = _FACTOR_IT.sub(lambda m: f"{m.group('pre') or ''}{m.group('verb')} the speed"
+                             if m.start() > complaint.end() and (m.group("verb").lower() == "halve") == (way == "down")
+                             else m.group(0), out)
     if out == text:
         return text, None
     return out, f"read {text!r} as {out!r}"

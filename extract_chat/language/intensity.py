@@ -199,6 +199,9 @@ _FACTOR_PATTERNS: list[tuple[re.Pattern, object]] = [
     (re.compile(rf"\b(?:triple|treble|thrice)\s+{_SPEED_NP}\b|\bthrice\s+as\s+(?:{_FAST})\b", re.I), 3.0),
     (re.compile(rf"\b(?:twice|double)\s+as\s+(?:{_SLOW})\b", re.I), 0.5),
     (re.compile(rf"\bhalve\s+{_SPEED_NP}\b", re.I), 0.5),
+    # round 22 (val22): the time itself halved or doubled ("too slow, halve the time" went faster by the usual step)
+    (re.compile(r"\bhalve\s+(?:the\s+|its\s+)?(?:time|duration|run\s*time|cycle\s*time)\b", re.I), 2.0),
+    (re.compile(r"\bdouble\s+(?:the\s+|its\s+)?(?:time|duration|run\s*time|cycle\s*time)\b", re.I), 0.5),
     # "cut the speed in half" (the factor was dropped: a plain slower x0.67 was applied)
     (re.compile(rf"\b(?:cut|drop|reduce|bring|take|knock|slash)\s+{_SPEED_NP}\s+"
                 rf"(?:down\s+)?(?:in|by)\s+(?:a\s+)?half\b", re.I), 0.5),

@@ -280,6 +280,7 @@ def _remedies_complaint(kind_label: str, line: str) -> bool:
     axis, sign = _WAY[kind]
     sign = sign if way == "increase" else -sign
     line = _SIDE_OVERSHOT.sub(lambda m: f"too {m.group('side')}", _FAR_TO_A_SIDE.sub("", line))
+    line = _WAY_TOO_MUCH.sub(lambda m: f"too {_WAY_STATE[m.group('way') or m.group('way2')]}", line)
     states = [ENDS[m.group("state")] if m.group("state") else ("distance", 1) for m in _COMPLAINT.finditer(line)]
     return bool(states) and all(state == (axis, -sign) for state in states)
 
@@ -290,6 +291,10 @@ to the left" asked, the reader's "left" taken for evidence against the rules' re
 _SIDE_OVERSHOT = re.compile(r"\bovershot\s+(?:it\s+)?(?:(?:a\s+bit|a\s+little|slightly)\s+)?(?:to\s+the\s+)?"
                             r"(?P<side>left|right)\b")
 """"overshot to the right" is "too far right" ("you overshot left a bit" asked the same way)."""
+_WAY_TOO_MUCH = re.compile(r"\b(?P<way>up|down)\s+(?:(?:way|far|much|a\s+(?:bit|little|tad))\s+)?too\s+(?:much|far)\b"
+                           r"|\btoo\s+far\s+(?P<way2>up|down)\b")
+_WAY_STATE = {"up": "high", "down": "low"}
+""""it goes up way too much" is "too high" (test_round15: its remedy "down" was asked about)."""
 
 
 def disagreement(reading: Reading, rules_kind: str, line: str) -> str | None:

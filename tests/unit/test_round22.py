@@ -133,3 +133,20 @@ def test_a_stammer_is_read_and_said():
     out, note = join_word_compounds("f-f-further from the cup")
     assert out == "further from the cup" and "stammered" in note
     assert join_word_compounds("a so-so pace")[0] == "a so-so pace"
+
+
+@pytest.mark.parametrize(("line", "feature", "factor"), [
+    ("the pace is far too low, double it", "speed_increase", 2.0),    # main: faster by the usual step, factor dropped
+    ("way too slow, so triple it", "speed_increase", 3.0),            # main: the same
+    ("much too quick, halve it", "speed_decrease", 0.5),              # main: the same
+    ("far too slow, halve the time", "speed_increase", 2.0),          # main: the same
+    ("please double the cycle time", "speed_decrease", 0.5),          # main: the same
+])
+def test_a_factor_said_on_it_or_on_the_time_is_the_speeds(matcher, demo, line, feature, factor):
+    r = matcher.match(line, demo)
+    assert not r.needs_clarification and [(f.feature.id, f.factor) for f in r.features] == [(feature, factor)], r.explain()
+
+
+def test_a_factor_against_the_complaint_is_not_taken_for_the_speeds(matcher, demo):
+    r = matcher.match("much too quick, double it", demo)
+    assert not any(f.factor == 2.0 for f in r.features), r.explain()

@@ -9,7 +9,7 @@ import pytest
 
 from extract_chat.language.polarity import read_polarity
 from extract_chat.language.unsupported import absent_objects, find_unsupported
-from tests.conftest import KITCHEN, ids, moves_nothing
+from tests.conftest import KITCHEN, acts, ids, moves_nothing
 
 NAMES = [n for n, _ in KITCHEN]
 
@@ -189,7 +189,7 @@ def test_back_from_a_thing_is_a_distance(matcher, kitchen, line, expected):
     ("this isn't a race, slow down", ["speed_decrease"]), ("don't hold back, go faster", ["speed_increase"]),
 ])
 def test_too_little_and_as_much_as_can_be(matcher, kitchen, line, expected):
-    assert ids(matcher.match(line, kitchen)) == expected
+    acts(matcher.match(line, kitchen), expected)   # (or asks where the learned reader reads it otherwise: round 22)
 
 
 @pytest.mark.parametrize("line", [
