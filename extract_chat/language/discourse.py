@@ -413,7 +413,7 @@ def join_word_compounds(text: str, names: tuple[str, ...] | list[str] = ()) -> t
     "slow-moving", "far-away"), and inside a scene object's name ("the quick-ship crate")."""
     joined = []
     named = " ".join(n.lower() for n in names)
-    text, stammered = _drop_stammers(text, named)
+    text, stammered = drop_stammers(text, named)
 
     def one(m: re.Match) -> str:
         a, b = m.group(1), m.group(2)
@@ -443,11 +443,13 @@ def join_word_compounds(text: str, names: tuple[str, ...] | list[str] = ()) -> t
 _STAMMER = re.compile(r"\b((?:[a-z]{1,3}-){1,4})([a-z]+)\b", re.IGNORECASE)
 
 
-def _drop_stammers(text: str, named: str) -> tuple[str, list[str]]:
+def drop_stammers(text: str, named: str = "") -> tuple[str, list[str]]:
     """The line with each stammered word said once ("h-h-higher" is "higher", "sl-slower" "slower", "n-no" "no"),
     and the stammers read. Round 22 (val22): read as a compound, "h-higher, and, um, f-further forward" moved forward
     only, its height part dropped without a word. A stammer is one to three letters and a hyphen, once or more, each
-    the start of the word after it and shorter than it: "no-no", "so-so", "bye-bye", "re-do" stay as they are."""
+    the start of the word after it and shorter than it: "no-no", "so-so", "bye-bye", "re-do" stay as they are. Read
+before the repairs too (`matcher._read_before_typos`: "h-h-higher, n-no, lower" is "higher, no, lower"); `named`: the
+scene's names, lower case, whose hyphens stay."""
     said: list[str] = []
 
     def one(m: re.Match) -> str:

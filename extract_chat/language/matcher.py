@@ -90,6 +90,7 @@ from extract_chat.language.cue_conflicts import (
 from extract_chat.language.denied_state import read_denied_state
 from extract_chat.language.dialect_words import read_dialect_words
 from extract_chat.language.discourse import (
+    drop_stammers,
     join_trailing_off,
     join_word_compounds,
     read_speed_pronoun,
@@ -570,6 +571,8 @@ the jug" as slower there, and an office's request ("it is requested that the pat
     text, note = read_telegram(text)
     text, said = read_line_breaks(text)
     note = _merged(note, said)
+    text, stammered = drop_stammers(text, " ".join(n.lower() for n in names))
+    note = _merged(note, f"read {', '.join(map(repr, stammered))} as the word stammered" if stammered else None)
     for early in (read_abstract_levels, read_no_sudden_moves, read_mandative):
         text, said = early(text)
         note = _merged(note, said)
