@@ -16,6 +16,8 @@ for c, r in zip(cases, res):
     kinds = [f.feature.template.id for f in r.features]
     out.append(dict(u=c.utterance, expect=None if c.expect is None else list(c.expect), got=j['got'], kinds=kinds,
                     asked=j['asked'], wrong_dir=j.get('wrong_direction', False), matched=j.get('matched'),
-                    moved=j.get('moved'), label=reading.label, p=reading.probability))
+                    moved=j.get('moved'), label=reading.label, p=reading.probability, reason=r.reason,
+                    offer=[f.feature.id for f in r.offer], offered_right=j.get('offered_right'),
+                    offered_wrong_way=j.get('offered_wrong_way'), notes=list(r.notes)))
 json.dump(out, open(sys.argv[2], 'w'), indent=0)
 print(len(out))
