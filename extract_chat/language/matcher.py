@@ -968,6 +968,8 @@ class Matcher:
         (a question of the two ways, nothing offered) or no change at all (the rules' change offered: a yes applies it).
         `second_reading.disagreement` says when; never in the rules-only policy."""
         fm = result.features[0]
+        if fm.factor is not None or fm.min_distance is not None:
+            return result  # "halve its speed", "at least 10 cm from the cup": the way is the number's, not an n-gram's
         reading = shipped_reader().read(line, [o.name for o in scene.objects])
         kind = disagreement(reading, fm.feature.template.id, line)
         if kind is None:

@@ -179,25 +179,11 @@ def may_apply(reading: Reading, reason: str, line: str, object_names: Sequence[s
 
     Chosen on three held-out pairs (sets 11-13 with their validation sets, the reader trained
     without each pair: `notes/round14/offers_heldout.py`, then `apply_gate.py`): the reader offered
-    56 changes there, 54 right; this applies 27 of them, 0 wrong and 0 on must-not lines. Round 22: at `SURE_FLOOR`
-    the `_RISK` words other than those of `_UNSURE` no longer hold it back."""
+    56 changes there, 54 right; this applies 27 of them, 0 wrong and 0 on must-not lines."""
     low = " ".join(line.lower().replace("\u2019", "'").split())
-    unturned = _RISK.search(low) is None or (reading.probability >= SURE_FLOOR and _UNSURE.search(low) is None)
-    return (reason in APPLY_REASONS and reading.probability >= APPLY_FLOOR and unturned
+    return (reason in APPLY_REASONS and reading.probability >= APPLY_FLOOR and _RISK.search(low) is None
             and _ORDER.search(low) is not None and not _against_complaint(reading.label, low)
             and _names_only_the_scene(low, object_names))
-
-
-SURE_FLOOR = 0.95
-"""The reader's probability at which `_RISK`'s words no longer keep its reading to an offer, unless the line holds a
-word of `_UNSURE`. Round 22, read back on sets 19-21 with each round's start (`notes/round22/disagree.py`): of the
-reader's offers at this floor or above 9 were on in-scope lines, all 9 right (praise read as sarcasm, "when it passes
-the cup", a simile before the order), none on a must-not line; between 0.9 and 0.95 one of 5 was on a must-not line
-("make it faster, actually slower, or maybe faster, hmm", 0.93)."""
-
-_UNSURE = re.compile(r"\b(?:not|no|never|nothing|neither|nor|without|less|instead|rather|opposite|maybe|perhaps|might|"
-                     r"or|actually|hmm+|unsure|dunno|either|if|unless|whether|doubt|wonder)\b|n't\b|\?")
-"""Words that turn a direction, doubt it or offer another: even a sure reading is only offered beside them."""
 
 
 _CONTACT_ORDER = re.compile(r"^\W*(?:(?:please|just|now|then|and)\s+)*(?:skim|graze|brush|shave|kiss|clip|scrape)\b")

@@ -150,3 +150,4 @@ def test_a_factor_said_on_it_or_on_the_time_is_the_speeds(matcher, demo, line, f
 def test_a_factor_against_the_complaint_is_not_taken_for_the_speeds(matcher, demo):
     r = matcher.match("much too quick, double it", demo)
     assert not any(f.factor == 2.0 for f in r.features), r.explain()
+
