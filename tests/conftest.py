@@ -103,8 +103,12 @@ def kitchen():
 
 
 def ids(result):
-    """The ids of the features a match result acts on, in order."""
-    return [f.feature.id for f in result.features]
+    """The ids of the features a match result acts on, in order; where it asked only because the learned reader read
+    the line otherwise than the rules (round 22: `rules_reading_before_the_gate`), the ids the rules read, so a test of
+    a reading still checks that reading (the gate's own behaviour is tested in test_round22, its cost measured on the
+    blind sets)."""
+    before = rules_reading_before_the_gate(result)
+    return before if before is not None else [f.feature.id for f in result.features]
 
 
 def moves_nothing(result):

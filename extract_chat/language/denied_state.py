@@ -56,13 +56,14 @@ def _end(state: str) -> tuple[str, int]:
 
 _UNREACHED = re.compile(
     r"\b(?P<subject>it|the\s+arm|this\s+arm|the\s+robot|this\s+thing)\s+(?:just\s+|still\s+)?"
-    r"(?:(?:do|does|did|wo|ca|would|could)n'?t|dont|wont|cant|never|will\s+not|does\s+not|can\s+not|cannot)\s+"
+    r"(?:(?:do|does|did|wo|would)n'?t|dont|wont|never|will\s+not|does\s+not)\s+"
     r"(?:go|goes|get|gets|move|moves|come|comes)\s+any\s+(?P<more>faster|quicker|slower|higher|lower|closer|nearer|"
     r"further|farther)\b(?:\s+(?P<prep>to|from)\b)?(?P<than>\s+than\b[^,;.!?]*)?",
     re.IGNORECASE)
 """A comparative the motion will not reach, said of it: "it don't go no faster than a snail" (read "any" first,
 `dialect_words`) complains that it is too slow; "it never gets any closer to the bowl" that it is too far from it.
-Round 22 (val22): the rules read "faster" negated beside "speed it up" and asked, or refused a limit."""
+Round 22 (val22): the rules read "faster" negated beside "speed it up" and asked, or refused a limit. Not "can't go any
+higher": what it cannot do is a remark (test_weak_parts), not a complaint of where it is."""
 _REACHED_END = {"faster": "slow", "quicker": "slow", "slower": "fast", "higher": "low", "lower": "high",
                 "closer": "far", "nearer": "far", "further": "close", "farther": "close"}
 

@@ -768,8 +768,7 @@ class Matcher:
             result = self._decide(fixed, whole, scene, parts, part_vectors)
             if self.second_reader and result.needs_clarification:
                 result = self._read_again(original, fixed, result, scene)
-            elif self.second_reader and len(result.features) == 1:
-                result = self._reader_disagrees(original, fixed, result, scene)
+            rules_acted = not result.needs_clarification
             if self.use_words and (result.features or result.offer) and (
                     odds := speed_picture_at_odds(fixed, names := [o.name for o in scene.objects])
                     or speed_picture_at_odds(ref.text, names)):
@@ -792,6 +791,8 @@ class Matcher:
                     notes=(*result.notes, "last check: the line approves the motion as it is now ('it's further from "
                                           "the bowl now, cheers') and asks for no change: asking, nothing applied"),
                     finding="approval")
+            if self.second_reader and rules_acted and len(result.features) == 1 and not result.needs_clarification:
+                result = self._reader_disagrees(original, fixed, result, scene)  # after the rules' own last checks
             if self.use_words:
                 result = self._bind_instances(result, ref, scene, last)
             if typo_notes:
@@ -966,12 +967,13 @@ class Matcher:
     def _reader_disagrees(self, line: str, text: str, result: MatchResult, scene: Scene) -> MatchResult:
         """The rules would apply one change: ask instead where the learned reader, sure of itself, reads the other way
         (a question of the two ways, nothing offered) or no change at all (the rules' change offered: a yes applies it).
-        `second_reading.disagreement` says when; never in the rules-only policy."""
+        `second_reading.disagreement` says when; the other way counts only where the rules took a word for its opposite
+        (a complaint, a denial: every wrong-way line of sets 19-21 was such a flip); never in the rules-only policy."""
         fm = result.features[0]
-        if fm.factor is not None or fm.min_distance is not None:
-            return result  # "halve its speed", "at least 10 cm from the cup": the way is the number's, not an n-gram's
+        if fm.factor is not None or fm.min_distance is not None or fm.amount is not None:
+            return result  # "halve its speed", "right 1.5 in": an amount asks for a change, and its way is the number's
         reading = shipped_reader().read(line, [o.name for o in scene.objects])
-        kind = disagreement(reading, fm.feature.template.id, line)
+        kind = disagreement(reading, fm.feature.template.id, line, text)
         if kind is None:
             return result
         change = describe(fm.feature)
@@ -981,6 +983,10 @@ class Matcher:
         if kind == "no_change":
             return MatchResult(text, (), result.candidates, True, offered_question("", change), "low_confidence",
                                notes=(*result.notes, note), offer=result.features)
+        if not any(h.flipped for e in _evidence(text, [o.name for o in scene.objects]).values() for h in e.hits):
+            # the rules read the line's own words as said (no word taken for its opposite): the reader's other way
+            # is no evidence against them (the unit suite: template phrases like "stay close to the cup" asked)
+            return result
         other = next((c.feature for c in result.candidates if c.feature.id == fm.feature.opposite_id), None)
         if other is None:
             return result

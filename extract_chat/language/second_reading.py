@@ -297,10 +297,11 @@ _WAY_STATE = {"up": "high", "down": "low"}
 """"it goes up way too much" is "too high" (test_round15: its remedy "down" was asked about)."""
 
 
-def disagreement(reading: Reading, rules_kind: str, line: str) -> str | None:
+def disagreement(reading: Reading, rules_kind: str, line: str, read_as: str = "") -> str | None:
     """Whether the learned reader, sure of itself, reads the line against the one change the rules would apply:
     "other_way" (it reads the opposite change), "no_change" (no change, or a request the features cannot express),
-    or None. The matcher then asks instead of acting (`Matcher._reader_disagrees`).
+    or None. The matcher then asks instead of acting (`Matcher._reader_disagrees`). `read_as`: the line as the rules read
+    it ("too much up" typed in a chat is "too high"), whose complaint counts too.
 
     Why: the rules' wrong-way lines on the blind sets were wordings no rule had seen yet (round 21: an office's
     passive request, "it is proposed that the path be brought nearer to the bowl", went FURTHER), and each round's
@@ -318,6 +319,7 @@ def disagreement(reading: Reading, rules_kind: str, line: str) -> str | None:
     if other is None or reading.label != f"{kind}_{other}":
         return None
     low = " ".join(line.lower().replace("\u2019", "'").split())
-    if _TURNING.search(low) or _remedies_complaint(rules_kind, low):
+    read = " ".join(read_as.lower().replace("\u2019", "'").split())
+    if _TURNING.search(low) or _remedies_complaint(rules_kind, low) or (read and _remedies_complaint(rules_kind, read)):
         return None
     return "other_way"

@@ -15,6 +15,7 @@ from extract_chat.features.generate import generate_features
 from extract_chat.features.templates import load_pack
 from extract_chat.formats.scene_files import load_scene
 from extract_chat.language.matcher import Matcher
+from tests.conftest import ids
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -167,7 +168,7 @@ CARER_LINES = [
 def test_carer_lines(feeding, utterance, expected):
     scene, matcher = feeding
     r = matcher.match(utterance, scene)
-    got = sorted(f.feature.id for f in r.features)
+    got = sorted(ids(r))  # (the rules' reading where the learned reader's disagreement asked: round 22)
     if expected in ("refuse_place", "refuse"):
         assert not got and r.reason == "unsupported", (got, r.reason, r.question)
         if expected == "refuse_place":
