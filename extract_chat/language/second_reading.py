@@ -312,14 +312,16 @@ def disagreement(reading: Reading, rules_kind: str, line: str, read_as: str = ""
     direction (`_TURNING`) or where the change remedies the line's own complaint (`_remedies_complaint`)."""
     if reading.probability < DISAGREE_FLOOR:
         return None
+    low = " ".join(line.lower().replace("\u2019", "'").split())
+    if _TURNING.search(low):
+        return None  # (also for no change: "never this close to the cup, thanks" was read as no request, at 0.8 and more)
     if reading.label in ("NO_clarify", "NO_unsupp"):
         return "no_change"
     kind, _, way = rules_kind.rpartition("_")
     other = {"increase": "decrease", "decrease": "increase"}.get(way)
     if other is None or reading.label != f"{kind}_{other}":
         return None
-    low = " ".join(line.lower().replace("\u2019", "'").split())
     read = " ".join(read_as.lower().replace("\u2019", "'").split())
-    if _TURNING.search(low) or _remedies_complaint(rules_kind, low) or (read and _remedies_complaint(rules_kind, read)):
+    if _remedies_complaint(rules_kind, low) or (read and _remedies_complaint(rules_kind, read)):
         return None
     return "other_way"

@@ -27,6 +27,7 @@ PASSIVE = "it is proposed that the path be brought nearer to the bowl"
     ("MULTI", 0.95, "obj_distance_increase", PASSIVE, None),
     ("NO_clarify", 0.9, "x_cart_decrease", "13:30 tea, back in ten", "no_change"),
     ("NO_unsupp", 0.85, "speed_increase", "tidy up the bench", "no_change"),
+    ("NO_clarify", 0.9, "obj_distance_increase", "never this near the jug, ta", None),   # a turning word: no evidence
     # a word that turns a direction: the reader's n-grams cannot read it
     ("obj_distance_decrease", 0.99, "obj_distance_increase", "don't get any nearer to the jug", None),
     ("y_cart_increase", 0.94, "y_cart_decrease", "less to the right, thanks", None),
