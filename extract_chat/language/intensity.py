@@ -51,9 +51,11 @@ W_SMALL, W_PLAIN, W_LARGE = 0.7, 1.0, 1.5
 
 _SMALL = (r"(?:just\s+)?a\s+(?:(?:little|tiny|teeny|teensy|wee|weeny|itsy|very)[\s-]+)*bit|"
           r"(?:just\s+)?the\s+(?:very\s+)?(?:tiniest|littlest|smallest|slightest)[\s-]+(?:little\s+)?bit|a\s+little|slightly|a\s+tad|somewhat|a\s+touch|"
-          r"marginally|a\s+(?:smidge(?:n|on)?|hair|whisker|skosh|titch|fraction(?!\s+of))|barely")
+          r"marginally|a\s+(?:smidge(?:n|on)?|hair|whisker|skosh|titch|trifle|shade(?=\s+(?:\w+er|too|close|near|far|high|low|"
+          r"fast|quick|slow|more|less)\b)|fraction(?!\s+of))|barely")
 """Small amounts, said loosely: "a bit", "the tiniest bit", "a teeny bit", "a smidgen", "a
-whisker", "a fraction" (not "a fraction of the speed")."""
+whisker", "a fraction" (not "a fraction of the speed"), "a trifle", "a shade" before a degree (round 22, set 22: "a
+shade close to the water jug" went CLOSER)."""
 _LARGE = (r"a\s+lot|(?<!so\s)(?<!too\s)much|very|way|far(?=\s+(?:more|less|too|away|\w+er)\b)|lots|really|"
           r"significantly|a\s+great\s+deal|considerably|heaps|loads|tons|hugely|substantially")
 _SMALL_RE = re.compile(rf"\b(?:{_SMALL})\b", re.IGNORECASE)

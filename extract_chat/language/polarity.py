@@ -648,7 +648,7 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
      # incline on a Sunday, speed it up" asked): the complaint that the request after it answers
      r"(?:^|(?<=[,;.!?]\s))(?:(?:this|that)\s+(?:thing|arm|robot|machine)\s+)?(?:way\s+|much\s+|even\s+)?slower\s+than\s+"
      + PICTURED_AFTER_THAN + r"\s+[a-z][^,.;!?]*?(?=\s*[,;.!?]\s*\S)|"
-      r"on\s+the\s+slow\s+side|"
+      r"on\s+the\s+(?:slow|sluggish|leisurely|unhurried|sedate|lazy)\s+side|"
     # a person kept waiting by the motion wants it faster ("she's waiting ages between bites")
      r"(?:she|he|they|i|we|you)(?:'s|'re|'m|\s+is|\s+are|\s+am|\s+was|\s+were|\s+keeps?|\s+kept|'s\s+been|'ve\s+been|"
      r"\s+has\s+been|\s+have\s+been)\s+(?:left\s+|still\s+|always\s+|just\s+)?waiting(?=\s+(?:ages|forever|so\s+long|too\s+long|"
@@ -724,7 +724,8 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     (r"on\s+the\s+(?:high|tall|lofty)\s+side", VERTICAL, -1),
     (r"on\s+the\s+low\s+side", VERTICAL, +1),
     (r"on\s+the\s+(?:close|near|tight|cosy|cozy)\s+side", DISTANCE, +1),
-    (r"on\s+the\s+(?:fast|quick)\s+side|hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry(?:\s+up)?|race)|what'?s\s+the\s+(?:rush|hurry)|"
+    # (round 22, set 22 after its measurement: an understatement, "perhaps a touch on the brisk side", went FASTER)
+    (r"on\s+the\s+(?:fast|quick|brisk|speedy|hasty|rapid|zippy|nippy|lively|hurried)\s+side|hold\s+your\s+horses|easy\s+does\s+it|no\s+need\s+to\s+(?:rush|hurry(?:\s+up)?|race)|what'?s\s+the\s+(?:rush|hurry)|"
      r"(?:not\s+a|less\s+of\s+a)\s+(?:rush|hurry)|take\s+(?:it|things)\s+(?:nice\s+and\s+|real\s+|really\s+|very\s+|super\s+)?easy|relax|breakneck|"
      r"(?:scary|dangerously|insanely|ridiculously|terrifyingly|too|way\s+too|far\s+too|so)\s+(?:fast|quick(?:ly)?|hasty|hastily|hurried|speedy)|"
      r"late\s+for\s+a\s+train|like\s+a\s+(?:maniac|race\s*car|rocket|bullet|madman|bat\s+out\s+of\s+hell)|"
@@ -1504,7 +1505,10 @@ _COMPLAINT = re.compile(
     rf"\b(?:it|this|that|{_MOTION_SUBJECT})\s+"
     r"(?:really\s+|still\s+|just\s+|always\s+|even\s+|again\s+|kind\s+of\s+|sort\s+of\s+|kinda\s+|sorta\s+|almost\s+|nearly\s+|"
     r"practically\s+|virtually\s+|basically\s+|\w+ly\s+)?"
-    r"(?:is|was|seems|seemed|feels|felt|looks|looked|gets|got|keeps|kept|stays|stayed|sits|sat|goes|went|moves|moved|"
+    # (round 22, set 22 after its measurement: a hedged state, "it might be, just possibly, a shade close to the water
+    # jug", went CLOSER; not "could be", a wish: "it could be a bit closer")
+    r"(?:(?:might|may)(?:\s+well)?\s+be(?:\s*,\s*(?:just\s+)?(?:possibly|perhaps|maybe|arguably|conceivably)\s*,)?|"
+    r"is|was|seems|seemed|feels|felt|looks|looked|gets|got|keeps|kept|stays|stayed|sits|sat|goes|went|moves|moved|"
     r"comes|came|swings|swung|drifts|drifted|hangs|hung|flies|flew|zooms|zoomed|dawdles|dawdled|creeps|crept|crawls|"
     r"crawled|plods|plodded|races|raced|rushes|rushed|drags|dragged|scrapes|scraped|hugs|hugged|sags|sagged|dips|dipped|passes|"
     r"passed|runs|ran|heads|headed|veers|veered|zips|zipped|whizzes|whizzed|shoots|shot|speeds|sped|hurtles|"

@@ -216,7 +216,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # (round 20, val20: "faster than a twister across red dirt" is a storm, no twist)
      # (round 20, set 20 after its measurement: "closer to the windlass and turn it": a turn of the thing or the tool,
      # said bare; "turn it down", "turn it left" are read elsewhere)
-     r"\bturn\s+(?:it|them)(?=\s*(?:[.!]|$)|\s+(?:over|round|around|upside|a\s+(?:bit|little|quarter|half)|slightly|90|180)\b)|"
+     # (round 22, set 22 after its measurement: "lower the spoon and turn it sideways" lowered it)
+     r"\bturn\s+(?:it|them)(?=\s*(?:[.!]|$)|\s+(?:over|round|around|upside|sideways|side\s*on|on\s+its\s+side|a\s+(?:bit|little|quarter|half)|slightly|90|180)\b)|"
      r"\b(?:rotat\w*|(?<!full\s)tilt\w*|spin(?:s|ning)?(?!\s+(?:right\s+)?(?:past|by|through|along|round\s+the\s+object))|twist(?!ers?\b)\w*|orient\w*|upright|"
      r"(?:turn|roll|angle|flip|aim)(?:s|ed|ing)?\s+(?:the\s+|your\s+)?(?:wrist|tool|gripper|hand|end\s+effector|camera|head|tip)|"
      r"upside\s+down|facing\s+(?:forward|down|up|back|away|left|right|the|towards?)|"

@@ -152,3 +152,35 @@ def test_a_factor_against_the_complaint_is_not_taken_for_the_speeds(matcher, dem
     r = matcher.match("much too quick, double it", demo)
     assert not any(f.factor == 2.0 for f in r.features), r.explain()
 
+
+
+# After set 22's measurement (set 22 then tuning data): mends of its misses, in fresh words
+AFTER_SET_22_DEMO = [
+    ("nearly on the brisk side, I'd say", ["speed_decrease"]),              # main went FASTER
+    ("I'd say it's a little on the hasty side", ["speed_decrease"]),        # as before
+    ("it's rather on the sluggish side", ["speed_increase"]),              # as before
+    ("it's on the fast side", ["speed_decrease"]),                          # as before
+    ("it may be a touch fast", ["speed_decrease"]),                         # main went FASTER
+    ("it might be a tad close to the bowl", ["obj_distance_increase:bowl"]),  # main went CLOSER
+    ("it could be a bit closer to the bowl", ["obj_distance_decrease:bowl"]),  # as before: a wish
+    ("a trifle lower, please", ["z_cart_decrease"]),                        # as before
+]
+AFTER_SET_22_FEEDING = [
+    ("bring the spoon lower and turn it side on", None),                    # main lowered it: half done
+    ("bring the spoon lower", ["z_cart_decrease"]),                         # as before
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), AFTER_SET_22_DEMO)
+def test_after_set_22_on_the_demo_scene(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
+@pytest.mark.parametrize(("line", "expected"), AFTER_SET_22_FEEDING)
+def test_after_set_22_on_the_feeding_scene(matcher, feeding, line, expected):
+    check_line(matcher, feeding, line, expected)
+
+
+def test_after_set_22_lines_are_in_no_data_file():
+    said = tuning_utterances()
+    assert not [line for line, _ in [*AFTER_SET_22_DEMO, *AFTER_SET_22_FEEDING] if line.lower() in said]
