@@ -156,7 +156,7 @@ def test_a_factor_against_the_complaint_is_not_taken_for_the_speeds(matcher, dem
 
 # After set 22's measurement (set 22 then tuning data): mends of its misses, in fresh words
 AFTER_SET_22_DEMO = [
-    ("nearly on the brisk side, I'd say", ["speed_decrease"]),              # main went FASTER
+    ("nearly on the brisk side, I'd say", ["speed_decrease"]),              # main asked (set 22's went FASTER)
     ("I'd say it's a little on the hasty side", ["speed_decrease"]),        # as before
     ("it's rather on the sluggish side", ["speed_increase"]),              # as before
     ("it's on the fast side", ["speed_decrease"]),                          # as before
