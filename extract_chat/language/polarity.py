@@ -1506,8 +1506,10 @@ _COMPLAINT = re.compile(
     r"(?:really\s+|still\s+|just\s+|always\s+|even\s+|again\s+|kind\s+of\s+|sort\s+of\s+|kinda\s+|sorta\s+|almost\s+|nearly\s+|"
     r"practically\s+|virtually\s+|basically\s+|\w+ly\s+)?"
     # (round 22, set 22 after its measurement: a hedged state, "it might be, just possibly, a shade close to the water
-    # jug", went CLOSER; not "could be", a wish: "it could be a bit closer")
-    r"(?:(?:might|may)(?:\s+well)?\s+be(?:\s*,\s*(?:just\s+)?(?:possibly|perhaps|maybe|arguably|conceivably)\s*,)?|"
+    # jug", went CLOSER; not "could be", a wish: "it could be a bit closer"; not before a participle, a request: "the
+    # path might be moved a touch towards the right", scope_report12)
+    r"(?:(?:might|may)(?:\s+well)?\s+be(?:\s*,\s*(?:just\s+)?(?:possibly|perhaps|maybe|arguably|conceivably)\s*,)?"
+    r"(?!\s+(?:[a-z]+ed|brought|taken|put|kept|given|made|set|sent|driven|shown)\b)|"
     r"is|was|seems|seemed|feels|felt|looks|looked|gets|got|keeps|kept|stays|stayed|sits|sat|goes|went|moves|moved|"
     r"comes|came|swings|swung|drifts|drifted|hangs|hung|flies|flew|zooms|zoomed|dawdles|dawdled|creeps|crept|crawls|"
     r"crawled|plods|plodded|races|raced|rushes|rushed|drags|dragged|scrapes|scraped|hugs|hugged|sags|sagged|dips|dipped|passes|"
