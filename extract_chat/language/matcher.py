@@ -970,8 +970,11 @@ class Matcher:
         `second_reading.disagreement` says when; the other way counts only where the rules took a word for its opposite
         (a complaint, a denial: every wrong-way line of sets 19-21 was such a flip); never in the rules-only policy."""
         fm = result.features[0]
-        if fm.factor is not None or fm.min_distance is not None or fm.amount is not None:
-            return result  # "halve its speed", "right 1.5 in": an amount asks for a change, and its way is the number's
+        if fm.min_distance is not None or fm.amount is not None or (
+                fm.factor is not None and not _BARE_TIMES.match(fm.amount_words or "")):
+            # "halve its speed", "right 1.5 in": an amount asks for a change, and its way is the number's; not a bare
+            # "1.5 times" (val22: "too slow now, 1.5 times that" went SLOWER, the reader read faster)
+            return result
         reading = shipped_reader().read(line, [o.name for o in scene.objects])
         kind = disagreement(reading, fm.feature.template.id, line, text)
         if kind is None:
@@ -983,9 +986,11 @@ class Matcher:
         if kind == "no_change":
             return MatchResult(text, (), result.candidates, True, offered_question("", change), "low_confidence",
                                notes=(*result.notes, note), offer=result.features)
-        if not any(h.flipped for e in _evidence(text, [o.name for o in scene.objects]).values() for h in e.hits):
-            # the rules read the line's own words as said (no word taken for its opposite): the reader's other way
-            # is no evidence against them (the unit suite: template phrases like "stay close to the cup" asked)
+        if not any(h.flipped or h.start < 0 for e in _evidence(text, [o.name for o in scene.objects]).values()
+                   for h in e.hits):
+            # the rules read the line's own words as said (no word taken for its opposite, no way given by an amount
+            # alone): the reader's other way is no evidence against them (the unit suite: template phrases like "stay
+            # close to the cup" asked)
             return result
         other = next((c.feature for c in result.candidates if c.feature.id == fm.feature.opposite_id), None)
         if other is None:
@@ -2398,6 +2403,9 @@ def _is_place(part: str, names: Sequence[str]) -> bool:
     return set(evidence) <= {DISTANCE} and all(h.words in LOCATIVE for e in evidence.values() for h in e.hits)
 
 
+_BARE_TIMES = re.compile(r"^\s*(?:\d+(?:\.\d+)?|one|two|three|four|five|ten)\s*(?:x|times)\s*$", re.IGNORECASE)
+"""A speed factor said as a bare multiple ("1.5 times"): its way is not in its words ("halve its speed", "10 per cent
+more sluggish", "twice as fast" say theirs)."""
 _LOCATED = re.compile(
     r"^\s*(?:(?:so|and|but|well|ok(?:ay)?)[,\s]+)?(?:the|a|an|my|your|our|this|that)\s+[a-z]+(?:\s+[a-z]+)?"
     r"(?:\s+(?:is|are|sits|sit|stands|stand|hangs|lies|lie|was|were)|'s)\s+(?:just\s+|right\s+|over\s+)?"

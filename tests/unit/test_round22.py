@@ -184,3 +184,14 @@ def test_after_set_22_on_the_feeding_scene(matcher, feeding, line, expected):
 def test_after_set_22_lines_are_in_no_data_file():
     said = tuning_utterances()
     assert not [line for line, _ in [*AFTER_SET_22_DEMO, *AFTER_SET_22_FEEDING] if line.lower() in said]
+
+
+@pytest.mark.parametrize("line", [
+    "much too slow now, 2 times that",    # main went SLOWER (the bare multiple read against the complaint)
+    "it's too slow, 1.5 times",           # main went SLOWER
+])
+def test_a_bare_multiple_read_against_its_complaint_asks_because_the_reader_disagrees(matcher, demo, line):
+    r = matcher.match(line, demo)
+    assert r.needs_clarification and not r.features and r.reason == "opposites", r.explain()
+    assert set(r.options) == {"speed_decrease", "speed_increase"}
+    assert any(n.startswith("second reading: the rules read 'move slower'") for n in r.notes), r.notes
