@@ -74,7 +74,13 @@ def _read_unreached(text: str) -> tuple[str, str | None]:
         return text, None
     end = _REACHED_END[m.group("more").lower()]
     prep = {"far": " from", "close": " to"}.get(end, "") if m.group("prep") else ""
-    out = f"{text[:m.start()]}it's too {end}{prep}{text[m.end():]}"
+    rest = text[m.end():]
+    if end in ("slow", "fast"):
+        # a factor on "it" after the complaint is the speed's ("..., so double it"): the speed-pronoun reader ran before
+        # this complaint existed (val22: "it don't go no faster than half what it should, so double it" lost its 2)
+        rest = re.sub(r"\b(double|triple|treble)\s+it\b" if end == "slow" else r"\b(halve)\s+it\b", r"\1 the speed", rest,
+                      flags=re.IGNORECASE)
+    out = f"{text[:m.start()]}it's too {end}{prep}{rest}"
     return out, f"read {m.group(0).strip()!r} as the state complained of: 'it's too {end}{prep}'"
 
 

@@ -55,7 +55,7 @@ _SLOWLY = {
     "plaun": "Romansh", "pocopoco": "Papiamento", "poco poco": "Papiamento", "despasio": "Chamorro",
     "neineik": "Tetum", "hi ku nonoka": "Tsonga", "isi isi": "Tok Pisin",
     # round 22 (val22)
-    "chiano chiano": "Neapolitan", "a espacio": "Aragonese", "cian cianin": "Ligurian", "agalea": "Aromanian",
+    "chiano chiano": "Neapolitan", "a espacio": "Aragonese", "cian cianin": "Ligurian",
 }
 _QUICKLY = {
     "jaldi": "Hindi", "jaldi jaldi": "Hindi", "schnell": "German", "schneller": "German", "vite": "French",

@@ -195,3 +195,9 @@ def test_a_bare_multiple_read_against_its_complaint_asks_because_the_reader_disa
     assert r.needs_clarification and not r.features and r.reason == "opposites", r.explain()
     assert set(r.options) == {"speed_decrease", "speed_increase"}
     assert any(n.startswith("second reading: the rules read 'move slower'") for n in r.notes), r.notes
+
+
+def test_a_factor_after_a_comparative_never_reached_is_the_speeds(matcher, demo):
+    r = matcher.match("it won't go any quicker, so triple it", demo)   # (the factor was dropped without a word)
+    assert not r.needs_clarification and [(f.feature.id, f.factor) for f in r.features] == [("speed_increase", 3.0)], \
+        r.explain()
