@@ -116,14 +116,16 @@ def moves_nothing(result):
     assert result.needs_clarification and not result.features, result.explain()
 
 
-GATE_NOTE = "second reading: the rules read"
-"""The note of the learned reader's disagreement (`Matcher._reader_disagrees`, round 22)."""
 
 
 def rules_reading_before_the_gate(result) -> list[str] | None:
     """Where the learned reader, sure of itself, disagreed with the rules' one change and the assistant asked instead
     (round 22): the ids the rules would have applied (the offer, or the first of the two ways asked about); else None."""
-    if not result.needs_clarification or not any(n.startswith(GATE_NOTE) for n in result.notes):
+    from extract_chat.language.second_reading import (
+        NOTE_PREFIX,  # the note `Matcher._reader_disagrees` writes
+    )
+
+    if not result.needs_clarification or not any(n.startswith(f"{NOTE_PREFIX} the rules read") for n in result.notes):
         return None
     return [f.feature.id for f in result.offer] if result.offer else list(result.options[:1])
 

@@ -514,6 +514,11 @@ factor dropped without a word. After the speed named, or after a complaint of it
 "double", "too fast" and "halve"), "double it" is "double the speed"."""
 
 
+def _factor_of_the_speed(m: re.Match) -> str:
+    """A `_FACTOR_IT` match said of the speed: "so double it" is "so double the speed"."""
+    return f"{m.group('pre') or ''}{m.group('verb')} the speed"
+
+
 def _names_height(text: str) -> bool:
     """Whether a line that names the speed also names a height: not the speed's own "too high" (`_SPEED_STATE`), nor,
     where the speed is complained of, a verb of height with "it" (round 16: "the speed is too high, lower it"; "..., and
@@ -539,13 +544,13 @@ def read_speed_pronoun(text: str) -> tuple[str, str | None]:
             # after the clause that names the speed, is the speed's (it asked)
             out = _AMOUNT_IT.sub(lambda m: f"{m.group('verb')} the speed" if _SPEED_NAMED.search(out[:m.start()])
                                  else m.group(0), out)
-        out = _FACTOR_IT.sub(lambda m: f"{m.group('pre') or ''}{m.group('verb')} the speed"
-                             if _SPEED_NAMED.search(out[:m.start()]) else m.group(0), out)
+        out = _FACTOR_IT.sub(lambda m: _factor_of_the_speed(m) if _SPEED_NAMED.search(out[:m.start()]) else m.group(0),
+                             out)
     elif (complaint := _SPEED_COMPLAINT.search(out)) is not None and not _names_height(out):
         way = "down" if complaint.group("fast") else "up"
         out = _EASE_IT.sub(lambda m: f"{m.group('verb')} the speed {way}" if m.group("way").lower() == way
                            and m.start() > complaint.end() else m.group(0), out)
-        out = _FACTOR_IT.sub(lambda m: f"{m.group('pre') or ''}{m.group('verb')} the speed"
+        out = _FACTOR_IT.sub(lambda m: _factor_of_the_speed(m)
                              if m.start() > complaint.end() and (m.group("verb").lower() == "halve") == (way == "down")
                              else m.group(0), out)
     if out == text:

@@ -975,7 +975,8 @@ class Matcher:
             # "halve its speed", "right 1.5 in": an amount asks for a change, and its way is the number's; not a bare
             # "1.5 times" (val22: "too slow now, 1.5 times that" went SLOWER, the reader read faster)
             return result
-        reading = shipped_reader().read(line, [o.name for o in scene.objects])
+        names = [o.name for o in scene.objects]
+        reading = shipped_reader().read(line, names)
         kind = disagreement(reading, fm.feature.template.id, line, text)
         if kind is None:
             return result
@@ -986,7 +987,7 @@ class Matcher:
         if kind == "no_change":
             return MatchResult(text, (), result.candidates, True, offered_question("", change), "low_confidence",
                                notes=(*result.notes, note), offer=result.features)
-        if not any(h.flipped or h.start < 0 for e in _evidence(text, [o.name for o in scene.objects]).values()
+        if not any(h.flipped or h.start < 0 for e in _evidence(text, names).values()
                    for h in e.hits):
             # the rules read the line's own words as said (no word taken for its opposite, no way given by an amount
             # alone): the reader's other way is no evidence against them (the unit suite: template phrases like "stay

@@ -108,17 +108,30 @@ _WAY = {"z_cart": ("height", 1), "y_cart": ("side", 1), "x_cart": ("depth", 1), 
 """Each feature kind's axis, and the sign of its "increase", in the terms of `axis_ends.ENDS`."""
 
 
+def _normalised(line: str) -> str:
+    """The line lower case, curly apostrophes straight, spaces single: the form every check here reads."""
+    return " ".join(line.lower().replace("\u2019", "'").split())
+
+
+def _axis_and_end(label: str) -> tuple[str, int] | None:
+    """A feature kind's axis and the end its change moves towards, in `axis_ends.ENDS` terms ("z_cart_decrease" is
+    ("height", -1)), or None for a kind with no such axis."""
+    kind, _, way = label.rpartition("_")
+    if kind not in _WAY:
+        return None
+    axis, sign = _WAY[kind]
+    return axis, sign if way == "increase" else -sign
+
+
 def _against_complaint(label: str, line: str) -> bool:
     """Whether the change is not the remedy of what the line complains of: "too close to the cup,
     get nearer to it" read as nearer (the order and the complaint disagree, and a person asks), "the
     left side is a bit too low" read as left (the complaint is of height). A line with no complaint
     found passes. And where the line speaks of the speed, only a speed change passes: "speed is up
     too high, bring it lower" was read as LOWER."""
-    kind, _, way = label.rpartition("_")
-    if kind not in _WAY:
+    if (change := _axis_and_end(label)) is None:
         return True
-    axis, sign = _WAY[kind]
-    sign = sign if way == "increase" else -sign
+    axis, sign = change
     if axis != "speed" and _SPEED_WORD.search(line):
         return True
     states = [ENDS[m.group("state")] if m.group("state") else ("distance", 1) for m in _COMPLAINT.finditer(line)]
@@ -145,7 +158,7 @@ def vouches_for_part(reading: Reading, feature_kind: str, part: str, line: str,
     trained on such lines, reads otherwise."""
     if reading.label != feature_kind:
         return False
-    whole = _JOINERS.sub(" ", " ".join(line.lower().replace("\u2019", "'").split()))
+    whole = _JOINERS.sub(" ", _normalised(line))
     low = part.lower()
     if "speed" not in reading.label and _SPEED_WORD.search(whole) and re.search(r"\b(?:it|that|this|her|him)\b", low):
         return False  # "the speed's too hot, pull it down a couple of db": "it" may be the speed the line names
@@ -180,7 +193,7 @@ def may_apply(reading: Reading, reason: str, line: str, object_names: Sequence[s
     Chosen on three held-out pairs (sets 11-13 with their validation sets, the reader trained
     without each pair: `notes/round14/offers_heldout.py`, then `apply_gate.py`): the reader offered
     56 changes there, 54 right; this applies 27 of them, 0 wrong and 0 on must-not lines."""
-    low = " ".join(line.lower().replace("\u2019", "'").split())
+    low = _normalised(line)
     return (reason in APPLY_REASONS and reading.probability >= APPLY_FLOOR and _RISK.search(low) is None
             and _ORDER.search(low) is not None and not _against_complaint(reading.label, low)
             and _names_only_the_scene(low, object_names))
@@ -217,7 +230,7 @@ def why_not(reason: str | None, unsupported: Sequence[str], offered: bool, findi
         return "a part can be done and a part cannot: all or nothing"
     if finding is not None:
         return f"the rules found why the line changes nothing ({finding.replace('_', ' ')})"
-    low = " ".join(line.lower().replace("\u2019", "'").split())
+    low = _normalised(line)
     if _NOT_THIS_BUT_THAT.search(low):
         return "one way denied and the other said: the reader cannot tell which it keeps"
     if _CONTACT_ORDER.search(low):
@@ -274,11 +287,9 @@ the reader's other way is no evidence."""
 def _remedies_complaint(kind_label: str, line: str) -> bool:
     """Whether the line complains of a state ("too slow", "so close to the cup") and the change remedies every
     complaint found: the rules then read the line's own reason, and the reader's other way is its slip."""
-    kind, _, way = kind_label.rpartition("_")
-    if kind not in _WAY:
+    if (change := _axis_and_end(kind_label)) is None:
         return False
-    axis, sign = _WAY[kind]
-    sign = sign if way == "increase" else -sign
+    axis, sign = change
     line = _SIDE_OVERSHOT.sub(lambda m: f"too {m.group('side')}", _FAR_TO_A_SIDE.sub("", line))
     line = _WAY_TOO_MUCH.sub(lambda m: f"too {_WAY_STATE[m.group('way') or m.group('way2')]}", line)
     states = [ENDS[m.group("state")] if m.group("state") else ("distance", 1) for m in _COMPLAINT.finditer(line)]
@@ -308,11 +319,12 @@ def disagreement(reading: Reading, rules_kind: str, line: str, read_as: str = ""
     mends reached its validation set but not the next blind set. The reader, trained on every earlier set, read most
     of those lines right. Read back on sets 19-21, each with its own round's start (policy and reader before the set
     was seen: `notes/round22/disagree.py`), this floor and these exemptions ask on 4 of the 6 lines applied the wrong
-    way, on 2 of the 12 must-not lines moved by one change and on none of the 755 lines one change applied right. Never where a word turns a
-    direction (`_TURNING`) or where the change remedies the line's own complaint (`_remedies_complaint`)."""
+    way, on 2 of the 12 must-not lines moved by one change and on none of the 755 lines one change applied right.
+    Never where a word turns a direction (`_TURNING`) or where the change remedies the line's own complaint
+    (`_remedies_complaint`)."""
     if reading.probability < DISAGREE_FLOOR:
         return None
-    low = " ".join(line.lower().replace("\u2019", "'").split())
+    low = _normalised(line)
     if _TURNING.search(low):
         return None  # (also for no change: "never this close to the cup, thanks" was read as no request, at 0.8 and more)
     if reading.label in ("NO_clarify", "NO_unsupp"):
@@ -321,7 +333,7 @@ def disagreement(reading: Reading, rules_kind: str, line: str, read_as: str = ""
     other = {"increase": "decrease", "decrease": "increase"}.get(way)
     if other is None or reading.label != f"{kind}_{other}":
         return None
-    read = " ".join(read_as.lower().replace("\u2019", "'").split())
+    read = _normalised(read_as)
     if _remedies_complaint(rules_kind, low) or (read and _remedies_complaint(rules_kind, read)):
         return None
     return "other_way"
