@@ -57,3 +57,24 @@ def read_brackets(text: str, names: Sequence[str]) -> tuple[str, str | None]:
     out = " ".join(out.split()).strip(" ,")
     out = re.sub(r"\s+,", ",", out)
     return out, "read the words in brackets as an aside: " + ", ".join(repr(d) for d in dropped)
+
+
+_COMMA_HEDGE = re.compile(
+    r"(?P<verb>\b(?:be|is|was|seems|looks|feels|sounds)|'s)\s*,\s*(?P<hedge>(?:just\s+|only\s+)?"
+    r"(?:possibly|perhaps|maybe|arguably|conceivably|probably|i\s+think|i\s+guess|i\s+suppose|i'd\s+say|i\s+fear|"
+    r"if\s+anything|frankly|honestly|to\s+be\s+(?:fair|honest)|dare\s+i\s+say|in\s+my\s+(?:opinion|view)))\s*,\s*(?=[a-z])",
+    re.IGNORECASE)
+"""A hedge set off by commas between a verb of being and what it says ("it might be, just possibly, a shade close to
+the water jug"; round 22, set 22 after its measurement). The commas cut the description from its subject ("a shade
+close to the water jug" alone reads as an order: it went CLOSER), so the hedge is read as in brackets: said, but no
+clause of its own."""
+
+
+def join_comma_hedge(text: str, names: Sequence[str] = ()) -> tuple[str, str | None]:
+    """(the line with a comma-hedge after a verb of being read inline, a note), or (text, None). `names` is unused:
+    the matcher's early readers share one signature."""
+    hedges = [" ".join(m.group("hedge").split()) for m in _COMMA_HEDGE.finditer(text)]
+    if not hedges:
+        return text, None
+    out = _COMMA_HEDGE.sub(lambda m: f"{m.group('verb')} {m.group('hedge')} ", text)
+    return " ".join(out.split()), "read the hedge between commas as an aside: " + ", ".join(map(repr, hedges))

@@ -72,7 +72,7 @@ from extract_chat.features.templates import TemplatePack
 from extract_chat.language.abstract_levels import ABSTRACT_NOUNS, read_abstract_levels
 from extract_chat.language.aside_ifs import blank_aside_ifs
 from extract_chat.language.bare_parts import said_by_direction_words
-from extract_chat.language.brackets import read_brackets
+from extract_chat.language.brackets import join_comma_hedge, read_brackets
 from extract_chat.language.compound import (
     MAX_PARTS,
     split_between_directions,
@@ -579,7 +579,7 @@ the jug" as slower there, and an office's request ("it is requested that the pat
     text, said = read_speed_words(text)
     note = _merged(note, said)
     for read in (drop_quoted_reply, join_trailing_off, lambda t, _: read_pidgin(t), lambda t, _: read_hawaii_pidgin(t),
-                 read_texting, lambda t, _: drop_particles(t), lambda t, _: read_dialect_words(t), read_brackets,
+                 read_texting, lambda t, _: drop_particles(t), lambda t, _: read_dialect_words(t), join_comma_hedge, read_brackets,
                  read_contrast):
         text, said = read(text, names)
         note = _merged(note, said)
@@ -791,6 +791,14 @@ class Matcher:
                     notes=(*result.notes, "last check: the line approves the motion as it is now ('it's further from "
                                           "the bowl now, cheers') and asks for no change: asking, nothing applied"),
                     finding="approval")
+            if self.use_words and result.features and not result.needs_clarification and (
+                    factor := _factor_of_what(fixed, result.features)) is not None:
+                result = MatchResult(
+                    fixed, (), result.candidates, True,
+                    f"I can't tell what {factor!r} is of (the change, the speed, or the distance), so I haven't changed "
+                    "anything: say how much, e.g. '4 cm lower', 'twice as fast' or 'half the speed'.", "amount",
+                    notes=(*result.notes, f"last check: {factor!r} names no speed and no amount this change can "
+                                          "take; asking rather than dropping it"))
             if self.second_reader and rules_acted and len(result.features) == 1 and not result.needs_clarification:
                 result = self._reader_disagrees(original, fixed, result, scene)  # after the rules' own last checks
             if self.use_words:
@@ -2407,6 +2415,20 @@ def _is_place(part: str, names: Sequence[str]) -> bool:
 _BARE_TIMES = re.compile(r"^\s*(?:\d+(?:\.\d+)?|one|two|three|four|five|ten)\s*(?:x|times)\s*$", re.IGNORECASE)
 """A speed factor said as a bare multiple ("1.5 times"): its way is not in its words ("halve its speed", "10 per cent
 more sluggish", "twice as fast" say theirs)."""
+_FACTOR_OF_IT = re.compile(r"\b(?:double|halve|triple|treble|quadruple)\s+(?:it|that|this|them)\b", re.IGNORECASE)
+"""A factor of "it" that no reader gave a noun: round 22 (set 22's notes) had "too fast, double it", "too high, double
+it" and "lower, and double it" applied by the usual step, the factor dropped without a word (issue 15: no amount is
+dropped). After "too slow" or the speed named, discourse reads it as the speed's first ("double the speed")."""
+
+
+def _factor_of_what(text: str, features: Sequence[FeatureMatch]) -> str | None:
+    """The words of a factor of "it" in `text` that no chosen change took as its amount (`_FACTOR_OF_IT`), or None."""
+    m = _FACTOR_OF_IT.search(text)
+    if m is None or any(m.group(0).lower() in (f.amount_words or "").lower() for f in features):
+        return None
+    return " ".join(m.group(0).split())
+
+
 _LOCATED = re.compile(
     r"^\s*(?:(?:so|and|but|well|ok(?:ay)?)[,\s]+)?(?:the|a|an|my|your|our|this|that)\s+[a-z]+(?:\s+[a-z]+)?"
     r"(?:\s+(?:is|are|sits|sit|stands|stand|hangs|lies|lie|was|were)|'s)\s+(?:just\s+|right\s+|over\s+)?"

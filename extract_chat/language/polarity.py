@@ -1326,8 +1326,14 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:height|altitude|elevation)", VERTICAL, +1, False),
     (r"(?:los(?:e|es|ing)|lost|shed(?:s|ding)?)\s+(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|a\s+lot\s+of|more)?\s*"
      r"(?:speed|pace|tempo|momentum)", SPEED, -1, False),
-    (r"(?:gain(?:s|ed|ing)?|build(?:s|ing)?|gather(?:s|ing)?|pick(?:s|ing)?\s+up)\s+(?:some|a\s+bit\s+of|a\s+little|a\s+touch\s+of|more)?\s*"
-     r"(?:speed|pace|tempo|momentum|steam)", SPEED, +1, False),
+    # (round 22, set 22 after its measurement: a recipe's "fold in a little speed", and "add a little speed", asked
+    # "which way?" alone; beside "lower gently" the part was dropped without a word)
+    (r"(?:gain(?:s|ed|ing)?|build(?:s|ing)?|gather(?:s|ing)?|pick(?:s|ing)?\s+up|add(?:s|ed|ing)?|"
+     r"(?:fold|mix|blend|whisk)(?:s|es|ed|ing)?\s+in|inject(?:s|ed|ing)?|throw\s+in)\s+"
+     r"(?:some|a\s+bit\s+of|a\s+little(?:\s+bit\s+of)?|a\s+touch\s+of|a\s+dash\s+of|a\s+pinch\s+of|a\s+lot\s+of|more)?\s*"
+     r"(?:extra\s+)?(?:speed|pace|tempo|momentum|steam)\b(?!\s+(?:limit|bump|cap)s?\b)", SPEED, +1, False),
+    (r"(?:take|knock|shave|trim)(?:s|ed|ing)?\s+(?:some|a\s+bit|a\s+little|a\s+touch|a\s+lot)(?:\s+of)?\s+(?:the\s+)?"
+     r"(?:speed|pace|tempo|momentum)\s+off\b", SPEED, -1, False),
     (r"lesser\s+(?:speed|pace|tempo)", SPEED, -1, False),
     # learners' forms of the speed words: "not so fastly", "more slowlier"
     (r"fastly|fastlier|quicklier", SPEED, +1, False),
@@ -1508,7 +1514,7 @@ _COMPLAINT = re.compile(
     # (round 22, set 22 after its measurement: a hedged state, "it might be, just possibly, a shade close to the water
     # jug", went CLOSER; not "could be", a wish: "it could be a bit closer"; not before a participle, a request: "the
     # path might be moved a touch towards the right", scope_report12)
-    r"(?:(?:might|may)(?:\s+well)?\s+be(?:\s*,\s*(?:just\s+)?(?:possibly|perhaps|maybe|arguably|conceivably)\s*,)?"
+    r"(?:(?:might|may)(?:\s+well)?\s+be(?:\s*,\s*(?:just\s+)?(?:possibly|perhaps|maybe|arguably|conceivably)\s*,\s*)?"
     r"(?!\s+(?:[a-z]+ed|brought|taken|put|kept|given|made|set|sent|driven|shown)\b)|"
     r"is|was|seems|seemed|feels|felt|looks|looked|gets|got|keeps|kept|stays|stayed|sits|sat|goes|went|moves|moved|"
     r"comes|came|swings|swung|drifts|drifted|hangs|hung|flies|flew|zooms|zoomed|dawdles|dawdled|creeps|crept|crawls|"

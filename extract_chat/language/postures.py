@@ -15,7 +15,10 @@ from collections.abc import Sequence
 from extract_chat.language.polarity import named_objects
 
 PERSON_SUBJECT = (r"(?:he|she|they|i|we|the\s+(?:patient|kid|child|baby|toddler|boy|girl|man|woman|lady|gentleman|client|"
-                   r"resident|user)|(?:my|our|his|her)\s+(?:son|daughter|dad|mum|mom|mother|father|gran|nan|grandad|husband|wife))")
+                   r"resident|user)|(?:(?:my|our|his|her)\s+)?(?:son|daughter|dad|mum|mom|mother|father|gran|granny|nan|nana|"
+                   r"grandad|granddad|grandpa|grandma|gramps|auntie|uncle|husband|wife))")
+"""(round 22, set 22 after its measurement: a grandparent said bare, "grandpa leans back on the cushion, so take the
+spoon down a bit", asked: his "back" read as the arm's.)"""
 _POSTURE_ROOT = (rf"^\s*(?:(?:and|so|but|now|cause|cos|because)\s+)?{PERSON_SUBJECT}(?:'s|'re|\s+is|\s+are|\s+was)?\s+"
                  r"(?:(?:always|still|just|constantly|basically|literally|really|having\s+to|got\s+to|has\s+to|have\s+to|"
                  r"had\s+to|needs\s+to|need\s+to|keeps|kept|ends\s+up|end\s+up)\s+)*")

@@ -211,6 +211,12 @@ _PERSON_RECOILS = re.compile(
 mouth ("lean back" read as the robot's way went BACK)."""
 
 
+_HEIGHT_ASKED = re.compile(r"\b(?:lower|down|higher|up|raise|lift|drop|height)\b", re.IGNORECASE)
+_DISTANCE_ASKED = re.compile(r"\b(?:closer|nearer|(?:further|farther)(?!\s+(?:down|up)\b)|away|towards?|close\s+to|"
+                             r"near\s+(?:the|his|her|their)|(?:from|off)\s+(?:the|his|her|their)\s+mouth)\b", re.IGNORECASE)
+"""A height, and a distance, asked for after the person fed leans back (`_person_reaches`)."""
+
+
 def _tool_far(text: str, names: Sequence[str], said: list[str]) -> str:
     """"the spoon stays a long way off his mouth" -> "it's too far from the mouth"."""
     from extract_chat.language.near_talk import object_alternation
@@ -252,6 +258,11 @@ def _person_reaches(text: str, names: Sequence[str], said: list[str]) -> str:
         rest = re.sub(r"\s*(?:,|\band\b)\s*$", "", rest).strip(" ,;.")
         said.append(f"{m.group(0)!r} dropped: the reason of the complaint beside it")
         return rest
+    rest = text[m.end():]
+    if way == "close to" and _HEIGHT_ASKED.search(rest) and not _DISTANCE_ASKED.search(rest):
+        # round 22 (set 22, after its measurement): "he leans back in his chair, so bring the spoon down" also went
+        # further from the mouth: leaning back beside a height asked for is why the height (`postures.leaning`)
+        return text
     plain = f"it's too {way} the mouth"
     said.append(f"{m.group(0)!r} as {plain!r}")
     return text[:m.start()] + plain + text[m.end():]

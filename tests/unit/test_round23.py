@@ -1,0 +1,72 @@
+"""Issues 14 and 15, twenty-third round: mends of set 22's misses read after its measurement (round 22's note lists
+them), tested on fresh wordings, each beside a nearby line it must leave as it was.
+
+Every line is in no data file (`test_fresh_lines_are_in_no_data_file`) and was checked on main before the mend
+(f2bce74: the comment says how it read there).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.conftest import check_line, tuning_utterances
+
+DEMO = [
+    # a factor of "it" that names no speed and no amount the change can take asks (`matcher._factor_of_what`)
+    ("too quick, double it", None),                                      # main went slower by the plain step
+    ("a bit too low, double it", None),                                  # main went up by the plain step
+    ("further from the apple, and triple it", None),                     # main went further by the plain step
+    ("still too slow, so double it", ["speed_increase"]),                # as before: the speed's
+    ("too quick, halve it", ["speed_decrease"]),                         # as before: the speed's
+    # a hedge between commas after a verb of being is an aside (`brackets.join_comma_hedge`)
+    ("it might be, perhaps, a touch close to the bowl", ["obj_distance_increase:bowl"]),
+    ("this is, i think, rather too high", ["z_cart_decrease"]),          # as before
+    ("it is a shade close to the bowl", ["obj_distance_increase:bowl"]),  # as before
+    # speed added or taken off (`polarity`)
+    ("blend in some tempo", ["speed_increase"]),                         # main asked
+    ("add a dash of pace", ["speed_increase"]),                          # main asked
+    ("lower softly, add some pace", None),                               # main went SLOWER and dropped the pace
+    ("take a little pace off", ["speed_decrease"]),                      # as before
+]
+
+FEEDING = [
+    # leaning back beside a height asked for is why (`room_talk._person_reaches`, `postures.PERSON_SUBJECT`)
+    ("grandpa leans back on the cushion, so take the spoon down a bit", ["z_cart_decrease"]),   # main asked
+    ("he leans back in his seat, so bring the spoon lower", ["z_cart_decrease"]),                # main also FURTHER
+    ("she leans back from it, so raise the spoon", ["z_cart_increase"]),                        # as before
+    ("he leans back", ["obj_distance_increase:mouth"]),                                         # as before
+]
+
+
+@pytest.mark.parametrize(("line", "expected"), DEMO)
+def test_round_23_mends_on_the_demo_scene(matcher, demo, line, expected):
+    check_line(matcher, demo, line, expected)
+
+
+@pytest.mark.parametrize(("line", "expected"), FEEDING)
+def test_round_23_mends_on_the_feeding_scene(matcher, feeding, line, expected):
+    check_line(matcher, feeding, line, expected)
+
+
+def test_fresh_lines_are_in_no_data_file():
+    said = tuning_utterances()
+    assert not [line for line, _ in DEMO + FEEDING if line.lower() in said]
+
+
+def test_an_unread_factor_says_what_it_cannot_tell(matcher, demo):
+    r = matcher.match("a bit too low, double it", demo)
+    assert r.needs_clarification and r.reason == "amount" and not r.features
+    assert "'double it'" in r.question and "haven't changed anything" in r.question
+    assert any(n.startswith("last check: 'double it'") for n in r.notes)
+
+
+@pytest.mark.parametrize(("line", "read"), [
+    ("it might be, just possibly, a shade close", "it might be just possibly a shade close"),
+    ("that's, honestly, too slow", "that's honestly too slow"),
+    ("go left, perhaps, and up", None),          # not after a verb of being: the commas may part two clauses
+])
+def test_a_hedge_between_commas_is_read_inline(line, read):
+    from extract_chat.language.brackets import join_comma_hedge
+
+    out, note = join_comma_hedge(line)
+    assert (out if note else None) == read
