@@ -1836,6 +1836,11 @@ def _followup_and_more(text: str, last: Change | None, features: Sequence[Featur
         results = [match(p) for p in parts[cut:]]
         if any(read_followup(p, last, features, object_names, scene) is not None for p in parts[cut:]):
             return None  # "again and again": not a fresh change after the follow-up
+        if len(parts) - cut == 1 and _closing_address(parts[-1], results[-1], object_names):
+            # round 23 (val23): "1 cm more, prithee", "another 2 cm, sha": a word of address or courtesy closing the
+            # follow-up, in no language the readers know, asked "'sha' is not clear on its own"
+            first = replace(first, explanation=f"{first.explanation} ({parts[-1].strip()!r} read as a word of address)")
+            return first
         unclear = next((p for p, r in zip(parts[cut:], results, strict=True)
                         if r.needs_clarification or r.out_of_scope or not r.features), None)
         if unclear is not None:
@@ -1850,6 +1855,21 @@ def _followup_and_more(text: str, last: Change | None, features: Sequence[Featur
         return Resolution(first.action, "followup_and_more", matches, last.turn_index,
                           f"{first.explanation}, then {_say_amounts(fresh)}")
     return None
+
+
+_NOT_AN_ADDRESS = re.compile(r"\b(?:no|not|nope|nah|never|don'?t|stop|wait|hold|cancel|undo|back|again|other|instead|"
+                             r"less|more|too|same|that|this|it|then|and|but|or|with|without|near|around|past|by)\b", re.IGNORECASE)
+"""Words that make a closing part more than a word of address: a turn of mind, a stop, a reference or a place."""
+
+
+def _closing_address(part: str, result: MatchResult, object_names: Sequence[str]) -> bool:
+    """Whether the part closing a follow-up is only a word of address or courtesy ("prithee", "bey", "hi"): at most two
+    words, which the matcher reads as no motion at all (out of scope: no direction word, no object, nothing it cannot
+    do) and none of which turns, stops or places the change (`_NOT_AN_ADDRESS`)."""
+    words = part.strip(" ,.!?;:").split()
+    return (0 < len(words) <= 2 and result.out_of_scope and not result.unsupported and not result.features
+            and not result.offer and not named_objects(part, object_names) and not read_polarity(part, object_names)
+            and not _NOT_AN_ADDRESS.search(part) and not re.search(r"\d", part))
 
 
 def object_swap(text: str, last: Change | None, features: Sequence[Feature], object_names: Sequence[str]

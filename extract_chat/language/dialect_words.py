@@ -45,6 +45,10 @@ _WORDS = {
     # Vincentian and other Caribbean English (round 19, val19: "wha happen to it? it slow slow, ..." asked)
     "wha happen": "what happened", "wha' happen": "what happened", "wa happen": "what happened",
     "quickah": "quicker", "furthah": "further",
+    # Early Modern English, as people write it for fun (round 23, val23: "prithee, slow thy pace and rise a little"
+    # rose only, "slow thy pace" dropped without a word)
+    "thy": "your", "thine": "your", "thee": "you", "thou": "you", "ye olde": "the", "prithee": "please",
+    "dost": "do", "doth": "does", "hath": "has", "'tis": "it's", "art thou": "are you", "thou art": "you are",
 }
 _WORD = re.compile(r"(?<![\w'])(?:" + "|".join(sorted(map(re.escape, _WORDS), key=len, reverse=True)) + r")(?![\w'])",
                    re.IGNORECASE)

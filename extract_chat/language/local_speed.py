@@ -95,7 +95,7 @@ def path_parts_at_objects(low: str, object_names: Sequence[str]) -> list[tuple[i
 
 
 _APPROACH_CUES = ("com", "head", "getting", "gets", "nearing", "closing", "way", "approach", "moving", "moves",
-                  "reach", "drawing", "going", "goes")
+                  "reach", "drawing", "going", "goes", "toward")
 _APPROACH = (
     r"(?:(?:as|when|while|once|where)\s+(?:it(?:'s|\s+is)?|you(?:'re|\s+are)?|the\s+arm(?:'s|\s+is)?)\s+"
     r"(?:com(?:e|es|ing)|head(?:s|ing)?|mov(?:e|es|ing)|go(?:es|ing)?|get(?:s|ting)?)"
@@ -104,9 +104,12 @@ _APPROACH = (
     r"\s+(?:to|towards?|into|in\s+to|up\s+to|for|close\s+to|closer\s+to|near(?:er)?(?:\s+to)?)"
     r"|(?:as\s+(?:it|you)\s+)?(?:nearing|reaching|approach(?:es|ing)?|closing\s+in\s+on|drawing\s+near(?:\s+to)?)"
     r"|(?:on|in|during)\s+(?:the|its|the\s+arm's|her|his)\s+(?:way|approach|run)(?:\s+(?:up|in|over|down|across))?"
-    r"\s+(?:to|towards?|into|in\s+to|up\s+to)")
+    r"\s+(?:to|towards?|into|in\s+to|up\s+to)"
+    # round 23 (val23): a comparative of speed and "towards" the thing ("slower towards her mouth") also moved closer
+    r"|(?<=\bslower\s)towards?|(?<=\bfaster\s)towards?|(?<=\bquicker\s)towards?|(?<=\bslowly\s)towards?"
+    r"|(?<=\bgentler\s)towards?|(?<=\bsofter\s)towards?|(?<=\bcalmer\s)towards?")
 """A motion towards a thing said as a stretch of the path: "coming up to her mouth", "as it
-comes in towards the bowl", "heading for the cup", "on the way up to the jug"."""
+comes in towards the bowl", "heading for the cup", "on the way up to the jug", "slower towards her mouth"."""
 _DET = r"(?:the|her|his|their|my|your|its|that)\s+"
 
 

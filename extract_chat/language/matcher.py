@@ -81,6 +81,7 @@ from extract_chat.language.compound import (
 )
 from extract_chat.language.concessions import read_concession
 from extract_chat.language.contrast import read_contrast
+from extract_chat.language.countdowns import drop_countdown
 from extract_chat.language.cue_conflicts import (
     Acted,
     conflicting_cue,
@@ -567,12 +568,15 @@ def _read_before_typos(text: str, names: list[str]) -> tuple[str, str | None]:
     mean nearer the bowl, I mean nearer the apple" also went further from the bowl). A telegram's "stop" is read as
     a full stop before all of them, a level of something abstract ("a high risk") as no height, "no sudden moves near
 the jug" as slower there, and an office's request ("it is requested that the path be lowered") as its order (round
-21), and a break in verse marked with a slash as the end of a sentence (round 22)."""
+21), a break in verse marked with a slash as the end of a sentence (round 22), and a countdown before the request
+(round 23: "three, two, one, and up a bit" asked how much)."""
     text, note = read_telegram(text)
     text, said = read_line_breaks(text)
     note = _merged(note, said)
     text, stammered = drop_stammers(text, " ".join(n.lower() for n in names))
     note = _merged(note, f"read {', '.join(map(repr, stammered))} as the word stammered" if stammered else None)
+    text, said = drop_countdown(text)
+    note = _merged(note, said)
     for early in (read_abstract_levels, read_no_sudden_moves, read_mandative):
         text, said = early(text)
         note = _merged(note, said)
@@ -1238,6 +1242,11 @@ class Matcher:
                 finding=result.finding,
             )
         missing = sorted(wanted - got)
+        if not missing and SPEED in pack_axes and SPEED not in got and got and _UNREAD_SPEED_VERB.search(text) \
+                and SPEED not in _evidence(text, names):
+            # round 23 (val23): "prithee, slow thy pace and rise a little" rose only: "slow" before a word no reader
+            # knew ("thy") was read by nothing, and the speed was dropped without a word
+            missing = [SPEED]
         if not missing or not got:
             return result
         return MatchResult(
@@ -2415,6 +2424,10 @@ def _is_place(part: str, names: Sequence[str]) -> bool:
 _BARE_TIMES = re.compile(r"^\s*(?:\d+(?:\.\d+)?|one|two|three|four|five|ten)\s*(?:x|times)\s*$", re.IGNORECASE)
 """A speed factor said as a bare multiple ("1.5 times"): its way is not in its words ("halve its speed", "10 per cent
 more sluggish", "twice as fast" say theirs)."""
+_UNREAD_SPEED_VERB = re.compile(r"(?:^|[,;:.!?]\s*|\b(?:and|then|but|so|please|just)\s+)(?:slow|speed|quicken|hasten|hurry)\s+"
+                                r"(?!down\b|up\b)[a-z']+\s+(?:pace|speed|tempo|step|motion|movement)\b", re.IGNORECASE)
+"""A verb of speed at a clause's start with its noun ("slow thy pace"), so an order of speed, whatever the word
+between: where no reading took the speed, the line also says a speed left out (`Matcher._whole_or_nothing`)."""
 _FACTOR_OF_IT = re.compile(r"\b(?:double|halve|triple|treble|quadruple)\s+(?:it|that|this|them)\b", re.IGNORECASE)
 """A factor of "it" that no reader gave a noun: round 22 (set 22's notes) had "too fast, double it", "too high, double
 it" and "lower, and double it" applied by the usual step, the factor dropped without a word (issue 15: no amount is

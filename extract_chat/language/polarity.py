@@ -632,6 +632,12 @@ _IDIOMS: list[tuple[str, str | None, int]] = [
     # the speaker's, and stays unread)
     (r"(?:like|as\s+if|as\s+though)\s+(?:it|you)(?:'s|'ve|\s+has|\s+have|\s+had)?\s+(?:got\s+)?all\s+the\s+time\s+in\s+the\s+world",
      SPEED, +1),
+    # round 23 (val23): "take your time" mocked by the impatience after it ("great, take your time, I've only got all
+    # day" asked, the two read as opposite speeds): one idiom, the sarcasm's way
+    (r"take\s+(?:your|yer|ur)\s+(?:sweet\s+)?time\b(?:\s+(?:why\s+don'?t\s+you|then|won'?t\s+you))?\s*[,.;!-]+\s*"
+     r"(?:(?:i|we)(?:'ve|\s+have)?\s+(?:(?:only|not)\s+)?got\s+all\s+day|(?:i|we)\s+haven'?t\s+got\s+all\s+day|"
+     r"it'?s\s+not\s+like\s+(?:i|we)\s+have\s+"
+     r"(?:places|somewhere|anywhere)\s+to\s+be)", SPEED, +1),
     # speed idioms that want faster
     (r"(?:tak(?:e|es|ing)|took|taken)\s+(?:ages|forever|so\s+long|too\s+long|all\s+day|an?\s+(?:eternity|lifetime|age|century|eon|aeon)|"
      r"years|hours|centuries|eons|aeons)|(?:got|have)\s+all\s+day|"
@@ -1523,7 +1529,11 @@ _COMPLAINT = re.compile(
     r"hurtled|darts|darted|dashes|dashed|tears|tore|barrels|barrelled|barreled|rockets|rocketed|blasts|blasted|bolts|bolted|"
     r"whips|whipped|careers|careered|overshoots|overshot|strays|strayed|wanders|wandered|leans|leaned|charges|charged|sinks|sank|drops|dropped|falls|fell|"
     r"rises|rose|climbs|climbed|floats|floated|soars|soared|skims|skimmed|touches|touched|brushes|brushed|"
-    r"approaches|approached|nears|neared|avoids|avoided)\b"
+    r"approaches|approached|nears|neared|avoids|avoided|"
+    # round 23 (val23): the copula dropped as in a chat, "this thing moving slow like Bay Street traffic, faster
+    # please" (it asked: "slow" read as an order against "faster"); only before a plain degree of speed
+    r"(?:moving|going|running|travelling|traveling)(?=\s+(?:(?:so|too|really|way|real|very|awful|awfully)\s+)?"
+    r"(?:slow|fast|quick|slowly|quickly)\b))\b"
     # any other regular verb, third person or past, right after the subject at a clause's start:
     # the list above cannot hold every way to say what it does ("it swerves out to the left")
     rf"|(?:^|[,;:.!?]\s*|\b(?:and|but|so)\s+)(?:it|{_MOTION_SUBJECT})\s+"

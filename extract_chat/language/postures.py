@@ -32,9 +32,11 @@ says the person is higher: the arm may need to be higher too)."""
 _POSTURE_LOW = re.compile(
     _POSTURE_ROOT + r"(?:duck(?:s|ing|ed)?|stoop(?:s|ing|ed)?|bend(?:s|ing)?\s+(?:right\s+|all\s+the\s+way\s+)?down|bent\s+down|"
     r"hunch(?:es|ing|ed)?(?:\s+over|\s+down)?|lean(?:s|ing|ed)?\s+(?:right\s+)?down|look(?:s|ing|ed)?\s+down|"
-    r"bow(?:s|ing|ed)?\s+(?:his|her|their|my)\s+head|crouch(?:es|ing|ed)?|dip(?:s|ping|ped)?\s+(?:his|her|their|my)\s+head|"
-    r"slouch(?:es|ing|ed)?|slump(?:s|ing|ed)?)\b", re.IGNORECASE)
-"""A person lowering head or body to meet the spoon: the arm is too low for them."""
+    r"bow(?:s|ing|ed)?\s+(?:his|her|their|my)\s+head|crouch(?:es|ing|ed)?|dip(?:s|ping|ped)?\s+(?:his|her|their|my)\s+head"
+    r")\b", re.IGNORECASE)
+"""A person lowering head or body to meet the spoon: the arm is too low for them. (Not slumping or slouching: round 23,
+val23, "a bit lower please, he's slumped in the chair" asked, the slump read as "too low". Who slumps sits lower, not
+down to a spoon; the line's own order says the way.)"""
 _POSTURE_DEPTH = re.compile(
     rf"^\s*(?:(?:and|so|but|now|cause|cos|because)\s+)?{PERSON_SUBJECT}(?:'s|'re|\s+is|\s+are|\s+was)?\s+"
     r"(?:(?:can'?t|cannot|can\s+not|isn'?t\s+able\s+to|won'?t|doesn'?t|always|still|just|really|sort\s+of|kind\s+of)\s+)*"

@@ -50,6 +50,12 @@ _SIMILE_AFTER_MOTION = re.compile(
     r"^(?P<main>.*?\b(?:runs?|running|moves?|moving|goes|going|creeps?|creeping|crawls?|crawling|drags?|dragging|"
     r"comes?|coming|swings?|swinging)(?:\s+along)?)\s*,?\s+(?P<simile>" + _LIKE_A_THING + r")\s*,\s*(?P<rest>\S.*)$",
     re.IGNORECASE)
+_SIMILE_AFTER_SPEED = re.compile(
+    r"^(?P<main>.*?\b(?:runs?|running|moves?|moving|goes|going|creeps?|creeping|crawls?|crawling|comes?|coming)\s+"
+    r"(?:(?:so|too|really|way|real|very)\s+)?(?:slow|fast|quick|slowly|quickly))\s+(?P<simile>like\s+[^,.;!?]{1,40}?)"
+    r"\s*,\s*(?P<rest>\S.*)$", re.IGNORECASE)
+"""Round 23 (val23): a picture of the speed said, with no article ("this thing moving slow like Bay Street traffic,
+faster please" asked: cut there, "moving slow" read as an order against "faster")."""
 _LEADING_SIMILE = re.compile(
     r"^\s*(?P<simile>(?:just\s+)?like\s+(?:you'?re\s+|you\s+are\s+|someone\s+|somebody\s+)?[a-z]+ing\b[^,.;!?]*)\s*,\s*"
     r"(?P<rest>\S.*)$", re.IGNORECASE)
@@ -64,9 +70,18 @@ _TRAILING_THING_SIMILE = re.compile(
 "brush" was read as contact, a distance, and the line asked). Not an amount said as a thing ("like an inch")."""
 
 
+_TRAILING_AS_IF = re.compile(
+    r"^(?P<main>.*?\S)\s*,\s*(?P<simile>(?:just\s+)?(?:as\s+if|as\s+though|the\s+way\s+(?:you'?d|you\s+would|one\s+would|"
+    r"you\s+(?!want|need|asked|said|had|meant)[a-z]+|an?\s+[a-z]+\s+(?:would|does|[a-z]+s)\b))[^,.;!?]*)[.!]*\s*$",
+    re.IGNORECASE)
+"""Round 23 (val23): a picture of the manner after a comma, "as if ..." or "the way you'd ..." ("more to the left, as if
+lining up a squash fold" asked; "higher, the way you'd raise the soil line when repotting" was refused for its "when"):
+how the change should look, not a part, nor a condition. Not "the way you want": that is the order's own goal."""
+
+
 def drop_trailing_simile(text: str) -> tuple[str, str | None]:
     """(the line without a trailing simile, or one between commas after a way, a note), or (text, None)."""
-    for trailing in (_TRAILING_SIMILE, _TRAILING_THING_SIMILE):
+    for trailing in (_TRAILING_SIMILE, _TRAILING_THING_SIMILE, _TRAILING_AS_IF):
         m = trailing.match(text)
         if m is not None and _WAY.search(m.group("main")):
             return m.group("main").rstrip(" ,"), f"left out {m.group('simile')!r}: a simile of how the change should look"
@@ -75,7 +90,7 @@ def drop_trailing_simile(text: str) -> tuple[str, str | None]:
     if m is not None and (_WAY.search(m.group("main")) or _WAY.search(m.group("rest"))):
         return (f"{m.group('main').rstrip(' ,')}, {m.group('rest')}",
                 f"left out {m.group('simile')!r}: a simile of how the change should look")
-    m = _SIMILE_AFTER_MOTION.match(text)
+    m = _SIMILE_AFTER_MOTION.match(text) or _SIMILE_AFTER_SPEED.match(text)
     if m is not None and _WAY.search(m.group("rest")):
         return (f"{m.group('main').rstrip(' ,')}, {m.group('rest')}",
                 f"left out {m.group('simile')!r}: a simile of how the motion is")

@@ -806,6 +806,12 @@ def correct_typos(text: str, object_names: Iterable[str] = ()) -> tuple[str, tup
             # taken only from a longer target with the same first and last letters
             found = [f for f in process.extract(low, choices, scorer=OSA.distance, score_cutoff=2, limit=None)
                      if len(f[0]) > len(low) and f[0][0] == low[0] and f[0][-1] == low[-1]]
+        if not found and 4 <= len(low) <= 5 and not _in_dictionary(low):
+            # round 22 (set 22, after its measurement): "more to the lfte please" was refused as an absent "lfte": the
+            # letters of a way word in another order (two edits), its first letter kept, are that word
+            found = [f for f in process.extract(low, choices, scorer=OSA.distance, score_cutoff=2, limit=None)
+                     if len(f[0]) == len(low) and sorted(f[0]) == sorted(low) and f[0][0] == low[0]
+                     and _is_way(targets[f[0]])]
         if not found and len(low) >= 5 and not _in_dictionary(low):
             found = _two_slips_in_a_name(low, choices, targets)  # words11: "the eskie" (the esky)
         if not found and not _VOWEL.search(low) and (skeleton := _skeleton_target(low)) is not None:

@@ -209,7 +209,7 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"on|onto|in|into|inside|there|here|next\s+to|beside)|drop\s+off)\b"),
     ("gripper", "open or close the gripper",
      r"\b(?:(?:open|close|shut)\w*\s+(?:up\s+)?(?:the\s+|your\s+)?(?:gripper|hand|claw|fingers|jaws)|clamp\w*|"
-     r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|(?<!\ba\s)(?<!\btight\s)(?<!\bgetting\s)(?<!\bgets\s)(?<!\bget\s)(?<!\bgot\s)(?<!\bbeing\s)(?<!\bbeen\s)(?<!\bis\s)(?<!'s\s)squeez\w*\b(?!\s+(?:past|by|through|between|around|round|in\s+between|beside|under|over)\b)|pinch\w*|"
+     r"gripper\s+(?:\w+\s+)?(?:open|closed?|shut)|grip\b|(?<!\ba\s)(?<!\btight\s)(?<!\bgetting\s)(?<!\bgets\s)(?<!\bget\s)(?<!\bgot\s)(?<!\bbeing\s)(?<!\bbeen\s)(?<!\bis\s)(?<!'s\s)squeez\w*\b(?!\s+(?:past|by|through|between|around|round|in\s+between|beside|under|over)\b)|(?<!\ba\s)pinch\w*(?!\s+(?:back|off|of)\b)|"
      # scope10: "loosen up" with no hold after it relaxes the path's room ("loosen up round the cup, too tight")
      r"loosen\w*(?!\s+up\b(?!\s+(?:(?:the|your|its|that|on\s+the|on\s+your)\s+)?(?:grip|gripper|hand|fingers|claw|jaws|hold)\b)))"),
     ("orientation", "change the tool's orientation",
@@ -752,6 +752,9 @@ _PERSON_WAITING = re.compile(
     # round 17 (val17): waiting as the simile of slowness, "watching this is like waiting for a bus"
     r"(?:like|as\s+if|as\s+though)\s+(?:(?:i'?m|we'?re|you'?re|i\s+am|we\s+are|you\s+are|just|forever|always)\s+)?waiting\s+"
     r"(?:for|on|in)\b|"
+    # round 23 (val23): thanks for waiting ("chukhsaghul for waiting, now take it a bit to the left" was refused as a
+    # pause): a courtesy for a wait that is over
+    r"(?:^|(?<=[\s,]))(?:(?!(?:pause|stop|halt|wait|hold|freeze|linger|hover|rest|sit|stay)\b)[a-z']+\s+)?(?:for|4)\s+(?:the\s+|your\s+)?(?:waiting|wait)(?=\s*(?:[,.;!?]|$|now\b|so\b|and\b))|"
     # a thing that can wait is put off, not a pause of the arm: "the leftovers can wait, go higher"
     r"(?:can|could|will\s+have\s+to|'ll\s+have\s+to|has\s+to|have\s+to|must|should)\s+wait(?!\s+(?:there|here|at|by|near|"
     r"over|above|for\s+(?:a|\d)|until|till|a\s+(?:bit|moment|second|sec))\b))\b")

@@ -1,5 +1,6 @@
 """Issues 14 and 15, twenty-third round: mends of set 22's misses read after its measurement (round 22's note lists
-them), tested on fresh wordings, each beside a nearby line it must leave as it was.
+them) and of round 23's validation set (`notes/val23.md`), tested on fresh wordings, each beside a nearby line it must
+leave as it was.
 
 Every line is in no data file (`test_fresh_lines_are_in_no_data_file`) and was checked on main before the mend
 (f2bce74: the comment says how it read there).
@@ -29,7 +30,36 @@ DEMO = [
     ("take a little pace off", ["speed_decrease"]),                      # as before
 ]
 
+VAL23_DEMO = [
+    # a countdown is no amount (`countdowns`)
+    ("three, two, one, and a little lower please", ["z_cart_decrease"]),     # main asked how much
+    ("five, four... further from the bowl", ["obj_distance_increase:bowl"]),  # main asked how much
+    ("3, 2 cm higher", None),                                                # as before: two amounts
+    # Early Modern English (`dialect_words`); a verb of speed no reader took (`Matcher._whole_or_nothing`)
+    ("slow thy movement and go right a little", ["speed_decrease", "y_cart_increase"]),  # main went right only
+    ("slow zork pace and rise a little", None),                              # main rose only
+    # "pinch back" is no gripper (`unsupported`)
+    ("pinch back the pace, it's racing", ["speed_decrease"]),                # main refused a gripper
+    ("pinch the cup", None),                                                 # as before
+    # a comparative of speed "towards" a thing is the speed there (`local_speed`)
+    ("slower towards the apple", ["obj_speed_decrease:apple"]),              # main also went CLOSER
+    ("faster towards the bowl", ["obj_speed_increase:bowl"]),                # main also went CLOSER
+    ("slower towards the end", None),                                        # as before: a speed over time
+    # a picture of the manner after a comma (`similes`)
+    ("a bit left, the way a cat creeps", ["y_cart_decrease"]),               # main asked
+    ("further from the jug, as if it were boiling", ["obj_distance_increase:water jug"]),  # as before
+    # thanks for waiting is no pause (`unsupported`)
+    ("thank you for waiting, now a little higher", ["z_cart_increase"]),     # main refused a pause
+    ("go left and wait for a second", None),                                 # as before
+    # "take your time" mocked by the impatience after it (`polarity`)
+    ("lovely, take your time, I haven't got all day", ["speed_increase"]),   # main asked
+    ("take your time, we have all day", ["speed_decrease"]),                 # as before
+]
+
 FEEDING = [
+    # who slumps sits lower: no height shown (`postures`)
+    ("a little lower, she's slumped in her seat", ["z_cart_decrease"]),     # main asked
+    ("she has to duck her head, it's too low", ["z_cart_increase"]),         # as before
     # leaning back beside a height asked for is why (`room_talk._person_reaches`, `postures.PERSON_SUBJECT`)
     ("grandpa leans back on the cushion, so take the spoon down a bit", ["z_cart_decrease"]),   # main asked
     ("he leans back in his seat, so bring the spoon lower", ["z_cart_decrease"]),                # main also FURTHER
@@ -38,7 +68,7 @@ FEEDING = [
 ]
 
 
-@pytest.mark.parametrize(("line", "expected"), DEMO)
+@pytest.mark.parametrize(("line", "expected"), DEMO + VAL23_DEMO)
 def test_round_23_mends_on_the_demo_scene(matcher, demo, line, expected):
     check_line(matcher, demo, line, expected)
 
@@ -50,7 +80,7 @@ def test_round_23_mends_on_the_feeding_scene(matcher, feeding, line, expected):
 
 def test_fresh_lines_are_in_no_data_file():
     said = tuning_utterances()
-    assert not [line for line, _ in DEMO + FEEDING if line.lower() in said]
+    assert not [line for line, _ in DEMO + VAL23_DEMO + FEEDING if line.lower() in said]
 
 
 def test_an_unread_factor_says_what_it_cannot_tell(matcher, demo):
@@ -70,3 +100,21 @@ def test_a_hedge_between_commas_is_read_inline(line, read):
 
     out, note = join_comma_hedge(line)
     assert (out if note else None) == read
+
+
+@pytest.mark.parametrize("line", ["another 1 cm, bey", "1 cm more, prithee"])
+def test_a_word_of_address_closing_a_follow_up_is_no_part(new_session, line):
+    """val23's amounts: "another 2 cm, sha" asked "'sha' is not clear on its own" (the session, real model)."""
+    session = new_session()
+    session.handle("raise it by 2 cm")
+    before = session.current.trajectory.positions[-1].copy()
+    reply = session.handle(line)
+    assert reply.kind == "applied", reply.text
+    assert (session.current.trajectory.positions[-1] - before)[2] == pytest.approx(0.01, abs=1e-3)
+
+
+@pytest.mark.parametrize("line", ["another 1 cm, no", "another 1 cm, the other way", "another 1 cm, stop"])
+def test_a_closing_word_that_turns_or_stops_still_asks(new_session, line):
+    session = new_session()
+    session.handle("raise it by 2 cm")
+    assert session.handle(line).kind != "applied"
