@@ -39,7 +39,8 @@ _REPAIR = re.compile(
     # the belisha beacon" slowed everything down as well)
     r"(?:(?<=\?)|(?<=\?\s))(?:no+|nope|nah)(?=\s*[,.!;:]\s*\S)|"
     # round 14: a bare "i mean" after a comma, before an order ("fast forward a bit, i mean move it forward")
-    rf"(?<=[,;])\s*i\s+mean(?=\s+{_ORDER_WORD})|"
+    # (round 23, val23: or with a comma after it, "slower, i mean, faster" asked)
+    rf"(?<=[,;])\s*i\s+mean(?=\s*,?\s+{_ORDER_WORD})|"
     # round 17 (val17): a bare "no" or "actually" between commas, before a way ("left, no, right", "go up, um,
     # actually down"); not before a limit ("slow down, no faster than a walk" keeps "no faster than")
     rf"(?:(?<=[,;])|(?<=[,;]\s))(?:no+|actually)(?=\s*,?\s*(?:a\s+(?:bit|little|touch)\s+|(?:to|towards)\s+the\s+)?{_WAY_WORD}(?!\s+than\b)))\b"

@@ -78,7 +78,10 @@ _RISK = re.compile(
     r"if|when|whenever|unless|once|until|till|price|cost|"
     # a second part: the reader reads one change, so a line of two parts may be half done
     # ("go higher and liven it up there")
-    r"and|then|also|plus|while|whilst|after|as\s+well"
+    r"and|then|also|plus|while|whilst|after|as\s+well|"
+    # room above or below a thing, which may be a height ("clearance over the bowl: more" may be higher; round 23:
+    # the reader retrained on val23 APPLIED it as further, the rules asking)
+    r"(?:clearance|room|space|gap|berth)\s+(?:over|above|under|beneath|below)"
     r")\b|n't\b|\?|&|\+|\blol\b|/s\b|:\)|:\(|:-\)|;\)"
 )
 """Words after which a reading of n-grams may be read the wrong way: the reader keys on the
@@ -278,7 +281,10 @@ DISAGREE_FLOOR = 0.8
 """The reader's probability at which its reading of the other way, or of no change at all, makes the assistant ask
 instead of applying the rules' one change (`disagreement`)."""
 
-_TURNING = re.compile(r"\b(?:not|no|never|nothing|neither|nor|without|less|instead|rather|opposite)\b|n't\b")
+_TURNING = re.compile(r"\b(?:not|no|never|nothing|neither|nor|without|less|instead|rather|opposite|"
+                      # typed without the apostrophe, as in a chat (round 23: the reader retrained on val23 read "dont go
+                      # any higher" as up at 0.80, and the gate asked)
+                      r"dont|doesnt|didnt|wont|cant|isnt|arent|wasnt|shouldnt|wouldnt|couldnt|mustnt|aint)\b|n't\b")
 """Words that turn a direction. The reader's n-grams cannot read them ("don't come any closer to the water jug" was
 read as closer at 0.99, "less to the right please" as right at 0.94; the rules read both right), so where one stands
 the reader's other way is no evidence."""
@@ -296,9 +302,11 @@ def _remedies_complaint(kind_label: str, line: str) -> bool:
     return bool(states) and all(state == (axis, -sign) for state in states)
 
 
-_FAR_TO_A_SIDE = re.compile(r"\bfar\s+(?:(?:over\s+)?to\s+the\s+)?(?=(?:left|right|forward|back)\b)")
+_FAR_TO_A_SIDE = re.compile(r"\b(?<=too\s)much\s+(?:(?:over\s+)?to\s+the\s+)(?=(?:left|right)\b)"
+                            r"|\bfar\s+(?:(?:over\s+)?to\s+the\s+)?(?=(?:left|right|forward|back)\b)")
 """The "far" of "too far to the left": a side complained of, not a distance (the fresh-clone tuning lists: "it's too far
-to the left" asked, the reader's "left" taken for evidence against the rules' remedy)."""
+to the left" asked, the reader's "left" taken for evidence against the rules' remedy). Also "too much to the right" (round
+23: the reader retrained on val23 read it as right at p=0.80, and the gate asked)."""
 _SIDE_OVERSHOT = re.compile(r"\bovershot\s+(?:it\s+)?(?:(?:a\s+bit|a\s+little|slightly)\s+)?(?:to\s+the\s+)?"
                             r"(?P<side>left|right)\b")
 """"overshot to the right" is "too far right" ("you overshot left a bit" asked the same way)."""

@@ -47,8 +47,13 @@ ways of their own."""
 _THING_SIMILE_BETWEEN_COMMAS = re.compile(
     r"^(?P<main>.*?\S)\s*,\s+(?P<simile>" + _LIKE_A_THING + r")\s*,\s*(?P<rest>\S.*)$", re.IGNORECASE)
 _SIMILE_AFTER_MOTION = re.compile(
-    r"^(?P<main>.*?\b(?:runs?|running|moves?|moving|goes|going|creeps?|creeping|crawls?|crawling|drags?|dragging|"
-    r"comes?|coming|swings?|swinging)(?:\s+along)?)\s*,?\s+(?P<simile>" + _LIKE_A_THING + r")\s*,\s*(?P<rest>\S.*)$",
+    r"^(?P<main>.*?(?:\b(?:runs?|running|moves?|moving|goes|going|creeps?|creeping|crawls?|crawling|drags?|dragging|"
+    r"comes?|coming|swings?|swinging)(?:\s+along)?"
+    # (round 23, val23: a verb of nearness with its thing, "it's hugging the cup like a Bundoran surfer hugs a board,
+    # further from the cup" asked: the simile's "board" and "hugs" stood beside the order)
+    r"|\b(?:hug(?:s|ging)?|skim(?:s|ming)?|scrap(?:es|ing)|brush(?:es|ing)|crowd(?:s|ing)?|graz(?:es|ing)|"
+    r"too\s+(?:close|near)(?:\s+to)?)\s+"
+    r"(?:the|that|this|her|his)\s+[a-z]+(?:\s+[a-z]+)?))\s*,?\s+(?P<simile>" + _LIKE_A_THING + r")\s*,\s*(?P<rest>\S.*)$",
     re.IGNORECASE)
 _SIMILE_AFTER_SPEED = re.compile(
     r"^(?P<main>.*?\b(?:runs?|running|moves?|moving|goes|going|creeps?|creeping|crawls?|crawling|comes?|coming)\s+"

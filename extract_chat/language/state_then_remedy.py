@@ -58,12 +58,17 @@ _WHILE_IT_MOVES = re.compile(r"\bwhile\s+(?:it\s+(?:is\s+)?|it'?s\s+)?(?:mov|run
 no moment of the path."""
 
 
+_COUNTED = re.compile(r"\d|\b(?:one|two|three|four|five|six|seven|eight|nine|ten|first|second|third|firstly|secondly)\b")
+"""A first clause that counts ("one, it's high. two, it's high. lower it"): a point of a list, no greeting."""
+
+
 def read_state_then_remedy(text: str, object_names: Sequence[str] = ()) -> tuple[str, str | None]:
     """(the line without its bare state clause, a note), or (text, None). A dash between spaces ends a clause too
     (round 19's sweep: "really low - lift it" asked)."""
     clauses = [c for c in _CLAUSE.findall(_DASH.sub(", ", text)) if c.strip(" ,;.!?")]
     if len(clauses) > 2 and len(_words(clauses[0])) <= 2 and not _DIRECTION.search(clauses[0].lower()) \
-            and not _NEGATION.search(clauses[0].lower()) and not _names_an_object(clauses[0].lower(), object_names):
+            and not _NEGATION.search(clauses[0].lower()) and not _names_an_object(clauses[0].lower(), object_names) \
+            and not _COUNTED.search(clauses[0].lower()):
         clauses = clauses[1:]  # round 23 (val23): a greeting or an address first ("bey, this thing moving slow, faster")
     if len(clauses) < 2:
         return text, None

@@ -54,6 +54,14 @@ VAL23_DEMO = [
     # "take your time" mocked by the impatience after it (`polarity`)
     ("lovely, take your time, I haven't got all day", ["speed_increase"]),   # main asked
     ("take your time, we have all day", ["speed_decrease"]),                 # as before
+    # "i mean" with a comma after it mends the line (`repairs`)
+    ("faster, i mean, slower", ["speed_decrease"]),                          # main asked
+    ("up, i mean, a bit lower", ["z_cart_decrease"]),                        # as before
+    # a picture after a verb of nearness or of speed, before the order (`similes`); a greeting before a state
+    # then its remedy (`state_then_remedy`), but not a count
+    ("it's brushing the bowl like a cat against a leg, further from the bowl", ["obj_distance_increase:bowl"]),  # asked
+    ("hiya, this thing moving fast like a train, slower please", ["speed_decrease"]),   # main asked
+    ("one, it's low. two, it's low. raise it", ["z_cart_increase"]),         # as before
 ]
 
 FEEDING = [
@@ -118,3 +126,23 @@ def test_a_closing_word_that_turns_or_stops_still_asks(new_session, line):
     session = new_session()
     session.handle("raise it by 2 cm")
     assert session.handle(line).kind != "applied"
+
+
+def test_a_side_complained_of_as_too_much_is_no_disagreement():
+    """The reader retrained on val23 read "too much to the right" as right at p=0.80; the rules' left remedies the
+    complaint, so the gate does not ask (`second_reading._FAR_TO_A_SIDE`)."""
+    from extract_chat.language.learned_reader import Reading
+    from extract_chat.language.second_reading import disagreement
+
+    assert disagreement(Reading("y_cart_increase", 0.95, ()), "y_cart_decrease", "too much to the right") is None
+    assert disagreement(Reading("y_cart_increase", 0.95, ()), "y_cart_decrease", "move it over to the left") == "other_way"
+
+
+@pytest.mark.parametrize("line", ["dont come any nearer to the bowl", "it shouldnt be this high", "cant be any lower"])
+def test_a_turning_word_typed_without_its_apostrophe_is_still_turning(line):
+    """The retrained reader read "dont go any higher" (the example session's line) as up at 0.80: the gate asked."""
+    from extract_chat.language.learned_reader import Reading
+    from extract_chat.language.second_reading import disagreement
+
+    assert disagreement(Reading("obj_distance_decrease", 0.99, ()), "obj_distance_increase", line) is None
+
