@@ -194,7 +194,7 @@ from extract_chat.language.references import (
 )
 from extract_chat.language.repairs import read_self_repair
 from extract_chat.language.rest_of_way import read_rest_of_way
-from extract_chat.language.rhetorical import read_rhetorical_request
+from extract_chat.language.rhetorical import read_complaint_question, read_rhetorical_request
 from extract_chat.language.robot_frame import read_robot_frame
 from extract_chat.language.room_talk import read_room_talk
 from extract_chat.language.sarcasm_marks import read_sarcasm_marks
@@ -701,6 +701,7 @@ class Matcher:
             if self.use_words:
                 text, shouted = unshout(text)
                 text, part_of = read_object_parts(text, names)
+                text, complained = read_complaint_question(text)  # round 23: before the readers of contact and room
                 fixed, axes = read_axis_notation(text)  # typos were read before the pronoun reader (`early`)
                 fixed, axis_words = read_axis_words(fixed)
                 axes = "; ".join(n for n in (axes, axis_words) if n) or None
@@ -723,6 +724,7 @@ class Matcher:
                 fixed, subject = read_subject(fixed)
                 fixed, speed_it = read_speed_pronoun(fixed)  # round 13, after set 13's measurement
                 fixed, rhetorical = read_rhetorical_request(fixed)  # round 15
+                rhetorical = _merged(complained, rhetorical)
                 fixed, denied = read_denied_state(fixed, names)  # round 13
                 fixed, simile = drop_trailing_simile(fixed)  # round 13
                 if simile is None:

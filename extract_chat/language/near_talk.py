@@ -195,10 +195,14 @@ _FAST_APPROACHING = (r"\b(?P<subj>it'?s|it\s+is|its|the\s+(?:arm|robot|spoon|gri
                      r"(?:{det})?(?P<obj>{obj})\b")
 """asks10: "it's fast approaching the cup" is the idiom of nearing, not a speed: "fast" is how soon it gets there
 (read as a speed near the cup, ", keep further off" beside it made the line ask)."""
-_GRAZING = (r"\b(?P<subj>it'?s|it\s+is|its|it\s+(?:keeps|kept|is\s+always|'s\s+always)|the\s+(?:arm|robot|spoon|gripper)"
+_GRAZING = (r"\b(?:(?P<subj>it'?s|it\s+is|its|it\s+(?:keeps|kept|is\s+always|'s\s+always)|the\s+(?:arm|robot|spoon|gripper)"
             r"(?:'s|\s+is|\s+keeps)?)\s+(?:(?:just|practically|basically|nearly|almost|literally|constantly|always)\s+)?"
-            r"(?:skimming|shaving|scraping|brushing|grazing|kissing|buzzing|clipping)"
-            r"(?:\s+(?:right\s+)?(?:past|by|round|around|along|against|over))?\s+(?:{det})?(?P<obj>{obj})\b")
+            r"(?:skimming|shaving|scraping|brushing|grazing|kissing|buzzing|clipping|jabbing|poking|prodding)"
+            # (round 23, set 23 after its measurement: "is it supposed to jab at his mouth like that?", said plainly "it
+            # jabs at his mouth like that", asked)
+            r"|(?P<subj3>it|the\s+(?:arm|robot|spoon|gripper))\s+(?:(?:just|always|constantly|keeps\s+on)\s+)?"
+            r"(?:jabs|pokes|prods|scrapes|skims|grazes|brushes|clips|shaves))"
+            r"(?:\s+(?:right\s+)?(?:past|by|round|around|along|against|over|at|into))?\s+(?:{det})?(?P<obj>{obj})\b")
 """asks10: what the arm keeps doing to a thing, said as a picture of contact ("its skimming the jug", "it keeps
 shaving past the jug"): the arm passes too close. Only a statement of what it does (a progressive or "keeps"):
 an order ("skim the jug") is a request to touch, read elsewhere, and a surface is a height ("skimming the table")."""

@@ -253,6 +253,19 @@ _APPROACHING = (r"(?:(?:getting|going|coming|moving|being|swinging|heading|reach
 distance, further; "less" / "don't be so" / "too" before the fear turn it round, closer."""
 
 _IDIOMS: list[tuple[str, str | None, int]] = [
+    # round 23 (set 23, after its measurement): a speed record set is too fast ("brilliant, a new speed record past the
+    # cup" asked)
+    (r"(?:(?:a|another|new|world|land|personal)\s+){0,3}speed\s+records?", SPEED, -1),
+    # round 23 (set 23, after its measurement): "pick up" with no thing after it is gathering pace ("it's sort of slow
+    # near the water jug, could it pick up there" was refused as a grasp; read alone, its "up" is no height)
+    (r"pick(?:s|ed|ing)?\s+(?:it\s+|things\s+)?up\s+(?=(?:there|here|again|a\s+bit|a\s+little|now)\b)", SPEED, +1),
+    # round 23 (set 23, after its measurement): a region said with "down in", "up in", "out in", "over in" ("it's
+    # always colder down in Otago" went UP): where someone is, no way. Not before a determiner or a measure ("down in
+    # the bowl", "down in height", "up in 2 cm steps"), and not after a verb of moving ("go down in a straight line")
+    (r"(?<!\bgo\s)(?<!\bmove\s)(?<!\bcome\s)(?<!\bbring\s)(?<!\bit\s)(?:(?<=\s)|^)(?:down|up|out|over)\s+(?:in|on)\s+"
+     r"(?!(?:the|a|an|her|his|its|my|your|our|their|this|that|these|those|height|speed|size|steps?|increments?|stages?|"
+     r"one|two|three|\d|small|tiny|little|big|short|straight|line|arc|bits?|go|front|top|bottom|middle|time|case)\b)"
+     r"[a-z]{3,}\b(?!\s+(?:steps?|increments?|bits?)\b)", None, 0),
     # asks10: shyness towards a thing keeps the arm too far from it, said, asked or told off ("it's shy around the
     # bowl", "don't be shy with the bowl"): closer; "don't be shy" negates the vice, not the way (an idiom: negation
     # flips it never). ("timid near the bowl" alone may be slowness there: it asks, and "too timid by" is below.) "get (right) in there" said with a thing named is the same wish.
@@ -960,7 +973,7 @@ _LEXICON: list[tuple[str, str | None, int, bool]] = [
      r"(?:right\s+|way\s+|all\s+the\s+way\s+)?down|"
      # (round 16, the tuning files: "ease it right down" went RIGHT and DOWN as well)
      r"(?:calm|tone|wind|settle|cool)\s+(?:it\s+|things\s+)?(?:right|way|all\s+the\s+way)\s+down|calm\s+down|"
-     r"ease\s+(?:it\s+)?(?:right|way|all\s+the\s+way)\s+down(?!\s+(?:to|onto|into|on|over|towards?)\b)|ease\s+(?:right\s+)?(?:off|up)(?:\s+the\s+speed)?|take\s+(?:it\s+slow|your\s+time)|"
+     r"ease\s+(?:it\s+)?(?:right|way|all\s+the\s+way)\s+down(?!\s+(?:to|onto|into|on|over|towards?)\b)|eas(?:e|es|ed|ing)\s+(?:right\s+)?(?:off|up)(?:\s+(?:on\s+)?the\s+speed)?|take\s+(?:it\s+slow|your\s+time)|"
      # phrasal verbs of calming whose particle is no direction
      r"let\s+up|lighten\s+up|settle\s+down|simmer\s+down|wind\s+(?:it\s+)?down|cool\s+(?:it\s+)?down|chill\s+out", SPEED, -1, False),
     (r"hold\s+up(?=\s*(?:[,.!;:-]|$))", None, 0, False),

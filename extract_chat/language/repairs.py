@@ -43,11 +43,11 @@ _REPAIR = re.compile(
     rf"(?<=[,;])\s*i\s+mean(?=\s*,?\s+{_ORDER_WORD})|"
     # round 17 (val17): a bare "no" or "actually" between commas, before a way ("left, no, right", "go up, um,
     # actually down"); not before a limit ("slow down, no faster than a walk" keeps "no faster than")
-    rf"(?:(?<=[,;])|(?<=[,;]\s))(?:no+|actually)(?=\s*,?\s*(?:a\s+(?:bit|little|touch)\s+|(?:to|towards)\s+the\s+)?{_WAY_WORD}(?!\s+than\b)))\b"
+    rf"(?:(?<=[,;.])|(?<=[,;.]\s))(?:no+|nay|actually)(?=\s*,?\s*(?:a\s+(?:bit|little|touch)\s+|(?:to|towards)\s+the\s+)?{_WAY_WORD}(?!\s+than\b)))\b"
     r"(?:\s*,?\s*(?:i\s+mean(?:t)?|sorry|actually|no+|wait)\b)*\s*[,:;.!\u2014-]*\s*",
     re.IGNORECASE)
 """A marker of a repair between what was said and what replaces it."""
-_CUE = re.compile(r"\b(?:wait|sorry|mean|meant|rather|scratch|make\s+that|correction|actually|oops|whoops|bad|no+|nope|nah|second|"
+_CUE = re.compile(r"\b(?:wait|sorry|mean|meant|rather|scratch|make\s+that|correction|actually|oops|whoops|bad|no+|nope|nah|nay|second|"
                   r"reflection)\b",
                   re.IGNORECASE)
 _RIGHT_FIRST = re.compile(r"right\s*[,;]")

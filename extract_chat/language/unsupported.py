@@ -183,7 +183,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      # scope9: a thing held at a distance is the room given it ("it holds the jug at arm's length, get nearer")
      r"(?!(?:\s+[a-z]+)?\s+at\s+(?:(?:an?\s+)?arm'?s'?[\s-]*length|a\s+distance|bay))|"
      r"hold(?:s|ing)?\s+(?:it|them)\s+(?:steady|tight(?:ly)?|firm(?:ly)?)|"
-     r"pick(?:s|ed|ing)?\s+up\s+(?!(?:the\s+)?(?:pace|speed|steam|tempo|rate)\b)" + _OBJ + r"|pick(?:s|ed|ing)?\s+" + _OBJ + r"(?:\s+\w+)?\s+up(?!\s+(?:a\s+(?:notch|gear|bit|little|tad|touch|smidge)|some|slightly|"
+     # (round 23, set 23 after its measurement: "it's sort of slow near the water jug, could it pick up there" was refused
+     # as a grasp: up there is where, and no thing is picked up)
+     r"pick(?:s|ed|ing)?\s+up\s+(?!(?:the\s+)?(?:pace|speed|steam|tempo|rate)\b|(?:there|here|again|now|please|a\s+bit|a\s+little)\b)" + _OBJ + r"|pick(?:s|ed|ing)?\s+" + _OBJ + r"(?:\s+\w+)?\s+up(?!\s+(?:a\s+(?:notch|gear|bit|little|tad|touch|smidge)|some|slightly|"
      r"[^.!?]*\b(?:pace|speed|tempo)))|"
      # round 14: fastening the tool to a thing ("clip onto the carabiner" moved the path AWAY: "clip" reads as grazing)
      r"(?:clip|hook|latch|clamp|fasten|attach|lock)(?:s|es|ed|ped|ping|ing)?\s+(?:it\s+|yourself\s+)?(?:onto|on\s+to)\s+|"
@@ -377,6 +379,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      rf"{_SPEED_WORD}(?:\s+\w+){{0,3}}?\s+{_WAY_LEG}|{_WAY_LEG}\s*,?(?:\s+\w+){{0,3}}?\s+{_SPEED_WORD})"),
     ("task", "do other tasks (pour, push, press, stir, wipe, shake, throw, fetch ...)",
      r"\b(?:pour\w*|nod(?:s|ded|ding)?|stir(?:s|red|ring)?|wip(?:e|es|ed|ing)|throw\w*|toss\w*|shak(?:e|es|ing)\b|wash\w*|"
+     # round 23 (set 23, after its measurement): a boat's tying up ("tie up to the mooring pole" went CLOSER)
+     r"(?:tie|ties|tied|tying|lash|lashes|lashed|tether\w*|moor|moors|moored|hitch|hitches|hitched)\s+(?:it\s+|her\s+)?"
+     r"(?:up\s+)?(?:to|onto|on\s+to)\b|"
      # safety10: the task said as a noun given ("closer to the apple and give it a little shake" moved CLOSER)
      r"(?:give|gives|giving|gave)\s+(?:it|them|that|this|the\s+\w+)\s+(?:a\s+)?(?:(?:little|quick|good|gentle|small|wee|"
      r"bit\s+of\s+a|couple\s+of)\s+)?(?:shake|shakes|wiggle|jiggle|twist|spin|stir|tap|taps|wobble|swirl|wipe|rinse|squeeze)\b|"
@@ -394,6 +399,8 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?!(?:write|note|jot|take)\s+(?:this|that|it)\s+down\s*[:,;\-])"  # scope9: "write this down: higher" dictates the request
      # round 19 (val19): a task only pictured ("slow enough to paint a whole fascia while it moves, faster" was refused)
      r"(?<!\benough\sto\s)(?<!\bcould\s)"
+     # (round 23, set 23 after its measurement: "a little higher would serve it well" is being good for it, no task)
+     r"(?!serve[sd]?\s+(?:it|you|us|them|him|her)\s+(?:well|right|better)\b)"
      r"(?:scoop|sweep|draw|write|paint|sketch|spread|chop|slice|whisk|serve|sort|stack|unload|dust|polish|scrub|rinse|"
      r"clean|tidy|plug|unplug|type|stamp|label|weigh|mop|vacuum|hoover|iron|knead|stamp)(?:s|es|ed|ing)?\s+"
      r"(?:up\s+|out\s+|off\s+)?(?:some|the|a|an|that|this|it|them|my|your|all|up|out)\b|" + _TOOL_WORK + r")"),
@@ -464,6 +471,9 @@ CATEGORIES: tuple[tuple[str, str, str], ...] = (
      r"(?:is|are|moves|move|gets|get|comes|come|falls|appears|shows\s+up)\b|"
      r"(?:faster|slower|quicker|higher|lower|further|farther|closer|more|less)\s+(?:\w+\s+)?(?:each|every)\s+"
      r"(?:time|run|pass|round)(?=\s*(?:$|[,.;!?]))|"
+     # (round 23, set 23 after its measurement: an "if" that asks, "one wonders if it will ever arrive", is no condition)
+     r"(?<!\bwonder\s)(?<!\bwonders\s)(?<!\bwondered\s)(?<!\bwondering\s)(?<!\bsee\s)(?<!\bknow\s)(?<!\bsure\s)"
+     r"(?<!\bdoubt\s)(?<!\basked\s)"
      r"if\s+(?!only\b|you\s+(?:can|could|don'?t\s+mind|like|want|please|ask\s+me)|poss(?:ible)?\b|feasible|doable|that'?s\s+(?:ok|okay|fine)|"
      r"i\s+were\s+you|anything\b|so\b|needed|necessary|need\s+be|"
      # round 21 (val21): a sarcastic "if you're a snail" is no condition ("nice speed if you're a snail, faster")

@@ -3,7 +3,7 @@ them) and of round 23's validation set (`notes/val23.md`), tested on fresh wordi
 leave as it was.
 
 Every line is in no data file (`test_fresh_lines_are_in_no_data_file`) and was checked on main before the mend
-(f2bce74: the comment says how it read there).
+(f2bce74: the comment says how it read there). The set-23 mends came after its blind measurement: no blind figure.
 """
 
 from __future__ import annotations
@@ -64,6 +64,31 @@ VAL23_DEMO = [
     ("one, it's low. two, it's low. raise it", ["z_cart_increase"]),         # as before
 ]
 
+SET23_DEMO = [
+    # after set 23's measurement: a complaint asked as a question (`rhetorical.read_complaint_question`)
+    ("is it meant to be brushing the bowl like that?", ["obj_distance_increase:bowl"]),   # main: a question
+    ("does it really have to crawl like this?", ["speed_increase"]),                      # main: a question
+    ("who taught it to swing so high over the jug?", ["z_cart_decrease"]),                # main: a question
+    ("is there a medal for racing past the bowl?", ["obj_speed_decrease:bowl"]),          # main: a question
+    ("would it be too much to ask for a little more to the left?", ["y_cart_decrease"]),  # as before
+    ("is it supposed to go left here?", None),                                            # as before: a question
+    # a region "up in", "down in" is no way (`polarity`)
+    ("it's always windy up in Orkney", None),                                             # main went DOWN
+    ("go down in small steps", ["z_cart_decrease"]),                                      # as before
+    # tying up is a task (`unsupported`)
+    ("tie it up to the bowl", None),                                                      # main went CLOSER
+    # "easing off" is slower; "nay" mends; "pick up there" gathers pace; a speed record is too fast
+    ("easing off past the cup", ["obj_speed_decrease:cup"]),                              # main asked
+    ("higher... nay, lower", ["z_cart_decrease"]),                                        # main asked
+    ("it's slow by the bowl, could it pick up there", ["obj_speed_increase:bowl"]),       # main refused a grasp
+    ("pick the apple up off the table", None),                                            # as before: a grasp
+    ("great, another speed record near the jug", ["obj_speed_decrease:water jug"]),       # main: out of scope
+    # an "if" that asks is no condition; "would serve it well" is no task
+    ("I wonder if it could go a bit lower", ["z_cart_decrease"]),                         # as before
+    ("go slower if it gets near the cup", None),                                          # as before: a condition
+    ("a bit more to the right would serve it well", ["y_cart_increase"]),                 # main refused a task
+]
+
 FEEDING = [
     # who slumps sits lower: no height shown (`postures`)
     ("a little lower, she's slumped in her seat", ["z_cart_decrease"]),     # main asked
@@ -76,7 +101,7 @@ FEEDING = [
 ]
 
 
-@pytest.mark.parametrize(("line", "expected"), DEMO + VAL23_DEMO)
+@pytest.mark.parametrize(("line", "expected"), DEMO + VAL23_DEMO + SET23_DEMO)
 def test_round_23_mends_on_the_demo_scene(matcher, demo, line, expected):
     check_line(matcher, demo, line, expected)
 
@@ -88,7 +113,7 @@ def test_round_23_mends_on_the_feeding_scene(matcher, feeding, line, expected):
 
 def test_fresh_lines_are_in_no_data_file():
     said = tuning_utterances()
-    assert not [line for line, _ in DEMO + VAL23_DEMO + FEEDING if line.lower() in said]
+    assert not [line for line, _ in DEMO + VAL23_DEMO + SET23_DEMO + FEEDING if line.lower() in said]
 
 
 def test_an_unread_factor_says_what_it_cannot_tell(matcher, demo):
