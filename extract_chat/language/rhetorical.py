@@ -75,6 +75,10 @@ _PRIZE_FOR = re.compile(
 _TOO_MUCH_TO_ASK = re.compile(
     r"^\s*(?:is|would)\s+it\s+(?:be\s+)?too\s+much\s+to\s+ask\s+(?:for\s+(?:it\s+to\s+)?)?(?P<rest>[^?]+?)\s*\?+\s*$",
     re.IGNORECASE)
+_X_TOO_MUCH_TO_ASK = re.compile(
+    r"^\s*(?:is|would)\s+(?!it\b)(?P<rest>[^?]+?)\s+(?:be\s+)?too\s+much\s+to\s+ask(?:\s+for)?\s*\?+\s*$", re.IGNORECASE)
+"""The request itself before "too much to ask" ("is 1.5 cm higher too much to ask?": after "is", the amount read as a
+state, "it is 1.5 cm ...", and the change went by the plain step, the amount dropped without a word; set 23's amounts)."""
 _PICTURE_CUE = re.compile(
     r"\blike\s+(?:that|this|a|an)\b|\ball\s+day\b|\bforever\b|\bages\b|\b(?:scrap|jab|bash|crash|clip|bump|hit|"
     r"brush|graz|crawl|creep|rush|rac|dawdl|poke|prod|smash|whack)[a-z]*\b", re.IGNORECASE)
@@ -105,7 +109,7 @@ def _third_person(rest: str) -> str:
 def read_complaint_question(text: str) -> tuple[str, str | None]:
     """(the line's rhetorical complaint said plainly, a note), or (text, None): see the module docstring (round 23)."""
     out = None
-    if (m := _TOO_MUCH_TO_ASK.match(text)) is not None:
+    if (m := _TOO_MUCH_TO_ASK.match(text) or _X_TOO_MUCH_TO_ASK.match(text)) is not None:
         out = f"{m.group('rest')}, please"
     elif (m := _PRIZE_FOR.match(text)) is not None:
         out = f"it's {m.group('rest')}"

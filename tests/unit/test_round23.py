@@ -171,3 +171,11 @@ def test_a_turning_word_typed_without_its_apostrophe_is_still_turning(line):
 
     assert disagreement(Reading("obj_distance_decrease", 0.99, ()), "obj_distance_increase", line) is None
 
+
+
+def test_an_amount_asked_as_too_much_to_ask_is_kept(matcher, demo):
+    """Set 23's amounts: "is 1.5 cm higher too much to ask?" went up by the plain step, its amount read as a state
+    after "is" and dropped without a word (`rhetorical._X_TOO_MUCH_TO_ASK`)."""
+    r = matcher.match("is 3 cm further from the bowl too much to ask?", demo)
+    assert [f.feature.id for f in r.features] == ["obj_distance_increase:bowl"]
+    assert r.features[0].amount == pytest.approx(0.03)
