@@ -546,6 +546,14 @@ class SceneIndex:
 
 
 
+def _asked_at_last(result: MatchResult, text: str, question: str, reason: str, note: str,
+                   finding: str | None = None) -> MatchResult:
+    """A question instead of the change the rules would apply, found by one of `Matcher.match_many`'s last checks
+    (what the whole line says against the reading of its parts): nothing applied, the note says why."""
+    return MatchResult(text, (), result.candidates, True, question, reason, notes=(*result.notes, f"last check: {note}"),
+                       finding=finding)
+
+
 def _merged(old: str | None, new: str | None) -> str | None:
     """Two readers' notes as one, the earlier first (either may have nothing to say)."""
     if new is None:
@@ -780,31 +788,25 @@ class Matcher:
                     or speed_picture_at_odds(ref.text, names)):
                 # round 21's sweep: "slow as a tortoise, ease off" went FASTER, against the order (the rules asked and the
                 # learned reader took the picture's way, or offered it)
-                result = MatchResult(
-                    fixed, (), result.candidates, True,
-                    f"{odds!r} says how fast it is, but the order after it asks the other way, so I haven't changed "
-                    "anything: should it go faster or slower?", "opposites",
-                    notes=(*result.notes, f"last check: {odds!r} pictures the speed the other way from the order "
-                                          "after it: asking, nothing applied"))
+                result = _asked_at_last(
+                    result, fixed, f"{odds!r} says how fast it is, but the order after it asks the other way, so I "
+                    "haven't changed anything: should it go faster or slower?", "opposites",
+                    f"{odds!r} pictures the speed the other way from the order after it: asking, nothing applied")
             if self.use_words and result.features and not result.needs_clarification and fixed != ref.text \
                     and approves_state(ref.text, [o.name for o in scene.objects]):
                 # the approval may be a closing word the discourse reader took off ("..., cheers")
                 names = list(dict.fromkeys(o.name for o in scene.objects))
-                result = MatchResult(
-                    fixed, (), result.candidates, True,
-                    "That sounds like you're happy with it as it is, so I haven't changed anything. "
+                result = _asked_at_last(
+                    result, fixed, "That sounds like you're happy with it as it is, so I haven't changed anything. "
                     f"{capabilities_question(self.pack, names)}", "low_confidence",
-                    notes=(*result.notes, "last check: the line approves the motion as it is now ('it's further from "
-                                          "the bowl now, cheers') and asks for no change: asking, nothing applied"),
-                    finding="approval")
+                    "the line approves the motion as it is now ('it's further from the bowl now, cheers') and asks for "
+                    "no change: asking, nothing applied", finding="approval")
             if self.use_words and result.features and not result.needs_clarification and (
                     factor := _factor_of_what(fixed, result.features)) is not None:
-                result = MatchResult(
-                    fixed, (), result.candidates, True,
-                    f"I can't tell what {factor!r} is of (the change, the speed, or the distance), so I haven't changed "
-                    "anything: say how much, e.g. '4 cm lower', 'twice as fast' or 'half the speed'.", "amount",
-                    notes=(*result.notes, f"last check: {factor!r} names no speed and no amount this change can "
-                                          "take; asking rather than dropping it"))
+                result = _asked_at_last(
+                    result, fixed, f"I can't tell what {factor!r} is of (the change, the speed, or the distance), so I "
+                    "haven't changed anything: say how much, e.g. '4 cm lower', 'twice as fast' or 'half the speed'.",
+                    "amount", f"{factor!r} names no speed and no amount this change can take; asking rather than dropping it")
             if self.second_reader and rules_acted and len(result.features) == 1 and not result.needs_clarification:
                 result = self._reader_disagrees(original, fixed, result, scene)  # after the rules' own last checks
             if self.use_words:

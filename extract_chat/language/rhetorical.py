@@ -66,8 +66,10 @@ _MEANT_TO = re.compile(
     rf"^\s*(?:(?:so|and|honestly|seriously|um|er)\s*,?\s+)?(?:is|was)\s+{_ARM}\s+(?:really\s+)?(?:suppos[a-z]*|meant)\s+to\s+"
     r"(?P<be>be\s+)?(?P<rest>[^?]+?)\s*\?+\s*$", re.IGNORECASE)
 _HAS_TO = re.compile(
-    rf"^\s*(?:(?:so|and|honestly|seriously|um|er)\s*,?\s+)?(?:why\s+)?(?:does|do|must|should)\s+{_ARM}\s+(?:really\s+|always\s+)?"
-    r"(?:(?:have|need)\s+to\s+)?(?P<rest>[^?]+?)\s*\?+\s*$", re.IGNORECASE)
+    rf"^\s*(?:(?:so|and|honestly|seriously|um|er)\s*,?\s+)?(?:(?:why\s+(?:does|do)|must|should)\s+{_ARM}\s+"
+    r"(?:really\s+|always\s+)?(?:(?:have|need)\s+to\s+)?"
+    rf"|(?:does|do)\s+{_ARM}\s+(?:really\s+|always\s+)?(?:have|need)\s+to\s+)(?P<rest>[^?]+?)\s*\?+\s*$", re.IGNORECASE)
+"""Not "does it go too far left?": without "have to" (or "why", "must"), a yes-or-no question about the motion."""
 _TAUGHT_TO = re.compile(rf"^\s*who\s+(?:taught|told|asked)\s+{_ARM}\s+to\s+(?P<rest>[^?]+?)\s*\?+\s*$", re.IGNORECASE)
 _PRIZE_FOR = re.compile(
     r"^\s*(?:is\s+there|do\s+(?:we|you|i)\s+get|does\s+it\s+get)\s+(?:some|a|an|any)\s+(?:kind\s+of\s+)?"

@@ -179,3 +179,10 @@ def test_an_amount_asked_as_too_much_to_ask_is_kept(matcher, demo):
     r = matcher.match("is 3 cm further from the bowl too much to ask?", demo)
     assert [f.feature.id for f in r.features] == ["obj_distance_increase:bowl"]
     assert r.features[0].amount == pytest.approx(0.03)
+
+
+@pytest.mark.parametrize("line", ["does it go too far left?", "does it move too fast near the bowl?"])
+def test_a_yes_or_no_question_about_the_motion_stays_a_question(matcher, demo, line):
+    """Only "does it have to ..." (or "why does it", "must it") is a complaint asked as a question."""
+    r = matcher.match(line, demo)
+    assert r.needs_clarification and not r.features
