@@ -12,16 +12,18 @@ from __future__ import annotations
 
 import re
 
-_NUMBERS = {"zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
-            "nine": 9, "ten": 10}
-_COUNT = r"(?:\d{1,2}|" + "|".join(_NUMBERS) + r")"
+from extract_chat.language.intensity import _UNITS_WORDS
+
+_COUNTED_WORDS = _UNITS_WORDS[:11]
+"""The number words a countdown is said in, "zero" to "ten" (the amount reader's own list)."""
+_COUNT = r"(?:\d{1,2}|" + "|".join(_COUNTED_WORDS) + r")"
 _PAUSE = r"\s*(?:,|\.{2,}|\u2026|-+|\u2013|\u2014)\s*"
 _COUNTDOWN = re.compile(rf"(?<![\w.])(?P<run>(?:{_COUNT}{_PAUSE}){{2,}})(?:(?:and|go|liftoff|lift-off|blast\s+off)\b{_PAUSE}?\s*)?",
                         re.IGNORECASE)
 
 
 def _value(word: str) -> int:
-    return int(word) if word.isdigit() else _NUMBERS[word.lower()]
+    return int(word) if word.isdigit() else _COUNTED_WORDS.index(word.lower())
 
 
 def _counts_down(run: str) -> bool:

@@ -18,6 +18,7 @@ import re
 from collections.abc import Sequence
 
 from extract_chat.language.axis_ends import ENDS
+from extract_chat.language.intensity import _UNITS_WORDS
 
 _STATE = {word: end for word, end in ENDS.items() if end[0] in ("speed", "height", "distance")}
 """Only the axes with a comparative remedy below: "left" and "back" are orders, not states, in a bare clause."""
@@ -58,7 +59,7 @@ _WHILE_IT_MOVES = re.compile(r"\bwhile\s+(?:it\s+(?:is\s+)?|it'?s\s+)?(?:mov|run
 no moment of the path."""
 
 
-_COUNTED = re.compile(r"\d|\b(?:one|two|three|four|five|six|seven|eight|nine|ten|first|second|third|firstly|secondly)\b")
+_COUNTED = re.compile(r"\d|\b(?:" + "|".join((*_UNITS_WORDS[1:11], "first", "second", "third", "firstly", "secondly")) + r")\b")
 """A first clause that counts ("one, it's high. two, it's high. lower it"): a point of a list, no greeting."""
 
 
